@@ -1,0 +1,55 @@
+/* Shared basics: vectors, errors, assertions. */
+#ifndef PEEL_BASE_H
+#define PEEL_BASE_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define PEEL_VERSION "0.1.0"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Programmer mistakes; user input goes through PeelError instead. */
+#define PEEL_ASSERT(c) \
+    ((c) ? (void)0 : peel_assert_fail(#c, __FILE__, __LINE__))
+void peel_assert_fail(const char *cond, const char *file, int line);
+
+typedef struct PeelVec2 {
+    double x, y;
+} PeelVec2;
+
+/* One message for the user: "FILE:LINE: what is wrong" (file and line
+ * optional). Filled by whichever module found the problem. */
+typedef struct PeelError {
+    char msg[1024];
+} PeelError;
+
+void peel_error_set(PeelError *err, const char *file, int line,
+                    const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static inline PeelVec2 peel_v2(double x, double y) { return (PeelVec2){x, y}; }
+static inline PeelVec2 peel_v2_add(PeelVec2 a, PeelVec2 b) { return peel_v2(a.x + b.x, a.y + b.y); }
+static inline PeelVec2 peel_v2_sub(PeelVec2 a, PeelVec2 b) { return peel_v2(a.x - b.x, a.y - b.y); }
+static inline PeelVec2 peel_v2_scale(PeelVec2 a, double s) { return peel_v2(a.x * s, a.y * s); }
+static inline double peel_v2_dot(PeelVec2 a, PeelVec2 b) { return a.x * b.x + a.y * b.y; }
+static inline double peel_v2_cross(PeelVec2 a, PeelVec2 b) { return a.x * b.y - a.y * b.x; }
+static inline double peel_v2_len(PeelVec2 a) { return sqrt(a.x * a.x + a.y * a.y); }
+/* Left normal: the direction rotated by +90 degrees. */
+static inline PeelVec2 peel_v2_left(PeelVec2 a) { return peel_v2(-a.y, a.x); }
+static inline PeelVec2 peel_v2_lerp(PeelVec2 a, PeelVec2 b, double t) {
+    return peel_v2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
+}
+static inline PeelVec2 peel_v2_norm(PeelVec2 a) {
+    double l = peel_v2_len(a);
+    return l > 0 ? peel_v2_scale(a, 1.0 / l) : peel_v2(0, 0);
+}
+static inline int peel_is_valid(double v) { return isfinite(v); }
+
+/* Distance from p to segment ab, and the parameter of the closest point. */
+double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
+
+#endif

@@ -1,0 +1,54 @@
+/* The crack network: piecewise linear paths with per-segment, per-side
+ * crack and adhesion widths, and what happens at each end (4.2-4.5). */
+#ifndef PEEL_CRACK_H
+#define PEEL_CRACK_H
+
+#include "peel/base.h"
+
+typedef enum { PEEL_END_FREE, PEEL_END_BOUNDARY, PEEL_END_JUNCTION } PeelEndKind;
+
+typedef struct PeelEnd {
+    PeelEndKind kind;
+    int joins;    /* crack id for a junction, else -1 */
+    PeelVec2 at;  /* where the end lies */
+} PeelEnd;
+
+/* Side 0 is the left of the segment's direction (pts[i] -> pts[i+1]),
+ * side 1 the right. */
+typedef struct PeelSeg {
+    double wc[2];  /* crack width W_c */
+    double wa[2];  /* adhesion width W_a, measured from the path */
+} PeelSeg;
+
+typedef struct PeelCrack {
+    int id;
+    int n;            /* points; n - 1 segments */
+    PeelVec2 *pts;
+    PeelSeg *segs;
+    uint8_t *pinned;  /* a vertex another crack joins: never merged away */
+    PeelEnd ends[2];  /* [0] at pts[0], [1] at pts[n - 1] */
+} PeelCrack;
+
+typedef struct PeelNetwork {
+    int n, cap;
+    PeelCrack *cracks;  /* cracks[i].id == i */
+} PeelNetwork;
+
+void peel_network_init(PeelNetwork *net);
+void peel_network_free(PeelNetwork *net);
+/* Takes ownership of the crack's arrays; returns 0 or -1 (no memory). */
+int peel_network_add(PeelNetwork *net, PeelCrack *crack);
+int peel_network_segments(const PeelNetwork *net);
+
+/* Splits segment seg at parameter t (0 < t < 1) and returns the new
+ * vertex index; both halves keep the segment's widths. -1: no memory. */
+int peel_crack_split(PeelCrack *c, int seg, double t);
+/* Unit left bisector at vertex i (the segment normal at an end). */
+PeelVec2 peel_crack_bisector(const PeelCrack *c, int i);
+/* Crack width at vertex i on a side: the mean of the adjacent segments,
+ * 0 at a free end so openings taper to their tips. */
+double peel_crack_vertex_wc(const PeelCrack *c, int i, int side);
+double peel_crack_vertex_wa(const PeelCrack *c, int i, int side);
+double peel_crack_length(const PeelCrack *c);
+
+#endif

@@ -1,0 +1,27 @@
+/* Curl geometry (5): the detached strips beside each crack, curled as a
+ * spiral of S sections, as flat arrays shaped like POV-Ray's mesh2. */
+#ifndef PEEL_CURL_H
+#define PEEL_CURL_H
+
+#include "peel/crack.h"
+#include "peel/merge.h"
+#include "peel/scene.h"
+
+typedef struct PeelMesh {
+    int nv, nf;
+    int capv, capf;
+    double *v;    /* 3 per vertex: x, y, z (z < 0 rises towards the viewer) */
+    double *n;    /* 3 per vertex: unit normal of the painted (top) side */
+    double *uv;   /* 2 per vertex: along the strip, across it (0 at the hinge) */
+    int *f;       /* 3 per face */
+} PeelMesh;
+
+/* The angle of section i (1-based) of S: phi * (1 + 2 + ... + i) with
+ * phi = theta / (1 + 2 + ... + S), so the last section reaches theta. */
+double peel_curl_section_angle(double theta, int sections, int i);
+
+int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
+                    const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err);
+void peel_mesh_free(PeelMesh *mesh);
+
+#endif

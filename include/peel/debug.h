@@ -1,0 +1,22 @@
+/* Pictures of the fields, like the paper's Figures 3 and 4, so that a
+ * person can watch the model work (peel --debug). */
+#ifndef PEEL_DEBUG_H
+#define PEEL_DEBUG_H
+
+#include "peel/grid.h"
+
+typedef enum {
+    PEEL_DEBUG_RATIO,       /* stress / break strength (before the run: Fig. 3a) */
+    PEEL_DEBUG_DEFORMATION, /* accumulated deformation delta (Fig. 4a) */
+    PEEL_DEBUG_SHEAR,       /* shearing stress / adhesion strength (Fig. 4b) */
+    PEEL_DEBUG_DETACHED     /* detached cells grey, crack cells dark */
+} PeelDebugKind;
+
+/* An RGB picture of the grid, each cell scale x scale pixels, row 0 at the
+ * top. Returns a malloc'ed buffer (NULL: no memory); sets *w, *h. */
+uint8_t *peel_debug_picture(const PeelGrid *g, PeelDebugKind kind, int scale, int *w, int *h);
+/* The largest ratio per cell, kept before the simulation changes it. */
+float *peel_debug_ratio_snapshot(const PeelGrid *g);
+uint8_t *peel_debug_ratio_picture(const PeelGrid *g, const float *ratio, int scale, int *w, int *h);
+
+#endif

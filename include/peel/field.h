@@ -1,0 +1,47 @@
+/* A paint property over the surface: a constant, optionally times a
+ * texture and/or seeded fractal noise, with directional factors. */
+#ifndef PEEL_FIELD_H
+#define PEEL_FIELD_H
+
+#include "peel/base.h"
+#include "peel/image.h"
+
+#define PEEL_DIRS 4 /* samples at 0, 45, 90, 135 degrees */
+
+typedef struct PeelTextureDef {
+    char *file;        /* NULL: no texture */
+    int channel;       /* which channel; -1 = luminance of the first three */
+    double min, max;   /* texture value 0 maps to min, 1 to max */
+    double scale[2];   /* size of one texture copy on the surface; 0 = whole surface */
+    double offset[2];  /* where the texture's bottom-left corner lies */
+    int repeat;        /* tile instead of clamping at the edges */
+    PeelImage image;   /* loaded pixels */
+} PeelTextureDef;
+
+typedef struct PeelNoiseDef {
+    int enabled;
+    double scale;      /* feature size in scene units */
+    int octaves;
+    double amplitude;  /* 1 + amplitude * noise, noise in [-1, 1] */
+    uint64_t seed;     /* mixed with the surface seed */
+} PeelNoiseDef;
+
+typedef struct PeelFieldDef {
+    double value;
+    double dir[PEEL_DIRS];
+    PeelTextureDef texture;
+    PeelNoiseDef noise;
+} PeelFieldDef;
+
+PeelFieldDef peel_field_def_constant(double value);
+/* Loads the texture named by def (path relative to base_dir unless
+ * absolute). Returns 0, or -1 with a message naming the file. */
+int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err);
+void peel_field_release(PeelFieldDef *def);
+/* The isotropic part at (x, y) on a surface of size w x h. */
+double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
+                       double h, uint64_t surface_seed);
+/* Fractal value noise in [-1, 1]. */
+double peel_noise_fbm(double x, double y, int octaves, uint64_t seed);
+
+#endif

@@ -1,0 +1,69 @@
+/* The 2D grid over a surface (4.1): per cell paint properties in four
+ * directions, crack id, adhesion state. */
+#ifndef PEEL_GRID_H
+#define PEEL_GRID_H
+
+#include "peel/base.h"
+#include "peel/field.h"
+#include "peel/scene.h"
+
+#define PEEL_NO_CRACK (-1)
+
+typedef struct PeelCell {
+    float sigma[PEEL_DIRS];  /* tensile stress */
+    float sb[PEEL_DIRS];     /* break strength */
+    float sc[PEEL_DIRS];     /* crack strength */
+    float delta[PEEL_DIRS];  /* accumulated deformation */
+    float sa;                /* adhesion strength */
+    float dr;                /* relaxation distance */
+    int32_t crack;           /* crack id or PEEL_NO_CRACK */
+    uint32_t stamp;          /* "already relaxed by this crack side" */
+    uint32_t probe;          /* "already seen by this tentative pass" */
+    uint8_t detached;
+} PeelCell;
+
+typedef struct PeelGrid {
+    int nx, ny;
+    double h;             /* cell size */
+    double width, height; /* surface size */
+    PeelCell *cells;
+    /* tournament tree over 8x8 blocks of the best new-crack ratio */
+    int bx, by, nleaf;
+    float *tree;
+    int *tree_cell;
+    uint8_t *dirty;
+    int *dirty_list;
+    int n_dirty;
+} PeelGrid;
+
+typedef enum { PEEL_SIGMA, PEEL_SB, PEEL_SC, PEEL_DELTA } PeelQuantity;
+
+/* Fills the grid from the surface's fields. Returns 0 or -1 with a message. */
+int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
+                     PeelGrid **out, PeelError *err);
+void peel_grid_destroy(PeelGrid *g);
+
+/* Cell index at a point, or -1 outside. */
+int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p);
+PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell);
+/* Bilinear over the four nearest cell centres, all directions. */
+void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
+                      double out[PEEL_DIRS]);
+/* Linear between the two nearest direction samples; angle in radians. */
+double peel_dir_value(const double v[PEEL_DIRS], double angle);
+double peel_dir_valuef(const float v[PEEL_DIRS], double angle);
+/* Gradient of the direction-averaged crack strength. */
+PeelVec2 peel_grid_gradient_sc(const PeelGrid *g, PeelVec2 p);
+/* Ratio max_k sigma_k / S_b,k of a cell; cells with a crack give -1. */
+double peel_grid_ratio(const PeelGrid *g, int cell);
+/* The free cell of highest ratio (4.2); returns its ratio, -1 if none. */
+double peel_grid_max_ratio(PeelGrid *g, int *cell);
+/* A cell changed: its block's best ratio is recomputed on the next query. */
+void peel_grid_touch(PeelGrid *g, int cell);
+/* Distance along dir from p through detached cells to the first attached
+ * one (4.4), stopping at the border, at a cell of another crack than own,
+ * or at max_dist. */
+double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
+                                   int own, double max_dist);
+
+#endif

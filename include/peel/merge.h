@@ -1,0 +1,57 @@
+/* Segment merging and crack detail (4.6): a coarse path per crack for the
+ * peel directions, with detail records that restore the fine path. */
+#ifndef PEEL_MERGE_H
+#define PEEL_MERGE_H
+
+#include "peel/crack.h"
+#include "peel/grid.h"
+#include "peel/scene.h"
+
+/* A fine vertex removed from a coarse segment, relative to that segment. */
+typedef struct PeelDetail {
+    int fine;        /* index in the fine path */
+    double t;        /* parameter along the coarse segment */
+    double offset;   /* signed distance across it, left positive */
+    double dwc[2];   /* fine minus coarse crack width, per side */
+    double dwa[2];   /* fine minus coarse adhesion width, per side */
+} PeelDetail;
+
+typedef struct PeelCoarse {
+    int n;              /* coarse vertices */
+    int *idx;           /* their fine indices (a subsequence of the path) */
+    PeelSeg *segs;      /* n - 1 coarse segments, adhesion recomputed */
+    int *dstart;        /* details of coarse segment i: [dstart[i], dstart[i + 1]) */
+    PeelDetail *details;
+    int levels;         /* merge levels that changed something */
+} PeelCoarse;
+
+typedef struct PeelMerged {
+    int n;
+    PeelCoarse *cracks;
+    int segments;       /* coarse segments in all */
+} PeelMerged;
+
+/* A point of the restored path, with the coarse peel direction. */
+typedef struct PeelStation {
+    PeelVec2 p;      /* on the fine path */
+    PeelVec2 n;      /* unit left peel direction, from the coarse bisectors */
+    double wc[2];    /* crack width per side */
+    double wa[2];    /* adhesion width per side, from the path */
+    double s;        /* arc length from pts[0] */
+} PeelStation;
+
+int peel_merge(const PeelNetwork *net, const PeelGrid *grid,
+               const PeelSurfaceDef *def, PeelMerged *out, PeelError *err);
+void peel_merged_free(PeelMerged *m);
+/* Stations of one crack, fine vertex by fine vertex, the detached strip
+ * narrowing over `taper` towards free and junction ends; returns the
+ * count, or -1 (no memory). The caller frees *out. */
+int peel_stations(const PeelCrack *fine, const PeelCoarse *co, double taper, PeelStation **out);
+/* 1 away from the crack's ends, falling linearly to 0 over taper at free
+ * and junction ends (not at the border). */
+double peel_end_fade(const PeelCrack *c, double s, double total, double taper);
+/* How far the base shows on a side: the opening, or the whole detached
+ * strip where it is wide enough to curl. */
+double peel_station_outer(const PeelStation *st, int side, const PeelSurfaceDef *def);
+
+#endif

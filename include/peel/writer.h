@@ -1,0 +1,42 @@
+/* Buffered output to a temporary name, renamed into place only when every
+ * output of a run is complete (nothing half-written is ever left). */
+#ifndef PEEL_WRITER_H
+#define PEEL_WRITER_H
+
+#include <stdio.h>
+
+#include "peel/base.h"
+
+typedef struct PeelWriter {
+    FILE *f;
+    int failed;
+    size_t n;
+    char buf[1 << 16];
+} PeelWriter;
+
+/* The temporary path for a final path: DIR/.tmp-PID-NAME (same folder, so
+ * rename is atomic; same extension, so image writers pick the format). */
+void peel_temp_path(const char *final_path, char *out, size_t size);
+
+int peel_writer_open(PeelWriter *w, const char *path, PeelError *err);
+void peel_writer_puts(PeelWriter *w, const char *s);
+void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* A number in a fixed format ("%.*f", no "-0"), so runs give the same bytes. */
+void peel_writer_num(PeelWriter *w, double v, int decimals);
+int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
+
+/* The set of outputs of one run. */
+typedef struct PeelOutputs {
+    int n, cap;
+    char **tmp;
+    char **final;
+} PeelOutputs;
+
+/* Registers final_path; fills tmp with where to write it. -1: no memory. */
+int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
+int peel_outputs_commit(PeelOutputs *o, PeelError *err);
+/* Removes every temporary file; also frees the set. */
+void peel_outputs_abort(PeelOutputs *o);
+
+#endif

@@ -1,0 +1,256 @@
+/* For each side of each crack, the stations of the restored path are cut
+ * into rows no further apart than curl.max_poly; a run of rows where the
+ * detached strip is wide enough becomes one quad strip. A row is the
+ * strip's cross-section: from the hinge, where the paint still holds, S
+ * straight sections rising towards the crack, section i at angle
+ * phi (1 + ... + i). */
+#include "peel/curl.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+double peel_curl_section_angle(double theta, int sections, int i)
+{
+    double tri = sections * (sections + 1) / 2.0;
+    return theta / tri * (i * (i + 1) / 2.0);
+}
+
+typedef struct {
+    PeelVec2 p, n;    /* path point, unit peel direction of this side */
+    double wc, wa;    /* opening and adhesion width on this side */
+    double theta;     /* radians, faded towards the crack ends */
+    double s;
+} Row;
+
+static int reserve(PeelMesh *m, int nv, int nf)
+{
+    if (m->nv + nv > m->capv) {
+        int cap = m->capv ? m->capv : 1024;
+        while (cap < m->nv + nv)
+            cap *= 2;
+        double *v = realloc(m->v, sizeof(double) * 3 * (size_t)cap);
+        if (!v)
+            return -1;
+        m->v = v;
+        double *n = realloc(m->n, sizeof(double) * 3 * (size_t)cap);
+        if (!n)
+            return -1;
+        m->n = n;
+        double *uv = realloc(m->uv, sizeof(double) * 2 * (size_t)cap);
+        if (!uv)
+            return -1;
+        m->uv = uv;
+        m->capv = cap;
+    }
+    if (m->nf + nf > m->capf) {
+        int cap = m->capf ? m->capf : 1024;
+        while (cap < m->nf + nf)
+            cap *= 2;
+        int *f = realloc(m->f, sizeof(int) * 3 * (size_t)cap);
+        if (!f)
+            return -1;
+        m->f = f;
+        m->capf = cap;
+    }
+    return 0;
+}
+
+static void sub3(const double *a, const double *b, double *o)
+{
+    o[0] = a[0] - b[0];
+    o[1] = a[1] - b[1];
+    o[2] = a[2] - b[2];
+}
+
+static void cross3(const double *a, const double *b, double *o)
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Emits one quad strip over rows[0..nr). */
+static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef *def)
+{
+    int S = def->curl_sections;
+    double wmax = 0;
+    for (int r = 0; r < nr; r++)
+        wmax = fmax(wmax, rows[r].wa - rows[r].wc);
+    int per = (int)ceil(wmax / S / def->curl_max_poly);
+    if (per < 1)
+        per = 1;
+    int nc = S * per + 1; /* points across */
+    if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
+        return -1;
+    int base = m->nv;
+    double s0 = rows[0].s, sl = rows[nr - 1].s - s0;
+    for (int r = 0; r < nr; r++) {
+        const Row *w = &rows[r];
+        double strip = fmax(w->wa - w->wc, 0);
+        double piece = strip / (S * per);
+        double x = w->p.x + w->n.x * w->wa, y = w->p.y + w->n.y * w->wa;
+        double z = -def->curl_offset;
+        for (int j = 0; j < nc; j++) {
+            double *v = &m->v[3 * (size_t)(base + r * nc + j)];
+            v[0] = x;
+            v[1] = y;
+            v[2] = z;
+            double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
+            uv[0] = sl > 0 ? (w->s - s0) / sl : 0;
+            uv[1] = (double)j / (nc - 1);
+            double *nn = &m->n[3 * (size_t)(base + r * nc + j)];
+            nn[0] = nn[1] = nn[2] = 0;
+            if (j == nc - 1)
+                break;
+            int sec = j / per + 1;
+            double a = peel_curl_section_angle(w->theta, S, sec);
+            /* towards the crack (-n) and up (-z) */
+            x -= w->n.x * cos(a) * piece;
+            y -= w->n.y * cos(a) * piece;
+            z -= sin(a) * piece;
+        }
+    }
+    m->nv += nr * nc;
+    for (int r = 0; r + 1 < nr; r++) {
+        const Row *w = &rows[r];
+        for (int j = 0; j + 1 < nc; j++) {
+            int a = base + r * nc + j, b = a + nc, c = b + 1, d = a + 1;
+            int tri[2][3] = {{a, b, c}, {a, c, d}};
+            /* the painted side faces up at the hinge and away from the
+             * crack as the strip curls: (sin a) n - (cos a) z */
+            double ang = peel_curl_section_angle(w->theta, S, j / per + 1);
+            double up[3] = {w->n.x * sin(ang), w->n.y * sin(ang), -cos(ang)};
+            for (int t = 0; t < 2; t++) {
+                double e1[3], e2[3], fn[3];
+                sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+                sub3(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+                cross3(e1, e2, fn);
+                double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+                if (area2 < 1e-14)
+                    continue; /* degenerate where a strip tapers to nothing */
+                if (fn[0] * up[0] + fn[1] * up[1] + fn[2] * up[2] < 0) {
+                    int tmp = tri[t][1];
+                    tri[t][1] = tri[t][2];
+                    tri[t][2] = tmp;
+                    fn[0] = -fn[0];
+                    fn[1] = -fn[1];
+                    fn[2] = -fn[2];
+                }
+                int *f = &m->f[3 * (size_t)m->nf++];
+                for (int q = 0; q < 3; q++) {
+                    f[q] = tri[t][q];
+                    double *nn = &m->n[3 * (size_t)tri[t][q]];
+                    nn[0] += fn[0];
+                    nn[1] += fn[1];
+                    nn[2] += fn[2];
+                }
+            }
+        }
+    }
+    /* averaged, unit vertex normals; a vertex of no face looks up */
+    for (int i = base; i < m->nv; i++) {
+        double *nn = &m->n[3 * (size_t)i];
+        double l = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        if (l > 1e-20) {
+            nn[0] /= l;
+            nn[1] /= l;
+            nn[2] /= l;
+        } else {
+            nn[0] = nn[1] = 0;
+            nn[2] = -1;
+        }
+    }
+    return 0;
+}
+
+static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
+                      const PeelSurfaceDef *def, Row **rows, int *cap)
+{
+    double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
+    double theta = def->curl_theta * M_PI / 180;
+    int nr = 0;
+    /* rows: every station, plus cuts keeping rows within max_poly */
+    for (int i = 0; i < ns; i++) {
+        int pieces = 1;
+        if (i + 1 < ns)
+            pieces = (int)ceil(peel_v2_len(peel_v2_sub(st[i + 1].p, st[i].p)) / def->curl_max_poly);
+        if (pieces < 1)
+            pieces = 1;
+        for (int q = 0; q < pieces && (q == 0 || i + 1 < ns); q++) {
+            if (nr == *cap) {
+                int nc = *cap ? *cap * 2 : 256;
+                Row *r = realloc(*rows, sizeof *r * (size_t)nc);
+                if (!r)
+                    return -1;
+                *rows = r;
+                *cap = nc;
+            }
+            const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
+            double t = (double)q / pieces;
+            Row *w = &(*rows)[nr++];
+            w->p = peel_v2_lerp(a->p, b->p, t);
+            w->n = peel_v2_scale(peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), sg);
+            w->s = a->s + (b->s - a->s) * t;
+            double outer_a = peel_station_outer(a, side, def), outer_b = peel_station_outer(b, side, def);
+            w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
+            w->wa = outer_a + (outer_b - outer_a) * t;
+            w->theta = theta * peel_end_fade(c, w->s, total, def->curl_taper);
+        }
+        if (i + 1 >= ns)
+            break;
+    }
+    /* runs of rows with a strip wide enough to curl, each extended by one
+     * row so that the strip tapers into the opening */
+    int i = 0;
+    while (i < nr) {
+        while (i < nr && (*rows)[i].wa - (*rows)[i].wc < def->curl_min_width)
+            i++;
+        if (i >= nr)
+            break;
+        int j = i;
+        while (j < nr && (*rows)[j].wa - (*rows)[j].wc >= def->curl_min_width)
+            j++;
+        int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
+        if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def))
+            return -1;
+        i = j;
+    }
+    return 0;
+}
+
+int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
+                    const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err)
+{
+    memset(mesh, 0, sizeof *mesh);
+    Row *rows = NULL;
+    int cap = 0, rc = 0;
+    for (int i = 0; i < net->n && !rc; i++) {
+        const PeelCrack *c = &net->cracks[i];
+        if (c->n < 2)
+            continue;
+        PeelStation *st;
+        int ns = peel_stations(c, &merged->cracks[i], def->curl_taper, &st);
+        if (ns < 0) {
+            rc = -1;
+            break;
+        }
+        for (int side = 0; side < 2 && !rc; side++)
+            rc = crack_side(mesh, c, st, ns, side, def, &rows, &cap);
+        free(st);
+    }
+    free(rows);
+    if (rc) {
+        peel_mesh_free(mesh);
+        peel_error_set(err, NULL, 0, "out of memory building the curls of surface '%s'", def->name);
+    }
+    return rc;
+}
+
+void peel_mesh_free(PeelMesh *m)
+{
+    free(m->v);
+    free(m->n);
+    free(m->uv);
+    free(m->f);
+    memset(m, 0, sizeof *m);
+}

@@ -1,0 +1,143 @@
+#include "peel/field.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "peel/rng.h"
+
+PeelFieldDef peel_field_def_constant(double value)
+{
+    PeelFieldDef d;
+    memset(&d, 0, sizeof d);
+    d.value = value;
+    for (int k = 0; k < PEEL_DIRS; k++)
+        d.dir[k] = 1.0;
+    d.texture.channel = 0;
+    d.texture.min = 0.0;
+    d.texture.max = 1.0;
+    d.noise.scale = 0.1;
+    d.noise.octaves = 4;
+    d.noise.amplitude = 0.5;
+    return d;
+}
+
+int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err)
+{
+    PeelTextureDef *t = &def->texture;
+    if (!t->file || t->image.pixels)
+        return 0;
+    char path[4096];
+    if (t->file[0] == '/' || !base_dir || !base_dir[0])
+        snprintf(path, sizeof path, "%s", t->file);
+    else
+        snprintf(path, sizeof path, "%s/%s", base_dir, t->file);
+    char msg[512];
+    if (peel_image_load(path, &t->image, msg, sizeof msg) != 0) {
+        peel_error_set(err, path, 0, "%s", msg);
+        return -1;
+    }
+    if (t->channel >= t->image.channels) {
+        peel_error_set(err, path, 0, "texture has %d channel(s), channel %d asked for",
+                       t->image.channels, t->channel);
+        peel_image_free(&t->image);
+        return -1;
+    }
+    return 0;
+}
+
+void peel_field_release(PeelFieldDef *def)
+{
+    peel_image_free(&def->texture.image);
+    free(def->texture.file);
+    def->texture.file = NULL;
+}
+
+static double texel(const PeelTextureDef *t, int i, int j)
+{
+    const PeelImage *im = &t->image;
+    if (t->repeat) {
+        i %= im->width;
+        j %= im->height;
+        if (i < 0)
+            i += im->width;
+        if (j < 0)
+            j += im->height;
+    } else {
+        i = i < 0 ? 0 : (i >= im->width ? im->width - 1 : i);
+        j = j < 0 ? 0 : (j >= im->height ? im->height - 1 : j);
+    }
+    const float *p = im->pixels + ((size_t)j * im->width + i) * im->channels;
+    if (t->channel >= 0)
+        return p[t->channel];
+    if (im->channels >= 3)
+        return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    return p[0];
+}
+
+/* Bilinear over texel centres; v = 0 is the bottom row of the surface,
+ * which is the last row of the image. */
+static double texture_eval(const PeelTextureDef *t, double u, double v)
+{
+    const PeelImage *im = &t->image;
+    double fx = u * im->width - 0.5;
+    double fy = (1.0 - v) * im->height - 0.5;
+    double x0 = floor(fx), y0 = floor(fy);
+    double ax = fx - x0, ay = fy - y0;
+    int i = (int)x0, j = (int)y0;
+    double a = texel(t, i, j), b = texel(t, i + 1, j);
+    double c = texel(t, i, j + 1), d = texel(t, i + 1, j + 1);
+    double s = (a * (1 - ax) + b * ax) * (1 - ay) + (c * (1 - ax) + d * ax) * ay;
+    return t->min + (t->max - t->min) * s;
+}
+
+static double lattice(int64_t i, int64_t j, uint64_t seed)
+{
+    uint64_t h = peel_hash64(seed ^ peel_hash64((uint64_t)i * 0x9E3779B1u + peel_hash64((uint64_t)j)));
+    return (double)(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+static double value_noise(double x, double y, uint64_t seed)
+{
+    double x0 = floor(x), y0 = floor(y);
+    double ax = x - x0, ay = y - y0;
+    ax = ax * ax * (3 - 2 * ax);
+    ay = ay * ay * (3 - 2 * ay);
+    int64_t i = (int64_t)x0, j = (int64_t)y0;
+    double a = lattice(i, j, seed), b = lattice(i + 1, j, seed);
+    double c = lattice(i, j + 1, seed), d = lattice(i + 1, j + 1, seed);
+    return (a * (1 - ax) + b * ax) * (1 - ay) + (c * (1 - ax) + d * ax) * ay;
+}
+
+double peel_noise_fbm(double x, double y, int octaves, uint64_t seed)
+{
+    double sum = 0, amp = 1, norm = 0, f = 1;
+    for (int o = 0; o < octaves; o++) {
+        sum += amp * value_noise(x * f, y * f, seed + (uint64_t)o * 7919u);
+        norm += amp;
+        amp *= 0.5;
+        f *= 2.0;
+    }
+    return norm > 0 ? sum / norm : 0;
+}
+
+double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
+                       double h, uint64_t surface_seed)
+{
+    double v = def->value;
+    const PeelTextureDef *t = &def->texture;
+    if (t->image.pixels) {
+        double sx = t->scale[0] > 0 ? t->scale[0] : w;
+        double sy = t->scale[1] > 0 ? t->scale[1] : h;
+        v *= texture_eval(t, (x - t->offset[0]) / sx, (y - t->offset[1]) / sy);
+    }
+    if (def->noise.enabled) {
+        const PeelNoiseDef *n = &def->noise;
+        double s = n->scale > 0 ? n->scale : 1;
+        double f = 1 + n->amplitude *
+                           peel_noise_fbm(x / s, y / s, n->octaves,
+                                          peel_hash64(n->seed) ^ surface_seed);
+        v *= f > 0 ? f : 0;
+    }
+    return v;
+}

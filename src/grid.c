@@ -1,0 +1,267 @@
+#include "peel/grid.h"
+
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "peel/rng.h"
+
+#define BLOCK 8
+
+static void tree_update(PeelGrid *g, int leaf);
+
+int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
+                     PeelGrid **out, PeelError *err)
+{
+    *out = NULL;
+    PeelGrid *g = calloc(1, sizeof *g);
+    if (!g) {
+        peel_error_set(err, NULL, 0, "out of memory for the grid");
+        return -1;
+    }
+    g->h = def->cell_size;
+    g->width = def->width;
+    g->height = def->height;
+    g->nx = (int)ceil(def->width / g->h - 1e-9);
+    g->ny = (int)ceil(def->height / g->h - 1e-9);
+    size_t n = (size_t)g->nx * g->ny;
+    g->cells = calloc(n, sizeof *g->cells);
+    g->bx = (g->nx + BLOCK - 1) / BLOCK;
+    g->by = (g->ny + BLOCK - 1) / BLOCK;
+    int nb = g->bx * g->by;
+    g->nleaf = 1;
+    while (g->nleaf < nb)
+        g->nleaf *= 2;
+    g->tree = malloc(sizeof(float) * 2 * (size_t)g->nleaf);
+    g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
+    g->dirty = calloc((size_t)nb, 1);
+    g->dirty_list = malloc(sizeof(int) * (size_t)nb);
+    if (!g->cells || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
+        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
+        peel_grid_destroy(g);
+        return -1;
+    }
+    uint64_t seed = peel_hash64((uint64_t)def->seed);
+    for (int j = 0; j < g->ny; j++) {
+        for (int i = 0; i < g->nx; i++) {
+            PeelCell *c = &g->cells[(size_t)j * g->nx + i];
+            double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h;
+            double sig = peel_field_eval(&def->stress, x, y, def->width, def->height, seed ^ 0x51);
+            double sb = peel_field_eval(&def->strength_break, x, y, def->width, def->height, seed ^ 0x5b);
+            double sc = def->has_strength_crack
+                            ? peel_field_eval(&def->strength_crack, x, y, def->width, def->height, seed ^ 0x5c)
+                            : 0;
+            for (int k = 0; k < PEEL_DIRS; k++) {
+                double b = sb * def->strength_break.dir[k];
+                double s = def->has_strength_crack ? sc * def->strength_crack.dir[k]
+                                                   : b * def->strength_crack_factor;
+                if (def->has_strength_crack && s > b * (1 + 1e-9)) {
+                    peel_error_set(err, scene_path, def->strength_crack_line,
+                                   "surface '%s': strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
+                                   def->name, s, b, x, y);
+                    peel_grid_destroy(g);
+                    return -1;
+                }
+                c->sigma[k] = (float)(sig * def->stress.dir[k]);
+                c->sb[k] = (float)fmax(b, 1e-9);
+                c->sc[k] = (float)fmax(s, 1e-9);
+            }
+            c->sa = (float)peel_field_eval(&def->adhesion, x, y, def->width, def->height, seed ^ 0x5a);
+            c->dr = (float)fmax(peel_field_eval(&def->relax_dist, x, y, def->width, def->height, seed ^ 0xd7),
+                                g->h * 0.5);
+            c->crack = PEEL_NO_CRACK;
+        }
+    }
+    for (int b = 0; b < nb; b++) {
+        g->dirty[b] = 1;
+        g->dirty_list[g->n_dirty++] = b;
+    }
+    for (int i = 0; i < 2 * g->nleaf; i++) {
+        g->tree[i] = -1;
+        g->tree_cell[i] = -1;
+    }
+    *out = g;
+    return 0;
+}
+
+void peel_grid_destroy(PeelGrid *g)
+{
+    if (!g)
+        return;
+    free(g->cells);
+    free(g->tree);
+    free(g->tree_cell);
+    free(g->dirty);
+    free(g->dirty_list);
+    free(g);
+}
+
+int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
+{
+    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
+        return -1;
+    int i = (int)(p.x / g->h), j = (int)(p.y / g->h);
+    if (i >= g->nx)
+        i = g->nx - 1;
+    if (j >= g->ny)
+        j = g->ny - 1;
+    return j * g->nx + i;
+}
+
+PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
+{
+    return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
+}
+
+static const float *quantity(const PeelCell *c, PeelQuantity q)
+{
+    switch (q) {
+    case PEEL_SIGMA: return c->sigma;
+    case PEEL_SB: return c->sb;
+    case PEEL_SC: return c->sc;
+    default: return c->delta;
+    }
+}
+
+void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
+                      double out[PEEL_DIRS])
+{
+    double fx = p.x / g->h - 0.5, fy = p.y / g->h - 0.5;
+    double x0 = floor(fx), y0 = floor(fy);
+    double ax = fx - x0, ay = fy - y0;
+    int i0 = (int)x0, j0 = (int)y0, i1 = i0 + 1, j1 = j0 + 1;
+    i0 = i0 < 0 ? 0 : (i0 >= g->nx ? g->nx - 1 : i0);
+    i1 = i1 < 0 ? 0 : (i1 >= g->nx ? g->nx - 1 : i1);
+    j0 = j0 < 0 ? 0 : (j0 >= g->ny ? g->ny - 1 : j0);
+    j1 = j1 < 0 ? 0 : (j1 >= g->ny ? g->ny - 1 : j1);
+    const float *a = quantity(&g->cells[(size_t)j0 * g->nx + i0], q);
+    const float *b = quantity(&g->cells[(size_t)j0 * g->nx + i1], q);
+    const float *c = quantity(&g->cells[(size_t)j1 * g->nx + i0], q);
+    const float *d = quantity(&g->cells[(size_t)j1 * g->nx + i1], q);
+    for (int k = 0; k < PEEL_DIRS; k++)
+        out[k] = (a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay;
+}
+
+static void dir_weights(double angle, int *k0, int *k1, double *t)
+{
+    double f = fmod(angle / (M_PI / 4), 4.0);
+    if (f < 0)
+        f += 4.0;
+    int k = (int)floor(f);
+    *t = f - k;
+    *k0 = k % 4;
+    *k1 = (k + 1) % 4;
+}
+
+double peel_dir_value(const double v[PEEL_DIRS], double angle)
+{
+    int k0, k1;
+    double t;
+    dir_weights(angle, &k0, &k1, &t);
+    return v[k0] * (1 - t) + v[k1] * t;
+}
+
+double peel_dir_valuef(const float v[PEEL_DIRS], double angle)
+{
+    int k0, k1;
+    double t;
+    dir_weights(angle, &k0, &k1, &t);
+    return v[k0] * (1 - t) + v[k1] * t;
+}
+
+static double mean_sc(const PeelGrid *g, PeelVec2 p)
+{
+    double v[PEEL_DIRS];
+    peel_grid_sample(g, PEEL_SC, p, v);
+    return (v[0] + v[1] + v[2] + v[3]) * 0.25;
+}
+
+PeelVec2 peel_grid_gradient_sc(const PeelGrid *g, PeelVec2 p)
+{
+    double e = g->h;
+    double gx = (mean_sc(g, peel_v2(p.x + e, p.y)) - mean_sc(g, peel_v2(p.x - e, p.y))) / (2 * e);
+    double gy = (mean_sc(g, peel_v2(p.x, p.y + e)) - mean_sc(g, peel_v2(p.x, p.y - e))) / (2 * e);
+    return peel_v2(gx, gy);
+}
+
+double peel_grid_ratio(const PeelGrid *g, int cell)
+{
+    const PeelCell *c = &g->cells[cell];
+    if (c->crack != PEEL_NO_CRACK)
+        return -1;
+    double r = 0;
+    for (int k = 0; k < PEEL_DIRS; k++) {
+        double v = c->sigma[k] / c->sb[k];
+        if (v > r)
+            r = v;
+    }
+    return r;
+}
+
+void peel_grid_touch(PeelGrid *g, int cell)
+{
+    int i = cell % g->nx, j = cell / g->nx;
+    int b = (j / BLOCK) * g->bx + i / BLOCK;
+    if (!g->dirty[b]) {
+        g->dirty[b] = 1;
+        g->dirty_list[g->n_dirty++] = b;
+    }
+}
+
+static void tree_update(PeelGrid *g, int leaf)
+{
+    int n = g->nleaf + leaf;
+    for (n /= 2; n >= 1; n /= 2) {
+        int a = 2 * n, b = 2 * n + 1;
+        /* ties go to the lower cell index, so the choice never depends
+         * on the order of updates */
+        int pick = g->tree[a] > g->tree[b] ||
+                   (g->tree[a] == g->tree[b] && (unsigned)g->tree_cell[a] <= (unsigned)g->tree_cell[b])
+                       ? a : b;
+        g->tree[n] = g->tree[pick];
+        g->tree_cell[n] = g->tree_cell[pick];
+    }
+}
+
+double peel_grid_max_ratio(PeelGrid *g, int *cell)
+{
+    for (int d = 0; d < g->n_dirty; d++) {
+        int b = g->dirty_list[d];
+        g->dirty[b] = 0;
+        int bi = b % g->bx, bj = b / g->bx;
+        float best = -1;
+        int best_cell = -1;
+        for (int j = bj * BLOCK; j < (bj + 1) * BLOCK && j < g->ny; j++)
+            for (int i = bi * BLOCK; i < (bi + 1) * BLOCK && i < g->nx; i++) {
+                int c = j * g->nx + i;
+                float r = (float)peel_grid_ratio(g, c);
+                if (r > best) {
+                    best = r;
+                    best_cell = c;
+                }
+            }
+        g->tree[g->nleaf + b] = best;
+        g->tree_cell[g->nleaf + b] = best_cell;
+        tree_update(g, b);
+    }
+    g->n_dirty = 0;
+    *cell = g->tree_cell[1];
+    return g->tree[1];
+}
+
+double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
+                                   int own, double max_dist)
+{
+    double step = g->h * 0.5;
+    for (double d = 0; d < max_dist; d += step) {
+        int c = peel_grid_cell_at(g, peel_v2_add(p, peel_v2_scale(dir, d)));
+        if (c < 0)
+            return d;
+        const PeelCell *cell = &g->cells[c];
+        if (cell->crack != PEEL_NO_CRACK && cell->crack != own)
+            return d;
+        if (!cell->detached)
+            return d;
+    }
+    return max_dist;
+}

@@ -1,0 +1,420 @@
+/* build/peel: reads a scene, simulates every surface, writes the outputs.
+ * The only file that wires the modules together. */
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "peel/base.h"
+#include "peel/curl.h"
+#include "peel/debug.h"
+#include "peel/grid.h"
+#include "peel/image.h"
+#include "peel/mask.h"
+#include "peel/merge.h"
+#include "peel/pov.h"
+#include "peel/report.h"
+#include "peel/scene.h"
+#include "peel/sim.h"
+#include "peel/writer.h"
+
+static volatile sig_atomic_t interrupted;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: peel SCENE [options]\n"
+            "Simulates paint cracking and peeling on the surfaces of SCENE and writes\n"
+            "POV-Ray declarations, crack masks and reports.\n\n"
+            "options:\n"
+            "  --out DIR          write into DIR (default build/NAME)\n"
+            "  --seed N           add N to every surface's seed\n"
+            "  --set KEY=VALUE    override a scene parameter on every surface\n"
+            "  --set SURFACE:KEY=VALUE   ... or on one surface (repeatable)\n"
+            "  --print-scene      print the scene as read, every default filled in, and exit\n"
+            "  --check            read and validate the scene (and its textures), write nothing\n"
+            "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
+            "  --max-memory MB    refuse surfaces needing more (default 8192)\n"
+            "  --quiet            no progress line\n"
+            "  --help, --version\n\n"
+            "writes into DIR: NAME.inc, NAME_SURFACE_mask.png, stats.json, cracks.json,\n"
+            "cracks.svg. Exit status: 0 done, 1 bad input or failure, 2 bad usage.\n");
+}
+
+typedef struct {
+    int tty;
+    const char *surface;
+    int index, count;
+    struct timespec last;
+} Progress;
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static int progress(void *user, int cracks, int max_cracks)
+{
+    Progress *p = user;
+    if (interrupted)
+        return 1;
+    if (!p->tty)
+        return 0;
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    double dt = (t.tv_sec - p->last.tv_sec) + (t.tv_nsec - p->last.tv_nsec) * 1e-9;
+    if (dt < 0.1)
+        return 0;
+    p->last = t;
+    fprintf(stderr, "\rpeel: surface %d/%d %s: %d cracks (at most %d)   ", p->index + 1, p->count,
+            p->surface, cracks, max_cracks);
+    return 0;
+}
+
+static double peak_rss_mb(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss / 1024.0;
+}
+
+static int make_dirs(const char *path, PeelError *err)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1;; p++) {
+        if (*p == '/' || *p == 0) {
+            char c = *p;
+            *p = 0;
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+                peel_error_set(err, buf, 0, "cannot create folder: %s", strerror(errno));
+                return -1;
+            }
+            *p = c;
+            if (!c)
+                break;
+        }
+    }
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        peel_error_set(err, path, 0, "not a folder");
+        return -1;
+    }
+    return 0;
+}
+
+static int write_text(PeelOutputs *o, const char *dir, const char *file,
+                      void (*fn)(PeelWriter *, const PeelScene *, const PeelSurfaceResult *, int),
+                      const PeelScene *scene, const PeelSurfaceResult *r, int n, PeelError *err)
+{
+    char final[4096], tmp[4096];
+    snprintf(final, sizeof final, "%s/%s", dir, file);
+    if (peel_outputs_add(o, final, tmp, sizeof tmp)) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    PeelWriter *w = malloc(sizeof *w);
+    if (!w) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    int rc = peel_writer_open(w, tmp, err);
+    if (!rc) {
+        fn(w, scene, r, n);
+        rc = peel_writer_close(w, final, err);
+    }
+    free(w);
+    return rc;
+}
+
+static void stats_writer(PeelWriter *w, const PeelScene *s, const PeelSurfaceResult *r, int n)
+{
+    peel_report_stats(w, s, r, n, peak_rss_mb());
+}
+
+static int write_png16(PeelOutputs *o, const char *final, int w, int h, const uint16_t *px,
+                       PeelError *err)
+{
+    char tmp[4096], msg[512];
+    if (peel_outputs_add(o, final, tmp, sizeof tmp)) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    if (peel_image_write_gray16(tmp, w, h, px, msg, sizeof msg)) {
+        peel_error_set(err, NULL, 0, "%s", msg);
+        return -1;
+    }
+    return 0;
+}
+
+static int write_rgb(PeelOutputs *o, const char *final, int w, int h, uint8_t *px, PeelError *err)
+{
+    char tmp[4096], msg[512];
+    if (!px) {
+        peel_error_set(err, NULL, 0, "out of memory for a debug picture");
+        return -1;
+    }
+    int rc = peel_outputs_add(o, final, tmp, sizeof tmp);
+    if (rc)
+        peel_error_set(err, NULL, 0, "out of memory");
+    else if ((rc = peel_image_write_rgb8(tmp, w, h, px, msg, sizeof msg)))
+        peel_error_set(err, NULL, 0, "%s", msg);
+    free(px);
+    return rc;
+}
+
+/* Simulates one surface and writes its mask (and debug pictures). */
+static int run_surface(const PeelScene *scene, int index, const char *dir, int debug, Progress *pg,
+                       PeelOutputs *outs, PeelSurfaceResult *r, PeelError *err)
+{
+    const PeelSurfaceDef *def = &scene->surfaces[index];
+    r->def = def;
+    peel_network_init(&r->net);
+    PeelGrid *grid = NULL;
+    float *ratio = NULL;
+    uint16_t *mask = NULL;
+    int rc = -1;
+    if (peel_grid_create(def, scene->path, &grid, err))
+        return -1;
+    r->grid_cells = (long long)grid->nx * grid->ny;
+    if (debug && !(ratio = peel_debug_ratio_snapshot(grid))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        goto done;
+    }
+    pg->surface = def->name;
+    pg->index = index;
+    double t0 = now();
+    if (peel_sim_run(grid, def, &r->net, &r->sim, progress, pg, err))
+        goto done;
+    r->sim_seconds = now() - t0;
+    if (peel_merge(&r->net, grid, def, &r->merged, err))
+        goto done;
+    if (peel_curl_build(&r->net, &r->merged, def, &r->mesh, err))
+        goto done;
+    mask = malloc(sizeof *mask * (size_t)def->mask_width * def->mask_height);
+    if (!mask) {
+        peel_error_set(err, NULL, 0, "out of memory for a mask of %d x %d", def->mask_width,
+                       def->mask_height);
+        goto done;
+    }
+    if (peel_mask_render(&r->net, &r->merged, def, mask, err))
+        goto done;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s_%s_mask.png", dir, scene->name, def->name);
+    if (write_png16(outs, path, def->mask_width, def->mask_height, mask, err))
+        goto done;
+    if (debug) {
+        int scale = (int)fmax(1, ceil(512.0 / fmax(grid->nx, grid->ny))), w, h;
+        static const char *names[] = {"ratio", "deformation", "shear", "detached"};
+        for (int k = 0; k < 4; k++) {
+            snprintf(path, sizeof path, "%s/%s_%s_%s.png", dir, scene->name, def->name, names[k]);
+            uint8_t *px = k == 0 ? peel_debug_ratio_picture(grid, ratio, scale, &w, &h)
+                                 : peel_debug_picture(grid, (PeelDebugKind)k, scale, &w, &h);
+            if (write_rgb(outs, path, w, h, px, err))
+                goto done;
+        }
+    }
+    rc = 0;
+done:
+    free(mask);
+    free(ratio);
+    peel_grid_destroy(grid);
+    return rc;
+}
+
+static void pov_writer_all(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
+{
+    (void)r;
+    (void)n;
+    peel_pov_begin(w, scene);
+}
+
+static int write_inc(PeelOutputs *o, const char *dir, const PeelScene *scene,
+                     const PeelSurfaceResult *r, int n, PeelError *err)
+{
+    char final[4096], tmp[4096];
+    snprintf(final, sizeof final, "%s/%s.inc", dir, scene->name);
+    if (peel_outputs_add(o, final, tmp, sizeof tmp)) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    PeelWriter *w = malloc(sizeof *w);
+    if (!w || peel_writer_open(w, tmp, err)) {
+        if (!w)
+            peel_error_set(err, NULL, 0, "out of memory");
+        free(w);
+        return -1;
+    }
+    pov_writer_all(w, scene, r, n);
+    int rc = 0;
+    for (int i = 0; i < n && !rc; i++) {
+        char mask[512];
+        snprintf(mask, sizeof mask, "%s_%s_mask.png", scene->name, r[i].def->name);
+        rc = peel_pov_surface(w, scene, r[i].def, mask, &r[i].mesh, err);
+    }
+    if (peel_writer_close(w, final, err))
+        rc = -1;
+    free(w);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    const char *scene_path = NULL, *out_dir = NULL;
+    int quiet = 0, print_scene = 0, check = 0, debug = 0;
+    PeelSceneOptions opt = peel_scene_options_default();
+    const char **sets = calloc((size_t)argc, sizeof *sets);
+    if (!sets)
+        return 1;
+    opt.sets = sets;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int has_next = i + 1 < argc;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            free(sets);
+            return 0;
+        } else if (!strcmp(a, "--version")) {
+            printf("peel %s\n", PEEL_VERSION);
+            free(sets);
+            return 0;
+        } else if (!strcmp(a, "--out") && has_next) {
+            out_dir = argv[++i];
+        } else if (!strcmp(a, "--seed") && has_next) {
+            char *end;
+            errno = 0;
+            long long v = strtoll(argv[++i], &end, 10);
+            if (*end || errno || v < 0 || v > 4294967295LL) {
+                fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n", argv[i]);
+                free(sets);
+                return 2;
+            }
+            opt.seed = v;
+            opt.has_seed = 1;
+        } else if (!strcmp(a, "--set") && has_next) {
+            sets[opt.n_sets++] = argv[++i];
+        } else if (!strcmp(a, "--max-memory") && has_next) {
+            char *end;
+            opt.max_memory_mb = strtod(argv[++i], &end);
+            if (*end || !(opt.max_memory_mb > 0)) {
+                fprintf(stderr, "peel: --max-memory wants a positive number of MB\n");
+                free(sets);
+                return 2;
+            }
+        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            quiet = 1;
+        } else if (!strcmp(a, "--print-scene")) {
+            print_scene = 1;
+        } else if (!strcmp(a, "--check")) {
+            check = 1;
+        } else if (!strcmp(a, "--debug")) {
+            debug = 1;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "peel: unknown option or missing value: '%s' (see peel --help)\n", a);
+            free(sets);
+            return 2;
+        } else if (!scene_path) {
+            scene_path = a;
+        } else {
+            fprintf(stderr, "peel: one scene at a time ('%s' and '%s')\n", scene_path, a);
+            free(sets);
+            return 2;
+        }
+    }
+    if (!scene_path) {
+        usage(stderr);
+        free(sets);
+        return 2;
+    }
+    opt.load_textures = !print_scene;
+    PeelScene scene;
+    PeelError err = {{0}};
+    if (peel_scene_load(scene_path, &opt, &scene, &err)) {
+        fprintf(stderr, "peel: %s\n", err.msg);
+        free(sets);
+        return 1;
+    }
+    free(sets);
+    if (print_scene || check) {
+        if (print_scene)
+            peel_scene_print(&scene, stdout);
+        peel_scene_free(&scene);
+        return 0;
+    }
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    char dir[4096];
+    if (out_dir)
+        snprintf(dir, sizeof dir, "%s", out_dir);
+    else
+        snprintf(dir, sizeof dir, "build/%s", scene.name);
+    int rc = 1;
+    PeelOutputs outs = {0};
+    PeelSurfaceResult *res = calloc((size_t)scene.n_surfaces, sizeof *res);
+    Progress pg = {isatty(2) && !quiet, "", 0, scene.n_surfaces, {0, 0}};
+    int done = 0;
+    if (!res) {
+        peel_error_set(&err, NULL, 0, "out of memory");
+        goto out;
+    }
+    if (make_dirs(dir, &err))
+        goto out;
+    for (; done < scene.n_surfaces; done++)
+        if (run_surface(&scene, done, dir, debug, &pg, &outs, &res[done], &err))
+            goto out;
+    if (interrupted) {
+        peel_error_set(&err, NULL, 0, "interrupted");
+        goto out;
+    }
+    if (write_inc(&outs, dir, &scene, res, scene.n_surfaces, &err) ||
+        write_text(&outs, dir, "cracks.json", peel_report_cracks, &scene, res, scene.n_surfaces, &err) ||
+        write_text(&outs, dir, "cracks.svg", peel_report_svg, &scene, res, scene.n_surfaces, &err) ||
+        write_text(&outs, dir, "stats.json", stats_writer, &scene, res, scene.n_surfaces, &err))
+        goto out;
+    if (interrupted) {
+        peel_error_set(&err, NULL, 0, "interrupted");
+        goto out;
+    }
+    if (peel_outputs_commit(&outs, &err))
+        goto out;
+    rc = 0;
+    if (pg.tty)
+        fprintf(stderr, "\r\033[K");
+    if (!quiet) {
+        long long cracks = 0, polys = 0;
+        for (int i = 0; i < scene.n_surfaces; i++) {
+            cracks += res[i].net.n;
+            polys += res[i].mesh.nf;
+        }
+        fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/\n",
+                scene.name, scene.n_surfaces, cracks, polys, dir);
+    }
+out:
+    if (rc) {
+        peel_outputs_abort(&outs);
+        if (pg.tty)
+            fprintf(stderr, "\r\033[K");
+        fprintf(stderr, "peel: %s\n", err.msg);
+    }
+    for (int i = 0; res && i < scene.n_surfaces; i++) {
+        peel_network_free(&res[i].net);
+        peel_merged_free(&res[i].merged);
+        peel_mesh_free(&res[i].mesh);
+    }
+    free(res);
+    peel_scene_free(&scene);
+    return rc;
+}

@@ -1,0 +1,267 @@
+#include "peel/merge.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "peel/sim.h"
+
+static PeelVec2 coarse_bisector(const PeelCrack *f, const int *idx, int n, int j)
+{
+    PeelVec2 nl = {0, 0}, nr = {0, 0};
+    if (j > 0)
+        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(f->pts[idx[j]], f->pts[idx[j - 1]])));
+    if (j < n - 1)
+        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(f->pts[idx[j + 1]], f->pts[idx[j]])));
+    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
+    if (peel_v2_len(b) < 0.5)
+        b = j < n - 1 ? nr : nl;
+    return b;
+}
+
+/* Coarse widths: crack width the length-weighted mean of the fine
+ * segments; adhesion width measured again along the coarse bisectors. */
+static void coarse_widths(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceDef *def,
+                          PeelCoarse *co)
+{
+    for (int j = 0; j + 1 < co->n; j++) {
+        double wsum[2] = {0, 0}, lsum = 0;
+        for (int k = co->idx[j]; k < co->idx[j + 1]; k++) {
+            double l = peel_v2_len(peel_v2_sub(f->pts[k + 1], f->pts[k]));
+            for (int s = 0; s < 2; s++)
+                wsum[s] += l * f->segs[k].wc[s];
+            lsum += l;
+        }
+        PeelSeg *cs = &co->segs[j];
+        if (co->idx[j + 1] == co->idx[j] + 1) {
+            *cs = f->segs[co->idx[j]];
+            continue;
+        }
+        for (int s = 0; s < 2; s++)
+            cs->wc[s] = lsum > 0 ? wsum[s] / lsum : 0;
+        PeelVec2 a = f->pts[co->idx[j]], b = f->pts[co->idx[j + 1]];
+        PeelVec2 ba = coarse_bisector(f, co->idx, co->n, j);
+        PeelVec2 bb = coarse_bisector(f, co->idx, co->n, j + 1);
+        cs->wa[0] = peel_sim_side_adhesion(g, def, f->id, a, b, ba, bb);
+        cs->wa[1] = peel_sim_side_adhesion(g, def, f->id, a, b, peel_v2_scale(ba, -1),
+                                           peel_v2_scale(bb, -1));
+    }
+}
+
+static double turn_angle(PeelVec2 a, PeelVec2 v, PeelVec2 b)
+{
+    PeelVec2 d0 = peel_v2_norm(peel_v2_sub(v, a)), d1 = peel_v2_norm(peel_v2_sub(b, v));
+    double c = peel_v2_dot(d0, d1);
+    c = c > 1 ? 1 : (c < -1 ? -1 : c);
+    return acos(c) * 180 / M_PI;
+}
+
+static int can_merge(const PeelCrack *f, const PeelCoarse *co, int j, const PeelSurfaceDef *def)
+{
+    int a = co->idx[j - 1], v = co->idx[j], b = co->idx[j + 1];
+    if (f->pinned[v])
+        return 0;
+    PeelVec2 pa = f->pts[a], pb = f->pts[b];
+    if (turn_angle(pa, f->pts[v], pb) > def->merge_max_turn)
+        return 0;
+    double len = peel_v2_len(peel_v2_sub(pb, pa));
+    double wa = 0;
+    for (int s = 0; s < 2; s++)
+        wa = fmax(wa, fmax(co->segs[j - 1].wa[s], co->segs[j].wa[s]));
+    if (wa <= 0 || wa < def->merge_adhesion_ratio * len)
+        return 0;
+    double tol = def->merge_max_deviation * def->cell_size;
+    for (int k = a + 1; k < b; k++)
+        if (peel_seg_dist(f->pts[k], pa, pb, NULL) > tol)
+            return 0;
+    return 1;
+}
+
+static double lerp(double a, double b, double t) { return a + (b - a) * t; }
+
+/* Coarse vertex widths for interpolation along a coarse segment. */
+static double coarse_vertex(const PeelCrack *f, const PeelCoarse *co, int j, int side, int wa)
+{
+    if (!wa && ((j == 0 && f->ends[0].kind == PEEL_END_FREE) ||
+                (j == co->n - 1 && f->ends[1].kind == PEEL_END_FREE)))
+        return 0;
+    double s = 0;
+    int k = 0;
+    if (j > 0) {
+        s += wa ? co->segs[j - 1].wa[side] : co->segs[j - 1].wc[side];
+        k++;
+    }
+    if (j < co->n - 1) {
+        s += wa ? co->segs[j].wa[side] : co->segs[j].wc[side];
+        k++;
+    }
+    return k ? s / k : 0;
+}
+
+static int build_details(const PeelCrack *f, PeelCoarse *co)
+{
+    int nd = f->n - co->n;
+    co->details = malloc(sizeof *co->details * (size_t)(nd > 0 ? nd : 1));
+    co->dstart = malloc(sizeof *co->dstart * (size_t)co->n);
+    if (!co->details || !co->dstart)
+        return -1;
+    int d = 0;
+    for (int j = 0; j < co->n; j++) {
+        co->dstart[j] = d;
+        if (j == co->n - 1)
+            break;
+        PeelVec2 a = f->pts[co->idx[j]], b = f->pts[co->idx[j + 1]];
+        PeelVec2 ab = peel_v2_sub(b, a);
+        double l2 = peel_v2_dot(ab, ab);
+        PeelVec2 left = peel_v2_left(peel_v2_norm(ab));
+        for (int k = co->idx[j] + 1; k < co->idx[j + 1]; k++) {
+            PeelDetail *dt = &co->details[d++];
+            PeelVec2 ap = peel_v2_sub(f->pts[k], a);
+            dt->fine = k;
+            dt->t = l2 > 0 ? peel_v2_dot(ap, ab) / l2 : 0;
+            dt->offset = peel_v2_dot(ap, left);
+            for (int s = 0; s < 2; s++) {
+                double t = dt->t < 0 ? 0 : (dt->t > 1 ? 1 : dt->t);
+                dt->dwc[s] = peel_crack_vertex_wc(f, k, s) -
+                             lerp(coarse_vertex(f, co, j, s, 0), coarse_vertex(f, co, j + 1, s, 0), t);
+                dt->dwa[s] = peel_crack_vertex_wa(f, k, s) -
+                             lerp(coarse_vertex(f, co, j, s, 1), coarse_vertex(f, co, j + 1, s, 1), t);
+            }
+        }
+    }
+    return 0;
+}
+
+static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceDef *def,
+                       PeelCoarse *co)
+{
+    memset(co, 0, sizeof *co);
+    co->idx = malloc(sizeof *co->idx * (size_t)f->n);
+    co->segs = malloc(sizeof *co->segs * (size_t)(f->n > 1 ? f->n - 1 : 1));
+    if (!co->idx || !co->segs)
+        return -1;
+    co->n = f->n;
+    for (int i = 0; i < f->n; i++)
+        co->idx[i] = i;
+    for (int i = 0; i + 1 < f->n; i++)
+        co->segs[i] = f->segs[i];
+    for (int level = 0; level < def->merge_levels; level++) {
+        /* at most every other vertex per level, so each level halves at
+         * most: a coarser level of detail, not one long chord */
+        int n = 0, changed = 0;
+        for (int j = 0; j < co->n; j++) {
+            if (j > 0 && j < co->n - 1 && can_merge(f, co, j, def) &&
+                !(n > 0 && co->idx[j - 1] != co->idx[n - 1])) {
+                changed = 1;
+                continue;
+            }
+            co->idx[n++] = co->idx[j];
+        }
+        if (!changed)
+            break;
+        co->n = n;
+        co->levels++;
+        coarse_widths(f, g, def, co);
+    }
+    return build_details(f, co);
+}
+
+int peel_merge(const PeelNetwork *net, const PeelGrid *grid,
+               const PeelSurfaceDef *def, PeelMerged *out, PeelError *err)
+{
+    memset(out, 0, sizeof *out);
+    out->cracks = calloc((size_t)(net->n > 0 ? net->n : 1), sizeof *out->cracks);
+    if (!out->cracks) {
+        peel_error_set(err, NULL, 0, "out of memory while merging");
+        return -1;
+    }
+    out->n = net->n;
+    for (int i = 0; i < net->n; i++) {
+        if (merge_crack(&net->cracks[i], grid, def, &out->cracks[i])) {
+            peel_merged_free(out);
+            peel_error_set(err, NULL, 0, "out of memory while merging");
+            return -1;
+        }
+        out->segments += out->cracks[i].n - 1;
+    }
+    return 0;
+}
+
+void peel_merged_free(PeelMerged *m)
+{
+    for (int i = 0; i < m->n; i++) {
+        free(m->cracks[i].idx);
+        free(m->cracks[i].segs);
+        free(m->cracks[i].dstart);
+        free(m->cracks[i].details);
+    }
+    free(m->cracks);
+    memset(m, 0, sizeof *m);
+}
+
+int peel_stations(const PeelCrack *f, const PeelCoarse *co, double taper, PeelStation **out)
+{
+    PeelStation *st = malloc(sizeof *st * (size_t)f->n);
+    *out = st;
+    if (!st)
+        return -1;
+    int k = 0;
+    double s = 0;
+    for (int j = 0; j < co->n; j++) {
+        PeelVec2 bj = coarse_bisector(f, co->idx, co->n, j);
+        PeelStation *v = &st[k++];
+        v->p = f->pts[co->idx[j]];
+        v->n = bj;
+        for (int sd = 0; sd < 2; sd++) {
+            v->wc[sd] = coarse_vertex(f, co, j, sd, 0);
+            v->wa[sd] = coarse_vertex(f, co, j, sd, 1);
+        }
+        if (j == co->n - 1)
+            break;
+        PeelVec2 a = f->pts[co->idx[j]], b = f->pts[co->idx[j + 1]];
+        PeelVec2 ab = peel_v2_sub(b, a), left = peel_v2_left(peel_v2_norm(ab));
+        PeelVec2 bn = coarse_bisector(f, co->idx, co->n, j + 1);
+        for (int d = co->dstart[j]; d < co->dstart[j + 1]; d++) {
+            const PeelDetail *dt = &co->details[d];
+            double t = dt->t < 0 ? 0 : (dt->t > 1 ? 1 : dt->t);
+            PeelStation *w = &st[k++];
+            /* the detail restores the fine position and widths */
+            w->p = peel_v2_add(peel_v2_add(a, peel_v2_scale(ab, dt->t)), peel_v2_scale(left, dt->offset));
+            w->n = peel_v2_norm(peel_v2_lerp(bj, bn, t));
+            if (peel_v2_len(w->n) < 0.5)
+                w->n = left;
+            for (int sd = 0; sd < 2; sd++) {
+                w->wc[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, 0), coarse_vertex(f, co, j + 1, sd, 0), t) + dt->dwc[sd]);
+                w->wa[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, 1), coarse_vertex(f, co, j + 1, sd, 1), t) + dt->dwa[sd]);
+            }
+        }
+    }
+    for (int i = 0; i < k; i++) {
+        if (i > 0)
+            s += peel_v2_len(peel_v2_sub(st[i].p, st[i - 1].p));
+        st[i].s = s;
+    }
+    /* the detached strip narrows to the opening towards the crack's end
+     * points, as theta fades (5); a border end is not an end of the peel */
+    for (int i = 0; i < k; i++) {
+        double fd = peel_end_fade(f, st[i].s, s, taper);
+        for (int sd = 0; sd < 2; sd++)
+            st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
+    }
+    return k;
+}
+
+double peel_end_fade(const PeelCrack *c, double s, double total, double taper)
+{
+    double d = 1e300;
+    if (c->ends[0].kind != PEEL_END_BOUNDARY)
+        d = fmin(d, s);
+    if (c->ends[1].kind != PEEL_END_BOUNDARY)
+        d = fmin(d, total - s);
+    return d >= taper ? 1 : (d <= 0 ? 0 : d / taper);
+}
+
+double peel_station_outer(const PeelStation *st, int side, const PeelSurfaceDef *def)
+{
+    double strip = st->wa[side] - st->wc[side];
+    return strip >= def->curl_min_width ? st->wa[side] : st->wc[side];
+}

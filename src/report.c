@@ -1,0 +1,157 @@
+#include "peel/report.h"
+
+#include <stdlib.h>
+
+static const char *end_kind(PeelEndKind k)
+{
+    return k == PEEL_END_FREE ? "free" : (k == PEEL_END_BOUNDARY ? "boundary" : "junction");
+}
+
+void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r,
+                       int n, double peak_rss_mb)
+{
+    long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
+    double secs = 0;
+    peel_writer_printf(w, "{\n  \"scene\": \"%s\",\n  \"surfaces\": [\n", scene->name);
+    for (int i = 0; i < n; i++) {
+        const PeelSurfaceResult *s = &r[i];
+        peel_writer_printf(w,
+                           "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
+                           "\"grid_cells\": %lld, \"polygons\": %d, \"junctions\": %d, \"detached_cells\": %d, "
+                           "\"relax_updates\": %lld, \"sim_seconds\": %.4f}%s\n",
+                           s->def->name, s->net.n, s->sim.segments, s->merged.segments, s->grid_cells,
+                           s->mesh.nf, s->sim.junctions, s->sim.detached_cells, s->sim.relax_updates,
+                           s->sim_seconds, i + 1 < n ? "," : "");
+        cracks += s->net.n;
+        segs += s->sim.segments;
+        merged += s->merged.segments;
+        cells += s->grid_cells;
+        polys += s->mesh.nf;
+        junctions += s->sim.junctions;
+        detached += s->sim.detached_cells;
+        secs += s->sim_seconds;
+    }
+    peel_writer_printf(w,
+                       "  ],\n  \"totals\": {\"cracks\": %lld, \"segments\": %lld, \"segments_after_merge\": %lld, "
+                       "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %lld, \"detached_cells\": %lld, "
+                       "\"sim_seconds\": %.4f, \"peak_rss_mb\": %.1f}\n}\n",
+                       cracks, segs, merged, cells, polys, junctions, detached, secs, peak_rss_mb);
+}
+
+static void num_list(PeelWriter *w, const PeelCrack *c, int wa, int side)
+{
+    peel_writer_puts(w, "[");
+    for (int i = 0; i + 1 < c->n; i++) {
+        if (i)
+            peel_writer_puts(w, ",");
+        peel_writer_num(w, wa ? c->segs[i].wa[side] : c->segs[i].wc[side], 6);
+    }
+    peel_writer_puts(w, "]");
+}
+
+void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
+{
+    peel_writer_printf(w, "{\n\"scene\": \"%s\",\n\"surfaces\": [\n", scene->name);
+    for (int i = 0; i < n; i++) {
+        const PeelSurfaceDef *d = r[i].def;
+        peel_writer_printf(w, "{\"name\": \"%s\", \"width\": ", d->name);
+        peel_writer_num(w, d->width, 6);
+        peel_writer_puts(w, ", \"height\": ");
+        peel_writer_num(w, d->height, 6);
+        peel_writer_puts(w, ", \"cell_size\": ");
+        peel_writer_num(w, d->cell_size, 6);
+        peel_writer_puts(w, ",\n \"cracks\": [\n");
+        const PeelNetwork *net = &r[i].net;
+        for (int c = 0; c < net->n; c++) {
+            const PeelCrack *k = &net->cracks[c];
+            peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
+            for (int p = 0; p < k->n; p++) {
+                peel_writer_puts(w, p ? ",[" : "[");
+                peel_writer_num(w, k->pts[p].x, 6);
+                peel_writer_puts(w, ",");
+                peel_writer_num(w, k->pts[p].y, 6);
+                peel_writer_puts(w, "]");
+            }
+            peel_writer_puts(w, "],\n   \"width_left\": ");
+            num_list(w, k, 0, 0);
+            peel_writer_puts(w, ", \"width_right\": ");
+            num_list(w, k, 0, 1);
+            peel_writer_puts(w, ",\n   \"adhesion_left\": ");
+            num_list(w, k, 1, 0);
+            peel_writer_puts(w, ", \"adhesion_right\": ");
+            num_list(w, k, 1, 1);
+            peel_writer_puts(w, ",\n   \"ends\": [");
+            for (int e = 0; e < 2; e++) {
+                const PeelEnd *en = &k->ends[e];
+                peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
+                if (en->kind == PEEL_END_JUNCTION)
+                    peel_writer_printf(w, "%d", en->joins);
+                else
+                    peel_writer_puts(w, "null");
+                peel_writer_puts(w, ", \"at\": [");
+                peel_writer_num(w, en->at.x, 6);
+                peel_writer_puts(w, ",");
+                peel_writer_num(w, en->at.y, 6);
+                peel_writer_puts(w, "]}");
+            }
+            peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
+        }
+        peel_writer_printf(w, " ]}%s\n", i + 1 < n ? "," : "");
+    }
+    peel_writer_puts(w, "]\n}\n");
+}
+
+/* Surfaces side by side, y up, in scene units. */
+void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
+{
+    double gap = 0, tw = 0, th = 0;
+    for (int i = 0; i < n; i++) {
+        gap = fmax(gap, 0.05 * fmax(r[i].def->width, r[i].def->height));
+        th = fmax(th, r[i].def->height);
+    }
+    for (int i = 0; i < n; i++)
+        tw += r[i].def->width + (i ? gap : 0);
+    double px = 1600 / fmax(tw, 1e-9);
+    peel_writer_printf(w,
+                       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                       "viewBox=\"0 0 %.6f %.6f\">\n<title>peel: %s</title>\n",
+                       tw * px, th * px, tw, th, scene->name);
+    double x0 = 0;
+    for (int i = 0; i < n; i++) {
+        const PeelSurfaceDef *d = r[i].def;
+        peel_writer_printf(w, "<g transform=\"translate(%.6f %.6f) scale(1 -1)\">\n", x0, th);
+        peel_writer_printf(w, "<rect x=\"0\" y=\"0\" width=\"%.6f\" height=\"%.6f\" fill=\"#e8e0c8\" stroke=\"#888\" stroke-width=\"%.6f\"/>\n",
+                           d->width, d->height, d->cell_size * 0.2);
+        const PeelNetwork *net = &r[i].net;
+        for (int c = 0; c < net->n; c++) {
+            const PeelCrack *k = &net->cracks[c];
+            if (k->n < 2)
+                continue;
+            PeelStation *st;
+            int ns = peel_stations(k, &r[i].merged.cracks[c], d->curl_taper, &st);
+            if (ns < 0)
+                continue;
+            /* detached strips, then the opening, then the path */
+            for (int pass = 0; pass < 2; pass++) {
+                peel_writer_printf(w, "<polygon fill=\"%s\" points=\"", pass ? "#3a2a1a" : "#b9a27c");
+                for (int s = 0; s < ns; s++) {
+                    double o = pass ? st[s].wc[0] : peel_station_outer(&st[s], 0, d);
+                    peel_writer_printf(w, "%.5f,%.5f ", st[s].p.x + st[s].n.x * o, st[s].p.y + st[s].n.y * o);
+                }
+                for (int s = ns - 1; s >= 0; s--) {
+                    double o = pass ? st[s].wc[1] : peel_station_outer(&st[s], 1, d);
+                    peel_writer_printf(w, "%.5f,%.5f ", st[s].p.x - st[s].n.x * o, st[s].p.y - st[s].n.y * o);
+                }
+                peel_writer_puts(w, "\"/>\n");
+            }
+            peel_writer_printf(w, "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"%.6f\" points=\"", d->cell_size * 0.15);
+            for (int p = 0; p < k->n; p++)
+                peel_writer_printf(w, "%.5f,%.5f ", k->pts[p].x, k->pts[p].y);
+            peel_writer_puts(w, "\"/>\n");
+            free(st);
+        }
+        peel_writer_puts(w, "</g>\n");
+        x0 += d->width + gap;
+    }
+    peel_writer_puts(w, "</svg>\n");
+}

@@ -1,0 +1,697 @@
+/* Scene files through libconfig: a schema table gives every key its type,
+ * default, range and place in PeelSurfaceDef, so reading, validation,
+ * --set and --print-scene all follow the same list. */
+#include "peel/scene.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdarg.h>
+#include <libconfig.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum { K_FLOAT, K_INT, K_FIELD } Kind;
+
+typedef struct {
+    const char *path;
+    Kind kind;
+    size_t off;
+    double def, min, max;
+} Key;
+
+#define F(path, member, def, min, max) \
+    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max}
+#define I(path, member, def, min, max) \
+    {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max}
+#define FLD(path, member, def, min, max) \
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max}
+
+/* The order here is the order of --print-scene. */
+static const Key keys[] = {
+    F("width", width, 1.0, 1e-6, 1e6),
+    F("height", height, 1.0, 1e-6, 1e6),
+    F("cell_size", cell_size, 0.0, 0.0, 1e6),
+    I("cells", cells, 200, 0, 1000000),
+    I("seed", seed, 1, 0, 4294967295.0),
+    FLD("paint.stress", stress, 1.0, 0.0, 1e9),
+    FLD("paint.strength_break", strength_break, 0.8, 1e-9, 1e9),
+    FLD("paint.strength_crack", strength_crack, 0.0, 1e-9, 1e9),
+    F("paint.strength_crack_factor", strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
+    FLD("paint.relax_dist", relax_dist, 0.05, 1e-9, 1e6),
+    FLD("paint.adhesion", adhesion, 0.9, 0.0, 1e9),
+    I("sim.max_cracks", max_cracks, 200, 0, 10000000),
+    F("sim.sharpness", sharpness, 4.0, 0.0, 64.0),
+    F("sim.inertia", inertia, 0.7, 0.0, 1.0),
+    F("sim.guidance", guidance, 0.0, 0.0, 100.0),
+    F("sim.width_scale", width_scale, 0.05, 0.0, 1e6),
+    F("sim.relax_reach", relax_reach, 4.0, 1.0, 100.0),
+    I("sim.max_steps", max_steps, 100000, 1, 100000000),
+    F("merge.max_turn", merge_max_turn, 35.0, 0.0, 180.0),
+    F("merge.adhesion_ratio", merge_adhesion_ratio, 0.5, 0.0, 1e6),
+    F("merge.max_deviation", merge_max_deviation, 0.75, 0.0, 1e6),
+    I("merge.levels", merge_levels, 4, 0, 64),
+    F("curl.theta", curl_theta, 90.0, 0.0, 180.0),
+    I("curl.sections", curl_sections, 3, 1, 64),
+    F("curl.max_poly", curl_max_poly, 0.0, 0.0, 1e6),
+    F("curl.offset", curl_offset, 0.0, 0.0, 1e6),
+    F("curl.taper", curl_taper, 0.0, 0.0, 1e6),
+    F("curl.min_width", curl_min_width, 0.0, 0.0, 1e6),
+    I("mask.width", mask_width, 1024, 1, 65536),
+};
+#define N_KEYS (sizeof keys / sizeof keys[0])
+
+static const char *field_keys[] = {"value", "dir", "texture", "noise"};
+static const char *texture_keys[] = {"file", "channel", "min", "max", "scale", "offset", "repeat"};
+static const char *noise_keys[] = {"scale", "octaves", "amplitude", "seed"};
+
+PeelSceneOptions peel_scene_options_default(void)
+{
+    PeelSceneOptions o;
+    memset(&o, 0, sizeof o);
+    o.max_memory_mb = 8192;
+    o.load_textures = 1;
+    return o;
+}
+
+typedef struct {
+    const char *file;   /* the scene path, for messages */
+    PeelError *err;
+} Ctx;
+
+static int line_of(const config_setting_t *s)
+{
+    return s ? (int)config_setting_source_line(s) : 0;
+}
+
+/* A message about a setting: FILE:LINE when it came from the file, the
+ * --set option when it came from the command line. */
+static int fail(Ctx *c, const config_setting_t *s, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int fail(Ctx *c, const config_setting_t *s, const char *fmt, ...)
+{
+    char what[700];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    int line = line_of(s);
+    if (s && line == 0)
+        peel_error_set(c->err, NULL, 0, "--set: %s", what);
+    else
+        peel_error_set(c->err, c->file, line, "%s", what);
+    return -1;
+}
+
+static void setting_path(const config_setting_t *s, char *buf, size_t n)
+{
+    const char *parts[32];
+    int np = 0;
+    for (const config_setting_t *p = s; p && np < 32; p = config_setting_parent(p)) {
+        const char *nm = config_setting_name(p);
+        if (nm)
+            parts[np++] = nm;
+    }
+    buf[0] = 0;
+    for (int i = np - 1; i >= 0; i--) {
+        strncat(buf, parts[i], n - strlen(buf) - 1);
+        if (i)
+            strncat(buf, ".", n - strlen(buf) - 1);
+    }
+}
+
+static int get_number(Ctx *c, const config_setting_t *s, double *out)
+{
+    int t = config_setting_type(s);
+    char p[256];
+    setting_path(s, p, sizeof p);
+    if (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64)
+        *out = (double)config_setting_get_int64(s);
+    else if (t == CONFIG_TYPE_FLOAT)
+        *out = config_setting_get_float(s);
+    else
+        return fail(c, s, "'%s' must be a number", p);
+    if (!peel_is_valid(*out))
+        return fail(c, s, "'%s' must be finite", p);
+    return 0;
+}
+
+static int get_ranged(Ctx *c, const config_setting_t *s, double min, double max,
+                      double *out)
+{
+    if (get_number(c, s, out))
+        return -1;
+    if (*out < min || *out > max) {
+        char p[256];
+        setting_path(s, p, sizeof p);
+        return fail(c, s, "'%s' = %g is out of range [%g, %g]", p, *out, min, max);
+    }
+    return 0;
+}
+
+static int get_vec(Ctx *c, const config_setting_t *s, int n, double min,
+                   double max, double *out)
+{
+    char p[256];
+    setting_path(s, p, sizeof p);
+    if (!config_setting_is_aggregate(s) || config_setting_length(s) != n)
+        return fail(c, s, "'%s' must be a list of %d numbers", p, n);
+    for (int i = 0; i < n; i++)
+        if (get_ranged(c, config_setting_get_elem(s, (unsigned)i), min, max, &out[i]))
+            return -1;
+    return 0;
+}
+
+static int check_known(Ctx *c, const config_setting_t *g, const char **names,
+                       int n, const char *what)
+{
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
+        const char *nm = config_setting_name(e);
+        int ok = 0;
+        for (int k = 0; k < n && !ok; k++)
+            ok = strcmp(nm, names[k]) == 0;
+        if (!ok)
+            return fail(c, e, "unknown key '%s' in %s", nm, what);
+    }
+    return 0;
+}
+
+static int read_texture(Ctx *c, const config_setting_t *g, PeelTextureDef *t)
+{
+    if (!config_setting_is_group(g))
+        return fail(c, g, "'texture' must be a group { file = \"...\"; ... }");
+    if (check_known(c, g, texture_keys, 7, "a texture"))
+        return -1;
+    const config_setting_t *s;
+    const char *file = NULL;
+    if (!(s = config_setting_get_member(g, "file")) || !(file = config_setting_get_string(s)))
+        return fail(c, s ? s : g, "a texture needs 'file', a string");
+    if (!file[0] || strlen(file) > 1000)
+        return fail(c, s, "texture 'file' must be a non-empty path");
+    t->file = strdup(file);
+    if (!t->file)
+        return fail(c, g, "out of memory");
+    double v;
+    if ((s = config_setting_get_member(g, "channel"))) {
+        if (get_ranged(c, s, -1, 63, &v))
+            return -1;
+        t->channel = (int)v;
+    }
+    if ((s = config_setting_get_member(g, "min")) && get_ranged(c, s, -1e9, 1e9, &t->min))
+        return -1;
+    if ((s = config_setting_get_member(g, "max")) && get_ranged(c, s, -1e9, 1e9, &t->max))
+        return -1;
+    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 1e-9, 1e9, t->scale))
+        return -1;
+    if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9, 1e9, t->offset))
+        return -1;
+    if ((s = config_setting_get_member(g, "repeat"))) {
+        if (config_setting_type(s) != CONFIG_TYPE_BOOL)
+            return fail(c, s, "'repeat' must be true or false");
+        t->repeat = config_setting_get_bool(s);
+    }
+    return 0;
+}
+
+static int read_noise(Ctx *c, const config_setting_t *g, PeelNoiseDef *n)
+{
+    if (!config_setting_is_group(g))
+        return fail(c, g, "'noise' must be a group { scale = ...; ... }");
+    if (check_known(c, g, noise_keys, 4, "a noise"))
+        return -1;
+    const config_setting_t *s;
+    double v;
+    n->enabled = 1;
+    if ((s = config_setting_get_member(g, "scale")) && get_ranged(c, s, 1e-9, 1e9, &n->scale))
+        return -1;
+    if ((s = config_setting_get_member(g, "octaves"))) {
+        if (get_ranged(c, s, 1, 16, &v))
+            return -1;
+        n->octaves = (int)v;
+    }
+    if ((s = config_setting_get_member(g, "amplitude")) && get_ranged(c, s, 0, 100, &n->amplitude))
+        return -1;
+    if ((s = config_setting_get_member(g, "seed"))) {
+        if (get_ranged(c, s, 0, 4294967295.0, &v))
+            return -1;
+        n->seed = (uint64_t)v;
+    }
+    return 0;
+}
+
+/* A field is a number, or a group { value; dir; texture; noise }. */
+static int read_field(Ctx *c, const config_setting_t *s, const Key *k,
+                      PeelFieldDef *f)
+{
+    *f = peel_field_def_constant(k->def);
+    if (!config_setting_is_group(s))
+        return get_ranged(c, s, k->min, k->max, &f->value);
+    if (check_known(c, s, field_keys, 4, k->path))
+        return -1;
+    const config_setting_t *e;
+    if ((e = config_setting_get_member(s, "value")) &&
+        get_ranged(c, e, k->min, k->max, &f->value))
+        return -1;
+    if ((e = config_setting_get_member(s, "dir")) &&
+        get_vec(c, e, PEEL_DIRS, 1e-6, 1e6, f->dir))
+        return -1;
+    if ((e = config_setting_get_member(s, "texture")) && read_texture(c, e, &f->texture))
+        return -1;
+    if ((e = config_setting_get_member(s, "noise")) && read_noise(c, e, &f->noise))
+        return -1;
+    return 0;
+}
+
+/* Every key of a surface (or the defaults group) must be in the schema. */
+static int check_surface_keys(Ctx *c, const config_setting_t *g, const char *prefix)
+{
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
+        char p[256];
+        snprintf(p, sizeof p, "%s%s%s", prefix, prefix[0] ? "." : "", config_setting_name(e));
+        if (!prefix[0] && strcmp(p, "name") == 0)
+            continue;
+        int found = 0, is_prefix = 0;
+        size_t pl = strlen(p);
+        for (size_t k = 0; k < N_KEYS; k++) {
+            if (strcmp(keys[k].path, p) == 0)
+                found = 1;
+            else if (strncmp(keys[k].path, p, pl) == 0 && keys[k].path[pl] == '.')
+                is_prefix = 1;
+        }
+        if (found)
+            continue;
+        if (is_prefix && config_setting_is_group(e)) {
+            if (check_surface_keys(c, e, p))
+                return -1;
+            continue;
+        }
+        if (is_prefix)
+            return fail(c, e, "'%s' must be a group", p);
+        return fail(c, e, "unknown key '%s'", p);
+    }
+    return 0;
+}
+
+static int valid_name(const char *s)
+{
+    if (!s[0] || strlen(s) > 40 || !isalpha((unsigned char)s[0]))
+        return 0;
+    for (; *s; s++)
+        if (!isalnum((unsigned char)*s) && *s != '_')
+            return 0;
+    return 1;
+}
+
+double peel_surface_memory_mb(const PeelSurfaceDef *s)
+{
+    double nx = ceil(s->width / s->cell_size), ny = ceil(s->height / s->cell_size);
+    /* grid cell (see grid.h), plus the mask: 16-bit pixels and a float line */
+    double bytes = nx * ny * 88.0 + (double)s->mask_width * s->mask_height * 2.0;
+    return bytes / (1024.0 * 1024.0);
+}
+
+static int read_surface(Ctx *c, config_setting_t *g,
+                        config_setting_t *defaults, int index,
+                        const PeelSceneOptions *opt, PeelSurfaceDef *s)
+{
+    memset(s, 0, sizeof *s);
+    const char *nm = NULL;
+    const config_setting_t *ns = config_setting_get_member(g, "name");
+    if (ns) {
+        if (!(nm = config_setting_get_string(ns)))
+            return fail(c, ns, "surface 'name' must be a string");
+        if (!valid_name(nm))
+            return fail(c, ns, "surface name '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", nm);
+        snprintf(s->name, sizeof s->name, "%s", nm);
+    } else {
+        snprintf(s->name, sizeof s->name, "s%d", index + 1);
+    }
+    for (size_t k = 0; k < N_KEYS; k++) {
+        const Key *key = &keys[k];
+        const config_setting_t *e = config_setting_lookup(g, key->path);
+        if (!e && defaults)
+            e = config_setting_lookup(defaults, key->path);
+        char *base = (char *)s + key->off;
+        if (key->kind == K_FIELD) {
+            PeelFieldDef *f = (PeelFieldDef *)base;
+            if (!e) {
+                *f = peel_field_def_constant(key->def);
+                continue;
+            }
+            if (read_field(c, e, key, f))
+                return -1;
+            if (f == &s->strength_crack) {
+                s->has_strength_crack = 1;
+                s->strength_crack_line = line_of(e);
+            }
+            continue;
+        }
+        double v = key->def;
+        if (e && get_ranged(c, e, key->min, key->max, &v))
+            return -1;
+        if (key->kind == K_INT) {
+            if (v != floor(v))
+                return fail(c, e, "'%s' must be a whole number", key->path);
+            if (key->off == offsetof(PeelSurfaceDef, seed))
+                s->seed = (long long)v;
+            else
+                *(int *)base = (int)v;
+        } else {
+            *(double *)base = v;
+        }
+    }
+    /* values that depend on others */
+    if (s->cell_size <= 0) {
+        if (s->cells <= 0)
+            return fail(c, g, "surface '%s' needs cell_size > 0 or cells > 0", s->name);
+        s->cell_size = fmax(s->width, s->height) / s->cells;
+    }
+    s->cells = 0;
+    double h = s->cell_size;
+    if (s->curl_max_poly <= 0)
+        s->curl_max_poly = h * 0.5;
+    if (s->curl_offset <= 0)
+        s->curl_offset = h * 0.02;
+    if (s->curl_taper <= 0)
+        s->curl_taper = h * 6;
+    if (s->curl_min_width <= 0)
+        s->curl_min_width = h * 0.25;
+    s->mask_height = (int)fmax(1, floor(s->mask_width * s->height / s->width + 0.5));
+    if (opt->has_seed)
+        s->seed = (long long)((uint64_t)s->seed + (uint64_t)opt->seed) & 0xffffffffLL;
+    const config_setting_t *ws = config_setting_lookup(g, "width");
+    double nx = ceil(s->width / h), ny = ceil(s->height / h);
+    if (nx * ny > 4e9 || nx < 2 || ny < 2)
+        return fail(c, ws ? ws : g, "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
+                    s->name, nx, ny);
+    if (s->mask_height > 65536)
+        return fail(c, g, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
+                    s->name, s->mask_width, s->mask_height);
+    double mb = peel_surface_memory_mb(s);
+    if (mb > opt->max_memory_mb)
+        return fail(c, ws ? ws : g, "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
+                    s->name, mb, nx, ny, s->mask_width, s->mask_height, opt->max_memory_mb);
+    /* crack strength must stay below break strength (4.2) */
+    if (s->has_strength_crack) {
+        const PeelFieldDef *sc = &s->strength_crack, *sb = &s->strength_break;
+        int plain = !sc->texture.file && !sb->texture.file && !sc->noise.enabled && !sb->noise.enabled;
+        for (int k = 0; k < PEEL_DIRS && plain; k++)
+            if (sc->value * sc->dir[k] > sb->value * sb->dir[k]) {
+                peel_error_set(c->err, c->file, s->strength_crack_line,
+                               "surface '%s': strength_crack (%g) is above strength_break (%g); cracks would never stop",
+                               s->name, sc->value * sc->dir[k], sb->value * sb->dir[k]);
+                return -1;
+            }
+    }
+    return 0;
+}
+
+/* --set KEY=VALUE: change the parsed tree before it is read, so the same
+ * validation applies. */
+static int apply_set(Ctx *c, config_t *cfg, const char *arg)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", arg);
+    char *eq = strchr(buf, '=');
+    if (!eq || eq == buf) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': expected KEY=VALUE", arg);
+        return -1;
+    }
+    *eq = 0;
+    char *key = buf, *val = eq + 1, *only = NULL;
+    char *colon = strchr(key, ':');
+    if (colon) {
+        *colon = 0;
+        only = key;
+        key = colon + 1;
+    }
+    config_setting_t *list = config_lookup(cfg, "surfaces");
+    if (!list) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': the scene has no surfaces", arg);
+        return -1;
+    }
+    int matched = 0;
+    for (int i = 0; i < config_setting_length(list); i++) {
+        config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+        const char *nm = NULL;
+        config_setting_lookup_string(g, "name", &nm);
+        if (only && (!nm || strcmp(nm, only) != 0))
+            continue;
+        matched++;
+        /* walk or create the groups of the path */
+        char path[512];
+        snprintf(path, sizeof path, "%s", key);
+        config_setting_t *parent = g;
+        char *save = NULL, *part = strtok_r(path, ".", &save);
+        while (part) {
+            char *next = strtok_r(NULL, ".", &save);
+            config_setting_t *e = config_setting_get_member(parent, part);
+            if (next) {
+                if (e && !config_setting_is_group(e)) {
+                    /* a constant field opened up into a group */
+                    double v = 0;
+                    int had = config_setting_type(e) == CONFIG_TYPE_FLOAT ||
+                              config_setting_type(e) == CONFIG_TYPE_INT;
+                    if (had)
+                        v = config_setting_type(e) == CONFIG_TYPE_FLOAT ? config_setting_get_float(e)
+                                                                        : (double)config_setting_get_int(e);
+                    config_setting_remove(parent, part);
+                    e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
+                    if (e && had)
+                        config_setting_set_float(config_setting_add(e, "value", CONFIG_TYPE_FLOAT), v);
+                }
+                if (!e)
+                    e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
+                if (!e) {
+                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key", arg);
+                    return -1;
+                }
+                parent = e;
+            } else {
+                if (e)
+                    config_setting_remove(parent, part);
+                char *end = NULL;
+                errno = 0;
+                double d = strtod(val, &end);
+                int is_num = end != val && *end == 0 && errno == 0;
+                int is_int = is_num && strpbrk(val, ".eE") == NULL;
+                if (is_int)
+                    e = config_setting_add(parent, part, CONFIG_TYPE_INT64);
+                else if (is_num)
+                    e = config_setting_add(parent, part, CONFIG_TYPE_FLOAT);
+                else if (!strcmp(val, "true") || !strcmp(val, "false"))
+                    e = config_setting_add(parent, part, CONFIG_TYPE_BOOL);
+                else
+                    e = config_setting_add(parent, part, CONFIG_TYPE_STRING);
+                if (!e) {
+                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key", arg);
+                    return -1;
+                }
+                if (is_int)
+                    config_setting_set_int64(e, (long long)strtoll(val, NULL, 10));
+                else if (is_num)
+                    config_setting_set_float(e, d);
+                else if (config_setting_type(e) == CONFIG_TYPE_BOOL)
+                    config_setting_set_bool(e, !strcmp(val, "true"));
+                else
+                    config_setting_set_string(e, val);
+            }
+            part = next;
+        }
+    }
+    if (!matched) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': no surface named '%s'", arg, only ? only : "");
+        return -1;
+    }
+    return 0;
+}
+
+static void set_dir_and_name(PeelScene *scene, const char *path)
+{
+    snprintf(scene->path, sizeof scene->path, "%s", path);
+    snprintf(scene->dir, sizeof scene->dir, "%s", path);
+    char *slash = strrchr(scene->dir, '/');
+    if (slash)
+        *slash = 0;
+    else
+        snprintf(scene->dir, sizeof scene->dir, ".");
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    snprintf(scene->name, sizeof scene->name, "%s", b);
+    char *dot = strrchr(scene->name, '.');
+    if (dot)
+        *dot = 0;
+}
+
+int peel_scene_load(const char *path, const PeelSceneOptions *opt,
+                    PeelScene *scene, PeelError *err)
+{
+    memset(scene, 0, sizeof *scene);
+    Ctx c = {path, err};
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
+        return -1;
+    }
+    config_t cfg;
+    config_init(&cfg);
+    int ok = config_read(&cfg, f);
+    fclose(f);
+    if (!ok) {
+        peel_error_set(err, path, config_error_line(&cfg), "%s", config_error_text(&cfg));
+        config_destroy(&cfg);
+        return -1;
+    }
+    set_dir_and_name(scene, path);
+    int rc = -1;
+    config_setting_t *root = config_root_setting(&cfg);
+    static const char *top_keys[] = {"name", "defaults", "surfaces"};
+    if (check_known(&c, root, top_keys, 3, "the scene"))
+        goto done;
+    const char *nm;
+    config_setting_t *ns = config_setting_get_member(root, "name");
+    if (ns) {
+        if (!(nm = config_setting_get_string(ns)) || !valid_name(nm)) {
+            fail(&c, ns, "scene 'name' must be an identifier string");
+            goto done;
+        }
+        snprintf(scene->name, sizeof scene->name, "%s", nm);
+    } else if (!valid_name(scene->name)) {
+        fail(&c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
+        goto done;
+    }
+    for (int i = 0; i < opt->n_sets; i++)
+        if (apply_set(&c, &cfg, opt->sets[i]))
+            goto done;
+    config_setting_t *defaults = config_setting_get_member(root, "defaults");
+    if (defaults && !config_setting_is_group(defaults)) {
+        fail(&c, defaults, "'defaults' must be a group");
+        goto done;
+    }
+    if (defaults && check_surface_keys(&c, defaults, ""))
+        goto done;
+    config_setting_t *list = config_setting_get_member(root, "surfaces");
+    if (!list || !config_setting_is_aggregate(list) || config_setting_length(list) == 0) {
+        fail(&c, list, "the scene needs 'surfaces', a list of one or more groups");
+        goto done;
+    }
+    int n = config_setting_length(list);
+    if (n > 10000) {
+        fail(&c, list, "at most 10000 surfaces");
+        goto done;
+    }
+    scene->surfaces = calloc((size_t)n, sizeof *scene->surfaces);
+    if (!scene->surfaces) {
+        fail(&c, list, "out of memory");
+        goto done;
+    }
+    for (int i = 0; i < n; i++) {
+        config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+        if (!config_setting_is_group(g)) {
+            fail(&c, g, "each surface must be a group { ... }");
+            goto done;
+        }
+        if (check_surface_keys(&c, g, ""))
+            goto done;
+        if (read_surface(&c, g, defaults, i, opt, &scene->surfaces[i]))
+            goto done;
+        scene->n_surfaces = i + 1;
+        for (int j = 0; j < i; j++)
+            if (!strcmp(scene->surfaces[j].name, scene->surfaces[i].name)) {
+                fail(&c, g, "two surfaces are named '%s'", scene->surfaces[i].name);
+                goto done;
+            }
+    }
+    if (opt->load_textures) {
+        for (int i = 0; i < n; i++) {
+            PeelSurfaceDef *s = &scene->surfaces[i];
+            PeelFieldDef *fl[] = {&s->stress, &s->strength_break, &s->strength_crack,
+                                  &s->relax_dist, &s->adhesion};
+            for (int k = 0; k < 5; k++)
+                if (peel_field_load(fl[k], scene->dir, err))
+                    goto done;
+        }
+    }
+    rc = 0;
+done:
+    config_destroy(&cfg);
+    if (rc)
+        peel_scene_free(scene);
+    return rc;
+}
+
+void peel_scene_free(PeelScene *scene)
+{
+    for (int i = 0; i < scene->n_surfaces; i++) {
+        PeelSurfaceDef *s = &scene->surfaces[i];
+        PeelFieldDef *fl[] = {&s->stress, &s->strength_break, &s->strength_crack,
+                              &s->relax_dist, &s->adhesion};
+        for (int k = 0; k < 5; k++)
+            peel_field_release(fl[k]);
+    }
+    free(scene->surfaces);
+    scene->surfaces = NULL;
+    scene->n_surfaces = 0;
+}
+
+static void print_field(FILE *out, const char *ind, const char *name, const PeelFieldDef *f)
+{
+    fprintf(out, "%s%s = { value = %.9g; dir = [%.9g, %.9g, %.9g, %.9g];", ind, name,
+            f->value, f->dir[0], f->dir[1], f->dir[2], f->dir[3]);
+    if (f->texture.file) {
+        const PeelTextureDef *t = &f->texture;
+        fprintf(out, "\n%s  texture = { file = \"%s\"; channel = %d; min = %.9g; max = %.9g; scale = [%.9g, %.9g]; offset = [%.9g, %.9g]; repeat = %s; };",
+                ind, t->file, t->channel, t->min, t->max, t->scale[0], t->scale[1],
+                t->offset[0], t->offset[1], t->repeat ? "true" : "false");
+    }
+    if (f->noise.enabled) {
+        const PeelNoiseDef *n = &f->noise;
+        fprintf(out, "\n%s  noise = { scale = %.9g; octaves = %d; amplitude = %.9g; seed = %llu; };",
+                ind, n->scale, n->octaves, n->amplitude, (unsigned long long)n->seed);
+    }
+    fprintf(out, " };\n");
+}
+
+void peel_scene_print(const PeelScene *scene, FILE *out)
+{
+    fprintf(out, "name = \"%s\";\nsurfaces = (\n", scene->name);
+    for (int i = 0; i < scene->n_surfaces; i++) {
+        const PeelSurfaceDef *s = &scene->surfaces[i];
+        fprintf(out, "  {\n    name = \"%s\";\n", s->name);
+        const char *group = "";
+        for (size_t k = 0; k < N_KEYS; k++) {
+            const Key *key = &keys[k];
+            if (!strcmp(key->path, "cells"))
+                continue;
+            if (key->off == offsetof(PeelSurfaceDef, strength_crack) && !s->has_strength_crack)
+                continue;
+            const char *dot = strchr(key->path, '.');
+            size_t gl = dot ? (size_t)(dot - key->path) : 0;
+            if (strlen(group) != gl || strncmp(group, key->path, gl)) {
+                if (group[0])
+                    fprintf(out, "    };\n");
+                group = key->path;
+                if (gl)
+                    fprintf(out, "    %.*s = {\n", (int)gl, key->path);
+                else
+                    group = "";
+            }
+            const char *leaf = dot ? dot + 1 : key->path;
+            const char *ind = gl ? "      " : "    ";
+            const char *base = (const char *)s + key->off;
+            if (key->kind == K_FIELD)
+                print_field(out, ind, leaf, (const PeelFieldDef *)base);
+            else if (key->kind == K_INT && key->off == offsetof(PeelSurfaceDef, seed))
+                fprintf(out, "%s%s = %lld;\n", ind, leaf, s->seed);
+            else if (key->kind == K_INT)
+                fprintf(out, "%s%s = %d;\n", ind, leaf, *(const int *)base);
+            else
+                fprintf(out, "%s%s = %.9g;\n", ind, leaf, *(const double *)base);
+        }
+        if (group[0])
+            fprintf(out, "    };\n");
+        fprintf(out, "  }%s\n", i + 1 < scene->n_surfaces ? "," : "");
+    }
+    fprintf(out, ");\n");
+}

@@ -1,0 +1,844 @@
+/* The crack simulation. One crack grows at a time: both of its ends step
+ * until each has stopped (free, boundary or junction), relaxing stress
+ * beside every new segment; then the next crack is created where the
+ * stress-to-break-strength ratio is highest (paper 4.2, Figure 2).
+ *
+ * While it grows, a crack's points are P(i), i in [-F, B], kept in two
+ * arrays that grow away from P(0): back[i] = P(i), front[i] = P(-i). The
+ * segment k joins P(k) to P(k + 1), so left and right mean the same thing
+ * along the whole crack and segment indices never move. */
+#include "peel/sim.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "peel/rng.h"
+
+/* Cell adhesion states during a crack: ATTACHED 0; DETACHED 1, before
+ * this crack began (of null size for the relaxation); DETACHED_NEW, by
+ * this crack (not yet null, or one crack's release would run along its own
+ * path and peel the whole surface); DETACHED_NOW, found by the tentative
+ * pass of the segment side being relaxed (null for that side). */
+#define DETACHED_NEW 2
+#define DETACHED_NOW 3
+
+typedef struct {
+    double wsum[2];  /* summed deformation over the marches, per side */
+    int nmarch[2];
+} GrowSeg;
+
+typedef struct {
+    int cell;
+    int seg;         /* signed segment index */
+    int side;
+    double falloff;  /* 1 - d / D_r where the march met the cell */
+    double angle;    /* relaxation direction */
+} Pending;
+
+typedef struct {
+    int active;
+    int steps;
+    PeelVec2 dir;    /* unit, pointing away from the crack */
+    PeelEnd end;
+} GrowEnd;
+
+typedef struct {
+    int id;
+    PeelVec2 *pt[2];   /* [0] front, [1] back; pt[x][0] = P(0) */
+    GrowSeg *seg[2];
+    int np[2];         /* points in each array, P(0) counted in both */
+    int cap[2];
+    GrowEnd ends[2];   /* [0] front end P(-F), [1] back end P(B) */
+} Grow;
+
+typedef struct {
+    PeelGrid *g;
+    const PeelSurfaceDef *def;
+    PeelNetwork *net;
+    PeelRng rng;
+    Grow cur;
+    Pending *pend;
+    int n_pend, cap_pend;
+    int *detach;       /* cells that the tentative pass will detach */
+    int n_detach, cap_detach;
+    int *fresh;        /* cells detached by the current crack */
+    int n_fresh, cap_fresh;
+    uint32_t stamp;    /* per crack side: a cell is relaxed once by each */
+    uint32_t probe;    /* per tentative pass */
+    PeelSimStats *st;
+    int oom;
+} Sim;
+
+/* ---- the growing crack ------------------------------------------------ */
+
+static int n_front(const Grow *c) { return c->np[0] - 1; }
+static int n_back(const Grow *c) { return c->np[1] - 1; }
+
+static PeelVec2 gpt(const Grow *c, int i)
+{
+    return i >= 0 ? c->pt[1][i] : c->pt[0][-i];
+}
+
+static GrowSeg *gseg(Grow *c, int k)
+{
+    return k >= 0 ? &c->seg[1][k] : &c->seg[0][-k - 1];
+}
+
+/* The end point of end e and its index. */
+static int end_index(const Grow *c, int e) { return e == 0 ? -n_front(c) : n_back(c); }
+
+static int grow_push(Sim *s, int e, PeelVec2 p)
+{
+    Grow *c = &s->cur;
+    if (c->np[e] == c->cap[e]) {
+        int cap = c->cap[e] * 2;
+        PeelVec2 *pt = realloc(c->pt[e], sizeof *pt * (size_t)cap);
+        if (!pt)
+            return s->oom = 1, -1;
+        c->pt[e] = pt;
+        GrowSeg *sg = realloc(c->seg[e], sizeof *sg * (size_t)cap);
+        if (!sg)
+            return s->oom = 1, -1;
+        c->seg[e] = sg;
+        c->cap[e] = cap;
+    }
+    c->pt[e][c->np[e]] = p;
+    memset(&c->seg[e][c->np[e] - 1], 0, sizeof(GrowSeg));
+    c->np[e]++;
+    /* the new segment's index */
+    return e == 1 ? n_back(c) - 1 : -n_front(c);
+}
+
+/* Left bisector at P(i) of the growing crack. */
+static PeelVec2 grow_bisector(const Grow *c, int i)
+{
+    PeelVec2 nl = {0, 0}, nr = {0, 0};
+    if (i > -n_front(c))
+        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(gpt(c, i), gpt(c, i - 1))));
+    if (i < n_back(c))
+        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(gpt(c, i + 1), gpt(c, i))));
+    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
+    if (peel_v2_len(b) < 0.5)
+        b = i < n_back(c) ? nr : nl;
+    return b;
+}
+
+/* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
+
+/* A cell detached by the current crack. */
+static void mark_fresh(Sim *s, int cell)
+{
+    PeelCell *c = &s->g->cells[cell];
+    if (c->detached)
+        return;
+    if (s->n_fresh == s->cap_fresh) {
+        int cap = s->cap_fresh ? s->cap_fresh * 2 : 256;
+        int *a = realloc(s->fresh, sizeof *a * (size_t)cap);
+        if (!a) {
+            s->oom = 1;
+            c->detached = 1;
+            return;
+        }
+        s->fresh = a;
+        s->cap_fresh = cap;
+    }
+    c->detached = DETACHED_NEW;
+    s->fresh[s->n_fresh++] = cell;
+}
+
+static void apply_release(Sim *s, int cell, double delta, double angle)
+{
+    PeelCell *c = &s->g->cells[cell];
+    double h = s->g->h;
+    for (int k = 0; k < PEEL_DIRS; k++) {
+        double w = cos(k * M_PI / 4 - angle);
+        w *= w;
+        double sig = c->sigma[k] - delta / h * w;
+        c->sigma[k] = (float)(sig > 0 ? sig : 0);
+        c->delta[k] += (float)(delta * w);
+        if (c->delta[k] / h > c->sa && !c->detached)
+            mark_fresh(s, cell);
+    }
+    peel_grid_touch(s->g, cell);
+    s->st->relax_updates++;
+}
+
+/* The cells that the next step will sample: bilinear sampling at up to
+ * one cell ahead reaches cell centres within 1 + sqrt(2) cells of the end,
+ * so those are kept unrelaxed (model.md says one cell; with one cell, the
+ * relaxed cells behind an end leak into the next sample and stop cracks
+ * after a step or two). */
+#define END_EXCLUSION 2.5
+
+static int near_active_end(const Sim *s, PeelVec2 q)
+{
+    double h = s->g->h * END_EXCLUSION;
+    for (int e = 0; e < 2; e++) {
+        if (!s->cur.ends[e].active)
+            continue;
+        PeelVec2 p = gpt(&s->cur, end_index(&s->cur, e));
+        if (peel_v2_len(peel_v2_sub(q, p)) < h)
+            return 1;
+    }
+    return 0;
+}
+
+enum { PASS_TENTATIVE, PASS_APPLY };
+
+/* One march from q along r (unit). The effective distance d grows only
+ * through attached cells; each cell is met once per segment side. In the
+ * tentative pass nothing changes but the list of cells that this release
+ * will detach; the apply pass then treats them as of null size, so the
+ * linear fall-off moves further out where adhesion is lost. */
+static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
+{
+    PeelGrid *g = s->g;
+    double h = g->h, step = h * 0.5, sum = 0;
+    double angle = atan2(r.y, r.x);
+    int start = peel_grid_cell_at(g, q);
+    if (start < 0)
+        return 0;
+    double dr = g->cells[start].dr;
+    double reach = s->def->relax_reach * dr;
+    double d = 0;
+    for (double gd = 0; gd <= reach; gd += step) {
+        int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
+        if (ci < 0)
+            break;
+        PeelCell *c = &g->cells[ci];
+        if (c->crack != PEEL_NO_CRACK && c->crack != s->cur.id)
+            break; /* stress does not pass across another crack */
+        if (c->crack == s->cur.id && gd > 1.5 * h)
+            break; /* nor across a far part of this one */
+        if (d >= dr)
+            break;
+        int was_detached = c->detached == 1 || c->detached == DETACHED_NOW;
+        uint32_t *seen = pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
+        uint32_t mark = pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)side;
+        if (*seen != mark) {
+            *seen = mark;
+            double falloff = 1 - d / dr;
+            double delta = peel_dir_valuef(c->sigma, angle) * h * falloff;
+            if (pass == PASS_TENTATIVE) {
+                if (!c->detached) {
+                    for (int k = 0; k < PEEL_DIRS; k++) {
+                        double w = cos(k * M_PI / 4 - angle);
+                        if ((c->delta[k] + delta * w * w) / h > c->sa) {
+                            if (s->n_detach == s->cap_detach) {
+                                int cap = s->cap_detach ? s->cap_detach * 2 : 256;
+                                int *a = realloc(s->detach, sizeof *a * (size_t)cap);
+                                if (!a)
+                                    return s->oom = 1, 0;
+                                s->detach = a;
+                                s->cap_detach = cap;
+                            }
+                            s->detach[s->n_detach++] = ci;
+                            break;
+                        }
+                    }
+                }
+            } else if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
+                /* this cell drives the next step: relax it when the end
+                 * has moved on or stopped */
+                if (s->n_pend == s->cap_pend) {
+                    int cap = s->cap_pend ? s->cap_pend * 2 : 256;
+                    Pending *a = realloc(s->pend, sizeof *a * (size_t)cap);
+                    if (!a)
+                        return s->oom = 1, 0;
+                    s->pend = a;
+                    s->cap_pend = cap;
+                }
+                s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, angle};
+            } else {
+                apply_release(s, ci, delta, angle);
+                sum += delta;
+            }
+        }
+        if (!was_detached)
+            d += step;
+    }
+    return sum;
+}
+
+/* Relaxes both sides of segment k of the growing crack. */
+static void relax_segment(Sim *s, int k)
+{
+    Grow *c = &s->cur;
+    PeelVec2 a = gpt(c, k), b = gpt(c, k + 1);
+    PeelVec2 ba = grow_bisector(c, k), bb = grow_bisector(c, k + 1);
+    double len = peel_v2_len(peel_v2_sub(b, a));
+    /* marches no further apart than h/2 where they end: on the convex side
+     * the bisectors fan out, and a cell between two marches would keep its
+     * stress and start a spurious crack */
+    int start = peel_grid_cell_at(s->g, a);
+    double reach = s->def->relax_reach * (start >= 0 ? s->g->cells[start].dr : s->g->h);
+    double fan = acos(fmax(-1, fmin(1, peel_v2_dot(ba, bb))));
+    int m = (int)ceil((len + fan * fmin(reach, 2 * s->g->cells[start >= 0 ? start : 0].dr)) / (s->g->h * 0.5));
+    if (m < 1)
+        m = 1;
+    PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
+    for (int side = 0; side < 2; side++) {
+        double sgn = side == 0 ? 1 : -1;
+        s->n_detach = 0;
+        for (int pass = PASS_TENTATIVE; pass <= PASS_APPLY; pass++) {
+            s->probe++;
+            double sum = 0;
+            for (int j = 0; j < m; j++) {
+                double t = (j + 0.5) / m;
+                PeelVec2 r = peel_v2_norm(peel_v2_lerp(ba, bb, t));
+                if (peel_v2_len(r) < 0.5)
+                    r = normal;
+                sum += march(s, pass, k, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn));
+            }
+            if (pass == PASS_TENTATIVE) {
+                for (int i = 0; i < s->n_detach; i++)
+                    s->g->cells[s->detach[i]].detached = DETACHED_NOW;
+                continue;
+            }
+            /* what the tentative pass foresaw is now detached by this crack */
+            for (int i = 0; i < s->n_detach; i++) {
+                PeelCell *cell = &s->g->cells[s->detach[i]];
+                if (cell->detached == DETACHED_NOW) {
+                    cell->detached = 0;
+                    mark_fresh(s, s->detach[i]);
+                }
+            }
+            GrowSeg *gs = gseg(c, k);
+            gs->wsum[side] += sum;
+            gs->nmarch[side] += m;
+        }
+    }
+}
+
+/* Applies the postponed releases whose cells no longer lie near an
+ * active end (all of them when all = 1). */
+static void release_pending(Sim *s, int all)
+{
+    int kept = 0;
+    for (int i = 0; i < s->n_pend; i++) {
+        Pending p = s->pend[i];
+        if (!all && near_active_end(s, peel_grid_cell_centre(s->g, p.cell))) {
+            s->pend[kept++] = p;
+            continue;
+        }
+        PeelCell *c = &s->g->cells[p.cell];
+        double delta = peel_dir_valuef(c->sigma, p.angle) * s->g->h * p.falloff;
+        apply_release(s, p.cell, delta, p.angle);
+        gseg(&s->cur, p.seg)->wsum[p.side] += delta;
+    }
+    s->n_pend = kept;
+}
+
+/* ---- cells of a crack (4.5) ------------------------------------------- */
+
+/* Visits the cells that segment a-b passes through, in order, with the
+ * parameter where the segment enters each. Stops when visit returns 1. */
+typedef int (*CellVisit)(void *user, int cell, double t);
+
+static void traverse(const PeelGrid *g, PeelVec2 a, PeelVec2 b, CellVisit visit, void *user)
+{
+    double x = a.x / g->h, y = a.y / g->h;
+    double dx = (b.x - a.x) / g->h, dy = (b.y - a.y) / g->h;
+    int i = (int)floor(x), j = (int)floor(y);
+    int ie = (int)floor(b.x / g->h), je = (int)floor(b.y / g->h);
+    int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    double tmx = dx != 0 ? ((i + (sx > 0)) - x) / dx : 2;
+    double tmy = dy != 0 ? ((j + (sy > 0)) - y) / dy : 2;
+    double tdx = dx != 0 ? fabs(1 / dx) : 2, tdy = dy != 0 ? fabs(1 / dy) : 2;
+    double t = 0;
+    for (int guard = 0; guard < 4 * (g->nx + g->ny); guard++) {
+        int ci = i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i);
+        int cj = j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j);
+        if (visit(user, cj * g->nx + ci, t))
+            return;
+        if (i == ie && j == je)
+            return;
+        if (tmx < tmy) {
+            t = tmx;
+            tmx += tdx;
+            i += sx;
+        } else {
+            t = tmy;
+            tmy += tdy;
+            j += sy;
+        }
+        if (t > 1)
+            return;
+    }
+}
+
+typedef struct {
+    Sim *s;
+    int hit_cell;
+    double hit_t;
+} HitCtx;
+
+static int visit_hit(void *user, int cell, double t)
+{
+    HitCtx *h = user;
+    int id = h->s->g->cells[cell].crack;
+    if (id != PEEL_NO_CRACK && id != h->s->cur.id) {
+        h->hit_cell = cell;
+        h->hit_t = t;
+        return 1;
+    }
+    return 0;
+}
+
+static int visit_mark(void *user, int cell, double t)
+{
+    (void)t;
+    Sim *s = user;
+    PeelCell *c = &s->g->cells[cell];
+    if (c->crack == PEEL_NO_CRACK) {
+        c->crack = s->cur.id;
+        peel_grid_touch(s->g, cell);
+    }
+    return 0;
+}
+
+/* Marks the cells the segment passes through and those whose centre lies
+ * within h/2 of it; cells of other cracks keep their id. */
+static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
+{
+    PeelGrid *g = s->g;
+    traverse(g, a, b, visit_mark, s);
+    double h = g->h;
+    int i0 = (int)floor((fmin(a.x, b.x) - h) / h), i1 = (int)floor((fmax(a.x, b.x) + h) / h);
+    int j0 = (int)floor((fmin(a.y, b.y) - h) / h), j1 = (int)floor((fmax(a.y, b.y) + h) / h);
+    for (int j = j0 < 0 ? 0 : j0; j <= j1 && j < g->ny; j++)
+        for (int i = i0 < 0 ? 0 : i0; i <= i1 && i < g->nx; i++) {
+            int ci = j * g->nx + i;
+            if (peel_seg_dist(peel_grid_cell_centre(g, ci), a, b, NULL) <= h * 0.5)
+                visit_mark(s, ci, 0);
+        }
+}
+
+/* Adds a segment at end e, marks and relaxes it. */
+static int add_segment(Sim *s, int e, PeelVec2 p)
+{
+    PeelVec2 from = gpt(&s->cur, end_index(&s->cur, e));
+    int k = grow_push(s, e, p);
+    if (s->oom)
+        return -1;
+    mark_segment(s, from, p);
+    relax_segment(s, k);
+    s->st->segments++;
+    return 0;
+}
+
+static int seg_intersect(PeelVec2 p, PeelVec2 q, PeelVec2 a, PeelVec2 b, double *t, double *u)
+{
+    PeelVec2 r = peel_v2_sub(q, p), sv = peel_v2_sub(b, a);
+    double den = peel_v2_cross(r, sv);
+    if (fabs(den) < 1e-18)
+        return 0;
+    PeelVec2 ap = peel_v2_sub(a, p);
+    *t = peel_v2_cross(ap, sv) / den;
+    *u = peel_v2_cross(ap, r) / den;
+    return *t >= 0 && *t <= 1 && *u >= 0 && *u <= 1;
+}
+
+/* Self-intersection: the step p->q against the crack's own segments that
+ * do not touch p. Returns the parameter along p->q, or 2 for none. */
+static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at)
+{
+    const Grow *c = &s->cur;
+    int ip = end_index(c, e);
+    double best = 2;
+    for (int k = -n_front(c); k < n_back(c); k++) {
+        if (k == ip || k + 1 == ip)
+            continue;
+        double t, u;
+        if (seg_intersect(p, q, gpt(c, k), gpt(c, k + 1), &t, &u) && t < best && t > 1e-9) {
+            best = t;
+            *at = peel_v2_lerp(p, q, t);
+        }
+    }
+    return best;
+}
+
+/* The join point on crack B for an end that entered B's cells at e: the
+ * closest point on a segment of B whose bisector region contains e; the
+ * closest point on any segment if no region does. Only segments within
+ * two cells count: a bisector wedge of a far segment may contain e too. */
+static void join_point(const PeelCrack *b, PeelVec2 e, double h, int *seg, double *t)
+{
+    double best = 1e300, best_any = 1e300;
+    int bs = -1, ba = 0;
+    double bt = 0, bta = 0;
+    for (int m = 0; m + 1 < b->n; m++) {
+        PeelVec2 q0 = b->pts[m], q1 = b->pts[m + 1];
+        double tt, d = peel_seg_dist(e, q0, q1, &tt);
+        if (d < best_any) {
+            best_any = d;
+            ba = m;
+            bta = tt;
+        }
+        PeelVec2 b0 = peel_crack_bisector(b, m), b1 = peel_crack_bisector(b, m + 1);
+        int in0 = peel_v2_cross(b0, peel_v2_sub(e, q0)) * peel_v2_cross(b0, peel_v2_sub(q1, q0)) >= 0;
+        int in1 = peel_v2_cross(b1, peel_v2_sub(e, q1)) * peel_v2_cross(b1, peel_v2_sub(q0, q1)) >= 0;
+        if (in0 && in1 && d < best && d <= 2 * h) {
+            best = d;
+            bs = m;
+            bt = tt;
+        }
+    }
+    if (bs < 0) {
+        bs = ba;
+        bt = bta;
+    }
+    *seg = bs;
+    *t = bt;
+}
+
+/* The end meets crack B: connect it to B's closest point, split B there
+ * and widen B's opening on the side the new crack comes from (4.5). */
+static int join(Sim *s, int e, int bid, PeelVec2 entry)
+{
+    PeelCrack *b = &s->net->cracks[bid];
+    int m;
+    double t;
+    join_point(b, entry, s->g->h, &m, &t);
+    PeelVec2 q0 = b->pts[m], q1 = b->pts[m + 1];
+    PeelVec2 jp = peel_v2_lerp(q0, q1, t);
+    PeelVec2 p = gpt(&s->cur, end_index(&s->cur, e));
+    double h = s->g->h;
+    if (peel_v2_len(peel_v2_sub(entry, p)) > 0.05 * h &&
+        peel_v2_len(peel_v2_sub(jp, entry)) > 0.05 * h) {
+        if (add_segment(s, e, entry))
+            return -1;
+    }
+    if (peel_v2_len(peel_v2_sub(jp, gpt(&s->cur, end_index(&s->cur, e)))) > 1e-9 * h)
+        if (add_segment(s, e, jp))
+            return -1;
+    int v;
+    if (t <= 1e-6)
+        v = m;
+    else if (t >= 1 - 1e-6)
+        v = m + 1;
+    else if ((v = peel_crack_split(b, m, t)) < 0)
+        return s->oom = 1, -1;
+    b->pinned[v] = 1;
+    /* which side of B the new crack arrives from */
+    PeelVec2 dirb = peel_v2_sub(b->pts[v < b->n - 1 ? v + 1 : v], b->pts[v > 0 ? v - 1 : v]);
+    int side = peel_v2_cross(dirb, peel_v2_sub(p, jp)) >= 0 ? 0 : 1;
+    /* the opening of the joining crack, from its last segment's marches */
+    Grow *c = &s->cur;
+    int ie = end_index(c, e);
+    GrowSeg *last = gseg(c, e == 1 ? ie - 1 : ie);
+    double wa = 0;
+    for (int sd = 0; sd < 2; sd++)
+        if (last->nmarch[sd])
+            wa += s->def->width_scale * last->wsum[sd] / last->nmarch[sd];
+    for (int k = v - 1; k <= v; k++)
+        if (k >= 0 && k < b->n - 1 && b->segs[k].wc[side] < 0.5 * wa)
+            b->segs[k].wc[side] = 0.5 * wa;
+    c->ends[e].end = (PeelEnd){PEEL_END_JUNCTION, bid, jp};
+    s->st->junctions++;
+    return 0;
+}
+
+/* Draws the direction of maximal ratio from the directional samples:
+ * sample k with probability r_k^p, then uniform in its +-22.5 degrees. */
+static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
+{
+    double w[PEEL_DIRS], tot = 0;
+    for (int k = 0; k < PEEL_DIRS; k++) {
+        w[k] = r[k] > 0 ? pow(r[k], p) : 0;
+        tot += w[k];
+    }
+    double u = peel_rng_unit(rng) * tot;
+    int k = 0;
+    if (tot > 0)
+        while (k < PEEL_DIRS - 1 && u >= w[k])
+            u -= w[k++];
+    else
+        k = (int)(peel_rng_unit(rng) * PEEL_DIRS) % PEEL_DIRS;
+    return k * M_PI / 4 + peel_rng_uniform(rng, -M_PI / 8, M_PI / 8);
+}
+
+/* Clips p + t (q - p) to the surface; returns 1 when q was outside. */
+static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
+{
+    double t = 1;
+    PeelVec2 d = peel_v2_sub(*q, p);
+    if (q->x < 0)
+        t = fmin(t, (0 - p.x) / d.x);
+    if (q->x > g->width)
+        t = fmin(t, (g->width - p.x) / d.x);
+    if (q->y < 0)
+        t = fmin(t, (0 - p.y) / d.y);
+    if (q->y > g->height)
+        t = fmin(t, (g->height - p.y) / d.y);
+    if (t >= 1)
+        return 0;
+    *q = peel_v2_add(p, peel_v2_scale(d, t < 0 ? 0 : t));
+    q->x = fmin(fmax(q->x, 0), g->width);
+    q->y = fmin(fmax(q->y, 0), g->height);
+    return 1;
+}
+
+/* One propagation step of end e. With forced_dir the direction is given
+ * and the stop test is skipped (the two halves of a new crack). */
+static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len)
+{
+    Grow *c = &s->cur;
+    GrowEnd *ge = &c->ends[e];
+    PeelGrid *g = s->g;
+    const PeelSurfaceDef *def = s->def;
+    double h = g->h;
+    PeelVec2 p = gpt(c, end_index(c, e));
+    PeelVec2 dir;
+    double len;
+    if (forced_dir) {
+        dir = *forced_dir;
+        len = forced_len;
+    } else {
+        double sig[PEEL_DIRS], sc[PEEL_DIRS], r[PEEL_DIRS];
+        peel_grid_sample(g, PEEL_SIGMA, p, sig);
+        peel_grid_sample(g, PEEL_SC, p, sc);
+        for (int k = 0; k < PEEL_DIRS; k++)
+            r[k] = sig[k] / fmax(sc[k], 1e-12);
+        double a = draw_direction(&s->rng, r, def->sharpness) + M_PI / 2;
+        PeelVec2 cand = peel_v2(cos(a), sin(a));
+        if (peel_v2_dot(cand, ge->dir) < 0)
+            cand = peel_v2_scale(cand, -1);
+        PeelVec2 mix = peel_v2_add(peel_v2_scale(ge->dir, def->inertia),
+                                   peel_v2_scale(cand, 1 - def->inertia));
+        if (def->guidance > 0) {
+            /* towards weaker paint, across the current direction; scaled
+             * by h / S_c so the weight has no units */
+            PeelVec2 gr = peel_v2_scale(peel_grid_gradient_sc(g, p),
+                                        -h / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / 4, 1e-12));
+            PeelVec2 across = peel_v2_sub(gr, peel_v2_scale(ge->dir, peel_v2_dot(gr, ge->dir)));
+            mix = peel_v2_add(mix, peel_v2_scale(across, def->guidance));
+        }
+        dir = peel_v2_norm(mix);
+        if (peel_v2_len(dir) < 0.5)
+            dir = ge->dir;
+        len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
+    }
+    PeelVec2 q = peel_v2_add(p, peel_v2_scale(dir, len));
+    int boundary = clip_to_border(g, p, &q);
+
+    /* intersection with another crack: the first foreign cell met */
+    HitCtx hc = {s, -1, 2};
+    traverse(g, p, q, visit_hit, &hc);
+    PeelVec2 self_at;
+    double st = self_hit(s, e, p, q, &self_at);
+    if (hc.hit_cell >= 0 && hc.hit_t <= st) {
+        PeelVec2 entry = peel_v2_lerp(p, q, hc.hit_t);
+        ge->active = 0;
+        return join(s, e, g->cells[hc.hit_cell].crack, entry);
+    }
+    if (st <= 1) {
+        if (add_segment(s, e, self_at))
+            return -1;
+        ge->active = 0;
+        ge->end = (PeelEnd){PEEL_END_JUNCTION, c->id, self_at};
+        s->st->junctions++;
+        return 0;
+    }
+    if (!forced_dir && !boundary) {
+        /* the stress across the crack at the new point against S_c */
+        double sig[PEEL_DIRS], sc[PEEL_DIRS];
+        peel_grid_sample(g, PEEL_SIGMA, q, sig);
+        peel_grid_sample(g, PEEL_SC, q, sc);
+        double across = atan2(dir.y, dir.x) + M_PI / 2;
+        if (peel_dir_value(sig, across) < peel_dir_value(sc, across)) {
+            ge->active = 0;
+            ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
+            return 0;
+        }
+    }
+    if (peel_v2_len(peel_v2_sub(q, p)) > 1e-9 * h && add_segment(s, e, q))
+        return -1;
+    ge->dir = dir;
+    if (boundary) {
+        ge->active = 0;
+        ge->end = (PeelEnd){PEEL_END_BOUNDARY, -1, q};
+    } else if (++ge->steps >= def->max_steps) {
+        ge->active = 0;
+        ge->end = (PeelEnd){PEEL_END_FREE, -1, q};
+    }
+    return 0;
+}
+
+/* Moves the grown crack into the network with its final widths. */
+static int finish_crack(Sim *s)
+{
+    Grow *c = &s->cur;
+    release_pending(s, 1);
+    for (int i = 0; i < s->n_fresh; i++)
+        s->g->cells[s->fresh[i]].detached = 1;
+    s->n_fresh = 0;
+    int F = n_front(c), B = n_back(c), n = F + B + 1;
+    PeelCrack k;
+    memset(&k, 0, sizeof k);
+    k.n = n;
+    k.pts = malloc(sizeof *k.pts * (size_t)n);
+    k.segs = calloc((size_t)(n > 1 ? n - 1 : 1), sizeof *k.segs);
+    k.pinned = calloc((size_t)n, 1);
+    if (!k.pts || !k.segs || !k.pinned) {
+        free(k.pts);
+        free(k.segs);
+        free(k.pinned);
+        return s->oom = 1, -1;
+    }
+    for (int i = -F; i <= B; i++)
+        k.pts[i + F] = gpt(c, i);
+    for (int i = -F; i < B; i++) {
+        GrowSeg *gs = gseg(c, i);
+        for (int side = 0; side < 2; side++)
+            k.segs[i + F].wc[side] = gs->nmarch[side]
+                                         ? s->def->width_scale * gs->wsum[side] / gs->nmarch[side]
+                                         : 0;
+    }
+    k.ends[0] = c->ends[0].end;
+    k.ends[1] = c->ends[1].end;
+    if (peel_network_add(s->net, &k)) {
+        free(k.pts);
+        free(k.segs);
+        free(k.pinned);
+        return s->oom = 1, -1;
+    }
+    s->st->cracks++;
+    return 0;
+}
+
+static int new_crack(Sim *s, int cell)
+{
+    PeelGrid *g = s->g;
+    double h = g->h;
+    Grow *c = &s->cur;
+    c->id = s->net->n;
+    s->stamp += 2; /* fresh marks for both sides of this crack */
+    c->np[0] = c->np[1] = 1;
+    memset(c->ends, 0, sizeof c->ends);
+    PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
+    PeelVec2 p0 = peel_v2(fmin(base.x + peel_rng_unit(&s->rng) * h, g->width),
+                          fmin(base.y + peel_rng_unit(&s->rng) * h, g->height));
+    c->pt[0][0] = c->pt[1][0] = p0;
+    g->cells[cell].crack = c->id;
+    peel_grid_touch(g, cell);
+    double r[PEEL_DIRS];
+    for (int k = 0; k < PEEL_DIRS; k++)
+        r[k] = g->cells[cell].sigma[k] / g->cells[cell].sb[k];
+    /* the crack runs perpendicular to the direction of maximal ratio */
+    double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
+    PeelVec2 d = peel_v2(cos(a), sin(a));
+    double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
+    c->ends[1] = (GrowEnd){1, 0, d, {PEEL_END_FREE, -1, p0}};
+    c->ends[0] = (GrowEnd){1, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    for (int e = 1; e >= 0; e--) {
+        if (!c->ends[e].active)
+            continue;
+        PeelVec2 de = c->ends[e].dir;
+        if (step_end(s, e, &de, len * 0.5))
+            return -1;
+    }
+    release_pending(s, 0);
+    /* propagate until extinction of movement (Figure 2) */
+    while (c->ends[0].active || c->ends[1].active) {
+        for (int e = 1; e >= 0; e--) {
+            if (!c->ends[e].active)
+                continue;
+            if (step_end(s, e, NULL, 0))
+                return -1;
+            release_pending(s, 0);
+        }
+    }
+    return finish_crack(s);
+}
+
+double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
+                              int own, PeelVec2 a, PeelVec2 b, PeelVec2 ba,
+                              PeelVec2 bb)
+{
+    double len = peel_v2_len(peel_v2_sub(b, a));
+    int m = (int)ceil(len / (grid->h * 0.5));
+    if (m < 1)
+        m = 1;
+    PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
+    if (peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0)
+        normal = peel_v2_scale(normal, -1);
+    double best = 1e300;
+    for (int j = 0; j < m; j++) {
+        double t = (j + 0.5) / m;
+        PeelVec2 q = peel_v2_lerp(a, b, t);
+        PeelVec2 r = peel_v2_norm(peel_v2_lerp(ba, bb, t));
+        if (peel_v2_len(r) < 0.5)
+            r = normal;
+        int ci = peel_grid_cell_at(grid, q);
+        double dr = ci >= 0 ? grid->cells[ci].dr : 0;
+        double w = peel_grid_attached_distance(grid, q, r, own, def->relax_reach * dr);
+        if (w < best)
+            best = w;
+    }
+    return best < 1e300 ? best : 0;
+}
+
+void peel_sim_adhesion_widths(const PeelGrid *grid, const PeelSurfaceDef *def,
+                              PeelCrack *k)
+{
+    for (int i = 0; i + 1 < k->n; i++) {
+        PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
+        k->segs[i].wa[0] = peel_sim_side_adhesion(grid, def, k->id, k->pts[i], k->pts[i + 1], b0, b1);
+        k->segs[i].wa[1] = peel_sim_side_adhesion(grid, def, k->id, k->pts[i], k->pts[i + 1],
+                                                  peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
+    }
+}
+
+int peel_sim_run(PeelGrid *grid, const PeelSurfaceDef *def, PeelNetwork *net,
+                 PeelSimStats *stats, PeelProgressFn progress, void *user,
+                 PeelError *err)
+{
+    Sim s;
+    memset(&s, 0, sizeof s);
+    memset(stats, 0, sizeof *stats);
+    s.g = grid;
+    s.def = def;
+    s.net = net;
+    s.st = stats;
+    peel_rng_seed(&s.rng, (uint64_t)def->seed);
+    int rc = 0;
+    for (int e = 0; e < 2; e++) {
+        s.cur.cap[e] = 64;
+        s.cur.pt[e] = malloc(sizeof(PeelVec2) * 64);
+        s.cur.seg[e] = malloc(sizeof(GrowSeg) * 64);
+        if (!s.cur.pt[e] || !s.cur.seg[e])
+            s.oom = 1;
+    }
+    while (!s.oom && net->n < def->max_cracks) {
+        int cell;
+        double r = peel_grid_max_ratio(grid, &cell);
+        if (r <= 1 || cell < 0)
+            break;
+        if (new_crack(&s, cell))
+            break;
+        if (progress && progress(user, net->n, def->max_cracks)) {
+            peel_error_set(err, NULL, 0, "interrupted");
+            rc = -1;
+            break;
+        }
+    }
+    if (s.oom) {
+        peel_error_set(err, NULL, 0, "out of memory during the simulation of surface '%s'", def->name);
+        rc = -1;
+    }
+    if (!rc)
+        for (int i = 0; i < net->n; i++)
+            peel_sim_adhesion_widths(grid, def, &net->cracks[i]);
+    for (size_t i = 0; i < (size_t)grid->nx * grid->ny; i++)
+        stats->detached_cells += grid->cells[i].detached;
+    stats->segments = peel_network_segments(net);
+    for (int e = 0; e < 2; e++) {
+        free(s.cur.pt[e]);
+        free(s.cur.seg[e]);
+    }
+    free(s.pend);
+    free(s.detach);
+    free(s.fresh);
+    return rc;
+}

@@ -1,0 +1,160 @@
+#include "peel/writer.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+void peel_temp_path(const char *final_path, char *out, size_t size)
+{
+    const char *slash = strrchr(final_path, '/');
+    if (slash)
+        snprintf(out, size, "%.*s/.tmp-%ld-%s", (int)(slash - final_path), final_path,
+                 (long)getpid(), slash + 1);
+    else
+        snprintf(out, size, ".tmp-%ld-%s", (long)getpid(), final_path);
+}
+
+int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
+{
+    w->n = 0;
+    w->failed = 0;
+    w->f = fopen(path, "wb");
+    if (!w->f) {
+        peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static void flush(PeelWriter *w)
+{
+    if (w->n && fwrite(w->buf, 1, w->n, w->f) != w->n)
+        w->failed = 1;
+    w->n = 0;
+}
+
+void peel_writer_puts(PeelWriter *w, const char *s)
+{
+    size_t len = strlen(s);
+    if (w->n + len > sizeof w->buf)
+        flush(w);
+    if (len > sizeof w->buf) {
+        if (fwrite(s, 1, len, w->f) != len)
+            w->failed = 1;
+        return;
+    }
+    memcpy(w->buf + w->n, s, len);
+    w->n += len;
+}
+
+void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
+{
+    if (sizeof w->buf - w->n < 4096)
+        flush(w);
+    va_list ap;
+    va_start(ap, fmt);
+    int k = vsnprintf(w->buf + w->n, sizeof w->buf - w->n, fmt, ap);
+    va_end(ap);
+    if (k < 0) {
+        w->failed = 1;
+        return;
+    }
+    if ((size_t)k >= sizeof w->buf - w->n) {
+        /* too long for the buffer: format again straight into the file */
+        flush(w);
+        va_start(ap, fmt);
+        if (vfprintf(w->f, fmt, ap) < 0)
+            w->failed = 1;
+        va_end(ap);
+        return;
+    }
+    w->n += (size_t)k;
+}
+
+void peel_writer_num(PeelWriter *w, double v, int decimals)
+{
+    PEEL_ASSERT(peel_is_valid(v));
+    double scale = pow(10, decimals);
+    if (fabs(v) * scale < 0.5)
+        v = 0; /* never "-0.000" */
+    peel_writer_printf(w, "%.*f", decimals, v);
+}
+
+int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
+{
+    flush(w);
+    int bad = w->failed || ferror(w->f);
+    if (fclose(w->f) != 0)
+        bad = 1;
+    w->f = NULL;
+    if (bad) {
+        peel_error_set(err, path, 0, "write failed: %s", strerror(errno ? errno : EIO));
+        return -1;
+    }
+    return 0;
+}
+
+int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)
+{
+    if (o->n == o->cap) {
+        int cap = o->cap ? o->cap * 2 : 16;
+        char **t = realloc(o->tmp, sizeof *t * (size_t)cap);
+        if (!t)
+            return -1;
+        o->tmp = t;
+        char **f = realloc(o->final, sizeof *f * (size_t)cap);
+        if (!f)
+            return -1;
+        o->final = f;
+        o->cap = cap;
+    }
+    char buf[4096];
+    peel_temp_path(final_path, buf, sizeof buf);
+    o->tmp[o->n] = strdup(buf);
+    o->final[o->n] = strdup(final_path);
+    if (!o->tmp[o->n] || !o->final[o->n]) {
+        free(o->tmp[o->n]);
+        free(o->final[o->n]);
+        return -1;
+    }
+    snprintf(tmp, size, "%s", buf);
+    o->n++;
+    return 0;
+}
+
+static void outputs_free(PeelOutputs *o)
+{
+    for (int i = 0; i < o->n; i++) {
+        free(o->tmp[i]);
+        free(o->final[i]);
+    }
+    free(o->tmp);
+    free(o->final);
+    o->tmp = o->final = NULL;
+    o->n = o->cap = 0;
+}
+
+int peel_outputs_commit(PeelOutputs *o, PeelError *err)
+{
+    int rc = 0;
+    for (int i = 0; i < o->n; i++) {
+        if (rc == 0 && rename(o->tmp[i], o->final[i]) != 0) {
+            peel_error_set(err, o->final[i], 0, "cannot rename into place: %s", strerror(errno));
+            rc = -1;
+        }
+        if (rc)
+            unlink(o->tmp[i]);
+    }
+    outputs_free(o);
+    return rc;
+}
+
+void peel_outputs_abort(PeelOutputs *o)
+{
+    for (int i = 0; i < o->n; i++)
+        unlink(o->tmp[i]);
+    outputs_free(o);
+}
