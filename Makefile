@@ -88,7 +88,7 @@ build/render/materials-$(PAINT)-$(BASE).inc: | build/.deps-ok
 	@mkdir -p $(@D)
 	@test -f povray/materials/$(PAINT).inc || { echo "peel: no paint povray/materials/$(PAINT).inc"; exit 1; }
 	@test -f povray/materials/$(BASE).inc || { echo "peel: no base povray/materials/$(BASE).inc"; exit 1; }
-	@printf '#declare Peel_Paint_File = "materials/%s.inc";\n#declare Peel_Base_File = "materials/%s.inc";\n' $(PAINT) $(BASE) > $@
+	@printf '#version 3.7;\n#declare Peel_Paint_File = "materials/%s.inc";\n#declare Peel_Base_File = "materials/%s.inc";\n' $(PAINT) $(BASE) > $@
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
        build/render/materials-$(PAINT)-$(BASE).inc

@@ -43,7 +43,7 @@ static const Key keys[] = {
     F("sim.sharpness", sharpness, 4.0, 0.0, 64.0),
     F("sim.inertia", inertia, 0.7, 0.0, 1.0),
     F("sim.guidance", guidance, 0.0, 0.0, 100.0),
-    F("sim.width_scale", width_scale, 0.05, 0.0, 1e6),
+    F("sim.width_scale", width_scale, 0.2, 0.0, 1e6),
     F("sim.relax_reach", relax_reach, 4.0, 1.0, 100.0),
     I("sim.max_steps", max_steps, 100000, 1, 100000000),
     F("merge.max_turn", merge_max_turn, 35.0, 0.0, 180.0),
@@ -370,7 +370,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
     s->cells = 0;
     double h = s->cell_size;
     if (s->curl_max_poly <= 0)
-        s->curl_max_poly = h * 0.5;
+        s->curl_max_poly = h * 0.75;
     if (s->curl_offset <= 0)
         s->curl_offset = h * 0.02;
     if (s->curl_taper <= 0)

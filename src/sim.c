@@ -69,6 +69,8 @@ typedef struct {
     int oom;
 } Sim;
 
+static void smooth_widths(PeelCrack *k, int wa);
+
 /* ---- the growing crack ------------------------------------------------ */
 
 static int n_front(const Grow *c) { return c->np[0] - 1; }
@@ -153,9 +155,11 @@ static void apply_release(Sim *s, int cell, double delta, double angle)
     for (int k = 0; k < PEEL_DIRS; k++) {
         double w = cos(k * M_PI / 4 - angle);
         w *= w;
-        double sig = c->sigma[k] - delta / h * w;
-        c->sigma[k] = (float)(sig > 0 ? sig : 0);
-        c->delta[k] += (float)(delta * w);
+        /* a direction gives up at most the stress it still holds, so the
+         * shear (released stress) never exceeds the stress there was */
+        double release = fmin(delta / h * w, c->sigma[k]);
+        c->sigma[k] = (float)(c->sigma[k] - release);
+        c->delta[k] += (float)(release * h);
         if (c->delta[k] / h > c->sa && !c->detached)
             mark_fresh(s, cell);
     }
@@ -223,7 +227,8 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                 if (!c->detached) {
                     for (int k = 0; k < PEEL_DIRS; k++) {
                         double w = cos(k * M_PI / 4 - angle);
-                        if ((c->delta[k] + delta * w * w) / h > c->sa) {
+                        double release = fmin(delta / h * w * w, c->sigma[k]);
+                        if (c->delta[k] / h + release > c->sa) {
                             if (s->n_detach == s->cap_detach) {
                                 int cap = s->cap_detach ? s->cap_detach * 2 : 256;
                                 int *a = realloc(s->detach, sizeof *a * (size_t)cap);
@@ -697,6 +702,7 @@ static int finish_crack(Sim *s)
     }
     k.ends[0] = c->ends[0].end;
     k.ends[1] = c->ends[1].end;
+    smooth_widths(&k, 0);
     if (peel_network_add(s->net, &k)) {
         free(k.pts);
         free(k.segs);
@@ -779,6 +785,35 @@ double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
     return best < 1e300 ? best : 0;
 }
 
+/* Smooths a per-segment width along the crack: a [1 2 1] filter, twice.
+ * Adhesion is found cell by cell, so neighbouring segments differ by whole
+ * half cells; unsmoothed, the peels' edges would be saw teeth. */
+static void smooth_widths(PeelCrack *k, int wa)
+{
+    int n = k->n - 1;
+    if (n < 3)
+        return;
+    double *tmp = malloc(sizeof *tmp * (size_t)n);
+    if (!tmp)
+        return; /* unsmoothed is still a valid result */
+    for (int side = 0; side < 2; side++)
+        for (int it = 0; it < 2; it++) {
+            for (int i = 0; i < n; i++) {
+                double a = wa ? k->segs[i > 0 ? i - 1 : i].wa[side] : k->segs[i > 0 ? i - 1 : i].wc[side];
+                double b = wa ? k->segs[i].wa[side] : k->segs[i].wc[side];
+                double c = wa ? k->segs[i < n - 1 ? i + 1 : i].wa[side] : k->segs[i < n - 1 ? i + 1 : i].wc[side];
+                tmp[i] = 0.25 * a + 0.5 * b + 0.25 * c;
+            }
+            for (int i = 0; i < n; i++) {
+                if (wa)
+                    k->segs[i].wa[side] = tmp[i];
+                else
+                    k->segs[i].wc[side] = tmp[i];
+            }
+        }
+    free(tmp);
+}
+
 void peel_sim_adhesion_widths(const PeelGrid *grid, const PeelSurfaceDef *def,
                               PeelCrack *k)
 {
@@ -788,6 +823,7 @@ void peel_sim_adhesion_widths(const PeelGrid *grid, const PeelSurfaceDef *def,
         k->segs[i].wa[1] = peel_sim_side_adhesion(grid, def, k->id, k->pts[i], k->pts[i + 1],
                                                   peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
     }
+    smooth_widths(k, 1);
 }
 
 int peel_sim_run(PeelGrid *grid, const PeelSurfaceDef *def, PeelNetwork *net,

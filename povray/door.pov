@@ -1,0 +1,54 @@
+// A painted garage door of six panels, cracked and peeling (Figure 8).
+// Render with `make door.png` (PAINT=, BASE=, WIDTH=, HEIGHT=, QUALITY=).
+#version 3.7;
+#include "peel.inc"
+// Peel_Paint_File and Peel_Base_File come from the header that make passes
+// with +HI; without it, the defaults below.
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
+#include Peel_Paint_File
+#include Peel_Base_File
+#include "door.inc"
+
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
+
+#ifndef (Door_Close) #declare Door_Close = 0; #end
+#if (Door_Close)
+  // a close view of the lower left panel, light grazing from the left so
+  // the curls cast shadows and the wood shows in the cracks
+  camera { location <0.42, 0.42, -0.40> look_at <0.40, 0.52, 0> angle 38 right x * image_width / image_height }
+  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
+  light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
+#else
+  camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
+  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 1 }
+  light_source { <4.0, 2.0, -6.0> color rgb 0.3 shadowless }
+#end
+background { rgb <0.55, 0.62, 0.70> }
+
+// panel positions: three columns, two rows, in a 2.4 x 2.1 door
+#declare Door_Panel_X = array[6] {0.10, 0.85, 1.60, 0.10, 0.85, 1.60}
+#declare Door_Panel_Y = array[6] {0.10, 0.10, 0.10, 1.10, 1.10, 1.10}
+#declare Door_Recess = 0.012;
+
+// the frame of stiles and rails: painted, sound
+difference {
+  box { <0, 0, 0>, <2.4, 2.1, 0.06> }
+  #for (i, 0, 5)
+    box { <Door_Panel_X[i], Door_Panel_Y[i], -0.01>, <Door_Panel_X[i] + 0.7, Door_Panel_Y[i] + 0.9, Door_Recess> }
+  #end
+  texture { Peel_Paint }
+}
+#macro Door_Panel(Obj, I)
+  object { Obj translate <Door_Panel_X[I], Door_Panel_Y[I], Door_Recess> }
+#end
+Door_Panel(door_p1_Object(Peel_Paint, Peel_Base, Peel_Underside), 0)
+Door_Panel(door_p2_Object(Peel_Paint, Peel_Base, Peel_Underside), 1)
+Door_Panel(door_p3_Object(Peel_Paint, Peel_Base, Peel_Underside), 2)
+Door_Panel(door_p4_Object(Peel_Paint, Peel_Base, Peel_Underside), 3)
+Door_Panel(door_p5_Object(Peel_Paint, Peel_Base, Peel_Underside), 4)
+Door_Panel(door_p6_Object(Peel_Paint, Peel_Base, Peel_Underside), 5)
+
+// the wall around it and the ground
+box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> pigment { rgb <0.62, 0.58, 0.52> } normal { granite 0.2 scale 0.05 } finish { diffuse 0.8 } }
+plane { y, 0 pigment { rgb <0.35, 0.34, 0.32> } normal { granite 0.3 scale 0.1 } }

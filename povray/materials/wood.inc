@@ -1,0 +1,13 @@
+// Base: weathered grey-brown wood, grain along y. Declares Peel_Base.
+#declare Peel_Base = texture {
+  pigment {
+    wood turbulence 0.08 ramp_wave
+    color_map {
+      [0.0 rgb <0.42, 0.30, 0.19>] [0.5 rgb <0.55, 0.41, 0.27>]
+      [0.8 rgb <0.36, 0.25, 0.15>] [1.0 rgb <0.42, 0.30, 0.19>]
+    }
+    scale 0.012 rotate x * 90 translate <0.3, 0, 0.5>
+  }
+  normal { wood 0.3 scale 0.012 rotate x * 90 }
+  finish { ambient 0.05 diffuse 0.75 specular 0.02 }
+}

@@ -1,0 +1,49 @@
+// peel.inc: turns a surface simulated by peel into one POV-Ray object.
+//
+//   #include "peel.inc"
+//   #include "door.inc"          // written by build/peel into build/door/
+//   object { door_panel1_Object(T_Paint, T_Base, T_Underside) translate ... }
+//
+// A surface lies in the x-y plane from <0,0,0> to <Width,Height,0>, its
+// paint facing -z (towards a camera on the -z side); curls rise into z < 0.
+// Put the folder holding the generated .inc and masks on POV-Ray's library
+// path (+L build/door), so the mask files are found.
+//
+// Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+//   Width, Height  the surface's size in scene units
+//   Mask           file name of the 16-bit mask (1 paint, 0 base)
+//   HasCurls       0 when the surface has no curl geometry
+//   Curls          the curl mesh2 (any value when HasCurls is 0)
+//   PaintT         the paint: on the flat paint and on the top of the curls
+//   BaseT          what shows inside the cracks and under the peels
+//   UnderT         the underside of the curled paint
+// The generated NAME_SURFACE_Object(PaintT, BaseT, UnderT) macros call it.
+#ifndef (Peel_Inc_Temp)
+#declare Peel_Inc_Temp = version;
+#version 3.7;
+
+// Depth of the board behind the paint (its edges show at grazing angles).
+#ifndef (Peel_Depth) #declare Peel_Depth = 0.02; #end
+
+#macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  union {
+    box { <0, 0, 0>, <Width, Height, Peel_Depth>
+      texture {
+        // the mask covers the unit square, row 0 at y = 1; once: no wrap
+        image_pattern { png Mask interpolate 2 once }
+        // the inner textures are scaled back so that they keep scene units
+        texture_map {
+          [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
+          [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
+        }
+        scale <Width, Height, 1>
+      }
+    }
+    #if (HasCurls)
+      object { Curls texture { PaintT } interior_texture { UnderT } }
+    #end
+  }
+#end
+
+#version Peel_Inc_Temp;
+#end

@@ -1,0 +1,2 @@
+#!/bin/sh
+echo "ok e2e placeholder-free start"

@@ -1,0 +1,305 @@
+/* Behaviour the paper claims (4.2-4.5), on small surfaces. Each property
+ * is measured over a few seeds so that it is the model, not one random
+ * draw, that passes or fails. */
+#include <math.h>
+
+#include "support.h"
+
+#define SEEDS 3
+
+static char *scene_text(const char *paint, const char *extra, int seed)
+{
+    static char buf[2048];
+    snprintf(buf, sizeof buf,
+             "defaults = { paint = { stress = 1.0; relax_dist = 0.05; adhesion = 0.9;\n"
+             "    strength_break = { value = 0.8; noise = { scale = 0.1; amplitude = 0.2; }; }; };\n"
+             "  sim = { max_cracks = 100000; }; };\n"
+             "surfaces = ({ name = \"s\"; width = 0.6; height = 0.6; cell_size = 0.01; seed = %d;\n"
+             "  paint = { %s }; %s });\n",
+             seed, paint, extra);
+    return buf;
+}
+
+typedef struct {
+    double cracks, length, detached, vertical_share;
+} Measure;
+
+/* Share of crack length running within 30 degrees of vertical. */
+static double vertical_share(const PeelNetwork *net)
+{
+    double v = 0, all = 0;
+    for (int i = 0; i < net->n; i++) {
+        const PeelCrack *c = &net->cracks[i];
+        for (int k = 0; k + 1 < c->n; k++) {
+            PeelVec2 d = peel_v2_sub(c->pts[k + 1], c->pts[k]);
+            double l = peel_v2_len(d);
+            all += l;
+            if (fabs(d.y) >= cos(30 * M_PI / 180) * l)
+                v += l;
+        }
+    }
+    return all > 0 ? v / all : 0;
+}
+
+static Measure measure(const char *paint, const char *extra)
+{
+    Measure m = {0, 0, 0, 0};
+    for (int s = 1; s <= SEEDS; s++) {
+        Run r;
+        run_text(scene_text(paint, extra, s), &r);
+        m.cracks += r.net.n / (double)SEEDS;
+        m.length += total_length(&r.net) / SEEDS;
+        m.detached += r.st.detached_cells / (double)SEEDS;
+        m.vertical_share += vertical_share(&r.net) / SEEDS;
+        run_free(&r);
+    }
+    return m;
+}
+
+Test(sim, higher_break_strength_gives_fewer_cracks)
+{
+    /* spacing grows with S_b / sigma: a cell at x from a crack is relaxed
+     * by 1 - x / D_r and must lose 1 - S_b / sigma */
+    Measure weak = measure("strength_break = 0.6;", ""), strong = measure("strength_break = 0.95;", "");
+    cr_expect_gt(weak.cracks, 1.3 * strong.cracks, "cracks: S_b 0.6 -> %.1f, S_b 0.95 -> %.1f",
+                 weak.cracks, strong.cracks);
+    cr_expect_gt(weak.length, 1.3 * strong.length, "crack length: S_b 0.6 -> %.2f, S_b 0.95 -> %.2f",
+                 weak.length, strong.length);
+    cr_expect_gt(strong.cracks, 0);
+}
+
+Test(sim, no_crack_where_stress_stays_below_strength)
+{
+    Run r;
+    run_text(scene_text("stress = 0.5;", "", 1), &r);
+    cr_expect_eq(r.net.n, 0);
+    run_free(&r);
+}
+
+Test(sim, longer_relaxation_distance_spaces_cracks_wider)
+{
+    /* crack length per area is the inverse of the spacing */
+    Measure near = measure("relax_dist = 0.03;", ""), far = measure("relax_dist = 0.08;", "");
+    cr_expect_gt(near.length, 1.4 * far.length, "crack length: D_r 0.03 -> %.2f, D_r 0.08 -> %.2f",
+                 near.length, far.length);
+}
+
+Test(sim, lower_adhesion_detaches_more_cells)
+{
+    /* a network that is not yet dense, where adhesion is lost near cracks */
+    Measure strong = measure("adhesion = 0.97;", "sim = { max_cracks = 30; };");
+    Measure weak = measure("adhesion = 0.6;", "sim = { max_cracks = 30; };");
+    cr_expect_gt(weak.detached, 1.5 * strong.detached, "detached: S_a 0.97 -> %.0f, S_a 0.6 -> %.0f",
+                 strong.detached, weak.detached);
+}
+
+Test(sim, no_detachment_when_adhesion_exceeds_stress)
+{
+    Measure m = measure("adhesion = 1.5;", "");
+    cr_expect_eq(m.detached, 0);
+}
+
+Test(sim, strength_weaker_across_one_direction_aligns_cracks)
+{
+    /* weakest at 0 degrees, stronger than the stress along y: the stress
+     * across x breaks the paint, so the cracks run along y */
+    Measure iso = measure("", "");
+    Measure grain = measure("strength_break = { value = 0.8; dir = [1.0, 1.25, 1.4, 1.25]; "
+                            "noise = { scale = 0.1; amplitude = 0.1; }; };", "");
+    cr_expect_gt(grain.vertical_share, 0.6, "vertical share with grain %.2f", grain.vertical_share);
+    cr_expect_lt(iso.vertical_share, 0.5, "vertical share isotropic %.2f", iso.vertical_share);
+}
+
+Test(sim, low_strength_stripe_in_a_texture_gathers_cracks)
+{
+    /* a texture 0.8 everywhere but a dark vertical stripe at x in [0.4, 0.5] (of 1) */
+    enum { W = 64, H = 64 };
+    static uint16_t px[W * H];
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            px[j * W + i] = (i >= 26 && i < 32) ? 20000 : 65535;
+    char path[512], msg[256];
+    snprintf(path, sizeof path, "%s/stripe.png", tmp_dir());
+    cr_assert_eq(peel_image_write_gray16(path, W, H, px, msg, sizeof msg), 0, "%s", msg);
+    char paint[1024];
+    snprintf(paint, sizeof paint,
+             "strength_break = { value = 1.0; texture = { file = \"%s\"; min = 0.0; max = 1.0; }; };", path);
+    double inside = 0, all = 0;
+    for (int s = 1; s <= SEEDS; s++) {
+        Run r;
+        run_text(scene_text(paint, "", s), &r);
+        for (int i = 0; i < r.net.n; i++) {
+            const PeelCrack *c = &r.net.cracks[i];
+            for (int k = 0; k + 1 < c->n; k++) {
+                double l = peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k]));
+                double x = 0.5 * (c->pts[k].x + c->pts[k + 1].x) / 0.6;
+                all += l;
+                if (x >= 26.0 / 64 - 0.02 && x <= 32.0 / 64 + 0.02)
+                    inside += l;
+            }
+        }
+        run_free(&r);
+    }
+    /* the stripe is 9% of the area (with its margin) */
+    cr_expect_gt(all, 0);
+    cr_expect_gt(inside / all, 0.5, "share of crack length in the stripe: %.2f", inside / all);
+}
+
+static int dist_to_crack_ok(const PeelCrack *c, PeelVec2 p, double tol)
+{
+    for (int k = 0; k + 1 < c->n; k++)
+        if (peel_seg_dist(p, c->pts[k], c->pts[k + 1], NULL) <= tol)
+            return 1;
+    return 0;
+}
+
+Test(sim, every_junction_end_touches_the_crack_it_names)
+{
+    int junctions = 0;
+    for (int s = 1; s <= SEEDS; s++) {
+        Run r;
+        run_text(scene_text("", "", s), &r);
+        for (int i = 0; i < r.net.n; i++) {
+            const PeelCrack *c = &r.net.cracks[i];
+            for (int e = 0; e < 2; e++) {
+                const PeelEnd *en = &c->ends[e];
+                PeelVec2 endpoint = e == 0 ? c->pts[0] : c->pts[c->n - 1];
+                cr_expect_lt(peel_v2_len(peel_v2_sub(endpoint, en->at)), 1e-9,
+                             "crack %d end %d: 'at' is not the end point", i, e);
+                if (en->kind != PEEL_END_JUNCTION)
+                    continue;
+                junctions++;
+                cr_assert(en->joins >= 0 && en->joins < r.net.n);
+                cr_expect(dist_to_crack_ok(&r.net.cracks[en->joins], en->at, 1e-9),
+                          "crack %d end %d does not touch crack %d", i, e, en->joins);
+            }
+        }
+        run_free(&r);
+    }
+    cr_expect_gt(junctions, 10, "T-junctions are the rule in paint cracks: %d", junctions);
+}
+
+Test(sim, boundary_ends_lie_on_the_border)
+{
+    Run r;
+    run_text(scene_text("", "", 2), &r);
+    int n = 0;
+    for (int i = 0; i < r.net.n; i++)
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &r.net.cracks[i].ends[e];
+            if (en->kind != PEEL_END_BOUNDARY)
+                continue;
+            n++;
+            double d = fmin(fmin(en->at.x, 0.6 - en->at.x), fmin(en->at.y, 0.6 - en->at.y));
+            cr_expect_lt(fabs(d), 1e-9);
+        }
+    cr_expect_gt(n, 0);
+    run_free(&r);
+}
+
+/* The cells a path passes through, by fine sampling. */
+static void path_cells(const PeelGrid *g, const PeelCrack *c, int from, int to, int *owner, int id,
+                       int *clash, int *clash_with)
+{
+    for (int k = from; k < to; k++)
+        for (int q = 0; q <= 40; q++) {
+            PeelVec2 p = peel_v2_lerp(c->pts[k], c->pts[k + 1], q / 40.0);
+            int cell = peel_grid_cell_at(g, p);
+            if (cell < 0)
+                continue;
+            if (owner[cell] >= 0 && owner[cell] != id) {
+                *clash = cell;
+                *clash_with = owner[cell];
+            }
+            owner[cell] = id;
+        }
+}
+
+Test(sim, no_two_cracks_share_a_cell)
+{
+    for (int s = 1; s <= SEEDS; s++) {
+        Run r;
+        run_text(scene_text("", "", s), &r);
+        size_t n = (size_t)r.grid->nx * r.grid->ny;
+        int *owner = malloc(sizeof *owner * n);
+        for (size_t i = 0; i < n; i++)
+            owner[i] = -1;
+        for (int i = 0; i < r.net.n; i++) {
+            const PeelCrack *c = &r.net.cracks[i];
+            /* the connecting segments of a junction end enter the other
+             * crack's cells by design; leave out two at each such end */
+            int from = c->ends[0].kind == PEEL_END_JUNCTION ? 2 : 0;
+            int to = c->n - 1 - (c->ends[1].kind == PEEL_END_JUNCTION ? 2 : 0);
+            int clash = -1, with = -1;
+            if (from < to)
+                path_cells(r.grid, c, from, to, owner, i, &clash, &with);
+            cr_expect_eq(clash, -1, "seed %d: cracks %d and %d share cell %d", s, i, with, clash);
+        }
+        free(owner);
+        run_free(&r);
+    }
+}
+
+Test(sim, same_seed_same_network_other_seed_another)
+{
+    Run a, b, c;
+    run_text(scene_text("", "", 5), &a);
+    run_text(scene_text("", "", 5), &b);
+    run_text(scene_text("", "", 6), &c);
+    cr_assert_eq(a.net.n, b.net.n);
+    for (int i = 0; i < a.net.n; i++) {
+        cr_assert_eq(a.net.cracks[i].n, b.net.cracks[i].n);
+        cr_assert_eq(memcmp(a.net.cracks[i].pts, b.net.cracks[i].pts, sizeof(PeelVec2) * (size_t)a.net.cracks[i].n), 0);
+    }
+    int differs = a.net.n != c.net.n || a.net.cracks[0].n != c.net.cracks[0].n ||
+                  memcmp(a.net.cracks[0].pts, c.net.cracks[0].pts, sizeof(PeelVec2) * 2) != 0;
+    cr_expect(differs);
+    run_free(&a);
+    run_free(&b);
+    run_free(&c);
+}
+
+Test(sim, cracks_are_long_and_continuous)
+{
+    /* propagation until extinction: most crack length is in long cracks */
+    Run r;
+    run_text(scene_text("", "sim = { max_cracks = 25; };", 1), &r);
+    double total = total_length(&r.net), in_long = 0;
+    for (int i = 0; i < r.net.n; i++) {
+        double l = peel_crack_length(&r.net.cracks[i]);
+        if (l >= 10 * 0.01)
+            in_long += l;
+    }
+    cr_expect_gt(in_long / total, 0.7, "share of length in cracks of 10 cells or more: %.2f", in_long / total);
+    run_free(&r);
+}
+
+Test(sim, relaxation_lowers_stress_near_cracks)
+{
+    Run r;
+    run_text(scene_text("", "", 1), &r);
+    /* after the run no free cell may still exceed its break strength */
+    for (size_t i = 0; i < (size_t)r.grid->nx * r.grid->ny; i++) {
+        if (r.grid->cells[i].crack != PEEL_NO_CRACK)
+            continue;
+        cr_expect_leq(peel_grid_ratio(r.grid, (int)i), 1.0 + 1e-6);
+    }
+    cr_expect_gt(r.st.relax_updates, 0);
+    run_free(&r);
+}
+
+Test(sim, crack_widths_are_positive_and_finite)
+{
+    Run r;
+    run_text(scene_text("", "", 1), &r);
+    double sum = 0;
+    for (int i = 0; i < r.net.n; i++)
+        for (int k = 0; k + 1 < r.net.cracks[i].n; k++)
+            for (int s = 0; s < 2; s++) {
+                double w = r.net.cracks[i].segs[k].wc[s];
+                cr_assert(isfinite(w) && w >= 0);
+                sum += w;
+            }
+    cr_expect_gt(sum, 0);
+    run_free(&r);
+}
