@@ -74,6 +74,8 @@ $(B)/peel: $(B)/obj/main.o $(B)/libpeel.a
 # door.png and door_close.png both come from scenes/door.scene.
 sim_of = build/$(subst _close,,$(1))/stats.json
 TEXTURES = $(wildcard textures/*)
+# kept: it is the simulation's stamp, not a by-product to clean up
+.PRECIOUS: build/%/stats.json
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	build/peel $< --out build/$* --quiet
 
@@ -126,3 +128,15 @@ clean:
 	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png
 
 -include $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)
+
+# After a deliberate change of the model or the writers: new golden files
+# and reference image for tests/e2e.sh (look at the picture before committing).
+refresh-references: $(B)/peel
+	rm -rf build/refresh && $(B)/peel tests/scenes/tiny.scene --out build/refresh --quiet
+	cp build/refresh/tiny.inc tests/golden/tiny.inc
+	cp build/refresh/cracks.json tests/golden/tiny_cracks.json
+	cd build/refresh && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > ../../tests/golden/tiny.sha256
+	cd build/refresh && povray -D +WT2 +I../../tests/scenes/tiny.pov +Otiny_raw.png +W240 +H160 +A0.1 +AM2 +R2 \
+	  +L../../povray +L. > pov.log 2>&1
+	oiiotool build/refresh/tiny_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/tiny.png
+	@echo "refreshed tests/golden/ and tests/ref/tiny.png"

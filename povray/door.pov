@@ -14,9 +14,9 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
 #ifndef (Door_Close) #declare Door_Close = 0; #end
 #if (Door_Close)
-  // a close view of the lower left panel, light grazing from the left so
+  // a close view of the upper middle panel, light grazing from the left so
   // the curls cast shadows and the wood shows in the cracks
-  camera { location <0.42, 0.42, -0.40> look_at <0.40, 0.52, 0> angle 38 right x * image_width / image_height }
+  camera { location <1.22, 1.45, -0.42> look_at <1.2, 1.56, 0> angle 40 right x * image_width / image_height }
   light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
   light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
 #else
@@ -35,7 +35,8 @@ background { rgb <0.55, 0.62, 0.70> }
 difference {
   box { <0, 0, 0>, <2.4, 2.1, 0.06> }
   #for (i, 0, 5)
-    box { <Door_Panel_X[i], Door_Panel_Y[i], -0.01>, <Door_Panel_X[i] + 0.7, Door_Panel_Y[i] + 0.9, Door_Recess> }
+    // a little deeper than the panels' face, so the two never coincide
+    box { <Door_Panel_X[i], Door_Panel_Y[i], -0.01>, <Door_Panel_X[i] + 0.7, Door_Panel_Y[i] + 0.9, Door_Recess + 0.002> }
   #end
   texture { Peel_Paint }
 }

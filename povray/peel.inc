@@ -25,24 +25,30 @@
 // Depth of the board behind the paint (its edges show at grazing angles).
 #ifndef (Peel_Depth) #declare Peel_Depth = 0.02; #end
 
-#macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
-  union {
-    box { <0, 0, 0>, <Width, Height, Peel_Depth>
-      texture {
-        // the mask covers the unit square, row 0 at y = 1; once: no wrap
-        image_pattern { png Mask interpolate 2 once }
-        // the inner textures are scaled back so that they keep scene units
-        texture_map {
-          [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
-          [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
-        }
-        scale <Width, Height, 1>
+#macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+  box { <0, 0, 0>, <Width, Height, Peel_Depth>
+    texture {
+      // the mask covers the unit square, row 0 at y = 1; once: no wrap
+      image_pattern { png Mask interpolate 2 once }
+      // the inner textures are scaled back so that they keep scene units
+      texture_map {
+        [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
+        [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
       }
+      scale <Width, Height, 1>
     }
-    #if (HasCurls)
-      object { Curls texture { PaintT } interior_texture { UnderT } }
-    #end
   }
+#end
+
+#macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #if (HasCurls)
+    union {
+      Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+      object { Curls texture { PaintT } interior_texture { UnderT } }
+    }
+  #else
+    Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+  #end
 #end
 
 #version Peel_Inc_Temp;

@@ -376,7 +376,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
     if (s->curl_taper <= 0)
         s->curl_taper = h * 6;
     if (s->curl_min_width <= 0)
-        s->curl_min_width = h * 0.25;
+        s->curl_min_width = h;
     s->mask_height = (int)fmax(1, floor(s->mask_width * s->height / s->width + 0.5));
     if (opt->has_seed)
         s->seed = (long long)((uint64_t)s->seed + (uint64_t)opt->seed) & 0xffffffffLL;
@@ -635,20 +635,32 @@ void peel_scene_free(PeelScene *scene)
     scene->n_surfaces = 0;
 }
 
+/* A float in libconfig syntax: always with a point, so lists stay of one type. */
+static const char *fnum(char *buf, double v)
+{
+    snprintf(buf, 32, "%.9g", v);
+    if (!strpbrk(buf, ".eEn"))
+        strcat(buf, ".0");
+    return buf;
+}
+
 static void print_field(FILE *out, const char *ind, const char *name, const PeelFieldDef *f)
 {
-    fprintf(out, "%s%s = { value = %.9g; dir = [%.9g, %.9g, %.9g, %.9g];", ind, name,
-            f->value, f->dir[0], f->dir[1], f->dir[2], f->dir[3]);
+    char a[32], b[32], c[32], d[32], e[32];
+    fprintf(out, "%s%s = { value = %s; dir = [%s, %s, %s, %s];", ind, name, fnum(a, f->value),
+            fnum(b, f->dir[0]), fnum(c, f->dir[1]), fnum(d, f->dir[2]), fnum(e, f->dir[3]));
     if (f->texture.file) {
         const PeelTextureDef *t = &f->texture;
-        fprintf(out, "\n%s  texture = { file = \"%s\"; channel = %d; min = %.9g; max = %.9g; scale = [%.9g, %.9g]; offset = [%.9g, %.9g]; repeat = %s; };",
-                ind, t->file, t->channel, t->min, t->max, t->scale[0], t->scale[1],
-                t->offset[0], t->offset[1], t->repeat ? "true" : "false");
+        fprintf(out, "\n%s  texture = { file = \"%s\"; channel = %d; min = %s; max = %s;", ind, t->file,
+                t->channel, fnum(a, t->min), fnum(b, t->max));
+        fprintf(out, " scale = [%s, %s]; offset = [%s, %s]; repeat = %s; };", fnum(a, t->scale[0]),
+                fnum(b, t->scale[1]), fnum(c, t->offset[0]), fnum(d, t->offset[1]),
+                t->repeat ? "true" : "false");
     }
     if (f->noise.enabled) {
         const PeelNoiseDef *n = &f->noise;
-        fprintf(out, "\n%s  noise = { scale = %.9g; octaves = %d; amplitude = %.9g; seed = %llu; };",
-                ind, n->scale, n->octaves, n->amplitude, (unsigned long long)n->seed);
+        fprintf(out, "\n%s  noise = { scale = %s; octaves = %d; amplitude = %s; seed = %llu; };", ind,
+                fnum(a, n->scale), n->octaves, fnum(b, n->amplitude), (unsigned long long)n->seed);
     }
     fprintf(out, " };\n");
 }
@@ -659,7 +671,7 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
     for (int i = 0; i < scene->n_surfaces; i++) {
         const PeelSurfaceDef *s = &scene->surfaces[i];
         fprintf(out, "  {\n    name = \"%s\";\n", s->name);
-        const char *group = "";
+        char group[64] = "";
         for (size_t k = 0; k < N_KEYS; k++) {
             const Key *key = &keys[k];
             if (!strcmp(key->path, "cells"))
@@ -671,11 +683,9 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             if (strlen(group) != gl || strncmp(group, key->path, gl)) {
                 if (group[0])
                     fprintf(out, "    };\n");
-                group = key->path;
+                snprintf(group, sizeof group, "%.*s", (int)gl, key->path);
                 if (gl)
-                    fprintf(out, "    %.*s = {\n", (int)gl, key->path);
-                else
-                    group = "";
+                    fprintf(out, "    %s = {\n", group);
             }
             const char *leaf = dot ? dot + 1 : key->path;
             const char *ind = gl ? "      " : "    ";
@@ -686,8 +696,10 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
                 fprintf(out, "%s%s = %lld;\n", ind, leaf, s->seed);
             else if (key->kind == K_INT)
                 fprintf(out, "%s%s = %d;\n", ind, leaf, *(const int *)base);
-            else
-                fprintf(out, "%s%s = %.9g;\n", ind, leaf, *(const double *)base);
+            else {
+                char nb[32];
+                fprintf(out, "%s%s = %s;\n", ind, leaf, fnum(nb, *(const double *)base));
+            }
         }
         if (group[0])
             fprintf(out, "    };\n");

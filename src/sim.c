@@ -785,7 +785,8 @@ double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
     return best < 1e300 ? best : 0;
 }
 
-/* Smooths a per-segment width along the crack: a [1 2 1] filter, twice.
+/* Smooths a per-segment width along the crack: a [1 2 1] filter, twice
+ * for the crack width and four times for the adhesion width.
  * Adhesion is found cell by cell, so neighbouring segments differ by whole
  * half cells; unsmoothed, the peels' edges would be saw teeth. */
 static void smooth_widths(PeelCrack *k, int wa)
@@ -797,7 +798,7 @@ static void smooth_widths(PeelCrack *k, int wa)
     if (!tmp)
         return; /* unsmoothed is still a valid result */
     for (int side = 0; side < 2; side++)
-        for (int it = 0; it < 2; it++) {
+        for (int it = 0; it < (wa ? 4 : 2); it++) {
             for (int i = 0; i < n; i++) {
                 double a = wa ? k->segs[i > 0 ? i - 1 : i].wa[side] : k->segs[i > 0 ? i - 1 : i].wc[side];
                 double b = wa ? k->segs[i].wa[side] : k->segs[i].wc[side];

@@ -1,2 +1,101 @@
 #!/bin/sh
-echo "ok e2e placeholder-free start"
+# End-to-end checks of build/peel and the POV-Ray pipeline. Prints one
+# "ok N - what" or "not ok N - what" line per check (read by tests/run.sh).
+# Golden files and the reference image: tests/golden/, tests/ref/;
+# refresh them with `make refresh-references` after a deliberate change.
+B=${B:-build}
+PEEL="$B/peel"
+top=$(pwd)
+T=$(mktemp -d /tmp/peel-e2e.XXXXXX)
+trap 'rm -rf "$T"' EXIT
+n=0
+check() { # check "what" command...
+  what=$1
+  shift
+  n=$((n + 1))
+  if "$@" >"$T/out.$n" 2>&1; then
+    echo "ok $n - $what"
+  else
+    echo "not ok $n - $what"
+    sed 's/^/    /' "$T/out.$n" | tail -15
+  fi
+}
+
+# ---- the command line ----
+check "--help exits 0 and shows usage" sh -c "'$PEEL' --help | grep -q 'usage: peel SCENE'"
+check "--version names the version" sh -c "'$PEEL' --version | grep -q '^peel [0-9]'"
+check "no scene is bad usage (exit 2)" sh -c "'$PEEL' >/dev/null 2>&1; test \$? -eq 2"
+check "an unknown option is bad usage (exit 2)" sh -c "'$PEEL' tests/scenes/tiny.scene --frobnicate 2>/dev/null; test \$? -eq 2"
+check "--print-scene output reads back and prints the same" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --print-scene > '$T/p1.scene' &&
+  '$PEEL' '$T/p1.scene' --print-scene | sed 's/^name = .*//' > '$T/p2' &&
+  sed 's/^name = .*//' '$T/p1.scene' | cmp - '$T/p2'"
+
+# ---- bad input: one message, exit 1, nothing written ----
+printf 'surfaces = ({\n  width = 1.0;\n  colour = 2; });\n' > "$T/bad.scene"
+check "a bad scene: exit 1, one line naming file and line" sh -c "
+  '$PEEL' '$T/bad.scene' --out '$T/badout' 2>'$T/err'; test \$? -eq 1 &&
+  test \$(wc -l < '$T/err') -eq 1 && grep -q '^peel: $T/bad.scene:3: unknown key .colour.' '$T/err' &&
+  test ! -e '$T/badout'"
+check "a missing scene file is named" sh -c "'$PEEL' '$T/none.scene' 2>&1 | grep -q 'none.scene: cannot open'"
+
+# ---- determinism and golden files ----
+check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
+"$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null
+check "same scene and seed: byte-identical outputs" sh -c "
+  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/t1/'\$f '$T/t2/'\$f || exit 1; done"
+check "another seed: another network" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/t3' --quiet --seed 9 && ! cmp -s '$T/t1/cracks.json' '$T/t3/cracks.json'"
+check "the hash of the tiny scene's outputs is the recorded one" sh -c "
+  cd '$T/t1' && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > '$T/hash' &&
+  cmp '$T/hash' '$top/tests/golden/tiny.sha256'"
+check "golden tiny.inc" cmp "$T/t1/tiny.inc" tests/golden/tiny.inc
+check "golden cracks.json" cmp "$T/t1/cracks.json" tests/golden/tiny_cracks.json
+check "stats.json has the fields of interfaces.md" sh -c "
+  for k in '\"scene\"' '\"surfaces\"' '\"totals\"' '\"cracks\"' '\"segments\"' '\"segments_after_merge\"' \
+           '\"grid_cells\"' '\"polygons\"' '\"sim_seconds\"' '\"peak_rss_mb\"'; do grep -q \"\$k\" '$T/t1/stats.json' || exit 1; done"
+check "masks are 16-bit grey of the scene's size" sh -c "
+  oiiotool --info -v '$T/t1/tiny_a_mask.png' | grep -Eq '96 x +64, 1 channel, uint16'"
+
+# ---- a failed run leaves earlier outputs as they were ----
+cp -r "$T/t1" "$T/keep"
+check "a failing run (--set out of range) exits 1 and changes nothing" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/t1' --set paint.relax_dist=-1 2>/dev/null; test \$? -eq 1 &&
+  diff -r '$T/t1' '$T/keep' && test -z \"\$(ls -a '$T/t1' | grep tmp)\""
+check "--set on one surface changes only that surface" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/t4' --quiet --set b:sim.max_cracks=1 &&
+  grep -q '\"name\": \"a\", \"cracks\": 6' '$T/t4/stats.json' && grep -q '\"name\": \"b\", \"cracks\": 1' '$T/t4/stats.json'"
+check "--debug writes the field pictures" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/t5' --quiet --debug &&
+  for k in ratio deformation shear detached; do test -s '$T/t5/tiny_a_'\$k.png || exit 1; done"
+
+# ---- POV-Ray, for real ----
+if command -v povray >/dev/null 2>&1; then
+  (cd "$T/t1" && povray -D +WT2 +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" +W240 +H160 +A0.1 +AM2 +R2 \
+     +L"$top/povray" +L"$T/t1" >"$T/pov.log" 2>&1)
+  echo $? > "$T/pov.status"
+  check "the generated .inc renders in POV-Ray" sh -c "test \$(cat '$T/pov.status') -eq 0"
+  check "POV-Ray parses it with no warning" sh -c "! grep -E 'Warning:|Possible' '$T/pov.log'"
+  oiiotool "$T/tiny_raw.png" --eraseattrib ".*" --nosoftwareattrib -o "$T/tiny.png" 2>/dev/null
+  check "the render matches the reference image (idiff)" \
+    idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 "$T/tiny.png" tests/ref/tiny.png
+  # the comparison must be able to fail: darken a band of the render
+  oiiotool "$T/tiny.png" --fill:color=0,0,0 200x20+20+70 -o "$T/altered.png" 2>/dev/null
+  check "an altered render fails the same comparison" sh -c "
+    idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 '$T/altered.png' tests/ref/tiny.png; test \$? -ge 1"
+  # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
+  mkdir -p "$T/proj"
+  cp -r Makefile src include povray scenes textures tests "$T/proj/" 2>/dev/null
+  mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
+  check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
+  cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
+  rm -f "$T/proj/door.png"
+  check "two renders give the same bytes" sh -c "
+    make -s -C '$T/proj' door.png WIDTH=96 HEIGHT=72 QUALITY=draft && cmp '$T/door1.png' '$T/proj/door.png'"
+  check "PAINT= re-renders without re-simulating" sh -c "
+    before=\$(stat -c %Y '$T/proj/build/door/stats.json') && sleep 1 &&
+    make -s -C '$T/proj' door.png WIDTH=96 HEIGHT=72 QUALITY=draft PAINT=primer &&
+    test \$(stat -c %Y '$T/proj/build/door/stats.json') = \"\$before\" && ! cmp -s '$T/door1.png' '$T/proj/door.png'"
+else
+  n=$((n + 1)); echo "not ok $n - povray is not installed (make deps)"
+fi

@@ -1,0 +1,102 @@
+/* Fields: constants, directional factors, noise, textures and their
+ * placement; the grid's sampling of them. */
+#include <math.h>
+
+#include "peel/field.h"
+#include "peel/image.h"
+#include "support.h"
+
+Test(field, constant_and_direction_interpolation)
+{
+    PeelFieldDef f = peel_field_def_constant(2.5);
+    cr_expect_float_eq(peel_field_eval(&f, 0.3, 0.7, 1, 1, 1), 2.5, 1e-12);
+    double v[4] = {1, 2, 3, 4};
+    cr_expect_float_eq(peel_dir_value(v, 0), 1, 1e-12);
+    cr_expect_float_eq(peel_dir_value(v, M_PI / 4), 2, 1e-12);
+    cr_expect_float_eq(peel_dir_value(v, M_PI / 8), 1.5, 1e-12);  /* halfway */
+    cr_expect_float_eq(peel_dir_value(v, M_PI), 1, 1e-12);         /* symmetric mod 180 */
+    cr_expect_float_eq(peel_dir_value(v, 7 * M_PI / 8), 2.5, 1e-12); /* between 135 and 180=0 */
+    cr_expect_float_eq(peel_dir_value(v, -M_PI / 4), 4, 1e-12);
+}
+
+Test(field, noise_is_seeded_bounded_and_varied)
+{
+    double mn = 1e9, mx = -1e9;
+    for (int i = 0; i < 2000; i++) {
+        double x = i * 0.173, y = i * 0.071;
+        double a = peel_noise_fbm(x, y, 4, 7), b = peel_noise_fbm(x, y, 4, 7);
+        cr_assert_eq(a, b);
+        cr_assert(a >= -1 && a <= 1);
+        mn = fmin(mn, a);
+        mx = fmax(mx, a);
+    }
+    cr_expect_gt(mx - mn, 0.8);
+    cr_expect_neq(peel_noise_fbm(1.3, 2.1, 4, 7), peel_noise_fbm(1.3, 2.1, 4, 8));
+}
+
+Test(field, texture_maps_min_max_and_row_zero_is_the_top)
+{
+    /* 2 x 2 texture: top row black, bottom row white */
+    uint16_t px[4] = {0, 0, 65535, 65535};
+    char path[512], msg[256];
+    snprintf(path, sizeof path, "%s/tex.png", tmp_dir());
+    cr_assert_eq(peel_image_write_gray16(path, 2, 2, px, msg, sizeof msg), 0, "%s", msg);
+    PeelFieldDef f = peel_field_def_constant(2.0);
+    f.texture.file = strdup(path);
+    f.texture.min = 0.5;
+    f.texture.max = 1.5;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_field_load(&f, NULL, &err), 0, "%s", err.msg);
+    /* surface 4 x 2: y near the top reads the top row */
+    cr_expect_float_eq(peel_field_eval(&f, 1.0, 1.9, 4, 2, 0), 2.0 * 0.5, 1e-3);
+    cr_expect_float_eq(peel_field_eval(&f, 1.0, 0.1, 4, 2, 0), 2.0 * 1.5, 1e-3);
+    cr_expect_float_eq(peel_field_eval(&f, 1.0, 1.0, 4, 2, 0), 2.0, 1e-3); /* bilinear between */
+    peel_field_release(&f);
+}
+
+Test(field, unreadable_textures_are_named)
+{
+    PeelFieldDef f = peel_field_def_constant(1.0);
+    f.texture.file = strdup(write_tmp("not-an-image.png", "this is text"));
+    PeelError err = {{0}};
+    cr_expect_eq(peel_field_load(&f, NULL, &err), -1);
+    cr_expect(strstr(err.msg, "not-an-image.png") != NULL, "%s", err.msg);
+    peel_field_release(&f);
+}
+
+Test(grid, bilinear_sampling_and_max_ratio)
+{
+    PeelScene s;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.1; "
+                           "paint = { stress = { value = 1.0; noise = { scale = 0.05; amplitude = 0.5; }; }; }; });",
+                           &s, &err, NULL, 0), 0, "%s", err.msg);
+    PeelGrid *g;
+    cr_assert_eq(peel_grid_create(&s.surfaces[0], s.path, &g, &err), 0);
+    cr_assert_eq(g->nx, 4);
+    cr_assert_eq(g->ny, 3);
+    double v[4];
+    /* at a cell centre, the cell's own value */
+    peel_grid_sample(g, PEEL_SIGMA, peel_grid_cell_centre(g, 5), v);
+    cr_expect_float_eq(v[0], g->cells[5].sigma[0], 1e-6);
+    /* halfway between two centres, their mean */
+    PeelVec2 mid = peel_v2_lerp(peel_grid_cell_centre(g, 5), peel_grid_cell_centre(g, 6), 0.5);
+    peel_grid_sample(g, PEEL_SIGMA, mid, v);
+    cr_expect_float_eq(v[0], 0.5 * (g->cells[5].sigma[0] + g->cells[6].sigma[0]), 1e-6);
+    /* the tournament tree finds the same cell as a scan */
+    int best = -1, cell;
+    double br = -1;
+    for (int i = 0; i < g->nx * g->ny; i++)
+        if (peel_grid_ratio(g, i) > br) {
+            br = peel_grid_ratio(g, i);
+            best = i;
+        }
+    cr_expect_float_eq(peel_grid_max_ratio(g, &cell), br, 1e-6);
+    cr_expect_eq(cell, best);
+    g->cells[best].crack = 0;
+    peel_grid_touch(g, best);
+    peel_grid_max_ratio(g, &cell);
+    cr_expect_neq(cell, best); /* a cracked cell never starts another crack */
+    peel_grid_destroy(g);
+    peel_scene_free(&s);
+}

@@ -1,0 +1,250 @@
+/* Merging (4.6), curl geometry (5) and the shading mask, on networks made
+ * by hand where the answer is known, and on a simulated surface. */
+#include <math.h>
+
+#include "peel/curl.h"
+#include "peel/mask.h"
+#include "support.h"
+
+/* A scene with one surface, 1 x 0.5, h = 0.01, no merging unless asked. */
+static void hand_scene(PeelScene *s, PeelGrid **g, const char *extra)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "surfaces = ({ name = \"h\"; width = 1.0; height = 0.5; cell_size = 0.01; "
+             "mask = { width = 200; }; curl = { theta = 90.0; sections = 3; max_poly = 0.004; taper = 0.1; }; %s });",
+             extra);
+    PeelError err = {{0}};
+    cr_assert_eq(load_text(text, s, &err, NULL, 0), 0, "%s", err.msg);
+    cr_assert_eq(peel_grid_create(&s->surfaces[0], s->path, g, &err), 0, "%s", err.msg);
+}
+
+/* A horizontal crack at height y from x0 to x1, n points, widths given. */
+static void hand_crack(PeelNetwork *net, double y, double x0, double x1, int n, double wc, double wa,
+                       PeelEndKind ends)
+{
+    PeelCrack c;
+    memset(&c, 0, sizeof c);
+    c.n = n;
+    c.pts = malloc(sizeof *c.pts * (size_t)n);
+    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
+    c.pinned = calloc((size_t)n, 1);
+    for (int i = 0; i < n; i++)
+        c.pts[i] = peel_v2(x0 + (x1 - x0) * i / (n - 1), y + 0.002 * sin(i * 1.7));
+    for (int i = 0; i + 1 < n; i++)
+        for (int s = 0; s < 2; s++) {
+            c.segs[i].wc[s] = wc;
+            c.segs[i].wa[s] = wa;
+        }
+    c.ends[0] = (PeelEnd){ends, -1, c.pts[0]};
+    c.ends[1] = (PeelEnd){ends, -1, c.pts[n - 1]};
+    cr_assert_eq(peel_network_add(net, &c), 0);
+}
+
+Test(curl, section_angles_add_up_to_theta)
+{
+    /* Figure 7: theta 90, three sections at 15, 45, 90 */
+    cr_expect_float_eq(peel_curl_section_angle(90, 3, 1), 15, 1e-12);
+    cr_expect_float_eq(peel_curl_section_angle(90, 3, 2), 45, 1e-12);
+    cr_expect_float_eq(peel_curl_section_angle(90, 3, 3), 90, 1e-12);
+    for (int S = 1; S < 8; S++) {
+        double phi = 70.0 / (S * (S + 1) / 2.0), sum = 0;
+        for (int i = 1; i <= S; i++)
+            sum += i * phi; /* section i turns by i phi */
+        cr_expect_float_eq(sum, 70, 1e-9);
+        cr_expect_float_eq(peel_curl_section_angle(70, S, S), 70, 1e-9);
+    }
+}
+
+static void build(PeelScene *s, PeelGrid *g, PeelNetwork *net, PeelMerged *m, PeelMesh *mesh)
+{
+    PeelError err = {{0}};
+    cr_assert_eq(peel_merge(net, g, &s->surfaces[0], m, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_curl_build(net, m, &s->surfaces[0], mesh, &err), 0, "%s", err.msg);
+}
+
+Test(curl, geometry_is_sound)
+{
+    PeelScene s;
+    PeelGrid *g;
+    hand_scene(&s, &g, "merge = { levels = 0; };");
+    PeelNetwork net;
+    peel_network_init(&net);
+    hand_crack(&net, 0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
+    PeelMerged m;
+    PeelMesh mesh;
+    build(&s, g, &net, &m, &mesh);
+    const PeelSurfaceDef *d = &s.surfaces[0];
+    cr_assert_gt(mesh.nf, 100);
+    double zmin = 0;
+    for (int i = 0; i < mesh.nv; i++) {
+        const double *v = &mesh.v[3 * i], *n = &mesh.n[3 * i];
+        cr_assert(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]));
+        /* no vertex under the base (z > 0), all lifted by the offset */
+        cr_expect_leq(v[2], -d->curl_offset + 1e-12);
+        zmin = fmin(zmin, v[2]);
+        cr_expect_float_eq(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-9);
+        /* theta <= 90: the painted side never faces the base */
+        cr_expect_leq(n[2], 1e-9, "normal %d faces the base: %g", i, n[2]);
+        cr_expect(mesh.uv[2 * i] >= 0 && mesh.uv[2 * i] <= 1 && mesh.uv[2 * i + 1] >= 0 && mesh.uv[2 * i + 1] <= 1);
+    }
+    /* the curls rise: a 3 cm strip at 90 degrees stands about 1.7 cm */
+    cr_expect_lt(zmin, -0.01);
+    /* micro-polygons no larger than max_poly (the diagonal of a quad:
+     * sqrt(2) times, plus the bend of a crack) */
+    for (int f = 0; f < mesh.nf; f++)
+        for (int e = 0; e < 3; e++) {
+            const double *a = &mesh.v[3 * mesh.f[3 * f + e]], *b = &mesh.v[3 * mesh.f[3 * f + (e + 1) % 3]];
+            double l = sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(a[2] - b[2], 2));
+            cr_expect_leq(l, sqrt(2) * d->curl_max_poly * 1.1, "edge %g", l);
+        }
+    peel_mesh_free(&mesh);
+    peel_merged_free(&m);
+    peel_network_free(&net);
+    peel_grid_destroy(g);
+    peel_scene_free(&s);
+}
+
+Test(curl, curls_taper_to_nothing_at_free_ends_and_vanish_without_detachment)
+{
+    PeelScene s;
+    PeelGrid *g;
+    hand_scene(&s, &g, "merge = { levels = 0; };");
+    PeelNetwork net;
+    peel_network_init(&net);
+    hand_crack(&net, 0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
+    hand_crack(&net, 0.4, 0.1, 0.9, 30, 0.002, 0.0, PEEL_END_FREE); /* attached: no curl */
+    PeelMerged m;
+    PeelMesh mesh;
+    build(&s, g, &net, &m, &mesh);
+    const PeelSurfaceDef *d = &s.surfaces[0];
+    for (int i = 0; i < mesh.nv; i++) {
+        const double *v = &mesh.v[3 * i];
+        cr_expect_lt(v[1], 0.33, "a vertex at y %g belongs to the attached crack", v[1]);
+        /* near the free ends the strip is narrow and flat */
+        double from_end = fmin(v[0] - 0.1, 0.9 - v[0]);
+        if (from_end < 0.005)
+            cr_expect_gt(v[2], -0.003, "vertex at x %g rises %g near an end", v[0], -v[2]);
+    }
+    (void)d;
+    peel_mesh_free(&mesh);
+    peel_merged_free(&m);
+    peel_network_free(&net);
+    peel_grid_destroy(g);
+    peel_scene_free(&s);
+}
+
+Test(merge, merges_where_peels_are_wide_and_details_restore_the_path)
+{
+    PeelScene s;
+    PeelGrid *g;
+    hand_scene(&s, &g, "merge = { levels = 4; max_turn = 40.0; adhesion_ratio = 0.5; max_deviation = 0.75; };");
+    /* detach a band so the recomputed adhesion widths stay wide */
+    for (int i = 0; i < g->nx * g->ny; i++)
+        if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
+            g->cells[i].detached = 1;
+    PeelNetwork net;
+    peel_network_init(&net);
+    hand_crack(&net, 0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
+    hand_crack(&net, 0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
+    net.cracks[0].pinned[50] = 1;
+    PeelMerged m;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_merge(&net, g, &s.surfaces[0], &m, &err), 0);
+    const PeelCoarse *c0 = &m.cracks[0], *c1 = &m.cracks[1];
+    cr_expect_lt(c0->n, 100 / 4, "wide peels merge: %d of 100 vertices kept", c0->n);
+    cr_expect_eq(c1->n, 100, "no peel, no merging");
+    int has_pin = 0;
+    for (int j = 0; j < c0->n; j++)
+        has_pin |= c0->idx[j] == 50;
+    cr_expect(has_pin, "a vertex another crack joins is kept");
+    cr_expect_eq(c0->idx[0], 0);
+    cr_expect_eq(c0->idx[c0->n - 1], 99);
+    /* details: every removed vertex, and the stations give back the fine path */
+    cr_expect_eq(c0->dstart[c0->n - 1], 100 - c0->n);
+    PeelStation *st;
+    int ns = peel_stations(&net.cracks[0], c0, 1e-9, &st);
+    cr_assert_eq(ns, 100);
+    for (int i = 0; i < ns; i++) {
+        cr_expect_lt(peel_v2_len(peel_v2_sub(st[i].p, net.cracks[0].pts[i])), 1e-12);
+        cr_expect_float_eq(peel_v2_len(st[i].n), 1.0, 1e-9);
+    }
+    free(st);
+    peel_merged_free(&m);
+    peel_network_free(&net);
+    peel_grid_destroy(g);
+    peel_scene_free(&s);
+}
+
+Test(mask, base_in_the_opening_paint_far_away_row_zero_on_top)
+{
+    PeelScene s;
+    PeelGrid *g;
+    hand_scene(&s, &g, "merge = { levels = 0; };");
+    PeelNetwork net;
+    peel_network_init(&net);
+    /* a crack at y = 0.4 of a surface 0.5 high: near the top */
+    hand_crack(&net, 0.4, 0.0, 1.0, 50, 0.01, 0.0, PEEL_END_BOUNDARY);
+    PeelMerged m;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_merge(&net, g, &s.surfaces[0], &m, &err), 0);
+    const PeelSurfaceDef *d = &s.surfaces[0];
+    uint16_t *px = malloc(sizeof *px * (size_t)d->mask_width * d->mask_height);
+    cr_assert_eq(peel_mask_render(&net, &m, d, px, &err), 0);
+    int w = d->mask_width, h = d->mask_height;
+    cr_assert_eq(h, 100);
+    /* y = 0.4 of 0.5 is row 20 from the top */
+    cr_expect_eq(px[20 * w + 100], 0, "inside the opening: base");
+    cr_expect_eq(px[80 * w + 100], 65535, "far from the crack: paint");
+    cr_expect_eq(px[5 * w + 100], 65535, "above the crack: paint");
+    /* anti-aliased: some pixel at the edge lies strictly between */
+    int between = 0;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            between += px[j * w + i] > 0 && px[j * w + i] < 65535;
+    cr_expect_gt(between, 0);
+    /* a 2 cm opening on a 0.5 m, 100-pixel-tall mask is about 4 rows */
+    int base_rows = 0;
+    for (int j = 0; j < h; j++)
+        base_rows += px[j * w + 100] < 32768;
+    cr_expect(base_rows >= 3 && base_rows <= 5, "rows of base: %d", base_rows);
+    free(px);
+    peel_merged_free(&m);
+    peel_network_free(&net);
+    peel_grid_destroy(g);
+    peel_scene_free(&s);
+}
+
+Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
+             "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; mask = { width = 128; }; });",
+             &r);
+    PeelMerged m;
+    PeelMesh mesh;
+    PeelError err = {{0}};
+    const PeelSurfaceDef *d = &r.scene.surfaces[0];
+    cr_assert_eq(peel_merge(&r.net, r.grid, d, &m, &err), 0);
+    cr_expect_leq(m.segments, r.st.segments);
+    cr_assert_eq(peel_curl_build(&r.net, &m, d, &mesh, &err), 0);
+    cr_expect_gt(mesh.nf, 0);
+    uint16_t *px = malloc(sizeof *px * 128 * 128);
+    cr_assert_eq(peel_mask_render(&r.net, &m, d, px, &err), 0);
+    /* every curl vertex stands over base: the mask under it is below 0.5,
+     * apart from the hinge, which is on the edge */
+    int over_paint = 0;
+    for (int i = 0; i < mesh.nv; i++) {
+        const double *v = &mesh.v[3 * i];
+        if (v[2] > -0.002)
+            continue;
+        int x = (int)(v[0] / 0.5 * 128), y = (int)((0.5 - v[1]) / 0.5 * 128);
+        if (x >= 0 && x < 128 && y >= 0 && y < 128 && px[y * 128 + x] > 49152)
+            over_paint++;
+    }
+    cr_expect_lt(over_paint, mesh.nv / 20, "%d of %d raised vertices over paint", over_paint, mesh.nv);
+    free(px);
+    peel_mesh_free(&mesh);
+    peel_merged_free(&m);
+    run_free(&r);
+}
