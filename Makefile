@@ -84,20 +84,23 @@ POVQ = +Q9 -A
 else
 POVQ = +Q9 +A0.05 +AM2 +R3
 endif
-# The materials are passed as strings through a header, rewritten only when
-# they change, so PAINT= and BASE= re-render without re-simulating.
-build/render/materials-$(PAINT)-$(BASE).inc: | build/.deps-ok
-	@mkdir -p $(@D)
-	@test -f povray/materials/$(PAINT).inc || { echo "peel: no paint povray/materials/$(PAINT).inc"; exit 1; }
-	@test -f povray/materials/$(BASE).inc || { echo "peel: no base povray/materials/$(BASE).inc"; exit 1; }
-	@printf '#version 3.7;\n#declare Peel_Paint_File = "materials/%s.inc";\n#declare Peel_Base_File = "materials/%s.inc";\n' $(PAINT) $(BASE) > $@
+# The materials are passed as strings through a header; it is rewritten
+# only when a render setting changes, so PAINT=, BASE=, WIDTH=, HEIGHT= and
+# QUALITY= re-render (and never re-simulate) exactly when they change.
+RENDER_HDR = build/render/settings.inc
+RENDER_TEXT = \#version 3.7;\n// $(PAINT) $(BASE) $(WIDTH)x$(HEIGHT) $(QUALITY)\n\#declare Peel_Paint_File = "materials/$(PAINT).inc";\n\#declare Peel_Base_File = "materials/$(BASE).inc";\n
+ifeq ($(filter clean help deps,$(MAKECMDGOALS)),)
+$(shell mkdir -p build/render && printf '$(RENDER_TEXT)' > $(RENDER_HDR).new && \
+  { cmp -s $(RENDER_HDR).new $(RENDER_HDR) && rm -f $(RENDER_HDR).new || mv -f $(RENDER_HDR).new $(RENDER_HDR); })
+endif
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
-       build/render/materials-$(PAINT)-$(BASE).inc
-	@mkdir -p build/render
+       $(RENDER_HDR)
+	@test -f povray/materials/$(PAINT).inc || { echo "peel: no paint povray/materials/$(PAINT).inc"; exit 1; }
+	@test -f povray/materials/$(BASE).inc || { echo "peel: no base povray/materials/$(BASE).inc"; exit 1; }
 	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY))"
 	@povray -D +WT2 +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
-	  +Lpovray +L$(dir $(call sim_of,$*)) +HIbuild/render/materials-$(PAINT)-$(BASE).inc \
+	  +Lpovray +L$(dir $(call sim_of,$*)) +HI$(RENDER_HDR) \
 	  > build/render/$*.log 2>&1 || { tail -20 build/render/$*.log; rm -f build/render/$*.tmp.png; exit 1; }
 	@oiiotool build/render/$*.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o build/render/$*.clean.png
 	@rm -f build/render/$*.tmp.png

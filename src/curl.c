@@ -211,6 +211,15 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         while (j < nr && (*rows)[j].wa - (*rows)[j].wc >= def->curl_min_width)
             j++;
         int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
+        /* theta also fades towards the ends of the run (over a third of
+         * it at most), so a peel rises from the surface and sinks back
+         * instead of standing up as a fin where the strip begins */
+        double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
+        double taper = fmin(def->curl_taper, (sb - sa) / 3);
+        for (int r = a; r < b; r++) {
+            double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
+            (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
+        }
         if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def))
             return -1;
         i = j;

@@ -252,16 +252,26 @@ double peel_grid_max_ratio(PeelGrid *g, int *cell)
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
                                    int own, double max_dist)
 {
-    double step = g->h * 0.5;
+    /* attached paint must hold over a whole cell (three samples h/2
+     * apart): one attached cell in a detached band does not hold a peel */
+    double step = g->h * 0.5, first = -1;
+    int run = 0;
     for (double d = 0; d < max_dist; d += step) {
         int c = peel_grid_cell_at(g, peel_v2_add(p, peel_v2_scale(dir, d)));
         if (c < 0)
-            return d;
+            return first >= 0 ? first : d;
         const PeelCell *cell = &g->cells[c];
         if (cell->crack != PEEL_NO_CRACK && cell->crack != own)
-            return d;
-        if (!cell->detached)
-            return d;
+            return first >= 0 ? first : d;
+        if (!cell->detached) {
+            if (run++ == 0)
+                first = d;
+            if (run >= 3)
+                return first;
+        } else {
+            run = 0;
+            first = -1;
+        }
     }
-    return max_dist;
+    return first >= 0 ? first : max_dist;
 }

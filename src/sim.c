@@ -769,7 +769,9 @@ double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
     PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
     if (peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0)
         normal = peel_v2_scale(normal, -1);
-    double best = 1e300;
+    /* the mean over the side's marches: a minimum would let one attached
+     * cell at a segment's end cancel the whole segment's peel */
+    double sum = 0;
     for (int j = 0; j < m; j++) {
         double t = (j + 0.5) / m;
         PeelVec2 q = peel_v2_lerp(a, b, t);
@@ -778,11 +780,9 @@ double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
             r = normal;
         int ci = peel_grid_cell_at(grid, q);
         double dr = ci >= 0 ? grid->cells[ci].dr : 0;
-        double w = peel_grid_attached_distance(grid, q, r, own, def->relax_reach * dr);
-        if (w < best)
-            best = w;
+        sum += peel_grid_attached_distance(grid, q, r, own, def->relax_reach * dr);
     }
-    return best < 1e300 ? best : 0;
+    return sum / m;
 }
 
 /* Smooths a per-segment width along the crack: a [1 2 1] filter, twice

@@ -60,9 +60,9 @@ double peel_grid_ratio(const PeelGrid *g, int cell);
 double peel_grid_max_ratio(PeelGrid *g, int *cell);
 /* A cell changed: its block's best ratio is recomputed on the next query. */
 void peel_grid_touch(PeelGrid *g, int cell);
-/* Distance along dir from p through detached cells to the first attached
- * one (4.4), stopping at the border, at a cell of another crack than own,
- * or at max_dist. */
+/* Distance along dir from p through detached cells to attached paint
+ * (4.4): the first of three attached samples in a row, h/2 apart; it stops
+ * at the border, at a cell of another crack than own, or at max_dist. */
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
                                    int own, double max_dist);
 
