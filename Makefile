@@ -6,8 +6,6 @@ CXX ?= c++
 ifeq ($(origin CC),default)
 CC = cc
 endif
-PAINT ?= gloss
-BASE ?= wood
 WIDTH ?= 800
 HEIGHT ?= 600
 QUALITY ?= final
@@ -36,7 +34,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test help figures clean refresh-references
+.PHONY: all deps test help figures table2 textures bench clean refresh-references
 
 all: $(B)/peel
 
@@ -70,6 +68,14 @@ $(B)/libpeel.a: $(LIB_OBJ)
 $(B)/peel: $(B)/obj/main.o $(B)/libpeel.a
 	$(CC) $(OPT) $(LDSAN) -o $@ $^ $(LIBS)
 
+# ---- strength textures (committed; `make textures` makes them again) ----
+$(B)/mktexture: tools/mktexture.c $(B)/libpeel.a
+	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
+textures: $(B)/mktexture
+	$(B)/mktexture grain 512 512 7 textures/door_strength.png
+	$(B)/mktexture weather 256 512 3 textures/shutters_strength.png
+	$(B)/mktexture blotch 512 384 5 textures/wall_strength.png
+
 # ---- simulate, then render ----
 # door.png and door_close.png both come from scenes/door.scene.
 sim_of = build/$(subst _close,,$(1))/stats.json
@@ -84,27 +90,63 @@ POVQ = +Q9 -A
 else
 POVQ = +Q9 +A0.05 +AM2 +R3
 endif
-# The materials are passed as strings through a header; it is rewritten
-# only when a render setting changes, so PAINT=, BASE=, WIDTH=, HEIGHT= and
-# QUALITY= re-render (and never re-simulate) exactly when they change.
-RENDER_HDR = build/render/settings.inc
-RENDER_TEXT = \#version 3.7;\n// $(PAINT) $(BASE) $(WIDTH)x$(HEIGHT) $(QUALITY)\n\#declare Peel_Paint_File = "materials/$(PAINT).inc";\n\#declare Peel_Base_File = "materials/$(BASE).inc";\n
+# Materials per figure, unless PAINT= or BASE= is given.
+FIGURES = door door_close shutters shutters_close wall wall_close
+paint_door = gloss
+base_door = wood
+paint_shutters = weathered
+base_shutters = wood
+paint_wall = weathered
+base_wall = plaster
+given = $(filter command line environment override,$(origin $(1)))
+paint_of = $(if $(call given,PAINT),$(PAINT),$(or $(paint_$(subst _close,,$(1))),gloss))
+base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(subst _close,,$(1))),wood))
+
+# The materials reach POV-Ray as strings through a header per picture; it
+# is rewritten only when a render setting changes, so PAINT=, BASE=,
+# WIDTH=, HEIGHT= and QUALITY= re-render (and never re-simulate) exactly
+# when they change.
+settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY)\n\#declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n\#declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n
 ifeq ($(filter clean help deps,$(MAKECMDGOALS)),)
-$(shell mkdir -p build/render && printf '$(RENDER_TEXT)' > $(RENDER_HDR).new && \
-  { cmp -s $(RENDER_HDR).new $(RENDER_HDR) && rm -f $(RENDER_HDR).new || mv -f $(RENDER_HDR).new $(RENDER_HDR); })
+$(foreach f,$(sort $(FIGURES) $(basename $(filter %.png,$(MAKECMDGOALS)))),$(shell \
+  mkdir -p build/render && printf '$(call settings_text,$(f))' > build/render/$(f).settings.new && \
+  { cmp -s build/render/$(f).settings.new build/render/$(f).settings.inc && rm -f build/render/$(f).settings.new || \
+    mv -f build/render/$(f).settings.new build/render/$(f).settings.inc; }))
 endif
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
-       $(RENDER_HDR)
-	@test -f povray/materials/$(PAINT).inc || { echo "peel: no paint povray/materials/$(PAINT).inc"; exit 1; }
-	@test -f povray/materials/$(BASE).inc || { echo "peel: no base povray/materials/$(BASE).inc"; exit 1; }
-	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY))"
-	@povray -D +WT2 +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
-	  +Lpovray +L$(dir $(call sim_of,$*)) +HI$(RENDER_HDR) \
-	  > build/render/$*.log 2>&1 || { tail -20 build/render/$*.log; rm -f build/render/$*.tmp.png; exit 1; }
+       build/render/%.settings.inc
+	@test -f povray/materials/$(call paint_of,$*).inc || { echo "peel: no paint povray/materials/$(call paint_of,$*).inc"; exit 1; }
+	@test -f povray/materials/$(call base_of,$*).inc || { echo "peel: no base povray/materials/$(call base_of,$*).inc"; exit 1; }
+	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
+	@start=$$(date +%s.%N); povray -D +WT2 +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
+	  +Lpovray +L$(dir $(call sim_of,$*)) +HIbuild/render/$*.settings.inc \
+	  > build/render/$*.log 2>&1 || { tail -20 build/render/$*.log; rm -f build/render/$*.tmp.png; exit 1; }; \
+	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds
 	@oiiotool build/render/$*.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o build/render/$*.clean.png
 	@rm -f build/render/$*.tmp.png
 	@mv -f build/render/$*.clean.png $@
+
+# ---- the paper's figure set ----
+# figures.png: one row a scene, the strength texture beside its far and
+# close views, as in the paper's Figures 8 to 10.
+FIGURE_PNGS = $(addsuffix .png,$(FIGURES))
+SHEET_H = 300
+figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strength.png textures/wall_strength.png
+	oiiotool textures/door_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) door.png --resize 0x$(SHEET_H) door_close.png --resize 0x$(SHEET_H) \
+	  textures/shutters_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) shutters.png --resize 0x$(SHEET_H) shutters_close.png --resize 0x$(SHEET_H) \
+	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
+	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
+	mv -f build/render/figures.tmp.png $@
+figures: figures.png
+
+$(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
+	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
+bench: $(B)/peel $(B)/bench_writers
+	@B=$(B) sh tools/bench.sh
+
+table2: build/door/stats.json build/shutters/stats.json build/wall/stats.json
+	@sh tools/table2.sh
 
 # ---- tests ----
 TEST_BIN = $(B)/tests/unit
@@ -118,12 +160,16 @@ help:
 	@echo "targets:"
 	@echo "  make               build the simulator, build/peel"
 	@echo "  make door.png      simulate scenes/door.scene (when it changed) and render povray/door.pov"
-	@echo "  make door_close.png  the close view"
+	@echo "  make door_close.png  the close view (also shutters.png, wall.png and their _close)"
+	@echo "  make figures       the paper's figure set: six pictures and figures.png"
+	@echo "  make table2        the paper's Table 2 beside our figures"
+	@echo "  make textures      make the strength textures of textures/ again"
+	@echo "  make bench         the performance benchmark (build/bench.json)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"
 	@echo "variables:"
-	@echo "  PAINT=$(PAINT) BASE=$(BASE)   materials from povray/materials/"
+	@echo "  PAINT= BASE=   materials from povray/materials/ (each figure has its own default)"
 	@echo "  WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) (draft|final)"
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 

@@ -16,7 +16,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #if (Door_Close)
   // a close view of the upper middle panel, light grazing from the left so
   // the curls cast shadows and the wood shows in the cracks
-  camera { location <1.22, 1.45, -0.42> look_at <1.2, 1.56, 0> angle 40 right x * image_width / image_height }
+  camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
   light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
   light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
 #else

@@ -1,0 +1,3 @@
+// The wall up close (make wall_close.png).
+#declare Wall_Close = 1;
+#include "wall.pov"

@@ -1,0 +1,134 @@
+/* bench_writers: times the output writers alone, in process, RUNS times
+ * after a warm-up, and prints one line per case:
+ *   NAME median min max (seconds)
+ * mask: a simulated 1 x 1 surface's mask at 4096 x 4096, rasterised and
+ * written as 16-bit PNG; mesh: a 400 k-triangle mesh2 written to OUT_DIR. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "peel/curl.h"
+#include "peel/mask.h"
+#include "peel/merge.h"
+#include "peel/pov.h"
+#include "peel/scene.h"
+#include "peel/sim.h"
+#include "peel/writer.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void report(const char *name, double *t, int n)
+{
+    qsort(t, (size_t)n, sizeof *t, cmp);
+    printf("%s %.4f %.4f %.4f\n", name, t[n / 2], t[0], t[n - 1]);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 4) {
+        fprintf(stderr, "usage: bench_writers SCENE OUT_DIR RUNS\n");
+        return 2;
+    }
+    const char *dir = argv[2];
+    int runs = atoi(argv[3]);
+    if (runs < 1 || runs > 100)
+        runs = 5;
+    PeelScene scene;
+    PeelError err = {{0}};
+    PeelSceneOptions opt = peel_scene_options_default();
+    if (peel_scene_load(argv[1], &opt, &scene, &err)) {
+        fprintf(stderr, "bench_writers: %s\n", err.msg);
+        return 1;
+    }
+    PeelSurfaceDef *def = &scene.surfaces[0];
+    def->mask_width = 4096;
+    def->mask_height = (int)(4096 * def->height / def->width + 0.5);
+    PeelGrid *g;
+    PeelNetwork net;
+    PeelSimStats st;
+    PeelMerged m;
+    peel_network_init(&net);
+    if (peel_grid_create(def, scene.path, &g, &err) || peel_sim_run(g, def, &net, &st, NULL, NULL, &err) ||
+        peel_merge(&net, g, def, &m, &err)) {
+        fprintf(stderr, "bench_writers: %s\n", err.msg);
+        return 1;
+    }
+    uint16_t *px = malloc(sizeof *px * (size_t)def->mask_width * def->mask_height);
+    double t[101];
+    char path[4096], msg[512];
+    snprintf(path, sizeof path, "%s/bench_mask.png", dir);
+    for (int r = -1; r < runs; r++) {
+        double t0 = now();
+        peel_mask_render(&net, &m, def, px, &err);
+        peel_image_write_gray16(path, def->mask_width, def->mask_height, px, msg, sizeof msg);
+        if (r >= 0)
+            t[r] = now() - t0;
+    }
+    report("mask_4096", t, runs);
+
+    /* a 400 k-triangle mesh: a strip of 200 x 1000 quads */
+    PeelMesh mesh;
+    memset(&mesh, 0, sizeof mesh);
+    int nu = 1001, nv = 201;
+    mesh.nv = nu * nv;
+    mesh.nf = 2 * (nu - 1) * (nv - 1);
+    mesh.v = malloc(sizeof(double) * 3 * (size_t)mesh.nv);
+    mesh.n = malloc(sizeof(double) * 3 * (size_t)mesh.nv);
+    mesh.uv = malloc(sizeof(double) * 2 * (size_t)mesh.nv);
+    mesh.f = malloc(sizeof(int) * 3 * (size_t)mesh.nf);
+    for (int j = 0; j < nv; j++)
+        for (int i = 0; i < nu; i++) {
+            size_t k = (size_t)j * nu + i;
+            double a = j * 0.01;
+            mesh.v[3 * k] = i * 0.001;
+            mesh.v[3 * k + 1] = 0.5 + 0.05 * sin(a);
+            mesh.v[3 * k + 2] = -0.0002 - 0.05 * (1 - cos(a));
+            mesh.n[3 * k] = 0;
+            mesh.n[3 * k + 1] = -sin(a);
+            mesh.n[3 * k + 2] = -cos(a);
+            mesh.uv[2 * k] = (double)i / (nu - 1);
+            mesh.uv[2 * k + 1] = (double)j / (nv - 1);
+        }
+    int f = 0;
+    for (int j = 0; j + 1 < nv; j++)
+        for (int i = 0; i + 1 < nu; i++) {
+            int a = j * nu + i, b = a + 1, c = a + nu + 1, d = a + nu;
+            int tri[6] = {a, b, c, a, c, d};
+            memcpy(&mesh.f[3 * f], tri, sizeof tri);
+            f += 2;
+        }
+    snprintf(path, sizeof path, "%s/bench.inc", dir);
+    PeelWriter *w = malloc(sizeof *w);
+    snprintf(scene.name, sizeof scene.name, "bench");
+    snprintf(def->name, sizeof def->name, "mesh");
+    for (int r = -1; r < runs; r++) {
+        double t0 = now();
+        peel_writer_open(w, path, &err);
+        peel_pov_begin(w, &scene);
+        peel_pov_surface(w, &scene, def, "bench_mask.png", &mesh, &err);
+        peel_writer_close(w, path, &err);
+        if (r >= 0)
+            t[r] = now() - t0;
+    }
+    report("mesh2_400k", t, runs);
+    free(w);
+    free(px);
+    peel_mesh_free(&mesh);
+    peel_merged_free(&m);
+    peel_network_free(&net);
+    peel_grid_destroy(g);
+    peel_scene_free(&scene);
+    return 0;
+}
