@@ -26,7 +26,7 @@ B = build/san
 else
 B = build
 endif
-LIBS = -lconfig -lOpenImageIO -lOpenImageIO_Util -lstdc++ -lm
+LIBS = -lconfig -lOpenImageIO -lOpenImageIO_Util -lstdc++ -lm -lpthread
 
 LIB_SRC = $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/obj/%.o) $(B)/obj/image.o

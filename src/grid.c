@@ -20,12 +20,16 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
         return -1;
     }
     g->h = def->cell_size;
+    g->inv_h = 1.0 / g->h;
     g->width = def->width;
     g->height = def->height;
     g->nx = (int)ceil(def->width / g->h - 1e-9);
     g->ny = (int)ceil(def->height / g->h - 1e-9);
     size_t n = (size_t)g->nx * g->ny;
     g->cells = calloc(n, sizeof *g->cells);
+    g->sc_factor = def->strength_crack_factor;
+    if (def->has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
+        g->cells = (free(g->cells), NULL);
     g->bx = (g->nx + BLOCK - 1) / BLOCK;
     g->by = (g->ny + BLOCK - 1) / BLOCK;
     int nb = g->bx * g->by;
@@ -64,7 +68,8 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
                 }
                 c->sigma[k] = (float)(sig * def->stress.dir[k]);
                 c->sb[k] = (float)fmax(b, 1e-9);
-                c->sc[k] = (float)fmax(s, 1e-9);
+                if (g->sc)
+                    g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(s, 1e-9);
             }
             c->sa = (float)peel_field_eval(&def->adhesion, x, y, def->width, def->height, seed ^ 0x5a);
             c->dr = (float)fmax(peel_field_eval(&def->relax_dist, x, y, def->width, def->height, seed ^ 0xd7),
@@ -89,6 +94,7 @@ void peel_grid_destroy(PeelGrid *g)
     if (!g)
         return;
     free(g->cells);
+    free(g->sc);
     free(g->tree);
     free(g->tree_cell);
     free(g->dirty);
@@ -100,7 +106,7 @@ int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
 {
     if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
         return -1;
-    int i = (int)(p.x / g->h), j = (int)(p.y / g->h);
+    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
     if (i >= g->nx)
         i = g->nx - 1;
     if (j >= g->ny)
@@ -113,12 +119,13 @@ PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
     return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
 }
 
-static const float *quantity(const PeelCell *c, PeelQuantity q)
+static const float *quantity(const PeelGrid *g, size_t cell, PeelQuantity q)
 {
+    const PeelCell *c = &g->cells[cell];
     switch (q) {
     case PEEL_SIGMA: return c->sigma;
     case PEEL_SB: return c->sb;
-    case PEEL_SC: return c->sc;
+    case PEEL_SC: return g->sc ? g->sc + cell * PEEL_DIRS : c->sb;
     default: return c->delta;
     }
 }
@@ -134,12 +141,13 @@ void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
     i1 = i1 < 0 ? 0 : (i1 >= g->nx ? g->nx - 1 : i1);
     j0 = j0 < 0 ? 0 : (j0 >= g->ny ? g->ny - 1 : j0);
     j1 = j1 < 0 ? 0 : (j1 >= g->ny ? g->ny - 1 : j1);
-    const float *a = quantity(&g->cells[(size_t)j0 * g->nx + i0], q);
-    const float *b = quantity(&g->cells[(size_t)j0 * g->nx + i1], q);
-    const float *c = quantity(&g->cells[(size_t)j1 * g->nx + i0], q);
-    const float *d = quantity(&g->cells[(size_t)j1 * g->nx + i1], q);
+    const float *a = quantity(g, (size_t)j0 * g->nx + i0, q);
+    const float *b = quantity(g, (size_t)j0 * g->nx + i1, q);
+    const float *c = quantity(g, (size_t)j1 * g->nx + i0, q);
+    const float *d = quantity(g, (size_t)j1 * g->nx + i1, q);
+    double f = (q == PEEL_SC && !g->sc) ? g->sc_factor : 1.0;
     for (int k = 0; k < PEEL_DIRS; k++)
-        out[k] = (a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay;
+        out[k] = f * ((a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay);
 }
 
 static void dir_weights(double angle, int *k0, int *k1, double *t)

@@ -3,6 +3,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,11 +27,32 @@ static std::string first_line(std::string s)
     return s.empty() ? std::string("unknown image error") : s;
 }
 
+static int load(const char *path, PeelImage *img, char *msg, int msg_size);
+
 extern "C" int peel_image_load(const char *path, PeelImage *img, char *msg,
                                int msg_size)
 {
     img->width = img->height = img->channels = 0;
     img->pixels = nullptr;
+    // libpng and others print their own complaints on stderr; the error is
+    // reported once, by the caller, so their lines are silenced while
+    // reading (images are read before any thread starts)
+    fflush(stderr);
+    int saved = dup(2), null_fd = open("/dev/null", O_WRONLY);
+    if (saved >= 0 && null_fd >= 0)
+        dup2(null_fd, 2);
+    int rc = load(path, img, msg, msg_size);
+    if (saved >= 0) {
+        dup2(saved, 2);
+        close(saved);
+    }
+    if (null_fd >= 0)
+        close(null_fd);
+    return rc;
+}
+
+static int load(const char *path, PeelImage *img, char *msg, int msg_size)
+{
     auto in = ImageInput::open(path);
     if (!in) {
         set_msg(msg, msg_size, "cannot read image: " + first_line(OIIO::geterror()));

@@ -1,6 +1,7 @@
 /* build/peel: reads a scene, simulates every surface, writes the outputs.
  * The only file that wires the modules together. */
 #include <errno.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,6 +25,9 @@
 #include "peel/writer.h"
 
 static volatile sig_atomic_t interrupted;
+/* surfaces are simulated on several threads; they share the output list
+ * and the terminal */
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 
 static void on_signal(int sig)
 {
@@ -46,6 +50,7 @@ static void usage(FILE *f)
             "  --check            read and validate the scene (and its textures), write nothing\n"
             "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
             "  --max-memory MB    refuse surfaces needing more (default 8192)\n"
+            "  --threads N        surfaces simulated at once (default: the processors)\n"
             "  --quiet            no progress line\n"
             "  --help, --version\n\n"
             "writes into DIR: NAME.inc, NAME_SURFACE_mask.png, stats.json, cracks.json,\n"
@@ -54,8 +59,9 @@ static void usage(FILE *f)
 
 typedef struct {
     int tty;
-    const char *surface;
-    int index, count;
+    int count;        /* surfaces */
+    int done;         /* surfaces finished */
+    long long cracks; /* cracks of the finished surfaces */
     struct timespec last;
 } Progress;
 
@@ -66,26 +72,47 @@ static double now(void)
     return t.tv_sec + t.tv_nsec * 1e-9;
 }
 
+typedef struct {
+    Progress *pg;
+    const char *surface;
+} SurfaceProgress;
+
 static int progress(void *user, int cracks, int max_cracks)
 {
-    Progress *p = user;
+    SurfaceProgress *sp = user;
+    Progress *p = sp->pg;
     if (interrupted)
         return 1;
     if (!p->tty)
         return 0;
+    pthread_mutex_lock(&lock);
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     double dt = (t.tv_sec - p->last.tv_sec) + (t.tv_nsec - p->last.tv_nsec) * 1e-9;
-    if (dt < 0.1)
-        return 0;
-    p->last = t;
-    fprintf(stderr, "\rpeel: surface %d/%d %s: %d cracks (at most %d)   ", p->index + 1, p->count,
-            p->surface, cracks, max_cracks);
+    if (dt >= 0.1) {
+        p->last = t;
+        fprintf(stderr, "\rpeel: %d/%d surfaces done; %s: %d cracks (at most %d)   ", p->done, p->count,
+                sp->surface, cracks, max_cracks);
+    }
+    pthread_mutex_unlock(&lock);
     return 0;
 }
 
+/* Peak resident memory: the kernel's high-water mark (VmHWM), which counts
+ * the shared libraries' pages too; getrusage where /proc is missing. */
 static double peak_rss_mb(void)
 {
+    FILE *f = fopen("/proc/self/status", "r");
+    if (f) {
+        char line[256];
+        long kb = -1;
+        while (fgets(line, sizeof line, f))
+            if (sscanf(line, "VmHWM: %ld kB", &kb) == 1)
+                break;
+        fclose(f);
+        if (kb >= 0)
+            return kb / 1024.0;
+    }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     return ru.ru_maxrss / 1024.0;
@@ -149,7 +176,10 @@ static int write_png16(PeelOutputs *o, const char *final, int w, int h, const ui
                        PeelError *err)
 {
     char tmp[4096], msg[512];
-    if (peel_outputs_add(o, final, tmp, sizeof tmp)) {
+    pthread_mutex_lock(&lock);
+    int added = peel_outputs_add(o, final, tmp, sizeof tmp);
+    pthread_mutex_unlock(&lock);
+    if (added) {
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
@@ -167,7 +197,9 @@ static int write_rgb(PeelOutputs *o, const char *final, int w, int h, uint8_t *p
         peel_error_set(err, NULL, 0, "out of memory for a debug picture");
         return -1;
     }
+    pthread_mutex_lock(&lock);
     int rc = peel_outputs_add(o, final, tmp, sizeof tmp);
+    pthread_mutex_unlock(&lock);
     if (rc)
         peel_error_set(err, NULL, 0, "out of memory");
     else if ((rc = peel_image_write_rgb8(tmp, w, h, px, msg, sizeof msg)))
@@ -190,16 +222,19 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
     if (peel_grid_create(def, scene->path, &grid, err))
         return -1;
     r->grid_cells = (long long)grid->nx * grid->ny;
+    r->state_bytes = (double)r->grid_cells * sizeof(PeelCell) + (grid->sc ? r->grid_cells * 16.0 : 0) +
+                     2.0 * sizeof(float) * 2 * grid->nleaf;
     if (debug && !(ratio = peel_debug_ratio_snapshot(grid))) {
         peel_error_set(err, NULL, 0, "out of memory");
         goto done;
     }
-    pg->surface = def->name;
-    pg->index = index;
+    SurfaceProgress sp = {pg, def->name};
     double t0 = now();
-    if (peel_sim_run(grid, def, &r->net, &r->sim, progress, pg, err))
+    if (peel_sim_run(grid, def, &r->net, &r->sim, progress, &sp, err))
         goto done;
     r->sim_seconds = now() - t0;
+    for (int i = 0; i < r->net.n; i++)
+        r->state_bytes += r->net.cracks[i].n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
     if (peel_merge(&r->net, grid, def, &r->merged, err))
         goto done;
     if (peel_curl_build(&r->net, &r->merged, def, &r->mesh, err))
@@ -228,11 +263,69 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
         }
     }
     rc = 0;
+    pthread_mutex_lock(&lock);
+    pg->done++;
+    pthread_mutex_unlock(&lock);
 done:
     free(mask);
     free(ratio);
     peel_grid_destroy(grid);
     return rc;
+}
+
+/* Surfaces are independent (each has its own grid and seed), so they are
+ * simulated on several threads with results identical to one thread; a
+ * failure reports the first failing surface in scene order. */
+typedef struct {
+    const PeelScene *scene;
+    const char *dir;
+    int debug;
+    Progress *pg;
+    PeelOutputs *outs;
+    PeelSurfaceResult *res;
+    PeelError *errs;
+    int *failed;   /* per surface */
+    int next;
+    int stop;
+} Work;
+
+static void *worker(void *arg)
+{
+    Work *w = arg;
+    for (;;) {
+        pthread_mutex_lock(&lock);
+        int i = w->stop ? w->scene->n_surfaces : w->next++;
+        pthread_mutex_unlock(&lock);
+        if (i >= w->scene->n_surfaces)
+            return NULL;
+        if (run_surface(w->scene, i, w->dir, w->debug, w->pg, w->outs, &w->res[i], &w->errs[i])) {
+            pthread_mutex_lock(&lock);
+            w->failed[i] = 1;
+            w->stop = 1;
+            pthread_mutex_unlock(&lock);
+        }
+    }
+}
+
+static int run_all(Work *w, int threads, PeelError *err)
+{
+    int n = w->scene->n_surfaces;
+    if (threads > n)
+        threads = n;
+    pthread_t tid[64];
+    int started = 0;
+    for (int t = 1; t < threads && t < 64; t++)
+        if (pthread_create(&tid[started], NULL, worker, w) == 0)
+            started++;
+    worker(w);
+    for (int t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    for (int i = 0; i < n; i++)
+        if (w->failed[i]) {
+            *err = w->errs[i];
+            return -1;
+        }
+    return 0;
 }
 
 static void pov_writer_all(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
@@ -275,6 +368,9 @@ int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out_dir = NULL;
     int quiet = 0, print_scene = 0, check = 0, debug = 0;
+    long threads = sysconf(_SC_NPROCESSORS_ONLN);
+    if (threads < 1)
+        threads = 1;
     PeelSceneOptions opt = peel_scene_options_default();
     const char **sets = calloc((size_t)argc, sizeof *sets);
     if (!sets)
@@ -311,6 +407,14 @@ int main(int argc, char **argv)
             opt.max_memory_mb = strtod(argv[++i], &end);
             if (*end || !(opt.max_memory_mb > 0)) {
                 fprintf(stderr, "peel: --max-memory wants a positive number of MB\n");
+                free(sets);
+                return 2;
+            }
+        } else if (!strcmp(a, "--threads") && has_next) {
+            char *end;
+            threads = strtol(argv[++i], &end, 10);
+            if (*end || threads < 1 || threads > 64) {
+                fprintf(stderr, "peel: --threads wants a number from 1 to 64\n");
                 free(sets);
                 return 2;
             }
@@ -364,17 +468,29 @@ int main(int argc, char **argv)
     int rc = 1;
     PeelOutputs outs = {0};
     PeelSurfaceResult *res = calloc((size_t)scene.n_surfaces, sizeof *res);
-    Progress pg = {isatty(2) && !quiet, "", 0, scene.n_surfaces, {0, 0}};
-    int done = 0;
+    Progress pg = {isatty(2) && !quiet, scene.n_surfaces, 0, 0, {0, 0}};
     if (!res) {
         peel_error_set(&err, NULL, 0, "out of memory");
         goto out;
     }
     if (make_dirs(dir, &err))
         goto out;
-    for (; done < scene.n_surfaces; done++)
-        if (run_surface(&scene, done, dir, debug, &pg, &outs, &res[done], &err))
+    {
+        PeelError *errs = calloc((size_t)scene.n_surfaces, sizeof *errs);
+        int *failed = calloc((size_t)scene.n_surfaces, sizeof *failed);
+        if (!errs || !failed) {
+            free(errs);
+            free(failed);
+            peel_error_set(&err, NULL, 0, "out of memory");
             goto out;
+        }
+        Work work = {&scene, dir, debug, &pg, &outs, res, errs, failed, 0, 0};
+        int bad = run_all(&work, (int)threads, &err);
+        free(errs);
+        free(failed);
+        if (bad)
+            goto out;
+    }
     if (interrupted) {
         peel_error_set(&err, NULL, 0, "interrupted");
         goto out;

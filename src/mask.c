@@ -5,7 +5,9 @@
  * seams. The mask keeps, per pixel, the most base any quad covers. */
 #include "peel/mask.h"
 
+#include <pthread.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 typedef struct {
     double sx, sy, h; /* scene to pixel */
@@ -31,7 +33,7 @@ static int same_side(PeelVec2 a, PeelVec2 b, PeelVec2 p, PeelVec2 q)
     return c1 * c2 >= 0;
 }
 
-static void quad(uint16_t *px, int w, int h, PeelVec2 pa, PeelVec2 pb, PeelVec2 la,
+static void quad(uint16_t *px, int w, int rows0, int rows1, PeelVec2 pa, PeelVec2 pb, PeelVec2 la,
                  PeelVec2 lb, PeelVec2 ra, PeelVec2 rb)
 {
     double x0 = fmin(fmin(la.x, lb.x), fmin(ra.x, rb.x)) - 1;
@@ -39,7 +41,7 @@ static void quad(uint16_t *px, int w, int h, PeelVec2 pa, PeelVec2 pb, PeelVec2 
     double y0 = fmin(fmin(la.y, lb.y), fmin(ra.y, rb.y)) - 1;
     double y1 = fmax(fmax(la.y, lb.y), fmax(ra.y, rb.y)) + 1;
     int i0 = (int)fmax(0, floor(x0)), i1 = (int)fmin(w - 1, ceil(x1));
-    int j0 = (int)fmax(0, floor(y0)), j1 = (int)fmin(h - 1, ceil(y1));
+    int j0 = (int)fmax(rows0, floor(y0)), j1 = (int)fmin(rows1 - 1, ceil(y1));
     PeelVec2 mid = peel_v2_scale(peel_v2_add(pa, pb), 0.5);
     /* a point just inside, to orient the edges */
     PeelVec2 inside_l = peel_v2_lerp(mid, peel_v2_scale(peel_v2_add(ra, rb), 0.5), 1e-3);
@@ -71,22 +73,32 @@ static void quad(uint16_t *px, int w, int h, PeelVec2 pa, PeelVec2 pb, PeelVec2 
     }
 }
 
-int peel_mask_render(const PeelNetwork *net, const PeelMerged *merged,
-                     const PeelSurfaceDef *def, uint16_t *pixels, PeelError *err)
+typedef struct {
+    const PeelNetwork *net;
+    const PeelMerged *merged;
+    const PeelSurfaceDef *def;
+    uint16_t *px;
+    int j0, j1;   /* the rows this job fills */
+    int rc;
+} Job;
+
+static void *render_rows(void *arg)
 {
+    Job *job = arg;
+    const PeelSurfaceDef *def = job->def;
     int w = def->mask_width, h = def->mask_height;
-    for (size_t i = 0; i < (size_t)w * h; i++)
-        pixels[i] = 65535;
+    for (size_t i = (size_t)job->j0 * w; i < (size_t)job->j1 * w; i++)
+        job->px[i] = 65535;
     Xf xf = {w / def->width, h / def->height, h};
-    for (int c = 0; c < net->n; c++) {
-        const PeelCrack *k = &net->cracks[c];
+    for (int c = 0; c < job->net->n; c++) {
+        const PeelCrack *k = &job->net->cracks[c];
         if (k->n < 2)
             continue;
         PeelStation *st;
-        int ns = peel_stations(k, &merged->cracks[c], def->curl_taper, &st);
+        int ns = peel_stations(k, &job->merged->cracks[c], def->curl_taper, &st);
         if (ns < 0) {
-            peel_error_set(err, NULL, 0, "out of memory rendering the mask of surface '%s'", def->name);
-            return -1;
+            job->rc = -1;
+            return NULL;
         }
         for (int i = 0; i + 1 < ns; i++) {
             const PeelStation *a = &st[i], *b = &st[i + 1];
@@ -94,10 +106,45 @@ int peel_mask_render(const PeelNetwork *net, const PeelMerged *merged,
             PeelVec2 lb = peel_v2_add(b->p, peel_v2_scale(b->n, peel_station_outer(b, 0, def)));
             PeelVec2 ra = peel_v2_sub(a->p, peel_v2_scale(a->n, peel_station_outer(a, 1, def)));
             PeelVec2 rb = peel_v2_sub(b->p, peel_v2_scale(b->n, peel_station_outer(b, 1, def)));
-            quad(pixels, w, h, to_px(&xf, a->p), to_px(&xf, b->p), to_px(&xf, la), to_px(&xf, lb),
-                 to_px(&xf, ra), to_px(&xf, rb));
+            quad(job->px, w, job->j0, job->j1, to_px(&xf, a->p), to_px(&xf, b->p), to_px(&xf, la),
+                 to_px(&xf, lb), to_px(&xf, ra), to_px(&xf, rb));
         }
         free(st);
     }
-    return 0;
+    return NULL;
+}
+
+/* Rows are split between the processors; a pixel depends only on the
+ * quads over it, so the mask is the same with any number of threads. */
+int peel_mask_render(const PeelNetwork *net, const PeelMerged *merged,
+                     const PeelSurfaceDef *def, uint16_t *pixels, PeelError *err)
+{
+    int h = def->mask_height;
+    long nt = sysconf(_SC_NPROCESSORS_ONLN);
+    if (nt < 1)
+        nt = 1;
+    if (nt > 8)
+        nt = 8;
+    if ((long)def->mask_width * h < 512 * 512)
+        nt = 1; /* not worth a thread */
+    Job jobs[8];
+    pthread_t tid[8];
+    int started[8] = {0};
+    for (int t = 0; t < nt; t++) {
+        jobs[t] = (Job){net, merged, def, pixels, (int)(h * t / nt), (int)(h * (t + 1) / nt), 0};
+        if (t > 0)
+            started[t] = pthread_create(&tid[t], NULL, render_rows, &jobs[t]) == 0;
+    }
+    render_rows(&jobs[0]);
+    int rc = jobs[0].rc;
+    for (int t = 1; t < nt; t++) {
+        if (started[t])
+            pthread_join(tid[t], NULL);
+        else
+            render_rows(&jobs[t]);
+        rc |= jobs[t].rc;
+    }
+    if (rc)
+        peel_error_set(err, NULL, 0, "out of memory rendering the mask of surface '%s'", def->name);
+    return rc ? -1 : 0;
 }

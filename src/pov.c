@@ -70,9 +70,15 @@ int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef
             peel_writer_puts(w, ">");
         }
         peel_writer_printf(w, "\n  }\n  face_indices { %d", m->nf);
-        for (int i = 0; i < m->nf; i++)
-            peel_writer_printf(w, "%s<%d,%d,%d>", i % 6 ? ", " : ",\n    ", m->f[3 * (size_t)i],
-                               m->f[3 * (size_t)i + 1], m->f[3 * (size_t)i + 2]);
+        for (int i = 0; i < m->nf; i++) {
+            peel_writer_puts(w, i % 6 ? ", <" : ",\n    <");
+            for (int k = 0; k < 3; k++) {
+                if (k)
+                    peel_writer_puts(w, ",");
+                peel_writer_int(w, m->f[3 * (size_t)i + k]);
+            }
+            peel_writer_puts(w, ">");
+        }
         peel_writer_puts(w, "\n  }\n}\n");
     } else {
         peel_writer_printf(w, "#declare %s_%s_Curls = 0;\n", sn, nm);

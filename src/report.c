@@ -11,7 +11,7 @@ void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceR
                        int n, double peak_rss_mb)
 {
     long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
-    double secs = 0;
+    double secs = 0, state = 0;
     peel_writer_printf(w, "{\n  \"scene\": \"%s\",\n  \"surfaces\": [\n", scene->name);
     for (int i = 0; i < n; i++) {
         const PeelSurfaceResult *s = &r[i];
@@ -30,12 +30,13 @@ void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceR
         junctions += s->sim.junctions;
         detached += s->sim.detached_cells;
         secs += s->sim_seconds;
+        state += s->state_bytes;
     }
     peel_writer_printf(w,
                        "  ],\n  \"totals\": {\"cracks\": %lld, \"segments\": %lld, \"segments_after_merge\": %lld, "
                        "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %lld, \"detached_cells\": %lld, "
-                       "\"sim_seconds\": %.4f, \"peak_rss_mb\": %.1f}\n}\n",
-                       cracks, segs, merged, cells, polys, junctions, detached, secs, peak_rss_mb);
+                       "\"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f}\n}\n",
+                       cracks, segs, merged, cells, polys, junctions, detached, secs, state / 1048576.0, peak_rss_mb);
 }
 
 static void num_list(PeelWriter *w, const PeelCrack *c, int wa, int side)

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <stdarg.h>
 #include <libconfig.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -382,16 +383,16 @@ static int read_surface(Ctx *c, config_setting_t *g,
         s->seed = (long long)((uint64_t)s->seed + (uint64_t)opt->seed) & 0xffffffffLL;
     const config_setting_t *ws = config_setting_lookup(g, "width");
     double nx = ceil(s->width / h), ny = ceil(s->height / h);
+    double mb = peel_surface_memory_mb(s);
+    if (mb > opt->max_memory_mb)
+        return fail(c, ws ? ws : g, "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
+                    s->name, mb, nx, ny, s->mask_width, s->mask_height, opt->max_memory_mb);
     if (nx * ny > 4e9 || nx < 2 || ny < 2)
         return fail(c, ws ? ws : g, "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
                     s->name, nx, ny);
     if (s->mask_height > 65536)
         return fail(c, g, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
                     s->name, s->mask_width, s->mask_height);
-    double mb = peel_surface_memory_mb(s);
-    if (mb > opt->max_memory_mb)
-        return fail(c, ws ? ws : g, "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
-                    s->name, mb, nx, ny, s->mask_width, s->mask_height, opt->max_memory_mb);
     /* crack strength must stay below break strength (4.2) */
     if (s->has_strength_crack) {
         const PeelFieldDef *sc = &s->strength_crack, *sb = &s->strength_break;
@@ -524,6 +525,58 @@ static void set_dir_and_name(PeelScene *scene, const char *path)
         *dot = 0;
 }
 
+/* libconfig keeps only the low 32 bits of a plain integer that does not
+ * fit (99999999999999 reads as 276447231), silently; find such literals in
+ * the text first, outside strings and comments. */
+static int check_big_integers(const char *path, FILE *f, PeelError *err)
+{
+    int line = 1, in_str = 0, c, prev = ' ';
+    char num[64];
+    int n = 0;
+    while ((c = fgetc(f)) != EOF) {
+        if (in_str) {
+            if (c == '\\') {
+                fgetc(f);
+                continue;
+            }
+            if (c == '"')
+                in_str = 0;
+            if (c == '\n')
+                line++;
+            prev = c;
+            continue;
+        }
+        if (c == '"') {
+            in_str = 1;
+            continue;
+        }
+        if (c == '#' || (c == '/' && prev == '/')) {
+            while ((c = fgetc(f)) != EOF && c != '\n')
+                ;
+            line++;
+            prev = ' ';
+            n = 0;
+            continue;
+        }
+        if (isdigit(c) && n < 60 && (n > 0 || !(isalnum(prev) || prev == '.' || prev == '_'))) {
+            num[n++] = (char)c;
+        } else if (n > 0) {
+            num[n] = 0;
+            int is_float = c == '.' || c == 'e' || c == 'E' || c == 'L' || c == 'x' || c == 'X';
+            if (!is_float && n >= 10 && strtod(num, NULL) > 2147483647.0) {
+                peel_error_set(err, path, line, "integer %s is too large for a plain integer (at most 2147483647; larger ones need an L suffix)", num);
+                return -1;
+            }
+            n = 0;
+        }
+        if (c == '\n')
+            line++;
+        prev = c;
+    }
+    rewind(f);
+    return 0;
+}
+
 int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                     PeelScene *scene, PeelError *err)
 {
@@ -532,6 +585,16 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
     FILE *f = fopen(path, "r");
     if (!f) {
         peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
+        return -1;
+    }
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        peel_error_set(err, path, 0, "is a folder, not a scene file");
+        return -1;
+    }
+    if (check_big_integers(path, f, err)) {
+        fclose(f);
         return -1;
     }
     config_t cfg;

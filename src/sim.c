@@ -148,16 +148,47 @@ static void mark_fresh(Sim *s, int cell)
     s->fresh[s->n_fresh++] = cell;
 }
 
-static void apply_release(Sim *s, int cell, double delta, double angle)
+/* A relaxation direction, prepared once per march: the cos^2 share of
+ * each direction sample, and where it falls between the samples. */
+typedef struct {
+    double angle;
+    double w2[PEEL_DIRS];
+    int k0, k1;
+    double t;
+} Dir;
+
+static Dir dir_of(double angle)
+{
+    Dir d;
+    d.angle = angle;
+    for (int k = 0; k < PEEL_DIRS; k++) {
+        double c = cos(k * M_PI / 4 - angle);
+        d.w2[k] = c * c;
+    }
+    double f = fmod(angle / (M_PI / 4), 4.0);
+    if (f < 0)
+        f += 4.0;
+    int k = (int)floor(f);
+    d.t = f - k;
+    d.k0 = k % 4;
+    d.k1 = (k + 1) % 4;
+    return d;
+}
+
+/* The stress of a cell in the direction. */
+static double stress_along(const PeelCell *c, const Dir *d)
+{
+    return c->sigma[d->k0] * (1 - d->t) + c->sigma[d->k1] * d->t;
+}
+
+static void apply_release(Sim *s, int cell, double delta, const Dir *d)
 {
     PeelCell *c = &s->g->cells[cell];
     double h = s->g->h;
     for (int k = 0; k < PEEL_DIRS; k++) {
-        double w = cos(k * M_PI / 4 - angle);
-        w *= w;
         /* a direction gives up at most the stress it still holds, so the
          * shear (released stress) never exceeds the stress there was */
-        double release = fmin(delta / h * w, c->sigma[k]);
+        double release = fmin(delta / h * d->w2[k], c->sigma[k]);
         c->sigma[k] = (float)(c->sigma[k] - release);
         c->delta[k] += (float)(release * h);
         if (c->delta[k] / h > c->sa && !c->detached)
@@ -198,7 +229,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0;
-    double angle = atan2(r.y, r.x);
+    Dir dir = dir_of(atan2(r.y, r.x));
     int start = peel_grid_cell_at(g, q);
     if (start < 0)
         return 0;
@@ -222,12 +253,11 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
         if (*seen != mark) {
             *seen = mark;
             double falloff = 1 - d / dr;
-            double delta = peel_dir_valuef(c->sigma, angle) * h * falloff;
+            double delta = stress_along(c, &dir) * h * falloff;
             if (pass == PASS_TENTATIVE) {
                 if (!c->detached) {
                     for (int k = 0; k < PEEL_DIRS; k++) {
-                        double w = cos(k * M_PI / 4 - angle);
-                        double release = fmin(delta / h * w * w, c->sigma[k]);
+                        double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
                         if (c->delta[k] / h + release > c->sa) {
                             if (s->n_detach == s->cap_detach) {
                                 int cap = s->cap_detach ? s->cap_detach * 2 : 256;
@@ -253,9 +283,9 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                     s->pend = a;
                     s->cap_pend = cap;
                 }
-                s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, angle};
+                s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
             } else {
-                apply_release(s, ci, delta, angle);
+                apply_release(s, ci, delta, &dir);
                 sum += delta;
             }
         }
@@ -327,8 +357,9 @@ static void release_pending(Sim *s, int all)
             continue;
         }
         PeelCell *c = &s->g->cells[p.cell];
-        double delta = peel_dir_valuef(c->sigma, p.angle) * s->g->h * p.falloff;
-        apply_release(s, p.cell, delta, p.angle);
+        Dir d = dir_of(p.angle);
+        double delta = stress_along(c, &d) * s->g->h * p.falloff;
+        apply_release(s, p.cell, delta, &d);
         gseg(&s->cur, p.seg)->wsum[p.side] += delta;
     }
     s->n_pend = kept;
@@ -549,8 +580,17 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
 static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
 {
     double w[PEEL_DIRS], tot = 0;
+    int ip = (int)p;
     for (int k = 0; k < PEEL_DIRS; k++) {
-        w[k] = r[k] > 0 ? pow(r[k], p) : 0;
+        if (r[k] <= 0)
+            w[k] = 0;
+        else if (ip == p && ip >= 0 && ip <= 8) {
+            /* whole powers by multiplying: pow() was a tenth of the run */
+            w[k] = 1;
+            for (int i = 0; i < ip; i++)
+                w[k] *= r[k];
+        } else
+            w[k] = pow(r[k], p);
         tot += w[k];
     }
     double u = peel_rng_unit(rng) * tot;

@@ -74,13 +74,53 @@ void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
     w->n += (size_t)k;
 }
 
+void peel_writer_int(PeelWriter *w, long long v)
+{
+    char buf[24];
+    int n = 0;
+    unsigned long long u = v < 0 ? 0ULL - (unsigned long long)v : (unsigned long long)v;
+    do {
+        buf[n++] = (char)('0' + u % 10);
+        u /= 10;
+    } while (u);
+    if (v < 0)
+        buf[n++] = '-';
+    if (sizeof w->buf - w->n < 32)
+        flush(w);
+    while (n)
+        w->buf[w->n++] = buf[--n];
+}
+
 void peel_writer_num(PeelWriter *w, double v, int decimals)
 {
     PEEL_ASSERT(peel_is_valid(v));
-    double scale = pow(10, decimals);
-    if (fabs(v) * scale < 0.5)
-        v = 0; /* never "-0.000" */
-    peel_writer_printf(w, "%.*f", decimals, v);
+    PEEL_ASSERT(decimals >= 0 && decimals <= 9);
+    static const long long pow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
+                                      100000000, 1000000000};
+    double x = v * (double)pow10[decimals];
+    if (fabs(x) > 9e15) { /* beyond exact integers: the slow, general way */
+        peel_writer_printf(w, "%.*f", decimals, v);
+        return;
+    }
+    /* fixed point by hand: printf's float formatting was most of the time
+     * spent writing a mesh2 */
+    long long q = llround(x);
+    if (sizeof w->buf - w->n < 48)
+        flush(w);
+    if (q < 0) {
+        w->buf[w->n++] = '-'; /* never "-0.000": q == 0 prints no sign */
+        q = -q;
+    }
+    long long ip = q / pow10[decimals], fp = q % pow10[decimals];
+    peel_writer_int(w, ip);
+    if (decimals) {
+        w->buf[w->n++] = '.';
+        for (int d = decimals - 1; d >= 0; d--) {
+            w->buf[w->n + (size_t)d] = (char)('0' + fp % 10);
+            fp /= 10;
+        }
+        w->n += (size_t)decimals;
+    }
 }
 
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)

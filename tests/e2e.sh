@@ -39,6 +39,23 @@ check "a bad scene: exit 1, one line naming file and line" sh -c "
   test ! -e '$T/badout'"
 check "a missing scene file is named" sh -c "'$PEEL' '$T/none.scene' 2>&1 | grep -q 'none.scene: cannot open'"
 
+# ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
+while IFS='|' read -r file line msg; do
+  [ -n "$file" ] || continue
+  scene="tests/bad/$file"
+  out="$T/bad-${file%.scene}"
+  check "bad input $file: exit 1, one line, named, nothing written" sh -c "
+    '$PEEL' '$scene' --out '$out' 2>'$T/err'; status=\$?
+    test \$status -eq 1 || { echo \"exit \$status\"; cat '$T/err'; exit 1; }
+    test \$(wc -l < '$T/err') -eq 1 || { echo 'not one line:'; cat '$T/err'; exit 1; }
+    grep -q '^peel: ' '$T/err' || { cat '$T/err'; exit 1; }
+    case '$msg' in *.png) ;; *) grep -qF '$scene' '$T/err' || { echo 'file not named:'; cat '$T/err'; exit 1; } ;; esac
+    if [ '$line' -gt 0 ]; then grep -qF '$scene:$line:' '$T/err' || { echo 'line $line not named:'; cat '$T/err'; exit 1; }; fi
+    grep -qF \"$msg\" '$T/err' || { echo 'message lacks: $msg'; cat '$T/err'; exit 1; }
+    test ! -e '$out' || { echo 'output written'; exit 1; }
+    ! grep -q 'Sanitizer\|runtime error' '$T/err'"
+done < tests/bad/expect.txt
+
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
 "$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null

@@ -54,7 +54,8 @@ for s in door shutters wall; do
     i=$((i + 1))
   done
   st=$(stats "$sims")
-  lim=""; [ $s = door ] && lim="<= 0.050 s: $(verdict "${st%% *}" 0.05)"
+  state=$(field "$W/$s/stats.json" sim_state_mb)
+  lim="state $state MB"; [ $s = door ] && lim="<= 0.050 s: $(verdict "${st%% *}" 0.05); state $state MB (<= 35: $(verdict "$state" 35))"
   row "$s: simulation" "$st" "$lim"
   st=$(stats "$(wall_times "$B/peel" "scenes/$s.scene" --out "$W/$s" --quiet)")
   rss=$(field "$W/$s/stats.json" peak_rss_mb)
@@ -63,6 +64,9 @@ for s in door shutters wall; do
 done
 
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
+# The paint holds (adhesion above the stress): this series measures the
+# simulation; the curls' output grows with the peeled area, not with the
+# cells, and the writers are measured on their own below.
 prev=""
 cells=50000
 while [ "$cells" -le "$SCALE_MAX" ]; do
@@ -73,7 +77,7 @@ name = "scale";
 surfaces = ({ name = "s"; width = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }');
   height = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }'); cell_size = 0.01; seed = 7;
   paint = { stress = 1.0; strength_break = { value = 0.8; noise = { scale = 0.2; amplitude = 0.2; }; };
-            relax_dist = 0.05; adhesion = 0.95; };
+            relax_dist = 0.05; adhesion = 2.0; };
   sim = { max_cracks = $cracks; }; mask = { width = 1024; }; });
 EOS
   n=$RUNS; [ "$cells" -ge 3200000 ] && n=3

@@ -12,7 +12,6 @@
 typedef struct PeelCell {
     float sigma[PEEL_DIRS];  /* tensile stress */
     float sb[PEEL_DIRS];     /* break strength */
-    float sc[PEEL_DIRS];     /* crack strength */
     float delta[PEEL_DIRS];  /* accumulated deformation */
     float sa;                /* adhesion strength */
     float dr;                /* relaxation distance */
@@ -25,8 +24,13 @@ typedef struct PeelCell {
 typedef struct PeelGrid {
     int nx, ny;
     double h;             /* cell size */
+    double inv_h;         /* 1 / h, for the hot lookups */
     double width, height; /* surface size */
     PeelCell *cells;
+    /* crack strength: a factor of the break strength, or (when the scene
+     * gives it as a field of its own) PEEL_DIRS floats a cell here */
+    float *sc;
+    double sc_factor;
     /* tournament tree over 8x8 blocks of the best new-crack ratio */
     int bx, by, nleaf;
     float *tree;

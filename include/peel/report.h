@@ -18,6 +18,7 @@ typedef struct PeelSurfaceResult {
     PeelSimStats sim;
     long long grid_cells;
     double sim_seconds;
+    double state_bytes;  /* the simulation's own state: grid and network */
 } PeelSurfaceResult;
 
 void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r,

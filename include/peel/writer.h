@@ -22,8 +22,10 @@ int peel_writer_open(PeelWriter *w, const char *path, PeelError *err);
 void peel_writer_puts(PeelWriter *w, const char *s);
 void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
-/* A number in a fixed format ("%.*f", no "-0"), so runs give the same bytes. */
+/* A number in a fixed format (as "%.*f", rounded half away from zero,
+ * never "-0"), so runs give the same bytes. At most 9 decimals. */
 void peel_writer_num(PeelWriter *w, double v, int decimals);
+void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 
 /* The set of outputs of one run. */
