@@ -19,7 +19,11 @@ OPT = -O0 -g
 else
 OPT = -O2 -g
 endif
-ifeq ($(SANITIZE),1)
+ifeq ($(FAILALLOC),1)
+OPT += -DPEEL_FAIL_ALLOC -fsanitize=address -fno-omit-frame-pointer
+LDSAN = -fsanitize=address
+B = build/failalloc
+else ifeq ($(SANITIZE),1)
 OPT += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 LDSAN = -fsanitize=address,undefined
 B = build/san
@@ -34,7 +38,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test help figures table2 textures bench clean refresh-references
+.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references
 
 all: $(B)/peel
 
@@ -148,6 +152,31 @@ bench: $(B)/peel $(B)/bench_writers
 table2: build/door/stats.json build/shutters/stats.json build/wall/stats.json
 	@sh tools/table2.sh
 
+# ---- fuzzing (clang's libFuzzer, with AddressSanitizer and UBSan) ----
+FZ = build/fuzz
+FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+.PRECIOUS: $(FZ)/obj/%.o
+$(FZ)/obj/%.o: src/%.c | build/.deps-ok
+	@mkdir -p $(@D)
+	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
+$(FZ)/obj/image.o: src/image.cpp | build/.deps-ok
+	@mkdir -p $(@D)
+	clang++ -std=c++17 -Iinclude $(FZFLAGS) -c $< -o $@
+$(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) $(FZ)/obj/image.o
+	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
+	clang++ -g -O1 -fsanitize=fuzzer,address,undefined -o $@ $@.o $(filter %.o,$^) $(LIBS)
+fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture
+	@mkdir -p $(FZ)/corpus_scene $(FZ)/corpus_texture
+	@cp scenes/*.scene tests/scenes/*.scene $(FZ)/corpus_scene/
+	@for f in tests/bad/*.scene; do [ -f "$$f" ] && cp "$$f" $(FZ)/corpus_scene/; done; true
+	@for f in textures/*.png tests/bad/*.png tests/ref/*.png; do [ -f "$$f" ] && { printf '\000' | cat - "$$f" > $(FZ)/corpus_texture/$$(basename $$f); }; done; true
+	LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp $(FZ)/fuzz_scene -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+	  $(FZ)/corpus_scene 2>&1 | tee $(FZ)/scene.log | grep -E "^#[0-9]+ *(DONE|INITED)|ERROR|Done" ; \
+	  test $${PIPESTATUS:-0} = 0 && ! grep -q "ERROR:" $(FZ)/scene.log
+	LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp $(FZ)/fuzz_texture -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+	  $(FZ)/corpus_texture 2>&1 | tee $(FZ)/texture.log | grep -E "^#[0-9]+ *(DONE|INITED)|ERROR|Done" ; \
+	  ! grep -q "ERROR:" $(FZ)/texture.log
+
 # ---- tests ----
 TEST_BIN = $(B)/tests/unit
 $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
@@ -155,6 +184,11 @@ $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
 test: $(TEST_BIN) $(B)/peel
 	@B=$(B) sh tests/run.sh
+
+# every allocation failing in turn (tests/failalloc.sh)
+test-alloc:
+	@$(MAKE) -s FAILALLOC=1 build/failalloc/peel
+	@sh tests/failalloc.sh
 
 help:
 	@echo "targets:"
@@ -165,7 +199,9 @@ help:
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
 	@echo "  make bench         the performance benchmark (build/bench.json)"
+	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
+	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"
 	@echo "variables:"

@@ -3,6 +3,8 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include "alloc.h"
 
 void peel_assert_fail(const char *cond, const char *file, int line)
 {
@@ -42,3 +44,32 @@ double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out)
         *t_out = t;
     return peel_v2_len(peel_v2_sub(p, peel_v2_lerp(a, b, t)));
 }
+
+#ifdef PEEL_FAIL_ALLOC
+#undef malloc
+#undef calloc
+#undef realloc
+#undef strdup
+static long alloc_count, alloc_fail_at = -1;
+
+static void alloc_report(void)
+{
+    fprintf(stderr, "allocations: %ld\n", alloc_count);
+}
+
+static int alloc_fails(void)
+{
+    if (alloc_fail_at < 0) {
+        const char *e = getenv("PEEL_FAIL_ALLOC");
+        alloc_fail_at = e ? atol(e) : 0;
+        if (alloc_fail_at == 0)
+            atexit(alloc_report); /* PEEL_FAIL_ALLOC=0: count them */
+    }
+    return ++alloc_count == alloc_fail_at;
+}
+
+void *peel_test_malloc(size_t n) { return alloc_fails() ? NULL : malloc(n); }
+void *peel_test_calloc(size_t n, size_t m) { return alloc_fails() ? NULL : calloc(n, m); }
+void *peel_test_realloc(void *p, size_t n) { return alloc_fails() ? NULL : realloc(p, n); }
+char *peel_test_strdup(const char *s) { return alloc_fails() ? NULL : strdup(s); }
+#endif

@@ -2,6 +2,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include "alloc.h"
 
 void peel_network_init(PeelNetwork *net) { memset(net, 0, sizeof *net); }
 

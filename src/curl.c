@@ -8,6 +8,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include "alloc.h"
 
 double peel_curl_section_angle(double theta, int sections, int i)
 {

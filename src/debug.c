@@ -1,6 +1,7 @@
 #include "peel/debug.h"
 
 #include <stdlib.h>
+#include "alloc.h"
 
 /* A dark-to-light ramp, red above 1 (where cracks may start or peel). */
 static void colour(double v, uint8_t *rgb)

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "peel/rng.h"
+#include "alloc.h"
 
 PeelFieldDef peel_field_def_constant(double value)
 {

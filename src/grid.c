@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "peel/rng.h"
+#include "alloc.h"
 
 #define BLOCK 8
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include "alloc.h"
 
 using namespace OIIO;
 

@@ -23,6 +23,7 @@
 #include "peel/scene.h"
 #include "peel/sim.h"
 #include "peel/writer.h"
+#include "alloc.h"
 
 static volatile sig_atomic_t interrupted;
 /* surfaces are simulated on several threads; they share the output list
@@ -373,8 +374,10 @@ int main(int argc, char **argv)
         threads = 1;
     PeelSceneOptions opt = peel_scene_options_default();
     const char **sets = calloc((size_t)argc, sizeof *sets);
-    if (!sets)
+    if (!sets) {
+        fprintf(stderr, "peel: out of memory\n");
         return 1;
+    }
     opt.sets = sets;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];

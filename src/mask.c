@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <unistd.h>
+#include "alloc.h"
 
 typedef struct {
     double sx, sy, h; /* scene to pixel */

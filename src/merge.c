@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "peel/sim.h"
+#include "alloc.h"
 
 static PeelVec2 coarse_bisector(const PeelCrack *f, const int *idx, int n, int j)
 {

@@ -1,6 +1,7 @@
 #include "peel/pov.h"
 
 #include <string.h>
+#include "alloc.h"
 
 void peel_pov_begin(PeelWriter *w, const PeelScene *scene)
 {

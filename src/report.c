@@ -1,6 +1,7 @@
 #include "peel/report.h"
 
 #include <stdlib.h>
+#include "alloc.h"
 
 static const char *end_kind(PeelEndKind k)
 {

@@ -1,4 +1,5 @@
 #include "peel/rng.h"
+#include "alloc.h"
 
 uint64_t peel_hash64(uint64_t x)
 {

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
+#include "alloc.h"
 
 typedef enum { K_FLOAT, K_INT, K_FIELD } Kind;
 
@@ -657,9 +658,10 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
         }
         if (check_surface_keys(&c, g, ""))
             goto done;
+        /* counted before it is read, so a half-read surface is freed too */
+        scene->n_surfaces = i + 1;
         if (read_surface(&c, g, defaults, i, opt, &scene->surfaces[i]))
             goto done;
-        scene->n_surfaces = i + 1;
         for (int j = 0; j < i; j++)
             if (!strcmp(scene->surfaces[j].name, scene->surfaces[i].name)) {
                 fail(&c, g, "two surfaces are named '%s'", scene->surfaces[i].name);

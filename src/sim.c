@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "peel/rng.h"
+#include "alloc.h"
 
 /* Cell adhesion states during a crack: ATTACHED 0; DETACHED 1, before
  * this crack began (of null size for the relaxation); DETACHED_NEW, by

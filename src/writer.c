@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "alloc.h"
 
 void peel_temp_path(const char *final_path, char *out, size_t size)
 {

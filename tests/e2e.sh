@@ -86,6 +86,43 @@ check "--debug writes the field pictures" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/t5' --quiet --debug &&
   for k in ratio deformation shear detached; do test -s '$T/t5/tiny_a_'\$k.png || exit 1; done"
 
+# ---- interrupted and concurrent runs ----
+cat > "$T/slow.scene" <<'EOS'
+name = "slow";
+surfaces = ({ name = "s"; width = 12.0; height = 12.0; cell_size = 0.01; seed = 1;
+  paint = { adhesion = 2.0; }; sim = { max_cracks = 100000; }; mask = { width = 64; }; });
+EOS
+for sig in INT TERM; do
+  mkdir -p "$T/int-$sig" && echo "earlier output" > "$T/int-$sig/slow.inc" && cp "$T/int-$sig/slow.inc" "$T/int-$sig.keep"
+  "$PEEL" "$T/slow.scene" --out "$T/int-$sig" --quiet 2>"$T/int-$sig.err" &
+  pid=$!
+  sleep 1
+  kill -$sig $pid
+  wait $pid
+  echo $? > "$T/int-$sig.status"
+  check "SIG$sig: exit 1, 'interrupted', earlier output intact, no temporary file" sh -c "
+    test \$(cat '$T/int-$sig.status') -eq 1 && grep -q 'interrupted' '$T/int-$sig.err' &&
+    cmp '$T/int-$sig/slow.inc' '$T/int-$sig.keep' && test \$(ls -A '$T/int-$sig' | wc -l) -eq 1"
+done
+"$PEEL" tests/scenes/tiny.scene --out "$T/seq-tiny" --quiet
+"$PEEL" tests/scenes/alloc.scene --out "$T/seq-alloc" --quiet
+"$PEEL" tests/scenes/tiny.scene --out "$T/par-tiny" --quiet & p1=$!
+"$PEEL" tests/scenes/alloc.scene --out "$T/par-alloc" --quiet & p2=$!
+wait $p1; wait $p2
+check "two simulations at once into two folders do not interfere" sh -c "
+  for f in tiny.inc cracks.json tiny_a_mask.png; do cmp '$T/seq-tiny/'\$f '$T/par-tiny/'\$f || exit 1; done &&
+  for f in alloc.inc cracks.json alloc_b_mask.png; do cmp '$T/seq-alloc/'\$f '$T/par-alloc/'\$f || exit 1; done"
+check "one thread or two: the same outputs" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/one' --quiet --threads 1 &&
+  for f in tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png; do cmp '$T/one/'\$f '$T/seq-tiny/'\$f || exit 1; done"
+if command -v valgrind >/dev/null 2>&1 && [ "$B" = build ]; then
+  check "valgrind memcheck: no errors, no leaks of peel's own" sh -c "
+    valgrind --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite \
+      '$PEEL' tests/scenes/alloc.scene --out '$T/vg' --quiet --threads 1 > '$T/vg.log' 2>&1 ||
+      { tail -30 '$T/vg.log'; exit 1; }
+    grep -q 'ERROR SUMMARY: 0 errors' '$T/vg.log'"
+fi
+
 # ---- POV-Ray, for real ----
 if command -v povray >/dev/null 2>&1; then
   (cd "$T/t1" && povray -D +WT2 +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" +W240 +H160 +A0.1 +AM2 +R2 \
