@@ -170,10 +170,10 @@ fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture
 	@cp scenes/*.scene tests/scenes/*.scene $(FZ)/corpus_scene/
 	@for f in tests/bad/*.scene; do [ -f "$$f" ] && cp "$$f" $(FZ)/corpus_scene/; done; true
 	@for f in textures/*.png tests/bad/*.png tests/ref/*.png; do [ -f "$$f" ] && { printf '\000' | cat - "$$f" > $(FZ)/corpus_texture/$$(basename $$f); }; done; true
-	LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp $(FZ)/fuzz_scene -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+	LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 $(FZ)/fuzz_scene -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
 	  $(FZ)/corpus_scene 2>&1 | tee $(FZ)/scene.log | grep -E "^#[0-9]+ *(DONE|INITED)|ERROR|Done" ; \
 	  test $${PIPESTATUS:-0} = 0 && ! grep -q "ERROR:" $(FZ)/scene.log
-	LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp $(FZ)/fuzz_texture -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+	LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 $(FZ)/fuzz_texture -artifact_prefix=$(FZ)/ -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
 	  $(FZ)/corpus_texture 2>&1 | tee $(FZ)/texture.log | grep -E "^#[0-9]+ *(DONE|INITED)|ERROR|Done" ; \
 	  ! grep -q "ERROR:" $(FZ)/texture.log
 

@@ -7,7 +7,7 @@
 PEEL=${PEEL:-build/failalloc/peel}
 T=$(mktemp -d /tmp/peel-failalloc.XXXXXX)
 trap 'rm -rf "$T"' EXIT
-export LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp
+export LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0
 export ASAN_OPTIONS=detect_leaks=1
 total=$(PEEL_FAIL_ALLOC=0 "$PEEL" tests/scenes/alloc.scene --out "$T/count" --quiet --threads 1 2>&1 |
         sed -n 's/^allocations: //p')

@@ -3,6 +3,8 @@
 # end-to-end checks of tests/e2e.sh (simulator, golden files, POV-Ray,
 # image comparisons). Ends with "N passed, N failed".
 B=${B:-build}
+# leaks that are the libraries', not peel's (see the file), for SANITIZE=1 builds
+export LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0
 passed=0
 failed=0
 out=$(mktemp)
