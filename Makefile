@@ -89,10 +89,13 @@ TEXTURES = $(wildcard textures/*)
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	build/peel $< --out build/$* --quiet
 
+# Anti-aliased renders use one thread: with two, POV-Ray's adaptive
+# sampling now and then differs by a pixel or two between runs, and the
+# same inputs must give the same bytes. make -j2 keeps both cores busy.
 ifeq ($(QUALITY),draft)
-POVQ = +Q9 -A
+POVQ = +Q9 -A +WT2
 else
-POVQ = +Q9 +A0.05 +AM2 +R3
+POVQ = +Q9 +A0.05 +AM2 +R3 +WT1
 endif
 # Materials per figure, unless PAINT= or BASE= is given.
 FIGURES = door door_close shutters shutters_close wall wall_close
@@ -123,7 +126,7 @@ endif
 	@test -f povray/materials/$(call paint_of,$*).inc || { echo "peel: no paint povray/materials/$(call paint_of,$*).inc"; exit 1; }
 	@test -f povray/materials/$(call base_of,$*).inc || { echo "peel: no base povray/materials/$(call base_of,$*).inc"; exit 1; }
 	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
-	@start=$$(date +%s.%N); povray -D +WT2 +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
+	@start=$$(date +%s.%N); povray -D +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
 	  +Lpovray +L$(dir $(call sim_of,$*)) +HIbuild/render/$*.settings.inc \
 	  > build/render/$*.log 2>&1 || { tail -20 build/render/$*.log; rm -f build/render/$*.tmp.png; exit 1; }; \
 	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds
@@ -221,7 +224,14 @@ refresh-references: $(B)/peel
 	cp build/refresh/tiny.inc tests/golden/tiny.inc
 	cp build/refresh/cracks.json tests/golden/tiny_cracks.json
 	cd build/refresh && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > ../../tests/golden/tiny.sha256
-	cd build/refresh && povray -D +WT2 +I../../tests/scenes/tiny.pov +Otiny_raw.png +W240 +H160 +A0.1 +AM2 +R2 \
+	cd build/refresh && povray -D +WT1 +I../../tests/scenes/tiny.pov +Otiny_raw.png +W240 +H160 +A0.1 +AM2 +R2 \
 	  +L../../povray +L. > pov.log 2>&1
 	oiiotool build/refresh/tiny_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/tiny.png
-	@echo "refreshed tests/golden/ and tests/ref/tiny.png"
+	printf '#version 3.7;\n' > build/refresh/none.inc
+	for fig in door shutters wall; do \
+	  $(B)/peel scenes/$$fig.scene --out build/refresh/$$fig --quiet && \
+	  povray -D +WT2 +Ipovray/$$fig.pov +Obuild/refresh/$${fig}_raw.png +W160 +H120 -A +Lpovray +Lbuild/refresh/$$fig \
+	    +HIbuild/refresh/none.inc > build/refresh/$$fig.log 2>&1 && \
+	  oiiotool build/refresh/$${fig}_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/$${fig}_small.png || exit 1; \
+	done
+	@echo "refreshed tests/golden/ and tests/ref/ (tiny, door_small, shutters_small, wall_small)"

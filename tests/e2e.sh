@@ -125,7 +125,7 @@ fi
 
 # ---- POV-Ray, for real ----
 if command -v povray >/dev/null 2>&1; then
-  (cd "$T/t1" && povray -D +WT2 +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" +W240 +H160 +A0.1 +AM2 +R2 \
+  (cd "$T/t1" && povray -D +WT1 +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" +W240 +H160 +A0.1 +AM2 +R2 \
      +L"$top/povray" +L"$T/t1" >"$T/pov.log" 2>&1)
   echo $? > "$T/pov.status"
   check "the generated .inc renders in POV-Ray" sh -c "test \$(cat '$T/pov.status') -eq 0"
@@ -137,6 +137,22 @@ if command -v povray >/dev/null 2>&1; then
   oiiotool "$T/tiny.png" --fill:color=0,0,0 200x20+20+70 -o "$T/altered.png" 2>/dev/null
   check "an altered render fails the same comparison" sh -c "
     idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 '$T/altered.png' tests/ref/tiny.png; test \$? -ge 1"
+  # small, fast versions of the three figures against their references
+  printf '#version 3.7;\n' > "$T/none.inc"
+  for fig in door shutters wall; do
+    "$PEEL" scenes/$fig.scene --out "$T/fig-$fig" --quiet 2>/dev/null
+    povray -D +WT2 +Ipovray/$fig.pov +O"$T/${fig}_raw.png" +W160 +H120 -A +Lpovray +L"$T/fig-$fig" \
+      +HI"$T/none.inc" > "$T/$fig.log" 2>&1
+    oiiotool "$T/${fig}_raw.png" --eraseattrib ".*" --nosoftwareattrib -o "$T/${fig}_small.png" 2>/dev/null
+    check "$fig, small: the render matches tests/ref/${fig}_small.png (idiff)" \
+      idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 "$T/${fig}_small.png" "tests/ref/${fig}_small.png"
+    # a real change must fail: the same scene with another seed
+    "$PEEL" scenes/$fig.scene --out "$T/fig2-$fig" --quiet --seed 1 2>/dev/null
+    povray -D +WT2 +Ipovray/$fig.pov +O"$T/${fig}_alt.png" +W160 +H120 -A +Lpovray +L"$T/fig2-$fig" \
+      +HI"$T/none.inc" > "$T/$fig.log" 2>&1
+    check "$fig, small: another seed fails the same comparison" sh -c "
+      idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 '$T/${fig}_alt.png' 'tests/ref/${fig}_small.png'; test \$? -ge 1"
+  done
   # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
   mkdir -p "$T/proj"
   cp -r Makefile src include povray scenes textures tests "$T/proj/" 2>/dev/null
@@ -146,10 +162,30 @@ if command -v povray >/dev/null 2>&1; then
   rm -f "$T/proj/door.png"
   check "two renders give the same bytes" sh -c "
     make -s -C '$T/proj' door.png WIDTH=96 HEIGHT=72 QUALITY=draft && cmp '$T/door1.png' '$T/proj/door.png'"
+  check "two anti-aliased renders give the same bytes" sh -c "
+    make -s -C '$T/proj' door_close.png WIDTH=96 HEIGHT=72 && cp '$T/proj/door_close.png' '$T/dc1.png' &&
+    rm '$T/proj/door_close.png' && make -s -C '$T/proj' door_close.png WIDTH=96 HEIGHT=72 &&
+    cmp '$T/dc1.png' '$T/proj/door_close.png'"
   check "PAINT= re-renders without re-simulating" sh -c "
     before=\$(stat -c %Y '$T/proj/build/door/stats.json') && sleep 1 &&
     make -s -C '$T/proj' door.png WIDTH=96 HEIGHT=72 QUALITY=draft PAINT=primer &&
     test \$(stat -c %Y '$T/proj/build/door/stats.json') = \"\$before\" && ! cmp -s '$T/door1.png' '$T/proj/door.png'"
+  # an interrupted render leaves no picture, and the next make finishes it
+  rm -f "$T/proj/wall.png"
+  # (a script's background jobs ignore SIGINT, so the terminal's Ctrl-C is
+  # played by SIGTERM to the whole process group, make and POV-Ray)
+  setsid make -s -C "$T/proj" wall.png WIDTH=800 HEIGHT=600 > /dev/null 2>&1 &
+  mpid=$!
+  sleep 3
+  kill -TERM -- -$mpid 2>/dev/null
+  wait $mpid
+  check "an interrupted render leaves no wall.png, the next make renders it" sh -c "
+    test ! -e '$T/proj/wall.png' && make -s -C '$T/proj' wall.png WIDTH=96 HEIGHT=72 QUALITY=draft && test -s '$T/proj/wall.png'"
+  check "make -j2 figures twice: the same pictures" sh -c "
+    make -s -j2 -C '$T/proj' figures WIDTH=64 HEIGHT=48 QUALITY=draft > /dev/null 2>&1 && mkdir '$T/figs1' &&
+    cp '$T/proj/'*.png '$T/figs1/' && rm -f '$T/proj/'*.png &&
+    make -s -j2 -C '$T/proj' figures WIDTH=64 HEIGHT=48 QUALITY=draft > /dev/null 2>&1 &&
+    for f in '$T/figs1/'*.png; do cmp \"\$f\" '$T/proj/'\$(basename \"\$f\") || exit 1; done"
 else
   n=$((n + 1)); echo "not ok $n - povray is not installed (make deps)"
 fi

@@ -133,7 +133,7 @@ make -s door.png WIDTH=640 HEIGHT=480 >/dev/null 2>&1
 pp="" tt=""
 i=0
 while [ $i -le 2 ]; do
-  (cd . && povray -D +WT2 +Ipovray/door.pov +O"$W/door.png" +W640 +H480 +Q9 +A0.05 +AM2 +R3 \
+  (cd . && povray -D +WT1 +Ipovray/door.pov +O"$W/door.png" +W640 +H480 +Q9 +A0.05 +AM2 +R3 \
      +Lpovray +Lbuild/door +HIbuild/render/door.settings.inc > "$W/door.log" 2>&1)
   if [ $i -gt 0 ]; then
     pp="$pp $(sed -n 's/.*Parse Time: .*(\([0-9.]*\) seconds).*/\1/p' "$W/door.log")"
