@@ -177,7 +177,7 @@ if command -v povray >/dev/null 2>&1; then
   setsid make -s -C "$T/proj" wall.png WIDTH=800 HEIGHT=600 > /dev/null 2>&1 &
   mpid=$!
   sleep 3
-  kill -TERM -- -$mpid 2>/dev/null
+  /bin/kill -s TERM -- -$mpid 2>/dev/null
   wait $mpid
   check "an interrupted render leaves no wall.png, the next make renders it" sh -c "
     test ! -e '$T/proj/wall.png' && make -s -C '$T/proj' wall.png WIDTH=96 HEIGHT=72 QUALITY=draft && test -s '$T/proj/wall.png'"
