@@ -43,20 +43,9 @@ TEST_SRC = $(wildcard tests/test_*.c)
 all: $(B)/peel
 
 # ---- dependencies: Debian packages, installed when missing and root ----
-DEB_PACKAGES = gcc g++ make pkg-config libconfig-dev libcjson-dev libcriterion-dev \
-  libopenimageio-dev openimageio-tools povray povray-includes
-build/.deps-ok: Makefile
+build/.deps-ok: tools/deps.sh
 	@mkdir -p build
-	@missing=$$(for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  if [ "$$(id -u)" = 0 ]; then \
-	    echo "peel: installing $$missing"; \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null || exit 1; \
-	  else \
-	    echo "peel: missing Debian packages; run:"; \
-	    echo "  sudo apt-get install -y $$missing"; exit 1; \
-	  fi; \
-	fi
+	@sh tools/deps.sh
 	@touch $@
 deps: build/.deps-ok
 

@@ -128,22 +128,32 @@ static PeelVec2 grow_bisector(const Grow *c, int i)
 
 /* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
 
+/* Makes room for one more element in a growable array; -1: no memory. */
+static int grow(void *arrp, int *cap, int n, size_t elem)
+{
+    if (n < *cap)
+        return 0;
+    int nc = *cap ? *cap * 2 : 256;
+    void *old; /* arrp points to a T *: copied, not cast, to keep aliasing rules */
+    memcpy(&old, arrp, sizeof old);
+    void *a = realloc(old, elem * (size_t)nc);
+    if (!a)
+        return -1;
+    memcpy(arrp, &a, sizeof a);
+    *cap = nc;
+    return 0;
+}
+
 /* A cell detached by the current crack. */
 static void mark_fresh(Sim *s, int cell)
 {
     PeelCell *c = &s->g->cells[cell];
     if (c->detached)
         return;
-    if (s->n_fresh == s->cap_fresh) {
-        int cap = s->cap_fresh ? s->cap_fresh * 2 : 256;
-        int *a = realloc(s->fresh, sizeof *a * (size_t)cap);
-        if (!a) {
-            s->oom = 1;
-            c->detached = 1;
-            return;
-        }
-        s->fresh = a;
-        s->cap_fresh = cap;
+    if (grow(&s->fresh, &s->cap_fresh, s->n_fresh, sizeof *s->fresh)) {
+        s->oom = 1;
+        c->detached = 1;
+        return;
     }
     c->detached = DETACHED_NEW;
     s->fresh[s->n_fresh++] = cell;
@@ -260,14 +270,8 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                     for (int k = 0; k < PEEL_DIRS; k++) {
                         double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
                         if (c->delta[k] / h + release > c->sa) {
-                            if (s->n_detach == s->cap_detach) {
-                                int cap = s->cap_detach ? s->cap_detach * 2 : 256;
-                                int *a = realloc(s->detach, sizeof *a * (size_t)cap);
-                                if (!a)
-                                    return s->oom = 1, 0;
-                                s->detach = a;
-                                s->cap_detach = cap;
-                            }
+                            if (grow(&s->detach, &s->cap_detach, s->n_detach, sizeof *s->detach))
+                                return s->oom = 1, 0;
                             s->detach[s->n_detach++] = ci;
                             break;
                         }
@@ -276,14 +280,8 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
             } else if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
                 /* this cell drives the next step: relax it when the end
                  * has moved on or stopped */
-                if (s->n_pend == s->cap_pend) {
-                    int cap = s->cap_pend ? s->cap_pend * 2 : 256;
-                    Pending *a = realloc(s->pend, sizeof *a * (size_t)cap);
-                    if (!a)
-                        return s->oom = 1, 0;
-                    s->pend = a;
-                    s->cap_pend = cap;
-                }
+                if (grow(&s->pend, &s->cap_pend, s->n_pend, sizeof *s->pend))
+                    return s->oom = 1, 0;
                 s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
             } else {
                 apply_release(s, ci, delta, &dir);

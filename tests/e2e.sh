@@ -155,7 +155,7 @@ if command -v povray >/dev/null 2>&1; then
   done
   # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
   mkdir -p "$T/proj"
-  cp -r Makefile src include povray scenes textures tests "$T/proj/" 2>/dev/null
+  cp -r Makefile src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
   mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
   check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
