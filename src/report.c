@@ -103,6 +103,14 @@ void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurface
     peel_writer_puts(w, "]\n}\n");
 }
 
+static void svg_point(PeelWriter *w, PeelVec2 p)
+{
+    peel_writer_num(w, p.x, 5);
+    peel_writer_puts(w, ",");
+    peel_writer_num(w, p.y, 5);
+    peel_writer_puts(w, " ");
+}
+
 /* Surfaces side by side, y up, in scene units. */
 void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
 {
@@ -138,17 +146,17 @@ void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceRes
                 peel_writer_printf(w, "<polygon fill=\"%s\" points=\"", pass ? "#3a2a1a" : "#b9a27c");
                 for (int s = 0; s < ns; s++) {
                     double o = pass ? st[s].wc[0] : peel_station_outer(&st[s], 0, d);
-                    peel_writer_printf(w, "%.5f,%.5f ", st[s].p.x + st[s].n.x * o, st[s].p.y + st[s].n.y * o);
+                    svg_point(w, peel_v2_add(st[s].p, peel_v2_scale(st[s].n, o)));
                 }
                 for (int s = ns - 1; s >= 0; s--) {
                     double o = pass ? st[s].wc[1] : peel_station_outer(&st[s], 1, d);
-                    peel_writer_printf(w, "%.5f,%.5f ", st[s].p.x - st[s].n.x * o, st[s].p.y - st[s].n.y * o);
+                    svg_point(w, peel_v2_sub(st[s].p, peel_v2_scale(st[s].n, o)));
                 }
                 peel_writer_puts(w, "\"/>\n");
             }
             peel_writer_printf(w, "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"%.6f\" points=\"", d->cell_size * 0.15);
             for (int p = 0; p < k->n; p++)
-                peel_writer_printf(w, "%.5f,%.5f ", k->pts[p].x, k->pts[p].y);
+                svg_point(w, k->pts[p]);
             peel_writer_puts(w, "\"/>\n");
             free(st);
         }

@@ -168,14 +168,19 @@ typedef struct {
     double t;
 } Dir;
 
-static Dir dir_of(double angle)
+/* cos^2(d_k - n) for d_k = 0, 45, 90, 135 degrees is (1 + cos 2(d_k - n)) / 2,
+ * that is (1 + c) / 2, (1 + s) / 2, (1 - c) / 2, (1 - s) / 2 with
+ * c = cos 2n = x^2 - y^2 and s = sin 2n = 2xy for the unit vector (x, y):
+ * no trigonometry per march. */
+static Dir dir_from(PeelVec2 r, double angle)
 {
     Dir d;
     d.angle = angle;
-    for (int k = 0; k < PEEL_DIRS; k++) {
-        double c = cos(k * M_PI / 4 - angle);
-        d.w2[k] = c * c;
-    }
+    double c = r.x * r.x - r.y * r.y, sn = 2 * r.x * r.y;
+    d.w2[0] = 0.5 * (1 + c);
+    d.w2[1] = 0.5 * (1 + sn);
+    d.w2[2] = 0.5 * (1 - c);
+    d.w2[3] = 0.5 * (1 - sn);
     double f = fmod(angle / (M_PI / 4), 4.0);
     if (f < 0)
         f += 4.0;
@@ -185,6 +190,8 @@ static Dir dir_of(double angle)
     d.k1 = (k + 1) % 4;
     return d;
 }
+
+static Dir dir_of(double angle) { return dir_from(peel_v2(cos(angle), sin(angle)), angle); }
 
 /* The stress of a cell in the direction. */
 static double stress_along(const PeelCell *c, const Dir *d)
@@ -240,7 +247,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0;
-    Dir dir = dir_of(atan2(r.y, r.x));
+    Dir dir = dir_from(r, atan2(r.y, r.x));
     int start = peel_grid_cell_at(g, q);
     if (start < 0)
         return 0;
