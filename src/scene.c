@@ -203,7 +203,8 @@ static int read_texture(Ctx *c, const config_setting_t *g, PeelTextureDef *t)
         return -1;
     if ((s = config_setting_get_member(g, "max")) && get_ranged(c, s, -1e9, 1e9, &t->max))
         return -1;
-    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 1e-9, 1e9, t->scale))
+    /* 0: the whole surface */
+    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 0, 1e9, t->scale))
         return -1;
     if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9, 1e9, t->offset))
         return -1;
@@ -716,8 +717,14 @@ static void print_field(FILE *out, const char *ind, const char *name, const Peel
             fnum(b, f->dir[0]), fnum(c, f->dir[1]), fnum(d, f->dir[2]), fnum(e, f->dir[3]));
     if (f->texture.file) {
         const PeelTextureDef *t = &f->texture;
-        fprintf(out, "\n%s  texture = { file = \"%s\"; channel = %d; min = %s; max = %s;", ind, t->file,
-                t->channel, fnum(a, t->min), fnum(b, t->max));
+        fprintf(out, "\n%s  texture = { file = \"", ind);
+        for (const char *p = t->file; *p; p++) {
+            /* in libconfig's string syntax */
+            if (*p == '"' || *p == '\\')
+                fputc('\\', out);
+            fputc(*p, out);
+        }
+        fprintf(out, "\"; channel = %d; min = %s; max = %s;", t->channel, fnum(a, t->min), fnum(b, t->max));
         fprintf(out, " scale = [%s, %s]; offset = [%s, %s]; repeat = %s; };", fnum(a, t->scale[0]),
                 fnum(b, t->scale[1]), fnum(c, t->offset[0]), fnum(d, t->offset[1]),
                 t->repeat ? "true" : "false");
