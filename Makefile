@@ -194,6 +194,7 @@ help:
 	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
+	@echo "  make refresh-references  new golden files and reference images after a deliberate change"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"
 	@echo "variables:"

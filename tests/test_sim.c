@@ -145,6 +145,47 @@ Test(sim, low_strength_stripe_in_a_texture_gathers_cracks)
     cr_expect_gt(inside / all, 0.5, "share of crack length in the stripe: %.2f", inside / all);
 }
 
+/* Share of crack length within the stripe x in [0.4, 0.5] of the width,
+ * for a break-strength texture weak in that stripe. */
+static double stripe_share(const char *extra)
+{
+    enum { W = 64, H = 64 };
+    static uint16_t px[W * H];
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            px[j * W + i] = (i >= 26 && i < 32) ? 40000 : 65535;
+    char path[512], msg[256], paint[1024];
+    snprintf(path, sizeof path, "%s/stripe2.png", tmp_dir());
+    cr_assert_eq(peel_image_write_gray16(path, W, H, px, msg, sizeof msg), 0, "%s", msg);
+    snprintf(paint, sizeof paint,
+             "strength_break = { value = 1.0; texture = { file = \"%s\"; min = 0.0; max = 1.0; }; };", path);
+    double inside = 0, all = 0;
+    for (int s = 1; s <= SEEDS; s++) {
+        Run r;
+        run_text(scene_text(paint, extra, s), &r);
+        for (int i = 0; i < r.net.n; i++) {
+            const PeelCrack *c = &r.net.cracks[i];
+            for (int k = 0; k + 1 < c->n; k++) {
+                double l = peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k]));
+                double x = 0.5 * (c->pts[k].x + c->pts[k + 1].x) / 0.6;
+                all += l;
+                if (x >= 26.0 / 64 - 0.02 && x <= 32.0 / 64 + 0.02)
+                    inside += l;
+            }
+        }
+        run_free(&r);
+    }
+    return all > 0 ? inside / all : 0;
+}
+
+Test(sim, texture_guidance_pulls_cracks_into_weak_paint)
+{
+    /* a mild stripe, few cracks: without guidance they wander across it */
+    double plain = stripe_share("sim = { max_cracks = 8; guidance = 0.0; };");
+    double guided = stripe_share("sim = { max_cracks = 8; guidance = 3.0; };");
+    cr_expect_gt(guided, plain * 1.15, "share in the weak stripe: %.2f without guidance, %.2f with", plain, guided);
+}
+
 static int dist_to_crack_ok(const PeelCrack *c, PeelVec2 p, double tol)
 {
     for (int k = 0; k + 1 < c->n; k++)
