@@ -329,13 +329,6 @@ static int run_all(Work *w, int threads, PeelError *err)
     return 0;
 }
 
-static void pov_writer_all(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
-{
-    (void)r;
-    (void)n;
-    peel_pov_begin(w, scene);
-}
-
 static int write_inc(PeelOutputs *o, const char *dir, const PeelScene *scene,
                      const PeelSurfaceResult *r, int n, PeelError *err)
 {
@@ -352,7 +345,7 @@ static int write_inc(PeelOutputs *o, const char *dir, const PeelScene *scene,
         free(w);
         return -1;
     }
-    pov_writer_all(w, scene, r, n);
+    peel_pov_begin(w, scene);
     int rc = 0;
     for (int i = 0; i < n && !rc; i++) {
         char mask[512];

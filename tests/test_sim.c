@@ -110,50 +110,15 @@ Test(sim, strength_weaker_across_one_direction_aligns_cracks)
     cr_expect_lt(iso.vertical_share, 0.5, "vertical share isotropic %.2f", iso.vertical_share);
 }
 
-Test(sim, low_strength_stripe_in_a_texture_gathers_cracks)
-{
-    /* a texture 0.8 everywhere but a dark vertical stripe at x in [0.4, 0.5] (of 1) */
-    enum { W = 64, H = 64 };
-    static uint16_t px[W * H];
-    for (int j = 0; j < H; j++)
-        for (int i = 0; i < W; i++)
-            px[j * W + i] = (i >= 26 && i < 32) ? 20000 : 65535;
-    char path[512], msg[256];
-    snprintf(path, sizeof path, "%s/stripe.png", tmp_dir());
-    cr_assert_eq(peel_image_write_gray16(path, W, H, px, msg, sizeof msg), 0, "%s", msg);
-    char paint[1024];
-    snprintf(paint, sizeof paint,
-             "strength_break = { value = 1.0; texture = { file = \"%s\"; min = 0.0; max = 1.0; }; };", path);
-    double inside = 0, all = 0;
-    for (int s = 1; s <= SEEDS; s++) {
-        Run r;
-        run_text(scene_text(paint, "", s), &r);
-        for (int i = 0; i < r.net.n; i++) {
-            const PeelCrack *c = &r.net.cracks[i];
-            for (int k = 0; k + 1 < c->n; k++) {
-                double l = peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k]));
-                double x = 0.5 * (c->pts[k].x + c->pts[k + 1].x) / 0.6;
-                all += l;
-                if (x >= 26.0 / 64 - 0.02 && x <= 32.0 / 64 + 0.02)
-                    inside += l;
-            }
-        }
-        run_free(&r);
-    }
-    /* the stripe is 9% of the area (with its margin) */
-    cr_expect_gt(all, 0);
-    cr_expect_gt(inside / all, 0.5, "share of crack length in the stripe: %.2f", inside / all);
-}
-
 /* Share of crack length within the stripe x in [0.4, 0.5] of the width,
- * for a break-strength texture weak in that stripe. */
-static double stripe_share(const char *extra)
+ * for a break-strength texture 1 everywhere but stripe / 65535 there. */
+static double stripe_share(uint16_t stripe, const char *extra)
 {
     enum { W = 64, H = 64 };
     static uint16_t px[W * H];
     for (int j = 0; j < H; j++)
         for (int i = 0; i < W; i++)
-            px[j * W + i] = (i >= 26 && i < 32) ? 40000 : 65535;
+            px[j * W + i] = (i >= 26 && i < 32) ? stripe : 65535;
     char path[512], msg[256], paint[1024];
     snprintf(path, sizeof path, "%s/stripe2.png", tmp_dir());
     cr_assert_eq(peel_image_write_gray16(path, W, H, px, msg, sizeof msg), 0, "%s", msg);
@@ -178,11 +143,18 @@ static double stripe_share(const char *extra)
     return all > 0 ? inside / all : 0;
 }
 
+Test(sim, low_strength_stripe_in_a_texture_gathers_cracks)
+{
+    /* the stripe is 9% of the area (with its margin) */
+    double share = stripe_share(20000, "");
+    cr_expect_gt(share, 0.5, "share of crack length in the stripe: %.2f", share);
+}
+
 Test(sim, texture_guidance_pulls_cracks_into_weak_paint)
 {
     /* a mild stripe, few cracks: without guidance they wander across it */
-    double plain = stripe_share("sim = { max_cracks = 8; guidance = 0.0; };");
-    double guided = stripe_share("sim = { max_cracks = 8; guidance = 3.0; };");
+    double plain = stripe_share(40000, "sim = { max_cracks = 8; guidance = 0.0; };");
+    double guided = stripe_share(40000, "sim = { max_cracks = 8; guidance = 3.0; };");
     cr_expect_gt(guided, plain * 1.15, "share in the weak stripe: %.2f without guidance, %.2f with", plain, guided);
 }
 
