@@ -151,7 +151,7 @@ void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
         out[k] = f * ((a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay);
 }
 
-static void dir_weights(double angle, int *k0, int *k1, double *t)
+void peel_dir_weights(double angle, int *k0, int *k1, double *t)
 {
     double f = fmod(angle / (M_PI / 4), 4.0);
     if (f < 0)
@@ -166,17 +166,10 @@ double peel_dir_value(const double v[PEEL_DIRS], double angle)
 {
     int k0, k1;
     double t;
-    dir_weights(angle, &k0, &k1, &t);
+    peel_dir_weights(angle, &k0, &k1, &t);
     return v[k0] * (1 - t) + v[k1] * t;
 }
 
-double peel_dir_valuef(const float v[PEEL_DIRS], double angle)
-{
-    int k0, k1;
-    double t;
-    dir_weights(angle, &k0, &k1, &t);
-    return v[k0] * (1 - t) + v[k1] * t;
-}
 
 static double mean_sc(const PeelGrid *g, PeelVec2 p)
 {

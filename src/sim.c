@@ -181,13 +181,7 @@ static Dir dir_from(PeelVec2 r, double angle)
     d.w2[1] = 0.5 * (1 + sn);
     d.w2[2] = 0.5 * (1 - c);
     d.w2[3] = 0.5 * (1 - sn);
-    double f = fmod(angle / (M_PI / 4), 4.0);
-    if (f < 0)
-        f += 4.0;
-    int k = (int)floor(f);
-    d.t = f - k;
-    d.k0 = k % 4;
-    d.k1 = (k + 1) % 4;
+    peel_dir_weights(angle, &d.k0, &d.k1, &d.t);
     return d;
 }
 

@@ -41,6 +41,17 @@ static void hand_crack(PeelNetwork *net, double y, double x0, double x1, int n, 
     cr_assert_eq(peel_network_add(net, &c), 0);
 }
 
+/* Everything a hand-made test holds, freed (mesh may be NULL). */
+static void hand_free(PeelScene *s, PeelGrid *g, PeelNetwork *net, PeelMerged *m, PeelMesh *mesh)
+{
+    if (mesh)
+        peel_mesh_free(mesh);
+    peel_merged_free(m);
+    peel_network_free(net);
+    peel_grid_destroy(g);
+    peel_scene_free(s);
+}
+
 Test(curl, section_angles_add_up_to_theta)
 {
     /* Figure 7: theta 90, three sections at 15, 45, 90 */
@@ -98,11 +109,7 @@ Test(curl, geometry_is_sound)
             double l = sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(a[2] - b[2], 2));
             cr_expect_leq(l, sqrt(2) * d->curl_max_poly * 1.1, "edge %g", l);
         }
-    peel_mesh_free(&mesh);
-    peel_merged_free(&m);
-    peel_network_free(&net);
-    peel_grid_destroy(g);
-    peel_scene_free(&s);
+    hand_free(&s, g, &net, &m, &mesh);
 }
 
 Test(curl, curls_taper_to_nothing_at_free_ends_and_vanish_without_detachment)
@@ -127,11 +134,7 @@ Test(curl, curls_taper_to_nothing_at_free_ends_and_vanish_without_detachment)
             cr_expect_gt(v[2], -0.003, "vertex at x %g rises %g near an end", v[0], -v[2]);
     }
     (void)d;
-    peel_mesh_free(&mesh);
-    peel_merged_free(&m);
-    peel_network_free(&net);
-    peel_grid_destroy(g);
-    peel_scene_free(&s);
+    hand_free(&s, g, &net, &m, &mesh);
 }
 
 Test(merge, merges_where_peels_are_wide_and_details_restore_the_path)
@@ -170,10 +173,7 @@ Test(merge, merges_where_peels_are_wide_and_details_restore_the_path)
         cr_expect_float_eq(peel_v2_len(st[i].n), 1.0, 1e-9);
     }
     free(st);
-    peel_merged_free(&m);
-    peel_network_free(&net);
-    peel_grid_destroy(g);
-    peel_scene_free(&s);
+    hand_free(&s, g, &net, &m, NULL);
 }
 
 Test(mask, base_in_the_opening_paint_far_away_row_zero_on_top)
@@ -209,10 +209,7 @@ Test(mask, base_in_the_opening_paint_far_away_row_zero_on_top)
         base_rows += px[j * w + 100] < 32768;
     cr_expect(base_rows >= 3 && base_rows <= 5, "rows of base: %d", base_rows);
     free(px);
-    peel_merged_free(&m);
-    peel_network_free(&net);
-    peel_grid_destroy(g);
-    peel_scene_free(&s);
+    hand_free(&s, g, &net, &m, NULL);
 }
 
 Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)

@@ -55,7 +55,8 @@ void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
                       double out[PEEL_DIRS]);
 /* Linear between the two nearest direction samples; angle in radians. */
 double peel_dir_value(const double v[PEEL_DIRS], double angle);
-double peel_dir_valuef(const float v[PEEL_DIRS], double angle);
+/* The two direction samples around an angle and the weight of the second. */
+void peel_dir_weights(double angle, int *k0, int *k1, double *t);
 /* Gradient of the direction-averaged crack strength. */
 PeelVec2 peel_grid_gradient_sc(const PeelGrid *g, PeelVec2 p);
 /* Ratio max_k sigma_k / S_b,k of a cell; cells with a crack give -1. */
