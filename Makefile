@@ -30,10 +30,12 @@ B = build/san
 else
 B = build
 endif
-LIBS = -lconfig -lOpenImageIO -lOpenImageIO_Util -lstdc++ -lm -lpthread
+LIBS = -lconfig -lpng -lm -lpthread
+# OpenImageIO is loaded only for textures that are not PNG (src/image.h)
+OIIO_LIBS = -lOpenImageIO -lOpenImageIO_Util
 
 LIB_SRC = $(filter-out src/main.c,$(wildcard src/*.c))
-LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/obj/%.o) $(B)/obj/image.o
+LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/obj/%.o)
 TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
@@ -53,12 +55,12 @@ deps: build/.deps-ok
 $(B)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
-$(B)/obj/image.o: src/image.cpp | build/.deps-ok
+$(B)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_ALL) $(OPT) -c $< -o $@
+	$(CXX) $(CXXFLAGS_ALL) $(OPT) -fPIC -shared -o $@ $< $(OIIO_LIBS) $(LDSAN)
 $(B)/libpeel.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
-$(B)/peel: $(B)/obj/main.o $(B)/libpeel.a
+$(B)/peel: $(B)/obj/main.o $(B)/libpeel.a | $(B)/peel_oiio.so
 	$(CC) $(OPT) $(LDSAN) -o $@ $^ $(LIBS)
 
 # ---- strength textures (committed; `make textures` makes them again) ----
@@ -151,10 +153,10 @@ FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recov
 $(FZ)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
 	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
-$(FZ)/obj/image.o: src/image.cpp | build/.deps-ok
+$(FZ)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
-	clang++ -std=c++17 -Iinclude $(FZFLAGS) -c $< -o $@
-$(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) $(FZ)/obj/image.o
+	clang++ -std=c++17 -Iinclude $(FZFLAGS) -fPIC -shared -o $@ $< $(OIIO_LIBS)
+$(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) | $(FZ)/peel_oiio.so
 	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
 	clang++ -g -O1 -fsanitize=fuzzer,address,undefined -o $@ $@.o $(filter %.o,$^) $(LIBS)
 fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture
@@ -205,7 +207,7 @@ help:
 clean:
 	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png
 
--include $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)
+-include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)
 
 # After a deliberate change of the model or the writers: new golden files
 # and reference image for tests/e2e.sh (look at the picture before committing).

@@ -74,6 +74,27 @@ check "stats.json has the fields of interfaces.md" sh -c "
 check "masks are 16-bit grey of the scene's size" sh -c "
   oiiotool --info -v '$T/t1/tiny_a_mask.png' | grep -Eq '96 x +64, 1 channel, uint16'"
 
+# ---- textures: PNG read by peel itself, other formats through the plugin ----
+check "build/peel links no OpenImageIO (loaded only for a texture that is not PNG)" sh -c "
+  ldd '$PEEL' | grep -q libpng && ! ldd '$PEEL' | grep -q OpenImageIO"
+mkdir -p "$T/tex"
+cp textures/door_strength.png "$T/tex/s.png"
+oiiotool textures/door_strength.png -d uint16 -o "$T/tex/s.tif" 2>/dev/null
+cat > "$T/tex/png.scene" <<'EOF2'
+name = "tex";
+surfaces = ({ name = "a"; width = 0.4; height = 0.3; cell_size = 0.01; seed = 3;
+  paint = { strength_break = { value = 0.8; texture = { file = "s.png"; min = 0.5; max = 1.6; }; }; }; });
+EOF2
+sed 's/s\.png/s.tif/' "$T/tex/png.scene" > "$T/tex/tif.scene"
+check "a TIFF texture (through the plugin beside peel) simulates as the PNG it was made from" sh -c "
+  '$PEEL' '$T/tex/png.scene' --out '$T/tex/p' --quiet &&
+  env -u PEEL_OIIO_PLUGIN '$PEEL' '$T/tex/tif.scene' --out '$T/tex/t' --quiet &&
+  cmp '$T/tex/p/cracks.json' '$T/tex/t/cracks.json' &&
+  grep -q '\"cracks\": [1-9]' '$T/tex/p/stats.json'"
+check "a TIFF texture without the plugin: one message naming it, exit 1" sh -c "
+  PEEL_OIIO_PLUGIN=/nonexistent.so '$PEEL' '$T/tex/tif.scene' --out '$T/tex/n' --quiet 2>'$T/tex/err'; test \$? -eq 1 &&
+  grep -q 's.tif' '$T/tex/err' && grep -q 'not a PNG' '$T/tex/err' && test \$(wc -l < '$T/tex/err') -eq 1"
+
 # ---- a failed run leaves earlier outputs as they were ----
 cp -r "$T/t1" "$T/keep"
 check "a failing run (--set out of range) exits 1 and changes nothing" sh -c "

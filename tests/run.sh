@@ -4,6 +4,8 @@
 # image comparisons). Ends with "N passed, N failed".
 B=${B:-build}
 # leaks that are the libraries', not peel's (see the file), for SANITIZE=1 builds
+# the unit tests read a non-PNG texture through the OpenImageIO plugin
+export PEEL_OIIO_PLUGIN="$(pwd)/$B/peel_oiio.so"
 export LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0
 passed=0
 failed=0

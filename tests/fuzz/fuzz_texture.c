@@ -13,7 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    /* the first byte picks the extension the reader goes by */
+    /* the first byte picks the extension OpenImageIO goes by (a PNG is
+     * known by its signature and read by libpng, whatever its name) */
     static const char *ext[] = {"png", "tif", "jpg", "exr", "bmp", "tga", "hdr", "ppm"};
     if (size < 1)
         return 0;
