@@ -2,7 +2,7 @@
 # Installs the Debian packages peel needs that are missing (as root), or
 # prints the apt-get line to run (as another user). `make deps` and every
 # target that builds run it; run it by hand on a machine without make.
-PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev
+PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev libpng-dev
   libopenimageio-dev openimageio-tools povray povray-includes"
 missing=""
 for p in $PACKAGES; do
