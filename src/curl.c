@@ -228,12 +228,15 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
     return 0;
 }
 
-int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
-                    const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err)
+/* Builds into mesh; with a sink, hands mesh over after every crack and
+ * empties it. */
+static int build(const PeelNetwork *net, const PeelMerged *merged, const PeelSurfaceDef *def,
+                 PeelMesh *mesh, PeelMeshSink sink, void *ctx, long long *faces, PeelError *err)
 {
     memset(mesh, 0, sizeof *mesh);
+    *faces = 0;
     Row *rows = NULL;
-    int cap = 0, rc = 0;
+    int cap = 0, rc = 0, sink_failed = 0;
     for (int i = 0; i < net->n && !rc; i++) {
         const PeelCrack *c = &net->cracks[i];
         if (c->n < 2)
@@ -244,15 +247,40 @@ int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
             rc = -1;
             break;
         }
+        int nf0 = mesh->nf;
         for (int side = 0; side < 2 && !rc; side++)
             rc = crack_side(mesh, c, st, ns, side, def, &rows, &cap);
         free(st);
+        *faces += mesh->nf - nf0;
+        if (!rc && sink && mesh->nv > 0) {
+            if (sink(ctx, mesh, err))
+                rc = sink_failed = -1;
+            mesh->nv = mesh->nf = 0;
+        }
     }
     free(rows);
-    if (rc) {
-        peel_mesh_free(mesh);
+    if (rc && !sink_failed)
         peel_error_set(err, NULL, 0, "out of memory building the curls of surface '%s'", def->name);
-    }
+    return rc;
+}
+
+int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
+                    const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err)
+{
+    long long faces;
+    int rc = build(net, merged, def, mesh, NULL, NULL, &faces, err);
+    if (rc)
+        peel_mesh_free(mesh);
+    return rc;
+}
+
+int peel_curl_stream(const PeelNetwork *net, const PeelMerged *merged,
+                     const PeelSurfaceDef *def, PeelMeshSink sink, void *ctx,
+                     long long *faces, PeelError *err)
+{
+    PeelMesh chunk;
+    int rc = build(net, merged, def, &chunk, sink, ctx, faces, err);
+    peel_mesh_free(&chunk);
     return rc;
 }
 

@@ -211,7 +211,7 @@ static int write_rgb(PeelOutputs *o, const char *final, int w, int h, uint8_t *p
 
 /* Simulates one surface and writes its mask (and debug pictures). */
 static int run_surface(const PeelScene *scene, int index, const char *dir, int debug, Progress *pg,
-                       PeelOutputs *outs, PeelSurfaceResult *r, PeelError *err)
+                       PeelOutputs *outs, PeelSurfaceResult *r, PeelPovCurls *curls, PeelError *err)
 {
     const PeelSurfaceDef *def = &scene->surfaces[index];
     r->def = def;
@@ -238,7 +238,13 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
         r->state_bytes += r->net.cracks[i].n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
     if (peel_merge(&r->net, grid, def, &r->merged, err))
         goto done;
-    if (peel_curl_build(&r->net, &r->merged, def, &r->mesh, err))
+    if (!debug) { /* what follows needs only the network: a lower peak */
+        peel_grid_destroy(grid);
+        grid = NULL;
+    }
+    /* the curls go to scratch files as they are made (pov.h) */
+    if (peel_pov_curls_open(curls, dir, err) ||
+        peel_curl_stream(&r->net, &r->merged, def, peel_pov_curls_add, curls, &r->polygons, err))
         goto done;
     mask = malloc(sizeof *mask * (size_t)def->mask_width * def->mask_height);
     if (!mask) {
@@ -284,6 +290,7 @@ typedef struct {
     Progress *pg;
     PeelOutputs *outs;
     PeelSurfaceResult *res;
+    PeelPovCurls *curls;
     PeelError *errs;
     int *failed;   /* per surface */
     int next;
@@ -299,7 +306,7 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&lock);
         if (i >= w->scene->n_surfaces)
             return NULL;
-        if (run_surface(w->scene, i, w->dir, w->debug, w->pg, w->outs, &w->res[i], &w->errs[i])) {
+        if (run_surface(w->scene, i, w->dir, w->debug, w->pg, w->outs, &w->res[i], &w->curls[i], &w->errs[i])) {
             pthread_mutex_lock(&lock);
             w->failed[i] = 1;
             w->stop = 1;
@@ -330,7 +337,7 @@ static int run_all(Work *w, int threads, PeelError *err)
 }
 
 static int write_inc(PeelOutputs *o, const char *dir, const PeelScene *scene,
-                     const PeelSurfaceResult *r, int n, PeelError *err)
+                     const PeelSurfaceResult *r, PeelPovCurls *curls, int n, PeelError *err)
 {
     char final[4096], tmp[4096];
     snprintf(final, sizeof final, "%s/%s.inc", dir, scene->name);
@@ -350,7 +357,7 @@ static int write_inc(PeelOutputs *o, const char *dir, const PeelScene *scene,
     for (int i = 0; i < n && !rc; i++) {
         char mask[512];
         snprintf(mask, sizeof mask, "%s_%s_mask.png", scene->name, r[i].def->name);
-        rc = peel_pov_surface(w, scene, r[i].def, mask, &r[i].mesh, err);
+        rc = peel_pov_surface(w, scene, r[i].def, mask, &curls[i], err);
     }
     if (peel_writer_close(w, final, err))
         rc = -1;
@@ -464,8 +471,9 @@ int main(int argc, char **argv)
     int rc = 1;
     PeelOutputs outs = {0};
     PeelSurfaceResult *res = calloc((size_t)scene.n_surfaces, sizeof *res);
+    PeelPovCurls *curls = calloc((size_t)scene.n_surfaces, sizeof *curls);
     Progress pg = {isatty(2) && !quiet, scene.n_surfaces, 0, 0, {0, 0}};
-    if (!res) {
+    if (!res || !curls) {
         peel_error_set(&err, NULL, 0, "out of memory");
         goto out;
     }
@@ -480,7 +488,7 @@ int main(int argc, char **argv)
             peel_error_set(&err, NULL, 0, "out of memory");
             goto out;
         }
-        Work work = {&scene, dir, debug, &pg, &outs, res, errs, failed, 0, 0};
+        Work work = {&scene, dir, debug, &pg, &outs, res, curls, errs, failed, 0, 0};
         int bad = run_all(&work, (int)threads, &err);
         free(errs);
         free(failed);
@@ -491,7 +499,7 @@ int main(int argc, char **argv)
         peel_error_set(&err, NULL, 0, "interrupted");
         goto out;
     }
-    if (write_inc(&outs, dir, &scene, res, scene.n_surfaces, &err) ||
+    if (write_inc(&outs, dir, &scene, res, curls, scene.n_surfaces, &err) ||
         write_text(&outs, dir, "cracks.json", peel_report_cracks, &scene, res, scene.n_surfaces, &err) ||
         write_text(&outs, dir, "cracks.svg", peel_report_svg, &scene, res, scene.n_surfaces, &err) ||
         write_text(&outs, dir, "stats.json", stats_writer, &scene, res, scene.n_surfaces, &err))
@@ -509,7 +517,7 @@ int main(int argc, char **argv)
         long long cracks = 0, polys = 0;
         for (int i = 0; i < scene.n_surfaces; i++) {
             cracks += res[i].net.n;
-            polys += res[i].mesh.nf;
+            polys += res[i].polygons;
         }
         fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/\n",
                 scene.name, scene.n_surfaces, cracks, polys, dir);
@@ -524,9 +532,11 @@ out:
     for (int i = 0; res && i < scene.n_surfaces; i++) {
         peel_network_free(&res[i].net);
         peel_merged_free(&res[i].merged);
-        peel_mesh_free(&res[i].mesh);
     }
+    for (int i = 0; curls && i < scene.n_surfaces; i++)
+        peel_pov_curls_close(&curls[i]);
     free(res);
+    free(curls);
     peel_scene_free(&scene);
     return rc;
 }

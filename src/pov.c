@@ -1,5 +1,6 @@
 #include "peel/pov.h"
 
+#include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
 
@@ -23,62 +24,107 @@ static int mesh_valid(const PeelMesh *m)
     return 1;
 }
 
-int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
-                     const char *mask_file, const PeelMesh *m, PeelError *err)
+int peel_pov_curls_open(PeelPovCurls *c, const char *dir, PeelError *err)
 {
+    memset(c, 0, sizeof *c);
+    for (int k = 0; k < 4; k++) {
+        c->part[k] = malloc(sizeof *c->part[k]);
+        if (!c->part[k]) {
+            peel_error_set(err, NULL, 0, "out of memory");
+            peel_pov_curls_close(c);
+            return -1;
+        }
+        if (peel_writer_open_scratch(c->part[k], dir, err)) {
+            free(c->part[k]);
+            c->part[k] = NULL;
+            peel_pov_curls_close(c);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void peel_pov_curls_close(PeelPovCurls *c)
+{
+    for (int k = 0; k < 4; k++) {
+        if (c->part[k])
+            peel_writer_discard(c->part[k]);
+        free(c->part[k]);
+        c->part[k] = NULL;
+    }
+}
+
+/* The separator before item i of a block: a new line every `per` items,
+ * counted over the whole block, so chunks join into the same text. */
+static void sep(PeelWriter *w, long long i, int per)
+{
+    peel_writer_puts(w, i % per ? ", <" : ",\n    <");
+}
+
+static void vec(PeelWriter *w, const double *x, int k, int decimals)
+{
+    for (int j = 0; j < k; j++) {
+        if (j)
+            peel_writer_puts(w, ",");
+        peel_writer_num(w, x[j], decimals);
+    }
+    peel_writer_puts(w, ">");
+}
+
+int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
+{
+    PeelPovCurls *c = curls;
     if (!mesh_valid(m)) {
-        peel_error_set(err, NULL, 0, "internal error: the curls of surface '%s' hold a non-finite number", def->name);
+        peel_error_set(err, NULL, 0, "internal error: a curl holds a non-finite number");
         return -1;
     }
+    for (int i = 0; i < m->nv; i++) {
+        long long g = c->nv + i;
+        sep(c->part[0], g, 4);
+        vec(c->part[0], &m->v[3 * (size_t)i], 3, 6);
+        sep(c->part[1], g, 4);
+        vec(c->part[1], &m->n[3 * (size_t)i], 3, 5);
+        sep(c->part[2], g, 5);
+        vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5);
+    }
+    PeelWriter *f = c->part[3];
+    for (int i = 0; i < m->nf; i++) {
+        sep(f, c->nf + i, 6);
+        for (int k = 0; k < 3; k++) {
+            if (k)
+                peel_writer_puts(f, ",");
+            peel_writer_int(f, c->nv + m->f[3 * (size_t)i + k]);
+        }
+        peel_writer_puts(f, ">");
+    }
+    c->nv += m->nv;
+    c->nf += m->nf;
+    return 0;
+}
+
+int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
+                     const char *mask_file, PeelPovCurls *c, PeelError *err)
+{
     /* names are identifiers (checked when the scene was read); the mask
      * file name is ours, made of them */
     const char *sn = scene->name, *nm = def->name;
-    peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %d triangles\n", nm,
-                       def->width, def->height, m->nf);
+    peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
+                       def->width, def->height, c->nf);
     peel_writer_printf(w, "#declare %s_%s_Width = ", sn, nm);
     peel_writer_num(w, def->width, 6);
     peel_writer_printf(w, ";\n#declare %s_%s_Height = ", sn, nm);
     peel_writer_num(w, def->height, 6);
     peel_writer_printf(w, ";\n#declare %s_%s_Mask = \"%s\";\n", sn, nm, mask_file);
-    peel_writer_printf(w, "#declare %s_%s_HasCurls = %d;\n", sn, nm, m->nf > 0);
-    if (m->nf > 0) {
-        peel_writer_printf(w, "#declare %s_%s_Curls = mesh2 {\n  vertex_vectors { %d", sn, nm, m->nv);
-        for (int i = 0; i < m->nv; i++) {
-            peel_writer_puts(w, i % 4 ? ", <" : ",\n    <");
-            for (int k = 0; k < 3; k++) {
-                if (k)
-                    peel_writer_puts(w, ",");
-                peel_writer_num(w, m->v[3 * (size_t)i + k], 6);
-            }
-            peel_writer_puts(w, ">");
-        }
-        peel_writer_printf(w, "\n  }\n  normal_vectors { %d", m->nv);
-        for (int i = 0; i < m->nv; i++) {
-            peel_writer_puts(w, i % 4 ? ", <" : ",\n    <");
-            for (int k = 0; k < 3; k++) {
-                if (k)
-                    peel_writer_puts(w, ",");
-                peel_writer_num(w, m->n[3 * (size_t)i + k], 5);
-            }
-            peel_writer_puts(w, ">");
-        }
-        peel_writer_printf(w, "\n  }\n  uv_vectors { %d", m->nv);
-        for (int i = 0; i < m->nv; i++) {
-            peel_writer_puts(w, i % 5 ? ", <" : ",\n    <");
-            peel_writer_num(w, m->uv[2 * (size_t)i], 5);
-            peel_writer_puts(w, ",");
-            peel_writer_num(w, m->uv[2 * (size_t)i + 1], 5);
-            peel_writer_puts(w, ">");
-        }
-        peel_writer_printf(w, "\n  }\n  face_indices { %d", m->nf);
-        for (int i = 0; i < m->nf; i++) {
-            peel_writer_puts(w, i % 6 ? ", <" : ",\n    <");
-            for (int k = 0; k < 3; k++) {
-                if (k)
-                    peel_writer_puts(w, ",");
-                peel_writer_int(w, m->f[3 * (size_t)i + k]);
-            }
-            peel_writer_puts(w, ">");
+    peel_writer_printf(w, "#declare %s_%s_HasCurls = %d;\n", sn, nm, c->nf > 0);
+    if (c->nf > 0) {
+        static const char *block[4] = {"vertex_vectors", "normal_vectors", "uv_vectors",
+                                       "face_indices"};
+        peel_writer_printf(w, "#declare %s_%s_Curls = mesh2 {\n", sn, nm);
+        for (int k = 0; k < 4; k++) {
+            peel_writer_printf(w, "%s  %s { %lld", k ? "\n  }\n" : "", block[k],
+                               k < 3 ? c->nv : c->nf);
+            if (peel_writer_append(w, c->part[k], err))
+                return -1;
         }
         peel_writer_puts(w, "\n  }\n}\n");
     } else {

@@ -18,16 +18,16 @@ void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceR
         const PeelSurfaceResult *s = &r[i];
         peel_writer_printf(w,
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
-                           "\"grid_cells\": %lld, \"polygons\": %d, \"junctions\": %d, \"detached_cells\": %d, "
+                           "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
                            "\"relax_updates\": %lld, \"sim_seconds\": %.4f}%s\n",
                            s->def->name, s->net.n, s->sim.segments, s->merged.segments, s->grid_cells,
-                           s->mesh.nf, s->sim.junctions, s->sim.detached_cells, s->sim.relax_updates,
+                           s->polygons, s->sim.junctions, s->sim.detached_cells, s->sim.relax_updates,
                            s->sim_seconds, i + 1 < n ? "," : "");
         cracks += s->net.n;
         segs += s->sim.segments;
         merged += s->merged.segments;
         cells += s->grid_cells;
-        polys += s->mesh.nf;
+        polys += s->polygons;
         junctions += s->sim.junctions;
         detached += s->sim.detached_cells;
         secs += s->sim_seconds;

@@ -1,3 +1,4 @@
+#define _GNU_SOURCE /* copy_file_range */
 #include "peel/writer.h"
 
 #include <errno.h>
@@ -136,6 +137,72 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
         return -1;
     }
     return 0;
+}
+
+int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", dir && dir[0] ? dir : ".",
+             (long)getpid());
+    w->n = 0;
+    w->failed = 0;
+    w->f = NULL;
+    int fd = mkstemp(path);
+    if (fd < 0) {
+        peel_error_set(err, path, 0, "cannot make a scratch file: %s", strerror(errno));
+        return -1;
+    }
+    unlink(path);
+    w->f = fdopen(fd, "w+b");
+    if (!w->f) {
+        peel_error_set(err, path, 0, "cannot make a scratch file: %s", strerror(errno));
+        close(fd);
+        return -1;
+    }
+    return 0;
+}
+
+int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err)
+{
+    flush(w);
+    flush(scratch);
+    int bad = scratch->failed || fflush(scratch->f) != 0 || fflush(w->f) != 0;
+    if (!bad) {
+        /* in the kernel, without a pass through user memory */
+        int in = fileno(scratch->f), out = fileno(w->f);
+        off_t len = lseek(in, 0, SEEK_END), off = 0;
+        while (off < len && copy_file_range(in, &off, out, NULL, (size_t)(len - off), 0) > 0)
+            ;
+        if (off == len && fseek(w->f, 0, SEEK_END) == 0 && fseek(scratch->f, 0, SEEK_END) == 0)
+            return 0;
+        fseek(w->f, 0, SEEK_END);
+        fseek(scratch->f, off, SEEK_SET); /* the rest the slow way */
+    }
+    /* through w's own buffer: one copy, no second allocation */
+    size_t got;
+    while (!bad && (got = fread(w->buf, 1, sizeof w->buf, scratch->f)) > 0) {
+        w->n = got;
+        flush(w);
+    }
+    if (bad || ferror(scratch->f)) {
+        peel_error_set(err, NULL, 0, "a scratch file could not be read back: %s",
+                       strerror(errno ? errno : EIO));
+        return -1;
+    }
+    fseek(scratch->f, 0, SEEK_END); /* more may be written after */
+    if (w->failed) {
+        peel_error_set(err, NULL, 0, "write failed: %s", strerror(errno ? errno : EIO));
+        return -1;
+    }
+    return 0;
+}
+
+void peel_writer_discard(PeelWriter *w)
+{
+    if (w->f)
+        fclose(w->f);
+    w->f = NULL;
+    w->n = 0;
 }
 
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)

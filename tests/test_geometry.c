@@ -4,6 +4,7 @@
 
 #include "peel/curl.h"
 #include "peel/mask.h"
+#include "peel/pov.h"
 #include "support.h"
 
 /* A scene with one surface, 1 x 0.5, h = 0.01, no merging unless asked. */
@@ -242,6 +243,126 @@ Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)
     cr_expect_lt(over_paint, mesh.nv / 20, "%d of %d raised vertices over paint", over_paint, mesh.nv);
     free(px);
     peel_mesh_free(&mesh);
+    peel_merged_free(&m);
+    run_free(&r);
+}
+
+typedef struct {
+    PeelMesh all;
+    int chunks;
+} Gather;
+
+static int gather(void *ctx, const PeelMesh *c, PeelError *err)
+{
+    (void)err;
+    Gather *g = ctx;
+    PeelMesh *m = &g->all;
+    m->v = realloc(m->v, sizeof(double) * 3 * (size_t)(m->nv + c->nv));
+    m->n = realloc(m->n, sizeof(double) * 3 * (size_t)(m->nv + c->nv));
+    m->uv = realloc(m->uv, sizeof(double) * 2 * (size_t)(m->nv + c->nv));
+    m->f = realloc(m->f, sizeof(int) * 3 * (size_t)(m->nf + c->nf));
+    memcpy(m->v + 3 * m->nv, c->v, sizeof(double) * 3 * (size_t)c->nv);
+    memcpy(m->n + 3 * m->nv, c->n, sizeof(double) * 3 * (size_t)c->nv);
+    memcpy(m->uv + 2 * m->nv, c->uv, sizeof(double) * 2 * (size_t)c->nv);
+    for (int i = 0; i < 3 * c->nf; i++)
+        m->f[3 * m->nf + i] = c->f[i] + m->nv;
+    m->nv += c->nv;
+    m->nf += c->nf;
+    g->chunks++;
+    return 0;
+}
+
+static int refuse(void *ctx, const PeelMesh *c, PeelError *err)
+{
+    (void)c;
+    ++*(int *)ctx;
+    peel_error_set(err, NULL, 0, "the sink says no");
+    return -1;
+}
+
+/* NAME.inc text of one surface whose curls arrive as the given chunks */
+static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const char *path)
+{
+    PeelError err = {{0}};
+    PeelPovCurls c;
+    cr_assert_eq(peel_pov_curls_open(&c, tmp_dir(), &err), 0, "%s", err.msg);
+    for (int i = 0; i < n; i++)
+        cr_assert_eq(peel_pov_curls_add(&c, &chunks[i], &err), 0, "%s", err.msg);
+    PeelWriter *w = malloc(sizeof *w);
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    peel_pov_begin(w, s);
+    cr_assert_eq(peel_pov_surface(w, s, &s->surfaces[0], "m.png", &c, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_writer_close(w, path, &err), 0);
+    peel_pov_curls_close(&c);
+    free(w);
+}
+
+Test(curl, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
+             "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; });",
+             &r);
+    PeelMerged m;
+    PeelMesh whole;
+    PeelError err = {{0}};
+    const PeelSurfaceDef *d = &r.scene.surfaces[0];
+    cr_assert_eq(peel_merge(&r.net, r.grid, d, &m, &err), 0);
+    cr_assert_eq(peel_curl_build(&r.net, &m, d, &whole, &err), 0);
+    Gather g;
+    memset(&g, 0, sizeof g);
+    long long faces = -1;
+    cr_assert_eq(peel_curl_stream(&r.net, &m, d, gather, &g, &faces, &err), 0, "%s", err.msg);
+    cr_expect_gt(g.chunks, 3, "one chunk per crack with curls");
+    cr_assert_eq(faces, whole.nf);
+    cr_assert_eq(g.all.nv, whole.nv);
+    cr_assert_eq(g.all.nf, whole.nf);
+    cr_expect(!memcmp(g.all.v, whole.v, sizeof(double) * 3 * (size_t)whole.nv));
+    cr_expect(!memcmp(g.all.n, whole.n, sizeof(double) * 3 * (size_t)whole.nv));
+    cr_expect(!memcmp(g.all.uv, whole.uv, sizeof(double) * 2 * (size_t)whole.nv));
+    cr_expect(!memcmp(g.all.f, whole.f, sizeof(int) * 3 * (size_t)whole.nf));
+
+    /* the mesh2 text of the whole mesh at once and of the chunks joined */
+    char a[512], b[512], cmd[1100];
+    snprintf(a, sizeof a, "%s/whole.inc", tmp_dir());
+    snprintf(b, sizeof b, "%s/chunks.inc", tmp_dir());
+    inc_text(&r.scene, &whole, 1, a);
+    PeelMesh halves[2] = {whole, whole};
+    int cut = whole.nv / 2;
+    while (cut < whole.nv) { /* a cut where no face crosses */
+        int crosses = 0;
+        for (int i = 0; i < 3 * whole.nf && !crosses; i += 3)
+            crosses = (whole.f[i] < cut) != (whole.f[i + 1] < cut) || (whole.f[i] < cut) != (whole.f[i + 2] < cut);
+        if (!crosses)
+            break;
+        cut++;
+    }
+    int fcut = 0;
+    while (fcut < whole.nf && whole.f[3 * fcut] < cut)
+        fcut++;
+    halves[0].nv = cut;
+    halves[0].nf = fcut;
+    halves[1].v += 3 * cut, halves[1].n += 3 * cut, halves[1].uv += 2 * cut;
+    halves[1].nv -= cut;
+    halves[1].nf -= fcut;
+    int *f2 = malloc(sizeof(int) * 3 * (size_t)halves[1].nf);
+    for (int i = 0; i < 3 * halves[1].nf; i++)
+        f2[i] = whole.f[3 * fcut + i] - cut;
+    halves[1].f = f2;
+    cr_assert(cut > 0 && cut < whole.nv);
+    inc_text(&r.scene, halves, 2, b);
+    snprintf(cmd, sizeof cmd, "cmp -s %s %s && grep -q 'vertex_vectors { %d,' %s", a, b, whole.nv, a);
+    cr_expect_eq(system(cmd), 0, "the two .inc texts differ");
+    free(f2);
+
+    /* a sink that refuses stops the stream with its message */
+    int calls = 0;
+    cr_expect_eq(peel_curl_stream(&r.net, &m, d, refuse, &calls, &faces, &err), -1);
+    cr_expect_eq(calls, 1);
+    cr_expect_str_eq(err.msg, "the sink says no");
+
+    peel_mesh_free(&g.all);
+    peel_mesh_free(&whole);
     peel_merged_free(&m);
     run_free(&r);
 }

@@ -64,3 +64,73 @@ Test(writer, outputs_appear_together_or_not_at_all)
     cr_assert_eq(peel_outputs_commit(&o, &err), 0, "%s", err.msg);
     cr_expect(exists(a) && exists(b) && !exists(ta) && !exists(tb));
 }
+
+static int entries(const char *dir)
+{
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "test $(ls -A %s | wc -l) -eq 0", dir);
+    return system(cmd) != 0;
+}
+
+Test(writer, scratch_files_leave_nothing_and_append_in_order)
+{
+    char dir[512], path[600];
+    snprintf(dir, sizeof dir, "%s/scratch", tmp_dir());
+    mkdir(dir, 0777);
+    PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_writer_open_scratch(s, dir, &err), 0, "%s", err.msg);
+    cr_expect(!entries(dir), "a scratch file is unlinked as soon as it is made");
+    for (int i = 0; i < 30000; i++) /* beyond one buffer */
+        peel_writer_int(s, i % 10);
+    snprintf(path, sizeof path, "%s/out.txt", tmp_dir());
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    peel_writer_puts(w, "head:");
+    cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
+    peel_writer_puts(w, ":mid:");
+    peel_writer_int(s, 42); /* written after a first append, copied by the second */
+    cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
+    peel_writer_puts(w, ":tail");
+    cr_assert_eq(peel_writer_close(w, path, &err), 0);
+    peel_writer_discard(s);
+    FILE *f = fopen(path, "r");
+    static char got[70000];
+    size_t n = fread(got, 1, sizeof got - 1, f);
+    fclose(f);
+    got[n] = 0;
+    cr_assert_eq(n, 5 + 30000 + 5 + 30002 + 5);
+    cr_expect(!strncmp(got, "head:0123456789", 15));
+    cr_expect(!strncmp(got + 5 + 30000, ":mid:0123", 9));
+    cr_expect_str_eq(got + n - 7, "42:tail");
+    free(s);
+    free(w);
+}
+
+Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
+{
+    /* a memory stream has no descriptor: copy_file_range fails and the
+     * copy goes through user memory */
+    char *mem = NULL;
+    size_t len = 0;
+    PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_writer_open_scratch(s, tmp_dir(), &err), 0, "%s", err.msg);
+    for (int i = 0; i < 100000; i++)
+        peel_writer_int(s, i % 7);
+    w->f = open_memstream(&mem, &len);
+    w->n = 0;
+    w->failed = 0;
+    cr_assert(w->f);
+    peel_writer_puts(w, "<");
+    cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
+    peel_writer_puts(w, ">");
+    cr_assert_eq(peel_writer_close(w, "memory", &err), 0);
+    peel_writer_discard(s);
+    cr_assert_eq(len, 100002);
+    cr_expect_eq(mem[0], '<');
+    cr_expect_eq(mem[1 + 99999], '0' + 99999 % 7);
+    cr_expect_eq(mem[100001], '>');
+    free(mem);
+    free(s);
+    free(w);
+}

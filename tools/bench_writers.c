@@ -115,10 +115,22 @@ int main(int argc, char **argv)
     snprintf(def->name, sizeof def->name, "mesh");
     for (int r = -1; r < runs; r++) {
         double t0 = now();
-        peel_writer_open(w, path, &err);
+        /* as build/peel does it: formatted into scratch files, then
+         * copied into the .inc */
+        PeelPovCurls curls;
+        if (peel_pov_curls_open(&curls, dir, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||
+            peel_writer_open(w, path, &err)) {
+            fprintf(stderr, "bench_writers: %s\n", err.msg);
+            return 1;
+        }
         peel_pov_begin(w, &scene);
-        peel_pov_surface(w, &scene, def, "bench_mask.png", &mesh, &err);
-        peel_writer_close(w, path, &err);
+        int bad = peel_pov_surface(w, &scene, def, "bench_mask.png", &curls, &err);
+        bad |= peel_writer_close(w, path, &err);
+        peel_pov_curls_close(&curls);
+        if (bad) {
+            fprintf(stderr, "bench_writers: %s\n", err.msg);
+            return 1;
+        }
         if (r >= 0)
             t[r] = now() - t0;
     }

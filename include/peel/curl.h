@@ -20,8 +20,18 @@ typedef struct PeelMesh {
  * phi = theta / (1 + 2 + ... + S), so the last section reaches theta. */
 double peel_curl_section_angle(double theta, int sections, int i);
 
+/* All of a surface's curls in one mesh (for tests and small uses). */
 int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
                     const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err);
+
+/* The same curls handed over a crack at a time, so they are never all in
+ * memory: chunk's faces index its own vertices from 0, and it is reused
+ * after the call. The sink returns 0, or -1 with err filled to stop. *faces
+ * gets the number of triangles handed over. */
+typedef int (*PeelMeshSink)(void *ctx, const PeelMesh *chunk, PeelError *err);
+int peel_curl_stream(const PeelNetwork *net, const PeelMerged *merged,
+                     const PeelSurfaceDef *def, PeelMeshSink sink, void *ctx,
+                     long long *faces, PeelError *err);
 void peel_mesh_free(PeelMesh *mesh);
 
 #endif

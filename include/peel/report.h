@@ -4,7 +4,6 @@
 #define PEEL_REPORT_H
 
 #include "peel/crack.h"
-#include "peel/curl.h"
 #include "peel/merge.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
@@ -14,7 +13,7 @@ typedef struct PeelSurfaceResult {
     const PeelSurfaceDef *def;
     PeelNetwork net;
     PeelMerged merged;
-    PeelMesh mesh;
+    long long polygons;  /* curl triangles */
     PeelSimStats sim;
     long long grid_cells;
     double sim_seconds;

@@ -28,6 +28,15 @@ void peel_writer_num(PeelWriter *w, double v, int decimals);
 void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 
+/* A scratch writer: a file in dir, unlinked as soon as it is made, so it
+ * is gone however the run ends. Filled like any writer, then copied into
+ * another with peel_writer_append and closed with peel_writer_discard. */
+int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err);
+/* Copies everything written to scratch so far onto the end of w. Returns
+ * 0, or -1 when reading or writing fails. */
+int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err);
+void peel_writer_discard(PeelWriter *w);
+
 /* The set of outputs of one run. */
 typedef struct PeelOutputs {
     int n, cap;
