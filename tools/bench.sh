@@ -64,9 +64,11 @@ for s in door shutters wall; do
 done
 
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
-# The paint holds (adhesion above the stress): this series measures the
-# simulation; the curls' output grows with the peeled area, not with the
-# cells, and the writers are measured on their own below.
+# The paint peels (adhesion 0.85, as in the writers' mask scene: a third of
+# the cells end detached), so every stage runs: simulation, adhesion widths,
+# merging, curls, mask. The micro-polygons are 3 cells long (curl.max_poly
+# 0.03; the default is 0.75 cell), or the 12.8 M case would write a 6 GB
+# .inc no renderer could load; the curls are streamed to disk either way.
 prev=""
 cells=50000
 while [ "$cells" -le "$SCALE_MAX" ]; do
@@ -77,17 +79,23 @@ name = "scale";
 surfaces = ({ name = "s"; width = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }');
   height = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }'); cell_size = 0.01; seed = 7;
   paint = { stress = 1.0; strength_break = { value = 0.8; noise = { scale = 0.2; amplitude = 0.2; }; };
-            relax_dist = 0.05; adhesion = 2.0; };
-  sim = { max_cracks = $cracks; }; mask = { width = 1024; }; });
+            relax_dist = 0.05; adhesion = 0.85; };
+  sim = { max_cracks = $cracks; }; mask = { width = 1024; }; curl = { max_poly = 0.03; }; });
 EOS
   n=$RUNS; [ "$cells" -ge 3200000 ] && n=3
   sims=""
+  walls=""
   i=0
   while [ $i -le "$n" ]; do
+    s0=$(now)
     "$B/peel" "$W/scale.scene" --out "$W/scale" --quiet
-    [ $i -gt 0 ] && sims="$sims $(field "$W/scale/stats.json" sim_seconds)"
+    s1=$(now)
+    [ $i -gt 0 ] && sims="$sims $(field "$W/scale/stats.json" sim_seconds)" &&
+      walls="$walls $(echo "$s1 $s0" | awk '{printf "%.4f", $1 - $2}')"
     i=$((i + 1))
   done
+  whole=$(stats "$walls")
+  inc_mb=$(du -m "$W/scale/scale.inc" | cut -f1)
   st=$(stats "$sims")
   med=${st%% *}
   f="$W/scale/stats.json"
@@ -99,7 +107,7 @@ EOS
   [ -n "$prev" ] && growth="x$(awk -v a="$med" -v b="$prev" 'BEGIN { printf "%.1f", a / b }') for x4 cells (<= 5)"
   lim="$growth"
   [ "$cells" -ge 12800000 ] && lim="$growth; <= 20 s: $(verdict "$med" 20); <= 100 B/cell: $(verdict "$bpc" 100)"
-  row "scale $cells cells" "$st" "$lim" "cracks $(field "$f" cracks), segments $(field "$f" segments), peak $rss MB ($bpc B/cell), $ups M cell-updates/s"
+  row "scale $cells cells" "$st" "$lim" "cracks $(field "$f" cracks), segments $(field "$f" segments), detached $(field "$f" detached_cells), peak $rss MB ($bpc B/cell), $ups M cell-updates/s; whole run ${whole%% *} s, $(field "$f" polygons) curl triangles, .inc $inc_mb MB"
   prev=$med
   cells=$((cells * 4))
 done
