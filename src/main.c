@@ -173,8 +173,10 @@ static void stats_writer(PeelWriter *w, const PeelScene *s, const PeelSurfaceRes
     peel_report_stats(w, s, r, n, peak_rss_mb());
 }
 
-static int write_png16(PeelOutputs *o, const char *final, int w, int h, const uint16_t *px,
-                       PeelError *err)
+/* Registers final as an output and writes the picture to its temporary
+ * name: 16-bit grey (channels 1) or 8-bit RGB (3). */
+static int write_picture(PeelOutputs *o, const char *final, int w, int h, int channels,
+                         const void *px, PeelError *err)
 {
     char tmp[4096], msg[512];
     pthread_mutex_lock(&lock);
@@ -184,28 +186,10 @@ static int write_png16(PeelOutputs *o, const char *final, int w, int h, const ui
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
-    if (peel_image_write_gray16(tmp, w, h, px, msg, sizeof msg)) {
-        peel_error_set(err, NULL, 0, "%s", msg);
-        return -1;
-    }
-    return 0;
-}
-
-static int write_rgb(PeelOutputs *o, const char *final, int w, int h, uint8_t *px, PeelError *err)
-{
-    char tmp[4096], msg[512];
-    if (!px) {
-        peel_error_set(err, NULL, 0, "out of memory for a debug picture");
-        return -1;
-    }
-    pthread_mutex_lock(&lock);
-    int rc = peel_outputs_add(o, final, tmp, sizeof tmp);
-    pthread_mutex_unlock(&lock);
+    int rc = channels == 1 ? peel_image_write_gray16(tmp, w, h, px, msg, sizeof msg)
+                           : peel_image_write_rgb8(tmp, w, h, px, msg, sizeof msg);
     if (rc)
-        peel_error_set(err, NULL, 0, "out of memory");
-    else if ((rc = peel_image_write_rgb8(tmp, w, h, px, msg, sizeof msg)))
         peel_error_set(err, NULL, 0, "%s", msg);
-    free(px);
     return rc;
 }
 
@@ -256,7 +240,7 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
         goto done;
     char path[4096];
     snprintf(path, sizeof path, "%s/%s_%s_mask.png", dir, scene->name, def->name);
-    if (write_png16(outs, path, def->mask_width, def->mask_height, mask, err))
+    if (write_picture(outs, path, def->mask_width, def->mask_height, 1, mask, err))
         goto done;
     if (debug) {
         int scale = (int)fmax(1, ceil(512.0 / fmax(grid->nx, grid->ny))), w, h;
@@ -265,7 +249,13 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
             snprintf(path, sizeof path, "%s/%s_%s_%s.png", dir, scene->name, def->name, names[k]);
             uint8_t *px = k == 0 ? peel_debug_ratio_picture(grid, ratio, scale, &w, &h)
                                  : peel_debug_picture(grid, (PeelDebugKind)k, scale, &w, &h);
-            if (write_rgb(outs, path, w, h, px, err))
+            if (!px) {
+                peel_error_set(err, NULL, 0, "out of memory for a debug picture");
+                goto done;
+            }
+            int bad = write_picture(outs, path, w, h, 3, px, err);
+            free(px);
+            if (bad)
                 goto done;
         }
     }

@@ -104,7 +104,7 @@ EOS
   ups=$(awk -v u="$upd" -v t="$med" 'BEGIN { printf "%.1f", (t > 0 ? u / t / 1e6 : 0) }')
   bpc=$(awk -v r="$rss" -v c="$cells" 'BEGIN { printf "%.0f", r * 1048576 / c }')
   growth=""
-  [ -n "$prev" ] && growth="x$(awk -v a="$med" -v b="$prev" 'BEGIN { printf "%.1f", a / b }') for x4 cells (<= 5)"
+  [ -n "$prev" ] && growth="x$(awk -v a="$med" -v b="$prev" 'BEGIN { printf "%.2f", a / b }') for x4 cells (<= 5: $(verdict "$(awk -v a="$med" -v b="$prev" 'BEGIN { printf "%.4f", a / b }')" 5))"
   lim="$growth"
   [ "$cells" -ge 12800000 ] && lim="$growth; <= 20 s: $(verdict "$med" 20); <= 100 B/cell: $(verdict "$bpc" 100)"
   row "scale $cells cells" "$st" "$lim" "cracks $(field "$f" cracks), segments $(field "$f" segments), detached $(field "$f" detached_cells), peak $rss MB ($bpc B/cell), $ups M cell-updates/s; whole run ${whole%% *} s, $(field "$f" polygons) curl triangles, .inc $inc_mb MB"
