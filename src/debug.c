@@ -91,7 +91,7 @@ float *peel_debug_ratio_snapshot(const PeelGrid *g)
         const PeelCell *c = &g->cells[i];
         double m = 0;
         for (int k = 0; k < PEEL_DIRS; k++)
-            m = fmax(m, c->sigma[k] / c->sb[k]);
+            m = fmax(m, c->sigma[k] / peel_cell_sb(g, c, k));
         v[i] = (float)m;
     }
     return v;

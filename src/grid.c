@@ -46,6 +46,8 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
         peel_grid_destroy(g);
         return -1;
     }
+    for (int k = 0; k < PEEL_DIRS; k++)
+        g->sb_dir[k] = def->strength_break.dir[k];
     uint64_t seed = peel_hash64((uint64_t)def->seed);
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
@@ -56,6 +58,7 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
             double sc = def->has_strength_crack
                             ? peel_field_eval(&def->strength_crack, x, y, def->width, def->height, seed ^ 0x5c)
                             : 0;
+            c->sb0 = sb;
             for (int k = 0; k < PEEL_DIRS; k++) {
                 double b = sb * def->strength_break.dir[k];
                 double s = def->has_strength_crack ? sc * def->strength_crack.dir[k]
@@ -68,7 +71,7 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
                     return -1;
                 }
                 c->sigma[k] = (float)(sig * def->stress.dir[k]);
-                c->sb[k] = (float)fmax(b, 1e-9);
+                PEEL_ASSERT(peel_cell_sb(g, c, k) == (float)fmax(b, 1e-9));
                 if (g->sc)
                     g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(s, 1e-9);
             }
@@ -120,15 +123,19 @@ PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
     return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
 }
 
-static const float *quantity(const PeelGrid *g, size_t cell, PeelQuantity q)
+/* A cell's four values of q; the break strength is computed into buf. */
+static const float *quantity(const PeelGrid *g, size_t cell, PeelQuantity q, float buf[PEEL_DIRS])
 {
     const PeelCell *c = &g->cells[cell];
-    switch (q) {
-    case PEEL_SIGMA: return c->sigma;
-    case PEEL_SB: return c->sb;
-    case PEEL_SC: return g->sc ? g->sc + cell * PEEL_DIRS : c->sb;
-    default: return c->delta;
-    }
+    if (q == PEEL_SIGMA)
+        return c->sigma;
+    if (q == PEEL_DELTA)
+        return c->delta;
+    if (q == PEEL_SC && g->sc)
+        return g->sc + cell * PEEL_DIRS;
+    for (int k = 0; k < PEEL_DIRS; k++)
+        buf[k] = peel_cell_sb(g, c, k);
+    return buf;
 }
 
 void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
@@ -142,10 +149,11 @@ void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
     i1 = i1 < 0 ? 0 : (i1 >= g->nx ? g->nx - 1 : i1);
     j0 = j0 < 0 ? 0 : (j0 >= g->ny ? g->ny - 1 : j0);
     j1 = j1 < 0 ? 0 : (j1 >= g->ny ? g->ny - 1 : j1);
-    const float *a = quantity(g, (size_t)j0 * g->nx + i0, q);
-    const float *b = quantity(g, (size_t)j0 * g->nx + i1, q);
-    const float *c = quantity(g, (size_t)j1 * g->nx + i0, q);
-    const float *d = quantity(g, (size_t)j1 * g->nx + i1, q);
+    float buf[4][PEEL_DIRS];
+    const float *a = quantity(g, (size_t)j0 * g->nx + i0, q, buf[0]);
+    const float *b = quantity(g, (size_t)j0 * g->nx + i1, q, buf[1]);
+    const float *c = quantity(g, (size_t)j1 * g->nx + i0, q, buf[2]);
+    const float *d = quantity(g, (size_t)j1 * g->nx + i1, q, buf[3]);
     double f = (q == PEEL_SC && !g->sc) ? g->sc_factor : 1.0;
     for (int k = 0; k < PEEL_DIRS; k++)
         out[k] = f * ((a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay);
@@ -193,7 +201,7 @@ double peel_grid_ratio(const PeelGrid *g, int cell)
         return -1;
     double r = 0;
     for (int k = 0; k < PEEL_DIRS; k++) {
-        double v = c->sigma[k] / c->sb[k];
+        double v = c->sigma[k] / peel_cell_sb(g, c, k);
         if (v > r)
             r = v;
     }

@@ -309,9 +309,9 @@ static int valid_name(const char *s)
 double peel_surface_memory_mb(const PeelSurfaceDef *s)
 {
     double nx = ceil(s->width / s->cell_size), ny = ceil(s->height / s->cell_size);
-    /* a grid cell (PeelCell in grid.h: 72 bytes) with its share of the
+    /* a grid cell (PeelCell in grid.h: 64 bytes) with its share of the
      * block tree, plus the mask's 16-bit pixels */
-    double bytes = nx * ny * 76.0 + (double)s->mask_width * s->mask_height * 2.0;
+    double bytes = nx * ny * 68.0 + (double)s->mask_width * s->mask_height * 2.0;
     return bytes / (1024.0 * 1024.0);
 }
 

@@ -770,7 +770,7 @@ static int new_crack(Sim *s, int cell)
     peel_grid_touch(g, cell);
     double r[PEEL_DIRS];
     for (int k = 0; k < PEEL_DIRS; k++)
-        r[k] = g->cells[cell].sigma[k] / g->cells[cell].sb[k];
+        r[k] = g->cells[cell].sigma[k] / peel_cell_sb(g, &g->cells[cell], k);
     /* the crack runs perpendicular to the direction of maximal ratio */
     double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
     PeelVec2 d = peel_v2(cos(a), sin(a));

@@ -9,9 +9,13 @@
 
 #define PEEL_NO_CRACK (-1)
 
+/* 64 bytes, one cache line: the relaxation marches are memory-bound, and
+ * a cell of 72 bytes straddled two lines at every access. */
 typedef struct PeelCell {
+    /* break strength before the surface's directional factors; the break
+     * strength in direction k is peel_cell_sb (the paper's S_b) */
+    double sb0;
     float sigma[PEEL_DIRS];  /* tensile stress */
-    float sb[PEEL_DIRS];     /* break strength */
     float delta[PEEL_DIRS];  /* accumulated deformation */
     float sa;                /* adhesion strength */
     float dr;                /* relaxation distance */
@@ -27,6 +31,7 @@ typedef struct PeelGrid {
     double inv_h;         /* 1 / h, for the hot lookups */
     double width, height; /* surface size */
     PeelCell *cells;
+    double sb_dir[PEEL_DIRS]; /* strength_break's directional factors */
     /* crack strength: a factor of the break strength, or (when the scene
      * gives it as a field of its own) PEEL_DIRS floats a cell here */
     float *sc;
@@ -41,6 +46,12 @@ typedef struct PeelGrid {
 } PeelGrid;
 
 typedef enum { PEEL_SIGMA, PEEL_SB, PEEL_SC, PEEL_DELTA } PeelQuantity;
+
+/* The break strength of a cell in direction k. */
+static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
+{
+    return (float)fmax(c->sb0 * g->sb_dir[k], 1e-9);
+}
 
 /* Fills the grid from the surface's fields. Returns 0 or -1 with a message. */
 int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
