@@ -106,23 +106,6 @@ void peel_grid_destroy(PeelGrid *g)
     free(g);
 }
 
-int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
-{
-    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
-        return -1;
-    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
-    if (i >= g->nx)
-        i = g->nx - 1;
-    if (j >= g->ny)
-        j = g->ny - 1;
-    return j * g->nx + i;
-}
-
-PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
-{
-    return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
-}
-
 /* A cell's four values of q; the break strength is computed into buf. */
 static const float *quantity(const PeelGrid *g, size_t cell, PeelQuantity q, float buf[PEEL_DIRS])
 {

@@ -58,9 +58,24 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
                      PeelGrid **out, PeelError *err);
 void peel_grid_destroy(PeelGrid *g);
 
-/* Cell index at a point, or -1 outside. */
-int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p);
-PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell);
+/* Cell index at a point, or -1 outside. Inline: the relaxation marches
+ * call it at every half cell. */
+static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
+{
+    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
+        return -1;
+    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
+    if (i >= g->nx)
+        i = g->nx - 1;
+    if (j >= g->ny)
+        j = g->ny - 1;
+    return j * g->nx + i;
+}
+
+static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
+{
+    return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
+}
 /* Bilinear over the four nearest cell centres, all directions. */
 void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
                       double out[PEEL_DIRS]);
