@@ -10,6 +10,8 @@ WIDTH ?= 800
 HEIGHT ?= 600
 QUALITY ?= final
 FUZZ_SECONDS ?= 30
+RUNS ?= 5
+SCALE_MAX ?= 12800000
 
 WARN = -Wall -Wextra -pedantic -Wmissing-prototypes -Werror -Wno-format-truncation
 CFLAGS_ALL = -std=c11 $(WARN) -Iinclude -D_POSIX_C_SOURCE=200809L -MMD -MP
@@ -141,7 +143,7 @@ figures: figures.png
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
 bench: $(B)/peel $(B)/bench_writers
-	@B=$(B) sh tools/bench.sh
+	@B=$(B) RUNS=$(RUNS) SCALE_MAX=$(SCALE_MAX) sh tools/bench.sh
 
 table2: build/door/stats.json build/shutters/stats.json build/wall/stats.json
 	@sh tools/table2.sh
@@ -192,7 +194,7 @@ help:
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
-	@echo "  make bench         the performance benchmark (build/bench.json)"
+	@echo "  make bench         the performance benchmark (build/bench.json; RUNS=$(RUNS) runs a case, SCALE_MAX=$(SCALE_MAX) cells)"
 	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"

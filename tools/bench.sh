@@ -82,7 +82,7 @@ surfaces = ({ name = "s"; width = $(awk -v s="$side" 'BEGIN { printf "%.2f", s *
             relax_dist = 0.05; adhesion = 0.85; };
   sim = { max_cracks = $cracks; }; mask = { width = 1024; }; curl = { max_poly = 0.03; }; });
 EOS
-  n=$RUNS; [ "$cells" -ge 3200000 ] && n=3
+  n=$RUNS
   sims=""
   walls=""
   i=0
@@ -140,7 +140,7 @@ row "mesh2 400 k triangles, POV parse" "$m" "<= 1.5 s: $(verdict "${m%% *}" 1.5)
 make -s door.png WIDTH=640 HEIGHT=480 >/dev/null 2>&1
 pp="" tt=""
 i=0
-while [ $i -le 2 ]; do
+while [ $i -le "$RUNS" ]; do
   (cd . && povray -D +WT1 +Ipovray/door.pov +O"$W/door.png" +W640 +H480 +Q9 +A0.05 +AM2 +R3 \
      +Lpovray +Lbuild/door +HIbuild/render/door.settings.inc > "$W/door.log" 2>&1)
   if [ $i -gt 0 ]; then
