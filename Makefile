@@ -143,6 +143,7 @@ figures: figures.png
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
 bench: $(B)/peel $(B)/bench_writers
+	@PEEL_EXTRA_PACKAGES=gmic sh tools/deps.sh || echo "peel: without gmic, the G'MIC case is not measured"
 	@B=$(B) RUNS=$(RUNS) SCALE_MAX=$(SCALE_MAX) sh tools/bench.sh
 
 table2: build/door/stats.json build/shutters/stats.json build/wall/stats.json

@@ -4,6 +4,8 @@
 # target that builds run it; run it by hand on a machine without make.
 PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev libpng-dev
   libopenimageio-dev openimageio-tools povray povray-includes"
+# more for one target: `make bench` asks for gmic (its G'MIC comparison)
+PACKAGES="$PACKAGES ${PEEL_EXTRA_PACKAGES:-}"
 missing=""
 for p in $PACKAGES; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
