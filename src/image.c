@@ -79,6 +79,8 @@ static int png_load(FILE *f, PeelImage *img, char *msg, int msg_size)
         snprintf(job.message, sizeof job.message, "unusable size or depth");
         goto fail;
     }
+    if (peel_image_too_large(w, h, c, job.message, (int)sizeof job.message))
+        goto fail;
     r->data = malloc(stride * h);
     r->rows = malloc(sizeof *r->rows * h);
     px = malloc(sizeof(float) * (size_t)w * h * (size_t)c);

@@ -45,6 +45,11 @@ static int load(const char *path, PeelImage *img, char *msg, int msg_size)
         set_msg(msg, msg_size, "image has unusable size");
         return -1;
     }
+    char big[300];
+    if (peel_image_too_large(w, h, c, big, (int)sizeof big)) {
+        set_msg(msg, msg_size, std::string("cannot read image: ") + big);
+        return -1;
+    }
     float *px = (float *)malloc((size_t)(w * h * c) * sizeof(float));
     if (!px) {
         set_msg(msg, msg_size, "out of memory reading image");

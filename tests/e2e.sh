@@ -49,7 +49,7 @@ while IFS='|' read -r file line msg; do
     test \$status -eq 1 || { echo \"exit \$status\"; cat '$T/err'; exit 1; }
     test \$(wc -l < '$T/err') -eq 1 || { echo 'not one line:'; cat '$T/err'; exit 1; }
     grep -q '^peel: ' '$T/err' || { cat '$T/err'; exit 1; }
-    case '$msg' in *.png) ;; *) grep -qF '$scene' '$T/err' || { echo 'file not named:'; cat '$T/err'; exit 1; } ;; esac
+    case '$msg' in *.png|*.webp:*) ;; *) grep -qF '$scene' '$T/err' || { echo 'file not named:'; cat '$T/err'; exit 1; } ;; esac
     if [ '$line' -gt 0 ]; then grep -qF '$scene:$line:' '$T/err' || { echo 'line $line not named:'; cat '$T/err'; exit 1; }; fi
     grep -qF \"$msg\" '$T/err' || { echo 'message lacks: $msg'; cat '$T/err'; exit 1; }
     test ! -e '$out' || { echo 'output written'; exit 1; }

@@ -193,6 +193,31 @@ Test(image, bad_files_and_paths_give_messages)
     cr_expect(strstr(msg, "cannot decode PNG"), "%s", msg);
     cr_expect(img.pixels == NULL);
 
+    /* a header claiming 20000 x 20000 RGBA, then a few rows: refused before
+     * anything is decoded (6 GB as floats) */
+    snprintf(path, sizeof path, "%s", tmp_path("bomb.png"));
+    FILE *f = fopen(path, "wb");
+    cr_assert(f);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png_create_info_struct(png);
+    png_init_io(png, f);
+    png_set_IHDR(png, info, 20000, 20000, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_buffer_size(png, 64); /* IDAT chunks come out at once */
+    png_write_info(png, info);
+    png_bytep row = calloc(20000, 4);
+    for (int i = 0; i < 20000 * 4; i++)
+        row[i] = (png_byte)(i * 7919 >> 3);
+    for (int y = 0; y < 4; y++)
+        png_write_row(png, row);
+    png_write_flush(png);
+    png_destroy_write_struct(&png, &info);
+    fclose(f);
+    free(row);
+    cr_expect_eq(peel_image_load(path, &img, msg, sizeof msg), -1);
+    cr_expect(strstr(msg, "20000 x 20000") && strstr(msg, "up to 1024 MB"), "%s", msg);
+    cr_expect(img.pixels == NULL);
+
     cr_expect_eq(peel_image_write_gray16(tmp_path("m.tif"), 16, 16, px, msg, sizeof msg), -1);
     cr_expect(strstr(msg, "PNG images only"), "%s", msg);
     cr_expect_eq(peel_image_write_gray16("/nonexistent/m.png", 16, 16, px, msg, sizeof msg), -1);

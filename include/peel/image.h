@@ -5,13 +5,18 @@
 #define PEEL_IMAGE_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The largest width or height read. */
+/* The largest width or height read, and the most memory an image's float
+ * pixels may take (1 GiB: 16384 x 16384 grey, 9459 x 9459 RGB); a larger
+ * one is refused before it is decoded, as is a small file whose header
+ * claims a huge image. */
 #define PEEL_IMAGE_MAX_SIDE 65536
+#define PEEL_IMAGE_MAX_MB 1024
 
 /* Pixels as floats in [0,1], row 0 at the top, channels interleaved. */
 typedef struct PeelImage {
@@ -27,6 +32,20 @@ typedef struct PeelImage {
  * the running program. */
 int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size);
 void peel_image_free(PeelImage *img);
+/* 1 with a message when w x h x c float pixels exceed PEEL_IMAGE_MAX_MB.
+ * Inline: the OpenImageIO plugin checks with it too. */
+static inline int peel_image_too_large(long long w, long long h, long long c, char *msg,
+                                       int msg_size)
+{
+    double mb = (double)w * h * c * sizeof(float) / (1024.0 * 1024.0);
+    if (mb <= PEEL_IMAGE_MAX_MB)
+        return 0;
+    snprintf(msg, (size_t)msg_size,
+             "%lld x %lld pixels, %lld channel(s), would take %.0f MB as floats; peel reads "
+             "images up to %d MB (make it smaller, e.g. oiiotool --resize)",
+             w, h, c, mb, PEEL_IMAGE_MAX_MB);
+    return 1;
+}
 
 /* Write a PNG (the path must end in .png): 16-bit grey or 8-bit RGB, rows
  * from the top, with no time or software chunk, so the same pixels give the
