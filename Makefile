@@ -200,7 +200,7 @@ test-alloc:
 
 help:
 	@echo "targets:"
-	@echo "  make               build the simulator, build/peel"
+	@echo "  make               build the simulator, build/peel (and build/peel_oiio.so, for non-PNG textures)"
 	@echo "  make door.png      simulate scenes/door.scene (when it changed) and render povray/door.pov"
 	@echo "  make door_close.png  the close view (also shutters.png, wall.png and their _close)"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
