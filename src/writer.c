@@ -23,6 +23,10 @@ int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
 {
     w->n = 0;
     w->failed = 0;
+    w->err_no = 0;
+    w->scratch = 0;
+    w->mem = NULL;
+    w->mem_len = w->mem_cap = 0;
     w->f = fopen(path, "wb");
     if (!w->f) {
         peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
@@ -31,10 +35,71 @@ int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
     return 0;
 }
 
+static void fail(PeelWriter *w, int e)
+{
+    if (!w->failed)
+        w->err_no = e ? e : EIO;
+    w->failed = 1;
+}
+
+/* A scratch writer's memory moves to a file in its folder. */
+static int spill(PeelWriter *w)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", w->dir[0] ? w->dir : ".",
+             (long)getpid());
+    int fd = mkstemp(path);
+    if (fd < 0)
+        return -1;
+    unlink(path);
+    w->f = fdopen(fd, "w+b");
+    if (!w->f) {
+        close(fd);
+        return -1;
+    }
+    if (w->mem_len && fwrite(w->mem, 1, w->mem_len, w->f) != w->mem_len)
+        return -1;
+    free(w->mem);
+    w->mem = NULL;
+    w->mem_len = w->mem_cap = 0;
+    return 0;
+}
+
+/* Bytes past the buffer: to the file, or to a scratch writer's memory. */
+static void raw_write(PeelWriter *w, const char *s, size_t len)
+{
+    if (w->failed || !len)
+        return;
+    if (!w->f && w->scratch) {
+        if (w->mem_len + len <= PEEL_SCRATCH_MEMORY) {
+            if (w->mem_len + len > w->mem_cap) {
+                size_t cap = w->mem_cap ? w->mem_cap : 1 << 16;
+                while (cap < w->mem_len + len)
+                    cap *= 2;
+                char *m = realloc(w->mem, cap);
+                if (!m) {
+                    fail(w, ENOMEM);
+                    return;
+                }
+                w->mem = m;
+                w->mem_cap = cap;
+            }
+            memcpy(w->mem + w->mem_len, s, len);
+            w->mem_len += len;
+            return;
+        }
+        if (spill(w)) {
+            fail(w, errno);
+            return;
+        }
+    }
+    if (!w->f || fwrite(s, 1, len, w->f) != len)
+        fail(w, errno);
+}
+
 static void flush(PeelWriter *w)
 {
-    if (w->n && fwrite(w->buf, 1, w->n, w->f) != w->n)
-        w->failed = 1;
+    raw_write(w, w->buf, w->n);
     w->n = 0;
 }
 
@@ -44,8 +109,7 @@ void peel_writer_puts(PeelWriter *w, const char *s)
     if (w->n + len > sizeof w->buf)
         flush(w);
     if (len > sizeof w->buf) {
-        if (fwrite(s, 1, len, w->f) != len)
-            w->failed = 1;
+        raw_write(w, s, len);
         return;
     }
     memcpy(w->buf + w->n, s, len);
@@ -61,16 +125,22 @@ void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
     int k = vsnprintf(w->buf + w->n, sizeof w->buf - w->n, fmt, ap);
     va_end(ap);
     if (k < 0) {
-        w->failed = 1;
+        fail(w, EINVAL);
         return;
     }
     if ((size_t)k >= sizeof w->buf - w->n) {
-        /* too long for the buffer: format again straight into the file */
+        /* too long for the buffer: format again into memory of its size */
         flush(w);
+        char *long_text = malloc((size_t)k + 1);
+        if (!long_text) {
+            fail(w, ENOMEM);
+            return;
+        }
         va_start(ap, fmt);
-        if (vfprintf(w->f, fmt, ap) < 0)
-            w->failed = 1;
+        vsnprintf(long_text, (size_t)k + 1, fmt, ap);
         va_end(ap);
+        raw_write(w, long_text, (size_t)k);
+        free(long_text);
         return;
     }
     w->n += (size_t)k;
@@ -128,12 +198,13 @@ void peel_writer_num(PeelWriter *w, double v, int decimals)
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
 {
     flush(w);
-    int bad = w->failed || ferror(w->f);
+    if (ferror(w->f))
+        fail(w, errno);
     if (fclose(w->f) != 0)
-        bad = 1;
+        fail(w, errno);
     w->f = NULL;
-    if (bad) {
-        peel_error_set(err, path, 0, "write failed: %s", strerror(errno ? errno : EIO));
+    if (w->failed) {
+        peel_error_set(err, path, 0, "write failed: %s", strerror(w->err_no));
         return -1;
     }
     return 0;
@@ -141,24 +212,15 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
 
 int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", dir && dir[0] ? dir : ".",
-             (long)getpid());
+    (void)err; /* nothing can fail before the first spill */
+    w->f = NULL;
     w->n = 0;
     w->failed = 0;
-    w->f = NULL;
-    int fd = mkstemp(path);
-    if (fd < 0) {
-        peel_error_set(err, path, 0, "cannot make a scratch file: %s", strerror(errno));
-        return -1;
-    }
-    unlink(path);
-    w->f = fdopen(fd, "w+b");
-    if (!w->f) {
-        peel_error_set(err, path, 0, "cannot make a scratch file: %s", strerror(errno));
-        close(fd);
-        return -1;
-    }
+    w->err_no = 0;
+    w->scratch = 1;
+    w->mem = NULL;
+    w->mem_len = w->mem_cap = 0;
+    snprintf(w->dir, sizeof w->dir, "%s", dir && dir[0] ? dir : ".");
     return 0;
 }
 
@@ -166,32 +228,39 @@ int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err)
 {
     flush(w);
     flush(scratch);
-    int bad = scratch->failed || fflush(scratch->f) != 0 || fflush(w->f) != 0;
-    if (!bad) {
-        /* in the kernel, without a pass through user memory */
-        int in = fileno(scratch->f), out = fileno(w->f);
-        off_t len = lseek(in, 0, SEEK_END), off = 0;
-        while (off < len && copy_file_range(in, &off, out, NULL, (size_t)(len - off), 0) > 0)
-            ;
-        if (off == len && fseek(w->f, 0, SEEK_END) == 0 && fseek(scratch->f, 0, SEEK_END) == 0)
-            return 0;
-        fseek(w->f, 0, SEEK_END);
-        fseek(scratch->f, off, SEEK_SET); /* the rest the slow way */
-    }
-    /* through w's own buffer: one copy, no second allocation */
-    size_t got;
-    while (!bad && (got = fread(w->buf, 1, sizeof w->buf, scratch->f)) > 0) {
-        w->n = got;
-        flush(w);
-    }
-    if (bad || ferror(scratch->f)) {
-        peel_error_set(err, NULL, 0, "a scratch file could not be read back: %s",
-                       strerror(errno ? errno : EIO));
+    if (scratch->failed) {
+        peel_error_set(err, NULL, 0, "cannot write a scratch file in %s: %s", scratch->dir,
+                       strerror(scratch->err_no));
         return -1;
     }
-    fseek(scratch->f, 0, SEEK_END); /* more may be written after */
+    if (!scratch->f) { /* still in memory */
+        raw_write(w, scratch->mem, scratch->mem_len);
+    } else {
+        int bad = fflush(scratch->f) != 0 || fflush(w->f) != 0;
+        off_t off = 0;
+        if (!bad) {
+            /* in the kernel, without a pass through user memory */
+            int in = fileno(scratch->f), out = fileno(w->f);
+            off_t len = lseek(in, 0, SEEK_END);
+            while (off < len && copy_file_range(in, &off, out, NULL, (size_t)(len - off), 0) > 0)
+                ;
+            bad = fseek(w->f, 0, SEEK_END) != 0 || fseek(scratch->f, off, SEEK_SET) != 0;
+        }
+        /* what the kernel did not copy, through w's own buffer */
+        size_t got;
+        while (!bad && (got = fread(w->buf, 1, sizeof w->buf, scratch->f)) > 0) {
+            w->n = got;
+            flush(w);
+        }
+        if (bad || ferror(scratch->f)) {
+            peel_error_set(err, NULL, 0, "a scratch file could not be read back: %s",
+                           strerror(errno ? errno : EIO));
+            return -1;
+        }
+        fseek(scratch->f, 0, SEEK_END); /* more may be written after */
+    }
     if (w->failed) {
-        peel_error_set(err, NULL, 0, "write failed: %s", strerror(errno ? errno : EIO));
+        peel_error_set(err, NULL, 0, "write failed: %s", strerror(w->err_no));
         return -1;
     }
     return 0;
@@ -202,6 +271,9 @@ void peel_writer_discard(PeelWriter *w)
     if (w->f)
         fclose(w->f);
     w->f = NULL;
+    free(w->mem);
+    w->mem = NULL;
+    w->mem_len = w->mem_cap = 0;
     w->n = 0;
 }
 

@@ -72,36 +72,88 @@ static int entries(const char *dir)
     return system(cmd) != 0;
 }
 
-Test(writer, scratch_files_leave_nothing_and_append_in_order)
+/* Fills a scratch writer with n digits, i % 10 for i = 0..n-1. */
+static void digits(PeelWriter *s, int n)
 {
-    char dir[512], path[600];
-    snprintf(dir, sizeof dir, "%s/scratch", tmp_dir());
-    mkdir(dir, 0777);
+    for (int i = 0; i < n; i++)
+        peel_writer_int(s, i % 10);
+}
+
+static char *read_all(const char *path, size_t *n)
+{
+    FILE *f = fopen(path, "r");
+    cr_assert(f);
+    fseek(f, 0, SEEK_END);
+    long len = ftell(f);
+    rewind(f);
+    char *text = malloc((size_t)len + 1);
+    *n = fread(text, 1, (size_t)len, f);
+    text[*n] = 0;
+    fclose(f);
+    return text;
+}
+
+/* head:, the scratch text, :mid:, 42 written to the scratch after the first
+ * append (copied by the second), :tail */
+static void append_twice(int n, const char *dir)
+{
     PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
     PeelError err = {{0}};
+    char path[600];
     cr_assert_eq(peel_writer_open_scratch(s, dir, &err), 0, "%s", err.msg);
-    cr_expect(!entries(dir), "a scratch file is unlinked as soon as it is made");
-    for (int i = 0; i < 30000; i++) /* beyond one buffer */
-        peel_writer_int(s, i % 10);
+    digits(s, n);
+    cr_expect(!entries(dir), "a scratch file is never seen in its folder");
     snprintf(path, sizeof path, "%s/out.txt", tmp_dir());
     cr_assert_eq(peel_writer_open(w, path, &err), 0);
     peel_writer_puts(w, "head:");
     cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
     peel_writer_puts(w, ":mid:");
-    peel_writer_int(s, 42); /* written after a first append, copied by the second */
+    peel_writer_int(s, 42);
     cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
     peel_writer_puts(w, ":tail");
     cr_assert_eq(peel_writer_close(w, path, &err), 0);
     peel_writer_discard(s);
-    FILE *f = fopen(path, "r");
-    static char got[70000];
-    size_t n = fread(got, 1, sizeof got - 1, f);
-    fclose(f);
-    got[n] = 0;
-    cr_assert_eq(n, 5 + 30000 + 5 + 30002 + 5);
+    size_t len;
+    char *got = read_all(path, &len);
+    cr_assert_eq(len, 5 + (size_t)n + 5 + (size_t)n + 2 + 5);
     cr_expect(!strncmp(got, "head:0123456789", 15));
-    cr_expect(!strncmp(got + 5 + 30000, ":mid:0123", 9));
-    cr_expect_str_eq(got + n - 7, "42:tail");
+    cr_expect(!strncmp(got + 5 + n, ":mid:0123", 9));
+    cr_expect(got[5 + n + 5 + n - 1] == '0' + (n - 1) % 10);
+    cr_expect_str_eq(got + len - 7, "42:tail");
+    free(got);
+    free(s);
+    free(w);
+}
+
+Test(writer, scratch_text_in_memory_appends_in_order)
+{
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/scratch-mem", tmp_dir());
+    mkdir(dir, 0777);
+    append_twice(30000, dir); /* beyond one buffer, within the memory */
+}
+
+Test(writer, scratch_text_past_the_memory_goes_to_an_unseen_file)
+{
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/scratch-file", tmp_dir());
+    mkdir(dir, 0777);
+    append_twice((int)PEEL_SCRATCH_MEMORY + 300000, dir);
+}
+
+Test(writer, a_scratch_file_that_cannot_be_made_is_said_at_append)
+{
+    PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
+    PeelError err = {{0}};
+    char path[600];
+    cr_assert_eq(peel_writer_open_scratch(s, "/nonexistent/dir", &err), 0);
+    digits(s, (int)PEEL_SCRATCH_MEMORY + 10);
+    snprintf(path, sizeof path, "%s/never.txt", tmp_dir());
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    cr_expect_eq(peel_writer_append(w, s, &err), -1);
+    cr_expect(strstr(err.msg, "/nonexistent/dir") && strstr(err.msg, "No such file"), "%s", err.msg);
+    peel_writer_discard(s);
+    peel_writer_close(w, path, &err);
     free(s);
     free(w);
 }
@@ -112,24 +164,25 @@ Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
      * copy goes through user memory */
     char *mem = NULL;
     size_t len = 0;
+    int n = (int)PEEL_SCRATCH_MEMORY + 100000;
     PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
     PeelError err = {{0}};
     cr_assert_eq(peel_writer_open_scratch(s, tmp_dir(), &err), 0, "%s", err.msg);
-    for (int i = 0; i < 100000; i++)
-        peel_writer_int(s, i % 7);
+    digits(s, n);
     w->f = open_memstream(&mem, &len);
     w->n = 0;
     w->failed = 0;
+    w->scratch = 0;
     cr_assert(w->f);
     peel_writer_puts(w, "<");
     cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
     peel_writer_puts(w, ">");
     cr_assert_eq(peel_writer_close(w, "memory", &err), 0);
     peel_writer_discard(s);
-    cr_assert_eq(len, 100002);
+    cr_assert_eq(len, (size_t)n + 2);
     cr_expect_eq(mem[0], '<');
-    cr_expect_eq(mem[1 + 99999], '0' + 99999 % 7);
-    cr_expect_eq(mem[100001], '>');
+    cr_expect_eq(mem[n], '0' + (n - 1) % 10);
+    cr_expect_eq(mem[n + 1], '>');
     free(mem);
     free(s);
     free(w);

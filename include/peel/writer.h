@@ -10,9 +10,20 @@
 typedef struct PeelWriter {
     FILE *f;
     int failed;
+    int err_no;          /* errno of the first failure, for the message */
     size_t n;
+    /* a scratch writer keeps its text in memory up to PEEL_SCRATCH_MEMORY
+     * and only then moves it to a file in dir */
+    int scratch;
+    char *mem;
+    size_t mem_len, mem_cap;
+    char dir[4096];
     char buf[1 << 16];
 } PeelWriter;
+
+/* Bytes a scratch writer holds in memory before it spills to a file: a
+ * scene of many small surfaces opens no files, a large surface only four. */
+#define PEEL_SCRATCH_MEMORY ((size_t)1 << 20)
 
 /* The temporary path for a final path: DIR/.tmp-PID-NAME (same folder, so
  * rename is atomic; same extension, so image writers pick the format). */
@@ -28,9 +39,10 @@ void peel_writer_num(PeelWriter *w, double v, int decimals);
 void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 
-/* A scratch writer: a file in dir, unlinked as soon as it is made, so it
- * is gone however the run ends. Filled like any writer, then copied into
- * another with peel_writer_append and closed with peel_writer_discard. */
+/* A scratch writer: text held in memory, then (past PEEL_SCRATCH_MEMORY)
+ * in a file in dir, unlinked as soon as it is made, so it is gone however
+ * the run ends. Filled like any writer, then copied into another with
+ * peel_writer_append and closed with peel_writer_discard. */
 int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err);
 /* Copies everything written to scratch so far onto the end of w. Returns
  * 0, or -1 when reading or writing fails. */
