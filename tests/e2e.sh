@@ -136,7 +136,9 @@ check "two simulations at once into two folders do not interfere" sh -c "
 check "one thread or two: the same outputs" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/one' --quiet --threads 1 &&
   for f in tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png; do cmp '$T/one/'\$f '$T/seq-tiny/'\$f || exit 1; done"
-if command -v valgrind >/dev/null 2>&1 && [ "$B" = build ]; then
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "# skipped: the valgrind check (valgrind is not installed; tools/deps.sh installs it)"
+elif [ "$B" = build ]; then
   check "valgrind memcheck: no errors, no leaks of peel's own" sh -c "
     valgrind --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite \
       '$PEEL' tests/scenes/alloc.scene --out '$T/vg' --quiet --threads 1 > '$T/vg.log' 2>&1 ||

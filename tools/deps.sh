@@ -2,8 +2,9 @@
 # Installs the Debian packages peel needs that are missing (as root), or
 # prints the apt-get line to run (as another user). `make deps` and every
 # target that builds run it; run it by hand on a machine without make.
+# valgrind and procps (/bin/kill) are for `make test`.
 PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev libpng-dev
-  libopenimageio-dev openimageio-tools povray povray-includes"
+  libopenimageio-dev openimageio-tools povray povray-includes valgrind procps"
 # more for one target: `make bench` asks for gmic (its G'MIC comparison)
 PACKAGES="$PACKAGES ${PEEL_EXTRA_PACKAGES:-}"
 missing=""
