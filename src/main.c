@@ -453,6 +453,14 @@ int main(int argc, char **argv)
     }
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
+    /* a surface whose curls pass PEEL_SCRATCH_MEMORY keeps four scratch
+     * files open until NAME.inc is written: allow as many as the system
+     * lets this process have */
+    struct rlimit files;
+    if (getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+        files.rlim_cur = files.rlim_max;
+        setrlimit(RLIMIT_NOFILE, &files);
+    }
     char dir[4096];
     if (out_dir)
         snprintf(dir, sizeof dir, "%s", out_dir);
