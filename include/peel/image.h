@@ -16,7 +16,9 @@ extern "C" {
  * one is refused before it is decoded, as is a small file whose header
  * claims a huge image. */
 #define PEEL_IMAGE_MAX_SIDE 65536
+#ifndef PEEL_IMAGE_MAX_MB
 #define PEEL_IMAGE_MAX_MB 1024
+#endif
 
 /* Pixels as floats in [0,1], row 0 at the top, channels interleaved. */
 typedef struct PeelImage {
