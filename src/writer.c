@@ -19,14 +19,22 @@ void peel_temp_path(const char *final_path, char *out, size_t size)
         snprintf(out, size, ".tmp-%ld-%s", (long)getpid(), final_path);
 }
 
-int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
+/* An empty writer, with no file yet. */
+static void writer_init(PeelWriter *w, int scratch)
 {
+    w->f = NULL;
     w->n = 0;
     w->failed = 0;
     w->err_no = 0;
-    w->scratch = 0;
+    w->scratch = scratch;
     w->mem = NULL;
     w->mem_len = w->mem_cap = 0;
+    w->dir[0] = '\0';
+}
+
+int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
+{
+    writer_init(w, 0);
     w->f = fopen(path, "wb");
     if (!w->f) {
         peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
@@ -213,13 +221,7 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
 int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err)
 {
     (void)err; /* nothing can fail before the first spill */
-    w->f = NULL;
-    w->n = 0;
-    w->failed = 0;
-    w->err_no = 0;
-    w->scratch = 1;
-    w->mem = NULL;
-    w->mem_len = w->mem_cap = 0;
+    writer_init(w, 1);
     snprintf(w->dir, sizeof w->dir, "%s", dir && dir[0] ? dir : ".");
     return 0;
 }
