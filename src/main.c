@@ -226,7 +226,7 @@ static int run_surface(const PeelScene *scene, int index, const char *dir, int d
         peel_grid_destroy(grid);
         grid = NULL;
     }
-    /* the curls go to scratch files as they are made (pov.h) */
+    /* the curls go to scratch writers as they are made (pov.h) */
     if (peel_pov_curls_open(curls, dir, err) ||
         peel_curl_stream(&r->net, &r->merged, def, peel_pov_curls_add, curls, &r->polygons, err))
         goto done;

@@ -19,22 +19,21 @@ void peel_temp_path(const char *final_path, char *out, size_t size)
         snprintf(out, size, ".tmp-%ld-%s", (long)getpid(), final_path);
 }
 
-/* An empty writer, with no file yet. */
-static void writer_init(PeelWriter *w, int scratch)
+/* An empty writer, with no file yet; a scratch one has its folder. */
+static void writer_init(PeelWriter *w, const char *scratch_dir)
 {
     w->f = NULL;
     w->n = 0;
     w->failed = 0;
     w->err_no = 0;
-    w->scratch = scratch;
     w->mem = NULL;
     w->mem_len = w->mem_cap = 0;
-    w->dir[0] = '\0';
+    snprintf(w->dir, sizeof w->dir, "%s", scratch_dir ? scratch_dir : "");
 }
 
 int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
 {
-    writer_init(w, 0);
+    writer_init(w, NULL);
     w->f = fopen(path, "wb");
     if (!w->f) {
         peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
@@ -54,7 +53,7 @@ static void fail(PeelWriter *w, int e)
 static int spill(PeelWriter *w)
 {
     char path[4200];
-    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", w->dir[0] ? w->dir : ".",
+    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", w->dir,
              (long)getpid());
     int fd = mkstemp(path);
     if (fd < 0)
@@ -78,7 +77,7 @@ static void raw_write(PeelWriter *w, const char *s, size_t len)
 {
     if (w->failed || !len)
         return;
-    if (!w->f && w->scratch) {
+    if (!w->f && w->dir[0]) {
         if (w->mem_len + len <= PEEL_SCRATCH_MEMORY) {
             if (w->mem_len + len > w->mem_cap) {
                 size_t cap = w->mem_cap ? w->mem_cap : 1 << 16;
@@ -221,8 +220,7 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
 int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err)
 {
     (void)err; /* nothing can fail before the first spill */
-    writer_init(w, 1);
-    snprintf(w->dir, sizeof w->dir, "%s", dir && dir[0] ? dir : ".");
+    writer_init(w, dir && dir[0] ? dir : ".");
     return 0;
 }
 

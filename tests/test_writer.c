@@ -172,7 +172,7 @@ Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
     w->f = open_memstream(&mem, &len);
     w->n = 0;
     w->failed = 0;
-    w->scratch = 0;
+    w->dir[0] = '\0';
     cr_assert(w->f);
     peel_writer_puts(w, "<");
     cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);

@@ -115,7 +115,7 @@ int main(int argc, char **argv)
     snprintf(def->name, sizeof def->name, "mesh");
     for (int r = -1; r < runs; r++) {
         double t0 = now();
-        /* as build/peel does it: formatted into scratch files, then
+        /* as build/peel does it: formatted into scratch writers, then
          * copied into the .inc */
         PeelPovCurls curls;
         if (peel_pov_curls_open(&curls, dir, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||

@@ -28,10 +28,12 @@ typedef struct PeelImage {
 
 /* Returns 0 and fills img, or -1 with a message in msg. A PNG keeps its
  * channels (grey, grey+alpha, RGB, RGBA; a palette becomes RGB or RGBA) and
- * its values as stored, without gamma. Not thread-safe for the first
- * non-PNG file (the plugin is loaded then). The plugin is the file named by
- * the environment variable PEEL_OIIO_PLUGIN, or else peel_oiio.so beside
- * the running program. */
+ * its values as stored, without gamma. Another format goes to the plugin,
+ * loaded once, under a lock, when the first such file is met: the file
+ * named by the environment variable PEEL_OIIO_PLUGIN, or else peel_oiio.so
+ * beside the running program. The plugin silences the process's stderr
+ * while it reads (the format libraries print there), so textures are read
+ * before any thread starts. */
 int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size);
 void peel_image_free(PeelImage *img);
 /* 1 with a message when w x h x c float pixels exceed PEEL_IMAGE_MAX_MB.

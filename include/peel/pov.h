@@ -9,24 +9,26 @@
 
 /* A surface's curls as the four blocks of a mesh2 (vertex_vectors,
  * normal_vectors, uv_vectors, face_indices), formatted as the curls are
- * built into four scratch files and copied into NAME.inc at the end: a
- * large peeled surface never holds its curls in memory. */
+ * built into four scratch writers (writer.h: memory up to 1 MB, then an
+ * unlinked file) and copied into NAME.inc at the end: a large peeled
+ * surface never holds its curls in memory. */
 typedef struct PeelPovCurls {
     PeelWriter *part[4];
     long long nv, nf;
 } PeelPovCurls;
 
-/* Scratch files go into dir (the output folder). */
+/* Scratch files, if any, go into dir (the output folder). */
 int peel_pov_curls_open(PeelPovCurls *c, const char *dir, PeelError *err);
 /* A PeelMeshSink (curl.h): appends one chunk. -1 when a number is not
- * finite (nothing POV-Ray would refuse is written) or out of memory. */
+ * finite (nothing POV-Ray would refuse is written); a failure to store the
+ * text is reported by peel_pov_surface. */
 int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
 
 /* Opens the file with a header comment. */
 void peel_pov_begin(PeelWriter *w, const PeelScene *scene);
 /* Declarations of one surface; mask_file is a plain file name. Returns 0,
- * or -1 when the curls cannot be copied. */
+ * or -1 when the curls cannot be stored or copied. */
 int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
                      const char *mask_file, PeelPovCurls *curls, PeelError *err);
 

@@ -12,9 +12,8 @@ typedef struct PeelWriter {
     int failed;
     int err_no;          /* errno of the first failure, for the message */
     size_t n;
-    /* a scratch writer keeps its text in memory up to PEEL_SCRATCH_MEMORY
-     * and only then moves it to a file in dir */
-    int scratch;
+    /* a scratch writer (dir set) keeps its text in memory up to
+     * PEEL_SCRATCH_MEMORY and only then moves it to a file in dir */
     char *mem;
     size_t mem_len, mem_cap;
     char dir[4096];
