@@ -189,7 +189,7 @@ endef
 TEST_BIN = $(B)/tests/unit
 $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
+	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -Isrc -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
 test: $(TEST_BIN) $(B)/peel
 	@B=$(B) sh tests/run.sh
 

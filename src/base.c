@@ -45,6 +45,34 @@ double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out)
     return peel_v2_len(peel_v2_sub(p, peel_v2_lerp(a, b, t)));
 }
 
+PeelVec2 peel_bisector(const PeelVec2 *prev, PeelVec2 p, const PeelVec2 *next)
+{
+    PeelVec2 nl = {0, 0}, nr = {0, 0};
+    if (prev)
+        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(p, *prev)));
+    if (next)
+        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(*next, p)));
+    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
+    if (peel_v2_len(b) < 0.5)
+        b = next ? nr : nl;
+    return b;
+}
+
+int peel_array_reserve(void *arrp, int *cap, int n, size_t elem)
+{
+    if (n < *cap)
+        return 0;
+    int nc = *cap ? *cap * 2 : 64;
+    void *old; /* arrp points to a T *: copied, not cast, to keep aliasing rules */
+    memcpy(&old, arrp, sizeof old);
+    void *a = realloc(old, elem * (size_t)nc);
+    if (!a)
+        return -1;
+    memcpy(arrp, &a, sizeof a);
+    *cap = nc;
+    return 0;
+}
+
 #ifdef PEEL_FAIL_ALLOC
 #undef malloc
 #undef calloc

@@ -19,16 +19,35 @@ void peel_network_free(PeelNetwork *net)
 
 int peel_network_add(PeelNetwork *net, PeelCrack *crack)
 {
-    if (net->n == net->cap) {
-        int cap = net->cap ? net->cap * 2 : 64;
-        PeelCrack *c = realloc(net->cracks, sizeof *c * (size_t)cap);
-        if (!c)
-            return -1;
-        net->cracks = c;
-        net->cap = cap;
-    }
+    if (peel_array_reserve(&net->cracks, &net->cap, net->n, sizeof *net->cracks))
+        return -1;
     crack->id = net->n;
     net->cracks[net->n++] = *crack;
+    return 0;
+}
+
+int peel_network_copy(const PeelNetwork *from, PeelNetwork *out)
+{
+    peel_network_init(out);
+    for (int i = 0; i < from->n; i++) {
+        const PeelCrack *f = &from->cracks[i];
+        PeelCrack k = *f;
+        size_t n = (size_t)f->n;
+        k.pts = malloc(sizeof *k.pts * n);
+        k.segs = malloc(sizeof *k.segs * (n > 1 ? n - 1 : 1));
+        k.pinned = malloc(n);
+        if (!k.pts || !k.segs || !k.pinned || peel_network_add(out, &k)) {
+            free(k.pts);
+            free(k.segs);
+            free(k.pinned);
+            peel_network_free(out);
+            return -1;
+        }
+        memcpy(k.pts, f->pts, sizeof *k.pts * n);
+        if (n > 1)
+            memcpy(k.segs, f->segs, sizeof *k.segs * (n - 1));
+        memcpy(k.pinned, f->pinned, n);
+    }
     return 0;
 }
 
@@ -67,43 +86,52 @@ int peel_crack_split(PeelCrack *c, int seg, double t)
 
 PeelVec2 peel_crack_bisector(const PeelCrack *c, int i)
 {
-    PeelVec2 nl = {0, 0}, nr = {0, 0};
-    if (i > 0)
-        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(c->pts[i], c->pts[i - 1])));
-    if (i < c->n - 1)
-        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(c->pts[i + 1], c->pts[i])));
-    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
-    if (peel_v2_len(b) < 0.5)
-        b = i < c->n - 1 ? nr : nl;
-    return b;
+    return peel_bisector(i > 0 ? &c->pts[i - 1] : NULL, c->pts[i], i < c->n - 1 ? &c->pts[i + 1] : NULL);
 }
 
-static double vertex_mean(const PeelCrack *c, int i, int side, int wa)
+double peel_vertex_width(const PeelSeg *segs, int nseg, int i, PeelWidth which, int side,
+                         int free0, int free1)
 {
+    if (which == PEEL_WIDTH_CRACK && ((i == 0 && free0) || (i == nseg && free1)))
+        return 0;
     double sum = 0;
     int k = 0;
     if (i > 0) {
-        sum += wa ? c->segs[i - 1].wa[side] : c->segs[i - 1].wc[side];
+        sum += peel_seg_width_of(&segs[i - 1], which, side);
         k++;
     }
-    if (i < c->n - 1) {
-        sum += wa ? c->segs[i].wa[side] : c->segs[i].wc[side];
+    if (i < nseg) {
+        sum += peel_seg_width_of(&segs[i], which, side);
         k++;
     }
     return k ? sum / k : 0;
 }
 
-double peel_crack_vertex_wc(const PeelCrack *c, int i, int side)
+double peel_crack_vertex_width(const PeelCrack *c, int i, PeelWidth which, int side)
 {
-    if ((i == 0 && c->ends[0].kind == PEEL_END_FREE) ||
-        (i == c->n - 1 && c->ends[1].kind == PEEL_END_FREE))
-        return 0;
-    return vertex_mean(c, i, side, 0);
+    return peel_vertex_width(c->segs, c->n - 1, i, which, side, c->ends[0].kind == PEEL_END_FREE,
+                             c->ends[1].kind == PEEL_END_FREE);
 }
 
-double peel_crack_vertex_wa(const PeelCrack *c, int i, int side)
+/* Adhesion is found cell by cell, so neighbouring segments differ by
+ * whole half cells; unsmoothed, the peels' edges would be saw teeth. */
+void peel_widths_smooth(PeelSeg *segs, int n, PeelWidth which, int passes)
 {
-    return vertex_mean(c, i, side, 1);
+    if (n < 3)
+        return;
+    double *tmp = malloc(sizeof *tmp * (size_t)n);
+    if (!tmp)
+        return; /* unsmoothed is still a valid result */
+    for (int side = 0; side < 2; side++)
+        for (int it = 0; it < passes; it++) {
+            for (int i = 0; i < n; i++)
+                tmp[i] = 0.25 * peel_seg_width_of(&segs[i > 0 ? i - 1 : i], which, side) +
+                         0.5 * peel_seg_width_of(&segs[i], which, side) +
+                         0.25 * peel_seg_width_of(&segs[i < n - 1 ? i + 1 : i], which, side);
+            for (int i = 0; i < n; i++)
+                *peel_seg_width(&segs[i], which, side) = tmp[i];
+        }
+    free(tmp);
 }
 
 double peel_crack_length(const PeelCrack *c)

@@ -71,13 +71,13 @@ static void cross3(const double *a, const double *b, double *o)
 }
 
 /* Emits one quad strip over rows[0..nr). */
-static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef *def)
+static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def)
 {
-    int S = def->curl_sections;
+    int S = def->sections;
     double wmax = 0;
     for (int r = 0; r < nr; r++)
         wmax = fmax(wmax, rows[r].wa - rows[r].wc);
-    int per = (int)ceil(wmax / S / def->curl_max_poly);
+    int per = (int)ceil(wmax / S / def->max_poly);
     if (per < 1)
         per = 1;
     int nc = S * per + 1; /* points across */
@@ -90,7 +90,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef
         double strip = fmax(w->wa - w->wc, 0);
         double piece = strip / (S * per);
         double x = w->p.x + w->n.x * w->wa, y = w->p.y + w->n.y * w->wa;
-        double z = -def->curl_offset;
+        double z = def->offset; /* height above the surface */
         for (int j = 0; j < nc; j++) {
             double *v = &m->v[3 * (size_t)(base + r * nc + j)];
             v[0] = x;
@@ -105,10 +105,10 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef
                 break;
             int sec = j / per + 1;
             double a = peel_curl_section_angle(w->theta, S, sec);
-            /* towards the crack (-n) and up (-z) */
+            /* towards the crack (-n) and up */
             x -= w->n.x * cos(a) * piece;
             y -= w->n.y * cos(a) * piece;
-            z -= sin(a) * piece;
+            z += sin(a) * piece;
         }
     }
     m->nv += nr * nc;
@@ -118,14 +118,16 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef
             int a = base + r * nc + j, b = a + nc, c = b + 1, d = a + 1;
             int tri[2][3] = {{a, b, c}, {a, c, d}};
             /* the painted side faces up at the hinge and away from the
-             * crack as the strip curls: (sin a) n - (cos a) z */
+             * crack as the strip curls: (sin a) n + (cos a) up */
             double ang = peel_curl_section_angle(w->theta, S, j / per + 1);
-            double up[3] = {w->n.x * sin(ang), w->n.y * sin(ang), -cos(ang)};
+            double up[3] = {w->n.x * sin(ang), w->n.y * sin(ang), cos(ang)};
             for (int t = 0; t < 2; t++) {
                 double e1[3], e2[3], fn[3];
                 sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
                 sub3(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
-                cross3(e1, e2, fn);
+                /* (u, v, height) is a left-handed frame: e2 x e1 is the
+                 * normal that the right-handed 3D e1 x e2 maps to */
+                cross3(e2, e1, fn);
                 double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
                 if (area2 < 1e-14)
                     continue; /* degenerate where a strip tapers to nothing */
@@ -158,44 +160,38 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelSurfaceDef
             nn[2] /= l;
         } else {
             nn[0] = nn[1] = 0;
-            nn[2] = -1;
+            nn[2] = 1;
         }
     }
     return 0;
 }
 
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelSurfaceDef *def, Row **rows, int *cap)
+                      const PeelCurlDef *def, Row **rows, int *cap)
 {
     double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
-    double theta = def->curl_theta * M_PI / 180;
+    double theta = def->theta * M_PI / 180;
     int nr = 0;
     /* rows: every station, plus cuts keeping rows within max_poly */
     for (int i = 0; i < ns; i++) {
         int pieces = 1;
         if (i + 1 < ns)
-            pieces = (int)ceil(peel_v2_len(peel_v2_sub(st[i + 1].p, st[i].p)) / def->curl_max_poly);
+            pieces = (int)ceil(peel_v2_len(peel_v2_sub(st[i + 1].p, st[i].p)) / def->max_poly);
         if (pieces < 1)
             pieces = 1;
         for (int q = 0; q < pieces && (q == 0 || i + 1 < ns); q++) {
-            if (nr == *cap) {
-                int nc = *cap ? *cap * 2 : 256;
-                Row *r = realloc(*rows, sizeof *r * (size_t)nc);
-                if (!r)
-                    return -1;
-                *rows = r;
-                *cap = nc;
-            }
+            if (peel_array_reserve(rows, cap, nr, sizeof **rows))
+                return -1;
             const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
             double t = (double)q / pieces;
             Row *w = &(*rows)[nr++];
             w->p = peel_v2_lerp(a->p, b->p, t);
             w->n = peel_v2_scale(peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), sg);
             w->s = a->s + (b->s - a->s) * t;
-            double outer_a = peel_station_outer(a, side, def), outer_b = peel_station_outer(b, side, def);
+            double outer_a = a->outer[side], outer_b = b->outer[side];
             w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
             w->wa = outer_a + (outer_b - outer_a) * t;
-            w->theta = theta * peel_end_fade(c, w->s, total, def->curl_taper);
+            w->theta = theta * peel_end_fade(c, w->s, total, def->taper);
         }
         if (i + 1 >= ns)
             break;
@@ -204,19 +200,19 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
      * row so that the strip tapers into the opening */
     int i = 0;
     while (i < nr) {
-        while (i < nr && (*rows)[i].wa - (*rows)[i].wc < def->curl_min_width)
+        while (i < nr && (*rows)[i].wa - (*rows)[i].wc < def->min_width)
             i++;
         if (i >= nr)
             break;
         int j = i;
-        while (j < nr && (*rows)[j].wa - (*rows)[j].wc >= def->curl_min_width)
+        while (j < nr && (*rows)[j].wa - (*rows)[j].wc >= def->min_width)
             j++;
         int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
         /* theta also fades towards the ends of the run (over a third of
          * it at most), so a peel rises from the surface and sinks back
          * instead of standing up as a fin where the strip begins */
         double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
-        double taper = fmin(def->curl_taper, (sb - sa) / 3);
+        double taper = fmin(def->taper, (sb - sa) / 3);
         for (int r = a; r < b; r++) {
             double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
             (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
@@ -230,27 +226,21 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
 
 /* Builds into mesh; with a sink, hands mesh over after every crack and
  * empties it. */
-static int build(const PeelNetwork *net, const PeelMerged *merged, const PeelSurfaceDef *def,
-                 PeelMesh *mesh, PeelMeshSink sink, void *ctx, long long *faces, PeelError *err)
+static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelMeshSink sink,
+                 void *ctx, long long *faces, PeelError *err)
 {
     memset(mesh, 0, sizeof *mesh);
     *faces = 0;
     Row *rows = NULL;
     int cap = 0, rc = 0, sink_failed = 0;
-    for (int i = 0; i < net->n && !rc; i++) {
-        const PeelCrack *c = &net->cracks[i];
+    for (int i = 0; i < snap->net.n && !rc; i++) {
+        const PeelCrack *c = &snap->net.cracks[i];
         if (c->n < 2)
             continue;
-        PeelStation *st;
-        int ns = peel_stations(c, &merged->cracks[i], def->curl_taper, &st);
-        if (ns < 0) {
-            rc = -1;
-            break;
-        }
+        const PeelStations *st = &snap->stations[i];
         int nf0 = mesh->nf;
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st, ns, side, def, &rows, &cap);
-        free(st);
+            rc = crack_side(mesh, c, st->st, st->n, side, def, &rows, &cap);
         *faces += mesh->nf - nf0;
         if (!rc && sink && mesh->nv > 0) {
             if (sink(ctx, mesh, err))
@@ -260,26 +250,24 @@ static int build(const PeelNetwork *net, const PeelMerged *merged, const PeelSur
     }
     free(rows);
     if (rc && !sink_failed)
-        peel_error_set(err, NULL, 0, "out of memory building the curls of surface '%s'", def->name);
+        peel_error_set(err, NULL, 0, "out of memory building the curls");
     return rc;
 }
 
-int peel_curl_build(const PeelNetwork *net, const PeelMerged *merged,
-                    const PeelSurfaceDef *def, PeelMesh *mesh, PeelError *err)
+int peel_curl_build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelError *err)
 {
     long long faces;
-    int rc = build(net, merged, def, mesh, NULL, NULL, &faces, err);
+    int rc = build(snap, def, mesh, NULL, NULL, &faces, err);
     if (rc)
         peel_mesh_free(mesh);
     return rc;
 }
 
-int peel_curl_stream(const PeelNetwork *net, const PeelMerged *merged,
-                     const PeelSurfaceDef *def, PeelMeshSink sink, void *ctx,
+int peel_curl_stream(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMeshSink sink, void *ctx,
                      long long *faces, PeelError *err)
 {
     PeelMesh chunk;
-    int rc = build(net, merged, def, &chunk, sink, ctx, faces, err);
+    int rc = build(snap, def, &chunk, sink, ctx, faces, err);
     peel_mesh_free(&chunk);
     return rc;
 }

@@ -1,5 +1,7 @@
 #include "peel/debug.h"
 
+#include "grid_impl.h"
+
 #include <stdlib.h>
 #include "alloc.h"
 

@@ -1,4 +1,4 @@
-#include "peel/grid.h"
+#include "grid_impl.h"
 
 #include <float.h>
 #include <stdlib.h>
@@ -11,8 +11,102 @@
 
 static void tree_update(PeelGrid *g, int leaf);
 
-int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
-                     PeelGrid **out, PeelError *err)
+static int grid_nx(const PeelSurfaceDef *def) { return (int)ceil(def->width / def->cell_size - 1e-9); }
+static int grid_ny(const PeelSurfaceDef *def) { return (int)ceil(def->height / def->cell_size - 1e-9); }
+static int tree_leaves(int nb)
+{
+    int nleaf = 1;
+    while (nleaf < nb)
+        nleaf *= 2;
+    return nleaf;
+}
+
+double peel_grid_bytes(const PeelSurfaceDef *def)
+{
+    double nx = ceil(def->width / def->cell_size - 1e-9), ny = ceil(def->height / def->cell_size - 1e-9);
+    double cells = nx * ny, nb = ceil(nx / BLOCK) * ceil(ny / BLOCK);
+    /* the tree's leaves are the next power of two: at most twice the blocks */
+    double nleaf = nb < 1e9 ? tree_leaves((int)nb) : 2 * nb;
+    return cells * sizeof(PeelCell) + (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
+           2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
+}
+
+/* The paint's two strengths of one cell centre in direction k, as the grid
+ * holds them (before the 1e-9 floor). */
+typedef struct {
+    double sig, sb, sc;
+} CellPaint;
+
+static CellPaint cell_paint(const PeelSurfaceDef *def, uint64_t seed, double x, double y)
+{
+    CellPaint p;
+    p.sig = peel_field_eval(&def->paint.stress, x, y, def->width, def->height, seed ^ 0x51);
+    p.sb = peel_field_eval(&def->paint.strength_break, x, y, def->width, def->height, seed ^ 0x5b);
+    p.sc = def->paint.has_strength_crack
+               ? peel_field_eval(&def->paint.strength_crack, x, y, def->width, def->height, seed ^ 0x5c)
+               : 0;
+    return p;
+}
+
+static double crack_strength(const PeelSurfaceDef *def, const CellPaint *p, int k)
+{
+    double b = p->sb * def->paint.strength_break.dir[k];
+    return def->paint.has_strength_crack ? p->sc * def->paint.strength_crack.dir[k]
+                                         : b * def->paint.strength_crack_factor;
+}
+
+int peel_grid_strength_violation(const PeelSurfaceDef *def, double *x, double *y, double *sc,
+                                 double *sb)
+{
+    if (!def->paint.has_strength_crack)
+        return 0;
+    const PeelFieldDef *f[2] = {&def->paint.strength_crack, &def->paint.strength_break};
+    int plain = 1;
+    for (int i = 0; i < 2; i++)
+        plain &= !f[i]->texture.file && !f[i]->noise.enabled;
+    uint64_t seed = peel_hash64((uint64_t)def->seed);
+    int nx = grid_nx(def), ny = grid_ny(def);
+    for (int j = 0; j < (plain ? 1 : ny); j++)
+        for (int i = 0; i < (plain ? 1 : nx); i++) {
+            double cx = (i + 0.5) * def->cell_size, cy = (j + 0.5) * def->cell_size;
+            CellPaint p = cell_paint(def, seed, cx, cy);
+            for (int k = 0; k < PEEL_DIRS; k++) {
+                double b = p.sb * def->paint.strength_break.dir[k], c = crack_strength(def, &p, k);
+                if (c > b * (1 + 1e-9)) {
+                    *x = cx;
+                    *y = cy;
+                    *sc = c;
+                    *sb = b;
+                    return 1;
+                }
+            }
+        }
+    return 0;
+}
+
+void peel_grid_dims(const PeelGrid *g, int *nx, int *ny)
+{
+    *nx = g->nx;
+    *ny = g->ny;
+}
+
+double peel_grid_cell_size(const PeelGrid *g) { return g->h; }
+int peel_grid_crack_of(const PeelGrid *g, int cell) { return g->cells[cell].crack; }
+
+PeelAdhesion peel_grid_adhesion(const PeelGrid *g, int cell)
+{
+    return g->cells[cell].detached ? PEEL_DETACHED : PEEL_ATTACHED;
+}
+
+int peel_grid_detached_cells(const PeelGrid *g)
+{
+    int n = 0;
+    for (size_t i = 0; i < (size_t)g->nx * g->ny; i++)
+        n += peel_grid_adhesion(g, (int)i) == PEEL_DETACHED;
+    return n;
+}
+
+int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
 {
     *out = NULL;
     PeelGrid *g = calloc(1, sizeof *g);
@@ -24,19 +118,17 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
     g->inv_h = 1.0 / g->h;
     g->width = def->width;
     g->height = def->height;
-    g->nx = (int)ceil(def->width / g->h - 1e-9);
-    g->ny = (int)ceil(def->height / g->h - 1e-9);
+    g->nx = grid_nx(def);
+    g->ny = grid_ny(def);
     size_t n = (size_t)g->nx * g->ny;
     g->cells = calloc(n, sizeof *g->cells);
-    g->sc_factor = def->strength_crack_factor;
-    if (def->has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
+    g->sc_factor = def->paint.strength_crack_factor;
+    if (def->paint.has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
         g->cells = (free(g->cells), NULL);
     g->bx = (g->nx + BLOCK - 1) / BLOCK;
     g->by = (g->ny + BLOCK - 1) / BLOCK;
     int nb = g->bx * g->by;
-    g->nleaf = 1;
-    while (g->nleaf < nb)
-        g->nleaf *= 2;
+    g->nleaf = tree_leaves(nb);
     g->tree = malloc(sizeof(float) * 2 * (size_t)g->nleaf);
     g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
     g->dirty = calloc((size_t)nb, 1);
@@ -47,36 +139,23 @@ int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
         return -1;
     }
     for (int k = 0; k < PEEL_DIRS; k++)
-        g->sb_dir[k] = def->strength_break.dir[k];
+        g->sb_dir[k] = def->paint.strength_break.dir[k];
     uint64_t seed = peel_hash64((uint64_t)def->seed);
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
             PeelCell *c = &g->cells[(size_t)j * g->nx + i];
             double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h;
-            double sig = peel_field_eval(&def->stress, x, y, def->width, def->height, seed ^ 0x51);
-            double sb = peel_field_eval(&def->strength_break, x, y, def->width, def->height, seed ^ 0x5b);
-            double sc = def->has_strength_crack
-                            ? peel_field_eval(&def->strength_crack, x, y, def->width, def->height, seed ^ 0x5c)
-                            : 0;
-            c->sb0 = sb;
+            CellPaint p = cell_paint(def, seed, x, y);
+            c->sb0 = p.sb;
             for (int k = 0; k < PEEL_DIRS; k++) {
-                double b = sb * def->strength_break.dir[k];
-                double s = def->has_strength_crack ? sc * def->strength_crack.dir[k]
-                                                   : b * def->strength_crack_factor;
-                if (def->has_strength_crack && s > b * (1 + 1e-9)) {
-                    peel_error_set(err, scene_path, def->strength_crack_line,
-                                   "surface '%s': strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
-                                   def->name, s, b, x, y);
-                    peel_grid_destroy(g);
-                    return -1;
-                }
-                c->sigma[k] = (float)(sig * def->stress.dir[k]);
+                double b = p.sb * def->paint.strength_break.dir[k], sc = crack_strength(def, &p, k);
+                c->sigma[k] = (float)(p.sig * def->paint.stress.dir[k]);
                 PEEL_ASSERT(peel_cell_sb(g, c, k) == (float)fmax(b, 1e-9));
                 if (g->sc)
-                    g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(s, 1e-9);
+                    g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(sc, 1e-9);
             }
-            c->sa = (float)peel_field_eval(&def->adhesion, x, y, def->width, def->height, seed ^ 0x5a);
-            c->dr = (float)fmax(peel_field_eval(&def->relax_dist, x, y, def->width, def->height, seed ^ 0xd7),
+            c->sa = (float)peel_field_eval(&def->paint.adhesion, x, y, def->width, def->height, seed ^ 0x5a);
+            c->dr = (float)fmax(peel_field_eval(&def->paint.relax_dist, x, y, def->width, def->height, seed ^ 0xd7),
                                 g->h * 0.5);
             c->crack = PEEL_NO_CRACK;
         }
@@ -267,4 +346,42 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
         }
     }
     return first >= 0 ? first : max_dist;
+}
+
+double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec2 a, PeelVec2 b,
+                               PeelVec2 ba, PeelVec2 bb)
+{
+    double len = peel_v2_len(peel_v2_sub(b, a));
+    int m = (int)ceil(len / (g->h * 0.5));
+    if (m < 1)
+        m = 1;
+    PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
+    if (peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0)
+        normal = peel_v2_scale(normal, -1);
+    /* the mean over the side's marches: a minimum would let one attached
+     * cell at a segment's end cancel the whole segment's peel */
+    double sum = 0;
+    for (int j = 0; j < m; j++) {
+        double t = (j + 0.5) / m;
+        PeelVec2 q = peel_v2_lerp(a, b, t);
+        PeelVec2 r = peel_v2_norm(peel_v2_lerp(ba, bb, t));
+        if (peel_v2_len(r) < 0.5)
+            r = normal;
+        int ci = peel_grid_cell_at(g, q);
+        double dr = ci >= 0 ? g->cells[ci].dr : 0;
+        sum += peel_grid_attached_distance(g, q, r, own, reach * dr);
+    }
+    return sum / m;
+}
+
+void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
+{
+    for (int i = 0; i + 1 < k->n; i++) {
+        PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
+        k->segs[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1], b0, b1);
+        k->segs[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1],
+                                                   peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
+    }
+    /* four passes: adhesion is found cell by cell */
+    peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
 }

@@ -2,12 +2,12 @@
  * the left edge of what the base shows. Its two long edges are
  * anti-aliased from the pixel centre's distance to them; its cross edges
  * lie on the shared peel directions, so neighbouring quads meet without
- * seams. The mask keeps, per pixel, the most base any quad covers. */
+ * seams. The mask keeps, per pixel, the most base any quad covers, so a
+ * pixel depends only on the quads over it: rows rendered in any pieces, in
+ * any order, give the same mask. */
 #include "peel/mask.h"
 
-#include <pthread.h>
 #include <stdlib.h>
-#include <unistd.h>
 #include "alloc.h"
 
 typedef struct {
@@ -74,78 +74,25 @@ static void quad(uint16_t *px, int w, int rows0, int rows1, PeelVec2 pa, PeelVec
     }
 }
 
-typedef struct {
-    const PeelNetwork *net;
-    const PeelMerged *merged;
-    const PeelSurfaceDef *def;
-    uint16_t *px;
-    int j0, j1;   /* the rows this job fills */
-    int rc;
-} Job;
-
-static void *render_rows(void *arg)
+void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uint16_t *px, int j0,
+                           int j1)
 {
-    Job *job = arg;
-    const PeelSurfaceDef *def = job->def;
-    int w = def->mask_width, h = def->mask_height;
-    for (size_t i = (size_t)job->j0 * w; i < (size_t)job->j1 * w; i++)
-        job->px[i] = 65535;
-    Xf xf = {w / def->width, h / def->height, h};
-    for (int c = 0; c < job->net->n; c++) {
-        const PeelCrack *k = &job->net->cracks[c];
-        if (k->n < 2)
+    int w = def->width, h = def->height;
+    for (size_t i = (size_t)j0 * w; i < (size_t)j1 * w; i++)
+        px[i] = 65535;
+    Xf xf = {w / snap->width, h / snap->height, h};
+    for (int c = 0; c < snap->net.n; c++) {
+        if (snap->net.cracks[c].n < 2)
             continue;
-        PeelStation *st;
-        int ns = peel_stations(k, &job->merged->cracks[c], def->curl_taper, &st);
-        if (ns < 0) {
-            job->rc = -1;
-            return NULL;
+        const PeelStations *sts = &snap->stations[c];
+        for (int i = 0; i + 1 < sts->n; i++) {
+            const PeelStation *a = &sts->st[i], *b = &sts->st[i + 1];
+            PeelVec2 la = peel_v2_add(a->p, peel_v2_scale(a->n, a->outer[0]));
+            PeelVec2 lb = peel_v2_add(b->p, peel_v2_scale(b->n, b->outer[0]));
+            PeelVec2 ra = peel_v2_sub(a->p, peel_v2_scale(a->n, a->outer[1]));
+            PeelVec2 rb = peel_v2_sub(b->p, peel_v2_scale(b->n, b->outer[1]));
+            quad(px, w, j0, j1, to_px(&xf, a->p), to_px(&xf, b->p), to_px(&xf, la), to_px(&xf, lb),
+                 to_px(&xf, ra), to_px(&xf, rb));
         }
-        for (int i = 0; i + 1 < ns; i++) {
-            const PeelStation *a = &st[i], *b = &st[i + 1];
-            PeelVec2 la = peel_v2_add(a->p, peel_v2_scale(a->n, peel_station_outer(a, 0, def)));
-            PeelVec2 lb = peel_v2_add(b->p, peel_v2_scale(b->n, peel_station_outer(b, 0, def)));
-            PeelVec2 ra = peel_v2_sub(a->p, peel_v2_scale(a->n, peel_station_outer(a, 1, def)));
-            PeelVec2 rb = peel_v2_sub(b->p, peel_v2_scale(b->n, peel_station_outer(b, 1, def)));
-            quad(job->px, w, job->j0, job->j1, to_px(&xf, a->p), to_px(&xf, b->p), to_px(&xf, la),
-                 to_px(&xf, lb), to_px(&xf, ra), to_px(&xf, rb));
-        }
-        free(st);
     }
-    return NULL;
-}
-
-/* Rows are split between the processors; a pixel depends only on the
- * quads over it, so the mask is the same with any number of threads. */
-int peel_mask_render(const PeelNetwork *net, const PeelMerged *merged,
-                     const PeelSurfaceDef *def, uint16_t *pixels, PeelError *err)
-{
-    int h = def->mask_height;
-    long nt = sysconf(_SC_NPROCESSORS_ONLN);
-    if (nt < 1)
-        nt = 1;
-    if (nt > 8)
-        nt = 8;
-    if ((long)def->mask_width * h < 512 * 512)
-        nt = 1; /* not worth a thread */
-    Job jobs[8];
-    pthread_t tid[8];
-    int started[8] = {0};
-    for (int t = 0; t < nt; t++) {
-        jobs[t] = (Job){net, merged, def, pixels, (int)(h * t / nt), (int)(h * (t + 1) / nt), 0};
-        if (t > 0)
-            started[t] = pthread_create(&tid[t], NULL, render_rows, &jobs[t]) == 0;
-    }
-    render_rows(&jobs[0]);
-    int rc = jobs[0].rc;
-    for (int t = 1; t < nt; t++) {
-        if (started[t])
-            pthread_join(tid[t], NULL);
-        else
-            render_rows(&jobs[t]);
-        rc |= jobs[t].rc;
-    }
-    if (rc)
-        peel_error_set(err, NULL, 0, "out of memory rendering the mask of surface '%s'", def->name);
-    return rc ? -1 : 0;
 }

@@ -3,26 +3,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "peel/sim.h"
 #include "alloc.h"
 
 static PeelVec2 coarse_bisector(const PeelCrack *f, const int *idx, int n, int j)
 {
-    PeelVec2 nl = {0, 0}, nr = {0, 0};
-    if (j > 0)
-        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(f->pts[idx[j]], f->pts[idx[j - 1]])));
-    if (j < n - 1)
-        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(f->pts[idx[j + 1]], f->pts[idx[j]])));
-    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
-    if (peel_v2_len(b) < 0.5)
-        b = j < n - 1 ? nr : nl;
-    return b;
+    return peel_bisector(j > 0 ? &f->pts[idx[j - 1]] : NULL, f->pts[idx[j]],
+                         j < n - 1 ? &f->pts[idx[j + 1]] : NULL);
 }
 
 /* Coarse widths: crack width the length-weighted mean of the fine
  * segments; adhesion width measured again along the coarse bisectors. */
-static void coarse_widths(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceDef *def,
-                          PeelCoarse *co)
+static void coarse_widths(const PeelCrack *f, const PeelGrid *g, double reach, PeelCoarse *co)
 {
     for (int j = 0; j + 1 < co->n; j++) {
         double wsum[2] = {0, 0}, lsum = 0;
@@ -42,9 +33,9 @@ static void coarse_widths(const PeelCrack *f, const PeelGrid *g, const PeelSurfa
         PeelVec2 a = f->pts[co->idx[j]], b = f->pts[co->idx[j + 1]];
         PeelVec2 ba = coarse_bisector(f, co->idx, co->n, j);
         PeelVec2 bb = coarse_bisector(f, co->idx, co->n, j + 1);
-        cs->wa[0] = peel_sim_side_adhesion(g, def, f->id, a, b, ba, bb);
-        cs->wa[1] = peel_sim_side_adhesion(g, def, f->id, a, b, peel_v2_scale(ba, -1),
-                                           peel_v2_scale(bb, -1));
+        cs->wa[0] = peel_grid_side_adhesion(g, reach, f->id, a, b, ba, bb);
+        cs->wa[1] = peel_grid_side_adhesion(g, reach, f->id, a, b, peel_v2_scale(ba, -1),
+                                            peel_v2_scale(bb, -1));
     }
 }
 
@@ -56,21 +47,21 @@ static double turn_angle(PeelVec2 a, PeelVec2 v, PeelVec2 b)
     return acos(c) * 180 / M_PI;
 }
 
-static int can_merge(const PeelCrack *f, const PeelCoarse *co, int j, const PeelSurfaceDef *def)
+static int can_merge(const PeelCrack *f, const PeelCoarse *co, int j, const PeelMergeDef *def, double h)
 {
     int a = co->idx[j - 1], v = co->idx[j], b = co->idx[j + 1];
     if (f->pinned[v])
         return 0;
     PeelVec2 pa = f->pts[a], pb = f->pts[b];
-    if (turn_angle(pa, f->pts[v], pb) > def->merge_max_turn)
+    if (turn_angle(pa, f->pts[v], pb) > def->max_turn)
         return 0;
     double len = peel_v2_len(peel_v2_sub(pb, pa));
     double wa = 0;
     for (int s = 0; s < 2; s++)
         wa = fmax(wa, fmax(co->segs[j - 1].wa[s], co->segs[j].wa[s]));
-    if (wa <= 0 || wa < def->merge_adhesion_ratio * len)
+    if (wa <= 0 || wa < def->adhesion_ratio * len)
         return 0;
-    double tol = def->merge_max_deviation * def->cell_size;
+    double tol = def->max_deviation * h;
     for (int k = a + 1; k < b; k++)
         if (peel_seg_dist(f->pts[k], pa, pb, NULL) > tol)
             return 0;
@@ -80,22 +71,10 @@ static int can_merge(const PeelCrack *f, const PeelCoarse *co, int j, const Peel
 static double lerp(double a, double b, double t) { return a + (b - a) * t; }
 
 /* Coarse vertex widths for interpolation along a coarse segment. */
-static double coarse_vertex(const PeelCrack *f, const PeelCoarse *co, int j, int side, int wa)
+static double coarse_vertex(const PeelCrack *f, const PeelCoarse *co, int j, int side, PeelWidth which)
 {
-    if (!wa && ((j == 0 && f->ends[0].kind == PEEL_END_FREE) ||
-                (j == co->n - 1 && f->ends[1].kind == PEEL_END_FREE)))
-        return 0;
-    double s = 0;
-    int k = 0;
-    if (j > 0) {
-        s += wa ? co->segs[j - 1].wa[side] : co->segs[j - 1].wc[side];
-        k++;
-    }
-    if (j < co->n - 1) {
-        s += wa ? co->segs[j].wa[side] : co->segs[j].wc[side];
-        k++;
-    }
-    return k ? s / k : 0;
+    return peel_vertex_width(co->segs, co->n - 1, j, which, side, f->ends[0].kind == PEEL_END_FREE,
+                             f->ends[1].kind == PEEL_END_FREE);
 }
 
 static int build_details(const PeelCrack *f, PeelCoarse *co)
@@ -122,17 +101,19 @@ static int build_details(const PeelCrack *f, PeelCoarse *co)
             dt->offset = peel_v2_dot(ap, left);
             for (int s = 0; s < 2; s++) {
                 double t = dt->t < 0 ? 0 : (dt->t > 1 ? 1 : dt->t);
-                dt->dwc[s] = peel_crack_vertex_wc(f, k, s) -
-                             lerp(coarse_vertex(f, co, j, s, 0), coarse_vertex(f, co, j + 1, s, 0), t);
-                dt->dwa[s] = peel_crack_vertex_wa(f, k, s) -
-                             lerp(coarse_vertex(f, co, j, s, 1), coarse_vertex(f, co, j + 1, s, 1), t);
+                dt->dwc[s] = peel_crack_vertex_width(f, k, PEEL_WIDTH_CRACK, s) -
+                             lerp(coarse_vertex(f, co, j, s, PEEL_WIDTH_CRACK),
+                                  coarse_vertex(f, co, j + 1, s, PEEL_WIDTH_CRACK), t);
+                dt->dwa[s] = peel_crack_vertex_width(f, k, PEEL_WIDTH_ADHESION, s) -
+                             lerp(coarse_vertex(f, co, j, s, PEEL_WIDTH_ADHESION),
+                                  coarse_vertex(f, co, j + 1, s, PEEL_WIDTH_ADHESION), t);
             }
         }
     }
     return 0;
 }
 
-static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceDef *def,
+static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelMergeDef *def, double reach,
                        PeelCoarse *co)
 {
     memset(co, 0, sizeof *co);
@@ -145,12 +126,12 @@ static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceD
         co->idx[i] = i;
     for (int i = 0; i + 1 < f->n; i++)
         co->segs[i] = f->segs[i];
-    for (int level = 0; level < def->merge_levels; level++) {
+    for (int level = 0; level < def->levels; level++) {
         /* at most every other vertex per level, so each level halves at
          * most: a coarser level of detail, not one long chord */
         int n = 0, changed = 0;
         for (int j = 0; j < co->n; j++) {
-            if (j > 0 && j < co->n - 1 && can_merge(f, co, j, def) &&
+            if (j > 0 && j < co->n - 1 && can_merge(f, co, j, def, peel_grid_cell_size(g)) &&
                 !(n > 0 && co->idx[j - 1] != co->idx[n - 1])) {
                 changed = 1;
                 continue;
@@ -161,13 +142,13 @@ static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelSurfaceD
             break;
         co->n = n;
         co->levels++;
-        coarse_widths(f, g, def, co);
+        coarse_widths(f, g, reach, co);
     }
     return build_details(f, co);
 }
 
-int peel_merge(const PeelNetwork *net, const PeelGrid *grid,
-               const PeelSurfaceDef *def, PeelMerged *out, PeelError *err)
+int peel_merge(const PeelNetwork *net, const PeelGrid *grid, const PeelMergeDef *def,
+               double reach, PeelMerged *out, PeelError *err)
 {
     memset(out, 0, sizeof *out);
     out->cracks = calloc((size_t)(net->n > 0 ? net->n : 1), sizeof *out->cracks);
@@ -177,7 +158,7 @@ int peel_merge(const PeelNetwork *net, const PeelGrid *grid,
     }
     out->n = net->n;
     for (int i = 0; i < net->n; i++) {
-        if (merge_crack(&net->cracks[i], grid, def, &out->cracks[i])) {
+        if (merge_crack(&net->cracks[i], grid, def, reach, &out->cracks[i])) {
             peel_merged_free(out);
             peel_error_set(err, NULL, 0, "out of memory while merging");
             return -1;
@@ -199,7 +180,7 @@ void peel_merged_free(PeelMerged *m)
     memset(m, 0, sizeof *m);
 }
 
-int peel_stations(const PeelCrack *f, const PeelCoarse *co, double taper, PeelStation **out)
+int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *curl, PeelStation **out)
 {
     PeelStation *st = malloc(sizeof *st * (size_t)f->n);
     *out = st;
@@ -213,8 +194,8 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, double taper, PeelSt
         v->p = f->pts[co->idx[j]];
         v->n = bj;
         for (int sd = 0; sd < 2; sd++) {
-            v->wc[sd] = coarse_vertex(f, co, j, sd, 0);
-            v->wa[sd] = coarse_vertex(f, co, j, sd, 1);
+            v->wc[sd] = coarse_vertex(f, co, j, sd, PEEL_WIDTH_CRACK);
+            v->wa[sd] = coarse_vertex(f, co, j, sd, PEEL_WIDTH_ADHESION);
         }
         if (j == co->n - 1)
             break;
@@ -231,8 +212,10 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, double taper, PeelSt
             if (peel_v2_len(w->n) < 0.5)
                 w->n = left;
             for (int sd = 0; sd < 2; sd++) {
-                w->wc[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, 0), coarse_vertex(f, co, j + 1, sd, 0), t) + dt->dwc[sd]);
-                w->wa[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, 1), coarse_vertex(f, co, j + 1, sd, 1), t) + dt->dwa[sd]);
+                w->wc[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, PEEL_WIDTH_CRACK),
+                                         coarse_vertex(f, co, j + 1, sd, PEEL_WIDTH_CRACK), t) + dt->dwc[sd]);
+                w->wa[sd] = fmax(0, lerp(coarse_vertex(f, co, j, sd, PEEL_WIDTH_ADHESION),
+                                         coarse_vertex(f, co, j + 1, sd, PEEL_WIDTH_ADHESION), t) + dt->dwa[sd]);
             }
         }
     }
@@ -244,9 +227,12 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, double taper, PeelSt
     /* the detached strip narrows to the opening towards the crack's end
      * points, as theta fades (5); a border end is not an end of the peel */
     for (int i = 0; i < k; i++) {
-        double fd = peel_end_fade(f, st[i].s, s, taper);
-        for (int sd = 0; sd < 2; sd++)
+        double fd = peel_end_fade(f, st[i].s, s, curl->taper);
+        for (int sd = 0; sd < 2; sd++) {
             st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
+            /* the whole strip where it is wide enough to curl */
+            st[i].outer[sd] = st[i].wa[sd] - st[i].wc[sd] >= curl->min_width ? st[i].wa[sd] : st[i].wc[sd];
+        }
     }
     return k;
 }
@@ -259,10 +245,4 @@ double peel_end_fade(const PeelCrack *c, double s, double total, double taper)
     if (c->ends[1].kind != PEEL_END_BOUNDARY)
         d = fmin(d, total - s);
     return d >= taper ? 1 : (d <= 0 ? 0 : d / taper);
-}
-
-double peel_station_outer(const PeelStation *st, int side, const PeelSurfaceDef *def)
-{
-    double strip = st->wa[side] - st->wc[side];
-    return strip >= def->curl_min_width ? st->wa[side] : st->wc[side];
 }

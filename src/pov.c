@@ -4,7 +4,7 @@
 #include <string.h>
 #include "alloc.h"
 
-void peel_pov_begin(PeelWriter *w, const PeelScene *scene)
+static void pov_begin(PeelWriter *w, const PeelScene *scene)
 {
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
@@ -24,9 +24,10 @@ static int mesh_valid(const PeelMesh *m)
     return 1;
 }
 
-int peel_pov_curls_open(PeelPovCurls *c, const char *dir, PeelError *err)
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, PeelError *err)
 {
     memset(c, 0, sizeof *c);
+    c->map = *map;
     for (int k = 0; k < 4; k++) {
         c->part[k] = malloc(sizeof *c->part[k]);
         if (!c->part[k]) {
@@ -80,10 +81,13 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
     }
     for (int i = 0; i < m->nv; i++) {
         long long g = c->nv + i;
+        double p[3], n[3];
+        peel_map_point(&c->map, &m->v[3 * (size_t)i], p);
+        peel_map_normal(&c->map, &m->v[3 * (size_t)i], &m->n[3 * (size_t)i], n);
         sep(c->part[0], g, 4);
-        vec(c->part[0], &m->v[3 * (size_t)i], 3, 6);
+        vec(c->part[0], p, 3, 6);
         sep(c->part[1], g, 4);
-        vec(c->part[1], &m->n[3 * (size_t)i], 3, 5);
+        vec(c->part[1], n, 3, 5);
         sep(c->part[2], g, 5);
         vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5);
     }
@@ -102,8 +106,9 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
     return 0;
 }
 
-int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
-                     const char *mask_file, PeelPovCurls *c, PeelError *err)
+/* Declarations of one surface; mask_file is a plain file name. */
+static int pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
+                       const char *mask_file, PeelPovCurls *c, PeelError *err)
 {
     /* names are identifiers (checked when the scene was read); the mask
      * file name is ours, made of them */
@@ -135,5 +140,19 @@ int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef
                        "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
                        "#end\n",
                        sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    return 0;
+}
+
+int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
+{
+    const PeelPovScene *ps = pov;
+    const PeelScene *scene = ps->scene;
+    pov_begin(w, scene);
+    for (int i = 0; i < scene->n_surfaces; i++) {
+        char mask[512];
+        peel_output_path(mask, sizeof mask, NULL, scene->name, scene->surfaces[i].name, "mask");
+        if (pov_surface(w, scene, &scene->surfaces[i], mask, &ps->curls[i], err))
+            return -1;
+    }
     return 0;
 }

@@ -1,6 +1,8 @@
 #include "peel/report.h"
 
+#include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include "alloc.h"
 
 static const char *end_kind(PeelEndKind k)
@@ -8,9 +10,33 @@ static const char *end_kind(PeelEndKind k)
     return k == PEEL_END_FREE ? "free" : (k == PEEL_END_BOUNDARY ? "boundary" : "junction");
 }
 
-void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r,
-                       int n, double peak_rss_mb)
+/* Peak resident memory: the kernel's high-water mark (VmHWM), which counts
+ * the shared libraries' pages too; getrusage where /proc is missing. */
+double peel_report_peak_rss_mb(void)
 {
+    FILE *f = fopen("/proc/self/status", "r");
+    if (f) {
+        char line[256];
+        long kb = -1;
+        while (fgets(line, sizeof line, f))
+            if (sscanf(line, "VmHWM: %ld kB", &kb) == 1)
+                break;
+        fclose(f);
+        if (kb >= 0)
+            return kb / 1024.0;
+    }
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss / 1024.0;
+}
+
+int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
+{
+    (void)err;
+    const PeelReport *rep = report;
+    const PeelScene *scene = rep->scene;
+    const PeelSurfaceResult *r = rep->res;
+    int n = scene->n_surfaces;
     long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
     double secs = 0, state = 0;
     peel_writer_printf(w, "{\n  \"scene\": \"%s\",\n  \"surfaces\": [\n", scene->name);
@@ -20,39 +46,46 @@ void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceR
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
                            "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
                            "\"relax_updates\": %lld, \"sim_seconds\": %.4f}%s\n",
-                           s->def->name, s->net.n, s->sim.segments, s->merged.segments, s->grid_cells,
-                           s->polygons, s->sim.junctions, s->sim.detached_cells, s->sim.relax_updates,
+                           s->def->name, s->snap.net.n, s->snap.sim.segments, s->snap.merged.segments, s->snap.grid_cells,
+                           s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells, s->snap.sim.relax_updates,
                            s->sim_seconds, i + 1 < n ? "," : "");
-        cracks += s->net.n;
-        segs += s->sim.segments;
-        merged += s->merged.segments;
-        cells += s->grid_cells;
+        cracks += s->snap.net.n;
+        segs += s->snap.sim.segments;
+        merged += s->snap.merged.segments;
+        cells += s->snap.grid_cells;
         polys += s->polygons;
-        junctions += s->sim.junctions;
-        detached += s->sim.detached_cells;
+        junctions += s->snap.sim.junctions;
+        detached += s->snap.sim.detached_cells;
         secs += s->sim_seconds;
-        state += s->state_bytes;
+        state += s->snap.state_bytes;
     }
     peel_writer_printf(w,
                        "  ],\n  \"totals\": {\"cracks\": %lld, \"segments\": %lld, \"segments_after_merge\": %lld, "
                        "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %lld, \"detached_cells\": %lld, "
                        "\"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f}\n}\n",
-                       cracks, segs, merged, cells, polys, junctions, detached, secs, state / 1048576.0, peak_rss_mb);
+                       cracks, segs, merged, cells, polys, junctions, detached, secs, state / 1048576.0,
+                       peel_report_peak_rss_mb());
+    return 0;
 }
 
-static void num_list(PeelWriter *w, const PeelCrack *c, int wa, int side)
+static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int side)
 {
     peel_writer_puts(w, "[");
     for (int i = 0; i + 1 < c->n; i++) {
         if (i)
             peel_writer_puts(w, ",");
-        peel_writer_num(w, wa ? c->segs[i].wa[side] : c->segs[i].wc[side], 6);
+        peel_writer_num(w, peel_seg_width_of(&c->segs[i], which, side), 6);
     }
     peel_writer_puts(w, "]");
 }
 
-void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
+int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
 {
+    (void)err;
+    const PeelReport *rep = report;
+    const PeelScene *scene = rep->scene;
+    const PeelSurfaceResult *r = rep->res;
+    int n = scene->n_surfaces;
     peel_writer_printf(w, "{\n\"scene\": \"%s\",\n\"surfaces\": [\n", scene->name);
     for (int i = 0; i < n; i++) {
         const PeelSurfaceDef *d = r[i].def;
@@ -63,7 +96,7 @@ void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurface
         peel_writer_puts(w, ", \"cell_size\": ");
         peel_writer_num(w, d->cell_size, 6);
         peel_writer_puts(w, ",\n \"cracks\": [\n");
-        const PeelNetwork *net = &r[i].net;
+        const PeelNetwork *net = &r[i].snap.net;
         for (int c = 0; c < net->n; c++) {
             const PeelCrack *k = &net->cracks[c];
             peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
@@ -75,13 +108,13 @@ void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurface
                 peel_writer_puts(w, "]");
             }
             peel_writer_puts(w, "],\n   \"width_left\": ");
-            num_list(w, k, 0, 0);
+            num_list(w, k, PEEL_WIDTH_CRACK, 0);
             peel_writer_puts(w, ", \"width_right\": ");
-            num_list(w, k, 0, 1);
+            num_list(w, k, PEEL_WIDTH_CRACK, 1);
             peel_writer_puts(w, ",\n   \"adhesion_left\": ");
-            num_list(w, k, 1, 0);
+            num_list(w, k, PEEL_WIDTH_ADHESION, 0);
             peel_writer_puts(w, ", \"adhesion_right\": ");
-            num_list(w, k, 1, 1);
+            num_list(w, k, PEEL_WIDTH_ADHESION, 1);
             peel_writer_puts(w, ",\n   \"ends\": [");
             for (int e = 0; e < 2; e++) {
                 const PeelEnd *en = &k->ends[e];
@@ -101,6 +134,7 @@ void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurface
         peel_writer_printf(w, " ]}%s\n", i + 1 < n ? "," : "");
     }
     peel_writer_puts(w, "]\n}\n");
+    return 0;
 }
 
 static void svg_point(PeelWriter *w, PeelVec2 p)
@@ -112,8 +146,13 @@ static void svg_point(PeelWriter *w, PeelVec2 p)
 }
 
 /* Surfaces side by side, y up, in scene units. */
-void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n)
+int peel_report_svg(PeelWriter *w, const void *report, PeelError *err)
 {
+    (void)err;
+    const PeelReport *rep = report;
+    const PeelScene *scene = rep->scene;
+    const PeelSurfaceResult *r = rep->res;
+    int n = scene->n_surfaces;
     double gap = 0, tw = 0, th = 0;
     for (int i = 0; i < n; i++) {
         gap = fmax(gap, 0.05 * fmax(r[i].def->width, r[i].def->height));
@@ -132,24 +171,22 @@ void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceRes
         peel_writer_printf(w, "<g transform=\"translate(%.6f %.6f) scale(1 -1)\">\n", x0, th);
         peel_writer_printf(w, "<rect x=\"0\" y=\"0\" width=\"%.6f\" height=\"%.6f\" fill=\"#e8e0c8\" stroke=\"#888\" stroke-width=\"%.6f\"/>\n",
                            d->width, d->height, d->cell_size * 0.2);
-        const PeelNetwork *net = &r[i].net;
+        const PeelNetwork *net = &r[i].snap.net;
         for (int c = 0; c < net->n; c++) {
             const PeelCrack *k = &net->cracks[c];
             if (k->n < 2)
                 continue;
-            PeelStation *st;
-            int ns = peel_stations(k, &r[i].merged.cracks[c], d->curl_taper, &st);
-            if (ns < 0)
-                continue;
+            const PeelStation *st = r[i].snap.stations[c].st;
+            int ns = r[i].snap.stations[c].n;
             /* detached strips, then the opening, then the path */
             for (int pass = 0; pass < 2; pass++) {
                 peel_writer_printf(w, "<polygon fill=\"%s\" points=\"", pass ? "#3a2a1a" : "#b9a27c");
                 for (int s = 0; s < ns; s++) {
-                    double o = pass ? st[s].wc[0] : peel_station_outer(&st[s], 0, d);
+                    double o = pass ? st[s].wc[0] : st[s].outer[0];
                     svg_point(w, peel_v2_add(st[s].p, peel_v2_scale(st[s].n, o)));
                 }
                 for (int s = ns - 1; s >= 0; s--) {
-                    double o = pass ? st[s].wc[1] : peel_station_outer(&st[s], 1, d);
+                    double o = pass ? st[s].wc[1] : st[s].outer[1];
                     svg_point(w, peel_v2_sub(st[s].p, peel_v2_scale(st[s].n, o)));
                 }
                 peel_writer_puts(w, "\"/>\n");
@@ -158,10 +195,10 @@ void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceRes
             for (int p = 0; p < k->n; p++)
                 svg_point(w, k->pts[p]);
             peel_writer_puts(w, "\"/>\n");
-            free(st);
         }
         peel_writer_puts(w, "</g>\n");
         x0 += d->width + gap;
     }
     peel_writer_puts(w, "</svg>\n");
+    return 0;
 }

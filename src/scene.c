@@ -3,6 +3,8 @@
  * --set and --print-scene all follow the same list. */
 #include "peel/scene.h"
 
+#include "peel/grid.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <stdarg.h>
@@ -35,30 +37,30 @@ static const Key keys[] = {
     F("cell_size", cell_size, 0.0, 0.0, 1e6),
     I("cells", cells, 200, 0, 1000000),
     I("seed", seed, 1, 0, 4294967295.0),
-    FLD("paint.stress", stress, 1.0, 0.0, 1e9),
-    FLD("paint.strength_break", strength_break, 0.8, 1e-9, 1e9),
-    FLD("paint.strength_crack", strength_crack, 0.0, 1e-9, 1e9),
-    F("paint.strength_crack_factor", strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
-    FLD("paint.relax_dist", relax_dist, 0.05, 1e-9, 1e6),
-    FLD("paint.adhesion", adhesion, 0.9, 0.0, 1e9),
-    I("sim.max_cracks", max_cracks, 200, 0, 10000000),
-    F("sim.sharpness", sharpness, 4.0, 0.0, 64.0),
-    F("sim.inertia", inertia, 0.7, 0.0, 1.0),
-    F("sim.guidance", guidance, 0.0, 0.0, 100.0),
-    F("sim.width_scale", width_scale, 0.2, 0.0, 1e6),
-    F("sim.relax_reach", relax_reach, 4.0, 1.0, 100.0),
-    I("sim.max_steps", max_steps, 100000, 1, 100000000),
-    F("merge.max_turn", merge_max_turn, 35.0, 0.0, 180.0),
-    F("merge.adhesion_ratio", merge_adhesion_ratio, 0.5, 0.0, 1e6),
-    F("merge.max_deviation", merge_max_deviation, 0.75, 0.0, 1e6),
-    I("merge.levels", merge_levels, 4, 0, 64),
-    F("curl.theta", curl_theta, 90.0, 0.0, 180.0),
-    I("curl.sections", curl_sections, 3, 1, 64),
-    F("curl.max_poly", curl_max_poly, 0.0, 0.0, 1e6),
-    F("curl.offset", curl_offset, 0.0, 0.0, 1e6),
-    F("curl.taper", curl_taper, 0.0, 0.0, 1e6),
-    F("curl.min_width", curl_min_width, 0.0, 0.0, 1e6),
-    I("mask.width", mask_width, 1024, 1, 65536),
+    FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
+    FLD("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9),
+    FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
+    F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
+    FLD("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
+    FLD("paint.adhesion", paint.adhesion, 0.9, 0.0, 1e9),
+    I("sim.max_cracks", sim.max_cracks, 200, 0, 10000000),
+    F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
+    F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
+    F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
+    F("sim.width_scale", sim.width_scale, 0.2, 0.0, 1e6),
+    F("sim.relax_reach", sim.relax_reach, 4.0, 1.0, 100.0),
+    I("sim.max_steps", sim.max_steps, 100000, 1, 100000000),
+    F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),
+    F("merge.adhesion_ratio", merge.adhesion_ratio, 0.5, 0.0, 1e6),
+    F("merge.max_deviation", merge.max_deviation, 0.75, 0.0, 1e6),
+    I("merge.levels", merge.levels, 4, 0, 64),
+    F("curl.theta", curl.theta, 90.0, 0.0, 180.0),
+    I("curl.sections", curl.sections, 3, 1, 64),
+    F("curl.max_poly", curl.max_poly, 0.0, 0.0, 1e6),
+    F("curl.offset", curl.offset, 0.0, 0.0, 1e6),
+    F("curl.taper", curl.taper, 0.0, 0.0, 1e6),
+    F("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
+    I("mask.width", mask.width, 1024, 1, 65536),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
 
@@ -306,13 +308,102 @@ static int valid_name(const char *s)
     return 1;
 }
 
-double peel_surface_memory_mb(const PeelSurfaceDef *s)
+/* Where a key's value lives in a def. */
+static void *key_member(PeelSurfaceDef *s, const Key *key) { return (char *)s + key->off; }
+
+/* Stores a number for a K_INT or K_FLOAT key (already range-checked). */
+static void set_number(PeelSurfaceDef *s, const Key *key, double v)
 {
+    if (key->kind == K_FLOAT)
+        *(double *)key_member(s, key) = v;
+    else if (key->off == offsetof(PeelSurfaceDef, seed))
+        s->seed = (long long)v;
+    else
+        *(int *)key_member(s, key) = (int)v;
+}
+
+/* The paint fields, in schema order: the table says which keys they are. */
+static int def_fields(PeelSurfaceDef *s, PeelFieldDef **out)
+{
+    int n = 0;
+    for (size_t k = 0; k < N_KEYS; k++)
+        if (keys[k].kind == K_FIELD)
+            out[n++] = key_member(s, &keys[k]);
+    return n;
+}
+#define MAX_FIELDS 8
+
+int peel_surface_def_resolve(PeelSurfaceDef *s)
+{
+    if (s->cell_size <= 0) {
+        if (s->cells <= 0)
+            return -1;
+        s->cell_size = fmax(s->width, s->height) / s->cells;
+    }
+    s->cells = 0;
+    double h = s->cell_size;
+    if (s->curl.max_poly <= 0)
+        s->curl.max_poly = h * 0.75;
+    if (s->curl.offset <= 0)
+        s->curl.offset = h * 0.02;
+    if (s->curl.taper <= 0)
+        s->curl.taper = h * 6;
+    if (s->curl.min_width <= 0)
+        s->curl.min_width = h;
+    s->mask.height = (int)fmax(1, floor(s->mask.width * s->height / s->width + 0.5));
+    return 0;
+}
+
+PeelSurfaceDef peel_surface_def_default(void)
+{
+    PeelSurfaceDef s;
+    memset(&s, 0, sizeof s);
+    snprintf(s.name, sizeof s.name, "s1");
+    for (size_t k = 0; k < N_KEYS; k++) {
+        if (keys[k].kind == K_FIELD)
+            *(PeelFieldDef *)key_member(&s, &keys[k]) = peel_field_def_constant(keys[k].def);
+        else
+            set_number(&s, &keys[k], keys[k].def);
+    }
+    peel_surface_def_resolve(&s);
+    return s;
+}
+
+/* The resolved surface against the limits: memory, grid size, mask size. */
+static int check_surface(Ctx *c, config_setting_t *g, const PeelSceneOptions *opt,
+                         const PeelSurfaceDef *s)
+{
+    const config_setting_t *ws = config_setting_lookup(g, "width");
     double nx = ceil(s->width / s->cell_size), ny = ceil(s->height / s->cell_size);
-    /* a grid cell (PeelCell in grid.h: 64 bytes) with its share of the
-     * block tree, plus the mask's 16-bit pixels */
-    double bytes = nx * ny * 68.0 + (double)s->mask_width * s->mask_height * 2.0;
-    return bytes / (1024.0 * 1024.0);
+    /* the grid's own estimate, plus the mask's 16-bit pixels */
+    double mb = (peel_grid_bytes(s) + (double)s->mask.width * s->mask.height * 2.0) / (1024.0 * 1024.0);
+    if (mb > opt->max_memory_mb)
+        return fail(c, ws ? ws : g, "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
+                    s->name, mb, nx, ny, s->mask.width, s->mask.height, opt->max_memory_mb);
+    if (nx * ny > 4e9 || nx < 2 || ny < 2)
+        return fail(c, ws ? ws : g, "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
+                    s->name, nx, ny);
+    if (s->mask.height > 65536)
+        return fail(c, g, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
+                    s->name, s->mask.width, s->mask.height);
+    return 0;
+}
+
+/* Crack strength below break strength (4.2), where the grid will hold
+ * them; a textured field only once its texture is loaded. */
+static int check_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded)
+{
+    const PeelFieldDef *f[2] = {&s->paint.strength_crack, &s->paint.strength_break};
+    for (int i = 0; i < 2 && !loaded; i++)
+        if (f[i]->texture.file)
+            return 0;
+    double x, y, sc, sb;
+    if (!peel_grid_strength_violation(s, &x, &y, &sc, &sb))
+        return 0;
+    peel_error_set(c->err, c->file, s->paint.strength_crack_line,
+                   "surface '%s': strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
+                   s->name, sc, sb, x, y);
+    return -1;
 }
 
 static int read_surface(Ctx *c, config_setting_t *g,
@@ -336,79 +427,32 @@ static int read_surface(Ctx *c, config_setting_t *g,
         const config_setting_t *e = config_setting_lookup(g, key->path);
         if (!e && defaults)
             e = config_setting_lookup(defaults, key->path);
-        char *base = (char *)s + key->off;
         if (key->kind == K_FIELD) {
-            PeelFieldDef *f = (PeelFieldDef *)base;
+            PeelFieldDef *f = key_member(s, key);
             if (!e) {
                 *f = peel_field_def_constant(key->def);
                 continue;
             }
             if (read_field(c, e, key, f))
                 return -1;
-            if (f == &s->strength_crack) {
-                s->has_strength_crack = 1;
-                s->strength_crack_line = line_of(e);
+            if (f == &s->paint.strength_crack) {
+                s->paint.has_strength_crack = 1;
+                s->paint.strength_crack_line = line_of(e);
             }
             continue;
         }
         double v = key->def;
         if (e && get_ranged(c, e, key->min, key->max, &v))
             return -1;
-        if (key->kind == K_INT) {
-            if (v != floor(v))
-                return fail(c, e, "'%s' must be a whole number", key->path);
-            if (key->off == offsetof(PeelSurfaceDef, seed))
-                s->seed = (long long)v;
-            else
-                *(int *)base = (int)v;
-        } else {
-            *(double *)base = v;
-        }
+        if (key->kind == K_INT && v != floor(v))
+            return fail(c, e, "'%s' must be a whole number", key->path);
+        set_number(s, key, v);
     }
-    /* values that depend on others */
-    if (s->cell_size <= 0) {
-        if (s->cells <= 0)
-            return fail(c, g, "surface '%s' needs cell_size > 0 or cells > 0", s->name);
-        s->cell_size = fmax(s->width, s->height) / s->cells;
-    }
-    s->cells = 0;
-    double h = s->cell_size;
-    if (s->curl_max_poly <= 0)
-        s->curl_max_poly = h * 0.75;
-    if (s->curl_offset <= 0)
-        s->curl_offset = h * 0.02;
-    if (s->curl_taper <= 0)
-        s->curl_taper = h * 6;
-    if (s->curl_min_width <= 0)
-        s->curl_min_width = h;
-    s->mask_height = (int)fmax(1, floor(s->mask_width * s->height / s->width + 0.5));
+    if (peel_surface_def_resolve(s))
+        return fail(c, g, "surface '%s' needs cell_size > 0 or cells > 0", s->name);
     if (opt->has_seed)
         s->seed = (long long)((uint64_t)s->seed + (uint64_t)opt->seed) & 0xffffffffLL;
-    const config_setting_t *ws = config_setting_lookup(g, "width");
-    double nx = ceil(s->width / h), ny = ceil(s->height / h);
-    double mb = peel_surface_memory_mb(s);
-    if (mb > opt->max_memory_mb)
-        return fail(c, ws ? ws : g, "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
-                    s->name, mb, nx, ny, s->mask_width, s->mask_height, opt->max_memory_mb);
-    if (nx * ny > 4e9 || nx < 2 || ny < 2)
-        return fail(c, ws ? ws : g, "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
-                    s->name, nx, ny);
-    if (s->mask_height > 65536)
-        return fail(c, g, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
-                    s->name, s->mask_width, s->mask_height);
-    /* crack strength must stay below break strength (4.2) */
-    if (s->has_strength_crack) {
-        const PeelFieldDef *sc = &s->strength_crack, *sb = &s->strength_break;
-        int plain = !sc->texture.file && !sb->texture.file && !sc->noise.enabled && !sb->noise.enabled;
-        for (int k = 0; k < PEEL_DIRS && plain; k++)
-            if (sc->value * sc->dir[k] > sb->value * sb->dir[k]) {
-                peel_error_set(c->err, c->file, s->strength_crack_line,
-                               "surface '%s': strength_crack (%g) is above strength_break (%g); cracks would never stop",
-                               s->name, sc->value * sc->dir[k], sb->value * sb->dir[k]);
-                return -1;
-            }
-    }
-    return 0;
+    return check_surface(c, g, opt, s);
 }
 
 /* --set KEY=VALUE: change the parsed tree before it is read, so the same
@@ -673,13 +717,16 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
     if (opt->load_textures) {
         for (int i = 0; i < n; i++) {
             PeelSurfaceDef *s = &scene->surfaces[i];
-            PeelFieldDef *fl[] = {&s->stress, &s->strength_break, &s->strength_crack,
-                                  &s->relax_dist, &s->adhesion};
-            for (int k = 0; k < 5; k++)
+            PeelFieldDef *fl[MAX_FIELDS];
+            int nfl = def_fields(s, fl);
+            for (int k = 0; k < nfl; k++)
                 if (peel_field_load(fl[k], scene->dir, err))
                     goto done;
         }
     }
+    for (int i = 0; i < n; i++)
+        if (check_strengths(&c, &scene->surfaces[i], opt->load_textures))
+            goto done;
     rc = 0;
 done:
     config_destroy(&cfg);
@@ -692,9 +739,9 @@ void peel_scene_free(PeelScene *scene)
 {
     for (int i = 0; i < scene->n_surfaces; i++) {
         PeelSurfaceDef *s = &scene->surfaces[i];
-        PeelFieldDef *fl[] = {&s->stress, &s->strength_break, &s->strength_crack,
-                              &s->relax_dist, &s->adhesion};
-        for (int k = 0; k < 5; k++)
+        PeelFieldDef *fl[MAX_FIELDS];
+        int nfl = def_fields(s, fl);
+        for (int k = 0; k < nfl; k++)
             peel_field_release(fl[k]);
     }
     free(scene->surfaces);
@@ -749,7 +796,7 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             const Key *key = &keys[k];
             if (!strcmp(key->path, "cells"))
                 continue;
-            if (key->off == offsetof(PeelSurfaceDef, strength_crack) && !s->has_strength_crack)
+            if (key->off == offsetof(PeelSurfaceDef, paint.strength_crack) && !s->paint.has_strength_crack)
                 continue;
             const char *dot = strchr(key->path, '.');
             size_t gl = dot ? (size_t)(dot - key->path) : 0;

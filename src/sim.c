@@ -9,6 +9,8 @@
  * along the whole crack and segment indices never move. */
 #include "peel/sim.h"
 
+#include "grid_impl.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,7 +56,7 @@ typedef struct {
 
 typedef struct {
     PeelGrid *g;
-    const PeelSurfaceDef *def;
+    const PeelSimDef *def;
     PeelNetwork *net;
     PeelRng rng;
     Grow cur;
@@ -68,9 +70,14 @@ typedef struct {
     uint32_t probe;    /* per tentative pass */
     PeelSimStats *st;
     int oom;
+    PeelNetwork own_net; /* the cracks so far */
+    PeelSimStats own_st;
+    int done;
 } Sim;
 
-static void smooth_widths(PeelCrack *k, int wa);
+struct PeelSim {
+    Sim s;
+};
 
 /* ---- the growing crack ------------------------------------------------ */
 
@@ -115,34 +122,12 @@ static int grow_push(Sim *s, int e, PeelVec2 p)
 /* Left bisector at P(i) of the growing crack. */
 static PeelVec2 grow_bisector(const Grow *c, int i)
 {
-    PeelVec2 nl = {0, 0}, nr = {0, 0};
-    if (i > -n_front(c))
-        nl = peel_v2_left(peel_v2_norm(peel_v2_sub(gpt(c, i), gpt(c, i - 1))));
-    if (i < n_back(c))
-        nr = peel_v2_left(peel_v2_norm(peel_v2_sub(gpt(c, i + 1), gpt(c, i))));
-    PeelVec2 b = peel_v2_norm(peel_v2_add(nl, nr));
-    if (peel_v2_len(b) < 0.5)
-        b = i < n_back(c) ? nr : nl;
-    return b;
+    PeelVec2 prev = i > -n_front(c) ? gpt(c, i - 1) : peel_v2(0, 0);
+    PeelVec2 next = i < n_back(c) ? gpt(c, i + 1) : peel_v2(0, 0);
+    return peel_bisector(i > -n_front(c) ? &prev : NULL, gpt(c, i), i < n_back(c) ? &next : NULL);
 }
 
 /* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
-
-/* Makes room for one more element in a growable array; -1: no memory. */
-static int grow(void *arrp, int *cap, int n, size_t elem)
-{
-    if (n < *cap)
-        return 0;
-    int nc = *cap ? *cap * 2 : 256;
-    void *old; /* arrp points to a T *: copied, not cast, to keep aliasing rules */
-    memcpy(&old, arrp, sizeof old);
-    void *a = realloc(old, elem * (size_t)nc);
-    if (!a)
-        return -1;
-    memcpy(arrp, &a, sizeof a);
-    *cap = nc;
-    return 0;
-}
 
 /* A cell detached by the current crack. */
 static void mark_fresh(Sim *s, int cell)
@@ -150,7 +135,7 @@ static void mark_fresh(Sim *s, int cell)
     PeelCell *c = &s->g->cells[cell];
     if (c->detached)
         return;
-    if (grow(&s->fresh, &s->cap_fresh, s->n_fresh, sizeof *s->fresh)) {
+    if (peel_array_reserve(&s->fresh, &s->cap_fresh, s->n_fresh, sizeof *s->fresh)) {
         s->oom = 1;
         c->detached = 1;
         return;
@@ -271,7 +256,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                     for (int k = 0; k < PEEL_DIRS; k++) {
                         double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
                         if (c->delta[k] / h + release > c->sa) {
-                            if (grow(&s->detach, &s->cap_detach, s->n_detach, sizeof *s->detach))
+                            if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach, sizeof *s->detach))
                                 return s->oom = 1, 0;
                             s->detach[s->n_detach++] = ci;
                             break;
@@ -281,7 +266,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
             } else if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
                 /* this cell drives the next step: relax it when the end
                  * has moved on or stopped */
-                if (grow(&s->pend, &s->cap_pend, s->n_pend, sizeof *s->pend))
+                if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend, sizeof *s->pend))
                     return s->oom = 1, 0;
                 s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
             } else {
@@ -631,7 +616,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     Grow *c = &s->cur;
     GrowEnd *ge = &c->ends[e];
     PeelGrid *g = s->g;
-    const PeelSurfaceDef *def = s->def;
+    const PeelSimDef *def = s->def;
     double h = g->h;
     PeelVec2 p = gpt(c, end_index(c, e));
     PeelVec2 dir;
@@ -742,7 +727,8 @@ static int finish_crack(Sim *s)
     }
     k.ends[0] = c->ends[0].end;
     k.ends[1] = c->ends[1].end;
-    smooth_widths(&k, 0);
+    /* two passes for the crack width */
+    peel_widths_smooth(k.segs, k.n - 1, PEEL_WIDTH_CRACK, 2);
     if (peel_network_add(s->net, &k)) {
         free(k.pts);
         free(k.segs);
@@ -798,124 +784,104 @@ static int new_crack(Sim *s, int cell)
     return finish_crack(s);
 }
 
-double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
-                              int own, PeelVec2 a, PeelVec2 b, PeelVec2 ba,
-                              PeelVec2 bb)
+static void sim_free(Sim *s)
 {
-    double len = peel_v2_len(peel_v2_sub(b, a));
-    int m = (int)ceil(len / (grid->h * 0.5));
-    if (m < 1)
-        m = 1;
-    PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
-    if (peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0)
-        normal = peel_v2_scale(normal, -1);
-    /* the mean over the side's marches: a minimum would let one attached
-     * cell at a segment's end cancel the whole segment's peel */
-    double sum = 0;
-    for (int j = 0; j < m; j++) {
-        double t = (j + 0.5) / m;
-        PeelVec2 q = peel_v2_lerp(a, b, t);
-        PeelVec2 r = peel_v2_norm(peel_v2_lerp(ba, bb, t));
-        if (peel_v2_len(r) < 0.5)
-            r = normal;
-        int ci = peel_grid_cell_at(grid, q);
-        double dr = ci >= 0 ? grid->cells[ci].dr : 0;
-        sum += peel_grid_attached_distance(grid, q, r, own, def->relax_reach * dr);
-    }
-    return sum / m;
-}
-
-/* Smooths a per-segment width along the crack: a [1 2 1] filter, twice
- * for the crack width and four times for the adhesion width.
- * Adhesion is found cell by cell, so neighbouring segments differ by whole
- * half cells; unsmoothed, the peels' edges would be saw teeth. */
-static void smooth_widths(PeelCrack *k, int wa)
-{
-    int n = k->n - 1;
-    if (n < 3)
-        return;
-    double *tmp = malloc(sizeof *tmp * (size_t)n);
-    if (!tmp)
-        return; /* unsmoothed is still a valid result */
-    for (int side = 0; side < 2; side++)
-        for (int it = 0; it < (wa ? 4 : 2); it++) {
-            for (int i = 0; i < n; i++) {
-                double a = wa ? k->segs[i > 0 ? i - 1 : i].wa[side] : k->segs[i > 0 ? i - 1 : i].wc[side];
-                double b = wa ? k->segs[i].wa[side] : k->segs[i].wc[side];
-                double c = wa ? k->segs[i < n - 1 ? i + 1 : i].wa[side] : k->segs[i < n - 1 ? i + 1 : i].wc[side];
-                tmp[i] = 0.25 * a + 0.5 * b + 0.25 * c;
-            }
-            for (int i = 0; i < n; i++) {
-                if (wa)
-                    k->segs[i].wa[side] = tmp[i];
-                else
-                    k->segs[i].wc[side] = tmp[i];
-            }
-        }
-    free(tmp);
-}
-
-void peel_sim_adhesion_widths(const PeelGrid *grid, const PeelSurfaceDef *def,
-                              PeelCrack *k)
-{
-    for (int i = 0; i + 1 < k->n; i++) {
-        PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
-        k->segs[i].wa[0] = peel_sim_side_adhesion(grid, def, k->id, k->pts[i], k->pts[i + 1], b0, b1);
-        k->segs[i].wa[1] = peel_sim_side_adhesion(grid, def, k->id, k->pts[i], k->pts[i + 1],
-                                                  peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
-    }
-    smooth_widths(k, 1);
-}
-
-int peel_sim_run(PeelGrid *grid, const PeelSurfaceDef *def, PeelNetwork *net,
-                 PeelSimStats *stats, PeelProgressFn progress, void *user,
-                 PeelError *err)
-{
-    Sim s;
-    memset(&s, 0, sizeof s);
-    memset(stats, 0, sizeof *stats);
-    s.g = grid;
-    s.def = def;
-    s.net = net;
-    s.st = stats;
-    peel_rng_seed(&s.rng, (uint64_t)def->seed);
-    int rc = 0;
     for (int e = 0; e < 2; e++) {
-        s.cur.cap[e] = 64;
-        s.cur.pt[e] = malloc(sizeof(PeelVec2) * 64);
-        s.cur.seg[e] = malloc(sizeof(GrowSeg) * 64);
-        if (!s.cur.pt[e] || !s.cur.seg[e])
-            s.oom = 1;
+        free(s->cur.pt[e]);
+        free(s->cur.seg[e]);
     }
-    while (!s.oom && net->n < def->max_cracks) {
+    free(s->pend);
+    free(s->detach);
+    free(s->fresh);
+    peel_network_free(&s->own_net);
+}
+
+int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelSim **out,
+                    PeelError *err)
+{
+    PeelSim *ps = calloc(1, sizeof *ps);
+    *out = NULL;
+    if (!ps) {
+        peel_error_set(err, NULL, 0, "out of memory for the simulation");
+        return -1;
+    }
+    Sim *s = &ps->s;
+    s->g = grid;
+    s->def = def;
+    s->net = &s->own_net;
+    s->st = &s->own_st;
+    peel_rng_seed(&s->rng, (uint64_t)seed);
+    for (int e = 0; e < 2; e++) {
+        s->cur.cap[e] = 64;
+        s->cur.pt[e] = malloc(sizeof(PeelVec2) * 64);
+        s->cur.seg[e] = malloc(sizeof(GrowSeg) * 64);
+        if (!s->cur.pt[e] || !s->cur.seg[e]) {
+            sim_free(s);
+            free(ps);
+            peel_error_set(err, NULL, 0, "out of memory for the simulation");
+            return -1;
+        }
+    }
+    *out = ps;
+    return 0;
+}
+
+int peel_sim_step(PeelSim *ps, int max_new, PeelError *err)
+{
+    Sim *s = &ps->s;
+    for (int made = 0; !s->done && !s->oom && (max_new <= 0 || made < max_new); made++) {
         int cell;
-        double r = peel_grid_max_ratio(grid, &cell);
-        if (r <= 1 || cell < 0)
-            break;
-        if (new_crack(&s, cell))
-            break;
-        if (progress && progress(user, net->n, def->max_cracks)) {
-            peel_error_set(err, NULL, 0, "interrupted");
-            rc = -1;
+        double r = s->net->n < s->def->max_cracks ? peel_grid_max_ratio(s->g, &cell) : -1;
+        if (r <= 1 || cell < 0) {
+            s->done = 1; /* nothing is left to crack (4.2), or the cap is reached */
             break;
         }
+        new_crack(s, cell);
     }
-    if (s.oom) {
-        peel_error_set(err, NULL, 0, "out of memory during the simulation of surface '%s'", def->name);
-        rc = -1;
+    if (s->oom) {
+        peel_error_set(err, NULL, 0, "out of memory during the simulation");
+        return -1;
     }
-    if (!rc)
+    return s->done;
+}
+
+const PeelNetwork *peel_sim_network(const PeelSim *ps) { return &ps->s.own_net; }
+int peel_sim_done(const PeelSim *ps) { return ps->s.done; }
+
+PeelSimStats peel_sim_stats(const PeelSim *ps)
+{
+    PeelSimStats st = ps->s.own_st;
+    st.detached_cells = peel_grid_detached_cells(ps->s.g);
+    st.segments = peel_network_segments(&ps->s.own_net);
+    return st;
+}
+
+void peel_sim_destroy(PeelSim *ps)
+{
+    if (!ps)
+        return;
+    sim_free(&ps->s);
+    free(ps);
+}
+
+int peel_sim_run(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelNetwork *net,
+                 PeelSimStats *stats, PeelError *err)
+{
+    PeelSim *ps;
+    peel_network_init(net);
+    memset(stats, 0, sizeof *stats);
+    if (peel_sim_create(grid, def, seed, &ps, err))
+        return -1;
+    int rc = peel_sim_step(ps, 0, err) < 0 ? -1 : 0;
+    if (!rc) {
+        *net = ps->s.own_net; /* handed over */
+        peel_network_init(&ps->s.own_net);
         for (int i = 0; i < net->n; i++)
-            peel_sim_adhesion_widths(grid, def, &net->cracks[i]);
-    for (size_t i = 0; i < (size_t)grid->nx * grid->ny; i++)
-        stats->detached_cells += grid->cells[i].detached;
-    stats->segments = peel_network_segments(net);
-    for (int e = 0; e < 2; e++) {
-        free(s.cur.pt[e]);
-        free(s.cur.seg[e]);
+            peel_grid_adhesion_widths(grid, def->relax_reach, &net->cracks[i]);
+        *stats = ps->s.own_st;
+        stats->detached_cells = peel_grid_detached_cells(grid);
+        stats->segments = peel_network_segments(net);
     }
-    free(s.pend);
-    free(s.detach);
-    free(s.fresh);
+    peel_sim_destroy(ps);
     return rc;
 }

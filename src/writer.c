@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "alloc.h"
 
@@ -337,4 +338,64 @@ void peel_outputs_abort(PeelOutputs *o)
     for (int i = 0; i < o->n; i++)
         unlink(o->tmp[i]);
     outputs_free(o);
+}
+
+void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, const char *surface,
+                      const char *kind)
+{
+    char name[512];
+    if (surface)
+        snprintf(name, sizeof name, "%s_%s_%s.png", scene, surface, kind);
+    else if (scene)
+        snprintf(name, sizeof name, "%s.%s", scene, kind);
+    else
+        snprintf(name, sizeof name, "%s", kind);
+    if (dir)
+        snprintf(buf, n, "%s/%s", dir, name);
+    else
+        snprintf(buf, n, "%s", name);
+}
+
+int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, const void *ctx,
+                       PeelError *err)
+{
+    char tmp[4096];
+    PeelWriter *w = NULL;
+    if (peel_outputs_add(o, final_path, tmp, sizeof tmp) || !(w = malloc(sizeof *w))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    int rc = peel_writer_open(w, tmp, err);
+    if (!rc) {
+        rc = fn(w, ctx, err);
+        if (peel_writer_close(w, final_path, err))
+            rc = -1;
+    }
+    free(w);
+    return rc;
+}
+
+int peel_make_dirs(const char *path, PeelError *err)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1;; p++) {
+        if (*p == '/' || *p == 0) {
+            char c = *p;
+            *p = 0;
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+                peel_error_set(err, buf, 0, "cannot create folder: %s", strerror(errno));
+                return -1;
+            }
+            *p = c;
+            if (!c)
+                break;
+        }
+    }
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        peel_error_set(err, path, 0, "not a folder");
+        return -1;
+    }
+    return 0;
 }

@@ -13,6 +13,8 @@
 #include "peel/merge.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
+#include "peel/surface.h"
+#include "grid_impl.h" /* white-box: the cells (src/) */
 
 /* A scratch folder per test process. */
 static inline const char *tmp_dir(void)
@@ -49,12 +51,28 @@ static inline int load_text(const char *text, PeelScene *scene, PeelError *err,
     return peel_scene_load(write_tmp("t.scene", text), &o, scene, err);
 }
 
+/* A surface simulated to the end, and its snapshot. */
 typedef struct {
-    PeelScene scene;
-    PeelGrid *grid;
-    PeelNetwork net;
-    PeelSimStats st;
+    PeelScene scene;       /* when it came from scene text */
+    PeelSurfaceDef def;
+    PeelSurface *surf;
+    const PeelGrid *grid;  /* the surface's, for white-box looks */
+    PeelSnapshot snap;
 } Run;
+
+/* Simulates def (copied; its textures must outlive the run) to the end. */
+static inline void run_def(const PeelSurfaceDef *def, Run *r)
+{
+    PeelError err = {{0}};
+    PeelScene keep = r->scene;
+    memset(r, 0, sizeof *r);
+    r->scene = keep;
+    r->def = *def;
+    cr_assert_eq(peel_surface_create(&r->def, &r->surf, &err), 0, "surface: %s", err.msg);
+    cr_assert_eq(peel_surface_step(r->surf, (PeelBudget){0}, &err), 1, "step: %s", err.msg);
+    cr_assert_eq(peel_surface_snapshot(r->surf, &r->snap, &err), 0, "snapshot: %s", err.msg);
+    r->grid = peel_surface_grid(r->surf);
+}
 
 /* Loads and simulates the first surface of a scene given as text. */
 static inline void run_text(const char *text, Run *r)
@@ -63,18 +81,15 @@ static inline void run_text(const char *text, Run *r)
     memset(r, 0, sizeof *r);
     int rc = load_text(text, &r->scene, &err, NULL, 0);
     cr_assert_eq(rc, 0, "scene: %s", err.msg);
-    rc = peel_grid_create(&r->scene.surfaces[0], r->scene.path, &r->grid, &err);
-    cr_assert_eq(rc, 0, "grid: %s", err.msg);
-    peel_network_init(&r->net);
-    rc = peel_sim_run(r->grid, &r->scene.surfaces[0], &r->net, &r->st, NULL, NULL, &err);
-    cr_assert_eq(rc, 0, "sim: %s", err.msg);
+    run_def(&r->scene.surfaces[0], r);
 }
 
 static inline void run_free(Run *r)
 {
-    peel_network_free(&r->net);
-    peel_grid_destroy(r->grid);
-    peel_scene_free(&r->scene);
+    peel_snapshot_free(&r->snap);
+    peel_surface_destroy(r->surf);
+    if (r->scene.surfaces)
+        peel_scene_free(&r->scene);
 }
 
 static inline double total_length(const PeelNetwork *net)

@@ -49,9 +49,9 @@ Test(crack, bisectors_and_vertex_widths)
     cr_expect_float_eq(b.y, sqrt(0.5), 1e-12);
     PeelVec2 e = peel_crack_bisector(&c, 0);
     cr_expect_float_eq(e.y, 1.0, 1e-12); /* an end: the segment's normal */
-    cr_expect_float_eq(peel_crack_vertex_wc(&c, 0, 0), 0, 1e-12);  /* free end closes */
-    cr_expect_float_eq(peel_crack_vertex_wc(&c, 1, 1), 15, 1e-12); /* mean of 10 and 20 */
-    cr_expect_float_eq(peel_crack_vertex_wc(&c, 2, 0), 2, 1e-12);  /* border end stays open */
+    cr_expect_float_eq(peel_crack_vertex_width(&c, 0, PEEL_WIDTH_CRACK, 0), 0, 1e-12);  /* free end closes */
+    cr_expect_float_eq(peel_crack_vertex_width(&c, 1, PEEL_WIDTH_CRACK, 1), 15, 1e-12); /* mean of 10 and 20 */
+    cr_expect_float_eq(peel_crack_vertex_width(&c, 2, PEEL_WIDTH_CRACK, 0), 2, 1e-12);  /* border end stays open */
     free(c.pts);
     free(c.segs);
     free(c.pinned);

@@ -72,7 +72,7 @@ Test(grid, bilinear_sampling_and_max_ratio)
                            "paint = { stress = { value = 1.0; noise = { scale = 0.05; amplitude = 0.5; }; }; }; });",
                            &s, &err, NULL, 0), 0, "%s", err.msg);
     PeelGrid *g;
-    cr_assert_eq(peel_grid_create(&s.surfaces[0], s.path, &g, &err), 0);
+    cr_assert_eq(peel_grid_create(&s.surfaces[0], &g, &err), 0);
     cr_assert_eq(g->nx, 4);
     cr_assert_eq(g->ny, 3);
     double v[4];

@@ -7,22 +7,46 @@
 #include "peel/pov.h"
 #include "support.h"
 
-/* A scene with one surface, 1 x 0.5, h = 0.01, no merging unless asked. */
-static void hand_scene(PeelScene *s, PeelGrid **g, const char *extra)
+/* The fixture of the hand-made tests: one surface from the defaults, 1 x
+ * 0.5, h = 0.01, no merging unless a test asks; a network drawn by hand;
+ * its snapshot and curls when a test builds them. */
+static struct {
+    PeelSurfaceDef def;
+    PeelGrid *grid;
+    PeelNetwork net;
+    PeelSnapshot snap;
+    PeelMesh mesh;
+} H;
+
+static void hand_setup(void)
 {
-    char text[1024];
-    snprintf(text, sizeof text,
-             "surfaces = ({ name = \"h\"; width = 1.0; height = 0.5; cell_size = 0.01; "
-             "mask = { width = 200; }; curl = { theta = 90.0; sections = 3; max_poly = 0.004; taper = 0.1; }; %s });",
-             extra);
+    memset(&H, 0, sizeof H);
+    H.def = peel_surface_def_default();
+    snprintf(H.def.name, sizeof H.def.name, "h");
+    H.def.width = 1.0;
+    H.def.height = 0.5;
+    H.def.cell_size = 0.01;
+    H.def.mask.width = 200;
+    H.def.merge.levels = 0;
+    H.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.1};
+    cr_assert_eq(peel_surface_def_resolve(&H.def), 0);
     PeelError err = {{0}};
-    cr_assert_eq(load_text(text, s, &err, NULL, 0), 0, "%s", err.msg);
-    cr_assert_eq(peel_grid_create(&s->surfaces[0], s->path, g, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_grid_create(&H.def, &H.grid, &err), 0, "%s", err.msg);
+    peel_network_init(&H.net);
 }
 
+static void hand_teardown(void)
+{
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    peel_network_free(&H.net);
+    peel_grid_destroy(H.grid);
+}
+
+TestSuite(hand, .init = hand_setup, .fini = hand_teardown);
+
 /* A horizontal crack at height y from x0 to x1, n points, widths given. */
-static void hand_crack(PeelNetwork *net, double y, double x0, double x1, int n, double wc, double wa,
-                       PeelEndKind ends)
+static void hand_crack(double y, double x0, double x1, int n, double wc, double wa, PeelEndKind ends)
 {
     PeelCrack c;
     memset(&c, 0, sizeof c);
@@ -39,18 +63,16 @@ static void hand_crack(PeelNetwork *net, double y, double x0, double x1, int n, 
         }
     c.ends[0] = (PeelEnd){ends, -1, c.pts[0]};
     c.ends[1] = (PeelEnd){ends, -1, c.pts[n - 1]};
-    cr_assert_eq(peel_network_add(net, &c), 0);
+    cr_assert_eq(peel_network_add(&H.net, &c), 0);
 }
 
-/* Everything a hand-made test holds, freed (mesh may be NULL). */
-static void hand_free(PeelScene *s, PeelGrid *g, PeelNetwork *net, PeelMerged *m, PeelMesh *mesh)
+/* The snapshot of the hand-made network, and (with mesh) its curls. */
+static void hand_build(int mesh)
 {
+    PeelError err = {{0}};
+    cr_assert_eq(peel_snapshot_build(&H.def, H.grid, &H.net, &H.snap, &err), 0, "%s", err.msg);
     if (mesh)
-        peel_mesh_free(mesh);
-    peel_merged_free(m);
-    peel_network_free(net);
-    peel_grid_destroy(g);
-    peel_scene_free(s);
+        cr_assert_eq(peel_curl_build(&H.snap, &H.def.curl, &H.mesh, &err), 0, "%s", err.msg);
 }
 
 Test(curl, section_angles_add_up_to_theta)
@@ -68,94 +90,67 @@ Test(curl, section_angles_add_up_to_theta)
     }
 }
 
-static void build(PeelScene *s, PeelGrid *g, PeelNetwork *net, PeelMerged *m, PeelMesh *mesh)
+Test(hand, curl_geometry_is_sound)
 {
-    PeelError err = {{0}};
-    cr_assert_eq(peel_merge(net, g, &s->surfaces[0], m, &err), 0, "%s", err.msg);
-    cr_assert_eq(peel_curl_build(net, m, &s->surfaces[0], mesh, &err), 0, "%s", err.msg);
-}
-
-Test(curl, geometry_is_sound)
-{
-    PeelScene s;
-    PeelGrid *g;
-    hand_scene(&s, &g, "merge = { levels = 0; };");
-    PeelNetwork net;
-    peel_network_init(&net);
-    hand_crack(&net, 0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
-    PeelMerged m;
-    PeelMesh mesh;
-    build(&s, g, &net, &m, &mesh);
-    const PeelSurfaceDef *d = &s.surfaces[0];
+    hand_crack(0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
+    hand_build(1);
+    const PeelSurfaceDef *d = &H.def;
+    const PeelMesh mesh = H.mesh;
     cr_assert_gt(mesh.nf, 100);
-    double zmin = 0;
+    double hmax = 0;
     for (int i = 0; i < mesh.nv; i++) {
         const double *v = &mesh.v[3 * i], *n = &mesh.n[3 * i];
         cr_assert(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]));
-        /* no vertex under the base (z > 0), all lifted by the offset */
-        cr_expect_leq(v[2], -d->curl_offset + 1e-12);
-        zmin = fmin(zmin, v[2]);
+        /* in surface coordinates: no vertex under the base, all lifted by the offset */
+        cr_expect_geq(v[2], d->curl.offset - 1e-12);
+        hmax = fmax(hmax, v[2]);
         cr_expect_float_eq(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-9);
         /* theta <= 90: the painted side never faces the base */
-        cr_expect_leq(n[2], 1e-9, "normal %d faces the base: %g", i, n[2]);
+        cr_expect_geq(n[2], -1e-9, "normal %d faces the base: %g", i, n[2]);
         cr_expect(mesh.uv[2 * i] >= 0 && mesh.uv[2 * i] <= 1 && mesh.uv[2 * i + 1] >= 0 && mesh.uv[2 * i + 1] <= 1);
     }
     /* the curls rise: a 3 cm strip at 90 degrees stands about 1.7 cm */
-    cr_expect_lt(zmin, -0.01);
+    cr_expect_gt(hmax, 0.01);
     /* micro-polygons no larger than max_poly (the diagonal of a quad:
      * sqrt(2) times, plus the bend of a crack) */
     for (int f = 0; f < mesh.nf; f++)
         for (int e = 0; e < 3; e++) {
             const double *a = &mesh.v[3 * mesh.f[3 * f + e]], *b = &mesh.v[3 * mesh.f[3 * f + (e + 1) % 3]];
             double l = sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(a[2] - b[2], 2));
-            cr_expect_leq(l, sqrt(2) * d->curl_max_poly * 1.1, "edge %g", l);
+            cr_expect_leq(l, sqrt(2) * d->curl.max_poly * 1.1, "edge %g", l);
         }
-    hand_free(&s, g, &net, &m, &mesh);
 }
 
-Test(curl, curls_taper_to_nothing_at_free_ends_and_vanish_without_detachment)
+Test(hand, curls_taper_to_nothing_at_free_ends_and_vanish_without_detachment)
 {
-    PeelScene s;
-    PeelGrid *g;
-    hand_scene(&s, &g, "merge = { levels = 0; };");
-    PeelNetwork net;
-    peel_network_init(&net);
-    hand_crack(&net, 0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
-    hand_crack(&net, 0.4, 0.1, 0.9, 30, 0.002, 0.0, PEEL_END_FREE); /* attached: no curl */
-    PeelMerged m;
-    PeelMesh mesh;
-    build(&s, g, &net, &m, &mesh);
-    const PeelSurfaceDef *d = &s.surfaces[0];
-    for (int i = 0; i < mesh.nv; i++) {
-        const double *v = &mesh.v[3 * i];
+    hand_crack(0.25, 0.1, 0.9, 60, 0.002, 0.03, PEEL_END_FREE);
+    hand_crack(0.4, 0.1, 0.9, 30, 0.002, 0.0, PEEL_END_FREE); /* attached: no curl */
+    hand_build(1);
+    cr_assert_gt(H.mesh.nv, 0);
+    for (int i = 0; i < H.mesh.nv; i++) {
+        const double *v = &H.mesh.v[3 * i];
         cr_expect_lt(v[1], 0.33, "a vertex at y %g belongs to the attached crack", v[1]);
         /* near the free ends the strip is narrow and flat */
         double from_end = fmin(v[0] - 0.1, 0.9 - v[0]);
         if (from_end < 0.005)
-            cr_expect_gt(v[2], -0.003, "vertex at x %g rises %g near an end", v[0], -v[2]);
+            cr_expect_lt(v[2], 0.003, "vertex at x %g rises %g near an end", v[0], v[2]);
     }
-    (void)d;
-    hand_free(&s, g, &net, &m, &mesh);
 }
 
-Test(merge, merges_where_peels_are_wide_and_details_restore_the_path)
+Test(hand, merges_where_peels_are_wide_and_details_restore_the_path)
 {
-    PeelScene s;
-    PeelGrid *g;
-    hand_scene(&s, &g, "merge = { levels = 4; max_turn = 40.0; adhesion_ratio = 0.5; max_deviation = 0.75; };");
+    H.def.merge = (PeelMergeDef){.levels = 4, .max_turn = 40, .adhesion_ratio = 0.5, .max_deviation = 0.75};
+    H.def.curl.taper = 1e-9;
     /* detach a band so the recomputed adhesion widths stay wide */
+    PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
         if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
-            g->cells[i].detached = 1;
-    PeelNetwork net;
-    peel_network_init(&net);
-    hand_crack(&net, 0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
-    hand_crack(&net, 0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
-    net.cracks[0].pinned[50] = 1;
-    PeelMerged m;
-    PeelError err = {{0}};
-    cr_assert_eq(peel_merge(&net, g, &s.surfaces[0], &m, &err), 0);
-    const PeelCoarse *c0 = &m.cracks[0], *c1 = &m.cracks[1];
+            g->cells[i].detached = PEEL_DETACHED;
+    hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
+    hand_crack(0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
+    H.net.cracks[0].pinned[50] = 1;
+    hand_build(0);
+    const PeelCoarse *c0 = &H.snap.merged.cracks[0], *c1 = &H.snap.merged.cracks[1];
     cr_expect_lt(c0->n, 100 / 4, "wide peels merge: %d of 100 vertices kept", c0->n);
     cr_expect_eq(c1->n, 100, "no peel, no merging");
     int has_pin = 0;
@@ -166,33 +161,26 @@ Test(merge, merges_where_peels_are_wide_and_details_restore_the_path)
     cr_expect_eq(c0->idx[c0->n - 1], 99);
     /* details: every removed vertex, and the stations give back the fine path */
     cr_expect_eq(c0->dstart[c0->n - 1], 100 - c0->n);
-    PeelStation *st;
-    int ns = peel_stations(&net.cracks[0], c0, 1e-9, &st);
+    const PeelStation *st = H.snap.stations[0].st;
+    int ns = H.snap.stations[0].n;
     cr_assert_eq(ns, 100);
     for (int i = 0; i < ns; i++) {
-        cr_expect_lt(peel_v2_len(peel_v2_sub(st[i].p, net.cracks[0].pts[i])), 1e-12);
+        cr_expect_lt(peel_v2_len(peel_v2_sub(st[i].p, H.net.cracks[0].pts[i])), 1e-12);
         cr_expect_float_eq(peel_v2_len(st[i].n), 1.0, 1e-9);
     }
-    free(st);
-    hand_free(&s, g, &net, &m, NULL);
 }
 
-Test(mask, base_in_the_opening_paint_far_away_row_zero_on_top)
+Test(hand, mask_base_in_the_opening_paint_far_away_row_zero_on_top)
 {
-    PeelScene s;
-    PeelGrid *g;
-    hand_scene(&s, &g, "merge = { levels = 0; };");
-    PeelNetwork net;
-    peel_network_init(&net);
     /* a crack at y = 0.4 of a surface 0.5 high: near the top */
-    hand_crack(&net, 0.4, 0.0, 1.0, 50, 0.01, 0.0, PEEL_END_BOUNDARY);
-    PeelMerged m;
-    PeelError err = {{0}};
-    cr_assert_eq(peel_merge(&net, g, &s.surfaces[0], &m, &err), 0);
-    const PeelSurfaceDef *d = &s.surfaces[0];
-    uint16_t *px = malloc(sizeof *px * (size_t)d->mask_width * d->mask_height);
-    cr_assert_eq(peel_mask_render(&net, &m, d, px, &err), 0);
-    int w = d->mask_width, h = d->mask_height;
+    hand_crack(0.4, 0.0, 1.0, 50, 0.01, 0.0, PEEL_END_BOUNDARY);
+    hand_build(0);
+    const PeelSurfaceDef *d = &H.def;
+    uint16_t *px = malloc(sizeof *px * (size_t)d->mask.width * d->mask.height);
+    /* in two pieces of rows, as the program may schedule them */
+    peel_mask_render_rows(&H.snap, &d->mask, px, 0, 37);
+    peel_mask_render_rows(&H.snap, &d->mask, px, 37, d->mask.height);
+    int w = d->mask.width, h = d->mask.height;
     cr_assert_eq(h, 100);
     /* y = 0.4 of 0.5 is row 20 from the top */
     cr_expect_eq(px[20 * w + 100], 0, "inside the opening: base");
@@ -210,7 +198,6 @@ Test(mask, base_in_the_opening_paint_far_away_row_zero_on_top)
         base_rows += px[j * w + 100] < 32768;
     cr_expect(base_rows >= 3 && base_rows <= 5, "rows of base: %d", base_rows);
     free(px);
-    hand_free(&s, g, &net, &m, NULL);
 }
 
 Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)
@@ -219,22 +206,20 @@ Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)
     run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
              "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; mask = { width = 128; }; });",
              &r);
-    PeelMerged m;
     PeelMesh mesh;
     PeelError err = {{0}};
-    const PeelSurfaceDef *d = &r.scene.surfaces[0];
-    cr_assert_eq(peel_merge(&r.net, r.grid, d, &m, &err), 0);
-    cr_expect_leq(m.segments, r.st.segments);
-    cr_assert_eq(peel_curl_build(&r.net, &m, d, &mesh, &err), 0);
+    const PeelSurfaceDef *d = &r.def;
+    cr_expect_leq(r.snap.merged.segments, r.snap.sim.segments);
+    cr_assert_eq(peel_curl_build(&r.snap, &d->curl, &mesh, &err), 0);
     cr_expect_gt(mesh.nf, 0);
     uint16_t *px = malloc(sizeof *px * 128 * 128);
-    cr_assert_eq(peel_mask_render(&r.net, &m, d, px, &err), 0);
+    peel_mask_render_rows(&r.snap, &d->mask, px, 0, d->mask.height);
     /* every curl vertex stands over base: the mask under it is below 0.5,
      * apart from the hinge, which is on the edge */
     int over_paint = 0;
     for (int i = 0; i < mesh.nv; i++) {
         const double *v = &mesh.v[3 * i];
-        if (v[2] > -0.002)
+        if (v[2] < 0.002)
             continue;
         int x = (int)(v[0] / 0.5 * 128), y = (int)((0.5 - v[1]) / 0.5 * 128);
         if (x >= 0 && x < 128 && y >= 0 && y < 128 && px[y * 128 + x] > 49152)
@@ -243,7 +228,6 @@ Test(curl, a_simulated_surface_gives_finite_curls_over_its_mask)
     cr_expect_lt(over_paint, mesh.nv / 20, "%d of %d raised vertices over paint", over_paint, mesh.nv);
     free(px);
     peel_mesh_free(&mesh);
-    peel_merged_free(&m);
     run_free(&r);
 }
 
@@ -285,13 +269,16 @@ static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const ch
 {
     PeelError err = {{0}};
     PeelPovCurls c;
-    cr_assert_eq(peel_pov_curls_open(&c, tmp_dir(), &err), 0, "%s", err.msg);
+    PeelMap map = peel_map_plane();
+    cr_assert_eq(peel_pov_curls_open(&c, &map, tmp_dir(), &err), 0, "%s", err.msg);
     for (int i = 0; i < n; i++)
         cr_assert_eq(peel_pov_curls_add(&c, &chunks[i], &err), 0, "%s", err.msg);
     PeelWriter *w = malloc(sizeof *w);
     cr_assert_eq(peel_writer_open(w, path, &err), 0);
-    peel_pov_begin(w, s);
-    cr_assert_eq(peel_pov_surface(w, s, &s->surfaces[0], "m.png", &c, &err), 0, "%s", err.msg);
+    PeelScene one = *s;
+    one.n_surfaces = 1;
+    PeelPovScene pov = {&one, &c};
+    cr_assert_eq(peel_pov_write(w, &pov, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_writer_close(w, path, &err), 0);
     peel_pov_curls_close(&c);
     free(w);
@@ -303,16 +290,14 @@ Test(curl, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
     run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
              "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; });",
              &r);
-    PeelMerged m;
     PeelMesh whole;
     PeelError err = {{0}};
-    const PeelSurfaceDef *d = &r.scene.surfaces[0];
-    cr_assert_eq(peel_merge(&r.net, r.grid, d, &m, &err), 0);
-    cr_assert_eq(peel_curl_build(&r.net, &m, d, &whole, &err), 0);
+    const PeelSurfaceDef *d = &r.def;
+    cr_assert_eq(peel_curl_build(&r.snap, &d->curl, &whole, &err), 0);
     Gather g;
     memset(&g, 0, sizeof g);
     long long faces = -1;
-    cr_assert_eq(peel_curl_stream(&r.net, &m, d, gather, &g, &faces, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, gather, &g, &faces, &err), 0, "%s", err.msg);
     cr_expect_gt(g.chunks, 3, "one chunk per crack with curls");
     cr_assert_eq(faces, whole.nf);
     cr_assert_eq(g.all.nv, whole.nv);
@@ -357,12 +342,11 @@ Test(curl, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
 
     /* a sink that refuses stops the stream with its message */
     int calls = 0;
-    cr_expect_eq(peel_curl_stream(&r.net, &m, d, refuse, &calls, &faces, &err), -1);
+    cr_expect_eq(peel_curl_stream(&r.snap, &d->curl, refuse, &calls, &faces, &err), -1);
     cr_expect_eq(calls, 1);
     cr_expect_str_eq(err.msg, "the sink says no");
 
     peel_mesh_free(&g.all);
     peel_mesh_free(&whole);
-    peel_merged_free(&m);
     run_free(&r);
 }

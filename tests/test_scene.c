@@ -21,12 +21,12 @@ Test(scene, reads_surfaces_defaults_and_derived_values)
     cr_expect_str_eq(s.name, "demo");
     cr_expect_str_eq(s.surfaces[0].name, "a");
     cr_expect_float_eq(s.surfaces[0].cell_size, 0.02, 1e-12); /* 2.0 / 100 */
-    cr_expect_float_eq(s.surfaces[0].adhesion.value, 0.5, 1e-12); /* from defaults */
-    cr_expect_float_eq(s.surfaces[1].adhesion.value, 0.7, 1e-12); /* own value wins */
-    cr_expect_float_eq(s.surfaces[1].stress.value, 2.0, 1e-12);
-    cr_expect_float_eq(s.surfaces[1].stress.dir[1], 0.5, 1e-12);
-    cr_expect_float_eq(s.surfaces[0].strength_crack_factor, 2.0 / 3.0, 1e-12); /* S_b = 1.5 S_c */
-    cr_expect_eq(s.surfaces[0].mask_height, 512); /* 1024 wide, half as tall */
+    cr_expect_float_eq(s.surfaces[0].paint.adhesion.value, 0.5, 1e-12); /* from defaults */
+    cr_expect_float_eq(s.surfaces[1].paint.adhesion.value, 0.7, 1e-12); /* own value wins */
+    cr_expect_float_eq(s.surfaces[1].paint.stress.value, 2.0, 1e-12);
+    cr_expect_float_eq(s.surfaces[1].paint.stress.dir[1], 0.5, 1e-12);
+    cr_expect_float_eq(s.surfaces[0].paint.strength_crack_factor, 2.0 / 3.0, 1e-12); /* S_b = 1.5 S_c */
+    cr_expect_eq(s.surfaces[0].mask.height, 512); /* 1024 wide, half as tall */
     cr_expect_eq(s.surfaces[0].seed, 4);
     peel_scene_free(&s);
 }
@@ -69,12 +69,12 @@ Test(scene, set_overrides_every_surface_or_one)
     PeelError err = {{0}};
     const char *sets[] = {"paint.adhesion=0.25", "b:paint.stress.value=3", "sim.max_cracks=7"};
     cr_assert_eq(load_text(good, &s, &err, sets, 3), 0, "%s", err.msg);
-    cr_expect_float_eq(s.surfaces[0].adhesion.value, 0.25, 1e-12);
-    cr_expect_float_eq(s.surfaces[1].adhesion.value, 0.25, 1e-12);
-    cr_expect_float_eq(s.surfaces[0].stress.value, 1.0, 1e-12);
-    cr_expect_float_eq(s.surfaces[1].stress.value, 3.0, 1e-12);
-    cr_expect_float_eq(s.surfaces[1].stress.dir[1], 0.5, 1e-12); /* the rest of the field stays */
-    cr_expect_eq(s.surfaces[0].max_cracks, 7);
+    cr_expect_float_eq(s.surfaces[0].paint.adhesion.value, 0.25, 1e-12);
+    cr_expect_float_eq(s.surfaces[1].paint.adhesion.value, 0.25, 1e-12);
+    cr_expect_float_eq(s.surfaces[0].paint.stress.value, 1.0, 1e-12);
+    cr_expect_float_eq(s.surfaces[1].paint.stress.value, 3.0, 1e-12);
+    cr_expect_float_eq(s.surfaces[1].paint.stress.dir[1], 0.5, 1e-12); /* the rest of the field stays */
+    cr_expect_eq(s.surfaces[0].sim.max_cracks, 7);
     peel_scene_free(&s);
 
     const char *bad[] = {"paint.nonsense=1"};
@@ -102,11 +102,11 @@ Test(scene, printed_scene_reads_back_the_same)
         const PeelSurfaceDef *x = &a.surfaces[i], *y = &b.surfaces[i];
         cr_expect_str_eq(x->name, y->name);
         cr_expect_float_eq(x->cell_size, y->cell_size, 1e-9);
-        cr_expect_float_eq(x->adhesion.value, y->adhesion.value, 1e-9);
-        cr_expect_float_eq(x->stress.dir[1], y->stress.dir[1], 1e-9);
-        cr_expect_float_eq(x->curl_max_poly, y->curl_max_poly, 1e-9);
-        cr_expect_eq(x->mask_width, y->mask_width);
-        cr_expect_eq(x->max_cracks, y->max_cracks);
+        cr_expect_float_eq(x->paint.adhesion.value, y->paint.adhesion.value, 1e-9);
+        cr_expect_float_eq(x->paint.stress.dir[1], y->paint.stress.dir[1], 1e-9);
+        cr_expect_float_eq(x->curl.max_poly, y->curl.max_poly, 1e-9);
+        cr_expect_eq(x->mask.width, y->mask.width);
+        cr_expect_eq(x->sim.max_cracks, y->sim.max_cracks);
     }
     peel_scene_free(&a);
     peel_scene_free(&b);

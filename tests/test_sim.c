@@ -47,10 +47,10 @@ static Measure measure(const char *paint, const char *extra)
     for (int s = 1; s <= SEEDS; s++) {
         Run r;
         run_text(scene_text(paint, extra, s), &r);
-        m.cracks += r.net.n / (double)SEEDS;
-        m.length += total_length(&r.net) / SEEDS;
-        m.detached += r.st.detached_cells / (double)SEEDS;
-        m.vertical_share += vertical_share(&r.net) / SEEDS;
+        m.cracks += r.snap.net.n / (double)SEEDS;
+        m.length += total_length(&r.snap.net) / SEEDS;
+        m.detached += r.snap.sim.detached_cells / (double)SEEDS;
+        m.vertical_share += vertical_share(&r.snap.net) / SEEDS;
         run_free(&r);
     }
     return m;
@@ -72,7 +72,7 @@ Test(sim, no_crack_where_stress_stays_below_strength)
 {
     Run r;
     run_text(scene_text("stress = 0.5;", "", 1), &r);
-    cr_expect_eq(r.net.n, 0);
+    cr_expect_eq(r.snap.net.n, 0);
     run_free(&r);
 }
 
@@ -128,8 +128,8 @@ static double stripe_share(uint16_t stripe, const char *extra)
     for (int s = 1; s <= SEEDS; s++) {
         Run r;
         run_text(scene_text(paint, extra, s), &r);
-        for (int i = 0; i < r.net.n; i++) {
-            const PeelCrack *c = &r.net.cracks[i];
+        for (int i = 0; i < r.snap.net.n; i++) {
+            const PeelCrack *c = &r.snap.net.cracks[i];
             for (int k = 0; k + 1 < c->n; k++) {
                 double l = peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k]));
                 double x = 0.5 * (c->pts[k].x + c->pts[k + 1].x) / 0.6;
@@ -172,8 +172,8 @@ Test(sim, every_junction_end_touches_the_crack_it_names)
     for (int s = 1; s <= SEEDS; s++) {
         Run r;
         run_text(scene_text("", "", s), &r);
-        for (int i = 0; i < r.net.n; i++) {
-            const PeelCrack *c = &r.net.cracks[i];
+        for (int i = 0; i < r.snap.net.n; i++) {
+            const PeelCrack *c = &r.snap.net.cracks[i];
             for (int e = 0; e < 2; e++) {
                 const PeelEnd *en = &c->ends[e];
                 PeelVec2 endpoint = e == 0 ? c->pts[0] : c->pts[c->n - 1];
@@ -182,8 +182,8 @@ Test(sim, every_junction_end_touches_the_crack_it_names)
                 if (en->kind != PEEL_END_JUNCTION)
                     continue;
                 junctions++;
-                cr_assert(en->joins >= 0 && en->joins < r.net.n);
-                cr_expect(dist_to_crack_ok(&r.net.cracks[en->joins], en->at, 1e-9),
+                cr_assert(en->joins >= 0 && en->joins < r.snap.net.n);
+                cr_expect(dist_to_crack_ok(&r.snap.net.cracks[en->joins], en->at, 1e-9),
                           "crack %d end %d does not touch crack %d", i, e, en->joins);
             }
         }
@@ -197,9 +197,9 @@ Test(sim, boundary_ends_lie_on_the_border)
     Run r;
     run_text(scene_text("", "", 2), &r);
     int n = 0;
-    for (int i = 0; i < r.net.n; i++)
+    for (int i = 0; i < r.snap.net.n; i++)
         for (int e = 0; e < 2; e++) {
-            const PeelEnd *en = &r.net.cracks[i].ends[e];
+            const PeelEnd *en = &r.snap.net.cracks[i].ends[e];
             if (en->kind != PEEL_END_BOUNDARY)
                 continue;
             n++;
@@ -237,8 +237,8 @@ Test(sim, no_two_cracks_share_a_cell)
         int *owner = malloc(sizeof *owner * n);
         for (size_t i = 0; i < n; i++)
             owner[i] = -1;
-        for (int i = 0; i < r.net.n; i++) {
-            const PeelCrack *c = &r.net.cracks[i];
+        for (int i = 0; i < r.snap.net.n; i++) {
+            const PeelCrack *c = &r.snap.net.cracks[i];
             /* the connecting segments of a junction end enter the other
              * crack's cells by design; leave out two at each such end */
             int from = c->ends[0].kind == PEEL_END_JUNCTION ? 2 : 0;
@@ -259,13 +259,13 @@ Test(sim, same_seed_same_network_other_seed_another)
     run_text(scene_text("", "", 5), &a);
     run_text(scene_text("", "", 5), &b);
     run_text(scene_text("", "", 6), &c);
-    cr_assert_eq(a.net.n, b.net.n);
-    for (int i = 0; i < a.net.n; i++) {
-        cr_assert_eq(a.net.cracks[i].n, b.net.cracks[i].n);
-        cr_assert_eq(memcmp(a.net.cracks[i].pts, b.net.cracks[i].pts, sizeof(PeelVec2) * (size_t)a.net.cracks[i].n), 0);
+    cr_assert_eq(a.snap.net.n, b.snap.net.n);
+    for (int i = 0; i < a.snap.net.n; i++) {
+        cr_assert_eq(a.snap.net.cracks[i].n, b.snap.net.cracks[i].n);
+        cr_assert_eq(memcmp(a.snap.net.cracks[i].pts, b.snap.net.cracks[i].pts, sizeof(PeelVec2) * (size_t)a.snap.net.cracks[i].n), 0);
     }
-    int differs = a.net.n != c.net.n || a.net.cracks[0].n != c.net.cracks[0].n ||
-                  memcmp(a.net.cracks[0].pts, c.net.cracks[0].pts, sizeof(PeelVec2) * 2) != 0;
+    int differs = a.snap.net.n != c.snap.net.n || a.snap.net.cracks[0].n != c.snap.net.cracks[0].n ||
+                  memcmp(a.snap.net.cracks[0].pts, c.snap.net.cracks[0].pts, sizeof(PeelVec2) * 2) != 0;
     cr_expect(differs);
     run_free(&a);
     run_free(&b);
@@ -277,9 +277,9 @@ Test(sim, cracks_are_long_and_continuous)
     /* propagation until extinction: most crack length is in long cracks */
     Run r;
     run_text(scene_text("", "sim = { max_cracks = 25; };", 1), &r);
-    double total = total_length(&r.net), in_long = 0;
-    for (int i = 0; i < r.net.n; i++) {
-        double l = peel_crack_length(&r.net.cracks[i]);
+    double total = total_length(&r.snap.net), in_long = 0;
+    for (int i = 0; i < r.snap.net.n; i++) {
+        double l = peel_crack_length(&r.snap.net.cracks[i]);
         if (l >= 10 * 0.01)
             in_long += l;
     }
@@ -297,7 +297,7 @@ Test(sim, relaxation_lowers_stress_near_cracks)
             continue;
         cr_expect_leq(peel_grid_ratio(r.grid, (int)i), 1.0 + 1e-6);
     }
-    cr_expect_gt(r.st.relax_updates, 0);
+    cr_expect_gt(r.snap.sim.relax_updates, 0);
     run_free(&r);
 }
 
@@ -306,10 +306,10 @@ Test(sim, crack_widths_are_positive_and_finite)
     Run r;
     run_text(scene_text("", "", 1), &r);
     double sum = 0;
-    for (int i = 0; i < r.net.n; i++)
-        for (int k = 0; k + 1 < r.net.cracks[i].n; k++)
+    for (int i = 0; i < r.snap.net.n; i++)
+        for (int k = 0; k + 1 < r.snap.net.cracks[i].n; k++)
             for (int s = 0; s < 2; s++) {
-                double w = r.net.cracks[i].segs[k].wc[s];
+                double w = r.snap.net.cracks[i].segs[k].wc[s];
                 cr_assert(isfinite(w) && w >= 0);
                 sum += w;
             }

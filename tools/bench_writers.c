@@ -14,6 +14,7 @@
 #include "peel/pov.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
+#include "peel/surface.h"
 #include "peel/writer.h"
 
 static double now(void)
@@ -53,26 +54,24 @@ int main(int argc, char **argv)
         return 1;
     }
     PeelSurfaceDef *def = &scene.surfaces[0];
-    def->mask_width = 4096;
-    def->mask_height = (int)(4096 * def->height / def->width + 0.5);
-    PeelGrid *g;
-    PeelNetwork net;
-    PeelSimStats st;
-    PeelMerged m;
-    peel_network_init(&net);
-    if (peel_grid_create(def, scene.path, &g, &err) || peel_sim_run(g, def, &net, &st, NULL, NULL, &err) ||
-        peel_merge(&net, g, def, &m, &err)) {
+    def->mask.width = 4096;
+    def->mask.height = (int)(4096 * def->height / def->width + 0.5);
+    PeelSurface *surf;
+    PeelSnapshot snap;
+    if (peel_surface_create(def, &surf, &err) || peel_surface_step(surf, (PeelBudget){0}, &err) < 0 ||
+        peel_surface_snapshot(surf, &snap, &err)) {
         fprintf(stderr, "bench_writers: %s\n", err.msg);
         return 1;
     }
-    uint16_t *px = malloc(sizeof *px * (size_t)def->mask_width * def->mask_height);
+    peel_surface_destroy(surf);
+    uint16_t *px = malloc(sizeof *px * (size_t)def->mask.width * def->mask.height);
     double t[101];
     char path[4096], msg[512];
     snprintf(path, sizeof path, "%s/bench_mask.png", dir);
     for (int r = -1; r < runs; r++) {
         double t0 = now();
-        peel_mask_render(&net, &m, def, px, &err);
-        peel_image_write_gray16(path, def->mask_width, def->mask_height, px, msg, sizeof msg);
+        peel_mask_render_rows(&snap, &def->mask, px, 0, def->mask.height);
+        peel_image_write_gray16(path, def->mask.width, def->mask.height, px, msg, sizeof msg);
         if (r >= 0)
             t[r] = now() - t0;
     }
@@ -94,10 +93,10 @@ int main(int argc, char **argv)
             double a = j * 0.01;
             mesh.v[3 * k] = i * 0.001;
             mesh.v[3 * k + 1] = 0.5 + 0.05 * sin(a);
-            mesh.v[3 * k + 2] = -0.0002 - 0.05 * (1 - cos(a));
+            mesh.v[3 * k + 2] = 0.0002 + 0.05 * (1 - cos(a)); /* height above the surface */
             mesh.n[3 * k] = 0;
             mesh.n[3 * k + 1] = -sin(a);
-            mesh.n[3 * k + 2] = -cos(a);
+            mesh.n[3 * k + 2] = cos(a);
             mesh.uv[2 * k] = (double)i / (nu - 1);
             mesh.uv[2 * k + 1] = (double)j / (nv - 1);
         }
@@ -118,13 +117,16 @@ int main(int argc, char **argv)
         /* as build/peel does it: formatted into scratch writers, then
          * copied into the .inc */
         PeelPovCurls curls;
-        if (peel_pov_curls_open(&curls, dir, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||
+        PeelMap map = peel_map_plane();
+        if (peel_pov_curls_open(&curls, &map, dir, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||
             peel_writer_open(w, path, &err)) {
             fprintf(stderr, "bench_writers: %s\n", err.msg);
             return 1;
         }
-        peel_pov_begin(w, &scene);
-        int bad = peel_pov_surface(w, &scene, def, "bench_mask.png", &curls, &err);
+        PeelScene one = scene;
+        one.n_surfaces = 1;
+        PeelPovScene pov = {&one, &curls};
+        int bad = peel_pov_write(w, &pov, &err);
         bad |= peel_writer_close(w, path, &err);
         peel_pov_curls_close(&curls);
         if (bad) {
@@ -138,9 +140,7 @@ int main(int argc, char **argv)
     free(w);
     free(px);
     peel_mesh_free(&mesh);
-    peel_merged_free(&m);
-    peel_network_free(&net);
-    peel_grid_destroy(g);
+    peel_snapshot_free(&snap);
     peel_scene_free(&scene);
     return 0;
 }

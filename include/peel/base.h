@@ -52,4 +52,15 @@ static inline int peel_is_valid(double v) { return isfinite(v); }
 /* Distance from p to segment ab, and the parameter of the closest point. */
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
 
+/* The unit left bisector at p of a path prev -> p -> next (either may be
+ * NULL at an end, where it is the one segment's left normal); where the
+ * path doubles back, the normal of the segment after p. Every path of the
+ * model (growing cracks, finished ones, coarse ones) uses this one. */
+PeelVec2 peel_bisector(const PeelVec2 *prev, PeelVec2 p, const PeelVec2 *next);
+
+/* Makes room for n + 1 elements of elem bytes in the growable array *arrp
+ * (a T **, capacity *cap, doubling from 64). Returns 0, or -1 with the
+ * array unchanged when memory runs out. */
+int peel_array_reserve(void *arrp, int *cap, int n, size_t elem);
+
 #endif

@@ -20,6 +20,26 @@ typedef struct PeelSeg {
     double wa[2];  /* adhesion width W_a, measured from the path */
 } PeelSeg;
 
+/* Which of a segment side's two widths (Table 1). */
+typedef enum { PEEL_WIDTH_CRACK, PEEL_WIDTH_ADHESION } PeelWidth;
+
+static inline double *peel_seg_width(PeelSeg *s, PeelWidth which, int side)
+{
+    return which == PEEL_WIDTH_CRACK ? &s->wc[side] : &s->wa[side];
+}
+static inline double peel_seg_width_of(const PeelSeg *s, PeelWidth which, int side)
+{
+    return which == PEEL_WIDTH_CRACK ? s->wc[side] : s->wa[side];
+}
+/* A width at vertex i of a path of nseg segments: the mean of the
+ * segments beside it; the crack width is 0 at a free end (free0: vertex
+ * 0, free1: the last), so openings taper to their tips. */
+double peel_vertex_width(const PeelSeg *segs, int nseg, int i, PeelWidth which, int side,
+                         int free0, int free1);
+/* Smooths one width along a path of nseg segments with a [1 2 1] filter,
+ * passes times (0: no memory, left unsmoothed, still valid). */
+void peel_widths_smooth(PeelSeg *segs, int nseg, PeelWidth which, int passes);
+
 typedef struct PeelCrack {
     int id;
     int n;            /* points; n - 1 segments */
@@ -45,10 +65,10 @@ int peel_network_segments(const PeelNetwork *net);
 int peel_crack_split(PeelCrack *c, int seg, double t);
 /* Unit left bisector at vertex i (the segment normal at an end). */
 PeelVec2 peel_crack_bisector(const PeelCrack *c, int i);
-/* Crack width at vertex i on a side: the mean of the adjacent segments,
- * 0 at a free end so openings taper to their tips. */
-double peel_crack_vertex_wc(const PeelCrack *c, int i, int side);
-double peel_crack_vertex_wa(const PeelCrack *c, int i, int side);
+/* A width at vertex i on a side (peel_vertex_width of the crack). */
+double peel_crack_vertex_width(const PeelCrack *c, int i, PeelWidth which, int side);
+/* A deep copy (for snapshots). Returns 0 or -1 (no memory, out empty). */
+int peel_network_copy(const PeelNetwork *from, PeelNetwork *out);
 double peel_crack_length(const PeelCrack *c);
 
 #endif

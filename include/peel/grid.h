@@ -4,78 +4,43 @@
 #define PEEL_GRID_H
 
 #include "peel/base.h"
+#include "peel/crack.h"
 #include "peel/field.h"
 #include "peel/scene.h"
 
 #define PEEL_NO_CRACK (-1)
 
-/* 64 bytes, one cache line: the relaxation marches are memory-bound, and
- * a cell of 72 bytes straddled two lines at every access. */
-typedef struct PeelCell {
-    /* break strength before the surface's directional factors; the break
-     * strength in direction k is peel_cell_sb (the paper's S_b) */
-    double sb0;
-    float sigma[PEEL_DIRS];  /* tensile stress */
-    float delta[PEEL_DIRS];  /* accumulated deformation */
-    float sa;                /* adhesion strength */
-    float dr;                /* relaxation distance */
-    int32_t crack;           /* crack id or PEEL_NO_CRACK */
-    uint32_t stamp;          /* "already relaxed by this crack side" */
-    uint32_t probe;          /* "already seen by this tentative pass" */
-    uint8_t detached;
-} PeelCell;
+/* The grid is opaque: its cells hold the simulation's working marks too
+ * (src/grid_impl.h). What other stages read goes through the calls below. */
+typedef struct PeelGrid PeelGrid;
 
-typedef struct PeelGrid {
-    int nx, ny;
-    double h;             /* cell size */
-    double inv_h;         /* 1 / h, for the hot lookups */
-    double width, height; /* surface size */
-    PeelCell *cells;
-    double sb_dir[PEEL_DIRS]; /* strength_break's directional factors */
-    /* crack strength: a factor of the break strength, or (when the scene
-     * gives it as a field of its own) PEEL_DIRS floats a cell here */
-    float *sc;
-    double sc_factor;
-    /* tournament tree over 8x8 blocks of the best new-crack ratio */
-    int bx, by, nleaf;
-    float *tree;
-    int *tree_cell;
-    uint8_t *dirty;
-    int *dirty_list;
-    int n_dirty;
-} PeelGrid;
+/* Whether a cell's paint still holds to the base (4.4). Between cracks (so
+ * in every snapshot) a cell is in one of these two states. */
+typedef enum { PEEL_ATTACHED = 0, PEEL_DETACHED = 1 } PeelAdhesion;
 
 typedef enum { PEEL_SIGMA, PEEL_SB, PEEL_SC, PEEL_DELTA } PeelQuantity;
 
-/* The break strength of a cell in direction k. */
-static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
-{
-    return (float)fmax(c->sb0 * g->sb_dir[k], 1e-9);
-}
-
-/* Fills the grid from the surface's fields. Returns 0 or -1 with a message. */
-int peel_grid_create(const PeelSurfaceDef *def, const char *scene_path,
-                     PeelGrid **out, PeelError *err);
+/* Fills the grid from the surface's size, seed and paint fields. Returns 0
+ * or -1 with a message (no memory, or crack strength above break strength
+ * somewhere on a textured or noisy surface). */
+int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err);
 void peel_grid_destroy(PeelGrid *g);
+/* The bytes a grid for def takes: cells, crack strengths, block tree. The
+ * one estimate, used to refuse a scene and to report the state's size. */
+double peel_grid_bytes(const PeelSurfaceDef *def);
 
-/* Cell index at a point, or -1 outside. Inline: the relaxation marches
- * call it at every half cell. */
-static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
-{
-    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
-        return -1;
-    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
-    if (i >= g->nx)
-        i = g->nx - 1;
-    if (j >= g->ny)
-        j = g->ny - 1;
-    return j * g->nx + i;
-}
+/* The first cell centre where the crack strength is above the break
+ * strength (4.2: S_c < S_b, or cracks would never stop), as the grid would
+ * hold it: returns 1 and where, or 0. One point for plain fields. */
+int peel_grid_strength_violation(const PeelSurfaceDef *def, double *x, double *y, double *sc,
+                                 double *sb);
 
-static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
-{
-    return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
-}
+void peel_grid_dims(const PeelGrid *g, int *nx, int *ny);
+double peel_grid_cell_size(const PeelGrid *g);
+int peel_grid_crack_of(const PeelGrid *g, int cell);  /* crack id or PEEL_NO_CRACK */
+PeelAdhesion peel_grid_adhesion(const PeelGrid *g, int cell);
+int peel_grid_detached_cells(const PeelGrid *g);
+
 /* Bilinear over the four nearest cell centres, all directions. */
 void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
                       double out[PEEL_DIRS]);
@@ -96,5 +61,12 @@ void peel_grid_touch(PeelGrid *g, int cell);
  * at the border, at a cell of another crack than own, or at max_dist. */
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
                                    int own, double max_dist);
+/* Adhesion width W_a (4.4) of one side of segment a-b with end bisectors
+ * ba, bb (pointing to that side): the mean over marches h/2 apart of the
+ * attached distance, each march reaching at most reach D_r. */
+double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec2 a, PeelVec2 b,
+                               PeelVec2 ba, PeelVec2 bb);
+/* W_a of every segment side of a crack, smoothed along it. */
+void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *crack);
 
 #endif

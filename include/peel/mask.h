@@ -3,13 +3,14 @@
 #ifndef PEEL_MASK_H
 #define PEEL_MASK_H
 
-#include "peel/crack.h"
-#include "peel/merge.h"
 #include "peel/scene.h"
+#include "peel/surface.h"
 
-/* pixels: def->mask_width x def->mask_height, row 0 at the top (y = H),
- * 65535 = paint. Anti-aliased edges. Returns 0 or -1 (no memory). */
-int peel_mask_render(const PeelNetwork *net, const PeelMerged *merged,
-                     const PeelSurfaceDef *def, uint16_t *pixels, PeelError *err);
+/* Rows [j0, j1) of the mask of a snapshot: def->width x def->height pixels
+ * in all, row 0 at the top (v = H), 65535 = paint; anti-aliased edges.
+ * The caller schedules the pieces (several threads may fill disjoint rows
+ * of one buffer at once); nothing is allocated. */
+void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uint16_t *pixels,
+                           int j0, int j1);
 
 #endif

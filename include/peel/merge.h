@@ -37,21 +37,22 @@ typedef struct PeelStation {
     PeelVec2 n;      /* unit left peel direction, from the coarse bisectors */
     double wc[2];    /* crack width per side */
     double wa[2];    /* adhesion width per side, from the path */
+    double outer[2]; /* how far the base shows per side: the opening, or the
+                      * whole detached strip where it is wide enough to curl */
     double s;        /* arc length from pts[0] */
 } PeelStation;
 
-int peel_merge(const PeelNetwork *net, const PeelGrid *grid,
-               const PeelSurfaceDef *def, PeelMerged *out, PeelError *err);
+/* Merges every crack of net; adhesion widths of coarse segments are
+ * measured again on the grid (marches reaching reach D_r). */
+int peel_merge(const PeelNetwork *net, const PeelGrid *grid, const PeelMergeDef *def,
+               double reach, PeelMerged *out, PeelError *err);
 void peel_merged_free(PeelMerged *m);
 /* Stations of one crack, fine vertex by fine vertex, the detached strip
- * narrowing over `taper` towards free and junction ends; returns the
+ * narrowing over curl->taper towards free and junction ends; returns the
  * count, or -1 (no memory). The caller frees *out. */
-int peel_stations(const PeelCrack *fine, const PeelCoarse *co, double taper, PeelStation **out);
+int peel_stations(const PeelCrack *fine, const PeelCoarse *co, const PeelCurlDef *curl,
+                  PeelStation **out);
 /* 1 away from the crack's ends, falling linearly to 0 over taper at free
  * and junction ends (not at the border). */
 double peel_end_fade(const PeelCrack *c, double s, double total, double taper);
-/* How far the base shows on a side: the opening, or the whole detached
- * strip where it is wide enough to curl. */
-double peel_station_outer(const PeelStation *st, int side, const PeelSurfaceDef *def);
-
 #endif

@@ -4,6 +4,7 @@
 #define PEEL_POV_H
 
 #include "peel/curl.h"
+#include "peel/map.h"
 #include "peel/scene.h"
 #include "peel/writer.h"
 
@@ -15,21 +16,26 @@
 typedef struct PeelPovCurls {
     PeelWriter *part[4];
     long long nv, nf;
+    PeelMap map;  /* surface coordinates to 3D */
 } PeelPovCurls;
 
 /* Scratch files, if any, go into dir (the output folder). */
-int peel_pov_curls_open(PeelPovCurls *c, const char *dir, PeelError *err);
-/* A PeelMeshSink (curl.h): appends one chunk. -1 when a number is not
- * finite (nothing POV-Ray would refuse is written); a failure to store the
- * text is reported by peel_pov_surface. */
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, PeelError *err);
+/* A PeelMeshSink (curl.h): maps one chunk to 3D with the map and appends
+ * it. -1 when a number is not finite (nothing POV-Ray would refuse is
+ * written); a failure to store the text is reported by peel_pov_surface. */
 int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
 
-/* Opens the file with a header comment. */
-void peel_pov_begin(PeelWriter *w, const PeelScene *scene);
-/* Declarations of one surface; mask_file is a plain file name. Returns 0,
- * or -1 when the curls cannot be stored or copied. */
-int peel_pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
-                     const char *mask_file, PeelPovCurls *curls, PeelError *err);
+/* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). */
+typedef struct PeelPovScene {
+    const PeelScene *scene;
+    PeelPovCurls *curls;
+} PeelPovScene;
+
+/* A PeelWriteFn (writer.h) of a const PeelPovScene *: NAME.inc, every
+ * surface's size, mask file name and curls. -1 when the curls cannot be
+ * stored or copied. */
+int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err);
 
 #endif

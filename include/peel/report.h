@@ -3,26 +3,28 @@
 #ifndef PEEL_REPORT_H
 #define PEEL_REPORT_H
 
-#include "peel/crack.h"
-#include "peel/merge.h"
 #include "peel/scene.h"
-#include "peel/sim.h"
+#include "peel/surface.h"
 #include "peel/writer.h"
 
 typedef struct PeelSurfaceResult {
     const PeelSurfaceDef *def;
-    PeelNetwork net;
-    PeelMerged merged;
+    PeelSnapshot snap;   /* what the surface came to */
     long long polygons;  /* curl triangles */
-    PeelSimStats sim;
-    long long grid_cells;
     double sim_seconds;
-    double state_bytes;  /* the simulation's own state: grid and network */
 } PeelSurfaceResult;
 
-void peel_report_stats(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r,
-                       int n, double peak_rss_mb);
-void peel_report_cracks(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n);
-void peel_report_svg(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int n);
+/* A run: its scene and what each surface came to. */
+typedef struct PeelReport {
+    const PeelScene *scene;
+    const PeelSurfaceResult *res;  /* scene->n_surfaces */
+} PeelReport;
+
+/* PeelWriteFns (writer.h) of a const PeelReport *: they always return 0. */
+int peel_report_stats(PeelWriter *w, const void *report, PeelError *err);
+int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err);
+int peel_report_svg(PeelWriter *w, const void *report, PeelError *err);
+/* The process's peak resident memory so far, in MB. */
+double peel_report_peak_rss_mb(void);
 
 #endif

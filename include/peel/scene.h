@@ -7,14 +7,11 @@
 
 #include <stdio.h>
 
-typedef struct PeelSurfaceDef {
-    char name[64];
-    double width, height;  /* scene units */
-    double cell_size;      /* h; resolved from "cells" when that is given */
-    int cells;             /* cells along the longer side (alternative to cell_size) */
-    long long seed;
+/* The definition follows the scene file's groups: each stage takes only
+ * its own part (the grid the paint, the simulation sim, and so on). */
 
-    /* paint fields (model.md, Table 1) */
+/* paint (model.md, Table 1) */
+typedef struct PeelPaintDef {
     PeelFieldDef stress;          /* sigma */
     PeelFieldDef strength_break;  /* S_b */
     PeelFieldDef strength_crack;  /* S_c, used when has_strength_crack */
@@ -23,8 +20,10 @@ typedef struct PeelSurfaceDef {
     PeelFieldDef relax_dist;      /* D_r */
     PeelFieldDef adhesion;        /* S_a */
     int strength_crack_line;      /* for messages */
+} PeelPaintDef;
 
-    /* simulation */
+/* sim: creation and propagation (4.2-4.5) */
+typedef struct PeelSimDef {
     int max_cracks;
     double sharpness;    /* p in r_k^p when drawing a direction */
     double inertia;      /* m, weight of the previous direction */
@@ -32,24 +31,43 @@ typedef struct PeelSurfaceDef {
     double width_scale;  /* crack width per unit of summed deformation */
     double relax_reach;  /* cap on the march, in units of D_r */
     int max_steps;       /* per crack end, a safety net */
+} PeelSimDef;
 
-    /* merging (4.6) */
-    double merge_max_turn;       /* degrees */
-    double merge_adhesion_ratio; /* merge when Wa >= ratio * merged length */
-    double merge_max_deviation;  /* removed vertex within this many cells of the chord */
-    int merge_levels;
+/* merge: segment merging (4.6) */
+typedef struct PeelMergeDef {
+    double max_turn;       /* degrees */
+    double adhesion_ratio; /* merge when Wa >= ratio * merged length */
+    double max_deviation;  /* removed vertex within this many cells of the chord */
+    int levels;
+} PeelMergeDef;
 
-    /* curls (5) */
-    double curl_theta;     /* degrees */
-    int curl_sections;     /* S */
-    double curl_max_poly;  /* largest micro-polygon edge, scene units */
-    double curl_offset;    /* lift against surface acne */
-    double curl_taper;     /* theta fades to 0 over this length at crack ends */
-    double curl_min_width; /* strips narrower than this are not built */
+/* curl: peel geometry (5) */
+typedef struct PeelCurlDef {
+    double theta;     /* degrees */
+    int sections;     /* S */
+    double max_poly;  /* largest micro-polygon edge, scene units */
+    double offset;    /* lift against surface acne */
+    double taper;     /* theta fades to 0 over this length at crack ends */
+    double min_width; /* strips narrower than this are not built */
+} PeelCurlDef;
 
-    /* shading mask */
-    int mask_width;        /* pixels across; height follows the aspect */
-    int mask_height;       /* resolved */
+/* mask: the shading mask (5) */
+typedef struct PeelMaskDef {
+    int width;        /* pixels across; height follows the aspect */
+    int height;       /* resolved */
+} PeelMaskDef;
+
+typedef struct PeelSurfaceDef {
+    char name[64];
+    double width, height;  /* scene units */
+    double cell_size;      /* h; resolved from "cells" when that is given */
+    int cells;             /* cells along the longer side (alternative to cell_size) */
+    long long seed;
+    PeelPaintDef paint;
+    PeelSimDef sim;
+    PeelMergeDef merge;
+    PeelCurlDef curl;
+    PeelMaskDef mask;
 } PeelSurfaceDef;
 
 typedef struct PeelScene {
@@ -75,8 +93,14 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
 void peel_scene_free(PeelScene *scene);
 /* The scene as read, every default filled in, in scene-file syntax. */
 void peel_scene_print(const PeelScene *scene, FILE *out);
-/* Bytes a surface's simulation will need (grid and mask), for refusing
- * what cannot fit before allocating. */
-double peel_surface_memory_mb(const PeelSurfaceDef *s);
+/* Every parameter at its schema default, derived values resolved as the
+ * scene reader resolves them (for tests and programs that build surfaces
+ * without a scene file): a 1 x 1 surface named "s1". */
+PeelSurfaceDef peel_surface_def_default(void);
+/* Resolves the values that depend on others (cell_size from cells, the
+ * curl lengths from the cell size, the mask height from the aspect) after
+ * the caller changed a def. Returns 0, or -1 when neither cell_size nor
+ * cells is positive. */
+int peel_surface_def_resolve(PeelSurfaceDef *def);
 
 #endif

@@ -16,22 +16,29 @@ typedef struct PeelSimStats {
     long long relax_updates;  /* cell updates by relaxation */
 } PeelSimStats;
 
-/* Called after each crack; return nonzero to stop early (interrupt). */
-typedef int (*PeelProgressFn)(void *user, int cracks, int max_cracks);
+/* The simulation of one surface, grown a crack at a time: create it on a
+ * grid, step it as far as wanted, read its network at any moment (every
+ * crack in it is finished: ends, widths Wc, junctions), go on. */
+typedef struct PeelSim PeelSim;
 
-/* Runs the whole simulation: fills net, updates the grid. Returns 0, or -1
- * with a message (out of memory, interrupted). */
-int peel_sim_run(PeelGrid *grid, const PeelSurfaceDef *def, PeelNetwork *net,
-                 PeelSimStats *stats, PeelProgressFn progress, void *user,
-                 PeelError *err);
+int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelSim **out,
+                    PeelError *err);
+/* Grows up to max_new more cracks (0: until nothing is left to crack).
+ * Returns 1 when the simulation is over (no cell's stress above its
+ * strength, or sim.max_cracks reached), 0 when the budget ran out first,
+ * -1 with a message when memory ran out. */
+int peel_sim_step(PeelSim *sim, int max_new, PeelError *err);
+/* The cracks so far. Their adhesion widths are not measured here: that is
+ * peel_grid_adhesion_widths, on a copy (the surface's snapshot). */
+const PeelNetwork *peel_sim_network(const PeelSim *sim);
+/* 1 once a step found nothing left to crack. */
+int peel_sim_done(const PeelSim *sim);
+PeelSimStats peel_sim_stats(const PeelSim *sim);
+void peel_sim_destroy(PeelSim *sim);
 
-/* Adhesion width of every segment side from the grid's detached cells
- * (4.4); also used after merging. */
-void peel_sim_adhesion_widths(const PeelGrid *grid, const PeelSurfaceDef *def,
-                              PeelCrack *crack);
-/* Adhesion width of one side of segment a-b with end bisectors ba, bb. */
-double peel_sim_side_adhesion(const PeelGrid *grid, const PeelSurfaceDef *def,
-                              int own, PeelVec2 a, PeelVec2 b, PeelVec2 ba,
-                              PeelVec2 bb);
+/* The whole simulation in one call: steps until done, hands the network
+ * over with its adhesion widths. Returns 0, or -1 with a message. */
+int peel_sim_run(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelNetwork *net,
+                 PeelSimStats *stats, PeelError *err);
 
 #endif

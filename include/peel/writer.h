@@ -58,6 +58,22 @@ typedef struct PeelOutputs {
 /* Registers final_path; fills tmp with where to write it. -1: no memory. */
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
 int peel_outputs_commit(PeelOutputs *o, PeelError *err);
+/* Fills a writer: returns 0, or -1 with err filled. */
+typedef int (*PeelWriteFn)(PeelWriter *w, const void *ctx, PeelError *err);
+/* Registers final_path and writes it (to its temporary name) with fn. */
+int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, const void *ctx,
+                       PeelError *err);
+
+/* Creates the folder and its parents (mkdir -p). Returns 0, or -1 with a
+ * message naming the folder. */
+int peel_make_dirs(const char *path, PeelError *err);
+
+/* The one place output names are made: in dir (NULL: the bare name), a
+ * surface's picture SCENE_SURFACE_KIND.png (surface given), a file of the
+ * scene SCENE.KIND (scene given: KIND "inc"), or the run's file KIND
+ * ("stats.json"). */
+void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, const char *surface,
+                      const char *kind);
 /* Removes every temporary file; also frees the set. */
 void peel_outputs_abort(PeelOutputs *o);
 

@@ -11,6 +11,7 @@
 #include "peel/merge.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
+#include "peel/surface.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -36,29 +37,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         PeelSurfaceDef *d = &scene.surfaces[0];
         double cells = ceil(d->width / d->cell_size) * ceil(d->height / d->cell_size);
-        if (cells <= 20000 && (double)d->mask_width * d->mask_height <= 256 * 256) {
-            if (d->max_cracks > 10)
-                d->max_cracks = 10;
-            PeelGrid *g;
-            if (peel_grid_create(d, path, &g, &err) == 0) {
-                PeelNetwork net;
-                PeelSimStats st;
-                peel_network_init(&net);
-                if (peel_sim_run(g, d, &net, &st, NULL, NULL, &err) == 0) {
-                    PeelMerged m;
-                    if (peel_merge(&net, g, d, &m, &err) == 0) {
-                        PeelMesh mesh;
-                        if (peel_curl_build(&net, &m, d, &mesh, &err) == 0)
-                            peel_mesh_free(&mesh);
-                        uint16_t *px = malloc(sizeof *px * (size_t)d->mask_width * d->mask_height);
-                        if (px)
-                            peel_mask_render(&net, &m, d, px, &err);
-                        free(px);
-                        peel_merged_free(&m);
-                    }
+        if (cells <= 20000 && (double)d->mask.width * d->mask.height <= 256 * 256) {
+            if (d->sim.max_cracks > 10)
+                d->sim.max_cracks = 10;
+            PeelSurface *surf;
+            PeelSnapshot snap;
+            if (peel_surface_create(d, &surf, &err) == 0) {
+                if (peel_surface_step(surf, (PeelBudget){0}, &err) == 1 &&
+                    peel_surface_snapshot(surf, &snap, &err) == 0) {
+                    PeelMesh mesh;
+                    if (peel_curl_build(&snap, &d->curl, &mesh, &err) == 0)
+                        peel_mesh_free(&mesh);
+                    uint16_t *px = malloc(sizeof *px * (size_t)d->mask.width * d->mask.height);
+                    if (px)
+                        peel_mask_render_rows(&snap, &d->mask, px, 0, d->mask.height);
+                    free(px);
+                    peel_snapshot_free(&snap);
                 }
-                peel_network_free(&net);
-                peel_grid_destroy(g);
+                peel_surface_destroy(surf);
             }
         }
         peel_scene_free(&scene);

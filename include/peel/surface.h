@@ -1,0 +1,68 @@
+/* One surface as a steppable object, and the snapshot every writer reads.
+ *
+ *     PeelSurface *s;
+ *     peel_surface_create(def, &s, err);
+ *     while (peel_surface_step(s, (PeelBudget){.cracks = 10}, err) == 0)
+ *         ...look, report progress, stop...
+ *     peel_surface_snapshot(s, &snap, err);   // at any moment, complete
+ *     peel_surface_destroy(s);                // the snapshot stands alone
+ *
+ * The snapshot is in surface coordinates: points (u, v) in scene units on
+ * the surface, curls later as (u, v, height above it); the mapping to 3D
+ * is the mesh sink's (map.h). */
+#ifndef PEEL_SURFACE_H
+#define PEEL_SURFACE_H
+
+#include "peel/crack.h"
+#include "peel/grid.h"
+#include "peel/merge.h"
+#include "peel/scene.h"
+#include "peel/sim.h"
+
+typedef struct PeelSurface PeelSurface;
+
+/* How far one step goes: at most this many new cracks (0: no bound, run
+ * until nothing is left to crack). Simulated time comes with aging. */
+typedef struct PeelBudget {
+    int cracks;
+} PeelBudget;
+
+/* The restored path of one crack: a station per fine vertex. */
+typedef struct PeelStations {
+    int n;
+    PeelStation *st;
+} PeelStations;
+
+typedef struct PeelSnapshot {
+    double width, height;  /* the surface, in scene units */
+    double cell_size;
+    int done;              /* the simulation had nothing left to crack */
+    PeelNetwork net;       /* fine paths, Wc and Wa per segment side, ends */
+    PeelMerged merged;     /* coarse paths and detail records (4.6) */
+    PeelStations *stations; /* per crack (net.n), computed once for all writers */
+    PeelSimStats sim;
+    long long grid_cells;
+    double state_bytes;    /* the simulation's own state: grid and network */
+} PeelSnapshot;
+
+/* Builds the grid from def (which must outlive the surface). Returns 0, or
+ * -1 with a message. */
+int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err);
+/* Advances by budget. Returns 1 when the simulation is over, 0 when the
+ * budget ran out first, -1 with a message (out of memory). */
+int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err);
+int peel_surface_cracks(const PeelSurface *s);
+/* The grid, for pictures of the fields (debug.h). */
+const PeelGrid *peel_surface_grid(const PeelSurface *s);
+/* The result at this moment: the network copied, adhesion widths measured
+ * on the grid, merged, stations computed. Valid mid-way as at the end.
+ * Returns 0, or -1 with a message (out is then empty). */
+int peel_surface_snapshot(const PeelSurface *s, PeelSnapshot *out, PeelError *err);
+/* A snapshot of a network made some other way (by hand, in tests): its
+ * widths as they are, merged on grid and laid out as stations. */
+int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const PeelNetwork *net,
+                        PeelSnapshot *out, PeelError *err);
+void peel_surface_destroy(PeelSurface *s);
+void peel_snapshot_free(PeelSnapshot *snap);
+
+#endif

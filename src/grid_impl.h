@@ -1,0 +1,75 @@
+/* Private: the grid's cells, for the modules that work on them (grid.c,
+ * sim.c, adhesion.c, debug.c) and white-box tests. Other stages use the
+ * calls of peel/grid.h. */
+#ifndef PEEL_GRID_IMPL_H
+#define PEEL_GRID_IMPL_H
+
+#include "peel/grid.h"
+
+/* 64 bytes, one cache line: the relaxation marches are memory-bound, and
+ * a cell of 72 bytes straddled two lines at every access. */
+typedef struct PeelCell {
+    /* break strength before the surface's directional factors; the break
+     * strength in direction k is peel_cell_sb (the paper's S_b) */
+    double sb0;
+    float sigma[PEEL_DIRS];  /* tensile stress */
+    float delta[PEEL_DIRS];  /* accumulated deformation */
+    float sa;                /* adhesion strength */
+    float dr;                /* relaxation distance */
+    int32_t crack;           /* crack id or PEEL_NO_CRACK */
+    /* the simulation's own marks (sim.c), kept in the cell so that a march
+     * touches one cache line: "relaxed by this crack side" and "seen by
+     * this tentative pass" */
+    uint32_t stamp;
+    uint32_t probe;
+    /* a PeelAdhesion between cracks; while a crack grows the simulation
+     * also uses states of its own (sim.c) */
+    uint8_t detached;
+} PeelCell;
+
+struct PeelGrid {
+    int nx, ny;
+    double h;             /* cell size */
+    double inv_h;         /* 1 / h, for the hot lookups */
+    double width, height; /* surface size */
+    PeelCell *cells;
+    double sb_dir[PEEL_DIRS]; /* strength_break's directional factors */
+    /* crack strength: a factor of the break strength, or (when the scene
+     * gives it as a field of its own) PEEL_DIRS floats a cell here */
+    float *sc;
+    double sc_factor;
+    /* tournament tree over 8x8 blocks of the best new-crack ratio */
+    int bx, by, nleaf;
+    float *tree;
+    int *tree_cell;
+    uint8_t *dirty;
+    int *dirty_list;
+    int n_dirty;
+};
+
+/* The break strength of a cell in direction k. */
+static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
+{
+    return (float)fmax(c->sb0 * g->sb_dir[k], 1e-9);
+}
+
+/* Cell index at a point, or -1 outside. Inline: the relaxation marches
+ * call it at every half cell. */
+static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
+{
+    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
+        return -1;
+    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
+    if (i >= g->nx)
+        i = g->nx - 1;
+    if (j >= g->ny)
+        j = g->ny - 1;
+    return j * g->nx + i;
+}
+
+static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
+{
+    return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
+}
+
+#endif

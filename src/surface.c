@@ -1,0 +1,130 @@
+/* A surface: its grid and its simulation, stepped on request; snapshots
+ * measure, merge and lay out the stations of what has grown so far. */
+#include "peel/surface.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include "alloc.h"
+
+struct PeelSurface {
+    const PeelSurfaceDef *def;
+    PeelGrid *grid;
+    PeelSim *sim;
+};
+
+int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err)
+{
+    *out = NULL;
+    PeelSurface *s = calloc(1, sizeof *s);
+    if (!s) {
+        peel_error_set(err, NULL, 0, "out of memory for surface '%s'", def->name);
+        return -1;
+    }
+    s->def = def;
+    if (peel_grid_create(def, &s->grid, err) ||
+        peel_sim_create(s->grid, &def->sim, def->seed, &s->sim, err)) {
+        peel_surface_destroy(s);
+        return -1;
+    }
+    *out = s;
+    return 0;
+}
+
+int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err)
+{
+    int rc = peel_sim_step(s->sim, budget.cracks, err);
+    if (rc < 0)
+        peel_error_set(err, NULL, 0, "out of memory during the simulation of surface '%s'", s->def->name);
+    return rc;
+}
+
+int peel_surface_cracks(const PeelSurface *s) { return peel_sim_network(s->sim)->n; }
+const PeelGrid *peel_surface_grid(const PeelSurface *s) { return s->grid; }
+
+void peel_surface_destroy(PeelSurface *s)
+{
+    if (!s)
+        return;
+    peel_sim_destroy(s->sim);
+    peel_grid_destroy(s->grid);
+    free(s);
+}
+
+void peel_snapshot_free(PeelSnapshot *snap)
+{
+    for (int i = 0; snap->stations && i < snap->net.n; i++)
+        free(snap->stations[i].st);
+    free(snap->stations);
+    peel_merged_free(&snap->merged);
+    peel_network_free(&snap->net);
+    memset(snap, 0, sizeof *snap);
+}
+
+/* The snapshot of out->net (already in place): merged, its stations laid
+ * out. On failure out is freed. */
+static int snapshot_finish(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out,
+                           PeelError *err)
+{
+    if (peel_merge(&out->net, grid, &def->merge, def->sim.relax_reach, &out->merged, err)) {
+        peel_snapshot_free(out);
+        return -1;
+    }
+    out->stations = calloc((size_t)(out->net.n > 0 ? out->net.n : 1), sizeof *out->stations);
+    if (!out->stations)
+        goto oom;
+    for (int i = 0; i < out->net.n; i++) {
+        const PeelCrack *k = &out->net.cracks[i];
+        if (k->n < 2)
+            continue;
+        int ns = peel_stations(k, &out->merged.cracks[i], &def->curl, &out->stations[i].st);
+        if (ns < 0)
+            goto oom;
+        out->stations[i].n = ns;
+    }
+    return 0;
+oom:
+    peel_snapshot_free(out);
+    peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
+    return -1;
+}
+
+static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out)
+{
+    memset(out, 0, sizeof *out);
+    out->width = def->width;
+    out->height = def->height;
+    out->cell_size = def->cell_size;
+    int nx, ny;
+    peel_grid_dims(grid, &nx, &ny);
+    out->grid_cells = (long long)nx * ny;
+    out->state_bytes = peel_grid_bytes(def);
+}
+
+int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const PeelNetwork *net,
+                        PeelSnapshot *out, PeelError *err)
+{
+    snapshot_begin(def, grid, out);
+    if (peel_network_copy(net, &out->net)) {
+        peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
+        return -1;
+    }
+    return snapshot_finish(def, grid, out, err);
+}
+
+int peel_surface_snapshot(const PeelSurface *s, PeelSnapshot *out, PeelError *err)
+{
+    const PeelSurfaceDef *def = s->def;
+    snapshot_begin(def, s->grid, out);
+    out->done = peel_sim_done(s->sim);
+    out->sim = peel_sim_stats(s->sim);
+    if (peel_network_copy(peel_sim_network(s->sim), &out->net)) {
+        peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
+        return -1;
+    }
+    for (int i = 0; i < out->net.n; i++) {
+        PeelCrack *k = &out->net.cracks[i];
+        out->state_bytes += k->n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
+        peel_grid_adhesion_widths(s->grid, def->sim.relax_reach, k);
+    }
+    return snapshot_finish(def, s->grid, out, err);
+}
