@@ -103,3 +103,12 @@ uint8_t *peel_debug_ratio_picture(const PeelGrid *g, const float *ratio, int sca
 {
     return picture(g, ratio, PEEL_DEBUG_RATIO, scale, w, h);
 }
+
+const char *const peel_debug_names[4] = {"ratio", "deformation", "shear", "detached"};
+
+uint8_t *peel_debug_render(const PeelGrid *g, PeelDebugKind kind, const float *ratio, int *w, int *h)
+{
+    int scale = (int)fmax(1, ceil(512.0 / fmax(g->nx, g->ny)));
+    return kind == PEEL_DEBUG_RATIO ? peel_debug_ratio_picture(g, ratio, scale, w, h)
+                                    : peel_debug_picture(g, kind, scale, w, h);
+}

@@ -1,6 +1,8 @@
 #define _GNU_SOURCE /* copy_file_range */
 #include "peel/writer.h"
 
+#include "peel/image.h"
+
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -278,7 +280,15 @@ void peel_writer_discard(PeelWriter *w)
     w->n = 0;
 }
 
-int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)
+void peel_outputs_init(PeelOutputs *o)
+{
+    memset(o, 0, sizeof *o);
+    pthread_mutex_init(&o->lock, NULL);
+}
+
+void peel_outputs_destroy(PeelOutputs *o) { pthread_mutex_destroy(&o->lock); }
+
+static int outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)
 {
     if (o->n == o->cap) {
         int cap = o->cap ? o->cap * 2 : 16;
@@ -304,6 +314,29 @@ int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t s
     snprintf(tmp, size, "%s", buf);
     o->n++;
     return 0;
+}
+
+int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)
+{
+    pthread_mutex_lock(&o->lock);
+    int rc = outputs_add(o, final_path, tmp, size);
+    pthread_mutex_unlock(&o->lock);
+    return rc;
+}
+
+int peel_outputs_picture(PeelOutputs *o, const char *final_path, int width, int height,
+                         int channels, const void *px, PeelError *err)
+{
+    char tmp[4096], msg[512];
+    if (peel_outputs_add(o, final_path, tmp, sizeof tmp)) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    int rc = channels == 1 ? peel_image_write_gray16(tmp, width, height, px, msg, sizeof msg)
+                           : peel_image_write_rgb8(tmp, width, height, px, msg, sizeof msg);
+    if (rc)
+        peel_error_set(err, NULL, 0, "%s", msg);
+    return rc;
 }
 
 static void outputs_free(PeelOutputs *o)

@@ -41,7 +41,8 @@ Test(writer, outputs_appear_together_or_not_at_all)
     FILE *f = fopen(a, "w");
     fputs("old", f);
     fclose(f);
-    PeelOutputs o = {0};
+    PeelOutputs o;
+    peel_outputs_init(&o);
     cr_assert_eq(peel_outputs_add(&o, a, ta, sizeof ta), 0);
     cr_assert_eq(peel_outputs_add(&o, b, tb, sizeof tb), 0);
     cr_expect_str_neq(ta, a);

@@ -18,5 +18,10 @@ uint8_t *peel_debug_picture(const PeelGrid *g, PeelDebugKind kind, int scale, in
 /* The largest ratio per cell, kept before the simulation changes it. */
 float *peel_debug_ratio_snapshot(const PeelGrid *g);
 uint8_t *peel_debug_ratio_picture(const PeelGrid *g, const float *ratio, int scale, int *w, int *h);
+/* Picture kind (ratio from the kept snapshot), each cell as many pixels as
+ * make the longer side about 512; NULL: no memory. */
+uint8_t *peel_debug_render(const PeelGrid *g, PeelDebugKind kind, const float *ratio, int *w, int *h);
+/* The kinds' names in file names: "ratio", "deformation", ... */
+extern const char *const peel_debug_names[4];
 
 #endif

@@ -3,6 +3,7 @@
 #ifndef PEEL_WRITER_H
 #define PEEL_WRITER_H
 
+#include <pthread.h>
 #include <stdio.h>
 
 #include "peel/base.h"
@@ -48,18 +49,25 @@ int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err);
 int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err);
 void peel_writer_discard(PeelWriter *w);
 
-/* The set of outputs of one run. */
+/* The set of outputs of one run. Several threads may add to it at once. */
 typedef struct PeelOutputs {
     int n, cap;
     char **tmp;
     char **final;
+    pthread_mutex_t lock;
 } PeelOutputs;
+
+void peel_outputs_init(PeelOutputs *o);
 
 /* Registers final_path; fills tmp with where to write it. -1: no memory. */
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
 int peel_outputs_commit(PeelOutputs *o, PeelError *err);
 /* Fills a writer: returns 0, or -1 with err filled. */
 typedef int (*PeelWriteFn)(PeelWriter *w, const void *ctx, PeelError *err);
+/* Registers final_path (a .png) and writes the picture to its temporary
+ * name: 16-bit grey (channels 1) or 8-bit RGB (3), rows from the top. */
+int peel_outputs_picture(PeelOutputs *o, const char *final_path, int width, int height,
+                         int channels, const void *pixels, PeelError *err);
 /* Registers final_path and writes it (to its temporary name) with fn. */
 int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, const void *ctx,
                        PeelError *err);
@@ -76,5 +84,6 @@ void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, c
                       const char *kind);
 /* Removes every temporary file; also frees the set. */
 void peel_outputs_abort(PeelOutputs *o);
+void peel_outputs_destroy(PeelOutputs *o); /* the lock; after commit or abort */
 
 #endif
