@@ -42,7 +42,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references
+.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references FORCE
 
 all: $(B)/peel
 
@@ -102,17 +102,16 @@ given = $(filter command line environment override,$(origin $(1)))
 paint_of = $(if $(call given,PAINT),$(PAINT),$(or $(paint_$(subst _close,,$(1))),gloss))
 base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(subst _close,,$(1))),wood))
 
-# The materials reach POV-Ray as strings through a header per picture; it
-# is rewritten only when a render setting changes, so PAINT=, BASE=,
-# WIDTH=, HEIGHT= and QUALITY= re-render (and never re-simulate) exactly
-# when they change.
+# The materials reach POV-Ray as strings through a header per picture. Its
+# rule always runs but replaces the file only when a setting changed, so
+# PAINT=, BASE=, WIDTH=, HEIGHT= and QUALITY= re-render (and never
+# re-simulate) exactly when they change; reading the Makefile writes nothing.
 settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY)\n\#declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n\#declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n
-ifeq ($(filter clean help deps,$(MAKECMDGOALS)),)
-$(foreach f,$(sort $(FIGURES) $(basename $(filter %.png,$(MAKECMDGOALS)))),$(shell \
-  mkdir -p build/render && printf '$(call settings_text,$(f))' > build/render/$(f).settings.new && \
-  { cmp -s build/render/$(f).settings.new build/render/$(f).settings.inc && rm -f build/render/$(f).settings.new || \
-    mv -f build/render/$(f).settings.new build/render/$(f).settings.inc; }))
-endif
+build/render/%.settings.inc: FORCE
+	@mkdir -p $(@D) && printf '$(call settings_text,$*)' > $@.new
+	@cmp -s $@.new $@ && rm -f $@.new || mv -f $@.new $@
+FORCE:
+.PRECIOUS: build/render/%.settings.inc
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
        build/render/%.settings.inc
@@ -149,41 +148,8 @@ bench: $(B)/peel $(B)/bench_writers
 table2: build/door/stats.json build/shutters/stats.json build/wall/stats.json
 	@sh tools/table2.sh
 
-# ---- fuzzing (clang's libFuzzer, with AddressSanitizer and UBSan) ----
-FZ = build/fuzz
-FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-.PRECIOUS: $(FZ)/obj/%.o
-$(FZ)/obj/%.o: src/%.c | build/.deps-ok
-	@mkdir -p $(@D)
-	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
-$(FZ)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
-	@mkdir -p $(@D)
-	clang++ -std=c++17 -Iinclude $(FZFLAGS) -fPIC -shared -o $@ $< $(OIIO_LIBS)
-$(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) | $(FZ)/peel_oiio.so
-	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
-	clang++ -g -O1 -fsanitize=fuzzer,address,undefined -o $@ $@.o $(filter %.o,$^) $(LIBS)
-fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture
-	@mkdir -p $(FZ)/corpus_scene $(FZ)/corpus_texture
-	@cp scenes/*.scene tests/scenes/*.scene $(FZ)/corpus_scene/
-	@for f in tests/bad/*.scene; do [ -f "$$f" ] && cp "$$f" $(FZ)/corpus_scene/; done; true
-	@for f in textures/*.png tests/bad/*.png tests/bad/*.webp tests/ref/*.png; do [ -f "$$f" ] && { printf '\000' | cat - "$$f" > $(FZ)/corpus_texture/$$(basename $$f); }; done; true
-	@rm -f $(FZ)/crash-* $(FZ)/leak-* $(FZ)/oom-* $(FZ)/timeout-*
-	@$(call fuzz_run,fuzz_scene,scene,4096)
-	@$(call fuzz_run,fuzz_texture,texture,65536)
-
-# A run passes when libFuzzer ended normally ("Done N runs"), said no ERROR
-# and left no crash, leak, out-of-memory or timeout input in $(FZ)/ (the
-# plugin silences stderr while it reads, so a report can be lost; the
-# saved input and the missing "Done" still tell). Reproduce a failure with
-# `$(FZ)/fuzz_NAME FILE`.
-define fuzz_run
-LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 $(FZ)/$(1) -artifact_prefix=$(FZ)/ \
-  -max_total_time=$(FUZZ_SECONDS) -max_len=$(3) -timeout=10 -rss_limit_mb=2048 $(FZ)/corpus_$(2) > $(FZ)/$(2).log 2>&1; \
-  rc=$$?; grep -E "^#[0-9]+[[:space:]]*(DONE|INITED)|ERROR|^Done" $(FZ)/$(2).log; \
-  if [ $$rc -ne 0 ] || ! grep -q "^Done [0-9]* runs" $(FZ)/$(2).log || grep -q "ERROR:" $(FZ)/$(2).log || \
-     ls $(FZ)/crash-* $(FZ)/leak-* $(FZ)/oom-* $(FZ)/timeout-* >/dev/null 2>&1; then \
-    echo "fuzz: $(1) failed (exit $$rc); see $(FZ)/$(2).log and any input saved in $(FZ)/"; exit 1; fi
-endef
+# ---- fuzzing: tests/fuzz/fuzz.mk ----
+include tests/fuzz/fuzz.mk
 
 # ---- tests ----
 TEST_BIN = $(B)/tests/unit
@@ -225,18 +191,19 @@ clean:
 
 # After a deliberate change of the model or the writers: new golden files
 # and reference image for tests/e2e.sh (look at the picture before committing).
+include tests/ref/povray.mk
 refresh-references: $(B)/peel
 	rm -rf build/refresh && $(B)/peel tests/scenes/tiny.scene --out build/refresh --quiet
 	cp build/refresh/tiny.inc tests/golden/tiny.inc
 	cp build/refresh/cracks.json tests/golden/tiny_cracks.json
 	cd build/refresh && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > ../../tests/golden/tiny.sha256
-	cd build/refresh && povray -D +WT1 +I../../tests/scenes/tiny.pov +Otiny_raw.png +W240 +H160 +A0.1 +AM2 +R2 \
+	cd build/refresh && povray -D +I../../tests/scenes/tiny.pov +Otiny_raw.png $(REF_TINY_POV) \
 	  +L../../povray +L. > pov.log 2>&1
 	oiiotool build/refresh/tiny_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/tiny.png
 	printf '#version 3.7;\n' > build/refresh/none.inc
 	for fig in door shutters wall; do \
 	  $(B)/peel scenes/$$fig.scene --out build/refresh/$$fig --quiet && \
-	  povray -D +WT2 +Ipovray/$$fig.pov +Obuild/refresh/$${fig}_raw.png +W160 +H120 -A +Lpovray +Lbuild/refresh/$$fig \
+	  povray -D +Ipovray/$$fig.pov +Obuild/refresh/$${fig}_raw.png $(REF_FIGURE_POV) +Lpovray +Lbuild/refresh/$$fig \
 	    +HIbuild/refresh/none.inc > build/refresh/$$fig.log 2>&1 && \
 	  oiiotool build/refresh/$${fig}_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/$${fig}_small.png || exit 1; \
 	done

@@ -40,15 +40,13 @@ difference {
   #end
   texture { Peel_Paint }
 }
-#macro Door_Panel(Obj, I)
-  object { Obj translate <Door_Panel_X[I], Door_Panel_Y[I], Door_Recess> }
+// the panels are the surfaces p1 ... p6 of door.inc
+#for (i, 0, 5)
+  object {
+    door_Object(Peel_Index(door_Names, concat("p", str(i + 1, 0, 0))), Peel_Paint, Peel_Base, Peel_Underside)
+    translate <Door_Panel_X[i], Door_Panel_Y[i], Door_Recess>
+  }
 #end
-Door_Panel(door_p1_Object(Peel_Paint, Peel_Base, Peel_Underside), 0)
-Door_Panel(door_p2_Object(Peel_Paint, Peel_Base, Peel_Underside), 1)
-Door_Panel(door_p3_Object(Peel_Paint, Peel_Base, Peel_Underside), 2)
-Door_Panel(door_p4_Object(Peel_Paint, Peel_Base, Peel_Underside), 3)
-Door_Panel(door_p5_Object(Peel_Paint, Peel_Base, Peel_Underside), 4)
-Door_Panel(door_p6_Object(Peel_Paint, Peel_Base, Peel_Underside), 5)
 
 // the wall around it and the ground
 box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> pigment { rgb <0.62, 0.58, 0.52> } normal { granite 0.2 scale 0.05 } finish { diffuse 0.8 } }

@@ -18,6 +18,15 @@
 //   BaseT          what shows inside the cracks and under the peels
 //   UnderT         the underside of the curled paint
 // The generated NAME_SURFACE_Object(PaintT, BaseT, UnderT) macros call it.
+//
+// NAME.inc also declares arrays over its surfaces, in scene order, so a
+// scene can loop over them:
+//   NAME_Surfaces                 how many
+//   NAME_Names[I], NAME_Widths[I], NAME_Heights[I], NAME_Masks[I]
+//   NAME_HasCurls[I], NAME_Curls[I] (set only where NAME_HasCurls[I])
+//   NAME_Object(I, PaintT, BaseT, UnderT)   surface I's object
+//   #for (I, 0, door_Surfaces - 1) object { door_Object(I, P, B, U) ... } #end
+// Peel_Index(Names, Name) finds a surface's index by its name (-1: none).
 #ifndef (Peel_Inc_Temp)
 #declare Peel_Inc_Temp = version;
 #version 3.7;
@@ -49,6 +58,23 @@
   #else
     Peel_Flat(Width, Height, Mask, PaintT, BaseT)
   #end
+#end
+
+// Surface I of a scene's arrays (see above).
+#macro Peel_Surface_Of(Widths, Heights, Masks, HasCurls, Curls, I, PaintT, BaseT, UnderT)
+  #if (HasCurls[I])
+    Peel_Surface(Widths[I], Heights[I], Masks[I], 1, Curls[I], PaintT, BaseT, UnderT)
+  #else
+    Peel_Surface(Widths[I], Heights[I], Masks[I], 0, 0, PaintT, BaseT, UnderT)
+  #end
+#end
+
+#macro Peel_Index(Names, Name)
+  #local Found = -1;
+  #for (Peel_I, 0, dimension_size(Names, 1) - 1)
+    #if (Found < 0 & strcmp(Names[Peel_I], Name) = 0) #local Found = Peel_I; #end
+  #end
+  Found
 #end
 
 #version Peel_Inc_Temp;

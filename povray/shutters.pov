@@ -25,7 +25,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 background { rgb <0.60, 0.66, 0.72> }
 
 #declare Slat_Tilt = 38;
-// one leaf: stiles and rails painted, 20 slats tilted like louvres
+// one leaf: stiles and rails painted, 20 slats tilted like louvres; the
+// slats are the surfaces named Prefix01 ... Prefix20 of shutters.inc
 #macro Leaf(Prefix, X0)
   union {
     union {
@@ -37,61 +38,12 @@ background { rgb <0.60, 0.66, 0.72> }
     }
     #for (i, 1, 20)
       object {
-        #if (strcmp(Prefix, "l") = 0) Leaf_Slat_l(i) #else Leaf_Slat_r(i) #end
+        shutters_Object(Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0))), Peel_Paint, Peel_Base, Peel_Underside)
         rotate x * Slat_Tilt translate <0.04, 0.08 + (i - 1) * 0.059, 0.01>
       }
     #end
     translate <X0, 0, 0>
   }
-#end
-// the slats by number, the generated macros by name
-#macro Leaf_Slat_l(I)
-  #switch (I)
-  #case (1) shutters_l01_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (2) shutters_l02_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (3) shutters_l03_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (4) shutters_l04_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (5) shutters_l05_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (6) shutters_l06_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (7) shutters_l07_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (8) shutters_l08_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (9) shutters_l09_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (10) shutters_l10_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (11) shutters_l11_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (12) shutters_l12_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (13) shutters_l13_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (14) shutters_l14_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (15) shutters_l15_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (16) shutters_l16_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (17) shutters_l17_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (18) shutters_l18_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (19) shutters_l19_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (20) shutters_l20_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #end
-#end
-#macro Leaf_Slat_r(I)
-  #switch (I)
-  #case (1) shutters_r01_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (2) shutters_r02_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (3) shutters_r03_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (4) shutters_r04_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (5) shutters_r05_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (6) shutters_r06_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (7) shutters_r07_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (8) shutters_r08_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (9) shutters_r09_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (10) shutters_r10_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (11) shutters_r11_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (12) shutters_r12_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (13) shutters_r13_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (14) shutters_r14_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (15) shutters_r15_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (16) shutters_r16_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (17) shutters_r17_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (18) shutters_r18_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (19) shutters_r19_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #case (20) shutters_r20_Object(Peel_Paint, Peel_Base, Peel_Underside) #break
-  #end
 #end
 
 Leaf("l", 0.0)

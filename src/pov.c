@@ -143,6 +143,66 @@ static int pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceD
     return 0;
 }
 
+/* One array over the surfaces: item(w, i) writes element i. */
+static void pov_array(PeelWriter *w, const PeelPovScene *ps, const char *what,
+                      void (*item)(PeelWriter *, const PeelPovScene *, int))
+{
+    int n = ps->scene->n_surfaces;
+    peel_writer_printf(w, "#declare %s_%s = array[%d] {", ps->scene->name, what, n);
+    for (int i = 0; i < n; i++) {
+        peel_writer_puts(w, i ? (i % 8 ? ", " : ",\n  ") : "\n  ");
+        item(w, ps, i);
+    }
+    peel_writer_puts(w, "\n}\n");
+}
+
+static void item_name(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_printf(w, "\"%s\"", ps->scene->surfaces[i].name);
+}
+static void item_width(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_num(w, ps->scene->surfaces[i].width, 6);
+}
+static void item_height(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_num(w, ps->scene->surfaces[i].height, 6);
+}
+static void item_mask(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    char mask[512];
+    peel_output_path(mask, sizeof mask, NULL, ps->scene->name, ps->scene->surfaces[i].name, "mask");
+    peel_writer_printf(w, "\"%s\"", mask);
+}
+static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_int(w, ps->curls[i].nf > 0);
+}
+
+/* Arrays over the surfaces, in scene order, so a .pov can #for over them:
+ * names, sizes, masks, curls (set only where a surface has some) and a
+ * macro that makes surface I's object. */
+static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
+{
+    const char *sn = ps->scene->name;
+    int n = ps->scene->n_surfaces;
+    peel_writer_printf(w, "\n// every surface, for #for (I, 0, %s_Surfaces - 1): by index in scene order\n", sn);
+    pov_array(w, ps, "Names", item_name);
+    pov_array(w, ps, "Widths", item_width);
+    pov_array(w, ps, "Heights", item_height);
+    pov_array(w, ps, "Masks", item_mask);
+    pov_array(w, ps, "HasCurls", item_has_curls);
+    peel_writer_printf(w, "#declare %s_Curls = array[%d];\n", sn, n);
+    for (int i = 0; i < n; i++)
+        if (ps->curls[i].nf > 0)
+            peel_writer_printf(w, "#declare %s_Curls[%d] = %s_%s_Curls;\n", sn, i, sn, ps->scene->surfaces[i].name);
+    peel_writer_printf(w,
+                       "#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
+                       "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
+                       "#end\n",
+                       sn, sn, sn, sn, sn, sn);
+}
+
 int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
 {
     const PeelPovScene *ps = pov;
@@ -154,5 +214,6 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
         if (pov_surface(w, scene, &scene->surfaces[i], mask, &ps->curls[i], err))
             return -1;
     }
+    pov_arrays(w, ps);
     return 0;
 }

@@ -162,8 +162,13 @@ elif [ "$B" = build ]; then
 fi
 
 # ---- POV-Ray, for real ----
+# the reference renders' options, as make refresh-references uses them
+ref_pov() { sed -n "s/^$1 = //p" tests/ref/povray.mk; }
+REF_TINY_POV=$(ref_pov REF_TINY_POV)
+REF_FIGURE_POV=$(ref_pov REF_FIGURE_POV)
 if command -v povray >/dev/null 2>&1; then
-  (cd "$T/t1" && povray -D +WT1 +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" +W240 +H160 +A0.1 +AM2 +R2 \
+  check "the reference renders' options are read" test -n "$REF_TINY_POV" -a -n "$REF_FIGURE_POV"
+  (cd "$T/t1" && povray -D +I"$top/tests/scenes/tiny.pov" +O"$T/tiny_raw.png" $REF_TINY_POV \
      +L"$top/povray" +L"$T/t1" >"$T/pov.log" 2>&1)
   echo $? > "$T/pov.status"
   check "the generated .inc renders in POV-Ray" sh -c "test \$(cat '$T/pov.status') -eq 0"
@@ -179,14 +184,14 @@ if command -v povray >/dev/null 2>&1; then
   printf '#version 3.7;\n' > "$T/none.inc"
   for fig in door shutters wall; do
     "$PEEL" scenes/$fig.scene --out "$T/fig-$fig" --quiet 2>/dev/null
-    povray -D +WT2 +Ipovray/$fig.pov +O"$T/${fig}_raw.png" +W160 +H120 -A +Lpovray +L"$T/fig-$fig" \
+    povray -D +Ipovray/$fig.pov +O"$T/${fig}_raw.png" $REF_FIGURE_POV +Lpovray +L"$T/fig-$fig" \
       +HI"$T/none.inc" > "$T/$fig.log" 2>&1
     oiiotool "$T/${fig}_raw.png" --eraseattrib ".*" --nosoftwareattrib -o "$T/${fig}_small.png" 2>/dev/null
     check "$fig, small: the render matches tests/ref/${fig}_small.png (idiff)" \
       idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 "$T/${fig}_small.png" "tests/ref/${fig}_small.png"
     # a real change must fail: the same scene with another seed
     "$PEEL" scenes/$fig.scene --out "$T/fig2-$fig" --quiet --seed 1 2>/dev/null
-    povray -D +WT2 +Ipovray/$fig.pov +O"$T/${fig}_alt.png" +W160 +H120 -A +Lpovray +L"$T/fig2-$fig" \
+    povray -D +Ipovray/$fig.pov +O"$T/${fig}_alt.png" $REF_FIGURE_POV +Lpovray +L"$T/fig2-$fig" \
       +HI"$T/none.inc" > "$T/$fig.log" 2>&1
     check "$fig, small: another seed fails the same comparison" sh -c "
       idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 '$T/${fig}_alt.png' 'tests/ref/${fig}_small.png'; test \$? -ge 1"
@@ -195,6 +200,8 @@ if command -v povray >/dev/null 2>&1; then
   mkdir -p "$T/proj"
   cp -r Makefile src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
   mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
+  check "reading the Makefile writes nothing (make -n door.png leaves no file)" sh -c "
+    make -n -C '$T/proj' door.png >/dev/null 2>&1; test ! -e '$T/proj/build/render' && test ! -e '$T/proj/build/door'"
   check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
   rm -f "$T/proj/door.png"

@@ -2076,3 +2076,26 @@
 #macro tiny_b_Object(PaintT, BaseT, UnderT)
   Peel_Surface(tiny_b_Width, tiny_b_Height, tiny_b_Mask, tiny_b_HasCurls, tiny_b_Curls, PaintT, BaseT, UnderT)
 #end
+
+// every surface, for #for (I, 0, tiny_Surfaces - 1): by index in scene order
+#declare tiny_Names = array[2] {
+  "a", "b"
+}
+#declare tiny_Widths = array[2] {
+  0.300000, 0.200000
+}
+#declare tiny_Heights = array[2] {
+  0.200000, 0.200000
+}
+#declare tiny_Masks = array[2] {
+  "tiny_a_mask.png", "tiny_b_mask.png"
+}
+#declare tiny_HasCurls = array[2] {
+  1, 1
+}
+#declare tiny_Curls = array[2];
+#declare tiny_Curls[0] = tiny_a_Curls;
+#declare tiny_Curls[1] = tiny_b_Curls;
+#macro tiny_Object(I, PaintT, BaseT, UnderT)
+  Peel_Surface_Of(tiny_Widths, tiny_Heights, tiny_Masks, tiny_HasCurls, tiny_Curls, I, PaintT, BaseT, UnderT)
+#end
