@@ -23,34 +23,40 @@ typedef struct {
     double s;
 } Row;
 
+/* Grows the array *p of per-item blocks of `per` elements of `size`
+ * bytes to cap items. */
+static int grow_to(void *p, size_t size, int per, int cap)
+{
+    void *old;
+    memcpy(&old, p, sizeof old); /* p points to a T *: copied, not cast */
+    void *a = realloc(old, size * (size_t)per * (size_t)cap);
+    if (!a)
+        return -1;
+    memcpy(p, &a, sizeof a);
+    return 0;
+}
+
+static int next_cap(int cap, int need)
+{
+    cap = cap ? cap : 1024;
+    while (cap < need)
+        cap *= 2;
+    return cap;
+}
+
 static int reserve(PeelMesh *m, int nv, int nf)
 {
     if (m->nv + nv > m->capv) {
-        int cap = m->capv ? m->capv : 1024;
-        while (cap < m->nv + nv)
-            cap *= 2;
-        double *v = realloc(m->v, sizeof(double) * 3 * (size_t)cap);
-        if (!v)
+        int cap = next_cap(m->capv, m->nv + nv);
+        if (grow_to(&m->v, sizeof(double), 3, cap) || grow_to(&m->n, sizeof(double), 3, cap) ||
+            grow_to(&m->uv, sizeof(double), 2, cap))
             return -1;
-        m->v = v;
-        double *n = realloc(m->n, sizeof(double) * 3 * (size_t)cap);
-        if (!n)
-            return -1;
-        m->n = n;
-        double *uv = realloc(m->uv, sizeof(double) * 2 * (size_t)cap);
-        if (!uv)
-            return -1;
-        m->uv = uv;
         m->capv = cap;
     }
     if (m->nf + nf > m->capf) {
-        int cap = m->capf ? m->capf : 1024;
-        while (cap < m->nf + nf)
-            cap *= 2;
-        int *f = realloc(m->f, sizeof(int) * 3 * (size_t)cap);
-        if (!f)
+        int cap = next_cap(m->capf, m->nf + nf);
+        if (grow_to(&m->f, sizeof(int), 3, cap))
             return -1;
-        m->f = f;
         m->capf = cap;
     }
     return 0;

@@ -60,7 +60,9 @@ static uint8_t *picture(const PeelGrid *g, const float *values, const PeelDebugK
     return px;
 }
 
-uint8_t *peel_debug_picture(const PeelGrid *g, PeelDebugKind kind, int scale, int *w, int *h)
+/* One number a cell for a kind: the largest ratio sigma / S_b, the summed
+ * deformation, or the largest shear over adhesion. */
+static float *cell_values(const PeelGrid *g, PeelDebugKind kind)
 {
     size_t n = (size_t)g->nx * g->ny;
     float *v = malloc(sizeof *v * n);
@@ -70,34 +72,25 @@ uint8_t *peel_debug_picture(const PeelGrid *g, PeelDebugKind kind, int scale, in
         const PeelCell *c = &g->cells[i];
         double m = 0;
         for (int k = 0; k < PEEL_DIRS; k++) {
-            double q = kind == PEEL_DEBUG_SHEAR ? c->delta[k] / g->h / fmax(c->sa, 1e-12) : c->delta[k];
-            if (kind == PEEL_DEBUG_DEFORMATION)
-                m += q;
-            else
-                m = fmax(m, q);
+            double q = kind == PEEL_DEBUG_RATIO   ? c->sigma[k] / peel_cell_sb(g, c, k)
+                       : kind == PEEL_DEBUG_SHEAR ? c->delta[k] / g->h / fmax(c->sa, 1e-12)
+                                                  : c->delta[k];
+            m = kind == PEEL_DEBUG_DEFORMATION ? m + q : fmax(m, q);
         }
-        v[i] = (float)m;
-    }
-    uint8_t *px = picture(g, v, kind, scale, w, h);
-    free(v);
-    return px;
-}
-
-float *peel_debug_ratio_snapshot(const PeelGrid *g)
-{
-    size_t n = (size_t)g->nx * g->ny;
-    float *v = malloc(sizeof *v * n);
-    if (!v)
-        return NULL;
-    for (size_t i = 0; i < n; i++) {
-        const PeelCell *c = &g->cells[i];
-        double m = 0;
-        for (int k = 0; k < PEEL_DIRS; k++)
-            m = fmax(m, c->sigma[k] / peel_cell_sb(g, c, k));
         v[i] = (float)m;
     }
     return v;
 }
+
+uint8_t *peel_debug_picture(const PeelGrid *g, PeelDebugKind kind, int scale, int *w, int *h)
+{
+    float *v = cell_values(g, kind);
+    uint8_t *px = v ? picture(g, v, kind, scale, w, h) : NULL;
+    free(v);
+    return px;
+}
+
+float *peel_debug_ratio_snapshot(const PeelGrid *g) { return cell_values(g, PEEL_DEBUG_RATIO); }
 
 uint8_t *peel_debug_ratio_picture(const PeelGrid *g, const float *ratio, int scale, int *w, int *h)
 {

@@ -33,9 +33,8 @@ double peel_report_peak_rss_mb(void)
 int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
 {
     (void)err;
-    const PeelReport *rep = report;
-    const PeelScene *scene = rep->scene;
-    const PeelSurfaceResult *r = rep->res;
+    const PeelScene *scene = ((const PeelReport *)report)->scene;
+    const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
     int n = scene->n_surfaces;
     long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
     double secs = 0, state = 0;
@@ -82,9 +81,8 @@ static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int sid
 int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
 {
     (void)err;
-    const PeelReport *rep = report;
-    const PeelScene *scene = rep->scene;
-    const PeelSurfaceResult *r = rep->res;
+    const PeelScene *scene = ((const PeelReport *)report)->scene;
+    const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
     int n = scene->n_surfaces;
     peel_writer_printf(w, "{\n\"scene\": \"%s\",\n\"surfaces\": [\n", scene->name);
     for (int i = 0; i < n; i++) {
@@ -149,9 +147,8 @@ static void svg_point(PeelWriter *w, PeelVec2 p)
 int peel_report_svg(PeelWriter *w, const void *report, PeelError *err)
 {
     (void)err;
-    const PeelReport *rep = report;
-    const PeelScene *scene = rep->scene;
-    const PeelSurfaceResult *r = rep->res;
+    const PeelScene *scene = ((const PeelReport *)report)->scene;
+    const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
     int n = scene->n_surfaces;
     double gap = 0, tw = 0, th = 0;
     for (int i = 0; i < n; i++) {
