@@ -128,11 +128,10 @@ static int run_surface(PeelRun *r, int i)
     res->sim_seconds = (t1.tv_sec - t0.tv_sec) + (t1.tv_nsec - t0.tv_nsec) * 1e-9;
     if (step == 0)
         peel_error_set(err, NULL, 0, "interrupted");
-    if (step <= 0 || peel_surface_snapshot(s, &res->snap, err) ||
-        (r->def.debug && write_debug(r, i, peel_surface_grid(s), ratio)))
+    /* the last snapshot frees the grid: what follows needs only it */
+    if (step <= 0 || (r->def.debug && write_debug(r, i, peel_surface_grid(s), ratio)) ||
+        peel_surface_finish(s, &res->snap, err))
         goto done;
-    peel_surface_destroy(s); /* what follows needs only the snapshot: a lower peak */
-    s = NULL;
     PeelMap map = peel_map_plane();
     rc = peel_pov_curls_open(&r->curls[i], &map, r->def.dir, err) ||
                  peel_curl_stream(&res->snap, &def->curl, peel_pov_curls_add, &r->curls[i], &res->polygons, err)

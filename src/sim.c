@@ -848,6 +848,12 @@ int peel_sim_step(PeelSim *ps, int max_new, PeelError *err)
 const PeelNetwork *peel_sim_network(const PeelSim *ps) { return &ps->s.own_net; }
 int peel_sim_done(const PeelSim *ps) { return ps->s.done; }
 
+void peel_sim_take_network(PeelSim *ps, PeelNetwork *out)
+{
+    *out = ps->s.own_net;
+    peel_network_init(&ps->s.own_net);
+}
+
 PeelSimStats peel_sim_stats(const PeelSim *ps)
 {
     PeelSimStats st = ps->s.own_st;
@@ -874,8 +880,7 @@ int peel_sim_run(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelNetw
         return -1;
     int rc = peel_sim_step(ps, 0, err) < 0 ? -1 : 0;
     if (!rc) {
-        *net = ps->s.own_net; /* handed over */
-        peel_network_init(&ps->s.own_net);
+        peel_sim_take_network(ps, net);
         for (int i = 0; i < net->n; i++)
             peel_grid_adhesion_widths(grid, def->relax_reach, &net->cracks[i]);
         *stats = ps->s.own_st;

@@ -60,32 +60,38 @@ void peel_snapshot_free(PeelSnapshot *snap)
     memset(snap, 0, sizeof *snap);
 }
 
-/* The snapshot of out->net (already in place): merged, its stations laid
- * out. On failure out is freed. */
-static int snapshot_finish(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out,
-                           PeelError *err)
+static int snapshot_oom(const PeelSurfaceDef *def, PeelSnapshot *out, PeelError *err)
 {
-    if (peel_merge(&out->net, grid, &def->merge, def->sim.relax_reach, &out->merged, err)) {
-        peel_snapshot_free(out);
-        return -1;
-    }
+    peel_snapshot_free(out);
+    peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
+    return -1;
+}
+
+/* out->net (in place, with its widths) merged on the grid. */
+static int snapshot_merge(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out, PeelError *err)
+{
+    if (!peel_merge(&out->net, grid, &def->merge, def->sim.relax_reach, &out->merged, err))
+        return 0;
+    peel_snapshot_free(out);
+    return -1;
+}
+
+/* The stations of every crack (they need no grid). */
+static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelError *err)
+{
     out->stations = calloc((size_t)(out->net.n > 0 ? out->net.n : 1), sizeof *out->stations);
     if (!out->stations)
-        goto oom;
+        return snapshot_oom(def, out, err);
     for (int i = 0; i < out->net.n; i++) {
         const PeelCrack *k = &out->net.cracks[i];
         if (k->n < 2)
             continue;
         int ns = peel_stations(k, &out->merged.cracks[i], &def->curl, &out->stations[i].st);
         if (ns < 0)
-            goto oom;
+            return snapshot_oom(def, out, err);
         out->stations[i].n = ns;
     }
     return 0;
-oom:
-    peel_snapshot_free(out);
-    peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
-    return -1;
 }
 
 static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out)
@@ -104,27 +110,44 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
                         PeelSnapshot *out, PeelError *err)
 {
     snapshot_begin(def, grid, out);
-    if (peel_network_copy(net, &out->net)) {
-        peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
-        return -1;
-    }
-    return snapshot_finish(def, grid, out, err);
+    if (peel_network_copy(net, &out->net))
+        return snapshot_oom(def, out, err);
+    return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, err) ? -1 : 0;
 }
 
-int peel_surface_snapshot(const PeelSurface *s, PeelSnapshot *out, PeelError *err)
+/* The state of the simulation into out: stats, the network (copied, or
+ * taken when take is set), adhesion widths measured on the grid. */
+static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *err)
 {
     const PeelSurfaceDef *def = s->def;
     snapshot_begin(def, s->grid, out);
     out->done = peel_sim_done(s->sim);
     out->sim = peel_sim_stats(s->sim);
-    if (peel_network_copy(peel_sim_network(s->sim), &out->net)) {
-        peel_error_set(err, NULL, 0, "out of memory taking a snapshot of surface '%s'", def->name);
-        return -1;
-    }
+    if (take)
+        peel_sim_take_network(s->sim, &out->net);
+    else if (peel_network_copy(peel_sim_network(s->sim), &out->net))
+        return snapshot_oom(def, out, err);
     for (int i = 0; i < out->net.n; i++) {
         PeelCrack *k = &out->net.cracks[i];
         out->state_bytes += k->n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
         peel_grid_adhesion_widths(s->grid, def->sim.relax_reach, k);
     }
-    return snapshot_finish(def, s->grid, out, err);
+    return snapshot_merge(def, s->grid, out, err);
+}
+
+int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)
+{
+    return snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, err) ? -1 : 0;
+}
+
+int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err)
+{
+    int rc = snapshot_sim(s, 1, out, err);
+    /* the grid is done with: the stations need only the network, so the
+     * peak is the grid or the stations, not both */
+    peel_sim_destroy(s->sim);
+    peel_grid_destroy(s->grid);
+    s->sim = NULL;
+    s->grid = NULL;
+    return rc || snapshot_stations(s->def, out, err) ? -1 : 0;
 }

@@ -31,6 +31,8 @@ int peel_sim_step(PeelSim *sim, int max_new, PeelError *err);
 /* The cracks so far. Their adhesion widths are not measured here: that is
  * peel_grid_adhesion_widths, on a copy (the surface's snapshot). */
 const PeelNetwork *peel_sim_network(const PeelSim *sim);
+/* Hands the cracks over to out (the simulation keeps none: step no more). */
+void peel_sim_take_network(PeelSim *sim, PeelNetwork *out);
 /* 1 once a step found nothing left to crack. */
 int peel_sim_done(const PeelSim *sim);
 PeelSimStats peel_sim_stats(const PeelSim *sim);

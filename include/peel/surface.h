@@ -5,7 +5,8 @@
  *     while (peel_surface_step(s, (PeelBudget){.cracks = 10}, err) == 0)
  *         ...look, report progress, stop...
  *     peel_surface_snapshot(s, &snap, err);   // at any moment, complete
- *     peel_surface_destroy(s);                // the snapshot stands alone
+ *     peel_surface_finish(s, &last, err);     // or the last one, cheaper
+ *     peel_surface_destroy(s);                // a snapshot stands alone
  *
  * The snapshot is in surface coordinates: points (u, v) in scene units on
  * the surface, curls later as (u, v, height above it); the mapping to 3D
@@ -57,7 +58,11 @@ const PeelGrid *peel_surface_grid(const PeelSurface *s);
 /* The result at this moment: the network copied, adhesion widths measured
  * on the grid, merged, stations computed. Valid mid-way as at the end.
  * Returns 0, or -1 with a message (out is then empty). */
-int peel_surface_snapshot(const PeelSurface *s, PeelSnapshot *out, PeelError *err);
+int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err);
+/* The last snapshot: the same result, but the network is handed over, not
+ * copied, and the grid is freed before the stations are laid out (a lower
+ * peak). Afterwards the surface can only be destroyed. */
+int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err);
 /* A snapshot of a network made some other way (by hand, in tests): its
  * widths as they are, merged on grid and laid out as stations. */
 int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const PeelNetwork *net,
