@@ -1,5 +1,6 @@
 #include "peel/base.h"
 
+#include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -58,11 +59,16 @@ PeelVec2 peel_bisector(const PeelVec2 *prev, PeelVec2 p, const PeelVec2 *next)
     return b;
 }
 
-int peel_array_reserve(void *arrp, int *cap, int n, size_t elem)
+int peel_array_reserve(void *arrp, int *cap, int need, size_t elem)
 {
-    if (n < *cap)
+    if (need <= *cap)
         return 0;
-    int nc = *cap ? *cap * 2 : 64;
+    int nc = *cap ? *cap : 64;
+    while (nc < need) {
+        if (nc > INT_MAX / 2)
+            return -1;
+        nc *= 2;
+    }
     void *old; /* arrp points to a T *: copied, not cast, to keep aliasing rules */
     memcpy(&old, arrp, sizeof old);
     void *a = realloc(old, elem * (size_t)nc);

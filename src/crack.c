@@ -19,7 +19,7 @@ void peel_network_free(PeelNetwork *net)
 
 int peel_network_add(PeelNetwork *net, PeelCrack *crack)
 {
-    if (peel_array_reserve(&net->cracks, &net->cap, net->n, sizeof *net->cracks))
+    if (peel_array_reserve(&net->cracks, &net->cap, net->n + 1, sizeof *net->cracks))
         return -1;
     crack->id = net->n;
     net->cracks[net->n++] = *crack;

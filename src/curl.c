@@ -23,43 +23,17 @@ typedef struct {
     double s;
 } Row;
 
-/* Grows the array *p of per-item blocks of `per` elements of `size`
- * bytes to cap items. */
-static int grow_to(void *p, size_t size, int per, int cap)
-{
-    void *old;
-    memcpy(&old, p, sizeof old); /* p points to a T *: copied, not cast */
-    void *a = realloc(old, size * (size_t)per * (size_t)cap);
-    if (!a)
-        return -1;
-    memcpy(p, &a, sizeof a);
-    return 0;
-}
-
-static int next_cap(int cap, int need)
-{
-    cap = cap ? cap : 1024;
-    while (cap < need)
-        cap *= 2;
-    return cap;
-}
-
 static int reserve(PeelMesh *m, int nv, int nf)
 {
     if (m->nv + nv > m->capv) {
-        int cap = next_cap(m->capv, m->nv + nv);
-        if (grow_to(&m->v, sizeof(double), 3, cap) || grow_to(&m->n, sizeof(double), 3, cap) ||
-            grow_to(&m->uv, sizeof(double), 2, cap))
+        int cv = m->capv, cn = m->capv, cu = m->capv, need = m->nv + nv;
+        if (peel_array_reserve(&m->v, &cv, need, 3 * sizeof(double)) ||
+            peel_array_reserve(&m->n, &cn, need, 3 * sizeof(double)) ||
+            peel_array_reserve(&m->uv, &cu, need, 2 * sizeof(double)))
             return -1;
-        m->capv = cap;
+        m->capv = cv;
     }
-    if (m->nf + nf > m->capf) {
-        int cap = next_cap(m->capf, m->nf + nf);
-        if (grow_to(&m->f, sizeof(int), 3, cap))
-            return -1;
-        m->capf = cap;
-    }
-    return 0;
+    return peel_array_reserve(&m->f, &m->capf, m->nf + nf, 3 * sizeof(int));
 }
 
 static void sub3(const double *a, const double *b, double *o)
@@ -186,7 +160,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         if (pieces < 1)
             pieces = 1;
         for (int q = 0; q < pieces && (q == 0 || i + 1 < ns); q++) {
-            if (peel_array_reserve(rows, cap, nr, sizeof **rows))
+            if (peel_array_reserve(rows, cap, nr + 1, sizeof **rows))
                 return -1;
             const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
             double t = (double)q / pieces;

@@ -100,18 +100,11 @@ static int end_index(const Grow *c, int e) { return e == 0 ? -n_front(c) : n_bac
 static int grow_push(Sim *s, int e, PeelVec2 p)
 {
     Grow *c = &s->cur;
-    if (c->np[e] == c->cap[e]) {
-        int cap = c->cap[e] * 2;
-        PeelVec2 *pt = realloc(c->pt[e], sizeof *pt * (size_t)cap);
-        if (!pt)
-            return s->oom = 1, -1;
-        c->pt[e] = pt;
-        GrowSeg *sg = realloc(c->seg[e], sizeof *sg * (size_t)cap);
-        if (!sg)
-            return s->oom = 1, -1;
-        c->seg[e] = sg;
-        c->cap[e] = cap;
-    }
+    int cap_pt = c->cap[e], cap_seg = c->cap[e];
+    if (peel_array_reserve(&c->pt[e], &cap_pt, c->np[e] + 1, sizeof *c->pt[e]) ||
+        peel_array_reserve(&c->seg[e], &cap_seg, c->np[e] + 1, sizeof *c->seg[e]))
+        return s->oom = 1, -1;
+    c->cap[e] = cap_pt;
     c->pt[e][c->np[e]] = p;
     memset(&c->seg[e][c->np[e] - 1], 0, sizeof(GrowSeg));
     c->np[e]++;
@@ -135,7 +128,7 @@ static void mark_fresh(Sim *s, int cell)
     PeelCell *c = &s->g->cells[cell];
     if (c->detached)
         return;
-    if (peel_array_reserve(&s->fresh, &s->cap_fresh, s->n_fresh, sizeof *s->fresh)) {
+    if (peel_array_reserve(&s->fresh, &s->cap_fresh, s->n_fresh + 1, sizeof *s->fresh)) {
         s->oom = 1;
         c->detached = 1;
         return;
@@ -256,7 +249,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                     for (int k = 0; k < PEEL_DIRS; k++) {
                         double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
                         if (c->delta[k] / h + release > c->sa) {
-                            if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach, sizeof *s->detach))
+                            if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
                                 return s->oom = 1, 0;
                             s->detach[s->n_detach++] = ci;
                             break;
@@ -266,7 +259,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
             } else if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
                 /* this cell drives the next step: relax it when the end
                  * has moved on or stopped */
-                if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend, sizeof *s->pend))
+                if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
                     return s->oom = 1, 0;
                 s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
             } else {

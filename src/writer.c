@@ -290,18 +290,11 @@ void peel_outputs_destroy(PeelOutputs *o) { pthread_mutex_destroy(&o->lock); }
 
 static int outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size)
 {
-    if (o->n == o->cap) {
-        int cap = o->cap ? o->cap * 2 : 16;
-        char **t = realloc(o->tmp, sizeof *t * (size_t)cap);
-        if (!t)
-            return -1;
-        o->tmp = t;
-        char **f = realloc(o->final, sizeof *f * (size_t)cap);
-        if (!f)
-            return -1;
-        o->final = f;
-        o->cap = cap;
-    }
+    int ct = o->cap, cf = o->cap;
+    if (peel_array_reserve(&o->tmp, &ct, o->n + 1, sizeof *o->tmp) ||
+        peel_array_reserve(&o->final, &cf, o->n + 1, sizeof *o->final))
+        return -1;
+    o->cap = ct;
     char buf[4096];
     peel_temp_path(final_path, buf, sizeof buf);
     o->tmp[o->n] = strdup(buf);

@@ -58,9 +58,10 @@ double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
  * model (growing cracks, finished ones, coarse ones) uses this one. */
 PeelVec2 peel_bisector(const PeelVec2 *prev, PeelVec2 p, const PeelVec2 *next);
 
-/* Makes room for n + 1 elements of elem bytes in the growable array *arrp
- * (a T **, capacity *cap, doubling from 64). Returns 0, or -1 with the
- * array unchanged when memory runs out. */
-int peel_array_reserve(void *arrp, int *cap, int n, size_t elem);
+/* The one growable-array helper: makes room for need elements of elem
+ * bytes in *arrp (arrp is a T **, *cap its capacity, doubling from 64).
+ * Returns 0, or -1 with the array and *cap unchanged when memory runs out.
+ * Arrays that share a count grow each with a copy of the capacity. */
+int peel_array_reserve(void *arrp, int *cap, int need, size_t elem);
 
 #endif
