@@ -259,7 +259,7 @@ PeelVec2 peel_grid_gradient_sc(const PeelGrid *g, PeelVec2 p)
 double peel_grid_ratio(const PeelGrid *g, int cell)
 {
     const PeelCell *c = &g->cells[cell];
-    if (c->crack != PEEL_NO_CRACK)
+    if (c->crack != PEEL_NO_CRACK || c->no_birth)
         return -1;
     double r = 0;
     for (int k = 0; k < PEEL_DIRS; k++) {

@@ -25,6 +25,7 @@ typedef struct PeelCell {
     /* a PeelAdhesion between cracks; while a crack grows the simulation
      * also uses states of its own (sim.c) */
     uint8_t detached;
+    uint8_t no_birth;  /* near a crack: no new crack starts here (sim.c) */
 } PeelCell;
 
 struct PeelGrid {

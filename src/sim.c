@@ -41,6 +41,7 @@ typedef struct {
 typedef struct {
     int active;
     int steps;
+    int connectors;  /* segments added to join another crack (4.5) */
     PeelVec2 dir;    /* unit, pointing away from the crack */
     PeelEnd end;
 } GrowEnd;
@@ -52,6 +53,8 @@ typedef struct {
     int np[2];         /* points in each array, P(0) counted in both */
     int cap[2];
     GrowEnd ends[2];   /* [0] front end P(-F), [1] back end P(B) */
+    double length;     /* of the path so far */
+    double dr;         /* D_r where it was born: its lengths' unit */
 } Grow;
 
 typedef struct {
@@ -181,7 +184,7 @@ static void apply_release(Sim *s, int cell, double delta, const Dir *d)
         double release = fmin(delta / h * d->w2[k], c->sigma[k]);
         c->sigma[k] = (float)(c->sigma[k] - release);
         c->delta[k] += (float)(release * h);
-        if (c->delta[k] / h > c->sa && !c->detached)
+        if (release > c->sa && !c->detached)
             mark_fresh(s, cell);
     }
     peel_grid_touch(s->g, cell);
@@ -248,7 +251,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                 if (!c->detached) {
                     for (int k = 0; k < PEEL_DIRS; k++) {
                         double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
-                        if (c->delta[k] / h + release > c->sa) {
+                        if (release > c->sa) {
                             if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
                                 return s->oom = 1, 0;
                             s->detach[s->n_detach++] = ci;
@@ -413,18 +416,30 @@ static int visit_mark(void *user, int cell, double t)
 
 /* Marks the cells the segment passes through and those whose centre lies
  * within h/2 of it; cells of other cracks keep their id. */
+/* No crack is born within this distance of another: the stress along a
+ * crack is never released (only the stress across it), so without this
+ * the next crack would start right beside the last and stop at once, a
+ * stub parallel to it; real paint releases that stress over the few grains
+ * beside the crack. Cracks still grow through these cells. */
+#define BIRTH_HALO 0.25 /* of the relaxation distance D_r, at least a cell */
+
 static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
 {
     PeelGrid *g = s->g;
     traverse(g, a, b, visit_mark, s);
-    double h = g->h;
-    int i0 = (int)floor((fmin(a.x, b.x) - h) / h), i1 = (int)floor((fmax(a.x, b.x) + h) / h);
-    int j0 = (int)floor((fmin(a.y, b.y) - h) / h), j1 = (int)floor((fmax(a.y, b.y) + h) / h);
+    double h = g->h, r = fmax(h, BIRTH_HALO * s->cur.dr);
+    int i0 = (int)floor((fmin(a.x, b.x) - r) / h), i1 = (int)floor((fmax(a.x, b.x) + r) / h);
+    int j0 = (int)floor((fmin(a.y, b.y) - r) / h), j1 = (int)floor((fmax(a.y, b.y) + r) / h);
     for (int j = j0 < 0 ? 0 : j0; j <= j1 && j < g->ny; j++)
         for (int i = i0 < 0 ? 0 : i0; i <= i1 && i < g->nx; i++) {
             int ci = j * g->nx + i;
-            if (peel_seg_dist(peel_grid_cell_centre(g, ci), a, b, NULL) <= h * 0.5)
+            double d = peel_seg_dist(peel_grid_cell_centre(g, ci), a, b, NULL);
+            if (d <= h * 0.5)
                 visit_mark(s, ci, 0);
+            else if (d <= r && !g->cells[ci].no_birth) {
+                g->cells[ci].no_birth = 1;
+                peel_grid_touch(g, ci);
+            }
         }
 }
 
@@ -432,6 +447,7 @@ static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
 static int add_segment(Sim *s, int e, PeelVec2 p)
 {
     PeelVec2 from = gpt(&s->cur, end_index(&s->cur, e));
+    s->cur.length += peel_v2_len(peel_v2_sub(p, from));
     int k = grow_push(s, e, p);
     if (s->oom)
         return -1;
@@ -506,26 +522,61 @@ static void join_point(const PeelCrack *b, PeelVec2 e, double h, int *seg, doubl
     *t = bt;
 }
 
-/* The end meets crack B: connect it to B's closest point, split B there
- * and widen B's opening on the side the new crack comes from (4.5). */
+/* Median of one side's crack width over a crack's segments. */
+static double median_width(const PeelCrack *b, int side)
+{
+    int n = b->n - 1;
+    if (n < 1)
+        return 0;
+    double *w = malloc(sizeof *w * (size_t)n);
+    if (!w)
+        return 0; /* no widening is still a valid result */
+    for (int i = 0; i < n; i++)
+        w[i] = b->segs[i].wc[side];
+    for (int i = 1; i < n; i++) /* insertion sort: a crack has few segments */
+        for (int j = i; j > 0 && w[j - 1] > w[j]; j--) {
+            double t = w[j];
+            w[j] = w[j - 1];
+            w[j - 1] = t;
+        }
+    double m = n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
+    free(w);
+    return m;
+}
+
+/* The end meets crack B (4.5, Figure 5): from its end point before the
+ * intersection was found, it is connected to B's closest point among the
+ * segments whose bisector region holds that end point; B is split there
+ * and opened on the side the new crack comes from. The connecting
+ * segments lie in B's marked cells, where no relaxation march can start,
+ * so they take the opening of the crack's last segment of its own ("as if
+ * the weakened paint suddenly broke"): T-junctions stay open. */
 static int join(Sim *s, int e, int bid, PeelVec2 entry)
 {
     PeelCrack *b = &s->net->cracks[bid];
+    Grow *c = &s->cur;
+    PeelVec2 p = gpt(c, end_index(c, e));
+    double h = s->g->h;
     int m;
     double t;
-    join_point(b, entry, s->g->h, &m, &t);
-    PeelVec2 q0 = b->pts[m], q1 = b->pts[m + 1];
-    PeelVec2 jp = peel_v2_lerp(q0, q1, t);
-    PeelVec2 p = gpt(&s->cur, end_index(&s->cur, e));
-    double h = s->g->h;
-    if (peel_v2_len(peel_v2_sub(entry, p)) > 0.05 * h &&
-        peel_v2_len(peel_v2_sub(jp, entry)) > 0.05 * h) {
-        if (add_segment(s, e, entry))
-            return -1;
+    join_point(b, p, h, &m, &t);
+    PeelVec2 jp = peel_v2_lerp(b->pts[m], b->pts[m + 1], t);
+    /* the connection must not cross a third crack on its way to B: where
+     * it would, the end joins B at the closest point to where it entered */
+    HitCtx third = {s, -1, 2};
+    traverse(s->g, p, jp, visit_hit, &third);
+    if (third.hit_cell >= 0 && s->g->cells[third.hit_cell].crack != bid) {
+        join_point(b, entry, h, &m, &t);
+        jp = peel_v2_lerp(b->pts[m], b->pts[m + 1], t);
     }
-    if (peel_v2_len(peel_v2_sub(jp, gpt(&s->cur, end_index(&s->cur, e)))) > 1e-9 * h)
-        if (add_segment(s, e, jp))
+    /* segments no longer than a cell, as every step (4.2) */
+    double gap = peel_v2_len(peel_v2_sub(jp, p));
+    int pieces = gap > 1e-9 * h ? (int)ceil(gap / h) : 0;
+    for (int i = 1; i <= pieces; i++) {
+        if (add_segment(s, e, peel_v2_lerp(p, jp, (double)i / pieces)))
             return -1;
+        c->ends[e].connectors++;
+    }
     int v;
     if (t <= 1e-6)
         v = m;
@@ -537,17 +588,21 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
     /* which side of B the new crack arrives from */
     PeelVec2 dirb = peel_v2_sub(b->pts[v < b->n - 1 ? v + 1 : v], b->pts[v > 0 ? v - 1 : v]);
     int side = peel_v2_cross(dirb, peel_v2_sub(p, jp)) >= 0 ? 0 : 1;
-    /* the opening of the joining crack, from its last segment's marches */
-    Grow *c = &s->cur;
-    int ie = end_index(c, e);
-    GrowSeg *last = gseg(c, e == 1 ? ie - 1 : ie);
-    double wa = 0;
-    for (int sd = 0; sd < 2; sd++)
-        if (last->nmarch[sd])
-            wa += s->def->width_scale * last->wsum[sd] / last->nmarch[sd];
+    /* the opening of the joining crack, from its last own segment's marches */
+    int ie = end_index(c, e), own = e == 1 ? ie - 1 - pieces : ie + pieces;
+    double open = 0;
+    if (own >= -n_front(c) && own < n_back(c)) {
+        GrowSeg *last = gseg(c, own);
+        for (int sd = 0; sd < 2; sd++)
+            if (last->nmarch[sd])
+                open += s->def->width_scale * last->wsum[sd] / last->nmarch[sd];
+    }
+    /* B opens where it is met: at least its usual opening on that side,
+     * and wide enough for the joining crack's sides to meet it */
+    double w = fmax(0.5 * open, median_width(b, side));
     for (int k = v - 1; k <= v; k++)
-        if (k >= 0 && k < b->n - 1 && b->segs[k].wc[side] < 0.5 * wa)
-            b->segs[k].wc[side] = 0.5 * wa;
+        if (k >= 0 && k < b->n - 1 && b->segs[k].wc[side] < w)
+            b->segs[k].wc[side] = w;
     c->ends[e].end = (PeelEnd){PEEL_END_JUNCTION, bid, jp};
     s->st->junctions++;
     return 0;
@@ -602,6 +657,18 @@ static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
     return 1;
 }
 
+/* The paint breaks "as if the weakened paint layer suddenly broke" (4.5):
+ * the energy of a new crack carries it this far (a share of D_r, so that
+ * it is the same on any grid) before its ends test the stress against
+ * S_c, so no crack is a stub unless it meets the border or another crack
+ * first. */
+#define MIN_RUN 0.35 /* of the relaxation distance D_r, at least two cells */
+
+/* The length of path over which sim.inertia is the weight of the previous
+ * direction, as a share of D_r (a sixth: about a cell of the shipped
+ * scenes, where the paper's per-step reading and this one agree). */
+#define INERTIA_LENGTH (1.0 / 6)
+
 /* One propagation step of end e. With forced_dir the direction is given
  * and the stop test is skipped (the two halves of a new crack). */
 static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len)
@@ -627,8 +694,11 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         PeelVec2 cand = peel_v2(cos(a), sin(a));
         if (peel_v2_dot(cand, ge->dir) < 0)
             cand = peel_v2_scale(cand, -1);
-        PeelVec2 mix = peel_v2_add(peel_v2_scale(ge->dir, def->inertia),
-                                   peel_v2_scale(cand, 1 - def->inertia));
+        len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
+        /* the inertia holds per INERTIA_LENGTH of path, not per step, so a
+         * crack is as straight on a fine grid as on a coarse one */
+        double m = pow(def->inertia, len / (INERTIA_LENGTH * c->dr));
+        PeelVec2 mix = peel_v2_add(peel_v2_scale(ge->dir, m), peel_v2_scale(cand, 1 - m));
         if (def->guidance > 0) {
             /* towards weaker paint, across the current direction; scaled
              * by h / S_c so the weight has no units */
@@ -640,36 +710,66 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         dir = peel_v2_norm(mix);
         if (peel_v2_len(dir) < 0.5)
             dir = ge->dir;
-        len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
     }
-    PeelVec2 q = peel_v2_add(p, peel_v2_scale(dir, len));
-    int boundary = clip_to_border(g, p, &q);
+    /* the direction mixed with the previous one, and where it fails the
+     * stop test, the one across the largest ratio sigma / S_c (within 45
+     * degrees of the way the crack runs): a crack stops only where the
+     * direction the stress favours would not keep it above S_c either */
+    PeelVec2 tries[2] = {dir, dir};
+    int ntries = 1;
+    if (!forced_dir) {
+        double sig[PEEL_DIRS], sc[PEEL_DIRS];
+        peel_grid_sample(g, PEEL_SIGMA, p, sig);
+        peel_grid_sample(g, PEEL_SC, p, sc);
+        int best = 0;
+        for (int k = 1; k < PEEL_DIRS; k++)
+            if (sig[k] / fmax(sc[k], 1e-12) > sig[best] / fmax(sc[best], 1e-12))
+                best = k;
+        double a = best * M_PI / 4 + M_PI / 2;
+        PeelVec2 alt[1] = {peel_v2(cos(a), sin(a))};
+        for (int i = 0; i < 1; i++) {
+            if (peel_v2_dot(alt[i], ge->dir) < 0)
+                alt[i] = peel_v2_scale(alt[i], -1);
+            if (peel_v2_dot(alt[i], ge->dir) >= cos(M_PI / 4))
+                tries[ntries++] = alt[i];
+        }
+    }
+    PeelVec2 q = p;
+    int boundary = 0;
+    for (int i = 0; i < ntries; i++) {
+        dir = tries[i];
+        q = peel_v2_add(p, peel_v2_scale(dir, len));
+        boundary = clip_to_border(g, p, &q);
 
-    /* intersection with another crack: the first foreign cell met */
-    HitCtx hc = {s, -1, 2};
-    traverse(g, p, q, visit_hit, &hc);
-    PeelVec2 self_at;
-    double st = self_hit(s, e, p, q, &self_at);
-    if (hc.hit_cell >= 0 && hc.hit_t <= st) {
-        PeelVec2 entry = peel_v2_lerp(p, q, hc.hit_t);
-        ge->active = 0;
-        return join(s, e, g->cells[hc.hit_cell].crack, entry);
-    }
-    if (st <= 1) {
-        if (add_segment(s, e, self_at))
-            return -1;
-        ge->active = 0;
-        ge->end = (PeelEnd){PEEL_END_JUNCTION, c->id, self_at};
-        s->st->junctions++;
-        return 0;
-    }
-    if (!forced_dir && !boundary) {
+        /* intersection with another crack: the first foreign cell met */
+        HitCtx hc = {s, -1, 2};
+        traverse(g, p, q, visit_hit, &hc);
+        PeelVec2 self_at;
+        double st = self_hit(s, e, p, q, &self_at);
+        if (hc.hit_cell >= 0 && hc.hit_t <= st) {
+            PeelVec2 entry = peel_v2_lerp(p, q, hc.hit_t);
+            ge->active = 0;
+            return join(s, e, g->cells[hc.hit_cell].crack, entry);
+        }
+        if (st <= 1) {
+            if (add_segment(s, e, self_at))
+                return -1;
+            ge->active = 0;
+            ge->end = (PeelEnd){PEEL_END_JUNCTION, c->id, self_at};
+            s->st->junctions++;
+            return 0;
+        }
+        /* a crack, once broken, runs some way before it can stop */
+        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr))
+            break;
         /* the stress across the crack at the new point against S_c */
         double sig[PEEL_DIRS], sc[PEEL_DIRS];
         peel_grid_sample(g, PEEL_SIGMA, q, sig);
         peel_grid_sample(g, PEEL_SC, q, sc);
         double across = atan2(dir.y, dir.x) + M_PI / 2;
-        if (peel_dir_value(sig, across) < peel_dir_value(sc, across)) {
+        if (peel_dir_value(sig, across) >= peel_dir_value(sc, across))
+            break;
+        if (i + 1 == ntries) {
             ge->active = 0;
             ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
             return 0;
@@ -720,8 +820,51 @@ static int finish_crack(Sim *s)
     }
     k.ends[0] = c->ends[0].end;
     k.ends[1] = c->ends[1].end;
+    /* the connecting segments of a junction end take the opening of the
+     * crack's last own segment there */
+    for (int e = 0; e < 2; e++) {
+        int nc = c->ends[e].connectors, own = e == 0 ? nc : n - 2 - nc;
+        if (nc <= 0 || own < 0 || own > n - 2)
+            continue;
+        /* the last own segment lies beside the met crack, whose cells stop
+         * its marches on that side: the one before it counts too */
+        PeelSeg w = k.segs[own];
+        int prev = e == 0 ? own + 1 : own - 1;
+        int first_own = c->ends[0].connectors, last_own = n - 2 - c->ends[1].connectors;
+        if (prev >= first_own && prev <= last_own)
+            for (int sd = 0; sd < 2; sd++)
+                w.wc[sd] = fmax(w.wc[sd], k.segs[prev].wc[sd]);
+        for (int j = 0; j < nc; j++)
+            k.segs[e == 0 ? j : n - 2 - j] = w;
+        k.segs[own] = w;
+    }
     /* two passes for the crack width */
     peel_widths_smooth(k.segs, k.n - 1, PEEL_WIDTH_CRACK, 2);
+    /* a self-junction splits the crack where it meets itself, and pins the
+     * vertex, as a junction with another crack does */
+    for (int e = 0; e < 2; e++) {
+        if (k.ends[e].kind != PEEL_END_JUNCTION || k.ends[e].joins != c->id)
+            continue;
+        int best = -1;
+        double bt = 0, bd = 1e300;
+        for (int i = 0; i + 1 < k.n; i++) {
+            if ((e == 0 && i == 0) || (e == 1 && i == k.n - 2))
+                continue; /* the segment that ends there */
+            double tt, d = peel_seg_dist(k.ends[e].at, k.pts[i], k.pts[i + 1], &tt);
+            if (d < bd)
+                bd = d, best = i, bt = tt;
+        }
+        if (best < 0)
+            continue;
+        int v = bt <= 1e-6 ? best : (bt >= 1 - 1e-6 ? best + 1 : peel_crack_split(&k, best, bt));
+        if (v < 0) {
+            free(k.pts);
+            free(k.segs);
+            free(k.pinned);
+            return s->oom = 1, -1;
+        }
+        k.pinned[v] = 1;
+    }
     if (peel_network_add(s->net, &k)) {
         free(k.pts);
         free(k.segs);
@@ -740,6 +883,8 @@ static int new_crack(Sim *s, int cell)
     c->id = s->net->n;
     s->stamp += 2; /* fresh marks for both sides of this crack */
     c->np[0] = c->np[1] = 1;
+    c->length = 0;
+    c->dr = g->cells[cell].dr;
     memset(c->ends, 0, sizeof c->ends);
     PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
     PeelVec2 p0 = peel_v2(fmin(base.x + peel_rng_unit(&s->rng) * h, g->width),
@@ -754,8 +899,8 @@ static int new_crack(Sim *s, int cell)
     double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
     PeelVec2 d = peel_v2(cos(a), sin(a));
     double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
-    c->ends[1] = (GrowEnd){1, 0, d, {PEEL_END_FREE, -1, p0}};
-    c->ends[0] = (GrowEnd){1, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
+    c->ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
     for (int e = 1; e >= 0; e--) {
         if (!c->ends[e].active)
             continue;
@@ -801,6 +946,14 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     Sim *s = &ps->s;
     s->g = grid;
     s->def = def;
+    /* the border is a free edge, as a crack is: no birth beside it (one
+     * cell: the stress across it is released over about one cell) */
+    double r = grid->h;
+    for (int ci = 0; ci < grid->nx * grid->ny; ci++) {
+        PeelVec2 q = peel_grid_cell_centre(grid, ci);
+        if (q.x < r || q.y < r || grid->width - q.x < r || grid->height - q.y < r)
+            grid->cells[ci].no_birth = 1;
+    }
     s->net = &s->own_net;
     s->st = &s->own_st;
     peel_rng_seed(&s->rng, (uint64_t)seed);

@@ -110,8 +110,9 @@ Test(sim, strength_weaker_across_one_direction_aligns_cracks)
     cr_expect_lt(iso.vertical_share, 0.5, "vertical share isotropic %.2f", iso.vertical_share);
 }
 
-/* Share of crack length within the stripe x in [0.4, 0.5] of the width,
- * for a break-strength texture 1 everywhere but stripe / 65535 there. */
+/* Crack length per area inside the stripe x in [0.4, 0.5] of the width
+ * (with a 2 % margin) over the same outside, for a break-strength texture
+ * 1 everywhere but stripe / 65535 there. */
 static double stripe_share(uint16_t stripe, const char *extra)
 {
     enum { W = 64, H = 64 };
@@ -140,14 +141,17 @@ static double stripe_share(uint16_t stripe, const char *extra)
         }
         run_free(&r);
     }
-    return all > 0 ? inside / all : 0;
+    double band = (32.0 - 26.0) / 64 + 0.04; /* of the width */
+    return all > inside ? (inside / band) / ((all - inside) / (1 - band)) : 0;
 }
 
 Test(sim, low_strength_stripe_in_a_texture_gathers_cracks)
 {
-    /* the stripe is 9% of the area (with its margin) */
-    double share = stripe_share(20000, "");
-    cr_expect_gt(share, 0.5, "share of crack length in the stripe: %.2f", share);
+    /* cracks start only in the weak stripe and run on outside it (sigma is
+     * above S_c there too): the density of cracks in the stripe is many
+     * times the density outside (uniform would be 1) */
+    double ratio = stripe_share(20000, "");
+    cr_expect_gt(ratio, 5, "crack density in the stripe over outside: %.2f", ratio);
 }
 
 Test(sim, texture_guidance_pulls_cracks_into_weak_paint)
@@ -155,7 +159,7 @@ Test(sim, texture_guidance_pulls_cracks_into_weak_paint)
     /* a mild stripe, few cracks: without guidance they wander across it */
     double plain = stripe_share(40000, "sim = { max_cracks = 8; guidance = 0.0; };");
     double guided = stripe_share(40000, "sim = { max_cracks = 8; guidance = 3.0; };");
-    cr_expect_gt(guided, plain * 1.15, "share in the weak stripe: %.2f without guidance, %.2f with", plain, guided);
+    cr_expect_gt(guided, plain * 1.15, "crack density in the weak stripe over outside: %.2f without guidance, %.2f with", plain, guided);
 }
 
 static int dist_to_crack_ok(const PeelCrack *c, PeelVec2 p, double tol)
