@@ -1,0 +1,318 @@
+/* The crack network as real paint makes it (docs/model.md, "Networks"):
+ * no stubs, open T-junctions met at about right angles, closed cells,
+ * peeling that grows smoothly as adhesion weakens, and the same network on
+ * a finer grid. Measured on the flat panel of tests/scenes/flat.scene (the
+ * door's first panel without texture, grain or crack cap), built here from
+ * the defaults, medians over three seeds. */
+#include <math.h>
+
+#include "support.h"
+
+#define SEEDS 3
+
+/* The flat panel, at cell size h (0.0085 as shipped). */
+static PeelSurfaceDef flat(int seed, double h)
+{
+    PeelSurfaceDef d = peel_surface_def_default();
+    snprintf(d.name, sizeof d.name, "p1");
+    d.width = 0.7;
+    d.height = 0.9;
+    d.cell_size = h;
+    d.seed = 11 + seed;
+    d.paint.stress.value = 1.0;
+    d.paint.strength_break.value = 1.0;
+    d.paint.strength_break.noise = (PeelNoiseDef){1, 0.12, 4, 0.2, 0};
+    d.paint.strength_crack_factor = 0.85;
+    d.paint.relax_dist.value = 0.05;
+    d.paint.adhesion.value = 0.98;
+    d.paint.adhesion.noise = (PeelNoiseDef){1, 0.25, 2, 0.12, 3};
+    d.sim.max_cracks = 100000;
+    d.sim.width_scale = 0.45;
+    d.merge.adhesion_ratio = 0.1;
+    d.merge.max_turn = 45;
+    d.mask.width = 64;
+    cr_assert_eq(peel_surface_def_resolve(&d), 0);
+    return d;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    if (n == 0)
+        return NAN;
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static double opening(const PeelCrack *c, int seg) { return c->segs[seg].wc[0] + c->segs[seg].wc[1]; }
+
+static double median_opening(const PeelCrack *c)
+{
+    double *v = malloc(sizeof *v * (size_t)(c->n > 1 ? c->n - 1 : 1));
+    for (int i = 0; i + 1 < c->n; i++)
+        v[i] = opening(c, i);
+    double m = median(v, c->n - 1);
+    free(v);
+    return m;
+}
+
+/* The segment of c nearest p. */
+static int nearest_segment(const PeelCrack *c, PeelVec2 p)
+{
+    int best = 0;
+    double bd = 1e300;
+    for (int i = 0; i + 1 < c->n; i++) {
+        double d = peel_seg_dist(p, c->pts[i], c->pts[i + 1], NULL);
+        if (d < bd)
+            bd = d, best = i;
+    }
+    return best;
+}
+
+/* The point of c at arc length s back from end e. */
+static PeelVec2 back_along(const PeelCrack *c, int e, double s)
+{
+    for (int k = 0; k + 1 < c->n; k++) {
+        int i = e ? c->n - 1 - k : k, j = e ? i - 1 : i + 1;
+        double l = peel_v2_len(peel_v2_sub(c->pts[j], c->pts[i]));
+        if (l >= s)
+            return peel_v2_lerp(c->pts[i], c->pts[j], s / l);
+        s -= l;
+    }
+    return c->pts[e ? 0 : c->n - 1];
+}
+
+typedef struct {
+    double stubs;          /* share of cracks shorter than 2 cells */
+    double approach;       /* share of junctions met within 90 +- 30 deg over the last 2 cells */
+    double joining, joined; /* median opening ratios at junctions */
+    int junctions;
+} Net;
+
+static Net measure(const PeelSnapshot *s)
+{
+    Net m = {0, 0, 0, 0, 0};
+    double h = s->cell_size;
+    int stubs = 0, square = 0, nj = 0, n = s->net.n;
+    double *joining = malloc(sizeof(double) * 2 * (size_t)(n + 1)), *joined = malloc(sizeof(double) * 2 * (size_t)(n + 1));
+    for (int i = 0; i < n; i++) {
+        const PeelCrack *c = &s->net.cracks[i];
+        stubs += peel_crack_length(c) < 2 * h;
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &c->ends[e];
+            if (en->kind != PEEL_END_JUNCTION || en->joins == c->id || c->n < 2)
+                continue;
+            const PeelCrack *b = &s->net.cracks[en->joins];
+            PeelVec2 tip = c->pts[e ? c->n - 1 : 0];
+            PeelVec2 approach = peel_v2_norm(peel_v2_sub(tip, back_along(c, e, 2 * h)));
+            int bs = nearest_segment(b, en->at);
+            PeelVec2 along = peel_v2_norm(peel_v2_sub(b->pts[bs + 1], b->pts[bs]));
+            square += fabs(peel_v2_dot(approach, along)) <= 0.5; /* within 90 +- 30 */
+            double mc = median_opening(c), mb = median_opening(b);
+            if (mc > 0)
+                joining[nj] = opening(c, e ? c->n - 2 : 0) / mc;
+            if (mb > 0)
+                joined[nj] = opening(b, bs) / mb;
+            nj++;
+        }
+    }
+    m.stubs = n ? (double)stubs / n : 0;
+    m.approach = nj ? (double)square / nj : NAN;
+    m.joining = median(joining, nj);
+    m.joined = median(joined, nj);
+    m.junctions = nj;
+    free(joining);
+    free(joined);
+    return m;
+}
+
+static void simulate(const PeelSurfaceDef *def, Run *r)
+{
+    memset(r, 0, sizeof *r);
+    run_def(def, r);
+}
+
+Test(network, no_stubs_open_junctions_met_at_right_angles)
+{
+    double stubs[SEEDS], approach[SEEDS], joining[SEEDS], joined[SEEDS];
+    for (int s = 0; s < SEEDS; s++) {
+        PeelSurfaceDef d = flat(s, 0.0085);
+        Run r;
+        simulate(&d, &r);
+        Net m = measure(&r.snap);
+        cr_assert_gt(m.junctions, 20, "seed %d: %d junctions", s, m.junctions);
+        stubs[s] = m.stubs, approach[s] = m.approach, joining[s] = m.joining, joined[s] = m.joined;
+        run_free(&r);
+    }
+    double st = median(stubs, SEEDS), ap = median(approach, SEEDS);
+    double jg = median(joining, SEEDS), jd = median(joined, SEEDS);
+    cr_expect_leq(st, 0.05, "stubs (cracks under 2 cells): %.3f", st);
+    cr_expect_geq(ap, 0.85, "junctions met within 90 +- 30 degrees over the last 2 cells: %.3f", ap);
+    cr_expect_geq(jg, 0.7, "joining crack's opening at its junction / its median: %.3f", jg);
+    cr_expect_geq(jd, 1.0, "met crack's opening there / its median: %.3f", jd);
+}
+
+/* ---- closed cells: the network rasterised, the regions between cracks
+ * that touch no border are closed cells ---- */
+enum { RW = 700, RH = 900 }; /* a millimetre a pixel */
+
+static void raster_line(uint8_t *px, PeelVec2 a, PeelVec2 b, double sx, double sy)
+{
+    int n = (int)ceil(fmax(fabs(b.x - a.x) * sx, fabs(b.y - a.y) * sy) * 2) + 1;
+    for (int k = 0; k <= n; k++) {
+        PeelVec2 p = peel_v2_lerp(a, b, (double)k / n);
+        int i = (int)(p.x * sx), j = (int)(p.y * sy);
+        for (int dj = 0; dj <= 1; dj++)
+            for (int di = 0; di <= 1; di++)
+                if (i + di < RW && j + dj < RH)
+                    px[(j + dj) * RW + i + di] = 1;
+    }
+}
+
+/* Share of crack length with a closed region on at least one side. */
+static double closed_length_share(const PeelSnapshot *s)
+{
+    uint8_t *px = calloc(RW * RH, 1);
+    int *label = malloc(sizeof(int) * RW * RH), *stack = malloc(sizeof(int) * RW * RH);
+    double sx = RW / s->width, sy = RH / s->height;
+    for (int c = 0; c < s->net.n; c++)
+        for (int i = 0; i + 1 < s->net.cracks[c].n; i++)
+            raster_line(px, s->net.cracks[c].pts[i], s->net.cracks[c].pts[i + 1], sx, sy);
+    /* flood-fill the regions; a region touching the border is open */
+    int nl = 0;
+    uint8_t *open = malloc(RW * RH / 4 + 1);
+    for (int q = 0; q < RW * RH; q++)
+        label[q] = -1;
+    for (int q = 0; q < RW * RH; q++) {
+        if (px[q] || label[q] >= 0)
+            continue;
+        int sp = 0, l = nl++;
+        open[l] = 0;
+        stack[sp++] = q;
+        label[q] = l;
+        while (sp) {
+            int v = stack[--sp], x = v % RW, y = v / RW;
+            if (x == 0 || y == 0 || x == RW - 1 || y == RH - 1)
+                open[l] = 1;
+            int nb[4] = {x > 0 ? v - 1 : -1, x < RW - 1 ? v + 1 : -1, y > 0 ? v - RW : -1, y < RH - 1 ? v + RW : -1};
+            for (int k = 0; k < 4; k++)
+                if (nb[k] >= 0 && !px[nb[k]] && label[nb[k]] < 0)
+                    label[nb[k]] = l, stack[sp++] = nb[k];
+        }
+        cr_assert_lt(nl, RW * RH / 4, "too many regions");
+    }
+    double closed = 0, all = 0;
+    for (int c = 0; c < s->net.n; c++) {
+        const PeelCrack *k = &s->net.cracks[c];
+        for (int i = 0; i + 1 < k->n; i++) {
+            PeelVec2 a = k->pts[i], b = k->pts[i + 1], m = peel_v2_lerp(a, b, 0.5);
+            PeelVec2 nrm = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
+            double l = peel_v2_len(peel_v2_sub(b, a));
+            int side_closed = 0;
+            for (int sd = -1; sd <= 1; sd += 2) {
+                PeelVec2 p = peel_v2_add(m, peel_v2_scale(nrm, sd * 4.0 / sx)); /* 4 pixels off */
+                int x = (int)(p.x * sx), y = (int)(p.y * sy);
+                if (x >= 0 && y >= 0 && x < RW && y < RH && label[y * RW + x] >= 0 && !open[label[y * RW + x]])
+                    side_closed = 1;
+            }
+            all += l;
+            closed += side_closed ? l : 0;
+        }
+    }
+    free(px);
+    free(label);
+    free(stack);
+    free(open);
+    return all > 0 ? closed / all : 0;
+}
+
+Test(network, run_to_exhaustion_the_cracks_close_into_cells)
+{
+    double share[SEEDS];
+    for (int s = 0; s < SEEDS; s++) {
+        PeelSurfaceDef d = flat(s, 0.0085);
+        Run r;
+        simulate(&d, &r);
+        share[s] = closed_length_share(&r.snap);
+        run_free(&r);
+    }
+    double m = median(share, SEEDS);
+    cr_expect_geq(m, 0.7, "share of crack length bounding a closed cell: %.3f", m);
+}
+
+Test(network, peeling_grows_smoothly_as_adhesion_weakens)
+{
+    /* adhesion 1.2, 1.1, ..., 0.4 over the same panel */
+    for (int s = 0; s < SEEDS; s++) {
+        double prev = -1;
+        for (int k = 0; k <= 8; k++) {
+            PeelSurfaceDef d = flat(s, 0.0085);
+            d.paint.adhesion.value = 1.2 - 0.1 * k;
+            Run r;
+            simulate(&d, &r);
+            double share = (double)r.snap.sim.detached_cells / r.snap.grid_cells;
+            run_free(&r);
+            if (k == 0)
+                cr_expect_lt(share, 0.01, "seed %d: adhesion 1.2 above the stress peels %.3f", s, share);
+            else {
+                cr_expect_geq(share, prev, "seed %d: adhesion %.1f peels less than %.1f", s, d.paint.adhesion.value,
+                              d.paint.adhesion.value + 0.1);
+                cr_expect_leq(share - prev, 0.25, "seed %d: adhesion %.1f -> %.1f adds %.3f of the surface", s,
+                              d.paint.adhesion.value + 0.1, d.paint.adhesion.value, share - prev);
+            }
+            prev = share;
+        }
+        cr_expect_gt(prev, 0.5, "seed %d: adhesion 0.4 peels most of the panel (%.3f)", s, prev);
+    }
+}
+
+typedef struct {
+    double length_per_area, long_cracks, opening;
+} Scale;
+
+/* Total crack length per area, cracks longer than 5 mm, length-weighted
+ * mean opening. */
+static Scale scale_of(const PeelSnapshot *s)
+{
+    Scale m = {0, 0, 0};
+    double ol = 0, len = 0;
+    for (int c = 0; c < s->net.n; c++) {
+        const PeelCrack *k = &s->net.cracks[c];
+        double l = peel_crack_length(k);
+        len += l;
+        m.long_cracks += l > 0.005;
+        for (int i = 0; i + 1 < k->n; i++) {
+            double sl = peel_v2_len(peel_v2_sub(k->pts[i + 1], k->pts[i]));
+            ol += opening(k, i) * sl;
+        }
+    }
+    m.length_per_area = len / (s->width * s->height);
+    m.opening = len > 0 ? ol / len : 0;
+    return m;
+}
+
+Test(network, a_finer_grid_gives_the_same_network)
+{
+    /* h/2 against h/4 (h = 8.5 mm): the grid discretises the paint, so the
+     * network converges as it is refined */
+    double v[2][3][SEEDS];
+    for (int f = 0; f < 2; f++)
+        for (int s = 0; s < SEEDS; s++) {
+            PeelSurfaceDef d = flat(s, 0.0085 / (f ? 4 : 2));
+            Run r;
+            simulate(&d, &r);
+            Scale m = scale_of(&r.snap);
+            v[f][0][s] = m.length_per_area, v[f][1][s] = m.long_cracks, v[f][2][s] = m.opening;
+            run_free(&r);
+        }
+    static const char *what[3] = {"crack length per area", "cracks longer than 5 mm", "mean opening"};
+    for (int q = 0; q < 3; q++) {
+        double coarse = median(v[0][q], SEEDS), fine = median(v[1][q], SEEDS);
+        cr_expect_leq(fabs(coarse / fine - 1), 0.15, "%s: %.4g at h/2, %.4g at h/4", what[q], coarse, fine);
+    }
+}
