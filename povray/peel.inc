@@ -5,7 +5,8 @@
 //   object { door_panel1_Object(T_Paint, T_Base, T_Underside) translate ... }
 //
 // A surface lies in the x-y plane from <0,0,0> to <Width,Height,0>, its
-// paint facing -z (towards a camera on the -z side); curls rise into z < 0.
+// paint facing -z (towards a camera on the -z side); curls rise into z < 0,
+// and their uvs are the surface coordinates where their paint lay.
 // Put the folder holding the generated .inc and masks on POV-Ray's library
 // path (+L build/door), so the mask files are found.
 //
@@ -53,7 +54,10 @@
   #if (HasCurls)
     union {
       Peel_Flat(Width, Height, Mask, PaintT, BaseT)
-      object { Curls texture { PaintT } interior_texture { UnderT } }
+      // uv_mapping: a curl's uvs are where its paint lay on the surface, so
+      // the paint's texture (lettering, stripes, grain) stays on the paint
+      // as it curls
+      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
     }
   #else
     Peel_Flat(Width, Height, Mask, PaintT, BaseT)

@@ -51,7 +51,8 @@ static void cross3(const double *a, const double *b, double *o)
 }
 
 /* Emits one quad strip over rows[0..nr). */
-static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def)
+static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
+                      double height)
 {
     int S = def->sections;
     double wmax = 0;
@@ -64,31 +65,54 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
         return -1;
     int base = m->nv;
-    double s0 = rows[0].s, sl = rows[nr - 1].s - s0;
+    /* the cross-section's angle over each piece between two columns, for
+     * the faces' orientation */
+    double *ang = malloc(sizeof *ang * (size_t)nr * (size_t)(nc - 1));
+    if (!ang)
+        return -1;
     for (int r = 0; r < nr; r++) {
         const Row *w = &rows[r];
         double strip = fmax(w->wa - w->wc, 0);
-        double piece = strip / (S * per);
-        double x = w->p.x + w->n.x * w->wa, y = w->p.y + w->n.y * w->wa;
-        double z = def->offset; /* height above the surface */
+        /* paint rolls to curl.radius: only the last R theta of the strip
+         * (towards the crack) curls, in S sections; the rest lies as a loose
+         * sheet, so a wide peel never stands up as a fin */
+        double curl = w->theta > 0 ? fmin(strip, def->radius * w->theta) : 0, flat = strip - curl;
+        double piece = curl / S;
+        PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
+        double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
+        double at = 0; /* arc length from the hinge */
         for (int j = 0; j < nc; j++) {
             double *v = &m->v[3 * (size_t)(base + r * nc + j)];
-            v[0] = x;
-            v[1] = y;
+            /* clipped to the surface: a peel stops at its border */
+            v[0] = fmin(fmax(x, 0), width);
+            v[1] = fmin(fmax(y, 0), height);
             v[2] = z;
+            /* uv: where this paint lay before it peeled, in surface
+             * coordinates, so textures follow the paint onto its curl */
             double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
-            uv[0] = sl > 0 ? (w->s - s0) / sl : 0;
-            uv[1] = (double)j / (nc - 1);
+            uv[0] = fmin(fmax(hinge.x - w->n.x * at, 0), width);
+            uv[1] = fmin(fmax(hinge.y - w->n.y * at, 0), height);
             double *nn = &m->n[3 * (size_t)(base + r * nc + j)];
             nn[0] = nn[1] = nn[2] = 0;
             if (j == nc - 1)
                 break;
-            int sec = j / per + 1;
-            double a = peel_curl_section_angle(w->theta, S, sec);
-            /* towards the crack (-n) and up */
-            x -= w->n.x * cos(a) * piece;
-            y -= w->n.y * cos(a) * piece;
-            z += sin(a) * piece;
+            /* on to the next column through the profile's pieces: flat,
+             * then section i at angle phi (1 + ... + i) */
+            double next = strip * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
+            ang[r * (nc - 1) + j] = mid < flat || piece <= 0 ? 0
+                                    : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - flat) / piece) + 1));
+            while (at < next - 1e-15) {
+                int sec = at < flat || piece <= 0 ? 0 : (int)fmin(S, floor((at - flat) / piece + 1e-9) + 1);
+                double end = sec == 0 ? fmin(flat, next) : fmin(flat + sec * piece, next);
+                if (end <= at) /* a rounding edge: take the next piece */
+                    end = fmin(next, at + (piece > 0 ? piece : next - at));
+                double a = sec == 0 ? 0 : peel_curl_section_angle(w->theta, S, sec), d = end - at;
+                /* towards the crack (-n) and up */
+                x -= w->n.x * cos(a) * d;
+                y -= w->n.y * cos(a) * d;
+                z += sin(a) * d;
+                at = end;
+            }
         }
     }
     m->nv += nr * nc;
@@ -99,8 +123,8 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             int tri[2][3] = {{a, b, c}, {a, c, d}};
             /* the painted side faces up at the hinge and away from the
              * crack as the strip curls: (sin a) n + (cos a) up */
-            double ang = peel_curl_section_angle(w->theta, S, j / per + 1);
-            double up[3] = {w->n.x * sin(ang), w->n.y * sin(ang), cos(ang)};
+            double an = ang[r * (nc - 1) + j];
+            double up[3] = {w->n.x * sin(an), w->n.y * sin(an), cos(an)};
             for (int t = 0; t < 2; t++) {
                 double e1[3], e2[3], fn[3];
                 sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
@@ -119,9 +143,14 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
                     fn[1] = -fn[1];
                     fn[2] = -fn[2];
                 }
+                /* written the other way round: POV-Ray takes a triangle whose
+                 * three normals agree as flat, with the normal
+                 * (P3 - P1) x (P2 - P1), and that must be the painted side,
+                 * or interior_texture shows on top */
                 int *f = &m->f[3 * (size_t)m->nf++];
+                static const int order[3] = {0, 2, 1};
                 for (int q = 0; q < 3; q++) {
-                    f[q] = tri[t][q];
+                    f[q] = tri[t][order[q]];
                     double *nn = &m->n[3 * (size_t)tri[t][q]];
                     nn[0] += fn[0];
                     nn[1] += fn[1];
@@ -130,6 +159,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             }
         }
     }
+    free(ang);
     /* averaged, unit vertex normals; a vertex of no face looks up */
     for (int i = base; i < m->nv; i++) {
         double *nn = &m->n[3 * (size_t)i];
@@ -146,8 +176,31 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     return 0;
 }
 
+/* On the concave side of a bend neighbouring rows converge: where the
+ * peel directions of two rows meet at distance t from the path, the strips
+ * are cut to 0.9 t, so the hinge row advances along the crack and never
+ * folds back over itself. Twice, as a cut row meets its next neighbour. */
+static void limit_concave(Row *rows, int nr)
+{
+    for (int pass = 0; pass < 2; pass++)
+        for (int r = 0; r + 1 < nr; r++) {
+            Row *a = &rows[r], *b = &rows[r + 1];
+            /* p_a + t n_a = p_b + u n_b */
+            double den = peel_v2_cross(a->n, b->n);
+            if (fabs(den) < 1e-12)
+                continue;
+            PeelVec2 d = peel_v2_sub(b->p, a->p);
+            double t = peel_v2_cross(d, b->n) / den, u = peel_v2_cross(d, a->n) / den;
+            if (t <= 0 || u <= 0)
+                continue; /* diverging: the convex side */
+            double lim_a = fmax(a->wc, 0.9 * t), lim_b = fmax(b->wc, 0.9 * u);
+            a->wa = fmin(a->wa, lim_a);
+            b->wa = fmin(b->wa, lim_b);
+        }
+}
+
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelCurlDef *def, Row **rows, int *cap)
+                      const PeelCurlDef *def, double width, double height, Row **rows, int *cap)
 {
     double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
     double theta = def->theta * M_PI / 180;
@@ -176,6 +229,22 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         if (i + 1 >= ns)
             break;
     }
+    limit_concave(*rows, nr);
+    /* a strip whose hinge would lie beyond the surface's border stops at
+     * it (the peel stops at the edge) */
+    for (int r = 0; r < nr; r++) {
+        Row *w = &(*rows)[r];
+        double t = 1e300;
+        if (w->n.x > 1e-12)
+            t = fmin(t, (width - w->p.x) / w->n.x);
+        if (w->n.x < -1e-12)
+            t = fmin(t, -w->p.x / w->n.x);
+        if (w->n.y > 1e-12)
+            t = fmin(t, (height - w->p.y) / w->n.y);
+        if (w->n.y < -1e-12)
+            t = fmin(t, -w->p.y / w->n.y);
+        w->wa = fmin(w->wa, fmax(t, w->wc));
+    }
     /* runs of rows with a strip wide enough to curl, each extended by one
      * row so that the strip tapers into the opening */
     int i = 0;
@@ -197,7 +266,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
             (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
         }
-        if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def))
+        if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def, width, height))
             return -1;
         i = j;
     }
@@ -220,7 +289,7 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
         const PeelStations *st = &snap->stations[i];
         int nf0 = mesh->nf;
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st->st, st->n, side, def, &rows, &cap);
+            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->width, snap->height, &rows, &cap);
         *faces += mesh->nf - nf0;
         if (!rc && sink && mesh->nv > 0) {
             if (sink(ctx, mesh, err))

@@ -176,6 +176,7 @@ void peel_grid_destroy(PeelGrid *g)
 {
     if (!g)
         return;
+    free(g->owner);
     free(g->cells);
     free(g->sc);
     free(g->tree);
@@ -333,7 +334,13 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
         if (c < 0)
             return first >= 0 ? first : d;
         const PeelCell *cell = &g->cells[c];
+        /* detached paint that reaches another crack is shared with it at
+         * the midline: each crack curls its own half, so no two strips
+         * claim the same paint */
         if (cell->crack != PEEL_NO_CRACK && cell->crack != own)
+            return first >= 0 ? first : 0.5 * d;
+        int owner = peel_grid_owner(g, c);
+        if (cell->detached && owner != PEEL_NO_CRACK && owner != own)
             return first >= 0 ? first : d;
         if (!cell->detached) {
             if (run++ == 0)
@@ -384,4 +391,88 @@ void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
     }
     /* four passes: adhesion is found cell by cell */
     peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
+}
+
+/* A two-pass chamfer distance transform over the detached cells, seeded
+ * at every crack's cells, carrying the seed's crack id; run twice so that
+ * bands that bend are reached from both ends. */
+int peel_grid_owners(PeelGrid *g, int in_cells)
+{
+    size_t n = (size_t)g->nx * g->ny;
+    float *dist = NULL;
+    if (in_cells) {
+        g->owner_in_cells = 1;
+    } else {
+        g->owner = malloc(sizeof *g->owner * n);
+        if (!g->owner)
+            return -1;
+    }
+    if (!in_cells && !(dist = malloc(sizeof *dist * n))) {
+        free(g->owner);
+        g->owner = NULL;
+        return -1;
+    }
+    for (size_t i = 0; i < n; i++) {
+        const PeelCell *c = &g->cells[i];
+        int32_t o = c->crack;
+        float d = c->crack != PEEL_NO_CRACK ? 0.0f : 1e30f;
+        if (in_cells) {
+            g->cells[i].stamp = (uint32_t)o;
+            memcpy(&g->cells[i].probe, &d, sizeof d);
+        } else {
+            g->owner[i] = o;
+            dist[i] = d;
+        }
+    }
+    static const int off[4][2] = {{-1, 0}, {0, -1}, {-1, -1}, {1, -1}};
+    static const float cost[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
+    for (int it = 0; it < 2; it++)
+        for (int pass = 0; pass < 2; pass++) {
+            int sg = pass ? -1 : 1;
+            for (int jj = 0; jj < g->ny; jj++)
+                for (int ii = 0; ii < g->nx; ii++) {
+                    int j = pass ? g->ny - 1 - jj : jj, i = pass ? g->nx - 1 - ii : ii;
+                    int c = j * g->nx + i;
+                    if (!g->cells[c].detached || g->cells[c].crack != PEEL_NO_CRACK)
+                        continue;
+                    float best = in_cells ? 0 : dist[c];
+                    if (in_cells)
+                        memcpy(&best, &g->cells[c].probe, sizeof best);
+                    int32_t who = peel_grid_owner(g, c);
+                    for (int k = 0; k < 4; k++) {
+                        int x = i + sg * off[k][0], y = j + sg * off[k][1];
+                        if (x < 0 || y < 0 || x >= g->nx || y >= g->ny)
+                            continue;
+                        int q = y * g->nx + x;
+                        int32_t oq = peel_grid_owner(g, q);
+                        if (oq == PEEL_NO_CRACK)
+                            continue;
+                        float dq;
+                        if (in_cells)
+                            memcpy(&dq, &g->cells[q].probe, sizeof dq);
+                        else
+                            dq = dist[q];
+                        if (dq + cost[k] < best) {
+                            best = dq + cost[k];
+                            who = oq;
+                        }
+                    }
+                    if (in_cells) {
+                        memcpy(&g->cells[c].probe, &best, sizeof best);
+                        g->cells[c].stamp = (uint32_t)who;
+                    } else {
+                        dist[c] = best;
+                        g->owner[c] = who;
+                    }
+                }
+        }
+    free(dist);
+    return 0;
+}
+
+void peel_grid_owners_release(PeelGrid *g)
+{
+    free(g->owner);
+    g->owner = NULL;
+    g->owner_in_cells = 0;
 }

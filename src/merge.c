@@ -231,9 +231,31 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
         for (int sd = 0; sd < 2; sd++) {
             st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
             /* the whole strip where it is wide enough to curl */
-            st[i].outer[sd] = st[i].wa[sd] - st[i].wc[sd] >= curl->min_width ? st[i].wa[sd] : st[i].wc[sd];
+            /* the base shows out to the whole strip where it is wide
+             * enough to curl; below that it blends into the opening
+             * (strip^3 / min_width^2), so the outline has no step */
+            double strip = st[i].wa[sd] - st[i].wc[sd], mw = fmax(curl->min_width, 1e-12);
+            st[i].outer[sd] = strip >= mw ? st[i].wa[sd] : st[i].wc[sd] + fmax(0, strip) * (strip / mw) * (strip / mw);
         }
     }
+    /* on the concave side of a bend neighbouring peel directions meet:
+     * where the directions of two stations meet at t from the path, the
+     * strips stop at 0.9 t, so the hinge line advances along the crack
+     * and never folds back (the curls and the mask alike) */
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i + 1 < k; i++)
+            for (int sd = 0; sd < 2; sd++) {
+                PeelVec2 na = peel_v2_scale(st[i].n, sd ? -1 : 1), nb = peel_v2_scale(st[i + 1].n, sd ? -1 : 1);
+                double den = peel_v2_cross(na, nb);
+                if (fabs(den) < 1e-12)
+                    continue;
+                PeelVec2 d = peel_v2_sub(st[i + 1].p, st[i].p);
+                double ta = peel_v2_cross(d, nb) / den, tb = peel_v2_cross(d, na) / den;
+                if (ta <= 0 || tb <= 0)
+                    continue; /* diverging: the convex side */
+                st[i].outer[sd] = fmin(st[i].outer[sd], fmax(st[i].wc[sd], 0.9 * ta));
+                st[i + 1].outer[sd] = fmin(st[i + 1].outer[sd], fmax(st[i + 1].wc[sd], 0.9 * tb));
+            }
     return k;
 }
 

@@ -127,12 +127,18 @@ static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *
         peel_sim_take_network(s->sim, &out->net);
     else if (peel_network_copy(peel_sim_network(s->sim), &out->net))
         return snapshot_oom(def, out, err);
+    /* detached paint to its nearest crack, so that no two strips claim it;
+     * without memory for that, the widths still stop at the midline to
+     * another crack's cells */
+    peel_grid_owners(s->grid, take);
     for (int i = 0; i < out->net.n; i++) {
         PeelCrack *k = &out->net.cracks[i];
         out->state_bytes += k->n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
         peel_grid_adhesion_widths(s->grid, def->sim.relax_reach, k);
     }
-    return snapshot_merge(def, s->grid, out, err);
+    int rc = snapshot_merge(def, s->grid, out, err);
+    peel_grid_owners_release(s->grid);
+    return rc;
 }
 
 int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)

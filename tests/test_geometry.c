@@ -28,7 +28,7 @@ static void hand_setup(void)
     H.def.cell_size = 0.01;
     H.def.mask.width = 200;
     H.def.merge.levels = 0;
-    H.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.1};
+    H.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.1, .radius = 0.05};
     cr_assert_eq(peel_surface_def_resolve(&H.def), 0);
     PeelError err = {{0}};
     cr_assert_eq(peel_grid_create(&H.def, &H.grid, &err), 0, "%s", err.msg);
@@ -349,4 +349,132 @@ Test(curl, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
     peel_mesh_free(&g.all);
     peel_mesh_free(&whole);
     run_free(&r);
+}
+
+/* ---- curls that look like paint (the curl issue) ---- */
+
+static void sub3(const double *a, const double *b, double *o)
+{
+    for (int k = 0; k < 3; k++)
+        o[k] = a[k] - b[k];
+}
+
+static void cross3(const double *a, const double *b, double *o)
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* A crack of n points along a polyline through the given corners. */
+static void hand_path(const PeelVec2 *corner, int nc, int per, double wc, double wa, PeelEndKind ends)
+{
+    int n = (nc - 1) * per + 1;
+    PeelCrack c;
+    memset(&c, 0, sizeof c);
+    c.n = n;
+    c.pts = malloc(sizeof *c.pts * (size_t)n);
+    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
+    c.pinned = calloc((size_t)n, 1);
+    for (int i = 0; i < n; i++) {
+        int k = i / per < nc - 1 ? i / per : nc - 2;
+        c.pts[i] = peel_v2_lerp(corner[k], corner[k + 1], (double)(i - k * per) / per);
+    }
+    for (int i = 0; i + 1 < n; i++)
+        for (int s = 0; s < 2; s++)
+            c.segs[i].wc[s] = wc, c.segs[i].wa[s] = wa;
+    c.ends[0] = (PeelEnd){ends, -1, c.pts[0]};
+    c.ends[1] = (PeelEnd){ends, -1, c.pts[n - 1]};
+    cr_assert_eq(peel_network_add(&H.net, &c), 0);
+}
+
+static double mesh_height(const PeelMesh *m)
+{
+    double h = 0;
+    for (int i = 0; i < m->nv; i++)
+        h = fmax(h, m->v[3 * i + 2]);
+    return h;
+}
+
+Test(hand, paint_rolls_to_its_radius_not_to_the_strip_width)
+{
+    H.def.curl.radius = 0.004;
+    hand_crack(0.25, 0.1, 0.9, 60, 0.002, 0.05, PEEL_END_BOUNDARY); /* a 5 cm strip */
+    hand_build(1);
+    double hmax = mesh_height(&H.mesh);
+    cr_expect_leq(hmax, 2.5 * H.def.curl.radius, "a 4 mm radius curl stands %.1f mm", hmax * 1000);
+    cr_expect_gt(hmax, 0.5 * H.def.curl.radius, "it still curls: %.1f mm", hmax * 1000);
+    /* the same strip with a radius as large as the strip curls all of it */
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    H.def.curl.radius = 0.05;
+    hand_build(1);
+    cr_expect_gt(mesh_height(&H.mesh), 4 * hmax, "a large radius lets the strip stand up");
+}
+
+Test(hand, povray_takes_a_flat_triangle_painted_side_up)
+{
+    /* a straight strip: every normal of a row the same, so POV-Ray makes
+     * the triangles flat and takes (P3 - P1) x (P2 - P1) as their normal */
+    PeelVec2 line[2] = {{0.1, 0.25}, {0.9, 0.25}};
+    hand_path(line, 2, 40, 0.002, 0.02, PEEL_END_BOUNDARY);
+    hand_build(1);
+    PeelMap map = peel_map_plane();
+    int faces = 0, wrong = 0;
+    for (int f = 0; f < H.mesh.nf; f++) {
+        double p[3][3], nrm[3] = {0, 0, 0};
+        for (int k = 0; k < 3; k++) {
+            int vi = H.mesh.f[3 * f + k];
+            double n3[3];
+            peel_map_point(&map, &H.mesh.v[3 * vi], p[k]);
+            peel_map_normal(&map, &H.mesh.v[3 * vi], &H.mesh.n[3 * vi], n3);
+            for (int q = 0; q < 3; q++)
+                nrm[q] += n3[q];
+        }
+        double a[3], b[3], pov[3];
+        sub3(p[2], p[0], a);
+        sub3(p[1], p[0], b);
+        cross3(a, b, pov); /* (P3 - P1) x (P2 - P1) */
+        double len = sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]);
+        if (len < 1e-14)
+            continue;
+        faces++;
+        wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
+    }
+    cr_assert_gt(faces, 100);
+    cr_expect_eq(wrong, 0, "%d of %d faces would show the underside on top", wrong, faces);
+}
+
+Test(hand, curl_uvs_are_where_the_paint_lay)
+{
+    H.def.curl.radius = 0.004;
+    PeelVec2 line[2] = {{0.1, 0.25}, {0.9, 0.25}};
+    hand_path(line, 2, 40, 0.002, 0.03, PEEL_END_BOUNDARY);
+    hand_build(1);
+    int flat = 0;
+    for (int i = 0; i < H.mesh.nv; i++) {
+        const double *v = &H.mesh.v[3 * i], *uv = &H.mesh.uv[2 * i];
+        cr_assert(uv[0] >= 0 && uv[0] <= H.def.width && uv[1] >= 0 && uv[1] <= H.def.height);
+        if (v[2] <= H.def.curl.offset + 1e-12) { /* paint still lying flat: not moved */
+            flat++;
+            cr_expect_lt(fabs(uv[0] - v[0]) + fabs(uv[1] - v[1]), 1e-9, "flat vertex %d moved", i);
+        } else { /* curled paint came from between its hinge and the crack */
+            cr_expect_leq(fabs(uv[1] - 0.25), 0.03 + 1e-9);
+        }
+    }
+    cr_expect_gt(flat, 0);
+}
+
+Test(hand, curls_stay_on_the_surface)
+{
+    /* a crack along the bottom edge, its strips wider than the room left */
+    PeelVec2 line[2] = {{0.1, 0.01}, {0.9, 0.012}};
+    hand_path(line, 2, 40, 0.002, 0.04, PEEL_END_BOUNDARY);
+    hand_build(1);
+    cr_assert_gt(H.mesh.nv, 0);
+    for (int i = 0; i < H.mesh.nv; i++) {
+        const double *v = &H.mesh.v[3 * i];
+        cr_expect(v[0] >= 0 && v[0] <= H.def.width && v[1] >= 0 && v[1] <= H.def.height,
+                  "vertex %d at (%g, %g) off the surface", i, v[0], v[1]);
+    }
 }

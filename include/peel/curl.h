@@ -13,7 +13,8 @@ typedef struct PeelMesh {
     double *v;    /* 3 per vertex: u, v on the surface, height above it */
     double *n;    /* 3 per vertex: unit normal of the painted (top) side, in
                    * the same frame (height up) */
-    double *uv;   /* 2 per vertex: along the strip, across it (0 at the hinge) */
+    double *uv;   /* 2 per vertex: where that paint lay on the surface before it
+                   * peeled (u, v, scene units) */
     int *f;       /* 3 per face */
 } PeelMesh;
 

@@ -49,6 +49,7 @@ typedef struct PeelCurlDef {
     double offset;    /* lift against surface acne */
     double taper;     /* theta fades to 0 over this length at crack ends */
     double min_width; /* strips narrower than this are not built */
+    double radius;    /* paint rolls to this radius: at most R theta of a strip curls */
 } PeelCurlDef;
 
 /* mask: the shading mask (5) */
