@@ -476,11 +476,16 @@ static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at
     const Grow *c = &s->cur;
     int ip = end_index(c, e);
     double best = 2;
+    /* the step's box: a segment wholly beside it cannot cross it */
+    double x0 = fmin(p.x, q.x), x1 = fmax(p.x, q.x), y0 = fmin(p.y, q.y), y1 = fmax(p.y, q.y);
     for (int k = -n_front(c); k < n_back(c); k++) {
         if (k == ip || k + 1 == ip)
             continue;
+        PeelVec2 a = gpt(c, k), b = gpt(c, k + 1);
+        if ((a.x < x0 && b.x < x0) || (a.x > x1 && b.x > x1) || (a.y < y0 && b.y < y0) || (a.y > y1 && b.y > y1))
+            continue;
         double t, u;
-        if (seg_intersect(p, q, gpt(c, k), gpt(c, k + 1), &t, &u) && t < best && t > 1e-9) {
+        if (seg_intersect(p, q, a, b, &t, &u) && t < best && t > 1e-9) {
             best = t;
             *at = peel_v2_lerp(p, q, t);
         }
@@ -522,6 +527,12 @@ static void join_point(const PeelCrack *b, PeelVec2 e, double h, int *seg, doubl
     *t = bt;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 /* Median of one side's crack width over a crack's segments. */
 static double median_width(const PeelCrack *b, int side)
 {
@@ -533,12 +544,7 @@ static double median_width(const PeelCrack *b, int side)
         return 0; /* no widening is still a valid result */
     for (int i = 0; i < n; i++)
         w[i] = b->segs[i].wc[side];
-    for (int i = 1; i < n; i++) /* insertion sort: a crack has few segments */
-        for (int j = i; j > 0 && w[j - 1] > w[j]; j--) {
-            double t = w[j];
-            w[j] = w[j - 1];
-            w[j - 1] = t;
-        }
+    qsort(w, (size_t)n, sizeof *w, cmp_double);
     double m = n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
     free(w);
     return m;
@@ -681,6 +687,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     PeelVec2 p = gpt(c, end_index(c, e));
     PeelVec2 dir;
     double len;
+    int best_dir = 0; /* the direction sample of largest sigma / S_c at p */
     if (forced_dir) {
         dir = *forced_dir;
         len = forced_len;
@@ -688,8 +695,11 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         double sig[PEEL_DIRS], sc[PEEL_DIRS], r[PEEL_DIRS];
         peel_grid_sample(g, PEEL_SIGMA, p, sig);
         peel_grid_sample(g, PEEL_SC, p, sc);
-        for (int k = 0; k < PEEL_DIRS; k++)
+        for (int k = 0; k < PEEL_DIRS; k++) {
             r[k] = sig[k] / fmax(sc[k], 1e-12);
+            if (r[k] > r[best_dir])
+                best_dir = k;
+        }
         double a = draw_direction(&s->rng, r, def->sharpness) + M_PI / 2;
         PeelVec2 cand = peel_v2(cos(a), sin(a));
         if (peel_v2_dot(cand, ge->dir) < 0)
@@ -718,14 +728,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     PeelVec2 tries[2] = {dir, dir};
     int ntries = 1;
     if (!forced_dir) {
-        double sig[PEEL_DIRS], sc[PEEL_DIRS];
-        peel_grid_sample(g, PEEL_SIGMA, p, sig);
-        peel_grid_sample(g, PEEL_SC, p, sc);
-        int best = 0;
-        for (int k = 1; k < PEEL_DIRS; k++)
-            if (sig[k] / fmax(sc[k], 1e-12) > sig[best] / fmax(sc[best], 1e-12))
-                best = k;
-        double a = best * M_PI / 4 + M_PI / 2;
+        double a = best_dir * M_PI / 4 + M_PI / 2;
         PeelVec2 alt[1] = {peel_v2(cos(a), sin(a))};
         for (int i = 0; i < 1; i++) {
             if (peel_v2_dot(alt[i], ge->dir) < 0)
