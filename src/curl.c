@@ -51,6 +51,59 @@ static void cross3(const double *a, const double *b, double *o)
 }
 
 /* Emits one quad strip over rows[0..nr). */
+/* The free edge's rim: the paint's thickness, a band from the strip's last
+ * column down (against its normal) by thickness, facing away from the
+ * hinge, so a curl reads as a sheet of paint, not foil. */
+static int emit_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
+{
+    if (nc < 2 || reserve(m, 2 * nr, 2 * (nr - 1)))
+        return -1;
+    int rim = m->nv;
+    for (int r = 0; r < nr; r++) {
+        const double *top = &m->v[3 * (size_t)(base + r * nc + nc - 1)];
+        const double *prev = &m->v[3 * (size_t)(base + r * nc + nc - 2)];
+        const double *tn = &m->n[3 * (size_t)(base + r * nc + nc - 1)];
+        double out[3];
+        sub3(top, prev, out);
+        double l = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+        for (int k = 0; k < 3; k++)
+            out[k] = l > 1e-20 ? out[k] / l : tn[k];
+        for (int q = 0; q < 2; q++) {
+            double *v = &m->v[3 * (size_t)(rim + 2 * r + q)], *n = &m->n[3 * (size_t)(rim + 2 * r + q)];
+            for (int k = 0; k < 3; k++) {
+                v[k] = top[k] - (q ? thickness * tn[k] : 0);
+                n[k] = out[k];
+            }
+            /* below the surface it stays on it */
+            if (v[2] < 0)
+                v[2] = 0;
+            m->uv[2 * (size_t)(rim + 2 * r + q)] = m->uv[2 * (size_t)(base + r * nc + nc - 1)];
+            m->uv[2 * (size_t)(rim + 2 * r + q) + 1] = m->uv[2 * (size_t)(base + r * nc + nc - 1) + 1];
+        }
+    }
+    m->nv += 2 * nr;
+    for (int r = 0; r + 1 < nr; r++) {
+        int a = rim + 2 * r, b = a + 1, c = a + 2, d = a + 3;
+        int tri[2][3] = {{a, c, d}, {a, d, b}};
+        const double *out = &m->n[3 * (size_t)a];
+        for (int t = 0; t < 2; t++) {
+            double e1[3], e2[3], fn[3];
+            sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+            sub3(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+            cross3(e2, e1, fn);
+            if (sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]) < 1e-14)
+                continue;
+            /* as the strip's faces: POV-Ray's (P3 - P1) x (P2 - P1) outwards */
+            int flip = fn[0] * out[0] + fn[1] * out[1] + fn[2] * out[2] < 0;
+            int *f = &m->f[3 * (size_t)m->nf++];
+            f[0] = tri[t][0];
+            f[1] = flip ? tri[t][1] : tri[t][2];
+            f[2] = flip ? tri[t][2] : tri[t][1];
+        }
+    }
+    return 0;
+}
+
 static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
                       double height)
 {
@@ -173,7 +226,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             nn[2] = 1;
         }
     }
-    return 0;
+    return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
 }
 
 /* On the concave side of a bend neighbouring rows converge: where the

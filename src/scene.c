@@ -61,6 +61,7 @@ static const Key keys[] = {
     F("curl.taper", curl.taper, 0.0, 0.0, 1e6),
     F("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
     F("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
+    F("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
     I("mask.width", mask.width, 1024, 1, 65536),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])

@@ -173,6 +173,9 @@ if command -v povray >/dev/null 2>&1; then
   echo $? > "$T/pov.status"
   check "the generated .inc renders in POV-Ray" sh -c "test \$(cat '$T/pov.status') -eq 0"
   check "POV-Ray parses it with no warning" sh -c "! grep -E 'Warning:|Possible' '$T/pov.log'"
+  check "striped paint on the curls (uv_mapping of the curls' uvs) renders without warnings" sh -c "
+    cd '$T/t1' && povray -D +WT2 +I'$top/tests/scenes/stripes.pov' +O'$T/stripes.png' +W120 +H80 -A \
+      +L'$top/povray' +L. > '$T/stripes.log' 2>&1 && ! grep -E 'Warning:|Possible' '$T/stripes.log'"
   oiiotool "$T/tiny_raw.png" --eraseattrib ".*" --nosoftwareattrib -o "$T/tiny.png" 2>/dev/null
   check "the render matches the reference image (idiff)" \
     idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 "$T/tiny.png" tests/ref/tiny.png

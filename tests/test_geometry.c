@@ -478,3 +478,38 @@ Test(hand, curls_stay_on_the_surface)
                   "vertex %d at (%g, %g) off the surface", i, v[0], v[1]);
     }
 }
+
+Test(hand, a_curl_has_the_paints_thickness_at_its_free_edge)
+{
+    H.def.curl.radius = 0.004;
+    PeelVec2 line[2] = {{0.1, 0.25}, {0.9, 0.25}};
+    hand_path(line, 2, 40, 0.002, 0.03, PEEL_END_BOUNDARY);
+    H.def.curl.thickness = 0;
+    hand_build(1);
+    int bare = H.mesh.nv, bare_f = H.mesh.nf;
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    H.def.curl.thickness = 0.0005;
+    hand_build(1);
+    cr_expect_gt(H.mesh.nv, bare, "a rim adds vertices");
+    cr_expect_gt(H.mesh.nf, bare_f, "and faces");
+    /* every rim vertex below the top lies thickness from a vertex of the
+     * strip's free edge */
+    int pairs = 0, lower = 0;
+    for (int i = 0; i < H.mesh.nv; i++) {
+        const double *a = &H.mesh.v[3 * i];
+        for (int j = 0; j < H.mesh.nv; j++) {
+            const double *b = &H.mesh.v[3 * j];
+            double d = sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(a[2] - b[2], 2));
+            /* (where the edge is lower than the thickness, the rim stops
+             * at the surface) */
+            int clamped = a[2] == 0 && b[2] > 0 && b[2] < H.def.curl.thickness && d <= H.def.curl.thickness + 1e-9;
+            if ((fabs(d - H.def.curl.thickness) < 1e-9 && a[2] < b[2]) || clamped) {
+                pairs++;
+                break;
+            }
+        }
+    }
+    lower = (H.mesh.nv - bare) / 2;
+    cr_expect_geq(pairs, lower, "%d rim vertices thickness below the edge, %d expected", pairs, lower);
+}

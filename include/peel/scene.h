@@ -50,6 +50,7 @@ typedef struct PeelCurlDef {
     double taper;     /* theta fades to 0 over this length at crack ends */
     double min_width; /* strips narrower than this are not built */
     double radius;    /* paint rolls to this radius: at most R theta of a strip curls */
+    double thickness; /* of the paint: the rim along a curl's free edge (0: none) */
 } PeelCurlDef;
 
 /* mask: the shading mask (5) */
