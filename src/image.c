@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <strings.h>
 #include <unistd.h>
 
@@ -172,6 +173,13 @@ int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size)
 {
     img->width = img->height = img->channels = 0;
     img->pixels = NULL;
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* a FIFO, a device (/dev/zero) or a folder: reading would block or
+         * never end */
+        snprintf(msg, (size_t)msg_size, "cannot read image: not a regular file");
+        return -1;
+    }
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(msg, (size_t)msg_size, "cannot read image: %s", strerror(errno));

@@ -62,7 +62,8 @@ static int flag(Options *o, const char *a)
     return 0;
 }
 
-/* Fills o from the command line; 0, or 2 (bad usage, message printed). */
+/* Fills o from the command line; 0, or 2 (bad usage, message printed), or
+ * 1 when --help or --version could not be written. */
 static int parse_args(int argc, char **argv, Options *o, const char **sets)
 {
     for (int i = 1; i < argc; i++) {
@@ -75,9 +76,13 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
             else
                 fputs(usage_text, stdout);
             o->finished = 1;
+            if (fflush(stdout) || ferror(stdout))
+                return fprintf(stderr, "peel: cannot write to standard output: %s\n", strerror(errno)), 1;
             return 0;
         } else if (!strcmp(a, "--out") && v) {
             o->out_dir = argv[++i];
+            if (!o->out_dir[0] || strlen(o->out_dir) > 4000)
+                return bad_usage("--out wants a folder name of 1 to 4000 characters", NULL);
         } else if (!strcmp(a, "--seed") && v) {
             long long s = strtoll(argv[++i], &end, 10);
             if (*end || errno || s < 0 || s > 4294967295LL)
@@ -210,8 +215,11 @@ int main(int argc, char **argv)
         return rc || o.finished ? rc : (fprintf(stderr, "peel: %s\n", err.msg), 1);
     }
     free(sets);
-    if (o.print_scene)
+    if (o.print_scene) {
         peel_scene_print(&scene, stdout);
+        if (fflush(stdout) || ferror(stdout))
+            rc = (fprintf(stderr, "peel: cannot write the scene to standard output: %s\n", strerror(errno)), 1);
+    }
     if (!o.print_scene && !o.check) {
         signal(SIGINT, on_signal);
         signal(SIGTERM, on_signal);

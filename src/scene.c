@@ -149,7 +149,7 @@ static int get_ranged(Ctx *c, const config_setting_t *s, double min, double max,
     if (*out < min || *out > max) {
         char p[256];
         setting_path(s, p, sizeof p);
-        return fail(c, s, "'%s' = %g is out of range [%g, %g]", p, *out, min, max);
+        return fail(c, s, "'%s' = %.10g is out of range [%.10g, %.10g]", p, *out, min, max);
     }
     return 0;
 }
@@ -376,7 +376,8 @@ static int check_surface(Ctx *c, config_setting_t *g, const PeelSceneOptions *op
                          const PeelSurfaceDef *s)
 {
     const config_setting_t *ws = config_setting_lookup(g, "width");
-    double nx = ceil(s->width / s->cell_size), ny = ceil(s->height / s->cell_size);
+    /* rounded as the grid rounds (peel_grid_create) */
+    double nx = ceil(s->width / s->cell_size - 1e-9), ny = ceil(s->height / s->cell_size - 1e-9);
     /* the grid's own estimate, plus the mask's 16-bit pixels */
     double mb = (peel_grid_bytes(s) + (double)s->mask.width * s->mask.height * 2.0) / (1024.0 * 1024.0);
     if (mb > opt->max_memory_mb)
@@ -459,9 +460,69 @@ static int read_surface(Ctx *c, config_setting_t *g,
 
 /* --set KEY=VALUE: change the parsed tree before it is read, so the same
  * validation applies. */
+/* A number as a scene file writes it, decimal only: [+-]digits[.digits]
+ * [e[+-]digits]. Not nan, inf or hex (strtod takes those; a value that is
+ * not a number stays a string and fails the key's type check). */
+static int strict_number(const char *s, double *out, int *is_int)
+{
+    const char *p = s;
+    int digits = 0;
+    *is_int = 1;
+    if (*p == '+' || *p == '-')
+        p++;
+    while (isdigit((unsigned char)*p))
+        p++, digits++;
+    if (*p == '.') {
+        *is_int = 0;
+        p++;
+        while (isdigit((unsigned char)*p))
+            p++, digits++;
+    }
+    if (!digits)
+        return 0;
+    if (*p == 'e' || *p == 'E') {
+        *is_int = 0;
+        p++;
+        if (*p == '+' || *p == '-')
+            p++;
+        if (!isdigit((unsigned char)*p))
+            return 0;
+        while (isdigit((unsigned char)*p))
+            p++;
+    }
+    if (*p)
+        return 0;
+    errno = 0;
+    *out = strtod(s, NULL);
+    return errno == 0 && peel_is_valid(*out);
+}
+
+/* A key path: components of letters, digits and _, joined by dots. */
+static int valid_key(const char *k)
+{
+    int comp = 0;
+    for (const char *p = k;; p++) {
+        if (*p == '.' || *p == 0) {
+            if (!comp)
+                return 0;
+            if (!*p)
+                return 1;
+            comp = 0;
+        } else if (isalnum((unsigned char)*p) || *p == '_') {
+            comp++;
+        } else {
+            return 0;
+        }
+    }
+}
+
 static int apply_set(Ctx *c, config_t *cfg, const char *arg)
 {
     char buf[1024];
+    if (strlen(arg) >= sizeof buf) {
+        peel_error_set(c->err, NULL, 0, "--set: '%.40s...' is longer than %d characters", arg, (int)sizeof buf - 1);
+        return -1;
+    }
     snprintf(buf, sizeof buf, "%s", arg);
     char *eq = strchr(buf, '=');
     if (!eq || eq == buf) {
@@ -476,6 +537,10 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
         only = key;
         key = colon + 1;
     }
+    if (!valid_key(key) || (only && !only[0])) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': expected [SURFACE:]KEY=VALUE with KEY like paint.adhesion", arg);
+        return -1;
+    }
     config_setting_t *list = config_lookup(cfg, "surfaces");
     if (!list) {
         peel_error_set(c->err, NULL, 0, "--set '%s': the scene has no surfaces", arg);
@@ -485,8 +550,12 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
     for (int i = 0; i < config_setting_length(list); i++) {
         config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
         const char *nm = NULL;
-        config_setting_lookup_string(g, "name", &nm);
-        if (only && (!nm || strcmp(nm, only) != 0))
+        char unnamed[32];
+        if (!config_setting_lookup_string(g, "name", &nm)) {
+            snprintf(unnamed, sizeof unnamed, "s%d", i + 1); /* as the surface will be named */
+            nm = unnamed;
+        }
+        if (only && strcmp(nm, only) != 0)
             continue;
         matched++;
         /* walk or create the groups of the path */
@@ -521,11 +590,9 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
             } else {
                 if (e)
                     config_setting_remove(parent, part);
-                char *end = NULL;
-                errno = 0;
-                double d = strtod(val, &end);
-                int is_num = end != val && *end == 0 && errno == 0;
-                int is_int = is_num && strpbrk(val, ".eE") == NULL;
+                double d = 0;
+                int is_int = 0, is_num = strict_number(val, &d, &is_int);
+                is_int = is_num && is_int;
                 if (is_int)
                     e = config_setting_add(parent, part, CONFIG_TYPE_INT64);
                 else if (is_num)
@@ -609,6 +676,23 @@ static int check_big_integers(const char *path, FILE *f, PeelError *err)
         }
         if (isdigit(c) && n < 60 && (n > 0 || !(isalnum(prev) || prev == '.' || prev == '_'))) {
             num[n++] = (char)c;
+        } else if (n == 1 && num[0] == '0' && (c == 'x' || c == 'X')) {
+            /* a hex literal: libconfig keeps only the low 32 bits of one
+             * above 0x7fffffff without an L */
+            char hex[64];
+            int nh = 0;
+            while ((c = fgetc(f)) != EOF && isxdigit(c) && nh < 60)
+                hex[nh++] = (char)c;
+            hex[nh] = 0;
+            if (c != 'L' && nh > 0 && strtoull(hex, NULL, 16) > 0x7fffffffULL) {
+                peel_error_set(err, path, line, "integer 0x%s is too large for a plain integer (at most 0x7fffffff; larger ones need an L suffix)", hex);
+                return -1;
+            }
+            if (c == '\n')
+                line++;
+            if (c == EOF)
+                break;
+            n = 0;
         } else if (n > 0) {
             num[n] = 0;
             int is_float = c == '.' || c == 'e' || c == 'E' || c == 'L' || c == 'x' || c == 'X';
@@ -631,15 +715,19 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
 {
     memset(scene, 0, sizeof *scene);
     Ctx c = {path, err};
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        peel_error_set(err, path, 0, "is a folder, not a scene file");
+        return -1;
+    }
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* a pipe, a FIFO or a device: opening or reading it may never end */
+        peel_error_set(err, path, 0, "not a regular file: a scene is read from a file");
+        return -1;
+    }
     FILE *f = fopen(path, "r");
     if (!f) {
         peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
-        return -1;
-    }
-    struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-        fclose(f);
-        peel_error_set(err, path, 0, "is a folder, not a scene file");
         return -1;
     }
     if (check_big_integers(path, f, err)) {
@@ -679,6 +767,10 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
     config_setting_t *defaults = config_setting_get_member(root, "defaults");
     if (defaults && !config_setting_is_group(defaults)) {
         fail(&c, defaults, "'defaults' must be a group");
+        goto done;
+    }
+    if (defaults && config_setting_get_member(defaults, "name")) {
+        fail(&c, config_setting_get_member(defaults, "name"), "'name' cannot be a default: each surface has its own");
         goto done;
     }
     if (defaults && check_surface_keys(&c, defaults, ""))

@@ -39,6 +39,37 @@ check "a bad scene: exit 1, one line naming file and line" sh -c "
   test ! -e '$T/badout'"
 check "a missing scene file is named" sh -c "'$PEEL' '$T/none.scene' 2>&1 | grep -q 'none.scene: cannot open'"
 
+# ---- strict input: numbers, keys, folders, files that never end, full disks ----
+for v in nan inf -inf infinity 0x10 1e400; do
+  check "--set sim.max_cracks=$v is refused (a number is decimal and finite)" sh -c "
+    '$PEEL' tests/scenes/tiny.scene --set 'sim.max_cracks=$v' --check 2>'$T/err'; test \$? -eq 1 &&
+    grep -q 'must be a number' '$T/err' && test \$(wc -l < '$T/err') -eq 1"
+done
+long_value=$(head -c 1100 /dev/zero | tr '\000' 1)
+check "a --set over 1023 characters is refused, not cut" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --set 'paint.adhesion=$long_value' --check 2>'$T/err';
+  test \$? -eq 1 && grep -q 'longer than 1023' '$T/err'"
+check "--set with an empty surface or key part is refused" sh -c "
+  for a in 'a:=5' '.=5' ':paint.adhesion=1' 'paint..adhesion=1'; do
+    '$PEEL' tests/scenes/tiny.scene --set \"\$a\" --check 2>/dev/null; test \$? -eq 1 || exit 1; done"
+printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; }, { width = 0.3; height = 0.2; cell_size = 0.01; });\n' > "$T/unnamed.scene"
+check "--set s2:KEY reaches the second unnamed surface (named s2)" sh -c "
+  '$PEEL' '$T/unnamed.scene' --set s2:sim.max_cracks=7 --print-scene > '$T/un.txt' &&
+  test \$(grep -c 'max_cracks = 7;' '$T/un.txt') -eq 1 && test \$(grep -c 'max_cracks = 200;' '$T/un.txt') -eq 1"
+check "--out '' and an --out over 4000 characters are bad usage, nothing written" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '' 2>'$T/err'; test \$? -eq 2 && grep -q 'folder name' '$T/err' &&
+  '$PEEL' tests/scenes/tiny.scene --out '$(head -c 4001 /dev/zero | tr '\000' a)' 2>/dev/null; test \$? -eq 2"
+check "--version, --help and --print-scene into a full disk exit 1" sh -c "
+  '$PEEL' --version > /dev/full 2>/dev/null; test \$? -eq 1 &&
+  '$PEEL' --help > /dev/full 2>/dev/null; test \$? -eq 1 &&
+  '$PEEL' tests/scenes/tiny.scene --print-scene > /dev/full 2>/dev/null; test \$? -eq 1"
+mkfifo "$T/fifo.scene" "$T/fifo.png" 2>/dev/null
+printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; paint = { strength_break = { texture = { file = "%s"; }; }; }; });\n' "$T/fifo.png" > "$T/fifotex.scene"
+check "a scene or texture that is /dev/zero or a FIFO is refused at once, not read forever" sh -c "
+  timeout 10 '$PEEL' /dev/zero 2>'$T/err'; test \$? -eq 1 && grep -q 'not a regular file' '$T/err' &&
+  timeout 10 '$PEEL' '$T/fifo.scene' 2>/dev/null; test \$? -eq 1 &&
+  timeout 10 '$PEEL' '$T/fifotex.scene' --out '$T/fifoout' 2>'$T/err'; test \$? -eq 1 && grep -q 'not a regular file' '$T/err'"
+
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
   [ -n "$file" ] || continue
