@@ -6,6 +6,10 @@ CXX ?= c++
 ifeq ($(origin CC),default)
 CC = cc
 endif
+# The render variables come from the command line or these defaults, never
+# from the environment, and are checked before they reach a shell or
+# POV-Ray (below).
+$(foreach v,WIDTH HEIGHT QUALITY PAINT BASE,$(if $(filter environment,$(origin $(v))),$(eval override undefine $(v))))
 WIDTH ?= 800
 HEIGHT ?= 600
 QUALITY ?= final
@@ -75,7 +79,7 @@ textures: $(B)/mktexture
 
 # ---- simulate, then render ----
 # door.png and door_close.png both come from scenes/door.scene.
-sim_of = build/$(subst _close,,$(1))/stats.json
+sim_of = build/$(patsubst %_close,%,$(1))/stats.json
 TEXTURES = $(wildcard textures/*)
 # kept: it is the simulation's stamp, not a by-product to clean up
 .PRECIOUS: build/%/stats.json
@@ -98,9 +102,25 @@ paint_shutters = weathered
 base_shutters = wood
 paint_wall = weathered
 base_wall = plaster
-given = $(filter command line environment override,$(origin $(1)))
-paint_of = $(if $(call given,PAINT),$(PAINT),$(or $(paint_$(subst _close,,$(1))),gloss))
-base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(subst _close,,$(1))),wood))
+given = $(filter command line override,$(origin $(1)))
+paint_of = $(if $(call given,PAINT),$(PAINT),$(or $(paint_$(patsubst %_close,%,$(1))),gloss))
+base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(patsubst %_close,%,$(1))),wood))
+
+# Checked with make's own functions, so no value reaches a shell unchecked:
+# sizes are 1 to 16384 (plain digits, tested by the shell only once they
+# are), QUALITY draft or final, materials
+# names of letters, digits, _ and -.
+digits := 0 1 2 3 4 5 6 7 8 9
+name_chars := $(digits) a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z _ -
+strip_chars = $(if $(2),$(call strip_chars,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
+one_word = $(and $(filter 1,$(words $(1))),$(filter-out %$$%,$(1)))
+is_name = $(and $(call one_word,$(1)),$(if $(call strip_chars,$(1),$(name_chars)),,y))
+is_size = $(and $(call one_word,$(1)),$(if $(call strip_chars,$(1),$(digits)),,y),$(filter-out 0%,$(1)),$(shell test $(1) -le 16384 2>/dev/null && echo y))
+$(if $(call is_size,$(WIDTH)),,$(error peel: WIDTH must be a whole number of pixels from 1 to 16384, not '$(WIDTH)'))
+$(if $(call is_size,$(HEIGHT)),,$(error peel: HEIGHT must be a whole number of pixels from 1 to 16384, not '$(HEIGHT)'))
+$(if $(filter draft final,$(QUALITY)),$(if $(call one_word,$(QUALITY)),,$(error peel: QUALITY must be draft or final)),$(error peel: QUALITY must be draft or final, not '$(QUALITY)'))
+$(if $(call given,PAINT),$(if $(call is_name,$(PAINT)),,$(error peel: PAINT must name a material of povray/materials/ (letters, digits, _ and -))))
+$(if $(call given,BASE),$(if $(call is_name,$(BASE)),,$(error peel: BASE must name a material of povray/materials/ (letters, digits, _ and -))))
 
 # The materials reach POV-Ray as strings through a header per picture. Its
 # rule always runs but replaces the file only when a setting changed, so
@@ -118,13 +138,14 @@ FORCE:
 	@test -f povray/materials/$(call paint_of,$*).inc || { echo "peel: no paint povray/materials/$(call paint_of,$*).inc"; exit 1; }
 	@test -f povray/materials/$(call base_of,$*).inc || { echo "peel: no base povray/materials/$(call base_of,$*).inc"; exit 1; }
 	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
-	@start=$$(date +%s.%N); povray -D +I$< +Obuild/render/$*.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
+	@tmp=build/render/$*.$$$$; trap 'rm -f "$$tmp".tmp.png "$$tmp".clean.png' EXIT INT TERM HUP; \
+	  start=$$(date +%s.%N); povray -D +I$< +O$$tmp.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
 	  +Lpovray +L$(dir $(call sim_of,$*)) +HIbuild/render/$*.settings.inc \
-	  > build/render/$*.log 2>&1 || { tail -20 build/render/$*.log; rm -f build/render/$*.tmp.png; exit 1; }; \
-	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds
-	@oiiotool build/render/$*.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o build/render/$*.clean.png
-	@rm -f build/render/$*.tmp.png
-	@mv -f build/render/$*.clean.png $@
+	  > $$tmp.log 2>&1 || { tail -20 $$tmp.log; rm -f $$tmp.log; exit 1; }; \
+	  mv -f $$tmp.log build/render/$*.log; \
+	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds; \
+	  oiiotool $$tmp.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o $$tmp.clean.png && \
+	  mv -f $$tmp.clean.png $@
 
 # ---- the paper's figure set ----
 # figures.png: one row a scene, the strength texture beside its far and

@@ -177,7 +177,8 @@ int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size)
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
         /* a FIFO, a device (/dev/zero) or a folder: reading would block or
          * never end */
-        snprintf(msg, (size_t)msg_size, "cannot read image: not a regular file");
+        snprintf(msg, (size_t)msg_size, "cannot read image: %s",
+                 S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file");
         return -1;
     }
     FILE *f = fopen(path, "rb");

@@ -236,6 +236,16 @@ if command -v povray >/dev/null 2>&1; then
   mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
   check "reading the Makefile writes nothing (make -n door.png leaves no file)" sh -c "
     make -n -C '$T/proj' door.png >/dev/null 2>&1; test ! -e '$T/proj/build/render' && test ! -e '$T/proj/build/door'"
+  check "make refuses PAINT, BASE, WIDTH, HEIGHT and QUALITY that would reach a shell or POV-Ray raw" sh -c "
+    cd '$T/proj' &&
+    ! make -s door.png 'PAINT=\`touch $T/pwned\`gloss' >/dev/null 2>&1 && test ! -e '$T/pwned' &&
+    ! make -s door.png 'PAINT=gloss\"; #declare Peel_Depth=1; //' >/dev/null 2>&1 &&
+    ! make -s door.png 'BASE=wood \$\$(touch $T/pwned)' >/dev/null 2>&1 && test ! -e '$T/pwned' &&
+    ! make -s door.png 'WIDTH=80 +O$T/elsewhere.png' >/dev/null 2>&1 && test ! -e '$T/elsewhere.png' &&
+    timeout 20 make -s door.png HEIGHT=-5 2>&1 | grep -q 'HEIGHT must be' &&
+    make -s door.png QUALITY=bogus 2>&1 | grep -q 'QUALITY must be draft or final'"
+  check "PAINT= from the environment is not read (only the command line)" sh -c "
+    cd '$T/proj' && PAINT=primer make -n door.png 2>/dev/null | grep -q 'gloss on wood'"
   check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
   rm -f "$T/proj/door.png"
