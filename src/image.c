@@ -1,6 +1,7 @@
 /* Images in and out: PNG through libpng, other formats through the
  * OpenImageIO plugin, loaded on first need (image.h says why). */
 #include "peel/image.h"
+#include "peel/writer.h"
 
 #include <dlfcn.h>
 #include <errno.h>
@@ -225,7 +226,7 @@ static int png_write(const char *path, int w, int h, int channels, int depth,
         snprintf(msg, (size_t)msg_size, "%s: cannot write an empty image", path);
         return -1;
     }
-    FILE *f = fopen(path, "wb");
+    FILE *f = peel_open_new(path); /* never an existing name, never through a link */
     if (!f) {
         snprintf(msg, (size_t)msg_size, "%s: cannot write image: %s", path, strerror(errno));
         return -1;

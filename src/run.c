@@ -50,6 +50,7 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     *out = NULL;
     if (peel_make_dirs(def->dir, err))
         return -1;
+    peel_outputs_sweep(def->dir); /* what killed runs left behind */
     size_t n = (size_t)def->scene->n_surfaces;
     PeelRun *r = calloc(1, sizeof *r);
     if (r) {

@@ -9,6 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 #include "alloc.h"
 
@@ -34,10 +37,46 @@ static void writer_init(PeelWriter *w, const char *scratch_dir)
     snprintf(w->dir, sizeof w->dir, "%s", scratch_dir ? scratch_dir : "");
 }
 
+FILE *peel_open_new(const char *path)
+{
+    int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return NULL;
+    FILE *f = fdopen(fd, "wb");
+    if (!f) {
+        int e = errno;
+        close(fd);
+        unlink(path);
+        errno = e;
+    }
+    return f;
+}
+
+void peel_outputs_sweep(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        long pid;
+        char rest;
+        if (sscanf(e->d_name, ".tmp-%ld-%c", &pid, &rest) != 2 || pid <= 0)
+            continue;
+        /* none of this run exists yet: one with its PID is a dead run's */
+        if (pid != (long)getpid() && (kill((pid_t)pid, 0) == 0 || errno != ESRCH))
+            continue; /* still running (or not ours to ask) */
+        char path[4608];
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path);
+    }
+    closedir(d);
+}
+
 int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
 {
     writer_init(w, NULL);
-    w->f = fopen(path, "wb");
+    w->f = peel_open_new(path);
     if (!w->f) {
         peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
         return -1;

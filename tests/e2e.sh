@@ -70,6 +70,15 @@ check "a scene or texture that is /dev/zero or a FIFO is refused at once, not re
   timeout 10 '$PEEL' '$T/fifo.scene' 2>/dev/null; test \$? -eq 1 &&
   timeout 10 '$PEEL' '$T/fifotex.scene' --out '$T/fifoout' 2>'$T/err'; test \$? -eq 1 && grep -q 'not a regular file' '$T/err'"
 
+# ---- outputs that are really all-or-nothing ----
+mkdir -p "$T/sym" && echo "precious" > "$T/victim"
+check "a symbolic link planted at a temporary name is not followed" sh -c "
+  cd '$T/sym' && sh -c 'ln -s $T/victim .tmp-\$\$-cracks.svg; ln -s $T/victim .tmp-\$\$-tiny_a_mask.png; exec \"\$0\" \"\$@\"' \
+    '$top/$PEEL' '$top/tests/scenes/tiny.scene' --out . --quiet 2>/dev/null; grep -qx precious '$T/victim'"
+mkdir -p "$T/stale" && : > "$T/stale/.tmp-999999999-tiny.inc" && : > "$T/stale/.tmp-999999998-scratch-abc"
+check "temporary files that killed runs left are removed by the next run" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/stale' --quiet && test -z \"\$(ls -A '$T/stale' | grep '^.tmp-')\""
+
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
   [ -n "$file" ] || continue

@@ -29,6 +29,11 @@ typedef struct PeelWriter {
  * rename is atomic; same extension, so image writers pick the format). */
 void peel_temp_path(const char *final_path, char *out, size_t size);
 
+/* Opens a new file for writing: never an existing name, never through a
+ * symbolic link (O_CREAT | O_EXCL | O_NOFOLLOW), so a link planted at a
+ * temporary name cannot redirect the output. NULL with errno set. */
+FILE *peel_open_new(const char *path);
+
 int peel_writer_open(PeelWriter *w, const char *path, PeelError *err);
 void peel_writer_puts(PeelWriter *w, const char *s);
 void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
@@ -59,6 +64,9 @@ typedef struct PeelOutputs {
 
 void peel_outputs_init(PeelOutputs *o);
 
+/* Removes the temporary files that runs killed without a chance to clean
+ * up left in dir (.tmp-PID-* of a PID no longer running). */
+void peel_outputs_sweep(const char *dir);
 /* Registers final_path; fills tmp with where to write it. -1: no memory. */
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
 int peel_outputs_commit(PeelOutputs *o, PeelError *err);
