@@ -40,6 +40,10 @@ static void writer_init(PeelWriter *w, const char *scratch_dir)
 FILE *peel_open_new(const char *path)
 {
     int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0 && errno == EEXIST && unlink(path) == 0)
+        /* an old file, or a link, of that name: the name is taken away,
+         * not written through (a link planted again meanwhile fails) */
+        fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd < 0)
         return NULL;
     FILE *f = fdopen(fd, "wb");

@@ -29,9 +29,10 @@ typedef struct PeelWriter {
  * rename is atomic; same extension, so image writers pick the format). */
 void peel_temp_path(const char *final_path, char *out, size_t size);
 
-/* Opens a new file for writing: never an existing name, never through a
- * symbolic link (O_CREAT | O_EXCL | O_NOFOLLOW), so a link planted at a
- * temporary name cannot redirect the output. NULL with errno set. */
+/* Opens a file for writing as a new file (O_CREAT | O_EXCL | O_NOFOLLOW):
+ * an existing file or symbolic link of that name is removed first, never
+ * written through, so a link planted at a temporary name cannot redirect
+ * the output. NULL with errno set. */
 FILE *peel_open_new(const char *path);
 
 int peel_writer_open(PeelWriter *w, const char *path, PeelError *err);
