@@ -90,6 +90,24 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
         if (ns < 0)
             return snapshot_oom(def, out, err);
         out->stations[i].n = ns;
+        /* the base shows, and a peel reaches, only as far as the surface's
+         * border: the mask and the curls stop there alike */
+        for (int j = 0; j < ns; j++) {
+            PeelStation *st = &out->stations[i].st[j];
+            for (int sd = 0; sd < 2; sd++) {
+                PeelVec2 n = sd ? peel_v2_scale(st->n, -1) : st->n;
+                double t = 1e300;
+                if (n.x > 1e-12)
+                    t = fmin(t, (def->width - st->p.x) / n.x);
+                if (n.x < -1e-12)
+                    t = fmin(t, -st->p.x / n.x);
+                if (n.y > 1e-12)
+                    t = fmin(t, (def->height - st->p.y) / n.y);
+                if (n.y < -1e-12)
+                    t = fmin(t, -st->p.y / n.y);
+                st->outer[sd] = fmin(st->outer[sd], fmax(t, st->wc[sd]));
+            }
+        }
     }
     return 0;
 }
