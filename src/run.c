@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "peel/curl.h"
 #include "peel/debug.h"
@@ -29,11 +30,12 @@ typedef struct {
 struct PeelRun {
     PeelRunDef def;
     PeelOutputs outs;
-    pthread_mutex_t lock;
+    pthread_mutex_t mutex;
     int failed, done;
     Job *job;                /* per surface, as are: */
     PeelSurfaceResult *res;
     PeelPovCurls *curls;
+    int lock;                /* the output folder's lock */
 };
 
 /* Bands a mask is cut into: one for a small mask (not worth a thread). */
@@ -50,6 +52,10 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     *out = NULL;
     if (peel_make_dirs(def->dir, err))
         return -1;
+    /* one run at a time into a folder: two would mix their outputs */
+    int lock = peel_dir_lock(def->dir, err);
+    if (lock < 0)
+        return -1;
     peel_outputs_sweep(def->dir); /* what killed runs left behind */
     size_t n = (size_t)def->scene->n_surfaces;
     PeelRun *r = calloc(1, sizeof *r);
@@ -62,14 +68,16 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         if (r)
             free(r->job), free(r->res), free(r->curls);
         free(r);
+        close(lock);
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
     r->def = *def;
+    r->lock = lock;
     if (r->def.bands < 1)
         r->def.bands = 1;
     peel_outputs_init(&r->outs);
-    pthread_mutex_init(&r->lock, NULL);
+    pthread_mutex_init(&r->mutex, NULL);
     for (size_t i = 0; i < n; i++)
         r->job[i].bands_left = bands(r);
     *out = r;
@@ -148,20 +156,20 @@ static int run_mask_band(PeelRun *r, int i, int b, int nb)
 {
     const PeelMaskDef *m = &r->def.scene->surfaces[i].mask;
     Job *j = &r->job[i];
-    pthread_mutex_lock(&r->lock);
+    pthread_mutex_lock(&r->mutex);
     if (!j->mask && !(j->mask = malloc(sizeof(uint16_t) * (size_t)m->width * m->height)))
         j->bands_left = -1;
     int no_memory = j->bands_left < 0;
-    pthread_mutex_unlock(&r->lock);
+    pthread_mutex_unlock(&r->mutex);
     if (no_memory) {
         peel_error_set(&j->err, NULL, 0, "out of memory for a mask of %d x %d", m->width, m->height);
         return -1;
     }
     peel_mask_render_rows(&r->res[i].snap, m, j->mask, m->height * b / nb, m->height * (b + 1) / nb);
-    pthread_mutex_lock(&r->lock);
+    pthread_mutex_lock(&r->mutex);
     int last = --j->bands_left == 0;
     r->done += last;
-    pthread_mutex_unlock(&r->lock);
+    pthread_mutex_unlock(&r->mutex);
     if (!last)
         return 0;
     int rc = write_picture(r, i, "mask", m->width, m->height, 1, j->mask);
@@ -175,9 +183,9 @@ int peel_run_piece(PeelRun *r, int phase, int k)
     int nb = bands(r), i = phase ? k / nb : k;
     if (!(phase ? run_mask_band(r, i, k % nb, nb) : run_surface(r, i)))
         return 0;
-    pthread_mutex_lock(&r->lock);
+    pthread_mutex_lock(&r->mutex);
     r->job[i].failed = r->failed = 1;
-    pthread_mutex_unlock(&r->lock);
+    pthread_mutex_unlock(&r->mutex);
     return -1;
 }
 
@@ -226,7 +234,8 @@ void peel_run_destroy(PeelRun *r)
         free(r->job[i].mask);
     }
     peel_outputs_destroy(&r->outs);
-    pthread_mutex_destroy(&r->lock);
+    pthread_mutex_destroy(&r->mutex);
+    close(r->lock);
     free(r->job), free(r->res), free(r->curls);
     free(r);
 }

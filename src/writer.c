@@ -12,6 +12,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 #include "alloc.h"
 
@@ -387,19 +388,87 @@ static void outputs_free(PeelOutputs *o)
     o->n = o->cap = 0;
 }
 
+/* The old output's hard link for the time of the commit (.tmp-PID-old-NAME,
+ * so a killed commit's leftovers are swept like other temporaries). */
+static void old_path(const char *final_path, char *out, size_t size)
+{
+    const char *slash = strrchr(final_path, '/');
+    if (slash)
+        snprintf(out, size, "%.*s/.tmp-%ld-old-%s", (int)(slash - final_path), final_path, (long)getpid(),
+                 slash + 1);
+    else
+        snprintf(out, size, ".tmp-%ld-old-%s", (long)getpid(), final_path);
+}
+
 int peel_outputs_commit(PeelOutputs *o, PeelError *err)
 {
-    int rc = 0;
-    for (int i = 0; i < o->n; i++) {
-        if (rc == 0 && rename(o->tmp[i], o->final[i]) != 0) {
-            peel_error_set(err, o->final[i], 0, "cannot rename into place: %s", strerror(errno));
+    /* all the new outputs or all the old ones: nothing is renamed while an
+     * output's place holds a folder; the old files are kept (hard links)
+     * until every new one is in place, and put back if a rename fails */
+    char old[4200];
+    int rc = 0, done = 0;
+    uint8_t *kept = calloc((size_t)(o->n > 0 ? o->n : 1), 1);
+    if (!kept) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        rc = -1;
+    }
+    for (int i = 0; i < o->n && !rc; i++) {
+        struct stat st;
+        if (lstat(o->final[i], &st) != 0)
+            continue;
+        if (S_ISDIR(st.st_mode)) {
+            peel_error_set(err, o->final[i], 0, "cannot replace: a folder is in the way");
             rc = -1;
+            break;
         }
-        if (rc)
+        old_path(o->final[i], old, sizeof old);
+        unlink(old);
+        kept[i] = link(o->final[i], old) == 0;
+    }
+    for (; done < o->n && !rc; done++)
+        if (rename(o->tmp[done], o->final[done]) != 0) {
+            peel_error_set(err, o->final[done], 0, "cannot rename into place: %s", strerror(errno));
+            rc = -1;
+            break;
+        }
+    for (int i = 0; i < o->n && kept; i++) {
+        old_path(o->final[i], old, sizeof old);
+        if (rc && i < done) { /* put the old set back */
+            if (kept[i])
+                rename(old, o->final[i]);
+            else
+                unlink(o->final[i]);
+        }
+        if (kept[i])
+            unlink(old);
+        if (rc && i >= done)
             unlink(o->tmp[i]);
     }
+    if (!kept)
+        for (int i = 0; i < o->n; i++)
+            unlink(o->tmp[i]);
+    free(kept);
     outputs_free(o);
     return rc;
+}
+
+int peel_dir_lock(const char *dir, PeelError *err)
+{
+    int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        peel_error_set(err, dir, 0, "cannot open folder: %s", strerror(errno));
+        return -1;
+    }
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        int e = errno;
+        close(fd);
+        if (e == EWOULDBLOCK)
+            peel_error_set(err, dir, 0, "another run is writing into this folder");
+        else
+            peel_error_set(err, dir, 0, "cannot lock folder: %s", strerror(e));
+        return -1;
+    }
+    return fd;
 }
 
 void peel_outputs_abort(PeelOutputs *o)

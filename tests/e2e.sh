@@ -75,6 +75,20 @@ mkdir -p "$T/sym" && echo "precious" > "$T/victim"
 check "a symbolic link planted at a temporary name is not followed" sh -c "
   cd '$T/sym' && sh -c 'ln -s $T/victim .tmp-\$\$-cracks.svg; ln -s $T/victim .tmp-\$\$-tiny_a_mask.png; exec \"\$0\" \"\$@\"' \
     '$top/$PEEL' '$top/tests/scenes/tiny.scene' --out . --quiet 2>/dev/null; grep -qx precious '$T/victim'"
+"$PEEL" tests/scenes/tiny.scene --out "$T/aon" --quiet 2>/dev/null
+cp -r "$T/aon" "$T/aon.before" 2>/dev/null
+rm -f "$T/aon/stats.json" && mkdir -p "$T/aon/stats.json"
+check "all outputs or none: a folder in one output's place fails the run and the others stay the old ones" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/aon' --quiet --seed 5 2>'$T/err'; test \$? -eq 1 &&
+  grep -q 'a folder is in the way' '$T/err' &&
+  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/aon/'\$f '$T/aon.before/'\$f || exit 1; done &&
+  test -z \"\$(ls -A '$T/aon' | grep '^.tmp-')\""
+mkdir -p "$T/locked"
+check "two runs into one folder: the second is refused while the first holds it" sh -c "
+  flock '$T/locked' sleep 3 & sleep 0.5;
+  '$PEEL' tests/scenes/tiny.scene --out '$T/locked' --quiet 2>'$T/err'; rc=\$?; wait;
+  test \$rc -eq 1 && grep -q 'another run is writing into this folder' '$T/err' &&
+  '$PEEL' tests/scenes/tiny.scene --out '$T/locked' --quiet"
 mkdir -p "$T/stale" && : > "$T/stale/.tmp-999999999-tiny.inc" && : > "$T/stale/.tmp-999999998-scratch-abc"
 check "temporary files that killed runs left are removed by the next run" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/stale' --quiet && test -z \"\$(ls -A '$T/stale' | grep '^.tmp-')\""

@@ -70,7 +70,14 @@ void peel_outputs_init(PeelOutputs *o);
 void peel_outputs_sweep(const char *dir);
 /* Registers final_path; fills tmp with where to write it. -1: no memory. */
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
+/* Renames every output into place, all or none: when one cannot be (a
+ * folder in its place, a rename refused), the old outputs are put back
+ * and the new ones removed. Returns 0, or -1 with a message. */
 int peel_outputs_commit(PeelOutputs *o, PeelError *err);
+/* Locks the output folder for this run (flock on the folder itself, so no
+ * file is left): returns the descriptor to close at the end, or -1 with a
+ * message when another run holds it. */
+int peel_dir_lock(const char *dir, PeelError *err);
 /* Fills a writer: returns 0, or -1 with err filled. */
 typedef int (*PeelWriteFn)(PeelWriter *w, const void *ctx, PeelError *err);
 /* Registers final_path (a .png) and writes the picture to its temporary
