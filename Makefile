@@ -202,6 +202,7 @@ help:
 	@echo "  make clean         remove build/ and the rendered pictures"
 	@echo "variables:"
 	@echo "  PAINT= BASE=   materials from povray/materials/ (each figure has its own default)"
+	@echo "                 (render variables are read from the command line only, and checked)"
 	@echo "  WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) (draft|final)"
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
