@@ -111,6 +111,23 @@ static int write_debug(PeelRun *r, int i, const PeelGrid *g, const float *ratio)
     return rc;
 }
 
+/* The curls' sink: the .inc's parts, a crack at a time, stopping when the
+ * program asks (Ctrl-C is heard while a heavy surface's curls are built). */
+typedef struct {
+    PeelRun *run;
+    PeelPovCurls *curls;
+} CurlSink;
+
+static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
+{
+    CurlSink *cs = ctx;
+    if (cs->run->def.stop && cs->run->def.stop(cs->run->def.user)) {
+        peel_error_set(err, NULL, 0, "interrupted");
+        return -1;
+    }
+    return peel_pov_curls_add(cs->curls, chunk, err);
+}
+
 static int run_surface(PeelRun *r, int i)
 {
     const PeelSurfaceDef *def = &r->def.scene->surfaces[i];
@@ -142,8 +159,9 @@ static int run_surface(PeelRun *r, int i)
         peel_surface_finish(s, &res->snap, err))
         goto done;
     PeelMap map = peel_map_plane();
+    CurlSink sink = {r, &r->curls[i]};
     rc = peel_pov_curls_open(&r->curls[i], &map, r->def.dir, err) ||
-                 peel_curl_stream(&res->snap, &def->curl, peel_pov_curls_add, &r->curls[i], &res->polygons, err)
+                 peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err)
              ? -1 : 0;
 done:
     free(ratio);
