@@ -59,10 +59,14 @@ check "--set s2:KEY reaches the second unnamed surface (named s2)" sh -c "
 check "--out '' and an --out over 4000 characters are bad usage, nothing written" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '' 2>'$T/err'; test \$? -eq 2 && grep -q 'folder name' '$T/err' &&
   '$PEEL' tests/scenes/tiny.scene --out '$(head -c 4001 /dev/zero | tr '\000' a)' 2>/dev/null; test \$? -eq 2"
+if [ -c /dev/full ]; then
 check "--version, --help and --print-scene into a full disk exit 1" sh -c "
   '$PEEL' --version > /dev/full 2>/dev/null; test \$? -eq 1 &&
   '$PEEL' --help > /dev/full 2>/dev/null; test \$? -eq 1 &&
   '$PEEL' tests/scenes/tiny.scene --print-scene > /dev/full 2>/dev/null; test \$? -eq 1"
+else
+  echo "# skipped: the full-disk check (no /dev/full here)"
+fi
 mkfifo "$T/fifo.scene" "$T/fifo.png" 2>/dev/null
 printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; paint = { strength_break = { texture = { file = "%s"; }; }; }; });\n' "$T/fifo.png" > "$T/fifotex.scene"
 check "a scene or texture that is /dev/zero or a FIFO is refused at once, not read forever" sh -c "
