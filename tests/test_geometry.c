@@ -45,8 +45,10 @@ static void hand_teardown(void)
 
 TestSuite(hand, .init = hand_setup, .fini = hand_teardown);
 
-/* A horizontal crack at height y from x0 to x1, n points, widths given. */
-static void hand_crack(double y, double x0, double x1, int n, double wc, double wa, PeelEndKind ends)
+/* Adds a crack of n points to the hand-made network, the same widths on
+ * every segment side; point(i, ctx) places point i. */
+static void hand_add(int n, PeelVec2 (*point)(int i, const void *ctx), const void *ctx, double wc, double wa,
+                     PeelEndKind ends)
 {
     PeelCrack c;
     memset(&c, 0, sizeof c);
@@ -55,7 +57,7 @@ static void hand_crack(double y, double x0, double x1, int n, double wc, double 
     c.segs = calloc((size_t)n - 1, sizeof *c.segs);
     c.pinned = calloc((size_t)n, 1);
     for (int i = 0; i < n; i++)
-        c.pts[i] = peel_v2(x0 + (x1 - x0) * i / (n - 1), y + 0.002 * sin(i * 1.7));
+        c.pts[i] = point(i, ctx);
     for (int i = 0; i + 1 < n; i++)
         for (int s = 0; s < 2; s++) {
             c.segs[i].wc[s] = wc;
@@ -64,6 +66,24 @@ static void hand_crack(double y, double x0, double x1, int n, double wc, double 
     c.ends[0] = (PeelEnd){ends, -1, c.pts[0]};
     c.ends[1] = (PeelEnd){ends, -1, c.pts[n - 1]};
     cr_assert_eq(peel_network_add(&H.net, &c), 0);
+}
+
+typedef struct {
+    double y, x0, x1;
+    int n;
+} Wavy;
+
+static PeelVec2 wavy_point(int i, const void *ctx)
+{
+    const Wavy *w = ctx;
+    return peel_v2(w->x0 + (w->x1 - w->x0) * i / (w->n - 1), w->y + 0.002 * sin(i * 1.7));
+}
+
+/* A horizontal crack at height y from x0 to x1, n points, widths given. */
+static void hand_crack(double y, double x0, double x1, int n, double wc, double wa, PeelEndKind ends)
+{
+    Wavy w = {y, x0, x1, n};
+    hand_add(n, wavy_point, &w, wc, wa, ends);
 }
 
 /* The snapshot of the hand-made network, and (with mesh) its curls. */
@@ -366,26 +386,23 @@ static void cross3(const double *a, const double *b, double *o)
     o[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* A crack of n points along a polyline through the given corners. */
+typedef struct {
+    const PeelVec2 *corner;
+    int nc, per;
+} Polyline;
+
+static PeelVec2 polyline_point(int i, const void *ctx)
+{
+    const Polyline *p = ctx;
+    int k = i / p->per < p->nc - 1 ? i / p->per : p->nc - 2;
+    return peel_v2_lerp(p->corner[k], p->corner[k + 1], (double)(i - k * p->per) / p->per);
+}
+
+/* A crack of points along a polyline through nc corners, per points a leg. */
 static void hand_path(const PeelVec2 *corner, int nc, int per, double wc, double wa, PeelEndKind ends)
 {
-    int n = (nc - 1) * per + 1;
-    PeelCrack c;
-    memset(&c, 0, sizeof c);
-    c.n = n;
-    c.pts = malloc(sizeof *c.pts * (size_t)n);
-    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
-    c.pinned = calloc((size_t)n, 1);
-    for (int i = 0; i < n; i++) {
-        int k = i / per < nc - 1 ? i / per : nc - 2;
-        c.pts[i] = peel_v2_lerp(corner[k], corner[k + 1], (double)(i - k * per) / per);
-    }
-    for (int i = 0; i + 1 < n; i++)
-        for (int s = 0; s < 2; s++)
-            c.segs[i].wc[s] = wc, c.segs[i].wa[s] = wa;
-    c.ends[0] = (PeelEnd){ends, -1, c.pts[0]};
-    c.ends[1] = (PeelEnd){ends, -1, c.pts[n - 1]};
-    cr_assert_eq(peel_network_add(&H.net, &c), 0);
+    Polyline pl = {corner, nc, per};
+    hand_add((nc - 1) * per + 1, polyline_point, &pl, wc, wa, ends);
 }
 
 static double mesh_height(const PeelMesh *m)
