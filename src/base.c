@@ -59,6 +59,20 @@ PeelVec2 peel_bisector(const PeelVec2 *prev, PeelVec2 p, const PeelVec2 *next)
     return b;
 }
 
+double peel_border_distance(PeelVec2 p, PeelVec2 n, double w, double h)
+{
+    double t = 1e300;
+    if (n.x > 1e-12)
+        t = fmin(t, (w - p.x) / n.x);
+    if (n.x < -1e-12)
+        t = fmin(t, -p.x / n.x);
+    if (n.y > 1e-12)
+        t = fmin(t, (h - p.y) / n.y);
+    if (n.y < -1e-12)
+        t = fmin(t, -p.y / n.y);
+    return t;
+}
+
 int peel_array_reserve(void *arrp, int *cap, int need, size_t elem)
 {
     if (need <= *cap)

@@ -287,16 +287,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
      * it (the peel stops at the edge) */
     for (int r = 0; r < nr; r++) {
         Row *w = &(*rows)[r];
-        double t = 1e300;
-        if (w->n.x > 1e-12)
-            t = fmin(t, (width - w->p.x) / w->n.x);
-        if (w->n.x < -1e-12)
-            t = fmin(t, -w->p.x / w->n.x);
-        if (w->n.y > 1e-12)
-            t = fmin(t, (height - w->p.y) / w->n.y);
-        if (w->n.y < -1e-12)
-            t = fmin(t, -w->p.y / w->n.y);
-        w->wa = fmin(w->wa, fmax(t, w->wc));
+        w->wa = fmin(w->wa, fmax(peel_border_distance(w->p, w->n, width, height), w->wc));
     }
     /* runs of rows with a strip wide enough to curl, each extended by one
      * row so that the strip tapers into the opening */

@@ -96,15 +96,7 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
             PeelStation *st = &out->stations[i].st[j];
             for (int sd = 0; sd < 2; sd++) {
                 PeelVec2 n = sd ? peel_v2_scale(st->n, -1) : st->n;
-                double t = 1e300;
-                if (n.x > 1e-12)
-                    t = fmin(t, (def->width - st->p.x) / n.x);
-                if (n.x < -1e-12)
-                    t = fmin(t, -st->p.x / n.x);
-                if (n.y > 1e-12)
-                    t = fmin(t, (def->height - st->p.y) / n.y);
-                if (n.y < -1e-12)
-                    t = fmin(t, -st->p.y / n.y);
+                double t = peel_border_distance(st->p, n, def->width, def->height);
                 st->outer[sd] = fmin(st->outer[sd], fmax(t, st->wc[sd]));
             }
         }

@@ -52,6 +52,10 @@ static inline int peel_is_valid(double v) { return isfinite(v); }
 /* Distance from p to segment ab, and the parameter of the closest point. */
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
 
+/* How far from p along dir the rectangle [0,w] x [0,h] extends (1e300
+ * when dir is 0). */
+double peel_border_distance(PeelVec2 p, PeelVec2 dir, double w, double h);
+
 /* The unit left bisector at p of a path prev -> p -> next (either may be
  * NULL at an end, where it is the one segment's left normal); where the
  * path doubles back, the normal of the segment after p. Every path of the
