@@ -113,7 +113,7 @@ base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(patsubst %_close,%,$(1))
 digits := 0 1 2 3 4 5 6 7 8 9
 name_chars := $(digits) a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z _ -
 strip_chars = $(if $(2),$(call strip_chars,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
-one_word = $(and $(filter 1,$(words $(1))),$(filter-out %$$%,$(1)))
+one_word = $(filter 1,$(words $(1)))
 is_name = $(and $(call one_word,$(1)),$(if $(call strip_chars,$(1),$(name_chars)),,y))
 is_size = $(and $(call one_word,$(1)),$(if $(call strip_chars,$(1),$(digits)),,y),$(filter-out 0%,$(1)),$(shell test $(1) -le 16384 2>/dev/null && echo y))
 $(if $(call is_size,$(WIDTH)),,$(error peel: WIDTH must be a whole number of pixels from 1 to 16384, not '$(WIDTH)'))

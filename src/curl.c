@@ -229,29 +229,6 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
 }
 
-/* On the concave side of a bend neighbouring rows converge: where the
- * peel directions of two rows meet at distance t from the path, the strips
- * are cut to 0.9 t, so the hinge row advances along the crack and never
- * folds back over itself. Twice, as a cut row meets its next neighbour. */
-static void limit_concave(Row *rows, int nr)
-{
-    for (int pass = 0; pass < 2; pass++)
-        for (int r = 0; r + 1 < nr; r++) {
-            Row *a = &rows[r], *b = &rows[r + 1];
-            /* p_a + t n_a = p_b + u n_b */
-            double den = peel_v2_cross(a->n, b->n);
-            if (fabs(den) < 1e-12)
-                continue;
-            PeelVec2 d = peel_v2_sub(b->p, a->p);
-            double t = peel_v2_cross(d, b->n) / den, u = peel_v2_cross(d, a->n) / den;
-            if (t <= 0 || u <= 0)
-                continue; /* diverging: the convex side */
-            double lim_a = fmax(a->wc, 0.9 * t), lim_b = fmax(b->wc, 0.9 * u);
-            a->wa = fmin(a->wa, lim_a);
-            b->wa = fmin(b->wa, lim_b);
-        }
-}
-
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
                       const PeelCurlDef *def, double width, double height, Row **rows, int *cap)
 {
@@ -281,13 +258,6 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         }
         if (i + 1 >= ns)
             break;
-    }
-    limit_concave(*rows, nr);
-    /* a strip whose hinge would lie beyond the surface's border stops at
-     * it (the peel stops at the edge) */
-    for (int r = 0; r < nr; r++) {
-        Row *w = &(*rows)[r];
-        w->wa = fmin(w->wa, fmax(peel_border_distance(w->p, w->n, width, height), w->wc));
     }
     /* runs of rows with a strip wide enough to curl, each extended by one
      * row so that the strip tapers into the opening */

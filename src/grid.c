@@ -393,6 +393,28 @@ void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
     peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
 }
 
+/* A cell's distance and owner during the transform: in arrays, or (dist
+ * NULL) in the cells' own probe and stamp marks. */
+static float owner_dist(const PeelGrid *g, const float *dist, int c)
+{
+    float d;
+    if (dist)
+        return dist[c];
+    memcpy(&d, &g->cells[c].probe, sizeof d);
+    return d;
+}
+
+static void owner_set(PeelGrid *g, float *dist, int c, int32_t who, float d)
+{
+    if (dist) {
+        dist[c] = d;
+        g->owner[c] = who;
+    } else {
+        memcpy(&g->cells[c].probe, &d, sizeof d);
+        g->cells[c].stamp = (uint32_t)who;
+    }
+}
+
 /* A two-pass chamfer distance transform over the detached cells, seeded
  * at every crack's cells, carrying the seed's crack id; run twice so that
  * bands that bend are reached from both ends. */
@@ -402,28 +424,13 @@ int peel_grid_owners(PeelGrid *g, int in_cells)
     float *dist = NULL;
     if (in_cells) {
         g->owner_in_cells = 1;
-    } else {
-        g->owner = malloc(sizeof *g->owner * n);
-        if (!g->owner)
-            return -1;
-    }
-    if (!in_cells && !(dist = malloc(sizeof *dist * n))) {
+    } else if (!(g->owner = malloc(sizeof *g->owner * n)) || !(dist = malloc(sizeof *dist * n))) {
         free(g->owner);
         g->owner = NULL;
         return -1;
     }
-    for (size_t i = 0; i < n; i++) {
-        const PeelCell *c = &g->cells[i];
-        int32_t o = c->crack;
-        float d = c->crack != PEEL_NO_CRACK ? 0.0f : 1e30f;
-        if (in_cells) {
-            g->cells[i].stamp = (uint32_t)o;
-            memcpy(&g->cells[i].probe, &d, sizeof d);
-        } else {
-            g->owner[i] = o;
-            dist[i] = d;
-        }
-    }
+    for (size_t i = 0; i < n; i++)
+        owner_set(g, dist, (int)i, g->cells[i].crack, g->cells[i].crack != PEEL_NO_CRACK ? 0.0f : 1e30f);
     static const int off[4][2] = {{-1, 0}, {0, -1}, {-1, -1}, {1, -1}};
     static const float cost[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
     for (int it = 0; it < 2; it++)
@@ -435,9 +442,7 @@ int peel_grid_owners(PeelGrid *g, int in_cells)
                     int c = j * g->nx + i;
                     if (!g->cells[c].detached || g->cells[c].crack != PEEL_NO_CRACK)
                         continue;
-                    float best = in_cells ? 0 : dist[c];
-                    if (in_cells)
-                        memcpy(&best, &g->cells[c].probe, sizeof best);
+                    float best = owner_dist(g, dist, c);
                     int32_t who = peel_grid_owner(g, c);
                     for (int k = 0; k < 4; k++) {
                         int x = i + sg * off[k][0], y = j + sg * off[k][1];
@@ -445,25 +450,11 @@ int peel_grid_owners(PeelGrid *g, int in_cells)
                             continue;
                         int q = y * g->nx + x;
                         int32_t oq = peel_grid_owner(g, q);
-                        if (oq == PEEL_NO_CRACK)
-                            continue;
-                        float dq;
-                        if (in_cells)
-                            memcpy(&dq, &g->cells[q].probe, sizeof dq);
-                        else
-                            dq = dist[q];
-                        if (dq + cost[k] < best) {
-                            best = dq + cost[k];
-                            who = oq;
-                        }
+                        float dq = owner_dist(g, dist, q) + cost[k];
+                        if (oq != PEEL_NO_CRACK && dq < best)
+                            best = dq, who = oq;
                     }
-                    if (in_cells) {
-                        memcpy(&g->cells[c].probe, &best, sizeof best);
-                        g->cells[c].stamp = (uint32_t)who;
-                    } else {
-                        dist[c] = best;
-                        g->owner[c] = who;
-                    }
+                    owner_set(g, dist, c, who, best);
                 }
         }
     free(dist);

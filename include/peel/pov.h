@@ -23,7 +23,7 @@ typedef struct PeelPovCurls {
 int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, PeelError *err);
 /* A PeelMeshSink (curl.h): maps one chunk to 3D with the map and appends
  * it. -1 when a number is not finite (nothing POV-Ray would refuse is
- * written); a failure to store the text is reported by peel_pov_surface. */
+ * written); a failure to store the text is reported by peel_pov_write. */
 int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
 
