@@ -9,10 +9,12 @@ endif
 # The render variables come from the command line or these defaults, never
 # from the environment, and are checked before they reach a shell or
 # POV-Ray (below).
-$(foreach v,WIDTH HEIGHT QUALITY PAINT BASE,$(if $(filter environment,$(origin $(v))),$(eval override undefine $(v))))
+$(foreach v,WIDTH HEIGHT QUALITY PAINT BASE AGE FRAMES FPS,$(if $(filter environment,$(origin $(v))),$(eval override undefine $(v))))
 WIDTH ?= 800
 HEIGHT ?= 600
 QUALITY ?= final
+FRAMES ?= 48
+FPS ?= 12
 FUZZ_SECONDS ?= 30
 RUNS ?= 5
 SCALE_MAX ?= 12800000
@@ -78,14 +80,6 @@ textures: $(B)/mktexture
 	$(B)/mktexture blotch 512 384 5 textures/wall_strength.png
 
 # ---- simulate, then render ----
-# door.png and door_close.png both come from scenes/door.scene.
-sim_of = build/$(patsubst %_close,%,$(1))/stats.json
-TEXTURES = $(wildcard textures/*)
-# kept: it is the simulation's stamp, not a by-product to clean up
-.PRECIOUS: build/%/stats.json
-build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	build/peel $< --out build/$* --quiet
-
 # Anti-aliased renders use one thread: with two, POV-Ray's adaptive
 # sampling now and then differs by a pixel or two between runs, and the
 # same inputs must give the same bytes. make -j2 keeps both cores busy.
@@ -119,24 +113,51 @@ is_size = $(and $(call one_word,$(1)),$(if $(call strip_chars,$(1),$(digits)),,y
 $(if $(call is_size,$(WIDTH)),,$(error peel: WIDTH must be a whole number of pixels from 1 to 16384, not '$(WIDTH)'))
 $(if $(call is_size,$(HEIGHT)),,$(error peel: HEIGHT must be a whole number of pixels from 1 to 16384, not '$(HEIGHT)'))
 $(if $(filter draft final,$(QUALITY)),$(if $(call one_word,$(QUALITY)),,$(error peel: QUALITY must be draft or final)),$(error peel: QUALITY must be draft or final, not '$(QUALITY)'))
+# AGE a number from 0 to 1 (0, 1, 0.3, .25, 1.0), FRAMES 1 to 9999, FPS 1 to 120
+age_rest = $(call strip_chars,$(1),$(digits))
+is_age = $(and $(call one_word,$(1)),$(filter-out .,$(1)),$(if $(call age_rest,$(1)),$(filter .,$(call age_rest,$(1))),y),$(or $(filter 0 1 0.% .%,$(1)),$(and $(filter 1.%,$(1)),$(if $(call strip_chars,$(patsubst 1.%,%,$(1)),0),,y))))
+$(if $(call given,AGE),$(if $(call is_age,$(AGE)),,$(error peel: AGE must be a number from 0 to 1 (like 0.3), not '$(AGE)')))
+is_count = $(and $(call is_size,$(1)),$(shell test $(1) -le $(2) 2>/dev/null && echo y))
+$(if $(call is_count,$(FRAMES),9999),,$(error peel: FRAMES must be a whole number from 1 to 9999, not '$(FRAMES)'))
+$(if $(call is_count,$(FPS),120),,$(error peel: FPS must be a whole number from 1 to 120, not '$(FPS)'))
 $(if $(call given,PAINT),$(if $(call is_name,$(PAINT)),,$(error peel: PAINT must name a material of povray/materials/ (letters, digits, _ and -))))
 $(if $(call given,BASE),$(if $(call is_name,$(BASE)),,$(error peel: BASE must name a material of povray/materials/ (letters, digits, _ and -))))
+
+# door.png and door_close.png both come from scenes/door.scene; with AGE=
+# from its own folder, build/door_ageAGE.
+scene_of = $(patsubst %_close,%,$(1))
+age_part = $(if $(call given,AGE),_age$(AGE))
+sim_of = build/$(call scene_of,$(1))$(age_part)/stats.json
+TEXTURES = $(wildcard textures/*)
+# kept: it is the simulation's stamp, not a by-product to clean up
+.PRECIOUS: build/%/stats.json build/%/frames.inc
+build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
+	build/peel $< --out build/$* --quiet
+build/%_age$(AGE)/stats.json: scenes/%.scene build/peel $(TEXTURES)
+	build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --quiet
+# the frames of an animation: build/door_framesN (or ..._framesN_ageAGE)
+frames_of = build/$(call scene_of,$(1))_frames$(2)$(age_part)/frames.inc
+build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/peel $(TEXTURES)
+	build/peel $< --out build/$* --frames $(word 1,$(subst _, ,$(word 2,$(subst _frames, ,$*)))) \
+	  $(if $(call given,AGE),--set age=$(AGE)) --quiet
 
 # The materials reach POV-Ray as strings through a header per picture. Its
 # rule always runs but replaces the file only when a setting changed, so
 # PAINT=, BASE=, WIDTH=, HEIGHT= and QUALITY= re-render (and never
 # re-simulate) exactly when they change; reading the Makefile writes nothing.
-settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY)\n\#declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n\#declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n
+settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY) age $(or $(AGE),scene)\n\#declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n\#declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n
 build/render/%.settings.inc: FORCE
 	@mkdir -p $(@D) && printf '$(call settings_text,$*)' > $@.new
 	@cmp -s $@.new $@ && rm -f $@.new || mv -f $@.new $@
 FORCE:
 .PRECIOUS: build/render/%.settings.inc
 
+check_materials = test -f povray/materials/$(call paint_of,$(1)).inc || { echo "peel: no paint povray/materials/$(call paint_of,$(1)).inc"; exit 1; }; \
+  test -f povray/materials/$(call base_of,$(1)).inc || { echo "peel: no base povray/materials/$(call base_of,$(1)).inc"; exit 1; }
+
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
        build/render/%.settings.inc
-	@test -f povray/materials/$(call paint_of,$*).inc || { echo "peel: no paint povray/materials/$(call paint_of,$*).inc"; exit 1; }
-	@test -f povray/materials/$(call base_of,$*).inc || { echo "peel: no base povray/materials/$(call base_of,$*).inc"; exit 1; }
+	@$(call check_materials,$*)
 	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
 	@tmp=build/render/$*.$$$$; trap 'rm -f "$$tmp".tmp.png "$$tmp".clean.png' EXIT INT TERM HUP; \
 	  start=$$(date +%s.%N); povray -D +I$< +O$$tmp.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
@@ -146,6 +167,30 @@ FORCE:
 	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds; \
 	  oiiotool $$tmp.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o $$tmp.clean.png && \
 	  mv -f $$tmp.clean.png $@
+
+# ---- aging: NAME.mp4, NAME.gif (FRAMES=, FPS=) and NAME_aging.png ----
+# One simulation through the frames (build/peel --frames), the frames
+# rendered two at a time and joined by tools/animate.sh. The stamp below
+# re-renders when FRAMES or FPS change, as the settings header does for the
+# rest.
+build/render/%.anim: FORCE
+	@mkdir -p $(@D) && printf '$(FRAMES) $(FPS)\n' > $@.new
+	@cmp -s $@.new $@ && rm -f $@.new || mv -f $@.new $@
+.PRECIOUS: build/render/%.anim
+AGING_FRAMES = 5
+aging_size = $(if $(call given,WIDTH),$(WIDTH),400) $(if $(call given,HEIGHT),$(HEIGHT),300)
+ANIM_DEPS = povray/peel.inc $(wildcard povray/materials/*.inc) tools/animate.sh
+animate = $(call check_materials,$(1)) && POV=povray/$(1).pov SIM=$(dir $(call frames_of,$(1),$(2))) \
+  FRAMES=$(2) FPS=$(FPS) OUT=$(3) WIDTH=$(word 1,$(4)) HEIGHT=$(word 2,$(4)) POVQ='$(POVQ)' \
+  SETTINGS=build/render/$(1).settings.inc sh tools/animate.sh
+%.mp4: povray/%.pov $$(call frames_of,$$*,$(FRAMES)) $(ANIM_DEPS) build/render/%.settings.inc build/render/%.anim
+	@PEEL_EXTRA_PACKAGES=ffmpeg sh tools/deps.sh
+	@$(call animate,$*,$(FRAMES),$@,$(WIDTH) $(HEIGHT))
+%.gif: povray/%.pov $$(call frames_of,$$*,$(FRAMES)) $(ANIM_DEPS) build/render/%.settings.inc build/render/%.anim
+	@PEEL_EXTRA_PACKAGES=ffmpeg sh tools/deps.sh
+	@$(call animate,$*,$(FRAMES),$@,$(WIDTH) $(HEIGHT))
+%_aging.png: povray/%.pov $$(call frames_of,$$*,$(AGING_FRAMES)) $(ANIM_DEPS) build/render/%.settings.inc
+	@$(call animate,$*,$(AGING_FRAMES),$@,$(aging_size))
 
 # ---- the paper's figure set ----
 # figures.png: one row a scene, the strength texture beside its far and

@@ -8,7 +8,7 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
-#include "door.inc"
+#include Peel_Inc("door")
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 

@@ -28,6 +28,12 @@
 //   NAME_Object(I, PaintT, BaseT, UnderT)   surface I's object
 //   #for (I, 0, door_Surfaces - 1) object { door_Object(I, P, B, U) ... } #end
 // Peel_Index(Names, Name) finds a surface's index by its name (-1: none).
+//
+// Aging: `build/peel SCENE --frames N` also writes frames.inc, which
+// includes the frame that clock selects and declares NAME.inc's names for
+// it. `#include Peel_Inc("NAME")` is "NAME.inc", or "frames.inc" when
+// Peel_Animate is declared (make NAME.mp4 passes Declare=Peel_Animate=1),
+// so one .pov renders the still and the animation.
 #ifndef (Peel_Inc_Temp)
 #declare Peel_Inc_Temp = version;
 #version 3.7;
@@ -71,6 +77,10 @@
   #else
     Peel_Surface(Widths[I], Heights[I], Masks[I], 0, 0, PaintT, BaseT, UnderT)
   #end
+#end
+
+#macro Peel_Inc(Name)
+  #ifdef (Peel_Animate) "frames.inc" #else concat(Name, ".inc") #end
 #end
 
 #macro Peel_Index(Names, Name)

@@ -7,7 +7,7 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
-#include "shutters.inc"
+#include Peel_Inc("shutters")
 #declare Peel_Depth = 0.006;
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }

@@ -6,7 +6,7 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/plaster.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
-#include "wall.inc"
+#include Peel_Inc("wall")
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
@@ -22,7 +22,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #end
 background { rgb 0.5 }
 
-object { wall_wall_Object(Peel_Paint, Peel_Base, Peel_Underside) }
+object { wall_Object(Peel_Index(wall_Names, "wall"), Peel_Paint, Peel_Base, Peel_Underside) }
 // the rest of the room: skirting board and floor
 box { <-1, -0.12, -0.02>, <3, 0.0, 0.05> pigment { rgb <0.85, 0.84, 0.80> } finish { specular 0.2 } }
 plane { y, -0.12 pigment { rgb <0.40, 0.30, 0.22> } }

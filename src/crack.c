@@ -79,7 +79,7 @@ int peel_crack_split(PeelCrack *c, int seg, double t)
     memmove(&c->pinned[seg + 2], &c->pinned[seg + 1], (size_t)(c->n - seg - 1));
     memmove(&c->segs[seg + 1], &c->segs[seg], sizeof *s * (size_t)(c->n - 1 - seg));
     c->pts[seg + 1] = q;
-    c->pinned[seg + 1] = 0;
+    c->pinned[seg + 1] = PEEL_PIN_SPLIT;
     c->n++;
     return seg + 1;
 }

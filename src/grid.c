@@ -27,7 +27,7 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
     double cells = nx * ny, nb = ceil(nx / BLOCK) * ceil(ny / BLOCK);
     /* the tree's leaves are the next power of two: at most twice the blocks */
     double nleaf = nb < 1e9 ? tree_leaves((int)nb) : 2 * nb;
-    return cells * sizeof(PeelCell) + (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
+    return cells * (sizeof(PeelCell) + sizeof(int32_t)) + (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
            2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
 }
 
@@ -122,6 +122,9 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->ny = grid_ny(def);
     size_t n = (size_t)g->nx * g->ny;
     g->cells = calloc(n, sizeof *g->cells);
+    g->owner = malloc(sizeof *g->owner * n);
+    for (size_t i = 0; g->owner && i < n; i++)
+        g->owner[i] = PEEL_NO_CRACK;
     g->sc_factor = def->paint.strength_crack_factor;
     if (def->paint.has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
         g->cells = (free(g->cells), NULL);
@@ -133,7 +136,7 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
     g->dirty = calloc((size_t)nb, 1);
     g->dirty_list = malloc(sizeof(int) * (size_t)nb);
-    if (!g->cells || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
+    if (!g->cells || !g->owner || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);
         return -1;
@@ -334,15 +337,20 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
         if (c < 0)
             return first >= 0 ? first : d;
         const PeelCell *cell = &g->cells[c];
-        /* detached paint that reaches another crack is shared with it at
+        /* detached paint that reaches an older crack is shared with it at
          * the midline: each crack curls its own half, so no two strips
-         * claim the same paint */
-        if (cell->crack != PEEL_NO_CRACK && cell->crack != own)
+         * claim the same paint. A later crack does not cut paint that had
+         * come loose before it (loose paint holds no stress): its cells
+         * count as the paint they lie in. */
+        if (cell->crack != PEEL_NO_CRACK && cell->crack < own)
             return first >= 0 ? first : 0.5 * d;
-        int owner = peel_grid_owner(g, c);
-        if (cell->detached && owner != PEEL_NO_CRACK && owner != own)
+        /* paint an older crack detached is that crack's to curl; paint a
+         * later crack detached is, for this one, the attached paint it was
+         * when this crack was made (so no later crack narrows its peel) */
+        int owner = g->owner[c];
+        if (cell->detached && owner != PEEL_NO_CRACK && owner < own)
             return first >= 0 ? first : d;
-        if (!cell->detached) {
+        if (!cell->detached || (owner != PEEL_NO_CRACK && owner > own)) {
             if (run++ == 0)
                 first = d;
             if (run >= 3)
@@ -381,89 +389,55 @@ double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec
     return sum / m;
 }
 
-void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
+/* W_a of the nv - 1 segments of the polyline through k's vertices v[0..nv-1]. */
+static void base_widths(const PeelGrid *g, double reach, const PeelCrack *k, const int *v, int nv,
+                        PeelSeg *out)
 {
-    for (int i = 0; i + 1 < k->n; i++) {
-        PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
-        k->segs[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1], b0, b1);
-        k->segs[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1],
-                                                   peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
+    for (int i = 0; i + 1 < nv; i++) {
+        const PeelVec2 *p = k->pts;
+        PeelVec2 b0 = peel_bisector(i > 0 ? &p[v[i - 1]] : NULL, p[v[i]], &p[v[i + 1]]);
+        PeelVec2 b1 = peel_bisector(&p[v[i]], p[v[i + 1]], i + 2 < nv ? &p[v[i + 2]] : NULL);
+        out[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, p[v[i]], p[v[i + 1]], b0, b1);
+        out[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, p[v[i]], p[v[i + 1]], peel_v2_scale(b0, -1),
+                                               peel_v2_scale(b1, -1));
     }
     /* four passes: adhesion is found cell by cell */
-    peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
+    peel_widths_smooth(out, nv - 1, PEEL_WIDTH_ADHESION, 4);
 }
 
-/* A cell's distance and owner during the transform: in arrays, or (dist
- * NULL) in the cells' own probe and stamp marks. */
-static float owner_dist(const PeelGrid *g, const float *dist, int c)
+void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
 {
-    float d;
-    if (dist)
-        return dist[c];
-    memcpy(&d, &g->cells[c].probe, sizeof d);
-    return d;
-}
-
-static void owner_set(PeelGrid *g, float *dist, int c, int32_t who, float d)
-{
-    if (dist) {
-        dist[c] = d;
-        g->owner[c] = who;
-    } else {
-        memcpy(&g->cells[c].probe, &d, sizeof d);
-        g->cells[c].stamp = (uint32_t)who;
-    }
-}
-
-/* A two-pass chamfer distance transform over the detached cells, seeded
- * at every crack's cells, carrying the seed's crack id; run twice so that
- * bands that bend are reached from both ends. */
-int peel_grid_owners(PeelGrid *g, int in_cells)
-{
-    size_t n = (size_t)g->nx * g->ny;
-    float *dist = NULL;
-    if (in_cells) {
-        g->owner_in_cells = 1;
-    } else if (!(g->owner = malloc(sizeof *g->owner * n)) || !(dist = malloc(sizeof *dist * n))) {
-        free(g->owner);
-        g->owner = NULL;
-        return -1;
-    }
-    for (size_t i = 0; i < n; i++)
-        owner_set(g, dist, (int)i, g->cells[i].crack, g->cells[i].crack != PEEL_NO_CRACK ? 0.0f : 1e30f);
-    static const int off[4][2] = {{-1, 0}, {0, -1}, {-1, -1}, {1, -1}};
-    static const float cost[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
-    for (int it = 0; it < 2; it++)
-        for (int pass = 0; pass < 2; pass++) {
-            int sg = pass ? -1 : 1;
-            for (int jj = 0; jj < g->ny; jj++)
-                for (int ii = 0; ii < g->nx; ii++) {
-                    int j = pass ? g->ny - 1 - jj : jj, i = pass ? g->nx - 1 - ii : ii;
-                    int c = j * g->nx + i;
-                    if (!g->cells[c].detached || g->cells[c].crack != PEEL_NO_CRACK)
-                        continue;
-                    float best = owner_dist(g, dist, c);
-                    int32_t who = peel_grid_owner(g, c);
-                    for (int k = 0; k < 4; k++) {
-                        int x = i + sg * off[k][0], y = j + sg * off[k][1];
-                        if (x < 0 || y < 0 || x >= g->nx || y >= g->ny)
-                            continue;
-                        int q = y * g->nx + x;
-                        int32_t oq = peel_grid_owner(g, q);
-                        float dq = owner_dist(g, dist, q) + cost[k];
-                        if (oq != PEEL_NO_CRACK && dq < best)
-                            best = dq, who = oq;
-                    }
-                    owner_set(g, dist, c, who, best);
-                }
+    if (k->n < 2)
+        return;
+    /* measured on the crack's own path, without the vertices that splits
+     * for junctions put in, and handed down to the split segments */
+    int *v = malloc(sizeof *v * (size_t)k->n);
+    PeelSeg *base = malloc(sizeof *base * (size_t)k->n);
+    if (!v || !base) {
+        /* no memory: measured on the path as it is */
+        free(v);
+        free(base);
+        for (int i = 0; i + 1 < k->n; i++) {
+            PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
+            k->segs[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1], b0, b1);
+            k->segs[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1],
+                                                       peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
         }
-    free(dist);
-    return 0;
+        peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
+        return;
+    }
+    int nv = 0;
+    for (int i = 0; i < k->n; i++)
+        if (i == 0 || i == k->n - 1 || k->pinned[i] != PEEL_PIN_SPLIT)
+            v[nv++] = i;
+    for (int i = 0; i + 1 < nv; i++)
+        base[i] = k->segs[v[i]];
+    base_widths(g, reach, k, v, nv, base);
+    for (int i = 0; i + 1 < nv; i++)
+        for (int j = v[i]; j < v[i + 1]; j++)
+            for (int sd = 0; sd < 2; sd++)
+                k->segs[j].wa[sd] = base[i].wa[sd];
+    free(v);
+    free(base);
 }
 
-void peel_grid_owners_release(PeelGrid *g)
-{
-    free(g->owner);
-    g->owner = NULL;
-    g->owner_in_cells = 0;
-}

@@ -46,19 +46,12 @@ struct PeelGrid {
     uint8_t *dirty;
     int *dirty_list;
     int n_dirty;
-    /* which crack owns each cell's detached paint (peel_grid_owners), in
-     * an array of its own, or (owner_in_cells) in the cells' stamp fields
-     * once the simulation is over; neither: no owners */
+    /* which crack's event detached each cell's paint (PEEL_NO_CRACK:
+     * attached, or detached by hand in a test): that crack curls it, and
+     * no later crack takes it (model.md, "Time") */
     int32_t *owner;
-    int owner_in_cells;
 };
 
-static inline int peel_grid_owner(const PeelGrid *g, int cell)
-{
-    if (g->owner)
-        return g->owner[cell];
-    return g->owner_in_cells ? (int32_t)g->cells[cell].stamp : PEEL_NO_CRACK;
-}
 
 /* The break strength of a cell in direction k. */
 static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)

@@ -31,6 +31,8 @@ static const char usage_text[] =
     "  --print-scene      print the scene as read, every default filled in, and exit\n"
     "  --check            read and validate the scene (and its textures), write nothing\n"
     "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
+    "  --frames N         also write N frames of the aging, one simulation going\n"
+    "                     through them: DIR/frames/0001 ... and DIR/frames.inc\n"
     "  --max-memory MB    refuse surfaces needing more (default 8192)\n"
     "  --threads N        threads at most (default: the processors)\n"
     "  --quiet            no progress line\n"
@@ -41,7 +43,7 @@ static const char usage_text[] =
 typedef struct {
     const char *scene_path, *out_dir;
     int quiet, print_scene, check, debug, finished; /* finished: --help or --version */
-    long threads;
+    long threads, frames;
     PeelSceneOptions scene;
 } Options;
 
@@ -95,6 +97,10 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
             o->scene.max_memory_mb = strtod(argv[++i], &end);
             if (*end || !(o->scene.max_memory_mb > 0))
                 return bad_usage("--max-memory wants a positive number of MB", NULL);
+        } else if (!strcmp(a, "--frames") && v) {
+            o->frames = strtol(argv[++i], &end, 10);
+            if (*end || errno || o->frames < 1 || o->frames > 9999)
+                return bad_usage("--frames wants a number from 1 to 9999", NULL);
         } else if (!strcmp(a, "--threads") && v) {
             o->threads = strtol(argv[++i], &end, 10);
             if (*end || o->threads < 1 || o->threads > 64)
@@ -125,7 +131,8 @@ typedef struct {
 static int stop_requested(void *user) { return (void)user, interrupted; }
 
 /* The progress line, at most ten times a second. */
-static void progress(void *user, const char *surface, int cracks, int max_cracks, int done, int n)
+static void progress(void *user, const char *surface, int cracks, int max_cracks, int done, int n,
+                     int frame, int frames)
 {
     Pool *p = user;
     struct timespec t;
@@ -133,8 +140,12 @@ static void progress(void *user, const char *surface, int cracks, int max_cracks
     pthread_mutex_lock(&lock);
     if ((t.tv_sec - p->last.tv_sec) + (t.tv_nsec - p->last.tv_nsec) * 1e-9 >= 0.1) {
         p->last = t;
-        fprintf(stderr, "\rpeel: %d/%d surfaces done; %s: %d cracks (at most %d)   ", done, n, surface,
-                cracks, max_cracks);
+        if (frames > 0)
+            fprintf(stderr, "\rpeel: frame %d/%d, %d/%d surfaces done; %s: %d cracks (at most %d)   ", frame,
+                    frames, done, n, surface, cracks, max_cracks);
+        else
+            fprintf(stderr, "\rpeel: %d/%d surfaces done; %s: %d cracks (at most %d)   ", done, n, surface,
+                    cracks, max_cracks);
     }
     pthread_mutex_unlock(&lock);
 }
@@ -160,7 +171,7 @@ static void *worker(void *arg)
 /* Every phase's pieces on `threads` threads, this one among them. */
 static void schedule(Pool *p, int threads)
 {
-    for (p->phase = 0; p->phase < PEEL_RUN_PHASES && !p->stop; p->phase++) {
+    for (p->phase = 0; p->phase < peel_run_phases(p->run) && !p->stop; p->phase++) {
         pthread_t tid[64];
         int started = 0, n = peel_run_pieces(p->run, p->phase);
         p->next = 0;
@@ -178,7 +189,8 @@ static int simulate(const Options *o, const PeelScene *scene)
     char dir[4096];
     snprintf(dir, sizeof dir, o->out_dir ? "%s" : "build/%s", o->out_dir ? o->out_dir : scene->name);
     Pool pool = {.tty = isatty(2) && !o->quiet};
-    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, stop_requested, pool.tty ? progress : NULL, &pool};
+    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, stop_requested,
+                      pool.tty ? progress : NULL, &pool};
     PeelError err = {{0}};
     int rc = 1;
     if (!peel_run_create(&def, &pool.run, &err)) {
@@ -192,8 +204,8 @@ static int simulate(const Options *o, const PeelScene *scene)
     else if (!o->quiet) {
         long long cracks, triangles;
         peel_run_totals(pool.run, &cracks, &triangles);
-        fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/\n", scene->name,
-                scene->n_surfaces, cracks, triangles, dir);
+        fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/%s\n", scene->name,
+                scene->n_surfaces, cracks, triangles, dir, o->frames ? " (and frames/, frames.inc)" : "");
     }
     peel_run_destroy(pool.run);
     return rc;

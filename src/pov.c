@@ -4,13 +4,19 @@
 #include <string.h>
 #include "alloc.h"
 
-static void pov_begin(PeelWriter *w, const PeelScene *scene)
+/* The names' prefix: the scene's name, or a frame's (pov.h). */
+static const char *prefix_of(const PeelPovScene *ps)
+{
+    return ps->prefix ? ps->prefix : ps->scene->name;
+}
+
+static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
 {
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
                        "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
                        "#declare %s_Surfaces = %d;\n",
-                       PEEL_VERSION, scene->name, scene->name, scene->n_surfaces);
+                       PEEL_VERSION, scene->name, sn, scene->n_surfaces);
 }
 
 static int mesh_valid(const PeelMesh *m)
@@ -107,12 +113,12 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
 }
 
 /* Declarations of one surface; mask_file is a plain file name. */
-static int pov_surface(PeelWriter *w, const PeelScene *scene, const PeelSurfaceDef *def,
+static int pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
                        const char *mask_file, PeelPovCurls *c, PeelError *err)
 {
     /* names are identifiers (checked when the scene was read); the mask
      * file name is ours, made of them */
-    const char *sn = scene->name, *nm = def->name;
+    const char *nm = def->name;
     peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
                        def->width, def->height, c->nf);
     peel_writer_printf(w, "#declare %s_%s_Width = ", sn, nm);
@@ -148,7 +154,7 @@ static void pov_array(PeelWriter *w, const PeelPovScene *ps, const char *what,
                       void (*item)(PeelWriter *, const PeelPovScene *, int))
 {
     int n = ps->scene->n_surfaces;
-    peel_writer_printf(w, "#declare %s_%s = array[%d] {", ps->scene->name, what, n);
+    peel_writer_printf(w, "#declare %s_%s = array[%d] {", prefix_of(ps), what, n);
     for (int i = 0; i < n; i++) {
         peel_writer_puts(w, i ? (i % 8 ? ", " : ",\n  ") : "\n  ");
         item(w, ps, i);
@@ -171,7 +177,7 @@ static void item_height(PeelWriter *w, const PeelPovScene *ps, int i)
 static void item_mask(PeelWriter *w, const PeelPovScene *ps, int i)
 {
     char mask[512];
-    peel_output_path(mask, sizeof mask, NULL, ps->scene->name, ps->scene->surfaces[i].name, "mask");
+    peel_output_path(mask, sizeof mask, NULL, prefix_of(ps), ps->scene->surfaces[i].name, "mask");
     peel_writer_printf(w, "\"%s\"", mask);
 }
 static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
@@ -184,7 +190,7 @@ static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
  * macro that makes surface I's object. */
 static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
 {
-    const char *sn = ps->scene->name;
+    const char *sn = prefix_of(ps);
     int n = ps->scene->n_surfaces;
     peel_writer_printf(w, "\n// every surface, for #for (I, 0, %s_Surfaces - 1): by index in scene order\n", sn);
     pov_array(w, ps, "Names", item_name);
@@ -207,11 +213,12 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
 {
     const PeelPovScene *ps = pov;
     const PeelScene *scene = ps->scene;
-    pov_begin(w, scene);
+    const char *sn = prefix_of(ps);
+    pov_begin(w, scene, sn);
     for (int i = 0; i < scene->n_surfaces; i++) {
         char mask[512];
-        peel_output_path(mask, sizeof mask, NULL, scene->name, scene->surfaces[i].name, "mask");
-        if (pov_surface(w, scene, &scene->surfaces[i], mask, &ps->curls[i], err))
+        peel_output_path(mask, sizeof mask, NULL, sn, scene->surfaces[i].name, "mask");
+        if (pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i], err))
             return -1;
     }
     pov_arrays(w, ps);

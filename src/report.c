@@ -44,10 +44,10 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
         peel_writer_printf(w,
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
                            "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
-                           "\"relax_updates\": %lld, \"sim_seconds\": %.4f}%s\n",
+                           "\"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g}%s\n",
                            s->def->name, s->snap.net.n, s->snap.sim.segments, s->snap.merged.segments, s->snap.grid_cells,
                            s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells, s->snap.sim.relax_updates,
-                           s->sim_seconds, i + 1 < n ? "," : "");
+                           s->sim_seconds, s->snap.age, i + 1 < n ? "," : "");
         cracks += s->snap.net.n;
         segs += s->snap.sim.segments;
         merged += s->snap.merged.segments;
@@ -93,6 +93,8 @@ int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
         peel_writer_num(w, d->height, 6);
         peel_writer_puts(w, ", \"cell_size\": ");
         peel_writer_num(w, d->cell_size, 6);
+        peel_writer_puts(w, ", \"age\": ");
+        peel_writer_num(w, r[i].snap.age, 6);
         peel_writer_puts(w, ",\n \"cracks\": [\n");
         const PeelNetwork *net = &r[i].snap.net;
         for (int c = 0; c < net->n; c++) {

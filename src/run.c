@@ -1,8 +1,11 @@
-/* A run of a scene, in pieces: each surface is created, stepped a crack at
- * a time (so that the program's stop and progress are heard), snapshot and
- * freed; its curls go to the .inc's scratch parts as they are made; its
- * mask is rendered band by band and written by whoever finishes the last
- * band. All outputs go to temporary names and are renamed at commit. */
+/* A run of a scene, in rounds of pieces: one round, or one per frame of
+ * --frames. In a round each surface is stepped a crack at a time to the
+ * round's age (so that the program's stop and progress are heard) and
+ * snapshot (the last round frees it); its curls go to the .inc's scratch
+ * parts as they are made; its mask is rendered band by band and written by
+ * whoever finishes the last band; then the round's four files are written,
+ * and the next round steps the same surfaces on. All outputs go to
+ * temporary names and are renamed at commit. */
 #include "peel/run.h"
 
 #include <pthread.h>
@@ -27,16 +30,50 @@ typedef struct {
     int bands_left;  /* -1: no memory for the mask */
 } Job;
 
+/* The files of a round (FILES of them, into the round's folder; the last
+ * frame's into the output folder too), and with --frames frames.inc. */
+#define FILES 4
+static const char *const file_kinds[FILES] = {"inc", "cracks.json", "cracks.svg", "stats.json"};
+
 struct PeelRun {
     PeelRunDef def;
     PeelOutputs outs;
     pthread_mutex_t mutex;
     int failed, done;
+    int rounds;              /* frames, or 1 */
     Job *job;                /* per surface, as are: */
-    PeelSurfaceResult *res;
+    PeelSurface **surf;      /* kept from round to round */
+    float **ratio;           /* the ratio before the run, for --debug */
+    PeelSurfaceResult *res;  /* of the current round */
     PeelPovCurls *curls;
+    PeelError file_err[FILES + 1];
+    int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
 };
+
+/* Round f's folder and names: the output folder and the scene's name, or
+ * DIR/frames/KKKK and NAME_fKKKK (the last frame keeps the scene's names,
+ * so that it is byte for byte the normal output). */
+static void round_dir(const PeelRun *r, int f, char *buf, size_t n)
+{
+    if (r->def.frames > 0)
+        snprintf(buf, n, "%s/frames/%04d", r->def.dir, f + 1);
+    else
+        snprintf(buf, n, "%s", r->def.dir);
+}
+
+static void round_prefix(const PeelRun *r, int f, char *buf, size_t n)
+{
+    if (r->def.frames > 0 && f + 1 < r->rounds)
+        snprintf(buf, n, "%s_f%04d", r->def.scene->name, f + 1);
+    else
+        snprintf(buf, n, "%s", r->def.scene->name);
+}
+
+/* The round the pieces of phase p belong to, and their kind. */
+enum { SIMULATE, MASKS, WRITE, KINDS };
+static int round_of(int phase) { return phase / KINDS; }
+static int kind_of(int phase) { return phase % KINDS; }
 
 /* Bands a mask is cut into: one for a small mask (not worth a thread). */
 static int bands(const PeelRun *r)
@@ -57,16 +94,27 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     if (lock < 0)
         return -1;
     peel_outputs_sweep(def->dir); /* what killed runs left behind */
+    char path[4096];
+    for (int f = 0; f < def->frames; f++) {
+        snprintf(path, sizeof path, "%s/frames/%04d", def->dir, f + 1);
+        if (peel_make_dirs(path, err)) {
+            close(lock);
+            return -1;
+        }
+        peel_outputs_sweep(path);
+    }
     size_t n = (size_t)def->scene->n_surfaces;
     PeelRun *r = calloc(1, sizeof *r);
     if (r) {
         r->job = calloc(n, sizeof *r->job);
         r->res = calloc(n, sizeof *r->res);
         r->curls = calloc(n, sizeof *r->curls);
+        r->surf = calloc(n, sizeof *r->surf);
+        r->ratio = calloc(n, sizeof *r->ratio);
     }
-    if (!r || !r->job || !r->res || !r->curls) {
+    if (!r || !r->job || !r->res || !r->curls || !r->surf || !r->ratio) {
         if (r)
-            free(r->job), free(r->res), free(r->curls);
+            free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
         free(r);
         close(lock);
         peel_error_set(err, NULL, 0, "out of memory");
@@ -74,6 +122,7 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     }
     r->def = *def;
     r->lock = lock;
+    r->rounds = def->frames > 0 ? def->frames : 1;
     if (r->def.bands < 1)
         r->def.bands = 1;
     peel_outputs_init(&r->outs);
@@ -84,16 +133,29 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     return 0;
 }
 
+int peel_run_phases(const PeelRun *r) { return KINDS * r->rounds; }
+
 int peel_run_pieces(const PeelRun *r, int phase)
 {
-    return r->def.scene->n_surfaces * (phase ? bands(r) : 1);
+    int n = r->def.scene->n_surfaces, last = round_of(phase) + 1 == r->rounds;
+    switch (kind_of(phase)) {
+    case SIMULATE: return n;
+    case MASKS: return n * bands(r);
+    default: return r->def.frames > 0 && last ? FILES + 1 : FILES;
+    }
 }
 
-/* Surface i's picture of a kind into the outputs. */
-static int write_picture(PeelRun *r, int i, const char *kind, int w, int h, int channels, const void *px)
+/* Surface i's picture of a kind into the outputs, in round f's folder (f
+ * < 0: the output folder, with the scene's names). */
+static int write_picture(PeelRun *r, int f, int i, const char *kind, int w, int h, int channels,
+                         const void *px)
 {
-    char path[4096];
-    peel_output_path(path, sizeof path, r->def.dir, r->def.scene->name, r->def.scene->surfaces[i].name, kind);
+    char dir[4096], prefix[128], path[4096];
+    if (f < 0)
+        snprintf(dir, sizeof dir, "%s", r->def.dir), snprintf(prefix, sizeof prefix, "%s", r->def.scene->name);
+    else
+        round_dir(r, f, dir, sizeof dir), round_prefix(r, f, prefix, sizeof prefix);
+    peel_output_path(path, sizeof path, dir, prefix, r->def.scene->surfaces[i].name, kind);
     return peel_outputs_picture(&r->outs, path, w, h, channels, px, &r->job[i].err);
 }
 
@@ -104,7 +166,7 @@ static int write_debug(PeelRun *r, int i, const PeelGrid *g, const float *ratio)
     int w, h, rc = 0;
     for (int k = 0; k < 4 && !rc; k++) {
         uint8_t *px = peel_debug_render(g, (PeelDebugKind)k, ratio, &w, &h);
-        rc = px ? write_picture(r, i, peel_debug_names[k], w, h, 3, px)
+        rc = px ? write_picture(r, -1, i, peel_debug_names[k], w, h, 3, px)
                 : (peel_error_set(&r->job[i].err, NULL, 0, "out of memory for a debug picture"), -1);
         free(px);
     }
@@ -128,53 +190,68 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
     return peel_pov_curls_add(cs->curls, chunk, err);
 }
 
-static int run_surface(PeelRun *r, int i)
+/* Surface i stepped on to round f's age and snapshot, its curls built. */
+static int run_surface(PeelRun *r, int f, int i)
 {
     const PeelSurfaceDef *def = &r->def.scene->surfaces[i];
     PeelSurfaceResult *res = &r->res[i];
     PeelError *err = &r->job[i].err;
-    PeelSurface *s = NULL;
-    float *ratio = NULL;
-    int rc = -1, step = 0;
+    int last = f + 1 == r->rounds, step = 0;
+    double seconds = res->sim_seconds;
+    peel_snapshot_free(&res->snap);
+    peel_pov_curls_close(&r->curls[i]);
+    memset(res, 0, sizeof *res);
     res->def = def;
-    if (peel_surface_create(def, &s, err))
-        return -1;
-    if (r->def.debug && !(ratio = peel_debug_ratio_snapshot(peel_surface_grid(s)))) {
-        peel_error_set(err, NULL, 0, "out of memory");
-        goto done;
+    if (!r->surf[i]) {
+        if (peel_surface_create(def, &r->surf[i], err))
+            return -1;
+        if (r->def.debug && !(r->ratio[i] = peel_debug_ratio_snapshot(peel_surface_grid(r->surf[i])))) {
+            peel_error_set(err, NULL, 0, "out of memory");
+            return -1;
+        }
     }
+    PeelSurface *s = r->surf[i];
+    PeelBudget budget = {.cracks = 1, .until = (double)(f + 1) / r->rounds};
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    while (!(r->def.stop && r->def.stop(r->def.user)) &&
-           (step = peel_surface_step(s, (PeelBudget){1}, err)) == 0)
+    while (!(r->def.stop && r->def.stop(r->def.user)) && (step = peel_surface_step(s, budget, err)) == 0)
         if (r->def.progress)
             r->def.progress(r->def.user, def->name, peel_surface_cracks(s), def->sim.max_cracks, r->done,
-                            r->def.scene->n_surfaces);
+                            r->def.scene->n_surfaces, f + 1, r->def.frames);
     clock_gettime(CLOCK_MONOTONIC, &t1);
-    res->sim_seconds = (t1.tv_sec - t0.tv_sec) + (t1.tv_nsec - t0.tv_nsec) * 1e-9;
+    res->sim_seconds = seconds + (t1.tv_sec - t0.tv_sec) + (t1.tv_nsec - t0.tv_nsec) * 1e-9;
     if (step == 0)
         peel_error_set(err, NULL, 0, "interrupted");
-    /* the last snapshot frees the grid: what follows needs only it */
-    if (step <= 0 || (r->def.debug && write_debug(r, i, peel_surface_grid(s), ratio)) ||
-        peel_surface_finish(s, &res->snap, err))
-        goto done;
+    if (step <= 0)
+        return -1;
+    if (!last) {
+        if (peel_surface_snapshot(s, &res->snap, err))
+            return -1;
+    } else {
+        /* the last snapshot frees the grid: what follows needs only it */
+        int rc = (r->def.debug && write_debug(r, i, peel_surface_grid(s), r->ratio[i])) ||
+                 peel_surface_finish(s, &res->snap, err);
+        peel_surface_destroy(s);
+        r->surf[i] = NULL;
+        if (rc)
+            return -1;
+    }
     PeelMap map = peel_map_plane();
     CurlSink sink = {r, &r->curls[i]};
-    rc = peel_pov_curls_open(&r->curls[i], &map, r->def.dir, err) ||
-                 peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err)
-             ? -1 : 0;
-done:
-    free(ratio);
-    peel_surface_destroy(s);
-    return rc;
+    return peel_pov_curls_open(&r->curls[i], &map, r->def.dir, err) ||
+                   peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err)
+               ? -1 : 0;
 }
 
-/* Band b of surface i's mask; whoever renders the last band writes it. */
-static int run_mask_band(PeelRun *r, int i, int b, int nb)
+/* Band b of surface i's mask in round f; whoever renders the last band
+ * writes it (the last frame's into the output folder too). */
+static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
 {
     const PeelMaskDef *m = &r->def.scene->surfaces[i].mask;
     Job *j = &r->job[i];
     pthread_mutex_lock(&r->mutex);
+    if (j->bands_left == 0)
+        j->bands_left = nb; /* a new round */
     if (!j->mask && !(j->mask = malloc(sizeof(uint16_t) * (size_t)m->width * m->height)))
         j->bands_left = -1;
     int no_memory = j->bands_left < 0;
@@ -190,16 +267,105 @@ static int run_mask_band(PeelRun *r, int i, int b, int nb)
     pthread_mutex_unlock(&r->mutex);
     if (!last)
         return 0;
-    int rc = write_picture(r, i, "mask", m->width, m->height, 1, j->mask);
+    int rc = write_picture(r, f, i, "mask", m->width, m->height, 1, j->mask) ||
+             (r->def.frames > 0 && f + 1 == r->rounds &&
+              write_picture(r, -1, i, "mask", m->width, m->height, 1, j->mask));
     free(j->mask);
     j->mask = NULL;
     return rc;
 }
 
+/* frames.inc: the frame that clock selects, under the names of NAME.inc. */
+static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
+{
+    (void)err;
+    const PeelRun *r = ctx;
+    const PeelScene *sc = r->def.scene;
+    const char *sn = sc->name;
+    static const char *arrays[] = {"Names", "Widths", "Heights", "Masks", "HasCurls", "Curls", "Surfaces"};
+    peel_writer_printf(w,
+                       "// Written by peel %s from scene '%s': %d frames of its aging. Do not edit.\n"
+                       "// Include it instead of %s.inc, with this folder on the library path (+L):\n"
+                       "// it includes the frame that clock selects (clock 0: frame 1, clock 1: frame %d;\n"
+                       "// or #declare %s_Frame = K first) and declares %s.inc's names for it\n"
+                       "// (%s_Surfaces, %s_Names, ..., %s_Object), its masks in its folder.\n"
+                       "#declare %s_Frames = %d;\n"
+                       "#ifndef (%s_Frame) #declare %s_Frame = 1 + int(clock * (%s_Frames - 1) + 0.5); #end\n"
+                       "#declare %s_Frame = min(max(%s_Frame, 1), %s_Frames);\n"
+                       "#switch (%s_Frame)\n",
+                       PEEL_VERSION, sn, r->rounds, sn, r->rounds, sn, sn, sn, sn, sn, sn, r->rounds, sn, sn, sn, sn, sn,
+                       sn, sn);
+    for (int f = 0; f < r->rounds; f++) {
+        char prefix[128];
+        round_prefix(r, f, prefix, sizeof prefix);
+        peel_writer_printf(w, "#case (%d)\n  #include \"frames/%04d/%s.inc\"\n", f + 1, f + 1, sn);
+        if (strcmp(prefix, sn)) {
+            for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
+                peel_writer_printf(w, "  #declare %s_%s = %s_%s;\n", sn, arrays[k], prefix, arrays[k]);
+            peel_writer_printf(w,
+                               "  #macro %s_Object(I, PaintT, BaseT, UnderT)\n"
+                               "    Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
+                               "  #end\n",
+                               sn, sn, sn, sn, sn, sn);
+        }
+        for (int i = 0; i < sc->n_surfaces; i++)
+            peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix,
+                               sc->surfaces[i].name, f + 1, prefix, sc->surfaces[i].name);
+        peel_writer_printf(w, "  #declare %s_Folder = \"frames/%04d/\";\n#break\n", sn, f + 1);
+    }
+    peel_writer_printf(w,
+                       "#end\n"
+                       "#for (Peel_I, 0, %s_Surfaces - 1)\n"
+                       "  #declare %s_Masks[Peel_I] = concat(%s_Folder, %s_Masks[Peel_I]);\n"
+                       "#end\n",
+                       sn, sn, sn, sn);
+    return 0;
+}
+
+/* File k of round f: one of its four files (the last frame's also into the
+ * output folder: in the same piece, as the .inc's copies read the curls'
+ * scratch parts), or k == FILES, frames.inc. */
+static int run_file(PeelRun *r, int f, int k)
+{
+    const PeelScene *scene = r->def.scene;
+    char dir[4096], prefix[128], path[4096];
+    round_dir(r, f, dir, sizeof dir);
+    round_prefix(r, f, prefix, sizeof prefix);
+    if (r->def.stop && r->def.stop(r->def.user)) {
+        peel_error_set(&r->file_err[k], NULL, 0, "interrupted");
+        return -1;
+    }
+    if (k == FILES) {
+        peel_output_path(path, sizeof path, r->def.dir, NULL, NULL, "frames.inc");
+        return peel_outputs_write(&r->outs, path, write_frames_inc, r, &r->file_err[k]);
+    }
+    PeelPovScene pov = {scene, r->curls, prefix};
+    PeelReport rep = {scene, r->res};
+    PeelWriteFn fns[FILES] = {peel_pov_write, peel_report_cracks, peel_report_svg, peel_report_stats};
+    const void *ctx = k ? (const void *)&rep : &pov;
+    peel_output_path(path, sizeof path, dir, k ? NULL : scene->name, NULL, file_kinds[k]);
+    if (peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]))
+        return -1;
+    if (r->def.frames == 0 || f + 1 < r->rounds)
+        return 0;
+    peel_output_path(path, sizeof path, r->def.dir, k ? NULL : scene->name, NULL, file_kinds[k]);
+    return peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]);
+}
+
 int peel_run_piece(PeelRun *r, int phase, int k)
 {
-    int nb = bands(r), i = phase ? k / nb : k;
-    if (!(phase ? run_mask_band(r, i, k % nb, nb) : run_surface(r, i)))
+    int nb = bands(r), f = round_of(phase), kind = kind_of(phase), i = kind == MASKS ? k / nb : k;
+    if (kind == WRITE) {
+        if (!run_file(r, f, k))
+            return 0;
+        pthread_mutex_lock(&r->mutex);
+        r->file_failed[k] = r->failed = 1;
+        pthread_mutex_unlock(&r->mutex);
+        return -1;
+    }
+    if (kind == SIMULATE && k == 0)
+        r->done = 0;
+    if (!(kind == MASKS ? run_mask_band(r, f, i, k % nb, nb) : run_surface(r, f, i)))
         return 0;
     pthread_mutex_lock(&r->mutex);
     r->job[i].failed = r->failed = 1;
@@ -215,15 +381,14 @@ int peel_run_commit(PeelRun *r, PeelError *err)
             *err = r->job[i].err;
             return -1;
         }
-    PeelPovScene pov = {scene, r->curls};
-    PeelReport rep = {scene, r->res};
-    const char *files[] = {"inc", "cracks.json", "cracks.svg", "stats.json"};
-    PeelWriteFn fns[] = {peel_pov_write, peel_report_cracks, peel_report_svg, peel_report_stats};
-    char path[4096];
-    for (int k = 0; k < 4; k++) {
-        peel_output_path(path, sizeof path, r->def.dir, k ? NULL : scene->name, NULL, files[k]);
-        if (peel_outputs_write(&r->outs, path, fns[k], k ? (const void *)&rep : &pov, err))
+    for (int k = 0; r->failed && k < FILES + 1; k++)
+        if (r->file_failed[k]) {
+            *err = r->file_err[k];
             return -1;
+        }
+    if (r->failed) {
+        peel_error_set(err, NULL, 0, "interrupted");
+        return -1;
     }
     if (r->def.stop && r->def.stop(r->def.user)) {
         peel_error_set(err, NULL, 0, "interrupted");
@@ -249,11 +414,13 @@ void peel_run_destroy(PeelRun *r)
     for (int i = 0; i < r->def.scene->n_surfaces; i++) {
         peel_snapshot_free(&r->res[i].snap);
         peel_pov_curls_close(&r->curls[i]);
+        peel_surface_destroy(r->surf[i]);
+        free(r->ratio[i]);
         free(r->job[i].mask);
     }
     peel_outputs_destroy(&r->outs);
     pthread_mutex_destroy(&r->mutex);
     close(r->lock);
-    free(r->job), free(r->res), free(r->curls);
+    free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
     free(r);
 }

@@ -37,6 +37,7 @@ static const Key keys[] = {
     F("cell_size", cell_size, 0.0, 0.0, 1e6),
     I("cells", cells, 200, 0, 1000000),
     I("seed", seed, 1, 0, 4294967295.0),
+    F("age", age, 1.0, 0.0, 1.0),
     FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
     FLD("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9),
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),

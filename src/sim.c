@@ -76,6 +76,8 @@ typedef struct {
     PeelNetwork own_net; /* the cracks so far */
     PeelSimStats own_st;
     int done;
+    double load0;      /* L(0): 1 / the largest ratio on the fresh paint */
+    double born;       /* the earliest age that has every crack so far */
 } Sim;
 
 struct PeelSim {
@@ -590,7 +592,8 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
         v = m + 1;
     else if ((v = peel_crack_split(b, m, t)) < 0)
         return s->oom = 1, -1;
-    b->pinned[v] = 1;
+    if (!b->pinned[v])
+        b->pinned[v] = PEEL_PIN_JOINED;
     /* which side of B the new crack arrives from */
     PeelVec2 dirb = peel_v2_sub(b->pts[v < b->n - 1 ? v + 1 : v], b->pts[v > 0 ? v - 1 : v]);
     int side = peel_v2_cross(dirb, peel_v2_sub(p, jp)) >= 0 ? 0 : 1;
@@ -796,8 +799,10 @@ static int finish_crack(Sim *s)
 {
     Grow *c = &s->cur;
     release_pending(s, 1);
-    for (int i = 0; i < s->n_fresh; i++)
+    for (int i = 0; i < s->n_fresh; i++) {
         s->g->cells[s->fresh[i]].detached = 1;
+        s->g->owner[s->fresh[i]] = c->id; /* its peel is this crack's */
+    }
     s->n_fresh = 0;
     int F = n_front(c), B = n_back(c), n = F + B + 1;
     PeelCrack k;
@@ -866,7 +871,8 @@ static int finish_crack(Sim *s)
             free(k.pinned);
             return s->oom = 1, -1;
         }
-        k.pinned[v] = 1;
+        if (!k.pinned[v])
+            k.pinned[v] = PEEL_PIN_JOINED;
     }
     if (peel_network_add(s->net, &k)) {
         free(k.pts);
@@ -975,7 +981,31 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     return 0;
 }
 
-int peel_sim_step(PeelSim *ps, int max_new, PeelError *err)
+/* Time (model.md, "Time"): at age a the stress has risen to L(a) of its
+ * final value, L running from L(0), where the first crack appears, to 1;
+ * a cell cracks once its ratio at full stress r has r L(a) > 1. The paper's
+ * loop makes cracks in falling order of r, so the cracks of age a are a
+ * prefix of those of any later age. The crack budget is spread over the
+ * age: at most a max_cracks cracks by age a, so a capped run grows until
+ * its end instead of spending the budget early and standing still. */
+static double load(const Sim *s, double age)
+{
+    return age >= 1 || s->load0 <= 0 ? 1 : s->load0 + fmax(age, 0) * (1 - s->load0);
+}
+
+static int may_crack(const Sim *s, double r, double age)
+{
+    if (age >= 1)
+        return r > 1;
+    if (s->net->n >= (int)floor(age * s->def->max_cracks + 1e-9))
+        return 0;
+    return r * load(s, age) > 1;
+}
+
+double peel_sim_load(const PeelSim *ps, double age) { return load(&ps->s, age); }
+double peel_sim_age(const PeelSim *ps) { return ps->s.born; }
+
+int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
 {
     Sim *s = &ps->s;
     for (int made = 0; !s->done && !s->oom && (max_new <= 0 || made < max_new); made++) {
@@ -985,6 +1015,14 @@ int peel_sim_step(PeelSim *ps, int max_new, PeelError *err)
             s->done = 1; /* nothing is left to crack (4.2), or the cap is reached */
             break;
         }
+        if (s->net->n == 0 && s->load0 == 0)
+            s->load0 = 1 / r;
+        if (!may_crack(s, r, age))
+            return 1; /* this age is reached */
+        /* the earliest age this crack may appear at, by both clocks */
+        double by_load = s->load0 < 1 ? (1 / r - s->load0) / (1 - s->load0) : 0;
+        double by_count = s->def->max_cracks > 0 ? (double)(s->net->n + 1) / s->def->max_cracks : 0;
+        s->born = fmin(1, fmax(s->born, fmax(by_load, by_count)));
         new_crack(s, cell);
     }
     if (s->oom) {
@@ -1027,7 +1065,7 @@ int peel_sim_run(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelNetw
     memset(stats, 0, sizeof *stats);
     if (peel_sim_create(grid, def, seed, &ps, err))
         return -1;
-    int rc = peel_sim_step(ps, 0, err) < 0 ? -1 : 0;
+    int rc = peel_sim_step(ps, 0, 1, err) < 0 ? -1 : 0;
     if (!rc) {
         peel_sim_take_network(ps, net);
         for (int i = 0; i < net->n; i++)

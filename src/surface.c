@@ -10,6 +10,7 @@ struct PeelSurface {
     const PeelSurfaceDef *def;
     PeelGrid *grid;
     PeelSim *sim;
+    double age; /* reached so far (PeelSnapshot.age) */
 };
 
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err)
@@ -32,13 +33,21 @@ int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError 
 
 int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err)
 {
-    int rc = peel_sim_step(s->sim, budget.cracks, err);
+    double until = budget.until > 0 && budget.until < 1 ? budget.until : 1;
+    int rc = peel_sim_step(s->sim, budget.cracks, until * s->def->age, err);
     if (rc < 0)
         peel_error_set(err, NULL, 0, "out of memory during the simulation of surface '%s'", s->def->name);
+    /* the age reached: the one asked for, or (the crack budget ran out
+     * first) the earliest with these cracks */
+    if (rc == 1)
+        s->age = until * s->def->age;
+    else if (rc == 0)
+        s->age = fmax(s->age, peel_sim_age(s->sim));
     return rc;
 }
 
 int peel_surface_cracks(const PeelSurface *s) { return peel_sim_network(s->sim)->n; }
+int peel_surface_done(const PeelSurface *s) { return peel_sim_done(s->sim); }
 const PeelGrid *peel_surface_grid(const PeelSurface *s) { return s->grid; }
 
 void peel_surface_destroy(PeelSurface *s)
@@ -132,28 +141,46 @@ static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *
     const PeelSurfaceDef *def = s->def;
     snapshot_begin(def, s->grid, out);
     out->done = peel_sim_done(s->sim);
+    out->age = s->age;
     out->sim = peel_sim_stats(s->sim);
     if (take)
         peel_sim_take_network(s->sim, &out->net);
     else if (peel_network_copy(peel_sim_network(s->sim), &out->net))
         return snapshot_oom(def, out, err);
-    /* detached paint to its nearest crack, so that no two strips claim it;
-     * without memory for that, the widths still stop at the midline to
-     * another crack's cells */
-    peel_grid_owners(s->grid, take);
     for (int i = 0; i < out->net.n; i++) {
         PeelCrack *k = &out->net.cracks[i];
         out->state_bytes += k->n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
         peel_grid_adhesion_widths(s->grid, def->sim.relax_reach, k);
     }
-    int rc = snapshot_merge(def, s->grid, out, err);
-    peel_grid_owners_release(s->grid);
-    return rc;
+    return snapshot_merge(def, s->grid, out, err);
+}
+
+/* The openings grow with the stress (model.md, "Time"): before the end a
+ * crack opens L(age) of its final opening, and its peel, the same strip of
+ * paint, lies that much nearer the crack. At the end L = 1: nothing to do. */
+static void snapshot_open(PeelSnapshot *out, double L)
+{
+    for (int i = 0; L < 1 && i < out->net.n; i++) {
+        PeelCrack *c = &out->net.cracks[i];
+        for (int j = 0; j + 1 < c->n; j++)
+            for (int sd = 0; sd < 2; sd++)
+                c->segs[j].wc[sd] *= L;
+        for (int j = 0; j < out->stations[i].n; j++) {
+            PeelStation *st = &out->stations[i].st[j];
+            for (int sd = 0; sd < 2; sd++) {
+                st->outer[sd] -= (1 - L) * st->wc[sd];
+                st->wc[sd] *= L;
+            }
+        }
+    }
 }
 
 int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)
 {
-    return snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, err) ? -1 : 0;
+    if (snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, err))
+        return -1;
+    snapshot_open(out, peel_sim_load(s->sim, s->age));
+    return 0;
 }
 
 int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err)

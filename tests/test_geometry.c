@@ -297,7 +297,7 @@ static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const ch
     cr_assert_eq(peel_writer_open(w, path, &err), 0);
     PeelScene one = *s;
     one.n_surfaces = 1;
-    PeelPovScene pov = {&one, &c};
+    PeelPovScene pov = {&one, &c, NULL};
     cr_assert_eq(peel_pov_write(w, &pov, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_writer_close(w, path, &err), 0);
     peel_pov_curls_close(&c);

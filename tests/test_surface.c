@@ -1,6 +1,8 @@
 /* The steppable surface: stepped in pieces it ends exactly where one
  * uninterrupted run ends, every snapshot on the way is a complete result
- * the writers accept, and cracks only ever grow. */
+ * the writers accept, and cracks only ever grow; stepped through ages
+ * (model.md, "Time") the paint ages monotonically and its last frame is
+ * the full run. */
 #include <math.h>
 
 #include "peel/curl.h"
@@ -46,7 +48,7 @@ static void write_outputs(const PeelSurfaceDef *def, const PeelSnapshot *snap, c
     long long faces;
     cr_assert_eq(peel_pov_curls_open(&curls, &map, tmp_dir(), &err), 0, "%s", err.msg);
     cr_assert_eq(peel_curl_stream(snap, &def->curl, peel_pov_curls_add, &curls, &faces, &err), 0, "%s", err.msg);
-    PeelPovScene pov = {&scene, &curls};
+    PeelPovScene pov = {&scene, &curls, NULL};
     PeelSurfaceResult res = {def, *snap, faces, 0};
     PeelReport rep = {&scene, &res};
     snprintf(o->inc, sizeof o->inc, "%s/%s.inc", tmp_dir(), tag);
@@ -134,11 +136,17 @@ static void expect_grown(const PeelSnapshot *a, const PeelSnapshot *b)
         for (int e = 0; e < 2; e++)
             cr_expect_eq(y->ends[e].kind, x->ends[e].kind);
         /* the opening never narrows: the pieces of a split segment keep its
-         * width, and a crack met by another only widens */
+         * width, and a crack met by another only widens; nor does a peel:
+         * no later crack takes paint that came loose before it */
         for (int sg = 0; sg + 1 < x->n; sg++)
             for (int t = at[sg]; t < at[sg + 1]; t++)
-                for (int side = 0; side < 2; side++)
-                    cr_expect_geq(y->segs[t].wc[side], x->segs[sg].wc[side], "crack %d segment %d narrowed", i, sg);
+                for (int side = 0; side < 2; side++) {
+                    cr_expect_geq(y->segs[t].wc[side], x->segs[sg].wc[side] - 1e-12,
+                                  "crack %d segment %d narrowed", i, sg);
+                    cr_expect_geq(y->segs[t].wa[side], x->segs[sg].wa[side] - 1e-12,
+                                  "crack %d segment %d side %d: peel %g -> %g", i, sg, side, x->segs[sg].wa[side],
+                                  y->segs[t].wa[side]);
+                }
         free(at);
     }
 }
@@ -168,7 +176,7 @@ Test(surface, stepped_in_pieces_it_ends_as_one_run_and_every_snapshot_is_valid)
     while (rc == 0) {
         int budget = budgets[steps++ % 4];
         int before = peel_surface_cracks(s);
-        rc = peel_surface_step(s, (PeelBudget){budget}, &err);
+        rc = peel_surface_step(s, (PeelBudget){.cracks = budget}, &err);
         cr_assert_geq(rc, 0, "%s", err.msg);
         cr_assert_leq(peel_surface_cracks(s) - before, budget, "a step keeps to its budget");
         PeelSnapshot cur;
@@ -179,7 +187,7 @@ Test(surface, stepped_in_pieces_it_ends_as_one_run_and_every_snapshot_is_valid)
         prev = cur;
     }
     cr_expect_gt(steps, 4, "stepped in pieces: %d steps", steps);
-    cr_assert_eq(peel_surface_step(s, (PeelBudget){3}, &err), 1, "done stays done");
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){.cracks = 3}, &err), 1, "done stays done");
 
     Outputs op;
     write_outputs(&def, &prev, "pieces", &op);
@@ -204,7 +212,7 @@ Test(surface, a_snapshot_stands_alone_after_the_surface_is_gone)
     PeelSurface *s;
     PeelSnapshot snap;
     cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
-    cr_assert_eq(peel_surface_step(s, (PeelBudget){4}, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){.cracks = 4}, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_surface_snapshot(s, &snap, &err), 0, "%s", err.msg);
     peel_surface_destroy(s);
     cr_expect_eq(snap.net.n, 4);
@@ -231,4 +239,182 @@ Test(surface, defaults_come_from_the_schema_and_resolve_like_a_scene)
     cr_expect_eq(d.mask.height, r->mask.height);
     cr_expect_eq(d.seed, r->seed);
     peel_scene_free(&s);
+}
+
+/* ---- aging (model.md, "Time") ---- */
+
+/* The tallest point of crack i's curls in a snapshot. */
+static double curl_height(const PeelSurfaceDef *def, const PeelSnapshot *s, int i)
+{
+    PeelSnapshot one = *s; /* a view of crack i alone */
+    one.net.n = 1;
+    one.net.cracks = &s->net.cracks[i];
+    one.stations = &s->stations[i];
+    PeelMesh m;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_curl_build(&one, &def->curl, &m, &err), 0, "%s", err.msg);
+    double top = 0;
+    for (int k = 0; k < m.nv; k++)
+        top = fmax(top, m.v[3 * k + 2]);
+    peel_mesh_free(&m);
+    return top;
+}
+
+/* Total length, and the opening summed over it (the area of the cracks). */
+static void opening(const PeelSnapshot *s, double *length, double *area)
+{
+    *length = *area = 0;
+    for (int i = 0; i < s->net.n; i++) {
+        const PeelCrack *c = &s->net.cracks[i];
+        for (int k = 0; k + 1 < c->n; k++) {
+            double l = peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k]));
+            *length += l;
+            *area += l * (c->segs[k].wc[0] + c->segs[k].wc[1]);
+        }
+    }
+}
+
+/* Steps def through N frames of its age, checking each against the one
+ * before, and the last against the full run. */
+static void expect_aging(PeelSurfaceDef def, int N)
+{
+    PeelError err = {{0}};
+    PeelSurface *one;
+    PeelSnapshot whole;
+    cr_assert_eq(peel_surface_create(&def, &one, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(one, (PeelBudget){0}, &err), 1, "%s", err.msg);
+    cr_assert_eq(peel_surface_finish(one, &whole, &err), 0, "%s", err.msg);
+    Outputs ow;
+    write_outputs(&def, &whole, "age_whole", &ow);
+
+    PeelSurface *s;
+    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+    const PeelGrid *g = peel_surface_grid(s);
+    size_t cells = (size_t)g->nx * g->ny;
+    uint8_t *was = calloc(cells, 1);
+    PeelSnapshot prev = {0};
+    double *height = NULL;
+    int *counts = calloc((size_t)N, sizeof *counts);
+    for (int f = 0; f < N; f++) {
+        double until = (double)(f + 1) / N;
+        cr_assert_eq(peel_surface_step(s, (PeelBudget){.until = until}, &err), 1, "%s", err.msg);
+        PeelSnapshot cur;
+        cr_assert_eq(peel_surface_snapshot(s, &cur, &err), 0, "%s", err.msg);
+        cr_expect_float_eq(cur.age, until * def.age, 1e-12, "frame %d at age %g", f + 1, cur.age);
+        counts[f] = cur.net.n;
+        expect_valid(&def, &cur);
+        expect_grown(&prev, &cur);
+        /* every detached cell stays detached */
+        size_t lost = 0;
+        for (size_t c = 0; c < cells; c++) {
+            lost += was[c] && !g->cells[c].detached;
+            was[c] |= g->cells[c].detached != 0;
+        }
+        cr_expect_eq(lost, 0, "frame %d: %zu cells attached again", f + 1, lost);
+        /* and no curl sinks back */
+        height = realloc(height, sizeof *height * (size_t)(cur.net.n + 1));
+        for (int i = 0; i < cur.net.n; i++) {
+            double hgt = curl_height(&def, &cur, i);
+            if (i < prev.net.n)
+                cr_expect_geq(hgt, height[i] - 1e-12, "frame %d: crack %d's curl sank from %g to %g", f + 1, i,
+                              height[i], hgt);
+            height[i] = hgt;
+        }
+        peel_snapshot_free(&prev);
+        prev = cur;
+    }
+    cr_expect_eq(counts[0] < counts[N / 2] && counts[N / 2] < counts[N - 1], 1,
+                 "the paint ages over the frames: %d, %d, %d cracks", counts[0], counts[N / 2], counts[N - 1]);
+    cr_expect_gt(counts[0], 0, "the first frame already shows a crack");
+    Outputs of;
+    write_outputs(&def, &prev, "age_last", &of);
+    cr_expect(same_file(ow.inc, of.inc), "the last frame's NAME.inc differs from the full run's");
+    cr_expect(same_file(ow.json, of.json), "the last frame's cracks.json differs from the full run's");
+    cr_expect(!memcmp(ow.mask, of.mask, sizeof *ow.mask * (size_t)def.mask.width * def.mask.height),
+              "the last frame's mask differs from the full run's");
+    free(ow.mask);
+    free(of.mask);
+    free(was);
+    free(height);
+    free(counts);
+    peel_snapshot_free(&prev);
+    peel_snapshot_free(&whole);
+    peel_surface_destroy(s);
+}
+
+Test(age, frames_grow_monotonically_and_the_last_is_the_full_run)
+{
+    expect_aging(step_def(), 6);
+}
+
+Test(age, the_flat_panel_ages_monotonically_over_eight_frames)
+{
+    PeelSceneOptions o = peel_scene_options_default();
+    PeelScene sc;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_scene_load("tests/scenes/flat.scene", &o, &sc, &err), 0, "%s", err.msg);
+    expect_aging(sc.surfaces[0], 8);
+    peel_scene_free(&sc);
+}
+
+/* One run of def at an age. */
+static void run_at(PeelSurfaceDef def, double age, PeelSnapshot *out)
+{
+    PeelError err = {{0}};
+    PeelSurface *s;
+    def.age = age;
+    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
+    cr_assert_eq(peel_surface_snapshot(s, out, &err), 0, "%s", err.msg);
+    peel_surface_destroy(s);
+}
+
+Test(age, a_younger_paint_has_fewer_narrower_cracks_and_less_peeling)
+{
+    PeelSurfaceDef def = step_def();
+    static const double ages[] = {0, 0.3, 0.6, 1};
+    PeelSnapshot s[4];
+    for (int k = 0; k < 4; k++)
+        run_at(def, ages[k], &s[k]);
+    cr_expect_eq(s[0].net.n, 0, "fresh paint has no crack");
+    cr_expect_eq(s[0].sim.detached_cells, 0, "fresh paint holds everywhere");
+    double len[4], area[4];
+    for (int k = 0; k < 4; k++)
+        opening(&s[k], &len[k], &area[k]);
+    for (int k = 1; k < 4; k++) {
+        cr_expect_geq(s[k].net.n, s[k - 1].net.n, "cracks at age %g", ages[k]);
+        cr_expect_geq(len[k], len[k - 1], "length at age %g", ages[k]);
+        cr_expect_geq(area[k], area[k - 1], "opening at age %g", ages[k]);
+        cr_expect_geq(s[k].sim.detached_cells, s[k - 1].sim.detached_cells, "peeling at age %g", ages[k]);
+    }
+    /* and strictly so from 0.3 to 1: age does something */
+    cr_expect_lt(s[1].net.n, s[3].net.n, "%d cracks at 0.3, %d at 1", s[1].net.n, s[3].net.n);
+    cr_expect_lt(len[1], len[3]);
+    cr_expect_lt(s[1].sim.detached_cells, s[3].sim.detached_cells);
+    /* narrower: the first crack, there at every age (a junction may split
+     * its segments later), opens as the stress rises */
+    cr_assert_gt(s[1].net.n, 0);
+    double wl[2] = {0, 0};
+    for (int a = 0; a < 2; a++) {
+        const PeelCrack *c = &s[a ? 3 : 1].net.cracks[0];
+        for (int k = 0; k + 1 < c->n; k++)
+            wl[a] += peel_v2_len(peel_v2_sub(c->pts[k + 1], c->pts[k])) * (c->segs[k].wc[0] + c->segs[k].wc[1]);
+    }
+    cr_expect_lt(wl[0], 0.95 * wl[1], "the first crack opens %g m2 at age 0.3, %g at 1", wl[0], wl[1]);
+    for (int k = 0; k < 4; k++)
+        peel_snapshot_free(&s[k]);
+}
+
+Test(age, a_capped_run_spreads_its_cracks_over_the_age)
+{
+    PeelSurfaceDef def = step_def();
+    def.sim.max_cracks = 10;
+    PeelSnapshot half, all;
+    run_at(def, 0.5, &half);
+    run_at(def, 1, &all);
+    cr_expect_eq(all.net.n, 10, "the cap holds at the end");
+    cr_expect_leq(half.net.n, 5, "at most half the cap by age 0.5: %d", half.net.n);
+    cr_expect_gt(half.net.n, 0);
+    peel_snapshot_free(&half);
+    peel_snapshot_free(&all);
 }

@@ -58,19 +58,11 @@ double peel_grid_max_ratio(PeelGrid *g, int *cell);
 void peel_grid_touch(PeelGrid *g, int cell);
 /* Distance along dir from p through detached cells to attached paint
  * (4.4): the first of three attached samples in a row, h/2 apart; it stops
- * at the border, at max_dist, or at half the way to a cell of another
- * crack than own (the midline: detached paint has one owner). */
+ * at the border, at max_dist, at paint another crack detached, or at half
+ * the way to a cell of an older crack (the midline: detached paint has one
+ * owner); a later crack's cells are passed over. */
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
                                    int own, double max_dist);
-/* Gives every detached cell to the nearest crack it is joined to through
- * detached paint (a distance transform from the cracks' cells), so that
- * the adhesion widths stop where another crack's paint begins: detached
- * paint has one owner. in_cells: the simulation is over, its marks in the
- * cells may hold the owners (no memory); else an array is allocated.
- * Returns 0 or -1 (no memory: no owners, the widths stop at the midline
- * to another crack's cells only). */
-int peel_grid_owners(PeelGrid *g, int in_cells);
-void peel_grid_owners_release(PeelGrid *g);
 
 /* Adhesion width W_a (4.4) of one side of segment a-b with end bisectors
  * ba, bb (pointing to that side): the mean over marches h/2 apart of the

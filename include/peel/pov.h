@@ -27,10 +27,13 @@ int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, Pe
 int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
 
-/* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). */
+/* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). The
+ * identifiers and mask files are named PREFIX_SURFACE_...: the scene's
+ * name when prefix is NULL, a frame's name (NAME_fKKKK) for --frames. */
 typedef struct PeelPovScene {
     const PeelScene *scene;
     PeelPovCurls *curls;
+    const char *prefix;
 } PeelPovScene;
 
 /* A PeelWriteFn (writer.h) of a const PeelPovScene *: NAME.inc, every

@@ -65,6 +65,7 @@ typedef struct PeelSurfaceDef {
     double cell_size;      /* h; resolved from "cells" when that is given */
     int cells;             /* cells along the longer side (alternative to cell_size) */
     long long seed;
+    double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
     PeelPaintDef paint;
     PeelSimDef sim;
     PeelMergeDef merge;

@@ -23,11 +23,19 @@ typedef struct PeelSim PeelSim;
 
 int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelSim **out,
                     PeelError *err);
-/* Grows up to max_new more cracks (0: until nothing is left to crack).
- * Returns 1 when the simulation is over (no cell's stress above its
- * strength, or sim.max_cracks reached), 0 when the budget ran out first,
- * -1 with a message when memory ran out. */
-int peel_sim_step(PeelSim *sim, int max_new, PeelError *err);
+/* Grows up to max_new more cracks (0: no bound) that have appeared by age
+ * (0 fresh paint ... 1 the whole run; model.md, "Time"). Returns 1 when
+ * nothing more appears by that age (the simulation may be over: no cell's
+ * stress above its strength, or sim.max_cracks reached; see
+ * peel_sim_done), 0 when max_new ran out first, -1 with a message when
+ * memory ran out. */
+int peel_sim_step(PeelSim *sim, int max_new, double age, PeelError *err);
+/* L(age): the stress at that age as a share of its final value, from
+ * L(0) (where the first crack appears) to L(1) = 1. A crack's opening at
+ * that age is L times its opening at the end (model.md, "Time"). */
+double peel_sim_load(const PeelSim *sim, double age);
+/* The earliest age at which every crack so far has appeared. */
+double peel_sim_age(const PeelSim *sim);
 /* The cracks so far. Their adhesion widths are not measured here: that is
  * peel_grid_adhesion_widths, on a copy (the surface's snapshot). */
 const PeelNetwork *peel_sim_network(const PeelSim *sim);

@@ -22,10 +22,12 @@
 
 typedef struct PeelSurface PeelSurface;
 
-/* How far one step goes: at most this many new cracks (0: no bound, run
- * until nothing is left to crack). Simulated time comes with aging. */
+/* How far one step goes: at most this many new cracks (0: no bound), and
+ * no further than the fraction `until` of the surface's age (0: all of it;
+ * --frames steps to 1/N, 2/N, ... 1). */
 typedef struct PeelBudget {
     int cracks;
+    double until;
 } PeelBudget;
 
 /* The restored path of one crack: a station per fine vertex. */
@@ -38,6 +40,7 @@ typedef struct PeelSnapshot {
     double width, height;  /* the surface, in scene units */
     double cell_size;
     int done;              /* the simulation had nothing left to crack */
+    double age;            /* reached: 0 fresh ... the surface's age (model.md, "Time") */
     PeelNetwork net;       /* fine paths, Wc and Wa per segment side, ends */
     PeelMerged merged;     /* coarse paths and detail records (4.6) */
     PeelStations *stations; /* per crack (net.n), computed once for all writers */
@@ -49,10 +52,12 @@ typedef struct PeelSnapshot {
 /* Builds the grid from def (which must outlive the surface). Returns 0, or
  * -1 with a message. */
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err);
-/* Advances by budget. Returns 1 when the simulation is over, 0 when the
- * budget ran out first, -1 with a message (out of memory). */
+/* Advances by budget. Returns 1 when nothing more appears by the budget's
+ * age (peel_surface_done: the simulation is over), 0 when the crack budget
+ * ran out first, -1 with a message (out of memory). */
 int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err);
 int peel_surface_cracks(const PeelSurface *s);
+int peel_surface_done(const PeelSurface *s);
 /* The grid, for pictures of the fields (debug.h). */
 const PeelGrid *peel_surface_grid(const PeelSurface *s);
 /* The result at this moment: the network copied, adhesion widths measured
