@@ -133,6 +133,7 @@ TEXTURES = $(wildcard textures/*)
 .PRECIOUS: build/%/stats.json build/%/frames.inc
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	build/peel $< --out build/$* --quiet
+.PRECIOUS: build/%_age$(AGE)/stats.json
 build/%_age$(AGE)/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --quiet
 # the frames of an animation: build/door_framesN (or ..._framesN_ageAGE)
@@ -235,6 +236,9 @@ help:
 	@echo "  make               build the simulator, build/peel (and build/peel_oiio.so, for non-PNG textures)"
 	@echo "  make door.png      simulate scenes/door.scene (when it changed) and render povray/door.pov"
 	@echo "  make door_close.png  the close view (also shutters.png, wall.png and their _close)"
+	@echo "  make door.png AGE=0.3   the door younger: 0 fresh paint ... 1 the whole run (build/door_age0.3)"
+	@echo "  make door.mp4      the door aging: FRAMES=$(FRAMES) frames of one simulation, FPS=$(FPS) (ffmpeg; door.gif too)"
+	@echo "  make door_aging.png  five frames of the aging side by side (400x300 each unless WIDTH/HEIGHT)"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
@@ -249,10 +253,12 @@ help:
 	@echo "  PAINT= BASE=   materials from povray/materials/ (each figure has its own default)"
 	@echo "                 (render variables are read from the command line only, and checked)"
 	@echo "  WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) (draft|final)"
+	@echo "  AGE=0..1 (the scene's own age when not given)  FRAMES=$(FRAMES) FPS=$(FPS) (NAME.mp4, NAME.gif)"
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png \
+	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)
 

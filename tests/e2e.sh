@@ -97,6 +97,30 @@ mkdir -p "$T/stale" && : > "$T/stale/.tmp-999999999-tiny.inc" && : > "$T/stale/.
 check "temporary files that killed runs left are removed by the next run" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/stale' --quiet && test -z \"\$(ls -A '$T/stale' | grep '^.tmp-')\""
 
+# ---- aging: --frames and the age setting ----
+check "--frames 3: three frame folders, frames.inc, the last frame is the normal output" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/fr' --quiet --frames 3 &&
+  '$PEEL' tests/scenes/tiny.scene --out '$T/fr1' --quiet &&
+  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do
+    cmp '$T/fr/frames/0003/'\$f '$T/fr1/'\$f && cmp '$T/fr/'\$f '$T/fr1/'\$f || exit 1; done &&
+  test -s '$T/fr/frames.inc' && test -s '$T/fr/frames/0001/tiny_f0001_a_mask.png' &&
+  test ! -e '$T/fr/frames/0004'"
+check "--frames: earlier frames have identifiers of their own, none of the last frame's" sh -c "
+  grep -q '^#declare tiny_f0001_Names' '$T/fr/frames/0001/tiny.inc' &&
+  ! grep -q '^#declare tiny_[a-zA-Z]* ' '$T/fr/frames/0001/tiny.inc' &&
+  ! grep -q 'tiny_f0001' '$T/fr/frames/0002/tiny.inc'"
+check "--frames: the frames grow (more cracks, the last with all of them)" sh -c "
+  c1=\$(grep -o '\"cracks\": [0-9]*' '$T/fr/frames/0001/stats.json' | awk '{s+=\$2} END {print s}') &&
+  c3=\$(grep -o '\"cracks\": [0-9]*' '$T/fr/frames/0003/stats.json' | awk '{s+=\$2} END {print s}') &&
+  test \$c1 -lt \$c3"
+check "--frames wants 1 to 9999 (exit 2)" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --frames 0 2>/dev/null; test \$? -eq 2 &&
+  '$PEEL' tests/scenes/tiny.scene --frames x 2>/dev/null; test \$? -eq 2 &&
+  '$PEEL' tests/scenes/tiny.scene --frames 10000 2>/dev/null; test \$? -eq 2"
+check "--set age=0 is fresh paint: no crack, a mask of paint only" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/age0' --quiet --set age=0 &&
+  ! grep -q '\"cracks\": [1-9]' '$T/age0/stats.json' && grep -q '\"age\": 0' '$T/age0/stats.json'"
+
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
   [ -n "$file" ] || continue
@@ -297,6 +321,31 @@ if command -v povray >/dev/null 2>&1; then
   wait $mpid
   check "an interrupted render leaves no wall.png, the next make renders it" sh -c "
     test ! -e '$T/proj/wall.png' && make -s -C '$T/proj' wall.png WIDTH=96 HEIGHT=72 QUALITY=draft && test -s '$T/proj/wall.png'"
+  check "AGE= simulates its own folder; a bad AGE is refused" sh -c "
+    cd '$T/proj' && make -s door.png WIDTH=64 HEIGHT=48 QUALITY=draft AGE=0.3 &&
+    grep -q '\"age\": 0.3' build/door_age0.3/stats.json &&
+    make -s door.png AGE=1.5 2>&1 | grep -q 'AGE must be a number from 0 to 1' &&
+    make -s door.png 'AGE=0.3 +O/tmp/x' 2>&1 | grep -q 'AGE must be'"
+  check "make door_aging.png: a strip of five frames" sh -c "
+    make -s -C '$T/proj' door_aging.png WIDTH=48 HEIGHT=36 QUALITY=draft > /dev/null &&
+    oiiotool --info '$T/proj/door_aging.png' | grep -q '256 x  *36' && rm '$T/proj/door_aging.png'"
+  if command -v ffmpeg > /dev/null 2>&1; then
+    check "make door.mp4 FRAMES=3: a video, the same bytes twice" sh -c "
+      make -s -C '$T/proj' door.mp4 FRAMES=3 WIDTH=48 HEIGHT=36 QUALITY=draft > /dev/null &&
+      cp '$T/proj/door.mp4' '$T/v1.mp4' && rm '$T/proj/door.mp4' &&
+      make -s -C '$T/proj' door.mp4 FRAMES=3 WIDTH=48 HEIGHT=36 QUALITY=draft > /dev/null &&
+      cmp '$T/v1.mp4' '$T/proj/door.mp4' && test \$(stat -c %s '$T/v1.mp4') -gt 1000"
+    rm -f "$T/proj/door.mp4"
+    setsid make -s -C "$T/proj" door.mp4 FRAMES=8 WIDTH=320 HEIGHT=240 > /dev/null 2>&1 &
+    mpid=$!
+    sleep 4
+    /bin/kill -s TERM -- -$mpid 2>/dev/null
+    wait $mpid
+    check "an interrupted make door.mp4 leaves no video and no frames behind" sh -c "
+      test ! -e '$T/proj/door.mp4' && ! ls -d '$T/proj/build/render/anim.'* 2>/dev/null"
+  else
+    n=$((n + 1)); echo "ok $n - # skip make door.mp4: ffmpeg is not installed"
+  fi
   check "make -j2 figures twice: the same pictures" sh -c "
     make -s -j2 -C '$T/proj' figures WIDTH=64 HEIGHT=48 QUALITY=draft > /dev/null 2>&1 && mkdir '$T/figs1' &&
     cp '$T/proj/'*.png '$T/figs1/' && rm -f '$T/proj/'*.png &&

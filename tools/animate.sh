@@ -23,7 +23,13 @@ POVQ=${POVQ:-}
 name=$(basename "$OUT")
 work=build/render/anim.$$
 mkdir -p "$work"
-cleanup() { kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"; }
+# on any exit: stop the renders, wait until they are gone, then remove
+# their frames (a POV-Ray still writing would leave the folder behind)
+cleanup() {
+  for p in $(jobs -p); do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
 trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 

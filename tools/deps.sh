@@ -5,7 +5,8 @@
 # valgrind and procps (/bin/kill) are for `make test`.
 PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev libpng-dev
   libopenimageio-dev openimageio-tools povray povray-includes valgrind procps"
-# more for one target: `make bench` asks for gmic (its G'MIC comparison)
+# more for one target: `make bench` asks for gmic (its G'MIC comparison),
+# `make NAME.mp4` and `NAME.gif` for ffmpeg
 PACKAGES="$PACKAGES ${PEEL_EXTRA_PACKAGES:-}"
 missing=""
 for p in $PACKAGES; do
