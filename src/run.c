@@ -49,6 +49,8 @@ struct PeelRun {
     PeelError file_err[FILES + 1];
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
+    int made_frames;         /* DIR/frames and its folders were made by this run */
+    int committed;
 };
 
 /* Round f's folder and names: the output folder and the scene's name, or
@@ -84,6 +86,18 @@ static int bands(const PeelRun *r)
     return px < 512 * 512 ? 1 : r->def.bands;
 }
 
+/* Removes DIR/frames and its first n folders where they are empty. */
+static void remove_frame_dirs(const char *dir, int n)
+{
+    char path[4096];
+    for (int f = n - 1; f >= 0; f--) {
+        snprintf(path, sizeof path, "%s/frames/%04d", dir, f + 1);
+        rmdir(path);
+    }
+    snprintf(path, sizeof path, "%s/frames", dir);
+    rmdir(path);
+}
+
 int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
 {
     *out = NULL;
@@ -95,9 +109,13 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         return -1;
     peel_outputs_sweep(def->dir); /* what killed runs left behind */
     char path[4096];
+    snprintf(path, sizeof path, "%s/frames", def->dir);
+    int made_frames = def->frames > 0 && access(path, F_OK) != 0;
     for (int f = 0; f < def->frames; f++) {
         snprintf(path, sizeof path, "%s/frames/%04d", def->dir, f + 1);
         if (peel_make_dirs(path, err)) {
+            if (made_frames)
+                remove_frame_dirs(def->dir, f);
             close(lock);
             return -1;
         }
@@ -116,12 +134,15 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         if (r)
             free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
         free(r);
+        if (made_frames)
+            remove_frame_dirs(def->dir, def->frames);
         close(lock);
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
     r->def = *def;
     r->lock = lock;
+    r->made_frames = made_frames;
     r->rounds = def->frames > 0 ? def->frames : 1;
     if (r->def.bands < 1)
         r->def.bands = 1;
@@ -394,7 +415,10 @@ int peel_run_commit(PeelRun *r, PeelError *err)
         peel_error_set(err, NULL, 0, "interrupted");
         return -1;
     }
-    return peel_outputs_commit(&r->outs, err);
+    if (peel_outputs_commit(&r->outs, err))
+        return -1;
+    r->committed = 1;
+    return 0;
 }
 
 void peel_run_totals(const PeelRun *r, long long *cracks, long long *triangles)
@@ -419,6 +443,10 @@ void peel_run_destroy(PeelRun *r)
         free(r->job[i].mask);
     }
     peel_outputs_destroy(&r->outs);
+    /* a run that failed leaves no frame folders it made (they are empty:
+     * its outputs are gone) */
+    if (r->made_frames && !r->committed)
+        remove_frame_dirs(r->def.dir, r->def.frames);
     pthread_mutex_destroy(&r->mutex);
     close(r->lock);
     free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
