@@ -341,7 +341,9 @@ if command -v povray >/dev/null 2>&1; then
     sleep 4
     /bin/kill -s TERM -- -$mpid 2>/dev/null
     wait $mpid
+    # (make returns first; the script removes its frames once POV-Ray is gone)
     check "an interrupted make door.mp4 leaves no video and no frames behind" sh -c "
+      for i in 1 2 3 4 5 6 7 8 9 10; do ls -d '$T/proj/build/render/anim.'* >/dev/null 2>&1 || break; sleep 1; done
       test ! -e '$T/proj/door.mp4' && ! ls -d '$T/proj/build/render/anim.'* 2>/dev/null"
   else
     n=$((n + 1)); echo "ok $n - # skip make door.mp4: ffmpeg is not installed"

@@ -33,15 +33,16 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 
-render() { # first last
-  povray -D +I"$POV" +O"$work/f.png" +W"$WIDTH" +H"$HEIGHT" $POVQ +WT1 +FN16 \
+render() { # first last (exec: the background job is POV-Ray itself, so
+           # that cleanup's wait outlasts it)
+  exec povray -D +I"$POV" +O"$work/f.png" +W"$WIDTH" +H"$HEIGHT" $POVQ +WT1 +FN16 \
     +Lpovray +L"$SIM" +HI"$SETTINGS" Declare=Peel_Animate=1 \
     +KFI1 +KFF"$FRAMES" +KI0 +KF1 +SF"$1" +EF"$2" >"$work/log.$1" 2>&1
 }
 half=$(( (FRAMES + 1) / 2 ))
 echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name, two at a time"
-render 1 "$half" & a=$!
-if [ "$half" -lt "$FRAMES" ]; then render $((half + 1)) "$FRAMES" & b=$!; else b=; fi
+(render 1 "$half") & a=$!
+if [ "$half" -lt "$FRAMES" ]; then (render $((half + 1)) "$FRAMES") & b=$!; else b=; fi
 # the progress line, while the two render
 tty=; [ -t 1 ] && tty=1
 while kill -0 $a 2>/dev/null || { [ -n "$b" ] && kill -0 $b 2>/dev/null; }; do
