@@ -389,18 +389,21 @@ double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec
     return sum / m;
 }
 
-/* W_a of the nv - 1 segments of the polyline through k's vertices v[0..nv-1]. */
+/* W_a of the nv - 1 segments of the polyline through k's vertices v[0..nv-1]
+ * (v NULL: all of them), into out. */
 static void base_widths(const PeelGrid *g, double reach, const PeelCrack *k, const int *v, int nv,
                         PeelSeg *out)
 {
+    const PeelVec2 *p = k->pts;
+#define V(i) (v ? v[i] : (i))
     for (int i = 0; i + 1 < nv; i++) {
-        const PeelVec2 *p = k->pts;
-        PeelVec2 b0 = peel_bisector(i > 0 ? &p[v[i - 1]] : NULL, p[v[i]], &p[v[i + 1]]);
-        PeelVec2 b1 = peel_bisector(&p[v[i]], p[v[i + 1]], i + 2 < nv ? &p[v[i + 2]] : NULL);
-        out[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, p[v[i]], p[v[i + 1]], b0, b1);
-        out[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, p[v[i]], p[v[i + 1]], peel_v2_scale(b0, -1),
+        PeelVec2 b0 = peel_bisector(i > 0 ? &p[V(i - 1)] : NULL, p[V(i)], &p[V(i + 1)]);
+        PeelVec2 b1 = peel_bisector(&p[V(i)], p[V(i + 1)], i + 2 < nv ? &p[V(i + 2)] : NULL);
+        out[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, p[V(i)], p[V(i + 1)], b0, b1);
+        out[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, p[V(i)], p[V(i + 1)], peel_v2_scale(b0, -1),
                                                peel_v2_scale(b1, -1));
     }
+#undef V
     /* four passes: adhesion is found cell by cell */
     peel_widths_smooth(out, nv - 1, PEEL_WIDTH_ADHESION, 4);
 }
@@ -417,13 +420,7 @@ void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
         /* no memory: measured on the path as it is */
         free(v);
         free(base);
-        for (int i = 0; i + 1 < k->n; i++) {
-            PeelVec2 b0 = peel_crack_bisector(k, i), b1 = peel_crack_bisector(k, i + 1);
-            k->segs[i].wa[0] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1], b0, b1);
-            k->segs[i].wa[1] = peel_grid_side_adhesion(g, reach, k->id, k->pts[i], k->pts[i + 1],
-                                                       peel_v2_scale(b0, -1), peel_v2_scale(b1, -1));
-        }
-        peel_widths_smooth(k->segs, k->n - 1, PEEL_WIDTH_ADHESION, 4);
+        base_widths(g, reach, k, NULL, k->n, k->segs);
         return;
     }
     int nv = 0;
