@@ -125,7 +125,7 @@ int main(int argc, char **argv)
         }
         PeelScene one = scene;
         one.n_surfaces = 1;
-        PeelPovScene pov = {&one, &curls};
+        PeelPovScene pov = {&one, &curls, NULL};
         int bad = peel_pov_write(w, &pov, &err);
         bad |= peel_writer_close(w, path, &err);
         peel_pov_curls_close(&curls);
