@@ -24,12 +24,27 @@ void peel_error_set(PeelError *err, const char *file, int line,
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
+    char raw[sizeof err->msg];
     if (file && line > 0)
-        snprintf(err->msg, sizeof err->msg, "%s:%d: %s", file, line, what);
+        snprintf(raw, sizeof raw, "%s:%d: %s", file, line, what);
     else if (file)
-        snprintf(err->msg, sizeof err->msg, "%s: %s", file, what);
+        snprintf(raw, sizeof raw, "%s: %s", file, what);
     else
-        snprintf(err->msg, sizeof err->msg, "%s", what);
+        snprintf(raw, sizeof raw, "%s", what);
+    peel_printable(raw, err->msg, sizeof err->msg);
+}
+
+void peel_printable(const char *s, char *out, size_t n)
+{
+    size_t k = 0;
+    for (; *s && k + 5 < n; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c >= 0x20 && c != 0x7f)
+            out[k++] = (char)c;
+        else
+            k += (size_t)snprintf(out + k, n - k, c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\x%02x", c);
+    }
+    out[k < n ? k : n - 1] = 0;
 }
 
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out)

@@ -219,16 +219,16 @@ static int png_write(const char *path, int w, int h, int channels, int depth,
 {
     size_t len = strlen(path);
     if (len < 4 || strcasecmp(path + len - 4, ".png") != 0) {
-        snprintf(msg, (size_t)msg_size, "%s: peel writes PNG images only", path);
+        snprintf(msg, (size_t)msg_size, "peel writes PNG images only");
         return -1;
     }
     if (w <= 0 || h <= 0) {
-        snprintf(msg, (size_t)msg_size, "%s: cannot write an empty image", path);
+        snprintf(msg, (size_t)msg_size, "cannot write an empty image");
         return -1;
     }
     FILE *f = peel_open_new(path); /* never an existing name, never through a link */
     if (!f) {
-        snprintf(msg, (size_t)msg_size, "%s: cannot write image: %s", path, strerror(errno));
+        snprintf(msg, (size_t)msg_size, "cannot write image: %s", strerror(errno));
         return -1;
     }
     PngJob job = {.message = ""};
@@ -272,7 +272,7 @@ static int png_write(const char *path, int w, int h, int channels, int depth,
     png_destroy_write_struct((png_structpp)&png, (png_infopp)&info);
     free(row);
     if (fclose(f) != 0) {
-        snprintf(msg, (size_t)msg_size, "%s: cannot write image: %s", path, strerror(errno));
+        snprintf(msg, (size_t)msg_size, "cannot write image: %s", strerror(errno));
         return -1;
     }
     return 0;

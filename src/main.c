@@ -47,9 +47,17 @@ typedef struct {
     PeelSceneOptions scene;
 } Options;
 
+/* An argument as a message shows it: control characters escaped. */
+static const char *shown(const char *arg, char *buf, size_t n)
+{
+    peel_printable(arg, buf, n);
+    return buf;
+}
+
 static int bad_usage(const char *msg, const char *arg)
 {
-    fprintf(stderr, "peel: %s%s%s\n", msg, arg ? arg : "", arg ? "' (see peel --help)" : "");
+    char a[256];
+    fprintf(stderr, "peel: %s%s%s\n", msg, arg ? shown(arg, a, sizeof a) : "", arg ? "' (see peel --help)" : "");
     return 2;
 }
 
@@ -68,6 +76,7 @@ static int flag(Options *o, const char *a)
  * 1 when --help or --version could not be written. */
 static int parse_args(int argc, char **argv, Options *o, const char **sets)
 {
+    char buf[256], buf2[256];
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         char *end = NULL;
@@ -88,7 +97,8 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
         } else if (!strcmp(a, "--seed") && v) {
             long long s = strtoll(argv[++i], &end, 10);
             if (*end || errno || s < 0 || s > 4294967295LL)
-                return fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n", v), 2;
+                return fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n",
+                               shown(v, buf, sizeof buf)), 2;
             o->scene.seed = s;
             o->scene.has_seed = 1;
         } else if (!strcmp(a, "--set") && v) {
@@ -110,7 +120,8 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
         } else if (a[0] == '-' && a[1]) {
             return bad_usage("unknown option or missing value: '", a);
         } else if (o->scene_path) {
-            return fprintf(stderr, "peel: one scene at a time ('%s' and '%s')\n", o->scene_path, a), 2;
+            return fprintf(stderr, "peel: one scene at a time ('%s' and '%s')\n",
+                           shown(o->scene_path, buf, sizeof buf), shown(a, buf2, sizeof buf2)), 2;
         } else {
             o->scene_path = a;
         }

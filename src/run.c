@@ -50,6 +50,7 @@ struct PeelRun {
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
     int made_frames;         /* DIR/frames and its folders were made by this run */
+    char made[4096];         /* the shallowest folder of DIR this run made ("": none) */
     int committed;
 };
 
@@ -101,7 +102,8 @@ static void remove_frame_dirs(const char *dir, int n)
 int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
 {
     *out = NULL;
-    if (peel_make_dirs(def->dir, err))
+    char made[4096];
+    if (peel_make_dirs(def->dir, made, sizeof made, err))
         return -1;
     /* one run at a time into a folder: two would mix their outputs */
     int lock = peel_dir_lock(def->dir, err);
@@ -113,10 +115,11 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     int made_frames = def->frames > 0 && access(path, F_OK) != 0;
     for (int f = 0; f < def->frames; f++) {
         snprintf(path, sizeof path, "%s/frames/%04d", def->dir, f + 1);
-        if (peel_make_dirs(path, err)) {
+        if (peel_make_dirs(path, NULL, 0, err)) {
             if (made_frames)
                 remove_frame_dirs(def->dir, f);
             close(lock);
+            peel_remove_made_dirs(def->dir, made);
             return -1;
         }
         peel_outputs_sweep(path);
@@ -137,12 +140,14 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         if (made_frames)
             remove_frame_dirs(def->dir, def->frames);
         close(lock);
+        peel_remove_made_dirs(def->dir, made);
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
     r->def = *def;
     r->lock = lock;
     r->made_frames = made_frames;
+    snprintf(r->made, sizeof r->made, "%s", made);
     r->rounds = def->frames > 0 ? def->frames : 1;
     if (r->def.bands < 1)
         r->def.bands = 1;
@@ -449,6 +454,9 @@ void peel_run_destroy(PeelRun *r)
         remove_frame_dirs(r->def.dir, r->def.frames);
     pthread_mutex_destroy(&r->mutex);
     close(r->lock);
+    /* nor the output folder, if it made it and nothing is in it */
+    if (!r->committed)
+        peel_remove_made_dirs(r->def.dir, r->made);
     free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
     free(r);
 }

@@ -711,40 +711,115 @@ static int check_big_integers(const char *path, FILE *f, PeelError *err)
     return 0;
 }
 
+/* A scene file or an included one must be a regular file of sane size:
+ * a folder, a FIFO or a device would hang libconfig or confuse it. */
+#define SCENE_MAX_BYTES (64L << 20)
+#define MAX_INCLUDE_DEPTH 10
+static int check_scene_file(const char *path, const char *from, int line, PeelError *err)
+{
+    struct stat st;
+    const char *what = NULL;
+    if (stat(path, &st) != 0)
+        what = strerror(errno);
+    else if (S_ISDIR(st.st_mode))
+        what = "is a folder, not a scene file";
+    else if (!S_ISREG(st.st_mode))
+        what = "not a regular file: a scene is read from a file"; /* a pipe, a FIFO, a device */
+    else if (st.st_size > SCENE_MAX_BYTES)
+        what = "larger than 64 MB: not a scene file";
+    if (!what)
+        return 0;
+    if (from)
+        peel_error_set(err, from, line, "@include \"%s\": %s", path, what);
+    else
+        peel_error_set(err, path, 0, "%s", what);
+    return -1;
+}
+
+/* Every @include of file, before libconfig follows it: each is a regular
+ * file (found, as libconfig finds it, in the scene's folder unless its
+ * path is absolute) with no too-large integer, and so are its own, at
+ * most MAX_INCLUDE_DEPTH deep. */
+static int check_includes(const char *file, const char *dir, int depth, PeelError *err)
+{
+    FILE *f = fopen(file, "r");
+    if (!f) {
+        peel_error_set(err, file, 0, "cannot open: %s", strerror(errno));
+        return -1;
+    }
+    char buf[4096];
+    int line = 0, rc = 0;
+    while (!rc && fgets(buf, sizeof buf, f)) {
+        line++;
+        const char *p = buf + strspn(buf, " \t");
+        if (strncmp(p, "@include", 8) != 0)
+            continue;
+        p = strchr(p + 8, '"');
+        const char *q = p ? strchr(p + 1, '"') : NULL;
+        if (!q)
+            continue; /* libconfig reports the syntax */
+        char inc[4096], path[8192];
+        snprintf(inc, sizeof inc, "%.*s", (int)(q - p - 1), p + 1);
+        snprintf(path, sizeof path, "%s/%s", dir, inc);
+        if (inc[0] == '/') {
+            /* libconfig puts the include folder before any path */
+            peel_error_set(err, file, line, "@include \"%s\": give a path relative to the folder of the scene", inc);
+            rc = -1;
+        } else if (depth >= MAX_INCLUDE_DEPTH) {
+            peel_error_set(err, file, line, "@include nested more than %d deep", MAX_INCLUDE_DEPTH);
+            rc = -1;
+        } else if (check_scene_file(path, file, line, err)) {
+            rc = -1;
+        } else {
+            FILE *g = fopen(path, "r");
+            if (!g) {
+                peel_error_set(err, file, line, "@include \"%s\": %s", path, strerror(errno));
+                rc = -1;
+            } else {
+                rc = check_big_integers(path, g, err);
+                fclose(g);
+                rc = rc || check_includes(path, dir, depth + 1, err);
+            }
+        }
+    }
+    fclose(f);
+    return rc;
+}
+
 int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                     PeelScene *scene, PeelError *err)
 {
     memset(scene, 0, sizeof *scene);
     Ctx c = {path, err};
     struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        peel_error_set(err, path, 0, "is a folder, not a scene file");
+    if (stat(path, &st) == 0 && check_scene_file(path, NULL, 0, err))
         return -1;
-    }
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        /* a pipe, a FIFO or a device: opening or reading it may never end */
-        peel_error_set(err, path, 0, "not a regular file: a scene is read from a file");
-        return -1;
-    }
     FILE *f = fopen(path, "r");
     if (!f) {
         peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
         return -1;
     }
-    if (check_big_integers(path, f, err)) {
+    set_dir_and_name(scene, path);
+    if (check_big_integers(path, f, err) || check_includes(path, scene->dir, 0, err)) {
         fclose(f);
         return -1;
     }
     config_t cfg;
     config_init(&cfg);
+    /* includes are found beside the scene, as textures are */
+    config_set_include_dir(&cfg, scene->dir);
     int ok = config_read(&cfg, f);
     fclose(f);
     if (!ok) {
-        peel_error_set(err, path, config_error_line(&cfg), "%s", config_error_text(&cfg));
+        /* an error inside an included file names that file */
+        const char *in = config_error_file(&cfg);
+        char inc[8192];
+        snprintf(inc, sizeof inc, "%s/%s", scene->dir, in ? in : "");
+        peel_error_set(err, in && strcmp(in, path) ? inc : path, config_error_line(&cfg), "%s",
+                       config_error_text(&cfg));
         config_destroy(&cfg);
         return -1;
     }
-    set_dir_and_name(scene, path);
     int rc = -1;
     config_setting_t *root = config_root_setting(&cfg);
     static const char *top_keys[] = {"name", "defaults", "surfaces"};

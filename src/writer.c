@@ -78,15 +78,21 @@ void peel_outputs_sweep(const char *dir)
     closedir(d);
 }
 
-int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
+/* Opens path; a message names shown (the output a temporary is for). */
+static int writer_open(PeelWriter *w, const char *path, const char *shown, PeelError *err)
 {
     writer_init(w, NULL);
     w->f = peel_open_new(path);
     if (!w->f) {
-        peel_error_set(err, path, 0, "cannot write: %s", strerror(errno));
+        peel_error_set(err, shown, 0, "cannot write: %s", strerror(errno));
         return -1;
     }
     return 0;
+}
+
+int peel_writer_open(PeelWriter *w, const char *path, PeelError *err)
+{
+    return writer_open(w, path, path, err);
 }
 
 static void fail(PeelWriter *w, int e)
@@ -372,7 +378,7 @@ int peel_outputs_picture(PeelOutputs *o, const char *final_path, int width, int 
     int rc = channels == 1 ? peel_image_write_gray16(tmp, width, height, px, msg, sizeof msg)
                            : peel_image_write_rgb8(tmp, width, height, px, msg, sizeof msg);
     if (rc)
-        peel_error_set(err, NULL, 0, "%s", msg);
+        peel_error_set(err, final_path, 0, "%s", msg); /* the output, not its temporary */
     return rc;
 }
 
@@ -503,7 +509,7 @@ int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, c
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
     }
-    int rc = peel_writer_open(w, tmp, err);
+    int rc = writer_open(w, tmp, final_path, err);
     if (!rc) {
         rc = fn(w, ctx, err);
         if (peel_writer_close(w, final_path, err))
@@ -513,16 +519,23 @@ int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, c
     return rc;
 }
 
-int peel_make_dirs(const char *path, PeelError *err)
+int peel_make_dirs(const char *path, char *made, size_t made_size, PeelError *err)
 {
     char buf[4096];
     snprintf(buf, sizeof buf, "%s", path);
+    if (made && made_size)
+        made[0] = 0;
     for (char *p = buf + 1;; p++) {
         if (*p == '/' || *p == 0) {
             char c = *p;
             *p = 0;
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+            if (mkdir(buf, 0777) == 0) {
+                if (made && !made[0])
+                    snprintf(made, made_size, "%s", buf);
+            } else if (errno != EEXIST) {
                 peel_error_set(err, buf, 0, "cannot create folder: %s", strerror(errno));
+                if (made && made[0])
+                    peel_remove_made_dirs(buf, made);
                 return -1;
             }
             *p = c;
@@ -536,4 +549,21 @@ int peel_make_dirs(const char *path, PeelError *err)
         return -1;
     }
     return 0;
+}
+
+void peel_remove_made_dirs(const char *path, const char *made)
+{
+    if (!made || !made[0])
+        return;
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    size_t stop = strlen(made);
+    while (strlen(buf) >= stop) {
+        if (rmdir(buf) != 0 && errno != ENOENT)
+            return; /* not empty, or not ours to remove */
+        char *slash = strrchr(buf, '/');
+        if (!slash || strlen(buf) == stop)
+            return;
+        *slash = 0;
+    }
 }

@@ -87,6 +87,17 @@ check "all outputs or none: a folder in one output's place fails the run and the
   grep -q 'a folder is in the way' '$T/err' &&
   for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/aon/'\$f '$T/aon.before/'\$f || exit 1; done &&
   test -z \"\$(ls -A '$T/aon' | grep '^.tmp-')\""
+check "a write that fails names the output, never its temporary" sh -c "
+  sh -c \"trap '' XFSZ; ulimit -f 1; exec '$PEEL' tests/scenes/tiny.scene --out '$T/fsz' --quiet\" 2>'$T/err';
+  test \$? -eq 1 && grep -q '^peel: $T/fsz/tiny_a_mask.png: cannot write image' '$T/err' && ! grep -q '\\.tmp-' '$T/err'"
+check "a run that fails removes the output folders it made (and only those)" sh -c "
+  mkdir -p '$T/mkd' && sh -c \"trap '' XFSZ; ulimit -f 1; exec '$PEEL' tests/scenes/tiny.scene --out '$T/mkd/new/deep' --quiet\" 2>/dev/null;
+  test \$? -eq 1 && test -d '$T/mkd' && test ! -e '$T/mkd/new'"
+check "names with control characters are shown escaped, on one line" sh -c "
+  printf 'surfaces = ({ name = \"a\\\\nb\"; });\\n' > '$T/nl.scene' &&
+  '$PEEL' '$T/nl.scene' --check 2>'$T/err'; test \$? -eq 1 && test \$(wc -l < '$T/err') -eq 1 &&
+  grep -qF \"name 'a\\\\nb'\" '$T/err' &&
+  '$PEEL' tests/scenes/tiny.scene --seed \"\$(printf '1\\n2')\" 2>'$T/err2'; test \$(wc -l < '$T/err2') -eq 1"
 mkdir -p "$T/locked"
 check "two runs into one folder: the second is refused while the first holds it" sh -c "
   flock '$T/locked' sleep 3 & sleep 0.5;
@@ -120,6 +131,21 @@ check "--frames wants 1 to 9999 (exit 2)" sh -c "
 check "--set age=0 is fresh paint: no crack, a mask of paint only" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/age0' --quiet --set age=0 &&
   ! grep -q '\"cracks\": [1-9]' '$T/age0/stats.json' && grep -q '\"age\": 0' '$T/age0/stats.json'"
+
+# ---- @include: beside the scene, regular files only, errors where they are ----
+mkdir -p "$T/inc/elsewhere"
+printf 'surfaces = ({ width = 0.2; height = 0.2; cell_size = 0.02; });\n' > "$T/inc/body.cfg"
+printf '@include "body.cfg"\n' > "$T/inc/a.scene"
+printf 'surfaces = ({ width = ; });\n' > "$T/inc/broken.cfg"
+printf '# one\n@include "broken.cfg"\n' > "$T/inc/b.scene"
+mkfifo "$T/inc/fifo.cfg" 2>/dev/null
+printf '@include "fifo.cfg"\n' > "$T/inc/c.scene"
+check "@include is found beside the scene, whatever the current folder" sh -c "
+  cd '$T/inc/elsewhere' && '$top/$PEEL' ../a.scene --check"
+check "an error inside an included file names that file and its line" sh -c "
+  '$PEEL' '$T/inc/b.scene' --check 2>&1 | grep -q '^peel: $T/inc/broken.cfg:1: syntax error'"
+check "@include of a FIFO is refused at once, not read forever" sh -c "
+  timeout 10 '$PEEL' '$T/inc/c.scene' --check 2>&1 | grep -q 'fifo.cfg.*not a regular file'"
 
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do

@@ -56,7 +56,7 @@ int main(int argc, char **argv)
     int rc = peel_image_write_gray16(argv[5], w, h, px, msg, sizeof msg);
     free(px);
     if (rc) {
-        fprintf(stderr, "mktexture: %s\n", msg);
+        fprintf(stderr, "mktexture: %s: %s\n", argv[5], msg);
         return 1;
     }
     return 0;

@@ -27,6 +27,10 @@ typedef struct PeelError {
     char msg[1024];
 } PeelError;
 
+/* s with every control character written as \n, \t or \xNN, so that a
+ * message stays one line whatever names it echoes; cut to fit n. */
+void peel_printable(const char *s, char *out, size_t n);
+/* The message, made printable (peel_printable). */
 void peel_error_set(PeelError *err, const char *file, int line,
                     const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));

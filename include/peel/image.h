@@ -53,7 +53,8 @@ static inline int peel_image_too_large(long long w, long long h, long long c, ch
 
 /* Write a PNG (the path must end in .png): 16-bit grey or 8-bit RGB, rows
  * from the top, with no time or software chunk, so the same pixels give the
- * same bytes. Returns 0, or -1 with a message. */
+ * same bytes. Returns 0, or -1 with a message (without the path: the
+ * caller names the file, which may be written under a temporary name). */
 int peel_image_write_gray16(const char *path, int width, int height,
                             const uint16_t *pixels, char *msg, int msg_size);
 int peel_image_write_rgb8(const char *path, int width, int height,

@@ -89,8 +89,12 @@ int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, c
                        PeelError *err);
 
 /* Creates the folder and its parents (mkdir -p). Returns 0, or -1 with a
- * message naming the folder. */
-int peel_make_dirs(const char *path, PeelError *err);
+ * message naming the folder. made (may be NULL) gets the shallowest folder
+ * this call created ("" if none), for peel_remove_made_dirs. */
+int peel_make_dirs(const char *path, char *made, size_t made_size, PeelError *err);
+/* Removes path and its parents up to made (what peel_make_dirs made),
+ * each only if it is empty. */
+void peel_remove_made_dirs(const char *path, const char *made);
 
 /* The one place output names are made: in dir (NULL: the bare name), a
  * surface's picture SCENE_SURFACE_KIND.png (surface given), a file of the
