@@ -221,5 +221,7 @@ Test(image, bad_files_and_paths_give_messages)
     cr_expect_eq(peel_image_write_gray16(tmp_path("m.tif"), 16, 16, px, msg, sizeof msg), -1);
     cr_expect(strstr(msg, "PNG images only"), "%s", msg);
     cr_expect_eq(peel_image_write_gray16("/nonexistent/m.png", 16, 16, px, msg, sizeof msg), -1);
-    cr_expect(strstr(msg, "/nonexistent/m.png"), "%s", msg);
+    /* why, without the path: the caller names the output (it may be
+     * writing a temporary for it) */
+    cr_expect(strstr(msg, "cannot write image: No such file") && !strstr(msg, "/nonexistent"), "%s", msg);
 }
