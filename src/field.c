@@ -23,33 +23,63 @@ PeelFieldDef peel_field_def_constant(double value)
     return d;
 }
 
+static void texture_path(const PeelTextureDef *t, const char *base_dir, char *path, size_t n)
+{
+    if (t->file[0] == '/' || !base_dir || !base_dir[0])
+        snprintf(path, n, "%s", t->file);
+    else
+        snprintf(path, n, "%s/%s", base_dir, t->file);
+}
+
+static int check_channel(PeelTextureDef *t, const char *path, PeelError *err)
+{
+    if (t->channel < t->image.channels)
+        return 0;
+    peel_error_set(err, path, 0, "texture has %d channel(s), channel %d asked for", t->image.channels,
+                   t->channel);
+    if (!t->borrowed)
+        peel_image_free(&t->image);
+    memset(&t->image, 0, sizeof t->image);
+    t->borrowed = 0;
+    return -1;
+}
+
 int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err)
 {
     PeelTextureDef *t = &def->texture;
     if (!t->file || t->image.pixels)
         return 0;
-    char path[4096];
-    if (t->file[0] == '/' || !base_dir || !base_dir[0])
-        snprintf(path, sizeof path, "%s", t->file);
-    else
-        snprintf(path, sizeof path, "%s/%s", base_dir, t->file);
-    char msg[512];
+    char path[4096], msg[512];
+    texture_path(t, base_dir, path, sizeof path);
     if (peel_image_load(path, &t->image, msg, sizeof msg) != 0) {
         peel_error_set(err, path, 0, "%s", msg);
         return -1;
     }
-    if (t->channel >= t->image.channels) {
-        peel_error_set(err, path, 0, "texture has %d channel(s), channel %d asked for",
-                       t->image.channels, t->channel);
-        peel_image_free(&t->image);
-        return -1;
-    }
-    return 0;
+    return check_channel(t, path, err);
+}
+
+int peel_field_share(PeelFieldDef *def, const PeelFieldDef *owner, const char *base_dir, PeelError *err)
+{
+    PeelTextureDef *t = &def->texture;
+    char path[4096];
+    texture_path(t, base_dir, path, sizeof path);
+    t->image = owner->texture.image;
+    t->borrowed = 1;
+    return check_channel(t, path, err);
+}
+
+double peel_field_texture_bytes(const PeelFieldDef *def)
+{
+    const PeelImage *im = &def->texture.image;
+    return def->texture.borrowed || !im->pixels ? 0 : (double)im->width * im->height * im->channels * sizeof(float);
 }
 
 void peel_field_release(PeelFieldDef *def)
 {
-    peel_image_free(&def->texture.image);
+    if (!def->texture.borrowed)
+        peel_image_free(&def->texture.image);
+    memset(&def->texture.image, 0, sizeof def->texture.image);
+    def->texture.borrowed = 0;
     free(def->texture.file);
     def->texture.file = NULL;
 }

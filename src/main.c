@@ -129,6 +129,7 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
     if (!o->scene_path)
         return fputs(usage_text, stderr), 2;
     o->scene.load_textures = !o->print_scene;
+    o->scene.threads = (int)o->threads;
     return 0;
 }
 

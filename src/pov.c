@@ -30,7 +30,7 @@ static int mesh_valid(const PeelMesh *m)
     return 1;
 }
 
-int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, PeelError *err)
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store, PeelError *err)
 {
     memset(c, 0, sizeof *c);
     c->map = *map;
@@ -41,7 +41,7 @@ int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, Pe
             peel_pov_curls_close(c);
             return -1;
         }
-        if (peel_writer_open_scratch(c->part[k], dir, err)) {
+        if (peel_writer_open_scratch(c->part[k], store, err)) {
             free(c->part[k]);
             c->part[k] = NULL;
             peel_pov_curls_close(c);
@@ -49,6 +49,13 @@ int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, Pe
         }
     }
     return 0;
+}
+
+void peel_pov_curls_settle(PeelPovCurls *c)
+{
+    for (int k = 0; k < 4; k++)
+        if (c->part[k])
+            peel_writer_settle(c->part[k]);
 }
 
 void peel_pov_curls_close(PeelPovCurls *c)

@@ -45,12 +45,12 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
                            "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
                            "\"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g}%s\n",
-                           s->def->name, s->snap.net.n, s->snap.sim.segments, s->snap.merged.segments, s->snap.grid_cells,
+                           s->def->name, s->cracks, s->snap.sim.segments, s->merged_segments, s->snap.grid_cells,
                            s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells, s->snap.sim.relax_updates,
                            s->sim_seconds, s->snap.age, i + 1 < n ? "," : "");
-        cracks += s->snap.net.n;
+        cracks += s->cracks;
         segs += s->snap.sim.segments;
-        merged += s->snap.merged.segments;
+        merged += s->merged_segments;
         cells += s->snap.grid_cells;
         polys += s->polygons;
         junctions += s->snap.sim.junctions;
@@ -78,61 +78,75 @@ static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int sid
     peel_writer_puts(w, "]");
 }
 
+void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
+{
+    const PeelSurfaceDef *d = r->def;
+    int n = scene->n_surfaces;
+    peel_writer_printf(w, "{\"name\": \"%s\", \"width\": ", d->name);
+    peel_writer_num(w, d->width, 6);
+    peel_writer_puts(w, ", \"height\": ");
+    peel_writer_num(w, d->height, 6);
+    peel_writer_puts(w, ", \"cell_size\": ");
+    peel_writer_num(w, d->cell_size, 6);
+    peel_writer_puts(w, ", \"age\": ");
+    peel_writer_num(w, r->snap.age, 6);
+    peel_writer_puts(w, ",\n \"cracks\": [\n");
+    const PeelNetwork *net = &r->snap.net;
+    for (int c = 0; c < net->n; c++) {
+        const PeelCrack *k = &net->cracks[c];
+        peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
+        for (int p = 0; p < k->n; p++) {
+            peel_writer_puts(w, p ? ",[" : "[");
+            peel_writer_num(w, k->pts[p].x, 6);
+            peel_writer_puts(w, ",");
+            peel_writer_num(w, k->pts[p].y, 6);
+            peel_writer_puts(w, "]");
+        }
+        peel_writer_puts(w, "],\n   \"width_left\": ");
+        num_list(w, k, PEEL_WIDTH_CRACK, 0);
+        peel_writer_puts(w, ", \"width_right\": ");
+        num_list(w, k, PEEL_WIDTH_CRACK, 1);
+        peel_writer_puts(w, ",\n   \"adhesion_left\": ");
+        num_list(w, k, PEEL_WIDTH_ADHESION, 0);
+        peel_writer_puts(w, ", \"adhesion_right\": ");
+        num_list(w, k, PEEL_WIDTH_ADHESION, 1);
+        peel_writer_puts(w, ",\n   \"ends\": [");
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &k->ends[e];
+            peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
+            if (en->kind == PEEL_END_JUNCTION)
+                peel_writer_printf(w, "%d", en->joins);
+            else
+                peel_writer_puts(w, "null");
+            peel_writer_puts(w, ", \"at\": [");
+            peel_writer_num(w, en->at.x, 6);
+            peel_writer_puts(w, ",");
+            peel_writer_num(w, en->at.y, 6);
+            peel_writer_puts(w, "]}");
+        }
+        peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
+    }
+    peel_writer_printf(w, " ]}%s\n", i + 1 < n ? "," : "");
+}
+
+/* Surface i's part: the one formatted already, or from its snapshot. */
+static int part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i, int k,
+                PeelError *err)
+{
+    if (r[i].part[k])
+        return peel_writer_append(w, r[i].part[k], err);
+    (k ? peel_report_svg_part : peel_report_cracks_part)(w, scene, &r[i], i);
+    return 0;
+}
+
 int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
 {
-    (void)err;
     const PeelScene *scene = ((const PeelReport *)report)->scene;
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
-    int n = scene->n_surfaces;
     peel_writer_printf(w, "{\n\"scene\": \"%s\",\n\"surfaces\": [\n", scene->name);
-    for (int i = 0; i < n; i++) {
-        const PeelSurfaceDef *d = r[i].def;
-        peel_writer_printf(w, "{\"name\": \"%s\", \"width\": ", d->name);
-        peel_writer_num(w, d->width, 6);
-        peel_writer_puts(w, ", \"height\": ");
-        peel_writer_num(w, d->height, 6);
-        peel_writer_puts(w, ", \"cell_size\": ");
-        peel_writer_num(w, d->cell_size, 6);
-        peel_writer_puts(w, ", \"age\": ");
-        peel_writer_num(w, r[i].snap.age, 6);
-        peel_writer_puts(w, ",\n \"cracks\": [\n");
-        const PeelNetwork *net = &r[i].snap.net;
-        for (int c = 0; c < net->n; c++) {
-            const PeelCrack *k = &net->cracks[c];
-            peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
-            for (int p = 0; p < k->n; p++) {
-                peel_writer_puts(w, p ? ",[" : "[");
-                peel_writer_num(w, k->pts[p].x, 6);
-                peel_writer_puts(w, ",");
-                peel_writer_num(w, k->pts[p].y, 6);
-                peel_writer_puts(w, "]");
-            }
-            peel_writer_puts(w, "],\n   \"width_left\": ");
-            num_list(w, k, PEEL_WIDTH_CRACK, 0);
-            peel_writer_puts(w, ", \"width_right\": ");
-            num_list(w, k, PEEL_WIDTH_CRACK, 1);
-            peel_writer_puts(w, ",\n   \"adhesion_left\": ");
-            num_list(w, k, PEEL_WIDTH_ADHESION, 0);
-            peel_writer_puts(w, ", \"adhesion_right\": ");
-            num_list(w, k, PEEL_WIDTH_ADHESION, 1);
-            peel_writer_puts(w, ",\n   \"ends\": [");
-            for (int e = 0; e < 2; e++) {
-                const PeelEnd *en = &k->ends[e];
-                peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
-                if (en->kind == PEEL_END_JUNCTION)
-                    peel_writer_printf(w, "%d", en->joins);
-                else
-                    peel_writer_puts(w, "null");
-                peel_writer_puts(w, ", \"at\": [");
-                peel_writer_num(w, en->at.x, 6);
-                peel_writer_puts(w, ",");
-                peel_writer_num(w, en->at.y, 6);
-                peel_writer_puts(w, "]}");
-            }
-            peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
-        }
-        peel_writer_printf(w, " ]}%s\n", i + 1 < n ? "," : "");
-    }
+    for (int i = 0; i < scene->n_surfaces; i++)
+        if (part(w, scene, r, i, 0, err))
+            return -1;
     peel_writer_puts(w, "]\n}\n");
     return 0;
 }
@@ -145,59 +159,76 @@ static void svg_point(PeelWriter *w, PeelVec2 p)
     peel_writer_puts(w, " ");
 }
 
-/* Surfaces side by side, y up, in scene units. */
+/* Surfaces side by side, y up, in scene units: the gap between them, the
+ * whole width and height, and where surface i begins (i < 0: none). */
+static double svg_layout(const PeelScene *scene, int i, double *tw, double *th, double *x0)
+{
+    int n = scene->n_surfaces;
+    double gap = 0;
+    *tw = *th = *x0 = 0;
+    for (int k = 0; k < n; k++) {
+        const PeelSurfaceDef *d = &scene->surfaces[k];
+        gap = fmax(gap, 0.05 * fmax(d->width, d->height));
+        *th = fmax(*th, d->height);
+    }
+    for (int k = 0; k < n; k++) {
+        if (k == i)
+            *x0 = *tw + (k ? gap : 0);
+        *tw += scene->surfaces[k].width + (k ? gap : 0);
+    }
+    return gap;
+}
+
+void peel_report_svg_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
+{
+    double tw, th, x0;
+    svg_layout(scene, i, &tw, &th, &x0);
+    const PeelSurfaceDef *d = r->def;
+    peel_writer_printf(w, "<g transform=\"translate(%.6f %.6f) scale(1 -1)\">\n", x0, th);
+    peel_writer_printf(w, "<rect x=\"0\" y=\"0\" width=\"%.6f\" height=\"%.6f\" fill=\"#e8e0c8\" stroke=\"#888\" stroke-width=\"%.6f\"/>\n",
+                       d->width, d->height, d->cell_size * 0.2);
+    const PeelNetwork *net = &r->snap.net;
+    for (int c = 0; c < net->n; c++) {
+        const PeelCrack *k = &net->cracks[c];
+        if (k->n < 2)
+            continue;
+        const PeelStation *st = r->snap.stations[c].st;
+        int ns = r->snap.stations[c].n;
+        /* detached strips, then the opening, then the path */
+        for (int pass = 0; pass < 2; pass++) {
+            peel_writer_printf(w, "<polygon fill=\"%s\" points=\"", pass ? "#3a2a1a" : "#b9a27c");
+            for (int s = 0; s < ns; s++) {
+                double o = pass ? st[s].wc[0] : st[s].outer[0];
+                svg_point(w, peel_v2_add(st[s].p, peel_v2_scale(st[s].n, o)));
+            }
+            for (int s = ns - 1; s >= 0; s--) {
+                double o = pass ? st[s].wc[1] : st[s].outer[1];
+                svg_point(w, peel_v2_sub(st[s].p, peel_v2_scale(st[s].n, o)));
+            }
+            peel_writer_puts(w, "\"/>\n");
+        }
+        peel_writer_printf(w, "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"%.6f\" points=\"", d->cell_size * 0.15);
+        for (int p = 0; p < k->n; p++)
+            svg_point(w, k->pts[p]);
+        peel_writer_puts(w, "\"/>\n");
+    }
+    peel_writer_puts(w, "</g>\n");
+}
+
 int peel_report_svg(PeelWriter *w, const void *report, PeelError *err)
 {
-    (void)err;
     const PeelScene *scene = ((const PeelReport *)report)->scene;
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
-    int n = scene->n_surfaces;
-    double gap = 0, tw = 0, th = 0;
-    for (int i = 0; i < n; i++) {
-        gap = fmax(gap, 0.05 * fmax(r[i].def->width, r[i].def->height));
-        th = fmax(th, r[i].def->height);
-    }
-    for (int i = 0; i < n; i++)
-        tw += r[i].def->width + (i ? gap : 0);
+    double tw, th, x0;
+    svg_layout(scene, -1, &tw, &th, &x0);
     double px = 1600 / fmax(tw, 1e-9);
     peel_writer_printf(w,
                        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
                        "viewBox=\"0 0 %.6f %.6f\">\n<title>peel: %s</title>\n",
                        tw * px, th * px, tw, th, scene->name);
-    double x0 = 0;
-    for (int i = 0; i < n; i++) {
-        const PeelSurfaceDef *d = r[i].def;
-        peel_writer_printf(w, "<g transform=\"translate(%.6f %.6f) scale(1 -1)\">\n", x0, th);
-        peel_writer_printf(w, "<rect x=\"0\" y=\"0\" width=\"%.6f\" height=\"%.6f\" fill=\"#e8e0c8\" stroke=\"#888\" stroke-width=\"%.6f\"/>\n",
-                           d->width, d->height, d->cell_size * 0.2);
-        const PeelNetwork *net = &r[i].snap.net;
-        for (int c = 0; c < net->n; c++) {
-            const PeelCrack *k = &net->cracks[c];
-            if (k->n < 2)
-                continue;
-            const PeelStation *st = r[i].snap.stations[c].st;
-            int ns = r[i].snap.stations[c].n;
-            /* detached strips, then the opening, then the path */
-            for (int pass = 0; pass < 2; pass++) {
-                peel_writer_printf(w, "<polygon fill=\"%s\" points=\"", pass ? "#3a2a1a" : "#b9a27c");
-                for (int s = 0; s < ns; s++) {
-                    double o = pass ? st[s].wc[0] : st[s].outer[0];
-                    svg_point(w, peel_v2_add(st[s].p, peel_v2_scale(st[s].n, o)));
-                }
-                for (int s = ns - 1; s >= 0; s--) {
-                    double o = pass ? st[s].wc[1] : st[s].outer[1];
-                    svg_point(w, peel_v2_sub(st[s].p, peel_v2_scale(st[s].n, o)));
-                }
-                peel_writer_puts(w, "\"/>\n");
-            }
-            peel_writer_printf(w, "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"%.6f\" points=\"", d->cell_size * 0.15);
-            for (int p = 0; p < k->n; p++)
-                svg_point(w, k->pts[p]);
-            peel_writer_puts(w, "\"/>\n");
-        }
-        peel_writer_puts(w, "</g>\n");
-        x0 += d->width + gap;
-    }
+    for (int i = 0; i < scene->n_surfaces; i++)
+        if (part(w, scene, r, i, 1, err))
+            return -1;
     peel_writer_puts(w, "</svg>\n");
     return 0;
 }

@@ -46,6 +46,7 @@ struct PeelRun {
     float **ratio;           /* the ratio before the run, for --debug */
     PeelSurfaceResult *res;  /* of the current round */
     PeelPovCurls *curls;
+    PeelScratch *scratch;    /* the curls' text, shared budget and file */
     PeelError file_err[FILES + 1];
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
@@ -132,10 +133,12 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         r->curls = calloc(n, sizeof *r->curls);
         r->surf = calloc(n, sizeof *r->surf);
         r->ratio = calloc(n, sizeof *r->ratio);
+        r->scratch = peel_scratch_create(def->dir);
     }
-    if (!r || !r->job || !r->res || !r->curls || !r->surf || !r->ratio) {
+    if (!r || !r->job || !r->res || !r->curls || !r->surf || !r->ratio || !r->scratch) {
         if (r)
-            free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
+            free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio),
+                peel_scratch_destroy(r->scratch);
         free(r);
         if (made_frames)
             remove_frame_dirs(def->dir, def->frames);
@@ -166,7 +169,7 @@ int peel_run_pieces(const PeelRun *r, int phase)
     int n = r->def.scene->n_surfaces, last = round_of(phase) + 1 == r->rounds;
     switch (kind_of(phase)) {
     case SIMULATE: return n;
-    case MASKS: return n * bands(r);
+    case MASKS: return bands(r) > 1 ? n * bands(r) : 0; /* small masks: with their surface */
     default: return r->def.frames > 0 && last ? FILES + 1 : FILES;
     }
 }
@@ -216,6 +219,42 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
     return peel_pov_curls_add(cs->curls, chunk, err);
 }
 
+/* A round's result of a surface, emptied. */
+static void result_free(PeelSurfaceResult *res)
+{
+    peel_snapshot_free(&res->snap);
+    for (int k = 0; k < 2; k++) {
+        if (res->part[k])
+            peel_writer_discard(res->part[k]);
+        free(res->part[k]);
+    }
+    memset(res, 0, sizeof *res);
+}
+
+/* Surface i is done in this round: its shares of cracks.json and
+ * cracks.svg are formatted into scratch writers of the run's store (its
+ * budget, then its file) and its paths freed, so a scene of many surfaces
+ * holds in memory only what the store allows. */
+static int stream_reports(PeelRun *r, int i)
+{
+    PeelSurfaceResult *res = &r->res[i];
+    for (int k = 0; k < 2; k++) {
+        if (!(res->part[k] = malloc(sizeof *res->part[k])) ||
+            peel_writer_open_scratch(res->part[k], r->scratch, &r->job[i].err)) {
+            free(res->part[k]);
+            res->part[k] = NULL;
+            peel_error_set(&r->job[i].err, NULL, 0, "out of memory");
+            return -1;
+        }
+        (k ? peel_report_svg_part : peel_report_cracks_part)(res->part[k], r->def.scene, res, i);
+        peel_writer_settle(res->part[k]);
+    }
+    peel_snapshot_free_paths(&res->snap);
+    return 0;
+}
+
+static int run_mask_band(PeelRun *r, int f, int i, int b, int nb);
+
 /* Surface i stepped on to round f's age and snapshot, its curls built. */
 static int run_surface(PeelRun *r, int f, int i)
 {
@@ -224,9 +263,8 @@ static int run_surface(PeelRun *r, int f, int i)
     PeelError *err = &r->job[i].err;
     int last = f + 1 == r->rounds, step = 0;
     double seconds = res->sim_seconds;
-    peel_snapshot_free(&res->snap);
+    result_free(res);
     peel_pov_curls_close(&r->curls[i]);
-    memset(res, 0, sizeof *res);
     res->def = def;
     if (!r->surf[i]) {
         if (peel_surface_create(def, &r->surf[i], err))
@@ -253,6 +291,8 @@ static int run_surface(PeelRun *r, int f, int i)
     if (!last) {
         if (peel_surface_snapshot(s, &res->snap, err))
             return -1;
+        res->cracks = res->snap.net.n;
+        res->merged_segments = res->snap.merged.segments;
     } else {
         /* the last snapshot frees the grid: what follows needs only it */
         int rc = (r->def.debug && write_debug(r, i, peel_surface_grid(s), r->ratio[i])) ||
@@ -261,12 +301,20 @@ static int run_surface(PeelRun *r, int f, int i)
         r->surf[i] = NULL;
         if (rc)
             return -1;
+        res->cracks = res->snap.net.n;
+        res->merged_segments = res->snap.merged.segments;
     }
     PeelMap map = peel_map_plane();
     CurlSink sink = {r, &r->curls[i]};
-    return peel_pov_curls_open(&r->curls[i], &map, r->def.dir, err) ||
-                   peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err)
-               ? -1 : 0;
+    if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err) ||
+        peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err))
+        return -1;
+    /* complete: the curls' writers keep only their text */
+    peel_pov_curls_settle(&r->curls[i]);
+    /* a small mask is rendered here, in one band, and the surface's
+     * reports formatted and its paths freed at once: a scene of many
+     * surfaces never holds all their snapshots */
+    return bands(r) > 1 ? 0 : run_mask_band(r, f, i, 0, 1);
 }
 
 /* Band b of surface i's mask in round f; whoever renders the last band
@@ -298,7 +346,7 @@ static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
               write_picture(r, -1, i, "mask", m->width, m->height, 1, j->mask));
     free(j->mask);
     j->mask = NULL;
-    return rc;
+    return rc || stream_reports(r, i);
 }
 
 /* frames.inc: the frame that clock selects, under the names of NAME.inc. */
@@ -430,7 +478,7 @@ void peel_run_totals(const PeelRun *r, long long *cracks, long long *triangles)
 {
     *cracks = *triangles = 0;
     for (int i = 0; i < r->def.scene->n_surfaces; i++) {
-        *cracks += r->res[i].snap.net.n;
+        *cracks += r->res[i].cracks;
         *triangles += r->res[i].polygons;
     }
 }
@@ -441,7 +489,7 @@ void peel_run_destroy(PeelRun *r)
         return;
     peel_outputs_abort(&r->outs); /* nothing left after a commit */
     for (int i = 0; i < r->def.scene->n_surfaces; i++) {
-        peel_snapshot_free(&r->res[i].snap);
+        result_free(&r->res[i]);
         peel_pov_curls_close(&r->curls[i]);
         peel_surface_destroy(r->surf[i]);
         free(r->ratio[i]);
@@ -458,5 +506,6 @@ void peel_run_destroy(PeelRun *r)
     if (!r->committed)
         peel_remove_made_dirs(r->def.dir, r->made);
     free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
+    peel_scratch_destroy(r->scratch);
     free(r);
 }

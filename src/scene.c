@@ -76,6 +76,7 @@ PeelSceneOptions peel_scene_options_default(void)
     PeelSceneOptions o;
     memset(&o, 0, sizeof o);
     o.max_memory_mb = 8192;
+    o.threads = 1;
     o.load_textures = 1;
     return o;
 }
@@ -786,6 +787,50 @@ static int check_includes(const char *file, const char *dir, int depth, PeelErro
     return rc;
 }
 
+/* Every surface's textures, each file loaded once and shared by the
+ * fields that name it; then the whole run against --max-memory: the
+ * textures, and the largest surface once for each thread that may
+ * simulate one at the same time. */
+static int load_textures(Ctx *c, PeelScene *scene, config_setting_t *list, const PeelSceneOptions *opt)
+{
+    int n = scene->n_surfaces, n_owners = 0;
+    PeelFieldDef **owners = malloc(sizeof *owners * (size_t)n * MAX_FIELDS);
+    if (!owners) {
+        peel_error_set(c->err, NULL, 0, "out of memory");
+        return -1;
+    }
+    double textures = 0, largest = 0;
+    int rc = 0;
+    for (int i = 0; i < n && !rc; i++) {
+        PeelSurfaceDef *s = &scene->surfaces[i];
+        PeelFieldDef *fl[MAX_FIELDS];
+        int nfl = def_fields(s, fl);
+        for (int k = 0; k < nfl && !rc; k++) {
+            if (!fl[k]->texture.file)
+                continue;
+            int o = 0;
+            while (o < n_owners && strcmp(owners[o]->texture.file, fl[k]->texture.file))
+                o++;
+            if (o < n_owners) {
+                rc = peel_field_share(fl[k], owners[o], scene->dir, c->err);
+            } else if (!(rc = peel_field_load(fl[k], scene->dir, c->err))) {
+                owners[n_owners++] = fl[k];
+                textures += peel_field_texture_bytes(fl[k]);
+            }
+        }
+        largest = fmax(largest, peel_grid_bytes(s) + (double)s->mask.width * s->mask.height * 2.0);
+    }
+    free(owners);
+    if (rc)
+        return -1;
+    int threads = opt->threads > 1 ? (opt->threads < n ? opt->threads : n) : 1;
+    double mb = (textures + threads * largest) / (1024.0 * 1024.0);
+    if (mb > opt->max_memory_mb)
+        return fail(c, list, "the run would need %.0f MB (textures %.0f MB, %d surface(s) at a time of up to %.0f MB), above the limit of %.0f MB (--max-memory)",
+                    mb, textures / (1024.0 * 1024.0), threads, largest / (1024.0 * 1024.0), opt->max_memory_mb);
+    return 0;
+}
+
 int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                     PeelScene *scene, PeelError *err)
 {
@@ -884,16 +929,8 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                 goto done;
             }
     }
-    if (opt->load_textures) {
-        for (int i = 0; i < n; i++) {
-            PeelSurfaceDef *s = &scene->surfaces[i];
-            PeelFieldDef *fl[MAX_FIELDS];
-            int nfl = def_fields(s, fl);
-            for (int k = 0; k < nfl; k++)
-                if (peel_field_load(fl[k], scene->dir, err))
-                    goto done;
-        }
-    }
+    if (opt->load_textures && load_textures(&c, scene, list, opt))
+        goto done;
     for (int i = 0; i < n; i++)
         if (check_strengths(&c, &scene->surfaces[i], opt->load_textures))
             goto done;

@@ -69,6 +69,20 @@ void peel_snapshot_free(PeelSnapshot *snap)
     memset(snap, 0, sizeof *snap);
 }
 
+void peel_snapshot_free_paths(PeelSnapshot *snap)
+{
+    PeelSnapshot keep = *snap;
+    peel_snapshot_free(snap);
+    snap->width = keep.width;
+    snap->height = keep.height;
+    snap->cell_size = keep.cell_size;
+    snap->done = keep.done;
+    snap->age = keep.age;
+    snap->sim = keep.sim;
+    snap->grid_cells = keep.grid_cells;
+    snap->state_bytes = keep.state_bytes;
+}
+
 static int snapshot_oom(const PeelSurfaceDef *def, PeelSnapshot *out, PeelError *err)
 {
     peel_snapshot_free(out);

@@ -26,16 +26,91 @@ void peel_temp_path(const char *final_path, char *out, size_t size)
         snprintf(out, size, ".tmp-%ld-%s", (long)getpid(), final_path);
 }
 
-/* An empty writer, with no file yet; a scratch one has its folder. */
-static void writer_init(PeelWriter *w, const char *scratch_dir)
+struct PeelScratch {
+    pthread_mutex_t lock;
+    const char *dir;
+    int fd;             /* -1 until the first spill */
+    long long size;
+    size_t held;        /* bytes in the writers' memory */
+};
+
+PeelScratch *peel_scratch_create(const char *dir)
 {
-    w->f = NULL;
-    w->n = 0;
-    w->failed = 0;
-    w->err_no = 0;
-    w->mem = NULL;
-    w->mem_len = w->mem_cap = 0;
-    snprintf(w->dir, sizeof w->dir, "%s", scratch_dir ? scratch_dir : "");
+    PeelScratch *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    pthread_mutex_init(&s->lock, NULL);
+    s->dir = dir && dir[0] ? dir : ".";
+    s->fd = -1;
+    return s;
+}
+
+void peel_scratch_destroy(PeelScratch *s)
+{
+    if (!s)
+        return;
+    if (s->fd >= 0)
+        close(s->fd);
+    pthread_mutex_destroy(&s->lock);
+    free(s);
+}
+
+size_t peel_scratch_held(const PeelScratch *s)
+{
+    PeelScratch *m = (PeelScratch *)s;
+    pthread_mutex_lock(&m->lock);
+    size_t h = s->held;
+    pthread_mutex_unlock(&m->lock);
+    return h;
+}
+
+/* Takes len more bytes of the budget; 0 when they do not fit. */
+static int scratch_take(PeelScratch *s, size_t len)
+{
+    pthread_mutex_lock(&s->lock);
+    int ok = s->held + len <= PEEL_SCRATCH_BUDGET;
+    if (ok)
+        s->held += len;
+    pthread_mutex_unlock(&s->lock);
+    return ok;
+}
+
+static void scratch_give(PeelScratch *s, size_t len)
+{
+    pthread_mutex_lock(&s->lock);
+    s->held -= len < s->held ? len : s->held;
+    pthread_mutex_unlock(&s->lock);
+}
+
+/* Room for len bytes at the end of the store's file (made on first use):
+ * the offset, or -1 with errno. */
+static long long scratch_reserve(PeelScratch *s, size_t len)
+{
+    pthread_mutex_lock(&s->lock);
+    long long off = -1;
+    if (s->fd < 0) {
+        char path[4200];
+        snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", s->dir, (long)getpid());
+        s->fd = mkstemp(path);
+        if (s->fd >= 0)
+            unlink(path);
+    }
+    if (s->fd >= 0) {
+        off = s->size;
+        s->size += (long long)len;
+    }
+    pthread_mutex_unlock(&s->lock);
+    return off;
+}
+
+/* An empty writer, with no file yet; a scratch one has its store. */
+static void writer_init(PeelWriter *w, PeelScratch *store)
+{
+    memset(w, 0, sizeof *w);
+    w->store = store;
+    w->buf = malloc(PEEL_WRITER_BUF);
+    if (!w->buf)
+        w->failed = 1, w->err_no = ENOMEM;
 }
 
 FILE *peel_open_new(const char *path)
@@ -82,9 +157,15 @@ void peel_outputs_sweep(const char *dir)
 static int writer_open(PeelWriter *w, const char *path, const char *shown, PeelError *err)
 {
     writer_init(w, NULL);
+    if (w->failed) {
+        peel_error_set(err, shown, 0, "out of memory");
+        return -1;
+    }
     w->f = peel_open_new(path);
     if (!w->f) {
         peel_error_set(err, shown, 0, "cannot write: %s", strerror(errno));
+        free(w->buf);
+        w->buf = NULL;
         return -1;
     }
     return 0;
@@ -102,56 +183,74 @@ static void fail(PeelWriter *w, int e)
     w->failed = 1;
 }
 
-/* A scratch writer's memory moves to a file in its folder. */
+/* len bytes onto the end of the store's file, as one more extent. */
+static int scratch_append(PeelWriter *w, const char *s, size_t len)
+{
+    long long off = scratch_reserve(w->store, len);
+    if (off < 0)
+        return -1;
+    if (w->n_ext > 0 && w->ext[w->n_ext - 1].off + (long long)w->ext[w->n_ext - 1].len == off) {
+        w->ext[w->n_ext - 1].len += len;
+    } else {
+        if (peel_array_reserve(&w->ext, &w->cap_ext, w->n_ext + 1, sizeof *w->ext))
+            return errno = ENOMEM, -1;
+        w->ext[w->n_ext++] = (PeelExtent){off, len};
+    }
+    for (size_t done = 0; done < len;) {
+        ssize_t k = pwrite(w->store->fd, s + done, len - done, (off_t)(off + (long long)done));
+        if (k <= 0)
+            return -1;
+        done += (size_t)k;
+    }
+    return 0;
+}
+
+/* A scratch writer's memory moves to the store's file. */
 static int spill(PeelWriter *w)
 {
-    char path[4200];
-    snprintf(path, sizeof path, "%s/.tmp-%ld-scratch-XXXXXX", w->dir,
-             (long)getpid());
-    int fd = mkstemp(path);
-    if (fd < 0)
+    if (w->mem_len && scratch_append(w, w->mem, w->mem_len))
         return -1;
-    unlink(path);
-    w->f = fdopen(fd, "w+b");
-    if (!w->f) {
-        close(fd);
-        return -1;
-    }
-    if (w->mem_len && fwrite(w->mem, 1, w->mem_len, w->f) != w->mem_len)
-        return -1;
+    scratch_give(w->store, w->mem_cap);
     free(w->mem);
     w->mem = NULL;
     w->mem_len = w->mem_cap = 0;
     return 0;
 }
 
-/* Bytes past the buffer: to the file, or to a scratch writer's memory. */
+/* Bytes past the buffer: to the file, or to a scratch writer's memory or
+ * store. */
 static void raw_write(PeelWriter *w, const char *s, size_t len)
 {
     if (w->failed || !len)
         return;
-    if (!w->f && w->dir[0]) {
-        if (w->mem_len + len <= PEEL_SCRATCH_MEMORY) {
-            if (w->mem_len + len > w->mem_cap) {
-                size_t cap = w->mem_cap ? w->mem_cap : 1 << 16;
-                while (cap < w->mem_len + len)
-                    cap *= 2;
+    if (w->store) {
+        if (w->n_ext == 0 && w->mem_len + len <= PEEL_SCRATCH_MEMORY) {
+            if (w->mem_len + len <= w->mem_cap) {
+                memcpy(w->mem + w->mem_len, s, len);
+                w->mem_len += len;
+                return;
+            }
+            size_t cap = w->mem_cap ? w->mem_cap : 1 << 12;
+            while (cap < w->mem_len + len)
+                cap *= 2;
+            if (scratch_take(w->store, cap - w->mem_cap)) {
                 char *m = realloc(w->mem, cap);
                 if (!m) {
+                    scratch_give(w->store, cap - w->mem_cap);
                     fail(w, ENOMEM);
                     return;
                 }
                 w->mem = m;
                 w->mem_cap = cap;
+                memcpy(w->mem + w->mem_len, s, len);
+                w->mem_len += len;
+                return;
             }
-            memcpy(w->mem + w->mem_len, s, len);
-            w->mem_len += len;
-            return;
         }
-        if (spill(w)) {
+        /* past this writer's share or the store's budget: to the file */
+        if ((w->mem && spill(w)) || scratch_append(w, s, len))
             fail(w, errno);
-            return;
-        }
+        return;
     }
     if (!w->f || fwrite(s, 1, len, w->f) != len)
         fail(w, errno);
@@ -166,9 +265,9 @@ static void flush(PeelWriter *w)
 void peel_writer_puts(PeelWriter *w, const char *s)
 {
     size_t len = strlen(s);
-    if (w->n + len > sizeof w->buf)
+    if (w->n + len > PEEL_WRITER_BUF)
         flush(w);
-    if (len > sizeof w->buf) {
+    if (len > PEEL_WRITER_BUF) {
         raw_write(w, s, len);
         return;
     }
@@ -178,17 +277,17 @@ void peel_writer_puts(PeelWriter *w, const char *s)
 
 void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
 {
-    if (sizeof w->buf - w->n < 4096)
+    if (PEEL_WRITER_BUF - w->n < 4096)
         flush(w);
     va_list ap;
     va_start(ap, fmt);
-    int k = vsnprintf(w->buf + w->n, sizeof w->buf - w->n, fmt, ap);
+    int k = vsnprintf(w->buf + w->n, PEEL_WRITER_BUF - w->n, fmt, ap);
     va_end(ap);
     if (k < 0) {
         fail(w, EINVAL);
         return;
     }
-    if ((size_t)k >= sizeof w->buf - w->n) {
+    if ((size_t)k >= PEEL_WRITER_BUF - w->n) {
         /* too long for the buffer: format again into memory of its size */
         flush(w);
         char *long_text = malloc((size_t)k + 1);
@@ -217,7 +316,7 @@ void peel_writer_int(PeelWriter *w, long long v)
     } while (u);
     if (v < 0)
         buf[n++] = '-';
-    if (sizeof w->buf - w->n < 32)
+    if (PEEL_WRITER_BUF - w->n < 32)
         flush(w);
     while (n)
         w->buf[w->n++] = buf[--n];
@@ -237,7 +336,7 @@ void peel_writer_num(PeelWriter *w, double v, int decimals)
     /* fixed point by hand: printf's float formatting was most of the time
      * spent writing a mesh2 */
     long long q = llround(x);
-    if (sizeof w->buf - w->n < 48)
+    if (PEEL_WRITER_BUF - w->n < 48)
         flush(w);
     if (q < 0) {
         w->buf[w->n++] = '-'; /* never "-0.000": q == 0 prints no sign */
@@ -263,6 +362,8 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
     if (fclose(w->f) != 0)
         fail(w, errno);
     w->f = NULL;
+    free(w->buf);
+    w->buf = NULL;
     if (w->failed) {
         peel_error_set(err, path, 0, "write failed: %s", strerror(w->err_no));
         return -1;
@@ -270,11 +371,29 @@ int peel_writer_close(PeelWriter *w, const char *path, PeelError *err)
     return 0;
 }
 
-int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err)
+int peel_writer_open_scratch(PeelWriter *w, PeelScratch *store, PeelError *err)
 {
-    (void)err; /* nothing can fail before the first spill */
-    writer_init(w, dir && dir[0] ? dir : ".");
+    writer_init(w, store);
+    if (w->failed) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
     return 0;
+}
+
+void peel_writer_settle(PeelWriter *w)
+{
+    flush(w);
+    free(w->buf);
+    w->buf = NULL;
+    if (w->mem && w->mem_len < w->mem_cap) {
+        char *m = realloc(w->mem, w->mem_len ? w->mem_len : 1);
+        if (m) {
+            scratch_give(w->store, w->mem_cap - (w->mem_len ? w->mem_len : 1));
+            w->mem = m;
+            w->mem_cap = w->mem_len ? w->mem_len : 1;
+        }
+    }
 }
 
 int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err)
@@ -282,35 +401,37 @@ int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err)
     flush(w);
     flush(scratch);
     if (scratch->failed) {
-        peel_error_set(err, NULL, 0, "cannot write a scratch file in %s: %s", scratch->dir,
+        peel_error_set(err, NULL, 0, "cannot write a scratch file in %s: %s", scratch->store->dir,
                        strerror(scratch->err_no));
         return -1;
     }
-    if (!scratch->f) { /* still in memory */
+    if (scratch->mem_len)
         raw_write(w, scratch->mem, scratch->mem_len);
-    } else {
-        int bad = fflush(scratch->f) != 0 || fflush(w->f) != 0;
-        off_t off = 0;
-        if (!bad) {
-            /* in the kernel, without a pass through user memory */
-            int in = fileno(scratch->f), out = fileno(w->f);
-            off_t len = lseek(in, 0, SEEK_END);
-            while (off < len && copy_file_range(in, &off, out, NULL, (size_t)(len - off), 0) > 0)
-                ;
-            bad = fseek(w->f, 0, SEEK_END) != 0 || fseek(scratch->f, off, SEEK_SET) != 0;
-        }
-        /* what the kernel did not copy, through w's own buffer */
-        size_t got;
-        while (!bad && (got = fread(w->buf, 1, sizeof w->buf, scratch->f)) > 0) {
-            w->n = got;
+    int bad = scratch->n_ext > 0 && fflush(w->f) != 0;
+    for (int e = 0; !bad && e < scratch->n_ext; e++) {
+        /* in the kernel, without a pass through user memory; the rest
+         * through w's own buffer */
+        off_t off = (off_t)scratch->ext[e].off, end = off + (off_t)scratch->ext[e].len;
+        int in = scratch->store->fd, out = fileno(w->f);
+        ssize_t k;
+        while (off < end && (k = copy_file_range(in, &off, out, NULL, (size_t)(end - off), 0)) > 0)
+            ;
+        while (!bad && off < end) {
+            size_t want = (size_t)(end - off) < PEEL_WRITER_BUF ? (size_t)(end - off) : PEEL_WRITER_BUF;
+            ssize_t got = pread(in, w->buf, want, off);
+            if (got <= 0) {
+                bad = 1;
+                break;
+            }
+            off += got;
+            w->n = (size_t)got;
             flush(w);
         }
-        if (bad || ferror(scratch->f)) {
-            peel_error_set(err, NULL, 0, "a scratch file could not be read back: %s",
-                           strerror(errno ? errno : EIO));
-            return -1;
-        }
-        fseek(scratch->f, 0, SEEK_END); /* more may be written after */
+        bad = bad || fseek(w->f, 0, SEEK_END) != 0;
+    }
+    if (bad) {
+        peel_error_set(err, NULL, 0, "a scratch file could not be read back: %s", strerror(errno ? errno : EIO));
+        return -1;
     }
     if (w->failed) {
         peel_error_set(err, NULL, 0, "write failed: %s", strerror(w->err_no));
@@ -324,9 +445,15 @@ void peel_writer_discard(PeelWriter *w)
     if (w->f)
         fclose(w->f);
     w->f = NULL;
+    if (w->store)
+        scratch_give(w->store, w->mem_cap);
     free(w->mem);
-    w->mem = NULL;
+    free(w->buf);
+    free(w->ext);
+    w->mem = w->buf = NULL;
+    w->ext = NULL;
     w->mem_len = w->mem_cap = 0;
+    w->n_ext = w->cap_ext = 0;
     w->n = 0;
 }
 

@@ -147,6 +147,39 @@ check "an error inside an included file names that file and its line" sh -c "
 check "@include of a FIFO is refused at once, not read forever" sh -c "
   timeout 10 '$PEEL' '$T/inc/c.scene' --check 2>&1 | grep -q 'fifo.cfg.*not a regular file'"
 
+# ---- memory: --max-memory bounds the whole run (plus 120 MB: the curls' and
+# reports' text budget of 64 MB, the program and its libraries, 2 KB a surface) ----
+mkdir -p "$T/mem"
+if command -v oiiotool > /dev/null 2>&1 && oiiotool --pattern noise:type=uniform 2048x2048 1 -d uint16 -o "$T/mem/big.png" 2>/dev/null; then
+  {
+    echo 'defaults = { width = 0.3; height = 0.3; cell_size = 0.01; mask = { width = 64; };'
+    echo '  paint = { strength_break = { value = 0.8; texture = { file = "big.png"; min = 0.6; max = 1.2; }; }; }; };'
+    echo 'surfaces = ('
+    i=0; while [ $i -lt 50 ]; do [ $i -gt 0 ] && echo ','; echo "{ name = \"s$i\"; seed = $i; }"; i=$((i + 1)); done
+    echo ');'
+  } > "$T/mem/shared.scene"
+  check "50 surfaces sharing one 2048 x 2048 texture load it once: within --max-memory 100" sh -c "
+    '$PEEL' '$T/mem/shared.scene' --out '$T/mem/o1' --quiet --max-memory 100 &&
+    awk -F'\"peak_rss_mb\": ' 'NF > 1 { split(\$2, a, \"}\"); exit !(a[1] + 0 < 100 + 120) }' '$T/mem/o1/stats.json'"
+  check "--max-memory below the run's textures is refused before the run" sh -c "
+    '$PEEL' '$T/mem/shared.scene' --out '$T/mem/o2' --quiet --max-memory 10 2>'$T/err'; test \$? -eq 1 &&
+    grep -q 'the run would need 16 MB (textures 16 MB' '$T/err' && test ! -e '$T/mem/o2'"
+else
+  n=$((n + 1)); echo "ok $n - # skip the shared-texture memory checks: no oiiotool"
+fi
+{
+  echo 'defaults = { width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };'
+  echo '  paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; }; };'
+  echo 'surfaces = ('
+  i=0; while [ $i -lt 3000 ]; do [ $i -gt 0 ] && echo ','; echo "{ name = \"s$i\"; seed = $i; }"; i=$((i + 1)); done
+  echo ');'
+} > "$T/mem/many.scene"
+check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" sh -c "
+  '$PEEL' '$T/mem/many.scene' --out '$T/mem/o3' --quiet --max-memory 100 &&
+  test \$(stat -c %s '$T/mem/o3/many.inc') -gt 100000000 &&
+  awk -F'\"peak_rss_mb\": ' 'NF > 1 { split(\$2, a, \"}\"); exit !(a[1] + 0 < 100 + 120) }' '$T/mem/o3/stats.json'"
+rm -rf "$T/mem"
+
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
   [ -n "$file" ] || continue

@@ -290,7 +290,8 @@ static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const ch
     PeelError err = {{0}};
     PeelPovCurls c;
     PeelMap map = peel_map_plane();
-    cr_assert_eq(peel_pov_curls_open(&c, &map, tmp_dir(), &err), 0, "%s", err.msg);
+    PeelScratch *store = peel_scratch_create(tmp_dir());
+    cr_assert_eq(peel_pov_curls_open(&c, &map, store, &err), 0, "%s", err.msg);
     for (int i = 0; i < n; i++)
         cr_assert_eq(peel_pov_curls_add(&c, &chunks[i], &err), 0, "%s", err.msg);
     PeelWriter *w = malloc(sizeof *w);
@@ -301,6 +302,7 @@ static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const ch
     cr_assert_eq(peel_pov_write(w, &pov, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_writer_close(w, path, &err), 0);
     peel_pov_curls_close(&c);
+    peel_scratch_destroy(store);
     free(w);
 }
 

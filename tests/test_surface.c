@@ -45,11 +45,12 @@ static void write_outputs(const PeelSurfaceDef *def, const PeelSnapshot *snap, c
     scene.surfaces = (PeelSurfaceDef *)def;
     PeelPovCurls curls;
     PeelMap map = peel_map_plane();
+    PeelScratch *store = peel_scratch_create(tmp_dir());
     long long faces;
-    cr_assert_eq(peel_pov_curls_open(&curls, &map, tmp_dir(), &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_pov_curls_open(&curls, &map, store, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_curl_stream(snap, &def->curl, peel_pov_curls_add, &curls, &faces, &err), 0, "%s", err.msg);
     PeelPovScene pov = {&scene, &curls, NULL};
-    PeelSurfaceResult res = {def, *snap, faces, 0};
+    PeelSurfaceResult res = {def, *snap, faces, 0, {NULL, NULL}, snap->net.n, snap->merged.segments};
     PeelReport rep = {&scene, &res};
     snprintf(o->inc, sizeof o->inc, "%s/%s.inc", tmp_dir(), tag);
     snprintf(o->json, sizeof o->json, "%s/%s.json", tmp_dir(), tag);
@@ -64,6 +65,7 @@ static void write_outputs(const PeelSurfaceDef *def, const PeelSnapshot *snap, c
         free(w);
     }
     peel_pov_curls_close(&curls);
+    peel_scratch_destroy(store);
     o->mask = malloc(sizeof *o->mask * (size_t)def->mask.width * def->mask.height);
     /* in three bands, as the program may cut it */
     int h = def->mask.height;

@@ -101,7 +101,9 @@ static void append_twice(int n, const char *dir)
     PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
     PeelError err = {{0}};
     char path[600];
-    cr_assert_eq(peel_writer_open_scratch(s, dir, &err), 0, "%s", err.msg);
+    PeelScratch *store = peel_scratch_create(dir);
+    cr_assert(store);
+    cr_assert_eq(peel_writer_open_scratch(s, store, &err), 0, "%s", err.msg);
     digits(s, n);
     cr_expect(!entries(dir), "a scratch file is never seen in its folder");
     snprintf(path, sizeof path, "%s/out.txt", tmp_dir());
@@ -124,6 +126,7 @@ static void append_twice(int n, const char *dir)
     free(got);
     free(s);
     free(w);
+    peel_scratch_destroy(store);
 }
 
 Test(writer, scratch_text_in_memory_appends_in_order)
@@ -147,7 +150,8 @@ Test(writer, a_scratch_file_that_cannot_be_made_is_said_at_append)
     PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
     PeelError err = {{0}};
     char path[600];
-    cr_assert_eq(peel_writer_open_scratch(s, "/nonexistent/dir", &err), 0);
+    PeelScratch *store = peel_scratch_create("/nonexistent/dir");
+    cr_assert_eq(peel_writer_open_scratch(s, store, &err), 0);
     digits(s, (int)PEEL_SCRATCH_MEMORY + 10);
     snprintf(path, sizeof path, "%s/never.txt", tmp_dir());
     cr_assert_eq(peel_writer_open(w, path, &err), 0);
@@ -157,6 +161,7 @@ Test(writer, a_scratch_file_that_cannot_be_made_is_said_at_append)
     peel_writer_close(w, path, &err);
     free(s);
     free(w);
+    peel_scratch_destroy(store);
 }
 
 Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
@@ -168,13 +173,13 @@ Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
     int n = (int)PEEL_SCRATCH_MEMORY + 100000;
     PeelWriter *s = malloc(sizeof *s), *w = malloc(sizeof *w);
     PeelError err = {{0}};
-    cr_assert_eq(peel_writer_open_scratch(s, tmp_dir(), &err), 0, "%s", err.msg);
+    PeelScratch *store = peel_scratch_create(tmp_dir());
+    cr_assert_eq(peel_writer_open_scratch(s, store, &err), 0, "%s", err.msg);
     digits(s, n);
+    memset(w, 0, sizeof *w);
     w->f = open_memstream(&mem, &len);
-    w->n = 0;
-    w->failed = 0;
-    w->dir[0] = '\0';
-    cr_assert(w->f);
+    w->buf = malloc(PEEL_WRITER_BUF);
+    cr_assert(w->f && w->buf);
     peel_writer_puts(w, "<");
     cr_assert_eq(peel_writer_append(w, s, &err), 0, "%s", err.msg);
     peel_writer_puts(w, ">");
@@ -187,4 +192,54 @@ Test(writer, append_copies_through_the_buffer_where_the_kernel_cannot)
     free(mem);
     free(s);
     free(w);
+    peel_scratch_destroy(store);
 }
+
+Test(writer, many_scratch_writers_share_one_budget_and_one_file)
+{
+    /* 100 writers of almost a writer's share each: 100 MB, past the
+     * store's 64 MB budget; the rest goes to the store's one file */
+    enum { N = 100 };
+    int n = (int)PEEL_SCRATCH_MEMORY - 1000;
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/scratch-many", tmp_dir());
+    mkdir(dir, 0777);
+    PeelScratch *store = peel_scratch_create(dir);
+    PeelWriter *s = calloc(N, sizeof *s);
+    PeelError err = {{0}};
+    for (int k = 0; k < N; k++) {
+        cr_assert_eq(peel_writer_open_scratch(&s[k], store, &err), 0, "%s", err.msg);
+        digits(&s[k], n);
+        peel_writer_int(&s[k], k);
+        peel_writer_settle(&s[k]);
+        cr_assert_leq(peel_scratch_held(store), PEEL_SCRATCH_BUDGET, "writer %d: %zu bytes held", k,
+                      peel_scratch_held(store));
+    }
+    cr_expect(!entries(dir), "the store's file is never seen in its folder");
+    char path[600];
+    snprintf(path, sizeof path, "%s/many.txt", tmp_dir());
+    PeelWriter *w = malloc(sizeof *w);
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    for (int k = 0; k < N; k++)
+        cr_assert_eq(peel_writer_append(w, &s[k], &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_writer_close(w, path, &err), 0, "%s", err.msg);
+    size_t len;
+    char *got = read_all(path, &len);
+    size_t at = 0;
+    for (int k = 0; k < N; k++) {
+        char tail[16];
+        int t = snprintf(tail, sizeof tail, "%d", k);
+        cr_assert_leq(at + (size_t)n + (size_t)t, len);
+        cr_expect(got[at] == '0' && got[at + (size_t)n - 1] == '0' + (n - 1) % 10, "writer %d's text", k);
+        cr_expect(!memcmp(got + at + n, tail, (size_t)t), "writer %d's text ends with its number", k);
+        at += (size_t)n + (size_t)t;
+        peel_writer_discard(&s[k]);
+    }
+    cr_expect_eq(at, len);
+    cr_expect_eq(peel_scratch_held(store), 0, "all given back");
+    free(got);
+    free(w);
+    free(s);
+    peel_scratch_destroy(store);
+}
+

@@ -118,7 +118,8 @@ int main(int argc, char **argv)
          * copied into the .inc */
         PeelPovCurls curls;
         PeelMap map = peel_map_plane();
-        if (peel_pov_curls_open(&curls, &map, dir, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||
+        PeelScratch *store = peel_scratch_create(dir);
+        if (!store || peel_pov_curls_open(&curls, &map, store, &err) || peel_pov_curls_add(&curls, &mesh, &err) ||
             peel_writer_open(w, path, &err)) {
             fprintf(stderr, "bench_writers: %s\n", err.msg);
             return 1;
@@ -129,6 +130,7 @@ int main(int argc, char **argv)
         int bad = peel_pov_write(w, &pov, &err);
         bad |= peel_writer_close(w, path, &err);
         peel_pov_curls_close(&curls);
+        peel_scratch_destroy(store);
         if (bad) {
             fprintf(stderr, "bench_writers: %s\n", err.msg);
             return 1;

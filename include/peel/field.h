@@ -16,6 +16,7 @@ typedef struct PeelTextureDef {
     double offset[2];  /* where the texture's bottom-left corner lies */
     int repeat;        /* tile instead of clamping at the edges */
     PeelImage image;   /* loaded pixels */
+    int borrowed;      /* image is another texture's (peel_field_share) */
 } PeelTextureDef;
 
 typedef struct PeelNoiseDef {
@@ -37,6 +38,11 @@ PeelFieldDef peel_field_def_constant(double value);
 /* Loads the texture named by def (path relative to base_dir unless
  * absolute). Returns 0, or -1 with a message naming the file. */
 int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err);
+/* Gives def the pixels owner loaded (the same file): surfaces that name one
+ * texture share it. Checks the channel as peel_field_load does. */
+int peel_field_share(PeelFieldDef *def, const PeelFieldDef *owner, const char *base_dir, PeelError *err);
+/* Bytes of a loaded texture's pixels (0: none, or borrowed). */
+double peel_field_texture_bytes(const PeelFieldDef *def);
 void peel_field_release(PeelFieldDef *def);
 /* The isotropic part at (x, y) on a surface of size w x h. */
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,

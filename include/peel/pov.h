@@ -10,17 +10,21 @@
 
 /* A surface's curls as the four blocks of a mesh2 (vertex_vectors,
  * normal_vectors, uv_vectors, face_indices), formatted as the curls are
- * built into four scratch writers (writer.h: memory up to 1 MB, then an
- * unlinked file) and copied into NAME.inc at the end: a large peeled
- * surface never holds its curls in memory. */
+ * built into four scratch writers (writer.h: memory up to 1 MB a writer
+ * and 64 MB a run, then the run's one unlinked scratch file) and copied
+ * into NAME.inc at the end: a large peeled surface, or a scene of many,
+ * never holds its curls in memory. */
 typedef struct PeelPovCurls {
     PeelWriter *part[4];
     long long nv, nf;
     PeelMap map;  /* surface coordinates to 3D */
 } PeelPovCurls;
 
-/* Scratch files, if any, go into dir (the output folder). */
-int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, const char *dir, PeelError *err);
+/* The text goes to scratch writers of store (writer.h: in memory within
+ * its budget, then in its one file in the output folder). */
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store, PeelError *err);
+/* The surface's curls are complete: their writers hold only their text. */
+void peel_pov_curls_settle(PeelPovCurls *c);
 /* A PeelMeshSink (curl.h): maps one chunk to 3D with the map and appends
  * it. -1 when a number is not finite (nothing POV-Ray would refuse is
  * written); a failure to store the text is reported by peel_pov_write. */

@@ -86,7 +86,8 @@ typedef struct PeelSceneOptions {
     int n_sets;
     long long seed;         /* added to every surface seed when has_seed */
     int has_seed;
-    double max_memory_mb;   /* refuse grids and masks above this */
+    double max_memory_mb;   /* refuse grids and masks, and runs, above this */
+    int threads;            /* surfaces simulated at once (for the run's memory) */
     int load_textures;      /* 0: parse and validate only */
 } PeelSceneOptions;
 

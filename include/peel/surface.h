@@ -74,5 +74,8 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
                         PeelSnapshot *out, PeelError *err);
 void peel_surface_destroy(PeelSurface *s);
 void peel_snapshot_free(PeelSnapshot *snap);
+/* Frees the paths, merged paths and stations, and keeps the rest (the
+ * sizes, age and statistics). */
+void peel_snapshot_free_paths(PeelSnapshot *snap);
 
 #endif

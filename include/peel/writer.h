@@ -8,22 +8,46 @@
 
 #include "peel/base.h"
 
+/* A run's one scratch file, shared by all its scratch writers (made in
+ * the output folder on the first spill and unlinked at once, so it is gone
+ * however the run ends), and the memory budget they share. Thread-safe. */
+typedef struct PeelScratch PeelScratch;
+
+typedef struct PeelExtent {
+    long long off;
+    size_t len;
+} PeelExtent;
+
+#define PEEL_WRITER_BUF ((size_t)1 << 16)
+
 typedef struct PeelWriter {
     FILE *f;
     int failed;
     int err_no;          /* errno of the first failure, for the message */
     size_t n;
-    /* a scratch writer (dir set) keeps its text in memory up to
-     * PEEL_SCRATCH_MEMORY and only then moves it to a file in dir */
+    char *buf;           /* PEEL_WRITER_BUF bytes (NULL once settled) */
+    /* a scratch writer (store set) keeps its text in memory up to
+     * PEEL_SCRATCH_MEMORY, while its store's budget allows, and then
+     * appends it to the store's file as extents */
+    PeelScratch *store;
     char *mem;
     size_t mem_len, mem_cap;
-    char dir[4096];
-    char buf[1 << 16];
+    PeelExtent *ext;
+    int n_ext, cap_ext;
 } PeelWriter;
 
-/* Bytes a scratch writer holds in memory before it spills to a file: a
- * scene of many small surfaces opens no files, a large surface only four. */
+/* Bytes a scratch writer holds in memory before it spills to the store's
+ * file, and bytes all the writers of a store hold at most: a scene of many
+ * small surfaces keeps them in memory up to that, and one file beyond. */
 #define PEEL_SCRATCH_MEMORY ((size_t)1 << 20)
+#define PEEL_SCRATCH_BUDGET ((size_t)64 << 20)
+
+/* A store whose file (if one is needed) goes into dir, which must outlive
+ * it. NULL: no memory. */
+PeelScratch *peel_scratch_create(const char *dir);
+void peel_scratch_destroy(PeelScratch *s);
+/* Bytes its writers hold in memory now. */
+size_t peel_scratch_held(const PeelScratch *s);
 
 /* The temporary path for a final path: DIR/.tmp-PID-NAME (same folder, so
  * rename is atomic; same extension, so image writers pick the format). */
@@ -45,11 +69,14 @@ void peel_writer_num(PeelWriter *w, double v, int decimals);
 void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 
-/* A scratch writer: text held in memory, then (past PEEL_SCRATCH_MEMORY)
- * in a file in dir, unlinked as soon as it is made, so it is gone however
- * the run ends. Filled like any writer, then copied into another with
+/* A scratch writer: text held in memory, then (past PEEL_SCRATCH_MEMORY or
+ * the store's budget) in the store's file. Filled like any writer, settled
+ * when complete (peel_writer_settle), then copied into another with
  * peel_writer_append and closed with peel_writer_discard. */
-int peel_writer_open_scratch(PeelWriter *w, const char *dir, PeelError *err);
+int peel_writer_open_scratch(PeelWriter *w, PeelScratch *store, PeelError *err);
+/* No more will be written: the buffer is freed and the memory held trimmed
+ * to the text. */
+void peel_writer_settle(PeelWriter *w);
 /* Copies everything written to scratch so far onto the end of w. Returns
  * 0, or -1 when reading or writing fails. */
 int peel_writer_append(PeelWriter *w, PeelWriter *scratch, PeelError *err);
