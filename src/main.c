@@ -2,6 +2,7 @@
  * processors (the library starts no threads) and commits the outputs;
  * everything else is library calls (run.h). */
 #include <errno.h>
+#include <math.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
@@ -33,7 +34,9 @@ static const char usage_text[] =
     "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
     "  --frames N         also write N frames of the aging, one simulation going\n"
     "                     through them: DIR/frames/0001 ... and DIR/frames.inc\n"
-    "  --max-memory MB    refuse surfaces needing more (default 8192)\n"
+    "  --max-memory MB    refuse surfaces and runs needing more (default 8192)\n"
+    "  --max-output MB    stop when the curls' text would need more disk (default:\n"
+    "                     the free space of the output folder)\n"
     "  --threads N        threads at most (default: the processors)\n"
     "  --quiet            no progress line\n"
     "  --help, --version\n\n"
@@ -44,6 +47,7 @@ typedef struct {
     const char *scene_path, *out_dir;
     int quiet, print_scene, check, debug, finished; /* finished: --help or --version */
     long threads, frames;
+    double max_output_mb;
     PeelSceneOptions scene;
 } Options;
 
@@ -107,6 +111,10 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
             o->scene.max_memory_mb = strtod(argv[++i], &end);
             if (*end || !(o->scene.max_memory_mb > 0))
                 return bad_usage("--max-memory wants a positive number of MB", NULL);
+        } else if (!strcmp(a, "--max-output") && v) {
+            o->max_output_mb = strtod(argv[++i], &end);
+            if (*end || !(o->max_output_mb > 0) || !isfinite(o->max_output_mb))
+                return bad_usage("--max-output wants a positive number of MB", NULL);
         } else if (!strcmp(a, "--frames") && v) {
             o->frames = strtol(argv[++i], &end, 10);
             if (*end || errno || o->frames < 1 || o->frames > 9999)
@@ -201,8 +209,8 @@ static int simulate(const Options *o, const PeelScene *scene)
     char dir[4096];
     snprintf(dir, sizeof dir, o->out_dir ? "%s" : "build/%s", o->out_dir ? o->out_dir : scene->name);
     Pool pool = {.tty = isatty(2) && !o->quiet};
-    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, stop_requested,
-                      pool.tty ? progress : NULL, &pool};
+    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, o->max_output_mb,
+                      stop_requested, pool.tty ? progress : NULL, &pool};
     PeelError err = {{0}};
     int rc = 1;
     if (!peel_run_create(&def, &pool.run, &err)) {

@@ -11,6 +11,7 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/statvfs.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -50,6 +51,7 @@ struct PeelRun {
     PeelError file_err[FILES + 1];
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
+    double max_output;       /* bytes of curl text (twice over) the disk may take */
     int made_frames;         /* DIR/frames and its folders were made by this run */
     char made[4096];         /* the shallowest folder of DIR this run made ("": none) */
     int committed;
@@ -152,6 +154,9 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     r->made_frames = made_frames;
     snprintf(r->made, sizeof r->made, "%s", made);
     r->rounds = def->frames > 0 ? def->frames : 1;
+    struct statvfs fs;
+    r->max_output = def->max_output_mb > 0 ? def->max_output_mb * 1048576.0
+                    : statvfs(def->dir, &fs) == 0 ? (double)fs.f_bavail * fs.f_frsize : 1e300;
     if (r->def.bands < 1)
         r->def.bands = 1;
     peel_outputs_init(&r->outs);
@@ -212,8 +217,16 @@ typedef struct {
 static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
 {
     CurlSink *cs = ctx;
-    if (cs->run->def.stop && cs->run->def.stop(cs->run->def.user)) {
+    PeelRun *r = cs->run;
+    if (r->def.stop && r->def.stop(r->def.user)) {
         peel_error_set(err, NULL, 0, "interrupted");
+        return -1;
+    }
+    /* the curls' text is written twice (scratch, then NAME.inc): stop
+     * before it would not fit, instead of filling the disk */
+    if (2 * peel_scratch_bytes(r->scratch) > r->max_output) {
+        peel_error_set(err, NULL, 0, "the curls need more than %.0f MB of disk (%s); stopped before filling it",
+                       r->max_output / 1048576.0, r->def.max_output_mb > 0 ? "--max-output" : "the free space of the output folder");
         return -1;
     }
     return peel_pov_curls_add(cs->curls, chunk, err);

@@ -64,6 +64,15 @@ size_t peel_scratch_held(const PeelScratch *s)
     return h;
 }
 
+double peel_scratch_bytes(const PeelScratch *s)
+{
+    PeelScratch *m = (PeelScratch *)s;
+    pthread_mutex_lock(&m->lock);
+    double b = (double)s->size + (double)s->held;
+    pthread_mutex_unlock(&m->lock);
+    return b;
+}
+
 /* Takes len more bytes of the budget; 0 when they do not fit. */
 static int scratch_take(PeelScratch *s, size_t len)
 {

@@ -180,6 +180,24 @@ check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" s
   awk -F'\"peak_rss_mb\": ' 'NF > 1 { split(\$2, a, \"}\"); exit !(a[1] + 0 < 100 + 120) }' '$T/mem/o3/stats.json'"
 rm -rf "$T/mem"
 
+# ---- heavy curls: Ctrl-C is heard while they are built, and their text has a bound ----
+printf 'surfaces = ({ name = "big"; width = 1.0; height = 1.0; cell_size = 0.005;\n  paint = { adhesion = 0.3; }; curl = { max_poly = 0.0002; }; mask = { width = 64; }; });\n' > "$T/heavy.scene"
+check "--max-output: curls that would need more disk stop the run first, leaving nothing" sh -c "
+  '$PEEL' '$T/heavy.scene' --out '$T/hv1' --quiet --max-output 1 2>'$T/err'; test \$? -eq 1 &&
+  grep -q 'the curls need more than 1 MB of disk (--max-output)' '$T/err' && test ! -e '$T/hv1' &&
+  '$PEEL' '$T/heavy.scene' --max-output 0 2>/dev/null; test \$? -eq 2"
+# the simulation of this scene takes well under a second; its curls, a minute
+"$PEEL" "$T/heavy.scene" --out "$T/hv2" --quiet 2>"$T/hv2.err" &
+hpid=$!
+sleep 2
+t0=$(date +%s%N)
+kill -INT $hpid 2>/dev/null
+wait $hpid
+hrc=$?
+t1=$(date +%s%N)
+check "Ctrl-C while a heavy surface's curls are built: exit 1 within a second, nothing left" sh -c "
+  test $hrc -eq 1 && grep -q 'interrupted' '$T/hv2.err' && test $(( (t1 - t0) / 1000000 )) -lt 1000 && test ! -e '$T/hv2'"
+
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
   [ -n "$file" ] || continue

@@ -48,6 +48,8 @@ PeelScratch *peel_scratch_create(const char *dir);
 void peel_scratch_destroy(PeelScratch *s);
 /* Bytes its writers hold in memory now. */
 size_t peel_scratch_held(const PeelScratch *s);
+/* Bytes written to it so far: in memory and in its file. */
+double peel_scratch_bytes(const PeelScratch *s);
 
 /* The temporary path for a final path: DIR/.tmp-PID-NAME (same folder, so
  * rename is atomic; same extension, so image writers pick the format). */
