@@ -1,5 +1,6 @@
 #include "peel/base.h"
 
+#include <errno.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -113,6 +114,7 @@ int peel_array_reserve(void *arrp, int *cap, int need, size_t elem)
 #undef calloc
 #undef realloc
 #undef strdup
+#undef rename
 static long alloc_count, alloc_fail_at = -1;
 
 static void alloc_report(void)
@@ -135,4 +137,21 @@ void *peel_test_malloc(size_t n) { return alloc_fails() ? NULL : malloc(n); }
 void *peel_test_calloc(size_t n, size_t m) { return alloc_fails() ? NULL : calloc(n, m); }
 void *peel_test_realloc(void *p, size_t n) { return alloc_fails() ? NULL : realloc(p, n); }
 char *peel_test_strdup(const char *s) { return alloc_fails() ? NULL : strdup(s); }
+
+/* PEEL_FAIL_RENAME=n: the n-th rename fails as the system would refuse it
+ * (a file of another user in a sticky folder), for the commit's restore
+ * path (tests/failalloc.sh). */
+int peel_test_rename(const char *from, const char *to)
+{
+    static long count, fail_at = -1;
+    if (fail_at < 0) {
+        const char *e = getenv("PEEL_FAIL_RENAME");
+        fail_at = e ? atol(e) : 0;
+    }
+    if (++count == fail_at) {
+        errno = EPERM;
+        return -1;
+    }
+    return rename(from, to);
+}
 #endif

@@ -51,4 +51,31 @@ else
   echo "not ok - $bad failing allocations handled badly${args:+ (with $args)}"
 fi
 done
-[ $bad -eq 0 ]
+# every rename of the commit failing in turn (as the system refuses one:
+# a file of another user in a sticky folder): exit 1, naming the output,
+# and the earlier outputs as they were, byte for byte, nothing left over
+"$PEEL" tests/scenes/alloc.scene --out "$T/rn" --quiet --threads 1 2>/dev/null
+cp -r "$T/rn" "$T/rn.before"
+outputs=$(ls "$T/rn.before" | wc -l)
+rbad=0
+n=1
+while [ $n -le "$outputs" ]; do
+  PEEL_FAIL_RENAME=$n "$PEEL" tests/scenes/alloc.scene --out "$T/rn" --quiet --threads 1 --seed 5 2>"$T/err"
+  status=$?
+  if [ $status -ne 1 ] || ! grep -q 'cannot rename into place' "$T/err" || grep -q "Sanitizer" "$T/err"; then
+    echo "not ok - rename $n: exit $status"; head -5 "$T/err" | sed 's/^/    /'; rbad=$((rbad + 1))
+  elif ! diff -r "$T/rn" "$T/rn.before" > /dev/null || [ -n "$(ls -A "$T/rn" | grep '^\.')" ]; then
+    echo "not ok - rename $n: the earlier outputs changed or something was left:"
+    diff -r "$T/rn" "$T/rn.before" | head -5 | sed 's/^/    /'; ls -A "$T/rn" | grep '^\.' | sed 's/^/    /'
+    rbad=$((rbad + 1))
+  fi
+  n=$((n + 1))
+done
+if PEEL_FAIL_RENAME=$((outputs + 1)) "$PEEL" tests/scenes/alloc.scene --out "$T/rn" --quiet --threads 1 --seed 5 2>/dev/null &&
+   ! diff -r "$T/rn" "$T/rn.before" > /dev/null && [ $rbad -eq 0 ]; then
+  echo "ok - each of the $outputs renames of a commit failed in turn: exit 1, the earlier outputs kept byte for byte"
+else
+  echo "not ok - $rbad failing renames handled badly (or the last run did not replace the outputs)"
+  rbad=$((rbad + 1))
+fi
+[ $bad -eq 0 ] && [ $rbad -eq 0 ]
