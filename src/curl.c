@@ -229,8 +229,34 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
 }
 
+/* Where the curls go: the sink (NULL: they stay in the mesh). */
+typedef struct {
+    PeelMeshSink fn;
+    void *ctx;
+    PeelError *err;
+    int failed;
+    long long faces;  /* handed over so far */
+} Sink;
+
+/* A chunk past this many vertices goes to the sink between two strips, so
+ * that one heavy crack is handed over (and the program's stop heard) in
+ * pieces. The text is the same: the sink counts over the whole block. */
+#define CHUNK_VERTICES 16384
+
+static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
+{
+    if (!sink->fn || m->nv == 0 || m->nv < min_vertices)
+        return 0;
+    if (sink->fn(sink->ctx, m, sink->err))
+        return sink->failed = 1, -1;
+    sink->faces += m->nf;
+    m->nv = m->nf = 0;
+    return 0;
+}
+
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelCurlDef *def, double width, double height, Row **rows, int *cap)
+                      const PeelCurlDef *def, double width, double height, Row **rows, int *cap,
+                      Sink *sink)
 {
     double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
     double theta = def->theta * M_PI / 180;
@@ -282,6 +308,8 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         }
         if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def, width, height))
             return -1;
+        if (hand_over(m, sink, CHUNK_VERTICES))
+            return -1;
         i = j;
     }
     return 0;
@@ -293,26 +321,23 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
                  void *ctx, long long *faces, PeelError *err)
 {
     memset(mesh, 0, sizeof *mesh);
-    *faces = 0;
     Row *rows = NULL;
-    int cap = 0, rc = 0, sink_failed = 0;
+    Sink sk = {sink, ctx, err, 0, 0};
+    int cap = 0, rc = 0;
     for (int i = 0; i < snap->net.n && !rc; i++) {
         const PeelCrack *c = &snap->net.cracks[i];
         if (c->n < 2)
             continue;
         const PeelStations *st = &snap->stations[i];
-        int nf0 = mesh->nf;
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->width, snap->height, &rows, &cap);
-        *faces += mesh->nf - nf0;
-        if (!rc && sink && mesh->nv > 0) {
-            if (sink(ctx, mesh, err))
-                rc = sink_failed = -1;
-            mesh->nv = mesh->nf = 0;
-        }
+            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->width, snap->height, &rows, &cap, &sk);
+        /* and every crack's rest at its end */
+        if (!rc)
+            rc = hand_over(mesh, &sk, 1);
     }
     free(rows);
-    if (rc && !sink_failed)
+    *faces = sk.faces + mesh->nf;
+    if (rc && !sk.failed)
         peel_error_set(err, NULL, 0, "out of memory building the curls");
     return rc;
 }

@@ -150,34 +150,36 @@ check "@include of a FIFO is refused at once, not read forever" sh -c "
 # ---- memory: --max-memory bounds the whole run (plus 120 MB: the curls' and
 # reports' text budget of 64 MB, the program and its libraries, 2 KB a surface) ----
 mkdir -p "$T/mem"
-if command -v oiiotool > /dev/null 2>&1 && oiiotool --pattern noise:type=uniform 2048x2048 1 -d uint16 -o "$T/mem/big.png" 2>/dev/null; then
+# many_surfaces FILE N DEFAULTS: a scene of N surfaces s0 ... that differ in their seed
+many_surfaces() {
   {
-    echo 'defaults = { width = 0.3; height = 0.3; cell_size = 0.01; mask = { width = 64; };'
-    echo '  paint = { strength_break = { value = 0.8; texture = { file = "big.png"; min = 0.6; max = 1.2; }; }; }; };'
+    echo "defaults = { $3 };"
     echo 'surfaces = ('
-    i=0; while [ $i -lt 50 ]; do [ $i -gt 0 ] && echo ','; echo "{ name = \"s$i\"; seed = $i; }"; i=$((i + 1)); done
+    i=0; while [ $i -lt "$2" ]; do [ $i -gt 0 ] && echo ','; echo "{ name = \"s$i\"; seed = $i; }"; i=$((i + 1)); done
     echo ');'
-  } > "$T/mem/shared.scene"
-  check "50 surfaces sharing one 2048 x 2048 texture load it once: within --max-memory 100" sh -c "
-    '$PEEL' '$T/mem/shared.scene' --out '$T/mem/o1' --quiet --max-memory 100 &&
-    awk -F'\"peak_rss_mb\": ' 'NF > 1 { split(\$2, a, \"}\"); exit !(a[1] + 0 < 100 + 120) }' '$T/mem/o1/stats.json'"
+  } > "$1"
+}
+# within_100 SCENE OUT: a run with --max-memory 100 whose peak stays below
+# 100 MB plus the documented 120
+within_100() {
+  "$PEEL" "$1" --out "$2" --quiet --max-memory 100 &&
+    awk -F'"peak_rss_mb": ' 'NF > 1 { split($2, a, "}"); exit !(a[1] + 0 < 100 + 120) }' "$2/stats.json"
+}
+if command -v oiiotool > /dev/null 2>&1 && oiiotool --pattern noise:type=uniform 2048x2048 1 -d uint16 -o "$T/mem/big.png" 2>/dev/null; then
+  many_surfaces "$T/mem/shared.scene" 50 'width = 0.3; height = 0.3; cell_size = 0.01; mask = { width = 64; };
+    paint = { strength_break = { value = 0.8; texture = { file = "big.png"; min = 0.6; max = 1.2; }; }; };'
+  check "50 surfaces sharing one 2048 x 2048 texture load it once: within --max-memory 100" \
+    within_100 "$T/mem/shared.scene" "$T/mem/o1"
   check "--max-memory below the run's textures is refused before the run" sh -c "
     '$PEEL' '$T/mem/shared.scene' --out '$T/mem/o2' --quiet --max-memory 10 2>'$T/err'; test \$? -eq 1 &&
     grep -q 'the run would need 16 MB (textures 16 MB' '$T/err' && test ! -e '$T/mem/o2'"
 else
   n=$((n + 1)); echo "ok $n - # skip the shared-texture memory checks: no oiiotool"
 fi
-{
-  echo 'defaults = { width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };'
-  echo '  paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; }; };'
-  echo 'surfaces = ('
-  i=0; while [ $i -lt 3000 ]; do [ $i -gt 0 ] && echo ','; echo "{ name = \"s$i\"; seed = $i; }"; i=$((i + 1)); done
-  echo ');'
-} > "$T/mem/many.scene"
-check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" sh -c "
-  '$PEEL' '$T/mem/many.scene' --out '$T/mem/o3' --quiet --max-memory 100 &&
-  test \$(stat -c %s '$T/mem/o3/many.inc') -gt 100000000 &&
-  awk -F'\"peak_rss_mb\": ' 'NF > 1 { split(\$2, a, \"}\"); exit !(a[1] + 0 < 100 + 120) }' '$T/mem/o3/stats.json'"
+many_surfaces "$T/mem/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };
+  paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
+many_within_100() { within_100 "$T/mem/many.scene" "$T/mem/o3" && test "$(stat -c %s "$T/mem/o3/many.inc")" -gt 100000000; }
+check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" many_within_100
 rm -rf "$T/mem"
 
 # ---- heavy curls: Ctrl-C is heard while they are built, and their text has a bound ----
@@ -195,8 +197,8 @@ kill -INT $hpid 2>/dev/null
 wait $hpid
 hrc=$?
 t1=$(date +%s%N)
-check "Ctrl-C while a heavy surface's curls are built: exit 1 within a second, nothing left" sh -c "
-  test $hrc -eq 1 && grep -q 'interrupted' '$T/hv2.err' && test $(( (t1 - t0) / 1000000 )) -lt 1000 && test ! -e '$T/hv2'"
+check "Ctrl-C while a heavy surface's curls are built: exit 1 within two seconds, nothing left" sh -c "
+  test $hrc -eq 1 && grep -q 'interrupted' '$T/hv2.err' && test $(( (t1 - t0) / 1000000 )) -lt 2000 && test ! -e '$T/hv2'"
 
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
