@@ -160,10 +160,13 @@ many_surfaces() {
   } > "$1"
 }
 # within_100 SCENE OUT: a run with --max-memory 100 whose peak stays below
-# 100 MB plus the documented 120
+# 100 MB plus the documented 120 (not measured under AddressSanitizer,
+# whose shadow memory and quarantine multiply the peak)
+case "$B" in *san*) sanitized=1 ;; *) sanitized= ;; esac
 within_100() {
   "$PEEL" "$1" --out "$2" --quiet --max-memory 100 &&
-    awk -F'"peak_rss_mb": ' 'NF > 1 { split($2, a, "}"); exit !(a[1] + 0 < 100 + 120) }' "$2/stats.json"
+    { [ -n "$sanitized" ] ||
+      awk -F'"peak_rss_mb": ' 'NF > 1 { split($2, a, "}"); exit !(a[1] + 0 < 100 + 120) }' "$2/stats.json"; }
 }
 if command -v oiiotool > /dev/null 2>&1 && oiiotool --pattern noise:type=uniform 2048x2048 1 -d uint16 -o "$T/mem/big.png" 2>/dev/null; then
   many_surfaces "$T/mem/shared.scene" 50 'width = 0.3; height = 0.3; cell_size = 0.01; mask = { width = 64; };
@@ -197,8 +200,12 @@ kill -INT $hpid 2>/dev/null
 wait $hpid
 hrc=$?
 t1=$(date +%s%N)
+# (AddressSanitizer slows the curls several times over: five seconds there)
+ctrlc_ms=2000
+[ -n "$sanitized" ] && ctrlc_ms=5000
 check "Ctrl-C while a heavy surface's curls are built: exit 1 within two seconds, nothing left" sh -c "
-  test $hrc -eq 1 && grep -q 'interrupted' '$T/hv2.err' && test $(( (t1 - t0) / 1000000 )) -lt 2000 && test ! -e '$T/hv2'"
+  test $hrc -eq 1 && grep -q 'interrupted' '$T/hv2.err' && test $(( (t1 - t0) / 1000000 )) -lt $ctrlc_ms &&
+  test ! -e '$T/hv2'"
 
 # ---- the catalogue of bad input (tests/bad/expect.txt: file|line|message) ----
 while IFS='|' read -r file line msg; do
