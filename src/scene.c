@@ -645,13 +645,19 @@ static void set_dir_and_name(PeelScene *scene, const char *path)
 
 /* libconfig keeps only the low 32 bits of a plain integer that does not
  * fit (99999999999999 reads as 276447231), silently; find such literals in
- * the text first, outside strings and comments. */
+ * the text first, outside strings and comments (and any NUL byte). */
 static int check_big_integers(const char *path, FILE *f, PeelError *err)
 {
     int line = 1, in_str = 0, c, prev = ' ';
     char num[64];
     int n = 0;
     while ((c = fgetc(f)) != EOF) {
+        /* a NUL byte: not text (libconfig would read a string, or an
+         * @include path, as cut there) */
+        if (c == 0) {
+            peel_error_set(err, path, line, "a NUL byte: a scene file is text");
+            return -1;
+        }
         if (in_str) {
             if (c == '\\') {
                 fgetc(f);
