@@ -70,6 +70,19 @@
   #end
 #end
 
+// Peel_Texture(Mask, PaintT, BaseT): the mask as a texture in unit uv
+// space, for an object of your own with uvs (a mesh from a modeller, a
+// lathe, a sphere...): paint where the mask is 1, the base in the cracks.
+//   object { MyMesh texture { uv_mapping Peel_Texture(door_Masks[0], T_Paint, T_Base) } }
+// The inner textures keep their own coordinates; scale them into uv space
+// yourself if they are in scene units. The curls are not part of it.
+#macro Peel_Texture(Mask, PaintT, BaseT)
+  texture {
+    image_pattern { png Mask interpolate 2 once }
+    texture_map { [0.5 BaseT] [0.5 PaintT] }
+  }
+#end
+
 // Surface I of a scene's arrays (see above).
 #macro Peel_Surface_Of(Widths, Heights, Masks, HasCurls, Curls, I, PaintT, BaseT, UnderT)
   #if (HasCurls[I])

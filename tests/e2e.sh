@@ -367,6 +367,28 @@ if command -v povray >/dev/null 2>&1; then
     check "$fig, small: another seed fails the same comparison" sh -c "
       idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 '$T/${fig}_alt.png' 'tests/ref/${fig}_small.png'; test \$? -ge 1"
   done
+  # Peel_Texture: the mask on an object of one's own, through its uvs
+  cat > "$T/uvquad.pov" <<'POV'
+#version 3.7;
+#include "peel.inc"
+global_settings { assumed_gamma 1.0 }
+camera { orthographic location <0.5, 0.5, -2> look_at <0.5, 0.5, 0> right x up y }
+#declare T_P = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare T_B = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+mesh2 {
+  vertex_vectors { 4, <0,0,0>, <1,0,0>, <1,1,0>, <0,1,0> }
+  uv_vectors { 4, <0,0>, <1,0>, <1,1>, <0,1> }
+  face_indices { 2, <0,1,2>, <0,2,3> }
+  uv_mapping Peel_Texture("door_p1_mask.png", T_P, T_B)
+}
+POV
+  povray -D +I"$T/uvquad.pov" +O"$T/uvquad.png" +W128 +H128 -A +WT2 +Lpovray +L"$T/fig-door" > "$T/uvquad.log" 2>&1
+  oiiotool "$T/fig-door/door_p1_mask.png" --ch Y,Y,Y --resize 128x128 -d uint8 -o "$T/uvmask.png" 2>/dev/null
+  oiiotool "$T/uvquad.png" -d uint8 -o "$T/uvquad8.png" 2>/dev/null
+  oiiotool "$T/uvmask.png" --flip -o "$T/uvflip.png" 2>/dev/null
+  check "Peel_Texture puts the mask on a uv-mapped object of one's own, the right way up" sh -c "
+    idiff -fail 0.5 -failpercent 3 -warn 0.5 -warnpercent 3 '$T/uvquad8.png' '$T/uvmask.png' &&
+    { idiff -fail 0.5 -failpercent 3 -warn 0.5 -warnpercent 3 '$T/uvquad8.png' '$T/uvflip.png'; test \$? -ge 1; }"
   # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
   mkdir -p "$T/proj"
   cp -r Makefile src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
