@@ -48,7 +48,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references FORCE
+.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references install uninstall FORCE
 
 all: $(B)/peel
 
@@ -141,6 +141,26 @@ frames_of = build/$(call scene_of,$(1))_frames$(2)$(age_part)/frames.inc
 build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/peel $(TEXTURES)
 	build/peel $< --out build/$* --frames $(word 1,$(subst _, ,$(word 2,$(subst _frames, ,$*)))) \
 	  $(if $(call given,AGE),--set age=$(AGE)) --quiet
+
+# ---- install: make install PREFIX=... (default /usr/local) ----
+# bin/peel, its plugin in lib/peel/ (found from bin/ by the program), and
+# the POV-Ray side in share/peel/povray/ (peel.inc, materials/): put that
+# folder on POV-Ray's library path (+L) or in its povray.ini.
+PREFIX ?= /usr/local
+$(if $(call one_word,$(PREFIX)),,$(error peel: PREFIX must be one folder name, without spaces))
+$(if $(findstring ',$(PREFIX))$(findstring ",$(PREFIX))$(findstring $$,$(PREFIX))$(findstring `,$(PREFIX)),$(error peel: PREFIX must be a folder name without quotes, $$ or backquotes))
+install: $(B)/peel $(B)/peel_oiio.so
+	install -d '$(DESTDIR)$(PREFIX)/bin' '$(DESTDIR)$(PREFIX)/lib/peel' '$(DESTDIR)$(PREFIX)/share/peel/povray/materials'
+	install -m 755 $(B)/peel '$(DESTDIR)$(PREFIX)/bin/peel'
+	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
+	install -m 644 povray/peel.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/peel.inc'
+	install -m 644 povray/materials/*.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/materials/'
+	install -m 644 LICENSE '$(DESTDIR)$(PREFIX)/share/peel/LICENSE'
+	@echo "peel: installed into $(DESTDIR)$(PREFIX): render with +L$(PREFIX)/share/peel/povray"
+uninstall:
+	rm -f '$(DESTDIR)$(PREFIX)/bin/peel' '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
+	rm -rf '$(DESTDIR)$(PREFIX)/share/peel'
+	-rmdir '$(DESTDIR)$(PREFIX)/lib/peel' 2>/dev/null
 
 # The materials reach POV-Ray as strings through a header per picture. Its
 # rule always runs but replaces the file only when a setting changed, so
@@ -246,6 +266,7 @@ help:
 	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
+	@echo "  make install       PREFIX=$(PREFIX): bin/peel, lib/peel/peel_oiio.so, share/peel/povray/ (make uninstall)"
 	@echo "  make refresh-references  new golden files and reference images after a deliberate change"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"

@@ -138,14 +138,19 @@ static void plugin_open(void)
     if (env && env[0]) {
         snprintf(path, sizeof path, "%s", env);
     } else {
-        ssize_t n = readlink("/proc/self/exe", path, sizeof path - 32);
+        ssize_t n = readlink("/proc/self/exe", path, sizeof path - 64);
         if (n <= 0) {
             snprintf(plugin_error, sizeof plugin_error, "cannot find the program's folder");
             return;
         }
         path[n] = '\0';
         char *slash = strrchr(path, '/');
-        snprintf(slash ? slash + 1 : path, 32, "peel_oiio.so");
+        size_t at = slash ? (size_t)(slash + 1 - path) : 0;
+        /* beside the program (build/), or installed: PREFIX/bin/peel
+         * with PREFIX/lib/peel/peel_oiio.so */
+        snprintf(path + at, sizeof path - at, "peel_oiio.so");
+        if (access(path, F_OK) != 0)
+            snprintf(path + at, sizeof path - at, "../lib/peel/peel_oiio.so");
     }
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     OiioLoad f = h ? (OiioLoad)(uintptr_t)dlsym(h, "peel_oiio_load") : NULL;

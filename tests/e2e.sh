@@ -391,7 +391,7 @@ POV
     { idiff -fail 0.5 -failpercent 3 -warn 0.5 -warnpercent 3 '$T/uvquad8.png' '$T/uvflip.png'; test \$? -ge 1; }"
   # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
   mkdir -p "$T/proj"
-  cp -r Makefile src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
+  cp -r Makefile LICENSE src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
   mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
   check "reading the Makefile writes nothing (make -n door.png leaves no file)" sh -c "
     make -n -C '$T/proj' door.png >/dev/null 2>&1; test ! -e '$T/proj/build/render' && test ! -e '$T/proj/build/door'"
@@ -406,6 +406,28 @@ POV
   check "PAINT= from the environment is not read (only the command line)" sh -c "
     cd '$T/proj' && PAINT=primer make -n door.png 2>/dev/null | grep -q 'gloss on wood'"
   check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
+  # installed, and used from a folder of one's own: a scene with a TIFF
+  # texture (the plugin found from bin/) and a .pov that includes peel.inc
+  # by name, from share/peel/povray
+  mkdir -p "$T/user"
+  oiiotool textures/wall_strength.png -o "$T/user/weak.tif" 2>/dev/null
+  printf 'name = "sign";\nsurfaces = ({ name = "board"; width = 0.6; height = 0.3; cell_size = 0.006;\n  paint = { adhesion = 0.9; strength_break = { value = 0.9; texture = { file = "weak.tif"; min = 0.6; max = 1.3; }; }; }; });\n' > "$T/user/sign.scene"
+  cat > "$T/user/sign.pov" <<'POV'
+#version 3.7;
+#include "peel.inc"
+#include "materials/primer.inc"
+#include "materials/wood.inc"
+#include "sign.inc"
+global_settings { assumed_gamma 1.0 }
+camera { location <0.3, 0.15, -0.8> look_at <0.3, 0.15, 0> }
+light_source { <-1, 2, -3> color rgb 1.3 }
+object { sign_Object(Peel_Index(sign_Names, "board"), Peel_Paint, Peel_Base, Peel_Underside) }
+POV
+  check "make install PREFIX=: a user's scene and .pov, outside the checkout, simulate and render with the installed peel" sh -c "
+    make -s -C '$T/proj' install PREFIX='$T/pfx' > /dev/null &&
+    test -x '$T/pfx/bin/peel' && test -f '$T/pfx/lib/peel/peel_oiio.so' && test -f '$T/pfx/share/peel/povray/peel.inc' &&
+    cd '$T/user' && env -u PEEL_OIIO_PLUGIN '$T/pfx/bin/peel' sign.scene --out out --quiet && test -s out/sign_board_mask.png &&
+    povray -D +Isign.pov +Osign.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout > pov.log 2>&1 && test -s sign.png"
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
   rm -f "$T/proj/door.png"
   check "two renders give the same bytes" sh -c "
