@@ -423,11 +423,28 @@ camera { location <0.3, 0.15, -0.8> look_at <0.3, 0.15, 0> }
 light_source { <-1, 2, -3> color rgb 1.3 }
 object { sign_Object(Peel_Index(sign_Names, "board"), Peel_Paint, Peel_Base, Peel_Underside) }
 POV
-  check "make install PREFIX=: a user's scene and .pov, outside the checkout, simulate and render with the installed peel" sh -c "
+  # two paints and two simulations in one scene of one's own
+  cat > "$T/user/two.pov" <<'POV'
+#version 3.7;
+#include "peel.inc"
+#include "materials/gloss.inc"
+#include "materials/primer.inc"
+#include "materials/wood.inc"
+#include "sign.inc"
+#include "tiny.inc"
+global_settings { assumed_gamma 1.0 }
+camera { location <0.4, 0.15, -1.0> look_at <0.4, 0.15, 0> }
+light_source { <-1, 2, -3> color rgb 1.3 }
+object { sign_Object(0, Peel_Gloss_Paint, Peel_Wood_Base, Peel_Gloss_Underside) }
+object { tiny_Object(0, Peel_Primer_Paint, Peel_Wood_Base, Peel_Primer_Underside) translate x * 0.65 }
+POV
+  check "make install PREFIX=: a user's scenes and .pov, outside the checkout, render with the installed peel (two paints, two simulations)" sh -c "
     make -s -C '$T/proj' install PREFIX='$T/pfx' > /dev/null &&
     test -x '$T/pfx/bin/peel' && test -f '$T/pfx/lib/peel/peel_oiio.so' && test -f '$T/pfx/share/peel/povray/peel.inc' &&
     cd '$T/user' && env -u PEEL_OIIO_PLUGIN '$T/pfx/bin/peel' sign.scene --out out --quiet && test -s out/sign_board_mask.png &&
-    povray -D +Isign.pov +Osign.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout > pov.log 2>&1 && test -s sign.png"
+    povray -D +Isign.pov +Osign.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout > pov.log 2>&1 && test -s sign.png &&
+    '$T/pfx/bin/peel' '$top/tests/scenes/tiny.scene' --out tinyout --quiet &&
+    povray -D +Itwo.pov +Otwo.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout +Ltinyout > two.log 2>&1 && test -s two.png"
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
   rm -f "$T/proj/door.png"
   check "two renders give the same bytes" sh -c "

@@ -1,5 +1,6 @@
-// Base: rusting sheet steel. Declares Peel_Base.
-#declare Peel_Base = texture {
+// Base: rusting sheet steel. Declares Peel_Metal_Base
+// (and Peel_Base: the last material included of its kind).
+#declare Peel_Metal_Base = texture {
   pigment {
     granite turbulence 0.5 scale 0.05
     color_map { [0 rgb <0.35, 0.18, 0.08>] [0.5 rgb <0.55, 0.30, 0.12>] [0.8 rgb <0.45, 0.42, 0.40>] [1 rgb <0.30, 0.15, 0.07>] }
@@ -7,3 +8,4 @@
   normal { granite 0.3 scale 0.01 }
   finish { ambient 0.05 diffuse 0.7 specular 0.2 roughness 0.05 metallic }
 }
+#declare Peel_Base = Peel_Metal_Base;

@@ -1,5 +1,6 @@
-// Base: weathered grey-brown wood, grain along y. Declares Peel_Base.
-#declare Peel_Base = texture {
+// Base: weathered grey-brown wood, grain along y. Declares Peel_Wood_Base
+// (and Peel_Base: the last material included of its kind).
+#declare Peel_Wood_Base = texture {
   pigment {
     wood turbulence 0.08 ramp_wave
     color_map {
@@ -11,3 +12,4 @@
   normal { wood 0.3 scale 0.012 rotate x * 90 }
   finish { ambient 0.05 diffuse 0.75 specular 0.02 }
 }
+#declare Peel_Base = Peel_Wood_Base;
