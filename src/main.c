@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -255,13 +254,6 @@ int main(int argc, char **argv)
     if (!o.print_scene && !o.check) {
         signal(SIGINT, on_signal);
         signal(SIGTERM, on_signal);
-        /* a surface whose curls pass PEEL_SCRATCH_MEMORY keeps four scratch
-         * files open until NAME.inc is written: allow what the system allows */
-        struct rlimit files;
-        if (getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
-            files.rlim_cur = files.rlim_max;
-            setrlimit(RLIMIT_NOFILE, &files);
-        }
         rc = simulate(&o, &scene);
     }
     peel_scene_free(&scene);

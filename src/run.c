@@ -52,7 +52,6 @@ struct PeelRun {
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
     double max_output;       /* bytes of curl text (twice over) the disk may take */
-    int made_frames;         /* DIR/frames and its folders were made by this run */
     char made[4096];         /* the shallowest folder of DIR this run made ("": none) */
     int committed;
 };
@@ -90,7 +89,8 @@ static int bands(const PeelRun *r)
     return px < 512 * 512 ? 1 : r->def.bands;
 }
 
-/* Removes DIR/frames and its first n folders where they are empty. */
+/* Removes DIR/frames and its first n folders where they are empty (after
+ * a failure: a committed frame folder holds its outputs, so it stays). */
 static void remove_frame_dirs(const char *dir, int n)
 {
     char path[4096];
@@ -114,13 +114,10 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         return -1;
     peel_outputs_sweep(def->dir); /* what killed runs left behind */
     char path[4096];
-    snprintf(path, sizeof path, "%s/frames", def->dir);
-    int made_frames = def->frames > 0 && access(path, F_OK) != 0;
     for (int f = 0; f < def->frames; f++) {
         snprintf(path, sizeof path, "%s/frames/%04d", def->dir, f + 1);
         if (peel_make_dirs(path, NULL, 0, err)) {
-            if (made_frames)
-                remove_frame_dirs(def->dir, f);
+            remove_frame_dirs(def->dir, f);
             close(lock);
             peel_remove_made_dirs(def->dir, made);
             return -1;
@@ -142,8 +139,7 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
             free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio),
                 peel_scratch_destroy(r->scratch);
         free(r);
-        if (made_frames)
-            remove_frame_dirs(def->dir, def->frames);
+        remove_frame_dirs(def->dir, def->frames);
         close(lock);
         peel_remove_made_dirs(def->dir, made);
         peel_error_set(err, NULL, 0, "out of memory");
@@ -151,7 +147,6 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
     }
     r->def = *def;
     r->lock = lock;
-    r->made_frames = made_frames;
     snprintf(r->made, sizeof r->made, "%s", made);
     r->rounds = def->frames > 0 ? def->frames : 1;
     struct statvfs fs;
@@ -511,7 +506,7 @@ void peel_run_destroy(PeelRun *r)
     peel_outputs_destroy(&r->outs);
     /* a run that failed leaves no frame folders it made (they are empty:
      * its outputs are gone) */
-    if (r->made_frames && !r->committed)
+    if (!r->committed)
         remove_frame_dirs(r->def.dir, r->def.frames);
     pthread_mutex_destroy(&r->mutex);
     close(r->lock);

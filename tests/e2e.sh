@@ -263,7 +263,7 @@ check "a TIFF texture without the plugin: one message naming it, exit 1" sh -c "
   PEEL_OIIO_PLUGIN=/nonexistent.so '$PEEL' '$T/tex/tif.scene' --out '$T/tex/n' --quiet 2>'$T/tex/err'; test \$? -eq 1 &&
   grep -q 's.tif' '$T/tex/err' && grep -q 'not a PNG' '$T/tex/err' && test \$(wc -l < '$T/tex/err') -eq 1"
 
-# ---- many surfaces with large curls: scratch files and the open-file limit ----
+# ---- many surfaces with large curls: one scratch file a run, whatever the open-file limit ----
 {
   echo 'name = "many"; surfaces = ('
   for i in 1 2 3 4 5 6 7 8 9 10 11 12; do
@@ -274,7 +274,7 @@ check "a TIFF texture without the plugin: one message naming it, exit 1" sh -c "
   done
   echo ');'
 } > "$T/many.scene"
-check "12 surfaces whose curls spill to 48 scratch files run under a soft limit of 30 open files" sh -c "
+check "12 surfaces whose curls spill past the memory budget run under a soft limit of 30 open files" sh -c "
   ulimit -Sn 30 && '$PEEL' '$T/many.scene' --out '$T/many' --quiet &&
   test \$(grep -c 'mesh2 {' '$T/many/many.inc') -eq 12 && test \$(ls -A '$T/many' | grep -c tmp) -eq 0"
 

@@ -153,16 +153,25 @@ static void expect_grown(const PeelSnapshot *a, const PeelSnapshot *b)
     }
 }
 
+/* One run of def at an age. */
+static void run_at(PeelSurfaceDef def, double age, PeelSnapshot *out)
+{
+    PeelError err = {{0}};
+    PeelSurface *s;
+    def.age = age;
+    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
+    cr_assert_eq(peel_surface_snapshot(s, out, &err), 0, "%s", err.msg);
+    peel_surface_destroy(s);
+}
+
 Test(surface, stepped_in_pieces_it_ends_as_one_run_and_every_snapshot_is_valid)
 {
     PeelSurfaceDef def = step_def();
     PeelError err = {{0}};
 
-    PeelSurface *one;
     PeelSnapshot whole;
-    cr_assert_eq(peel_surface_create(&def, &one, &err), 0, "%s", err.msg);
-    cr_assert_eq(peel_surface_step(one, (PeelBudget){0}, &err), 1, "%s", err.msg);
-    cr_assert_eq(peel_surface_snapshot(one, &whole, &err), 0, "%s", err.msg);
+    run_at(def, def.age, &whole);
     cr_assert(whole.done);
     cr_assert_gt(whole.net.n, 8, "a surface with something to step through: %d cracks", whole.net.n);
     Outputs ow;
@@ -204,7 +213,6 @@ Test(surface, stepped_in_pieces_it_ends_as_one_run_and_every_snapshot_is_valid)
     peel_snapshot_free(&prev);
     peel_snapshot_free(&whole);
     peel_surface_destroy(s);
-    peel_surface_destroy(one);
 }
 
 Test(surface, a_snapshot_stands_alone_after_the_surface_is_gone)
@@ -281,11 +289,8 @@ static void opening(const PeelSnapshot *s, double *length, double *area)
 static void expect_aging(PeelSurfaceDef def, int N)
 {
     PeelError err = {{0}};
-    PeelSurface *one;
     PeelSnapshot whole;
-    cr_assert_eq(peel_surface_create(&def, &one, &err), 0, "%s", err.msg);
-    cr_assert_eq(peel_surface_step(one, (PeelBudget){0}, &err), 1, "%s", err.msg);
-    cr_assert_eq(peel_surface_finish(one, &whole, &err), 0, "%s", err.msg);
+    run_at(def, def.age, &whole);
     Outputs ow;
     write_outputs(&def, &whole, "age_whole", &ow);
 
@@ -357,18 +362,6 @@ Test(age, the_flat_panel_ages_monotonically_over_eight_frames)
     cr_assert_eq(peel_scene_load("tests/scenes/flat.scene", &o, &sc, &err), 0, "%s", err.msg);
     expect_aging(sc.surfaces[0], 8);
     peel_scene_free(&sc);
-}
-
-/* One run of def at an age. */
-static void run_at(PeelSurfaceDef def, double age, PeelSnapshot *out)
-{
-    PeelError err = {{0}};
-    PeelSurface *s;
-    def.age = age;
-    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
-    cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
-    cr_assert_eq(peel_surface_snapshot(s, out, &err), 0, "%s", err.msg);
-    peel_surface_destroy(s);
 }
 
 Test(age, a_younger_paint_has_fewer_narrower_cracks_and_less_peeling)
