@@ -80,9 +80,11 @@ textures: $(B)/mktexture
 	$(B)/mktexture blotch 512 384 5 textures/wall_strength.png
 
 # ---- simulate, then render ----
-# Anti-aliased renders use one thread: with two, POV-Ray's adaptive
-# sampling now and then differs by a pixel or two between runs, and the
-# same inputs must give the same bytes. make -j2 keeps both cores busy.
+# Anti-aliased renders use one thread a process: with two, POV-Ray's
+# adaptive sampling now and then differs by a pixel or two between runs, and
+# the same inputs must give the same bytes. A still is two processes, a
+# band of rows each (tools/render.sh); an animation two processes, half the
+# frames each (tools/animate.sh).
 ifeq ($(QUALITY),draft)
 POVQ = +Q9 -A +WT2
 else
@@ -143,22 +145,25 @@ build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/pee
 	  $(if $(call given,AGE),--set age=$(AGE)) --quiet
 
 # ---- install: make install PREFIX=... (default /usr/local) ----
-# bin/peel, its plugin in lib/peel/ (found from bin/ by the program), and
-# the POV-Ray side in share/peel/povray/ (peel.inc, materials/): put that
-# folder on POV-Ray's library path (+L) or in its povray.ini.
+# bin/peel, bin/peel-render (tools/render.sh: a .pov of one's own on both
+# cores, with share/peel/povray on the library path), the plugin in
+# lib/peel/ (found from bin/ by the program), and the POV-Ray side in
+# share/peel/povray/ (peel.inc, materials/): for povray itself, put that
+# folder on its library path (+L) or in its povray.ini.
 PREFIX ?= /usr/local
 $(if $(call one_word,$(PREFIX)),,$(error peel: PREFIX must be one folder name, without spaces))
 $(if $(findstring ',$(PREFIX))$(findstring ",$(PREFIX))$(findstring $$,$(PREFIX))$(findstring `,$(PREFIX)),$(error peel: PREFIX must be a folder name without quotes, $$ or backquotes))
 install: $(B)/peel $(B)/peel_oiio.so
 	install -d '$(DESTDIR)$(PREFIX)/bin' '$(DESTDIR)$(PREFIX)/lib/peel' '$(DESTDIR)$(PREFIX)/share/peel/povray/materials'
 	install -m 755 $(B)/peel '$(DESTDIR)$(PREFIX)/bin/peel'
+	install -m 755 tools/render.sh '$(DESTDIR)$(PREFIX)/bin/peel-render'
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/peel.inc'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/materials/'
 	install -m 644 LICENSE '$(DESTDIR)$(PREFIX)/share/peel/LICENSE'
 	@echo "peel: installed into $(DESTDIR)$(PREFIX): render with +L$(PREFIX)/share/peel/povray"
 uninstall:
-	rm -f '$(DESTDIR)$(PREFIX)/bin/peel' '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
+	rm -f '$(DESTDIR)$(PREFIX)/bin/peel' '$(DESTDIR)$(PREFIX)/bin/peel-render' '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
 	rm -rf '$(DESTDIR)$(PREFIX)/share/peel'
 	-rmdir '$(DESTDIR)$(PREFIX)/lib/peel' 2>/dev/null
 
@@ -177,17 +182,12 @@ check_materials = test -f povray/materials/$(call paint_of,$(1)).inc || { echo "
   test -f povray/materials/$(call base_of,$(1)).inc || { echo "peel: no base povray/materials/$(call base_of,$(1)).inc"; exit 1; }
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
-       build/render/%.settings.inc
+       build/render/%.settings.inc tools/render.sh
 	@$(call check_materials,$*)
 	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
-	@tmp=build/render/$*.$$$$; trap 'rm -f "$$tmp".tmp.png "$$tmp".clean.png' EXIT INT TERM HUP; \
-	  start=$$(date +%s.%N); povray -D +I$< +O$$tmp.tmp.png +W$(WIDTH) +H$(HEIGHT) $(POVQ) +FN16 \
-	  +Lpovray +L$(dir $(call sim_of,$*)) +HIbuild/render/$*.settings.inc \
-	  > $$tmp.log 2>&1 || { tail -20 $$tmp.log; rm -f $$tmp.log; exit 1; }; \
-	  mv -f $$tmp.log build/render/$*.log; \
-	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds; \
-	  oiiotool $$tmp.tmp.png --eraseattrib ".*" --nosoftwareattrib -d uint8 -o $$tmp.clean.png && \
-	  mv -f $$tmp.clean.png $@
+	@start=$$(date +%s.%N); sh tools/render.sh -W $(WIDTH) -H $(HEIGHT) -q $(QUALITY) -L povray \
+	  -L $(dir $(call sim_of,$*)) -I build/render/$*.settings.inc -l build/render/$*.log -s build/render/$*.split $< $@ >/dev/null && \
+	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds
 
 # ---- aging: NAME.mp4, NAME.gif (FRAMES=, FPS=) and NAME_aging.png ----
 # One simulation through the frames (build/peel --frames), the frames
@@ -289,8 +289,9 @@ include tests/ref/povray.mk
 refresh-references: $(B)/peel
 	rm -rf build/refresh && $(B)/peel tests/scenes/tiny.scene --out build/refresh --quiet
 	cp build/refresh/tiny.inc tests/golden/tiny.inc
+	cp build/refresh/tiny_curls.inc tests/golden/tiny_curls.inc
 	cp build/refresh/cracks.json tests/golden/tiny_cracks.json
-	cd build/refresh && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > ../../tests/golden/tiny.sha256
+	cd build/refresh && cat tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > ../../tests/golden/tiny.sha256
 	cd build/refresh && povray -D +I../../tests/scenes/tiny.pov +Otiny_raw.png $(REF_TINY_POV) \
 	  +L../../povray +L. > pov.log 2>&1
 	oiiotool build/refresh/tiny_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/tiny.png

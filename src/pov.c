@@ -15,8 +15,13 @@ static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
                        "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
-                       "#declare %s_Surfaces = %d;\n",
-                       PEEL_VERSION, scene->name, sn, scene->n_surfaces);
+                       "#declare %s_Surfaces = %d;\n"
+                       "// The curls' mesh2 are in %s_curls.inc, parsed here unless Peel_No_Curls\n"
+                       "// is declared (then every surface is flat paint and its mask).\n"
+                       "#ifdef (Peel_No_Curls) #declare %s_Curls_Loaded = 0; #else #declare %s_Curls_Loaded = 1;\n"
+                       "  #ifdef (%s_Folder) #include concat(%s_Folder, \"%s_curls.inc\") #else #include \"%s_curls.inc\" #end\n"
+                       "#end\n",
+                       PEEL_VERSION, scene->name, sn, scene->n_surfaces, sn, sn, sn, sn, sn, sn, sn);
 }
 
 static int mesh_valid(const PeelMesh *m)
@@ -119,9 +124,10 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
     return 0;
 }
 
-/* Declarations of one surface; mask_file is a plain file name. */
-static int pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
-                       const char *mask_file, PeelPovCurls *c, PeelError *err)
+/* Declarations of one surface; mask_file is a plain file name. Its curls
+ * are in PREFIX_curls.inc (pov_surface_curls), loaded or not. */
+static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
+                        const char *mask_file, const PeelPovCurls *c)
 {
     /* names are identifiers (checked when the scene was read); the mask
      * file name is ours, made of them */
@@ -133,26 +139,39 @@ static int pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
     peel_writer_printf(w, ";\n#declare %s_%s_Height = ", sn, nm);
     peel_writer_num(w, def->height, 6);
     peel_writer_printf(w, ";\n#declare %s_%s_Mask = \"%s\";\n", sn, nm, mask_file);
-    peel_writer_printf(w, "#declare %s_%s_HasCurls = %d;\n", sn, nm, c->nf > 0);
-    if (c->nf > 0) {
-        static const char *block[4] = {"vertex_vectors", "normal_vectors", "uv_vectors",
-                                       "face_indices"};
-        peel_writer_printf(w, "#declare %s_%s_Curls = mesh2 {\n", sn, nm);
-        for (int k = 0; k < 4; k++) {
-            peel_writer_printf(w, "%s  %s { %lld", k ? "\n  }\n" : "", block[k],
-                               k < 3 ? c->nv : c->nf);
-            if (peel_writer_append(w, c->part[k], err))
-                return -1;
-        }
-        peel_writer_puts(w, "\n  }\n}\n");
-    } else {
-        peel_writer_printf(w, "#declare %s_%s_Curls = 0;\n", sn, nm);
-    }
+    if (c->nf > 0)
+        peel_writer_printf(w, "#declare %s_%s_HasCurls = %s_Curls_Loaded;\n"
+                              "#if (!%s_%s_HasCurls) #declare %s_%s_Curls = 0; #end\n",
+                           sn, nm, sn, sn, nm, sn, nm);
+    else
+        peel_writer_printf(w, "#declare %s_%s_HasCurls = 0;\n#declare %s_%s_Curls = 0;\n", sn, nm, sn, nm);
     peel_writer_printf(w,
                        "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
                        "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
                        "#end\n",
                        sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+}
+
+/* One surface's curls in PREFIX_curls.inc: its head (the same as in
+ * NAME.inc) and its mesh2. */
+static int pov_surface_curls(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
+                             PeelPovCurls *c, PeelError *err)
+{
+    const char *nm = def->name;
+    peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
+                       def->width, def->height, c->nf);
+    if (c->nf == 0)
+        return 0;
+    static const char *block[4] = {"vertex_vectors", "normal_vectors", "uv_vectors",
+                                   "face_indices"};
+    peel_writer_printf(w, "#declare %s_%s_Curls = mesh2 {\n", sn, nm);
+    for (int k = 0; k < 4; k++) {
+        peel_writer_printf(w, "%s  %s { %lld", k ? "\n  }\n" : "", block[k],
+                           k < 3 ? c->nv : c->nf);
+        if (peel_writer_append(w, c->part[k], err))
+            return -1;
+    }
+    peel_writer_puts(w, "\n  }\n}\n");
     return 0;
 }
 
@@ -189,7 +208,7 @@ static void item_mask(PeelWriter *w, const PeelPovScene *ps, int i)
 }
 static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
 {
-    peel_writer_int(w, ps->curls[i].nf > 0);
+    peel_writer_printf(w, "%s_%s_HasCurls", prefix_of(ps), ps->scene->surfaces[i].name);
 }
 
 /* Arrays over the surfaces, in scene order, so a .pov can #for over them:
@@ -208,7 +227,8 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
     peel_writer_printf(w, "#declare %s_Curls = array[%d];\n", sn, n);
     for (int i = 0; i < n; i++)
         if (ps->curls[i].nf > 0)
-            peel_writer_printf(w, "#declare %s_Curls[%d] = %s_%s_Curls;\n", sn, i, sn, ps->scene->surfaces[i].name);
+            peel_writer_printf(w, "#if (%s_%s_HasCurls) #declare %s_Curls[%d] = %s_%s_Curls; #end\n", sn,
+                               ps->scene->surfaces[i].name, sn, i, sn, ps->scene->surfaces[i].name);
     peel_writer_printf(w,
                        "#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
                        "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
@@ -218,6 +238,7 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
 
 int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
 {
+    (void)err;
     const PeelPovScene *ps = pov;
     const PeelScene *scene = ps->scene;
     const char *sn = prefix_of(ps);
@@ -225,9 +246,23 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
     for (int i = 0; i < scene->n_surfaces; i++) {
         char mask[512];
         peel_output_path(mask, sizeof mask, NULL, sn, scene->surfaces[i].name, "mask");
-        if (pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i], err))
-            return -1;
+        pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i]);
     }
     pov_arrays(w, ps);
+    return 0;
+}
+
+int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err)
+{
+    const PeelPovScene *ps = pov;
+    const PeelScene *scene = ps->scene;
+    const char *sn = prefix_of(ps);
+    peel_writer_printf(w,
+                       "// Written by peel %s from scene '%s': the curls of %s.inc, which includes\n"
+                       "// this file (declare Peel_No_Curls to leave it out). Do not edit.\n",
+                       PEEL_VERSION, scene->name, scene->name);
+    for (int i = 0; i < scene->n_surfaces; i++)
+        if (pov_surface_curls(w, sn, &scene->surfaces[i], &ps->curls[i], err))
+            return -1;
     return 0;
 }

@@ -380,7 +380,9 @@ static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
     for (int f = 0; f < r->rounds; f++) {
         char prefix[128];
         round_prefix(r, f, prefix, sizeof prefix);
-        peel_writer_printf(w, "#case (%d)\n  #include \"frames/%04d/%s.inc\"\n", f + 1, f + 1, sn);
+        /* PREFIX_Folder first: the frame's .inc finds its curls through it */
+        peel_writer_printf(w, "#case (%d)\n  #declare %s_Folder = \"frames/%04d/\";\n  #include \"frames/%04d/%s.inc\"\n",
+                           f + 1, prefix, f + 1, f + 1, sn);
         if (strcmp(prefix, sn)) {
             for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
                 peel_writer_printf(w, "  #declare %s_%s = %s_%s;\n", sn, arrays[k], prefix, arrays[k]);
@@ -393,7 +395,9 @@ static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
         for (int i = 0; i < sc->n_surfaces; i++)
             peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix,
                                sc->surfaces[i].name, f + 1, prefix, sc->surfaces[i].name);
-        peel_writer_printf(w, "  #declare %s_Folder = \"frames/%04d/\";\n#break\n", sn, f + 1);
+        if (strcmp(prefix, sn))
+            peel_writer_printf(w, "  #declare %s_Folder = %s_Folder;\n", sn, prefix);
+        peel_writer_puts(w, "#break\n");
     }
     peel_writer_printf(w,
                        "#end\n"
@@ -425,13 +429,18 @@ static int run_file(PeelRun *r, int f, int k)
     PeelReport rep = {scene, r->res};
     PeelWriteFn fns[FILES] = {peel_pov_write, peel_report_cracks, peel_report_svg, peel_report_stats};
     const void *ctx = k ? (const void *)&rep : &pov;
-    peel_output_path(path, sizeof path, dir, k ? NULL : scene->name, NULL, file_kinds[k]);
-    if (peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]))
-        return -1;
-    if (r->def.frames == 0 || f + 1 < r->rounds)
-        return 0;
-    peel_output_path(path, sizeof path, r->def.dir, k ? NULL : scene->name, NULL, file_kinds[k]);
-    return peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]);
+    /* the last frame's files also go into the output folder */
+    for (int copy = 0; copy < 1 + (r->def.frames > 0 && f + 1 == r->rounds); copy++) {
+        const char *d = copy ? r->def.dir : dir;
+        peel_output_path(path, sizeof path, d, k ? NULL : scene->name, NULL, file_kinds[k]);
+        if (peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]))
+            return -1;
+        /* NAME.inc's curls: PREFIX_curls.inc beside it */
+        snprintf(path, sizeof path, "%s/%s_curls.inc", d, prefix);
+        if (k == 0 && peel_outputs_write(&r->outs, path, peel_pov_write_curls, ctx, &r->file_err[k]))
+            return -1;
+    }
+    return 0;
 }
 
 int peel_run_piece(PeelRun *r, int phase, int k)

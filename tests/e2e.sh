@@ -85,7 +85,7 @@ rm -f "$T/aon/stats.json" && mkdir -p "$T/aon/stats.json"
 check "all outputs or none: a folder in one output's place fails the run and the others stay the old ones" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/aon' --quiet --seed 5 2>'$T/err'; test \$? -eq 1 &&
   grep -q 'a folder is in the way' '$T/err' &&
-  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/aon/'\$f '$T/aon.before/'\$f || exit 1; done &&
+  for f in tiny.inc tiny_curls.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/aon/'\$f '$T/aon.before/'\$f || exit 1; done &&
   test -z \"\$(ls -A '$T/aon' | grep '^.tmp-')\""
 check "a write that fails names the output, never its temporary" sh -c "
   sh -c \"trap '' XFSZ; ulimit -f 1; exec '$PEEL' tests/scenes/tiny.scene --out '$T/fsz' --quiet\" 2>'$T/err';
@@ -112,13 +112,15 @@ check "temporary files that killed runs left are removed by the next run" sh -c 
 check "--frames 3: three frame folders, frames.inc, the last frame is the normal output" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/fr' --quiet --frames 3 &&
   '$PEEL' tests/scenes/tiny.scene --out '$T/fr1' --quiet &&
-  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do
+  for f in tiny.inc tiny_curls.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do
     cmp '$T/fr/frames/0003/'\$f '$T/fr1/'\$f && cmp '$T/fr/'\$f '$T/fr1/'\$f || exit 1; done &&
   test -s '$T/fr/frames.inc' && test -s '$T/fr/frames/0001/tiny_f0001_a_mask.png' &&
   test ! -e '$T/fr/frames/0004'"
 check "--frames: earlier frames have identifiers of their own, none of the last frame's" sh -c "
   grep -q '^#declare tiny_f0001_Names' '$T/fr/frames/0001/tiny.inc' &&
   ! grep -q '^#declare tiny_[a-zA-Z]* ' '$T/fr/frames/0001/tiny.inc' &&
+  grep -q '^#declare tiny_f0001_a_Curls = mesh2' '$T/fr/frames/0001/tiny_f0001_curls.inc' &&
+  ! grep -q '^#declare tiny_[a-zA-Z]* ' '$T/fr/frames/0001/tiny_f0001_curls.inc' &&
   ! grep -q 'tiny_f0001' '$T/fr/frames/0002/tiny.inc'"
 check "--frames: the frames grow (more cracks, the last with all of them)" sh -c "
   c1=\$(grep -o '\"cracks\": [0-9]*' '$T/fr/frames/0001/stats.json' | awk '{s+=\$2} END {print s}') &&
@@ -181,7 +183,7 @@ else
 fi
 many_surfaces "$T/mem/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };
   paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
-many_within_100() { within_100 "$T/mem/many.scene" "$T/mem/o3" && test "$(stat -c %s "$T/mem/o3/many.inc")" -gt 100000000; }
+many_within_100() { within_100 "$T/mem/many.scene" "$T/mem/o3" && test "$(stat -c %s "$T/mem/o3/many_curls.inc")" -gt 100000000; }
 check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" many_within_100
 rm -rf "$T/mem"
 
@@ -228,13 +230,14 @@ done < tests/bad/expect.txt
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
 "$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null
 check "same scene and seed: byte-identical outputs" sh -c "
-  for f in tiny.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/t1/'\$f '$T/t2/'\$f || exit 1; done"
+  for f in tiny.inc tiny_curls.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/t1/'\$f '$T/t2/'\$f || exit 1; done"
 check "another seed: another network" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/t3' --quiet --seed 9 && ! cmp -s '$T/t1/cracks.json' '$T/t3/cracks.json'"
 check "the hash of the tiny scene's outputs is the recorded one" sh -c "
-  cd '$T/t1' && cat tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > '$T/hash' &&
+  cd '$T/t1' && cat tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png tiny_b_mask.png | sha256sum | cut -c1-64 > '$T/hash' &&
   cmp '$T/hash' '$top/tests/golden/tiny.sha256'"
 check "golden tiny.inc" cmp "$T/t1/tiny.inc" tests/golden/tiny.inc
+check "golden tiny_curls.inc" cmp "$T/t1/tiny_curls.inc" tests/golden/tiny_curls.inc
 check "golden cracks.json" cmp "$T/t1/cracks.json" tests/golden/tiny_cracks.json
 check "stats.json has the fields of interfaces.md" sh -c "
   for k in '\"scene\"' '\"surfaces\"' '\"totals\"' '\"cracks\"' '\"segments\"' '\"segments_after_merge\"' \
@@ -276,7 +279,7 @@ check "a TIFF texture without the plugin: one message naming it, exit 1" sh -c "
 } > "$T/many.scene"
 check "12 surfaces whose curls spill past the memory budget run under a soft limit of 30 open files" sh -c "
   ulimit -Sn 30 && '$PEEL' '$T/many.scene' --out '$T/many' --quiet &&
-  test \$(grep -c 'mesh2 {' '$T/many/many.inc') -eq 12 && test \$(ls -A '$T/many' | grep -c tmp) -eq 0"
+  test \$(grep -c 'mesh2 {' '$T/many/many_curls.inc') -eq 12 && test \$(ls -A '$T/many' | grep -c tmp) -eq 0"
 
 # ---- a failed run leaves earlier outputs as they were ----
 cp -r "$T/t1" "$T/keep"
@@ -314,11 +317,11 @@ done
 "$PEEL" tests/scenes/alloc.scene --out "$T/par-alloc" --quiet & p2=$!
 wait $p1; wait $p2
 check "two simulations at once into two folders do not interfere" sh -c "
-  for f in tiny.inc cracks.json tiny_a_mask.png; do cmp '$T/seq-tiny/'\$f '$T/par-tiny/'\$f || exit 1; done &&
+  for f in tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png; do cmp '$T/seq-tiny/'\$f '$T/par-tiny/'\$f || exit 1; done &&
   for f in alloc.inc cracks.json alloc_b_mask.png; do cmp '$T/seq-alloc/'\$f '$T/par-alloc/'\$f || exit 1; done"
 check "one thread or two: the same outputs" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/one' --quiet --threads 1 &&
-  for f in tiny.inc cracks.json tiny_a_mask.png tiny_b_mask.png; do cmp '$T/one/'\$f '$T/seq-tiny/'\$f || exit 1; done"
+  for f in tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png tiny_b_mask.png; do cmp '$T/one/'\$f '$T/seq-tiny/'\$f || exit 1; done"
 if ! command -v valgrind >/dev/null 2>&1; then
   echo "# skipped: the valgrind check (valgrind is not installed; tools/deps.sh installs it)"
 elif [ "$B" = build ]; then
@@ -344,6 +347,26 @@ if command -v povray >/dev/null 2>&1; then
   check "striped paint on the curls (uv_mapping of the curls' uvs) renders without warnings" sh -c "
     cd '$T/t1' && povray -D +WT2 +I'$top/tests/scenes/stripes.pov' +O'$T/stripes.png' +W120 +H80 -A \
       +L'$top/povray' +L. > '$T/stripes.log' 2>&1 && ! grep -E 'Warning:|Possible' '$T/stripes.log'"
+  # the curls in their own include: a render that declares Peel_No_Curls
+  # never opens it (it renders without the file), one that does not needs it
+  cp -r "$T/t1" "$T/nocurls" && rm "$T/nocurls/tiny_curls.inc"
+  check "Peel_No_Curls: the render does not read NAME_curls.inc; without it, it does" sh -c "
+    cd '$T/nocurls' && povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/nocurls.png' +W60 +H40 -A \
+      Declare=Peel_No_Curls=1 +L'$top/povray' +L. > '$T/nocurls.log' 2>&1 &&
+    ! povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/nocurls2.png' +W60 +H40 -A \
+      +L'$top/povray' +L. > '$T/nocurls2.log' 2>&1 && grep -q 'tiny_curls.inc' '$T/nocurls2.log'"
+  # tools/render.sh: two bands in two processes are the pixels of one render
+  check "render.sh: a still in two bands of rows equals one whole render, pixel for pixel, wherever the split (-s moves it)" sh -c "
+    cd '$T/t1' && sh '$top/tools/render.sh' -W 120 -H 81 -L '$top/povray' -L . '$top/tests/scenes/tiny.pov' '$T/bands.png' >/dev/null &&
+    povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/whole.png' +W120 +H81 +FN16 +Q9 +A0.05 +AM2 +R3 +WT1 \
+      +L'$top/povray' +L. > '$T/whole.log' 2>&1 &&
+    oiiotool '$T/whole.png' -d uint8 -o '$T/whole8.png' && idiff -fail 0 -warn 0 '$T/bands.png' '$T/whole8.png' >/dev/null &&
+    echo '120 81 9' > '$T/split' && sh '$top/tools/render.sh' -W 120 -H 81 -s '$T/split' -L '$top/povray' -L . \
+      '$top/tests/scenes/tiny.pov' '$T/bands2.png' >/dev/null && cmp '$T/bands.png' '$T/bands2.png' &&
+    awk '\$1 == 120 && \$2 == 81 && \$3 > 9 && \$3 < 81 {ok = 1} END {exit !ok}' '$T/split'"
+  check "render.sh refuses a -D that is not NAME=NUMBER, and a bad size" sh -c "
+    ! sh tools/render.sh -D 'A=\\\"x\\\"' tests/scenes/tiny.pov '$T/no.png' 2>'$T/err' && grep -q 'NAME=NUMBER' '$T/err' &&
+    ! sh tools/render.sh -W 0 tests/scenes/tiny.pov '$T/no.png' 2>'$T/err' && grep -q 'from 1 to 16384' '$T/err' && test ! -e '$T/no.png'"
   oiiotool "$T/tiny_raw.png" --eraseattrib ".*" --nosoftwareattrib -o "$T/tiny.png" 2>/dev/null
   check "the render matches the reference image (idiff)" \
     idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 "$T/tiny.png" tests/ref/tiny.png
@@ -444,7 +467,9 @@ POV
     cd '$T/user' && env -u PEEL_OIIO_PLUGIN '$T/pfx/bin/peel' sign.scene --out out --quiet && test -s out/sign_board_mask.png &&
     povray -D +Isign.pov +Osign.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout > pov.log 2>&1 && test -s sign.png &&
     '$T/pfx/bin/peel' '$top/tests/scenes/tiny.scene' --out tinyout --quiet &&
-    povray -D +Itwo.pov +Otwo.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout +Ltinyout > two.log 2>&1 && test -s two.png"
+    povray -D +Itwo.pov +Otwo.png +W64 +H32 -A +L'$T/pfx/share/peel/povray' +Lout +Ltinyout > two.log 2>&1 && test -s two.png &&
+    '$T/pfx/bin/peel-render' -W 64 -H 32 -L out -L tinyout two.pov two2.png > render.log && test -s two2.png &&
+    grep -q 'two2.png in' render.log && test -z \"\$(ls -A | grep '^.render')\""
   cp "$T/proj/door.png" "$T/door1.png" 2>/dev/null
   rm -f "$T/proj/door.png"
   check "two renders give the same bytes" sh -c "

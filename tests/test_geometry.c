@@ -284,7 +284,8 @@ static int refuse(void *ctx, const PeelMesh *c, PeelError *err)
     return -1;
 }
 
-/* NAME.inc text of one surface whose curls arrive as the given chunks */
+/* NAME.inc and NAME_curls.inc text (one after the other) of one surface
+ * whose curls arrive as the given chunks */
 static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const char *path)
 {
     PeelError err = {{0}};
@@ -300,6 +301,7 @@ static void inc_text(const PeelScene *s, const PeelMesh *chunks, int n, const ch
     one.n_surfaces = 1;
     PeelPovScene pov = {&one, &c, NULL};
     cr_assert_eq(peel_pov_write(w, &pov, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_pov_write_curls(w, &pov, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_writer_close(w, path, &err), 0);
     peel_pov_curls_close(&c);
     peel_scratch_destroy(store);

@@ -61,6 +61,9 @@ static void write_outputs(const PeelSurfaceDef *def, const PeelSnapshot *snap, c
         PeelWriter *w = malloc(sizeof *w);
         cr_assert_eq(peel_writer_open(w, paths[k], &err), 0, "%s", err.msg);
         cr_assert_eq(fns[k](w, ctx[k], &err), 0, "%s", err.msg);
+        /* the .inc and its curls, one after the other */
+        if (k == 0)
+            cr_assert_eq(peel_pov_write_curls(w, ctx[k], &err), 0, "%s", err.msg);
         cr_assert_eq(peel_writer_close(w, paths[k], &err), 0, "%s", err.msg);
         free(w);
     }

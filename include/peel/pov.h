@@ -1,5 +1,6 @@
-/* The POV-Ray side: NAME.inc with every surface's size, mask file and
- * curl mesh2, for povray/peel.inc's Peel_Surface macro. */
+/* The POV-Ray side: NAME.inc with every surface's size and mask file, and
+ * NAME_curls.inc with their curl mesh2, for povray/peel.inc's Peel_Surface
+ * macro. */
 #ifndef PEEL_POV_H
 #define PEEL_POV_H
 
@@ -41,8 +42,12 @@ typedef struct PeelPovScene {
 } PeelPovScene;
 
 /* A PeelWriteFn (writer.h) of a const PeelPovScene *: NAME.inc, every
- * surface's size, mask file name and curls. -1 when the curls cannot be
- * stored or copied. */
+ * surface's size and mask file name, and the include of PREFIX_curls.inc
+ * (unless the .pov declares Peel_No_Curls, so that a render that does not
+ * show the curls does not parse them). */
 int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err);
+/* The same for PREFIX_curls.inc: every surface's curl mesh2. -1 when the
+ * curls cannot be stored or copied. */
+int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err);
 
 #endif

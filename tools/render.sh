@@ -1,0 +1,130 @@
+#!/bin/sh
+# Renders one picture with POV-Ray on both cores, the same bytes every run:
+# `make NAME.png` runs it, and it is installed as `peel-render` for a .pov
+# of one's own (see README, "Your own scene").
+#
+#   render.sh [options] SCENE.pov OUT.png
+#     -W N, -H N     the size in pixels (default 800 x 600)
+#     -q draft       no anti-aliasing, both threads in one process
+#     -q final       anti-aliased (the default)
+#     -L DIR         a folder for POV-Ray's library path (repeatable: the
+#                    simulation's output folder, your own includes)
+#     -I FILE        a header POV-Ray reads first (+HI)
+#     -D NAME=VALUE  a number declared for the scene (repeatable)
+#     -l LOG         keep POV-Ray's log there (default: shown on failure only)
+#     -s FILE        remember where to split the rows: halfway to the split
+#                    that would have given both bands the same trace time
+#                    (rows costing alike within a band), read by the
+#                    next render of the same picture (make passes one a
+#                    picture); the pixels do not depend on it
+#
+# The final picture is rendered as two bands of rows, one POV-Ray process of
+# one thread each (with two threads POV-Ray's adaptive sampling can differ by
+# a pixel between runs), and the bands are joined: both cores work and the
+# pixels are those of one whole render. Rows cost unequally (sky is cheap,
+# curls dear): with -s the split moves to where the last render's bands
+# would have taken the same time. The render date is stripped, so the
+# file's bytes repeat. Nothing is left at OUT unless everything worked.
+set -eu
+me=$(basename "$0")
+usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
+W=800 H=600 Q=final HI= LOG= SPLIT=
+share=$(cd "$(dirname "$0")" && pwd)/../share/peel/povray
+set_libs=
+defs=
+while getopts W:H:q:L:I:D:l:s:h opt; do
+  case $opt in
+    W) W=$OPTARG ;; H) H=$OPTARG ;; q) Q=$OPTARG ;;
+    L) set_libs="$set_libs
+$OPTARG" ;;
+    I) HI=$OPTARG ;; D) defs="$defs
+$OPTARG" ;;
+    l) LOG=$OPTARG ;; s) SPLIT=$OPTARG ;; *) usage ;;
+  esac
+done
+shift $((OPTIND - 1))
+[ $# -eq 2 ] || usage
+POV=$1 OUT=$2
+is_size() { case $1 in ''|*[!0-9]*|0*) return 1 ;; esac; [ "$1" -le 16384 ]; }
+is_size "$W" && is_size "$H" || { echo "$me: -W and -H are whole numbers of pixels from 1 to 16384" >&2; exit 2; }
+case $Q in draft|final) ;; *) echo "$me: -q is draft or final, not '$Q'" >&2; exit 2 ;; esac
+nl='
+'
+for d in $defs; do
+  case ${d%%=*} in ''|[!A-Za-z_]*|*[!A-Za-z0-9_]*) echo "$me: -D takes NAME=NUMBER, not '$d'" >&2; exit 2 ;; esac
+  v=${d#*=}
+  case $v in ''|*[!0-9.eE+-]*) echo "$me: -D takes NAME=NUMBER (POV-Ray declares numbers only), not '$d'" >&2; exit 2 ;; esac
+done
+[ -f "$POV" ] || { echo "$me: no scene '$POV'" >&2; exit 1; }
+command -v povray >/dev/null 2>&1 && command -v oiiotool >/dev/null 2>&1 ||
+  { echo "$me: needs povray and oiiotool (Debian: povray povray-includes openimageio-tools)" >&2; exit 1; }
+
+work=$(mktemp -d "$(dirname "$OUT")/.render.XXXXXX")
+cleanup() {
+  for p in $(jobs -p); do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM HUP
+# POV-Ray's arguments as the positional parameters (folder names may hold
+# spaces; the lists above are one item a line)
+set -- "+I$POV" "+W$W" "+H$H" +FN16
+if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.05 +AM2 +R3 +WT1; fi
+# the installed peel.inc and materials, when this is the installed copy
+[ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
+IFS=$nl
+for d in $set_libs; do set -- "$@" "+L$d"; done
+for d in $defs; do set -- "$@" "Declare=$d"; done
+unset IFS
+[ -n "$HI" ] && set -- "$@" "+HI$HI"
+
+band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
+         # that cleanup's wait outlasts it)
+  f=$1 l=$2 o=$3 g=$4
+  shift 4
+  exec povray -D +SR"$f" +ER"$l" +O"$o" "$@" > "$g" 2>&1
+}
+start=$(date +%s.%N)
+if [ "$Q" = draft ] || [ "$H" -lt 2 ]; then
+  (band 1 "$H" "$work/a.png" "$work/log.a" "$@") & a=$! b=
+else
+  # the split: a fraction of the rows the file holds (of this size), else half
+  half=$((H / 2))
+  if [ -n "$SPLIT" ] && [ -f "$SPLIT" ]; then
+    half=$(awk -v h="$H" -v w="$W" '$1 == w && $2 == h && $3 > 0 && $3 < h {print int($3); found = 1}
+      END {if (!found) print int(h / 2)}' "$SPLIT" 2>/dev/null || echo $((H / 2)))
+  fi
+  (band 1 "$half" "$work/a.png" "$work/log.a" "$@") & a=$!
+  (band $((half + 1)) "$H" "$work/b.png" "$work/log.b" "$@") & b=$!
+fi
+ok=1
+wait $a || ok=
+if [ -n "$b" ]; then wait $b || ok=; fi
+if [ -z "$ok" ]; then
+  tail -20 "$work"/log.* >&2
+  echo "$me: POV-Ray failed on $POV" >&2
+  exit 1
+fi
+# rows POV-Ray did not render are black: the sum is the whole picture
+if [ -n "$b" ]; then
+  oiiotool "$work/a.png" "$work/b.png" --add --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
+else
+  oiiotool "$work/a.png" --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
+fi
+if [ -n "$LOG" ]; then cat "$work"/log.* > "$LOG"; fi
+# where the bands would have taken the same time: rows cost ta/half above
+# the split and tb/(H-half) below it
+if [ -n "$SPLIT" ] && [ -n "$b" ]; then
+  ta=$(sed -n 's/.*Trace Time: .*(\([0-9.]*\) seconds).*/\1/p' "$work/log.a")
+  tb=$(sed -n 's/.*Trace Time: .*(\([0-9.]*\) seconds).*/\1/p' "$work/log.b")
+  awk -v w="$W" -v h="$H" -v s="$half" -v ta="${ta:-0}" -v tb="${tb:-0}" 'BEGIN {
+    if (ta <= 0 || tb <= 0) exit 1
+    # halfway there: rows do not cost alike within a band, and trace
+    # times vary from run to run, so a full step would swing to and fro
+    ra = ta / s; rb = tb / (h - s); n = int((s + h * rb / (ra + rb)) / 2 + 0.5)
+    if (n < 1) n = 1; if (n > h - 1) n = h - 1
+    print w, h, n }' > "$SPLIT.new" 2>/dev/null && mv -f "$SPLIT.new" "$SPLIT" || rm -f "$SPLIT.new"
+fi
+mv -f "$work/out.png" "$OUT"
+echo "$(date +%s.%N) $start" | awk '{printf "'"$me"': %s in %.2f s\n", "'"$(basename "$OUT")"'", $1 - $2}'
