@@ -220,7 +220,16 @@ static int simulate(const Options *o, const PeelScene *scene)
         fprintf(stderr, "\r\033[K");
     if (rc)
         fprintf(stderr, "peel: %s\n", err.msg);
-    else if (!o->quiet) {
+    for (int i = 0; !rc && i < scene->n_surfaces; i++) {
+        double ratio;
+        /* not an error (the outputs are written): a warning, even with --quiet */
+        if (peel_run_uncracked(pool.run, i, &ratio))
+            fprintf(stderr,
+                    "peel: warning: surface '%s' made no crack: its largest stress / break strength ratio is %.3g, "
+                    "and a crack needs more than 1 (raise paint.stress or lower paint.strength_break)\n",
+                    scene->surfaces[i].name, ratio);
+    }
+    if (!rc && !o->quiet) {
         long long cracks, triangles;
         peel_run_totals(pool.run, &cracks, &triangles);
         fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/%s\n", scene->name,

@@ -45,6 +45,7 @@ struct PeelRun {
     Job *job;                /* per surface, as are: */
     PeelSurface **surf;      /* kept from round to round */
     float **ratio;           /* the ratio before the run, for --debug */
+    double *first_ratio;     /* the fresh paint's largest ratio, per surface */
     PeelSurfaceResult *res;  /* of the current round */
     PeelPovCurls *curls;
     PeelScratch *scratch;    /* the curls' text, shared budget and file */
@@ -132,11 +133,12 @@ int peel_run_create(const PeelRunDef *def, PeelRun **out, PeelError *err)
         r->curls = calloc(n, sizeof *r->curls);
         r->surf = calloc(n, sizeof *r->surf);
         r->ratio = calloc(n, sizeof *r->ratio);
+        r->first_ratio = calloc(n, sizeof *r->first_ratio);
         r->scratch = peel_scratch_create(def->dir);
     }
-    if (!r || !r->job || !r->res || !r->curls || !r->surf || !r->ratio || !r->scratch) {
+    if (!r || !r->job || !r->res || !r->curls || !r->surf || !r->ratio || !r->first_ratio || !r->scratch) {
         if (r)
-            free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio),
+            free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio), free(r->first_ratio),
                 peel_scratch_destroy(r->scratch);
         free(r);
         remove_frame_dirs(def->dir, def->frames);
@@ -291,6 +293,7 @@ static int run_surface(PeelRun *r, int f, int i)
             r->def.progress(r->def.user, def->name, peel_surface_cracks(s), def->sim.max_cracks, r->done,
                             r->def.scene->n_surfaces, f + 1, r->def.frames);
     clock_gettime(CLOCK_MONOTONIC, &t1);
+    r->first_ratio[i] = peel_surface_first_ratio(s);
     res->sim_seconds = seconds + (t1.tv_sec - t0.tv_sec) + (t1.tv_nsec - t0.tv_nsec) * 1e-9;
     if (step == 0)
         peel_error_set(err, NULL, 0, "interrupted");
@@ -491,6 +494,13 @@ int peel_run_commit(PeelRun *r, PeelError *err)
     return 0;
 }
 
+int peel_run_uncracked(const PeelRun *r, int i, double *ratio)
+{
+    const PeelSurfaceDef *d = &r->def.scene->surfaces[i];
+    *ratio = r->first_ratio[i];
+    return r->res[i].cracks == 0 && d->age > 0 && d->sim.max_cracks > 0 && *ratio <= 1;
+}
+
 void peel_run_totals(const PeelRun *r, long long *cracks, long long *triangles)
 {
     *cracks = *triangles = 0;
@@ -522,7 +532,7 @@ void peel_run_destroy(PeelRun *r)
     /* nor the output folder, if it made it and nothing is in it */
     if (!r->committed)
         peel_remove_made_dirs(r->def.dir, r->made);
-    free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio);
+    free(r->job), free(r->res), free(r->curls), free(r->surf), free(r->ratio), free(r->first_ratio);
     peel_scratch_destroy(r->scratch);
     free(r);
 }

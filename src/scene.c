@@ -110,6 +110,9 @@ static int fail(Ctx *c, const config_setting_t *s, const char *fmt, ...)
     return -1;
 }
 
+/* A setting's key as --set and --print-scene name it: its path within the
+ * surface or the defaults group (paint.stress.value), or from the top for
+ * the scene's own keys (name). The FILE:LINE before it says which. */
 static void setting_path(const config_setting_t *s, char *buf, size_t n)
 {
     const char *parts[32];
@@ -119,6 +122,8 @@ static void setting_path(const config_setting_t *s, char *buf, size_t n)
         if (nm)
             parts[np++] = nm;
     }
+    if (np > 1 && (!strcmp(parts[np - 1], "surfaces") || !strcmp(parts[np - 1], "defaults")))
+        np--;
     buf[0] = 0;
     for (int i = np - 1; i >= 0; i--) {
         strncat(buf, parts[i], n - strlen(buf) - 1);
@@ -151,6 +156,9 @@ static int get_ranged(Ctx *c, const config_setting_t *s, double min, double max,
     if (*out < min || *out > max) {
         char p[256];
         setting_path(s, p, sizeof p);
+        /* 1e9 stands for "no upper bound" in the schema */
+        if (max >= 1e9)
+            return fail(c, s, "'%s' = %.10g is out of range: it must be at least %.10g", p, *out, min);
         return fail(c, s, "'%s' = %.10g is out of range [%.10g, %.10g]", p, *out, min, max);
     }
     return 0;
@@ -169,6 +177,51 @@ static int get_vec(Ctx *c, const config_setting_t *s, int n, double min,
     return 0;
 }
 
+/* Edit distance (insertions, deletions, substitutions, swaps of two
+ * neighbours), for "did you mean". */
+static int edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63)
+        return 99;
+    int d[64][64];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = (int)i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = (int)j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            int cost = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]);
+            int v = d[i - 1][j - 1] + cost;
+            if (d[i - 1][j] + 1 < v)
+                v = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < v)
+                v = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    return d[la][lb];
+}
+
+/* " (did you mean 'X'?)" for the nearest of the names, when it is near:
+ * within 2 edits, 1 for words of 4 letters or fewer. "" otherwise. */
+static void suggest(const char *word, const char *const *names, int n, char *buf, size_t size)
+{
+    int best = 99;
+    const char *pick = NULL;
+    for (int i = 0; i < n; i++) {
+        int d = edit_distance(word, names[i]);
+        if (d < best)
+            best = d, pick = names[i];
+    }
+    size_t len = strlen(word);
+    if (pick && best <= (len <= 4 ? 1 : 2))
+        snprintf(buf, size, " (did you mean '%s'?)", pick);
+    else
+        buf[0] = 0;
+}
+
 static int check_known(Ctx *c, const config_setting_t *g, const char **names,
                        int n, const char *what)
 {
@@ -178,8 +231,11 @@ static int check_known(Ctx *c, const config_setting_t *g, const char **names,
         int ok = 0;
         for (int k = 0; k < n && !ok; k++)
             ok = strcmp(nm, names[k]) == 0;
-        if (!ok)
-            return fail(c, e, "unknown key '%s' in %s", nm, what);
+        if (!ok) {
+            char hint[128];
+            suggest(nm, names, n, hint, sizeof hint);
+            return fail(c, e, "unknown key '%s' in %s%s", nm, what, hint);
+        }
     }
     return 0;
 }
@@ -196,6 +252,7 @@ static int read_texture(Ctx *c, const config_setting_t *g, PeelTextureDef *t)
         return fail(c, s ? s : g, "a texture needs 'file', a string");
     if (!file[0] || strlen(file) > 1000)
         return fail(c, s, "texture 'file' must be a non-empty path");
+    t->line = line_of(s);
     t->file = strdup(file);
     if (!t->file)
         return fail(c, g, "out of memory");
@@ -297,7 +354,22 @@ static int check_surface_keys(Ctx *c, const config_setting_t *g, const char *pre
         }
         if (is_prefix)
             return fail(c, e, "'%s' must be a group", p);
-        return fail(c, e, "unknown key '%s'", p);
+        /* the nearest key of the schema, or group of it, for a hint */
+        const char *names[N_KEYS * 2 + 1];
+        char groups[N_KEYS][32];
+        int nn = 0;
+        for (size_t k = 0; k < N_KEYS; k++) {
+            names[nn++] = keys[k].path;
+            const char *dot = strchr(keys[k].path, '.');
+            snprintf(groups[k], sizeof groups[k], "%.*s", dot ? (int)(dot - keys[k].path) : 0, keys[k].path);
+            if (groups[k][0])
+                names[nn++] = groups[k];
+        }
+        if (!prefix[0])
+            names[nn++] = "name";
+        char hint[128];
+        suggest(p, names, nn, hint, sizeof hint);
+        return fail(c, e, "unknown key '%s'%s", p, hint);
     }
     return 0;
 }
@@ -324,6 +396,15 @@ static void set_number(PeelSurfaceDef *s, const Key *key, double v)
         s->seed = (long long)v;
     else
         *(int *)key_member(s, key) = (int)v;
+}
+
+/* The schema path of field f of s (paint.stress). */
+static const char *field_path(const PeelSurfaceDef *s, const PeelFieldDef *f)
+{
+    for (size_t k = 0; k < N_KEYS; k++)
+        if (keys[k].kind == K_FIELD && (const char *)f == (const char *)s + keys[k].off)
+            return keys[k].path;
+    return "?";
 }
 
 /* The paint fields, in schema order: the table says which keys they are. */
@@ -518,6 +599,119 @@ static int valid_key(const char *k)
     }
 }
 
+/* A copy of src (a group, list, array or scalar) as member name of parent
+ * (name NULL inside a list or array). NULL when libconfig refuses. */
+static config_setting_t *copy_setting(config_setting_t *parent, const char *name,
+                                      const config_setting_t *src)
+{
+    int t = config_setting_type(src);
+    config_setting_t *d = config_setting_add(parent, name, t);
+    if (!d)
+        return NULL;
+    switch (t) {
+    case CONFIG_TYPE_GROUP:
+    case CONFIG_TYPE_LIST:
+    case CONFIG_TYPE_ARRAY:
+        for (int i = 0; i < config_setting_length(src); i++) {
+            const config_setting_t *e = config_setting_get_elem(src, (unsigned)i);
+            if (!copy_setting(d, t == CONFIG_TYPE_GROUP ? config_setting_name(e) : NULL, e))
+                return NULL;
+        }
+        break;
+    case CONFIG_TYPE_INT: config_setting_set_int(d, config_setting_get_int(src)); break;
+    case CONFIG_TYPE_INT64: config_setting_set_int64(d, config_setting_get_int64(src)); break;
+    case CONFIG_TYPE_FLOAT: config_setting_set_float(d, config_setting_get_float(src)); break;
+    case CONFIG_TYPE_BOOL: config_setting_set_bool(d, config_setting_get_bool(src)); break;
+    case CONFIG_TYPE_STRING: config_setting_set_string(d, config_setting_get_string(src)); break;
+    default: break;
+    }
+    return d;
+}
+
+/* The paint field a --set key lies in (paint.adhesion for
+ * paint.adhesion.noise.scale), or NULL. */
+static const Key *field_of_path(const char *key)
+{
+    for (size_t k = 0; k < N_KEYS; k++) {
+        size_t n = strlen(keys[k].path);
+        if (keys[k].kind == K_FIELD && !strncmp(key, keys[k].path, n) && (!key[n] || key[n] == '.'))
+            return &keys[k];
+    }
+    return NULL;
+}
+
+/* A --set value as a setting of parent: a number, true/false, a list of
+ * numbers [a, b, ...], else a string (the key's check refuses what does
+ * not fit). */
+static config_setting_t *add_value(config_setting_t *parent, const char *part, const char *val)
+{
+    double d = 0;
+    int is_int = 0, is_num = strict_number(val, &d, &is_int);
+    config_setting_t *e;
+    size_t n = strlen(val);
+    if (n >= 2 && val[0] == '[' && val[n - 1] == ']') {
+        e = config_setting_add(parent, part, CONFIG_TYPE_ARRAY);
+        char items[1024];
+        snprintf(items, sizeof items, "%.*s", (int)(n - 2), val + 1);
+        char *save = NULL;
+        for (char *it = strtok_r(items, ",", &save); e && it; it = strtok_r(NULL, ",", &save)) {
+            while (isspace((unsigned char)*it))
+                it++;
+            char *end = it + strlen(it);
+            while (end > it && isspace((unsigned char)end[-1]))
+                *--end = 0;
+            double x;
+            int xi;
+            config_setting_t *x_s;
+            if (!strict_number(it, &x, &xi) || !(x_s = config_setting_add(e, NULL, CONFIG_TYPE_FLOAT)))
+                return NULL;
+            config_setting_set_float(x_s, x);
+        }
+        return e;
+    }
+    is_int = is_num && is_int;
+    if (is_int)
+        e = config_setting_add(parent, part, CONFIG_TYPE_INT64);
+    else if (is_num)
+        e = config_setting_add(parent, part, CONFIG_TYPE_FLOAT);
+    else if (!strcmp(val, "true") || !strcmp(val, "false"))
+        e = config_setting_add(parent, part, CONFIG_TYPE_BOOL);
+    else
+        e = config_setting_add(parent, part, CONFIG_TYPE_STRING);
+    if (!e)
+        return NULL;
+    if (is_int)
+        config_setting_set_int64(e, (long long)strtoll(val, NULL, 10));
+    else if (is_num)
+        config_setting_set_float(e, d);
+    else if (config_setting_type(e) == CONFIG_TYPE_BOOL)
+        config_setting_set_bool(e, !strcmp(val, "true"));
+    else
+        config_setting_set_string(e, val);
+    return e;
+}
+
+/* Before a --set inside a paint field that the surface takes from the
+ * defaults group: the surface gets its own copy of that field, so that
+ * setting its value keeps the defaults' texture and noise. */
+static int own_field(config_setting_t *g, config_setting_t *defaults, const Key *field)
+{
+    if (!field || !defaults || config_setting_lookup(g, field->path))
+        return 0;
+    const config_setting_t *src = config_setting_lookup(defaults, field->path);
+    if (!src || !config_setting_is_group(src))
+        return 0;
+    char grp[64];
+    const char *dot = strchr(field->path, '.');
+    snprintf(grp, sizeof grp, "%.*s", (int)(dot - field->path), field->path);
+    config_setting_t *pg = config_setting_get_member(g, grp);
+    if (!pg)
+        pg = config_setting_add(g, grp, CONFIG_TYPE_GROUP);
+    if (!pg || !config_setting_is_group(pg))
+        return pg ? 0 : -1; /* not a group: the key's check will say so */
+    return copy_setting(pg, dot + 1, src) ? 0 : -1;
+}
+
 static int apply_set(Ctx *c, config_t *cfg, const char *arg)
 {
     char buf[1024];
@@ -548,6 +742,10 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
         peel_error_set(c->err, NULL, 0, "--set '%s': the scene has no surfaces", arg);
         return -1;
     }
+    config_setting_t *defaults = config_lookup(cfg, "defaults");
+    if (defaults && !config_setting_is_group(defaults))
+        defaults = NULL;
+    const Key *field = field_of_path(key);
     int matched = 0;
     for (int i = 0; i < config_setting_length(list); i++) {
         config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
@@ -560,6 +758,10 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
         if (only && strcmp(nm, only) != 0)
             continue;
         matched++;
+        if (config_setting_is_group(g) && own_field(g, defaults, field)) {
+            peel_error_set(c->err, NULL, 0, "--set '%s': out of memory", arg);
+            return -1;
+        }
         /* walk or create the groups of the path */
         char path[512];
         snprintf(path, sizeof path, "%s", key);
@@ -590,31 +792,22 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
                 }
                 parent = e;
             } else {
+                /* a number for a field given as a group { value; noise; ... }:
+                 * its value, keeping the rest */
+                double d;
+                int is_int;
+                if (e && config_setting_is_group(e) && field && !strcmp(key, field->path) &&
+                    strict_number(val, &d, &is_int)) {
+                    parent = e;
+                    part = "value";
+                    e = config_setting_get_member(parent, part);
+                }
                 if (e)
                     config_setting_remove(parent, part);
-                double d = 0;
-                int is_int = 0, is_num = strict_number(val, &d, &is_int);
-                is_int = is_num && is_int;
-                if (is_int)
-                    e = config_setting_add(parent, part, CONFIG_TYPE_INT64);
-                else if (is_num)
-                    e = config_setting_add(parent, part, CONFIG_TYPE_FLOAT);
-                else if (!strcmp(val, "true") || !strcmp(val, "false"))
-                    e = config_setting_add(parent, part, CONFIG_TYPE_BOOL);
-                else
-                    e = config_setting_add(parent, part, CONFIG_TYPE_STRING);
-                if (!e) {
-                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key", arg);
+                if (!add_value(parent, part, val)) {
+                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key or value (a list is [n, n, ...] of numbers)", arg);
                     return -1;
                 }
-                if (is_int)
-                    config_setting_set_int64(e, (long long)strtoll(val, NULL, 10));
-                else if (is_num)
-                    config_setting_set_float(e, d);
-                else if (config_setting_type(e) == CONFIG_TYPE_BOOL)
-                    config_setting_set_bool(e, !strcmp(val, "true"));
-                else
-                    config_setting_set_string(e, val);
             }
             part = next;
         }
@@ -823,6 +1016,12 @@ static int load_textures(Ctx *c, PeelScene *scene, config_setting_t *list, const
                 owners[n_owners++] = fl[k];
                 textures += peel_field_texture_bytes(fl[k]);
             }
+            if (rc) {
+                /* FILE:LINE: 'paint.stress.texture.file' (surface 's'): what the loader said */
+                PeelError why = *c->err;
+                peel_error_set(c->err, c->file, fl[k]->texture.line, "'%s.texture.file' (surface '%s'): %s",
+                               field_path(s, fl[k]), s->name, why.msg);
+            }
         }
         largest = fmax(largest, peel_grid_bytes(s) + (double)s->mask.width * s->mask.height * 2.0);
     }
@@ -866,8 +1065,10 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
         const char *in = config_error_file(&cfg);
         char inc[8192];
         snprintf(inc, sizeof inc, "%s/%s", scene->dir, in ? in : "");
-        peel_error_set(err, in && strcmp(in, path) ? inc : path, config_error_line(&cfg), "%s",
-                       config_error_text(&cfg));
+        const char *text = config_error_text(&cfg);
+        const char *hint = strcmp(text, "syntax error") ? "" :
+                           " (a missing ';', '=' or quote, or an unclosed '{', '(' or '[', on this line or the one before)";
+        peel_error_set(err, in && strcmp(in, path) ? inc : path, config_error_line(&cfg), "%s%s", text, hint);
         config_destroy(&cfg);
         return -1;
     }
@@ -971,7 +1172,10 @@ static const char *fnum(char *buf, double v)
     return buf;
 }
 
-static void print_field(FILE *out, const char *ind, const char *name, const PeelFieldDef *f)
+/* A field; a texture's scale 0 ("the whole surface") as the surface's
+ * size, which reads back the same. */
+static void print_field(FILE *out, const char *ind, const char *name, const PeelFieldDef *f,
+                        const PeelSurfaceDef *s)
 {
     char a[32], b[32], c[32], d[32], e[32];
     fprintf(out, "%s%s = { value = %s; dir = [%s, %s, %s, %s];", ind, name, fnum(a, f->value),
@@ -986,8 +1190,9 @@ static void print_field(FILE *out, const char *ind, const char *name, const Peel
             fputc(*p, out);
         }
         fprintf(out, "\"; channel = %d; min = %s; max = %s;", t->channel, fnum(a, t->min), fnum(b, t->max));
-        fprintf(out, " scale = [%s, %s]; offset = [%s, %s]; repeat = %s; };", fnum(a, t->scale[0]),
-                fnum(b, t->scale[1]), fnum(c, t->offset[0]), fnum(d, t->offset[1]),
+        fprintf(out, " scale = [%s, %s]; offset = [%s, %s]; repeat = %s; };",
+                fnum(a, t->scale[0] > 0 ? t->scale[0] : s->width),
+                fnum(b, t->scale[1] > 0 ? t->scale[1] : s->height), fnum(c, t->offset[0]), fnum(d, t->offset[1]),
                 t->repeat ? "true" : "false");
     }
     if (f->noise.enabled) {
@@ -1024,7 +1229,7 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             const char *ind = gl ? "      " : "    ";
             const char *base = (const char *)s + key->off;
             if (key->kind == K_FIELD)
-                print_field(out, ind, leaf, (const PeelFieldDef *)base);
+                print_field(out, ind, leaf, (const PeelFieldDef *)base, s);
             else if (key->kind == K_INT && key->off == offsetof(PeelSurfaceDef, seed))
                 fprintf(out, "%s%s = %lld;\n", ind, leaf, s->seed);
             else if (key->kind == K_INT)

@@ -78,6 +78,7 @@ typedef struct {
     int done;
     double load0;      /* L(0): 1 / the largest ratio on the fresh paint */
     double born;       /* the earliest age that has every crack so far */
+    double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
 } Sim;
 
 struct PeelSim {
@@ -1004,6 +1005,7 @@ static int may_crack(const Sim *s, double r, double age)
 
 double peel_sim_load(const PeelSim *ps, double age) { return load(&ps->s, age); }
 double peel_sim_age(const PeelSim *ps) { return ps->s.born; }
+double peel_sim_first_ratio(const PeelSim *ps) { return ps->s.ratio0; }
 
 int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
 {
@@ -1011,6 +1013,8 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
     for (int made = 0; !s->done && !s->oom && (max_new <= 0 || made < max_new); made++) {
         int cell;
         double r = s->net->n < s->def->max_cracks ? peel_grid_max_ratio(s->g, &cell) : -1;
+        if (s->net->n == 0 && s->ratio0 == 0)
+            s->ratio0 = r;
         if (r <= 1 || cell < 0) {
             s->done = 1; /* nothing is left to crack (4.2), or the cap is reached */
             break;

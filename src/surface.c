@@ -48,6 +48,7 @@ int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err)
 
 int peel_surface_cracks(const PeelSurface *s) { return peel_sim_network(s->sim)->n; }
 int peel_surface_done(const PeelSurface *s) { return peel_sim_done(s->sim); }
+double peel_surface_first_ratio(const PeelSurface *s) { return peel_sim_first_ratio(s->sim); }
 const PeelGrid *peel_surface_grid(const PeelSurface *s) { return s->grid; }
 
 void peel_surface_destroy(PeelSurface *s)

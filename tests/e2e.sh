@@ -225,6 +225,33 @@ while IFS='|' read -r file line msg; do
     test ! -e '$out' || { echo 'output written'; exit 1; }
     ! grep -q 'Sanitizer\|runtime error' '$T/err'"
 done < tests/bad/expect.txt
+# not an error but a warning: the outputs are written, and the user told why
+check "a scene that makes no crack: exit 0, its outputs, and a warning saying why (tests/bad/no_crack.scene)" sh -c "
+  '$PEEL' tests/bad/no_crack.scene --out '$T/nocrack' --quiet 2>'$T/err' && test -s '$T/nocrack/no_crack.inc' &&
+  test \$(wc -l < '$T/err') -eq 1 &&
+  grep -q \"^peel: warning: surface 'weak' made no crack: its largest stress / break strength ratio is 0.625\" '$T/err' &&
+  '$PEEL' tests/bad/no_crack.scene --out '$T/nocrack' --quiet --set age=0 2>'$T/err' && test ! -s '$T/err' &&
+  '$PEEL' tests/scenes/tiny.scene --out '$T/nocrack2' --quiet 2>'$T/err' && test ! -s '$T/err'"
+# --set: a number for a field given as a group sets its value and keeps its
+# noise and texture (also when the field comes from the defaults), and a
+# list is [a, b, ...]
+check "--set paint.adhesion=0.5 keeps the field's noise (the surface's own, and the defaults')" sh -c "
+  '$PEEL' scenes/door.scene --set paint.adhesion=0.5 --print-scene > '$T/set1.txt' &&
+  test \$(grep -c 'adhesion = { value = 0.5;' '$T/set1.txt') -eq 6 &&
+  test \$(grep -A1 'adhesion = { value = 0.5;' '$T/set1.txt' | grep -c 'noise = {') -eq 6 &&
+  grep -A1 'adhesion = { value = 0.5;' '$T/set1.txt' | grep -q 'noise = { scale = 0.25; octaves = 2; amplitude = 0.12; seed = 3; }' &&
+  '$PEEL' scenes/door.scene --set p2:paint.adhesion=0.5 --print-scene > '$T/set2.txt' &&
+  test \$(grep -c 'adhesion = { value = 0.5;' '$T/set2.txt') -eq 1 && test \$(grep -c 'adhesion = { value = 0.93;' '$T/set2.txt') -eq 4"
+check "--set takes a list: paint.strength_break.dir=[0.8, 0.9, 1.1, 0.9]; a bad list is refused" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --set 'paint.strength_break.dir=[0.8, 0.9, 1.1, 0.9]' --print-scene |
+    grep -q 'strength_break = { value = [0-9.]*; dir = \[0.8, 0.9, 1.1, 0.9\]' &&
+  ! '$PEEL' tests/scenes/tiny.scene --set 'paint.strength_break.dir=[0.8, x]' --check 2>'$T/err' &&
+  grep -q 'a list is \[n, n, ...\] of numbers' '$T/err' &&
+  ! '$PEEL' tests/scenes/tiny.scene --set 'paint.strength_break.dir=[1, 2]' --check 2>'$T/err' &&
+  grep -q \"'paint.strength_break.dir' must be a list of 4 numbers\" '$T/err'"
+check "--print-scene gives a texture's whole-surface scale as the surface's size" sh -c "
+  '$PEEL' scenes/wall.scene --print-scene > '$T/wall.txt' && grep -q 'scale = \[2.0, 1.5\]' '$T/wall.txt' &&
+  ! grep -q 'scale = \[0.0, 0.0\]' '$T/wall.txt'"
 
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet

@@ -17,6 +17,7 @@ typedef struct PeelTextureDef {
     int repeat;        /* tile instead of clamping at the edges */
     PeelImage image;   /* loaded pixels */
     int borrowed;      /* image is another texture's (peel_field_share) */
+    int line;          /* of 'file' in the scene, for messages (0: none) */
 } PeelTextureDef;
 
 typedef struct PeelNoiseDef {

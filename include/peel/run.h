@@ -44,6 +44,10 @@ int peel_run_piece(PeelRun *r, int phase, int k);
 int peel_run_commit(PeelRun *r, PeelError *err);
 /* Cracks and curl triangles of the whole run. */
 void peel_run_totals(const PeelRun *r, long long *cracks, long long *triangles);
+/* 1 when surface i of a run made no crack because its stress never breaks
+ * its paint (its age and max_cracks allow some, but its fresh paint's
+ * largest stress / break strength ratio, in *ratio, is at most 1). */
+int peel_run_uncracked(const PeelRun *r, int i, double *ratio);
 /* Frees the run; outputs not committed are removed. */
 void peel_run_destroy(PeelRun *r);
 

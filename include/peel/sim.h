@@ -36,6 +36,9 @@ int peel_sim_step(PeelSim *sim, int max_new, double age, PeelError *err);
 double peel_sim_load(const PeelSim *sim, double age);
 /* The earliest age at which every crack so far has appeared. */
 double peel_sim_age(const PeelSim *sim);
+/* The fresh paint's largest stress / break strength ratio (4.2: a crack
+ * needs > 1), once the first step looked; -1 with max_cracks 0. */
+double peel_sim_first_ratio(const PeelSim *sim);
 /* The cracks so far. Their adhesion widths are not measured here: that is
  * peel_grid_adhesion_widths, on a copy (the surface's snapshot). */
 const PeelNetwork *peel_sim_network(const PeelSim *sim);

@@ -58,6 +58,8 @@ int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError 
 int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err);
 int peel_surface_cracks(const PeelSurface *s);
 int peel_surface_done(const PeelSurface *s);
+/* The fresh paint's largest stress / break strength ratio (sim.h). */
+double peel_surface_first_ratio(const PeelSurface *s);
 /* The grid, for pictures of the fields (debug.h). */
 const PeelGrid *peel_surface_grid(const PeelSurface *s);
 /* The result at this moment: the network copied, adhesion widths measured
