@@ -38,8 +38,15 @@
 #declare Peel_Inc_Temp = version;
 #version 3.7;
 
-// Depth of the board behind the paint (its edges show at grazing angles).
-#ifndef (Peel_Depth) #declare Peel_Depth = 0.02; #end
+// Units: a scene file with units = "mm" (or "cm", "in") writes its lengths
+// in that unit, and its NAME.inc declares NAME_Unit, metres per unit
+// (0.001). Declare Peel_Unit the same before including this file and the
+// materials, so that the board's depth and the materials' patterns (made
+// in metres) keep their real size: #declare Peel_Unit = 0.001;
+#ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
+// Depth of the board behind the paint (its edges show at grazing angles),
+// in scene units: 2 cm.
+#ifndef (Peel_Depth) #declare Peel_Depth = 0.02 / Peel_Unit; #end
 
 #macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
   box { <0, 0, 0>, <Width, Height, Peel_Depth>

@@ -1,6 +1,7 @@
 #include "peel/base.h"
 
 #include <errno.h>
+#include <math.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -155,3 +156,43 @@ int peel_test_rename(const char *from, const char *to)
     return rename(from, to);
 }
 #endif
+
+PeelUnit peel_unit_metres(void) { return (PeelUnit){"m", 1.0, 0}; }
+
+int peel_unit_of(const char *name, PeelUnit *out)
+{
+    static const PeelUnit units[] = {{"m", 1.0, 0}, {"cm", 0.01, -2}, {"mm", 0.001, -3}, {"in", 0.0254, 1}};
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+        if (!strcmp(name, units[i].name)) {
+            *out = units[i];
+            return 1;
+        }
+    return 0;
+}
+
+/* v times 10^e, as the decimal it was typed as shifted: "%.14e" gives back
+ * any value typed with at most 15 significant digits */
+static double shift10(double v, int e)
+{
+    if (e == 0 || v == 0 || !peel_is_valid(v))
+        return v;
+    char buf[64], out[80];
+    snprintf(buf, sizeof buf, "%.14e", v);
+    char *x = strchr(buf, 'e');
+    if (!x)
+        return v * pow(10, e);
+    int ex = atoi(x + 1) + e;
+    *x = 0;
+    snprintf(out, sizeof out, "%se%d", buf, ex);
+    return strtod(out, NULL);
+}
+
+double peel_unit_to_metres(const PeelUnit *u, double v)
+{
+    return u->exp10 <= 0 ? shift10(v, u->exp10) : v * u->metres;
+}
+
+double peel_unit_from_metres(const PeelUnit *u, double metres)
+{
+    return u->exp10 <= 0 ? shift10(metres, -u->exp10) : metres / u->metres;
+}

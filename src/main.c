@@ -255,6 +255,8 @@ int main(int argc, char **argv)
         return rc || o.finished ? rc : (fprintf(stderr, "peel: %s\n", err.msg), 1);
     }
     free(sets);
+    for (int i = 0; i < scene.n_warnings; i++)
+        fprintf(stderr, "peel: warning: %s: %s\n", o.scene_path, scene.warnings[i]);
     if (o.print_scene) {
         peel_scene_print(&scene, stdout);
         if (fflush(stdout) || ferror(stdout))

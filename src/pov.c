@@ -12,16 +12,24 @@ static const char *prefix_of(const PeelPovScene *ps)
 
 static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
 {
+    /* a scene not in metres says so, for peel.inc (Peel_Unit) */
+    char unit_line[400] = "";
+    if (scene->unit.metres != 1)
+        snprintf(unit_line, sizeof unit_line,
+                 "#declare %s_Unit = %.10g; // its lengths are in %s: metres per unit\n"
+                 "#ifdef (Peel_Unit) #if (Peel_Unit != %s_Unit) #warning \"%s is in %s: declare Peel_Unit = %.10g before peel.inc\" #end #end\n",
+                 sn, scene->unit.metres, scene->unit.name, sn, sn, scene->unit.name, scene->unit.metres);
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
                        "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
                        "#declare %s_Surfaces = %d;\n"
+                       "%s"
                        "// The curls' mesh2 are in %s_curls.inc, parsed here unless Peel_No_Curls\n"
                        "// is declared (then every surface is flat paint and its mask).\n"
                        "#ifdef (Peel_No_Curls) #declare %s_Curls_Loaded = 0; #else #declare %s_Curls_Loaded = 1;\n"
                        "  #ifdef (%s_Folder) #include concat(%s_Folder, \"%s_curls.inc\") #else #include \"%s_curls.inc\" #end\n"
                        "#end\n",
-                       PEEL_VERSION, scene->name, sn, scene->n_surfaces, sn, sn, sn, sn, sn, sn, sn);
+                       PEEL_VERSION, scene->name, sn, scene->n_surfaces, unit_line, sn, sn, sn, sn, sn, sn, sn);
 }
 
 static int mesh_valid(const PeelMesh *m)
@@ -39,6 +47,7 @@ int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store,
 {
     memset(c, 0, sizeof *c);
     c->map = *map;
+    c->unit = peel_unit_metres();
     for (int k = 0; k < 4; k++) {
         c->part[k] = malloc(sizeof *c->part[k]);
         if (!c->part[k]) {
@@ -80,12 +89,16 @@ static void sep(PeelWriter *w, long long i, int per)
     peel_writer_puts(w, i % per ? ", <" : ",\n    <");
 }
 
-static void vec(PeelWriter *w, const double *x, int k, int decimals)
+/* k numbers; lengths (u not NULL) in the unit u */
+static void vec(PeelWriter *w, const double *x, int k, int decimals, const PeelUnit *u)
 {
     for (int j = 0; j < k; j++) {
         if (j)
             peel_writer_puts(w, ",");
-        peel_writer_num(w, x[j], decimals);
+        if (u)
+            peel_writer_len(w, x[j], decimals, u);
+        else
+            peel_writer_num(w, x[j], decimals);
     }
     peel_writer_puts(w, ">");
 }
@@ -103,11 +116,11 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
         peel_map_point(&c->map, &m->v[3 * (size_t)i], p);
         peel_map_normal(&c->map, &m->v[3 * (size_t)i], &m->n[3 * (size_t)i], n);
         sep(c->part[0], g, 4);
-        vec(c->part[0], p, 3, 6);
+        vec(c->part[0], p, 3, 6, &c->unit);
         sep(c->part[1], g, 4);
-        vec(c->part[1], n, 3, 5);
+        vec(c->part[1], n, 3, 5, NULL);
         sep(c->part[2], g, 5);
-        vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5);
+        vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5, &c->unit);
     }
     PeelWriter *f = c->part[3];
     for (int i = 0; i < m->nf; i++) {
@@ -133,11 +146,11 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
      * file name is ours, made of them */
     const char *nm = def->name;
     peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
-                       def->width, def->height, c->nf);
+                       peel_unit_from_metres(&def->unit, def->width), peel_unit_from_metres(&def->unit, def->height), c->nf);
     peel_writer_printf(w, "#declare %s_%s_Width = ", sn, nm);
-    peel_writer_num(w, def->width, 6);
+    peel_writer_len(w, def->width, 6, &def->unit);
     peel_writer_printf(w, ";\n#declare %s_%s_Height = ", sn, nm);
-    peel_writer_num(w, def->height, 6);
+    peel_writer_len(w, def->height, 6, &def->unit);
     peel_writer_printf(w, ";\n#declare %s_%s_Mask = \"%s\";\n", sn, nm, mask_file);
     if (c->nf > 0)
         peel_writer_printf(w, "#declare %s_%s_HasCurls = %s_Curls_Loaded;\n"
@@ -159,7 +172,7 @@ static int pov_surface_curls(PeelWriter *w, const char *sn, const PeelSurfaceDef
 {
     const char *nm = def->name;
     peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
-                       def->width, def->height, c->nf);
+                       peel_unit_from_metres(&def->unit, def->width), peel_unit_from_metres(&def->unit, def->height), c->nf);
     if (c->nf == 0)
         return 0;
     static const char *block[4] = {"vertex_vectors", "normal_vectors", "uv_vectors",
@@ -194,11 +207,11 @@ static void item_name(PeelWriter *w, const PeelPovScene *ps, int i)
 }
 static void item_width(PeelWriter *w, const PeelPovScene *ps, int i)
 {
-    peel_writer_num(w, ps->scene->surfaces[i].width, 6);
+    peel_writer_len(w, ps->scene->surfaces[i].width, 6, &ps->scene->unit);
 }
 static void item_height(PeelWriter *w, const PeelPovScene *ps, int i)
 {
-    peel_writer_num(w, ps->scene->surfaces[i].height, 6);
+    peel_writer_len(w, ps->scene->surfaces[i].height, 6, &ps->scene->unit);
 }
 static void item_mask(PeelWriter *w, const PeelPovScene *ps, int i)
 {

@@ -67,13 +67,13 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
     return 0;
 }
 
-static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int side)
+static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int side, const PeelUnit *u)
 {
     peel_writer_puts(w, "[");
     for (int i = 0; i + 1 < c->n; i++) {
         if (i)
             peel_writer_puts(w, ",");
-        peel_writer_num(w, peel_seg_width_of(&c->segs[i], which, side), 6);
+        peel_writer_len(w, peel_seg_width_of(&c->segs[i], which, side), 6, u);
     }
     peel_writer_puts(w, "]");
 }
@@ -81,13 +81,14 @@ static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int sid
 void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
 {
     const PeelSurfaceDef *d = r->def;
+    const PeelUnit *u = &d->unit;
     int n = scene->n_surfaces;
     peel_writer_printf(w, "{\"name\": \"%s\", \"width\": ", d->name);
-    peel_writer_num(w, d->width, 6);
+    peel_writer_len(w, d->width, 6, u);
     peel_writer_puts(w, ", \"height\": ");
-    peel_writer_num(w, d->height, 6);
+    peel_writer_len(w, d->height, 6, u);
     peel_writer_puts(w, ", \"cell_size\": ");
-    peel_writer_num(w, d->cell_size, 6);
+    peel_writer_len(w, d->cell_size, 6, u);
     peel_writer_puts(w, ", \"age\": ");
     peel_writer_num(w, r->snap.age, 6);
     peel_writer_puts(w, ",\n \"cracks\": [\n");
@@ -97,19 +98,19 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
         for (int p = 0; p < k->n; p++) {
             peel_writer_puts(w, p ? ",[" : "[");
-            peel_writer_num(w, k->pts[p].x, 6);
+            peel_writer_len(w, k->pts[p].x, 6, u);
             peel_writer_puts(w, ",");
-            peel_writer_num(w, k->pts[p].y, 6);
+            peel_writer_len(w, k->pts[p].y, 6, u);
             peel_writer_puts(w, "]");
         }
         peel_writer_puts(w, "],\n   \"width_left\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 0);
+        num_list(w, k, PEEL_WIDTH_CRACK, 0, u);
         peel_writer_puts(w, ", \"width_right\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 1);
+        num_list(w, k, PEEL_WIDTH_CRACK, 1, u);
         peel_writer_puts(w, ",\n   \"adhesion_left\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 0);
+        num_list(w, k, PEEL_WIDTH_ADHESION, 0, u);
         peel_writer_puts(w, ", \"adhesion_right\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 1);
+        num_list(w, k, PEEL_WIDTH_ADHESION, 1, u);
         peel_writer_puts(w, ",\n   \"ends\": [");
         for (int e = 0; e < 2; e++) {
             const PeelEnd *en = &k->ends[e];
@@ -119,9 +120,9 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
             else
                 peel_writer_puts(w, "null");
             peel_writer_puts(w, ", \"at\": [");
-            peel_writer_num(w, en->at.x, 6);
+            peel_writer_len(w, en->at.x, 6, u);
             peel_writer_puts(w, ",");
-            peel_writer_num(w, en->at.y, 6);
+            peel_writer_len(w, en->at.y, 6, u);
             peel_writer_puts(w, "]}");
         }
         peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
@@ -143,7 +144,11 @@ int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
 {
     const PeelScene *scene = ((const PeelReport *)report)->scene;
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
-    peel_writer_printf(w, "{\n\"scene\": \"%s\",\n\"surfaces\": [\n", scene->name);
+    /* "units" only for a scene not in metres: the metres' file is as it was */
+    peel_writer_printf(w, "{\n\"scene\": \"%s\",\n", scene->name);
+    if (scene->unit.metres != 1)
+        peel_writer_printf(w, "\"units\": \"%s\",\n", scene->unit.name);
+    peel_writer_puts(w, "\"surfaces\": [\n");
     for (int i = 0; i < scene->n_surfaces; i++)
         if (part(w, scene, r, i, 0, err))
             return -1;

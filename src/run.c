@@ -317,8 +317,10 @@ static int run_surface(PeelRun *r, int f, int i)
     }
     PeelMap map = peel_map_plane();
     CurlSink sink = {r, &r->curls[i]};
-    if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err) ||
-        peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err))
+    if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
+        return -1;
+    r->curls[i].unit = def->unit;
+    if (peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err))
         return -1;
     /* complete: the curls' writers keep only their text */
     peel_pov_curls_settle(&r->curls[i]);

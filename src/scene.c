@@ -20,21 +20,26 @@ typedef struct {
     const char *path;
     Kind kind;
     size_t off;
-    double def, min, max;
+    double def, min, max; /* in metres for a length */
+    int length;           /* read and printed in the scene's units */
 } Key;
 
 #define F(path, member, def, min, max) \
-    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max}
+    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0}
+#define L(path, member, def, min, max) \
+    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1}
 #define I(path, member, def, min, max) \
-    {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max}
+    {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0}
 #define FLD(path, member, def, min, max) \
-    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max}
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0}
+#define FLDL(path, member, def, min, max) \
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1}
 
 /* The order here is the order of --print-scene. */
 static const Key keys[] = {
-    F("width", width, 1.0, 1e-6, 1e6),
-    F("height", height, 1.0, 1e-6, 1e6),
-    F("cell_size", cell_size, 0.0, 0.0, 1e6),
+    L("width", width, 1.0, 1e-6, 1e6),
+    L("height", height, 1.0, 1e-6, 1e6),
+    L("cell_size", cell_size, 0.0, 0.0, 1e6),
     I("cells", cells, 200, 0, 1000000),
     I("seed", seed, 1, 0, 4294967295.0),
     F("age", age, 1.0, 0.0, 1.0),
@@ -42,7 +47,7 @@ static const Key keys[] = {
     FLD("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9),
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
-    FLD("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
+    FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
     FLD("paint.adhesion", paint.adhesion, 0.9, 0.0, 1e9),
     I("sim.max_cracks", sim.max_cracks, 200, 0, 10000000),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
@@ -57,12 +62,12 @@ static const Key keys[] = {
     I("merge.levels", merge.levels, 4, 0, 64),
     F("curl.theta", curl.theta, 90.0, 0.0, 180.0),
     I("curl.sections", curl.sections, 3, 1, 64),
-    F("curl.max_poly", curl.max_poly, 0.0, 0.0, 1e6),
-    F("curl.offset", curl.offset, 0.0, 0.0, 1e6),
-    F("curl.taper", curl.taper, 0.0, 0.0, 1e6),
-    F("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
-    F("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
-    F("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
+    L("curl.max_poly", curl.max_poly, 0.0, 0.0, 1e6),
+    L("curl.offset", curl.offset, 0.0, 0.0, 1e6),
+    L("curl.taper", curl.taper, 0.0, 0.0, 1e6),
+    L("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
+    L("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
+    L("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
     I("mask.width", mask.width, 1024, 1, 65536),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])
@@ -84,6 +89,7 @@ PeelSceneOptions peel_scene_options_default(void)
 typedef struct {
     const char *file;   /* the scene path, for messages */
     PeelError *err;
+    PeelUnit unit;      /* the scene's units */
 } Ctx;
 
 static int line_of(const config_setting_t *s)
@@ -148,19 +154,35 @@ static int get_number(Ctx *c, const config_setting_t *s, double *out)
     return 0;
 }
 
-static int get_ranged(Ctx *c, const config_setting_t *s, double min, double max,
-                      double *out)
+/* A number within [min, max]; unbounded: max only stands for "no upper
+ * bound" and the message says "at least". */
+static int ranged(Ctx *c, const config_setting_t *s, double min, double max, int unbounded, double *out)
 {
     if (get_number(c, s, out))
         return -1;
     if (*out < min || *out > max) {
         char p[256];
         setting_path(s, p, sizeof p);
-        /* 1e9 stands for "no upper bound" in the schema */
-        if (max >= 1e9)
+        if (unbounded)
             return fail(c, s, "'%s' = %.10g is out of range: it must be at least %.10g", p, *out, min);
         return fail(c, s, "'%s' = %.10g is out of range [%.10g, %.10g]", p, *out, min, max);
     }
+    return 0;
+}
+
+/* 1e9 stands for "no upper bound" in the schema */
+static int get_ranged(Ctx *c, const config_setting_t *s, double min, double max, double *out)
+{
+    return ranged(c, s, min, max, max >= 1e9, out);
+}
+
+/* A length: read in the scene's units (its range too), kept in metres. */
+static int get_length(Ctx *c, const config_setting_t *s, double min_m, double max_m, double *out)
+{
+    double v;
+    if (ranged(c, s, peel_unit_from_metres(&c->unit, min_m), peel_unit_from_metres(&c->unit, max_m), max_m >= 1e9, &v))
+        return -1;
+    *out = peel_unit_to_metres(&c->unit, v);
     return 0;
 }
 
@@ -266,11 +288,16 @@ static int read_texture(Ctx *c, const config_setting_t *g, PeelTextureDef *t)
         return -1;
     if ((s = config_setting_get_member(g, "max")) && get_ranged(c, s, -1e9, 1e9, &t->max))
         return -1;
-    /* 0: the whole surface */
-    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 0, 1e9, t->scale))
+    /* 0: the whole surface; lengths, in the scene's units */
+    double u = c->unit.metres;
+    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 0, 1e9 / u, t->scale))
         return -1;
-    if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9, 1e9, t->offset))
+    if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9 / u, 1e9 / u, t->offset))
         return -1;
+    for (int k = 0; k < 2; k++) {
+        t->scale[k] = peel_unit_to_metres(&c->unit, t->scale[k]);
+        t->offset[k] = peel_unit_to_metres(&c->unit, t->offset[k]);
+    }
     if ((s = config_setting_get_member(g, "repeat"))) {
         if (config_setting_type(s) != CONFIG_TYPE_BOOL)
             return fail(c, s, "'repeat' must be true or false");
@@ -288,7 +315,7 @@ static int read_noise(Ctx *c, const config_setting_t *g, PeelNoiseDef *n)
     const config_setting_t *s;
     double v;
     n->enabled = 1;
-    if ((s = config_setting_get_member(g, "scale")) && get_ranged(c, s, 1e-9, 1e9, &n->scale))
+    if ((s = config_setting_get_member(g, "scale")) && get_length(c, s, 1e-9, 1e9, &n->scale))
         return -1;
     if ((s = config_setting_get_member(g, "octaves"))) {
         if (get_ranged(c, s, 1, 16, &v))
@@ -311,12 +338,12 @@ static int read_field(Ctx *c, const config_setting_t *s, const Key *k,
 {
     *f = peel_field_def_constant(k->def);
     if (!config_setting_is_group(s))
-        return get_ranged(c, s, k->min, k->max, &f->value);
+        return k->length ? get_length(c, s, k->min, k->max, &f->value) : get_ranged(c, s, k->min, k->max, &f->value);
     if (check_known(c, s, field_keys, 4, k->path))
         return -1;
     const config_setting_t *e;
     if ((e = config_setting_get_member(s, "value")) &&
-        get_ranged(c, e, k->min, k->max, &f->value))
+        (k->length ? get_length(c, e, k->min, k->max, &f->value) : get_ranged(c, e, k->min, k->max, &f->value)))
         return -1;
     if ((e = config_setting_get_member(s, "dir")) &&
         get_vec(c, e, PEEL_DIRS, 1e-6, 1e6, f->dir))
@@ -444,6 +471,7 @@ PeelSurfaceDef peel_surface_def_default(void)
     PeelSurfaceDef s;
     memset(&s, 0, sizeof s);
     snprintf(s.name, sizeof s.name, "s1");
+    s.unit = peel_unit_metres();
     for (size_t k = 0; k < N_KEYS; k++) {
         if (keys[k].kind == K_FIELD)
             *(PeelFieldDef *)key_member(&s, &keys[k]) = peel_field_def_constant(keys[k].def);
@@ -497,6 +525,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
                         const PeelSceneOptions *opt, PeelSurfaceDef *s)
 {
     memset(s, 0, sizeof *s);
+    s->unit = c->unit;
     const char *nm = NULL;
     const config_setting_t *ns = config_setting_get_member(g, "name");
     if (ns) {
@@ -528,7 +557,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
             continue;
         }
         double v = key->def;
-        if (e && get_ranged(c, e, key->min, key->max, &v))
+        if (e && (key->length ? get_length(c, e, key->min, key->max, &v) : get_ranged(c, e, key->min, key->max, &v)))
             return -1;
         if (key->kind == K_INT && v != floor(v))
             return fail(c, e, "'%s' must be a whole number", key->path);
@@ -1036,11 +1065,33 @@ static int load_textures(Ctx *c, PeelScene *scene, config_setting_t *list, const
     return 0;
 }
 
+/* Lengths that the grid cannot resolve: relax_dist or a noise finer than
+ * a cell works, but not as the scene means (the spacing and the pattern
+ * are set by the cells then). */
+static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
+{
+    const PeelUnit *u = &s->unit;
+    char what[200] = "";
+    if (s->paint.relax_dist.value < s->cell_size)
+        snprintf(what, sizeof what, "paint.relax_dist (%g %s)", peel_unit_from_metres(u, s->paint.relax_dist.value), u->name);
+    for (size_t k = 0; k < N_KEYS && !what[0]; k++) {
+        const PeelFieldDef *f = (const PeelFieldDef *)((const char *)s + keys[k].off);
+        if (keys[k].kind == K_FIELD && f->noise.enabled && f->noise.scale < s->cell_size)
+            snprintf(what, sizeof what, "%s.noise.scale (%g %s)", keys[k].path, peel_unit_from_metres(u, f->noise.scale), u->name);
+    }
+    if (!what[0] || scene->n_warnings >= 8)
+        return;
+    snprintf(scene->warnings[scene->n_warnings++], sizeof scene->warnings[0],
+             "surface '%s': %s is smaller than a cell (%g %s): the grid cannot resolve it%s", s->name, what,
+             peel_unit_from_metres(u, s->cell_size), u->name,
+             u->metres == 1 ? " (are the lengths in another unit than metres? see 'units')" : "");
+}
+
 int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                     PeelScene *scene, PeelError *err)
 {
     memset(scene, 0, sizeof *scene);
-    Ctx c = {path, err};
+    Ctx c = {path, err, peel_unit_metres()};
     struct stat st;
     if (stat(path, &st) == 0 && check_scene_file(path, NULL, 0, err))
         return -1;
@@ -1074,9 +1125,19 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
     }
     int rc = -1;
     config_setting_t *root = config_root_setting(&cfg);
-    static const char *top_keys[] = {"name", "defaults", "surfaces"};
-    if (check_known(&c, root, top_keys, 3, "the scene"))
+    static const char *top_keys[] = {"name", "units", "defaults", "surfaces"};
+    if (check_known(&c, root, top_keys, 4, "the scene"))
         goto done;
+    c.unit = peel_unit_metres();
+    config_setting_t *us = config_setting_get_member(root, "units");
+    if (us) {
+        const char *un = config_setting_get_string(us);
+        if (!un || !peel_unit_of(un, &c.unit)) {
+            fail(&c, us, "'units' must be \"m\", \"cm\", \"mm\" or \"in\"");
+            goto done;
+        }
+    }
+    scene->unit = c.unit;
     const char *nm;
     config_setting_t *ns = config_setting_get_member(root, "name");
     if (ns) {
@@ -1139,6 +1200,8 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
     if (opt->load_textures && load_textures(&c, scene, list, opt))
         goto done;
     for (int i = 0; i < n; i++)
+        warn_scales(scene, &scene->surfaces[i]);
+    for (int i = 0; i < n; i++)
         if (check_strengths(&c, &scene->surfaces[i], opt->load_textures))
             goto done;
     rc = 0;
@@ -1175,10 +1238,12 @@ static const char *fnum(char *buf, double v)
 /* A field; a texture's scale 0 ("the whole surface") as the surface's
  * size, which reads back the same. */
 static void print_field(FILE *out, const char *ind, const char *name, const PeelFieldDef *f,
-                        const PeelSurfaceDef *s)
+                        const PeelSurfaceDef *s, int length)
 {
     char a[32], b[32], c[32], d[32], e[32];
-    fprintf(out, "%s%s = { value = %s; dir = [%s, %s, %s, %s];", ind, name, fnum(a, f->value),
+    const PeelUnit *u = &s->unit;
+    fprintf(out, "%s%s = { value = %s; dir = [%s, %s, %s, %s];", ind, name,
+            fnum(a, length ? peel_unit_from_metres(u, f->value) : f->value),
             fnum(b, f->dir[0]), fnum(c, f->dir[1]), fnum(d, f->dir[2]), fnum(e, f->dir[3]));
     if (f->texture.file) {
         const PeelTextureDef *t = &f->texture;
@@ -1191,21 +1256,25 @@ static void print_field(FILE *out, const char *ind, const char *name, const Peel
         }
         fprintf(out, "\"; channel = %d; min = %s; max = %s;", t->channel, fnum(a, t->min), fnum(b, t->max));
         fprintf(out, " scale = [%s, %s]; offset = [%s, %s]; repeat = %s; };",
-                fnum(a, t->scale[0] > 0 ? t->scale[0] : s->width),
-                fnum(b, t->scale[1] > 0 ? t->scale[1] : s->height), fnum(c, t->offset[0]), fnum(d, t->offset[1]),
+                fnum(a, peel_unit_from_metres(u, t->scale[0] > 0 ? t->scale[0] : s->width)),
+                fnum(b, peel_unit_from_metres(u, t->scale[1] > 0 ? t->scale[1] : s->height)),
+                fnum(c, peel_unit_from_metres(u, t->offset[0])), fnum(d, peel_unit_from_metres(u, t->offset[1])),
                 t->repeat ? "true" : "false");
     }
     if (f->noise.enabled) {
         const PeelNoiseDef *n = &f->noise;
         fprintf(out, "\n%s  noise = { scale = %s; octaves = %d; amplitude = %s; seed = %llu; };", ind,
-                fnum(a, n->scale), n->octaves, fnum(b, n->amplitude), (unsigned long long)n->seed);
+                fnum(a, peel_unit_from_metres(u, n->scale)), n->octaves, fnum(b, n->amplitude), (unsigned long long)n->seed);
     }
     fprintf(out, " };\n");
 }
 
 void peel_scene_print(const PeelScene *scene, FILE *out)
 {
-    fprintf(out, "name = \"%s\";\nsurfaces = (\n", scene->name);
+    fprintf(out, "name = \"%s\";\n", scene->name);
+    if (scene->unit.metres != 1)
+        fprintf(out, "units = \"%s\";\n", scene->unit.name);
+    fprintf(out, "surfaces = (\n");
     for (int i = 0; i < scene->n_surfaces; i++) {
         const PeelSurfaceDef *s = &scene->surfaces[i];
         fprintf(out, "  {\n    name = \"%s\";\n", s->name);
@@ -1229,14 +1298,15 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             const char *ind = gl ? "      " : "    ";
             const char *base = (const char *)s + key->off;
             if (key->kind == K_FIELD)
-                print_field(out, ind, leaf, (const PeelFieldDef *)base, s);
+                print_field(out, ind, leaf, (const PeelFieldDef *)base, s, key->length);
             else if (key->kind == K_INT && key->off == offsetof(PeelSurfaceDef, seed))
                 fprintf(out, "%s%s = %lld;\n", ind, leaf, s->seed);
             else if (key->kind == K_INT)
                 fprintf(out, "%s%s = %d;\n", ind, leaf, *(const int *)base);
             else {
                 char nb[32];
-                fprintf(out, "%s%s = %s;\n", ind, leaf, fnum(nb, *(const double *)base));
+                double v = *(const double *)base;
+                fprintf(out, "%s%s = %s;\n", ind, leaf, fnum(nb, key->length ? peel_unit_from_metres(&s->unit, v) : v));
             }
         }
         if (group[0])

@@ -331,12 +331,16 @@ void peel_writer_int(PeelWriter *w, long long v)
         w->buf[w->n++] = buf[--n];
 }
 
+static const long long pow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
+                                  100000000, 1000000000};
+
+/* q / 10^decimals in fixed point */
+static void fixed(PeelWriter *w, long long q, int decimals);
+
 void peel_writer_num(PeelWriter *w, double v, int decimals)
 {
     PEEL_ASSERT(peel_is_valid(v));
     PEEL_ASSERT(decimals >= 0 && decimals <= 9);
-    static const long long pow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
-                                      100000000, 1000000000};
     double x = v * (double)pow10[decimals];
     if (fabs(x) > 9e15) { /* beyond exact integers: the slow, general way */
         peel_writer_printf(w, "%.*f", decimals, v);
@@ -344,7 +348,27 @@ void peel_writer_num(PeelWriter *w, double v, int decimals)
     }
     /* fixed point by hand: printf's float formatting was most of the time
      * spent writing a mesh2 */
-    long long q = llround(x);
+    fixed(w, llround(x), decimals);
+}
+
+void peel_writer_len(PeelWriter *w, double metres, int decimals, const PeelUnit *u)
+{
+    if (u->exp10 > 0) {
+        peel_writer_num(w, metres / u->metres, decimals > 0 ? decimals - 1 : 0);
+        return;
+    }
+    PEEL_ASSERT(peel_is_valid(metres));
+    PEEL_ASSERT(decimals + u->exp10 >= 0 && decimals <= 9);
+    double x = metres * (double)pow10[decimals];
+    if (fabs(x) > 9e15) {
+        peel_writer_printf(w, "%.*f", decimals + u->exp10, metres / u->metres);
+        return;
+    }
+    fixed(w, llround(x), decimals + u->exp10);
+}
+
+static void fixed(PeelWriter *w, long long q, int decimals)
+{
     if (PEEL_WRITER_BUF - w->n < 48)
         flush(w);
     if (q < 0) {

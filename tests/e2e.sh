@@ -253,6 +253,27 @@ check "--print-scene gives a texture's whole-surface scale as the surface's size
   '$PEEL' scenes/wall.scene --print-scene > '$T/wall.txt' && grep -q 'scale = \[2.0, 1.5\]' '$T/wall.txt' &&
   ! grep -q 'scale = \[0.0, 0.0\]' '$T/wall.txt'"
 
+# ---- units: the sign in metres and in millimetres ----
+"$PEEL" tests/scenes/sign.scene --out "$T/sign_m" --quiet 2>/dev/null
+"$PEEL" tests/scenes/sign_mm.scene --out "$T/sign_mm" --quiet 2>/dev/null
+# the digits of every number, without the decimal point and leading zeros
+# (0.123456 m and 123.456 mm are both 123456), comments and "units" left out
+digits() { sed -E '/^"units"/d; /^\/\//d; s/\.//g; s/(^|[^0-9])0+([0-9])/\1\2/g' "$1"; }
+check "units = \"mm\": the sign's cracks.json and curls are the metres' ones in millimetres, its mask the same" sh -c "
+  grep -q '^\"units\": \"mm\",' '$T/sign_mm/cracks.json' && grep -q '\"width\": 600.000, \"height\": 400.000, \"cell_size\": 4.000' '$T/sign_mm/cracks.json' &&
+  grep -q '\"width\": 0.600000, \"height\": 0.400000, \"cell_size\": 0.004000' '$T/sign_m/cracks.json' &&
+  ! grep -q '\"units\"' '$T/sign_m/cracks.json' &&
+  cmp '$T/sign_m/sign_board_mask.png' '$T/sign_mm/sign_board_mask.png'"
+digits "$T/sign_m/cracks.json" > "$T/dm.txt"; digits "$T/sign_mm/cracks.json" > "$T/dmm.txt"
+check "units = \"mm\": every number of cracks.json has the metres' digits (the point moved by 3)" cmp "$T/dm.txt" "$T/dmm.txt"
+digits "$T/sign_m/sign_curls.inc" > "$T/cm.txt"; digits "$T/sign_mm/sign_curls.inc" > "$T/cmm.txt"
+check "units = \"mm\": every number of the curls' mesh2 has the metres' digits" cmp "$T/cm.txt" "$T/cmm.txt"
+check "a scene in millimetres without units (relax_dist left at 0.05) is warned about" sh -c "
+  printf 'surfaces = ({ name = \"a\"; width = 600.0; height = 400.0; });\n' > '$T/mm.scene' &&
+  '$PEEL' '$T/mm.scene' --check 2>'$T/err' &&
+  grep -q \"warning: .*mm.scene: surface 'a': paint.relax_dist (0.05 m) is smaller than a cell (3 m).*see 'units'\" '$T/err' &&
+  '$PEEL' tests/scenes/sign_mm.scene --check 2>'$T/err' && test ! -s '$T/err'"
+
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
 "$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null
@@ -417,6 +438,13 @@ if command -v povray >/dev/null 2>&1; then
     check "$fig, small: another seed fails the same comparison" sh -c "
       idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 '$T/${fig}_alt.png' 'tests/ref/${fig}_small.png'; test \$? -ge 1"
   done
+  # units: the sign in millimetres renders as in metres, with Peel_Unit
+  check "units = \"mm\" with Peel_Unit = 0.001 renders the sign as in metres (board depth, materials); without it, a warning" sh -c "
+    povray -D +Itests/scenes/sign.pov +O'$T/sign_m.png' +W160 +H120 -A +WT2 +Lpovray +L'$T/sign_m' > '$T/sm.log' 2>&1 &&
+    povray -D +Itests/scenes/sign.pov +O'$T/sign_mm.png' +W160 +H120 -A +WT2 Declare=Peel_Unit=0.001 +Lpovray +L'$T/sign_mm' > '$T/smm.log' 2>&1 &&
+    idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 '$T/sign_m.png' '$T/sign_mm.png' > /dev/null &&
+    ! grep -q 'Parse Warning' '$T/smm.log' &&
+    povray -D +Itests/scenes/sign.pov +O'$T/sign_bad.png' +W16 +H12 -A +Lpovray +L'$T/sign_mm' 2>&1 | tr -s '\n ' '  ' | grep -q 'sign is in mm: declare'"
   # Peel_Texture: the mask on an object of one's own, through its uvs
   cat > "$T/uvquad.pov" <<'POV'
 #version 3.7;

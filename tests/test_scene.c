@@ -111,3 +111,68 @@ Test(scene, printed_scene_reads_back_the_same)
     peel_scene_free(&a);
     peel_scene_free(&b);
 }
+
+/* A sign with every length given: in metres, and the same in millimetres
+ * with units = "mm" (the numbers typed times 1000). */
+#define SIGN_M                                                                                     \
+    "surfaces = ({ name = \"board\"; width = 0.6; height = 0.4; cell_size = 0.004; seed = 3;"     \
+    " paint = { strength_break = { value = 0.8; noise = { scale = 0.1; amplitude = 0.2; }; };"    \
+    " relax_dist = 0.05; adhesion = { value = 0.95; noise = { scale = 0.2; amplitude = 0.1; }; }; };" \
+    " sim = { max_cracks = 40; };"                                                                \
+    " curl = { max_poly = 0.003; offset = 0.00008; taper = 0.024; min_width = 0.004; radius = 0.004; thickness = 0.0003; }; });"
+#define SIGN_MM                                                                                    \
+    "units = \"mm\";"                                                                              \
+    "surfaces = ({ name = \"board\"; width = 600.0; height = 400.0; cell_size = 4.0; seed = 3;"   \
+    " paint = { strength_break = { value = 0.8; noise = { scale = 100.0; amplitude = 0.2; }; };"  \
+    " relax_dist = 50.0; adhesion = { value = 0.95; noise = { scale = 200.0; amplitude = 0.1; }; }; };" \
+    " sim = { max_cracks = 40; };"                                                                \
+    " curl = { max_poly = 3.0; offset = 0.08; taper = 24.0; min_width = 4.0; radius = 4.0; thickness = 0.3; }; });"
+
+Test(scene, units_mm_reads_as_the_same_metres_and_simulates_the_same)
+{
+    Run m, mm;
+    run_text(SIGN_M, &m);
+    run_text(SIGN_MM, &mm);
+    cr_assert_str_eq(mm.scene.unit.name, "mm");
+    /* every length the same double in metres */
+    cr_assert_eq(mm.def.width, m.def.width);
+    cr_assert_eq(mm.def.cell_size, m.def.cell_size);
+    cr_assert_eq(mm.def.paint.relax_dist.value, m.def.paint.relax_dist.value);
+    cr_assert_eq(mm.def.paint.adhesion.noise.scale, m.def.paint.adhesion.noise.scale);
+    cr_assert_eq(mm.def.curl.offset, m.def.curl.offset);
+    cr_assert_eq(mm.def.curl.thickness, m.def.curl.thickness);
+    /* so the network is the same, point for point */
+    cr_assert_gt(m.snap.net.n, 5);
+    cr_assert_eq(mm.snap.net.n, m.snap.net.n);
+    for (int c = 0; c < m.snap.net.n; c++) {
+        const PeelCrack *a = &m.snap.net.cracks[c], *b = &mm.snap.net.cracks[c];
+        cr_assert_eq(a->n, b->n);
+        cr_assert(!memcmp(a->pts, b->pts, sizeof *a->pts * (size_t)a->n), "crack %d moved", c);
+    }
+    run_free(&m);
+    run_free(&mm);
+}
+
+Test(scene, units_are_printed_and_checked_in_the_scene_unit)
+{
+    PeelScene s;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text(SIGN_MM, &s, &err, NULL, 0), 0, "%s", err.msg);
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&buf, &n);
+    peel_scene_print(&s, f);
+    fclose(f);
+    cr_expect(strstr(buf, "units = \"mm\";"), "%s", buf);
+    cr_expect(strstr(buf, "width = 600.0;"), "%s", buf);
+    cr_expect(strstr(buf, "relax_dist = { value = 50.0;"), "%s", buf);
+    cr_expect(strstr(buf, "noise = { scale = 200.0;"), "%s", buf);
+    cr_expect(strstr(buf, "thickness = 0.3;"), "%s", buf);
+    free(buf);
+    peel_scene_free(&s);
+    /* a range in the scene's unit: a width of 2000 km is too wide */
+    cr_assert_neq(load_text("units = \"mm\"; surfaces = ({ width = 2e9; height = 100.0; cells = 10; });", &s, &err, NULL, 0), 0);
+    cr_expect(strstr(err.msg, "'width' = 2000000000 is out of range [0.001, 1000000000]"), "%s", err.msg);
+    cr_assert_neq(load_text("units = \"furlong\"; surfaces = ({ width = 1.0; });", &s, &err, NULL, 0), 0);
+    cr_expect(strstr(err.msg, "'units' must be \"m\", \"cm\", \"mm\" or \"in\""), "%s", err.msg);
+}

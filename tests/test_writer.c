@@ -33,6 +33,42 @@ Test(writer, numbers_have_one_format)
     cr_expect_str_eq(buf, "0.000 1.235 -2.5");
 }
 
+Test(writer, lengths_in_a_unit_are_the_metres_digits_with_the_point_moved)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/len.txt", tmp_dir());
+    PeelWriter *w = malloc(sizeof *w);
+    PeelError err = {{0}};
+    PeelUnit mm, cm, in, m = peel_unit_metres();
+    cr_assert(peel_unit_of("mm", &mm) && peel_unit_of("cm", &cm) && peel_unit_of("in", &in));
+    PeelUnit ft;
+    cr_assert(!peel_unit_of("ft", &ft));
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    double v[] = {0.123456, 0.0000125, -1.5, 0.6};
+    for (int i = 0; i < 4; i++) {
+        peel_writer_len(w, v[i], 6, &m);
+        peel_writer_puts(w, " ");
+        peel_writer_len(w, v[i], 6, &mm);
+        peel_writer_puts(w, " ");
+        peel_writer_len(w, v[i], 6, &cm);
+        peel_writer_puts(w, "|");
+    }
+    peel_writer_len(w, 0.0254, 6, &in);
+    cr_assert_eq(peel_writer_close(w, path, &err), 0);
+    free(w);
+    FILE *f = fopen(path, "r");
+    char buf[256] = {0};
+    cr_assert(fgets(buf, sizeof buf, f));
+    fclose(f);
+    cr_expect_str_eq(buf, "0.123456 123.456 12.3456|0.000013 0.013 0.0013|-1.500000 -1500.000 -150.0000|"
+                          "0.600000 600.000 60.0000|1.00000");
+    /* and the way in: typed values give the metres' doubles */
+    cr_expect_eq(peel_unit_to_metres(&mm, 0.08), 0.00008);
+    cr_expect_eq(peel_unit_to_metres(&mm, 600.0), 0.6);
+    cr_expect_eq(peel_unit_to_metres(&cm, 0.3), 0.003);
+    cr_expect_eq(peel_unit_from_metres(&mm, 0.00008), 0.08);
+}
+
 Test(writer, outputs_appear_together_or_not_at_all)
 {
     char a[512], b[512], ta[4096], tb[4096];

@@ -35,6 +35,22 @@ void peel_error_set(PeelError *err, const char *file, int line,
                     const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
+/* A scene's unit of length (its `units`): the simulation runs in metres,
+ * and lengths are read and written in this unit. */
+typedef struct PeelUnit {
+    char name[4];   /* "m", "cm", "mm", "in" */
+    double metres;  /* one unit in metres */
+    int exp10;      /* metres = 10^exp10 exactly (0, -2, -3), or 1 for inches */
+} PeelUnit;
+PeelUnit peel_unit_metres(void);
+/* The unit of a name, or 0 when the name is none of them. */
+int peel_unit_of(const char *name, PeelUnit *out);
+/* v units in metres and back: a decimal shift for powers of ten (a value
+ * typed with up to 15 digits gives the double of the same value typed in
+ * metres), a product for inches. */
+double peel_unit_to_metres(const PeelUnit *u, double v);
+double peel_unit_from_metres(const PeelUnit *u, double metres);
+
 static inline PeelVec2 peel_v2(double x, double y) { return (PeelVec2){x, y}; }
 static inline PeelVec2 peel_v2_add(PeelVec2 a, PeelVec2 b) { return peel_v2(a.x + b.x, a.y + b.y); }
 static inline PeelVec2 peel_v2_sub(PeelVec2 a, PeelVec2 b) { return peel_v2(a.x - b.x, a.y - b.y); }

@@ -19,6 +19,7 @@ typedef struct PeelPovCurls {
     PeelWriter *part[4];
     long long nv, nf;
     PeelMap map;  /* surface coordinates to 3D */
+    PeelUnit unit; /* of the lengths written (metres unless set after open) */
 } PeelPovCurls;
 
 /* The text goes to scratch writers of store (writer.h: in memory within

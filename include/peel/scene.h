@@ -71,12 +71,17 @@ typedef struct PeelSurfaceDef {
     PeelMergeDef merge;
     PeelCurlDef curl;
     PeelMaskDef mask;
+    PeelUnit unit;         /* the scene's: every length above is in metres,
+                            * read and written in this unit */
 } PeelSurfaceDef;
 
 typedef struct PeelScene {
     char name[64];
     char path[4096];
     char dir[4096];         /* textures are relative to the scene file */
+    PeelUnit unit;          /* `units`: lengths in the file and the outputs */
+    int n_warnings;         /* things that work but are likely mistakes */
+    char warnings[8][300];
     int n_surfaces;
     PeelSurfaceDef *surfaces;
 } PeelScene;

@@ -68,6 +68,10 @@ void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
 /* A number in a fixed format (as "%.*f", rounded half away from zero,
  * never "-0"), so runs give the same bytes. At most 9 decimals. */
 void peel_writer_num(PeelWriter *w, double v, int decimals);
+/* A length given in metres, written in unit u: with `decimals` decimals of
+ * a metre, so that in mm or cm the digits are the metres' ones with the
+ * point moved (0.123456 m is 123.456 mm); in inches one decimal less. */
+void peel_writer_len(PeelWriter *w, double metres, int decimals, const PeelUnit *u);
 void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 

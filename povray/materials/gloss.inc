@@ -1,13 +1,18 @@
 // Paint: green gloss enamel. Declares Peel_Gloss_Paint and Peel_Gloss_Underside
 // (and Peel_Paint and Peel_Underside: the last material included of its kind).
+#ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
 #declare Peel_Gloss_Paint = texture {
   pigment { rgb <0.10, 0.32, 0.22> }
   normal { bumps 0.04 scale 0.002 }
   finish { ambient 0.05 diffuse 0.7 specular 0.45 roughness 0.015 reflection 0.02 }
+  // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)
+  #if (Peel_Unit != 1) scale 1 / Peel_Unit #end
 }
 #declare Peel_Gloss_Underside = texture {
   pigment { rgb <0.72, 0.70, 0.62> }
   finish { ambient 0.05 diffuse 0.75 }
+  // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)
+  #if (Peel_Unit != 1) scale 1 / Peel_Unit #end
 }
 #declare Peel_Paint = Peel_Gloss_Paint;
 #declare Peel_Underside = Peel_Gloss_Underside;

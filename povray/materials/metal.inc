@@ -1,5 +1,6 @@
 // Base: rusting sheet steel. Declares Peel_Metal_Base
 // (and Peel_Base: the last material included of its kind).
+#ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
 #declare Peel_Metal_Base = texture {
   pigment {
     granite turbulence 0.5 scale 0.05
@@ -7,5 +8,7 @@
   }
   normal { granite 0.3 scale 0.01 }
   finish { ambient 0.05 diffuse 0.7 specular 0.2 roughness 0.05 metallic }
+  // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)
+  #if (Peel_Unit != 1) scale 1 / Peel_Unit #end
 }
 #declare Peel_Base = Peel_Metal_Base;

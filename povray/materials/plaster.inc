@@ -1,5 +1,6 @@
 // Base: old lime plaster. Declares Peel_Plaster_Base
 // (and Peel_Base: the last material included of its kind).
+#ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
 #declare Peel_Plaster_Base = texture {
   pigment {
     granite scale 0.3
@@ -7,5 +8,7 @@
   }
   normal { granite 0.25 scale 0.02 }
   finish { ambient 0.05 diffuse 0.8 }
+  // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)
+  #if (Peel_Unit != 1) scale 1 / Peel_Unit #end
 }
 #declare Peel_Base = Peel_Plaster_Base;

@@ -1,5 +1,6 @@
 // Base: weathered grey-brown wood, grain along y. Declares Peel_Wood_Base
 // (and Peel_Base: the last material included of its kind).
+#ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
 #declare Peel_Wood_Base = texture {
   pigment {
     wood turbulence 0.08 ramp_wave
@@ -11,5 +12,7 @@
   }
   normal { wood 0.3 scale 0.012 rotate x * 90 }
   finish { ambient 0.05 diffuse 0.75 specular 0.02 }
+  // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)
+  #if (Peel_Unit != 1) scale 1 / Peel_Unit #end
 }
 #declare Peel_Base = Peel_Wood_Base;
