@@ -259,6 +259,7 @@ help:
 	@echo "  make door.png AGE=0.3   the door younger: 0 fresh paint ... 1 the whole run (build/door_age0.3)"
 	@echo "  make door.mp4      the door aging: FRAMES=$(FRAMES) frames of one simulation, FPS=$(FPS) (ffmpeg; door.gif too)"
 	@echo "  make door_aging.png  five frames of the aging side by side (400x300 each unless WIDTH/HEIGHT)"
+	@echo "  make plain.png     scenes/plain.scene: a board of nothing but a size, the defaults' look"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
@@ -278,7 +279,7 @@ help:
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png \
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)

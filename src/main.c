@@ -220,9 +220,14 @@ static int simulate(const Options *o, const PeelScene *scene)
         fprintf(stderr, "\r\033[K");
     if (rc)
         fprintf(stderr, "peel: %s\n", err.msg);
-    for (int i = 0; !rc && i < scene->n_surfaces; i++) {
+    long long cracks = 0, triangles = 0;
+    if (!rc)
+        peel_run_totals(pool.run, &cracks, &triangles);
+    /* a scene that made no crack at all: not an error (the outputs are
+     * written) but a warning, even with --quiet; a surface left intact
+     * among cracked ones is the scene's business */
+    for (int i = 0; !rc && cracks == 0 && i < scene->n_surfaces; i++) {
         double ratio;
-        /* not an error (the outputs are written): a warning, even with --quiet */
         if (peel_run_uncracked(pool.run, i, &ratio))
             fprintf(stderr,
                     "peel: warning: surface '%s' made no crack: its largest stress / break strength ratio is %.3g, "
@@ -230,8 +235,6 @@ static int simulate(const Options *o, const PeelScene *scene)
                     scene->surfaces[i].name, ratio);
     }
     if (!rc && !o->quiet) {
-        long long cracks, triangles;
-        peel_run_totals(pool.run, &cracks, &triangles);
         fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/%s\n", scene->name,
                 scene->n_surfaces, cracks, triangles, dir, o->frames ? " (and frames/, frames.inc)" : "");
     }

@@ -22,18 +22,24 @@ typedef struct {
     size_t off;
     double def, min, max; /* in metres for a length */
     int length;           /* read and printed in the scene's units */
+    /* a field's default when the scene does not name it: def times
+     * (1 + noise_amp x noise of this scale, in metres); 0: constant */
+    double noise_amp, noise_scale;
 } Key;
 
 #define F(path, member, def, min, max) \
-    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0}
+    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
 #define L(path, member, def, min, max) \
-    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1}
+    {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
 #define I(path, member, def, min, max) \
-    {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0}
+    {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
 #define FLD(path, member, def, min, max) \
-    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0}
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
 #define FLDL(path, member, def, min, max) \
-    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1}
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
+/* a field whose default varies: amplitude, feature size in metres */
+#define FLDN(path, member, def, min, max, amp, scale) \
+    {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale}
 
 /* The order here is the order of --print-scene. */
 static const Key keys[] = {
@@ -44,12 +50,15 @@ static const Key keys[] = {
     I("seed", seed, 1, 0, 4294967295.0),
     F("age", age, 1.0, 0.0, 1.0),
     FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
-    FLD("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9),
+    /* the defaults make lightly cracked paint (README, "Defaults"): a
+     * gently varying strength, so that the first cracks are spread over
+     * the surface, an adhesion a little below the stress, and a cap */
+    FLDN("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15),
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
     FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
-    FLD("paint.adhesion", paint.adhesion, 0.9, 0.0, 1e9),
-    I("sim.max_cracks", sim.max_cracks, 200, 0, 10000000),
+    FLD("paint.adhesion", paint.adhesion, 0.97, 0.0, 1e9),
+    I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
     F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
     F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
@@ -411,6 +420,18 @@ static int valid_name(const char *s)
     return 1;
 }
 
+/* A field key's default (the schema's, when the scene does not name it). */
+static PeelFieldDef default_field(const Key *k)
+{
+    PeelFieldDef f = peel_field_def_constant(k->def);
+    if (k->noise_amp > 0) {
+        f.noise.enabled = 1;
+        f.noise.amplitude = k->noise_amp;
+        f.noise.scale = k->noise_scale;
+    }
+    return f;
+}
+
 /* Where a key's value lives in a def. */
 static void *key_member(PeelSurfaceDef *s, const Key *key) { return (char *)s + key->off; }
 
@@ -474,7 +495,7 @@ PeelSurfaceDef peel_surface_def_default(void)
     s.unit = peel_unit_metres();
     for (size_t k = 0; k < N_KEYS; k++) {
         if (keys[k].kind == K_FIELD)
-            *(PeelFieldDef *)key_member(&s, &keys[k]) = peel_field_def_constant(keys[k].def);
+            *(PeelFieldDef *)key_member(&s, &keys[k]) = default_field(&keys[k]);
         else
             set_number(&s, &keys[k], keys[k].def);
     }
@@ -545,7 +566,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
         if (key->kind == K_FIELD) {
             PeelFieldDef *f = key_member(s, key);
             if (!e) {
-                *f = peel_field_def_constant(key->def);
+                *f = default_field(key);
                 continue;
             }
             if (read_field(c, e, key, f))

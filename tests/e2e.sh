@@ -55,7 +55,7 @@ check "--set with an empty surface or key part is refused" sh -c "
 printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; }, { width = 0.3; height = 0.2; cell_size = 0.01; });\n' > "$T/unnamed.scene"
 check "--set s2:KEY reaches the second unnamed surface (named s2)" sh -c "
   '$PEEL' '$T/unnamed.scene' --set s2:sim.max_cracks=7 --print-scene > '$T/un.txt' &&
-  test \$(grep -c 'max_cracks = 7;' '$T/un.txt') -eq 1 && test \$(grep -c 'max_cracks = 200;' '$T/un.txt') -eq 1"
+  test \$(grep -c 'max_cracks = 7;' '$T/un.txt') -eq 1 && test \$(grep -c 'max_cracks = 60;' '$T/un.txt') -eq 1"
 check "--out '' and an --out over 4000 characters are bad usage, nothing written" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '' 2>'$T/err'; test \$? -eq 2 && grep -q 'folder name' '$T/err' &&
   '$PEEL' tests/scenes/tiny.scene --out '$(head -c 4001 /dev/zero | tr '\000' a)' 2>/dev/null; test \$? -eq 2"
@@ -273,6 +273,26 @@ check "a scene in millimetres without units (relax_dist left at 0.05) is warned 
   '$PEEL' '$T/mm.scene' --check 2>'$T/err' &&
   grep -q \"warning: .*mm.scene: surface 'a': paint.relax_dist (0.05 m) is smaller than a cell (3 m).*see 'units'\" '$T/err' &&
   '$PEEL' tests/scenes/sign_mm.scene --check 2>'$T/err' && test ! -s '$T/err'"
+
+# ---- defaults: a scene of a name and a size is lightly cracked paint ----
+for size in "0.6 0.4" "1.0 0.75" "2.0 1.5" "0.2 0.3"; do
+  set -- $size
+  printf 'surfaces = ({ name = "a"; width = %s; height = %s; });\n' "$1" "$2" > "$T/plain.scene"
+  "$PEEL" "$T/plain.scene" --out "$T/plain" --quiet 2>/dev/null
+  check "defaults: a $1 x $2 surface of nothing but its size cracks lightly (cracks, <= 10 % detached, <= 100 k triangles)" awk '
+    /"surfaces"/ { s = 1 } s && /"name": "a"/ {
+      match($0, /"cracks": [0-9]+/); c = substr($0, RSTART + 10, RLENGTH - 10) + 0
+      match($0, /"grid_cells": [0-9]+/); g = substr($0, RSTART + 14, RLENGTH - 14) + 0
+      match($0, /"polygons": [0-9]+/); p = substr($0, RSTART + 12, RLENGTH - 12) + 0
+      match($0, /"detached_cells": [0-9]+/); d = substr($0, RSTART + 18, RLENGTH - 18) + 0
+      ok = c >= 20 && g > 0 && d / g <= 0.10 && d > 0 && p <= 100000
+      printf "cracks %d, detached %.1f %%, triangles %d\n", c, 100 * d / g, p }
+    END { exit !ok }' "$T/plain/stats.json"
+done
+check "defaults: --print-scene shows the default strength's noise and the lighter adhesion" sh -c "
+  '$PEEL' scenes/plain.scene --print-scene > '$T/plain.txt' &&
+  grep -A1 'strength_break = { value = 0.8;' '$T/plain.txt' | grep -q 'noise = { scale = 0.15; octaves = 4; amplitude = 0.2;' &&
+  grep -q 'adhesion = { value = 0.97;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
 
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
