@@ -28,6 +28,8 @@ static const char usage_text[] =
     "  --seed N           add N to every surface's seed\n"
     "  --set KEY=VALUE    override a scene parameter on every surface\n"
     "  --set SURFACE:KEY=VALUE   ... or on one surface (repeatable)\n"
+    "  --prefix NAME      name the outputs and POV-Ray identifiers NAME instead of\n"
+    "                     the scene's name (two simulations of a scene in one .pov)\n"
     "  --print-scene      print the scene as read, every default filled in, and exit\n"
     "  --check            read and validate the scene (and its textures), write nothing\n"
     "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
@@ -106,6 +108,8 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
             o->scene.has_seed = 1;
         } else if (!strcmp(a, "--set") && v) {
             sets[o->scene.n_sets++] = argv[++i];
+        } else if (!strcmp(a, "--prefix") && v) {
+            o->scene.prefix = argv[++i];
         } else if (!strcmp(a, "--max-memory") && v) {
             o->scene.max_memory_mb = strtod(argv[++i], &end);
             if (*end || !(o->scene.max_memory_mb > 0))

@@ -1171,6 +1171,16 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
         fail(&c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
         goto done;
     }
+    if (opt->prefix) {
+        /* --prefix: the outputs' and identifiers' name */
+        if (!valid_name(opt->prefix)) {
+            char shown[128];
+            peel_printable(opt->prefix, shown, sizeof shown);
+            peel_error_set(err, NULL, 0, "--prefix '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", shown);
+            goto done;
+        }
+        snprintf(scene->name, sizeof scene->name, "%s", opt->prefix);
+    }
     for (int i = 0; i < opt->n_sets; i++)
         if (apply_set(&c, &cfg, opt->sets[i]))
             goto done;

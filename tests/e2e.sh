@@ -423,6 +423,28 @@ if command -v povray >/dev/null 2>&1; then
       Declare=Peel_No_Curls=1 +L'$top/povray' +L. > '$T/nocurls.log' 2>&1 &&
     ! povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/nocurls2.png' +W60 +H40 -A \
       +L'$top/povray' +L. > '$T/nocurls2.log' 2>&1 && grep -q 'tiny_curls.inc' '$T/nocurls2.log'"
+  # --prefix: two simulations of one scene in one .pov
+  "$PEEL" tests/scenes/tiny.scene --prefix tinyA --out "$T/twoA" --quiet 2>/dev/null
+  "$PEEL" tests/scenes/tiny.scene --prefix tinyB --seed 5 --out "$T/twoB" --quiet 2>/dev/null
+  cat > "$T/two.pov" <<'POV'
+#version 3.7;
+#include "peel.inc"
+#include "materials/primer.inc"
+#include "materials/wood.inc"
+#include "tinyA.inc"
+#include "tinyB.inc"
+global_settings { assumed_gamma 1.0 }
+camera { location <0.3, 0.1, -0.6> look_at <0.3, 0.1, 0> }
+light_source { <-1, 2, -3> color rgb 1.3 }
+object { tinyA_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
+object { tinyB_Object(0, Peel_Paint, Peel_Base, Peel_Underside) translate x * 0.32 }
+POV
+  check "--prefix: two simulations of one scene (another seed) render in one .pov, each under its own names" sh -c "
+    test -s '$T/twoA/tinyA.inc' && test -s '$T/twoB/tinyB_curls.inc' && test -s '$T/twoB/tinyB_a_mask.png' &&
+    ! cmp -s '$T/twoA/tinyA_a_mask.png' '$T/twoB/tinyB_a_mask.png' &&
+    povray -D +I'$T/two.pov' +O'$T/two.png' +W80 +H40 -A +Lpovray +L'$T/twoA' +L'$T/twoB' > '$T/two.log' 2>&1 &&
+    ! grep -E 'Warning:|Possible' '$T/two.log' &&
+    '$PEEL' tests/scenes/tiny.scene --prefix 'a-b' --check 2>'$T/err'; test \$? -eq 1 && grep -q 'must be an identifier' '$T/err'"
   # tools/render.sh: two bands in two processes are the pixels of one render
   check "render.sh: a still in two bands of rows equals one whole render, pixel for pixel, wherever the split (-s moves it)" sh -c "
     cd '$T/t1' && sh '$top/tools/render.sh' -W 120 -H 81 -L '$top/povray' -L . '$top/tests/scenes/tiny.pov' '$T/bands.png' >/dev/null &&

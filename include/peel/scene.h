@@ -94,6 +94,7 @@ typedef struct PeelSceneOptions {
     double max_memory_mb;   /* refuse grids and masks, and runs, above this */
     int threads;            /* surfaces simulated at once (for the run's memory) */
     int load_textures;      /* 0: parse and validate only */
+    const char *prefix;     /* --prefix: the name instead of the scene's, or NULL */
 } PeelSceneOptions;
 
 PeelSceneOptions peel_scene_options_default(void);
