@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "peel/export.h"
 #include "peel/run.h"
 #include "alloc.h"
 
@@ -33,6 +34,9 @@ static const char usage_text[] =
     "  --print-scene      print the scene as read, every default filled in, and exit\n"
     "  --check            read and validate the scene (and its textures), write nothing\n"
     "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
+    "  --export LIST      also write, of the final state (comma-separated, or all):\n"
+    "                     obj (NAME_SURFACE_curls.obj), height, normal, distance,\n"
+    "                     state (NAME_SURFACE_KIND.png)\n"
     "  --frames N         also write N frames of the aging, one simulation going\n"
     "                     through them: DIR/frames/0001 ... and DIR/frames.inc\n"
     "  --max-memory MB    refuse surfaces and runs needing more (default 8192)\n"
@@ -47,6 +51,7 @@ static const char usage_text[] =
 typedef struct {
     const char *scene_path, *out_dir;
     int quiet, print_scene, check, debug, finished; /* finished: --help or --version */
+    int exports;                                    /* PEEL_EXPORT_* */
     long threads, frames;
     double max_output_mb;
     PeelSceneOptions scene;
@@ -110,6 +115,10 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
             sets[o->scene.n_sets++] = argv[++i];
         } else if (!strcmp(a, "--prefix") && v) {
             o->scene.prefix = argv[++i];
+        } else if (!strcmp(a, "--export") && v) {
+            char msg[256];
+            if (!peel_export_parse(argv[++i], &o->exports, msg, sizeof msg))
+                return fprintf(stderr, "peel: %s\n", msg), 2;
         } else if (!strcmp(a, "--max-memory") && v) {
             o->scene.max_memory_mb = strtod(argv[++i], &end);
             if (*end || !(o->scene.max_memory_mb > 0))
@@ -212,7 +221,7 @@ static int simulate(const Options *o, const PeelScene *scene)
     char dir[4096];
     snprintf(dir, sizeof dir, o->out_dir ? "%s" : "build/%s", o->out_dir ? o->out_dir : scene->name);
     Pool pool = {.tty = isatty(2) && !o->quiet};
-    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, o->max_output_mb,
+    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, o->max_output_mb, o->exports,
                       stop_requested, pool.tty ? progress : NULL, &pool};
     PeelError err = {{0}};
     int rc = 1;

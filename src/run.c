@@ -17,6 +17,7 @@
 
 #include "peel/curl.h"
 #include "peel/debug.h"
+#include "peel/export.h"
 #include "peel/mask.h"
 #include "peel/pov.h"
 #include "peel/report.h"
@@ -27,6 +28,7 @@
 typedef struct {
     PeelError err;
     int failed;
+    PeelHeightRaster raster; /* --export height or normal: the curls from above */
     uint16_t *mask;  /* while its bands are rendered */
     int bands_left;  /* -1: no memory for the mask */
 } Job;
@@ -209,6 +211,8 @@ static int write_debug(PeelRun *r, int i, const PeelGrid *g, const float *ratio)
 typedef struct {
     PeelRun *run;
     PeelPovCurls *curls;
+    PeelHeightRaster *raster; /* or NULL */
+    PeelObjCurls *obj;        /* or NULL */
 } CurlSink;
 
 static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
@@ -226,7 +230,56 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
                        r->max_output / 1048576.0, r->def.max_output_mb > 0 ? "--max-output" : "the free space of the output folder");
         return -1;
     }
-    return peel_pov_curls_add(cs->curls, chunk, err);
+    return peel_pov_curls_add(cs->curls, chunk, err) || (cs->raster && peel_raster_add(cs->raster, chunk, err)) ||
+           (cs->obj && peel_obj_add(cs->obj, chunk, err));
+}
+
+/* --export obj: the curls streamed into obj, then NAME_SURFACE_curls.obj */
+static int write_obj(PeelRun *r, int i, PeelObjCurls *obj)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s_%s_curls.obj", r->def.dir, r->def.scene->name, r->def.scene->surfaces[i].name);
+    peel_writer_settle(obj->part);
+    return peel_outputs_write(&r->outs, path, peel_obj_write, obj, &r->job[i].err);
+}
+
+/* --export's pictures of surface i, from its mask (and its curls' raster). */
+static int write_exports(PeelRun *r, int i, const uint16_t *mask)
+{
+    const PeelSurfaceDef *d = &r->def.scene->surfaces[i];
+    int w = d->mask.width, h = d->mask.height, ex = r->def.exports, rc = 0;
+    PeelError *err = &r->job[i].err;
+    uint16_t *height = NULL;
+    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
+        if (!(height = peel_export_height(&r->job[i].raster, mask, &d->curl)))
+            goto oom;
+        if (ex & PEEL_EXPORT_HEIGHT)
+            rc = write_picture(r, -1, i, "height", w, h, 1, height);
+        if (!rc && (ex & PEEL_EXPORT_NORMAL)) {
+            uint8_t *n = peel_export_normal(height, w, h, d->width, d->height, peel_export_height_max(&d->curl));
+            if (!n)
+                goto oom;
+            rc = write_picture(r, -1, i, "normal", w, h, 3, n);
+            free(n);
+        }
+    }
+    for (int k = 0; k < 2 && !rc; k++) {
+        int kind = k ? PEEL_EXPORT_STATE : PEEL_EXPORT_DISTANCE;
+        if (!(ex & kind))
+            continue;
+        uint16_t *px = k ? peel_export_state(&r->res[i].snap, &d->mask, mask)
+                         : peel_export_distance(mask, w, h, d->width, d->paint.relax_dist.value);
+        if (!px)
+            goto oom;
+        rc = write_picture(r, -1, i, k ? "state" : "distance", w, h, 1, px);
+        free(px);
+    }
+    free(height);
+    return rc;
+oom:
+    free(height);
+    peel_error_set(err, NULL, 0, "out of memory for the exported maps of %d x %d", w, h);
+    return -1;
 }
 
 /* A round's result of a surface, emptied. */
@@ -316,11 +369,28 @@ static int run_surface(PeelRun *r, int f, int i)
         res->merged_segments = res->snap.merged.segments;
     }
     PeelMap map = peel_map_plane();
-    CurlSink sink = {r, &r->curls[i]};
+    PeelObjCurls obj = {0};
+    int ex = last ? r->def.exports : 0;
+    CurlSink sink = {r, &r->curls[i], NULL, NULL};
     if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
         return -1;
     r->curls[i].unit = def->unit;
-    if (peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err))
+    /* the exports are of the final state */
+    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
+        if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
+            return -1;
+        sink.raster = &r->job[i].raster;
+    }
+    if (ex & PEEL_EXPORT_OBJ) {
+        if (peel_obj_open(&obj, &map, &def->unit, def->width, def->height, r->scratch, err))
+            return -1;
+        sink.obj = &obj;
+    }
+    int streamed = peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err);
+    if (!streamed && sink.obj)
+        streamed = write_obj(r, i, &obj);
+    peel_obj_close(&obj);
+    if (streamed)
         return -1;
     /* complete: the curls' writers keep only their text */
     peel_pov_curls_settle(&r->curls[i]);
@@ -356,7 +426,9 @@ static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
         return 0;
     int rc = write_picture(r, f, i, "mask", m->width, m->height, 1, j->mask) ||
              (r->def.frames > 0 && f + 1 == r->rounds &&
-              write_picture(r, -1, i, "mask", m->width, m->height, 1, j->mask));
+              write_picture(r, -1, i, "mask", m->width, m->height, 1, j->mask)) ||
+             (r->def.exports && f + 1 == r->rounds && write_exports(r, i, j->mask));
+    peel_raster_free(&j->raster);
     free(j->mask);
     j->mask = NULL;
     return rc || stream_reports(r, i);
@@ -523,6 +595,7 @@ void peel_run_destroy(PeelRun *r)
         peel_surface_destroy(r->surf[i]);
         free(r->ratio[i]);
         free(r->job[i].mask);
+        peel_raster_free(&r->job[i].raster);
     }
     peel_outputs_destroy(&r->outs);
     /* a run that failed leaves no frame folders it made (they are empty:

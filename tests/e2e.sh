@@ -294,6 +294,39 @@ check "defaults: --print-scene shows the default strength's noise and the lighte
   grep -A1 'strength_break = { value = 0.8;' '$T/plain.txt' | grep -q 'noise = { scale = 0.15; octaves = 4; amplitude = 0.2;' &&
   grep -q 'adhesion = { value = 0.97;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
 
+# ---- exports: --export obj,height,normal,distance,state ----
+check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/ex' --quiet --export all &&
+  '$PEEL' tests/scenes/tiny.scene --out '$T/ex0' --quiet &&
+  for f in tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png; do cmp '$T/ex/'\$f '$T/ex0/'\$f || exit 1; done &&
+  for s in a b; do test -s '$T/ex/tiny_'\$s'_curls.obj' || exit 1;
+    for k in height normal distance state; do test -s '$T/ex/tiny_'\$s'_'\$k.png || exit 1; done; done &&
+  ! '$PEEL' tests/scenes/tiny.scene --out '$T/ex1' --quiet --export obj,heigth 2>'$T/err' &&
+  grep -q \"'heigth' is none of obj, height, normal, distance, state, all\" '$T/err' && test ! -e '$T/ex1'"
+if command -v oiiotool >/dev/null 2>&1; then
+  check "--export: height, distance and state are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" sh -c "
+    m=\$(oiiotool --info '$T/ex/tiny_a_mask.png' | sed 's/^[^:]*://') && echo \"\$m\" | grep -q '1 channel, uint16 png' &&
+    for k in height distance state; do test \"\$(oiiotool --info '$T/ex/tiny_a_'\$k.png | sed 's/^[^:]*://')\" = \"\$m\" || exit 1; done &&
+    test \"\$(oiiotool --info '$T/ex/tiny_a_normal.png' | sed 's/^[^:]*://')\" = \"\$(echo \"\$m\" | sed 's/1 channel, uint16/3 channel, uint8/')\""
+fi
+if command -v assimp >/dev/null 2>&1; then
+  # the OBJ through a standard reader: its triangles are the mesh2's
+  for s in a b; do
+    sed -n "/^#declare tiny_${s}_Curls = mesh2/,/^}/p" "$T/ex/tiny_curls.inc" |
+      sed -n 's/.*face_indices { \([0-9]*\).*/\1/p' > "$T/faces_$s"
+    assimp info "$T/ex/tiny_${s}_curls.obj" 2>/dev/null | sed -n 's/^Faces: *//p' > "$T/objfaces_$s"
+  done
+  check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" sh -c "
+    for s in a b; do test \$(cat '$T/faces_'\$s) -gt 0 && cmp '$T/faces_'\$s '$T/objfaces_'\$s || exit 1; done"
+else
+  n=$((n + 1)); echo "ok $n - # skip the OBJ reader check: no assimp (tools/deps.sh installs assimp-utils)"
+fi
+check "--export with --frames: the maps of the final state, in the output folder only" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/exf' --quiet --frames 2 --export height,obj &&
+  test -s '$T/exf/tiny_a_height.png' && test -s '$T/exf/tiny_a_curls.obj' &&
+  test -z \"\$(ls '$T/exf/frames/0001' '$T/exf/frames/0002' | grep -e height -e obj)\" &&
+  cmp '$T/exf/tiny_a_height.png' '$T/ex/tiny_a_height.png'"
+
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
 "$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null

@@ -2,9 +2,10 @@
 # Installs the Debian packages peel needs that are missing (as root), or
 # prints the apt-get line to run (as another user). `make deps` and every
 # target that builds run it; run it by hand on a machine without make.
-# valgrind and procps (/bin/kill) are for `make test`.
+# valgrind, procps (/bin/kill) and assimp-utils (an OBJ reader) are for
+# `make test`.
 PACKAGES="gcc g++ make pkg-config libc6-dev libconfig-dev libcjson-dev libcriterion-dev libpng-dev
-  libopenimageio-dev openimageio-tools povray povray-includes valgrind procps"
+  libopenimageio-dev openimageio-tools povray povray-includes valgrind procps assimp-utils"
 # more for one target: `make bench` asks for gmic (its G'MIC comparison),
 # `make NAME.mp4` and `NAME.gif` for ffmpeg
 PACKAGES="$PACKAGES ${PEEL_EXTRA_PACKAGES:-}"

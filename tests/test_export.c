@@ -1,0 +1,139 @@
+/* The exports: the maps agree with each other and with the curls. */
+#include <math.h>
+
+#include "peel/export.h"
+#include "peel/mask.h"
+#include "support.h"
+
+/* Decodes pixel p of a normal map. */
+static void normal_at(const uint8_t *n, size_t p, double out[3])
+{
+    for (int c = 0; c < 3; c++)
+        out[c] = n[3 * p + c] / 255.0 * 2 - 1;
+}
+
+Test(export, a_tilted_height_gives_the_normal_of_its_slope)
+{
+    /* a surface 0.2 x 0.1 in 200 x 100 pixels rising along +u, 0 to 1/4 of
+     * the full scale: slope (hmax / 4) / 0.2 */
+    int w = 200, h = 100;
+    double hmax = 0.01;
+    uint16_t *z = malloc(sizeof *z * (size_t)w * h);
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            z[(size_t)j * w + i] = (uint16_t)lrint(65535.0 / 4 * i / (w - 1));
+    uint8_t *n = peel_export_normal(z, w, h, 0.2, 0.1, hmax);
+    cr_assert(n);
+    double slope = hmax / 4 / (0.2 * (w - 1) / w), l = sqrt(slope * slope + 1), got[3];
+    normal_at(n, (size_t)50 * w + 100, got);
+    cr_expect(fabs(got[0] + slope / l) < 0.01, "x %g, not %g", got[0], -slope / l);
+    cr_expect(fabs(got[1]) < 0.01, "y %g", got[1]);
+    cr_expect(fabs(got[2] - 1 / l) < 0.01, "z %g", got[2]);
+    /* rising up the picture (row 0 is the top, +v): the normal leans to -v */
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            z[(size_t)j * w + i] = (uint16_t)lrint(65535.0 / 4 * (h - 1 - j) / (h - 1));
+    free(n);
+    n = peel_export_normal(z, w, h, 0.2, 0.1, hmax);
+    normal_at(n, (size_t)50 * w + 100, got);
+    double sy = hmax / 4 / (0.1 * (h - 1) / h);
+    cr_expect(fabs(got[1] + sy / sqrt(sy * sy + 1)) < 0.01 && fabs(got[0]) < 0.01, "y %g, x %g", got[1], got[0]);
+    free(n);
+    free(z);
+}
+
+Test(export, the_distance_map_is_the_distance_to_the_nearest_crack)
+{
+    int w = 100, h = 40;
+    uint16_t *m = malloc(sizeof *m * (size_t)w * h);
+    for (size_t p = 0; p < (size_t)w * h; p++)
+        m[p] = p % (size_t)w == 30 ? 0 : 65535; /* a crack down column 30 */
+    /* pixels 1 mm wide, full scale 20 mm */
+    uint16_t *d = peel_export_distance(m, w, h, 0.1, 0.02);
+    cr_assert(d);
+    for (int i = 0; i < w; i++) {
+        double want = fmin(fabs(i - 30.0) * 0.001 / 0.02, 1) * 65535;
+        cr_expect(fabs(d[(size_t)20 * w + i] - want) <= 1, "column %d: %d, not %g", i, d[(size_t)20 * w + i], want);
+    }
+    /* and a point: the distance is Euclidean, not along the axes */
+    for (size_t p = 0; p < (size_t)w * h; p++)
+        m[p] = p == (size_t)20 * w + 50 ? 0 : 65535;
+    free(d);
+    d = peel_export_distance(m, w, h, 0.1, 0.02);
+    double want = sqrt(3.0 * 3 + 4 * 4) * 0.001 / 0.02 * 65535;
+    cr_expect(fabs(d[(size_t)23 * w + 54] - want) <= 1, "%d, not %g", d[(size_t)23 * w + 54], want);
+    free(d);
+    free(m);
+}
+
+/* A peeling surface through the real pipeline: its curls rastered, its
+ * mask, then the maps. */
+Test(export, maps_of_a_peeling_surface_agree_with_its_mask_and_curls)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; "
+             "paint = { adhesion = 0.8; }; sim = { max_cracks = 25; }; mask = { width = 320; }; });",
+             &r);
+    const PeelSurfaceDef *d = &r.def;
+    int w = d->mask.width, h = d->mask.height;
+    size_t n = (size_t)w * h;
+    PeelError err = {{0}};
+    PeelHeightRaster ras;
+    cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
+    cr_assert_gt(faces, 100);
+    uint16_t *mask = malloc(sizeof *mask * n);
+    peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
+    uint16_t *height = peel_export_height(&ras, mask, &d->curl);
+    double hmax = peel_export_height_max(&d->curl);
+    uint8_t *normal = peel_export_normal(height, w, h, d->width, d->height, hmax);
+    uint16_t *state = peel_export_state(&r.snap, &d->mask, mask);
+    cr_assert(height && normal && state);
+    long long curled = 0, open = 0, lifted = 0, bad = 0;
+    double worst = 0;
+    for (int j = 1; j + 1 < h; j++)
+        for (int i = 1; i + 1 < w; i++) {
+            size_t p = (size_t)j * w + i;
+            /* the paint's own level where the mask is paint and no curl is higher */
+            if (mask[p] == 65535 && ras.z[p] <= d->curl.thickness)
+                bad += abs((int)height[p] - (int)lrint(65535 * d->curl.thickness / hmax)) > 1;
+            lifted += ras.z[p] > d->curl.thickness;
+            /* the normal is the height's gradient (central differences) */
+            double gx = (height[p + 1] - height[p - 1]) * hmax / 65535 / (2 * d->width / w);
+            double gy = (height[p - w] - height[p + w]) * hmax / 65535 / (2 * d->height / h);
+            double l = sqrt(gx * gx + gy * gy + 1), want[3] = {-gx / l, -gy / l, 1 / l}, got[3];
+            normal_at(normal, p, got);
+            for (int c = 0; c < 3; c++)
+                worst = fmax(worst, fabs(got[c] - want[c]));
+            /* the states partition the pixels as the mask does */
+            cr_assert(state[p] == 0 || state[p] == 21845 || state[p] == 43690, "state %d", state[p]);
+            if (state[p] == 0)
+                bad += mask[p] < 32768;
+            else
+                bad += mask[p] >= 32768;
+            open += state[p] == 21845;
+            curled += state[p] == 43690;
+        }
+    cr_expect_eq(bad, 0);
+    cr_expect(worst <= 0.01, "a normal is %g from the height's gradient", worst);
+    cr_expect_gt(open, 100, "open crack pixels");
+    cr_expect_gt(curled, 100, "pixels under curls");
+    cr_expect_gt(lifted, 100, "pixels where a curl rises above the paint");
+    free(mask), free(height), free(normal), free(state);
+    peel_raster_free(&ras);
+    run_free(&r);
+}
+
+Test(export, lists_are_parsed_and_bad_names_refused)
+{
+    int ex;
+    char msg[256];
+    cr_assert(peel_export_parse("obj,height", &ex, msg, sizeof msg));
+    cr_expect_eq(ex, PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT);
+    cr_assert(peel_export_parse("all", &ex, msg, sizeof msg));
+    cr_expect_eq(ex, 31);
+    cr_assert(!peel_export_parse("obj,heigth", &ex, msg, sizeof msg));
+    cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
+    cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));
+}
