@@ -99,8 +99,11 @@ base_shutters = wood
 paint_wall = weathered
 base_wall = plaster
 given = $(filter command line override,$(origin $(1)))
-paint_of = $(if $(call given,PAINT),$(PAINT),$(or $(paint_$(patsubst %_close,%,$(1))),gloss))
-base_of = $(if $(call given,BASE),$(BASE),$(or $(base_$(patsubst %_close,%,$(1))),wood))
+# A scene of one's own without PAINT=/BASE= keeps its .pov's own defaults
+# (nothing is declared for it; the message says "the .pov's").
+paint_of = $(if $(call given,PAINT),$(PAINT),$(paint_$(patsubst %_close,%,$(1))))
+base_of = $(if $(call given,BASE),$(BASE),$(base_$(patsubst %_close,%,$(1))))
+shown_of = $(or $(call $(1),$(2)),the .pov's)
 
 # Checked with make's own functions, so no value reaches a shell unchecked:
 # sizes are 1 to 16384 (plain digits, tested by the shell only once they
@@ -171,20 +174,21 @@ uninstall:
 # rule always runs but replaces the file only when a setting changed, so
 # PAINT=, BASE=, WIDTH=, HEIGHT= and QUALITY= re-render (and never
 # re-simulate) exactly when they change; reading the Makefile writes nothing.
-settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY) age $(or $(AGE),scene)\n\#declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n\#declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n
+hash := \#
+settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY) age $(or $(AGE),scene)\n$(if $(call paint_of,$(1)),$(hash)declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n)$(if $(call base_of,$(1)),$(hash)declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n)
 build/render/%.settings.inc: FORCE
 	@mkdir -p $(@D) && printf '$(call settings_text,$*)' > $@.new
 	@cmp -s $@.new $@ && rm -f $@.new || mv -f $@.new $@
 FORCE:
 .PRECIOUS: build/render/%.settings.inc
 
-check_materials = test -f povray/materials/$(call paint_of,$(1)).inc || { echo "peel: no paint povray/materials/$(call paint_of,$(1)).inc"; exit 1; }; \
-  test -f povray/materials/$(call base_of,$(1)).inc || { echo "peel: no base povray/materials/$(call base_of,$(1)).inc"; exit 1; }
+check_materials = $(if $(call paint_of,$(1)),test -f povray/materials/$(call paint_of,$(1)).inc || { echo "peel: no paint povray/materials/$(call paint_of,$(1)).inc"; exit 1; };) \
+  $(if $(call base_of,$(1)),test -f povray/materials/$(call base_of,$(1)).inc || { echo "peel: no base povray/materials/$(call base_of,$(1)).inc"; exit 1; };) true
 
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
        build/render/%.settings.inc tools/render.sh
 	@$(call check_materials,$*)
-	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call paint_of,$*) on $(call base_of,$*))"
+	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call shown_of,paint_of,$*) on $(call shown_of,base_of,$*))"
 	@start=$$(date +%s.%N); sh tools/render.sh -W $(WIDTH) -H $(HEIGHT) -q $(QUALITY) -L povray \
 	  -L $(dir $(call sim_of,$*)) -I build/render/$*.settings.inc -l build/render/$*.log -s build/render/$*.split $< $@ >/dev/null && \
 	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds

@@ -612,6 +612,12 @@ POV
     before=\$(stat -c %Y '$T/proj/build/door/stats.json') && sleep 1 &&
     make -s -C '$T/proj' door.png WIDTH=96 HEIGHT=72 QUALITY=draft PAINT=primer &&
     test \$(stat -c %Y '$T/proj/build/door/stats.json') = \"\$before\" && ! cmp -s '$T/door1.png' '$T/proj/door.png'"
+  check "make NAME.png keeps a .pov's own materials unless PAINT=/BASE= are given (plain.pov: its own; door: the figure's)" sh -c "
+    make -s -C '$T/proj' build/render/plain.settings.inc && ! grep -q 'Peel_Paint_File\|Peel_Base_File' '$T/proj/build/render/plain.settings.inc' &&
+    make -s -C '$T/proj' build/render/plain.settings.inc PAINT=primer && grep -q 'Peel_Paint_File = \"materials/primer.inc\"' '$T/proj/build/render/plain.settings.inc' &&
+    ! grep -q 'Peel_Base_File' '$T/proj/build/render/plain.settings.inc' &&
+    make -s -C '$T/proj' build/render/door.settings.inc && grep -q 'Peel_Base_File = \"materials/wood.inc\"' '$T/proj/build/render/door.settings.inc' &&
+    make -s -C '$T/proj' plain.png WIDTH=64 HEIGHT=48 QUALITY=draft && test -s '$T/proj/plain.png' && rm '$T/proj/plain.png'"
   # an interrupted render leaves no picture, and the next make finishes it
   rm -f "$T/proj/wall.png"
   # (a script's background jobs ignore SIGINT, so the terminal's Ctrl-C is

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Renders one picture with POV-Ray on both cores, the same bytes every run:
 # `make NAME.png` runs it, and it is installed as `peel-render` for a .pov
-# of one's own (see README, "Your own scene").
+# of one's own (see README, "Using peel in your own POV-Ray scene").
 #
 #   render.sh [options] SCENE.pov OUT.png
 #     -W N, -H N     the size in pixels (default 800 x 600)
@@ -39,7 +39,9 @@ while getopts W:H:q:L:I:D:l:s:h opt; do
 $OPTARG" ;;
     I) HI=$OPTARG ;; D) defs="$defs
 $OPTARG" ;;
-    l) LOG=$OPTARG ;; s) SPLIT=$OPTARG ;; *) usage ;;
+    l) LOG=$OPTARG ;; s) SPLIT=$OPTARG ;;
+    h) sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) usage ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -102,7 +104,7 @@ ok=1
 wait $a || ok=
 if [ -n "$b" ]; then wait $b || ok=; fi
 if [ -z "$ok" ]; then
-  tail -20 "$work"/log.* >&2
+  tail -n 20 "$work"/log.* >&2
   echo "$me: POV-Ray failed on $POV" >&2
   exit 1
 fi
