@@ -4,6 +4,8 @@
 #ifndef PEEL_GRID_IMPL_H
 #define PEEL_GRID_IMPL_H
 
+#include <math.h>
+
 #include "peel/grid.h"
 
 /* 64 bytes, one cache line: the relaxation marches are memory-bound, and
@@ -33,6 +35,7 @@ struct PeelGrid {
     double h;             /* cell size */
     double inv_h;         /* 1 / h, for the hot lookups */
     double width, height; /* surface size */
+    int tile;             /* periodic: positions wrap (a torus of nx x ny cells) */
     PeelCell *cells;
     double sb_dir[PEEL_DIRS]; /* strength_break's directional factors */
     /* crack strength: a factor of the break strength, or (when the scene
@@ -61,8 +64,20 @@ static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
 
 /* Cell index at a point, or -1 outside. Inline: the relaxation marches
  * call it at every half cell. */
+static inline int peel_grid_wrap(int i, int n)
+{
+    i %= n;
+    return i < 0 ? i + n : i;
+}
+
 static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
 {
+    if (g->tile) {
+        if (!(fabs(p.x) < 1e15 && fabs(p.y) < 1e15))
+            return -1;
+        return peel_grid_wrap((int)floor(p.y * g->inv_h), g->ny) * g->nx +
+               peel_grid_wrap((int)floor(p.x * g->inv_h), g->nx);
+    }
     if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
         return -1;
     int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
@@ -76,6 +91,17 @@ static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
 static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
 {
     return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
+}
+
+/* b - a; on a tiled surface the shortest way, through the edges. */
+static inline PeelVec2 peel_grid_delta(const PeelGrid *g, PeelVec2 a, PeelVec2 b)
+{
+    PeelVec2 d = peel_v2_sub(b, a);
+    if (g->tile) {
+        d.x -= g->width * floor(d.x / g->width + 0.5);
+        d.y -= g->height * floor(d.y / g->height + 0.5);
+    }
+    return d;
 }
 
 #endif

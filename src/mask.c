@@ -74,6 +74,19 @@ static void quad(uint16_t *px, int w, int rows0, int rows1, PeelVec2 pa, PeelVec
     }
 }
 
+/* Whether the six points' box meets the surface (with a pixel's margin). */
+static int touches(const PeelSnapshot *snap, PeelVec2 a, PeelVec2 b, PeelVec2 c, PeelVec2 d, PeelVec2 e,
+                   PeelVec2 f)
+{
+    PeelVec2 p[6] = {a, b, c, d, e, f};
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, m = 0.01 * fmax(snap->width, snap->height);
+    for (int i = 0; i < 6; i++) {
+        x0 = fmin(x0, p[i].x), x1 = fmax(x1, p[i].x);
+        y0 = fmin(y0, p[i].y), y1 = fmax(y1, p[i].y);
+    }
+    return x1 >= -m && x0 <= snap->width + m && y1 >= -m && y0 <= snap->height + m;
+}
+
 void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uint16_t *px, int j0,
                            int j1)
 {
@@ -91,8 +104,20 @@ void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uin
             PeelVec2 lb = peel_v2_add(b->p, peel_v2_scale(b->n, b->outer[0]));
             PeelVec2 ra = peel_v2_sub(a->p, peel_v2_scale(a->n, a->outer[1]));
             PeelVec2 rb = peel_v2_sub(b->p, peel_v2_scale(b->n, b->outer[1]));
-            quad(px, w, j0, j1, to_px(&xf, a->p), to_px(&xf, b->p), to_px(&xf, la), to_px(&xf, lb),
-                 to_px(&xf, ra), to_px(&xf, rb));
+            /* a tiled surface's paths run on past its edges: each piece is
+             * drawn in every image of the surface that it reaches */
+            int reach = snap->tile ? 1 : 0;
+            for (int oy = -reach; oy <= reach; oy++)
+                for (int ox = -reach; ox <= reach; ox++) {
+                    PeelVec2 o = peel_v2(ox * snap->width, oy * snap->height);
+                    PeelVec2 pa = peel_v2_add(a->p, o), pb = peel_v2_add(b->p, o);
+                    PeelVec2 qla = peel_v2_add(la, o), qlb = peel_v2_add(lb, o);
+                    PeelVec2 qra = peel_v2_add(ra, o), qrb = peel_v2_add(rb, o);
+                    if (reach && !touches(snap, pa, pb, qla, qlb, qra, qrb))
+                        continue;
+                    quad(px, w, j0, j1, to_px(&xf, pa), to_px(&xf, pb), to_px(&xf, qla), to_px(&xf, qlb),
+                         to_px(&xf, qra), to_px(&xf, qrb));
+                }
         }
     }
 }

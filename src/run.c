@@ -379,6 +379,7 @@ static int run_surface(PeelRun *r, int f, int i)
     if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
+        r->job[i].raster.tile = def->tile;
         sink.raster = &r->job[i].raster;
     }
     if (ex & PEEL_EXPORT_OBJ) {

@@ -14,7 +14,7 @@
 #include <string.h>
 #include "alloc.h"
 
-typedef enum { K_FLOAT, K_INT, K_FIELD } Kind;
+typedef enum { K_FLOAT, K_INT, K_BOOL, K_FIELD } Kind;
 
 typedef struct {
     const char *path;
@@ -33,6 +33,8 @@ typedef struct {
     {path, K_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
 #define I(path, member, def, min, max) \
     {path, K_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+#define B(path, member, def) \
+    {path, K_BOOL, offsetof(PeelSurfaceDef, member), def, 0, 1, 0, 0, 0}
 #define FLD(path, member, def, min, max) \
     {path, K_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
 #define FLDL(path, member, def, min, max) \
@@ -49,6 +51,7 @@ static const Key keys[] = {
     I("cells", cells, 200, 0, 1000000),
     I("seed", seed, 1, 0, 4294967295.0),
     F("age", age, 1.0, 0.0, 1.0),
+    B("tile", tile, 0),
     FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
     /* the defaults make lightly cracked paint (README, "Defaults"): a
      * gently varying strength, so that the first cracks are spread over
@@ -521,6 +524,15 @@ static int check_surface(Ctx *c, config_setting_t *g, const PeelSceneOptions *op
     if (s->mask.height > 65536)
         return fail(c, g, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
                     s->name, s->mask.width, s->mask.height);
+    /* a torus of square cells: whole numbers of them both ways */
+    double fx = s->width / s->cell_size, fy = s->height / s->cell_size;
+    if (s->tile && (fabs(fx - floor(fx + 0.5)) > 1e-6 * fx || fabs(fy - floor(fy + 0.5)) > 1e-6 * fy)) {
+        const config_setting_t *ts = config_setting_lookup(g, "tile");
+        return fail(c, ts ? ts : g, "surface '%s': a tiled surface is a whole number of cells each way, but %g x %g "
+                    "with cell_size %g is %.4g x %.4g cells (give cell_size a common divisor of width and height)",
+                    s->name, peel_unit_from_metres(&s->unit, s->width), peel_unit_from_metres(&s->unit, s->height),
+                    peel_unit_from_metres(&s->unit, s->cell_size), fx, fy);
+    }
     return 0;
 }
 
@@ -578,7 +590,11 @@ static int read_surface(Ctx *c, config_setting_t *g,
             continue;
         }
         double v = key->def;
-        if (e && (key->length ? get_length(c, e, key->min, key->max, &v) : get_ranged(c, e, key->min, key->max, &v)))
+        if (e && key->kind == K_BOOL) {
+            if (config_setting_type(e) != CONFIG_TYPE_BOOL)
+                return fail(c, e, "'%s' must be true or false", key->path);
+            v = config_setting_get_bool(e);
+        } else if (e && (key->length ? get_length(c, e, key->min, key->max, &v) : get_ranged(c, e, key->min, key->max, &v)))
             return -1;
         if (key->kind == K_INT && v != floor(v))
             return fail(c, e, "'%s' must be a whole number", key->path);
@@ -1334,6 +1350,8 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
                 fprintf(out, "%s%s = %lld;\n", ind, leaf, s->seed);
             else if (key->kind == K_INT)
                 fprintf(out, "%s%s = %d;\n", ind, leaf, *(const int *)base);
+            else if (key->kind == K_BOOL)
+                fprintf(out, "%s%s = %s;\n", ind, leaf, *(const int *)base ? "true" : "false");
             else {
                 char nb[32];
                 double v = *(const double *)base;

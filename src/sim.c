@@ -208,7 +208,7 @@ static int near_active_end(const Sim *s, PeelVec2 q)
         if (!s->cur.ends[e].active)
             continue;
         PeelVec2 p = gpt(&s->cur, end_index(&s->cur, e));
-        if (peel_v2_len(peel_v2_sub(q, p)) < h)
+        if (peel_v2_len(peel_grid_delta(s->g, q, p)) < h)
             return 1;
     }
     return 0;
@@ -367,8 +367,8 @@ static void traverse(const PeelGrid *g, PeelVec2 a, PeelVec2 b, CellVisit visit,
     double tdx = dx != 0 ? fabs(1 / dx) : 2, tdy = dy != 0 ? fabs(1 / dy) : 2;
     double t = 0;
     for (int guard = 0; guard < 4 * (g->nx + g->ny); guard++) {
-        int ci = i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i);
-        int cj = j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j);
+        int ci = g->tile ? peel_grid_wrap(i, g->nx) : (i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i));
+        int cj = g->tile ? peel_grid_wrap(j, g->ny) : (j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j));
         if (visit(user, cj * g->nx + ci, t))
             return;
         if (i == ie && j == je)
@@ -433,10 +433,16 @@ static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
     double h = g->h, r = fmax(h, BIRTH_HALO * s->cur.dr);
     int i0 = (int)floor((fmin(a.x, b.x) - r) / h), i1 = (int)floor((fmax(a.x, b.x) + r) / h);
     int j0 = (int)floor((fmin(a.y, b.y) - r) / h), j1 = (int)floor((fmax(a.y, b.y) + r) / h);
-    for (int j = j0 < 0 ? 0 : j0; j <= j1 && j < g->ny; j++)
-        for (int i = i0 < 0 ? 0 : i0; i <= i1 && i < g->nx; i++) {
-            int ci = j * g->nx + i;
-            double d = peel_seg_dist(peel_grid_cell_centre(g, ci), a, b, NULL);
+    /* on a tiled surface the cells around the segment as it lies (its
+     * coordinates run on past the edges), found through the wrap */
+    if (!g->tile) {
+        j0 = j0 < 0 ? 0 : j0, i0 = i0 < 0 ? 0 : i0;
+        j1 = j1 < g->ny ? j1 : g->ny - 1, i1 = i1 < g->nx ? i1 : g->nx - 1;
+    }
+    for (int j = j0; j <= j1; j++)
+        for (int i = i0; i <= i1; i++) {
+            int ci = peel_grid_wrap(j, g->ny) * g->nx + peel_grid_wrap(i, g->nx);
+            double d = peel_seg_dist(peel_v2((i + 0.5) * h, (j + 0.5) * h), a, b, NULL);
             if (d <= h * 0.5)
                 visit_mark(s, ci, 0);
             else if (d <= r && !g->cells[ci].no_birth) {
@@ -485,6 +491,9 @@ static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at
         if (k == ip || k + 1 == ip)
             continue;
         PeelVec2 a = gpt(c, k), b = gpt(c, k + 1);
+        /* on a tiled surface, the segment's image nearest the step */
+        PeelVec2 shift = peel_v2_sub(peel_v2_add(p, peel_grid_delta(s->g, p, a)), a);
+        a = peel_v2_add(a, shift), b = peel_v2_add(b, shift);
         if ((a.x < x0 && b.x < x0) || (a.x > x1 && b.x > x1) || (a.y < y0 && b.y < y0) || (a.y > y1 && b.y > y1))
             continue;
         double t, u;
@@ -500,18 +509,25 @@ static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at
  * closest point on a segment of B whose bisector region contains e; the
  * closest point on any segment if no region does. Only segments within
  * two cells count: a bisector wedge of a far segment may contain e too. */
-static void join_point(const PeelCrack *b, PeelVec2 e, double h, int *seg, double *t)
+/* On a tiled surface B's points may lie in another image of the surface
+ * than e: each segment is measured against the image of e nearest it, and
+ * *shift is what moves e into the chosen segment's image (0 otherwise). */
+static void join_point(const PeelGrid *g, const PeelCrack *b, PeelVec2 e0, double h, int *seg, double *t,
+                       PeelVec2 *shift)
 {
     double best = 1e300, best_any = 1e300;
     int bs = -1, ba = 0;
     double bt = 0, bta = 0;
+    PeelVec2 sh = {0, 0}, sha = {0, 0};
     for (int m = 0; m + 1 < b->n; m++) {
         PeelVec2 q0 = b->pts[m], q1 = b->pts[m + 1];
+        PeelVec2 e = peel_v2_add(q0, peel_grid_delta(g, q0, e0));
         double tt, d = peel_seg_dist(e, q0, q1, &tt);
         if (d < best_any) {
             best_any = d;
             ba = m;
             bta = tt;
+            sha = peel_v2_sub(e, e0);
         }
         PeelVec2 b0 = peel_crack_bisector(b, m), b1 = peel_crack_bisector(b, m + 1);
         int in0 = peel_v2_cross(b0, peel_v2_sub(e, q0)) * peel_v2_cross(b0, peel_v2_sub(q1, q0)) >= 0;
@@ -520,14 +536,17 @@ static void join_point(const PeelCrack *b, PeelVec2 e, double h, int *seg, doubl
             best = d;
             bs = m;
             bt = tt;
+            sh = peel_v2_sub(e, e0);
         }
     }
     if (bs < 0) {
         bs = ba;
         bt = bta;
+        sh = sha;
     }
     *seg = bs;
     *t = bt;
+    *shift = sh;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -568,15 +587,20 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
     double h = s->g->h;
     int m;
     double t;
-    join_point(b, p, h, &m, &t);
-    PeelVec2 jp = peel_v2_lerp(b->pts[m], b->pts[m + 1], t);
+    PeelVec2 shift;
+    /* jp on B (jb, in B's coordinates; jp the same point as this crack's
+     * run on: they differ by whole surfaces on a tiled one) */
+    join_point(s->g, b, p, h, &m, &t, &shift);
+    PeelVec2 jp = peel_v2_sub(peel_v2_lerp(b->pts[m], b->pts[m + 1], t), shift);
     /* the connection must not cross a third crack on its way to B: where
      * it would, the end joins B at the closest point to where it entered */
     HitCtx third = {s, -1, 2};
     traverse(s->g, p, jp, visit_hit, &third);
     if (third.hit_cell >= 0 && s->g->cells[third.hit_cell].crack != bid) {
-        join_point(b, entry, h, &m, &t);
-        jp = peel_v2_lerp(b->pts[m], b->pts[m + 1], t);
+        PeelVec2 se;
+        join_point(s->g, b, entry, h, &m, &t, &se);
+        /* entry and p lie in the same image: the shift moves p too */
+        jp = peel_v2_sub(peel_v2_lerp(b->pts[m], b->pts[m + 1], t), se);
     }
     /* segments no longer than a cell, as every step (4.2) */
     double gap = peel_v2_len(peel_v2_sub(jp, p));
@@ -649,6 +673,8 @@ static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
 /* Clips p + t (q - p) to the surface; returns 1 when q was outside. */
 static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
 {
+    if (g->tile)
+        return 0; /* no border: the surface wraps */
     double t = 1;
     PeelVec2 d = peel_v2_sub(*q, p);
     if (q->x < 0)

@@ -79,6 +79,7 @@ void peel_snapshot_free_paths(PeelSnapshot *snap)
     snap->cell_size = keep.cell_size;
     snap->done = keep.done;
     snap->age = keep.age;
+    snap->tile = keep.tile;
     snap->sim = keep.sim;
     snap->grid_cells = keep.grid_cells;
     snap->state_bytes = keep.state_bytes;
@@ -116,7 +117,7 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
         out->stations[i].n = ns;
         /* the base shows, and a peel reaches, only as far as the surface's
          * border: the mask and the curls stop there alike */
-        for (int j = 0; j < ns; j++) {
+        for (int j = 0; j < ns && !def->tile; j++) {
             PeelStation *st = &out->stations[i].st[j];
             for (int sd = 0; sd < 2; sd++) {
                 PeelVec2 n = sd ? peel_v2_scale(st->n, -1) : st->n;
@@ -134,6 +135,7 @@ static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, Peel
     out->width = def->width;
     out->height = def->height;
     out->cell_size = def->cell_size;
+    out->tile = def->tile;
     int nx, ny;
     peel_grid_dims(grid, &nx, &ny);
     out->grid_cells = (long long)nx * ny;

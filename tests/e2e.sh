@@ -294,6 +294,14 @@ check "defaults: --print-scene shows the default strength's noise and the lighte
   grep -A1 'strength_break = { value = 0.8;' '$T/plain.txt' | grep -q 'noise = { scale = 0.15; octaves = 4; amplitude = 0.2;' &&
   grep -q 'adhesion = { value = 0.97;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
 
+# ---- tiling: tile = true ----
+check "tile = true: no crack ends at a border, some run on past an edge, the maps are written" sh -c "
+  '$PEEL' tests/scenes/sign.scene --out '$T/tile' --quiet --set tile=true --export height,state &&
+  ! grep -q '\"kind\": \"boundary\"' '$T/tile/cracks.json' && grep -q '\"kind\": \"junction\"' '$T/tile/cracks.json' &&
+  grep -q '\[-0\.[0-9]*,\|\[0\.6[0-9]*[1-9][0-9]*,' '$T/tile/cracks.json' &&
+  test -s '$T/tile/sign_board_height.png' &&
+  '$PEEL' tests/scenes/sign.scene --out '$T/tile0' --quiet && grep -q '\"kind\": \"boundary\"' '$T/tile0/cracks.json'"
+
 # ---- exports: --export obj,height,normal,distance,state ----
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/ex' --quiet --export all &&

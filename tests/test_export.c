@@ -137,3 +137,99 @@ Test(export, lists_are_parsed_and_bad_names_refused)
     cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
     cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));
 }
+
+/* Mean |a - b| of two lines of n pixels, stride apart. */
+static double line_diff(const uint16_t *a, const uint16_t *b, int n, int stride)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++)
+        s += abs((int)a[(size_t)i * stride] - (int)b[(size_t)i * stride]);
+    return s / n / 65535.0;
+}
+
+/* How the last column meets the first (and the last row the first),
+ * against the neighbouring columns (rows) inside: the largest interior
+ * difference, and the 95th percentile of them. */
+typedef struct {
+    double edge_col, max_col, p95_col, edge_row, max_row, p95_row;
+} Seam;
+
+static int cmp_d(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static Seam seam_of(const uint16_t *px, int w, int h)
+{
+    Seam s;
+    double *d = malloc(sizeof *d * (size_t)(w > h ? w : h));
+    for (int i = 0; i + 1 < w; i++)
+        d[i] = line_diff(px + i, px + i + 1, h, w);
+    qsort(d, (size_t)w - 1, sizeof *d, cmp_d);
+    s.max_col = d[w - 2], s.p95_col = d[(int)(0.95 * (w - 2))];
+    s.edge_col = line_diff(px, px + w - 1, h, w);
+    for (int j = 0; j + 1 < h; j++)
+        d[j] = line_diff(px + (size_t)j * w, px + (size_t)(j + 1) * w, w, 1);
+    qsort(d, (size_t)h - 1, sizeof *d, cmp_d);
+    s.max_row = d[h - 2], s.p95_row = d[(int)(0.95 * (h - 2))];
+    s.edge_row = line_diff(px, px + (size_t)(h - 1) * w, w, 1);
+    free(d);
+    return s;
+}
+
+#define TILE_SCENE(tile)                                                                           \
+    "surfaces = ({ width = 0.6; height = 0.4; cell_size = 0.004; seed = %d; " tile                 \
+    " paint = { adhesion = 0.9; }; sim = { max_cracks = 80; }; mask = { width = 600; }; });"
+
+/* The mask and height map of a surface, and its network's ends. */
+static void tile_maps(const char *fmt, int seed, Run *r, uint16_t **mask, uint16_t **height)
+{
+    char text[512];
+    snprintf(text, sizeof text, fmt, seed);
+    run_text(text, r);
+    const PeelSurfaceDef *d = &r->def;
+    int w = d->mask.width, h = d->mask.height;
+    PeelError err = {{0}};
+    PeelHeightRaster ras;
+    cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
+    ras.tile = d->tile;
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r->snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
+    *mask = malloc(sizeof **mask * (size_t)w * h);
+    peel_mask_render_rows(&r->snap, &d->mask, *mask, 0, h);
+    *height = peel_export_height(&ras, *mask, &d->curl);
+    peel_raster_free(&ras);
+}
+
+Test(export, a_tiled_surface_wraps_and_its_mask_and_height_map_tile)
+{
+    for (int seed = 1; seed <= 3; seed++) {
+        Run r, u;
+        uint16_t *mask, *height, *umask, *uheight;
+        tile_maps(TILE_SCENE("tile = true;"), seed, &r, &mask, &height);
+        tile_maps(TILE_SCENE(""), seed, &u, &umask, &uheight);
+        int w = r.def.mask.width, h = r.def.mask.height, crossing = 0;
+        /* no border: no crack ends at one, and some run on past an edge */
+        for (int c = 0; c < r.snap.net.n; c++) {
+            const PeelCrack *k = &r.snap.net.cracks[c];
+            for (int e = 0; e < 2; e++)
+                cr_expect_neq(k->ends[e].kind, PEEL_END_BOUNDARY, "seed %d: crack %d ends at a border", seed, c);
+            for (int p = 0; p < k->n; p++)
+                crossing += k->pts[p].x < 0 || k->pts[p].x > r.def.width || k->pts[p].y < 0 || k->pts[p].y > r.def.height;
+        }
+        cr_expect_gt(crossing, 0, "seed %d: no crack crosses an edge", seed);
+        Seam m = seam_of(mask, w, h), hm = seam_of(height, w, h), um = seam_of(umask, w, h);
+        /* the opposite edges meet as neighbouring columns and rows inside do */
+        cr_expect(m.edge_col <= m.p95_col && m.edge_row <= m.p95_row, "seed %d: mask seam %g / %g (p95 %g / %g)", seed,
+                  m.edge_col, m.edge_row, m.p95_col, m.p95_row);
+        cr_expect(hm.edge_col <= hm.max_col && hm.edge_row <= hm.max_row, "seed %d: height seam %g / %g (max %g / %g)",
+                  seed, hm.edge_col, hm.edge_row, hm.max_col, hm.max_row);
+        /* and the same surface untiled does not: the check can fail */
+        cr_expect(um.edge_col > um.max_col && um.edge_row > um.max_row, "seed %d: untiled seam %g / %g (max %g / %g)",
+                  seed, um.edge_col, um.edge_row, um.max_col, um.max_row);
+        free(mask), free(height), free(umask), free(uheight);
+        run_free(&r);
+        run_free(&u);
+    }
+}

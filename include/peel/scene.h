@@ -66,6 +66,7 @@ typedef struct PeelSurfaceDef {
     int cells;             /* cells along the longer side (alternative to cell_size) */
     long long seed;
     double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
+    int tile;              /* periodic in u and v: cracks cross the edges */
     PeelPaintDef paint;
     PeelSimDef sim;
     PeelMergeDef merge;
