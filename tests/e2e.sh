@@ -225,6 +225,13 @@ while IFS='|' read -r file line msg; do
     test ! -e '$out' || { echo 'output written'; exit 1; }
     ! grep -q 'Sanitizer\|runtime error' '$T/err'"
 done < tests/bad/expect.txt
+# bad --set values (tests/bad/sets.txt: scene|KEY=VALUE|message)
+while IFS='|' read -r scene arg msg; do
+  [ -n "$scene" ] || continue
+  check "bad --set $arg: exit 1, one line naming --set" sh -c "
+    '$PEEL' '$scene' --set '$arg' --check 2>'$T/err'; test \$? -eq 1 || exit 1
+    test \$(wc -l < '$T/err') -eq 1 && grep -qF -- \"$msg\" '$T/err' || { cat '$T/err'; exit 1; }"
+done < tests/bad/sets.txt
 # not an error but a warning: the outputs are written, and the user told why
 check "a scene that makes no crack: exit 0, its outputs, and a warning saying why (tests/bad/no_crack.scene)" sh -c "
   '$PEEL' tests/bad/no_crack.scene --out '$T/nocrack' --quiet 2>'$T/err' && test -s '$T/nocrack/no_crack.inc' &&
