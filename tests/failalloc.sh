@@ -9,9 +9,10 @@ T=$(mktemp -d /tmp/peel-failalloc.XXXXXX)
 trap 'rm -rf "$T"' EXIT
 export LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0
 export ASAN_OPTIONS=detect_leaks=1
-# the run, and the run with frames (rounds, frame folders, frames.inc)
+# the run, the run with frames (rounds, frame folders, frames.inc) and
+# the run with every export (OBJ, the raster, the maps)
 bad=0
-for args in "" "--frames 2"; do
+for args in "" "--frames 2" "--export all"; do
 total=$(PEEL_FAIL_ALLOC=0 "$PEEL" tests/scenes/alloc.scene --out "$T/count" --quiet --threads 1 $args 2>&1 |
         sed -n 's/^allocations: //p')
 [ -n "$total" ] || { echo "not ok - the FAILALLOC build does not count allocations"; exit 1; }
