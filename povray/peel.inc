@@ -77,6 +77,36 @@
   #end
 #end
 
+// Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT):
+// a surface of shape = { type = "cylinder"; ... }: a solid cylinder about
+// the y axis from y = 0 to Height, the mask wrapped round it (u = 0 faces
+// -z and runs towards +x, as the curls' mesh does), the base inside the
+// cracks. The generated NAME_SURFACE_Object macros call it for cylinders.
+// The paint and base keep their scene coordinates on the body; on the
+// curls the paint is uv-mapped in surface coordinates (u round, v up).
+#macro Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #local Peel_Body = cylinder { <0, 0, 0>, <0, Height, 0>, Radius
+    texture {
+      // map_type 2 wraps the unit square round the y axis from +x; turned
+      // a quarter so that u = 0 faces -z
+      image_pattern { png Mask interpolate 2 map_type 2 once }
+      texture_map {
+        [0.5 BaseT rotate -y * 90 scale <1, 1 / Height, 1>]
+        [0.5 PaintT rotate -y * 90 scale <1, 1 / Height, 1>]
+      }
+      scale <1, Height, 1> rotate y * 90
+    }
+  }
+  #if (HasCurls)
+    union {
+      object { Peel_Body }
+      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+    }
+  #else
+    object { Peel_Body }
+  #end
+#end
+
 // Peel_Texture(Mask, PaintT, BaseT): the mask as a texture in unit uv
 // space, for an object of your own with uvs (a mesh from a modeller, a
 // lathe, a sphere...): paint where the mask is 1, the base in the cracks.

@@ -139,13 +139,13 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             /* clipped to the surface: a peel stops at its border (a tiled
              * one has none: width 0) */
             v[0] = width > 0 ? fmin(fmax(x, 0), width) : x;
-            v[1] = width > 0 ? fmin(fmax(y, 0), height) : y;
+            v[1] = height > 0 ? fmin(fmax(y, 0), height) : y;
             v[2] = z;
             /* uv: where this paint lay before it peeled, in surface
              * coordinates, so textures follow the paint onto its curl */
             double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
             uv[0] = width > 0 ? fmin(fmax(hinge.x - w->n.x * at, 0), width) : hinge.x - w->n.x * at;
-            uv[1] = width > 0 ? fmin(fmax(hinge.y - w->n.y * at, 0), height) : hinge.y - w->n.y * at;
+            uv[1] = height > 0 ? fmin(fmax(hinge.y - w->n.y * at, 0), height) : hinge.y - w->n.y * at;
             double *nn = &m->n[3 * (size_t)(base + r * nc + j)];
             nn[0] = nn[1] = nn[2] = 0;
             if (j == nc - 1)
@@ -331,8 +331,8 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
             continue;
         const PeelStations *st = &snap->stations[i];
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->tile ? 0 : snap->width,
-                            snap->tile ? 0 : snap->height, &rows, &cap, &sk);
+            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->wrap[0] ? 0 : snap->width,
+                            snap->wrap[1] ? 0 : snap->height, &rows, &cap, &sk);
         /* and every crack's rest at its end */
         if (!rc)
             rc = hand_over(mesh, &sk, 1);

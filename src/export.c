@@ -42,7 +42,7 @@ int peel_export_parse(const char *list, int *out, char *msg, size_t n)
 
 int peel_raster_init(PeelHeightRaster *r, int w, int h, double width, double height, PeelError *err)
 {
-    r->w = w, r->h = h, r->width = width, r->height = height, r->tile = 0;
+    r->w = w, r->h = h, r->width = width, r->height = height, r->wrap[0] = r->wrap[1] = 0;
     r->z = calloc((size_t)w * h, sizeof *r->z);
     if (!r->z) {
         peel_error_set(err, NULL, 0, "out of memory for a height map of %d x %d", w, h);
@@ -88,11 +88,11 @@ int peel_raster_add(void *raster, const PeelMesh *m, PeelError *err)
     (void)err;
     PeelHeightRaster *r = raster;
     double sx = r->w / r->width, sy = r->h / r->height;
-    int reach = r->tile ? 1 : 0;
+    int rx = r->wrap[0], ry = r->wrap[1];
     for (int f = 0; f < m->nf; f++)
-        /* a tiled surface's curls run on past its edges: every image */
-        for (int oy = -reach; oy <= reach; oy++)
-            for (int ox = -reach; ox <= reach; ox++) {
+        /* a wrapped surface's curls run on past its edges: every image */
+        for (int oy = -ry; oy <= ry; oy++)
+            for (int ox = -rx; ox <= rx; ox++) {
                 double p[3][3];
                 for (int k = 0; k < 3; k++) {
                     const double *v = &m->v[3 * (size_t)m->f[3 * (size_t)f + k]];

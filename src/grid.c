@@ -118,7 +118,8 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->inv_h = 1.0 / g->h;
     g->width = def->width;
     g->height = def->height;
-    g->tile = def->tile;
+    g->wrap[0] = def->wrap[0];
+    g->wrap[1] = def->wrap[1];
     g->nx = grid_nx(def);
     g->ny = grid_ny(def);
     size_t n = (size_t)g->nx * g->ny;
@@ -212,15 +213,8 @@ void peel_grid_sample(const PeelGrid *g, PeelQuantity q, PeelVec2 p,
     double x0 = floor(fx), y0 = floor(fy);
     double ax = fx - x0, ay = fy - y0;
     int i0 = (int)x0, j0 = (int)y0, i1 = i0 + 1, j1 = j0 + 1;
-    if (g->tile) {
-        i0 = peel_grid_wrap(i0, g->nx), i1 = peel_grid_wrap(i1, g->nx);
-        j0 = peel_grid_wrap(j0, g->ny), j1 = peel_grid_wrap(j1, g->ny);
-    } else {
-        i0 = i0 < 0 ? 0 : (i0 >= g->nx ? g->nx - 1 : i0);
-        i1 = i1 < 0 ? 0 : (i1 >= g->nx ? g->nx - 1 : i1);
-        j0 = j0 < 0 ? 0 : (j0 >= g->ny ? g->ny - 1 : j0);
-        j1 = j1 < 0 ? 0 : (j1 >= g->ny ? g->ny - 1 : j1);
-    }
+    i0 = peel_grid_col(g, i0), i1 = peel_grid_col(g, i1);
+    j0 = peel_grid_row(g, j0), j1 = peel_grid_row(g, j1);
     float buf[4][PEEL_DIRS];
     const float *a = quantity(g, (size_t)j0 * g->nx + i0, q, buf[0]);
     const float *b = quantity(g, (size_t)j0 * g->nx + i1, q, buf[1]);

@@ -35,7 +35,8 @@ struct PeelGrid {
     double h;             /* cell size */
     double inv_h;         /* 1 / h, for the hot lookups */
     double width, height; /* surface size */
-    int tile;             /* periodic: positions wrap (a torus of nx x ny cells) */
+    int wrap[2];          /* periodic in u, in v: positions wrap (tile: both, a torus;
+                           * a cylinder: u) */
     PeelCell *cells;
     double sb_dir[PEEL_DIRS]; /* strength_break's directional factors */
     /* crack strength: a factor of the break strength, or (when the scene
@@ -72,20 +73,40 @@ static inline int peel_grid_wrap(int i, int n)
 
 static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
 {
-    if (g->tile) {
-        if (!(fabs(p.x) < 1e15 && fabs(p.y) < 1e15))
+    int i, j;
+    if (g->wrap[0]) {
+        if (!(fabs(p.x) < 1e15))
             return -1;
-        return peel_grid_wrap((int)floor(p.y * g->inv_h), g->ny) * g->nx +
-               peel_grid_wrap((int)floor(p.x * g->inv_h), g->nx);
+        i = peel_grid_wrap((int)floor(p.x * g->inv_h), g->nx);
+    } else {
+        if (!(p.x >= 0 && p.x <= g->width))
+            return -1;
+        i = (int)(p.x * g->inv_h);
+        if (i >= g->nx)
+            i = g->nx - 1;
     }
-    if (!(p.x >= 0 && p.y >= 0 && p.x <= g->width && p.y <= g->height))
-        return -1;
-    int i = (int)(p.x * g->inv_h), j = (int)(p.y * g->inv_h);
-    if (i >= g->nx)
-        i = g->nx - 1;
-    if (j >= g->ny)
-        j = g->ny - 1;
+    if (g->wrap[1]) {
+        if (!(fabs(p.y) < 1e15))
+            return -1;
+        j = peel_grid_wrap((int)floor(p.y * g->inv_h), g->ny);
+    } else {
+        if (!(p.y >= 0 && p.y <= g->height))
+            return -1;
+        j = (int)(p.y * g->inv_h);
+        if (j >= g->ny)
+            j = g->ny - 1;
+    }
     return j * g->nx + i;
+}
+
+/* Column i (row j) of the grid, wrapped or clamped as the surface is. */
+static inline int peel_grid_col(const PeelGrid *g, int i)
+{
+    return g->wrap[0] ? peel_grid_wrap(i, g->nx) : (i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i));
+}
+static inline int peel_grid_row(const PeelGrid *g, int j)
+{
+    return g->wrap[1] ? peel_grid_wrap(j, g->ny) : (j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j));
 }
 
 static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
@@ -93,14 +114,14 @@ static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
     return peel_v2((cell % g->nx + 0.5) * g->h, (cell / g->nx + 0.5) * g->h);
 }
 
-/* b - a; on a tiled surface the shortest way, through the edges. */
+/* b - a; along a wrapped axis the shortest way, through the edges. */
 static inline PeelVec2 peel_grid_delta(const PeelGrid *g, PeelVec2 a, PeelVec2 b)
 {
     PeelVec2 d = peel_v2_sub(b, a);
-    if (g->tile) {
+    if (g->wrap[0])
         d.x -= g->width * floor(d.x / g->width + 0.5);
+    if (g->wrap[1])
         d.y -= g->height * floor(d.y / g->height + 0.5);
-    }
     return d;
 }
 

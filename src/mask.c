@@ -106,14 +106,14 @@ void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uin
             PeelVec2 rb = peel_v2_sub(b->p, peel_v2_scale(b->n, b->outer[1]));
             /* a tiled surface's paths run on past its edges: each piece is
              * drawn in every image of the surface that it reaches */
-            int reach = snap->tile ? 1 : 0;
-            for (int oy = -reach; oy <= reach; oy++)
-                for (int ox = -reach; ox <= reach; ox++) {
+            int rx = snap->wrap[0], ry = snap->wrap[1];
+            for (int oy = -ry; oy <= ry; oy++)
+                for (int ox = -rx; ox <= rx; ox++) {
                     PeelVec2 o = peel_v2(ox * snap->width, oy * snap->height);
                     PeelVec2 pa = peel_v2_add(a->p, o), pb = peel_v2_add(b->p, o);
                     PeelVec2 qla = peel_v2_add(la, o), qlb = peel_v2_add(lb, o);
                     PeelVec2 qra = peel_v2_add(ra, o), qrb = peel_v2_add(rb, o);
-                    if (reach && !touches(snap, pa, pb, qla, qlb, qra, qrb))
+                    if ((rx || ry) && !touches(snap, pa, pb, qla, qlb, qra, qrb))
                         continue;
                     quad(px, w, j0, j1, to_px(&xf, pa), to_px(&xf, pb), to_px(&xf, qla), to_px(&xf, qlb),
                          to_px(&xf, qra), to_px(&xf, qrb));

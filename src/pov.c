@@ -158,6 +158,17 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            sn, nm, sn, sn, nm, sn, nm);
     else
         peel_writer_printf(w, "#declare %s_%s_HasCurls = 0;\n#declare %s_%s_Curls = 0;\n", sn, nm, sn, nm);
+    if (def->shape == PEEL_SHAPE_CYLINDER) {
+        /* a cylinder: the surface wrapped round the y axis (peel.inc) */
+        peel_writer_printf(w, "#declare %s_%s_Radius = ", sn, nm);
+        peel_writer_len(w, def->radius, 6, &def->unit);
+        peel_writer_printf(w,
+                           ";\n#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                           "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                           "#end\n",
+                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+        return;
+    }
     peel_writer_printf(w,
                        "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
                        "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
@@ -242,6 +253,18 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
         if (ps->curls[i].nf > 0)
             peel_writer_printf(w, "#if (%s_%s_HasCurls) #declare %s_Curls[%d] = %s_%s_Curls; #end\n", sn,
                                ps->scene->surfaces[i].name, sn, i, sn, ps->scene->surfaces[i].name);
+    int shaped = 0;
+    for (int i = 0; i < n; i++)
+        shaped |= ps->scene->surfaces[i].shape != PEEL_SHAPE_PLANE;
+    if (shaped) {
+        /* surfaces of other shapes: each through its own object macro */
+        peel_writer_printf(w, "#macro %s_Object(I, PaintT, BaseT, UnderT)\n  #switch (I)\n", sn);
+        for (int i = 0; i < n; i++)
+            peel_writer_printf(w, "  #case (%d) %s_%s_Object(PaintT, BaseT, UnderT) #break\n", i, sn,
+                               ps->scene->surfaces[i].name);
+        peel_writer_puts(w, "  #end\n#end\n");
+        return;
+    }
     peel_writer_printf(w,
                        "#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
                        "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"

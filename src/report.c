@@ -1,5 +1,6 @@
 #include "peel/report.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/resource.h>
@@ -78,6 +79,13 @@ static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int sid
     peel_writer_puts(w, "]");
 }
 
+/* u on a cylinder, in [0, width) */
+static double wrap_u(double u, double width)
+{
+    double x = fmod(u, width);
+    return x < 0 ? x + width : x;
+}
+
 void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
 {
     const PeelSurfaceDef *d = r->def;
@@ -91,6 +99,14 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     peel_writer_len(w, d->cell_size, 6, u);
     peel_writer_puts(w, ", \"age\": ");
     peel_writer_num(w, r->snap.age, 6);
+    /* a cylinder says so (a plane's part is as it always was), and its u
+     * runs over [0, 2 pi r): a crack across the seam is one crack whose
+     * points come in at u = 0 again */
+    int cyl = d->shape == PEEL_SHAPE_CYLINDER;
+    if (cyl) {
+        peel_writer_puts(w, ", \"shape\": \"cylinder\", \"radius\": ");
+        peel_writer_len(w, d->radius, 6, u);
+    }
     peel_writer_puts(w, ",\n \"cracks\": [\n");
     const PeelNetwork *net = &r->snap.net;
     for (int c = 0; c < net->n; c++) {
@@ -98,7 +114,7 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
         for (int p = 0; p < k->n; p++) {
             peel_writer_puts(w, p ? ",[" : "[");
-            peel_writer_len(w, k->pts[p].x, 6, u);
+            peel_writer_len(w, cyl ? wrap_u(k->pts[p].x, d->width) : k->pts[p].x, 6, u);
             peel_writer_puts(w, ",");
             peel_writer_len(w, k->pts[p].y, 6, u);
             peel_writer_puts(w, "]");
@@ -120,7 +136,7 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
             else
                 peel_writer_puts(w, "null");
             peel_writer_puts(w, ", \"at\": [");
-            peel_writer_len(w, en->at.x, 6, u);
+            peel_writer_len(w, cyl ? wrap_u(en->at.x, d->width) : en->at.x, 6, u);
             peel_writer_puts(w, ",");
             peel_writer_len(w, en->at.y, 6, u);
             peel_writer_puts(w, "]}");

@@ -368,7 +368,7 @@ static int run_surface(PeelRun *r, int f, int i)
         res->cracks = res->snap.net.n;
         res->merged_segments = res->snap.merged.segments;
     }
-    PeelMap map = peel_map_plane();
+    PeelMap map = def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius) : peel_map_plane();
     PeelObjCurls obj = {0};
     int ex = last ? r->def.exports : 0;
     CurlSink sink = {r, &r->curls[i], NULL, NULL};
@@ -379,7 +379,8 @@ static int run_surface(PeelRun *r, int f, int i)
     if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
-        r->job[i].raster.tile = def->tile;
+        r->job[i].raster.wrap[0] = def->wrap[0];
+        r->job[i].raster.wrap[1] = def->wrap[1];
         sink.raster = &r->job[i].raster;
     }
     if (ex & PEEL_EXPORT_OBJ) {
@@ -464,11 +465,20 @@ static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
         if (strcmp(prefix, sn)) {
             for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
                 peel_writer_printf(w, "  #declare %s_%s = %s_%s;\n", sn, arrays[k], prefix, arrays[k]);
-            peel_writer_printf(w,
-                               "  #macro %s_Object(I, PaintT, BaseT, UnderT)\n"
-                               "    Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
-                               "  #end\n",
-                               sn, sn, sn, sn, sn, sn);
+            int shaped = 0;
+            for (int i = 0; i < sc->n_surfaces; i++)
+                shaped |= sc->surfaces[i].shape != PEEL_SHAPE_PLANE;
+            /* the frame's own macro where it goes surface by surface (their
+             * masks are declared in the frame's folder below) */
+            if (shaped)
+                peel_writer_printf(w, "  #macro %s_Object(I, PaintT, BaseT, UnderT) %s_Object(I, PaintT, BaseT, UnderT) #end\n",
+                                   sn, prefix);
+            else
+                peel_writer_printf(w,
+                                   "  #macro %s_Object(I, PaintT, BaseT, UnderT)\n"
+                                   "    Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
+                                   "  #end\n",
+                                   sn, sn, sn, sn, sn, sn);
         }
         for (int i = 0; i < sc->n_surfaces; i++)
             peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix,

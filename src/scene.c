@@ -374,7 +374,7 @@ static int check_surface_keys(Ctx *c, const config_setting_t *g, const char *pre
         const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
         char p[256];
         snprintf(p, sizeof p, "%s%s%s", prefix, prefix[0] ? "." : "", config_setting_name(e));
-        if (!prefix[0] && strcmp(p, "name") == 0)
+        if (!prefix[0] && (strcmp(p, "name") == 0 || strcmp(p, "shape") == 0)) /* read_shape's */
             continue;
         int found = 0, is_prefix = 0;
         size_t pl = strlen(p);
@@ -477,6 +477,13 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
         s->cell_size = fmax(s->width, s->height) / s->cells;
     }
     s->cells = 0;
+    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER;
+    s->wrap[1] = s->tile;
+    /* round a cylinder: a whole number of cells, the nearest to the size asked */
+    if (s->shape == PEEL_SHAPE_CYLINDER && !s->tile) {
+        double n = floor(s->width / s->cell_size + 0.5);
+        s->cell_size = s->width / (n < 2 ? 2 : n);
+    }
     double h = s->cell_size;
     if (s->curl.max_poly <= 0)
         s->curl.max_poly = h * 0.75;
@@ -553,6 +560,8 @@ static int check_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded)
     return -1;
 }
 
+static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s);
+
 static int read_surface(Ctx *c, config_setting_t *g,
                         config_setting_t *defaults, int index,
                         const PeelSceneOptions *opt, PeelSurfaceDef *s)
@@ -600,11 +609,55 @@ static int read_surface(Ctx *c, config_setting_t *g,
             return fail(c, e, "'%s' must be a whole number", key->path);
         set_number(s, key, v);
     }
+    if (read_shape(c, g, defaults, s))
+        return -1;
     if (peel_surface_def_resolve(s))
         return fail(c, g, "surface '%s' needs cell_size > 0 or cells > 0", s->name);
     if (opt->has_seed)
         s->seed = (long long)((uint64_t)s->seed + (uint64_t)opt->seed) & 0xffffffffLL;
     return check_surface(c, g, opt, s);
+}
+
+/* A surface's shape = { type = "plane" | "cylinder"; ... } (interfaces.md):
+ * a cylinder's radius (and height, or the surface's) fix its size, the
+ * width being the way round, 2 pi r. */
+static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s)
+{
+    const config_setting_t *sh = config_setting_get_member(g, "shape");
+    if (!sh && defaults)
+        sh = config_setting_get_member(defaults, "shape");
+    s->shape = PEEL_SHAPE_PLANE;
+    if (!sh)
+        return 0;
+    static const char *shape_keys[] = {"type", "radius", "height"};
+    if (!config_setting_is_group(sh))
+        return fail(c, sh, "'shape' must be a group { type = \"cylinder\"; radius = ...; }");
+    if (check_known(c, sh, shape_keys, 3, "a shape"))
+        return -1;
+    const config_setting_t *t = config_setting_get_member(sh, "type");
+    const char *type = t ? config_setting_get_string(t) : NULL;
+    if (!type)
+        return fail(c, t ? t : sh, "a shape needs 'type', a string: \"plane\" or \"cylinder\"");
+    if (!strcmp(type, "plane"))
+        return config_setting_length(sh) == 1 ? 0 : fail(c, sh, "a plane shape takes no other key (its size is width and height)");
+    if (strcmp(type, "cylinder")) {
+        char shown[64];
+        peel_printable(type, shown, sizeof shown);
+        return fail(c, t, "shape type '%s' is not one peel makes: \"plane\" or \"cylinder\" (spheres, boxes and meshes are not made yet)", shown);
+    }
+    s->shape = PEEL_SHAPE_CYLINDER;
+    const config_setting_t *r = config_setting_get_member(sh, "radius");
+    if (!r)
+        return fail(c, sh, "a cylinder needs 'radius'");
+    if (get_length(c, r, 1e-6, 1e6, &s->radius))
+        return -1;
+    if (config_setting_get_member(g, "width"))
+        return fail(c, config_setting_get_member(g, "width"), "a cylinder's width is its way round, 2 pi radius: give 'radius' instead");
+    s->width = 2 * M_PI * s->radius;
+    const config_setting_t *hs = config_setting_get_member(sh, "height");
+    if (hs && get_length(c, hs, 1e-6, 1e6, &s->height))
+        return -1;
+    return 0;
 }
 
 /* --set KEY=VALUE: change the parsed tree before it is read, so the same
@@ -1325,10 +1378,18 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
     for (int i = 0; i < scene->n_surfaces; i++) {
         const PeelSurfaceDef *s = &scene->surfaces[i];
         fprintf(out, "  {\n    name = \"%s\";\n", s->name);
+        if (s->shape == PEEL_SHAPE_CYLINDER) {
+            char a[32], b[32];
+            fprintf(out, "    shape = { type = \"cylinder\"; radius = %s; height = %s; };\n",
+                    fnum(a, peel_unit_from_metres(&s->unit, s->radius)), fnum(b, peel_unit_from_metres(&s->unit, s->height)));
+        }
         char group[64] = "";
         for (size_t k = 0; k < N_KEYS; k++) {
             const Key *key = &keys[k];
             if (!strcmp(key->path, "cells"))
+                continue;
+            /* a cylinder's size is its shape's */
+            if (s->shape == PEEL_SHAPE_CYLINDER && (!strcmp(key->path, "width") || !strcmp(key->path, "height")))
                 continue;
             if (key->off == offsetof(PeelSurfaceDef, paint.strength_crack) && !s->paint.has_strength_crack)
                 continue;

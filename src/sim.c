@@ -367,8 +367,7 @@ static void traverse(const PeelGrid *g, PeelVec2 a, PeelVec2 b, CellVisit visit,
     double tdx = dx != 0 ? fabs(1 / dx) : 2, tdy = dy != 0 ? fabs(1 / dy) : 2;
     double t = 0;
     for (int guard = 0; guard < 4 * (g->nx + g->ny); guard++) {
-        int ci = g->tile ? peel_grid_wrap(i, g->nx) : (i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i));
-        int cj = g->tile ? peel_grid_wrap(j, g->ny) : (j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j));
+        int ci = peel_grid_col(g, i), cj = peel_grid_row(g, j);
         if (visit(user, cj * g->nx + ci, t))
             return;
         if (i == ie && j == je)
@@ -435,10 +434,10 @@ static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
     int j0 = (int)floor((fmin(a.y, b.y) - r) / h), j1 = (int)floor((fmax(a.y, b.y) + r) / h);
     /* on a tiled surface the cells around the segment as it lies (its
      * coordinates run on past the edges), found through the wrap */
-    if (!g->tile) {
-        j0 = j0 < 0 ? 0 : j0, i0 = i0 < 0 ? 0 : i0;
-        j1 = j1 < g->ny ? j1 : g->ny - 1, i1 = i1 < g->nx ? i1 : g->nx - 1;
-    }
+    if (!g->wrap[0])
+        i0 = i0 < 0 ? 0 : i0, i1 = i1 < g->nx ? i1 : g->nx - 1;
+    if (!g->wrap[1])
+        j0 = j0 < 0 ? 0 : j0, j1 = j1 < g->ny ? j1 : g->ny - 1;
     for (int j = j0; j <= j1; j++)
         for (int i = i0; i <= i1; i++) {
             int ci = peel_grid_wrap(j, g->ny) * g->nx + peel_grid_wrap(i, g->nx);
@@ -673,23 +672,24 @@ static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
 /* Clips p + t (q - p) to the surface; returns 1 when q was outside. */
 static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
 {
-    if (g->tile)
-        return 0; /* no border: the surface wraps */
+    /* a wrapped axis has no border: the surface goes on round */
     double t = 1;
     PeelVec2 d = peel_v2_sub(*q, p);
-    if (q->x < 0)
+    if (!g->wrap[0] && q->x < 0)
         t = fmin(t, (0 - p.x) / d.x);
-    if (q->x > g->width)
+    if (!g->wrap[0] && q->x > g->width)
         t = fmin(t, (g->width - p.x) / d.x);
-    if (q->y < 0)
+    if (!g->wrap[1] && q->y < 0)
         t = fmin(t, (0 - p.y) / d.y);
-    if (q->y > g->height)
+    if (!g->wrap[1] && q->y > g->height)
         t = fmin(t, (g->height - p.y) / d.y);
     if (t >= 1)
         return 0;
     *q = peel_v2_add(p, peel_v2_scale(d, t < 0 ? 0 : t));
-    q->x = fmin(fmax(q->x, 0), g->width);
-    q->y = fmin(fmax(q->y, 0), g->height);
+    if (!g->wrap[0])
+        q->x = fmin(fmax(q->x, 0), g->width);
+    if (!g->wrap[1])
+        q->y = fmin(fmax(q->y, 0), g->height);
     return 1;
 }
 

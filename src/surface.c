@@ -79,7 +79,8 @@ void peel_snapshot_free_paths(PeelSnapshot *snap)
     snap->cell_size = keep.cell_size;
     snap->done = keep.done;
     snap->age = keep.age;
-    snap->tile = keep.tile;
+    snap->wrap[0] = keep.wrap[0];
+    snap->wrap[1] = keep.wrap[1];
     snap->sim = keep.sim;
     snap->grid_cells = keep.grid_cells;
     snap->state_bytes = keep.state_bytes;
@@ -117,10 +118,12 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
         out->stations[i].n = ns;
         /* the base shows, and a peel reaches, only as far as the surface's
          * border: the mask and the curls stop there alike */
-        for (int j = 0; j < ns && !def->tile; j++) {
+        for (int j = 0; j < ns && !(def->wrap[0] && def->wrap[1]); j++) {
             PeelStation *st = &out->stations[i].st[j];
             for (int sd = 0; sd < 2; sd++) {
                 PeelVec2 n = sd ? peel_v2_scale(st->n, -1) : st->n;
+                /* a wrapped axis has no border */
+                n = peel_v2(def->wrap[0] ? 0 : n.x, def->wrap[1] ? 0 : n.y);
                 double t = peel_border_distance(st->p, n, def->width, def->height);
                 st->outer[sd] = fmin(st->outer[sd], fmax(t, st->wc[sd]));
             }
@@ -135,7 +138,8 @@ static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, Peel
     out->width = def->width;
     out->height = def->height;
     out->cell_size = def->cell_size;
-    out->tile = def->tile;
+    out->wrap[0] = def->wrap[0];
+    out->wrap[1] = def->wrap[1];
     int nx, ny;
     peel_grid_dims(grid, &nx, &ny);
     out->grid_cells = (long long)nx * ny;

@@ -309,6 +309,20 @@ check "tile = true: no crack ends at a border, some run on past an edge, the map
   test -s '$T/tile/sign_board_height.png' &&
   '$PEEL' tests/scenes/sign.scene --out '$T/tile0' --quiet && grep -q '\"kind\": \"boundary\"' '$T/tile0/cracks.json'"
 
+# ---- shapes: a cylinder ----
+check "a cylinder: cracks.json says so, u in [0, 2 pi r), a crack across the seam is one crack; --print-scene reads back" sh -c "
+  '$PEEL' scenes/pipe.scene --out '$T/pipe' --quiet --export obj &&
+  grep -q '\"shape\": \"cylinder\", \"radius\": 0.050000' '$T/pipe/cracks.json' &&
+  grep -o '\"points\": \[\[[^]]*\]' '$T/pipe/cracks.json' > /dev/null &&
+  awk -v W=0.314159 '/\"points\"/ { n = split(\$0, a, /\],\[|\[\[|\]\]/); px = -1
+      for (i = 2; i < n; i++) { split(a[i], q, \",\"); x = q[1] + 0; if (x < 0 || x >= W) bad = 1
+        if (px >= 0 && (x - px > W / 2 || px - x > W / 2)) jumps++; px = x } }
+    END { exit bad || !jumps }' '$T/pipe/cracks.json' &&
+  grep -q '^#declare pipe_pipe_Radius = 0.050000;' '$T/pipe/pipe.inc' && grep -q 'Peel_Cylinder(pipe_pipe_Radius' '$T/pipe/pipe.inc' &&
+  '$PEEL' scenes/pipe.scene --print-scene > '$T/pipe.txt' && grep -q 'shape = { type = \"cylinder\"; radius = 0.05; height = 0.8; };' '$T/pipe.txt' &&
+  cp '$T/pipe.txt' '$T/readback.scene' && '$PEEL' '$T/readback.scene' --print-scene > '$T/pipe2.txt' &&
+  cmp '$T/pipe.txt' '$T/pipe2.txt'"
+
 # ---- exports: --export obj,height,normal,distance,state ----
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/ex' --quiet --export all &&
@@ -535,6 +549,9 @@ POV
     idiff -fail 0.02 -failpercent 0.5 -warn 0.02 -warnpercent 0.5 '$T/sign_m.png' '$T/sign_mm.png' > /dev/null &&
     ! grep -q 'Parse Warning' '$T/smm.log' &&
     povray -D +Itests/scenes/sign.pov +O'$T/sign_bad.png' +W16 +H12 -A +Lpovray +L'$T/sign_mm' 2>&1 | tr -s '\n ' '  ' | grep -q 'sign is in mm: declare'"
+  check "a cylinder renders round the y axis with its curls (pipe.pov), no warning" sh -c "
+    povray -D +Ipovray/pipe.pov +O'$T/pipe.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/pipe' > '$T/pipe.log' 2>&1 &&
+    ! grep -E 'Warning:|Possible' '$T/pipe.log'"
   # Peel_Texture: the mask on an object of one's own, through its uvs
   cat > "$T/uvquad.pov" <<'POV'
 #version 3.7;

@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "peel/export.h"
+#include "peel/map.h"
 #include "peel/mask.h"
 #include "support.h"
 
@@ -193,7 +194,8 @@ static void tile_maps(const char *fmt, int seed, Run *r, uint16_t **mask, uint16
     PeelError err = {{0}};
     PeelHeightRaster ras;
     cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
-    ras.tile = d->tile;
+    ras.wrap[0] = d->wrap[0];
+    ras.wrap[1] = d->wrap[1];
     long long faces;
     cr_assert_eq(peel_curl_stream(&r->snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
     *mask = malloc(sizeof **mask * (size_t)w * h);
@@ -232,4 +234,91 @@ Test(export, a_tiled_surface_wraps_and_its_mask_and_height_map_tile)
         run_free(&r);
         run_free(&u);
     }
+}
+
+/* A curl sink that maps each vertex onto a cylinder and keeps the nearest
+ * to the axis and the farthest. */
+typedef struct {
+    PeelMap map;
+    double rmin, rmax;
+    long long nv;
+} OnCylinder;
+
+static int on_cylinder(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    OnCylinder *o = ctx;
+    for (int i = 0; i < m->nv; i++) {
+        double p[3];
+        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
+        double r = sqrt(p[0] * p[0] + p[2] * p[2]);
+        o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
+    }
+    o->nv += m->nv;
+    return 0;
+}
+
+Test(export, a_cylinder_wraps_round_its_seam_and_its_curls_stay_outside_it)
+{
+    Run r;
+    run_text("surfaces = ({ name = \"pipe\"; shape = { type = \"cylinder\"; radius = 0.05; height = 0.4; };"
+             " cell_size = 0.003; seed = 7; paint = { adhesion = 0.85; relax_dist = 0.03;"
+             " strength_break = { value = 0.85; noise = { scale = 0.08; amplitude = 0.2; }; }; };"
+             " sim = { max_cracks = 60; }; mask = { width = 600; }; });",
+             &r);
+    const PeelSurfaceDef *d = &r.def;
+    cr_assert_eq(d->shape, PEEL_SHAPE_CYLINDER);
+    cr_expect(fabs(d->width - 2 * M_PI * 0.05) < 1e-12, "width %g", d->width);
+    /* a whole number of cells round */
+    double n = d->width / d->cell_size;
+    cr_expect(fabs(n - floor(n + 0.5)) < 1e-9, "%g cells round", n);
+    cr_expect(d->wrap[0] && !d->wrap[1]);
+    /* cracks cross the seam (their path runs on past u = 0 or 2 pi r), and
+     * still end at the top and bottom borders */
+    int crossing = 0, border = 0;
+    for (int c = 0; c < r.snap.net.n; c++) {
+        const PeelCrack *k = &r.snap.net.cracks[c];
+        int below = 0, above = 0;
+        for (int p = 0; p < k->n; p++)
+            below |= k->pts[p].x < 0, above |= k->pts[p].x > d->width;
+        crossing += below || above;
+        for (int e = 0; e < 2; e++)
+            if (k->ends[e].kind == PEEL_END_BOUNDARY) {
+                border++;
+                double y = k->ends[e].at.y;
+                cr_expect(y < 1e-9 || y > d->height - 1e-9, "a crack ends at the seam (v %g)", y);
+            }
+    }
+    cr_expect_gt(crossing, 0, "no crack crosses the seam");
+    cr_expect_gt(border, 0, "no crack reaches the top or the bottom");
+    /* the mask has no seam round the pipe */
+    int w = d->mask.width, h = d->mask.height;
+    uint16_t *mask = malloc(sizeof *mask * (size_t)w * h);
+    peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
+    Seam s = seam_of(mask, w, h);
+    cr_expect(s.edge_col <= s.p95_col, "seam %g, neighbouring columns up to %g (p95)", s.edge_col, s.p95_col);
+    /* the curls, wrapped round: none inside the pipe, none far from it */
+    PeelError err = {{0}};
+    OnCylinder oc = {peel_map_cylinder(d->radius), 1e300, 0, 0};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, on_cylinder, &oc, &faces, &err), 0, "%s", err.msg);
+    cr_assert_gt(oc.nv, 100);
+    cr_expect(oc.rmin >= d->radius - 1e-9, "a curl vertex %g inside the pipe of radius %g", oc.rmin, d->radius);
+    cr_expect(oc.rmax <= d->radius + 2.5 * d->curl.radius + d->curl.offset + d->curl.thickness, "a curl reaches %g", oc.rmax);
+    free(mask);
+    run_free(&r);
+}
+
+Test(export, the_cylinder_map_puts_u_zero_facing_minus_z_and_height_outwards)
+{
+    PeelMap m = peel_map_cylinder(0.5);
+    double p[3], n[3];
+    peel_map_point(&m, (double[3]){0, 0.2, 0.1}, p);
+    cr_expect(fabs(p[0]) < 1e-12 && fabs(p[1] - 0.2) < 1e-12 && fabs(p[2] + 0.6) < 1e-12, "%g %g %g", p[0], p[1], p[2]);
+    /* a quarter round: +x */
+    peel_map_point(&m, (double[3]){M_PI * 0.5 / 2, 0, 0}, p);
+    cr_expect(fabs(p[0] - 0.5) < 1e-12 && fabs(p[2]) < 1e-12, "%g %g", p[0], p[2]);
+    /* the normal of flat paint points out of the pipe */
+    peel_map_normal(&m, (double[3]){M_PI * 0.5 / 2, 0, 0}, (double[3]){0, 0, 1}, n);
+    cr_expect(fabs(n[0] - 1) < 1e-12 && fabs(n[2]) < 1e-12, "%g %g %g", n[0], n[1], n[2]);
 }

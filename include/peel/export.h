@@ -34,7 +34,7 @@ typedef struct PeelHeightRaster {
     float *z;
     int w, h;               /* the mask's size */
     double width, height;   /* the surface's, metres */
-    int tile;               /* periodic: curls past an edge come in at the other */
+    int wrap[2];            /* periodic in u, v: curls past an edge come in at the other */
 } PeelHeightRaster;
 
 int peel_raster_init(PeelHeightRaster *r, int w, int h, double width, double height, PeelError *err);

@@ -1,19 +1,23 @@
 /* From surface coordinates to 3D: the one place where a surface's shape
- * is applied to the geometry peel emits (the mesh sink, pov.c). A curl
- * vertex is (u, v, height above the surface); its normal is given in the
- * same frame. Today's only shape is the flat rectangle of interfaces.md:
- * x = u, y = v, z = -height (paint faces -z, curls rise towards a camera
- * on the -z side). */
+ * is applied to the geometry peel emits (the mesh sinks, pov.c and the
+ * OBJ). A curl vertex is (u, v, height above the surface); its normal is
+ * given in the same frame. The flat rectangle of interfaces.md: x = u,
+ * y = v, z = -height (paint faces -z, curls rise towards a camera on the
+ * -z side); a cylinder: the same wrapped round the y axis. */
 #ifndef PEEL_MAP_H
 #define PEEL_MAP_H
 
-typedef enum { PEEL_MAP_PLANE } PeelMapKind;
+typedef enum { PEEL_MAP_PLANE, PEEL_MAP_CYLINDER } PeelMapKind;
 
 typedef struct PeelMap {
     PeelMapKind kind;
+    double radius; /* a cylinder's */
 } PeelMap;
 
 PeelMap peel_map_plane(void);
+/* A cylinder about the y axis: u the way round (u = 0 facing -z, as the
+ * plane's paint, towards +x), v up the axis, height outwards. */
+PeelMap peel_map_cylinder(double radius);
 /* A point (u, v, height) to (x, y, z). */
 void peel_map_point(const PeelMap *m, const double uvh[3], double xyz[3]);
 /* A unit normal at uvh, in the surface frame, to a unit normal in 3D. */

@@ -59,6 +59,8 @@ typedef struct PeelMaskDef {
     int height;       /* resolved */
 } PeelMaskDef;
 
+enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER };
+
 typedef struct PeelSurfaceDef {
     char name[64];
     double width, height;  /* scene units */
@@ -67,6 +69,9 @@ typedef struct PeelSurfaceDef {
     long long seed;
     double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
     int tile;              /* periodic in u and v: cracks cross the edges */
+    int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
+    double radius;         /* a cylinder's, metres */
+    int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;
     PeelSimDef sim;
     PeelMergeDef merge;
