@@ -67,8 +67,17 @@ static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
  * call it at every half cell. */
 static inline int peel_grid_wrap(int i, int n)
 {
+    if ((unsigned)i < (unsigned)n)
+        return i; /* the usual case, without a division */
     i %= n;
     return i < 0 ? i + n : i;
+}
+
+/* floor(x) as an int, without the library call (the marches' hot path) */
+static inline int peel_grid_floor(double x)
+{
+    int i = (int)x;
+    return x < i ? i - 1 : i;
 }
 
 static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
@@ -77,7 +86,7 @@ static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
     if (g->wrap[0]) {
         if (!(fabs(p.x) < 1e15))
             return -1;
-        i = peel_grid_wrap((int)floor(p.x * g->inv_h), g->nx);
+        i = peel_grid_wrap(peel_grid_floor(p.x * g->inv_h), g->nx);
     } else {
         if (!(p.x >= 0 && p.x <= g->width))
             return -1;
@@ -88,7 +97,7 @@ static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
     if (g->wrap[1]) {
         if (!(fabs(p.y) < 1e15))
             return -1;
-        j = peel_grid_wrap((int)floor(p.y * g->inv_h), g->ny);
+        j = peel_grid_wrap(peel_grid_floor(p.y * g->inv_h), g->ny);
     } else {
         if (!(p.y >= 0 && p.y <= g->height))
             return -1;
