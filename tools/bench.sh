@@ -63,6 +63,23 @@ for s in door shutters wall; do
   row "$s: whole build/peel run" "$st" "$lim"
 done
 
+# ---- a cylinder against a plane of as many cells (issue 13: <= 1.5x) ----
+sed 's/  shape = { type = "cylinder"; radius = 0.05; height = 0.8; };/  width = 0.3141592653589793; height = 0.8;/' \
+  scenes/pipe.scene > "$W/pipeplane.scene"
+for s in pipe pipeplane; do
+  f=scenes/pipe.scene; [ $s = pipeplane ] && f="$W/pipeplane.scene"
+  sims=""
+  i=0
+  while [ $i -le "$RUNS" ]; do
+    "$B/peel" "$f" --out "$W/$s" --quiet --threads 1
+    [ $i -gt 0 ] && sims="$sims $(field "$W/$s/stats.json" sim_seconds)"
+    i=$((i + 1))
+  done
+  eval "sim_$s=\"\$(stats \"\$sims\")\""
+done
+ratio=$(awk -v a="${sim_pipe%% *}" -v b="${sim_pipeplane%% *}" 'BEGIN { printf "%.2f", a / b }')
+row "pipe (cylinder): simulation" "$sim_pipe" "plane of as many cells: ${sim_pipeplane%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5))"
+
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
 # The paint peels (adhesion 0.85, as in the writers' mask scene: a third of
 # the cells end detached), so every stage runs: simulation, adhesion widths,
