@@ -552,6 +552,11 @@ POV
   check "a cylinder renders round the y axis with its curls (pipe.pov), no warning" sh -c "
     povray -D +Ipovray/pipe.pov +O'$T/pipe.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/pipe' > '$T/pipe.log' 2>&1 &&
     ! grep -E 'Warning:|Possible' '$T/pipe.log'"
+  check "a cylinder's frames render through frames.inc (each surface through its own macro)" sh -c "
+    '$PEEL' scenes/pipe.scene --out '$T/pipef' --quiet --frames 2 &&
+    printf '#version 3.7;\\n#include \"peel.inc\"\\n#declare pipe_Frame = 1;\\n#include \"frames.inc\"\\nglobal_settings { assumed_gamma 1.0 }\\ncamera { location <0, 0.4, -1.4> look_at <0, 0.4, 0> }\\nlight_source { <-1, 2, -2> color rgb 1 }\\nobject { pipe_Object(0, texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } }, texture { pigment { rgb 0.5 } }) }\\n' > '$T/pipef.pov' &&
+    povray -D +I'$T/pipef.pov' +O'$T/pipef.png' +W48 +H48 -A +Lpovray +L'$T/pipef' > '$T/pipef.log' 2>&1 &&
+    ! grep -E 'Warning:|Possible' '$T/pipef.log'"
   # Peel_Texture: the mask on an object of one's own, through its uvs
   cat > "$T/uvquad.pov" <<'POV'
 #version 3.7;
