@@ -78,7 +78,9 @@ for s in pipe pipeplane; do
   eval "sim_$s=\"\$(stats \"\$sims\")\""
 done
 ratio=$(awk -v a="${sim_pipe%% *}" -v b="${sim_pipeplane%% *}" 'BEGIN { printf "%.2f", a / b }')
-row "pipe (cylinder): simulation" "$sim_pipe" "plane of as many cells: ${sim_pipeplane%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5))"
+# the two networks differ (no side borders round the pipe): the work too
+work=$(awk -v a="$(field "$W/pipe/stats.json" relax_updates)" -v b="$(field "$W/pipeplane/stats.json" relax_updates)" 'BEGIN { printf "%.2f", a / b }')
+row "pipe (cylinder): simulation" "$sim_pipe" "plane of as many cells: ${sim_pipeplane%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5)); relaxation work x$work"
 
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
 # The paint peels (adhesion 0.85, as in the writers' mask scene: a third of
@@ -112,7 +114,7 @@ EOS
     i=$((i + 1))
   done
   whole=$(stats "$walls")
-  inc_mb=$(du -m "$W/scale/scale.inc" | cut -f1)
+  inc_mb=$(du -cm "$W/scale/scale.inc" "$W/scale/scale_curls.inc" | tail -1 | cut -f1)
   st=$(stats "$sims")
   med=${st%% *}
   f="$W/scale/stats.json"

@@ -109,6 +109,8 @@ int main(int argc, char **argv)
             f += 2;
         }
     snprintf(path, sizeof path, "%s/bench.inc", dir);
+    char curls_path[4096];
+    snprintf(curls_path, sizeof curls_path, "%s/bench_curls.inc", dir);
     PeelWriter *w = malloc(sizeof *w);
     snprintf(scene.name, sizeof scene.name, "bench");
     snprintf(def->name, sizeof def->name, "mesh");
@@ -129,6 +131,9 @@ int main(int argc, char **argv)
         PeelPovScene pov = {&one, &curls, NULL};
         int bad = peel_pov_write(w, &pov, &err);
         bad |= peel_writer_close(w, path, &err);
+        /* and the mesh2 itself, into bench_curls.inc, which bench.inc includes */
+        bad |= peel_writer_open(w, curls_path, &err) || peel_pov_write_curls(w, &pov, &err) ||
+               peel_writer_close(w, curls_path, &err);
         peel_pov_curls_close(&curls);
         peel_scratch_destroy(store);
         if (bad) {
