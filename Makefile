@@ -136,11 +136,12 @@ sim_of = build/$(call scene_of,$(1))$(age_part)/stats.json
 TEXTURES = $(wildcard textures/*)
 # kept: it is the simulation's stamp, not a by-product to clean up
 .PRECIOUS: build/%/stats.json build/%/frames.inc
+# the distance maps too: the figures' grime (Peel_Grime in peel.inc)
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	build/peel $< --out build/$* --quiet
+	build/peel $< --out build/$* --export distance --quiet
 .PRECIOUS: build/%_age$(AGE)/stats.json
 build/%_age$(AGE)/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --quiet
+	build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --export distance --quiet
 # the frames of an animation: build/door_framesN (or ..._framesN_ageAGE)
 frames_of = build/$(call scene_of,$(1))_frames$(2)$(age_part)/frames.inc
 build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/peel $(TEXTURES)

@@ -1,6 +1,10 @@
 // A painted garage door of six panels, cracked and peeling (Figure 8).
 // Render with `make door.png` (PAINT=, BASE=, WIDTH=, HEIGHT=, QUALITY=).
 #version 3.7;
+// a little grime in and around the cracks, from the distance maps that
+// make's simulation writes (build/peel --export distance; peel.inc)
+#ifndef (Peel_Grime) #declare Peel_Grime = 0.45; #end
+#ifndef (Peel_Grime_Reach) #declare Peel_Grime_Reach = 0.15; #end
 #include "peel.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
 // with +HI; without it, the defaults below.

@@ -48,16 +48,50 @@
 // in scene units: 2 cm.
 #ifndef (Peel_Depth) #declare Peel_Depth = 0.02 / Peel_Unit; #end
 
+// Grime: with Peel_Grime > 0 (0 .. 1, how dark) and a surface's distance
+// map beside its mask (build/peel --export distance writes
+// NAME_SURFACE_distance.png), the paint darkens in and near its cracks,
+// fading out over Peel_Grime_Reach of the map's range (the map reaches its
+// end at relax_dist). Without either, the paint is as given.
+#ifndef (Peel_Grime) #declare Peel_Grime = 0; #end
+#ifndef (Peel_Grime_Reach) #declare Peel_Grime_Reach = 0.25; #end
+#ifndef (Peel_Grime_Colour) #declare Peel_Grime_Colour = rgb <0.16, 0.12, 0.08>; #end
+
+// T (in scene units) for a flat surface's texture map, with the grime
+// layered over it when there is some (the dirt lies in the cracks too).
+#macro Peel_Grimy(T, Width, Height, Mask)
+  #local Peel_G = 0;
+  #if (Peel_Grime > 0 & strlen(Mask) > 8)
+    #local Peel_DF = concat(substr(Mask, 1, strlen(Mask) - 8), "distance.png");
+    #if (file_exists(Peel_DF)) #local Peel_G = 1; #end
+  #end
+  #if (Peel_G)
+    texture { T scale <1 / Width, 1 / Height, 1> }
+    texture {
+      pigment {
+        // the distance map covers the unit square, as the mask does
+        image_pattern { png Peel_DF interpolate 2 once }
+        color_map {
+          [0 Peel_Grime_Colour transmit 1 - Peel_Grime]
+          [Peel_Grime_Reach Peel_Grime_Colour transmit 1]
+          [1 Peel_Grime_Colour transmit 1]
+        }
+      }
+    }
+  #else
+    texture { T scale <1 / Width, 1 / Height, 1> }
+  #end
+#end
+
 #macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+  #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask)
+  #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask)
   box { <0, 0, 0>, <Width, Height, Peel_Depth>
     texture {
       // the mask covers the unit square, row 0 at y = 1; once: no wrap
       image_pattern { png Mask interpolate 2 once }
       // the inner textures are scaled back so that they keep scene units
-      texture_map {
-        [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
-        [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
-      }
+      texture_map { [0.5 Peel_B] [0.5 Peel_P] }
       scale <Width, Height, 1>
     }
   }

@@ -557,6 +557,17 @@ POV
     printf '#version 3.7;\\n#include \"peel.inc\"\\n#declare pipe_Frame = 1;\\n#include \"frames.inc\"\\nglobal_settings { assumed_gamma 1.0 }\\ncamera { location <0, 0.4, -1.4> look_at <0, 0.4, 0> }\\nlight_source { <-1, 2, -2> color rgb 1 }\\nobject { pipe_Object(0, texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } }, texture { pigment { rgb 0.5 } }) }\\n' > '$T/pipef.pov' &&
     povray -D +I'$T/pipef.pov' +O'$T/pipef.png' +W48 +H48 -A +Lpovray +L'$T/pipef' > '$T/pipef.log' 2>&1 &&
     ! grep -E 'Warning:|Possible' '$T/pipef.log'"
+  # grime from the distance map (peel.inc's Peel_Grime)
+  check "Peel_Grime darkens the paint near the cracks where a distance map is beside the mask, and nothing without one" sh -c "
+    '$PEEL' tests/scenes/tiny.scene --out '$T/grime' --quiet --export distance &&
+    cd '$T/grime' && for g in 0 0.6; do povray -D +I'$top/tests/scenes/tiny.pov' +O\"g\$g.png\" +W120 +H80 -A +WT2 \
+      Declare=Peel_Grime=\$g +L'$top/povray' +L. > \"g\$g.log\" 2>&1 || exit 1; done &&
+    ! idiff -fail 0.004 -failpercent 0.5 -warn 0.004 -warnpercent 0.5 g0.png g0.6.png > /dev/null &&
+    oiiotool g0.6.png --printstats | grep -q . &&
+    cd '$T/t1' && povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/ng.png' +W120 +H80 -A +WT2 Declare=Peel_Grime=0.6 \
+      +L'$top/povray' +L. > '$T/ng.log' 2>&1 &&
+    povray -D +I'$top/tests/scenes/tiny.pov' +O'$T/ng0.png' +W120 +H80 -A +WT2 +L'$top/povray' +L. > '$T/ng0.log' 2>&1 &&
+    idiff -fail 0 -warn 0 '$T/ng.png' '$T/ng0.png' > /dev/null"
   # Peel_Texture: the mask on an object of one's own, through its uvs
   cat > "$T/uvquad.pov" <<'POV'
 #version 3.7;
