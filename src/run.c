@@ -318,6 +318,37 @@ static int stream_reports(PeelRun *r, int i)
 
 static int run_mask_band(PeelRun *r, int f, int i, int b, int nb);
 
+/* Surface i's curls, from its snapshot, into the .inc's scratch parts and
+ * (exports, of the final state) the height raster and the OBJ. */
+static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
+{
+    const PeelSurfaceDef *def = &r->def.scene->surfaces[i];
+    PeelSurfaceResult *res = &r->res[i];
+    PeelMap map = def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius) : peel_map_plane();
+    PeelObjCurls obj = {0};
+    CurlSink sink = {r, &r->curls[i], NULL, NULL};
+    if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
+        return -1;
+    r->curls[i].unit = def->unit;
+    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
+        if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
+            return -1;
+        r->job[i].raster.wrap[0] = def->wrap[0];
+        r->job[i].raster.wrap[1] = def->wrap[1];
+        sink.raster = &r->job[i].raster;
+    }
+    if (ex & PEEL_EXPORT_OBJ) {
+        if (peel_obj_open(&obj, &map, &def->unit, def->width, def->height, r->scratch, err))
+            return -1;
+        sink.obj = &obj;
+    }
+    int rc = peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err);
+    if (!rc && sink.obj)
+        rc = write_obj(r, i, &obj);
+    peel_obj_close(&obj);
+    return rc ? -1 : 0;
+}
+
 /* Surface i stepped on to round f's age and snapshot, its curls built. */
 static int run_surface(PeelRun *r, int f, int i)
 {
@@ -368,31 +399,7 @@ static int run_surface(PeelRun *r, int f, int i)
         res->cracks = res->snap.net.n;
         res->merged_segments = res->snap.merged.segments;
     }
-    PeelMap map = def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius) : peel_map_plane();
-    PeelObjCurls obj = {0};
-    int ex = last ? r->def.exports : 0;
-    CurlSink sink = {r, &r->curls[i], NULL, NULL};
-    if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
-        return -1;
-    r->curls[i].unit = def->unit;
-    /* the exports are of the final state */
-    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
-        if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
-            return -1;
-        r->job[i].raster.wrap[0] = def->wrap[0];
-        r->job[i].raster.wrap[1] = def->wrap[1];
-        sink.raster = &r->job[i].raster;
-    }
-    if (ex & PEEL_EXPORT_OBJ) {
-        if (peel_obj_open(&obj, &map, &def->unit, def->width, def->height, r->scratch, err))
-            return -1;
-        sink.obj = &obj;
-    }
-    int streamed = peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err);
-    if (!streamed && sink.obj)
-        streamed = write_obj(r, i, &obj);
-    peel_obj_close(&obj);
-    if (streamed)
+    if (build_curls(r, i, last ? r->def.exports : 0, err))
         return -1;
     /* complete: the curls' writers keep only their text */
     peel_pov_curls_settle(&r->curls[i]);
