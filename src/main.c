@@ -45,8 +45,9 @@ static const char usage_text[] =
     "  --threads N        threads at most (default: the processors)\n"
     "  --quiet            no progress line\n"
     "  --help, --version\n\n"
-    "writes into DIR: NAME.inc, NAME_SURFACE_mask.png, stats.json, cracks.json,\n"
-    "cracks.svg. Exit status: 0 done, 1 bad input or failure, 2 bad usage.\n";
+    "writes into DIR: NAME.inc (which includes NAME_curls.inc), NAME_SURFACE_mask.png,\n"
+    "stats.json, cracks.json, cracks.svg. Exit status: 0 done (warnings say what\n"
+    "is likely a mistake), 1 bad input or failure, 2 bad usage.\n";
 
 typedef struct {
     const char *scene_path, *out_dir;

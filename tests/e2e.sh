@@ -23,6 +23,9 @@ check() { # check "what" command...
 
 # ---- the command line ----
 check "--help exits 0 and shows usage" sh -c "'$PEEL' --help | grep -q 'usage: peel SCENE'"
+check "--help names every option" sh -c "
+  '$PEEL' --help > '$T/help.txt' && for o in --out --seed --set --prefix --export --print-scene --check --debug \
+    --frames --max-memory --max-output --threads --quiet --help --version; do grep -q -- \"\$o\" '$T/help.txt' || { echo \"\$o\"; exit 1; }; done"
 check "--version names the version" sh -c "'$PEEL' --version | grep -q '^peel [0-9]'"
 check "no scene is bad usage (exit 2)" sh -c "'$PEEL' >/dev/null 2>&1; test \$? -eq 2"
 check "an unknown option is bad usage (exit 2)" sh -c "'$PEEL' tests/scenes/tiny.scene --frobnicate 2>/dev/null; test \$? -eq 2"
