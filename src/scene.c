@@ -51,6 +51,7 @@ static const Key keys[] = {
     I("cells", cells, 200, 0, 1000000),
     I("seed", seed, 1, 0, 4294967295.0),
     F("age", age, 1.0, 0.0, 1.0),
+    F("coverage", coverage, 0.5, 0.0, 1.0),
     B("tile", tile, 0),
     FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
     /* the defaults make lightly cracked paint (README, "Defaults"): a
@@ -562,6 +563,24 @@ static int check_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded)
 
 static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s);
 
+/* The wear dial (README, "Defaults"): below one half it is the age (0: fresh
+ * paint, 0.25: half the scene's run, a few narrow cracks); above, the
+ * scene's whole run with weaker adhesion and more cracks, up to 0.8 x the
+ * adhesion and 2.5 x max_cracks at 1 (heavy peeling). Folded into those
+ * keys, so that the rest of peel never sees it; 0.5 changes nothing. */
+static void apply_coverage(PeelSurfaceDef *s)
+{
+    double cv = s->coverage;
+    s->coverage = 0.5;
+    if (cv < 0.5) {
+        s->age *= 2 * cv;
+    } else if (cv > 0.5) {
+        double t = 2 * cv - 1;
+        s->paint.adhesion.value *= 1 - 0.2 * t;
+        s->sim.max_cracks = (int)floor(s->sim.max_cracks * (1 + 1.5 * t) + 0.5);
+    }
+}
+
 static int read_surface(Ctx *c, config_setting_t *g,
                         config_setting_t *defaults, int index,
                         const PeelSceneOptions *opt, PeelSurfaceDef *s)
@@ -611,6 +630,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
     }
     if (read_shape(c, g, defaults, s))
         return -1;
+    apply_coverage(s);
     if (peel_surface_def_resolve(s))
         return fail(c, g, "surface '%s' needs cell_size > 0 or cells > 0", s->name);
     if (opt->has_seed)

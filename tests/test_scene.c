@@ -176,3 +176,56 @@ Test(scene, units_are_printed_and_checked_in_the_scene_unit)
     cr_assert_neq(load_text("units = \"furlong\"; surfaces = ({ width = 1.0; });", &s, &err, NULL, 0), 0);
     cr_expect(strstr(err.msg, "'units' must be \"m\", \"cm\", \"mm\" or \"in\""), "%s", err.msg);
 }
+
+/* detached cells of a simulated def */
+static long long detached_of(const PeelSurfaceDef *def, int *cracks)
+{
+    Run r;
+    memset(&r, 0, sizeof r);
+    run_def(def, &r);
+    long long d = peel_grid_detached_cells(r.grid);
+    *cracks = r.snap.net.n;
+    run_free(&r);
+    return d;
+}
+
+Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
+{
+    static const double cv[] = {0, 0.1, 0.25, 0.5, 0.75, 1};
+    int last_cracks = -1;
+    long long last_det = -1, cells = 0;
+    for (int k = 0; k < 6; k++) {
+        char text[256];
+        snprintf(text, sizeof text, "surfaces = ({ name = \"board\"; width = 1.0; height = 0.75; coverage = %g; });", cv[k]);
+        PeelScene s;
+        PeelError err = {{0}};
+        cr_assert_eq(load_text(text, &s, &err, NULL, 0), 0, "%s", err.msg);
+        cr_expect_eq(s.surfaces[0].coverage, 0.5, "coverage is folded in when read");
+        int cracks;
+        long long det = detached_of(&s.surfaces[0], &cracks);
+        int nx, ny;
+        PeelGrid *g;
+        cr_assert_eq(peel_grid_create(&s.surfaces[0], &g, &err), 0);
+        peel_grid_dims(g, &nx, &ny);
+        peel_grid_destroy(g);
+        cells = (long long)nx * ny;
+        cr_expect(cracks >= last_cracks && det >= last_det, "coverage %g: %d cracks, %lld detached, after %d, %lld", cv[k],
+                  cracks, det, last_cracks, last_det);
+        if (cv[k] == 0)
+            cr_expect_eq(cracks, 0, "fresh paint");
+        if (cv[k] == 0.1)
+            cr_expect(cracks > 0 && cracks <= 15 && det < cells / 20, "a few cracks: %d, %lld detached", cracks, det);
+        if (cv[k] == 1)
+            cr_expect(det > cells / 4, "heavy peeling: %lld of %lld detached", det, cells);
+        last_cracks = cracks, last_det = det;
+        peel_scene_free(&s);
+    }
+    /* one half is the scene as it is: the same definition as without it */
+    PeelScene a, b;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ width = 0.5; height = 0.5; coverage = 0.5; });", &a, &err, NULL, 0), 0);
+    cr_assert_eq(load_text("surfaces = ({ width = 0.5; height = 0.5; });", &b, &err, NULL, 0), 0);
+    cr_expect(!memcmp(&a.surfaces[0], &b.surfaces[0], sizeof a.surfaces[0]));
+    peel_scene_free(&a);
+    peel_scene_free(&b);
+}

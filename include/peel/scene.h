@@ -68,6 +68,8 @@ typedef struct PeelSurfaceDef {
     int cells;             /* cells along the longer side (alternative to cell_size) */
     long long seed;
     double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
+    double coverage;       /* one wear dial: 0 fresh ... 0.5 as the scene says ... 1 heavy
+                            * (folded into age, adhesion and max_cracks when read) */
     int tile;              /* periodic in u and v: cracks cross the edges */
     int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
     double radius;         /* a cylinder's, metres */
