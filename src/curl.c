@@ -136,8 +136,8 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
         double at = 0; /* arc length from the hinge */
         for (int j = 0; j < nc; j++) {
             double *v = &m->v[3 * (size_t)(base + r * nc + j)];
-            /* clipped to the surface: a peel stops at its border (a tiled
-             * one has none: width 0) */
+            /* clipped to the surface: a peel stops at its border (a
+             * wrapped axis has none: its size is given as 0) */
             v[0] = width > 0 ? fmin(fmax(x, 0), width) : x;
             v[1] = height > 0 ? fmin(fmax(y, 0), height) : y;
             v[2] = z;

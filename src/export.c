@@ -18,7 +18,7 @@ int peel_export_parse(const char *list, int *out, char *msg, size_t n)
     for (char *it = strtok_r(buf, ",", &save); it; it = strtok_r(NULL, ",", &save)) {
         int k = 0;
         if (!strcmp(it, "all")) {
-            *out = (1 << 5) - 1;
+            *out = PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_DISTANCE | PEEL_EXPORT_STATE;
             continue;
         }
         while (k < 5 && strcmp(it, names[k]))

@@ -63,8 +63,7 @@ static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
     return (float)fmax(c->sb0 * g->sb_dir[k], 1e-9);
 }
 
-/* Cell index at a point, or -1 outside. Inline: the relaxation marches
- * call it at every half cell. */
+/* i in [0, n), round the surface. */
 static inline int peel_grid_wrap(int i, int n)
 {
     if ((unsigned)i < (unsigned)n)
@@ -80,32 +79,25 @@ static inline int peel_grid_floor(double x)
     return x < i ? i - 1 : i;
 }
 
+/* The cell along one axis of a coordinate x of a surface `size` long in
+ * n cells, or -1 outside it (a wrapped axis has no outside). */
+static inline int peel_grid_axis(double x, double size, int n, double inv_h, int wrap)
+{
+    if (wrap)
+        return fabs(x) < 1e15 ? peel_grid_wrap(peel_grid_floor(x * inv_h), n) : -1;
+    if (!(x >= 0 && x <= size))
+        return -1;
+    int i = (int)(x * inv_h);
+    return i < n ? i : n - 1;
+}
+
+/* Cell index at a point, or -1 outside. Inline: the relaxation marches
+ * call it at every half cell. */
 static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
 {
-    int i, j;
-    if (g->wrap[0]) {
-        if (!(fabs(p.x) < 1e15))
-            return -1;
-        i = peel_grid_wrap(peel_grid_floor(p.x * g->inv_h), g->nx);
-    } else {
-        if (!(p.x >= 0 && p.x <= g->width))
-            return -1;
-        i = (int)(p.x * g->inv_h);
-        if (i >= g->nx)
-            i = g->nx - 1;
-    }
-    if (g->wrap[1]) {
-        if (!(fabs(p.y) < 1e15))
-            return -1;
-        j = peel_grid_wrap(peel_grid_floor(p.y * g->inv_h), g->ny);
-    } else {
-        if (!(p.y >= 0 && p.y <= g->height))
-            return -1;
-        j = (int)(p.y * g->inv_h);
-        if (j >= g->ny)
-            j = g->ny - 1;
-    }
-    return j * g->nx + i;
+    int i = peel_grid_axis(p.x, g->width, g->nx, g->inv_h, g->wrap[0]);
+    int j = peel_grid_axis(p.y, g->height, g->ny, g->inv_h, g->wrap[1]);
+    return i < 0 || j < 0 ? -1 : j * g->nx + i;
 }
 
 /* Column i (row j) of the grid, wrapped or clamped as the surface is. */

@@ -12,24 +12,24 @@ static const char *prefix_of(const PeelPovScene *ps)
 
 static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
 {
-    /* a scene not in metres says so, for peel.inc (Peel_Unit) */
-    char unit_line[400] = "";
-    if (scene->unit.metres != 1)
-        snprintf(unit_line, sizeof unit_line,
-                 "#declare %s_Unit = %.10g; // its lengths are in %s: metres per unit\n"
-                 "#ifdef (Peel_Unit) #if (Peel_Unit != %s_Unit) #warning \"%s is in %s: declare Peel_Unit = %.10g before peel.inc\" #end #end\n",
-                 sn, scene->unit.metres, scene->unit.name, sn, sn, scene->unit.name, scene->unit.metres);
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
                        "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
-                       "#declare %s_Surfaces = %d;\n"
-                       "%s"
+                       "#declare %s_Surfaces = %d;\n",
+                       PEEL_VERSION, scene->name, sn, scene->n_surfaces);
+    /* a scene not in metres says so, for peel.inc (Peel_Unit) */
+    if (scene->unit.metres != 1)
+        peel_writer_printf(w,
+                           "#declare %s_Unit = %.10g; // its lengths are in %s: metres per unit\n"
+                           "#ifdef (Peel_Unit) #if (Peel_Unit != %s_Unit) #warning \"%s is in %s: declare Peel_Unit = %.10g before peel.inc\" #end #end\n",
+                           sn, scene->unit.metres, scene->unit.name, sn, sn, scene->unit.name, scene->unit.metres);
+    peel_writer_printf(w,
                        "// The curls' mesh2 are in %s_curls.inc, parsed here unless Peel_No_Curls\n"
                        "// is declared (then every surface is flat paint and its mask).\n"
                        "#ifdef (Peel_No_Curls) #declare %s_Curls_Loaded = 0; #else #declare %s_Curls_Loaded = 1;\n"
                        "  #ifdef (%s_Folder) #include concat(%s_Folder, \"%s_curls.inc\") #else #include \"%s_curls.inc\" #end\n"
                        "#end\n",
-                       PEEL_VERSION, scene->name, sn, scene->n_surfaces, unit_line, sn, sn, sn, sn, sn, sn, sn);
+                       sn, sn, sn, sn, sn, sn, sn);
 }
 
 static int mesh_valid(const PeelMesh *m)

@@ -223,7 +223,7 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
         peel_error_set(err, NULL, 0, "interrupted");
         return -1;
     }
-    /* the curls' text is written twice (scratch, then NAME.inc): stop
+    /* the curls' text is written twice (scratch, then NAME_curls.inc): stop
      * before it would not fit, instead of filling the disk */
     if (2 * peel_scratch_bytes(r->scratch) > r->max_output) {
         peel_error_set(err, NULL, 0, "the curls need more than %.0f MB of disk (%s); stopped before filling it",
@@ -238,7 +238,7 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
 static int write_obj(PeelRun *r, int i, PeelObjCurls *obj)
 {
     char path[4096];
-    snprintf(path, sizeof path, "%s/%s_%s_curls.obj", r->def.dir, r->def.scene->name, r->def.scene->surfaces[i].name);
+    peel_output_path(path, sizeof path, r->def.dir, r->def.scene->name, r->def.scene->surfaces[i].name, "curls.obj");
     peel_writer_settle(obj->part);
     return peel_outputs_write(&r->outs, path, peel_obj_write, obj, &r->job[i].err);
 }
@@ -531,9 +531,11 @@ static int run_file(PeelRun *r, int f, int k)
         if (peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]))
             return -1;
         /* NAME.inc's curls: PREFIX_curls.inc beside it */
-        snprintf(path, sizeof path, "%s/%s_curls.inc", d, prefix);
-        if (k == 0 && peel_outputs_write(&r->outs, path, peel_pov_write_curls, ctx, &r->file_err[k]))
-            return -1;
+        if (k == 0) {
+            peel_output_path(path, sizeof path, d, prefix, NULL, "_curls.inc");
+            if (peel_outputs_write(&r->outs, path, peel_pov_write_curls, ctx, &r->file_err[k]))
+                return -1;
+        }
     }
     return 0;
 }

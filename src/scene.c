@@ -199,16 +199,19 @@ static int get_length(Ctx *c, const config_setting_t *s, double min_m, double ma
     return 0;
 }
 
+/* A list of n numbers in [min, max], or of n lengths (get_length). */
 static int get_vec(Ctx *c, const config_setting_t *s, int n, double min,
-                   double max, double *out)
+                   double max, int length, double *out)
 {
     char p[256];
     setting_path(s, p, sizeof p);
     if (!config_setting_is_aggregate(s) || config_setting_length(s) != n)
         return fail(c, s, "'%s' must be a list of %d numbers", p, n);
-    for (int i = 0; i < n; i++)
-        if (get_ranged(c, config_setting_get_elem(s, (unsigned)i), min, max, &out[i]))
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *e = config_setting_get_elem(s, (unsigned)i);
+        if (length ? get_length(c, e, min, max, &out[i]) : get_ranged(c, e, min, max, &out[i]))
             return -1;
+    }
     return 0;
 }
 
@@ -302,15 +305,10 @@ static int read_texture(Ctx *c, const config_setting_t *g, PeelTextureDef *t)
     if ((s = config_setting_get_member(g, "max")) && get_ranged(c, s, -1e9, 1e9, &t->max))
         return -1;
     /* 0: the whole surface; lengths, in the scene's units */
-    double u = c->unit.metres;
-    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 0, 1e9 / u, t->scale))
+    if ((s = config_setting_get_member(g, "scale")) && get_vec(c, s, 2, 0, 1e9, 1, t->scale))
         return -1;
-    if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9 / u, 1e9 / u, t->offset))
+    if ((s = config_setting_get_member(g, "offset")) && get_vec(c, s, 2, -1e9, 1e9, 1, t->offset))
         return -1;
-    for (int k = 0; k < 2; k++) {
-        t->scale[k] = peel_unit_to_metres(&c->unit, t->scale[k]);
-        t->offset[k] = peel_unit_to_metres(&c->unit, t->offset[k]);
-    }
     if ((s = config_setting_get_member(g, "repeat"))) {
         if (config_setting_type(s) != CONFIG_TYPE_BOOL)
             return fail(c, s, "'repeat' must be true or false");
@@ -359,7 +357,7 @@ static int read_field(Ctx *c, const config_setting_t *s, const Key *k,
         (k->length ? get_length(c, e, k->min, k->max, &f->value) : get_ranged(c, e, k->min, k->max, &f->value)))
         return -1;
     if ((e = config_setting_get_member(s, "dir")) &&
-        get_vec(c, e, PEEL_DIRS, 1e-6, 1e6, f->dir))
+        get_vec(c, e, PEEL_DIRS, 1e-6, 1e6, 0, f->dir))
         return -1;
     if ((e = config_setting_get_member(s, "texture")) && read_texture(c, e, &f->texture))
         return -1;

@@ -432,7 +432,7 @@ static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
     double h = g->h, r = fmax(h, BIRTH_HALO * s->cur.dr);
     int i0 = (int)floor((fmin(a.x, b.x) - r) / h), i1 = (int)floor((fmax(a.x, b.x) + r) / h);
     int j0 = (int)floor((fmin(a.y, b.y) - r) / h), j1 = (int)floor((fmax(a.y, b.y) + r) / h);
-    /* on a tiled surface the cells around the segment as it lies (its
+    /* along a wrapped axis the cells around the segment as it lies (its
      * coordinates run on past the edges), found through the wrap */
     if (!g->wrap[0])
         i0 = i0 < 0 ? 0 : i0, i1 = i1 < g->nx ? i1 : g->nx - 1;
@@ -490,7 +490,7 @@ static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at
         if (k == ip || k + 1 == ip)
             continue;
         PeelVec2 a = gpt(c, k), b = gpt(c, k + 1);
-        /* on a tiled surface, the segment's image nearest the step */
+        /* along a wrapped axis, the segment's image nearest the step */
         PeelVec2 shift = peel_v2_sub(peel_v2_add(p, peel_grid_delta(s->g, p, a)), a);
         a = peel_v2_add(a, shift), b = peel_v2_add(b, shift);
         if ((a.x < x0 && b.x < x0) || (a.x > x1 && b.x > x1) || (a.y < y0 && b.y < y0) || (a.y > y1 && b.y > y1))
@@ -504,13 +504,13 @@ static double self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at
     return best;
 }
 
-/* The join point on crack B for an end that entered B's cells at e: the
- * closest point on a segment of B whose bisector region contains e; the
+/* The join point on crack B for an end that entered B's cells at e0: the
+ * closest point on a segment of B whose bisector region contains e0; the
  * closest point on any segment if no region does. Only segments within
- * two cells count: a bisector wedge of a far segment may contain e too. */
-/* On a tiled surface B's points may lie in another image of the surface
- * than e: each segment is measured against the image of e nearest it, and
- * *shift is what moves e into the chosen segment's image (0 otherwise). */
+ * two cells count: a bisector wedge of a far segment may contain e0 too.
+ * Along a wrapped axis B's points may lie in another image of the surface
+ * than e0: each segment is measured against the image of e0 nearest it,
+ * and *shift is what moves e0 into the chosen segment's image (0 else). */
 static void join_point(const PeelGrid *g, const PeelCrack *b, PeelVec2 e0, double h, int *seg, double *t,
                        PeelVec2 *shift)
 {
@@ -587,8 +587,8 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
     int m;
     double t;
     PeelVec2 shift;
-    /* jp on B (jb, in B's coordinates; jp the same point as this crack's
-     * run on: they differ by whole surfaces on a tiled one) */
+    /* jp: the point on B, in this crack's coordinates (B's may differ by
+     * whole surfaces along a wrapped axis) */
     join_point(s->g, b, p, h, &m, &t, &shift);
     PeelVec2 jp = peel_v2_sub(peel_v2_lerp(b->pts[m], b->pts[m + 1], t), shift);
     /* the connection must not cross a third crack on its way to B: where

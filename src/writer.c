@@ -649,9 +649,9 @@ void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, c
 {
     char name[512];
     if (surface)
-        snprintf(name, sizeof name, "%s_%s_%s.png", scene, surface, kind);
+        snprintf(name, sizeof name, "%s_%s_%s%s", scene, surface, kind, strchr(kind, '.') ? "" : ".png");
     else if (scene)
-        snprintf(name, sizeof name, "%s.%s", scene, kind);
+        snprintf(name, sizeof name, "%s%s%s", scene, kind[0] == '_' ? "" : ".", kind);
     else
         snprintf(name, sizeof name, "%s", kind);
     if (dir)

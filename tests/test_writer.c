@@ -10,6 +10,17 @@ static int exists(const char *p)
     return stat(p, &st) == 0;
 }
 
+/* Closes w (freeing it) and reads back the first line of what it wrote. */
+static void close_and_read(PeelWriter *w, const char *path, char *buf, int n)
+{
+    PeelError err = {{0}};
+    cr_assert_eq(peel_writer_close(w, path, &err), 0);
+    free(w);
+    FILE *f = fopen(path, "r");
+    cr_assert(f && fgets(buf, n, f));
+    fclose(f);
+}
+
 Test(writer, numbers_have_one_format)
 {
     char path[512];
@@ -24,12 +35,8 @@ Test(writer, numbers_have_one_format)
     peel_writer_num(w, -2.5, 1);
     for (int i = 0; i < 20000; i++)
         peel_writer_printf(w, "%s", ""); /* many small writes, one buffer */
-    cr_assert_eq(peel_writer_close(w, path, &err), 0);
-    free(w);
-    FILE *f = fopen(path, "r");
     char buf[64] = {0};
-    cr_assert(fgets(buf, sizeof buf, f));
-    fclose(f);
+    close_and_read(w, path, buf, sizeof buf);
     cr_expect_str_eq(buf, "0.000 1.235 -2.5");
 }
 
@@ -54,12 +61,8 @@ Test(writer, lengths_in_a_unit_are_the_metres_digits_with_the_point_moved)
         peel_writer_puts(w, "|");
     }
     peel_writer_len(w, 0.0254, 6, &in);
-    cr_assert_eq(peel_writer_close(w, path, &err), 0);
-    free(w);
-    FILE *f = fopen(path, "r");
     char buf[256] = {0};
-    cr_assert(fgets(buf, sizeof buf, f));
-    fclose(f);
+    close_and_read(w, path, buf, sizeof buf);
     cr_expect_str_eq(buf, "0.123456 123.456 12.3456|0.000013 0.013 0.0013|-1.500000 -1500.000 -150.0000|"
                           "0.600000 600.000 60.0000|1.00000");
     /* and the way in: typed values give the metres' doubles */

@@ -13,7 +13,7 @@
  * normal_vectors, uv_vectors, face_indices), formatted as the curls are
  * built into four scratch writers (writer.h: memory up to 1 MB a writer
  * and 64 MB a run, then the run's one unlinked scratch file) and copied
- * into NAME.inc at the end: a large peeled surface, or a scene of many,
+ * into NAME_curls.inc at the end: a large peeled surface, or a scene of many,
  * never holds its curls in memory. */
 typedef struct PeelPovCurls {
     PeelWriter *part[4];

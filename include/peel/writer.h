@@ -130,8 +130,10 @@ int peel_make_dirs(const char *path, char *made, size_t made_size, PeelError *er
 void peel_remove_made_dirs(const char *path, const char *made);
 
 /* The one place output names are made: in dir (NULL: the bare name), a
- * surface's picture SCENE_SURFACE_KIND.png (surface given), a file of the
- * scene SCENE.KIND (scene given: KIND "inc"), or the run's file KIND
+ * surface's file SCENE_SURFACE_KIND (surface given: a picture, KIND "mask",
+ * gets .png; KIND "curls.obj" keeps its own), a file of the scene
+ * SCENE.KIND (scene given: KIND "inc"; KIND "_curls.inc", one that starts
+ * with _, follows the name: SCENE_curls.inc), or the run's file KIND
  * ("stats.json"). */
 void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, const char *surface,
                       const char *kind);
