@@ -281,6 +281,10 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             double outer_a = a->outer[side], outer_b = b->outer[side];
             w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
             w->wa = outer_a + (outer_b - outer_a) * t;
+            /* paint that broke off does not curl: the row is only the
+             * opening, so a run beside it ends there */
+            if (a->gone[side] || b->gone[side])
+                w->wa = w->wc;
             w->theta = theta * peel_end_fade(c, w->s, total, def->taper);
         }
         if (i + 1 >= ns)

@@ -214,14 +214,14 @@ uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width,
     return out;
 }
 
-uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, const uint16_t *mask)
+/* The mask of snap with each side's base shown only as far as which says
+ * (0: the opening; 1: the opening, or the whole strip where the paint broke
+ * off), and the gone cells filled when flakes is set; into px. Returns 0, or
+ * -1 with no memory. */
+static int mask_of(const PeelSnapshot *snap, const PeelMaskDef *m, int gone, uint16_t *px)
 {
-    size_t n = (size_t)m->width * m->height;
-    uint16_t *open = malloc(n * sizeof *open);
     PeelStations *sts = calloc((size_t)snap->net.n + 1, sizeof *sts);
-    int ok = open && sts;
-    /* the openings alone: the same stations with the base shown only
-     * between the lips */
+    int ok = sts != NULL;
     for (int c = 0; ok && c < snap->net.n; c++) {
         const PeelStations *s = &snap->stations[c];
         sts[c].n = s->n;
@@ -233,19 +233,36 @@ uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, cons
         for (int k = 0; k < s->n; k++) {
             sts[c].st[k] = s->st[k];
             for (int side = 0; side < 2; side++)
-                sts[c].st[k].outer[side] = s->st[k].wc[side];
+                if (!(gone && s->st[k].gone[side]))
+                    sts[c].st[k].outer[side] = s->st[k].wc[side];
         }
     }
     if (ok) {
         PeelSnapshot only = *snap;
         only.stations = sts;
-        peel_mask_render_rows(&only, m, open, 0, m->height);
-        for (size_t i = 0; i < n; i++)
-            open[i] = open[i] < 32768 ? 21845 : (mask[i] < 32768 ? 43690 : 0);
+        if (!gone)
+            only.flakes.gone_cells = 0;
+        peel_mask_render_rows(&only, m, px, 0, m->height);
     }
     for (int c = 0; sts && c < snap->net.n; c++)
         free(sts[c].st);
     free(sts);
+    return ok ? 0 : -1;
+}
+
+uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, const uint16_t *mask)
+{
+    size_t n = (size_t)m->width * m->height;
+    uint16_t *open = malloc(n * sizeof *open);
+    uint16_t *gone = snap->flakes.gone_cells ? malloc(n * sizeof *gone) : NULL;
+    int ok = open && (gone || !snap->flakes.gone_cells) && !mask_of(snap, m, 0, open) &&
+             (!gone || !mask_of(snap, m, 1, gone));
+    /* what the base shows through, in order: the opening, paint that broke
+     * off, paint curled away */
+    for (size_t i = 0; ok && i < n; i++)
+        open[i] = open[i] < 32768 ? 21845
+                                  : (gone && gone[i] < 32768 ? 65535 : (mask[i] < 32768 ? 43690 : 0));
+    free(gone);
     if (!ok) {
         free(open);
         return NULL;

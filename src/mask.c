@@ -120,4 +120,23 @@ void peel_mask_render_rows(const PeelSnapshot *snap, const PeelMaskDef *def, uin
                 }
         }
     }
+    /* paint that broke off (flake.h): the base, over its cells. The strips
+     * beside the cracks around it show the base up to the openings, so
+     * the cells' edge, half a cell short of the cracks, lies under them;
+     * it is anti-aliased over a pixel from the cells' bilinear cover */
+    if (!snap->flakes.gone_cells)
+        return;
+    double sharp = snap->flakes.h * xf.sx; /* pixels a cell */
+    for (int j = j0; j < j1; j++)
+        for (int i = 0; i < w; i++) {
+            PeelVec2 q = peel_v2((i + 0.5) / xf.sx, (h - j - 0.5) / xf.sy);
+            double f = peel_flakes_cover(&snap->flakes, q);
+            if (f <= 0)
+                continue;
+            double cov = fmin(fmax(0.5 + (f - 0.5) * sharp, 0), 1);
+            uint16_t v = (uint16_t)lrint(65535.0 * (1 - cov));
+            uint16_t *p = &px[(size_t)j * w + i];
+            if (v < *p)
+                *p = v;
+        }
 }

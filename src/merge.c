@@ -182,7 +182,7 @@ void peel_merged_free(PeelMerged *m)
 
 int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *curl, PeelStation **out)
 {
-    PeelStation *st = malloc(sizeof *st * (size_t)f->n);
+    PeelStation *st = calloc((size_t)f->n, sizeof *st);
     *out = st;
     if (!st)
         return -1;

@@ -143,7 +143,36 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         }
         peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
     }
-    peel_writer_printf(w, " ]}%s\n", i + 1 < n ? "," : "");
+    peel_writer_puts(w, " ]");
+    /* the paint that broke off (flake.h), when some did */
+    const PeelFlakes *fl = &r->snap.flakes;
+    if (fl->n > 0)
+        peel_writer_puts(w, ",\n \"flakes\": [\n");
+    for (int f = 0; f < fl->n; f++) {
+        const PeelFlake *k = &fl->f[f];
+        peel_writer_puts(w, "  {\"outline\": [");
+        for (int p = 0; p < k->n; p++) {
+            peel_writer_puts(w, p ? ",[" : "[");
+            peel_writer_len(w, cyl ? wrap_u(k->outline[p].x, d->width) : k->outline[p].x, 6, u);
+            peel_writer_puts(w, ",");
+            peel_writer_len(w, k->outline[p].y, 6, u);
+            peel_writer_puts(w, "]");
+        }
+        peel_writer_puts(w, "],\n   \"area\": ");
+        /* in the unit squared, the metres' digits with the point moved
+         * twice as far, as lengths are */
+        PeelUnit sq = *u;
+        sq.metres = u->metres * u->metres;
+        sq.exp10 = u->exp10 > 0 ? 1 : 2 * u->exp10;
+        peel_writer_len(w, k->area, 9, &sq);
+        peel_writer_puts(w, ", \"cracks\": [");
+        for (int c = 0; c < k->n_cracks; c++)
+            peel_writer_printf(w, "%s%d", c ? "," : "", k->cracks[c]);
+        peel_writer_printf(w, "]}%s\n", f + 1 < fl->n ? "," : "");
+    }
+    if (fl->n > 0)
+        peel_writer_puts(w, " ]");
+    peel_writer_printf(w, "}%s\n", i + 1 < n ? "," : "");
 }
 
 /* Surface i's part: the one formatted already, or from its snapshot. */

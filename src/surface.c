@@ -11,6 +11,7 @@ struct PeelSurface {
     PeelGrid *grid;
     PeelSim *sim;
     double age; /* reached so far (PeelSnapshot.age) */
+    uint8_t *gone; /* the last snapshot's flake raster: gone paint stays gone */
 };
 
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err)
@@ -57,6 +58,7 @@ void peel_surface_destroy(PeelSurface *s)
         return;
     peel_sim_destroy(s->sim);
     peel_grid_destroy(s->grid);
+    free(s->gone);
     free(s);
 }
 
@@ -65,6 +67,7 @@ void peel_snapshot_free(PeelSnapshot *snap)
     for (int i = 0; snap->stations && i < snap->net.n; i++)
         free(snap->stations[i].st);
     free(snap->stations);
+    peel_flakes_free(&snap->flakes);
     peel_merged_free(&snap->merged);
     peel_network_free(&snap->net);
     memset(snap, 0, sizeof *snap);
@@ -116,6 +119,18 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
         if (ns < 0)
             return snapshot_oom(def, out, err);
         out->stations[i].n = ns;
+        /* where the paint beside the crack broke off, the base shows over
+         * the whole strip (and nothing curls there) */
+        for (int j = 0; j < ns; j++) {
+            PeelStation *st = &out->stations[i].st[j];
+            for (int sd = 0; sd < 2; sd++) {
+                st->gone[sd] = out->flakes.gone_cells &&
+                               peel_flakes_beside(&out->flakes, st->p, sd ? peel_v2_scale(st->n, -1) : st->n,
+                                                  st->wc[sd]);
+                if (st->gone[sd])
+                    st->outer[sd] = fmax(st->outer[sd], st->wa[sd]);
+            }
+        }
         /* the base shows, and a peel reaches, only as far as the surface's
          * border: the mask and the curls stop there alike */
         for (int j = 0; j < ns && !(def->wrap[0] && def->wrap[1]); j++) {
@@ -152,6 +167,10 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
     snapshot_begin(def, grid, out);
     if (peel_network_copy(net, &out->net))
         return snapshot_oom(def, out, err);
+    if (peel_flakes_find(def, grid, NULL, &out->flakes, err)) {
+        peel_snapshot_free(out);
+        return -1;
+    }
     return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, err) ? -1 : 0;
 }
 
@@ -173,6 +192,25 @@ static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *
         out->state_bytes += k->n * (sizeof(PeelVec2) + sizeof(PeelSeg) + 1.0);
         peel_grid_adhesion_widths(s->grid, def->sim.relax_reach, k);
     }
+    if (peel_flakes_find(def, s->grid, s->gone, &out->flakes, err)) {
+        peel_snapshot_free(out);
+        return -1;
+    }
+    /* kept for the next snapshot; none gone yet costs nothing */
+    if (out->flakes.gone_cells) {
+        size_t n = (size_t)out->flakes.nx * out->flakes.ny;
+        uint8_t *g = s->gone ? s->gone : malloc(n);
+        if (!g)
+            return snapshot_oom(def, out, err);
+        memcpy(g, out->flakes.cell, n);
+        s->gone = g;
+    }
+    /* a raster with nothing gone is of no use to anyone after */
+    if (!out->flakes.gone_cells) {
+        free(out->flakes.cell);
+        out->flakes.cell = NULL;
+    }
+    out->state_bytes += out->flakes.cell ? (double)out->flakes.nx * out->flakes.ny : 0;
     return snapshot_merge(def, s->grid, out, err);
 }
 

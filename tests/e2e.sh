@@ -185,9 +185,9 @@ else
   n=$((n + 1)); echo "ok $n - # skip the shared-texture memory checks: no oiiotool"
 fi
 many_surfaces "$T/mem/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };
-  paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
+  paint = { adhesion = 0.7; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
 many_within_100() { within_100 "$T/mem/many.scene" "$T/mem/o3" && test "$(stat -c %s "$T/mem/o3/many_curls.inc")" -gt 100000000; }
-check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" many_within_100
+check "3000 small surfaces (130 MB of curl text) stay within --max-memory 100" many_within_100
 rm -rf "$T/mem"
 
 # ---- heavy curls: Ctrl-C is heard while they are built, and their text has a bound ----

@@ -108,7 +108,8 @@ Test(export, maps_of_a_peeling_surface_agree_with_its_mask_and_curls)
             for (int c = 0; c < 3; c++)
                 worst = fmax(worst, fabs(got[c] - want[c]));
             /* the states partition the pixels as the mask does */
-            cr_assert(state[p] == 0 || state[p] == 21845 || state[p] == 43690, "state %d", state[p]);
+            cr_assert(state[p] == 0 || state[p] == 21845 || state[p] == 43690 || state[p] == 65535, "state %d",
+                      state[p]);
             if (state[p] == 0)
                 bad += mask[p] < 32768;
             else

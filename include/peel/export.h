@@ -59,7 +59,7 @@ uint8_t *peel_export_normal(const uint16_t *height, int w, int h, double width, 
 uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax);
 /* What each pixel is: 0 paint, 21845 an open crack (the base between the
  * crack's lips), 43690 paint come loose and curled away (the base under a
- * curl), 65535 flaked off (none yet). NULL: no memory. */
+ * curl), 65535 broken off (a flake: flake.h). NULL: no memory. */
 uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, const uint16_t *mask);
 
 /* The curls as OBJ: v, vn and vt lines for each chunk as it comes, then its

@@ -38,8 +38,11 @@ typedef struct PeelStation {
     double wc[2];    /* crack width per side */
     double wa[2];    /* adhesion width per side, from the path */
     double outer[2]; /* how far the base shows per side: the opening, or the
-                      * whole detached strip where it is wide enough to curl */
+                      * whole detached strip where it is wide enough to curl,
+                      * or where its paint broke off (gone) */
     double s;        /* arc length from pts[0] */
+    int gone[2];     /* the paint beside this side broke off (flake.h): the
+                      * base shows over the whole strip, and it does not curl */
 } PeelStation;
 
 /* Merges every crack of net; adhesion widths of coarse segments are

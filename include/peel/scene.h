@@ -19,6 +19,8 @@ typedef struct PeelPaintDef {
     double strength_crack_factor; /* S_c = factor * S_b otherwise */
     PeelFieldDef relax_dist;      /* D_r */
     PeelFieldDef adhesion;        /* S_a */
+    PeelFieldDef brittleness;     /* 0 ... 1: how loose a region may be and
+                                   * still break off (flake.h) */
     int strength_crack_line;      /* for messages */
 } PeelPaintDef;
 

@@ -15,6 +15,7 @@
 #define PEEL_SURFACE_H
 
 #include "peel/crack.h"
+#include "peel/flake.h"
 #include "peel/grid.h"
 #include "peel/merge.h"
 #include "peel/scene.h"
@@ -45,6 +46,7 @@ typedef struct PeelSnapshot {
     PeelNetwork net;       /* fine paths, Wc and Wa per segment side, ends */
     PeelMerged merged;     /* coarse paths and detail records (4.6) */
     PeelStations *stations; /* per crack (net.n), computed once for all writers */
+    PeelFlakes flakes;     /* the paint that broke off (flake.h) */
     PeelSimStats sim;
     long long grid_cells;
     double state_bytes;    /* the simulation's own state: grid and network */

@@ -1,0 +1,64 @@
+/* Flakes: paint that no longer holds to anything breaks off (the paper's
+ * future work; docs/model.md, "Flakes"). The paint between the cracks is
+ * cut into regions, the cells that no crack marks, joined side by side
+ * (round a wrapped axis too); a region breaks off as one flake when all of
+ * it has lost its adhesion, or, for brittle paint, when the share of it
+ * that has is at least 1 - brittleness / 2 (brittleness the mean of the
+ * paint's field over the region). A region that broke off once stays off
+ * in later snapshots of an aging surface, and so do the regions it is
+ * later cut into.
+ *
+ * The result is a cell raster that later stages read without the grid
+ * (stations, mask, curls, the state map) and a list for cracks.json. */
+#ifndef PEEL_FLAKE_H
+#define PEEL_FLAKE_H
+
+#include <stdint.h>
+
+#include "peel/grid.h"
+#include "peel/scene.h"
+
+/* a cell of the raster */
+enum { PEEL_FLAKE_NONE = 0, PEEL_FLAKE_GONE = 1, PEEL_FLAKE_CRACK = 2 };
+
+typedef struct PeelFlake {
+    int n;               /* outline points (0: the region runs all the way
+                          * round a wrapped surface and has no outline) */
+    PeelVec2 *outline;   /* counter-clockwise, through the middle of the
+                          * bounding cracks' cells; on a wrapped axis it may
+                          * run past the edge, as crack paths do */
+    double area;         /* the region's cells and half the crack cells
+                          * beside them, in scene units squared */
+    int n_cracks;
+    int *cracks;         /* ids of the cracks around it, ascending */
+} PeelFlake;
+
+typedef struct PeelFlakes {
+    int nx, ny;          /* the grid's cells */
+    double h, width, height;
+    int wrap[2];
+    uint8_t *cell;       /* nx * ny, PEEL_FLAKE_*; NULL: no raster (nothing
+                          * broke off, or not computed) */
+    int n;
+    PeelFlake *f;
+    long long gone_cells;
+} PeelFlakes;
+
+/* The flakes of the grid now. `was` (nx * ny, or NULL) holds the cells gone
+ * in an earlier snapshot: their regions stay gone. Returns 0, or -1 with a
+ * message (no memory). */
+int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *grid, const uint8_t *was,
+                     PeelFlakes *out, PeelError *err);
+/* PEEL_FLAKE_* of the cell at p (PEEL_FLAKE_NONE outside the surface or
+ * without a raster). */
+int peel_flakes_at(const PeelFlakes *f, PeelVec2 p);
+/* Whether the paint beside a crack at p, in unit direction dir past an
+ * opening of width wc, broke off: the first cell out there that is not a
+ * crack's decides. */
+int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc);
+/* How much of a flake raster's cells lie under point p, bilinear over the
+ * cell centres (1 deep inside a flake, 0 outside). */
+double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p);
+void peel_flakes_free(PeelFlakes *f);
+
+#endif

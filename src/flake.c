@@ -1,0 +1,358 @@
+/* Regions between the cracks, and which of them broke off (flake.h).
+ *
+ * A region is found by a breadth-first walk over the cells no crack marks,
+ * side by side. While walking, each cell also gets coordinates "unrolled"
+ * from the region's first cell (a step across a wrapped edge adds or takes
+ * a whole width), so the outline of a region across a seam is one polygon;
+ * a region that meets itself unrolled differently runs all the way round
+ * and has none. The outline follows the cell edges round the region (the
+ * region on the left) and is then moved out half a cell, onto the middle
+ * of the crack cells around it. */
+#include "peel/flake.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include "alloc.h"
+#include "grid_impl.h"
+#include "peel/rng.h"
+
+void peel_flakes_free(PeelFlakes *f)
+{
+    for (int i = 0; i < f->n; i++) {
+        free(f->f[i].outline);
+        free(f->f[i].cracks);
+    }
+    free(f->f);
+    free(f->cell);
+    memset(f, 0, sizeof *f);
+}
+
+int peel_flakes_at(const PeelFlakes *f, PeelVec2 p)
+{
+    if (!f->cell)
+        return PEEL_FLAKE_NONE;
+    double inv = 1 / f->h;
+    int i = peel_grid_axis(p.x, f->width, f->nx, inv, f->wrap[0]);
+    int j = peel_grid_axis(p.y, f->height, f->ny, inv, f->wrap[1]);
+    return i < 0 || j < 0 ? PEEL_FLAKE_NONE : f->cell[(size_t)j * f->nx + i];
+}
+
+int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
+{
+    if (!f->cell)
+        return 0;
+    /* past the opening, half a cell at a time, over at most two cells of
+     * the crack's own */
+    for (int k = 1; k <= 4; k++) {
+        int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, wc + 0.5 * k * f->h)));
+        if (c != PEEL_FLAKE_CRACK)
+            return c == PEEL_FLAKE_GONE;
+    }
+    return 0;
+}
+
+/* 1 for a gone cell (i, j), clamped or wrapped at the edges */
+static double gone(const PeelFlakes *f, int i, int j)
+{
+    i = f->wrap[0] ? peel_grid_wrap(i, f->nx) : (i < 0 ? 0 : (i >= f->nx ? f->nx - 1 : i));
+    j = f->wrap[1] ? peel_grid_wrap(j, f->ny) : (j < 0 ? 0 : (j >= f->ny ? f->ny - 1 : j));
+    return f->cell[(size_t)j * f->nx + i] == PEEL_FLAKE_GONE;
+}
+
+double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p)
+{
+    if (!f->cell || f->gone_cells == 0)
+        return 0;
+    double x = p.x / f->h - 0.5, y = p.y / f->h - 0.5;
+    int i = peel_grid_floor(x), j = peel_grid_floor(y);
+    double tx = x - i, ty = y - j;
+    return (1 - ty) * ((1 - tx) * gone(f, i, j) + tx * gone(f, i + 1, j)) +
+           ty * ((1 - tx) * gone(f, i, j + 1) + tx * gone(f, i + 1, j + 1));
+}
+
+typedef struct {
+    const PeelGrid *g;
+    int nx, ny;
+    int *label;   /* region of each cell, -1 none yet */
+    int *queue;   /* the walk, a region's cells in a row */
+    int *ux, *uy; /* unrolled coordinates, by position in the queue */
+    int *pos;     /* position in the queue of each labelled cell */
+} Walk;
+
+/* The neighbour of cell (i, j) in direction d (0 +x, 1 +y, 2 -x, 3 -y):
+ * its index, or -1 past a border; *si, *sj the unrolled step. */
+static int neighbour(const Walk *w, int i, int j, int d, int *si, int *sj)
+{
+    static const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+    int a = i + dx[d], b = j + dy[d];
+    *si = dx[d], *sj = dy[d];
+    if (a < 0 || a >= w->nx) {
+        if (!w->g->wrap[0])
+            return -1;
+        a = peel_grid_wrap(a, w->nx);
+    }
+    if (b < 0 || b >= w->ny) {
+        if (!w->g->wrap[1])
+            return -1;
+        b = peel_grid_wrap(b, w->ny);
+    }
+    return b * w->nx + a;
+}
+
+/* One directed cell edge of the outline, from corner (x0, y0) to (x1, y1)
+ * in unrolled cell units. */
+typedef struct {
+    int x0, y0, x1, y1;
+    int used;
+} Edge;
+
+static int edge_cmp(const void *a, const void *b)
+{
+    const Edge *p = a, *q = b;
+    if (p->x0 != q->x0)
+        return p->x0 < q->x0 ? -1 : 1;
+    if (p->y0 != q->y0)
+        return p->y0 < q->y0 ? -1 : 1;
+    return 0;
+}
+
+static int find_from(const Edge *e, int n, int x, int y)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int m = (lo + hi) / 2;
+        if (e[m].x0 < x || (e[m].x0 == x && e[m].y0 < y))
+            lo = m + 1;
+        else
+            hi = m;
+    }
+    return lo;
+}
+
+/* The outer outline of the region in queue[q0, q1) (unrolled), moved out
+ * half a cell and clipped to the surface on axes that do not wrap. Returns
+ * the point count (0 when it cannot be traced), -1 with no memory. */
+static int outline(const Walk *w, int q0, int q1, double h, double width, double height,
+                   PeelVec2 **out)
+{
+    *out = NULL;
+    int x0 = w->ux[q0], x1 = x0, y0 = w->uy[q0], y1 = y0;
+    for (int q = q0; q < q1; q++) {
+        x0 = w->ux[q] < x0 ? w->ux[q] : x0, x1 = w->ux[q] > x1 ? w->ux[q] : x1;
+        y0 = w->uy[q] < y0 ? w->uy[q] : y0, y1 = w->uy[q] > y1 ? w->uy[q] : y1;
+    }
+    /* a bitmap of the unrolled region with a margin of one */
+    int bw = x1 - x0 + 3, bh = y1 - y0 + 3;
+    uint8_t *in = calloc((size_t)bw * bh, 1);
+    Edge *e = malloc(sizeof *e * (size_t)4 * (q1 - q0));
+    PeelVec2 *pts = NULL;
+    int ne = 0, np = 0, rc = -1;
+    if (!in || !e)
+        goto done;
+    for (int q = q0; q < q1; q++)
+        in[(size_t)(w->uy[q] - y0 + 1) * bw + (w->ux[q] - x0 + 1)] = 1;
+    /* every side of a cell with no region cell beyond it, counter-clockwise
+     * round the cell: the region lies on the edge's left */
+    for (int y = 1; y < bh - 1; y++)
+        for (int x = 1; x < bw - 1; x++) {
+            if (!in[(size_t)y * bw + x])
+                continue;
+            int cx = x + x0 - 1, cy = y + y0 - 1;
+            if (!in[(size_t)(y - 1) * bw + x])
+                e[ne++] = (Edge){cx, cy, cx + 1, cy, 0};
+            if (!in[(size_t)y * bw + x + 1])
+                e[ne++] = (Edge){cx + 1, cy, cx + 1, cy + 1, 0};
+            if (!in[(size_t)(y + 1) * bw + x])
+                e[ne++] = (Edge){cx + 1, cy + 1, cx, cy + 1, 0};
+            if (!in[(size_t)y * bw + x - 1])
+                e[ne++] = (Edge){cx, cy + 1, cx, cy, 0};
+        }
+    qsort(e, (size_t)ne, sizeof *e, edge_cmp);
+    /* the outer boundary starts at the lowest-leftmost corner, which only
+     * it reaches (sorted first) */
+    int cap = 0, k = 0, guard = 0;
+    int px = 0, py = 0; /* direction of the edge before */
+    for (;;) {
+        Edge *c = &e[k];
+        c->used = 1;
+        int dx = c->x1 - c->x0, dy = c->y1 - c->y0;
+        if (np == 0 || dx != px || dy != py) {
+            if (peel_array_reserve(&pts, &cap, np + 1, sizeof *pts))
+                goto done;
+            pts[np++] = peel_v2(c->x0, c->y0);
+        }
+        px = dx, py = dy;
+        /* next: of the edges leaving this corner, the one turning most to
+         * the left (where two cells meet at a corner only, this keeps the
+         * region's cells apart, as the walk, side by side, does) */
+        int f = find_from(e, ne, c->x1, c->y1), best = -1, best_turn = 9;
+        for (int m = f; m < ne && e[m].x0 == c->x1 && e[m].y0 == c->y1; m++) {
+            int ex = e[m].x1 - e[m].x0, ey = e[m].y1 - e[m].y0;
+            int cross = dx * ey - dy * ex, dot = dx * ex + dy * ey;
+            int turn = cross > 0 ? 0 : (dot > 0 ? 1 : (cross < 0 ? 2 : 3));
+            if (turn < best_turn)
+                best_turn = turn, best = m;
+        }
+        if (best < 0 || ++guard > ne) {
+            np = 0; /* not closed: no outline */
+            break;
+        }
+        if (best == 0)
+            break;
+        k = best;
+    }
+    /* out by half a cell: each corner along the outward normals of its two
+     * edges (the region is on the left, so outward is to the right) */
+    for (int i = 0; i < np; i++) {
+        PeelVec2 a = pts[(i + np - 1) % np], b = pts[i], c = pts[(i + 1) % np];
+        PeelVec2 d0 = peel_v2_norm(peel_v2_sub(b, a)), d1 = peel_v2_norm(peel_v2_sub(c, b));
+        PeelVec2 n0 = peel_v2(d0.y, -d0.x), n1 = peel_v2(d1.y, -d1.x);
+        /* every point is a corner (the walk starts at one, and straight
+         * runs are one edge) */
+        PeelVec2 o = peel_v2_add(n0, n1);
+        pts[i].x = (b.x + 0.5 * o.x) * h;
+        pts[i].y = (b.y + 0.5 * o.y) * h;
+    }
+    for (int i = 0; i < np; i++) {
+        if (!w->g->wrap[0])
+            pts[i].x = fmin(fmax(pts[i].x, 0), width);
+        if (!w->g->wrap[1])
+            pts[i].y = fmin(fmax(pts[i].y, 0), height);
+    }
+    *out = pts;
+    pts = NULL;
+    rc = np;
+done:
+    free(pts);
+    free(in);
+    free(e);
+    return rc;
+}
+
+static int int_cmp(const void *a, const void *b)
+{
+    int p = *(const int *)a, q = *(const int *)b;
+    return p < q ? -1 : p > q;
+}
+
+/* Region queue[q0, q1) as a flake: outline, area, the cracks around it. */
+static int make_flake(const Walk *w, int q0, int q1, PeelFlake *fl)
+{
+    const PeelGrid *g = w->g;
+    memset(fl, 0, sizeof *fl);
+    int cap = 0, halves = 0;
+    for (int q = q0; q < q1; q++) {
+        int c = w->queue[q], i = c % w->nx, j = c / w->nx;
+        for (int d = 0; d < 4; d++) {
+            int si, sj, b = neighbour(w, i, j, d, &si, &sj);
+            if (b < 0 || g->cells[b].crack == PEEL_NO_CRACK)
+                continue;
+            halves++;
+            if (peel_array_reserve(&fl->cracks, &cap, fl->n_cracks + 1, sizeof *fl->cracks))
+                return -1;
+            fl->cracks[fl->n_cracks++] = g->cells[b].crack;
+        }
+    }
+    qsort(fl->cracks, (size_t)fl->n_cracks, sizeof *fl->cracks, int_cmp);
+    int m = 0;
+    for (int k = 0; k < fl->n_cracks; k++)
+        if (m == 0 || fl->cracks[m - 1] != fl->cracks[k])
+            fl->cracks[m++] = fl->cracks[k];
+    fl->n_cracks = m;
+    fl->area = g->h * g->h * ((q1 - q0) + 0.5 * halves);
+    int np = outline(w, q0, q1, g->h, g->width, g->height, &fl->outline);
+    if (np < 0)
+        return -1;
+    fl->n = np;
+    return 0;
+}
+
+int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t *was,
+                     PeelFlakes *out, PeelError *err)
+{
+    memset(out, 0, sizeof *out);
+    int nx = g->nx, ny = g->ny;
+    size_t n = (size_t)nx * ny;
+    out->nx = nx, out->ny = ny, out->h = g->h;
+    out->width = g->width, out->height = g->height;
+    out->wrap[0] = g->wrap[0], out->wrap[1] = g->wrap[1];
+    Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),
+              malloc(n * sizeof(int)), malloc(n * sizeof(int))};
+    out->cell = calloc(n, 1);
+    int cap = 0, rc = -1;
+    if (!w.label || !w.queue || !w.ux || !w.uy || !w.pos || !out->cell)
+        goto done;
+    for (size_t c = 0; c < n; c++) {
+        w.label[c] = -1;
+        if (g->cells[c].crack != PEEL_NO_CRACK)
+            out->cell[c] = PEEL_FLAKE_CRACK;
+    }
+    uint64_t seed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
+    int regions = 0, qn = 0;
+    for (size_t start = 0; start < n; start++) {
+        if (w.label[start] >= 0 || g->cells[start].crack != PEEL_NO_CRACK)
+            continue;
+        int q0 = qn, round = 0, kept = 0;
+        long long loose = 0;
+        w.queue[qn] = (int)start, w.ux[qn] = (int)start % nx, w.uy[qn] = (int)start / nx;
+        w.pos[start] = qn++;
+        w.label[start] = regions;
+        for (int q = q0; q < qn; q++) {
+            int c = w.queue[q], i = c % nx, j = c / nx;
+            loose += g->cells[c].detached == PEEL_DETACHED;
+            kept |= was && was[c] == PEEL_FLAKE_GONE;
+            for (int d = 0; d < 4; d++) {
+                int si, sj, b = neighbour(&w, i, j, d, &si, &sj);
+                if (b < 0 || g->cells[b].crack != PEEL_NO_CRACK)
+                    continue;
+                int bx = w.ux[q] + si, by = w.uy[q] + sj;
+                if (w.label[b] >= 0) {
+                    /* met again, unrolled elsewhere: all the way round */
+                    if (w.ux[w.pos[b]] != bx || w.uy[w.pos[b]] != by)
+                        round = 1;
+                    continue;
+                }
+                w.label[b] = regions;
+                w.queue[qn] = b, w.ux[qn] = bx, w.uy[qn] = by;
+                w.pos[b] = qn++;
+            }
+        }
+        int size = qn - q0;
+        int off = kept || loose == size;
+        if (!off && loose > 0) {
+            /* partly loose: brittle paint breaks off all the same */
+            double b = 0;
+            for (int q = q0; q < qn; q++) {
+                int c = w.queue[q];
+                b += peel_field_eval(&def->paint.brittleness, (c % nx + 0.5) * g->h, (c / nx + 0.5) * g->h,
+                                     def->width, def->height, seed);
+            }
+            b = fmin(fmax(b / size, 0), 1);
+            off = (double)loose / size >= 1 - 0.5 * b - 1e-12;
+        }
+        if (off) {
+            for (int q = q0; q < qn; q++)
+                out->cell[w.queue[q]] = PEEL_FLAKE_GONE;
+            out->gone_cells += size;
+            if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
+                goto done;
+            PeelFlake *fl = &out->f[out->n++];
+            if (make_flake(&w, q0, qn, fl))
+                goto done;
+            if (round) {
+                free(fl->outline);
+                fl->outline = NULL;
+                fl->n = 0;
+            }
+        }
+        regions++;
+    }
+    rc = 0;
+done:
+    free(w.label), free(w.queue), free(w.ux), free(w.uy), free(w.pos);
+    if (rc) {
+        peel_flakes_free(out);
+        peel_error_set(err, NULL, 0, "out of memory finding the flakes of surface '%s'", def->name);
+    }
+    return rc;
+}

@@ -1,0 +1,329 @@
+/* Flakes (flake.h): paint that lost its hold everywhere between cracks
+ * breaks off; on a region drawn by hand, where the answer is known, and on
+ * the simulated flat panel. */
+#include <math.h>
+
+#include "peel/curl.h"
+#include "peel/export.h"
+#include "peel/flake.h"
+#include "peel/mask.h"
+#include "support.h"
+
+/* A square crack loop, counter-clockwise, its line through the centres of
+ * the cells it marks: corners (X0, Y0) and (X1, Y1), h = 0.01. */
+#define X0 0.305
+#define Y0 0.105
+#define X1 0.605
+#define Y1 0.405
+#define SIDE (X1 - X0)
+
+static struct {
+    PeelSurfaceDef def;
+    PeelGrid *grid;
+    PeelNetwork net;
+    PeelSnapshot snap;
+} F;
+
+static void square_setup(void)
+{
+    memset(&F, 0, sizeof F);
+    F.def = peel_surface_def_default();
+    snprintf(F.def.name, sizeof F.def.name, "sq");
+    F.def.width = 1.0;
+    F.def.height = 0.5;
+    F.def.cell_size = 0.01;
+    F.def.mask.width = 400;
+    F.def.merge.levels = 0;
+    F.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.02, .radius = 0.01};
+    cr_assert_eq(peel_surface_def_resolve(&F.def), 0);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_grid_create(&F.def, &F.grid, &err), 0, "%s", err.msg);
+    peel_network_init(&F.net);
+}
+
+static void square_teardown(void)
+{
+    peel_snapshot_free(&F.snap);
+    peel_network_free(&F.net);
+    peel_grid_destroy(F.grid);
+}
+
+TestSuite(flake, .init = square_setup, .fini = square_teardown);
+
+static PeelVec2 corner(int k)
+{
+    static const double x[5] = {X0, X1, X1, X0, X0}, y[5] = {Y0, Y0, Y1, Y1, Y0};
+    return peel_v2(x[k], y[k]);
+}
+
+/* The loop as crack 0 (strips of width wa on both sides), its cells
+ * marked; the cells inside detached but `attached` of them, spread. */
+static void square(double wa, int attached)
+{
+    int per = 30, n = 4 * per + 1;
+    PeelCrack c;
+    memset(&c, 0, sizeof c);
+    c.n = n;
+    c.pts = malloc(sizeof *c.pts * (size_t)n);
+    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
+    c.pinned = calloc((size_t)n, 1);
+    for (int i = 0; i < n; i++) {
+        int k = i / per;
+        c.pts[i] = k >= 4 ? corner(4) : peel_v2_lerp(corner(k), corner(k + 1), (double)(i % per) / per);
+    }
+    for (int i = 0; i + 1 < n; i++)
+        for (int s = 0; s < 2; s++) {
+            c.segs[i].wc[s] = 0.002;
+            c.segs[i].wa[s] = wa;
+        }
+    c.ends[0] = (PeelEnd){PEEL_END_FREE, -1, c.pts[0]};
+    c.ends[1] = (PeelEnd){PEEL_END_FREE, -1, c.pts[n - 1]};
+    cr_assert_eq(peel_network_add(&F.net, &c), 0);
+    PeelGrid *g = F.grid;
+    for (int i = 0; i + 1 < n; i++)
+        for (int t = 0; t < 8; t++) {
+            int cell = peel_grid_cell_at(g, peel_v2_lerp(F.net.cracks[0].pts[i], F.net.cracks[0].pts[i + 1], t / 8.0));
+            g->cells[cell].crack = 0;
+        }
+    int k = 0;
+    for (int cell = 0; cell < g->nx * g->ny; cell++) {
+        PeelVec2 p = peel_grid_cell_centre(g, cell);
+        if (p.x > X0 + 0.006 && p.x < X1 - 0.006 && p.y > Y0 + 0.006 && p.y < Y1 - 0.006)
+            g->cells[cell].detached = k++ % 10 < 10 - attached ? PEEL_DETACHED : PEEL_ATTACHED;
+    }
+}
+
+static void build(void)
+{
+    PeelError err = {{0}};
+    cr_assert_eq(peel_snapshot_build(&F.def, F.grid, &F.net, &F.snap, &err), 0, "%s", err.msg);
+}
+
+static double polygon_area(const PeelVec2 *p, int n)
+{
+    double a = 0;
+    for (int i = 0; i < n; i++)
+        a += peel_v2_cross(p[i], p[(i + 1) % n]);
+    return 0.5 * a;
+}
+
+static int inside(PeelVec2 p, double margin)
+{
+    return p.x > X0 + margin && p.x < X1 - margin && p.y > Y0 + margin && p.y < Y1 - margin;
+}
+
+Test(flake, a_loose_region_inside_a_crack_loop_is_one_flake_of_its_area)
+{
+    square(0.03, 0);
+    build();
+    const PeelFlakes *f = &F.snap.flakes;
+    cr_assert_eq(f->n, 1, "one flake, not %d", f->n);
+    const PeelFlake *k = &f->f[0];
+    double area = SIDE * SIDE;
+    cr_expect_lt(fabs(k->area - area) / area, 0.05, "area %.5f against the loop's %.5f", k->area, area);
+    cr_assert_geq(k->n, 4);
+    double pa = polygon_area(k->outline, k->n);
+    cr_expect_gt(pa, 0, "the outline runs counter-clockwise");
+    cr_expect_lt(fabs(pa - area) / area, 0.05, "outline's area %.5f against the loop's %.5f", pa, area);
+    for (int i = 0; i < k->n; i++)
+        cr_expect(!inside(k->outline[i], 0.011) && inside(k->outline[i], -0.011),
+                  "outline point (%.4f, %.4f) on the loop, within a cell", k->outline[i].x, k->outline[i].y);
+    cr_expect_eq(k->n_cracks, 1);
+    cr_expect_eq(k->cracks[0], 0);
+    /* the raster: the cells inside gone, the rest not */
+    for (int cell = 0; cell < F.grid->nx * F.grid->ny; cell++) {
+        PeelVec2 p = peel_grid_cell_centre(F.grid, cell);
+        int c = peel_flakes_at(f, p);
+        if (inside(p, 0.006))
+            cr_expect_eq(c, PEEL_FLAKE_GONE, "cell at (%.3f, %.3f) inside is gone", p.x, p.y);
+        else
+            cr_expect_neq(c, PEEL_FLAKE_GONE, "cell at (%.3f, %.3f) outside is not gone", p.x, p.y);
+    }
+}
+
+Test(flake, no_curl_over_a_flake_and_the_base_shows_all_over_it)
+{
+    square(0.03, 0);
+    build();
+    /* the inner side's stations are gone, the outer side's are not (but
+     * for the two at the corner where the loop begins and ends: what lies
+     * straight ahead of them inside is the crack's own cells) */
+    const PeelStations *st = &F.snap.stations[0];
+    int in_gone = 0, out_gone = 0;
+    for (int i = 1; i + 1 < st->n; i++)
+        in_gone += st->st[i].gone[0], out_gone += st->st[i].gone[1];
+    cr_expect_eq(in_gone, st->n - 2, "every station's inner side gone (%d of %d)", in_gone, st->n - 2);
+    cr_expect_eq(out_gone, 0);
+    PeelMesh mesh;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_curl_build(&F.snap, &F.def.curl, &mesh, &err), 0, "%s", err.msg);
+    cr_assert_gt(mesh.nf, 100, "the outer side still curls");
+    for (int i = 0; i < mesh.nv; i++) {
+        PeelVec2 uv = peel_v2(mesh.uv[2 * i], mesh.uv[2 * i + 1]);
+        cr_expect(!inside(uv, 0.001), "curl vertex of paint from (%.4f, %.4f), inside the flake", uv.x, uv.y);
+    }
+    peel_mesh_free(&mesh);
+    const PeelMaskDef *m = &F.def.mask;
+    uint16_t *px = malloc(sizeof *px * (size_t)m->width * m->height);
+    cr_assert(px);
+    peel_mask_render_rows(&F.snap, m, px, 0, m->height);
+    int paint_in = 0, base_out = 0, in = 0;
+    for (int j = 0; j < m->height; j++)
+        for (int i = 0; i < m->width; i++) {
+            PeelVec2 q = peel_v2((i + 0.5) * F.def.width / m->width, F.def.height - (j + 0.5) * F.def.height / m->height);
+            uint16_t v = px[(size_t)j * m->width + i];
+            if (inside(q, 0.002))
+                in++, paint_in += v >= 32768;
+            else if (!inside(q, -0.04))
+                base_out += v < 32768;
+        }
+    cr_expect_eq(paint_in, 0, "%d of %d pixels inside the loop show paint", paint_in, in);
+    cr_expect_eq(base_out, 0, "%d pixels well outside show the base", base_out);
+    /* the state map says so */
+    uint16_t *state = peel_export_state(&F.snap, m, px);
+    cr_assert(state);
+    int flaked = 0, wrong = 0;
+    for (int j = 0; j < m->height; j++)
+        for (int i = 0; i < m->width; i++) {
+            PeelVec2 q = peel_v2((i + 0.5) * F.def.width / m->width, F.def.height - (j + 0.5) * F.def.height / m->height);
+            uint16_t s = state[(size_t)j * m->width + i];
+            if (inside(q, 0.006))
+                flaked += s == 65535, wrong += s != 65535;
+            else if (!inside(q, -0.006))
+                wrong += s == 65535;
+        }
+    cr_expect_gt(flaked, 1000);
+    cr_expect_eq(wrong, 0, "%d pixels of the state map misread", wrong);
+    free(state);
+    free(px);
+}
+
+Test(flake, paint_that_still_holds_somewhere_stays_unless_brittle)
+{
+    /* a tenth of the cells inside still attached */
+    square(0.03, 1);
+    build();
+    cr_expect_eq(F.snap.flakes.n, 0, "paint holding by a tenth stays");
+    peel_snapshot_free(&F.snap);
+    /* brittle paint (loose share 0.9 >= 1 - 0.5 / 2) breaks off all the same */
+    F.def.paint.brittleness.value = 0.5;
+    build();
+    cr_expect_eq(F.snap.flakes.n, 1);
+    peel_snapshot_free(&F.snap);
+    F.def.paint.brittleness.value = 0.1; /* 0.9 < 0.95 */
+    build();
+    cr_expect_eq(F.snap.flakes.n, 0);
+}
+
+/* ---- on the simulated flat panel ---- */
+
+/* The flat panel of tests/scenes/flat.scene (as test_network.c makes it),
+ * with a weaker adhesion so that a good part of it comes loose. */
+static PeelSurfaceDef panel(double brittleness)
+{
+    PeelSurfaceDef d = peel_surface_def_default();
+    snprintf(d.name, sizeof d.name, "p1");
+    d.width = 0.7;
+    d.height = 0.9;
+    d.cell_size = 0.0085;
+    d.seed = 11;
+    d.paint.stress.value = 1.0;
+    d.paint.strength_break.value = 1.0;
+    d.paint.strength_break.noise = (PeelNoiseDef){1, 0.12, 4, 0.2, 0};
+    d.paint.strength_crack_factor = 0.85;
+    d.paint.relax_dist.value = 0.05;
+    d.paint.adhesion.value = 0.9;
+    d.paint.adhesion.noise = (PeelNoiseDef){1, 0.25, 2, 0.12, 3};
+    d.paint.brittleness.value = brittleness;
+    d.sim.max_cracks = 100000;
+    d.sim.width_scale = 0.45;
+    d.merge.adhesion_ratio = 0.1;
+    d.merge.max_turn = 45;
+    d.mask.width = 64;
+    cr_assert_eq(peel_surface_def_resolve(&d), 0);
+    return d;
+}
+
+static double flaked_area(const PeelSnapshot *s)
+{
+    double a = 0;
+    for (int i = 0; i < s->flakes.n; i++)
+        a += s->flakes.f[i].area;
+    return a;
+}
+
+Test(flake_panel, flaked_area_grows_with_brittleness_and_nothing_curls_over_it)
+{
+    double prev = -1, first = 0;
+    for (int k = 0; k <= 4; k++) {
+        PeelSurfaceDef d = panel(0.25 * k);
+        Run r;
+        memset(&r, 0, sizeof r);
+        run_def(&d, &r);
+        double a = flaked_area(&r.snap);
+        cr_expect_geq(a, prev, "brittleness %.2f breaks off less (%.5f) than %.2f (%.5f)", 0.25 * k, a,
+                      0.25 * (k - 1), prev);
+        if (k == 0)
+            first = a;
+        prev = a;
+        /* the flakes' cracks exist, and every gone cell is in a flake */
+        long long cells = 0;
+        for (int i = 0; i < r.snap.flakes.n; i++)
+            for (int c = 0; c < r.snap.flakes.f[i].n_cracks; c++)
+                cr_expect_lt(r.snap.flakes.f[i].cracks[c], r.snap.net.n);
+        for (int c = 0; c < r.grid->nx * r.grid->ny; c++)
+            cells += r.snap.flakes.cell && r.snap.flakes.cell[c] == PEEL_FLAKE_GONE;
+        cr_expect_eq(cells, r.snap.flakes.gone_cells);
+        /* no curl of paint that broke off: a vertex's paint lay at its uv,
+         * which is in no gone cell (to within half a cell of the edge) */
+        PeelMesh mesh;
+        PeelError err = {{0}};
+        cr_assert_eq(peel_curl_build(&r.snap, &r.def.curl, &mesh, &err), 0, "%s", err.msg);
+        int over = 0;
+        double hh = 0.5 * r.def.cell_size;
+        for (int i = 0; i < mesh.nv; i++) {
+            PeelVec2 uv = peel_v2(mesh.uv[2 * i], mesh.uv[2 * i + 1]);
+            int all = 1;
+            for (int s = 0; s < 4; s++)
+                all &= peel_flakes_at(&r.snap.flakes, peel_v2(uv.x + (s & 1 ? hh : -hh), uv.y + (s & 2 ? hh : -hh))) ==
+                       PEEL_FLAKE_GONE;
+            over += all;
+        }
+        cr_expect_eq(over, 0, "brittleness %.2f: %d curl vertices over paint that broke off", 0.25 * k, over);
+        peel_mesh_free(&mesh);
+        run_free(&r);
+    }
+    cr_expect_gt(prev, first, "brittle paint breaks off more (%.5f) than tough paint (%.5f)", prev, first);
+    cr_expect_gt(prev, 0, "the panel has flakes");
+}
+
+Test(flake_panel, paint_that_broke_off_stays_off_as_the_surface_ages)
+{
+    PeelSurfaceDef d = panel(0.5);
+    PeelSurface *s;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_surface_create(&d, &s, &err), 0, "%s", err.msg);
+    uint8_t *before = NULL;
+    long long gone_before = 0;
+    for (int f = 1; f <= 4; f++) {
+        peel_surface_step(s, (PeelBudget){.until = f / 4.0}, &err);
+        PeelSnapshot snap;
+        cr_assert_eq(peel_surface_snapshot(s, &snap, &err), 0, "%s", err.msg);
+        size_t n = (size_t)snap.flakes.nx * snap.flakes.ny;
+        if (before)
+            for (size_t c = 0; c < n; c++)
+                cr_expect(before[c] != PEEL_FLAKE_GONE || (snap.flakes.cell && snap.flakes.cell[c] == PEEL_FLAKE_GONE),
+                          "frame %d: cell %zu broke off before and is back", f, c);
+        cr_expect_geq(snap.flakes.gone_cells, gone_before);
+        gone_before = snap.flakes.gone_cells;
+        free(before);
+        before = calloc(n, 1);
+        cr_assert(before);
+        if (snap.flakes.cell)
+            memcpy(before, snap.flakes.cell, n);
+        peel_snapshot_free(&snap);
+    }
+    cr_expect_gt(gone_before, 0);
+    free(before);
+    peel_surface_destroy(s);
+}
