@@ -276,6 +276,10 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
     out->nx = nx, out->ny = ny, out->h = g->h;
     out->width = g->width, out->height = g->height;
     out->wrap[0] = g->wrap[0], out->wrap[1] = g->wrap[1];
+    /* paint of no brittleness (the default: a scene that does not ask for
+     * flakes is what it always was) never breaks off */
+    if (!(def->paint.brittleness.value > 0))
+        return 0;
     Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),
               malloc(n * sizeof(int)), malloc(n * sizeof(int))};
     out->cell = calloc(n, 1);
@@ -317,10 +321,10 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
                 w.pos[b] = qn++;
             }
         }
-        int size = qn - q0;
-        int off = kept || loose == size;
+        int size = qn - q0, off = kept;
         if (!off && loose > 0) {
-            /* partly loose: brittle paint breaks off all the same */
+            /* loose all over, any brittle paint goes; partly loose, the
+             * more brittle paint the less loose it needs to be */
             double b = 0;
             for (int q = q0; q < qn; q++) {
                 int c = w.queue[q];
@@ -328,7 +332,7 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
                                      def->width, def->height, seed);
             }
             b = fmin(fmax(b / size, 0), 1);
-            off = (double)loose / size >= 1 - 0.5 * b - 1e-12;
+            off = b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;
         }
         if (off) {
             for (int q = q0; q < qn; q++)

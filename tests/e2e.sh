@@ -185,9 +185,9 @@ else
   n=$((n + 1)); echo "ok $n - # skip the shared-texture memory checks: no oiiotool"
 fi
 many_surfaces "$T/mem/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };
-  paint = { adhesion = 0.7; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
+  paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
 many_within_100() { within_100 "$T/mem/many.scene" "$T/mem/o3" && test "$(stat -c %s "$T/mem/o3/many_curls.inc")" -gt 100000000; }
-check "3000 small surfaces (130 MB of curl text) stay within --max-memory 100" many_within_100
+check "3000 small surfaces (170 MB of curl text) stay within --max-memory 100" many_within_100
 rm -rf "$T/mem"
 
 # ---- heavy curls: Ctrl-C is heard while they are built, and their text has a bound ----
@@ -358,6 +358,23 @@ check "--export with --frames: the maps of the final state, in the output folder
   test -s '$T/exf/tiny_a_height.png' && test -s '$T/exf/tiny_a_curls.obj' &&
   test -z \"\$(ls '$T/exf/frames/0001' '$T/exf/frames/0002' | grep -e height -e obj)\" &&
   cmp '$T/exf/tiny_a_height.png' '$T/ex/tiny_a_height.png'"
+
+# ---- flakes (paint.brittleness) ----
+check "paint.brittleness 0 (the default) changes nothing: the same bytes as without the key" sh -c "
+  '$PEEL' tests/scenes/tiny.scene --out '$T/fl0' --quiet --set paint.brittleness=0 &&
+  '$PEEL' tests/scenes/tiny.scene --out '$T/fl00' --quiet &&
+  for f in tiny.inc tiny_curls.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png; do cmp '$T/fl0/'\$f '$T/fl00/'\$f || exit 1; done &&
+  ! grep -q flakes '$T/fl0/cracks.json'"
+check "brittle loose paint breaks off: cracks.json lists the flakes, the state map marks them, the mask shows more base" sh -c "
+  '$PEEL' tests/scenes/flat.scene --out '$T/fl1' --quiet --set paint.adhesion.value=0.9 --set paint.brittleness=1 --export state &&
+  '$PEEL' tests/scenes/flat.scene --out '$T/fl2' --quiet --set paint.adhesion.value=0.9 --export state &&
+  grep -q '^ \"flakes\": \[' '$T/fl1/cracks.json' && grep -q '^  {\"outline\": \[\[' '$T/fl1/cracks.json' &&
+  grep -q '^   \"area\": 0.0[0-9]*, \"cracks\": \[[0-9]' '$T/fl1/cracks.json' && ! grep -q flakes '$T/fl2/cracks.json' &&
+  oiiotool '$T/fl1/flat_p1_state.png' --printstats | grep -q 'Max: 65535 ' &&
+  ! oiiotool '$T/fl2/flat_p1_state.png' --printstats | grep -q 'Max: 65535 ' &&
+  m1=\$(oiiotool '$T/fl1/flat_p1_mask.png' --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p') &&
+  m2=\$(oiiotool '$T/fl2/flat_p1_mask.png' --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p') &&
+  awk -v a=\"\$m1\" -v b=\"\$m2\" 'BEGIN { exit !(a + 0 < b + 0) }'"
 
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet

@@ -115,6 +115,7 @@ static int inside(PeelVec2 p, double margin)
 Test(flake, a_loose_region_inside_a_crack_loop_is_one_flake_of_its_area)
 {
     square(0.03, 0);
+    F.def.paint.brittleness.value = 0.1;
     build();
     const PeelFlakes *f = &F.snap.flakes;
     cr_assert_eq(f->n, 1, "one flake, not %d", f->n);
@@ -144,6 +145,7 @@ Test(flake, a_loose_region_inside_a_crack_loop_is_one_flake_of_its_area)
 Test(flake, no_curl_over_a_flake_and_the_base_shows_all_over_it)
 {
     square(0.03, 0);
+    F.def.paint.brittleness.value = 0.1;
     build();
     /* the inner side's stations are gone, the outer side's are not (but
      * for the two at the corner where the loop begins and ends: what lies
@@ -198,10 +200,23 @@ Test(flake, no_curl_over_a_flake_and_the_base_shows_all_over_it)
     free(px);
 }
 
+Test(flake, tough_paint_never_breaks_off)
+{
+    /* brittleness 0, the default: loose all over, it stays (and the
+     * outputs are what they were before flakes: no raster at all) */
+    square(0.03, 0);
+    build();
+    cr_expect_eq(F.snap.flakes.n, 0);
+    cr_expect_null(F.snap.flakes.cell);
+    for (int i = 0; i < F.snap.stations[0].n; i++)
+        cr_expect(!F.snap.stations[0].st[i].gone[0] && !F.snap.stations[0].st[i].gone[1]);
+}
+
 Test(flake, paint_that_still_holds_somewhere_stays_unless_brittle)
 {
     /* a tenth of the cells inside still attached */
     square(0.03, 1);
+    F.def.paint.brittleness.value = 0.1; /* 0.9 loose < 1 - 0.1 / 2 */
     build();
     cr_expect_eq(F.snap.flakes.n, 0, "paint holding by a tenth stays");
     peel_snapshot_free(&F.snap);
@@ -209,10 +224,6 @@ Test(flake, paint_that_still_holds_somewhere_stays_unless_brittle)
     F.def.paint.brittleness.value = 0.5;
     build();
     cr_expect_eq(F.snap.flakes.n, 1);
-    peel_snapshot_free(&F.snap);
-    F.def.paint.brittleness.value = 0.1; /* 0.9 < 0.95 */
-    build();
-    cr_expect_eq(F.snap.flakes.n, 0);
 }
 
 /* ---- on the simulated flat panel ---- */
@@ -263,8 +274,10 @@ Test(flake_panel, flaked_area_grows_with_brittleness_and_nothing_curls_over_it)
         double a = flaked_area(&r.snap);
         cr_expect_geq(a, prev, "brittleness %.2f breaks off less (%.5f) than %.2f (%.5f)", 0.25 * k, a,
                       0.25 * (k - 1), prev);
-        if (k == 0)
+        if (k == 0) {
             first = a;
+            cr_expect_eq(a, 0, "paint of brittleness 0 never breaks off");
+        }
         prev = a;
         /* the flakes' cracks exist, and every gone cell is in a flake */
         long long cells = 0;

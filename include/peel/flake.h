@@ -1,10 +1,12 @@
 /* Flakes: paint that no longer holds to anything breaks off (the paper's
  * future work; docs/model.md, "Flakes"). The paint between the cracks is
  * cut into regions, the cells that no crack marks, joined side by side
- * (round a wrapped axis too); a region breaks off as one flake when all of
- * it has lost its adhesion, or, for brittle paint, when the share of it
- * that has is at least 1 - brittleness / 2 (brittleness the mean of the
- * paint's field over the region). A region that broke off once stays off
+ * (round a wrapped axis too); a region of brittle paint breaks off as one
+ * flake when the share of it that has lost its adhesion is at least
+ * 1 - brittleness / 2 (brittleness b the mean of the paint's field over the
+ * region, b > 0): any brittleness takes paint loose all over, 1 paint half
+ * loose. Paint of brittleness 0 (the default) never breaks off, so a scene
+ * that does not ask for flakes is as it was. A region that broke off once stays off
  * in later snapshots of an aging surface, and so do the regions it is
  * later cut into.
  *
