@@ -10,6 +10,8 @@
  * of the crack cells around it. */
 #include "peel/flake.h"
 
+#include "peel/curl.h"
+
 #include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
@@ -21,6 +23,7 @@ void peel_flakes_free(PeelFlakes *f)
     for (int i = 0; i < f->n; i++) {
         free(f->f[i].outline);
         free(f->f[i].cracks);
+        free(f->f[i].cells);
     }
     free(f->f);
     free(f->cell);
@@ -45,7 +48,7 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
      * the crack's own */
     for (int k = 1; k <= 4; k++) {
         int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, wc + 0.5 * k * f->h)));
-        if (c != PEEL_FLAKE_CRACK)
+        if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
             return c == PEEL_FLAKE_GONE;
     }
     return 0;
@@ -56,7 +59,40 @@ static double gone(const PeelFlakes *f, int i, int j)
 {
     i = f->wrap[0] ? peel_grid_wrap(i, f->nx) : (i < 0 ? 0 : (i >= f->nx ? f->nx - 1 : i));
     j = f->wrap[1] ? peel_grid_wrap(j, f->ny) : (j < 0 ? 0 : (j >= f->ny ? f->ny - 1 : j));
-    return f->cell[(size_t)j * f->nx + i] == PEEL_FLAKE_GONE;
+    int c = f->cell[(size_t)j * f->nx + i];
+    return c == PEEL_FLAKE_GONE || c == PEEL_FLAKE_CRACK_GONE;
+}
+
+/* A crack's cells with no paint round them (the 8 cells about, on the
+ * surface) and some gone: the base shows there as in the flake. */
+static void crack_cells_gone(PeelFlakes *f, uint8_t *mark)
+{
+    int nx = f->nx, ny = f->ny;
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            size_t c = (size_t)j * nx + i;
+            mark[c] = 0;
+            if (f->cell[c] != PEEL_FLAKE_CRACK)
+                continue;
+            int paint = 0, gone_next = 0;
+            for (int dj = -1; dj <= 1; dj++)
+                for (int di = -1; di <= 1; di++) {
+                    int a = i + di, b = j + dj;
+                    if (f->wrap[0])
+                        a = peel_grid_wrap(a, nx);
+                    if (f->wrap[1])
+                        b = peel_grid_wrap(b, ny);
+                    if (a < 0 || a >= nx || b < 0 || b >= ny)
+                        continue;
+                    int v = f->cell[(size_t)b * nx + a];
+                    paint |= v == PEEL_FLAKE_NONE;
+                    gone_next |= v == PEEL_FLAKE_GONE;
+                }
+            mark[c] = !paint && gone_next;
+        }
+    for (size_t c = 0; c < (size_t)nx * ny; c++)
+        if (mark[c])
+            f->cell[c] = PEEL_FLAKE_CRACK_GONE;
 }
 
 double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p)
@@ -260,6 +296,12 @@ static int make_flake(const Walk *w, int q0, int q1, PeelFlake *fl)
             fl->cracks[m++] = fl->cracks[k];
     fl->n_cracks = m;
     fl->area = g->h * g->h * ((q1 - q0) + 0.5 * halves);
+    fl->cells = malloc(sizeof *fl->cells * 2 * (size_t)(q1 - q0));
+    if (!fl->cells)
+        return -1;
+    fl->n_cells = q1 - q0;
+    for (int q = q0; q < q1; q++)
+        fl->cells[2 * (q - q0)] = w->ux[q], fl->cells[2 * (q - q0) + 1] = w->uy[q];
     int np = outline(w, q0, q1, g->h, g->width, g->height, &fl->outline);
     if (np < 0)
         return -1;
@@ -351,6 +393,8 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
         }
         regions++;
     }
+    if (out->gone_cells)
+        crack_cells_gone(out, (uint8_t *)w.label); /* the labels' room, done with */
     rc = 0;
 done:
     free(w.label), free(w.queue), free(w.ux), free(w.uy), free(w.pos);
@@ -358,5 +402,173 @@ done:
         peel_flakes_free(out);
         peel_error_set(err, NULL, 0, "out of memory finding the flakes of surface '%s'", def->name);
     }
+    return rc;
+}
+
+/* ---- the pieces on the ground ---- */
+
+/* Room for nv more vertices and one more face. */
+static int piece_reserve(PeelMesh *m, int nv)
+{
+    if (m->nv + nv > m->capv) {
+        int cap = m->capv ? 2 * m->capv : 256;
+        double *v = realloc(m->v, sizeof *v * 3 * (size_t)cap);
+        if (v)
+            m->v = v;
+        double *n = v ? realloc(m->n, sizeof *n * 3 * (size_t)cap) : NULL;
+        if (n)
+            m->n = n;
+        double *uv = n ? realloc(m->uv, sizeof *uv * 2 * (size_t)cap) : NULL;
+        if (!uv)
+            return -1;
+        m->uv = uv;
+        m->capv = cap;
+    }
+    return peel_array_reserve(&m->f, &m->capf, 3 * (m->nf + 1), sizeof *m->f);
+}
+
+/* Appends triangle p1 p2 p3 (3D) with uvs, wound so that POV-Ray's flat
+ * normal (P3 - P1) x (P2 - P1) is `up`; the vertex normals are `up`. */
+static int piece_tri(PeelMesh *m, double p[3][3], double uv[3][2], const double up[3])
+{
+    double a[3], b[3], c[3];
+    for (int k = 0; k < 3; k++)
+        a[k] = p[2][k] - p[0][k], b[k] = p[1][k] - p[0][k];
+    c[0] = a[1] * b[2] - a[2] * b[1], c[1] = a[2] * b[0] - a[0] * b[2], c[2] = a[0] * b[1] - a[1] * b[0];
+    int flip = c[0] * up[0] + c[1] * up[1] + c[2] * up[2] < 0;
+    if (piece_reserve(m, 3))
+        return -1;
+    for (int k = 0; k < 3; k++) {
+        int s = flip && k ? 3 - k : k, v = m->nv + k;
+        for (int d = 0; d < 3; d++)
+            m->v[3 * v + d] = p[s][d], m->n[3 * v + d] = up[d];
+        m->uv[2 * v] = uv[s][0], m->uv[2 * v + 1] = uv[s][1];
+        m->f[3 * m->nf + k] = v;
+    }
+    m->nv += 3;
+    m->nf++;
+    return 0;
+}
+
+typedef struct {
+    double cx, cy;   /* the piece's centre on the surface */
+    double r;        /* the largest distance of a corner from it */
+    double at[2];    /* where it lies: x, z */
+    double c, s;     /* its turn about the vertical */
+} Placed;
+
+static double unit_rand(uint64_t *st)
+{
+    *st = peel_hash64(*st + 0x9e3779b97f4a7c15ull);
+    return (double)(*st >> 11) / 9007199254740992.0;
+}
+
+int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, PeelMesh *out)
+{
+    memset(out, 0, sizeof *out);
+    Placed *pl = calloc((size_t)(f->n > 0 ? f->n : 1), sizeof *pl);
+    if (!pl)
+        return -1;
+    double h = f->h;
+    uint64_t st = peel_hash64(seed ^ 0xf1a4e5);
+    for (int k = 0; k < f->n; k++) {
+        const PeelFlake *fl = &f->f[k];
+        Placed *p = &pl[k];
+        for (int c = 0; c < fl->n_cells; c++)
+            p->cx += (fl->cells[2 * c] + 0.5) * h, p->cy += (fl->cells[2 * c + 1] + 0.5) * h;
+        p->cx /= fl->n_cells > 0 ? fl->n_cells : 1;
+        p->cy /= fl->n_cells > 0 ? fl->n_cells : 1;
+        for (int c = 0; c < fl->n_cells; c++) {
+            double dx = fabs((fl->cells[2 * c] + 0.5) * h - p->cx) + 0.5 * h;
+            double dy = fabs((fl->cells[2 * c + 1] + 0.5) * h - p->cy) + 0.5 * h;
+            p->r = fmax(p->r, sqrt(dx * dx + dy * dy));
+        }
+        double turn = 2 * M_PI * unit_rand(&st);
+        p->c = cos(turn), p->s = sin(turn);
+        /* in front of where it was, a little way out; then further out
+         * until it lies clear of every piece before it */
+        p->at[0] = p->cx + (unit_rand(&st) - 0.5) * p->r;
+        p->at[1] = -(p->r + h + 0.05 * f->height * (0.2 + unit_rand(&st)));
+        for (int clear = 0; !clear;) {
+            clear = 1;
+            for (int j = 0; j < k && clear; j++) {
+                double dx = p->at[0] - pl[j].at[0], dz = p->at[1] - pl[j].at[1];
+                if (dx * dx + dz * dz < (p->r + pl[j].r + 0.5 * h) * (p->r + pl[j].r + 0.5 * h))
+                    clear = 0;
+            }
+            if (!clear)
+                p->at[1] -= p->r + h;
+        }
+    }
+    int rc = 0;
+    static const int di[4] = {0, 1, 0, -1}, dj[4] = {-1, 0, 1, 0};
+    for (int k = 0; k < f->n && !rc; k++) {
+        const PeelFlake *fl = &f->f[k];
+        const Placed *p = &pl[k];
+        /* the piece's cells in a bitmap of their box, for its rim */
+        int i0 = fl->cells[0], i1 = i0, j0 = fl->cells[1], j1 = j0;
+        for (int c = 0; c < fl->n_cells; c++) {
+            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
+            i0 = i < i0 ? i : i0, i1 = i > i1 ? i : i1, j0 = j < j0 ? j : j0, j1 = j > j1 ? j : j1;
+        }
+        int bw = i1 - i0 + 3, bh = j1 - j0 + 3;
+        uint8_t *in = calloc((size_t)bw * bh, 1);
+        if (!in) {
+            rc = -1;
+            break;
+        }
+        for (int c = 0; c < fl->n_cells; c++)
+            in[(size_t)(fl->cells[2 * c + 1] - j0 + 1) * bw + (fl->cells[2 * c] - i0 + 1)] = 1;
+        for (int c = 0; c < fl->n_cells && !rc; c++) {
+            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
+            /* corners counter-clockwise on the surface: where the paint lay */
+            double uv[4][2] = {{i * h, j * h}, {(i + 1) * h, j * h}, {(i + 1) * h, (j + 1) * h}, {i * h, (j + 1) * h}};
+            double top[4][3], bot[4][3];
+            for (int q = 0; q < 4; q++) {
+                double du = uv[q][0] - p->cx, dv = uv[q][1] - p->cy;
+                double x = p->at[0] + p->c * du - p->s * dv, z = p->at[1] + p->s * du + p->c * dv;
+                top[q][0] = bot[q][0] = x, top[q][2] = bot[q][2] = z;
+                top[q][1] = thickness, bot[q][1] = 0;
+            }
+            static const double up[3] = {0, 1, 0};
+            double t1[3][3], t2[3][3], u1[3][2], u2[3][2];
+            for (int d = 0; d < 3; d++) {
+                t1[0][d] = top[0][d], t1[1][d] = top[1][d], t1[2][d] = top[2][d];
+                t2[0][d] = top[0][d], t2[1][d] = top[2][d], t2[2][d] = top[3][d];
+            }
+            for (int d = 0; d < 2; d++) {
+                u1[0][d] = uv[0][d], u1[1][d] = uv[1][d], u1[2][d] = uv[2][d];
+                u2[0][d] = uv[0][d], u2[1][d] = uv[2][d], u2[2][d] = uv[3][d];
+            }
+            rc = piece_tri(out, t1, u1, up) || piece_tri(out, t2, u2, up);
+            /* the rim where no cell of the piece lies beyond a side: side q
+             * runs from corner q to corner q + 1 */
+            for (int q = 0; q < 4 && !rc && thickness > 0; q++) {
+                int a = q, b = (q + 1) % 4;
+                if (in[(size_t)(j - j0 + 1 + dj[q]) * bw + (i - i0 + 1 + di[q])])
+                    continue;
+                double mx = 0.5 * (top[a][0] + top[b][0]) - p->at[0], mz = 0.5 * (top[a][2] + top[b][2]) - p->at[1];
+                /* outwards: across the side, away from the cell's middle */
+                double cxm = 0.25 * (top[0][0] + top[1][0] + top[2][0] + top[3][0]) - p->at[0];
+                double czm = 0.25 * (top[0][2] + top[1][2] + top[2][2] + top[3][2]) - p->at[1];
+                double o[3] = {mx - cxm, 0, mz - czm}, l = sqrt(o[0] * o[0] + o[2] * o[2]);
+                o[0] /= l, o[2] /= l;
+                double r1[3][3], r2[3][3], v1[3][2], v2[3][2];
+                for (int d = 0; d < 3; d++) {
+                    r1[0][d] = bot[a][d], r1[1][d] = bot[b][d], r1[2][d] = top[b][d];
+                    r2[0][d] = bot[a][d], r2[1][d] = top[b][d], r2[2][d] = top[a][d];
+                }
+                for (int d = 0; d < 2; d++) {
+                    v1[0][d] = uv[a][d], v1[1][d] = uv[b][d], v1[2][d] = uv[b][d];
+                    v2[0][d] = uv[a][d], v2[1][d] = uv[b][d], v2[2][d] = uv[a][d];
+                }
+                rc = piece_tri(out, r1, v1, o) || piece_tri(out, r2, v2, o);
+            }
+        }
+        free(in);
+    }
+    free(pl);
+    if (rc)
+        peel_mesh_free(out);
     return rc;
 }

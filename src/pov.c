@@ -70,6 +70,8 @@ void peel_pov_curls_settle(PeelPovCurls *c)
     for (int k = 0; k < 4; k++)
         if (c->part[k])
             peel_writer_settle(c->part[k]);
+    if (c->flakes)
+        peel_writer_settle(c->flakes);
 }
 
 void peel_pov_curls_close(PeelPovCurls *c)
@@ -80,6 +82,11 @@ void peel_pov_curls_close(PeelPovCurls *c)
         free(c->part[k]);
         c->part[k] = NULL;
     }
+    if (c->flakes)
+        peel_writer_discard(c->flakes);
+    free(c->flakes);
+    c->flakes = NULL;
+    c->flake_nf = 0;
 }
 
 /* The separator before item i of a block: a new line every `per` items,
@@ -134,6 +141,74 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
     }
     c->nv += m->nv;
     c->nf += m->nf;
+    return 0;
+}
+
+int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, PeelError *err)
+{
+    if (m->nf == 0)
+        return 0;
+    if (!mesh_valid(m)) {
+        peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
+        return -1;
+    }
+    if (!(c->flakes = malloc(sizeof *c->flakes))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    if (peel_writer_open_scratch(c->flakes, store, err)) {
+        free(c->flakes);
+        c->flakes = NULL;
+        return -1;
+    }
+    PeelWriter *w = c->flakes;
+    /* the four blocks, as the curls' (3D already: no map) */
+    peel_writer_printf(w, "  vertex_vectors { %d", m->nv);
+    for (int i = 0; i < m->nv; i++) {
+        sep(w, i, 4);
+        vec(w, &m->v[3 * (size_t)i], 3, 6, &c->unit);
+    }
+    peel_writer_printf(w, "\n  }\n  normal_vectors { %d", m->nv);
+    for (int i = 0; i < m->nv; i++) {
+        sep(w, i, 4);
+        vec(w, &m->n[3 * (size_t)i], 3, 5, NULL);
+    }
+    peel_writer_printf(w, "\n  }\n  uv_vectors { %d", m->nv);
+    for (int i = 0; i < m->nv; i++) {
+        sep(w, i, 5);
+        vec(w, &m->uv[2 * (size_t)i], 2, 5, &c->unit);
+    }
+    peel_writer_printf(w, "\n  }\n  face_indices { %d", m->nf);
+    for (int i = 0; i < m->nf; i++) {
+        sep(w, i, 6);
+        for (int k = 0; k < 3; k++) {
+            if (k)
+                peel_writer_puts(w, ",");
+            peel_writer_int(w, m->f[3 * (size_t)i + k]);
+        }
+        peel_writer_puts(w, ">");
+    }
+    peel_writer_puts(w, "\n  }\n");
+    c->flake_nf = m->nf;
+    return 0;
+}
+
+/* A surface's pieces that broke off, when it has some: the mesh2 and the
+ * macro that lays them on a ground. */
+static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, PeelPovCurls *c, PeelError *err)
+{
+    if (!c->flakes)
+        return 0;
+    peel_writer_printf(w, "// the paint that broke off, in %lld triangles: %s_%s_Flakes(Ground, PaintT, UnderT)\n"
+                          "// lays the pieces on a ground at y = Ground (this surface's frame, below it)\n"
+                          "#declare %s_%s_Flakes_Mesh = mesh2 {\n",
+                       c->flake_nf, sn, nm, sn, nm);
+    if (peel_writer_append(w, c->flakes, err))
+        return -1;
+    peel_writer_printf(w, "}\n#macro %s_%s_Flakes(Ground, PaintT, UnderT)\n"
+                          "  object { %s_%s_Flakes_Mesh texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT }\n"
+                          "           translate y * Ground }\n#end\n",
+                       sn, nm, sn, nm);
     return 0;
 }
 
@@ -274,7 +349,6 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
 
 int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
 {
-    (void)err;
     const PeelPovScene *ps = pov;
     const PeelScene *scene = ps->scene;
     const char *sn = prefix_of(ps);
@@ -283,6 +357,8 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
         char mask[512];
         peel_output_path(mask, sizeof mask, NULL, sn, scene->surfaces[i].name, "mask");
         pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i]);
+        if (pov_surface_flakes(w, sn, scene->surfaces[i].name, &ps->curls[i], err))
+            return -1;
     }
     pov_arrays(w, ps);
     return 0;

@@ -20,8 +20,10 @@
 #include "peel/grid.h"
 #include "peel/scene.h"
 
-/* a cell of the raster */
-enum { PEEL_FLAKE_NONE = 0, PEEL_FLAKE_GONE = 1, PEEL_FLAKE_CRACK = 2 };
+/* a cell of the raster: paint, paint gone, a crack's cell, and a crack's
+ * cell with no paint left round it (a crack inside a flake, or between
+ * two: the base shows there too) */
+enum { PEEL_FLAKE_NONE = 0, PEEL_FLAKE_GONE = 1, PEEL_FLAKE_CRACK = 2, PEEL_FLAKE_CRACK_GONE = 3 };
 
 typedef struct PeelFlake {
     int n;               /* outline points (0: the region runs all the way
@@ -33,6 +35,8 @@ typedef struct PeelFlake {
                           * beside them, in scene units squared */
     int n_cracks;
     int *cracks;         /* ids of the cracks around it, ascending */
+    int n_cells;
+    int *cells;          /* its cells, (i, j) pairs unrolled as the outline */
 } PeelFlake;
 
 typedef struct PeelFlakes {
@@ -62,5 +66,15 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
  * cell centres (1 deep inside a flake, 0 outside). */
 double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p);
 void peel_flakes_free(PeelFlakes *f);
+
+struct PeelMesh;
+/* The flakes as pieces lying on a ground, in the 3D frame of a plane
+ * surface (x = u, y up from the ground at 0, z < 0 in front of the surface,
+ * as z = -height is): each piece its cells, paint side up, thickness high
+ * (a rim round it), turned about the vertical and dropped in front of where
+ * it was, no two overlapping. uvs where the paint lay; normals flat, faces
+ * wound for POV-Ray's flat-triangle rule. Deterministic for a seed.
+ * Returns 0, or -1 with no memory (out is then empty). */
+int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, struct PeelMesh *out);
 
 #endif
