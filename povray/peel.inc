@@ -111,6 +111,38 @@
   #end
 #end
 
+// Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT): a
+// flat surface of N paint layers (a scene's `layers`): Masks[K] the mask of
+// layer K + 1 (top first), Textures an array of N + 1 textures, the layers'
+// top first and the base last. Where a layer's mask shows it, it is seen;
+// where it is open, the next layer down, and so on to the base. The curls
+// are the top layer's (its texture on them). The generated
+// NAME_SURFACE_Layered(Textures, UnderT) macros call it.
+#macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+  // built in the unit square, the masks' space, from the base up; each
+  // texture scaled back so that it keeps scene units
+  #local Peel_T = texture { Textures[N] scale <1 / Width, 1 / Height, 1> }
+  #local Peel_K = N - 1;
+  #while (Peel_K >= 0)
+    #local Peel_M = Masks[Peel_K];
+    #local Peel_L = texture { Textures[Peel_K] scale <1 / Width, 1 / Height, 1> }
+    #local Peel_T = texture {
+      image_pattern { png Peel_M interpolate 2 once }
+      texture_map { [0.5 Peel_T] [0.5 Peel_L] }
+    }
+    #local Peel_K = Peel_K - 1;
+  #end
+  #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T scale <Width, Height, 1> } }
+  #if (HasCurls)
+    union {
+      object { Peel_Board }
+      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
+    }
+  #else
+    object { Peel_Board }
+  #end
+#end
+
 // Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT):
 // a surface of shape = { type = "cylinder"; ... }: a solid cylinder about
 // the y axis from y = 0 to Height, the mask wrapped round it (u = 0 faces

@@ -299,6 +299,20 @@ static void tree_update(PeelGrid *g, int leaf)
     }
 }
 
+void peel_grid_shield(PeelGrid *g, const uint8_t *exposed)
+{
+    for (int c = 0; c < g->nx * g->ny; c++) {
+        if (exposed[c])
+            continue;
+        PeelCell *cell = &g->cells[c];
+        for (int k = 0; k < PEEL_DIRS; k++)
+            cell->sigma[k] = 0;
+        cell->sa = PEEL_SHIELDED_SA;
+        cell->no_birth = 1;
+        peel_grid_touch(g, c);
+    }
+}
+
 double peel_grid_max_ratio(PeelGrid *g, int *cell)
 {
     for (int d = 0; d < g->n_dirty; d++) {

@@ -57,6 +57,11 @@ struct PeelGrid {
 };
 
 
+/* A cell of a layer under intact paint (peel_grid_shield): no crack
+ * enters it. */
+#define PEEL_SHIELDED_SA 3e38f
+static inline int peel_cell_shielded(const PeelCell *c) { return c->sa >= PEEL_SHIELDED_SA; }
+
 /* The break strength of a cell in direction k. */
 static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)
 {

@@ -249,6 +249,23 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                        "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
                        "#end\n",
                        sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    if (def->layers < 2)
+        return;
+    /* a stack of paints (scene `layers`): a mask a layer, and the macro
+     * that blends their textures top first, the base last (peel.inc) */
+    peel_writer_printf(w, "#declare %s_%s_Layers = %d;\n#declare %s_%s_Masks = array[%d] {", sn, nm, def->layers, sn, nm,
+                       def->layers);
+    for (int k = 0; k < def->layers; k++) {
+        char kind[16], file[512];
+        snprintf(kind, sizeof kind, k ? "mask_%d" : "mask", k + 1);
+        peel_output_path(file, sizeof file, NULL, sn, nm, kind);
+        peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
+    }
+    peel_writer_printf(w,
+                       "}\n#macro %s_%s_Layered(Textures, UnderT)\n"
+                       "  Peel_Layered(%s_%s_Width, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
+                       "#end\n",
+                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
 /* One surface's curls in PREFIX_curls.inc: its head (the same as in

@@ -86,6 +86,78 @@ static double wrap_u(double u, double width)
     return x < 0 ? x + width : x;
 }
 
+/* The cracks of one layer's network; ids (and the ids they join) from
+ * `first`, "layer" said below the top. */
+static void crack_list(PeelWriter *w, const PeelNetwork *net, int first, int layer, int more, int cyl,
+                       const PeelSurfaceDef *d, const PeelUnit *u)
+{
+    for (int c = 0; c < net->n; c++) {
+        const PeelCrack *k = &net->cracks[c];
+        if (layer > 1)
+            peel_writer_printf(w, "  {\"id\": %d, \"layer\": %d, \"points\": [", first + k->id, layer);
+        else
+            peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
+        for (int p = 0; p < k->n; p++) {
+            peel_writer_puts(w, p ? ",[" : "[");
+            peel_writer_len(w, cyl ? wrap_u(k->pts[p].x, d->width) : k->pts[p].x, 6, u);
+            peel_writer_puts(w, ",");
+            peel_writer_len(w, k->pts[p].y, 6, u);
+            peel_writer_puts(w, "]");
+        }
+        peel_writer_puts(w, "],\n   \"width_left\": ");
+        num_list(w, k, PEEL_WIDTH_CRACK, 0, u);
+        peel_writer_puts(w, ", \"width_right\": ");
+        num_list(w, k, PEEL_WIDTH_CRACK, 1, u);
+        peel_writer_puts(w, ",\n   \"adhesion_left\": ");
+        num_list(w, k, PEEL_WIDTH_ADHESION, 0, u);
+        peel_writer_puts(w, ", \"adhesion_right\": ");
+        num_list(w, k, PEEL_WIDTH_ADHESION, 1, u);
+        peel_writer_puts(w, ",\n   \"ends\": [");
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &k->ends[e];
+            peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
+            if (en->kind == PEEL_END_JUNCTION)
+                peel_writer_printf(w, "%d", first + en->joins);
+            else
+                peel_writer_puts(w, "null");
+            peel_writer_puts(w, ", \"at\": [");
+            peel_writer_len(w, cyl ? wrap_u(en->at.x, d->width) : en->at.x, 6, u);
+            peel_writer_puts(w, ",");
+            peel_writer_len(w, en->at.y, 6, u);
+            peel_writer_puts(w, "]}");
+        }
+        peel_writer_printf(w, "]}%s\n", c + 1 < net->n || more ? "," : "");
+    }
+}
+
+/* One flake of a layer's (its cracks' ids from `first`). */
+static void flake_entry(PeelWriter *w, const PeelFlake *k, int first, int layer, int more, int cyl,
+                        const PeelSurfaceDef *d, const PeelUnit *u)
+{
+    peel_writer_puts(w, "  {");
+    if (layer > 1)
+        peel_writer_printf(w, "\"layer\": %d, ", layer);
+    peel_writer_puts(w, "\"outline\": [");
+    for (int p = 0; p < k->n; p++) {
+        peel_writer_puts(w, p ? ",[" : "[");
+        peel_writer_len(w, cyl ? wrap_u(k->outline[p].x, d->width) : k->outline[p].x, 6, u);
+        peel_writer_puts(w, ",");
+        peel_writer_len(w, k->outline[p].y, 6, u);
+        peel_writer_puts(w, "]");
+    }
+    peel_writer_puts(w, "],\n   \"area\": ");
+    /* in the unit squared, the metres' digits with the point moved
+     * twice as far, as lengths are */
+    PeelUnit sq = *u;
+    sq.metres = u->metres * u->metres;
+    sq.exp10 = u->exp10 > 0 ? 1 : 2 * u->exp10;
+    peel_writer_len(w, k->area, 9, &sq);
+    peel_writer_puts(w, ", \"cracks\": [");
+    for (int c = 0; c < k->n_cracks; c++)
+        peel_writer_printf(w, "%s%d", c ? "," : "", first + k->cracks[c]);
+    peel_writer_printf(w, "]}%s\n", more ? "," : "");
+}
+
 void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
 {
     const PeelSurfaceDef *d = r->def;
@@ -108,69 +180,31 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         peel_writer_len(w, d->radius, 6, u);
     }
     peel_writer_puts(w, ",\n \"cracks\": [\n");
-    const PeelNetwork *net = &r->snap.net;
-    for (int c = 0; c < net->n; c++) {
-        const PeelCrack *k = &net->cracks[c];
-        peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
-        for (int p = 0; p < k->n; p++) {
-            peel_writer_puts(w, p ? ",[" : "[");
-            peel_writer_len(w, cyl ? wrap_u(k->pts[p].x, d->width) : k->pts[p].x, 6, u);
-            peel_writer_puts(w, ",");
-            peel_writer_len(w, k->pts[p].y, 6, u);
-            peel_writer_puts(w, "]");
-        }
-        peel_writer_puts(w, "],\n   \"width_left\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 0, u);
-        peel_writer_puts(w, ", \"width_right\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 1, u);
-        peel_writer_puts(w, ",\n   \"adhesion_left\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 0, u);
-        peel_writer_puts(w, ", \"adhesion_right\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 1, u);
-        peel_writer_puts(w, ",\n   \"ends\": [");
-        for (int e = 0; e < 2; e++) {
-            const PeelEnd *en = &k->ends[e];
-            peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
-            if (en->kind == PEEL_END_JUNCTION)
-                peel_writer_printf(w, "%d", en->joins);
-            else
-                peel_writer_puts(w, "null");
-            peel_writer_puts(w, ", \"at\": [");
-            peel_writer_len(w, cyl ? wrap_u(en->at.x, d->width) : en->at.x, 6, u);
-            peel_writer_puts(w, ",");
-            peel_writer_len(w, en->at.y, 6, u);
-            peel_writer_puts(w, "]}");
-        }
-        peel_writer_printf(w, "]}%s\n", c + 1 < net->n ? "," : "");
+    /* the top layer's cracks, then those of the layers below (ids go on
+     * from the layer above's, and they say their layer) */
+    int ids = 0, total = r->snap.net.n;
+    for (int l = 0; l < r->snap.n_below; l++)
+        total += r->snap.below[l].net.n;
+    for (int l = 0; l <= r->snap.n_below; l++) {
+        const PeelSnapshot *sn = l ? &r->snap.below[l - 1] : &r->snap;
+        crack_list(w, &sn->net, ids, l + 1, ids + sn->net.n < total, cyl, d, u);
+        ids += sn->net.n;
     }
     peel_writer_puts(w, " ]");
-    /* the paint that broke off (flake.h), when some did */
-    const PeelFlakes *fl = &r->snap.flakes;
-    if (fl->n > 0)
+    /* the paint that broke off (flake.h), when some did, of every layer */
+    int flakes = 0;
+    for (int l = 0; l <= r->snap.n_below; l++)
+        flakes += (l ? &r->snap.below[l - 1] : &r->snap)->flakes.n;
+    if (flakes > 0)
         peel_writer_puts(w, ",\n \"flakes\": [\n");
-    for (int f = 0; f < fl->n; f++) {
-        const PeelFlake *k = &fl->f[f];
-        peel_writer_puts(w, "  {\"outline\": [");
-        for (int p = 0; p < k->n; p++) {
-            peel_writer_puts(w, p ? ",[" : "[");
-            peel_writer_len(w, cyl ? wrap_u(k->outline[p].x, d->width) : k->outline[p].x, 6, u);
-            peel_writer_puts(w, ",");
-            peel_writer_len(w, k->outline[p].y, 6, u);
-            peel_writer_puts(w, "]");
-        }
-        peel_writer_puts(w, "],\n   \"area\": ");
-        /* in the unit squared, the metres' digits with the point moved
-         * twice as far, as lengths are */
-        PeelUnit sq = *u;
-        sq.metres = u->metres * u->metres;
-        sq.exp10 = u->exp10 > 0 ? 1 : 2 * u->exp10;
-        peel_writer_len(w, k->area, 9, &sq);
-        peel_writer_puts(w, ", \"cracks\": [");
-        for (int c = 0; c < k->n_cracks; c++)
-            peel_writer_printf(w, "%s%d", c ? "," : "", k->cracks[c]);
-        peel_writer_printf(w, "]}%s\n", f + 1 < fl->n ? "," : "");
+    ids = 0;
+    for (int l = 0, done = 0; l <= r->snap.n_below; l++) {
+        const PeelSnapshot *sn = l ? &r->snap.below[l - 1] : &r->snap;
+        for (int f = 0; f < sn->flakes.n; f++, done++)
+            flake_entry(w, &sn->flakes.f[f], ids, l + 1, done + 1 < flakes, cyl, d, u);
+        ids += sn->net.n;
     }
-    if (fl->n > 0)
+    if (flakes > 0)
         peel_writer_puts(w, " ]");
     peel_writer_printf(w, "}%s\n", i + 1 < n ? "," : "");
 }

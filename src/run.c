@@ -449,6 +449,16 @@ static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
              (r->def.frames > 0 && f + 1 == r->rounds &&
               write_picture(r, -1, i, "mask", m->width, m->height, 1, j->mask)) ||
              (r->def.exports && f + 1 == r->rounds && write_exports(r, i, j->mask));
+    /* the layers below, a mask each (NAME_SURFACE_mask_K.png, K >= 2),
+     * in the buffer the top one is done with */
+    const PeelSnapshot *top = &r->res[i].snap;
+    for (int k = 0; k < top->n_below && !rc; k++) {
+        char kind[16];
+        snprintf(kind, sizeof kind, "mask_%d", k + 2);
+        peel_mask_render_rows(&top->below[k], m, j->mask, 0, m->height);
+        rc = write_picture(r, f, i, kind, m->width, m->height, 1, j->mask) ||
+             (r->def.frames > 0 && f + 1 == r->rounds && write_picture(r, -1, i, kind, m->width, m->height, 1, j->mask));
+    }
     peel_raster_free(&j->raster);
     free(j->mask);
     j->mask = NULL;

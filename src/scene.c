@@ -374,8 +374,8 @@ static int check_surface_keys(Ctx *c, const config_setting_t *g, const char *pre
         const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
         char p[256];
         snprintf(p, sizeof p, "%s%s%s", prefix, prefix[0] ? "." : "", config_setting_name(e));
-        if (!prefix[0] && (strcmp(p, "name") == 0 || strcmp(p, "shape") == 0)) /* read_shape's */
-            continue;
+        if (!prefix[0] && (strcmp(p, "name") == 0 || strcmp(p, "shape") == 0 || strcmp(p, "layers") == 0))
+            continue; /* read_shape's, read_layers' */
         int found = 0, is_prefix = 0;
         size_t pl = strlen(p);
         for (size_t k = 0; k < N_KEYS; k++) {
@@ -458,16 +458,29 @@ static const char *field_path(const PeelSurfaceDef *s, const PeelFieldDef *f)
     return "?";
 }
 
-/* The paint fields, in schema order: the table says which keys they are. */
+/* A paint key's member in paint p (the top layer's or one below): the
+ * schema's offsets are the surface's, paint.* within its paint group. */
+static void *paint_member(PeelPaintDef *p, const Key *key)
+{
+    return (char *)p + (key->off - offsetof(PeelSurfaceDef, paint));
+}
+static int is_paint_key(const Key *key) { return strncmp(key->path, "paint.", 6) == 0; }
+
+/* The paint fields, in schema order (the table says which keys they are),
+ * then those of the layers below. */
 static int def_fields(PeelSurfaceDef *s, PeelFieldDef **out)
 {
     int n = 0;
     for (size_t k = 0; k < N_KEYS; k++)
         if (keys[k].kind == K_FIELD)
             out[n++] = key_member(s, &keys[k]);
+    for (int l = 0; l + 1 < s->layers; l++)
+        for (size_t k = 0; k < N_KEYS; k++)
+            if (keys[k].kind == K_FIELD && is_paint_key(&keys[k]))
+                out[n++] = paint_member(&s->below[l], &keys[k]);
     return n;
 }
-#define MAX_FIELDS 8
+#define MAX_FIELDS (8 * PEEL_MAX_LAYERS)
 
 int peel_surface_def_resolve(PeelSurfaceDef *s)
 {
@@ -509,6 +522,7 @@ PeelSurfaceDef peel_surface_def_default(void)
         else
             set_number(&s, &keys[k], keys[k].def);
     }
+    s.layers = 1;
     peel_surface_def_resolve(&s);
     return s;
 }
@@ -545,8 +559,25 @@ static int check_surface(Ctx *c, config_setting_t *g, const PeelSceneOptions *op
 
 /* Crack strength below break strength (4.2), where the grid will hold
  * them; a textured field only once its texture is loaded. */
+static int check_layer_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded, int layer);
 static int check_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded)
 {
+    for (int k = 0; k < s->layers; k++)
+        if (check_layer_strengths(c, s, loaded, k))
+            return -1;
+    return 0;
+}
+
+/* Layer k's (0: the top) */
+static int check_layer_strengths(Ctx *c, const PeelSurfaceDef *top, int loaded, int layer)
+{
+    PeelSurfaceDef one;
+    const PeelSurfaceDef *s = top;
+    if (layer > 0) {
+        one = *top;
+        one.paint = top->below[layer - 1];
+        s = &one;
+    }
     const PeelFieldDef *f[2] = {&s->paint.strength_crack, &s->paint.strength_break};
     for (int i = 0; i < 2 && !loaded; i++)
         if (f[i]->texture.file)
@@ -555,12 +586,86 @@ static int check_strengths(Ctx *c, const PeelSurfaceDef *s, int loaded)
     if (!peel_grid_strength_violation(s, &x, &y, &sc, &sb))
         return 0;
     peel_error_set(c->err, c->file, s->paint.strength_crack_line,
-                   "surface '%s': strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
-                   s->name, sc, sb, x, y);
+                   "surface '%s'%s: strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
+                   s->name, layer ? (layer == 1 ? ", layer 2" : (layer == 2 ? ", layer 3" : ", layer 4")) : "", sc, sb,
+                   x, y);
     return -1;
 }
 
 static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s);
+
+/* One entry of `layers`: the keys it names over p (the surface's paint). */
+static int read_layer(Ctx *c, const config_setting_t *e, int k, PeelPaintDef *p)
+{
+    char where[64];
+    snprintf(where, sizeof where, "layer %d of 'layers'", k);
+    if (!config_setting_is_group(e))
+        return fail(c, e, "%s must be a group of paint keys ({ stress = ...; adhesion = ...; })", where);
+    const char *names[N_KEYS];
+    int nn = 0;
+    for (size_t i = 0; i < N_KEYS; i++)
+        if (is_paint_key(&keys[i]))
+            names[nn++] = keys[i].path + 6;
+    if (check_known(c, e, names, nn, where))
+        return -1;
+    for (size_t i = 0; i < N_KEYS; i++) {
+        const Key *key = &keys[i];
+        const config_setting_t *v = is_paint_key(key) ? config_setting_get_member(e, key->path + 6) : NULL;
+        if (!v)
+            continue;
+        if (key->kind == K_FIELD) {
+            PeelFieldDef *f = paint_member(p, key);
+            peel_field_release(f); /* the surface's, copied: this layer names its own */
+            if (read_field(c, v, key, f))
+                return -1;
+            if (f == &p->strength_crack) {
+                p->has_strength_crack = 1;
+                p->strength_crack_line = line_of(v);
+            }
+        } else {
+            double x;
+            if (key->length ? get_length(c, v, key->min, key->max, &x) : get_ranged(c, v, key->min, key->max, &x))
+                return -1;
+            *(double *)paint_member(p, key) = x;
+        }
+    }
+    return 0;
+}
+
+/* `layers = ( {...}, {...} )`, top first (interfaces.md): each entry the
+ * paint group's keys over the surface's paint (and the defaults'). */
+static int read_layers(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s)
+{
+    s->layers = 1;
+    const config_setting_t *ls = config_setting_get_member(g, "layers");
+    if (!ls && defaults)
+        ls = config_setting_get_member(defaults, "layers");
+    if (!ls)
+        return 0;
+    int n = config_setting_is_list(ls) ? config_setting_length(ls) : -1;
+    if (n < 1 || n > PEEL_MAX_LAYERS)
+        return fail(c, ls, "'layers' must be a list ( { ... }, ... ) of 1 to %d paint layers, top first", PEEL_MAX_LAYERS);
+    /* the layers below start from the surface's paint, their own texture
+     * names copied (each field frees its own) */
+    for (int k = 1; k < n; k++) {
+        PeelPaintDef *p = &s->below[k - 1];
+        *p = s->paint;
+        for (size_t i = 0; i < N_KEYS; i++) {
+            PeelFieldDef *f = keys[i].kind == K_FIELD && is_paint_key(&keys[i]) ? paint_member(p, &keys[i]) : NULL;
+            if (f && f->texture.file && !(f->texture.file = strdup(f->texture.file))) {
+                for (size_t j = 0; j < i; j++)
+                    if (keys[j].kind == K_FIELD && is_paint_key(&keys[j]))
+                        peel_field_release(paint_member(p, &keys[j]));
+                return fail(c, ls, "out of memory");
+            }
+        }
+        s->layers = k + 1; /* freed with the surface from here */
+    }
+    for (int k = 0; k < n; k++)
+        if (read_layer(c, config_setting_get_elem(ls, (unsigned)k), k + 1, k ? &s->below[k - 1] : &s->paint))
+            return -1;
+    return 0;
+}
 
 /* The wear dial (README, "Defaults"): below one half it is the age (0: fresh
  * paint, 0.25: half the scene's run, a few narrow cracks); above, the
@@ -576,6 +681,8 @@ static void apply_coverage(PeelSurfaceDef *s)
     } else if (cv > 0.5) {
         double t = 2 * cv - 1;
         s->paint.adhesion.value *= 1 - 0.2 * t;
+        for (int k = 0; k + 1 < s->layers; k++)
+            s->below[k].adhesion.value *= 1 - 0.2 * t;
         s->sim.max_cracks = (int)floor(s->sim.max_cracks * (1 + 1.5 * t) + 0.5);
     }
 }
@@ -627,7 +734,7 @@ static int read_surface(Ctx *c, config_setting_t *g,
             return fail(c, e, "'%s' must be a whole number", key->path);
         set_number(s, key, v);
     }
-    if (read_shape(c, g, defaults, s))
+    if (read_shape(c, g, defaults, s) || read_layers(c, g, defaults, s))
         return -1;
     apply_coverage(s);
     if (peel_surface_def_resolve(s))
@@ -1440,6 +1547,29 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
         }
         if (group[0])
             fprintf(out, "    };\n");
+        /* the layers below, each in full (the top one is the paint above) */
+        if (s->layers > 1) {
+            fprintf(out, "    layers = (\n      { },\n");
+            for (int l = 0; l + 1 < s->layers; l++) {
+                PeelPaintDef *p = (PeelPaintDef *)&s->below[l];
+                fprintf(out, "      {\n");
+                for (size_t k = 0; k < N_KEYS; k++) {
+                    const Key *key = &keys[k];
+                    if (!is_paint_key(key) || (key->off == offsetof(PeelSurfaceDef, paint.strength_crack) && !p->has_strength_crack))
+                        continue;
+                    if (key->kind == K_FIELD)
+                        print_field(out, "        ", key->path + 6, paint_member(p, key), s, key->length);
+                    else {
+                        char nb[32];
+                        double v = *(const double *)paint_member(p, key);
+                        fprintf(out, "        %s = %s;\n", key->path + 6,
+                                fnum(nb, key->length ? peel_unit_from_metres(&s->unit, v) : v));
+                    }
+                }
+                fprintf(out, "      }%s\n", l + 2 < s->layers ? "," : "");
+            }
+            fprintf(out, "    );\n");
+        }
         fprintf(out, "  }%s\n", i + 1 < scene->n_surfaces ? "," : "");
     }
     fprintf(out, ");\n");

@@ -792,6 +792,14 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
             s->st->junctions++;
             return 0;
         }
+        /* a layer under intact paint: no crack runs in under it (grid.h,
+         * peel_grid_shield), the end stops where it was */
+        int qc = peel_grid_cell_at(g, q);
+        if (qc >= 0 && peel_cell_shielded(&g->cells[qc])) {
+            ge->active = 0;
+            ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
+            return 0;
+        }
         /* a crack, once broken, runs some way before it can stop */
         if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr))
             break;

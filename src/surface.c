@@ -12,6 +12,8 @@ struct PeelSurface {
     PeelSim *sim;
     double age; /* reached so far (PeelSnapshot.age) */
     uint8_t *gone; /* the last snapshot's flake raster: gone paint stays gone */
+    PeelSurfaceDef below[PEEL_MAX_LAYERS - 1]; /* the layers under the top one, as
+                                                * surfaces of their own paint */
 };
 
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err)
@@ -23,6 +25,14 @@ int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError 
         return -1;
     }
     s->def = def;
+    /* each layer below: the surface with that layer's paint and a seed of
+     * its own (docs/model.md, "Layers") */
+    for (int k = 0; k + 1 < def->layers; k++) {
+        s->below[k] = *def;
+        s->below[k].paint = def->below[k];
+        s->below[k].layers = 1;
+        s->below[k].seed = (long long)(((uint64_t)def->seed + 7919u * (uint64_t)(k + 1)) & 0xffffffffu);
+    }
     if (peel_grid_create(def, &s->grid, err) ||
         peel_sim_create(s->grid, &def->sim, def->seed, &s->sim, err)) {
         peel_surface_destroy(s);
@@ -64,6 +74,9 @@ void peel_surface_destroy(PeelSurface *s)
 
 void peel_snapshot_free(PeelSnapshot *snap)
 {
+    for (int k = 0; k < snap->n_below; k++)
+        peel_snapshot_free(&snap->below[k]);
+    free(snap->below);
     for (int i = 0; snap->stations && i < snap->net.n; i++)
         free(snap->stations[i].st);
     free(snap->stations);
@@ -86,6 +99,7 @@ void peel_snapshot_free_paths(PeelSnapshot *snap)
     snap->wrap[1] = keep.wrap[1];
     snap->sim = keep.sim;
     snap->grid_cells = keep.grid_cells;
+    snap->n_below = 0; /* the layers below went with the paths */
     snap->state_bytes = keep.state_bytes;
 }
 
@@ -234,22 +248,100 @@ static void snapshot_open(PeelSnapshot *out, double L)
     }
 }
 
+/* Where a layer is open and the one under it shows: its cracks' cells,
+ * the paint come loose, the paint that broke off; and (above, when given)
+ * where the layers over it are open too. A new array, or NULL (no memory). */
+static uint8_t *exposure(const PeelGrid *g, const PeelFlakes *fl, const uint8_t *above)
+{
+    int nx, ny;
+    peel_grid_dims(g, &nx, &ny);
+    uint8_t *e = malloc((size_t)nx * ny);
+    for (int c = 0; e && c < nx * ny; c++)
+        e[c] = (peel_grid_crack_of(g, c) != PEEL_NO_CRACK || peel_grid_adhesion(g, c) == PEEL_DETACHED ||
+                (fl->cell && fl->cell[c] == PEEL_FLAKE_GONE)) &&
+               (!above || above[c]);
+    return e;
+}
+
+static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *err);
+
+/* The layers under s, each simulated afresh to s's age where the layers
+ * over it are open (exposed: the top layer's exposure, which the call
+ * frees), into out->below. */
+static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, PeelError *err)
+{
+    const PeelSurfaceDef *def = s->def;
+    int n = def->layers - 1, rc = 0;
+    if (n <= 0) {
+        free(exposed);
+        return 0;
+    }
+    out->below = calloc((size_t)n, sizeof *out->below);
+    if (!exposed || !out->below) {
+        free(exposed);
+        peel_error_set(err, NULL, 0, "out of memory for the layers of surface '%s'", def->name);
+        return -1;
+    }
+    double until = def->age > 0 ? s->age / def->age : 1;
+    for (int k = 0; k < n && !rc; k++) {
+        PeelSurface *low = NULL;
+        PeelSnapshot *snap = &out->below[k];
+        double load = 1;
+        out->n_below = k + 1;
+        rc = peel_surface_create(&s->below[k], &low, err);
+        if (!rc) {
+            peel_grid_shield(low->grid, exposed);
+            /* fresh paint above: nothing has reached this layer yet */
+            rc = until > 0 && peel_surface_step(low, (PeelBudget){0, until}, err) < 0;
+        }
+        if (!rc) {
+            load = peel_sim_load(low->sim, low->age);
+            rc = snapshot_sim(low, 1, snap, err);
+        }
+        if (!rc) {
+            uint8_t *next = exposure(low->grid, &snap->flakes, exposed);
+            free(exposed);
+            exposed = next;
+            if (!exposed) {
+                peel_error_set(err, NULL, 0, "out of memory for the layers of surface '%s'", def->name);
+                rc = -1;
+            }
+        }
+        peel_surface_destroy(low);
+        if (!rc)
+            rc = snapshot_stations(&s->below[k], snap, err);
+        if (!rc)
+            snapshot_open(snap, load);
+        if (!rc)
+            out->state_bytes += snap->state_bytes;
+    }
+    free(exposed);
+    if (rc)
+        peel_snapshot_free(out);
+    return rc;
+}
+
 int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)
 {
     if (snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, err))
         return -1;
     snapshot_open(out, peel_sim_load(s->sim, s->age));
-    return 0;
+    return snapshot_below(s, s->def->layers > 1 ? exposure(s->grid, &out->flakes, NULL) : NULL, out, err);
 }
 
 int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err)
 {
     int rc = snapshot_sim(s, 1, out, err);
+    uint8_t *exposed = !rc && s->def->layers > 1 ? exposure(s->grid, &out->flakes, NULL) : NULL;
     /* the grid is done with: the stations need only the network, so the
      * peak is the grid or the stations, not both */
     peel_sim_destroy(s->sim);
     peel_grid_destroy(s->grid);
     s->sim = NULL;
     s->grid = NULL;
-    return rc || snapshot_stations(s->def, out, err) ? -1 : 0;
+    if (rc || snapshot_stations(s->def, out, err)) {
+        free(exposed);
+        return -1;
+    }
+    return snapshot_below(s, exposed, out, err);
 }

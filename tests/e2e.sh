@@ -376,6 +376,40 @@ check "brittle loose paint breaks off: cracks.json lists the flakes, the state m
   m2=\$(oiiotool '$T/fl2/flat_p1_mask.png' --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p') &&
   awk -v a=\"\$m1\" -v b=\"\$m2\" 'BEGIN { exit !(a + 0 < b + 0) }'"
 
+# ---- layers (scene `layers`) ----
+check "layers: a mask a layer, cracks.json says each crack's layer, NAME.inc the layered macro" sh -c "
+  '$PEEL' tests/scenes/layers.scene --out '$T/ly' --quiet &&
+  m=\$(oiiotool --info '$T/ly/layers_board_mask.png' | sed 's/^[^:]*://') && echo \"\$m\" | grep -q '1 channel, uint16 png' &&
+  for k in _2 _3; do test \"\$(oiiotool --info '$T/ly/layers_board_mask'\$k.png | sed 's/^[^:]*://')\" = \"\$m\" || exit 1; done &&
+  grep -q '\"layer\": 2, \"points\"' '$T/ly/cracks.json' && grep -q '\"layer\": 3, \"points\"' '$T/ly/cracks.json' &&
+  grep -q '^#declare layers_board_Masks = array\[3\] {\"layers_board_mask.png\", \"layers_board_mask_2.png\", \"layers_board_mask_3.png\"}' '$T/ly/layers.inc' &&
+  grep -q '^#macro layers_board_Layered(Textures, UnderT)' '$T/ly/layers.inc'"
+check "layers: a stack of one is the paint, byte for byte" sh -c "
+  printf 'name = \"o\"; surfaces = ( { name = \"b\"; width = 0.3; height = 0.2; paint = { adhesion = 0.9; }; } );\\n' > '$T/one_p.scene' &&
+  printf 'name = \"o\"; surfaces = ( { name = \"b\"; width = 0.3; height = 0.2; layers = ( { adhesion = 0.9; } ); } );\\n' > '$T/one_l.scene' &&
+  '$PEEL' '$T/one_p.scene' --out '$T/one_p' --quiet && '$PEEL' '$T/one_l.scene' --out '$T/one_l' --quiet &&
+  for f in o.inc o_curls.inc cracks.json cracks.svg o_b_mask.png; do cmp '$T/one_p/'\$f '$T/one_l/'\$f || exit 1; done"
+if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
+  # a mask's open area: (m - 0.5) x -1000, clamped, is 1 where it shows
+  # what is under its layer; dilated 3x3 for a pixel of grace
+  check "layers: rendered, each layer shows only inside the openings of the layers above (to a pixel), and each shows" sh -c "
+    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W1024 +H683 -A +WT2 +L'$OLDPWD/povray' +L. +Oflat.png > pov.log 2>&1 &&
+    g=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 --dilate 3x3 \
+      flat.png --ch G --subc 0.5 --mulc 1000 --clamp:min=0:max=1 --swap --mulc -1 --addc 1 --mul --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
+    b=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 \
+      layers_board_mask_2.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 --mul --dilate 3x3 \
+      flat.png --ch B --subc 0.5 --mulc 1000 --clamp:min=0:max=1 --swap --mulc -1 --addc 1 --mul --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
+    sg=\$(oiiotool flat.png --ch G --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
+    sb=\$(oiiotool flat.png --ch B --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
+    echo \"outside: layer 2 \$g, layer 3 \$b; shown: \$sg \$sb\" &&
+    awk -v g=\"\$g\" -v b=\"\$b\" -v sg=\"\$sg\" -v sb=\"\$sb\" 'BEGIN { exit !(g == 0 && b == 0 && sg > 0.5 && sb > 0.5) }'"
+  check "layers: the layered surface renders with its curls" sh -c "
+    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W160 +H107 -A +WT2 Declare=Layers_Curls=1 +L'$OLDPWD/povray' +L. +Ocurls.png > pov2.log 2>&1 && test -s curls.png"
+else
+  n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
+  n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
+fi
+
 # ---- determinism and golden files ----
 check "the tiny scene runs" "$PEEL" tests/scenes/tiny.scene --out "$T/t1" --quiet
 "$PEEL" tests/scenes/tiny.scene --out "$T/t2" --quiet 2>/dev/null

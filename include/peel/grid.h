@@ -56,6 +56,10 @@ double peel_grid_ratio(const PeelGrid *g, int cell);
 double peel_grid_max_ratio(PeelGrid *g, int *cell);
 /* A cell changed: its block's best ratio is recomputed on the next query. */
 void peel_grid_touch(PeelGrid *g, int cell);
+/* A layer under paint (docs/model.md, "Layers"): where exposed[cell] is 0
+ * the paint above still covers this one, so it bears no stress and cannot
+ * come loose there. Call before the simulation starts. */
+void peel_grid_shield(PeelGrid *g, const uint8_t *exposed);
 /* Distance along dir from p through detached cells to attached paint
  * (4.4): the first of three attached samples in a row, h/2 apart; it stops
  * at the border, at max_dist, at paint another crack detached, or at half

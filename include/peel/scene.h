@@ -63,6 +63,9 @@ typedef struct PeelMaskDef {
 
 enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER };
 
+/* a surface's paint layers at most, the top one included (`layers`) */
+#define PEEL_MAX_LAYERS 4
+
 typedef struct PeelSurfaceDef {
     char name[64];
     double width, height;  /* scene units */
@@ -76,7 +79,9 @@ typedef struct PeelSurfaceDef {
     int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
     double radius;         /* a cylinder's, metres */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
-    PeelPaintDef paint;
+    PeelPaintDef paint;    /* the top layer's (or the only one's) */
+    int layers;            /* paint layers: 1, or up to PEEL_MAX_LAYERS with `layers` */
+    PeelPaintDef below[PEEL_MAX_LAYERS - 1]; /* layer 2, 3, ... under the top */
     PeelSimDef sim;
     PeelMergeDef merge;
     PeelCurlDef curl;

@@ -47,6 +47,9 @@ typedef struct PeelSnapshot {
     PeelMerged merged;     /* coarse paths and detail records (4.6) */
     PeelStations *stations; /* per crack (net.n), computed once for all writers */
     PeelFlakes flakes;     /* the paint that broke off (flake.h) */
+    int n_below;           /* the layers under this one (scene `layers`): */
+    struct PeelSnapshot *below; /* their snapshots, layer 2 first (no curls:
+                            * docs/model.md, "Layers"); NULL when none */
     PeelSimStats sim;
     long long grid_cells;
     double state_bytes;    /* the simulation's own state: grid and network */
