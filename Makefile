@@ -98,6 +98,10 @@ paint_shutters = weathered
 base_shutters = wood
 paint_wall = weathered
 base_wall = plaster
+paint_primer = gloss
+base_primer = wood
+paint_wallpaper = weathered
+base_wallpaper = plaster
 given = $(filter command line override,$(origin $(1)))
 # A scene of one's own without PAINT=/BASE= keeps its .pov's own defaults
 # (nothing is declared for it; the message says "the .pov's").
@@ -229,7 +233,7 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
 	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
 	mv -f build/render/figures.tmp.png $@
-figures: figures.png pipe.png flakes.png
+figures: figures.png pipe.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
 
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
@@ -267,6 +271,8 @@ help:
 	@echo "  make plain.png     scenes/plain.scene: a board of nothing but a size, the defaults' look"
 	@echo "  make pipe.png      scenes/pipe.scene: a painted pipe, a surface of shape cylinder"
 	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the pieces on the ground"
+	@echo "  make primer.png    scenes/primer.scene: the door, a top coat over a primer over wood (and primer_close.png)"
+	@echo "  make wallpaper.png  scenes/wallpaper.scene: paint over wallpaper over plaster (and wallpaper_close.png)"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
@@ -286,7 +292,7 @@ help:
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png flakes.png \
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)

@@ -362,6 +362,23 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
                        "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
                        "#end\n",
                        sn, sn, sn, sn, sn, sn);
+    int layered = 0;
+    for (int i = 0; i < n; i++)
+        layered |= ps->scene->surfaces[i].layers > 1;
+    if (!layered)
+        return;
+    /* layered surfaces by index: Textures top first, the base last (a
+     * surface of one layer takes the first and the last) */
+    peel_writer_printf(w, "#macro %s_Layered(I, Textures, UnderT)\n  #switch (I)\n", sn);
+    for (int i = 0; i < n; i++) {
+        const char *nm = ps->scene->surfaces[i].name;
+        if (ps->scene->surfaces[i].layers > 1)
+            peel_writer_printf(w, "  #case (%d) %s_%s_Layered(Textures, UnderT) #break\n", i, sn, nm);
+        else
+            peel_writer_printf(w, "  #case (%d) %s_%s_Object(Textures[0], Textures[dimension_size(Textures, 1) - 1], UnderT) #break\n",
+                               i, sn, nm);
+    }
+    peel_writer_puts(w, "  #end\n#end\n");
 }
 
 int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)

@@ -1,0 +1,61 @@
+// The garage door painted twice (scenes/primer.scene, README "Layers"): a
+// top coat over a primer over the wood. `make primer.png` (and
+// primer_close.png); PAINT=, BASE= choose the top coat and the base.
+#version 3.7;
+#include "peel.inc"
+// Peel_Paint_File and Peel_Base_File come from the header that make passes
+// with +HI; without it, the defaults below.
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
+#include "materials/primer.inc"
+#include Peel_Paint_File
+#include Peel_Base_File
+#include Peel_Inc("primer")
+
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
+
+#ifndef (Primer_Close) #declare Primer_Close = 0; #end
+#if (Primer_Close)
+  // a close view of the upper middle panel, light grazing from the left so
+  // the curls cast shadows and the wood shows in the cracks
+  camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
+  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
+  light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
+#else
+  camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
+  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 1 }
+  light_source { <4.0, 2.0, -6.0> color rgb 0.3 shadowless }
+#end
+background { rgb <0.55, 0.62, 0.70> }
+
+// panel positions: three columns, two rows, in a 2.4 x 2.1 door
+#declare Door_Panel_X = array[6] {0.10, 0.85, 1.60, 0.10, 0.85, 1.60}
+#declare Door_Panel_Y = array[6] {0.10, 0.10, 0.10, 1.10, 1.10, 1.10}
+#declare Door_Recess = 0.012;
+
+// the frame of stiles and rails: painted, sound
+difference {
+  box { <0, 0, 0>, <2.4, 2.1, 0.06> }
+  #for (i, 0, 5)
+    // a little deeper than the panels' face, so the two never coincide
+    // (2 mm inside the panel's edges: the frame hides the board's sides,
+    // which would show its mask's edge column end on)
+    box { <Door_Panel_X[i] + 0.002, Door_Panel_Y[i] + 0.002, -0.01>, <Door_Panel_X[i] + 0.698, Door_Panel_Y[i] + 0.898, Door_Recess + 0.002> }
+  #end
+  texture { Peel_Paint }
+}
+// the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood
+#declare Primer_T = array[3]
+#declare Primer_T[0] = Peel_Paint;
+#declare Primer_T[1] = Peel_Primer_Paint;
+#declare Primer_T[2] = Peel_Base;
+#for (i, 0, 5)
+  object {
+    primer_Layered(Peel_Index(primer_Names, concat("p", str(i + 1, 0, 0))), Primer_T, Peel_Underside)
+    translate <Door_Panel_X[i], Door_Panel_Y[i], Door_Recess>
+  }
+#end
+
+// the wall around it and the ground
+box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> pigment { rgb <0.62, 0.58, 0.52> } normal { granite 0.2 scale 0.05 } finish { diffuse 0.8 } }
+plane { y, 0 pigment { rgb <0.35, 0.34, 0.32> } normal { granite 0.3 scale 0.1 } }
