@@ -509,9 +509,23 @@ static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
                                    "  #end\n",
                                    sn, sn, sn, sn, sn, sn);
         }
-        for (int i = 0; i < sc->n_surfaces; i++)
-            peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix,
-                               sc->surfaces[i].name, f + 1, prefix, sc->surfaces[i].name);
+        int layered = 0;
+        for (int i = 0; i < sc->n_surfaces; i++) {
+            const PeelSurfaceDef *d = &sc->surfaces[i];
+            peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix, d->name, f + 1,
+                               prefix, d->name);
+            /* a layered surface's masks, a layer each, in the frame's folder */
+            for (int k = 0; k < d->layers && d->layers > 1; k++) {
+                char kind[16], file[512];
+                snprintf(kind, sizeof kind, k ? "mask_%d" : "mask", k + 1);
+                peel_output_path(file, sizeof file, NULL, prefix, d->name, kind);
+                peel_writer_printf(w, "  #declare %s_%s_Masks[%d] = \"frames/%04d/%s\";\n", prefix, d->name, k, f + 1, file);
+            }
+            layered |= d->layers > 1;
+        }
+        if (layered && strcmp(prefix, sn))
+            peel_writer_printf(w, "  #macro %s_Layered(I, Textures, UnderT) %s_Layered(I, Textures, UnderT) #end\n", sn,
+                               prefix);
         if (strcmp(prefix, sn))
             peel_writer_printf(w, "  #declare %s_Folder = %s_Folder;\n", sn, prefix);
         peel_writer_puts(w, "#break\n");

@@ -389,6 +389,12 @@ check "layers: a stack of one is the paint, byte for byte" sh -c "
   printf 'name = \"o\"; surfaces = ( { name = \"b\"; width = 0.3; height = 0.2; layers = ( { adhesion = 0.9; } ); } );\\n' > '$T/one_l.scene' &&
   '$PEEL' '$T/one_p.scene' --out '$T/one_p' --quiet && '$PEEL' '$T/one_l.scene' --out '$T/one_l' --quiet &&
   for f in o.inc o_curls.inc cracks.json cracks.svg o_b_mask.png; do cmp '$T/one_p/'\$f '$T/one_l/'\$f || exit 1; done"
+check "layers with --frames: every frame has its layers' masks, frames.inc points the layered macro at them" sh -c "
+  '$PEEL' tests/scenes/layers.scene --out '$T/lyf' --quiet --frames 2 &&
+  test -s '$T/lyf/frames/0001/layers_f0001_board_mask_3.png' && test -s '$T/lyf/frames/0002/layers_board_mask_2.png' &&
+  test -s '$T/lyf/layers_board_mask_3.png' &&
+  grep -q 'macro layers_Layered(I, Textures, UnderT) layers_f0001_Layered(I, Textures, UnderT)' '$T/lyf/frames.inc' &&
+  grep -q 'declare layers_f0001_board_Masks\[2\] = \"frames/0001/layers_f0001_board_mask_3.png\"' '$T/lyf/frames.inc'"
 if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
   # a mask's open area: (m - 0.5) x -1000, clamped, is 1 where it shows
   # what is under its layer; dilated 3x3 for a pixel of grace
