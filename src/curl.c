@@ -21,6 +21,8 @@ typedef struct {
     double wc, wa;    /* opening and adhesion width on this side */
     double theta;     /* radians, faded towards the crack ends */
     double s;
+    double brittle;   /* the paint's brittleness: the curl breaks off past
+                       * (1 - brittle / 2) 180 degrees */
 } Row;
 
 static int reserve(PeelMesh *m, int nv, int nf)
@@ -131,6 +133,16 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
          * sheet, so a wide peel never stands up as a fin */
         double curl = w->theta > 0 ? fmin(strip, def->radius * w->theta) : 0, flat = strip - curl;
         double piece = curl / S;
+        /* brittle paint: the sections that roll past the break angle broke
+         * off, and the strip ends where the last whole one does */
+        double keep = strip;
+        if (w->brittle > 0 && piece > 0) {
+            int kept = 0;
+            while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
+                kept++;
+            if (kept < S)
+                keep = flat + kept * piece;
+        }
         PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
         double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
         double at = 0; /* arc length from the hinge */
@@ -152,7 +164,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
                 break;
             /* on to the next column through the profile's pieces: flat,
              * then section i at angle phi (1 + ... + i) */
-            double next = strip * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
+            double next = keep * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
             ang[r * (nc - 1) + j] = mid < flat || piece <= 0 ? 0
                                     : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - flat) / piece) + 1));
             while (at < next - 1e-15) {
@@ -286,6 +298,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             if (a->gone[side] || b->gone[side])
                 w->wa = w->wc;
             w->theta = theta * peel_end_fade(c, w->s, total, def->taper);
+            w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
         }
         if (i + 1 >= ns)
             break;

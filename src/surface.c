@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
+#include "peel/rng.h"
 
 struct PeelSurface {
     const PeelSurfaceDef *def;
@@ -135,9 +136,16 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
         out->stations[i].n = ns;
         /* where the paint beside the crack broke off, the base shows over
          * the whole strip (and nothing curls there) */
+        uint64_t bseed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
         for (int j = 0; j < ns; j++) {
             PeelStation *st = &out->stations[i].st[j];
             for (int sd = 0; sd < 2; sd++) {
+                /* brittleness in the middle of the side's strip */
+                PeelVec2 mid = peel_v2_add(st->p, peel_v2_scale(st->n, (sd ? -0.5 : 0.5) * (st->wc[sd] + st->wa[sd])));
+                st->brittle[sd] = def->paint.brittleness.value > 0
+                                      ? fmin(fmax(peel_field_eval(&def->paint.brittleness, mid.x, mid.y, def->width,
+                                                                  def->height, bseed), 0), 1)
+                                      : 0;
                 st->gone[sd] = out->flakes.gone_cells &&
                                peel_flakes_beside(&out->flakes, st->p, sd ? peel_v2_scale(st->n, -1) : st->n,
                                                   st->wc[sd]);

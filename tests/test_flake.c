@@ -267,6 +267,77 @@ Test(flake, the_piece_lies_on_the_ground_in_front_right_side_up)
     peel_mesh_free(&m);
 }
 
+/* A straight crack across the middle, strips of wa on both sides. */
+static void line_crack(double wa)
+{
+    int n = 61;
+    PeelCrack c;
+    memset(&c, 0, sizeof c);
+    c.n = n;
+    c.pts = malloc(sizeof *c.pts * (size_t)n);
+    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
+    c.pinned = calloc((size_t)n, 1);
+    for (int i = 0; i < n; i++)
+        c.pts[i] = peel_v2(0.2 + 0.6 * i / (n - 1), 0.25);
+    for (int i = 0; i + 1 < n; i++)
+        for (int sd = 0; sd < 2; sd++)
+            c.segs[i].wc[sd] = 0.002, c.segs[i].wa[sd] = wa;
+    c.ends[0] = (PeelEnd){PEEL_END_FREE, -1, c.pts[0]};
+    c.ends[1] = (PeelEnd){PEEL_END_FREE, -1, c.pts[n - 1]};
+    cr_assert_eq(peel_network_add(&F.net, &c), 0);
+}
+
+typedef struct {
+    double area, top, angle; /* the curls' area, their highest point, the largest roll */
+    int nf;
+} Curled;
+
+static Curled curled(double brittleness)
+{
+    F.def.paint.brittleness.value = brittleness;
+    build();
+    PeelMesh m;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_curl_build(&F.snap, &F.def.curl, &m, &err), 0, "%s", err.msg);
+    Curled c = {0, 0, 0, m.nf};
+    for (int i = 0; i < m.nv; i++)
+        c.top = fmax(c.top, m.v[3 * i + 2]);
+    for (int k = 0; k < m.nf; k++) {
+        const double *p1 = &m.v[3 * m.f[3 * k]], *p2 = &m.v[3 * m.f[3 * k + 1]], *p3 = &m.v[3 * m.f[3 * k + 2]];
+        double a[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]}, b[3] = {p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
+        double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        double l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        c.area += 0.5 * l;
+    }
+    /* the strip's roll: how far the painted side has turned from facing
+     * up, by the vertex normals (past 90 degrees it faces down) */
+    for (int i = 0; i < m.nv; i++)
+        c.angle = fmax(c.angle, acos(fmax(-1, fmin(1, m.n[3 * i + 2]))));
+    peel_mesh_free(&m);
+    peel_snapshot_free(&F.snap);
+    return c;
+}
+
+Test(flake, brittle_curls_break_where_they_roll_too_far)
+{
+    line_crack(0.03);
+    F.def.curl.theta = 150;
+    F.def.curl.thickness = 0; /* no rim: the roll is the strip's own */
+    Curled tough = curled(0), bit = curled(0.1), half = curled(0.6), brittle = curled(1);
+    /* 0.1: the break angle (171 degrees) is past the roll (150): nothing breaks */
+    cr_expect_eq(bit.nf, tough.nf);
+    cr_expect_float_eq(bit.area, tough.area, 1e-12);
+    /* more brittle, less curl left: monotone, and the roll stays within
+     * the break angle, (1 - b / 2) 180 degrees */
+    cr_expect_lt(half.area, tough.area, "brittleness 0.6 breaks some curl off (%.6f of %.6f)", half.area, tough.area);
+    cr_expect_lt(brittle.area, half.area, "brittleness 1 breaks off more (%.6f of %.6f)", brittle.area, half.area);
+    cr_expect_leq(brittle.top, half.top + 1e-12);
+    cr_expect_leq(half.top, tough.top + 1e-12);
+    cr_expect_gt(tough.angle, 140 * M_PI / 180, "the tough curl rolls to %.1f degrees", tough.angle * 180 / M_PI);
+    cr_expect_leq(half.angle, (1 - 0.3) * M_PI + 1e-6, "brittleness 0.6 rolls to %.1f degrees", half.angle * 180 / M_PI);
+    cr_expect_leq(brittle.angle, 0.5 * M_PI + 1e-6, "brittleness 1 rolls to %.1f degrees", brittle.angle * 180 / M_PI);
+}
+
 /* ---- on the simulated flat panel ---- */
 
 /* The flat panel of tests/scenes/flat.scene (as test_network.c makes it),

@@ -43,6 +43,8 @@ typedef struct PeelStation {
     double s;        /* arc length from pts[0] */
     int gone[2];     /* the paint beside this side broke off (flake.h): the
                       * base shows over the whole strip, and it does not curl */
+    double brittle[2]; /* the paint's brittleness on each side's strip: a curl
+                        * breaks where it rolls past (1 - brittle / 2) 180 degrees */
 } PeelStation;
 
 /* Merges every crack of net; adhesion widths of coarse segments are
