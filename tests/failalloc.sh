@@ -9,17 +9,20 @@ T=$(mktemp -d /tmp/peel-failalloc.XXXXXX)
 trap 'rm -rf "$T"' EXIT
 export LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0
 export ASAN_OPTIONS=detect_leaks=1
-# the run, the run with frames (rounds, frame folders, frames.inc) and
-# the run with every export (OBJ, the raster, the maps)
+# the run, the run with frames (rounds, frame folders, frames.inc), the
+# run with every export (OBJ, the raster, the maps), and a scene of flakes
+# and layers (with its frames: each frame simulates the layer below again)
 bad=0
-for args in "" "--frames 2" "--export all"; do
-total=$(PEEL_FAIL_ALLOC=0 "$PEEL" tests/scenes/alloc.scene --out "$T/count" --quiet --threads 1 $args 2>&1 |
+for run in "alloc|" "alloc|--frames 2" "alloc|--export all" "alloc_layers|--export state" "alloc_layers|--frames 2"; do
+scene=tests/scenes/${run%%|*}.scene
+args=${run#*|}
+total=$(PEEL_FAIL_ALLOC=0 "$PEEL" "$scene" --out "$T/count" --quiet --threads 1 $args 2>&1 |
         sed -n 's/^allocations: //p')
 [ -n "$total" ] || { echo "not ok - the FAILALLOC build does not count allocations"; exit 1; }
 n=1
 tolerated=0
 while [ $n -le "$total" ]; do
-  PEEL_FAIL_ALLOC=$n "$PEEL" tests/scenes/alloc.scene --out "$T/out" --quiet --threads 1 $args 2>"$T/err"
+  PEEL_FAIL_ALLOC=$n "$PEEL" "$scene" --out "$T/out" --quiet --threads 1 $args 2>"$T/err"
   status=$?
   if [ $status -eq 0 ]; then
     # a failure peel can do without (an optional smoothing): still no leak
@@ -47,9 +50,9 @@ while [ $n -le "$total" ]; do
   n=$((n + 1))
 done
 if [ $bad -eq 0 ]; then
-  echo "ok - each of the $total allocations of a run${args:+ with $args} failed in turn: exit 1, one message, no leak, no output ($tolerated done without)"
+  echo "ok - each of the $total allocations of a run of $(basename "$scene")${args:+ with $args} failed in turn: exit 1, one message, no leak, no output ($tolerated done without)"
 else
-  echo "not ok - $bad failing allocations handled badly${args:+ (with $args)}"
+  echo "not ok - $bad failing allocations handled badly ($(basename "$scene")${args:+ with $args})"
 fi
 done
 # every rename of the commit failing in turn (as the system refuses one:
