@@ -86,6 +86,19 @@ static double wrap_u(double u, double width)
     return x < 0 ? x + width : x;
 }
 
+/* [x,y],[x,y],... in the unit; u wrapped into [0, wrap) on a cylinder
+ * (wrap > 0) */
+static void point_list(PeelWriter *w, const PeelVec2 *pts, int n, double wrap, const PeelUnit *u)
+{
+    for (int p = 0; p < n; p++) {
+        peel_writer_puts(w, p ? ",[" : "[");
+        peel_writer_len(w, wrap > 0 ? wrap_u(pts[p].x, wrap) : pts[p].x, 6, u);
+        peel_writer_puts(w, ",");
+        peel_writer_len(w, pts[p].y, 6, u);
+        peel_writer_puts(w, "]");
+    }
+}
+
 /* The cracks of one layer's network; ids (and the ids they join) from
  * `first`, "layer" said below the top. */
 static void crack_list(PeelWriter *w, const PeelNetwork *net, int first, int layer, int more, int cyl,
@@ -97,13 +110,7 @@ static void crack_list(PeelWriter *w, const PeelNetwork *net, int first, int lay
             peel_writer_printf(w, "  {\"id\": %d, \"layer\": %d, \"points\": [", first + k->id, layer);
         else
             peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
-        for (int p = 0; p < k->n; p++) {
-            peel_writer_puts(w, p ? ",[" : "[");
-            peel_writer_len(w, cyl ? wrap_u(k->pts[p].x, d->width) : k->pts[p].x, 6, u);
-            peel_writer_puts(w, ",");
-            peel_writer_len(w, k->pts[p].y, 6, u);
-            peel_writer_puts(w, "]");
-        }
+        point_list(w, k->pts, k->n, cyl ? d->width : 0, u);
         peel_writer_puts(w, "],\n   \"width_left\": ");
         num_list(w, k, PEEL_WIDTH_CRACK, 0, u);
         peel_writer_puts(w, ", \"width_right\": ");
@@ -138,13 +145,7 @@ static void flake_entry(PeelWriter *w, const PeelFlake *k, int first, int layer,
     if (layer > 1)
         peel_writer_printf(w, "\"layer\": %d, ", layer);
     peel_writer_puts(w, "\"outline\": [");
-    for (int p = 0; p < k->n; p++) {
-        peel_writer_puts(w, p ? ",[" : "[");
-        peel_writer_len(w, cyl ? wrap_u(k->outline[p].x, d->width) : k->outline[p].x, 6, u);
-        peel_writer_puts(w, ",");
-        peel_writer_len(w, k->outline[p].y, 6, u);
-        peel_writer_puts(w, "]");
-    }
+    point_list(w, k->outline, k->n, cyl ? d->width : 0, u);
     peel_writer_puts(w, "],\n   \"area\": ");
     /* in the unit squared, the metres' digits with the point moved
      * twice as far, as lengths are */

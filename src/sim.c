@@ -793,9 +793,11 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
             return 0;
         }
         /* a layer under intact paint: no crack runs in under it (grid.h,
-         * peel_grid_shield), the end stops where it was */
+         * peel_grid_shield), the end stops where it was; but a crack's
+         * first step is made (no crack is a single point, which a later
+         * crack could not join) */
         int qc = peel_grid_cell_at(g, q);
-        if (qc >= 0 && peel_cell_shielded(&g->cells[qc])) {
+        if (qc >= 0 && peel_cell_shielded(&g->cells[qc]) && c->length > 0) {
             ge->active = 0;
             ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
             return 0;

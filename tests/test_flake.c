@@ -56,29 +56,36 @@ static PeelVec2 corner(int k)
     return peel_v2(x[k], y[k]);
 }
 
-/* The loop as crack 0 (strips of width wa on both sides), its cells
- * marked; the cells inside detached but `attached` of them, spread. */
-static void square(double wa, int attached)
+/* A crack of n points into F.net, free at both ends, widths wc and wa on
+ * every segment side. */
+static void add_crack(const PeelVec2 *pts, int n, double wc, double wa)
 {
-    int per = 30, n = 4 * per + 1;
     PeelCrack c;
     memset(&c, 0, sizeof c);
     c.n = n;
     c.pts = malloc(sizeof *c.pts * (size_t)n);
     c.segs = calloc((size_t)n - 1, sizeof *c.segs);
     c.pinned = calloc((size_t)n, 1);
-    for (int i = 0; i < n; i++) {
-        int k = i / per;
-        c.pts[i] = k >= 4 ? corner(4) : peel_v2_lerp(corner(k), corner(k + 1), (double)(i % per) / per);
-    }
+    memcpy(c.pts, pts, sizeof *pts * (size_t)n);
     for (int i = 0; i + 1 < n; i++)
-        for (int s = 0; s < 2; s++) {
-            c.segs[i].wc[s] = 0.002;
-            c.segs[i].wa[s] = wa;
-        }
+        for (int s = 0; s < 2; s++)
+            c.segs[i].wc[s] = wc, c.segs[i].wa[s] = wa;
     c.ends[0] = (PeelEnd){PEEL_END_FREE, -1, c.pts[0]};
     c.ends[1] = (PeelEnd){PEEL_END_FREE, -1, c.pts[n - 1]};
     cr_assert_eq(peel_network_add(&F.net, &c), 0);
+}
+
+/* The loop as crack 0 (strips of width wa on both sides), its cells
+ * marked; the cells inside detached but `attached` of them, spread. */
+static void square(double wa, int attached)
+{
+    int per = 30, n = 4 * per + 1;
+    PeelVec2 pts[4 * 30 + 1];
+    for (int i = 0; i < n; i++) {
+        int k = i / per;
+        pts[i] = k >= 4 ? corner(4) : peel_v2_lerp(corner(k), corner(k + 1), (double)(i % per) / per);
+    }
+    add_crack(pts, n, 0.002, wa);
     PeelGrid *g = F.grid;
     for (int i = 0; i + 1 < n; i++)
         for (int t = 0; t < 8; t++) {
@@ -271,20 +278,10 @@ Test(flake, the_piece_lies_on_the_ground_in_front_right_side_up)
 static void line_crack(double wa)
 {
     int n = 61;
-    PeelCrack c;
-    memset(&c, 0, sizeof c);
-    c.n = n;
-    c.pts = malloc(sizeof *c.pts * (size_t)n);
-    c.segs = calloc((size_t)n - 1, sizeof *c.segs);
-    c.pinned = calloc((size_t)n, 1);
+    PeelVec2 pts[61];
     for (int i = 0; i < n; i++)
-        c.pts[i] = peel_v2(0.2 + 0.6 * i / (n - 1), 0.25);
-    for (int i = 0; i + 1 < n; i++)
-        for (int sd = 0; sd < 2; sd++)
-            c.segs[i].wc[sd] = 0.002, c.segs[i].wa[sd] = wa;
-    c.ends[0] = (PeelEnd){PEEL_END_FREE, -1, c.pts[0]};
-    c.ends[1] = (PeelEnd){PEEL_END_FREE, -1, c.pts[n - 1]};
-    cr_assert_eq(peel_network_add(&F.net, &c), 0);
+        pts[i] = peel_v2(0.2 + 0.6 * i / (n - 1), 0.25);
+    add_crack(pts, n, 0.002, wa);
 }
 
 typedef struct {
@@ -344,26 +341,9 @@ Test(flake, brittle_curls_break_where_they_roll_too_far)
  * with a weaker adhesion so that a good part of it comes loose. */
 static PeelSurfaceDef panel(double brittleness)
 {
-    PeelSurfaceDef d = peel_surface_def_default();
-    snprintf(d.name, sizeof d.name, "p1");
-    d.width = 0.7;
-    d.height = 0.9;
-    d.cell_size = 0.0085;
-    d.seed = 11;
-    d.paint.stress.value = 1.0;
-    d.paint.strength_break.value = 1.0;
-    d.paint.strength_break.noise = (PeelNoiseDef){1, 0.12, 4, 0.2, 0};
-    d.paint.strength_crack_factor = 0.85;
-    d.paint.relax_dist.value = 0.05;
+    PeelSurfaceDef d = flat_panel(0, 0.0085);
     d.paint.adhesion.value = 0.9;
-    d.paint.adhesion.noise = (PeelNoiseDef){1, 0.25, 2, 0.12, 3};
     d.paint.brittleness.value = brittleness;
-    d.sim.max_cracks = 100000;
-    d.sim.width_scale = 0.45;
-    d.merge.adhesion_ratio = 0.1;
-    d.merge.max_turn = 45;
-    d.mask.width = 64;
-    cr_assert_eq(peel_surface_def_resolve(&d), 0);
     return d;
 }
 

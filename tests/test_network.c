@@ -11,29 +11,7 @@
 #define SEEDS 3
 
 /* The flat panel, at cell size h (0.0085 as shipped). */
-static PeelSurfaceDef flat(int seed, double h)
-{
-    PeelSurfaceDef d = peel_surface_def_default();
-    snprintf(d.name, sizeof d.name, "p1");
-    d.width = 0.7;
-    d.height = 0.9;
-    d.cell_size = h;
-    d.seed = 11 + seed;
-    d.paint.stress.value = 1.0;
-    d.paint.strength_break.value = 1.0;
-    d.paint.strength_break.noise = (PeelNoiseDef){1, 0.12, 4, 0.2, 0};
-    d.paint.strength_crack_factor = 0.85;
-    d.paint.relax_dist.value = 0.05;
-    d.paint.adhesion.value = 0.98;
-    d.paint.adhesion.noise = (PeelNoiseDef){1, 0.25, 2, 0.12, 3};
-    d.sim.max_cracks = 100000;
-    d.sim.width_scale = 0.45;
-    d.merge.adhesion_ratio = 0.1;
-    d.merge.max_turn = 45;
-    d.mask.width = 64;
-    cr_assert_eq(peel_surface_def_resolve(&d), 0);
-    return d;
-}
+static PeelSurfaceDef flat(int seed, double h) { return flat_panel(seed, h); }
 
 static int cmp_double(const void *a, const void *b)
 {
