@@ -27,8 +27,20 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
     double cells = nx * ny, nb = ceil(nx / BLOCK) * ceil(ny / BLOCK);
     /* the tree's leaves are the next power of two: at most twice the blocks */
     double nleaf = nb < 1e9 ? tree_leaves((int)nb) : 2 * nb;
-    return cells * (sizeof(PeelCell) + sizeof(int32_t)) + (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
-           2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
+    double grid = cells * (sizeof(PeelCell) + sizeof(int32_t)) +
+                  (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
+                  2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
+    /* a layer below is simulated while the one above may still be there
+     * (a snapshot mid-way), with a byte a cell of where it is exposed; a
+     * brittle paint's flakes are found with 5 ints and a byte a cell */
+    int brittle = def->paint.brittleness.value > 0;
+    for (int k = 0; k + 1 < def->layers; k++)
+        brittle |= def->below[k].brittleness.value > 0;
+    if (def->layers > 1)
+        grid = 2 * grid + cells;
+    if (brittle)
+        grid += cells * (5 * sizeof(int) + 1);
+    return grid;
 }
 
 /* The paint's two strengths of one cell centre in direction k, as the grid

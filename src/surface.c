@@ -320,8 +320,7 @@ static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, P
             rc = snapshot_stations(&s->below[k], snap, err);
         if (!rc)
             snapshot_open(snap, load);
-        if (!rc)
-            out->state_bytes += snap->state_bytes;
+        /* (its grid is in the top one's state_bytes, peel_grid_bytes) */
     }
     free(exposed);
     if (rc)
