@@ -957,6 +957,108 @@ static int own_field(config_setting_t *g, config_setting_t *defaults, const Key 
     return copy_setting(pg, dot + 1, src) ? 0 : -1;
 }
 
+/* KEY=VAL under parent (a surface group, or a layer's): the groups of the
+ * path walked or made; field_key the path of KEY's field relative to
+ * parent (a number for a field given as a group sets its value). */
+static int set_under(Ctx *c, config_setting_t *parent, const char *key, const char *val, const char *field_key,
+                     const char *arg)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s", key);
+    char *save = NULL, *part = strtok_r(path, ".", &save);
+    while (part) {
+        char *next = strtok_r(NULL, ".", &save);
+        config_setting_t *e = config_setting_get_member(parent, part);
+        if (next) {
+            if (e && !config_setting_is_group(e)) {
+                /* a constant field opened up into a group */
+                double v = 0;
+                int had = config_setting_type(e) == CONFIG_TYPE_FLOAT ||
+                          config_setting_type(e) == CONFIG_TYPE_INT;
+                if (had)
+                    v = config_setting_type(e) == CONFIG_TYPE_FLOAT ? config_setting_get_float(e)
+                                                                    : (double)config_setting_get_int(e);
+                config_setting_remove(parent, part);
+                e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
+                if (e && had)
+                    config_setting_set_float(config_setting_add(e, "value", CONFIG_TYPE_FLOAT), v);
+            }
+            if (!e)
+                e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
+            if (!e) {
+                peel_error_set(c->err, NULL, 0, "--set '%s': bad key", arg);
+                return -1;
+            }
+            parent = e;
+        } else {
+            /* a number for a field given as a group { value; noise; ... }:
+             * its value, keeping the rest */
+            double d;
+            int is_int;
+            if (e && config_setting_is_group(e) && field_key && !strcmp(key, field_key) &&
+                strict_number(val, &d, &is_int)) {
+                parent = e;
+                part = "value";
+                e = config_setting_get_member(parent, part);
+            }
+            if (e)
+                config_setting_remove(parent, part);
+            if (!add_value(parent, part, val)) {
+                peel_error_set(c->err, NULL, 0, "--set '%s': bad key or value (a list is [n, n, ...] of numbers)", arg);
+                return -1;
+            }
+        }
+        part = next;
+    }
+    return 0;
+}
+
+/* --set layers.N.KEY=VAL on surface g: layer N's entry (copied from the
+ * defaults' layers when the surface has none of its own), a field it
+ * does not name copied in from the paint it starts from (so that a value
+ * keeps that field's noise and texture, as --set paint.KEY does). */
+static int set_layer(Ctx *c, config_setting_t *g, config_setting_t *defaults, const char *nm, const char *key,
+                     const char *val, const char *arg)
+{
+    const char *p = key + 7; /* past "layers." */
+    char *end;
+    long n = strtol(p, &end, 10);
+    if (end == p || *end != '.' || !end[1]) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': a layer's key is layers.N.KEY, N from 1 (layers.2.adhesion)", arg);
+        return -1;
+    }
+    const char *rest = end + 1;
+    config_setting_t *ls = config_setting_get_member(g, "layers");
+    const config_setting_t *dl = defaults ? config_setting_get_member(defaults, "layers") : NULL;
+    if (!ls && dl && !(ls = copy_setting(g, "layers", dl))) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': out of memory", arg);
+        return -1;
+    }
+    int have = ls && config_setting_is_list(ls) ? config_setting_length(ls) : 0;
+    if (n < 1 || n > have) {
+        peel_error_set(c->err, NULL, 0, "--set '%s': surface '%s' has %d layer%s (give them in the scene: layers = ( ... ))",
+                       arg, nm, have ? have : 1, have > 1 ? "s" : "");
+        return -1;
+    }
+    config_setting_t *entry = config_setting_get_elem(ls, (unsigned)(n - 1));
+    if (!config_setting_is_group(entry))
+        return 0; /* read_layers says what is wrong with it */
+    char fp[300];
+    snprintf(fp, sizeof fp, "paint.%s", rest);
+    const Key *field = field_of_path(fp);
+    const char *fname = field ? field->path + 6 : NULL;
+    if (fname && !config_setting_get_member(entry, fname)) {
+        const config_setting_t *src = config_setting_lookup(g, field->path);
+        if (!src && defaults)
+            src = config_setting_lookup(defaults, field->path);
+        if (src && config_setting_is_group(src) && !copy_setting(entry, fname, src)) {
+            peel_error_set(c->err, NULL, 0, "--set '%s': out of memory", arg);
+            return -1;
+        }
+    }
+    return set_under(c, entry, rest, val, fname, arg);
+}
+
 static int apply_set(Ctx *c, config_t *cfg, const char *arg)
 {
     char buf[1024];
@@ -1007,55 +1109,13 @@ static int apply_set(Ctx *c, config_t *cfg, const char *arg)
             peel_error_set(c->err, NULL, 0, "--set '%s': out of memory", arg);
             return -1;
         }
-        /* walk or create the groups of the path */
-        char path[512];
-        snprintf(path, sizeof path, "%s", key);
-        config_setting_t *parent = g;
-        char *save = NULL, *part = strtok_r(path, ".", &save);
-        while (part) {
-            char *next = strtok_r(NULL, ".", &save);
-            config_setting_t *e = config_setting_get_member(parent, part);
-            if (next) {
-                if (e && !config_setting_is_group(e)) {
-                    /* a constant field opened up into a group */
-                    double v = 0;
-                    int had = config_setting_type(e) == CONFIG_TYPE_FLOAT ||
-                              config_setting_type(e) == CONFIG_TYPE_INT;
-                    if (had)
-                        v = config_setting_type(e) == CONFIG_TYPE_FLOAT ? config_setting_get_float(e)
-                                                                        : (double)config_setting_get_int(e);
-                    config_setting_remove(parent, part);
-                    e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
-                    if (e && had)
-                        config_setting_set_float(config_setting_add(e, "value", CONFIG_TYPE_FLOAT), v);
-                }
-                if (!e)
-                    e = config_setting_add(parent, part, CONFIG_TYPE_GROUP);
-                if (!e) {
-                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key", arg);
-                    return -1;
-                }
-                parent = e;
-            } else {
-                /* a number for a field given as a group { value; noise; ... }:
-                 * its value, keeping the rest */
-                double d;
-                int is_int;
-                if (e && config_setting_is_group(e) && field && !strcmp(key, field->path) &&
-                    strict_number(val, &d, &is_int)) {
-                    parent = e;
-                    part = "value";
-                    e = config_setting_get_member(parent, part);
-                }
-                if (e)
-                    config_setting_remove(parent, part);
-                if (!add_value(parent, part, val)) {
-                    peel_error_set(c->err, NULL, 0, "--set '%s': bad key or value (a list is [n, n, ...] of numbers)", arg);
-                    return -1;
-                }
-            }
-            part = next;
+        if (!strncmp(key, "layers.", 7)) {
+            if (set_layer(c, g, defaults, nm, key, val, arg))
+                return -1;
+            continue;
         }
+        if (set_under(c, g, key, val, field ? field->path : NULL, arg))
+            return -1;
     }
     if (!matched) {
         peel_error_set(c->err, NULL, 0, "--set '%s': no surface named '%s'", arg, only ? only : "");

@@ -85,6 +85,38 @@ Test(scene, set_overrides_every_surface_or_one)
     cr_expect(strstr(err.msg, "no surface named 'zz'"), "%s", err.msg);
 }
 
+Test(scene, set_reaches_a_layer_and_keeps_what_it_inherits)
+{
+    /* layers from the defaults; layer 2 names its adhesion with noise and
+     * inherits strength_break (with noise) from the paint */
+    static const char *text =
+        "name = \"l\";\n"
+        "defaults = { width = 0.3; height = 0.2; cell_size = 0.01;\n"
+        "  paint = { strength_break = { value = 0.9; noise = { scale = 0.1; amplitude = 0.2; }; }; };\n"
+        "  layers = ( { }, { adhesion = { value = 0.6; noise = { scale = 0.2; amplitude = 0.3; }; }; } ); };\n"
+        "surfaces = ( { name = \"a\"; }, { name = \"b\"; } );\n";
+    PeelScene s;
+    PeelError err = {{0}};
+    const char *sets[] = {"layers.2.adhesion=0.4", "b:layers.2.strength_break=0.7", "a:layers.1.stress=1.3"};
+    cr_assert_eq(load_text(text, &s, &err, sets, 3), 0, "%s", err.msg);
+    for (int i = 0; i < 2; i++) {
+        const PeelPaintDef *l2 = &s.surfaces[i].below[0];
+        cr_assert_eq(s.surfaces[i].layers, 2);
+        cr_expect_float_eq(l2->adhesion.value, 0.4, 1e-12);
+        cr_expect(l2->adhesion.noise.enabled && fabs(l2->adhesion.noise.amplitude - 0.3) < 1e-12,
+                  "the layer's adhesion keeps its noise");
+        cr_expect_float_eq(l2->strength_break.value, i ? 0.7 : 0.9, 1e-12);
+        cr_expect(l2->strength_break.noise.enabled && fabs(l2->strength_break.noise.amplitude - 0.2) < 1e-12,
+                  "surface %d: the inherited strength keeps its noise", i);
+    }
+    cr_expect_float_eq(s.surfaces[0].paint.stress.value, 1.3, 1e-12); /* layer 1 is the top */
+    cr_expect_float_eq(s.surfaces[1].paint.stress.value, 1.0, 1e-12);
+    peel_scene_free(&s);
+    const char *bad[] = {"layers.3.adhesion=0.5"};
+    cr_expect_eq(load_text(text, &s, &err, bad, 1), -1);
+    cr_expect(strstr(err.msg, "has 2 layers"), "%s", err.msg);
+}
+
 Test(scene, printed_scene_reads_back_the_same)
 {
     PeelScene a, b;
