@@ -57,42 +57,35 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
 /* 1 for a gone cell (i, j), clamped or wrapped at the edges */
 static double gone(const PeelFlakes *f, int i, int j)
 {
-    i = f->wrap[0] ? peel_grid_wrap(i, f->nx) : (i < 0 ? 0 : (i >= f->nx ? f->nx - 1 : i));
-    j = f->wrap[1] ? peel_grid_wrap(j, f->ny) : (j < 0 ? 0 : (j >= f->ny ? f->ny - 1 : j));
-    int c = f->cell[(size_t)j * f->nx + i];
+    int c = f->cell[(size_t)peel_axis_clamp(j, f->ny, f->wrap[1]) * f->nx + peel_axis_clamp(i, f->nx, f->wrap[0])];
     return c == PEEL_FLAKE_GONE || c == PEEL_FLAKE_CRACK_GONE;
 }
 
 /* A crack's cells with no paint round them (the 8 cells about, on the
- * surface) and some gone: the base shows there as in the flake. */
-static void crack_cells_gone(PeelFlakes *f, uint8_t *mark)
+ * surface) and some gone: the base shows there as in the flake. In place:
+ * a cell marked so is neither paint nor gone to the cells after it, as it
+ * was not before. */
+static void crack_cells_gone(PeelFlakes *f)
 {
     int nx = f->nx, ny = f->ny;
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < nx; i++) {
             size_t c = (size_t)j * nx + i;
-            mark[c] = 0;
             if (f->cell[c] != PEEL_FLAKE_CRACK)
                 continue;
             int paint = 0, gone_next = 0;
             for (int dj = -1; dj <= 1; dj++)
                 for (int di = -1; di <= 1; di++) {
-                    int a = i + di, b = j + dj;
-                    if (f->wrap[0])
-                        a = peel_grid_wrap(a, nx);
-                    if (f->wrap[1])
-                        b = peel_grid_wrap(b, ny);
-                    if (a < 0 || a >= nx || b < 0 || b >= ny)
+                    int a = peel_axis_step(i + di, nx, f->wrap[0]), b = peel_axis_step(j + dj, ny, f->wrap[1]);
+                    if (a < 0 || b < 0)
                         continue;
                     int v = f->cell[(size_t)b * nx + a];
                     paint |= v == PEEL_FLAKE_NONE;
                     gone_next |= v == PEEL_FLAKE_GONE;
                 }
-            mark[c] = !paint && gone_next;
+            if (!paint && gone_next)
+                f->cell[c] = PEEL_FLAKE_CRACK_GONE;
         }
-    for (size_t c = 0; c < (size_t)nx * ny; c++)
-        if (mark[c])
-            f->cell[c] = PEEL_FLAKE_CRACK_GONE;
 }
 
 double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p)
@@ -109,10 +102,9 @@ double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p)
 typedef struct {
     const PeelGrid *g;
     int nx, ny;
-    int *label;   /* region of each cell, -1 none yet */
     int *queue;   /* the walk, a region's cells in a row */
     int *ux, *uy; /* unrolled coordinates, by position in the queue */
-    int *pos;     /* position in the queue of each labelled cell */
+    int *pos;     /* position in the queue of each cell walked, -1 not yet */
 } Walk;
 
 /* The neighbour of cell (i, j) in direction d (0 +x, 1 +y, 2 -x, 3 -y):
@@ -120,19 +112,9 @@ typedef struct {
 static int neighbour(const Walk *w, int i, int j, int d, int *si, int *sj)
 {
     static const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
-    int a = i + dx[d], b = j + dy[d];
+    int a = peel_axis_step(i + dx[d], w->nx, w->g->wrap[0]), b = peel_axis_step(j + dy[d], w->ny, w->g->wrap[1]);
     *si = dx[d], *sj = dy[d];
-    if (a < 0 || a >= w->nx) {
-        if (!w->g->wrap[0])
-            return -1;
-        a = peel_grid_wrap(a, w->nx);
-    }
-    if (b < 0 || b >= w->ny) {
-        if (!w->g->wrap[1])
-            return -1;
-        b = peel_grid_wrap(b, w->ny);
-    }
-    return b * w->nx + a;
+    return a < 0 || b < 0 ? -1 : b * w->nx + a;
 }
 
 /* One directed cell edge of the outline, from corner (x0, y0) to (x1, y1)
@@ -271,8 +253,9 @@ static int int_cmp(const void *a, const void *b)
     return p < q ? -1 : p > q;
 }
 
-/* Region queue[q0, q1) as a flake: outline, area, the cracks around it. */
-static int make_flake(const Walk *w, int q0, int q1, PeelFlake *fl)
+/* Region queue[q0, q1) as a flake: its outline (when traced: a region all
+ * the way round a wrapped surface has none), area, the cracks around it. */
+static int make_flake(const Walk *w, int q0, int q1, int traced, PeelFlake *fl)
 {
     const PeelGrid *g = w->g;
     memset(fl, 0, sizeof *fl);
@@ -302,7 +285,7 @@ static int make_flake(const Walk *w, int q0, int q1, PeelFlake *fl)
     fl->n_cells = q1 - q0;
     for (int q = q0; q < q1; q++)
         fl->cells[2 * (q - q0)] = w->ux[q], fl->cells[2 * (q - q0) + 1] = w->uy[q];
-    int np = outline(w, q0, q1, g->h, g->width, g->height, &fl->outline);
+    int np = traced ? outline(w, q0, q1, g->h, g->width, g->height, &fl->outline) : 0;
     if (np < 0)
         return -1;
     fl->n = np;
@@ -323,26 +306,25 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
     if (!(def->paint.brittleness.value > 0))
         return 0;
     Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),
-              malloc(n * sizeof(int)), malloc(n * sizeof(int))};
+              malloc(n * sizeof(int))};
     out->cell = calloc(n, 1);
     int cap = 0, rc = -1;
-    if (!w.label || !w.queue || !w.ux || !w.uy || !w.pos || !out->cell)
+    if (!w.queue || !w.ux || !w.uy || !w.pos || !out->cell)
         goto done;
     for (size_t c = 0; c < n; c++) {
-        w.label[c] = -1;
+        w.pos[c] = -1;
         if (g->cells[c].crack != PEEL_NO_CRACK)
             out->cell[c] = PEEL_FLAKE_CRACK;
     }
     uint64_t seed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
-    int regions = 0, qn = 0;
+    int qn = 0;
     for (size_t start = 0; start < n; start++) {
-        if (w.label[start] >= 0 || g->cells[start].crack != PEEL_NO_CRACK)
+        if (w.pos[start] >= 0 || g->cells[start].crack != PEEL_NO_CRACK)
             continue;
         int q0 = qn, round = 0, kept = 0;
         long long loose = 0;
         w.queue[qn] = (int)start, w.ux[qn] = (int)start % nx, w.uy[qn] = (int)start / nx;
         w.pos[start] = qn++;
-        w.label[start] = regions;
         for (int q = q0; q < qn; q++) {
             int c = w.queue[q], i = c % nx, j = c / nx;
             loose += g->cells[c].detached == PEEL_DETACHED;
@@ -352,13 +334,12 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
                 if (b < 0 || g->cells[b].crack != PEEL_NO_CRACK)
                     continue;
                 int bx = w.ux[q] + si, by = w.uy[q] + sj;
-                if (w.label[b] >= 0) {
+                if (w.pos[b] >= 0) {
                     /* met again, unrolled elsewhere: all the way round */
                     if (w.ux[w.pos[b]] != bx || w.uy[w.pos[b]] != by)
                         round = 1;
                     continue;
                 }
-                w.label[b] = regions;
                 w.queue[qn] = b, w.ux[qn] = bx, w.uy[qn] = by;
                 w.pos[b] = qn++;
             }
@@ -382,22 +363,15 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
             out->gone_cells += size;
             if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
                 goto done;
-            PeelFlake *fl = &out->f[out->n++];
-            if (make_flake(&w, q0, qn, fl))
+            if (make_flake(&w, q0, qn, !round, &out->f[out->n++]))
                 goto done;
-            if (round) {
-                free(fl->outline);
-                fl->outline = NULL;
-                fl->n = 0;
-            }
         }
-        regions++;
     }
     if (out->gone_cells)
-        crack_cells_gone(out, (uint8_t *)w.label); /* the labels' room, done with */
+        crack_cells_gone(out);
     rc = 0;
 done:
-    free(w.label), free(w.queue), free(w.ux), free(w.uy), free(w.pos);
+    free(w.queue), free(w.ux), free(w.uy), free(w.pos);
     if (rc) {
         peel_flakes_free(out);
         peel_error_set(err, NULL, 0, "out of memory finding the flakes of surface '%s'", def->name);

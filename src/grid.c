@@ -32,14 +32,14 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
                   2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
     /* a layer below is simulated while the one above may still be there
      * (a snapshot mid-way), with a byte a cell of where it is exposed; a
-     * brittle paint's flakes are found with 5 ints and a byte a cell */
+     * brittle paint's flakes are found with 4 ints and a byte a cell */
     int brittle = def->paint.brittleness.value > 0;
     for (int k = 0; k + 1 < def->layers; k++)
         brittle |= def->below[k].brittleness.value > 0;
     if (def->layers > 1)
         grid = 2 * grid + cells;
     if (brittle)
-        grid += cells * (5 * sizeof(int) + 1);
+        grid += cells * (4 * sizeof(int) + 1);
     return grid;
 }
 

@@ -105,15 +105,20 @@ static inline int peel_grid_cell_at(const PeelGrid *g, PeelVec2 p)
     return i < 0 || j < 0 ? -1 : j * g->nx + i;
 }
 
+/* Index i along an axis of n cells: wrapped round, or clamped to it
+ * (peel_axis_clamp), or -1 past its ends (peel_axis_step). */
+static inline int peel_axis_clamp(int i, int n, int wrap)
+{
+    return wrap ? peel_grid_wrap(i, n) : (i < 0 ? 0 : (i >= n ? n - 1 : i));
+}
+static inline int peel_axis_step(int i, int n, int wrap)
+{
+    return wrap ? peel_grid_wrap(i, n) : (i < 0 || i >= n ? -1 : i);
+}
+
 /* Column i (row j) of the grid, wrapped or clamped as the surface is. */
-static inline int peel_grid_col(const PeelGrid *g, int i)
-{
-    return g->wrap[0] ? peel_grid_wrap(i, g->nx) : (i < 0 ? 0 : (i >= g->nx ? g->nx - 1 : i));
-}
-static inline int peel_grid_row(const PeelGrid *g, int j)
-{
-    return g->wrap[1] ? peel_grid_wrap(j, g->ny) : (j < 0 ? 0 : (j >= g->ny ? g->ny - 1 : j));
-}
+static inline int peel_grid_col(const PeelGrid *g, int i) { return peel_axis_clamp(i, g->nx, g->wrap[0]); }
+static inline int peel_grid_row(const PeelGrid *g, int j) { return peel_axis_clamp(j, g->ny, g->wrap[1]); }
 
 static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
 {

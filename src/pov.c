@@ -144,6 +144,19 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
     return 0;
 }
 
+/* A whole block of n vectors of k numbers, `per` a line (lengths, with u,
+ * in the unit u). */
+static void vectors_block(PeelWriter *w, const char *name, const double *x, int n, int k, int per, int decimals,
+                          const PeelUnit *u)
+{
+    peel_writer_printf(w, "  %s { %d", name, n);
+    for (int i = 0; i < n; i++) {
+        sep(w, i, per);
+        vec(w, &x[(size_t)k * i], k, decimals, u);
+    }
+    peel_writer_puts(w, "\n  }\n");
+}
+
 int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, PeelError *err)
 {
     if (m->nf == 0)
@@ -163,22 +176,10 @@ int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, 
     }
     PeelWriter *w = c->flakes;
     /* the four blocks, as the curls' (3D already: no map) */
-    peel_writer_printf(w, "  vertex_vectors { %d", m->nv);
-    for (int i = 0; i < m->nv; i++) {
-        sep(w, i, 4);
-        vec(w, &m->v[3 * (size_t)i], 3, 6, &c->unit);
-    }
-    peel_writer_printf(w, "\n  }\n  normal_vectors { %d", m->nv);
-    for (int i = 0; i < m->nv; i++) {
-        sep(w, i, 4);
-        vec(w, &m->n[3 * (size_t)i], 3, 5, NULL);
-    }
-    peel_writer_printf(w, "\n  }\n  uv_vectors { %d", m->nv);
-    for (int i = 0; i < m->nv; i++) {
-        sep(w, i, 5);
-        vec(w, &m->uv[2 * (size_t)i], 2, 5, &c->unit);
-    }
-    peel_writer_printf(w, "\n  }\n  face_indices { %d", m->nf);
+    vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, &c->unit);
+    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
+    vectors_block(w, "uv_vectors", m->uv, m->nv, 2, 5, 5, &c->unit);
+    peel_writer_printf(w, "  face_indices { %d", m->nf);
     for (int i = 0; i < m->nf; i++) {
         sep(w, i, 6);
         for (int k = 0; k < 3; k++) {
@@ -257,7 +258,7 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                        def->layers);
     for (int k = 0; k < def->layers; k++) {
         char kind[16], file[512];
-        snprintf(kind, sizeof kind, k ? "mask_%d" : "mask", k + 1);
+        peel_mask_kind(kind, sizeof kind, k + 1);
         peel_output_path(file, sizeof file, NULL, sn, nm, kind);
         peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
     }

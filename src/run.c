@@ -454,7 +454,7 @@ static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
     const PeelSnapshot *top = &r->res[i].snap;
     for (int k = 0; k < top->n_below && !rc; k++) {
         char kind[16];
-        snprintf(kind, sizeof kind, "mask_%d", k + 2);
+        peel_mask_kind(kind, sizeof kind, k + 2);
         peel_mask_render_rows(&top->below[k], m, j->mask, 0, m->height);
         rc = write_picture(r, f, i, kind, m->width, m->height, 1, j->mask) ||
              (r->def.frames > 0 && f + 1 == r->rounds && write_picture(r, -1, i, kind, m->width, m->height, 1, j->mask));
@@ -517,7 +517,7 @@ static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
             /* a layered surface's masks, a layer each, in the frame's folder */
             for (int k = 0; k < d->layers && d->layers > 1; k++) {
                 char kind[16], file[512];
-                snprintf(kind, sizeof kind, k ? "mask_%d" : "mask", k + 1);
+                peel_mask_kind(kind, sizeof kind, k + 1);
                 peel_output_path(file, sizeof file, NULL, prefix, d->name, kind);
                 peel_writer_printf(w, "  #declare %s_%s_Masks[%d] = \"frames/%04d/%s\";\n", prefix, d->name, k, f + 1, file);
             }

@@ -660,6 +660,14 @@ void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, c
         snprintf(buf, n, "%s", name);
 }
 
+void peel_mask_kind(char *buf, size_t n, int layer)
+{
+    if (layer > 1)
+        snprintf(buf, n, "mask_%d", layer);
+    else
+        snprintf(buf, n, "mask");
+}
+
 int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, const void *ctx,
                        PeelError *err)
 {

@@ -137,6 +137,8 @@ void peel_remove_made_dirs(const char *path, const char *made);
  * ("stats.json"). */
 void peel_output_path(char *buf, size_t n, const char *dir, const char *scene, const char *surface,
                       const char *kind);
+/* The KIND of paint layer `layer`'s mask (1 the top): "mask", "mask_2", ... */
+void peel_mask_kind(char *buf, size_t n, int layer);
 /* Removes every temporary file; also frees the set. */
 void peel_outputs_abort(PeelOutputs *o);
 void peel_outputs_destroy(PeelOutputs *o); /* the lock; after commit or abort */
