@@ -173,6 +173,36 @@
   #end
 #end
 
+// Peel_Mesh(Body, Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT):
+// a surface of shape = { type = "mesh"; file = "x.obj"; }: Body is the
+// OBJ's triangles as a mesh2 whose uvs are surface coordinates (u in
+// [0, Width], v in [0, Height], as the curls' are), painted with the mask
+// by uv_mapping, the base inside the cracks. The generated
+// NAME_SURFACE_Object macros call it for meshes. The paint and the base
+// are evaluated in surface coordinates (x = u, y = v, z = 0) on the body
+// and the curls alike, so a texture follows the paint onto its curl.
+#macro Peel_Mesh(Body, Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #local Peel_Body = object { Body
+    texture {
+      uv_mapping
+      image_pattern { png Mask interpolate 2 once }
+      texture_map {
+        [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
+        [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
+      }
+      scale <Width, Height, 1>
+    }
+  }
+  #if (HasCurls)
+    union {
+      object { Peel_Body }
+      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+    }
+  #else
+    object { Peel_Body }
+  #end
+#end
+
 // Peel_Texture(Mask, PaintT, BaseT): the mask as a texture in unit uv
 // space, for an object of your own with uvs (a mesh from a modeller, a
 // lathe, a sphere...): paint where the mask is 1, the base in the cracks.

@@ -6,6 +6,8 @@
  * phi (1 + ... + i). */
 #include "peel/curl.h"
 
+#include "peel/chart.h"
+
 #include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
@@ -347,8 +349,18 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
         if (c->n < 2)
             continue;
         const PeelStations *st = &snap->stations[i];
+        /* on a mesh, the paint's own lengths in surface lengths where the
+         * crack runs (the map scales them back: map.h) */
+        PeelCurlDef local = *def;
+        if (snap->chart && st->n > 0) {
+            const PeelStation *mid = &st->st[st->n / 2];
+            double scale = peel_chart_scale_at(snap->chart, mid->p.x, mid->p.y);
+            local.radius /= scale;
+            local.thickness /= scale;
+            local.offset /= scale;
+        }
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st->st, st->n, side, def, snap->wrap[0] ? 0 : snap->width,
+            rc = crack_side(mesh, c, st->st, st->n, side, &local, snap->wrap[0] ? 0 : snap->width,
                             snap->wrap[1] ? 0 : snap->height, &rows, &cap, &sk);
         /* and every crack's rest at its end */
         if (!rc)

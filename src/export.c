@@ -316,10 +316,11 @@ int peel_obj_add(void *obj, const PeelMesh *m, PeelError *err)
         peel_writer_num(w, m->uv[2 * (size_t)i + 1] / o->height, 6);
         peel_writer_puts(w, "\n");
     }
+    int mirrored = peel_map_mirrored(&o->map);
     for (int f = 0; f < m->nf; f++) {
         peel_writer_puts(w, "f");
         for (int k = 0; k < 3; k++) {
-            long long idx = o->nv + m->f[3 * (size_t)f + k] + 1;
+            long long idx = o->nv + m->f[3 * (size_t)f + (mirrored && k ? 3 - k : k)] + 1;
             peel_writer_puts(w, " ");
             peel_writer_int(w, idx);
             peel_writer_puts(w, "/");

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "peel/chart.h"
 #include "peel/rng.h"
 #include "alloc.h"
 
@@ -40,6 +41,9 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
         grid = 2 * grid + cells;
     if (brittle)
         grid += cells * (4 * sizeof(int) + 1);
+    /* a mesh's chart: a byte a cell of where the chart is not */
+    if (def->chart)
+        grid += cells;
     return grid;
 }
 
@@ -118,6 +122,51 @@ int peel_grid_detached_cells(const PeelGrid *g)
     return n;
 }
 
+/* A mesh's chart on the grid (docs/model.md, "Shapes"): where a cell
+ * centre lies on no triangle the cell is off the object, a border that
+ * bears no stress and that no crack enters; on the object the relaxation
+ * distance is the paint's over the triangle's scale, so that it is the
+ * same length on the object everywhere. A cell beside the chart's edge,
+ * as one beside the border, starts no crack. */
+static int apply_chart(PeelGrid *g, const PeelChart *chart)
+{
+    size_t n = (size_t)g->nx * g->ny;
+    if (!(g->outside = calloc(n, 1)))
+        return -1;
+    for (size_t c = 0; c < n; c++) {
+        PeelVec2 q = peel_grid_cell_centre(g, (int)c);
+        double b[3];
+        PeelCell *cell = &g->cells[c];
+        int t = peel_chart_locate(chart, q.x, q.y, 1, b);
+        if (t < 0) {
+            g->outside[c] = 1;
+            for (int k = 0; k < PEEL_DIRS; k++)
+                cell->sigma[k] = 0;
+            cell->sa = PEEL_SHIELDED_SA;
+            cell->no_birth = 1;
+            continue;
+        }
+        const int *v = &chart->tri[3 * (size_t)t];
+        double scale = b[0] * chart->vscale[v[0]] + b[1] * chart->vscale[v[1]] + b[2] * chart->vscale[v[2]];
+        scale = fmin(fmax(scale, chart->scale_min), chart->scale_max);
+        cell->dr = (float)fmax(cell->dr / scale, g->h * 0.5);
+    }
+    for (int j = 0; j < g->ny; j++)
+        for (int i = 0; i < g->nx; i++) {
+            if (!g->outside[(size_t)j * g->nx + i])
+                continue;
+            for (int dj = -1; dj <= 1; dj++)
+                for (int di = -1; di <= 1; di++) {
+                    int ii = peel_axis_step(i + di, g->nx, g->wrap[0]), jj = peel_axis_step(j + dj, g->ny, g->wrap[1]);
+                    if (ii >= 0 && jj >= 0)
+                        g->cells[(size_t)jj * g->nx + ii].no_birth = 1;
+                }
+        }
+    return 0;
+}
+
+int peel_grid_off_chart(const PeelGrid *g, int cell) { return g->outside && cell >= 0 && g->outside[cell]; }
+
 int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
 {
     *out = NULL;
@@ -177,6 +226,11 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
             c->crack = PEEL_NO_CRACK;
         }
     }
+    if (def->chart && apply_chart(g, def->chart)) {
+        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
+        peel_grid_destroy(g);
+        return -1;
+    }
     for (int b = 0; b < nb; b++) {
         g->dirty[b] = 1;
         g->dirty_list[g->n_dirty++] = b;
@@ -194,6 +248,7 @@ void peel_grid_destroy(PeelGrid *g)
     if (!g)
         return;
     free(g->owner);
+    free(g->outside);
     free(g->cells);
     free(g->sc);
     free(g->tree);

@@ -54,6 +54,9 @@ struct PeelGrid {
      * attached, or detached by hand in a test): that crack curls it, and
      * no later crack takes it (model.md, "Time") */
     int32_t *owner;
+    /* a mesh's chart (chart.h): 1 where a cell is off the object; NULL for
+     * every other shape */
+    uint8_t *outside;
 };
 
 

@@ -2,8 +2,12 @@
 
 #include <math.h>
 
-PeelMap peel_map_plane(void) { return (PeelMap){PEEL_MAP_PLANE, 0}; }
-PeelMap peel_map_cylinder(double radius) { return (PeelMap){PEEL_MAP_CYLINDER, radius}; }
+#include "peel/chart.h"
+
+PeelMap peel_map_plane(void) { return (PeelMap){PEEL_MAP_PLANE, 0, NULL}; }
+PeelMap peel_map_cylinder(double radius) { return (PeelMap){PEEL_MAP_CYLINDER, radius, NULL}; }
+PeelMap peel_map_mesh(const PeelChart *chart) { return (PeelMap){PEEL_MAP_MESH, 0, chart}; }
+int peel_map_mirrored(const PeelMap *m) { return m->kind == PEEL_MAP_MESH && m->chart->mirrored; }
 
 /* The cylinder's frame at u: the way round (e_u), and out of the paint
  * (e_h); the axis is y. u = 0 faces -z, as the plane's paint does, and u
@@ -17,6 +21,10 @@ static void cylinder_frame(const PeelMap *m, double u, double eu[3], double eh[3
 
 void peel_map_point(const PeelMap *m, const double uvh[3], double xyz[3])
 {
+    if (m->kind == PEEL_MAP_MESH) {
+        peel_chart_point(m->chart, uvh, xyz);
+        return;
+    }
     if (m->kind == PEEL_MAP_CYLINDER) {
         double eu[3], eh[3], r = m->radius + uvh[2];
         cylinder_frame(m, uvh[0], eu, eh);
@@ -32,6 +40,19 @@ void peel_map_point(const PeelMap *m, const double uvh[3], double xyz[3])
 
 void peel_map_normal(const PeelMap *m, const double uvh[3], const double n[3], double out[3])
 {
+    if (m->kind == PEEL_MAP_MESH) {
+        double eu[3], ev[3], eh[3];
+        peel_chart_frame(m->chart, uvh[0], uvh[1], eu, ev, eh);
+        double l = 0;
+        for (int k = 0; k < 3; k++) {
+            out[k] = n[0] * eu[k] + n[1] * ev[k] + n[2] * eh[k];
+            l += out[k] * out[k];
+        }
+        l = sqrt(l);
+        for (int k = 0; k < 3 && l > 0; k++)
+            out[k] /= l;
+        return;
+    }
     if (m->kind == PEEL_MAP_CYLINDER) {
         double eu[3], eh[3];
         cylinder_frame(m, uvh[0], eu, eh);

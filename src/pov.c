@@ -1,5 +1,7 @@
 #include "peel/pov.h"
 
+#include "peel/chart.h"
+
 #include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
@@ -130,12 +132,14 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
         vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5, &c->unit);
     }
     PeelWriter *f = c->part[3];
+    /* a map that turns the frame over turns the faces back (map.h) */
+    int mirrored = peel_map_mirrored(&c->map);
     for (int i = 0; i < m->nf; i++) {
         sep(f, c->nf + i, 6);
         for (int k = 0; k < 3; k++) {
             if (k)
                 peel_writer_puts(f, ",");
-            peel_writer_int(f, c->nv + m->f[3 * (size_t)i + k]);
+            peel_writer_int(f, c->nv + m->f[3 * (size_t)i + (mirrored && k ? 3 - k : k)]);
         }
         peel_writer_puts(f, ">");
     }
@@ -153,6 +157,22 @@ static void vectors_block(PeelWriter *w, const char *name, const double *x, int 
     for (int i = 0; i < n; i++) {
         sep(w, i, per);
         vec(w, &x[(size_t)k * i], k, decimals, u);
+    }
+    peel_writer_puts(w, "\n  }\n");
+}
+
+/* A whole face_indices block of nf triangles. */
+static void faces_block(PeelWriter *w, const int *f, int nf)
+{
+    peel_writer_printf(w, "  face_indices { %d", nf);
+    for (int i = 0; i < nf; i++) {
+        sep(w, i, 6);
+        for (int k = 0; k < 3; k++) {
+            if (k)
+                peel_writer_puts(w, ",");
+            peel_writer_int(w, f[3 * (size_t)i + k]);
+        }
+        peel_writer_puts(w, ">");
     }
     peel_writer_puts(w, "\n  }\n");
 }
@@ -179,17 +199,7 @@ int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, 
     vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, &c->unit);
     vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
     vectors_block(w, "uv_vectors", m->uv, m->nv, 2, 5, 5, &c->unit);
-    peel_writer_printf(w, "  face_indices { %d", m->nf);
-    for (int i = 0; i < m->nf; i++) {
-        sep(w, i, 6);
-        for (int k = 0; k < 3; k++) {
-            if (k)
-                peel_writer_puts(w, ",");
-            peel_writer_int(w, m->f[3 * (size_t)i + k]);
-        }
-        peel_writer_puts(w, ">");
-    }
-    peel_writer_puts(w, "\n  }\n");
+    faces_block(w, m->f, m->nf);
     c->flake_nf = m->nf;
     return 0;
 }
@@ -211,6 +221,25 @@ static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, Pee
                           "           translate y * Ground }\n#end\n",
                        sn, nm, sn, nm);
     return 0;
+}
+
+/* A mesh shape's object (chart.h): the OBJ's triangles as a mesh2 with
+ * the uvs in surface coordinates, as the curls' are, and the macro that
+ * paints it (peel.inc, Peel_Mesh). */
+static void pov_mesh_body(PeelWriter *w, const char *sn, const PeelSurfaceDef *def)
+{
+    const PeelChart *ch = def->chart;
+    const char *nm = def->name;
+    peel_writer_printf(w, "// the object: %d triangles\n#declare %s_%s_Body = mesh2 {\n", ch->nt, sn, nm);
+    vectors_block(w, "vertex_vectors", ch->pos, ch->nv, 3, 4, 6, &def->unit);
+    vectors_block(w, "normal_vectors", ch->nrm, ch->nv, 3, 4, 5, NULL);
+    vectors_block(w, "uv_vectors", ch->uv, ch->nv, 2, 5, 6, &def->unit);
+    faces_block(w, ch->tri, ch->nt);
+    peel_writer_printf(w,
+                       "}\n#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                       "  Peel_Mesh(%s_%s_Body, %s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                       "#end\n",
+                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
 /* Declarations of one surface; mask_file is a plain file name. Its curls
@@ -243,6 +272,10 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
                            "#end\n",
                            sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+        return;
+    }
+    if (def->shape == PEEL_SHAPE_MESH) {
+        pov_mesh_body(w, sn, def);
         return;
     }
     peel_writer_printf(w,

@@ -1,5 +1,7 @@
 #include "peel/report.h"
 
+#include "peel/chart.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -175,10 +177,20 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     /* a cylinder says so (a plane's part is as it always was), and its u
      * runs over [0, 2 pi r): a crack across the seam is one crack whose
      * points come in at u = 0 again */
-    int cyl = d->shape == PEEL_SHAPE_CYLINDER;
-    if (cyl) {
+    int cyl = d->shape == PEEL_SHAPE_CYLINDER || (d->shape == PEEL_SHAPE_MESH && d->chart->wrap);
+    if (d->shape == PEEL_SHAPE_CYLINDER) {
         peel_writer_puts(w, ", \"shape\": \"cylinder\", \"radius\": ");
         peel_writer_len(w, d->radius, 6, u);
+    } else if (d->shape == PEEL_SHAPE_MESH) {
+        /* a mesh: its file, whether its u closes round, and the range of
+         * its scale (a length on the object per surface length, chart.h) */
+        peel_writer_puts(w, ", \"shape\": \"mesh\", \"file\": ");
+        peel_writer_json_string(w, d->mesh_file);
+        peel_writer_printf(w, ", \"wraps\": %s, \"scale\": [", d->chart->wrap ? "true" : "false");
+        peel_writer_num(w, d->chart->scale_min, 6);
+        peel_writer_puts(w, ", ");
+        peel_writer_num(w, d->chart->scale_max, 6);
+        peel_writer_puts(w, "]");
     }
     peel_writer_puts(w, ",\n \"cracks\": [\n");
     /* the top layer's cracks, then those of the layers below (ids go on

@@ -3,6 +3,7 @@
  * --set and --print-scene all follow the same list. */
 #include "peel/scene.h"
 
+#include "peel/chart.h"
 #include "peel/grid.h"
 
 #include <ctype.h>
@@ -104,6 +105,7 @@ typedef struct {
     const char *file;   /* the scene path, for messages */
     PeelError *err;
     PeelUnit unit;      /* the scene's units */
+    const char *dir;    /* the scene's folder: textures and meshes are found from it */
 } Ctx;
 
 static int line_of(const config_setting_t *s)
@@ -490,10 +492,11 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
         s->cell_size = fmax(s->width, s->height) / s->cells;
     }
     s->cells = 0;
-    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER;
+    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER || (s->shape == PEEL_SHAPE_MESH && s->chart && s->chart->wrap);
     s->wrap[1] = s->tile;
-    /* round a cylinder: a whole number of cells, the nearest to the size asked */
-    if (s->shape == PEEL_SHAPE_CYLINDER && !s->tile) {
+    /* round a cylinder (or a mesh that closes round): a whole number of
+     * cells, the nearest to the size asked */
+    if (s->wrap[0] && !s->tile) {
         double n = floor(s->width / s->cell_size + 0.5);
         s->cell_size = s->width / (n < 2 ? 2 : n);
     }
@@ -744,9 +747,43 @@ static int read_surface(Ctx *c, config_setting_t *g,
     return check_surface(c, g, opt, s);
 }
 
-/* A surface's shape = { type = "plane" | "cylinder"; ... } (interfaces.md):
- * a cylinder's radius (and height, or the surface's) fix its size, the
- * width being the way round, 2 pi r. */
+/* A mesh shape's OBJ, found from the scene's folder, read in the scene's
+ * units: the surface is its uv chart (chart.h). */
+static int read_mesh(Ctx *c, const config_setting_t *sh, const config_setting_t *g, PeelSurfaceDef *s)
+{
+    const config_setting_t *fs = config_setting_get_member(sh, "file");
+    const char *file = fs ? config_setting_get_string(fs) : NULL;
+    if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file)
+        return fail(c, fs ? fs : sh, "a mesh shape needs 'file', the path of a Wavefront OBJ with uvs");
+    static const char *size_keys[] = {"width", "height"};
+    for (int k = 0; k < 2; k++)
+        if (config_setting_get_member(g, size_keys[k]))
+            return fail(c, config_setting_get_member(g, size_keys[k]),
+                        "a mesh's size is its uv chart's (laid out with the object's area): give no '%s'", size_keys[k]);
+    snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
+    char path[8192];
+    if (file[0] == '/' || !c->dir)
+        snprintf(path, sizeof path, "%s", file);
+    else
+        snprintf(path, sizeof path, "%s/%s", c->dir, file);
+    PeelChart *chart = calloc(1, sizeof *chart);
+    if (!chart)
+        return fail(c, fs, "out of memory");
+    PeelError why;
+    if (peel_chart_read_obj(path, s->unit.metres, chart, &why)) {
+        free(chart);
+        return fail(c, fs, "'shape.file' (surface '%s'): %s", s->name, why.msg);
+    }
+    s->chart = chart;
+    s->width = chart->width;
+    s->height = chart->height;
+    return 0;
+}
+
+/* A surface's shape = { type = "plane" | "cylinder" | "mesh"; ... }
+ * (interfaces.md): a cylinder's radius (and height, or the surface's) fix
+ * its size, the width being the way round, 2 pi r; a mesh's uv chart
+ * fixes its. */
 static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s)
 {
     const config_setting_t *sh = config_setting_get_member(g, "shape");
@@ -755,23 +792,32 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
     s->shape = PEEL_SHAPE_PLANE;
     if (!sh)
         return 0;
-    static const char *shape_keys[] = {"type", "radius", "height"};
+    static const char *shape_keys[] = {"type", "radius", "height", "file"};
     if (!config_setting_is_group(sh))
         return fail(c, sh, "'shape' must be a group { type = \"cylinder\"; radius = ...; }");
-    if (check_known(c, sh, shape_keys, 3, "a shape"))
+    if (check_known(c, sh, shape_keys, 4, "a shape"))
         return -1;
     const config_setting_t *t = config_setting_get_member(sh, "type");
     const char *type = t ? config_setting_get_string(t) : NULL;
     if (!type)
-        return fail(c, t ? t : sh, "a shape needs 'type', a string: \"plane\" or \"cylinder\"");
+        return fail(c, t ? t : sh, "a shape needs 'type', a string: \"plane\", \"cylinder\" or \"mesh\"");
     if (!strcmp(type, "plane"))
         return config_setting_length(sh) == 1 ? 0 : fail(c, sh, "a plane shape takes no other key (its size is width and height)");
+    if (!strcmp(type, "mesh")) {
+        s->shape = PEEL_SHAPE_MESH;
+        for (int k = 1; k < 3; k++)
+            if (config_setting_get_member(sh, shape_keys[k]))
+                return fail(c, config_setting_get_member(sh, shape_keys[k]), "a mesh shape takes only 'file' (its size is its uvs')");
+        return read_mesh(c, sh, g, s);
+    }
     if (strcmp(type, "cylinder")) {
         char shown[64];
         peel_printable(type, shown, sizeof shown);
-        return fail(c, t, "shape type '%s' is not one peel makes: \"plane\" or \"cylinder\" (spheres, boxes and meshes are not made yet)", shown);
+        return fail(c, t, "shape type '%s' is not one peel makes: \"plane\", \"cylinder\" or \"mesh\" (spheres and boxes are not made yet: a sphere or a box as an OBJ mesh with uvs works)", shown);
     }
     s->shape = PEEL_SHAPE_CYLINDER;
+    if (config_setting_get_member(sh, "file"))
+        return fail(c, config_setting_get_member(sh, "file"), "a cylinder takes no 'file' (a mesh shape does)");
     const config_setting_t *r = config_setting_get_member(sh, "radius");
     if (!r)
         return fail(c, sh, "a cylinder needs 'radius'");
@@ -1367,7 +1413,7 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
                     PeelScene *scene, PeelError *err)
 {
     memset(scene, 0, sizeof *scene);
-    Ctx c = {path, err, peel_unit_metres()};
+    Ctx c = {path, err, peel_unit_metres(), NULL};
     struct stat st;
     if (stat(path, &st) == 0 && check_scene_file(path, NULL, 0, err))
         return -1;
@@ -1377,6 +1423,7 @@ int peel_scene_load(const char *path, const PeelSceneOptions *opt,
         return -1;
     }
     set_dir_and_name(scene, path);
+    c.dir = scene->dir;
     if (check_big_integers(path, f, err) || check_includes(path, scene->dir, 0, err)) {
         fclose(f);
         return -1;
@@ -1502,6 +1549,11 @@ void peel_scene_free(PeelScene *scene)
 {
     for (int i = 0; i < scene->n_surfaces; i++) {
         PeelSurfaceDef *s = &scene->surfaces[i];
+        if (s->chart) {
+            peel_chart_free(s->chart);
+            free(s->chart);
+            s->chart = NULL;
+        }
         PeelFieldDef *fl[MAX_FIELDS];
         int nfl = def_fields(s, fl);
         for (int k = 0; k < nfl; k++)
@@ -1568,6 +1620,10 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             char a[32], b[32];
             fprintf(out, "    shape = { type = \"cylinder\"; radius = %s; height = %s; };\n",
                     fnum(a, peel_unit_from_metres(&s->unit, s->radius)), fnum(b, peel_unit_from_metres(&s->unit, s->height)));
+        } else if (s->shape == PEEL_SHAPE_MESH) {
+            char shown[sizeof s->mesh_file * 4];
+            peel_printable(s->mesh_file, shown, sizeof shown);
+            fprintf(out, "    shape = { type = \"mesh\"; file = \"%s\"; };\n", shown);
         }
         char group[64] = "";
         for (size_t k = 0; k < N_KEYS; k++) {
@@ -1575,7 +1631,7 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             if (!strcmp(key->path, "cells"))
                 continue;
             /* a cylinder's size is its shape's */
-            if (s->shape == PEEL_SHAPE_CYLINDER && (!strcmp(key->path, "width") || !strcmp(key->path, "height")))
+            if (s->shape != PEEL_SHAPE_PLANE && (!strcmp(key->path, "width") || !strcmp(key->path, "height")))
                 continue;
             if (key->off == offsetof(PeelSurfaceDef, paint.strength_crack) && !s->paint.has_strength_crack)
                 continue;

@@ -798,8 +798,9 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
          * crack could not join) */
         int qc = peel_grid_cell_at(g, q);
         if (qc >= 0 && peel_cell_shielded(&g->cells[qc]) && c->length > 0) {
+            /* off a mesh's chart is the edge of the object: a border */
             ge->active = 0;
-            ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
+            ge->end = (PeelEnd){peel_grid_off_chart(g, qc) ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
             return 0;
         }
         /* a crack, once broken, runs some way before it can stop */

@@ -98,6 +98,7 @@ void peel_snapshot_free_paths(PeelSnapshot *snap)
     snap->age = keep.age;
     snap->wrap[0] = keep.wrap[0];
     snap->wrap[1] = keep.wrap[1];
+    snap->chart = keep.chart;
     snap->sim = keep.sim;
     snap->grid_cells = keep.grid_cells;
     snap->n_below = 0; /* the layers below went with the paths */
@@ -176,6 +177,7 @@ static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, Peel
     out->height = def->height;
     out->cell_size = def->cell_size;
     out->wrap[0] = def->wrap[0];
+    out->chart = def->chart;
     out->wrap[1] = def->wrap[1];
     int nx, ny;
     peel_grid_dims(grid, &nx, &ny);

@@ -284,6 +284,22 @@ void peel_writer_puts(PeelWriter *w, const char *s)
     w->n += len;
 }
 
+void peel_writer_json_string(PeelWriter *w, const char *s)
+{
+    peel_writer_puts(w, "\"");
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            peel_writer_printf(w, "\\%c", *p);
+        else if (*p < 0x20 || *p == 0x7f)
+            peel_writer_printf(w, "\\u%04x", *p);
+        else {
+            char c[2] = {(char)*p, 0};
+            peel_writer_puts(w, c);
+        }
+    }
+    peel_writer_puts(w, "\"");
+}
+
 void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
 {
     if (PEEL_WRITER_BUF - w->n < 4096)

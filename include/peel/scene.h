@@ -61,7 +61,9 @@ typedef struct PeelMaskDef {
     int height;       /* resolved */
 } PeelMaskDef;
 
-enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER };
+enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH };
+
+struct PeelChart;
 
 /* a surface's paint layers at most, the top one included (`layers`) */
 #define PEEL_MAX_LAYERS 4
@@ -78,6 +80,8 @@ typedef struct PeelSurfaceDef {
     int tile;              /* periodic in u and v: cracks cross the edges */
     int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
     double radius;         /* a cylinder's, metres */
+    struct PeelChart *chart; /* a mesh's uv chart (chart.h), owned by the scene */
+    char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */
     int layers;            /* paint layers: 1, or up to PEEL_MAX_LAYERS with `layers` */

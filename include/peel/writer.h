@@ -63,6 +63,8 @@ FILE *peel_open_new(const char *path);
 
 int peel_writer_open(PeelWriter *w, const char *path, PeelError *err);
 void peel_writer_puts(PeelWriter *w, const char *s);
+/* s as a JSON string, quotes and escapes included. */
+void peel_writer_json_string(PeelWriter *w, const char *s);
 void peel_writer_printf(PeelWriter *w, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* A number in a fixed format (as "%.*f", rounded half away from zero,

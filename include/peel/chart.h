@@ -1,0 +1,65 @@
+/* A mesh's uv chart (shape = { type = "mesh"; file = "x.obj"; }): the
+ * triangles of a Wavefront OBJ, their uvs laid out as the surface
+ * rectangle the simulation runs on, and the way back from a surface point
+ * (u, v, height) to the object (docs/model.md, "Shapes").
+ *
+ * The uvs are scaled as one so that the chart has the object's area: a
+ * surface length is then a length on the object where the map neither
+ * stretches nor shrinks, and each triangle's `scale` says how much longer
+ * its lengths are on the object. The simulation takes that scale as
+ * isotropic (a conformal map: the same both ways); how far a map is from
+ * that is measured (`anisotropic`) and reported. */
+#ifndef PEEL_CHART_H
+#define PEEL_CHART_H
+
+#include "peel/base.h"
+
+typedef struct PeelChart {
+    int nv, nt;
+    double *pos;      /* 3 a vertex, as the file gives them */
+    double *nrm;      /* 3 a vertex: unit, out of the paint */
+    double *uv;       /* 2 a vertex: surface coordinates in [0, width] x [0, height] */
+    double *vscale;   /* a vertex: the mean scale of its triangles (area-weighted) */
+    int *tri;         /* 3 a triangle: its vertices */
+    double *tscale;   /* a triangle: object length per surface length, sqrt of the areas' ratio */
+    double width, height; /* the chart's box, surface units (metres) */
+    double area;      /* on the object */
+    double uv_factor; /* surface length per unit of the file's uvs */
+    double umin, vmin; /* the file's uv box corner */
+    int wrap;         /* 1: the chart closes round in u (a lathe's seam): u wraps */
+    int mirrored;     /* 1: the uvs run the other way round than the plane's (faces
+                       * are then written reversed, map.h) */
+    double anisotropic; /* share of the area whose map stretches one way over 1.5x the other */
+    double scale_min, scale_max; /* over the triangles */
+    /* point location: a grid of buckets over the box, each its triangles */
+    int gx, gy;
+    double gw, gh;
+    int *bucket;      /* gx * gy + 1 starts into bucket_tri */
+    int *bucket_tri;
+} PeelChart;
+
+/* Reads path (a Wavefront OBJ: v, vt, optional vn, f with v/vt or
+ * v/vt/vn, polygons fanned into triangles; other statements ignored) into
+ * a chart, its positions times metres (the scene's unit). Returns 0, or -1 with "PATH:LINE: what" in err. */
+int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err);
+/* A chart from arrays (tests, generated shapes): nv vertices of pos (3
+ * each) and uv (2 each, the file's units), nt triangles; nrm may be NULL
+ * (face normals, counter-clockwise outwards). */
+int peel_chart_build(int nv, const double *pos, const double *uv, const double *nrm, int nt, const int *tri,
+                     PeelChart *out, PeelError *err);
+void peel_chart_free(PeelChart *c);
+double peel_chart_bytes(const PeelChart *c);
+
+/* The triangle at surface point (u, v) (u wrapped round a closing chart)
+ * and its barycentric weights. inside: only a triangle that holds the
+ * point (returns -1 when none does); otherwise the nearest triangle, the
+ * weights extrapolated. */
+int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3]);
+/* The scale at (u, v): the vertices' scales interpolated (1 outside). */
+double peel_chart_scale_at(const PeelChart *c, double u, double v);
+/* (u, v, height) on the object: the point, and the frame (the ways u and v
+ * run on the object, and out of the paint), all unit. */
+void peel_chart_point(const PeelChart *c, const double uvh[3], double xyz[3]);
+void peel_chart_frame(const PeelChart *c, double u, double v, double eu[3], double ev[3], double eh[3]);
+
+#endif

@@ -1,0 +1,617 @@
+/* A mesh's uv chart: the OBJ reader, the layout of the uvs as the surface
+ * rectangle, and the way back to the object (chart.h). */
+#include "peel/chart.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "alloc.h"
+
+/* ---- small 3D helpers ---- */
+
+static void sub3(const double *a, const double *b, double *o)
+{
+    o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2];
+}
+static void cross3(const double *a, const double *b, double *o)
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double norm3(double *a)
+{
+    double l = sqrt(dot3(a, a));
+    if (l > 0)
+        a[0] /= l, a[1] /= l, a[2] /= l;
+    return l;
+}
+
+/* ---- the OBJ reader ---- */
+
+typedef struct {
+    double *d;
+    int n, cap, k; /* n items of k doubles */
+} Vals;
+
+static int vals_push(Vals *v, const double *x)
+{
+    if (v->n == v->cap) {
+        int cap = v->cap ? 2 * v->cap : 256;
+        double *d = realloc(v->d, sizeof *d * (size_t)cap * (size_t)v->k);
+        if (!d)
+            return -1;
+        v->d = d, v->cap = cap;
+    }
+    memcpy(&v->d[(size_t)v->n * (size_t)v->k], x, sizeof *x * (size_t)v->k);
+    v->n++;
+    return 0;
+}
+
+typedef struct {
+    int v, t, n; /* 0-based; n -1 when the face gives no normal */
+} Corner;
+
+typedef struct {
+    Corner *c;
+    int n, cap;
+} Corners;
+
+static int corners_push(Corners *cs, Corner c)
+{
+    if (cs->n == cs->cap) {
+        int cap = cs->cap ? 2 * cs->cap : 768;
+        Corner *d = realloc(cs->c, sizeof *d * (size_t)cap);
+        if (!d)
+            return -1;
+        cs->c = d, cs->cap = cap;
+    }
+    cs->c[cs->n++] = c;
+    return 0;
+}
+
+/* n numbers after the statement; 0, or -1 when they are not there or not
+ * finite (a "vt" may have a third, ignored). */
+static int read_numbers(const char *s, int n, double *out)
+{
+    for (int i = 0; i < n; i++) {
+        char *end;
+        errno = 0;
+        out[i] = strtod(s, &end);
+        if (end == s || errno == ERANGE || !peel_is_valid(out[i]))
+            return -1;
+        s = end;
+    }
+    return 0;
+}
+
+/* An index as OBJ writes it (1-based, or negative: from the last one so
+ * far) into 0-based; -1 when it is none of those. */
+static int obj_index(long i, int count)
+{
+    if (i > 0 && i <= count)
+        return (int)(i - 1);
+    if (i < 0 && -i <= count)
+        return (int)(count + i);
+    return -1;
+}
+
+static int corner_cmp(const void *a, const void *b)
+{
+    const Corner *x = *(const Corner *const *)a, *y = *(const Corner *const *)b;
+    if (x->v != y->v)
+        return x->v < y->v ? -1 : 1;
+    if (x->t != y->t)
+        return x->t < y->t ? -1 : 1;
+    return (x->n > y->n) - (x->n < y->n);
+}
+
+/* The file's corners into one vertex each distinct (v, vt, vn), then the chart. */
+static int obj_chart(const char *path, const Vals *vp, const Vals *vt, const Vals *vn, const Corners *cs,
+                     PeelChart *out, PeelError *err)
+{
+    int n = cs->n, rc = -1;
+    const Corner **order = malloc(sizeof *order * (size_t)(n ? n : 1));
+    int *tri = malloc(sizeof *tri * (size_t)(n ? n : 1));
+    double *pos = malloc(sizeof *pos * 3 * (size_t)(n ? n : 1));
+    double *uv = malloc(sizeof *uv * 2 * (size_t)(n ? n : 1));
+    double *nrm = malloc(sizeof *nrm * 3 * (size_t)(n ? n : 1));
+    if (!order || !tri || !pos || !uv || !nrm) {
+        peel_error_set(err, path, 0, "out of memory reading the mesh");
+        goto done;
+    }
+    for (int i = 0; i < n; i++)
+        order[i] = &cs->c[i];
+    qsort(order, (size_t)n, sizeof *order, corner_cmp);
+    int nv = 0, all_normals = 1;
+    for (int i = 0; i < n; i++) {
+        const Corner *c = order[i];
+        if (i == 0 || corner_cmp(&order[i - 1], &order[i])) {
+            memcpy(&pos[3 * (size_t)nv], &vp->d[3 * (size_t)c->v], sizeof *pos * 3);
+            memcpy(&uv[2 * (size_t)nv], &vt->d[2 * (size_t)c->t], sizeof *uv * 2);
+            if (c->n >= 0)
+                memcpy(&nrm[3 * (size_t)nv], &vn->d[3 * (size_t)c->n], sizeof *nrm * 3);
+            else
+                all_normals = 0;
+            nv++;
+        }
+        tri[c - cs->c] = nv - 1;
+    }
+    rc = peel_chart_build(nv, pos, uv, all_normals ? nrm : NULL, n / 3, tri, out, err);
+    if (rc) {
+        /* the builder's message, on the file */
+        PeelError why = *err;
+        peel_error_set(err, path, 0, "%s", why.msg);
+    }
+done:
+    free(order);
+    free(tri);
+    free(pos);
+    free(uv);
+    free(nrm);
+    return rc;
+}
+
+int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err)
+{
+    memset(out, 0, sizeof *out);
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        peel_error_set(err, path, 0, "cannot open the mesh: %s", strerror(errno));
+        return -1;
+    }
+    Vals vp = {NULL, 0, 0, 3}, vt = {NULL, 0, 0, 2}, vn = {NULL, 0, 0, 3};
+    Corners cs = {NULL, 0, 0};
+    char *line = NULL;
+    size_t cap = 0;
+    int lineno = 0, rc = 0, faces = 0;
+    ssize_t len;
+    while (!rc && (len = getline(&line, &cap, f)) >= 0) {
+        lineno++;
+        char *s = line;
+        while (*s == ' ' || *s == '\t')
+            s++;
+        if (!strncmp(s, "v ", 2) || !strncmp(s, "v\t", 2) || !strncmp(s, "vn ", 3) || !strncmp(s, "vt ", 3)) {
+            Vals *v = s[1] == 'n' ? &vn : (s[1] == 't' ? &vt : &vp);
+            double x[3];
+            if (read_numbers(s + (s[1] == ' ' || s[1] == '\t' ? 1 : 2), v->k, x)) {
+                peel_error_set(err, path, lineno, "'%.2s' needs %d finite numbers", s, v->k);
+                rc = -1;
+            } else if (vals_push(v, x)) {
+                peel_error_set(err, path, lineno, "out of memory reading the mesh");
+                rc = -1;
+            }
+        } else if (!strncmp(s, "f ", 2) || !strncmp(s, "f\t", 2)) {
+            /* a polygon: its corners, fanned from the first */
+            Corner poly[3];
+            int k = 0;
+            char *p = s + 1;
+            for (;;) {
+                while (*p == ' ' || *p == '\t')
+                    p++;
+                if (!*p || *p == '\n' || *p == '\r' || *p == '#')
+                    break;
+                char *end;
+                long iv = strtol(p, &end, 10), it = 0, in = 0;
+                int has_t = 0, has_n = 0;
+                if (end != p && *end == '/') {
+                    p = end + 1;
+                    if (*p != '/') {
+                        it = strtol(p, &end, 10);
+                        has_t = end != p;
+                    } else
+                        end = p;
+                    if (*end == '/') {
+                        p = end + 1;
+                        in = strtol(p, &end, 10);
+                        has_n = end != p;
+                    }
+                }
+                if (end == p || (*end && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r')) {
+                    peel_error_set(err, path, lineno, "a face corner must be v/vt or v/vt/vn");
+                    rc = -1;
+                    break;
+                }
+                p = end;
+                if (!has_t) {
+                    peel_error_set(err, path, lineno, "a face without uvs (v/vt): the mesh shape lays its paint out by the uvs");
+                    rc = -1;
+                    break;
+                }
+                Corner c = {obj_index(iv, vp.n), obj_index(it, vt.n), has_n ? obj_index(in, vn.n) : -1};
+                if (c.v < 0 || c.t < 0 || (has_n && c.n < 0)) {
+                    peel_error_set(err, path, lineno, "a face refers to a %s not given before it",
+                                   c.v < 0 ? "vertex" : (c.t < 0 ? "uv" : "normal"));
+                    rc = -1;
+                    break;
+                }
+                if (k < 3)
+                    poly[k] = c;
+                else {
+                    poly[1] = poly[2];
+                    poly[2] = c;
+                }
+                if (++k >= 3) {
+                    for (int q = 0; q < 3 && !rc; q++)
+                        if (corners_push(&cs, poly[q])) {
+                            peel_error_set(err, path, lineno, "out of memory reading the mesh");
+                            rc = -1;
+                        }
+                    faces++;
+                }
+            }
+            if (!rc && k < 3) {
+                peel_error_set(err, path, lineno, "a face needs at least three corners");
+                rc = -1;
+            }
+        }
+        /* o, g, s, usemtl, mtllib, comments: nothing to do */
+    }
+    free(line);
+    if (!rc && ferror(f)) {
+        peel_error_set(err, path, 0, "cannot read the mesh");
+        rc = -1;
+    }
+    fclose(f);
+    if (!rc && faces == 0) {
+        peel_error_set(err, path, 0, "the mesh has no faces");
+        rc = -1;
+    }
+    for (int i = 0; !rc && i < 3 * vp.n; i++)
+        vp.d[i] *= metres;
+    if (!rc)
+        rc = obj_chart(path, &vp, &vt, &vn, &cs, out, err);
+    free(vp.d);
+    free(vt.d);
+    free(vn.d);
+    free(cs.c);
+    return rc;
+}
+
+/* ---- the chart ---- */
+
+/* A triangle's derivatives of position along surface u and v. Returns the
+ * signed uv area (surface units), 0 for a degenerate one. */
+static double tri_jacobian(const PeelChart *c, int t, double du[3], double dv[3])
+{
+    const int *v = &c->tri[3 * (size_t)t];
+    const double *a = &c->uv[2 * (size_t)v[0]], *b = &c->uv[2 * (size_t)v[1]], *d = &c->uv[2 * (size_t)v[2]];
+    double u1 = b[0] - a[0], v1 = b[1] - a[1], u2 = d[0] - a[0], v2 = d[1] - a[1];
+    double det = u1 * v2 - u2 * v1;
+    double e1[3], e2[3];
+    sub3(&c->pos[3 * (size_t)v[1]], &c->pos[3 * (size_t)v[0]], e1);
+    sub3(&c->pos[3 * (size_t)v[2]], &c->pos[3 * (size_t)v[0]], e2);
+    if (fabs(det) < 1e-300) {
+        du[0] = du[1] = du[2] = dv[0] = dv[1] = dv[2] = 0;
+        return 0;
+    }
+    for (int k = 0; k < 3; k++) {
+        du[k] = (v2 * e1[k] - v1 * e2[k]) / det;
+        dv[k] = (u1 * e2[k] - u2 * e1[k]) / det;
+    }
+    return 0.5 * det;
+}
+
+static int chart_oom(PeelChart *c, PeelError *err)
+{
+    peel_chart_free(c);
+    peel_error_set(err, NULL, 0, "out of memory for the mesh");
+    return -1;
+}
+
+int peel_chart_build(int nv, const double *pos, const double *uv, const double *nrm, int nt, const int *tri,
+                     PeelChart *out, PeelError *err)
+{
+    PeelChart *c = out;
+    memset(c, 0, sizeof *c);
+    if (nv < 3 || nt < 1) {
+        peel_error_set(err, NULL, 0, "the mesh has no triangles");
+        return -1;
+    }
+    c->nv = nv, c->nt = nt;
+    c->pos = malloc(sizeof *c->pos * 3 * (size_t)nv);
+    c->nrm = calloc((size_t)nv * 3, sizeof *c->nrm);
+    c->uv = malloc(sizeof *c->uv * 2 * (size_t)nv);
+    c->vscale = calloc((size_t)nv, sizeof *c->vscale);
+    c->tri = malloc(sizeof *c->tri * 3 * (size_t)nt);
+    c->tscale = malloc(sizeof *c->tscale * (size_t)nt);
+    double *vw = calloc((size_t)nv, sizeof *vw);
+    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !vw) {
+        free(vw);
+        return chart_oom(c, err);
+    }
+    memcpy(c->pos, pos, sizeof *c->pos * 3 * (size_t)nv);
+    memcpy(c->tri, tri, sizeof *c->tri * 3 * (size_t)nt);
+    /* the uv box, and the one factor that gives the chart the object's area */
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+    for (int i = 0; i < nv; i++) {
+        umin = fmin(umin, uv[2 * i]), umax = fmax(umax, uv[2 * i]);
+        vmin = fmin(vmin, uv[2 * i + 1]), vmax = fmax(vmax, uv[2 * i + 1]);
+    }
+    double a3 = 0, auv = 0;
+    for (int t = 0; t < nt; t++) {
+        const int *v = &tri[3 * t];
+        double e1[3], e2[3], fn[3];
+        sub3(&pos[3 * v[1]], &pos[3 * v[0]], e1);
+        sub3(&pos[3 * v[2]], &pos[3 * v[0]], e2);
+        cross3(e1, e2, fn);
+        a3 += 0.5 * sqrt(dot3(fn, fn));
+        auv += 0.5 * fabs((uv[2 * v[1]] - uv[2 * v[0]]) * (uv[2 * v[2] + 1] - uv[2 * v[0] + 1]) -
+                          (uv[2 * v[2]] - uv[2 * v[0]]) * (uv[2 * v[1] + 1] - uv[2 * v[0] + 1]));
+        if (!nrm) /* face normals, counter-clockwise outwards, area-weighted */
+            for (int q = 0; q < 3; q++)
+                for (int k = 0; k < 3; k++)
+                    c->nrm[3 * (size_t)v[q] + k] += fn[k];
+    }
+    if (!(a3 > 0) || !(auv > 0) || !(umax > umin) || !(vmax > vmin)) {
+        free(vw);
+        peel_chart_free(c);
+        peel_error_set(err, NULL, 0, "the mesh has no area %s", a3 > 0 ? "in its uvs (every uv the same, or on a line)" : "");
+        return -1;
+    }
+    c->area = a3;
+    c->uv_factor = sqrt(a3 / auv);
+    c->umin = umin, c->vmin = vmin;
+    c->width = c->uv_factor * (umax - umin);
+    c->height = c->uv_factor * (vmax - vmin);
+    for (int i = 0; i < nv; i++) {
+        c->uv[2 * i] = c->uv_factor * (uv[2 * i] - umin);
+        c->uv[2 * i + 1] = c->uv_factor * (uv[2 * i + 1] - vmin);
+        if (nrm)
+            memcpy(&c->nrm[3 * (size_t)i], &nrm[3 * i], sizeof *nrm * 3);
+        if (!(norm3(&c->nrm[3 * (size_t)i]) > 0))
+            c->nrm[3 * (size_t)i + 2] = -1; /* an isolated or degenerate vertex: the plane's */
+    }
+    /* per triangle: the scale, which way round its uvs run, how far from
+     * the same both ways */
+    double mirrored = 0, straight = 0, aniso = 0;
+    c->scale_min = 1e300, c->scale_max = 0;
+    for (int t = 0; t < nt; t++) {
+        double du[3], dv[3];
+        double a = tri_jacobian(c, t, du, dv);
+        const int *v = &tri[3 * t];
+        double e1[3], e2[3], fn[3];
+        sub3(&pos[3 * v[1]], &pos[3 * v[0]], e1);
+        sub3(&pos[3 * v[2]], &pos[3 * v[0]], e2);
+        cross3(e1, e2, fn);
+        double area = 0.5 * sqrt(dot3(fn, fn));
+        c->tscale[t] = fabs(a) > 0 ? sqrt(area / fabs(a)) : 1;
+        if (fabs(a) > 0) {
+            c->scale_min = fmin(c->scale_min, c->tscale[t]);
+            c->scale_max = fmax(c->scale_max, c->tscale[t]);
+        }
+        for (int q = 0; q < 3; q++) {
+            c->vscale[v[q]] += c->tscale[t] * area;
+            vw[v[q]] += area;
+        }
+        /* the plane's frame has e_u x e_v into the paint; the other way
+         * round is a mirror image */
+        double n[3] = {0, 0, 0}, uxv[3];
+        for (int q = 0; q < 3; q++)
+            for (int k = 0; k < 3; k++)
+                n[k] += c->nrm[3 * (size_t)v[q] + k];
+        cross3(du, dv, uxv);
+        if (dot3(uxv, n) > 0)
+            mirrored += area;
+        else
+            straight += area;
+        /* the singular values of [du dv]: their ratio */
+        double E = dot3(du, du), F = dot3(du, dv), G = dot3(dv, dv);
+        double disc = sqrt(fmax(0, (E - G) * (E - G) + 4 * F * F));
+        double s1 = 0.5 * (E + G + disc), s2 = 0.5 * (E + G - disc);
+        if (s2 <= 0 || s1 > 2.25 * s2)
+            aniso += area;
+    }
+    c->mirrored = mirrored > straight;
+    c->anisotropic = aniso / a3;
+    if (!(c->scale_max > 0))
+        c->scale_min = c->scale_max = 1;
+    for (int i = 0; i < nv; i++)
+        c->vscale[i] = vw[i] > 0 ? c->vscale[i] / vw[i] : 1;
+    free(vw);
+    /* closing round in u: a vertex at the left edge of the box has a twin
+     * at the right edge, at the same place on the object and the same v */
+    {
+        int left = 0, twins = 0;
+        double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3);
+        for (int i = 0; i < nv; i++) {
+            if (c->uv[2 * i] > eps)
+                continue;
+            left++;
+            for (int j = 0; j < nv; j++) {
+                double d[3];
+                sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
+                if (fabs(c->uv[2 * j] - c->width) <= eps && fabs(c->uv[2 * j + 1] - c->uv[2 * i + 1]) <= eps &&
+                    sqrt(dot3(d, d)) <= eps_pos) {
+                    twins++;
+                    break;
+                }
+            }
+        }
+        c->wrap = left >= 2 && twins == left;
+    }
+    /* the buckets: about two triangles each */
+    int nb = nt / 2 > 1 ? nt / 2 : 1;
+    c->gx = (int)fmax(1, floor(sqrt(nb * c->width / c->height) + 0.5));
+    c->gy = (int)fmax(1, floor(nb / (double)c->gx + 0.5));
+    if (c->gx > 4096)
+        c->gx = 4096;
+    if (c->gy > 4096)
+        c->gy = 4096;
+    c->gw = c->width / c->gx, c->gh = c->height / c->gy;
+    size_t ng = (size_t)c->gx * (size_t)c->gy;
+    if (!(c->bucket = calloc(ng + 1, sizeof *c->bucket)))
+        return chart_oom(c, err);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int t = 0; t < nt; t++) {
+            const int *v = &c->tri[3 * (size_t)t];
+            double du[3], dv[3];
+            if (tri_jacobian(c, t, du, dv) == 0)
+                continue; /* nothing of the surface is in it */
+            double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+            for (int q = 0; q < 3; q++) {
+                x0 = fmin(x0, c->uv[2 * (size_t)v[q]]), x1 = fmax(x1, c->uv[2 * (size_t)v[q]]);
+                y0 = fmin(y0, c->uv[2 * (size_t)v[q] + 1]), y1 = fmax(y1, c->uv[2 * (size_t)v[q] + 1]);
+            }
+            int i0 = (int)fmax(0, floor(x0 / c->gw)), i1 = (int)fmin(c->gx - 1, floor(x1 / c->gw));
+            int j0 = (int)fmax(0, floor(y0 / c->gh)), j1 = (int)fmin(c->gy - 1, floor(y1 / c->gh));
+            for (int j = j0; j <= j1; j++)
+                for (int i = i0; i <= i1; i++) {
+                    size_t b = (size_t)j * (size_t)c->gx + (size_t)i;
+                    if (pass == 0)
+                        c->bucket[b + 1]++;
+                    else
+                        c->bucket_tri[c->bucket[b]++] = t;
+                }
+        }
+        if (pass == 0) {
+            for (size_t b = 0; b < ng; b++)
+                c->bucket[b + 1] += c->bucket[b];
+            if (!(c->bucket_tri = malloc(sizeof *c->bucket_tri * (size_t)(c->bucket[ng] ? c->bucket[ng] : 1))))
+                return chart_oom(c, err);
+        } else {
+            /* the fill moved each start to the next one's: back by one */
+            memmove(c->bucket + 1, c->bucket, sizeof *c->bucket * ng);
+            c->bucket[0] = 0;
+        }
+    }
+    return 0;
+}
+
+void peel_chart_free(PeelChart *c)
+{
+    free(c->pos);
+    free(c->nrm);
+    free(c->uv);
+    free(c->vscale);
+    free(c->tri);
+    free(c->tscale);
+    free(c->bucket);
+    free(c->bucket_tri);
+    memset(c, 0, sizeof *c);
+}
+
+double peel_chart_bytes(const PeelChart *c)
+{
+    return (double)c->nv * (3 + 3 + 2 + 1) * sizeof(double) + (double)c->nt * (3 * sizeof(int) + sizeof(double)) +
+           ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
+}
+
+/* Barycentric weights of (u, v) in triangle t. */
+static void bary_of(const PeelChart *c, int t, double u, double v, double b[3])
+{
+    const int *i = &c->tri[3 * (size_t)t];
+    const double *p0 = &c->uv[2 * (size_t)i[0]], *p1 = &c->uv[2 * (size_t)i[1]], *p2 = &c->uv[2 * (size_t)i[2]];
+    double det = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
+    b[1] = ((u - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (v - p0[1])) / det;
+    b[2] = ((p1[0] - p0[0]) * (v - p0[1]) - (u - p0[0]) * (p1[1] - p0[1])) / det;
+    b[0] = 1 - b[1] - b[2];
+}
+
+/* How far outside triangle t the weights put a point: 0 inside. */
+static double outside_by(const double b[3]) { return fmax(0, -fmin(b[0], fmin(b[1], b[2]))); }
+
+int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3])
+{
+    if (c->wrap && (u < 0 || u >= c->width))
+        u -= c->width * floor(u / c->width);
+    int bi = (int)floor(u / c->gw), bj = (int)floor(v / c->gh);
+    int best = -1;
+    double best_out = 1e300, b[3];
+    /* the point's bucket, then rings round it (for a point off the chart) */
+    for (int ring = 0; ring <= (inside ? 0 : 2) && best_out > 0; ring++) {
+        for (int j = bj - ring; j <= bj + ring; j++)
+            for (int i = bi - ring; i <= bi + ring; i++) {
+                if (ring && i > bi - ring && i < bi + ring && j > bj - ring && j < bj + ring)
+                    continue; /* the inner rings were seen */
+                int ii = c->wrap ? ((i % c->gx) + c->gx) % c->gx : i;
+                if (ii < 0 || ii >= c->gx || j < 0 || j >= c->gy)
+                    continue;
+                size_t k = (size_t)j * (size_t)c->gx + (size_t)ii;
+                for (int q = c->bucket[k]; q < c->bucket[k + 1]; q++) {
+                    int t = c->bucket_tri[q];
+                    bary_of(c, t, u, v, b);
+                    double o = outside_by(b);
+                    if (o < best_out - 1e-12) {
+                        best_out = o, best = t;
+                        memcpy(bary, b, sizeof b);
+                    }
+                }
+            }
+    }
+    if (inside)
+        return best >= 0 && best_out <= 1e-9 ? best : -1;
+    if (best < 0) /* far off: every triangle */
+        for (int t = 0; t < c->nt; t++) {
+            double du[3], dv[3];
+            if (tri_jacobian(c, t, du, dv) == 0)
+                continue;
+            bary_of(c, t, u, v, b);
+            double o = outside_by(b);
+            if (o < best_out)
+                best_out = o, best = t, memcpy(bary, b, sizeof b);
+        }
+    return best;
+}
+
+double peel_chart_scale_at(const PeelChart *c, double u, double v)
+{
+    double b[3];
+    int t = peel_chart_locate(c, u, v, 0, b);
+    if (t < 0)
+        return 1;
+    const int *i = &c->tri[3 * (size_t)t];
+    double s = b[0] * c->vscale[i[0]] + b[1] * c->vscale[i[1]] + b[2] * c->vscale[i[2]];
+    return fmin(fmax(s, c->scale_min), c->scale_max);
+}
+
+void peel_chart_point(const PeelChart *c, const double uvh[3], double xyz[3])
+{
+    double b[3];
+    int t = peel_chart_locate(c, uvh[0], uvh[1], 0, b);
+    const int *i = &c->tri[3 * (size_t)(t < 0 ? 0 : t)];
+    double n[3] = {0, 0, 0}, s = 0;
+    for (int k = 0; k < 3; k++) {
+        xyz[k] = 0;
+        for (int q = 0; q < 3; q++) {
+            xyz[k] += b[q] * c->pos[3 * (size_t)i[q] + k];
+            n[k] += b[q] * c->nrm[3 * (size_t)i[q] + k];
+        }
+    }
+    for (int q = 0; q < 3; q++)
+        s += b[q] * c->vscale[i[q]];
+    s = fmin(fmax(s, c->scale_min), c->scale_max);
+    norm3(n);
+    for (int k = 0; k < 3; k++)
+        xyz[k] += n[k] * s * uvh[2];
+}
+
+void peel_chart_frame(const PeelChart *c, double u, double v, double eu[3], double ev[3], double eh[3])
+{
+    double b[3], du[3], dv[3];
+    int t = peel_chart_locate(c, u, v, 0, b);
+    const int *i = &c->tri[3 * (size_t)(t < 0 ? 0 : t)];
+    for (int k = 0; k < 3; k++)
+        eh[k] = b[0] * c->nrm[3 * (size_t)i[0] + k] + b[1] * c->nrm[3 * (size_t)i[1] + k] +
+                b[2] * c->nrm[3 * (size_t)i[2] + k];
+    norm3(eh);
+    tri_jacobian(c, t < 0 ? 0 : t, du, dv);
+    /* e_u: the way u runs, in the tangent plane; e_v square to it, on the
+     * side the chart's uvs run (a mirror image has e_u x e_v out of the
+     * paint) */
+    double along = dot3(du, eh);
+    for (int k = 0; k < 3; k++)
+        eu[k] = du[k] - along * eh[k];
+    if (!(norm3(eu) > 0)) {
+        double any[3] = {fabs(eh[0]) < 0.9 ? 1 : 0, fabs(eh[0]) < 0.9 ? 0 : 1, 0};
+        cross3(any, eh, eu);
+        norm3(eu);
+    }
+    if (c->mirrored)
+        cross3(eh, eu, ev);
+    else
+        cross3(eu, eh, ev);
+}
