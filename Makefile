@@ -48,7 +48,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test test-alloc help figures table2 textures bench fuzz clean refresh-references install uninstall FORCE
+.PHONY: all deps test test-alloc help figures table2 textures meshes bench fuzz clean refresh-references install uninstall FORCE
 
 all: $(B)/peel
 
@@ -78,6 +78,14 @@ textures: $(B)/mktexture
 	$(B)/mktexture grain 512 512 7 textures/door_strength.png
 	$(B)/mktexture weather 256 512 3 textures/shutters_strength.png
 	$(B)/mktexture blotch 512 384 5 textures/wall_strength.png
+
+# ---- meshes of the mesh shape's figures (committed; `make meshes` makes them again) ----
+$(B)/lathe: tools/lathe.c | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< -lm $(LDSAN)
+LATHE_ARGS = 48 40
+meshes: $(B)/lathe
+	$(B)/lathe $(LATHE_ARGS) scenes/vase.obj
 
 # ---- simulate, then render ----
 # Anti-aliased renders use one thread a process: with two, POV-Ray's
@@ -137,7 +145,7 @@ $(if $(call given,BASE),$(if $(call is_name,$(BASE)),,$(error peel: BASE must na
 scene_of = $(patsubst %_close,%,$(1))
 age_part = $(if $(call given,AGE),_age$(AGE))
 sim_of = build/$(call scene_of,$(1))$(age_part)/stats.json
-TEXTURES = $(wildcard textures/*)
+TEXTURES = $(wildcard textures/*) $(wildcard scenes/*.obj)
 # kept: it is the simulation's stamp, not a by-product to clean up
 .PRECIOUS: build/%/stats.json build/%/frames.inc
 # the distance maps too: the figures' grime (Peel_Grime in peel.inc)
@@ -233,7 +241,7 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
 	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
 	mv -f build/render/figures.tmp.png $@
-figures: figures.png pipe.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
+figures: figures.png pipe.png vase.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
 
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
@@ -270,12 +278,14 @@ help:
 	@echo "  make door_aging.png  five frames of the aging side by side (400x300 each unless WIDTH/HEIGHT)"
 	@echo "  make plain.png     scenes/plain.scene: a board of nothing but a size, the defaults' look"
 	@echo "  make pipe.png      scenes/pipe.scene: a painted pipe, a surface of shape cylinder"
+	@echo "  make vase.png      scenes/vase.scene: a painted vase, a surface of shape mesh (scenes/vase.obj)"
 	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the pieces on the ground"
 	@echo "  make primer.png    scenes/primer.scene: the door, a top coat over a primer over wood (and primer_close.png)"
 	@echo "  make wallpaper.png  scenes/wallpaper.scene: paint over wallpaper over plaster (and wallpaper_close.png)"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
+	@echo "  make meshes        make the vase's mesh, scenes/vase.obj, again (tools/lathe.c)"
 	@echo "  make bench         the performance benchmark (build/bench.json; RUNS=$(RUNS) runs a case, SCALE_MAX=$(SCALE_MAX) cells)"
 	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
@@ -292,7 +302,7 @@ help:
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)

@@ -1,0 +1,419 @@
+/* The mesh shape: the OBJ reader, the chart laid out from the uvs, the
+ * simulation on it with each triangle's scale, the curls mapped back. */
+#include "support.h"
+
+#include "peel/chart.h"
+#include "peel/curl.h"
+#include "peel/map.h"
+
+/* ---- meshes made here ---- */
+
+typedef struct {
+    int nv, nt;
+    double *pos, *uv;
+    int *tri;
+} Mesh;
+
+static void mesh_alloc(Mesh *m, int nv, int nt)
+{
+    m->nv = nv, m->nt = nt;
+    m->pos = calloc((size_t)nv * 3, sizeof *m->pos);
+    m->uv = calloc((size_t)nv * 2, sizeof *m->uv);
+    m->tri = calloc((size_t)nt * 3, sizeof *m->tri);
+    cr_assert(m->pos && m->uv && m->tri);
+}
+
+static void mesh_free(Mesh *m)
+{
+    free(m->pos);
+    free(m->uv);
+    free(m->tri);
+}
+
+/* A grid of (ns + 1) x (nt + 1) vertices over s, t in [0, 1], each quad
+ * two triangles counter-clockwise in (s, t) (clockwise with flip); place()
+ * gives the point and the uv. The charts take their normals from the
+ * winding (counter-clockwise outwards). */
+typedef void (*Place)(double s, double t, const void *arg, double p[3], double uv[2]);
+
+static void mesh_grid(Mesh *m, int ns, int nt, int flip, Place place, const void *arg)
+{
+    mesh_alloc(m, (ns + 1) * (nt + 1), 2 * ns * nt);
+    for (int j = 0; j <= nt; j++)
+        for (int i = 0; i <= ns; i++) {
+            int v = j * (ns + 1) + i;
+            place((double)i / ns, (double)j / nt, arg, &m->pos[3 * v], &m->uv[2 * v]);
+        }
+    for (int j = 0, f = 0; j < nt; j++)
+        for (int i = 0; i < ns; i++) {
+            int a = j * (ns + 1) + i, b = a + 1, c = a + ns + 1, d = c + 1;
+            int q[6] = {a, b, d, a, d, c};
+            if (flip)
+                q[1] = d, q[2] = b, q[4] = c, q[5] = d;
+            memcpy(&m->tri[3 * f], q, sizeof q);
+            f += 2;
+        }
+}
+
+/* flat paint in the x-y plane: x = s W, y = t H, uv the same */
+static void place_flat(double s, double t, const void *arg, double p[3], double uv[2])
+{
+    const double *wh = arg;
+    p[0] = s * wh[0], p[1] = t * wh[1], p[2] = 0;
+    uv[0] = p[0], uv[1] = p[1];
+}
+
+/* a flat annulus sector r in [r0, r1], angle in [0, pi / 2], its uvs
+ * log-polar (u = angle, v = ln r): conformal, lengths on it r times the
+ * chart's, so the chart is stretched 4 x one end to the other */
+static void place_annulus(double s, double t, const void *arg, double p[3], double uv[2])
+{
+    const double *rr = arg;
+    double a = s * M_PI / 2, lr = log(rr[0]) + t * (log(rr[1]) - log(rr[0])), r = exp(lr);
+    p[0] = -r * sin(a), p[1] = r * cos(a), p[2] = 0;
+    uv[0] = a, uv[1] = lr;
+}
+
+/* a cylinder of radius r and height h about y, u round from -z towards +x
+ * (the cylinder shape's frame), uvs conformal (u = angle r, v = y); with
+ * mirror the uvs run the other way round (v down) */
+typedef struct {
+    double r, h;
+    int mirror;
+} Tube;
+
+static void place_tube(double s, double t, const void *arg, double p[3], double uv[2])
+{
+    const Tube *tb = arg;
+    double a = 2 * M_PI * s;
+    p[0] = tb->r * sin(a), p[1] = t * tb->h, p[2] = -tb->r * cos(a);
+    uv[0] = a * tb->r, uv[1] = (tb->mirror ? 1 - t : t) * tb->h;
+}
+
+static void chart_of(const Mesh *m, PeelChart *c)
+{
+    PeelError err = {{0}};
+    cr_assert_eq(peel_chart_build(m->nv, m->pos, m->uv, NULL, m->nt, m->tri, c, &err), 0, "%s", err.msg);
+}
+
+/* A surface def on the chart: the flat panel's paint. */
+static PeelSurfaceDef mesh_def(PeelChart *c, int seed, double h)
+{
+    PeelSurfaceDef d = flat_panel(seed, h);
+    d.shape = PEEL_SHAPE_MESH;
+    d.chart = c;
+    d.width = c->width;
+    d.height = c->height;
+    d.cell_size = h;
+    cr_assert_eq(peel_surface_def_resolve(&d), 0);
+    return d;
+}
+
+/* Crack length on the object per square metre of it, where the chart's
+ * scale is below split (part 0) and where it is not (part 1): each
+ * segment's surface length times the scale at its middle, over the area of
+ * the triangles of that part. */
+static void object_density(const PeelNetwork *net, const PeelChart *c, double split, double out[2])
+{
+    double len[2] = {0, 0}, area[2] = {0, 0};
+    for (int i = 0; i < net->n; i++) {
+        const PeelCrack *k = &net->cracks[i];
+        for (int p = 0; p + 1 < k->n; p++) {
+            PeelVec2 mid = peel_v2_lerp(k->pts[p], k->pts[p + 1], 0.5);
+            double s = peel_chart_scale_at(c, mid.x, mid.y);
+            len[s >= split] += peel_v2_len(peel_v2_sub(k->pts[p + 1], k->pts[p])) * s;
+        }
+    }
+    for (int t = 0; t < c->nt; t++) {
+        const int *v = &c->tri[3 * t];
+        double e1[3], e2[3];
+        for (int q = 0; q < 3; q++)
+            e1[q] = c->pos[3 * v[1] + q] - c->pos[3 * v[0] + q], e2[q] = c->pos[3 * v[2] + q] - c->pos[3 * v[0] + q];
+        double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        area[c->tscale[t] >= split] += 0.5 * sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+    for (int k = 0; k < 2; k++)
+        out[k] = area[k] > 0 ? len[k] / area[k] : 0;
+}
+
+/* ---- the reader ---- */
+
+Test(chart, reads_an_obj_of_quads_with_negative_indices_and_normals)
+{
+    const char *obj = "# two quads, 2 x 1 m, paint towards -z\n"
+                      "o board\nv 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n"
+                      "vt 0 0\nvt 0.5 0\nvt 1 0\nvt 0 0.5\nvt 0.5 0.5\nvt 1 0.5\nvn 0 0 -1\n"
+                      "usemtl paint\ns off\nf 1/1/1 2/2/1 5/5/1 4/4/1\nf -5/-5/-1 -4/-4/-1 -1/-1/-1 -2/-2/-1\n";
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_chart_read_obj(write_tmp("quads.obj", obj), 1, &c, &err), 0, "%s", err.msg);
+    cr_expect_eq(c.nt, 4);
+    cr_expect_eq(c.nv, 6, "corners of the same v/vt/vn are one vertex: %d", c.nv);
+    cr_expect(fabs(c.area - 2) < 1e-12, "area %g", c.area);
+    /* uvs over half the box's height: the chart is laid out at the object's size */
+    cr_expect(fabs(c.width - 2) < 1e-12 && fabs(c.height - 1) < 1e-12, "%g x %g", c.width, c.height);
+    cr_expect(fabs(c.scale_min - 1) < 1e-12 && fabs(c.scale_max - 1) < 1e-12);
+    cr_expect(!c.wrap && !c.mirrored && c.anisotropic == 0);
+    peel_chart_free(&c);
+    /* the same with the paint towards +z: the uvs run the other way round */
+    char flipped[1024];
+    snprintf(flipped, sizeof flipped, "%s", obj);
+    char *n = strstr(flipped, "vn 0 0 -1");
+    n[7] = ' ', n[8] = '1';
+    cr_assert_eq(peel_chart_read_obj(write_tmp("quads2.obj", flipped), 1, &c, &err), 0, "%s", err.msg);
+    cr_expect(c.mirrored);
+    peel_chart_free(&c);
+    /* in millimetres, the positions are scaled into metres */
+    cr_assert_eq(peel_chart_read_obj(write_tmp("quads.obj", obj), 0.001, &c, &err), 0, "%s", err.msg);
+    cr_expect(fabs(c.width - 0.002) < 1e-15, "%g", c.width);
+    peel_chart_free(&c);
+}
+
+Test(chart, a_bad_obj_is_refused_with_its_line)
+{
+    static const struct {
+        const char *text, *want;
+    } bad[] = {
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":4: a face without uvs"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 4/1\n", ":5: a face refers to a vertex not given before it"},
+        {"v 0 0 0\nv 1 x 0\n", ":2: 'v ' needs 3 finite numbers"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nf 1/1 2/2\n", ":6: a face needs at least three corners"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n", "no area in its uvs"},
+        {"v 0 0 0\nvt 0 0\n", "the mesh has no faces"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1/x 3/1\n", ":5: a face corner must be v/vt or v/vt/vn"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        PeelChart c;
+        PeelError err = {{0}};
+        const char *path = write_tmp("bad.obj", bad[i].text);
+        cr_expect_eq(peel_chart_read_obj(path, 1, &c, &err), -1, "case %zu read", i);
+        cr_expect(strstr(err.msg, bad[i].want) && strstr(err.msg, path), "case %zu: '%s'", i, err.msg);
+    }
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_expect_eq(peel_chart_read_obj("/nonexistent/x.obj", 1, &c, &err), -1);
+    cr_expect(strstr(err.msg, "/nonexistent/x.obj: cannot open the mesh"), "%s", err.msg);
+}
+
+Test(chart, locates_a_point_on_its_triangle_and_off_the_chart_on_the_nearest)
+{
+    /* a triangle of a square: the other half of the box is off the chart */
+    double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, uv[6] = {0, 0, 1, 0, 0, 1};
+    int tri[3] = {0, 1, 2};
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_chart_build(3, pos, uv, NULL, 1, tri, &c, &err), 0, "%s", err.msg);
+    double b[3];
+    cr_expect_eq(peel_chart_locate(&c, 0.2 * c.width, 0.3 * c.height, 1, b), 0);
+    cr_expect(fabs(b[1] - 0.2) < 1e-12 && fabs(b[2] - 0.3) < 1e-12, "%g %g", b[1], b[2]);
+    cr_expect_eq(peel_chart_locate(&c, 0.8 * c.width, 0.8 * c.height, 1, b), -1, "off the chart");
+    cr_expect_eq(peel_chart_locate(&c, 0.8 * c.width, 0.8 * c.height, 0, b), 0, "the nearest");
+    double p[3];
+    peel_chart_point(&c, (double[3]){0.25 * c.width, 0.25 * c.height, 0.01}, p);
+    /* the face normal of a counter-clockwise triangle in x-y is +z */
+    cr_expect(fabs(p[0] - 0.25) < 1e-12 && fabs(p[1] - 0.25) < 1e-12 && fabs(p[2] - 0.01) < 1e-12, "%g %g %g", p[0], p[1], p[2]);
+    peel_chart_free(&c);
+}
+
+/* ---- the simulation on a chart ---- */
+
+Test(chart, cracks_are_as_dense_on_a_strongly_stretched_chart_as_on_an_undistorted_one)
+{
+    /* the flat panel's paint on a flat square with uvs = positions, and on
+     * a flat annulus sector whose log-polar chart stretches lengths 4 x
+     * from its inner edge to its outer (16 x in area): the crack length per
+     * square metre of the object, on the least stretched half of the
+     * annulus and on the most, each within 20 % of the square's (without
+     * the scale, the cracks would lie as densely on the chart everywhere,
+     * so twice as densely on the object at the inner edge as at the outer) */
+    double wh[2] = {0.6, 0.6}, rr[2] = {0.15, 0.6};
+    Mesh flat, ring;
+    mesh_grid(&flat, 24, 24, 0, place_flat, wh);
+    mesh_grid(&ring, 48, 32, 0, place_annulus, rr);
+    PeelChart cf, cr;
+    chart_of(&flat, &cf);
+    chart_of(&ring, &cr);
+    cr_expect(cr.scale_max / cr.scale_min > 3.5, "the annulus's chart is stretched %g x", cr.scale_max / cr.scale_min);
+    cr_expect(cr.anisotropic < 0.01, "log-polar is conformal: %g anisotropic", cr.anisotropic);
+    double split = sqrt(cr.scale_min * cr.scale_max), flat_d = 0, ring_d[2] = {0, 0};
+    int seeds = 3;
+    for (int s = 0; s < seeds; s++) {
+        PeelSurfaceDef d = mesh_def(&cf, s, 0.004);
+        Run r;
+        memset(&r, 0, sizeof r);
+        run_def(&d, &r);
+        double fd[2];
+        object_density(&r.snap.net, &cf, 0, fd);
+        flat_d += fd[1] / seeds;
+        run_free(&r);
+        d = mesh_def(&cr, s, 0.004);
+        memset(&r, 0, sizeof r);
+        run_def(&d, &r);
+        double rd[2];
+        object_density(&r.snap.net, &cr, split, rd);
+        ring_d[0] += rd[0] / seeds, ring_d[1] += rd[1] / seeds;
+        run_free(&r);
+    }
+    for (int k = 0; k < 2; k++) {
+        cr_expect(ring_d[k] > 0.8 * flat_d && ring_d[k] < 1.2 * flat_d,
+                  "crack length per m2 on the annulus's %s stretched half %g, on the square %g (ratio %g)",
+                  k ? "most" : "least", ring_d[k], flat_d, ring_d[k] / flat_d);
+    }
+    peel_chart_free(&cf);
+    peel_chart_free(&cr);
+    mesh_free(&flat);
+    mesh_free(&ring);
+}
+
+/* Every curl vertex mapped onto a tube: how near the axis, and how many
+ * faces POV-Ray would see from their underside. */
+typedef struct {
+    PeelMap map;
+    double rmin;
+    long long nv, faces, wrong;
+} OnTube;
+
+static void sub3(const double *a, const double *b, double *o)
+{
+    o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2];
+}
+
+static int on_tube(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    OnTube *o = ctx;
+    for (int i = 0; i < m->nv; i++) {
+        double p[3];
+        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
+        o->rmin = fmin(o->rmin, sqrt(p[0] * p[0] + p[2] * p[2]));
+    }
+    o->nv += m->nv;
+    /* as the writers do: the faces turned back on a mirrored chart, then
+     * POV-Ray's flat-triangle normal (P3 - P1) x (P2 - P1) against the
+     * mapped vertex normals */
+    int mir = peel_map_mirrored(&o->map);
+    for (int f = 0; f < m->nf; f++) {
+        int idx[3] = {m->f[3 * f], m->f[3 * f + (mir ? 2 : 1)], m->f[3 * f + (mir ? 1 : 2)]};
+        double p[3][3], nrm[3] = {0, 0, 0};
+        for (int k = 0; k < 3; k++) {
+            double n3[3];
+            peel_map_point(&o->map, &m->v[3 * (size_t)idx[k]], p[k]);
+            peel_map_normal(&o->map, &m->v[3 * (size_t)idx[k]], &m->n[3 * (size_t)idx[k]], n3);
+            for (int q = 0; q < 3; q++)
+                nrm[q] += n3[q];
+        }
+        double a[3], b[3];
+        sub3(p[2], p[0], a);
+        sub3(p[1], p[0], b);
+        double pov[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        if (sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]) < 1e-14)
+            continue;
+        o->faces++;
+        o->wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
+    }
+    return 0;
+}
+
+Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_up)
+{
+    for (int mirror = 0; mirror < 2; mirror++) {
+        Tube tb = {0.05, 0.4, mirror};
+        int na = 40;
+        Mesh m;
+        mesh_grid(&m, na, 8, 1, place_tube, &tb); /* outwards */
+        PeelChart c;
+        chart_of(&m, &c);
+        cr_expect(c.wrap, "the tube's chart closes round");
+        cr_expect_eq(c.mirrored, mirror);
+        PeelSurfaceDef d = mesh_def(&c, 7, 0.003);
+        d.paint.relax_dist.value = 0.03;
+        d.paint.adhesion.value = 0.85;
+        d.sim.max_cracks = 60;
+        cr_assert_eq(peel_surface_def_resolve(&d), 0);
+        cr_expect(d.wrap[0] && !d.wrap[1], "u wraps");
+        double n = d.width / d.cell_size;
+        cr_expect(fabs(n - floor(n + 0.5)) < 1e-9, "%g cells round", n);
+        Run r;
+        memset(&r, 0, sizeof r);
+        run_def(&d, &r);
+        /* a crack crosses the seam: one crack whose path runs past u = 0 or W */
+        int crossing = 0;
+        for (int k = 0; k < r.snap.net.n; k++)
+            for (int p = 0; p < r.snap.net.cracks[k].n; p++)
+                if (r.snap.net.cracks[k].pts[p].x < 0 || r.snap.net.cracks[k].pts[p].x > d.width) {
+                    crossing++;
+                    break;
+                }
+        cr_expect_gt(crossing, 0, "no crack crosses the seam");
+        OnTube o = {peel_map_mesh(&c), 1e300, 0, 0, 0};
+        PeelError err = {{0}};
+        long long faces;
+        cr_assert_eq(peel_curl_stream(&r.snap, &d.curl, on_tube, &o, &faces, &err), 0, "%s", err.msg);
+        cr_assert_gt(o.nv, 100, "curls: %lld vertices", o.nv);
+        /* the mesh's facets are a polygon round the circle: the nearest
+         * the object comes to the axis is the middle of a facet */
+        double inner = tb.r * cos(M_PI / na);
+        cr_expect(o.rmin >= inner - 1e-9, "a curl vertex at %g inside the tube (%g)", o.rmin, inner);
+        /* the underside shows only where it does on the cylinder shape of
+         * the same size and paint (a strip that folds over: issue 12) */
+        PeelSurfaceDef dc = d;
+        dc.shape = PEEL_SHAPE_CYLINDER, dc.chart = NULL, dc.radius = tb.r;
+        cr_assert_eq(peel_surface_def_resolve(&dc), 0);
+        Run rc;
+        memset(&rc, 0, sizeof rc);
+        run_def(&dc, &rc);
+        OnTube oc = {peel_map_cylinder(tb.r), 1e300, 0, 0, 0};
+        cr_assert_eq(peel_curl_stream(&rc.snap, &dc.curl, on_tube, &oc, &faces, &err), 0, "%s", err.msg);
+        cr_expect_eq(o.faces, oc.faces, "the same curls as on the cylinder shape");
+        cr_expect(o.wrong <= oc.wrong + o.faces / 2000, "mirror %d: %lld of %lld faces would show the underside on top (%lld on the cylinder)",
+                  mirror, o.wrong, o.faces, oc.wrong);
+        run_free(&rc);
+        run_free(&r);
+        peel_chart_free(&c);
+        mesh_free(&m);
+    }
+}
+
+/* ---- in a scene ---- */
+
+Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
+{
+    double wh[2] = {0.3, 0.2};
+    Mesh m;
+    mesh_grid(&m, 3, 2, 0, place_flat, wh);
+    char path[512];
+    snprintf(path, sizeof path, "%s/board.obj", tmp_dir());
+    FILE *f = fopen(path, "w");
+    cr_assert(f);
+    for (int i = 0; i < m.nv; i++)
+        fprintf(f, "v %.9g %.9g %.9g\nvt %.9g %.9g\n", m.pos[3 * i], m.pos[3 * i + 1], m.pos[3 * i + 2], m.uv[2 * i] / 0.3,
+                m.uv[2 * i + 1] / 0.3);
+    for (int t = 0; t < m.nt; t++)
+        fprintf(f, "f %d/%d %d/%d %d/%d\n", m.tri[3 * t] + 1, m.tri[3 * t] + 1, m.tri[3 * t + 1] + 1, m.tri[3 * t + 1] + 1,
+                m.tri[3 * t + 2] + 1, m.tri[3 * t + 2] + 1);
+    fclose(f);
+    mesh_free(&m);
+    PeelScene sc;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ name = \"b\"; shape = { type = \"mesh\"; file = \"board.obj\"; }; cell_size = 0.01; });",
+                           &sc, &err, NULL, 0),
+                 0, "%s", err.msg);
+    const PeelSurfaceDef *d = &sc.surfaces[0];
+    cr_expect_eq(d->shape, PEEL_SHAPE_MESH);
+    cr_expect(fabs(d->width - 0.3) < 1e-9 && fabs(d->height - 0.2) < 1e-9, "%g x %g", d->width, d->height);
+    cr_expect(!d->wrap[0] && !d->wrap[1]);
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    peel_scene_print(&sc, out);
+    fclose(out);
+    cr_expect(strstr(text, "shape = { type = \"mesh\"; file = \"board.obj\"; };"), "%s", text);
+    cr_expect(!strstr(text, "\n    width =") && !strstr(text, "\n    height ="), "a mesh's size is not printed: %s", text);
+    free(text);
+    peel_scene_free(&sc);
+    /* a size of its own is refused, and so is a file that is not there */
+    cr_expect_eq(load_text("surfaces = ({ shape = { type = \"mesh\"; file = \"board.obj\"; }; width = 1.0; });", &sc, &err, NULL, 0), -1);
+    cr_expect(strstr(err.msg, ":1: a mesh's size is its uv chart's"), "%s", err.msg);
+    cr_expect_eq(load_text("surfaces = ({ name = \"s\";\n shape = { type = \"mesh\"; file = \"none.obj\"; }; });", &sc, &err, NULL, 0), -1);
+    cr_expect(strstr(err.msg, ":2: 'shape.file' (surface 's'): ") && strstr(err.msg, "none.obj: cannot open the mesh"), "%s", err.msg);
+}
