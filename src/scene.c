@@ -1394,8 +1394,21 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
 {
     const PeelUnit *u = &s->unit;
     char what[200] = "";
-    if (s->paint.relax_dist.value < s->cell_size)
-        snprintf(what, sizeof what, "paint.relax_dist (%g %s)", peel_unit_from_metres(u, s->paint.relax_dist.value), u->name);
+    /* a mesh's uvs that stretch one way more than the other: the
+     * simulation takes each triangle's scale as the same both ways */
+    if (s->chart && s->chart->anisotropic > 0.1 && scene->n_warnings < 8) {
+        char shown[200];
+        peel_printable(s->mesh_file, shown, sizeof shown);
+        snprintf(scene->warnings[scene->n_warnings++], sizeof scene->warnings[0],
+                 "surface '%s': the uvs of '%s' stretch %.0f %% of its area over 1.5 x more one way than the other; "
+                 "peel takes the scale as the same both ways, so the cracks stretch with them (README, \"Shapes\")",
+                 s->name, shown, 100 * s->chart->anisotropic);
+    }
+    /* on a mesh, D_r is shortest on the chart where the chart is most stretched */
+    double dr = s->paint.relax_dist.value / (s->chart ? s->chart->scale_max : 1);
+    if (dr < s->cell_size)
+        snprintf(what, sizeof what, "paint.relax_dist (%g %s%s)", peel_unit_from_metres(u, s->paint.relax_dist.value), u->name,
+                 s->chart ? ", over the mesh's largest scale" : "");
     for (size_t k = 0; k < N_KEYS && !what[0]; k++) {
         const PeelFieldDef *f = (const PeelFieldDef *)((const char *)s + keys[k].off);
         if (keys[k].kind == K_FIELD && f->noise.enabled && f->noise.scale < s->cell_size)

@@ -326,6 +326,30 @@ check "a cylinder: cracks.json says so, u in [0, 2 pi r), a crack across the sea
   cp '$T/pipe.txt' '$T/readback.scene' && '$PEEL' '$T/readback.scene' --print-scene > '$T/pipe2.txt' &&
   cmp '$T/pipe.txt' '$T/pipe2.txt'"
 
+# ---- shapes: a mesh ----
+check "a mesh: the vase closes round (cracks.json says mesh, wraps, u in [0, W), a crack across the seam), its body and Peel_Mesh in vase.inc; --print-scene reads back" sh -c "
+  '$PEEL' scenes/vase.scene --out '$T/vase' --quiet --export obj &&
+  grep -q '\"shape\": \"mesh\", \"file\": \"vase.obj\", \"wraps\": true, \"scale\": \[0\.[0-9]*, 1\.[0-9]*\]' '$T/vase/cracks.json' &&
+  W=\$(grep -o '\"width\": [0-9.]*' '$T/vase/cracks.json' | head -1 | cut -d' ' -f2) &&
+  awk -v W=\$W '/\"points\"/ { n = split(\$0, a, /\],\[|\[\[|\]\]/); px = -1
+      for (i = 2; i < n; i++) { split(a[i], q, \",\"); x = q[1] + 0; if (x < 0 || x >= W) bad = 1
+        if (px >= 0 && (x - px > W / 2 || px - x > W / 2)) jumps++; px = x } }
+    END { exit bad || !jumps }' '$T/vase/cracks.json' &&
+  grep -q '^#declare vase_vase_Body = mesh2 {' '$T/vase/vase.inc' && grep -q '  Peel_Mesh(vase_vase_Body, vase_vase_Width' '$T/vase/vase.inc' &&
+  test -s '$T/vase/vase_vase_curls.obj' &&
+  '$PEEL' scenes/vase.scene --print-scene > '$T/vase.txt' && grep -q 'shape = { type = \"mesh\"; file = \"vase.obj\"; };' '$T/vase.txt' &&
+  mkdir -p '$T/vrb' && cp scenes/vase.obj '$T/vrb/' && cp '$T/vase.txt' '$T/vrb/vase.scene' &&
+  '$PEEL' '$T/vrb/vase.scene' --print-scene > '$T/vase2.txt' && cmp '$T/vase.txt' '$T/vase2.txt'"
+check "scenes/vase.obj is what tools/lathe.c writes (make meshes)" sh -c "
+  cc -O2 -o '$T/lathe' tools/lathe.c -lm && '$T/lathe' \$(sed -n 's/^LATHE_ARGS = //p' Makefile) '$T/vase.obj' &&
+  cmp '$T/vase.obj' scenes/vase.obj && ! '$T/lathe' 2 2 '$T/x.obj' 2>/dev/null"
+check "a mesh: a flat board as a mesh simulates and renders as the plane of its size (the same mask, the same pixels)" sh -c "
+  '$PEEL' tests/scenes/board.scene --out '$T/board' --quiet &&
+  cmp '$T/board/board_plane_mask.png' '$T/board/board_mesh_mask.png' &&
+  for m in 0 1; do povray -D +Itests/scenes/board.pov +O'$T/board'\$m.png +W160 +H120 -A +WT2 Declare=Board_Mesh=\$m \
+    +Lpovray +L'$T/board' > '$T/board'\$m.log 2>&1 || exit 1; ! grep -E 'Warning:|Possible' '$T/board'\$m.log || exit 1; done &&
+  idiff -fail 0 -warn 0 '$T/board0.png' '$T/board1.png' > /dev/null"
+
 # ---- exports: --export obj,height,normal,distance,state ----
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" sh -c "
   '$PEEL' tests/scenes/tiny.scene --out '$T/ex' --quiet --export all &&
@@ -612,6 +636,9 @@ POV
   check "a cylinder renders round the y axis with its curls (pipe.pov), no warning" sh -c "
     povray -D +Ipovray/pipe.pov +O'$T/pipe.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/pipe' > '$T/pipe.log' 2>&1 &&
     ! grep -E 'Warning:|Possible' '$T/pipe.log'"
+  check "a mesh renders with its mask and curls (vase.pov), no warning" sh -c "
+    povray -D +Ipovray/vase.pov +O'$T/vase.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/vase' > '$T/vase.log' 2>&1 &&
+    ! grep -E 'Warning:|Possible' '$T/vase.log'"
   check "a cylinder's frames render through frames.inc (each surface through its own macro)" sh -c "
     '$PEEL' scenes/pipe.scene --out '$T/pipef' --quiet --frames 2 &&
     printf '#version 3.7;\\n#include \"peel.inc\"\\n#declare pipe_Frame = 1;\\n#include \"frames.inc\"\\nglobal_settings { assumed_gamma 1.0 }\\ncamera { location <0, 0.4, -1.4> look_at <0, 0.4, 0> }\\nlight_source { <-1, 2, -2> color rgb 1 }\\nobject { pipe_Object(0, texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } }, texture { pigment { rgb 0.5 } }) }\\n' > '$T/pipef.pov' &&

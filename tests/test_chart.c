@@ -411,6 +411,18 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_expect(!strstr(text, "\n    width =") && !strstr(text, "\n    height ="), "a mesh's size is not printed: %s", text);
     free(text);
     peel_scene_free(&sc);
+    /* uvs squeezed 3 x in v: a warning that the cracks stretch with them */
+    snprintf(path, sizeof path, "%s/squeezed.obj", tmp_dir());
+    f = fopen(path, "w");
+    cr_assert(f);
+    fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 0.333\nvt 0 0.333\nf 1/1 2/2 3/3 4/4\n", f);
+    fclose(f);
+    cr_assert_eq(load_text("surfaces = ({ name = \"q\"; shape = { type = \"mesh\"; file = \"squeezed.obj\"; }; cell_size = 0.05; });",
+                           &sc, &err, NULL, 0),
+                 0, "%s", err.msg);
+    cr_expect_eq(sc.n_warnings, 1);
+    cr_expect(strstr(sc.warnings[0], "surface 'q': the uvs of 'squeezed.obj' stretch 100 %"), "%s", sc.warnings[0]);
+    peel_scene_free(&sc);
     /* a size of its own is refused, and so is a file that is not there */
     cr_expect_eq(load_text("surfaces = ({ shape = { type = \"mesh\"; file = \"board.obj\"; }; width = 1.0; });", &sc, &err, NULL, 0), -1);
     cr_expect(strstr(err.msg, ":1: a mesh's size is its uv chart's"), "%s", err.msg);

@@ -63,24 +63,35 @@ for s in door shutters wall; do
   row "$s: whole build/peel run" "$st" "$lim"
 done
 
-# ---- a cylinder against a plane of as many cells (issue 13: <= 1.5x) ----
-sed 's/  shape = { type = "cylinder"; radius = 0.05; height = 0.8; };/  width = 0.3141592653589793; height = 0.8;/' \
-  scenes/pipe.scene > "$W/pipeplane.scene"
-for s in pipe pipeplane; do
-  f=scenes/pipe.scene; [ $s = pipeplane ] && f="$W/pipeplane.scene"
+# ---- shapes against a plane of as many cells (issue 13: <= 1.5x) ----
+sim_median() { # sim_median SCENE OUT: the median simulation time, one thread
   sims=""
   i=0
   while [ $i -le "$RUNS" ]; do
-    "$B/peel" "$f" --out "$W/$s" --quiet --threads 1
-    [ $i -gt 0 ] && sims="$sims $(field "$W/$s/stats.json" sim_seconds)"
+    "$B/peel" "$1" --out "$2" --quiet --threads 1
+    [ $i -gt 0 ] && sims="$sims $(field "$2/stats.json" sim_seconds)"
     i=$((i + 1))
   done
-  eval "sim_$s=\"\$(stats \"\$sims\")\""
-done
-ratio=$(awk -v a="${sim_pipe%% *}" -v b="${sim_pipeplane%% *}" 'BEGIN { printf "%.2f", a / b }')
-# the two networks differ (no side borders round the pipe): the work too
-work=$(awk -v a="$(field "$W/pipe/stats.json" relax_updates)" -v b="$(field "$W/pipeplane/stats.json" relax_updates)" 'BEGIN { printf "%.2f", a / b }')
-row "pipe (cylinder): simulation" "$sim_pipe" "plane of as many cells: ${sim_pipeplane%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5)); relaxation work x$work"
+  stats "$sims"
+}
+shape_row() { # shape_row NAME SHAPE_OUT PLANE_OUT SHAPE_STATS PLANE_STATS
+  ratio=$(awk -v a="${4%% *}" -v b="${5%% *}" 'BEGIN { printf "%.2f", a / b }')
+  # the two networks differ (no side borders round the pipe, a chart's own
+  # borders): the work too
+  work=$(awk -v a="$(field "$2/stats.json" relax_updates)" -v b="$(field "$3/stats.json" relax_updates)" 'BEGIN { printf "%.2f", a / b }')
+  row "$1: simulation" "$4" "plane of as many cells: ${5%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5)); relaxation work x$work"
+}
+sed 's/  shape = { type = "cylinder"; radius = 0.05; height = 0.8; };/  width = 0.3141592653589793; height = 0.8;/' \
+  scenes/pipe.scene > "$W/pipeplane.scene"
+shape_row "pipe (cylinder)" "$W/pipe" "$W/pipeplane" "$(sim_median scenes/pipe.scene "$W/pipe")" \
+  "$(sim_median "$W/pipeplane.scene" "$W/pipeplane")"
+# the vase: its chart's size, from its cracks.json
+"$B/peel" scenes/vase.scene --out "$W/vase" --quiet
+vw=$(grep -o '"width": [0-9.]*' "$W/vase/cracks.json" | head -1 | cut -d' ' -f2)
+vh=$(grep -o '"height": [0-9.]*' "$W/vase/cracks.json" | head -1 | cut -d' ' -f2)
+sed "s/  shape = { type = \"mesh\"; file = \"vase.obj\"; };/  width = $vw; height = $vh;/" scenes/vase.scene > "$W/vaseplane.scene"
+shape_row "vase (mesh)" "$W/vase" "$W/vaseplane" "$(sim_median scenes/vase.scene "$W/vase")" \
+  "$(sim_median "$W/vaseplane.scene" "$W/vaseplane")"
 
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
 # The paint peels (adhesion 0.85, as in the writers' mask scene: a third of
