@@ -412,27 +412,6 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     for (int i = 0; i < nv; i++)
         c->vscale[i] = vw[i] > 0 ? c->vscale[i] / vw[i] : 1;
     free(vw);
-    /* closing round in u: a vertex at the left edge of the box has a twin
-     * at the right edge, at the same place on the object and the same v */
-    {
-        int left = 0, twins = 0;
-        double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3);
-        for (int i = 0; i < nv; i++) {
-            if (c->uv[2 * i] > eps)
-                continue;
-            left++;
-            for (int j = 0; j < nv; j++) {
-                double d[3];
-                sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
-                if (fabs(c->uv[2 * j] - c->width) <= eps && fabs(c->uv[2 * j + 1] - c->uv[2 * i + 1]) <= eps &&
-                    sqrt(dot3(d, d)) <= eps_pos) {
-                    twins++;
-                    break;
-                }
-            }
-        }
-        c->wrap = left >= 2 && twins == left;
-    }
     /* the buckets: about two triangles each */
     int nb = nt / 2 > 1 ? nt / 2 : 1;
     c->gx = (int)fmax(1, floor(sqrt(nb * c->width / c->height) + 0.5));
@@ -478,7 +457,123 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
             c->bucket[0] = 0;
         }
     }
+    /* closing round in u: every vertex at the left edge of the box has a
+     * twin at the right edge (at the same place on the object, the same v)
+     * or nothing of the chart across the edge from it, and the other way
+     * round; and some have twins (a lathe's seam; a crate's four sides in
+     * a row, its top and bottom beside one of them) */
+    {
+        int twins = 0, lone = 0;
+        double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3), b[3];
+        for (int i = 0; i < nv && !lone; i++) {
+            int left = c->uv[2 * i] <= eps, right = c->uv[2 * i] >= c->width - eps;
+            if (!left && !right)
+                continue;
+            double other = left ? c->width : 0;
+            int twin = 0;
+            for (int j = 0; j < nv && !twin; j++) {
+                double d[3];
+                sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
+                twin = fabs(c->uv[2 * j] - other) <= eps && fabs(c->uv[2 * j + 1] - c->uv[2 * i + 1]) <= eps &&
+                       sqrt(dot3(d, d)) <= eps_pos;
+            }
+            if (twin)
+                twins++;
+            else if (peel_chart_locate(c, left ? c->width - 2 * eps : 2 * eps, c->uv[2 * i + 1], 1, b) >= 0)
+                lone++;
+        }
+        c->wrap = twins >= 4 && !lone;
+    }
     return 0;
+}
+
+/* ---- the box and the sphere: a cube's faces as a cross ---- */
+
+/* Face k of the cube [0,1]^3 at (s, t) in [0,1]^2: the point, the outward
+ * normal, and where the face lies in the cross (its corner and which of
+ * the box's sizes are its width and height). The sides in a row, front
+ * (facing -z) first, u running round them as on a cylinder; the top above
+ * the front, the bottom below it; every face's uvs the plane's way round. */
+typedef struct {
+    double o[3], es[3], et[3], n[3];
+    int w, h;        /* the box's sizes (0 x, 1 y, 2 z) across and up the face */
+    int col, row;    /* the cross's cells: the column's width adds the sizes before it */
+} NetFace;
+
+static const NetFace net_faces[6] = {
+    {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}, 0, 1, 0, 1},  /* front */
+    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, 2, 1, 1, 1},   /* right */
+    {{1, 0, 1}, {-1, 0, 0}, {0, 1, 0}, {0, 0, 1}, 0, 1, 2, 1},  /* back */
+    {{0, 0, 1}, {0, 0, -1}, {0, 1, 0}, {-1, 0, 0}, 2, 1, 3, 1}, /* left */
+    {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 0}, 0, 2, 0, 2},   /* top */
+    {{0, 0, 1}, {1, 0, 0}, {0, 0, -1}, {0, -1, 0}, 0, 2, 0, 0}, /* bottom */
+};
+
+/* The cross of faces n x n quads each; size the box's (the sphere's cube
+ * is 1 x 1 x 1, each face's uvs a quarter round, its points pushed out
+ * to the sphere by equal angles). */
+static int chart_net(const double size[3], int n, double radius, PeelChart *out, PeelError *err)
+{
+    int per = (n + 1) * (n + 1), nv = 6 * per, nt = 6 * 2 * n * n;
+    double *pos = malloc(sizeof *pos * 3 * (size_t)nv), *uv = malloc(sizeof *uv * 2 * (size_t)nv);
+    double *nrm = malloc(sizeof *nrm * 3 * (size_t)nv);
+    int *tri = malloc(sizeof *tri * 3 * (size_t)nt);
+    int rc = -1;
+    if (!pos || !uv || !nrm || !tri) {
+        peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
+        goto done;
+    }
+    /* the face sizes in the chart: a sphere's faces are quarter rounds */
+    double fs[3];
+    for (int k = 0; k < 3; k++)
+        fs[k] = radius > 0 ? M_PI / 2 * radius : size[k];
+    double col_u[4] = {0, fs[0], fs[0] + fs[2], 2 * fs[0] + fs[2]}, row_v[3] = {0, fs[2], fs[2] + fs[1]};
+    for (int f = 0, t = 0; f < 6; f++) {
+        const NetFace *F = &net_faces[f];
+        for (int j = 0; j <= n; j++)
+            for (int i = 0; i <= n; i++) {
+                int v = f * per + j * (n + 1) + i;
+                double a = (double)i / n, b = (double)j / n;
+                uv[2 * v] = col_u[F->col] + a * fs[F->w];
+                uv[2 * v + 1] = row_v[F->row] + b * fs[F->h];
+                if (radius > 0) /* equal angles across the face */
+                    a = 0.5 + 0.5 * tan((a - 0.5) * M_PI / 2), b = 0.5 + 0.5 * tan((b - 0.5) * M_PI / 2);
+                double p[3];
+                for (int k = 0; k < 3; k++)
+                    p[k] = F->o[k] + a * F->es[k] + b * F->et[k];
+                if (radius > 0) {
+                    double d[3] = {p[0] - 0.5, p[1] - 0.5, p[2] - 0.5};
+                    norm3(d);
+                    for (int k = 0; k < 3; k++)
+                        pos[3 * v + k] = radius * d[k], nrm[3 * v + k] = d[k];
+                } else
+                    for (int k = 0; k < 3; k++)
+                        pos[3 * v + k] = p[k] * size[k], nrm[3 * v + k] = F->n[k];
+            }
+        for (int j = 0; j < n; j++)
+            for (int i = 0; i < n; i++, t += 2) {
+                int a = f * per + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+                int q[6] = {a, b, d, a, d, c};
+                memcpy(&tri[3 * t], q, sizeof q);
+            }
+    }
+    rc = peel_chart_build(nv, pos, uv, nrm, nt, tri, out, err);
+done:
+    free(pos);
+    free(uv);
+    free(nrm);
+    free(tri);
+    return rc;
+}
+
+int peel_chart_box(const double size[3], PeelChart *out, PeelError *err)
+{
+    return chart_net(size, 1, 0, out, err);
+}
+
+int peel_chart_sphere(double radius, int n, PeelChart *out, PeelError *err)
+{
+    return chart_net((double[3]){1, 1, 1}, n, radius, out, err);
 }
 
 void peel_chart_free(PeelChart *c)
@@ -514,15 +609,43 @@ static void bary_of(const PeelChart *c, int t, double u, double v, double b[3])
 /* How far outside triangle t the weights put a point: 0 inside. */
 static double outside_by(const double b[3]) { return fmax(0, -fmin(b[0], fmin(b[1], b[2]))); }
 
+/* The distance on the chart from (u, v) to triangle t: 0 inside. */
+static double tri_distance(const PeelChart *c, int t, double u, double v, const double b[3])
+{
+    if (outside_by(b) <= 1e-12)
+        return 0;
+    const int *i = &c->tri[3 * (size_t)t];
+    double best = 1e300;
+    for (int k = 0; k < 3; k++) {
+        const double *p = &c->uv[2 * (size_t)i[k]], *q = &c->uv[2 * (size_t)i[(k + 1) % 3]];
+        best = fmin(best, peel_seg_dist(peel_v2(u, v), peel_v2(p[0], p[1]), peel_v2(q[0], q[1]), NULL));
+    }
+    return best;
+}
+
+/* Triangle t as a candidate for (u, v): the image of the point nearest it
+ * round a closing chart, its weights there, and how far off it is. */
+static double candidate(const PeelChart *c, int t, double u, double v, double b[3])
+{
+    double best = 1e300, bb[3];
+    for (int k = c->wrap ? -1 : 0; k <= (c->wrap ? 1 : 0); k++) {
+        bary_of(c, t, u + k * c->width, v, bb);
+        double d = tri_distance(c, t, u + k * c->width, v, bb);
+        if (d < best)
+            best = d, memcpy(b, bb, sizeof bb);
+    }
+    return best;
+}
+
 int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3])
 {
     if (c->wrap && (u < 0 || u >= c->width))
         u -= c->width * floor(u / c->width);
     int bi = (int)floor(u / c->gw), bj = (int)floor(v / c->gh);
     int best = -1;
-    double best_out = 1e300, b[3];
+    double best_d = 1e300, b[3];
     /* the point's bucket, then rings round it (for a point off the chart) */
-    for (int ring = 0; ring <= (inside ? 0 : 2) && best_out > 0; ring++) {
+    for (int ring = 0; ring <= (inside ? 0 : 2) && best_d > 0; ring++) {
         for (int j = bj - ring; j <= bj + ring; j++)
             for (int i = bi - ring; i <= bi + ring; i++) {
                 if (ring && i > bi - ring && i < bi + ring && j > bj - ring && j < bj + ring)
@@ -533,26 +656,27 @@ int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double
                 size_t k = (size_t)j * (size_t)c->gx + (size_t)ii;
                 for (int q = c->bucket[k]; q < c->bucket[k + 1]; q++) {
                     int t = c->bucket_tri[q];
-                    bary_of(c, t, u, v, b);
-                    double o = outside_by(b);
-                    if (o < best_out - 1e-12) {
-                        best_out = o, best = t;
+                    double d = inside ? (bary_of(c, t, u, v, b), outside_by(b) <= 1e-9 ? 0 : 1e300)
+                                      : candidate(c, t, u, v, b);
+                    if (d < best_d - 1e-15) {
+                        best_d = d, best = t;
                         memcpy(bary, b, sizeof b);
                     }
                 }
             }
     }
     if (inside)
-        return best >= 0 && best_out <= 1e-9 ? best : -1;
-    if (best < 0) /* far off: every triangle */
+        return best_d == 0 ? best : -1;
+    /* a point far off: the nearest of every triangle (the rings may hold
+     * one that is not the nearest, when buckets are small) */
+    if (best < 0 || best_d > fmin(c->gw, c->gh))
         for (int t = 0; t < c->nt; t++) {
             double du[3], dv[3];
             if (tri_jacobian(c, t, du, dv) == 0)
                 continue;
-            bary_of(c, t, u, v, b);
-            double o = outside_by(b);
-            if (o < best_out)
-                best_out = o, best = t, memcpy(bary, b, sizeof b);
+            double d = candidate(c, t, u, v, b);
+            if (d < best_d)
+                best_d = d, best = t, memcpy(bary, b, sizeof b);
         }
     return best;
 }

@@ -223,7 +223,8 @@ static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, Pee
     return 0;
 }
 
-/* A mesh shape's object (chart.h): the OBJ's triangles as a mesh2 with
+/* A shape laid out as a chart (a mesh, a box, a sphere: chart.h): its
+ * triangles as a mesh2 with
  * the uvs in surface coordinates, as the curls' are, and the macro that
  * paints it (peel.inc, Peel_Mesh). */
 static void pov_mesh_body(PeelWriter *w, const char *sn, const PeelSurfaceDef *def)
@@ -274,7 +275,7 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
         return;
     }
-    if (def->shape == PEEL_SHAPE_MESH) {
+    if (def->chart) {
         pov_mesh_body(w, sn, def);
         return;
     }

@@ -177,15 +177,24 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     /* a cylinder says so (a plane's part is as it always was), and its u
      * runs over [0, 2 pi r): a crack across the seam is one crack whose
      * points come in at u = 0 again */
-    int cyl = d->shape == PEEL_SHAPE_CYLINDER || (d->shape == PEEL_SHAPE_MESH && d->chart->wrap);
-    if (d->shape == PEEL_SHAPE_CYLINDER) {
-        peel_writer_puts(w, ", \"shape\": \"cylinder\", \"radius\": ");
+    int cyl = d->shape == PEEL_SHAPE_CYLINDER || (d->chart && d->chart->wrap);
+    if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
+        peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
     } else if (d->shape == PEEL_SHAPE_MESH) {
-        /* a mesh: its file, whether its u closes round, and the range of
-         * its scale (a length on the object per surface length, chart.h) */
         peel_writer_puts(w, ", \"shape\": \"mesh\", \"file\": ");
         peel_writer_json_string(w, d->mesh_file);
+    } else if (d->shape == PEEL_SHAPE_BOX) {
+        peel_writer_puts(w, ", \"shape\": \"box\", \"size\": [");
+        for (int k = 0; k < 3; k++) {
+            peel_writer_puts(w, k ? ", " : "");
+            peel_writer_len(w, d->box[k], 6, u);
+        }
+        peel_writer_puts(w, "]");
+    }
+    if (d->chart) {
+        /* a chart: whether its u closes round, and the range of its scale
+         * (a length on the object per surface length, chart.h) */
         peel_writer_printf(w, ", \"wraps\": %s, \"scale\": [", d->chart->wrap ? "true" : "false");
         peel_writer_num(w, d->chart->scale_min, 6);
         peel_writer_puts(w, ", ");

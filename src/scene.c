@@ -492,7 +492,7 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
         s->cell_size = fmax(s->width, s->height) / s->cells;
     }
     s->cells = 0;
-    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER || (s->shape == PEEL_SHAPE_MESH && s->chart && s->chart->wrap);
+    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER || (s->chart && s->chart->wrap);
     s->wrap[1] = s->tile;
     /* round a cylinder (or a mesh that closes round): a whole number of
      * cells, the nearest to the size asked */
@@ -747,32 +747,67 @@ static int read_surface(Ctx *c, config_setting_t *g,
     return check_surface(c, g, opt, s);
 }
 
-/* A mesh shape's OBJ, found from the scene's folder, read in the scene's
- * units: the surface is its uv chart (chart.h). */
-static int read_mesh(Ctx *c, const config_setting_t *sh, const config_setting_t *g, PeelSurfaceDef *s)
+/* A shape laid out as a chart (a mesh's OBJ, found from the scene's
+ * folder and read in the scene's units; a box's or a sphere's cross of
+ * faces): the surface is the chart, its size the chart's (chart.h). */
+static int read_chart(Ctx *c, const config_setting_t *sh, const config_setting_t *g, PeelSurfaceDef *s)
 {
-    const config_setting_t *fs = config_setting_get_member(sh, "file");
-    const char *file = fs ? config_setting_get_string(fs) : NULL;
-    if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file)
-        return fail(c, fs ? fs : sh, "a mesh shape needs 'file', the path of a Wavefront OBJ with uvs");
     static const char *size_keys[] = {"width", "height"};
+    static const char *names[] = {"", "", "mesh", "box", "sphere"};
     for (int k = 0; k < 2; k++)
         if (config_setting_get_member(g, size_keys[k]))
             return fail(c, config_setting_get_member(g, size_keys[k]),
-                        "a mesh's size is its uv chart's (laid out with the object's area): give no '%s'", size_keys[k]);
-    snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
-    char path[8192];
-    if (file[0] == '/' || !c->dir)
-        snprintf(path, sizeof path, "%s", file);
-    else
-        snprintf(path, sizeof path, "%s/%s", c->dir, file);
+                        "a %s's size is its uv chart's (laid out with the object's area): give no '%s'", names[s->shape],
+                        size_keys[k]);
     PeelChart *chart = calloc(1, sizeof *chart);
     if (!chart)
-        return fail(c, fs, "out of memory");
+        return fail(c, sh, "out of memory");
     PeelError why;
-    if (peel_chart_read_obj(path, s->unit.metres, chart, &why)) {
+    const config_setting_t *at = sh;
+    int rc;
+    if (s->shape == PEEL_SHAPE_MESH) {
+        const config_setting_t *fs = config_setting_get_member(sh, "file");
+        const char *file = fs ? config_setting_get_string(fs) : NULL;
+        if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file) {
+            free(chart);
+            return fail(c, fs ? fs : sh, "a mesh shape needs 'file', the path of a Wavefront OBJ with uvs");
+        }
+        snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
+        char path[8192];
+        if (file[0] == '/' || !c->dir)
+            snprintf(path, sizeof path, "%s", file);
+        else
+            snprintf(path, sizeof path, "%s/%s", c->dir, file);
+        at = fs;
+        rc = peel_chart_read_obj(path, s->unit.metres, chart, &why);
+    } else if (s->shape == PEEL_SHAPE_BOX) {
+        const config_setting_t *sz = config_setting_get_member(sh, "size");
+        if (!sz) {
+            free(chart);
+            return fail(c, sh, "a box needs 'size', [x, y, z]");
+        }
+        if (get_vec(c, sz, 3, 1e-6, 1e6, 1, s->box)) {
+            free(chart);
+            return -1;
+        }
+        at = sz;
+        rc = peel_chart_box(s->box, chart, &why);
+    } else {
+        const config_setting_t *r = config_setting_get_member(sh, "radius");
+        if (!r) {
+            free(chart);
+            return fail(c, sh, "a sphere needs 'radius'");
+        }
+        if (get_length(c, r, 1e-6, 1e6, &s->radius)) {
+            free(chart);
+            return -1;
+        }
+        at = r;
+        rc = peel_chart_sphere(s->radius, PEEL_SPHERE_QUADS, chart, &why);
+    }
+    if (rc) {
         free(chart);
-        return fail(c, fs, "'shape.file' (surface '%s'): %s", s->name, why.msg);
+        return fail(c, at, "'shape%s' (surface '%s'): %s", s->shape == PEEL_SHAPE_MESH ? ".file" : "", s->name, why.msg);
     }
     s->chart = chart;
     s->width = chart->width;
@@ -780,10 +815,11 @@ static int read_mesh(Ctx *c, const config_setting_t *sh, const config_setting_t 
     return 0;
 }
 
-/* A surface's shape = { type = "plane" | "cylinder" | "mesh"; ... }
- * (interfaces.md): a cylinder's radius (and height, or the surface's) fix
- * its size, the width being the way round, 2 pi r; a mesh's uv chart
- * fixes its. */
+/* A surface's shape = { type = "plane" | "cylinder" | "mesh" | "box" |
+ * "sphere"; ... } (interfaces.md), each type with its own keys: a
+ * cylinder's radius (and height, or the surface's) fix its size, the
+ * width being the way round, 2 pi r; the others are laid out as a chart,
+ * which fixes theirs. */
 static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t *defaults, PeelSurfaceDef *s)
 {
     const config_setting_t *sh = config_setting_get_member(g, "shape");
@@ -792,32 +828,47 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
     s->shape = PEEL_SHAPE_PLANE;
     if (!sh)
         return 0;
-    static const char *shape_keys[] = {"type", "radius", "height", "file"};
+    static const char *shape_keys[] = {"type", "radius", "height", "file", "size"};
+    static const struct {
+        const char *type, *keys, *says;
+    } types[] = {
+        {"plane", "", "a plane shape takes no other key (its size is width and height)"},
+        {"cylinder", "radius height", "a cylinder takes 'radius' and 'height'"},
+        {"mesh", "file", "a mesh shape takes only 'file' (its size is its uvs')"},
+        {"box", "size", "a box takes only 'size', [x, y, z]"},
+        {"sphere", "radius", "a sphere takes only 'radius'"},
+    };
     if (!config_setting_is_group(sh))
         return fail(c, sh, "'shape' must be a group { type = \"cylinder\"; radius = ...; }");
-    if (check_known(c, sh, shape_keys, 4, "a shape"))
+    if (check_known(c, sh, shape_keys, 5, "a shape"))
         return -1;
     const config_setting_t *t = config_setting_get_member(sh, "type");
     const char *type = t ? config_setting_get_string(t) : NULL;
     if (!type)
-        return fail(c, t ? t : sh, "a shape needs 'type', a string: \"plane\", \"cylinder\" or \"mesh\"");
-    if (!strcmp(type, "plane"))
-        return config_setting_length(sh) == 1 ? 0 : fail(c, sh, "a plane shape takes no other key (its size is width and height)");
-    if (!strcmp(type, "mesh")) {
-        s->shape = PEEL_SHAPE_MESH;
-        for (int k = 1; k < 3; k++)
-            if (config_setting_get_member(sh, shape_keys[k]))
-                return fail(c, config_setting_get_member(sh, shape_keys[k]), "a mesh shape takes only 'file' (its size is its uvs')");
-        return read_mesh(c, sh, g, s);
-    }
-    if (strcmp(type, "cylinder")) {
+        return fail(c, t ? t : sh, "a shape needs 'type', a string: \"plane\", \"cylinder\", \"mesh\", \"box\" or \"sphere\"");
+    int k = 0;
+    while (k < 5 && strcmp(type, types[k].type))
+        k++;
+    if (k == 5) {
         char shown[64];
         peel_printable(type, shown, sizeof shown);
-        return fail(c, t, "shape type '%s' is not one peel makes: \"plane\", \"cylinder\" or \"mesh\" (spheres and boxes are not made yet: a sphere or a box as an OBJ mesh with uvs works)", shown);
+        return fail(c, t, "shape type '%s' is not one peel makes: \"plane\", \"cylinder\", \"mesh\", \"box\" or \"sphere\"", shown);
     }
-    s->shape = PEEL_SHAPE_CYLINDER;
-    if (config_setting_get_member(sh, "file"))
-        return fail(c, config_setting_get_member(sh, "file"), "a cylinder takes no 'file' (a mesh shape does)");
+    /* each type's own keys */
+    for (int i = 0; i < config_setting_length(sh); i++) {
+        const config_setting_t *e = config_setting_get_elem(sh, (unsigned)i);
+        const char *name = config_setting_name(e);
+        const char *at = strstr(types[k].keys, name);
+        size_t n = strlen(name);
+        if (strcmp(name, "type") && !(at && (at == types[k].keys || at[-1] == ' ') && (at[n] == ' ' || !at[n])))
+            return fail(c, e, "%s", types[k].says);
+    }
+    static const int shapes[] = {PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH, PEEL_SHAPE_BOX, PEEL_SHAPE_SPHERE};
+    s->shape = shapes[k];
+    if (s->shape == PEEL_SHAPE_PLANE)
+        return 0;
+    if (s->shape != PEEL_SHAPE_CYLINDER)
+        return read_chart(c, sh, g, s);
     const config_setting_t *r = config_setting_get_member(sh, "radius");
     if (!r)
         return fail(c, sh, "a cylinder needs 'radius'");
@@ -1637,6 +1688,13 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             char shown[sizeof s->mesh_file * 4];
             peel_printable(s->mesh_file, shown, sizeof shown);
             fprintf(out, "    shape = { type = \"mesh\"; file = \"%s\"; };\n", shown);
+        } else if (s->shape == PEEL_SHAPE_BOX) {
+            char a[32], b[32], d[32];
+            fprintf(out, "    shape = { type = \"box\"; size = [%s, %s, %s]; };\n", fnum(a, peel_unit_from_metres(&s->unit, s->box[0])),
+                    fnum(b, peel_unit_from_metres(&s->unit, s->box[1])), fnum(d, peel_unit_from_metres(&s->unit, s->box[2])));
+        } else if (s->shape == PEEL_SHAPE_SPHERE) {
+            char a[32];
+            fprintf(out, "    shape = { type = \"sphere\"; radius = %s; };\n", fnum(a, peel_unit_from_metres(&s->unit, s->radius)));
         }
         char group[64] = "";
         for (size_t k = 0; k < N_KEYS; k++) {

@@ -47,6 +47,17 @@ int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelErr
  * (face normals, counter-clockwise outwards). */
 int peel_chart_build(int nv, const double *pos, const double *uv, const double *nrm, int nt, const int *tri,
                      PeelChart *out, PeelError *err);
+/* The shapes made of a cube's six faces laid out as a cross on one chart:
+ * the four sides in a row (u runs round them, front first: the face
+ * towards -z, as a plane's paint), the top above the front, the bottom
+ * below it. Six of the cube's twelve edges are joined on the chart (the
+ * four upright ones, the front's top and bottom); the other six are
+ * borders (docs/model.md, "Boxes and spheres").
+ * A box from (0, 0, 0) to size; a sphere of radius about the origin, each
+ * face n x n quads pushed out to it by equal angles (its cells within
+ * 1.5 x of one another in area). */
+int peel_chart_box(const double size[3], PeelChart *out, PeelError *err);
+int peel_chart_sphere(double radius, int n, PeelChart *out, PeelError *err);
 void peel_chart_free(PeelChart *c);
 double peel_chart_bytes(const PeelChart *c);
 

@@ -61,7 +61,10 @@ typedef struct PeelMaskDef {
     int height;       /* resolved */
 } PeelMaskDef;
 
-enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH };
+enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH, PEEL_SHAPE_BOX, PEEL_SHAPE_SPHERE };
+
+/* quads along each edge of a sphere's six faces (chart.h) */
+#define PEEL_SPHERE_QUADS 24
 
 struct PeelChart;
 
@@ -79,8 +82,9 @@ typedef struct PeelSurfaceDef {
                             * (folded into age, adhesion and max_cracks when read) */
     int tile;              /* periodic in u and v: cracks cross the edges */
     int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
-    double radius;         /* a cylinder's, metres */
-    struct PeelChart *chart; /* a mesh's uv chart (chart.h), owned by the scene */
+    double radius;         /* a cylinder's or a sphere's, metres */
+    double box[3];         /* a box's size, metres */
+    struct PeelChart *chart; /* a mesh's, a box's or a sphere's chart (chart.h), owned by the scene */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */
