@@ -241,7 +241,7 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
 	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
 	mv -f build/render/figures.tmp.png $@
-figures: figures.png pipe.png vase.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
+figures: figures.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
 
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
@@ -279,6 +279,8 @@ help:
 	@echo "  make plain.png     scenes/plain.scene: a board of nothing but a size, the defaults' look"
 	@echo "  make pipe.png      scenes/pipe.scene: a painted pipe, a surface of shape cylinder"
 	@echo "  make vase.png      scenes/vase.scene: a painted vase, a surface of shape mesh (scenes/vase.obj)"
+	@echo "  make crate.png     scenes/crate.scene: a painted crate, a surface of shape box"
+	@echo "  make ball.png      scenes/ball.scene: a painted ball, a surface of shape sphere"
 	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the pieces on the ground"
 	@echo "  make primer.png    scenes/primer.scene: the door, a top coat over a primer over wood (and primer_close.png)"
 	@echo "  make wallpaper.png  scenes/wallpaper.scene: paint over wallpaper over plaster (and wallpaper_close.png)"
@@ -287,7 +289,7 @@ help:
 	@echo "  make textures      make the strength textures of textures/ again"
 	@echo "  make meshes        make the vase's mesh, scenes/vase.obj, again (tools/lathe.c)"
 	@echo "  make bench         the performance benchmark (build/bench.json; RUNS=$(RUNS) runs a case, SCALE_MAX=$(SCALE_MAX) cells)"
-	@echo "  make fuzz          libFuzzer over scene parsing and texture loading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
+	@echo "  make fuzz          libFuzzer over scene parsing, texture loading and OBJ reading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
 	@echo "  make test          every test; ends with 'N passed, N failed'"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
 	@echo "  make install       PREFIX=$(PREFIX): bin/peel, lib/peel/peel_oiio.so, share/peel/povray/ (make uninstall)"
@@ -302,7 +304,7 @@ help:
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)

@@ -340,6 +340,20 @@ check "a mesh: the vase closes round (cracks.json says mesh, wraps, u in [0, W),
   '$PEEL' scenes/vase.scene --print-scene > '$T/vase.txt' && grep -q 'shape = { type = \"mesh\"; file = \"vase.obj\"; };' '$T/vase.txt' &&
   mkdir -p '$T/vrb' && cp scenes/vase.obj '$T/vrb/' && cp '$T/vase.txt' '$T/vrb/vase.scene' &&
   '$PEEL' '$T/vrb/vase.scene' --print-scene > '$T/vase2.txt' && cmp '$T/vase.txt' '$T/vase2.txt'"
+check "a box and a sphere: cracks.json says so, with their size; --print-scene reads back" sh -c "
+  '$PEEL' scenes/crate.scene --out '$T/crate' --quiet && '$PEEL' scenes/ball.scene --out '$T/ball' --quiet &&
+  grep -q '\"shape\": \"box\", \"size\": \[0.500000, 0.350000, 0.400000\], \"wraps\": true, \"scale\": \[1.000000, 1.000000\]' '$T/crate/cracks.json' &&
+  grep -q '\"shape\": \"sphere\", \"radius\": 0.150000, \"wraps\": true' '$T/ball/cracks.json' &&
+  grep -q '  Peel_Mesh(crate_crate_Body,' '$T/crate/crate.inc' && grep -q '  Peel_Mesh(ball_ball_Body,' '$T/ball/ball.inc' &&
+  for n in crate ball; do '$PEEL' scenes/\$n.scene --print-scene > '$T/'\$n.txt && '$PEEL' '$T/'\$n.txt --print-scene > '$T/'\$n.2.txt &&
+    cmp '$T/'\$n.txt '$T/'\$n.2.txt || exit 1; done &&
+  grep -q 'shape = { type = \"box\"; size = \[0.5, 0.35, 0.4\]; };' '$T/crate.txt' && grep -q 'shape = { type = \"sphere\"; radius = 0.15; };' '$T/ball.txt'"
+check "a box's corners show no board: unbroken paint renders in the paint's colour only, edges and corners too" sh -c "
+  '$PEEL' scenes/crate.scene --out '$T/crate0' --quiet --set sim.max_cracks=0 &&
+  printf '#version 3.7;\n#include \"peel.inc\"\n#include \"crate.inc\"\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <-0.5, 0.6, -0.6> look_at <0.25, 0.17, 0.2> angle 45 }\nbackground { rgb <0, 0, 1> }\nobject { crate_crate_Object(texture { pigment { rgb <1, 1, 1> } finish { ambient 1 diffuse 0 } }, texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }, texture { pigment { rgb <0, 1, 0> } finish { ambient 1 diffuse 0 } }) }\n' > '$T/crate0.pov' &&
+  povray -D +I'$T/crate0.pov' +O'$T/crate0.png' +W160 +H120 -A +WT2 +Lpovray +L'$T/crate0' > '$T/crate0.log' 2>&1 &&
+  oiiotool '$T/crate0.png' --printstats | grep -q 'Stats Max: 255 255 255 (of 255)' &&
+  oiiotool '$T/crate0.png' --chsum:weight=1,-1,0 --printstats | grep -q 'Stats Max: 0.000000'"
 check "scenes/vase.obj is what tools/lathe.c writes (make meshes)" sh -c "
   cc -O2 -o '$T/lathe' tools/lathe.c -lm && '$T/lathe' \$(sed -n 's/^LATHE_ARGS = //p' Makefile) '$T/vase.obj' &&
   cmp '$T/vase.obj' scenes/vase.obj && ! '$T/lathe' 2 2 '$T/x.obj' 2>/dev/null"
@@ -636,9 +650,9 @@ POV
   check "a cylinder renders round the y axis with its curls (pipe.pov), no warning" sh -c "
     povray -D +Ipovray/pipe.pov +O'$T/pipe.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/pipe' > '$T/pipe.log' 2>&1 &&
     ! grep -E 'Warning:|Possible' '$T/pipe.log'"
-  check "a mesh renders with its mask and curls (vase.pov), no warning" sh -c "
-    povray -D +Ipovray/vase.pov +O'$T/vase.png' +W64 +H64 -A +WT2 +Lpovray +L'$T/vase' > '$T/vase.log' 2>&1 &&
-    ! grep -E 'Warning:|Possible' '$T/vase.log'"
+  check "a mesh, a box and a sphere render with their masks and curls (vase.pov, crate.pov, ball.pov), no warning" sh -c "
+    for n in vase crate ball; do povray -D +Ipovray/\$n.pov +O'$T/'\$n.png +W64 +H64 -A +WT2 +Lpovray +L'$T/'\$n > '$T/'\$n.log 2>&1 &&
+      ! grep -E 'Warning:|Possible' '$T/'\$n.log || exit 1; done"
   check "a cylinder's frames render through frames.inc (each surface through its own macro)" sh -c "
     '$PEEL' scenes/pipe.scene --out '$T/pipef' --quiet --frames 2 &&
     printf '#version 3.7;\\n#include \"peel.inc\"\\n#declare pipe_Frame = 1;\\n#include \"frames.inc\"\\nglobal_settings { assumed_gamma 1.0 }\\ncamera { location <0, 0.4, -1.4> look_at <0, 0.4, 0> }\\nlight_source { <-1, 2, -2> color rgb 1 }\\nobject { pipe_Object(0, texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } }, texture { pigment { rgb 0.5 } }) }\\n' > '$T/pipef.pov' &&

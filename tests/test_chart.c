@@ -429,3 +429,106 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_expect_eq(load_text("surfaces = ({ name = \"s\";\n shape = { type = \"mesh\"; file = \"none.obj\"; }; });", &sc, &err, NULL, 0), -1);
     cr_expect(strstr(err.msg, ":2: 'shape.file' (surface 's'): ") && strstr(err.msg, "none.obj: cannot open the mesh"), "%s", err.msg);
 }
+
+/* ---- the box and the sphere ---- */
+
+/* The scene text of a shape with the flat panel's kind of paint. */
+static void run_shape(const char *shape, double h, double dr, int seed, Run *r)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "surfaces = ({ name = \"s\"; shape = %s; cell_size = %g; seed = %d;"
+             " paint = { stress = 1.0; strength_break = { value = 0.85; noise = { scale = 0.08; amplitude = 0.2; }; };"
+             " relax_dist = %g; adhesion = { value = 0.9; noise = { scale = 0.1; amplitude = 0.1; }; }; };"
+             " sim = { max_cracks = 100000; }; mask = { width = 64; }; });",
+             shape, h, seed, dr);
+    run_text(text, r);
+}
+
+Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_at_the_equator)
+{
+    double R = 0.2, len[2] = {0, 0};
+    for (int seed = 1; seed <= 2; seed++) {
+        Run r;
+        run_shape("{ type = \"sphere\"; radius = 0.2; }", 0.003, 0.03, seed, &r);
+        const PeelChart *c = r.def.chart;
+        cr_assert(c && r.def.shape == PEEL_SHAPE_SPHERE && r.def.wrap[0]);
+        cr_expect(fabs(c->area - 4 * M_PI * R * R) / (4 * M_PI * R * R) < 0.01, "area %g", c->area);
+        if (seed == 1) {
+            /* a cell's area on the sphere: h^2 times its triangle's scale squared */
+            double amin = 1e300, amax = 0;
+            int nx, ny;
+            peel_grid_dims(r.grid, &nx, &ny);
+            for (int cell = 0; cell < nx * ny; cell++) {
+                PeelVec2 q = peel_grid_cell_centre(r.grid, cell);
+                double b[3];
+                int t = peel_chart_locate(c, q.x, q.y, 1, b);
+                cr_expect_eq(t < 0, peel_grid_off_chart(r.grid, cell), "cell %d: on the chart %d", cell, t >= 0);
+                if (t < 0)
+                    continue;
+                double a = r.def.cell_size * r.def.cell_size * c->tscale[t] * c->tscale[t];
+                amin = fmin(amin, a), amax = fmax(amax, a);
+            }
+            cr_expect(amax <= 2 * amin, "cells from %g to %g m2 on the sphere", amin, amax);
+        }
+        /* crack length on the sphere in the caps past 60 degrees of
+         * latitude, and in the band within 30 degrees of the equator */
+        for (int k = 0; k < r.snap.net.n; k++) {
+            const PeelCrack *cr = &r.snap.net.cracks[k];
+            for (int p = 0; p + 1 < cr->n; p++) {
+                double a[3], b[3];
+                peel_chart_point(c, (double[3]){cr->pts[p].x, cr->pts[p].y, 0}, a);
+                peel_chart_point(c, (double[3]){cr->pts[p + 1].x, cr->pts[p + 1].y, 0}, b);
+                double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+                double lat = asin(fmin(1, fabs(a[1] + b[1]) / 2 / R)) * 180 / M_PI;
+                if (d > 0.02)
+                    continue; /* a segment across the seam's two images */
+                if (lat > 60)
+                    len[0] += d;
+                else if (lat < 30)
+                    len[1] += d;
+            }
+        }
+        run_free(&r);
+    }
+    double caps = 2 * 2 * M_PI * R * R * (1 - sin(M_PI / 3)), band = 2 * 2 * M_PI * R * R * sin(M_PI / 6);
+    double ratio = (len[0] / caps) / (len[1] / band);
+    cr_expect(ratio > 0.8 && ratio < 1.2, "crack length per m2: caps %g, equator %g (ratio %g)", len[0] / caps,
+              len[1] / band, ratio);
+}
+
+Test(chart, a_boxs_cracks_run_on_round_its_edges_and_its_corners_show_no_board)
+{
+    Run r;
+    run_shape("{ type = \"box\"; size = [0.3, 0.2, 0.25]; }", 0.003, 0.03, 3, &r);
+    const PeelChart *c = r.def.chart;
+    cr_assert(c && r.def.shape == PEEL_SHAPE_BOX);
+    cr_expect(fabs(r.def.width - 1.1) < 1e-9 && fabs(r.def.height - 0.7) < 1e-9, "%g x %g", r.def.width, r.def.height);
+    cr_expect(r.def.wrap[0] && !r.def.wrap[1], "the four sides close round");
+    cr_expect(fabs(c->scale_min - 1) < 1e-9 && fabs(c->scale_max - 1) < 1e-9, "a box's faces are flat and unstretched");
+    /* a crack with points on two faces: over an edge of the box */
+    int across = 0;
+    for (int k = 0; k < r.snap.net.n; k++) {
+        const PeelCrack *cr = &r.snap.net.cracks[k];
+        int face0 = -1;
+        for (int p = 0; p < cr->n; p++) {
+            double n[3], eu[3], ev[3];
+            peel_chart_frame(c, cr->pts[p].x, cr->pts[p].y, eu, ev, n);
+            int face = (int)floor(n[0] + 0.5) + 3 * (int)floor(n[1] + 0.5) + 9 * (int)floor(n[2] + 0.5);
+            if (face0 == -1)
+                face0 = face + 100;
+            else if (face + 100 != face0) {
+                across++;
+                break;
+            }
+        }
+    }
+    cr_expect_gt(across, 0, "no crack runs over an edge of the box");
+    /* the box's outside is all paint: its body is its six faces, nothing
+     * behind them (a plane has a board of Peel_Depth, base at its sides) */
+    PeelMap map = peel_map_mesh(c);
+    double p[3];
+    peel_map_point(&map, (double[3]){0.01, 0.3, 0}, p);
+    cr_expect(fabs(p[2]) < 1e-12 && fabs(p[0] - 0.01) < 1e-12 && fabs(p[1] - 0.05) < 1e-12, "front at %g %g %g", p[0], p[1], p[2]);
+    run_free(&r);
+}

@@ -92,6 +92,12 @@ vh=$(grep -o '"height": [0-9.]*' "$W/vase/cracks.json" | head -1 | cut -d' ' -f2
 sed "s/  shape = { type = \"mesh\"; file = \"vase.obj\"; };/  width = $vw; height = $vh;/" scenes/vase.scene > "$W/vaseplane.scene"
 shape_row "vase (mesh)" "$W/vase" "$W/vaseplane" "$(sim_median scenes/vase.scene "$W/vase")" \
   "$(sim_median "$W/vaseplane.scene" "$W/vaseplane")"
+# the ball: a square of the sphere's area (its chart's box is twice that,
+# half of it off the chart)
+side=$(awk 'BEGIN { printf "%.9f", sqrt(4 * 3.14159265358979 * 0.15 * 0.15) }')
+sed "s/  shape = { type = \"sphere\"; radius = 0.15; };/  width = $side; height = $side;/" scenes/ball.scene > "$W/ballplane.scene"
+shape_row "ball (sphere)" "$W/ball" "$W/ballplane" "$(sim_median scenes/ball.scene "$W/ball")" \
+  "$(sim_median "$W/ballplane.scene" "$W/ballplane")"
 
 # ---- scaling: one isotropic scene, 50 k to 12.8 M cells ----
 # The paint peels (adhesion 0.85, as in the writers' mask scene: a third of

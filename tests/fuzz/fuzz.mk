@@ -1,4 +1,5 @@
-# make fuzz: clang's libFuzzer over scene parsing and texture loading,
+# make fuzz: clang's libFuzzer over scene parsing, texture loading and the
+# mesh shape's OBJ reader,
 # with AddressSanitizer and UBSan (included by the Makefile).
 FZ = build/fuzz
 FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
@@ -12,14 +13,17 @@ $(FZ)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
 $(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) | $(FZ)/peel_oiio.so
 	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
 	clang++ -g -O1 -fsanitize=fuzzer,address,undefined -o $@ $@.o $(filter %.o,$^) $(LIBS)
-fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture
-	@mkdir -p $(FZ)/corpus_scene $(FZ)/corpus_texture
+fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture $(FZ)/fuzz_obj $(B)/lathe
+	@mkdir -p $(FZ)/corpus_scene $(FZ)/corpus_texture $(FZ)/corpus_obj
 	@cp scenes/*.scene tests/scenes/*.scene $(FZ)/corpus_scene/
 	@for f in tests/bad/*.scene; do [ -f "$$f" ] && cp "$$f" $(FZ)/corpus_scene/; done; true
 	@for f in textures/*.png tests/bad/*.png tests/bad/*.webp tests/ref/*.png; do [ -f "$$f" ] && { printf '\000' | cat - "$$f" > $(FZ)/corpus_texture/$$(basename $$f); }; done; true
+	@cp tests/scenes/*.obj tests/bad/*.obj $(FZ)/corpus_obj/
+	@$(B)/lathe 8 4 $(FZ)/corpus_obj/lathe.obj
 	@rm -f $(FZ)/crash-* $(FZ)/leak-* $(FZ)/oom-* $(FZ)/timeout-*
 	@$(call fuzz_run,fuzz_scene,scene,4096)
 	@$(call fuzz_run,fuzz_texture,texture,65536)
+	@$(call fuzz_run,fuzz_obj,obj,65536)
 
 # A run passes when libFuzzer ended normally ("Done N runs"), said no ERROR
 # and left no crash, leak, out-of-memory or timeout input in $(FZ)/ (the
