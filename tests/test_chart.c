@@ -445,8 +445,30 @@ static void run_shape(const char *shape, double h, double dr, int seed, Run *r)
     run_text(text, r);
 }
 
+/* Every curl vertex mapped: how near the origin, how far. */
+typedef struct {
+    PeelMap map;
+    double rmin, rmax;
+    long long nv;
+} OnSphere;
+
+static int on_sphere(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    OnSphere *o = ctx;
+    for (int i = 0; i < m->nv; i++) {
+        double p[3];
+        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
+        double r = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
+    }
+    o->nv += m->nv;
+    return 0;
+}
+
 Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_at_the_equator)
 {
+    PeelError err_of_run = {{0}};
     double R = 0.2, len[2] = {0, 0};
     for (int seed = 1; seed <= 2; seed++) {
         Run r;
@@ -471,6 +493,17 @@ Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_a
             }
             cr_expect(amax <= 2 * amin, "cells from %g to %g m2 on the sphere", amin, amax);
         }
+        /* the curls lie on the sphere, none inside it (beyond the facets'
+         * depth under it, 24 to a quarter round) and none floating off */
+        OnSphere os = {peel_map_mesh(c), 1e300, 0, 0};
+        long long faces;
+        cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, on_sphere, &os, &faces, &err_of_run), 0, "%s", err_of_run.msg);
+        /* a facet's depth under the sphere: half a quad's diagonal, the
+         * quad as large as the chart's scale makes it (and a tenth more) */
+        double sag = R * (1 - cos(M_PI / 2 / PEEL_SPHERE_QUADS * sqrt(0.5) * c->scale_max * 1.1));
+        cr_expect_gt(os.nv, 100);
+        cr_expect(os.rmin >= R - sag, "a curl vertex at %g from the centre of a sphere of %g", os.rmin, R);
+        cr_expect(os.rmax <= R + 2.5 * r.def.curl.radius + r.def.curl.offset + r.def.curl.thickness, "a curl reaches %g", os.rmax);
         /* crack length on the sphere in the caps past 60 degrees of
          * latitude, and in the band within 30 degrees of the equator */
         for (int k = 0; k < r.snap.net.n; k++) {

@@ -19,6 +19,8 @@ now() { date +%s.%N; }
 stats() { echo "$1" | tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {printf "%.4f %.4f %.4f", a[int((NR+1)/2)], a[1], a[NR]}'; }
 # field FILE KEY: a number from the totals of a stats.json
 field() { sed -n 's/.*"totals": {\(.*\)}.*/\1/p' "$1" | tr ',' '\n' | sed -n "s/ *\"$2\": *//p"; }
+# the first surface's value of a field of stats.json
+surface_field() { grep -o "\"$2\": [0-9.]*" "$1" | head -1 | cut -d' ' -f2; }
 row() { # row NAME "median min max" TARGET_TEXT [extra]
   set -- "$1" $2 "$3" "${4:-}"
   printf '%-34s %9s %9s %9s  %s\n' "$1" "$2" "$3" "$4" "$5 $6"
@@ -78,7 +80,7 @@ shape_row() { # shape_row NAME SHAPE_OUT PLANE_OUT SHAPE_STATS PLANE_STATS
   ratio=$(awk -v a="${4%% *}" -v b="${5%% *}" 'BEGIN { printf "%.2f", a / b }')
   # the two networks differ (no side borders round the pipe, a chart's own
   # borders): the work too
-  work=$(awk -v a="$(field "$2/stats.json" relax_updates)" -v b="$(field "$3/stats.json" relax_updates)" 'BEGIN { printf "%.2f", a / b }')
+  work=$(awk -v a="$(surface_field "$2/stats.json" relax_updates)" -v b="$(surface_field "$3/stats.json" relax_updates)" 'BEGIN { printf "%.2f", a / b }')
   row "$1: simulation" "$4" "plane of as many cells: ${5%% *} s; ratio $ratio (<= 1.5: $(verdict "$ratio" 1.5)); relaxation work x$work"
 }
 sed 's/  shape = { type = "cylinder"; radius = 0.05; height = 0.8; };/  width = 0.3141592653589793; height = 0.8;/' \
