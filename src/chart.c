@@ -295,6 +295,26 @@ static double tri_jacobian(const PeelChart *c, int t, double du[3], double dv[3]
     return 0.5 * det;
 }
 
+/* A vertex at an edge of the chart's box, sorted by its v. */
+typedef struct {
+    double v;
+    int i;
+} EdgeVertex;
+
+static int by_v(const void *a, const void *b)
+{
+    double x = ((const EdgeVertex *)a)->v, y = ((const EdgeVertex *)b)->v;
+    return (x > y) - (x < y);
+}
+
+/* The bucket of x along an axis of n buckets of size b: -1 before it, n
+ * past it (compared as doubles: x may be anything finite). */
+static int bucket_of(double x, double b, int n)
+{
+    double i = floor(x / b);
+    return !(i >= 0) ? -1 : (i >= n ? n : (int)i);
+}
+
 static int chart_oom(PeelChart *c, PeelError *err)
 {
     peel_chart_free(c);
@@ -414,12 +434,8 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     free(vw);
     /* the buckets: about two triangles each */
     int nb = nt / 2 > 1 ? nt / 2 : 1;
-    c->gx = (int)fmax(1, floor(sqrt(nb * c->width / c->height) + 0.5));
-    c->gy = (int)fmax(1, floor(nb / (double)c->gx + 0.5));
-    if (c->gx > 4096)
-        c->gx = 4096;
-    if (c->gy > 4096)
-        c->gy = 4096;
+    c->gx = (int)fmin(4096, fmax(1, floor(sqrt(nb * c->width / c->height) + 0.5)));
+    c->gy = (int)fmin(4096, fmax(1, floor(nb / (double)c->gx + 0.5)));
     c->gw = c->width / c->gx, c->gh = c->height / c->gy;
     size_t ng = (size_t)c->gx * (size_t)c->gy;
     if (!(c->bucket = calloc(ng + 1, sizeof *c->bucket)))
@@ -435,8 +451,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
                 x0 = fmin(x0, c->uv[2 * (size_t)v[q]]), x1 = fmax(x1, c->uv[2 * (size_t)v[q]]);
                 y0 = fmin(y0, c->uv[2 * (size_t)v[q] + 1]), y1 = fmax(y1, c->uv[2 * (size_t)v[q] + 1]);
             }
-            int i0 = (int)fmax(0, floor(x0 / c->gw)), i1 = (int)fmin(c->gx - 1, floor(x1 / c->gw));
-            int j0 = (int)fmax(0, floor(y0 / c->gh)), j1 = (int)fmin(c->gy - 1, floor(y1 / c->gh));
+            int i0 = bucket_of(x0, c->gw, c->gx), i1 = bucket_of(x1, c->gw, c->gx);
+            int j0 = bucket_of(y0, c->gh, c->gy), j1 = bucket_of(y1, c->gh, c->gy);
+            i0 = i0 < 0 ? 0 : i0, j0 = j0 < 0 ? 0 : j0;
+            i1 = i1 >= c->gx ? c->gx - 1 : i1, j1 = j1 >= c->gy ? c->gy - 1 : j1;
             for (int j = j0; j <= j1; j++)
                 for (int i = i0; i <= i1; i++) {
                     size_t b = (size_t)j * (size_t)c->gx + (size_t)i;
@@ -461,29 +479,35 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
      * twin at the right edge (at the same place on the object, the same v)
      * or nothing of the chart across the edge from it, and the other way
      * round; and some have twins (a lathe's seam; a crate's four sides in
-     * a row, its top and bottom beside one of them) */
-    {
-        int twins = 0, lone = 0;
-        double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3), b[3];
-        for (int i = 0; i < nv && !lone; i++) {
-            int left = c->uv[2 * i] <= eps, right = c->uv[2 * i] >= c->width - eps;
-            if (!left && !right)
-                continue;
-            double other = left ? c->width : 0;
-            int twin = 0;
-            for (int j = 0; j < nv && !twin; j++) {
+     * a row, its top and bottom beside one of them). The edges' vertices
+     * sorted by v, so that a twin is looked for among a few. */
+    EdgeVertex *edge = malloc(sizeof *edge * (size_t)nv);
+    if (!edge)
+        return chart_oom(c, err);
+    double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3), b[3];
+    int ne = 0, twins = 0, lone = 0;
+    for (int i = 0; i < nv; i++)
+        if (c->uv[2 * i] <= eps || c->uv[2 * i] >= c->width - eps)
+            edge[ne++] = (EdgeVertex){c->uv[2 * i + 1], i};
+    qsort(edge, (size_t)ne, sizeof *edge, by_v);
+    for (int k = 0; k < ne && !lone; k++) {
+        int i = edge[k].i, left = c->uv[2 * i] <= eps, twin = 0;
+        double other = left ? c->width : 0, vi = edge[k].v;
+        /* the run of edge vertices within eps of v, either side of k */
+        for (int dir = -1; dir <= 1 && !twin; dir += 2)
+            for (int q = k + dir; q >= 0 && q < ne && fabs(edge[q].v - vi) <= eps && !twin; q += dir) {
+                int j = edge[q].i;
                 double d[3];
                 sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
-                twin = fabs(c->uv[2 * j] - other) <= eps && fabs(c->uv[2 * j + 1] - c->uv[2 * i + 1]) <= eps &&
-                       sqrt(dot3(d, d)) <= eps_pos;
+                twin = fabs(c->uv[2 * j] - other) <= eps && sqrt(dot3(d, d)) <= eps_pos;
             }
-            if (twin)
-                twins++;
-            else if (peel_chart_locate(c, left ? c->width - 2 * eps : 2 * eps, c->uv[2 * i + 1], 1, b) >= 0)
-                lone++;
-        }
-        c->wrap = twins >= 4 && !lone;
+        if (twin)
+            twins++;
+        else if (peel_chart_locate(c, left ? c->width - 2 * eps : 2 * eps, vi, 1, b) >= 0)
+            lone++;
     }
+    free(edge);
+    c->wrap = twins >= 4 && !lone;
     return 0;
 }
 
@@ -641,7 +665,7 @@ int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double
 {
     if (c->wrap && (u < 0 || u >= c->width))
         u -= c->width * floor(u / c->width);
-    int bi = (int)floor(u / c->gw), bj = (int)floor(v / c->gh);
+    int bi = bucket_of(u, c->gw, c->gx), bj = bucket_of(v, c->gh, c->gy);
     int best = -1;
     double best_d = 1e300, b[3];
     /* the point's bucket, then rings round it (for a point off the chart) */
