@@ -118,7 +118,10 @@
 // where it is open, the next layer down, and so on to the base. The curls
 // are the top layer's (its texture on them). The generated
 // NAME_SURFACE_Layered(Textures, UnderT) macros call it.
-#macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+// Peel_Layers_Texture(Width, Height, Masks, N, Textures): the stack's
+// texture over the surface rectangle [0, Width] x [0, Height] (as
+// Peel_Layered's board and Peel_Mesh_Layered's body take it).
+#macro Peel_Layers_Texture(Width, Height, Masks, N, Textures)
   // built in the unit square, the masks' space, from the base up; each
   // texture scaled back so that it keeps scene units
   #local Peel_T = texture { Textures[N] scale <1 / Width, 1 / Height, 1> }
@@ -132,7 +135,11 @@
     }
     #local Peel_K = Peel_K - 1;
   #end
-  #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T scale <Width, Height, 1> } }
+  texture { Peel_T scale <Width, Height, 1> }
+#end
+
+#macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+  #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> Peel_Layers_Texture(Width, Height, Masks, N, Textures) }
   #if (HasCurls)
     union {
       object { Peel_Board }
@@ -197,6 +204,22 @@
     union {
       object { Peel_Body }
       object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+    }
+  #else
+    object { Peel_Body }
+  #end
+#end
+
+// Peel_Mesh_Layered(Body, Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT):
+// Peel_Layered for a box, a sphere or a mesh: the stack of paints on the
+// body by uv_mapping. The generated NAME_SURFACE_Layered macros call it.
+#macro Peel_Mesh_Layered(Body, Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+  #local Peel_LT = Peel_Layers_Texture(Width, Height, Masks, N, Textures)
+  #local Peel_Body = object { Body texture { uv_mapping Peel_LT } }
+  #if (HasCurls)
+    union {
+      object { Peel_Body }
+      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
     }
   #else
     object { Peel_Body }

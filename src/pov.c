@@ -275,15 +275,14 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
         return;
     }
-    if (def->chart) {
+    if (def->chart)
         pov_mesh_body(w, sn, def);
-        return;
-    }
-    peel_writer_printf(w,
-                       "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
-                       "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
-                       "#end\n",
-                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    else
+        peel_writer_printf(w,
+                           "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                           "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                           "#end\n",
+                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
     if (def->layers < 2)
         return;
     /* a stack of paints (scene `layers`): a mask a layer, and the macro
@@ -296,11 +295,13 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
         peel_output_path(file, sizeof file, NULL, sn, nm, kind);
         peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
     }
-    peel_writer_printf(w,
-                       "}\n#macro %s_%s_Layered(Textures, UnderT)\n"
-                       "  Peel_Layered(%s_%s_Width, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
-                       "#end\n",
-                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    /* a plane's board, or a chart's body (Peel_Mesh_Layered) */
+    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm, def->chart ? "Mesh_" : "");
+    if (def->chart)
+        peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
+    peel_writer_printf(w, "%s_%s_Width, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
+                          "#end\n",
+                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
 /* One surface's curls in PREFIX_curls.inc: its head (the same as in

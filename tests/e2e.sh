@@ -363,6 +363,14 @@ check "a mesh: a flat board as a mesh simulates and renders as the plane of its 
   for m in 0 1; do povray -D +Itests/scenes/board.pov +O'$T/board'\$m.png +W160 +H120 -A +WT2 Declare=Board_Mesh=\$m \
     +Lpovray +L'$T/board' > '$T/board'\$m.log 2>&1 || exit 1; ! grep -E 'Warning:|Possible' '$T/board'\$m.log || exit 1; done &&
   idiff -fail 0 -warn 0 '$T/board0.png' '$T/board1.png' > /dev/null"
+check "a mesh of paint layers: the flat board's NAME_SURFACE_Layered renders as the plane's" sh -c "
+  '$PEEL' tests/scenes/board_layers.scene --prefix board --out '$T/boardl' --quiet &&
+  cmp '$T/boardl/board_plane_mask_2.png' '$T/boardl/board_mesh_mask_2.png' &&
+  grep -q '  Peel_Mesh_Layered(board_mesh_Body, board_mesh_Width' '$T/boardl/board.inc' &&
+  for m in 0 1; do povray -D +Itests/scenes/board.pov +O'$T/boardl'\$m.png +W160 +H120 -A +WT2 Declare=Board_Mesh=\$m \
+    Declare=Board_Layered=1 +Lpovray +L'$T/boardl' > '$T/boardl'\$m.log 2>&1 || exit 1; ! grep -E 'Warning:|Possible' '$T/boardl'\$m.log || exit 1; done &&
+  idiff -fail 0 -warn 0 '$T/boardl0.png' '$T/boardl1.png' > /dev/null &&
+  ! idiff -fail 0.1 -failpercent 1 -warn 0.1 -warnpercent 1 '$T/boardl0.png' '$T/board0.png' > /dev/null"
 
 # ---- exports: --export obj,height,normal,distance,state ----
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" sh -c "
