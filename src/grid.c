@@ -226,6 +226,7 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
             c->crack = PEEL_NO_CRACK;
         }
     }
+    g->chart = def->chart;
     if (def->chart && apply_chart(g, def->chart)) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);

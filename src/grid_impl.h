@@ -57,6 +57,7 @@ struct PeelGrid {
     /* a mesh's chart (chart.h): 1 where a cell is off the object; NULL for
      * every other shape */
     uint8_t *outside;
+    const struct PeelChart *chart; /* its chart: the seams cracks go on across */
 };
 
 

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "peel/chart.h"
 #include "peel/rng.h"
 #include "alloc.h"
 
@@ -57,9 +58,20 @@ typedef struct {
     double dr;         /* D_r where it was born: its lengths' unit */
 } Grow;
 
+/* A crack that met a seam of a chart (chart.h) goes on across it: the
+ * rest is a crack of its own, grown from the other side as soon as this
+ * one is done (docs/model.md, "Boxes and spheres"). */
+typedef struct {
+    PeelVec2 p, dir;  /* where it goes on, and which way */
+    double length;    /* the path so far: the rest does not start afresh */
+    double dr;        /* the crack's D_r, its lengths' unit */
+} Onward;
+
 typedef struct {
     PeelGrid *g;
     const PeelSimDef *def;
+    Onward *onward;    /* cracks to go on across seams */
+    int n_onward, cap_onward;
     PeelNetwork *net;
     PeelRng rng;
     Grow cur;
@@ -693,6 +705,20 @@ static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
     return 1;
 }
 
+/* An end at p heading along dir stops at a border: where that border is
+ * a seam of the surface's chart, the crack goes on across it (queued). */
+static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
+{
+    PeelVec2 q, qd;
+    if (!s->g->chart || !peel_chart_cross_seam(s->g->chart, p, dir, 1.5 * s->g->h, &q, &qd))
+        return;
+    if (peel_array_reserve(&s->onward, &s->cap_onward, s->n_onward + 1, sizeof *s->onward)) {
+        s->oom = 1;
+        return;
+    }
+    s->onward[s->n_onward++] = (Onward){q, qd, s->cur.length, s->cur.dr};
+}
+
 /* The paint breaks "as if the weakened paint layer suddenly broke" (4.5):
  * the energy of a new crack carries it this far (a share of D_r, so that
  * it is the same on any grid) before its ends test the stress against
@@ -801,6 +827,8 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
             /* off a mesh's chart is the edge of the object: a border */
             ge->active = 0;
             ge->end = (PeelEnd){peel_grid_off_chart(g, qc) ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
+            if (peel_grid_off_chart(g, qc))
+                onward(s, p, dir);
             return 0;
         }
         /* a crack, once broken, runs some way before it can stop */
@@ -825,6 +853,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     if (boundary) {
         ge->active = 0;
         ge->end = (PeelEnd){PEEL_END_BOUNDARY, -1, q};
+        onward(s, q, dir);
     } else if (++ge->steps >= def->max_steps) {
         ge->active = 0;
         ge->end = (PeelEnd){PEEL_END_FREE, -1, q};
@@ -969,6 +998,44 @@ static int new_crack(Sim *s, int cell)
     return finish_crack(s);
 }
 
+/* The rest of a crack across a seam: from o.p along o.dir, one end only
+ * (the other is at the seam, a boundary end), its first step made as a new
+ * crack's is, the path's length carried on (no fresh run before it may
+ * stop). Nothing is grown where the other side has a crack already. */
+static int onward_crack(Sim *s, Onward o)
+{
+    PeelGrid *g = s->g;
+    /* the seam's own cells may lie off the chart (their centres outside
+     * it): in along the way the crack goes to the first cell on it */
+    int cell = peel_grid_cell_at(g, o.p);
+    for (int k = 0; k < 4 && cell >= 0 && peel_grid_off_chart(g, cell); k++)
+        cell = peel_grid_cell_at(g, o.p = peel_v2_add(o.p, peel_v2_scale(o.dir, 0.5 * g->h)));
+    if (cell < 0 || g->cells[cell].crack != PEEL_NO_CRACK || peel_cell_shielded(&g->cells[cell]))
+        return 0;
+    Grow *c = &s->cur;
+    c->id = s->net->n;
+    s->stamp += 2;
+    c->np[0] = c->np[1] = 1;
+    c->length = o.length;
+    c->dr = o.dr;
+    memset(c->ends, 0, sizeof c->ends);
+    c->pt[0][0] = c->pt[1][0] = o.p;
+    g->cells[cell].crack = c->id;
+    peel_grid_touch(g, cell);
+    c->ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}};
+    c->ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}};
+    double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * g->h;
+    if (step_end(s, 1, &o.dir, len * 0.5))
+        return -1;
+    release_pending(s, 0);
+    while (c->ends[1].active) {
+        if (step_end(s, 1, NULL, 0))
+            return -1;
+        release_pending(s, 0);
+    }
+    return finish_crack(s);
+}
+
 static void sim_free(Sim *s)
 {
     for (int e = 0; e < 2; e++) {
@@ -978,6 +1045,7 @@ static void sim_free(Sim *s)
     free(s->pend);
     free(s->detach);
     free(s->fresh);
+    free(s->onward);
     peel_network_free(&s->own_net);
 }
 
@@ -1065,6 +1133,11 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
         double by_count = s->def->max_cracks > 0 ? (double)(s->net->n + 1) / s->def->max_cracks : 0;
         s->born = fmin(1, fmax(s->born, fmax(by_load, by_count)));
         new_crack(s, cell);
+        /* and its rest across any seam it met, first in first out (a
+         * rest may meet another seam); at most a crack's worth of them */
+        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n < s->def->max_cracks; k++)
+            onward_crack(s, s->onward[k]);
+        s->n_onward = 0;
     }
     if (s->oom) {
         peel_error_set(err, NULL, 0, "out of memory during the simulation");

@@ -557,6 +557,51 @@ Test(chart, a_boxs_cracks_run_on_round_its_edges_and_its_corners_show_no_board)
         }
     }
     cr_expect_gt(across, 0, "no crack runs over an edge of the box");
+    /* a closed box has no border: every boundary end lies at a seam (an
+     * edge the chart does not join), and a crack goes on across it, so
+     * another crack's end is at the same place on the box (bar the rest
+     * that found the other side cracked already) */
+    cr_expect_eq(c->n_seams, 12, "the six edges the chart does not join, both sides: %d", c->n_seams);
+    int ends = 0, at_seam = 0, paired = 0, met_there = 0;
+    for (int k = 0; k < r.snap.net.n; k++)
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &r.snap.net.cracks[k].ends[e];
+            if (en->kind != PEEL_END_BOUNDARY)
+                continue;
+            ends++;
+            PeelVec2 q, qd;
+            int seam = 0, met = 0;
+            for (int a = 0; a < 16; a++)
+                if (peel_chart_cross_seam(c, en->at, peel_v2(cos(a * M_PI / 8), sin(a * M_PI / 8)), 1.5 * r.def.cell_size, &q, &qd)) {
+                    seam = 1;
+                    /* across the seam, a crack there already (in the first
+                     * cells on the chart, where the rest would start) */
+                    for (int d = 0; d <= 4; d++) {
+                        int cell = peel_grid_cell_at(r.grid, peel_v2_add(q, peel_v2_scale(qd, 0.5 * d * r.def.cell_size)));
+                        met |= cell >= 0 && peel_grid_crack_of(r.grid, cell) != PEEL_NO_CRACK &&
+                               peel_grid_crack_of(r.grid, cell) != k;
+                    }
+                }
+            at_seam += seam;
+            double p0[3], p1[3];
+            peel_chart_point(c, (double[3]){en->at.x, en->at.y, 0}, p0);
+            int found = 0;
+            for (int k2 = 0; k2 < r.snap.net.n && !found; k2++)
+                for (int e2 = 0; e2 < 2 && !found; e2++) {
+                    const PeelEnd *o = &r.snap.net.cracks[k2].ends[e2];
+                    if ((k2 == k && e2 == e) || o->kind != PEEL_END_BOUNDARY)
+                        continue;
+                    peel_chart_point(c, (double[3]){o->at.x, o->at.y, 0}, p1);
+                    found = hypot(hypot(p0[0] - p1[0], p0[1] - p1[1]), p0[2] - p1[2]) < 3.5 * r.def.cell_size;
+                }
+            paired += found;
+            met_there += !found && met;
+        }
+    cr_expect_gt(ends, 10);
+    cr_expect_eq(at_seam, ends, "%d of %d boundary ends at a seam", at_seam, ends);
+    cr_expect_gt(paired, ends / 2);
+    cr_expect_eq(paired + met_there, ends, "%d of %d ends at a seam have the crack going on across it, %d meet a crack there",
+                 paired, ends, met_there);
     /* the box's outside is all paint: its body is its six faces, nothing
      * behind them (a plane has a board of Peel_Depth, base at its sides) */
     PeelMap map = peel_map_mesh(c);

@@ -31,6 +31,14 @@ typedef struct PeelChart {
                        * are then written reversed, map.h) */
     double anisotropic; /* share of the area whose map stretches one way over 1.5x the other */
     double scale_min, scale_max; /* over the triangles */
+    /* seams: boundary edges of the chart that are, on the object, another
+     * boundary edge (a box's top against its sides, a mesh's uv seam), so
+     * that paint goes on across them; 3 ints each: the edge's two vertices
+     * (as its triangle runs), its third vertex; and seam_to: the partner
+     * seam, and whether it runs the same way on the object (1) or back (0) */
+    int n_seams;
+    int *seam;
+    int *seam_to;
     /* point location: a grid of buckets over the box, each its triangles */
     int gx, gy;
     double gw, gh;
@@ -59,6 +67,11 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err);
 int peel_chart_sphere(double radius, int n, PeelChart *out, PeelError *err);
 void peel_chart_free(PeelChart *c);
+/* A crack end at p heading along dir (chart coordinates, unit) that meets
+ * a seam within tol: where the crack goes on across it (*q, just inside
+ * the other side) and which way (*qdir, unit). Returns 1, or 0 when no
+ * seam is there (a border). */
+int peel_chart_cross_seam(const PeelChart *c, PeelVec2 p, PeelVec2 dir, double tol, PeelVec2 *q, PeelVec2 *qdir);
 double peel_chart_bytes(const PeelChart *c);
 
 /* The triangle at surface point (u, v) (u wrapped round a closing chart)
