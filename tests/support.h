@@ -10,6 +10,8 @@
 
 #include "peel/crack.h"
 #include "peel/grid.h"
+#include "peel/curl.h"
+#include "peel/map.h"
 #include "peel/merge.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
@@ -117,6 +119,54 @@ static inline PeelSurfaceDef flat_panel(int seed, double h)
     d.mask.width = 64;
     cr_assert_eq(peel_surface_def_resolve(&d), 0);
     return d;
+}
+
+/* A curl sink for shaped surfaces: each vertex mapped to 3D by map, its
+ * distance from the y axis (about = 'y') or from the origin ('o') kept as
+ * the nearest and farthest; and POV-Ray's flat-triangle normal
+ * (P3 - P1) x (P2 - P1) of each face (turned back on a mirrored map, as the
+ * writers do) against its mapped vertex normals: how many show the
+ * underside on top. */
+typedef struct {
+    PeelMap map;
+    char about;
+    double rmin, rmax;
+    long long nv, faces, wrong;
+} Reach;
+
+static inline Reach reach_of(PeelMap map, char about) { return (Reach){map, about, 1e300, 0, 0, 0, 0}; }
+
+static inline int reach_sink(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    Reach *o = ctx;
+    for (int i = 0; i < m->nv; i++) {
+        double p[3];
+        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
+        double r = sqrt(p[0] * p[0] + (o->about == 'o' ? p[1] * p[1] : 0) + p[2] * p[2]);
+        o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
+    }
+    o->nv += m->nv;
+    int mir = peel_map_mirrored(&o->map);
+    for (int f = 0; f < m->nf; f++) {
+        int idx[3] = {m->f[3 * f], m->f[3 * f + (mir ? 2 : 1)], m->f[3 * f + (mir ? 1 : 2)]};
+        double p[3][3], nrm[3] = {0, 0, 0};
+        for (int k = 0; k < 3; k++) {
+            double n3[3];
+            peel_map_point(&o->map, &m->v[3 * (size_t)idx[k]], p[k]);
+            peel_map_normal(&o->map, &m->v[3 * (size_t)idx[k]], &m->n[3 * (size_t)idx[k]], n3);
+            for (int q = 0; q < 3; q++)
+                nrm[q] += n3[q];
+        }
+        double a[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+        double b[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+        double pov[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        if (sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]) < 1e-14)
+            continue;
+        o->faces++;
+        o->wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
+    }
+    return 0;
 }
 
 static inline double total_length(const PeelNetwork *net)

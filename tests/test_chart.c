@@ -265,55 +265,6 @@ Test(chart, cracks_are_as_dense_on_a_strongly_stretched_chart_as_on_an_undistort
     mesh_free(&ring);
 }
 
-/* Every curl vertex mapped onto a tube: how near the axis, and how many
- * faces POV-Ray would see from their underside. */
-typedef struct {
-    PeelMap map;
-    double rmin;
-    long long nv, faces, wrong;
-} OnTube;
-
-static void sub3(const double *a, const double *b, double *o)
-{
-    o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2];
-}
-
-static int on_tube(void *ctx, const PeelMesh *m, PeelError *err)
-{
-    (void)err;
-    OnTube *o = ctx;
-    for (int i = 0; i < m->nv; i++) {
-        double p[3];
-        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
-        o->rmin = fmin(o->rmin, sqrt(p[0] * p[0] + p[2] * p[2]));
-    }
-    o->nv += m->nv;
-    /* as the writers do: the faces turned back on a mirrored chart, then
-     * POV-Ray's flat-triangle normal (P3 - P1) x (P2 - P1) against the
-     * mapped vertex normals */
-    int mir = peel_map_mirrored(&o->map);
-    for (int f = 0; f < m->nf; f++) {
-        int idx[3] = {m->f[3 * f], m->f[3 * f + (mir ? 2 : 1)], m->f[3 * f + (mir ? 1 : 2)]};
-        double p[3][3], nrm[3] = {0, 0, 0};
-        for (int k = 0; k < 3; k++) {
-            double n3[3];
-            peel_map_point(&o->map, &m->v[3 * (size_t)idx[k]], p[k]);
-            peel_map_normal(&o->map, &m->v[3 * (size_t)idx[k]], &m->n[3 * (size_t)idx[k]], n3);
-            for (int q = 0; q < 3; q++)
-                nrm[q] += n3[q];
-        }
-        double a[3], b[3];
-        sub3(p[2], p[0], a);
-        sub3(p[1], p[0], b);
-        double pov[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-        if (sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]) < 1e-14)
-            continue;
-        o->faces++;
-        o->wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
-    }
-    return 0;
-}
-
 Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_up)
 {
     for (int mirror = 0; mirror < 2; mirror++) {
@@ -345,10 +296,10 @@ Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_u
                     break;
                 }
         cr_expect_gt(crossing, 0, "no crack crosses the seam");
-        OnTube o = {peel_map_mesh(&c), 1e300, 0, 0, 0};
+        Reach o = reach_of(peel_map_mesh(&c), 'y');
         PeelError err = {{0}};
         long long faces;
-        cr_assert_eq(peel_curl_stream(&r.snap, &d.curl, on_tube, &o, &faces, &err), 0, "%s", err.msg);
+        cr_assert_eq(peel_curl_stream(&r.snap, &d.curl, reach_sink, &o, &faces, &err), 0, "%s", err.msg);
         cr_assert_gt(o.nv, 100, "curls: %lld vertices", o.nv);
         /* the mesh's facets are a polygon round the circle: the nearest
          * the object comes to the axis is the middle of a facet */
@@ -362,8 +313,8 @@ Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_u
         Run rc;
         memset(&rc, 0, sizeof rc);
         run_def(&dc, &rc);
-        OnTube oc = {peel_map_cylinder(tb.r), 1e300, 0, 0, 0};
-        cr_assert_eq(peel_curl_stream(&rc.snap, &dc.curl, on_tube, &oc, &faces, &err), 0, "%s", err.msg);
+        Reach oc = reach_of(peel_map_cylinder(tb.r), 'y');
+        cr_assert_eq(peel_curl_stream(&rc.snap, &dc.curl, reach_sink, &oc, &faces, &err), 0, "%s", err.msg);
         cr_expect_eq(o.faces, oc.faces, "the same curls as on the cylinder shape");
         cr_expect(o.wrong <= oc.wrong + o.faces / 2000, "mirror %d: %lld of %lld faces would show the underside on top (%lld on the cylinder)",
                   mirror, o.wrong, o.faces, oc.wrong);
@@ -445,27 +396,6 @@ static void run_shape(const char *shape, double h, double dr, int seed, Run *r)
     run_text(text, r);
 }
 
-/* Every curl vertex mapped: how near the origin, how far. */
-typedef struct {
-    PeelMap map;
-    double rmin, rmax;
-    long long nv;
-} OnSphere;
-
-static int on_sphere(void *ctx, const PeelMesh *m, PeelError *err)
-{
-    (void)err;
-    OnSphere *o = ctx;
-    for (int i = 0; i < m->nv; i++) {
-        double p[3];
-        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
-        double r = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-        o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
-    }
-    o->nv += m->nv;
-    return 0;
-}
-
 Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_at_the_equator)
 {
     PeelError err_of_run = {{0}};
@@ -495,9 +425,9 @@ Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_a
         }
         /* the curls lie on the sphere, none inside it (beyond the facets'
          * depth under it, 24 to a quarter round) and none floating off */
-        OnSphere os = {peel_map_mesh(c), 1e300, 0, 0};
+        Reach os = reach_of(peel_map_mesh(c), 'o');
         long long faces;
-        cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, on_sphere, &os, &faces, &err_of_run), 0, "%s", err_of_run.msg);
+        cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, reach_sink, &os, &faces, &err_of_run), 0, "%s", err_of_run.msg);
         /* a facet's depth under the sphere: half a quad's diagonal, the
          * quad as large as the chart's scale makes it (and a tenth more) */
         double sag = R * (1 - cos(M_PI / 2 / PEEL_SPHERE_QUADS * sqrt(0.5) * c->scale_max * 1.1));

@@ -237,28 +237,6 @@ Test(export, a_tiled_surface_wraps_and_its_mask_and_height_map_tile)
     }
 }
 
-/* A curl sink that maps each vertex onto a cylinder and keeps the nearest
- * to the axis and the farthest. */
-typedef struct {
-    PeelMap map;
-    double rmin, rmax;
-    long long nv;
-} OnCylinder;
-
-static int on_cylinder(void *ctx, const PeelMesh *m, PeelError *err)
-{
-    (void)err;
-    OnCylinder *o = ctx;
-    for (int i = 0; i < m->nv; i++) {
-        double p[3];
-        peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
-        double r = sqrt(p[0] * p[0] + p[2] * p[2]);
-        o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
-    }
-    o->nv += m->nv;
-    return 0;
-}
-
 Test(export, a_cylinder_wraps_round_its_seam_and_its_curls_stay_outside_it)
 {
     Run r;
@@ -300,9 +278,9 @@ Test(export, a_cylinder_wraps_round_its_seam_and_its_curls_stay_outside_it)
     cr_expect(s.edge_col <= s.p95_col, "seam %g, neighbouring columns up to %g (p95)", s.edge_col, s.p95_col);
     /* the curls, wrapped round: none inside the pipe, none far from it */
     PeelError err = {{0}};
-    OnCylinder oc = {peel_map_cylinder(d->radius), 1e300, 0, 0};
+    Reach oc = reach_of(peel_map_cylinder(d->radius), 'y');
     long long faces;
-    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, on_cylinder, &oc, &faces, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, reach_sink, &oc, &faces, &err), 0, "%s", err.msg);
     cr_assert_gt(oc.nv, 100);
     cr_expect(oc.rmin >= d->radius - 1e-9, "a curl vertex %g inside the pipe of radius %g", oc.rmin, d->radius);
     cr_expect(oc.rmax <= d->radius + 2.5 * d->curl.radius + d->curl.offset + d->curl.thickness, "a curl reaches %g", oc.rmax);
