@@ -118,24 +118,31 @@
 // where it is open, the next layer down, and so on to the base. The curls
 // are the top layer's (its texture on them). The generated
 // NAME_SURFACE_Layered(Textures, UnderT) macros call it.
-// Peel_Layers_Texture(Width, Height, Masks, N, Textures): the stack's
-// texture over the surface rectangle [0, Width] x [0, Height] (as
-// Peel_Layered's board and Peel_Mesh_Layered's body take it).
-#macro Peel_Layers_Texture(Width, Height, Masks, N, Textures)
-  // built in the unit square, the masks' space, from the base up; each
-  // texture scaled back so that it keeps scene units
-  #local Peel_T = texture { Textures[N] scale <1 / Width, 1 / Height, 1> }
+// Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType): a stack of paints
+// as one texture, built in the masks' space from the base up: each texture
+// brought there by the transform ToMask, each mask an image_pattern of
+// map_type MapType (0 flat, 2 round a cylinder), the result taken back by
+// ToMask's inverse, so every texture keeps its own coordinates.
+#macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
+  #local Peel_T = texture { Textures[N] transform ToMask }
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)
     #local Peel_M = Masks[Peel_K];
-    #local Peel_L = texture { Textures[Peel_K] scale <1 / Width, 1 / Height, 1> }
+    #local Peel_L = texture { Textures[Peel_K] transform ToMask }
     #local Peel_T = texture {
-      image_pattern { png Peel_M interpolate 2 once }
+      image_pattern { png Peel_M interpolate 2 map_type MapType once }
       texture_map { [0.5 Peel_T] [0.5 Peel_L] }
     }
     #local Peel_K = Peel_K - 1;
   #end
-  texture { Peel_T scale <Width, Height, 1> }
+  texture { Peel_T transform { ToMask inverse } }
+#end
+
+// Peel_Layers_Texture(Width, Height, Masks, N, Textures): the stack's
+// texture over the surface rectangle [0, Width] x [0, Height] (as
+// Peel_Layered's board and Peel_Mesh_Layered's body take it).
+#macro Peel_Layers_Texture(Width, Height, Masks, N, Textures)
+  Peel_Layers_Stack(Masks, N, Textures, transform { scale <1 / Width, 1 / Height, 1> }, 0)
 #end
 
 #macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
@@ -216,6 +223,23 @@
 #macro Peel_Mesh_Layered(Body, Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
   #local Peel_LT = Peel_Layers_Texture(Width, Height, Masks, N, Textures)
   #local Peel_Body = object { Body texture { uv_mapping Peel_LT } }
+  #if (HasCurls)
+    union {
+      object { Peel_Body }
+      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
+    }
+  #else
+    object { Peel_Body }
+  #end
+#end
+
+// Peel_Cylinder_Layered(Radius, Height, Masks, N, Textures, HasCurls, Curls, UnderT):
+// Peel_Layered for a cylinder: the stack wrapped round it as
+// Peel_Cylinder wraps its mask. The generated NAME_SURFACE_Layered macros
+// call it.
+#macro Peel_Cylinder_Layered(Radius, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+  #local Peel_LT = Peel_Layers_Stack(Masks, N, Textures, transform { rotate -y * 90 scale <1, 1 / Height, 1> }, 2)
+  #local Peel_Body = cylinder { <0, 0, 0>, <0, Height, 0>, Radius texture { Peel_LT } }
   #if (HasCurls)
     union {
       object { Peel_Body }

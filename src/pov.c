@@ -273,11 +273,10 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
                            "#end\n",
                            sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
-        return;
     }
     if (def->chart)
         pov_mesh_body(w, sn, def);
-    else
+    else if (def->shape != PEEL_SHAPE_CYLINDER)
         peel_writer_printf(w,
                            "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
                            "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
@@ -295,13 +294,16 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
         peel_output_path(file, sizeof file, NULL, sn, nm, kind);
         peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
     }
-    /* a plane's board, or a chart's body (Peel_Mesh_Layered) */
-    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm, def->chart ? "Mesh_" : "");
+    /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
+     * (Peel_Cylinder_Layered) */
+    int cyl = def->shape == PEEL_SHAPE_CYLINDER;
+    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
+                       def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
     if (def->chart)
         peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
-    peel_writer_printf(w, "%s_%s_Width, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
+    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
                           "#end\n",
-                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+                       sn, nm, cyl ? "Radius" : "Width", sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
 /* One surface's curls in PREFIX_curls.inc: its head (the same as in

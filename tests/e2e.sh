@@ -363,6 +363,13 @@ check "a mesh: a flat board as a mesh simulates and renders as the plane of its 
   for m in 0 1; do povray -D +Itests/scenes/board.pov +O'$T/board'\$m.png +W160 +H120 -A +WT2 Declare=Board_Mesh=\$m \
     +Lpovray +L'$T/board' > '$T/board'\$m.log 2>&1 || exit 1; ! grep -E 'Warning:|Possible' '$T/board'\$m.log || exit 1; done &&
   idiff -fail 0 -warn 0 '$T/board0.png' '$T/board1.png' > /dev/null"
+check "a cylinder of paint layers: its Layered with the layer below in the base's colour is its Object pixel for pixel, in another colour it shows" sh -c "
+  '$PEEL' tests/scenes/tube_layers.scene --out '$T/tubel' --quiet &&
+  grep -q '  Peel_Cylinder_Layered(tubel_t_Radius, tubel_t_Height, tubel_t_Masks' '$T/tubel/tubel.inc' &&
+  for m in 0 1 2; do povray -D +Itests/scenes/tube_layers.pov +O'$T/tubel'\$m.png +W120 +H120 -A +WT2 Declare=Tube_Mode=\$m \
+    +Lpovray +L'$T/tubel' > '$T/tubel'\$m.log 2>&1 || exit 1; ! grep -E 'Warning:|Possible' '$T/tubel'\$m.log || exit 1; done &&
+  idiff -fail 0 -warn 0 '$T/tubel0.png' '$T/tubel1.png' > /dev/null &&
+  ! idiff -fail 0 -warn 0 '$T/tubel0.png' '$T/tubel2.png' > /dev/null"
 check "a mesh of paint layers: the flat board's NAME_SURFACE_Layered renders as the plane's" sh -c "
   '$PEEL' tests/scenes/board_layers.scene --prefix board --out '$T/boardl' --quiet &&
   cmp '$T/boardl/board_plane_mask_2.png' '$T/boardl/board_mesh_mask_2.png' &&
