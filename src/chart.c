@@ -456,8 +456,9 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     c->vscale = calloc((size_t)nv, sizeof *c->vscale);
     c->tri = malloc(sizeof *c->tri * 3 * (size_t)nt);
     c->tscale = malloc(sizeof *c->tscale * (size_t)nt);
+    c->tmetric = malloc(sizeof *c->tmetric * 3 * (size_t)nt);
     double *vw = calloc((size_t)nv, sizeof *vw);
-    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !vw) {
+    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !c->tmetric || !vw) {
         free(vw);
         return chart_oom(c, err);
     }
@@ -506,6 +507,7 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     /* per triangle: the scale, which way round its uvs run, how far from
      * the same both ways */
     double mirrored = 0, straight = 0, aniso = 0;
+    c->stretch_max = 1;
     c->scale_min = 1e300, c->scale_max = 0;
     for (int t = 0; t < nt; t++) {
         double du[3], dv[3];
@@ -540,8 +542,15 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         double E = dot3(du, du), F = dot3(du, dv), G = dot3(dv, dv);
         double disc = sqrt(fmax(0, (E - G) * (E - G) + 4 * F * F));
         double s1 = 0.5 * (E + G + disc), s2 = 0.5 * (E + G - disc);
-        if (s2 <= 0 || s1 > 2.25 * s2)
+        if (s2 <= 0 || s1 > PEEL_STRETCHED * PEEL_STRETCHED * s2)
             aniso += area;
+        double det = E * G - F * F, *m = &c->tmetric[3 * (size_t)t];
+        if (det > 0 && s2 > 0) {
+            double k = 1 / sqrt(det);
+            m[0] = E * k, m[1] = F * k, m[2] = G * k;
+            c->stretch_max = fmax(c->stretch_max, sqrt(s1 / s2));
+        } else
+            m[0] = 1, m[1] = 0, m[2] = 1;
     }
     c->mirrored = mirrored > straight;
     c->anisotropic = aniso / a3;
@@ -728,6 +737,7 @@ void peel_chart_free(PeelChart *c)
     free(c->vscale);
     free(c->tri);
     free(c->tscale);
+    free(c->tmetric);
     free(c->bucket);
     free(c->bucket_tri);
     free(c->seam);
@@ -737,7 +747,7 @@ void peel_chart_free(PeelChart *c)
 
 double peel_chart_bytes(const PeelChart *c)
 {
-    return (double)c->nv * (3 + 3 + 2 + 1) * sizeof(double) + (double)c->nt * (3 * sizeof(int) + sizeof(double)) +
+    return (double)c->nv * (3 + 3 + 2 + 1) * sizeof(double) + (double)c->nt * (3 * sizeof(int) + 4 * sizeof(double)) +
            ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
 }
 
@@ -825,6 +835,17 @@ int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double
                 best_d = d, best = t, memcpy(bary, b, sizeof b);
         }
     return best;
+}
+
+void peel_chart_metric_at(const PeelChart *c, double u, double v, double m[3])
+{
+    double b[3];
+    int t = peel_chart_locate(c, u, v, 0, b);
+    if (t < 0) {
+        m[0] = 1, m[1] = 0, m[2] = 1;
+        return;
+    }
+    memcpy(m, &c->tmetric[3 * (size_t)t], sizeof *m * 3);
 }
 
 double peel_chart_scale_at(const PeelChart *c, double u, double v)

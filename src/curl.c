@@ -25,6 +25,10 @@ typedef struct {
     double s;
     double brittle;   /* the paint's brittleness: the curl breaks off past
                        * (1 - brittle / 2) 180 degrees */
+    double kn;        /* on a chart that stretches one way more than another:
+                       * how much longer a length along n is on the object than
+                       * the scale makes it (1 elsewhere); the curl rolls to
+                       * radius / kn on the chart and rises kn times higher */
 } Row;
 
 static int reserve(PeelMesh *m, int nv, int nf)
@@ -133,7 +137,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
         /* paint rolls to curl.radius: only the last R theta of the strip
          * (towards the crack) curls, in S sections; the rest lies as a loose
          * sheet, so a wide peel never stands up as a fin */
-        double curl = w->theta > 0 ? fmin(strip, def->radius * w->theta) : 0, flat = strip - curl;
+        double curl = w->theta > 0 ? fmin(strip, def->radius / w->kn * w->theta) : 0, flat = strip - curl;
         double piece = curl / S;
         /* brittle paint: the sections that roll past the break angle broke
          * off, and the strip ends where the last whole one does */
@@ -154,7 +158,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
              * wrapped axis has none: its size is given as 0) */
             v[0] = width > 0 ? fmin(fmax(x, 0), width) : x;
             v[1] = height > 0 ? fmin(fmax(y, 0), height) : y;
-            v[2] = z;
+            v[2] = z * w->kn;
             /* uv: where this paint lay before it peeled, in surface
              * coordinates, so textures follow the paint onto its curl */
             double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
@@ -270,8 +274,8 @@ static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
 }
 
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelCurlDef *def, double width, double height, Row **rows, int *cap,
-                      Sink *sink)
+                      const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
+                      int *cap, Sink *sink)
 {
     double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
     double theta = def->theta * M_PI / 180;
@@ -291,6 +295,12 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             Row *w = &(*rows)[nr++];
             w->p = peel_v2_lerp(a->p, b->p, t);
             w->n = peel_v2_scale(peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), sg);
+            w->kn = 1;
+            if (stretchy) {
+                double mt[3];
+                peel_chart_metric_at(stretchy, w->p.x, w->p.y, mt);
+                w->kn = sqrt(mt[0] * w->n.x * w->n.x + 2 * mt[1] * w->n.x * w->n.y + mt[2] * w->n.y * w->n.y);
+            }
             w->s = a->s + (b->s - a->s) * t;
             double outer_a = a->outer[side], outer_b = b->outer[side];
             w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
@@ -361,7 +371,8 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
         }
         for (int side = 0; side < 2 && !rc; side++)
             rc = crack_side(mesh, c, st->st, st->n, side, &local, snap->wrap[0] ? 0 : snap->width,
-                            snap->wrap[1] ? 0 : snap->height, &rows, &cap, &sk);
+                            snap->wrap[1] ? 0 : snap->height,
+                            snap->chart && snap->chart->stretch_max > PEEL_CONFORMAL ? snap->chart : NULL, &rows, &cap, &sk);
         /* and every crack's rest at its end */
         if (!rc)
             rc = hand_over(mesh, &sk, 1);

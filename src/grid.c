@@ -41,9 +41,10 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
         grid = 2 * grid + cells;
     if (brittle)
         grid += cells * (4 * sizeof(int) + 1);
-    /* a mesh's chart: a byte a cell of where the chart is not */
+    /* a mesh's chart: a byte a cell of where the chart is not, and its
+     * metric where it stretches one way more than another */
     if (def->chart)
-        grid += cells;
+        grid += cells * (1 + (def->chart->stretch_max > PEEL_CONFORMAL ? 3 * sizeof(float) : 0));
     return grid;
 }
 
@@ -133,6 +134,8 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
     size_t n = (size_t)g->nx * g->ny;
     if (!(g->outside = calloc(n, 1)))
         return -1;
+    if (chart->stretch_max > PEEL_CONFORMAL && !(g->metric = malloc(sizeof *g->metric * 3 * n)))
+        return -1;
     for (size_t c = 0; c < n; c++) {
         PeelVec2 q = peel_grid_cell_centre(g, (int)c);
         double b[3];
@@ -140,6 +143,8 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
         int t = peel_chart_locate(chart, q.x, q.y, 1, b);
         if (t < 0) {
             g->outside[c] = 1;
+            if (g->metric)
+                g->metric[3 * c] = 1, g->metric[3 * c + 1] = 0, g->metric[3 * c + 2] = 1;
             for (int k = 0; k < PEEL_DIRS; k++)
                 cell->sigma[k] = 0;
             cell->sa = PEEL_SHIELDED_SA;
@@ -147,6 +152,9 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
             continue;
         }
         const int *v = &chart->tri[3 * (size_t)t];
+        if (g->metric)
+            for (int k = 0; k < 3; k++)
+                g->metric[3 * c + k] = (float)chart->tmetric[3 * (size_t)t + k];
         double scale = b[0] * chart->vscale[v[0]] + b[1] * chart->vscale[v[1]] + b[2] * chart->vscale[v[2]];
         scale = fmin(fmax(scale, chart->scale_min), chart->scale_max);
         cell->dr = (float)fmax(cell->dr / scale, g->h * 0.5);
@@ -250,6 +258,7 @@ void peel_grid_destroy(PeelGrid *g)
         return;
     free(g->owner);
     free(g->outside);
+    free(g->metric);
     free(g->cells);
     free(g->sc);
     free(g->tree);

@@ -1445,15 +1445,15 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
 {
     const PeelUnit *u = &s->unit;
     char what[200] = "";
-    /* a mesh's uvs that stretch one way more than the other: the
-     * simulation takes each triangle's scale as the same both ways */
+    /* a mesh's uvs that stretch one way much more than the other: the
+     * pattern is measured on the object, but its cells are long one way */
     if (s->chart && s->chart->anisotropic > 0.1 && scene->n_warnings < 8) {
         char shown[200];
         peel_printable(s->mesh_file, shown, sizeof shown);
         snprintf(scene->warnings[scene->n_warnings++], sizeof scene->warnings[0],
-                 "surface '%s': the uvs of '%s' stretch %.0f %% of its area over 1.5 x more one way than the other; "
-                 "peel takes the scale as the same both ways, so the cracks stretch with them (README, \"Shapes\")",
-                 s->name, shown, 100 * s->chart->anisotropic);
+                 "surface '%s': the uvs of '%s' stretch %.0f %% of its area over %g x more one way than the other, so "
+                 "its cells are that much longer one way on the object (README, \"Shapes\")",
+                 s->name, shown, 100 * s->chart->anisotropic, PEEL_STRETCHED);
     }
     /* on a mesh, D_r is shortest on the chart where the chart is most stretched */
     double dr = s->paint.relax_dist.value / (s->chart ? s->chart->scale_max : 1);

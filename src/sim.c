@@ -237,11 +237,18 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0;
-    Dir dir = dir_from(r, atan2(r.y, r.x));
     int start = peel_grid_cell_at(g, q);
     if (start < 0)
         return 0;
     double dr = g->cells[start].dr;
+    /* on a chart that stretches one way more than another (grid_impl.h):
+     * the stress released along the way r runs on the object, and D_r
+     * shorter on the chart where a chart length is longer there */
+    const float *mt = peel_grid_metric(g, start);
+    PeelVec2 ro = mt ? peel_metric_to_object(mt, r) : r;
+    Dir dir = dir_from(ro, atan2(ro.y, ro.x));
+    if (mt)
+        dr /= peel_metric_stretch(mt, r);
     double reach = s->def->relax_reach * dr;
     double d = 0;
     for (double gd = 0; gd <= reach; gd += step) {
@@ -308,6 +315,7 @@ static void relax_segment(Sim *s, int k)
     if (m < 1)
         m = 1;
     PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
+    const float *mt = peel_grid_metric(s->g, start);
     for (int side = 0; side < 2; side++) {
         double sgn = side == 0 ? 1 : -1;
         s->n_detach = 0;
@@ -319,6 +327,8 @@ static void relax_segment(Sim *s, int k)
                 PeelVec2 r = peel_v2_norm(peel_v2_lerp(ba, bb, t));
                 if (peel_v2_len(r) < 0.5)
                     r = normal;
+                if (mt) /* square to the crack on the object */
+                    r = peel_metric_normal(mt, r);
                 sum += march(s, pass, k, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn));
             }
             if (pass == PASS_TENTATIVE) {
@@ -467,7 +477,11 @@ static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
 static int add_segment(Sim *s, int e, PeelVec2 p)
 {
     PeelVec2 from = gpt(&s->cur, end_index(&s->cur, e));
-    s->cur.length += peel_v2_len(peel_v2_sub(p, from));
+    PeelVec2 d = peel_v2_sub(p, from);
+    double l = peel_v2_len(d);
+    /* the path's length as the object has it (in the scale's units) */
+    const float *mt = peel_grid_metric(s->g, peel_grid_cell_at(s->g, from));
+    s->cur.length += mt && l > 0 ? l * peel_metric_stretch(mt, peel_v2_scale(d, 1 / l)) : l;
     int k = grow_push(s, e, p);
     if (s->oom)
         return -1;
@@ -744,6 +758,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     PeelVec2 dir;
     double len;
     int best_dir = 0; /* the direction sample of largest sigma / S_c at p */
+    const float *mt = peel_grid_metric(g, peel_grid_cell_at(g, p));
     if (forced_dir) {
         dir = *forced_dir;
         len = forced_len;
@@ -758,13 +773,18 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         }
         double a = draw_direction(&s->rng, r, def->sharpness) + M_PI / 2;
         PeelVec2 cand = peel_v2(cos(a), sin(a));
-        if (peel_v2_dot(cand, ge->dir) < 0)
+        /* on a chart that stretches one way more than another, the stress
+         * samples' directions and the mixing are the object's */
+        PeelVec2 prev = mt ? peel_metric_to_object(mt, ge->dir) : ge->dir;
+        if (peel_v2_dot(cand, prev) < 0)
             cand = peel_v2_scale(cand, -1);
         len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
         /* the inertia holds per INERTIA_LENGTH of path, not per step, so a
          * crack is as straight on a fine grid as on a coarse one */
-        double m = pow(def->inertia, len / (INERTIA_LENGTH * c->dr));
-        PeelVec2 mix = peel_v2_add(peel_v2_scale(ge->dir, m), peel_v2_scale(cand, 1 - m));
+        double m = pow(def->inertia, len * (mt ? peel_metric_least(mt) : 1) / (INERTIA_LENGTH * c->dr));
+        PeelVec2 mix = peel_v2_add(peel_v2_scale(prev, m), peel_v2_scale(cand, 1 - m));
+        if (mt)
+            mix = peel_metric_to_chart(mt, peel_v2_norm(mix));
         if (def->guidance > 0) {
             /* towards weaker paint, across the current direction; scaled
              * by h / S_c so the weight has no units */
@@ -786,6 +806,8 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     if (!forced_dir) {
         double a = best_dir * M_PI / 4 + M_PI / 2;
         PeelVec2 alt[1] = {peel_v2(cos(a), sin(a))};
+        if (mt)
+            alt[0] = peel_metric_to_chart(mt, alt[0]);
         for (int i = 0; i < 1; i++) {
             if (peel_v2_dot(alt[i], ge->dir) < 0)
                 alt[i] = peel_v2_scale(alt[i], -1);
@@ -797,7 +819,8 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     int boundary = 0;
     for (int i = 0; i < ntries; i++) {
         dir = tries[i];
-        q = peel_v2_add(p, peel_v2_scale(dir, len));
+        /* a step as long on the object whichever way it goes */
+        q = peel_v2_add(p, peel_v2_scale(dir, mt ? len * peel_metric_least(mt) / peel_metric_stretch(mt, dir) : len));
         boundary = clip_to_border(g, p, &q);
 
         /* intersection with another crack: the first foreign cell met */
@@ -838,7 +861,8 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         double sig[PEEL_DIRS], sc[PEEL_DIRS];
         peel_grid_sample(g, PEEL_SIGMA, q, sig);
         peel_grid_sample(g, PEEL_SC, q, sc);
-        double across = atan2(dir.y, dir.x) + M_PI / 2;
+        PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
+        double across = atan2(dob.y, dob.x) + M_PI / 2;
         if (peel_dir_value(sig, across) >= peel_dir_value(sc, across))
             break;
         if (i + 1 == ntries) {
@@ -974,6 +998,9 @@ static int new_crack(Sim *s, int cell)
     /* the crack runs perpendicular to the direction of maximal ratio */
     double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
     PeelVec2 d = peel_v2(cos(a), sin(a));
+    const float *mt = peel_grid_metric(g, cell);
+    if (mt) /* the stress samples' directions are the object's */
+        d = peel_metric_to_chart(mt, d);
     double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
     c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
     c->ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};

@@ -122,7 +122,8 @@ static inline PeelSurfaceDef flat_panel(int seed, double h)
 }
 
 /* A curl sink for shaped surfaces: each vertex mapped to 3D by map, its
- * distance from the y axis (about = 'y') or from the origin ('o') kept as
+ * distance from the y axis (about = 'y'), from the origin ('o') or its z
+ * ('z') kept as
  * the nearest and farthest; and POV-Ray's flat-triangle normal
  * (P3 - P1) x (P2 - P1) of each face (turned back on a mirrored map, as the
  * writers do) against its mapped vertex normals: how many show the
@@ -143,7 +144,8 @@ static inline int reach_sink(void *ctx, const PeelMesh *m, PeelError *err)
     for (int i = 0; i < m->nv; i++) {
         double p[3];
         peel_map_point(&o->map, &m->v[3 * (size_t)i], p);
-        double r = sqrt(p[0] * p[0] + (o->about == 'o' ? p[1] * p[1] : 0) + p[2] * p[2]);
+        /* about 'z': the height off the x-y plane (signed) */
+        double r = o->about == 'z' ? p[2] : sqrt(p[0] * p[0] + (o->about == 'o' ? p[1] * p[1] : 0) + p[2] * p[2]);
         o->rmin = fmin(o->rmin, r), o->rmax = fmax(o->rmax, r);
     }
     o->nv += m->nv;

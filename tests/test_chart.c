@@ -63,6 +63,13 @@ static void place_flat(double s, double t, const void *arg, double p[3], double 
     uv[0] = p[0], uv[1] = p[1];
 }
 
+/* flat paint as place_flat, its uvs squeezed: v = y / 3 */
+static void place_squeezed(double s, double t, const void *arg, double p[3], double uv[2])
+{
+    place_flat(s, t, arg, p, uv);
+    uv[1] /= 3;
+}
+
 /* a flat annulus sector r in [r0, r1], angle in [0, pi / 2], its uvs
  * log-polar (u = angle, v = ln r): conformal, lengths on it r times the
  * chart's, so the chart is stretched 4 x one end to the other */
@@ -362,17 +369,17 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_expect(!strstr(text, "\n    width =") && !strstr(text, "\n    height ="), "a mesh's size is not printed: %s", text);
     free(text);
     peel_scene_free(&sc);
-    /* uvs squeezed 3 x in v: a warning that the cracks stretch with them */
+    /* uvs squeezed 4 x in v: a warning that the cells are long one way */
     snprintf(path, sizeof path, "%s/squeezed.obj", tmp_dir());
     f = fopen(path, "w");
     cr_assert(f);
-    fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 0.333\nvt 0 0.333\nf 1/1 2/2 3/3 4/4\n", f);
+    fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 0.25\nvt 0 0.25\nf 1/1 2/2 3/3 4/4\n", f);
     fclose(f);
     cr_assert_eq(load_text("surfaces = ({ name = \"q\"; shape = { type = \"mesh\"; file = \"squeezed.obj\"; }; cell_size = 0.05; });",
                            &sc, &err, NULL, 0),
                  0, "%s", err.msg);
     cr_expect_eq(sc.n_warnings, 1);
-    cr_expect(strstr(sc.warnings[0], "surface 'q': the uvs of 'squeezed.obj' stretch 100 %"), "%s", sc.warnings[0]);
+    cr_expect(strstr(sc.warnings[0], "surface 'q': the uvs of 'squeezed.obj' stretch 100 % of its area over 3 x"), "%s", sc.warnings[0]);
     peel_scene_free(&sc);
     /* a size of its own is refused, and so is a file that is not there */
     cr_expect_eq(load_text("surfaces = ({ shape = { type = \"mesh\"; file = \"board.obj\"; }; width = 1.0; });", &sc, &err, NULL, 0), -1);
@@ -539,4 +546,75 @@ Test(chart, a_boxs_cracks_run_on_round_its_edges_and_its_corners_show_no_board)
     peel_map_point(&map, (double[3]){0.01, 0.3, 0}, p);
     cr_expect(fabs(p[2]) < 1e-12 && fabs(p[0] - 0.01) < 1e-12 && fabs(p[1] - 0.05) < 1e-12, "front at %g %g %g", p[0], p[1], p[2]);
     run_free(&r);
+}
+
+/* Crack length on the object per square metre and the mean |cos| of its
+ * direction against x on the object (2 / pi for no favoured direction),
+ * each segment measured between its ends mapped onto the object. */
+static void object_pattern(const PeelNetwork *net, const PeelChart *c, double *density, double *cosx)
+{
+    double len = 0, cx = 0;
+    for (int i = 0; i < net->n; i++) {
+        const PeelCrack *k = &net->cracks[i];
+        for (int p = 0; p + 1 < k->n; p++) {
+            double a[3], b[3];
+            peel_chart_point(c, (double[3]){k->pts[p].x, k->pts[p].y, 0}, a);
+            peel_chart_point(c, (double[3]){k->pts[p + 1].x, k->pts[p + 1].y, 0}, b);
+            double d = hypot(hypot(a[0] - b[0], a[1] - b[1]), a[2] - b[2]);
+            len += d;
+            cx += fabs(a[0] - b[0]);
+        }
+    }
+    *density = len / c->area;
+    *cosx = len > 0 ? cx / len : 0;
+}
+
+Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as_on_an_undistorted_one)
+{
+    /* the flat square's uvs squeezed 3 x in v: each triangle's map stretches
+     * one way 3 x more than the other; with the metric (grid_impl.h) the
+     * pattern on the object is the undistorted one's: crack length per m2
+     * within 20 %, and no favoured direction (mean |cos| against x within
+     * 0.06 of the undistorted's) */
+    double wh[2] = {0.6, 0.6};
+    Mesh flat, sq;
+    mesh_grid(&flat, 24, 24, 0, place_flat, wh);
+    mesh_grid(&sq, 24, 24, 0, place_squeezed, wh);
+    PeelChart cf, cs;
+    chart_of(&flat, &cf);
+    chart_of(&sq, &cs);
+    cr_expect(fabs(cs.stretch_max - 3) < 1e-9, "stretch %g", cs.stretch_max);
+    double dens[2] = {0, 0}, cosx[2] = {0, 0};
+    int seeds = 3;
+    for (int seed = 0; seed < seeds; seed++) {
+        PeelChart *ch[2] = {&cf, &cs};
+        for (int k = 0; k < 2; k++) {
+            PeelSurfaceDef d = mesh_def(ch[k], seed, k ? 0.0025 : 0.004);
+            Run r;
+            memset(&r, 0, sizeof r);
+            run_def(&d, &r);
+            double de, cx;
+            object_pattern(&r.snap.net, ch[k], &de, &cx);
+            dens[k] += de / seeds, cosx[k] += cx / seeds;
+            if (k == 1 && seed == 0) {
+                /* its curls on the board (the paint faces +z here): none
+                 * under it, none taller than the paint's radius allows */
+                Reach o = reach_of(peel_map_mesh(ch[k]), 'z');
+                PeelError err = {{0}};
+                long long faces;
+                cr_assert_eq(peel_curl_stream(&r.snap, &d.curl, reach_sink, &o, &faces, &err), 0, "%s", err.msg);
+                cr_expect_gt(o.nv, 100);
+                cr_expect(o.rmin >= -1e-9 && o.rmax <= 2.5 * d.curl.radius + d.curl.offset + d.curl.thickness,
+                          "curls from %g to %g off the board (radius %g)", o.rmin, o.rmax, d.curl.radius);
+            }
+            run_free(&r);
+        }
+    }
+    cr_expect(dens[1] > 0.8 * dens[0] && dens[1] < 1.2 * dens[0], "crack length per m2: squeezed %g, undistorted %g (ratio %g)",
+              dens[1], dens[0], dens[1] / dens[0]);
+    cr_expect(fabs(cosx[1] - cosx[0]) < 0.06, "mean |cos| against x: squeezed %g, undistorted %g", cosx[1], cosx[0]);
+    peel_chart_free(&cf);
+    peel_chart_free(&cs);
+    mesh_free(&flat);
+    mesh_free(&sq);
 }

@@ -1,18 +1,25 @@
-/* A mesh's uv chart (shape = { type = "mesh"; file = "x.obj"; }): the
- * triangles of a Wavefront OBJ, their uvs laid out as the surface
+/* A shape laid out as a uv chart (a mesh's OBJ, a box's or a sphere's
+ * cross of faces): its triangles, their uvs laid out as the surface
  * rectangle the simulation runs on, and the way back from a surface point
- * (u, v, height) to the object (docs/model.md, "Shapes").
+ * (u, v, height) to the object (docs/model.md, "Meshes").
  *
  * The uvs are scaled as one so that the chart has the object's area: a
  * surface length is then a length on the object where the map neither
- * stretches nor shrinks, and each triangle's `scale` says how much longer
- * its lengths are on the object. The simulation takes that scale as
- * isotropic (a conformal map: the same both ways); how far a map is from
- * that is measured (`anisotropic`) and reported. */
+ * stretches nor shrinks. Each triangle's `scale` says how much longer its
+ * lengths are on the object, and its `tmetric` how that varies with the
+ * direction (for a conformal map, not at all); the grid takes both. */
 #ifndef PEEL_CHART_H
 #define PEEL_CHART_H
 
 #include "peel/base.h"
+
+/* A chart whose triangles all stretch one way at most this much more than
+ * another is taken as conformal: its scale alone is its metric. */
+#define PEEL_CONFORMAL 1.1
+/* A triangle that stretches one way more than this over another has cells
+ * that much longer one way than the other on the object (`anisotropic`:
+ * the share of the area so stretched, warned about). */
+#define PEEL_STRETCHED 3.0
 
 typedef struct PeelChart {
     int nv, nt;
@@ -29,7 +36,13 @@ typedef struct PeelChart {
     int wrap;         /* 1: the chart closes round in u (a lathe's seam): u wraps */
     int mirrored;     /* 1: the uvs run the other way round than the plane's (faces
                        * are then written reversed, map.h) */
-    double anisotropic; /* share of the area whose map stretches one way over 1.5x the other */
+    double anisotropic; /* share of the area whose map stretches one way over
+                         * PEEL_STRETCHED times the other */
+    double stretch_max; /* the most a triangle stretches one way over the other (1: conformal) */
+    double *tmetric;  /* 3 a triangle: its metric E, F, G (the squared lengths and
+                       * the product on the object of the chart's unit steps
+                       * along u and v) over its determinant's square root: the
+                       * way lengths vary with direction, the scale taken out */
     double scale_min, scale_max; /* over the triangles */
     /* seams: boundary edges of the chart that are, on the object, another
      * boundary edge (a box's top against its sides, a mesh's uv seam), so
@@ -79,6 +92,9 @@ double peel_chart_bytes(const PeelChart *c);
  * point (returns -1 when none does); otherwise the nearest triangle, the
  * weights extrapolated. */
 int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3]);
+/* The metric of the triangle at (u, v) (its nearest off the chart), as
+ * tmetric holds it: det 1. */
+void peel_chart_metric_at(const PeelChart *c, double u, double v, double m[3]);
 /* The scale at (u, v): the vertices' scales interpolated (1 outside). */
 double peel_chart_scale_at(const PeelChart *c, double u, double v);
 /* (u, v, height) on the object: the point, and the frame (the ways u and v
