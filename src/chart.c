@@ -640,6 +640,158 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     return 0;
 }
 
+/* ---- a sphere's band: the mesh cut by two planes ---- */
+
+/* A mesh as flat arrays, grown by the band's clipping. */
+typedef struct {
+    double *pos, *uv, *nrm;
+    int *tri;
+    int nv, nt, capv, capt;
+} Flat;
+
+static int flat_vertex(Flat *f, const double *pos, const double *uv, const double *nrm)
+{
+    if (f->nv == f->capv) {
+        int cap = f->capv ? 2 * f->capv : 1024;
+        double *p = realloc(f->pos, sizeof *p * 3 * (size_t)cap);
+        if (!p)
+            return -1;
+        f->pos = p;
+        double *u = realloc(f->uv, sizeof *u * 2 * (size_t)cap);
+        if (!u)
+            return -1;
+        f->uv = u;
+        double *n = realloc(f->nrm, sizeof *n * 3 * (size_t)cap);
+        if (!n)
+            return -1;
+        f->nrm = n;
+        f->capv = cap;
+    }
+    memcpy(&f->pos[3 * (size_t)f->nv], pos, sizeof *pos * 3);
+    memcpy(&f->uv[2 * (size_t)f->nv], uv, sizeof *uv * 2);
+    memcpy(&f->nrm[3 * (size_t)f->nv], nrm, sizeof *nrm * 3);
+    return f->nv++;
+}
+
+static int flat_triangle(Flat *f, int a, int b, int c)
+{
+    if (f->nt == f->capt) {
+        int cap = f->capt ? 2 * f->capt : 1024;
+        int *t = realloc(f->tri, sizeof *t * 3 * (size_t)cap);
+        if (!t)
+            return -1;
+        f->tri = t, f->capt = cap;
+    }
+    f->tri[3 * f->nt] = a, f->tri[3 * f->nt + 1] = b, f->tri[3 * f->nt + 2] = c;
+    f->nt++;
+    return 0;
+}
+
+static void flat_free(Flat *f)
+{
+    free(f->pos);
+    free(f->uv);
+    free(f->nrm);
+    free(f->tri);
+}
+
+/* A polygon corner while clipping: a vertex of the sphere's mesh (>= 0),
+ * or a point on an edge of two at height y = c (the edge and the plane
+ * name it, so the triangles either side share it). */
+typedef struct {
+    int v;           /* the mesh's vertex, or -1 */
+    int a, b, plane; /* else: on the edge a-b (a < b), plane 0 the low one */
+} Corner2;
+
+typedef struct {
+    int a, b, plane, v;
+} Cut;
+
+/* The vertex of corner k in out: the mesh's own (renumbered), or the point
+ * where the edge meets y = c on the sphere, made once. */
+static int corner_vertex(Flat *out, int *renum, Cut **cuts, int *ncut, int *capcut, const double *pos, const double *uv,
+                         const double *nrm, double radius, const double cy[2], Corner2 k)
+{
+    if (k.v >= 0) {
+        if (renum[k.v] < 0)
+            renum[k.v] = flat_vertex(out, &pos[3 * (size_t)k.v], &uv[2 * (size_t)k.v], &nrm[3 * (size_t)k.v]);
+        return renum[k.v];
+    }
+    for (int i = 0; i < *ncut; i++)
+        if ((*cuts)[i].a == k.a && (*cuts)[i].b == k.b && (*cuts)[i].plane == k.plane)
+            return (*cuts)[i].v;
+    const double *pa = &pos[3 * (size_t)k.a], *pb = &pos[3 * (size_t)k.b];
+    double c = cy[k.plane], t = (c - pa[1]) / (pb[1] - pa[1]), p[3], u[2], n[3];
+    for (int q = 0; q < 3; q++)
+        p[q] = pa[q] + t * (pb[q] - pa[q]);
+    for (int q = 0; q < 2; q++)
+        u[q] = uv[2 * (size_t)k.a + q] + t * (uv[2 * (size_t)k.b + q] - uv[2 * (size_t)k.a + q]);
+    /* on the sphere, on the circle of that latitude */
+    double xz = sqrt(p[0] * p[0] + p[2] * p[2]), r = sqrt(fmax(0, radius * radius - c * c));
+    if (xz > 0)
+        p[0] *= r / xz, p[2] *= r / xz;
+    p[1] = c;
+    for (int q = 0; q < 3; q++)
+        n[q] = p[q] / radius;
+    int v = flat_vertex(out, p, u, n);
+    if (v < 0 || peel_array_reserve(cuts, capcut, *ncut + 1, sizeof **cuts))
+        return -1;
+    (*cuts)[(*ncut)++] = (Cut){k.a, k.b, k.plane, v};
+    return v;
+}
+
+/* The sphere's mesh cut to the band of latitudes lo ... hi (degrees): each
+ * triangle clipped by the planes y = R sin lo and y = R sin hi, the new
+ * corners put on the sphere at those heights. */
+static int clip_band(const Flat *in, double radius, double lo, double hi, Flat *out)
+{
+    double cy[2] = {radius * sin(lo * M_PI / 180), radius * sin(hi * M_PI / 180)};
+    int *renum = malloc(sizeof *renum * (size_t)in->nv);
+    Cut *cuts = NULL;
+    int ncut = 0, capcut = 0, rc = -1;
+    if (!renum)
+        return -1;
+    for (int i = 0; i < in->nv; i++)
+        renum[i] = -1;
+    for (int t = 0; t < in->nt; t++) {
+        Corner2 poly[8], next[8];
+        int n = 3;
+        for (int k = 0; k < 3; k++)
+            poly[k] = (Corner2){in->tri[3 * t + k], 0, 0, 0};
+        for (int plane = 0; plane < 2 && n > 0; plane++) {
+            /* keep y >= cy[0], then y <= cy[1]; a corner on an edge is
+             * inside (it lies on the plane already cut) */
+            int m = 0;
+            for (int k = 0; k < n; k++) {
+                Corner2 A = poly[k], B = poly[(k + 1) % n];
+                double ya = A.v >= 0 ? in->pos[3 * (size_t)A.v + 1] : cy[A.plane];
+                double yb = B.v >= 0 ? in->pos[3 * (size_t)B.v + 1] : cy[B.plane];
+                int ia = plane ? ya <= cy[1] : ya >= cy[0], ib = plane ? yb <= cy[1] : yb >= cy[0];
+                if (ia)
+                    next[m++] = A;
+                if (ia != ib && A.v >= 0 && B.v >= 0)
+                    next[m++] = (Corner2){-1, A.v < B.v ? A.v : B.v, A.v < B.v ? B.v : A.v, plane};
+            }
+            memcpy(poly, next, sizeof next[0] * (size_t)m);
+            n = m;
+        }
+        if (n < 3)
+            continue;
+        int v0 = corner_vertex(out, renum, &cuts, &ncut, &capcut, in->pos, in->uv, in->nrm, radius, cy, poly[0]);
+        for (int k = 1; k + 1 < n; k++) {
+            int v1 = corner_vertex(out, renum, &cuts, &ncut, &capcut, in->pos, in->uv, in->nrm, radius, cy, poly[k]);
+            int v2 = corner_vertex(out, renum, &cuts, &ncut, &capcut, in->pos, in->uv, in->nrm, radius, cy, poly[k + 1]);
+            if (v0 < 0 || v1 < 0 || v2 < 0 || flat_triangle(out, v0, v1, v2))
+                goto done;
+        }
+    }
+    rc = 0;
+done:
+    free(renum);
+    free(cuts);
+    return rc;
+}
+
 /* ---- the box and the sphere: a cube's faces as a cross ---- */
 
 /* Face k of the cube [0,1]^3 at (s, t) in [0,1]^2: the point, the outward
@@ -665,7 +817,8 @@ static const NetFace net_faces[6] = {
 /* The cross of faces n x n quads each; size the box's (the sphere's cube
  * is 1 x 1 x 1, each face's uvs a quarter round, its points pushed out
  * to the sphere by equal angles). */
-static int chart_net(const double size[3], int n, double radius, PeelChart *out, PeelError *err)
+static int chart_net(const double size[3], int n, double radius, double lat_lo, double lat_hi, PeelChart *out,
+                     PeelError *err)
 {
     int per = (n + 1) * (n + 1), nv = 6 * per, nt = 6 * 2 * n * n;
     double *pos = malloc(sizeof *pos * 3 * (size_t)nv), *uv = malloc(sizeof *uv * 2 * (size_t)nv);
@@ -710,6 +863,18 @@ static int chart_net(const double size[3], int n, double radius, PeelChart *out,
                 memcpy(&tri[3 * t], q, sizeof q);
             }
     }
+    if (radius > 0 && (lat_lo > -90 || lat_hi < 90)) {
+        /* a band of latitudes: the mesh cut to it */
+        Flat in = {pos, uv, nrm, tri, nv, nt, nv, nt}, band = {0};
+        if (clip_band(&in, radius, lat_lo, lat_hi, &band)) {
+            flat_free(&band);
+            peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
+            goto done;
+        }
+        rc = peel_chart_build(band.nv, band.pos, band.uv, band.nrm, band.nt, band.tri, out, err);
+        flat_free(&band);
+        goto done;
+    }
     rc = peel_chart_build(nv, pos, uv, nrm, nt, tri, out, err);
 done:
     free(pos);
@@ -721,12 +886,12 @@ done:
 
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err)
 {
-    return chart_net(size, 1, 0, out, err);
+    return chart_net(size, 1, 0, -90, 90, out, err);
 }
 
-int peel_chart_sphere(double radius, int n, PeelChart *out, PeelError *err)
+int peel_chart_sphere(double radius, int n, double lat_lo, double lat_hi, PeelChart *out, PeelError *err)
 {
-    return chart_net((double[3]){1, 1, 1}, n, radius, out, err);
+    return chart_net((double[3]){1, 1, 1}, n, radius, lat_lo, lat_hi, out, err);
 }
 
 void peel_chart_free(PeelChart *c)

@@ -181,6 +181,13 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
         peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
+        if (d->shape == PEEL_SHAPE_SPHERE && (d->latitude[0] > -90 || d->latitude[1] < 90)) {
+            peel_writer_puts(w, ", \"latitude\": [");
+            peel_writer_num(w, d->latitude[0], 6);
+            peel_writer_puts(w, ", ");
+            peel_writer_num(w, d->latitude[1], 6);
+            peel_writer_puts(w, "]");
+        }
     } else if (d->shape == PEEL_SHAPE_MESH) {
         peel_writer_puts(w, ", \"shape\": \"mesh\", \"file\": ");
         peel_writer_json_string(w, d->mesh_file);

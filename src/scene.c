@@ -803,7 +803,18 @@ static int read_chart(Ctx *c, const config_setting_t *sh, const config_setting_t
             return -1;
         }
         at = r;
-        rc = peel_chart_sphere(s->radius, PEEL_SPHERE_QUADS, chart, &why);
+        /* a band of latitudes: degrees, lo < hi */
+        s->latitude[0] = -90, s->latitude[1] = 90;
+        const config_setting_t *lat = config_setting_get_member(sh, "latitude");
+        if (lat && get_vec(c, lat, 2, -90, 90, 0, s->latitude)) {
+            free(chart);
+            return -1;
+        }
+        if (lat && !(s->latitude[1] - s->latitude[0] >= 1)) {
+            free(chart);
+            return fail(c, lat, "'shape.latitude' must be [low, high] in degrees with high at least 1 above low");
+        }
+        rc = peel_chart_sphere(s->radius, PEEL_SPHERE_QUADS, s->latitude[0], s->latitude[1], chart, &why);
     }
     if (rc) {
         free(chart);
@@ -828,7 +839,7 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
     s->shape = PEEL_SHAPE_PLANE;
     if (!sh)
         return 0;
-    static const char *shape_keys[] = {"type", "radius", "height", "file", "size"};
+    static const char *shape_keys[] = {"type", "radius", "height", "file", "size", "latitude"};
     static const struct {
         const char *type, *keys, *says;
     } types[] = {
@@ -836,11 +847,11 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
         {"cylinder", "radius height", "a cylinder takes 'radius' and 'height'"},
         {"mesh", "file", "a mesh shape takes only 'file' (its size is its uvs')"},
         {"box", "size", "a box takes only 'size', [x, y, z]"},
-        {"sphere", "radius", "a sphere takes only 'radius'"},
+        {"sphere", "radius latitude", "a sphere takes 'radius' and 'latitude'"},
     };
     if (!config_setting_is_group(sh))
         return fail(c, sh, "'shape' must be a group { type = \"cylinder\"; radius = ...; }");
-    if (check_known(c, sh, shape_keys, 5, "a shape"))
+    if (check_known(c, sh, shape_keys, 6, "a shape"))
         return -1;
     const config_setting_t *t = config_setting_get_member(sh, "type");
     const char *type = t ? config_setting_get_string(t) : NULL;
@@ -1693,8 +1704,12 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
             fprintf(out, "    shape = { type = \"box\"; size = [%s, %s, %s]; };\n", fnum(a, peel_unit_from_metres(&s->unit, s->box[0])),
                     fnum(b, peel_unit_from_metres(&s->unit, s->box[1])), fnum(d, peel_unit_from_metres(&s->unit, s->box[2])));
         } else if (s->shape == PEEL_SHAPE_SPHERE) {
-            char a[32];
-            fprintf(out, "    shape = { type = \"sphere\"; radius = %s; };\n", fnum(a, peel_unit_from_metres(&s->unit, s->radius)));
+            char a[32], lo[32], hi[32];
+            if (s->latitude[0] > -90 || s->latitude[1] < 90)
+                fprintf(out, "    shape = { type = \"sphere\"; radius = %s; latitude = [%s, %s]; };\n",
+                        fnum(a, peel_unit_from_metres(&s->unit, s->radius)), fnum(lo, s->latitude[0]), fnum(hi, s->latitude[1]));
+            else
+                fprintf(out, "    shape = { type = \"sphere\"; radius = %s; };\n", fnum(a, peel_unit_from_metres(&s->unit, s->radius)));
         }
         char group[64] = "";
         for (size_t k = 0; k < N_KEYS; k++) {

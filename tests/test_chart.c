@@ -618,3 +618,38 @@ Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as
     mesh_free(&flat);
     mesh_free(&sq);
 }
+
+Test(chart, a_sphere_cut_to_a_band_of_latitudes_is_that_band_and_cracks_on_it)
+{
+    double R = 0.2, lo = 20;
+    Run r;
+    run_shape("{ type = \"sphere\"; radius = 0.2; latitude = [20.0, 90.0]; }", 0.003, 0.03, 2, &r);
+    const PeelChart *c = r.def.chart;
+    cr_assert(c && r.def.latitude[0] == 20 && r.def.latitude[1] == 90);
+    /* the dome's area, within its facets' depth under the sphere */
+    double want = 2 * M_PI * R * R * (1 - sin(lo * M_PI / 180));
+    cr_expect(fabs(c->area - want) / want < 0.01, "area %g, the band's %g", c->area, want);
+    double ymin = 1e300;
+    for (int i = 0; i < c->nv; i++) {
+        const double *p = &c->pos[3 * i];
+        ymin = fmin(ymin, p[1]);
+        cr_expect(fabs(sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - R) < 1e-9, "vertex %d off the sphere", i);
+    }
+    cr_expect(fabs(ymin - R * sin(lo * M_PI / 180)) < 1e-9, "the rim at y %g", ymin);
+    cr_expect(r.def.wrap[0], "the band closes round");
+    cr_expect_gt(r.snap.net.n, 10);
+    /* the cracks and the curls on the band */
+    for (int k = 0; k < r.snap.net.n; k++)
+        for (int p = 0; p < r.snap.net.cracks[k].n; p++) {
+            double q[3];
+            peel_chart_point(c, (double[3]){r.snap.net.cracks[k].pts[p].x, r.snap.net.cracks[k].pts[p].y, 0}, q);
+            cr_expect(q[1] >= R * sin(lo * M_PI / 180) - r.def.cell_size, "a crack at y %g below the band", q[1]);
+        }
+    Reach o = reach_of(peel_map_mesh(c), 'o');
+    PeelError err = {{0}};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, reach_sink, &o, &faces, &err), 0, "%s", err.msg);
+    double sag = R * (1 - cos(M_PI / 2 / PEEL_SPHERE_QUADS * sqrt(0.5) * c->scale_max * 1.1));
+    cr_expect(o.rmin >= R - sag, "a curl vertex at %g inside the sphere", o.rmin);
+    run_free(&r);
+}

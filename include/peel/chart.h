@@ -76,9 +76,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
  * borders (docs/model.md, "Boxes and spheres").
  * A box from (0, 0, 0) to size; a sphere of radius about the origin, each
  * face n x n quads pushed out to it by equal angles (its cells within
- * 1.5 x of one another in area). */
+ * 1.5 x of one another in area), cut to the latitudes lat_lo ... lat_hi
+ * (degrees; -90, 90: all of it). */
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err);
-int peel_chart_sphere(double radius, int n, PeelChart *out, PeelError *err);
+int peel_chart_sphere(double radius, int n, double lat_lo, double lat_hi, PeelChart *out, PeelError *err);
 void peel_chart_free(PeelChart *c);
 /* A crack end at p heading along dir (chart coordinates, unit) that meets
  * a seam within tol: where the crack goes on across it (*q, just inside

@@ -84,6 +84,7 @@ typedef struct PeelSurfaceDef {
     int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
     double radius;         /* a cylinder's or a sphere's, metres */
     double box[3];         /* a box's size, metres */
+    double latitude[2];    /* a sphere's band of latitudes, degrees (-90, 90: all of it) */
     struct PeelChart *chart; /* a mesh's, a box's or a sphere's chart (chart.h), owned by the scene */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
