@@ -884,6 +884,43 @@ done:
     return rc;
 }
 
+int peel_chart_arc(double radius, double height, double a0, double a1, PeelChart *out, PeelError *err)
+{
+    /* a quad every 3.75 degrees round (the sphere's), one up: the uvs are
+     * the unrolled arc's, so the chart is the object's to the facets */
+    int na = (int)ceil((a1 - a0) / 3.75), nv = 2 * (na + 1), rc = -1;
+    double *pos = malloc(sizeof *pos * 3 * (size_t)nv), *uv = malloc(sizeof *uv * 2 * (size_t)nv);
+    double *nrm = malloc(sizeof *nrm * 3 * (size_t)nv);
+    int *tri = malloc(sizeof *tri * 6 * (size_t)na);
+    if (!pos || !uv || !nrm || !tri) {
+        peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
+        goto done;
+    }
+    for (int i = 0; i <= na; i++)
+        for (int j = 0; j < 2; j++) {
+            int v = 2 * i + j;
+            double a = (a0 + (a1 - a0) * i / na) * M_PI / 180;
+            /* as the cylinder's frame: u = 0 faces -z and runs towards +x */
+            double n[3] = {sin(a), 0, -cos(a)};
+            for (int k = 0; k < 3; k++)
+                pos[3 * v + k] = radius * n[k], nrm[3 * v + k] = n[k];
+            pos[3 * v + 1] = j * height;
+            uv[2 * v] = radius * (a - a0 * M_PI / 180), uv[2 * v + 1] = j * height;
+        }
+    for (int i = 0; i < na; i++) {
+        int a = 2 * i, b = a + 2, c = a + 1, d = a + 3;
+        int q[6] = {a, b, d, a, d, c};
+        memcpy(&tri[6 * i], q, sizeof q);
+    }
+    rc = peel_chart_build(nv, pos, uv, nrm, 2 * na, tri, out, err);
+done:
+    free(pos);
+    free(uv);
+    free(nrm);
+    free(tri);
+    return rc;
+}
+
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err)
 {
     return chart_net(size, 1, 0, -90, 90, out, err);

@@ -268,11 +268,13 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
         /* a cylinder: the surface wrapped round the y axis (peel.inc) */
         peel_writer_printf(w, "#declare %s_%s_Radius = ", sn, nm);
         peel_writer_len(w, def->radius, 6, &def->unit);
-        peel_writer_printf(w,
-                           ";\n#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
-                           "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
-                           "#end\n",
-                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+        peel_writer_puts(w, ";\n");
+        if (!def->chart) /* a part of the way round is a chart's body (below) */
+            peel_writer_printf(w,
+                               "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                               "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                               "#end\n",
+                               sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
     }
     if (def->chart)
         pov_mesh_body(w, sn, def);
@@ -296,7 +298,7 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
     }
     /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
      * (Peel_Cylinder_Layered) */
-    int cyl = def->shape == PEEL_SHAPE_CYLINDER;
+    int cyl = def->shape == PEEL_SHAPE_CYLINDER && !def->chart;
     peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
                        def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
     if (def->chart)

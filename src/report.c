@@ -177,10 +177,17 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     /* a cylinder says so (a plane's part is as it always was), and its u
      * runs over [0, 2 pi r): a crack across the seam is one crack whose
      * points come in at u = 0 again */
-    int cyl = d->shape == PEEL_SHAPE_CYLINDER || (d->chart && d->chart->wrap);
+    int cyl = (d->shape == PEEL_SHAPE_CYLINDER && !d->chart) || (d->chart && d->chart->wrap);
     if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
         peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
+        if (d->shape == PEEL_SHAPE_CYLINDER && d->chart) {
+            peel_writer_puts(w, ", \"angle\": [");
+            peel_writer_num(w, d->angle[0], 6);
+            peel_writer_puts(w, ", ");
+            peel_writer_num(w, d->angle[1], 6);
+            peel_writer_puts(w, "]");
+        }
         if (d->shape == PEEL_SHAPE_SPHERE && (d->latitude[0] > -90 || d->latitude[1] < 90)) {
             peel_writer_puts(w, ", \"latitude\": [");
             peel_writer_num(w, d->latitude[0], 6);

@@ -492,7 +492,7 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
         s->cell_size = fmax(s->width, s->height) / s->cells;
     }
     s->cells = 0;
-    s->wrap[0] = s->tile || s->shape == PEEL_SHAPE_CYLINDER || (s->chart && s->chart->wrap);
+    s->wrap[0] = s->tile || (s->shape == PEEL_SHAPE_CYLINDER && !s->chart) || (s->chart && s->chart->wrap);
     s->wrap[1] = s->tile;
     /* round a cylinder (or a mesh that closes round): a whole number of
      * cells, the nearest to the size asked */
@@ -839,19 +839,19 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
     s->shape = PEEL_SHAPE_PLANE;
     if (!sh)
         return 0;
-    static const char *shape_keys[] = {"type", "radius", "height", "file", "size", "latitude"};
+    static const char *shape_keys[] = {"type", "radius", "height", "file", "size", "latitude", "angle"};
     static const struct {
         const char *type, *keys, *says;
     } types[] = {
         {"plane", "", "a plane shape takes no other key (its size is width and height)"},
-        {"cylinder", "radius height", "a cylinder takes 'radius' and 'height'"},
+        {"cylinder", "radius height angle", "a cylinder takes 'radius', 'height' and 'angle'"},
         {"mesh", "file", "a mesh shape takes only 'file' (its size is its uvs')"},
         {"box", "size", "a box takes only 'size', [x, y, z]"},
         {"sphere", "radius latitude", "a sphere takes 'radius' and 'latitude'"},
     };
     if (!config_setting_is_group(sh))
         return fail(c, sh, "'shape' must be a group { type = \"cylinder\"; radius = ...; }");
-    if (check_known(c, sh, shape_keys, 6, "a shape"))
+    if (check_known(c, sh, shape_keys, 7, "a shape"))
         return -1;
     const config_setting_t *t = config_setting_get_member(sh, "type");
     const char *type = t ? config_setting_get_string(t) : NULL;
@@ -891,6 +891,30 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
     const config_setting_t *hs = config_setting_get_member(sh, "height");
     if (hs && get_length(c, hs, 1e-6, 1e6, &s->height))
         return -1;
+    /* a part of the way round: [from, to] degrees, laid out as a chart
+     * (an arc of the cylinder, its uvs the unrolled arc's) */
+    s->angle[0] = 0, s->angle[1] = 360;
+    const config_setting_t *an = config_setting_get_member(sh, "angle");
+    if (!an)
+        return 0;
+    if (get_vec(c, an, 2, -360, 720, 0, s->angle))
+        return -1;
+    if (!(s->angle[1] - s->angle[0] >= 1 && s->angle[1] - s->angle[0] <= 360))
+        return fail(c, an, "'shape.angle' must be [from, to] in degrees, to 1 to 360 above from");
+    if (s->angle[1] - s->angle[0] >= 360)
+        return 0; /* all the way round: the cylinder itself */
+    PeelChart *chart = calloc(1, sizeof *chart);
+    PeelError why;
+    if (!chart)
+        return fail(c, an, "out of memory");
+    if (peel_chart_arc(s->radius, s->height, s->angle[0], s->angle[1], chart, &why)) {
+        free(chart);
+        return fail(c, an, "'shape.angle' (surface '%s'): %s", s->name, why.msg);
+    }
+    s->chart = chart;
+    s->arc_height = s->height;
+    s->width = chart->width;
+    s->height = chart->height;
     return 0;
 }
 
@@ -1692,9 +1716,13 @@ void peel_scene_print(const PeelScene *scene, FILE *out)
         const PeelSurfaceDef *s = &scene->surfaces[i];
         fprintf(out, "  {\n    name = \"%s\";\n", s->name);
         if (s->shape == PEEL_SHAPE_CYLINDER) {
-            char a[32], b[32];
-            fprintf(out, "    shape = { type = \"cylinder\"; radius = %s; height = %s; };\n",
-                    fnum(a, peel_unit_from_metres(&s->unit, s->radius)), fnum(b, peel_unit_from_metres(&s->unit, s->height)));
+            char a[32], b[32], a0[32], a1[32];
+            fprintf(out, "    shape = { type = \"cylinder\"; radius = %s; height = %s;",
+                    fnum(a, peel_unit_from_metres(&s->unit, s->radius)),
+                    fnum(b, peel_unit_from_metres(&s->unit, s->chart ? s->arc_height : s->height)));
+            if (s->chart)
+                fprintf(out, " angle = [%s, %s];", fnum(a0, s->angle[0]), fnum(a1, s->angle[1]));
+            fprintf(out, " };\n");
         } else if (s->shape == PEEL_SHAPE_MESH) {
             char shown[sizeof s->mesh_file * 4];
             peel_printable(s->mesh_file, shown, sizeof shown);

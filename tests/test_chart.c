@@ -653,3 +653,33 @@ Test(chart, a_sphere_cut_to_a_band_of_latitudes_is_that_band_and_cracks_on_it)
     cr_expect(o.rmin >= R - sag, "a curl vertex at %g inside the sphere", o.rmin);
     run_free(&r);
 }
+
+Test(chart, a_part_of_a_cylinder_is_that_arc_with_borders_at_its_sides)
+{
+    double R = 0.05;
+    Run r;
+    run_shape("{ type = \"cylinder\"; radius = 0.05; height = 0.3; angle = [-90.0, 90.0]; }", 0.003, 0.03, 4, &r);
+    const PeelChart *c = r.def.chart;
+    cr_assert(c && r.def.shape == PEEL_SHAPE_CYLINDER, "a part of the way round is a chart");
+    cr_expect(!r.def.wrap[0] && !r.def.wrap[1], "an arc does not close round");
+    cr_expect(fabs(r.def.width - M_PI * R) / (M_PI * R) < 1e-3 && fabs(r.def.height - 0.3) < 1e-3, "%g x %g", r.def.width,
+              r.def.height);
+    /* u = 0 at -90 degrees: -x; the middle faces -z, as the cylinder's u = 0 */
+    double p[3];
+    peel_chart_point(c, (double[3]){0.5 * r.def.width, 0.1, 0}, p);
+    cr_expect(fabs(p[0]) < 1e-3 && fabs(p[2] + R) < 1e-4, "the middle at %g %g %g", p[0], p[1], p[2]);
+    int sides = 0;
+    for (int k = 0; k < r.snap.net.n; k++)
+        for (int e = 0; e < 2; e++) {
+            const PeelEnd *en = &r.snap.net.cracks[k].ends[e];
+            sides += en->kind == PEEL_END_BOUNDARY && (en->at.x < 1e-9 || en->at.x > r.def.width - 1e-9);
+        }
+    cr_expect_gt(sides, 0, "no crack ends at the arc's sides");
+    Reach o = reach_of(peel_map_mesh(c), 'y');
+    PeelError err = {{0}};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, reach_sink, &o, &faces, &err), 0, "%s", err.msg);
+    cr_expect_gt(o.nv, 100);
+    cr_expect(o.rmin >= R * cos(3.75 / 2 * M_PI / 180) - 1e-9, "a curl vertex at %g inside the cylinder", o.rmin);
+    run_free(&r);
+}

@@ -79,6 +79,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
  * 1.5 x of one another in area), cut to the latitudes lat_lo ... lat_hi
  * (degrees; -90, 90: all of it). */
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err);
+/* A part of a cylinder about the y axis, from angle a0 to a1 (degrees, as
+ * the cylinder shape's u: 0 faces -z, towards +x) and from y = 0 to height;
+ * its uvs the unrolled arc's. */
+int peel_chart_arc(double radius, double height, double a0, double a1, PeelChart *out, PeelError *err);
 int peel_chart_sphere(double radius, int n, double lat_lo, double lat_hi, PeelChart *out, PeelError *err);
 void peel_chart_free(PeelChart *c);
 /* A crack end at p heading along dir (chart coordinates, unit) that meets

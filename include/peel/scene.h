@@ -85,6 +85,10 @@ typedef struct PeelSurfaceDef {
     double radius;         /* a cylinder's or a sphere's, metres */
     double box[3];         /* a box's size, metres */
     double latitude[2];    /* a sphere's band of latitudes, degrees (-90, 90: all of it) */
+    double angle[2];       /* a cylinder's part of the way round, degrees (0, 360: all of it;
+                            * a part is laid out as a chart) */
+    double arc_height;     /* such a part's height as given (its chart's is a little less:
+                            * the facets are chords) */
     struct PeelChart *chart; /* a mesh's, a box's or a sphere's chart (chart.h), owned by the scene */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
