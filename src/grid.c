@@ -435,10 +435,10 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
          * count as the paint they lie in. */
         if (cell->crack != PEEL_NO_CRACK && cell->crack < own)
             return first >= 0 ? first : 0.5 * d;
-        /* and so is paint between two parts of this crack (one that comes
-         * round a cylinder, or bends back on itself): its own cells past
-         * the first few are the midline's other side */
-        if (cell->crack == own && d > 2 * g->h)
+        /* and so is paint between two parts of this crack that comes round
+         * a surface that closes (a cylinder, a chart's seam, a tile): its
+         * own cells past the first few are the midline's other side */
+        if (cell->crack == own && d > 2 * g->h && (g->wrap[0] || g->wrap[1]))
             return first >= 0 ? first : 0.5 * d;
         /* paint an older crack detached is that crack's to curl; paint a
          * later crack detached is, for this one, the attached paint it was
