@@ -862,3 +862,84 @@ Test(chart, mapping_curls_onto_an_arc_or_a_box_makes_no_triangles_cross)
         run_free(&r);
     }
 }
+
+/* a lathe about y, r(t) = 0.06 + 0.03 sin(pi t) for y = 0.3 t, u round
+ * (from -z towards +x, as the cylinder's); its uvs conformal (v the
+ * integral of dy / r, approximated by the midpoint r of the row; with
+ * naive: v = y, u the angle times 0.07: a modeller's cylindrical unwrap,
+ * stretched one way more than the other where r is not 0.07) */
+typedef struct {
+    int naive;
+    double *vrow; /* the conformal v of each row */
+} Lathe;
+
+static double lathe_r(double t) { return 0.06 + 0.03 * sin(M_PI * t); }
+
+static void place_lathe(double s, double t, const void *arg, double p[3], double uv[2])
+{
+    const Lathe *l = arg;
+    double a = 2 * M_PI * s, r = lathe_r(t);
+    p[0] = r * sin(a), p[1] = 0.3 * t, p[2] = -r * cos(a);
+    if (l->naive)
+        uv[0] = a * 0.07, uv[1] = 0.3 * t;
+    else
+        uv[0] = a, uv[1] = l->vrow[(int)floor(t * 40 + 0.5)];
+}
+
+Test(chart, a_lathe_with_a_cylindrical_unwrap_cracks_as_one_with_conformal_uvs)
+{
+    /* the same vase-like lathe twice: conformal uvs, and the unwrap a
+     * modeller gives (u round, v up), which stretches by r / 0.07 one way:
+     * crack length per m2 on the object within 20 % of each other */
+    double vrow[41];
+    vrow[0] = 0;
+    for (int j = 1; j <= 40; j++) {
+        double t0 = (j - 1) / 40.0, t1 = j / 40.0, dr = lathe_r(t1) - lathe_r(t0), dy = 0.3 / 40;
+        vrow[j] = vrow[j - 1] + sqrt(dr * dr + dy * dy) / lathe_r(0.5 * (t0 + t1));
+    }
+    double dens[2] = {0, 0}, cosx[2] = {0, 0};
+    for (int naive = 0; naive < 2; naive++) {
+        Lathe l = {naive, vrow};
+        Mesh m;
+        mesh_grid(&m, 64, 40, 1, place_lathe, &l); /* outwards */
+        PeelChart c;
+        chart_of(&m, &c);
+        cr_expect(c.wrap, "the lathe closes round");
+        if (naive)
+            cr_expect(c.stretch_max > 1.25, "the unwrap stretches %g x", c.stretch_max);
+        else
+            cr_expect(c.stretch_max < 1.1, "conformal: %g", c.stretch_max);
+        for (int seed = 0; seed < 3; seed++) {
+            PeelSurfaceDef d = mesh_def(&c, seed, 0.002);
+            d.paint.relax_dist.value = 0.025;
+            cr_assert_eq(peel_surface_def_resolve(&d), 0);
+            Run r;
+            memset(&r, 0, sizeof r);
+            run_def(&d, &r);
+            double de, cx;
+            object_pattern(&r.snap.net, &c, &de, &cx);
+            dens[naive] += de / 3;
+            /* the share of the crack length that runs up the lathe */
+            double up = 0, len = 0;
+            for (int k = 0; k < r.snap.net.n; k++)
+                for (int p = 0; p + 1 < r.snap.net.cracks[k].n; p++) {
+                    double a[3], b[3];
+                    const PeelVec2 *q = &r.snap.net.cracks[k].pts[p];
+                    peel_chart_point(&c, (double[3]){q[0].x, q[0].y, 0}, a);
+                    peel_chart_point(&c, (double[3]){q[1].x, q[1].y, 0}, b);
+                    double d = hypot(hypot(a[0] - b[0], a[1] - b[1]), a[2] - b[2]);
+                    len += d, up += fabs(a[1] - b[1]);
+                }
+            cosx[naive] += up / len / 3;
+            run_free(&r);
+        }
+        peel_chart_free(&c);
+        mesh_free(&m);
+    }
+    cr_expect(dens[1] > 0.8 * dens[0] && dens[1] < 1.2 * dens[0], "crack length per m2: unwrapped %g, conformal %g (ratio %g)",
+              dens[1], dens[0], dens[1] / dens[0]);
+    /* and they run the same ways: the share of their length that runs up
+     * the lathe within 0.03 (0.613 and 0.628 now; 0.583 without the
+     * metric) */
+    cr_expect(fabs(cosx[1] - cosx[0]) < 0.03, "share running up: unwrapped %g, conformal %g", cosx[1], cosx[0]);
+}
