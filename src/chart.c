@@ -295,15 +295,16 @@ static double tri_jacobian(const PeelChart *c, int t, double du[3], double dv[3]
     return 0.5 * det;
 }
 
-/* A vertex at an edge of the chart's box, sorted by its v. */
+/* An index sorted by a key: the vertices at an edge of the chart's box by
+ * their v, the boundary edges by their middle's x on the object. */
 typedef struct {
-    double v;
+    double key;
     int i;
-} EdgeVertex;
+} Keyed;
 
-static int by_v(const void *a, const void *b)
+static int by_key(const void *a, const void *b)
 {
-    double x = ((const EdgeVertex *)a)->v, y = ((const EdgeVertex *)b)->v;
+    double x = ((const Keyed *)a)->key, y = ((const Keyed *)b)->key;
     return (x > y) - (x < y);
 }
 
@@ -335,17 +336,6 @@ static int by_vertices(const void *a, const void *b)
     return (x->hi > y->hi) - (x->hi < y->hi);
 }
 
-/* A boundary edge by its middle on the object, for finding partners. */
-typedef struct {
-    double x;
-    int s;
-} SeamKey;
-
-static int by_x(const void *a, const void *b)
-{
-    double x = ((const SeamKey *)a)->x, y = ((const SeamKey *)b)->x;
-    return (x > y) - (x < y);
-}
 
 static int same_point(const PeelChart *c, int i, int j, double eps)
 {
@@ -371,7 +361,7 @@ static int find_seams(PeelChart *c, double eps)
 {
     int ne = 3 * c->nt, rc = -1;
     TriEdge *e = malloc(sizeof *e * (size_t)ne);
-    SeamKey *key = NULL;
+    Keyed *key = NULL;
     int *bound = NULL;
     if (!e)
         return -1;
@@ -398,13 +388,13 @@ static int find_seams(PeelChart *c, double eps)
         const int *v = &c->tri[3 * (size_t)x->t];
         c->seam[3 * i] = v[x->k], c->seam[3 * i + 1] = v[(x->k + 1) % 3], c->seam[3 * i + 2] = v[(x->k + 2) % 3];
         c->seam_to[2 * i] = -1, c->seam_to[2 * i + 1] = 0;
-        key[i] = (SeamKey){0.5 * (c->pos[3 * (size_t)c->seam[3 * i]] + c->pos[3 * (size_t)c->seam[3 * i + 1]]), i};
+        key[i] = (Keyed){0.5 * (c->pos[3 * (size_t)c->seam[3 * i]] + c->pos[3 * (size_t)c->seam[3 * i + 1]]), i};
     }
-    qsort(key, (size_t)nb, sizeof *key, by_x);
+    qsort(key, (size_t)nb, sizeof *key, by_key);
     for (int i = 0; i < nb; i++) {
-        int s = key[i].s, a = c->seam[3 * s], b = c->seam[3 * s + 1];
-        for (int j = i + 1; j < nb && key[j].x - key[i].x <= eps && c->seam_to[2 * s] < 0; j++) {
-            int o = key[j].s, p = c->seam[3 * o], q = c->seam[3 * o + 1];
+        int s = key[i].i, a = c->seam[3 * s], b = c->seam[3 * s + 1];
+        for (int j = i + 1; j < nb && key[j].key - key[i].key <= eps && c->seam_to[2 * s] < 0; j++) {
+            int o = key[j].i, p = c->seam[3 * o], q = c->seam[3 * o + 1];
             int back = same_point(c, a, q, eps) && same_point(c, b, p, eps);
             int same = !back && same_point(c, a, p, eps) && same_point(c, b, q, eps);
             if (!back && !same)
@@ -608,21 +598,21 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
      * round; and some have twins (a lathe's seam; a crate's four sides in
      * a row, its top and bottom beside one of them). The edges' vertices
      * sorted by v, so that a twin is looked for among a few. */
-    EdgeVertex *edge = malloc(sizeof *edge * (size_t)nv);
+    Keyed *edge = malloc(sizeof *edge * (size_t)nv);
     if (!edge)
         return chart_oom(c, err);
     double eps = 1e-6 * fmax(c->width, c->height), eps_pos = 1e-6 * sqrt(a3), b[3];
     int ne = 0, twins = 0, lone = 0;
     for (int i = 0; i < nv; i++)
         if (c->uv[2 * i] <= eps || c->uv[2 * i] >= c->width - eps)
-            edge[ne++] = (EdgeVertex){c->uv[2 * i + 1], i};
-    qsort(edge, (size_t)ne, sizeof *edge, by_v);
+            edge[ne++] = (Keyed){c->uv[2 * i + 1], i};
+    qsort(edge, (size_t)ne, sizeof *edge, by_key);
     for (int k = 0; k < ne && !lone; k++) {
         int i = edge[k].i, left = c->uv[2 * i] <= eps, twin = 0;
-        double other = left ? c->width : 0, vi = edge[k].v;
+        double other = left ? c->width : 0, vi = edge[k].key;
         /* the run of edge vertices within eps of v, either side of k */
         for (int dir = -1; dir <= 1 && !twin; dir += 2)
-            for (int q = k + dir; q >= 0 && q < ne && fabs(edge[q].v - vi) <= eps && !twin; q += dir) {
+            for (int q = k + dir; q >= 0 && q < ne && fabs(edge[q].key - vi) <= eps && !twin; q += dir) {
                 int j = edge[q].i;
                 double d[3];
                 sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
