@@ -1,5 +1,7 @@
-/* A mesh's uv chart: the OBJ reader, the layout of the uvs as the surface
- * rectangle, and the way back to the object (chart.h). */
+/* A shape's uv chart: the OBJ reader and the shapes peel makes (the box's
+ * and the sphere's cross, an arc of a cylinder), the layout of the uvs as
+ * the surface rectangle with each triangle's scale and metric, the seams,
+ * point location, and the way back to the object (chart.h). */
 #include "peel/chart.h"
 
 #include <errno.h>
@@ -8,27 +10,6 @@
 #include <string.h>
 
 #include "alloc.h"
-
-/* ---- small 3D helpers ---- */
-
-static void sub3(const double *a, const double *b, double *o)
-{
-    o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2];
-}
-static void cross3(const double *a, const double *b, double *o)
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static double norm3(double *a)
-{
-    double l = sqrt(dot3(a, a));
-    if (l > 0)
-        a[0] /= l, a[1] /= l, a[2] /= l;
-    return l;
-}
 
 /* ---- the OBJ reader ---- */
 
@@ -39,13 +20,8 @@ typedef struct {
 
 static int vals_push(Vals *v, const double *x)
 {
-    if (v->n == v->cap) {
-        int cap = v->cap ? 2 * v->cap : 256;
-        double *d = realloc(v->d, sizeof *d * (size_t)cap * (size_t)v->k);
-        if (!d)
-            return -1;
-        v->d = d, v->cap = cap;
-    }
+    if (peel_array_reserve(&v->d, &v->cap, v->n + 1, sizeof *v->d * (size_t)v->k))
+        return -1;
     memcpy(&v->d[(size_t)v->n * (size_t)v->k], x, sizeof *x * (size_t)v->k);
     v->n++;
     return 0;
@@ -62,13 +38,8 @@ typedef struct {
 
 static int corners_push(Corners *cs, Corner c)
 {
-    if (cs->n == cs->cap) {
-        int cap = cs->cap ? 2 * cs->cap : 768;
-        Corner *d = realloc(cs->c, sizeof *d * (size_t)cap);
-        if (!d)
-            return -1;
-        cs->c = d, cs->cap = cap;
-    }
+    if (peel_array_reserve(&cs->c, &cs->cap, cs->n + 1, sizeof *cs->c))
+        return -1;
     cs->c[cs->n++] = c;
     return 0;
 }
@@ -282,8 +253,8 @@ static double tri_jacobian(const PeelChart *c, int t, double du[3], double dv[3]
     double u1 = b[0] - a[0], v1 = b[1] - a[1], u2 = d[0] - a[0], v2 = d[1] - a[1];
     double det = u1 * v2 - u2 * v1;
     double e1[3], e2[3];
-    sub3(&c->pos[3 * (size_t)v[1]], &c->pos[3 * (size_t)v[0]], e1);
-    sub3(&c->pos[3 * (size_t)v[2]], &c->pos[3 * (size_t)v[0]], e2);
+    peel_v3_sub(&c->pos[3 * (size_t)v[1]], &c->pos[3 * (size_t)v[0]], e1);
+    peel_v3_sub(&c->pos[3 * (size_t)v[2]], &c->pos[3 * (size_t)v[0]], e2);
     if (fabs(det) < 1e-300) {
         du[0] = du[1] = du[2] = dv[0] = dv[1] = dv[2] = 0;
         return 0;
@@ -336,12 +307,11 @@ static int by_vertices(const void *a, const void *b)
     return (x->hi > y->hi) - (x->hi < y->hi);
 }
 
-
 static int same_point(const PeelChart *c, int i, int j, double eps)
 {
     double d[3];
-    sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
-    return sqrt(dot3(d, d)) <= eps;
+    peel_v3_sub(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
+    return sqrt(peel_v3_dot(d, d)) <= eps;
 }
 
 /* Whether the chart itself joins vertices i and j (the same place on it,
@@ -464,10 +434,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     for (int t = 0; t < nt; t++) {
         const int *v = &tri[3 * t];
         double e1[3], e2[3], fn[3];
-        sub3(&pos[3 * v[1]], &pos[3 * v[0]], e1);
-        sub3(&pos[3 * v[2]], &pos[3 * v[0]], e2);
-        cross3(e1, e2, fn);
-        a3 += 0.5 * sqrt(dot3(fn, fn));
+        peel_v3_sub(&pos[3 * v[1]], &pos[3 * v[0]], e1);
+        peel_v3_sub(&pos[3 * v[2]], &pos[3 * v[0]], e2);
+        peel_v3_cross(e1, e2, fn);
+        a3 += 0.5 * sqrt(peel_v3_dot(fn, fn));
         auv += 0.5 * fabs((uv[2 * v[1]] - uv[2 * v[0]]) * (uv[2 * v[2] + 1] - uv[2 * v[0] + 1]) -
                           (uv[2 * v[2]] - uv[2 * v[0]]) * (uv[2 * v[1] + 1] - uv[2 * v[0] + 1]));
         if (!nrm) /* face normals, counter-clockwise outwards, area-weighted */
@@ -491,7 +461,7 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         c->uv[2 * i + 1] = c->uv_factor * (uv[2 * i + 1] - vmin);
         if (nrm)
             memcpy(&c->nrm[3 * (size_t)i], &nrm[3 * i], sizeof *nrm * 3);
-        if (!(norm3(&c->nrm[3 * (size_t)i]) > 0))
+        if (!(peel_v3_norm(&c->nrm[3 * (size_t)i]) > 0))
             c->nrm[3 * (size_t)i + 2] = -1; /* an isolated or degenerate vertex: the plane's */
     }
     /* per triangle: the scale, which way round its uvs run, how far from
@@ -504,10 +474,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         double a = tri_jacobian(c, t, du, dv);
         const int *v = &tri[3 * t];
         double e1[3], e2[3], fn[3];
-        sub3(&pos[3 * v[1]], &pos[3 * v[0]], e1);
-        sub3(&pos[3 * v[2]], &pos[3 * v[0]], e2);
-        cross3(e1, e2, fn);
-        double area = 0.5 * sqrt(dot3(fn, fn));
+        peel_v3_sub(&pos[3 * v[1]], &pos[3 * v[0]], e1);
+        peel_v3_sub(&pos[3 * v[2]], &pos[3 * v[0]], e2);
+        peel_v3_cross(e1, e2, fn);
+        double area = 0.5 * sqrt(peel_v3_dot(fn, fn));
         c->tscale[t] = fabs(a) > 0 ? sqrt(area / fabs(a)) : 1;
         if (fabs(a) > 0) {
             c->scale_min = fmin(c->scale_min, c->tscale[t]);
@@ -523,13 +493,13 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         for (int q = 0; q < 3; q++)
             for (int k = 0; k < 3; k++)
                 n[k] += c->nrm[3 * (size_t)v[q] + k];
-        cross3(du, dv, uxv);
-        if (dot3(uxv, n) > 0)
+        peel_v3_cross(du, dv, uxv);
+        if (peel_v3_dot(uxv, n) > 0)
             mirrored += area;
         else
             straight += area;
         /* the singular values of [du dv]: their ratio */
-        double E = dot3(du, du), F = dot3(du, dv), G = dot3(dv, dv);
+        double E = peel_v3_dot(du, du), F = peel_v3_dot(du, dv), G = peel_v3_dot(dv, dv);
         double disc = sqrt(fmax(0, (E - G) * (E - G) + 4 * F * F));
         double s1 = 0.5 * (E + G + disc), s2 = 0.5 * (E + G - disc);
         if (s2 <= 0 || s1 > PEEL_STRETCHED * PEEL_STRETCHED * s2)
@@ -615,8 +585,8 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
             for (int q = k + dir; q >= 0 && q < ne && fabs(edge[q].key - vi) <= eps && !twin; q += dir) {
                 int j = edge[q].i;
                 double d[3];
-                sub3(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
-                twin = fabs(c->uv[2 * j] - other) <= eps && sqrt(dot3(d, d)) <= eps_pos;
+                peel_v3_sub(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)j], d);
+                twin = fabs(c->uv[2 * j] - other) <= eps && sqrt(peel_v3_dot(d, d)) <= eps_pos;
             }
         if (twin)
             twins++;
@@ -632,31 +602,21 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
 
 /* ---- a sphere's band: the mesh cut by two planes ---- */
 
-/* A mesh as flat arrays, grown by the band's clipping. */
+/* A mesh as flat arrays, grown a vertex and a triangle at a time (the
+ * shapes peel makes: the box's and the sphere's cross, an arc of a
+ * cylinder, a band of the sphere). oom: an allocation failed on the way. */
 typedef struct {
     double *pos, *uv, *nrm;
     int *tri;
-    int nv, nt, capv, capt;
+    int nv, nt, cap_pos, cap_uv, cap_nrm, cap_tri, oom;
 } Flat;
 
 static int flat_vertex(Flat *f, const double *pos, const double *uv, const double *nrm)
 {
-    if (f->nv == f->capv) {
-        int cap = f->capv ? 2 * f->capv : 1024;
-        double *p = realloc(f->pos, sizeof *p * 3 * (size_t)cap);
-        if (!p)
-            return -1;
-        f->pos = p;
-        double *u = realloc(f->uv, sizeof *u * 2 * (size_t)cap);
-        if (!u)
-            return -1;
-        f->uv = u;
-        double *n = realloc(f->nrm, sizeof *n * 3 * (size_t)cap);
-        if (!n)
-            return -1;
-        f->nrm = n;
-        f->capv = cap;
-    }
+    if (peel_array_reserve(&f->pos, &f->cap_pos, f->nv + 1, 3 * sizeof *f->pos) ||
+        peel_array_reserve(&f->uv, &f->cap_uv, f->nv + 1, 2 * sizeof *f->uv) ||
+        peel_array_reserve(&f->nrm, &f->cap_nrm, f->nv + 1, 3 * sizeof *f->nrm))
+        return f->oom = 1, -1;
     memcpy(&f->pos[3 * (size_t)f->nv], pos, sizeof *pos * 3);
     memcpy(&f->uv[2 * (size_t)f->nv], uv, sizeof *uv * 2);
     memcpy(&f->nrm[3 * (size_t)f->nv], nrm, sizeof *nrm * 3);
@@ -665,13 +625,8 @@ static int flat_vertex(Flat *f, const double *pos, const double *uv, const doubl
 
 static int flat_triangle(Flat *f, int a, int b, int c)
 {
-    if (f->nt == f->capt) {
-        int cap = f->capt ? 2 * f->capt : 1024;
-        int *t = realloc(f->tri, sizeof *t * 3 * (size_t)cap);
-        if (!t)
-            return -1;
-        f->tri = t, f->capt = cap;
-    }
+    if (peel_array_reserve(&f->tri, &f->cap_tri, f->nt + 1, 3 * sizeof *f->tri))
+        return f->oom = 1, -1;
     f->tri[3 * f->nt] = a, f->tri[3 * f->nt + 1] = b, f->tri[3 * f->nt + 2] = c;
     f->nt++;
     return 0;
@@ -683,6 +638,19 @@ static void flat_free(Flat *f)
     free(f->uv);
     free(f->nrm);
     free(f->tri);
+    memset(f, 0, sizeof *f);
+}
+
+/* The chart of a mesh made here; the mesh is freed either way. */
+static int flat_chart(Flat *f, PeelChart *out, PeelError *err)
+{
+    int rc = -1;
+    if (f->oom)
+        peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
+    else
+        rc = peel_chart_build(f->nv, f->pos, f->uv, f->nrm, f->nt, f->tri, out, err);
+    flat_free(f);
+    return rc;
 }
 
 /* A polygon corner while clipping: a vertex of the sphere's mesh (>= 0),
@@ -810,28 +778,19 @@ static const NetFace net_faces[6] = {
 static int chart_net(const double size[3], int n, double radius, double lat_lo, double lat_hi, PeelChart *out,
                      PeelError *err)
 {
-    int per = (n + 1) * (n + 1), nv = 6 * per, nt = 6 * 2 * n * n;
-    double *pos = malloc(sizeof *pos * 3 * (size_t)nv), *uv = malloc(sizeof *uv * 2 * (size_t)nv);
-    double *nrm = malloc(sizeof *nrm * 3 * (size_t)nv);
-    int *tri = malloc(sizeof *tri * 3 * (size_t)nt);
-    int rc = -1;
-    if (!pos || !uv || !nrm || !tri) {
-        peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
-        goto done;
-    }
+    Flat m = {0};
+    int per = (n + 1) * (n + 1);
     /* the face sizes in the chart: a sphere's faces are quarter rounds */
     double fs[3];
     for (int k = 0; k < 3; k++)
         fs[k] = radius > 0 ? M_PI / 2 * radius : size[k];
     double col_u[4] = {0, fs[0], fs[0] + fs[2], 2 * fs[0] + fs[2]}, row_v[3] = {0, fs[2], fs[2] + fs[1]};
-    for (int f = 0, t = 0; f < 6; f++) {
+    for (int f = 0; f < 6; f++) {
         const NetFace *F = &net_faces[f];
         for (int j = 0; j <= n; j++)
             for (int i = 0; i <= n; i++) {
-                int v = f * per + j * (n + 1) + i;
-                double a = (double)i / n, b = (double)j / n;
-                uv[2 * v] = col_u[F->col] + a * fs[F->w];
-                uv[2 * v + 1] = row_v[F->row] + b * fs[F->h];
+                double a = (double)i / n, b = (double)j / n, pos[3], nrm[3];
+                double uv[2] = {col_u[F->col] + a * fs[F->w], row_v[F->row] + b * fs[F->h]};
                 if (radius > 0) /* equal angles across the face */
                     a = 0.5 + 0.5 * tan((a - 0.5) * M_PI / 2), b = 0.5 + 0.5 * tan((b - 0.5) * M_PI / 2);
                 double p[3];
@@ -839,76 +798,52 @@ static int chart_net(const double size[3], int n, double radius, double lat_lo, 
                     p[k] = F->o[k] + a * F->es[k] + b * F->et[k];
                 if (radius > 0) {
                     double d[3] = {p[0] - 0.5, p[1] - 0.5, p[2] - 0.5};
-                    norm3(d);
+                    peel_v3_norm(d);
                     for (int k = 0; k < 3; k++)
-                        pos[3 * v + k] = radius * d[k], nrm[3 * v + k] = d[k];
+                        pos[k] = radius * d[k], nrm[k] = d[k];
                 } else
                     for (int k = 0; k < 3; k++)
-                        pos[3 * v + k] = p[k] * size[k], nrm[3 * v + k] = F->n[k];
+                        pos[k] = p[k] * size[k], nrm[k] = F->n[k];
+                flat_vertex(&m, pos, uv, nrm);
             }
         for (int j = 0; j < n; j++)
-            for (int i = 0; i < n; i++, t += 2) {
+            for (int i = 0; i < n; i++) {
                 int a = f * per + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-                int q[6] = {a, b, d, a, d, c};
-                memcpy(&tri[3 * t], q, sizeof q);
+                flat_triangle(&m, a, b, d);
+                flat_triangle(&m, a, d, c);
             }
     }
-    if (radius > 0 && (lat_lo > -90 || lat_hi < 90)) {
+    if (radius > 0 && (lat_lo > -90 || lat_hi < 90) && !m.oom) {
         /* a band of latitudes: the mesh cut to it */
-        Flat in = {pos, uv, nrm, tri, nv, nt, nv, nt}, band = {0};
-        if (clip_band(&in, radius, lat_lo, lat_hi, &band)) {
-            flat_free(&band);
-            peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
-            goto done;
-        }
-        rc = peel_chart_build(band.nv, band.pos, band.uv, band.nrm, band.nt, band.tri, out, err);
-        flat_free(&band);
-        goto done;
+        Flat band = {0};
+        if (clip_band(&m, radius, lat_lo, lat_hi, &band))
+            band.oom = 1;
+        flat_free(&m);
+        return flat_chart(&band, out, err);
     }
-    rc = peel_chart_build(nv, pos, uv, nrm, nt, tri, out, err);
-done:
-    free(pos);
-    free(uv);
-    free(nrm);
-    free(tri);
-    return rc;
+    return flat_chart(&m, out, err);
 }
 
 int peel_chart_arc(double radius, double height, double a0, double a1, PeelChart *out, PeelError *err)
 {
     /* a quad every 3.75 degrees round (the sphere's), one up: the uvs are
      * the unrolled arc's, so the chart is the object's to the facets */
-    int na = (int)ceil((a1 - a0) / 3.75), nv = 2 * (na + 1), rc = -1;
-    double *pos = malloc(sizeof *pos * 3 * (size_t)nv), *uv = malloc(sizeof *uv * 2 * (size_t)nv);
-    double *nrm = malloc(sizeof *nrm * 3 * (size_t)nv);
-    int *tri = malloc(sizeof *tri * 6 * (size_t)na);
-    if (!pos || !uv || !nrm || !tri) {
-        peel_error_set(err, NULL, 0, "out of memory for the shape's mesh");
-        goto done;
-    }
+    Flat m = {0};
+    int na = (int)ceil((a1 - a0) / 3.75);
     for (int i = 0; i <= na; i++)
         for (int j = 0; j < 2; j++) {
-            int v = 2 * i + j;
             double a = (a0 + (a1 - a0) * i / na) * M_PI / 180;
             /* as the cylinder's frame: u = 0 faces -z and runs towards +x */
-            double n[3] = {sin(a), 0, -cos(a)};
-            for (int k = 0; k < 3; k++)
-                pos[3 * v + k] = radius * n[k], nrm[3 * v + k] = n[k];
-            pos[3 * v + 1] = j * height;
-            uv[2 * v] = radius * (a - a0 * M_PI / 180), uv[2 * v + 1] = j * height;
+            double n[3] = {sin(a), 0, -cos(a)}, p[3] = {radius * n[0], j * height, radius * n[2]};
+            double uv[2] = {radius * (a - a0 * M_PI / 180), j * height};
+            flat_vertex(&m, p, uv, n);
         }
     for (int i = 0; i < na; i++) {
         int a = 2 * i, b = a + 2, c = a + 1, d = a + 3;
-        int q[6] = {a, b, d, a, d, c};
-        memcpy(&tri[6 * i], q, sizeof q);
+        flat_triangle(&m, a, b, d);
+        flat_triangle(&m, a, d, c);
     }
-    rc = peel_chart_build(nv, pos, uv, nrm, 2 * na, tri, out, err);
-done:
-    free(pos);
-    free(uv);
-    free(nrm);
-    free(tri);
-    return rc;
+    return flat_chart(&m, out, err);
 }
 
 int peel_chart_box(const double size[3], PeelChart *out, PeelError *err)
@@ -1029,15 +964,14 @@ int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double
     return best;
 }
 
-void peel_chart_metric_at(const PeelChart *c, double u, double v, double m[3])
+double peel_chart_stretch_at(const PeelChart *c, double u, double v, PeelVec2 dir)
 {
     double b[3];
     int t = peel_chart_locate(c, u, v, 0, b);
-    if (t < 0) {
-        m[0] = 1, m[1] = 0, m[2] = 1;
-        return;
-    }
-    memcpy(m, &c->tmetric[3 * (size_t)t], sizeof *m * 3);
+    if (t < 0)
+        return 1;
+    const double *m = &c->tmetric[3 * (size_t)t];
+    return sqrt(m[0] * dir.x * dir.x + 2 * m[1] * dir.x * dir.y + m[2] * dir.y * dir.y);
 }
 
 double peel_chart_scale_at(const PeelChart *c, double u, double v)
@@ -1067,7 +1001,7 @@ void peel_chart_point(const PeelChart *c, const double uvh[3], double xyz[3])
     for (int q = 0; q < 3; q++)
         s += b[q] * c->vscale[i[q]];
     s = fmin(fmax(s, c->scale_min), c->scale_max);
-    norm3(n);
+    peel_v3_norm(n);
     for (int k = 0; k < 3; k++)
         xyz[k] += n[k] * s * uvh[2];
 }
@@ -1080,23 +1014,23 @@ void peel_chart_frame(const PeelChart *c, double u, double v, double eu[3], doub
     for (int k = 0; k < 3; k++)
         eh[k] = b[0] * c->nrm[3 * (size_t)i[0] + k] + b[1] * c->nrm[3 * (size_t)i[1] + k] +
                 b[2] * c->nrm[3 * (size_t)i[2] + k];
-    norm3(eh);
+    peel_v3_norm(eh);
     tri_jacobian(c, t < 0 ? 0 : t, du, dv);
     /* e_u: the way u runs, in the tangent plane; e_v square to it, on the
      * side the chart's uvs run (a mirror image has e_u x e_v out of the
      * paint) */
-    double along = dot3(du, eh);
+    double along = peel_v3_dot(du, eh);
     for (int k = 0; k < 3; k++)
         eu[k] = du[k] - along * eh[k];
-    if (!(norm3(eu) > 0)) {
+    if (!(peel_v3_norm(eu) > 0)) {
         double any[3] = {fabs(eh[0]) < 0.9 ? 1 : 0, fabs(eh[0]) < 0.9 ? 0 : 1, 0};
-        cross3(any, eh, eu);
-        norm3(eu);
+        peel_v3_cross(any, eh, eu);
+        peel_v3_norm(eu);
     }
     if (c->mirrored)
-        cross3(eh, eu, ev);
+        peel_v3_cross(eh, eu, ev);
     else
-        cross3(eu, eh, ev);
+        peel_v3_cross(eu, eh, ev);
 }
 
 /* The unit way along seam s (its first vertex to its second) on the

@@ -44,20 +44,6 @@ static int reserve(PeelMesh *m, int nv, int nf)
     return peel_array_reserve(&m->f, &m->capf, m->nf + nf, 3 * sizeof(int));
 }
 
-static void sub3(const double *a, const double *b, double *o)
-{
-    o[0] = a[0] - b[0];
-    o[1] = a[1] - b[1];
-    o[2] = a[2] - b[2];
-}
-
-static void cross3(const double *a, const double *b, double *o)
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* Emits one quad strip over rows[0..nr). */
 /* The free edge's rim: the paint's thickness, a band from the strip's last
  * column down (against its normal) by thickness, facing away from the
@@ -72,7 +58,7 @@ static int emit_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
         const double *prev = &m->v[3 * (size_t)(base + r * nc + nc - 2)];
         const double *tn = &m->n[3 * (size_t)(base + r * nc + nc - 1)];
         double out[3];
-        sub3(top, prev, out);
+        peel_v3_sub(top, prev, out);
         double l = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
         for (int k = 0; k < 3; k++)
             out[k] = l > 1e-20 ? out[k] / l : tn[k];
@@ -96,9 +82,9 @@ static int emit_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
         const double *out = &m->n[3 * (size_t)a];
         for (int t = 0; t < 2; t++) {
             double e1[3], e2[3], fn[3];
-            sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
-            sub3(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
-            cross3(e2, e1, fn);
+            peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+            peel_v3_sub(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+            peel_v3_cross(e2, e1, fn);
             if (sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]) < 1e-14)
                 continue;
             /* as the strip's faces: POV-Ray's (P3 - P1) x (P2 - P1) outwards */
@@ -199,11 +185,11 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             double up[3] = {w->n.x * sin(an), w->n.y * sin(an), cos(an)};
             for (int t = 0; t < 2; t++) {
                 double e1[3], e2[3], fn[3];
-                sub3(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
-                sub3(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+                peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+                peel_v3_sub(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
                 /* (u, v, height) is a left-handed frame: e2 x e1 is the
                  * normal that the right-handed 3D e1 x e2 maps to */
-                cross3(e2, e1, fn);
+                peel_v3_cross(e2, e1, fn);
                 double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
                 if (area2 < 1e-14)
                     continue; /* degenerate where a strip tapers to nothing */
@@ -295,12 +281,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             Row *w = &(*rows)[nr++];
             w->p = peel_v2_lerp(a->p, b->p, t);
             w->n = peel_v2_scale(peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), sg);
-            w->kn = 1;
-            if (stretchy) {
-                double mt[3];
-                peel_chart_metric_at(stretchy, w->p.x, w->p.y, mt);
-                w->kn = sqrt(mt[0] * w->n.x * w->n.x + 2 * mt[1] * w->n.x * w->n.y + mt[2] * w->n.y * w->n.y);
-            }
+            w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
             w->s = a->s + (b->s - a->s) * t;
             double outer_a = a->outer[side], outer_b = b->outer[side];
             w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
@@ -359,7 +340,7 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
         if (c->n < 2)
             continue;
         const PeelStations *st = &snap->stations[i];
-        /* on a mesh, the paint's own lengths in surface lengths where the
+        /* on a chart, the paint's own lengths in surface lengths where the
          * crack runs (the map scales them back: map.h) */
         PeelCurlDef local = *def;
         if (snap->chart && st->n > 0) {

@@ -41,7 +41,7 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
         grid = 2 * grid + cells;
     if (brittle)
         grid += cells * (4 * sizeof(int) + 1);
-    /* a mesh's chart: a byte a cell of where the chart is not, and its
+    /* a chart: a byte a cell of where the chart is not, and its
      * metric where it stretches one way more than another */
     if (def->chart)
         grid += cells * (1 + (def->chart->stretch_max > PEEL_CONFORMAL ? 3 * sizeof(float) : 0));
@@ -123,12 +123,13 @@ int peel_grid_detached_cells(const PeelGrid *g)
     return n;
 }
 
-/* A mesh's chart on the grid (docs/model.md, "Shapes"): where a cell
- * centre lies on no triangle the cell is off the object, a border that
- * bears no stress and that no crack enters; on the object the relaxation
- * distance is the paint's over the triangle's scale, so that it is the
- * same length on the object everywhere. A cell beside the chart's edge,
- * as one beside the border, starts no crack. */
+/* A chart on the grid (docs/model.md, "Meshes"): where a cell centre lies
+ * on no triangle the cell is off the object, a border that bears no stress
+ * and that no crack enters; on the object the relaxation distance is the
+ * paint's over the triangle's scale, so that it is the same length on the
+ * object everywhere, and where the chart stretches one way more than
+ * another the cell keeps its triangle's metric. A cell beside the chart's
+ * edge, as one beside the border, starts no crack. */
 static int apply_chart(PeelGrid *g, const PeelChart *chart)
 {
     size_t n = (size_t)g->nx * g->ny;

@@ -54,8 +54,8 @@ struct PeelGrid {
      * attached, or detached by hand in a test): that crack curls it, and
      * no later crack takes it (model.md, "Time") */
     int32_t *owner;
-    /* a mesh's chart (chart.h): 1 where a cell is off the object; NULL for
-     * every other shape */
+    /* a chart's (chart.h): 1 where a cell is off the object; NULL for a
+     * plane or a whole cylinder */
     uint8_t *outside;
     const struct PeelChart *chart; /* its chart: the seams cracks go on across */
     /* a chart that stretches more one way than another: 3 floats a cell,
@@ -64,49 +64,6 @@ struct PeelGrid {
      * when every triangle is the same both ways (conformal) */
     float *metric;
 };
-
-/* The metric of a cell, or NULL (the same both ways). */
-static inline const float *peel_grid_metric(const PeelGrid *g, int cell)
-{
-    return g->metric && cell >= 0 ? &g->metric[3 * (size_t)cell] : NULL;
-}
-
-/* With a metric M (det 1) at a point: a unit direction on the chart to the
- * unit direction it is on the object (sqrt(M) r, in the frame where the
- * chart's axes are unstretched), and back (sqrt(M^-1) d); sqrt of a 2 x 2
- * of det 1 is (M + I) / sqrt(tr M + 2). */
-static inline PeelVec2 peel_metric_to_object(const float *m, PeelVec2 r)
-{
-    double k = 1 / sqrt(m[0] + m[2] + 2);
-    return peel_v2_norm(peel_v2(((m[0] + 1) * r.x + m[1] * r.y) * k, (m[1] * r.x + (m[2] + 1) * r.y) * k));
-}
-static inline PeelVec2 peel_metric_to_chart(const float *m, PeelVec2 d)
-{
-    double k = 1 / sqrt(m[0] + m[2] + 2);
-    return peel_v2_norm(peel_v2(((m[2] + 1) * d.x - m[1] * d.y) * k, (-m[1] * d.x + (m[0] + 1) * d.y) * k));
-}
-/* How much longer a unit step along r (unit, on the chart) is on the
- * object than the scale alone makes it: sqrt(r' M r). */
-static inline double peel_metric_stretch(const float *m, PeelVec2 r)
-{
-    return sqrt(m[0] * r.x * r.x + 2 * m[1] * r.x * r.y + m[2] * r.y * r.y);
-}
-/* The least of peel_metric_stretch over the directions: sqrt of M's
- * smaller eigenvalue. A step of chart length l min / stretch(r) along r
- * is as long on the object whichever way r is, and never longer than l. */
-static inline double peel_metric_least(const float *m)
-{
-    double t = m[0] + m[2];
-    return sqrt(fmax(1e-12, 0.5 * (t - sqrt(fmax(0, t * t - 4)))));
-}
-
-/* The direction on the chart square on the object to a curve whose
- * Euclidean normal on the chart is r: M^-1 r, unit. */
-static inline PeelVec2 peel_metric_normal(const float *m, PeelVec2 r)
-{
-    return peel_v2_norm(peel_v2(m[2] * r.x - m[1] * r.y, -m[1] * r.x + m[0] * r.y));
-}
-
 
 /* A cell of a layer under intact paint (peel_grid_shield): no crack
  * enters it. */
@@ -187,6 +144,53 @@ static inline PeelVec2 peel_grid_delta(const PeelGrid *g, PeelVec2 a, PeelVec2 b
     if (g->wrap[1] && fabs(d.y) > 0.5 * g->height)
         d.y -= g->height * floor(d.y / g->height + 0.5);
     return d;
+}
+
+/* The metric of a cell, or of the cell at p, or NULL (the same both ways:
+ * asked before any lookup, so a surface without one pays nothing). */
+static inline const float *peel_grid_metric(const PeelGrid *g, int cell)
+{
+    return g->metric && cell >= 0 ? &g->metric[3 * (size_t)cell] : NULL;
+}
+static inline const float *peel_grid_metric_at(const PeelGrid *g, PeelVec2 p)
+{
+    return g->metric ? peel_grid_metric(g, peel_grid_cell_at(g, p)) : NULL;
+}
+
+/* With a metric M (det 1) at a point: a unit direction on the chart to the
+ * unit direction it is on the object (sqrt(M) r, in the frame where the
+ * chart's axes are unstretched), and back (sqrt(M^-1) d); sqrt of a 2 x 2
+ * of det 1 is (M + I) / sqrt(tr M + 2). */
+static inline PeelVec2 peel_metric_to_object(const float *m, PeelVec2 r)
+{
+    double k = 1 / sqrt(m[0] + m[2] + 2);
+    return peel_v2_norm(peel_v2(((m[0] + 1) * r.x + m[1] * r.y) * k, (m[1] * r.x + (m[2] + 1) * r.y) * k));
+}
+static inline PeelVec2 peel_metric_to_chart(const float *m, PeelVec2 d)
+{
+    double k = 1 / sqrt(m[0] + m[2] + 2);
+    return peel_v2_norm(peel_v2(((m[2] + 1) * d.x - m[1] * d.y) * k, (-m[1] * d.x + (m[0] + 1) * d.y) * k));
+}
+/* How much longer a unit step along r (unit, on the chart) is on the
+ * object than the scale alone makes it: sqrt(r' M r). */
+static inline double peel_metric_stretch(const float *m, PeelVec2 r)
+{
+    return sqrt(m[0] * r.x * r.x + 2 * m[1] * r.x * r.y + m[2] * r.y * r.y);
+}
+/* The least of peel_metric_stretch over the directions: sqrt of M's
+ * smaller eigenvalue. A step of chart length l min / stretch(r) along r
+ * is as long on the object whichever way r is, and never longer than l. */
+static inline double peel_metric_least(const float *m)
+{
+    double t = m[0] + m[2];
+    return sqrt(fmax(1e-12, 0.5 * (t - sqrt(fmax(0, t * t - 4)))));
+}
+
+/* The direction on the chart square on the object to a curve whose
+ * Euclidean normal on the chart is r: M^-1 r, unit. */
+static inline PeelVec2 peel_metric_normal(const float *m, PeelVec2 r)
+{
+    return peel_v2_norm(peel_v2(m[2] * r.x - m[1] * r.y, -m[1] * r.x + m[0] * r.y));
 }
 
 #endif

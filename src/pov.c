@@ -223,7 +223,8 @@ static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, Pee
     return 0;
 }
 
-/* A shape laid out as a chart (a mesh, a box, a sphere: chart.h): its
+/* A shape laid out as a chart (a mesh, a box, a sphere, an arc of a
+ * cylinder: chart.h): its
  * triangles as a mesh2 with
  * the uvs in surface coordinates, as the curls' are, and the macro that
  * paints it (peel.inc, Peel_Mesh). */

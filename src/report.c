@@ -81,6 +81,16 @@ static void num_list(PeelWriter *w, const PeelCrack *c, PeelWidth which, int sid
     peel_writer_puts(w, "]");
 }
 
+/* , "key": [a, b] */
+static void number_pair(PeelWriter *w, const char *key, const double v[2])
+{
+    peel_writer_printf(w, ", \"%s\": [", key);
+    peel_writer_num(w, v[0], 6);
+    peel_writer_puts(w, ", ");
+    peel_writer_num(w, v[1], 6);
+    peel_writer_puts(w, "]");
+}
+
 /* u on a cylinder, in [0, width) */
 static double wrap_u(double u, double width)
 {
@@ -181,20 +191,10 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
         peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
-        if (d->shape == PEEL_SHAPE_CYLINDER && d->chart) {
-            peel_writer_puts(w, ", \"angle\": [");
-            peel_writer_num(w, d->angle[0], 6);
-            peel_writer_puts(w, ", ");
-            peel_writer_num(w, d->angle[1], 6);
-            peel_writer_puts(w, "]");
-        }
-        if (d->shape == PEEL_SHAPE_SPHERE && (d->latitude[0] > -90 || d->latitude[1] < 90)) {
-            peel_writer_puts(w, ", \"latitude\": [");
-            peel_writer_num(w, d->latitude[0], 6);
-            peel_writer_puts(w, ", ");
-            peel_writer_num(w, d->latitude[1], 6);
-            peel_writer_puts(w, "]");
-        }
+        if (d->shape == PEEL_SHAPE_CYLINDER && d->chart)
+            number_pair(w, "angle", d->angle);
+        if (d->shape == PEEL_SHAPE_SPHERE && (d->latitude[0] > -90 || d->latitude[1] < 90))
+            number_pair(w, "latitude", d->latitude);
     } else if (d->shape == PEEL_SHAPE_MESH) {
         peel_writer_puts(w, ", \"shape\": \"mesh\", \"file\": ");
         peel_writer_json_string(w, d->mesh_file);
@@ -209,11 +209,8 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     if (d->chart) {
         /* a chart: whether its u closes round, and the range of its scale
          * (a length on the object per surface length, chart.h) */
-        peel_writer_printf(w, ", \"wraps\": %s, \"scale\": [", d->chart->wrap ? "true" : "false");
-        peel_writer_num(w, d->chart->scale_min, 6);
-        peel_writer_puts(w, ", ");
-        peel_writer_num(w, d->chart->scale_max, 6);
-        peel_writer_puts(w, "]");
+        peel_writer_printf(w, ", \"wraps\": %s", d->chart->wrap ? "true" : "false");
+        number_pair(w, "scale", (double[2]){d->chart->scale_min, d->chart->scale_max});
     }
     peel_writer_puts(w, ",\n \"cracks\": [\n");
     /* the top layer's cracks, then those of the layers below (ids go on

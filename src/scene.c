@@ -750,6 +750,23 @@ static int read_surface(Ctx *c, config_setting_t *g,
 /* A shape laid out as a chart (a mesh's OBJ, found from the scene's
  * folder and read in the scene's units; a box's or a sphere's cross of
  * faces): the surface is the chart, its size the chart's (chart.h). */
+/* The chart made for surface s (its builder's rc and message): kept by
+ * the scene, and the surface's size is the chart's. */
+static int take_chart(Ctx *c, const config_setting_t *at, const char *key, PeelSurfaceDef *s, int rc, PeelChart *chart,
+                      const PeelError *why)
+{
+    if (rc)
+        return fail(c, at, "'%s' (surface '%s'): %s", key, s->name, why->msg);
+    if (!(s->chart = malloc(sizeof *s->chart))) {
+        peel_chart_free(chart);
+        return fail(c, at, "out of memory");
+    }
+    *s->chart = *chart;
+    s->width = chart->width;
+    s->height = chart->height;
+    return 0;
+}
+
 static int read_chart(Ctx *c, const config_setting_t *sh, const config_setting_t *g, PeelSurfaceDef *s)
 {
     static const char *size_keys[] = {"width", "height"};
@@ -759,71 +776,44 @@ static int read_chart(Ctx *c, const config_setting_t *sh, const config_setting_t
             return fail(c, config_setting_get_member(g, size_keys[k]),
                         "a %s's size is its uv chart's (laid out with the object's area): give no '%s'", names[s->shape],
                         size_keys[k]);
-    PeelChart *chart = calloc(1, sizeof *chart);
-    if (!chart)
-        return fail(c, sh, "out of memory");
+    PeelChart chart;
     PeelError why;
-    const config_setting_t *at = sh;
-    int rc;
     if (s->shape == PEEL_SHAPE_MESH) {
         const config_setting_t *fs = config_setting_get_member(sh, "file");
         const char *file = fs ? config_setting_get_string(fs) : NULL;
-        if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file) {
-            free(chart);
+        if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file)
             return fail(c, fs ? fs : sh, "a mesh shape needs 'file', the path of a Wavefront OBJ with uvs");
-        }
         snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
         char path[8192];
         if (file[0] == '/' || !c->dir)
             snprintf(path, sizeof path, "%s", file);
         else
             snprintf(path, sizeof path, "%s/%s", c->dir, file);
-        at = fs;
-        rc = peel_chart_read_obj(path, s->unit.metres, chart, &why);
-    } else if (s->shape == PEEL_SHAPE_BOX) {
+        return take_chart(c, fs, "shape.file", s, peel_chart_read_obj(path, s->unit.metres, &chart, &why), &chart, &why);
+    }
+    if (s->shape == PEEL_SHAPE_BOX) {
         const config_setting_t *sz = config_setting_get_member(sh, "size");
-        if (!sz) {
-            free(chart);
+        if (!sz)
             return fail(c, sh, "a box needs 'size', [x, y, z]");
-        }
-        if (get_vec(c, sz, 3, 1e-6, 1e6, 1, s->box)) {
-            free(chart);
+        if (get_vec(c, sz, 3, 1e-6, 1e6, 1, s->box))
             return -1;
-        }
-        at = sz;
-        rc = peel_chart_box(s->box, chart, &why);
-    } else {
-        const config_setting_t *r = config_setting_get_member(sh, "radius");
-        if (!r) {
-            free(chart);
-            return fail(c, sh, "a sphere needs 'radius'");
-        }
-        if (get_length(c, r, 1e-6, 1e6, &s->radius)) {
-            free(chart);
-            return -1;
-        }
-        at = r;
-        /* a band of latitudes: degrees, lo < hi */
-        s->latitude[0] = -90, s->latitude[1] = 90;
-        const config_setting_t *lat = config_setting_get_member(sh, "latitude");
-        if (lat && get_vec(c, lat, 2, -90, 90, 0, s->latitude)) {
-            free(chart);
-            return -1;
-        }
-        if (lat && !(s->latitude[1] - s->latitude[0] >= 1)) {
-            free(chart);
-            return fail(c, lat, "'shape.latitude' must be [low, high] in degrees with high at least 1 above low");
-        }
-        rc = peel_chart_sphere(s->radius, PEEL_SPHERE_QUADS, s->latitude[0], s->latitude[1], chart, &why);
+        return take_chart(c, sz, "shape", s, peel_chart_box(s->box, &chart, &why), &chart, &why);
     }
-    if (rc) {
-        free(chart);
-        return fail(c, at, "'shape%s' (surface '%s'): %s", s->shape == PEEL_SHAPE_MESH ? ".file" : "", s->name, why.msg);
-    }
-    s->chart = chart;
-    s->width = chart->width;
-    s->height = chart->height;
-    return 0;
+    const config_setting_t *r = config_setting_get_member(sh, "radius");
+    if (!r)
+        return fail(c, sh, "a sphere needs 'radius'");
+    if (get_length(c, r, 1e-6, 1e6, &s->radius))
+        return -1;
+    /* a band of latitudes: degrees, lo < hi */
+    s->latitude[0] = -90, s->latitude[1] = 90;
+    const config_setting_t *lat = config_setting_get_member(sh, "latitude");
+    if (lat && get_vec(c, lat, 2, -90, 90, 0, s->latitude))
+        return -1;
+    if (lat && !(s->latitude[1] - s->latitude[0] >= 1))
+        return fail(c, lat, "'shape.latitude' must be [low, high] in degrees with high at least 1 above low");
+    return take_chart(c, r, "shape", s,
+                      peel_chart_sphere(s->radius, PEEL_SPHERE_QUADS, s->latitude[0], s->latitude[1], &chart, &why), &chart,
+                      &why);
 }
 
 /* A surface's shape = { type = "plane" | "cylinder" | "mesh" | "box" |
@@ -903,19 +893,11 @@ static int read_shape(Ctx *c, const config_setting_t *g, const config_setting_t 
         return fail(c, an, "'shape.angle' must be [from, to] in degrees, to 1 to 360 above from");
     if (s->angle[1] - s->angle[0] >= 360)
         return 0; /* all the way round: the cylinder itself */
-    PeelChart *chart = calloc(1, sizeof *chart);
+    PeelChart chart;
     PeelError why;
-    if (!chart)
-        return fail(c, an, "out of memory");
-    if (peel_chart_arc(s->radius, s->height, s->angle[0], s->angle[1], chart, &why)) {
-        free(chart);
-        return fail(c, an, "'shape.angle' (surface '%s'): %s", s->name, why.msg);
-    }
-    s->chart = chart;
     s->arc_height = s->height;
-    s->width = chart->width;
-    s->height = chart->height;
-    return 0;
+    return take_chart(c, an, "shape.angle", s, peel_chart_arc(s->radius, s->height, s->angle[0], s->angle[1], &chart, &why),
+                      &chart, &why);
 }
 
 /* --set KEY=VALUE: change the parsed tree before it is read, so the same
@@ -1480,7 +1462,7 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
 {
     const PeelUnit *u = &s->unit;
     char what[200] = "";
-    /* a mesh's uvs that stretch one way much more than the other: the
+    /* a chart that stretches one way much more than the other: the
      * pattern is measured on the object, but its cells are long one way */
     if (s->chart && s->chart->anisotropic > 0.1 && scene->n_warnings < 8) {
         char shown[200];
@@ -1490,11 +1472,11 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
                  "its cells are that much longer one way on the object (README, \"Shapes\")",
                  s->name, shown, 100 * s->chart->anisotropic, PEEL_STRETCHED);
     }
-    /* on a mesh, D_r is shortest on the chart where the chart is most stretched */
+    /* on a chart, D_r is shortest on it where it is most stretched */
     double dr = s->paint.relax_dist.value / (s->chart ? s->chart->scale_max : 1);
     if (dr < s->cell_size)
         snprintf(what, sizeof what, "paint.relax_dist (%g %s%s)", peel_unit_from_metres(u, s->paint.relax_dist.value), u->name,
-                 s->chart ? ", over the mesh's largest scale" : "");
+                 s->chart ? ", over the chart's largest scale" : "");
     for (size_t k = 0; k < N_KEYS && !what[0]; k++) {
         const PeelFieldDef *f = (const PeelFieldDef *)((const char *)s + keys[k].off);
         if (keys[k].kind == K_FIELD && f->noise.enabled && f->noise.scale < s->cell_size)

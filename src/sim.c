@@ -60,7 +60,7 @@ typedef struct {
 
 /* A crack that met a seam of a chart (chart.h) goes on across it: the
  * rest is a crack of its own, grown from the other side as soon as this
- * one is done (docs/model.md, "Boxes and spheres"). */
+ * one is done (docs/model.md, "Seams"). */
 typedef struct {
     PeelVec2 p, dir;  /* where it goes on, and which way */
     double length;    /* the path so far: the rest does not start afresh */
@@ -480,7 +480,7 @@ static int add_segment(Sim *s, int e, PeelVec2 p)
     PeelVec2 d = peel_v2_sub(p, from);
     double l = peel_v2_len(d);
     /* the path's length as the object has it (in the scale's units) */
-    const float *mt = peel_grid_metric(s->g, peel_grid_cell_at(s->g, from));
+    const float *mt = peel_grid_metric_at(s->g, from);
     s->cur.length += mt && l > 0 ? l * peel_metric_stretch(mt, peel_v2_scale(d, 1 / l)) : l;
     int k = grow_push(s, e, p);
     if (s->oom)
@@ -758,7 +758,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     PeelVec2 dir;
     double len;
     int best_dir = 0; /* the direction sample of largest sigma / S_c at p */
-    const float *mt = peel_grid_metric(g, peel_grid_cell_at(g, p));
+    const float *mt = peel_grid_metric_at(g, p);
     if (forced_dir) {
         dir = *forced_dir;
         len = forced_len;
@@ -847,10 +847,11 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
          * crack could not join) */
         int qc = peel_grid_cell_at(g, q);
         if (qc >= 0 && peel_cell_shielded(&g->cells[qc]) && c->length > 0) {
-            /* off a mesh's chart is the edge of the object: a border */
+            /* off a chart is the edge of the object: a border (or a seam) */
+            int off = peel_grid_off_chart(g, qc);
             ge->active = 0;
-            ge->end = (PeelEnd){peel_grid_off_chart(g, qc) ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
-            if (peel_grid_off_chart(g, qc))
+            ge->end = (PeelEnd){off ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
+            if (off)
                 onward(s, p, dir);
             return 0;
         }
@@ -975,35 +976,29 @@ static int finish_crack(Sim *s)
     return 0;
 }
 
-static int new_crack(Sim *s, int cell)
+/* A crack begun at p0 in cell: its id, fresh marks for both its sides,
+ * its one point, its path so far (length) and its D_r. */
+static void begin_crack(Sim *s, int cell, PeelVec2 p0, double dr, double length)
 {
-    PeelGrid *g = s->g;
-    double h = g->h;
     Grow *c = &s->cur;
     c->id = s->net->n;
-    s->stamp += 2; /* fresh marks for both sides of this crack */
+    s->stamp += 2;
     c->np[0] = c->np[1] = 1;
-    c->length = 0;
-    c->dr = g->cells[cell].dr;
+    c->length = length;
+    c->dr = dr;
     memset(c->ends, 0, sizeof c->ends);
-    PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
-    PeelVec2 p0 = peel_v2(fmin(base.x + peel_rng_unit(&s->rng) * h, g->width),
-                          fmin(base.y + peel_rng_unit(&s->rng) * h, g->height));
     c->pt[0][0] = c->pt[1][0] = p0;
-    g->cells[cell].crack = c->id;
-    peel_grid_touch(g, cell);
-    double r[PEEL_DIRS];
-    for (int k = 0; k < PEEL_DIRS; k++)
-        r[k] = g->cells[cell].sigma[k] / peel_cell_sb(g, &g->cells[cell], k);
-    /* the crack runs perpendicular to the direction of maximal ratio */
-    double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
-    PeelVec2 d = peel_v2(cos(a), sin(a));
-    const float *mt = peel_grid_metric(g, cell);
-    if (mt) /* the stress samples' directions are the object's */
-        d = peel_metric_to_chart(mt, d);
-    double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
-    c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
-    c->ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    s->g->cells[cell].crack = c->id;
+    peel_grid_touch(s->g, cell);
+}
+
+/* Grows the begun crack: each active end's first step along its direction
+ * (half a step each way for a new crack), then every active end until it
+ * stops (Figure 2); then into the network. */
+static int grow_crack(Sim *s)
+{
+    Grow *c = &s->cur;
+    double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * s->g->h;
     for (int e = 1; e >= 0; e--) {
         if (!c->ends[e].active)
             continue;
@@ -1025,10 +1020,32 @@ static int new_crack(Sim *s, int cell)
     return finish_crack(s);
 }
 
+static int new_crack(Sim *s, int cell)
+{
+    PeelGrid *g = s->g;
+    double h = g->h;
+    PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
+    PeelVec2 p0 = peel_v2(fmin(base.x + peel_rng_unit(&s->rng) * h, g->width),
+                          fmin(base.y + peel_rng_unit(&s->rng) * h, g->height));
+    begin_crack(s, cell, p0, g->cells[cell].dr, 0);
+    double r[PEEL_DIRS];
+    for (int k = 0; k < PEEL_DIRS; k++)
+        r[k] = g->cells[cell].sigma[k] / peel_cell_sb(g, &g->cells[cell], k);
+    /* the crack runs perpendicular to the direction of maximal ratio */
+    double a = draw_direction(&s->rng, r, s->def->sharpness) + M_PI / 2;
+    PeelVec2 d = peel_v2(cos(a), sin(a));
+    const float *mt = peel_grid_metric(g, cell);
+    if (mt) /* the stress samples' directions are the object's */
+        d = peel_metric_to_chart(mt, d);
+    s->cur.ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
+    s->cur.ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    return grow_crack(s);
+}
+
 /* The rest of a crack across a seam: from o.p along o.dir, one end only
- * (the other is at the seam, a boundary end), its first step made as a new
- * crack's is, the path's length carried on (no fresh run before it may
- * stop). Nothing is grown where the other side has a crack already. */
+ * (the other is at the seam, a boundary end), grown as a new crack is, the
+ * path's length carried on (no fresh run before it may stop). Nothing is
+ * grown where the other side has a crack already. */
 static int onward_crack(Sim *s, Onward o)
 {
     PeelGrid *g = s->g;
@@ -1039,28 +1056,10 @@ static int onward_crack(Sim *s, Onward o)
         cell = peel_grid_cell_at(g, o.p = peel_v2_add(o.p, peel_v2_scale(o.dir, 0.5 * g->h)));
     if (cell < 0 || g->cells[cell].crack != PEEL_NO_CRACK || peel_cell_shielded(&g->cells[cell]))
         return 0;
-    Grow *c = &s->cur;
-    c->id = s->net->n;
-    s->stamp += 2;
-    c->np[0] = c->np[1] = 1;
-    c->length = o.length;
-    c->dr = o.dr;
-    memset(c->ends, 0, sizeof c->ends);
-    c->pt[0][0] = c->pt[1][0] = o.p;
-    g->cells[cell].crack = c->id;
-    peel_grid_touch(g, cell);
-    c->ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}};
-    c->ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}};
-    double len = peel_rng_uniform(&s->rng, 0.5, 1.0) * g->h;
-    if (step_end(s, 1, &o.dir, len * 0.5))
-        return -1;
-    release_pending(s, 0);
-    while (c->ends[1].active) {
-        if (step_end(s, 1, NULL, 0))
-            return -1;
-        release_pending(s, 0);
-    }
-    return finish_crack(s);
+    begin_crack(s, cell, o.p, o.dr, o.length);
+    s->cur.ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}};
+    s->cur.ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}};
+    return grow_crack(s);
 }
 
 static void sim_free(Sim *s)

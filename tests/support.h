@@ -53,6 +53,18 @@ static inline int load_text(const char *text, PeelScene *scene, PeelError *err,
     return peel_scene_load(write_tmp("t.scene", text), &o, scene, err);
 }
 
+/* The scene as --print-scene prints it, in a string to free. */
+static inline char *print_scene_text(const PeelScene *scene)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    cr_assert(f);
+    peel_scene_print(scene, f);
+    fclose(f);
+    return text;
+}
+
 /* A surface simulated to the end, and its snapshot. */
 typedef struct {
     PeelScene scene;       /* when it came from scene text */
@@ -160,13 +172,14 @@ static inline int reach_sink(void *ctx, const PeelMesh *m, PeelError *err)
             for (int q = 0; q < 3; q++)
                 nrm[q] += n3[q];
         }
-        double a[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-        double b[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-        double pov[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-        if (sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]) < 1e-14)
+        double a[3], b[3], pov[3];
+        peel_v3_sub(p[2], p[0], a);
+        peel_v3_sub(p[1], p[0], b);
+        peel_v3_cross(a, b, pov);
+        if (sqrt(peel_v3_dot(pov, pov)) < 1e-14)
             continue;
         o->faces++;
-        o->wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
+        o->wrong += peel_v3_dot(pov, nrm) < 0;
     }
     return 0;
 }

@@ -116,6 +116,33 @@ static PeelSurfaceDef mesh_def(PeelChart *c, int seed, double h)
     return d;
 }
 
+/* Segment a-b of a crack, its ends mapped onto the object (into pa, pb):
+ * its length there. */
+static double object_segment(const PeelChart *c, PeelVec2 a, PeelVec2 b, double pa[3], double pb[3])
+{
+    double d[3];
+    peel_chart_point(c, (double[3]){a.x, a.y, 0}, pa);
+    peel_chart_point(c, (double[3]){b.x, b.y, 0}, pb);
+    peel_v3_sub(pa, pb, d);
+    return sqrt(peel_v3_dot(d, d));
+}
+
+/* The cracks' length on the object, and in along[k] the sum over their
+ * segments of |the change in coordinate k| there. */
+static double object_lengths(const PeelNetwork *net, const PeelChart *c, double along[3])
+{
+    double len = 0;
+    along[0] = along[1] = along[2] = 0;
+    for (int i = 0; i < net->n; i++)
+        for (int p = 0; p + 1 < net->cracks[i].n; p++) {
+            double a[3], b[3];
+            len += object_segment(c, net->cracks[i].pts[p], net->cracks[i].pts[p + 1], a, b);
+            for (int k = 0; k < 3; k++)
+                along[k] += fabs(a[k] - b[k]);
+        }
+    return len;
+}
+
 /* Crack length on the object per square metre of it, where the chart's
  * scale is below split (part 0) and where it is not (part 1): each
  * segment's surface length times the scale at its middle, over the area of
@@ -360,11 +387,7 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_expect_eq(d->shape, PEEL_SHAPE_MESH);
     cr_expect(fabs(d->width - 0.3) < 1e-9 && fabs(d->height - 0.2) < 1e-9, "%g x %g", d->width, d->height);
     cr_expect(!d->wrap[0] && !d->wrap[1]);
-    char *text = NULL;
-    size_t len = 0;
-    FILE *out = open_memstream(&text, &len);
-    peel_scene_print(&sc, out);
-    fclose(out);
+    char *text = print_scene_text(&sc);
     cr_expect(strstr(text, "shape = { type = \"mesh\"; file = \"board.obj\"; };"), "%s", text);
     cr_expect(!strstr(text, "\n    width =") && !strstr(text, "\n    height ="), "a mesh's size is not printed: %s", text);
     free(text);
@@ -446,10 +469,7 @@ Test(chart, a_sphere_has_cells_of_one_size_and_cracks_as_dense_at_the_poles_as_a
         for (int k = 0; k < r.snap.net.n; k++) {
             const PeelCrack *cr = &r.snap.net.cracks[k];
             for (int p = 0; p + 1 < cr->n; p++) {
-                double a[3], b[3];
-                peel_chart_point(c, (double[3]){cr->pts[p].x, cr->pts[p].y, 0}, a);
-                peel_chart_point(c, (double[3]){cr->pts[p + 1].x, cr->pts[p + 1].y, 0}, b);
-                double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+                double a[3], b[3], d = object_segment(c, cr->pts[p], cr->pts[p + 1], a, b);
                 double lat = asin(fmin(1, fabs(a[1] + b[1]) / 2 / R)) * 180 / M_PI;
                 if (d > 0.02)
                     continue; /* a segment across the seam's two images */
@@ -549,24 +569,12 @@ Test(chart, a_boxs_cracks_run_on_round_its_edges_and_its_corners_show_no_board)
 }
 
 /* Crack length on the object per square metre and the mean |cos| of its
- * direction against x on the object (2 / pi for no favoured direction),
- * each segment measured between its ends mapped onto the object. */
+ * direction against x on the object (2 / pi for no favoured direction). */
 static void object_pattern(const PeelNetwork *net, const PeelChart *c, double *density, double *cosx)
 {
-    double len = 0, cx = 0;
-    for (int i = 0; i < net->n; i++) {
-        const PeelCrack *k = &net->cracks[i];
-        for (int p = 0; p + 1 < k->n; p++) {
-            double a[3], b[3];
-            peel_chart_point(c, (double[3]){k->pts[p].x, k->pts[p].y, 0}, a);
-            peel_chart_point(c, (double[3]){k->pts[p + 1].x, k->pts[p + 1].y, 0}, b);
-            double d = hypot(hypot(a[0] - b[0], a[1] - b[1]), a[2] - b[2]);
-            len += d;
-            cx += fabs(a[0] - b[0]);
-        }
-    }
+    double along[3], len = object_lengths(net, c, along);
     *density = len / c->area;
-    *cosx = len > 0 ? cx / len : 0;
+    *cosx = len > 0 ? along[0] / len : 0;
 }
 
 Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as_on_an_undistorted_one)
@@ -710,36 +718,29 @@ static int keep_tris(void *ctx, const PeelMesh *m, PeelError *err)
     return 0;
 }
 
-static void v3sub(const double *a, const double *b, double *o) { o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2]; }
-static void v3cross(const double *a, const double *b, double *o)
-{
-    o[0] = a[1] * b[2] - a[2] * b[1], o[1] = a[2] * b[0] - a[0] * b[2], o[2] = a[0] * b[1] - a[1] * b[0];
-}
-static double v3dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 /* Whether segment p-q passes through the inside of triangle t (Moller and
  * Trumbore's test, a margin of e in the barycentric weights and along the
  * segment, so that touching is not crossing). */
 static int seg_hits(const double *p, const double *q, const double *t, double e)
 {
     double d[3], e1[3], e2[3], h[3], s[3], qv[3];
-    v3sub(q, p, d);
-    v3sub(&t[3], &t[0], e1);
-    v3sub(&t[6], &t[0], e2);
-    v3cross(d, e2, h);
-    double a = v3dot(e1, h);
+    peel_v3_sub(q, p, d);
+    peel_v3_sub(&t[3], &t[0], e1);
+    peel_v3_sub(&t[6], &t[0], e2);
+    peel_v3_cross(d, e2, h);
+    double a = peel_v3_dot(e1, h);
     if (fabs(a) < 1e-24)
         return 0;
     double f = 1 / a;
-    v3sub(p, &t[0], s);
-    double u = f * v3dot(s, h);
+    peel_v3_sub(p, &t[0], s);
+    double u = f * peel_v3_dot(s, h);
     if (u < e || u > 1 - e)
         return 0;
-    v3cross(s, e1, qv);
-    double v = f * v3dot(d, qv);
+    peel_v3_cross(s, e1, qv);
+    double v = f * peel_v3_dot(d, qv);
     if (v < e || u + v > 1 - e)
         return 0;
-    double w = f * v3dot(e2, qv);
+    double w = f * peel_v3_dot(e2, qv);
     return w > e && w < 1 - e;
 }
 
@@ -802,8 +803,8 @@ static long long crossing_pairs(const Tris *t)
                 for (int i = 0; i < 3 && !shared; i++)
                     for (int j = 0; j < 3 && !shared; j++) {
                         double d[3];
-                        v3sub(&A[3 * i], &B[3 * j], d);
-                        shared = sqrt(v3dot(d, d)) <= eps;
+                        peel_v3_sub(&A[3 * i], &B[3 * j], d);
+                        shared = sqrt(peel_v3_dot(d, d)) <= eps;
                     }
                 if (shared)
                     continue;
@@ -920,17 +921,8 @@ Test(chart, a_lathe_with_a_cylindrical_unwrap_cracks_as_one_with_conformal_uvs)
             object_pattern(&r.snap.net, &c, &de, &cx);
             dens[naive] += de / 3;
             /* the share of the crack length that runs up the lathe */
-            double up = 0, len = 0;
-            for (int k = 0; k < r.snap.net.n; k++)
-                for (int p = 0; p + 1 < r.snap.net.cracks[k].n; p++) {
-                    double a[3], b[3];
-                    const PeelVec2 *q = &r.snap.net.cracks[k].pts[p];
-                    peel_chart_point(&c, (double[3]){q[0].x, q[0].y, 0}, a);
-                    peel_chart_point(&c, (double[3]){q[1].x, q[1].y, 0}, b);
-                    double d = hypot(hypot(a[0] - b[0], a[1] - b[1]), a[2] - b[2]);
-                    len += d, up += fabs(a[1] - b[1]);
-                }
-            cosx[naive] += up / len / 3;
+            double along[3], len = object_lengths(&r.snap.net, &c, along);
+            cosx[naive] += along[1] / len / 3;
             run_free(&r);
         }
         peel_chart_free(&c);

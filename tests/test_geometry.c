@@ -377,19 +377,6 @@ Test(curl, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
 
 /* ---- curls that look like paint (the curl issue) ---- */
 
-static void sub3(const double *a, const double *b, double *o)
-{
-    for (int k = 0; k < 3; k++)
-        o[k] = a[k] - b[k];
-}
-
-static void cross3(const double *a, const double *b, double *o)
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 typedef struct {
     const PeelVec2 *corner;
     int nc, per;
@@ -453,9 +440,9 @@ Test(hand, povray_takes_a_flat_triangle_painted_side_up)
                 nrm[q] += n3[q];
         }
         double a[3], b[3], pov[3];
-        sub3(p[2], p[0], a);
-        sub3(p[1], p[0], b);
-        cross3(a, b, pov); /* (P3 - P1) x (P2 - P1) */
+        peel_v3_sub(p[2], p[0], a);
+        peel_v3_sub(p[1], p[0], b);
+        peel_v3_cross(a, b, pov); /* (P3 - P1) x (P2 - P1) */
         double len = sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]);
         if (len < 1e-14)
             continue;

@@ -190,11 +190,7 @@ Test(scene, units_are_printed_and_checked_in_the_scene_unit)
     PeelScene s;
     PeelError err = {{0}};
     cr_assert_eq(load_text(SIGN_MM, &s, &err, NULL, 0), 0, "%s", err.msg);
-    char *buf = NULL;
-    size_t n = 0;
-    FILE *f = open_memstream(&buf, &n);
-    peel_scene_print(&s, f);
-    fclose(f);
+    char *buf = print_scene_text(&s);
     cr_expect(strstr(buf, "units = \"mm\";"), "%s", buf);
     cr_expect(strstr(buf, "width = 600.0;"), "%s", buf);
     cr_expect(strstr(buf, "relax_dist = { value = 50.0;"), "%s", buf);

@@ -69,6 +69,27 @@ static inline PeelVec2 peel_v2_norm(PeelVec2 a) {
 }
 static inline int peel_is_valid(double v) { return isfinite(v); }
 
+/* 3D vectors as double[3] (mesh positions, normals): o = a - b, o = a x b,
+ * a . b, and a made unit in place (its length returned; 0 stays 0). */
+static inline void peel_v3_sub(const double *a, const double *b, double *o)
+{
+    o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2];
+}
+static inline void peel_v3_cross(const double *a, const double *b, double *o)
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+static inline double peel_v3_dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static inline double peel_v3_norm(double *a)
+{
+    double l = sqrt(peel_v3_dot(a, a));
+    if (l > 0)
+        a[0] /= l, a[1] /= l, a[2] /= l;
+    return l;
+}
+
 /* Distance from p to segment ab, and the parameter of the closest point. */
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
 

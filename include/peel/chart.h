@@ -73,7 +73,7 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
  * towards -z, as a plane's paint), the top above the front, the bottom
  * below it. Six of the cube's twelve edges are joined on the chart (the
  * four upright ones, the front's top and bottom); the other six are
- * borders (docs/model.md, "Boxes and spheres").
+ * seams, which cracks go on across (docs/model.md, "Seams").
  * A box from (0, 0, 0) to size; a sphere of radius about the origin, each
  * face n x n quads pushed out to it by equal angles (its cells within
  * 1.5 x of one another in area), cut to the latitudes lat_lo ... lat_hi
@@ -97,9 +97,10 @@ double peel_chart_bytes(const PeelChart *c);
  * point (returns -1 when none does); otherwise the nearest triangle, the
  * weights extrapolated. */
 int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3]);
-/* The metric of the triangle at (u, v) (its nearest off the chart), as
- * tmetric holds it: det 1. */
-void peel_chart_metric_at(const PeelChart *c, double u, double v, double m[3]);
+/* How much longer a unit step along dir (unit, on the chart) at (u, v) is
+ * on the object than the scale alone makes it: sqrt(dir' M dir), M the
+ * metric of the triangle there (its nearest off the chart). */
+double peel_chart_stretch_at(const PeelChart *c, double u, double v, PeelVec2 dir);
 /* The scale at (u, v): the vertices' scales interpolated (1 outside). */
 double peel_chart_scale_at(const PeelChart *c, double u, double v);
 /* (u, v, height) on the object: the point, and the frame (the ways u and v

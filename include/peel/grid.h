@@ -60,7 +60,7 @@ void peel_grid_touch(PeelGrid *g, int cell);
  * the paint above still covers this one, so it bears no stress and cannot
  * come loose there. Call before the simulation starts. */
 void peel_grid_shield(PeelGrid *g, const uint8_t *exposed);
-/* 1 where a mesh's cell lies off its uv chart (no paint there: a border
+/* 1 where a cell lies off its surface's chart (no paint there: a border
  * inside the surface rectangle), 0 elsewhere and on every other shape. */
 int peel_grid_off_chart(const PeelGrid *g, int cell);
 /* Distance along dir from p through detached cells to attached paint

@@ -14,18 +14,18 @@ struct PeelChart;
 typedef struct PeelMap {
     PeelMapKind kind;
     double radius; /* a cylinder's */
-    const struct PeelChart *chart; /* a mesh's */
+    const struct PeelChart *chart; /* a chart's (mesh, box, sphere, arc) */
 } PeelMap;
 
 PeelMap peel_map_plane(void);
 /* A cylinder about the y axis: u the way round (u = 0 facing -z, as the
  * plane's paint, towards +x), v up the axis, height outwards. */
 PeelMap peel_map_cylinder(double radius);
-/* A mesh's uv chart (chart.h): (u, v) on its triangles, the height along
+/* A uv chart (chart.h): (u, v) on its triangles, the height along
  * the paint's normal times the chart's scale there (the curls are built in
  * surface lengths, so they keep their shape on the object). */
 PeelMap peel_map_mesh(const struct PeelChart *chart);
-/* 1 when the map turns the surface frame over (a mesh whose uvs run the
+/* 1 when the map turns the surface frame over (a chart whose uvs run the
  * other way round): triangles must then be written the other way round to
  * face as they did. */
 int peel_map_mirrored(const PeelMap *m);

@@ -89,7 +89,7 @@ typedef struct PeelSurfaceDef {
                             * a part is laid out as a chart) */
     double arc_height;     /* such a part's height as given (its chart's is a little less:
                             * the facets are chords) */
-    struct PeelChart *chart; /* a mesh's, a box's or a sphere's chart (chart.h), owned by the scene */
+    struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (chart.h), owned by the scene */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */

@@ -43,7 +43,7 @@ typedef struct PeelSnapshot {
     int done;              /* the simulation had nothing left to crack */
     double age;            /* reached: 0 fresh ... the surface's age (model.md, "Time") */
     int wrap[2];           /* periodic in u, in v: paths run on past those edges */
-    const struct PeelChart *chart; /* a mesh's uv chart (its scale for the curls), or NULL */
+    const struct PeelChart *chart; /* the surface's chart (its scale and metric for the curls), or NULL */
     PeelNetwork net;       /* fine paths, Wc and Wa per segment side, ends */
     PeelMerged merged;     /* coarse paths and detail records (4.6) */
     PeelStations *stations; /* per crack (net.n), computed once for all writers */
