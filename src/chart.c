@@ -65,7 +65,7 @@ static int obj_index(long i, int count)
 {
     if (i > 0 && i <= count)
         return (int)(i - 1);
-    if (i < 0 && -i <= count)
+    if (i < 0 && i >= -(long)count) /* not -i: LONG_MIN has no negative */
         return (int)(count + i);
     return -1;
 }

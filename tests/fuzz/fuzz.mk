@@ -26,6 +26,7 @@ fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture $(FZ)/fuzz_obj $(B)/lathe
 	@$(call fuzz_run,fuzz_obj,obj,65536)
 
 # A run passes when libFuzzer ended normally ("Done N runs"), said no ERROR
+# and no UBSan "runtime error" (UBSan prints no ERROR line)
 # and left no crash, leak, out-of-memory or timeout input in $(FZ)/ (the
 # plugin silences stderr while it reads, so a report can be lost; the
 # saved input and the missing "Done" still tell). Reproduce a failure with
@@ -33,8 +34,8 @@ fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture $(FZ)/fuzz_obj $(B)/lathe
 define fuzz_run
 LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 $(FZ)/$(1) -artifact_prefix=$(FZ)/ \
   -max_total_time=$(FUZZ_SECONDS) -max_len=$(3) -timeout=10 -rss_limit_mb=2048 $(FZ)/corpus_$(2) > $(FZ)/$(2).log 2>&1; \
-  rc=$$?; grep -E "^#[0-9]+[[:space:]]*(DONE|INITED)|ERROR|^Done" $(FZ)/$(2).log; \
-  if [ $$rc -ne 0 ] || ! grep -q "^Done [0-9]* runs" $(FZ)/$(2).log || grep -q "ERROR:" $(FZ)/$(2).log || \
+  rc=$$?; grep -E "^#[0-9]+[[:space:]]*(DONE|INITED)|ERROR|runtime error|SUMMARY|^Done" $(FZ)/$(2).log; \
+  if [ $$rc -ne 0 ] || ! grep -q "^Done [0-9]* runs" $(FZ)/$(2).log || grep -qE "ERROR:|runtime error" $(FZ)/$(2).log || \
      ls $(FZ)/crash-* $(FZ)/leak-* $(FZ)/oom-* $(FZ)/timeout-* >/dev/null 2>&1; then \
     echo "fuzz: $(1) failed (exit $$rc); see $(FZ)/$(2).log and any input saved in $(FZ)/"; exit 1; fi
 endef
