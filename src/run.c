@@ -324,9 +324,7 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
 {
     const PeelSurfaceDef *def = &r->def.scene->surfaces[i];
     PeelSurfaceResult *res = &r->res[i];
-    PeelMap map = def->chart ? peel_map_mesh(def->chart)
-                  : def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius)
-                                                      : peel_map_plane();
+    PeelMap map = peel_surface_map(def);
     PeelObjCurls obj = {0};
     CurlSink sink = {r, &r->curls[i], NULL, NULL};
     if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))

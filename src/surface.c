@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc.h"
+#include "peel/own.h"
 #include "peel/rng.h"
 
 struct PeelSurface {
@@ -105,6 +106,13 @@ void peel_snapshot_free_paths(PeelSnapshot *snap)
     snap->state_bytes = keep.state_bytes;
 }
 
+PeelMap peel_surface_map(const PeelSurfaceDef *def)
+{
+    return def->chart                            ? peel_map_mesh(def->chart)
+           : def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius)
+                                                : peel_map_plane();
+}
+
 static int snapshot_oom(const PeelSurfaceDef *def, PeelSnapshot *out, PeelError *err)
 {
     peel_snapshot_free(out);
@@ -167,6 +175,10 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
             }
         }
     }
+    /* and each piece of detached paint to one crack only */
+    PeelMap map = peel_surface_map(def);
+    if (peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap, def->cell_size))
+        return snapshot_oom(def, out, err);
     return 0;
 }
 

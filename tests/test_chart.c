@@ -215,6 +215,9 @@ Test(chart, a_bad_obj_is_refused_with_its_line)
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n", "no area in its uvs"},
         {"v 0 0 0\nvt 0 0\n", "the mesh has no faces"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1/x 3/1\n", ":5: a face corner must be v/vt or v/vt/vn"},
+        /* indices past what a long holds (strtol gives LONG_MIN / LONG_MAX) */
+        {"v 0 0 0\nvt 0 0\nf -9223372036854775809/1 1/1 1/1\n", ":3: a face refers to a vertex not given before it"},
+        {"v 0 0 0\nvt 0 0\nf 1/1 1/99999999999999999999 1/1\n", ":3: a face refers to a uv not given before it"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         PeelChart c;
@@ -829,16 +832,20 @@ static long long crossing_pairs(const Tris *t)
     return pairs;
 }
 
-Test(chart, mapping_curls_onto_an_arc_or_a_box_makes_no_triangles_cross)
+Test(chart, mapping_curls_onto_an_arc_a_box_or_a_cylinder_makes_no_triangles_cross)
 {
     /* the curls cut through each other on the object no more than on the
      * flat surface they were built on: the map adds no crossing (the flat
-     * ones are issue 12's, a crack's strips that claim the same paint; on a
-     * cylinder or a sphere a crack that comes round to itself across the
-     * seam adds some of those, docs/model.md) */
+     * ones are a strip's own, docs/model.md "Owners"). On the whole
+     * cylinder a crack that comes round to itself shares its paint with
+     * itself at the midline (own.h): 47 crossing pairs against 10 flat
+     * before. The sphere's chart is left out: at the cube's corners, where
+     * three faces meet on the object and two on the chart, strips still
+     * cross (docs/model.md) */
     static const char *shapes[] = {
         "{ type = \"cylinder\"; radius = 0.05; height = 0.3; angle = [-90.0, 90.0]; }",
         "{ type = \"box\"; size = [0.2, 0.15, 0.1]; }",
+        "{ type = \"cylinder\"; radius = 0.05; height = 0.3; }",
     };
     for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++) {
         Run r;
@@ -850,7 +857,8 @@ Test(chart, mapping_curls_onto_an_arc_or_a_box_makes_no_triangles_cross)
                  " sim = { max_cracks = 40; }; mask = { width = 64; }; });",
                  shapes[i]);
         run_text(text, &r);
-        Tris t = {peel_map_mesh(r.def.chart), NULL, 0, 0}, flat = {peel_map_plane(), NULL, 0, 0};
+        Tris t = {r.def.chart ? peel_map_mesh(r.def.chart) : peel_map_cylinder(r.def.radius), NULL, 0, 0},
+             flat = {peel_map_plane(), NULL, 0, 0};
         PeelError err = {{0}};
         long long faces;
         cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &t, &faces, &err), 0, "%s", err.msg);

@@ -4,6 +4,7 @@
 
 #include "peel/curl.h"
 #include "peel/mask.h"
+#include "peel/own.h"
 #include "peel/pov.h"
 #include "support.h"
 
@@ -520,4 +521,109 @@ Test(hand, a_curl_has_the_paints_thickness_at_its_free_edge)
     }
     lower = (H.mesh.nv - bare) / 2;
     cr_expect_geq(pairs, lower, "%d rim vertices thickness below the edge, %d expected", pairs, lower);
+}
+
+/* ---- one owner for every piece of detached paint (own.h) ---- */
+
+/* Where side sd of station st lets go of the paint: its hinge. */
+static PeelVec2 hinge_of(const PeelStation *st, int sd)
+{
+    return peel_v2_add(st->p, peel_v2_scale(st->n, sd ? -st->outer[sd] : st->outer[sd]));
+}
+
+/* The outer widths of side sd of crack c's stations, alone (a copy). */
+static double *outer_copy(int c, int sd)
+{
+    const PeelStations *s = &H.snap.stations[c];
+    double *o = malloc(sizeof *o * (size_t)s->n);
+    cr_assert(o);
+    for (int j = 0; j < s->n; j++)
+        o[j] = s->st[j].outer[sd];
+    return o;
+}
+
+/* The snapshot again, with the network as it is now. */
+static void hand_rebuild(void)
+{
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    hand_build(1);
+}
+
+Test(hand, a_younger_crack_curls_only_paint_the_older_one_does_not)
+{
+    /* 3 cm apart: the older crack with 2 cm of loose paint each side, the
+     * younger with 5 cm, which without owners would curl a strip across
+     * the older one's */
+    hand_crack(0.23, 0.1, 0.9, 80, 0.001, 0.05, PEEL_END_BOUNDARY);
+    hand_build(1);
+    double *young_alone = outer_copy(0, 0);
+    peel_network_free(&H.net);
+    peel_network_init(&H.net);
+    hand_crack(0.20, 0.1, 0.9, 80, 0.001, 0.02, PEEL_END_BOUNDARY);
+    hand_rebuild();
+    double *alone[2] = {outer_copy(0, 0), outer_copy(0, 1)};
+    hand_crack(0.23, 0.1, 0.9, 80, 0.001, 0.05, PEEL_END_BOUNDARY);
+    hand_rebuild();
+    /* the older one keeps its peel, both sides */
+    for (int j = 0; j < H.snap.stations[0].n; j++)
+        for (int sd = 0; sd < 2; sd++)
+            cr_expect_float_eq(H.snap.stations[0].st[j].outer[sd], alone[sd][j], 1e-12, "older crack's station %d cut", j);
+    free(alone[0]);
+    free(alone[1]);
+    /* the younger one stops where the older one's strip begins (y = 0.22,
+     * the cracks wave by 2 mm) and keeps its other side */
+    const PeelStations *y = &H.snap.stations[1];
+    int checked = 0;
+    for (int j = 0; j < y->n; j++) {
+        const PeelStation *st = &y->st[j];
+        PeelVec2 down = hinge_of(st, 1);
+        cr_expect_geq(down.y, 0.22 - 0.004, "the younger crack curls paint at y = %g, in the older one's strip", down.y);
+        cr_expect_leq(down.y, st->p.y - st->wc[1], "its hinge at %g, not below it", down.y);
+        cr_expect_float_eq(st->outer[0], young_alone[j], 1e-12, "its other side cut to %g", st->outer[0]);
+        checked++;
+    }
+    cr_expect_gt(checked, 50);
+    free(young_alone);
+}
+
+Test(hand, a_crack_that_meets_an_older_one_curls_none_of_its_peel)
+{
+    /* an older crack along y = 0.25, a younger one coming down to it at
+     * x = 0.5; both with 5 cm of loose paint each side. The older crack's
+     * strip is as it was alone; the younger crack curls nothing inside it
+     * and all its own strip beyond it. */
+    hand_crack(0.25, 0.1, 0.9, 80, 0.001, 0.05, PEEL_END_BOUNDARY);
+    hand_build(1);
+    double *alone[2] = {outer_copy(0, 0), outer_copy(0, 1)};
+    PeelVec2 down[2] = {{0.5, 0.45}, {0.5, 0.251}};
+    hand_path(down, 2, 40, 0.001, 0.05, PEEL_END_BOUNDARY);
+    hand_rebuild();
+    const PeelStations *old = &H.snap.stations[0], *young = &H.snap.stations[1];
+    for (int j = 0; j < old->n; j++)
+        for (int sd = 0; sd < 2; sd++)
+            cr_expect_float_eq(old->st[j].outer[sd], alone[sd][j], 1e-12, "the older crack cut at x = %g",
+                               old->st[j].p.x);
+    free(alone[0]);
+    free(alone[1]);
+    int inside = 0, beyond = 0;
+    for (int j = 0; j < young->n; j++) {
+        const PeelStation *st = &young->st[j];
+        double dy = st->p.y - 0.25;
+        for (int sd = 0; sd < 2; sd++) {
+            if (dy < 0.045) {
+                cr_expect_leq(st->outer[sd], st->wc[sd] + 1e-12, "%g above the older crack the younger one curls %g", dy,
+                              st->outer[sd]);
+                inside++;
+            }
+            if (dy > 0.06) {
+                /* widening again from the cut no faster than PEEL_OWN_SLOPE */
+                cr_expect_geq(st->outer[sd], fmin(0.05, PEEL_OWN_SLOPE * (dy - 0.055)), "%g above the older crack its strip cut to %g", dy,
+                              st->outer[sd]);
+                beyond++;
+            }
+        }
+    }
+    cr_expect_gt(inside, 10);
+    cr_expect_gt(beyond, 10);
 }

@@ -17,6 +17,7 @@
 #include "peel/crack.h"
 #include "peel/flake.h"
 #include "peel/grid.h"
+#include "peel/map.h"
 #include "peel/merge.h"
 #include "peel/scene.h"
 #include "peel/sim.h"
@@ -83,6 +84,9 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
                         PeelSnapshot *out, PeelError *err);
 void peel_surface_destroy(PeelSurface *s);
 void peel_snapshot_free(PeelSnapshot *snap);
+/* How the surface's coordinates lie on its object (map.h): its chart, its
+ * cylinder, or the plane. */
+PeelMap peel_surface_map(const PeelSurfaceDef *def);
 /* Frees the paths, merged paths and stations, and keeps the rest (the
  * sizes, age and statistics). */
 void peel_snapshot_free_paths(PeelSnapshot *snap);

@@ -1,0 +1,356 @@
+/* One owner for every piece of detached paint: each side's strip is cut
+ * where it reaches an older crack's strip, or paint nearer to a part of
+ * its own crack that comes back (own.h). */
+#include "peel/own.h"
+
+#include <stdlib.h>
+
+#include "alloc.h"
+
+typedef struct {
+    double a[3], b[3]; /* the path between two stations, on the object */
+    double left[3];    /* the way side 0 lies from it, on the object */
+    double s0, s1;     /* their arc lengths */
+    const PeelStation *sa, *sb; /* the stations (their strips as cut so far) */
+    int crack;
+} Seg;
+
+typedef struct {
+    const Seg *seg;
+    int nseg;
+    int *start, *idx; /* buckets: idx[start[k] .. start[k + 1]) */
+    const PeelMap *map;
+    int nb[3];
+    double b[3], lo[3];
+    double span[3];   /* the period of a wrapped axis of a flat surface, else 0 */
+    int *mark, stamp; /* segments seen by the current query */
+    int *cand, ncand;
+} Index;
+
+/* The bucket of x along axis k (a wrapped axis folds round). */
+static int bucket_of(const Index *ix, int k, double x)
+{
+    double i = floor((x - ix->lo[k]) / ix->b[k]);
+    if (ix->span[k] > 0) {
+        double m = fmod(i, ix->nb[k]);
+        return (int)(m < 0 ? m + ix->nb[k] : m);
+    }
+    return i < 0 ? 0 : (i >= ix->nb[k] ? ix->nb[k] - 1 : (int)i);
+}
+
+/* The buckets [i0, i1] (as unfolded indices) along axis k that x0 .. x1
+ * touches; a wrapped axis at most once round. */
+static void bucket_range(const Index *ix, int k, double x0, double x1, long *i0, long *i1)
+{
+    if (ix->span[k] > 0) {
+        *i0 = (long)floor((x0 - ix->lo[k]) / ix->b[k]);
+        *i1 = (long)floor((x1 - ix->lo[k]) / ix->b[k]);
+        if (*i1 - *i0 >= ix->nb[k])
+            *i1 = *i0 + ix->nb[k] - 1;
+    } else {
+        *i0 = bucket_of(ix, k, x0);
+        *i1 = bucket_of(ix, k, x1);
+    }
+}
+
+static int fold(const Index *ix, int k, long i)
+{
+    if (ix->span[k] <= 0)
+        return (int)i;
+    long m = i % ix->nb[k];
+    return (int)(m < 0 ? m + ix->nb[k] : m);
+}
+
+/* BODY for every bucket (its index in `bucket`) that the box lo3 .. hi3 touches. */
+#define FOR_BUCKETS(ix, lo3, hi3, BODY)                                                                  \
+    do {                                                                                                        \
+        long i0_, i1_, j0_, j1_, k0_, k1_;                                                                      \
+        bucket_range(ix, 0, (lo3)[0], (hi3)[0], &i0_, &i1_);                                                    \
+        bucket_range(ix, 1, (lo3)[1], (hi3)[1], &j0_, &j1_);                                                    \
+        bucket_range(ix, 2, (lo3)[2], (hi3)[2], &k0_, &k1_);                                                    \
+        for (long k_ = k0_; k_ <= k1_; k_++)                                                                    \
+            for (long j_ = j0_; j_ <= j1_; j_++)                                                                \
+                for (long i_ = i0_; i_ <= i1_; i_++) {                                                          \
+                    size_t bucket = ((size_t)k_ * (ix)->nb[1] + (size_t)fold(ix, 1, j_)) * (ix)->nb[0] +        \
+                                    (size_t)fold(ix, 0, i_);                                                    \
+                    BODY                                                                                        \
+                }                                                                                               \
+    } while (0)
+
+/* q - p taken the shortest way round the wrapped axes. */
+/* The distance from q to segment s on the object (round a wrapped axis of
+ * a flat surface the shortest way); *u the nearest point's place along it
+ * (0 at a, 1 at b) and *side the side of it q is on (0 left, 1 right). */
+static double seg_distance_at(const Index *ix, const Seg *s, const double q[3], double *u, int *side)
+{
+    double qa[3], ab[3];
+    peel_v3_sub(q, s->a, qa);
+    peel_v3_sub(s->b, s->a, ab);
+    for (int k = 0; k < 3; k++)
+        if (ix->span[k] > 0)
+            qa[k] -= ix->span[k] * floor(qa[k] / ix->span[k] + 0.5);
+    double l2 = peel_v3_dot(ab, ab), t = l2 > 0 ? peel_v3_dot(qa, ab) / l2 : 0;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    double d[3];
+    for (int k = 0; k < 3; k++)
+        d[k] = qa[k] - ab[k] * t;
+    *u = t;
+    *side = peel_v3_dot(d, s->left) < 0;
+    return sqrt(peel_v3_dot(d, d));
+}
+
+static double seg_distance(const Index *ix, const Seg *s, const double q[3])
+{
+    double u;
+    int side;
+    return seg_distance_at(ix, s, q, &u, &side);
+}
+
+static void to_object(const Index *ix, PeelVec2 p, double out[3])
+{
+    peel_map_point(ix->map, (double[3]){p.x, p.y, 0}, out);
+}
+
+static int index_build(Index *ix, const Seg *seg, int nseg, double width, double height, const int wrap[2],
+                       double h)
+{
+    ix->seg = seg;
+    ix->nseg = nseg;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < nseg; i++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], fmin(seg[i].a[k], seg[i].b[k]));
+            hi[k] = fmax(hi[k], fmax(seg[i].a[k], seg[i].b[k]));
+        }
+    /* a flat surface's wrapped axes are periodic; a shape's close round
+     * on the object */
+    int flat = ix->map->kind == PEEL_MAP_PLANE;
+    double size[3] = {width, height, 0};
+    /* buckets about four cells wide, at most 2^21 of them */
+    double b = 4 * h, ext[3];
+    for (int k = 0; k < 3; k++) {
+        int w = flat && k < 2 && wrap[k];
+        ix->span[k] = w ? size[k] : 0;
+        ext[k] = w ? size[k] : fmax(hi[k] - lo[k], h);
+        ix->lo[k] = w ? 0 : lo[k];
+    }
+    while (ceil(ext[0] / b + 1) * ceil(ext[1] / b + 1) * ceil(ext[2] / b + 1) > 2097152.0)
+        b *= 1.5;
+    for (int k = 0; k < 3; k++) {
+        if (ix->span[k] > 0) {
+            double n = floor(ext[k] / b);
+            ix->nb[k] = n < 1 ? 1 : (int)n;
+            ix->b[k] = ext[k] / ix->nb[k];
+        } else {
+            ix->nb[k] = (int)ceil(ext[k] / b) + 1;
+            ix->b[k] = b;
+        }
+    }
+    size_t nbk = (size_t)ix->nb[0] * ix->nb[1] * ix->nb[2];
+    ix->start = calloc(nbk + 1, sizeof *ix->start);
+    ix->mark = calloc((size_t)nseg, sizeof *ix->mark);
+    ix->cand = malloc(sizeof *ix->cand * (size_t)nseg);
+    ix->idx = NULL;
+    ix->stamp = 0;
+    if (!ix->start || !ix->mark || !ix->cand)
+        return -1;
+    /* two passes: count, then fill */
+    for (int pass = 0; pass < 2; pass++) {
+        for (int i = 0; i < nseg; i++) {
+            double slo[3], shi[3];
+            for (int k = 0; k < 3; k++)
+                slo[k] = fmin(seg[i].a[k], seg[i].b[k]), shi[k] = fmax(seg[i].a[k], seg[i].b[k]);
+            FOR_BUCKETS(ix, slo, shi, {
+                if (pass == 0)
+                    ix->start[bucket + 1]++;
+                else
+                    ix->idx[ix->start[bucket]++] = i;
+            });
+        }
+        if (pass == 0) {
+            for (size_t k = 0; k < nbk; k++)
+                ix->start[k + 1] += ix->start[k];
+            ix->idx = malloc(sizeof *ix->idx * (size_t)(ix->start[nbk] > 0 ? ix->start[nbk] : 1));
+            if (!ix->idx)
+                return -1;
+        }
+    }
+    /* the fill moved each start to the next bucket's: back one bucket */
+    for (size_t k = nbk; k > 0; k--)
+        ix->start[k] = ix->start[k - 1];
+    ix->start[0] = 0;
+    return 0;
+}
+
+static void index_free(Index *ix)
+{
+    free(ix->start);
+    free(ix->idx);
+    free(ix->mark);
+    free(ix->cand);
+}
+
+/* The segments within r of q, into ix->cand. */
+static void index_query(Index *ix, const double q[3], double r)
+{
+    ix->ncand = 0;
+    ix->stamp++;
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; k++)
+        lo[k] = q[k] - r, hi[k] = q[k] + r;
+    FOR_BUCKETS(ix, lo, hi, {
+        for (int k = ix->start[bucket]; k < ix->start[bucket + 1]; k++) {
+            int s = ix->idx[k];
+            if (ix->mark[s] == ix->stamp)
+                continue;
+            ix->mark[s] = ix->stamp;
+            if (seg_distance(ix, &ix->seg[s], q) <= r)
+                ix->cand[ix->ncand++] = s;
+        }
+    });
+}
+
+/* How far the arc length s is from segment sg's, along the path. */
+static double along_path(const Seg *sg, double s)
+{
+    return s < sg->s0 ? sg->s0 - s : (s > sg->s1 ? s - sg->s1 : 0);
+}
+
+/* How far the point q (t from the station along its row) is inside the
+ * paint of crack `own` at arc length s: negative once it is in an older
+ * crack's strip (the strips as already cut, plus the gap), or past the
+ * line between the crack and a part of itself that comes back (less the
+ * gap). A part of the own crack further along it than t + 2 h is such a
+ * part: on a straight or a convex path no such part is nearer than the
+ * station, so only a path that comes back (a bend's far side, a crack
+ * round a cylinder) has one. Younger cracks do not count: paint that came
+ * loose before them is not theirs (docs/model.md, "Owners"). */
+static double margin_at(const Index *ix, int own, double s, const double q[3], double t, double h)
+{
+    double d_own = 1e300, d_far = 1e300, gap = PEEL_OWN_GAP * h;
+    for (int c = 0; c < ix->ncand; c++) {
+        const Seg *sg = &ix->seg[ix->cand[c]];
+        if (sg->crack > own)
+            continue;
+        double u;
+        int side;
+        double d = seg_distance_at(ix, sg, q, &u, &side);
+        if (sg->crack == own) {
+            if (along_path(sg, s) <= t + 2 * h)
+                d_own = fmin(d_own, d);
+            else
+                d_far = fmin(d_far, d);
+        } else if (d <= sg->sa->outer[side] + (sg->sb->outer[side] - sg->sa->outer[side]) * u + gap)
+            return -1;
+    }
+    return d_far - d_own - gap;
+}
+
+/* The first t in [0, tmax] where the row p + dir t leaves its owner's
+ * paint (tmax when it never does). */
+static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, double tmax, double h)
+{
+    double P[3], E[3], d[3];
+    to_object(ix, p, P);
+    to_object(ix, peel_v2_add(p, peel_v2_scale(dir, tmax)), E);
+    peel_v3_sub(E, P, d);
+    /* the row's length on the object, with room for a surface that bends
+     * (or a chart whose scale changes) under it */
+    double reach = fmax(sqrt(peel_v3_dot(d, d)), tmax) * 1.5;
+    index_query(ix, P, 2 * reach + (1 + PEEL_OWN_GAP) * h);
+    /* nothing to do unless an older crack is near, or a part of this one
+     * that comes back: nearer to the station than 3/4 of the way along
+     * the path (a straight or gently bending path is about as near as it
+     * is long) */
+    int any = 0;
+    for (int c = 0; c < ix->ncand && !any; c++) {
+        const Seg *sg = &ix->seg[ix->cand[c]];
+        double along = along_path(sg, s);
+        any = sg->crack < own || (sg->crack == own && along > 2 * h && seg_distance(ix, sg, P) < 0.75 * along);
+    }
+    if (!any)
+        return tmax;
+    double step = fmin(0.5 * h, tmax / 4), prev = 0, Q[3];
+    for (double t = 0;; t = fmin(t + step, tmax)) {
+        to_object(ix, peel_v2_add(p, peel_v2_scale(dir, t)), Q);
+        if (margin_at(ix, own, s, Q, t, h) < 0) {
+            if (t <= 0)
+                return 0;
+            /* between the last sample inside and this one */
+            double a = prev, b = t;
+            for (int it = 0; it < 10; it++) {
+                double m = 0.5 * (a + b);
+                to_object(ix, peel_v2_add(p, peel_v2_scale(dir, m)), Q);
+                if (margin_at(ix, own, s, Q, m, h) < 0)
+                    b = m;
+                else
+                    a = m;
+            }
+            return a;
+        }
+        prev = t;
+        if (t >= tmax)
+            return tmax;
+    }
+}
+
+int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
+                      const int wrap[2], double h)
+{
+    int nseg = 0;
+    for (int i = 0; i < n; i++)
+        nseg += all[i].n > 1 ? all[i].n - 1 : 0;
+    if (nseg == 0 || !(h > 0))
+        return 0;
+    Seg *seg = malloc(sizeof *seg * (size_t)nseg);
+    if (!seg)
+        return -1;
+    Index ix = {.map = map};
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j + 1 < all[i].n; j++) {
+            const PeelStation *a = &all[i].st[j], *b = &all[i].st[j + 1];
+            Seg *sg = &seg[k++];
+            double l[3];
+            to_object(&ix, a->p, sg->a);
+            to_object(&ix, b->p, sg->b);
+            /* side 0 is along +n: a step that way on the object */
+            to_object(&ix, peel_v2_add(a->p, peel_v2_scale(a->n, 1e-3 * h)), l);
+            peel_v3_sub(l, sg->a, sg->left);
+            sg->s0 = a->s, sg->s1 = b->s, sg->crack = i;
+            sg->sa = a, sg->sb = b;
+        }
+    if (index_build(&ix, seg, nseg, width, height, wrap, h)) {
+        index_free(&ix);
+        free(seg);
+        return -1;
+    }
+    /* the oldest crack first: each cut strip is final before a younger
+     * crack is cut against it */
+    for (int i = 0; i < n; i++) {
+        PeelStation *st = all[i].st;
+        for (int j = 0; j < all[i].n; j++)
+            for (int sd = 0; sd < 2; sd++) {
+                if (st[j].gone[sd] || !(st[j].outer[sd] > st[j].wc[sd]))
+                    continue;
+                PeelVec2 dir = sd ? peel_v2_scale(st[j].n, -1) : st[j].n;
+                double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
+                st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], t));
+            }
+        /* then its width changes along its path no faster than
+         * PEEL_OWN_SLOPE: no row reaches out far past its neighbours (a
+         * spike between two cuts, a fan) */
+        for (int sd = 0; sd < 2; sd++)
+            for (int pass = 0; pass < 2; pass++)
+                for (int q = 1; q < all[i].n; q++) {
+                    int j = pass ? all[i].n - 1 - q : q, o = pass ? j + 1 : j - 1;
+                    if (st[j].gone[sd] || st[o].gone[sd])
+                        continue;
+                    double lim = st[o].outer[sd] + PEEL_OWN_SLOPE * fabs(st[j].s - st[o].s);
+                    st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], lim));
+                }
+    }
+    index_free(&ix);
+    free(seg);
+    return 0;
+}
