@@ -268,19 +268,15 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
     int nr = 0;
     /* rows: every station, plus cuts keeping rows within max_poly */
     for (int i = 0; i < ns; i++) {
-        int pieces = 1;
-        if (i + 1 < ns)
-            pieces = (int)ceil(peel_v2_len(peel_v2_sub(st[i + 1].p, st[i].p)) / def->max_poly);
-        if (pieces < 1)
-            pieces = 1;
+        int pieces = i + 1 < ns ? peel_station_pieces(&st[i], &st[i + 1], def->max_poly) : 1;
         for (int q = 0; q < pieces && (q == 0 || i + 1 < ns); q++) {
             if (peel_array_reserve(rows, cap, nr + 1, sizeof **rows))
                 return -1;
             const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
             double t = (double)q / pieces;
             Row *w = &(*rows)[nr++];
-            w->p = peel_v2_lerp(a->p, b->p, t);
-            w->n = peel_v2_scale(peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), sg);
+            peel_station_row(a, b, t, &w->p, &w->n);
+            w->n = peel_v2_scale(w->n, sg);
             w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
             w->s = a->s + (b->s - a->s) * t;
             double outer_a = a->outer[side], outer_b = b->outer[side];
@@ -304,8 +300,12 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             i++;
         if (i >= nr)
             break;
+        /* a single row a little under min_width between two wide ones does
+         * not end the run: two strips meeting on it would overlap there */
         int j = i;
-        while (j < nr && (*rows)[j].wa - (*rows)[j].wc >= def->min_width)
+        while (j < nr && ((*rows)[j].wa - (*rows)[j].wc >= def->min_width ||
+                          ((*rows)[j].wa - (*rows)[j].wc > 0.5 * def->min_width && j + 1 < nr &&
+                           (*rows)[j + 1].wa - (*rows)[j + 1].wc >= def->min_width)))
             j++;
         int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
         /* theta also fades towards the ends of the run (over a third of

@@ -259,6 +259,18 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
     return k;
 }
 
+int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly)
+{
+    int pieces = (int)ceil(peel_v2_len(peel_v2_sub(b->p, a->p)) / max_poly);
+    return pieces < 1 ? 1 : pieces;
+}
+
+void peel_station_row(const PeelStation *a, const PeelStation *b, double t, PeelVec2 *p, PeelVec2 *n)
+{
+    *p = peel_v2_lerp(a->p, b->p, t);
+    *n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
+}
+
 double peel_end_fade(const PeelCrack *c, double s, double total, double taper)
 {
     double d = 1e300;

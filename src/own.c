@@ -12,6 +12,7 @@ typedef struct {
     double left[3];    /* the way side 0 lies from it, on the object */
     double s0, s1;     /* their arc lengths */
     const PeelStation *sa, *sb; /* the stations (their strips as cut so far) */
+    double lo[3], hi[3]; /* the box of the path and both strips, uncut */
     int crack;
 } Seg;
 
@@ -23,6 +24,8 @@ typedef struct {
     int nb[3];
     double b[3], lo[3];
     double span[3];   /* the period of a wrapped axis of a flat surface, else 0 */
+    double wrap2[2];  /* the period of a wrapped axis on the chart, else 0 */
+    double max_poly;  /* the curls' longest row step (merge.h) */
     int *mark, stamp; /* segments seen by the current query */
     int *cand, ncand;
 } Index;
@@ -119,8 +122,8 @@ static int index_build(Index *ix, const Seg *seg, int nseg, double width, double
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (int i = 0; i < nseg; i++)
         for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], fmin(seg[i].a[k], seg[i].b[k]));
-            hi[k] = fmax(hi[k], fmax(seg[i].a[k], seg[i].b[k]));
+            lo[k] = fmin(lo[k], seg[i].lo[k]);
+            hi[k] = fmax(hi[k], seg[i].hi[k]);
         }
     /* a flat surface's wrapped axes are periodic; a shape's close round
      * on the object */
@@ -157,10 +160,7 @@ static int index_build(Index *ix, const Seg *seg, int nseg, double width, double
     /* two passes: count, then fill */
     for (int pass = 0; pass < 2; pass++) {
         for (int i = 0; i < nseg; i++) {
-            double slo[3], shi[3];
-            for (int k = 0; k < 3; k++)
-                slo[k] = fmin(seg[i].a[k], seg[i].b[k]), shi[k] = fmax(seg[i].a[k], seg[i].b[k]);
-            FOR_BUCKETS(ix, slo, shi, {
+            FOR_BUCKETS(ix, seg[i].lo, seg[i].hi, {
                 if (pass == 0)
                     ix->start[bucket + 1]++;
                 else
@@ -190,21 +190,36 @@ static void index_free(Index *ix)
     free(ix->cand);
 }
 
-/* The segments within r of q, into ix->cand. */
-static void index_query(Index *ix, const double q[3], double r)
+static int boxes_meet(const Index *ix, const Seg *sg, const double lo[3], const double hi[3], double r)
+{
+    for (int k = 0; k < 3; k++)
+        if (!(ix->span[k] > 0) && (sg->lo[k] > hi[k] + r || sg->hi[k] < lo[k] - r))
+            return 0;
+    return 1;
+}
+
+/* The segments that may bear on the row from P to E, of crack own, into
+ * ix->cand: an older crack's whose box (path and strips) comes within
+ * near of the row's, and its own crack's within far of it (a part that
+ * comes back is nearer than the row is long). A wrapped axis of a flat
+ * surface is left to the buckets. */
+static void index_query(Index *ix, int own, const double P[3], const double E[3], double near, double far)
 {
     ix->ncand = 0;
     ix->stamp++;
-    double lo[3], hi[3];
-    for (int k = 0; k < 3; k++)
-        lo[k] = q[k] - r, hi[k] = q[k] + r;
-    FOR_BUCKETS(ix, lo, hi, {
+    double lo[3], hi[3], blo[3], bhi[3];
+    for (int k = 0; k < 3; k++) {
+        lo[k] = fmin(P[k], E[k]), hi[k] = fmax(P[k], E[k]);
+        blo[k] = lo[k] - fmax(near, far), bhi[k] = hi[k] + fmax(near, far);
+    }
+    FOR_BUCKETS(ix, blo, bhi, {
         for (int k = ix->start[bucket]; k < ix->start[bucket + 1]; k++) {
             int s = ix->idx[k];
-            if (ix->mark[s] == ix->stamp)
+            const Seg *sg = &ix->seg[s];
+            if (ix->mark[s] == ix->stamp || sg->crack > own)
                 continue;
             ix->mark[s] = ix->stamp;
-            if (seg_distance(ix, &ix->seg[s], q) <= r)
+            if (boxes_meet(ix, sg, lo, hi, sg->crack < own ? near : far))
                 ix->cand[ix->ncand++] = s;
         }
     });
@@ -216,16 +231,73 @@ static double along_path(const Seg *sg, double s)
     return s < sg->s0 ? sg->s0 - s : (s > sg->s1 ? s - sg->s1 : 0);
 }
 
+/* v - o on the chart, the shortest way round a wrapped axis (a flat
+ * tile's, or a cylinder's way round). */
+static PeelVec2 chart_delta(const Index *ix, PeelVec2 v, PeelVec2 o)
+{
+    PeelVec2 d = peel_v2_sub(v, o);
+    if (ix->wrap2[0] > 0)
+        d.x -= ix->wrap2[0] * floor(d.x / ix->wrap2[0] + 0.5);
+    if (ix->wrap2[1] > 0)
+        d.y -= ix->wrap2[1] * floor(d.y / ix->wrap2[1] + 0.5);
+    return d;
+}
+
+static double edge_distance(PeelVec2 q, PeelVec2 a, PeelVec2 b)
+{
+    PeelVec2 ab = peel_v2_sub(b, a), qa = peel_v2_sub(q, a);
+    double l2 = peel_v2_dot(ab, ab), t = l2 > 0 ? peel_v2_dot(qa, ab) / l2 : 0;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    return peel_v2_len(peel_v2_sub(qa, peel_v2_scale(ab, t)));
+}
+
+/* Whether q (on the chart) lies in the strip of sg's crack between its two
+ * stations, or within gap of it: the polygon from the path out to the
+ * hinges of one side and back, through the hinge of every row the curls
+ * will have there (merge.h). */
+#define MAX_PIECES 256
+static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
+{
+    const PeelStation *a = sg->sa, *b = sg->sb;
+    int pieces = peel_station_pieces(a, b, ix->max_poly);
+    if (pieces > MAX_PIECES)
+        pieces = MAX_PIECES;
+    PeelVec2 c[MAX_PIECES + 3], o = chart_delta(ix, q, a->p);
+    for (int sd = 0; sd < 2; sd++) {
+        int m = 0;
+        c[m++] = peel_v2(0, 0);
+        for (int k = 0; k <= pieces; k++) {
+            double t = (double)k / pieces, w = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * t;
+            PeelVec2 p, n;
+            peel_station_row(a, b, t, &p, &n);
+            c[m++] = peel_v2_sub(peel_v2_add(p, peel_v2_scale(n, sd ? -w : w)), a->p);
+        }
+        c[m++] = peel_v2_sub(b->p, a->p);
+        /* crossing number, then the edges for the gap */
+        int in = 0;
+        for (int k = 0, l = m - 1; k < m; l = k++)
+            if ((c[k].y > o.y) != (c[l].y > o.y) &&
+                o.x < (c[l].x - c[k].x) * (o.y - c[k].y) / (c[l].y - c[k].y) + c[k].x)
+                in = !in;
+        if (in)
+            return 1;
+        for (int k = 0, l = m - 1; k < m; l = k++)
+            if (edge_distance(o, c[l], c[k]) <= gap)
+                return 1;
+    }
+    return 0;
+}
+
 /* How far the point q (t from the station along its row) is inside the
- * paint of crack `own` at arc length s: negative once it is in an older
- * crack's strip (the strips as already cut, plus the gap), or past the
- * line between the crack and a part of itself that comes back (less the
- * gap). A part of the own crack further along it than t + 2 h is such a
+ * paint of crack `own` at arc length s (q2 on the chart, q on the
+ * object): negative once it is in an older crack's strip (the strips as
+ * already cut, plus the gap), or past the line between the crack and a
+ * part of itself that comes back (less the gap). A part of the own crack further along it than t + 2 h is such a
  * part: on a straight or a convex path no such part is nearer than the
  * station, so only a path that comes back (a bend's far side, a crack
  * round a cylinder) has one. Younger cracks do not count: paint that came
  * loose before them is not theirs (docs/model.md, "Owners"). */
-static double margin_at(const Index *ix, int own, double s, const double q[3], double t, double h)
+static double margin_at(const Index *ix, int own, double s, PeelVec2 q2, const double q[3], double t, double h)
 {
     double d_own = 1e300, d_far = 1e300, gap = PEEL_OWN_GAP * h;
     for (int c = 0; c < ix->ncand; c++) {
@@ -240,7 +312,14 @@ static double margin_at(const Index *ix, int own, double s, const double q[3], d
                 d_own = fmin(d_own, d);
             else
                 d_far = fmin(d_far, d);
-        } else if (d <= sg->sa->outer[side] + (sg->sb->outer[side] - sg->sa->outer[side]) * u + gap)
+            continue;
+        }
+        /* an older crack's strip: its outline on the chart where the
+         * chart is the object near by; across a seam (near on the object,
+         * far on the chart), the distance to its path against its width */
+        double d2 = edge_distance(chart_delta(ix, q2, sg->sa->p), peel_v2(0, 0), peel_v2_sub(sg->sb->p, sg->sa->p));
+        if (d2 <= 2 * d + h ? in_strip(ix, sg, q2, gap)
+                            : d <= sg->sa->outer[side] + (sg->sb->outer[side] - sg->sa->outer[side]) * u + gap)
             return -1;
     }
     return d_far - d_own - gap;
@@ -257,7 +336,7 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
     /* the row's length on the object, with room for a surface that bends
      * (or a chart whose scale changes) under it */
     double reach = fmax(sqrt(peel_v3_dot(d, d)), tmax) * 1.5;
-    index_query(ix, P, 2 * reach + (1 + PEEL_OWN_GAP) * h);
+    index_query(ix, own, P, E, (1 + PEEL_OWN_GAP) * h, reach + h);
     /* nothing to do unless an older crack is near, or a part of this one
      * that comes back: nearer to the station than 3/4 of the way along
      * the path (a straight or gently bending path is about as near as it
@@ -273,7 +352,7 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
     double step = fmin(0.5 * h, tmax / 4), prev = 0, Q[3];
     for (double t = 0;; t = fmin(t + step, tmax)) {
         to_object(ix, peel_v2_add(p, peel_v2_scale(dir, t)), Q);
-        if (margin_at(ix, own, s, Q, t, h) < 0) {
+        if (margin_at(ix, own, s, peel_v2_add(p, peel_v2_scale(dir, t)), Q, t, h) < 0) {
             if (t <= 0)
                 return 0;
             /* between the last sample inside and this one */
@@ -281,7 +360,7 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
             for (int it = 0; it < 10; it++) {
                 double m = 0.5 * (a + b);
                 to_object(ix, peel_v2_add(p, peel_v2_scale(dir, m)), Q);
-                if (margin_at(ix, own, s, Q, m, h) < 0)
+                if (margin_at(ix, own, s, peel_v2_add(p, peel_v2_scale(dir, m)), Q, m, h) < 0)
                     b = m;
                 else
                     a = m;
@@ -295,7 +374,7 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
 }
 
 int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
-                      const int wrap[2], double h)
+                      const int wrap[2], double h, double max_poly)
 {
     int nseg = 0;
     for (int i = 0; i < n; i++)
@@ -305,7 +384,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
     Seg *seg = malloc(sizeof *seg * (size_t)nseg);
     if (!seg)
         return -1;
-    Index ix = {.map = map};
+    Index ix = {.map = map, .wrap2 = {wrap[0] ? width : 0, wrap[1] ? height : 0}, .max_poly = max_poly};
     int k = 0;
     for (int i = 0; i < n; i++)
         for (int j = 0; j + 1 < all[i].n; j++) {
@@ -319,6 +398,18 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
             peel_v3_sub(l, sg->a, sg->left);
             sg->s0 = a->s, sg->s1 = b->s, sg->crack = i;
             sg->sa = a, sg->sb = b;
+            /* the box: the path and the hinges of both sides at both ends
+             * (the strips only narrow from here) */
+            for (int c = 0; c < 3; c++)
+                sg->lo[c] = fmin(sg->a[c], sg->b[c]), sg->hi[c] = fmax(sg->a[c], sg->b[c]);
+            const PeelStation *ends[2] = {a, b};
+            for (int e = 0; e < 2; e++)
+                for (int sd = 0; sd < 2; sd++) {
+                    double w = ends[e]->outer[sd] * (sd ? -1 : 1), x[3];
+                    to_object(&ix, peel_v2_add(ends[e]->p, peel_v2_scale(ends[e]->n, w)), x);
+                    for (int c = 0; c < 3; c++)
+                        sg->lo[c] = fmin(sg->lo[c], x[c]), sg->hi[c] = fmax(sg->hi[c], x[c]);
+                }
         }
     if (index_build(&ix, seg, nseg, width, height, wrap, h)) {
         index_free(&ix);
@@ -337,6 +428,29 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                 double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
                 st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], t));
             }
+        /* and the rows the curls will have between two stations (their
+         * directions turn from one station's to the next): where one is
+         * cut, both stations' strips narrow by what it lost */
+        for (int j = 0; j + 1 < all[i].n; j++) {
+            int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
+            for (int sd = 0; sd < 2; sd++)
+                for (int k = 1; k < pieces; k++) {
+                    double f = (double)k / pieces;
+                    double w = st[j].outer[sd] + (st[j + 1].outer[sd] - st[j].outer[sd]) * f;
+                    double wc = st[j].wc[sd] + (st[j + 1].wc[sd] - st[j].wc[sd]) * f;
+                    if (st[j].gone[sd] || st[j + 1].gone[sd] || !(w > wc))
+                        continue;
+                    PeelVec2 p, dir;
+                    peel_station_row(&st[j], &st[j + 1], f, &p, &dir);
+                    if (sd)
+                        dir = peel_v2_scale(dir, -1);
+                    double t = row_clip(&ix, i, st[j].s + (st[j + 1].s - st[j].s) * f, p, dir, w, h);
+                    if (t < w) {
+                        st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - (w - t));
+                        st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - (w - t));
+                    }
+                }
+        }
         /* then its width changes along its path no faster than
          * PEEL_OWN_SLOPE: no row reaches out far past its neighbours (a
          * spike between two cuts, a fan) */

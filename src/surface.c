@@ -177,7 +177,8 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
     }
     /* and each piece of detached paint to one crack only */
     PeelMap map = peel_surface_map(def);
-    if (peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap, def->cell_size))
+    if (peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap, def->cell_size,
+                          def->curl.max_poly))
         return snapshot_oom(def, out, err);
     return 0;
 }

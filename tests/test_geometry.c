@@ -611,7 +611,17 @@ Test(hand, a_crack_that_meets_an_older_one_curls_none_of_its_peel)
         const PeelStation *st = &young->st[j];
         double dy = st->p.y - 0.25;
         for (int sd = 0; sd < 2; sd++) {
-            if (dy < 0.045) {
+            /* its hinge above the older strip's edge there (the older one's
+             * hinges, side 0, joined) */
+            PeelVec2 hg = hinge_of(st, sd);
+            for (int k = 0; k + 1 < old->n; k++) {
+                PeelVec2 a = hinge_of(&old->st[k], 0), b = hinge_of(&old->st[k + 1], 0);
+                if ((a.x - hg.x) * (b.x - hg.x) <= 0 && a.x != b.x && st->outer[sd] > st->wc[sd])
+                    cr_expect_gt(hg.y, a.y + (b.y - a.y) * (hg.x - a.x) / (b.x - a.x), "the younger crack's hinge at (%g, %g) in the older strip", hg.x, hg.y);
+            }
+            /* the older strip is at least 3.4 cm wide (its concave bends
+             * narrow it from 5): there the younger curls nothing */
+            if (dy < 0.03) {
                 cr_expect_leq(st->outer[sd], st->wc[sd] + 1e-12, "%g above the older crack the younger one curls %g", dy,
                               st->outer[sd]);
                 inside++;
@@ -626,4 +636,50 @@ Test(hand, a_crack_that_meets_an_older_one_curls_none_of_its_peel)
     }
     cr_expect_gt(inside, 10);
     cr_expect_gt(beyond, 10);
+}
+
+/* Connected pieces of a mesh (faces joined through shared vertices). */
+static int mesh_pieces(const PeelMesh *m)
+{
+    int *up = malloc(sizeof *up * (size_t)(m->nv > 0 ? m->nv : 1)), pieces = 0;
+    cr_assert(up);
+    for (int i = 0; i < m->nv; i++)
+        up[i] = i;
+    for (int f = 0; f < m->nf; f++)
+        for (int k = 1; k < 3; k++) {
+            int a = m->f[3 * f], b = m->f[3 * f + k];
+            while (up[a] != a)
+                a = up[a];
+            while (up[b] != b)
+                b = up[b];
+            up[b] = a;
+        }
+    char *used = calloc((size_t)(m->nv > 0 ? m->nv : 1), 1);
+    cr_assert(used);
+    for (int f = 0; f < m->nf; f++)
+        used[m->f[3 * f]] = 1;
+    for (int i = 0; i < m->nv; i++)
+        pieces += used[i] && up[i] == i;
+    free(used);
+    free(up);
+    return pieces;
+}
+
+Test(hand, one_row_a_little_under_min_width_does_not_split_a_strip)
+{
+    /* 5 cm strips both sides; on one side one vertex's strip narrows to
+     * 0.9 cell (min_width is one), the rows beside it still wider: two
+     * strips meeting on that row would lie over each other there */
+    H.def.curl.thickness = 0; /* no rims: a strip is one piece */
+    hand_crack(0.25, 0.1, 0.9, 60, 0.001, 0.05, PEEL_END_BOUNDARY);
+    PeelCrack *c = &H.net.cracks[0];
+    c->segs[29].wa[0] = c->segs[30].wa[0] = 0.001 + 0.9 * H.def.cell_size;
+    hand_build(1);
+    cr_expect_eq(mesh_pieces(&H.mesh), 2, "%d strips for the two sides", mesh_pieces(&H.mesh));
+    /* a real gap (two narrow vertices) still ends it */
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    c->segs[28].wa[0] = c->segs[31].wa[0] = c->segs[29].wa[0];
+    hand_build(1);
+    cr_expect_eq(mesh_pieces(&H.mesh), 3, "%d strips: the narrow side in two", mesh_pieces(&H.mesh));
 }

@@ -32,6 +32,6 @@
  * their strip. 0, or -1 when there is no memory (then some strips may be
  * cut and others not: the caller fails). */
 int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
-                      const int wrap[2], double h);
+                      const int wrap[2], double h, double max_poly);
 
 #endif
