@@ -451,6 +451,41 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                     }
                 }
         }
+        /* where two neighbouring rows' directions meet (the inside of a
+         * bend, where they turn fast between two stations), both stop at
+         * 0.9 of the way there, as merge.c's stations do: the hinge row
+         * moves on and the curls beside each other do not cross */
+        for (int j = 0; j + 1 < all[i].n; j++) {
+            int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
+            for (int sd = 0; sd < 2; sd++)
+                for (int k = 0; k < pieces; k++) {
+                    if (st[j].gone[sd] || st[j + 1].gone[sd])
+                        break;
+                    double f0 = (double)k / pieces, f1 = (double)(k + 1) / pieces, cut = 0;
+                    PeelVec2 pa, na, pb, nb;
+                    peel_station_row(&st[j], &st[j + 1], f0, &pa, &na);
+                    peel_station_row(&st[j], &st[j + 1], f1, &pb, &nb);
+                    if (sd)
+                        na = peel_v2_scale(na, -1), nb = peel_v2_scale(nb, -1);
+                    double den = peel_v2_cross(na, nb);
+                    if (fabs(den) < 1e-12)
+                        continue;
+                    PeelVec2 d = peel_v2_sub(pb, pa);
+                    double ta = peel_v2_cross(d, nb) / den, tb = peel_v2_cross(d, na) / den;
+                    if (ta <= 0 || tb <= 0)
+                        continue; /* diverging: the outside of the bend */
+                    double f[2] = {f0, f1}, tm[2] = {ta, tb};
+                    for (int e = 0; e < 2; e++) {
+                        double w = st[j].outer[sd] + (st[j + 1].outer[sd] - st[j].outer[sd]) * f[e];
+                        double wc = st[j].wc[sd] + (st[j + 1].wc[sd] - st[j].wc[sd]) * f[e];
+                        cut = fmax(cut, w - fmax(wc, 0.9 * tm[e]));
+                    }
+                    if (cut > 0) {
+                        st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - cut);
+                        st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - cut);
+                    }
+                }
+        }
         /* then its width changes along its path no faster than
          * PEEL_OWN_SLOPE: no row reaches out far past its neighbours (a
          * spike between two cuts, a fan) */

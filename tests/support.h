@@ -192,4 +192,141 @@ static inline double total_length(const PeelNetwork *net)
     return l;
 }
 
+/* ---- curls that do not cut through each other ---- */
+
+/* Every curl triangle mapped to 3D, kept. */
+typedef struct {
+    PeelMap map;
+    double *p; /* 9 a triangle */
+    int n, cap;
+} Tris;
+
+static inline int keep_tris(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    Tris *t = ctx;
+    for (int f = 0; f < m->nf; f++) {
+        if (t->n == t->cap) {
+            t->cap = t->cap ? 2 * t->cap : 4096;
+            t->p = realloc(t->p, sizeof *t->p * 9 * (size_t)t->cap);
+            cr_assert(t->p);
+        }
+        for (int k = 0; k < 3; k++)
+            peel_map_point(&t->map, &m->v[3 * (size_t)m->f[3 * f + k]], &t->p[9 * (size_t)t->n + 3 * k]);
+        t->n++;
+    }
+    return 0;
+}
+
+/* Whether segment p-q passes through the inside of triangle t (Moller and
+ * Trumbore's test, a margin of e in the barycentric weights and along the
+ * segment, so that touching is not crossing). */
+static inline int seg_hits(const double *p, const double *q, const double *t, double e)
+{
+    double d[3], e1[3], e2[3], h[3], s[3], qv[3];
+    peel_v3_sub(q, p, d);
+    peel_v3_sub(&t[3], &t[0], e1);
+    peel_v3_sub(&t[6], &t[0], e2);
+    peel_v3_cross(d, e2, h);
+    double a = peel_v3_dot(e1, h);
+    if (fabs(a) < 1e-24)
+        return 0;
+    double f = 1 / a;
+    peel_v3_sub(p, &t[0], s);
+    double u = f * peel_v3_dot(s, h);
+    if (u < e || u > 1 - e)
+        return 0;
+    peel_v3_cross(s, e1, qv);
+    double v = f * peel_v3_dot(d, qv);
+    if (v < e || u + v > 1 - e)
+        return 0;
+    double w = f * peel_v3_dot(e2, qv);
+    return w > e && w < 1 - e;
+}
+
+/* Pairs of triangles that cut through each other, sharing no corner
+ * (triangles of one strip meet at their corners), found through a grid of
+ * buckets over their boxes. */
+static inline long long crossing_pairs(const Tris *t)
+{
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, size = 0;
+    for (int i = 0; i < t->n; i++)
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 3; c++) {
+                lo[c] = fmin(lo[c], t->p[9 * (size_t)i + 3 * k + c]), hi[c] = fmax(hi[c], t->p[9 * (size_t)i + 3 * k + c]);
+                if (k)
+                    size = fmax(size, fabs(t->p[9 * (size_t)i + 3 * k + c] - t->p[9 * (size_t)i + c]));
+            }
+    double b = fmax(size, 1e-9);
+    int g[3];
+    for (int c = 0; c < 3; c++)
+        g[c] = (int)fmin(256, floor((hi[c] - lo[c]) / b) + 1);
+    size_t nb = (size_t)g[0] * g[1] * g[2];
+    int *count = calloc(nb + 1, sizeof *count), *items = NULL;
+    cr_assert(count);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int i = 0; i < t->n; i++) {
+            int i0[3], i1[3];
+            for (int c = 0; c < 3; c++) {
+                double mn = 1e300, mx = -1e300;
+                for (int k = 0; k < 3; k++)
+                    mn = fmin(mn, t->p[9 * (size_t)i + 3 * k + c]), mx = fmax(mx, t->p[9 * (size_t)i + 3 * k + c]);
+                i0[c] = (int)fmin(g[c] - 1, floor((mn - lo[c]) / b)), i1[c] = (int)fmin(g[c] - 1, floor((mx - lo[c]) / b));
+            }
+            for (int x = i0[0]; x <= i1[0]; x++)
+                for (int y = i0[1]; y <= i1[1]; y++)
+                    for (int z = i0[2]; z <= i1[2]; z++) {
+                        size_t k = ((size_t)z * g[1] + y) * g[0] + x;
+                        if (pass == 0)
+                            count[k + 1]++;
+                        else
+                            items[count[k]++] = i;
+                    }
+        }
+        if (pass == 0) {
+            for (size_t k = 0; k < nb; k++)
+                count[k + 1] += count[k];
+            items = malloc(sizeof *items * (size_t)(count[nb] ? count[nb] : 1));
+            cr_assert(items);
+        } else {
+            memmove(count + 1, count, sizeof *count * nb);
+            count[0] = 0;
+        }
+    }
+    long long pairs = 0;
+    double eps = 1e-9 * b;
+    for (size_t k = 0; k < nb; k++)
+        for (int a = count[k]; a < count[k + 1]; a++)
+            for (int c = a + 1; c < count[k + 1]; c++) {
+                const double *A = &t->p[9 * (size_t)items[a]], *B = &t->p[9 * (size_t)items[c]];
+                int shared = 0;
+                for (int i = 0; i < 3 && !shared; i++)
+                    for (int j = 0; j < 3 && !shared; j++) {
+                        double d[3];
+                        peel_v3_sub(&A[3 * i], &B[3 * j], d);
+                        shared = sqrt(peel_v3_dot(d, d)) <= eps;
+                    }
+                if (shared)
+                    continue;
+                int hit = 0;
+                for (int i = 0; i < 3 && !hit; i++)
+                    hit = seg_hits(&A[3 * i], &A[3 * ((i + 1) % 3)], B, 1e-9) || seg_hits(&B[3 * i], &B[3 * ((i + 1) % 3)], A, 1e-9);
+                /* a pair in several buckets is counted in one: the first
+                 * bucket both lie in (the lowest index holding both) */
+                if (hit) {
+                    int first = 1;
+                    for (size_t k2 = 0; k2 < k && first; k2++) {
+                        int ha = 0, hb = 0;
+                        for (int q = count[k2]; q < count[k2 + 1]; q++)
+                            ha |= items[q] == items[a], hb |= items[q] == items[c];
+                        first = !(ha && hb);
+                    }
+                    pairs += first;
+                }
+            }
+    free(count);
+    free(items);
+    return pairs;
+}
+
 #endif

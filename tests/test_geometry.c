@@ -683,3 +683,88 @@ Test(hand, one_row_a_little_under_min_width_does_not_split_a_strip)
     hand_build(1);
     cr_expect_eq(mesh_pieces(&H.mesh), 3, "%d strips: the narrow side in two", mesh_pieces(&H.mesh));
 }
+
+Test(hand, a_sharp_bend_keeps_its_hinges_moving_on_and_its_curls_apart)
+{
+    /* a V, its arms 0.33 long at 53 degrees to each other, 6 cm of loose
+     * paint each side: inside the V the two arms' strips reach over each
+     * other, and the rows at the corner turn through 127 degrees */
+    PeelVec2 v[3] = {{0.2, 0.1}, {0.5, 0.25}, {0.2, 0.4}};
+    H.def.curl.radius = 0.004; /* house paint's, the default */
+    hand_path(v, 3, 40, 0.002, 0.06, PEEL_END_BOUNDARY);
+    hand_build(1);
+    /* no two curl triangles cut through each other */
+    Tris t = {peel_map_plane(), NULL, 0, 0};
+    PeelError err = {{0}};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&H.snap, &H.def.curl, keep_tris, &t, &faces, &err), 0, "%s", err.msg);
+    cr_assert_gt(t.n, 1000);
+    cr_expect_eq(crossing_pairs(&t), 0, "%lld pairs of curl triangles cut through each other", crossing_pairs(&t));
+    free(t.p);
+    /* the hinge row of every side, row by row as the curls lay it out,
+     * never runs back along the path */
+    const PeelStations *s = &H.snap.stations[0];
+    int rows = 0;
+    for (int sd = 0; sd < 2; sd++) {
+        PeelVec2 prev = {0, 0}, prevp = {0, 0};
+        for (int j = 0; j + 1 < s->n; j++) {
+            const PeelStation *a = &s->st[j], *b = &s->st[j + 1];
+            int pieces = peel_station_pieces(a, b, H.def.curl.max_poly);
+            for (int k = 0; k < pieces; k++) {
+                double f = (double)k / pieces, w = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * f;
+                PeelVec2 p, n;
+                peel_station_row(a, b, f, &p, &n);
+                PeelVec2 hg = peel_v2_add(p, peel_v2_scale(n, sd ? -w : w));
+                if (rows++ && j + k > 0) {
+                    PeelVec2 step = peel_v2_sub(p, prevp);
+                    if (peel_v2_len(step) > 1e-9)
+                        cr_expect_geq(peel_v2_dot(peel_v2_sub(hg, prev), step), -1e-9,
+                                      "side %d: the hinge runs back at (%g, %g)", sd, hg.x, hg.y);
+                }
+                prev = hg, prevp = p;
+            }
+        }
+    }
+    cr_expect_gt(rows, 100);
+}
+
+/* The smallest angle of triangle f, in degrees. */
+static double min_angle(const PeelMesh *m, int f)
+{
+    double best = 180;
+    for (int k = 0; k < 3; k++) {
+        const double *a = &m->v[3 * (size_t)m->f[3 * f + k]], *b = &m->v[3 * (size_t)m->f[3 * f + (k + 1) % 3]],
+                     *c = &m->v[3 * (size_t)m->f[3 * f + (k + 2) % 3]];
+        double u[3], w[3];
+        peel_v3_sub(b, a, u);
+        peel_v3_sub(c, a, w);
+        double l = sqrt(peel_v3_dot(u, u) * peel_v3_dot(w, w));
+        if (l > 0)
+            best = fmin(best, acos(fmax(-1, fmin(1, peel_v3_dot(u, w) / l))) * 180 / M_PI);
+    }
+    return best;
+}
+
+Test(curl, the_walls_strips_have_next_to_no_slivers)
+{
+    /* the wall: wide peels, cut between their owners; its strips (without
+     * the rims, a band curl.thickness thin by design) have triangles with
+     * an angle under 5 degrees in no more than 0.5 % */
+    PeelSceneOptions o = peel_scene_options_default();
+    PeelError err = {{0}};
+    Run r;
+    memset(&r, 0, sizeof r);
+    cr_assert_eq(peel_scene_load("scenes/wall.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    run_def(&r.scene.surfaces[0], &r);
+    PeelCurlDef def = r.def.curl;
+    def.thickness = 0;
+    PeelMesh mesh;
+    cr_assert_eq(peel_curl_build(&r.snap, &def, &mesh, &err), 0, "%s", err.msg);
+    cr_assert_gt(mesh.nf, 10000);
+    int thin = 0;
+    for (int f = 0; f < mesh.nf; f++)
+        thin += min_angle(&mesh, f) < 5;
+    cr_expect_leq(thin, 0.005 * mesh.nf, "%d of %d triangles with an angle under 5 degrees", thin, mesh.nf);
+    peel_mesh_free(&mesh);
+    run_free(&r);
+}
