@@ -3,6 +3,8 @@
  * its own crack that comes back (own.h). */
 #include "peel/own.h"
 
+#include "peel/chart.h"
+
 #include <stdlib.h>
 
 #include "alloc.h"
@@ -325,8 +327,18 @@ static double margin_at(const Index *ix, int own, double s, PeelVec2 q2, const d
     return d_far - d_own - gap;
 }
 
+/* Whether chart point q is off a chart's triangles (a chart's gaps: the
+ * cube's corners where the cross of faces leaves a wedge, a mesh's uv
+ * islands): paint there is mapped onto the nearest triangle, over paint
+ * that is already there. A surface that is no chart has no gaps. */
+static int off_chart(const Index *ix, PeelVec2 q)
+{
+    double b[3];
+    return ix->map->kind == PEEL_MAP_MESH && peel_chart_locate(ix->map->chart, q.x, q.y, 1, b) < 0;
+}
+
 /* The first t in [0, tmax] where the row p + dir t leaves its owner's
- * paint (tmax when it never does). */
+ * paint, or the chart (tmax when it never does). */
 static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, double tmax, double h)
 {
     double P[3], E[3], d[3];
@@ -341,7 +353,7 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
      * that comes back: nearer to the station than 3/4 of the way along
      * the path (a straight or gently bending path is about as near as it
      * is long) */
-    int any = 0;
+    int any = off_chart(ix, peel_v2_add(p, peel_v2_scale(dir, tmax)));
     for (int c = 0; c < ix->ncand && !any; c++) {
         const Seg *sg = &ix->seg[ix->cand[c]];
         double along = along_path(sg, s);
@@ -351,16 +363,18 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
         return tmax;
     double step = fmin(0.5 * h, tmax / 4), prev = 0, Q[3];
     for (double t = 0;; t = fmin(t + step, tmax)) {
-        to_object(ix, peel_v2_add(p, peel_v2_scale(dir, t)), Q);
-        if (margin_at(ix, own, s, peel_v2_add(p, peel_v2_scale(dir, t)), Q, t, h) < 0) {
+        PeelVec2 q = peel_v2_add(p, peel_v2_scale(dir, t));
+        to_object(ix, q, Q);
+        if (off_chart(ix, q) || margin_at(ix, own, s, q, Q, t, h) < 0) {
             if (t <= 0)
                 return 0;
             /* between the last sample inside and this one */
             double a = prev, b = t;
             for (int it = 0; it < 10; it++) {
                 double m = 0.5 * (a + b);
-                to_object(ix, peel_v2_add(p, peel_v2_scale(dir, m)), Q);
-                if (margin_at(ix, own, s, peel_v2_add(p, peel_v2_scale(dir, m)), Q, m, h) < 0)
+                PeelVec2 qm = peel_v2_add(p, peel_v2_scale(dir, m));
+                to_object(ix, qm, Q);
+                if (off_chart(ix, qm) || margin_at(ix, own, s, qm, Q, m, h) < 0)
                     b = m;
                 else
                     a = m;

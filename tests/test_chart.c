@@ -697,20 +697,21 @@ Test(chart, a_part_of_a_cylinder_is_that_arc_with_borders_at_its_sides)
 
 /* ---- curls that do not cut through each other, on every shape ---- */
 
-Test(chart, mapping_curls_onto_an_arc_a_box_or_a_cylinder_makes_no_triangles_cross)
+Test(chart, mapping_curls_onto_any_shape_makes_no_triangles_cross)
 {
     /* the curls cut through each other on the object no more than on the
      * flat surface they were built on: the map adds no crossing (the flat
      * ones are a strip's own, docs/model.md "Owners"). On the whole
      * cylinder a crack that comes round to itself shares its paint with
      * itself at the midline (own.h): 47 crossing pairs against 10 flat
-     * before. The sphere's chart is left out: at the cube's corners, where
-     * three faces meet on the object and two on the chart, strips still
-     * cross (docs/model.md) */
+     * before. On the sphere strips reached into the chart's gaps at the
+     * cube's corners and were mapped over their neighbours' paint: 28
+     * pairs against 3 flat before; now they stop where the chart does */
     static const char *shapes[] = {
         "{ type = \"cylinder\"; radius = 0.05; height = 0.3; angle = [-90.0, 90.0]; }",
         "{ type = \"box\"; size = [0.2, 0.15, 0.1]; }",
         "{ type = \"cylinder\"; radius = 0.05; height = 0.3; }",
+        "{ type = \"sphere\"; radius = 0.08; }",
     };
     for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++) {
         Run r;
