@@ -334,7 +334,13 @@ static double margin_at(const Index *ix, int own, double s, PeelVec2 q2, const d
 static int off_chart(const Index *ix, PeelVec2 q)
 {
     double b[3];
-    return ix->map->kind == PEEL_MAP_MESH && peel_chart_locate(ix->map->chart, q.x, q.y, 1, b) < 0;
+    if (ix->map->kind != PEEL_MAP_MESH)
+        return 0;
+    /* the nearest triangle's weights, a point on its edge (a row cut at
+     * the border ends there) still on it */
+    if (peel_chart_locate(ix->map->chart, q.x, q.y, 0, b) < 0)
+        return 1;
+    return fmin(b[0], fmin(b[1], b[2])) < -1e-6;
 }
 
 /* The first t in [0, tmax] where the row p + dir t leaves its owner's
