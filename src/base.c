@@ -49,6 +49,17 @@ void peel_printable(const char *s, char *out, size_t n)
     out[k < n ? k : n - 1] = 0;
 }
 
+int peel_rays_meet(PeelVec2 a, PeelVec2 da, PeelVec2 b, PeelVec2 db, double *ta, double *tb)
+{
+    double den = peel_v2_cross(da, db);
+    if (fabs(den) < 1e-12)
+        return 0;
+    PeelVec2 d = peel_v2_sub(b, a);
+    *ta = peel_v2_cross(d, db) / den;
+    *tb = peel_v2_cross(d, da) / den;
+    return *ta > 0 && *tb > 0;
+}
+
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out)
 {
     PeelVec2 ab = peel_v2_sub(b, a);

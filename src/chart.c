@@ -1054,7 +1054,7 @@ int peel_chart_cross_seam(const PeelChart *c, PeelVec2 p, PeelVec2 dir, double t
         PeelVec2 pa = peel_v2(a[0], a[1]), pb = peel_v2(b[0], b[1]), pp = p;
         /* round a closing chart, the image of p nearest the edge */
         if (c->wrap)
-            pp.x -= c->width * floor((pp.x - pa.x) / c->width + 0.5);
+            pp.x = pa.x + peel_wrap(pp.x - pa.x, c->width);
         double t, d = peel_seg_dist(pp, pa, pb, &t);
         PeelVec2 along, in;
         seam_frame(c, s, &along, &in);

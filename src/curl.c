@@ -275,13 +275,13 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
             double t = (double)q / pieces;
             Row *w = &(*rows)[nr++];
-            peel_station_row(a, b, t, &w->p, &w->n);
-            w->n = peel_v2_scale(w->n, sg);
+            PeelStationRow sr = peel_station_row(a, b, t);
+            w->p = sr.p;
+            w->n = peel_v2_scale(sr.n, sg);
             w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
-            w->s = a->s + (b->s - a->s) * t;
-            double outer_a = a->outer[side], outer_b = b->outer[side];
-            w->wc = a->wc[side] + (b->wc[side] - a->wc[side]) * t;
-            w->wa = outer_a + (outer_b - outer_a) * t;
+            w->s = sr.s;
+            w->wc = sr.wc[side];
+            w->wa = sr.outer[side];
             /* paint that broke off does not curl: the row is only the
              * opening, so a run beside it ends there */
             if (a->gone[side] || b->gone[side])

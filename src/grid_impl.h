@@ -136,14 +136,10 @@ static inline PeelVec2 peel_grid_cell_centre(const PeelGrid *g, int cell)
 /* b - a; along a wrapped axis the shortest way, through the edges. */
 static inline PeelVec2 peel_grid_delta(const PeelGrid *g, PeelVec2 a, PeelVec2 b)
 {
-    PeelVec2 d = peel_v2_sub(b, a);
     /* the usual case, two points less than half the surface apart, costs
      * a comparison (the marches ask at every step) */
-    if (g->wrap[0] && fabs(d.x) > 0.5 * g->width)
-        d.x -= g->width * floor(d.x / g->width + 0.5);
-    if (g->wrap[1] && fabs(d.y) > 0.5 * g->height)
-        d.y -= g->height * floor(d.y / g->height + 0.5);
-    return d;
+    PeelVec2 d = peel_v2_sub(b, a);
+    return peel_v2(peel_wrap(d.x, g->wrap[0] ? g->width : 0), peel_wrap(d.y, g->wrap[1] ? g->height : 0));
 }
 
 /* The metric of a cell, or of the cell at p, or NULL (the same both ways:

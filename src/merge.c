@@ -246,12 +246,8 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
         for (int i = 0; i + 1 < k; i++)
             for (int sd = 0; sd < 2; sd++) {
                 PeelVec2 na = peel_v2_scale(st[i].n, sd ? -1 : 1), nb = peel_v2_scale(st[i + 1].n, sd ? -1 : 1);
-                double den = peel_v2_cross(na, nb);
-                if (fabs(den) < 1e-12)
-                    continue;
-                PeelVec2 d = peel_v2_sub(st[i + 1].p, st[i].p);
-                double ta = peel_v2_cross(d, nb) / den, tb = peel_v2_cross(d, na) / den;
-                if (ta <= 0 || tb <= 0)
+                double ta, tb;
+                if (!peel_rays_meet(st[i].p, na, st[i + 1].p, nb, &ta, &tb))
                     continue; /* diverging: the convex side */
                 st[i].outer[sd] = fmin(st[i].outer[sd], fmax(st[i].wc[sd], 0.9 * ta));
                 st[i + 1].outer[sd] = fmin(st[i + 1].outer[sd], fmax(st[i + 1].wc[sd], 0.9 * tb));
@@ -265,10 +261,15 @@ int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_p
     return pieces < 1 ? 1 : pieces;
 }
 
-void peel_station_row(const PeelStation *a, const PeelStation *b, double t, PeelVec2 *p, PeelVec2 *n)
+PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t)
 {
-    *p = peel_v2_lerp(a->p, b->p, t);
-    *n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
+    PeelStationRow r = {peel_v2_lerp(a->p, b->p, t), peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), a->s + (b->s - a->s) * t,
+                        {0, 0}, {0, 0}};
+    for (int sd = 0; sd < 2; sd++) {
+        r.wc[sd] = a->wc[sd] + (b->wc[sd] - a->wc[sd]) * t;
+        r.outer[sd] = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * t;
+    }
+    return r;
 }
 
 double peel_end_fade(const PeelCrack *c, double s, double total, double taper)

@@ -12,8 +12,8 @@
 typedef struct {
     double a[3], b[3]; /* the path between two stations, on the object */
     double left[3];    /* the way side 0 lies from it, on the object */
-    double s0, s1;     /* their arc lengths */
-    const PeelStation *sa, *sb; /* the stations (their strips as cut so far) */
+    const PeelStation *sa, *sb; /* the stations (their arc lengths, their
+                                 * strips as cut so far) */
     double lo[3], hi[3]; /* the box of the path and both strips, uncut */
     int crack;
 } Seg;
@@ -32,14 +32,10 @@ typedef struct {
     int *cand, ncand;
 } Index;
 
-/* The bucket of x along axis k (a wrapped axis folds round). */
+/* The bucket of x along an axis that does not wrap, clamped to the grid. */
 static int bucket_of(const Index *ix, int k, double x)
 {
     double i = floor((x - ix->lo[k]) / ix->b[k]);
-    if (ix->span[k] > 0) {
-        double m = fmod(i, ix->nb[k]);
-        return (int)(m < 0 ? m + ix->nb[k] : m);
-    }
     return i < 0 ? 0 : (i >= ix->nb[k] ? ix->nb[k] - 1 : (int)i);
 }
 
@@ -82,7 +78,6 @@ static int fold(const Index *ix, int k, long i)
                 }                                                                                               \
     } while (0)
 
-/* q - p taken the shortest way round the wrapped axes. */
 /* The distance from q to segment s on the object (round a wrapped axis of
  * a flat surface the shortest way); *u the nearest point's place along it
  * (0 at a, 1 at b) and *side the side of it q is on (0 left, 1 right). */
@@ -92,8 +87,7 @@ static double seg_distance_at(const Index *ix, const Seg *s, const double q[3], 
     peel_v3_sub(q, s->a, qa);
     peel_v3_sub(s->b, s->a, ab);
     for (int k = 0; k < 3; k++)
-        if (ix->span[k] > 0)
-            qa[k] -= ix->span[k] * floor(qa[k] / ix->span[k] + 0.5);
+        qa[k] = peel_wrap(qa[k], ix->span[k]);
     double l2 = peel_v3_dot(ab, ab), t = l2 > 0 ? peel_v3_dot(qa, ab) / l2 : 0;
     t = t < 0 ? 0 : (t > 1 ? 1 : t);
     double d[3];
@@ -230,7 +224,7 @@ static void index_query(Index *ix, int own, const double P[3], const double E[3]
 /* How far the arc length s is from segment sg's, along the path. */
 static double along_path(const Seg *sg, double s)
 {
-    return s < sg->s0 ? sg->s0 - s : (s > sg->s1 ? s - sg->s1 : 0);
+    return s < sg->sa->s ? sg->sa->s - s : (s > sg->sb->s ? s - sg->sb->s : 0);
 }
 
 /* v - o on the chart, the shortest way round a wrapped axis (a flat
@@ -238,19 +232,7 @@ static double along_path(const Seg *sg, double s)
 static PeelVec2 chart_delta(const Index *ix, PeelVec2 v, PeelVec2 o)
 {
     PeelVec2 d = peel_v2_sub(v, o);
-    if (ix->wrap2[0] > 0)
-        d.x -= ix->wrap2[0] * floor(d.x / ix->wrap2[0] + 0.5);
-    if (ix->wrap2[1] > 0)
-        d.y -= ix->wrap2[1] * floor(d.y / ix->wrap2[1] + 0.5);
-    return d;
-}
-
-static double edge_distance(PeelVec2 q, PeelVec2 a, PeelVec2 b)
-{
-    PeelVec2 ab = peel_v2_sub(b, a), qa = peel_v2_sub(q, a);
-    double l2 = peel_v2_dot(ab, ab), t = l2 > 0 ? peel_v2_dot(qa, ab) / l2 : 0;
-    t = t < 0 ? 0 : (t > 1 ? 1 : t);
-    return peel_v2_len(peel_v2_sub(qa, peel_v2_scale(ab, t)));
+    return peel_v2(peel_wrap(d.x, ix->wrap2[0]), peel_wrap(d.y, ix->wrap2[1]));
 }
 
 /* Whether q (on the chart) lies in the strip of sg's crack between its two
@@ -269,10 +251,8 @@ static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
         int m = 0;
         c[m++] = peel_v2(0, 0);
         for (int k = 0; k <= pieces; k++) {
-            double t = (double)k / pieces, w = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * t;
-            PeelVec2 p, n;
-            peel_station_row(a, b, t, &p, &n);
-            c[m++] = peel_v2_sub(peel_v2_add(p, peel_v2_scale(n, sd ? -w : w)), a->p);
+            PeelStationRow r = peel_station_row(a, b, (double)k / pieces);
+            c[m++] = peel_v2_sub(peel_v2_add(r.p, peel_v2_scale(r.n, sd ? -r.outer[sd] : r.outer[sd])), a->p);
         }
         c[m++] = peel_v2_sub(b->p, a->p);
         /* crossing number, then the edges for the gap */
@@ -284,7 +264,7 @@ static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
         if (in)
             return 1;
         for (int k = 0, l = m - 1; k < m; l = k++)
-            if (edge_distance(o, c[l], c[k]) <= gap)
+            if (peel_seg_dist(o, c[l], c[k], NULL) <= gap)
                 return 1;
     }
     return 0;
@@ -319,7 +299,7 @@ static double margin_at(const Index *ix, int own, double s, PeelVec2 q2, const d
         /* an older crack's strip: its outline on the chart where the
          * chart is the object near by; across a seam (near on the object,
          * far on the chart), the distance to its path against its width */
-        double d2 = edge_distance(chart_delta(ix, q2, sg->sa->p), peel_v2(0, 0), peel_v2_sub(sg->sb->p, sg->sa->p));
+        double d2 = peel_seg_dist(chart_delta(ix, q2, sg->sa->p), peel_v2(0, 0), peel_v2_sub(sg->sb->p, sg->sa->p), NULL);
         if (d2 <= 2 * d + h ? in_strip(ix, sg, q2, gap)
                             : d <= sg->sa->outer[side] + (sg->sb->outer[side] - sg->sa->outer[side]) * u + gap)
             return -1;
@@ -416,8 +396,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
             /* side 0 is along +n: a step that way on the object */
             to_object(&ix, peel_v2_add(a->p, peel_v2_scale(a->n, 1e-3 * h)), l);
             peel_v3_sub(l, sg->a, sg->left);
-            sg->s0 = a->s, sg->s1 = b->s, sg->crack = i;
-            sg->sa = a, sg->sb = b;
+            sg->sa = a, sg->sb = b, sg->crack = i;
             /* the box: the path and the hinges of both sides at both ends
              * (the strips only narrow from here) */
             for (int c = 0; c < 3; c++)
@@ -455,16 +434,11 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
             int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
             for (int sd = 0; sd < 2; sd++)
                 for (int k = 1; k < pieces; k++) {
-                    double f = (double)k / pieces;
-                    double w = st[j].outer[sd] + (st[j + 1].outer[sd] - st[j].outer[sd]) * f;
-                    double wc = st[j].wc[sd] + (st[j + 1].wc[sd] - st[j].wc[sd]) * f;
-                    if (st[j].gone[sd] || st[j + 1].gone[sd] || !(w > wc))
+                    PeelStationRow r = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
+                    double w = r.outer[sd];
+                    if (st[j].gone[sd] || st[j + 1].gone[sd] || !(w > r.wc[sd]))
                         continue;
-                    PeelVec2 p, dir;
-                    peel_station_row(&st[j], &st[j + 1], f, &p, &dir);
-                    if (sd)
-                        dir = peel_v2_scale(dir, -1);
-                    double t = row_clip(&ix, i, st[j].s + (st[j + 1].s - st[j].s) * f, p, dir, w, h);
+                    double t = row_clip(&ix, i, r.s, r.p, sd ? peel_v2_scale(r.n, -1) : r.n, w, h);
                     if (t < w) {
                         st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - (w - t));
                         st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - (w - t));
@@ -481,25 +455,13 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                 for (int k = 0; k < pieces; k++) {
                     if (st[j].gone[sd] || st[j + 1].gone[sd])
                         break;
-                    double f0 = (double)k / pieces, f1 = (double)(k + 1) / pieces, cut = 0;
-                    PeelVec2 pa, na, pb, nb;
-                    peel_station_row(&st[j], &st[j + 1], f0, &pa, &na);
-                    peel_station_row(&st[j], &st[j + 1], f1, &pb, &nb);
-                    if (sd)
-                        na = peel_v2_scale(na, -1), nb = peel_v2_scale(nb, -1);
-                    double den = peel_v2_cross(na, nb);
-                    if (fabs(den) < 1e-12)
-                        continue;
-                    PeelVec2 d = peel_v2_sub(pb, pa);
-                    double ta = peel_v2_cross(d, nb) / den, tb = peel_v2_cross(d, na) / den;
-                    if (ta <= 0 || tb <= 0)
+                    PeelStationRow r[2] = {peel_station_row(&st[j], &st[j + 1], (double)k / pieces),
+                                           peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces)};
+                    double sg = sd ? -1 : 1, t[2], cut = 0;
+                    if (!peel_rays_meet(r[0].p, peel_v2_scale(r[0].n, sg), r[1].p, peel_v2_scale(r[1].n, sg), &t[0], &t[1]))
                         continue; /* diverging: the outside of the bend */
-                    double f[2] = {f0, f1}, tm[2] = {ta, tb};
-                    for (int e = 0; e < 2; e++) {
-                        double w = st[j].outer[sd] + (st[j + 1].outer[sd] - st[j].outer[sd]) * f[e];
-                        double wc = st[j].wc[sd] + (st[j + 1].wc[sd] - st[j].wc[sd]) * f[e];
-                        cut = fmax(cut, w - fmax(wc, 0.9 * tm[e]));
-                    }
+                    for (int e = 0; e < 2; e++)
+                        cut = fmax(cut, r[e].outer[sd] - fmax(r[e].wc[sd], 0.9 * t[e]));
                     if (cut > 0) {
                         st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - cut);
                         st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - cut);

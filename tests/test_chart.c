@@ -103,6 +103,15 @@ static void chart_of(const Mesh *m, PeelChart *c)
     cr_assert_eq(peel_chart_build(m->nv, m->pos, m->uv, NULL, m->nt, m->tri, c, &err), 0, "%s", err.msg);
 }
 
+/* The chart of an ns x nt grid placed by place (the chart keeps copies). */
+static void chart_of_grid(PeelChart *c, int ns, int nt, Place place, const void *arg)
+{
+    Mesh m;
+    mesh_grid(&m, ns, nt, 0, place, arg);
+    chart_of(&m, c);
+    mesh_free(&m);
+}
+
 /* A surface def on the chart: the flat panel's paint. */
 static PeelSurfaceDef mesh_def(PeelChart *c, int seed, double h)
 {
@@ -264,12 +273,9 @@ Test(chart, cracks_are_as_dense_on_a_strongly_stretched_chart_as_on_an_undistort
      * the scale, the cracks would lie as densely on the chart everywhere,
      * so twice as densely on the object at the inner edge as at the outer) */
     double wh[2] = {0.6, 0.6}, rr[2] = {0.15, 0.6};
-    Mesh flat, ring;
-    mesh_grid(&flat, 24, 24, 0, place_flat, wh);
-    mesh_grid(&ring, 48, 32, 0, place_annulus, rr);
     PeelChart cf, cr;
-    chart_of(&flat, &cf);
-    chart_of(&ring, &cr);
+    chart_of_grid(&cf, 24, 24, place_flat, wh);
+    chart_of_grid(&cr, 48, 32, place_annulus, rr);
     cr_expect(cr.scale_max / cr.scale_min > 3.5, "the annulus's chart is stretched %g x", cr.scale_max / cr.scale_min);
     cr_expect(cr.anisotropic < 0.01, "log-polar is conformal: %g anisotropic", cr.anisotropic);
     double split = sqrt(cr.scale_min * cr.scale_max), flat_d = 0, ring_d[2] = {0, 0};
@@ -298,8 +304,6 @@ Test(chart, cracks_are_as_dense_on_a_strongly_stretched_chart_as_on_an_undistort
     }
     peel_chart_free(&cf);
     peel_chart_free(&cr);
-    mesh_free(&flat);
-    mesh_free(&ring);
 }
 
 Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_up)
@@ -588,12 +592,9 @@ Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as
      * within 20 %, and no favoured direction (mean |cos| against x within
      * 0.06 of the undistorted's) */
     double wh[2] = {0.6, 0.6};
-    Mesh flat, sq;
-    mesh_grid(&flat, 24, 24, 0, place_flat, wh);
-    mesh_grid(&sq, 24, 24, 0, place_squeezed, wh);
     PeelChart cf, cs;
-    chart_of(&flat, &cf);
-    chart_of(&sq, &cs);
+    chart_of_grid(&cf, 24, 24, place_flat, wh);
+    chart_of_grid(&cs, 24, 24, place_squeezed, wh);
     cr_expect(fabs(cs.stretch_max - 3) < 1e-9, "stretch %g", cs.stretch_max);
     double dens[2] = {0, 0}, cosx[2] = {0, 0};
     int seeds = 3;
@@ -626,8 +627,6 @@ Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as
     cr_expect(fabs(cosx[1] - cosx[0]) < 0.06, "mean |cos| against x: squeezed %g, undistorted %g", cosx[1], cosx[0]);
     peel_chart_free(&cf);
     peel_chart_free(&cs);
-    mesh_free(&flat);
-    mesh_free(&sq);
 }
 
 Test(chart, a_sphere_cut_to_a_band_of_latitudes_is_that_band_and_cracks_on_it)

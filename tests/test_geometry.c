@@ -711,10 +711,8 @@ Test(hand, a_sharp_bend_keeps_its_hinges_moving_on_and_its_curls_apart)
             const PeelStation *a = &s->st[j], *b = &s->st[j + 1];
             int pieces = peel_station_pieces(a, b, H.def.curl.max_poly);
             for (int k = 0; k < pieces; k++) {
-                double f = (double)k / pieces, w = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * f;
-                PeelVec2 p, n;
-                peel_station_row(a, b, f, &p, &n);
-                PeelVec2 hg = peel_v2_add(p, peel_v2_scale(n, sd ? -w : w));
+                PeelStationRow row = peel_station_row(a, b, (double)k / pieces);
+                PeelVec2 p = row.p, hg = peel_v2_add(p, peel_v2_scale(row.n, sd ? -row.outer[sd] : row.outer[sd]));
                 if (rows++ && j + k > 0) {
                     PeelVec2 step = peel_v2_sub(p, prevp);
                     if (peel_v2_len(step) > 1e-9)

@@ -90,8 +90,20 @@ static inline double peel_v3_norm(double *a)
     return l;
 }
 
+/* d taken the shortest way round a period (a wrapped axis' size; 0 or
+ * less: no period, d as it is). Two points less than half a period apart
+ * cost a comparison. */
+static inline double peel_wrap(double d, double period)
+{
+    return period > 0 && fabs(d) > 0.5 * period ? d - period * floor(d / period + 0.5) : d;
+}
+
 /* Distance from p to segment ab, and the parameter of the closest point. */
 double peel_seg_dist(PeelVec2 p, PeelVec2 a, PeelVec2 b, double *t_out);
+/* Whether the rays from a along da and from b along db meet ahead of both
+ * (the inside of a bend, two rows converging), at a + da ta = b + db tb;
+ * 0 for parallel or diverging rays. */
+int peel_rays_meet(PeelVec2 a, PeelVec2 da, PeelVec2 b, PeelVec2 db, double *ta, double *tb);
 
 /* How far from p along dir the rectangle [0,w] x [0,h] extends (1e300
  * when dir is 0). */

@@ -59,10 +59,16 @@ int peel_stations(const PeelCrack *fine, const PeelCoarse *co, const PeelCurlDef
                   PeelStation **out);
 /* The curls' rows between two neighbouring stations a and b: how many
  * pieces (none longer than max_poly; at least 1), and the row at t in
- * [0, 1]: its point on the path and its unit left peel direction. The
- * curls (curl.c) and the owners (own.c) lay their rows out alike. */
+ * [0, 1]: its point on the path, its unit left peel direction, its arc
+ * length and its widths per side (linear between the stations). The curls
+ * (curl.c) and the owners (own.c) lay their rows out alike. */
+typedef struct {
+    PeelVec2 p, n;
+    double s;
+    double wc[2], outer[2];
+} PeelStationRow;
 int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly);
-void peel_station_row(const PeelStation *a, const PeelStation *b, double t, PeelVec2 *p, PeelVec2 *n);
+PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t);
 /* 1 away from the crack's ends, falling linearly to 0 over taper at free
  * and junction ends (not at the border). */
 double peel_end_fade(const PeelCrack *c, double s, double total, double taper);

@@ -11,6 +11,10 @@
  *   ages;
  * - a crack that comes back to itself (round a cylinder, a hairpin) shares
  *   the paint between its two parts at the line between them;
+ * - on a chart a row stops where it leaves the chart's triangles;
+ * - these hold for the rows the curls will have between stations too
+ *   (merge.h's row layout), and two neighbouring rows whose directions
+ *   meet stop short of where they do;
  * - then every strip widens and narrows along its path no faster than
  *   PEEL_OWN_SLOPE (1: at 45 degrees at most), so no row reaches out past
  *   the ones around it (a spike between two cuts, a fan at a bend).
