@@ -312,7 +312,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
          * it at most), so a peel rises from the surface and sinks back
          * instead of standing up as a fin where the strip begins */
         double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
-        double taper = fmin(def->taper, (sb - sa) / 3);
+        double taper = fmin(def->taper, fmax((sb - sa) / 3, def->radius * theta));
         for (int r = a; r < b; r++) {
             double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
             (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);

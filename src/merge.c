@@ -50,8 +50,6 @@ static double turn_angle(PeelVec2 a, PeelVec2 v, PeelVec2 b)
 static int can_merge(const PeelCrack *f, const PeelCoarse *co, int j, const PeelMergeDef *def, double h)
 {
     int a = co->idx[j - 1], v = co->idx[j], b = co->idx[j + 1];
-    if (f->pinned[v])
-        return 0;
     PeelVec2 pa = f->pts[a], pb = f->pts[b];
     if (turn_angle(pa, f->pts[v], pb) > def->max_turn)
         return 0;
@@ -121,11 +119,14 @@ static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelMergeDef
     co->segs = malloc(sizeof *co->segs * (size_t)(f->n > 1 ? f->n - 1 : 1));
     if (!co->idx || !co->segs)
         return -1;
-    co->n = f->n;
+    /* the path as its own crack made it: without the vertices later
+     * junctions split into it (they come back as details), so that a
+     * younger crack changes none of its stations' directions */
+    co->n = 0;
     for (int i = 0; i < f->n; i++)
-        co->idx[i] = i;
-    for (int i = 0; i + 1 < f->n; i++)
-        co->segs[i] = f->segs[i];
+        if (i == 0 || i == f->n - 1 || f->pinned[i] != PEEL_PIN_SPLIT)
+            co->idx[co->n++] = i;
+    coarse_widths(f, g, reach, co);
     for (int level = 0; level < def->levels; level++) {
         /* at most every other vertex per level, so each level halves at
          * most: a coarser level of detail, not one long chord */
@@ -204,6 +205,8 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
         PeelVec2 bn = coarse_bisector(f, co->idx, co->n, j + 1);
         for (int d = co->dstart[j]; d < co->dstart[j + 1]; d++) {
             const PeelDetail *dt = &co->details[d];
+            if (f->pinned[dt->fine] == PEEL_PIN_SPLIT)
+                continue; /* on the path already: a later junction's */
             double t = dt->t < 0 ? 0 : (dt->t > 1 ? 1 : dt->t);
             PeelStation *w = &st[k++];
             /* the detail restores the fine position and widths */

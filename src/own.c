@@ -247,6 +247,12 @@ static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
     if (pieces > MAX_PIECES)
         pieces = MAX_PIECES;
     PeelVec2 c[MAX_PIECES + 3], o = chart_delta(ix, q, a->p);
+    /* every point of the strip lies within its widest row of the path (the
+     * rows' widths go linearly from a's to b's): nothing to build further
+     * off than that */
+    double reach = fmax(fmax(a->outer[0], a->outer[1]), fmax(b->outer[0], b->outer[1])) + gap;
+    if (peel_seg_dist(o, peel_v2(0, 0), peel_v2_sub(b->p, a->p), NULL) > reach)
+        return 0;
     for (int sd = 0; sd < 2; sd++) {
         int m = 0;
         c[m++] = peel_v2(0, 0);
@@ -373,6 +379,27 @@ static double row_clip(Index *ix, int own, double s, PeelVec2 p, PeelVec2 dir, d
     }
 }
 
+/* What the strip of crack `own` loses to older paint (0: nothing) at f
+ * of the way from row r0 to row r1 as the curls' quads lay it: the two
+ * rows blended, clipped to the surface as the curls' vertices are. */
+static double blend_loss(Index *ix, int own, const PeelStationRow *r0, const PeelStationRow *r1, double f, int sd,
+                         double width, double height, const int wrap[2], double h)
+{
+    double sg = sd ? -1 : 1;
+    PeelVec2 p = peel_v2_lerp(r0->p, r1->p, f);
+    PeelVec2 e = peel_v2_lerp(peel_v2_add(r0->p, peel_v2_scale(r0->n, sg * r0->outer[sd])),
+                              peel_v2_add(r1->p, peel_v2_scale(r1->n, sg * r1->outer[sd])), f);
+    if (!wrap[0])
+        e.x = fmin(fmax(e.x, 0), width);
+    if (!wrap[1])
+        e.y = fmin(fmax(e.y, 0), height);
+    double w = peel_v2_len(peel_v2_sub(e, p)), wc = r0->wc[sd] + (r1->wc[sd] - r0->wc[sd]) * f;
+    if (!(w > wc) || !(w > 1e-12))
+        return 0;
+    double t = row_clip(ix, own, r0->s + (r1->s - r0->s) * f, p, peel_v2_scale(peel_v2_sub(e, p), 1 / w), w, h);
+    return t < w ? w - t : 0;
+}
+
 int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
                       const int wrap[2], double h, double max_poly)
 {
@@ -419,32 +446,54 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
      * crack is cut against it */
     for (int i = 0; i < n; i++) {
         PeelStation *st = all[i].st;
+        unsigned char *cut = calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
+        if (!cut) {
+            index_free(&ix);
+            free(seg);
+            return -1;
+        }
         for (int j = 0; j < all[i].n; j++)
             for (int sd = 0; sd < 2; sd++) {
                 if (st[j].gone[sd] || !(st[j].outer[sd] > st[j].wc[sd]))
                     continue;
                 PeelVec2 dir = sd ? peel_v2_scale(st[j].n, -1) : st[j].n;
                 double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
+                cut[2 * j + sd] = t < st[j].outer[sd];
                 st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], t));
             }
         /* and the rows the curls will have between two stations (their
-         * directions turn from one station's to the next): where one is
-         * cut, both stations' strips narrow by what it lost */
+         * directions turn from one station's to the next), and beside a
+         * row that was cut the strip as the curls' quads lay it between
+         * that row and the next (a row cut short beside a whole one leaves
+         * a quad that reaches past the cut): where one loses paint, both
+         * stations' strips narrow by what it lost */
         for (int j = 0; j + 1 < all[i].n; j++) {
             int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
-            for (int sd = 0; sd < 2; sd++)
-                for (int k = 1; k < pieces; k++) {
-                    PeelStationRow r = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
-                    double w = r.outer[sd];
-                    if (st[j].gone[sd] || st[j + 1].gone[sd] || !(w > r.wc[sd]))
-                        continue;
-                    double t = row_clip(&ix, i, r.s, r.p, sd ? peel_v2_scale(r.n, -1) : r.n, w, h);
-                    if (t < w) {
-                        st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - (w - t));
-                        st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - (w - t));
+            for (int sd = 0; sd < 2; sd++) {
+                int was = cut[2 * j + sd];
+                for (int k = 0; k < pieces && !st[j].gone[sd] && !st[j + 1].gone[sd]; k++) {
+                    int next = cut[2 * (j + 1) + sd];
+                    PeelStationRow r0 = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
+                    PeelStationRow r1 = peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces);
+                    for (int q = k + 1 < pieces ? 4 : 3; q >= 1; q--) {
+                        /* q 4: the row k + 1; 3 ... 1: between k and k + 1 */
+                        if (q < 4 && !was && !next)
+                            break;
+                        double loss = blend_loss(&ix, i, &r0, &r1, q / 4.0, sd, width, height, wrap, h);
+                        if (q == 4)
+                            next = loss > 0;
+                        if (loss > 0) {
+                            st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - loss);
+                            st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - loss);
+                            r0 = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
+                            r1 = peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces);
+                        }
                     }
+                    was = next;
                 }
+            }
         }
+        free(cut);
         /* where two neighbouring rows' directions meet (the inside of a
          * bend, where they turn fast between two stations), both stop at
          * 0.9 of the way there, as merge.c's stations do: the hinge row

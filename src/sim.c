@@ -719,6 +719,24 @@ static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
     return 1;
 }
 
+/* A point less than d from a border is put on it (returns 1): an end
+ * that stopped a hair short of the border would make a sliver of a
+ * segment there next, and the curls' rows at its two ends would lie on
+ * one another (folded, coplanar triangles). */
+static int snap_to_border(const PeelGrid *g, double d, PeelVec2 *q)
+{
+    int snapped = 0;
+    if (!g->wrap[0] && q->x < d)
+        q->x = 0, snapped = 1;
+    if (!g->wrap[0] && q->x > g->width - d)
+        q->x = g->width, snapped = 1;
+    if (!g->wrap[1] && q->y < d)
+        q->y = 0, snapped = 1;
+    if (!g->wrap[1] && q->y > g->height - d)
+        q->y = g->height, snapped = 1;
+    return snapped;
+}
+
 /* An end at p heading along dir stops at a border: where that border is
  * a seam of the surface's chart, the crack goes on across it (queued). */
 static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
@@ -739,6 +757,9 @@ static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
  * S_c, so no crack is a stub unless it meets the border or another crack
  * first. */
 #define MIN_RUN 0.35 /* of the relaxation distance D_r, at least two cells */
+
+/* How close to the border (in cells) a step's end is put on it. */
+#define BORDER_REACH 0.05
 
 /* The length of path over which sim.inertia is the weight of the previous
  * direction, as a share of D_r (a sixth: about a cell of the shipped
@@ -821,7 +842,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         dir = tries[i];
         /* a step as long on the object whichever way it goes */
         q = peel_v2_add(p, peel_v2_scale(dir, mt ? len * peel_metric_least(mt) / peel_metric_stretch(mt, dir) : len));
-        boundary = clip_to_border(g, p, &q);
+        boundary = clip_to_border(g, p, &q) || snap_to_border(g, BORDER_REACH * h, &q);
 
         /* intersection with another crack: the first foreign cell met */
         HitCtx hc = {s, -1, 2};

@@ -174,10 +174,9 @@ Test(hand, merges_where_peels_are_wide_and_details_restore_the_path)
     const PeelCoarse *c0 = &H.snap.merged.cracks[0], *c1 = &H.snap.merged.cracks[1];
     cr_expect_lt(c0->n, 100 / 4, "wide peels merge: %d of 100 vertices kept", c0->n);
     cr_expect_eq(c1->n, 100, "no peel, no merging");
-    int has_pin = 0;
-    for (int j = 0; j < c0->n; j++)
-        has_pin |= c0->idx[j] == 50;
-    cr_expect(has_pin, "a vertex another crack joins is kept");
+    /* a vertex another crack joins (50) may merge away like any other: it
+     * comes back as a station at its place (below), and the coarse path
+     * does not change with a later junction */
     cr_expect_eq(c0->idx[0], 0);
     cr_expect_eq(c0->idx[c0->n - 1], 99);
     /* details: every removed vertex, and the stations give back the fine path */
@@ -764,5 +763,267 @@ Test(curl, the_walls_strips_have_next_to_no_slivers)
         thin += min_angle(&mesh, f) < 5;
     cr_expect_leq(thin, 0.005 * mesh.nf, "%d of %d triangles with an angle under 5 degrees", thin, mesh.nf);
     peel_mesh_free(&mesh);
+    run_free(&r);
+}
+
+Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
+{
+    /* the shutters with 2 added to their seeds: on slat r19 a step ended
+     * 6e-8 m short of the border, the next made a segment of that length
+     * to it, and the curls' rows at its two ends lay on one another (180
+     * degree folds, 14 pairs of coplanar triangles over each other). An
+     * end that comes within 0.05 cells of the border is put on it, so
+     * every other vertex keeps that far off (9 vertices were nearer
+     * before); and no curl triangles of a slat cut through each other
+     * (crossing_pairs does not count coplanar ones like those, so this
+     * half guards the rest) */
+    PeelSceneOptions o = peel_scene_options_default();
+    o.seed = 2;
+    o.has_seed = 1;
+    PeelError err = {{0}};
+    Run r;
+    memset(&r, 0, sizeof r);
+    cr_assert_eq(peel_scene_load("scenes/shutters.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    int near = 0, vertices = 0, crossing = 0, tris = 0;
+    for (int i = 0; i < r.scene.n_surfaces; i++) {
+        run_def(&r.scene.surfaces[i], &r);
+        double h = r.def.cell_size, W = r.def.width, H = r.def.height;
+        for (int c = 0; c < r.snap.net.n; c++) {
+            const PeelCrack *k = &r.snap.net.cracks[c];
+            for (int v = 0; v < k->n; v++, vertices++) {
+                double d = fmin(fmin(k->pts[v].x, W - k->pts[v].x), fmin(k->pts[v].y, H - k->pts[v].y));
+                if (d > 1e-12 && d < 0.05 * h - 1e-12) {
+                    near++;
+                    cr_log_error("%s: crack %d's vertex %d is %g from the border", r.def.name, c, v, d);
+                }
+            }
+        }
+        Tris t = {peel_map_plane(), NULL, 0, 0};
+        PeelCurlDef def = r.def.curl;
+        def.thickness = 0; /* the strips themselves */
+        long long faces;
+        cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_tris, &t, &faces, &err), 0, "%s", err.msg);
+        long long x = crossing_pairs(&t);
+        if (x)
+            cr_log_error("%s: %lld pairs of curl triangles cut through each other", r.def.name, x);
+        crossing += (int)x;
+        tris += t.n;
+        free(t.p);
+        peel_snapshot_free(&r.snap);
+        peel_surface_destroy(r.surf);
+        r.surf = NULL;
+        memset(&r.snap, 0, sizeof r.snap);
+    }
+    cr_expect_gt(vertices, 1000);
+    cr_expect_gt(tris, 50000);
+    cr_expect_eq(near, 0, "%d of %d crack vertices a hair from the border", near, vertices);
+    cr_expect_eq(crossing, 0, "%d pairs of curl triangles cut through each other", crossing);
+    peel_scene_free(&r.scene);
+}
+
+Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
+{
+    /* a crack with wide peels, merged; then a younger crack joins it at one
+     * of its vertices and at a point it splits a segment at (as sim.c's
+     * join does): the older crack's stations (where its rows go, which way
+     * they peel, how wide) are what they were. They came from a merge that
+     * kept the joined vertex and laid a row at the split one, so its peel
+     * turned and its rows moved when younger cracks met it, and a curl
+     * could sink as the paint aged */
+    H.def.merge = (PeelMergeDef){.levels = 4, .max_turn = 40, .adhesion_ratio = 0.5, .max_deviation = 0.75};
+    PeelGrid *g = H.grid;
+    for (int i = 0; i < g->nx * g->ny; i++)
+        if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
+            g->cells[i].detached = PEEL_DETACHED;
+    hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
+    hand_build(1);
+    PeelStations before = H.snap.stations[0];
+    PeelStation *was = malloc(sizeof *was * (size_t)before.n);
+    cr_assert(was);
+    memcpy(was, before.st, sizeof *was * (size_t)before.n);
+    int n = before.n;
+    PeelCrack *c = &H.net.cracks[0];
+    c->pinned[37] = PEEL_PIN_JOINED;
+    int v = peel_crack_split(c, 61, 0.4);
+    cr_assert_geq(v, 0);
+    hand_rebuild();
+    const PeelStations *after = &H.snap.stations[0];
+    cr_assert_eq(after->n, n, "%d stations after the junctions, %d before", after->n, n);
+    for (int j = 0; j < n; j++) {
+        const PeelStation *a = &was[j], *b = &after->st[j];
+        cr_expect(peel_v2_len(peel_v2_sub(a->p, b->p)) < 1e-12, "station %d moved", j);
+        cr_expect(peel_v2_len(peel_v2_sub(a->n, b->n)) < 1e-12, "station %d turned", j);
+        for (int sd = 0; sd < 2; sd++)
+            cr_expect_float_eq(a->outer[sd], b->outer[sd], 1e-12, "station %d's strip %g, was %g", j, b->outer[sd],
+                               a->outer[sd]);
+    }
+    free(was);
+}
+
+Test(hand, a_short_peel_rises_no_steeper_than_45_degrees)
+{
+    /* along a crack a strip of 4.9 mm, just too narrow to curl, and over
+     * 12 mm of it 29 mm (which the owners pass lets widen 4 mm a station,
+     * stations 4 mm apart): a run of four rows between two flat ones. Its
+     * theta (150 degrees, radius 8 mm) used to reach its whole within a
+     * third of the run, so the row next to a flat one stood higher than
+     * the row spacing (a fin, whose twisted quads and rim cut through each
+     * other). It now fades over no less than the length the curl rolls
+     * (radius x theta), so no point is higher than its distance along the
+     * crack from the run's ends */
+    H.def.curl = (PeelCurlDef){.theta = 150, .sections = 4, .max_poly = 0.004, .taper = 0.03, .radius = 0.008,
+                               .min_width = 0.005};
+    hand_crack(0.25, 0.1, 0.9, 201, 0.001, 0.0059, PEEL_END_BOUNDARY);
+    PeelCrack *c = &H.net.cracks[0];
+    for (int k = 100; k < 103; k++)
+        c->segs[k].wa[0] = 0.03;
+    hand_build(1);
+    cr_assert_gt(H.mesh.nf, 20);
+    double x0 = 1e300, x1 = -1e300, top = 0;
+    for (int i = 0; i < H.mesh.nv; i++) {
+        x0 = fmin(x0, H.mesh.v[3 * i]);
+        x1 = fmax(x1, H.mesh.v[3 * i]);
+    }
+    for (int i = 0; i < H.mesh.nv; i++) {
+        double x = H.mesh.v[3 * i], z = H.mesh.v[3 * i + 2] - H.def.curl.offset;
+        cr_expect_leq(z, fmin(x - x0, x1 - x) + 1e-9, "a curl point %g high %g from the run's end", z,
+                      fmin(x - x0, x1 - x));
+        top = fmax(top, z);
+    }
+    cr_expect_gt(top, 0.002, "the short peel still curls (%g high)", top);
+}
+
+/* The curl triangles that lie flat on the surface (the loose sheet before
+ * it rolls), in surface coordinates, each with the hand-over it came in
+ * (a crack's curls come in one or more; two cracks' never in one). */
+typedef struct {
+    double *p; /* 6 a triangle: x, y of its corners */
+    int *chunk;
+    int n, cap, chunks;
+    double z;  /* the flat sheet's height (curl.offset) */
+} Flat;
+
+static int keep_flat(void *ctx, const PeelMesh *m, PeelError *err)
+{
+    (void)err;
+    Flat *t = ctx;
+    for (int f = 0; f < m->nf; f++) {
+        int flat = 1;
+        for (int k = 0; k < 3; k++)
+            flat &= m->v[3 * (size_t)m->f[3 * f + k] + 2] <= t->z + 1e-9;
+        if (!flat)
+            continue;
+        if (t->n == t->cap) {
+            t->cap = t->cap ? 2 * t->cap : 4096;
+            t->p = realloc(t->p, sizeof *t->p * 6 * (size_t)t->cap);
+            t->chunk = realloc(t->chunk, sizeof *t->chunk * (size_t)t->cap);
+            cr_assert(t->p && t->chunk);
+        }
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 2; c++)
+                t->p[6 * (size_t)t->n + 2 * k + c] = m->v[3 * (size_t)m->f[3 * f + k] + c];
+        t->chunk[t->n++] = t->chunks;
+    }
+    t->chunks++;
+    return 0;
+}
+
+/* Whether two triangles' insides overlap by more than e (no edge of
+ * either separates them with that margin). */
+static int flat_overlap(const double *a, const double *b, double e)
+{
+    const double *t[2] = {a, b};
+    for (int w = 0; w < 2; w++)
+        for (int k = 0; k < 3; k++) {
+            const double *p = &t[w][2 * k], *q = &t[w][2 * ((k + 1) % 3)], *r = &t[w][2 * ((k + 2) % 3)];
+            double nx = q[1] - p[1], ny = p[0] - q[0], l = hypot(nx, ny);
+            if (l < 1e-15)
+                return 0;
+            nx /= l, ny /= l;
+            double side = (r[0] - p[0]) * nx + (r[1] - p[1]) * ny, sg = side < 0 ? -1 : 1;
+            /* the other triangle on the far side of this edge (within e) */
+            double hi = -1e300;
+            for (int j = 0; j < 3; j++)
+                hi = fmax(hi, sg * ((t[1 - w][2 * j] - p[0]) * nx + (t[1 - w][2 * j + 1] - p[1]) * ny));
+            if (hi <= e)
+                return 0;
+        }
+    return 1;
+}
+
+/* Pairs of flat triangles from different hand-overs that overlap. */
+static long long flat_overlaps(const Flat *t, double e)
+{
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300}, size = 0;
+    for (int i = 0; i < t->n; i++)
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 2; c++) {
+                double v = t->p[6 * (size_t)i + 2 * k + c];
+                lo[c] = fmin(lo[c], v), hi[c] = fmax(hi[c], v);
+                size = fmax(size, fabs(v - t->p[6 * (size_t)i + c]));
+            }
+    double b = fmax(size, 1e-9);
+    int g[2];
+    for (int c = 0; c < 2; c++)
+        g[c] = (int)fmin(1024, floor((hi[c] - lo[c]) / b) + 1);
+    /* each triangle in the bucket of its box's low corner; pairs looked up
+     * in the neighbouring buckets (boxes are at most one bucket wide) */
+    int *head = malloc(sizeof *head * (size_t)g[0] * g[1]), *next = malloc(sizeof *next * (size_t)(t->n + 1));
+    cr_assert(head && next);
+    for (long i = 0; i < (long)g[0] * g[1]; i++)
+        head[i] = -1;
+    int (*cell)[2] = malloc(sizeof *cell * (size_t)(t->n + 1));
+    cr_assert(cell);
+    for (int i = 0; i < t->n; i++) {
+        for (int c = 0; c < 2; c++) {
+            double mn = fmin(t->p[6 * (size_t)i + c], fmin(t->p[6 * (size_t)i + 2 + c], t->p[6 * (size_t)i + 4 + c]));
+            cell[i][c] = (int)fmin(g[c] - 1, floor((mn - lo[c]) / b));
+        }
+        long k = (long)cell[i][1] * g[0] + cell[i][0];
+        next[i] = head[k];
+        head[k] = i;
+    }
+    long long pairs = 0;
+    for (int i = 0; i < t->n; i++)
+        for (int dy = -1; dy <= 1; dy++)
+            for (int dx = -1; dx <= 1; dx++) {
+                int x = cell[i][0] + dx, y = cell[i][1] + dy;
+                if (x < 0 || y < 0 || x >= g[0] || y >= g[1])
+                    continue;
+                for (int j = head[(long)y * g[0] + x]; j >= 0; j = next[j])
+                    if (j > i && t->chunk[j] != t->chunk[i] && flat_overlap(&t->p[6 * (size_t)i], &t->p[6 * (size_t)j], e))
+                        pairs++;
+            }
+    free(head);
+    free(next);
+    free(cell);
+    return pairs;
+}
+
+Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
+{
+    /* the wall with 4 added to its seeds: a younger crack runs through the
+     * edge of an older one's wide peel, and where one of its rows was cut
+     * at the older strip and the next was not, the quad between them lay
+     * over the older sheet (11 pairs of flat triangles). The owners pass
+     * now cuts the strip as the quads between rows lay it, too */
+    PeelSceneOptions o = peel_scene_options_default();
+    o.seed = 4;
+    o.has_seed = 1;
+    PeelError err = {{0}};
+    Run r;
+    memset(&r, 0, sizeof r);
+    cr_assert_eq(peel_scene_load("scenes/wall.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    run_def(&r.scene.surfaces[0], &r);
+    PeelCurlDef def = r.def.curl;
+    def.thickness = 0;
+    Flat t = {.z = def.offset};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_flat, &t, &faces, &err), 0, "%s", err.msg);
+    cr_assert_gt(t.n, 10000, "%d flat triangles", t.n);
+    long long x = flat_overlaps(&t, 1e-9);
+    cr_expect_eq(x, 0, "%lld pairs of flat curl triangles of two cracks over each other", x);
+    free(t.p);
+    free(t.chunk);
     run_free(&r);
 }

@@ -45,7 +45,7 @@ typedef struct PeelCrack {
     int n;            /* points; n - 1 segments */
     PeelVec2 *pts;
     PeelSeg *segs;
-    uint8_t *pinned;  /* a vertex a crack joins: never merged away (PeelPin) */
+    uint8_t *pinned;  /* a vertex a crack joins (PeelPin) */
     PeelEnd ends[2];  /* [0] at pts[0], [1] at pts[n - 1] */
 } PeelCrack;
 
@@ -62,8 +62,9 @@ int peel_network_segments(const PeelNetwork *net);
 
 /* What a crack's pinned[v] says: a vertex another crack (or the crack
  * itself) joins, and whether the split for that junction put it there; the
- * adhesion widths are measured as if such a vertex were not there, so that
- * a later junction changes none of them (model.md, "Time"). */
+ * adhesion widths are measured, and the path merged and its stations laid
+ * (merge.h), as if a split vertex were not there, so that a later junction
+ * changes none of them (model.md, "Time", "Merging and detail"). */
 typedef enum { PEEL_PIN_NONE, PEEL_PIN_JOINED, PEEL_PIN_SPLIT } PeelPin;
 
 /* Splits segment seg at parameter t (0 < t < 1) and returns the new
