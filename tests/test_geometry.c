@@ -766,6 +766,18 @@ Test(curl, the_walls_strips_have_next_to_no_slivers)
     run_free(&r);
 }
 
+/* A shipped scene read with `seed` added to its surfaces' seeds (as
+ * --seed does), into r's scene, not yet simulated. */
+static void load_seeded(const char *path, long long seed, Run *r)
+{
+    PeelSceneOptions o = peel_scene_options_default();
+    o.seed = seed;
+    o.has_seed = 1;
+    PeelError err = {{0}};
+    memset(r, 0, sizeof *r);
+    cr_assert_eq(peel_scene_load(path, &o, &r->scene, &err), 0, "%s", err.msg);
+}
+
 Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
 {
     /* the shutters with 2 added to their seeds: on slat r19 a step ended
@@ -777,13 +789,9 @@ Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
      * before); and no curl triangles of a slat cut through each other
      * (crossing_pairs does not count coplanar ones like those, so this
      * half guards the rest) */
-    PeelSceneOptions o = peel_scene_options_default();
-    o.seed = 2;
-    o.has_seed = 1;
     PeelError err = {{0}};
     Run r;
-    memset(&r, 0, sizeof r);
-    cr_assert_eq(peel_scene_load("scenes/shutters.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    load_seeded("scenes/shutters.scene", 2, &r);
     int near = 0, vertices = 0, crossing = 0, tris = 0;
     for (int i = 0; i < r.scene.n_surfaces; i++) {
         run_def(&r.scene.surfaces[i], &r);
@@ -1007,13 +1015,9 @@ Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
      * at the older strip and the next was not, the quad between them lay
      * over the older sheet (11 pairs of flat triangles). The owners pass
      * now cuts the strip as the quads between rows lay it, too */
-    PeelSceneOptions o = peel_scene_options_default();
-    o.seed = 4;
-    o.has_seed = 1;
     PeelError err = {{0}};
     Run r;
-    memset(&r, 0, sizeof r);
-    cr_assert_eq(peel_scene_load("scenes/wall.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    load_seeded("scenes/wall.scene", 4, &r);
     run_def(&r.scene.surfaces[0], &r);
     PeelCurlDef def = r.def.curl;
     def.thickness = 0;
