@@ -698,14 +698,16 @@ Test(chart, a_part_of_a_cylinder_is_that_arc_with_borders_at_its_sides)
 
 Test(chart, mapping_curls_onto_any_shape_makes_no_triangles_cross)
 {
-    /* the curls cut through each other on the object no more than on the
-     * flat surface they were built on: the map adds no crossing (the flat
-     * ones are a strip's own, docs/model.md "Owners"). On the whole
-     * cylinder a crack that comes round to itself shares its paint with
-     * itself at the midline (own.h): 47 crossing pairs against 10 flat
-     * before. On the sphere strips reached into the chart's gaps at the
-     * cube's corners and were mapped over their neighbours' paint: 28
-     * pairs against 3 flat before; now they stop where the chart does */
+    /* no two curl triangles cut through each other, on the object or on
+     * the flat surface they were built on. On the whole cylinder a crack
+     * that comes round to itself shares its paint with itself at the
+     * midline (own.h): 47 crossing pairs against 10 flat before. On the
+     * sphere strips reached into the chart's gaps at the cube's corners
+     * and were mapped over their neighbours' paint: 28 pairs against 3
+     * flat before; now they stop where the chart does. The pairs left
+     * then (arc 2, box 8, cylinder 9, sphere 3, the same flat) were rims
+     * where a short run stood up within a row (docs/model.md, "A short
+     * run") */
     static const char *shapes[] = {
         "{ type = \"cylinder\"; radius = 0.05; height = 0.3; angle = [-90.0, 90.0]; }",
         "{ type = \"box\"; size = [0.2, 0.15, 0.1]; }",
@@ -730,10 +732,39 @@ Test(chart, mapping_curls_onto_any_shape_makes_no_triangles_cross)
         cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &flat, &faces, &err), 0, "%s", err.msg);
         long long x = crossing_pairs(&t), xf = crossing_pairs(&flat);
         cr_expect_gt(t.n, 500, "shape %zu: %d curl triangles", i, t.n);
-        cr_expect(x <= xf, "shape %zu: %lld pairs of curl triangles cross on the object, %lld flat", i, x, xf);
+        cr_expect(x == 0 && xf == 0, "shape %zu: %lld pairs of curl triangles cross on the object, %lld flat", i, x,
+                  xf);
         free(t.p);
         free(flat.p);
         run_free(&r);
+    }
+}
+
+Test(chart, the_shipped_shapes_curls_do_not_cut_through_each_other)
+{
+    /* the pipe, the vase, the crate and the ball as shipped, every surface */
+    static const char *scenes[] = {"scenes/pipe.scene", "scenes/vase.scene", "scenes/crate.scene", "scenes/ball.scene"};
+    for (size_t i = 0; i < sizeof scenes / sizeof scenes[0]; i++) {
+        PeelSceneOptions o = peel_scene_options_default();
+        PeelError err = {{0}};
+        Run r;
+        memset(&r, 0, sizeof r);
+        cr_assert_eq(peel_scene_load(scenes[i], &o, &r.scene, &err), 0, "%s", err.msg);
+        for (int k = 0; k < r.scene.n_surfaces; k++) {
+            run_def(&r.scene.surfaces[k], &r);
+            Tris t = {peel_surface_map(&r.def), NULL, 0, 0};
+            long long faces;
+            cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &t, &faces, &err), 0, "%s", err.msg);
+            long long x = crossing_pairs(&t);
+            cr_expect_gt(t.n, 500, "%s %s: %d curl triangles", scenes[i], r.def.name, t.n);
+            cr_expect_eq(x, 0, "%s %s: %lld pairs of curl triangles cross", scenes[i], r.def.name, x);
+            free(t.p);
+            peel_snapshot_free(&r.snap);
+            peel_surface_destroy(r.surf);
+            r.surf = NULL;
+            memset(&r.snap, 0, sizeof r.snap);
+        }
+        peel_scene_free(&r.scene);
     }
 }
 
