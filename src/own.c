@@ -401,7 +401,7 @@ static double blend_loss(Index *ix, int own, const PeelStationRow *r0, const Pee
 }
 
 int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
-                      const int wrap[2], double h, double max_poly)
+                      const int wrap[2], double h, double max_poly, const PeelStop *stop)
 {
     int nseg = 0;
     for (int i = 0; i < n; i++)
@@ -446,11 +446,12 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
      * crack is cut against it */
     for (int i = 0; i < n; i++) {
         PeelStation *st = all[i].st;
-        unsigned char *cut = calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
+        int stopped = stop && stop->fn && stop->fn(stop->user);
+        unsigned char *cut = stopped ? NULL : calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
         if (!cut) {
             index_free(&ix);
             free(seg);
-            return -1;
+            return stopped ? -2 : -1;
         }
         for (int j = 0; j < all[i].n; j++)
             for (int sd = 0; sd < 2; sd++) {

@@ -375,6 +375,7 @@ static int run_surface(PeelRun *r, int f, int i)
     if (!r->surf[i]) {
         if (peel_surface_create(def, &r->surf[i], err))
             return -1;
+        peel_surface_set_stop(r->surf[i], (PeelStop){r->def.stop, r->def.user});
         if (r->def.debug && !(r->ratio[i] = peel_debug_ratio_snapshot(peel_surface_grid(r->surf[i])))) {
             peel_error_set(err, NULL, 0, "out of memory");
             return -1;

@@ -16,7 +16,10 @@ struct PeelSurface {
     uint8_t *gone; /* the last snapshot's flake raster: gone paint stays gone */
     PeelSurfaceDef below[PEEL_MAX_LAYERS - 1]; /* the layers under the top one, as
                                                 * surfaces of their own paint */
+    PeelStop stop; /* asked while a snapshot cuts the strips */
 };
+
+void peel_surface_set_stop(PeelSurface *s, PeelStop stop) { s->stop = stop; }
 
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err)
 {
@@ -129,8 +132,9 @@ static int snapshot_merge(const PeelSurfaceDef *def, const PeelGrid *grid, PeelS
     return -1;
 }
 
-/* The stations of every crack (they need no grid). */
-static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelError *err)
+/* The stations of every crack (they need no grid); stop (or NULL) asked
+ * while the strips are cut. */
+static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, const PeelStop *stop, PeelError *err)
 {
     out->stations = calloc((size_t)(out->net.n > 0 ? out->net.n : 1), sizeof *out->stations);
     if (!out->stations)
@@ -177,10 +181,14 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, PeelE
     }
     /* and each piece of detached paint to one crack only */
     PeelMap map = peel_surface_map(def);
-    if (peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap, def->cell_size,
-                          def->curl.max_poly))
-        return snapshot_oom(def, out, err);
-    return 0;
+    int rc = peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap,
+                               def->cell_size, def->curl.max_poly, stop);
+    if (rc == -2) {
+        peel_snapshot_free(out);
+        peel_error_set(err, NULL, 0, "interrupted");
+        return -1;
+    }
+    return rc ? snapshot_oom(def, out, err) : 0;
 }
 
 static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out)
@@ -208,7 +216,7 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
         peel_snapshot_free(out);
         return -1;
     }
-    return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, err) ? -1 : 0;
+    return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, NULL, err) ? -1 : 0;
 }
 
 /* The state of the simulation into out: stats, the network (copied, or
@@ -332,7 +340,7 @@ static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, P
         }
         peel_surface_destroy(low);
         if (!rc)
-            rc = snapshot_stations(&s->below[k], snap, err);
+            rc = snapshot_stations(&s->below[k], snap, &s->stop, err);
         if (!rc)
             snapshot_open(snap, load);
         /* (its grid is in the top one's state_bytes, peel_grid_bytes) */
@@ -345,7 +353,7 @@ static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, P
 
 int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)
 {
-    if (snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, err))
+    if (snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, &s->stop, err))
         return -1;
     snapshot_open(out, peel_sim_load(s->sim, s->age));
     return snapshot_below(s, s->def->layers > 1 ? exposure(s->grid, &out->flakes, NULL) : NULL, out, err);
@@ -361,7 +369,7 @@ int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err)
     peel_grid_destroy(s->grid);
     s->sim = NULL;
     s->grid = NULL;
-    if (rc || snapshot_stations(s->def, out, err)) {
+    if (rc || snapshot_stations(s->def, out, &s->stop, err)) {
         free(exposed);
         return -1;
     }

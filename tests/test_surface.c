@@ -233,6 +233,49 @@ Test(surface, a_snapshot_stands_alone_after_the_surface_is_gone)
     peel_snapshot_free(&snap);
 }
 
+/* Says stop once it has been asked `after` times. */
+static int stop_after(void *user)
+{
+    int *left = user;
+    return (*left)-- <= 0;
+}
+
+Test(surface, a_snapshot_asked_to_stop_while_it_cuts_the_strips_fails_and_leaves_nothing)
+{
+    /* Ctrl-C is heard while a heavy surface's strips are cut (a second or
+     * more of a big scene's snapshot): the snapshot asks before every
+     * crack, fails with "interrupted" and leaves nothing; asked never, or
+     * with a stop that says go on, it is whole */
+    PeelSurfaceDef def = step_def();
+    PeelError err = {{0}};
+    PeelSurface *s;
+    PeelSnapshot snap;
+    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
+    cr_assert_eq(peel_surface_snapshot(s, &snap, &err), 0, "%s", err.msg);
+    int n = snap.net.n;
+    cr_assert_gt(n, 5);
+    peel_snapshot_free(&snap);
+    int left = 3;
+    peel_surface_set_stop(s, (PeelStop){stop_after, &left});
+    cr_expect_eq(peel_surface_snapshot(s, &snap, &err), -1);
+    cr_expect_str_eq(err.msg, "interrupted");
+    cr_expect_eq(snap.net.n, 0, "an interrupted snapshot leaves nothing");
+    cr_expect_null(snap.stations);
+    cr_expect_lt(left, 0, "asked more than the three times it said go on");
+    left = 1 << 30;
+    cr_expect_eq(peel_surface_snapshot(s, &snap, &err), 0, "%s", err.msg);
+    cr_expect_eq(snap.net.n, n);
+    expect_valid(&def, &snap);
+    peel_snapshot_free(&snap);
+    /* and the last snapshot, which frees the grid, alike */
+    left = 0;
+    cr_expect_eq(peel_surface_finish(s, &snap, &err), -1);
+    cr_expect_str_eq(err.msg, "interrupted");
+    cr_expect_null(snap.stations);
+    peel_surface_destroy(s);
+}
+
 Test(surface, defaults_come_from_the_schema_and_resolve_like_a_scene)
 {
     PeelSurfaceDef d = peel_surface_def_default();

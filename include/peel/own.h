@@ -33,9 +33,10 @@
  * place. map places the surface on its object; on a flat surface, width
  * x height with its periodic axes wrap[] (distances taken the shortest
  * way round). h is the cell size. Sides whose paint broke off (gone) keep
- * their strip. 0, or -1 when there is no memory (then some strips may be
- * cut and others not: the caller fails). */
+ * their strip. stop (or NULL) is asked before every crack. 0; -1 when
+ * there is no memory, -2 when stop said so (then some strips may be cut
+ * and others not: the caller fails). */
 int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
-                      const int wrap[2], double h, double max_poly);
+                      const int wrap[2], double h, double max_poly, const PeelStop *stop);
 
 #endif

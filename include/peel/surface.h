@@ -57,9 +57,19 @@ typedef struct PeelSnapshot {
     double state_bytes;    /* the simulation's own state: grid and network */
 } PeelSnapshot;
 
+/* Asked during long work inside a call (fn(user) nonzero: stop it). */
+typedef struct PeelStop {
+    int (*fn)(void *user);
+    void *user;
+} PeelStop;
+
 /* Builds the grid from def (which must outlive the surface). Returns 0, or
  * -1 with a message. */
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err);
+/* A snapshot asks stop between the cracks whose strips it cuts, and fails
+ * with "interrupted" when it says so (a heavy surface takes a second or
+ * more there). */
+void peel_surface_set_stop(PeelSurface *s, PeelStop stop);
 /* Advances by budget. Returns 1 when nothing more appears by the budget's
  * age (peel_surface_done: the simulation is over), 0 when the crack budget
  * ran out first, -1 with a message (out of memory). */
