@@ -11,7 +11,7 @@ void peel_network_free(PeelNetwork *net)
     for (int i = 0; i < net->n; i++) {
         free(net->cracks[i].pts);
         free(net->cracks[i].segs);
-        free(net->cracks[i].pinned);
+        free(net->cracks[i].split);
     }
     free(net->cracks);
     memset(net, 0, sizeof *net);
@@ -35,18 +35,18 @@ int peel_network_copy(const PeelNetwork *from, PeelNetwork *out)
         size_t n = (size_t)f->n;
         k.pts = malloc(sizeof *k.pts * n);
         k.segs = malloc(sizeof *k.segs * (n > 1 ? n - 1 : 1));
-        k.pinned = malloc(n);
-        if (!k.pts || !k.segs || !k.pinned || peel_network_add(out, &k)) {
+        k.split = malloc(n);
+        if (!k.pts || !k.segs || !k.split || peel_network_add(out, &k)) {
             free(k.pts);
             free(k.segs);
-            free(k.pinned);
+            free(k.split);
             peel_network_free(out);
             return -1;
         }
         memcpy(k.pts, f->pts, sizeof *k.pts * n);
         if (n > 1)
             memcpy(k.segs, f->segs, sizeof *k.segs * (n - 1));
-        memcpy(k.pinned, f->pinned, n);
+        memcpy(k.split, f->split, n);
     }
     return 0;
 }
@@ -70,16 +70,16 @@ int peel_crack_split(PeelCrack *c, int seg, double t)
     if (!s)
         return -1;
     c->segs = s;
-    uint8_t *pin = realloc(c->pinned, (size_t)(c->n + 1));
-    if (!pin)
+    uint8_t *sp = realloc(c->split, (size_t)(c->n + 1));
+    if (!sp)
         return -1;
-    c->pinned = pin;
+    c->split = sp;
     PeelVec2 q = peel_v2_lerp(c->pts[seg], c->pts[seg + 1], t);
     memmove(&c->pts[seg + 2], &c->pts[seg + 1], sizeof *p * (size_t)(c->n - seg - 1));
-    memmove(&c->pinned[seg + 2], &c->pinned[seg + 1], (size_t)(c->n - seg - 1));
+    memmove(&c->split[seg + 2], &c->split[seg + 1], (size_t)(c->n - seg - 1));
     memmove(&c->segs[seg + 1], &c->segs[seg], sizeof *s * (size_t)(c->n - 1 - seg));
     c->pts[seg + 1] = q;
-    c->pinned[seg + 1] = PEEL_PIN_SPLIT;
+    c->split[seg + 1] = 1;
     c->n++;
     return seg + 1;
 }

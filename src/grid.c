@@ -522,7 +522,7 @@ void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
     }
     int nv = 0;
     for (int i = 0; i < k->n; i++)
-        if (i == 0 || i == k->n - 1 || k->pinned[i] != PEEL_PIN_SPLIT)
+        if (i == 0 || i == k->n - 1 || !k->split[i])
             v[nv++] = i;
     for (int i = 0; i + 1 < nv; i++)
         base[i] = k->segs[v[i]];

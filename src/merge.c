@@ -124,7 +124,7 @@ static int merge_crack(const PeelCrack *f, const PeelGrid *g, const PeelMergeDef
      * younger crack changes none of its stations' directions */
     co->n = 0;
     for (int i = 0; i < f->n; i++)
-        if (i == 0 || i == f->n - 1 || f->pinned[i] != PEEL_PIN_SPLIT)
+        if (i == 0 || i == f->n - 1 || !f->split[i])
             co->idx[co->n++] = i;
     coarse_widths(f, g, reach, co);
     for (int level = 0; level < def->levels; level++) {
@@ -205,7 +205,7 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
         PeelVec2 bn = coarse_bisector(f, co->idx, co->n, j + 1);
         for (int d = co->dstart[j]; d < co->dstart[j + 1]; d++) {
             const PeelDetail *dt = &co->details[d];
-            if (f->pinned[dt->fine] == PEEL_PIN_SPLIT)
+            if (f->split[dt->fine])
                 continue; /* on the path already: a later junction's */
             double t = dt->t < 0 ? 0 : (dt->t > 1 ? 1 : dt->t);
             PeelStation *w = &st[k++];

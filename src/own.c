@@ -446,12 +446,13 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
      * crack is cut against it */
     for (int i = 0; i < n; i++) {
         PeelStation *st = all[i].st;
-        int stopped = stop && stop->fn && stop->fn(stop->user);
-        unsigned char *cut = stopped ? NULL : calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
+        int rc = stop && stop->fn && stop->fn(stop->user) ? -2 : 0;
+        /* whether each station's row (per side) was cut */
+        unsigned char *cut = rc ? NULL : calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
         if (!cut) {
             index_free(&ix);
             free(seg);
-            return stopped ? -2 : -1;
+            return rc ? rc : -1;
         }
         for (int j = 0; j < all[i].n; j++)
             for (int sd = 0; sd < 2; sd++) {

@@ -642,8 +642,6 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
         v = m + 1;
     else if ((v = peel_crack_split(b, m, t)) < 0)
         return s->oom = 1, -1;
-    if (!b->pinned[v])
-        b->pinned[v] = PEEL_PIN_JOINED;
     /* which side of B the new crack arrives from */
     PeelVec2 dirb = peel_v2_sub(b->pts[v < b->n - 1 ? v + 1 : v], b->pts[v > 0 ? v - 1 : v]);
     int side = peel_v2_cross(dirb, peel_v2_sub(p, jp)) >= 0 ? 0 : 1;
@@ -695,11 +693,18 @@ static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
     return k * M_PI / 4 + peel_rng_uniform(rng, -M_PI / 8, M_PI / 8);
 }
 
-/* Clips p + t (q - p) to the surface; returns 1 when q was outside. */
+/* How close to the border (in cells) a step's end is put on it. */
+#define BORDER_REACH 0.05
+
+/* Clips p + t (q - p) to the surface, and puts q on the border when it
+ * ends less than BORDER_REACH cells short of it: an end that stopped a
+ * hair short would make a sliver of a segment there next, and the curls'
+ * rows at its two ends would lie on one another (folded, coplanar
+ * triangles). Returns 1 when q is on the border. */
 static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
 {
     /* a wrapped axis has no border: the surface goes on round */
-    double t = 1;
+    double t = 1, r = BORDER_REACH * g->h;
     PeelVec2 d = peel_v2_sub(*q, p);
     if (!g->wrap[0] && q->x < 0)
         t = fmin(t, (0 - p.x) / d.x);
@@ -709,32 +714,24 @@ static int clip_to_border(const PeelGrid *g, PeelVec2 p, PeelVec2 *q)
         t = fmin(t, (0 - p.y) / d.y);
     if (!g->wrap[1] && q->y > g->height)
         t = fmin(t, (g->height - p.y) / d.y);
-    if (t >= 1)
-        return 0;
-    *q = peel_v2_add(p, peel_v2_scale(d, t < 0 ? 0 : t));
-    if (!g->wrap[0])
-        q->x = fmin(fmax(q->x, 0), g->width);
-    if (!g->wrap[1])
-        q->y = fmin(fmax(q->y, 0), g->height);
-    return 1;
-}
-
-/* A point less than d from a border is put on it (returns 1): an end
- * that stopped a hair short of the border would make a sliver of a
- * segment there next, and the curls' rows at its two ends would lie on
- * one another (folded, coplanar triangles). */
-static int snap_to_border(const PeelGrid *g, double d, PeelVec2 *q)
-{
-    int snapped = 0;
-    if (!g->wrap[0] && q->x < d)
-        q->x = 0, snapped = 1;
-    if (!g->wrap[0] && q->x > g->width - d)
-        q->x = g->width, snapped = 1;
-    if (!g->wrap[1] && q->y < d)
-        q->y = 0, snapped = 1;
-    if (!g->wrap[1] && q->y > g->height - d)
-        q->y = g->height, snapped = 1;
-    return snapped;
+    if (t < 1) {
+        *q = peel_v2_add(p, peel_v2_scale(d, t < 0 ? 0 : t));
+        if (!g->wrap[0])
+            q->x = fmin(fmax(q->x, 0), g->width);
+        if (!g->wrap[1])
+            q->y = fmin(fmax(q->y, 0), g->height);
+        return 1;
+    }
+    int near = 0;
+    if (!g->wrap[0] && q->x < r)
+        q->x = 0, near = 1;
+    if (!g->wrap[0] && q->x > g->width - r)
+        q->x = g->width, near = 1;
+    if (!g->wrap[1] && q->y < r)
+        q->y = 0, near = 1;
+    if (!g->wrap[1] && q->y > g->height - r)
+        q->y = g->height, near = 1;
+    return near;
 }
 
 /* An end at p heading along dir stops at a border: where that border is
@@ -757,9 +754,6 @@ static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
  * S_c, so no crack is a stub unless it meets the border or another crack
  * first. */
 #define MIN_RUN 0.35 /* of the relaxation distance D_r, at least two cells */
-
-/* How close to the border (in cells) a step's end is put on it. */
-#define BORDER_REACH 0.05
 
 /* The length of path over which sim.inertia is the weight of the previous
  * direction, as a share of D_r (a sixth: about a cell of the shipped
@@ -842,7 +836,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         dir = tries[i];
         /* a step as long on the object whichever way it goes */
         q = peel_v2_add(p, peel_v2_scale(dir, mt ? len * peel_metric_least(mt) / peel_metric_stretch(mt, dir) : len));
-        boundary = clip_to_border(g, p, &q) || snap_to_border(g, BORDER_REACH * h, &q);
+        boundary = clip_to_border(g, p, &q);
 
         /* intersection with another crack: the first foreign cell met */
         HitCtx hc = {s, -1, 2};
@@ -923,11 +917,11 @@ static int finish_crack(Sim *s)
     k.n = n;
     k.pts = malloc(sizeof *k.pts * (size_t)n);
     k.segs = calloc((size_t)(n > 1 ? n - 1 : 1), sizeof *k.segs);
-    k.pinned = calloc((size_t)n, 1);
-    if (!k.pts || !k.segs || !k.pinned) {
+    k.split = calloc((size_t)n, 1);
+    if (!k.pts || !k.segs || !k.split) {
         free(k.pts);
         free(k.segs);
-        free(k.pinned);
+        free(k.split);
         return s->oom = 1, -1;
     }
     for (int i = -F; i <= B; i++)
@@ -961,8 +955,8 @@ static int finish_crack(Sim *s)
     }
     /* two passes for the crack width */
     peel_widths_smooth(k.segs, k.n - 1, PEEL_WIDTH_CRACK, 2);
-    /* a self-junction splits the crack where it meets itself, and pins the
-     * vertex, as a junction with another crack does */
+    /* a self-junction splits the crack where it meets itself (unless it
+     * met a vertex), as a junction with another crack does */
     for (int e = 0; e < 2; e++) {
         if (k.ends[e].kind != PEEL_END_JUNCTION || k.ends[e].joins != c->id)
             continue;
@@ -977,20 +971,17 @@ static int finish_crack(Sim *s)
         }
         if (best < 0)
             continue;
-        int v = bt <= 1e-6 ? best : (bt >= 1 - 1e-6 ? best + 1 : peel_crack_split(&k, best, bt));
-        if (v < 0) {
+        if (bt > 1e-6 && bt < 1 - 1e-6 && peel_crack_split(&k, best, bt) < 0) {
             free(k.pts);
             free(k.segs);
-            free(k.pinned);
+            free(k.split);
             return s->oom = 1, -1;
         }
-        if (!k.pinned[v])
-            k.pinned[v] = PEEL_PIN_JOINED;
     }
     if (peel_network_add(s->net, &k)) {
         free(k.pts);
         free(k.segs);
-        free(k.pinned);
+        free(k.split);
         return s->oom = 1, -1;
     }
     s->st->cracks++;

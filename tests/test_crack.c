@@ -11,7 +11,7 @@ static PeelCrack line_crack(int n)
     c.n = n;
     c.pts = malloc(sizeof *c.pts * (size_t)n);
     c.segs = calloc((size_t)n, sizeof *c.segs);
-    c.pinned = calloc((size_t)n, 1);
+    c.split = calloc((size_t)n, 1);
     for (int i = 0; i < n; i++)
         c.pts[i] = peel_v2(i, 0);
     for (int i = 0; i + 1 < n; i++) {
@@ -36,7 +36,7 @@ Test(crack, split_keeps_the_path_and_the_widths)
     cr_expect_float_eq(peel_crack_length(&c), 2.0, 1e-12);
     free(c.pts);
     free(c.segs);
-    free(c.pinned);
+    free(c.split);
 }
 
 Test(crack, bisectors_and_vertex_widths)
@@ -54,7 +54,7 @@ Test(crack, bisectors_and_vertex_widths)
     cr_expect_float_eq(peel_crack_vertex_width(&c, 2, PEEL_WIDTH_CRACK, 0), 2, 1e-12);  /* border end stays open */
     free(c.pts);
     free(c.segs);
-    free(c.pinned);
+    free(c.split);
 }
 
 Test(rng, seeded_uniform_and_spread)

@@ -65,7 +65,7 @@ static void add_crack(const PeelVec2 *pts, int n, double wc, double wa)
     c.n = n;
     c.pts = malloc(sizeof *c.pts * (size_t)n);
     c.segs = calloc((size_t)n - 1, sizeof *c.segs);
-    c.pinned = calloc((size_t)n, 1);
+    c.split = calloc((size_t)n, 1);
     memcpy(c.pts, pts, sizeof *pts * (size_t)n);
     for (int i = 0; i + 1 < n; i++)
         for (int s = 0; s < 2; s++)

@@ -56,7 +56,7 @@ static void hand_add(int n, PeelVec2 (*point)(int i, const void *ctx), const voi
     c.n = n;
     c.pts = malloc(sizeof *c.pts * (size_t)n);
     c.segs = calloc((size_t)n - 1, sizeof *c.segs);
-    c.pinned = calloc((size_t)n, 1);
+    c.split = calloc((size_t)n, 1);
     for (int i = 0; i < n; i++)
         c.pts[i] = point(i, ctx);
     for (int i = 0; i + 1 < n; i++)
@@ -169,14 +169,12 @@ Test(hand, merges_where_peels_are_wide_and_details_restore_the_path)
             g->cells[i].detached = PEEL_DETACHED;
     hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
     hand_crack(0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
-    H.net.cracks[0].pinned[50] = 1;
     hand_build(0);
     const PeelCoarse *c0 = &H.snap.merged.cracks[0], *c1 = &H.snap.merged.cracks[1];
     cr_expect_lt(c0->n, 100 / 4, "wide peels merge: %d of 100 vertices kept", c0->n);
     cr_expect_eq(c1->n, 100, "no peel, no merging");
-    /* a vertex another crack joins (50) may merge away like any other: it
-     * comes back as a station at its place (below), and the coarse path
-     * does not change with a later junction */
+    /* a merged-away vertex comes back as a station at its place (below),
+     * one another crack joins too */
     cr_expect_eq(c0->idx[0], 0);
     cr_expect_eq(c0->idx[c0->n - 1], 99);
     /* details: every removed vertex, and the stations give back the fine path */
@@ -831,13 +829,13 @@ Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
 
 Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
 {
-    /* a crack with wide peels, merged; then a younger crack joins it at one
-     * of its vertices and at a point it splits a segment at (as sim.c's
-     * join does): the older crack's stations (where its rows go, which way
-     * they peel, how wide) are what they were. They came from a merge that
-     * kept the joined vertex and laid a row at the split one, so its peel
-     * turned and its rows moved when younger cracks met it, and a curl
-     * could sink as the paint aged */
+    /* a crack with wide peels, merged; then a younger crack joins it at a
+     * point it splits a segment at (as sim.c's join does): the older
+     * crack's stations (where its rows go, which way they peel, how wide)
+     * are what they were. They came from a merge that kept every joined
+     * vertex and laid a row at a split one, so its peel turned and its rows
+     * moved when younger cracks met it, and a curl could sink as the paint
+     * aged */
     H.def.merge = (PeelMergeDef){.levels = 4, .max_turn = 40, .adhesion_ratio = 0.5, .max_deviation = 0.75};
     PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
@@ -851,7 +849,6 @@ Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
     memcpy(was, before.st, sizeof *was * (size_t)before.n);
     int n = before.n;
     PeelCrack *c = &H.net.cracks[0];
-    c->pinned[37] = PEEL_PIN_JOINED;
     int v = peel_crack_split(c, 61, 0.4);
     cr_assert_geq(v, 0);
     hand_rebuild();

@@ -45,7 +45,7 @@ typedef struct PeelCrack {
     int n;            /* points; n - 1 segments */
     PeelVec2 *pts;
     PeelSeg *segs;
-    uint8_t *pinned;  /* a vertex a crack joins (PeelPin) */
+    uint8_t *split;   /* 1 at a vertex a junction split in (peel_crack_split) */
     PeelEnd ends[2];  /* [0] at pts[0], [1] at pts[n - 1] */
 } PeelCrack;
 
@@ -60,16 +60,12 @@ void peel_network_free(PeelNetwork *net);
 int peel_network_add(PeelNetwork *net, PeelCrack *crack);
 int peel_network_segments(const PeelNetwork *net);
 
-/* What a crack's pinned[v] says: a vertex another crack (or the crack
- * itself) joins, and whether the split for that junction put it there; the
- * adhesion widths are measured, and the path merged and its stations laid
- * (merge.h), as if a split vertex were not there, so that a later junction
- * changes none of them (model.md, "Time", "Merging and detail"). */
-typedef enum { PEEL_PIN_NONE, PEEL_PIN_JOINED, PEEL_PIN_SPLIT } PeelPin;
-
-/* Splits segment seg at parameter t (0 < t < 1) and returns the new
- * vertex index, pinned PEEL_PIN_SPLIT; both halves keep the segment's
- * widths. -1: no memory. */
+/* Splits segment seg at parameter t (0 < t < 1) for a junction there and
+ * returns the new vertex index, marked in split[]; both halves keep the
+ * segment's widths. The adhesion widths are measured, and the path merged
+ * and its stations laid (merge.h), as if a split vertex were not there, so
+ * that a later junction changes none of them (model.md, "Time", "Merging
+ * and detail"). -1: no memory. */
 int peel_crack_split(PeelCrack *c, int seg, double t);
 /* Unit left bisector at vertex i (the segment normal at an end). */
 PeelVec2 peel_crack_bisector(const PeelCrack *c, int i);
