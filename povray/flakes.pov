@@ -10,7 +10,7 @@
 #include Peel_Inc("flakes")
 global_settings { assumed_gamma 1.0 }
 camera { location <0.6, 0.95, -1.75> look_at <0.6, 0.36, 0> angle 52 right x * image_width / image_height }
-light_source { <-1.2, 2.4, -2.2> color rgb 1.25 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 1 }
+light_source { <-1.2, 2.4, -2.2> color rgb 1.25 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
 light_source { <2.5, 1.0, -2.0> color rgb 0.3 shadowless }
 background { rgb <0.55, 0.6, 0.65> }
 // the board stands 2 cm above the ground; the pieces lie on it (its y = 0

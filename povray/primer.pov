@@ -19,11 +19,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   // a close view of the upper middle panel, light grazing from the left so
   // the curls cast shadows and the wood shows in the cracks
   camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
-  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
+  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 0 }
   light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
-  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 1 }
+  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
   light_source { <4.0, 2.0, -6.0> color rgb 0.3 shadowless }
 #end
 background { rgb <0.55, 0.62, 0.70> }
@@ -33,15 +33,24 @@ background { rgb <0.55, 0.62, 0.70> }
 #declare Door_Panel_Y = array[6] {0.10, 0.10, 0.10, 1.10, 1.10, 1.10}
 #declare Door_Recess = 0.012;
 
-// the frame of stiles and rails: painted, sound
-difference {
-  box { <0, 0, 0>, <2.4, 2.1, 0.06> }
-  #for (i, 0, 5)
-    // a little deeper than the panels' face, so the two never coincide
-    // (2 mm inside the panel's edges: the frame hides the board's sides,
-    // which would show its mask's edge column end on)
-    box { <Door_Panel_X[i] + 0.002, Door_Panel_Y[i] + 0.002, -0.01>, <Door_Panel_X[i] + 0.698, Door_Panel_Y[i] + 0.898, Door_Recess + 0.002> }
-  #end
+// the frame of stiles and rails: painted, sound; a union of boxes (as in
+// door.pov: each box bounded on its own, cheaper to trace than a box with
+// the recesses cut out). Its openings are 2 mm inside the panels' edges:
+// the frame hides the board's sides, which would show its mask's edge
+// column end on
+#declare Door_Depth = 0.06;
+union {
+  // stiles and rails, the door's whole depth, between and around the panels
+  box { <0.000, 0, 0>, <0.102, 2.1, Door_Depth> }
+  box { <0.798, 0, 0>, <0.852, 2.1, Door_Depth> }
+  box { <1.548, 0, 0>, <1.602, 2.1, Door_Depth> }
+  box { <2.298, 0, 0>, <2.400, 2.1, Door_Depth> }
+  box { <0, 0.000, 0>, <2.4, 0.102, Door_Depth> }
+  box { <0, 0.998, 0>, <2.4, 1.102, Door_Depth> }
+  box { <0, 1.998, 0>, <2.4, 2.100, Door_Depth> }
+  // the recesses' floor behind the panels, a little deeper than the panels'
+  // face so that the two never coincide
+  box { <0, 0, Door_Recess + 0.002>, <2.4, 2.1, Door_Depth> }
   texture { Peel_Paint }
 }
 // the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood

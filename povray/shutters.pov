@@ -15,11 +15,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #if (Shutters_Close)
   camera { location <0.30, 0.52, -0.42> look_at <0.24, 0.62, 0> angle 42 right x * image_width / image_height }
-  light_source { <-1.2, 1.6, -0.8> color rgb 1.5 area_light <0.15, 0, 0>, <0, 0.15, 0>, 3, 3 adaptive 1 }
+  light_source { <-1.2, 1.6, -0.8> color rgb 1.5 area_light <0.15, 0, 0>, <0, 0.15, 0>, 3, 3 adaptive 0 }
   light_source { <1.5, 0.6, -1.5> color rgb 0.3 shadowless }
 #else
   camera { location <0.49, 0.70, -2.75> look_at <0.49, 0.70, 0> angle 40 right x * image_width / image_height }
-  light_source { <-1.5, 3.0, -3.0> color rgb 1.4 area_light <0.3, 0, 0>, <0, 0.3, 0>, 3, 3 adaptive 1 }
+  light_source { <-1.5, 3.0, -3.0> color rgb 1.4 area_light <0.3, 0, 0>, <0, 0.3, 0>, 3, 3 adaptive 0 }
   light_source { <3.0, 1.0, -4.0> color rgb 0.3 shadowless }
 #end
 background { rgb <0.60, 0.66, 0.72> }

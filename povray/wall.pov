@@ -13,11 +13,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Wall_Close) #declare Wall_Close = 0; #end
 #if (Wall_Close)
   camera { location <1.55, 0.35, -0.65> look_at <1.62, 0.52, 0> angle 45 right x * image_width / image_height }
-  light_source { <-1.5, 2.0, -1.0> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 1 }
+  light_source { <-1.5, 2.0, -1.0> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 0 }
   light_source { <2.5, 0.5, -2.0> color rgb 0.25 shadowless }
 #else
   camera { location <1.0, 0.75, -2.45> look_at <1.0, 0.75, 0> angle 46 right x * image_width / image_height }
-  light_source { <-2.0, 3.0, -2.5> color rgb 1.4 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 1 }
+  light_source { <-2.0, 3.0, -2.5> color rgb 1.4 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
   light_source { <3.5, 1.0, -3.0> color rgb 0.3 shadowless }
 #end
 background { rgb 0.5 }
