@@ -81,8 +81,10 @@ typedef struct {
     int n_detach, cap_detach;
     int *fresh;        /* cells detached by the current crack */
     int n_fresh, cap_fresh;
-    uint32_t stamp;    /* per crack side: a cell is relaxed once by each */
+    uint32_t stamp;    /* per crack side and its tips: a cell is relaxed
+                        * once by each (stamp, stamp + 1, stamp + TIP_SIDE) */
     uint32_t probe;    /* per tentative pass */
+    PeelVec2 tip_normal; /* the normal of the tip being relaxed (chart) */
     PeelSimStats *st;
     int oom;
     PeelNetwork own_net; /* the cracks so far */
@@ -189,7 +191,7 @@ static double stress_along(const PeelCell *c, const Dir *d)
     return c->sigma[d->k0] * (1 - d->t) + c->sigma[d->k1] * d->t;
 }
 
-static void apply_release(Sim *s, int cell, double delta, const Dir *d)
+static void apply_release(Sim *s, int cell, double delta, const Dir *d, int may_detach)
 {
     PeelCell *c = &s->g->cells[cell];
     double h = s->g->h;
@@ -199,7 +201,7 @@ static void apply_release(Sim *s, int cell, double delta, const Dir *d)
         double release = fmin(delta / h * d->w2[k], c->sigma[k]);
         c->sigma[k] = (float)(c->sigma[k] - release);
         c->delta[k] += (float)(release * h);
-        if (release > c->sa && !c->detached)
+        if (may_detach && release > c->sa && !c->detached)
             mark_fresh(s, cell);
     }
     peel_grid_touch(s->g, cell);
@@ -228,6 +230,11 @@ static int near_active_end(const Sim *s, PeelVec2 q)
 
 enum { PASS_TENTATIVE, PASS_APPLY };
 
+/* The march side of the fan beyond a free tip (relax_tips): it releases
+ * the stress across the crack, in cells neither flank's marches reached,
+ * and detaches no paint. */
+#define TIP_SIDE 2
+
 /* One march from q along r (unit). The effective distance d grows only
  * through attached cells; each cell is met once per segment side. In the
  * tentative pass nothing changes but the list of cells that this release
@@ -246,6 +253,8 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
      * shorter on the chart where a chart length is longer there */
     const float *mt = peel_grid_metric(g, start);
     PeelVec2 ro = mt ? peel_metric_to_object(mt, r) : r;
+    if (side == TIP_SIDE) /* the stress across the crack, not along r */
+        ro = mt ? peel_metric_to_object(mt, s->tip_normal) : s->tip_normal;
     Dir dir = dir_from(ro, atan2(ro.y, ro.x));
     if (mt)
         dr /= peel_metric_stretch(mt, r);
@@ -265,7 +274,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
         int was_detached = c->detached == 1 || c->detached == DETACHED_NOW;
         uint32_t *seen = pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
         uint32_t mark = pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)side;
-        if (*seen != mark) {
+        if (*seen != mark && !(side == TIP_SIDE && (*seen == s->stamp || *seen == s->stamp + 1))) {
             *seen = mark;
             double falloff = 1 - d / dr;
             double delta = stress_along(c, &dir) * h * falloff;
@@ -288,7 +297,7 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                     return s->oom = 1, 0;
                 s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
             } else {
-                apply_release(s, ci, delta, &dir);
+                apply_release(s, ci, delta, &dir, side != TIP_SIDE);
                 sum += delta;
             }
         }
@@ -365,7 +374,7 @@ static void release_pending(Sim *s, int all)
         PeelCell *c = &s->g->cells[p.cell];
         Dir d = dir_of(p.angle);
         double delta = stress_along(c, &d) * s->g->h * p.falloff;
-        apply_release(s, p.cell, delta, &d);
+        apply_release(s, p.cell, delta, &d, 1);
         gseg(&s->cur, p.seg)->wsum[p.side] += delta;
     }
     s->n_pend = kept;
@@ -901,11 +910,48 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     return 0;
 }
 
+/* A free tip relaxes the paint beyond it too (docs/model.md, "Tips"). The
+ * flanks' marches run square to the crack and stop at the tip's normal, so
+ * the paint beyond a tip kept the whole stress across the crack right up
+ * to that line, and a younger crack drawn there met the tip end on. A fan
+ * of marches over the half disc beyond the tip, as long and with the same
+ * fall-off as the flanks', releases the stress across the crack (along
+ * the last segment's normal) in the cells neither flank reached: the
+ * crack's stress shadow rounded at its tips. No paint comes loose there. */
+static void relax_tips(Sim *s)
+{
+    Grow *c = &s->cur;
+    int F = n_front(c), B = n_back(c);
+    if (F + B < 1)
+        return;
+    for (int e = 0; e < 2; e++) {
+        if (c->ends[e].end.kind != PEEL_END_FREE)
+            continue;
+        int i = e == 0 ? -F : B, j = e == 0 ? -F + 1 : B - 1;
+        PeelVec2 tip = gpt(c, i), t = peel_grid_delta(s->g, gpt(c, j), tip);
+        int cell = peel_grid_cell_at(s->g, tip);
+        if (cell < 0 || peel_v2_len(t) <= 0)
+            continue;
+        t = peel_v2_norm(t);
+        const float *mt = peel_grid_metric(s->g, cell);
+        s->tip_normal = mt ? peel_metric_normal(mt, peel_v2_left(t)) : peel_v2_left(t);
+        /* marches no further apart than h/2 where they end */
+        double reach = s->def->relax_reach * s->g->cells[cell].dr;
+        int m = (int)ceil(M_PI * reach / (s->g->h * 0.5));
+        for (int k = 0; k < m; k++) {
+            double a = M_PI * ((k + 0.5) / m - 0.5);
+            PeelVec2 r = peel_v2(t.x * cos(a) - t.y * sin(a), t.x * sin(a) + t.y * cos(a));
+            march(s, PASS_APPLY, e == 0 ? -F : B - 1, TIP_SIDE, tip, r);
+        }
+    }
+}
+
 /* Moves the grown crack into the network with its final widths. */
 static int finish_crack(Sim *s)
 {
     Grow *c = &s->cur;
     release_pending(s, 1);
+    relax_tips(s);
     for (int i = 0; i < s->n_fresh; i++) {
         s->g->cells[s->fresh[i]].detached = 1;
         s->g->owner[s->fresh[i]] = c->id; /* its peel is this crack's */
@@ -994,7 +1040,7 @@ static void begin_crack(Sim *s, int cell, PeelVec2 p0, double dr, double length)
 {
     Grow *c = &s->cur;
     c->id = s->net->n;
-    s->stamp += 2;
+    s->stamp += 3;
     c->np[0] = c->np[1] = 1;
     c->length = length;
     c->dr = dr;

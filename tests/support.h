@@ -106,6 +106,18 @@ static inline void run_free(Run *r)
         peel_scene_free(&r->scene);
 }
 
+/* A shipped scene read with `seed` added to its surfaces' seeds (as
+ * --seed does), into r's scene, not yet simulated. */
+static inline void load_seeded(const char *path, long long seed, Run *r)
+{
+    PeelSceneOptions o = peel_scene_options_default();
+    o.seed = seed;
+    o.has_seed = 1;
+    PeelError err = {{0}};
+    memset(r, 0, sizeof *r);
+    cr_assert_eq(peel_scene_load(path, &o, &r->scene, &err), 0, "%s", err.msg);
+}
+
 /* The flat panel of tests/scenes/flat.scene (the door's first panel as
  * flat paint: no texture, no directional factors, no crack cap), seed
  * 11 + seed, cell size h. */

@@ -764,18 +764,6 @@ Test(curl, the_walls_strips_have_next_to_no_slivers)
     run_free(&r);
 }
 
-/* A shipped scene read with `seed` added to its surfaces' seeds (as
- * --seed does), into r's scene, not yet simulated. */
-static void load_seeded(const char *path, long long seed, Run *r)
-{
-    PeelSceneOptions o = peel_scene_options_default();
-    o.seed = seed;
-    o.has_seed = 1;
-    PeelError err = {{0}};
-    memset(r, 0, sizeof *r);
-    cr_assert_eq(peel_scene_load(path, &o, &r->scene, &err), 0, "%s", err.msg);
-}
-
 Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
 {
     /* the shutters with 2 added to their seeds: on slat r19 a step ended

@@ -69,12 +69,12 @@ typedef struct {
     double stubs;          /* share of cracks shorter than 2 cells */
     double approach;       /* share of junctions met within 90 +- 30 deg over the last 2 cells */
     double joining, joined; /* median opening ratios at junctions */
-    int junctions;
+    int junctions, square;  /* junctions, those met within 90 +- 30 deg */
 } Net;
 
 static Net measure(const PeelSnapshot *s)
 {
-    Net m = {0, 0, 0, 0, 0};
+    Net m = {0, 0, 0, 0, 0, 0};
     double h = s->cell_size;
     int stubs = 0, square = 0, nj = 0, n = s->net.n;
     double *joining = malloc(sizeof(double) * 2 * (size_t)(n + 1)), *joined = malloc(sizeof(double) * 2 * (size_t)(n + 1));
@@ -104,6 +104,7 @@ static Net measure(const PeelSnapshot *s)
     m.joining = median(joining, nj);
     m.joined = median(joined, nj);
     m.junctions = nj;
+    m.square = square;
     free(joining);
     free(joined);
     return m;
@@ -133,6 +134,48 @@ Test(network, no_stubs_open_junctions_met_at_right_angles)
     cr_expect_geq(ap, 0.85, "junctions met within 90 +- 30 degrees over the last 2 cells: %.3f", ap);
     cr_expect_geq(jg, 0.7, "joining crack's opening at its junction / its median: %.3f", jg);
     cr_expect_geq(jd, 1.0, "met crack's opening there / its median: %.3f", jd);
+}
+
+/* The share of a shipped scene's junctions, all its surfaces together,
+ * met within 90 +- 30 degrees over the last two cells, with seed added
+ * to its seeds (as --seed does). */
+static double scene_approach(const char *path, int seed, int *junctions)
+{
+    Run all;
+    load_seeded(path, seed, &all);
+    int square = 0, nj = 0;
+    for (int i = 0; i < all.scene.n_surfaces; i++) {
+        Run r;
+        memset(&r, 0, sizeof r);
+        run_def(&all.scene.surfaces[i], &r);
+        Net m = measure(&r.snap);
+        square += m.square, nj += m.junctions;
+        run_free(&r);
+    }
+    peel_scene_free(&all.scene);
+    *junctions = nj;
+    return nj ? (double)square / nj : NAN;
+}
+
+Test(network, the_door_and_the_shutters_meet_their_cracks_at_about_right_angles)
+{
+    /* a younger crack drawn into the paint beyond an older crack's free
+     * tip met the tip end on (door 0.71-0.97, shutters 0.25-0.60 before
+     * the tips relaxed the paint beyond them); the issue asks >= 0.85 on
+     * the door, >= 0.7 on the shutters' narrow slats, medians of 3 seeds */
+    static const struct { const char *path; double least; int junctions; } sc[] = {
+        {"scenes/door.scene", 0.85, 15}, {"scenes/shutters.scene", 0.7, 3}};
+    for (int k = 0; k < 2; k++) {
+        double v[SEEDS];
+        for (int s = 0; s < SEEDS; s++) {
+            int nj = 0;
+            v[s] = scene_approach(sc[k].path, s, &nj);
+            cr_assert_geq(nj, sc[k].junctions, "%s, seed %d: %d junctions", sc[k].path, s, nj);
+        }
+        double m = median(v, SEEDS);
+        cr_expect_geq(m, sc[k].least, "%s: junctions met within 90 +- 30 degrees: median %.3f (%.2f %.2f %.2f)",
+                      sc[k].path, m, v[0], v[1], v[2]);
+    }
 }
 
 /* ---- closed cells: the network rasterised, the regions between cracks

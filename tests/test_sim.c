@@ -320,3 +320,59 @@ Test(sim, crack_widths_are_positive_and_finite)
     cr_expect_gt(sum, 0);
     run_free(&r);
 }
+
+/* The stress across direction n (unit) of the cell at p, or NAN off the grid. */
+static double stress_across(const PeelGrid *g, PeelVec2 p, PeelVec2 n)
+{
+    int cell = peel_grid_cell_at(g, p);
+    if (cell < 0)
+        return NAN;
+    int k0, k1;
+    double t;
+    peel_dir_weights(atan2(n.y, n.x), &k0, &k1, &t);
+    return g->cells[cell].sigma[k0] * (1 - t) + g->cells[cell].sigma[k1] * t;
+}
+
+Test(sim, a_free_tip_relaxes_the_paint_beyond_it_and_loosens_none)
+{
+    /* one crack on even paint, stopped where the paint is too strong for
+     * it: half its D_r beyond a free tip the stress across the crack is
+     * released as beside it, about half of it (before, the paint beyond a
+     * tip kept its whole stress up to the tip's normal, and younger cracks
+     * drawn there met the tip end on); the paint there stays on, where
+     * beside the crack as far off it comes loose */
+    int tips = 0;
+    for (int s = 1; s <= 6 && tips < 3; s++) {
+        Run r;
+        run_text(scene_text("adhesion = 0.6; strength_crack_factor = 0.95;"
+                            " strength_break = { value = 0.9; noise = { scale = 0.1; amplitude = 0.8; }; };",
+                            "sim = { max_cracks = 1; };", s),
+                 &r);
+        const PeelGrid *g = r.grid;
+        double h = r.def.cell_size, dr = r.def.paint.relax_dist.value;
+        for (int i = 0; i < r.snap.net.n; i++) {
+            const PeelCrack *c = &r.snap.net.cracks[i];
+            for (int e = 0; e < 2; e++) {
+                if (c->ends[e].kind != PEEL_END_FREE || c->n < 3)
+                    continue;
+                PeelVec2 tip = c->pts[e ? c->n - 1 : 0], prev = c->pts[e ? c->n - 2 : 1];
+                PeelVec2 t = peel_v2_norm(peel_v2_sub(tip, prev)), n = peel_v2_left(t);
+                PeelVec2 ahead = peel_v2_add(tip, peel_v2_scale(t, 0.5 * dr));
+                PeelVec2 beside = peel_v2_add(prev, peel_v2_scale(n, 0.5 * dr));
+                if (peel_grid_cell_at(g, peel_v2_add(tip, peel_v2_scale(t, dr + 2 * h))) < 0)
+                    continue; /* too near the border to tell */
+                tips++;
+                double sa = stress_across(g, ahead, n);
+                cr_expect_lt(sa, 0.75, "seed %d: the stress across the crack half a D_r beyond its tip: %.3f", s, sa);
+                cr_expect_gt(sa, 0.25, "seed %d: released no more than fades out there: %.3f", s, sa);
+                cr_expect(!g->cells[peel_grid_cell_at(g, ahead)].detached, "seed %d: the paint beyond the tip came loose",
+                          s);
+                int bc = peel_grid_cell_at(g, beside);
+                if (bc >= 0)
+                    cr_expect(g->cells[bc].detached, "seed %d: the paint beside the crack as far off stayed on", s);
+            }
+        }
+        run_free(&r);
+    }
+    cr_expect_geq(tips, 3, "free tips found: %d", tips);
+}
