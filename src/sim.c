@@ -663,12 +663,17 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
             if (last->nmarch[sd])
                 open += s->def->width_scale * last->wsum[sd] / last->nmarch[sd];
     }
-    /* B opens where it is met: at least its usual opening on that side,
-     * and wide enough for the joining crack's sides to meet it */
-    double w = fmax(0.5 * open, median_width(b, side));
-    for (int k = v - 1; k <= v; k++)
-        if (k >= 0 && k < b->n - 1 && b->segs[k].wc[side] < w)
-            b->segs[k].wc[side] = w;
+    /* B opens where it is met: at least its usual opening on each side,
+     * and on the side the crack comes from wide enough for the joining
+     * crack's sides to meet it */
+    for (int sd = 0; sd < 2; sd++) {
+        double w = median_width(b, sd);
+        if (sd == side)
+            w = fmax(0.5 * open, w);
+        for (int k = v - 1; k <= v; k++)
+            if (k >= 0 && k < b->n - 1 && b->segs[k].wc[sd] < w)
+                b->segs[k].wc[sd] = w;
+    }
     c->ends[e].end = (PeelEnd){PEEL_END_JUNCTION, bid, jp};
     s->st->junctions++;
     return 0;

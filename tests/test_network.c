@@ -72,15 +72,20 @@ typedef struct {
     int junctions, square;  /* junctions, those met within 90 +- 30 deg */
 } Net;
 
-static Net measure(const PeelSnapshot *s)
+/* Every junction of some snapshots: the joining crack's opening at its
+ * junction over its median, the met crack's there over its median (NAN
+ * where a median is 0), and how many were met within 90 +- 30 degrees
+ * over the last two cells. */
+typedef struct {
+    double *joining, *joined;
+    int n, cap, square;
+} Junctions;
+
+static void junctions_add(Junctions *j, const PeelSnapshot *s)
 {
-    Net m = {0, 0, 0, 0, 0, 0};
     double h = s->cell_size;
-    int stubs = 0, square = 0, nj = 0, n = s->net.n;
-    double *joining = malloc(sizeof(double) * 2 * (size_t)(n + 1)), *joined = malloc(sizeof(double) * 2 * (size_t)(n + 1));
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < s->net.n; i++) {
         const PeelCrack *c = &s->net.cracks[i];
-        stubs += peel_crack_length(c) < 2 * h;
         for (int e = 0; e < 2; e++) {
             const PeelEnd *en = &c->ends[e];
             if (en->kind != PEEL_END_JUNCTION || en->joins == c->id || c->n < 2)
@@ -90,23 +95,52 @@ static Net measure(const PeelSnapshot *s)
             PeelVec2 approach = peel_v2_norm(peel_v2_sub(tip, back_along(c, e, 2 * h)));
             int bs = nearest_segment(b, en->at);
             PeelVec2 along = peel_v2_norm(peel_v2_sub(b->pts[bs + 1], b->pts[bs]));
-            square += fabs(peel_v2_dot(approach, along)) <= 0.5; /* within 90 +- 30 */
+            j->square += fabs(peel_v2_dot(approach, along)) <= 0.5; /* within 90 +- 30 */
+            if (j->n == j->cap) {
+                j->cap = j->cap ? 2 * j->cap : 64;
+                j->joining = realloc(j->joining, sizeof(double) * (size_t)j->cap);
+                j->joined = realloc(j->joined, sizeof(double) * (size_t)j->cap);
+                cr_assert(j->joining && j->joined);
+            }
             double mc = median_opening(c), mb = median_opening(b);
-            if (mc > 0)
-                joining[nj] = opening(c, e ? c->n - 2 : 0) / mc;
-            if (mb > 0)
-                joined[nj] = opening(b, bs) / mb;
-            nj++;
+            j->joining[j->n] = mc > 0 ? opening(c, e ? c->n - 2 : 0) / mc : NAN;
+            j->joined[j->n] = mb > 0 ? opening(b, bs) / mb : NAN;
+            j->n++;
         }
     }
+}
+
+/* The median of the ratios that are numbers (v is reordered). */
+static double median_of_numbers(double *v, int n)
+{
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        if (!isnan(v[i]))
+            v[k++] = v[i];
+    return median(v, k);
+}
+
+static void junctions_free(Junctions *j)
+{
+    free(j->joining);
+    free(j->joined);
+}
+
+static Net measure(const PeelSnapshot *s)
+{
+    Net m = {0, 0, 0, 0, 0, 0};
+    int stubs = 0, n = s->net.n;
+    for (int i = 0; i < n; i++)
+        stubs += peel_crack_length(&s->net.cracks[i]) < 2 * s->cell_size;
+    Junctions j = {0};
+    junctions_add(&j, s);
     m.stubs = n ? (double)stubs / n : 0;
-    m.approach = nj ? (double)square / nj : NAN;
-    m.joining = median(joining, nj);
-    m.joined = median(joined, nj);
-    m.junctions = nj;
-    m.square = square;
-    free(joining);
-    free(joined);
+    m.approach = j.n ? (double)j.square / j.n : NAN;
+    m.joining = median_of_numbers(j.joining, j.n);
+    m.joined = median_of_numbers(j.joined, j.n);
+    m.junctions = j.n;
+    m.square = j.square;
+    junctions_free(&j);
     return m;
 }
 
@@ -136,45 +170,52 @@ Test(network, no_stubs_open_junctions_met_at_right_angles)
     cr_expect_geq(jd, 1.0, "met crack's opening there / its median: %.3f", jd);
 }
 
-/* The share of a shipped scene's junctions, all its surfaces together,
- * met within 90 +- 30 degrees over the last two cells, with seed added
- * to its seeds (as --seed does). */
-static double scene_approach(const char *path, int seed, int *junctions)
+/* A shipped scene, all its surfaces together, with seed added to its
+ * seeds (as --seed does): the share of its junctions met within 90 +- 30
+ * degrees over the last two cells, and the median opening ratios at them. */
+static Net scene_junctions(const char *path, int seed)
 {
     Run all;
     load_seeded(path, seed, &all);
-    int square = 0, nj = 0;
+    Junctions j = {0};
     for (int i = 0; i < all.scene.n_surfaces; i++) {
         Run r;
         memset(&r, 0, sizeof r);
         run_def(&all.scene.surfaces[i], &r);
-        Net m = measure(&r.snap);
-        square += m.square, nj += m.junctions;
+        junctions_add(&j, &r.snap);
         run_free(&r);
     }
     peel_scene_free(&all.scene);
-    *junctions = nj;
-    return nj ? (double)square / nj : NAN;
+    Net m = {0, j.n ? (double)j.square / j.n : NAN, 0, 0, j.n, j.square};
+    m.joining = median_of_numbers(j.joining, j.n);
+    m.joined = median_of_numbers(j.joined, j.n);
+    junctions_free(&j);
+    return m;
 }
 
-Test(network, the_door_and_the_shutters_meet_their_cracks_at_about_right_angles)
+Test(network, the_shipped_scenes_meet_their_cracks_at_about_right_angles_and_open)
 {
     /* a younger crack drawn into the paint beyond an older crack's free
-     * tip met the tip end on (door 0.71-0.97, shutters 0.25-0.60 before
-     * the tips relaxed the paint beyond them); the issue asks >= 0.85 on
-     * the door, >= 0.7 on the shutters' narrow slats, medians of 3 seeds */
+     * tip met the tip end on (junctions within 90 +- 30: door 0.71-0.97,
+     * shutters 0.25-0.60 before the tips relaxed the paint beyond them);
+     * and a met crack opened only on the side it was met from, so on the
+     * shutters its opening there was 0.87-0.99 of its median. The issue asks,
+     * medians of 3 seeds: >= 0.85 on the door and the wall, >= 0.7 on the
+     * shutters' narrow slats; the joining crack's opening >= 0.7 of its
+     * median, the met crack's >= its median */
     static const struct { const char *path; double least; int junctions; } sc[] = {
-        {"scenes/door.scene", 0.85, 15}, {"scenes/shutters.scene", 0.7, 3}};
-    for (int k = 0; k < 2; k++) {
-        double v[SEEDS];
+        {"scenes/door.scene", 0.85, 15}, {"scenes/shutters.scene", 0.7, 3}, {"scenes/wall.scene", 0.85, 10}};
+    for (int k = 0; k < 3; k++) {
+        double ap[SEEDS], jg[SEEDS], jd[SEEDS];
         for (int s = 0; s < SEEDS; s++) {
-            int nj = 0;
-            v[s] = scene_approach(sc[k].path, s, &nj);
-            cr_assert_geq(nj, sc[k].junctions, "%s, seed %d: %d junctions", sc[k].path, s, nj);
+            Net m = scene_junctions(sc[k].path, s);
+            cr_assert_geq(m.junctions, sc[k].junctions, "%s, seed %d: %d junctions", sc[k].path, s, m.junctions);
+            ap[s] = m.approach, jg[s] = m.joining, jd[s] = m.joined;
         }
-        double m = median(v, SEEDS);
-        cr_expect_geq(m, sc[k].least, "%s: junctions met within 90 +- 30 degrees: median %.3f (%.2f %.2f %.2f)",
-                      sc[k].path, m, v[0], v[1], v[2]);
+        double a = median(ap, SEEDS), g = median(jg, SEEDS), d = median(jd, SEEDS);
+        cr_expect_geq(a, sc[k].least, "%s: junctions met within 90 +- 30 degrees: median %.3f", sc[k].path, a);
+        cr_expect_geq(g, 0.7, "%s: the joining crack's opening at its junction / its median: %.3f", sc[k].path, g);
+        cr_expect_geq(d, 1.0 - 1e-9, "%s: the met crack's opening there / its median: %.3f", sc[k].path, d);
     }
 }
 
