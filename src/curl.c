@@ -303,10 +303,25 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         /* a single row a little under min_width between two wide ones does
          * not end the run: two strips meeting on it would overlap there */
         int j = i;
-        while (j < nr && ((*rows)[j].wa - (*rows)[j].wc >= def->min_width ||
-                          ((*rows)[j].wa - (*rows)[j].wc > 0.5 * def->min_width && j + 1 < nr &&
-                           (*rows)[j + 1].wa - (*rows)[j + 1].wc >= def->min_width)))
-            j++;
+        for (;;) {
+            while (j < nr && ((*rows)[j].wa - (*rows)[j].wc >= def->min_width ||
+                              ((*rows)[j].wa - (*rows)[j].wc > 0.5 * def->min_width && j + 1 < nr &&
+                               (*rows)[j + 1].wa - (*rows)[j + 1].wc >= def->min_width)))
+                j++;
+            /* nor does a short dip where the strip narrows but the paint
+             * is still loose: the sheet goes on through it, narrower, as
+             * one peel (two sheets cut straight across at the dip lay
+             * over the base beside it like barbs) */
+            int k = j;
+            while (k < nr && (*rows)[k].wa - (*rows)[k].wc > 0.02 * def->min_width &&
+                   (*rows)[k].wa - (*rows)[k].wc < def->min_width && (*rows)[k].s - (*rows)[j].s <= 2 * def->min_width)
+                k++;
+            if (k > j && k < nr && (*rows)[k].wa - (*rows)[k].wc >= def->min_width) {
+                j = k;
+                continue;
+            }
+            break;
+        }
         int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
         /* theta also fades towards the ends of the run (over a third of
          * it at most), so a peel rises from the surface and sinks back

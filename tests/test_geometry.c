@@ -681,6 +681,28 @@ Test(hand, one_row_a_little_under_min_width_does_not_split_a_strip)
     cr_expect_eq(mesh_pieces(&H.mesh), 3, "%d strips: the narrow side in two", mesh_pieces(&H.mesh));
 }
 
+Test(hand, a_short_dip_of_loose_paint_does_not_split_a_strip)
+{
+    /* the shutters' barbs: a strip hovering about min_width curled as
+     * short sheets, cut straight across at every dip and lying over the
+     * bare base beside them. A dip no longer than 2 min_width where the
+     * paint is still loose (here down to 0.03 min_width over 3 cm) is curled
+     * through, narrower, as one sheet; a long one still ends it */
+    H.def.curl.thickness = 0; /* no rims: a strip is one piece */
+    H.def.curl.min_width = 0.02;
+    hand_crack(0.25, 0.1, 0.9, 60, 0.001, 0.05, PEEL_END_BOUNDARY);
+    PeelCrack *c = &H.net.cracks[0];
+    c->segs[30].wa[0] = c->segs[31].wa[0] = 0.001 + 0.3 * H.def.curl.min_width;
+    hand_build(1);
+    cr_expect_eq(mesh_pieces(&H.mesh), 2, "%d strips for the two sides", mesh_pieces(&H.mesh));
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    for (int k = 24; k <= 36; k++)
+        c->segs[k].wa[0] = c->segs[30].wa[0];
+    hand_build(1);
+    cr_expect_eq(mesh_pieces(&H.mesh), 3, "%d strips: over 17 cm the narrow side in two", mesh_pieces(&H.mesh));
+}
+
 Test(hand, a_sharp_bend_keeps_its_hinges_moving_on_and_its_curls_apart)
 {
     /* a V, its arms 0.33 long at 53 degrees to each other, 6 cm of loose
