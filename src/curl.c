@@ -259,6 +259,9 @@ static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
     return 0;
 }
 
+/* The loose strip beside a row's opening. */
+static double row_strip(const Row *w) { return w->wa - w->wc; }
+
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
                       const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
                       int *cap, Sink *sink)
@@ -293,34 +296,30 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
             break;
     }
     /* runs of rows with a strip wide enough to curl, each extended by one
-     * row so that the strip tapers into the opening */
+     * row so that the strip tapers into the opening. A short dip does not
+     * end a run: where the strip narrows under min_width for no more than
+     * twice that along the crack, the paint still loose there, and widens
+     * again, the sheet goes on through it, narrower (two strips meeting on
+     * a narrow row would lie over each other, and two sheets cut straight
+     * across at a dip lay over the base beside it like barbs) */
+    double mw = def->min_width;
     int i = 0;
     while (i < nr) {
-        while (i < nr && (*rows)[i].wa - (*rows)[i].wc < def->min_width)
+        while (i < nr && row_strip(&(*rows)[i]) < mw)
             i++;
         if (i >= nr)
             break;
-        /* a single row a little under min_width between two wide ones does
-         * not end the run: two strips meeting on it would overlap there */
         int j = i;
         for (;;) {
-            while (j < nr && ((*rows)[j].wa - (*rows)[j].wc >= def->min_width ||
-                              ((*rows)[j].wa - (*rows)[j].wc > 0.5 * def->min_width && j + 1 < nr &&
-                               (*rows)[j + 1].wa - (*rows)[j + 1].wc >= def->min_width)))
+            while (j < nr && row_strip(&(*rows)[j]) >= mw)
                 j++;
-            /* nor does a short dip where the strip narrows but the paint
-             * is still loose: the sheet goes on through it, narrower, as
-             * one peel (two sheets cut straight across at the dip lay
-             * over the base beside it like barbs) */
             int k = j;
-            while (k < nr && (*rows)[k].wa - (*rows)[k].wc > 0.02 * def->min_width &&
-                   (*rows)[k].wa - (*rows)[k].wc < def->min_width && (*rows)[k].s - (*rows)[j].s <= 2 * def->min_width)
+            while (k < nr && row_strip(&(*rows)[k]) > 0.02 * mw && row_strip(&(*rows)[k]) < mw &&
+                   (*rows)[k].s - (*rows)[j].s <= 2 * mw)
                 k++;
-            if (k > j && k < nr && (*rows)[k].wa - (*rows)[k].wc >= def->min_width) {
-                j = k;
-                continue;
-            }
-            break;
+            if (k == j || k >= nr || row_strip(&(*rows)[k]) < mw)
+                break;
+            j = k;
         }
         int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
         /* theta also fades towards the ends of the run (over a third of

@@ -274,7 +274,9 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
         int was_detached = c->detached == 1 || c->detached == DETACHED_NOW;
         uint32_t *seen = pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
         uint32_t mark = pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)side;
-        if (*seen != mark && !(side == TIP_SIDE && (*seen == s->stamp || *seen == s->stamp + 1))) {
+        /* once per side; the fan beyond a tip passes cells either side
+         * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
+        if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
             *seen = mark;
             double falloff = 1 - d / dr;
             double delta = stress_along(c, &dir) * h * falloff;
@@ -940,7 +942,10 @@ static void relax_tips(Sim *s)
         t = peel_v2_norm(t);
         const float *mt = peel_grid_metric(s->g, cell);
         s->tip_normal = mt ? peel_metric_normal(mt, peel_v2_left(t)) : peel_v2_left(t);
-        /* marches no further apart than h/2 where they end */
+        /* marches no further apart than h/2 at the end of the whole reach
+         * (which they run to through loose paint); spaced for two D_r, as
+         * the flanks' fan is, they left gaps that cost the flat panel
+         * closed cells (0.66 of its crack length closing one, not 0.70) */
         double reach = s->def->relax_reach * s->g->cells[cell].dr;
         int m = (int)ceil(M_PI * reach / (s->g->h * 0.5));
         for (int k = 0; k < m; k++) {
