@@ -304,7 +304,7 @@ int peel_obj_add(void *obj, const PeelMesh *m, PeelError *err)
         peel_map_normal(&o->map, &m->v[3 * (size_t)i], &m->n[3 * (size_t)i], n);
         peel_writer_puts(w, "v ");
         for (int k = 0; k < 3; k++) {
-            peel_writer_len(w, p[k], 6, &o->unit);
+            peel_writer_len(w, p[k], 8, &o->unit); /* as the mesh2's (pov.c) */
             peel_writer_puts(w, k < 2 ? " " : "\nvn ");
         }
         for (int k = 0; k < 3; k++) {
