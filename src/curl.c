@@ -44,6 +44,14 @@ static int reserve(PeelMesh *m, int nv, int nf)
     return peel_array_reserve(&m->f, &m->capf, m->nf + nf, 3 * sizeof(int));
 }
 
+/* Points across a strip at most wmax wide: S sections, each cut into
+ * pieces no wider than max_poly. */
+static int strip_columns(double wmax, const PeelCurlDef *def)
+{
+    int per = (int)ceil(wmax / def->sections / def->max_poly);
+    return def->sections * (per < 1 ? 1 : per) + 1;
+}
+
 /* Emits one quad strip over rows[0..nr). */
 /* The free edge's rim: the paint's thickness, a band from the strip's last
  * column down (against its normal) by thickness, facing away from the
@@ -105,10 +113,7 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     double wmax = 0;
     for (int r = 0; r < nr; r++)
         wmax = fmax(wmax, rows[r].wa - rows[r].wc);
-    int per = (int)ceil(wmax / S / def->max_poly);
-    if (per < 1)
-        per = 1;
-    int nc = S * per + 1; /* points across */
+    int nc = strip_columns(wmax, def); /* points across */
     if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
         return -1;
     int base = m->nv;
@@ -262,29 +267,123 @@ static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
 /* The loose strip beside a row's opening. */
 static double row_strip(const Row *w) { return w->wa - w->wc; }
 
+/* A side's loose strip at a station, as its curl takes it. */
+static double station_side_strip(const PeelStation *st, int side)
+{
+    return st->gone[side] ? 0 : st->outer[side] - st->wc[side];
+}
+
+static int cmp_t(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* The rows over the gap from station a to b on one side, as t in [0, 1)
+ * from 0 up, into (*t, *cap); the count, or -1 (no memory). Every cut the
+ * owners make (evenly spaced, no further apart than max_poly: merge.h),
+ * and where the strip is narrower than min_width (towards a run's pointed
+ * end, a dip) more: no further apart than along times its width there,
+ * walking out from its narrow end. So the cells stay not much longer than
+ * they are wide right into the point (no slivers). */
+static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const PeelCurlDef *def, double wmin,
+                    double along, double **t, int *cap)
+{
+    double max_poly = def->max_poly, len = peel_v2_len(peel_v2_sub(b->p, a->p));
+    double ea = station_side_strip(a, side), eb = station_side_strip(b, side);
+    double lo = fmin(ea, eb), hi = fmax(ea, eb);
+    int pieces = peel_station_pieces(a, b, max_poly), n = 0;
+    if (peel_array_reserve(t, cap, pieces + 2, sizeof **t))
+        return -1;
+    for (int q = 0; q < pieces; q++)
+        (*t)[n++] = (double)q / pieces;
+    if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width))
+        return n;
+    /* x: from the narrow end; where a sheet starts there (the station
+     * keeps its paint), not before the first cut: a row between could lay
+     * paint where the owners did not look (beside this crack's opening,
+     * where an older crack's strip may reach into it at a junction) */
+    double slope = (hi - lo) / len, x = lo < 0.5 * wmin ? len / pieces : 0;
+    int walk = n;
+    for (;;) {
+        double step = fmin(max_poly, along * (lo + slope * x));
+        if (!(step > 1e-9 * len) || len - x <= 1.5 * step)
+            break;
+        x += step;
+        if (peel_array_reserve(t, cap, n + 1, sizeof **t))
+            return -1;
+        (*t)[n++] = x;
+    }
+    for (int k = walk; k < n; k++)
+        (*t)[k] = ea <= eb ? (*t)[k] / len : 1 - (*t)[k] / len;
+    qsort(*t, (size_t)n, sizeof **t, cmp_t);
+    /* a walked row much nearer a neighbour than its step goes (a cut
+     * is never left out: the owners took those) */
+    int m = 0;
+    for (int k = 0; k < n; k++) {
+        double tk = (*t)[k], f = tk * pieces;
+        int cut = fabs(f - floor(f + 0.5)) < 1e-9;
+        double step = fmin(max_poly, along * (ea + (eb - ea) * tk));
+        double next = k + 1 < n ? (*t)[k + 1] : 1;
+        int near_next = (next - tk) * len < 0.3 * step && fabs(next * pieces - floor(next * pieces + 0.5)) < 1e-9;
+        if (!cut && m > 0 && ((tk - (*t)[m - 1]) * len < 0.3 * step || near_next))
+            continue;
+        (*t)[m++] = tk;
+    }
+    return m;
+}
+
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
                       const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
-                      int *cap, Sink *sink)
+                      int *cap, double **tv, int *tcap, Sink *sink)
 {
     double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
     double theta = def->theta * M_PI / 180;
     int nr = 0;
-    /* rows: every station, plus cuts keeping rows within max_poly */
+    /* rows: every station, plus cuts between them (gap_rows); a sheet
+     * takes the rows whose strip is at least wmin / 2 (a row where it
+     * narrows to nothing is the opening's alone) */
+    double wmin = 0.05 * def->min_width;
+    /* a cell of a narrow row is its strip / (columns - 1) wide: rows at
+     * most 4 of them apart there (an angle over 14 degrees), the columns
+     * counted for this side's widest strip (a run has no more) */
+    double wside = 0;
+    for (int i = 0; i < ns; i++)
+        wside = fmax(wside, station_side_strip(&st[i], side));
+    double along = 4.0 / (strip_columns(wside, def) - 1);
     for (int i = 0; i < ns; i++) {
-        int pieces = i + 1 < ns ? peel_station_pieces(&st[i], &st[i + 1], def->max_poly) : 1;
-        for (int q = 0; q < pieces && (q == 0 || i + 1 < ns); q++) {
+        const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
+        int nt = 1;
+        if (i + 1 < ns && (nt = gap_rows(a, b, side, def, wmin, along, tv, tcap)) < 0)
+            return -1;
+        int pieces = i + 1 < ns ? peel_station_pieces(a, b, def->max_poly) : 1;
+        for (int q = 0; q < nt; q++) {
+            double t = i + 1 < ns ? (*tv)[q] : 0;
             if (peel_array_reserve(rows, cap, nr + 1, sizeof **rows))
                 return -1;
-            const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
-            double t = (double)q / pieces;
             Row *w = &(*rows)[nr++];
-            PeelStationRow sr = peel_station_row(a, b, t);
-            w->p = sr.p;
-            w->n = peel_v2_scale(sr.n, sg);
+            /* between two of the owners' cuts, the path and the hinge run
+             * straight from one to the next, as the owners took them */
+            int k = (int)floor(t * pieces + 1e-9);
+            double u = t * pieces - k;
+            PeelStationRow r0 = peel_station_row(a, b, (double)k / pieces);
+            w->p = r0.p;
+            w->n = peel_v2_scale(r0.n, sg);
+            w->s = r0.s;
+            w->wc = r0.wc[side];
+            w->wa = r0.outer[side];
+            if (u > 1e-9) {
+                PeelStationRow r1 = peel_station_row(a, b, (double)(k + 1) / pieces);
+                PeelVec2 h0 = peel_v2_add(r0.p, peel_v2_scale(r0.n, sg * r0.outer[side]));
+                PeelVec2 h1 = peel_v2_add(r1.p, peel_v2_scale(r1.n, sg * r1.outer[side]));
+                PeelVec2 d = peel_v2_sub(peel_v2_lerp(h0, h1, u), w->p = peel_v2_lerp(r0.p, r1.p, u));
+                w->s = r0.s + (r1.s - r0.s) * u;
+                w->wc = r0.wc[side] + (r1.wc[side] - r0.wc[side]) * u;
+                w->wa = peel_v2_len(d);
+                w->n = w->wa > 1e-12 ? peel_v2_scale(d, 1 / w->wa)
+                                     : peel_v2_scale(peel_v2_norm(peel_v2_lerp(r0.n, r1.n, u)), sg);
+            }
             w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
-            w->s = sr.s;
-            w->wc = sr.wc[side];
-            w->wa = sr.outer[side];
             /* paint that broke off does not curl: the row is only the
              * opening, so a run beside it ends there */
             if (a->gone[side] || b->gone[side])
@@ -295,33 +394,18 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
         if (i + 1 >= ns)
             break;
     }
-    /* runs of rows with a strip wide enough to curl, each extended by one
-     * row so that the strip tapers into the opening. A short dip does not
-     * end a run: where the strip narrows under min_width for no more than
-     * twice that along the crack, the paint still loose there, and widens
-     * again, the sheet goes on through it, narrower (two strips meeting on
-     * a narrow row would lie over each other, and two sheets cut straight
-     * across at a dip lay over the base beside it like barbs) */
-    double mw = def->min_width;
+    /* runs of rows with a loose strip (the stations say where a curl takes
+     * it, narrowing to nothing at its ends: peel_stations_curl_runs) */
     int i = 0;
     while (i < nr) {
-        while (i < nr && row_strip(&(*rows)[i]) < mw)
+        while (i < nr && !(row_strip(&(*rows)[i]) >= 0.5 * wmin))
             i++;
         if (i >= nr)
             break;
         int j = i;
-        for (;;) {
-            while (j < nr && row_strip(&(*rows)[j]) >= mw)
-                j++;
-            int k = j;
-            while (k < nr && row_strip(&(*rows)[k]) > 0.02 * mw && row_strip(&(*rows)[k]) < mw &&
-                   (*rows)[k].s - (*rows)[j].s <= 2 * mw)
-                k++;
-            if (k == j || k >= nr || row_strip(&(*rows)[k]) < mw)
-                break;
-            j = k;
-        }
-        int a = i > 0 ? i - 1 : i, b = j < nr ? j + 1 : j;
+        while (j < nr && row_strip(&(*rows)[j]) >= 0.5 * wmin)
+            j++;
+        int a = i, b = j;
         /* theta also fades towards the ends of the run (over a third of
          * it at most), so a peel rises from the surface and sinks back
          * instead of standing up as a fin where the strip begins */
@@ -347,8 +431,9 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
 {
     memset(mesh, 0, sizeof *mesh);
     Row *rows = NULL;
+    double *tv = NULL; /* a gap's rows */
     Sink sk = {sink, ctx, err, 0, 0};
-    int cap = 0, rc = 0;
+    int cap = 0, tcap = 0, rc = 0;
     for (int i = 0; i < snap->net.n && !rc; i++) {
         const PeelCrack *c = &snap->net.cracks[i];
         if (c->n < 2)
@@ -367,12 +452,14 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
         for (int side = 0; side < 2 && !rc; side++)
             rc = crack_side(mesh, c, st->st, st->n, side, &local, snap->wrap[0] ? 0 : snap->width,
                             snap->wrap[1] ? 0 : snap->height,
-                            snap->chart && snap->chart->stretch_max > PEEL_CONFORMAL ? snap->chart : NULL, &rows, &cap, &sk);
+                            snap->chart && snap->chart->stretch_max > PEEL_CONFORMAL ? snap->chart : NULL, &rows, &cap,
+                            &tv, &tcap, &sk);
         /* and every crack's rest at its end */
         if (!rc)
             rc = hand_over(mesh, &sk, 1);
     }
     free(rows);
+    free(tv);
     *faces = sk.faces + mesh->nf;
     if (rc && !sk.failed)
         peel_error_set(err, NULL, 0, "out of memory building the curls");

@@ -233,10 +233,10 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
         double fd = peel_end_fade(f, st[i].s, s, curl->taper);
         for (int sd = 0; sd < 2; sd++) {
             st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
-            /* the whole strip where it is wide enough to curl */
-            /* the base shows out to the whole strip where it is wide
-             * enough to curl; below that it blends into the opening
-             * (strip^3 / min_width^2), so the outline has no step */
+            /* the strip a curl may take, for the owners to share: whole
+             * where it is wide enough to curl, below that fading into the
+             * opening (strip^3 / min_width^2); where no curl takes it in
+             * the end, it stays (peel_stations_curl_runs) */
             double strip = st[i].wa[sd] - st[i].wc[sd], mw = fmax(curl->min_width, 1e-12);
             st[i].outer[sd] = strip >= mw ? st[i].wa[sd] : st[i].wc[sd] + fmax(0, strip) * (strip / mw) * (strip / mw);
         }
@@ -256,6 +256,47 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
                 st[i + 1].outer[sd] = fmin(st[i + 1].outer[sd], fmax(st[i + 1].wc[sd], 0.9 * tb));
             }
     return k;
+}
+
+/* The loose strip beside a station's opening, as a curl may take it (none
+ * where the paint broke off: that does not curl). */
+static double station_strip(const PeelStation *st, int sd) { return st->gone[sd] ? 0 : st->outer[sd] - st->wc[sd]; }
+
+void peel_stations_curl_runs(PeelStation *st, int n, double mw)
+{
+    for (int sd = 0; sd < 2; sd++) {
+        int i = 0, done = 0; /* stations before done are settled */
+        while (i < n) {
+            while (i < n && station_strip(&st[i], sd) < mw)
+                i++;
+            int j = i;
+            while (i < n) {
+                while (j < n && station_strip(&st[j], sd) >= mw)
+                    j++;
+                int k = j;
+                while (k < n && station_strip(&st[k], sd) > 0.02 * mw && station_strip(&st[k], sd) < mw &&
+                       st[k].s - st[j].s <= 2 * mw)
+                    k++;
+                if (k == j || k >= n || station_strip(&st[k], sd) < mw)
+                    break;
+                j = k;
+            }
+            /* [done, i) curls nowhere: its loose paint stays where it lies */
+            for (; done < i; done++)
+                if (!st[done].gone[sd])
+                    st[done].outer[sd] = st[done].wc[sd];
+            /* and [i, j) narrows to it at PEEL_RUN_SLOPE towards a station
+             * that does not curl, so the sheet ends in a point, as the mask
+             * does, not cut straight across (a barb of bare base beside it)
+             * nor fanning out from the crack */
+            double s0 = i > 0 ? st[i - 1].s : -1e300, s1 = j < n ? st[j].s : 1e300;
+            for (int k = i; k < j; k++)
+                if (!st[k].gone[sd])
+                    st[k].outer[sd] = fmin(st[k].outer[sd],
+                                           st[k].wc[sd] + PEEL_RUN_SLOPE * fmin(st[k].s - s0, s1 - st[k].s));
+            done = i = j;
+        }
+    }
 }
 
 int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly)

@@ -188,7 +188,13 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, const
         peel_error_set(err, NULL, 0, "interrupted");
         return -1;
     }
-    return rc ? snapshot_oom(def, out, err) : 0;
+    if (rc)
+        return snapshot_oom(def, out, err);
+    /* a strip cut too narrow to curl stays where it lies, and a curl
+     * narrows to nothing where it ends */
+    for (int i = 0; i < out->net.n; i++)
+        peel_stations_curl_runs(out->stations[i].st, out->stations[i].n, def->curl.min_width);
+    return 0;
 }
 
 static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out)

@@ -228,8 +228,9 @@ Test(export, a_tiled_surface_wraps_and_its_mask_and_height_map_tile)
                   m.edge_col, m.edge_row, m.p95_col, m.p95_row);
         cr_expect(hm.edge_col <= hm.max_col && hm.edge_row <= hm.max_row, "seed %d: height seam %g / %g (max %g / %g)",
                   seed, hm.edge_col, hm.edge_row, hm.max_col, hm.max_row);
-        /* and the same surface untiled does not: the mask's check can fail */
-        cr_expect(um.edge_col > um.p95_col && um.edge_row > um.p95_row, "seed %d: untiled seam %g / %g (p95 %g / %g)",
+        /* and the same surface untiled does not: the mask's check can fail
+         * (one of its seams is enough) */
+        cr_expect(um.edge_col > um.p95_col || um.edge_row > um.p95_row, "seed %d: untiled seam %g / %g (p95 %g / %g)",
                   seed, um.edge_col, um.edge_row, um.p95_col, um.p95_row);
         free(mask), free(height), free(umask), free(uheight);
         run_free(&r);

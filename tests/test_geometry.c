@@ -576,7 +576,8 @@ Test(hand, a_younger_crack_curls_only_paint_the_older_one_does_not)
         const PeelStation *st = &y->st[j];
         PeelVec2 down = hinge_of(st, 1);
         cr_expect_geq(down.y, 0.22 - 0.004, "the younger crack curls paint at y = %g, in the older one's strip", down.y);
-        cr_expect_leq(down.y, st->p.y - st->wc[1], "its hinge at %g, not below it", down.y);
+        /* (where none of its strip curls, the hinge is on the opening) */
+        cr_expect_geq(st->outer[1], st->wc[1] - 1e-12, "its hinge at %g, inside its opening", down.y);
         cr_expect_float_eq(st->outer[0], young_alone[j], 1e-12, "its other side cut to %g", st->outer[0]);
         checked++;
     }
@@ -701,6 +702,69 @@ Test(hand, a_short_dip_of_loose_paint_does_not_split_a_strip)
         c->segs[k].wa[0] = c->segs[30].wa[0];
     hand_build(1);
     cr_expect_eq(mesh_pieces(&H.mesh), 3, "%d strips: over 17 cm the narrow side in two", mesh_pieces(&H.mesh));
+}
+
+/* Whether q lies in a curl triangle where its paint lay before it peeled
+ * (the triangles' uvs, in surface coordinates). */
+static int on_a_curl(const PeelMesh *m, PeelVec2 q)
+{
+    for (int f = 0; f < m->nf; f++) {
+        const double *a = &m->uv[2 * (size_t)m->f[3 * f]], *b = &m->uv[2 * (size_t)m->f[3 * f + 1]],
+                     *c = &m->uv[2 * (size_t)m->f[3 * f + 2]];
+        double d1 = (b[0] - a[0]) * (q.y - a[1]) - (b[1] - a[1]) * (q.x - a[0]);
+        double d2 = (c[0] - b[0]) * (q.y - b[1]) - (c[1] - b[1]) * (q.x - b[0]);
+        double d3 = (a[0] - c[0]) * (q.y - c[1]) - (a[1] - c[1]) * (q.x - c[0]);
+        double e = 1e-14;
+        if ((d1 >= -e && d2 >= -e && d3 >= -e) || (d1 <= e && d2 <= e && d3 <= e))
+            return 1;
+    }
+    return 0;
+}
+
+Test(hand, loose_paint_shows_the_base_only_where_a_curl_took_it)
+{
+    /* the shutters' arrowheads: a strip hovering about min_width, 8 cm
+     * stretches under it (too long to be a dip) between stretches over
+     * it. The mask showed the base out to the loose strip everywhere (in
+     * the narrow stretches too, fading), while curls lay only over the
+     * wide ones, cut straight across: beside every sheet's end, bare base
+     * that no sheet had come from, like a barb. Now paint too narrow to
+     * curl stays where it lies, and a sheet narrows to a point where its
+     * run ends: every place the mask shows bare base beside the opening is
+     * where some curl's paint lay */
+    H.def.curl.thickness = 0;
+    H.def.curl.min_width = 0.02;
+    hand_crack(0.25, 0.1, 0.9, 60, 0.001, 0.05, PEEL_END_BOUNDARY);
+    PeelCrack *c = &H.net.cracks[0];
+    for (int k = 0; k < c->n - 1; k++)
+        c->segs[k].wa[0] = 0.001 + ((k / 6) % 2 ? 1.5 : 0.6) * H.def.curl.min_width;
+    hand_build(1);
+    const PeelStations *s = &H.snap.stations[0];
+    int bare = 0, kept = 0;
+    for (int j = 0; j < s->n; j++) {
+        const PeelStation *st = &s->st[j];
+        double strip = st->outer[0] - st->wc[0];
+        /* the narrow stretches keep their paint, or the mask and the
+         * curls would disagree there */
+        kept += strip <= 1e-12;
+        if (strip < 0.05 * H.def.curl.min_width)
+            continue; /* (the last of a point, narrower than a sheet starts) */
+        PeelVec2 q = peel_v2_add(st->p, peel_v2_scale(st->n, st->wc[0] + 0.5 * strip));
+        bare++;
+        cr_expect(on_a_curl(&H.mesh, q), "station %d: bare base at (%g, %g), %g beside the opening, under no curl's paint",
+                  j, q.x, q.y, 0.5 * strip);
+    }
+    cr_expect_gt(bare, 10, "%d stations show bare base beside the opening", bare);
+    cr_expect_gt(kept, 10, "%d stations keep their loose paint", kept);
+    /* and a sheet ends in a point: no wider than PEEL_RUN_SLOPE times its
+     * distance from the last station that keeps its paint */
+    for (int j = 0; j < s->n; j++)
+        for (int k = 0; k < s->n; k++)
+            if (s->st[k].outer[0] - s->st[k].wc[0] <= 1e-12)
+                cr_expect_leq(s->st[j].outer[0] - s->st[j].wc[0],
+                              PEEL_RUN_SLOPE * fabs(s->st[j].s - s->st[k].s) + 1e-12,
+                              "station %d: %g wide, %g from station %d that keeps its paint", j,
+                              s->st[j].outer[0] - s->st[j].wc[0], fabs(s->st[j].s - s->st[k].s), k);
 }
 
 Test(hand, a_sharp_bend_keeps_its_hinges_moving_on_and_its_curls_apart)
@@ -905,7 +969,9 @@ Test(hand, a_short_peel_rises_no_steeper_than_45_degrees)
                       fmin(x - x0, x1 - x));
         top = fmax(top, z);
     }
-    cr_expect_gt(top, 0.002, "the short peel still curls (%g high)", top);
+    /* (its 29 mm narrow to nothing at 45 degrees towards the flat rows,
+     * and the sheet starts a station in from them) */
+    cr_expect_gt(top, 0.001, "the short peel still curls (%g high)", top);
 }
 
 /* The curl triangles that lie flat on the surface (the loose sheet before

@@ -369,8 +369,11 @@ static void expect_aging(PeelSurfaceDef def, int N)
         for (int i = 0; i < cur.net.n; i++) {
             double hgt = curl_height(&def, &cur, i);
             if (i < prev.net.n)
-                cr_expect_geq(hgt, height[i] - 1e-12, "frame %d: crack %d's curl sank from %g to %g", f + 1, i,
-                              height[i], hgt);
+                /* (to a part in a million: the rows where a strip narrows
+                 * to its point move as the strips beside it grow, and the
+                 * top is taken at the rows) */
+                cr_expect_geq(hgt, height[i] * (1 - 1e-6) - 1e-12, "frame %d: crack %d's curl sank from %.9g to %.9g",
+                              f + 1, i, height[i], hgt);
             height[i] = hgt;
         }
         peel_snapshot_free(&prev);

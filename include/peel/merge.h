@@ -38,8 +38,9 @@ typedef struct PeelStation {
     double wc[2];    /* crack width per side */
     double wa[2];    /* adhesion width per side, from the path */
     double outer[2]; /* how far the base shows per side: the opening, or the
-                      * whole detached strip where it is wide enough to curl,
-                      * or where its paint broke off (gone) */
+                      * whole detached strip where a curl takes it
+                      * (peel_stations_curl_runs), or where its paint broke
+                      * off (gone) */
     double s;        /* arc length from pts[0] */
     int gone[2];     /* the paint beside this side broke off (flake.h): the
                       * base shows over the whole strip, and it does not curl */
@@ -57,6 +58,19 @@ void peel_merged_free(PeelMerged *m);
  * count, or -1 (no memory). The caller frees *out. */
 int peel_stations(const PeelCrack *fine, const PeelCoarse *co, const PeelCurlDef *curl,
                   PeelStation **out);
+/* Where a curl takes the loose strip beside each side of st[0..n): runs
+ * of stations whose strip (outer - wc) is at least mw, a run going on
+ * through a dip under mw no longer than 2 mw along the crack where the
+ * paint is still loose (over 0.02 mw) and wider again after. Elsewhere
+ * the strip is too narrow to roll: its paint stays where it lies, outer
+ * = wc, so the mask shows the base only where a curl lifts the paint
+ * from it (or the paint broke off); towards those stations a run's strip
+ * narrows to nothing at PEEL_RUN_SLOPE. Once, on the strips the owners
+ * cut (own.h): a second pass would find the narrowed ends too narrow. */
+void peel_stations_curl_runs(PeelStation *st, int n, double mw);
+/* How steeply a run's strip narrows to nothing at its ends: 1, at 45
+ * degrees to the crack. */
+#define PEEL_RUN_SLOPE 1.0
 /* The curls' rows between two neighbouring stations a and b: how many
  * pieces (none longer than max_poly; at least 1), and the row at t in
  * [0, 1]: its point on the path, its unit left peel direction, its arc
