@@ -299,12 +299,17 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
         (*t)[n++] = (double)q / pieces;
     if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width))
         return n;
-    /* x: from the narrow end; where a sheet starts there (the station
-     * keeps its paint), not before the first cut: a row between could lay
+    /* x: from the narrow end. Where a sheet starts there (the station
+     * keeps its paint), the first row is where the strip is wmin wide;
+     * but where the owners cut that station's strip (another crack's
+     * paint is near), none before the first cut: a row between could lay
      * paint where the owners did not look (beside this crack's opening,
      * where an older crack's strip may reach into it at a junction) */
-    double slope = (hi - lo) / len, x = lo < 0.5 * wmin ? len / pieces : 0;
+    int owned = lo < 0.5 * wmin && (ea <= eb ? a : b)->owned[side];
+    double slope = (hi - lo) / len, x = owned ? len / pieces : (lo < wmin ? (wmin - lo) / slope : 0);
     int walk = n;
+    if (!owned && x > 1e-9 * len)
+        (*t)[n++] = x;
     for (;;) {
         double step = fmin(max_poly, along * (lo + slope * x));
         if (!(step > 1e-9 * len) || len - x <= 1.5 * step)

@@ -461,6 +461,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                 PeelVec2 dir = sd ? peel_v2_scale(st[j].n, -1) : st[j].n;
                 double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
                 cut[2 * j + sd] = t < st[j].outer[sd];
+                st[j].owned[sd] |= cut[2 * j + sd];
                 st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], t));
             }
         /* and the rows the curls will have between two stations (their
@@ -485,6 +486,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                         if (q == 4)
                             next = loss > 0;
                         if (loss > 0) {
+                            st[j].owned[sd] = st[j + 1].owned[sd] = 1;
                             st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - loss);
                             st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - loss);
                             r0 = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);

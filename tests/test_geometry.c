@@ -756,6 +756,28 @@ Test(hand, loose_paint_shows_the_base_only_where_a_curl_took_it)
     }
     cr_expect_gt(bare, 10, "%d stations show bare base beside the opening", bare);
     cr_expect_gt(kept, 10, "%d stations keep their loose paint", kept);
+    /* right into the point: half a row from a station that keeps its
+     * paint, where the strip is still over 2 % of min_width, the bare base
+     * is a curl's too (no nub of it where the sheet starts a row late) */
+    int tips = 0;
+    for (int j = 0; j + 1 < s->n; j++)
+        for (int e = 0; e < 2; e++) {
+            const PeelStation *z = &s->st[e ? j + 1 : j], *w = &s->st[e ? j : j + 1];
+            double ez = z->outer[0] - z->wc[0], ew = w->outer[0] - w->wc[0];
+            if (ez > 1e-12 || !(ew > 0))
+                continue;
+            double len = peel_v2_len(peel_v2_sub(w->p, z->p));
+            double f = 0.5 / peel_station_pieces(z, w, H.def.curl.max_poly), strip = ew * f;
+            if (strip < 0.02 * H.def.curl.min_width)
+                continue;
+            PeelVec2 p = peel_v2_lerp(z->p, w->p, f), n = peel_v2_norm(peel_v2_lerp(z->n, w->n, f));
+            double wc = z->wc[0] + (w->wc[0] - z->wc[0]) * f;
+            PeelVec2 q = peel_v2_add(p, peel_v2_scale(n, wc + 0.5 * strip));
+            tips++;
+            cr_expect(on_a_curl(&H.mesh, q), "bare base at (%g, %g), %g from the point's station, under no curl's paint",
+                      q.x, q.y, f * len);
+        }
+    cr_expect_geq(tips, 2, "%d points where a sheet starts", tips);
     /* and a sheet ends in a point: no wider than PEEL_RUN_SLOPE times its
      * distance from the last station that keeps its paint */
     for (int j = 0; j < s->n; j++)
@@ -1087,20 +1109,27 @@ Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
      * edge of an older one's wide peel, and where one of its rows was cut
      * at the older strip and the next was not, the quad between them lay
      * over the older sheet (11 pairs of flat triangles). The owners pass
-     * now cuts the strip as the quads between rows lay it, too */
-    PeelError err = {{0}};
-    Run r;
-    load_seeded("scenes/wall.scene", 4, &r);
-    run_def(&r.scene.surfaces[0], &r);
-    PeelCurlDef def = r.def.curl;
-    def.thickness = 0;
-    Flat t = {.z = def.offset};
-    long long faces;
-    cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_flat, &t, &faces, &err), 0, "%s", err.msg);
-    cr_assert_gt(t.n, 10000, "%d flat triangles", t.n);
-    long long x = flat_overlaps(&t, 1e-9);
-    cr_expect_eq(x, 0, "%lld pairs of flat curl triangles of two cracks over each other", x);
-    free(t.p);
-    free(t.chunk);
-    run_free(&r);
+     * now cuts the strip as the quads between rows lay it, too. With 1
+     * added: at a T-junction the younger crack's opening lies under the
+     * older one's strip, and rows towards the younger one's point, before
+     * the first of the owners' cuts, laid paint there (66 pairs): where the
+     * owners cut a station's strip the sheet starts at that cut */
+    static const int seeds[2] = {4, 1};
+    for (int k = 0; k < 2; k++) {
+        PeelError err = {{0}};
+        Run r;
+        load_seeded("scenes/wall.scene", seeds[k], &r);
+        run_def(&r.scene.surfaces[0], &r);
+        PeelCurlDef def = r.def.curl;
+        def.thickness = 0;
+        Flat t = {.z = def.offset};
+        long long faces;
+        cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_flat, &t, &faces, &err), 0, "%s", err.msg);
+        cr_assert_gt(t.n, 10000, "%d flat triangles", t.n);
+        long long x = flat_overlaps(&t, 1e-9);
+        cr_expect_eq(x, 0, "seed +%d: %lld pairs of flat curl triangles of two cracks over each other", seeds[k], x);
+        free(t.p);
+        free(t.chunk);
+        run_free(&r);
+    }
 }

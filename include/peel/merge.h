@@ -42,6 +42,9 @@ typedef struct PeelStation {
                       * (peel_stations_curl_runs), or where its paint broke
                       * off (gone) */
     double s;        /* arc length from pts[0] */
+    int owned[2];    /* the owners cut this side's strip (own.h): another
+                      * crack's paint is near, and its curl starts no nearer
+                      * its point than the first row past it (curl.c) */
     int gone[2];     /* the paint beside this side broke off (flake.h): the
                       * base shows over the whole strip, and it does not curl */
     double brittle[2]; /* the paint's brittleness on each side's strip: a curl
