@@ -267,12 +267,6 @@ static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
 /* The loose strip beside a row's opening. */
 static double row_strip(const Row *w) { return w->wa - w->wc; }
 
-/* A side's loose strip at a station, as its curl takes it. */
-static double station_side_strip(const PeelStation *st, int side)
-{
-    return st->gone[side] ? 0 : st->outer[side] - st->wc[side];
-}
-
 static int cmp_t(const void *x, const void *y)
 {
     double a = *(const double *)x, b = *(const double *)y;
@@ -290,7 +284,7 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
                     double along, double **t, int *cap)
 {
     double max_poly = def->max_poly, len = peel_v2_len(peel_v2_sub(b->p, a->p));
-    double ea = station_side_strip(a, side), eb = station_side_strip(b, side);
+    double ea = peel_station_strip(a, side), eb = peel_station_strip(b, side);
     double lo = fmin(ea, eb), hi = fmax(ea, eb);
     int pieces = peel_station_pieces(a, b, max_poly), n = 0;
     if (peel_array_reserve(t, cap, pieces + 2, sizeof **t))
@@ -319,22 +313,16 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
             return -1;
         (*t)[n++] = x;
     }
-    for (int k = walk; k < n; k++)
-        (*t)[k] = ea <= eb ? (*t)[k] / len : 1 - (*t)[k] / len;
-    qsort(*t, (size_t)n, sizeof **t, cmp_t);
-    /* a walked row much nearer a neighbour than its step goes (a cut
-     * is never left out: the owners took those) */
-    int m = 0;
-    for (int k = 0; k < n; k++) {
-        double tk = (*t)[k], f = tk * pieces;
-        int cut = fabs(f - floor(f + 0.5)) < 1e-9;
-        double step = fmin(max_poly, along * (ea + (eb - ea) * tk));
-        double next = k + 1 < n ? (*t)[k + 1] : 1;
-        int near_next = (next - tk) * len < 0.3 * step && fabs(next * pieces - floor(next * pieces + 0.5)) < 1e-9;
-        if (!cut && m > 0 && ((tk - (*t)[m - 1]) * len < 0.3 * step || near_next))
-            continue;
-        (*t)[m++] = tk;
+    /* as t from a; a walked row much nearer a cut (the owners took those)
+     * or the walked row before it than its step goes is left out */
+    int m = walk;
+    for (int k = walk; k < n; k++) {
+        double tk = ea <= eb ? (*t)[k] / len : 1 - (*t)[k] / len;
+        double step = 0.3 * fmin(max_poly, along * (ea + (eb - ea) * tk)) / len;
+        if (fabs(tk - floor(tk * pieces + 0.5) / pieces) >= step && (m == walk || fabs(tk - (*t)[m - 1]) >= step))
+            (*t)[m++] = tk;
     }
+    qsort(*t, (size_t)m, sizeof **t, cmp_t);
     return m;
 }
 
@@ -354,7 +342,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, in
      * counted for this side's widest strip (a run has no more) */
     double wside = 0;
     for (int i = 0; i < ns; i++)
-        wside = fmax(wside, station_side_strip(&st[i], side));
+        wside = fmax(wside, peel_station_strip(&st[i], side));
     double along = 4.0 / (strip_columns(wside, def) - 1);
     for (int i = 0; i < ns; i++) {
         const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];

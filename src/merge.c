@@ -258,26 +258,24 @@ int peel_stations(const PeelCrack *f, const PeelCoarse *co, const PeelCurlDef *c
     return k;
 }
 
-/* The loose strip beside a station's opening, as a curl may take it (none
- * where the paint broke off: that does not curl). */
-static double station_strip(const PeelStation *st, int sd) { return st->gone[sd] ? 0 : st->outer[sd] - st->wc[sd]; }
+double peel_station_strip(const PeelStation *st, int side) { return st->gone[side] ? 0 : st->outer[side] - st->wc[side]; }
 
 void peel_stations_curl_runs(PeelStation *st, int n, double mw)
 {
     for (int sd = 0; sd < 2; sd++) {
         int i = 0, done = 0; /* stations before done are settled */
         while (i < n) {
-            while (i < n && station_strip(&st[i], sd) < mw)
+            while (i < n && peel_station_strip(&st[i], sd) < mw)
                 i++;
             int j = i;
             while (i < n) {
-                while (j < n && station_strip(&st[j], sd) >= mw)
+                while (j < n && peel_station_strip(&st[j], sd) >= mw)
                     j++;
                 int k = j;
-                while (k < n && station_strip(&st[k], sd) > 0.02 * mw && station_strip(&st[k], sd) < mw &&
+                while (k < n && peel_station_strip(&st[k], sd) > 0.02 * mw && peel_station_strip(&st[k], sd) < mw &&
                        st[k].s - st[j].s <= 2 * mw)
                     k++;
-                if (k == j || k >= n || station_strip(&st[k], sd) < mw)
+                if (k == j || k >= n || peel_station_strip(&st[k], sd) < mw)
                     break;
                 j = k;
             }
@@ -285,7 +283,7 @@ void peel_stations_curl_runs(PeelStation *st, int n, double mw)
             for (; done < i; done++)
                 if (!st[done].gone[sd])
                     st[done].outer[sd] = st[done].wc[sd];
-            /* and [i, j) narrows to it at PEEL_RUN_SLOPE towards a station
+            /* and [i, j) narrows to it at PEEL_STRIP_SLOPE towards a station
              * that does not curl, so the sheet ends in a point, as the mask
              * does, not cut straight across (a barb of bare base beside it)
              * nor fanning out from the crack */
@@ -293,7 +291,7 @@ void peel_stations_curl_runs(PeelStation *st, int n, double mw)
             for (int k = i; k < j; k++)
                 if (!st[k].gone[sd])
                     st[k].outer[sd] = fmin(st[k].outer[sd],
-                                           st[k].wc[sd] + PEEL_RUN_SLOPE * fmin(st[k].s - s0, s1 - st[k].s));
+                                           st[k].wc[sd] + PEEL_STRIP_SLOPE * fmin(st[k].s - s0, s1 - st[k].s));
             done = i = j;
         }
     }

@@ -522,7 +522,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                 }
         }
         /* then its width changes along its path no faster than
-         * PEEL_OWN_SLOPE: no row reaches out far past its neighbours (a
+         * PEEL_STRIP_SLOPE: no row reaches out far past its neighbours (a
          * spike between two cuts, a fan) */
         for (int sd = 0; sd < 2; sd++)
             for (int pass = 0; pass < 2; pass++)
@@ -530,7 +530,7 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                     int j = pass ? all[i].n - 1 - q : q, o = pass ? j + 1 : j - 1;
                     if (st[j].gone[sd] || st[o].gone[sd])
                         continue;
-                    double lim = st[o].outer[sd] + PEEL_OWN_SLOPE * fabs(st[j].s - st[o].s);
+                    double lim = st[o].outer[sd] + PEEL_STRIP_SLOPE * fabs(st[j].s - st[o].s);
                     st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], lim));
                 }
     }

@@ -625,8 +625,8 @@ Test(hand, a_crack_that_meets_an_older_one_curls_none_of_its_peel)
                 inside++;
             }
             if (dy > 0.06) {
-                /* widening again from the cut no faster than PEEL_OWN_SLOPE */
-                cr_expect_geq(st->outer[sd], fmin(0.05, PEEL_OWN_SLOPE * (dy - 0.055)), "%g above the older crack its strip cut to %g", dy,
+                /* widening again from the cut no faster than PEEL_STRIP_SLOPE */
+                cr_expect_geq(st->outer[sd], fmin(0.05, PEEL_STRIP_SLOPE * (dy - 0.055)), "%g above the older crack its strip cut to %g", dy,
                               st->outer[sd]);
                 beyond++;
             }
@@ -778,13 +778,13 @@ Test(hand, loose_paint_shows_the_base_only_where_a_curl_took_it)
                       q.x, q.y, f * len);
         }
     cr_expect_geq(tips, 2, "%d points where a sheet starts", tips);
-    /* and a sheet ends in a point: no wider than PEEL_RUN_SLOPE times its
+    /* and a sheet ends in a point: no wider than PEEL_STRIP_SLOPE times its
      * distance from the last station that keeps its paint */
     for (int j = 0; j < s->n; j++)
         for (int k = 0; k < s->n; k++)
             if (s->st[k].outer[0] - s->st[k].wc[0] <= 1e-12)
                 cr_expect_leq(s->st[j].outer[0] - s->st[j].wc[0],
-                              PEEL_RUN_SLOPE * fabs(s->st[j].s - s->st[k].s) + 1e-12,
+                              PEEL_STRIP_SLOPE * fabs(s->st[j].s - s->st[k].s) + 1e-12,
                               "station %d: %g wide, %g from station %d that keeps its paint", j,
                               s->st[j].outer[0] - s->st[j].wc[0], fabs(s->st[j].s - s->st[k].s), k);
 }

@@ -68,12 +68,16 @@ int peel_stations(const PeelCrack *fine, const PeelCoarse *co, const PeelCurlDef
  * the strip is too narrow to roll: its paint stays where it lies, outer
  * = wc, so the mask shows the base only where a curl lifts the paint
  * from it (or the paint broke off); towards those stations a run's strip
- * narrows to nothing at PEEL_RUN_SLOPE. Once, on the strips the owners
+ * narrows to nothing at PEEL_STRIP_SLOPE. Once, on the strips the owners
  * cut (own.h): a second pass would find the narrowed ends too narrow. */
 void peel_stations_curl_runs(PeelStation *st, int n, double mw);
-/* How steeply a run's strip narrows to nothing at its ends: 1, at 45
- * degrees to the crack. */
-#define PEEL_RUN_SLOPE 1.0
+/* How fast a strip's width may change along its crack: 1, at 45 degrees
+ * (the owners' cut strips widen again no faster, own.h, and a run narrows
+ * to its points at it). */
+#define PEEL_STRIP_SLOPE 1.0
+/* The loose strip beside one side of a station's opening, as a curl may
+ * take it: none where the paint broke off (that does not curl). */
+double peel_station_strip(const PeelStation *st, int side);
 /* The curls' rows between two neighbouring stations a and b: how many
  * pieces (none longer than max_poly; at least 1), and the row at t in
  * [0, 1]: its point on the path, its unit left peel direction, its arc

@@ -16,7 +16,7 @@
  *   (merge.h's row layout), and two neighbouring rows whose directions
  *   meet stop short of where they do;
  * - then every strip widens and narrows along its path no faster than
- *   PEEL_OWN_SLOPE (1: at 45 degrees at most), so no row reaches out past
+ *   PEEL_STRIP_SLOPE (merge.h), so no row reaches out past
  *   the ones around it (a spike between two cuts, a fan at a bend).
  * Distances are measured on the object, so the cuts hold across a chart's
  * seams and round a cylinder; each strip stops PEEL_OWN_GAP cells short
@@ -27,7 +27,6 @@
 #include "peel/surface.h"
 
 #define PEEL_OWN_GAP 0.1
-#define PEEL_OWN_SLOPE 1.0
 
 /* Clips outer[] of every station of all[0..n) (n cracks, oldest first) in
  * place. map places the surface on its object; on a flat surface, width
