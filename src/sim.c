@@ -33,9 +33,7 @@ typedef struct {
 
 typedef struct {
     int cell;
-    int seg;         /* signed segment index */
-    int side;
-    double falloff;  /* 1 - d / D_r where the march met the cell */
+    double falloff;  /* 1 - d / D_r at the middle of the cell's part on the march's side */
     double angle;    /* relaxation direction */
 } Pending;
 
@@ -79,6 +77,8 @@ typedef struct {
     int n_pend, cap_pend;
     int *detach;       /* cells that the tentative pass will detach */
     int n_detach, cap_detach;
+    float *pre;        /* per cell, its stress before the crack side being
+                        * relaxed released it (PEEL_DIRS a cell) */
     int *fresh;        /* cells detached by the current crack */
     int n_fresh, cap_fresh;
     uint32_t stamp;    /* per crack side and its tips: a cell is relaxed
@@ -138,6 +138,21 @@ static PeelVec2 grow_bisector(const Grow *c, int i)
     PeelVec2 prev = i > -n_front(c) ? gpt(c, i - 1) : peel_v2(0, 0);
     PeelVec2 next = i < n_back(c) ? gpt(c, i + 1) : peel_v2(0, 0);
     return peel_bisector(i > -n_front(c) ? &prev : NULL, gpt(c, i), i < n_back(c) ? &next : NULL);
+}
+
+/* The opening of a crack side is width_scale times this share of the
+ * deformation its marches released, each march's integrated along it
+ * (docs/model.md, "Relaxation"). Summed cell by cell as each march met
+ * cells no other march of the side had met, the deformation came out
+ * about 0.3 of this on the shipped scenes' grids (cells of 5 to 10 mm; less
+ * on finer grids, so the opening changed with the cell size); the share
+ * keeps width_scale's calibration there. */
+#define WIDTH_SHARE 0.3
+
+/* The opening of one side of a grown segment. */
+static double side_opening(const PeelSimDef *def, const GrowSeg *gs, int side)
+{
+    return gs->nmarch[side] ? def->width_scale * WIDTH_SHARE * gs->wsum[side] / gs->nmarch[side] : 0;
 }
 
 /* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
@@ -236,11 +251,14 @@ enum { PASS_TENTATIVE, PASS_APPLY };
 #define TIP_SIDE 2
 
 /* One march from q along r (unit). The effective distance d grows only
- * through attached cells; each cell is met once per segment side. In the
+ * through attached cells; each cell is released once per crack side, and
+ * the march returns the deformation integrated along it (the stress each
+ * cell had before this side released it; the tentative pass and the fan
+ * beyond a tip return 0). In the
  * tentative pass nothing changes but the list of cells that this release
  * will detach; the apply pass then treats them as of null size, so the
  * linear fall-off moves further out where adhesion is lost. */
-static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
+static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0;
@@ -278,7 +296,18 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
          * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
         if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
             *seen = mark;
-            double falloff = 1 - d / dr;
+            /* a midpoint rule: the fall-off at the middle of the part of
+             * the cell on this side of the march's start, and the
+             * deformation of that part only; read where the march first
+             * met the cell, the crack's own cells (on both sides) and the
+             * first cells out weighed a whole cell's width at full
+             * release, so a coarse grid relaxed more and opened wider */
+            double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
+            double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
+            double lo = fmax(0, tc - half), hi = tc + half;
+            if (pass == PASS_APPLY && side != TIP_SIDE)
+                memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
+            double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
             double delta = stress_along(c, &dir) * h * falloff;
             if (pass == PASS_TENTATIVE) {
                 if (!c->detached) {
@@ -297,11 +326,17 @@ static double march(Sim *s, int pass, int seg, int side, PeelVec2 q, PeelVec2 r)
                  * has moved on or stopped */
                 if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
                     return s->oom = 1, 0;
-                s->pend[s->n_pend++] = (Pending){ci, seg, side, falloff, dir.angle};
-            } else {
+                s->pend[s->n_pend++] = (Pending){ci, falloff, dir.angle};
+            } else
                 apply_release(s, ci, delta, &dir, side != TIP_SIDE);
-                sum += delta;
-            }
+        }
+        if (pass == PASS_APPLY && side != TIP_SIDE) {
+            /* the deformation: the released stress integrated along this
+             * march (the stress the cell had before this side released
+             * it, at each step's middle) */
+            const float *pre = &s->pre[(size_t)ci * PEEL_DIRS];
+            double x = gd > 0 ? d : 0.25 * step, w = gd > 0 ? step : 0.5 * step;
+            sum += (pre[dir.k0] * (1 - dir.t) + pre[dir.k1] * dir.t) * fmax(0, 1 - x / dr) * w;
         }
         if (!was_detached)
             d += step;
@@ -340,7 +375,7 @@ static void relax_segment(Sim *s, int k)
                     r = normal;
                 if (mt) /* square to the crack on the object */
                     r = peel_metric_normal(mt, r);
-                sum += march(s, pass, k, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn));
+                sum += march(s, pass, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn));
             }
             if (pass == PASS_TENTATIVE) {
                 for (int i = 0; i < s->n_detach; i++)
@@ -377,7 +412,6 @@ static void release_pending(Sim *s, int all)
         Dir d = dir_of(p.angle);
         double delta = stress_along(c, &d) * s->g->h * p.falloff;
         apply_release(s, p.cell, delta, &d, 1);
-        gseg(&s->cur, p.seg)->wsum[p.side] += delta;
     }
     s->n_pend = kept;
 }
@@ -662,8 +696,7 @@ static int join(Sim *s, int e, int bid, PeelVec2 entry)
     if (own >= -n_front(c) && own < n_back(c)) {
         GrowSeg *last = gseg(c, own);
         for (int sd = 0; sd < 2; sd++)
-            if (last->nmarch[sd])
-                open += s->def->width_scale * last->wsum[sd] / last->nmarch[sd];
+            open += side_opening(s->def, last, sd);
     }
     /* B opens where it is met: at least its usual opening on each side,
      * and on the side the crack comes from wide enough for the joining
@@ -951,10 +984,11 @@ static void relax_tips(Sim *s)
         for (int k = 0; k < m; k++) {
             double a = M_PI * ((k + 0.5) / m - 0.5);
             PeelVec2 r = peel_v2(t.x * cos(a) - t.y * sin(a), t.x * sin(a) + t.y * cos(a));
-            march(s, PASS_APPLY, e == 0 ? -F : B - 1, TIP_SIDE, tip, r);
+            march(s, PASS_APPLY, TIP_SIDE, tip, r);
         }
     }
 }
+
 
 /* Moves the grown crack into the network with its final widths. */
 static int finish_crack(Sim *s)
@@ -985,9 +1019,7 @@ static int finish_crack(Sim *s)
     for (int i = -F; i < B; i++) {
         GrowSeg *gs = gseg(c, i);
         for (int side = 0; side < 2; side++)
-            k.segs[i + F].wc[side] = gs->nmarch[side]
-                                         ? s->def->width_scale * gs->wsum[side] / gs->nmarch[side]
-                                         : 0;
+            k.segs[i + F].wc[side] = side_opening(s->def, gs, side);
     }
     k.ends[0] = c->ends[0].end;
     k.ends[1] = c->ends[1].end;
@@ -1139,6 +1171,7 @@ static void sim_free(Sim *s)
     free(s->pend);
     free(s->detach);
     free(s->fresh);
+    free(s->pre);
     free(s->onward);
     peel_network_free(&s->own_net);
 }
@@ -1165,6 +1198,12 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     }
     s->net = &s->own_net;
     s->st = &s->own_st;
+    s->pre = malloc(sizeof *s->pre * PEEL_DIRS * (size_t)grid->nx * (size_t)grid->ny);
+    if (!s->pre) {
+        free(ps);
+        peel_error_set(err, NULL, 0, "out of memory for the simulation");
+        return -1;
+    }
     peel_rng_seed(&s->rng, (uint64_t)seed);
     for (int e = 0; e < 2; e++) {
         s->cur.cap[e] = 64;

@@ -360,12 +360,17 @@ static Scale scale_of(const PeelSnapshot *s)
 
 Test(network, a_finer_grid_gives_the_same_network)
 {
-    /* h/2 against h/4 (h = 8.5 mm): the grid discretises the paint, so the
-     * network converges as it is refined */
-    double v[2][3][SEEDS];
-    for (int f = 0; f < 2; f++)
+    /* h, h/2 and h/4 (h = 8.5 mm): the grid discretises the paint, so the
+     * network converges as it is refined. The crack length and the mean
+     * opening hold from h on (the opening was 32 % wider at h than at h/4
+     * when a march summed only the cells it met first, and the cells
+     * beside the crack were released as if they lay on it); the count of
+     * cracks holds from h/2 on (at h it is 0.8 of h/4's: docs/model.md,
+     * "Networks, measured") */
+    double v[3][3][SEEDS];
+    for (int f = 0; f < 3; f++)
         for (int s = 0; s < SEEDS; s++) {
-            PeelSurfaceDef d = flat(s, 0.0085 / (f ? 4 : 2));
+            PeelSurfaceDef d = flat(s, 0.0085 / (1 << f));
             Run r;
             simulate(&d, &r);
             Scale m = scale_of(&r.snap);
@@ -374,7 +379,10 @@ Test(network, a_finer_grid_gives_the_same_network)
         }
     static const char *what[3] = {"crack length per area", "cracks longer than 5 mm", "mean opening"};
     for (int q = 0; q < 3; q++) {
-        double coarse = median(v[0][q], SEEDS), fine = median(v[1][q], SEEDS);
-        cr_expect_leq(fabs(coarse / fine - 1), 0.15, "%s: %.4g at h/2, %.4g at h/4", what[q], coarse, fine);
+        double fine = median(v[2][q], SEEDS);
+        for (int f = q == 1 ? 1 : 0; f < 2; f++) {
+            double coarse = median(v[f][q], SEEDS);
+            cr_expect_leq(fabs(coarse / fine - 1), 0.15, "%s: %.4g at h/%d, %.4g at h/4", what[q], coarse, 1 << f, fine);
+        }
     }
 }
