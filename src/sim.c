@@ -33,7 +33,7 @@ typedef struct {
 
 typedef struct {
     int cell;
-    double falloff;  /* 1 - d / D_r at the middle of the cell's part on the march's side */
+    double falloff;  /* 1 - d / D_r where the march met the cell */
     double angle;    /* relaxation direction */
 } Pending;
 
@@ -296,18 +296,9 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
          * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
         if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
             *seen = mark;
-            /* a midpoint rule: the fall-off at the middle of the part of
-             * the cell on this side of the march's start, and the
-             * deformation of that part only; read where the march first
-             * met the cell, the crack's own cells (on both sides) and the
-             * first cells out weighed a whole cell's width at full
-             * release, so a coarse grid relaxed more and opened wider */
-            double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
-            double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
-            double lo = fmax(0, tc - half), hi = tc + half;
             if (pass == PASS_APPLY && side != TIP_SIDE)
                 memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
-            double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
+            double falloff = 1 - d / dr;
             double delta = stress_along(c, &dir) * h * falloff;
             if (pass == PASS_TENTATIVE) {
                 if (!c->detached) {

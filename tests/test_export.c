@@ -276,11 +276,7 @@ Test(export, a_cylinder_wraps_round_its_seam_and_its_curls_stay_outside_it)
     uint16_t *mask = malloc(sizeof *mask * (size_t)w * h);
     peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
     Seam s = seam_of(mask, w, h);
-    /* no worse than the worst pair of neighbouring columns inside: a strip's
-     * edge may lie along the seam by chance (here crack 6 runs 2.5 cells
-     * beside it and its paint came loose two cells out, to the seam: 0.072
-     * against 0.047 at the 95th percentile, 0.089 at the worst) */
-    cr_expect(s.edge_col <= s.max_col, "seam %g, neighbouring columns up to %g", s.edge_col, s.max_col);
+    cr_expect(s.edge_col <= s.p95_col, "seam %g, neighbouring columns up to %g (p95)", s.edge_col, s.p95_col);
     /* the curls, wrapped round: none inside the pipe, none far from it */
     PeelError err = {{0}};
     Reach oc = reach_of(peel_map_cylinder(d->radius), 'y');

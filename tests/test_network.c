@@ -363,9 +363,8 @@ Test(network, a_finer_grid_gives_the_same_network)
     /* h, h/2 and h/4 (h = 8.5 mm): the grid discretises the paint, so the
      * network converges as it is refined. The crack length and the mean
      * opening hold from h on (the opening was 32 % wider at h than at h/4
-     * when a march summed only the cells it met first, and the cells
-     * beside the crack were released as if they lay on it); the count of
-     * cracks holds from h/2 on (at h it is 0.8 of h/4's: docs/model.md,
+     * when a march summed only the cells it met first); the count of
+     * cracks holds from h/2 on (at h it is 0.75 of h/4's: docs/model.md,
      * "Networks, measured") */
     double v[3][3][SEEDS];
     for (int f = 0; f < 3; f++)
