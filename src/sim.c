@@ -33,7 +33,8 @@ typedef struct {
 
 typedef struct {
     int cell;
-    double falloff;  /* 1 - d / D_r where the march met the cell */
+    double falloff;  /* 1 - d / D_r at the middle of the cell's part on the march's side */
+    double shear;    /* 1 - d / D_r where the march met the cell (the adhesion test) */
     double angle;    /* relaxation direction */
 } Pending;
 
@@ -206,7 +207,7 @@ static double stress_along(const PeelCell *c, const Dir *d)
     return c->sigma[d->k0] * (1 - d->t) + c->sigma[d->k1] * d->t;
 }
 
-static void apply_release(Sim *s, int cell, double delta, const Dir *d, int may_detach)
+static void apply_release(Sim *s, int cell, double delta, double shear, const Dir *d)
 {
     PeelCell *c = &s->g->cells[cell];
     double h = s->g->h;
@@ -214,10 +215,10 @@ static void apply_release(Sim *s, int cell, double delta, const Dir *d, int may_
         /* a direction gives up at most the stress it still holds, so the
          * shear (released stress) never exceeds the stress there was */
         double release = fmin(delta / h * d->w2[k], c->sigma[k]);
+        if (fmin(shear / h * d->w2[k], c->sigma[k]) > c->sa && !c->detached)
+            mark_fresh(s, cell);
         c->sigma[k] = (float)(c->sigma[k] - release);
         c->delta[k] += (float)(release * h);
-        if (may_detach && release > c->sa && !c->detached)
-            mark_fresh(s, cell);
     }
     peel_grid_touch(s->g, cell);
     s->st->relax_updates++;
@@ -298,12 +299,23 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
             *seen = mark;
             if (pass == PASS_APPLY && side != TIP_SIDE)
                 memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
-            double falloff = 1 - d / dr;
+            /* the release is the cell's mean: the fall-off at the middle
+             * of the cell's part on this side of the march's start (read
+             * where the march met the cell, the crack's own cells and the
+             * first cells out were released over a whole cell's width as
+             * if they lay on the crack, and a coarse grid relaxed more
+             * than a fine one); the adhesion test takes the shear at the
+             * cell's near edge, where the march met it (a cell detaches
+             * when its paint does anywhere, 4.4) */
+            double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
+            double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
+            double lo = fmax(0, tc - half), hi = tc + half;
+            double shear = 1 - d / dr, falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
             double delta = stress_along(c, &dir) * h * falloff;
             if (pass == PASS_TENTATIVE) {
                 if (!c->detached) {
                     for (int k = 0; k < PEEL_DIRS; k++) {
-                        double release = fmin(delta / h * dir.w2[k], c->sigma[k]);
+                        double release = fmin(stress_along(c, &dir) * shear * dir.w2[k], c->sigma[k]);
                         if (release > c->sa) {
                             if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
                                 return s->oom = 1, 0;
@@ -317,9 +329,9 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
                  * has moved on or stopped */
                 if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
                     return s->oom = 1, 0;
-                s->pend[s->n_pend++] = (Pending){ci, falloff, dir.angle};
+                s->pend[s->n_pend++] = (Pending){ci, falloff, shear, dir.angle};
             } else
-                apply_release(s, ci, delta, &dir, side != TIP_SIDE);
+                apply_release(s, ci, delta, side != TIP_SIDE ? stress_along(c, &dir) * h * shear : 0, &dir);
         }
         if (pass == PASS_APPLY && side != TIP_SIDE) {
             /* the deformation: the released stress integrated along this
@@ -402,7 +414,7 @@ static void release_pending(Sim *s, int all)
         PeelCell *c = &s->g->cells[p.cell];
         Dir d = dir_of(p.angle);
         double delta = stress_along(c, &d) * s->g->h * p.falloff;
-        apply_release(s, p.cell, delta, &d, 1);
+        apply_release(s, p.cell, delta, stress_along(c, &d) * s->g->h * p.shear, &d);
     }
     s->n_pend = kept;
 }
@@ -482,6 +494,11 @@ static int visit_mark(void *user, int cell, double t)
  * stub parallel to it; real paint releases that stress over the few grains
  * beside the crack. Cracks still grow through these cells. */
 #define BIRTH_HALO 0.25 /* of the relaxation distance D_r, at least a cell */
+/* and of the border (peel_sim_create): a little less than beside a crack,
+ * whose two sides both relax (at 0.25 the flat panel kept too few cracks
+ * by its border to close its cells: 0.66 of its crack length closing one,
+ * 0.72 at 0.2) */
+#define BORDER_HALO 0.2
 
 static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
 {
@@ -1179,13 +1196,30 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     Sim *s = &ps->s;
     s->g = grid;
     s->def = def;
-    /* the border is a free edge, as a crack is: no birth beside it (one
-     * cell: the stress across it is released over about one cell) */
-    double r = grid->h;
+    /* the border is a free edge, as a crack is: no birth within
+     * BORDER_HALO of it. Within one cell only, the finer the grid the
+     * nearer the border cracks were born: on the flat panel 6 within 10 mm
+     * of it at h against 39 at h/4, most of them short cracks running into
+     * the border */
     for (int ci = 0; ci < grid->nx * grid->ny; ci++) {
         PeelVec2 q = peel_grid_cell_centre(grid, ci);
-        if (q.x < r || q.y < r || grid->width - q.x < r || grid->height - q.y < r)
-            grid->cells[ci].no_birth = 1;
+        double halo = fmax(grid->h, BORDER_HALO * grid->cells[ci].dr);
+        for (int axis = 0; axis < 2; axis++)
+            for (int hi = 0; hi < 2; hi++) {
+                double x = axis ? q.y : q.x, size = axis ? grid->height : grid->width;
+                double d = hi ? size - x : x;
+                if (d >= halo)
+                    continue;
+                /* where the surface goes on round (a wrapped axis, a
+                 * chart's seam), one cell, as before: the paint there is
+                 * no edge */
+                PeelVec2 e = axis ? peel_v2(q.x, hi ? size : 0) : peel_v2(hi ? size : 0, q.y), qq, qd;
+                PeelVec2 out = axis ? peel_v2(0, hi ? 1 : -1) : peel_v2(hi ? 1 : -1, 0);
+                int round = grid->wrap[axis] ||
+                            (grid->chart && peel_chart_cross_seam(grid->chart, e, out, 1.5 * grid->h, &qq, &qd));
+                if (d < (round ? grid->h : halo))
+                    grid->cells[ci].no_birth = 1;
+            }
     }
     s->net = &s->own_net;
     s->st = &s->own_st;

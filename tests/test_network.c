@@ -361,11 +361,11 @@ static Scale scale_of(const PeelSnapshot *s)
 Test(network, a_finer_grid_gives_the_same_network)
 {
     /* h, h/2 and h/4 (h = 8.5 mm): the grid discretises the paint, so the
-     * network converges as it is refined. The crack length and the mean
-     * opening hold from h on (the opening was 32 % wider at h than at h/4
-     * when a march summed only the cells it met first); the count of
-     * cracks holds from h/2 on (at h it is 0.75 of h/4's: docs/model.md,
-     * "Networks, measured") */
+     * network converges as it is refined. At h against h/4 the opening was
+     * 32 % wider when a march summed only the cells it met first, and there
+     * were 25 % fewer cracks when the cells by the crack were released as
+     * if they lay on it and cracks were born up to a cell from the border
+     * (docs/model.md, "Networks, measured") */
     double v[3][3][SEEDS];
     for (int f = 0; f < 3; f++)
         for (int s = 0; s < SEEDS; s++) {
@@ -379,7 +379,7 @@ Test(network, a_finer_grid_gives_the_same_network)
     static const char *what[3] = {"crack length per area", "cracks longer than 5 mm", "mean opening"};
     for (int q = 0; q < 3; q++) {
         double fine = median(v[2][q], SEEDS);
-        for (int f = q == 1 ? 1 : 0; f < 2; f++) {
+        for (int f = 0; f < 2; f++) {
             double coarse = median(v[f][q], SEEDS);
             cr_expect_leq(fabs(coarse / fine - 1), 0.15, "%s: %.4g at h/%d, %.4g at h/4", what[q], coarse, 1 << f, fine);
         }
