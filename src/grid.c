@@ -30,7 +30,8 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
     double nleaf = nb < 1e9 ? tree_leaves((int)nb) : 2 * nb;
     double grid = cells * (sizeof(PeelCell) + sizeof(int32_t)) +
                   (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
-                  2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid);
+                  2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid) +
+                  cells * PEEL_DIRS * sizeof(float); /* the simulation's stress before a side released it */
     /* a layer below is simulated while the one above may still be there
      * (a snapshot mid-way), with a byte a cell of where it is exposed; a
      * brittle paint's flakes are found with 4 ints and a byte a cell */

@@ -997,7 +997,6 @@ static void relax_tips(Sim *s)
     }
 }
 
-
 /* Moves the grown crack into the network with its final widths. */
 static int finish_crack(Sim *s)
 {
