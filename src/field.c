@@ -128,23 +128,29 @@ static double lattice(int64_t i, int64_t j, uint64_t seed)
     return (double)(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-static double value_noise(double x, double y, uint64_t seed)
+/* A lattice index i of a noise repeating every p cells (p 0: not). */
+static int64_t lattice_wrap(int64_t i, int64_t p) { return p > 0 ? ((i % p) + p) % p : i; }
+
+static double value_noise(double x, double y, uint64_t seed, int64_t px, int64_t py)
 {
     double x0 = floor(x), y0 = floor(y);
     double ax = x - x0, ay = y - y0;
     ax = ax * ax * (3 - 2 * ax);
     ay = ay * ay * (3 - 2 * ay);
     int64_t i = (int64_t)x0, j = (int64_t)y0;
-    double a = lattice(i, j, seed), b = lattice(i + 1, j, seed);
-    double c = lattice(i, j + 1, seed), d = lattice(i + 1, j + 1, seed);
+    int64_t i0 = lattice_wrap(i, px), i1 = lattice_wrap(i + 1, px);
+    int64_t j0 = lattice_wrap(j, py), j1 = lattice_wrap(j + 1, py);
+    double a = lattice(i0, j0, seed), b = lattice(i1, j0, seed);
+    double c = lattice(i0, j1, seed), d = lattice(i1, j1, seed);
     return (a * (1 - ax) + b * ax) * (1 - ay) + (c * (1 - ax) + d * ax) * ay;
 }
 
-double peel_noise_fbm(double x, double y, int octaves, uint64_t seed)
+double peel_noise_fbm_periodic(double x, double y, int octaves, uint64_t seed, int px, int py)
 {
     double sum = 0, amp = 1, norm = 0, f = 1;
     for (int o = 0; o < octaves; o++) {
-        sum += amp * value_noise(x * f, y * f, seed + (uint64_t)o * 7919u);
+        /* an octave f times as fine repeats every f times as many cells */
+        sum += amp * value_noise(x * f, y * f, seed + (uint64_t)o * 7919u, (int64_t)px << o, (int64_t)py << o);
         norm += amp;
         amp *= 0.5;
         f *= 2.0;
@@ -152,8 +158,13 @@ double peel_noise_fbm(double x, double y, int octaves, uint64_t seed)
     return norm > 0 ? sum / norm : 0;
 }
 
+double peel_noise_fbm(double x, double y, int octaves, uint64_t seed)
+{
+    return peel_noise_fbm_periodic(x, y, octaves, seed, 0, 0);
+}
+
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
-                       double h, uint64_t surface_seed)
+                       double h, const int wrap[2], uint64_t surface_seed)
 {
     double v = def->value;
     const PeelTextureDef *t = &def->texture;
@@ -165,9 +176,12 @@ double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
     if (def->noise.enabled) {
         const PeelNoiseDef *n = &def->noise;
         double s = n->scale > 0 ? n->scale : 1;
+        /* along a wrapped axis a whole number of noise cells round */
+        int px = wrap && wrap[0] ? (int)fmax(1, floor(w / s + 0.5)) : 0;
+        int py = wrap && wrap[1] ? (int)fmax(1, floor(h / s + 0.5)) : 0;
         double f = 1 + n->amplitude *
-                           peel_noise_fbm(x / s, y / s, n->octaves,
-                                          peel_hash64(n->seed) ^ surface_seed);
+                           peel_noise_fbm_periodic(px ? x * px / w : x / s, py ? y * py / h : y / s, n->octaves,
+                                                   peel_hash64(n->seed) ^ surface_seed, px, py);
         v *= f > 0 ? f : 0;
     }
     return v;

@@ -352,7 +352,7 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
             for (int q = q0; q < qn; q++) {
                 int c = w.queue[q];
                 b += peel_field_eval(&def->paint.brittleness, (c % nx + 0.5) * g->h, (c / nx + 0.5) * g->h,
-                                     def->width, def->height, seed);
+                                     def->width, def->height, def->wrap, seed);
             }
             b = fmin(fmax(b / size, 0), 1);
             off = b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;

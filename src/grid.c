@@ -58,10 +58,10 @@ typedef struct {
 static CellPaint cell_paint(const PeelSurfaceDef *def, uint64_t seed, double x, double y)
 {
     CellPaint p;
-    p.sig = peel_field_eval(&def->paint.stress, x, y, def->width, def->height, seed ^ 0x51);
-    p.sb = peel_field_eval(&def->paint.strength_break, x, y, def->width, def->height, seed ^ 0x5b);
+    p.sig = peel_field_eval(&def->paint.stress, x, y, def->width, def->height, def->wrap, seed ^ 0x51);
+    p.sb = peel_field_eval(&def->paint.strength_break, x, y, def->width, def->height, def->wrap, seed ^ 0x5b);
     p.sc = def->paint.has_strength_crack
-               ? peel_field_eval(&def->paint.strength_crack, x, y, def->width, def->height, seed ^ 0x5c)
+               ? peel_field_eval(&def->paint.strength_crack, x, y, def->width, def->height, def->wrap, seed ^ 0x5c)
                : 0;
     return p;
 }
@@ -230,8 +230,8 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
                 if (g->sc)
                     g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(sc, 1e-9);
             }
-            c->sa = (float)peel_field_eval(&def->paint.adhesion, x, y, def->width, def->height, seed ^ 0x5a);
-            c->dr = (float)fmax(peel_field_eval(&def->paint.relax_dist, x, y, def->width, def->height, seed ^ 0xd7),
+            c->sa = (float)peel_field_eval(&def->paint.adhesion, x, y, def->width, def->height, def->wrap, seed ^ 0x5a);
+            c->dr = (float)fmax(peel_field_eval(&def->paint.relax_dist, x, y, def->width, def->height, def->wrap, seed ^ 0xd7),
                                 g->h * 0.5);
             c->crack = PEEL_NO_CRACK;
         }

@@ -157,7 +157,7 @@ static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, const
                 PeelVec2 mid = peel_v2_add(st->p, peel_v2_scale(st->n, (sd ? -0.5 : 0.5) * (st->wc[sd] + st->wa[sd])));
                 st->brittle[sd] = def->paint.brittleness.value > 0
                                       ? fmin(fmax(peel_field_eval(&def->paint.brittleness, mid.x, mid.y, def->width,
-                                                                  def->height, bseed), 0), 1)
+                                                                  def->height, def->wrap, bseed), 0), 1)
                                       : 0;
                 st->gone[sd] = out->flakes.gone_cells &&
                                peel_flakes_beside(&out->flakes, st->p, sd ? peel_v2_scale(st->n, -1) : st->n,

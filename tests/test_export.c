@@ -276,12 +276,24 @@ Test(export, a_cylinder_wraps_round_its_seam_and_its_curls_stay_outside_it)
     uint16_t *mask = malloc(sizeof *mask * (size_t)w * h);
     peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
     Seam s = seam_of(mask, w, h);
-    /* no worse than the worst pair of neighbouring columns inside (a
-     * strip's edge can lie along the seam: here one ends at it, 0.052
-     * against 0.045 at the 95th percentile and 0.069 at the worst; and the
-     * simulation detaches paint across the seam a little less evenly than
-     * across a column inside: docs/model.md, "Networks, measured") */
-    cr_expect(s.edge_col <= s.max_col, "seam %g, neighbouring columns up to %g", s.edge_col, s.max_col);
+    cr_expect(s.edge_col <= s.p95_col, "seam %g, neighbouring columns up to %g (p95)", s.edge_col, s.p95_col);
+    /* nor has its paint: the break strength changes across the seam as
+     * between two columns inside (it jumped 14 times as much when the
+     * noise did not repeat round) */
+    {
+        const PeelGrid *g = r.grid;
+        double *col = malloc(sizeof *col * (size_t)g->nx);
+        for (int i = 0; i < g->nx; i++) {
+            col[i] = 0;
+            for (int j = 0; j < g->ny; j++)
+                col[i] += fabs(g->cells[j * g->nx + i].sb0 - g->cells[j * g->nx + (i + 1) % g->nx].sb0) / g->ny;
+        }
+        double seam_sb = col[g->nx - 1];
+        qsort(col, (size_t)g->nx - 1, sizeof *col, cmp_d);
+        cr_expect_leq(seam_sb, col[(int)(0.95 * (g->nx - 2))], "strength across the seam %g, inside up to %g (p95)",
+                      seam_sb, col[(int)(0.95 * (g->nx - 2))]);
+        free(col);
+    }
     /* the curls, wrapped round: none inside the pipe, none far from it */
     PeelError err = {{0}};
     Reach oc = reach_of(peel_map_cylinder(d->radius), 'y');

@@ -45,10 +45,16 @@ int peel_field_share(PeelFieldDef *def, const PeelFieldDef *owner, const char *b
 /* Bytes of a loaded texture's pixels (0: none, or borrowed). */
 double peel_field_texture_bytes(const PeelFieldDef *def);
 void peel_field_release(PeelFieldDef *def);
-/* The isotropic part at (x, y) on a surface of size w x h. */
+/* The isotropic part at (x, y) on a surface of size w x h. Along an axis
+ * that wraps (wrap NULL: none) the noise repeats with the surface, so the
+ * paint has no seam there: its scale is rounded so that a whole number of
+ * its cells goes round (peel_noise_fbm_periodic). */
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
-                       double h, uint64_t surface_seed);
+                       double h, const int wrap[2], uint64_t surface_seed);
 /* Fractal value noise in [-1, 1]. */
 double peel_noise_fbm(double x, double y, int octaves, uint64_t seed);
+/* The same, repeating every px in x and every py in y (whole numbers of
+ * lattice cells at the first octave; 0: not repeating that way). */
+double peel_noise_fbm_periodic(double x, double y, int octaves, uint64_t seed, int px, int py);
 
 #endif
