@@ -145,7 +145,9 @@ static double value_noise(double x, double y, uint64_t seed, int64_t px, int64_t
     return (a * (1 - ax) + b * ax) * (1 - ay) + (c * (1 - ax) + d * ax) * ay;
 }
 
-double peel_noise_fbm_periodic(double x, double y, int octaves, uint64_t seed, int px, int py)
+/* Fractal value noise repeating every px in x and every py in y (whole
+ * numbers of lattice cells at the first octave; 0: not repeating that way). */
+static double fbm_periodic(double x, double y, int octaves, uint64_t seed, int px, int py)
 {
     double sum = 0, amp = 1, norm = 0, f = 1;
     for (int o = 0; o < octaves; o++) {
@@ -160,7 +162,7 @@ double peel_noise_fbm_periodic(double x, double y, int octaves, uint64_t seed, i
 
 double peel_noise_fbm(double x, double y, int octaves, uint64_t seed)
 {
-    return peel_noise_fbm_periodic(x, y, octaves, seed, 0, 0);
+    return fbm_periodic(x, y, octaves, seed, 0, 0);
 }
 
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
@@ -180,8 +182,8 @@ double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
         int px = wrap && wrap[0] ? (int)fmax(1, floor(w / s + 0.5)) : 0;
         int py = wrap && wrap[1] ? (int)fmax(1, floor(h / s + 0.5)) : 0;
         double f = 1 + n->amplitude *
-                           peel_noise_fbm_periodic(px ? x * px / w : x / s, py ? y * py / h : y / s, n->octaves,
-                                                   peel_hash64(n->seed) ^ surface_seed, px, py);
+                           fbm_periodic(px ? x * px / w : x / s, py ? y * py / h : y / s, n->octaves,
+                                        peel_hash64(n->seed) ^ surface_seed, px, py);
         v *= f > 0 ? f : 0;
     }
     return v;

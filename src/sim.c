@@ -202,21 +202,35 @@ static Dir dir_from(PeelVec2 r, double angle)
 static Dir dir_of(double angle) { return dir_from(peel_v2(cos(angle), sin(angle)), angle); }
 
 /* The stress of a cell in the direction. */
-static double stress_along(const PeelCell *c, const Dir *d)
+/* The stress of direction samples sigma in the direction. */
+static double stress_of(const float sigma[PEEL_DIRS], const Dir *d)
 {
-    return c->sigma[d->k0] * (1 - d->t) + c->sigma[d->k1] * d->t;
+    return sigma[d->k0] * (1 - d->t) + sigma[d->k1] * d->t;
 }
 
-static void apply_release(Sim *s, int cell, double delta, double shear, const Dir *d)
+/* Whether a release at fall-off f shears the cell's paint off: a direction
+ * gives up at most the stress it still holds, so the shear (released
+ * stress) never exceeds the stress there was; above the adhesion in any
+ * direction the cell detaches (4.4). */
+static int shears_off(const PeelCell *c, const Dir *d, double f)
+{
+    double across = stress_of(c->sigma, d) * f;
+    for (int k = 0; k < PEEL_DIRS; k++)
+        if (fmin(across * d->w2[k], c->sigma[k]) > c->sa)
+            return 1;
+    return 0;
+}
+
+/* Releases the cell's stress at fall-off falloff; the adhesion test takes
+ * the fall-off shear (0: the paint does not come loose). */
+static void apply_release(Sim *s, int cell, const Dir *d, double falloff, double shear)
 {
     PeelCell *c = &s->g->cells[cell];
-    double h = s->g->h;
+    double h = s->g->h, across = stress_of(c->sigma, d) * falloff;
+    if (shear > 0 && !c->detached && shears_off(c, d, shear))
+        mark_fresh(s, cell);
     for (int k = 0; k < PEEL_DIRS; k++) {
-        /* a direction gives up at most the stress it still holds, so the
-         * shear (released stress) never exceeds the stress there was */
-        double release = fmin(delta / h * d->w2[k], c->sigma[k]);
-        if (fmin(shear / h * d->w2[k], c->sigma[k]) > c->sa && !c->detached)
-            mark_fresh(s, cell);
+        double release = fmin(across * d->w2[k], c->sigma[k]);
         c->sigma[k] = (float)(c->sigma[k] - release);
         c->delta[k] += (float)(release * h);
     }
@@ -297,49 +311,47 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
          * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
         if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
             *seen = mark;
-            if (pass == PASS_APPLY && side != TIP_SIDE)
-                memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
-            /* the release is the cell's mean: the fall-off at the middle
-             * of the cell's part on this side of the march's start (read
-             * where the march met the cell, the crack's own cells and the
-             * first cells out were released over a whole cell's width as
-             * if they lay on the crack, and a coarse grid relaxed more
-             * than a fine one); the adhesion test takes the shear at the
-             * cell's near edge, where the march met it (a cell detaches
-             * when its paint does anywhere, 4.4) */
-            double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
-            double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
-            double lo = fmax(0, tc - half), hi = tc + half;
-            double shear = 1 - d / dr, falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
-            double delta = stress_along(c, &dir) * h * falloff;
+            double shear = 1 - d / dr;
             if (pass == PASS_TENTATIVE) {
-                if (!c->detached) {
-                    for (int k = 0; k < PEEL_DIRS; k++) {
-                        double release = fmin(stress_along(c, &dir) * shear * dir.w2[k], c->sigma[k]);
-                        if (release > c->sa) {
-                            if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
-                                return s->oom = 1, 0;
-                            s->detach[s->n_detach++] = ci;
-                            break;
-                        }
-                    }
+                if (!c->detached && shears_off(c, &dir, shear)) {
+                    if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
+                        return s->oom = 1, 0;
+                    s->detach[s->n_detach++] = ci;
                 }
-            } else if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
-                /* this cell drives the next step: relax it when the end
-                 * has moved on or stopped */
-                if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
-                    return s->oom = 1, 0;
-                s->pend[s->n_pend++] = (Pending){ci, falloff, shear, dir.angle};
-            } else
-                apply_release(s, ci, delta, side != TIP_SIDE ? stress_along(c, &dir) * h * shear : 0, &dir);
+            } else {
+                if (side != TIP_SIDE)
+                    memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
+                /* the release is the cell's mean: the fall-off at the
+                 * middle of the cell's part on this side of the march's
+                 * start (read where the march met the cell, the crack's own
+                 * cells and the first cells out were released over a whole
+                 * cell's width as if they lay on the crack, and a coarse
+                 * grid relaxed more than a fine one); the adhesion test
+                 * takes the shear at the cell's near edge, where the march
+                 * met it (a cell detaches when its paint does anywhere,
+                 * 4.4) */
+                double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
+                double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
+                double lo = fmax(0, tc - half), hi = tc + half;
+                double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
+                if (side == TIP_SIDE)
+                    shear = 0; /* the fan beyond a tip detaches no paint */
+                if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
+                    /* this cell drives the next step: relax it when the end
+                     * has moved on or stopped */
+                    if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
+                        return s->oom = 1, 0;
+                    s->pend[s->n_pend++] = (Pending){ci, falloff, shear, dir.angle};
+                } else
+                    apply_release(s, ci, &dir, falloff, shear);
+            }
         }
         if (pass == PASS_APPLY && side != TIP_SIDE) {
             /* the deformation: the released stress integrated along this
              * march (the stress the cell had before this side released
              * it, at each step's middle) */
-            const float *pre = &s->pre[(size_t)ci * PEEL_DIRS];
             double x = gd > 0 ? d : 0.25 * step, w = gd > 0 ? step : 0.5 * step;
-            sum += (pre[dir.k0] * (1 - dir.t) + pre[dir.k1] * dir.t) * fmax(0, 1 - x / dr) * w;
+            sum += stress_of(&s->pre[(size_t)ci * PEEL_DIRS], &dir) * fmax(0, 1 - x / dr) * w;
         }
         if (!was_detached)
             d += step;
@@ -411,10 +423,8 @@ static void release_pending(Sim *s, int all)
             s->pend[kept++] = p;
             continue;
         }
-        PeelCell *c = &s->g->cells[p.cell];
         Dir d = dir_of(p.angle);
-        double delta = stress_along(c, &d) * s->g->h * p.falloff;
-        apply_release(s, p.cell, delta, stress_along(c, &d) * s->g->h * p.shear, &d);
+        apply_release(s, p.cell, &d, p.falloff, p.shear);
     }
     s->n_pend = kept;
 }

@@ -48,13 +48,10 @@ void peel_field_release(PeelFieldDef *def);
 /* The isotropic part at (x, y) on a surface of size w x h. Along an axis
  * that wraps (wrap NULL: none) the noise repeats with the surface, so the
  * paint has no seam there: its scale is rounded so that a whole number of
- * its cells goes round (peel_noise_fbm_periodic). */
+ * its cells goes round. */
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
                        double h, const int wrap[2], uint64_t surface_seed);
 /* Fractal value noise in [-1, 1]. */
 double peel_noise_fbm(double x, double y, int octaves, uint64_t seed);
-/* The same, repeating every px in x and every py in y (whole numbers of
- * lattice cells at the first octave; 0: not repeating that way). */
-double peel_noise_fbm_periodic(double x, double y, int octaves, uint64_t seed, int px, int py);
 
 #endif
