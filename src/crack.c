@@ -141,3 +141,14 @@ double peel_crack_length(const PeelCrack *c)
         l += peel_v2_len(peel_v2_sub(c->pts[i + 1], c->pts[i]));
     return l;
 }
+
+double peel_network_loose_area(const PeelNetwork *net)
+{
+    double a = 0;
+    for (int k = 0; k < net->n; k++) {
+        const PeelCrack *c = &net->cracks[k];
+        for (int i = 0; i + 1 < c->n; i++)
+            a += (c->segs[i].wa[0] + c->segs[i].wa[1]) * peel_v2_len(peel_v2_sub(c->pts[i + 1], c->pts[i]));
+    }
+    return a;
+}

@@ -28,7 +28,7 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
     double cells = nx * ny, nb = ceil(nx / BLOCK) * ceil(ny / BLOCK);
     /* the tree's leaves are the next power of two: at most twice the blocks */
     double nleaf = nb < 1e9 ? tree_leaves((int)nb) : 2 * nb;
-    double grid = cells * (sizeof(PeelCell) + sizeof(int32_t)) +
+    double grid = cells * (sizeof(PeelCell) + sizeof(int32_t) + 2 * (sizeof(float) + 1)) +
                   (def->paint.has_strength_crack ? cells * PEEL_DIRS * sizeof(float) : 0) +
                   2 * nleaf * (sizeof(float) + sizeof(int)) + nb * (1 + sizeof(int)) + sizeof(PeelGrid) +
                   cells * PEEL_DIRS * sizeof(float); /* the simulation's stress before a side released it */
@@ -198,6 +198,10 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->owner = malloc(sizeof *g->owner * n);
     for (size_t i = 0; g->owner && i < n; i++)
         g->owner[i] = PEEL_NO_CRACK;
+    g->loose = malloc(sizeof *g->loose * 2 * n);
+    for (size_t i = 0; g->loose && i < 2 * n; i++)
+        g->loose[i] = -1;
+    g->nloose = calloc(2 * n, 1);
     g->sc_factor = def->paint.strength_crack_factor;
     if (def->paint.has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
         g->cells = (free(g->cells), NULL);
@@ -209,7 +213,7 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
     g->dirty = calloc((size_t)nb, 1);
     g->dirty_list = malloc(sizeof(int) * (size_t)nb);
-    if (!g->cells || !g->owner || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
+    if (!g->cells || !g->owner || !g->loose || !g->nloose || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);
         return -1;
@@ -259,6 +263,8 @@ void peel_grid_destroy(PeelGrid *g)
     if (!g)
         return;
     free(g->owner);
+    free(g->loose);
+    free(g->nloose);
     free(g->outside);
     free(g->metric);
     free(g->cells);
@@ -419,11 +425,15 @@ double peel_grid_max_ratio(PeelGrid *g, int *cell)
 }
 
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
-                                   int own, double max_dist)
+                                   int own, int side, double max_dist)
 {
     /* attached paint must hold over a whole cell (three samples h/2
      * apart): one attached cell in a detached band does not hold a peel */
     double step = g->h * 0.5, first = -1;
+    /* where the paint of the last loose sample's cell stops being loose
+     * (its loose strip's edge, finer than a cell; HUGE_VAL: the whole
+     * cell), so that the attached paint begins there */
+    double edge = 0;
     int run = 0;
     for (double d = 0; d < max_dist; d += step) {
         int c = peel_grid_cell_at(g, peel_v2_add(p, peel_v2_scale(dir, d)));
@@ -448,14 +458,20 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
         int owner = g->owner[c];
         if (cell->detached && owner != PEEL_NO_CRACK && owner < own)
             return first >= 0 ? first : d;
-        if (!cell->detached || (owner != PEEL_NO_CRACK && owner > own)) {
+        int loose = cell->detached && !(owner != PEEL_NO_CRACK && owner > own);
+        /* a cell loose only up to its strip's edge is attached beyond it */
+        float at = owner == own ? g->loose[2 * (size_t)c + side] : -1;
+        if (loose && at >= 0 && d >= at)
+            loose = 0;
+        if (!loose) {
             if (run++ == 0)
-                first = d;
+                first = fmin(d, edge);
             if (run >= 3)
                 return first;
         } else {
             run = 0;
             first = -1;
+            edge = at >= 0 ? at : HUGE_VAL;
         }
     }
     return first >= 0 ? first : max_dist;
@@ -469,7 +485,8 @@ double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec
     if (m < 1)
         m = 1;
     PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
-    if (peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0)
+    int side = peel_v2_dot(normal, peel_v2_add(ba, bb)) < 0;
+    if (side)
         normal = peel_v2_scale(normal, -1);
     /* the mean over the side's marches: a minimum would let one attached
      * cell at a segment's end cancel the whole segment's peel */
@@ -482,7 +499,7 @@ double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec
             r = normal;
         int ci = peel_grid_cell_at(g, q);
         double dr = ci >= 0 ? g->cells[ci].dr : 0;
-        sum += peel_grid_attached_distance(g, q, r, own, reach * dr);
+        sum += peel_grid_attached_distance(g, q, r, own, side, reach * dr);
     }
     return sum / m;
 }

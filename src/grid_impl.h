@@ -54,6 +54,13 @@ struct PeelGrid {
      * attached, or detached by hand in a test): that crack curls it, and
      * no later crack takes it (model.md, "Time") */
     int32_t *owner;
+    /* two floats a cell, one per side of the crack that detached it (0:
+     * its left): how far from that crack its paint came loose, along the
+     * side's marches (sim.c: the loose strip's edge, found finer than a
+     * cell; 0: not on that side); -1: the whole cell (not measured:
+     * detached by hand in a test) */
+    float *loose;
+    uint8_t *nloose; /* how many marches each of those is the mean of */
     /* a chart's (chart.h): 1 where a cell is off the object; NULL for a
      * plane or a whole cylinder */
     uint8_t *outside;

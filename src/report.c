@@ -40,17 +40,18 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
     int n = scene->n_surfaces;
     long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
-    double secs = 0, state = 0;
+    double secs = 0, state = 0, loose = 0, area = 0;
     peel_writer_printf(w, "{\n  \"scene\": \"%s\",\n  \"surfaces\": [\n", scene->name);
     for (int i = 0; i < n; i++) {
         const PeelSurfaceResult *s = &r[i];
         peel_writer_printf(w,
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
                            "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
-                           "\"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g}%s\n",
+                           "\"detached_share\": %.4f, \"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g}%s\n",
                            s->def->name, s->cracks, s->snap.sim.segments, s->merged_segments, s->snap.grid_cells,
-                           s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells, s->snap.sim.relax_updates,
-                           s->sim_seconds, s->snap.age, i + 1 < n ? "," : "");
+                           s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells,
+                           s->loose_area / (s->snap.width * s->snap.height),
+                           s->snap.sim.relax_updates, s->sim_seconds, s->snap.age, i + 1 < n ? "," : "");
         cracks += s->cracks;
         segs += s->snap.sim.segments;
         merged += s->merged_segments;
@@ -58,14 +59,17 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
         polys += s->polygons;
         junctions += s->snap.sim.junctions;
         detached += s->snap.sim.detached_cells;
+        loose += s->loose_area;
+        area += s->snap.width * s->snap.height;
         secs += s->sim_seconds;
         state += s->snap.state_bytes;
     }
     peel_writer_printf(w,
                        "  ],\n  \"totals\": {\"cracks\": %lld, \"segments\": %lld, \"segments_after_merge\": %lld, "
                        "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %lld, \"detached_cells\": %lld, "
-                       "\"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f}\n}\n",
-                       cracks, segs, merged, cells, polys, junctions, detached, secs, state / 1048576.0,
+                       "\"detached_share\": %.4f, \"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f}\n}\n",
+                       cracks, segs, merged, cells, polys, junctions, detached, area > 0 ? loose / area : 0, secs,
+                       state / 1048576.0,
                        peel_report_peak_rss_mb());
     return 0;
 }

@@ -62,7 +62,7 @@ static const Key keys[] = {
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
     FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
-    FLD("paint.adhesion", paint.adhesion, 0.97, 0.0, 1e9),
+    FLD("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9),
     FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
     I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),

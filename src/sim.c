@@ -80,6 +80,9 @@ typedef struct {
     int n_detach, cap_detach;
     float *pre;        /* per cell, its stress before the crack side being
                         * relaxed released it (PEEL_DIRS a cell) */
+    double *edge;      /* per march of a segment side, where the tentative
+                        * pass found the loose strip ends */
+    int cap_edge;
     int *fresh;        /* cells detached by the current crack */
     int n_fresh, cap_fresh;
     uint32_t stamp;    /* per crack side and its tips: a cell is relaxed
@@ -208,18 +211,22 @@ static double stress_of(const float sigma[PEEL_DIRS], const Dir *d)
     return sigma[d->k0] * (1 - d->t) + sigma[d->k1] * d->t;
 }
 
-/* Whether a release at fall-off f shears the cell's paint off: a direction
- * gives up at most the stress it still holds, so the shear (released
- * stress) never exceeds the stress there was; above the adhesion in any
- * direction the cell detaches (4.4). */
-static int shears_off(const PeelCell *c, const Dir *d, double f)
+/* The fall-off above which a release shears the paint of stress sigma
+ * and adhesion sa off (HUGE_VAL: none does): a direction gives up at most
+ * the stress it still holds, so the shear (released stress) never exceeds
+ * the stress there was; above the adhesion in any direction the paint
+ * comes loose (4.4). */
+static double shear_limit(const float sigma[PEEL_DIRS], float sa, const Dir *d)
 {
-    double across = stress_of(c->sigma, d) * f;
+    double across = stress_of(sigma, d), lim = HUGE_VAL;
     for (int k = 0; k < PEEL_DIRS; k++)
-        if (fmin(across * d->w2[k], c->sigma[k]) > c->sa)
-            return 1;
-    return 0;
+        if (sigma[k] > sa && across * d->w2[k] > 0)
+            lim = fmin(lim, sa / (across * d->w2[k]));
+    return lim;
 }
+
+/* Whether a release at fall-off f shears the cell's paint off. */
+static int shears_off(const PeelCell *c, const Dir *d, double f) { return f > shear_limit(c->sigma, c->sa, d); }
 
 /* Releases the cell's stress at fall-off falloff; the adhesion test takes
  * the fall-off shear (0: the paint does not come loose). */
@@ -260,6 +267,14 @@ static int near_active_end(const Sim *s, PeelVec2 q)
 
 enum { PASS_TENTATIVE, PASS_APPLY };
 
+/* The share of the loose strip a release found that its own relaxation
+ * treats as of null size. The strip comes loose during the release, from
+ * the crack outwards: over the release, the paint beyond has on average
+ * half of it loose. Taken whole, the loosening ran on over a second
+ * strip as wide, and over adhesion 1.0 ... 0.8 on the flat panel one 0.1
+ * step loosened up to 27 % of the surface (docs/model.md, "Adhesion"). */
+#define LOOSE_NULL 0.5
+
 /* The march side of the fan beyond a free tip (relax_tips): it releases
  * the stress across the crack, in cells neither flank's marches reached,
  * and detaches no paint. */
@@ -269,11 +284,19 @@ enum { PASS_TENTATIVE, PASS_APPLY };
  * through attached cells; each cell is released once per crack side, and
  * the march returns the deformation integrated along it (the stress each
  * cell had before this side released it; the tentative pass and the fan
- * beyond a tip return 0). In the
- * tentative pass nothing changes but the list of cells that this release
- * will detach; the apply pass then treats them as of null size, so the
- * linear fall-off moves further out where adhesion is lost. */
-static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
+ * beyond a tip return 0).
+ *
+ * Adhesion is found finer than a cell. In the tentative pass nothing
+ * changes but the list of cells that this release will detach, and *edge
+ * is set to where along the march the paint stops coming loose: the
+ * distance at which the shear, falling off linearly, drops to what the
+ * cell's adhesion holds. The apply pass then treats that loose strip as of
+ * null size over LOOSE_NULL of its width (loose paint holds no stress), so
+ * the linear fall-off moves further out where adhesion is lost; it finds
+ * the strip's edge again so, and gives it to the loose cells (grid_impl.h):
+ * the adhesion widths W_a are measured to it
+ * (peel_grid_attached_distance). */
+static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *edge)
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0;
@@ -292,7 +315,10 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
     if (mt)
         dr /= peel_metric_stretch(mt, r);
     double reach = s->def->relax_reach * dr;
-    double d = 0;
+    /* run: the distance through paint not detached before this crack; the
+     * apply pass's d leaves out the loose strip the tentative pass found */
+    double run = 0, strip = pass == PASS_APPLY && side != TIP_SIDE ? LOOSE_NULL * *edge : 0, loose = 0;
+    int open = side != TIP_SIDE; /* still in the loose strip */
     for (double gd = 0; gd <= reach; gd += step) {
         int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
         if (ci < 0)
@@ -302,14 +328,21 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
             break; /* stress does not pass across another crack */
         if (c->crack == s->cur.id && gd > 1.5 * h)
             break; /* nor across a far part of this one */
+        double d = fmax(0, run - strip);
         if (d >= dr)
             break;
-        int was_detached = c->detached == 1 || c->detached == DETACHED_NOW;
+        int was_detached = c->detached == 1; /* by an older crack */
         uint32_t *seen = pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
         uint32_t mark = pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)side;
         /* once per side; the fan beyond a tip passes cells either side
          * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
         if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
+            if (pass == PASS_APPLY && c->detached != 1 && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
+                /* first met by this crack: nothing of it loose yet (an
+                 * older crack's march may have found it loose but left it
+                 * on) */
+                for (int sd = 0; sd < 2; sd++)
+                    g->loose[2 * (size_t)ci + sd] = 0, g->nloose[2 * (size_t)ci + sd] = 0;
             *seen = mark;
             double shear = 1 - d / dr;
             if (pass == PASS_TENTATIVE) {
@@ -323,17 +356,17 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
                     memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
                 /* the release is the cell's mean: the fall-off at the
                  * middle of the cell's part on this side of the march's
-                 * start (read where the march met the cell, the crack's own
-                 * cells and the first cells out were released over a whole
-                 * cell's width as if they lay on the crack, and a coarse
-                 * grid relaxed more than a fine one); the adhesion test
-                 * takes the shear at the cell's near edge, where the march
-                 * met it (a cell detaches when its paint does anywhere,
-                 * 4.4) */
+                 * start, less the paint of null size before it (read where
+                 * the march met the cell, the crack's own cells and the
+                 * first cells out were released over a whole cell's width
+                 * as if they lay on the crack, and a coarse grid relaxed
+                 * more than a fine one); the adhesion test takes the shear
+                 * at the cell's near edge, where the march met it (a cell
+                 * detaches when its paint does anywhere, 4.4) */
                 double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
                 double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
                 double lo = fmax(0, tc - half), hi = tc + half;
-                double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - d)) / dr);
+                double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - run) - strip) / dr);
                 if (side == TIP_SIDE)
                     shear = 0; /* the fan beyond a tip detaches no paint */
                 if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
@@ -346,6 +379,16 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
                     apply_release(s, ci, &dir, falloff, shear);
             }
         }
+        if (open) {
+            /* the paint here is loose while the shear exceeds what it
+             * holds: up to d = D_r (1 - limit), inside this step */
+            const float *sg = pass == PASS_APPLY ? &s->pre[(size_t)ci * PEEL_DIRS] : c->sigma;
+            double upto = dr * (1 - shear_limit(sg, c->sa, &dir)) - d;
+            if (was_detached || upto <= 0)
+                open = 0;
+            else
+                loose = gd + fmin(step, upto);
+        }
         if (pass == PASS_APPLY && side != TIP_SIDE) {
             /* the deformation: the released stress integrated along this
              * march (the stress the cell had before this side released
@@ -354,7 +397,27 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r)
             sum += stress_of(&s->pre[(size_t)ci * PEEL_DIRS], &dir) * fmax(0, 1 - x / dr) * w;
         }
         if (!was_detached)
-            d += step;
+            run += step;
+    }
+    if (side == TIP_SIDE)
+        return sum;
+    if (pass == PASS_TENTATIVE) {
+        *edge = loose;
+        return sum;
+    }
+    /* the strip's edge, into the cells of the strip: each side of a cell
+     * keeps the mean over the marches that found it loose (the furthest
+     * grew with the number of marches a cell lies under, so with the cell
+     * size: W_a came out 15 % wider at h than at h / 4 on the flat panel) */
+    for (double gd = 0; gd < loose; gd += step) {
+        int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
+        if (ci < 0)
+            break;
+        size_t at = 2 * (size_t)ci + (size_t)side;
+        if (g->nloose[at] < UINT8_MAX) {
+            g->nloose[at]++;
+            g->loose[at] = (float)(g->loose[at] + (loose - g->loose[at]) / g->nloose[at]);
+        }
     }
     return sum;
 }
@@ -377,6 +440,10 @@ static void relax_segment(Sim *s, int k)
         m = 1;
     PeelVec2 normal = peel_v2_left(peel_v2_norm(peel_v2_sub(b, a)));
     const float *mt = peel_grid_metric(s->g, start);
+    if (peel_array_reserve(&s->edge, &s->cap_edge, m, sizeof *s->edge)) {
+        s->oom = 1;
+        return;
+    }
     for (int side = 0; side < 2; side++) {
         double sgn = side == 0 ? 1 : -1;
         s->n_detach = 0;
@@ -390,7 +457,7 @@ static void relax_segment(Sim *s, int k)
                     r = normal;
                 if (mt) /* square to the crack on the object */
                     r = peel_metric_normal(mt, r);
-                sum += march(s, pass, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn));
+                sum += march(s, pass, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn), &s->edge[j]);
             }
             if (pass == PASS_TENTATIVE) {
                 for (int i = 0; i < s->n_detach; i++)
@@ -1002,7 +1069,7 @@ static void relax_tips(Sim *s)
         for (int k = 0; k < m; k++) {
             double a = M_PI * ((k + 0.5) / m - 0.5);
             PeelVec2 r = peel_v2(t.x * cos(a) - t.y * sin(a), t.x * sin(a) + t.y * cos(a));
-            march(s, PASS_APPLY, TIP_SIDE, tip, r);
+            march(s, PASS_APPLY, TIP_SIDE, tip, r, NULL);
         }
     }
 }
@@ -1189,6 +1256,7 @@ static void sim_free(Sim *s)
     free(s->detach);
     free(s->fresh);
     free(s->pre);
+    free(s->edge);
     free(s->onward);
     peel_network_free(&s->own_net);
 }

@@ -251,7 +251,7 @@ check "--set paint.adhesion=0.5 keeps the field's noise (the surface's own, and 
   test \$(grep -A1 'adhesion = { value = 0.5;' '$T/set1.txt' | grep -c 'noise = {') -eq 6 &&
   grep -A1 'adhesion = { value = 0.5;' '$T/set1.txt' | grep -q 'noise = { scale = 0.25; octaves = 2; amplitude = 0.12; seed = 3; }' &&
   '$PEEL' scenes/door.scene --set p2:paint.adhesion=0.5 --print-scene > '$T/set2.txt' &&
-  test \$(grep -c 'adhesion = { value = 0.5;' '$T/set2.txt') -eq 1 && test \$(grep -c 'adhesion = { value = 0.93;' '$T/set2.txt') -eq 4"
+  test \$(grep -c 'adhesion = { value = 0.5;' '$T/set2.txt') -eq 1 && test \$(grep -c 'adhesion = { value = 0.845;' '$T/set2.txt') -eq 4"
 check "--set takes a list: paint.strength_break.dir=[0.8, 0.9, 1.1, 0.9]; a bad list is refused" sh -c "
   '$PEEL' tests/scenes/tiny.scene --set 'paint.strength_break.dir=[0.8, 0.9, 1.1, 0.9]' --print-scene |
     grep -q 'strength_break = { value = [0-9.]*; dir = \[0.8, 0.9, 1.1, 0.9\]' &&
@@ -294,15 +294,15 @@ for size in "0.6 0.4" "1.0 0.75" "2.0 1.5" "0.2 0.3"; do
       match($0, /"cracks": [0-9]+/); c = substr($0, RSTART + 10, RLENGTH - 10) + 0
       match($0, /"grid_cells": [0-9]+/); g = substr($0, RSTART + 14, RLENGTH - 14) + 0
       match($0, /"polygons": [0-9]+/); p = substr($0, RSTART + 12, RLENGTH - 12) + 0
-      match($0, /"detached_cells": [0-9]+/); d = substr($0, RSTART + 18, RLENGTH - 18) + 0
-      ok = c >= 20 && g > 0 && d / g <= 0.10 && d > 0 && p <= 100000
-      printf "cracks %d, detached %.1f %%, triangles %d\n", c, 100 * d / g, p }
+      match($0, /"detached_share": [0-9.]+/); d = substr($0, RSTART + 18, RLENGTH - 18) + 0
+      ok = c >= 20 && g > 0 && d <= 0.10 && d > 0 && p <= 100000
+      printf "cracks %d, detached %.1f %%, triangles %d\n", c, 100 * d, p }
     END { exit !ok }' "$T/plain/stats.json"
 done
 check "defaults: --print-scene shows the default strength's noise and the lighter adhesion" sh -c "
   '$PEEL' scenes/plain.scene --print-scene > '$T/plain.txt' &&
   grep -A1 'strength_break = { value = 0.8;' '$T/plain.txt' | grep -q 'noise = { scale = 0.15; octaves = 4; amplitude = 0.2;' &&
-  grep -q 'adhesion = { value = 0.97;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
+  grep -q 'adhesion = { value = 0.92;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
 
 # ---- tiling: tile = true ----
 check "tile = true: no crack ends at a border, some run on past an edge, the maps are written" sh -c "
@@ -516,7 +516,7 @@ check "a TIFF texture without the plugin: one message naming it, exit 1" sh -c "
     [ $i -gt 1 ] && echo ','
     echo "{ name = \"s$i\"; width = 1.5; height = 1.5; cell_size = 0.01; seed = $i;
       paint = { strength_break = { value = 0.8; noise = { scale = 0.2; amplitude = 0.2; }; };
-                relax_dist = 0.05; adhesion = 0.85; }; sim = { max_cracks = 100; }; mask = { width = 64; }; }"
+                relax_dist = 0.05; adhesion = 0.78; }; sim = { max_cracks = 100; }; mask = { width = 64; }; }"
   done
   echo ');'
 } > "$T/many.scene"

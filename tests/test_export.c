@@ -180,6 +180,43 @@ static Seam seam_of(const uint16_t *px, int w, int h)
     return s;
 }
 
+/* How features run on across the last column into the first (the last row
+ * into the first): of the pixel pairs across the seam where either is a
+ * feature (off the picture's commonest value: base in a mask, a raised
+ * curl in a height map), the share where both are; against the same for
+ * neighbouring columns (rows) inside, the least of them. A mean difference
+ * could not tell a seam from a feature's edge that happens to run along
+ * the border (one of every twenty surfaces over the 95th percentile). */
+typedef struct {
+    double edge_col, min_col, edge_row, min_row;
+} Onward;
+
+static double onward_line(const uint16_t *a, const uint16_t *b, int n, int stride, int bg)
+{
+    int either = 0, both = 0;
+    for (int i = 0; i < n; i++) {
+        int fa = abs(a[(size_t)i * stride] - bg) > 655, fb = abs(b[(size_t)i * stride] - bg) > 655;
+        either += fa || fb;
+        both += fa && fb;
+    }
+    return either ? (double)both / either : 1;
+}
+
+static Onward onward_of(const uint16_t *px, int w, int h)
+{
+    int *hist = calloc(65536, sizeof *hist), bg = 0;
+    for (size_t i = 0; i < (size_t)w * h; i++)
+        if (++hist[px[i]] > hist[bg])
+            bg = px[i];
+    free(hist);
+    Onward o = {onward_line(px, px + w - 1, h, w, bg), 1, onward_line(px, px + (size_t)(h - 1) * w, w, 1, bg), 1};
+    for (int i = 0; i + 1 < w; i++)
+        o.min_col = fmin(o.min_col, onward_line(px + i, px + i + 1, h, w, bg));
+    for (int j = 0; j + 1 < h; j++)
+        o.min_row = fmin(o.min_row, onward_line(px + (size_t)j * w, px + (size_t)(j + 1) * w, w, 1, bg));
+    return o;
+}
+
 #define TILE_SCENE(tile)                                                                           \
     "surfaces = ({ width = 0.6; height = 0.4; cell_size = 0.004; seed = %d; " tile                 \
     " paint = { adhesion = 0.9; }; sim = { max_cracks = 80; }; mask = { width = 600; }; });"
@@ -222,16 +259,17 @@ Test(export, a_tiled_surface_wraps_and_its_mask_and_height_map_tile)
                 crossing += k->pts[p].x < 0 || k->pts[p].x > r.def.width || k->pts[p].y < 0 || k->pts[p].y > r.def.height;
         }
         cr_expect_gt(crossing, 0, "seed %d: no crack crosses an edge", seed);
-        Seam m = seam_of(mask, w, h), hm = seam_of(height, w, h), um = seam_of(umask, w, h);
+        Onward m = onward_of(mask, w, h), hm = onward_of(height, w, h), um = onward_of(umask, w, h);
         /* the opposite edges meet as neighbouring columns and rows inside do */
-        cr_expect(m.edge_col <= m.p95_col && m.edge_row <= m.p95_row, "seed %d: mask seam %g / %g (p95 %g / %g)", seed,
-                  m.edge_col, m.edge_row, m.p95_col, m.p95_row);
-        cr_expect(hm.edge_col <= hm.max_col && hm.edge_row <= hm.max_row, "seed %d: height seam %g / %g (max %g / %g)",
-                  seed, hm.edge_col, hm.edge_row, hm.max_col, hm.max_row);
+        cr_expect(m.edge_col >= m.min_col && m.edge_row >= m.min_row, "seed %d: mask seam %g / %g (inside %g / %g)",
+                  seed, m.edge_col, m.edge_row, m.min_col, m.min_row);
+        cr_expect(hm.edge_col >= hm.min_col && hm.edge_row >= hm.min_row,
+                  "seed %d: height seam %g / %g (inside %g / %g)", seed, hm.edge_col, hm.edge_row, hm.min_col,
+                  hm.min_row);
         /* and the same surface untiled does not: the mask's check can fail
          * (one of its seams is enough) */
-        cr_expect(um.edge_col > um.p95_col || um.edge_row > um.p95_row, "seed %d: untiled seam %g / %g (p95 %g / %g)",
-                  seed, um.edge_col, um.edge_row, um.p95_col, um.p95_row);
+        cr_expect(um.edge_col < um.min_col || um.edge_row < um.min_row, "seed %d: untiled seam %g / %g (inside %g / %g)",
+                  seed, um.edge_col, um.edge_row, um.min_col, um.min_row);
         free(mask), free(height), free(umask), free(uheight);
         run_free(&r);
         run_free(&u);

@@ -342,7 +342,9 @@ Test(flake, brittle_curls_break_where_they_roll_too_far)
 static PeelSurfaceDef panel(double brittleness)
 {
     PeelSurfaceDef d = flat_panel(0, 0.0085);
-    d.paint.adhesion.value = 0.9;
+    /* 0.9 before the loose strips were found finer than a cell (docs/model.md,
+     * "Adhesion"): too few cells then came loose to break off */
+    d.paint.adhesion.value = 0.85;
     d.paint.brittleness.value = brittleness;
     return d;
 }

@@ -309,7 +309,10 @@ Test(network, run_to_exhaustion_the_cracks_close_into_cells)
 
 Test(network, peeling_grows_smoothly_as_adhesion_weakens)
 {
-    /* adhesion 1.2, 1.1, ..., 0.4 over the same panel */
+    /* adhesion 1.2, 1.1, ..., 0.4 over the same panel; the detached share is
+     * the loose strips' area (stats.json's detached_share). With a loose
+     * strip wholly of null size to the release that loosened it, 0.9 -> 0.8
+     * added 0.26 - 0.27 (docs/model.md, "Adhesion") */
     for (int s = 0; s < SEEDS; s++) {
         double prev = -1;
         for (int k = 0; k <= 8; k++) {
@@ -317,7 +320,7 @@ Test(network, peeling_grows_smoothly_as_adhesion_weakens)
             d.paint.adhesion.value = 1.2 - 0.1 * k;
             Run r;
             simulate(&d, &r);
-            double share = (double)r.snap.sim.detached_cells / r.snap.grid_cells;
+            double share = peel_network_loose_area(&r.snap.net) / (d.width * d.height);
             run_free(&r);
             if (k == 0)
                 cr_expect_lt(share, 0.01, "seed %d: adhesion 1.2 above the stress peels %.3f", s, share);
@@ -334,14 +337,14 @@ Test(network, peeling_grows_smoothly_as_adhesion_weakens)
 }
 
 typedef struct {
-    double length_per_area, long_cracks, opening;
+    double length_per_area, long_cracks, opening, detached;
 } Scale;
 
 /* Total crack length per area, cracks longer than 5 mm, length-weighted
- * mean opening. */
+ * mean opening, detached share. */
 static Scale scale_of(const PeelSnapshot *s)
 {
-    Scale m = {0, 0, 0};
+    Scale m = {0, 0, 0, peel_network_loose_area(&s->net) / (s->width * s->height)};
     double ol = 0, len = 0;
     for (int c = 0; c < s->net.n; c++) {
         const PeelCrack *k = &s->net.cracks[c];
@@ -364,20 +367,21 @@ Test(network, a_finer_grid_gives_the_same_network)
      * network converges as it is refined. At h against h/4 the opening was
      * 32 % wider when a march summed only the cells it met first, and there
      * were 25 % fewer cracks when the cells by the crack were released as
-     * if they lay on it and cracks were born up to a cell from the border
-     * (docs/model.md, "Networks, measured") */
-    double v[3][3][SEEDS];
+     * if they lay on it and cracks were born up to a cell from the border,
+     * and 190 % more paint came loose when whole cells detached wherever any
+     * of their paint did (docs/model.md, "Networks, measured") */
+    double v[3][4][SEEDS];
     for (int f = 0; f < 3; f++)
         for (int s = 0; s < SEEDS; s++) {
             PeelSurfaceDef d = flat(s, 0.0085 / (1 << f));
             Run r;
             simulate(&d, &r);
             Scale m = scale_of(&r.snap);
-            v[f][0][s] = m.length_per_area, v[f][1][s] = m.long_cracks, v[f][2][s] = m.opening;
+            v[f][0][s] = m.length_per_area, v[f][1][s] = m.long_cracks, v[f][2][s] = m.opening, v[f][3][s] = m.detached;
             run_free(&r);
         }
-    static const char *what[3] = {"crack length per area", "cracks longer than 5 mm", "mean opening"};
-    for (int q = 0; q < 3; q++) {
+    static const char *what[4] = {"crack length per area", "cracks longer than 5 mm", "mean opening", "detached share"};
+    for (int q = 0; q < 4; q++) {
         double fine = median(v[2][q], SEEDS);
         for (int f = 0; f < 2; f++) {
             double coarse = median(v[f][q], SEEDS);

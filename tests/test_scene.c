@@ -205,13 +205,13 @@ Test(scene, units_are_printed_and_checked_in_the_scene_unit)
     cr_expect(strstr(err.msg, "'units' must be \"m\", \"cm\", \"mm\" or \"in\""), "%s", err.msg);
 }
 
-/* detached cells of a simulated def */
-static long long detached_of(const PeelSurfaceDef *def, int *cracks)
+/* the detached share (stats.json's detached_share) of a simulated def */
+static double detached_of(const PeelSurfaceDef *def, int *cracks)
 {
     Run r;
     memset(&r, 0, sizeof r);
     run_def(def, &r);
-    long long d = peel_grid_detached_cells(r.grid);
+    double d = peel_network_loose_area(&r.snap.net) / (def->width * def->height);
     *cracks = r.snap.net.n;
     run_free(&r);
     return d;
@@ -221,7 +221,7 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
 {
     static const double cv[] = {0, 0.1, 0.25, 0.5, 0.75, 1};
     int last_cracks = -1;
-    long long last_det = -1, cells = 0;
+    double last_det = -1;
     for (int k = 0; k < 6; k++) {
         char text[256];
         snprintf(text, sizeof text, "surfaces = ({ name = \"board\"; width = 1.0; height = 0.75; coverage = %g; });", cv[k]);
@@ -230,21 +230,15 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
         cr_assert_eq(load_text(text, &s, &err, NULL, 0), 0, "%s", err.msg);
         cr_expect_eq(s.surfaces[0].coverage, 0.5, "coverage is folded in when read");
         int cracks;
-        long long det = detached_of(&s.surfaces[0], &cracks);
-        int nx, ny;
-        PeelGrid *g;
-        cr_assert_eq(peel_grid_create(&s.surfaces[0], &g, &err), 0);
-        peel_grid_dims(g, &nx, &ny);
-        peel_grid_destroy(g);
-        cells = (long long)nx * ny;
-        cr_expect(cracks >= last_cracks && det >= last_det, "coverage %g: %d cracks, %lld detached, after %d, %lld", cv[k],
+        double det = detached_of(&s.surfaces[0], &cracks);
+        cr_expect(cracks >= last_cracks && det >= last_det, "coverage %g: %d cracks, %.3f detached, after %d, %.3f", cv[k],
                   cracks, det, last_cracks, last_det);
         if (cv[k] == 0)
             cr_expect_eq(cracks, 0, "fresh paint");
         if (cv[k] == 0.1)
-            cr_expect(cracks > 0 && cracks <= 15 && det < cells / 20, "a few cracks: %d, %lld detached", cracks, det);
+            cr_expect(cracks > 0 && cracks <= 15 && det < 0.05, "a few cracks: %d, %.3f detached", cracks, det);
         if (cv[k] == 1)
-            cr_expect(det > cells / 4, "heavy peeling: %lld of %lld detached", det, cells);
+            cr_expect(det > 0.25, "heavy peeling: %.3f detached", det);
         last_cracks = cracks, last_det = det;
         peel_scene_free(&s);
     }

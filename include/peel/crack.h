@@ -74,5 +74,9 @@ double peel_crack_vertex_width(const PeelCrack *c, int i, PeelWidth which, int s
 /* A deep copy (for snapshots). Returns 0 or -1 (no memory, out empty). */
 int peel_network_copy(const PeelNetwork *from, PeelNetwork *out);
 double peel_crack_length(const PeelCrack *c);
+/* The area of the paint that came loose along the cracks: both sides'
+ * adhesion widths W_a integrated along every path (docs/model.md,
+ * "Adhesion"). */
+double peel_network_loose_area(const PeelNetwork *net);
 
 #endif

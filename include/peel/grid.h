@@ -67,13 +67,16 @@ int peel_grid_off_chart(const PeelGrid *g, int cell);
  * (4.4): the first of three attached samples in a row, h/2 apart; it stops
  * at the border, at max_dist, at paint another crack detached, or at half
  * the way to a cell of an older crack (the midline: detached paint has one
- * owner); a later crack's cells are passed over. */
+ * owner); a later crack's cells are passed over. Paint that own's side
+ * `side` (0: the left of its path) found loose only part way across a cell
+ * is attached beyond that edge. */
 double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
-                                   int own, double max_dist);
+                                   int own, int side, double max_dist);
 
 /* Adhesion width W_a (4.4) of one side of segment a-b with end bisectors
- * ba, bb (pointing to that side): the mean over marches h/2 apart of the
- * attached distance, each march reaching at most reach D_r. */
+ * ba, bb (pointing to that side: the left of a-b is side 0): the mean over
+ * marches h/2 apart of the attached distance, each march reaching at most
+ * reach D_r. */
 double peel_grid_side_adhesion(const PeelGrid *g, double reach, int own, PeelVec2 a, PeelVec2 b,
                                PeelVec2 ba, PeelVec2 bb);
 /* W_a of every segment side of a crack, smoothed along it. */

@@ -18,6 +18,7 @@ typedef struct PeelSurfaceResult {
      * then copy them. NULL: formatted from snap. */
     PeelWriter *part[2];
     int cracks, merged_segments; /* kept when the paths are freed */
+    double loose_area;           /* peel_network_loose_area, kept so too */
 } PeelSurfaceResult;
 
 /* A run: its scene and what each surface came to. */
