@@ -304,6 +304,21 @@ check "defaults: --print-scene shows the default strength's noise and the lighte
   grep -A1 'strength_break = { value = 0.8;' '$T/plain.txt' | grep -q 'noise = { scale = 0.15; octaves = 4; amplitude = 0.2;' &&
   grep -q 'adhesion = { value = 0.92;' '$T/plain.txt' && grep -q 'max_cracks = 60;' '$T/plain.txt'"
 
+# ---- the paper's Table 2: the figures within x 2 of its counts ----
+table2() { # table2 SCENE CRACKS SEGMENTS AFTER_MERGE POLYGONS (the paper's)
+  "$PEEL" "scenes/$1.scene" --out "$T/t2_$1" --quiet &&
+  awk -v c="$2" -v s="$3" -v m="$4" -v p="$5" '
+    function near(ours, paper) { return ours >= paper / 2 && ours <= paper * 2 }
+    function num(key) { match(t, "\"" key "\": [0-9]+"); return substr(t, RSTART + length(key) + 4, RLENGTH - length(key) - 4) + 0 }
+    /"totals"/ { t = $0 }
+    END { printf "cracks %d, segments %d, after merge %d, polygons %d\n", num("cracks"), num("segments"), num("segments_after_merge"), num("polygons")
+          exit !(near(num("cracks"), c) && near(num("segments"), s) && near(num("segments_after_merge"), m) && near(num("polygons"), p)) }' \
+    "$T/t2_$1/stats.json"
+}
+check "Table 2: the door within x 2 of the paper's cracks, segments, segments after merge and polygons" table2 door 200 2900 1200 400000
+check "Table 2: the shutters within x 2 of the paper's" table2 shutters 200 1500 850 150000
+check "Table 2: the wall within x 2 of the paper's" table2 wall 30 700 250 130000
+
 # ---- tiling: tile = true ----
 check "tile = true: no crack ends at a border, some run on past an edge, the maps are written" sh -c "
   '$PEEL' tests/scenes/sign.scene --out '$T/tile' --quiet --set tile=true --export height,state &&

@@ -134,7 +134,7 @@ static inline PeelSurfaceDef flat_panel(int seed, double h)
     d.paint.strength_break.noise = (PeelNoiseDef){1, 0.12, 4, 0.2, 0};
     d.paint.strength_crack_factor = 0.85;
     d.paint.relax_dist.value = 0.05;
-    d.paint.adhesion.value = 0.98;
+    d.paint.adhesion.value = 0.89;
     d.paint.adhesion.noise = (PeelNoiseDef){1, 0.25, 2, 0.12, 3};
     d.sim.max_cracks = 100000;
     d.sim.width_scale = 0.45;

@@ -602,10 +602,6 @@ Test(chart, cracks_on_a_chart_squeezed_one_way_are_as_dense_and_as_undirected_as
         PeelChart *ch[2] = {&cf, &cs};
         for (int k = 0; k < 2; k++) {
             PeelSurfaceDef d = mesh_def(ch[k], seed, k ? 0.0025 : 0.004);
-            /* weaker than the flat panel's 0.98, so that its paint peels
-             * enough to curl: at 0.98 the loose strips beside the openings
-             * are mostly narrower than curl.min_width, and that paint stays */
-            d.paint.adhesion.value = 0.9;
             Run r;
             memset(&r, 0, sizeof r);
             run_def(&d, &r);
