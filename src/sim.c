@@ -218,11 +218,13 @@ static double stress_of(const float sigma[PEEL_DIRS], const Dir *d)
  * comes loose (4.4). */
 static double shear_limit(const float sigma[PEEL_DIRS], float sa, const Dir *d)
 {
-    double across = stress_of(sigma, d), lim = HUGE_VAL;
+    /* the least sa / (across w2_k) over the directions that hold more
+     * than sa: the one of the largest share */
+    double w = 0, across = stress_of(sigma, d);
     for (int k = 0; k < PEEL_DIRS; k++)
-        if (sigma[k] > sa && across * d->w2[k] > 0)
-            lim = fmin(lim, sa / (across * d->w2[k]));
-    return lim;
+        if (sigma[k] > sa && d->w2[k] > w)
+            w = d->w2[k];
+    return across * w > 0 ? sa / (across * w) : HUGE_VAL;
 }
 
 /* Whether a release at fall-off f shears the cell's paint off. */

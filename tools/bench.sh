@@ -117,7 +117,7 @@ name = "scale";
 surfaces = ({ name = "s"; width = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }');
   height = $(awk -v s="$side" 'BEGIN { printf "%.2f", s * 0.01 }'); cell_size = 0.01; seed = 7;
   paint = { stress = 1.0; strength_break = { value = 0.8; noise = { scale = 0.2; amplitude = 0.2; }; };
-            relax_dist = 0.05; adhesion = 0.85; };
+            relax_dist = 0.05; adhesion = 0.78; };
   sim = { max_cracks = $cracks; }; mask = { width = 1024; }; curl = { max_poly = 0.03; }; });
 EOS
   n=$RUNS
