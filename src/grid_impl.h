@@ -60,7 +60,7 @@ struct PeelGrid {
      * cell; 0: not on that side); -1: the whole cell (not measured:
      * detached by hand in a test) */
     float *loose;
-    uint8_t *nloose; /* how many marches each of those is the mean of */
+    uint8_t *nloose; /* how many march samples each of those is the mean of */
     /* a chart's (chart.h): 1 where a cell is off the object; NULL for a
      * plane or a whole cylinder */
     uint8_t *outside;

@@ -22,7 +22,9 @@
  * this crack began (of null size for the relaxation); DETACHED_NEW, by
  * this crack (not yet null, or one crack's release would run along its own
  * path and peel the whole surface); DETACHED_NOW, found by the tentative
- * pass of the segment side being relaxed (null for that side). */
+ * pass of the segment side being relaxed (detached once that side is; what
+ * of it is null to that side's release is the loose strip's share,
+ * LOOSE_NULL, not the whole cell). */
 #define DETACHED_NEW 2
 #define DETACHED_NOW 3
 
@@ -408,9 +410,10 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
         return sum;
     }
     /* the strip's edge, into the cells of the strip: each side of a cell
-     * keeps the mean over the marches that found it loose (the furthest
-     * grew with the number of marches a cell lies under, so with the cell
-     * size: W_a came out 15 % wider at h than at h / 4 on the flat panel) */
+     * keeps the mean over the march samples that found it loose (the
+     * furthest grew with the number of marches a cell lies under, so with
+     * the cell size: W_a came out 15 % wider at h than at h / 4 on the flat
+     * panel) */
     for (double gd = 0; gd < loose; gd += step) {
         int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
         if (ci < 0)
