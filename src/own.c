@@ -456,9 +456,21 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
         }
         for (int j = 0; j < all[i].n; j++)
             for (int sd = 0; sd < 2; sd++) {
-                if (st[j].gone[sd] || !(st[j].outer[sd] > st[j].wc[sd]))
+                if (st[j].gone[sd])
                     continue;
                 PeelVec2 dir = sd ? peel_v2_scale(st[j].n, -1) : st[j].n;
+                if (!(st[j].outer[sd] > st[j].wc[sd])) {
+                    /* no strip here, but one beside: the curl's rows
+                     * towards its point start here (curl.c), so where the
+                     * opening already reaches an older crack's strip the
+                     * station counts as cut and the point rows stay out */
+                    int beside = (j > 0 && st[j - 1].outer[sd] > st[j - 1].wc[sd]) ||
+                                 (j + 1 < all[i].n && st[j + 1].outer[sd] > st[j + 1].wc[sd]);
+                    double w = fmax(st[j].wc[sd], h);
+                    if (beside && row_clip(&ix, i, st[j].s, st[j].p, dir, w, h) < w)
+                        st[j].owned[sd] = 1;
+                    continue;
+                }
                 double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
                 cut[2 * j + sd] = t < st[j].outer[sd];
                 st[j].owned[sd] |= cut[2 * j + sd];

@@ -1113,12 +1113,20 @@ Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
      * added: at a T-junction the younger crack's opening lies under the
      * older one's strip, and rows towards the younger one's point, before
      * the first of the owners' cuts, laid paint there (66 pairs): where the
-     * owners cut a station's strip the sheet starts at that cut */
-    static const int seeds[2] = {4, 1};
-    for (int k = 0; k < 2; k++) {
+     * owners cut a station's strip the sheet starts at that cut. With 1
+     * added and adhesion 0.66: a younger crack whose path crosses an older
+     * one's strip edge where its own strip narrows to nothing, and the
+     * curl's rows towards that point (curl.c) reached 0.5 mm over the older
+     * sheet (90 pairs): a station without a strip whose opening reaches an
+     * older strip counts as cut */
+    static const int seeds[3] = {4, 1, 1};
+    static const double adhesion[3] = {0, 0, 0.66};
+    for (int k = 0; k < 3; k++) {
         PeelError err = {{0}};
         Run r;
         load_seeded("scenes/wall.scene", seeds[k], &r);
+        if (adhesion[k] > 0)
+            r.scene.surfaces[0].paint.adhesion.value = adhesion[k];
         run_def(&r.scene.surfaces[0], &r);
         PeelCurlDef def = r.def.curl;
         def.thickness = 0;
@@ -1127,7 +1135,8 @@ Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
         cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_flat, &t, &faces, &err), 0, "%s", err.msg);
         cr_assert_gt(t.n, 10000, "%d flat triangles", t.n);
         long long x = flat_overlaps(&t, 1e-9);
-        cr_expect_eq(x, 0, "seed +%d: %lld pairs of flat curl triangles of two cracks over each other", seeds[k], x);
+        cr_expect_eq(x, 0, "seed +%d (adhesion %g): %lld pairs of flat curl triangles of two cracks over each other",
+                     seeds[k], adhesion[k] > 0 ? adhesion[k] : r.scene.surfaces[0].paint.adhesion.value, x);
         free(t.p);
         free(t.chunk);
         run_free(&r);
