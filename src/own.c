@@ -462,8 +462,9 @@ int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width
                 if (!(st[j].outer[sd] > st[j].wc[sd])) {
                     /* no strip here, but one beside: the curl's rows
                      * towards its point start here (curl.c), so where the
-                     * opening already reaches an older crack's strip the
-                     * station counts as cut and the point rows stay out */
+                     * opening (a cell, if narrower) already reaches an
+                     * older crack's strip the station counts as cut and the
+                     * point rows stay out */
                     int beside = (j > 0 && st[j - 1].outer[sd] > st[j - 1].wc[sd]) ||
                                  (j + 1 < all[i].n && st[j + 1].outer[sd] > st[j + 1].wc[sd]);
                     double w = fmax(st[j].wc[sd], h);

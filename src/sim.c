@@ -21,12 +21,9 @@
 /* Cell adhesion states during a crack: ATTACHED 0; DETACHED 1, before
  * this crack began (of null size for the relaxation); DETACHED_NEW, by
  * this crack (not yet null, or one crack's release would run along its own
- * path and peel the whole surface); DETACHED_NOW, found by the tentative
- * pass of the segment side being relaxed (detached once that side is; what
- * of it is null to that side's release is the loose strip's share,
- * LOOSE_NULL, not the whole cell). */
+ * path and peel the whole surface: what of its own loose paint a release
+ * treats as null is the strip's share, LOOSE_NULL). */
 #define DETACHED_NEW 2
-#define DETACHED_NOW 3
 
 typedef struct {
     double wsum[2];  /* summed deformation over the marches, per side */
@@ -78,8 +75,6 @@ typedef struct {
     Grow cur;
     Pending *pend;
     int n_pend, cap_pend;
-    int *detach;       /* cells that the tentative pass will detach */
-    int n_detach, cap_detach;
     float *pre;        /* per cell, its stress before the crack side being
                         * relaxed released it (PEEL_DIRS a cell) */
     double *edge;      /* per march of a segment side, where the tentative
@@ -206,7 +201,6 @@ static Dir dir_from(PeelVec2 r, double angle)
 
 static Dir dir_of(double angle) { return dir_from(peel_v2(cos(angle), sin(angle)), angle); }
 
-/* The stress of a cell in the direction. */
 /* The stress of direction samples sigma in the direction. */
 static double stress_of(const float sigma[PEEL_DIRS], const Dir *d)
 {
@@ -291,8 +285,9 @@ enum { PASS_TENTATIVE, PASS_APPLY };
  * beyond a tip return 0).
  *
  * Adhesion is found finer than a cell. In the tentative pass nothing
- * changes but the list of cells that this release will detach, and *edge
- * is set to where along the march the paint stops coming loose: the
+ * changes but the cells this release detaches (by this crack: not yet of
+ * null size), and *edge is set to where along the march the paint stops
+ * coming loose: the
  * distance at which the shear, falling off linearly, drops to what the
  * cell's adhesion holds. The apply pass then treats that loose strip as of
  * null size over LOOSE_NULL of its width (loose paint holds no stress), so
@@ -350,11 +345,8 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
             *seen = mark;
             double shear = 1 - d / dr;
             if (pass == PASS_TENTATIVE) {
-                if (!c->detached && shears_off(c, &dir, shear)) {
-                    if (peel_array_reserve(&s->detach, &s->cap_detach, s->n_detach + 1, sizeof *s->detach))
-                        return s->oom = 1, 0;
-                    s->detach[s->n_detach++] = ci;
-                }
+                if (!c->detached && shears_off(c, &dir, shear))
+                    mark_fresh(s, ci);
             } else {
                 if (side != TIP_SIDE)
                     memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
@@ -451,7 +443,6 @@ static void relax_segment(Sim *s, int k)
     }
     for (int side = 0; side < 2; side++) {
         double sgn = side == 0 ? 1 : -1;
-        s->n_detach = 0;
         for (int pass = PASS_TENTATIVE; pass <= PASS_APPLY; pass++) {
             s->probe++;
             double sum = 0;
@@ -464,19 +455,8 @@ static void relax_segment(Sim *s, int k)
                     r = peel_metric_normal(mt, r);
                 sum += march(s, pass, side, peel_v2_lerp(a, b, t), peel_v2_scale(r, sgn), &s->edge[j]);
             }
-            if (pass == PASS_TENTATIVE) {
-                for (int i = 0; i < s->n_detach; i++)
-                    s->g->cells[s->detach[i]].detached = DETACHED_NOW;
+            if (pass == PASS_TENTATIVE)
                 continue;
-            }
-            /* what the tentative pass foresaw is now detached by this crack */
-            for (int i = 0; i < s->n_detach; i++) {
-                PeelCell *cell = &s->g->cells[s->detach[i]];
-                if (cell->detached == DETACHED_NOW) {
-                    cell->detached = 0;
-                    mark_fresh(s, s->detach[i]);
-                }
-            }
             GrowSeg *gs = gseg(c, k);
             gs->wsum[side] += sum;
             gs->nmarch[side] += m;
@@ -1258,7 +1238,6 @@ static void sim_free(Sim *s)
         free(s->cur.seg[e]);
     }
     free(s->pend);
-    free(s->detach);
     free(s->fresh);
     free(s->pre);
     free(s->edge);

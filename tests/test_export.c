@@ -149,11 +149,10 @@ static double line_diff(const uint16_t *a, const uint16_t *b, int n, int stride)
     return s / n / 65535.0;
 }
 
-/* How the last column meets the first (and the last row the first),
- * against the neighbouring columns (rows) inside: the largest interior
- * difference, and the 95th percentile of them. */
+/* How the last column meets the first, against the neighbouring columns
+ * inside: the 95th percentile of their differences. */
 typedef struct {
-    double edge_col, max_col, p95_col, edge_row, max_row, p95_row;
+    double edge_col, p95_col;
 } Seam;
 
 static int cmp_d(const void *a, const void *b)
@@ -165,17 +164,12 @@ static int cmp_d(const void *a, const void *b)
 static Seam seam_of(const uint16_t *px, int w, int h)
 {
     Seam s;
-    double *d = malloc(sizeof *d * (size_t)(w > h ? w : h));
+    double *d = malloc(sizeof *d * (size_t)w);
     for (int i = 0; i + 1 < w; i++)
         d[i] = line_diff(px + i, px + i + 1, h, w);
     qsort(d, (size_t)w - 1, sizeof *d, cmp_d);
-    s.max_col = d[w - 2], s.p95_col = d[(int)(0.95 * (w - 2))];
+    s.p95_col = d[(int)(0.95 * (w - 2))];
     s.edge_col = line_diff(px, px + w - 1, h, w);
-    for (int j = 0; j + 1 < h; j++)
-        d[j] = line_diff(px + (size_t)j * w, px + (size_t)(j + 1) * w, w, 1);
-    qsort(d, (size_t)h - 1, sizeof *d, cmp_d);
-    s.max_row = d[h - 2], s.p95_row = d[(int)(0.95 * (h - 2))];
-    s.edge_row = line_diff(px, px + (size_t)(h - 1) * w, w, 1);
     free(d);
     return s;
 }
