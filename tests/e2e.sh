@@ -13,11 +13,17 @@ check() { # check "what" command...
   what=$1
   shift
   n=$((n + 1))
+  touch "$T/.start"
   if "$@" >"$T/out.$n" 2>&1; then
     echo "ok $n - $what"
   else
     echo "not ok $n - $what"
     sed 's/^/    /' "$T/out.$n" | tail -15
+    # the reason is often in a log the check wrote (POV-Ray's): its tail
+    find "$T" -name '*.log' -newer "$T/.start" 2>/dev/null | while read -r log; do
+      echo "    -- $log:"
+      tail -8 "$log" | sed 's/^/    /'
+    done
   fi
 }
 
@@ -467,7 +473,7 @@ if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
   # a mask's open area: (m - 0.5) x -1000, clamped, is 1 where it shows
   # what is under its layer; dilated 3x3 for a pixel of grace
   check "layers: rendered, each layer shows only inside the openings of the layers above (to a pixel), and each shows" sh -c "
-    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W1024 +H683 -A +WT2 +L'$OLDPWD/povray' +L. +Oflat.png > pov.log 2>&1 &&
+    cd '$T/ly' && povray -D +I'$top/tests/scenes/layers.pov' +W1024 +H683 -A +WT2 +L'$top/povray' +L. +Oflat.png > pov.log 2>&1 &&
     g=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 --dilate 3x3 \
       flat.png --ch G --subc 0.5 --mulc 1000 --clamp:min=0:max=1 --swap --mulc -1 --addc 1 --mul --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
     b=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 \
@@ -478,7 +484,7 @@ if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
     echo \"outside: layer 2 \$g, layer 3 \$b; shown: \$sg \$sb\" &&
     awk -v g=\"\$g\" -v b=\"\$b\" -v sg=\"\$sg\" -v sb=\"\$sb\" 'BEGIN { exit !(g == 0 && b == 0 && sg > 0.5 && sb > 0.5) }'"
   check "layers: the layered surface renders with its curls" sh -c "
-    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W160 +H107 -A +WT2 Declare=Layers_Curls=1 +L'$OLDPWD/povray' +L. +Ocurls.png > pov2.log 2>&1 && test -s curls.png"
+    cd '$T/ly' && povray -D +I'$top/tests/scenes/layers.pov' +W160 +H107 -A +WT2 Declare=Layers_Curls=1 +L'$top/povray' +L. +Ocurls.png > pov2.log 2>&1 && test -s curls.png"
 else
   n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
   n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
