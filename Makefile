@@ -20,8 +20,8 @@ RUNS ?= 5
 SCALE_MAX ?= 12800000
 
 WARN = -Wall -Wextra -pedantic -Wmissing-prototypes -Werror -Wno-format-truncation
-CFLAGS_ALL = -std=c11 $(WARN) -Iinclude -D_POSIX_C_SOURCE=200809L -MMD -MP
-CXXFLAGS_ALL = -std=c++17 -Wall -Wextra -Werror -Iinclude -MMD -MP
+CFLAGS_ALL = -std=c11 $(WARN) -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L -MMD -MP
+CXXFLAGS_ALL = -std=c++17 -Wall -Wextra -Werror -Iinclude -Isrc -MMD -MP
 ifeq ($(DEBUG),1)
 OPT = -O0 -g
 else
@@ -39,16 +39,16 @@ else
 B = build
 endif
 LIBS = -lconfig -lpng -lm -lpthread
-# OpenImageIO is loaded only for textures that are not PNG (src/image.h)
+# OpenImageIO is loaded only for textures that are not PNG (src/io/image.h)
 OIIO_LIBS = -lOpenImageIO -lOpenImageIO_Util
 
-LIB_SRC = $(filter-out src/main.c,$(wildcard src/*.c))
+LIB_SRC = $(wildcard src/*/*.c)
 LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/obj/%.o)
 TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test test-alloc help figures table2 textures meshes bench fuzz clean refresh-references install uninstall FORCE
+.PHONY: all deps test check stages test-alloc help figures table2 textures meshes bench fuzz clean refresh-references install uninstall FORCE
 
 all: $(B)/peel
 
@@ -63,12 +63,15 @@ deps: build/.deps-ok
 $(B)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
-$(B)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
+$(B)/peel_oiio.so: src/io/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_ALL) $(OPT) -fPIC -shared -o $@ $< $(OIIO_LIBS) $(LDSAN)
 $(B)/libpeel.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
-$(B)/peel: $(B)/obj/main.o $(B)/libpeel.a | $(B)/peel_oiio.so
+$(B)/obj/app/main.o: app/main.c | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
+$(B)/peel: $(B)/obj/app/main.o $(B)/libpeel.a | $(B)/peel_oiio.so
 	$(CC) $(OPT) $(LDSAN) -o $@ $^ $(LIBS)
 
 # ---- strength textures (committed; `make textures` makes them again) ----
@@ -262,6 +265,11 @@ $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -Isrc -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
 test: $(TEST_BIN) $(B)/peel
 	@B=$(B) sh tests/run.sh
+check: test
+
+# every include follows the stages' order (tools/stages.sh)
+stages:
+	@sh tools/stages.sh
 
 # every allocation failing in turn (tests/failalloc.sh)
 test-alloc:
@@ -290,7 +298,8 @@ help:
 	@echo "  make meshes        make the vase's mesh, scenes/vase.obj, again (tools/lathe.c)"
 	@echo "  make bench         the performance benchmark (build/bench.json; RUNS=$(RUNS) runs a case, SCALE_MAX=$(SCALE_MAX) cells)"
 	@echo "  make fuzz          libFuzzer over scene parsing, texture loading and OBJ reading (FUZZ_SECONDS=$(FUZZ_SECONDS) each)"
-	@echo "  make test          every test; ends with 'N passed, N failed'"
+	@echo "  make test          every test; ends with 'N passed, N failed' (make check: the same)"
+	@echo "  make stages        check that every include follows the stages' order (src/core ... src/run)"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
 	@echo "  make install       PREFIX=$(PREFIX): bin/peel, lib/peel/peel_oiio.so, share/peel/povray/ (make uninstall)"
 	@echo "  make refresh-references  new golden files and reference images after a deliberate change"
@@ -307,7 +316,7 @@ clean:
 	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
--include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*.d) $(wildcard $(B)/tests/*.d)
+-include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*/*.d) $(wildcard $(B)/tests/*.d)
 
 # After a deliberate change of the model or the writers: new golden files
 # and reference image for tests/e2e.sh (look at the picture before committing).

@@ -8,15 +8,15 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "peel/crack.h"
-#include "peel/grid.h"
-#include "peel/curl.h"
-#include "peel/map.h"
-#include "peel/merge.h"
-#include "peel/scene.h"
-#include "peel/sim.h"
-#include "peel/surface.h"
-#include "grid_impl.h" /* white-box: the cells (src/) */
+#include "model/crack.h"
+#include "model/grid.h"
+#include "out/curl.h"
+#include "shape/map.h"
+#include "strip/merge.h"
+#include "scene/scene.h"
+#include "model/sim.h"
+#include "strip/surface.h"
+#include "model/grid_impl.h" /* white-box: the cells (src/) */
 
 /* A scratch folder per test process. */
 static inline const char *tmp_dir(void)
@@ -50,7 +50,7 @@ static inline int load_text(const char *text, PeelScene *scene, PeelError *err,
     PeelSceneOptions o = peel_scene_options_default();
     o.sets = sets;
     o.n_sets = n_sets;
-    return peel_scene_load(write_tmp("t.scene", text), &o, scene, err);
+    return peel_scene_read(write_tmp("t.scene", text), &o, scene, err);
 }
 
 /* The scene as --print-scene prints it, in a string to free. */
@@ -103,7 +103,7 @@ static inline void run_free(Run *r)
     peel_snapshot_free(&r->snap);
     peel_surface_destroy(r->surf);
     if (r->scene.surfaces)
-        peel_scene_free(&r->scene);
+        peel_scene_clear(&r->scene);
 }
 
 /* A shipped scene read with `seed` added to its surfaces' seeds (as
@@ -115,7 +115,7 @@ static inline void load_seeded(const char *path, long long seed, Run *r)
     o.has_seed = 1;
     PeelError err = {{0}};
     memset(r, 0, sizeof *r);
-    cr_assert_eq(peel_scene_load(path, &o, &r->scene, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_scene_read(path, &o, &r->scene, &err), 0, "%s", err.msg);
 }
 
 /* The flat panel of tests/scenes/flat.scene (the door's first panel as

@@ -2,9 +2,9 @@
  * simulation on it with each triangle's scale, the curls mapped back. */
 #include "support.h"
 
-#include "peel/chart.h"
-#include "peel/curl.h"
-#include "peel/map.h"
+#include "shape/chart.h"
+#include "out/curl.h"
+#include "shape/map.h"
 
 /* ---- meshes made here ---- */
 
@@ -398,7 +398,7 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_expect(strstr(text, "shape = { type = \"mesh\"; file = \"board.obj\"; };"), "%s", text);
     cr_expect(!strstr(text, "\n    width =") && !strstr(text, "\n    height ="), "a mesh's size is not printed: %s", text);
     free(text);
-    peel_scene_free(&sc);
+    peel_scene_clear(&sc);
     /* uvs squeezed 4 x in v: a warning that the cells are long one way */
     snprintf(path, sizeof path, "%s/squeezed.obj", tmp_dir());
     f = fopen(path, "w");
@@ -410,7 +410,7 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
                  0, "%s", err.msg);
     cr_expect_eq(sc.n_warnings, 1);
     cr_expect(strstr(sc.warnings[0], "surface 'q': the uvs of 'squeezed.obj' stretch 100 % of its area over 3 x"), "%s", sc.warnings[0]);
-    peel_scene_free(&sc);
+    peel_scene_clear(&sc);
     /* a size of its own is refused, and so is a file that is not there */
     cr_expect_eq(load_text("surfaces = ({ shape = { type = \"mesh\"; file = \"board.obj\"; }; width = 1.0; });", &sc, &err, NULL, 0), -1);
     cr_expect(strstr(err.msg, ":1: a mesh's size is its uv chart's"), "%s", err.msg);
@@ -749,7 +749,7 @@ Test(chart, the_shipped_shapes_curls_do_not_cut_through_each_other)
         PeelError err = {{0}};
         Run r;
         memset(&r, 0, sizeof r);
-        cr_assert_eq(peel_scene_load(scenes[i], &o, &r.scene, &err), 0, "%s", err.msg);
+        cr_assert_eq(peel_scene_read(scenes[i], &o, &r.scene, &err), 0, "%s", err.msg);
         for (int k = 0; k < r.scene.n_surfaces; k++) {
             run_def(&r.scene.surfaces[k], &r);
             Tris t = {peel_surface_map(&r.def), NULL, 0, 0};
@@ -764,7 +764,7 @@ Test(chart, the_shipped_shapes_curls_do_not_cut_through_each_other)
             r.surf = NULL;
             memset(&r.snap, 0, sizeof r.snap);
         }
-        peel_scene_free(&r.scene);
+        peel_scene_clear(&r.scene);
     }
 }
 

@@ -1,7 +1,7 @@
 /* The crack network's own operations and the random generator. */
 #include <math.h>
 
-#include "peel/rng.h"
+#include "core/rng.h"
 #include "support.h"
 
 static PeelCrack line_crack(int n)

@@ -1,9 +1,9 @@
 /* The exports: the maps agree with each other and with the curls. */
 #include <math.h>
 
-#include "peel/export.h"
-#include "peel/map.h"
-#include "peel/mask.h"
+#include "out/export.h"
+#include "shape/map.h"
+#include "strip/surface.h"
 #include "support.h"
 
 /* Decodes pixel p of a normal map. */

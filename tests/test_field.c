@@ -2,8 +2,8 @@
  * placement; the grid's sampling of them. */
 #include <math.h>
 
-#include "peel/field.h"
-#include "peel/image.h"
+#include "scene/field.h"
+#include "io/image.h"
 #include "support.h"
 
 Test(field, constant_and_direction_interpolation)
@@ -142,5 +142,5 @@ Test(grid, bilinear_sampling_and_max_ratio)
     peel_grid_max_ratio(g, &cell);
     cr_expect_neq(cell, best); /* a cracked cell never starts another crack */
     peel_grid_destroy(g);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
 }

@@ -3,10 +3,10 @@
  * the simulated flat panel. */
 #include <math.h>
 
-#include "peel/curl.h"
-#include "peel/export.h"
-#include "peel/flake.h"
-#include "peel/mask.h"
+#include "out/curl.h"
+#include "out/export.h"
+#include "model/flake.h"
+#include "strip/surface.h"
 #include "support.h"
 
 /* A square crack loop, counter-clockwise, its line through the centres of

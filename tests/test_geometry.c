@@ -2,10 +2,10 @@
  * by hand where the answer is known, and on a simulated surface. */
 #include <math.h>
 
-#include "peel/curl.h"
-#include "peel/mask.h"
-#include "peel/own.h"
-#include "peel/pov.h"
+#include "out/curl.h"
+#include "strip/surface.h"
+#include "strip/own.h"
+#include "out/pov.h"
 #include "support.h"
 
 /* The fixture of the hand-made tests: one surface from the defaults, 1 x
@@ -857,7 +857,7 @@ Test(curl, the_walls_strips_have_next_to_no_slivers)
     PeelError err = {{0}};
     Run r;
     memset(&r, 0, sizeof r);
-    cr_assert_eq(peel_scene_load("scenes/wall.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_scene_read("scenes/wall.scene", &o, &r.scene, &err), 0, "%s", err.msg);
     run_def(&r.scene.surfaces[0], &r);
     PeelCurlDef def = r.def.curl;
     def.thickness = 0;
@@ -920,7 +920,7 @@ Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
     cr_expect_gt(tris, 50000);
     cr_expect_eq(near, 0, "%d of %d crack vertices a hair from the border", near, vertices);
     cr_expect_eq(crossing, 0, "%d pairs of curl triangles cut through each other", crossing);
-    peel_scene_free(&r.scene);
+    peel_scene_clear(&r.scene);
 }
 
 Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)

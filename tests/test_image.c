@@ -3,7 +3,7 @@
  * the OpenImageIO plugin, and the errors of each. */
 #include <png.h>
 
-#include "peel/image.h"
+#include "io/image.h"
 #include "support.h"
 
 static const char *tmp_path(const char *name)

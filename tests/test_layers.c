@@ -2,7 +2,7 @@
  * cracks and comes loose only where the layers over it are open. */
 #include <math.h>
 
-#include "peel/flake.h"
+#include "model/flake.h"
 #include "support.h"
 
 static const char *three =
@@ -106,5 +106,5 @@ Test(layers, fresh_paint_has_nothing_below_yet)
     cr_expect_eq(snap.below[1].net.n, 0);
     peel_snapshot_free(&snap);
     peel_surface_destroy(s);
-    peel_scene_free(&sc);
+    peel_scene_clear(&sc);
 }

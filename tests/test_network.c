@@ -185,7 +185,7 @@ static Net scene_junctions(const char *path, int seed)
         junctions_add(&j, &r.snap);
         run_free(&r);
     }
-    peel_scene_free(&all.scene);
+    peel_scene_clear(&all.scene);
     Net m = {0, j.n ? (double)j.square / j.n : NAN, 0, 0, j.n, j.square};
     m.joining = median_of_numbers(j.joining, j.n);
     m.joined = median_of_numbers(j.joined, j.n);

@@ -28,7 +28,7 @@ Test(scene, reads_surfaces_defaults_and_derived_values)
     cr_expect_float_eq(s.surfaces[0].paint.strength_crack_factor, 2.0 / 3.0, 1e-12); /* S_b = 1.5 S_c */
     cr_expect_eq(s.surfaces[0].mask.height, 512); /* 1024 wide, half as tall */
     cr_expect_eq(s.surfaces[0].seed, 4);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
 }
 
 static void expect_error(const char *text, const char *needle, int line)
@@ -75,7 +75,7 @@ Test(scene, set_overrides_every_surface_or_one)
     cr_expect_float_eq(s.surfaces[1].paint.stress.value, 3.0, 1e-12);
     cr_expect_float_eq(s.surfaces[1].paint.stress.dir[1], 0.5, 1e-12); /* the rest of the field stays */
     cr_expect_eq(s.surfaces[0].sim.max_cracks, 7);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
 
     const char *bad[] = {"paint.nonsense=1"};
     cr_expect_eq(load_text(good, &s, &err, bad, 1), -1);
@@ -111,7 +111,7 @@ Test(scene, set_reaches_a_layer_and_keeps_what_it_inherits)
     }
     cr_expect_float_eq(s.surfaces[0].paint.stress.value, 1.3, 1e-12); /* layer 1 is the top */
     cr_expect_float_eq(s.surfaces[1].paint.stress.value, 1.0, 1e-12);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
     const char *bad[] = {"layers.3.adhesion=0.5"};
     cr_expect_eq(load_text(text, &s, &err, bad, 1), -1);
     cr_expect(strstr(err.msg, "has 2 layers"), "%s", err.msg);
@@ -128,7 +128,7 @@ Test(scene, printed_scene_reads_back_the_same)
     peel_scene_print(&a, f);
     fclose(f);
     PeelSceneOptions o = peel_scene_options_default();
-    cr_assert_eq(peel_scene_load(path, &o, &b, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_scene_read(path, &o, &b, &err), 0, "%s", err.msg);
     cr_assert_eq(a.n_surfaces, b.n_surfaces);
     for (int i = 0; i < a.n_surfaces; i++) {
         const PeelSurfaceDef *x = &a.surfaces[i], *y = &b.surfaces[i];
@@ -140,8 +140,8 @@ Test(scene, printed_scene_reads_back_the_same)
         cr_expect_eq(x->mask.width, y->mask.width);
         cr_expect_eq(x->sim.max_cracks, y->sim.max_cracks);
     }
-    peel_scene_free(&a);
-    peel_scene_free(&b);
+    peel_scene_clear(&a);
+    peel_scene_clear(&b);
 }
 
 /* A sign with every length given: in metres, and the same in millimetres
@@ -197,7 +197,7 @@ Test(scene, units_are_printed_and_checked_in_the_scene_unit)
     cr_expect(strstr(buf, "noise = { scale = 200.0;"), "%s", buf);
     cr_expect(strstr(buf, "thickness = 0.3;"), "%s", buf);
     free(buf);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
     /* a range in the scene's unit: a width of 2000 km is too wide */
     cr_assert_neq(load_text("units = \"mm\"; surfaces = ({ width = 2e9; height = 100.0; cells = 10; });", &s, &err, NULL, 0), 0);
     cr_expect(strstr(err.msg, "'width' = 2000000000 is out of range [0.001, 1000000000]"), "%s", err.msg);
@@ -240,7 +240,7 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
         if (cv[k] == 1)
             cr_expect(det > 0.25, "heavy peeling: %.3f detached", det);
         last_cracks = cracks, last_det = det;
-        peel_scene_free(&s);
+        peel_scene_clear(&s);
     }
     /* one half is the scene as it is: the same definition as without it */
     PeelScene a, b;
@@ -248,6 +248,6 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
     cr_assert_eq(load_text("surfaces = ({ width = 0.5; height = 0.5; coverage = 0.5; });", &a, &err, NULL, 0), 0);
     cr_assert_eq(load_text("surfaces = ({ width = 0.5; height = 0.5; });", &b, &err, NULL, 0), 0);
     cr_expect(!memcmp(&a.surfaces[0], &b.surfaces[0], sizeof a.surfaces[0]));
-    peel_scene_free(&a);
-    peel_scene_free(&b);
+    peel_scene_clear(&a);
+    peel_scene_clear(&b);
 }

@@ -5,10 +5,10 @@
  * the full run. */
 #include <math.h>
 
-#include "peel/curl.h"
-#include "peel/mask.h"
-#include "peel/pov.h"
-#include "peel/report.h"
+#include "out/curl.h"
+#include "strip/surface.h"
+#include "out/pov.h"
+#include "out/report.h"
 #include "support.h"
 
 /* A small peeling surface from the defaults: 0.5 x 0.4, h = 1 cm, noisy
@@ -294,7 +294,7 @@ Test(surface, defaults_come_from_the_schema_and_resolve_like_a_scene)
     cr_expect_eq(d.mask.width, r->mask.width);
     cr_expect_eq(d.mask.height, r->mask.height);
     cr_expect_eq(d.seed, r->seed);
-    peel_scene_free(&s);
+    peel_scene_clear(&s);
 }
 
 /* ---- aging (model.md, "Time") ---- */
@@ -408,9 +408,9 @@ Test(age, the_flat_panel_ages_monotonically_over_eight_frames)
     PeelSceneOptions o = peel_scene_options_default();
     PeelScene sc;
     PeelError err = {{0}};
-    cr_assert_eq(peel_scene_load("tests/scenes/flat.scene", &o, &sc, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_scene_read("tests/scenes/flat.scene", &o, &sc, &err), 0, "%s", err.msg);
     expect_aging(sc.surfaces[0], 8);
-    peel_scene_free(&sc);
+    peel_scene_clear(&sc);
 }
 
 Test(age, a_younger_paint_has_fewer_narrower_cracks_and_less_peeling)

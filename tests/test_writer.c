@@ -1,7 +1,7 @@
 /* The buffered writer and the all-or-nothing output set. */
 #include <sys/stat.h>
 
-#include "peel/writer.h"
+#include "io/writer.h"
 #include "support.h"
 
 static int exists(const char *p)

@@ -8,14 +8,13 @@
 #include <string.h>
 #include <time.h>
 
-#include "peel/curl.h"
-#include "peel/mask.h"
-#include "peel/merge.h"
-#include "peel/pov.h"
-#include "peel/scene.h"
-#include "peel/sim.h"
-#include "peel/surface.h"
-#include "peel/writer.h"
+#include "out/curl.h"
+#include "strip/merge.h"
+#include "out/pov.h"
+#include "scene/scene.h"
+#include "model/sim.h"
+#include "strip/surface.h"
+#include "io/writer.h"
 
 static double now(void)
 {
@@ -49,7 +48,7 @@ int main(int argc, char **argv)
     PeelScene scene;
     PeelError err = {{0}};
     PeelSceneOptions opt = peel_scene_options_default();
-    if (peel_scene_load(argv[1], &opt, &scene, &err)) {
+    if (peel_scene_read(argv[1], &opt, &scene, &err)) {
         fprintf(stderr, "bench_writers: %s\n", err.msg);
         return 1;
     }
@@ -148,6 +147,6 @@ int main(int argc, char **argv)
     free(px);
     peel_mesh_free(&mesh);
     peel_snapshot_free(&snap);
-    peel_scene_free(&scene);
+    peel_scene_clear(&scene);
     return 0;
 }

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "peel/field.h"
-#include "peel/image.h"
+#include "scene/field.h"
+#include "io/image.h"
 
 static double clamp01(double v) { return v < 0 ? 0 : (v > 1 ? 1 : v); }
 

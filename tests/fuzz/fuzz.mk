@@ -6,12 +6,12 @@ FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recov
 .PRECIOUS: $(FZ)/obj/%.o
 $(FZ)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
-	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
-$(FZ)/peel_oiio.so: src/image_oiio.cpp | build/.deps-ok
+	clang -std=c11 -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
+$(FZ)/peel_oiio.so: src/io/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
-	clang++ -std=c++17 -Iinclude $(FZFLAGS) -fPIC -shared -o $@ $< $(OIIO_LIBS)
+	clang++ -std=c++17 -Iinclude -Isrc $(FZFLAGS) -fPIC -shared -o $@ $< $(OIIO_LIBS)
 $(FZ)/%: tests/fuzz/%.c $(LIB_SRC:src/%.c=$(FZ)/obj/%.o) | $(FZ)/peel_oiio.so
-	clang -std=c11 -Iinclude -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
+	clang -std=c11 -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@.o
 	clang++ -g -O1 -fsanitize=fuzzer,address,undefined -o $@ $@.o $(filter %.o,$^) $(LIBS)
 fuzz: $(FZ)/fuzz_scene $(FZ)/fuzz_texture $(FZ)/fuzz_obj $(B)/lathe
 	@mkdir -p $(FZ)/corpus_scene $(FZ)/corpus_texture $(FZ)/corpus_obj

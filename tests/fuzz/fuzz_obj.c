@@ -7,7 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "peel/chart.h"
+#include "shape/chart.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

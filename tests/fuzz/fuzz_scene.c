@@ -6,12 +6,11 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "peel/curl.h"
-#include "peel/mask.h"
-#include "peel/merge.h"
-#include "peel/scene.h"
-#include "peel/sim.h"
-#include "peel/surface.h"
+#include "out/curl.h"
+#include "strip/merge.h"
+#include "scene/scene.h"
+#include "model/sim.h"
+#include "strip/surface.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -29,7 +28,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     opt.max_memory_mb = 16;
     PeelScene scene;
     PeelError err = {{0}};
-    if (peel_scene_load(path, &opt, &scene, &err) == 0) {
+    if (peel_scene_read(path, &opt, &scene, &err) == 0) {
         FILE *null = fopen("/dev/null", "w");
         if (null) {
             peel_scene_print(&scene, null);
@@ -57,7 +56,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 peel_surface_destroy(surf);
             }
         }
-        peel_scene_free(&scene);
+        peel_scene_clear(&scene);
     }
     unlink(path);
     return 0;

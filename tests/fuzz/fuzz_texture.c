@@ -6,8 +6,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "peel/field.h"
-#include "peel/image.h"
+#include "scene/field.h"
+#include "io/image.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

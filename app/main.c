@@ -1,0 +1,289 @@
+/* build/peel: reads the arguments, schedules the run's pieces on the
+ * processors (the library starts no threads) and commits the outputs;
+ * everything else is library calls (run.h). */
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "peel/peel.h"
+
+static volatile sig_atomic_t interrupted;
+static void on_signal(int sig) { (void)sig, interrupted = 1; }
+/* the workers share the progress line and the queue */
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+
+static const char usage_text[] =
+    "usage: peel SCENE [options]\n"
+    "Simulates paint cracking and peeling on the surfaces of SCENE and writes\n"
+    "POV-Ray declarations, crack masks and reports.\n\n"
+    "options:\n"
+    "  --out DIR          write into DIR (default build/NAME)\n"
+    "  --seed N           add N to every surface's seed\n"
+    "  --set KEY=VALUE    override a scene parameter on every surface\n"
+    "  --set SURFACE:KEY=VALUE   ... or on one surface (repeatable); layers.N.KEY\n"
+    "                     for paint layer N of a surface with layers (1 the top)\n"
+    "  --prefix NAME      name the outputs and POV-Ray identifiers NAME instead of\n"
+    "                     the scene's name (two simulations of a scene in one .pov)\n"
+    "  --print-scene      print the scene as read, every default filled in, and exit\n"
+    "  --check            read and validate the scene (and its textures), write nothing\n"
+    "  --debug            also write pictures of the fields (NAME_SURFACE_*.png)\n"
+    "  --export LIST      also write, of the final state (comma-separated, or all):\n"
+    "                     obj (NAME_SURFACE_curls.obj), height, normal, distance,\n"
+    "                     state (NAME_SURFACE_KIND.png)\n"
+    "  --frames N         also write N frames of the aging, one simulation going\n"
+    "                     through them: DIR/frames/0001 ... and DIR/frames.inc\n"
+    "  --max-memory MB    refuse surfaces and runs needing more (default 8192)\n"
+    "  --max-output MB    stop when the curls' text would need more disk (default:\n"
+    "                     the free space of the output folder)\n"
+    "  --threads N        threads at most (default: the processors)\n"
+    "  --quiet            no progress line\n"
+    "  --help, --version\n\n"
+    "writes into DIR: NAME.inc (which includes NAME_curls.inc), NAME_SURFACE_mask.png\n"
+    "(and NAME_SURFACE_mask_K.png for layer K >= 2 of a surface with `layers`),\n"
+    "stats.json, cracks.json, cracks.svg. Exit status: 0 done (warnings say what\n"
+    "is likely a mistake), 1 bad input or failure, 2 bad usage.\n";
+
+typedef struct {
+    const char *scene_path, *out_dir;
+    int quiet, print_scene, check, debug, finished; /* finished: --help or --version */
+    int exports;                                    /* PEEL_EXPORT_* */
+    long threads, frames;
+    double max_output_mb;
+    PeelSceneOptions scene;
+} Options;
+
+/* An argument as a message shows it: control characters escaped. */
+static const char *shown(const char *arg, char *buf, size_t n)
+{
+    peel_printable(arg, buf, n);
+    return buf;
+}
+
+static int bad_usage(const char *msg, const char *arg)
+{
+    char a[256];
+    fprintf(stderr, "peel: %s%s%s\n", msg, arg ? shown(arg, a, sizeof a) : "", arg ? "' (see peel --help)" : "");
+    return 2;
+}
+
+/* Sets the switch named a; 0 when a names none. */
+static int flag(Options *o, const char *a)
+{
+    int *flags[] = {&o->quiet, &o->quiet, &o->print_scene, &o->check, &o->debug};
+    const char *names[] = {"--quiet", "-q", "--print-scene", "--check", "--debug"};
+    for (int k = 0; k < 5; k++)
+        if (!strcmp(a, names[k]))
+            return *flags[k] = 1;
+    return 0;
+}
+
+/* Fills o from the command line; 0, or 2 (bad usage, message printed), or
+ * 1 when --help or --version could not be written. */
+static int parse_args(int argc, char **argv, Options *o, const char **sets)
+{
+    char buf[256], buf2[256];
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        char *end = NULL;
+        errno = 0;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h") || !strcmp(a, "--version")) {
+            if (!strcmp(a, "--version"))
+                printf("peel %s\n", peel_version());
+            else
+                fputs(usage_text, stdout);
+            o->finished = 1;
+            if (fflush(stdout) || ferror(stdout))
+                return fprintf(stderr, "peel: cannot write to standard output: %s\n", strerror(errno)), 1;
+            return 0;
+        } else if (!strcmp(a, "--out") && v) {
+            o->out_dir = argv[++i];
+            if (!o->out_dir[0] || strlen(o->out_dir) > 4000)
+                return bad_usage("--out wants a folder name of 1 to 4000 characters", NULL);
+        } else if (!strcmp(a, "--seed") && v) {
+            long long s = strtoll(argv[++i], &end, 10);
+            if (*end || errno || s < 0 || s > 4294967295LL)
+                return fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n",
+                               shown(v, buf, sizeof buf)), 2;
+            o->scene.seed = s;
+            o->scene.has_seed = 1;
+        } else if (!strcmp(a, "--set") && v) {
+            sets[o->scene.n_sets++] = argv[++i];
+        } else if (!strcmp(a, "--prefix") && v) {
+            o->scene.prefix = argv[++i];
+        } else if (!strcmp(a, "--export") && v) {
+            char msg[256];
+            if (!peel_export_parse(argv[++i], &o->exports, msg, sizeof msg))
+                return fprintf(stderr, "peel: %s\n", msg), 2;
+        } else if (!strcmp(a, "--max-memory") && v) {
+            o->scene.max_memory_mb = strtod(argv[++i], &end);
+            if (*end || !(o->scene.max_memory_mb > 0))
+                return bad_usage("--max-memory wants a positive number of MB", NULL);
+        } else if (!strcmp(a, "--max-output") && v) {
+            o->max_output_mb = strtod(argv[++i], &end);
+            if (*end || !(o->max_output_mb > 0) || !isfinite(o->max_output_mb))
+                return bad_usage("--max-output wants a positive number of MB", NULL);
+        } else if (!strcmp(a, "--frames") && v) {
+            o->frames = strtol(argv[++i], &end, 10);
+            if (*end || errno || o->frames < 1 || o->frames > 9999)
+                return bad_usage("--frames wants a number from 1 to 9999", NULL);
+        } else if (!strcmp(a, "--threads") && v) {
+            o->threads = strtol(argv[++i], &end, 10);
+            if (*end || o->threads < 1 || o->threads > 64)
+                return bad_usage("--threads wants a number from 1 to 64", NULL);
+        } else if (flag(o, a)) {
+            continue;
+        } else if (a[0] == '-' && a[1]) {
+            return bad_usage("unknown option or missing value: '", a);
+        } else if (o->scene_path) {
+            return fprintf(stderr, "peel: one scene at a time ('%s' and '%s')\n",
+                           shown(o->scene_path, buf, sizeof buf), shown(a, buf2, sizeof buf2)), 2;
+        } else {
+            o->scene_path = a;
+        }
+    }
+    if (!o->scene_path)
+        return fputs(usage_text, stderr), 2;
+    o->scene.load_textures = !o->print_scene;
+    o->scene.threads = (int)o->threads;
+    return 0;
+}
+
+/* ---- the run's pieces, scheduled on at most N threads ---- */
+typedef struct {
+    PeelRun *run;
+    int phase, next, stop, tty;
+    struct timespec last;
+} Pool;
+
+static int stop_requested(void *user) { return (void)user, interrupted; }
+
+/* The progress line, at most ten times a second. */
+static void progress(void *user, const char *surface, int cracks, int max_cracks, int done, int n,
+                     int frame, int frames)
+{
+    Pool *p = user;
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    pthread_mutex_lock(&lock);
+    if ((t.tv_sec - p->last.tv_sec) + (t.tv_nsec - p->last.tv_nsec) * 1e-9 >= 0.1) {
+        p->last = t;
+        if (frames > 0)
+            fprintf(stderr, "\rpeel: frame %d/%d, %d/%d surfaces done; %s: %d cracks (at most %d)   ", frame,
+                    frames, done, n, surface, cracks, max_cracks);
+        else
+            fprintf(stderr, "\rpeel: %d/%d surfaces done; %s: %d cracks (at most %d)   ", done, n, surface,
+                    cracks, max_cracks);
+    }
+    pthread_mutex_unlock(&lock);
+}
+
+static void *worker(void *arg)
+{
+    Pool *p = arg;
+    int n = peel_run_pieces(p->run, p->phase);
+    for (;;) {
+        pthread_mutex_lock(&lock);
+        int k = p->stop ? n : p->next++;
+        pthread_mutex_unlock(&lock);
+        if (k >= n)
+            return NULL;
+        if (peel_run_piece(p->run, p->phase, k)) {
+            pthread_mutex_lock(&lock);
+            p->stop = 1;
+            pthread_mutex_unlock(&lock);
+        }
+    }
+}
+
+/* Every phase's pieces on `threads` threads, this one among them. */
+static void schedule(Pool *p, int threads)
+{
+    for (p->phase = 0; p->phase < peel_run_phases(p->run) && !p->stop; p->phase++) {
+        pthread_t tid[64];
+        int started = 0, n = peel_run_pieces(p->run, p->phase);
+        p->next = 0;
+        for (int t = 1; t < threads && t < n && t < 64; t++)
+            started += pthread_create(&tid[started], NULL, worker, p) == 0;
+        worker(p);
+        for (int t = 0; t < started; t++)
+            pthread_join(tid[t], NULL);
+    }
+}
+
+/* Runs a loaded scene into its folder and commits; the exit status. */
+static int simulate(const Options *o, const PeelScene *scene)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, o->out_dir ? "%s" : "build/%s", o->out_dir ? o->out_dir : peel_scene_name(scene));
+    Pool pool = {.tty = isatty(2) && !o->quiet};
+    PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, o->max_output_mb, o->exports,
+                      stop_requested, pool.tty ? progress : NULL, &pool};
+    PeelError err = {{0}};
+    int rc = 1;
+    if (!peel_run_create(&def, &pool.run, &err)) {
+        schedule(&pool, (int)o->threads);
+        rc = peel_run_commit(pool.run, &err) ? 1 : 0;
+    }
+    if (pool.tty)
+        fprintf(stderr, "\r\033[K");
+    if (rc)
+        fprintf(stderr, "peel: %s\n", err.msg);
+    long long cracks = 0, triangles = 0;
+    if (!rc)
+        peel_run_totals(pool.run, &cracks, &triangles);
+    /* a scene that made no crack at all: not an error (the outputs are
+     * written) but a warning, even with --quiet; a surface left intact
+     * among cracked ones is the scene's business */
+    for (int i = 0; !rc && cracks == 0 && i < peel_scene_surfaces(scene); i++) {
+        double ratio;
+        if (peel_run_uncracked(pool.run, i, &ratio))
+            fprintf(stderr,
+                    "peel: warning: surface '%s' made no crack: its largest stress / break strength ratio is %.3g, "
+                    "and a crack needs more than 1 (raise paint.stress or lower paint.strength_break)\n",
+                    peel_surface_def_name(peel_scene_surface(scene, i)), ratio);
+    }
+    if (!rc && !o->quiet) {
+        fprintf(stderr, "peel: %s: %d surface(s), %lld cracks, %lld curl triangles -> %s/%s\n", peel_scene_name(scene),
+                peel_scene_surfaces(scene), cracks, triangles, dir, o->frames ? " (and frames/, frames.inc)" : "");
+    }
+    peel_run_destroy(pool.run);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    Options o = {.threads = sysconf(_SC_NPROCESSORS_ONLN), .scene = peel_scene_options_default()};
+    const char **sets = calloc((size_t)argc, sizeof *sets);
+    if (!sets)
+        return fprintf(stderr, "peel: out of memory\n"), 1;
+    o.scene.sets = sets;
+    o.threads = o.threads < 1 ? 1 : o.threads;
+    int rc = parse_args(argc, argv, &o, sets);
+    PeelScene *scene = NULL;
+    PeelError err = {{0}};
+    if (rc || o.finished || peel_scene_load(o.scene_path, &o.scene, &scene, &err)) {
+        free(sets);
+        return rc || o.finished ? rc : (fprintf(stderr, "peel: %s\n", err.msg), 1);
+    }
+    free(sets);
+    for (int i = 0; i < peel_scene_warnings(scene); i++)
+        fprintf(stderr, "peel: warning: %s: %s\n", o.scene_path, peel_scene_warning(scene, i));
+    if (o.print_scene) {
+        peel_scene_print(scene, stdout);
+        if (fflush(stdout) || ferror(stdout))
+            rc = (fprintf(stderr, "peel: cannot write the scene to standard output: %s\n", strerror(errno)), 1);
+    }
+    if (!o.print_scene && !o.check) {
+        signal(SIGINT, on_signal);
+        signal(SIGTERM, on_signal);
+        rc = simulate(&o, scene);
+    }
+    peel_scene_destroy(scene);
+    return rc;
+}

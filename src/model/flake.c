@@ -1,0 +1,547 @@
+/* Regions between the cracks, and which of them broke off (flake.h).
+ *
+ * A region is found by a breadth-first walk over the cells no crack marks,
+ * side by side. While walking, each cell also gets coordinates "unrolled"
+ * from the region's first cell (a step across a wrapped edge adds or takes
+ * a whole width), so the outline of a region across a seam is one polygon;
+ * a region that meets itself unrolled differently runs all the way round
+ * and has none. The outline follows the cell edges round the region (the
+ * region on the left) and is then moved out half a cell, onto the middle
+ * of the crack cells around it. */
+#include "model/flake.h"
+
+
+#include <stdlib.h>
+#include <string.h>
+#include "core/alloc.h"
+#include "model/grid_impl.h"
+#include "core/rng.h"
+
+void peel_flakes_free(PeelFlakes *f)
+{
+    for (int i = 0; i < f->n; i++) {
+        free(f->f[i].outline);
+        free(f->f[i].cracks);
+        free(f->f[i].cells);
+    }
+    free(f->f);
+    free(f->cell);
+    memset(f, 0, sizeof *f);
+}
+
+int peel_flakes_at(const PeelFlakes *f, PeelVec2 p)
+{
+    if (!f->cell)
+        return PEEL_FLAKE_NONE;
+    double inv = 1 / f->h;
+    int i = peel_grid_axis(p.x, f->width, f->nx, inv, f->wrap[0]);
+    int j = peel_grid_axis(p.y, f->height, f->ny, inv, f->wrap[1]);
+    return i < 0 || j < 0 ? PEEL_FLAKE_NONE : f->cell[(size_t)j * f->nx + i];
+}
+
+int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
+{
+    if (!f->cell)
+        return 0;
+    /* past the opening, half a cell at a time, over at most two cells of
+     * the crack's own */
+    for (int k = 1; k <= 4; k++) {
+        int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, wc + 0.5 * k * f->h)));
+        if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
+            return c == PEEL_FLAKE_GONE;
+    }
+    return 0;
+}
+
+/* 1 for a gone cell (i, j), clamped or wrapped at the edges */
+static double gone(const PeelFlakes *f, int i, int j)
+{
+    int c = f->cell[(size_t)peel_axis_clamp(j, f->ny, f->wrap[1]) * f->nx + peel_axis_clamp(i, f->nx, f->wrap[0])];
+    return c == PEEL_FLAKE_GONE || c == PEEL_FLAKE_CRACK_GONE;
+}
+
+/* A crack's cells with no paint round them (the 8 cells about, on the
+ * surface) and some gone: the base shows there as in the flake. In place:
+ * a cell marked so is neither paint nor gone to the cells after it, as it
+ * was not before. */
+static void crack_cells_gone(PeelFlakes *f)
+{
+    int nx = f->nx, ny = f->ny;
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            size_t c = (size_t)j * nx + i;
+            if (f->cell[c] != PEEL_FLAKE_CRACK)
+                continue;
+            int paint = 0, gone_next = 0;
+            for (int dj = -1; dj <= 1; dj++)
+                for (int di = -1; di <= 1; di++) {
+                    int a = peel_axis_step(i + di, nx, f->wrap[0]), b = peel_axis_step(j + dj, ny, f->wrap[1]);
+                    if (a < 0 || b < 0)
+                        continue;
+                    int v = f->cell[(size_t)b * nx + a];
+                    paint |= v == PEEL_FLAKE_NONE;
+                    gone_next |= v == PEEL_FLAKE_GONE;
+                }
+            if (!paint && gone_next)
+                f->cell[c] = PEEL_FLAKE_CRACK_GONE;
+        }
+}
+
+double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p)
+{
+    if (!f->cell || f->gone_cells == 0)
+        return 0;
+    double x = p.x / f->h - 0.5, y = p.y / f->h - 0.5;
+    int i = peel_grid_floor(x), j = peel_grid_floor(y);
+    double tx = x - i, ty = y - j;
+    return (1 - ty) * ((1 - tx) * gone(f, i, j) + tx * gone(f, i + 1, j)) +
+           ty * ((1 - tx) * gone(f, i, j + 1) + tx * gone(f, i + 1, j + 1));
+}
+
+typedef struct {
+    const PeelGrid *g;
+    int nx, ny;
+    int *queue;   /* the walk, a region's cells in a row */
+    int *ux, *uy; /* unrolled coordinates, by position in the queue */
+    int *pos;     /* position in the queue of each cell walked, -1 not yet */
+} Walk;
+
+/* The neighbour of cell (i, j) in direction d (0 +x, 1 +y, 2 -x, 3 -y):
+ * its index, or -1 past a border; *si, *sj the unrolled step. */
+static int neighbour(const Walk *w, int i, int j, int d, int *si, int *sj)
+{
+    static const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+    int a = peel_axis_step(i + dx[d], w->nx, w->g->wrap[0]), b = peel_axis_step(j + dy[d], w->ny, w->g->wrap[1]);
+    *si = dx[d], *sj = dy[d];
+    return a < 0 || b < 0 ? -1 : b * w->nx + a;
+}
+
+/* One directed cell edge of the outline, from corner (x0, y0) to (x1, y1)
+ * in unrolled cell units. */
+typedef struct {
+    int x0, y0, x1, y1;
+    int used;
+} Edge;
+
+static int edge_cmp(const void *a, const void *b)
+{
+    const Edge *p = a, *q = b;
+    if (p->x0 != q->x0)
+        return p->x0 < q->x0 ? -1 : 1;
+    if (p->y0 != q->y0)
+        return p->y0 < q->y0 ? -1 : 1;
+    return 0;
+}
+
+static int find_from(const Edge *e, int n, int x, int y)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int m = (lo + hi) / 2;
+        if (e[m].x0 < x || (e[m].x0 == x && e[m].y0 < y))
+            lo = m + 1;
+        else
+            hi = m;
+    }
+    return lo;
+}
+
+/* The outer outline of the region in queue[q0, q1) (unrolled), moved out
+ * half a cell and clipped to the surface on axes that do not wrap. Returns
+ * the point count (0 when it cannot be traced), -1 with no memory. */
+static int outline(const Walk *w, int q0, int q1, double h, double width, double height,
+                   PeelVec2 **out)
+{
+    *out = NULL;
+    int x0 = w->ux[q0], x1 = x0, y0 = w->uy[q0], y1 = y0;
+    for (int q = q0; q < q1; q++) {
+        x0 = w->ux[q] < x0 ? w->ux[q] : x0, x1 = w->ux[q] > x1 ? w->ux[q] : x1;
+        y0 = w->uy[q] < y0 ? w->uy[q] : y0, y1 = w->uy[q] > y1 ? w->uy[q] : y1;
+    }
+    /* a bitmap of the unrolled region with a margin of one */
+    int bw = x1 - x0 + 3, bh = y1 - y0 + 3;
+    uint8_t *in = calloc((size_t)bw * bh, 1);
+    Edge *e = malloc(sizeof *e * (size_t)4 * (q1 - q0));
+    PeelVec2 *pts = NULL;
+    int ne = 0, np = 0, rc = -1;
+    if (!in || !e)
+        goto done;
+    for (int q = q0; q < q1; q++)
+        in[(size_t)(w->uy[q] - y0 + 1) * bw + (w->ux[q] - x0 + 1)] = 1;
+    /* every side of a cell with no region cell beyond it, counter-clockwise
+     * round the cell: the region lies on the edge's left */
+    for (int y = 1; y < bh - 1; y++)
+        for (int x = 1; x < bw - 1; x++) {
+            if (!in[(size_t)y * bw + x])
+                continue;
+            int cx = x + x0 - 1, cy = y + y0 - 1;
+            if (!in[(size_t)(y - 1) * bw + x])
+                e[ne++] = (Edge){cx, cy, cx + 1, cy, 0};
+            if (!in[(size_t)y * bw + x + 1])
+                e[ne++] = (Edge){cx + 1, cy, cx + 1, cy + 1, 0};
+            if (!in[(size_t)(y + 1) * bw + x])
+                e[ne++] = (Edge){cx + 1, cy + 1, cx, cy + 1, 0};
+            if (!in[(size_t)y * bw + x - 1])
+                e[ne++] = (Edge){cx, cy + 1, cx, cy, 0};
+        }
+    qsort(e, (size_t)ne, sizeof *e, edge_cmp);
+    /* the outer boundary starts at the lowest-leftmost corner, which only
+     * it reaches (sorted first) */
+    int cap = 0, k = 0, guard = 0;
+    int px = 0, py = 0; /* direction of the edge before */
+    for (;;) {
+        Edge *c = &e[k];
+        c->used = 1;
+        int dx = c->x1 - c->x0, dy = c->y1 - c->y0;
+        if (np == 0 || dx != px || dy != py) {
+            if (peel_array_reserve(&pts, &cap, np + 1, sizeof *pts))
+                goto done;
+            pts[np++] = peel_v2(c->x0, c->y0);
+        }
+        px = dx, py = dy;
+        /* next: of the edges leaving this corner, the one turning most to
+         * the left (where two cells meet at a corner only, this keeps the
+         * region's cells apart, as the walk, side by side, does) */
+        int f = find_from(e, ne, c->x1, c->y1), best = -1, best_turn = 9;
+        for (int m = f; m < ne && e[m].x0 == c->x1 && e[m].y0 == c->y1; m++) {
+            int ex = e[m].x1 - e[m].x0, ey = e[m].y1 - e[m].y0;
+            int cross = dx * ey - dy * ex, dot = dx * ex + dy * ey;
+            int turn = cross > 0 ? 0 : (dot > 0 ? 1 : (cross < 0 ? 2 : 3));
+            if (turn < best_turn)
+                best_turn = turn, best = m;
+        }
+        if (best < 0 || ++guard > ne) {
+            np = 0; /* not closed: no outline */
+            break;
+        }
+        if (best == 0)
+            break;
+        k = best;
+    }
+    /* out by half a cell: each corner along the outward normals of its two
+     * edges (the region is on the left, so outward is to the right) */
+    for (int i = 0; i < np; i++) {
+        PeelVec2 a = pts[(i + np - 1) % np], b = pts[i], c = pts[(i + 1) % np];
+        PeelVec2 d0 = peel_v2_norm(peel_v2_sub(b, a)), d1 = peel_v2_norm(peel_v2_sub(c, b));
+        PeelVec2 n0 = peel_v2(d0.y, -d0.x), n1 = peel_v2(d1.y, -d1.x);
+        /* every point is a corner (the walk starts at one, and straight
+         * runs are one edge) */
+        PeelVec2 o = peel_v2_add(n0, n1);
+        pts[i].x = (b.x + 0.5 * o.x) * h;
+        pts[i].y = (b.y + 0.5 * o.y) * h;
+    }
+    for (int i = 0; i < np; i++) {
+        if (!w->g->wrap[0])
+            pts[i].x = fmin(fmax(pts[i].x, 0), width);
+        if (!w->g->wrap[1])
+            pts[i].y = fmin(fmax(pts[i].y, 0), height);
+    }
+    *out = pts;
+    pts = NULL;
+    rc = np;
+done:
+    free(pts);
+    free(in);
+    free(e);
+    return rc;
+}
+
+static int int_cmp(const void *a, const void *b)
+{
+    int p = *(const int *)a, q = *(const int *)b;
+    return p < q ? -1 : p > q;
+}
+
+/* Region queue[q0, q1) as a flake: its outline (when traced: a region all
+ * the way round a wrapped surface has none), area, the cracks around it. */
+static int make_flake(const Walk *w, int q0, int q1, int traced, PeelFlake *fl)
+{
+    const PeelGrid *g = w->g;
+    memset(fl, 0, sizeof *fl);
+    int cap = 0, halves = 0;
+    for (int q = q0; q < q1; q++) {
+        int c = w->queue[q], i = c % w->nx, j = c / w->nx;
+        for (int d = 0; d < 4; d++) {
+            int si, sj, b = neighbour(w, i, j, d, &si, &sj);
+            if (b < 0 || g->cells[b].crack == PEEL_NO_CRACK)
+                continue;
+            halves++;
+            if (peel_array_reserve(&fl->cracks, &cap, fl->n_cracks + 1, sizeof *fl->cracks))
+                return -1;
+            fl->cracks[fl->n_cracks++] = g->cells[b].crack;
+        }
+    }
+    qsort(fl->cracks, (size_t)fl->n_cracks, sizeof *fl->cracks, int_cmp);
+    int m = 0;
+    for (int k = 0; k < fl->n_cracks; k++)
+        if (m == 0 || fl->cracks[m - 1] != fl->cracks[k])
+            fl->cracks[m++] = fl->cracks[k];
+    fl->n_cracks = m;
+    fl->area = g->h * g->h * ((q1 - q0) + 0.5 * halves);
+    fl->cells = malloc(sizeof *fl->cells * 2 * (size_t)(q1 - q0));
+    if (!fl->cells)
+        return -1;
+    fl->n_cells = q1 - q0;
+    for (int q = q0; q < q1; q++)
+        fl->cells[2 * (q - q0)] = w->ux[q], fl->cells[2 * (q - q0) + 1] = w->uy[q];
+    int np = traced ? outline(w, q0, q1, g->h, g->width, g->height, &fl->outline) : 0;
+    if (np < 0)
+        return -1;
+    fl->n = np;
+    return 0;
+}
+
+int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t *was,
+                     PeelFlakes *out, PeelError *err)
+{
+    memset(out, 0, sizeof *out);
+    int nx = g->nx, ny = g->ny;
+    size_t n = (size_t)nx * ny;
+    out->nx = nx, out->ny = ny, out->h = g->h;
+    out->width = g->width, out->height = g->height;
+    out->wrap[0] = g->wrap[0], out->wrap[1] = g->wrap[1];
+    /* paint of no brittleness (the default: a scene that does not ask for
+     * flakes is what it always was) never breaks off */
+    if (!(def->paint.brittleness.value > 0))
+        return 0;
+    Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),
+              malloc(n * sizeof(int))};
+    out->cell = calloc(n, 1);
+    int cap = 0, rc = -1;
+    if (!w.queue || !w.ux || !w.uy || !w.pos || !out->cell)
+        goto done;
+    for (size_t c = 0; c < n; c++) {
+        w.pos[c] = -1;
+        if (g->cells[c].crack != PEEL_NO_CRACK)
+            out->cell[c] = PEEL_FLAKE_CRACK;
+    }
+    uint64_t seed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
+    int qn = 0;
+    for (size_t start = 0; start < n; start++) {
+        if (w.pos[start] >= 0 || g->cells[start].crack != PEEL_NO_CRACK)
+            continue;
+        int q0 = qn, round = 0, kept = 0;
+        long long loose = 0;
+        w.queue[qn] = (int)start, w.ux[qn] = (int)start % nx, w.uy[qn] = (int)start / nx;
+        w.pos[start] = qn++;
+        for (int q = q0; q < qn; q++) {
+            int c = w.queue[q], i = c % nx, j = c / nx;
+            loose += g->cells[c].detached == PEEL_DETACHED;
+            kept |= was && was[c] == PEEL_FLAKE_GONE;
+            for (int d = 0; d < 4; d++) {
+                int si, sj, b = neighbour(&w, i, j, d, &si, &sj);
+                if (b < 0 || g->cells[b].crack != PEEL_NO_CRACK)
+                    continue;
+                int bx = w.ux[q] + si, by = w.uy[q] + sj;
+                if (w.pos[b] >= 0) {
+                    /* met again, unrolled elsewhere: all the way round */
+                    if (w.ux[w.pos[b]] != bx || w.uy[w.pos[b]] != by)
+                        round = 1;
+                    continue;
+                }
+                w.queue[qn] = b, w.ux[qn] = bx, w.uy[qn] = by;
+                w.pos[b] = qn++;
+            }
+        }
+        int size = qn - q0, off = kept;
+        if (!off && loose > 0) {
+            /* loose all over, any brittle paint goes; partly loose, the
+             * more brittle paint the less loose it needs to be */
+            double b = 0;
+            for (int q = q0; q < qn; q++) {
+                int c = w.queue[q];
+                b += peel_field_eval(&def->paint.brittleness, (c % nx + 0.5) * g->h, (c / nx + 0.5) * g->h,
+                                     def->width, def->height, def->wrap, seed);
+            }
+            b = fmin(fmax(b / size, 0), 1);
+            off = b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;
+        }
+        if (off) {
+            for (int q = q0; q < qn; q++)
+                out->cell[w.queue[q]] = PEEL_FLAKE_GONE;
+            out->gone_cells += size;
+            if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
+                goto done;
+            if (make_flake(&w, q0, qn, !round, &out->f[out->n++]))
+                goto done;
+        }
+    }
+    if (out->gone_cells)
+        crack_cells_gone(out);
+    rc = 0;
+done:
+    free(w.queue), free(w.ux), free(w.uy), free(w.pos);
+    if (rc) {
+        peel_flakes_free(out);
+        peel_error_set(err, NULL, 0, "out of memory finding the flakes of surface '%s'", def->name);
+    }
+    return rc;
+}
+
+/* ---- the pieces on the ground ---- */
+
+/* Room for nv more vertices and one more face. */
+static int piece_reserve(PeelMesh *m, int nv)
+{
+    if (m->nv + nv > m->capv) {
+        int cap = m->capv ? 2 * m->capv : 256;
+        double *v = realloc(m->v, sizeof *v * 3 * (size_t)cap);
+        if (v)
+            m->v = v;
+        double *n = v ? realloc(m->n, sizeof *n * 3 * (size_t)cap) : NULL;
+        if (n)
+            m->n = n;
+        double *uv = n ? realloc(m->uv, sizeof *uv * 2 * (size_t)cap) : NULL;
+        if (!uv)
+            return -1;
+        m->uv = uv;
+        m->capv = cap;
+    }
+    return peel_array_reserve(&m->f, &m->capf, 3 * (m->nf + 1), sizeof *m->f);
+}
+
+/* Appends triangle p1 p2 p3 (3D) with uvs, wound so that POV-Ray's flat
+ * normal (P3 - P1) x (P2 - P1) is `up`; the vertex normals are `up`. */
+static int piece_tri(PeelMesh *m, double p[3][3], double uv[3][2], const double up[3])
+{
+    double a[3], b[3], c[3];
+    for (int k = 0; k < 3; k++)
+        a[k] = p[2][k] - p[0][k], b[k] = p[1][k] - p[0][k];
+    c[0] = a[1] * b[2] - a[2] * b[1], c[1] = a[2] * b[0] - a[0] * b[2], c[2] = a[0] * b[1] - a[1] * b[0];
+    int flip = c[0] * up[0] + c[1] * up[1] + c[2] * up[2] < 0;
+    if (piece_reserve(m, 3))
+        return -1;
+    for (int k = 0; k < 3; k++) {
+        int s = flip && k ? 3 - k : k, v = m->nv + k;
+        for (int d = 0; d < 3; d++)
+            m->v[3 * v + d] = p[s][d], m->n[3 * v + d] = up[d];
+        m->uv[2 * v] = uv[s][0], m->uv[2 * v + 1] = uv[s][1];
+        m->f[3 * m->nf + k] = v;
+    }
+    m->nv += 3;
+    m->nf++;
+    return 0;
+}
+
+typedef struct {
+    double cx, cy;   /* the piece's centre on the surface */
+    double r;        /* the largest distance of a corner from it */
+    double at[2];    /* where it lies: x, z */
+    double c, s;     /* its turn about the vertical */
+} Placed;
+
+static double unit_rand(uint64_t *st)
+{
+    *st = peel_hash64(*st + 0x9e3779b97f4a7c15ull);
+    return (double)(*st >> 11) / 9007199254740992.0;
+}
+
+int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, PeelMesh *out)
+{
+    memset(out, 0, sizeof *out);
+    Placed *pl = calloc((size_t)(f->n > 0 ? f->n : 1), sizeof *pl);
+    if (!pl)
+        return -1;
+    double h = f->h;
+    uint64_t st = peel_hash64(seed ^ 0xf1a4e5);
+    for (int k = 0; k < f->n; k++) {
+        const PeelFlake *fl = &f->f[k];
+        Placed *p = &pl[k];
+        for (int c = 0; c < fl->n_cells; c++)
+            p->cx += (fl->cells[2 * c] + 0.5) * h, p->cy += (fl->cells[2 * c + 1] + 0.5) * h;
+        p->cx /= fl->n_cells > 0 ? fl->n_cells : 1;
+        p->cy /= fl->n_cells > 0 ? fl->n_cells : 1;
+        for (int c = 0; c < fl->n_cells; c++) {
+            double dx = fabs((fl->cells[2 * c] + 0.5) * h - p->cx) + 0.5 * h;
+            double dy = fabs((fl->cells[2 * c + 1] + 0.5) * h - p->cy) + 0.5 * h;
+            p->r = fmax(p->r, sqrt(dx * dx + dy * dy));
+        }
+        double turn = 2 * M_PI * unit_rand(&st);
+        p->c = cos(turn), p->s = sin(turn);
+        /* in front of where it was, a little way out; then further out
+         * until it lies clear of every piece before it */
+        p->at[0] = p->cx + (unit_rand(&st) - 0.5) * p->r;
+        p->at[1] = -(p->r + h + 0.05 * f->height * (0.2 + unit_rand(&st)));
+        for (int clear = 0; !clear;) {
+            clear = 1;
+            for (int j = 0; j < k && clear; j++) {
+                double dx = p->at[0] - pl[j].at[0], dz = p->at[1] - pl[j].at[1];
+                if (dx * dx + dz * dz < (p->r + pl[j].r + 0.5 * h) * (p->r + pl[j].r + 0.5 * h))
+                    clear = 0;
+            }
+            if (!clear)
+                p->at[1] -= p->r + h;
+        }
+    }
+    int rc = 0;
+    static const int di[4] = {0, 1, 0, -1}, dj[4] = {-1, 0, 1, 0};
+    for (int k = 0; k < f->n && !rc; k++) {
+        const PeelFlake *fl = &f->f[k];
+        const Placed *p = &pl[k];
+        /* the piece's cells in a bitmap of their box, for its rim */
+        int i0 = fl->cells[0], i1 = i0, j0 = fl->cells[1], j1 = j0;
+        for (int c = 0; c < fl->n_cells; c++) {
+            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
+            i0 = i < i0 ? i : i0, i1 = i > i1 ? i : i1, j0 = j < j0 ? j : j0, j1 = j > j1 ? j : j1;
+        }
+        int bw = i1 - i0 + 3, bh = j1 - j0 + 3;
+        uint8_t *in = calloc((size_t)bw * bh, 1);
+        if (!in) {
+            rc = -1;
+            break;
+        }
+        for (int c = 0; c < fl->n_cells; c++)
+            in[(size_t)(fl->cells[2 * c + 1] - j0 + 1) * bw + (fl->cells[2 * c] - i0 + 1)] = 1;
+        for (int c = 0; c < fl->n_cells && !rc; c++) {
+            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
+            /* corners counter-clockwise on the surface: where the paint lay */
+            double uv[4][2] = {{i * h, j * h}, {(i + 1) * h, j * h}, {(i + 1) * h, (j + 1) * h}, {i * h, (j + 1) * h}};
+            double top[4][3], bot[4][3];
+            for (int q = 0; q < 4; q++) {
+                double du = uv[q][0] - p->cx, dv = uv[q][1] - p->cy;
+                double x = p->at[0] + p->c * du - p->s * dv, z = p->at[1] + p->s * du + p->c * dv;
+                top[q][0] = bot[q][0] = x, top[q][2] = bot[q][2] = z;
+                top[q][1] = thickness, bot[q][1] = 0;
+            }
+            static const double up[3] = {0, 1, 0};
+            double t1[3][3], t2[3][3], u1[3][2], u2[3][2];
+            for (int d = 0; d < 3; d++) {
+                t1[0][d] = top[0][d], t1[1][d] = top[1][d], t1[2][d] = top[2][d];
+                t2[0][d] = top[0][d], t2[1][d] = top[2][d], t2[2][d] = top[3][d];
+            }
+            for (int d = 0; d < 2; d++) {
+                u1[0][d] = uv[0][d], u1[1][d] = uv[1][d], u1[2][d] = uv[2][d];
+                u2[0][d] = uv[0][d], u2[1][d] = uv[2][d], u2[2][d] = uv[3][d];
+            }
+            rc = piece_tri(out, t1, u1, up) || piece_tri(out, t2, u2, up);
+            /* the rim where no cell of the piece lies beyond a side: side q
+             * runs from corner q to corner q + 1 */
+            for (int q = 0; q < 4 && !rc && thickness > 0; q++) {
+                int a = q, b = (q + 1) % 4;
+                if (in[(size_t)(j - j0 + 1 + dj[q]) * bw + (i - i0 + 1 + di[q])])
+                    continue;
+                double mx = 0.5 * (top[a][0] + top[b][0]) - p->at[0], mz = 0.5 * (top[a][2] + top[b][2]) - p->at[1];
+                /* outwards: across the side, away from the cell's middle */
+                double cxm = 0.25 * (top[0][0] + top[1][0] + top[2][0] + top[3][0]) - p->at[0];
+                double czm = 0.25 * (top[0][2] + top[1][2] + top[2][2] + top[3][2]) - p->at[1];
+                double o[3] = {mx - cxm, 0, mz - czm}, l = sqrt(o[0] * o[0] + o[2] * o[2]);
+                o[0] /= l, o[2] /= l;
+                double r1[3][3], r2[3][3], v1[3][2], v2[3][2];
+                for (int d = 0; d < 3; d++) {
+                    r1[0][d] = bot[a][d], r1[1][d] = bot[b][d], r1[2][d] = top[b][d];
+                    r2[0][d] = bot[a][d], r2[1][d] = top[b][d], r2[2][d] = top[a][d];
+                }
+                for (int d = 0; d < 2; d++) {
+                    v1[0][d] = uv[a][d], v1[1][d] = uv[b][d], v1[2][d] = uv[b][d];
+                    v2[0][d] = uv[a][d], v2[1][d] = uv[b][d], v2[2][d] = uv[a][d];
+                }
+                rc = piece_tri(out, r1, v1, o) || piece_tri(out, r2, v2, o);
+            }
+        }
+        free(in);
+    }
+    free(pl);
+    if (rc)
+        peel_mesh_free(out);
+    return rc;
+}

@@ -1,0 +1,80 @@
+/* Flakes: paint that no longer holds to anything breaks off (the paper's
+ * future work; docs/model.md, "Flakes"). The paint between the cracks is
+ * cut into regions, the cells that no crack marks, joined side by side
+ * (round a wrapped axis too); a region of brittle paint breaks off as one
+ * flake when the share of it that has lost its adhesion is at least
+ * 1 - brittleness / 2 (brittleness b the mean of the paint's field over the
+ * region, b > 0): any brittleness takes paint loose all over, 1 paint half
+ * loose. Paint of brittleness 0 (the default) never breaks off, so a scene
+ * that does not ask for flakes is as it was. A region that broke off once stays off
+ * in later snapshots of an aging surface, and so do the regions it is
+ * later cut into.
+ *
+ * The result is a cell raster that later stages read without the grid
+ * (stations, mask, curls, the state map) and a list for cracks.json. */
+#ifndef PEEL_FLAKE_H
+#define PEEL_FLAKE_H
+
+#include <stdint.h>
+
+#include "model/grid.h"
+#include "scene/scene.h"
+
+/* a cell of the raster: paint, paint gone, a crack's cell, and a crack's
+ * cell with no paint left round it (a crack inside a flake, or between
+ * two: the base shows there too) */
+enum { PEEL_FLAKE_NONE = 0, PEEL_FLAKE_GONE = 1, PEEL_FLAKE_CRACK = 2, PEEL_FLAKE_CRACK_GONE = 3 };
+
+typedef struct PeelFlake {
+    int n;               /* outline points (0: the region runs all the way
+                          * round a wrapped surface and has no outline) */
+    PeelVec2 *outline;   /* counter-clockwise, through the middle of the
+                          * bounding cracks' cells; on a wrapped axis it may
+                          * run past the edge, as crack paths do */
+    double area;         /* the region's cells and half the crack cells
+                          * beside them, in scene units squared */
+    int n_cracks;
+    int *cracks;         /* ids of the cracks around it, ascending */
+    int n_cells;
+    int *cells;          /* its cells, (i, j) pairs unrolled as the outline */
+} PeelFlake;
+
+typedef struct PeelFlakes {
+    int nx, ny;          /* the grid's cells */
+    double h, width, height;
+    int wrap[2];
+    uint8_t *cell;       /* nx * ny, PEEL_FLAKE_*; NULL: no raster (nothing
+                          * broke off, or not computed) */
+    int n;
+    PeelFlake *f;
+    long long gone_cells;
+} PeelFlakes;
+
+/* The flakes of the grid now. `was` (nx * ny, or NULL) holds the cells gone
+ * in an earlier snapshot: their regions stay gone. Returns 0, or -1 with a
+ * message (no memory). */
+int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *grid, const uint8_t *was,
+                     PeelFlakes *out, PeelError *err);
+/* PEEL_FLAKE_* of the cell at p (PEEL_FLAKE_NONE outside the surface or
+ * without a raster). */
+int peel_flakes_at(const PeelFlakes *f, PeelVec2 p);
+/* Whether the paint beside a crack at p, in unit direction dir past an
+ * opening of width wc, broke off: the first cell out there that is not a
+ * crack's decides. */
+int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc);
+/* How much of a flake raster's cells lie under point p, bilinear over the
+ * cell centres (1 deep inside a flake, 0 outside). */
+double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p);
+void peel_flakes_free(PeelFlakes *f);
+
+struct PeelMesh;
+/* The flakes as pieces lying on a ground, in the 3D frame of a plane
+ * surface (x = u, y up from the ground at 0, z < 0 in front of the surface,
+ * as z = -height is): each piece its cells, paint side up, thickness high
+ * (a rim round it), turned about the vertical and dropped in front of where
+ * it was, no two overlapping. uvs where the paint lay; normals flat, faces
+ * wound for POV-Ray's flat-triangle rule. Deterministic for a seed.
+ * Returns 0, or -1 with no memory (out is then empty). */
+int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, struct PeelMesh *out);
+
+#endif

@@ -1,0 +1,478 @@
+/* For each side of each crack, the stations of the restored path are cut
+ * into rows no further apart than curl.max_poly; a run of rows where the
+ * detached strip is wide enough becomes one quad strip. A row is the
+ * strip's cross-section: from the hinge, where the paint still holds, S
+ * straight sections rising towards the crack, section i at angle
+ * phi (1 + ... + i). */
+#include "out/curl.h"
+
+#include "shape/chart.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include "core/alloc.h"
+
+double peel_curl_section_angle(double theta, int sections, int i)
+{
+    double tri = sections * (sections + 1) / 2.0;
+    return theta / tri * (i * (i + 1) / 2.0);
+}
+
+typedef struct {
+    PeelVec2 p, n;    /* path point, unit peel direction of this side */
+    double wc, wa;    /* opening and adhesion width on this side */
+    double theta;     /* radians, faded towards the crack ends */
+    double s;
+    double brittle;   /* the paint's brittleness: the curl breaks off past
+                       * (1 - brittle / 2) 180 degrees */
+    double kn;        /* on a chart that stretches one way more than another:
+                       * how much longer a length along n is on the object than
+                       * the scale makes it (1 elsewhere); the curl rolls to
+                       * radius / kn on the chart and rises kn times higher */
+} Row;
+
+static int reserve(PeelMesh *m, int nv, int nf)
+{
+    if (m->nv + nv > m->capv) {
+        int cv = m->capv, cn = m->capv, cu = m->capv, need = m->nv + nv;
+        if (peel_array_reserve(&m->v, &cv, need, 3 * sizeof(double)) ||
+            peel_array_reserve(&m->n, &cn, need, 3 * sizeof(double)) ||
+            peel_array_reserve(&m->uv, &cu, need, 2 * sizeof(double)))
+            return -1;
+        m->capv = cv;
+    }
+    return peel_array_reserve(&m->f, &m->capf, m->nf + nf, 3 * sizeof(int));
+}
+
+/* Points across a strip at most wmax wide: S sections, each cut into
+ * pieces no wider than max_poly. */
+static int strip_columns(double wmax, const PeelCurlDef *def)
+{
+    int per = (int)ceil(wmax / def->sections / def->max_poly);
+    return def->sections * (per < 1 ? 1 : per) + 1;
+}
+
+/* Emits one quad strip over rows[0..nr). */
+/* The free edge's rim: the paint's thickness, a band from the strip's last
+ * column down (against its normal) by thickness, facing away from the
+ * hinge, so a curl reads as a sheet of paint, not foil. */
+static int emit_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
+{
+    if (nc < 2 || reserve(m, 2 * nr, 2 * (nr - 1)))
+        return -1;
+    int rim = m->nv;
+    for (int r = 0; r < nr; r++) {
+        const double *top = &m->v[3 * (size_t)(base + r * nc + nc - 1)];
+        const double *prev = &m->v[3 * (size_t)(base + r * nc + nc - 2)];
+        const double *tn = &m->n[3 * (size_t)(base + r * nc + nc - 1)];
+        double out[3];
+        peel_v3_sub(top, prev, out);
+        double l = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+        for (int k = 0; k < 3; k++)
+            out[k] = l > 1e-20 ? out[k] / l : tn[k];
+        for (int q = 0; q < 2; q++) {
+            double *v = &m->v[3 * (size_t)(rim + 2 * r + q)], *n = &m->n[3 * (size_t)(rim + 2 * r + q)];
+            for (int k = 0; k < 3; k++) {
+                v[k] = top[k] - (q ? thickness * tn[k] : 0);
+                n[k] = out[k];
+            }
+            /* below the surface it stays on it */
+            if (v[2] < 0)
+                v[2] = 0;
+            m->uv[2 * (size_t)(rim + 2 * r + q)] = m->uv[2 * (size_t)(base + r * nc + nc - 1)];
+            m->uv[2 * (size_t)(rim + 2 * r + q) + 1] = m->uv[2 * (size_t)(base + r * nc + nc - 1) + 1];
+        }
+    }
+    m->nv += 2 * nr;
+    for (int r = 0; r + 1 < nr; r++) {
+        int a = rim + 2 * r, b = a + 1, c = a + 2, d = a + 3;
+        int tri[2][3] = {{a, c, d}, {a, d, b}};
+        const double *out = &m->n[3 * (size_t)a];
+        for (int t = 0; t < 2; t++) {
+            double e1[3], e2[3], fn[3];
+            peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+            peel_v3_sub(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+            peel_v3_cross(e2, e1, fn);
+            if (sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]) < 1e-14)
+                continue;
+            /* as the strip's faces: POV-Ray's (P3 - P1) x (P2 - P1) outwards */
+            int flip = fn[0] * out[0] + fn[1] * out[1] + fn[2] * out[2] < 0;
+            int *f = &m->f[3 * (size_t)m->nf++];
+            f[0] = tri[t][0];
+            f[1] = flip ? tri[t][1] : tri[t][2];
+            f[2] = flip ? tri[t][2] : tri[t][1];
+        }
+    }
+    return 0;
+}
+
+static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
+                      double height)
+{
+    int S = def->sections;
+    double wmax = 0;
+    for (int r = 0; r < nr; r++)
+        wmax = fmax(wmax, rows[r].wa - rows[r].wc);
+    int nc = strip_columns(wmax, def); /* points across */
+    if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
+        return -1;
+    int base = m->nv;
+    /* the cross-section's angle over each piece between two columns, for
+     * the faces' orientation */
+    double *ang = malloc(sizeof *ang * (size_t)nr * (size_t)(nc - 1));
+    if (!ang)
+        return -1;
+    for (int r = 0; r < nr; r++) {
+        const Row *w = &rows[r];
+        double strip = fmax(w->wa - w->wc, 0);
+        /* paint rolls to curl.radius: only the last R theta of the strip
+         * (towards the crack) curls, in S sections; the rest lies as a loose
+         * sheet, so a wide peel never stands up as a fin */
+        double curl = w->theta > 0 ? fmin(strip, def->radius / w->kn * w->theta) : 0, flat = strip - curl;
+        double piece = curl / S;
+        /* brittle paint: the sections that roll past the break angle broke
+         * off, and the strip ends where the last whole one does */
+        double keep = strip;
+        if (w->brittle > 0 && piece > 0) {
+            int kept = 0;
+            while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
+                kept++;
+            if (kept < S)
+                keep = flat + kept * piece;
+        }
+        PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
+        double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
+        double at = 0; /* arc length from the hinge */
+        for (int j = 0; j < nc; j++) {
+            double *v = &m->v[3 * (size_t)(base + r * nc + j)];
+            /* clipped to the surface: a peel stops at its border (a
+             * wrapped axis has none: its size is given as 0) */
+            v[0] = width > 0 ? fmin(fmax(x, 0), width) : x;
+            v[1] = height > 0 ? fmin(fmax(y, 0), height) : y;
+            v[2] = z * w->kn;
+            /* uv: where this paint lay before it peeled, in surface
+             * coordinates, so textures follow the paint onto its curl */
+            double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
+            uv[0] = width > 0 ? fmin(fmax(hinge.x - w->n.x * at, 0), width) : hinge.x - w->n.x * at;
+            uv[1] = height > 0 ? fmin(fmax(hinge.y - w->n.y * at, 0), height) : hinge.y - w->n.y * at;
+            double *nn = &m->n[3 * (size_t)(base + r * nc + j)];
+            nn[0] = nn[1] = nn[2] = 0;
+            if (j == nc - 1)
+                break;
+            /* on to the next column through the profile's pieces: flat,
+             * then section i at angle phi (1 + ... + i) */
+            double next = keep * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
+            ang[r * (nc - 1) + j] = mid < flat || piece <= 0 ? 0
+                                    : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - flat) / piece) + 1));
+            while (at < next - 1e-15) {
+                int sec = at < flat || piece <= 0 ? 0 : (int)fmin(S, floor((at - flat) / piece + 1e-9) + 1);
+                double end = sec == 0 ? fmin(flat, next) : fmin(flat + sec * piece, next);
+                if (end <= at) /* a rounding edge: take the next piece */
+                    end = fmin(next, at + (piece > 0 ? piece : next - at));
+                double a = sec == 0 ? 0 : peel_curl_section_angle(w->theta, S, sec), d = end - at;
+                /* towards the crack (-n) and up */
+                x -= w->n.x * cos(a) * d;
+                y -= w->n.y * cos(a) * d;
+                z += sin(a) * d;
+                at = end;
+            }
+        }
+    }
+    m->nv += nr * nc;
+    for (int r = 0; r + 1 < nr; r++) {
+        const Row *w = &rows[r];
+        for (int j = 0; j + 1 < nc; j++) {
+            int a = base + r * nc + j, b = a + nc, c = b + 1, d = a + 1;
+            int tri[2][3] = {{a, b, c}, {a, c, d}};
+            /* the painted side faces up at the hinge and away from the
+             * crack as the strip curls: (sin a) n + (cos a) up */
+            double an = ang[r * (nc - 1) + j];
+            double up[3] = {w->n.x * sin(an), w->n.y * sin(an), cos(an)};
+            for (int t = 0; t < 2; t++) {
+                double e1[3], e2[3], fn[3];
+                peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
+                peel_v3_sub(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
+                /* (u, v, height) is a left-handed frame: e2 x e1 is the
+                 * normal that the right-handed 3D e1 x e2 maps to */
+                peel_v3_cross(e2, e1, fn);
+                double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+                if (area2 < 1e-14)
+                    continue; /* degenerate where a strip tapers to nothing */
+                if (fn[0] * up[0] + fn[1] * up[1] + fn[2] * up[2] < 0) {
+                    int tmp = tri[t][1];
+                    tri[t][1] = tri[t][2];
+                    tri[t][2] = tmp;
+                    fn[0] = -fn[0];
+                    fn[1] = -fn[1];
+                    fn[2] = -fn[2];
+                }
+                /* written the other way round: POV-Ray takes a triangle whose
+                 * three normals agree as flat, with the normal
+                 * (P3 - P1) x (P2 - P1), and that must be the painted side,
+                 * or interior_texture shows on top */
+                int *f = &m->f[3 * (size_t)m->nf++];
+                static const int order[3] = {0, 2, 1};
+                for (int q = 0; q < 3; q++) {
+                    f[q] = tri[t][order[q]];
+                    double *nn = &m->n[3 * (size_t)tri[t][q]];
+                    nn[0] += fn[0];
+                    nn[1] += fn[1];
+                    nn[2] += fn[2];
+                }
+            }
+        }
+    }
+    free(ang);
+    /* averaged, unit vertex normals; a vertex of no face looks up */
+    for (int i = base; i < m->nv; i++) {
+        double *nn = &m->n[3 * (size_t)i];
+        double l = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        if (l > 1e-20) {
+            nn[0] /= l;
+            nn[1] /= l;
+            nn[2] /= l;
+        } else {
+            nn[0] = nn[1] = 0;
+            nn[2] = 1;
+        }
+    }
+    return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
+}
+
+/* Where the curls go: the sink (NULL: they stay in the mesh). */
+typedef struct {
+    PeelMeshSink fn;
+    void *ctx;
+    PeelError *err;
+    int failed;
+    long long faces;  /* handed over so far */
+} Sink;
+
+/* A chunk past this many vertices goes to the sink between two strips, so
+ * that one heavy crack is handed over (and the program's stop heard) in
+ * pieces. The text is the same: the sink counts over the whole block. */
+#define CHUNK_VERTICES 16384
+
+static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
+{
+    if (!sink->fn || m->nv == 0 || m->nv < min_vertices)
+        return 0;
+    if (sink->fn(sink->ctx, m, sink->err))
+        return sink->failed = 1, -1;
+    sink->faces += m->nf;
+    m->nv = m->nf = 0;
+    return 0;
+}
+
+/* The loose strip beside a row's opening. */
+static double row_strip(const Row *w) { return w->wa - w->wc; }
+
+static int cmp_t(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* The rows over the gap from station a to b on one side, as t in [0, 1)
+ * from 0 up, into (*t, *cap); the count, or -1 (no memory). Every cut the
+ * owners make (evenly spaced, no further apart than max_poly: merge.h),
+ * and where the strip is narrower than min_width (towards a run's pointed
+ * end, a dip) more: no further apart than along times its width there,
+ * walking out from its narrow end. So the cells stay not much longer than
+ * they are wide right into the point (no slivers). */
+static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const PeelCurlDef *def, double wmin,
+                    double along, double **t, int *cap)
+{
+    double max_poly = def->max_poly, len = peel_v2_len(peel_v2_sub(b->p, a->p));
+    double ea = peel_station_strip(a, side), eb = peel_station_strip(b, side);
+    double lo = fmin(ea, eb), hi = fmax(ea, eb);
+    int pieces = peel_station_pieces(a, b, max_poly), n = 0;
+    if (peel_array_reserve(t, cap, pieces + 2, sizeof **t))
+        return -1;
+    for (int q = 0; q < pieces; q++)
+        (*t)[n++] = (double)q / pieces;
+    if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width))
+        return n;
+    /* x: from the narrow end. Where a sheet starts there (the station
+     * keeps its paint), the first row is where the strip is wmin wide;
+     * but where the owners cut that station's strip (another crack's
+     * paint is near), none before the first cut: a row between could lay
+     * paint where the owners did not look (beside this crack's opening,
+     * where an older crack's strip may reach into it at a junction) */
+    int owned = lo < 0.5 * wmin && (ea <= eb ? a : b)->owned[side];
+    double slope = (hi - lo) / len, x = owned ? len / pieces : (lo < wmin ? (wmin - lo) / slope : 0);
+    int walk = n;
+    if (!owned && x > 1e-9 * len)
+        (*t)[n++] = x;
+    for (;;) {
+        double step = fmin(max_poly, along * (lo + slope * x));
+        if (!(step > 1e-9 * len) || len - x <= 1.5 * step)
+            break;
+        x += step;
+        if (peel_array_reserve(t, cap, n + 1, sizeof **t))
+            return -1;
+        (*t)[n++] = x;
+    }
+    /* as t from a; a walked row much nearer a cut (the owners took those)
+     * or the walked row before it than its step goes is left out */
+    int m = walk;
+    for (int k = walk; k < n; k++) {
+        double tk = ea <= eb ? (*t)[k] / len : 1 - (*t)[k] / len;
+        double step = 0.3 * fmin(max_poly, along * (ea + (eb - ea) * tk)) / len;
+        if (fabs(tk - floor(tk * pieces + 0.5) / pieces) >= step && (m == walk || fabs(tk - (*t)[m - 1]) >= step))
+            (*t)[m++] = tk;
+    }
+    qsort(*t, (size_t)m, sizeof **t, cmp_t);
+    return m;
+}
+
+static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
+                      const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
+                      int *cap, double **tv, int *tcap, Sink *sink)
+{
+    double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
+    double theta = def->theta * M_PI / 180;
+    int nr = 0;
+    /* rows: every station, plus cuts between them (gap_rows); a sheet
+     * takes the rows whose strip is at least wmin / 2 (a row where it
+     * narrows to nothing is the opening's alone) */
+    double wmin = 0.05 * def->min_width;
+    /* a cell of a narrow row is its strip / (columns - 1) wide: rows at
+     * most 4 of them apart there (an angle over 14 degrees), the columns
+     * counted for this side's widest strip (a run has no more) */
+    double wside = 0;
+    for (int i = 0; i < ns; i++)
+        wside = fmax(wside, peel_station_strip(&st[i], side));
+    double along = 4.0 / (strip_columns(wside, def) - 1);
+    for (int i = 0; i < ns; i++) {
+        const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
+        int nt = 1;
+        if (i + 1 < ns && (nt = gap_rows(a, b, side, def, wmin, along, tv, tcap)) < 0)
+            return -1;
+        int pieces = i + 1 < ns ? peel_station_pieces(a, b, def->max_poly) : 1;
+        for (int q = 0; q < nt; q++) {
+            double t = i + 1 < ns ? (*tv)[q] : 0;
+            if (peel_array_reserve(rows, cap, nr + 1, sizeof **rows))
+                return -1;
+            Row *w = &(*rows)[nr++];
+            /* between two of the owners' cuts, the path and the hinge run
+             * straight from one to the next, as the owners took them */
+            int k = (int)floor(t * pieces + 1e-9);
+            double u = t * pieces - k;
+            PeelStationRow r0 = peel_station_row(a, b, (double)k / pieces);
+            w->p = r0.p;
+            w->n = peel_v2_scale(r0.n, sg);
+            w->s = r0.s;
+            w->wc = r0.wc[side];
+            w->wa = r0.outer[side];
+            if (u > 1e-9) {
+                PeelStationRow r1 = peel_station_row(a, b, (double)(k + 1) / pieces);
+                PeelVec2 h0 = peel_v2_add(r0.p, peel_v2_scale(r0.n, sg * r0.outer[side]));
+                PeelVec2 h1 = peel_v2_add(r1.p, peel_v2_scale(r1.n, sg * r1.outer[side]));
+                PeelVec2 d = peel_v2_sub(peel_v2_lerp(h0, h1, u), w->p = peel_v2_lerp(r0.p, r1.p, u));
+                w->s = r0.s + (r1.s - r0.s) * u;
+                w->wc = r0.wc[side] + (r1.wc[side] - r0.wc[side]) * u;
+                w->wa = peel_v2_len(d);
+                w->n = w->wa > 1e-12 ? peel_v2_scale(d, 1 / w->wa)
+                                     : peel_v2_scale(peel_v2_norm(peel_v2_lerp(r0.n, r1.n, u)), sg);
+            }
+            w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
+            /* paint that broke off does not curl: the row is only the
+             * opening, so a run beside it ends there */
+            if (a->gone[side] || b->gone[side])
+                w->wa = w->wc;
+            w->theta = theta * peel_end_fade(c, w->s, total, def->taper);
+            w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
+        }
+        if (i + 1 >= ns)
+            break;
+    }
+    /* runs of rows with a loose strip (the stations say where a curl takes
+     * it, narrowing to nothing at its ends: peel_stations_curl_runs) */
+    int i = 0;
+    while (i < nr) {
+        while (i < nr && !(row_strip(&(*rows)[i]) >= 0.5 * wmin))
+            i++;
+        if (i >= nr)
+            break;
+        int j = i;
+        while (j < nr && row_strip(&(*rows)[j]) >= 0.5 * wmin)
+            j++;
+        int a = i, b = j;
+        /* theta also fades towards the ends of the run (over a third of
+         * it at most), so a peel rises from the surface and sinks back
+         * instead of standing up as a fin where the strip begins */
+        double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
+        double taper = fmin(def->taper, fmax((sb - sa) / 3, def->radius * theta));
+        for (int r = a; r < b; r++) {
+            double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
+            (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
+        }
+        if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def, width, height))
+            return -1;
+        if (hand_over(m, sink, CHUNK_VERTICES))
+            return -1;
+        i = j;
+    }
+    return 0;
+}
+
+/* Builds into mesh; with a sink, hands mesh over after every crack and
+ * empties it. */
+static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelMeshSink sink,
+                 void *ctx, long long *faces, PeelError *err)
+{
+    memset(mesh, 0, sizeof *mesh);
+    Row *rows = NULL;
+    double *tv = NULL; /* a gap's rows */
+    Sink sk = {sink, ctx, err, 0, 0};
+    int cap = 0, tcap = 0, rc = 0;
+    for (int i = 0; i < snap->net.n && !rc; i++) {
+        const PeelCrack *c = &snap->net.cracks[i];
+        if (c->n < 2)
+            continue;
+        const PeelStations *st = &snap->stations[i];
+        /* on a chart, the paint's own lengths in surface lengths where the
+         * crack runs (the map scales them back: map.h) */
+        PeelCurlDef local = *def;
+        if (snap->chart && st->n > 0) {
+            const PeelStation *mid = &st->st[st->n / 2];
+            double scale = peel_chart_scale_at(snap->chart, mid->p.x, mid->p.y);
+            local.radius /= scale;
+            local.thickness /= scale;
+            local.offset /= scale;
+        }
+        for (int side = 0; side < 2 && !rc; side++)
+            rc = crack_side(mesh, c, st->st, st->n, side, &local, snap->wrap[0] ? 0 : snap->width,
+                            snap->wrap[1] ? 0 : snap->height,
+                            snap->chart && snap->chart->stretch_max > PEEL_CONFORMAL ? snap->chart : NULL, &rows, &cap,
+                            &tv, &tcap, &sk);
+        /* and every crack's rest at its end */
+        if (!rc)
+            rc = hand_over(mesh, &sk, 1);
+    }
+    free(rows);
+    free(tv);
+    *faces = sk.faces + mesh->nf;
+    if (rc && !sk.failed)
+        peel_error_set(err, NULL, 0, "out of memory building the curls");
+    return rc;
+}
+
+int peel_curl_build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelError *err)
+{
+    long long faces;
+    int rc = build(snap, def, mesh, NULL, NULL, &faces, err);
+    if (rc)
+        peel_mesh_free(mesh);
+    return rc;
+}
+
+int peel_curl_stream(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMeshSink sink, void *ctx,
+                     long long *faces, PeelError *err)
+{
+    PeelMesh chunk;
+    int rc = build(snap, def, &chunk, sink, ctx, faces, err);
+    peel_mesh_free(&chunk);
+    return rc;
+}

@@ -1,0 +1,20 @@
+/* Curl geometry (5): the detached strips beside each crack, curled as a
+ * spiral of S sections, as flat arrays shaped like POV-Ray's mesh2, in
+ * surface coordinates: the mesh sink maps them to 3D (map.h). */
+#ifndef PEEL_CURL_H
+#define PEEL_CURL_H
+
+#include "scene/scene.h"
+#include "strip/surface.h"
+
+/* peel_curl_stream (peel.h) hands the curls over a crack at a time, so they
+ * are never all in memory. */
+
+/* The angle of section i (1-based) of S: phi * (1 + 2 + ... + i) with
+ * phi = theta / (1 + 2 + ... + S), so the last section reaches theta. */
+double peel_curl_section_angle(double theta, int sections, int i);
+
+/* All of a snapshot's curls in one mesh (for tests and small uses). */
+int peel_curl_build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelError *err);
+
+#endif

@@ -1,0 +1,458 @@
+#include "out/pov.h"
+
+#include "shape/chart.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include "core/alloc.h"
+
+/* The names' prefix: the scene's name, or a frame's (pov.h). */
+static const char *prefix_of(const PeelPovScene *ps)
+{
+    return ps->prefix ? ps->prefix : ps->scene->name;
+}
+
+static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
+{
+    peel_writer_printf(w,
+                       "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
+                       "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
+                       "#declare %s_Surfaces = %d;\n",
+                       PEEL_VERSION, scene->name, sn, scene->n_surfaces);
+    /* a scene not in metres says so, for peel.inc (Peel_Unit) */
+    if (scene->unit.metres != 1)
+        peel_writer_printf(w,
+                           "#declare %s_Unit = %.10g; // its lengths are in %s: metres per unit\n"
+                           "#ifdef (Peel_Unit) #if (Peel_Unit != %s_Unit) #warning \"%s is in %s: declare Peel_Unit = %.10g before peel.inc\" #end #end\n",
+                           sn, scene->unit.metres, scene->unit.name, sn, sn, scene->unit.name, scene->unit.metres);
+    peel_writer_printf(w,
+                       "// The curls' mesh2 are in %s_curls.inc, parsed here unless Peel_No_Curls\n"
+                       "// is declared (then every surface is flat paint and its mask).\n"
+                       "#ifdef (Peel_No_Curls) #declare %s_Curls_Loaded = 0; #else #declare %s_Curls_Loaded = 1;\n"
+                       "  #ifdef (%s_Folder) #include concat(%s_Folder, \"%s_curls.inc\") #else #include \"%s_curls.inc\" #end\n"
+                       "#end\n",
+                       sn, sn, sn, sn, sn, sn, sn);
+}
+
+static int mesh_valid(const PeelMesh *m)
+{
+    for (size_t i = 0; i < 3 * (size_t)m->nv; i++)
+        if (!peel_is_valid(m->v[i]) || !peel_is_valid(m->n[i]))
+            return 0;
+    for (size_t i = 0; i < 2 * (size_t)m->nv; i++)
+        if (!peel_is_valid(m->uv[i]))
+            return 0;
+    return 1;
+}
+
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store, PeelError *err)
+{
+    memset(c, 0, sizeof *c);
+    c->map = *map;
+    c->unit = peel_unit_metres();
+    for (int k = 0; k < 4; k++) {
+        c->part[k] = malloc(sizeof *c->part[k]);
+        if (!c->part[k]) {
+            peel_error_set(err, NULL, 0, "out of memory");
+            peel_pov_curls_close(c);
+            return -1;
+        }
+        if (peel_writer_open_scratch(c->part[k], store, err)) {
+            free(c->part[k]);
+            c->part[k] = NULL;
+            peel_pov_curls_close(c);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void peel_pov_curls_settle(PeelPovCurls *c)
+{
+    for (int k = 0; k < 4; k++)
+        if (c->part[k])
+            peel_writer_settle(c->part[k]);
+    if (c->flakes)
+        peel_writer_settle(c->flakes);
+}
+
+void peel_pov_curls_close(PeelPovCurls *c)
+{
+    for (int k = 0; k < 4; k++) {
+        if (c->part[k])
+            peel_writer_discard(c->part[k]);
+        free(c->part[k]);
+        c->part[k] = NULL;
+    }
+    if (c->flakes)
+        peel_writer_discard(c->flakes);
+    free(c->flakes);
+    c->flakes = NULL;
+    c->flake_nf = 0;
+}
+
+/* The separator before item i of a block: a new line every `per` items,
+ * counted over the whole block, so chunks join into the same text. */
+static void sep(PeelWriter *w, long long i, int per)
+{
+    peel_writer_puts(w, i % per ? ", <" : ",\n    <");
+}
+
+/* k numbers; lengths (u not NULL) in the unit u */
+static void vec(PeelWriter *w, const double *x, int k, int decimals, const PeelUnit *u)
+{
+    for (int j = 0; j < k; j++) {
+        if (j)
+            peel_writer_puts(w, ",");
+        if (u)
+            peel_writer_len(w, x[j], decimals, u);
+        else
+            peel_writer_num(w, x[j], decimals);
+    }
+    peel_writer_puts(w, ">");
+}
+
+int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
+{
+    PeelPovCurls *c = curls;
+    if (!mesh_valid(m)) {
+        peel_error_set(err, NULL, 0, "internal error: a curl holds a non-finite number");
+        return -1;
+    }
+    for (int i = 0; i < m->nv; i++) {
+        long long g = c->nv + i;
+        double p[3], n[3];
+        peel_map_point(&c->map, &m->v[3 * (size_t)i], p);
+        peel_map_normal(&c->map, &m->v[3 * (size_t)i], &m->n[3 * (size_t)i], n);
+        sep(c->part[0], g, 4);
+        /* to 0.01 um (in metres): where a curl narrows to its point its
+         * rows are tens of um wide, their cells a few, and coarser steps
+         * folded them */
+        vec(c->part[0], p, 3, 8, &c->unit);
+        sep(c->part[1], g, 4);
+        vec(c->part[1], n, 3, 5, NULL);
+        sep(c->part[2], g, 5);
+        vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5, &c->unit);
+    }
+    PeelWriter *f = c->part[3];
+    /* a map that turns the frame over turns the faces back (map.h) */
+    int mirrored = peel_map_mirrored(&c->map);
+    for (int i = 0; i < m->nf; i++) {
+        sep(f, c->nf + i, 6);
+        for (int k = 0; k < 3; k++) {
+            if (k)
+                peel_writer_puts(f, ",");
+            peel_writer_int(f, c->nv + m->f[3 * (size_t)i + (mirrored && k ? 3 - k : k)]);
+        }
+        peel_writer_puts(f, ">");
+    }
+    c->nv += m->nv;
+    c->nf += m->nf;
+    return 0;
+}
+
+/* A whole block of n vectors of k numbers, `per` a line (lengths, with u,
+ * in the unit u). */
+static void vectors_block(PeelWriter *w, const char *name, const double *x, int n, int k, int per, int decimals,
+                          const PeelUnit *u)
+{
+    peel_writer_printf(w, "  %s { %d", name, n);
+    for (int i = 0; i < n; i++) {
+        sep(w, i, per);
+        vec(w, &x[(size_t)k * i], k, decimals, u);
+    }
+    peel_writer_puts(w, "\n  }\n");
+}
+
+/* A whole face_indices block of nf triangles. */
+static void faces_block(PeelWriter *w, const int *f, int nf)
+{
+    peel_writer_printf(w, "  face_indices { %d", nf);
+    for (int i = 0; i < nf; i++) {
+        sep(w, i, 6);
+        for (int k = 0; k < 3; k++) {
+            if (k)
+                peel_writer_puts(w, ",");
+            peel_writer_int(w, f[3 * (size_t)i + k]);
+        }
+        peel_writer_puts(w, ">");
+    }
+    peel_writer_puts(w, "\n  }\n");
+}
+
+int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, PeelError *err)
+{
+    if (m->nf == 0)
+        return 0;
+    if (!mesh_valid(m)) {
+        peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
+        return -1;
+    }
+    if (!(c->flakes = malloc(sizeof *c->flakes))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    if (peel_writer_open_scratch(c->flakes, store, err)) {
+        free(c->flakes);
+        c->flakes = NULL;
+        return -1;
+    }
+    PeelWriter *w = c->flakes;
+    /* the four blocks, as the curls' (3D already: no map) */
+    vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, &c->unit);
+    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
+    vectors_block(w, "uv_vectors", m->uv, m->nv, 2, 5, 5, &c->unit);
+    faces_block(w, m->f, m->nf);
+    c->flake_nf = m->nf;
+    return 0;
+}
+
+/* A surface's pieces that broke off, when it has some: the mesh2 and the
+ * macro that lays them on a ground. */
+static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, PeelPovCurls *c, PeelError *err)
+{
+    if (!c->flakes)
+        return 0;
+    peel_writer_printf(w, "// the paint that broke off, in %lld triangles: %s_%s_Flakes(Ground, PaintT, UnderT)\n"
+                          "// lays the pieces on a ground at y = Ground (this surface's frame, below it)\n"
+                          "#declare %s_%s_Flakes_Mesh = mesh2 {\n",
+                       c->flake_nf, sn, nm, sn, nm);
+    if (peel_writer_append(w, c->flakes, err))
+        return -1;
+    peel_writer_printf(w, "}\n#macro %s_%s_Flakes(Ground, PaintT, UnderT)\n"
+                          "  object { %s_%s_Flakes_Mesh texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT }\n"
+                          "           translate y * Ground }\n#end\n",
+                       sn, nm, sn, nm);
+    return 0;
+}
+
+/* A shape laid out as a chart (a mesh, a box, a sphere, an arc of a
+ * cylinder: chart.h): its
+ * triangles as a mesh2 with
+ * the uvs in surface coordinates, as the curls' are, and the macro that
+ * paints it (peel.inc, Peel_Mesh). */
+static void pov_mesh_body(PeelWriter *w, const char *sn, const PeelSurfaceDef *def)
+{
+    const PeelChart *ch = def->chart;
+    const char *nm = def->name;
+    peel_writer_printf(w, "// the object: %d triangles\n#declare %s_%s_Body = mesh2 {\n", ch->nt, sn, nm);
+    vectors_block(w, "vertex_vectors", ch->pos, ch->nv, 3, 4, 6, &def->unit);
+    vectors_block(w, "normal_vectors", ch->nrm, ch->nv, 3, 4, 5, NULL);
+    vectors_block(w, "uv_vectors", ch->uv, ch->nv, 2, 5, 6, &def->unit);
+    faces_block(w, ch->tri, ch->nt);
+    peel_writer_printf(w,
+                       "}\n#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                       "  Peel_Mesh(%s_%s_Body, %s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                       "#end\n",
+                       sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+}
+
+/* Declarations of one surface; mask_file is a plain file name. Its curls
+ * are in PREFIX_curls.inc (pov_surface_curls), loaded or not. */
+static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
+                        const char *mask_file, const PeelPovCurls *c)
+{
+    /* names are identifiers (checked when the scene was read); the mask
+     * file name is ours, made of them */
+    const char *nm = def->name;
+    peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
+                       peel_unit_from_metres(&def->unit, def->width), peel_unit_from_metres(&def->unit, def->height), c->nf);
+    peel_writer_printf(w, "#declare %s_%s_Width = ", sn, nm);
+    peel_writer_len(w, def->width, 6, &def->unit);
+    peel_writer_printf(w, ";\n#declare %s_%s_Height = ", sn, nm);
+    peel_writer_len(w, def->height, 6, &def->unit);
+    peel_writer_printf(w, ";\n#declare %s_%s_Mask = \"%s\";\n", sn, nm, mask_file);
+    if (c->nf > 0)
+        peel_writer_printf(w, "#declare %s_%s_HasCurls = %s_Curls_Loaded;\n"
+                              "#if (!%s_%s_HasCurls) #declare %s_%s_Curls = 0; #end\n",
+                           sn, nm, sn, sn, nm, sn, nm);
+    else
+        peel_writer_printf(w, "#declare %s_%s_HasCurls = 0;\n#declare %s_%s_Curls = 0;\n", sn, nm, sn, nm);
+    if (def->shape == PEEL_SHAPE_CYLINDER) {
+        /* a cylinder: the surface wrapped round the y axis (peel.inc) */
+        peel_writer_printf(w, "#declare %s_%s_Radius = ", sn, nm);
+        peel_writer_len(w, def->radius, 6, &def->unit);
+        peel_writer_puts(w, ";\n");
+        if (!def->chart) /* a part of the way round is a chart's body (below) */
+            peel_writer_printf(w,
+                               "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                               "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                               "#end\n",
+                               sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    }
+    if (def->chart)
+        pov_mesh_body(w, sn, def);
+    else if (def->shape != PEEL_SHAPE_CYLINDER)
+        peel_writer_printf(w,
+                           "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                           "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                           "#end\n",
+                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    if (def->layers < 2)
+        return;
+    /* a stack of paints (scene `layers`): a mask a layer, and the macro
+     * that blends their textures top first, the base last (peel.inc) */
+    peel_writer_printf(w, "#declare %s_%s_Layers = %d;\n#declare %s_%s_Masks = array[%d] {", sn, nm, def->layers, sn, nm,
+                       def->layers);
+    for (int k = 0; k < def->layers; k++) {
+        char kind[16], file[512];
+        peel_mask_kind(kind, sizeof kind, k + 1);
+        peel_output_path(file, sizeof file, NULL, sn, nm, kind);
+        peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
+    }
+    /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
+     * (Peel_Cylinder_Layered) */
+    int cyl = def->shape == PEEL_SHAPE_CYLINDER && !def->chart;
+    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
+                       def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
+    if (def->chart)
+        peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
+    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
+                          "#end\n",
+                       sn, nm, cyl ? "Radius" : "Width", sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+}
+
+/* One surface's curls in PREFIX_curls.inc: its head (the same as in
+ * NAME.inc) and its mesh2. */
+static int pov_surface_curls(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
+                             PeelPovCurls *c, PeelError *err)
+{
+    const char *nm = def->name;
+    peel_writer_printf(w, "\n// surface %s: %g x %g, curls in %lld triangles\n", nm,
+                       peel_unit_from_metres(&def->unit, def->width), peel_unit_from_metres(&def->unit, def->height), c->nf);
+    if (c->nf == 0)
+        return 0;
+    static const char *block[4] = {"vertex_vectors", "normal_vectors", "uv_vectors",
+                                   "face_indices"};
+    peel_writer_printf(w, "#declare %s_%s_Curls = mesh2 {\n", sn, nm);
+    for (int k = 0; k < 4; k++) {
+        peel_writer_printf(w, "%s  %s { %lld", k ? "\n  }\n" : "", block[k],
+                           k < 3 ? c->nv : c->nf);
+        if (peel_writer_append(w, c->part[k], err))
+            return -1;
+    }
+    peel_writer_puts(w, "\n  }\n}\n");
+    return 0;
+}
+
+/* One array over the surfaces: item(w, i) writes element i. */
+static void pov_array(PeelWriter *w, const PeelPovScene *ps, const char *what,
+                      void (*item)(PeelWriter *, const PeelPovScene *, int))
+{
+    int n = ps->scene->n_surfaces;
+    peel_writer_printf(w, "#declare %s_%s = array[%d] {", prefix_of(ps), what, n);
+    for (int i = 0; i < n; i++) {
+        peel_writer_puts(w, i ? (i % 8 ? ", " : ",\n  ") : "\n  ");
+        item(w, ps, i);
+    }
+    peel_writer_puts(w, "\n}\n");
+}
+
+static void item_name(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_printf(w, "\"%s\"", ps->scene->surfaces[i].name);
+}
+static void item_width(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_len(w, ps->scene->surfaces[i].width, 6, &ps->scene->unit);
+}
+static void item_height(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_len(w, ps->scene->surfaces[i].height, 6, &ps->scene->unit);
+}
+static void item_mask(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    char mask[512];
+    peel_output_path(mask, sizeof mask, NULL, prefix_of(ps), ps->scene->surfaces[i].name, "mask");
+    peel_writer_printf(w, "\"%s\"", mask);
+}
+static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
+{
+    peel_writer_printf(w, "%s_%s_HasCurls", prefix_of(ps), ps->scene->surfaces[i].name);
+}
+
+/* Arrays over the surfaces, in scene order, so a .pov can #for over them:
+ * names, sizes, masks, curls (set only where a surface has some) and a
+ * macro that makes surface I's object. */
+static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
+{
+    const char *sn = prefix_of(ps);
+    int n = ps->scene->n_surfaces;
+    peel_writer_printf(w, "\n// every surface, for #for (I, 0, %s_Surfaces - 1): by index in scene order\n", sn);
+    pov_array(w, ps, "Names", item_name);
+    pov_array(w, ps, "Widths", item_width);
+    pov_array(w, ps, "Heights", item_height);
+    pov_array(w, ps, "Masks", item_mask);
+    pov_array(w, ps, "HasCurls", item_has_curls);
+    peel_writer_printf(w, "#declare %s_Curls = array[%d];\n", sn, n);
+    for (int i = 0; i < n; i++)
+        if (ps->curls[i].nf > 0)
+            peel_writer_printf(w, "#if (%s_%s_HasCurls) #declare %s_Curls[%d] = %s_%s_Curls; #end\n", sn,
+                               ps->scene->surfaces[i].name, sn, i, sn, ps->scene->surfaces[i].name);
+    int shaped = 0;
+    for (int i = 0; i < n; i++)
+        shaped |= ps->scene->surfaces[i].shape != PEEL_SHAPE_PLANE;
+    if (shaped) {
+        /* surfaces of other shapes: each through its own object macro */
+        peel_writer_printf(w, "#macro %s_Object(I, PaintT, BaseT, UnderT)\n  #switch (I)\n", sn);
+        for (int i = 0; i < n; i++)
+            peel_writer_printf(w, "  #case (%d) %s_%s_Object(PaintT, BaseT, UnderT) #break\n", i, sn,
+                               ps->scene->surfaces[i].name);
+        peel_writer_puts(w, "  #end\n#end\n");
+        return;
+    }
+    peel_writer_printf(w,
+                       "#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
+                       "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
+                       "#end\n",
+                       sn, sn, sn, sn, sn, sn);
+    int layered = 0;
+    for (int i = 0; i < n; i++)
+        layered |= ps->scene->surfaces[i].layers > 1;
+    if (!layered)
+        return;
+    /* layered surfaces by index: Textures top first, the base last (a
+     * surface of one layer takes the first and the last) */
+    peel_writer_printf(w, "#macro %s_Layered(I, Textures, UnderT)\n  #switch (I)\n", sn);
+    for (int i = 0; i < n; i++) {
+        const char *nm = ps->scene->surfaces[i].name;
+        if (ps->scene->surfaces[i].layers > 1)
+            peel_writer_printf(w, "  #case (%d) %s_%s_Layered(Textures, UnderT) #break\n", i, sn, nm);
+        else
+            peel_writer_printf(w, "  #case (%d) %s_%s_Object(Textures[0], Textures[dimension_size(Textures, 1) - 1], UnderT) #break\n",
+                               i, sn, nm);
+    }
+    peel_writer_puts(w, "  #end\n#end\n");
+}
+
+int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
+{
+    const PeelPovScene *ps = pov;
+    const PeelScene *scene = ps->scene;
+    const char *sn = prefix_of(ps);
+    pov_begin(w, scene, sn);
+    for (int i = 0; i < scene->n_surfaces; i++) {
+        char mask[512];
+        peel_output_path(mask, sizeof mask, NULL, sn, scene->surfaces[i].name, "mask");
+        pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i]);
+        if (pov_surface_flakes(w, sn, scene->surfaces[i].name, &ps->curls[i], err))
+            return -1;
+    }
+    pov_arrays(w, ps);
+    return 0;
+}
+
+int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err)
+{
+    const PeelPovScene *ps = pov;
+    const PeelScene *scene = ps->scene;
+    const char *sn = prefix_of(ps);
+    peel_writer_printf(w,
+                       "// Written by peel %s from scene '%s': the curls of %s.inc, which includes\n"
+                       "// this file (declare Peel_No_Curls to leave it out). Do not edit.\n",
+                       PEEL_VERSION, scene->name, scene->name);
+    for (int i = 0; i < scene->n_surfaces; i++)
+        if (pov_surface_curls(w, sn, &scene->surfaces[i], &ps->curls[i], err))
+            return -1;
+    return 0;
+}

@@ -1,0 +1,61 @@
+/* The POV-Ray side: NAME.inc with every surface's size and mask file, and
+ * NAME_curls.inc with their curl mesh2, for povray/peel.inc's Peel_Surface
+ * macro. */
+#ifndef PEEL_POV_H
+#define PEEL_POV_H
+
+#include "out/curl.h"
+#include "shape/map.h"
+#include "scene/scene.h"
+#include "io/writer.h"
+
+/* A surface's curls as the four blocks of a mesh2 (vertex_vectors,
+ * normal_vectors, uv_vectors, face_indices), formatted as the curls are
+ * built into four scratch writers (writer.h: memory up to 1 MB a writer
+ * and 64 MB a run, then the run's one unlinked scratch file) and copied
+ * into NAME_curls.inc at the end: a large peeled surface, or a scene of many,
+ * never holds its curls in memory. */
+typedef struct PeelPovCurls {
+    PeelWriter *part[4];
+    long long nv, nf;
+    PeelMap map;  /* surface coordinates to 3D */
+    PeelUnit unit; /* of the lengths written (metres unless set after open) */
+    PeelWriter *flakes; /* the pieces' mesh2 body, when paint broke off */
+    long long flake_nf;
+} PeelPovCurls;
+
+/* The text goes to scratch writers of store (writer.h: in memory within
+ * its budget, then in its one file in the output folder). */
+int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store, PeelError *err);
+/* The surface's curls are complete: their writers hold only their text. */
+void peel_pov_curls_settle(PeelPovCurls *c);
+/* A PeelMeshSink (curl.h): maps one chunk to 3D with the map and appends
+ * it. -1 when a number is not finite (nothing POV-Ray would refuse is
+ * written); a failure to store the text is reported by peel_pov_write. */
+int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
+void peel_pov_curls_close(PeelPovCurls *c);
+/* The pieces of paint that broke off (flake.h's peel_flakes_pieces), in
+ * the 3D frame of a plane surface with the ground at y = 0: NAME.inc gets
+ * NAME_SURFACE_Flakes(Ground, PaintT, UnderT), the pieces on a ground at
+ * y = Ground (the surface's frame). Call once, before settling. */
+int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *pieces, PeelScratch *store, PeelError *err);
+
+/* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). The
+ * identifiers and mask files are named PREFIX_SURFACE_...: the scene's
+ * name when prefix is NULL, a frame's name (NAME_fKKKK) for --frames. */
+typedef struct PeelPovScene {
+    const PeelScene *scene;
+    PeelPovCurls *curls;
+    const char *prefix;
+} PeelPovScene;
+
+/* A PeelWriteFn (writer.h) of a const PeelPovScene *: NAME.inc, every
+ * surface's size and mask file name, and the include of PREFIX_curls.inc
+ * (unless the .pov declares Peel_No_Curls, so that a render that does not
+ * show the curls does not parse them). */
+int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err);
+/* The same for PREFIX_curls.inc: every surface's curl mesh2. -1 when the
+ * curls cannot be stored or copied. */
+int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err);
+
+#endif

@@ -1,0 +1,133 @@
+/* Scene files: one or more surfaces, every parameter with a default. */
+#ifndef PEEL_SCENE_H
+#define PEEL_SCENE_H
+
+#include "core/base.h"
+#include "scene/field.h"
+
+#include <stdio.h>
+
+/* The definition follows the scene file's groups: each stage takes only
+ * its own part (the grid the paint, the simulation sim, and so on). */
+
+/* paint (model.md, Table 1) */
+typedef struct PeelPaintDef {
+    PeelFieldDef stress;          /* sigma */
+    PeelFieldDef strength_break;  /* S_b */
+    PeelFieldDef strength_crack;  /* S_c, used when has_strength_crack */
+    int has_strength_crack;
+    double strength_crack_factor; /* S_c = factor * S_b otherwise */
+    PeelFieldDef relax_dist;      /* D_r */
+    PeelFieldDef adhesion;        /* S_a */
+    PeelFieldDef brittleness;     /* 0 ... 1: how loose a region may be and
+                                   * still break off (flake.h) */
+    int strength_crack_line;      /* for messages */
+} PeelPaintDef;
+
+/* sim: creation and propagation (4.2-4.5) */
+typedef struct PeelSimDef {
+    int max_cracks;
+    double sharpness;    /* p in r_k^p when drawing a direction */
+    double inertia;      /* m, weight of the previous direction */
+    double guidance;     /* weight of -grad(S_c) */
+    double width_scale;  /* crack width per unit of summed deformation */
+    double relax_reach;  /* cap on the march, in units of D_r */
+    int max_steps;       /* per crack end, a safety net */
+} PeelSimDef;
+
+/* merge: segment merging (4.6) */
+typedef struct PeelMergeDef {
+    double max_turn;       /* degrees */
+    double adhesion_ratio; /* merge when Wa >= ratio * merged length */
+    double max_deviation;  /* removed vertex within this many cells of the chord */
+    int levels;
+} PeelMergeDef;
+
+/* curl: peel geometry (5) */
+typedef struct PeelCurlDef {
+    double theta;     /* degrees */
+    int sections;     /* S */
+    double max_poly;  /* largest micro-polygon edge, scene units */
+    double offset;    /* lift against surface acne */
+    double taper;     /* theta fades to 0 over this length at crack ends */
+    double min_width; /* strips narrower than this are not built */
+    double radius;    /* paint rolls to this radius: at most R theta of a strip curls */
+    double thickness; /* of the paint: the rim along a curl's free edge (0: none) */
+} PeelCurlDef;
+
+/* mask: the shading mask (5) */
+typedef struct PeelMaskDef {
+    int width;        /* pixels across; height follows the aspect */
+    int height;       /* resolved */
+} PeelMaskDef;
+
+enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH, PEEL_SHAPE_BOX, PEEL_SHAPE_SPHERE };
+
+/* quads along each edge of a sphere's six faces (chart.h) */
+#define PEEL_SPHERE_QUADS 24
+
+struct PeelChart;
+
+/* a surface's paint layers at most, the top one included (`layers`) */
+#define PEEL_MAX_LAYERS 4
+
+typedef struct PeelSurfaceDef {
+    char name[64];
+    double width, height;  /* scene units */
+    double cell_size;      /* h; resolved from "cells" when that is given */
+    int cells;             /* cells along the longer side (alternative to cell_size) */
+    long long seed;
+    double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
+    double coverage;       /* one wear dial: 0 fresh ... 0.5 as the scene says ... 1 heavy
+                            * (folded into age, adhesion and max_cracks when read) */
+    int tile;              /* periodic in u and v: cracks cross the edges */
+    int shape;             /* PEEL_SHAPE_*: the surface's object (plane: a rectangle) */
+    double radius;         /* a cylinder's or a sphere's, metres */
+    double box[3];         /* a box's size, metres */
+    double latitude[2];    /* a sphere's band of latitudes, degrees (-90, 90: all of it) */
+    double angle[2];       /* a cylinder's part of the way round, degrees (0, 360: all of it;
+                            * a part is laid out as a chart) */
+    double arc_height;     /* such a part's height as given (its chart's is a little less:
+                            * the facets are chords) */
+    struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (chart.h), owned by the scene */
+    char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
+    int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
+    PeelPaintDef paint;    /* the top layer's (or the only one's) */
+    int layers;            /* paint layers: 1, or up to PEEL_MAX_LAYERS with `layers` */
+    PeelPaintDef below[PEEL_MAX_LAYERS - 1]; /* layer 2, 3, ... under the top */
+    PeelSimDef sim;
+    PeelMergeDef merge;
+    PeelCurlDef curl;
+    PeelMaskDef mask;
+    PeelUnit unit;         /* the scene's: every length above is in metres,
+                            * read and written in this unit */
+} PeelSurfaceDef;
+
+typedef struct PeelScene {
+    char name[64];
+    char path[4096];
+    char dir[4096];         /* textures are relative to the scene file */
+    PeelUnit unit;          /* `units`: lengths in the file and the outputs */
+    int n_warnings;         /* things that work but are likely mistakes */
+    char warnings[8][300];
+    int n_surfaces;
+    PeelSurfaceDef *surfaces;
+} PeelScene;
+
+
+/* peel_scene_load (peel.h) into caller storage: reads, validates and
+ * (opt->load_textures) loads; peel_scene_clear frees what it holds. */
+int peel_scene_read(const char *path, const PeelSceneOptions *opt,
+                    PeelScene *scene, PeelError *err);
+void peel_scene_clear(PeelScene *scene);
+/* Every parameter at its schema default, derived values resolved as the
+ * scene reader resolves them (for tests and programs that build surfaces
+ * without a scene file): a 1 x 1 surface named "s1". */
+PeelSurfaceDef peel_surface_def_default(void);
+/* Resolves the values that depend on others (cell_size from cells, the
+ * curl lengths from the cell size, the mask height from the aspect) after
+ * the caller changed a def. Returns 0, or -1 when neither cell_size nor
+ * cells is positive. */
+int peel_surface_def_resolve(PeelSurfaceDef *def);
+
+#endif
