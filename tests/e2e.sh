@@ -729,7 +729,7 @@ POV
     { idiff -fail 0.5 -failpercent 3 -warn 0.5 -warnpercent 3 '$T/uvquad8.png' '$T/uvflip.png'; test \$? -ge 1; }"
   # the whole pipeline in a scratch copy: make door.png, twice, and PAINT=
   mkdir -p "$T/proj"
-  cp -r Makefile LICENSE src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
+  cp -r Makefile LICENSE app src include povray scenes textures tests tools "$T/proj/" 2>/dev/null
   mkdir -p "$T/proj/build" && cp "$B/peel" "$T/proj/build/peel" && touch "$T/proj/build/.deps-ok"
   check "reading the Makefile writes nothing (make -n door.png leaves no file)" sh -c "
     make -n -C '$T/proj' door.png >/dev/null 2>&1; test ! -e '$T/proj/build/render' && test ! -e '$T/proj/build/door'"
