@@ -19,14 +19,22 @@ FUZZ_SECONDS ?= 30
 RUNS ?= 5
 SCALE_MAX ?= 12800000
 
-WARN = -Wall -Wextra -pedantic -Wmissing-prototypes -Werror -Wno-format-truncation
-CFLAGS_ALL = -std=c11 $(WARN) -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L -MMD -MP
-CXXFLAGS_ALL = -std=c++17 -Wall -Wextra -Werror -Iinclude -Isrc -MMD -MP
+# The user's CFLAGS, CXXFLAGS, CPPFLAGS and LDFLAGS are honoured (CFLAGS
+# replaces the optimisation, -O2 -g; DEBUG=1 makes it -O0 -g). WERROR=1 makes
+# warnings errors: the project's own builds and CI use it, users need not.
 ifeq ($(DEBUG),1)
-OPT = -O0 -g
+CFLAGS ?= -O0 -g
 else
-OPT = -O2 -g
+CFLAGS ?= -O2 -g
 endif
+CXXFLAGS ?= $(CFLAGS)
+WERROR ?=
+$(if $(filter-out 0 1,$(WERROR)),$(error peel: WERROR must be 1 or 0, not '$(WERROR)'))
+WARN = -Wall -Wextra -pedantic -Wmissing-prototypes -Wno-format-truncation $(if $(filter 1,$(WERROR)),-Werror)
+PEEL_CPPFLAGS = -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L
+CFLAGS_ALL = -std=c11 $(WARN) $(PEEL_CPPFLAGS) $(CPPFLAGS) -MMD -MP
+CXXFLAGS_ALL = -std=c++17 -Wall -Wextra $(if $(filter 1,$(WERROR)),-Werror) $(PEEL_CPPFLAGS) $(CPPFLAGS) -MMD -MP
+OPT = $(CFLAGS)
 ifeq ($(FAILALLOC),1)
 OPT += -DPEEL_FAIL_ALLOC -fsanitize=address -fno-omit-frame-pointer
 LDSAN = -fsanitize=address
@@ -65,18 +73,19 @@ $(B)/obj/%.o: src/%.c | build/.deps-ok
 	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
 $(B)/peel_oiio.so: src/io/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_ALL) $(OPT) -fPIC -shared -o $@ $< $(OIIO_LIBS) $(LDSAN)
+	$(CXX) $(CXXFLAGS_ALL) $(CXXFLAGS) $(filter -fsanitize% -fno-omit% -D%,$(OPT)) -fPIC -shared -o $@ $< $(LDFLAGS) $(OIIO_LIBS) $(LDSAN)
 $(B)/libpeel.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
-$(B)/obj/app/main.o: app/main.c | build/.deps-ok
+APP_OBJ = $(patsubst app/%.c,$(B)/obj/app/%.o,$(wildcard app/*.c))
+$(B)/obj/app/%.o: app/%.c | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
-$(B)/peel: $(B)/obj/app/main.o $(B)/libpeel.a | $(B)/peel_oiio.so
-	$(CC) $(OPT) $(LDSAN) -o $@ $^ $(LIBS)
+$(B)/peel: $(APP_OBJ) $(B)/libpeel.a | $(B)/peel_oiio.so
+	$(CC) $(OPT) $(LDFLAGS) $(LDSAN) -o $@ $^ $(LIBS)
 
 # ---- strength textures (committed; `make textures` makes them again) ----
 $(B)/mktexture: tools/mktexture.c $(B)/libpeel.a
-	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
+	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
 textures: $(B)/mktexture
 	$(B)/mktexture grain 512 512 7 textures/door_strength.png
 	$(B)/mktexture weather 256 512 3 textures/shutters_strength.png
@@ -85,7 +94,7 @@ textures: $(B)/mktexture
 # ---- meshes of the mesh shape's figures (committed; `make meshes` makes them again) ----
 $(B)/lathe: tools/lathe.c | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< -lm $(LDSAN)
+	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -o $@ $< -lm $(LDSAN)
 LATHE_ARGS = 48 40
 meshes: $(B)/lathe
 	$(B)/lathe $(LATHE_ARGS) scenes/vase.obj
@@ -163,28 +172,39 @@ build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/pee
 	build/peel $< --out build/$* --frames $(word 1,$(subst _, ,$(word 2,$(subst _frames, ,$*)))) \
 	  $(if $(call given,AGE),--set age=$(AGE)) --quiet
 
-# ---- install: make install PREFIX=... (default /usr/local) ----
-# bin/peel, bin/peel-render (tools/render.sh: a .pov of one's own on both
-# cores, with share/peel/povray on the library path), the plugin in
-# lib/peel/ (found from bin/ by the program), and the POV-Ray side in
-# share/peel/povray/ (peel.inc, materials/): for povray itself, put that
-# folder on its library path (+L) or in its povray.ini.
+# ---- install: make install prefix=... (default /usr/local; PREFIX= too) ----
+# bindir/peel, bindir/peel-render (tools/render.sh: a .pov of one's own on
+# both cores, with datadir/peel/povray on the library path), the plugin in
+# libdir/peel/ and the POV-Ray side in datadir/peel/povray/ (peel.inc,
+# materials/): for povray itself, put that folder on its library path (+L)
+# or in its povray.ini. The installed tools find the plugin and the POV-Ray
+# side from their own folder, so bindir, libdir and datadir stay bin, lib
+# and share of one folder. DESTDIR= stages the whole tree elsewhere.
 PREFIX ?= /usr/local
-$(if $(call one_word,$(PREFIX)),,$(error peel: PREFIX must be one folder name, without spaces))
-$(if $(findstring ',$(PREFIX))$(findstring ",$(PREFIX))$(findstring $$,$(PREFIX))$(findstring `,$(PREFIX)),$(error peel: PREFIX must be a folder name without quotes, $$ or backquotes))
+prefix ?= $(PREFIX)
+exec_prefix ?= $(prefix)
+bindir ?= $(exec_prefix)/bin
+libdir ?= $(exec_prefix)/lib
+datadir ?= $(prefix)/share
+# a folder name reaches the shell only in single quotes, so none may hold
+# a quote, $ or a backquote (or a space: make would split it)
+bad_dir_chars = $(findstring ',$(1))$(findstring ",$(1))$(findstring $$,$(1))$(findstring `,$(1))$(findstring \,$(1))
+$(foreach v,prefix bindir libdir datadir,$(if $(call one_word,$($(v))),,$(error peel: $(v) must be one folder name, without spaces))$(if $(call bad_dir_chars,$($(v))),$(error peel: $(v) must be a folder name without quotes, $$, backquotes or backslashes)))
+$(if $(DESTDIR),$(if $(call one_word,$(DESTDIR)),,$(error peel: DESTDIR must be one folder name, without spaces))$(if $(call bad_dir_chars,$(DESTDIR)),$(error peel: DESTDIR must be a folder name without quotes, $$, backquotes or backslashes)))
+$(if $(and $(filter %/bin,$(bindir)),$(filter $(patsubst %/bin,%/lib,$(bindir)),$(libdir)),$(filter $(patsubst %/bin,%/share,$(bindir)),$(datadir))),,$(error peel: bindir, libdir and datadir must be bin, lib and share of one folder (the installed peel finds its plugin from its own folder): $(bindir) $(libdir) $(datadir)))
 install: $(B)/peel $(B)/peel_oiio.so
-	install -d '$(DESTDIR)$(PREFIX)/bin' '$(DESTDIR)$(PREFIX)/lib/peel' '$(DESTDIR)$(PREFIX)/share/peel/povray/materials'
-	install -m 755 $(B)/peel '$(DESTDIR)$(PREFIX)/bin/peel'
-	install -m 755 tools/render.sh '$(DESTDIR)$(PREFIX)/bin/peel-render'
-	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
-	install -m 644 povray/peel.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/peel.inc'
-	install -m 644 povray/materials/*.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/materials/'
-	install -m 644 LICENSE '$(DESTDIR)$(PREFIX)/share/peel/LICENSE'
-	@echo "peel: installed into $(DESTDIR)$(PREFIX): render with +L$(PREFIX)/share/peel/povray"
+	install -d '$(DESTDIR)$(bindir)' '$(DESTDIR)$(libdir)/peel' '$(DESTDIR)$(datadir)/peel/povray/materials'
+	install -m 755 $(B)/peel '$(DESTDIR)$(bindir)/peel'
+	install -m 755 tools/render.sh '$(DESTDIR)$(bindir)/peel-render'
+	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
+	install -m 644 povray/peel.inc '$(DESTDIR)$(datadir)/peel/povray/peel.inc'
+	install -m 644 povray/materials/*.inc '$(DESTDIR)$(datadir)/peel/povray/materials/'
+	install -m 644 LICENSE '$(DESTDIR)$(datadir)/peel/LICENSE'
+	@echo "peel: installed into $(DESTDIR)$(prefix): render with +L$(datadir)/peel/povray"
 uninstall:
-	rm -f '$(DESTDIR)$(PREFIX)/bin/peel' '$(DESTDIR)$(PREFIX)/bin/peel-render' '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
-	rm -rf '$(DESTDIR)$(PREFIX)/share/peel'
-	-rmdir '$(DESTDIR)$(PREFIX)/lib/peel' 2>/dev/null
+	rm -f '$(DESTDIR)$(bindir)/peel' '$(DESTDIR)$(bindir)/peel-render' '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
+	rm -rf '$(DESTDIR)$(datadir)/peel'
+	-rmdir '$(DESTDIR)$(libdir)/peel' 2>/dev/null
 
 # The materials reach POV-Ray as strings through a header per picture. Its
 # rule always runs but replaces the file only when a setting changed, so
@@ -247,7 +267,7 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 figures: figures.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
 
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
-	$(CC) $(CFLAGS_ALL) $(OPT) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
+	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)
 bench: $(B)/peel $(B)/bench_writers
 	@PEEL_EXTRA_PACKAGES=gmic sh tools/deps.sh || echo "peel: without gmic, the G'MIC case is not measured"
 	@B=$(B) RUNS=$(RUNS) SCALE_MAX=$(SCALE_MAX) sh tools/bench.sh
@@ -262,7 +282,7 @@ include tests/fuzz/fuzz.mk
 TEST_BIN = $(B)/tests/unit
 $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -Isrc -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
+	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -Itests -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
 test: $(TEST_BIN) $(B)/peel
 	@B=$(B) sh tests/run.sh
 check: test
@@ -301,7 +321,8 @@ help:
 	@echo "  make test          every test; ends with 'N passed, N failed' (make check: the same)"
 	@echo "  make stages        check that every include follows the stages' order (src/core ... src/run)"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
-	@echo "  make install       PREFIX=$(PREFIX): bin/peel, lib/peel/peel_oiio.so, share/peel/povray/ (make uninstall)"
+	@echo "  make install       prefix=$(prefix) (or PREFIX=; DESTDIR= to stage): bin/peel, lib/peel/peel_oiio.so,"
+	@echo "                     share/peel/povray/ (make uninstall)"
 	@echo "  make refresh-references  new golden files and reference images after a deliberate change"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"
@@ -311,6 +332,7 @@ help:
 	@echo "  WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) (draft|final)"
 	@echo "  AGE=0..1 (the scene's own age when not given)  FRAMES=$(FRAMES) FPS=$(FPS) (NAME.mp4, NAME.gif)"
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
+	@echo "  CFLAGS= CPPFLAGS= LDFLAGS= CXXFLAGS= (honoured; CFLAGS replaces -O2 -g)  WERROR=1 (warnings are errors: CI)"
 
 clean:
 	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \

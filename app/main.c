@@ -12,11 +12,11 @@
 #include <unistd.h>
 
 #include "peel/peel.h"
+#include "pool.h"
 
 static volatile sig_atomic_t interrupted;
 static void on_signal(int sig) { (void)sig, interrupted = 1; }
-/* the workers share the progress line and the queue */
-static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+static int stop_requested(void *user) { return (void)user, interrupted; }
 
 static const char usage_text[] =
     "usage: peel SCENE [options]\n"
@@ -83,59 +83,80 @@ static int flag(Options *o, const char *a)
     return 0;
 }
 
+/* --help or --version: printed, o->finished set; 0, or 1 when standard
+ * output could not be written. */
+static int print_info(Options *o, const char *a)
+{
+    if (!strcmp(a, "--version"))
+        printf("peel %s\n", peel_version());
+    else
+        fputs(usage_text, stdout);
+    o->finished = 1;
+    if (fflush(stdout) || ferror(stdout))
+        return fprintf(stderr, "peel: cannot write to standard output: %s\n", strerror(errno)), 1;
+    return 0;
+}
+
+/* The options that take a value: 0 when a is one of them and v is good,
+ * 2 (bad usage, message printed) when v is not, -1 when a is none of them. */
+static int valued(Options *o, const char *a, const char *v, const char **sets)
+{
+    char buf[256], *end = NULL;
+    errno = 0;
+    if (!strcmp(a, "--out")) {
+        o->out_dir = v;
+        if (!v[0] || strlen(v) > 4000)
+            return bad_usage("--out wants a folder name of 1 to 4000 characters", NULL);
+    } else if (!strcmp(a, "--seed")) {
+        long long s = strtoll(v, &end, 10);
+        if (*end || errno || s < 0 || s > 4294967295LL)
+            return fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n",
+                           shown(v, buf, sizeof buf)), 2;
+        o->scene.seed = s;
+        o->scene.has_seed = 1;
+    } else if (!strcmp(a, "--set")) {
+        sets[o->scene.n_sets++] = v;
+    } else if (!strcmp(a, "--prefix")) {
+        o->scene.prefix = v;
+    } else if (!strcmp(a, "--export")) {
+        if (!peel_export_parse(v, &o->exports, buf, sizeof buf))
+            return fprintf(stderr, "peel: %s\n", buf), 2;
+    } else if (!strcmp(a, "--max-memory")) {
+        o->scene.max_memory_mb = strtod(v, &end);
+        if (*end || !(o->scene.max_memory_mb > 0))
+            return bad_usage("--max-memory wants a positive number of MB", NULL);
+    } else if (!strcmp(a, "--max-output")) {
+        o->max_output_mb = strtod(v, &end);
+        if (*end || !(o->max_output_mb > 0) || !isfinite(o->max_output_mb))
+            return bad_usage("--max-output wants a positive number of MB", NULL);
+    } else if (!strcmp(a, "--frames")) {
+        o->frames = strtol(v, &end, 10);
+        if (*end || errno || o->frames < 1 || o->frames > 9999)
+            return bad_usage("--frames wants a number from 1 to 9999", NULL);
+    } else if (!strcmp(a, "--threads")) {
+        o->threads = strtol(v, &end, 10);
+        if (*end || o->threads < 1 || o->threads > 64)
+            return bad_usage("--threads wants a number from 1 to 64", NULL);
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
 /* Fills o from the command line; 0, or 2 (bad usage, message printed), or
  * 1 when --help or --version could not be written. */
 static int parse_args(int argc, char **argv, Options *o, const char **sets)
 {
     char buf[256], buf2[256];
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        char *end = NULL;
-        errno = 0;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h") || !strcmp(a, "--version")) {
-            if (!strcmp(a, "--version"))
-                printf("peel %s\n", peel_version());
-            else
-                fputs(usage_text, stdout);
-            o->finished = 1;
-            if (fflush(stdout) || ferror(stdout))
-                return fprintf(stderr, "peel: cannot write to standard output: %s\n", strerror(errno)), 1;
-            return 0;
-        } else if (!strcmp(a, "--out") && v) {
-            o->out_dir = argv[++i];
-            if (!o->out_dir[0] || strlen(o->out_dir) > 4000)
-                return bad_usage("--out wants a folder name of 1 to 4000 characters", NULL);
-        } else if (!strcmp(a, "--seed") && v) {
-            long long s = strtoll(argv[++i], &end, 10);
-            if (*end || errno || s < 0 || s > 4294967295LL)
-                return fprintf(stderr, "peel: --seed wants a whole number from 0 to 4294967295, not '%s'\n",
-                               shown(v, buf, sizeof buf)), 2;
-            o->scene.seed = s;
-            o->scene.has_seed = 1;
-        } else if (!strcmp(a, "--set") && v) {
-            sets[o->scene.n_sets++] = argv[++i];
-        } else if (!strcmp(a, "--prefix") && v) {
-            o->scene.prefix = argv[++i];
-        } else if (!strcmp(a, "--export") && v) {
-            char msg[256];
-            if (!peel_export_parse(argv[++i], &o->exports, msg, sizeof msg))
-                return fprintf(stderr, "peel: %s\n", msg), 2;
-        } else if (!strcmp(a, "--max-memory") && v) {
-            o->scene.max_memory_mb = strtod(argv[++i], &end);
-            if (*end || !(o->scene.max_memory_mb > 0))
-                return bad_usage("--max-memory wants a positive number of MB", NULL);
-        } else if (!strcmp(a, "--max-output") && v) {
-            o->max_output_mb = strtod(argv[++i], &end);
-            if (*end || !(o->max_output_mb > 0) || !isfinite(o->max_output_mb))
-                return bad_usage("--max-output wants a positive number of MB", NULL);
-        } else if (!strcmp(a, "--frames") && v) {
-            o->frames = strtol(argv[++i], &end, 10);
-            if (*end || errno || o->frames < 1 || o->frames > 9999)
-                return bad_usage("--frames wants a number from 1 to 9999", NULL);
-        } else if (!strcmp(a, "--threads") && v) {
-            o->threads = strtol(argv[++i], &end, 10);
-            if (*end || o->threads < 1 || o->threads > 64)
-                return bad_usage("--threads wants a number from 1 to 64", NULL);
+        const char *a = argv[i];
+        int rc = i + 1 < argc ? valued(o, a, argv[i + 1], sets) : -1;
+        if (rc >= 0) {
+            if (rc)
+                return rc;
+            i++;
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h") || !strcmp(a, "--version")) {
+            return print_info(o, a);
         } else if (flag(o, a)) {
             continue;
         } else if (a[0] == '-' && a[1]) {
@@ -154,80 +175,19 @@ static int parse_args(int argc, char **argv, Options *o, const char **sets)
     return 0;
 }
 
-/* ---- the run's pieces, scheduled on at most N threads ---- */
-typedef struct {
-    PeelRun *run;
-    int phase, next, stop, tty;
-    struct timespec last;
-} Pool;
-
-static int stop_requested(void *user) { return (void)user, interrupted; }
-
-/* The progress line, at most ten times a second. */
-static void progress(void *user, const char *surface, int cracks, int max_cracks, int done, int n,
-                     int frame, int frames)
-{
-    Pool *p = user;
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    pthread_mutex_lock(&lock);
-    if ((t.tv_sec - p->last.tv_sec) + (t.tv_nsec - p->last.tv_nsec) * 1e-9 >= 0.1) {
-        p->last = t;
-        if (frames > 0)
-            fprintf(stderr, "\rpeel: frame %d/%d, %d/%d surfaces done; %s: %d cracks (at most %d)   ", frame,
-                    frames, done, n, surface, cracks, max_cracks);
-        else
-            fprintf(stderr, "\rpeel: %d/%d surfaces done; %s: %d cracks (at most %d)   ", done, n, surface,
-                    cracks, max_cracks);
-    }
-    pthread_mutex_unlock(&lock);
-}
-
-static void *worker(void *arg)
-{
-    Pool *p = arg;
-    int n = peel_run_pieces(p->run, p->phase);
-    for (;;) {
-        pthread_mutex_lock(&lock);
-        int k = p->stop ? n : p->next++;
-        pthread_mutex_unlock(&lock);
-        if (k >= n)
-            return NULL;
-        if (peel_run_piece(p->run, p->phase, k)) {
-            pthread_mutex_lock(&lock);
-            p->stop = 1;
-            pthread_mutex_unlock(&lock);
-        }
-    }
-}
-
-/* Every phase's pieces on `threads` threads, this one among them. */
-static void schedule(Pool *p, int threads)
-{
-    for (p->phase = 0; p->phase < peel_run_phases(p->run) && !p->stop; p->phase++) {
-        pthread_t tid[64];
-        int started = 0, n = peel_run_pieces(p->run, p->phase);
-        p->next = 0;
-        for (int t = 1; t < threads && t < n && t < 64; t++)
-            started += pthread_create(&tid[started], NULL, worker, p) == 0;
-        worker(p);
-        for (int t = 0; t < started; t++)
-            pthread_join(tid[t], NULL);
-    }
-}
-
 /* Runs a loaded scene into its folder and commits; the exit status. */
 static int simulate(const Options *o, const PeelScene *scene)
 {
     char dir[4096];
     snprintf(dir, sizeof dir, o->out_dir ? "%s" : "build/%s", o->out_dir ? o->out_dir : peel_scene_name(scene));
     Pool pool = {.tty = isatty(2) && !o->quiet};
+    pthread_mutex_init(&pool.lock, NULL);
     PeelRunDef def = {scene, dir, o->debug, (int)o->threads, (int)o->frames, o->max_output_mb, o->exports,
-                      stop_requested, pool.tty ? progress : NULL, &pool};
+                      stop_requested, pool.tty ? pool_progress : NULL, &pool};
     PeelError err = {{0}};
     int rc = 1;
     if (!peel_run_create(&def, &pool.run, &err)) {
-        schedule(&pool, (int)o->threads);
+        pool_schedule(&pool, (int)o->threads);
         rc = peel_run_commit(pool.run, &err) ? 1 : 0;
     }
     if (pool.tty)
@@ -253,6 +213,7 @@ static int simulate(const Options *o, const PeelScene *scene)
                 peel_scene_surfaces(scene), cracks, triangles, dir, o->frames ? " (and frames/, frames.inc)" : "");
     }
     peel_run_destroy(pool.run);
+    pthread_mutex_destroy(&pool.lock);
     return rc;
 }
 

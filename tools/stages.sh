@@ -23,10 +23,15 @@ for f in src/*/*.c src/*/*.h src/*/*.cpp; do
     fi
   done
 done
-for f in app/*.c include/peel/*.h; do
+for f in app/*.c app/*.h include/peel/*.h; do
   [ -f "$f" ] || continue
   for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
-    case $inc in peel/*) ;; *) echo "stages: $f includes \"$inc\": only the public headers (peel/*.h)"; bad=1 ;; esac
+    case $f:$inc in
+      *:peel/*) ;;
+      app/*:*/*) echo "stages: $f includes \"$inc\": only the public headers (peel/*.h) and app's own"; bad=1 ;;
+      app/*:*) [ -f "app/$inc" ] || { echo "stages: $f includes \"$inc\", not in app/"; bad=1; } ;;
+      *) echo "stages: $f includes \"$inc\": only the public headers (peel/*.h)"; bad=1 ;;
+    esac
   done
 done
 [ "$bad" -eq 0 ] && echo "stages: every include follows $ORDER"
