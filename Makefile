@@ -72,8 +72,8 @@ $(B)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) -c $< -o $@
 $(B)/peel_oiio.so: src/io/image_oiio.cpp | build/.deps-ok
-	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_ALL) $(CXXFLAGS) $(filter -fsanitize% -fno-omit% -D%,$(OPT)) -fPIC -shared -o $@ $< $(LDFLAGS) $(OIIO_LIBS) $(LDSAN)
+	@mkdir -p $(@D) $(B)/obj/io
+	$(CXX) $(CXXFLAGS_ALL) $(CXXFLAGS) $(filter -fsanitize% -fno-omit% -D%,$(OPT)) -fPIC -shared -MF $(B)/obj/io/peel_oiio.d -o $@ $< $(LDFLAGS) $(OIIO_LIBS) $(LDSAN)
 $(B)/libpeel.a: $(LIB_OBJ)
 	rm -f $@ && ar rcs $@ $^
 APP_OBJ = $(patsubst app/%.c,$(B)/obj/app/%.o,$(wildcard app/*.c))
@@ -338,7 +338,7 @@ clean:
 	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
--include $(wildcard $(B)/*.d) $(wildcard $(B)/obj/*/*.d) $(wildcard $(B)/tests/*.d)
+-include $(wildcard $(B)/obj/*/*.d) $(wildcard $(B)/tests/*.d)
 
 # After a deliberate change of the model or the writers: new golden files
 # and reference image for tests/e2e.sh (look at the picture before committing).
