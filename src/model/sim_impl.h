@@ -1,0 +1,153 @@
+/* Private to the simulation's files (sim.c, propagate.c, relax.c,
+ * intersect.c): the state of one surface's simulation and of the crack it
+ * is growing.
+ *
+ * While it grows, a crack's points are P(i), i in [-F, B], kept in two
+ * arrays that grow away from P(0): back[i] = P(i), front[i] = P(-i). The
+ * segment k joins P(k) to P(k + 1), so left and right mean the same thing
+ * along the whole crack and segment indices never move. */
+#ifndef PEEL_SIM_IMPL_H
+#define PEEL_SIM_IMPL_H
+
+#include "model/sim.h"
+
+#include "model/grid_impl.h"
+
+#include "core/rng.h"
+
+
+/* Cell adhesion states during a crack: ATTACHED 0; DETACHED 1, before
+ * this crack began (of null size for the relaxation); DETACHED_NEW, by
+ * this crack (not yet null, or one crack's release would run along its own
+ * path and peel the whole surface: what of its own loose paint a release
+ * treats as null is the strip's share, LOOSE_NULL). */
+#define DETACHED_NEW 2
+
+typedef struct {
+    double wsum[2];  /* summed deformation over the marches, per side */
+    int nmarch[2];
+} GrowSeg;
+
+typedef struct {
+    int cell;
+    double falloff;  /* 1 - d / D_r at the middle of the cell's part on the march's side */
+    double shear;    /* 1 - d / D_r where the march met the cell (the adhesion test) */
+    double angle;    /* relaxation direction */
+} Pending;
+
+typedef struct {
+    int active;
+    int steps;
+    int connectors;  /* segments added to join another crack (4.5) */
+    PeelVec2 dir;    /* unit, pointing away from the crack */
+    PeelEnd end;
+} GrowEnd;
+
+typedef struct {
+    int id;
+    PeelVec2 *pt[2];   /* [0] front, [1] back; pt[x][0] = P(0) */
+    GrowSeg *seg[2];
+    int np[2];         /* points in each array, P(0) counted in both */
+    int cap[2];
+    GrowEnd ends[2];   /* [0] front end P(-F), [1] back end P(B) */
+    double length;     /* of the path so far */
+    double dr;         /* D_r where it was born: its lengths' unit */
+} Grow;
+
+/* A crack that met a seam of a chart (chart.h) goes on across it: the
+ * rest is a crack of its own, grown from the other side as soon as this
+ * one is done (docs/model.md, "Seams"). */
+typedef struct {
+    PeelVec2 p, dir;  /* where it goes on, and which way */
+    double length;    /* the path so far: the rest does not start afresh */
+    double dr;        /* the crack's D_r, its lengths' unit */
+} Onward;
+
+typedef struct {
+    PeelGrid *g;
+    const PeelSimDef *def;
+    Onward *onward;    /* cracks to go on across seams */
+    int n_onward, cap_onward;
+    PeelNetwork *net;
+    PeelRng rng;
+    Grow cur;
+    Pending *pend;
+    int n_pend, cap_pend;
+    float *pre;        /* per cell, its stress before the crack side being
+                        * relaxed released it (PEEL_DIRS a cell) */
+    double *edge;      /* per march of a segment side, where the tentative
+                        * pass found the loose strip ends */
+    int cap_edge;
+    int *fresh;        /* cells detached by the current crack */
+    int n_fresh, cap_fresh;
+    uint32_t stamp;    /* per crack side and its tips: a cell is relaxed
+                        * once by each (stamp, stamp + 1, stamp + TIP_SIDE) */
+    uint32_t probe;    /* per tentative pass */
+    PeelVec2 tip_normal; /* the normal of the tip being relaxed (chart) */
+    PeelSimStats *st;
+    int oom;
+    PeelNetwork own_net; /* the cracks so far */
+    PeelSimStats own_st;
+    int done;
+    double load0;      /* L(0): 1 / the largest ratio on the fresh paint */
+    double born;       /* the earliest age that has every crack so far */
+    double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
+} Sim;
+
+struct PeelSim {
+    Sim s;
+};
+
+/* ---- the growing crack ------------------------------------------------ */
+
+static inline int n_front(const Grow *c) { return c->np[0] - 1; }
+static inline int n_back(const Grow *c) { return c->np[1] - 1; }
+
+static inline PeelVec2 gpt(const Grow *c, int i)
+{
+    return i >= 0 ? c->pt[1][i] : c->pt[0][-i];
+}
+
+static inline GrowSeg *gseg(Grow *c, int k)
+{
+    return k >= 0 ? &c->seg[1][k] : &c->seg[0][-k - 1];
+}
+
+/* The end point of end e and its index. */
+static inline int end_index(const Grow *c, int e) { return e == 0 ? -n_front(c) : n_back(c); }
+
+/* The opening of a crack side is width_scale times this share of the
+ * deformation its marches released, each march's integrated along it
+ * (docs/model.md, "Relaxation"). Summed cell by cell as each march met
+ * cells no other march of the side had met, the deformation came out
+ * about 0.3 of this on the shipped scenes' grids (cells of 5 to 10 mm; less
+ * on finer grids, so the opening changed with the cell size); the share
+ * keeps width_scale's calibration there. */
+#define WIDTH_SHARE 0.3
+
+/* The opening of one side of a grown segment. */
+static inline double side_opening(const PeelSimDef *def, const GrowSeg *gs, int side)
+{
+    return gs->nmarch[side] ? def->width_scale * WIDTH_SHARE * gs->wsum[side] / gs->nmarch[side] : 0;
+}
+
+/* ---- between the simulation's files ------------------------------------ */
+
+/* propagate.c: a new crack from the cell of highest ratio, and the rest of
+ * a crack across a seam, each grown until its ends stop and then moved
+ * into the network. */
+int peel_sim_new_crack(Sim *s, int cell);
+int peel_sim_onward_crack(Sim *s, Onward o);
+
+/* relax.c */
+void peel_sim_relax_segment(Sim *s, int k);
+void peel_sim_release_pending(Sim *s, int all);
+void peel_sim_relax_tips(Sim *s);
+
+/* intersect.c */
+int peel_sim_add_segment(Sim *s, int e, PeelVec2 p);
+int peel_sim_first_hit(Sim *s, PeelVec2 p, PeelVec2 q, double *t);
+double peel_sim_self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at);
+int peel_sim_join(Sim *s, int e, int bid, PeelVec2 entry);
+
+#endif
