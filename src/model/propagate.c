@@ -106,6 +106,129 @@ static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
  * scenes, where the paper's per-step reading and this one agree). */
 #define INERTIA_LENGTH (1.0 / 6)
 
+/* The direction and length of a free step of end ge from p (4.2): a
+ * direction drawn from the ratios sigma / S_c there, mixed with the
+ * previous one by the inertia and bent towards weaker paint by the
+ * guidance. *best_dir: the direction sample of largest ratio at p. */
+static PeelVec2 draw_step(Sim *s, const GrowEnd *ge, PeelVec2 p, const float *mt, double *len, int *best_dir)
+{
+    PeelGrid *g = s->g;
+    const PeelSimDef *def = s->def;
+    double h = g->h;
+    double sig[PEEL_DIRS], sc[PEEL_DIRS], r[PEEL_DIRS];
+    peel_grid_sample(g, PEEL_SIGMA, p, sig);
+    peel_grid_sample(g, PEEL_SC, p, sc);
+    for (int k = 0; k < PEEL_DIRS; k++) {
+        r[k] = sig[k] / fmax(sc[k], 1e-12);
+        if (r[k] > r[*best_dir])
+            *best_dir = k;
+    }
+    double a = draw_direction(&s->rng, r, def->sharpness) + M_PI / 2;
+    PeelVec2 cand = peel_v2(cos(a), sin(a));
+    /* on a chart that stretches one way more than another, the stress
+     * samples' directions and the mixing are the object's */
+    PeelVec2 prev = mt ? peel_metric_to_object(mt, ge->dir) : ge->dir;
+    if (peel_v2_dot(cand, prev) < 0)
+        cand = peel_v2_scale(cand, -1);
+    *len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
+    /* the inertia holds per INERTIA_LENGTH of path, not per step, so a
+     * crack is as straight on a fine grid as on a coarse one */
+    double m = pow(def->inertia, *len * (mt ? peel_metric_least(mt) : 1) / (INERTIA_LENGTH * s->cur.dr));
+    PeelVec2 mix = peel_v2_add(peel_v2_scale(prev, m), peel_v2_scale(cand, 1 - m));
+    if (mt)
+        mix = peel_metric_to_chart(mt, peel_v2_norm(mix));
+    if (def->guidance > 0) {
+        /* towards weaker paint, across the current direction; scaled
+         * by h / S_c so the weight has no units */
+        PeelVec2 gr = peel_v2_scale(peel_grid_gradient_sc(g, p),
+                                    -h / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / 4, 1e-12));
+        PeelVec2 across = peel_v2_sub(gr, peel_v2_scale(ge->dir, peel_v2_dot(gr, ge->dir)));
+        mix = peel_v2_add(mix, peel_v2_scale(across, def->guidance));
+    }
+    PeelVec2 dir = peel_v2_norm(mix);
+    if (peel_v2_len(dir) < 0.5)
+        dir = ge->dir;
+    return dir;
+}
+
+/* The directions a free step tries, into tries: the drawn one, and where
+ * it fails the stop test, the one across the largest ratio sigma / S_c
+ * (when within 45 degrees of the way the crack runs): a crack stops only
+ * where the direction the stress favours would not keep it above S_c
+ * either. Returns how many. */
+static int step_tries(const GrowEnd *ge, PeelVec2 dir, int best_dir, const float *mt, PeelVec2 tries[2])
+{
+    int ntries = 0;
+    tries[ntries++] = dir;
+    double a = best_dir * M_PI / 4 + M_PI / 2;
+    PeelVec2 alt = peel_v2(cos(a), sin(a));
+    if (mt)
+        alt = peel_metric_to_chart(mt, alt);
+    if (peel_v2_dot(alt, ge->dir) < 0)
+        alt = peel_v2_scale(alt, -1);
+    if (peel_v2_dot(alt, ge->dir) >= cos(M_PI / 4))
+        tries[ntries++] = alt;
+    return ntries;
+}
+
+/* Whether the step p->q of end e meets another crack (first) or the
+ * crack itself: the end then stops there as a junction, *rc 0 or -1 (no
+ * memory). */
+static int step_meets(Sim *s, int e, PeelVec2 p, PeelVec2 q, int *rc)
+{
+    GrowEnd *ge = &s->cur.ends[e];
+    double hit_t;
+    int hit = peel_sim_first_hit(s, p, q, &hit_t);
+    PeelVec2 self_at;
+    double st = peel_sim_self_hit(s, e, p, q, &self_at);
+    if (hit >= 0 && hit_t <= st) {
+        PeelVec2 entry = peel_v2_lerp(p, q, hit_t);
+        ge->active = 0; /* before the join's segments relax: no end to spare */
+        *rc = peel_sim_join(s, e, s->g->cells[hit].crack, entry);
+        return 1;
+    }
+    if (st <= 1) {
+        if (peel_sim_add_segment(s, e, self_at))
+            return *rc = -1, 1;
+        ge->active = 0;
+        ge->end = (PeelEnd){PEEL_END_JUNCTION, s->cur.id, self_at};
+        s->st->junctions++;
+        return *rc = 0, 1;
+    }
+    return 0;
+}
+
+/* Whether the step from p along dir to q runs in under intact paint (a
+ * layer below, grid.h's peel_grid_shield): no crack does, so the end
+ * stops where it was; but a crack's first step is made (no crack is a
+ * single point, which a later crack could not join). */
+static int step_shielded(Sim *s, GrowEnd *ge, PeelVec2 p, PeelVec2 q, PeelVec2 dir)
+{
+    PeelGrid *g = s->g;
+    int qc = peel_grid_cell_at(g, q);
+    if (!(qc >= 0 && peel_cell_shielded(&g->cells[qc]) && s->cur.length > 0))
+        return 0;
+    /* off a chart is the edge of the object: a border (or a seam) */
+    int off = peel_grid_off_chart(g, qc);
+    ge->active = 0;
+    ge->end = (PeelEnd){off ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
+    if (off)
+        onward(s, p, dir);
+    return 1;
+}
+
+/* The stop test (4.2): whether the stress across the crack at q, heading
+ * along dir, is at least S_c there. */
+static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const float *mt)
+{
+    double sig[PEEL_DIRS], sc[PEEL_DIRS];
+    peel_grid_sample(g, PEEL_SIGMA, q, sig);
+    peel_grid_sample(g, PEEL_SC, q, sc);
+    PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
+    double across = atan2(dob.y, dob.x) + M_PI / 2;
+    return peel_dir_value(sig, across) >= peel_dir_value(sc, across);
+}
+
 /* One propagation step of end e. With forced_dir the direction is given
  * and the stop test is skipped (the two halves of a new crack). */
 static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len)
@@ -113,119 +236,30 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     Grow *c = &s->cur;
     GrowEnd *ge = &c->ends[e];
     PeelGrid *g = s->g;
-    const PeelSimDef *def = s->def;
     double h = g->h;
     PeelVec2 p = gpt(c, end_index(c, e));
-    PeelVec2 dir;
-    double len;
-    int best_dir = 0; /* the direction sample of largest sigma / S_c at p */
     const float *mt = peel_grid_metric_at(g, p);
-    if (forced_dir) {
-        dir = *forced_dir;
-        len = forced_len;
-    } else {
-        double sig[PEEL_DIRS], sc[PEEL_DIRS], r[PEEL_DIRS];
-        peel_grid_sample(g, PEEL_SIGMA, p, sig);
-        peel_grid_sample(g, PEEL_SC, p, sc);
-        for (int k = 0; k < PEEL_DIRS; k++) {
-            r[k] = sig[k] / fmax(sc[k], 1e-12);
-            if (r[k] > r[best_dir])
-                best_dir = k;
-        }
-        double a = draw_direction(&s->rng, r, def->sharpness) + M_PI / 2;
-        PeelVec2 cand = peel_v2(cos(a), sin(a));
-        /* on a chart that stretches one way more than another, the stress
-         * samples' directions and the mixing are the object's */
-        PeelVec2 prev = mt ? peel_metric_to_object(mt, ge->dir) : ge->dir;
-        if (peel_v2_dot(cand, prev) < 0)
-            cand = peel_v2_scale(cand, -1);
-        len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
-        /* the inertia holds per INERTIA_LENGTH of path, not per step, so a
-         * crack is as straight on a fine grid as on a coarse one */
-        double m = pow(def->inertia, len * (mt ? peel_metric_least(mt) : 1) / (INERTIA_LENGTH * c->dr));
-        PeelVec2 mix = peel_v2_add(peel_v2_scale(prev, m), peel_v2_scale(cand, 1 - m));
-        if (mt)
-            mix = peel_metric_to_chart(mt, peel_v2_norm(mix));
-        if (def->guidance > 0) {
-            /* towards weaker paint, across the current direction; scaled
-             * by h / S_c so the weight has no units */
-            PeelVec2 gr = peel_v2_scale(peel_grid_gradient_sc(g, p),
-                                        -h / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / 4, 1e-12));
-            PeelVec2 across = peel_v2_sub(gr, peel_v2_scale(ge->dir, peel_v2_dot(gr, ge->dir)));
-            mix = peel_v2_add(mix, peel_v2_scale(across, def->guidance));
-        }
-        dir = peel_v2_norm(mix);
-        if (peel_v2_len(dir) < 0.5)
-            dir = ge->dir;
-    }
-    /* the direction mixed with the previous one, and where it fails the
-     * stop test, the one across the largest ratio sigma / S_c (within 45
-     * degrees of the way the crack runs): a crack stops only where the
-     * direction the stress favours would not keep it above S_c either */
-    PeelVec2 tries[2] = {dir, dir};
+    PeelVec2 tries[2] = {forced_dir ? *forced_dir : p};
+    double len = forced_len;
     int ntries = 1;
     if (!forced_dir) {
-        double a = best_dir * M_PI / 4 + M_PI / 2;
-        PeelVec2 alt[1] = {peel_v2(cos(a), sin(a))};
-        if (mt)
-            alt[0] = peel_metric_to_chart(mt, alt[0]);
-        for (int i = 0; i < 1; i++) {
-            if (peel_v2_dot(alt[i], ge->dir) < 0)
-                alt[i] = peel_v2_scale(alt[i], -1);
-            if (peel_v2_dot(alt[i], ge->dir) >= cos(M_PI / 4))
-                tries[ntries++] = alt[i];
-        }
+        int best_dir = 0;
+        PeelVec2 drawn = draw_step(s, ge, p, mt, &len, &best_dir);
+        ntries = step_tries(ge, drawn, best_dir, mt, tries);
     }
-    PeelVec2 q = p;
-    int boundary = 0;
+    PeelVec2 q = p, dir = tries[0];
+    int boundary = 0, rc;
     for (int i = 0; i < ntries; i++) {
         dir = tries[i];
         /* a step as long on the object whichever way it goes */
         q = peel_v2_add(p, peel_v2_scale(dir, mt ? len * peel_metric_least(mt) / peel_metric_stretch(mt, dir) : len));
         boundary = clip_to_border(g, p, &q);
-
-        /* intersection with another crack: the first foreign cell met */
-        double hit_t;
-        int hit = peel_sim_first_hit(s, p, q, &hit_t);
-        PeelVec2 self_at;
-        double st = peel_sim_self_hit(s, e, p, q, &self_at);
-        if (hit >= 0 && hit_t <= st) {
-            PeelVec2 entry = peel_v2_lerp(p, q, hit_t);
-            ge->active = 0;
-            return peel_sim_join(s, e, g->cells[hit].crack, entry);
-        }
-        if (st <= 1) {
-            if (peel_sim_add_segment(s, e, self_at))
-                return -1;
-            ge->active = 0;
-            ge->end = (PeelEnd){PEEL_END_JUNCTION, c->id, self_at};
-            s->st->junctions++;
+        if (step_meets(s, e, p, q, &rc))
+            return rc;
+        if (step_shielded(s, ge, p, q, dir))
             return 0;
-        }
-        /* a layer under intact paint: no crack runs in under it (grid.h,
-         * peel_grid_shield), the end stops where it was; but a crack's
-         * first step is made (no crack is a single point, which a later
-         * crack could not join) */
-        int qc = peel_grid_cell_at(g, q);
-        if (qc >= 0 && peel_cell_shielded(&g->cells[qc]) && c->length > 0) {
-            /* off a chart is the edge of the object: a border (or a seam) */
-            int off = peel_grid_off_chart(g, qc);
-            ge->active = 0;
-            ge->end = (PeelEnd){off ? PEEL_END_BOUNDARY : PEEL_END_FREE, -1, p};
-            if (off)
-                onward(s, p, dir);
-            return 0;
-        }
         /* a crack, once broken, runs some way before it can stop */
-        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr))
-            break;
-        /* the stress across the crack at the new point against S_c */
-        double sig[PEEL_DIRS], sc[PEEL_DIRS];
-        peel_grid_sample(g, PEEL_SIGMA, q, sig);
-        peel_grid_sample(g, PEEL_SC, q, sc);
-        PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
-        double across = atan2(dob.y, dob.x) + M_PI / 2;
-        if (peel_dir_value(sig, across) >= peel_dir_value(sc, across))
+        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) || holds_above_sc(g, q, dir, mt))
             break;
         if (i + 1 == ntries) {
             ge->active = 0;
@@ -240,9 +274,89 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         ge->active = 0;
         ge->end = (PeelEnd){PEEL_END_BOUNDARY, -1, q};
         onward(s, q, dir);
-    } else if (++ge->steps >= def->max_steps) {
+    } else if (++ge->steps >= s->def->max_steps) {
         ge->active = 0;
         ge->end = (PeelEnd){PEEL_END_FREE, -1, q};
+    }
+    return 0;
+}
+
+static void crack_arrays_free(PeelCrack *k)
+{
+    free(k->pts);
+    free(k->segs);
+    free(k->split);
+}
+
+/* The grown crack as a network crack, into k: its points from P(-F) to
+ * P(B), each segment's opening from its marches, its ends. -1: no
+ * memory. */
+static int crack_of_grow(Sim *s, PeelCrack *k)
+{
+    Grow *c = &s->cur;
+    int F = n_front(c), B = n_back(c), n = F + B + 1;
+    memset(k, 0, sizeof *k);
+    k->n = n;
+    k->pts = malloc(sizeof *k->pts * (size_t)n);
+    k->segs = calloc((size_t)(n > 1 ? n - 1 : 1), sizeof *k->segs);
+    k->split = calloc((size_t)n, 1);
+    if (!k->pts || !k->segs || !k->split) {
+        crack_arrays_free(k);
+        return -1;
+    }
+    for (int i = -F; i <= B; i++)
+        k->pts[i + F] = gpt(c, i);
+    for (int i = -F; i < B; i++) {
+        const GrowSeg *gs = gseg(c, i);
+        for (int side = 0; side < 2; side++)
+            k->segs[i + F].wc[side] = side_opening(s->def, gs, side);
+    }
+    k->ends[0] = c->ends[0].end;
+    k->ends[1] = c->ends[1].end;
+    return 0;
+}
+
+/* The connecting segments of a junction end take the opening of the
+ * crack's last own segment there. */
+static void connector_widths(const Grow *c, PeelCrack *k)
+{
+    int n = k->n;
+    for (int e = 0; e < 2; e++) {
+        int nc = c->ends[e].connectors, own = e == 0 ? nc : n - 2 - nc;
+        if (nc <= 0 || own < 0 || own > n - 2)
+            continue;
+        /* the last own segment lies beside the met crack, whose cells stop
+         * its marches on that side: the one before it counts too */
+        PeelSeg w = k->segs[own];
+        int prev = e == 0 ? own + 1 : own - 1;
+        int first_own = c->ends[0].connectors, last_own = n - 2 - c->ends[1].connectors;
+        if (prev >= first_own && prev <= last_own)
+            for (int sd = 0; sd < 2; sd++)
+                w.wc[sd] = fmax(w.wc[sd], k->segs[prev].wc[sd]);
+        for (int j = 0; j < nc; j++)
+            k->segs[e == 0 ? j : n - 2 - j] = w;
+        k->segs[own] = w;
+    }
+}
+
+/* A self-junction splits the crack where it meets itself (unless it met a
+ * vertex), as a junction with another crack does. -1: no memory. */
+static int split_self_junctions(PeelCrack *k, int id)
+{
+    for (int e = 0; e < 2; e++) {
+        if (k->ends[e].kind != PEEL_END_JUNCTION || k->ends[e].joins != id)
+            continue;
+        int best = -1;
+        double bt = 0, bd = 1e300;
+        for (int i = 0; i + 1 < k->n; i++) {
+            if ((e == 0 && i == 0) || (e == 1 && i == k->n - 2))
+                continue; /* the segment that ends there */
+            double tt, d = peel_seg_dist(k->ends[e].at, k->pts[i], k->pts[i + 1], &tt);
+            if (d < bd)
+                bd = d, best = i, bt = tt;
+        }
+        if (best >= 0 && bt > 1e-6 && bt < 1 - 1e-6 && peel_crack_split(k, best, bt) < 0)
+            return -1;
     }
     return 0;
 }
@@ -258,75 +372,14 @@ static int finish_crack(Sim *s)
         s->g->owner[s->fresh[i]] = c->id; /* its peel is this crack's */
     }
     s->n_fresh = 0;
-    int F = n_front(c), B = n_back(c), n = F + B + 1;
     PeelCrack k;
-    memset(&k, 0, sizeof k);
-    k.n = n;
-    k.pts = malloc(sizeof *k.pts * (size_t)n);
-    k.segs = calloc((size_t)(n > 1 ? n - 1 : 1), sizeof *k.segs);
-    k.split = calloc((size_t)n, 1);
-    if (!k.pts || !k.segs || !k.split) {
-        free(k.pts);
-        free(k.segs);
-        free(k.split);
+    if (crack_of_grow(s, &k))
         return s->oom = 1, -1;
-    }
-    for (int i = -F; i <= B; i++)
-        k.pts[i + F] = gpt(c, i);
-    for (int i = -F; i < B; i++) {
-        GrowSeg *gs = gseg(c, i);
-        for (int side = 0; side < 2; side++)
-            k.segs[i + F].wc[side] = side_opening(s->def, gs, side);
-    }
-    k.ends[0] = c->ends[0].end;
-    k.ends[1] = c->ends[1].end;
-    /* the connecting segments of a junction end take the opening of the
-     * crack's last own segment there */
-    for (int e = 0; e < 2; e++) {
-        int nc = c->ends[e].connectors, own = e == 0 ? nc : n - 2 - nc;
-        if (nc <= 0 || own < 0 || own > n - 2)
-            continue;
-        /* the last own segment lies beside the met crack, whose cells stop
-         * its marches on that side: the one before it counts too */
-        PeelSeg w = k.segs[own];
-        int prev = e == 0 ? own + 1 : own - 1;
-        int first_own = c->ends[0].connectors, last_own = n - 2 - c->ends[1].connectors;
-        if (prev >= first_own && prev <= last_own)
-            for (int sd = 0; sd < 2; sd++)
-                w.wc[sd] = fmax(w.wc[sd], k.segs[prev].wc[sd]);
-        for (int j = 0; j < nc; j++)
-            k.segs[e == 0 ? j : n - 2 - j] = w;
-        k.segs[own] = w;
-    }
+    connector_widths(c, &k);
     /* two passes for the crack width */
     peel_widths_smooth(k.segs, k.n - 1, PEEL_WIDTH_CRACK, 2);
-    /* a self-junction splits the crack where it meets itself (unless it
-     * met a vertex), as a junction with another crack does */
-    for (int e = 0; e < 2; e++) {
-        if (k.ends[e].kind != PEEL_END_JUNCTION || k.ends[e].joins != c->id)
-            continue;
-        int best = -1;
-        double bt = 0, bd = 1e300;
-        for (int i = 0; i + 1 < k.n; i++) {
-            if ((e == 0 && i == 0) || (e == 1 && i == k.n - 2))
-                continue; /* the segment that ends there */
-            double tt, d = peel_seg_dist(k.ends[e].at, k.pts[i], k.pts[i + 1], &tt);
-            if (d < bd)
-                bd = d, best = i, bt = tt;
-        }
-        if (best < 0)
-            continue;
-        if (bt > 1e-6 && bt < 1 - 1e-6 && peel_crack_split(&k, best, bt) < 0) {
-            free(k.pts);
-            free(k.segs);
-            free(k.split);
-            return s->oom = 1, -1;
-        }
-    }
-    if (peel_network_add(s->net, &k)) {
-        free(k.pts);
-        free(k.segs);
-        free(k.split);
+    if (split_self_junctions(&k, c->id) || peel_network_add(s->net, &k)) {
+        crack_arrays_free(&k);
         return s->oom = 1, -1;
     }
     s->st->cracks++;

@@ -139,6 +139,115 @@ enum { PASS_TENTATIVE, PASS_APPLY };
  * and detaches no paint. */
 #define TIP_SIDE 2
 
+/* One march's fixed part: its pass and side, where it starts and the unit
+ * way it runs, the direction it releases, D_r along it, and the part of
+ * its loose strip the apply pass treats as of null size. */
+typedef struct {
+    int pass, side;
+    PeelVec2 q, r;
+    Dir dir;
+    double dr;
+    double strip;
+} March;
+
+/* The release direction and D_r of march m, and how far it reaches; 0
+ * when it starts off the surface. */
+static int march_begin(const Sim *s, March *m, double *reach)
+{
+    const PeelGrid *g = s->g;
+    int start = peel_grid_cell_at(g, m->q);
+    if (start < 0)
+        return 0;
+    double dr = g->cells[start].dr;
+    /* on a chart that stretches one way more than another (grid_impl.h):
+     * the stress released along the way r runs on the object, and D_r
+     * shorter on the chart where a chart length is longer there */
+    const float *mt = peel_grid_metric(g, start);
+    PeelVec2 ro = mt ? peel_metric_to_object(mt, m->r) : m->r;
+    if (m->side == TIP_SIDE) /* the stress across the crack, not along r */
+        ro = mt ? peel_metric_to_object(mt, s->tip_normal) : s->tip_normal;
+    m->dir = dir_from(ro, atan2(ro.y, ro.x));
+    if (mt)
+        dr /= peel_metric_stretch(mt, m->r);
+    m->dr = dr;
+    *reach = s->def->relax_reach * dr;
+    return 1;
+}
+
+/* The apply pass's release of cell ci, met gd along march m (run: the
+ * distance so far through paint not detached before this crack). The
+ * release is the cell's mean: the fall-off at the middle of the cell's
+ * part on this side of the march's start, less the paint of null size
+ * before it; the adhesion test takes the shear at the cell's near edge,
+ * where the march met it (a cell detaches when its paint does anywhere,
+ * 4.4). A cell near an active end drives its next step: it is released
+ * once the end has moved on or stopped. -1: no memory. */
+static int march_release(Sim *s, const March *m, int ci, double gd, double run, double shear)
+{
+    PeelGrid *g = s->g;
+    double h = g->h;
+    double tc = peel_v2_dot(peel_grid_delta(g, m->q, peel_grid_cell_centre(g, ci)), m->r);
+    double half = 0.5 * h * (fabs(m->r.x) + fabs(m->r.y));
+    double lo = fmax(0, tc - half), hi = tc + half;
+    double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - run) - m->strip) / m->dr);
+    if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
+        if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
+            return -1;
+        s->pend[s->n_pend++] = (Pending){ci, falloff, shear, m->dir.angle};
+    } else
+        apply_release(s, ci, &m->dir, falloff, shear);
+    return 0;
+}
+
+/* March m meets cell ci, gd along it, at effective distance d: once per
+ * crack side, the tentative pass loosens the paint the release would
+ * shear off, the apply pass releases the cell. -1: no memory. */
+static int march_meet(Sim *s, const March *m, int ci, double gd, double d, double run)
+{
+    PeelGrid *g = s->g;
+    PeelCell *c = &g->cells[ci];
+    uint32_t *seen = m->pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
+    uint32_t mark = m->pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)m->side;
+    /* the fan beyond a tip passes cells either side (or the fan) relaxed:
+     * this crack's marks are stamp ... stamp + 2 */
+    if (!(m->side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark))
+        return 0;
+    if (m->pass == PASS_APPLY && c->detached != 1 && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
+        /* first met by this crack: nothing of it loose yet (an older
+         * crack's march may have found it loose but left it on) */
+        for (int sd = 0; sd < 2; sd++)
+            g->loose[2 * (size_t)ci + sd] = 0, g->nloose[2 * (size_t)ci + sd] = 0;
+    *seen = mark;
+    double shear = 1 - d / m->dr;
+    if (m->pass == PASS_TENTATIVE) {
+        if (!c->detached && shears_off(c, &m->dir, shear))
+            mark_fresh(s, ci);
+        return 0;
+    }
+    if (m->side != TIP_SIDE)
+        memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
+    /* the fan beyond a tip detaches no paint */
+    return march_release(s, m, ci, gd, run, m->side == TIP_SIDE ? 0 : shear);
+}
+
+/* The loose strip's edge found by the apply pass of march m, into the
+ * cells of the strip: each side of a cell keeps the mean over the march
+ * samples that found it loose. */
+static void march_record_edge(PeelGrid *g, const March *m, double loose)
+{
+    double step = g->h * 0.5;
+    for (double gd = 0; gd < loose; gd += step) {
+        int ci = peel_grid_cell_at(g, peel_v2_add(m->q, peel_v2_scale(m->r, gd)));
+        if (ci < 0)
+            break;
+        size_t at = 2 * (size_t)ci + (size_t)m->side;
+        if (g->nloose[at] < UINT8_MAX) {
+            g->nloose[at]++;
+            g->loose[at] = (float)(g->loose[at] + (loose - g->loose[at]) / g->nloose[at]);
+        }
+    }
+}
+
 /* One march from q along r (unit). The effective distance d grows only
  * through attached cells; each cell is released once per crack side, and
  * the march returns the deformation integrated along it (the stress each
@@ -148,36 +257,24 @@ enum { PASS_TENTATIVE, PASS_APPLY };
  * Adhesion is found finer than a cell. In the tentative pass nothing
  * changes but the cells this release detaches (by this crack: not yet of
  * null size), and *edge is set to where along the march the paint stops
- * coming loose: the
- * distance at which the shear, falling off linearly, drops to what the
- * cell's adhesion holds. The apply pass then treats that loose strip as of
- * null size over LOOSE_NULL of its width (loose paint holds no stress), so
- * the linear fall-off moves further out where adhesion is lost; it finds
- * the strip's edge again so, and gives it to the loose cells (grid_impl.h):
- * the adhesion widths W_a are measured to it
- * (peel_grid_attached_distance). */
+ * coming loose: the distance at which the shear, falling off linearly,
+ * drops to what the cell's adhesion holds. The apply pass then treats
+ * that loose strip as of null size over LOOSE_NULL of its width (loose
+ * paint holds no stress), so the linear fall-off moves further out where
+ * adhesion is lost; it finds the strip's edge again so, and gives it to
+ * the loose cells (grid_impl.h): the adhesion widths W_a are measured to
+ * it (peel_grid_attached_distance). */
 static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *edge)
 {
     PeelGrid *g = s->g;
-    double h = g->h, step = h * 0.5, sum = 0;
-    int start = peel_grid_cell_at(g, q);
-    if (start < 0)
+    double h = g->h, step = h * 0.5, sum = 0, reach;
+    March m = {.pass = pass, .side = side, .q = q, .r = r};
+    if (!march_begin(s, &m, &reach))
         return 0;
-    double dr = g->cells[start].dr;
-    /* on a chart that stretches one way more than another (grid_impl.h):
-     * the stress released along the way r runs on the object, and D_r
-     * shorter on the chart where a chart length is longer there */
-    const float *mt = peel_grid_metric(g, start);
-    PeelVec2 ro = mt ? peel_metric_to_object(mt, r) : r;
-    if (side == TIP_SIDE) /* the stress across the crack, not along r */
-        ro = mt ? peel_metric_to_object(mt, s->tip_normal) : s->tip_normal;
-    Dir dir = dir_from(ro, atan2(ro.y, ro.x));
-    if (mt)
-        dr /= peel_metric_stretch(mt, r);
-    double reach = s->def->relax_reach * dr;
     /* run: the distance through paint not detached before this crack; the
      * apply pass's d leaves out the loose strip the tentative pass found */
-    double run = 0, strip = pass == PASS_APPLY && side != TIP_SIDE ? LOOSE_NULL * *edge : 0, loose = 0;
+    double run = 0, loose = 0;
+    m.strip = pass == PASS_APPLY && side != TIP_SIDE ? LOOSE_NULL * *edge : 0;
     int open = side != TIP_SIDE; /* still in the loose strip */
     for (double gd = 0; gd <= reach; gd += step) {
         int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
@@ -188,59 +285,17 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
             break; /* stress does not pass across another crack */
         if (c->crack == s->cur.id && gd > 1.5 * h)
             break; /* nor across a far part of this one */
-        double d = fmax(0, run - strip);
-        if (d >= dr)
+        double d = fmax(0, run - m.strip);
+        if (d >= m.dr)
             break;
         int was_detached = c->detached == 1; /* by an older crack */
-        uint32_t *seen = pass == PASS_TENTATIVE ? &c->probe : &c->stamp;
-        uint32_t mark = pass == PASS_TENTATIVE ? s->probe : s->stamp + (uint32_t)side;
-        /* once per side; the fan beyond a tip passes cells either side
-         * (or the fan) relaxed: this crack's marks are stamp ... stamp + 2 */
-        if (side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark) {
-            if (pass == PASS_APPLY && c->detached != 1 && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
-                /* first met by this crack: nothing of it loose yet (an
-                 * older crack's march may have found it loose but left it
-                 * on) */
-                for (int sd = 0; sd < 2; sd++)
-                    g->loose[2 * (size_t)ci + sd] = 0, g->nloose[2 * (size_t)ci + sd] = 0;
-            *seen = mark;
-            double shear = 1 - d / dr;
-            if (pass == PASS_TENTATIVE) {
-                if (!c->detached && shears_off(c, &dir, shear))
-                    mark_fresh(s, ci);
-            } else {
-                if (side != TIP_SIDE)
-                    memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
-                /* the release is the cell's mean: the fall-off at the
-                 * middle of the cell's part on this side of the march's
-                 * start, less the paint of null size before it (read where
-                 * the march met the cell, the crack's own cells and the
-                 * first cells out were released over a whole cell's width
-                 * as if they lay on the crack, and a coarse grid relaxed
-                 * more than a fine one); the adhesion test takes the shear
-                 * at the cell's near edge, where the march met it (a cell
-                 * detaches when its paint does anywhere, 4.4) */
-                double tc = peel_v2_dot(peel_grid_delta(g, q, peel_grid_cell_centre(g, ci)), r);
-                double half = 0.5 * h * (fabs(r.x) + fabs(r.y));
-                double lo = fmax(0, tc - half), hi = tc + half;
-                double falloff = fmax(0, 1 - fmax(0, 0.5 * (lo + hi) - (gd - run) - strip) / dr);
-                if (side == TIP_SIDE)
-                    shear = 0; /* the fan beyond a tip detaches no paint */
-                if (near_active_end(s, peel_grid_cell_centre(g, ci))) {
-                    /* this cell drives the next step: relax it when the end
-                     * has moved on or stopped */
-                    if (peel_array_reserve(&s->pend, &s->cap_pend, s->n_pend + 1, sizeof *s->pend))
-                        return s->oom = 1, 0;
-                    s->pend[s->n_pend++] = (Pending){ci, falloff, shear, dir.angle};
-                } else
-                    apply_release(s, ci, &dir, falloff, shear);
-            }
-        }
+        if (march_meet(s, &m, ci, gd, d, run))
+            return s->oom = 1, 0;
         if (open) {
             /* the paint here is loose while the shear exceeds what it
              * holds: up to d = D_r (1 - limit), inside this step */
             const float *sg = pass == PASS_APPLY ? &s->pre[(size_t)ci * PEEL_DIRS] : c->sigma;
-            double upto = dr * (1 - shear_limit(sg, c->sa, &dir)) - d;
+            double upto = m.dr * (1 - shear_limit(sg, c->sa, &m.dir)) - d;
             if (was_detached || upto <= 0)
                 open = 0;
             else
@@ -251,32 +306,17 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
              * march (the stress the cell had before this side released
              * it, at each step's middle) */
             double x = gd > 0 ? d : 0.25 * step, w = gd > 0 ? step : 0.5 * step;
-            sum += stress_of(&s->pre[(size_t)ci * PEEL_DIRS], &dir) * fmax(0, 1 - x / dr) * w;
+            sum += stress_of(&s->pre[(size_t)ci * PEEL_DIRS], &m.dir) * fmax(0, 1 - x / m.dr) * w;
         }
         if (!was_detached)
             run += step;
     }
     if (side == TIP_SIDE)
         return sum;
-    if (pass == PASS_TENTATIVE) {
+    if (pass == PASS_TENTATIVE)
         *edge = loose;
-        return sum;
-    }
-    /* the strip's edge, into the cells of the strip: each side of a cell
-     * keeps the mean over the march samples that found it loose (the
-     * furthest grew with the number of marches a cell lies under, so with
-     * the cell size: W_a came out 15 % wider at h than at h / 4 on the flat
-     * panel) */
-    for (double gd = 0; gd < loose; gd += step) {
-        int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
-        if (ci < 0)
-            break;
-        size_t at = 2 * (size_t)ci + (size_t)side;
-        if (g->nloose[at] < UINT8_MAX) {
-            g->nloose[at]++;
-            g->loose[at] = (float)(g->loose[at] + (loose - g->loose[at]) / g->nloose[at]);
-        }
-    }
+    else
+        march_record_edge(g, &m, loose);
     return sum;
 }
 
