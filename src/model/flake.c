@@ -146,13 +146,12 @@ static int find_from(const Edge *e, int n, int x, int y)
     return lo;
 }
 
-/* The outer outline of the region in queue[q0, q1) (unrolled), moved out
- * half a cell and clipped to the surface on axes that do not wrap. Returns
- * the point count (0 when it cannot be traced), -1 with no memory. */
-static int outline(const Walk *w, int q0, int q1, double h, double width, double height,
-                   PeelVec2 **out)
+/* Every side of a cell of the region in queue[q0, q1) (unrolled) with no
+ * region cell beyond it, counter-clockwise round the cell (the region lies
+ * on the edge's left), sorted by their first corner, into *out. Returns
+ * how many, -1 with no memory. */
+static int region_edges(const Walk *w, int q0, int q1, Edge **out)
 {
-    *out = NULL;
     int x0 = w->ux[q0], x1 = x0, y0 = w->uy[q0], y1 = y0;
     for (int q = q0; q < q1; q++) {
         x0 = w->ux[q] < x0 ? w->ux[q] : x0, x1 = w->ux[q] > x1 ? w->ux[q] : x1;
@@ -162,14 +161,14 @@ static int outline(const Walk *w, int q0, int q1, double h, double width, double
     int bw = x1 - x0 + 3, bh = y1 - y0 + 3;
     uint8_t *in = calloc((size_t)bw * bh, 1);
     Edge *e = malloc(sizeof *e * (size_t)4 * (q1 - q0));
-    PeelVec2 *pts = NULL;
-    int ne = 0, np = 0, rc = -1;
-    if (!in || !e)
-        goto done;
+    int ne = 0;
+    if (!in || !e) {
+        free(in);
+        free(e);
+        return -1;
+    }
     for (int q = q0; q < q1; q++)
         in[(size_t)(w->uy[q] - y0 + 1) * bw + (w->ux[q] - x0 + 1)] = 1;
-    /* every side of a cell with no region cell beyond it, counter-clockwise
-     * round the cell: the region lies on the edge's left */
     for (int y = 1; y < bh - 1; y++)
         for (int x = 1; x < bw - 1; x++) {
             if (!in[(size_t)y * bw + x])
@@ -184,19 +183,29 @@ static int outline(const Walk *w, int q0, int q1, double h, double width, double
             if (!in[(size_t)y * bw + x - 1])
                 e[ne++] = (Edge){cx, cy + 1, cx, cy, 0};
         }
+    free(in);
     qsort(e, (size_t)ne, sizeof *e, edge_cmp);
-    /* the outer boundary starts at the lowest-leftmost corner, which only
-     * it reaches (sorted first) */
-    int cap = 0, k = 0, guard = 0;
+    *out = e;
+    return ne;
+}
+
+/* The outer boundary through the sorted edges, one point a corner where
+ * it turns, into *pts (which it may allocate even when it fails to
+ * close). It starts at the lowest-leftmost corner, which only it reaches
+ * (sorted first). Returns the point count (0: not closed), -1 with no
+ * memory. */
+static int trace_edges(Edge *e, int ne, PeelVec2 **pts)
+{
+    int np = 0, cap = 0, k = 0, guard = 0;
     int px = 0, py = 0; /* direction of the edge before */
     for (;;) {
         Edge *c = &e[k];
         c->used = 1;
         int dx = c->x1 - c->x0, dy = c->y1 - c->y0;
         if (np == 0 || dx != px || dy != py) {
-            if (peel_array_reserve(&pts, &cap, np + 1, sizeof *pts))
-                goto done;
-            pts[np++] = peel_v2(c->x0, c->y0);
+            if (peel_array_reserve(pts, &cap, np + 1, sizeof **pts))
+                return -1;
+            (*pts)[np++] = peel_v2(c->x0, c->y0);
         }
         px = dx, py = dy;
         /* next: of the edges leaving this corner, the one turning most to
@@ -210,16 +219,20 @@ static int outline(const Walk *w, int q0, int q1, double h, double width, double
             if (turn < best_turn)
                 best_turn = turn, best = m;
         }
-        if (best < 0 || ++guard > ne) {
-            np = 0; /* not closed: no outline */
-            break;
-        }
+        if (best < 0 || ++guard > ne)
+            return 0; /* not closed: no outline */
         if (best == 0)
-            break;
+            return np;
         k = best;
     }
-    /* out by half a cell: each corner along the outward normals of its two
-     * edges (the region is on the left, so outward is to the right) */
+}
+
+/* The traced corners (cell units) out by half a cell, each along the
+ * outward normals of its two edges (the region is on the left, so outward
+ * is to the right), in scene units, clipped to the surface on axes that
+ * do not wrap. */
+static void outline_place(PeelVec2 *pts, int np, const PeelGrid *g, double h, double width, double height)
+{
     for (int i = 0; i < np; i++) {
         PeelVec2 a = pts[(i + np - 1) % np], b = pts[i], c = pts[(i + 1) % np];
         PeelVec2 d0 = peel_v2_norm(peel_v2_sub(b, a)), d1 = peel_v2_norm(peel_v2_sub(c, b));
@@ -231,19 +244,34 @@ static int outline(const Walk *w, int q0, int q1, double h, double width, double
         pts[i].y = (b.y + 0.5 * o.y) * h;
     }
     for (int i = 0; i < np; i++) {
-        if (!w->g->wrap[0])
+        if (!g->wrap[0])
             pts[i].x = fmin(fmax(pts[i].x, 0), width);
-        if (!w->g->wrap[1])
+        if (!g->wrap[1])
             pts[i].y = fmin(fmax(pts[i].y, 0), height);
     }
-    *out = pts;
-    pts = NULL;
-    rc = np;
-done:
-    free(pts);
-    free(in);
+}
+
+/* The outer outline of the region in queue[q0, q1) (unrolled), moved out
+ * half a cell and clipped to the surface on axes that do not wrap. Returns
+ * the point count (0 when it cannot be traced), -1 with no memory. */
+static int outline(const Walk *w, int q0, int q1, double h, double width, double height,
+                   PeelVec2 **out)
+{
+    *out = NULL;
+    Edge *e;
+    int ne = region_edges(w, q0, q1, &e);
+    if (ne < 0)
+        return -1;
+    PeelVec2 *pts = NULL;
+    int np = trace_edges(e, ne, &pts);
     free(e);
-    return rc;
+    if (np < 0) {
+        free(pts);
+        return -1;
+    }
+    outline_place(pts, np, w->g, h, width, height);
+    *out = pts;
+    return np;
 }
 
 static int int_cmp(const void *a, const void *b)
@@ -291,6 +319,57 @@ static int make_flake(const Walk *w, int q0, int q1, int traced, PeelFlake *fl)
     return 0;
 }
 
+/* Walks the region of start, side by side, onto the queue from *qn (each
+ * cell's unrolled coordinates with it), counting its loose cells and
+ * whether any was gone in `was`. Returns 1 when it meets itself unrolled
+ * differently: it runs all the way round a wrapped surface. */
+static int walk_region(Walk *w, int start, int *qn, const uint8_t *was, long long *loose, int *kept)
+{
+    const PeelGrid *g = w->g;
+    int nx = w->nx, q0 = *qn, round = 0;
+    w->queue[*qn] = start, w->ux[*qn] = start % nx, w->uy[*qn] = start / nx;
+    w->pos[start] = (*qn)++;
+    for (int q = q0; q < *qn; q++) {
+        int c = w->queue[q], i = c % nx, j = c / nx;
+        *loose += g->cells[c].detached == PEEL_DETACHED;
+        *kept |= was && was[c] == PEEL_FLAKE_GONE;
+        for (int d = 0; d < 4; d++) {
+            int si, sj, b = neighbour(w, i, j, d, &si, &sj);
+            if (b < 0 || g->cells[b].crack != PEEL_NO_CRACK)
+                continue;
+            int bx = w->ux[q] + si, by = w->uy[q] + sj;
+            if (w->pos[b] >= 0) {
+                /* met again, unrolled elsewhere: all the way round */
+                if (w->ux[w->pos[b]] != bx || w->uy[w->pos[b]] != by)
+                    round = 1;
+                continue;
+            }
+            w->queue[*qn] = b, w->ux[*qn] = bx, w->uy[*qn] = by;
+            w->pos[b] = (*qn)++;
+        }
+    }
+    return round;
+}
+
+/* Whether the region queue[q0, q1) with `loose` loose cells breaks off:
+ * loose all over, any brittle paint goes; partly loose, the more brittle
+ * paint the less loose it needs to be. */
+static int region_breaks_off(const PeelSurfaceDef *def, const Walk *w, int q0, int q1, long long loose,
+                             uint64_t seed)
+{
+    if (!(loose > 0))
+        return 0;
+    int nx = w->nx, size = q1 - q0;
+    double h = w->g->h, b = 0;
+    for (int q = q0; q < q1; q++) {
+        int c = w->queue[q];
+        b += peel_field_eval(&def->paint.brittleness, (c % nx + 0.5) * h, (c / nx + 0.5) * h, def->width,
+                             def->height, def->wrap, seed);
+    }
+    b = fmin(fmax(b / size, 0), 1);
+    return b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;
+}
+
 int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t *was,
                      PeelFlakes *out, PeelError *err)
 {
@@ -320,51 +399,18 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
     for (size_t start = 0; start < n; start++) {
         if (w.pos[start] >= 0 || g->cells[start].crack != PEEL_NO_CRACK)
             continue;
-        int q0 = qn, round = 0, kept = 0;
+        int q0 = qn, kept = 0;
         long long loose = 0;
-        w.queue[qn] = (int)start, w.ux[qn] = (int)start % nx, w.uy[qn] = (int)start / nx;
-        w.pos[start] = qn++;
-        for (int q = q0; q < qn; q++) {
-            int c = w.queue[q], i = c % nx, j = c / nx;
-            loose += g->cells[c].detached == PEEL_DETACHED;
-            kept |= was && was[c] == PEEL_FLAKE_GONE;
-            for (int d = 0; d < 4; d++) {
-                int si, sj, b = neighbour(&w, i, j, d, &si, &sj);
-                if (b < 0 || g->cells[b].crack != PEEL_NO_CRACK)
-                    continue;
-                int bx = w.ux[q] + si, by = w.uy[q] + sj;
-                if (w.pos[b] >= 0) {
-                    /* met again, unrolled elsewhere: all the way round */
-                    if (w.ux[w.pos[b]] != bx || w.uy[w.pos[b]] != by)
-                        round = 1;
-                    continue;
-                }
-                w.queue[qn] = b, w.ux[qn] = bx, w.uy[qn] = by;
-                w.pos[b] = qn++;
-            }
-        }
-        int size = qn - q0, off = kept;
-        if (!off && loose > 0) {
-            /* loose all over, any brittle paint goes; partly loose, the
-             * more brittle paint the less loose it needs to be */
-            double b = 0;
-            for (int q = q0; q < qn; q++) {
-                int c = w.queue[q];
-                b += peel_field_eval(&def->paint.brittleness, (c % nx + 0.5) * g->h, (c / nx + 0.5) * g->h,
-                                     def->width, def->height, def->wrap, seed);
-            }
-            b = fmin(fmax(b / size, 0), 1);
-            off = b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;
-        }
-        if (off) {
-            for (int q = q0; q < qn; q++)
-                out->cell[w.queue[q]] = PEEL_FLAKE_GONE;
-            out->gone_cells += size;
-            if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
-                goto done;
-            if (make_flake(&w, q0, qn, !round, &out->f[out->n++]))
-                goto done;
-        }
+        int round = walk_region(&w, (int)start, &qn, was, &loose, &kept);
+        if (!kept && !region_breaks_off(def, &w, q0, qn, loose, seed))
+            continue;
+        for (int q = q0; q < qn; q++)
+            out->cell[w.queue[q]] = PEEL_FLAKE_GONE;
+        out->gone_cells += qn - q0;
+        if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
+            goto done;
+        if (make_flake(&w, q0, qn, !round, &out->f[out->n++]))
+            goto done;
     }
     if (out->gone_cells)
         crack_cells_gone(out);
@@ -436,12 +482,11 @@ static double unit_rand(uint64_t *st)
     return (double)(*st >> 11) / 9007199254740992.0;
 }
 
-int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, PeelMesh *out)
+/* Where each flake's piece lies (pl[k] for flake k): its centre and
+ * radius on the surface, a random turn, in front of where it was and clear
+ * of every piece before it. */
+static void place_pieces(const PeelFlakes *f, uint64_t seed, Placed *pl)
 {
-    memset(out, 0, sizeof *out);
-    Placed *pl = calloc((size_t)(f->n > 0 ? f->n : 1), sizeof *pl);
-    if (!pl)
-        return -1;
     double h = f->h;
     uint64_t st = peel_hash64(seed ^ 0xf1a4e5);
     for (int k = 0; k < f->n; k++) {
@@ -473,75 +518,106 @@ int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, Pee
                 p->at[1] -= p->r + h;
         }
     }
-    int rc = 0;
+}
+
+/* A piece's cells in a bitmap of their box with a margin of one, for its
+ * rim. */
+typedef struct {
+    uint8_t *in;
+    int i0, j0, bw;
+} PieceMap;
+
+static int piece_map(const PeelFlake *fl, PieceMap *pm)
+{
+    int i0 = fl->cells[0], i1 = i0, j0 = fl->cells[1], j1 = j0;
+    for (int c = 0; c < fl->n_cells; c++) {
+        int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
+        i0 = i < i0 ? i : i0, i1 = i > i1 ? i : i1, j0 = j < j0 ? j : j0, j1 = j > j1 ? j : j1;
+    }
+    int bw = i1 - i0 + 3, bh = j1 - j0 + 3;
+    *pm = (PieceMap){calloc((size_t)bw * bh, 1), i0, j0, bw};
+    if (!pm->in)
+        return -1;
+    for (int c = 0; c < fl->n_cells; c++)
+        pm->in[(size_t)(fl->cells[2 * c + 1] - j0 + 1) * bw + (fl->cells[2 * c] - i0 + 1)] = 1;
+    return 0;
+}
+
+static int piece_has(const PieceMap *pm, int i, int j)
+{
+    return pm->in[(size_t)(j - pm->j0 + 1) * pm->bw + (i - pm->i0 + 1)];
+}
+
+/* piece_tri of corners a, b, c with uvs ua, ub, uc. */
+static int piece_tri_of(PeelMesh *m, const double *a, const double *b, const double *c, const double *ua,
+                        const double *ub, const double *uc, const double up[3])
+{
+    double p[3][3], uv[3][2];
+    for (int d = 0; d < 3; d++)
+        p[0][d] = a[d], p[1][d] = b[d], p[2][d] = c[d];
+    for (int d = 0; d < 2; d++)
+        uv[0][d] = ua[d], uv[1][d] = ub[d], uv[2][d] = uc[d];
+    return piece_tri(m, p, uv, up);
+}
+
+/* The rim of a cell of piece p along side q, from corner q to corner
+ * q + 1, facing outwards: across the side, away from the cell's middle. */
+static int piece_rim(PeelMesh *out, const Placed *p, double top[4][3], double bot[4][3], double uv[4][2], int q)
+{
+    int a = q, b = (q + 1) % 4;
+    double mx = 0.5 * (top[a][0] + top[b][0]) - p->at[0], mz = 0.5 * (top[a][2] + top[b][2]) - p->at[1];
+    double cxm = 0.25 * (top[0][0] + top[1][0] + top[2][0] + top[3][0]) - p->at[0];
+    double czm = 0.25 * (top[0][2] + top[1][2] + top[2][2] + top[3][2]) - p->at[1];
+    double o[3] = {mx - cxm, 0, mz - czm}, l = sqrt(o[0] * o[0] + o[2] * o[2]);
+    o[0] /= l, o[2] /= l;
+    return piece_tri_of(out, bot[a], bot[b], top[b], uv[a], uv[b], uv[b], o) ||
+           piece_tri_of(out, bot[a], top[b], top[a], uv[a], uv[b], uv[a], o);
+}
+
+/* Cell (i, j) of piece p: its top, and its rim where no cell of the piece
+ * lies beyond a side. */
+static int piece_cell(PeelMesh *out, const Placed *p, const PieceMap *pm, int i, int j, double h, double thickness)
+{
     static const int di[4] = {0, 1, 0, -1}, dj[4] = {-1, 0, 1, 0};
+    static const double up[3] = {0, 1, 0};
+    /* corners counter-clockwise on the surface: where the paint lay */
+    double uv[4][2] = {{i * h, j * h}, {(i + 1) * h, j * h}, {(i + 1) * h, (j + 1) * h}, {i * h, (j + 1) * h}};
+    double top[4][3], bot[4][3];
+    for (int q = 0; q < 4; q++) {
+        double du = uv[q][0] - p->cx, dv = uv[q][1] - p->cy;
+        double x = p->at[0] + p->c * du - p->s * dv, z = p->at[1] + p->s * du + p->c * dv;
+        top[q][0] = bot[q][0] = x, top[q][2] = bot[q][2] = z;
+        top[q][1] = thickness, bot[q][1] = 0;
+    }
+    int rc = piece_tri_of(out, top[0], top[1], top[2], uv[0], uv[1], uv[2], up) ||
+             piece_tri_of(out, top[0], top[2], top[3], uv[0], uv[2], uv[3], up);
+    for (int q = 0; q < 4 && !rc && thickness > 0; q++)
+        if (!piece_has(pm, i + di[q], j + dj[q]))
+            rc = piece_rim(out, p, top, bot, uv, q);
+    return rc;
+}
+
+int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, PeelMesh *out)
+{
+    memset(out, 0, sizeof *out);
+    Placed *pl = calloc((size_t)(f->n > 0 ? f->n : 1), sizeof *pl);
+    if (!pl)
+        return -1;
+    place_pieces(f, seed, pl);
+    int rc = 0;
     for (int k = 0; k < f->n && !rc; k++) {
         const PeelFlake *fl = &f->f[k];
-        const Placed *p = &pl[k];
-        /* the piece's cells in a bitmap of their box, for its rim */
-        int i0 = fl->cells[0], i1 = i0, j0 = fl->cells[1], j1 = j0;
-        for (int c = 0; c < fl->n_cells; c++) {
-            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
-            i0 = i < i0 ? i : i0, i1 = i > i1 ? i : i1, j0 = j < j0 ? j : j0, j1 = j > j1 ? j : j1;
-        }
-        int bw = i1 - i0 + 3, bh = j1 - j0 + 3;
-        uint8_t *in = calloc((size_t)bw * bh, 1);
-        if (!in) {
+        PieceMap pm;
+        if (piece_map(fl, &pm)) {
             rc = -1;
             break;
         }
-        for (int c = 0; c < fl->n_cells; c++)
-            in[(size_t)(fl->cells[2 * c + 1] - j0 + 1) * bw + (fl->cells[2 * c] - i0 + 1)] = 1;
-        for (int c = 0; c < fl->n_cells && !rc; c++) {
-            int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
-            /* corners counter-clockwise on the surface: where the paint lay */
-            double uv[4][2] = {{i * h, j * h}, {(i + 1) * h, j * h}, {(i + 1) * h, (j + 1) * h}, {i * h, (j + 1) * h}};
-            double top[4][3], bot[4][3];
-            for (int q = 0; q < 4; q++) {
-                double du = uv[q][0] - p->cx, dv = uv[q][1] - p->cy;
-                double x = p->at[0] + p->c * du - p->s * dv, z = p->at[1] + p->s * du + p->c * dv;
-                top[q][0] = bot[q][0] = x, top[q][2] = bot[q][2] = z;
-                top[q][1] = thickness, bot[q][1] = 0;
-            }
-            static const double up[3] = {0, 1, 0};
-            double t1[3][3], t2[3][3], u1[3][2], u2[3][2];
-            for (int d = 0; d < 3; d++) {
-                t1[0][d] = top[0][d], t1[1][d] = top[1][d], t1[2][d] = top[2][d];
-                t2[0][d] = top[0][d], t2[1][d] = top[2][d], t2[2][d] = top[3][d];
-            }
-            for (int d = 0; d < 2; d++) {
-                u1[0][d] = uv[0][d], u1[1][d] = uv[1][d], u1[2][d] = uv[2][d];
-                u2[0][d] = uv[0][d], u2[1][d] = uv[2][d], u2[2][d] = uv[3][d];
-            }
-            rc = piece_tri(out, t1, u1, up) || piece_tri(out, t2, u2, up);
-            /* the rim where no cell of the piece lies beyond a side: side q
-             * runs from corner q to corner q + 1 */
-            for (int q = 0; q < 4 && !rc && thickness > 0; q++) {
-                int a = q, b = (q + 1) % 4;
-                if (in[(size_t)(j - j0 + 1 + dj[q]) * bw + (i - i0 + 1 + di[q])])
-                    continue;
-                double mx = 0.5 * (top[a][0] + top[b][0]) - p->at[0], mz = 0.5 * (top[a][2] + top[b][2]) - p->at[1];
-                /* outwards: across the side, away from the cell's middle */
-                double cxm = 0.25 * (top[0][0] + top[1][0] + top[2][0] + top[3][0]) - p->at[0];
-                double czm = 0.25 * (top[0][2] + top[1][2] + top[2][2] + top[3][2]) - p->at[1];
-                double o[3] = {mx - cxm, 0, mz - czm}, l = sqrt(o[0] * o[0] + o[2] * o[2]);
-                o[0] /= l, o[2] /= l;
-                double r1[3][3], r2[3][3], v1[3][2], v2[3][2];
-                for (int d = 0; d < 3; d++) {
-                    r1[0][d] = bot[a][d], r1[1][d] = bot[b][d], r1[2][d] = top[b][d];
-                    r2[0][d] = bot[a][d], r2[1][d] = top[b][d], r2[2][d] = top[a][d];
-                }
-                for (int d = 0; d < 2; d++) {
-                    v1[0][d] = uv[a][d], v1[1][d] = uv[b][d], v1[2][d] = uv[b][d];
-                    v2[0][d] = uv[a][d], v2[1][d] = uv[b][d], v2[2][d] = uv[a][d];
-                }
-                rc = piece_tri(out, r1, v1, o) || piece_tri(out, r2, v2, o);
-            }
-        }
-        free(in);
+        for (int c = 0; c < fl->n_cells && !rc; c++)
+            rc = piece_cell(out, &pl[k], &pm, fl->cells[2 * c], fl->cells[2 * c + 1], f->h, thickness);
+        free(pm.in);
     }
     free(pl);
     if (rc)
         peel_mesh_free(out);
-    return rc;
+    return rc ? -1 : 0;
 }

@@ -177,22 +177,11 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
 
 int peel_grid_off_chart(const PeelGrid *g, int cell) { return g->outside && cell >= 0 && g->outside[cell]; }
 
-int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
+/* The grid's arrays for def's size, owners and loose edges at their "none"
+ * values, every block dirty and the tree empty. -1: no memory (the grid
+ * is then for peel_grid_destroy). */
+static int grid_alloc(PeelGrid *g, const PeelSurfaceDef *def)
 {
-    *out = NULL;
-    PeelGrid *g = calloc(1, sizeof *g);
-    if (!g) {
-        peel_error_set(err, NULL, 0, "out of memory for the grid");
-        return -1;
-    }
-    g->h = def->cell_size;
-    g->inv_h = 1.0 / g->h;
-    g->width = def->width;
-    g->height = def->height;
-    g->wrap[0] = def->wrap[0];
-    g->wrap[1] = def->wrap[1];
-    g->nx = grid_nx(def);
-    g->ny = grid_ny(def);
     size_t n = (size_t)g->nx * g->ny;
     g->cells = calloc(n, sizeof *g->cells);
     g->owner = malloc(sizeof *g->owner * n);
@@ -202,7 +191,6 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     for (size_t i = 0; g->loose && i < 2 * n; i++)
         g->loose[i] = -1;
     g->nloose = calloc(2 * n, 1);
-    g->sc_factor = def->paint.strength_crack_factor;
     if (def->paint.has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
         g->cells = (free(g->cells), NULL);
     g->bx = (g->nx + BLOCK - 1) / BLOCK;
@@ -213,13 +201,22 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
     g->dirty = calloc((size_t)nb, 1);
     g->dirty_list = malloc(sizeof(int) * (size_t)nb);
-    if (!g->cells || !g->owner || !g->loose || !g->nloose || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
-        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
-        peel_grid_destroy(g);
+    if (!g->cells || !g->owner || !g->loose || !g->nloose || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list)
         return -1;
+    for (int b = 0; b < nb; b++) {
+        g->dirty[b] = 1;
+        g->dirty_list[g->n_dirty++] = b;
     }
-    for (int k = 0; k < PEEL_DIRS; k++)
-        g->sb_dir[k] = def->paint.strength_break.dir[k];
+    for (int i = 0; i < 2 * g->nleaf; i++) {
+        g->tree[i] = -1;
+        g->tree_cell[i] = -1;
+    }
+    return 0;
+}
+
+/* Every cell's paint: the fields sampled at its centre. */
+static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def)
+{
     uint64_t seed = peel_hash64((uint64_t)def->seed);
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
@@ -240,19 +237,38 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
             c->crack = PEEL_NO_CRACK;
         }
     }
+}
+
+int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
+{
+    *out = NULL;
+    PeelGrid *g = calloc(1, sizeof *g);
+    if (!g) {
+        peel_error_set(err, NULL, 0, "out of memory for the grid");
+        return -1;
+    }
+    g->h = def->cell_size;
+    g->inv_h = 1.0 / g->h;
+    g->width = def->width;
+    g->height = def->height;
+    g->wrap[0] = def->wrap[0];
+    g->wrap[1] = def->wrap[1];
+    g->nx = grid_nx(def);
+    g->ny = grid_ny(def);
+    g->sc_factor = def->paint.strength_crack_factor;
+    for (int k = 0; k < PEEL_DIRS; k++)
+        g->sb_dir[k] = def->paint.strength_break.dir[k];
     g->chart = def->chart;
-    if (def->chart && apply_chart(g, def->chart)) {
+    if (grid_alloc(g, def)) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);
         return -1;
     }
-    for (int b = 0; b < nb; b++) {
-        g->dirty[b] = 1;
-        g->dirty_list[g->n_dirty++] = b;
-    }
-    for (int i = 0; i < 2 * g->nleaf; i++) {
-        g->tree[i] = -1;
-        g->tree_cell[i] = -1;
+    fill_cells(g, def);
+    if (def->chart && apply_chart(g, def->chart)) {
+        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
+        peel_grid_destroy(g);
+        return -1;
     }
     *out = g;
     return 0;
