@@ -96,7 +96,7 @@ static void square(double wa, int attached)
     for (int cell = 0; cell < g->nx * g->ny; cell++) {
         PeelVec2 p = peel_grid_cell_centre(g, cell);
         if (p.x > X0 + 0.006 && p.x < X1 - 0.006 && p.y > Y0 + 0.006 && p.y < Y1 - 0.006)
-            g->cells[cell].detached = k++ % 10 < 10 - attached ? PEEL_DETACHED : PEEL_ATTACHED;
+            g->cells[cell].detached = k++ % 10 < 10 - attached ? PEEL_CELL_DETACHED : PEEL_CELL_ATTACHED;
     }
 }
 

@@ -166,7 +166,7 @@ Test(hand, merges_where_peels_are_wide_and_details_restore_the_path)
     PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
         if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
-            g->cells[i].detached = PEEL_DETACHED;
+            g->cells[i].detached = PEEL_CELL_DETACHED;
     hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
     hand_crack(0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
     hand_build(0);
@@ -936,7 +936,7 @@ Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
     PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
         if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
-            g->cells[i].detached = PEEL_DETACHED;
+            g->cells[i].detached = PEEL_CELL_DETACHED;
     hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
     hand_build(1);
     PeelStations before = H.snap.stations[0];

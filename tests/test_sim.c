@@ -365,11 +365,11 @@ Test(sim, a_free_tip_relaxes_the_paint_beyond_it_and_loosens_none)
                 double sa = stress_across(g, ahead, n);
                 cr_expect_lt(sa, 0.75, "seed %d: the stress across the crack half a D_r beyond its tip: %.3f", s, sa);
                 cr_expect_gt(sa, 0.25, "seed %d: released no more than fades out there: %.3f", s, sa);
-                cr_expect(!g->cells[peel_grid_cell_at(g, ahead)].detached, "seed %d: the paint beyond the tip came loose",
+                cr_expect(g->cells[peel_grid_cell_at(g, ahead)].detached == PEEL_CELL_ATTACHED, "seed %d: the paint beyond the tip came loose",
                           s);
                 int bc = peel_grid_cell_at(g, beside);
                 if (bc >= 0)
-                    cr_expect(g->cells[bc].detached, "seed %d: the paint beside the crack as far off stayed on", s);
+                    cr_expect(g->cells[bc].detached != PEEL_CELL_ATTACHED, "seed %d: the paint beside the crack as far off stayed on", s);
             }
         }
         run_free(&r);

@@ -360,8 +360,8 @@ static void expect_aging(PeelSurfaceDef def, int N)
         /* every detached cell stays detached */
         size_t lost = 0;
         for (size_t c = 0; c < cells; c++) {
-            lost += was[c] && !g->cells[c].detached;
-            was[c] |= g->cells[c].detached != 0;
+            lost += was[c] && g->cells[c].detached == PEEL_CELL_ATTACHED;
+            was[c] |= g->cells[c].detached != PEEL_CELL_ATTACHED;
         }
         cr_expect_eq(lost, 0, "frame %d: %zu cells attached again", f + 1, lost);
         /* and no curl sinks back */

@@ -113,7 +113,7 @@ int peel_grid_crack_of(const PeelGrid *g, int cell) { return g->cells[cell].crac
 
 PeelAdhesion peel_grid_adhesion(const PeelGrid *g, int cell)
 {
-    return g->cells[cell].detached ? PEEL_DETACHED : PEEL_ATTACHED;
+    return g->cells[cell].detached != PEEL_CELL_ATTACHED ? PEEL_DETACHED : PEEL_ATTACHED;
 }
 
 int peel_grid_detached_cells(const PeelGrid *g)
@@ -147,10 +147,7 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
             g->outside[c] = 1;
             if (g->metric)
                 g->metric[3 * c] = 1, g->metric[3 * c + 1] = 0, g->metric[3 * c + 2] = 1;
-            for (int k = 0; k < PEEL_DIRS; k++)
-                cell->sigma[k] = 0;
-            cell->sa = PEEL_SHIELDED_SA;
-            cell->no_birth = 1;
+            peel_cell_shield(cell);
             continue;
         }
         const int *v = &chart->tri[3 * (size_t)t];
@@ -405,11 +402,7 @@ void peel_grid_shield(PeelGrid *g, const uint8_t *exposed)
     for (int c = 0; c < g->nx * g->ny; c++) {
         if (exposed[c])
             continue;
-        PeelCell *cell = &g->cells[c];
-        for (int k = 0; k < PEEL_DIRS; k++)
-            cell->sigma[k] = 0;
-        cell->sa = PEEL_SHIELDED_SA;
-        cell->no_birth = 1;
+        peel_cell_shield(&g->cells[c]);
         peel_grid_touch(g, c);
     }
 }
@@ -472,9 +465,10 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
          * later crack detached is, for this one, the attached paint it was
          * when this crack was made (so no later crack narrows its peel) */
         int owner = g->owner[c];
-        if (cell->detached && owner != PEEL_NO_CRACK && owner < own)
+        int detached = cell->detached != PEEL_CELL_ATTACHED;
+        if (detached && owner != PEEL_NO_CRACK && owner < own)
             return first >= 0 ? first : d;
-        int loose = cell->detached && !(owner != PEEL_NO_CRACK && owner > own);
+        int loose = detached && !(owner != PEEL_NO_CRACK && owner > own);
         /* a cell loose only up to its strip's edge is attached beyond it */
         float at = owner == own ? g->loose[2 * (size_t)c + side] : -1;
         if (loose && at >= 0 && d >= at)

@@ -11,7 +11,7 @@
 #define PEEL_NO_CRACK (-1)
 
 /* The grid is opaque: its cells hold the simulation's working marks too
- * (src/grid_impl.h). What other stages read goes through the calls below. */
+ * (model/grid_impl.h). What other stages read goes through the calls below. */
 typedef struct PeelGrid PeelGrid;
 
 /* Whether a cell's paint still holds to the base (4.4). Between cracks (so

@@ -1,12 +1,24 @@
 /* Private: the grid's cells, for the modules that work on them (grid.c,
- * sim.c, adhesion.c, debug.c) and white-box tests. Other stages use the
- * calls of peel/grid.h. */
+ * flake.c, the simulation's files, out/debug.c) and white-box tests. Other
+ * stages use the calls of model/grid.h. */
 #ifndef PEEL_GRID_IMPL_H
 #define PEEL_GRID_IMPL_H
 
 #include <math.h>
 
 #include "model/grid.h"
+
+/* A cell's PeelCell.detached: whether its paint still holds to the base.
+ * Between cracks (so in every snapshot) only the two PeelAdhesion states
+ * occur. While a crack grows, the paint it loosens is DETACHING until the
+ * crack is finished: paint loose before the crack began is of null size
+ * to its relaxation, its own loose paint is not yet (or one crack's
+ * release would run on along its own path and peel the whole surface). */
+typedef enum {
+    PEEL_CELL_ATTACHED = PEEL_ATTACHED,
+    PEEL_CELL_DETACHED = PEEL_DETACHED, /* by a finished crack */
+    PEEL_CELL_DETACHING = 2             /* by the crack growing now */
+} PeelCellAdhesion;
 
 /* 64 bytes, one cache line: the relaxation marches are memory-bound, and
  * a cell of 72 bytes straddled two lines at every access. */
@@ -19,15 +31,13 @@ typedef struct PeelCell {
     float sa;                /* adhesion strength */
     float dr;                /* relaxation distance */
     int32_t crack;           /* crack id or PEEL_NO_CRACK */
-    /* the simulation's own marks (sim.c), kept in the cell so that a march
-     * touches one cache line: "relaxed by this crack side" and "seen by
-     * this tentative pass" */
+    /* the simulation's own marks (relax.c), kept in the cell so that a
+     * march touches one cache line: "relaxed by this crack side" and "seen
+     * by this tentative pass" */
     uint32_t stamp;
     uint32_t probe;
-    /* a PeelAdhesion between cracks; while a crack grows the simulation
-     * also uses states of its own (sim.c) */
-    uint8_t detached;
-    uint8_t no_birth;  /* near a crack: no new crack starts here (sim.c) */
+    uint8_t detached;  /* a PeelCellAdhesion */
+    uint8_t no_birth;  /* near a crack or the border: no new crack starts here */
 } PeelCell;
 
 struct PeelGrid {
@@ -56,7 +66,7 @@ struct PeelGrid {
     int32_t *owner;
     /* two floats a cell, one per side of the crack that detached it (0:
      * its left): how far from that crack its paint came loose, along the
-     * side's marches (sim.c: the loose strip's edge, found finer than a
+     * side's marches (relax.c: the loose strip's edge, found finer than a
      * cell; 0: not on that side); -1: the whole cell (not measured:
      * detached by hand in a test) */
     float *loose;
@@ -72,10 +82,18 @@ struct PeelGrid {
     float *metric;
 };
 
-/* A cell of a layer under intact paint (peel_grid_shield): no crack
- * enters it. */
+/* A shielded cell: under intact paint (a layer below, peel_grid_shield)
+ * or off the chart. It bears no stress and no crack enters it; its
+ * adhesion is one no stress reaches, so its paint never comes loose. */
 #define PEEL_SHIELDED_SA 3e38f
 static inline int peel_cell_shielded(const PeelCell *c) { return c->sa >= PEEL_SHIELDED_SA; }
+static inline void peel_cell_shield(PeelCell *c)
+{
+    for (int k = 0; k < PEEL_DIRS; k++)
+        c->sigma[k] = 0;
+    c->sa = PEEL_SHIELDED_SA;
+    c->no_birth = 1;
+}
 
 /* The break strength of a cell in direction k. */
 static inline float peel_cell_sb(const PeelGrid *g, const PeelCell *c, int k)

@@ -368,7 +368,7 @@ static int finish_crack(Sim *s)
     peel_sim_release_pending(s, 1);
     peel_sim_relax_tips(s);
     for (int i = 0; i < s->n_fresh; i++) {
-        s->g->cells[s->fresh[i]].detached = 1;
+        s->g->cells[s->fresh[i]].detached = PEEL_CELL_DETACHED;
         s->g->owner[s->fresh[i]] = c->id; /* its peel is this crack's */
     }
     s->n_fresh = 0;

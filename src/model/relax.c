@@ -19,18 +19,19 @@ static PeelVec2 grow_bisector(const Grow *c, int i)
 
 /* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
 
-/* A cell detached by the current crack. */
+/* A cell detached by the growing crack (with no memory for the list, at
+ * once by a finished one). */
 static void mark_fresh(Sim *s, int cell)
 {
     PeelCell *c = &s->g->cells[cell];
-    if (c->detached)
+    if (c->detached != PEEL_CELL_ATTACHED)
         return;
     if (peel_array_reserve(&s->fresh, &s->cap_fresh, s->n_fresh + 1, sizeof *s->fresh)) {
         s->oom = 1;
-        c->detached = 1;
+        c->detached = PEEL_CELL_DETACHED;
         return;
     }
-    c->detached = DETACHED_NEW;
+    c->detached = PEEL_CELL_DETACHING;
     s->fresh[s->n_fresh++] = cell;
 }
 
@@ -93,7 +94,7 @@ static void apply_release(Sim *s, int cell, const Dir *d, double falloff, double
 {
     PeelCell *c = &s->g->cells[cell];
     double h = s->g->h, across = stress_of(c->sigma, d) * falloff;
-    if (shear > 0 && !c->detached && shears_off(c, d, shear))
+    if (shear > 0 && c->detached == PEEL_CELL_ATTACHED && shears_off(c, d, shear))
         mark_fresh(s, cell);
     for (int k = 0; k < PEEL_DIRS; k++) {
         double release = fmin(across * d->w2[k], c->sigma[k]);
@@ -212,7 +213,7 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
      * this crack's marks are stamp ... stamp + 2 */
     if (!(m->side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark))
         return 0;
-    if (m->pass == PASS_APPLY && c->detached != 1 && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
+    if (m->pass == PASS_APPLY && c->detached != PEEL_CELL_DETACHED && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
         /* first met by this crack: nothing of it loose yet (an older
          * crack's march may have found it loose but left it on) */
         for (int sd = 0; sd < 2; sd++)
@@ -220,7 +221,7 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
     *seen = mark;
     double shear = 1 - d / m->dr;
     if (m->pass == PASS_TENTATIVE) {
-        if (!c->detached && shears_off(c, &m->dir, shear))
+        if (c->detached == PEEL_CELL_ATTACHED && shears_off(c, &m->dir, shear))
             mark_fresh(s, ci);
         return 0;
     }
@@ -288,7 +289,7 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
         double d = fmax(0, run - m.strip);
         if (d >= m.dr)
             break;
-        int was_detached = c->detached == 1; /* by an older crack */
+        int was_detached = c->detached == PEEL_CELL_DETACHED; /* by an older crack */
         if (march_meet(s, &m, ci, gd, d, run))
             return s->oom = 1, 0;
         if (open) {

@@ -16,13 +16,6 @@
 #include "core/rng.h"
 
 
-/* Cell adhesion states during a crack: ATTACHED 0; DETACHED 1, before
- * this crack began (of null size for the relaxation); DETACHED_NEW, by
- * this crack (not yet null, or one crack's release would run along its own
- * path and peel the whole surface: what of its own loose paint a release
- * treats as null is the strip's share, LOOSE_NULL). */
-#define DETACHED_NEW 2
-
 typedef struct {
     double wsum[2];  /* summed deformation over the marches, per side */
     int nmarch[2];
@@ -78,7 +71,7 @@ typedef struct {
     double *edge;      /* per march of a segment side, where the tentative
                         * pass found the loose strip ends */
     int cap_edge;
-    int *fresh;        /* cells detached by the current crack */
+    int *fresh;        /* cells PEEL_CELL_DETACHING, by the growing crack */
     int n_fresh, cap_fresh;
     uint32_t stamp;    /* per crack side and its tips: a cell is relaxed
                         * once by each (stamp, stamp + 1, stamp + TIP_SIDE) */

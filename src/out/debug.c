@@ -39,7 +39,7 @@ static uint8_t *picture(const PeelGrid *g, const float *values, const PeelDebugK
             const PeelCell *cell = &g->cells[c];
             uint8_t rgb[3];
             if (kind == PEEL_DEBUG_DETACHED) {
-                uint8_t v = cell->crack != PEEL_NO_CRACK ? 20 : (cell->detached ? 150 : 235);
+                uint8_t v = cell->crack != PEEL_NO_CRACK ? 20 : (cell->detached != PEEL_CELL_ATTACHED ? 150 : 235);
                 rgb[0] = rgb[1] = rgb[2] = v;
             } else {
                 double v = values[c];
