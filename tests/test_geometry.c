@@ -926,7 +926,7 @@ Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
 Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
 {
     /* a crack with wide peels, merged; then a younger crack joins it at a
-     * point it splits a segment at (as sim.c's join does): the older
+     * point it splits a segment at (as intersect.c's peel_sim_join does): the older
      * crack's stations (where its rows go, which way they peel, how wide)
      * are what they were. They came from a merge that kept every joined
      * vertex and laid a row at a split one, so its peel turned and its rows

@@ -379,8 +379,7 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
     out->nx = nx, out->ny = ny, out->h = g->h;
     out->width = g->width, out->height = g->height;
     out->wrap[0] = g->wrap[0], out->wrap[1] = g->wrap[1];
-    /* paint of no brittleness (the default: a scene that does not ask for
-     * flakes is what it always was) never breaks off */
+    /* paint of no brittleness (the default) never breaks off */
     if (!(def->paint.brittleness.value > 0))
         return 0;
     Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),

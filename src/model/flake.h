@@ -6,7 +6,7 @@
  * 1 - brittleness / 2 (brittleness b the mean of the paint's field over the
  * region, b > 0): any brittleness takes paint loose all over, 1 paint half
  * loose. Paint of brittleness 0 (the default) never breaks off, so a scene
- * that does not ask for flakes is as it was. A region that broke off once stays off
+ * that does not ask for flakes has none. A region that broke off once stays off
  * in later snapshots of an aging surface, and so do the regions it is
  * later cut into.
  *

@@ -21,7 +21,7 @@ typedef enum {
 } PeelCellAdhesion;
 
 /* 64 bytes, one cache line: the relaxation marches are memory-bound, and
- * a cell of 72 bytes straddled two lines at every access. */
+ * a larger cell would straddle two lines at every access. */
 typedef struct PeelCell {
     /* break strength before the surface's directional factors; the break
      * strength in direction k is peel_cell_sb (the paper's S_b) */

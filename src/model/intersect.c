@@ -97,8 +97,6 @@ static int visit_mark(void *user, int cell, double t)
     return 0;
 }
 
-/* Marks the cells the segment passes through and those whose centre lies
- * within h/2 of it; cells of other cracks keep their id. */
 /* No crack is born within this distance of another: the stress along a
  * crack is never released (only the stress across it), so without this
  * the next crack would start right beside the last and stop at once, a
@@ -106,7 +104,9 @@ static int visit_mark(void *user, int cell, double t)
  * beside the crack. Cracks still grow through these cells. */
 #define BIRTH_HALO 0.25 /* of the relaxation distance D_r, at least a cell */
 
-
+/* Marks the cells the segment passes through and those whose centre lies
+ * within h/2 of it (cells of other cracks keep their id), and the cells
+ * within BIRTH_HALO of it as starting no crack. */
 static void mark_segment(Sim *s, PeelVec2 a, PeelVec2 b)
 {
     PeelGrid *g = s->g;

@@ -21,7 +21,7 @@ static double draw_direction(PeelRng *rng, const double r[PEEL_DIRS], double p)
         if (r[k] <= 0)
             w[k] = 0;
         else if (ip == p && ip >= 0 && ip <= 8) {
-            /* whole powers by multiplying: pow() was a tenth of the run */
+            /* whole powers by multiplying: pow() is slow on this path */
             w[k] = 1;
             for (int i = 0; i < ip; i++)
                 w[k] *= r[k];
@@ -102,8 +102,8 @@ static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
 #define MIN_RUN 0.35 /* of the relaxation distance D_r, at least two cells */
 
 /* The length of path over which sim.inertia is the weight of the previous
- * direction, as a share of D_r (a sixth: about a cell of the shipped
- * scenes, where the paper's per-step reading and this one agree). */
+ * direction, as a share of D_r, so that it holds per length, not per step
+ * (docs/model.md, "Propagation"). */
 #define INERTIA_LENGTH (1.0 / 6)
 
 /* The direction and length of a free step of end ge from p (4.2): a

@@ -107,9 +107,8 @@ static void apply_release(Sim *s, int cell, const Dir *d, double falloff, double
 
 /* The cells that the next step will sample: bilinear sampling at up to
  * one cell ahead reaches cell centres within 1 + sqrt(2) cells of the end,
- * so those are kept unrelaxed (model.md says one cell; with one cell, the
- * relaxed cells behind an end leak into the next sample and stop cracks
- * after a step or two). */
+ * so those are kept unrelaxed until the end has moved on or stopped
+ * (relaxed, they would stop the crack; docs/model.md, "Relaxation"). */
 #define END_EXCLUSION 2.5
 
 static int near_active_end(const Sim *s, PeelVec2 q)
@@ -130,12 +129,10 @@ enum { PASS_TENTATIVE, PASS_APPLY };
 /* The share of the loose strip a release found that its own relaxation
  * treats as of null size. The strip comes loose during the release, from
  * the crack outwards: over the release, the paint beyond has on average
- * half of it loose. Taken whole, the loosening ran on over a second
- * strip as wide, and over adhesion 1.0 ... 0.8 on the flat panel one 0.1
- * step loosened up to 27 % of the surface (docs/model.md, "Adhesion"). */
+ * half of it loose (docs/model.md, "Adhesion"). */
 #define LOOSE_NULL 0.5
 
-/* The march side of the fan beyond a free tip (relax_tips): it releases
+/* The march side of the fan beyond a free tip (peel_sim_relax_tips): it releases
  * the stress across the crack, in cells neither flank's marches reached,
  * and detaches no paint. */
 #define TIP_SIDE 2
@@ -233,7 +230,8 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
 
 /* The loose strip's edge found by the apply pass of march m, into the
  * cells of the strip: each side of a cell keeps the mean over the march
- * samples that found it loose. */
+ * samples that found it loose (the mean: the furthest would grow with the
+ * number of marches over a cell, so with the cell size). */
 static void march_record_edge(PeelGrid *g, const March *m, double loose)
 {
     double step = g->h * 0.5;
@@ -408,10 +406,9 @@ void peel_sim_relax_tips(Sim *s)
         t = peel_v2_norm(t);
         const float *mt = peel_grid_metric(s->g, cell);
         s->tip_normal = mt ? peel_metric_normal(mt, peel_v2_left(t)) : peel_v2_left(t);
-        /* marches no further apart than h/2 at the end of the whole reach
-         * (which they run to through loose paint); spaced for two D_r, as
-         * the flanks' fan is, they left gaps that cost the flat panel
-         * closed cells (0.66 of its crack length closing one, not 0.70) */
+        /* marches no further apart than h/2 at the end of the whole reach,
+         * which they run to through loose paint: no cell between two keeps
+         * its stress */
         double reach = s->def->relax_reach * s->g->cells[cell].dr;
         int m = (int)ceil(M_PI * reach / (s->g->h * 0.5));
         for (int k = 0; k < m; k++) {

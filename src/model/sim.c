@@ -7,11 +7,35 @@
 
 #include "shape/chart.h"
 
-/* and of the border (peel_sim_create): a little less than beside a crack,
- * whose two sides both relax (at 0.25 the flat panel kept too few cracks
- * by its border to close its cells: 0.66 of its crack length closing one,
- * 0.72 at 0.2) */
+/* The border is a free edge, as a crack is: no crack is born within this
+ * share of D_r of it (at least a cell), a little less than beside a crack
+ * (intersect.c, BIRTH_HALO), whose two sides both relax (docs/model.md,
+ * "New cracks"). */
 #define BORDER_HALO 0.2
+
+/* Marks the cells within BORDER_HALO of the border as starting no crack;
+ * where the surface goes on round (a wrapped axis, a chart's seam) the
+ * paint is no edge, and only the cell beside it is marked. */
+static void border_halo(PeelGrid *grid)
+{
+    for (int ci = 0; ci < grid->nx * grid->ny; ci++) {
+        PeelVec2 q = peel_grid_cell_centre(grid, ci);
+        double halo = fmax(grid->h, BORDER_HALO * grid->cells[ci].dr);
+        for (int axis = 0; axis < 2; axis++)
+            for (int hi = 0; hi < 2; hi++) {
+                double x = axis ? q.y : q.x, size = axis ? grid->height : grid->width;
+                double d = hi ? size - x : x;
+                if (d >= halo)
+                    continue;
+                PeelVec2 e = axis ? peel_v2(q.x, hi ? size : 0) : peel_v2(hi ? size : 0, q.y), qq, qd;
+                PeelVec2 out = axis ? peel_v2(0, hi ? 1 : -1) : peel_v2(hi ? 1 : -1, 0);
+                int round = grid->wrap[axis] ||
+                            (grid->chart && peel_chart_cross_seam(grid->chart, e, out, 1.5 * grid->h, &qq, &qd));
+                if (d < (round ? grid->h : halo))
+                    grid->cells[ci].no_birth = 1;
+            }
+    }
+}
 
 static void sim_free(Sim *s)
 {
@@ -39,31 +63,7 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     Sim *s = &ps->s;
     s->g = grid;
     s->def = def;
-    /* the border is a free edge, as a crack is: no birth within
-     * BORDER_HALO of it. Within one cell only, the finer the grid the
-     * nearer the border cracks were born: on the flat panel 6 within 10 mm
-     * of it at h against 39 at h/4, most of them short cracks running into
-     * the border */
-    for (int ci = 0; ci < grid->nx * grid->ny; ci++) {
-        PeelVec2 q = peel_grid_cell_centre(grid, ci);
-        double halo = fmax(grid->h, BORDER_HALO * grid->cells[ci].dr);
-        for (int axis = 0; axis < 2; axis++)
-            for (int hi = 0; hi < 2; hi++) {
-                double x = axis ? q.y : q.x, size = axis ? grid->height : grid->width;
-                double d = hi ? size - x : x;
-                if (d >= halo)
-                    continue;
-                /* where the surface goes on round (a wrapped axis, a
-                 * chart's seam), one cell, as before: the paint there is
-                 * no edge */
-                PeelVec2 e = axis ? peel_v2(q.x, hi ? size : 0) : peel_v2(hi ? size : 0, q.y), qq, qd;
-                PeelVec2 out = axis ? peel_v2(0, hi ? 1 : -1) : peel_v2(hi ? 1 : -1, 0);
-                int round = grid->wrap[axis] ||
-                            (grid->chart && peel_chart_cross_seam(grid->chart, e, out, 1.5 * grid->h, &qq, &qd));
-                if (d < (round ? grid->h : halo))
-                    grid->cells[ci].no_birth = 1;
-            }
-    }
+    border_halo(grid);
     s->net = &s->own_net;
     s->st = &s->own_st;
     s->pre = malloc(sizeof *s->pre * PEEL_DIRS * (size_t)grid->nx * (size_t)grid->ny);

@@ -110,12 +110,9 @@ static inline GrowSeg *gseg(Grow *c, int k)
 static inline int end_index(const Grow *c, int e) { return e == 0 ? -n_front(c) : n_back(c); }
 
 /* The opening of a crack side is width_scale times this share of the
- * deformation its marches released, each march's integrated along it
- * (docs/model.md, "Relaxation"). Summed cell by cell as each march met
- * cells no other march of the side had met, the deformation came out
- * about 0.3 of this on the shipped scenes' grids (cells of 5 to 10 mm; less
- * on finer grids, so the opening changed with the cell size); the share
- * keeps width_scale's calibration there. */
+ * mean deformation its marches released, each march's integrated along
+ * it; the share keeps width_scale's calibration (docs/model.md,
+ * "Relaxation"). */
 #define WIDTH_SHARE 0.3
 
 /* The opening of one side of a grown segment. */
