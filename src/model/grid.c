@@ -174,6 +174,24 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
 
 int peel_grid_off_chart(const PeelGrid *g, int cell) { return g->outside && cell >= 0 && g->outside[cell]; }
 
+void peel_grid_destroy(PeelGrid *g)
+{
+    if (!g)
+        return;
+    free(g->owner);
+    free(g->loose);
+    free(g->nloose);
+    free(g->outside);
+    free(g->metric);
+    free(g->cells);
+    free(g->sc);
+    free(g->tree);
+    free(g->tree_cell);
+    free(g->dirty);
+    free(g->dirty_list);
+    free(g);
+}
+
 /* The grid's arrays for def's size, owners and loose edges at their "none"
  * values, every block dirty and the tree empty. -1: no memory (the grid
  * is then for peel_grid_destroy). */
@@ -256,37 +274,18 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     for (int k = 0; k < PEEL_DIRS; k++)
         g->sb_dir[k] = def->paint.strength_break.dir[k];
     g->chart = def->chart;
-    if (grid_alloc(g, def)) {
-        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
-        peel_grid_destroy(g);
-        return -1;
+    int rc = grid_alloc(g, def);
+    if (!rc) {
+        fill_cells(g, def);
+        rc = def->chart ? apply_chart(g, def->chart) : 0;
     }
-    fill_cells(g, def);
-    if (def->chart && apply_chart(g, def->chart)) {
+    if (rc) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);
         return -1;
     }
     *out = g;
     return 0;
-}
-
-void peel_grid_destroy(PeelGrid *g)
-{
-    if (!g)
-        return;
-    free(g->owner);
-    free(g->loose);
-    free(g->nloose);
-    free(g->outside);
-    free(g->metric);
-    free(g->cells);
-    free(g->sc);
-    free(g->tree);
-    free(g->tree_cell);
-    free(g->dirty);
-    free(g->dirty_list);
-    free(g);
 }
 
 /* A cell's four values of q; the break strength is computed into buf. */

@@ -9,6 +9,8 @@
 
 #include "core/alloc.h"
 
+/* Appends point p at end e of the growing crack, with a new segment of no
+ * marches yet; returns the segment's index, -1 with no memory. */
 static int grow_push(Sim *s, int e, PeelVec2 p)
 {
     Grow *c = &s->cur;

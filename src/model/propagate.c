@@ -365,13 +365,7 @@ static int split_self_junctions(PeelCrack *k, int id)
 static int finish_crack(Sim *s)
 {
     Grow *c = &s->cur;
-    peel_sim_release_pending(s, 1);
-    peel_sim_relax_tips(s);
-    for (int i = 0; i < s->n_fresh; i++) {
-        s->g->cells[s->fresh[i]].detached = PEEL_CELL_DETACHED;
-        s->g->owner[s->fresh[i]] = c->id; /* its peel is this crack's */
-    }
-    s->n_fresh = 0;
+    peel_sim_relax_done(s);
     PeelCrack k;
     if (crack_of_grow(s, &k))
         return s->oom = 1, -1;

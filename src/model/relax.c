@@ -17,8 +17,6 @@ static PeelVec2 grow_bisector(const Grow *c, int i)
     return peel_bisector(i > -n_front(c) ? &prev : NULL, gpt(c, i), i < n_back(c) ? &next : NULL);
 }
 
-/* ---- relaxation (4.3) and adhesion (4.4) ------------------------------ */
-
 /* A cell detached by the growing crack (with no memory for the list, at
  * once by a finished one). */
 static void mark_fresh(Sim *s, int cell)
@@ -132,7 +130,7 @@ enum { PASS_TENTATIVE, PASS_APPLY };
  * half of it loose (docs/model.md, "Adhesion"). */
 #define LOOSE_NULL 0.5
 
-/* The march side of the fan beyond a free tip (peel_sim_relax_tips): it releases
+/* The march side of the fan beyond a free tip (relax_tips): it releases
  * the stress across the crack, in cells neither flank's marches reached,
  * and detaches no paint. */
 #define TIP_SIDE 2
@@ -382,14 +380,15 @@ void peel_sim_release_pending(Sim *s, int all)
 }
 
 /* A free tip relaxes the paint beyond it too (docs/model.md, "Tips"). The
- * flanks' marches run square to the crack and stop at the tip's normal, so
- * the paint beyond a tip kept the whole stress across the crack right up
- * to that line, and a younger crack drawn there met the tip end on. A fan
+ * flanks' marches run square to the crack and stop at the tip's normal:
+ * alone, they would leave the paint beyond a tip the whole stress across
+ * the crack right up to that line, and a younger crack drawn there would
+ * meet the tip end on. A fan
  * of marches over the half disc beyond the tip, as long and with the same
  * fall-off as the flanks', releases the stress across the crack (along
  * the last segment's normal) in the cells neither flank reached: the
  * crack's stress shadow rounded at its tips. No paint comes loose there. */
-void peel_sim_relax_tips(Sim *s)
+static void relax_tips(Sim *s)
 {
     Grow *c = &s->cur;
     int F = n_front(c), B = n_back(c);
@@ -419,3 +418,14 @@ void peel_sim_relax_tips(Sim *s)
     }
 }
 
+/* The growing crack has stopped: what is left of its relaxation. */
+void peel_sim_relax_done(Sim *s)
+{
+    peel_sim_release_pending(s, 1);
+    relax_tips(s);
+    for (int i = 0; i < s->n_fresh; i++) {
+        s->g->cells[s->fresh[i]].detached = PEEL_CELL_DETACHED;
+        s->g->owner[s->fresh[i]] = s->cur.id; /* its peel is this crack's */
+    }
+    s->n_fresh = 0;
+}

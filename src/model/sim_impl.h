@@ -15,12 +15,14 @@
 
 #include "core/rng.h"
 
-
+/* A segment of the growing crack: what its marches released, for its
+ * opening (side_opening). */
 typedef struct {
     double wsum[2];  /* summed deformation over the marches, per side */
     int nmarch[2];
 } GrowSeg;
 
+/* A release postponed while its cell lies near an active end (relax.c). */
 typedef struct {
     int cell;
     double falloff;  /* 1 - d / D_r at the middle of the cell's part on the march's side */
@@ -28,6 +30,7 @@ typedef struct {
     double angle;    /* relaxation direction */
 } Pending;
 
+/* An end of the growing crack: stepping while active, then how it ended. */
 typedef struct {
     int active;
     int steps;
@@ -36,6 +39,7 @@ typedef struct {
     PeelEnd end;
 } GrowEnd;
 
+/* The crack being grown (the points P(i) above). */
 typedef struct {
     int id;
     PeelVec2 *pt[2];   /* [0] front, [1] back; pt[x][0] = P(0) */
@@ -56,6 +60,8 @@ typedef struct {
     double dr;        /* the crack's D_r, its lengths' unit */
 } Onward;
 
+/* One surface's simulation: its grid and definition, the cracks so far,
+ * the one growing, and the working arrays its marches share. */
 typedef struct {
     PeelGrid *g;
     const PeelSimDef *def;
@@ -129,12 +135,20 @@ static inline double side_opening(const PeelSimDef *def, const GrowSeg *gs, int 
 int peel_sim_new_crack(Sim *s, int cell);
 int peel_sim_onward_crack(Sim *s, Onward o);
 
-/* relax.c */
+/* relax.c: both sides of segment k of the growing crack, relaxed as it is
+ * added; the releases postponed near an active end that may be made now
+ * (all of them when all = 1); and once the crack has stopped, what is
+ * left: every postponed release, the fan beyond each free tip, and the
+ * paint it loosened detached for good (its peel this crack's). */
 void peel_sim_relax_segment(Sim *s, int k);
 void peel_sim_release_pending(Sim *s, int all);
-void peel_sim_relax_tips(Sim *s);
+void peel_sim_relax_done(Sim *s);
 
-/* intersect.c */
+/* intersect.c: a segment added at end e (its cells marked, both sides
+ * relaxed); the first cell of another crack that the step p->q meets (or
+ * -1) and where along it; the first crossing of the crack's own path
+ * (2: none); the end's junction with crack bid. Each -1 with no memory
+ * where it returns an int status. */
 int peel_sim_add_segment(Sim *s, int e, PeelVec2 p);
 int peel_sim_first_hit(Sim *s, PeelVec2 p, PeelVec2 q, double *t);
 double peel_sim_self_hit(const Sim *s, int e, PeelVec2 p, PeelVec2 q, PeelVec2 *at);
