@@ -166,7 +166,7 @@ Test(hand, merges_where_peels_are_wide_and_details_restore_the_path)
     PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
         if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
-            g->cells[i].detached = PEEL_DETACHED;
+            g->cells[i].detached = PEEL_CELL_DETACHED;
     hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
     hand_crack(0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
     hand_build(0);
@@ -926,7 +926,7 @@ Test(curl, a_crack_that_stops_a_hair_short_of_the_border_ends_on_it)
 Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
 {
     /* a crack with wide peels, merged; then a younger crack joins it at a
-     * point it splits a segment at (as sim.c's join does): the older
+     * point it splits a segment at (as intersect.c's peel_sim_join does): the older
      * crack's stations (where its rows go, which way they peel, how wide)
      * are what they were. They came from a merge that kept every joined
      * vertex and laid a row at a split one, so its peel turned and its rows
@@ -936,7 +936,7 @@ Test(hand, a_later_junction_changes_none_of_an_older_cracks_stations)
     PeelGrid *g = H.grid;
     for (int i = 0; i < g->nx * g->ny; i++)
         if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
-            g->cells[i].detached = PEEL_DETACHED;
+            g->cells[i].detached = PEEL_CELL_DETACHED;
     hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
     hand_build(1);
     PeelStations before = H.snap.stations[0];

@@ -113,7 +113,7 @@ int peel_grid_crack_of(const PeelGrid *g, int cell) { return g->cells[cell].crac
 
 PeelAdhesion peel_grid_adhesion(const PeelGrid *g, int cell)
 {
-    return g->cells[cell].detached ? PEEL_DETACHED : PEEL_ATTACHED;
+    return g->cells[cell].detached != PEEL_CELL_ATTACHED ? PEEL_DETACHED : PEEL_ATTACHED;
 }
 
 int peel_grid_detached_cells(const PeelGrid *g)
@@ -147,10 +147,7 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
             g->outside[c] = 1;
             if (g->metric)
                 g->metric[3 * c] = 1, g->metric[3 * c + 1] = 0, g->metric[3 * c + 2] = 1;
-            for (int k = 0; k < PEEL_DIRS; k++)
-                cell->sigma[k] = 0;
-            cell->sa = PEEL_SHIELDED_SA;
-            cell->no_birth = 1;
+            peel_cell_shield(cell);
             continue;
         }
         const int *v = &chart->tri[3 * (size_t)t];
@@ -177,22 +174,29 @@ static int apply_chart(PeelGrid *g, const PeelChart *chart)
 
 int peel_grid_off_chart(const PeelGrid *g, int cell) { return g->outside && cell >= 0 && g->outside[cell]; }
 
-int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
+void peel_grid_destroy(PeelGrid *g)
 {
-    *out = NULL;
-    PeelGrid *g = calloc(1, sizeof *g);
-    if (!g) {
-        peel_error_set(err, NULL, 0, "out of memory for the grid");
-        return -1;
-    }
-    g->h = def->cell_size;
-    g->inv_h = 1.0 / g->h;
-    g->width = def->width;
-    g->height = def->height;
-    g->wrap[0] = def->wrap[0];
-    g->wrap[1] = def->wrap[1];
-    g->nx = grid_nx(def);
-    g->ny = grid_ny(def);
+    if (!g)
+        return;
+    free(g->owner);
+    free(g->loose);
+    free(g->nloose);
+    free(g->outside);
+    free(g->metric);
+    free(g->cells);
+    free(g->sc);
+    free(g->tree);
+    free(g->tree_cell);
+    free(g->dirty);
+    free(g->dirty_list);
+    free(g);
+}
+
+/* The grid's arrays for def's size, owners and loose edges at their "none"
+ * values, every block dirty and the tree empty. -1: no memory (the grid
+ * is then for peel_grid_destroy). */
+static int grid_alloc(PeelGrid *g, const PeelSurfaceDef *def)
+{
     size_t n = (size_t)g->nx * g->ny;
     g->cells = calloc(n, sizeof *g->cells);
     g->owner = malloc(sizeof *g->owner * n);
@@ -202,7 +206,6 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     for (size_t i = 0; g->loose && i < 2 * n; i++)
         g->loose[i] = -1;
     g->nloose = calloc(2 * n, 1);
-    g->sc_factor = def->paint.strength_crack_factor;
     if (def->paint.has_strength_crack && !(g->sc = malloc(sizeof *g->sc * PEEL_DIRS * n)))
         g->cells = (free(g->cells), NULL);
     g->bx = (g->nx + BLOCK - 1) / BLOCK;
@@ -213,13 +216,22 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
     g->tree_cell = malloc(sizeof(int) * 2 * (size_t)g->nleaf);
     g->dirty = calloc((size_t)nb, 1);
     g->dirty_list = malloc(sizeof(int) * (size_t)nb);
-    if (!g->cells || !g->owner || !g->loose || !g->nloose || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list) {
-        peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
-        peel_grid_destroy(g);
+    if (!g->cells || !g->owner || !g->loose || !g->nloose || !g->tree || !g->tree_cell || !g->dirty || !g->dirty_list)
         return -1;
+    for (int b = 0; b < nb; b++) {
+        g->dirty[b] = 1;
+        g->dirty_list[g->n_dirty++] = b;
     }
-    for (int k = 0; k < PEEL_DIRS; k++)
-        g->sb_dir[k] = def->paint.strength_break.dir[k];
+    for (int i = 0; i < 2 * g->nleaf; i++) {
+        g->tree[i] = -1;
+        g->tree_cell[i] = -1;
+    }
+    return 0;
+}
+
+/* Every cell's paint: the fields sampled at its centre. */
+static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def)
+{
     uint64_t seed = peel_hash64((uint64_t)def->seed);
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
@@ -240,40 +252,40 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
             c->crack = PEEL_NO_CRACK;
         }
     }
+}
+
+int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
+{
+    *out = NULL;
+    PeelGrid *g = calloc(1, sizeof *g);
+    if (!g) {
+        peel_error_set(err, NULL, 0, "out of memory for the grid");
+        return -1;
+    }
+    g->h = def->cell_size;
+    g->inv_h = 1.0 / g->h;
+    g->width = def->width;
+    g->height = def->height;
+    g->wrap[0] = def->wrap[0];
+    g->wrap[1] = def->wrap[1];
+    g->nx = grid_nx(def);
+    g->ny = grid_ny(def);
+    g->sc_factor = def->paint.strength_crack_factor;
+    for (int k = 0; k < PEEL_DIRS; k++)
+        g->sb_dir[k] = def->paint.strength_break.dir[k];
     g->chart = def->chart;
-    if (def->chart && apply_chart(g, def->chart)) {
+    int rc = grid_alloc(g, def);
+    if (!rc) {
+        fill_cells(g, def);
+        rc = def->chart ? apply_chart(g, def->chart) : 0;
+    }
+    if (rc) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);
         return -1;
     }
-    for (int b = 0; b < nb; b++) {
-        g->dirty[b] = 1;
-        g->dirty_list[g->n_dirty++] = b;
-    }
-    for (int i = 0; i < 2 * g->nleaf; i++) {
-        g->tree[i] = -1;
-        g->tree_cell[i] = -1;
-    }
     *out = g;
     return 0;
-}
-
-void peel_grid_destroy(PeelGrid *g)
-{
-    if (!g)
-        return;
-    free(g->owner);
-    free(g->loose);
-    free(g->nloose);
-    free(g->outside);
-    free(g->metric);
-    free(g->cells);
-    free(g->sc);
-    free(g->tree);
-    free(g->tree_cell);
-    free(g->dirty);
-    free(g->dirty_list);
-    free(g);
 }
 
 /* A cell's four values of q; the break strength is computed into buf. */
@@ -389,11 +401,7 @@ void peel_grid_shield(PeelGrid *g, const uint8_t *exposed)
     for (int c = 0; c < g->nx * g->ny; c++) {
         if (exposed[c])
             continue;
-        PeelCell *cell = &g->cells[c];
-        for (int k = 0; k < PEEL_DIRS; k++)
-            cell->sigma[k] = 0;
-        cell->sa = PEEL_SHIELDED_SA;
-        cell->no_birth = 1;
+        peel_cell_shield(&g->cells[c]);
         peel_grid_touch(g, c);
     }
 }
@@ -456,9 +464,10 @@ double peel_grid_attached_distance(const PeelGrid *g, PeelVec2 p, PeelVec2 dir,
          * later crack detached is, for this one, the attached paint it was
          * when this crack was made (so no later crack narrows its peel) */
         int owner = g->owner[c];
-        if (cell->detached && owner != PEEL_NO_CRACK && owner < own)
+        int detached = cell->detached != PEEL_CELL_ATTACHED;
+        if (detached && owner != PEEL_NO_CRACK && owner < own)
             return first >= 0 ? first : d;
-        int loose = cell->detached && !(owner != PEEL_NO_CRACK && owner > own);
+        int loose = detached && !(owner != PEEL_NO_CRACK && owner > own);
         /* a cell loose only up to its strip's edge is attached beyond it */
         float at = owner == own ? g->loose[2 * (size_t)c + side] : -1;
         if (loose && at >= 0 && d >= at)
