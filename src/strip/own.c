@@ -1,6 +1,7 @@
-/* One owner for every piece of detached paint: each side's strip is cut
- * where it reaches an older crack's strip, or paint nearer to a part of
- * its own crack that comes back (own.h). */
+/* The owners' index: the segments between stations, with boxes of their
+ * strips, in buckets on the object; a row is sampled along and stops where
+ * it enters an older crack's strip, or paint nearer to a part of its own
+ * crack that comes back (own.h). */
 #include "strip/own.h"
 
 #include "shape/chart.h"
@@ -400,154 +401,85 @@ static double blend_loss(Index *ix, int own, const PeelStationRow *r0, const Pee
     return t < w ? w - t : 0;
 }
 
-int peel_stations_own(PeelStations *all, int n, const PeelMap *map, double width, double height,
-                      const int wrap[2], double h, double max_poly, const PeelStop *stop)
+struct PeelOwners {
+    Seg *seg;
+    Index ix;
+    double width, height, h;
+    int wrap[2];
+};
+
+/* Segment sg of crack, from station a to b, on the object. */
+static void seg_make(const Index *ix, const PeelStation *a, const PeelStation *b, int crack, double h, Seg *sg)
 {
+    double l[3];
+    to_object(ix, a->p, sg->a);
+    to_object(ix, b->p, sg->b);
+    /* side 0 is along +n: a step that way on the object */
+    to_object(ix, peel_v2_add(a->p, peel_v2_scale(a->n, 1e-3 * h)), l);
+    peel_v3_sub(l, sg->a, sg->left);
+    sg->sa = a, sg->sb = b, sg->crack = crack;
+    /* the box: the path and the hinges of both sides at both ends
+     * (the strips only narrow from here) */
+    for (int c = 0; c < 3; c++)
+        sg->lo[c] = fmin(sg->a[c], sg->b[c]), sg->hi[c] = fmax(sg->a[c], sg->b[c]);
+    const PeelStation *ends[2] = {a, b};
+    for (int e = 0; e < 2; e++)
+        for (int sd = 0; sd < 2; sd++) {
+            double w = ends[e]->outer[sd] * (sd ? -1 : 1), x[3];
+            to_object(ix, peel_v2_add(ends[e]->p, peel_v2_scale(ends[e]->n, w)), x);
+            for (int c = 0; c < 3; c++)
+                sg->lo[c] = fmin(sg->lo[c], x[c]), sg->hi[c] = fmax(sg->hi[c], x[c]);
+        }
+}
+
+int peel_owners_create(const PeelStations *all, int n, const PeelMap *map, double width, double height,
+                       const int wrap[2], double h, double max_poly, PeelOwners **out)
+{
+    *out = NULL;
     int nseg = 0;
     for (int i = 0; i < n; i++)
         nseg += all[i].n > 1 ? all[i].n - 1 : 0;
     if (nseg == 0 || !(h > 0))
         return 0;
-    Seg *seg = malloc(sizeof *seg * (size_t)nseg);
-    if (!seg)
+    PeelOwners *o = calloc(1, sizeof *o);
+    if (!o)
         return -1;
-    Index ix = {.map = map, .wrap2 = {wrap[0] ? width : 0, wrap[1] ? height : 0}, .max_poly = max_poly};
+    o->seg = malloc(sizeof *o->seg * (size_t)nseg);
+    if (!o->seg) {
+        free(o);
+        return -1;
+    }
+    o->ix = (Index){.map = map, .wrap2 = {wrap[0] ? width : 0, wrap[1] ? height : 0}, .max_poly = max_poly};
+    o->width = width, o->height = height, o->h = h;
+    o->wrap[0] = wrap[0], o->wrap[1] = wrap[1];
     int k = 0;
     for (int i = 0; i < n; i++)
-        for (int j = 0; j + 1 < all[i].n; j++) {
-            const PeelStation *a = &all[i].st[j], *b = &all[i].st[j + 1];
-            Seg *sg = &seg[k++];
-            double l[3];
-            to_object(&ix, a->p, sg->a);
-            to_object(&ix, b->p, sg->b);
-            /* side 0 is along +n: a step that way on the object */
-            to_object(&ix, peel_v2_add(a->p, peel_v2_scale(a->n, 1e-3 * h)), l);
-            peel_v3_sub(l, sg->a, sg->left);
-            sg->sa = a, sg->sb = b, sg->crack = i;
-            /* the box: the path and the hinges of both sides at both ends
-             * (the strips only narrow from here) */
-            for (int c = 0; c < 3; c++)
-                sg->lo[c] = fmin(sg->a[c], sg->b[c]), sg->hi[c] = fmax(sg->a[c], sg->b[c]);
-            const PeelStation *ends[2] = {a, b};
-            for (int e = 0; e < 2; e++)
-                for (int sd = 0; sd < 2; sd++) {
-                    double w = ends[e]->outer[sd] * (sd ? -1 : 1), x[3];
-                    to_object(&ix, peel_v2_add(ends[e]->p, peel_v2_scale(ends[e]->n, w)), x);
-                    for (int c = 0; c < 3; c++)
-                        sg->lo[c] = fmin(sg->lo[c], x[c]), sg->hi[c] = fmax(sg->hi[c], x[c]);
-                }
-        }
-    if (index_build(&ix, seg, nseg, width, height, wrap, h)) {
-        index_free(&ix);
-        free(seg);
+        for (int j = 0; j + 1 < all[i].n; j++)
+            seg_make(&o->ix, &all[i].st[j], &all[i].st[j + 1], i, h, &o->seg[k++]);
+    if (index_build(&o->ix, o->seg, nseg, width, height, wrap, h)) {
+        peel_owners_destroy(o);
         return -1;
     }
-    /* the oldest crack first: each cut strip is final before a younger
-     * crack is cut against it */
-    for (int i = 0; i < n; i++) {
-        PeelStation *st = all[i].st;
-        int rc = stop && stop->fn && stop->fn(stop->user) ? -2 : 0;
-        /* whether each station's row (per side) was cut */
-        unsigned char *cut = rc ? NULL : calloc((size_t)(all[i].n > 0 ? all[i].n : 1), 2);
-        if (!cut) {
-            index_free(&ix);
-            free(seg);
-            return rc ? rc : -1;
-        }
-        for (int j = 0; j < all[i].n; j++)
-            for (int sd = 0; sd < 2; sd++) {
-                if (st[j].gone[sd])
-                    continue;
-                PeelVec2 dir = sd ? peel_v2_scale(st[j].n, -1) : st[j].n;
-                if (!(st[j].outer[sd] > st[j].wc[sd])) {
-                    /* no strip here, but one beside: the curl's rows
-                     * towards its point start here (curl.c), so where the
-                     * opening (a cell, if narrower) already reaches an
-                     * older crack's strip the station counts as cut and the
-                     * point rows stay out */
-                    int beside = (j > 0 && st[j - 1].outer[sd] > st[j - 1].wc[sd]) ||
-                                 (j + 1 < all[i].n && st[j + 1].outer[sd] > st[j + 1].wc[sd]);
-                    double w = fmax(st[j].wc[sd], h);
-                    if (beside && row_clip(&ix, i, st[j].s, st[j].p, dir, w, h) < w)
-                        st[j].owned[sd] = 1;
-                    continue;
-                }
-                double t = row_clip(&ix, i, st[j].s, st[j].p, dir, st[j].outer[sd], h);
-                cut[2 * j + sd] = t < st[j].outer[sd];
-                st[j].owned[sd] |= cut[2 * j + sd];
-                st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], t));
-            }
-        /* and the rows the curls will have between two stations (their
-         * directions turn from one station's to the next), and beside a
-         * row that was cut the strip as the curls' quads lay it between
-         * that row and the next (a row cut short beside a whole one leaves
-         * a quad that reaches past the cut): where one loses paint, both
-         * stations' strips narrow by what it lost */
-        for (int j = 0; j + 1 < all[i].n; j++) {
-            int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
-            for (int sd = 0; sd < 2; sd++) {
-                int was = cut[2 * j + sd];
-                for (int k = 0; k < pieces && !st[j].gone[sd] && !st[j + 1].gone[sd]; k++) {
-                    int next = cut[2 * (j + 1) + sd];
-                    PeelStationRow r0 = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
-                    PeelStationRow r1 = peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces);
-                    for (int q = k + 1 < pieces ? 4 : 3; q >= 1; q--) {
-                        /* q 4: the row k + 1; 3 ... 1: between k and k + 1 */
-                        if (q < 4 && !was && !next)
-                            break;
-                        double loss = blend_loss(&ix, i, &r0, &r1, q / 4.0, sd, width, height, wrap, h);
-                        if (q == 4)
-                            next = loss > 0;
-                        if (loss > 0) {
-                            st[j].owned[sd] = st[j + 1].owned[sd] = 1;
-                            st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - loss);
-                            st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - loss);
-                            r0 = peel_station_row(&st[j], &st[j + 1], (double)k / pieces);
-                            r1 = peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces);
-                        }
-                    }
-                    was = next;
-                }
-            }
-        }
-        free(cut);
-        /* where two neighbouring rows' directions meet (the inside of a
-         * bend, where they turn fast between two stations), both stop at
-         * 0.9 of the way there, as merge.c's stations do: the hinge row
-         * moves on and the curls beside each other do not cross */
-        for (int j = 0; j + 1 < all[i].n; j++) {
-            int pieces = peel_station_pieces(&st[j], &st[j + 1], max_poly);
-            for (int sd = 0; sd < 2; sd++)
-                for (int k = 0; k < pieces; k++) {
-                    if (st[j].gone[sd] || st[j + 1].gone[sd])
-                        break;
-                    PeelStationRow r[2] = {peel_station_row(&st[j], &st[j + 1], (double)k / pieces),
-                                           peel_station_row(&st[j], &st[j + 1], (double)(k + 1) / pieces)};
-                    double sg = sd ? -1 : 1, t[2], cut = 0;
-                    if (!peel_rays_meet(r[0].p, peel_v2_scale(r[0].n, sg), r[1].p, peel_v2_scale(r[1].n, sg), &t[0], &t[1]))
-                        continue; /* diverging: the outside of the bend */
-                    for (int e = 0; e < 2; e++)
-                        cut = fmax(cut, r[e].outer[sd] - fmax(r[e].wc[sd], 0.9 * t[e]));
-                    if (cut > 0) {
-                        st[j].outer[sd] = fmax(st[j].wc[sd], st[j].outer[sd] - cut);
-                        st[j + 1].outer[sd] = fmax(st[j + 1].wc[sd], st[j + 1].outer[sd] - cut);
-                    }
-                }
-        }
-        /* then its width changes along its path no faster than
-         * PEEL_STRIP_SLOPE: no row reaches out far past its neighbours (a
-         * spike between two cuts, a fan) */
-        for (int sd = 0; sd < 2; sd++)
-            for (int pass = 0; pass < 2; pass++)
-                for (int q = 1; q < all[i].n; q++) {
-                    int j = pass ? all[i].n - 1 - q : q, o = pass ? j + 1 : j - 1;
-                    if (st[j].gone[sd] || st[o].gone[sd])
-                        continue;
-                    double lim = st[o].outer[sd] + PEEL_STRIP_SLOPE * fabs(st[j].s - st[o].s);
-                    st[j].outer[sd] = fmax(st[j].wc[sd], fmin(st[j].outer[sd], lim));
-                }
-    }
-    index_free(&ix);
-    free(seg);
+    *out = o;
     return 0;
+}
+
+void peel_owners_destroy(PeelOwners *o)
+{
+    if (!o)
+        return;
+    index_free(&o->ix);
+    free(o->seg);
+    free(o);
+}
+
+double peel_owners_row_clip(PeelOwners *o, int own, double s, PeelVec2 p, PeelVec2 dir, double tmax)
+{
+    return row_clip(&o->ix, own, s, p, dir, tmax, o->h);
+}
+
+double peel_owners_blend_loss(PeelOwners *o, int own, const PeelStationRow *r0, const PeelStationRow *r1, double f,
+                              int sd)
+{
+    return blend_loss(&o->ix, own, r0, r1, f, sd, o->width, o->height, o->wrap, o->h);
 }

@@ -5,8 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "core/alloc.h"
-#include "strip/own.h"
-#include "core/rng.h"
 
 struct PeelSurface {
     const PeelSurfaceDef *def;
@@ -81,9 +79,7 @@ void peel_snapshot_free(PeelSnapshot *snap)
     for (int k = 0; k < snap->n_below; k++)
         peel_snapshot_free(&snap->below[k]);
     free(snap->below);
-    for (int i = 0; snap->stations && i < snap->net.n; i++)
-        free(snap->stations[i].st);
-    free(snap->stations);
+    peel_stations_free(snap->stations, snap->net.n);
     peel_flakes_free(&snap->flakes);
     peel_merged_free(&snap->merged);
     peel_network_free(&snap->net);
@@ -131,69 +127,19 @@ static int snapshot_merge(const PeelSurfaceDef *def, const PeelGrid *grid, PeelS
     return -1;
 }
 
-/* The stations of every crack (they need no grid); stop (or NULL) asked
- * while the strips are cut. */
-static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, const PeelStop *stop, PeelError *err)
+/* The stations of every crack (they need no grid), opened L of the way
+ * (stations.h); stop (or NULL) asked while the strips are cut. */
+static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, double L, const PeelStop *stop,
+                             PeelError *err)
 {
-    out->stations = calloc((size_t)(out->net.n > 0 ? out->net.n : 1), sizeof *out->stations);
-    if (!out->stations)
-        return snapshot_oom(def, out, err);
-    for (int i = 0; i < out->net.n; i++) {
-        const PeelCrack *k = &out->net.cracks[i];
-        if (k->n < 2)
-            continue;
-        int ns = peel_stations(k, &out->merged.cracks[i], &def->curl, &out->stations[i].st);
-        if (ns < 0)
-            return snapshot_oom(def, out, err);
-        out->stations[i].n = ns;
-        /* where the paint beside the crack broke off, the base shows over
-         * the whole strip (and nothing curls there) */
-        uint64_t bseed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
-        for (int j = 0; j < ns; j++) {
-            PeelStation *st = &out->stations[i].st[j];
-            for (int sd = 0; sd < 2; sd++) {
-                /* brittleness in the middle of the side's strip */
-                PeelVec2 mid = peel_v2_add(st->p, peel_v2_scale(st->n, (sd ? -0.5 : 0.5) * (st->wc[sd] + st->wa[sd])));
-                st->brittle[sd] = def->paint.brittleness.value > 0
-                                      ? fmin(fmax(peel_field_eval(&def->paint.brittleness, mid.x, mid.y, def->width,
-                                                                  def->height, def->wrap, bseed), 0), 1)
-                                      : 0;
-                st->gone[sd] = out->flakes.gone_cells &&
-                               peel_flakes_beside(&out->flakes, st->p, sd ? peel_v2_scale(st->n, -1) : st->n,
-                                                  st->wc[sd]);
-                if (st->gone[sd])
-                    st->outer[sd] = fmax(st->outer[sd], st->wa[sd]);
-            }
-        }
-        /* the base shows, and a peel reaches, only as far as the surface's
-         * border: the mask and the curls stop there alike */
-        for (int j = 0; j < ns && !(def->wrap[0] && def->wrap[1]); j++) {
-            PeelStation *st = &out->stations[i].st[j];
-            for (int sd = 0; sd < 2; sd++) {
-                PeelVec2 n = sd ? peel_v2_scale(st->n, -1) : st->n;
-                /* a wrapped axis has no border */
-                n = peel_v2(def->wrap[0] ? 0 : n.x, def->wrap[1] ? 0 : n.y);
-                double t = peel_border_distance(st->p, n, def->width, def->height);
-                st->outer[sd] = fmin(st->outer[sd], fmax(t, st->wc[sd]));
-            }
-        }
-    }
-    /* and each piece of detached paint to one crack only */
     PeelMap map = peel_surface_map(def);
-    int rc = peel_stations_own(out->stations, out->net.n, &map, def->width, def->height, def->wrap,
-                               def->cell_size, def->curl.max_poly, stop);
+    int rc = peel_stations_build(def, &map, &out->net, &out->merged, &out->flakes, L, stop, &out->stations);
     if (rc == -2) {
         peel_snapshot_free(out);
         peel_error_set(err, NULL, 0, "interrupted");
         return -1;
     }
-    if (rc)
-        return snapshot_oom(def, out, err);
-    /* a strip cut too narrow to curl stays where it lies, and a curl
-     * narrows to nothing where it ends */
-    for (int i = 0; i < out->net.n; i++)
-        peel_stations_curl_runs(out->stations[i].st, out->stations[i].n, def->curl.min_width);
-    return 0;
+    return rc ? snapshot_oom(def, out, err) : 0;
 }
 
 static void snapshot_begin(const PeelSurfaceDef *def, const PeelGrid *grid, PeelSnapshot *out)
@@ -221,7 +167,7 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
         peel_snapshot_free(out);
         return -1;
     }
-    return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, NULL, err) ? -1 : 0;
+    return snapshot_merge(def, grid, out, err) || snapshot_stations(def, out, 1, NULL, err) ? -1 : 0;
 }
 
 /* The state of the simulation into out: stats, the network (copied, or
@@ -265,8 +211,8 @@ static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *
 }
 
 /* The openings grow with the stress (model.md, "Time"): before the end a
- * crack opens L(age) of its final opening, and its peel, the same strip of
- * paint, lies that much nearer the crack. At the end L = 1: nothing to do. */
+ * crack opens L(age) of its final opening (its stations opened likewise,
+ * stations.h). At the end L = 1: nothing to do. */
 static void snapshot_open(PeelSnapshot *out, double L)
 {
     for (int i = 0; L < 1 && i < out->net.n; i++) {
@@ -274,13 +220,6 @@ static void snapshot_open(PeelSnapshot *out, double L)
         for (int j = 0; j + 1 < c->n; j++)
             for (int sd = 0; sd < 2; sd++)
                 c->segs[j].wc[sd] *= L;
-        for (int j = 0; j < out->stations[i].n; j++) {
-            PeelStation *st = &out->stations[i].st[j];
-            for (int sd = 0; sd < 2; sd++) {
-                st->outer[sd] -= (1 - L) * st->wc[sd];
-                st->wc[sd] *= L;
-            }
-        }
     }
 }
 
@@ -345,7 +284,7 @@ static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, P
         }
         peel_surface_destroy(low);
         if (!rc)
-            rc = snapshot_stations(&s->below[k], snap, &s->stop, err);
+            rc = snapshot_stations(&s->below[k], snap, load, &s->stop, err);
         if (!rc)
             snapshot_open(snap, load);
         /* (its grid is in the top one's state_bytes, peel_grid_bytes) */
@@ -358,9 +297,12 @@ static int snapshot_below(PeelSurface *s, uint8_t *exposed, PeelSnapshot *out, P
 
 int peel_surface_snapshot(PeelSurface *s, PeelSnapshot *out, PeelError *err)
 {
-    if (snapshot_sim(s, 0, out, err) || snapshot_stations(s->def, out, &s->stop, err))
+    if (snapshot_sim(s, 0, out, err))
         return -1;
-    snapshot_open(out, peel_sim_load(s->sim, s->age));
+    double L = peel_sim_load(s->sim, s->age);
+    if (snapshot_stations(s->def, out, L, &s->stop, err))
+        return -1;
+    snapshot_open(out, L);
     return snapshot_below(s, s->def->layers > 1 ? exposure(s->grid, &out->flakes, NULL) : NULL, out, err);
 }
 
@@ -374,7 +316,7 @@ int peel_surface_finish(PeelSurface *s, PeelSnapshot *out, PeelError *err)
     peel_grid_destroy(s->grid);
     s->sim = NULL;
     s->grid = NULL;
-    if (rc || snapshot_stations(s->def, out, &s->stop, err)) {
+    if (rc || snapshot_stations(s->def, out, 1, &s->stop, err)) {
         free(exposed);
         return -1;
     }

@@ -19,17 +19,12 @@
 #include "model/grid.h"
 #include "shape/map.h"
 #include "strip/merge.h"
+#include "strip/stations.h"
 #include "scene/scene.h"
 #include "model/sim.h"
 
 typedef struct PeelSurface PeelSurface;
 
-
-/* The restored path of one crack: a station per fine vertex. */
-typedef struct PeelStations {
-    int n;
-    PeelStation *st;
-} PeelStations;
 
 typedef struct PeelSnapshot {
     double width, height;  /* the surface, in scene units */
