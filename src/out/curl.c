@@ -52,7 +52,6 @@ static int strip_columns(double wmax, const PeelCurlDef *def)
     return def->sections * (per < 1 ? 1 : per) + 1;
 }
 
-/* Emits one quad strip over rows[0..nr). */
 /* The free edge's rim: the paint's thickness, a band from the strip's last
  * column down (against its normal) by thickness, facing away from the
  * hinge, so a curl reads as a sheet of paint, not foil. */
@@ -106,79 +105,128 @@ static int emit_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
     return 0;
 }
 
-static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
-                      double height)
+/* x clipped to [0, size]: a peel stops at the surface's border (a
+ * wrapped axis has none: its size is given as 0). */
+static double clip_to(double x, double size) { return size > 0 ? fmin(fmax(x, 0), size) : x; }
+
+/* A row's cross-section: its loose strip, the flat part of it (paint
+ * rolls to curl.radius: only the last R theta of the strip, towards the
+ * crack, curls, in S sections; the rest lies as a loose sheet, so a wide
+ * peel never stands up as a fin), a curled section's length, and the
+ * length kept (brittle paint: the sections that roll past the break angle
+ * broke off, and the strip ends where the last whole one does). */
+typedef struct {
+    double strip, flat, piece, keep;
+} Profile;
+
+static Profile row_profile(const Row *w, const PeelCurlDef *def)
 {
     int S = def->sections;
-    double wmax = 0;
-    for (int r = 0; r < nr; r++)
-        wmax = fmax(wmax, rows[r].wa - rows[r].wc);
-    int nc = strip_columns(wmax, def); /* points across */
-    if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
-        return -1;
-    int base = m->nv;
-    /* the cross-section's angle over each piece between two columns, for
-     * the faces' orientation */
-    double *ang = malloc(sizeof *ang * (size_t)nr * (size_t)(nc - 1));
-    if (!ang)
-        return -1;
-    for (int r = 0; r < nr; r++) {
-        const Row *w = &rows[r];
-        double strip = fmax(w->wa - w->wc, 0);
-        /* paint rolls to curl.radius: only the last R theta of the strip
-         * (towards the crack) curls, in S sections; the rest lies as a loose
-         * sheet, so a wide peel never stands up as a fin */
-        double curl = w->theta > 0 ? fmin(strip, def->radius / w->kn * w->theta) : 0, flat = strip - curl;
-        double piece = curl / S;
-        /* brittle paint: the sections that roll past the break angle broke
-         * off, and the strip ends where the last whole one does */
-        double keep = strip;
-        if (w->brittle > 0 && piece > 0) {
-            int kept = 0;
-            while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
-                kept++;
-            if (kept < S)
-                keep = flat + kept * piece;
-        }
-        PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
-        double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
-        double at = 0; /* arc length from the hinge */
-        for (int j = 0; j < nc; j++) {
-            double *v = &m->v[3 * (size_t)(base + r * nc + j)];
-            /* clipped to the surface: a peel stops at its border (a
-             * wrapped axis has none: its size is given as 0) */
-            v[0] = width > 0 ? fmin(fmax(x, 0), width) : x;
-            v[1] = height > 0 ? fmin(fmax(y, 0), height) : y;
-            v[2] = z * w->kn;
-            /* uv: where this paint lay before it peeled, in surface
-             * coordinates, so textures follow the paint onto its curl */
-            double *uv = &m->uv[2 * (size_t)(base + r * nc + j)];
-            uv[0] = width > 0 ? fmin(fmax(hinge.x - w->n.x * at, 0), width) : hinge.x - w->n.x * at;
-            uv[1] = height > 0 ? fmin(fmax(hinge.y - w->n.y * at, 0), height) : hinge.y - w->n.y * at;
-            double *nn = &m->n[3 * (size_t)(base + r * nc + j)];
-            nn[0] = nn[1] = nn[2] = 0;
-            if (j == nc - 1)
-                break;
-            /* on to the next column through the profile's pieces: flat,
-             * then section i at angle phi (1 + ... + i) */
-            double next = keep * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
-            ang[r * (nc - 1) + j] = mid < flat || piece <= 0 ? 0
-                                    : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - flat) / piece) + 1));
-            while (at < next - 1e-15) {
-                int sec = at < flat || piece <= 0 ? 0 : (int)fmin(S, floor((at - flat) / piece + 1e-9) + 1);
-                double end = sec == 0 ? fmin(flat, next) : fmin(flat + sec * piece, next);
-                if (end <= at) /* a rounding edge: take the next piece */
-                    end = fmin(next, at + (piece > 0 ? piece : next - at));
-                double a = sec == 0 ? 0 : peel_curl_section_angle(w->theta, S, sec), d = end - at;
-                /* towards the crack (-n) and up */
-                x -= w->n.x * cos(a) * d;
-                y -= w->n.y * cos(a) * d;
-                z += sin(a) * d;
-                at = end;
-            }
-        }
+    double strip = fmax(w->wa - w->wc, 0);
+    double curl = w->theta > 0 ? fmin(strip, def->radius / w->kn * w->theta) : 0, flat = strip - curl;
+    double piece = curl / S;
+    double keep = strip;
+    if (w->brittle > 0 && piece > 0) {
+        int kept = 0;
+        while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
+            kept++;
+        if (kept < S)
+            keep = flat + kept * piece;
     }
-    m->nv += nr * nc;
+    return (Profile){strip, flat, piece, keep};
+}
+
+/* From arc length *at to next along the profile, through its pieces:
+ * flat, then section i at angle phi (1 + ... + i); (x, y, z) moves
+ * towards the crack (-n) and up. */
+static void profile_walk(const Row *w, const PeelCurlDef *def, const Profile *pr, double next, double *at, double *x,
+                         double *y, double *z)
+{
+    int S = def->sections;
+    double flat = pr->flat, piece = pr->piece;
+    while (*at < next - 1e-15) {
+        int sec = *at < flat || piece <= 0 ? 0 : (int)fmin(S, floor((*at - flat) / piece + 1e-9) + 1);
+        double end = sec == 0 ? fmin(flat, next) : fmin(flat + sec * piece, next);
+        if (end <= *at) /* a rounding edge: take the next piece */
+            end = fmin(next, *at + (piece > 0 ? piece : next - *at));
+        double a = sec == 0 ? 0 : peel_curl_section_angle(w->theta, S, sec), d = end - *at;
+        *x -= w->n.x * cos(a) * d;
+        *y -= w->n.y * cos(a) * d;
+        *z += sin(a) * d;
+        *at = end;
+    }
+}
+
+/* Row w's nc vertices from v0 on, and ang[0..nc - 1): the cross-section's
+ * angle over each piece between two columns, for the faces' orientation. */
+static void row_vertices(PeelMesh *m, int v0, int nc, double *ang, const Row *w, const PeelCurlDef *def,
+                         double width, double height)
+{
+    int S = def->sections;
+    Profile pr = row_profile(w, def);
+    PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
+    double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
+    double at = 0; /* arc length from the hinge */
+    for (int j = 0; j < nc; j++) {
+        double *v = &m->v[3 * (size_t)(v0 + j)];
+        v[0] = clip_to(x, width);
+        v[1] = clip_to(y, height);
+        v[2] = z * w->kn;
+        /* uv: where this paint lay before it peeled, in surface
+         * coordinates, so textures follow the paint onto its curl */
+        double *uv = &m->uv[2 * (size_t)(v0 + j)];
+        uv[0] = clip_to(hinge.x - w->n.x * at, width);
+        uv[1] = clip_to(hinge.y - w->n.y * at, height);
+        double *nn = &m->n[3 * (size_t)(v0 + j)];
+        nn[0] = nn[1] = nn[2] = 0;
+        if (j == nc - 1)
+            break;
+        double next = pr.keep * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
+        ang[j] = mid < pr.flat || pr.piece <= 0
+                     ? 0
+                     : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - pr.flat) / pr.piece) + 1));
+        profile_walk(w, def, &pr, next, &at, &x, &y, &z);
+    }
+}
+
+/* Triangle tri, its painted side towards up: a face, its normal added to
+ * its vertices' (none where a strip tapers to nothing). */
+static void strip_face(PeelMesh *m, int tri[3], const double up[3])
+{
+    double e1[3], e2[3], fn[3];
+    peel_v3_sub(&m->v[3 * (size_t)tri[1]], &m->v[3 * (size_t)tri[0]], e1);
+    peel_v3_sub(&m->v[3 * (size_t)tri[2]], &m->v[3 * (size_t)tri[0]], e2);
+    /* (u, v, height) is a left-handed frame: e2 x e1 is the normal that
+     * the right-handed 3D e1 x e2 maps to */
+    peel_v3_cross(e2, e1, fn);
+    double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+    if (area2 < 1e-14)
+        return;
+    if (fn[0] * up[0] + fn[1] * up[1] + fn[2] * up[2] < 0) {
+        int tmp = tri[1];
+        tri[1] = tri[2];
+        tri[2] = tmp;
+        fn[0] = -fn[0];
+        fn[1] = -fn[1];
+        fn[2] = -fn[2];
+    }
+    /* written the other way round: POV-Ray takes a triangle whose three
+     * normals agree as flat, with the normal (P3 - P1) x (P2 - P1), and
+     * that must be the painted side, or interior_texture shows on top */
+    int *f = &m->f[3 * (size_t)m->nf++];
+    static const int order[3] = {0, 2, 1};
+    for (int q = 0; q < 3; q++) {
+        f[q] = tri[order[q]];
+        double *nn = &m->n[3 * (size_t)tri[q]];
+        nn[0] += fn[0];
+        nn[1] += fn[1];
+        nn[2] += fn[2];
+    }
+}
+
+/* The faces between the nr rows of nc vertices from base on. */
+static void strip_faces(PeelMesh *m, const Row *rows, int nr, int nc, int base, const double *ang)
+{
     for (int r = 0; r + 1 < nr; r++) {
         const Row *w = &rows[r];
         for (int j = 0; j + 1 < nc; j++) {
@@ -188,42 +236,15 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
              * crack as the strip curls: (sin a) n + (cos a) up */
             double an = ang[r * (nc - 1) + j];
             double up[3] = {w->n.x * sin(an), w->n.y * sin(an), cos(an)};
-            for (int t = 0; t < 2; t++) {
-                double e1[3], e2[3], fn[3];
-                peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
-                peel_v3_sub(&m->v[3 * (size_t)tri[t][2]], &m->v[3 * (size_t)tri[t][0]], e2);
-                /* (u, v, height) is a left-handed frame: e2 x e1 is the
-                 * normal that the right-handed 3D e1 x e2 maps to */
-                peel_v3_cross(e2, e1, fn);
-                double area2 = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
-                if (area2 < 1e-14)
-                    continue; /* degenerate where a strip tapers to nothing */
-                if (fn[0] * up[0] + fn[1] * up[1] + fn[2] * up[2] < 0) {
-                    int tmp = tri[t][1];
-                    tri[t][1] = tri[t][2];
-                    tri[t][2] = tmp;
-                    fn[0] = -fn[0];
-                    fn[1] = -fn[1];
-                    fn[2] = -fn[2];
-                }
-                /* written the other way round: POV-Ray takes a triangle whose
-                 * three normals agree as flat, with the normal
-                 * (P3 - P1) x (P2 - P1), and that must be the painted side,
-                 * or interior_texture shows on top */
-                int *f = &m->f[3 * (size_t)m->nf++];
-                static const int order[3] = {0, 2, 1};
-                for (int q = 0; q < 3; q++) {
-                    f[q] = tri[t][order[q]];
-                    double *nn = &m->n[3 * (size_t)tri[t][q]];
-                    nn[0] += fn[0];
-                    nn[1] += fn[1];
-                    nn[2] += fn[2];
-                }
-            }
+            for (int t = 0; t < 2; t++)
+                strip_face(m, tri[t], up);
         }
     }
-    free(ang);
-    /* averaged, unit vertex normals; a vertex of no face looks up */
+}
+
+/* Averaged, unit vertex normals from base on; a vertex of no face looks up. */
+static void unit_normals(PeelMesh *m, int base)
+{
     for (int i = base; i < m->nv; i++) {
         double *nn = &m->n[3 * (size_t)i];
         double l = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
@@ -236,6 +257,28 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
             nn[2] = 1;
         }
     }
+}
+
+/* Emits one quad strip over rows[0..nr), and its rim. */
+static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
+                      double height)
+{
+    double wmax = 0;
+    for (int r = 0; r < nr; r++)
+        wmax = fmax(wmax, rows[r].wa - rows[r].wc);
+    int nc = strip_columns(wmax, def); /* points across */
+    if (reserve(m, nr * nc, 2 * (nr - 1) * (nc - 1)))
+        return -1;
+    int base = m->nv;
+    double *ang = malloc(sizeof *ang * (size_t)nr * (size_t)(nc - 1));
+    if (!ang)
+        return -1;
+    for (int r = 0; r < nr; r++)
+        row_vertices(m, base + r * nc, nc, ang + (size_t)r * (size_t)(nc - 1), &rows[r], def, width, height);
+    m->nv += nr * nc;
+    strip_faces(m, rows, nr, nc, base, ang);
+    free(ang);
+    unit_normals(m, base);
     return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
 }
 
@@ -326,69 +369,98 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
     return m;
 }
 
-static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
-                      int *cap, double **tv, int *tcap, Sink *sink)
+/* What every row of one side of a crack shares. */
+typedef struct {
+    const PeelCrack *c;
+    int side;
+    double sg;                /* 1 on side 0, -1 on side 1 */
+    double total;             /* the path's length */
+    double theta;             /* radians */
+    const PeelCurlDef *def;
+    const PeelChart *stretchy; /* a chart that stretches one way more, or NULL */
+} Side;
+
+/* Row w at t between stations a and b (pieces of the owners' rows
+ * between them). */
+static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b, int pieces, double t, Row *w)
 {
-    double total = st[ns - 1].s, sg = side == 0 ? 1 : -1;
-    double theta = def->theta * M_PI / 180;
+    int side = sd->side;
+    double sg = sd->sg;
+    /* between two of the owners' cuts, the path and the hinge run
+     * straight from one to the next, as the owners took them */
+    int k = (int)floor(t * pieces + 1e-9);
+    double u = t * pieces - k;
+    PeelStationRow r0 = peel_station_row(a, b, (double)k / pieces);
+    w->p = r0.p;
+    w->n = peel_v2_scale(r0.n, sg);
+    w->s = r0.s;
+    w->wc = r0.wc[side];
+    w->wa = r0.outer[side];
+    if (u > 1e-9) {
+        PeelStationRow r1 = peel_station_row(a, b, (double)(k + 1) / pieces);
+        PeelVec2 h0 = peel_v2_add(r0.p, peel_v2_scale(r0.n, sg * r0.outer[side]));
+        PeelVec2 h1 = peel_v2_add(r1.p, peel_v2_scale(r1.n, sg * r1.outer[side]));
+        PeelVec2 d = peel_v2_sub(peel_v2_lerp(h0, h1, u), w->p = peel_v2_lerp(r0.p, r1.p, u));
+        w->s = r0.s + (r1.s - r0.s) * u;
+        w->wc = r0.wc[side] + (r1.wc[side] - r0.wc[side]) * u;
+        w->wa = peel_v2_len(d);
+        w->n = w->wa > 1e-12 ? peel_v2_scale(d, 1 / w->wa)
+                             : peel_v2_scale(peel_v2_norm(peel_v2_lerp(r0.n, r1.n, u)), sg);
+    }
+    w->kn = sd->stretchy ? peel_chart_stretch_at(sd->stretchy, w->p.x, w->p.y, w->n) : 1;
+    /* paint that broke off does not curl: the row is only the opening,
+     * so a run beside it ends there */
+    if (a->gone[side] || b->gone[side])
+        w->wa = w->wc;
+    w->theta = sd->theta * peel_end_fade(sd->c, w->s, sd->total, sd->def->taper);
+    w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
+}
+
+/* The rows of one side: every station, plus cuts between them
+ * (gap_rows), into (*rows, *cap); the count, or -1 (no memory). */
+static int side_rows(const Side *sd, const PeelStation *st, int ns, double wmin, Row **rows, int *cap, double **tv,
+                     int *tcap)
+{
+    const PeelCurlDef *def = sd->def;
     int nr = 0;
-    /* rows: every station, plus cuts between them (gap_rows); a sheet
-     * takes the rows whose strip is at least wmin / 2 (a row where it
-     * narrows to nothing is the opening's alone) */
-    double wmin = 0.05 * def->min_width;
     /* a cell of a narrow row is its strip / (columns - 1) wide: rows at
      * most 4 of them apart there (an angle over 14 degrees), the columns
      * counted for this side's widest strip (a run has no more) */
     double wside = 0;
     for (int i = 0; i < ns; i++)
-        wside = fmax(wside, peel_station_strip(&st[i], side));
+        wside = fmax(wside, peel_station_strip(&st[i], sd->side));
     double along = 4.0 / (strip_columns(wside, def) - 1);
     for (int i = 0; i < ns; i++) {
         const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
         int nt = 1;
-        if (i + 1 < ns && (nt = gap_rows(a, b, side, def, wmin, along, tv, tcap)) < 0)
+        if (i + 1 < ns && (nt = gap_rows(a, b, sd->side, def, wmin, along, tv, tcap)) < 0)
             return -1;
         int pieces = i + 1 < ns ? peel_station_pieces(a, b, def->max_poly) : 1;
         for (int q = 0; q < nt; q++) {
-            double t = i + 1 < ns ? (*tv)[q] : 0;
             if (peel_array_reserve(rows, cap, nr + 1, sizeof **rows))
                 return -1;
-            Row *w = &(*rows)[nr++];
-            /* between two of the owners' cuts, the path and the hinge run
-             * straight from one to the next, as the owners took them */
-            int k = (int)floor(t * pieces + 1e-9);
-            double u = t * pieces - k;
-            PeelStationRow r0 = peel_station_row(a, b, (double)k / pieces);
-            w->p = r0.p;
-            w->n = peel_v2_scale(r0.n, sg);
-            w->s = r0.s;
-            w->wc = r0.wc[side];
-            w->wa = r0.outer[side];
-            if (u > 1e-9) {
-                PeelStationRow r1 = peel_station_row(a, b, (double)(k + 1) / pieces);
-                PeelVec2 h0 = peel_v2_add(r0.p, peel_v2_scale(r0.n, sg * r0.outer[side]));
-                PeelVec2 h1 = peel_v2_add(r1.p, peel_v2_scale(r1.n, sg * r1.outer[side]));
-                PeelVec2 d = peel_v2_sub(peel_v2_lerp(h0, h1, u), w->p = peel_v2_lerp(r0.p, r1.p, u));
-                w->s = r0.s + (r1.s - r0.s) * u;
-                w->wc = r0.wc[side] + (r1.wc[side] - r0.wc[side]) * u;
-                w->wa = peel_v2_len(d);
-                w->n = w->wa > 1e-12 ? peel_v2_scale(d, 1 / w->wa)
-                                     : peel_v2_scale(peel_v2_norm(peel_v2_lerp(r0.n, r1.n, u)), sg);
-            }
-            w->kn = stretchy ? peel_chart_stretch_at(stretchy, w->p.x, w->p.y, w->n) : 1;
-            /* paint that broke off does not curl: the row is only the
-             * opening, so a run beside it ends there */
-            if (a->gone[side] || b->gone[side])
-                w->wa = w->wc;
-            w->theta = theta * peel_end_fade(c, w->s, total, def->taper);
-            w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
+            side_row(sd, a, b, pieces, i + 1 < ns ? (*tv)[q] : 0, &(*rows)[nr++]);
         }
         if (i + 1 >= ns)
             break;
     }
+    return nr;
+}
+
+static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
+                      const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
+                      int *cap, double **tv, int *tcap, Sink *sink)
+{
+    Side sd = {c, side, side == 0 ? 1 : -1, st[ns - 1].s, def->theta * M_PI / 180, def, stretchy};
+    double theta = sd.theta;
+    /* a sheet takes the rows whose strip is at least wmin / 2 (a row
+     * where it narrows to nothing is the opening's alone) */
+    double wmin = 0.05 * def->min_width;
+    int nr = side_rows(&sd, st, ns, wmin, rows, cap, tv, tcap);
+    if (nr < 0)
+        return -1;
     /* runs of rows with a loose strip (the stations say where a curl takes
-     * it, narrowing to nothing at its ends: peel_stations_curl_runs) */
+     * it, narrowing to nothing at its ends: stations.h, pass 5) */
     int i = 0;
     while (i < nr) {
         while (i < nr && !(row_strip(&(*rows)[i]) >= 0.5 * wmin))

@@ -371,6 +371,15 @@ static void item_has_curls(PeelWriter *w, const PeelPovScene *ps, int i)
     peel_writer_printf(w, "%s_%s_HasCurls", prefix_of(ps), ps->scene->surfaces[i].name);
 }
 
+void peel_pov_object_macro(PeelWriter *w, const char *sn, const char *indent)
+{
+    peel_writer_printf(w,
+                       "%s#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
+                       "%s  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
+                       "%s#end\n",
+                       indent, sn, indent, sn, sn, sn, sn, sn, indent);
+}
+
 /* Arrays over the surfaces, in scene order, so a .pov can #for over them:
  * names, sizes, masks, curls (set only where a surface has some) and a
  * macro that makes surface I's object. */
@@ -401,11 +410,7 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
         peel_writer_puts(w, "  #end\n#end\n");
         return;
     }
-    peel_writer_printf(w,
-                       "#macro %s_Object(I, PaintT, BaseT, UnderT)\n"
-                       "  Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
-                       "#end\n",
-                       sn, sn, sn, sn, sn, sn);
+    peel_pov_object_macro(w, sn, "");
     int layered = 0;
     for (int i = 0; i < n; i++)
         layered |= ps->scene->surfaces[i].layers > 1;

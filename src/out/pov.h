@@ -57,5 +57,9 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err);
 /* The same for PREFIX_curls.inc: every surface's curl mesh2. -1 when the
  * curls cannot be stored or copied. */
 int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err);
+/* SN_Object(I, PaintT, BaseT, UnderT), the macro of a scene of planes
+ * that makes surface I's object from SN's arrays, each line after indent
+ * (frames.inc declares it again for a frame: pov_frames.h). */
+void peel_pov_object_macro(PeelWriter *w, const char *sn, const char *indent);
 
 #endif

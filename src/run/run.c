@@ -19,6 +19,7 @@
 #include "out/debug.h"
 #include "out/export.h"
 #include "out/pov.h"
+#include "out/pov_frames.h"
 #include "out/report.h"
 #include "strip/surface.h"
 #include "io/writer.h"
@@ -71,10 +72,7 @@ static void round_dir(const PeelRun *r, int f, char *buf, size_t n)
 
 static void round_prefix(const PeelRun *r, int f, char *buf, size_t n)
 {
-    if (r->def.frames > 0 && f + 1 < r->rounds)
-        snprintf(buf, n, "%s_f%04d", r->def.scene->name, f + 1);
-    else
-        snprintf(buf, n, "%s", r->def.scene->name);
+    peel_pov_frame_prefix(r->def.scene->name, f, r->rounds, buf, n);
 }
 
 /* The round the pieces of phase p belong to, and their kind. */
@@ -467,80 +465,6 @@ static int run_mask_band(PeelRun *r, int f, int i, int b, int nb)
     return rc || stream_reports(r, i);
 }
 
-/* frames.inc: the frame that clock selects, under the names of NAME.inc. */
-static int write_frames_inc(PeelWriter *w, const void *ctx, PeelError *err)
-{
-    (void)err;
-    const PeelRun *r = ctx;
-    const PeelScene *sc = r->def.scene;
-    const char *sn = sc->name;
-    static const char *arrays[] = {"Names", "Widths", "Heights", "Masks", "HasCurls", "Curls", "Surfaces"};
-    peel_writer_printf(w,
-                       "// Written by peel %s from scene '%s': %d frames of its aging. Do not edit.\n"
-                       "// Include it instead of %s.inc, with this folder on the library path (+L):\n"
-                       "// it includes the frame that clock selects (clock 0: frame 1, clock 1: frame %d;\n"
-                       "// or #declare %s_Frame = K first) and declares %s.inc's names for it\n"
-                       "// (%s_Surfaces, %s_Names, ..., %s_Object), its masks in its folder.\n"
-                       "#declare %s_Frames = %d;\n"
-                       "#ifndef (%s_Frame) #declare %s_Frame = 1 + int(clock * (%s_Frames - 1) + 0.5); #end\n"
-                       "#declare %s_Frame = min(max(%s_Frame, 1), %s_Frames);\n"
-                       "#switch (%s_Frame)\n",
-                       PEEL_VERSION, sn, r->rounds, sn, r->rounds, sn, sn, sn, sn, sn, sn, r->rounds, sn, sn, sn, sn, sn,
-                       sn, sn);
-    for (int f = 0; f < r->rounds; f++) {
-        char prefix[128];
-        round_prefix(r, f, prefix, sizeof prefix);
-        /* PREFIX_Folder first: the frame's .inc finds its curls through it */
-        peel_writer_printf(w, "#case (%d)\n  #declare %s_Folder = \"frames/%04d/\";\n  #include \"frames/%04d/%s.inc\"\n",
-                           f + 1, prefix, f + 1, f + 1, sn);
-        if (strcmp(prefix, sn)) {
-            for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
-                peel_writer_printf(w, "  #declare %s_%s = %s_%s;\n", sn, arrays[k], prefix, arrays[k]);
-            int shaped = 0;
-            for (int i = 0; i < sc->n_surfaces; i++)
-                shaped |= sc->surfaces[i].shape != PEEL_SHAPE_PLANE;
-            /* the frame's own macro where it goes surface by surface (their
-             * masks are declared in the frame's folder below) */
-            if (shaped)
-                peel_writer_printf(w, "  #macro %s_Object(I, PaintT, BaseT, UnderT) %s_Object(I, PaintT, BaseT, UnderT) #end\n",
-                                   sn, prefix);
-            else
-                peel_writer_printf(w,
-                                   "  #macro %s_Object(I, PaintT, BaseT, UnderT)\n"
-                                   "    Peel_Surface_Of(%s_Widths, %s_Heights, %s_Masks, %s_HasCurls, %s_Curls, I, PaintT, BaseT, UnderT)\n"
-                                   "  #end\n",
-                                   sn, sn, sn, sn, sn, sn);
-        }
-        int layered = 0;
-        for (int i = 0; i < sc->n_surfaces; i++) {
-            const PeelSurfaceDef *d = &sc->surfaces[i];
-            peel_writer_printf(w, "  #declare %s_%s_Mask = \"frames/%04d/%s_%s_mask.png\";\n", prefix, d->name, f + 1,
-                               prefix, d->name);
-            /* a layered surface's masks, a layer each, in the frame's folder */
-            for (int k = 0; k < d->layers && d->layers > 1; k++) {
-                char kind[16], file[512];
-                peel_mask_kind(kind, sizeof kind, k + 1);
-                peel_output_path(file, sizeof file, NULL, prefix, d->name, kind);
-                peel_writer_printf(w, "  #declare %s_%s_Masks[%d] = \"frames/%04d/%s\";\n", prefix, d->name, k, f + 1, file);
-            }
-            layered |= d->layers > 1;
-        }
-        if (layered && strcmp(prefix, sn))
-            peel_writer_printf(w, "  #macro %s_Layered(I, Textures, UnderT) %s_Layered(I, Textures, UnderT) #end\n", sn,
-                               prefix);
-        if (strcmp(prefix, sn))
-            peel_writer_printf(w, "  #declare %s_Folder = %s_Folder;\n", sn, prefix);
-        peel_writer_puts(w, "#break\n");
-    }
-    peel_writer_printf(w,
-                       "#end\n"
-                       "#for (Peel_I, 0, %s_Surfaces - 1)\n"
-                       "  #declare %s_Masks[Peel_I] = concat(%s_Folder, %s_Masks[Peel_I]);\n"
-                       "#end\n",
-                       sn, sn, sn, sn);
-    return 0;
-}
-
 /* File k of round f: one of its four files (the last frame's also into the
  * output folder: in the same piece, as the .inc's copies read the curls'
  * scratch parts), or k == FILES, frames.inc. */
@@ -556,7 +480,8 @@ static int run_file(PeelRun *r, int f, int k)
     }
     if (k == FILES) {
         peel_output_path(path, sizeof path, r->def.dir, NULL, NULL, "frames.inc");
-        return peel_outputs_write(&r->outs, path, write_frames_inc, r, &r->file_err[k]);
+        PeelPovFrames frames = {scene, r->rounds};
+        return peel_outputs_write(&r->outs, path, peel_pov_write_frames, &frames, &r->file_err[k]);
     }
     PeelPovScene pov = {scene, r->curls, prefix};
     PeelReport rep = {scene, r->res};
