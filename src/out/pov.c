@@ -247,6 +247,58 @@ static void pov_mesh_body(PeelWriter *w, const char *sn, const PeelSurfaceDef *d
                        sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
+/* A surface's object macro, SN_NM_Object(PaintT, BaseT, UnderT), by its
+ * shape (peel.inc): a cylinder's, a chart's body, or a plane's board. */
+static void pov_surface_object(PeelWriter *w, const char *sn, const PeelSurfaceDef *def)
+{
+    const char *nm = def->name;
+    if (def->shape == PEEL_SHAPE_CYLINDER) {
+        /* a cylinder: the surface wrapped round the y axis (peel.inc) */
+        peel_writer_printf(w, "#declare %s_%s_Radius = ", sn, nm);
+        peel_writer_len(w, def->radius, 6, &def->unit);
+        peel_writer_puts(w, ";\n");
+        if (!def->chart) /* a part of the way round is a chart's body (below) */
+            peel_writer_printf(w,
+                               "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                               "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                               "#end\n",
+                               sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    }
+    if (def->chart)
+        pov_mesh_body(w, sn, def);
+    else if (def->shape != PEEL_SHAPE_CYLINDER)
+        peel_writer_printf(w,
+                           "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                           "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                           "#end\n",
+                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+}
+
+/* A stack of paints (scene `layers`): a mask a layer, and the macro that
+ * blends their textures top first, the base last (peel.inc). */
+static void pov_surface_layers(PeelWriter *w, const char *sn, const PeelSurfaceDef *def)
+{
+    const char *nm = def->name;
+    peel_writer_printf(w, "#declare %s_%s_Layers = %d;\n#declare %s_%s_Masks = array[%d] {", sn, nm, def->layers, sn, nm,
+                       def->layers);
+    for (int k = 0; k < def->layers; k++) {
+        char kind[16], file[512];
+        peel_mask_kind(kind, sizeof kind, k + 1);
+        peel_output_path(file, sizeof file, NULL, sn, nm, kind);
+        peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
+    }
+    /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
+     * (Peel_Cylinder_Layered) */
+    int cyl = def->shape == PEEL_SHAPE_CYLINDER && !def->chart;
+    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
+                       def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
+    if (def->chart)
+        peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
+    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
+                          "#end\n",
+                       sn, nm, cyl ? "Radius" : "Width", sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+}
+
 /* Declarations of one surface; mask_file is a plain file name. Its curls
  * are in PREFIX_curls.inc (pov_surface_curls), loaded or not. */
 static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def,
@@ -268,48 +320,9 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
                            sn, nm, sn, sn, nm, sn, nm);
     else
         peel_writer_printf(w, "#declare %s_%s_HasCurls = 0;\n#declare %s_%s_Curls = 0;\n", sn, nm, sn, nm);
-    if (def->shape == PEEL_SHAPE_CYLINDER) {
-        /* a cylinder: the surface wrapped round the y axis (peel.inc) */
-        peel_writer_printf(w, "#declare %s_%s_Radius = ", sn, nm);
-        peel_writer_len(w, def->radius, 6, &def->unit);
-        peel_writer_puts(w, ";\n");
-        if (!def->chart) /* a part of the way round is a chart's body (below) */
-            peel_writer_printf(w,
-                               "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
-                               "  Peel_Cylinder(%s_%s_Radius, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
-                               "#end\n",
-                               sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
-    }
-    if (def->chart)
-        pov_mesh_body(w, sn, def);
-    else if (def->shape != PEEL_SHAPE_CYLINDER)
-        peel_writer_printf(w,
-                           "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
-                           "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
-                           "#end\n",
-                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
-    if (def->layers < 2)
-        return;
-    /* a stack of paints (scene `layers`): a mask a layer, and the macro
-     * that blends their textures top first, the base last (peel.inc) */
-    peel_writer_printf(w, "#declare %s_%s_Layers = %d;\n#declare %s_%s_Masks = array[%d] {", sn, nm, def->layers, sn, nm,
-                       def->layers);
-    for (int k = 0; k < def->layers; k++) {
-        char kind[16], file[512];
-        peel_mask_kind(kind, sizeof kind, k + 1);
-        peel_output_path(file, sizeof file, NULL, sn, nm, kind);
-        peel_writer_printf(w, "%s\"%s\"", k ? ", " : "", file);
-    }
-    /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
-     * (Peel_Cylinder_Layered) */
-    int cyl = def->shape == PEEL_SHAPE_CYLINDER && !def->chart;
-    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
-                       def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
-    if (def->chart)
-        peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
-    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
-                          "#end\n",
-                       sn, nm, cyl ? "Radius" : "Width", sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    pov_surface_object(w, sn, def);
+    if (def->layers > 1)
+        pov_surface_layers(w, sn, def);
 }
 
 /* One surface's curls in PREFIX_curls.inc: its head (the same as in

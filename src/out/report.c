@@ -175,11 +175,9 @@ static void flake_entry(PeelWriter *w, const PeelFlake *k, int first, int layer,
     peel_writer_printf(w, "]}%s\n", more ? "," : "");
 }
 
-void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
+/* Surface d's head in cracks.json: its name, sizes, age and shape. */
+static void surface_head(PeelWriter *w, const PeelSurfaceDef *d, const PeelSurfaceResult *r, const PeelUnit *u)
 {
-    const PeelSurfaceDef *d = r->def;
-    const PeelUnit *u = &d->unit;
-    int n = scene->n_surfaces;
     peel_writer_printf(w, "{\"name\": \"%s\", \"width\": ", d->name);
     peel_writer_len(w, d->width, 6, u);
     peel_writer_puts(w, ", \"height\": ");
@@ -188,10 +186,7 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     peel_writer_len(w, d->cell_size, 6, u);
     peel_writer_puts(w, ", \"age\": ");
     peel_writer_num(w, r->snap.age, 6);
-    /* a cylinder says so (a plane's part is as it always was), and its u
-     * runs over [0, 2 pi r): a crack across the seam is one crack whose
-     * points come in at u = 0 again */
-    int cyl = (d->shape == PEEL_SHAPE_CYLINDER && !d->chart) || (d->chart && d->chart->wrap);
+    /* a cylinder says so (a plane's part is as it always was) */
     if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
         peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
@@ -216,6 +211,43 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         peel_writer_printf(w, ", \"wraps\": %s", d->chart->wrap ? "true" : "false");
         number_pair(w, "scale", (double[2]){d->chart->scale_min, d->chart->scale_max});
     }
+}
+
+/* Layer l's snapshot of r: the top one (l 0), then those below. */
+static const PeelSnapshot *layer_of(const PeelSurfaceResult *r, int l)
+{
+    return l ? &r->snap.below[l - 1] : &r->snap;
+}
+
+/* The paint that broke off (flake.h), when some did, of every layer. */
+static void flake_list(PeelWriter *w, const PeelSurfaceResult *r, int cyl, const PeelSurfaceDef *d,
+                       const PeelUnit *u)
+{
+    int flakes = 0;
+    for (int l = 0; l <= r->snap.n_below; l++)
+        flakes += layer_of(r, l)->flakes.n;
+    if (flakes > 0)
+        peel_writer_puts(w, ",\n \"flakes\": [\n");
+    int ids = 0;
+    for (int l = 0, done = 0; l <= r->snap.n_below; l++) {
+        const PeelSnapshot *sn = layer_of(r, l);
+        for (int f = 0; f < sn->flakes.n; f++, done++)
+            flake_entry(w, &sn->flakes.f[f], ids, l + 1, done + 1 < flakes, cyl, d, u);
+        ids += sn->net.n;
+    }
+    if (flakes > 0)
+        peel_writer_puts(w, " ]");
+}
+
+void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSurfaceResult *r, int i)
+{
+    const PeelSurfaceDef *d = r->def;
+    const PeelUnit *u = &d->unit;
+    int n = scene->n_surfaces;
+    surface_head(w, d, r, u);
+    /* a cylinder's u runs over [0, 2 pi r): a crack across the seam is one
+     * crack whose points come in at u = 0 again */
+    int cyl = (d->shape == PEEL_SHAPE_CYLINDER && !d->chart) || (d->chart && d->chart->wrap);
     peel_writer_puts(w, ",\n \"cracks\": [\n");
     /* the top layer's cracks, then those of the layers below (ids go on
      * from the layer above's, and they say their layer) */
@@ -223,26 +255,12 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
     for (int l = 0; l < r->snap.n_below; l++)
         total += r->snap.below[l].net.n;
     for (int l = 0; l <= r->snap.n_below; l++) {
-        const PeelSnapshot *sn = l ? &r->snap.below[l - 1] : &r->snap;
+        const PeelSnapshot *sn = layer_of(r, l);
         crack_list(w, &sn->net, ids, l + 1, ids + sn->net.n < total, cyl, d, u);
         ids += sn->net.n;
     }
     peel_writer_puts(w, " ]");
-    /* the paint that broke off (flake.h), when some did, of every layer */
-    int flakes = 0;
-    for (int l = 0; l <= r->snap.n_below; l++)
-        flakes += (l ? &r->snap.below[l - 1] : &r->snap)->flakes.n;
-    if (flakes > 0)
-        peel_writer_puts(w, ",\n \"flakes\": [\n");
-    ids = 0;
-    for (int l = 0, done = 0; l <= r->snap.n_below; l++) {
-        const PeelSnapshot *sn = l ? &r->snap.below[l - 1] : &r->snap;
-        for (int f = 0; f < sn->flakes.n; f++, done++)
-            flake_entry(w, &sn->flakes.f[f], ids, l + 1, done + 1 < flakes, cyl, d, u);
-        ids += sn->net.n;
-    }
-    if (flakes > 0)
-        peel_writer_puts(w, " ]");
+    flake_list(w, r, cyl, d, u);
     peel_writer_printf(w, "}%s\n", i + 1 < n ? "," : "");
 }
 
