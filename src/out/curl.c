@@ -318,7 +318,7 @@ static int cmp_t(const void *x, const void *y)
 
 /* The rows over the gap from station a to b on one side, as t in [0, 1)
  * from 0 up, into (*t, *cap); the count, or -1 (no memory). Every cut the
- * owners make (evenly spaced, no further apart than max_poly: merge.h),
+ * owners make (evenly spaced, no further apart than max_poly: stations.h),
  * and where the strip is narrower than min_width (towards a run's pointed
  * end, a dip) more: no further apart than along times its width there,
  * walking out from its narrow end. So the cells stay not much longer than

@@ -125,9 +125,8 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
         peel_map_point(&c->map, &m->v[3 * (size_t)i], p);
         peel_map_normal(&c->map, &m->v[3 * (size_t)i], &m->n[3 * (size_t)i], n);
         sep(c->part[0], g, 4);
-        /* to 0.01 um (in metres): where a curl narrows to its point its
-         * rows are tens of um wide, their cells a few, and coarser steps
-         * folded them */
+        /* to 0.01 um (in metres): finer than the cells where a curl
+         * narrows to its point (a few um), so rounding folds none */
         vec(c->part[0], p, 3, 8, &c->unit);
         sep(c->part[1], g, 4);
         vec(c->part[1], n, 3, 5, NULL);

@@ -186,7 +186,7 @@ static void surface_head(PeelWriter *w, const PeelSurfaceDef *d, const PeelSurfa
     peel_writer_len(w, d->cell_size, 6, u);
     peel_writer_puts(w, ", \"age\": ");
     peel_writer_num(w, r->snap.age, 6);
-    /* a cylinder says so (a plane's part is as it always was) */
+    /* a shaped surface names its shape (a plane's part has none) */
     if (d->shape == PEEL_SHAPE_CYLINDER || d->shape == PEEL_SHAPE_SPHERE) {
         peel_writer_printf(w, ", \"shape\": \"%s\", \"radius\": ", d->shape == PEEL_SHAPE_SPHERE ? "sphere" : "cylinder");
         peel_writer_len(w, d->radius, 6, u);
@@ -278,7 +278,7 @@ int peel_report_cracks(PeelWriter *w, const void *report, PeelError *err)
 {
     const PeelScene *scene = ((const PeelReport *)report)->scene;
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
-    /* "units" only for a scene not in metres: the metres' file is as it was */
+    /* "units" only for a scene not in metres (a scene in metres has none) */
     peel_writer_printf(w, "{\n\"scene\": \"%s\",\n", scene->name);
     if (scene->unit.metres != 1)
         peel_writer_printf(w, "\"units\": \"%s\",\n", scene->unit.name);

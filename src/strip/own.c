@@ -28,7 +28,7 @@ typedef struct {
     double b[3], lo[3];
     double span[3];   /* the period of a wrapped axis of a flat surface, else 0 */
     double wrap2[2];  /* the period of a wrapped axis on the chart, else 0 */
-    double max_poly;  /* the curls' longest row step (merge.h) */
+    double max_poly;  /* the curls' longest row step (stations.h) */
     int *mark, stamp; /* segments seen by the current query */
     int *cand, ncand;
 } Index;
@@ -239,7 +239,7 @@ static PeelVec2 chart_delta(const Index *ix, PeelVec2 v, PeelVec2 o)
 /* Whether q (on the chart) lies in the strip of sg's crack between its two
  * stations, or within gap of it: the polygon from the path out to the
  * hinges of one side and back, through the hinge of every row the curls
- * will have there (merge.h). */
+ * will have there (stations.h). */
 #define MAX_PIECES 256
 static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
 {
@@ -281,11 +281,11 @@ static int in_strip(const Index *ix, const Seg *sg, PeelVec2 q, double gap)
  * paint of crack `own` at arc length s (q2 on the chart, q on the
  * object): negative once it is in an older crack's strip (the strips as
  * already cut, plus the gap), or past the line between the crack and a
- * part of itself that comes back (less the gap). A part of the own crack further along it than t + 2 h is such a
- * part: on a straight or a convex path no such part is nearer than the
- * station, so only a path that comes back (a bend's far side, a crack
- * round a cylinder) has one. Younger cracks do not count: paint that came
- * loose before them is not theirs (docs/model.md, "Owners"). */
+ * part of itself that comes back (less the gap). A part of the own crack
+ * further along it than t + 2 h is such a part: on a straight or a convex
+ * path no such part is nearer than the station, so only a path that comes
+ * back (a bend's far side, a crack round a cylinder) has one. Younger cracks do not count: paint that came
+ * loose before them is not theirs (own.h). */
 static double margin_at(const Index *ix, int own, double s, PeelVec2 q2, const double q[3], double t, double h)
 {
     double d_own = 1e300, d_far = 1e300, gap = PEEL_OWN_GAP * h;
@@ -458,10 +458,10 @@ int peel_owners_create(const PeelStations *all, int n, const PeelMap *map, doubl
             seg_make(&o->ix, &all[i].st[j], &all[i].st[j + 1], i, h, &o->seg[k++]);
     if (index_build(&o->ix, o->seg, nseg, width, height, wrap, h)) {
         peel_owners_destroy(o);
-        return -1;
+        o = NULL;
     }
     *out = o;
-    return 0;
+    return o ? 0 : -1;
 }
 
 void peel_owners_destroy(PeelOwners *o)

@@ -1,5 +1,6 @@
-/* The owners' index (docs/model.md, "Owners"): where a row of one
- * crack's detached strip leaves the paint that crack owns.
+/* The owners' index (docs/model.md, Curls, "Owners, cut on the strips"):
+ * where a row of one crack's detached strip leaves the paint that crack
+ * owns.
  *
  * The marches give each side of each station a detached strip; where two
  * cracks, or two far-apart parts of one crack, reach the same paint, their

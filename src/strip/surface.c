@@ -210,7 +210,7 @@ static int snapshot_sim(PeelSurface *s, int take, PeelSnapshot *out, PeelError *
     return snapshot_merge(def, s->grid, out, err);
 }
 
-/* The openings grow with the stress (model.md, "Time"): before the end a
+/* The openings grow with the stress (docs/model.md, "Time"): before the end a
  * crack opens L(age) of its final opening (its stations opened likewise,
  * stations.h). At the end L = 1: nothing to do. */
 static void snapshot_open(PeelSnapshot *out, double L)

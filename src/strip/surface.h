@@ -30,12 +30,12 @@ typedef struct PeelSnapshot {
     double width, height;  /* the surface, in scene units */
     double cell_size;
     int done;              /* the simulation had nothing left to crack */
-    double age;            /* reached: 0 fresh ... the surface's age (model.md, "Time") */
+    double age;            /* reached: 0 fresh ... the surface's age (docs/model.md, "Time") */
     int wrap[2];           /* periodic in u, in v: paths run on past those edges */
     const struct PeelChart *chart; /* the surface's chart (its scale and metric for the curls), or NULL */
     PeelNetwork net;       /* fine paths, Wc and Wa per segment side, ends */
     PeelMerged merged;     /* coarse paths and detail records (4.6) */
-    PeelStations *stations; /* per crack (net.n), computed once for all writers */
+    PeelStations *stations; /* per crack (net.n): written by stations.c alone, read by every writer */
     PeelFlakes flakes;     /* the paint that broke off (flake.h) */
     int n_below;           /* the layers under this one (scene `layers`): */
     struct PeelSnapshot *below; /* their snapshots, layer 2 first (no curls:
@@ -45,8 +45,6 @@ typedef struct PeelSnapshot {
     double state_bytes;    /* the simulation's own state: grid and network */
 } PeelSnapshot;
 
-/* Asked during long work inside a call (fn(user) nonzero: stop it). */
-
 /* Builds the grid from def (which must outlive the surface). Returns 0, or
  * -1 with a message. */
 int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError *err);
@@ -55,8 +53,8 @@ int peel_surface_create(const PeelSurfaceDef *def, PeelSurface **out, PeelError 
  * more there). */
 void peel_surface_set_stop(PeelSurface *s, PeelStop stop);
 /* Advances by budget. Returns 1 when nothing more appears by the budget's
- * age (peel_surface_done: the simulation is over), 0 when the crack budget
- * ran out first, -1 with a message (out of memory). */
+ * age (at the surface's whole age: the simulation is over), 0 when the
+ * crack budget ran out first, -1 with a message (out of memory). */
 int peel_surface_step(PeelSurface *s, PeelBudget budget, PeelError *err);
 int peel_surface_cracks(const PeelSurface *s);
 /* The fresh paint's largest stress / break strength ratio (sim.h). */
