@@ -1142,3 +1142,74 @@ Test(curl, no_two_cracks_lay_their_loose_sheets_over_each_other)
         run_free(&r);
     }
 }
+
+/* ---- the stations' passes (stations.h) and the owners' index (own.h) ---- */
+
+/* A copy of crack c's stations. */
+static PeelStation *stations_copy(const PeelStations *s)
+{
+    PeelStation *c = malloc(sizeof *c * (size_t)(s->n > 0 ? s->n : 1));
+    cr_assert(c);
+    memcpy(c, s->st, sizeof *c * (size_t)s->n);
+    return c;
+}
+
+Test(hand, the_owners_index_cuts_a_row_at_an_older_strip_and_writes_no_station)
+{
+    /* an older crack with 2 cm of loose paint each side, a younger one 3
+     * cm above it with 5 cm */
+    hand_crack(0.20, 0.1, 0.9, 80, 0.001, 0.02, PEEL_END_BOUNDARY);
+    hand_crack(0.23, 0.1, 0.9, 80, 0.001, 0.05, PEEL_END_BOUNDARY);
+    hand_build(0);
+    PeelStation *before[2] = {stations_copy(&H.snap.stations[0]), stations_copy(&H.snap.stations[1])};
+    PeelMap map = peel_surface_map(&H.def);
+    PeelOwners *o = NULL;
+    cr_assert_eq(peel_owners_create(H.snap.stations, 2, &map, H.def.width, H.def.height, H.def.wrap, H.def.cell_size,
+                                    H.def.curl.max_poly, &o), 0);
+    cr_assert(o);
+    const PeelStation *young = &H.snap.stations[1].st[H.snap.stations[1].n / 2];
+    const PeelStation *old = &H.snap.stations[0].st[H.snap.stations[0].n / 2];
+    /* the younger crack's row down stops short of the older strip (y 0.22,
+     * less the gap; the cracks wave by 2 mm) */
+    double t = peel_owners_row_clip(o, 1, young->s, young->p, peel_v2_scale(young->n, -1), 0.05);
+    cr_expect(t > 0.004 && t < 0.014, "the younger crack's row cut at %g", t);
+    /* the older crack's row up is whole: paint loose before the younger
+     * crack came is not the younger one's */
+    double u = peel_owners_row_clip(o, 0, old->s, old->p, old->n, 0.05);
+    cr_expect_float_eq(u, 0.05, 1e-12, "the older crack's row cut at %g", u);
+    peel_owners_destroy(o);
+    for (int c = 0; c < 2; c++) {
+        cr_expect_eq(memcmp(before[c], H.snap.stations[c].st, sizeof *before[c] * (size_t)H.snap.stations[c].n), 0,
+                     "crack %d's stations written by the index", c);
+        free(before[c]);
+    }
+    /* nothing to cut: no index */
+    cr_expect_eq(peel_owners_create(H.snap.stations, 0, &map, H.def.width, H.def.height, H.def.wrap, H.def.cell_size,
+                                    H.def.curl.max_poly, &o), 0);
+    cr_expect_null(o);
+}
+
+Test(hand, stations_opened_part_way_are_the_same_strips_nearer_the_crack)
+{
+    hand_crack(0.25, 0.1, 0.9, 80, 0.002, 0.03, PEEL_END_FREE);
+    hand_build(0);
+    PeelMap map = peel_surface_map(&H.def);
+    PeelStations *full = NULL, *half = NULL;
+    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 1, NULL, &full), 0);
+    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 0.5, NULL, &half), 0);
+    /* opened all the way: the snapshot's own stations */
+    cr_assert_eq(full[0].n, H.snap.stations[0].n);
+    cr_expect_eq(memcmp(full[0].st, H.snap.stations[0].st, sizeof *full[0].st * (size_t)full[0].n), 0);
+    cr_assert_eq(half[0].n, full[0].n);
+    for (int j = 0; j < full[0].n; j++) {
+        const PeelStation *a = &full[0].st[j], *b = &half[0].st[j];
+        cr_expect(a->p.x == b->p.x && a->p.y == b->p.y && a->s == b->s, "station %d moved", j);
+        for (int sd = 0; sd < 2; sd++) {
+            cr_expect_float_eq(b->wc[sd], 0.5 * a->wc[sd], 1e-15, "station %d's opening", j);
+            /* the hinge where it was, less the half of the opening not open yet */
+            cr_expect_float_eq(b->outer[sd], a->outer[sd] - 0.5 * a->wc[sd], 1e-15, "station %d's strip", j);
+        }
+    }
+    peel_stations_free(full, H.snap.net.n);
+    peel_stations_free(half, H.snap.net.n);
+}

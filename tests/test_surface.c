@@ -8,6 +8,7 @@
 #include "out/curl.h"
 #include "strip/surface.h"
 #include "out/pov.h"
+#include "out/pov_frames.h"
 #include "out/report.h"
 #include "support.h"
 
@@ -461,4 +462,18 @@ Test(age, a_capped_run_spreads_its_cracks_over_the_age)
     cr_expect_gt(half.net.n, 0);
     peel_snapshot_free(&half);
     peel_snapshot_free(&all);
+}
+
+Test(surface, frames_are_named_by_their_number_and_the_last_by_the_scene)
+{
+    char buf[64];
+    peel_pov_frame_prefix("door", 0, 3, buf, sizeof buf);
+    cr_expect_str_eq(buf, "door_f0001");
+    peel_pov_frame_prefix("door", 1, 3, buf, sizeof buf);
+    cr_expect_str_eq(buf, "door_f0002");
+    /* the last frame's outputs are the normal ones, names and all */
+    peel_pov_frame_prefix("door", 2, 3, buf, sizeof buf);
+    cr_expect_str_eq(buf, "door");
+    peel_pov_frame_prefix("door", 0, 1, buf, sizeof buf);
+    cr_expect_str_eq(buf, "door");
 }

@@ -207,7 +207,8 @@ static void own_narrow(PeelStation *a, PeelStation *b, int sd, double loss)
  * beside a row that was cut the strip as the curls' quads lay it between
  * that row and the next (a row cut short beside a whole one leaves a quad
  * that reaches past the cut): where one loses paint, both stations'
- * strips narrow by what it lost. was, next: whether a's, b's row was cut. */
+ * strips narrow by what it lost. was, next_cut: whether a's, b's row was
+ * cut. */
 static void own_gap(PeelOwners *o, int i, PeelStation *a, PeelStation *b, int sd, int pieces, int was, int next_cut)
 {
     for (int k = 0; k < pieces && !a->gone[sd] && !b->gone[sd]; k++) {
