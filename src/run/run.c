@@ -396,9 +396,6 @@ static int run_surface(PeelRun *r, int f, int i)
     if (!last) {
         if (peel_surface_snapshot(s, &res->snap, err))
             return -1;
-        res->cracks = res->snap.net.n;
-        res->merged_segments = res->snap.merged.segments;
-        res->loose_area = peel_network_loose_area(&res->snap.net);
     } else {
         /* the last snapshot frees the grid: what follows needs only it */
         int rc = (r->def.debug && write_debug(r, i, peel_surface_grid(s), r->ratio[i])) ||
@@ -407,10 +404,10 @@ static int run_surface(PeelRun *r, int f, int i)
         r->surf[i] = NULL;
         if (rc)
             return -1;
-        res->cracks = res->snap.net.n;
-        res->merged_segments = res->snap.merged.segments;
-        res->loose_area = peel_network_loose_area(&res->snap.net);
     }
+    res->cracks = res->snap.net.n;
+    res->merged_segments = res->snap.merged.segments;
+    res->loose_area = peel_network_loose_area(&res->snap.net);
     if (build_curls(r, i, last ? r->def.exports : 0, err))
         return -1;
     /* complete: the curls' writers keep only their text */
