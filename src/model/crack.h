@@ -63,7 +63,7 @@ int peel_network_segments(const PeelNetwork *net);
 /* Splits segment seg at parameter t (0 < t < 1) for a junction there and
  * returns the new vertex index, marked in split[]; both halves keep the
  * segment's widths. The adhesion widths are measured, and the path merged
- * and its stations laid (merge.h), as if a split vertex were not there, so
+ * and its stations laid (strip/stations.h), as if a split vertex were not there, so
  * that a later junction changes none of them (model.md, "Time", "Merging
  * and detail"). -1: no memory. */
 int peel_crack_split(PeelCrack *c, int seg, double t);
