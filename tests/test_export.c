@@ -1,7 +1,8 @@
 /* The exports: the maps agree with each other and with the curls. */
 #include <math.h>
 
-#include "out/export.h"
+#include "out/maps.h"
+#include "out/raster.h"
 #include "shape/map.h"
 #include "strip/surface.h"
 #include "support.h"

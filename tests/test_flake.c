@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "out/curl.h"
-#include "out/export.h"
+#include "out/maps.h"
 #include "model/flake.h"
 #include "strip/surface.h"
 #include "support.h"

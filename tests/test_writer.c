@@ -1,6 +1,7 @@
 /* The buffered writer and the all-or-nothing output set. */
 #include <sys/stat.h>
 
+#include "io/outputs.h"
 #include "io/writer.h"
 #include "support.h"
 

@@ -1,7 +1,7 @@
 /* Images in and out: PNG through libpng, other formats through the
  * OpenImageIO plugin, loaded on first need (image.h says why). */
 #include "io/image.h"
-#include "io/writer.h"
+#include "io/newfile.h"
 
 #include <dlfcn.h>
 #include <errno.h>

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "core/alloc.h"
+#include "io/output_path.h"
 
 /* The names' prefix: the scene's name, or a frame's (pov.h). */
 static const char *prefix_of(const PeelPovScene *ps)

@@ -17,10 +17,16 @@
 
 #include "out/curl.h"
 #include "out/debug.h"
-#include "out/export.h"
+#include "out/maps.h"
+#include "out/obj.h"
+#include "out/raster.h"
 #include "out/pov.h"
 #include "out/report.h"
 #include "strip/surface.h"
+#include "io/dirs.h"
+#include "io/lock.h"
+#include "io/output_path.h"
+#include "io/outputs.h"
 #include "io/writer.h"
 #include "core/alloc.h"
 

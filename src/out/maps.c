@@ -1,0 +1,171 @@
+/* The surface's maps: height, normal, distance and state (maps.h). */
+#include "out/maps.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "strip/surface.h"
+#include "core/alloc.h"
+
+double peel_export_height_max(const PeelCurlDef *curl)
+{
+    return 2 * (curl->radius + curl->thickness + curl->offset);
+}
+
+uint16_t *peel_export_height(const PeelHeightRaster *r, const uint16_t *mask, const PeelCurlDef *curl)
+{
+    size_t n = (size_t)r->w * r->h;
+    uint16_t *out = malloc(n * sizeof *out);
+    if (!out)
+        return NULL;
+    double hmax = peel_export_height_max(curl);
+    for (size_t i = 0; i < n; i++) {
+        double z = fmax(mask[i] / 65535.0 * curl->thickness, r->z[i]);
+        out[i] = (uint16_t)lrint(65535.0 * fmin(fmax(z / hmax, 0), 1));
+    }
+    return out;
+}
+
+uint8_t *peel_export_normal(const uint16_t *height, int w, int h, double width, double height_m, double hmax)
+{
+    uint8_t *out = malloc((size_t)w * h * 3);
+    if (!out)
+        return NULL;
+    double dx = width / w, dy = height_m / h, k = hmax / 65535.0;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            int il = i > 0 ? i - 1 : i, ir = i + 1 < w ? i + 1 : i;
+            int ju = j > 0 ? j - 1 : j, jd = j + 1 < h ? j + 1 : j;
+            /* row j - 1 is further up the surface (+v) */
+            double gx = (height[(size_t)j * w + ir] - height[(size_t)j * w + il]) * k / ((ir - il) * dx);
+            double gy = (height[(size_t)ju * w + i] - height[(size_t)jd * w + i]) * k / ((jd - ju) * dy);
+            if (ir == il)
+                gx = 0;
+            if (jd == ju)
+                gy = 0;
+            double l = sqrt(gx * gx + gy * gy + 1);
+            double nv[3] = {-gx / l, -gy / l, 1 / l};
+            for (int c = 0; c < 3; c++)
+                out[((size_t)j * w + i) * 3 + c] = (uint8_t)lrint((nv[c] + 1) / 2 * 255);
+        }
+    return out;
+}
+
+/* The squared distance transform of f along one line (Felzenszwalb and
+ * Huttenlocher): d[q] = min over p of (q - p)^2 + f[p]. */
+static void edt_line(const double *f, double *d, int n, int *v, double *z)
+{
+    int k = 0;
+    v[0] = 0;
+    z[0] = -HUGE_VAL;
+    z[1] = HUGE_VAL;
+    for (int q = 1; q < n; q++) {
+        double s = ((f[q] + (double)q * q) - (f[v[k]] + (double)v[k] * v[k])) / (2.0 * q - 2.0 * v[k]);
+        while (s <= z[k]) { /* z[0] is -inf: k stays >= 0 */
+            k--;
+            s = ((f[q] + (double)q * q) - (f[v[k]] + (double)v[k] * v[k])) / (2.0 * q - 2.0 * v[k]);
+        }
+        k++;
+        v[k] = q;
+        z[k] = s;
+        z[k + 1] = HUGE_VAL;
+    }
+    k = 0;
+    for (int q = 0; q < n; q++) {
+        while (z[k + 1] < q)
+            k++;
+        double t = q - v[k];
+        d[q] = t * t + f[v[k]];
+    }
+}
+
+uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax)
+{
+    int n = w > h ? w : h;
+    double *g = malloc(sizeof *g * (size_t)w * h);
+    double *f = calloc((size_t)n, sizeof *f), *d = calloc((size_t)n, sizeof *d);
+    double *z = malloc(sizeof *z * (size_t)(n + 1));
+    int *v = malloc(sizeof *v * (size_t)n);
+    uint16_t *out = malloc(sizeof *out * (size_t)w * h);
+    if (!g || !f || !d || !z || !v || !out) {
+        free(g), free(f), free(d), free(z), free(v), free(out);
+        return NULL;
+    }
+    /* "infinitely" far: beyond any squared distance in the picture */
+    const double far = 4.0 * ((double)w * w + (double)h * h) + 1;
+    for (size_t i = 0; i < (size_t)w * h; i++)
+        g[i] = mask[i] < 32768 ? 0 : far;
+    for (int i = 0; i < w; i++) {
+        for (int j = 0; j < h; j++)
+            f[j] = g[(size_t)j * w + i];
+        edt_line(f, d, h, v, z);
+        for (int j = 0; j < h; j++)
+            g[(size_t)j * w + i] = d[j];
+    }
+    double px = width / w;
+    for (int j = 0; j < h; j++) {
+        edt_line(&g[(size_t)j * w], d, w, v, z);
+        for (int i = 0; i < w; i++) {
+            double m = sqrt(d[i]) * px;
+            out[(size_t)j * w + i] = (uint16_t)lrint(65535.0 * fmin(m / dmax, 1));
+        }
+    }
+    free(g), free(f), free(d), free(z), free(v);
+    return out;
+}
+
+/* The mask of snap with each side's base shown only as far as which says
+ * (0: the opening; 1: the opening, or the whole strip where the paint broke
+ * off), and the gone cells filled when flakes is set; into px. Returns 0, or
+ * -1 with no memory. */
+static int mask_of(const PeelSnapshot *snap, const PeelMaskDef *m, int gone, uint16_t *px)
+{
+    PeelStations *sts = calloc((size_t)snap->net.n + 1, sizeof *sts);
+    int ok = sts != NULL;
+    for (int c = 0; ok && c < snap->net.n; c++) {
+        const PeelStations *s = &snap->stations[c];
+        sts[c].n = s->n;
+        if (!s->n)
+            continue;
+        sts[c].st = malloc(sizeof *sts[c].st * (size_t)s->n);
+        if (!(ok = sts[c].st != NULL))
+            break;
+        for (int k = 0; k < s->n; k++) {
+            sts[c].st[k] = s->st[k];
+            for (int side = 0; side < 2; side++)
+                if (!(gone && s->st[k].gone[side]))
+                    sts[c].st[k].outer[side] = s->st[k].wc[side];
+        }
+    }
+    if (ok) {
+        PeelSnapshot only = *snap;
+        only.stations = sts;
+        if (!gone)
+            only.flakes.gone_cells = 0;
+        peel_mask_render_rows(&only, m, px, 0, m->height);
+    }
+    for (int c = 0; sts && c < snap->net.n; c++)
+        free(sts[c].st);
+    free(sts);
+    return ok ? 0 : -1;
+}
+
+uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, const uint16_t *mask)
+{
+    size_t n = (size_t)m->width * m->height;
+    uint16_t *open = malloc(n * sizeof *open);
+    uint16_t *gone = snap->flakes.gone_cells ? malloc(n * sizeof *gone) : NULL;
+    int ok = open && (gone || !snap->flakes.gone_cells) && !mask_of(snap, m, 0, open) &&
+             (!gone || !mask_of(snap, m, 1, gone));
+    /* what the base shows through, in order: the opening, paint that broke
+     * off, paint curled away */
+    for (size_t i = 0; ok && i < n; i++)
+        open[i] = open[i] < 32768 ? 21845
+                                  : (gone && gone[i] < 32768 ? 65535 : (mask[i] < 32768 ? 43690 : 0));
+    free(gone);
+    if (!ok) {
+        free(open);
+        return NULL;
+    }
+    return open;
+}

@@ -1,0 +1,35 @@
+/* Pictures of the surface made beside its mask (--export height, normal,
+ * distance, state): a 16-bit height map (displacement-ready), a normal
+ * map of that height, a 16-bit distance to the nearest crack edge, and a
+ * 16-bit state map. The values are documented in the README ("Exports"). */
+#ifndef PEEL_MAPS_H
+#define PEEL_MAPS_H
+
+#include <stdint.h>
+
+#include "out/curl.h"
+#include "out/raster.h"
+#include "strip/surface.h"
+
+/* The full scale of the height map, metres: 65535 is this high. */
+double peel_export_height_max(const PeelCurlDef *curl);
+/* Height above the base: the paint's thickness where the mask says paint
+ * (in proportion at its anti-aliased edges), the curls where they are
+ * higher; 0 .. peel_export_height_max, as 0 .. 65535. NULL: no memory. */
+uint16_t *peel_export_height(const PeelHeightRaster *r, const uint16_t *mask, const PeelCurlDef *curl);
+/* A tangent-space normal map of the height map (as 16-bit values of full
+ * scale hmax over a width x height surface): per pixel the unit normal of
+ * the height's central differences, (x, y, z) to RGB as (n + 1) / 2 x 255,
+ * x towards +u, y towards +v (up the picture). NULL: no memory. */
+uint8_t *peel_export_normal(const uint16_t *height, int w, int h, double width, double height_m,
+                            double hmax);
+/* Distance from each pixel to the nearest pixel where the base shows (the
+ * mask below one half), in metres, over dmax as 0 .. 65535 (clamped):
+ * 0 inside the cracks. NULL: no memory. */
+uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax);
+/* What each pixel is: 0 paint, 21845 an open crack (the base between the
+ * crack's lips), 43690 paint come loose and curled away (the base under a
+ * curl), 65535 broken off (a flake: model/flake.h). NULL: no memory. */
+uint16_t *peel_export_state(const PeelSnapshot *snap, const PeelMaskDef *m, const uint16_t *mask);
+
+#endif
