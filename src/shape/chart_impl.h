@@ -1,0 +1,30 @@
+/* Private to the chart's files: what chart.c (the layout), chart_query.c
+ * (point location and the way back to the object) and chart_seam.c (the
+ * seams) share beyond chart.h. */
+#ifndef PEEL_CHART_IMPL_H
+#define PEEL_CHART_IMPL_H
+
+#include "shape/chart.h"
+
+/* An index sorted by a key (peel_keyed_cmp, for qsort): the vertices at
+ * an edge of the chart's box by their v, the boundary edges by their
+ * middle's x on the object. */
+typedef struct PeelKeyed {
+    double key;
+    int i;
+} PeelKeyed;
+
+int peel_keyed_cmp(const void *a, const void *b);
+
+/* Triangle t's derivatives of position along surface u and v. Returns the
+ * signed uv area (surface units), 0 for a degenerate one. */
+double peel_chart_jacobian(const PeelChart *c, int t, double du[3], double dv[3]);
+/* The buckets of point location over the laid-out chart (chart.h: gx, gy,
+ * bucket, bucket_tri). Returns 0, or -1 when out of memory. */
+int peel_chart_index(PeelChart *c);
+/* The seams of the laid-out chart (chart.h: n_seams, seam, seam_to), eps
+ * the distance on the object within which two points are one. Returns 0,
+ * or -1 when out of memory. */
+int peel_chart_find_seams(PeelChart *c, double eps);
+
+#endif
