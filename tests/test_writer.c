@@ -1,7 +1,15 @@
-/* The buffered writer and the all-or-nothing output set. */
+/* The buffered writer, the scratch store, the all-or-nothing output set,
+ * and the folders, lock and names of a run's outputs. */
+#include <fcntl.h>
 #include <sys/stat.h>
 
+#include "io/dirs.h"
+#include "io/image.h"
+#include "io/lock.h"
+#include "io/newfile.h"
+#include "io/output_path.h"
 #include "io/outputs.h"
+#include "io/scratch.h"
 #include "io/writer.h"
 #include "support.h"
 
@@ -283,3 +291,169 @@ Test(writer, many_scratch_writers_share_one_budget_and_one_file)
     peel_scratch_destroy(store);
 }
 
+
+/* A PeelWriteFn: two numbers in their fixed formats. */
+static int numbers_fn(PeelWriter *w, const void *ctx, PeelError *err)
+{
+    (void)ctx, (void)err;
+    peel_writer_num(w, 1.5, 2);
+    peel_writer_puts(w, " ");
+    peel_writer_int(w, -7);
+    return 0;
+}
+
+Test(scratch, a_text_spills_to_the_file_past_its_share_and_gives_its_memory_back)
+{
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/scratch-text", tmp_dir());
+    mkdir(dir, 0777);
+    PeelScratch *store = peel_scratch_create(dir);
+    cr_assert(store);
+    PeelScratchText t = {store, NULL, 0, 0, NULL, 0, 0};
+    char chunk[4096];
+    memset(chunk, 'x', sizeof chunk);
+    size_t n = 0;
+    while (n + sizeof chunk <= PEEL_SCRATCH_MEMORY) {
+        cr_assert_eq(peel_scratch_text_add(&t, chunk, sizeof chunk), 0);
+        n += sizeof chunk;
+    }
+    cr_expect_eq(t.n_ext, 0, "within its share: in memory");
+    cr_expect_geq(peel_scratch_held(store), n);
+    cr_assert_eq(peel_scratch_text_add(&t, chunk, sizeof chunk), 0);
+    n += sizeof chunk;
+    cr_expect(t.n_ext == 1 && t.mem_len == 0, "past it: all of it in one extent of the file");
+    cr_expect_eq(peel_scratch_held(store), 0);
+    cr_expect_eq(peel_scratch_bytes(store), (double)n);
+    char back[16];
+    cr_assert_eq(peel_scratch_read(store, back, sizeof back, (long long)n - 16), 16);
+    cr_expect(!memcmp(back, chunk, sizeof back));
+    peel_scratch_text_free(&t);
+    peel_scratch_destroy(store);
+}
+
+Test(outputs, a_picture_and_a_written_file_appear_at_commit)
+{
+    char png[512], txt[512];
+    snprintf(png, sizeof png, "%s/pic.png", tmp_dir());
+    snprintf(txt, sizeof txt, "%s/pic.txt", tmp_dir());
+    unlink(png);
+    unlink(txt);
+    uint16_t px[6] = {0, 1000, 20000, 30000, 40000, 65535};
+    PeelOutputs o;
+    peel_outputs_init(&o);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_outputs_picture(&o, png, 3, 2, 1, px, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_outputs_write(&o, txt, numbers_fn, NULL, &err), 0, "%s", err.msg);
+    cr_expect(!exists(png) && !exists(txt), "nothing in place before the commit");
+    cr_assert_eq(peel_outputs_commit(&o, &err), 0, "%s", err.msg);
+    peel_outputs_destroy(&o);
+    PeelImage img;
+    char msg[256];
+    cr_assert_eq(peel_image_load(png, &img, msg, sizeof msg), 0, "%s", msg);
+    cr_expect(img.width == 3 && img.height == 2 && img.channels == 1);
+    cr_expect_eq(lrintf(img.pixels[2] * 65535.0f), 20000);
+    peel_image_free(&img);
+    char buf[64] = {0};
+    FILE *f = fopen(txt, "r");
+    cr_assert(f && fgets(buf, sizeof buf, f));
+    fclose(f);
+    cr_expect_str_eq(buf, "1.50 -7");
+}
+
+Test(outputs, a_picture_that_cannot_be_written_names_the_output)
+{
+    char bad[512];
+    snprintf(bad, sizeof bad, "%s/no-such-folder/pic.png", tmp_dir());
+    uint8_t px[3] = {1, 2, 3};
+    PeelOutputs o;
+    peel_outputs_init(&o);
+    PeelError err = {{0}};
+    cr_expect_eq(peel_outputs_picture(&o, bad, 1, 1, 3, px, &err), -1);
+    cr_expect(strstr(err.msg, "no-such-folder/pic.png") && !strstr(err.msg, ".tmp-"), "%s", err.msg);
+    peel_outputs_abort(&o);
+    peel_outputs_destroy(&o);
+}
+
+Test(output_path, every_output_name_is_made_in_one_place)
+{
+    char b[256], k[32];
+    peel_output_path(b, sizeof b, "out", "door", "front", "mask");
+    cr_expect_str_eq(b, "out/door_front_mask.png");
+    peel_output_path(b, sizeof b, "out", "door", "front", "curls.obj");
+    cr_expect_str_eq(b, "out/door_front_curls.obj");
+    peel_output_path(b, sizeof b, NULL, "door", NULL, "inc");
+    cr_expect_str_eq(b, "door.inc");
+    peel_output_path(b, sizeof b, "out", "door", NULL, "_curls.inc");
+    cr_expect_str_eq(b, "out/door_curls.inc");
+    peel_output_path(b, sizeof b, "out", NULL, NULL, "stats.json");
+    cr_expect_str_eq(b, "out/stats.json");
+    peel_mask_kind(k, sizeof k, 1);
+    cr_expect_str_eq(k, "mask");
+    peel_mask_kind(k, sizeof k, 3);
+    cr_expect_str_eq(k, "mask_3");
+}
+
+Test(lock, a_folder_is_written_by_one_run_at_a_time)
+{
+    PeelError err = {{0}};
+    int fd = peel_dir_lock(tmp_dir(), &err);
+    cr_assert_geq(fd, 0, "%s", err.msg);
+    cr_expect_eq(peel_dir_lock(tmp_dir(), &err), -1, "a second lock of the same folder");
+    cr_expect(strstr(err.msg, "another run"), "%s", err.msg);
+    close(fd);
+    fd = peel_dir_lock(tmp_dir(), &err);
+    cr_expect_geq(fd, 0, "free again once closed: %s", err.msg);
+    close(fd);
+    char none[512];
+    snprintf(none, sizeof none, "%s/not-there", tmp_dir());
+    cr_expect_eq(peel_dir_lock(none, &err), -1);
+    cr_expect(strstr(err.msg, "cannot open folder"), "%s", err.msg);
+}
+
+Test(dirs, the_folders_made_are_taken_back_and_only_those)
+{
+    char top[512], deep[600], made[600];
+    snprintf(top, sizeof top, "%s/made", tmp_dir());
+    snprintf(deep, sizeof deep, "%s/a/b", top);
+    mkdir(top, 0777);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_make_dirs(deep, made, sizeof made, &err), 0, "%s", err.msg);
+    char want[600];
+    snprintf(want, sizeof want, "%s/a", top);
+    cr_expect_str_eq(made, want, "the shallowest folder made");
+    cr_assert_eq(peel_make_dirs(deep, made, sizeof made, &err), 0);
+    cr_expect_str_eq(made, "", "nothing made the second time");
+    peel_remove_made_dirs(deep, want);
+    cr_expect(!exists(want) && exists(top), "what was made goes, what was there stays");
+    /* a file in the way */
+    char file[600], under[700];
+    snprintf(file, sizeof file, "%s/file", top);
+    fclose(fopen(file, "w"));
+    snprintf(under, sizeof under, "%s/x", file);
+    cr_expect_eq(peel_make_dirs(under, made, sizeof made, &err), -1);
+    cr_expect(strstr(err.msg, "file/x"), "%s", err.msg);
+}
+
+Test(newfile, a_link_at_the_name_is_replaced_not_written_through)
+{
+    char target[512], link_path[512];
+    snprintf(target, sizeof target, "%s/kept.txt", tmp_dir());
+    snprintf(link_path, sizeof link_path, "%s/planted.txt", tmp_dir());
+    FILE *f = fopen(target, "w");
+    fputs("kept", f);
+    fclose(f);
+    unlink(link_path);
+    cr_assert_eq(symlink(target, link_path), 0);
+    f = peel_open_new(link_path);
+    cr_assert(f);
+    fputs("new", f);
+    fclose(f);
+    struct stat st;
+    cr_assert_eq(lstat(link_path, &st), 0);
+    cr_expect(S_ISREG(st.st_mode), "the link is gone, a new file in its place");
+    char buf[8] = {0};
+    f = fopen(target, "r");
+    cr_assert(f && fgets(buf, sizeof buf, f));
+    fclose(f);
+    cr_expect_str_eq(buf, "kept");
+}

@@ -67,8 +67,8 @@ static int png_load(FILE *f, PeelImage *img, char *msg, int msg_size)
     png_set_user_limits(r->png, PEEL_IMAGE_MAX_SIDE, PEEL_IMAGE_MAX_SIDE);
     png_init_io(r->png, f);
     png_read_info(r->png, r->info);
-    /* palette to RGB, grey below 8 bits to 8, a tRNS chunk to alpha: what
-     * OpenImageIO did, so a texture reads the same through either */
+    /* palette to RGB, grey below 8 bits to 8, a tRNS chunk to alpha: as
+     * OpenImageIO reads a PNG, so a texture reads the same through either */
     png_set_expand(r->png);
     png_set_interlace_handling(r->png);
     png_read_update_info(r->png, r->info);
@@ -255,9 +255,8 @@ static int png_write(const char *path, int w, int h, int channels, int depth,
     png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, depth,
                  channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    /* speed over size: the Up filter at level 1 writes a 4096 x 4096 mask
-     * in 0.4 s; level 6 makes it a quarter smaller in 0.57 s, libpng's
-     * filter search at level 1 is slower and larger than either */
+    /* speed over size: the Up filter at zlib level 1, faster than a
+     * higher level or libpng's filter search (docs/performance.md) */
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_compression_level(png, 1);
     png_write_info(png, info);

@@ -1,8 +1,8 @@
 // The only C++ in peel: OpenImageIO behind one C function, built as the
 // plugin build/peel_oiio.so. peel reads and writes PNG itself (image.c) and
-// loads this plugin only for a texture in another format: linking
-// OpenImageIO pulls in some 260 libraries, which cost about a quarter of a
-// second and 120 MB of resident memory before main even runs.
+// loads this plugin only for a texture in another format: a program linked
+// with OpenImageIO loads its hundreds of libraries, and their time and
+// memory, before main runs (docs/performance.md).
 #include "io/image.h"
 
 #include <OpenImageIO/imageio.h>

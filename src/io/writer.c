@@ -161,8 +161,9 @@ void peel_writer_num(PeelWriter *w, double v, int decimals)
         peel_writer_printf(w, "%.*f", decimals, v);
         return;
     }
-    /* fixed point by hand: printf's float formatting was most of the time
-     * spent writing a mesh2 */
+    /* fixed point by hand: much faster than printf's float formatting, on
+     * which a mesh2's numbers would spend most of their time
+     * (docs/performance.md) */
     fixed(w, llround(x), decimals);
 }
 

@@ -7,7 +7,11 @@
  * surface length is then a length on the object where the map neither
  * stretches nor shrinks. Each triangle's `scale` says how much longer its
  * lengths are on the object, and its `tmetric` how that varies with the
- * direction (for a conformal map, not at all); the grid takes both. */
+ * direction (for a conformal map, not at all); the grid takes both.
+ *
+ * chart.c lays a chart out, chart_obj.c reads one from an OBJ,
+ * chart_shapes.c makes the box, sphere and arc, chart_query.c answers
+ * where a point is, chart_seam.c finds and crosses the seams. */
 #ifndef PEEL_CHART_H
 #define PEEL_CHART_H
 

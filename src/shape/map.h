@@ -1,7 +1,7 @@
 /* From surface coordinates to 3D: the one place where a surface's shape
  * is applied to the geometry peel emits (the mesh sinks, pov.c and the
  * OBJ). A curl vertex is (u, v, height above the surface); its normal is
- * given in the same frame. The flat rectangle of interfaces.md: x = u,
+ * given in the same frame. A plane (the flat rectangle): x = u,
  * y = v, z = -height (paint faces -z, curls rise towards a camera on the
  * -z side); a cylinder: the same wrapped round the y axis. */
 #ifndef PEEL_MAP_H
