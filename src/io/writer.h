@@ -1,4 +1,4 @@
-/* The buffered writer: every output's text goes through one, to a file
+/* The buffered writer: every text output goes through one, to a file
  * or, as a scratch writer, to a scratch store's text (scratch.h), which is
  * later copied into a file writer. Numbers have fixed formats, so the same
  * run gives the same bytes. */
