@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "io/output_path.h"
 #include "out/pov.h"
 
 void peel_pov_frame_prefix(const char *name, int f, int frames, char *buf, size_t n)
