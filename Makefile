@@ -263,7 +263,7 @@ TEST_BIN = $(B)/tests/unit
 $(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) -Itests -Isrc -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
-test: $(TEST_BIN) $(B)/peel
+test: $(TEST_BIN) $(B)/peel stages
 	@B=$(B) sh tests/run.sh
 check: test
 

@@ -14,6 +14,7 @@
 #include "shape/map.h"
 #include "strip/merge.h"
 #include "scene/scene.h"
+#include "run/load.h"
 #include "model/sim.h"
 #include "strip/surface.h"
 #include "model/grid_impl.h" /* white-box: the cells (src/) */

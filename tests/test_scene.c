@@ -251,3 +251,70 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
     peel_scene_clear(&a);
     peel_scene_clear(&b);
 }
+
+/* Text written to DIR/name and read by the scene stage alone (no limits,
+ * no textures) into s: the file's path (write_tmp's buffer). */
+static const char *parse_tmp(const char *name, const char *text, PeelScene *s)
+{
+    const char *path = write_tmp(name, text);
+    PeelSceneOptions o = peel_scene_options_default();
+    PeelError err = {{0}};
+    cr_assert_eq(peel_scene_parse(path, &o, s, &err), 0, "%s", err.msg);
+    return path;
+}
+
+/* The scene stage reads what it can alone; the grid's limits are the
+ * model's (model/limits.h), and peel_scene_read (run/load.h) applies them
+ * before any texture loads, at the place the defs keep. */
+Test(scene, limits_come_after_reading_and_before_textures)
+{
+    const char *huge = "surfaces = ({ name = \"a\";\n"
+                       "  width = 100.0; height = 100.0; cell_size = 0.002;\n"
+                       "  paint = { stress = { texture = { file = \"missing.png\"; }; }; }; });\n";
+    PeelScene s;
+    const char *path = parse_tmp("huge.scene", huge, &s);
+    cr_expect_eq(s.n_surfaces, 1);
+    cr_expect_eq(s.surfaces[0].at.width, 2);
+    cr_expect_eq(s.surfaces[0].at.group, 1);
+    cr_expect_null(s.surfaces[0].paint.stress.texture.image.pixels, "no texture loaded by the reader");
+    peel_scene_clear(&s);
+    PeelSceneOptions o = peel_scene_options_default();
+    PeelError err = {{0}};
+    cr_assert_eq(peel_scene_read(path, &o, &s, &err), -1);
+    cr_expect(strstr(err.msg, "huge.scene:2: surface 'a' would need") != NULL, "%s", err.msg);
+}
+
+Test(scene, a_limit_broken_by_set_names_the_option)
+{
+    const char *sets[] = {"width=1000.0", "cell_size=0.001"};
+    PeelScene s;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ name = \"a\"; });\n", &s, &err, sets, 2), -1);
+    cr_expect(!strncmp(err.msg, "--set: surface 'a' would need", 29), "%s", err.msg);
+    const char *tile[] = {"tile=true", "width=0.21"};
+    cr_assert_eq(load_text("surfaces = ({ name = \"a\";\n height = 0.2; cell_size = 0.02; });\n", &s, &err, tile, 2), -1);
+    cr_expect(!strncmp(err.msg, "--set: surface 'a': a tiled surface", 35), "%s", err.msg);
+}
+
+Test(scene, the_run_memory_points_at_the_surfaces)
+{
+    const char *two = "name = \"two\";\n"
+                      "surfaces = (\n"
+                      "  { name = \"a\"; mask = { width = 16; }; },\n"
+                      "  { name = \"b\"; mask = { width = 16; }; });\n";
+    PeelScene s;
+    const char *path = parse_tmp("two.scene", two, &s);
+    const PeelSurfaceDef *d = &s.surfaces[0];
+    double mb = (peel_grid_bytes(d) + (double)d->mask.width * d->mask.height * 2.0) / (1024.0 * 1024.0);
+    peel_scene_clear(&s);
+    /* one surface fits, two at a time do not */
+    PeelSceneOptions o = peel_scene_options_default();
+    o.max_memory_mb = 1.5 * mb;
+    o.threads = 2;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_scene_read(path, &o, &s, &err), -1);
+    cr_expect(strstr(err.msg, "two.scene:2: the run would need") != NULL, "%s", err.msg);
+    o.threads = 1;
+    cr_assert_eq(peel_scene_read(path, &o, &s, &err), 0, "%s", err.msg);
+    peel_scene_clear(&s);
+}

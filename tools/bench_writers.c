@@ -12,6 +12,7 @@
 #include "strip/merge.h"
 #include "out/pov.h"
 #include "scene/scene.h"
+#include "run/load.h"
 #include "model/sim.h"
 #include "strip/surface.h"
 #include "io/writer.h"

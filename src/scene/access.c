@@ -1,24 +1,19 @@
-/* The public face of a scene (peel.h): loading onto the heap, and what a
- * program reads of a scene and of its surfaces' definitions. */
+/* The public face of a scene (peel.h): its options' defaults, freeing a
+ * loaded scene, and what a program reads of a scene and of its surfaces'
+ * definitions. Loading is run/load.c's: it takes the model's limits too. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "scene/scene.h"
-#include "core/alloc.h"
 
-int peel_scene_load(const char *path, const PeelSceneOptions *opt, PeelScene **out, PeelError *err)
+PeelSceneOptions peel_scene_options_default(void)
 {
-    *out = NULL;
-    PeelScene *scene = calloc(1, sizeof *scene);
-    if (!scene) {
-        peel_error_set(err, path, 0, "out of memory");
-        return -1;
-    }
-    if (peel_scene_read(path, opt, scene, err)) {
-        free(scene);
-        return -1;
-    }
-    *out = scene;
-    return 0;
+    PeelSceneOptions o;
+    memset(&o, 0, sizeof o);
+    o.max_memory_mb = 8192;
+    o.threads = 1;
+    o.load_textures = 1;
+    return o;
 }
 
 void peel_scene_destroy(PeelScene *scene)

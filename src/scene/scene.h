@@ -10,7 +10,7 @@
 /* The definition follows the scene file's groups: each stage takes only
  * its own part (the grid the paint, the simulation sim, and so on). */
 
-/* paint (model.md, Table 1) */
+/* paint (docs/model.md, Table 1) */
 typedef struct PeelPaintDef {
     PeelFieldDef stress;          /* sigma */
     PeelFieldDef strength_break;  /* S_b */
@@ -20,7 +20,7 @@ typedef struct PeelPaintDef {
     PeelFieldDef relax_dist;      /* D_r */
     PeelFieldDef adhesion;        /* S_a */
     PeelFieldDef brittleness;     /* 0 ... 1: how loose a region may be and
-                                   * still break off (flake.h) */
+                                   * still break off (model/flake.h) */
     int strength_crack_line;      /* for messages */
 } PeelPaintDef;
 
@@ -63,7 +63,7 @@ typedef struct PeelMaskDef {
 
 enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH, PEEL_SHAPE_BOX, PEEL_SHAPE_SPHERE };
 
-/* quads along each edge of a sphere's six faces (chart.h) */
+/* quads along each edge of a sphere's six faces (shape/chart.h) */
 #define PEEL_SPHERE_QUADS 24
 
 struct PeelChart;
@@ -77,7 +77,7 @@ typedef struct PeelSurfaceDef {
     double cell_size;      /* h; resolved from "cells" when that is given */
     int cells;             /* cells along the longer side (alternative to cell_size) */
     long long seed;
-    double age;            /* 0 fresh paint ... 1 the whole run (model.md, "Time") */
+    double age;            /* 0 fresh paint ... 1 the whole run (docs/model.md, "Time") */
     double coverage;       /* one wear dial: 0 fresh ... 0.5 as the scene says ... 1 heavy
                             * (folded into age, adhesion and max_cracks when read) */
     int tile;              /* periodic in u and v: cracks cross the edges */
@@ -89,7 +89,7 @@ typedef struct PeelSurfaceDef {
                             * a part is laid out as a chart) */
     double arc_height;     /* such a part's height as given (its chart's is a little less:
                             * the facets are chords) */
-    struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (chart.h), owned by the scene */
+    struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (shape/chart.h), owned by the scene */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */
@@ -101,6 +101,9 @@ typedef struct PeelSurfaceDef {
     PeelMaskDef mask;
     PeelUnit unit;         /* the scene's: every length above is in metres,
                             * read and written in this unit */
+    /* where the scene file gives the surface (PEEL_AT_*, peel_scene_fail):
+     * its group, its 'width' (else the group), its 'tile' (else the group) */
+    struct { int group, width, tile; } at;
 } PeelSurfaceDef;
 
 typedef struct PeelScene {
@@ -112,13 +115,30 @@ typedef struct PeelScene {
     char warnings[8][300];
     int n_surfaces;
     PeelSurfaceDef *surfaces;
+    int surfaces_at;        /* where the file gives 'surfaces' (PEEL_AT_*) */
 } PeelScene;
 
 
-/* peel_scene_load (peel.h) into caller storage: reads, validates and
- * (opt->load_textures) loads; peel_scene_clear frees what it holds. */
-int peel_scene_read(const char *path, const PeelSceneOptions *opt,
-                    PeelScene *scene, PeelError *err);
+/* Where a value came from, for a message: a line of the scene file (or
+ * of an included one, > 0), the file as a whole, or a --set option. */
+enum { PEEL_AT_SET = -1, PEEL_AT_FILE = 0 };
+/* Fills err with "FILE:LINE: what", "FILE: what" or "--set: what" as at
+ * says (file: the scene's path); returns -1. */
+int peel_scene_fail(PeelError *err, const char *file, int at, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+/* Reads a scene file into caller storage and validates what the scene
+ * alone can: every key's type and range, shapes (a mesh's OBJ read), the
+ * derived values resolved, warnings for scales the grid cannot resolve.
+ * No texture is loaded, and the limits that need the grid's knowledge
+ * are the model's (model/limits.h); peel_scene_read (run/load.h) does
+ * all of it. Returns 0, or -1 with a message and nothing held. */
+int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *scene, PeelError *err);
+/* Loads every surface's textures, each file once and shared by the fields
+ * that name it (peel_field_share); *bytes: the pixels loaded. Returns 0 or
+ * -1 with a message naming the texture's key and surface. */
+int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err);
+/* Frees what a scene read into caller storage holds. */
 void peel_scene_clear(PeelScene *scene);
 /* Every parameter at its schema default, derived values resolved as the
  * scene reader resolves them (for tests and programs that build surfaces

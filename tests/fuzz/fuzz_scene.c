@@ -9,6 +9,7 @@
 #include "out/curl.h"
 #include "strip/merge.h"
 #include "scene/scene.h"
+#include "run/load.h"
 #include "model/sim.h"
 #include "strip/surface.h"
 

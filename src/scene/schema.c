@@ -1,0 +1,159 @@
+/* The scene schema's table, and what follows from it alone: a def at its
+ * defaults, and the values that depend on others resolved. */
+#include "scene/schema.h"
+
+#include <stdio.h>
+
+#include "shape/chart.h"
+
+#define F(path, member, def, min, max) \
+    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+#define L(path, member, def, min, max) \
+    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
+#define I(path, member, def, min, max) \
+    {path, PEEL_KEY_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+#define B(path, member, def) \
+    {path, PEEL_KEY_BOOL, offsetof(PeelSurfaceDef, member), def, 0, 1, 0, 0, 0}
+#define FLD(path, member, def, min, max) \
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+#define FLDL(path, member, def, min, max) \
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
+/* a field whose default varies: amplitude, feature size in metres */
+#define FLDN(path, member, def, min, max, amp, scale) \
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale}
+
+/* The order here is the order of --print-scene. */
+const PeelKey peel_schema[] = {
+    L("width", width, 1.0, 1e-6, 1e6),
+    L("height", height, 1.0, 1e-6, 1e6),
+    L("cell_size", cell_size, 0.0, 0.0, 1e6),
+    I("cells", cells, 200, 0, 1000000),
+    I("seed", seed, 1, 0, 4294967295.0),
+    F("age", age, 1.0, 0.0, 1.0),
+    F("coverage", coverage, 0.5, 0.0, 1.0),
+    B("tile", tile, 0),
+    FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
+    /* the defaults make lightly cracked paint (README, "Defaults"): a
+     * gently varying strength, so that the first cracks are spread over
+     * the surface, an adhesion a little below the stress, and a cap */
+    FLDN("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15),
+    FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
+    F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
+    FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
+    FLD("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9),
+    FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
+    I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
+    F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
+    F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
+    F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
+    F("sim.width_scale", sim.width_scale, 0.2, 0.0, 1e6),
+    F("sim.relax_reach", sim.relax_reach, 4.0, 1.0, 100.0),
+    I("sim.max_steps", sim.max_steps, 100000, 1, 100000000),
+    F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),
+    F("merge.adhesion_ratio", merge.adhesion_ratio, 0.5, 0.0, 1e6),
+    F("merge.max_deviation", merge.max_deviation, 0.75, 0.0, 1e6),
+    I("merge.levels", merge.levels, 4, 0, 64),
+    F("curl.theta", curl.theta, 90.0, 0.0, 180.0),
+    I("curl.sections", curl.sections, 3, 1, 64),
+    L("curl.max_poly", curl.max_poly, 0.0, 0.0, 1e6),
+    L("curl.offset", curl.offset, 0.0, 0.0, 1e6),
+    L("curl.taper", curl.taper, 0.0, 0.0, 1e6),
+    L("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
+    L("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
+    L("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
+    I("mask.width", mask.width, 1024, 1, 65536),
+};
+_Static_assert(sizeof peel_schema / sizeof peel_schema[0] == PEEL_SCHEMA_KEYS, "PEEL_SCHEMA_KEYS counts the table");
+
+/* A field key's default (the schema's, when the scene does not name it). */
+PeelFieldDef peel_key_default_field(const PeelKey *k)
+{
+    PeelFieldDef f = peel_field_def_constant(k->def);
+    if (k->noise_amp > 0) {
+        f.noise.enabled = 1;
+        f.noise.amplitude = k->noise_amp;
+        f.noise.scale = k->noise_scale;
+    }
+    return f;
+}
+
+/* Stores a number for a PEEL_KEY_INT or PEEL_KEY_FLOAT key (already range-checked). */
+void peel_key_set_number(PeelSurfaceDef *s, const PeelKey *key, double v)
+{
+    if (key->kind == PEEL_KEY_FLOAT)
+        *(double *)peel_key_member(s, key) = v;
+    else if (key->off == offsetof(PeelSurfaceDef, seed))
+        s->seed = (long long)v;
+    else
+        *(int *)peel_key_member(s, key) = (int)v;
+}
+
+/* The schema path of field f of s (paint.stress). */
+const char *peel_schema_field_path(const PeelSurfaceDef *s, const PeelFieldDef *f)
+{
+    for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++)
+        if (peel_schema[k].kind == PEEL_KEY_FIELD && (const char *)f == (const char *)s + peel_schema[k].off)
+            return peel_schema[k].path;
+    return "?";
+}
+
+/* The paint fields, in schema order (the table says which keys they are),
+ * then those of the layers below. */
+int peel_surface_def_fields(PeelSurfaceDef *s, PeelFieldDef **out)
+{
+    int n = 0;
+    for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++)
+        if (peel_schema[k].kind == PEEL_KEY_FIELD)
+            out[n++] = peel_key_member(s, &peel_schema[k]);
+    for (int l = 0; l + 1 < s->layers; l++)
+        for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++)
+            if (peel_schema[k].kind == PEEL_KEY_FIELD && peel_key_is_paint(&peel_schema[k]))
+                out[n++] = peel_key_paint_member(&s->below[l], &peel_schema[k]);
+    return n;
+}
+
+int peel_surface_def_resolve(PeelSurfaceDef *s)
+{
+    if (s->cell_size <= 0) {
+        if (s->cells <= 0)
+            return -1;
+        s->cell_size = fmax(s->width, s->height) / s->cells;
+    }
+    s->cells = 0;
+    s->wrap[0] = s->tile || (s->shape == PEEL_SHAPE_CYLINDER && !s->chart) || (s->chart && s->chart->wrap);
+    s->wrap[1] = s->tile;
+    /* round a cylinder (or a mesh that closes round): a whole number of
+     * cells, the nearest to the size asked */
+    if (s->wrap[0] && !s->tile) {
+        double n = floor(s->width / s->cell_size + 0.5);
+        s->cell_size = s->width / (n < 2 ? 2 : n);
+    }
+    double h = s->cell_size;
+    if (s->curl.max_poly <= 0)
+        s->curl.max_poly = h * 0.75;
+    if (s->curl.offset <= 0)
+        s->curl.offset = h * 0.02;
+    if (s->curl.taper <= 0)
+        s->curl.taper = h * 6;
+    if (s->curl.min_width <= 0)
+        s->curl.min_width = h;
+    s->mask.height = (int)fmax(1, floor(s->mask.width * s->height / s->width + 0.5));
+    return 0;
+}
+
+PeelSurfaceDef peel_surface_def_default(void)
+{
+    PeelSurfaceDef s;
+    memset(&s, 0, sizeof s);
+    snprintf(s.name, sizeof s.name, "s1");
+    s.unit = peel_unit_metres();
+    for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++) {
+        if (peel_schema[k].kind == PEEL_KEY_FIELD)
+            *(PeelFieldDef *)peel_key_member(&s, &peel_schema[k]) = peel_key_default_field(&peel_schema[k]);
+        else
+            peel_key_set_number(&s, &peel_schema[k], peel_schema[k].def);
+    }
+    s.layers = 1;
+    peel_surface_def_resolve(&s);
+    return s;
+}

@@ -1,0 +1,47 @@
+/* One libconfig setting read as the schema wants it, for the parts of the
+ * scene reader (read.c, shape.c, set.c). */
+#ifndef PEEL_SETTING_H
+#define PEEL_SETTING_H
+
+#include <libconfig.h>
+
+#include "scene/scene.h"
+
+/* What the scene reader carries from setting to setting. */
+typedef struct PeelReader {
+    const char *file;   /* the scene path, for messages */
+    PeelError *err;
+    PeelUnit unit;      /* the scene's units */
+    const char *dir;    /* the scene's folder: textures and meshes are found from it */
+} PeelReader;
+
+/* s's line in the scene file (or an included one); 0 for none (NULL) or
+ * a setting a --set option made. */
+int peel_setting_line(const config_setting_t *s);
+/* Where s came from (peel_scene_fail): its line in the file, PEEL_AT_SET
+ * for a setting a --set option made, PEEL_AT_FILE for none (NULL). */
+int peel_setting_at(const config_setting_t *s);
+/* A message about setting s (NULL: the file as a whole) at
+ * peel_setting_at(s); returns -1. */
+int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* A setting's key as --set and --print-scene name it: its path within the
+ * surface or the defaults group (paint.stress.value), or from the top for
+ * the scene's own keys (name). The FILE:LINE before it says which. */
+void peel_setting_path(const config_setting_t *s, char *buf, size_t n);
+/* A finite number in [min, max]; max >= 1e9 stands for "no upper bound"
+ * (the message says "at least"). Returns 0 or -1 with a message. */
+int peel_setting_get_ranged(PeelReader *c, const config_setting_t *s, double min, double max, double *out);
+/* A length: read in the scene's units (its range too), kept in metres. */
+int peel_setting_get_length(PeelReader *c, const config_setting_t *s, double min_m, double max_m, double *out);
+/* A list of n numbers in [min, max], or of n lengths (length: 1). */
+int peel_setting_get_vec(PeelReader *c, const config_setting_t *s, int n, double min, double max, int length,
+                         double *out);
+/* " (did you mean 'X'?)" in buf for the nearest of the names, when it is
+ * near: within 2 edits, 1 for words of 4 letters or fewer; "" otherwise. */
+void peel_setting_suggest(const char *word, const char *const *names, int n, char *buf, size_t size);
+/* Every member of group g is one of the n names, or -1 with a message
+ * ("unknown key 'x' in WHAT", and a hint). */
+int peel_setting_check_known(PeelReader *c, const config_setting_t *g, const char **names, int n, const char *what);
+
+#endif
