@@ -421,13 +421,12 @@ static int read_top(PeelReader *c, const config_setting_t *root, const PeelScene
     static const char *top_keys[] = {"name", "units", "defaults", "surfaces"};
     if (peel_setting_check_known(c, root, top_keys, 4, "the scene"))
         return -1;
-    c->unit = peel_unit_metres();
+    /* the unit copied from peel_unit_of's table, padding and all, so that
+     * equal defs are equal bytes */
     const config_setting_t *us = config_setting_get_member(root, "units");
-    if (us) {
-        const char *un = config_setting_get_string(us);
-        if (!un || !peel_unit_of(un, &c->unit))
-            return peel_reader_fail(c, us, "'units' must be \"m\", \"cm\", \"mm\" or \"in\"");
-    }
+    const char *un = us ? config_setting_get_string(us) : "m";
+    if (!un || !peel_unit_of(un, &c->unit))
+        return peel_reader_fail(c, us, "'units' must be \"m\", \"cm\", \"mm\" or \"in\"");
     scene->unit = c->unit;
     const char *nm;
     const config_setting_t *ns = config_setting_get_member(root, "name");
@@ -496,7 +495,7 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     config_t cfg;
     if (open_scene(path, scene, &cfg, err))
         return -1;
-    PeelReader c = {path, err, peel_unit_metres(), scene->dir};
+    PeelReader c = {.file = path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
     int rc = read_top(&c, config_root_setting(&cfg), opt, scene);
     for (int i = 0; i < opt->n_sets && !rc; i++)
         rc = peel_scene_apply_set(&c, &cfg, opt->sets[i]);

@@ -146,7 +146,7 @@ PeelSurfaceDef peel_surface_def_default(void)
     PeelSurfaceDef s;
     memset(&s, 0, sizeof s);
     snprintf(s.name, sizeof s.name, "s1");
-    s.unit = peel_unit_metres();
+    peel_unit_of("m", &s.unit); /* from the table: no stack bytes in its padding */
     for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++) {
         if (peel_schema[k].kind == PEEL_KEY_FIELD)
             *(PeelFieldDef *)peel_key_member(&s, &peel_schema[k]) = peel_key_default_field(&peel_schema[k]);
