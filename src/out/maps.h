@@ -1,7 +1,7 @@
 /* Pictures of the surface made beside its mask (--export height, normal,
  * distance, state): a 16-bit height map (displacement-ready), a normal
  * map of that height, a 16-bit distance to the nearest crack edge, and a
- * 16-bit state map. The values are documented in the README ("Exports"). */
+ * 16-bit state map. The values are documented in docs/simulator.md ("Exports"). */
 #ifndef PEEL_MAPS_H
 #define PEEL_MAPS_H
 

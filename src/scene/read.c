@@ -243,7 +243,7 @@ static int read_layers(PeelReader *c, const config_setting_t *g, const config_se
     return 0;
 }
 
-/* The wear dial (README, "Defaults"): below one half it is the age (0: fresh
+/* The wear dial (docs/reference.md, "Defaults"): below one half it is the age (0: fresh
  * paint, 0.25: half the scene's run, a few narrow cracks); above, the
  * scene's whole run with weaker adhesion and more cracks, up to 0.8 x the
  * adhesion and 2.5 x max_cracks at 1 (heavy peeling). Folded into those
@@ -357,7 +357,7 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
         peel_printable(s->mesh_file, shown, sizeof shown);
         snprintf(scene->warnings[scene->n_warnings++], sizeof scene->warnings[0],
                  "surface '%s': the uvs of '%s' stretch %.0f %% of its area over %g x more one way than the other, so "
-                 "its cells are that much longer one way on the object (README, \"Shapes\")",
+                 "its cells are that much longer one way on the object (docs/reference.md, \"Shapes\")",
                  s->name, shown, 100 * s->chart->anisotropic, PEEL_STRETCHED);
     }
     /* on a chart, D_r is shortest on it where it is most stretched */

@@ -33,7 +33,7 @@ const PeelKey peel_schema[] = {
     F("coverage", coverage, 0.5, 0.0, 1.0),
     B("tile", tile, 0),
     FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
-    /* the defaults make lightly cracked paint (README, "Defaults"): a
+    /* the defaults make lightly cracked paint (docs/reference.md, "Defaults"): a
      * gently varying strength, so that the first cracks are spread over
      * the surface, an adhesion a little below the stress, and a cap */
     FLDN("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15),
