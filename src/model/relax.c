@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "core/alloc.h"
+#include "shape/chart.h"
 
 /* Left bisector at P(i) of the growing crack. */
 static PeelVec2 grow_bisector(const Grow *c, int i)
@@ -144,6 +145,7 @@ typedef struct {
     Dir dir;
     double dr;
     double strip;
+    int across; /* seams crossed so far (march_cross) */
 } March;
 
 /* The release direction and D_r of march m, and how far it reaches; 0
@@ -214,7 +216,7 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
         for (int sd = 0; sd < 2; sd++)
             g->loose[2 * (size_t)ci + sd] = 0, g->nloose[2 * (size_t)ci + sd] = 0;
     *seen = mark;
-    double shear = 1 - d / m->dr;
+    double shear = m->across ? 0 : 1 - d / m->dr; /* no paint loosened across a seam */
     if (m->pass == PASS_TENTATIVE) {
         if (c->detached == PEEL_CELL_ATTACHED && shears_off(c, &m->dir, shear))
             mark_fresh(s, ci);
@@ -245,6 +247,48 @@ static void march_record_edge(PeelGrid *g, const March *m, double loose)
     }
 }
 
+/* The march crosses a seam of the chart (docs/model.md, "Seams"): the
+ * paint is one film there, so the stress a crack releases is released on
+ * the other side too. Its sample gd along it lies off the chart (off the
+ * rectangle, or in a cell off the chart) and the one before, within 1.5
+ * cells of a seam, heads out across it: the march goes on from the
+ * matching point of the other edge (taken as met half a step back, where
+ * the samples leave the chart), its way and the direction it releases
+ * turned as the seam turns them, so that gd still counts its length.
+ * from: the cell of the sample before. At most two seams a march (a
+ * cube's corner). Returns 1 when it crossed (m->q, m->r moved). */
+static int march_cross(const Sim *s, March *m, int from, double gd, double step)
+{
+    const PeelGrid *g = s->g;
+    PeelVec2 q2, r2;
+    PeelVec2 last = peel_v2_add(m->q, peel_v2_scale(m->r, gd - step));
+    if (m->across >= 2)
+        return 0;
+    /* most cells have no seam near: asked once a cell (a seam within
+     * 1.5 cells of a point of it lies within 2.25 of its centre, and one
+     * of the four axis ways heads out across it) */
+    unsigned char *near = &s->seam_near[from];
+    if (!*near) {
+        PeelVec2 c = peel_grid_cell_centre(g, from), ax[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        *near = 1;
+        for (int k = 0; k < 4 && *near == 1; k++)
+            if (peel_chart_cross_seam(g->chart, c, ax[k], 2.25 * g->h, &q2, &r2))
+                *near = 2;
+    }
+    if (*near == 1 || !peel_chart_cross_seam(g->chart, last, m->r, 1.5 * g->h, &q2, &r2))
+        return 0;
+    /* the turn of the way on the object, given to the released direction */
+    const float *mt = peel_grid_metric_at(g, last), *mt2 = peel_grid_metric_at(g, q2);
+    PeelVec2 ro = mt ? peel_metric_to_object(mt, m->r) : m->r, ro2 = mt2 ? peel_metric_to_object(mt2, r2) : r2;
+    double turn = atan2(ro.x * ro2.y - ro.y * ro2.x, peel_v2_dot(ro, ro2));
+    m->dir = dir_of(m->dir.angle + turn);
+    double gx = fmax(0, gd - 0.5 * step);
+    m->q = peel_v2_sub(q2, peel_v2_scale(r2, gx));
+    m->r = r2;
+    m->across++;
+    return 1;
+}
+
 /* One march from q along r (unit). The effective distance d grows only
  * through attached cells; each cell is released once per crack side, and
  * the march returns the deformation integrated along it (the stress each
@@ -273,8 +317,19 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
     double run = 0, loose = 0;
     m.strip = pass == PASS_APPLY && side != TIP_SIDE ? LOOSE_NULL * *edge : 0;
     int open = side != TIP_SIDE; /* still in the loose strip */
+    /* from: the cell of the sample before, when it was on the chart */
+    int seams = s->seam_near != NULL, from = -1;
     for (double gd = 0; gd <= reach; gd += step) {
-        int ci = peel_grid_cell_at(g, peel_v2_add(q, peel_v2_scale(r, gd)));
+        int ci = peel_grid_cell_at(g, peel_v2_add(m.q, peel_v2_scale(m.r, gd)));
+        if (seams) {
+            int off = ci < 0 || peel_grid_off_chart(g, ci);
+            if (off && from >= 0 && march_cross(s, &m, from, gd, step)) {
+                ci = peel_grid_cell_at(g, peel_v2_add(m.q, peel_v2_scale(m.r, gd)));
+                off = ci < 0 || peel_grid_off_chart(g, ci);
+                open = 0; /* the loose strip ends at the seam */
+            }
+            from = off ? -1 : ci;
+        }
         if (ci < 0)
             break;
         PeelCell *c = &g->cells[ci];
@@ -312,8 +367,11 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
         return sum;
     if (pass == PASS_TENTATIVE)
         *edge = loose;
-    else
+    else {
+        /* the loose strip lies before any seam the march crossed */
+        m.q = q, m.r = r;
         march_record_edge(g, &m, loose);
+    }
     return sum;
 }
 

@@ -48,6 +48,7 @@ static void sim_free(Sim *s)
     free(s->pre);
     free(s->edge);
     free(s->onward);
+    free(s->seam_near);
     peel_network_free(&s->own_net);
 }
 
@@ -67,6 +68,9 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     s->net = &s->own_net;
     s->st = &s->own_st;
     s->pre = malloc(sizeof *s->pre * PEEL_DIRS * (size_t)grid->nx * (size_t)grid->ny);
+    if (grid->chart && grid->chart->n_seams && s->pre &&
+        !(s->seam_near = calloc((size_t)grid->nx * (size_t)grid->ny, 1)))
+        s->pre = (free(s->pre), NULL);
     if (!s->pre) {
         free(ps);
         peel_error_set(err, NULL, 0, "out of memory for the simulation");

@@ -67,6 +67,9 @@ typedef struct {
     const PeelSimDef *def;
     Onward *onward;    /* cracks to go on across seams */
     int n_onward, cap_onward;
+    unsigned char *seam_near; /* a chart with seams: per cell, whether a seam may lie
+                               * within reach of a march leaving the chart from it
+                               * (0 not yet asked, 1 none, 2 maybe; relax.c) */
     PeelNetwork *net;
     PeelRng rng;
     Grow cur;
