@@ -100,12 +100,12 @@ POVQ = +Q9 +A0.05 +AM2 +R3 +WT1
 endif
 # Materials per figure, unless PAINT= or BASE= is given.
 FIGURES = door door_close shutters shutters_close wall wall_close
-paint_door = gloss
-base_door = wood
-paint_shutters = weathered
-base_shutters = wood
-paint_wall = weathered
-base_wall = plaster
+paint_door = chalkgreen
+base_door = oldwood
+paint_shutters = chalkblue
+base_shutters = oldwood
+paint_wall = rollerpaint
+base_wall = limeplaster
 paint_primer = gloss
 base_primer = wood
 paint_wallpaper = weathered
@@ -175,6 +175,7 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -m 755 tools/render.sh '$(DESTDIR)$(PREFIX)/bin/peel-render'
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(PREFIX)/lib/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/peel.inc'
+	install -m 644 povray/daylight.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/daylight.inc'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(PREFIX)/share/peel/povray/materials/'
 	install -m 644 LICENSE '$(DESTDIR)$(PREFIX)/share/peel/LICENSE'
 	@echo "peel: installed into $(DESTDIR)$(PREFIX): render with +L$(PREFIX)/share/peel/povray"

@@ -1,6 +1,7 @@
 // scenes/crate.scene: a painted crate on a floor, a box shape (make crate.png).
 #version 3.7;
 #include "peel.inc"
+#include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
 #include Peel_Paint_File
@@ -8,8 +9,6 @@
 #include Peel_Inc("crate")
 global_settings { assumed_gamma 1.0 }
 camera { location <-0.45, 0.75, -0.95> look_at <0.25, 0.16, 0.2> angle 40 right x * image_width / image_height }
-light_source { <-1.5, 2.5, -2.0> color rgb 1.3 area_light <0.3, 0, 0>, <0, 0.3, 0>, 3, 3 adaptive 0 }
-light_source { <2.0, 1.0, -1.5> color rgb 0.35 shadowless }
-background { rgb <0.5, 0.55, 0.6> }
-plane { y, 0 pigment { rgb <0.35, 0.33, 0.3> } finish { diffuse 0.8 } }
+Peel_Daylight(45, 38)
+object { Peel_Ground(<-20, -20>, <20, 20>) }
 object { crate_crate_Object(Peel_Paint, Peel_Base, Peel_Underside) }

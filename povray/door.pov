@@ -1,15 +1,16 @@
 // A painted garage door of six panels, cracked and peeling (Figure 8).
 // Render with `make door.png` (PAINT=, BASE=, WIDTH=, HEIGHT=, QUALITY=).
 #version 3.7;
-// a little grime in and around the cracks, from the distance maps that
-// make's simulation writes (build/peel --export distance; peel.inc)
-#ifndef (Peel_Grime) #declare Peel_Grime = 0.45; #end
-#ifndef (Peel_Grime_Reach) #declare Peel_Grime_Reach = 0.15; #end
+// dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.92; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.005; #end
 #include "peel.inc"
+#include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
 // with +HI; without it, the defaults below.
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkgreen.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("door")
@@ -21,14 +22,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   // a close view of the upper middle panel, light grazing from the left so
   // the curls cast shadows and the wood shows in the cracks
   camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
-  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 0 }
-  light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
+  Peel_Daylight(58, 30)
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
-  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
-  light_source { <4.0, 2.0, -6.0> color rgb 0.3 shadowless }
+  Peel_Daylight(40, 38)
 #end
-background { rgb <0.55, 0.62, 0.70> }
 
 // panel positions: three columns, two rows, in a 2.4 x 2.1 door
 #declare Door_Panel_X = array[6] {0.10, 0.85, 1.60, 0.10, 0.85, 1.60}
@@ -62,6 +60,6 @@ union {
   }
 #end
 
-// the wall around it and the ground
-box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> pigment { rgb <0.62, 0.58, 0.52> } normal { granite 0.2 scale 0.05 } finish { diffuse 0.8 } }
-plane { y, 0 pigment { rgb <0.35, 0.34, 0.32> } normal { granite 0.3 scale 0.1 } }
+// the rendered wall around it and the concrete it stands on
+box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> texture { Peel_Render_Wall } }
+object { Peel_Ground(<-20, -20>, <20, 20>) }

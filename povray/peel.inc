@@ -83,18 +83,80 @@
   #end
 #end
 
+// Crevices: with Peel_Crevice > 0 (0 .. 1, how dark) the base darkens
+// inside the cracks as the paint closes round it: a narrow crack is dark
+// (the shadow of its walls and the dirt inside), the middle of a wide
+// opening or of the bare wood under a peel is lighter, its lips darker.
+// With Peel_Lips > 0 (0 .. 1) the paint is dirty along the lips, within
+// Peel_Crevice_Radius (metres, default 2.5 mm) of the crack's edge, and
+// nowhere else (no halo). Both read the mask only: the fraction of paint
+// round each point, the mask looked up on two rings (12 samples) of that
+// radius and half of it.
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0; #end
+// Thickness: with Peel_Thickness > 0 (metres; 0.0003 is curl.thickness's
+// default) a flat surface's paint is a layer that thick, a height field of
+// the mask over the board, so that an opening has a step at its lips that
+// catches the light or casts a shadow into the crack. Worth it up close
+// only (the figures' close views): from afar the step is far below a pixel.
+#ifndef (Peel_Thickness) #declare Peel_Thickness = 0; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.03, 0.027, 0.024>; #end
+#ifndef (Peel_Lips_Colour) #declare Peel_Lips_Colour = rgb <0.10, 0.08, 0.06>; #end
+
+// the fraction of paint round a point of the unit square (0 .. 1) through
+// the colour map Map, as a pigment
+#macro Peel_Paint_Near(Mask, Width, Height, Map)
+  #local Peel_R = Peel_Crevice_Radius / Peel_Unit;
+  #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  pigment { pigment_pattern { average pigment_map {
+    #for (Peel_K, 0, 7)
+      [1 Peel_M translate <cos(Peel_K * pi / 4 + 0.3) * Peel_R / Width, sin(Peel_K * pi / 4 + 0.3) * Peel_R / Height, 0>]
+    #end
+    #for (Peel_K, 0, 3)
+      [1 Peel_M translate <cos(Peel_K * pi / 2) * Peel_R / 2 / Width, sin(Peel_K * pi / 2) * Peel_R / 2 / Height, 0>]
+    #end
+  } } color_map { Map } }
+#end
+
+// T (in unit-square coordinates: already scaled) with the crevice's dark
+// layer over it, or the lips' dirt (Lips = 1)
+#macro Peel_Creviced(T, Mask, Width, Height, Lips)
+  #if (Lips)
+    #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
+  #else
+    #local Peel_Map = color_map { [0.0 Peel_Crevice_Colour transmit 1 - Peel_Crevice * 0.3] [0.25 Peel_Crevice_Colour transmit 1 - Peel_Crevice * 0.75] [0.5 Peel_Crevice_Colour transmit 1 - Peel_Crevice] }
+  #end
+  #local Peel_Dirt = Peel_Paint_Near(Mask, Width, Height, Peel_Map)
+  texture { T } texture { pigment { Peel_Dirt } }
+#end
+
 #macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
   #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask)
   #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask)
-  box { <0, 0, 0>, <Width, Height, Peel_Depth>
-    texture {
-      // the mask covers the unit square, row 0 at y = 1; once: no wrap
-      image_pattern { png Mask interpolate 2 once }
-      // the inner textures are scaled back so that they keep scene units
-      texture_map { [0.5 Peel_B] [0.5 Peel_P] }
-      scale <Width, Height, 1>
-    }
+  #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
+  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
+  #local Peel_T = texture {
+    // the mask covers the unit square, row 0 at y = 1; once: no wrap
+    image_pattern { png Mask interpolate 2 once }
+    // the inner textures are scaled back so that they keep scene units
+    texture_map { [0.5 Peel_B] [0.5 Peel_P] }
+    scale <Width, Height, 1>
   }
+  #if (Peel_Thickness > 0)
+    union {
+      box { <0, 0, 0>, <Width, Height, Peel_Depth> }
+      // the paint's own layer: the mask as a height field, the paint
+      // Peel_Thickness proud of the base, its edges a slope one mask pixel
+      // wide (parts below 1 % of the thickness are left out: the box's face
+      // is the base there)
+      height_field { png Mask smooth water_level 0.01
+        rotate -x * 90 scale <Width, Height, Peel_Thickness / Peel_Unit> }
+      texture { Peel_T }
+    }
+  #else
+    box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
+  #end
 #end
 
 #macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)

@@ -3,6 +3,7 @@
 // primer_close.png); PAINT=, BASE= choose the top coat and the base.
 #version 3.7;
 #include "peel.inc"
+#include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
 // with +HI; without it, the defaults below.
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
@@ -19,14 +20,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   // a close view of the upper middle panel, light grazing from the left so
   // the curls cast shadows and the wood shows in the cracks
   camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
-  light_source { <-1.6, 1.4, -0.9> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 0 }
-  light_source { <2.0, 1.0, -2.5> color rgb 0.25 shadowless }
+  Peel_Daylight(58, 30)
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
-  light_source { <-2.5, 4.5, -4.0> color rgb 1.3 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
-  light_source { <4.0, 2.0, -6.0> color rgb 0.3 shadowless }
+  Peel_Daylight(45, 38)
 #end
-background { rgb <0.55, 0.62, 0.70> }
 
 // panel positions: three columns, two rows, in a 2.4 x 2.1 door
 #declare Door_Panel_X = array[6] {0.10, 0.85, 1.60, 0.10, 0.85, 1.60}
@@ -66,5 +64,5 @@ union {
 #end
 
 // the wall around it and the ground
-box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> pigment { rgb <0.62, 0.58, 0.52> } normal { granite 0.2 scale 0.05 } finish { diffuse 0.8 } }
-plane { y, 0 pigment { rgb <0.35, 0.34, 0.32> } normal { granite 0.3 scale 0.1 } }
+box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> texture { Peel_Render_Wall } }
+object { Peel_Ground(<-20, -20>, <20, 20>) }

@@ -2,9 +2,14 @@
 // slats, each slat a surface of scenes/shutters.scene.
 // `make shutters.png` (and shutters_close.png); PAINT=, BASE= as usual.
 #version 3.7;
+// dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.003; #end
 #include "peel.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
+#include "daylight.inc"
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkblue.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("shutters")
@@ -15,16 +20,17 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #if (Shutters_Close)
   camera { location <0.30, 0.52, -0.42> look_at <0.24, 0.62, 0> angle 42 right x * image_width / image_height }
-  light_source { <-1.2, 1.6, -0.8> color rgb 1.5 area_light <0.15, 0, 0>, <0, 0.15, 0>, 3, 3 adaptive 0 }
-  light_source { <1.5, 0.6, -1.5> color rgb 0.3 shadowless }
+  Peel_Daylight(55, 35)
 #else
   camera { location <0.49, 0.70, -2.75> look_at <0.49, 0.70, 0> angle 40 right x * image_width / image_height }
-  light_source { <-1.5, 3.0, -3.0> color rgb 1.4 area_light <0.3, 0, 0>, <0, 0.3, 0>, 3, 3 adaptive 0 }
-  light_source { <3.0, 1.0, -4.0> color rgb 0.3 shadowless }
+  Peel_Daylight(40, 40)
 #end
-background { rgb <0.60, 0.66, 0.72> }
 
 #declare Slat_Tilt = 38;
+// the grain (and the brush marks) run along the slats: the materials' y
+// turned onto x
+#declare Slat_Paint = texture { Peel_Paint rotate z * 90 }
+#declare Slat_Base = texture { Peel_Base rotate z * 90 }
 // one leaf: stiles and rails painted, 20 slats tilted like louvres; the
 // slats are the surfaces named Prefix01 ... Prefix20 of shutters.inc
 #macro Leaf(Prefix, X0)
@@ -38,7 +44,7 @@ background { rgb <0.60, 0.66, 0.72> }
     }
     #for (i, 1, 20)
       object {
-        shutters_Object(Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0))), Peel_Paint, Peel_Base, Peel_Underside)
+        shutters_Object(Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0))), Slat_Paint, Slat_Base, Peel_Underside)
         rotate x * Slat_Tilt translate <0.04, 0.08 + (i - 1) * 0.059, 0.01>
       }
     #end
@@ -48,6 +54,10 @@ background { rgb <0.60, 0.66, 0.72> }
 
 Leaf("l", 0.0)
 Leaf("r", 0.52)
-// dark room behind the louvres, and the wall around
-box { <-0.05, 0, 0.06>, <1.03, 1.40, 0.10> pigment { rgb 0.03 } }
-box { <-2, -1, 0.10>, <3, 3, 0.3> pigment { rgb <0.72, 0.66, 0.58> } normal { granite 0.2 scale 0.05 } }
+// the room behind the louvres, in shade: dim, not black (the light of its
+// other windows, as a faint glow), and the rendered wall around
+box { <-0.05, 0, 0.06>, <1.03, 1.40, 0.10> pigment { rgb <0.10, 0.09, 0.08> } finish { ambient 0 diffuse 0.8 emission rgb <0.035, 0.032, 0.028> } }
+box { <-2, -1, 0.10>, <3, 3, 0.3> texture { Peel_Render_Wall } }
+// a sill of stone under the window, and the ground far below it
+box { <-0.10, -0.06, -0.10>, <1.08, 0.0, 0.10> texture { Peel_Concrete } }
+object { Peel_Ground(<-20, -20>, <20, 20>) translate -y * 1.0 }

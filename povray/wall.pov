@@ -1,9 +1,14 @@
 // Large peels over a painted plaster wall (Figure 10).
 // `make wall.png` (and wall_close.png); PAINT=, BASE= as usual.
 #version 3.7;
+// dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.7; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.45; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.006; #end
 #include "peel.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/plaster.inc"; #end
+#include "daylight.inc"
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/rollerpaint.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/limeplaster.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("wall")
@@ -13,16 +18,15 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Wall_Close) #declare Wall_Close = 0; #end
 #if (Wall_Close)
   camera { location <1.55, 0.35, -0.65> look_at <1.62, 0.52, 0> angle 45 right x * image_width / image_height }
-  light_source { <-1.5, 2.0, -1.0> color rgb 1.5 area_light <0.2, 0, 0>, <0, 0.2, 0>, 3, 3 adaptive 0 }
-  light_source { <2.5, 0.5, -2.0> color rgb 0.25 shadowless }
+  Peel_Daylight(60, 30)
 #else
   camera { location <1.0, 0.75, -2.45> look_at <1.0, 0.75, 0> angle 46 right x * image_width / image_height }
-  light_source { <-2.0, 3.0, -2.5> color rgb 1.4 area_light <0.4, 0, 0>, <0, 0.4, 0>, 3, 3 adaptive 0 }
-  light_source { <3.5, 1.0, -3.0> color rgb 0.3 shadowless }
+  Peel_Daylight(45, 35)
 #end
-background { rgb 0.5 }
 
 object { wall_Object(Peel_Index(wall_Names, "wall"), Peel_Paint, Peel_Base, Peel_Underside) }
-// the rest of the room: skirting board and floor
-box { <-1, -0.12, -0.02>, <3, 0.0, 0.05> pigment { rgb <0.85, 0.84, 0.80> } finish { specular 0.2 } }
-plane { y, -0.12 pigment { rgb <0.40, 0.30, 0.22> } }
+// an outside wall: the rest of it rendered and painted long ago (behind
+// the painted panel), a plinth at its foot, the ground in front
+box { <-3, -0.12, 0.0005>, <5, 4, 0.3> texture { Peel_Render_Wall } }
+box { <-3, -0.12, -0.02>, <5, 0.0, 0.05> texture { Peel_Render_Wall } }
+object { Peel_Ground(<-20, -20>, <20, 20>) translate -y * 0.12 }

@@ -13,11 +13,17 @@ check() { # check "what" command...
   what=$1
   shift
   n=$((n + 1))
+  touch "$T/.start"
   if "$@" >"$T/out.$n" 2>&1; then
     echo "ok $n - $what"
   else
     echo "not ok $n - $what"
     sed 's/^/    /' "$T/out.$n" | tail -15
+    # the reason is often in a log the check wrote (POV-Ray's): its tail
+    find "$T" -name '*.log' -newer "$T/.start" 2>/dev/null | while read -r log; do
+      echo "    -- $log:"
+      tail -8 "$log" | sed 's/^/    /'
+    done
   fi
 }
 
@@ -467,7 +473,7 @@ if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
   # a mask's open area: (m - 0.5) x -1000, clamped, is 1 where it shows
   # what is under its layer; dilated 3x3 for a pixel of grace
   check "layers: rendered, each layer shows only inside the openings of the layers above (to a pixel), and each shows" sh -c "
-    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W1024 +H683 -A +WT2 +L'$OLDPWD/povray' +L. +Oflat.png > pov.log 2>&1 &&
+    cd '$T/ly' && povray -D +I'$top/tests/scenes/layers.pov' +W1024 +H683 -A +WT2 +L'$top/povray' +L. +Oflat.png > pov.log 2>&1 &&
     g=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 --dilate 3x3 \
       flat.png --ch G --subc 0.5 --mulc 1000 --clamp:min=0:max=1 --swap --mulc -1 --addc 1 --mul --printstats | sed -n 's/.*Max: *\\([0-9.]*\\).*/\\1/p') &&
     b=\$(oiiotool layers_board_mask.png --subc 0.5 --mulc -1000 --clamp:min=0:max=1 \
@@ -478,7 +484,7 @@ if command -v povray >/dev/null 2>&1 && [ -f "$T/ly/layers.inc" ]; then
     echo \"outside: layer 2 \$g, layer 3 \$b; shown: \$sg \$sb\" &&
     awk -v g=\"\$g\" -v b=\"\$b\" -v sg=\"\$sg\" -v sb=\"\$sb\" 'BEGIN { exit !(g == 0 && b == 0 && sg > 0.5 && sb > 0.5) }'"
   check "layers: the layered surface renders with its curls" sh -c "
-    cd '$T/ly' && povray -D +I'$OLDPWD/tests/scenes/layers.pov' +W160 +H107 -A +WT2 Declare=Layers_Curls=1 +L'$OLDPWD/povray' +L. +Ocurls.png > pov2.log 2>&1 && test -s curls.png"
+    cd '$T/ly' && povray -D +I'$top/tests/scenes/layers.pov' +W160 +H107 -A +WT2 Declare=Layers_Curls=1 +L'$top/povray' +L. +Ocurls.png > pov2.log 2>&1 && test -s curls.png"
 else
   n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
   n=$((n + 1)); echo "ok $n - # skip the layer renders: no povray"
@@ -670,6 +676,43 @@ POV
     check "$fig, small: another seed fails the same comparison" sh -c "
       idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 '$T/${fig}_alt.png' 'tests/ref/${fig}_small.png'; test \$? -ge 1"
   done
+  # daylight (povray/daylight.inc): radiosity through tools/render.sh, the
+  # samples of the whole picture shared by both bands
+  check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" sh -c "
+    for k in 1 2; do sh tools/render.sh -W 160 -H 120 -L povray -L '$T/fig-door' -I '$T/none.inc' -l '$T/rad'\$k.log povray/door.pov '$T/rad'\$k.png >/dev/null || exit 1; done &&
+    cmp '$T/rad1.png' '$T/rad2.png' && grep -q 'Radiosity samples' '$T/rad1.log' &&
+    oiiotool '$T/rad1.png' --cut 160x119+0+0 '$T/rad1.png' --cut 160x119+0+1 --absdiff -d uint8 -o '$T/radrows.png' && oiiotool --dumpdata '$T/radrows.png' |
+    awk -F'[(): ,]+' '/Pixel/ { r = \$4; d[r] += \$5 + \$6 + \$7 } END {
+      # row r: rows r and r + 1; the bands meet between rows 59 and 60
+      n = 0; k = 0; for (r in d) if (r != 59) { n++; if (d[r] >= d[59]) k++ }
+      printf \"seam %.3f; %d of %d other pairs of rows differ as much or more\\n\", d[59], k, n; exit !(k >= n * 0.1) }'"
+  check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" sh -c "
+    sh tools/render.sh -W 80 -H 60 -D Peel_Radiosity=0 -L povray -L '$T/fig-door' -I '$T/none.inc' povray/door.pov '$T/norad.png' >/dev/null &&
+    sh tools/render.sh -W 80 -H 60 -L povray -L '$T/fig-door' -I '$T/none.inc' povray/door.pov '$T/rad80.png' >/dev/null &&
+    ! cmp -s '$T/norad.png' '$T/rad80.png'"
+  # crevices (peel.inc's Peel_Crevice, Peel_Lips): only cracks and lips darken
+  check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" sh -c "
+    cd '$T/t1' && for c in 0 1; do povray -D +I'$top/tests/scenes/tiny.pov' +O\"cr\$c.png\" +W240 +H160 -A +WT2 \
+      Declare=Peel_Crevice=\$c Declare=Peel_Lips=\$c +L'$top/povray' +L. > \"cr\$c.log\" 2>&1 || exit 1;
+      ! grep -E 'Warning:|Possible' \"cr\$c.log\" || exit 1; done &&
+    lo=\$(oiiotool cr0.png cr1.png --sub --chsum --printstats | sed -n 's/.*Min: *\\([-0-9.e]*\\).*/\\1/p') &&
+    avg=\$(oiiotool cr0.png cr1.png --sub --chsum --printstats | sed -n 's/.*Avg: *\\([-0-9.e]*\\).*/\\1/p') &&
+    same=\$(idiff -fail 0 cr0.png cr1.png | sed -n 's/.*(\\([0-9.]*\\)%).*/\\1/p' | head -1) &&
+    echo \"darker by \$avg on average, at least \$lo; \$same % of pixels changed\" &&
+    awk -v lo=\"\$lo\" -v avg=\"\$avg\" -v same=\"\$same\" 'BEGIN { exit !(lo > -0.02 && avg > 0.002 && same < 50) }'"
+  check "the cracks render darker than the bare base far from them (the door up close, in daylight)" sh -c "
+    povray -D +Ipovray/door_close.pov +O'$T/dc.png' +W160 +H120 -A +WT1 +Lpovray +L'$T/fig-door' +HI'$T/none.inc' Declare=Peel_Crevice=0 > '$T/dc0.log' 2>&1 &&
+    povray -D +Ipovray/door_close.pov +O'$T/dc1.png' +W160 +H120 -A +WT1 +Lpovray +L'$T/fig-door' +HI'$T/none.inc' > '$T/dc1.log' 2>&1 &&
+    a=\$(oiiotool '$T/dc.png' '$T/dc1.png' --sub --chsum --printstats | sed -n 's/.*Avg: *\\([-0-9.e]*\\).*/\\1/p') &&
+    echo \"darker by \$a on average\" && awk -v a=\"\$a\" 'BEGIN { exit !(a > 0.001) }'"
+  # every material of povray/materials/ parses and renders (the new ones and
+  # the old names kept), and declares what its kind must
+  check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" sh -c "
+    for f in povray/materials/*.inc; do m=\$(basename \$f .inc); k=0; grep -q 'declare Peel_Base =' \$f && k=1;
+      printf '#version 3.7;\\n#declare Peel_Material_File = \"materials/%s.inc\";\\n#declare Peel_Kind = %s;\\n' \$m \$k > '$T/mat.inc' &&
+      povray -D +Itests/scenes/material.pov +O'$T/mat_'\$m.png +W64 +H48 -A +WT2 +Lpovray +HI'$T/mat.inc' > '$T/mat_'\$m.log 2>&1 &&
+      ! grep -E 'Warning:|Possible' '$T/mat_'\$m.log || { echo \"material \$m\"; exit 1; }; done &&
+    for m in gloss weathered primer wood plaster metal wallpaper oldwood limeplaster chalkgreen chalkblue rollerpaint; do test -s '$T/mat_'\$m.png || exit 1; done"
   # units: the sign in millimetres renders as in metres, with Peel_Unit
   check "units = \"mm\" with Peel_Unit = 0.001 renders the sign as in metres (board depth, materials); without it, a warning" sh -c "
     povray -D +Itests/scenes/sign.pov +O'$T/sign_m.png' +W160 +H120 -A +WT2 +Lpovray +L'$T/sign_m' > '$T/sm.log' 2>&1 &&

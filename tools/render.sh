@@ -25,6 +25,17 @@
 # curls dear): with -s the split moves to where the last render's bands
 # would have taken the same time. The render date is stripped, so the
 # file's bytes repeat. Nothing is left at OUT unless everything worked.
+#
+# A scene with radiosity (a `radiosity {` block in the .pov or in a file it
+# includes by a literal name found beside it or on the -L folders, as
+# povray/daylight.inc has) is rendered in three processes: first one of one
+# thread over the whole picture, without anti-aliasing, that saves its
+# radiosity samples (Radiosity_To_File; Peel_Rad_Pass = 1 is declared), then
+# the two bands, which load them (Radiosity_From_File; Peel_Rad_Load = 1):
+# both bands start from the same samples of the whole picture, so there is
+# no seam between them and the bytes repeat. A band still adds the few
+# samples its anti-aliasing needs, which depend on its rows: such a picture
+# is always split at half its rows (-s is kept but not used for it).
 set -eu
 me=$(basename "$0")
 usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
@@ -81,6 +92,24 @@ for d in $defs; do set -- "$@" "Declare=$d"; done
 unset IFS
 [ -n "$HI" ] && set -- "$@" "+HI$HI"
 
+# radiosity: a `radiosity {` block in the scene or a file it includes
+rad_scan() { # file depth: 0 when it, or a file it names in #include "...", has one
+  [ "$2" -le 8 ] || return 1
+  grep -q 'radiosity[[:space:]]*{' "$1" 2>/dev/null && return 0
+  for inc in $(sed -n 's/^[[:space:]]*#include[[:space:]]*"\([^" ]*\)".*/\1/p' "$1"); do
+    IFS=$nl
+    for d in "$(dirname "$POV")" $set_libs; do
+      unset IFS
+      [ -f "$d/$inc" ] && { rad_scan "$d/$inc" $(($2 + 1)) && return 0; break; }
+    done
+    unset IFS
+  done
+  return 1
+}
+RAD=
+rad_scan "$POV" 0 && RAD=1
+case $work in *'"'*|*\\*) RAD= ;; esac   # (a name POV-Ray could not read)
+
 band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
          # that cleanup's wait outlasts it)
   f=$1 l=$2 o=$3 g=$4
@@ -90,6 +119,17 @@ band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
 start=$(date +%s.%N)
 if [ "$Q" = draft ] || [ "$H" -lt 2 ]; then
   (band 1 "$H" "$work/a.png" "$work/log.a" "$@") & a=$! b=
+elif [ -n "$RAD" ]; then
+  # the radiosity samples of the whole picture, once, then both bands from them
+  half=$((H / 2))
+  set -- "$@" "Radiosity_File_Name=$work/rad.cache"
+  if ! povray -D +SR1 +ER"$H" +O"$work/pre.png" "$@" -A Declare=Peel_Rad_Pass=1 Radiosity_To_File=on > "$work/log.pre" 2>&1; then
+    tail -n 20 "$work/log.pre" >&2
+    echo "$me: POV-Ray failed on $POV (the radiosity pass)" >&2
+    exit 1
+  fi
+  (band 1 "$half" "$work/a.png" "$work/log.a" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on) & a=$!
+  (band $((half + 1)) "$H" "$work/b.png" "$work/log.b" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on) & b=$!
 else
   # the split: a fraction of the rows the file holds (of this size), else half
   half=$((H / 2))
@@ -108,16 +148,17 @@ if [ -z "$ok" ]; then
   echo "$me: POV-Ray failed on $POV" >&2
   exit 1
 fi
-# rows POV-Ray did not render are black: the sum is the whole picture
+# the first band's rows pasted over the second's (rows POV-Ray did not
+# render are black, or hold its radiosity pretrace's mosaic)
 if [ -n "$b" ]; then
-  oiiotool "$work/a.png" "$work/b.png" --add --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
+  oiiotool "$work/a.png" --cut "${W}x${half}+0+0" "$work/b.png" --paste +0+0 --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
 else
   oiiotool "$work/a.png" --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
 fi
 if [ -n "$LOG" ]; then cat "$work"/log.* > "$LOG"; fi
 # where the bands would have taken the same time: rows cost ta/half above
 # the split and tb/(H-half) below it
-if [ -n "$SPLIT" ] && [ -n "$b" ]; then
+if [ -n "$SPLIT" ] && [ -n "$b" ] && [ -z "$RAD" ]; then
   ta=$(sed -n 's/.*Trace Time: .*(\([0-9.]*\) seconds).*/\1/p' "$work/log.a")
   tb=$(sed -n 's/.*Trace Time: .*(\([0-9.]*\) seconds).*/\1/p' "$work/log.b")
   awk -v w="$W" -v h="$H" -v s="$half" -v ta="${ta:-0}" -v tb="${tb:-0}" 'BEGIN {
