@@ -4,7 +4,7 @@
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.92; #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
-#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.005; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.003; #end
 #include "peel.inc"
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes

@@ -101,7 +101,7 @@
 #ifndef (Peel_Thickness) #declare Peel_Thickness = 0; #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
-#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.03, 0.027, 0.024>; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.06, 0.05, 0.04>; #end
 #ifndef (Peel_Lips_Colour) #declare Peel_Lips_Colour = rgb <0.10, 0.08, 0.06>; #end
 
 // the fraction of paint round a point of the unit square (0 .. 1) through
@@ -119,13 +119,24 @@
   } } color_map { Map } }
 #end
 
+// a colour that darkens what is under it by D (0 .. 1) towards the dirt
+#macro Peel_Crevice_Filter(D)
+  rgbft <1 - D * (1 - Peel_Crevice_Colour.red), 1 - D * (1 - Peel_Crevice_Colour.green), 1 - D * (1 - Peel_Crevice_Colour.blue), 1, 0>
+#end
+
 // T (in unit-square coordinates: already scaled) with the crevice's dark
 // layer over it, or the lips' dirt (Lips = 1)
 #macro Peel_Creviced(T, Mask, Width, Height, Lips)
   #if (Lips)
     #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
   #else
-    #local Peel_Map = color_map { [0.0 Peel_Crevice_Colour transmit 1 - Peel_Crevice * 0.3] [0.25 Peel_Crevice_Colour transmit 1 - Peel_Crevice * 0.75] [0.5 Peel_Crevice_Colour transmit 1 - Peel_Crevice] }
+    // a filter: the base times (1 - darkness), tinted by the dirt's colour
+    // (its grain still shows, darker), and a little of the dirt itself
+    #local Peel_Map = color_map {
+      [0.0 Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+      [0.25 Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+      [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+    }
   #end
   #local Peel_Dirt = Peel_Paint_Near(Mask, Width, Height, Peel_Map)
   texture { T } texture { pigment { Peel_Dirt } }

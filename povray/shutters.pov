@@ -56,7 +56,7 @@ Leaf("l", 0.0)
 Leaf("r", 0.52)
 // the room behind the louvres, in shade: dim, not black (the light of its
 // other windows, as a faint glow), and the rendered wall around
-box { <-0.05, 0, 0.06>, <1.03, 1.40, 0.10> pigment { rgb <0.10, 0.09, 0.08> } finish { ambient 0 diffuse 0.8 emission rgb <0.035, 0.032, 0.028> } }
+box { <-0.05, 0, 0.06>, <1.03, 1.40, 0.10> pigment { rgb <0.10, 0.09, 0.08> } finish { ambient 0 diffuse 0.8 emission rgb <0.06, 0.055, 0.048> } }
 box { <-2, -1, 0.10>, <3, 3, 0.3> texture { Peel_Render_Wall } }
 // a sill of stone under the window, and the ground far below it
 box { <-0.10, -0.06, -0.10>, <1.08, 0.0, 0.10> texture { Peel_Concrete } }

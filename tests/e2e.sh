@@ -779,7 +779,7 @@ POV
     timeout 20 make -s door.png HEIGHT=-5 2>&1 | grep -q 'HEIGHT must be' &&
     make -s door.png QUALITY=bogus 2>&1 | grep -q 'QUALITY must be draft or final'"
   check "PAINT= from the environment is not read (only the command line)" sh -c "
-    cd '$T/proj' && PAINT=primer make -n door.png 2>/dev/null | grep -q 'gloss on wood'"
+    cd '$T/proj' && PAINT=primer make -n door.png 2>/dev/null | grep -q 'chalkgreen on oldwood'"
   check "make door.png renders the door" make -s -j2 -C "$T/proj" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
   # installed, and used from a folder of one's own: a scene with a TIFF
   # texture (the plugin found from bin/) and a .pov that includes peel.inc
@@ -838,7 +838,7 @@ POV
     make -s -C '$T/proj' build/render/plain.settings.inc && ! grep -q 'Peel_Paint_File\|Peel_Base_File' '$T/proj/build/render/plain.settings.inc' &&
     make -s -C '$T/proj' build/render/plain.settings.inc PAINT=primer && grep -q 'Peel_Paint_File = \"materials/primer.inc\"' '$T/proj/build/render/plain.settings.inc' &&
     ! grep -q 'Peel_Base_File' '$T/proj/build/render/plain.settings.inc' &&
-    make -s -C '$T/proj' build/render/door.settings.inc && grep -q 'Peel_Base_File = \"materials/wood.inc\"' '$T/proj/build/render/door.settings.inc' &&
+    make -s -C '$T/proj' build/render/door.settings.inc && grep -q 'Peel_Base_File = \"materials/oldwood.inc\"' '$T/proj/build/render/door.settings.inc' &&
     make -s -C '$T/proj' plain.png WIDTH=64 HEIGHT=48 QUALITY=draft && test -s '$T/proj/plain.png' && rm '$T/proj/plain.png'"
   # an interrupted render leaves no picture, and the next make finishes it
   rm -f "$T/proj/wall.png"

@@ -35,7 +35,9 @@
 # both bands start from the same samples of the whole picture, so there is
 # no seam between them and the bytes repeat. A band still adds the few
 # samples its anti-aliasing needs, which depend on its rows: such a picture
-# is always split at half its rows (-s is kept but not used for it).
+# is always split at half its rows (-s is kept but not used for it). A
+# draft of it (-q draft) is one process of one thread: two threads'
+# radiosity differs from run to run.
 set -eu
 me=$(basename "$0")
 usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
@@ -117,7 +119,11 @@ band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
   exec povray -D +SR"$f" +ER"$l" +O"$o" "$@" > "$g" 2>&1
 }
 start=$(date +%s.%N)
-if [ "$Q" = draft ] || [ "$H" -lt 2 ]; then
+if [ "$Q" = draft ] && [ -n "$RAD" ]; then
+  # radiosity with two threads differs from run to run: one thread, the
+  # same bytes every time (and no bands to join)
+  (band 1 "$H" "$work/a.png" "$work/log.a" "$@" +WT1) & a=$! b=
+elif [ "$Q" = draft ] || [ "$H" -lt 2 ]; then
   (band 1 "$H" "$work/a.png" "$work/log.a" "$@") & a=$! b=
 elif [ -n "$RAD" ]; then
   # the radiosity samples of the whole picture, once, then both bands from them
