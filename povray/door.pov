@@ -4,7 +4,11 @@
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.92; #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
-#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.003; #end
+// the reach of the crevices' darkening: wider from afar, where a crack is
+// a pixel or two and must read as a dark line; up close the wood's grain
+// shows in the wider openings
+#ifndef (Door_Close) #declare Door_Close = 0; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = (Door_Close ? 0.003 : 0.006); #end
 #include "peel.inc"
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes

@@ -87,6 +87,8 @@
 // inside the cracks as the paint closes round it: a narrow crack is dark
 // (the shadow of its walls and the dirt inside), the middle of a wide
 // opening or of the bare wood under a peel is lighter, its lips darker.
+// It is a filter: the base times (1 - darkness), towards
+// Peel_Crevice_Colour, so the base's own grain still shows.
 // With Peel_Lips > 0 (0 .. 1) the paint is dirty along the lips, within
 // Peel_Crevice_Radius (metres, default 2.5 mm) of the crack's edge, and
 // nowhere else (no halo). Both read the mask only: the fraction of paint

@@ -5,7 +5,11 @@
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
-#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.003; #end
+// the reach of the crevices' darkening: wider from afar, where a crack is
+// a pixel or two and must read as a dark line; up close the wood's grain
+// shows in the wider openings
+#ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = (Shutters_Close ? 0.003 : 0.005); #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkblue.inc"; #end
