@@ -1,5 +1,5 @@
 // scenes/flakes.scene: a board of brittle paint, standing on the ground,
-// the pieces that broke off lying in front of it (README, "Flakes").
+// the pieces that broke off lying in front of it (docs/reference.md, "Flakes").
 // make flakes.png (PAINT=, BASE= as for the figures).
 #version 3.7;
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")

@@ -1,4 +1,4 @@
-// The garage door painted twice (scenes/primer.scene, README "Layers"): a
+// The garage door painted twice (scenes/primer.scene, docs/reference.md, "Layers"): a
 // top coat over a primer over the wood. `make primer.png` (and
 // primer_close.png); PAINT=, BASE= choose the top coat and the base.
 #version 3.7;

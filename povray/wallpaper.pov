@@ -1,5 +1,5 @@
 // The wall of paint over wallpaper over plaster (scenes/wallpaper.scene,
-// README "Layers"): the paint peels, the wallpaper shows in its openings,
+// docs/reference.md, "Layers"): the paint peels, the wallpaper shows in its openings,
 // torn in its turn to the plaster. `make wallpaper.png` (and
 // wallpaper_close.png); PAINT=, BASE= choose the top coat and the base.
 #version 3.7;

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Renders one picture with POV-Ray on both cores, the same bytes every run:
 # `make NAME.png` runs it, and it is installed as `peel-render` for a .pov
-# of one's own (see README, "Using peel in your own POV-Ray scene").
+# of one's own (see docs/guide.md, "Using peel in your own POV-Ray scene").
 #
 #   render.sh [options] SCENE.pov OUT.png
 #     -W N, -H N     the size in pixels (default 800 x 600)

@@ -1,5 +1,5 @@
 // Paint: an old striped wallpaper, faded cream and dusty rose, a small
-// green leaf in the cream (a paint layer: under paint, over plaster; README,
+// green leaf in the cream (a paint layer: under paint, over plaster; docs/reference.md,
 // "Layers"). Declares Peel_Wallpaper_Paint and Peel_Wallpaper_Underside (and
 // Peel_Paint and Peel_Underside: the last material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
