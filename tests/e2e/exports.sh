@@ -1,0 +1,55 @@
+# ---- exports: --export obj,height,normal,distance,state ----
+
+fixture_export_all() { sim export-all tests/scenes/tiny.scene --export all; }
+exports_all() {
+  ex=$(fixture_export_all)
+  ex0=$(fixture_tiny)
+  same_files "$ex" "$ex0" tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png
+  for s in a b; do
+    nonempty "$ex/tiny_${s}_curls.obj"
+    for k in height normal distance state; do
+      nonempty "$ex/tiny_${s}_$k.png"
+    done
+  done
+  exits 2 "$PEEL" tests/scenes/tiny.scene --out "$T/ex1" --quiet --export obj,heigth 2>"$T/err"
+  has "$T/err" "'heigth' is none of obj, height, normal, distance, state, all"
+  absent "$T/ex1"
+}
+exports_image_kinds() {
+  need oiiotool
+  ex=$(fixture_export_all)
+  m=$(image_info "$ex/tiny_a_mask.png")
+  echo "$m" | has - '1 channel, uint16 png'
+  for k in height distance state; do
+    [ "$(image_info "$ex/tiny_a_$k.png")" = "$m" ] || fail "tiny_a_$k.png: $(image_info "$ex/tiny_a_$k.png"), not$m"
+  done
+  want=$(echo "$m" | sed 's/1 channel, uint16/3 channel, uint8/')
+  got=$(image_info "$ex/tiny_a_normal.png")
+  [ "$got" = "$want" ] || fail "tiny_a_normal.png:$got, not$want"
+}
+# the OBJ through a standard reader: its triangles are the mesh2's
+exports_obj_read_by_assimp() {
+  need assimp "tools/deps.sh installs assimp-utils"
+  ex=$(fixture_export_all)
+  for s in a b; do
+    faces=$(sed -n "/^#declare tiny_${s}_Curls = mesh2/,/^}/p" "$ex/tiny_curls.inc" |
+      sed -n 's/.*face_indices { \([0-9]*\).*/\1/p')
+    objfaces=$(assimp info "$ex/tiny_${s}_curls.obj" 2>/dev/null | sed -n 's/^Faces: *//p')
+    say "surface $s: mesh2 $faces triangles, OBJ $objfaces"
+    num "$faces" '>' 0
+    [ "$faces" = "$objfaces" ] || fail "surface $s: the OBJ has $objfaces faces, the mesh2 $faces"
+  done
+}
+exports_with_frames() {
+  ex=$(fixture_export_all)
+  simulate "$T/exf" tests/scenes/tiny.scene --frames 2 --export height,obj
+  nonempty "$T/exf/tiny_a_height.png" "$T/exf/tiny_a_curls.obj"
+  if ls "$T/exf/frames/0001" "$T/exf/frames/0002" | grep -e height -e obj >&3; then
+    fail "maps in the frame folders (above)"
+  fi
+  same "$T/exf/tiny_a_height.png" "$ex/tiny_a_height.png"
+}
+check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" exports_all
+check "--export: height, distance and state are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
+check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" exports_obj_read_by_assimp
+check "--export with --frames: the maps of the final state, in the output folder only" exports_with_frames
