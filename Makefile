@@ -342,7 +342,7 @@ clean:
 -include $(wildcard $(B)/obj/*/*.d) $(wildcard $(B)/tests/*.d)
 
 # After a deliberate change of the model or the writers: new golden files
-# and reference image for tests/e2e.sh (look at the picture before committing).
+# and reference images for the end-to-end checks (tests/e2e/) (look at the picture before committing).
 include tests/ref/povray.mk
 refresh-references: $(B)/peel
 	rm -rf build/refresh && $(B)/peel tests/scenes/tiny.scene --out build/refresh --quiet

@@ -1,0 +1,76 @@
+# ---- the look: daylight, dark crevices, materials ----
+
+# povray/daylight.inc: radiosity through tools/render.sh, the samples of
+# the whole picture shared by both bands: the same bytes twice, no seam
+look_daylight_bands() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  for k in 1 2; do
+    sh tools/render.sh -W 160 -H 120 -L povray -L "$door" -I "$T/none.inc" -l "$T/rad$k.log" povray/door.pov "$T/rad$k.png" >/dev/null
+  done
+  same "$T/rad1.png" "$T/rad2.png"
+  has "$T/rad1.log" 'Radiosity samples'
+  oiiotool "$T/rad1.png" --cut 160x119+0+0 "$T/rad1.png" --cut 160x119+0+1 --absdiff -d uint8 -o "$T/radrows.png"
+  oiiotool --dumpdata "$T/radrows.png" >"$T/radrows.txt"
+  # row r: rows r and r + 1 compared; the bands meet between rows 59 and 60
+  awk -F'[(): ,]+' '/Pixel/ { r = $4; d[r] += $5 + $6 + $7 } END {
+    n = 0; k = 0; for (r in d) if (r != 59) { n++; if (d[r] >= d[59]) k++ }
+    printf "seam %.3f; %d of %d other pairs of rows differ as much or more\n", d[59], k, n; exit !(k >= n * 0.1) }' "$T/radrows.txt" >&3
+}
+look_daylight_off() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  sh tools/render.sh -W 80 -H 60 -D Peel_Radiosity=0 -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/norad.png" >/dev/null
+  sh tools/render.sh -W 80 -H 60 -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/rad80.png" >/dev/null
+  differ "$T/norad.png" "$T/rad80.png"
+}
+# peel.inc's Peel_Crevice and Peel_Lips: only the cracks and their lips darken
+look_crevices_only_cracks() {
+  require povray
+  t1=$(fixture_tiny)
+  for c in 0 1; do
+    (cd "$t1" && povray -D +I"$top/tests/scenes/tiny.pov" +O"$T/cr$c.png" +W240 +H160 -A +WT2 \
+      Declare=Peel_Crevice=$c Declare=Peel_Lips=$c +L"$top/povray" +L.) >"$T/cr$c.log" 2>&1 || fail "povray failed"
+    lacks -E "$T/cr$c.log" 'Warning:|Possible'
+  done
+  lo=$(oiiotool "$T/cr0.png" "$T/cr1.png" --sub --chsum --printstats | sed -n 's/.*Min: *\([-0-9.e]*\).*/\1/p')
+  avg=$(oiiotool "$T/cr0.png" "$T/cr1.png" --sub --chsum --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p')
+  changed=$(idiff -fail 0 "$T/cr0.png" "$T/cr1.png" | sed -n 's/.*(\([0-9.]*\)%).*/\1/p' | head -1) || true
+  say "darker by $avg on average, at least $lo; $changed % of pixels changed"
+  num "$lo" ">" -0.02
+  num "$avg" ">" 0.002
+  num "$changed" "<" 50
+}
+look_crevices_door() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  pov "$T/dc0.log" +Ipovray/door_close.pov +O"$T/dc0.png" +W160 +H120 -A +WT1 +Lpovray +L"$door" +HI"$T/none.inc" Declare=Peel_Crevice=0
+  pov "$T/dc1.log" +Ipovray/door_close.pov +O"$T/dc1.png" +W160 +H120 -A +WT1 +Lpovray +L"$door" +HI"$T/none.inc"
+  a=$(oiiotool "$T/dc0.png" "$T/dc1.png" --sub --chsum --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p')
+  say "darker by $a on average"
+  num "$a" ">" 0.001
+}
+# every material of povray/materials/ parses and renders (the new ones and
+# the old names kept), and declares what its kind must
+look_materials() {
+  require povray
+  for f in povray/materials/*.inc; do
+    m=$(basename "$f" .inc)
+    k=0
+    if grep -q 'declare Peel_Base =' "$f"; then k=1; fi
+    printf '#version 3.7;\n#declare Peel_Material_File = "materials/%s.inc";\n#declare Peel_Kind = %s;\n' "$m" "$k" >"$T/mat.inc"
+    pov "$T/mat_$m.log" +Itests/scenes/material.pov +O"$T/mat_$m.png" +W64 +H48 -A +WT2 +Lpovray +HI"$T/mat.inc"
+    lacks -E "$T/mat_$m.log" 'Warning:|Possible'
+  done
+  for m in gloss weathered primer wood plaster metal wallpaper oldwood limeplaster chalkgreen chalkblue rollerpaint; do
+    nonempty "$T/mat_$m.png"
+  done
+}
+check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
+check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
+check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
+check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
+check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
