@@ -174,7 +174,9 @@ build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/pee
 
 # ---- install: make install prefix=... (default /usr/local; PREFIX= too) ----
 # bindir/peel, bindir/peel-render (tools/render.sh: a .pov of one's own on
-# both cores, with datadir/peel/povray on the library path), the plugin in
+# both cores, with datadir/peel/povray on the library path), bindir/peel-film
+# (tools/film.sh: the film of a --frames simulation, rendered by
+# datadir/peel/animate.sh as make NAME.mp4 renders it), the plugin in
 # libdir/peel/ and the POV-Ray side in datadir/peel/povray/ (peel.inc,
 # materials/): for povray itself, put that folder on its library path (+L)
 # or in its povray.ini. The installed tools find the plugin and the POV-Ray
@@ -196,13 +198,15 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -d '$(DESTDIR)$(bindir)' '$(DESTDIR)$(libdir)/peel' '$(DESTDIR)$(datadir)/peel/povray/materials'
 	install -m 755 $(B)/peel '$(DESTDIR)$(bindir)/peel'
 	install -m 755 tools/render.sh '$(DESTDIR)$(bindir)/peel-render'
+	install -m 755 tools/film.sh '$(DESTDIR)$(bindir)/peel-film'
+	install -m 644 tools/animate.sh '$(DESTDIR)$(datadir)/peel/animate.sh'
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc '$(DESTDIR)$(datadir)/peel/povray/peel.inc'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(datadir)/peel/povray/materials/'
 	install -m 644 LICENSE '$(DESTDIR)$(datadir)/peel/LICENSE'
 	@echo "peel: installed into $(DESTDIR)$(prefix): render with +L$(datadir)/peel/povray"
 uninstall:
-	rm -f '$(DESTDIR)$(bindir)/peel' '$(DESTDIR)$(bindir)/peel-render' '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
+	rm -f '$(DESTDIR)$(bindir)/peel' '$(DESTDIR)$(bindir)/peel-render' '$(DESTDIR)$(bindir)/peel-film' '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
 	rm -rf '$(DESTDIR)$(datadir)/peel'
 	-rmdir '$(DESTDIR)$(libdir)/peel' 2>/dev/null
 
@@ -321,8 +325,8 @@ help:
 	@echo "  make test          every test; ends with 'N passed, N failed' (make check: the same)"
 	@echo "  make stages        check that every include follows the stages' order (src/core ... src/run)"
 	@echo "  make test-alloc    the allocation-failure test (every allocation failing in turn)"
-	@echo "  make install       prefix=$(prefix) (or PREFIX=; DESTDIR= to stage): bin/peel, lib/peel/peel_oiio.so,"
-	@echo "                     share/peel/povray/ (make uninstall)"
+	@echo "  make install       prefix=$(prefix) (or PREFIX=; DESTDIR= to stage): bin/peel, bin/peel-render,"
+	@echo "                     bin/peel-film, lib/peel/peel_oiio.so, share/peel/povray/ (make uninstall)"
 	@echo "  make refresh-references  new golden files and reference images after a deliberate change"
 	@echo "  make deps          install the Debian packages peel needs (as root)"
 	@echo "  make clean         remove build/ and the rendered pictures"

@@ -83,4 +83,57 @@ else
   echo "not ok - $rbad failing renames handled badly (or the last run did not replace the outputs)"
   rbad=$((rbad + 1))
 fi
-[ $bad -eq 0 ] && [ $rbad -eq 0 ]
+# the same for a commit that also removes an earlier run's frames (stale:
+# the run has none): each rename failing in turn, the stale frames' moves
+# aside first, leaves the folder as it was, frames and all
+"$PEEL" tests/scenes/alloc.scene --out "$T/rs" --quiet --threads 1 --frames 2 2>/dev/null
+cp -r "$T/rs" "$T/rs.before"
+sbad=0
+n=1
+status=1
+while [ $n -le 200 ]; do
+  PEEL_FAIL_RENAME=$n "$PEEL" tests/scenes/alloc.scene --out "$T/rs" --quiet --threads 1 --seed 5 2>"$T/err"
+  status=$?
+  [ $status -eq 0 ] && break
+  if [ $status -ne 1 ] || ! grep -q -e 'cannot rename into place' -e 'cannot remove' "$T/err" || grep -q "Sanitizer" "$T/err"; then
+    echo "not ok - rename $n with stale frames: exit $status"; head -5 "$T/err" | sed 's/^/    /'; sbad=$((sbad + 1))
+  elif ! diff -r "$T/rs" "$T/rs.before" > /dev/null || [ -n "$(find "$T/rs" -name '.tmp-*')" ]; then
+    echo "not ok - rename $n with stale frames: the folder changed or something was left:"
+    diff -r "$T/rs" "$T/rs.before" | head -5 | sed 's/^/    /'; find "$T/rs" -name '.tmp-*' | sed 's/^/    /'
+    sbad=$((sbad + 1))
+  fi
+  [ $sbad -ge 5 ] && break
+  n=$((n + 1))
+done
+if [ $status -eq 0 ] && [ $sbad -eq 0 ] && [ $n -gt 8 ] && [ ! -e "$T/rs/frames" ] && [ ! -e "$T/rs/frames.inc" ]; then
+  echo "ok - each of the $((n - 1)) renames of a commit removing stale frames failed in turn: exit 1, the folder kept, frames and all"
+else
+  echo "not ok - $sbad failing renames with stale frames handled badly (or the last run did not remove them: exit $status, $n)"
+  sbad=$((sbad + 1))
+fi
+# and every allocation of that run failing in turn (the stale files'
+# list among them): exit 1, one message, no leak, the folder as it was
+total=$(cp -r "$T/rs.before" "$T/ra" && PEEL_FAIL_ALLOC=0 "$PEEL" tests/scenes/alloc.scene --out "$T/ra" --quiet --threads 1 2>&1 |
+        sed -n 's/^allocations: //p')
+abad=0
+n=1
+while [ $n -le "${total:-0}" ]; do
+  rm -rf "$T/ra" && cp -r "$T/rs.before" "$T/ra"
+  PEEL_FAIL_ALLOC=$n "$PEEL" tests/scenes/alloc.scene --out "$T/ra" --quiet --threads 1 2>"$T/err"
+  status=$?
+  if grep -q "Sanitizer" "$T/err" || { [ $status -ne 0 ] && { [ $status -ne 1 ] || [ "$(wc -l < "$T/err")" -ne 1 ]; }; }; then
+    echo "not ok - allocation $n with stale frames: exit $status"; head -10 "$T/err" | sed 's/^/    /'; abad=$((abad + 1))
+  elif [ $status -ne 0 ] && ! diff -r "$T/ra" "$T/rs.before" > /dev/null; then
+    echo "not ok - allocation $n with stale frames: the folder changed"; diff -r "$T/ra" "$T/rs.before" | head -5 | sed 's/^/    /'
+    abad=$((abad + 1))
+  fi
+  [ $abad -ge 5 ] && break
+  n=$((n + 1))
+done
+if [ -n "$total" ] && [ $abad -eq 0 ]; then
+  echo "ok - each of the $total allocations of a run removing stale frames failed in turn: exit 1, one message, no leak, the folder kept"
+else
+  echo "not ok - $abad failing allocations with stale frames handled badly"
+  abad=$((abad + 1))
+fi
+[ $bad -eq 0 ] && [ $rbad -eq 0 ] && [ $sbad -eq 0 ] && [ $abad -eq 0 ]

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Runs every test: the Criterion unit and behaviour tests, then the
 # end-to-end checks of tests/e2e.sh (simulator, golden files, POV-Ray,
-# image comparisons). Ends with "N passed, N failed".
+# image comparisons) and tests/e2e_frames.sh (--frames: the run's bound,
+# stale frames, frames.inc's names). Ends with "N passed, N failed".
 B=${B:-build}
 # leaks that are the libraries', not peel's (see the file), for SANITIZE=1 builds
 # the unit tests read a non-PNG texture through the OpenImageIO plugin
@@ -26,13 +27,17 @@ if [ -z "$line" ]; then
 fi
 rm -f "$out"
 
-e2e=$(mktemp)
-B="$B" sh tests/e2e.sh >"$e2e" 2>&1
-cat "$e2e"
-ep=$(grep -c "^ok " "$e2e")
-ef=$(grep -c "^not ok " "$e2e")
-passed=$((passed + ep))
-failed=$((failed + ef))
-rm -f "$e2e"
+# each end-to-end file prints "ok N - ..." / "not ok N - ..." lines
+for script in tests/e2e.sh tests/e2e_frames.sh; do
+  e2e=$(mktemp)
+  B="$B" sh "$script" >"$e2e" 2>&1
+  echo "# $script"
+  cat "$e2e"
+  ep=$(grep -c "^ok " "$e2e")
+  ef=$(grep -c "^not ok " "$e2e")
+  passed=$((passed + ep))
+  failed=$((failed + ef))
+  rm -f "$e2e"
+done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -112,6 +112,84 @@ static int entries(const char *dir)
     return system(cmd) != 0;
 }
 
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    cr_assert(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+Test(writer, files_removed_by_a_commit_go_with_it_or_stay)
+{
+    char dir[512], stale[600], keep[600], out[600], tmp[4096];
+    snprintf(dir, sizeof dir, "%s/stale", tmp_dir());
+    cr_assert_eq(mkdir(dir, 0777), 0);
+    snprintf(stale, sizeof stale, "%s/old.txt", dir);
+    snprintf(keep, sizeof keep, "%s/mine.txt", dir);
+    snprintf(out, sizeof out, "%s/out.txt", tmp_dir());
+    write_text(stale, "stale");
+    PeelOutputs o;
+    peel_outputs_init(&o);
+    PeelError err = {{0}};
+
+    /* a commit that fails (a folder in an output's place) removes nothing */
+    char blocked[600], blocked_tmp[4096];
+    snprintf(blocked, sizeof blocked, "%s/blocked", tmp_dir());
+    cr_assert_eq(mkdir(blocked, 0777), 0);
+    cr_assert_eq(peel_outputs_add(&o, out, tmp, sizeof tmp), 0);
+    write_text(tmp, "new");
+    cr_assert_eq(peel_outputs_add(&o, blocked, blocked_tmp, sizeof blocked_tmp), 0);
+    write_text(blocked_tmp, "new");
+    cr_expect_eq(peel_outputs_bytes(&o), 0, "the bytes are counted by peel_outputs_write and _picture");
+    cr_assert_eq(peel_outputs_remove(&o, stale), 0);
+    cr_assert_eq(peel_outputs_remove_dir(&o, dir), 0);
+    cr_expect_neq(peel_outputs_commit(&o, &err), 0);
+    cr_expect(exists(stale) && exists(dir) && !exists(out) && !exists(tmp) && !exists(blocked_tmp));
+    cr_expect_eq(entries(dir), 1, "the stale file stays in its folder");
+
+    /* one that works removes the file, and the folder where it is empty */
+    cr_assert_eq(peel_outputs_add(&o, out, tmp, sizeof tmp), 0);
+    write_text(tmp, "new");
+    write_text(keep, "mine");
+    cr_assert_eq(peel_outputs_remove(&o, stale), 0);
+    cr_assert_eq(peel_outputs_remove_dir(&o, dir), 0);
+    cr_assert_eq(peel_outputs_commit(&o, &err), 0, "%s", err.msg);
+    cr_expect(exists(out) && !exists(stale) && exists(keep), "the file goes, the folder holding another stays");
+    cr_expect_eq(entries(dir), 1);
+    unlink(keep);
+    cr_assert_eq(peel_outputs_add(&o, out, tmp, sizeof tmp), 0);
+    write_text(tmp, "newer");
+    cr_assert_eq(peel_outputs_remove_dir(&o, dir), 0);
+    cr_assert_eq(peel_outputs_commit(&o, &err), 0, "%s", err.msg);
+    cr_expect(!exists(dir), "an empty folder goes");
+    peel_outputs_destroy(&o);
+}
+
+static int write_hello(PeelWriter *w, const void *ctx, PeelError *err)
+{
+    (void)ctx, (void)err;
+    peel_writer_puts(w, "hello\n");
+    return 0;
+}
+
+Test(writer, the_outputs_bytes_are_counted_as_written)
+{
+    char a[512], b[512];
+    snprintf(a, sizeof a, "%s/a.txt", tmp_dir());
+    snprintf(b, sizeof b, "%s/b.png", tmp_dir());
+    PeelOutputs o;
+    peel_outputs_init(&o);
+    PeelError err = {{0}};
+    cr_assert_eq(peel_outputs_write(&o, a, write_hello, NULL, &err), 0, "%s", err.msg);
+    cr_expect_eq(peel_outputs_bytes(&o), 6);
+    uint16_t px[4] = {0, 65535, 0, 65535};
+    cr_assert_eq(peel_outputs_picture(&o, b, 2, 2, 1, px, &err), 0, "%s", err.msg);
+    cr_expect_gt(peel_outputs_bytes(&o), 6 + 8, "the picture's file, header and all");
+    peel_outputs_abort(&o);
+    peel_outputs_destroy(&o);
+}
+
 /* Fills a scratch writer with n digits, i % 10 for i = 0..n-1. */
 static void digits(PeelWriter *s, int n)
 {

@@ -11,6 +11,9 @@
 #   FPS      frames a second of the video
 #   WIDTH, HEIGHT, POVQ, SETTINGS   the picture's size, quality options and
 #            settings header, as for NAME.png
+#   WORK, POVRAY   where the frames are rendered (default build/render) and
+#            peel.inc's folder (default povray), for peel-film (tools/film.sh)
+# Its arguments, if any, go to POV-Ray (peel-film's -L and -D).
 #
 # Two POV-Ray processes render half the frames each, one thread each, so
 # that both cores work and every frame's bytes are the same from run to run
@@ -21,7 +24,7 @@ set -eu
 : "${POV:?}" "${SIM:?}" "${FRAMES:?}" "${OUT:?}" "${FPS:=12}" "${WIDTH:?}" "${HEIGHT:?}" "${SETTINGS:?}"
 POVQ=${POVQ:-}
 name=$(basename "$OUT")
-work=build/render/anim.$$
+work=${WORK:-build/render}/anim.$$
 mkdir -p "$work"
 # on any exit: stop the renders, wait until they are gone, then remove
 # their frames (a POV-Ray still writing would leave the folder behind)
@@ -33,16 +36,18 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 
-render() { # first last (exec: the background job is POV-Ray itself, so
-           # that cleanup's wait outlasts it)
+render() { # first last [POV-Ray's arguments] (exec: the background job is
+           # POV-Ray itself, so that cleanup's wait outlasts it)
+  f=$1 l=$2
+  shift 2
   exec povray -D +I"$POV" +O"$work/f.png" +W"$WIDTH" +H"$HEIGHT" $POVQ +WT1 +FN16 \
-    +Lpovray +L"$SIM" +HI"$SETTINGS" Declare=Peel_Animate=1 \
-    +KFI1 +KFF"$FRAMES" +KI0 +KF1 +SF"$1" +EF"$2" >"$work/log.$1" 2>&1
+    +L"${POVRAY:-povray}" +L"$SIM" +HI"$SETTINGS" Declare=Peel_Animate=1 \
+    +KFI1 +KFF"$FRAMES" +KI0 +KF1 +SF"$f" +EF"$l" "$@" >"$work/log.$f" 2>&1
 }
 half=$(( (FRAMES + 1) / 2 ))
 echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name, two at a time"
-(render 1 "$half") & a=$!
-if [ "$half" -lt "$FRAMES" ]; then (render $((half + 1)) "$FRAMES") & b=$!; else b=; fi
+(render 1 "$half" "$@") & a=$!
+if [ "$half" -lt "$FRAMES" ]; then (render $((half + 1)) "$FRAMES" "$@") & b=$!; else b=; fi
 # the progress line, while the two render
 tty=; [ -t 1 ] && tty=1
 while kill -0 $a 2>/dev/null || { [ -n "$b" ] && kill -0 $b 2>/dev/null; }; do

@@ -93,7 +93,7 @@ typedef struct PeelRunDef {
     int debug;           /* also the field pictures */
     int bands;           /* a large mask is rendered in this many row bands */
     int frames;          /* 0, or N: also DIR/frames/0001 ... N and DIR/frames.inc */
-    double max_output_mb; /* curl text, NAME_curls.inc included, at most this (0: the free disk of DIR) */
+    double max_output_mb; /* the run's outputs, all frames' together, and its scratch at most this (0: the free disk of DIR) */
     int exports;         /* PEEL_EXPORT_* bits: of the run's final state, into dir */
     /* polled between cracks: nonzero stops the run ("interrupted") */
     int (*stop)(void *user);

@@ -545,6 +545,51 @@ int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t s
     return rc;
 }
 
+/* The size of a temporary just written, onto the outputs' bytes. */
+static void count_bytes(PeelOutputs *o, const char *tmp)
+{
+    struct stat st;
+    if (stat(tmp, &st) != 0)
+        return;
+    pthread_mutex_lock(&o->lock);
+    o->bytes += (double)st.st_size;
+    pthread_mutex_unlock(&o->lock);
+}
+
+double peel_outputs_bytes(PeelOutputs *o)
+{
+    pthread_mutex_lock(&o->lock);
+    double b = o->bytes;
+    pthread_mutex_unlock(&o->lock);
+    return b;
+}
+
+/* path onto a list of strings. -1: no memory. */
+static int list_add(PeelOutputs *o, char ***list, int *n, int *cap, const char *path)
+{
+    pthread_mutex_lock(&o->lock);
+    int rc = -1;
+    char *copy = strdup(path);
+    if (copy && !peel_array_reserve(list, cap, *n + 1, sizeof **list)) {
+        (*list)[(*n)++] = copy;
+        copy = NULL;
+        rc = 0;
+    }
+    free(copy);
+    pthread_mutex_unlock(&o->lock);
+    return rc;
+}
+
+int peel_outputs_remove(PeelOutputs *o, const char *path)
+{
+    return list_add(o, &o->gone, &o->n_gone, &o->cap_gone, path);
+}
+
+int peel_outputs_remove_dir(PeelOutputs *o, const char *path)
+{
+    return list_add(o, &o->dirs, &o->n_dirs, &o->cap_dirs, path);
+}
+
 int peel_outputs_picture(PeelOutputs *o, const char *final_path, int width, int height,
                          int channels, const void *px, PeelError *err)
 {
@@ -557,6 +602,8 @@ int peel_outputs_picture(PeelOutputs *o, const char *final_path, int width, int 
                            : peel_image_write_rgb8(tmp, width, height, px, msg, sizeof msg);
     if (rc)
         peel_error_set(err, final_path, 0, "%s", msg); /* the output, not its temporary */
+    else
+        count_bytes(o, tmp);
     return rc;
 }
 
@@ -570,6 +617,14 @@ static void outputs_free(PeelOutputs *o)
     free(o->final);
     o->tmp = o->final = NULL;
     o->n = o->cap = 0;
+    for (int i = 0; i < o->n_gone; i++)
+        free(o->gone[i]);
+    for (int i = 0; i < o->n_dirs; i++)
+        free(o->dirs[i]);
+    free(o->gone);
+    free(o->dirs);
+    o->gone = o->dirs = NULL;
+    o->n_gone = o->cap_gone = o->n_dirs = o->cap_dirs = 0;
 }
 
 /* The old output's hard link for the time of the commit (.tmp-PID-old-NAME,
@@ -590,7 +645,7 @@ int peel_outputs_commit(PeelOutputs *o, PeelError *err)
      * output's place holds a folder; the old files are kept (hard links)
      * until every new one is in place, and put back if a rename fails */
     char old[4200];
-    int rc = 0, done = 0;
+    int rc = 0, done = 0, moved = 0;
     uint8_t *kept = calloc((size_t)(o->n > 0 ? o->n : 1), 1);
     if (!kept) {
         peel_error_set(err, NULL, 0, "out of memory");
@@ -608,6 +663,17 @@ int peel_outputs_commit(PeelOutputs *o, PeelError *err)
         old_path(o->final[i], old, sizeof old);
         unlink(old);
         kept[i] = link(o->final[i], old) == 0;
+    }
+    /* the files removed go aside first (.tmp-PID-old-NAME beside each, as
+     * the old outputs' links), to be put back if a rename fails */
+    for (; moved < o->n_gone && !rc; moved++) {
+        old_path(o->gone[moved], old, sizeof old);
+        unlink(old);
+        if (rename(o->gone[moved], old) != 0 && errno != ENOENT) {
+            peel_error_set(err, o->gone[moved], 0, "cannot remove: %s", strerror(errno));
+            rc = -1;
+            break;
+        }
     }
     for (; done < o->n && !rc; done++)
         if (rename(o->tmp[done], o->final[done]) != 0) {
@@ -628,6 +694,15 @@ int peel_outputs_commit(PeelOutputs *o, PeelError *err)
         if (rc && i >= done)
             unlink(o->tmp[i]);
     }
+    for (int i = 0; i < moved; i++) {
+        old_path(o->gone[i], old, sizeof old);
+        if (rc)
+            rename(old, o->gone[i]);
+        else
+            unlink(old);
+    }
+    for (int i = 0; i < o->n_dirs && !rc; i++)
+        rmdir(o->dirs[i]); /* where empty by now */
     if (!kept)
         for (int i = 0; i < o->n; i++)
             unlink(o->tmp[i]);
@@ -700,6 +775,8 @@ int peel_outputs_write(PeelOutputs *o, const char *final_path, PeelWriteFn fn, c
         rc = fn(w, ctx, err);
         if (peel_writer_close(w, final_path, err))
             rc = -1;
+        if (!rc)
+            count_bytes(o, tmp);
     }
     free(w);
     return rc;

@@ -92,6 +92,12 @@ typedef struct PeelOutputs {
     int n, cap;
     char **tmp;
     char **final;
+    double bytes;        /* in the temporaries written so far */
+    /* files the commit removes (another run's, now stale), all or none
+     * with the rest, and folders it then removes where they are empty */
+    int n_gone, cap_gone, n_dirs, cap_dirs;
+    char **gone;
+    char **dirs;
     pthread_mutex_t lock;
 } PeelOutputs;
 
@@ -102,9 +108,19 @@ void peel_outputs_init(PeelOutputs *o);
 void peel_outputs_sweep(const char *dir);
 /* Registers final_path; fills tmp with where to write it. -1: no memory. */
 int peel_outputs_add(PeelOutputs *o, const char *final_path, char *tmp, size_t size);
-/* Renames every output into place, all or none: when one cannot be (a
- * folder in its place, a rename refused), the old outputs are put back
- * and the new ones removed. Returns 0, or -1 with a message. */
+/* Bytes of the outputs written so far (their temporaries), all together. */
+double peel_outputs_bytes(PeelOutputs *o);
+/* Registers a file the commit removes (path must not be an output), as
+ * part of the commit: it is moved aside with the old outputs and put back
+ * if the commit fails. -1: no memory. */
+int peel_outputs_remove(PeelOutputs *o, const char *path);
+/* Registers a folder the commit removes once it is done, if it is empty
+ * by then (in the order registered: the deepest first). -1: no memory. */
+int peel_outputs_remove_dir(PeelOutputs *o, const char *path);
+/* Renames every output into place and removes the files registered with
+ * peel_outputs_remove, all or none: when one cannot be (a folder in its
+ * place, a rename refused), the old outputs and the removed files are put
+ * back and the new ones removed. Returns 0, or -1 with a message. */
 int peel_outputs_commit(PeelOutputs *o, PeelError *err);
 /* Locks the output folder for this run (flock on the folder itself, so no
  * file is left): returns the descriptor to close at the end, or -1 with a

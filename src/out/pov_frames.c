@@ -1,6 +1,7 @@
 /* frames.inc: a #switch over the frames, each case including its frame's
  * NAME_fKKKK.inc and declaring the scene's names (NAME_Surfaces,
- * NAME_Names, ..., NAME_Object) as that frame's. */
+ * NAME_Names, ..., NAME_Object, and each surface's NAME_SURFACE_...) as
+ * that frame's. */
 #include "out/pov_frames.h"
 
 #include <stdio.h>
@@ -23,13 +24,14 @@ static void frames_head(PeelWriter *w, const char *sn, int frames)
                        "// Include it instead of %s.inc, with this folder on the library path (+L):\n"
                        "// it includes the frame that clock selects (clock 0: frame 1, clock 1: frame %d;\n"
                        "// or #declare %s_Frame = K first) and declares %s.inc's names for it\n"
-                       "// (%s_Surfaces, %s_Names, ..., %s_Object), its masks in its folder.\n"
+                       "// (%s_Surfaces, %s_Names, ..., %s_Object, and each surface's as\n"
+                       "// %s_SURFACE_Object), its masks in its folder.\n"
                        "#declare %s_Frames = %d;\n"
                        "#ifndef (%s_Frame) #declare %s_Frame = 1 + int(clock * (%s_Frames - 1) + 0.5); #end\n"
                        "#declare %s_Frame = min(max(%s_Frame, 1), %s_Frames);\n"
                        "#switch (%s_Frame)\n",
-                       PEEL_VERSION, sn, frames, sn, frames, sn, sn, sn, sn, sn, sn, frames, sn, sn, sn, sn, sn, sn,
-                       sn);
+                       PEEL_VERSION, sn, frames, sn, frames, sn, sn, sn, sn, sn, sn, sn, frames, sn, sn, sn, sn, sn,
+                       sn, sn);
 }
 
 /* The scene's names as the frame's (prefix): its arrays, and its object
@@ -41,6 +43,9 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
     const char *sn = sc->name;
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         peel_writer_printf(w, "  #declare %s_%s = %s_%s;\n", sn, arrays[k], prefix, arrays[k]);
+    peel_writer_printf(w, "  #declare %s_Curls_Loaded = %s_Curls_Loaded;\n", sn, prefix);
+    if (sc->unit.metres != 1)
+        peel_writer_printf(w, "  #declare %s_Unit = %s_Unit;\n", sn, prefix);
     int shaped = 0;
     for (int i = 0; i < sc->n_surfaces; i++)
         shaped |= sc->surfaces[i].shape != PEEL_SHAPE_PLANE;
@@ -49,6 +54,44 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
                            sn, prefix);
     else
         peel_pov_object_macro(w, sn, "  ");
+}
+
+/* Each surface's names of NAME.inc as the frame's (prefix), after its
+ * masks are declared in its folder: SN_SURFACE_Width, _Height, _Mask,
+ * _HasCurls, _Curls, _Object(PaintT, BaseT, UnderT), a cylinder's _Radius,
+ * a chart's _Body, a layered surface's _Layers, _Masks and
+ * _Layered(Textures, UnderT), and the flakes' _Flakes_Mesh and
+ * _Flakes(Ground, PaintT, UnderT) where the frame has some (as in
+ * NAME.inc: #ifdef (SN_SURFACE_Flakes_Mesh) tells). */
+static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
+{
+    static const char *values[] = {"Width", "Height", "Mask", "HasCurls", "Curls"};
+    const char *sn = sc->name;
+    for (int i = 0; i < sc->n_surfaces; i++) {
+        const PeelSurfaceDef *d = &sc->surfaces[i];
+        const char *nm = d->name;
+        for (size_t k = 0; k < sizeof values / sizeof values[0]; k++)
+            peel_writer_printf(w, "  #declare %s_%s_%s = %s_%s_%s;\n", sn, nm, values[k], prefix, nm, values[k]);
+        if (d->shape == PEEL_SHAPE_CYLINDER)
+            peel_writer_printf(w, "  #declare %s_%s_Radius = %s_%s_Radius;\n", sn, nm, prefix, nm);
+        if (d->chart)
+            peel_writer_printf(w, "  #declare %s_%s_Body = %s_%s_Body;\n", sn, nm, prefix, nm);
+        peel_writer_printf(w, "  #macro %s_%s_Object(PaintT, BaseT, UnderT) %s_%s_Object(PaintT, BaseT, UnderT) #end\n",
+                           sn, nm, prefix, nm);
+        if (d->layers > 1)
+            peel_writer_printf(w,
+                               "  #declare %s_%s_Layers = %s_%s_Layers;\n"
+                               "  #declare %s_%s_Masks = %s_%s_Masks;\n"
+                               "  #macro %s_%s_Layered(Textures, UnderT) %s_%s_Layered(Textures, UnderT) #end\n",
+                               sn, nm, prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm);
+        /* flakes fall from a flat surface only (run.c) */
+        if (d->shape == PEEL_SHAPE_PLANE && !d->wrap[0] && !d->wrap[1])
+            peel_writer_printf(w,
+                               "  #ifdef (%s_%s_Flakes_Mesh) #declare %s_%s_Flakes_Mesh = %s_%s_Flakes_Mesh;\n"
+                               "    #macro %s_%s_Flakes(Ground, PaintT, UnderT) %s_%s_Flakes(Ground, PaintT, UnderT) #end\n"
+                               "  #end\n",
+                               prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm);
+    }
 }
 
 /* Frame f's masks in its folder (a layered surface's, a layer each);
@@ -84,6 +127,8 @@ static void frame_case(PeelWriter *w, const PeelScene *sc, int f, int frames)
     if (own)
         frame_names(w, sc, prefix);
     int layered = frame_masks(w, sc, prefix, f);
+    if (own)
+        frame_surface_names(w, sc, prefix);
     if (layered && own)
         peel_writer_printf(w, "  #macro %s_Layered(I, Textures, UnderT) %s_Layered(I, Textures, UnderT) #end\n", sn,
                            prefix);

@@ -8,9 +8,12 @@
  * temporary names and are renamed at commit. */
 #include "core/base.h"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <time.h>
 #include <unistd.h>
@@ -54,7 +57,8 @@ struct PeelRun {
     PeelError file_err[FILES + 1];
     int file_failed[FILES + 1];
     int lock;                /* the output folder's lock */
-    double max_output;       /* bytes of curl text (twice over) the disk may take */
+    double max_output;       /* bytes the run's outputs (all frames'), its scratch file
+                              * and the curls' text still to copy may take of the disk */
     char made[4096];         /* the shallowest folder of DIR this run made ("": none) */
     int committed;
 };
@@ -175,6 +179,40 @@ int peel_run_pieces(const PeelRun *r, int phase)
     }
 }
 
+/* The bound of the run's disk use, in a message's words. */
+static void limit_words(const PeelRun *r, char *buf, size_t n)
+{
+    double mb = r->max_output / 1048576.0;
+    char frames[48] = "";
+    if (r->def.frames > 0)
+        snprintf(frames, sizeof frames, ", all %d frames together", r->def.frames);
+    if (r->def.max_output_mb > 0)
+        snprintf(buf, n, mb == floor(mb) ? "more than %.0f MB of disk (--max-output)%s"
+                                         : "more than %g MB of disk (--max-output)%s", mb, frames);
+    else
+        snprintf(buf, n, "more than %.0f MB of disk (the free space of the output folder)%s", mb, frames);
+}
+
+/* The run's outputs so far (every round's) and its scratch (the text not
+ * yet copied into them) within --max-output or the free disk: 0, or -1
+ * with a message. Asked after every output is written, so a run that would
+ * not fit stops then, its temporaries removed (all or none). */
+static int output_room(PeelRun *r, PeelError *err)
+{
+    if (peel_outputs_bytes(&r->outs) + peel_scratch_bytes(r->scratch) <= r->max_output)
+        return 0;
+    char words[160];
+    limit_words(r, words, sizeof words);
+    peel_error_set(err, NULL, 0, "the outputs need %s; stopped before filling it", words);
+    return -1;
+}
+
+/* Registers final_path and writes it with fn, within the run's bound. */
+static int write_output(PeelRun *r, const char *path, PeelWriteFn fn, const void *ctx, PeelError *err)
+{
+    return peel_outputs_write(&r->outs, path, fn, ctx, err) || output_room(r, err) ? -1 : 0;
+}
+
 /* Surface i's picture of a kind into the outputs, in round f's folder (f
  * < 0: the output folder, with the scene's names). */
 static int write_picture(PeelRun *r, int f, int i, const char *kind, int w, int h, int channels,
@@ -186,7 +224,10 @@ static int write_picture(PeelRun *r, int f, int i, const char *kind, int w, int 
     else
         round_dir(r, f, dir, sizeof dir), round_prefix(r, f, prefix, sizeof prefix);
     peel_output_path(path, sizeof path, dir, prefix, r->def.scene->surfaces[i].name, kind);
-    return peel_outputs_picture(&r->outs, path, w, h, channels, px, &r->job[i].err);
+    return peel_outputs_picture(&r->outs, path, w, h, channels, px, &r->job[i].err) ||
+                   output_room(r, &r->job[i].err)
+               ? -1
+               : 0;
 }
 
 /* The field pictures of --debug, from the grid at the end (the ratio as
@@ -220,11 +261,13 @@ static int add_curls(void *ctx, const PeelMesh *chunk, PeelError *err)
         peel_error_set(err, NULL, 0, "interrupted");
         return -1;
     }
-    /* the curls' text is written twice (scratch, then NAME_curls.inc): stop
-     * before it would not fit, instead of filling the disk */
-    if (2 * peel_scratch_bytes(r->scratch) > r->max_output) {
-        peel_error_set(err, NULL, 0, "the curls need more than %.0f MB of disk (%s); stopped before filling it",
-                       r->max_output / 1048576.0, r->def.max_output_mb > 0 ? "--max-output" : "the free space of the output folder");
+    /* the curls' text is written twice (scratch, then NAME_curls.inc),
+     * beside the outputs written so far (every frame's): stop before it
+     * would not fit, instead of filling the disk */
+    if (peel_outputs_bytes(&r->outs) + 2 * peel_scratch_bytes(r->scratch) > r->max_output) {
+        char words[160];
+        limit_words(r, words, sizeof words);
+        peel_error_set(err, NULL, 0, "the curls need %s; stopped before filling it", words);
         return -1;
     }
     return peel_pov_curls_add(cs->curls, chunk, err) || (cs->raster && peel_raster_add(cs->raster, chunk, err)) ||
@@ -237,7 +280,7 @@ static int write_obj(PeelRun *r, int i, PeelObjCurls *obj)
     char path[4096];
     peel_output_path(path, sizeof path, r->def.dir, r->def.scene->name, r->def.scene->surfaces[i].name, "curls.obj");
     peel_writer_settle(obj->part);
-    return peel_outputs_write(&r->outs, path, peel_obj_write, obj, &r->job[i].err);
+    return write_output(r, path, peel_obj_write, obj, &r->job[i].err);
 }
 
 /* --export's pictures of surface i, from its mask (and its curls' raster). */
@@ -478,7 +521,7 @@ static int run_file(PeelRun *r, int f, int k)
     if (k == FILES) {
         peel_output_path(path, sizeof path, r->def.dir, NULL, NULL, "frames.inc");
         PeelPovFrames frames = {scene, r->rounds};
-        return peel_outputs_write(&r->outs, path, peel_pov_write_frames, &frames, &r->file_err[k]);
+        return write_output(r, path, peel_pov_write_frames, &frames, &r->file_err[k]);
     }
     PeelPovScene pov = {scene, r->curls, prefix};
     PeelReport rep = {scene, r->res};
@@ -488,12 +531,12 @@ static int run_file(PeelRun *r, int f, int k)
     for (int copy = 0; copy < 1 + (r->def.frames > 0 && f + 1 == r->rounds); copy++) {
         const char *d = copy ? r->def.dir : dir;
         peel_output_path(path, sizeof path, d, k ? NULL : scene->name, NULL, file_kinds[k]);
-        if (peel_outputs_write(&r->outs, path, fns[k], ctx, &r->file_err[k]))
+        if (write_output(r, path, fns[k], ctx, &r->file_err[k]))
             return -1;
         /* NAME.inc's curls: PREFIX_curls.inc beside it */
         if (k == 0) {
             peel_output_path(path, sizeof path, d, prefix, NULL, "_curls.inc");
-            if (peel_outputs_write(&r->outs, path, peel_pov_write_curls, ctx, &r->file_err[k]))
+            if (write_output(r, path, peel_pov_write_curls, ctx, &r->file_err[k]))
                 return -1;
         }
     }
@@ -521,6 +564,124 @@ int peel_run_piece(PeelRun *r, int phase, int k)
     return -1;
 }
 
+/* Whether a regular file begins as every .inc peel writes does. */
+static int written_by_peel(const char *path)
+{
+    static const char mark[] = "// Written by peel ";
+    char head[sizeof mark - 1];
+    struct stat st;
+    if (lstat(path, &st) != 0 || !S_ISREG(st.st_mode))
+        return 0;
+    int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return 0;
+    ssize_t got = read(fd, head, sizeof head);
+    close(fd);
+    return got == (ssize_t)sizeof head && !memcmp(head, mark, sizeof head);
+}
+
+/* Whether file `name` in a frame folder is of peel's naming: a frame's
+ * reports, a mask (PREFIX_SURFACE_mask.png, PREFIX_SURFACE_mask_K.png) or
+ * an .inc that says peel wrote it. */
+static int frame_file(const char *path, const char *name)
+{
+    if (!strcmp(name, "cracks.json") || !strcmp(name, "cracks.svg") || !strcmp(name, "stats.json"))
+        return 1;
+    size_t n = strlen(name);
+    if (n > 4 && !strcmp(name + n - 4, ".inc"))
+        return written_by_peel(path);
+    if (n > 9 && !strcmp(name + n - 9, "_mask.png"))
+        return 1;
+    const char *m = strstr(name, "_mask_");
+    for (const char *next; m && (next = strstr(m + 1, "_mask_"));)
+        m = next;
+    if (!m || m == name)
+        return 0;
+    const char *p = m + 6;
+    if (*p < '1' || *p > '9')
+        return 0;
+    while (*p >= '0' && *p <= '9')
+        p++;
+    return !strcmp(p, ".png");
+}
+
+/* A frame folder's number: NNNN of 0001 ... 9999 (peel's naming), or 0. */
+static int frame_number(const char *name)
+{
+    for (int k = 0; k < 4; k++)
+        if (name[k] < '0' || name[k] > '9')
+            return 0;
+    return name[4] ? 0 : atoi(name);
+}
+
+static int compare_paths(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* The frames in DIR that are not this run's: its commit removes them with
+ * the rest (all or none). Frame folders DIR/frames/NNNN past the run's
+ * frames (all of them without --frames) lose their files of peel's naming
+ * and then, if that empties them, themselves (DIR/frames too, without
+ * --frames); in the run's own frame folders such files that are not its
+ * outputs go (another scene's, a layer no longer there); a frames.inc
+ * peel wrote goes when the run has no frames. A user's other files stay. */
+static int remove_stale_frames(PeelRun *r, PeelError *err)
+{
+    char path[4096], file[4608];
+    int rc = 0;
+    snprintf(path, sizeof path, "%s/frames.inc", r->def.dir);
+    if (r->def.frames == 0 && written_by_peel(path) && peel_outputs_remove(&r->outs, path))
+        goto oom;
+    snprintf(path, sizeof path, "%s/frames", r->def.dir);
+    DIR *d = opendir(path);
+    if (!d)
+        return 0;
+    /* the outputs, sorted, to tell the run's own files */
+    char **own = malloc(sizeof *own * (size_t)(r->outs.n > 0 ? r->outs.n : 1));
+    if (!own) {
+        closedir(d);
+        goto oom;
+    }
+    memcpy(own, r->outs.final, sizeof *own * (size_t)r->outs.n);
+    qsort(own, (size_t)r->outs.n, sizeof *own, compare_paths);
+    struct dirent *e;
+    while (!rc && (e = readdir(d))) {
+        int f = frame_number(e->d_name);
+        struct stat st;
+        snprintf(path, sizeof path, "%s/frames/%s", r->def.dir, e->d_name);
+        if (!f || lstat(path, &st) != 0 || !S_ISDIR(st.st_mode))
+            continue;
+        int stale = f > r->def.frames;
+        if (stale)
+            peel_outputs_sweep(path); /* what killed runs left there */
+        DIR *fd = opendir(path);
+        struct dirent *g;
+        while (fd && !rc && (g = readdir(fd))) {
+            snprintf(file, sizeof file, "%s/%s", path, g->d_name);
+            const char *key = file;
+            if (g->d_name[0] == '.' || lstat(file, &st) != 0 || !S_ISREG(st.st_mode) || !frame_file(file, g->d_name) ||
+                (!stale && bsearch(&key, own, (size_t)r->outs.n, sizeof *own, compare_paths)))
+                continue;
+            rc = peel_outputs_remove(&r->outs, file);
+        }
+        if (fd)
+            closedir(fd);
+        if (!rc && stale)
+            rc = peel_outputs_remove_dir(&r->outs, path);
+    }
+    closedir(d);
+    free(own);
+    snprintf(path, sizeof path, "%s/frames", r->def.dir);
+    if (!rc && r->def.frames == 0)
+        rc = peel_outputs_remove_dir(&r->outs, path);
+    if (!rc)
+        return 0;
+oom:
+    peel_error_set(err, NULL, 0, "out of memory");
+    return -1;
+}
+
 int peel_run_commit(PeelRun *r, PeelError *err)
 {
     const PeelScene *scene = r->def.scene;
@@ -540,6 +701,10 @@ int peel_run_commit(PeelRun *r, PeelError *err)
     }
     if (r->def.stop && r->def.stop(r->def.user)) {
         peel_error_set(err, NULL, 0, "interrupted");
+        return -1;
+    }
+    if (remove_stale_frames(r, err)) {
+        peel_outputs_abort(&r->outs);
         return -1;
     }
     if (peel_outputs_commit(&r->outs, err))
