@@ -8,6 +8,11 @@ explicit() {
   set +e
   "$@"
 }
+explicit_pov() {
+  require povray
+  require idiff
+  explicit "$@"
+}
 
 # every file under a folder with its checksum, to compare a folder before and after
 tree_sums() {
@@ -270,10 +275,6 @@ check "files peel did not write stay: a frames.inc of one's own, other names, li
 check "leftovers of peel's naming in the run's own frame folders go (a layer no longer there, another .inc of peel's)" explicit own_frame_leftovers
 check "a run that fails removes no stale frame: the folder stays byte for byte" explicit failed_run_keeps_stale_frames
 check "frames.inc declares every name of NAME.inc for the frame (each surface's too) for planes, layers, shapes, flakes, units" explicit frames_inc_names
-if command -v povray > /dev/null 2>&1 && command -v idiff > /dev/null 2>&1; then
-  check "POV-Ray: tiny_a_Object of frames.inc draws the current frame (as tiny_Object(0) does; frame 1 is not frame 2)" frames_inc_surface_macros_render
-  check "POV-Ray: every surface's own macros of frames.inc (Object, Layered, Flakes) render frame 1 of shaped, layered, flaking scenes" frames_inc_shapes_render
-  check "peel-film, installed: a film of a .pov of one's own from a folder of one's own, the same bytes twice, uninstalled" film_installed
-else
-  echo "# skipped: the POV-Ray renders of frames.inc and peel-film (povray or idiff is not installed)"
-fi
+check "POV-Ray: tiny_a_Object of frames.inc draws the current frame (as tiny_Object(0) does; frame 1 is not frame 2)" explicit_pov frames_inc_surface_macros_render
+check "POV-Ray: every surface's own macros of frames.inc (Object, Layered, Flakes) render frame 1 of shaped, layered, flaking scenes" explicit_pov frames_inc_shapes_render
+check "peel-film, installed: a film of a .pov of one's own from a folder of one's own, the same bytes twice, uninstalled" explicit_pov film_installed
