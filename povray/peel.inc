@@ -53,6 +53,13 @@
 // NAME_SURFACE_distance.png), the paint darkens in and near its cracks,
 // fading out over Peel_Grime_Reach of the map's range (the map reaches its
 // end at relax_dist). Without either, the paint is as given.
+// How the mask blends base into paint: over the mask's values 0.5 -
+// Peel_Edge to 0.5 + Peel_Edge. 0.5 (the default): in proportion to the
+// paint a pixel holds, so a crack narrower than a mask pixel still shows as
+// a faint dark hairline instead of vanishing; 0: a crisp edge where the
+// mask crosses one half.
+#ifndef (Peel_Edge) #declare Peel_Edge = 0.5; #end
+#if (Peel_Edge < 0 | Peel_Edge > 0.5) #error "Peel_Edge must be from 0 to 0.5" #end
 #ifndef (Peel_Grime) #declare Peel_Grime = 0; #end
 #ifndef (Peel_Grime_Reach) #declare Peel_Grime_Reach = 0.25; #end
 #ifndef (Peel_Grime_Colour) #declare Peel_Grime_Colour = rgb <0.16, 0.12, 0.08>; #end
@@ -153,7 +160,7 @@
     // the mask covers the unit square, row 0 at y = 1; once: no wrap
     image_pattern { png Mask interpolate 2 once }
     // the inner textures are scaled back so that they keep scene units
-    texture_map { [0.5 Peel_B] [0.5 Peel_P] }
+    texture_map { [0.5 - Peel_Edge Peel_B] [0.5 + Peel_Edge Peel_P] }
     scale <Width, Height, 1>
   }
   #if (Peel_Thickness > 0)
@@ -206,7 +213,7 @@
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
-      texture_map { [0.5 Peel_T] [0.5 Peel_L] }
+      texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
     }
     #local Peel_K = Peel_K - 1;
   #end
@@ -246,8 +253,8 @@
       // a quarter so that u = 0 faces -z
       image_pattern { png Mask interpolate 2 map_type 2 once }
       texture_map {
-        [0.5 BaseT rotate -y * 90 scale <1, 1 / Height, 1>]
-        [0.5 PaintT rotate -y * 90 scale <1, 1 / Height, 1>]
+        [0.5 - Peel_Edge BaseT rotate -y * 90 scale <1, 1 / Height, 1>]
+        [0.5 + Peel_Edge PaintT rotate -y * 90 scale <1, 1 / Height, 1>]
       }
       scale <1, Height, 1> rotate y * 90
     }
@@ -276,8 +283,8 @@
       uv_mapping
       image_pattern { png Mask interpolate 2 once }
       texture_map {
-        [0.5 BaseT scale <1 / Width, 1 / Height, 1>]
-        [0.5 PaintT scale <1 / Width, 1 / Height, 1>]
+        [0.5 - Peel_Edge BaseT scale <1 / Width, 1 / Height, 1>]
+        [0.5 + Peel_Edge PaintT scale <1 / Width, 1 / Height, 1>]
       }
       scale <Width, Height, 1>
     }
@@ -334,7 +341,7 @@
 #macro Peel_Texture(Mask, PaintT, BaseT)
   texture {
     image_pattern { png Mask interpolate 2 once }
-    texture_map { [0.5 BaseT] [0.5 PaintT] }
+    texture_map { [0.5 - Peel_Edge BaseT] [0.5 + Peel_Edge PaintT] }
   }
 #end
 

@@ -46,7 +46,7 @@ const PeelKey peel_schema[] = {
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
     F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
     F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
-    F("sim.width_scale", sim.width_scale, 0.2, 0.0, 1e6),
+    F("sim.width_scale", sim.width_scale, 0.08, 0.0, 1e6),
     F("sim.relax_reach", sim.relax_reach, 4.0, 1.0, 100.0),
     I("sim.max_steps", sim.max_steps, 100000, 1, 100000000),
     F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),

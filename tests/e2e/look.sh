@@ -1,4 +1,4 @@
-# ---- the look: daylight, dark crevices, materials ----
+# ---- the look: daylight, dark crevices, materials, hairlines ----
 
 # povray/daylight.inc: radiosity through tools/render.sh, the samples of
 # the whole picture shared by both bands: the same bytes twice, no seam
@@ -69,8 +69,38 @@ look_materials() {
     nonempty "$T/mat_$m.png"
   done
 }
+# a crack narrower than a mask pixel (a column of 30 % base) shows as a
+# hairline, darker than the paint beside it, with Peel_Edge's default; with
+# Peel_Edge = 0 (a crisp edge at one half) it vanishes
+look_hairline() {
+  require povray
+  require oiiotool
+  d=$T/hairline
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0.7 1x64+32+0 -d uint16 -o "$d/m.png"
+  cat >"$d/hl.pov" <<'POV'
+#version 3.7;
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "m.png", W, K) }
+POV
+  (cd "$d" && povray -D +Ihl.pov +Ohl.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/hl.log" 2>&1 || fail "povray failed"
+  (cd "$d" && povray -D +Ihl.pov +Ohl0.png +W64 +H64 -A Declare=Peel_Edge=0 +L"$top/povray" +L.) >"$d/hl0.log" 2>&1 ||
+    fail "povray failed"
+  line=$(oiiotool "$d/hl.png" --cut 1x64+32+0 --printstats | sed -n 's/.*Max: *\([0-9.]*\).*/\1/p')
+  paint=$(oiiotool "$d/hl.png" --cut 1x64+10+0 --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p')
+  crisp=$(oiiotool "$d/hl0.png" --cut 1x64+32+0 --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p')
+  say "hairline column at most $line, paint $paint; with a crisp edge $crisp"
+  num "$line" "<" 0.95
+  num "$paint" "==" 1
+  num "$crisp" "==" 1
+}
+
 check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
+check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
