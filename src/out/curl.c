@@ -25,6 +25,8 @@ typedef struct {
     double s;
     double brittle;   /* the paint's brittleness: the curl breaks off past
                        * (1 - brittle / 2) 180 degrees */
+    double dv;        /* the strip is this much longer on the simulated path
+                       * (the station's rough move, stations.h, towards n) */
     double kn;        /* on a chart that stretches one way more than another:
                        * how much longer a length along n is on the object than
                        * the scale makes it (1 elsewhere); the curl rolls to
@@ -123,7 +125,14 @@ static Profile row_profile(const Row *w, const PeelCurlDef *def)
 {
     int S = def->sections;
     double strip = fmax(w->wa - w->wc, 0);
-    double curl = w->theta > 0 ? fmin(strip, def->radius / w->kn * w->theta) : 0, flat = strip - curl;
+    /* the roll starts where it would on the simulated path: a rough edge
+     * makes it longer or shorter, not shifted from one row to the next
+     * (where neighbouring rolls would cross) */
+    double smooth = fmax(strip + w->dv, 0);
+    double cs = w->theta > 0 ? fmin(smooth, def->radius / w->kn * w->theta) : 0;
+    double flat = fmin(strip, smooth - cs), curl = strip - flat;
+    if (curl > cs) /* never longer than the smooth path's roll (radius x theta) */
+        flat = strip - (curl = cs);
     double piece = curl / S;
     double keep = strip;
     if (w->brittle > 0 && piece > 0) {
@@ -231,7 +240,13 @@ static void strip_faces(PeelMesh *m, const Row *rows, int nr, int nc, int base, 
         const Row *w = &rows[r];
         for (int j = 0; j + 1 < nc; j++) {
             int a = base + r * nc + j, b = a + nc, c = b + 1, d = a + 1;
-            int tri[2][3] = {{a, b, c}, {a, c, d}};
+            /* cut along the shorter diagonal: where a rough crack's edge
+             * shifts one row's columns against the next's, no slivers */
+            double ac[3], bd[3];
+            peel_v3_sub(&m->v[3 * (size_t)c], &m->v[3 * (size_t)a], ac);
+            peel_v3_sub(&m->v[3 * (size_t)d], &m->v[3 * (size_t)b], bd);
+            int alt = peel_v3_dot(bd, bd) < peel_v3_dot(ac, ac) * (1 - 1e-9);
+            int tri[2][3] = {{a, b, alt ? d : c}, {alt ? b : a, c, d}};
             /* the painted side faces up at the hinge and away from the
              * crack as the strip curls: (sin a) n + (cos a) up */
             double an = ang[r * (nc - 1) + j];
@@ -396,6 +411,7 @@ static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b,
     w->s = r0.s;
     w->wc = r0.wc[side];
     w->wa = r0.outer[side];
+    w->dv = sg * r0.rough;
     if (u > 1e-9) {
         PeelStationRow r1 = peel_station_row(a, b, (double)(k + 1) / pieces);
         PeelVec2 h0 = peel_v2_add(r0.p, peel_v2_scale(r0.n, sg * r0.outer[side]));
@@ -403,6 +419,7 @@ static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b,
         PeelVec2 d = peel_v2_sub(peel_v2_lerp(h0, h1, u), w->p = peel_v2_lerp(r0.p, r1.p, u));
         w->s = r0.s + (r1.s - r0.s) * u;
         w->wc = r0.wc[side] + (r1.wc[side] - r0.wc[side]) * u;
+        w->dv = sg * (r0.rough + (r1.rough - r0.rough) * u);
         w->wa = peel_v2_len(d);
         w->n = w->wa > 1e-12 ? peel_v2_scale(d, 1 / w->wa)
                              : peel_v2_scale(peel_v2_norm(peel_v2_lerp(r0.n, r1.n, u)), sg);

@@ -115,38 +115,68 @@ static void point_list(PeelWriter *w, const PeelVec2 *pts, int n, double wrap, c
     }
 }
 
+/* A station field per segment of the written path: the mean of its two
+ * stations'. */
+static void station_list(PeelWriter *w, const PeelStations *s, int adhesion, int side, const PeelUnit *u)
+{
+    peel_writer_puts(w, "[");
+    for (int i = 0; i + 1 < s->n; i++) {
+        if (i)
+            peel_writer_puts(w, ",");
+        const PeelStation *a = &s->st[i], *b = &s->st[i + 1];
+        peel_writer_len(w, adhesion ? 0.5 * (a->wa[side] + b->wa[side]) : 0.5 * (a->wc[side] + b->wc[side]), 6, u);
+    }
+    peel_writer_puts(w, "]");
+}
+
 /* The cracks of one layer's network; ids (and the ids they join) from
- * `first`, "layer" said below the top. */
-static void crack_list(PeelWriter *w, const PeelNetwork *net, int first, int layer, int more, int cyl,
-                       const PeelSurfaceDef *d, const PeelUnit *u)
+ * `first`, "layer" said below the top. The points are the stations' (the
+ * rough path the mask and the curls follow, stations.h), the widths one
+ * per segment of it; a crack without stations writes its simulated path. */
+static void crack_list(PeelWriter *w, const PeelNetwork *net, const PeelStations *sts, int first, int layer,
+                       int more, int cyl, const PeelSurfaceDef *d, const PeelUnit *u)
 {
     for (int c = 0; c < net->n; c++) {
         const PeelCrack *k = &net->cracks[c];
+        const PeelStations *s = sts && sts[c].n >= 2 ? &sts[c] : NULL;
         if (layer > 1)
             peel_writer_printf(w, "  {\"id\": %d, \"layer\": %d, \"points\": [", first + k->id, layer);
         else
             peel_writer_printf(w, "  {\"id\": %d, \"points\": [", k->id);
-        point_list(w, k->pts, k->n, cyl ? d->width : 0, u);
-        peel_writer_puts(w, "],\n   \"width_left\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 0, u);
-        peel_writer_puts(w, ", \"width_right\": ");
-        num_list(w, k, PEEL_WIDTH_CRACK, 1, u);
-        peel_writer_puts(w, ",\n   \"adhesion_left\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 0, u);
-        peel_writer_puts(w, ", \"adhesion_right\": ");
-        num_list(w, k, PEEL_WIDTH_ADHESION, 1, u);
+        if (s)
+            for (int p = 0; p < s->n; p++) {
+                peel_writer_puts(w, p ? ",[" : "[");
+                peel_writer_len(w, cyl ? wrap_u(s->st[p].p.x, d->width) : s->st[p].p.x, 6, u);
+                peel_writer_puts(w, ",");
+                peel_writer_len(w, s->st[p].p.y, 6, u);
+                peel_writer_puts(w, "]");
+            }
+        else
+            point_list(w, k->pts, k->n, cyl ? d->width : 0, u);
+        for (int q = 0; q < 4; q++) {
+            static const char *key[4] = {"],\n   \"width_left\": ", ", \"width_right\": ",
+                                         ",\n   \"adhesion_left\": ", ", \"adhesion_right\": "};
+            peel_writer_puts(w, key[q]);
+            if (s)
+                station_list(w, s, q >= 2, q % 2, u);
+            else
+                num_list(w, k, q >= 2 ? PEEL_WIDTH_ADHESION : PEEL_WIDTH_CRACK, q % 2, u);
+        }
         peel_writer_puts(w, ",\n   \"ends\": [");
         for (int e = 0; e < 2; e++) {
             const PeelEnd *en = &k->ends[e];
+            /* where the end lies on the rough path: a junction's on the
+             * rough path of the crack it meets */
+            PeelVec2 at = s ? s->st[e ? s->n - 1 : 0].p : en->at;
             peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
             if (en->kind == PEEL_END_JUNCTION)
                 peel_writer_printf(w, "%d", first + en->joins);
             else
                 peel_writer_puts(w, "null");
             peel_writer_puts(w, ", \"at\": [");
-            peel_writer_len(w, cyl ? wrap_u(en->at.x, d->width) : en->at.x, 6, u);
+            peel_writer_len(w, cyl ? wrap_u(at.x, d->width) : at.x, 6, u);
             peel_writer_puts(w, ",");
-            peel_writer_len(w, en->at.y, 6, u);
+            peel_writer_len(w, at.y, 6, u);
             peel_writer_puts(w, "]}");
         }
         peel_writer_printf(w, "]}%s\n", c + 1 < net->n || more ? "," : "");
@@ -256,7 +286,7 @@ void peel_report_cracks_part(PeelWriter *w, const PeelScene *scene, const PeelSu
         total += r->snap.below[l].net.n;
     for (int l = 0; l <= r->snap.n_below; l++) {
         const PeelSnapshot *sn = layer_of(r, l);
-        crack_list(w, &sn->net, ids, l + 1, ids + sn->net.n < total, cyl, d, u);
+        crack_list(w, &sn->net, sn->stations, ids, l + 1, ids + sn->net.n < total, cyl, d, u);
         ids += sn->net.n;
     }
     peel_writer_puts(w, " ]");
@@ -347,8 +377,8 @@ void peel_report_svg_part(PeelWriter *w, const PeelScene *scene, const PeelSurfa
             peel_writer_puts(w, "\"/>\n");
         }
         peel_writer_printf(w, "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"%.6f\" points=\"", d->cell_size * 0.15);
-        for (int p = 0; p < k->n; p++)
-            svg_point(w, k->pts[p]);
+        for (int p = 0; p < ns; p++)
+            svg_point(w, st[p].p);
         peel_writer_puts(w, "\"/>\n");
     }
     peel_writer_puts(w, "</g>\n");

@@ -83,6 +83,10 @@ static const Key keys[] = {
     L("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
     L("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
     L("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
+    L("rough.amplitude", rough.amplitude, 0.0, 0.0, 1e6),
+    L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
+    L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
+    F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
     I("mask.width", mask.width, 1024, 1, 65536),
 };
 #define N_KEYS (sizeof keys / sizeof keys[0])

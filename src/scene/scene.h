@@ -55,6 +55,15 @@ typedef struct PeelCurlDef {
     double thickness; /* of the paint: the rim along a curl's free edge (0: none) */
 } PeelCurlDef;
 
+/* rough: the crack paths' roughness below the cell (not the paper's:
+ * docs/model.md, "Rough paths"); lengths in metres, not cells */
+typedef struct PeelRoughDef {
+    double amplitude; /* the largest a path moves off the simulated one (0: smooth) */
+    double scale;     /* its largest wavelength (and the fade at the ends) */
+    double fine;      /* its finest wavelength (the points are no farther apart than half of it) */
+    double hurst;     /* an octave's amplitude goes as its wavelength to this power */
+} PeelRoughDef;
+
 /* mask: the shading mask (5) */
 typedef struct PeelMaskDef {
     int width;        /* pixels across; height follows the aspect */
@@ -98,6 +107,7 @@ typedef struct PeelSurfaceDef {
     PeelSimDef sim;
     PeelMergeDef merge;
     PeelCurlDef curl;
+    PeelRoughDef rough;
     PeelMaskDef mask;
     PeelUnit unit;         /* the scene's: every length above is in metres,
                             * read and written in this unit */

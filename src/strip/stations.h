@@ -39,6 +39,9 @@ typedef struct PeelStation {
                       * base shows over the whole strip, and it does not curl */
     double brittle[2]; /* the paint's brittleness on each side's strip: a curl
                         * breaks where it rolls past (1 - brittle / 2) 180 degrees */
+    double rough;    /* how far p moved along n off the simulated path (pass 1,
+                      * rough paths; 0 when smooth): a curl's roll starts where
+                      * it would on that path (curl.c) */
 } PeelStation;
 
 /* The restored path of one crack: a station per fine vertex (none for a
@@ -76,6 +79,7 @@ typedef struct {
     PeelVec2 p, n;
     double s;
     double wc[2], outer[2];
+    double rough;
 } PeelStationRow;
 int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly);
 PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t);

@@ -1,0 +1,252 @@
+/* Rough paths (docs/model.md, "Rough paths"): the stations, which the
+ * mask, the curls and cracks.json all follow, wander below the cell as
+ * real cracks do, measured as tools/roughness.py measures them (the
+ * divider dimension between h/8 and 4 h, the points' spacing), the same
+ * on a finer grid; junctions stay exactly on the crack they meet, no two
+ * cracks cross, and free ends fade to the simulated path. */
+#include <math.h>
+
+#include "support.h"
+
+/* Panel p1 of the shipped door (its first surface), cell size times k. */
+static void door_panel(double k, PeelSnapshot *out, PeelSurfaceDef *def)
+{
+    PeelScene scene;
+    PeelError err = {{0}};
+    PeelSceneOptions o = peel_scene_options_default();
+    cr_assert_eq(peel_scene_read("scenes/door.scene", &o, &scene, &err), 0, "%s", err.msg);
+    *def = scene.surfaces[0];
+    def->cell_size *= k;
+    cr_assert_eq(peel_surface_def_resolve(def), 0);
+    PeelSurface *s;
+    cr_assert_eq(peel_surface_create(def, &s, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
+    cr_assert_eq(peel_surface_snapshot(s, out, &err), 0, "%s", err.msg);
+    peel_surface_destroy(s);
+    /* the def's textures go with the scene: the tests read only its sizes */
+    peel_scene_clear(&scene);
+}
+
+/* The point at arc length s of the polyline p[0..n) (cum its arc lengths). */
+static PeelVec2 at_arc(const PeelVec2 *p, const double *cum, int n, double s)
+{
+    int i = 0;
+    while (i + 2 < n && cum[i + 1] <= s)
+        i++;
+    double l = cum[i + 1] - cum[i], t = l > 0 ? (s - cum[i]) / l : 0;
+    return peel_v2_lerp(p[i], p[i + 1], t);
+}
+
+/* Richardson's divider walk of roughness.py: chords of length r, the path
+ * searched in steps of r / 8; the length walked, or -1 when the path is
+ * shorter than 2 r. */
+static double divider(const PeelVec2 *p, const double *cum, int n, double r)
+{
+    double total = cum[n - 1];
+    if (total < 2 * r)
+        return -1;
+    PeelVec2 cur = p[0];
+    double s = 0;
+    int steps = 0;
+    for (;;) {
+        double s2 = s;
+        while (s2 < total && peel_v2_len(peel_v2_sub(at_arc(p, cum, n, s2), cur)) < r)
+            s2 += r / 8;
+        if (s2 >= total)
+            break;
+        cur = at_arc(p, cum, n, s2), s = s2, steps++;
+    }
+    return steps * r;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n ? v[n / 2] : 0;
+}
+
+typedef struct {
+    double dim;     /* the divider dimension's median over the cracks long enough */
+    double spacing; /* the points' spacing's median, over h */
+    int measured;
+} Roughness;
+
+/* As roughness.py: per crack the slope of log length against log r over
+ * r = h/8 ... 4 h (a least-squares fit), 1 - slope its dimension. */
+static Roughness roughness(const PeelSnapshot *snap, double h)
+{
+    Roughness out = {0, 0, 0};
+    int nd = 0, ns = 0, cap = 0;
+    for (int c = 0; c < snap->net.n; c++)
+        cap += snap->stations[c].n;
+    double *dims = malloc(sizeof *dims * (size_t)(snap->net.n + 1)), *sp = malloc(sizeof *sp * (size_t)(cap + 1));
+    for (int c = 0; c < snap->net.n; c++) {
+        const PeelStations *s = &snap->stations[c];
+        if (s->n < 2)
+            continue;
+        PeelVec2 *p = malloc(sizeof *p * (size_t)s->n);
+        double *cum = malloc(sizeof *cum * (size_t)s->n);
+        for (int i = 0; i < s->n; i++) {
+            p[i] = s->st[i].p;
+            cum[i] = i ? cum[i - 1] + peel_v2_len(peel_v2_sub(p[i], p[i - 1])) : 0;
+            if (i)
+                sp[ns++] = peel_v2_len(peel_v2_sub(p[i], p[i - 1])) / h;
+        }
+        double x[6], y[6], mx = 0, my = 0;
+        int ok = 1;
+        for (int k = 0; k < 6 && ok; k++) {
+            double r = h / 8 * pow(2, k), L = divider(p, cum, s->n, r);
+            ok = L > 0;
+            x[k] = log(r), y[k] = ok ? log(L) : 0;
+            mx += x[k] / 6, my += y[k] / 6;
+        }
+        if (ok) {
+            double sxy = 0, sxx = 0;
+            for (int k = 0; k < 6; k++)
+                sxy += (x[k] - mx) * (y[k] - my), sxx += (x[k] - mx) * (x[k] - mx);
+            dims[nd++] = 1 - sxy / sxx;
+        }
+        free(p), free(cum);
+    }
+    out.measured = nd;
+    out.dim = median(dims, nd);
+    out.spacing = median(sp, ns);
+    free(dims), free(sp);
+    return out;
+}
+
+Test(rough, the_doors_paths_are_rough_at_every_scale_with_points_a_quarter_cell_apart)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    Roughness r = roughness(&snap, def.cell_size);
+    cr_assert_geq(r.measured, 5, "only %d cracks long enough to measure", r.measured);
+    cr_expect(r.dim >= 1.1 && r.dim <= 1.3, "divider dimension %.3f, not in 1.1 ... 1.3", r.dim);
+    cr_expect_leq(r.spacing, 0.25, "points %.3f h apart", r.spacing);
+    peel_snapshot_free(&snap);
+}
+
+Test(rough, a_grid_twice_as_fine_gives_the_same_roughness)
+{
+    PeelSnapshot a, b;
+    PeelSurfaceDef da, db;
+    door_panel(1, &a, &da);
+    door_panel(0.5, &b, &db);
+    /* both measured over the same lengths in metres (the roughness is
+     * defined in metres): h/8 ... 4 h of the coarser grid */
+    Roughness ra = roughness(&a, da.cell_size), rb = roughness(&b, da.cell_size);
+    cr_expect(ra.dim >= 1.1 && rb.dim >= 1.1, "dimensions %.3f (h) and %.3f (h / 2)", ra.dim, rb.dim);
+    cr_expect_lt(fabs(rb.dim - ra.dim), 0.15 * (ra.dim - 1) + 0.01, "dimension %.3f at h, %.3f at h / 2", ra.dim,
+                 rb.dim);
+    /* and the points about a quarter of its own cell apart (the path
+     * longer than the pieces it was cut into by its wander) */
+    Roughness own = roughness(&b, db.cell_size);
+    cr_expect_leq(own.spacing, 0.3, "points %.3f h apart at h / 2", own.spacing);
+    peel_snapshot_free(&a);
+    peel_snapshot_free(&b);
+}
+
+/* The distance from q to the rough path (the stations) of crack c. */
+static double dist_to_stations(const PeelStations *s, PeelVec2 q)
+{
+    double d = 1e300;
+    for (int i = 0; i + 1 < s->n; i++)
+        d = fmin(d, peel_seg_dist(q, s->st[i].p, s->st[i + 1].p, NULL));
+    return d;
+}
+
+Test(rough, every_junction_end_lies_exactly_on_the_rough_path_it_meets)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    int joins = 0, off_smooth = 0;
+    for (int c = 0; c < snap.net.n; c++) {
+        const PeelCrack *k = &snap.net.cracks[c];
+        const PeelStations *s = &snap.stations[c];
+        for (int e = 0; e < 2 && s->n >= 2; e++) {
+            if (k->ends[e].kind != PEEL_END_JUNCTION)
+                continue;
+            PeelVec2 q = s->st[e ? s->n - 1 : 0].p;
+            double d = dist_to_stations(&snap.stations[k->ends[e].joins], q);
+            cr_expect_lt(d, 1e-9, "crack %d's end %d lies %g off crack %d", c, e, d, k->ends[e].joins);
+            joins++;
+            /* and the rough path is not the simulated one there */
+            off_smooth += peel_v2_len(peel_v2_sub(q, k->ends[e].at)) > 1e-6;
+        }
+    }
+    cr_assert_geq(joins, 5, "only %d junctions", joins);
+    cr_expect_geq(off_smooth, joins / 4, "%d of %d junction ends moved with the rough path", off_smooth, joins);
+    peel_snapshot_free(&snap);
+}
+
+/* Whether segments ab and cd cross properly (not merely touch). */
+static int cross(PeelVec2 a, PeelVec2 b, PeelVec2 c, PeelVec2 d)
+{
+    double d1 = peel_v2_cross(peel_v2_sub(b, a), peel_v2_sub(c, a)), d2 = peel_v2_cross(peel_v2_sub(b, a), peel_v2_sub(d, a));
+    double d3 = peel_v2_cross(peel_v2_sub(d, c), peel_v2_sub(a, c)), d4 = peel_v2_cross(peel_v2_sub(d, c), peel_v2_sub(b, c));
+    double eps = 1e-18;
+    return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+}
+
+Test(rough, no_two_cracks_rough_paths_cross)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    int crossings = 0;
+    for (int a = 0; a < snap.net.n; a++)
+        for (int b = a + 1; b < snap.net.n; b++) {
+            const PeelStations *A = &snap.stations[a], *B = &snap.stations[b];
+            for (int i = 0; i + 1 < A->n; i++)
+                for (int j = 0; j + 1 < B->n; j++)
+                    crossings += cross(A->st[i].p, A->st[i + 1].p, B->st[j].p, B->st[j + 1].p);
+        }
+    cr_expect_eq(crossings, 0, "%d crossings", crossings);
+    peel_snapshot_free(&snap);
+}
+
+/* The distance from q to crack c's simulated path. */
+static double dist_to_path(const PeelCrack *c, PeelVec2 q)
+{
+    double d = 1e300;
+    for (int i = 0; i + 1 < c->n; i++)
+        d = fmin(d, peel_seg_dist(q, c->pts[i], c->pts[i + 1], NULL));
+    return d;
+}
+
+Test(rough, free_ends_have_no_roughness_in_their_last_piece)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    int ends = 0, rough = 0, stations = 0;
+    for (int c = 0; c < snap.net.n; c++) {
+        const PeelCrack *k = &snap.net.cracks[c];
+        const PeelStations *s = &snap.stations[c];
+        if (s->n < 2)
+            continue;
+        for (int e = 0; e < 2; e++) {
+            if (k->ends[e].kind != PEEL_END_FREE)
+                continue;
+            for (int q = 0; q < 2; q++) {
+                PeelVec2 p = s->st[e ? s->n - 1 - q : q].p;
+                cr_expect_lt(dist_to_path(k, p), 1e-9, "crack %d end %d: its last piece off the path", c, e);
+            }
+            ends++;
+        }
+        /* elsewhere it wanders */
+        for (int i = 0; i < s->n; i++, stations++)
+            rough += dist_to_path(k, s->st[i].p) > def.cell_size / 50;
+    }
+    cr_assert_geq(ends, 5, "only %d free ends", ends);
+    cr_expect_gt(rough, stations / 3, "%d of %d stations off the simulated path", rough, stations);
+    peel_snapshot_free(&snap);
+}
