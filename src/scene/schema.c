@@ -61,6 +61,10 @@ const PeelKey peel_schema[] = {
     L("curl.min_width", curl.min_width, 0.0, 0.0, 1e6),
     L("curl.radius", curl.radius, 0.004, 1e-9, 1e6),
     L("curl.thickness", curl.thickness, 0.0003, 0.0, 1e6),
+    L("rough.amplitude", rough.amplitude, 0.0, 0.0, 1e6),
+    L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
+    L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
+    F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
     I("mask.width", mask.width, 1024, 1, 65536),
 };
 _Static_assert(sizeof peel_schema / sizeof peel_schema[0] == PEEL_SCHEMA_KEYS, "PEEL_SCHEMA_KEYS counts the table");
