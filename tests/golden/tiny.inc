@@ -7,7 +7,7 @@
   #ifdef (tiny_Folder) #include concat(tiny_Folder, "tiny_curls.inc") #else #include "tiny_curls.inc" #end
 #end
 
-// surface a: 0.3 x 0.2, curls in 1416 triangles
+// surface a: 0.3 x 0.2, curls in 1400 triangles
 #declare tiny_a_Width = 0.300000;
 #declare tiny_a_Height = 0.200000;
 #declare tiny_a_Mask = "tiny_a_mask.png";
@@ -17,7 +17,7 @@
   Peel_Surface(tiny_a_Width, tiny_a_Height, tiny_a_Mask, tiny_a_HasCurls, tiny_a_Curls, PaintT, BaseT, UnderT)
 #end
 
-// surface b: 0.2 x 0.2, curls in 774 triangles
+// surface b: 0.2 x 0.2, curls in 792 triangles
 #declare tiny_b_Width = 0.200000;
 #declare tiny_b_Height = 0.200000;
 #declare tiny_b_Mask = "tiny_b_mask.png";
