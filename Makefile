@@ -285,7 +285,7 @@ include tests/fuzz/fuzz.mk
 
 # ---- tests ----
 TEST_BIN = $(B)/tests/unit
-$(TEST_BIN): $(TEST_SRC) tests/support.h $(B)/libpeel.a
+$(TEST_BIN): $(TEST_SRC) $(wildcard tests/*.h) $(B)/libpeel.a
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -Itests -o $@ $(TEST_SRC) $(B)/libpeel.a $(LIBS) -lcriterion -lcjson $(LDSAN)
 test: $(TEST_BIN) $(B)/peel stages

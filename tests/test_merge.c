@@ -1,0 +1,33 @@
+/* Merging (4.6): coarse segments where peels are wide, the detail records
+ * restoring the fine path. */
+#include "hand.h"
+
+Test(merge, merges_where_peels_are_wide_and_details_restore_the_path, .init = hand_setup, .fini = hand_teardown)
+{
+    H.def.merge = (PeelMergeDef){.levels = 4, .max_turn = 40, .adhesion_ratio = 0.5, .max_deviation = 0.75};
+    H.def.curl.taper = 1e-9;
+    /* detach a band so the recomputed adhesion widths stay wide */
+    PeelGrid *g = H.grid;
+    for (int i = 0; i < g->nx * g->ny; i++)
+        if (fabs(peel_grid_cell_centre(g, i).y - 0.25) < 0.05)
+            g->cells[i].detached = PEEL_CELL_DETACHED;
+    hand_crack(0.25, 0.1, 0.9, 100, 0.001, 0.04, PEEL_END_BOUNDARY);
+    hand_crack(0.4, 0.1, 0.9, 100, 0.001, 0.0, PEEL_END_BOUNDARY);
+    hand_build(0);
+    const PeelCoarse *c0 = &H.snap.merged.cracks[0], *c1 = &H.snap.merged.cracks[1];
+    cr_expect_lt(c0->n, 100 / 4, "wide peels merge: %d of 100 vertices kept", c0->n);
+    cr_expect_eq(c1->n, 100, "no peel, no merging");
+    /* a merged-away vertex comes back as a station at its place (below),
+     * one another crack joins too */
+    cr_expect_eq(c0->idx[0], 0);
+    cr_expect_eq(c0->idx[c0->n - 1], 99);
+    /* details: every removed vertex, and the stations give back the fine path */
+    cr_expect_eq(c0->dstart[c0->n - 1], 100 - c0->n);
+    const PeelStation *st = H.snap.stations[0].st;
+    int ns = H.snap.stations[0].n;
+    cr_assert_eq(ns, 100);
+    for (int i = 0; i < ns; i++) {
+        cr_expect_lt(peel_v2_len(peel_v2_sub(st[i].p, H.net.cracks[0].pts[i])), 1e-12);
+        cr_expect_float_eq(peel_v2_len(st[i].n), 1.0, 1e-9);
+    }
+}
