@@ -1,0 +1,283 @@
+/* Pass 1, rough: the path wanders below the cell (docs/model.md, "Rough
+ * paths"; not the paper's). Each fine segment is cut into pieces no longer
+ * than min(h / 4, rough.fine / 2), every other field interpolated, and
+ * each station moves along its peel direction by a seeded 1D profile of
+ * arc length in metres (octaves of value noise from rough.scale down to
+ * rough.fine): the peel directions and the merging keep the smooth
+ * simulated path. The profile fades to nothing over rough.scale at every
+ * end (the last piece has none), and moves a station no more than half
+ * its distance from the older cracks' rough paths, so that no two cracks
+ * cross. A joining end then goes exactly to the rough point of the crack
+ * it meets (older: done already), the difference blended over
+ * rough.scale. */
+#include "strip/rough.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/alloc.h"
+#include "core/rng.h"
+
+static double lerp(double a, double b, double t) { return a + (b - a) * t; }
+static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
+
+
+
+static double smoothstep(double t)
+{
+    t = clamp01(t);
+    return t * t * (3 - 2 * t);
+}
+
+/* A lattice value in [-1, 1] of octave k. */
+static double lattice(uint64_t seed, int k, int64_t i)
+{
+    uint64_t x = peel_hash64(seed ^ peel_hash64((uint64_t)k * 0x9e3779b97f4a7c15ull ^ (uint64_t)i));
+    return (double)(x >> 11) * (2.0 / 9007199254740992.0) - 1;
+}
+
+/* The profile at arc length s: the octaves' sum, at most amplitude. */
+#define ROUGH_GAIN 1.5
+static double rough_profile(const PeelRoughDef *r, uint64_t seed, double s)
+{
+    double f = 0, tot = 0, lam = r->scale;
+    for (int k = 0; k < 16 && lam >= r->fine * (1 - 1e-9); k++, lam *= 0.5) {
+        double a = pow(lam / r->scale, r->hurst);
+        /* its lattice half a wavelength apart, at its own phase */
+        double x = s / (0.5 * lam) + 0.5 * (lattice(seed, k, -7) + 1);
+        double fl = floor(x), t = x - fl;
+        int64_t i = (int64_t)fl;
+        double v0 = lattice(seed, k, i), v1 = lattice(seed, k, i + 1);
+        f += a * (v0 + (v1 - v0) * t);
+        tot += a * a;
+    }
+    /* about amplitude / 2 typically, never past amplitude */
+    return tot > 0 ? r->amplitude * tanh(ROUGH_GAIN * f / sqrt(tot)) : 0;
+}
+
+/* The largest spacing of the rough path's points. */
+double peel_rough_spacing(const PeelSurfaceDef *def) { return fmin(def->cell_size / 4, def->rough.fine / 2); }
+
+int peel_rough_on(const PeelSurfaceDef *def) { return def->rough.amplitude > 0; }
+
+int peel_rough_init(PeelRough *R, const PeelSurfaceDef *def, PeelStations *all, int n)
+{
+    memset(R, 0, sizeof *R);
+    R->def = def;
+    R->all = all;
+    R->smooth = calloc((size_t)(n > 0 ? n : 1), sizeof *R->smooth);
+    double reach = fmax(2 * def->rough.amplitude, 1e-9);
+    double size[2] = {def->width, def->height};
+    for (int a = 0; a < 2; a++) {
+        R->nb[a] = (int)fmin(fmax(floor(size[a] / reach), 1), 512);
+        R->bw[a] = size[a] / R->nb[a];
+    }
+    R->head = malloc(sizeof *R->head * (size_t)R->nb[0] * R->nb[1]);
+    if (!R->smooth || !R->head)
+        return -1;
+    for (int b = 0; b < R->nb[0] * R->nb[1]; b++)
+        R->head[b] = -1;
+    return 0;
+}
+
+void peel_rough_free(PeelRough *R, int n)
+{
+    for (int i = 0; R->smooth && i < n; i++)
+        free(R->smooth[i]);
+    free(R->smooth), free(R->head), free(R->next), free(R->crack), free(R->seg);
+}
+
+/* Bucket index along axis a of x (wrapped, or clamped to the surface). */
+static int bucket(const PeelRough *R, int a, double x)
+{
+    int b = (int)floor(x / R->bw[a]);
+    if (R->def->wrap[a])
+        return ((b % R->nb[a]) + R->nb[a]) % R->nb[a];
+    return b < 0 ? 0 : (b >= R->nb[a] ? R->nb[a] - 1 : b);
+}
+
+/* Crack i's rough segments into the buckets. -1: no memory. */
+static int rough_insert(PeelRough *R, int i)
+{
+    const PeelStations *s = &R->all[i];
+    for (int j = 0; j + 1 < s->n; j++) {
+        PeelVec2 a = s->st[j].p, b = s->st[j + 1].p;
+        int x0 = (int)floor(fmin(a.x, b.x) / R->bw[0]), x1 = (int)floor(fmax(a.x, b.x) / R->bw[0]);
+        int y0 = (int)floor(fmin(a.y, b.y) / R->bw[1]), y1 = (int)floor(fmax(a.y, b.y) / R->bw[1]);
+        if (x1 - x0 > 2 || y1 - y0 > 2) /* a piece across the seam: its ends' buckets */
+            x0 = x1 = (int)floor(a.x / R->bw[0]), y0 = y1 = (int)floor(a.y / R->bw[1]);
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++) {
+                if (R->ne == R->cap) {
+                    int cap = R->cap ? 2 * R->cap : 1024;
+                    int *nx = realloc(R->next, sizeof *nx * cap), *cr = nx ? realloc(R->crack, sizeof *cr * cap) : NULL;
+                    if (nx)
+                        R->next = nx;
+                    if (cr)
+                        R->crack = cr;
+                    int *sg = cr ? realloc(R->seg, sizeof *sg * cap) : NULL;
+                    if (!sg)
+                        return -1;
+                    R->seg = sg;
+                    R->cap = cap;
+                }
+                int bk = bucket(R, 1, (y + 0.5) * R->bw[1]) * R->nb[0] + bucket(R, 0, (x + 0.5) * R->bw[0]);
+                R->crack[R->ne] = i, R->seg[R->ne] = j, R->next[R->ne] = R->head[bk];
+                R->head[bk] = R->ne++;
+            }
+    }
+    return 0;
+}
+
+/* q moved to the image nearest to a on the wrapped axes. */
+static PeelVec2 near_image(const PeelSurfaceDef *def, PeelVec2 q, PeelVec2 a)
+{
+    if (def->wrap[0])
+        q.x -= def->width * floor((q.x - a.x) / def->width + 0.5);
+    if (def->wrap[1])
+        q.y -= def->height * floor((q.y - a.y) / def->height + 0.5);
+    return q;
+}
+
+/* The distance from q to the nearest rough segment laid so far (at most
+ * the buckets' reach; beyond it 1e300). */
+static double rough_clearance(const PeelRough *R, PeelVec2 q)
+{
+    double d = 1e300;
+    int bx = (int)floor(q.x / R->bw[0]), by = (int)floor(q.y / R->bw[1]);
+    for (int y = by - 1; y <= by + 1; y++)
+        for (int x = bx - 1; x <= bx + 1; x++) {
+            if ((!R->def->wrap[0] && (x < 0 || x >= R->nb[0])) || (!R->def->wrap[1] && (y < 0 || y >= R->nb[1])))
+                continue;
+            int bk = bucket(R, 1, (y + 0.5) * R->bw[1]) * R->nb[0] + bucket(R, 0, (x + 0.5) * R->bw[0]);
+            for (int e = R->head[bk]; e >= 0; e = R->next[e]) {
+                const PeelStation *st = R->all[R->crack[e]].st;
+                PeelVec2 a = st[R->seg[e]].p, b = st[R->seg[e] + 1].p;
+                double t;
+                d = fmin(d, peel_seg_dist(near_image(R->def, q, a), a, b, &t));
+            }
+        }
+    return d;
+}
+
+/* Crack f's stations st[0..k) cut into pieces no longer than sp, every
+ * field interpolated: the new array (freed: the old one), its count in *k;
+ * NULL with no memory. */
+PeelStation *peel_rough_subdivide(PeelStation *st, int *k, double sp)
+{
+    int n = 1;
+    for (int j = 0; j + 1 < *k; j++)
+        n += (int)fmax(1, ceil((st[j + 1].s - st[j].s) / sp - 1e-9));
+    PeelStation *out = calloc((size_t)n, sizeof *out);
+    if (!out)
+        return NULL;
+    int m = 0;
+    for (int j = 0; j + 1 < *k; j++) {
+        PeelStation *a = &st[j], *b = &st[j + 1];
+        int pieces = (int)fmax(1, ceil((b->s - a->s) / sp - 1e-9));
+        for (int q = 0; q < pieces; q++) {
+            double t = (double)q / pieces;
+            PeelStation *w = &out[m++];
+            w->p = peel_v2_lerp(a->p, b->p, t);
+            w->n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
+            if (peel_v2_len(w->n) < 0.5)
+                w->n = a->n;
+            w->s = lerp(a->s, b->s, t);
+            for (int sd = 0; sd < 2; sd++) {
+                w->wc[sd] = lerp(a->wc[sd], b->wc[sd], t);
+                w->wa[sd] = lerp(a->wa[sd], b->wa[sd], t);
+            }
+        }
+    }
+    out[m++] = st[*k - 1];
+    free(st);
+    *k = m;
+    return out;
+}
+
+/* The point of crack m's rough path where the smooth one passes through
+ * at (its image nearest at): *hit, 0; -1 when m has no path there. A
+ * crack meeting itself (m == self, end e) looks only farther than 2 h
+ * along it from that end. */
+static int rough_point_of(const PeelRough *R, int m, PeelVec2 at, int self, int e, PeelVec2 *hit)
+{
+    const PeelStations *s = &R->all[m];
+    const PeelVec2 *o = R->smooth[m];
+    if (!o || s->n < 2)
+        return -1;
+    double best = 1e300, bt = 0, total = s->st[s->n - 1].s, h = R->def->cell_size;
+    int bj = -1;
+    PeelVec2 bq = at;
+    for (int j = 0; j + 1 < s->n; j++) {
+        if (m == self && (e == 0 ? s->st[j].s < 2 * h : total - s->st[j + 1].s < 2 * h))
+            continue;
+        double t;
+        PeelVec2 q = near_image(R->def, at, o[j]);
+        double d = peel_seg_dist(q, o[j], o[j + 1], &t);
+        if (d < best)
+            best = d, bj = j, bt = t, bq = q;
+    }
+    if (bj < 0)
+        return -1;
+    /* in at's image */
+    *hit = peel_v2_add(peel_v2_lerp(s->st[bj].p, s->st[bj + 1].p, bt), peel_v2_sub(at, bq));
+    return 0;
+}
+
+/* End e of crack i, a junction, goes exactly to the rough point of the
+ * crack it meets; the stations within rough.scale of it move with it,
+ * fading. */
+void peel_rough_join(PeelRough *R, const PeelCrack *f, int i, int e)
+{
+    PeelStations *s = &R->all[i];
+    const PeelEnd *en = &f->ends[e];
+    if (en->kind != PEEL_END_JUNCTION || en->joins < 0 || s->n < 2)
+        return;
+    int ie = e ? s->n - 1 : 0;
+    PeelVec2 target;
+    if (rough_point_of(R, en->joins, s->st[ie].p, i, e, &target))
+        return;
+    PeelVec2 d = peel_v2_sub(target, s->st[ie].p);
+    double T = R->def->rough.scale, total = s->st[s->n - 1].s;
+    for (int j = 0; j < s->n; j++) {
+        double from = e ? total - s->st[j].s : s->st[j].s;
+        if (from < T)
+            s->st[j].p = peel_v2_add(s->st[j].p, peel_v2_scale(d, smoothstep(1 - from / T)));
+    }
+    s->st[ie].p = target;
+}
+
+/* Crack i's stations (the smooth path cut already) moved onto its rough
+ * path. -1: no memory. */
+int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
+{
+    const PeelSurfaceDef *def = R->def;
+    PeelStations *s = &R->all[i];
+    PeelVec2 *o = R->smooth[i] = malloc(sizeof *o * (size_t)(s->n > 0 ? s->n : 1));
+    if (!o)
+        return -1;
+    double sp = peel_rough_spacing(def), T = fmax(def->rough.scale, 2 * sp), total = s->n ? s->st[s->n - 1].s : 0;
+    uint64_t seed = peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x726f756768ull) ^ (uint64_t)f->id);
+    for (int j = 0; j < s->n; j++) {
+        PeelStation *w = &s->st[j];
+        o[j] = w->p;
+        /* no roughness in the last piece, then fading in */
+        double from = fmin(w->s, total - w->s);
+        double v = smoothstep((from - 1.0001 * sp) / T) * rough_profile(&def->rough, seed, w->s);
+        if (v != 0) {
+            double cap = 0.5 * rough_clearance(R, w->p);
+            v = fmax(-cap, fmin(cap, v));
+        }
+        w->p = peel_v2_add(w->p, peel_v2_scale(w->n, v));
+        if (!def->wrap[0])
+            w->p.x = fmin(fmax(w->p.x, 0), def->width);
+        if (!def->wrap[1])
+            w->p.y = fmin(fmax(w->p.y, 0), def->height);
+    }
+    /* a crack meeting itself meets its own rough path; one meeting an
+     * older crack, that one's (a younger one's: after all, rough_late) */
+    for (int e = 0; e < 2; e++)
+        if (f->ends[e].kind == PEEL_END_JUNCTION && f->ends[e].joins <= i)
+            peel_rough_join(R, f, i, e);
+    return rough_insert(R, i);
+}
