@@ -213,7 +213,7 @@
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
-      texture_map { [0.5 Peel_T] [0.5 Peel_L] }  // layers: crisp, each shows only in the openings above
+      texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
     }
     #local Peel_K = Peel_K - 1;
   #end

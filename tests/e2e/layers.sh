@@ -28,14 +28,15 @@ layers_frames() {
   has "$T/lyf/frames.inc" 'macro layers_Layered(I, Textures, UnderT) layers_f0001_Layered(I, Textures, UnderT)'
   has "$T/lyf/frames.inc" 'declare layers_f0001_board_Masks\[2\] = "frames/0001/layers_f0001_board_mask_3.png"'
 }
-# flat colours: layer 2 renders green, layer 3 blue
+# flat colours: layer 2 renders green, layer 3 blue; the mask's edge crisp
+# (Peel_Edge = 0), so that which layer shows where is exact to a pixel
 layers_rendered() {
   need povray
   ly=$(fixture_layers)
   r=$T/layers-render
   mkdir -p "$r"
   cd "$ly"
-  pov "$r/pov.log" +I"$top/tests/scenes/layers.pov" +W1024 +H683 -A +WT2 +L"$top/povray" +L. +O"$r/flat.png"
+  pov "$r/pov.log" +I"$top/tests/scenes/layers.pov" +W1024 +H683 -A +WT2 Declare=Peel_Edge=0 +L"$top/povray" +L. +O"$r/flat.png"
   # oiiotool steps (split into words on purpose): a mask's open area,
   # (m - 0.5) x -1000 clamped, is 1 where it shows what is under its layer;
   # times "a channel of the render is not dark" is where a layer shows
