@@ -15,9 +15,11 @@ export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
 passed=0
 failed=0
 out=$(mktemp)
+failures=$(mktemp)
 "$B/tests/unit" -j2 >"$out" 2>&1
 status=$?
 grep -E "^\[(----|FAIL)\]" "$out" | head -80
+grep -E "^\[FAIL\]" "$out" | head -20 >>"$failures"
 line=$(grep "Synthesis:" "$out" | tail -1)
 echo "unit: ${line:-no summary (status $status)}"
 p=$(echo "$line" | sed -n 's/.*Passing: \([0-9]*\).*/\1/p')
@@ -45,9 +47,16 @@ if [ "$status" -ne 0 ] || [ -z "$plan" ] || [ "$plan" -ne $((ep + es + ef)) ]; t
   echo "e2e: tests/e2e.sh stopped early (status $status, plan ${plan:-none}, $((ep + es + ef)) checks)"
   ef=$((ef + 1))
 fi
+grep "^not ok " "$e2e" >>"$failures"
 passed=$((passed + ep))
 failed=$((failed + ef))
 rm -f "$e2e"
+# the failures again at the end, where a log's tail shows them
+if [ -s "$failures" ]; then
+  echo "failed:"
+  sed 's/^/  /' "$failures"
+fi
+rm -f "$failures"
 [ "$es" -eq 0 ] || echo "$es skipped"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
