@@ -64,7 +64,11 @@ check() {
   else
     echo "not ok $n - $_what"
     echo "    ($1 ended with status $_rc)"
-    tail -15 "$_out" | sed 's/^/    /'
+    if [ -f "$_out" ]; then
+      tail -15 "$_out" | sed 's/^/    /'
+    else
+      echo "    (its output file $_out is gone: something removed files of $T while it ran)"
+    fi
     # the reason is often in a log the check wrote (POV-Ray's, make's): its tail
     find "$T" -name '*.log' -newer "$T/out/$n.start" 2>/dev/null | sort | while read -r _log; do
       echo "    -- $_log:"
