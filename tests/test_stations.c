@@ -305,8 +305,8 @@ Test(stations, stations_opened_part_way_are_the_same_strips_nearer_the_crack, .i
     hand_build(0);
     PeelMap map = peel_surface_map(&H.def);
     PeelStations *full = NULL, *half = NULL;
-    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 1, NULL, &full), 0);
-    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 0.5, NULL, &half), 0);
+    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 1, 1, NULL, &full), 0);
+    cr_assert_eq(peel_stations_build(&H.def, &map, &H.snap.net, &H.snap.merged, &H.snap.flakes, 0.5, 1, NULL, &half), 0);
     /* opened all the way: the snapshot's own stations */
     cr_assert_eq(full[0].n, H.snap.stations[0].n);
     cr_expect_eq(memcmp(full[0].st, H.snap.stations[0].st, sizeof *full[0].st * (size_t)full[0].n), 0);

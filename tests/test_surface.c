@@ -450,6 +450,74 @@ Test(age, a_younger_paint_has_fewer_narrower_cracks_and_less_peeling)
         peel_snapshot_free(&s[k]);
 }
 
+/* The length of each crack's stations (the path the mask, the curls and
+ * cracks.json show) in frames 1 ... N of def, into len[f * cap + i]; the
+ * cracks' count at the end. */
+static int shown_lengths(PeelSurfaceDef def, int N, double *len, int cap)
+{
+    PeelError err = {{0}};
+    PeelSurface *s;
+    cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+    int n = 0;
+    for (int f = 0; f < N; f++) {
+        PeelSnapshot cur;
+        cr_assert_eq(peel_surface_step(s, (PeelBudget){.until = (double)(f + 1) / N}, &err), 1, "%s", err.msg);
+        cr_assert_eq(peel_surface_snapshot(s, &cur, &err), 0, "%s", err.msg);
+        cr_assert_leq(cur.net.n, cap);
+        for (int i = 0; i < cap; i++) {
+            const PeelStations *st = i < cur.net.n ? &cur.stations[i] : NULL;
+            len[f * cap + i] = st && st->n >= 2 ? st->st[st->n - 1].s : (i < cur.net.n ? 0 : -1);
+        }
+        n = cur.net.n;
+        peel_snapshot_free(&cur);
+    }
+    peel_surface_destroy(s);
+    return n;
+}
+
+/* Aging grows cracks (docs/model.md, "Time"): a crack shows first as a
+ * short piece round where it began, and its tips advance over the later
+ * frames until it has its whole length; with sim.grow = 0 it appears
+ * whole. */
+Test(age, a_crack_appears_short_and_its_tips_advance_over_the_frames)
+{
+    enum { N = 8, CAP = 4096 };
+    PeelSurfaceDef def = step_def();
+    double *len = malloc(sizeof *len * N * CAP);
+    cr_assert(len);
+    int n = shown_lengths(def, N, len, CAP);
+    cr_assert_gt(n, 10);
+    int young = 0, short_first = 0, advancing = 0;
+    for (int i = 0; i < n; i++) {
+        int f0 = 0;
+        while (f0 < N && len[f0 * CAP + i] < 0)
+            f0++;
+        double final = len[(N - 1) * CAP + i];
+        for (int f = f0 + 1; f < N; f++)
+            cr_expect_geq(len[f * CAP + i], len[(f - 1) * CAP + i] - 1e-9, "crack %d shrank in frame %d", i, f + 1);
+        if (f0 >= N - 1 || final < 8 * def.cell_size)
+            continue;
+        young++;
+        short_first += len[f0 * CAP + i] < 0.75 * final;
+        int steps = 0;
+        for (int f = f0 + 1; f < N; f++)
+            steps += len[f * CAP + i] > len[(f - 1) * CAP + i] + 1e-9;
+        advancing += steps >= 2;
+    }
+    cr_assert_gt(young, 5, "cracks born before the last frame, 8 cells or longer: %d", young);
+    cr_expect_geq(short_first, 0.8 * young, "%d of %d cracks appear at under 3/4 of their length", short_first, young);
+    cr_expect_geq(advancing, 0.5 * young, "%d of %d cracks lengthen over two frames or more", advancing, young);
+
+    /* grow 0: every crack appears whole */
+    def.sim.grow = 0;
+    n = shown_lengths(def, N, len, CAP);
+    for (int i = 0; i < n; i++)
+        for (int f = 0; f < N; f++)
+            if (len[f * CAP + i] >= 0)
+                cr_expect_float_eq(len[f * CAP + i], len[(N - 1) * CAP + i], 1e-12, "grow 0: crack %d in frame %d", i, f + 1);
+    free(len);
+}
+
 Test(age, a_capped_run_spreads_its_cracks_over_the_age)
 {
     PeelSurfaceDef def = step_def();

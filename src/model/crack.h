@@ -47,6 +47,9 @@ typedef struct PeelCrack {
     PeelSeg *segs;
     uint8_t *split;   /* 1 at a vertex a junction split in (peel_crack_split) */
     PeelEnd ends[2];  /* [0] at pts[0], [1] at pts[n - 1] */
+    double born;      /* the age it appeared at (model/sim.c's clock, 0 ... 1) */
+    double origin;    /* where it began: arc length from pts[0] (a junction's
+                       * split keeps arc lengths) */
 } PeelCrack;
 
 typedef struct PeelNetwork {

@@ -306,6 +306,9 @@ static int crack_of_grow(Sim *s, PeelCrack *k)
     }
     for (int i = -F; i <= B; i++)
         k->pts[i + F] = gpt(c, i);
+    for (int i = 0; i < F; i++)
+        k->origin += peel_v2_len(peel_v2_sub(k->pts[i + 1], k->pts[i]));
+    k->born = s->born;
     for (int i = -F; i < B; i++) {
         const GrowSeg *gs = gseg(c, i);
         for (int side = 0; side < 2; side++)

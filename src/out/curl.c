@@ -393,6 +393,7 @@ typedef struct {
     double theta;             /* radians */
     const PeelCurlDef *def;
     const PeelChart *stretchy; /* a chart that stretches one way more, or NULL */
+    const unsigned char *cut;  /* the stations' growing tips (stations.h) */
 } Side;
 
 /* Row w at t between stations a and b (pieces of the owners' rows
@@ -429,7 +430,7 @@ static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b,
      * so a run beside it ends there */
     if (a->gone[side] || b->gone[side])
         w->wa = w->wc;
-    w->theta = sd->theta * peel_end_fade(sd->c, w->s, sd->total, sd->def->taper);
+    w->theta = sd->theta * peel_end_fade(sd->c, sd->cut, w->s, sd->total, sd->def->taper);
     w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
 }
 
@@ -464,11 +465,13 @@ static int side_rows(const Side *sd, const PeelStation *st, int ns, double wmin,
     return nr;
 }
 
-static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStation *st, int ns, int side,
-                      const PeelCurlDef *def, double width, double height, const PeelChart *stretchy, Row **rows,
-                      int *cap, double **tv, int *tcap, Sink *sink)
+static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, int side, const PeelCurlDef *def,
+                      double width, double height, const PeelChart *stretchy, Row **rows, int *cap, double **tv,
+                      int *tcap, Sink *sink)
 {
-    Side sd = {c, side, side == 0 ? 1 : -1, st[ns - 1].s, def->theta * M_PI / 180, def, stretchy};
+    const PeelStation *st = sts->st;
+    int ns = sts->n;
+    Side sd = {c, side, side == 0 ? 1 : -1, st[ns - 1].s, def->theta * M_PI / 180, def, stretchy, sts->cut};
     double theta = sd.theta;
     /* a sheet takes the rows whose strip is at least wmin / 2 (a row
      * where it narrows to nothing is the opening's alone) */
@@ -518,9 +521,9 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
     int cap = 0, tcap = 0, rc = 0;
     for (int i = 0; i < snap->net.n && !rc; i++) {
         const PeelCrack *c = &snap->net.cracks[i];
-        if (c->n < 2)
-            continue;
         const PeelStations *st = &snap->stations[i];
+        if (c->n < 2 || st->n < 2)
+            continue;
         /* on a chart, the paint's own lengths in surface lengths where the
          * crack runs (the map scales them back: map.h) */
         PeelCurlDef local = *def;
@@ -532,7 +535,7 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
             local.offset /= scale;
         }
         for (int side = 0; side < 2 && !rc; side++)
-            rc = crack_side(mesh, c, st->st, st->n, side, &local, snap->wrap[0] ? 0 : snap->width,
+            rc = crack_side(mesh, c, st, side, &local, snap->wrap[0] ? 0 : snap->width,
                             snap->wrap[1] ? 0 : snap->height,
                             snap->chart && snap->chart->stretch_max > PEEL_CONFORMAL ? snap->chart : NULL, &rows, &cap,
                             &tv, &tcap, &sk);

@@ -166,10 +166,11 @@ static void crack_list(PeelWriter *w, const PeelNetwork *net, const PeelStations
         for (int e = 0; e < 2; e++) {
             const PeelEnd *en = &k->ends[e];
             /* where the end lies on the rough path: a junction's on the
-             * rough path of the crack it meets */
+             * rough path of the crack it meets; a growing tip is free */
             PeelVec2 at = s ? s->st[e ? s->n - 1 : 0].p : en->at;
-            peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(en->kind));
-            if (en->kind == PEEL_END_JUNCTION)
+            PeelEndKind kind = s && s->cut[e] ? PEEL_END_FREE : en->kind;
+            peel_writer_printf(w, "%s{\"kind\": \"%s\", \"joins\": ", e ? ", " : "", end_kind(kind));
+            if (kind == PEEL_END_JUNCTION)
                 peel_writer_printf(w, "%d", first + en->joins);
             else
                 peel_writer_puts(w, "null");

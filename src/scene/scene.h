@@ -33,6 +33,7 @@ typedef struct PeelSimDef {
     double width_scale;  /* crack width per unit of summed deformation */
     double relax_reach;  /* cap on the march, in units of D_r */
     int max_steps;       /* per crack end, a safety net */
+    double grow;         /* the age a crack takes to reach its length (0: at once) */
 } PeelSimDef;
 
 /* merge: segment merging (4.6) */

@@ -67,10 +67,11 @@ static int lay_points(const PeelCrack *f, const PeelCoarse *co, PeelStation *st)
 /* The detached strips: they narrow to the opening towards the crack's end
  * points, as theta fades (5); a border end is not an end of the peel. s is
  * the path's length. */
-static void lay_strips(const PeelCrack *f, PeelStation *st, int k, double s, const PeelCurlDef *curl)
+static void lay_strips(const PeelCrack *f, const unsigned char *cut, PeelStation *st, int k, double s,
+                       const PeelCurlDef *curl)
 {
     for (int i = 0; i < k; i++) {
-        double fd = peel_end_fade(f, st[i].s, s, curl->taper);
+        double fd = peel_end_fade(f, cut, st[i].s, s, curl->taper);
         for (int sd = 0; sd < 2; sd++) {
             st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
             /* the strip a curl may take, for the owners to share: whole
@@ -140,7 +141,7 @@ static void lay_strips_all(const PeelCrack *f, const PeelCurlDef *curl, PeelStat
     lay_arc(out->st, out->n);
     if (out->n < 1)
         return;
-    lay_strips(f, out->st, out->n, out->st[out->n - 1].s, curl);
+    lay_strips(f, out->cut, out->st, out->n, out->st[out->n - 1].s, curl);
     lay_meet(out->st, out->n);
 }
 
@@ -393,6 +394,77 @@ static void curl_runs(PeelStation *st, int n, double mw)
     }
 }
 
+/* Pass 1, growth (docs/model.md, "Time"): before the end, a crack born
+ * at age b has grown (age - b) / sim.grow of its length each way from
+ * where it began; 1 at the end, or with grow 0. */
+static double grown(const PeelSurfaceDef *def, const PeelCrack *f, double age)
+{
+    if (age >= 1 || def->sim.grow <= 0)
+        return 1;
+    return fmin(fmax((age - f->born) / def->sim.grow, 0), 1);
+}
+
+/* The station at arc length at between a and b (every field the first
+ * pass set). */
+static PeelStation station_at(const PeelStation *a, const PeelStation *b, double at)
+{
+    double t = b->s > a->s ? fmin(fmax((at - a->s) / (b->s - a->s), 0), 1) : 0;
+    PeelStation w = *a;
+    w.p = peel_v2_lerp(a->p, b->p, t);
+    w.n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
+    if (peel_v2_len(w.n) < 0.5)
+        w.n = a->n;
+    w.s = at;
+    w.rough = a->rough + (b->rough - a->rough) * t;
+    for (int sd = 0; sd < 2; sd++) {
+        w.wc[sd] = a->wc[sd] + (b->wc[sd] - a->wc[sd]) * t;
+        w.wa[sd] = a->wa[sd] + (b->wa[sd] - a->wa[sd]) * t;
+    }
+    return w;
+}
+
+/* Crack f's stations cut to the part grown by g, from its origin towards
+ * both ends (two cells at least); the opening and the loose strip narrow
+ * to nothing over two cells at a growing tip, as at a free end. */
+static void grow_cut(const PeelSurfaceDef *def, const PeelCrack *f, double g, PeelStations *s)
+{
+    if (g >= 1 || s->n < 2)
+        return;
+    PeelStation *st = s->st;
+    double total = st[s->n - 1].s, o = fmin(fmax(f->origin, 0), total);
+    /* a crack just born is a hairline of two cells */
+    double h = def->cell_size;
+    double lo = fmax(0, fmin(o * (1 - g), o - h)), hi = fmin(total, fmax(o + (total - o) * g, o + h));
+    if (lo <= 0 && hi >= total)
+        return;
+    int a = 0, b = s->n - 1;
+    while (a + 1 < s->n && st[a + 1].s <= lo)
+        a++;
+    while (b > 0 && st[b - 1].s >= hi)
+        b--;
+    PeelStation first = station_at(&st[a], &st[a + 1 < s->n ? a + 1 : a], lo);
+    PeelStation last = station_at(&st[b > 0 ? b - 1 : b], &st[b], hi);
+    int k = 0;
+    st[k++] = first;
+    for (int j = a + 1; j < b; j++)
+        if (st[j].s > lo && st[j].s < hi)
+            st[k++] = st[j];
+    st[k++] = last;
+    s->n = k;
+    s->cut[0] = lo > 0;
+    s->cut[1] = hi < total;
+    double taper = 2 * def->cell_size;
+    for (int j = 0; j < k; j++) {
+        double d = fmin(s->cut[0] ? st[j].s - lo : 1e300, s->cut[1] ? hi - st[j].s : 1e300);
+        double fd = d >= taper ? 1 : fmax(d, 0) / taper;
+        for (int sd = 0; sd < 2; sd++) {
+            double strip = st[j].wa[sd] - st[j].wc[sd];
+            st[j].wc[sd] *= fd;
+            st[j].wa[sd] = st[j].wc[sd] + strip * fd;
+        }
+    }
+}
+
 /* Pass 6, opening: before the end a crack opens L of its final opening,
  * and its peel, the same strip of paint, lies that much nearer the crack
  * (L = 1: as they are). */
@@ -408,8 +480,8 @@ static void opening(PeelStations *all, double L)
 }
 
 int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const PeelNetwork *net,
-                        const PeelMerged *merged, const PeelFlakes *flakes, double open, const PeelStop *stop,
-                        PeelStations **out)
+                        const PeelMerged *merged, const PeelFlakes *flakes, double open, double age,
+                        const PeelStop *stop, PeelStations **out)
 {
     int n = net->n, rc = 0;
     PeelStations *all = *out = calloc((size_t)(n > 0 ? n : 1), sizeof *all);
@@ -441,6 +513,8 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
         }
     if (rough)
         peel_rough_free(&R, n);
+    for (int i = 0; i < n && !rc; i++)
+        grow_cut(def, &net->cracks[i], grown(def, &net->cracks[i], age), &all[i]);
     for (int i = 0; i < n && !rc; i++) {
         if (net->cracks[i].n < 2)
             continue;
@@ -487,12 +561,12 @@ PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, doub
     return r;
 }
 
-double peel_end_fade(const PeelCrack *c, double s, double total, double taper)
+double peel_end_fade(const PeelCrack *c, const unsigned char *cut, double s, double total, double taper)
 {
     double d = 1e300;
-    if (c->ends[0].kind != PEEL_END_BOUNDARY)
+    if (c->ends[0].kind != PEEL_END_BOUNDARY || (cut && cut[0]))
         d = fmin(d, s);
-    if (c->ends[1].kind != PEEL_END_BOUNDARY)
+    if (c->ends[1].kind != PEEL_END_BOUNDARY || (cut && cut[1]))
         d = fmin(d, total - s);
     return d >= taper ? 1 : (d <= 0 ? 0 : d / taper);
 }

@@ -49,17 +49,20 @@ typedef struct PeelStation {
 typedef struct PeelStations {
     int n;
     PeelStation *st;
+    unsigned char cut[2]; /* end e is a growing tip (pass 1, growth): the
+                           * crack has not reached its own end yet */
 } PeelStations;
 
 /* The stations of every crack of net (merged into merged, its flakes
  * found) on def's surface, placed on its object by map, through every
  * pass in order, into a new array of net->n; open in (0, 1] is how far
- * the openings have opened (1: as the widths say). stop (or NULL) is
+ * the openings have opened (1: as the widths say), age the snapshot's
+ * (a crack younger than def->sim.grow shows the part it has grown). stop (or NULL) is
  * asked before the owners cut each crack. 0; -1 when there is no memory,
  * -2 when stop said so (*out is then NULL). */
 int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const PeelNetwork *net,
-                        const PeelMerged *merged, const PeelFlakes *flakes, double open, const PeelStop *stop,
-                        PeelStations **out);
+                        const PeelMerged *merged, const PeelFlakes *flakes, double open, double age,
+                        const PeelStop *stop, PeelStations **out);
 /* Frees all[0..n) and the array. */
 void peel_stations_free(PeelStations *all, int n);
 
@@ -84,7 +87,7 @@ typedef struct {
 int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly);
 PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t);
 /* 1 away from the crack's ends, falling linearly to 0 over taper at free
- * and junction ends (not at the border). */
-double peel_end_fade(const PeelCrack *c, double s, double total, double taper);
+ * and junction ends and growing tips (cut, or NULL; not at the border). */
+double peel_end_fade(const PeelCrack *c, const unsigned char *cut, double s, double total, double taper);
 
 #endif

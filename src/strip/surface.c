@@ -128,12 +128,14 @@ static int snapshot_merge(const PeelSurfaceDef *def, const PeelGrid *grid, PeelS
 }
 
 /* The stations of every crack (they need no grid), opened L of the way
- * (stations.h); stop (or NULL) asked while the strips are cut. */
+ * and grown as by out->age (stations.h); stop (or NULL) asked while the
+ * strips are cut. */
 static int snapshot_stations(const PeelSurfaceDef *def, PeelSnapshot *out, double L, const PeelStop *stop,
                              PeelError *err)
 {
     PeelMap map = peel_surface_map(def);
-    int rc = peel_stations_build(def, &map, &out->net, &out->merged, &out->flakes, L, stop, &out->stations);
+    int rc = peel_stations_build(def, &map, &out->net, &out->merged, &out->flakes, L, out->age, stop,
+                                 &out->stations);
     if (rc == -2) {
         peel_snapshot_free(out);
         peel_error_set(err, NULL, 0, "interrupted");
@@ -161,6 +163,7 @@ int peel_snapshot_build(const PeelSurfaceDef *def, const PeelGrid *grid, const P
                         PeelSnapshot *out, PeelError *err)
 {
     snapshot_begin(def, grid, out);
+    out->age = 1; /* a network given whole */
     if (peel_network_copy(net, &out->net))
         return snapshot_oom(def, out, err);
     if (peel_flakes_find(def, grid, NULL, &out->flakes, err)) {
