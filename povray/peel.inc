@@ -151,11 +151,49 @@
   texture { T } texture { pigment { Peel_Dirt } }
 #end
 
+// Streaks: with Peel_Streaks > 0 (0 .. 1, how strong) what rain washes out
+// of the openings (rust off bare steel, dirt off wood) runs down the paint
+// below them in thin streaks, within Peel_Streak_Length (metres, default
+// 8 cm) of the opening and fading with the distance, in
+// Peel_Streak_Colour. Down is the surface's -y (a flat surface's, a
+// cylinder's axis). Read from the mask only: the paint's share on the
+// column above a point (16 samples, nearer ones closer together and
+// weighing more).
+#ifndef (Peel_Streaks) #declare Peel_Streaks = 0; #end
+#ifndef (Peel_Streak_Length) #declare Peel_Streak_Length = 0.08; #end
+#ifndef (Peel_Streak_Colour) #declare Peel_Streak_Colour = rgb <0.085, 0.032, 0.012>; #end
+
+// T with the streaks layered over it, in a space where the mask is the
+// pigment M and a scene unit is SX across and SY up
+#macro Peel_Streaked(Peel_ST, Peel_SM, SX, SY)
+  #local Peel_L = Peel_Streak_Length / Peel_Unit * SY;
+  // thin runs: a noise drawn out along y, a few millimetres across
+  #local Peel_Runs = pigment { bozo turbulence <0.3, 0, 0>
+    color_map { [0.35 Peel_Streak_Colour transmit 1] [0.7 Peel_Streak_Colour transmit 1 - Peel_Streaks] [1 Peel_Streak_Colour transmit 1 - Peel_Streaks] }
+    scale <0.003 / Peel_Unit * SX, 0.05 / Peel_Unit * SY, 0.003 / Peel_Unit * SX> }
+  // (the clean side the same colour, all transmitted: a blend lightens nothing)
+  #local Peel_Clean = pigment { Peel_Streak_Colour transmit 1 }
+  // above the surface's top (y > 1) there is only paint
+  #local Peel_SM1 = pigment { object { box { <-1e6, -1e6, -1e6>, <1e6, 1, 1e6> } pigment { rgb 1 } pigment { Peel_SM } } }
+  #local Peel_Above = pigment { average pigment_map {
+    #for (Peel_K, 1, 16)
+      [17 - Peel_K Peel_SM1 translate <0, -Peel_L * Peel_K * Peel_K / 256, 0>]
+    #end
+  } }
+  #local Peel_Streak = pigment { pigment_pattern { Peel_Above } pigment_map { [0.45 Peel_Runs] [0.985 Peel_Clean] } }
+  texture { Peel_ST }
+  texture { pigment { Peel_Streak } }
+#end
+
 #macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
   #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask)
   #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask)
   #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
   #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
+  #if (Peel_Streaks > 0)
+    #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+    #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1 / Width, 1 / Height)
+  #end
   #local Peel_T = texture {
     // the mask covers the unit square, row 0 at y = 1; once: no wrap
     image_pattern { png Mask interpolate 2 once }
@@ -247,6 +285,11 @@
 // The paint and base keep their scene coordinates on the body; on the
 // curls the paint is uv-mapped in surface coordinates (u round, v up).
 #macro Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #local Peel_P = texture { PaintT rotate -y * 90 scale <1, 1 / Height, 1> }
+  #if (Peel_Streaks > 0)
+    #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 map_type 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+    #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1, 1 / Height)
+  #end
   #local Peel_Body = cylinder { <0, 0, 0>, <0, Height, 0>, Radius
     texture {
       // map_type 2 wraps the unit square round the y axis from +x; turned
@@ -254,7 +297,7 @@
       image_pattern { png Mask interpolate 2 map_type 2 once }
       texture_map {
         [0.5 - Peel_Edge BaseT rotate -y * 90 scale <1, 1 / Height, 1>]
-        [0.5 + Peel_Edge PaintT rotate -y * 90 scale <1, 1 / Height, 1>]
+        [0.5 + Peel_Edge Peel_P]
       }
       scale <1, Height, 1> rotate y * 90
     }

@@ -1,9 +1,11 @@
 // scenes/pipe.scene: a painted pipe standing on a floor (make pipe.png).
 #version 3.7;
+// rust washed down from the openings (peel.inc, "Streaks")
+#ifndef (Peel_Streaks) #declare Peel_Streaks = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/metal.inc"; #end
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/redoxide.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/rust.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("pipe")

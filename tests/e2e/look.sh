@@ -65,7 +65,7 @@ look_materials() {
     pov "$T/mat_$m.log" +Itests/scenes/material.pov +O"$T/mat_$m.png" +W64 +H48 -A +WT2 +Lpovray +HI"$T/mat.inc"
     lacks -E "$T/mat_$m.log" 'Warning:|Possible'
   done
-  for m in gloss weathered primer wood plaster metal wallpaper oldwood limeplaster chalkgreen chalkblue rollerpaint; do
+  for m in gloss weathered primer wood plaster metal wallpaper oldwood limeplaster chalkgreen chalkblue rollerpaint rust redoxide; do
     nonempty "$T/mat_$m.png"
   done
 }
@@ -97,10 +97,46 @@ POV
   num "$paint" "==" 1
   num "$crisp" "==" 1
 }
+# Peel_Streaks: the paint darkens below an opening, within the length,
+# and nowhere above it or beside it; no pixel lighter
+look_streaks() {
+  require povray
+  require oiiotool
+  d=$T/streaks
+  mkdir -p "$d"
+  # a bare square at columns 28-35, rows 20-27 (row 0 is the top)
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 8x8+28+20 -d uint16 -o "$d/m.png"
+  cat >"$d/st.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Streak_Length = 0.3;
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "m.png", W, K) }
+POV
+  for k in 0 1; do
+    (cd "$d" && povray -D +Ist.pov +Ost$k.png +W64 +H64 -A Declare=Peel_Streaks=$k +L"$top/povray" +L.) >"$d/st$k.log" 2>&1 ||
+      fail "povray failed"
+    lacks -E "$d/st$k.log" 'Warning:|Possible'
+  done
+  stat() { oiiotool "$d/st0.png" "$d/st1.png" --sub --cut "$1" --chsum --printstats | sed -n "s/.*$2: *\([-0-9.e]*\).*/\1/p"; }
+  below=$(stat 8x20+28+30 Avg)
+  above=$(stat 64x18+0+0 Max)
+  beside=$(stat 16x64+4+0 Max)
+  least=$(stat 64x64+0+0 Min)
+  say "below the opening darker by $below on average; above at most $above, beside at most $beside; least $least"
+  num "$below" ">" 0.05
+  num "$above" "==" 0
+  num "$beside" "==" 0
+  num "$least" ">=" 0
+}
 
 check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
+check "Peel_Streaks: the paint darkens below an opening and nowhere above or beside it, no pixel lighter" look_streaks
 check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
