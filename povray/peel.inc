@@ -116,16 +116,35 @@
 // the fraction of paint round a point of the unit square (0 .. 1) through
 // the colour map Map, as a pigment
 #macro Peel_Paint_Near(Mask, Width, Height, Map)
+  Peel_Paint_Around(Mask, 0, Width, Height, Map)
+#end
+
+// the same round a point of a surface Width across and Height up: the
+// unit square of a flat one (Radius 0), or a cylinder's space (Radius > 0:
+// the mask wrapped by map_type 2, an offset across it a turn about y)
+#macro Peel_Near_Sample(M, DX, DY, Radius, Width, Height)
+  #if (Radius > 0)
+    M rotate y * degrees(DX / Radius) translate y * DY / Height
+  #else
+    M translate <DX / Width, DY / Height, 0>
+  #end
+#end
+#macro Peel_Paint_Around(Mask, Radius, Width, Height, Map)
   #local Peel_R = Peel_Crevice_Radius / Peel_Unit;
-  #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
-  pigment { pigment_pattern { average pigment_map {
+  #if (Radius > 0)
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 map_type 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #else
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #end
+  #local Peel_Near = pigment { average pigment_map {
     #for (Peel_K, 0, 7)
-      [1 Peel_M translate <cos(Peel_K * pi / 4 + 0.3) * Peel_R / Width, sin(Peel_K * pi / 4 + 0.3) * Peel_R / Height, 0>]
+      [1 Peel_Near_Sample(Peel_M, cos(Peel_K * pi / 4 + 0.3) * Peel_R, sin(Peel_K * pi / 4 + 0.3) * Peel_R, Radius, Width, Height)]
     #end
     #for (Peel_K, 0, 3)
-      [1 Peel_M translate <cos(Peel_K * pi / 2) * Peel_R / 2 / Width, sin(Peel_K * pi / 2) * Peel_R / 2 / Height, 0>]
+      [1 Peel_Near_Sample(Peel_M, cos(Peel_K * pi / 2) * Peel_R / 2, sin(Peel_K * pi / 2) * Peel_R / 2, Radius, Width, Height)]
     #end
-  } } color_map { Map } }
+  } }
+  pigment { pigment_pattern { Peel_Near } color_map { Map } }
 #end
 
 // a colour that darkens what is under it by D (0 .. 1) towards the dirt
@@ -136,6 +155,10 @@
 // T (in unit-square coordinates: already scaled) with the crevice's dark
 // layer over it, or the lips' dirt (Lips = 1)
 #macro Peel_Creviced(T, Mask, Width, Height, Lips)
+  Peel_Creviced_Around(T, Mask, 0, Width, Height, Lips)
+#end
+// the same on a cylinder of Radius (> 0; T in its space)
+#macro Peel_Creviced_Around(T, Mask, Radius, Width, Height, Lips)
   #if (Lips)
     #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
   #else
@@ -147,7 +170,7 @@
       [0.5 Peel_Crevice_Filter(Peel_Crevice)]
     }
   #end
-  #local Peel_Dirt = Peel_Paint_Near(Mask, Width, Height, Peel_Map)
+  #local Peel_Dirt = Peel_Paint_Around(Mask, Radius, Width, Height, Peel_Map)
   texture { T } texture { pigment { Peel_Dirt } }
 #end
 
@@ -286,6 +309,11 @@
 // curls the paint is uv-mapped in surface coordinates (u round, v up).
 #macro Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
   #local Peel_P = texture { PaintT rotate -y * 90 scale <1, 1 / Height, 1> }
+  #local Peel_B = texture { BaseT rotate -y * 90 scale <1, 1 / Height, 1> }
+  // the crevices and the lips' dirt as on a flat surface, round the axis
+  #local Peel_Round = 2 * pi * Radius;
+  #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced_Around(Peel_B, Mask, Radius, Peel_Round, Height, 0) #end
+  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced_Around(Peel_P, Mask, Radius, Peel_Round, Height, 1) #end
   #if (Peel_Streaks > 0)
     #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 map_type 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
     #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1, 1 / Height)
@@ -296,7 +324,7 @@
       // a quarter so that u = 0 faces -z
       image_pattern { png Mask interpolate 2 map_type 2 once }
       texture_map {
-        [0.5 - Peel_Edge BaseT rotate -y * 90 scale <1, 1 / Height, 1>]
+        [0.5 - Peel_Edge Peel_B]
         [0.5 + Peel_Edge Peel_P]
       }
       scale <1, Height, 1> rotate y * 90

@@ -1,6 +1,9 @@
 // scenes/pipe.scene: a painted pipe standing on a floor (make pipe.png).
 #version 3.7;
-// rust washed down from the openings (peel.inc, "Streaks")
+// dark, dirty cracks and dirt along their lips (peel.inc, "Crevices"),
+// rust washed down from the openings ("Streaks")
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
 #ifndef (Peel_Streaks) #declare Peel_Streaks = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"

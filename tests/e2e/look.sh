@@ -43,6 +43,23 @@ look_crevices_only_cracks() {
   num "$avg" ">" 0.002
   num "$changed" "<" 50
 }
+# the crevices round a cylinder (the pipe): its cracks darker, no pixel
+# lighter (the lips' dirt may be paler than a dark paint: it is left out)
+look_crevices_cylinder() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  pipe=$(fixture_pipe)
+  for c in 0 1; do
+    pov "$T/pc$c.log" +Ipovray/pipe.pov +O"$T/pc$c.png" +W120 +H90 -A +WT2 +Lpovray +L"$pipe" +HI"$T/none.inc" \
+      Declare=Peel_Crevice=$c Declare=Peel_Lips=0 Declare=Peel_Streaks=0 Declare=Peel_Radiosity=0
+    no_warnings "$T/pc$c.log"
+  done
+  lo=$(oiiotool "$T/pc0.png" "$T/pc1.png" --sub --chsum --printstats | sed -n 's/.*Min: *\([-0-9.e]*\).*/\1/p')
+  avg=$(oiiotool "$T/pc0.png" "$T/pc1.png" --sub --chsum --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p')
+  say "darker by $avg on average, at least $lo"
+  num "$lo" ">" -0.02
+  num "$avg" ">" 0.0005
+}
 look_crevices_door() {
   require povray
   printf '#version 3.7;\n' >"$T/none.inc"
@@ -137,6 +154,7 @@ check "daylight: render.sh renders a radiosity scene (door.pov) to the same byte
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
+check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder
 check "Peel_Streaks: the paint darkens below an opening and nowhere above or beside it, no pixel lighter" look_streaks
 check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
