@@ -1,9 +1,12 @@
 // scenes/ball.scene: a painted ball on a floor, a sphere shape (make ball.png).
 #version 3.7;
+// dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
 #include "peel.inc"
 #include "daylight.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/metal.inc"; #end
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/rollerpaint.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/rust.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("ball")

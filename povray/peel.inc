@@ -349,13 +349,19 @@
 // are evaluated in surface coordinates (x = u, y = v, z = 0) on the body
 // and the curls alike, so a texture follows the paint onto its curl.
 #macro Peel_Mesh(Body, Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  // the crevices and the lips' dirt as on a flat surface: the uvs are the
+  // same unit square
+  #local Peel_B = texture { BaseT scale <1 / Width, 1 / Height, 1> }
+  #local Peel_P = texture { PaintT scale <1 / Width, 1 / Height, 1> }
+  #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
+  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
   #local Peel_Body = object { Body
     texture {
       uv_mapping
       image_pattern { png Mask interpolate 2 once }
       texture_map {
-        [0.5 - Peel_Edge BaseT scale <1 / Width, 1 / Height, 1>]
-        [0.5 + Peel_Edge PaintT scale <1 / Width, 1 / Height, 1>]
+        [0.5 - Peel_Edge Peel_B]
+        [0.5 + Peel_Edge Peel_P]
       }
       scale <Width, Height, 1>
     }
