@@ -8,8 +8,11 @@
 
 #include "support.h"
 
-/* Panel p1 of the shipped door (its first surface), cell size times k. */
-static void door_panel(double k, PeelSnapshot *out, PeelSurfaceDef *def)
+/* Panel p1 of the shipped door (its first surface), cell size times k,
+ * its chips times c. */
+static void door_panel_chipped(double k, double c, PeelSnapshot *out, PeelSurfaceDef *def);
+static void door_panel(double k, PeelSnapshot *out, PeelSurfaceDef *def) { door_panel_chipped(k, 1, out, def); }
+static void door_panel_chipped(double k, double c, PeelSnapshot *out, PeelSurfaceDef *def)
 {
     PeelScene scene;
     PeelError err = {{0}};
@@ -17,6 +20,7 @@ static void door_panel(double k, PeelSnapshot *out, PeelSurfaceDef *def)
     cr_assert_eq(peel_scene_read("scenes/door.scene", &o, &scene, &err), 0, "%s", err.msg);
     *def = scene.surfaces[0];
     def->cell_size *= k;
+    def->rough.chips *= c;
     cr_assert_eq(peel_surface_def_resolve(def), 0);
     PeelSurface *s;
     cr_assert_eq(peel_surface_create(def, &s, &err), 0, "%s", err.msg);
@@ -249,4 +253,40 @@ Test(rough, free_ends_have_no_roughness_in_their_last_piece)
     cr_assert_geq(ends, 5, "only %d free ends", ends);
     cr_expect_gt(rough, stations / 3, "%d of %d stations off the simulated path", rough, stations);
     peel_snapshot_free(&snap);
+}
+
+/* Chips (docs/model.md, "Chips"): on the door the opening varies along a
+ * crack, bites out of its edges here and there, never under half the
+ * smooth opening; the path stays where it was. */
+Test(rough, the_doors_openings_vary_along_a_crack_with_chips_out_of_their_edges)
+{
+    PeelSnapshot on, off;
+    PeelSurfaceDef don, doff;
+    door_panel_chipped(1, 1, &on, &don);
+    door_panel_chipped(1, 0, &off, &doff);
+    cr_assert_gt(don.rough.chips, 0, "the door's scene chips its openings");
+    cr_assert_eq(on.net.n, off.net.n);
+    long n = 0, chipped = 0;
+    double least = 1e300;
+    for (int i = 0; i < on.net.n; i++) {
+        const PeelStations *a = &on.stations[i], *b = &off.stations[i];
+        cr_assert_eq(a->n, b->n, "crack %d: %d stations chipped, %d not", i, a->n, b->n);
+        for (int j = 0; j < a->n; j++) {
+            cr_assert_eq(a->st[j].p.x, b->st[j].p.x, "crack %d station %d moved", i, j);
+            cr_assert_eq(a->st[j].p.y, b->st[j].p.y, "crack %d station %d moved", i, j);
+            for (int sd = 0; sd < 2; sd++) {
+                double w0 = b->st[j].wc[sd], w1 = a->st[j].wc[sd];
+                if (w0 < 1e-5)
+                    continue; /* where the opening narrows to its end */
+                n++;
+                chipped += w1 > 1.3 * w0;
+                least = fmin(least, w1 / w0);
+            }
+        }
+    }
+    cr_assert_gt(n, 1000);
+    cr_expect(chipped > 0.05 * n && chipped < 0.5 * n, "%ld of %ld stations' sides in a chip", chipped, n);
+    cr_expect_geq(least, 0.5, "an opening narrowed to %.3f of itself", least);
+    peel_snapshot_free(&on);
+    peel_snapshot_free(&off);
 }

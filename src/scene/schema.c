@@ -66,6 +66,7 @@ const PeelKey peel_schema[] = {
     L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
     F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
+    F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
     I("mask.width", mask.width, 1024, 1, 65536),
 };
 _Static_assert(sizeof peel_schema / sizeof peel_schema[0] == PEEL_SCHEMA_KEYS, "PEEL_SCHEMA_KEYS counts the table");

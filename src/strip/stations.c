@@ -7,6 +7,7 @@
 
 #include "core/alloc.h"
 #include "core/rng.h"
+#include "strip/chips.h"
 #include "strip/own.h"
 #include "strip/rough.h"
 
@@ -513,6 +514,8 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
         }
     if (rough)
         peel_rough_free(&R, n);
+    for (int i = 0; i < n && !rc && peel_chips_on(def); i++)
+        peel_chips_apply(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc; i++)
         grow_cut(def, &net->cracks[i], grown(def, &net->cracks[i], age), &all[i]);
     for (int i = 0; i < n && !rc; i++) {
