@@ -9,7 +9,7 @@ endif
 # The render variables come from the command line or these defaults, never
 # from the environment, and are checked before they reach a shell or
 # POV-Ray (below).
-$(foreach v,WIDTH HEIGHT QUALITY PAINT BASE AGE FRAMES FPS,$(if $(filter environment,$(origin $(v))),$(eval override undefine $(v))))
+$(foreach v,WIDTH HEIGHT QUALITY PAINT BASE AGE FRAMES FPS HOSTS,$(if $(filter environment,$(origin $(v))),$(eval override undefine $(v))))
 WIDTH ?= 800
 HEIGHT ?= 600
 QUALITY ?= final
@@ -56,7 +56,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all deps test check stages test-alloc help figures table2 textures meshes bench fuzz clean refresh-references install uninstall FORCE
+.PHONY: all deps test check stages test-alloc help figures farm-pictures table2 textures meshes bench fuzz clean refresh-references install uninstall FORCE
 
 all: $(B)/peel
 
@@ -191,6 +191,9 @@ datadir ?= $(prefix)/share
 # a folder name reaches the shell only in single quotes, so none may hold
 # a quote, $ or a backquote (or a space: make would split it)
 bad_dir_chars = $(findstring ',$(1))$(findstring ",$(1))$(findstring $$,$(1))$(findstring `,$(1))$(findstring \,$(1))
+# HOSTS=FILE: a render farm, GNU parallel's --sshloginfile (docs/make.md,
+# "A render farm"); it reaches the shell in single quotes too
+$(if $(HOSTS),$(if $(and $(call one_word,$(HOSTS)),$(if $(call bad_dir_chars,$(HOSTS)),,y)),,$(error peel: HOSTS must be one file name, without spaces, quotes, $$, backquotes or backslashes))$(if $(wildcard $(HOSTS)),,$(error peel: HOSTS=$(HOSTS) is not a file (GNU parallel's --sshloginfile: one host a line))))
 $(foreach v,prefix bindir libdir datadir,$(if $(call one_word,$($(v))),,$(error peel: $(v) must be one folder name, without spaces))$(if $(call bad_dir_chars,$($(v))),$(error peel: $(v) must be a folder name without quotes, $$, backquotes or backslashes)))
 $(if $(DESTDIR),$(if $(call one_word,$(DESTDIR)),,$(error peel: DESTDIR must be one folder name, without spaces))$(if $(call bad_dir_chars,$(DESTDIR)),$(error peel: DESTDIR must be a folder name without quotes, $$, backquotes or backslashes)))
 $(if $(and $(filter %/bin,$(bindir)),$(filter $(patsubst %/bin,%/lib,$(bindir)),$(libdir)),$(filter $(patsubst %/bin,%/share,$(bindir)),$(datadir))),,$(error peel: bindir, libdir and datadir must be bin, lib and share of one folder (the installed peel finds its plugin from its own folder): $(bindir) $(libdir) $(datadir)))
@@ -200,6 +203,8 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -m 755 tools/render.sh '$(DESTDIR)$(bindir)/peel-render'
 	install -m 755 tools/film.sh '$(DESTDIR)$(bindir)/peel-film'
 	install -m 644 tools/animate.sh '$(DESTDIR)$(datadir)/peel/animate.sh'
+	install -m 644 tools/povlog.sh '$(DESTDIR)$(datadir)/peel/povlog.sh'
+	install -m 644 tools/farm.sh '$(DESTDIR)$(datadir)/peel/farm.sh'
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc '$(DESTDIR)$(datadir)/peel/povray/peel.inc'
 	install -m 644 povray/daylight.inc '$(DESTDIR)$(datadir)/peel/povray/daylight.inc'
@@ -229,8 +234,9 @@ check_materials = $(if $(call paint_of,$(1)),test -f povray/materials/$(call pai
 %.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
        build/render/%.settings.inc tools/render.sh
 	@$(call check_materials,$*)
-	@echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call shown_of,paint_of,$*) on $(call shown_of,base_of,$*))"
-	@start=$$(date +%s.%N); sh tools/render.sh -W $(WIDTH) -H $(HEIGHT) -q $(QUALITY) -L povray \
+	@$(if $(FARM_QUEUE),echo '$* $(dir $(call sim_of,$*))' >> '$(FARM_QUEUE)/jobs' && exit 0;) \
+	  echo "povray: rendering $@ ($(WIDTH)x$(HEIGHT), $(QUALITY), $(call shown_of,paint_of,$*) on $(call shown_of,base_of,$*))"
+	@$(if $(FARM_QUEUE),exit 0;) start=$$(date +%s.%N); sh tools/render.sh -W $(WIDTH) -H $(HEIGHT) -q $(QUALITY) -L povray \
 	  -L $(dir $(call sim_of,$*)) -I build/render/$*.settings.inc -l build/render/$*.log -s build/render/$*.split $< $@ >/dev/null && \
 	  echo "$$(date +%s.%N) $$start" | awk '{printf "%.2f\n", $$1 - $$2}' > build/render/$*.seconds
 
@@ -248,7 +254,7 @@ aging_size = $(if $(call given,WIDTH),$(WIDTH),400) $(if $(call given,HEIGHT),$(
 ANIM_DEPS = povray/peel.inc $(wildcard povray/materials/*.inc) tools/animate.sh
 animate = $(call check_materials,$(1)) && POV=povray/$(1).pov SIM=$(dir $(call frames_of,$(1),$(2))) \
   FRAMES=$(2) FPS=$(FPS) OUT=$(3) WIDTH=$(word 1,$(4)) HEIGHT=$(word 2,$(4)) POVQ='$(POVQ)' \
-  SETTINGS=build/render/$(1).settings.inc sh tools/animate.sh
+  SETTINGS=build/render/$(1).settings.inc LOG=build/render/$(notdir $(3)).log HOSTS='$(HOSTS)' sh tools/animate.sh
 %.mp4: povray/%.pov $$(call frames_of,$$*,$(FRAMES)) $(ANIM_DEPS) build/render/%.settings.inc build/render/%.anim
 	@PEEL_EXTRA_PACKAGES=ffmpeg sh tools/deps.sh
 	@$(call animate,$*,$(FRAMES),$@,$(WIDTH) $(HEIGHT))
@@ -269,7 +275,28 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
 	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
 	mv -f build/render/figures.tmp.png $@
-figures: figures.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
+FIGURE_SET = $(FIGURE_PNGS) pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
+ifeq ($(HOSTS),)
+figures: figures.png $(FIGURE_SET)
+else
+# on a render farm (docs/make.md, "A render farm"): the pictures one a job
+# on the hosts, then the sheet here
+figures:
+	@$(MAKE) --no-print-directory farm-pictures PICTURES='$(FIGURE_SET)'
+	@$(MAKE) --no-print-directory figures HOSTS=
+endif
+# farm-pictures PICTURES='a.png b.png' HOSTS=FILE: the pictures that are
+# out of date simulated here, then rendered one a job on the hosts
+# (tools/figures.sh): a sub-make with FARM_QUEUE= lists them instead of
+# rendering them.
+FARM_QUEUE ?=
+$(if $(FARM_QUEUE),$(if $(and $(call one_word,$(FARM_QUEUE)),$(if $(call bad_dir_chars,$(FARM_QUEUE)),,y)),,$(error peel: FARM_QUEUE must be one folder name without quotes)))
+farm-pictures:
+	$(if $(HOSTS),,$(error peel: farm-pictures needs HOSTS=FILE (docs/make.md, "A render farm")))
+	$(foreach p,$(PICTURES),$(if $(and $(filter %.png,$(p)),$(call is_name,$(p:.png=))),,$(error peel: PICTURES are pictures NAME.png (letters, digits, _ and -), not '$(p)')))
+	@rm -rf build/render/farm && mkdir -p build/render/farm && : > build/render/farm/jobs
+	@$(MAKE) --no-print-directory FARM_QUEUE=build/render/farm HOSTS= $(PICTURES)
+	@HOSTS='$(HOSTS)' WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) sh tools/figures.sh build/render/farm
 
 $(B)/bench_writers: tools/bench_writers.c $(B)/libpeel.a
 	$(CC) $(CFLAGS_ALL) $(OPT) $(LDFLAGS) -o $@ $< $(B)/libpeel.a $(LIBS) $(LDSAN)

@@ -25,7 +25,7 @@ else
 fi
 trap 'exit 1' INT TERM
 . tests/e2e/lib.sh
-topics="cli input outputs frames frames_run memory bad units defaults table2 tiling shapes exports flakes layers golden textures runs povray look make install"
+topics="cli input outputs frames frames_run memory bad units defaults table2 tiling shapes exports flakes layers golden textures runs povray look make install farm"
 [ $# -gt 0 ] && topics=$*
 for topic in $topics; do
   if [ ! -f "tests/e2e/$topic.sh" ]; then

@@ -13,13 +13,19 @@
 #            settings header, as for NAME.png
 #   WORK, POVRAY   where the frames are rendered (default build/render) and
 #            peel.inc's folder (default povray), for peel-film (tools/film.sh)
+#   LOG      where POV-Ray's whole logs are kept when it fails (default: a
+#            new file under $TMPDIR or /tmp, named then)
+#   HOSTS    a render farm: GNU parallel's --sshloginfile, one frame a job
+#            on the hosts it names (tools/farm.sh); unset, the local cores
 # Its arguments, if any, go to POV-Ray (peel-film's -L and -D).
 #
 # Two POV-Ray processes render half the frames each, one thread each, so
 # that both cores work and every frame's bytes are the same from run to run
 # (POV-Ray stamps no date once the attributes are stripped). Nothing is left
 # at OUT unless everything worked: an interrupted run leaves no partial
-# video.
+# video. POV-Ray's warnings are shown once; when it fails, its first error
+# with its file and line, a hint, and where the whole logs are
+# (tools/povlog.sh).
 set -eu
 : "${POV:?}" "${SIM:?}" "${FRAMES:?}" "${OUT:?}" "${FPS:=12}" "${WIDTH:?}" "${HEIGHT:?}" "${SETTINGS:?}"
 POVQ=${POVQ:-}
@@ -36,6 +42,11 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/povlog.sh"
+# where the whole logs are kept when POV-Ray fails
+kept_log() { if [ -n "${LOG:-}" ]; then echo "$LOG"; else mktemp "${TMPDIR:-/tmp}/peel-film.XXXXXX.log" 2>/dev/null || true; fi; }
+
 render() { # first last [POV-Ray's arguments] (exec: the background job is
            # POV-Ray itself, so that cleanup's wait outlasts it)
   f=$1 l=$2
@@ -44,6 +55,14 @@ render() { # first last [POV-Ray's arguments] (exec: the background job is
     +L"${POVRAY:-povray}" +L"$SIM" +HI"$SETTINGS" Declare=Peel_Animate=1 \
     +KFI1 +KFF"$FRAMES" +KI0 +KF1 +SF"$f" +EF"$l" "$@" >"$work/log.$f" 2>&1
 }
+if [ -n "${HOSTS:-}" ]; then
+  # the farm: every frame a job on the hosts, its PNG brought back as
+  # $work/fNNNN.png (tools/farm.sh)
+  echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name on the hosts of $HOSTS"
+  . "$here/farm.sh"
+  farm_film "$@" || exit 1
+  ok=1 a= b=
+else
 half=$(( (FRAMES + 1) / 2 ))
 echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name, two at a time"
 (render 1 "$half" "$@") & a=$!
@@ -60,9 +79,10 @@ ok=1
 wait $a || ok=
 if [ -n "$b" ]; then wait $b || ok=; fi
 if [ -z "$ok" ]; then
-  tail -20 "$work"/log.* >&2
-  echo "peel: POV-Ray failed on $POV" >&2
+  povlog_fail peel "$POV" "$(kept_log)" "$work"/log.*
   exit 1
+fi
+povlog_warn peel "$work"/log.*
 fi
 # frames in order, their attributes (the render date) stripped
 k=0

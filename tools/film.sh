@@ -20,13 +20,17 @@
 #                    own includes); peel.inc and its materials are found
 #     -I FILE        a header POV-Ray reads first (+HI)
 #     -D NAME=VALUE  a number declared for the scene (repeatable)
+#     -S HOSTS       a render farm: the frames rendered one a job on the
+#                    hosts of HOSTS, GNU parallel's --sshloginfile, the same
+#                    bytes (docs/make.md, "A render farm"; needs parallel and
+#                    rsync here, povray and rsync on every host)
 #     -h, --help     this text
 #
 # Nothing is left at OUT unless every frame rendered: an interrupted or
 # failed film leaves no partial video. POV-Ray's logs are shown on failure.
 set -eu
 me=$(basename "$0")
-usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-r FPS] [-L DIR]... [-I FILE] [-D NAME=VALUE]... SCENE.pov SIM OUT.mp4|OUT.gif|OUT.png" >&2; exit 2; }
+usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-r FPS] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-S HOSTS] SCENE.pov SIM OUT.mp4|OUT.gif|OUT.png" >&2; exit 2; }
 help() { sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0; }
 # the POV-Ray side and the frames' renderer (animate.sh): installed in
 # share/peel beside bin/, or in the checkout beside this script
@@ -37,16 +41,17 @@ else
   anim=$here/animate.sh povdir=$here/../povray
 fi
 [ "${1:-}" = --help ] && help
-W=800 H=600 Q=final FPS=12 HI=
+W=800 H=600 Q=final FPS=12 HI= FARM=
 set_libs=
 defs=
-while getopts W:H:q:r:L:I:D:h opt; do
+while getopts W:H:q:r:L:I:D:S:h opt; do
   case $opt in
     W) W=$OPTARG ;; H) H=$OPTARG ;; q) Q=$OPTARG ;; r) FPS=$OPTARG ;;
     L) set_libs="$set_libs
 $OPTARG" ;;
     I) HI=$OPTARG ;; D) defs="$defs
 $OPTARG" ;;
+    S) FARM=$OPTARG ;;
     h) help ;;
     *) usage ;;
   esac
@@ -74,6 +79,7 @@ case $OUT in
 esac
 [ -f "$POV" ] || { echo "$me: no scene '$POV'" >&2; exit 1; }
 [ -f "$HI" ] || [ -z "$HI" ] || { echo "$me: no header '$HI'" >&2; exit 1; }
+[ -f "$FARM" ] || [ -z "$FARM" ] || { echo "$me: no hosts file '$FARM' (-S: GNU parallel's --sshloginfile, one host a line)" >&2; exit 1; }
 [ -f "$SIM/frames.inc" ] ||
   { echo "$me: no '$SIM/frames.inc': simulate the frames first (peel SCENE --frames N --out $SIM)" >&2; exit 1; }
 [ -f "$anim" ] && [ -f "$povdir/peel.inc" ] || { echo "$me: cannot find peel's POV-Ray side (peel.inc) beside $here" >&2; exit 1; }
@@ -109,5 +115,5 @@ for d in $set_libs; do set -- "$@" "+L$d"; done
 for d in $defs; do set -- "$@" "Declare=$d"; done
 unset IFS
 POV=$POV SIM=$SIM FRAMES=$FRAMES OUT=$OUT FPS=$FPS WIDTH=$W HEIGHT=$H POVQ=$POVQ SETTINGS=$HI \
-  WORK=$work POVRAY=$povdir sh "$anim" "$@" &
+  WORK=$work POVRAY=$povdir HOSTS=$FARM LOG= sh "$anim" "$@" &
 wait $! || exit $?

@@ -11,7 +11,8 @@
 #                    simulation's output folder, your own includes)
 #     -I FILE        a header POV-Ray reads first (+HI)
 #     -D NAME=VALUE  a number declared for the scene (repeatable)
-#     -l LOG         keep POV-Ray's log there (default: shown on failure only)
+#     -l LOG         keep POV-Ray's logs there (default: kept only when it
+#                    fails, in a file under $TMPDIR or /tmp, named then)
 #     -s FILE        remember where to split the rows: halfway to the split
 #                    that would have given both bands the same trace time
 #                    (rows costing alike within a band), read by the
@@ -25,6 +26,12 @@
 # curls dear): with -s the split moves to where the last render's bands
 # would have taken the same time. The render date is stripped, so the
 # file's bytes repeat. Nothing is left at OUT unless everything worked.
+#
+# POV-Ray's warnings are shown on standard error, each once (every band
+# parses the scene and warns alike). When it fails, its first error is
+# shown, with its file and line, a hint when the cause is a common one (an
+# include not on the library path, a simulation not run yet), and where
+# the whole logs were kept (tools/povlog.sh).
 #
 # A scene with radiosity (a `radiosity {` block in the .pov or in a file it
 # includes by a literal name found beside it or on the -L folders, as
@@ -42,7 +49,10 @@ set -eu
 me=$(basename "$0")
 usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
 W=800 H=600 Q=final HI= LOG= SPLIT=
-share=$(cd "$(dirname "$0")" && pwd)/../share/peel/povray
+here=$(cd "$(dirname "$0")" && pwd)
+share=$here/../share/peel/povray
+# the log reader: installed in share/peel beside bin/, or beside this script
+if [ -f "$here/../share/peel/povlog.sh" ]; then . "$here/../share/peel/povlog.sh"; else . "$here/povlog.sh"; fi
 set_libs=
 defs=
 while getopts W:H:q:L:I:D:l:s:h opt; do
@@ -118,6 +128,8 @@ band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
   shift 4
   exec povray -D +SR"$f" +ER"$l" +O"$o" "$@" > "$g" 2>&1
 }
+# where the whole logs are kept when POV-Ray fails: -l's file, else a new one
+kept_log() { if [ -n "$LOG" ]; then echo "$LOG"; else mktemp "${TMPDIR:-/tmp}/peel-render.XXXXXX.log" 2>/dev/null || true; fi; }
 start=$(date +%s.%N)
 if [ "$Q" = draft ] && [ -n "$RAD" ]; then
   # radiosity with two threads differs from run to run: one thread, the
@@ -130,8 +142,7 @@ elif [ -n "$RAD" ]; then
   half=$((H / 2))
   set -- "$@" "Radiosity_File_Name=$work/rad.cache"
   if ! povray -D +SR1 +ER"$H" +O"$work/pre.png" "$@" -A Declare=Peel_Rad_Pass=1 Radiosity_To_File=on > "$work/log.pre" 2>&1; then
-    tail -n 20 "$work/log.pre" >&2
-    echo "$me: POV-Ray failed on $POV (the radiosity pass)" >&2
+    povlog_fail "$me" "$POV (the radiosity pass)" "$(kept_log)" "$work/log.pre"
     exit 1
   fi
   (band 1 "$half" "$work/a.png" "$work/log.a" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on) & a=$!
@@ -150,10 +161,10 @@ ok=1
 wait $a || ok=
 if [ -n "$b" ]; then wait $b || ok=; fi
 if [ -z "$ok" ]; then
-  tail -n 20 "$work"/log.* >&2
-  echo "$me: POV-Ray failed on $POV" >&2
+  povlog_fail "$me" "$POV" "$(kept_log)" "$work"/log.*
   exit 1
 fi
+povlog_warn "$me" "$work"/log.*
 # the first band's rows pasted over the second's (rows POV-Ray did not
 # render are black, or hold its radiosity pretrace's mosaic)
 if [ -n "$b" ]; then

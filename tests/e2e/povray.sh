@@ -105,6 +105,55 @@ povray_render_sh_refuses() {
   has "$T/err" 'from 1 to 16384'
   absent "$T/no.png"
 }
+# render.sh's messages (tools/povlog.sh): POV-Ray's first error with its
+# file and line, one hint, where the whole logs are, and nothing more; its
+# warnings once, not once a band
+povray_render_sh_parse_error() {
+  require povray
+  t1=$(fixture_tiny)
+  sed 's/tiny_a_Object/tiny_q_Object/' tests/scenes/tiny.pov >"$T/typo.pov"
+  exits 1 env TMPDIR="$T" sh tools/render.sh -W 40 -H 30 -L povray -L "$t1" "$T/typo.pov" "$T/typo.png" 2>"$T/typo.err"
+  has -F "$T/typo.err" "render.sh: POV-Ray failed on $T/typo.pov: File '$T/typo.pov' line 12: Parse Error: Expected 'object', undeclared identifier 'tiny_q_Object' found instead"
+  count_is 1 "$T/typo.err" 'hint: '
+  has "$T/typo.err" "hint: the simulation's NAME.inc declares NAME_Object"
+  lines_are 3 "$T/typo.err"
+  # the whole logs of both bands, kept where it says
+  kept=$(sed -n "s/^render.sh: POV-Ray's whole logs: //p" "$T/typo.err")
+  case $kept in "$T"/peel-render.*.log) ;; *) fail "the logs are not kept under TMPDIR: '$kept'" ;; esac
+  count_is 2 "$kept" "undeclared identifier 'tiny_q_Object'"
+  absent "$T/typo.png"
+  # with -l, there
+  exits 1 sh tools/render.sh -W 40 -H 30 -L povray -L "$t1" -l "$T/typo.log" "$T/typo.pov" "$T/typo.png" 2>"$T/typo2.err"
+  has -F "$T/typo2.err" "render.sh: POV-Ray's whole logs: $T/typo.log"
+  has "$T/typo.log" 'tiny_q_Object'
+}
+povray_render_sh_missing_include() {
+  require povray
+  # the simulation's folder not on the library path: its NAME.inc
+  exits 1 env TMPDIR="$T" sh tools/render.sh -W 40 -H 30 -L povray tests/scenes/tiny.pov "$T/noinc.png" 2>"$T/noinc.err"
+  has -F "$T/noinc.err" "File 'tests/scenes/tiny.pov' line 6: Parse Error: Cannot open include file tiny.inc."
+  has -F "$T/noinc.err" "hint: 'tiny.inc' is not on POV-Ray's library path: if it is a simulation's NAME.inc or frames.inc, run peel first (peel SCENE --out DIR) and pass -L DIR"
+  lines_are 3 "$T/noinc.err"
+  # peel.inc itself
+  t1=$(fixture_tiny)
+  exits 1 env TMPDIR="$T" sh tools/render.sh -W 40 -H 30 -L "$t1" tests/scenes/tiny.pov "$T/noinc.png" 2>"$T/nopeel.err"
+  has -F "$T/nopeel.err" "line 3: Parse Error: Cannot open include file peel.inc."
+  has -F "$T/nopeel.err" "hint: 'peel.inc' is one of peel's POV-Ray files: pass -L with their folder"
+  absent "$T/noinc.png"
+}
+povray_render_sh_warning_once() {
+  require povray
+  mm=$(fixture_sign_mm)
+  # a simulation in millimetres without Peel_Unit: its NAME.inc warns
+  sh tools/render.sh -W 40 -H 30 -L povray -L "$mm" tests/scenes/sign.pov "$T/unit.png" >/dev/null 2>"$T/unit.err"
+  nonempty "$T/unit.png"
+  has -F "$T/unit.err" "render.sh: POV-Ray: File '$mm/sign.inc' line"
+  count_is 1 "$T/unit.err" 'Parse Warning: sign is in mm: declare Peel_Unit = 0.001 before peel.inc'
+  lines_are 1 "$T/unit.err"
+  # with it, nothing
+  sh tools/render.sh -W 40 -H 30 -D Peel_Unit=0.001 -L povray -L "$mm" tests/scenes/sign.pov "$T/unit2.png" >/dev/null 2>"$T/unit2.err"
+  empty "$T/unit2.err"
+}
 povray_tiny_reference() {
   require povray
   r=$(fixture_tiny_render)
@@ -228,6 +277,9 @@ check "Peel_No_Curls: the render does not read NAME_curls.inc; without it, it do
 check "--prefix: two simulations of one scene (another seed) render in one .pov, each under its own names" povray_prefix
 check "render.sh: a still in two bands of rows equals one whole render, pixel for pixel, wherever the split (-s moves it)" povray_render_sh_bands
 check "render.sh refuses a -D that is not NAME=NUMBER, and a bad size" povray_render_sh_refuses
+check "render.sh: a parse error is its first error with file and line, one hint, where the whole logs are (3 lines)" povray_render_sh_parse_error
+check "render.sh: a missing include (NAME.inc, peel.inc) is told with the -L to pass" povray_render_sh_missing_include
+check "render.sh: POV-Ray's warnings are shown, once (not once a band)" povray_render_sh_warning_once
 check "the render matches the reference image (idiff)" povray_tiny_reference
 check "an altered render fails the same comparison" povray_tiny_altered
 for fig in door shutters wall; do
