@@ -344,7 +344,7 @@ help:
 	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the pieces on the ground"
 	@echo "  make primer.png    scenes/primer.scene: the door, a top coat over a primer over wood (and primer_close.png)"
 	@echo "  make wallpaper.png  scenes/wallpaper.scene: paint over wallpaper over plaster (and wallpaper_close.png)"
-	@echo "  make figures       the paper's figure set: six pictures and figures.png"
+	@echo "  make figures       the paper's figure set: six pictures and figures.png (HOSTS=FILE: on a render farm)"
 	@echo "  make table2        the paper's Table 2 beside our figures"
 	@echo "  make textures      make the strength textures of textures/ again"
 	@echo "  make meshes        make the vase's mesh, scenes/vase.obj, again (tools/lathe.c)"
@@ -363,6 +363,7 @@ help:
 	@echo "                 (render variables are read from the command line only, and checked)"
 	@echo "  WIDTH=$(WIDTH) HEIGHT=$(HEIGHT) QUALITY=$(QUALITY) (draft|final)"
 	@echo "  AGE=0..1 (the scene's own age when not given)  FRAMES=$(FRAMES) FPS=$(FPS) (NAME.mp4, NAME.gif)"
+	@echo "  HOSTS=FILE     a render farm (GNU parallel's --sshloginfile) for NAME.mp4 and figures (docs/make.md)"
 	@echo "  DEBUG=1 (no optimisation)  SANITIZE=1 (AddressSanitizer + UBSan, in build/san)"
 	@echo "  CFLAGS= CPPFLAGS= LDFLAGS= CXXFLAGS= (honoured; CFLAGS replaces -O2 -g)  WERROR=1 (warnings are errors: CI)"
 

@@ -59,6 +59,15 @@ typedef struct {
 } Options;
 
 /* An argument as a message shows it: control characters escaped. */
+/* An error, each of its lines as a message of its own (a scene's errors
+ * are one a line). */
+static void print_error(const char *msg)
+{
+    for (const char *nl; (nl = strchr(msg, '\n')); msg = nl + 1)
+        fprintf(stderr, "peel: %.*s\n", (int)(nl - msg), msg);
+    fprintf(stderr, "peel: %s\n", msg);
+}
+
 static const char *shown(const char *arg, char *buf, size_t n)
 {
     peel_printable(arg, buf, n);
@@ -193,7 +202,7 @@ static int simulate(const Options *o, const PeelScene *scene)
     if (pool.tty)
         fprintf(stderr, "\r\033[K");
     if (rc)
-        fprintf(stderr, "peel: %s\n", err.msg);
+        print_error(err.msg);
     long long cracks = 0, triangles = 0;
     if (!rc)
         peel_run_totals(pool.run, &cracks, &triangles);
@@ -230,7 +239,7 @@ int main(int argc, char **argv)
     PeelError err = {{0}};
     if (rc || o.finished || peel_scene_load(o.scene_path, &o.scene, &scene, &err)) {
         free(sets);
-        return rc || o.finished ? rc : (fprintf(stderr, "peel: %s\n", err.msg), 1);
+        return rc || o.finished ? rc : (print_error(err.msg), 1);
     }
     free(sets);
     for (int i = 0; i < peel_scene_warnings(scene); i++)

@@ -27,6 +27,11 @@ farm_need() {
     command -v $c > /dev/null 2>&1 ||
       { echo "peel: a render farm (HOSTS=) needs GNU parallel and rsync here and rsync, povray on every host (Debian: parallel rsync)" >&2; return 1; }
   done
+  # this computer (":") has no farm's folder: its jobs would find nothing
+  if grep -Eq '^[[:space:]]*([0-9]+/)?:[[:space:]]*$' "$HOSTS"; then
+    echo "peel: HOSTS='$HOSTS' names this computer (':'): leave it out, a farm's jobs run on ssh hosts" >&2
+    return 1
+  fi
   farm_hosts=$(cd "$(dirname "$HOSTS")" && pwd)/$(basename "$HOSTS")
   farm_version=$(povray --version 2>&1 | sed -n 's/^POV-Ray \([0-9][^ ]*\).*/\1/p' | head -1)
   # the folder on the hosts, under the login's home: one of this run's own

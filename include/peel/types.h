@@ -9,10 +9,12 @@
 
 #define PEEL_VERSION "0.1.0"
 
-/* One message for the user: "FILE:LINE: what is wrong" (file and line
- * optional). Filled by whichever module found the problem. */
+/* A message for the user: "FILE:LINE: what is wrong" (file and line
+ * optional). Filled by whichever module found the problem. One line,
+ * except for a scene's errors (peel_scene_load): up to ten, one a line,
+ * and then a line with their count when there were more. */
 typedef struct PeelError {
-    char msg[1024];
+    char msg[4096];
 } PeelError;
 
 typedef struct PeelVec2 {

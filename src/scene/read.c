@@ -114,9 +114,11 @@ static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k
     return 0;
 }
 
-/* Every key of a surface (or the defaults group) must be in the schema. */
+/* Every key of a surface (or the defaults group) must be in the schema:
+ * each one that is not is told, and the rest checked. */
 static int check_surface_keys(PeelReader *c, const config_setting_t *g, const char *prefix)
 {
+    int bad = 0;
     for (int i = 0; i < config_setting_length(g); i++) {
         const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
         char p[256];
@@ -135,11 +137,13 @@ static int check_surface_keys(PeelReader *c, const config_setting_t *g, const ch
             continue;
         if (is_prefix && config_setting_is_group(e)) {
             if (check_surface_keys(c, e, p))
-                return -1;
+                bad = -1;
             continue;
         }
-        if (is_prefix)
-            return peel_reader_fail(c, e, "'%s' must be a group", p);
+        if (is_prefix) {
+            bad = peel_reader_fail(c, e, "'%s' must be a group", p);
+            continue;
+        }
         /* the nearest key of the schema, or group of it, for a hint */
         const char *names[PEEL_SCHEMA_KEYS * 2 + 1];
         char groups[PEEL_SCHEMA_KEYS][32];
@@ -155,9 +159,9 @@ static int check_surface_keys(PeelReader *c, const config_setting_t *g, const ch
             names[nn++] = "name";
         char hint[128];
         peel_setting_suggest(p, names, nn, hint, sizeof hint);
-        return peel_reader_fail(c, e, "unknown key '%s'%s", p, hint);
+        bad = peel_reader_fail(c, e, "unknown key '%s'%s", p, hint);
     }
-    return 0;
+    return bad;
 }
 
 static int valid_name(const char *s)
@@ -270,16 +274,19 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
 {
     memset(s, 0, sizeof *s);
     s->unit = c->unit;
+    /* a bad name or key is told and the next key read: none depends on
+     * another (the shape and layers do, so they wait for all of them) */
+    int bad = 0;
     const char *nm = NULL;
     const config_setting_t *ns = config_setting_get_member(g, "name");
+    snprintf(s->name, sizeof s->name, "s%d", index + 1);
     if (ns) {
         if (!(nm = config_setting_get_string(ns)))
-            return peel_reader_fail(c, ns, "surface 'name' must be a string");
-        if (!valid_name(nm))
-            return peel_reader_fail(c, ns, "surface name '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", nm);
-        snprintf(s->name, sizeof s->name, "%s", nm);
-    } else {
-        snprintf(s->name, sizeof s->name, "s%d", index + 1);
+            bad = peel_reader_fail(c, ns, "surface 'name' must be a string");
+        else if (!valid_name(nm))
+            bad = peel_reader_fail(c, ns, "surface name '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", nm);
+        else
+            snprintf(s->name, sizeof s->name, "%s", nm);
     }
     for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++) {
         const PeelKey *key = &peel_schema[k];
@@ -292,8 +299,10 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
                 *f = peel_key_default_field(key);
                 continue;
             }
-            if (read_field(c, e, key, f))
-                return -1;
+            if (read_field(c, e, key, f)) {
+                bad = -1;
+                continue;
+            }
             if (f == &s->paint.strength_crack) {
                 s->paint.has_strength_crack = 1;
                 s->paint.strength_crack_line = peel_setting_line(e);
@@ -302,16 +311,22 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
         }
         double v = key->def;
         if (e && key->kind == PEEL_KEY_BOOL) {
-            if (config_setting_type(e) != CONFIG_TYPE_BOOL)
-                return peel_reader_fail(c, e, "'%s' must be true or false", key->path);
+            if (config_setting_type(e) != CONFIG_TYPE_BOOL) {
+                bad = peel_reader_fail(c, e, "'%s' must be true or false", key->path);
+                continue;
+            }
             v = config_setting_get_bool(e);
-        } else if (e && read_number(c, e, key, &v))
-            return -1;
-        if (key->kind == PEEL_KEY_INT && v != floor(v))
-            return peel_reader_fail(c, e, "'%s' must be a whole number", key->path);
+        } else if (e && read_number(c, e, key, &v)) {
+            bad = -1;
+            continue;
+        }
+        if (key->kind == PEEL_KEY_INT && v != floor(v)) {
+            bad = peel_reader_fail(c, e, "'%s' must be a whole number", key->path);
+            continue;
+        }
         peel_key_set_number(s, key, v);
     }
-    if (peel_scene_read_shape(c, g, defaults, s) || read_layers(c, g, defaults, s))
+    if (bad || peel_scene_read_shape(c, g, defaults, s) || read_layers(c, g, defaults, s))
         return -1;
     apply_coverage(s);
     if (peel_surface_def_resolve(s))
@@ -415,53 +430,60 @@ static int open_scene(const char *path, PeelScene *scene, config_t *cfg, PeelErr
 }
 
 /* The scene's own keys: its units (into c and scene) and name (or
- * --prefix's). */
+ * --prefix's). An unknown key or a bad name is told and the rest read (-1
+ * at the end); a bad unit or --prefix stops the reading (-2): every length
+ * depends on the one, every name on the other. */
 static int read_top(PeelReader *c, const config_setting_t *root, const PeelSceneOptions *opt, PeelScene *scene)
 {
     static const char *top_keys[] = {"name", "units", "defaults", "surfaces"};
-    if (peel_setting_check_known(c, root, top_keys, 4, "the scene"))
-        return -1;
+    int bad = peel_setting_check_known(c, root, top_keys, 4, "the scene");
     /* the unit copied from peel_unit_of's table, padding and all, so that
      * equal defs are equal bytes */
     const config_setting_t *us = config_setting_get_member(root, "units");
     const char *un = us ? config_setting_get_string(us) : "m";
     if (!un || !peel_unit_of(un, &c->unit))
-        return peel_reader_fail(c, us, "'units' must be \"m\", \"cm\", \"mm\" or \"in\"");
+        return peel_reader_fail(c, us, "'units' must be \"m\", \"cm\", \"mm\" or \"in\""), -2;
     scene->unit = c->unit;
     const char *nm;
     const config_setting_t *ns = config_setting_get_member(root, "name");
     if (ns) {
         if (!(nm = config_setting_get_string(ns)) || !valid_name(nm))
-            return peel_reader_fail(c, ns, "scene 'name' must be an identifier string");
-        snprintf(scene->name, sizeof scene->name, "%s", nm);
+            bad = peel_reader_fail(c, ns, "scene 'name' must be an identifier string");
+        else
+            snprintf(scene->name, sizeof scene->name, "%s", nm);
     } else if (!valid_name(scene->name)) {
-        return peel_reader_fail(c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
+        bad = peel_reader_fail(c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
     }
     if (opt->prefix) {
         /* --prefix: the outputs' and identifiers' name */
         if (!valid_name(opt->prefix)) {
             char shown[128];
+            PeelError one = {{0}};
             peel_printable(opt->prefix, shown, sizeof shown);
-            peel_error_set(c->err, NULL, 0, "--prefix '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", shown);
-            return -1;
+            peel_error_set(&one, NULL, 0, "--prefix '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", shown);
+            peel_reader_add(c, one.msg);
+            return -2;
         }
         snprintf(scene->name, sizeof scene->name, "%s", opt->prefix);
     }
-    return 0;
+    return bad;
 }
 
 /* The defaults group and every surface of the list, each over the
- * defaults, no two of one name. */
+ * defaults, no two of one name. A surface's errors are told and the next
+ * surface read (-1 at the end); what every surface depends on (the
+ * defaults group, the list) stops the reading. */
 static int read_surfaces(PeelReader *c, config_t *cfg, const PeelSceneOptions *opt, PeelScene *scene)
 {
     config_setting_t *root = config_root_setting(cfg);
     config_setting_t *defaults = config_setting_get_member(root, "defaults");
+    int bad = 0;
     if (defaults && !config_setting_is_group(defaults))
         return peel_reader_fail(c, defaults, "'defaults' must be a group");
     if (defaults && config_setting_get_member(defaults, "name"))
-        return peel_reader_fail(c, config_setting_get_member(defaults, "name"), "'name' cannot be a default: each surface has its own");
+        bad = peel_reader_fail(c, config_setting_get_member(defaults, "name"), "'name' cannot be a default: each surface has its own");
     if (defaults && check_surface_keys(c, defaults, ""))
-        return -1;
+        bad = -1;
     config_setting_t *list = config_setting_get_member(root, "surfaces");
     if (!list || !config_setting_is_aggregate(list) || config_setting_length(list) == 0)
         return peel_reader_fail(c, list, "the scene needs 'surfaces', a list of one or more groups");
@@ -474,19 +496,25 @@ static int read_surfaces(PeelReader *c, config_t *cfg, const PeelSceneOptions *o
         return peel_reader_fail(c, list, "out of memory");
     for (int i = 0; i < n; i++) {
         config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
-        if (!config_setting_is_group(g))
-            return peel_reader_fail(c, g, "each surface must be a group { ... }");
-        if (check_surface_keys(c, g, ""))
-            return -1;
         /* counted before it is read, so a half-read surface is freed too */
         scene->n_surfaces = i + 1;
-        if (read_surface(c, g, defaults, i, opt, &scene->surfaces[i]))
-            return -1;
+        if (!config_setting_is_group(g)) {
+            bad = peel_reader_fail(c, g, "each surface must be a group { ... }");
+            continue;
+        }
+        if (check_surface_keys(c, g, ""))
+            bad = -1; /* (and its known keys read all the same) */
+        if (read_surface(c, g, defaults, i, opt, &scene->surfaces[i])) {
+            bad = -1;
+            continue;
+        }
         for (int j = 0; j < i; j++)
-            if (!strcmp(scene->surfaces[j].name, scene->surfaces[i].name))
-                return peel_reader_fail(c, g, "two surfaces are named '%s'", scene->surfaces[i].name);
+            if (!strcmp(scene->surfaces[j].name, scene->surfaces[i].name)) {
+                bad = peel_reader_fail(c, g, "two surfaces are named '%s'", scene->surfaces[i].name);
+                break;
+            }
     }
-    return 0;
+    return bad;
 }
 
 int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *scene, PeelError *err)
@@ -496,13 +524,23 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     if (open_scene(path, scene, &cfg, err))
         return -1;
     PeelReader c = {.file = path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
-    int rc = read_top(&c, config_root_setting(&cfg), opt, scene);
-    for (int i = 0; i < opt->n_sets && !rc; i++)
-        rc = peel_scene_apply_set(&c, &cfg, opt->sets[i]);
-    if (!rc)
-        rc = read_surfaces(&c, &cfg, opt, scene);
+    int stop = read_top(&c, config_root_setting(&cfg), opt, scene) == -2;
+    /* a --set that fails stops the reading (the scene it would read is not
+     * the one asked for); its message is one, told after the scene's own */
+    for (int i = 0; i < opt->n_sets && !stop; i++) {
+        PeelError one = {{0}};
+        PeelReader sc = c;
+        sc.err = &one;
+        if (peel_scene_apply_set(&sc, &cfg, opt->sets[i])) {
+            peel_reader_add(&c, one.msg);
+            stop = 1;
+        }
+    }
+    if (!stop)
+        read_surfaces(&c, &cfg, opt, scene);
     config_destroy(&cfg);
-    if (rc) {
+    if (c.errors) {
+        peel_reader_finish(&c);
         peel_scene_clear(scene);
         return -1;
     }

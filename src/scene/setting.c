@@ -43,11 +43,58 @@ int peel_scene_fail(PeelError *err, const char *file, int at, const char *fmt, .
 
 int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
 {
+    PeelError one = {{0}};
     va_list ap;
     va_start(ap, fmt);
-    vfail(c->err, c->file, peel_setting_at(s), fmt, ap);
+    vfail(&one, c->file, peel_setting_at(s), fmt, ap);
     va_end(ap);
+    peel_reader_add(c, one.msg);
     return -1;
+}
+
+/* room kept at the end of err->msg for peel_reader_finish's line */
+enum { COUNT_ROOM = 64 };
+
+/* msg is a whole line of the errors told so far */
+static int told(const char *all, const char *msg)
+{
+    size_t n = strlen(msg);
+    for (const char *p = all; (p = strstr(p, msg)); p++)
+        if ((p == all || p[-1] == '\n') && (p[n] == '\n' || !p[n]))
+            return 1;
+    return 0;
+}
+
+void peel_reader_add(PeelReader *c, const char *msg)
+{
+    /* one error found again (a --set over every surface, a list of bad
+     * surfaces on one line) is told once */
+    if (c->err && c->shown && told(c->err->msg, msg))
+        return;
+    c->errors++;
+    if (!c->err || c->shown >= PEEL_SCENE_MAX_ERRORS)
+        return;
+    char *m = c->err->msg;
+    if (!c->shown) { /* the first, whole as a single error always was */
+        snprintf(m, sizeof c->err->msg, "%s", msg);
+        c->shown = 1;
+        return;
+    }
+    size_t len = strlen(m), add = strlen(msg);
+    if (len + 1 + add + COUNT_ROOM >= sizeof c->err->msg)
+        return; /* counted, not told */
+    m[len] = '\n';
+    memcpy(m + len + 1, msg, add + 1);
+    c->shown++;
+}
+
+void peel_reader_finish(PeelReader *c)
+{
+    if (!c->err || c->errors <= c->shown)
+        return;
+    size_t len = strlen(c->err->msg);
+    snprintf(c->err->msg + len, sizeof c->err->msg - len, "\n%d errors in all: the first %d are above", c->errors,
+             c->shown);
 }
 
 /* A setting's key as --set and --print-scene name it: its path within the
@@ -183,17 +230,18 @@ void peel_setting_suggest(const char *word, const char *const *names, int n, cha
 
 int peel_setting_check_known(PeelReader *c, const config_setting_t *g, const char **names, int n, const char *what)
 {
+    int bad = 0;
     for (int i = 0; i < config_setting_length(g); i++) {
         const config_setting_t *e = config_setting_get_elem(g, (unsigned)i);
         const char *nm = config_setting_name(e);
         int ok = 0;
         for (int k = 0; k < n && !ok; k++)
             ok = strcmp(nm, names[k]) == 0;
-        if (!ok) {
+        if (!ok) { /* told, and the next one checked */
             char hint[128];
             peel_setting_suggest(nm, names, n, hint, sizeof hint);
-            return peel_reader_fail(c, e, "unknown key '%s' in %s%s", nm, what, hint);
+            bad = peel_reader_fail(c, e, "unknown key '%s' in %s%s", nm, what, hint);
         }
     }
-    return 0;
+    return bad;
 }

@@ -7,12 +7,21 @@
 
 #include "scene/scene.h"
 
-/* What the scene reader carries from setting to setting. */
+/* How many of a scene's errors are told (the rest are counted). */
+#define PEEL_SCENE_MAX_ERRORS 10
+
+/* What the scene reader carries from setting to setting. Its errors are
+ * collected, one a line in err->msg, up to PEEL_SCENE_MAX_ERRORS of them
+ * (and as many as fit): a reader goes on after an error where what
+ * follows does not depend on it (the next key, the next surface), so that
+ * one run tells every error of a scene. */
 typedef struct PeelReader {
     const char *file;   /* the scene path, for messages */
     PeelError *err;
     PeelUnit unit;      /* the scene's units */
     const char *dir;    /* the scene's folder: textures and meshes are found from it */
+    int errors;         /* the errors so far */
+    int shown;          /* of them, the ones in err->msg */
 } PeelReader;
 
 /* s's line in the scene file (or an included one); 0 for none (NULL) or
@@ -22,9 +31,14 @@ int peel_setting_line(const config_setting_t *s);
  * for a setting a --set option made, PEEL_AT_FILE for none (NULL). */
 int peel_setting_at(const config_setting_t *s);
 /* A message about setting s (NULL: the file as a whole) at
- * peel_setting_at(s); returns -1. */
+ * peel_setting_at(s), added to the reader's errors; returns -1. */
 int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* One more error, msg a whole message (as peel_error_set writes it). */
+void peel_reader_add(PeelReader *c, const char *msg);
+/* After the last error: when more were found than told, a line saying how
+ * many there were. */
+void peel_reader_finish(PeelReader *c);
 /* A setting's key as --set and --print-scene name it: its path within the
  * surface or the defaults group (paint.stress.value), or from the top for
  * the scene's own keys (name). The FILE:LINE before it says which. */

@@ -23,6 +23,27 @@ while IFS='|' read -r file line msg; do
   check "bad input $file: exit 1, one line, named, nothing written" bad_input "$file" "$line" "$msg"
 done <tests/bad/expect.txt
 
+# every error of a scene in one run, one a line, in the file's order
+bad_every_error() {
+  scene=tests/bad/three_errors.scene
+  exits 1 "$PEEL" "$scene" --out "$T/three" 2>"$T/err"
+  lines_are 3 "$T/err"
+  sed -n 1p "$T/err" | has - "^peel: $scene:4: unknown key 'colour'"
+  sed -n 2p "$T/err" | has - "^peel: $scene:5: 'paint.stress' = -2 is out of range: it must be at least 0$"
+  sed -n 3p "$T/err" | has - "^peel: $scene:6: 'width' must be a number$"
+  absent "$T/three"
+  # twelve: the first ten, then their count
+  { echo 'surfaces = ('
+    for k in 1 2 3 4 5 6 7 8 9 10 11; do echo "  { name = \"s$k\"; width = -$k.0; height = 0.2; },"; done
+    echo '  { name = "s12"; width = 0.2; height = 0.2; paint = { adhesion = -1.0; }; }'
+    echo ');'; } >"$T/twelve.scene"
+  exits 1 "$PEEL" "$T/twelve.scene" --check 2>"$T/err12"
+  lines_are 11 "$T/err12"
+  count_is 10 "$T/err12" "^peel: $T/twelve.scene:[0-9]*: 'width' = -[0-9]* is out of range"
+  sed -n 11p "$T/err12" | has - '^peel: 12 errors in all: the first 10 are above$'
+}
+check "a scene with three errors: all three told in one run, one a line (file:line: message); past ten, a count" bad_every_error
+
 # bad --set values (tests/bad/sets.txt: scene|KEY=VALUE|message)
 bad_set() {
   exits 1 "$PEEL" "$1" --set "$2" --check 2>"$T/err"

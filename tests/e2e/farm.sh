@@ -81,25 +81,13 @@ farm_film_tool() {
   hosts=$(fixture_farm)
   mkdir -p "$T/ff" && cd "$T/ff"
   "$PEEL" "$top/tests/scenes/tiny.scene" --frames 3 --out sim --quiet
-  cat >film.pov <<'POV'
-#version 3.7;
-#include "peel.inc"
-#include "materials/primer.inc"
-#include "materials/wood.inc"
-#include Peel_Inc("tiny")
-global_settings { assumed_gamma 1.0 }
-camera { location <0.26, 0.1, -0.45> look_at <0.26, 0.1, 0> }
-light_source { <-0.6, 0.8, -0.5> color rgb 1.4 }
-background { rgb 0.2 }
-object { tiny_a_Object(Peel_Paint, Peel_Base, Peel_Underside) }
-object { tiny_b_Object(Peel_Paint, Peel_Base, Peel_Underside) translate <0.32, 0, 0> }
-POV
+  cp "$top/tests/scenes/tiny_film.pov" film.pov
   sh "$top/tools/film.sh" -W 40 -H 30 film.pov sim local.png >/dev/null
   sh "$top/tools/film.sh" -W 40 -H 30 -S "$hosts" film.pov sim farm.png >film.out 2>&1 || { cat film.out >&3; fail "peel-film -S failed"; }
   same local.png farm.png
   sed 's/tiny_b_Object/tiny_c_Object/' film.pov >typo.pov
   exits 1 env TMPDIR="$T" sh "$top/tools/film.sh" -W 40 -H 30 -S "$hosts" typo.pov sim typo.png 2>typo.err
-  has -F typo.err "peel: POV-Ray failed on typo.pov (on the farm): File 'typo.pov' line 11: Parse Error: Expected 'object', undeclared identifier 'tiny_c_Object' found instead"
+  has -F typo.err "peel: POV-Ray failed on typo.pov (on the farm): File 'typo.pov' line 13: Parse Error: Expected 'object', undeclared identifier 'tiny_c_Object' found instead"
   count_is 1 typo.err 'hint: '
   absent typo.png
 }

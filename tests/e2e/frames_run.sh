@@ -235,19 +235,7 @@ film_installed() (
   "$F/pfx/bin/peel-film" -h | grep -q -- '-r FPS' || exit 1
   mkdir -p "$F/film" && cd "$F/film" || exit 1
   "$F/pfx/bin/peel" "$top/tests/scenes/tiny.scene" --frames 3 --out sim --quiet || exit 1
-  cat > film.pov <<'POV'
-#version 3.7;
-#include "peel.inc"
-#include "materials/primer.inc"
-#include "materials/wood.inc"
-#include Peel_Inc("tiny")
-global_settings { assumed_gamma 1.0 }
-camera { location <0.26, 0.1, -0.45> look_at <0.26, 0.1, 0> }
-light_source { <-0.6, 0.8, -0.5> color rgb 1.4 }
-background { rgb 0.2 }
-object { tiny_a_Object(Peel_Paint, Peel_Base, Peel_Underside) }
-object { tiny_b_Object(Peel_Paint, Peel_Base, Peel_Underside) translate <0.32, 0, 0> }
-POV
+  cp "$top/tests/scenes/tiny_film.pov" film.pov || exit 1
   # from a folder of one's own: the installed peel.inc and animate.sh are found from bin/
   "$F/pfx/bin/peel-film" -W 48 -H 36 -q draft film.pov sim strip.png > film.log 2>&1 || { cat film.log; exit 1; }
   oiiotool --info strip.png | grep -q '152 x   36' || { oiiotool --info strip.png; exit 1; }
