@@ -55,34 +55,37 @@ render() { # first last [POV-Ray's arguments] (exec: the background job is
     +L"${POVRAY:-povray}" +L"$SIM" +HI"$SETTINGS" Declare=Peel_Animate=1 \
     +KFI1 +KFF"$FRAMES" +KI0 +KF1 +SF"$f" +EF"$l" "$@" >"$work/log.$f" 2>&1
 }
+# the frames here: two POV-Ray processes, half the frames each, with a
+# progress line on a terminal
+render_here() {
+  half=$(( (FRAMES + 1) / 2 ))
+  echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name, two at a time"
+  (render 1 "$half" "$@") & a=$!
+  if [ "$half" -lt "$FRAMES" ]; then (render $((half + 1)) "$FRAMES" "$@") & b=$!; else b=; fi
+  tty=; [ -t 1 ] && tty=1
+  while kill -0 $a 2>/dev/null || { [ -n "$b" ] && kill -0 $b 2>/dev/null; }; do
+    done_n=$(ls "$work" | grep -c '^f.*\.png$' || true)
+    if [ -n "$tty" ]; then printf '\rpovray: %s/%s frames   ' "$done_n" "$FRAMES"; fi
+    sleep 1
+  done
+  [ -n "$tty" ] && printf '\r\033[K'
+  ok=1
+  wait $a || ok=
+  if [ -n "$b" ]; then wait $b || ok=; fi
+  if [ -z "$ok" ]; then
+    povlog_fail peel "$POV" "$(kept_log)" "$work"/log.*
+    exit 1
+  fi
+  povlog_warn peel "$work"/log.*
+}
 if [ -n "${HOSTS:-}" ]; then
-  # the farm: every frame a job on the hosts, its PNG brought back as
+  # a render farm: every frame a job on the hosts, its PNG brought back as
   # $work/fNNNN.png (tools/farm.sh)
   echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name on the hosts of $HOSTS"
   . "$here/farm.sh"
   farm_film "$@" || exit 1
-  ok=1 a= b=
 else
-half=$(( (FRAMES + 1) / 2 ))
-echo "povray: rendering $FRAMES frames of $POV ($WIDTH x $HEIGHT) for $name, two at a time"
-(render 1 "$half" "$@") & a=$!
-if [ "$half" -lt "$FRAMES" ]; then (render $((half + 1)) "$FRAMES" "$@") & b=$!; else b=; fi
-# the progress line, while the two render
-tty=; [ -t 1 ] && tty=1
-while kill -0 $a 2>/dev/null || { [ -n "$b" ] && kill -0 $b 2>/dev/null; }; do
-  done_n=$(ls "$work" | grep -c '^f.*\.png$' || true)
-  if [ -n "$tty" ]; then printf '\rpovray: %s/%s frames   ' "$done_n" "$FRAMES"; fi
-  sleep 1
-done
-[ -n "$tty" ] && printf '\r\033[K'
-ok=1
-wait $a || ok=
-if [ -n "$b" ]; then wait $b || ok=; fi
-if [ -z "$ok" ]; then
-  povlog_fail peel "$POV" "$(kept_log)" "$work"/log.*
-  exit 1
-fi
-povlog_warn peel "$work"/log.*
+  render_here "$@"
 fi
 # frames in order, their attributes (the render date) stripped
 k=0

@@ -24,10 +24,13 @@ povlog_warnings() {
   povlog_messages "$@" | awk '(/Warning: / || /Possible [A-Za-z ]*Error: /) && !seen[$0]++'
 }
 
-# The first error of the logs (file, line and what); a log without one
-# (POV-Ray killed, or failing before it parses) gives its last line.
+# The first error of the logs (file, line and what); when POV-Ray stopped
+# on a "Possible" one (a file it cannot find: "Fatal error in parser:
+# Cannot open file"), that one; a log without any (POV-Ray killed, or
+# failing before it parses) gives its last line.
 povlog_error() {
   e=$(povlog_messages "$@" | awk '/Error: / && !/Possible [A-Za-z ]*Error: / {print; exit}')
+  [ -n "$e" ] || e=$(povlog_messages "$@" | awk '/Possible [A-Za-z ]*Error: / {print; exit}')
   if [ -z "$e" ]; then
     e=$(cat "$@" 2>/dev/null | awk 'NF {last = $0} END {print last}')
   fi
@@ -40,13 +43,13 @@ povlog_hint() {
     *"Cannot open include file "*|*"Cannot find file '"*)
       f=$(printf '%s\n' "$1" | sed -n "s/.*Cannot open include file \\(.*\\)\\.\$/\\1/p; s/.*Cannot find file '\\([^']*\\)'.*/\\1/p" | head -1)
       case $f in
+        *.png|*.PNG)
+          echo "'$f' is not on POV-Ray's library path: a simulation's masks are found as its NAME.inc is, so pass -L with the simulation's folder (or run peel first); an image of your own: -L its folder, or its path" ;;
         peel.inc|daylight.inc|materials/*)
           echo "'$f' is one of peel's POV-Ray files: pass -L with their folder (povray/ in the checkout, share/peel/povray where peel is installed)" ;;
         *)
           echo "'$f' is not on POV-Ray's library path: if it is a simulation's NAME.inc or frames.inc, run peel first (peel SCENE --out DIR) and pass -L DIR; otherwise pass -L with the folder that holds it, or write its path in the #include" ;;
       esac ;;
-    *"Cannot open image"*|*"Cannot find file"*|*"Cannot open"*mask*)
-      echo "a simulation's masks are found on the library path as its NAME.inc is: pass -L with the simulation's folder" ;;
     *"undeclared identifier '"*_Object"'"*|*"undeclared identifier '"*_Mask"'"*)
       echo "the simulation's NAME.inc declares NAME_Object and NAME_SURFACE_Object for its surfaces: is it included after peel.inc, and are the scene's and surfaces' names right (the top of NAME.inc lists them)?" ;;
   esac

@@ -531,6 +531,7 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
         PeelError one = {{0}};
         PeelReader sc = c;
         sc.err = &one;
+        sc.errors = sc.shown = 0;
         if (peel_scene_apply_set(&sc, &cfg, opt->sets[i])) {
             peel_reader_add(&c, one.msg);
             stop = 1;

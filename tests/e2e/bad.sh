@@ -41,6 +41,12 @@ bad_every_error() {
   lines_are 11 "$T/err12"
   count_is 10 "$T/err12" "^peel: $T/twelve.scene:[0-9]*: 'width' = -[0-9]* is out of range"
   sed -n 11p "$T/err12" | has - '^peel: 12 errors in all: the first 10 are above$'
+  # a bad --set after the scene's own error: both, the --set's last
+  printf 'colour = 1;\nsurfaces = ({ width = 0.2; height = 0.2; });\n' >"$T/topset.scene"
+  exits 1 "$PEEL" "$T/topset.scene" --set sim.max_crack=3 --check 2>"$T/errset"
+  lines_are 2 "$T/errset"
+  sed -n 1p "$T/errset" | has - "^peel: $T/topset.scene:1: unknown key 'colour' in the scene"
+  sed -n 2p "$T/errset" | has - "^peel: --set: unknown key 'sim.max_crack'"
 }
 check "a scene with three errors: all three told in one run, one a line (file:line: message); past ten, a count" bad_every_error
 

@@ -140,6 +140,12 @@ povray_render_sh_missing_include() {
   has -F "$T/nopeel.err" "line 3: Parse Error: Cannot open include file peel.inc."
   has -F "$T/nopeel.err" "hint: 'peel.inc' is one of peel's POV-Ray files: pass -L with their folder"
   absent "$T/noinc.png"
+  # a mask not found: POV-Ray stops on a "Possible" error, which is told
+  printf '#version 3.7;\ncamera { location -z look_at 0 }\nplane { z, 0 pigment { image_map { png "x_mask.png" } } }\n' >"$T/nomask.pov"
+  exits 1 env TMPDIR="$T" sh tools/render.sh -W 20 -H 20 "$T/nomask.pov" "$T/nomask.png" 2>"$T/nomask.err"
+  has -F "$T/nomask.err" "line 3: Possible Parse Error: Cannot find file 'x_mask.png'"
+  has -F "$T/nomask.err" "hint: 'x_mask.png' is not on POV-Ray's library path: a simulation's masks are found as its NAME.inc is"
+  lines_are 3 "$T/nomask.err"
 }
 povray_render_sh_warning_once() {
   require povray
