@@ -25,7 +25,7 @@ farm_need() {
   [ -f "$HOSTS" ] || { echo "peel: HOSTS='$HOSTS' is not a file (GNU parallel's --sshloginfile: one host a line)" >&2; return 1; }
   for c in parallel rsync; do
     command -v $c > /dev/null 2>&1 ||
-      { echo "peel: a render farm (HOSTS=) needs GNU parallel and rsync here and rsync, povray on every host (Debian: parallel rsync)" >&2; return 1; }
+      { echo "peel: a render farm (HOSTS=) needs GNU parallel and rsync here (Debian: parallel rsync openssh-client), and povray and rsync on every host" >&2; return 1; }
   done
   # this computer (":") has no farm's folder: its jobs would find nothing
   if grep -Eq '^[[:space:]]*([0-9]+/)?:[[:space:]]*$' "$HOSTS"; then
