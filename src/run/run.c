@@ -385,7 +385,7 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
         sink.raster = &r->job[i].raster;
     }
     if (ex & PEEL_EXPORT_OBJ) {
-        if (peel_obj_open(&obj, &map, &def->unit, def->width, def->height, r->scratch, err))
+        if (peel_obj_open(&obj, &map, &def->unit, def->width, def->height, def->shape == PEEL_SHAPE_MESH, r->scratch, err))
             return -1;
         sink.obj = &obj;
     }

@@ -49,7 +49,58 @@ exports_with_frames() {
   fi
   same "$T/exf/tiny_a_height.png" "$ex/tiny_a_height.png"
 }
+# winding_agrees OBJ: every face runs counter-clockwise, by OBJ's
+# right-handed rule, seen from the side its corners' vn point to (its
+# corners' cross product points along their normals' sum): how a
+# right-handed tool (Blender, a game engine) reads a face's front
+winding_agrees() {
+  awk '/^v / { nv++; X[nv] = $2; Y[nv] = $3; Z[nv] = $4 }
+    /^vn / { nn++; NX[nn] = $2; NY[nn] = $3; NZ[nn] = $4 }
+    /^f / { for (k = 1; k <= 3; k++) { split($(k + 1), c, "/"); v[k] = c[1]; m[k] = c[3] }
+      ax = X[v[2]] - X[v[1]]; ay = Y[v[2]] - Y[v[1]]; az = Z[v[2]] - Z[v[1]]
+      bx = X[v[3]] - X[v[1]]; by = Y[v[3]] - Y[v[1]]; bz = Z[v[3]] - Z[v[1]]
+      d = (ay * bz - az * by) * (NX[m[1]] + NX[m[2]] + NX[m[3]]) + (az * bx - ax * bz) * (NY[m[1]] + NY[m[2]] + NY[m[3]])
+      d += (ax * by - ay * bx) * (NZ[m[1]] + NZ[m[2]] + NZ[m[3]])
+      faces++; if (d < 0) against++ }
+    END { printf "%s: %d faces, %d wound against their normals\n", FILENAME, faces, against
+          exit !faces || against }' "$1" >&3 || fail "$1: faces wound against their vn (above)"
+}
+fixture_wall_obj() { sim wall-obj scenes/wall.scene --export obj; }
+fixture_board_obj() { sim board-obj tests/scenes/board.scene --export obj; }
+exports_obj_winding() {
+  wall=$(fixture_wall_obj)
+  vase=$(fixture_vase)
+  pipe=$(fixture_pipe)
+  board=$(fixture_board_obj)
+  for f in "$wall/wall_wall_curls.obj" "$vase/vase_vase_curls.obj" "$pipe/pipe_pipe_curls.obj" \
+    "$board/board_plane_curls.obj" "$board/board_mesh_curls.obj"; do
+    winding_agrees "$f"
+  done
+  # the mesh's own OBJ is wound as the curls are: the same rule for both
+  winding_agrees scenes/vase.obj
+}
+# the curls of a shape peel makes in OBJ's axes (z negated: a plane's paint
+# faces +z); a mesh's in its own OBJ's (the board's paint faces -z, its
+# vn): the board as a plane and as a mesh give the same curls, mirrored
+exports_obj_axes() {
+  board=$(fixture_board_obj)
+  has "$board/board_plane_curls.obj" "POV-Ray's axes with z negated"
+  has "$board/board_mesh_curls.obj" "in the mesh's own axes"
+  awk '/^v / { if ($4 < 0) below++; else if ($4 > 0) above++ }
+    END { printf "plane: %d vertices above z = 0, %d below\n", above, below; exit below || !above }' \
+    "$board/board_plane_curls.obj" >&3 || fail "the plane's curls are not all on +z"
+  awk '/^v / { if ($4 < 0) below++; else if ($4 > 0) above++ }
+    END { printf "mesh: %d vertices above z = 0, %d below\n", above, below; exit above || !below }' \
+    "$board/board_mesh_curls.obj" >&3 || fail "the mesh's curls are not all on its vn side (-z)"
+  grep '^v ' "$board/board_plane_curls.obj" | awk '{ print $2, $3, -$4 }' >"$T/plane.v"
+  grep '^v ' "$board/board_mesh_curls.obj" | awk '{ print $2 + 0, $3 + 0, $4 + 0 }' >"$T/mesh.v"
+  paste -d' ' "$T/plane.v" "$T/mesh.v" | awk '{ for (k = 1; k <= 3; k++) { d = $k - $(k + 3); if (d < 0) d = -d; if (d > m) m = d } }
+    END { printf "the mesh curls against the plane'"'"'s with z negated: %d vertices, most apart %g m\n", NR, m; exit !NR || m > 1e-6 }' >&3 ||
+    fail "the board's curls as a mesh are not the plane's mirrored"
+}
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" exports_all
 check "--export: height, distance and state are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
 check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" exports_obj_read_by_assimp
 check "--export with --frames: the maps of the final state, in the output folder only" exports_with_frames
+check "--export obj: every face of the wall's, the vase's, the pipe's and the board's curls runs counter-clockwise seen from its vn (OBJ's right-handed rule), as scenes/vase.obj does" exports_obj_winding
+check "--export obj: a plane's curls in OBJ's axes (z negated, paint towards +z), a mesh's in its own OBJ's axes (the board's, paint towards -z)" exports_obj_axes
