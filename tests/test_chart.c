@@ -839,3 +839,115 @@ Test(chart, a_lathe_with_a_cylindrical_unwrap_cracks_as_one_with_conformal_uvs)
      * metric) */
     cr_expect(fabs(cosx[1] - cosx[0]) < 0.03, "share running up: unwrapped %g, conformal %g", cosx[1], cosx[0]);
 }
+
+/* ---- which side is painted, and normals across seams ---- */
+
+/* A tetrahedron, each face its own triangle of uvs (a chart of four
+ * islands, twelve vertices at four places), its faces counter-clockwise
+ * seen from outside, or inwards (in: the other way round); faces: how many
+ * of its four (3: open, one face left out). */
+static void mesh_tetra(Mesh *m, int in, int faces)
+{
+    static const double corner[4][3] = {{0, 0, 0}, {0.2, 0, 0}, {0, 0.2, 0}, {0, 0, 0.2}};
+    /* outwards, counter-clockwise (the right-hand rule) */
+    static const int face[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    mesh_alloc(m, 3 * faces, faces);
+    for (int f = 0; f < faces; f++)
+        for (int q = 0; q < 3; q++) {
+            int v = 3 * f + q;
+            memcpy(&m->pos[3 * v], corner[face[f][q]], sizeof corner[0]);
+            m->uv[2 * v] = 0.3 * f + (q == 1 ? 0.2 : 0), m->uv[2 * v + 1] = q == 2 ? 0.2 : 0;
+            m->tri[3 * f + q] = 3 * f + (in && q ? 3 - q : q);
+        }
+}
+
+/* The least, over the vertices, of the normal's component away from p0 */
+static double least_outwards(const PeelChart *c, const double p0[3])
+{
+    double least = 1;
+    for (int i = 0; i < c->nv; i++) {
+        double d[3];
+        peel_v3_sub(&c->pos[3 * i], p0, d);
+        peel_v3_norm(d);
+        least = fmin(least, peel_v3_dot(d, &c->nrm[3 * i]));
+    }
+    return least;
+}
+
+Test(chart, a_closed_mesh_is_painted_outside_however_it_is_wound)
+{
+    const double mid[3] = {0.05, 0.05, 0.05};
+    double nrm[2][36];
+    for (int in = 0; in < 2; in++) {
+        Mesh m;
+        mesh_tetra(&m, in, 4);
+        PeelChart c;
+        chart_of(&m, &c);
+        cr_expect_eq(c.turned, in, "wound %s: turned %d", in ? "inwards" : "outwards", c.turned);
+        cr_expect(least_outwards(&c, mid) > 0.3, "wound %s: a normal points in (%g)", in ? "inwards" : "outwards",
+                  least_outwards(&c, mid));
+        memcpy(nrm[in], c.nrm, sizeof nrm[0]);
+        peel_chart_free(&c);
+        /* normals given inwards are turned out too */
+        double *vn = malloc(sizeof *vn * 3 * (size_t)m.nv);
+        cr_assert(vn);
+        for (int i = 0; i < m.nv; i++)
+            for (int k = 0; k < 3; k++)
+                vn[3 * i + k] = mid[k] - m.pos[3 * i + k];
+        PeelError err = {{0}};
+        cr_assert_eq(peel_chart_build(m.nv, m.pos, m.uv, vn, m.nt, m.tri, &c, &err), 0, "%s", err.msg);
+        cr_expect(c.turned && least_outwards(&c, mid) > 0.3, "vn given inwards: turned %d", c.turned);
+        peel_chart_free(&c);
+        free(vn);
+        mesh_free(&m);
+        /* open (a face left out): painted where its winding says */
+        mesh_tetra(&m, in, 3);
+        chart_of(&m, &c);
+        cr_expect(!c.turned, "an open mesh is not turned");
+        double least = least_outwards(&c, mid);
+        cr_expect(in ? least < -0.3 : least > 0.3, "open, wound %s: the least outward normal %g", in ? "inwards" : "outwards",
+                  least);
+        peel_chart_free(&c);
+        mesh_free(&m);
+    }
+    for (int k = 0; k < 36; k++)
+        cr_expect(fabs(nrm[0][k] - nrm[1][k]) < 1e-12, "normal %d: %g against %g", k / 3, nrm[0][k], nrm[1][k]);
+    /* the closed shapes peel makes face out as they are */
+    PeelChart b;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_chart_box((double[3]){0.3, 0.2, 0.1}, &b, &err), 0, "%s", err.msg);
+    cr_expect(!b.turned && least_outwards(&b, (double[3]){0.15, 0.1, 0.05}) > 0);
+    peel_chart_free(&b);
+    cr_assert_eq(peel_chart_sphere(0.1, 6, -90, 90, &b, &err), 0, "%s", err.msg);
+    cr_expect(!b.turned && least_outwards(&b, (double[3]){0, 0, 0}) > 0.9);
+    peel_chart_free(&b);
+}
+
+Test(chart, computed_normals_are_one_across_a_seam)
+{
+    /* a lathe without vn: its chart's twins at u = 0 and u = W (one place
+     * on the object) get one normal, so no shading seam */
+    double vrow[41];
+    for (int j = 0; j <= 40; j++)
+        vrow[j] = 0.3 * j / 40 / 0.07;
+    Lathe l = {0, vrow};
+    Mesh m;
+    mesh_grid(&m, 24, 40, 1, place_lathe, &l);
+    PeelChart c;
+    chart_of(&m, &c);
+    cr_assert(c.wrap);
+    int twins = 0;
+    double worst = 0;
+    for (int j = 0; j <= 40; j++) {
+        const double *a = &c.nrm[3 * (j * 25)], *b = &c.nrm[3 * (j * 25 + 24)];
+        for (int k = 0; k < 3; k++)
+            worst = fmax(worst, fabs(a[k] - b[k]));
+        twins++;
+    }
+    cr_expect(worst < 1e-6, "twins' normals %g apart", worst);
+    /* and they are the mean of both sides: radial at u = 0 (towards -z) */
+    cr_expect(fabs(c.nrm[3 * (20 * 25)]) < 1e-9, "x of the normal at the seam %g", c.nrm[3 * (20 * 25)]);
+    cr_expect_eq(twins, 41);
+    peel_chart_free(&c);
+    mesh_free(&m);
+}

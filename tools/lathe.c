@@ -2,7 +2,13 @@
  * revolution about the y axis with uvs the mesh shape can use (`make
  * meshes` writes scenes/vase.obj again; a test checks it is up to date).
  *
- *     build/lathe AROUND ALONG OUT.obj
+ *     build/lathe [-closed] [-inward] [-nonormals] AROUND ALONG OUT.obj
+ *
+ * -closed puts a cap on the foot and on the lip (a fan from the axis, its
+ * uvs a disc below and one above the side's, joined to the side by seams:
+ * every edge is then two faces'); -inward lists every face the other way
+ * round (clockwise seen from outside); -nonormals writes no vn (faces
+ * v/vt). The tests make meshes of their own so (tests/e2e/shapes.sh).
  *
  * The profile r(t), t from the foot (0) to the lip (1), is in metres. Its
  * uvs are conformal: u the angle round, v the integral of ds / r along the
@@ -14,6 +20,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -28,12 +35,71 @@ static double radius_at(double t)
     return 0.052 + 0.068 * exp(-belly * belly) + 0.03 * exp(-lip * lip);
 }
 
+/* What the flags ask for. */
+typedef struct {
+    int closed, inward, normals;
+} Options;
+
+/* One face of corners (1-based v, vt, vn indices, vn ignored without
+ * normals), listed the other way round when the options ask. */
+static void face(FILE *f, const Options *o, const int v[3], const int t[3], const int n[3])
+{
+    int order[3] = {0, o->inward ? 2 : 1, o->inward ? 1 : 2};
+    fputs("f", f);
+    for (int k = 0; k < 3; k++) {
+        int q = order[k];
+        if (o->normals)
+            fprintf(f, " %d/%d/%d", v[q], t[q], n[q]);
+        else
+            fprintf(f, " %d/%d", v[q], t[q]);
+    }
+    fputs("\n", f);
+}
+
+/* A cap over row j (its first vertex `row`, 1-based; at height y): a
+ * vertex on the axis, a disc of uvs about (0.5, vc) of the side's scale at
+ * its rim, a fan of faces counter-clockwise seen from outside (down at the
+ * foot, up at the lip). nv, nt, nn: the vertices, uvs and normals so far. */
+static void cap(FILE *f, const Options *o, int na, int row, double y, double vc, int lip, int *nv, int *nt, int *nn)
+{
+    double rd = 1 / (2 * M_PI), s = lip ? 1 : -1;
+    fprintf(f, "v 0 %.6f 0\nvt 0.5 %.6f\n", y, vc);
+    for (int i = 0; i <= na; i++) {
+        double a = 2 * M_PI * (i % na) / na;
+        /* e_u x e_v into the paint, as the side's: v along -z at the foot, +z at the lip */
+        fprintf(f, "vt %.6f %.6f\n", 0.5 + rd * sin(a), vc - s * rd * cos(a));
+    }
+    if (o->normals)
+        fprintf(f, "vn 0 %.0f 0\n", s);
+    int c = ++*nv, tc = *nt + 1, n = ++*nn;
+    for (int i = 0; i < na; i++) {
+        int v[3] = {c, row + i, row + i + 1}, t[3] = {tc, tc + 1 + i, tc + 2 + i}, nr[3] = {n, n, n};
+        if (lip)
+            v[1] = row + i + 1, v[2] = row + i, t[1] = tc + 2 + i, t[2] = tc + 1 + i;
+        face(f, o, v, t, nr);
+    }
+    *nt += na + 2;
+}
+
 int main(int argc, char **argv)
 {
-    if (argc != 4) {
-        fprintf(stderr, "usage: %s AROUND ALONG OUT.obj\n", argv[0]);
+    Options o = {0, 0, 1};
+    int arg = 1;
+    for (; arg < argc && argv[arg][0] == '-'; arg++) {
+        if (!strcmp(argv[arg], "-closed"))
+            o.closed = 1;
+        else if (!strcmp(argv[arg], "-inward"))
+            o.inward = 1;
+        else if (!strcmp(argv[arg], "-nonormals"))
+            o.normals = 0;
+        else
+            break;
+    }
+    if (argc - arg != 3) {
+        fprintf(stderr, "usage: %s [-closed] [-inward] [-nonormals] AROUND ALONG OUT.obj\n", argv[0]);
         return 2;
     }
+    argv += arg - 1;
     int na = atoi(argv[1]), nl = atoi(argv[2]);
     if (na < 3 || nl < 2 || na > 4096 || nl > 4096) {
         fprintf(stderr, "%s: AROUND must be 3 ... 4096 and ALONG 2 ... 4096\n", argv[0]);
@@ -80,7 +146,7 @@ int main(int argc, char **argv)
     for (int j = 0; j <= nl; j++)
         for (int i = 0; i <= na; i++)
             fprintf(f, "vt %.6f %.6f\n", (double)i / na, vv[FINE] * j / nl / (2 * M_PI));
-    for (int j = 0; j <= nl; j++) {
+    for (int j = 0; j <= nl && o.normals; j++) {
         double t = trow[j], e = 1e-5;
         double drdy = (radius_at(fmin(1, t + e)) - radius_at(fmax(0, t - e))) / (HEIGHT * (fmin(1, t + e) - fmax(0, t - e)));
         double l = sqrt(1 + drdy * drdy);
@@ -93,9 +159,15 @@ int main(int argc, char **argv)
     for (int j = 0; j < nl; j++)
         for (int i = 0; i < na; i++) {
             int a = j * (na + 1) + i + 1, b = a + 1, c = a + na + 1, d = c + 1;
-            fprintf(f, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", a, a, a, d, d, d, b, b, b);
-            fprintf(f, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", a, a, a, c, c, c, d, d, d);
+            face(f, &o, (int[3]){a, d, b}, (int[3]){a, d, b}, (int[3]){a, d, b});
+            face(f, &o, (int[3]){a, c, d}, (int[3]){a, c, d}, (int[3]){a, c, d});
         }
+    if (o.closed) {
+        int nv = (nl + 1) * (na + 1), nt = nv, nn = o.normals ? nv : 0;
+        double vtop = vv[FINE] / (2 * M_PI), gap = 0.2 + 1 / (2 * M_PI);
+        cap(f, &o, na, 1, 0, -gap, 0, &nv, &nt, &nn);
+        cap(f, &o, na, nl * (na + 1) + 1, HEIGHT * trow[nl], vtop + gap, 1, &nv, &nt, &nn);
+    }
     free(trow);
     if (fclose(f)) {
         perror(argv[3]);

@@ -343,6 +343,20 @@ static void set_dir_and_name(PeelScene *scene, const char *path)
         *dot = 0;
 }
 
+/* A closed mesh whose paint side (its vn, or its faces' winding) was its
+ * inside: painted outside (chart.h, turned), said once. */
+static void warn_turned(PeelScene *scene, const PeelSurfaceDef *s)
+{
+    if (!s->chart || !s->chart->turned || scene->n_warnings >= 8)
+        return;
+    char shown[200];
+    peel_printable(s->mesh_file, shown, sizeof shown);
+    snprintf(scene->warnings[scene->n_warnings++], sizeof scene->warnings[0],
+             "surface '%s': '%s' is closed and faces inwards (its vn, or its faces clockwise seen from outside): "
+             "its outside is painted (docs/reference.md, \"Mesh\")",
+             s->name, shown);
+}
+
 /* Lengths that the grid cannot resolve: relax_dist or a noise finer than
  * a cell works, but not as the scene means (the spacing and the pattern
  * are set by the cells then). */
@@ -506,8 +520,10 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
         peel_scene_clear(scene);
         return -1;
     }
-    for (int i = 0; i < scene->n_surfaces; i++)
+    for (int i = 0; i < scene->n_surfaces; i++) {
         warn_scales(scene, &scene->surfaces[i]);
+        warn_turned(scene, &scene->surfaces[i]);
+    }
     return 0;
 }
 

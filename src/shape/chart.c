@@ -54,8 +54,9 @@ static void face_normal(const PeelChart *c, int t, double fn[3])
 }
 
 /* The uvs (the file's, uv) scaled by the one factor that gives the chart
- * the object's area, their box's corner at the origin; the normals given
- * (nrm) or the faces' (counter-clockwise outwards, area-weighted), unit.
+ * the object's area, their box's corner at the origin; without given
+ * normals, the faces' (counter-clockwise outwards, area-weighted) summed
+ * at each vertex, not yet unit (chart_normals).
  * Returns 0, or -1 with a message (the chart freed) when it has no area. */
 static int chart_layout(PeelChart *c, const double *uv, const double *nrm, PeelError *err)
 {
@@ -91,12 +92,27 @@ static int chart_layout(PeelChart *c, const double *uv, const double *nrm, PeelE
     for (int i = 0; i < nv; i++) {
         c->uv[2 * i] = c->uv_factor * (uv[2 * i] - umin);
         c->uv[2 * i + 1] = c->uv_factor * (uv[2 * i + 1] - vmin);
+    }
+    return 0;
+}
+
+/* The normals given (nrm), or the faces' summed at each place on the
+ * object (rep: twins across a seam get one), unit; then each closed
+ * part's turned to its outside (chart_weld.c). Returns 0, or -1 when out
+ * of memory. */
+static int chart_normals(PeelChart *c, const double *nrm, int *rep)
+{
+    if (peel_chart_weld(c, 1e-6 * sqrt(c->area), rep))
+        return -1;
+    if (!nrm)
+        peel_chart_weld_normals(c, rep);
+    for (int i = 0; i < c->nv; i++) {
         if (nrm)
             memcpy(&c->nrm[3 * (size_t)i], &nrm[3 * i], sizeof *nrm * 3);
         if (!(peel_v3_norm(&c->nrm[3 * (size_t)i]) > 0))
             c->nrm[3 * (size_t)i + 2] = -1; /* an isolated or degenerate vertex: the plane's */
     }
-    return 0;
+    return peel_chart_outside(c, rep);
 }
 
 /* Triangle t's metric (chart.h: tmetric) from its derivatives du, dv; its
@@ -221,15 +237,22 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     c->tscale = malloc(sizeof *c->tscale * (size_t)nt);
     c->tmetric = malloc(sizeof *c->tmetric * 3 * (size_t)nt);
     double *vw = calloc((size_t)nv, sizeof *vw);
-    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !c->tmetric || !vw) {
-        free(vw);
+    int *rep = malloc(sizeof *rep * (size_t)nv);
+    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !c->tmetric || !vw || !rep) {
+        free(vw), free(rep);
         return chart_oom(c, err);
     }
     memcpy(c->pos, pos, sizeof *c->pos * 3 * (size_t)nv);
     memcpy(c->tri, tri, sizeof *c->tri * 3 * (size_t)nt);
     if (chart_layout(c, uv, nrm, err)) {
-        free(vw);
+        free(vw), free(rep);
         return -1;
+    }
+    int rc = chart_normals(c, nrm, rep);
+    free(rep);
+    if (rc) {
+        free(vw);
+        return chart_oom(c, err);
     }
     chart_triangles(c, vw);
     free(vw);

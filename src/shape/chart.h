@@ -11,7 +11,8 @@
  *
  * chart.c lays a chart out, chart_obj.c reads one from an OBJ,
  * chart_shapes.c makes the box, sphere and arc, chart_query.c answers
- * where a point is, chart_seam.c finds and crosses the seams. */
+ * where a point is, chart_seam.c finds and crosses the seams,
+ * chart_weld.c finds the vertices that are one point on the object. */
 #ifndef PEEL_CHART_H
 #define PEEL_CHART_H
 
@@ -40,6 +41,8 @@ typedef struct PeelChart {
     int wrap;         /* 1: the chart closes round in u (a lathe's seam): u wraps */
     int mirrored;     /* 1: the uvs run the other way round than the plane's (faces
                        * are then written reversed, map.h) */
+    int turned;       /* 1: a closed part's normals (vn, or its winding's) pointed
+                       * inwards, and were turned to paint its outside */
     double anisotropic; /* share of the area whose map stretches one way over
                          * PEEL_STRETCHED times the other */
     double stretch_max; /* the most a triangle stretches one way over the other (1: conformal) */

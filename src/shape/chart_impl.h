@@ -26,5 +26,18 @@ int peel_chart_index(PeelChart *c);
  * the distance on the object within which two points are one. Returns 0,
  * or -1 when out of memory. */
 int peel_chart_find_seams(PeelChart *c, double eps);
+/* chart_weld.c: rep[i] the first vertex of those at vertex i's place on
+ * the object (within eps: twins along the chart's seams and across its
+ * closing seam, any coincident vertices). Returns 0, or -1 when out of
+ * memory. */
+int peel_chart_weld(const PeelChart *c, double eps, int *rep);
+/* The computed normals' sums (not yet unit) added up over each place, so
+ * that twins get one normal and a seam shades smoothly. */
+void peel_chart_weld_normals(PeelChart *c, const int *rep);
+/* Each closed part of the mesh (connected through its places, every edge
+ * two triangles' running it opposite ways) whose unit normals point into
+ * its volume (by the winding's signed volume) turned over: its paint is
+ * its outside. Sets c->turned. Returns 0, or -1 when out of memory. */
+int peel_chart_outside(PeelChart *c, const int *rep);
 
 #endif

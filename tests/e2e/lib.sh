@@ -196,6 +196,22 @@ num() {
     else exit 2
     exit !r }' || fail "not true: '$1' $2 '$3'"
 }
+# winding_agrees OBJ: every face runs counter-clockwise, by OBJ's
+# right-handed rule, seen from the side its corners' vn point to (its
+# corners' cross product points along their normals' sum): how a
+# right-handed tool (Blender, a game engine) reads a face's front
+winding_agrees() {
+  awk '/^v / { nv++; X[nv] = $2; Y[nv] = $3; Z[nv] = $4 }
+    /^vn / { nn++; NX[nn] = $2; NY[nn] = $3; NZ[nn] = $4 }
+    /^f / { for (k = 1; k <= 3; k++) { split($(k + 1), c, "/"); v[k] = c[1]; m[k] = c[3] }
+      ax = X[v[2]] - X[v[1]]; ay = Y[v[2]] - Y[v[1]]; az = Z[v[2]] - Z[v[1]]
+      bx = X[v[3]] - X[v[1]]; by = Y[v[3]] - Y[v[1]]; bz = Z[v[3]] - Z[v[1]]
+      d = (ay * bz - az * by) * (NX[m[1]] + NX[m[2]] + NX[m[3]]) + (az * bx - ax * bz) * (NY[m[1]] + NY[m[2]] + NY[m[3]])
+      d += (ax * by - ay * bx) * (NZ[m[1]] + NZ[m[2]] + NZ[m[3]])
+      faces++; if (d < 0) against++ }
+    END { printf "%s: %d faces, %d wound against their normals\n", FILENAME, faces, against
+          exit !faces || against }' "$1" >&3 || fail "$1: faces wound against their vn (above)"
+}
 # no_temporaries DIR: no .tmp-* file is left in DIR
 no_temporaries() {
   if ls -A "$1" | grep '^\.tmp-' >&3; then

@@ -81,6 +81,26 @@ shapes_lathe() {
   same "$T/vase.obj" scenes/vase.obj
   not "$T/lathe" 2 2 "$T/x.obj" 2>/dev/null
 }
+# a closed urn of its own (the vase with a cap on its foot and lip, no vn):
+# wound clockwise seen from outside, it is painted on its outside as the
+# urn wound counter-clockwise is (the same curls to the byte), with one
+# warning that says so; the cn urn's winding is outward by the rule the
+# exports check (OBJ's right-hand rule, as scenes/vase.obj's)
+shapes_closed_mesh_outside() {
+  cc -O2 -o "$T/lathe" tools/lathe.c -lm
+  "$T/lathe" -closed -nonormals 48 40 "$T/cn.obj"
+  "$T/lathe" -closed -nonormals -inward 48 40 "$T/cn_in.obj"
+  "$T/lathe" -closed 48 40 "$T/c.obj"
+  winding_agrees "$T/c.obj"
+  for m in cn cn_in; do
+    sed "s/vase\.obj/$m.obj/" scenes/vase.scene >"$T/$m.scene"
+    "$PEEL" "$T/$m.scene" --out "$T/$m" --quiet --export obj 2>"$T/$m.err"
+  done
+  empty "$T/cn.err"
+  one_line "$T/cn_in.err"
+  has "$T/cn_in.err" "surface 'vase': 'cn_in.obj' is closed and faces inwards .*: its outside is painted"
+  same_files "$T/cn" "$T/cn_in" vase_curls.inc vase_vase_curls.obj vase_vase_mask.png
+}
 # the flat board (tests/scenes/board.scene) rendered as the plane (board0.png) and as the mesh (board1.png)
 board_render() {
   simulate "$1/out" tests/scenes/board.scene
@@ -130,6 +150,7 @@ check "a mesh: the vase closes round (cracks.json says mesh, wraps, u in [0, W),
 check "a box and a sphere: cracks.json says so, with their size; --print-scene reads back" shapes_box_and_sphere
 check "a box's corners show no board: unbroken paint renders in the paint's colour only, edges and corners too" shapes_box_corners
 check "scenes/vase.obj is what tools/lathe.c writes (make meshes)" shapes_lathe
+check "a closed mesh wound inwards (a capped lathe, faces clockwise seen from outside, no vn) is painted outside: the curls of the one wound outwards, and one warning" shapes_closed_mesh_outside
 check "a mesh: a flat board as a mesh simulates and renders as the plane of its size (the same mask, the same pixels)" shapes_flat_mesh
 check "a cylinder of paint layers: its Layered with the layer below in the base's colour is its Object pixel for pixel, in another colour it shows" shapes_cylinder_layers
 check "a mesh of paint layers: the flat board's NAME_SURFACE_Layered renders as the plane's" shapes_mesh_layers
