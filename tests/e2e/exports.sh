@@ -49,7 +49,7 @@ exports_with_frames() {
   fi
   same "$T/exf/tiny_a_height.png" "$ex/tiny_a_height.png"
 }
-fixture_wall_obj() { sim wall-obj scenes/wall.scene --export obj; }
+fixture_wall_obj() { sim wall-obj scenes/wall.scene --export obj,normal; }
 fixture_board_obj() { sim board-obj tests/scenes/board.scene --export obj; }
 exports_obj_winding() {
   wall=$(fixture_wall_obj)
@@ -82,9 +82,48 @@ exports_obj_axes() {
     END { printf "the mesh curls against the plane'"'"'s with z negated: %d vertices, most apart %g m\n", NR, m; exit !NR || m > 1e-6 }' >&3 ||
     fail "the board's curls as a mesh are not the plane's mirrored"
 }
+# a real right-handed client: Blender (headless, Cycles) imports the curls
+# OBJ of the wall (a plane, z negated) and of the vase (a mesh, its own
+# axes) and renders them lit from their vn's side: faces wound against
+# their vn render black there (every one before the OBJ was right-handed)
+exports_obj_in_blender() {
+  need blender "Debian's blender 3.4: apt-get install blender"
+  wall=$(fixture_wall_obj)
+  vase=$(fixture_vase)
+  for f in "$wall/wall_wall_curls.obj" "$vase/vase_vase_curls.obj"; do
+    b=$(basename "$f" .obj)
+    blender -b --factory-startup --python tests/blender/curls.py -- "$f" "$T/$b.png" >"$T/$b.blender.log" 2>&1
+    got=$(sed -n 's/^curls: \([0-9]*\) pixels, \([0-9]*\) black$/\1 \2/p' "$T/$b.blender.log")
+    [ -n "$got" ] || fail "$b: Blender printed no count (its log above)"
+    say "$b in Blender: $got (pixels of curls, black ones)"
+    set -- $got
+    num "$1" '>' 100
+    num "$2" '<=' "$(($1 / 50))"
+  done
+}
+# the Blender recipe of docs/simulator.md, step by step (tests/blender/recipe.py):
+# the wall's curls on a plane of its size stand in front of it, over the
+# mask's base where the paint came loose (not over the mirrored mask)
+exports_blender_recipe() {
+  need blender "Debian's blender 3.4: apt-get install blender"
+  wall=$(fixture_wall_obj)
+  blender -b --factory-startup --python tests/blender/recipe.py -- "$wall/wall_wall" 2 1.5 "$T/recipe.png" \
+    >"$T/recipe.blender.log" 2>&1
+  got=$(sed -n 's/^curls over the base: \([0-9]*\) of \([0-9]*\) vertices, mirrored \([0-9]*\), in front \([0-9]*\)$/\1 \2 \3 \4/p' \
+    "$T/recipe.blender.log")
+  [ -n "$got" ] || fail "Blender printed no count (its log above)"
+  nonempty "$T/recipe.png"
+  say "the wall's curls in Blender: $got (over the base, of, mirrored, in front)"
+  set -- $got
+  num "$1" '>=' "$(($2 * 8 / 10))"
+  num "$3" '<' "$(($2 / 2))"
+  num "$4" '==' "$2"
+}
 check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" exports_all
 check "--export: height, distance and state are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
 check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" exports_obj_read_by_assimp
 check "--export with --frames: the maps of the final state, in the output folder only" exports_with_frames
 check "--export obj: every face of the wall's, the vase's, the pipe's and the board's curls runs counter-clockwise seen from its vn (OBJ's right-handed rule), as scenes/vase.obj does" exports_obj_winding
 check "--export obj: a plane's curls in OBJ's axes (z negated, paint towards +z), a mesh's in its own OBJ's axes (the board's, paint towards -z)" exports_obj_axes
+check "--export obj: Blender (headless, Cycles) imports the wall's and the vase's curls and renders them lit, not black" exports_obj_in_blender
+check "--export obj,normal: the docs' Blender recipe, step by step: the wall's curls stand in front of its plane, over the mask's base, not mirrored" exports_blender_recipe
