@@ -82,11 +82,22 @@ int peel_chart_weld(const PeelChart *c, double eps, int *rep)
             cell[i].q[k] = (long long)fmax(-1e18, fmin(1e18, floor(c->pos[3 * (size_t)i + k] / h)));
     }
     qsort(cell, (size_t)c->nv, sizeof *cell, cell_cmp);
-    for (int k = 0; k < c->nv; k++)
-        for (int o = 0; o < 27; o++) {
-            long long q[3] = {cell[k].q[0] + o % 3 - 1, cell[k].q[1] + o / 3 % 3 - 1, cell[k].q[2] + o / 9 - 1};
-            join_in_cell(c, cell, c->nv, k, q, eps, rep);
+    for (int k = 0; k < c->nv; k++) {
+        /* a neighbouring cell only along an axis where the point is within
+         * eps of the cell's side (mostly none: its own cell alone) */
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; a++) {
+            double x = c->pos[3 * (size_t)cell[k].i + a] / h - (double)cell[k].q[a];
+            lo[a] = x * h <= eps ? -1 : 0;
+            hi[a] = (1 - x) * h <= eps ? 1 : 0;
         }
+        for (int dx = lo[0]; dx <= hi[0]; dx++)
+            for (int dy = lo[1]; dy <= hi[1]; dy++)
+                for (int dz = lo[2]; dz <= hi[2]; dz++) {
+                    long long q[3] = {cell[k].q[0] + dx, cell[k].q[1] + dy, cell[k].q[2] + dz};
+                    join_in_cell(c, cell, c->nv, k, q, eps, rep);
+                }
+    }
     for (int i = 0; i < c->nv; i++)
         rep[i] = uf_find(rep, i);
     free(cell);
