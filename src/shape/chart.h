@@ -72,7 +72,9 @@ typedef struct PeelChart {
 int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err);
 /* A chart from arrays (tests, generated shapes): nv vertices of pos (3
  * each) and uv (2 each, the file's units), nt triangles; nrm may be NULL
- * (face normals, counter-clockwise outwards). */
+ * (the faces' normals, counter-clockwise outwards, summed over each place
+ * on the object: twins get one). A closed part whose normals point into
+ * it is turned to paint its outside (turned). */
 int peel_chart_build(int nv, const double *pos, const double *uv, const double *nrm, int nt, const int *tri,
                      PeelChart *out, PeelError *err);
 /* The shapes made of a cube's six faces laid out as a cross on one chart:
