@@ -101,6 +101,31 @@ shapes_closed_mesh_outside() {
   has "$T/cn_in.err" "surface 'vase': 'cn_in.obj' is closed and faces inwards .*: its outside is painted"
   same_files "$T/cn" "$T/cn_in" vase_curls.inc vase_vase_curls.obj vase_vase_mask.png
 }
+# twins_one_normal INC BODY: in the mesh2 BODY of INC, the vertices at one
+# place (the same vertex_vectors entry) have one normal (normal_vectors)
+twins_one_normal() {
+  sed -n "/^#declare $2 = mesh2 {/,/^}/p" "$1" | awk '
+    /vertex_vectors/ { part = 1; next } /normal_vectors/ { part = 2; next } /uv_vectors|face_indices/ { part = 0 }
+    part { while (match($0, /<[^>]*>/)) { t = substr($0, RSTART, RLENGTH); $0 = substr($0, RSTART + RLENGTH)
+             if (part == 1) p[np++] = t; else nrm[nn++] = t } }
+    END { for (i = 0; i < np; i++) { if (p[i] in first) { twins++; if (nrm[first[p[i]]] != nrm[i]) { bad++
+              if (bad <= 3) printf "at %s: %s and %s\n", p[i], nrm[first[p[i]]], nrm[i] } } else first[p[i]] = i }
+          printf "%d vertices, %d twins, %d with a normal of their own\n", np, twins, bad
+          exit !np || np != nn || !twins || bad }' >&3 || fail "$2: twins with normals of their own (above)"
+}
+# the vase without vn: the twins along its chart's closing seam (u = 0 and
+# u = 1) shade as one vertex (one normal), and the capped urn's along its
+# caps' seams too
+shapes_mesh_seam_normals() {
+  cc -O2 -o "$T/lathe" tools/lathe.c -lm
+  "$T/lathe" -nonormals 48 40 "$T/open.obj"
+  "$T/lathe" -closed -nonormals 48 40 "$T/urn.obj"
+  for m in open urn; do
+    sed "s/vase\.obj/$m.obj/" scenes/vase.scene >"$T/$m.scene"
+    simulate "$T/$m" "$T/$m.scene" --set sim.max_cracks=1
+    twins_one_normal "$T/$m/vase.inc" vase_vase_Body
+  done
+}
 # the flat board (tests/scenes/board.scene) rendered as the plane (board0.png) and as the mesh (board1.png)
 board_render() {
   simulate "$1/out" tests/scenes/board.scene
@@ -151,6 +176,7 @@ check "a box and a sphere: cracks.json says so, with their size; --print-scene r
 check "a box's corners show no board: unbroken paint renders in the paint's colour only, edges and corners too" shapes_box_corners
 check "scenes/vase.obj is what tools/lathe.c writes (make meshes)" shapes_lathe
 check "a closed mesh wound inwards (a capped lathe, faces clockwise seen from outside, no vn) is painted outside: the curls of the one wound outwards, and one warning" shapes_closed_mesh_outside
+check "a mesh without vn: the twins along its seams (a lathe's u = 0 and u = 1, a capped urn's caps) get one normal, so its shading has no seam" shapes_mesh_seam_normals
 check "a mesh: a flat board as a mesh simulates and renders as the plane of its size (the same mask, the same pixels)" shapes_flat_mesh
 check "a cylinder of paint layers: its Layered with the layer below in the base's colour is its Object pixel for pixel, in another colour it shows" shapes_cylinder_layers
 check "a mesh of paint layers: the flat board's NAME_SURFACE_Layered renders as the plane's" shapes_mesh_layers
