@@ -1,6 +1,7 @@
 /* Images in and out: PNG through libpng, other formats through the
  * OpenImageIO plugin, loaded on first need (image.h says why). */
 #include "io/image.h"
+#include "io/infile.h"
 #include "io/newfile.h"
 
 #include <dlfcn.h>
@@ -11,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <strings.h>
 #include <unistd.h>
 
@@ -152,6 +152,12 @@ static void plugin_open(void)
         if (access(path, F_OK) != 0)
             snprintf(path + at, sizeof path - at, "../lib/peel/peel_oiio.so");
     }
+    /* dlopen reads a FIFO or a device named here for ever */
+    char why[200];
+    if (peel_infile_check(path, "a plugin", 0, why, sizeof why)) {
+        snprintf(plugin_error, sizeof plugin_error, "%s: %s", path, why);
+        return;
+    }
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     OiioLoad f = h ? (OiioLoad)(uintptr_t)dlsym(h, "peel_oiio_load") : NULL;
     if (!f)
@@ -179,17 +185,10 @@ int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size)
 {
     img->width = img->height = img->channels = 0;
     img->pixels = NULL;
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        /* a FIFO, a device (/dev/zero) or a folder: reading would block or
-         * never end */
-        snprintf(msg, (size_t)msg_size, "cannot read image: %s",
-                 S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file");
-        return -1;
-    }
-    FILE *f = fopen(path, "rb");
+    char why[200];
+    FILE *f = peel_infile_open(path, "an image", 0, why, sizeof why);
     if (!f) {
-        snprintf(msg, (size_t)msg_size, "cannot read image: %s", strerror(errno));
+        snprintf(msg, (size_t)msg_size, "cannot read image: %s", why);
         return -1;
     }
     unsigned char sig[8];

@@ -7,7 +7,8 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
+
+#include "io/infile.h"
 
 /* libconfig keeps only the low 32 bits of a plain integer that does not
  * fit (99999999999999 reads as 276447231), silently; find such literals in
@@ -84,23 +85,14 @@ int peel_scene_check_integers(const char *path, FILE *f, PeelError *err)
     return 0;
 }
 
-/* A scene file or an included one must be a regular file of sane size:
- * a folder, a FIFO or a device would hang libconfig or confuse it. */
-#define SCENE_MAX_BYTES (64L << 20)
+/* A scene file or an included one must be a regular file of sane size
+ * (io/infile.h): a folder, a FIFO or a device would hang libconfig or
+ * confuse it. */
 #define MAX_INCLUDE_DEPTH 10
 int peel_scene_check_file(const char *path, const char *from, int line, PeelError *err)
 {
-    struct stat st;
-    const char *what = NULL;
-    if (stat(path, &st) != 0)
-        what = strerror(errno);
-    else if (S_ISDIR(st.st_mode))
-        what = "is a folder, not a scene file";
-    else if (!S_ISREG(st.st_mode))
-        what = "not a regular file: a scene is read from a file"; /* a pipe, a FIFO, a device */
-    else if (st.st_size > SCENE_MAX_BYTES)
-        what = "larger than 64 MB: not a scene file";
-    if (!what)
+    char what[200];
+    if (!peel_infile_check(path, "a scene file", PEEL_SCENE_MAX_BYTES, what, sizeof what))
         return 0;
     if (from)
         peel_error_set(err, from, line, "@include \"%s\": %s", path, what);
@@ -113,13 +105,9 @@ int peel_scene_check_file(const char *path, const char *from, int line, PeelErro
  * file (found, as libconfig finds it, in the scene's folder unless its
  * path is absolute) with no too-large integer, and so are its own, at
  * most MAX_INCLUDE_DEPTH deep. */
-int peel_scene_check_includes(const char *file, const char *dir, int depth, PeelError *err)
+int peel_scene_check_includes(FILE *f, const char *file, const char *dir, int depth, PeelError *err)
 {
-    FILE *f = fopen(file, "r");
-    if (!f) {
-        peel_error_set(err, file, 0, "cannot open: %s", strerror(errno));
-        return -1;
-    }
+    char why[200];
     char buf[4096];
     int line = 0, rc = 0;
     while (!rc && fgets(buf, sizeof buf, f)) {
@@ -141,20 +129,17 @@ int peel_scene_check_includes(const char *file, const char *dir, int depth, Peel
         } else if (depth >= MAX_INCLUDE_DEPTH) {
             peel_error_set(err, file, line, "@include nested more than %d deep", MAX_INCLUDE_DEPTH);
             rc = -1;
-        } else if (peel_scene_check_file(path, file, line, err)) {
-            rc = -1;
         } else {
-            FILE *g = fopen(path, "r");
+            FILE *g = peel_infile_open(path, "a scene file", PEEL_SCENE_MAX_BYTES, why, sizeof why);
             if (!g) {
-                peel_error_set(err, file, line, "@include \"%s\": %s", path, strerror(errno));
+                peel_error_set(err, file, line, "@include \"%s\": %s", path, why);
                 rc = -1;
             } else {
-                rc = peel_scene_check_integers(path, g, err);
+                rc = peel_scene_check_integers(path, g, err) || peel_scene_check_includes(g, path, dir, depth + 1, err);
                 fclose(g);
-                rc = rc || peel_scene_check_includes(path, dir, depth + 1, err);
             }
         }
     }
-    fclose(f);
+    rewind(f);
     return rc;
 }

@@ -9,8 +9,8 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
+#include "io/infile.h"
 #include "scene/file_check.h"
 #include "scene/schema.h"
 #include "scene/set.h"
@@ -378,21 +378,52 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
              u->metres == 1 ? " (are the lengths in another unit than metres? see 'units')" : "");
 }
 
-/* The scene file after the checks of file_check.h, parsed into cfg (to be
- * destroyed by the caller); scene's path, folder and name from its path. */
+/* The scene on standard input (peel -), read whole (at most
+ * PEEL_SCENE_MAX_BYTES) into *buf, as a stream over it; NULL with a
+ * message. */
+static FILE *open_stdin(char **buf, PeelError *err)
+{
+    size_t cap = 0, len = 0, got;
+    *buf = NULL;
+    do {
+        if (len + 65536 > cap) {
+            char *b = realloc(*buf, cap = len + 65536 + cap / 2);
+            if (!b) {
+                peel_error_set(err, "stdin", 0, "out of memory reading the scene");
+                return NULL;
+            }
+            *buf = b;
+        }
+        got = fread(*buf + len, 1, cap - len, stdin);
+        len += got;
+    } while (got > 0 && len <= (size_t)PEEL_SCENE_MAX_BYTES);
+    const char *what = ferror(stdin) ? strerror(errno) : (len > (size_t)PEEL_SCENE_MAX_BYTES ? "larger than 64 MB: not a scene file" : NULL);
+    FILE *f = what ? NULL : fmemopen(*buf, len, "r");
+    if (!f)
+        peel_error_set(err, "stdin", 0, "cannot read the scene: %s", what ? what : strerror(errno));
+    return f;
+}
+
+/* The scene file (path, or "-" for standard input: then named stdin, its
+ * paths from the current folder) after the checks of file_check.h, parsed
+ * into cfg (to be destroyed by the caller); scene's path, folder and name
+ * from its path. */
 static int open_scene(const char *path, PeelScene *scene, config_t *cfg, PeelError *err)
 {
-    struct stat st;
-    if (stat(path, &st) == 0 && peel_scene_check_file(path, NULL, 0, err))
-        return -1;
-    FILE *f = fopen(path, "r");
+    char why[200], *buf = NULL;
+    int from_stdin = !strcmp(path, "-");
+    FILE *f = from_stdin ? open_stdin(&buf, err) : peel_infile_open(path, "a scene file", PEEL_SCENE_MAX_BYTES, why, sizeof why);
     if (!f) {
-        peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
+        if (!from_stdin)
+            peel_error_set(err, path, 0, "%s%s", errno ? "cannot open scene: " : "", why);
+        free(buf);
         return -1;
     }
-    set_dir_and_name(scene, path);
-    if (peel_scene_check_integers(path, f, err) || peel_scene_check_includes(path, scene->dir, 0, err)) {
+    set_dir_and_name(scene, from_stdin ? "stdin" : path);
+    path = scene->path;
+    if (peel_scene_check_integers(path, f, err) || peel_scene_check_includes(f, path, scene->dir, 0, err)) {
         fclose(f);
+        free(buf);
         return -1;
     }
     config_init(cfg);
@@ -400,6 +431,7 @@ static int open_scene(const char *path, PeelScene *scene, config_t *cfg, PeelErr
     config_set_include_dir(cfg, scene->dir);
     int ok = config_read(cfg, f);
     fclose(f);
+    free(buf);
     if (ok)
         return 0;
     /* an error inside an included file names that file */
@@ -495,7 +527,7 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     config_t cfg;
     if (open_scene(path, scene, &cfg, err))
         return -1;
-    PeelReader c = {.file = path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
+    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
     int rc = read_top(&c, config_root_setting(&cfg), opt, scene);
     for (int i = 0; i < opt->n_sets && !rc; i++)
         rc = peel_scene_apply_set(&c, &cfg, opt->sets[i]);

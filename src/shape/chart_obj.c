@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/infile.h"
 #include "core/alloc.h"
 
 typedef struct {
@@ -259,9 +260,10 @@ static int read_statements(ObjRead *r, FILE *f)
 int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err)
 {
     memset(out, 0, sizeof *out);
-    FILE *f = fopen(path, "r");
+    char why[200];
+    FILE *f = peel_infile_open(path, "a mesh", 0, why, sizeof why);
     if (!f) {
-        peel_error_set(err, path, 0, "cannot open the mesh: %s", strerror(errno));
+        peel_error_set(err, path, 0, "%s%s", errno ? "cannot open the mesh: " : "", why);
         return -1;
     }
     ObjRead r = {path, 0, {NULL, 0, 0, 3}, {NULL, 0, 0, 2}, {NULL, 0, 0, 3}, {NULL, 0, 0}, err};

@@ -70,6 +70,47 @@ check "--out '' and an --out over 4000 characters are bad usage, nothing written
 check "--version, --help and --print-scene into a full disk exit 1" input_full_disk
 check "a scene or texture that is /dev/zero or a FIFO is refused at once, not read forever" input_not_regular
 
+# every file peel opens goes through one check (io/infile.h): an OBJ that
+# is a FIFO, a link to one or /dev/zero, and a PEEL_OIIO_PLUGIN that is a
+# FIFO, refused at once with the reason, --check too
+input_every_file_regular() {
+  mkdir -p "$T/reg"
+  [ -p "$T/reg/fifo.obj" ] || mkfifo "$T/reg/fifo.obj" "$T/reg/plugin.so"
+  ln -sf fifo.obj "$T/reg/link.obj"
+  for obj in fifo.obj link.obj /dev/zero; do
+    printf 'surfaces = ({ cells = 40; shape = { type = "mesh"; file = "%s"; }; });\n' "$obj" >"$T/reg/m.scene"
+    exits 1 timeout 10 "$PEEL" "$T/reg/m.scene" --check 2>"$T/err"
+    one_line "$T/err"
+    has "$T/err" "m.scene:1: 'shape.file' (surface 's1'): .*$obj: not a regular file"
+    exits 1 timeout 10 "$PEEL" "$T/reg/m.scene" --out "$T/reg/out" 2>/dev/null
+    absent "$T/reg/out"
+  done
+  printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; paint = { stress = { texture = { file = "%s"; }; }; }; });\n' \
+    "$top/tests/bad/huge_header.webp" >"$T/reg/t.scene"
+  PEEL_OIIO_PLUGIN=$T/reg/plugin.so exits 1 timeout 10 "$PEEL" "$T/reg/t.scene" --check 2>"$T/err"
+  has "$T/err" 'plugin.so: not a regular file'
+}
+check "every file peel opens (OBJ, a link to a FIFO, /dev/zero, PEEL_OIIO_PLUGIN) is refused at once when not a regular file" input_every_file_regular
+
+# peel - reads the scene from standard input, its paths from the current
+# folder, named stdin; bounded like a scene file
+input_stdin_scene() {
+  mkdir -p "$T/stdin"
+  cp tests/bad/grey.png "$T/stdin/"
+  cd "$T/stdin"
+  printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; paint = { stress = { texture = { file = "grey.png"; }; }; }; });\n' |
+    "$PEEL" - --check
+  printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; });\n' | "$PEEL" - --quiet --out o
+  nonempty o/stdin.inc
+  printf 'surfaces = ({ width = 0.3;\n colour = 1; });\n' >bad.cfg
+  exits 1 "$PEEL" - --check <bad.cfg 2>"$T/err"
+  has "$T/err" "^peel: stdin:2: unknown key 'colour'"
+  head -c 70000000 /dev/zero | tr '\0' ' ' >big.cfg
+  exits 1 "$PEEL" - --check <big.cfg 2>"$T/err"
+  has "$T/err" 'larger than 64 MB'
+}
+check "peel - reads the scene from standard input (paths from the current folder, errors as stdin:LINE, at most 64 MB)" input_stdin_scene
+
 # ---- @include: beside the scene, regular files only, errors where they are ----
 
 # input_includes: the scenes of the @include checks, in $T/inc
