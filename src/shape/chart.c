@@ -226,7 +226,16 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         return chart_oom(c, err);
     }
     memcpy(c->pos, pos, sizeof *c->pos * 3 * (size_t)nv);
-    memcpy(c->tri, tri, sizeof *c->tri * 3 * (size_t)nt);
+    if ((c->nt = peel_chart_unique_triangles(nt, tri, c->tri)) < 0) {
+        free(vw);
+        return chart_oom(c, err);
+    }
+    if (c->nt == 0) {
+        free(vw);
+        peel_chart_free(c);
+        peel_error_set(err, NULL, 0, "the mesh has no triangles (each of its faces names one vertex twice)");
+        return -1;
+    }
     if (chart_layout(c, uv, nrm, err)) {
         free(vw);
         return -1;
@@ -234,7 +243,11 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     chart_triangles(c, vw);
     free(vw);
     double eps_pos = 1e-6 * sqrt(c->area);
-    if (peel_chart_index(c) || chart_closes(c, eps_pos) || peel_chart_find_seams(c, eps_pos))
+    if (peel_chart_index(c, err)) {
+        peel_chart_free(c);
+        return -1;
+    }
+    if (chart_closes(c, eps_pos) || peel_chart_find_seams(c, eps_pos))
         return chart_oom(c, err);
     return 0;
 }

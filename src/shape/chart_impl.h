@@ -19,9 +19,20 @@ int peel_keyed_cmp(const void *a, const void *b);
 /* Triangle t's derivatives of position along surface u and v. Returns the
  * signed uv area (surface units), 0 for a degenerate one. */
 double peel_chart_jacobian(const PeelChart *c, int t, double du[3], double dv[3]);
+/* The nt triangles of tri (3 vertices each) that make the surface into
+ * keep (room for as many; may be tri's own storage): those that name a
+ * vertex twice, or the vertices of an earlier one again, left out, the
+ * others in their order (chart_tris.c). Returns how many, or -1 when out
+ * of memory. */
+int peel_chart_unique_triangles(int nt, const int *tri, int *keep);
 /* The buckets of point location over the laid-out chart (chart.h: gx, gy,
- * bucket, bucket_tri). Returns 0, or -1 when out of memory. */
-int peel_chart_index(PeelChart *c);
+ * bucket, bucket_tri), in work and memory linear in the triangles: a
+ * chart whose triangles' boxes cover its buckets more than
+ * PEEL_CHART_MAX_COVER times over on average (uvs laid over one another,
+ * or long thin triangles across the chart) is refused. Returns 0, or -1
+ * with a message (the chart left to the caller to free). */
+#define PEEL_CHART_MAX_COVER 16
+int peel_chart_index(PeelChart *c, PeelError *err);
 /* The seams of the laid-out chart (chart.h: n_seams, seam, seam_to), eps
  * the distance on the object within which two points are one. Returns 0,
  * or -1 when out of memory. */

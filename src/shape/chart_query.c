@@ -4,6 +4,7 @@
  * there. */
 #include "shape/chart.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,14 +19,14 @@ static int bucket_of(double x, double b, int n)
     return !(i >= 0) ? -1 : (i >= n ? n : (int)i);
 }
 
-/* Triangle t into the buckets its box meets: counted (pass 0, each
- * bucket's count at the next one's start) or filled (pass 1). */
-static void bucket_triangle(PeelChart *c, int t, int pass)
+/* Triangle t's buckets (the ones its box meets), [i0, i1] x [j0, j1];
+ * 0 for a degenerate triangle (nothing of the surface is in it). */
+static int tri_buckets(const PeelChart *c, int t, int ij[4])
 {
     const int *v = &c->tri[3 * (size_t)t];
     double du[3], dv[3];
     if (peel_chart_jacobian(c, t, du, dv) == 0)
-        return; /* nothing of the surface is in it */
+        return 0;
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (int q = 0; q < 3; q++) {
         x0 = fmin(x0, c->uv[2 * (size_t)v[q]]), x1 = fmax(x1, c->uv[2 * (size_t)v[q]]);
@@ -33,43 +34,78 @@ static void bucket_triangle(PeelChart *c, int t, int pass)
     }
     int i0 = bucket_of(x0, c->gw, c->gx), i1 = bucket_of(x1, c->gw, c->gx);
     int j0 = bucket_of(y0, c->gh, c->gy), j1 = bucket_of(y1, c->gh, c->gy);
-    i0 = i0 < 0 ? 0 : i0, j0 = j0 < 0 ? 0 : j0;
-    i1 = i1 >= c->gx ? c->gx - 1 : i1, j1 = j1 >= c->gy ? c->gy - 1 : j1;
-    for (int j = j0; j <= j1; j++)
-        for (int i = i0; i <= i1; i++) {
-            size_t b = (size_t)j * (size_t)c->gx + (size_t)i;
-            if (pass == 0)
-                c->bucket[b + 1]++;
-            else
-                c->bucket_tri[c->bucket[b]++] = t;
-        }
+    ij[0] = i0 < 0 ? 0 : i0, ij[2] = j0 < 0 ? 0 : j0;
+    ij[1] = i1 >= c->gx ? c->gx - 1 : i1, ij[3] = j1 >= c->gy ? c->gy - 1 : j1;
+    return 1;
 }
 
-int peel_chart_index(PeelChart *c)
+/* Each bucket's count of triangles at the next one's start, counted in
+ * size_t; stops as soon as the whole passes limit. Returns the whole. */
+static size_t count_buckets(PeelChart *c, size_t limit)
 {
-    /* about two triangles a bucket */
-    int nt = c->nt, nb = nt / 2 > 1 ? nt / 2 : 1;
+    size_t total = 0;
+    for (int t = 0; t < c->nt && total <= limit; t++) {
+        int ij[4];
+        if (!tri_buckets(c, t, ij))
+            continue;
+        total += (size_t)(ij[1] - ij[0] + 1) * (size_t)(ij[3] - ij[2] + 1);
+        if (total > limit)
+            break;
+        for (int j = ij[2]; j <= ij[3]; j++)
+            for (int i = ij[0]; i <= ij[1]; i++)
+                c->bucket[(size_t)j * (size_t)c->gx + (size_t)i + 1]++;
+    }
+    return total;
+}
+
+int peel_chart_index(PeelChart *c, PeelError *err)
+{
+    /* about two triangles a bucket, of those with an area on the chart */
+    int nt = c->nt, live = 0;
+    for (int t = 0; t < nt; t++) {
+        double du[3], dv[3];
+        live += peel_chart_jacobian(c, t, du, dv) != 0;
+    }
+    int nb = live / 2 > 1 ? live / 2 : 1;
     c->gx = (int)fmin(4096, fmax(1, floor(sqrt(nb * c->width / c->height) + 0.5)));
     c->gy = (int)fmin(4096, fmax(1, floor(nb / (double)c->gx + 0.5)));
     c->gw = c->width / c->gx, c->gh = c->height / c->gy;
     size_t ng = (size_t)c->gx * (size_t)c->gy;
-    if (!(c->bucket = calloc(ng + 1, sizeof *c->bucket)))
+    if (!(c->bucket = calloc(ng + 1, sizeof *c->bucket)) || !(c->bucket_tri = malloc(sizeof *c->bucket_tri))) {
+        peel_error_set(err, NULL, 0, "out of memory for the mesh");
         return -1;
-    /* counted, then filled */
-    for (int pass = 0; pass < 2; pass++) {
-        for (int t = 0; t < nt; t++)
-            bucket_triangle(c, t, pass);
-        if (pass == 0) {
-            for (size_t b = 0; b < ng; b++)
-                c->bucket[b + 1] += c->bucket[b];
-            if (!(c->bucket_tri = malloc(sizeof *c->bucket_tri * (size_t)(c->bucket[ng] ? c->bucket[ng] : 1))))
-                return -1;
-        } else {
-            /* the fill moved each start to the next one's: back by one */
-            memmove(c->bucket + 1, c->bucket, sizeof *c->bucket * ng);
-            c->bucket[0] = 0;
-        }
     }
+    /* counted (each bucket's count at the next one's start), within a
+     * bound linear in the triangles and buckets that int starts hold */
+    size_t limit = (size_t)PEEL_CHART_MAX_COVER * ((size_t)nt + ng);
+    limit = limit < (size_t)INT_MAX ? limit : (size_t)INT_MAX;
+    size_t total = count_buckets(c, limit);
+    if (total > limit) {
+        peel_error_set(err, NULL, 0,
+                       "the mesh's triangles lie over one another in its uvs (their boxes cover the chart more than %d times "
+                       "over): give each place of the surface one triangle (uvs of several parts laid over one another, "
+                       "or long thin triangles across the chart)",
+                       PEEL_CHART_MAX_COVER);
+        return -1;
+    }
+    for (size_t b = 0; b < ng; b++)
+        c->bucket[b + 1] += c->bucket[b];
+    free(c->bucket_tri);
+    if (!(c->bucket_tri = malloc(sizeof *c->bucket_tri * (total ? total : 1)))) {
+        peel_error_set(err, NULL, 0, "out of memory for the mesh");
+        return -1;
+    }
+    /* filled, each start moved to the next one's, then back by one */
+    for (int t = 0; t < nt; t++) {
+        int ij[4];
+        if (!tri_buckets(c, t, ij))
+            continue;
+        for (int j = ij[2]; j <= ij[3]; j++)
+            for (int i = ij[0]; i <= ij[1]; i++)
+                c->bucket_tri[c->bucket[(size_t)j * (size_t)c->gx + (size_t)i]++] = t;
+    }
+    memmove(c->bucket + 1, c->bucket, sizeof *c->bucket * ng);
+    c->bucket[0] = 0;
     return 0;
 }
 

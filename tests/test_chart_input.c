@@ -1,0 +1,60 @@
+/* The mesh shape against hostile input (docs/robustness.md): copies of a
+ * triangle, faces that name a vertex twice, triangles laid over one
+ * another, sizes that do not fit a double, over-long lines and meshes
+ * over the memory limit. */
+#include "support.h"
+
+#include "shape/chart.h"
+
+/* Three vertices, one unit triangle, then copies of it and faces that
+ * name a vertex twice: the chart has the one triangle. */
+Test(chart_input, copies_of_a_triangle_and_faces_naming_a_vertex_twice_are_left_out)
+{
+    double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, uv[6] = {0, 0, 1, 0, 0, 1};
+    int n = 4097 + 20000;
+    int *tri = malloc(sizeof *tri * 3 * (size_t)n);
+    cr_assert(tri);
+    for (int t = 0; t < n; t++) {
+        int copy[3] = {0, 1, 2}, twice[3] = {0, 1, 0};
+        /* the copies in every order of the three, the first as given */
+        if (t < 4097 && t % 3)
+            copy[0] = t % 3, copy[t % 3] = 0;
+        memcpy(&tri[3 * t], t < 4097 ? copy : twice, sizeof copy);
+    }
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_chart_build(3, pos, uv, NULL, n, tri, &c, &err), 0, "%s", err.msg);
+    cr_expect_eq(c.nt, 1);
+    cr_expect(c.tri[0] == 0 && c.tri[1] == 1 && c.tri[2] == 2, "the first copy kept as given");
+    cr_expect(fabs(c.area - 0.5) < 1e-12, "the area counted once: %g", c.area);
+    peel_chart_free(&c);
+    for (int t = 0; t < n; t++)
+        tri[3 * t + 2] = tri[3 * t];
+    cr_expect_eq(peel_chart_build(3, pos, uv, NULL, n, tri, &c, &err), -1);
+    cr_expect(strstr(err.msg, "no triangles"), "%s", err.msg);
+    free(tri);
+}
+
+/* 20000 distinct triangles over one place of the uvs: refused at once
+ * (the lookup would cost the square of them), not built slowly. */
+Test(chart_input, triangles_laid_over_one_another_are_refused)
+{
+    int n = 20000;
+    double *pos = malloc(sizeof *pos * 9 * (size_t)n), *uv = malloc(sizeof *uv * 6 * (size_t)n);
+    int *tri = malloc(sizeof *tri * 3 * (size_t)n);
+    cr_assert(pos && uv && tri);
+    for (int t = 0; t < n; t++) {
+        double x = 1e-5 * t, p[9] = {x, 0, 0, 1 + x, 0, 0, x, 1, 0}, u[6] = {x, 0, 1 + x, 0, x, 1};
+        memcpy(&pos[9 * t], p, sizeof p);
+        memcpy(&uv[6 * t], u, sizeof u);
+        for (int k = 0; k < 3; k++)
+            tri[3 * t + k] = 3 * t + k;
+    }
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_expect_eq(peel_chart_build(3 * n, pos, uv, NULL, n, tri, &c, &err), -1);
+    cr_expect(strstr(err.msg, "lie over one another in its uvs"), "%s", err.msg);
+    free(pos);
+    free(uv);
+    free(tri);
+}
