@@ -58,3 +58,26 @@ Test(chart_input, triangles_laid_over_one_another_are_refused)
     free(uv);
     free(tri);
 }
+
+/* Finite numbers whose products are not: each size is checked where it is
+ * made (the chart's area and box, the grid's dimensions). */
+Test(chart_input, sizes_that_do_not_fit_a_number_are_refused_where_they_are_made)
+{
+    double pos[9] = {0, 0, 0, 1e100, 0, 0, 1e100, 1e100, 0}, uv[6] = {0, 0, 1, 0, 1, 1};
+    int tri[3] = {0, 1, 2};
+    PeelChart c;
+    PeelError err = {{0}};
+    cr_expect_eq(peel_chart_build(3, pos, uv, NULL, 1, tri, &c, &err), -1);
+    cr_expect(strstr(err.msg, "does not fit a number"), "%s", err.msg);
+    double pos1[9] = {0, 0, 0, 1, 0, 0, 1, 1, 0}, uv1[6] = {0, 0, 1e200, 0, 1e200, 1e200};
+    cr_expect_eq(peel_chart_build(3, pos1, uv1, NULL, 1, tri, &c, &err), -1);
+    cr_expect(strstr(err.msg, "does not fit a number"), "%s", err.msg);
+    double bad_cells[] = {NAN, 0, 1e-300};
+    for (int k = 0; k < 3; k++) {
+        PeelSurfaceDef def = peel_surface_def_default();
+        def.cell_size = bad_cells[k];
+        PeelGrid *g = NULL;
+        cr_expect_eq(peel_grid_create(&def, &g, &err), -1, "cell_size %g", bad_cells[k]);
+        cr_expect(!g && strstr(err.msg, "cannot be made"), "%s", err.msg);
+    }
+}

@@ -257,6 +257,15 @@ static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def)
 int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
 {
     *out = NULL;
+    /* the sizes checked where the grid's dimensions are made, whatever
+     * made the def: finite, and cells that ints count (as the scene's
+     * limits, model/limits.h) */
+    double nx = ceil(def->width / def->cell_size - 1e-9), ny = ceil(def->height / def->cell_size - 1e-9);
+    if (!(def->cell_size > 0) || !isfinite(def->cell_size) || !(nx >= 1 && ny >= 1 && nx * ny <= 4e9)) {
+        peel_error_set(err, NULL, 0, "a grid of %g x %g cells (%g x %g, cells of %g) cannot be made", nx, ny, def->width,
+                       def->height, def->cell_size);
+        return -1;
+    }
     PeelGrid *g = calloc(1, sizeof *g);
     if (!g) {
         peel_error_set(err, NULL, 0, "out of memory for the grid");

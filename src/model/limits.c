@@ -22,7 +22,8 @@ int peel_surface_check_limits(const PeelScene *scene, int i, const PeelSceneOpti
         return peel_scene_fail(err, file, s->at.width,
                                "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
                                s->name, mb, nx, ny, s->mask.width, s->mask.height, opt->max_memory_mb);
-    if (nx * ny > 4e9 || nx < 2 || ny < 2)
+    /* compared so that a NaN fails (a size that does not fit a double) */
+    if (!(nx * ny <= 4e9 && nx >= 2 && ny >= 2))
         return peel_scene_fail(err, file, s->at.width,
                                "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
                                s->name, nx, ny);
@@ -49,7 +50,7 @@ int peel_scene_check_memory(const PeelScene *scene, double texture_bytes, const 
         largest = fmax(largest, surface_bytes(&scene->surfaces[i]));
     int threads = opt->threads > 1 ? (opt->threads < n ? opt->threads : n) : 1;
     double mb = (texture_bytes + threads * largest) / (1024.0 * 1024.0);
-    if (mb > opt->max_memory_mb)
+    if (!(mb <= opt->max_memory_mb))
         return peel_scene_fail(err, scene->path, scene->surfaces_at,
                                "the run would need %.0f MB (textures %.0f MB, %d surface(s) at a time of up to %.0f MB), above the limit of %.0f MB (--max-memory)",
                                mb, texture_bytes / (1024.0 * 1024.0), threads, largest / (1024.0 * 1024.0), opt->max_memory_mb);

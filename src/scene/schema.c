@@ -123,6 +123,8 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
             return -1;
         s->cell_size = fmax(s->width, s->height) / s->cells;
     }
+    if (!(s->cell_size > 0) || !isfinite(s->cell_size))
+        return -1;
     s->cells = 0;
     s->wrap[0] = s->tile || (s->shape == PEEL_SHAPE_CYLINDER && !s->chart) || (s->chart && s->chart->wrap);
     s->wrap[1] = s->tile;

@@ -16,6 +16,13 @@ static int take_chart(PeelReader *c, const config_setting_t *at, const char *key
 {
     if (rc)
         return peel_reader_fail(c, at, "'%s' (surface '%s'): %s", key, s->name, why->msg);
+    /* the surface's size made here: in a plane's range of width and height */
+    if (!(chart->width >= 1e-6 && chart->width <= 1e6 && chart->height >= 1e-6 && chart->height <= 1e6)) {
+        peel_reader_fail(c, at, "'%s' (surface '%s'): laid out with the object's area, the chart is %g x %g m, "
+                         "outside a surface's 1e-06 to 1e+06 m", key, s->name, chart->width, chart->height);
+        peel_chart_free(chart);
+        return -1;
+    }
     if (!(s->chart = malloc(sizeof *s->chart))) {
         peel_chart_free(chart);
         return peel_reader_fail(c, at, "out of memory");

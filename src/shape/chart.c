@@ -83,8 +83,18 @@ static int chart_layout(PeelChart *c, const double *uv, const double *nrm, PeelE
         peel_error_set(err, NULL, 0, "the mesh has no area %s", a3 > 0 ? "in its uvs (every uv the same, or on a line)" : "");
         return -1;
     }
+    /* every size made from the file's numbers finite and not 0: a finite
+     * 1e200 squares to infinity, and its area over a finite one is 0 */
+    double factor = sqrt(a3 / auv), w = factor * (umax - umin), h = factor * (vmax - vmin);
+    if (!isfinite(a3) || !isfinite(auv) || !(factor > 0 && isfinite(factor)) || !(w > 0 && isfinite(w)) ||
+        !(h > 0 && isfinite(h))) {
+        peel_chart_free(c);
+        peel_error_set(err, NULL, 0, "the mesh's size does not fit a number: area %g on the object, %g in its uvs, "
+                       "laid out %g x %g (coordinates or uvs too large or too small)", a3, auv, w, h);
+        return -1;
+    }
     c->area = a3;
-    c->uv_factor = sqrt(a3 / auv);
+    c->uv_factor = factor;
     c->umin = umin, c->vmin = vmin;
     c->width = c->uv_factor * (umax - umin);
     c->height = c->uv_factor * (vmax - vmin);

@@ -46,3 +46,14 @@ bad_no_crack_warned() {
   empty "$T/err"
 }
 check "a scene that makes no crack: exit 0, its outputs, and a warning saying why (tests/bad/no_crack.scene)" bad_no_crack_warned
+
+# a mesh whose sizes do not fit a number: --check says so too, as the run
+bad_mesh_size_checked() {
+  for n in huge_coords huge_uvs far; do
+    exits 1 "$PEEL" "tests/bad/shape_mesh_$n.scene" --check 2>"$T/err"
+    one_line "$T/err"
+    has "$T/err" "tests/bad/shape_mesh_$n.scene:2: 'shape.file' (surface 's'): "
+    has "$T/err" 'does not fit a number\|outside a surface'
+  done
+}
+check "a mesh of huge finite coordinates or uvs: --check refuses it too, with the reason" bad_mesh_size_checked
