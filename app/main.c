@@ -118,6 +118,9 @@ static int valued(Options *o, const char *a, const char *v, const char **sets)
         sets[o->scene.n_sets++] = v;
     } else if (!strcmp(a, "--prefix")) {
         o->scene.prefix = v;
+        if (!peel_name_is_valid(v))
+            return fprintf(stderr, "peel: --prefix '%s' must be an identifier (a letter, then letters, digits or _; at most 40)\n",
+                           shown(v, buf, sizeof buf)), 2;
     } else if (!strcmp(a, "--export")) {
         if (!peel_export_parse(v, &o->exports, buf, sizeof buf))
             return fprintf(stderr, "peel: %s\n", buf), 2;
@@ -202,7 +205,13 @@ static int simulate(const Options *o, const PeelScene *scene)
      * among cracked ones is the scene's business */
     for (int i = 0; !rc && cracks == 0 && i < peel_scene_surfaces(scene); i++) {
         double ratio;
-        if (peel_run_uncracked(pool.run, i, &ratio))
+        /* no ratio at all (-1): every cell is near the border, none where a crack may start */
+        if (peel_run_uncracked(pool.run, i, &ratio) && ratio < 0)
+            fprintf(stderr,
+                    "peel: warning: surface '%s' made no crack: it has no cell where a crack may start (every cell is "
+                    "near its border: give it more cells, a smaller cell_size)\n",
+                    peel_surface_def_name(peel_scene_surface(scene, i)));
+        else if (peel_run_uncracked(pool.run, i, &ratio))
             fprintf(stderr,
                     "peel: warning: surface '%s' made no crack: its largest stress / break strength ratio is %.3g, "
                     "and a crack needs more than 1 (raise paint.stress or lower paint.strength_break)\n",

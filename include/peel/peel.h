@@ -29,6 +29,9 @@ const char *peel_version(void);
 /* s with every control character written as \n, \t or \xNN, so that a
  * message stays one line whatever names it echoes; cut to fit n. */
 void peel_printable(const char *s, char *out, size_t n);
+/* 1 when s is a name peel takes for a scene, a surface or --prefix: a
+ * letter, then letters, digits or _, at most 40. */
+int peel_name_is_valid(const char *s);
 
 /* ---- scenes ---- */
 PeelSceneOptions peel_scene_options_default(void);

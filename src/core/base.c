@@ -1,5 +1,6 @@
 #include "core/base.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <limits.h>
@@ -34,6 +35,16 @@ void peel_error_set(PeelError *err, const char *file, int line,
     else
         snprintf(raw, sizeof raw, "%s", what);
     peel_printable(raw, err->msg, sizeof err->msg);
+}
+
+int peel_name_is_valid(const char *s)
+{
+    if (!s[0] || strlen(s) > 40 || !isalpha((unsigned char)s[0]))
+        return 0;
+    for (; *s; s++)
+        if (!isalnum((unsigned char)*s) && *s != '_')
+            return 0;
+    return 1;
 }
 
 void peel_printable(const char *s, char *out, size_t n)

@@ -5,7 +5,6 @@
  * model stage's (model/limits.h). */
 #include "scene/scene.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -160,16 +159,6 @@ static int check_surface_keys(PeelReader *c, const config_setting_t *g, const ch
     return 0;
 }
 
-static int valid_name(const char *s)
-{
-    if (!s[0] || strlen(s) > 40 || !isalpha((unsigned char)s[0]))
-        return 0;
-    for (; *s; s++)
-        if (!isalnum((unsigned char)*s) && *s != '_')
-            return 0;
-    return 1;
-}
-
 /* One entry of `layers`: the keys it names over p (the surface's paint). */
 static int read_layer(PeelReader *c, const config_setting_t *e, int k, PeelPaintDef *p)
 {
@@ -275,7 +264,7 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
     if (ns) {
         if (!(nm = config_setting_get_string(ns)))
             return peel_reader_fail(c, ns, "surface 'name' must be a string");
-        if (!valid_name(nm))
+        if (!peel_name_is_valid(nm))
             return peel_reader_fail(c, ns, "surface name '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", nm);
         snprintf(s->name, sizeof s->name, "%s", nm);
     } else {
@@ -463,15 +452,15 @@ static int read_top(PeelReader *c, const config_setting_t *root, const PeelScene
     const char *nm;
     const config_setting_t *ns = config_setting_get_member(root, "name");
     if (ns) {
-        if (!(nm = config_setting_get_string(ns)) || !valid_name(nm))
+        if (!(nm = config_setting_get_string(ns)) || !peel_name_is_valid(nm))
             return peel_reader_fail(c, ns, "scene 'name' must be an identifier string");
         snprintf(scene->name, sizeof scene->name, "%s", nm);
-    } else if (!valid_name(scene->name)) {
+    } else if (!peel_name_is_valid(scene->name)) {
         return peel_reader_fail(c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
     }
     if (opt->prefix) {
         /* --prefix: the outputs' and identifiers' name */
-        if (!valid_name(opt->prefix)) {
+        if (!peel_name_is_valid(opt->prefix)) {
             char shown[128];
             peel_printable(opt->prefix, shown, sizeof shown);
             peel_error_set(c->err, NULL, 0, "--prefix '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", shown);

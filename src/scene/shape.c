@@ -49,8 +49,11 @@ static int read_chart(PeelReader *c, const config_setting_t *sh, const config_se
     if (s->shape == PEEL_SHAPE_MESH) {
         const config_setting_t *fs = config_setting_get_member(sh, "file");
         const char *file = fs ? config_setting_get_string(fs) : NULL;
-        if (!file || !file[0] || strlen(file) >= sizeof s->mesh_file)
+        if (!file || !file[0])
             return peel_reader_fail(c, fs ? fs : sh, "a mesh shape needs 'file', the path of a Wavefront OBJ with uvs");
+        if (strlen(file) >= sizeof s->mesh_file)
+            return peel_reader_fail(c, fs, "'shape.file': path too long (%zu characters, at most %zu)", strlen(file),
+                                    sizeof s->mesh_file - 1);
         snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
         char path[8192];
         if (file[0] == '/' || !c->dir)

@@ -57,3 +57,22 @@ bad_mesh_size_checked() {
   done
 }
 check "a mesh of huge finite coordinates or uvs: --check refuses it too, with the reason" bad_mesh_size_checked
+
+# the small ones: a surface with no cell where a crack may start is warned
+# about as that (no "ratio is -1"); an OBJ name over 1023 characters is
+# "path too long"; a bad --prefix is bad usage (exit 2), as other options
+bad_small_ones() {
+  printf 'surfaces = ({ width = 0.02; height = 0.02; cell_size = 0.01; });\n' >"$T/small.scene"
+  simulate "$T/small" "$T/small.scene" 2>"$T/err"
+  one_line "$T/err"
+  has "$T/err" "surface 's1' made no crack: it has no cell where a crack may start"
+  lacks "$T/err" 'ratio'
+  long=$(printf '%01100d' 0)
+  printf 'surfaces = ({ cells = 40; shape = { type = "mesh"; file = "%s.obj"; }; });\n' "$long" >"$T/long.scene"
+  exits 1 "$PEEL" "$T/long.scene" --check 2>"$T/err"
+  has "$T/err" "long.scene:1: 'shape.file': path too long (1104 characters, at most 1023)"
+  exits 2 "$PEEL" tests/scenes/tiny.scene --prefix '9lives' --check 2>"$T/err"
+  one_line "$T/err"
+  has "$T/err" "^peel: --prefix '9lives' must be an identifier"
+}
+check "no crack for want of a cell: said so (no ratio -1); an OBJ path over 1023 characters: path too long; a bad --prefix exits 2" bad_small_ones

@@ -78,7 +78,7 @@ POV
   differ "$T/twoA/tinyA_a_mask.png" "$T/twoB/tinyB_a_mask.png"
   pov "$T/two.log" +I"$T/two.pov" +O"$T/two.png" +W80 +H40 -A +Lpovray +L"$T/twoA" +L"$T/twoB"
   no_warnings "$T/two.log"
-  exits 1 "$PEEL" tests/scenes/tiny.scene --prefix 'a-b' --check 2>"$T/err"
+  exits 2 "$PEEL" tests/scenes/tiny.scene --prefix 'a-b' --check 2>"$T/err"
   has "$T/err" 'must be an identifier'
 }
 # tools/render.sh: two bands in two processes are the pixels of one render
