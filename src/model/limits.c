@@ -11,29 +11,31 @@ static double surface_bytes(const PeelSurfaceDef *s)
     return peel_grid_bytes(s) + (double)s->mask.width * s->mask.height * 2.0;
 }
 
+/* The file a message points into: the one the line is in, or the scene. */
+static const char *in_file(const PeelScene *scene, const char *file) { return file ? file : scene->path; }
+
 int peel_surface_check_limits(const PeelScene *scene, int i, const PeelSceneOptions *opt, PeelError *err)
 {
     const PeelSurfaceDef *s = &scene->surfaces[i];
-    const char *file = scene->path;
     /* rounded as the grid rounds (peel_grid_create) */
     double nx = ceil(s->width / s->cell_size - 1e-9), ny = ceil(s->height / s->cell_size - 1e-9);
     double mb = surface_bytes(s) / (1024.0 * 1024.0);
     if (mb > opt->max_memory_mb)
-        return peel_scene_fail(err, file, s->at.width,
+        return peel_scene_fail(err, in_file(scene, s->at_file.width), s->at.width,
                                "surface '%s' would need %.0f MB (grid %.0f x %.0f cells, mask %d x %d), above the limit of %.0f MB (--max-memory)",
                                s->name, mb, nx, ny, s->mask.width, s->mask.height, opt->max_memory_mb);
     /* compared so that a NaN fails (a size that does not fit a double) */
     if (!(nx * ny <= 4e9 && nx >= 2 && ny >= 2))
-        return peel_scene_fail(err, file, s->at.width,
+        return peel_scene_fail(err, in_file(scene, s->at_file.width), s->at.width,
                                "surface '%s': a grid of %.0f x %.0f cells cannot be simulated (at least 2 x 2, at most 4e9 cells)",
                                s->name, nx, ny);
     if (s->mask.height > 65536)
-        return peel_scene_fail(err, file, s->at.group, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
+        return peel_scene_fail(err, in_file(scene, s->at_file.group), s->at.group, "surface '%s': mask of %d x %d pixels is too tall (at most 65536)",
                                s->name, s->mask.width, s->mask.height);
     /* a torus of square cells: whole numbers of them both ways */
     double fx = s->width / s->cell_size, fy = s->height / s->cell_size;
     if (s->tile && (fabs(fx - floor(fx + 0.5)) > 1e-6 * fx || fabs(fy - floor(fy + 0.5)) > 1e-6 * fy))
-        return peel_scene_fail(err, file, s->at.tile,
+        return peel_scene_fail(err, in_file(scene, s->at_file.tile), s->at.tile,
                                "surface '%s': a tiled surface is a whole number of cells each way, but %g x %g "
                                "with cell_size %g is %.4g x %.4g cells (give cell_size a common divisor of width and height)",
                                s->name, peel_unit_from_metres(&s->unit, s->width), peel_unit_from_metres(&s->unit, s->height),
@@ -51,7 +53,7 @@ int peel_scene_check_memory(const PeelScene *scene, double texture_bytes, const 
     int threads = opt->threads > 1 ? (opt->threads < n ? opt->threads : n) : 1;
     double mb = (texture_bytes + threads * largest) / (1024.0 * 1024.0);
     if (!(mb <= opt->max_memory_mb))
-        return peel_scene_fail(err, scene->path, scene->surfaces_at,
+        return peel_scene_fail(err, in_file(scene, scene->surfaces_file), scene->surfaces_at,
                                "the run would need %.0f MB (textures %.0f MB, %d surface(s) at a time of up to %.0f MB), above the limit of %.0f MB (--max-memory)",
                                mb, texture_bytes / (1024.0 * 1024.0), threads, largest / (1024.0 * 1024.0), opt->max_memory_mb);
     return 0;
@@ -75,7 +77,7 @@ static int check_layer_strengths(const PeelScene *scene, const PeelSurfaceDef *t
     double x, y, sc, sb;
     if (!peel_grid_strength_violation(s, &x, &y, &sc, &sb))
         return 0;
-    peel_error_set(err, scene->path, s->paint.strength_crack_line,
+    peel_error_set(err, in_file(scene, s->paint.strength_crack_file), s->paint.strength_crack_line,
                    "surface '%s'%s: strength_crack (%g) is above strength_break (%g) at (%g, %g); cracks would never stop",
                    s->name, layer ? (layer == 1 ? ", layer 2" : (layer == 2 ? ", layer 3" : ", layer 4")) : "", sc, sb,
                    x, y);

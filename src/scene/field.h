@@ -18,6 +18,7 @@ typedef struct PeelTextureDef {
     PeelImage image;   /* loaded pixels */
     int borrowed;      /* image is another texture's (peel_field_share) */
     int line;          /* of 'file' in the scene, for messages (0: none) */
+    const char *line_file; /* the @include'd file that line is in (NULL: the scene's) */
 } PeelTextureDef;
 
 typedef struct PeelNoiseDef {

@@ -40,6 +40,7 @@ static int read_texture(PeelReader *c, const config_setting_t *g, PeelTextureDef
     if (!file[0] || strlen(file) > 1000)
         return peel_reader_fail(c, s, "texture 'file' must be a non-empty path");
     t->line = peel_setting_line(s);
+    t->line_file = peel_setting_source(c, s);
     t->file = strdup(file);
     if (!t->file)
         return peel_reader_fail(c, g, "out of memory");
@@ -186,6 +187,7 @@ static int read_layer(PeelReader *c, const config_setting_t *e, int k, PeelPaint
             if (f == &p->strength_crack) {
                 p->has_strength_crack = 1;
                 p->strength_crack_line = peel_setting_line(v);
+                p->strength_crack_file = peel_setting_source(c, v);
             }
         } else {
             double x;
@@ -286,6 +288,7 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
             if (f == &s->paint.strength_crack) {
                 s->paint.has_strength_crack = 1;
                 s->paint.strength_crack_line = peel_setting_line(e);
+                s->paint.strength_crack_file = peel_setting_source(c, e);
             }
             continue;
         }
@@ -312,6 +315,9 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
     s->at.group = peel_setting_at(g);
     s->at.width = peel_setting_at(ws ? ws : g);
     s->at.tile = peel_setting_at(ts ? ts : g);
+    s->at_file.group = peel_setting_source(c, g);
+    s->at_file.width = peel_setting_source(c, ws ? ws : g);
+    s->at_file.tile = peel_setting_source(c, ts ? ts : g);
     return 0;
 }
 
@@ -490,6 +496,7 @@ static int read_surfaces(PeelReader *c, config_t *cfg, const PeelSceneOptions *o
     if (n > 10000)
         return peel_reader_fail(c, list, "at most 10000 surfaces");
     scene->surfaces_at = peel_setting_at(list);
+    scene->surfaces_file = peel_setting_source(c, list);
     scene->surfaces = calloc((size_t)n, sizeof *scene->surfaces);
     if (!scene->surfaces)
         return peel_reader_fail(c, list, "out of memory");
@@ -516,7 +523,7 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     config_t cfg;
     if (open_scene(path, scene, &cfg, err))
         return -1;
-    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
+    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir, .scene = scene}; /* the unit: read_top's */
     int rc = read_top(&c, config_root_setting(&cfg), opt, scene);
     for (int i = 0; i < opt->n_sets && !rc; i++)
         rc = peel_scene_apply_set(&c, &cfg, opt->sets[i]);
@@ -549,4 +556,9 @@ void peel_scene_clear(PeelScene *scene)
     free(scene->surfaces);
     scene->surfaces = NULL;
     scene->n_surfaces = 0;
+    for (int i = 0; i < scene->n_sources; i++)
+        free(scene->sources[i]);
+    free(scene->sources);
+    scene->sources = NULL;
+    scene->n_sources = 0;
 }

@@ -22,6 +22,7 @@ typedef struct PeelPaintDef {
     PeelFieldDef brittleness;     /* 0 ... 1: how loose a region may be and
                                    * still break off (model/flake.h) */
     int strength_crack_line;      /* for messages */
+    const char *strength_crack_file; /* the @include'd file that line is in (NULL: the scene's) */
 } PeelPaintDef;
 
 /* sim: creation and propagation (4.2-4.5) */
@@ -114,6 +115,9 @@ typedef struct PeelSurfaceDef {
     /* where the scene file gives the surface (PEEL_AT_*, peel_scene_fail):
      * its group, its 'width' (else the group), its 'tile' (else the group) */
     struct { int group, width, tile; } at;
+    /* the files those lines are in: an @include'd one's (owned by the
+     * scene, PeelScene.sources), NULL for the scene's own */
+    struct { const char *group, *width, *tile; } at_file;
 } PeelSurfaceDef;
 
 typedef struct PeelScene {
@@ -126,6 +130,11 @@ typedef struct PeelScene {
     int n_surfaces;
     PeelSurfaceDef *surfaces;
     int surfaces_at;        /* where the file gives 'surfaces' (PEEL_AT_*) */
+    const char *surfaces_file; /* the @include'd file that line is in (NULL: the scene's) */
+    /* the @include'd files that settings came from, each once (for
+     * messages: FILE:LINE names the file a line is in) */
+    int n_sources;
+    char **sources;
 } PeelScene;
 
 

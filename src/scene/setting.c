@@ -6,7 +6,10 @@
 #include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "core/alloc.h"
 
 int peel_setting_line(const config_setting_t *s)
 {
@@ -41,11 +44,37 @@ int peel_scene_fail(PeelError *err, const char *file, int at, const char *fmt, .
     return -1;
 }
 
+const char *peel_setting_file(PeelReader *c, const config_setting_t *s)
+{
+    const char *in = peel_setting_source(c, s);
+    return in ? in : c->file;
+}
+
+const char *peel_setting_source(PeelReader *c, const config_setting_t *s)
+{
+    const char *in = s ? config_setting_source_file(s) : NULL;
+    PeelScene *sc = c->scene;
+    if (!in || !sc)
+        return NULL;
+    char path[8192];
+    snprintf(path, sizeof path, "%s%s%s", in[0] == '/' || !c->dir ? "" : c->dir, in[0] == '/' || !c->dir ? "" : "/", in);
+    for (int i = 0; i < sc->n_sources; i++)
+        if (!strcmp(sc->sources[i], path))
+            return sc->sources[i];
+    char **more = realloc(sc->sources, sizeof *more * (size_t)(sc->n_sources + 1));
+    if (!more)
+        return NULL;
+    sc->sources = more;
+    if (!(more[sc->n_sources] = strdup(path)))
+        return NULL;
+    return more[sc->n_sources++];
+}
+
 int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    vfail(c->err, c->file, peel_setting_at(s), fmt, ap);
+    vfail(c->err, peel_setting_file(c, s), peel_setting_at(s), fmt, ap);
     va_end(ap);
     return -1;
 }

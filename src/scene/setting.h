@@ -13,6 +13,7 @@ typedef struct PeelReader {
     PeelError *err;
     PeelUnit unit;      /* the scene's units */
     const char *dir;    /* the scene's folder: textures and meshes are found from it */
+    PeelScene *scene;   /* where the names of @include'd files are kept */
 } PeelReader;
 
 /* s's line in the scene file (or an included one); 0 for none (NULL) or
@@ -21,8 +22,15 @@ int peel_setting_line(const config_setting_t *s);
 /* Where s came from (peel_scene_fail): its line in the file, PEEL_AT_SET
  * for a setting a --set option made, PEEL_AT_FILE for none (NULL). */
 int peel_setting_at(const config_setting_t *s);
-/* A message about setting s (NULL: the file as a whole) at
- * peel_setting_at(s); returns -1. */
+/* The @include'd file setting s is in (found in the scene's folder, as
+ * libconfig finds it; kept by c->scene while it lives), or NULL for the
+ * scene's own (and when out of memory): what a def keeps beside a line,
+ * so that the same text gives the same def bytes. */
+const char *peel_setting_source(PeelReader *c, const config_setting_t *s);
+/* The same, the scene's path (c->file) for NULL: where a message points. */
+const char *peel_setting_file(PeelReader *c, const config_setting_t *s);
+/* A message about setting s (NULL: the file as a whole) at its file
+ * (peel_setting_file) and peel_setting_at(s); returns -1. */
 int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* A setting's key as --set and --print-scene name it: its path within the

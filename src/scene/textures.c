@@ -35,7 +35,7 @@ int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err)
             if (rc) {
                 /* FILE:LINE: 'paint.stress.texture.file' (surface 's'): what the loader said */
                 PeelError why = *err;
-                peel_error_set(err, scene->path, fl[k]->texture.line, "'%s.texture.file' (surface '%s'): %s",
+                peel_error_set(err, fl[k]->texture.line_file ? fl[k]->texture.line_file : scene->path, fl[k]->texture.line, "'%s.texture.file' (surface '%s'): %s",
                                peel_schema_field_path(s, fl[k]), s->name, why.msg);
             }
         }

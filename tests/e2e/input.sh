@@ -140,6 +140,22 @@ input_include_fifo() {
 }
 check "@include is found beside the scene, whatever the current folder" input_include_beside
 check "an error inside an included file names that file and its line" input_include_error_named
+# every kind of error in an @include'd file names it: the schema's, a
+# texture's, the grid's limits, a strength's
+input_include_errors_named() {
+  mkdir -p "$T/inc2"
+  printf '# top\n\n\n@include "part.cfg"\n' >"$T/inc2/top.scene"
+  wh='width = 0.3; height = 0.2;'
+  for body in "$wh colour = 1;|unknown key" "$wh paint = { stress = { texture = { file = \"none.png\"; }; }; };|none.png: cannot read image" \
+    'width = 300.0; height = 300.0;|would need' "$wh paint = { strength_crack = 9.0; };|above strength_break"; do
+    printf 'surfaces = ({\n cell_size = 0.01;\n\n %s });\n' "${body%%|*}" >"$T/inc2/part.cfg"
+    exits 1 "$PEEL" "$T/inc2/top.scene" --check 2>"$T/err"
+    one_line "$T/err"
+    has -F "$T/err" "peel: $T/inc2/part.cfg:4: "
+    has -F "$T/err" "${body#*|}"
+  done
+}
+check "every error inside an included file (a key, a texture, a limit, a strength) names that file and its line" input_include_errors_named
 check "@include of a FIFO is refused at once, not read forever" input_include_fifo
 
 # ---- --set: a number for a field given as a group sets its value and keeps
