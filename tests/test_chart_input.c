@@ -81,3 +81,49 @@ Test(chart_input, sizes_that_do_not_fit_a_number_are_refused_where_they_are_made
         cr_expect(!g && strstr(err.msg, "cannot be made"), "%s", err.msg);
     }
 }
+
+/* Surfaces on one OBJ in one unit share its one chart (freed once, by the
+ * scene); another unit reads it again. */
+Test(chart_input, surfaces_on_one_obj_share_its_chart)
+{
+    write_tmp("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+    PeelScene s;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ name = \"a\"; cells = 8; shape = { type = \"mesh\"; file = \"tri.obj\"; }; },\n"
+                           "  { name = \"b\"; cells = 8; shape = { type = \"mesh\"; file = \"tri.obj\"; }; },\n"
+                           "  { name = \"c\"; cells = 8; shape = { type = \"mesh\"; file = \"tri.obj\"; }; });",
+                           &s, &err, NULL, 0),
+                 0, "%s", err.msg);
+    cr_expect(s.surfaces[0].chart && !s.surfaces[0].chart_borrowed);
+    for (int i = 1; i < 3; i++) {
+        cr_expect_eq(s.surfaces[i].chart, s.surfaces[0].chart, "surface %d", i);
+        cr_expect(s.surfaces[i].chart_borrowed && s.surfaces[i].width == s.surfaces[0].width);
+    }
+    double one = peel_chart_bytes(s.surfaces[0].chart);
+    cr_expect(one > 0 && peel_scene_chart_bytes(&s) == one, "counted once: %g of %g", peel_scene_chart_bytes(&s), one);
+    peel_scene_clear(&s);
+}
+
+/* The reader holds at most a line of 1 MB and what max_mb allows. */
+Test(chart_input, the_obj_reader_is_bounded_in_line_length_and_memory)
+{
+    size_t n = (1 << 20) + 10;
+    char *text = malloc(n + 64);
+    cr_assert(text);
+    strcpy(text, "v 0 0 0\n#");
+    memset(text + 9, 'x', n);
+    strcpy(text + 9 + n, "\nvt 0 0\n");
+    PeelChart c;
+    PeelError err = {{0}};
+    const char *path = write_tmp("long.obj", text);
+    free(text);
+    cr_expect_eq(peel_chart_read_obj(path, 1, &c, &err), -1);
+    cr_expect(strstr(err.msg, "long.obj:2: a line longer than 1048576 bytes"), "%s", err.msg);
+    FILE *f = fopen(path, "w");
+    cr_assert(f);
+    for (int i = 0; i < 100000; i++)
+        fprintf(f, "v %d 0 0\nvt %d 0\n", i, i);
+    fclose(f);
+    cr_expect_eq(peel_chart_read_obj_within(path, 1, 2, &c, &err), -1);
+    cr_expect(strstr(err.msg, "the mesh needs more than 2 MB to read") && strstr(err.msg, "long.obj:"), "%s", err.msg);
+}

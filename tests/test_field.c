@@ -90,7 +90,7 @@ Test(field, texture_maps_min_max_and_row_zero_is_the_top)
     f.texture.min = 0.5;
     f.texture.max = 1.5;
     PeelError err = {{0}};
-    cr_assert_eq(peel_field_load(&f, NULL, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_field_load(&f, NULL, PEEL_IMAGE_MAX_MB, &err), 0, "%s", err.msg);
     /* surface 4 x 2: y near the top reads the top row */
     cr_expect_float_eq(peel_field_eval(&f, 1.0, 1.9, 4, 2, NULL, 0), 2.0 * 0.5, 1e-3);
     cr_expect_float_eq(peel_field_eval(&f, 1.0, 0.1, 4, 2, NULL, 0), 2.0 * 1.5, 1e-3);
@@ -103,7 +103,7 @@ Test(field, unreadable_textures_are_named)
     PeelFieldDef f = peel_field_def_constant(1.0);
     f.texture.file = strdup(write_tmp("not-an-image.png", "this is text"));
     PeelError err = {{0}};
-    cr_expect_eq(peel_field_load(&f, NULL, &err), -1);
+    cr_expect_eq(peel_field_load(&f, NULL, PEEL_IMAGE_MAX_MB, &err), -1);
     cr_expect(strstr(err.msg, "not-an-image.png") != NULL, "%s", err.msg);
     peel_field_release(&f);
 }

@@ -46,7 +46,7 @@ typedef struct PngRead {
     png_bytepp volatile rows;
 } PngRead;
 
-static int png_load(FILE *f, PeelImage *img, char *msg, int msg_size)
+static int png_load(FILE *f, double max_mb, PeelImage *img, char *msg, int msg_size)
 {
     PngJob job = {.message = ""};
     PngRead *r = calloc(1, sizeof *r);
@@ -64,9 +64,17 @@ static int png_load(FILE *f, PeelImage *img, char *msg, int msg_size)
     }
     if (setjmp(job.jump))
         goto fail;
-    png_set_user_limits(r->png, PEEL_IMAGE_MAX_SIDE, PEEL_IMAGE_MAX_SIDE);
+    /* libpng's own limit would refuse a wide image as "Invalid IHDR
+     * data": the sides are checked here, with the size said */
+    png_set_user_limits(r->png, 0x7fffffffU, 0x7fffffffU);
     png_init_io(r->png, f);
     png_read_info(r->png, r->info);
+    /* a side too long, said before anything is decoded (the memory is
+     * checked below, once the expansions fix the channels) */
+    png_uint_32 w0 = png_get_image_width(r->png, r->info), h0 = png_get_image_height(r->png, r->info);
+    if ((w0 > PEEL_IMAGE_MAX_SIDE || h0 > PEEL_IMAGE_MAX_SIDE) &&
+        peel_image_too_large(w0, h0, 1, max_mb, job.message, (int)sizeof job.message))
+        goto fail;
     /* palette to RGB, grey below 8 bits to 8, a tRNS chunk to alpha: as
      * OpenImageIO reads a PNG, so a texture reads the same through either */
     png_set_expand(r->png);
@@ -81,7 +89,7 @@ static int png_load(FILE *f, PeelImage *img, char *msg, int msg_size)
         snprintf(job.message, sizeof job.message, "unusable size or depth");
         goto fail;
     }
-    if (peel_image_too_large(w, h, c, job.message, (int)sizeof job.message))
+    if (peel_image_too_large(w, h, c, max_mb, job.message, (int)sizeof job.message))
         goto fail;
     r->data = malloc(stride * h);
     r->rows = malloc(sizeof *r->rows * h);
@@ -125,7 +133,7 @@ fail:
 
 /* ---- the OpenImageIO plugin ---- */
 
-typedef int (*OiioLoad)(const char *, PeelImage *, char *, int);
+typedef int (*OiioLoad)(const char *, double, PeelImage *, char *, int);
 
 static pthread_mutex_t plugin_lock = PTHREAD_MUTEX_INITIALIZER;
 static OiioLoad plugin_load;
@@ -159,13 +167,13 @@ static void plugin_open(void)
         return;
     }
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    OiioLoad f = h ? (OiioLoad)(uintptr_t)dlsym(h, "peel_oiio_load") : NULL;
+    OiioLoad f = h ? (OiioLoad)(uintptr_t)dlsym(h, "peel_oiio_load_within") : NULL;
     if (!f)
         snprintf(plugin_error, sizeof plugin_error, "%s", dlerror());
     plugin_load = f; /* the library stays loaded: OpenImageIO keeps threads */
 }
 
-static int other_load(const char *path, PeelImage *img, char *msg, int msg_size)
+static int other_load(const char *path, double max_mb, PeelImage *img, char *msg, int msg_size)
 {
     pthread_mutex_lock(&plugin_lock);
     if (!plugin_load && !plugin_error[0])
@@ -178,10 +186,15 @@ static int other_load(const char *path, PeelImage *img, char *msg, int msg_size)
                  plugin_error);
         return -1;
     }
-    return f(path, img, msg, msg_size);
+    return f(path, max_mb, img, msg, msg_size);
 }
 
 int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size)
+{
+    return peel_image_load_within(path, PEEL_IMAGE_MAX_MB, img, msg, msg_size);
+}
+
+int peel_image_load_within(const char *path, double max_mb, PeelImage *img, char *msg, int msg_size)
 {
     img->width = img->height = img->channels = 0;
     img->pixels = NULL;
@@ -202,10 +215,10 @@ int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size)
     }
     if (png_sig_cmp(sig, 0, sizeof sig) != 0) {
         fclose(f);
-        return other_load(path, img, msg, msg_size);
+        return other_load(path, max_mb, img, msg, msg_size);
     }
     rewind(f);
-    int rc = png_load(f, img, msg, msg_size);
+    int rc = png_load(f, max_mb, img, msg, msg_size);
     fclose(f);
     return rc;
 }

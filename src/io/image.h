@@ -35,19 +35,42 @@ typedef struct PeelImage {
  * while it reads (the format libraries print there), so textures are read
  * before any thread starts. */
 int peel_image_load(const char *path, PeelImage *img, char *msg, int msg_size);
+/* The same within max_mb MB of float pixels (the run's memory left, under
+ * --max-memory; PEEL_IMAGE_MAX_MB at most): the size is read from the
+ * file's header (a PNG's IHDR, OpenImageIO's spec) and checked before
+ * anything is decoded. */
+int peel_image_load_within(const char *path, double max_mb, PeelImage *img, char *msg, int msg_size);
 void peel_image_free(PeelImage *img);
-/* 1 with a message when w x h x c float pixels exceed PEEL_IMAGE_MAX_MB.
- * Inline: the OpenImageIO plugin checks with it too. */
-static inline int peel_image_too_large(long long w, long long h, long long c, char *msg,
+/* 1 with a message when a header's w x h x c float pixels cannot be
+ * read: no pixel, a side over PEEL_IMAGE_MAX_SIDE, or more than max_mb
+ * MB (PEEL_IMAGE_MAX_MB at most; below it, the run's memory left under
+ * --max-memory). Inline: the OpenImageIO plugin checks with it too. */
+static inline int peel_image_too_large(long long w, long long h, long long c, double max_mb, char *msg,
                                        int msg_size)
 {
     double mb = (double)w * h * c * sizeof(float) / (1024.0 * 1024.0);
-    if (mb <= PEEL_IMAGE_MAX_MB)
+    int run = max_mb < PEEL_IMAGE_MAX_MB;
+    if (w < 1 || h < 1 || c < 1 || c > 64) {
+        snprintf(msg, (size_t)msg_size, "%lld x %lld pixels, %lld channel(s): not an image peel can read", w, h, c);
+        return 1;
+    }
+    if (w > PEEL_IMAGE_MAX_SIDE || h > PEEL_IMAGE_MAX_SIDE) {
+        snprintf(msg, (size_t)msg_size,
+                 "%lld x %lld pixels: peel reads images of at most %d pixels a side (make it smaller, e.g. "
+                 "oiiotool --resize)", w, h, PEEL_IMAGE_MAX_SIDE);
+        return 1;
+    }
+    if (mb <= (run ? max_mb : PEEL_IMAGE_MAX_MB))
         return 0;
-    snprintf(msg, (size_t)msg_size,
-             "%lld x %lld pixels, %lld channel(s), would take %.0f MB as floats; peel reads "
-             "images up to %d MB (make it smaller, e.g. oiiotool --resize)",
-             w, h, c, mb, PEEL_IMAGE_MAX_MB);
+    if (run)
+        snprintf(msg, (size_t)msg_size,
+                 "%lld x %lld pixels, %lld channel(s), would take %.0f MB as floats; the run has %.0f MB "
+                 "left for it (--max-memory)", w, h, c, mb, max_mb > 0 ? max_mb : 0);
+    else
+        snprintf(msg, (size_t)msg_size,
+                 "%lld x %lld pixels, %lld channel(s), would take %.0f MB as floats; peel reads "
+                 "images up to %d MB (make it smaller, e.g. oiiotool --resize)",
+                 w, h, c, mb, PEEL_IMAGE_MAX_MB);
     return 1;
 }
 

@@ -31,7 +31,7 @@ static std::string first_line(std::string s)
     return s.empty() ? std::string("unknown image error") : s;
 }
 
-static int load(const char *path, PeelImage *img, char *msg, int msg_size)
+static int load(const char *path, double max_mb, PeelImage *img, char *msg, int msg_size)
 {
     auto in = ImageInput::open(path);
     if (!in) {
@@ -40,13 +40,9 @@ static int load(const char *path, PeelImage *img, char *msg, int msg_size)
     }
     const ImageSpec &spec = in->spec();
     long long w = spec.width, h = spec.height, c = spec.nchannels;
-    if (w <= 0 || h <= 0 || c <= 0 || w > PEEL_IMAGE_MAX_SIDE ||
-        h > PEEL_IMAGE_MAX_SIDE || c > 64) {
-        set_msg(msg, msg_size, "image has unusable size");
-        return -1;
-    }
+    // the header's size, before anything is decoded
     char big[300];
-    if (peel_image_too_large(w, h, c, big, (int)sizeof big)) {
+    if (peel_image_too_large(w, h, c, max_mb, big, (int)sizeof big)) {
         set_msg(msg, msg_size, std::string("cannot read image: ") + big);
         return -1;
     }
@@ -72,11 +68,11 @@ static int load(const char *path, PeelImage *img, char *msg, int msg_size)
     return 0;
 }
 
-extern "C" int peel_oiio_load(const char *path, PeelImage *img, char *msg,
-                              int msg_size);
+extern "C" int peel_oiio_load_within(const char *path, double max_mb, PeelImage *img,
+                                     char *msg, int msg_size);
 
-extern "C" int peel_oiio_load(const char *path, PeelImage *img, char *msg,
-                              int msg_size)
+extern "C" int peel_oiio_load_within(const char *path, double max_mb, PeelImage *img,
+                                     char *msg, int msg_size)
 {
     // the format libraries print their own complaints on stderr; the error
     // is reported once, by the caller, so their lines are silenced while
@@ -85,7 +81,7 @@ extern "C" int peel_oiio_load(const char *path, PeelImage *img, char *msg,
     int saved = dup(2), null_fd = open("/dev/null", O_WRONLY);
     if (saved >= 0 && null_fd >= 0)
         dup2(null_fd, 2);
-    int rc = load(path, img, msg, msg_size);
+    int rc = load(path, max_mb, img, msg, msg_size);
     if (saved >= 0) {
         dup2(saved, 2);
         close(saved);

@@ -43,19 +43,22 @@ int peel_surface_check_limits(const PeelScene *scene, int i, const PeelSceneOpti
     return 0;
 }
 
-int peel_scene_check_memory(const PeelScene *scene, double texture_bytes, const PeelSceneOptions *opt,
-                            PeelError *err)
+int peel_scene_check_memory(const PeelScene *scene, double mesh_bytes, double texture_bytes,
+                            const PeelSceneOptions *opt, PeelError *err)
 {
     int n = scene->n_surfaces;
     double largest = 0;
     for (int i = 0; i < n; i++)
         largest = fmax(largest, surface_bytes(&scene->surfaces[i]));
     int threads = opt->threads > 1 ? (opt->threads < n ? opt->threads : n) : 1;
-    double mb = (texture_bytes + threads * largest) / (1024.0 * 1024.0);
-    if (!(mb <= opt->max_memory_mb))
+    double mb = (mesh_bytes + texture_bytes + threads * largest) / (1024.0 * 1024.0);
+    char meshes[64] = "";
+    if (mesh_bytes > 0)
+        snprintf(meshes, sizeof meshes, ", meshes %.0f MB", mesh_bytes / (1024.0 * 1024.0));
+    if (mb > opt->max_memory_mb)
         return peel_scene_fail(err, in_file(scene, scene->surfaces_file), scene->surfaces_at,
-                               "the run would need %.0f MB (textures %.0f MB, %d surface(s) at a time of up to %.0f MB), above the limit of %.0f MB (--max-memory)",
-                               mb, texture_bytes / (1024.0 * 1024.0), threads, largest / (1024.0 * 1024.0), opt->max_memory_mb);
+                               "the run would need %.0f MB (textures %.0f MB%s, %d surface(s) at a time of up to %.0f MB), above the limit of %.0f MB (--max-memory)",
+                               mb, texture_bytes / (1024.0 * 1024.0), meshes, threads, largest / (1024.0 * 1024.0), opt->max_memory_mb);
     return 0;
 }
 

@@ -12,11 +12,11 @@
  * a mask at most 65536 tall, and a tiled surface a whole number of cells
  * each way. */
 int peel_surface_check_limits(const PeelScene *scene, int i, const PeelSceneOptions *opt, PeelError *err);
-/* The whole run within opt->max_memory_mb: the textures loaded
- * (texture_bytes), and the largest surface once for each thread that may
- * simulate one at the same time. */
-int peel_scene_check_memory(const PeelScene *scene, double texture_bytes, const PeelSceneOptions *opt,
-                            PeelError *err);
+/* The whole run within opt->max_memory_mb: the meshes read (mesh_bytes),
+ * the textures loaded (texture_bytes), and the largest surface once for
+ * each thread that may simulate one at the same time. */
+int peel_scene_check_memory(const PeelScene *scene, double mesh_bytes, double texture_bytes,
+                            const PeelSceneOptions *opt, PeelError *err);
 /* Crack strength below break strength (4.2) on every layer of every
  * surface, where the grid will hold them; a textured field only once its
  * texture is loaded (loaded: 1). */

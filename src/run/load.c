@@ -15,9 +15,11 @@ int peel_scene_read(const char *path, const PeelSceneOptions *opt, PeelScene *sc
     int rc = 0;
     for (int i = 0; i < scene->n_surfaces && !rc; i++)
         rc = peel_surface_check_limits(scene, i, opt, err);
-    double textures = 0;
+    /* the meshes held, then each texture within what they leave */
+    double meshes = peel_scene_chart_bytes(scene), held = meshes;
     if (!rc && opt->load_textures)
-        rc = peel_scene_load_textures(scene, &textures, err) || peel_scene_check_memory(scene, textures, opt, err);
+        rc = peel_scene_load_textures(scene, opt->max_memory_mb, &held, err) ||
+             peel_scene_check_memory(scene, meshes, held - meshes, opt, err);
     if (!rc)
         rc = peel_scene_check_strengths(scene, opt->load_textures, err);
     if (rc)

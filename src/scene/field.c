@@ -44,14 +44,14 @@ static int check_channel(PeelTextureDef *t, const char *path, PeelError *err)
     return -1;
 }
 
-int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err)
+int peel_field_load(PeelFieldDef *def, const char *base_dir, double max_mb, PeelError *err)
 {
     PeelTextureDef *t = &def->texture;
     if (!t->file || t->image.pixels)
         return 0;
     char path[4096], msg[512];
     texture_path(t, base_dir, path, sizeof path);
-    if (peel_image_load(path, &t->image, msg, sizeof msg) != 0) {
+    if (peel_image_load_within(path, max_mb, &t->image, msg, sizeof msg) != 0) {
         peel_error_set(err, path, 0, "%s", msg);
         return -1;
     }

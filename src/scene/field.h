@@ -38,8 +38,10 @@ typedef struct PeelFieldDef {
 
 PeelFieldDef peel_field_def_constant(double value);
 /* Loads the texture named by def (path relative to base_dir unless
- * absolute). Returns 0, or -1 with a message naming the file. */
-int peel_field_load(PeelFieldDef *def, const char *base_dir, PeelError *err);
+ * absolute), within max_mb MB of float pixels (its header's size checked
+ * before it is decoded, io/image.h). Returns 0, or -1 with a message
+ * naming the file. */
+int peel_field_load(PeelFieldDef *def, const char *base_dir, double max_mb, PeelError *err);
 /* Gives def the pixels owner loaded (the same file): surfaces that name one
  * texture share it. Checks the channel as peel_field_load does. */
 int peel_field_share(PeelFieldDef *def, const PeelFieldDef *owner, const char *base_dir, PeelError *err);

@@ -523,7 +523,8 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     config_t cfg;
     if (open_scene(path, scene, &cfg, err))
         return -1;
-    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir, .scene = scene}; /* the unit: read_top's */
+    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir, .scene = scene, .max_mb = opt->max_memory_mb};
+    /* the unit: read_top's */
     int rc = read_top(&c, config_root_setting(&cfg), opt, scene);
     for (int i = 0; i < opt->n_sets && !rc; i++)
         rc = peel_scene_apply_set(&c, &cfg, opt->sets[i]);
@@ -543,11 +544,11 @@ void peel_scene_clear(PeelScene *scene)
 {
     for (int i = 0; i < scene->n_surfaces; i++) {
         PeelSurfaceDef *s = &scene->surfaces[i];
-        if (s->chart) {
+        if (s->chart && !s->chart_borrowed) {
             peel_chart_free(s->chart);
             free(s->chart);
-            s->chart = NULL;
         }
+        s->chart = NULL;
         PeelFieldDef *fl[PEEL_MAX_FIELDS];
         int nfl = peel_surface_def_fields(s, fl);
         for (int k = 0; k < nfl; k++)

@@ -100,6 +100,7 @@ typedef struct PeelSurfaceDef {
     double arc_height;     /* such a part's height as given (its chart's is a little less:
                             * the facets are chords) */
     struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (shape/chart.h), owned by the scene */
+    int chart_borrowed;    /* 1: chart is an earlier surface's (one OBJ in one unit, read once) */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */
@@ -154,9 +155,15 @@ int peel_scene_fail(PeelError *err, const char *file, int at, const char *fmt, .
  * all of it. Returns 0, or -1 with a message and nothing held. */
 int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *scene, PeelError *err);
 /* Loads every surface's textures, each file once and shared by the fields
- * that name it (peel_field_share); *bytes: the pixels loaded. Returns 0 or
- * -1 with a message naming the texture's key and surface. */
-int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err);
+ * that name it (peel_field_share), each checked from its header before it
+ * is decoded against what is left of max_mb after the ones before it and
+ * *bytes (what the run holds already: its meshes); *bytes: that plus the
+ * pixels loaded. Returns 0 or -1 with a message naming the texture's key
+ * and surface. */
+int peel_scene_load_textures(PeelScene *scene, double max_mb, double *bytes, PeelError *err);
+/* The memory the scene's charts hold, each (shared by surfaces on one
+ * OBJ) once. */
+double peel_scene_chart_bytes(const PeelScene *scene);
 /* Frees what a scene read into caller storage holds. */
 void peel_scene_clear(PeelScene *scene);
 /* Every parameter at its schema default, derived values resolved as the

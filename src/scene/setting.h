@@ -14,6 +14,7 @@ typedef struct PeelReader {
     PeelUnit unit;      /* the scene's units */
     const char *dir;    /* the scene's folder: textures and meshes are found from it */
     PeelScene *scene;   /* where the names of @include'd files are kept */
+    double max_mb;      /* --max-memory: what the meshes read may take */
 } PeelReader;
 
 /* s's line in the scene file (or an included one); 0 for none (NULL) or

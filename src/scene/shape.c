@@ -33,8 +33,37 @@ static int take_chart(PeelReader *c, const config_setting_t *at, const char *key
     return 0;
 }
 
+double peel_scene_chart_bytes(const PeelScene *scene)
+{
+    double bytes = 0;
+    for (int i = 0; i < scene->n_surfaces; i++)
+        if (scene->surfaces[i].chart && !scene->surfaces[i].chart_borrowed)
+            bytes += peel_chart_bytes(scene->surfaces[i].chart);
+    return bytes;
+}
+
+/* An earlier surface's chart of the same OBJ in the same unit, shared
+ * (read once: 300 surfaces on one mesh hold it once); 1 when there is one. */
+static int share_mesh(PeelReader *c, PeelSurfaceDef *s)
+{
+    const PeelScene *sc = c->scene;
+    for (int i = 0; sc && i < sc->n_surfaces && &sc->surfaces[i] != s; i++) {
+        const PeelSurfaceDef *o = &sc->surfaces[i];
+        if (o->shape == PEEL_SHAPE_MESH && o->chart && !strcmp(o->mesh_file, s->mesh_file) &&
+            o->unit.metres == s->unit.metres) {
+            s->chart = o->chart;
+            s->chart_borrowed = 1;
+            s->width = o->chart->width;
+            s->height = o->chart->height;
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* A mesh's OBJ (found from the scene's folder, read in the scene's
- * units), a box's or a sphere's cross of faces. */
+ * units, within what --max-memory leaves after the charts before it), a
+ * box's or a sphere's cross of faces. */
 static int read_chart(PeelReader *c, const config_setting_t *sh, const config_setting_t *g, PeelSurfaceDef *s)
 {
     static const char *size_keys[] = {"width", "height"};
@@ -55,12 +84,16 @@ static int read_chart(PeelReader *c, const config_setting_t *sh, const config_se
             return peel_reader_fail(c, fs, "'shape.file': path too long (%zu characters, at most %zu)", strlen(file),
                                     sizeof s->mesh_file - 1);
         snprintf(s->mesh_file, sizeof s->mesh_file, "%s", file);
+        if (share_mesh(c, s))
+            return 0;
+        double left = c->max_mb - (c->scene ? peel_scene_chart_bytes(c->scene) / (1024.0 * 1024.0) : 0);
         char path[8192];
         if (file[0] == '/' || !c->dir)
             snprintf(path, sizeof path, "%s", file);
         else
             snprintf(path, sizeof path, "%s/%s", c->dir, file);
-        return take_chart(c, fs, "shape.file", s, peel_chart_read_obj(path, s->unit.metres, &chart, &why), &chart, &why);
+        return take_chart(c, fs, "shape.file", s, peel_chart_read_obj_within(path, s->unit.metres, left, &chart, &why),
+                          &chart, &why);
     }
     if (s->shape == PEEL_SHAPE_BOX) {
         const config_setting_t *sz = config_setting_get_member(sh, "size");

@@ -6,9 +6,8 @@
 #include "scene/schema.h"
 #include "core/alloc.h"
 
-int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err)
+int peel_scene_load_textures(PeelScene *scene, double max_mb, double *bytes, PeelError *err)
 {
-    *bytes = 0;
     int n = scene->n_surfaces, n_owners = 0;
     PeelFieldDef **owners = malloc(sizeof *owners * (size_t)n * PEEL_MAX_FIELDS);
     if (!owners) {
@@ -28,7 +27,7 @@ int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err)
                 o++;
             if (o < n_owners) {
                 rc = peel_field_share(fl[k], owners[o], scene->dir, err);
-            } else if (!(rc = peel_field_load(fl[k], scene->dir, err))) {
+            } else if (!(rc = peel_field_load(fl[k], scene->dir, max_mb - *bytes / (1024.0 * 1024.0), err))) {
                 owners[n_owners++] = fl[k];
                 *bytes += peel_field_texture_bytes(fl[k]);
             }

@@ -262,6 +262,13 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     return 0;
 }
 
+double peel_chart_bytes(const PeelChart *c)
+{
+    double per_vertex = (3 + 3 + 2 + 1) * sizeof(double), per_tri = 3 * sizeof(int) + 4 * sizeof(double);
+    double buckets = ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
+    return sizeof *c + per_vertex * c->nv + per_tri * c->nt + buckets + (double)c->n_seams * 5 * sizeof(int);
+}
+
 void peel_chart_free(PeelChart *c)
 {
     free(c->pos);

@@ -67,6 +67,11 @@ typedef struct PeelChart {
  * v/vt/vn, polygons fanned into triangles; other statements ignored) into
  * a chart, its positions times metres (the scene's unit). Returns 0, or -1 with "PATH:LINE: what" in err. */
 int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err);
+/* The same within max_mb MB: the reading and the chart it makes (a line
+ * over 1 MB, or a mesh past the memory, refused with PATH:LINE). */
+int peel_chart_read_obj_within(const char *path, double metres, double max_mb, PeelChart *out, PeelError *err);
+/* The memory chart c holds. */
+double peel_chart_bytes(const PeelChart *c);
 /* A chart from arrays (tests, generated shapes): nv vertices of pos (3
  * each) and uv (2 each, the file's units), nt triangles; nrm may be NULL
  * (face normals, counter-clockwise outwards). */

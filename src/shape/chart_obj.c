@@ -42,14 +42,67 @@ static int corners_push(Corners *cs, Corner c)
 }
 
 /* The file as read so far: its positions, uvs and normals, the triangles'
- * corners (three a triangle), and where a message points. */
+ * corners (three a triangle), where a message points, and the memory it
+ * may take (the reading and the chart made of it). */
 typedef struct {
     const char *path;
     int lineno;
     Vals vp, vt, vn;
     Corners cs;
     PeelError *err;
+    double max_bytes;
 } ObjRead;
+
+/* The longest line read: a face of thousands of corners fits, a
+ * multi-gigabyte comment is refused rather than held. */
+#define OBJ_MAX_LINE (1 << 20)
+/* What the chart made of the file costs beyond the reading: a corner's
+ * share of obj_chart's arrays (an index, a triangle's vertex, a position,
+ * a uv and a normal); a vertex of the chart (its 10 doubles and a
+ * weight; about as many as the file's positions or uvs, whichever are
+ * more); a triangle's ints, scale, metric, buckets and sort (chart_tris.c). */
+#define OBJ_CORNER_BYTES (sizeof(void *) + sizeof(int) + 8 * sizeof(double))
+#define OBJ_VERTEX_BYTES (11 * sizeof(double))
+#define OBJ_TRIANGLE_BYTES (3 * sizeof(int) + 4 * sizeof(double) + 8 * sizeof(int))
+
+static double held_bytes(const ObjRead *r)
+{
+    return (double)sizeof(double) * (3.0 * r->vp.cap + 2.0 * r->vt.cap + 3.0 * r->vn.cap) +
+           (double)sizeof(Corner) * r->cs.cap + OBJ_MAX_LINE;
+}
+
+/* 0 while what is read, and the chart it makes, fit r->max_bytes; -1 with
+ * the message past it. */
+static int within_memory(ObjRead *r)
+{
+    double need = held_bytes(r) + (double)OBJ_CORNER_BYTES * r->cs.n +
+                  (double)OBJ_VERTEX_BYTES * (r->vp.n > r->vt.n ? r->vp.n : r->vt.n) + (double)OBJ_TRIANGLE_BYTES * (r->cs.n / 3);
+    if (need <= r->max_bytes)
+        return 0;
+    peel_error_set(r->err, r->path, r->lineno,
+                   "the mesh needs more than %.0f MB to read (%d positions, %d triangles so far), above the %.0f MB "
+                   "the run has left for it (--max-memory)",
+                   need / (1024.0 * 1024.0), r->vp.n, r->cs.n / 3, r->max_bytes / (1024.0 * 1024.0));
+    return -1;
+}
+
+/* The next line of f into line (room for OBJ_MAX_LINE + 1), NUL-ended
+ * (a NUL inside ends what the statements see, as before). Returns 1, 0 at
+ * the end of the file, -1 with the message for a line too long. */
+static int read_line(ObjRead *r, FILE *f, char *line)
+{
+    int ch = 0;
+    size_t n = 0;
+    while ((ch = getc(f)) != EOF && ch != '\n') {
+        if (n == OBJ_MAX_LINE) {
+            peel_error_set(r->err, r->path, r->lineno + 1, "a line longer than %d bytes: not a mesh's line", OBJ_MAX_LINE);
+            return -1;
+        }
+        line[n++] = (char)ch;
+    }
+    line[n] = 0;
+    return ch == EOF && n == 0 ? 0 : 1;
+}
 
 /* n numbers after the statement; 0, or -1 when they are not there or not
  * finite (a "vt" may have a third, ignored). */
@@ -231,10 +284,11 @@ done:
  * nothing. Returns the triangles read, or -1 with the message. */
 static int read_statements(ObjRead *r, FILE *f)
 {
-    char *line = NULL;
-    size_t cap = 0;
-    int rc = 0, faces = 0;
-    while (!rc && getline(&line, &cap, f) >= 0) {
+    char *line = malloc(OBJ_MAX_LINE + 1);
+    int rc = line ? 0 : -1, faces = 0, got = 0;
+    if (!line)
+        peel_error_set(r->err, r->path, 0, "out of memory reading the mesh");
+    while (!rc && (got = read_line(r, f, line)) > 0) {
         r->lineno++;
         char *s = line;
         while (*s == ' ' || *s == '\t')
@@ -248,7 +302,11 @@ static int read_statements(ObjRead *r, FILE *f)
             else
                 faces += t;
         }
+        if (!rc && s[0] != '#' && within_memory(r))
+            rc = -1;
     }
+    if (got < 0)
+        rc = -1;
     free(line);
     if (!rc && ferror(f)) {
         peel_error_set(r->err, r->path, 0, "cannot read the mesh");
@@ -259,6 +317,11 @@ static int read_statements(ObjRead *r, FILE *f)
 
 int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelError *err)
 {
+    return peel_chart_read_obj_within(path, metres, 1e300, out, err);
+}
+
+int peel_chart_read_obj_within(const char *path, double metres, double max_mb, PeelChart *out, PeelError *err)
+{
     memset(out, 0, sizeof *out);
     char why[200];
     FILE *f = peel_infile_open(path, "a mesh", 0, why, sizeof why);
@@ -266,7 +329,7 @@ int peel_chart_read_obj(const char *path, double metres, PeelChart *out, PeelErr
         peel_error_set(err, path, 0, "%s%s", errno ? "cannot open the mesh: " : "", why);
         return -1;
     }
-    ObjRead r = {path, 0, {NULL, 0, 0, 3}, {NULL, 0, 0, 2}, {NULL, 0, 0, 3}, {NULL, 0, 0}, err};
+    ObjRead r = {path, 0, {NULL, 0, 0, 3}, {NULL, 0, 0, 2}, {NULL, 0, 0, 3}, {NULL, 0, 0}, err, max_mb * 1024.0 * 1024.0};
     int faces = read_statements(&r, f), rc = faces < 0 ? -1 : 0;
     fclose(f);
     if (!rc && faces == 0) {

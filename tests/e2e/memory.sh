@@ -39,6 +39,9 @@ memory_shared_texture() {
 memory_refused_before() {
   shared_texture_scene
   exits 1 "$PEEL" "$T/mem/shared.scene" --out "$T/mem/o2" --quiet --max-memory 10 2>"$T/err"
+  has "$T/err" 'big.png: cannot decode PNG: 2048 x 2048 pixels, 1 channel(s), would take 16 MB as floats; the run has 10 MB left for it (--max-memory)'
+  absent "$T/mem/o2"
+  exits 1 "$PEEL" "$T/mem/shared.scene" --out "$T/mem/o2" --quiet --max-memory 16.01 --threads 1 2>"$T/err"
   has "$T/err" 'the run would need 16 MB (textures 16 MB'
   absent "$T/mem/o2"
 }
@@ -108,3 +111,62 @@ memory_open_files() {
   if ls -A "$T/many" | grep tmp >&3; then fail "temporaries left"; fi
 }
 check "12 surfaces whose curls spill past the memory budget run under a soft limit of 30 open files" memory_open_files
+
+# ---- meshes and textures count against --max-memory before they are held ----
+
+# grid_obj FILE N: an OBJ of N x N quads over the unit square
+grid_obj() {
+  awk -v n="$2" 'BEGIN {
+    for (j = 0; j <= n; j++) for (i = 0; i <= n; i++) printf "v %g %g 0\n", i / n, j / n
+    for (j = 0; j <= n; j++) for (i = 0; i <= n; i++) printf "vt %g %g\n", i / n, j / n
+    for (j = 0; j < n; j++) for (i = 0; i < n; i++) {
+      a = j * (n + 1) + i + 1; c = a + n + 1
+      printf "f %d/%d %d/%d %d/%d %d/%d\n", a, a, a + 1, a + 1, c + 1, c + 1, c, c
+    } }' >"$1"
+}
+memory_mesh_bounded() {
+  mkdir -p "$T/mesh"
+  grid_obj "$T/mesh/grid.obj" 400
+  printf 'surfaces = ({ cells = 40; shape = { type = "mesh"; file = "grid.obj"; }; });\n' >"$T/mesh/grid.scene"
+  "$PEEL" "$T/mesh/grid.scene" --check
+  exits 1 "$PEEL" "$T/mesh/grid.scene" --check --max-memory 20 2>"$T/err"
+  one_line "$T/err"
+  has "$T/err" "grid.obj:[0-9]*: the mesh needs more than 20 MB to read .* above the 20 MB the run has left for it (--max-memory)"
+  exits 1 "$PEEL" "$T/mesh/grid.scene" --out "$T/mesh/o" --max-memory 20 2>/dev/null
+  absent "$T/mesh/o"
+}
+memory_mesh_long_line() {
+  mkdir -p "$T/mesh"
+  { echo 'v 0 0 0'; head -c 2000000 /dev/zero | tr '\0' '#'; echo; } >"$T/mesh/long.obj"
+  printf 'surfaces = ({ cells = 40; shape = { type = "mesh"; file = "long.obj"; }; });\n' >"$T/mesh/long.scene"
+  exits 1 "$PEEL" "$T/mesh/long.scene" --check 2>"$T/err"
+  has "$T/err" "long.obj:2: a line longer than 1048576 bytes"
+}
+# 300 surfaces on one OBJ read it once: as quick as one (the old reading
+# took each its own copy, 5 s and 120 MB for the vase)
+memory_shared_mesh() {
+  mkdir -p "$T/mesh"
+  cp scenes/vase.obj "$T/mesh/"
+  awk 'BEGIN { printf "surfaces = ("; for (i = 0; i < 300; i++) printf "%s{ name = \"s%d\"; cells = 40; shape = { type = \"mesh\"; file = \"vase.obj\"; }; }", i ? "," : "", i; print ");" }' \
+    >"$T/mesh/many.scene"
+  start=$(date +%s)
+  "$PEEL" "$T/mesh/many.scene" --check --max-memory 20
+  num $(($(date +%s) - start)) '<' 3
+}
+# a texture's size is read from its header and checked against what the
+# run has left before it is decoded (12000 x 12000 grey: 549 MB as floats)
+memory_texture_header() {
+  need oiiotool
+  mkdir -p "$T/tex"
+  for f in big.tif big.png; do
+    [ -f "$T/tex/$f" ] || oiiotool --pattern constant:color=0.5 12000x12000 1 -d uint8 --compression zip -o "$T/tex/$f"
+    printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; paint = { stress = { texture = { file = "%s"; }; }; }; });\n' \
+      "$f" >"$T/tex/t.scene"
+    exits 1 "$PEEL" "$T/tex/t.scene" --check --max-memory 100 2>"$T/err"
+    has "$T/err" "$f: cannot .*12000 x 12000 pixels, 1 channel(s), would take 549 MB as floats; the run has 100 MB left for it (--max-memory)"
+  done
+}
+check "a mesh over --max-memory is refused while it is read (FILE:LINE), nothing written" memory_mesh_bounded
+check "an OBJ line over 1 MB is refused with its FILE:LINE, not read whole" memory_mesh_long_line
+check "300 surfaces on one OBJ read it once" memory_shared_mesh
+check "a texture over what --max-memory leaves is refused from its header, before it is decoded (PNG and TIFF)" memory_texture_header

@@ -31,7 +31,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fd.texture.repeat = data[0] & 1;
     const int wrap[2] = {(data[0] >> 1) & 1, (data[0] >> 2) & 1}; /* a tile, a cylinder */
     PeelError err = {{0}};
-    if (peel_field_load(&fd, NULL, &err) == 0) {
+    if (peel_field_load(&fd, NULL, PEEL_IMAGE_MAX_MB, &err) == 0) {
         for (int j = -2; j <= 12; j++)
             for (int i = -2; i <= 12; i++) {
                 double v = peel_field_eval(&fd, i * 0.1, j * 0.1, 1.0, 1.0, wrap, 7);
