@@ -160,17 +160,25 @@ sim_of = build/$(call scene_of,$(1))$(age_part)/stats.json
 TEXTURES = $(wildcard textures/*) $(wildcard scenes/*.obj)
 # kept: it is the simulation's stamp, not a by-product to clean up
 .PRECIOUS: build/%/stats.json build/%/frames.inc
+# Two makes of one simulation at once (make door.png twice): the second
+# waits for the first (flock on build/.FOLDER.lock, at most
+# PEEL_LOCK_WAIT seconds), then makes the target again under the lock, in
+# a make of its own that finds it up to date. $(call locked,FOLDER,COMMAND)
+PEEL_LOCK_WAIT = 600
+locked = $(if $(PEEL_LOCKED),$(2),@mkdir -p build && flock -E 75 -w $(PEEL_LOCK_WAIT) build/.$(1).lock \
+  $(MAKE) --no-print-directory PEEL_LOCKED=1 $@ || { rc=$$?; [ $$rc -ne 75 ] || echo "peel: another make has \
+  simulated into build/$(1) for $(PEEL_LOCK_WAIT) s (build/.$(1).lock); try again when it is done" >&2; exit $$rc; })
 # the distance maps too: the figures' grime (Peel_Grime in peel.inc)
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	build/peel $< --out build/$* --export distance --quiet
+	$(call locked,$*,build/peel $< --out build/$* --export distance --quiet)
 .PRECIOUS: build/%_age$(AGE)/stats.json
 build/%_age$(AGE)/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --export distance --quiet
+	$(call locked,$*_age$(AGE),build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --export distance --quiet)
 # the frames of an animation: build/door_framesN (or ..._framesN_ageAGE)
 frames_of = build/$(call scene_of,$(1))_frames$(2)$(age_part)/frames.inc
 build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/peel $(TEXTURES)
-	build/peel $< --out build/$* --frames $(word 1,$(subst _, ,$(word 2,$(subst _frames, ,$*)))) \
-	  $(if $(call given,AGE),--set age=$(AGE)) --quiet
+	$(call locked,$*,build/peel $< --out build/$* --frames $(word 1,$(subst _, ,$(word 2,$(subst _frames, ,$*)))) \
+	  $(if $(call given,AGE),--set age=$(AGE)) --quiet)
 
 # ---- install: make install prefix=... (default /usr/local; PREFIX= too) ----
 # bindir/peel, bindir/peel-render (tools/render.sh: a .pov of one's own on

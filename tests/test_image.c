@@ -178,7 +178,7 @@ Test(image, bad_files_and_paths_give_messages)
     cr_expect_eq(peel_image_load(write_tmp("empty.png", ""), &img, msg, sizeof msg), -1);
     cr_expect(strstr(msg, "empty"), "%s", msg);
     cr_expect_eq(peel_image_load(tmp_dir(), &img, msg, sizeof msg), -1);
-    cr_expect(strstr(msg, "directory"), "%s", msg);
+    cr_expect(strstr(msg, "is a folder, not an image"), "%s", msg);
     cr_expect(img.pixels == NULL);
 
     /* a PNG cut short after its header */

@@ -39,6 +39,29 @@ make_door_twice() {
   make -s -C "$p" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
   same "$T/door1.png" "$p/door.png"
 }
+# two makes of one simulation at once: the second waits for the first's
+# lock and then finds the simulation up to date (its own make says so)
+make_two_at_once() {
+  p=$(project proj-two)
+  cd "$p"
+  make -s build/peel
+  # the first: holds the lock a moment before it simulates
+  flock build/.door.lock sh -c 'sleep 2 && make -s PEEL_LOCKED=1 build/door/stats.json' &
+  first=$!
+  sleep 0.5
+  make --no-print-directory door.png WIDTH=48 HEIGHT=36 QUALITY=draft >"$T/second.txt" 2>&1
+  wait $first
+  has "$T/second.txt" "'build/door/stats.json' is up to date"
+  lacks "$T/second.txt" 'build/peel scenes/door.scene'
+  nonempty door.png build/door/stats.json
+  # and two whole makes at once both succeed
+  rm -rf build/door door.png
+  make -s door.png WIDTH=48 HEIGHT=36 QUALITY=draft &
+  a=$!
+  make -s door.png WIDTH=48 HEIGHT=36 QUALITY=draft
+  wait $a
+  nonempty door.png
+}
 make_door_close_twice() {
   p=$(project proj-close)
   make -s -C "$p" door_close.png WIDTH=96 HEIGHT=72
@@ -141,6 +164,7 @@ check "make refuses PAINT, BASE, WIDTH, HEIGHT and QUALITY that would reach a sh
 check "PAINT= from the environment is not read (only the command line)" make_paint_not_from_environment
 check "make door.png renders the door" make_door
 check "two renders give the same bytes" make_door_twice
+check "two makes of one simulation at once: the second waits for the first's lock, then finds it up to date" make_two_at_once
 check "two anti-aliased renders give the same bytes" make_door_close_twice
 check "PAINT= re-renders without re-simulating" make_paint_rerenders_only
 check "make NAME.png keeps a .pov's own materials unless PAINT=/BASE= are given (plain.pov: its own; door: the figure's)" make_own_materials
