@@ -85,21 +85,10 @@ int peel_scene_check_integers(const char *path, FILE *f, PeelError *err)
     return 0;
 }
 
-/* A scene file or an included one must be a regular file of sane size
+/* A scene file or an included one is a regular file of sane size
  * (io/infile.h): a folder, a FIFO or a device would hang libconfig or
  * confuse it. */
 #define MAX_INCLUDE_DEPTH 10
-int peel_scene_check_file(const char *path, const char *from, int line, PeelError *err)
-{
-    char what[200];
-    if (!peel_infile_check(path, "a scene file", PEEL_SCENE_MAX_BYTES, what, sizeof what))
-        return 0;
-    if (from)
-        peel_error_set(err, from, line, "@include \"%s\": %s", path, what);
-    else
-        peel_error_set(err, path, 0, "%s", what);
-    return -1;
-}
 
 /* Every @include of file, before libconfig follows it: each is a regular
  * file (found, as libconfig finds it, in the scene's folder unless its

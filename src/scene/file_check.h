@@ -10,9 +10,6 @@
 /* The largest scene file (or included one, or scene on standard input). */
 #define PEEL_SCENE_MAX_BYTES (64LL << 20)
 
-/* path is a regular file of at most 64 MB (io/infile.h); from and line name the
- * @include that names it (from NULL: the scene itself). */
-int peel_scene_check_file(const char *path, const char *from, int line, PeelError *err);
 /* f (path's text) has no NUL byte and no plain integer above 32 bits,
  * outside strings and comments; rewinds f. */
 int peel_scene_check_integers(const char *path, FILE *f, PeelError *err);
