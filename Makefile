@@ -163,9 +163,11 @@ TEXTURES = $(wildcard textures/*) $(wildcard scenes/*.obj)
 # Two makes of one simulation at once (make door.png twice): the second
 # waits for the first (flock on build/.FOLDER.lock, at most
 # PEEL_LOCK_WAIT seconds), then makes the target again under the lock, in
-# a make of its own that finds it up to date. $(call locked,FOLDER,COMMAND)
+# a make of its own that finds it up to date (without flock, util-linux's,
+# the second is refused by peel's own lock). $(call locked,FOLDER,COMMAND)
 PEEL_LOCK_WAIT = 600
-locked = $(if $(PEEL_LOCKED),$(2),@mkdir -p build && flock -E 75 -w $(PEEL_LOCK_WAIT) build/.$(1).lock \
+have_flock := $(shell command -v flock 2>/dev/null)
+locked = $(if $(or $(PEEL_LOCKED),$(if $(have_flock),,none)),$(2),@mkdir -p build && flock -E 75 -w $(PEEL_LOCK_WAIT) build/.$(1).lock \
   $(MAKE) --no-print-directory PEEL_LOCKED=1 $@ || { rc=$$?; [ $$rc -ne 75 ] || echo "peel: another make has \
   simulated into build/$(1) for $(PEEL_LOCK_WAIT) s (build/.$(1).lock); try again when it is done" >&2; exit $$rc; })
 # the distance maps too: the figures' grime (Peel_Grime in peel.inc)
