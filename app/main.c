@@ -21,7 +21,7 @@ static int stop_requested(void *user) { return (void)user, interrupted; }
 static const char usage_text[] =
     "usage: peel SCENE [options]\n"
     "Simulates paint cracking and peeling on the surfaces of SCENE and writes\n"
-    "POV-Ray declarations, crack masks and reports.\n\n"
+    "POV-Ray declarations, crack masks and reports (SCENE -: read from standard input).\n\n"
     "options:\n"
     "  --out DIR          write into DIR (default build/NAME)\n"
     "  --seed N           add N to every surface's seed\n"
@@ -243,7 +243,8 @@ int main(int argc, char **argv)
     }
     free(sets);
     for (int i = 0; i < peel_scene_warnings(scene); i++)
-        fprintf(stderr, "peel: warning: %s: %s\n", o.scene_path, peel_scene_warning(scene, i));
+        fprintf(stderr, "peel: warning: %s: %s\n", strcmp(o.scene_path, "-") ? o.scene_path : "stdin",
+                peel_scene_warning(scene, i));
     if (o.print_scene) {
         peel_scene_print(scene, stdout);
         if (fflush(stdout) || ferror(stdout))
