@@ -5,12 +5,11 @@
  * model stage's (model/limits.h). */
 #include "scene/scene.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
+#include "io/infile.h"
 #include "scene/file_check.h"
 #include "scene/schema.h"
 #include "scene/set.h"
@@ -41,6 +40,7 @@ static int read_texture(PeelReader *c, const config_setting_t *g, PeelTextureDef
     if (!file[0] || strlen(file) > 1000)
         return peel_reader_fail(c, s, "texture 'file' must be a non-empty path");
     t->line = peel_setting_line(s);
+    t->line_file = peel_setting_source(c, s);
     t->file = strdup(file);
     if (!t->file)
         return peel_reader_fail(c, g, "out of memory");
@@ -164,16 +164,6 @@ static int check_surface_keys(PeelReader *c, const config_setting_t *g, const ch
     return bad;
 }
 
-static int valid_name(const char *s)
-{
-    if (!s[0] || strlen(s) > 40 || !isalpha((unsigned char)s[0]))
-        return 0;
-    for (; *s; s++)
-        if (!isalnum((unsigned char)*s) && *s != '_')
-            return 0;
-    return 1;
-}
-
 /* One entry of `layers`: the keys it names over p (the surface's paint). */
 static int read_layer(PeelReader *c, const config_setting_t *e, int k, PeelPaintDef *p)
 {
@@ -201,6 +191,7 @@ static int read_layer(PeelReader *c, const config_setting_t *e, int k, PeelPaint
             if (f == &p->strength_crack) {
                 p->has_strength_crack = 1;
                 p->strength_crack_line = peel_setting_line(v);
+                p->strength_crack_file = peel_setting_source(c, v);
             }
         } else {
             double x;
@@ -283,7 +274,7 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
     if (ns) {
         if (!(nm = config_setting_get_string(ns)))
             bad = peel_reader_fail(c, ns, "surface 'name' must be a string");
-        else if (!valid_name(nm))
+        else if (!peel_name_is_valid(nm))
             bad = peel_reader_fail(c, ns, "surface name '%s' must be an identifier (a letter, then letters, digits or _; at most 40)", nm);
         else
             snprintf(s->name, sizeof s->name, "%s", nm);
@@ -306,6 +297,7 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
             if (f == &s->paint.strength_crack) {
                 s->paint.has_strength_crack = 1;
                 s->paint.strength_crack_line = peel_setting_line(e);
+                s->paint.strength_crack_file = peel_setting_source(c, e);
             }
             continue;
         }
@@ -338,6 +330,9 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
     s->at.group = peel_setting_at(g);
     s->at.width = peel_setting_at(ws ? ws : g);
     s->at.tile = peel_setting_at(ts ? ts : g);
+    s->at_file.group = peel_setting_source(c, g);
+    s->at_file.width = peel_setting_source(c, ws ? ws : g);
+    s->at_file.tile = peel_setting_source(c, ts ? ts : g);
     return 0;
 }
 
@@ -407,21 +402,52 @@ static void warn_scales(PeelScene *scene, const PeelSurfaceDef *s)
              u->metres == 1 ? " (are the lengths in another unit than metres? see 'units')" : "");
 }
 
-/* The scene file after the checks of file_check.h, parsed into cfg (to be
- * destroyed by the caller); scene's path, folder and name from its path. */
+/* The scene on standard input (peel -), read whole (at most
+ * PEEL_SCENE_MAX_BYTES) into *buf, as a stream over it; NULL with a
+ * message. */
+static FILE *open_stdin(char **buf, PeelError *err)
+{
+    size_t cap = 0, len = 0, got;
+    *buf = NULL;
+    do {
+        if (len + 65536 > cap) {
+            char *b = realloc(*buf, cap = len + 65536 + cap / 2);
+            if (!b) {
+                peel_error_set(err, "stdin", 0, "out of memory reading the scene");
+                return NULL;
+            }
+            *buf = b;
+        }
+        got = fread(*buf + len, 1, cap - len, stdin);
+        len += got;
+    } while (got > 0 && len <= (size_t)PEEL_SCENE_MAX_BYTES);
+    const char *what = ferror(stdin) ? strerror(errno) : (len > (size_t)PEEL_SCENE_MAX_BYTES ? "larger than 64 MB: not a scene file" : NULL);
+    FILE *f = what ? NULL : fmemopen(*buf, len, "r");
+    if (!f)
+        peel_error_set(err, "stdin", 0, "cannot read the scene: %s", what ? what : strerror(errno));
+    return f;
+}
+
+/* The scene file (path, or "-" for standard input: then named stdin, its
+ * paths from the current folder) after the checks of file_check.h, parsed
+ * into cfg (to be destroyed by the caller); scene's path, folder and name
+ * from its path. */
 static int open_scene(const char *path, PeelScene *scene, config_t *cfg, PeelError *err)
 {
-    struct stat st;
-    if (stat(path, &st) == 0 && peel_scene_check_file(path, NULL, 0, err))
-        return -1;
-    FILE *f = fopen(path, "r");
+    char why[200], *buf = NULL;
+    int from_stdin = !strcmp(path, "-");
+    FILE *f = from_stdin ? open_stdin(&buf, err) : peel_infile_open(path, "a scene file", PEEL_SCENE_MAX_BYTES, why, sizeof why);
     if (!f) {
-        peel_error_set(err, path, 0, "cannot open scene: %s", strerror(errno));
+        if (!from_stdin)
+            peel_error_set(err, path, 0, "%s%s", errno ? "cannot open scene: " : "", why);
+        free(buf);
         return -1;
     }
-    set_dir_and_name(scene, path);
-    if (peel_scene_check_integers(path, f, err) || peel_scene_check_includes(path, scene->dir, 0, err)) {
+    set_dir_and_name(scene, from_stdin ? "stdin" : path);
+    path = scene->path;
+    if (peel_scene_check_integers(path, f, err) || peel_scene_check_includes(f, path, scene->dir, 0, err)) {
         fclose(f);
+        free(buf);
         return -1;
     }
     config_init(cfg);
@@ -429,6 +455,7 @@ static int open_scene(const char *path, PeelScene *scene, config_t *cfg, PeelErr
     config_set_include_dir(cfg, scene->dir);
     int ok = config_read(cfg, f);
     fclose(f);
+    free(buf);
     if (ok)
         return 0;
     /* an error inside an included file names that file */
@@ -461,16 +488,16 @@ static int read_top(PeelReader *c, const config_setting_t *root, const PeelScene
     const char *nm;
     const config_setting_t *ns = config_setting_get_member(root, "name");
     if (ns) {
-        if (!(nm = config_setting_get_string(ns)) || !valid_name(nm))
+        if (!(nm = config_setting_get_string(ns)) || !peel_name_is_valid(nm))
             bad = peel_reader_fail(c, ns, "scene 'name' must be an identifier string");
         else
             snprintf(scene->name, sizeof scene->name, "%s", nm);
-    } else if (!valid_name(scene->name)) {
+    } else if (!peel_name_is_valid(scene->name)) {
         bad = peel_reader_fail(c, NULL, "the file name '%s' is not an identifier; give the scene a 'name'", scene->name);
     }
     if (opt->prefix) {
         /* --prefix: the outputs' and identifiers' name */
-        if (!valid_name(opt->prefix)) {
+        if (!peel_name_is_valid(opt->prefix)) {
             char shown[128];
             PeelError one = {{0}};
             peel_printable(opt->prefix, shown, sizeof shown);
@@ -505,6 +532,7 @@ static int read_surfaces(PeelReader *c, config_t *cfg, const PeelSceneOptions *o
     if (n > 10000)
         return peel_reader_fail(c, list, "at most 10000 surfaces");
     scene->surfaces_at = peel_setting_at(list);
+    scene->surfaces_file = peel_setting_source(c, list);
     scene->surfaces = calloc((size_t)n, sizeof *scene->surfaces);
     if (!scene->surfaces)
         return peel_reader_fail(c, list, "out of memory");
@@ -537,7 +565,8 @@ int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *s
     config_t cfg;
     if (open_scene(path, scene, &cfg, err))
         return -1;
-    PeelReader c = {.file = path, .err = err, .dir = scene->dir}; /* the unit: read_top's */
+    PeelReader c = {.file = scene->path, .err = err, .dir = scene->dir, .scene = scene, .max_mb = opt->max_memory_mb};
+    /* the unit: read_top's */
     int stop = read_top(&c, config_root_setting(&cfg), opt, scene) == -2;
     /* a --set that fails stops the reading (the scene it would read is not
      * the one asked for); its message is one, told after the scene's own */
@@ -570,11 +599,11 @@ void peel_scene_clear(PeelScene *scene)
 {
     for (int i = 0; i < scene->n_surfaces; i++) {
         PeelSurfaceDef *s = &scene->surfaces[i];
-        if (s->chart) {
+        if (s->chart && !s->chart_borrowed) {
             peel_chart_free(s->chart);
             free(s->chart);
-            s->chart = NULL;
         }
+        s->chart = NULL;
         PeelFieldDef *fl[PEEL_MAX_FIELDS];
         int nfl = peel_surface_def_fields(s, fl);
         for (int k = 0; k < nfl; k++)
@@ -583,4 +612,9 @@ void peel_scene_clear(PeelScene *scene)
     free(scene->surfaces);
     scene->surfaces = NULL;
     scene->n_surfaces = 0;
+    for (int i = 0; i < scene->n_sources; i++)
+        free(scene->sources[i]);
+    free(scene->sources);
+    scene->sources = NULL;
+    scene->n_sources = 0;
 }

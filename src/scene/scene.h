@@ -22,6 +22,7 @@ typedef struct PeelPaintDef {
     PeelFieldDef brittleness;     /* 0 ... 1: how loose a region may be and
                                    * still break off (model/flake.h) */
     int strength_crack_line;      /* for messages */
+    const char *strength_crack_file; /* the @include'd file that line is in (NULL: the scene's) */
 } PeelPaintDef;
 
 /* sim: creation and propagation (4.2-4.5) */
@@ -101,6 +102,7 @@ typedef struct PeelSurfaceDef {
     double arc_height;     /* such a part's height as given (its chart's is a little less:
                             * the facets are chords) */
     struct PeelChart *chart; /* a mesh's, a box's, a sphere's or an arc's chart (shape/chart.h), owned by the scene */
+    int chart_borrowed;    /* 1: chart is an earlier surface's (one OBJ in one unit, read once) */
     char mesh_file[1024];  /* a mesh's OBJ, as the scene names it */
     int wrap[2];           /* resolved: periodic in u, in v (tile: both; a cylinder: u) */
     PeelPaintDef paint;    /* the top layer's (or the only one's) */
@@ -116,6 +118,9 @@ typedef struct PeelSurfaceDef {
     /* where the scene file gives the surface (PEEL_AT_*, peel_scene_fail):
      * its group, its 'width' (else the group), its 'tile' (else the group) */
     struct { int group, width, tile; } at;
+    /* the files those lines are in: an @include'd one's (owned by the
+     * scene, PeelScene.sources), NULL for the scene's own */
+    struct { const char *group, *width, *tile; } at_file;
 } PeelSurfaceDef;
 
 typedef struct PeelScene {
@@ -128,6 +133,11 @@ typedef struct PeelScene {
     int n_surfaces;
     PeelSurfaceDef *surfaces;
     int surfaces_at;        /* where the file gives 'surfaces' (PEEL_AT_*) */
+    const char *surfaces_file; /* the @include'd file that line is in (NULL: the scene's) */
+    /* the @include'd files that settings came from, each once (for
+     * messages: FILE:LINE names the file a line is in) */
+    int n_sources;
+    char **sources;
 } PeelScene;
 
 
@@ -147,9 +157,15 @@ int peel_scene_fail(PeelError *err, const char *file, int at, const char *fmt, .
  * all of it. Returns 0, or -1 with a message and nothing held. */
 int peel_scene_parse(const char *path, const PeelSceneOptions *opt, PeelScene *scene, PeelError *err);
 /* Loads every surface's textures, each file once and shared by the fields
- * that name it (peel_field_share); *bytes: the pixels loaded. Returns 0 or
- * -1 with a message naming the texture's key and surface. */
-int peel_scene_load_textures(PeelScene *scene, double *bytes, PeelError *err);
+ * that name it (peel_field_share), each checked from its header before it
+ * is decoded against what is left of max_mb after the ones before it and
+ * *bytes (what the run holds already: its meshes); *bytes: that plus the
+ * pixels loaded. Returns 0 or -1 with a message naming the texture's key
+ * and surface. */
+int peel_scene_load_textures(PeelScene *scene, double max_mb, double *bytes, PeelError *err);
+/* The memory the scene's charts hold, each (shared by surfaces on one
+ * OBJ) once. */
+double peel_scene_chart_bytes(const PeelScene *scene);
 /* Frees what a scene read into caller storage holds. */
 void peel_scene_clear(PeelScene *scene);
 /* Every parameter at its schema default, derived values resolved as the

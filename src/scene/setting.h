@@ -22,6 +22,8 @@ typedef struct PeelReader {
     const char *dir;    /* the scene's folder: textures and meshes are found from it */
     int errors;         /* the errors so far */
     int shown;          /* of them, the ones in err->msg */
+    PeelScene *scene;   /* where the names of @include'd files are kept */
+    double max_mb;      /* --max-memory: what the meshes read may take */
 } PeelReader;
 
 /* s's line in the scene file (or an included one); 0 for none (NULL) or
@@ -30,8 +32,16 @@ int peel_setting_line(const config_setting_t *s);
 /* Where s came from (peel_scene_fail): its line in the file, PEEL_AT_SET
  * for a setting a --set option made, PEEL_AT_FILE for none (NULL). */
 int peel_setting_at(const config_setting_t *s);
-/* A message about setting s (NULL: the file as a whole) at
- * peel_setting_at(s), added to the reader's errors; returns -1. */
+/* The @include'd file setting s is in (found in the scene's folder, as
+ * libconfig finds it; kept by c->scene while it lives), or NULL for the
+ * scene's own (and when out of memory): what a def keeps beside a line,
+ * so that the same text gives the same def bytes. */
+const char *peel_setting_source(PeelReader *c, const config_setting_t *s);
+/* The same, the scene's path (c->file) for NULL: where a message points. */
+const char *peel_setting_file(PeelReader *c, const config_setting_t *s);
+/* A message about setting s (NULL: the file as a whole) at its file
+ * (peel_setting_file) and peel_setting_at(s), added to the reader's
+ * errors; returns -1. */
 int peel_reader_fail(PeelReader *c, const config_setting_t *s, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* One more error, msg a whole message (as peel_error_set writes it). */

@@ -84,8 +84,18 @@ static int chart_layout(PeelChart *c, const double *uv, const double *nrm, PeelE
         peel_error_set(err, NULL, 0, "the mesh has no area %s", a3 > 0 ? "in its uvs (every uv the same, or on a line)" : "");
         return -1;
     }
+    /* every size made from the file's numbers finite and not 0: a finite
+     * 1e200 squares to infinity, and its area over a finite one is 0 */
+    double factor = sqrt(a3 / auv), w = factor * (umax - umin), h = factor * (vmax - vmin);
+    if (!isfinite(a3) || !isfinite(auv) || !(factor > 0 && isfinite(factor)) || !(w > 0 && isfinite(w)) ||
+        !(h > 0 && isfinite(h))) {
+        peel_chart_free(c);
+        peel_error_set(err, NULL, 0, "the mesh's size does not fit a number: area %g on the object, %g in its uvs, "
+                       "laid out %g x %g (coordinates or uvs too large or too small)", a3, auv, w, h);
+        return -1;
+    }
     c->area = a3;
-    c->uv_factor = sqrt(a3 / auv);
+    c->uv_factor = factor;
     c->umin = umin, c->vmin = vmin;
     c->width = c->uv_factor * (umax - umin);
     c->height = c->uv_factor * (vmax - vmin);
@@ -243,7 +253,16 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         return chart_oom(c, err);
     }
     memcpy(c->pos, pos, sizeof *c->pos * 3 * (size_t)nv);
-    memcpy(c->tri, tri, sizeof *c->tri * 3 * (size_t)nt);
+    if ((c->nt = peel_chart_unique_triangles(nt, tri, c->tri)) < 0) {
+        free(vw);
+        return chart_oom(c, err);
+    }
+    if (c->nt == 0) {
+        free(vw);
+        peel_chart_free(c);
+        peel_error_set(err, NULL, 0, "the mesh has no triangles (each of its faces names one vertex twice)");
+        return -1;
+    }
     if (chart_layout(c, uv, nrm, err)) {
         free(vw), free(rep);
         return -1;
@@ -257,9 +276,20 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     chart_triangles(c, vw);
     free(vw);
     double eps_pos = 1e-6 * sqrt(c->area);
-    if (peel_chart_index(c) || chart_closes(c, eps_pos) || peel_chart_find_seams(c, eps_pos))
+    if (peel_chart_index(c, err)) {
+        peel_chart_free(c);
+        return -1;
+    }
+    if (chart_closes(c, eps_pos) || peel_chart_find_seams(c, eps_pos))
         return chart_oom(c, err);
     return 0;
+}
+
+double peel_chart_bytes(const PeelChart *c)
+{
+    double per_vertex = (3 + 3 + 2 + 1) * sizeof(double), per_tri = 3 * sizeof(int) + 4 * sizeof(double);
+    double buckets = ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
+    return sizeof *c + per_vertex * c->nv + per_tri * c->nt + buckets + (double)c->n_seams * 5 * sizeof(int);
 }
 
 void peel_chart_free(PeelChart *c)
