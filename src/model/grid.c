@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/exposure.h"
 #include "shape/chart.h"
 #include "core/rng.h"
 #include "core/alloc.h"
@@ -46,6 +47,10 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
      * metric where it stretches one way more than another */
     if (def->chart)
         grid += cells * (1 + (def->chart->stretch_max > PEEL_CONFORMAL ? 3 * sizeof(float) : 0));
+    /* while it is made: the exposure's cells (exposure.c: place, normals,
+     * marks, distance, parts, F) */
+    if (PEEL_EXPOSURE_ON(&def->exposure))
+        grid += cells * (9 * sizeof(float) + 2 + sizeof(float) + sizeof(PeelExposureParts) + sizeof(double));
     return grid;
 }
 
@@ -229,15 +234,28 @@ static int grid_alloc(PeelGrid *g, const PeelSurfaceDef *def)
     return 0;
 }
 
-/* Every cell's paint: the fields sampled at its centre. */
-static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def)
+/* A cell's paint times its exposure F (exposure.h): each field to its own
+ * response; a crack strength of its own stays at most the break strength
+ * (4.2), however the two respond. */
+static void expose(const PeelPaintDef *paint, double F, CellPaint *p)
+{
+    p->sig *= peel_field_exposed(&paint->stress, F);
+    p->sb *= peel_field_exposed(&paint->strength_break, F);
+    p->sc = fmin(p->sc * peel_field_exposed(&paint->strength_crack, F), p->sb);
+}
+
+/* Every cell's paint: the fields sampled at its centre, each times the
+ * cell's exposure to its response (F NULL: none). */
+static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def, const double *F)
 {
     uint64_t seed = peel_hash64((uint64_t)def->seed);
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
             PeelCell *c = &g->cells[(size_t)j * g->nx + i];
-            double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h;
+            double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h, f = F ? F[(size_t)j * g->nx + i] : 1;
             CellPaint p = cell_paint(def, seed, x, y);
+            if (F)
+                expose(&def->paint, f, &p);
             c->sb0 = p.sb;
             for (int k = 0; k < PEEL_DIRS; k++) {
                 double b = p.sb * def->paint.strength_break.dir[k], sc = crack_strength(def, &p, k);
@@ -246,8 +264,10 @@ static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def)
                 if (g->sc)
                     g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(sc, 1e-9);
             }
-            c->sa = (float)peel_field_eval(&def->paint.adhesion, x, y, def->width, def->height, def->wrap, seed ^ 0x5a);
-            c->dr = (float)fmax(peel_field_eval(&def->paint.relax_dist, x, y, def->width, def->height, def->wrap, seed ^ 0xd7),
+            c->sa = (float)(peel_field_eval(&def->paint.adhesion, x, y, def->width, def->height, def->wrap, seed ^ 0x5a) *
+                            peel_field_exposed(&def->paint.adhesion, f));
+            c->dr = (float)fmax(peel_field_eval(&def->paint.relax_dist, x, y, def->width, def->height, def->wrap, seed ^ 0xd7) *
+                                    peel_field_exposed(&def->paint.relax_dist, f),
                                 g->h * 0.5);
             c->crack = PEEL_NO_CRACK;
         }
@@ -275,10 +295,16 @@ int peel_grid_create(const PeelSurfaceDef *def, PeelGrid **out, PeelError *err)
         g->sb_dir[k] = def->paint.strength_break.dir[k];
     g->chart = def->chart;
     int rc = grid_alloc(g, def);
+    double *F = NULL;
+    if (!rc && peel_exposure_cells(def, g->nx, g->ny, g->h, &F, NULL, err)) {
+        peel_grid_destroy(g);
+        return -1;
+    }
     if (!rc) {
-        fill_cells(g, def);
+        fill_cells(g, def, F);
         rc = def->chart ? apply_chart(g, def->chart) : 0;
     }
+    free(F);
     if (rc) {
         peel_error_set(err, NULL, 0, "out of memory for a grid of %d x %d cells", g->nx, g->ny);
         peel_grid_destroy(g);

@@ -188,3 +188,8 @@ double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
     }
     return v;
 }
+
+double peel_field_exposed(const PeelFieldDef *def, double F)
+{
+    return def->exposure == 0 || F == 1 ? 1 : pow(F, def->exposure);
+}

@@ -33,6 +33,10 @@ typedef struct PeelFieldDef {
     double dir[PEEL_DIRS];
     PeelTextureDef texture;
     PeelNoiseDef noise;
+    /* the response to the surface's exposure F (scene.h, PeelExposureDef):
+     * the field is times F to this power (0: none; the key's default,
+     * docs/model.md, "Exposure") */
+    double exposure;
 } PeelFieldDef;
 
 PeelFieldDef peel_field_def_constant(double value);
@@ -51,6 +55,9 @@ void peel_field_release(PeelFieldDef *def);
  * its cells goes round. */
 double peel_field_eval(const PeelFieldDef *def, double x, double y, double w,
                        double h, const int wrap[2], uint64_t surface_seed);
+/* The factor a cell of exposure F (> 0; 1: as the scene says) gives the
+ * field: F to the field's exposure response (1 where it has none). */
+double peel_field_exposed(const PeelFieldDef *def, double F);
 /* Fractal value noise in [-1, 1]. */
 double peel_noise_fbm(double x, double y, int octaves, uint64_t seed);
 

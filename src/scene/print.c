@@ -46,6 +46,10 @@ static void print_field(FILE *out, const char *ind, const char *name, const Peel
         fprintf(out, "\n%s  noise = { scale = %s; octaves = %d; amplitude = %s; seed = %llu; };", ind,
                 fnum(a, peel_unit_from_metres(u, n->scale)), n->octaves, fnum(b, n->amplitude), (unsigned long long)n->seed);
     }
+    /* a paint field's response, where the surface has exposure (which
+     * keeps the scenes without it printed as before) */
+    if (PEEL_EXPOSURE_ON(&s->exposure) && f != &s->exposure.map)
+        fprintf(out, " exposure = %s;", fnum(a, f->exposure));
     fprintf(out, " };\n");
 }
 
@@ -91,6 +95,8 @@ static void print_keys(FILE *out, const PeelSurfaceDef *s)
             continue;
         if (key->off == offsetof(PeelSurfaceDef, paint.strength_crack) && !s->paint.has_strength_crack)
             continue;
+        if (peel_key_is_exposure(key) && !PEEL_EXPOSURE_ON(&s->exposure))
+            continue;
         const char *dot = strchr(key->path, '.');
         size_t gl = dot ? (size_t)(dot - key->path) : 0;
         if (strlen(group) != gl || strncmp(group, key->path, gl)) {
@@ -111,6 +117,11 @@ static void print_keys(FILE *out, const PeelSurfaceDef *s)
             fprintf(out, "%s%s = %d;\n", ind, leaf, *(const int *)base);
         else if (key->kind == PEEL_KEY_BOOL)
             fprintf(out, "%s%s = %s;\n", ind, leaf, *(const int *)base ? "true" : "false");
+        else if (key->kind == PEEL_KEY_VEC3) {
+            char x[32], y[32], z[32];
+            const double *d = (const double *)base;
+            fprintf(out, "%s%s = [%s, %s, %s];\n", ind, leaf, fnum(x, d[0]), fnum(y, d[1]), fnum(z, d[2]));
+        }
         else {
             char nb[32];
             double v = *(const double *)base;

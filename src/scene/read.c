@@ -18,7 +18,7 @@
 #include "shape/chart.h"
 #include "core/alloc.h"
 
-static const char *field_keys[] = {"value", "dir", "texture", "noise"};
+static const char *field_keys[] = {"value", "dir", "texture", "noise", "exposure"};
 static const char *texture_keys[] = {"file", "channel", "min", "max", "scale", "offset", "repeat"};
 static const char *noise_keys[] = {"scale", "octaves", "amplitude", "seed"};
 
@@ -97,9 +97,11 @@ static int read_noise(PeelReader *c, const config_setting_t *g, PeelNoiseDef *n)
 static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k, PeelFieldDef *f)
 {
     *f = peel_field_def_constant(k->def);
+    f->exposure = k->exposure;
     if (!config_setting_is_group(s))
         return read_number(c, s, k, &f->value);
-    if (peel_setting_check_known(c, s, field_keys, 4, k->path))
+    /* the exposure map's own response would be to itself: not a key of it */
+    if (peel_setting_check_known(c, s, field_keys, peel_key_is_exposure(k) ? 4 : 5, k->path))
         return -1;
     const config_setting_t *e;
     if ((e = config_setting_get_member(s, "value")) && read_number(c, e, k, &f->value))
@@ -110,6 +112,9 @@ static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k
     if ((e = config_setting_get_member(s, "texture")) && read_texture(c, e, &f->texture))
         return -1;
     if ((e = config_setting_get_member(s, "noise")) && read_noise(c, e, &f->noise))
+        return -1;
+    /* F to this power: 0.5 a square root, -1 over F */
+    if ((e = config_setting_get_member(s, "exposure")) && peel_setting_get_ranged(c, e, -10, 10, &f->exposure))
         return -1;
     return 0;
 }
@@ -298,6 +303,14 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
                 s->paint.has_strength_crack = 1;
                 s->paint.strength_crack_line = peel_setting_line(e);
             }
+            continue;
+        }
+        if (key->kind == PEEL_KEY_VEC3) {
+            double d[3] = {key->vec[0], key->vec[1], key->vec[2]};
+            if (e && peel_setting_get_vec(c, e, 3, key->min, key->max, 0, d))
+                return -1;
+            if (peel_key_set_direction(s, key, d))
+                return peel_reader_fail(c, e, "'%s' must be a direction [x, y, z], not of length 0", key->path);
             continue;
         }
         double v = key->def;

@@ -70,6 +70,29 @@ typedef struct PeelMaskDef {
     int height;       /* resolved */
 } PeelMaskDef;
 
+/* exposure: where weather damages the paint (not the paper's: docs/model.md,
+ * "Exposure"). Each cell's exposure F = map x (1 + gravity g + run_off r
+ * + sun s + edges e), each of g, r, s, e in [0, 1] from the surface's
+ * shape in 3D; every paint field is times F to its own `exposure`
+ * response. All strengths 0 and the map 1: off, and the grid is as before. */
+typedef struct PeelExposureDef {
+    double gravity;      /* the lowest paint's extra exposure (g: lowness squared) */
+    double down[3];      /* gravity's way, in the surface's own frame (unit once read) */
+    double run_off;      /* below a ledge (an edge or border above the paint) */
+    double reach;        /* how far below it, metres (r = 1 - drop / reach) */
+    double sun;          /* paint facing the sun (s = cos of the angle, 0 facing away) */
+    double sun_dir[3];   /* towards the sun (unit once read) */
+    double edges;        /* near an edge, a crease or a free border (e = 1 - d / edge_dist) */
+    double edge_dist;    /* metres */
+    double crease;       /* degrees: a dihedral angle above this is an edge */
+    PeelFieldDef map;    /* the user's exposure map: multiplies F (1: none) */
+} PeelExposureDef;
+
+/* 1 when def's exposure changes any cell (peel_exposure_cells). */
+#define PEEL_EXPOSURE_ON(x)                                                                              \
+    ((x)->gravity > 0 || (x)->run_off > 0 || (x)->sun > 0 || (x)->edges > 0 || (x)->map.value != 1 || \
+     (x)->map.texture.file || (x)->map.noise.enabled)
+
 enum { PEEL_SHAPE_PLANE, PEEL_SHAPE_CYLINDER, PEEL_SHAPE_MESH, PEEL_SHAPE_BOX, PEEL_SHAPE_SPHERE };
 
 /* quads along each edge of a sphere's six faces (shape/chart.h) */
@@ -109,6 +132,7 @@ typedef struct PeelSurfaceDef {
     PeelCurlDef curl;
     PeelRoughDef rough;
     PeelMaskDef mask;
+    PeelExposureDef exposure;
     PeelUnit unit;         /* the scene's: every length above is in metres,
                             * read and written in this unit */
     /* where the scene file gives the surface (PEEL_AT_*, peel_scene_fail):

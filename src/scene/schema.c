@@ -7,20 +7,27 @@
 #include "shape/chart.h"
 
 #define F(path, member, def, min, max) \
-    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0, 0, {0, 0, 0}}
 #define L(path, member, def, min, max) \
-    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
+    {path, PEEL_KEY_FLOAT, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0, 0, {0, 0, 0}}
 #define I(path, member, def, min, max) \
-    {path, PEEL_KEY_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+    {path, PEEL_KEY_INT, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0, 0, {0, 0, 0}}
 #define B(path, member, def) \
-    {path, PEEL_KEY_BOOL, offsetof(PeelSurfaceDef, member), def, 0, 1, 0, 0, 0}
+    {path, PEEL_KEY_BOOL, offsetof(PeelSurfaceDef, member), def, 0, 1, 0, 0, 0, 0, {0, 0, 0}}
 #define FLD(path, member, def, min, max) \
-    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0}
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0, 0, {0, 0, 0}}
 #define FLDL(path, member, def, min, max) \
-    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0}
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0, 0, {0, 0, 0}}
 /* a field whose default varies: amplitude, feature size in metres */
 #define FLDN(path, member, def, min, max, amp, scale) \
-    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale}
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale, 0, {0, 0, 0}}
+
+/* a paint field that responds to exposure: its default response */
+#define FLDX(path, member, def, min, max, amp, scale, expo) \
+    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale, expo, {0, 0, 0}}
+/* a direction, [x, y, z] */
+#define V(path, member, x, y, z) \
+    {path, PEEL_KEY_VEC3, offsetof(PeelSurfaceDef, member), 0, -1e6, 1e6, 0, 0, 0, 0, {x, y, z}}
 
 /* The order here is the order of --print-scene. */
 const PeelKey peel_schema[] = {
@@ -32,7 +39,7 @@ const PeelKey peel_schema[] = {
     F("age", age, 1.0, 0.0, 1.0),
     F("coverage", coverage, 0.5, 0.0, 1.0),
     B("tile", tile, 0),
-    FLD("paint.stress", paint.stress, 1.0, 0.0, 1e9),
+    FLDX("paint.stress", paint.stress, 1.0, 0.0, 1e9, 0, 0, 0.5),
     /* the defaults make lightly cracked paint (docs/reference.md, "Defaults"): a
      * gently varying strength, so that the first cracks are spread over
      * the surface, an adhesion a little below the stress, and a cap */
@@ -40,7 +47,7 @@ const PeelKey peel_schema[] = {
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
     FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
-    FLD("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9),
+    FLDX("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9, 0, 0, -0.5),
     FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
     I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
@@ -66,6 +73,17 @@ const PeelKey peel_schema[] = {
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
     F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
     I("mask.width", mask.width, 1024, 1, 65536),
+    /* weather (docs/model.md, "Exposure"): all off by default */
+    F("exposure.gravity", exposure.gravity, 0.0, 0.0, 100.0),
+    V("exposure.down", exposure.down, 0.0, -1.0, 0.0),
+    F("exposure.run_off", exposure.run_off, 0.0, 0.0, 100.0),
+    L("exposure.reach", exposure.reach, 0.1, 1e-6, 1e6),
+    F("exposure.sun", exposure.sun, 0.0, 0.0, 100.0),
+    V("exposure.sun_dir", exposure.sun_dir, 0.0, 1.0, -1.0),
+    F("exposure.edges", exposure.edges, 0.0, 0.0, 100.0),
+    L("exposure.edge_dist", exposure.edge_dist, 0.02, 1e-6, 1e6),
+    F("exposure.crease", exposure.crease, 30.0, 0.0, 180.0),
+    FLD("exposure.map", exposure.map, 1.0, 0.0, 1e6),
 };
 _Static_assert(sizeof peel_schema / sizeof peel_schema[0] == PEEL_SCHEMA_KEYS, "PEEL_SCHEMA_KEYS counts the table");
 
@@ -73,12 +91,24 @@ _Static_assert(sizeof peel_schema / sizeof peel_schema[0] == PEEL_SCHEMA_KEYS, "
 PeelFieldDef peel_key_default_field(const PeelKey *k)
 {
     PeelFieldDef f = peel_field_def_constant(k->def);
+    f.exposure = k->exposure;
     if (k->noise_amp > 0) {
         f.noise.enabled = 1;
         f.noise.amplitude = k->noise_amp;
         f.noise.scale = k->noise_scale;
     }
     return f;
+}
+
+/* A direction made unit (0 when it has no length). */
+int peel_key_set_direction(PeelSurfaceDef *s, const PeelKey *key, const double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), *d = peel_key_member(s, key);
+    if (!(l > 1e-12))
+        return -1;
+    for (int k = 0; k < 3; k++)
+        d[k] = v[k] / l;
+    return 0;
 }
 
 /* Stores a number for a PEEL_KEY_INT or PEEL_KEY_FLOAT key (already range-checked). */
@@ -154,6 +184,8 @@ PeelSurfaceDef peel_surface_def_default(void)
     for (size_t k = 0; k < PEEL_SCHEMA_KEYS; k++) {
         if (peel_schema[k].kind == PEEL_KEY_FIELD)
             *(PeelFieldDef *)peel_key_member(&s, &peel_schema[k]) = peel_key_default_field(&peel_schema[k]);
+        else if (peel_schema[k].kind == PEEL_KEY_VEC3)
+            peel_key_set_direction(&s, &peel_schema[k], peel_schema[k].vec);
         else
             peel_key_set_number(&s, &peel_schema[k], peel_schema[k].def);
     }

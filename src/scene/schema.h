@@ -8,7 +8,7 @@
 
 #include "scene/scene.h"
 
-typedef enum { PEEL_KEY_FLOAT, PEEL_KEY_INT, PEEL_KEY_BOOL, PEEL_KEY_FIELD } PeelKeyKind;
+typedef enum { PEEL_KEY_FLOAT, PEEL_KEY_INT, PEEL_KEY_BOOL, PEEL_KEY_FIELD, PEEL_KEY_VEC3 } PeelKeyKind;
 
 typedef struct PeelKey {
     const char *path;     /* as the scene file, --set and --print-scene name it */
@@ -19,10 +19,12 @@ typedef struct PeelKey {
     /* a field's default when the scene does not name it: def times
      * (1 + noise_amp x noise of this scale, in metres); 0: constant */
     double noise_amp, noise_scale;
+    double exposure;      /* a paint field's response to exposure (PeelFieldDef.exposure) */
+    double vec[3];        /* a PEEL_KEY_VEC3's default: a direction (made unit when read) */
 } PeelKey;
 
 /* The keys, in the order of --print-scene. */
-#define PEEL_SCHEMA_KEYS 39
+#define PEEL_SCHEMA_KEYS 49
 extern const PeelKey peel_schema[];
 
 /* The paint fields of a def at the most: every layer's. */
@@ -38,9 +40,14 @@ static inline void *peel_key_paint_member(PeelPaintDef *p, const PeelKey *key)
     return (char *)p + (key->off - offsetof(PeelSurfaceDef, paint));
 }
 
+/* The keys of the group `exposure`, printed only where it is on. */
+static inline int peel_key_is_exposure(const PeelKey *key) { return strncmp(key->path, "exposure.", 9) == 0; }
+
 /* Stores a number for a PEEL_KEY_INT, _FLOAT or _BOOL key (already
  * range-checked). */
 void peel_key_set_number(PeelSurfaceDef *s, const PeelKey *key, double v);
+/* Stores a PEEL_KEY_VEC3 direction, made unit: 0, or -1 when v has no length. */
+int peel_key_set_direction(PeelSurfaceDef *s, const PeelKey *key, const double v[3]);
 /* A field key's default (the schema's, when the scene does not name it). */
 PeelFieldDef peel_key_default_field(const PeelKey *k);
 /* The schema path of field f of s (paint.stress), "?" for none. */

@@ -1,0 +1,306 @@
+/* Each cell's exposure (exposure.h; docs/model.md, "Exposure"), from the
+ * surface's cells placed in 3D through its map: where each lies, which
+ * way it faces, and which of its eight steps to a neighbour crosses an
+ * edge (a free border, a crease, a seam whose sides meet at an angle). */
+#include "model/exposure.h"
+
+#include "model/grid_impl.h" /* peel_axis_step */
+
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/alloc.h"
+#include "core/rng.h"
+#include "shape/chart.h"
+#include "shape/map.h"
+
+/* the eight steps to a neighbour, bit k of a cell's edge mask */
+static const int STEP[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+
+typedef struct {
+    const PeelSurfaceDef *def;
+    const PeelChart *chart;
+    PeelMap map;
+    int nx, ny;
+    double h, cos_crease;
+    float *pos;      /* 3 a cell: its centre in 3D */
+    float *nrm;      /* 3 a cell: out of the paint (a chart's: interpolated) */
+    float *face;     /* 3 a cell: its triangle's own normal (creases are the geometry's) */
+    uint8_t *out;    /* off the chart */
+    uint8_t *edge;   /* bit k: the step STEP[k] crosses an edge */
+} Cells;
+
+static void v3_unit(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int k = 0; k < 3 && l > 0; k++)
+        v[k] /= l;
+}
+
+static double v3_dot_f(const float *a, const float *b) { return (double)a[0] * b[0] + (double)a[1] * b[1] + (double)a[2] * b[2]; }
+
+/* The face normal of the chart's triangle t, turned out of the paint as
+ * the frame's at (u, v). */
+static void face_normal(const PeelChart *c, int t, double u, double v, double n[3])
+{
+    const int *tv = &c->tri[3 * (size_t)t];
+    const double *a = &c->pos[3 * (size_t)tv[0]], *b = &c->pos[3 * (size_t)tv[1]], *d = &c->pos[3 * (size_t)tv[2]];
+    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    v3_unit(n);
+    double eu[3], ev[3], eh[3];
+    peel_chart_frame(c, u, v, eu, ev, eh);
+    if (n[0] * eh[0] + n[1] * eh[1] + n[2] * eh[2] < 0)
+        for (int k = 0; k < 3; k++)
+            n[k] = -n[k];
+}
+
+/* Every cell's place, normal and face normal (off the chart: marked). */
+static void place_cells(Cells *x)
+{
+    for (int j = 0; j < x->ny; j++)
+        for (int i = 0; i < x->nx; i++) {
+            size_t c = (size_t)j * x->nx + i;
+            double u = (i + 0.5) * x->h, v = (j + 0.5) * x->h, uvh[3] = {u, v, 0}, p[3], n[3], f[3], b[3];
+            if (x->chart) {
+                int t = peel_chart_locate(x->chart, u, v, 1, b);
+                if (t < 0) {
+                    x->out[c] = 1;
+                    continue;
+                }
+                face_normal(x->chart, t, u, v, f);
+            }
+            peel_map_point(&x->map, uvh, p);
+            peel_map_normal(&x->map, uvh, (const double[3]){0, 0, 1}, n);
+            for (int k = 0; k < 3; k++) {
+                x->pos[3 * c + k] = (float)p[k];
+                x->nrm[3 * c + k] = (float)n[k];
+                x->face[3 * c + k] = (float)(x->chart ? f[k] : n[k]);
+            }
+        }
+}
+
+/* The cell a step from (i, j) reaches (round a wrapped axis), or -1 off
+ * the grid. */
+static int neighbour(const Cells *x, int i, int j, int di, int dj)
+{
+    int ii = peel_axis_step(i + di, x->nx, x->def->wrap[0]), jj = peel_axis_step(j + dj, x->ny, x->def->wrap[1]);
+    return ii < 0 || jj < 0 ? -1 : jj * x->nx + ii;
+}
+
+/* Whether the step from cell (i, j) by (di, dj) crosses an edge: to a
+ * neighbour on the paint, where the faces meet at more than the crease
+ * angle; off the paint, a free border unless it is a seam, and then
+ * where the faces across it meet at more than that. */
+static int step_crosses(const Cells *x, int i, int j, int di, int dj)
+{
+    int c = j * x->nx + i, n = neighbour(x, i, j, di, dj);
+    if (n >= 0 && !x->out[n])
+        return v3_dot_f(&x->face[3 * (size_t)c], &x->face[3 * (size_t)n]) < x->cos_crease;
+    if (!x->chart || !x->chart->n_seams)
+        return 1;
+    PeelVec2 p = peel_v2((i + 0.5) * x->h, (j + 0.5) * x->h), q, qd;
+    if (!peel_chart_cross_seam(x->chart, p, peel_v2_norm(peel_v2(di, dj)), 1.5 * x->h, &q, &qd))
+        return 1;
+    double b[3], f[3];
+    int t = peel_chart_locate(x->chart, q.x, q.y, 0, b);
+    if (t < 0)
+        return 1;
+    face_normal(x->chart, t, q.x, q.y, f);
+    float ff[3] = {(float)f[0], (float)f[1], (float)f[2]};
+    return v3_dot_f(&x->face[3 * (size_t)c], ff) < x->cos_crease;
+}
+
+static void mark_edges(Cells *x)
+{
+    for (int j = 0; j < x->ny; j++)
+        for (int i = 0; i < x->nx; i++) {
+            size_t c = (size_t)j * x->nx + i;
+            if (x->out[c])
+                continue;
+            for (int k = 0; k < 8; k++)
+                if (step_crosses(x, i, j, STEP[k][0], STEP[k][1]))
+                    x->edge[c] |= (uint8_t)(1u << k);
+        }
+}
+
+/* Each cell's distance to the nearest edge, in cells from its centre to
+ * the edge's line (half a cell beyond an edge cell's centre): a chamfer
+ * transform in two passes over the grid (steps 1 and sqrt 2). */
+static void edge_distance(const Cells *x, float *d)
+{
+    size_t n = (size_t)x->nx * x->ny;
+    for (size_t c = 0; c < n; c++)
+        d[c] = x->edge[c] ? 0.5f : FLT_MAX;
+    for (int pass = 0; pass < 2; pass++) {
+        int s = pass ? -1 : 1;
+        for (int jj = 0; jj < x->ny; jj++) {
+            int j = pass ? x->ny - 1 - jj : jj;
+            for (int ii = 0; ii < x->nx; ii++) {
+                int i = pass ? x->nx - 1 - ii : ii;
+                float *dc = &d[(size_t)j * x->nx + i];
+                /* the four neighbours this pass has been through */
+                const int back[4][2] = {{-s, 0}, {-s, -s}, {0, -s}, {s, -s}};
+                for (int k = 0; k < 4; k++) {
+                    int m = neighbour(x, i, j, back[k][0], back[k][1]);
+                    float w = back[k][0] && back[k][1] ? 1.41421356f : 1.0f;
+                    if (m >= 0 && d[m] + w < *dc)
+                        *dc = d[m] + w;
+                }
+            }
+        }
+    }
+}
+
+/* How far up the surface from cell (i, j) the paint goes before a ledge
+ * (a step that crosses an edge), in surface lengths; -1 when no ledge
+ * is within reach, or the paint there lies flat (within about 15 degrees
+ * of level: no way up it). Up is -down, laid onto the paint there. */
+static double ledge_above(const Cells *x, int i, int j)
+{
+    const PeelExposureDef *e = &x->def->exposure;
+    double u = (i + 0.5) * x->h, v = (j + 0.5) * x->h, a[3], b[3], au = 0, av = 0;
+    for (int axis = 0; axis < 2; axis++) {
+        double lo[3] = {u - (axis ? 0 : 0.5 * x->h), v - (axis ? 0.5 * x->h : 0), 0};
+        double hi[3] = {u + (axis ? 0 : 0.5 * x->h), v + (axis ? 0.5 * x->h : 0), 0};
+        peel_map_point(&x->map, lo, a);
+        peel_map_point(&x->map, hi, b);
+        double t[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        v3_unit(t);
+        *(axis ? &av : &au) = -(t[0] * e->down[0] + t[1] * e->down[1] + t[2] * e->down[2]);
+    }
+    double len = hypot(au, av);
+    if (len < 0.25)
+        return -1;
+    au /= len, av /= len;
+    int ci = i, cj = j, steps = (int)ceil(e->reach / (0.5 * x->h));
+    for (int k = 1; k <= steps; k++) {
+        int ni = (int)floor((u + au * k * 0.5 * x->h) / x->h), nj = (int)floor((v + av * k * 0.5 * x->h) / x->h);
+        if (ni == ci && nj == cj)
+            continue;
+        int di = ni - ci, dj = nj - cj;
+        di = di > 1 ? 1 : di < -1 ? -1 : di;
+        dj = dj > 1 ? 1 : dj < -1 ? -1 : dj;
+        int bit = 0;
+        while (STEP[bit][0] != di || STEP[bit][1] != dj)
+            bit++;
+        if (x->edge[(size_t)cj * x->nx + ci] & (1u << bit))
+            return (k - 0.5) * 0.5 * x->h;
+        int m = neighbour(x, ci, cj, di, dj);
+        if (m < 0 || x->out[m])
+            return -1; /* a seam whose faces are one: the way goes on, past where the grid sees */
+        ci = m % x->nx, cj = m / x->nx;
+    }
+    return -1;
+}
+
+/* The parts of every cell on the paint (those of the strengths asked for). */
+static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
+{
+    const PeelExposureDef *e = &x->def->exposure;
+    size_t n = (size_t)x->nx * x->ny;
+    double hmin = DBL_MAX, hmax = -DBL_MAX;
+    for (size_t c = 0; c < n; c++) {
+        if (x->out[c])
+            continue;
+        double ht = -v3_dot_f(&x->pos[3 * c], (const float[3]){(float)e->down[0], (float)e->down[1], (float)e->down[2]});
+        hmin = fmin(hmin, ht), hmax = fmax(hmax, ht);
+    }
+    for (int j = 0; j < x->ny; j++)
+        for (int i = 0; i < x->nx; i++) {
+            size_t c = (size_t)j * x->nx + i;
+            memset(&pt[c], 0, sizeof pt[c]);
+            if (x->out[c])
+                continue;
+            const float *p = &x->pos[3 * c], *nr = &x->nrm[3 * c];
+            double ht = -(p[0] * e->down[0] + p[1] * e->down[1] + p[2] * e->down[2]);
+            double low = hmax - hmin > 1e-12 ? (hmax - ht) / (hmax - hmin) : 0;
+            pt[c].low = (float)(low * low);
+            pt[c].sun = (float)fmax(0, nr[0] * e->sun_dir[0] + nr[1] * e->sun_dir[1] + nr[2] * e->sun_dir[2]);
+            if (dist)
+                pt[c].edge = (float)fmax(0, 1 - dist[c] * x->h / e->edge_dist);
+            if (e->run_off > 0) {
+                double up = ledge_above(x, i, j);
+                pt[c].run = up < 0 ? 0 : (float)fmax(0, 1 - up / e->reach);
+            }
+        }
+}
+
+/* The exposure of each cell from its parts and the map. */
+static void combine(const PeelSurfaceDef *def, int nx, int ny, double h, const uint8_t *out,
+                    const PeelExposureParts *pt, double *F)
+{
+    const PeelExposureDef *e = &def->exposure;
+    uint64_t seed = peel_hash64((uint64_t)def->seed);
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            size_t c = (size_t)j * nx + i;
+            if (out[c]) {
+                F[c] = 1;
+                continue;
+            }
+            const PeelExposureParts *q = &pt[c];
+            double m = peel_field_eval(&e->map, (i + 0.5) * h, (j + 0.5) * h, def->width, def->height, def->wrap,
+                                       seed ^ 0xe5);
+            double f = m * (1 + e->gravity * q->low + e->run_off * q->run + e->sun * q->sun + e->edges * q->edge);
+            /* a black map over a field of response -1 must not make it infinite */
+            F[c] = fmax(f, 1e-3);
+        }
+}
+
+static void cells_free(Cells *x)
+{
+    free(x->pos);
+    free(x->nrm);
+    free(x->face);
+    free(x->out);
+    free(x->edge);
+}
+
+int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, double **F,
+                        PeelExposureParts **parts, PeelError *err)
+{
+    *F = NULL;
+    if (parts)
+        *parts = NULL;
+    const PeelExposureDef *e = &def->exposure;
+    if (!PEEL_EXPOSURE_ON(e))
+        return 0;
+    size_t n = (size_t)nx * ny;
+    Cells x = {.def = def, .chart = def->chart, .nx = nx, .ny = ny, .h = h, .cos_crease = cos(e->crease * M_PI / 180)};
+    x.map = def->chart ? peel_map_mesh(def->chart) : def->shape == PEEL_SHAPE_CYLINDER ? peel_map_cylinder(def->radius)
+                                                                                        : peel_map_plane();
+    x.pos = calloc(3 * n, sizeof *x.pos);
+    x.nrm = calloc(3 * n, sizeof *x.nrm);
+    x.face = calloc(3 * n, sizeof *x.face);
+    x.out = calloc(n, 1);
+    x.edge = calloc(n, 1);
+    int near = e->edges > 0 || e->run_off > 0;
+    float *dist = e->edges > 0 ? malloc(sizeof *dist * n) : NULL;
+    PeelExposureParts *pt = malloc(sizeof *pt * n);
+    double *f = malloc(sizeof *f * n);
+    if (!x.pos || !x.nrm || !x.face || !x.out || !x.edge || (e->edges > 0 && !dist) || !pt || !f) {
+        cells_free(&x);
+        free(dist), free(pt), free(f);
+        peel_error_set(err, NULL, 0, "out of memory for the exposure of %d x %d cells", nx, ny);
+        return -1;
+    }
+    place_cells(&x);
+    if (near)
+        mark_edges(&x);
+    if (dist)
+        edge_distance(&x, dist);
+    fill_parts(&x, dist, pt);
+    combine(def, nx, ny, h, x.out, pt, f);
+    cells_free(&x);
+    free(dist);
+    if (parts)
+        *parts = pt;
+    else
+        free(pt);
+    *F = f;
+    return 0;
+}

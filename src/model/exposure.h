@@ -1,0 +1,28 @@
+/* Weather on a surface (not the paper's: docs/model.md, "Exposure"): each
+ * cell's exposure F from the surface's shape in 3D (its low parts, the
+ * paint below its ledges, the faces towards the sun, its edges, creases
+ * and free borders) and the user's exposure map. The grid multiplies each
+ * paint field by F to that field's response (scene/field.h). */
+#ifndef PEEL_EXPOSURE_H
+#define PEEL_EXPOSURE_H
+
+#include "core/base.h"
+#include "scene/scene.h"
+
+/* The parts of a cell's exposure before their strengths: each in [0, 1]. */
+typedef struct PeelExposureParts {
+    float low;    /* g: how low the cell lies on the surface, squared (1: the lowest) */
+    float run;    /* r: 1 - its drop below the ledge above it / reach (0: none within reach) */
+    float sun;    /* s: cos of the angle between its normal and the sun (0: facing away) */
+    float edge;   /* e: 1 - its distance to the nearest edge / edge_dist (0: farther) */
+} PeelExposureParts;
+
+/* Each cell's exposure F (> 0) on a grid of nx x ny cells of size h over
+ * def, cell (i, j) at [j * nx + i]: *F NULL when def's exposure is off
+ * (every F 1), else nx * ny doubles to free; parts, when not NULL, gets
+ * the same of PeelExposureParts (to free; NULL when off). Returns 0, or
+ * -1 with a message (no memory). */
+int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, double **F,
+                        PeelExposureParts **parts, PeelError *err);
+
+#endif
