@@ -18,11 +18,9 @@
     {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, 0, 0, 0, {0, 0, 0}}
 #define FLDL(path, member, def, min, max) \
     {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 1, 0, 0, 0, {0, 0, 0}}
-/* a field whose default varies: amplitude, feature size in metres */
-#define FLDN(path, member, def, min, max, amp, scale) \
-    {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale, 0, {0, 0, 0}}
-
-/* a paint field that responds to exposure: its default response */
+/* a paint field whose default varies (amp, the noise's feature size in
+ * metres; 0: constant) and that responds to exposure (expo: its default
+ * response, docs/model.md, "Exposure") */
 #define FLDX(path, member, def, min, max, amp, scale, expo) \
     {path, PEEL_KEY_FIELD, offsetof(PeelSurfaceDef, member), def, min, max, 0, amp, scale, expo, {0, 0, 0}}
 /* a direction, [x, y, z] */
@@ -39,15 +37,15 @@ const PeelKey peel_schema[] = {
     F("age", age, 1.0, 0.0, 1.0),
     F("coverage", coverage, 0.5, 0.0, 1.0),
     B("tile", tile, 0),
-    FLDX("paint.stress", paint.stress, 1.0, 0.0, 1e9, 0, 0, 0.5),
+    FLDX("paint.stress", paint.stress, 1.0, 0.0, 1e9, 0, 0, 0.2),
     /* the defaults make lightly cracked paint (docs/reference.md, "Defaults"): a
      * gently varying strength, so that the first cracks are spread over
      * the surface, an adhesion a little below the stress, and a cap */
-    FLDN("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15),
+    FLDX("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15, -0.4),
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
     FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
-    FLDX("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9, 0, 0, -0.5),
+    FLDX("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9, 0, 0, -0.2),
     FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
     I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
