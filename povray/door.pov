@@ -23,9 +23,10 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
 #ifndef (Door_Close) #declare Door_Close = 0; #end
 #if (Door_Close)
-  // a close view of the upper middle panel, light grazing from the left so
-  // the curls cast shadows and the wood shows in the cracks
-  camera { location <0.99, 1.66, -0.42> look_at <0.96, 1.80, 0> angle 40 right x * image_width / image_height }
+  // a close view of the upper middle panel's bottom, where the rain stands
+  // on the rail (scenes/door.scene, exposure), light grazing from the left
+  // so the curls cast shadows and the wood shows in the cracks
+  camera { location <0.99, 1.08, -0.42> look_at <0.96, 1.22, 0> angle 40 right x * image_width / image_height }
   Peel_Daylight(58, 30)
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }

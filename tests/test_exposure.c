@@ -283,3 +283,54 @@ Test(exposure, a_boxs_parts_follow_its_edges_and_its_ledges)
     free(pt);
     peel_scene_clear(&scene);
 }
+
+/* --print-scene: the group and each field's response where exposure is
+ * on, reading back the same; nothing of it where it is off (the shipped
+ * scenes' printouts unchanged). */
+Test(exposure, print_scene_shows_it_where_it_is_on_and_reads_back)
+{
+    PeelScene a, b, off;
+    PeelError err = {{0}};
+    cr_assert_eq(load_text("surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01;"
+                           " paint = { adhesion = { value = 0.8; exposure = -0.7; }; };"
+                           " exposure = { gravity = 1.5; down = [0.0, 0.0, 2.0]; sun = 0.5; edge_dist = 0.03; }; });",
+                           &a, &err, NULL, 0),
+                 0, "%s", err.msg);
+    const PeelSurfaceDef *s = &a.surfaces[0];
+    cr_expect_float_eq(s->exposure.down[2], 1.0, 1e-12, "down made unit");
+    cr_expect_float_eq(s->paint.adhesion.exposure, -0.7, 1e-12);
+    cr_expect_float_eq(s->paint.stress.exposure, 0.2, 1e-12, "the stress's default response");
+    char *t1 = print_scene_text(&a);
+    cr_expect(strstr(t1, "exposure = -0.7;") && strstr(t1, "gravity = 1.5;") && strstr(t1, "down = [0.0, 0.0, 1.0];"), "%s", t1);
+    cr_assert_eq(load_text(t1, &b, &err, NULL, 0), 0, "%s\n%s", err.msg, t1);
+    char *t2 = print_scene_text(&b);
+    cr_expect_str_eq(t1, t2);
+    cr_assert_eq(load_text("surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; });", &off, &err, NULL, 0), 0);
+    char *t3 = print_scene_text(&off);
+    cr_expect(!strstr(t3, "exposure"), "%s", t3);
+    free(t1), free(t2), free(t3);
+    peel_scene_clear(&a), peel_scene_clear(&b), peel_scene_clear(&off);
+}
+
+/* Off (the defaults), no F at all; a map of 1 everywhere, on but every F
+ * 1: the grid is the same bytes as without. */
+Test(exposure, off_is_no_exposure_and_a_map_of_one_changes_no_cell)
+{
+    PeelSurfaceDef def = peel_surface_def_default();
+    double *F = (double *)1;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_exposure_cells(&def, 10, 10, def.cell_size, &F, NULL, &err), 0);
+    cr_expect(F == NULL);
+    PeelGrid *g0, *g1;
+    cr_assert_eq(peel_grid_create(&def, &g0, &err), 0);
+    def.exposure.map.noise.enabled = 1;
+    def.exposure.map.noise.amplitude = 0; /* on, but 1 everywhere */
+    cr_assert_eq(peel_exposure_cells(&def, 10, 10, def.cell_size, &F, NULL, &err), 0);
+    cr_expect(F != NULL && F[0] == 1 && F[99] == 1);
+    free(F);
+    cr_assert_eq(peel_grid_create(&def, &g1, &err), 0);
+    size_t n = (size_t)g0->nx * g0->ny;
+    cr_expect(memcmp(g0->cells, g1->cells, n * sizeof *g0->cells) == 0);
+    peel_grid_destroy(g0);
+    peel_grid_destroy(g1);
+}

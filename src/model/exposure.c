@@ -176,15 +176,15 @@ static double ledge_above(const Cells *x, int i, int j)
     if (len < 0.25)
         return -1;
     au /= len, av /= len;
-    int ci = i, cj = j, steps = (int)ceil(e->reach / (0.5 * x->h));
+    /* the march's cell unwrapped (pi, pj: a half-cell step moves it by
+     * one at most each way) and on the grid (ci, cj) */
+    int pi = i, pj = j, ci = i, cj = j, steps = (int)ceil(e->reach / (0.5 * x->h));
     for (int k = 1; k <= steps; k++) {
         int ni = (int)floor((u + au * k * 0.5 * x->h) / x->h), nj = (int)floor((v + av * k * 0.5 * x->h) / x->h);
-        if (ni == ci && nj == cj)
+        if (ni == pi && nj == pj)
             continue;
-        int di = ni - ci, dj = nj - cj;
-        di = di > 1 ? 1 : di < -1 ? -1 : di;
-        dj = dj > 1 ? 1 : dj < -1 ? -1 : dj;
-        int bit = 0;
+        int di = ni - pi, dj = nj - pj, bit = 0;
+        pi = ni, pj = nj;
         while (STEP[bit][0] != di || STEP[bit][1] != dj)
             bit++;
         if (x->edge[(size_t)cj * x->nx + ci] & (1u << bit))

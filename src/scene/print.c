@@ -48,7 +48,7 @@ static void print_field(FILE *out, const char *ind, const char *name, const Peel
     }
     /* a paint field's response, where the surface has exposure (which
      * keeps the scenes without it printed as before) */
-    if (PEEL_EXPOSURE_ON(&s->exposure) && f != &s->exposure.map)
+    if (PEEL_EXPOSURE_ON(&s->exposure) && f != &s->exposure.map && strcmp(name, "brittleness"))
         fprintf(out, " exposure = %s;", fnum(a, f->exposure));
     fprintf(out, " };\n");
 }

@@ -100,8 +100,10 @@ static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k
     f->exposure = k->exposure;
     if (!config_setting_is_group(s))
         return read_number(c, s, k, &f->value);
-    /* the exposure map's own response would be to itself: not a key of it */
-    if (peel_setting_check_known(c, s, field_keys, peel_key_is_exposure(k) ? 4 : 5, k->path))
+    /* a response to exposure (the grid's fields only: not the map's own,
+     * which would be to itself, nor brittleness, read after the grid) */
+    int responds = !peel_key_is_exposure(k) && k->off != offsetof(PeelSurfaceDef, paint.brittleness);
+    if (peel_setting_check_known(c, s, field_keys, responds ? 5 : 4, k->path))
         return -1;
     const config_setting_t *e;
     if ((e = config_setting_get_member(s, "value")) && read_number(c, e, k, &f->value))
