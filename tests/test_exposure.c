@@ -101,8 +101,9 @@ static void run_box(int seed, double stress, const char *exposure, Run *r)
 static const double BOX[3] = {0.2, 0.15, 0.16};
 
 /* A point on the box's paint: its face (0 -x, 1 +x, 2 -y, 3 +y, 4 -z,
- * 5 +z) and its distance to the nearest of the box's edges. */
-static int box_face(const double p[3], double *to_edge)
+ * 5 +z), its distance to the nearest of the box's edges and (along, when
+ * not NULL) the axis that edge runs along. */
+static int box_face(const double p[3], double *to_edge, int *along)
 {
     int face = 0;
     double best = 1e9;
@@ -114,13 +115,18 @@ static int box_face(const double p[3], double *to_edge)
         }
     *to_edge = 1e9;
     for (int k = 0; k < 3; k++)
-        if (k != face / 2)
-            *to_edge = fmin(*to_edge, fmin(p[k], BOX[k] - p[k]));
+        if (k != face / 2 && fmin(p[k], BOX[k] - p[k]) < *to_edge) {
+            *to_edge = fmin(p[k], BOX[k] - p[k]);
+            if (along)
+                *along = 3 - face / 2 - k; /* the nearest edge runs along the third axis */
+        }
     return face;
 }
 
-/* Crack length on the object by face, and within band of an edge. */
-static void box_cracks(const Run *r, double band, double face[6], double *near)
+/* Crack length on the object by face, and within band of an edge: all
+ * of it (near) and the part running within 30 degrees of that edge
+ * (near_along, when not NULL). */
+static void box_cracks(const Run *r, double band, double face[6], double *near, double *near_along)
 {
     const PeelChart *c = r->def.chart;
     for (int k = 0; k < r->snap.net.n; k++) {
@@ -134,9 +140,12 @@ static void box_cracks(const Run *r, double band, double face[6], double *near)
             double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
             if (d > 0.01)
                 continue; /* across a seam's two images */
-            face[box_face(m, &e)] += d;
+            int along;
+            face[box_face(m, &e, &along)] += d;
             if (e < band)
                 *near += d;
+            if (e < band && near_along && fabs(a[along] - b[along]) > d * cos(M_PI / 6))
+                *near_along += d;
         }
     }
 }
@@ -155,16 +164,16 @@ static void box_areas(double band, double *near, double *all)
 Test(exposure, a_boxs_edges_crack_more_than_its_faces_middles)
 {
     const double band = 0.02;
-    double ratio[2];
+    double ratio[2], share[2];
     for (int on = 0; on < 2; on++) {
-        double near = 0, total = 0;
+        double near = 0, total = 0, along = 0;
         for (int seed = 1; seed <= 3; seed++) {
             double face[6] = {0};
             Run r;
             /* sound paint (stress 0.6, below S_c) weathered at its edges;
              * the control, an overstressed box that cracks all over */
             run_box(seed, on ? 0.6 : 1.0, on ? "exposure = { edges = 3.0; edge_dist = 0.02; };" : "", &r);
-            box_cracks(&r, band, face, &near);
+            box_cracks(&r, band, face, &near, &along);
             for (int f = 0; f < 6; f++)
                 total += face[f];
             run_free(&r);
@@ -172,7 +181,11 @@ Test(exposure, a_boxs_edges_crack_more_than_its_faces_middles)
         double a_near, a_all;
         box_areas(band, &a_near, &a_all);
         ratio[on] = (near / a_near) / fmax((total - near) / (a_all - a_near), 1e-9);
+        share[on] = along / fmax(near, 1e-9);
     }
+    /* within 30 degrees of a line: a third of cracks of no preferred way */
+    cr_expect(share[1] > 0.5, "of the crack length by the edges, %.2f runs along them", share[1]);
+    cr_expect(share[0] < 0.45, "without edge exposure, %.2f", share[0]);
     cr_expect(ratio[1] >= 2, "crack length per area within 2 cm of the edges over the faces' middles: %.2f", ratio[1]);
     cr_expect(ratio[0] < 1.5, "without edge exposure: %.2f", ratio[0]);
 }
@@ -185,7 +198,7 @@ Test(exposure, the_sunny_side_of_a_box_cracks_more_than_the_shaded_one)
             double face[6] = {0}, near = 0;
             Run r;
             run_box(seed, 1.0, on ? "exposure = { sun = 2.0; sun_dir = [1.0, 0.2, 0.0]; };" : "", &r);
-            box_cracks(&r, 0, face, &near);
+            box_cracks(&r, 0, face, &near, NULL);
             if (on)
                 sunny += face[1], shaded += face[0];
             else
@@ -262,7 +275,7 @@ Test(exposure, a_boxs_parts_follow_its_edges_and_its_ledges)
             if (peel_chart_locate(def->chart, u, v, 1, b) < 0)
                 continue;
             peel_chart_point(def->chart, (double[3]){u, v, 0}, p);
-            int face = box_face(p, &e);
+            int face = box_face(p, &e, NULL);
             const PeelExposureParts *q = &pt[j * nx + i];
             n++;
             bad_edge += e < 0.004 && q->edge < 0.7f;
@@ -326,7 +339,9 @@ Test(exposure, off_is_no_exposure_and_a_map_of_one_changes_no_cell)
     def.exposure.map.noise.enabled = 1;
     def.exposure.map.noise.amplitude = 0; /* on, but 1 everywhere */
     cr_assert_eq(peel_exposure_cells(&def, 10, 10, def.cell_size, &F, NULL, &err), 0);
-    cr_expect(F != NULL && F[0] == 1 && F[99] == 1);
+    for (int c = 0; F && c < 100 * PEEL_EXPOSURE_STRIDE; c++)
+        cr_expect(F[c] == 1, "%d: %g", c, F[c]);
+    cr_expect(F != NULL);
     free(F);
     cr_assert_eq(peel_grid_create(&def, &g1, &err), 0);
     size_t n = (size_t)g0->nx * g0->ny;

@@ -155,6 +155,21 @@ static void edge_distance(const Cells *x, float *d)
     }
 }
 
+/* The way the distance to the nearest edge grows at cell (i, j), as an
+ * angle on the surface: its differences to the neighbours on the paint
+ * (one-sided where one is not). */
+static double edge_way(const Cells *x, const float *dist, int i, int j)
+{
+    double g[2];
+    for (int axis = 0; axis < 2; axis++) {
+        int a = neighbour(x, i, j, axis ? 0 : -1, axis ? -1 : 0), b = neighbour(x, i, j, axis ? 0 : 1, axis ? 1 : 0);
+        size_t c = (size_t)j * x->nx + i;
+        double lo = a >= 0 && !x->out[a] ? dist[a] : dist[c], hi = b >= 0 && !x->out[b] ? dist[b] : dist[c];
+        g[axis] = hi - lo;
+    }
+    return atan2(g[1], g[0]);
+}
+
 /* How far up the surface from cell (i, j) the paint goes before a ledge
  * (a step that crosses an edge), in surface lengths; -1 when no ledge
  * is within reach, or the paint there lies flat (within about 15 degrees
@@ -220,8 +235,10 @@ static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
             double low = hmax - hmin > 1e-12 ? (hmax - ht) / (hmax - hmin) : 0;
             pt[c].low = (float)(low * low);
             pt[c].sun = (float)fmax(0, nr[0] * e->sun_dir[0] + nr[1] * e->sun_dir[1] + nr[2] * e->sun_dir[2]);
-            if (dist)
+            if (dist) {
                 pt[c].edge = (float)fmax(0, 1 - dist[c] * x->h / e->edge_dist);
+                pt[c].across = pt[c].edge > 0 ? (float)edge_way(x, dist, i, j) : 0;
+            }
             if (e->run_off > 0) {
                 double up = ledge_above(x, i, j);
                 pt[c].run = up < 0 ? 0 : (float)fmax(0, 1 - up / e->reach);
@@ -229,7 +246,9 @@ static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
         }
 }
 
-/* The exposure of each cell from its parts and the map. */
+/* The exposures of each cell from its parts and the map (a floor of
+ * 10^-3: a black map over a response of -1 must not make a field
+ * infinite). */
 static void combine(const PeelSurfaceDef *def, int nx, int ny, double h, const uint8_t *out,
                     const PeelExposureParts *pt, double *F)
 {
@@ -238,16 +257,21 @@ static void combine(const PeelSurfaceDef *def, int nx, int ny, double h, const u
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < nx; i++) {
             size_t c = (size_t)j * nx + i;
+            double *f = &F[c * PEEL_EXPOSURE_STRIDE];
             if (out[c]) {
-                F[c] = 1;
+                for (int k = 0; k < PEEL_EXPOSURE_STRIDE; k++)
+                    f[k] = 1;
                 continue;
             }
             const PeelExposureParts *q = &pt[c];
             double m = peel_field_eval(&e->map, (i + 0.5) * h, (j + 0.5) * h, def->width, def->height, def->wrap,
                                        seed ^ 0xe5);
-            double f = m * (1 + e->gravity * q->low + e->run_off * q->run + e->sun * q->sun + e->edges * q->edge);
-            /* a black map over a field of response -1 must not make it infinite */
-            F[c] = fmax(f, 1e-3);
+            double rest = 1 + e->gravity * q->low + e->run_off * q->run + e->sun * q->sun;
+            f[0] = fmax(m * (rest + e->edges * q->edge), 1e-3);
+            for (int k = 0; k < PEEL_DIRS; k++) {
+                double cs = cos(k * M_PI / PEEL_DIRS - q->across);
+                f[1 + k] = fmax(m * (rest + e->edges * q->edge * 2 * cs * cs), 1e-3);
+            }
         }
 }
 
@@ -281,7 +305,7 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     int near = e->edges > 0 || e->run_off > 0;
     float *dist = e->edges > 0 ? malloc(sizeof *dist * n) : NULL;
     PeelExposureParts *pt = malloc(sizeof *pt * n);
-    double *f = malloc(sizeof *f * n);
+    double *f = malloc(sizeof *f * PEEL_EXPOSURE_STRIDE * n);
     if (!x.pos || !x.nrm || !x.face || !x.out || !x.edge || (e->edges > 0 && !dist) || !pt || !f) {
         cells_free(&x);
         free(dist), free(pt), free(f);

@@ -15,11 +15,19 @@ typedef struct PeelExposureParts {
     float run;    /* r: 1 - its drop below the ledge above it / reach (0: none within reach) */
     float sun;    /* s: cos of the angle between its normal and the sun (0: facing away) */
     float edge;   /* e: 1 - its distance to the nearest edge / edge_dist (0: farther) */
+    float across; /* radians: the way to (or from) the nearest edge, on the surface */
 } PeelExposureParts;
 
-/* Each cell's exposure F (> 0) on a grid of nx x ny cells of size h over
- * def, cell (i, j) at [j * nx + i]: *F NULL when def's exposure is off
- * (every F 1), else nx * ny doubles to free; parts, when not NULL, gets
+/* A cell's exposures: F, then the stress's F in each of the PEEL_DIRS
+ * directions, whose edge part is 2 e cos^2 of the angle to `across` (the
+ * same mean, but the stress across an edge rises most: cracks there run
+ * along it). */
+#define PEEL_EXPOSURE_STRIDE (1 + PEEL_DIRS)
+
+/* Each cell's exposures (> 0) on a grid of nx x ny cells of size h over
+ * def, cell (i, j) at [(j * nx + i) * PEEL_EXPOSURE_STRIDE]: *F NULL when
+ * def's exposure is off (every F 1), else those doubles to free; parts,
+ * when not NULL, gets
  * the same of PeelExposureParts (to free; NULL when off). Returns 0, or
  * -1 with a message (no memory). */
 int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, double **F,

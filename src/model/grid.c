@@ -50,7 +50,8 @@ double peel_grid_bytes(const PeelSurfaceDef *def)
     /* while it is made: the exposure's cells (exposure.c: place, normals,
      * marks, distance, parts, F) */
     if (PEEL_EXPOSURE_ON(&def->exposure))
-        grid += cells * (9 * sizeof(float) + 2 + sizeof(float) + sizeof(PeelExposureParts) + sizeof(double));
+        grid += cells * (9 * sizeof(float) + 2 + sizeof(float) + sizeof(PeelExposureParts) +
+                         PEEL_EXPOSURE_STRIDE * sizeof(double));
     return grid;
 }
 
@@ -234,12 +235,11 @@ static int grid_alloc(PeelGrid *g, const PeelSurfaceDef *def)
     return 0;
 }
 
-/* A cell's paint times its exposure F (exposure.h): each field to its own
+/* A cell's strengths times its exposure F (exposure.h): each to its own
  * response; a crack strength of its own stays at most the break strength
  * (4.2), however the two respond. */
 static void expose(const PeelPaintDef *paint, double F, CellPaint *p)
 {
-    p->sig *= peel_field_exposed(&paint->stress, F);
     p->sb *= peel_field_exposed(&paint->strength_break, F);
     p->sc = fmin(p->sc * peel_field_exposed(&paint->strength_crack, F), p->sb);
 }
@@ -252,14 +252,17 @@ static void fill_cells(PeelGrid *g, const PeelSurfaceDef *def, const double *F)
     for (int j = 0; j < g->ny; j++) {
         for (int i = 0; i < g->nx; i++) {
             PeelCell *c = &g->cells[(size_t)j * g->nx + i];
-            double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h, f = F ? F[(size_t)j * g->nx + i] : 1;
+            const double *fc = F ? &F[((size_t)j * g->nx + i) * PEEL_EXPOSURE_STRIDE] : NULL;
+            double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h, f = fc ? fc[0] : 1;
             CellPaint p = cell_paint(def, seed, x, y);
-            if (F)
+            if (fc)
                 expose(&def->paint, f, &p);
             c->sb0 = p.sb;
             for (int k = 0; k < PEEL_DIRS; k++) {
                 double b = p.sb * def->paint.strength_break.dir[k], sc = crack_strength(def, &p, k);
-                c->sigma[k] = (float)(p.sig * def->paint.stress.dir[k]);
+                /* the stress's exposure is its own in each direction */
+                double fs = fc ? peel_field_exposed(&def->paint.stress, fc[1 + k]) : 1;
+                c->sigma[k] = (float)(p.sig * def->paint.stress.dir[k] * fs);
                 PEEL_ASSERT(peel_cell_sb(g, c, k) == (float)fmax(b, 1e-9));
                 if (g->sc)
                     g->sc[((size_t)j * g->nx + i) * PEEL_DIRS + k] = (float)fmax(sc, 1e-9);
