@@ -27,6 +27,7 @@ typedef struct {
     float *pos;      /* 3 a cell: its centre in 3D */
     float *nrm;      /* 3 a cell: out of the paint (a chart's: interpolated) */
     float *face;     /* 3 a cell: its triangle's own normal (creases are the geometry's) */
+    float *up;       /* 2 a cell: the way up the paint on the chart, times its steepness */
     uint8_t *out;    /* off the chart */
     uint8_t *edge;   /* bit k: the step STEP[k] crosses an edge */
 } Cells;
@@ -41,8 +42,8 @@ static void v3_unit(double v[3])
 static double v3_dot_f(const float *a, const float *b) { return (double)a[0] * b[0] + (double)a[1] * b[1] + (double)a[2] * b[2]; }
 
 /* The face normal of the chart's triangle t, turned out of the paint as
- * the frame's at (u, v). */
-static void face_normal(const PeelChart *c, int t, double u, double v, double n[3])
+ * eh is. */
+static void face_normal(const PeelChart *c, int t, const double eh[3], double n[3])
 {
     const int *tv = &c->tri[3 * (size_t)t];
     const double *a = &c->pos[3 * (size_t)tv[0]], *b = &c->pos[3 * (size_t)tv[1]], *d = &c->pos[3 * (size_t)tv[2]];
@@ -51,34 +52,86 @@ static void face_normal(const PeelChart *c, int t, double u, double v, double n[
     n[1] = e1[2] * e2[0] - e1[0] * e2[2];
     n[2] = e1[0] * e2[1] - e1[1] * e2[0];
     v3_unit(n);
-    double eu[3], ev[3], eh[3];
-    peel_chart_frame(c, u, v, eu, ev, eh);
     if (n[0] * eh[0] + n[1] * eh[1] + n[2] * eh[2] < 0)
         for (int k = 0; k < 3; k++)
             n[k] = -n[k];
 }
 
-/* Every cell's place, normal and face normal (off the chart: marked). */
+/* The normal out of the paint at barycentric b of triangle t (the
+ * vertices' normals interpolated, as peel_chart_frame's). */
+static void chart_normal(const PeelChart *c, int t, const double b[3], double eh[3])
+{
+    const int *tv = &c->tri[3 * (size_t)t];
+    for (int k = 0; k < 3; k++)
+        eh[k] = b[0] * c->nrm[3 * (size_t)tv[0] + k] + b[1] * c->nrm[3 * (size_t)tv[1] + k] +
+                b[2] * c->nrm[3 * (size_t)tv[2] + k];
+    v3_unit(eh);
+}
+
+/* The way on the chart (a step along u and v, unit) whose image on
+ * triangle t runs up, times how steep the paint is there (the part of
+ * up in its tangent plane, 1 upright, 0 level): least squares through
+ * the triangle's derivatives du, dv (exact where the chart keeps angles). */
+static void chart_up(const PeelChart *c, int t, const double up[3], const double eh[3], float out[2])
+{
+    const int *tv = &c->tri[3 * (size_t)t];
+    const double *p0 = &c->pos[3 * (size_t)tv[0]], *p1 = &c->pos[3 * (size_t)tv[1]], *p2 = &c->pos[3 * (size_t)tv[2]];
+    const double *w0 = &c->uv[2 * (size_t)tv[0]], *w1 = &c->uv[2 * (size_t)tv[1]], *w2 = &c->uv[2 * (size_t)tv[2]];
+    double a = w1[0] - w0[0], b = w2[0] - w0[0], cc = w1[1] - w0[1], d = w2[1] - w0[1], det = a * d - b * cc;
+    out[0] = out[1] = 0;
+    if (fabs(det) < 1e-300)
+        return;
+    double du[3], dv[3], m00 = 0, m01 = 0, m11 = 0, r0 = 0, r1 = 0, hn = 0;
+    for (int k = 0; k < 3; k++) {
+        double e1 = p1[k] - p0[k], e2 = p2[k] - p0[k];
+        du[k] = (d * e1 - cc * e2) / det;
+        dv[k] = (a * e2 - b * e1) / det;
+        m00 += du[k] * du[k], m01 += du[k] * dv[k], m11 += dv[k] * dv[k];
+        r0 += du[k] * up[k], r1 += dv[k] * up[k], hn += eh[k] * up[k];
+    }
+    double md = m00 * m11 - m01 * m01, su = (m11 * r0 - m01 * r1) / md, sv = (m00 * r1 - m01 * r0) / md;
+    double l = hypot(su, sv), steep = sqrt(fmax(0, 1 - hn * hn));
+    if (!(md > 0) || !(l > 0))
+        return;
+    out[0] = (float)(su / l * steep);
+    out[1] = (float)(sv / l * steep);
+}
+
+/* Every cell's place, normal, face normal and way up the paint (see
+ * chart_up); off the chart: marked. */
 static void place_cells(Cells *x)
 {
+    const double *dn = x->def->exposure.down, up[3] = {-dn[0], -dn[1], -dn[2]};
     for (int j = 0; j < x->ny; j++)
         for (int i = 0; i < x->nx; i++) {
             size_t c = (size_t)j * x->nx + i;
-            double u = (i + 0.5) * x->h, v = (j + 0.5) * x->h, uvh[3] = {u, v, 0}, p[3], n[3], f[3], b[3];
+            double u = (i + 0.5) * x->h, v = (j + 0.5) * x->h, uvh[3] = {u, v, 0}, p[3], eu[3], ev[3], eh[3], f[3], b[3];
             if (x->chart) {
                 int t = peel_chart_locate(x->chart, u, v, 1, b);
                 if (t < 0) {
                     x->out[c] = 1;
                     continue;
                 }
-                face_normal(x->chart, t, u, v, f);
+                const int *tv = &x->chart->tri[3 * (size_t)t];
+                for (int k = 0; k < 3; k++)
+                    p[k] = b[0] * x->chart->pos[3 * (size_t)tv[0] + k] + b[1] * x->chart->pos[3 * (size_t)tv[1] + k] +
+                           b[2] * x->chart->pos[3 * (size_t)tv[2] + k];
+                chart_normal(x->chart, t, b, eh);
+                face_normal(x->chart, t, eh, f);
+                chart_up(x->chart, t, up, eh, &x->up[2 * c]);
+            } else {
+                /* a plane's or a cylinder's frame is orthonormal */
+                peel_map_point(&x->map, uvh, p);
+                peel_map_normal(&x->map, uvh, (const double[3]){1, 0, 0}, eu);
+                peel_map_normal(&x->map, uvh, (const double[3]){0, 1, 0}, ev);
+                peel_map_normal(&x->map, uvh, (const double[3]){0, 0, 1}, eh);
+                x->up[2 * c] = (float)(eu[0] * up[0] + eu[1] * up[1] + eu[2] * up[2]);
+                x->up[2 * c + 1] = (float)(ev[0] * up[0] + ev[1] * up[1] + ev[2] * up[2]);
             }
-            peel_map_point(&x->map, uvh, p);
-            peel_map_normal(&x->map, uvh, (const double[3]){0, 0, 1}, n);
             for (int k = 0; k < 3; k++) {
                 x->pos[3 * c + k] = (float)p[k];
-                x->nrm[3 * c + k] = (float)n[k];
-                x->face[3 * c + k] = (float)(x->chart ? f[k] : n[k]);
+                x->nrm[3 * c + k] = (float)eh[k];
+                x->face[3 * c + k] = (float)(x->chart ? f[k] : eh[k]);
             }
         }
 }
@@ -105,11 +158,12 @@ static int step_crosses(const Cells *x, int i, int j, int di, int dj)
     PeelVec2 p = peel_v2((i + 0.5) * x->h, (j + 0.5) * x->h), q, qd;
     if (!peel_chart_cross_seam(x->chart, p, peel_v2_norm(peel_v2(di, dj)), 1.5 * x->h, &q, &qd))
         return 1;
-    double b[3], f[3];
+    double b[3], f[3], eh[3];
     int t = peel_chart_locate(x->chart, q.x, q.y, 0, b);
     if (t < 0)
         return 1;
-    face_normal(x->chart, t, q.x, q.y, f);
+    chart_normal(x->chart, t, b, eh);
+    face_normal(x->chart, t, eh, f);
     float ff[3] = {(float)f[0], (float)f[1], (float)f[2]};
     return v3_dot_f(&x->face[3 * (size_t)c], ff) < x->cos_crease;
 }
@@ -173,37 +227,31 @@ static double edge_way(const Cells *x, const float *dist, int i, int j)
 /* How far up the surface from cell (i, j) the paint goes before a ledge
  * (a step that crosses an edge), in surface lengths; -1 when no ledge
  * is within reach, or the paint there lies flat (within about 15 degrees
- * of level: no way up it). Up is -down, laid onto the paint there. */
+ * of level: no way up it). Up is -down, laid onto the paint there
+ * (place_cells). */
 static double ledge_above(const Cells *x, int i, int j)
 {
     const PeelExposureDef *e = &x->def->exposure;
-    double u = (i + 0.5) * x->h, v = (j + 0.5) * x->h, a[3], b[3], au = 0, av = 0;
-    for (int axis = 0; axis < 2; axis++) {
-        double lo[3] = {u - (axis ? 0 : 0.5 * x->h), v - (axis ? 0.5 * x->h : 0), 0};
-        double hi[3] = {u + (axis ? 0 : 0.5 * x->h), v + (axis ? 0.5 * x->h : 0), 0};
-        peel_map_point(&x->map, lo, a);
-        peel_map_point(&x->map, hi, b);
-        double t[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        v3_unit(t);
-        *(axis ? &av : &au) = -(t[0] * e->down[0] + t[1] * e->down[1] + t[2] * e->down[2]);
-    }
+    size_t c0 = (size_t)j * x->nx + i;
+    double au = x->up[2 * c0], av = x->up[2 * c0 + 1];
     double len = hypot(au, av);
     if (len < 0.25)
         return -1;
     au /= len, av /= len;
-    /* the march's cell unwrapped (pi, pj: a half-cell step moves it by
-     * one at most each way) and on the grid (ci, cj) */
-    int pi = i, pj = j, ci = i, cj = j, steps = (int)ceil(e->reach / (0.5 * x->h));
+    /* a march in steps of a cell (so each moves the cell by one at most
+     * each way), in cells: unwrapped (pi, pj) and on the grid (ci, cj) */
+    static const int BIT[3][3] = {{5, 4, 3}, {6, -1, 2}, {7, 0, 1}}; /* [di + 1][dj + 1]: STEP's */
+    double fu = i + 0.5, fv = j + 0.5;
+    int pi = i, pj = j, ci = i, cj = j, steps = (int)ceil(e->reach / x->h);
     for (int k = 1; k <= steps; k++) {
-        int ni = (int)floor((u + au * k * 0.5 * x->h) / x->h), nj = (int)floor((v + av * k * 0.5 * x->h) / x->h);
+        fu += au, fv += av;
+        int ni = (int)floor(fu), nj = (int)floor(fv);
         if (ni == pi && nj == pj)
             continue;
-        int di = ni - pi, dj = nj - pj, bit = 0;
+        int di = ni - pi, dj = nj - pj;
         pi = ni, pj = nj;
-        while (STEP[bit][0] != di || STEP[bit][1] != dj)
-            bit++;
-        if (x->edge[(size_t)cj * x->nx + ci] & (1u << bit))
-            return (k - 0.5) * 0.5 * x->h;
+        if (x->edge[(size_t)cj * x->nx + ci] & (1u << BIT[di + 1][dj + 1]))
+            return (k - 0.5) * x->h;
         int m = neighbour(x, ci, cj, di, dj);
         if (m < 0 || x->out[m])
             return -1; /* a seam whose faces are one: the way goes on, past where the grid sees */
@@ -280,6 +328,7 @@ static void cells_free(Cells *x)
     free(x->pos);
     free(x->nrm);
     free(x->face);
+    free(x->up);
     free(x->out);
     free(x->edge);
 }
@@ -300,13 +349,14 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     x.pos = calloc(3 * n, sizeof *x.pos);
     x.nrm = calloc(3 * n, sizeof *x.nrm);
     x.face = calloc(3 * n, sizeof *x.face);
+    x.up = calloc(2 * n, sizeof *x.up);
     x.out = calloc(n, 1);
     x.edge = calloc(n, 1);
     int near = e->edges > 0 || e->run_off > 0;
     float *dist = e->edges > 0 ? malloc(sizeof *dist * n) : NULL;
     PeelExposureParts *pt = malloc(sizeof *pt * n);
     double *f = malloc(sizeof *f * PEEL_EXPOSURE_STRIDE * n);
-    if (!x.pos || !x.nrm || !x.face || !x.out || !x.edge || (e->edges > 0 && !dist) || !pt || !f) {
+    if (!x.pos || !x.nrm || !x.face || !x.up || !x.out || !x.edge || (e->edges > 0 && !dist) || !pt || !f) {
         cells_free(&x);
         free(dist), free(pt), free(f);
         peel_error_set(err, NULL, 0, "out of memory for the exposure of %d x %d cells", nx, ny);
