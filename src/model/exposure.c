@@ -32,13 +32,6 @@ typedef struct {
     uint8_t *edge;   /* bit k: the step STEP[k] crosses an edge */
 } Cells;
 
-static void v3_unit(double v[3])
-{
-    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    for (int k = 0; k < 3 && l > 0; k++)
-        v[k] /= l;
-}
-
 static double v3_dot_f(const float *a, const float *b) { return (double)a[0] * b[0] + (double)a[1] * b[1] + (double)a[2] * b[2]; }
 
 /* The face normal of the chart's triangle t, turned out of the paint as
@@ -47,12 +40,12 @@ static void face_normal(const PeelChart *c, int t, const double eh[3], double n[
 {
     const int *tv = &c->tri[3 * (size_t)t];
     const double *a = &c->pos[3 * (size_t)tv[0]], *b = &c->pos[3 * (size_t)tv[1]], *d = &c->pos[3 * (size_t)tv[2]];
-    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    v3_unit(n);
-    if (n[0] * eh[0] + n[1] * eh[1] + n[2] * eh[2] < 0)
+    double e1[3], e2[3];
+    peel_v3_sub(b, a, e1);
+    peel_v3_sub(d, a, e2);
+    peel_v3_cross(e1, e2, n);
+    peel_v3_norm(n);
+    if (peel_v3_dot(n, eh) < 0)
         for (int k = 0; k < 3; k++)
             n[k] = -n[k];
 }
@@ -65,7 +58,7 @@ static void chart_normal(const PeelChart *c, int t, const double b[3], double eh
     for (int k = 0; k < 3; k++)
         eh[k] = b[0] * c->nrm[3 * (size_t)tv[0] + k] + b[1] * c->nrm[3 * (size_t)tv[1] + k] +
                 b[2] * c->nrm[3 * (size_t)tv[2] + k];
-    v3_unit(eh);
+    peel_v3_norm(eh);
 }
 
 /* The way on the chart (a step along u and v, unit) whose image on
