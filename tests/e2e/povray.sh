@@ -209,11 +209,13 @@ mesh2 {
   vertex_vectors { 4, <0,0,0>, <1,0,0>, <1,1,0>, <0,1,0> }
   uv_vectors { 4, <0,0>, <1,0>, <1,1>, <0,1> }
   face_indices { 2, <0,1,2>, <0,2,3> }
-  uv_mapping Peel_Texture("door_p1_mask.png", T_P, T_B)
+  uv_mapping Peel_Texture("door_p2_mask.png", T_P, T_B)
 }
 POV
   pov "$T/uvquad.log" +I"$T/uvquad.pov" +O"$T/uvquad.png" +W128 +H128 -A +WT2 +Lpovray +L"$door"
-  oiiotool "$door/door_p1_mask.png" --ch Y,Y,Y --resize 128x128 -d uint8 -o "$T/uvmask.png"
+  # p2: a panel whose damage lies low (exposure), so that its mask upside
+  # down differs from it (p1's, 2 % bare, no longer differs by 3 %)
+  oiiotool "$door/door_p2_mask.png" --ch Y,Y,Y --resize 128x128 -d uint8 -o "$T/uvmask.png"
   oiiotool "$T/uvquad.png" -d uint8 -o "$T/uvquad8.png"
   oiiotool "$T/uvmask.png" --flip -o "$T/uvflip.png"
   idiff -fail 0.5 -failpercent 3 -warn 0.5 -warnpercent 3 "$T/uvquad8.png" "$T/uvmask.png"
