@@ -17,7 +17,7 @@
 #include "shape/chart.h"
 #include "core/alloc.h"
 
-static const char *field_keys[] = {"value", "dir", "texture", "noise"};
+static const char *field_keys[] = {"value", "dir", "texture", "noise", "exposure"};
 static const char *texture_keys[] = {"file", "channel", "min", "max", "scale", "offset", "repeat"};
 static const char *noise_keys[] = {"scale", "octaves", "amplitude", "seed"};
 
@@ -97,9 +97,13 @@ static int read_noise(PeelReader *c, const config_setting_t *g, PeelNoiseDef *n)
 static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k, PeelFieldDef *f)
 {
     *f = peel_field_def_constant(k->def);
+    f->exposure = k->exposure;
     if (!config_setting_is_group(s))
         return read_number(c, s, k, &f->value);
-    if (peel_setting_check_known(c, s, field_keys, 4, k->path))
+    /* a response to exposure (the grid's fields only: not the map's own,
+     * which would be to itself, nor brittleness, read after the grid) */
+    int responds = !peel_key_is_exposure(k) && k->off != offsetof(PeelSurfaceDef, paint.brittleness);
+    if (peel_setting_check_known(c, s, field_keys, responds ? 5 : 4, k->path))
         return -1;
     const config_setting_t *e;
     if ((e = config_setting_get_member(s, "value")) && read_number(c, e, k, &f->value))
@@ -110,6 +114,9 @@ static int read_field(PeelReader *c, const config_setting_t *s, const PeelKey *k
     if ((e = config_setting_get_member(s, "texture")) && read_texture(c, e, &f->texture))
         return -1;
     if ((e = config_setting_get_member(s, "noise")) && read_noise(c, e, &f->noise))
+        return -1;
+    /* F to this power: 0.5 a square root, -1 over F */
+    if ((e = config_setting_get_member(s, "exposure")) && peel_setting_get_ranged(c, e, -10, 10, &f->exposure))
         return -1;
     return 0;
 }
@@ -299,6 +306,14 @@ static int read_surface(PeelReader *c, config_setting_t *g, config_setting_t *de
                 s->paint.strength_crack_line = peel_setting_line(e);
                 s->paint.strength_crack_file = peel_setting_source(c, e);
             }
+            continue;
+        }
+        if (key->kind == PEEL_KEY_VEC3) {
+            double d[3] = {key->vec[0], key->vec[1], key->vec[2]};
+            if (e && peel_setting_get_vec(c, e, 3, key->min, key->max, 0, d))
+                return -1;
+            if (peel_key_set_direction(s, key, d))
+                return peel_reader_fail(c, e, "'%s' must be a direction [x, y, z], not of length 0", key->path);
             continue;
         }
         double v = key->def;
