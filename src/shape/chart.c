@@ -254,11 +254,11 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     }
     memcpy(c->pos, pos, sizeof *c->pos * 3 * (size_t)nv);
     if ((c->nt = peel_chart_unique_triangles(nt, tri, c->tri)) < 0) {
-        free(vw);
+        free(vw), free(rep);
         return chart_oom(c, err);
     }
     if (c->nt == 0) {
-        free(vw);
+        free(vw), free(rep);
         peel_chart_free(c);
         peel_error_set(err, NULL, 0, "the mesh has no triangles (each of its faces names one vertex twice)");
         return -1;
