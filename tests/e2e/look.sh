@@ -86,6 +86,24 @@ look_materials() {
     nonempty "$T/mat_$m.png"
   done
 }
+# mask_board DIR NAME FILL AREA [DECLARATION]: DIR/m.png, a 64 x 64 mask of
+# paint with AREA filled with FILL (oiiotool's --fill:color=V WxH+X+Y), and
+# DIR/NAME.pov, a unit board of it seen straight on, the paint white and
+# the base black, both lit by ambient alone (DECLARATION before peel.inc)
+mask_board() {
+  mkdir -p "$1"
+  oiiotool --pattern constant:color=1 64x64 1 "$3" "$4" -d uint16 -o "$1/m.png"
+  cat >"$1/$2.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+${5:-}
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "m.png", W, K) }
+POV
+}
 # a crack narrower than a mask pixel (a column of 30 % base) shows as a
 # hairline, darker than the paint beside it, with Peel_Edge's default; with
 # Peel_Edge = 0 (a crisp edge at one half) it vanishes
@@ -93,16 +111,7 @@ look_hairline() {
   require povray
   require oiiotool
   d=$T/hairline
-  mkdir -p "$d"
-  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0.7 1x64+32+0 -d uint16 -o "$d/m.png"
-  cat >"$d/hl.pov" <<'POV'
-#version 3.7;
-#include "peel.inc"
-camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(1, 1, "m.png", W, K) }
-POV
+  mask_board "$d" hl --fill:color=0.7 1x64+32+0
   (cd "$d" && povray -D +Ihl.pov +Ohl.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/hl.log" 2>&1 || fail "povray failed"
   (cd "$d" && povray -D +Ihl.pov +Ohl0.png +W64 +H64 -A Declare=Peel_Edge=0 +L"$top/povray" +L.) >"$d/hl0.log" 2>&1 ||
     fail "povray failed"
@@ -120,19 +129,8 @@ look_streaks() {
   require povray
   require oiiotool
   d=$T/streaks
-  mkdir -p "$d"
   # a bare square at columns 28-35, rows 20-27 (row 0 is the top)
-  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 8x8+28+20 -d uint16 -o "$d/m.png"
-  cat >"$d/st.pov" <<'POV'
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#declare Peel_Streak_Length = 0.3;
-#include "peel.inc"
-camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(1, 1, "m.png", W, K) }
-POV
+  mask_board "$d" st --fill:color=0 8x8+28+20 '#declare Peel_Streak_Length = 0.3;'
   for k in 0 1; do
     (cd "$d" && povray -D +Ist.pov +Ost$k.png +W64 +H64 -A Declare=Peel_Streaks=$k +L"$top/povray" +L.) >"$d/st$k.log" 2>&1 ||
       fail "povray failed"
