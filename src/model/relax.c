@@ -146,6 +146,7 @@ typedef struct {
     double dr;
     double strip;
     int across; /* seams crossed so far (march_cross) */
+    double cut; /* where along it the first seam was crossed (HUGE_VAL: none) */
 } March;
 
 /* The release direction and D_r of march m, and how far it reaches; 0
@@ -216,7 +217,8 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
         for (int sd = 0; sd < 2; sd++)
             g->loose[2 * (size_t)ci + sd] = 0, g->nloose[2 * (size_t)ci + sd] = 0;
     *seen = mark;
-    double shear = m->across ? 0 : 1 - d / m->dr; /* no paint loosened across a seam */
+    /* the paint is one film across a seam: it comes loose there too */
+    double shear = 1 - d / m->dr;
     if (m->pass == PASS_TENTATIVE) {
         if (c->detached == PEEL_CELL_ATTACHED && shears_off(c, &m->dir, shear))
             mark_fresh(s, ci);
@@ -231,11 +233,14 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
 /* The loose strip's edge found by the apply pass of march m, into the
  * cells of the strip: each side of a cell keeps the mean over the march
  * samples that found it loose (the mean: the furthest would grow with the
- * number of marches over a cell, so with the cell size). */
+ * number of marches over a cell, so with the cell size). Only the cells
+ * before the first seam it crossed: the adhesion widths are measured from
+ * the crack on its own side (peel_grid_attached_distance stops at the
+ * seam), and the straight way on past it is no longer the march's. */
 static void march_record_edge(PeelGrid *g, const March *m, double loose)
 {
-    double step = g->h * 0.5;
-    for (double gd = 0; gd < loose; gd += step) {
+    double step = g->h * 0.5, upto = fmin(loose, m->cut);
+    for (double gd = 0; gd < upto; gd += step) {
         int ci = peel_grid_cell_at(g, peel_v2_add(m->q, peel_v2_scale(m->r, gd)));
         if (ci < 0)
             break;
@@ -285,7 +290,8 @@ static int march_cross(const Sim *s, March *m, int from, double gd, double step)
     double gx = fmax(0, gd - 0.5 * step);
     m->q = peel_v2_sub(q2, peel_v2_scale(r2, gx));
     m->r = r2;
-    m->across++;
+    if (!m->across++)
+        m->cut = gx;
     return 1;
 }
 
@@ -309,7 +315,7 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
 {
     PeelGrid *g = s->g;
     double h = g->h, step = h * 0.5, sum = 0, reach;
-    March m = {.pass = pass, .side = side, .q = q, .r = r};
+    March m = {.pass = pass, .side = side, .q = q, .r = r, .cut = HUGE_VAL};
     if (!march_begin(s, &m, &reach))
         return 0;
     /* run: the distance through paint not detached before this crack; the
@@ -326,7 +332,6 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
             if (off && from >= 0 && march_cross(s, &m, from, gd, step)) {
                 ci = peel_grid_cell_at(g, peel_v2_add(m.q, peel_v2_scale(m.r, gd)));
                 off = ci < 0 || peel_grid_off_chart(g, ci);
-                open = 0; /* the loose strip ends at the seam */
             }
             from = off ? -1 : ci;
         }
@@ -368,7 +373,7 @@ static double march(Sim *s, int pass, int side, PeelVec2 q, PeelVec2 r, double *
     if (pass == PASS_TENTATIVE)
         *edge = loose;
     else {
-        /* the loose strip lies before any seam the march crossed */
+        /* recorded along the march's first leg, before any seam */
         m.q = q, m.r = r;
         march_record_edge(g, &m, loose);
     }

@@ -289,7 +289,9 @@ double peel_chart_bytes(const PeelChart *c)
 {
     double per_vertex = (3 + 3 + 2 + 1) * sizeof(double), per_tri = 3 * sizeof(int) + 4 * sizeof(double);
     double buckets = ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
-    return sizeof *c + per_vertex * c->nv + per_tri * c->nt + buckets + (double)c->n_seams * 5 * sizeof(int);
+    double seams = (double)c->n_seams * 5 * sizeof(int) + ((double)c->sgx * c->sgy + 1) * sizeof(int) +
+                   (c->seam_bucket ? (double)c->seam_bucket[(size_t)c->sgx * c->sgy] : 0) * sizeof(int);
+    return sizeof *c + per_vertex * c->nv + per_tri * c->nt + buckets + seams;
 }
 
 void peel_chart_free(PeelChart *c)
@@ -305,5 +307,7 @@ void peel_chart_free(PeelChart *c)
     free(c->bucket_tri);
     free(c->seam);
     free(c->seam_to);
+    free(c->seam_bucket);
+    free(c->seam_bucket_s);
     memset(c, 0, sizeof *c);
 }

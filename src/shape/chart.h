@@ -59,6 +59,12 @@ typedef struct PeelChart {
     int n_seams;
     int *seam;
     int *seam_to;
+    /* seam lookup: a grid of sgx x sgy buckets of sgw x sgh over the box,
+     * each the seams whose box meets it (u wraps round a closing chart) */
+    int sgx, sgy;
+    double sgw, sgh;
+    int *seam_bucket; /* sgx * sgy + 1 starts into seam_bucket_s */
+    int *seam_bucket_s;
     /* point location: a grid of buckets over the box, each its triangles */
     int gx, gy;
     double gw, gh;

@@ -16,6 +16,20 @@ typedef struct PeelKeyed {
 
 int peel_keyed_cmp(const void *a, const void *b);
 
+/* A point of the object in its cell of a grid of side h (q), and an index
+ * (i); sorted by cell, then index (peel_place_cmp, for qsort), the points
+ * near a place are found among those of the cells about it
+ * (chart_weld.c: twin vertices; chart_seam.c: partner edges). */
+typedef struct PeelPlace {
+    long long q[3];
+    int i;
+} PeelPlace;
+
+int peel_place_cmp(const void *a, const void *b);
+void peel_place_at(PeelPlace *p, const double x[3], double h, int i);
+/* The first of the n sorted places in cell q or after it. */
+int peel_place_first(const PeelPlace *p, int n, const long long q[3]);
+
 /* Triangle t's derivatives of position along surface u and v. Returns the
  * signed uv area (surface units), 0 for a degenerate one. */
 double peel_chart_jacobian(const PeelChart *c, int t, double du[3], double dv[3]);

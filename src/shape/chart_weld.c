@@ -10,20 +10,20 @@
 #include "shape/chart_impl.h"
 #include "core/alloc.h"
 
-/* A vertex in its cell of a grid of side 4 eps: two points within eps of
- * each other are in one cell or in two neighbouring ones. */
-typedef struct {
-    long long q[3];
-    int i;
-} Cell;
-
-static int cell_cmp(const void *a, const void *b)
+int peel_place_cmp(const void *a, const void *b)
 {
-    const Cell *x = a, *y = b;
+    const PeelPlace *x = a, *y = b;
     for (int k = 0; k < 3; k++)
         if (x->q[k] != y->q[k])
             return x->q[k] < y->q[k] ? -1 : 1;
     return (x->i > y->i) - (x->i < y->i);
+}
+
+void peel_place_at(PeelPlace *p, const double x[3], double h, int i)
+{
+    p->i = i;
+    for (int k = 0; k < 3; k++)
+        p->q[k] = (long long)fmax(-1e18, fmin(1e18, floor(x[k] / h)));
 }
 
 /* The root of i's class (path halving). */
@@ -42,14 +42,13 @@ static void uf_join(int *parent, int i, int j)
         parent[i > j ? i : j] = i < j ? i : j;
 }
 
-/* The first of the n sorted cells at q or after it. */
-static int cell_first(const Cell *cell, int n, const long long q[3])
+int peel_place_first(const PeelPlace *p, int n, const long long q[3])
 {
     int lo = 0, hi = n;
-    Cell key = {{q[0], q[1], q[2]}, -1};
+    PeelPlace key = {{q[0], q[1], q[2]}, -1};
     while (lo < hi) {
         int mid = lo + (hi - lo) / 2;
-        if (cell_cmp(&cell[mid], &key) < 0)
+        if (peel_place_cmp(&p[mid], &key) < 0)
             lo = mid + 1;
         else
             hi = mid;
@@ -58,10 +57,10 @@ static int cell_first(const Cell *cell, int n, const long long q[3])
 }
 
 /* Joins in rep the vertices within eps of vertex cell[k].i in the cell q. */
-static void join_in_cell(const PeelChart *c, const Cell *cell, int n, int k, const long long q[3], double eps, int *rep)
+static void join_in_cell(const PeelChart *c, const PeelPlace *cell, int n, int k, const long long q[3], double eps, int *rep)
 {
     int i = cell[k].i;
-    for (int m = cell_first(cell, n, q); m < n && !memcmp(cell[m].q, q, sizeof cell[m].q); m++) {
+    for (int m = peel_place_first(cell, n, q); m < n && !memcmp(cell[m].q, q, sizeof cell[m].q); m++) {
         double d[3];
         peel_v3_sub(&c->pos[3 * (size_t)i], &c->pos[3 * (size_t)cell[m].i], d);
         if (cell[m].i != i && sqrt(peel_v3_dot(d, d)) <= eps)
@@ -71,17 +70,17 @@ static void join_in_cell(const PeelChart *c, const Cell *cell, int n, int k, con
 
 int peel_chart_weld(const PeelChart *c, double eps, int *rep)
 {
-    Cell *cell = malloc(sizeof *cell * (size_t)c->nv);
+    /* cells of side 4 eps: two points within eps of each other are in one
+     * cell or in two neighbouring ones */
+    PeelPlace *cell = malloc(sizeof *cell * (size_t)c->nv);
     if (!cell)
         return -1;
     double h = 4 * eps > 0 ? 4 * eps : 1;
     for (int i = 0; i < c->nv; i++) {
         rep[i] = i;
-        cell[i].i = i;
-        for (int k = 0; k < 3; k++)
-            cell[i].q[k] = (long long)fmax(-1e18, fmin(1e18, floor(c->pos[3 * (size_t)i + k] / h)));
+        peel_place_at(&cell[i], &c->pos[3 * (size_t)i], h, i);
     }
-    qsort(cell, (size_t)c->nv, sizeof *cell, cell_cmp);
+    qsort(cell, (size_t)c->nv, sizeof *cell, peel_place_cmp);
     for (int k = 0; k < c->nv; k++) {
         /* a neighbouring cell only along an axis where the point is within
          * eps of the cell's side (mostly none: its own cell alone) */
