@@ -251,32 +251,61 @@ Test(exposure, an_exposure_map_moves_the_damage_where_it_is_dark)
               len[0][0], len[0][1]);
 }
 
+/* A scene's first surface and its exposure's parts, cell by cell. */
+typedef struct {
+    PeelScene scene;
+    const PeelSurfaceDef *def;
+    int nx, ny;
+    double *F;
+    PeelExposureParts *pt;
+} Parts;
+
+static void parts_of(const char *text, Parts *x)
+{
+    PeelError err = {{0}};
+    cr_assert_eq(load_text(text, &x->scene, &err, NULL, 0), 0, "%s", err.msg);
+    x->def = &x->scene.surfaces[0];
+    x->nx = (int)ceil(x->def->width / x->def->cell_size - 1e-9);
+    x->ny = (int)ceil(x->def->height / x->def->cell_size - 1e-9);
+    cr_assert_eq(peel_exposure_cells(x->def, x->nx, x->ny, x->def->cell_size, &x->F, &x->pt, &err), 0, "%s", err.msg);
+}
+
+static void parts_free(Parts *x)
+{
+    free(x->F);
+    free(x->pt);
+    peel_scene_clear(&x->scene);
+}
+
+/* Whether cell (i, j) lies on the chart's paint, and its centre on the
+ * object p. */
+static int parts_cell(const Parts *x, int i, int j, double p[3])
+{
+    double b[3], u = (i + 0.5) * x->def->cell_size, v = (j + 0.5) * x->def->cell_size;
+    if (peel_chart_locate(x->def->chart, u, v, 1, b) < 0)
+        return 0;
+    peel_chart_point(x->def->chart, (double[3]){u, v, 0}, p);
+    return 1;
+}
+
 /* The parts on a box's chart, by where each cell lies on the box: the
  * edge part near every one of its twelve edges (those the chart joins,
  * creases; those it does not, seams whose faces meet at 90 degrees) and
  * nowhere else; run-off just below the top's edges on the sides only. */
 Test(exposure, a_boxs_parts_follow_its_edges_and_its_ledges)
 {
-    PeelScene scene;
-    PeelError err = {{0}};
-    cr_assert_eq(load_text("surfaces = ({ shape = { type = \"box\"; size = [0.2, 0.15, 0.16]; }; cell_size = 0.004;"
-                           " exposure = { edges = 1.0; edge_dist = 0.02; run_off = 1.0; reach = 0.05; }; });",
-                           &scene, &err, NULL, 0),
-                 0, "%s", err.msg);
-    const PeelSurfaceDef *def = &scene.surfaces[0];
-    int nx = (int)ceil(def->width / def->cell_size - 1e-9), ny = (int)ceil(def->height / def->cell_size - 1e-9);
-    double *F;
-    PeelExposureParts *pt;
-    cr_assert_eq(peel_exposure_cells(def, nx, ny, def->cell_size, &F, &pt, &err), 0, "%s", err.msg);
+    Parts x;
+    parts_of("surfaces = ({ shape = { type = \"box\"; size = [0.2, 0.15, 0.16]; }; cell_size = 0.004;"
+             " exposure = { edges = 1.0; edge_dist = 0.02; run_off = 1.0; reach = 0.05; }; });",
+             &x);
     int bad_edge = 0, bad_mid = 0, bad_run = 0, n = 0;
-    for (int j = 0; j < ny; j++)
-        for (int i = 0; i < nx; i++) {
-            double b[3], p[3], u = (i + 0.5) * def->cell_size, v = (j + 0.5) * def->cell_size, e;
-            if (peel_chart_locate(def->chart, u, v, 1, b) < 0)
+    for (int j = 0; j < x.ny; j++)
+        for (int i = 0; i < x.nx; i++) {
+            double p[3], e;
+            if (!parts_cell(&x, i, j, p))
                 continue;
-            peel_chart_point(def->chart, (double[3]){u, v, 0}, p);
             int face = box_face(p, &e, NULL);
-            const PeelExposureParts *q = &pt[j * nx + i];
+            const PeelExposureParts *q = &x.pt[j * x.nx + i];
             n++;
             bad_edge += e < 0.004 && q->edge < 0.7f;
             bad_mid += e > 0.025 && q->edge > 0;
@@ -292,9 +321,7 @@ Test(exposure, a_boxs_parts_follow_its_edges_and_its_ledges)
     cr_expect(bad_edge < n / 200, "%d cells by an edge without its edge part", bad_edge);
     cr_expect(bad_mid == 0, "%d cells far from every edge with an edge part", bad_mid);
     cr_expect(bad_run < n / 200, "%d cells with the wrong run-off", bad_run);
-    free(F);
-    free(pt);
-    peel_scene_clear(&scene);
+    parts_free(&x);
 }
 
 /* --print-scene: the group and each field's response where exposure is
@@ -348,4 +375,111 @@ Test(exposure, off_is_no_exposure_and_a_map_of_one_changes_no_cell)
     cr_expect(memcmp(g0->cells, g1->cells, n * sizeof *g0->cells) == 0);
     peel_grid_destroy(g0);
     peel_grid_destroy(g1);
+}
+
+/* ---- corners, and run-off across a mesh's uv seam ---- */
+
+Test(exposure, a_boxs_corners_are_weaker_than_its_edges)
+{
+    /* within edge_dist of two edges of a face (a corner), the edge part
+     * is the two edges' together: over 1 where both lie within half of
+     * it; beside one edge only, at most 1 (before: the nearest edge's
+     * alone, at most 1 everywhere) */
+    Parts x;
+    parts_of("surfaces = ({ shape = { type = \"box\"; size = [0.2, 0.15, 0.16]; }; cell_size = 0.004;"
+             " exposure = { edges = 1.0; edge_dist = 0.02; }; });",
+             &x);
+    int corner = 0, bad_corner = 0, side = 0, bad_side = 0;
+    double corner_e = 0, side_e = 0;
+    for (int j = 0; j < x.ny; j++)
+        for (int i = 0; i < x.nx; i++) {
+            double p[3], e;
+            if (!parts_cell(&x, i, j, p))
+                continue;
+            int face = box_face(p, &e, NULL), k1 = (face / 2 + 1) % 3, k2 = (face / 2 + 2) % 3;
+            double d1 = fmin(p[k1], BOX[k1] - p[k1]), d2 = fmin(p[k2], BOX[k2] - p[k2]);
+            double near = fmin(d1, d2), far = fmax(d1, d2);
+            const PeelExposureParts *q = &x.pt[j * x.nx + i];
+            if (near > 0.002 && far < 0.008) {
+                corner++, corner_e += q->edge;
+                bad_corner += q->edge < 1.2f;
+            } else if (near > 0.002 && near < 0.008 && far > 0.03) {
+                side++, side_e += q->edge;
+                bad_side += q->edge > 1.0f;
+            }
+        }
+    cr_assert(corner > 50 && side > 500, "%d corner cells, %d side cells", corner, side);
+    /* 0 of 58 under 1.2, their mean 1.55 (before: 58 of 58, 0.82) */
+    cr_expect(bad_corner < corner / 20, "%d of %d corner cells with an edge part under 1.2 (mean %.2f)", bad_corner, corner,
+              corner_e / corner);
+    cr_expect(bad_side == 0, "%d of %d cells beside one edge with an edge part over 1 (mean %.2f)", bad_side, side,
+              side_e / side);
+    parts_free(&x);
+}
+
+/* An upright board 0.2 x 0.2 m (x right, y up) of 20 x 20 quads, as one
+ * strip of uvs or (split) its lower and upper halves side by side in uv
+ * (a seam across its middle, the faces either side one plane), written
+ * to NAME. */
+static void board_obj(const char *name, int split)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", tmp_dir(), name);
+    FILE *f = fopen(path, "w");
+    cr_assert(f);
+    for (int j = 0; j <= 20; j++)
+        for (int i = 0; i <= 20; i++)
+            fprintf(f, "v %g %g 0\n", 0.01 * i, 0.01 * j);
+    /* uvs of a row of vertices: j, and the upper half's own copy of row 10 */
+    for (int j = 0; j <= 21; j++)
+        for (int i = 0; i <= 20; i++) {
+            int row = j <= 10 ? j : j - 1, upper = split && j > 10;
+            fprintf(f, "vt %g %g\n", 0.01 * i + (upper ? 0.3 : 0), 0.01 * row - (upper ? 0.1 : 0));
+        }
+    for (int j = 0; j < 20; j++)
+        for (int i = 0; i < 20; i++) {
+            int v0 = j * 21 + i + 1, t0 = (j < 10 ? j : j + 1) * 21 + i + 1;
+            fprintf(f, "f %d/%d %d/%d %d/%d %d/%d\n", v0, t0, v0 + 1, t0 + 1, v0 + 22, t0 + 22, v0 + 21, t0 + 21);
+        }
+    fclose(f);
+}
+
+/* The run-off part of every cell of the board on the paint against its
+ * height (0.2 m less its drop below the top border, the ledge). */
+static void board_run(const char *name, int split, double *bad, int *n)
+{
+    board_obj(name, split);
+    char text[512];
+    snprintf(text, sizeof text,
+             "surfaces = ({ shape = { type = \"mesh\"; file = \"%s\"; }; cell_size = 0.004;"
+             " exposure = { run_off = 1.0; reach = 0.15; down = [0.0, -1.0, 0.0]; }; });",
+             name);
+    Parts x;
+    parts_of(text, &x);
+    *bad = 0, *n = 0;
+    for (int j = 0; j < x.ny; j++)
+        for (int i = 0; i < x.nx; i++) {
+            double p[3];
+            if (!parts_cell(&x, i, j, p))
+                continue;
+            double drop = 0.2 - p[1], want = fmax(0, 1 - drop / 0.15);
+            (*n)++;
+            *bad += fabs(x.pt[j * x.nx + i].run - want) > 0.08; /* two cells of the reach */
+        }
+    parts_free(&x);
+}
+
+Test(exposure, run_off_goes_on_across_a_meshs_uv_seam)
+{
+    /* the rain from the top border runs down over a seam whose faces are
+     * one as over a line of cells: the board split in two strips of uvs
+     * has the run-off of the board as one (before: none below the seam,
+     * 0.1 to 0.15 m below the top) */
+    double bad[2];
+    int n[2];
+    board_run("board_one.obj", 0, &bad[0], &n[0]);
+    board_run("board_two.obj", 1, &bad[1], &n[1]);
+    cr_assert(n[0] > 2000 && n[1] > 2000, "%d and %d cells", n[0], n[1]);
+    cr_expect(bad[0] < 0.01 * n[0], "one strip: %.0f of %d cells off the run-off of their drop", bad[0], n[0]);
+    cr_expect(bad[1] < 0.01 * n[1], "split at a seam: %.0f of %d cells off the run-off of their drop", bad[1], n[1]);
 }

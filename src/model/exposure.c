@@ -30,6 +30,8 @@ typedef struct {
     float *up;       /* 2 a cell: the way up the paint on the chart, times its steepness */
     uint8_t *out;    /* off the chart */
     uint8_t *edge;   /* bit k: the step STEP[k] crosses an edge */
+    float *lab;      /* 6 a cell by an edge: which edges its steps cross (edge_label),
+                      * the first and another one distinct from it (0, 0, 0: none) */
 } Cells;
 
 static double v3_dot_f(const float *a, const float *b) { return (double)a[0] * b[0] + (double)a[1] * b[1] + (double)a[2] * b[2]; }
@@ -137,30 +139,88 @@ static int neighbour(const Cells *x, int i, int j, int di, int dj)
     return ii < 0 || jj < 0 ? -1 : jj * x->nx + ii;
 }
 
+/* An edge's label, so that the two edges at a corner are told apart:
+ * the way its line runs on the object (the cross product of the faces'
+ * normals either side of it, or of the face's and the way out of the
+ * paint at a free border), the same from either side up to its sense.
+ * Two labels are of one edge within 45 degrees of each other. */
+#define EDGE_SAME 0.70710678
+
+static int labels_distinct(const float *a, const float *b) { return fabs(v3_dot_f(a, b)) < EDGE_SAME; }
+
+/* The label of the edge between the face of normal a and b (or the way
+ * out of the paint b), into lab. */
+static void edge_label(const float *a, const double b[3], float lab[3])
+{
+    double n[3] = {a[0], a[1], a[2]}, l[3];
+    peel_v3_cross(n, b, l);
+    peel_v3_norm(l);
+    for (int k = 0; k < 3; k++)
+        lab[k] = (float)l[k];
+}
+
+/* The label of a free border from cell (i, j) towards (di, dj): the way
+ * on the object there, the map's point (a chart's nearest triangle's,
+ * carried on) less the cell's. */
+static void border_label(const Cells *x, int i, int j, int di, int dj, float lab[3])
+{
+    double uvh[3] = {(i + 0.5 + di) * x->h, (j + 0.5 + dj) * x->h, 0}, p[3], d[3];
+    peel_map_point(&x->map, uvh, p);
+    size_t c = (size_t)j * x->nx + i;
+    for (int k = 0; k < 3; k++)
+        d[k] = p[k] - x->pos[3 * c + k];
+    edge_label(&x->face[3 * c], d, lab);
+}
+
 /* Whether the step from cell (i, j) by (di, dj) crosses an edge: to a
  * neighbour on the paint, where the faces meet at more than the crease
  * angle; off the paint, a free border unless it is a seam, and then
- * where the faces across it meet at more than that. */
-static int step_crosses(const Cells *x, int i, int j, int di, int dj)
+ * where the faces across it meet at more than that. lab: the edge's
+ * label when it does; *border: 1 for a free border. */
+static int step_crosses(const Cells *x, int i, int j, int di, int dj, float lab[3], int *border)
 {
     int c = j * x->nx + i, n = neighbour(x, i, j, di, dj);
-    if (n >= 0 && !x->out[n])
-        return v3_dot_f(&x->face[3 * (size_t)c], &x->face[3 * (size_t)n]) < x->cos_crease;
-    if (!x->chart || !x->chart->n_seams)
+    *border = 0;
+    if (n >= 0 && !x->out[n]) {
+        const float *fn = &x->face[3 * (size_t)n];
+        if (!(v3_dot_f(&x->face[3 * (size_t)c], fn) < x->cos_crease))
+            return 0;
+        edge_label(&x->face[3 * (size_t)c], (const double[3]){fn[0], fn[1], fn[2]}, lab);
         return 1;
+    }
     PeelVec2 p = peel_v2((i + 0.5) * x->h, (j + 0.5) * x->h), q, qd;
-    if (!peel_chart_cross_seam(x->chart, p, peel_v2_norm(peel_v2(di, dj)), 1.5 * x->h, &q, &qd))
-        return 1;
     double b[3], f[3], eh[3];
-    int t = peel_chart_locate(x->chart, q.x, q.y, 0, b);
-    if (t < 0)
+    int t = -1;
+    if (x->chart && x->chart->n_seams && peel_chart_cross_seam(x->chart, p, peel_v2_norm(peel_v2(di, dj)), 1.5 * x->h, &q, &qd))
+        t = peel_chart_locate(x->chart, q.x, q.y, 0, b);
+    if (t < 0) {
+        border_label(x, i, j, di, dj, lab);
+        *border = 1;
         return 1;
+    }
     chart_normal(x->chart, t, b, eh);
     face_normal(x->chart, t, eh, f);
     float ff[3] = {(float)f[0], (float)f[1], (float)f[2]};
-    return v3_dot_f(&x->face[3 * (size_t)c], ff) < x->cos_crease;
+    if (!(v3_dot_f(&x->face[3 * (size_t)c], ff) < x->cos_crease))
+        return 0;
+    edge_label(&x->face[3 * (size_t)c], f, lab);
+    return 1;
 }
 
+/* Keeps label lab among cell c's two (the first, and another distinct
+ * from it). */
+static void keep_label(float *l, int any, const float lab[3])
+{
+    if (!any)
+        memcpy(l, lab, 3 * sizeof *l);
+    else if (l[3] == 0 && l[4] == 0 && l[5] == 0 && labels_distinct(l, lab))
+        memcpy(l + 3, lab, 3 * sizeof *l);
+}
+
+/* Each cell's edge steps, and the labels of the edges they cross: a free
+ * border's from the steps along an axis (a diagonal step off the paint
+ * leaves it across one border or two, at about 45 degrees to either)
+ * unless the cell has no other. */
 static void mark_edges(Cells *x)
 {
     for (int j = 0; j < x->ny; j++)
@@ -168,38 +228,91 @@ static void mark_edges(Cells *x)
             size_t c = (size_t)j * x->nx + i;
             if (x->out[c])
                 continue;
-            for (int k = 0; k < 8; k++)
-                if (step_crosses(x, i, j, STEP[k][0], STEP[k][1]))
-                    x->edge[c] |= (uint8_t)(1u << k);
+            float *l = &x->lab[6 * c], diag[3];
+            int any = 0, has_diag = 0;
+            for (int k = 0; k < 8; k++) {
+                float lab[3];
+                int border;
+                if (!step_crosses(x, i, j, STEP[k][0], STEP[k][1], lab, &border))
+                    continue;
+                x->edge[c] |= (uint8_t)(1u << k);
+                if (border && k % 2) {
+                    if (!has_diag)
+                        memcpy(diag, lab, sizeof diag), has_diag = 1;
+                    continue;
+                }
+                keep_label(l, any, lab);
+                any = 1;
+            }
+            if (!any && has_diag)
+                keep_label(l, 0, diag);
         }
 }
 
-/* Each cell's distance to the nearest edge, in cells from its centre to
+/* A cell's nearest edge (d[0], its label l[0]) and the nearest other
+ * one (d[1], l[1]: an edge whose label is distinct from the nearest's, a
+ * corner's second edge), in cells. */
+typedef struct {
+    float d[2];
+    float l[2][3];
+} Near;
+
+/* Offers cell n an edge at distance d of label l (the nearest kept as a
+ * plain transform keeps it; the other, the nearest of a label distinct
+ * from the nearest's). */
+static void near_offer(Near *n, float d, const float *l)
+{
+    if (d < n->d[0]) {
+        if (labels_distinct(l, n->l[0])) {
+            n->d[1] = n->d[0];
+            memcpy(n->l[1], n->l[0], sizeof n->l[1]);
+        }
+        n->d[0] = d;
+        memcpy(n->l[0], l, sizeof n->l[0]);
+    } else if (d < n->d[1] && labels_distinct(l, n->l[0])) {
+        n->d[1] = d;
+        memcpy(n->l[1], l, sizeof n->l[1]);
+    }
+}
+
+/* Each cell's distance to the nearest edge (d) and to the nearest other
+ * edge (d2: at a corner, its second edge), in cells from its centre to
  * the edge's line (half a cell beyond an edge cell's centre): a chamfer
- * transform in two passes over the grid (steps 1 and sqrt 2). */
-static void edge_distance(const Cells *x, float *d)
+ * transform in two passes over the grid (steps 1 and sqrt 2) that carries
+ * each edge's label. */
+static void edge_distance(const Cells *x, Near *nr, float *d, float *d2)
 {
     size_t n = (size_t)x->nx * x->ny;
-    for (size_t c = 0; c < n; c++)
-        d[c] = x->edge[c] ? 0.5f : FLT_MAX;
+    for (size_t c = 0; c < n; c++) {
+        const float *l = &x->lab[6 * c];
+        nr[c].d[0] = x->edge[c] ? 0.5f : FLT_MAX;
+        nr[c].d[1] = x->edge[c] && (l[3] != 0 || l[4] != 0 || l[5] != 0) ? 0.5f : FLT_MAX;
+        memcpy(nr[c].l[0], l, sizeof nr[c].l[0]);
+        memcpy(nr[c].l[1], l + 3, sizeof nr[c].l[1]);
+    }
     for (int pass = 0; pass < 2; pass++) {
         int s = pass ? -1 : 1;
         for (int jj = 0; jj < x->ny; jj++) {
             int j = pass ? x->ny - 1 - jj : jj;
             for (int ii = 0; ii < x->nx; ii++) {
                 int i = pass ? x->nx - 1 - ii : ii;
-                float *dc = &d[(size_t)j * x->nx + i];
+                Near *nc = &nr[(size_t)j * x->nx + i];
                 /* the four neighbours this pass has been through */
                 const int back[4][2] = {{-s, 0}, {-s, -s}, {0, -s}, {s, -s}};
                 for (int k = 0; k < 4; k++) {
                     int m = neighbour(x, i, j, back[k][0], back[k][1]);
                     float w = back[k][0] && back[k][1] ? 1.41421356f : 1.0f;
-                    if (m >= 0 && d[m] + w < *dc)
-                        *dc = d[m] + w;
+                    if (m < 0)
+                        continue;
+                    for (int q = 0; q < 2; q++)
+                        if (nr[m].d[q] < FLT_MAX)
+                            near_offer(nc, nr[m].d[q] + w, nr[m].l[q]);
                 }
             }
         }
     }
+    for (size_t c = 0; c < n; c++)
+        d[c] = nr[c].d[0], d2[c] = nr[c].d[1];
 }
 
 /* The way the distance to the nearest edge grows at cell (i, j), as an
@@ -215,6 +328,30 @@ static double edge_way(const Cells *x, const float *dist, int i, int j)
         g[axis] = hi - lo;
     }
     return atan2(g[1], g[0]);
+}
+
+/* The march of ledge_above reaching the chart's edge from cell (ci, cj)
+ * along (au, av) (unit, in cells): across a seam whose faces are one (a
+ * sharp seam is an edge, found before), it goes on from the matching
+ * point of the other side, its way turned as the seam turns it (as a
+ * relaxation march does). Returns 1 with the march moved (*fu, *fv, the
+ * cells), or 0 when no seam is there. */
+static int ledge_cross(const Cells *x, int *ci, int *cj, int *pi, int *pj, double *fu, double *fv, double *au,
+                       double *av)
+{
+    PeelVec2 q, qd, p = peel_v2((*ci + 0.5) * x->h, (*cj + 0.5) * x->h);
+    if (!x->chart || !x->chart->n_seams ||
+        !peel_chart_cross_seam(x->chart, p, peel_v2(*au, *av), 1.5 * x->h, &q, &qd))
+        return 0;
+    int ni = (int)floor(q.x / x->h), nj = (int)floor(q.y / x->h);
+    int m = neighbour(x, ni, nj, 0, 0);
+    if (m < 0 || x->out[m])
+        return 0;
+    *fu = q.x / x->h, *fv = q.y / x->h;
+    *pi = ni, *pj = nj;
+    *ci = m % x->nx, *cj = m / x->nx;
+    *au = qd.x, *av = qd.y;
+    return 1;
 }
 
 /* How far up the surface from cell (i, j) the paint goes before a ledge
@@ -235,7 +372,7 @@ static double ledge_above(const Cells *x, int i, int j)
      * each way), in cells: unwrapped (pi, pj) and on the grid (ci, cj) */
     static const int BIT[3][3] = {{5, 4, 3}, {6, -1, 2}, {7, 0, 1}}; /* [di + 1][dj + 1]: STEP's */
     double fu = i + 0.5, fv = j + 0.5;
-    int pi = i, pj = j, ci = i, cj = j, steps = (int)ceil(e->reach / x->h);
+    int pi = i, pj = j, ci = i, cj = j, steps = (int)ceil(e->reach / x->h), seams = 0;
     for (int k = 1; k <= steps; k++) {
         fu += au, fv += av;
         int ni = (int)floor(fu), nj = (int)floor(fv);
@@ -246,15 +383,20 @@ static double ledge_above(const Cells *x, int i, int j)
         if (x->edge[(size_t)cj * x->nx + ci] & (1u << BIT[di + 1][dj + 1]))
             return (k - 0.5) * x->h;
         int m = neighbour(x, ci, cj, di, dj);
-        if (m < 0 || x->out[m])
-            return -1; /* a seam whose faces are one: the way goes on, past where the grid sees */
+        if (m < 0 || x->out[m]) {
+            /* a seam whose faces are one: the way goes on across it (at
+             * most two, a cube's corner) */
+            if (seams++ < 2 && ledge_cross(x, &ci, &cj, &pi, &pj, &fu, &fv, &au, &av))
+                continue;
+            return -1;
+        }
         ci = m % x->nx, cj = m / x->nx;
     }
     return -1;
 }
 
 /* The parts of every cell on the paint (those of the strengths asked for). */
-static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
+static void fill_parts(const Cells *x, const float *dist, const float *dist2, PeelExposureParts *pt)
 {
     const PeelExposureDef *e = &x->def->exposure;
     size_t n = (size_t)x->nx * x->ny;
@@ -277,7 +419,10 @@ static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
             pt[c].low = (float)(low * low);
             pt[c].sun = (float)fmax(0, nr[0] * e->sun_dir[0] + nr[1] * e->sun_dir[1] + nr[2] * e->sun_dir[2]);
             if (dist) {
-                pt[c].edge = (float)fmax(0, 1 - dist[c] * x->h / e->edge_dist);
+                /* a corner's second edge adds its own (within edge_dist
+                 * of two edges, the paint is weaker than by one) */
+                double e1 = fmax(0, 1 - dist[c] * x->h / e->edge_dist), e2 = fmax(0, 1 - dist2[c] * x->h / e->edge_dist);
+                pt[c].edge = (float)(e1 + e2);
                 pt[c].across = pt[c].edge > 0 ? (float)edge_way(x, dist, i, j) : 0;
             }
             if (e->run_off > 0) {
@@ -324,6 +469,7 @@ static void cells_free(Cells *x)
     free(x->up);
     free(x->out);
     free(x->edge);
+    free(x->lab);
 }
 
 int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, double **F,
@@ -345,13 +491,16 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     x.up = calloc(2 * n, sizeof *x.up);
     x.out = calloc(n, 1);
     x.edge = calloc(n, 1);
+    x.lab = calloc(6 * n, sizeof *x.lab);
     int near = e->edges > 0 || e->run_off > 0;
-    float *dist = e->edges > 0 ? malloc(sizeof *dist * n) : NULL;
+    float *dist = e->edges > 0 ? malloc(sizeof *dist * 2 * n) : NULL;
+    Near *nr = e->edges > 0 ? malloc(sizeof *nr * n) : NULL;
     PeelExposureParts *pt = malloc(sizeof *pt * n);
     double *f = malloc(sizeof *f * PEEL_EXPOSURE_STRIDE * n);
-    if (!x.pos || !x.nrm || !x.face || !x.up || !x.out || !x.edge || (e->edges > 0 && !dist) || !pt || !f) {
+    if (!x.pos || !x.nrm || !x.face || !x.up || !x.out || !x.edge || !x.lab || (e->edges > 0 && (!dist || !nr)) || !pt ||
+        !f) {
         cells_free(&x);
-        free(dist), free(pt), free(f);
+        free(dist), free(nr), free(pt), free(f);
         peel_error_set(err, NULL, 0, "out of memory for the exposure of %d x %d cells", nx, ny);
         return -1;
     }
@@ -359,11 +508,12 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     if (near)
         mark_edges(&x);
     if (dist)
-        edge_distance(&x, dist);
-    fill_parts(&x, dist, pt);
+        edge_distance(&x, nr, dist, dist + n);
+    fill_parts(&x, dist, dist ? dist + n : NULL, pt);
     combine(def, nx, ny, h, x.out, pt, f);
     cells_free(&x);
     free(dist);
+    free(nr);
     if (parts)
         *parts = pt;
     else

@@ -9,12 +9,14 @@
 #include "core/base.h"
 #include "scene/scene.h"
 
-/* The parts of a cell's exposure before their strengths: each in [0, 1]. */
+/* The parts of a cell's exposure before their strengths: each in [0, 1],
+ * but the edge part, in [0, 2] (a corner's two edges). */
 typedef struct PeelExposureParts {
     float low;    /* g: how low the cell lies on the surface, squared (1: the lowest) */
     float run;    /* r: 1 - its drop below the ledge above it / reach (0: none within reach) */
     float sun;    /* s: cos of the angle between its normal and the sun (0: facing away) */
-    float edge;   /* e: 1 - its distance to the nearest edge / edge_dist (0: farther) */
+    float edge;   /* e: 1 - its distance to the nearest edge / edge_dist (0: farther), plus the
+                   * same of the nearest other edge (a corner's second: its label distinct) */
     float across; /* radians: the way to (or from) the nearest edge, on the surface */
 } PeelExposureParts;
 
