@@ -18,6 +18,15 @@
 /* the eight steps to a neighbour, bit k of a cell's edge mask */
 static const int STEP[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
 
+/* A cell's nearest edge (d[0], its label l[0]) and the nearest other
+ * one (d[1], l[1]: an edge whose label is distinct from the nearest's, a
+ * corner's second edge), in cells; a label (edge_label) in 127ths, all 0
+ * for none: 16 bytes a cell. */
+typedef struct Near {
+    float d[2];
+    int8_t l[2][3];
+} Near;
+
 typedef struct {
     const PeelSurfaceDef *def;
     const PeelChart *chart;
@@ -30,8 +39,7 @@ typedef struct {
     float *up;       /* 2 a cell: the way up the paint on the chart, times its steepness */
     uint8_t *out;    /* off the chart */
     uint8_t *edge;   /* bit k: the step STEP[k] crosses an edge */
-    float *lab;      /* 6 a cell by an edge: which edges its steps cross (edge_label),
-                      * the first and another one distinct from it (0, 0, 0: none) */
+    struct Near *near; /* a cell's edges, when the edge part is asked for (edge_distance) */
 } Cells;
 
 static double v3_dot_f(const float *a, const float *b) { return (double)a[0] * b[0] + (double)a[1] * b[1] + (double)a[2] * b[2]; }
@@ -146,23 +154,29 @@ static int neighbour(const Cells *x, int i, int j, int di, int dj)
  * Two labels are of one edge within 45 degrees of each other. */
 #define EDGE_SAME 0.70710678
 
-static int labels_distinct(const float *a, const float *b) { return fabs(v3_dot_f(a, b)) < EDGE_SAME; }
+static int labels_distinct(const int8_t *a, const int8_t *b)
+{
+    double ab = 0, aa = 0, bb = 0;
+    for (int k = 0; k < 3; k++)
+        ab += a[k] * b[k], aa += a[k] * a[k], bb += b[k] * b[k];
+    return ab * ab < EDGE_SAME * EDGE_SAME * aa * bb;
+}
 
 /* The label of the edge between the face of normal a and b (or the way
  * out of the paint b), into lab. */
-static void edge_label(const float *a, const double b[3], float lab[3])
+static void edge_label(const float *a, const double b[3], int8_t lab[3])
 {
     double n[3] = {a[0], a[1], a[2]}, l[3];
     peel_v3_cross(n, b, l);
     peel_v3_norm(l);
     for (int k = 0; k < 3; k++)
-        lab[k] = (float)l[k];
+        lab[k] = (int8_t)lrint(127 * l[k]);
 }
 
 /* The label of a free border from cell (i, j) towards (di, dj): the way
  * on the object there, the map's point (a chart's nearest triangle's,
  * carried on) less the cell's. */
-static void border_label(const Cells *x, int i, int j, int di, int dj, float lab[3])
+static void border_label(const Cells *x, int i, int j, int di, int dj, int8_t lab[3])
 {
     double uvh[3] = {(i + 0.5 + di) * x->h, (j + 0.5 + dj) * x->h, 0}, p[3], d[3];
     peel_map_point(&x->map, uvh, p);
@@ -177,7 +191,7 @@ static void border_label(const Cells *x, int i, int j, int di, int dj, float lab
  * angle; off the paint, a free border unless it is a seam, and then
  * where the faces across it meet at more than that. lab: the edge's
  * label when it does; *border: 1 for a free border. */
-static int step_crosses(const Cells *x, int i, int j, int di, int dj, float lab[3], int *border)
+static int step_crosses(const Cells *x, int i, int j, int di, int dj, int8_t lab[3], int *border)
 {
     int c = j * x->nx + i, n = neighbour(x, i, j, di, dj);
     *border = 0;
@@ -207,31 +221,37 @@ static int step_crosses(const Cells *x, int i, int j, int di, int dj, float lab[
     return 1;
 }
 
-/* Keeps label lab among cell c's two (the first, and another distinct
- * from it). */
-static void keep_label(float *l, int any, const float lab[3])
+/* Keeps label lab among cell n's two (the first, and another distinct
+ * from it), both at its own edge's distance. */
+static void keep_label(Near *n, int any, const int8_t lab[3])
 {
-    if (!any)
-        memcpy(l, lab, 3 * sizeof *l);
-    else if (l[3] == 0 && l[4] == 0 && l[5] == 0 && labels_distinct(l, lab))
-        memcpy(l + 3, lab, 3 * sizeof *l);
+    if (!any) {
+        memcpy(n->l[0], lab, sizeof n->l[0]);
+        n->d[0] = 0.5f;
+    } else if (n->d[1] == FLT_MAX && labels_distinct(n->l[0], lab)) {
+        memcpy(n->l[1], lab, sizeof n->l[1]);
+        n->d[1] = 0.5f;
+    }
 }
 
-/* Each cell's edge steps, and the labels of the edges they cross: a free
- * border's from the steps along an axis (a diagonal step off the paint
- * leaves it across one border or two, at about 45 degrees to either)
- * unless the cell has no other. */
+/* Each cell's edge steps, and (x->near) the labels of the edges they
+ * cross: a free border's from the steps along an axis (a diagonal step
+ * off the paint leaves it across one border or two, at about 45 degrees
+ * to either) unless the cell has no other. */
 static void mark_edges(Cells *x)
 {
     for (int j = 0; j < x->ny; j++)
         for (int i = 0; i < x->nx; i++) {
             size_t c = (size_t)j * x->nx + i;
+            Near none, *n = x->near ? &x->near[c] : &none;
+            memset(n, 0, sizeof *n);
+            n->d[0] = n->d[1] = FLT_MAX;
             if (x->out[c])
                 continue;
-            float *l = &x->lab[6 * c], diag[3];
+            int8_t diag[3];
             int any = 0, has_diag = 0;
             for (int k = 0; k < 8; k++) {
-                float lab[3];
+                int8_t lab[3];
                 int border;
                 if (!step_crosses(x, i, j, STEP[k][0], STEP[k][1], lab, &border))
                     continue;
@@ -241,26 +261,18 @@ static void mark_edges(Cells *x)
                         memcpy(diag, lab, sizeof diag), has_diag = 1;
                     continue;
                 }
-                keep_label(l, any, lab);
+                keep_label(n, any, lab);
                 any = 1;
             }
             if (!any && has_diag)
-                keep_label(l, 0, diag);
+                keep_label(n, 0, diag);
         }
 }
-
-/* A cell's nearest edge (d[0], its label l[0]) and the nearest other
- * one (d[1], l[1]: an edge whose label is distinct from the nearest's, a
- * corner's second edge), in cells. */
-typedef struct {
-    float d[2];
-    float l[2][3];
-} Near;
 
 /* Offers cell n an edge at distance d of label l (the nearest kept as a
  * plain transform keeps it; the other, the nearest of a label distinct
  * from the nearest's). */
-static void near_offer(Near *n, float d, const float *l)
+static void near_offer(Near *n, float d, const int8_t *l)
 {
     if (d < n->d[0]) {
         if (labels_distinct(l, n->l[0])) {
@@ -280,16 +292,10 @@ static void near_offer(Near *n, float d, const float *l)
  * the edge's line (half a cell beyond an edge cell's centre): a chamfer
  * transform in two passes over the grid (steps 1 and sqrt 2) that carries
  * each edge's label. */
-static void edge_distance(const Cells *x, Near *nr, float *d, float *d2)
+static void edge_distance(const Cells *x, float *d)
 {
     size_t n = (size_t)x->nx * x->ny;
-    for (size_t c = 0; c < n; c++) {
-        const float *l = &x->lab[6 * c];
-        nr[c].d[0] = x->edge[c] ? 0.5f : FLT_MAX;
-        nr[c].d[1] = x->edge[c] && (l[3] != 0 || l[4] != 0 || l[5] != 0) ? 0.5f : FLT_MAX;
-        memcpy(nr[c].l[0], l, sizeof nr[c].l[0]);
-        memcpy(nr[c].l[1], l + 3, sizeof nr[c].l[1]);
-    }
+    Near *nr = x->near;
     for (int pass = 0; pass < 2; pass++) {
         int s = pass ? -1 : 1;
         for (int jj = 0; jj < x->ny; jj++) {
@@ -312,7 +318,7 @@ static void edge_distance(const Cells *x, Near *nr, float *d, float *d2)
         }
     }
     for (size_t c = 0; c < n; c++)
-        d[c] = nr[c].d[0], d2[c] = nr[c].d[1];
+        d[c] = nr[c].d[0];
 }
 
 /* The way the distance to the nearest edge grows at cell (i, j), as an
@@ -396,7 +402,7 @@ static double ledge_above(const Cells *x, int i, int j)
 }
 
 /* The parts of every cell on the paint (those of the strengths asked for). */
-static void fill_parts(const Cells *x, const float *dist, const float *dist2, PeelExposureParts *pt)
+static void fill_parts(const Cells *x, const float *dist, PeelExposureParts *pt)
 {
     const PeelExposureDef *e = &x->def->exposure;
     size_t n = (size_t)x->nx * x->ny;
@@ -421,7 +427,7 @@ static void fill_parts(const Cells *x, const float *dist, const float *dist2, Pe
             if (dist) {
                 /* a corner's second edge adds its own (within edge_dist
                  * of two edges, the paint is weaker than by one) */
-                double e1 = fmax(0, 1 - dist[c] * x->h / e->edge_dist), e2 = fmax(0, 1 - dist2[c] * x->h / e->edge_dist);
+                double e1 = fmax(0, 1 - dist[c] * x->h / e->edge_dist), e2 = fmax(0, 1 - x->near[c].d[1] * x->h / e->edge_dist);
                 pt[c].edge = (float)(e1 + e2);
                 pt[c].across = pt[c].edge > 0 ? (float)edge_way(x, dist, i, j) : 0;
             }
@@ -469,7 +475,7 @@ static void cells_free(Cells *x)
     free(x->up);
     free(x->out);
     free(x->edge);
-    free(x->lab);
+    free(x->near);
 }
 
 int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, double **F,
@@ -491,16 +497,14 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     x.up = calloc(2 * n, sizeof *x.up);
     x.out = calloc(n, 1);
     x.edge = calloc(n, 1);
-    x.lab = calloc(6 * n, sizeof *x.lab);
+    x.near = e->edges > 0 ? malloc(sizeof *x.near * n) : NULL;
     int near = e->edges > 0 || e->run_off > 0;
-    float *dist = e->edges > 0 ? malloc(sizeof *dist * 2 * n) : NULL;
-    Near *nr = e->edges > 0 ? malloc(sizeof *nr * n) : NULL;
+    float *dist = e->edges > 0 ? malloc(sizeof *dist * n) : NULL;
     PeelExposureParts *pt = malloc(sizeof *pt * n);
     double *f = malloc(sizeof *f * PEEL_EXPOSURE_STRIDE * n);
-    if (!x.pos || !x.nrm || !x.face || !x.up || !x.out || !x.edge || !x.lab || (e->edges > 0 && (!dist || !nr)) || !pt ||
-        !f) {
+    if (!x.pos || !x.nrm || !x.face || !x.up || !x.out || !x.edge || (e->edges > 0 && (!dist || !x.near)) || !pt || !f) {
         cells_free(&x);
-        free(dist), free(nr), free(pt), free(f);
+        free(dist), free(pt), free(f);
         peel_error_set(err, NULL, 0, "out of memory for the exposure of %d x %d cells", nx, ny);
         return -1;
     }
@@ -508,12 +512,11 @@ int peel_exposure_cells(const PeelSurfaceDef *def, int nx, int ny, double h, dou
     if (near)
         mark_edges(&x);
     if (dist)
-        edge_distance(&x, nr, dist, dist + n);
-    fill_parts(&x, dist, dist ? dist + n : NULL, pt);
+        edge_distance(&x, dist);
+    fill_parts(&x, dist, pt);
     combine(def, nx, ny, h, x.out, pt, f);
     cells_free(&x);
     free(dist);
-    free(nr);
     if (parts)
         *parts = pt;
     else
