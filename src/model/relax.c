@@ -253,8 +253,8 @@ static void march_record_edge(PeelGrid *g, const March *m, double loose)
 }
 
 /* The march crosses a seam of the chart (docs/model.md, "Seams"): the
- * paint is one film there, so the stress a crack releases is released on
- * the other side too. Its sample gd along it lies off the chart (off the
+ * paint is one film there, so the stress a crack releases is released,
+ * and the paint it shears off loosened, on the other side too. Its sample gd along it lies off the chart (off the
  * rectangle, or in a cell off the chart) and the one before, within 1.5
  * cells of a seam, heads out across it: the march goes on from the
  * matching point of the other edge (taken as met half a step back, where
