@@ -1,6 +1,7 @@
 // scenes/flakes.scene: a board of brittle paint, standing on the ground,
-// the pieces that broke off lying in front of it (docs/reference.md, "Flakes").
-// make flakes.png (PAINT=, BASE= as for the figures).
+// the chips that broke off lying in front of it (docs/reference.md, "Flakes").
+// make flakes.png (PAINT=, BASE= as for the figures); with Flakes_Close
+// declared (povray/flakes_close.pov), a close view of the chips.
 #version 3.7;
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
@@ -13,14 +14,26 @@
 #include Peel_Base_File
 #include Peel_Inc("flakes")
 global_settings { assumed_gamma 1.0 }
+#ifdef (Flakes_Close)
+camera { location <0.42, 0.16, -0.42> look_at <0.42, 0, -0.12> angle 40 right x * image_width / image_height }
+#else
 camera { location <0.6, 0.95, -1.75> look_at <0.6, 0.36, 0> angle 52 right x * image_width / image_height }
+#end
 Peel_Daylight(45, 38)
-// the board stands 2 cm above the ground; the pieces lie on it (its y = 0
-// is the board's y = -0.02)
-#declare Flakes_Lift = 0.02;
+// a chip's underside: the paint's chalky back with the base's dust on it
+// (brown-grey flecks, a film of it in patches); its broken edge: the
+// paint's body, paler and duller than its face
+#declare Flakes_Under = texture { Peel_Underside }
+  texture { pigment { granite scale 0.0015 / Peel_Unit
+    color_map { [0 rgbt <0.16, 0.12, 0.09, 0.35>] [0.5 rgbt <0.22, 0.18, 0.14, 0.7>] [1 rgbt <0.3, 0.27, 0.22, 1>] } } }
+  texture { pigment { bozo scale 0.006 / Peel_Unit
+    color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
+#declare Flakes_Edge = texture { Peel_Underside finish { ambient 0.05 diffuse 0.9 } }
+// the board stands 2 cm above the ground (flake.ground = -0.02 in the
+// scene: the chips lie at the board's y = -0.02)
 union {
   object { flakes_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
-  #ifdef (flakes_board_Flakes_Mesh) flakes_board_Flakes(-Flakes_Lift, Peel_Paint, Peel_Underside) #end
-  translate y * Flakes_Lift
+  #ifdef (flakes_board_Flakes_Chips) flakes_board_Flakes(Peel_Paint, Flakes_Under, Flakes_Edge) #end
+  translate y * 0.02
 }
 object { Peel_Ground(<-20, -20>, <20, 20>) }

@@ -233,45 +233,27 @@ Test(flake, paint_that_still_holds_somewhere_stays_unless_brittle)
     cr_expect_eq(F.snap.flakes.n, 1);
 }
 
-/* POV-Ray's own normal of face k, (P3 - P1) x (P2 - P1), and its area */
-static double face_normal(const PeelMesh *m, int k, double n[3])
-{
-    const double *p1 = &m->v[3 * m->f[3 * k]], *p2 = &m->v[3 * m->f[3 * k + 1]], *p3 = &m->v[3 * m->f[3 * k + 2]];
-    double a[3] = {p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]}, b[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
-    n[0] = a[1] * b[2] - a[2] * b[1], n[1] = a[2] * b[0] - a[0] * b[2], n[2] = a[0] * b[1] - a[1] * b[0];
-    return 0.5 * sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-}
-
-Test(flake, the_piece_lies_on_the_ground_in_front_right_side_up)
+Test(flake, the_loop_breaks_into_chips_of_its_paint)
 {
     square(0.03, 0);
     F.def.paint.brittleness.value = 0.1;
     build();
-    PeelMesh m;
-    double t = 0.0005;
-    cr_assert_eq(peel_flakes_pieces(&F.snap.flakes, t, 7, &m), 0);
-    cr_assert_gt(m.nf, 0);
-    double top = 0;
-    for (int i = 0; i < m.nv; i++) {
-        cr_expect(m.v[3 * i + 1] >= 0 && m.v[3 * i + 1] <= t, "a vertex at height %g: below the ground or above the piece",
-                  m.v[3 * i + 1]);
-        cr_expect_lt(m.v[3 * i + 2], 0, "a vertex behind the surface's plane (z %g)", m.v[3 * i + 2]);
-        PeelVec2 uv = peel_v2(m.uv[2 * i], m.uv[2 * i + 1]);
-        cr_expect(inside(uv, -0.001), "a vertex of paint from (%.4f, %.4f), outside the loop", uv.x, uv.y);
+    PeelFlakeDef fd = {.size = 0.012, .ground = -0.05, .fallen = 1};
+    PeelPieces p;
+    cr_assert_eq(peel_flakes_pieces(&F.snap.flakes, &fd, 0.0005, 7, &p), 0);
+    /* about a chip a size squared, each from the paint inside the loop
+     * (to the middle of its crack), their areas the flake's less the tears */
+    double area = 0;
+    for (int k = 0; k < p.n; k++) {
+        area += p.p[k].area;
+        for (int i = 0; i < p.p[k].n; i++)
+            cr_expect(inside(p.p[k].outline[i], -0.004), "chip %d reaches (%.4f, %.4f), outside the loop", k,
+                      p.p[k].outline[i].x, p.p[k].outline[i].y);
     }
-    for (int k = 0; k < m.nf; k++) {
-        double n[3], a = face_normal(&m, k, n);
-        const double *vn = &m.n[3 * m.f[3 * k]];
-        cr_expect_gt(n[0] * vn[0] + n[1] * vn[1] + n[2] * vn[2], 0, "face %d wound against its normal", k);
-        if (vn[1] > 0.5)
-            top += a;
-        else
-            cr_expect_lt(fabs(vn[1]), 1e-12, "the rim stands upright");
-    }
-    /* the paint side: the piece's cells (the loop less its crack cells) */
-    double cells = 29 * 29 * 1e-4;
-    cr_expect_lt(fabs(top - cells) / cells, 1e-9, "paint side %.6f against its cells' %.6f", top, cells);
-    peel_mesh_free(&m);
+    double loop = SIDE * SIDE;
+    cr_expect(p.n > 0.5 * loop / (fd.size * fd.size) && p.n < 2 * loop / (fd.size * fd.size), "%d chips", p.n);
+    cr_expect(area > 0.7 * loop && area < loop, "the chips' %.5f of the loop's %.5f", area, loop);
+    peel_pieces_free(&p);
 }
 
 /* A straight crack across the middle, strips of wa on both sides. */
@@ -397,59 +379,6 @@ Test(flake_panel, flaked_area_grows_with_brittleness_and_nothing_curls_over_it)
             over += all;
         }
         cr_expect_eq(over, 0, "brittleness %.2f: %d curl vertices over paint that broke off", 0.25 * k, over);
-        peel_mesh_free(&mesh);
-        /* the pieces on the ground: no two overlap (their paint sides, laid
-         * on a 1 mm raster, cover as much as their areas add up to) */
-        cr_assert_eq(peel_flakes_pieces(&r.snap.flakes, 0.0003, 3, &mesh), 0);
-        double sum = 0, x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9;
-        for (int i = 0; i < mesh.nv; i++) {
-            x0 = fmin(x0, mesh.v[3 * i]), x1 = fmax(x1, mesh.v[3 * i]);
-            z0 = fmin(z0, mesh.v[3 * i + 2]), z1 = fmax(z1, mesh.v[3 * i + 2]);
-            cr_expect_geq(mesh.v[3 * i + 1], 0, "a piece below the ground");
-        }
-        int rw = mesh.nf ? (int)ceil((x1 - x0) / 0.001) + 1 : 0, rh = mesh.nf ? (int)ceil((z1 - z0) / 0.001) + 1 : 0;
-        uint8_t *cover = calloc((size_t)rw * rh + 1, 1);
-        cr_assert(cover);
-        long long twice = 0, once = 0;
-        for (int f = 0; f < mesh.nf; f++) {
-            double n[3], a = face_normal(&mesh, f, n);
-            if (mesh.n[3 * mesh.f[3 * f] + 1] < 0.5)
-                continue; /* the rim */
-            sum += a;
-            const double *p[3] = {&mesh.v[3 * mesh.f[3 * f]], &mesh.v[3 * mesh.f[3 * f + 1]], &mesh.v[3 * mesh.f[3 * f + 2]]};
-            double bx0 = fmin(fmin(p[0][0], p[1][0]), p[2][0]), bx1 = fmax(fmax(p[0][0], p[1][0]), p[2][0]);
-            double bz0 = fmin(fmin(p[0][2], p[1][2]), p[2][2]), bz1 = fmax(fmax(p[0][2], p[1][2]), p[2][2]);
-            for (int j = (int)floor((bz0 - z0) / 0.001); j <= (int)ceil((bz1 - z0) / 0.001) && j < rh; j++)
-                for (int i = (int)floor((bx0 - x0) / 0.001); i <= (int)ceil((bx1 - x0) / 0.001) && i < rw; i++) {
-                    if (i < 0 || j < 0)
-                        continue;
-                    double qx = x0 + (i + 0.5) * 0.001, qz = z0 + (j + 0.5) * 0.001;
-                    int in = 1, sg = 0;
-                    for (int e = 0; e < 3 && in; e++) {
-                        const double *a0 = p[e], *a1 = p[(e + 1) % 3];
-                        double c = (a1[0] - a0[0]) * (qz - a0[2]) - (a1[2] - a0[2]) * (qx - a0[0]);
-                        int s2 = c > 0 ? 1 : (c < 0 ? -1 : 0);
-                        if (s2 && sg && s2 != sg)
-                            in = 0;
-                        if (s2)
-                            sg = s2;
-                    }
-                    if (!in)
-                        continue;
-                    uint8_t *cv = &cover[(size_t)j * rw + i];
-                    if (*cv < 2)
-                        ++*cv;
-                }
-        }
-        for (size_t c = 0; c < (size_t)rw * rh; c++)
-            once += cover[c] >= 1, twice += cover[c] >= 2;
-        /* a raster cell on a shared edge of one piece counts twice; pieces
-         * lying over one another would add whole areas */
-        cr_expect_lt(twice * 1e-6, 0.05 * sum + 1e-9, "brittleness %.2f: %.5f m2 covered twice of %.5f", 0.25 * k,
-                     twice * 1e-6, sum);
-        cr_expect_lt(fabs(once * 1e-6 - sum), 0.08 * sum + 1e-4, "the raster's cover %.5f against the pieces' %.5f",
-                     once * 1e-6, sum);
-        free(cover);
         peel_mesh_free(&mesh);
         run_free(&r);
     }

@@ -67,14 +67,39 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
 double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p);
 void peel_flakes_free(PeelFlakes *f);
 
-struct PeelMesh;
-/* The flakes as pieces lying on a ground, in the 3D frame of a plane
- * surface (x = u, y up from the ground at 0, z < 0 in front of the surface,
- * as z = -height is): each piece its cells, paint side up, thickness high
- * (a rim round it), turned about the vertical and dropped in front of where
- * it was, no two overlapping. uvs where the paint lay; normals flat, faces
- * wound for POV-Ray's flat-triangle rule. Deterministic for a seed.
- * Returns 0, or -1 with no memory (out is then empty). */
-int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, struct PeelMesh *out);
+/* A chip of a flake lying on the ground (docs/model.md, "Flakes"). Its
+ * meshes are in the surface's frame where the chip lay (x = u, y = v, the
+ * paint side facing -z at z = -thickness, the underside at z = 0, both
+ * cupped the same way), so that a texture in the surface's frame stays on
+ * the paint; m carries them onto the ground. */
+typedef struct PeelPiece {
+    double m[12];      /* the surface frame to the ground's (x = u, y up from
+                        * the surface's bottom edge, z < 0 in front): the
+                        * images of x, y and z, then of the origin (POV-Ray's
+                        * matrix order) */
+    int paint_up;      /* 1: lying paint side up; 0: underside up */
+    PeelVec2 at;       /* where its middle lay on the surface */
+    int n;
+    PeelVec2 *outline; /* its torn outline where it lay, counter-clockwise */
+    double area;       /* inside the outline */
+    PeelMesh paint, under, edge; /* faces, the rim between them; uv unused */
+} PeelPiece;
+
+typedef struct PeelPieces {
+    int n;
+    PeelPiece *p;
+    long long nf;      /* triangles in all */
+} PeelPieces;
+
+/* The flakes broken into chips of about def->size across (seeded on a
+ * lattice in metres, so the same on any cell size), their outlines torn,
+ * def->fallen of them lying on the ground at height def->ground of a plane
+ * surface's frame, in front of where they were (farther the higher they
+ * fell), either side up, turned, a little cupped and tilted, no two
+ * overlapping. Deterministic for a seed. Returns 0, or -1 with no memory
+ * (out is then empty). */
+int peel_flakes_pieces(const PeelFlakes *f, const PeelFlakeDef *def, double thickness, uint64_t seed,
+                       PeelPieces *out);
+void peel_pieces_free(PeelPieces *p);
 
 #endif

@@ -1,6 +1,17 @@
-/* The flakes as pieces lying on the ground in front of the surface
- * (flake.h, peel_flakes_pieces): each piece its cells, paint side up, with
- * a rim, turned and dropped clear of the others. */
+/* The flakes as chips lying on the ground in front of the surface
+ * (flake.h, peel_flakes_pieces).
+ *
+ * A flake breaks into chips round seeds on a jittered lattice of
+ * flake.size in metres (some left out, some added at half the spacing, so
+ * the sizes spread), kept where they fall inside the flake. A chip is the
+ * part of the flake nearer its seed than any other (the Voronoi cell), cast
+ * as rays from the seed: each ray stops at the bisector with a
+ * neighbouring seed or where it leaves the flake, whichever is first. The
+ * flake's edge is the 0.5 contour of its cells smoothed over 3 x 3 (the
+ * crack cells round it half in), so it follows the cracks, not the cells'
+ * staircase. The rays' ends are then torn: each pulled in by a random
+ * share, and the whole wobbled at low frequency, so the outline is jagged
+ * at every few millimetres and straight breaks show between. */
 #include "model/flake.h"
 
 #include <math.h>
@@ -10,198 +21,466 @@
 #include "core/alloc.h"
 #include "core/rng.h"
 
-/* Room for nv more vertices and one more face. */
-static int piece_reserve(PeelMesh *m, int nv)
+enum { RAYS = 36 };
+
+/* the share of a ray's length a tear may bite off, and of the low wobble */
+#define TEAR 0.22
+#define WOBBLE 0.06
+
+static double hash_unit(uint64_t x)
 {
-    if (m->nv + nv > m->capv) {
-        int cap = m->capv ? 2 * m->capv : 256;
-        double *v = realloc(m->v, sizeof *v * 3 * (size_t)cap);
-        if (v)
-            m->v = v;
-        double *n = v ? realloc(m->n, sizeof *n * 3 * (size_t)cap) : NULL;
-        if (n)
-            m->n = n;
-        double *uv = n ? realloc(m->uv, sizeof *uv * 2 * (size_t)cap) : NULL;
-        if (!uv)
-            return -1;
-        m->uv = uv;
-        m->capv = cap;
-    }
-    return peel_array_reserve(&m->f, &m->capf, 3 * (m->nf + 1), sizeof *m->f);
+    return (double)(peel_hash64(x) >> 11) / 9007199254740992.0;
 }
 
-/* Appends triangle p1 p2 p3 (3D) with uvs, wound so that POV-Ray's flat
- * normal (P3 - P1) x (P2 - P1) is `up`; the vertex normals are `up`. */
-static int piece_tri(PeelMesh *m, double p[3][3], double uv[3][2], const double up[3])
+static uint64_t lattice_key(uint64_t seed, long long gx, long long gy, int level)
 {
-    double a[3], b[3], c[3];
-    for (int k = 0; k < 3; k++)
-        a[k] = p[2][k] - p[0][k], b[k] = p[1][k] - p[0][k];
-    c[0] = a[1] * b[2] - a[2] * b[1], c[1] = a[2] * b[0] - a[0] * b[2], c[2] = a[0] * b[1] - a[1] * b[0];
-    int flip = c[0] * up[0] + c[1] * up[1] + c[2] * up[2] < 0;
-    if (piece_reserve(m, 3))
-        return -1;
-    for (int k = 0; k < 3; k++) {
-        int s = flip && k ? 3 - k : k, v = m->nv + k;
-        for (int d = 0; d < 3; d++)
-            m->v[3 * v + d] = p[s][d], m->n[3 * v + d] = up[d];
-        m->uv[2 * v] = uv[s][0], m->uv[2 * v + 1] = uv[s][1];
-        m->f[3 * m->nf + k] = v;
-    }
-    m->nv += 3;
-    m->nf++;
+    return peel_hash64(seed ^ ((uint64_t)gx * 0x9e3779b97f4a7c15ull)) ^ ((uint64_t)gy * 0xc2b2ae3d27d4eb4full) ^
+           (uint64_t)level * 0x165667b19e3779f9ull;
+}
+
+/* A flake's cells smoothed, for its edge: 1 on its cells, 0.5 on the crack
+ * cells next to them, 0 elsewhere, blurred by (1 2 1) x (1 2 1) / 16, on
+ * the flake's box with a margin of M cells. */
+enum { M = 2 };
+typedef struct {
+    float *b;
+    int i0, j0, bw, bh;
+    double h;
+} Region;
+
+static int region_value(const PeelFlakes *f, const uint8_t *in, const Region *r, int x, int y)
+{
+    if (in[(size_t)y * r->bw + x])
+        return 2;
+    int i = x + r->i0, j = y + r->j0;
+    if (i < 0 || j < 0 || i >= f->nx || j >= f->ny)
+        return 0;
+    int c = f->cell[(size_t)j * f->nx + i];
+    if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
+        return 0;
+    for (int dy = -1; dy <= 1; dy++)
+        for (int dx = -1; dx <= 1; dx++) {
+            int a = x + dx, b = y + dy;
+            if (a >= 0 && b >= 0 && a < r->bw && b < r->bh && in[(size_t)b * r->bw + a])
+                return 1;
+        }
     return 0;
 }
 
-typedef struct {
-    double cx, cy;   /* the piece's centre on the surface */
-    double r;        /* the largest distance of a corner from it */
-    double at[2];    /* where it lies: x, z */
-    double c, s;     /* its turn about the vertical */
-} Placed;
-
-static double unit_rand(uint64_t *st)
-{
-    *st = peel_hash64(*st + 0x9e3779b97f4a7c15ull);
-    return (double)(*st >> 11) / 9007199254740992.0;
-}
-
-/* Where each flake's piece lies (pl[k] for flake k): its centre and
- * radius on the surface, a random turn, in front of where it was and clear
- * of every piece before it. */
-static void place_pieces(const PeelFlakes *f, uint64_t seed, Placed *pl)
-{
-    double h = f->h;
-    uint64_t st = peel_hash64(seed ^ 0xf1a4e5);
-    for (int k = 0; k < f->n; k++) {
-        const PeelFlake *fl = &f->f[k];
-        Placed *p = &pl[k];
-        for (int c = 0; c < fl->n_cells; c++)
-            p->cx += (fl->cells[2 * c] + 0.5) * h, p->cy += (fl->cells[2 * c + 1] + 0.5) * h;
-        p->cx /= fl->n_cells > 0 ? fl->n_cells : 1;
-        p->cy /= fl->n_cells > 0 ? fl->n_cells : 1;
-        for (int c = 0; c < fl->n_cells; c++) {
-            double dx = fabs((fl->cells[2 * c] + 0.5) * h - p->cx) + 0.5 * h;
-            double dy = fabs((fl->cells[2 * c + 1] + 0.5) * h - p->cy) + 0.5 * h;
-            p->r = fmax(p->r, sqrt(dx * dx + dy * dy));
-        }
-        double turn = 2 * M_PI * unit_rand(&st);
-        p->c = cos(turn), p->s = sin(turn);
-        /* in front of where it was, a little way out; then further out
-         * until it lies clear of every piece before it */
-        p->at[0] = p->cx + (unit_rand(&st) - 0.5) * p->r;
-        p->at[1] = -(p->r + h + 0.05 * f->height * (0.2 + unit_rand(&st)));
-        for (int clear = 0; !clear;) {
-            clear = 1;
-            for (int j = 0; j < k && clear; j++) {
-                double dx = p->at[0] - pl[j].at[0], dz = p->at[1] - pl[j].at[1];
-                if (dx * dx + dz * dz < (p->r + pl[j].r + 0.5 * h) * (p->r + pl[j].r + 0.5 * h))
-                    clear = 0;
-            }
-            if (!clear)
-                p->at[1] -= p->r + h;
-        }
-    }
-}
-
-/* A piece's cells in a bitmap of their box with a margin of one, for its
- * rim. */
-typedef struct {
-    uint8_t *in;
-    int i0, j0, bw;
-} PieceMap;
-
-static int piece_map(const PeelFlake *fl, PieceMap *pm)
+static int region_make(const PeelFlakes *f, const PeelFlake *fl, Region *r)
 {
     int i0 = fl->cells[0], i1 = i0, j0 = fl->cells[1], j1 = j0;
     for (int c = 0; c < fl->n_cells; c++) {
         int i = fl->cells[2 * c], j = fl->cells[2 * c + 1];
         i0 = i < i0 ? i : i0, i1 = i > i1 ? i : i1, j0 = j < j0 ? j : j0, j1 = j > j1 ? j : j1;
     }
-    int bw = i1 - i0 + 3, bh = j1 - j0 + 3;
-    *pm = (PieceMap){calloc((size_t)bw * bh, 1), i0, j0, bw};
-    if (!pm->in)
+    *r = (Region){NULL, i0 - M, j0 - M, i1 - i0 + 1 + 2 * M, j1 - j0 + 1 + 2 * M, f->h};
+    size_t n = (size_t)r->bw * r->bh;
+    uint8_t *in = calloc(n, 1), *v = malloc(n);
+    r->b = malloc(n * sizeof *r->b);
+    if (!in || !v || !r->b) {
+        free(in), free(v), free(r->b);
+        r->b = NULL;
         return -1;
+    }
     for (int c = 0; c < fl->n_cells; c++)
-        pm->in[(size_t)(fl->cells[2 * c + 1] - j0 + 1) * bw + (fl->cells[2 * c] - i0 + 1)] = 1;
+        in[(size_t)(fl->cells[2 * c + 1] - r->j0) * r->bw + (fl->cells[2 * c] - r->i0)] = 1;
+    for (int y = 0; y < r->bh; y++)
+        for (int x = 0; x < r->bw; x++)
+            v[(size_t)y * r->bw + x] = (uint8_t)region_value(f, in, r, x, y);
+    static const int k[3] = {1, 2, 1};
+    for (int y = 0; y < r->bh; y++)
+        for (int x = 0; x < r->bw; x++) {
+            int s = 0;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) {
+                    int a = x + dx, b = y + dy;
+                    if (a >= 0 && b >= 0 && a < r->bw && b < r->bh)
+                        s += k[dx + 1] * k[dy + 1] * v[(size_t)b * r->bw + a];
+                }
+            r->b[(size_t)y * r->bw + x] = (float)(s / 32.0);
+        }
+    free(in), free(v);
     return 0;
 }
 
-static int piece_has(const PieceMap *pm, int i, int j)
+/* How far inside the flake p is: its smoothed cells, bilinear over their
+ * centres (0.5 on its edge). */
+static double region_at(const Region *r, PeelVec2 p)
 {
-    return pm->in[(size_t)(j - pm->j0 + 1) * pm->bw + (i - pm->i0 + 1)];
+    double x = p.x / r->h - 0.5 - r->i0, y = p.y / r->h - 0.5 - r->j0;
+    int i = (int)floor(x), j = (int)floor(y);
+    if (i < 0 || j < 0 || i + 1 >= r->bw || j + 1 >= r->bh)
+        return 0;
+    double tx = x - i, ty = y - j;
+    const float *b = r->b + (size_t)j * r->bw + i;
+    return (1 - ty) * ((1 - tx) * b[0] + tx * b[1]) + ty * ((1 - tx) * b[r->bw] + tx * b[r->bw + 1]);
 }
 
-/* piece_tri of corners a, b, c with uvs ua, ub, uc. */
-static int piece_tri_of(PeelMesh *m, const double *a, const double *b, const double *c, const double *ua,
-                        const double *ub, const double *uc, const double up[3])
+/* The seeds inside the flake: the lattice of spacing s over its box, each
+ * kept with 0.85, and one in seven squares of half the spacing gets one
+ * more. Into *out (n returned, -1 with no memory). */
+static int region_seeds(const Region *r, double s, uint64_t seed, PeelVec2 **out)
 {
-    double p[3][3], uv[3][2];
-    for (int d = 0; d < 3; d++)
-        p[0][d] = a[d], p[1][d] = b[d], p[2][d] = c[d];
-    for (int d = 0; d < 2; d++)
-        uv[0][d] = ua[d], uv[1][d] = ub[d], uv[2][d] = uc[d];
-    return piece_tri(m, p, uv, up);
-}
-
-/* The rim of a cell of piece p along side q, from corner q to corner
- * q + 1, facing outwards: across the side, away from the cell's middle. */
-static int piece_rim(PeelMesh *out, const Placed *p, double top[4][3], double bot[4][3], double uv[4][2], int q)
-{
-    int a = q, b = (q + 1) % 4;
-    double mx = 0.5 * (top[a][0] + top[b][0]) - p->at[0], mz = 0.5 * (top[a][2] + top[b][2]) - p->at[1];
-    double cxm = 0.25 * (top[0][0] + top[1][0] + top[2][0] + top[3][0]) - p->at[0];
-    double czm = 0.25 * (top[0][2] + top[1][2] + top[2][2] + top[3][2]) - p->at[1];
-    double o[3] = {mx - cxm, 0, mz - czm}, l = sqrt(o[0] * o[0] + o[2] * o[2]);
-    o[0] /= l, o[2] /= l;
-    return piece_tri_of(out, bot[a], bot[b], top[b], uv[a], uv[b], uv[b], o) ||
-           piece_tri_of(out, bot[a], top[b], top[a], uv[a], uv[b], uv[a], o);
-}
-
-/* Cell (i, j) of piece p: its top, and its rim where no cell of the piece
- * lies beyond a side. */
-static int piece_cell(PeelMesh *out, const Placed *p, const PieceMap *pm, int i, int j, double h, double thickness)
-{
-    static const int di[4] = {0, 1, 0, -1}, dj[4] = {-1, 0, 1, 0};
-    static const double up[3] = {0, 1, 0};
-    /* corners counter-clockwise on the surface: where the paint lay */
-    double uv[4][2] = {{i * h, j * h}, {(i + 1) * h, j * h}, {(i + 1) * h, (j + 1) * h}, {i * h, (j + 1) * h}};
-    double top[4][3], bot[4][3];
-    for (int q = 0; q < 4; q++) {
-        double du = uv[q][0] - p->cx, dv = uv[q][1] - p->cy;
-        double x = p->at[0] + p->c * du - p->s * dv, z = p->at[1] + p->s * du + p->c * dv;
-        top[q][0] = bot[q][0] = x, top[q][2] = bot[q][2] = z;
-        top[q][1] = thickness, bot[q][1] = 0;
+    int n = 0, cap = 0;
+    *out = NULL;
+    double x0 = r->i0 * r->h, y0 = r->j0 * r->h, x1 = (r->i0 + r->bw) * r->h, y1 = (r->j0 + r->bh) * r->h;
+    for (int level = 0; level < 2; level++) {
+        double g = level ? 0.5 * s : s, keep = level ? 1.0 / 7 : 0.85;
+        for (long long gy = (long long)floor(y0 / g); gy <= (long long)floor(y1 / g); gy++)
+            for (long long gx = (long long)floor(x0 / g); gx <= (long long)floor(x1 / g); gx++) {
+                uint64_t key = lattice_key(seed, gx, gy, level);
+                if (hash_unit(key) >= keep)
+                    continue;
+                PeelVec2 p = peel_v2((gx + 0.1 + 0.8 * hash_unit(key + 1)) * g, (gy + 0.1 + 0.8 * hash_unit(key + 2)) * g);
+                if (region_at(r, p) < 0.6)
+                    continue;
+                if (peel_array_reserve(out, &cap, n + 1, sizeof **out))
+                    return -1;
+                (*out)[n++] = p;
+            }
     }
-    int rc = piece_tri_of(out, top[0], top[1], top[2], uv[0], uv[1], uv[2], up) ||
-             piece_tri_of(out, top[0], top[2], top[3], uv[0], uv[2], uv[3], up);
-    for (int q = 0; q < 4 && !rc && thickness > 0; q++)
-        if (!piece_has(pm, i + di[q], j + dj[q]))
-            rc = piece_rim(out, p, top, bot, uv, q);
-    return rc;
+    return n;
 }
 
-int peel_flakes_pieces(const PeelFlakes *f, double thickness, uint64_t seed, PeelMesh *out)
+/* The length of the ray from seeds[k] at angle a: to the nearest bisector
+ * with another seed, at most 3 s, then to where it leaves the flake (to
+ * within a fifth of a step, by the contour's values on either side). */
+static double ray_length(const Region *r, const PeelVec2 *seeds, int ns, int k, double a, double s)
 {
-    memset(out, 0, sizeof *out);
-    Placed *pl = calloc((size_t)(f->n > 0 ? f->n : 1), sizeof *pl);
-    if (!pl)
+    PeelVec2 c = seeds[k], d = peel_v2(cos(a), sin(a));
+    double tmax = 3 * s;
+    for (int m = 0; m < ns; m++) {
+        PeelVec2 q = peel_v2_sub(seeds[m], c);
+        double dot = q.x * d.x + q.y * d.y, qq = q.x * q.x + q.y * q.y;
+        if (m != k && dot > 0 && qq < 36 * s * s)
+            tmax = fmin(tmax, 0.5 * qq / dot);
+    }
+    double step = fmin(r->h, s) / 6, prev = region_at(r, c), t = 0;
+    while (t < tmax) {
+        double tn = fmin(t + step, tmax), v = region_at(r, peel_v2_add(c, peel_v2_scale(d, tn)));
+        if (v < 0.5)
+            return t + (tn - t) * (prev - 0.5) / fmax(prev - v, 1e-12);
+        t = tn, prev = v;
+    }
+    return tmax;
+}
+
+/* Room for nv more vertices and nf more faces. */
+static int mesh_reserve(PeelMesh *m, int nv, int nf)
+{
+    if (m->nv + nv > m->capv) {
+        int cap = m->capv ? 2 * m->capv : 64;
+        while (cap < m->nv + nv)
+            cap *= 2;
+        double *v = realloc(m->v, sizeof *v * 3 * (size_t)cap);
+        if (v)
+            m->v = v;
+        double *n = v ? realloc(m->n, sizeof *n * 3 * (size_t)cap) : NULL;
+        if (!n)
+            return -1;
+        m->n = n;
+        m->capv = cap;
+    }
+    return peel_array_reserve(&m->f, &m->capf, 3 * (m->nf + nf), sizeof *m->f);
+}
+
+static void mesh_vertex(PeelMesh *m, double x, double y, double z, const double n[3])
+{
+    double *v = &m->v[3 * m->nv], *vn = &m->n[3 * m->nv];
+    v[0] = x, v[1] = y, v[2] = z;
+    vn[0] = n[0], vn[1] = n[1], vn[2] = n[2];
+    m->nv++;
+}
+
+/* Triangle a b c, wound so that POV-Ray's flat normal (P3 - P1) x (P2 - P1)
+ * agrees with the vertex normals (their sum). */
+static void mesh_tri(PeelMesh *m, int a, int b, int c)
+{
+    const double *p1 = &m->v[3 * a], *p2 = &m->v[3 * b], *p3 = &m->v[3 * c];
+    double u[3] = {p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]}, w[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
+    double x[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}, dot = 0;
+    for (int k = 0; k < 3; k++)
+        dot += x[k] * (m->n[3 * a + k] + m->n[3 * b + k] + m->n[3 * c + k]);
+    int *f = &m->f[3 * m->nf++];
+    f[0] = a, f[1] = dot < 0 ? c : b, f[2] = dot < 0 ? b : c;
+}
+
+/* The chip's shape: its torn outline (rays from at, angles a) and its cup
+ * (z moves by -kappa rho^2, rho from at: the edges rise towards the paint
+ * side, as drying paint cups). */
+typedef struct {
+    PeelVec2 at;
+    double a[RAYS], r[RAYS];
+    double kappa, t;
+} Shape;
+
+static void face_normal_at(const Shape *sh, double x, double y, double side, double n[3])
+{
+    double gx = 2 * sh->kappa * (x - sh->at.x), gy = 2 * sh->kappa * (y - sh->at.y), l = sqrt(gx * gx + gy * gy + 1);
+    n[0] = side * gx / l, n[1] = side * gy / l, n[2] = side / l;
+}
+
+/* One face: the paint's (side -1, facing -z, at z = -t) or the
+ * underside's (side 1, at 0): a fan round the middle, a ring halfway out,
+ * the outline. */
+static int chip_face(PeelMesh *m, const Shape *sh, double side)
+{
+    if (mesh_reserve(m, 1 + 2 * RAYS, 3 * RAYS))
         return -1;
-    place_pieces(f, seed, pl);
-    int rc = 0;
-    for (int k = 0; k < f->n && !rc; k++) {
-        const PeelFlake *fl = &f->f[k];
-        PieceMap pm;
-        if (piece_map(fl, &pm)) {
+    double z0 = side < 0 ? -sh->t : 0, n[3];
+    face_normal_at(sh, sh->at.x, sh->at.y, side, n);
+    mesh_vertex(m, sh->at.x, sh->at.y, z0, n);
+    for (int ring = 1; ring <= 2; ring++)
+        for (int k = 0; k < RAYS; k++) {
+            double rho = 0.5 * ring * sh->r[k];
+            double x = sh->at.x + rho * cos(sh->a[k]), y = sh->at.y + rho * sin(sh->a[k]);
+            face_normal_at(sh, x, y, side, n);
+            mesh_vertex(m, x, y, z0 - sh->kappa * rho * rho, n);
+        }
+    for (int k = 0; k < RAYS; k++) {
+        int k1 = (k + 1) % RAYS, r1 = 1 + k, r1n = 1 + k1, o = 1 + RAYS + k, on = 1 + RAYS + k1;
+        mesh_tri(m, 0, r1, r1n);
+        mesh_tri(m, r1, o, on);
+        mesh_tri(m, r1, on, r1n);
+    }
+    return 0;
+}
+
+/* The rim: the band between the two faces' outlines, its normals outward
+ * in the surface's plane (across each outline vertex's neighbours). */
+static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
+{
+    if (mesh_reserve(m, 2 * RAYS, 2 * RAYS))
+        return -1;
+    for (int k = 0; k < RAYS; k++) {
+        PeelVec2 d = peel_v2_sub(o[(k + 1) % RAYS], o[(k + RAYS - 1) % RAYS]);
+        double l = sqrt(d.x * d.x + d.y * d.y), n[3] = {d.y / l, -d.x / l, 0};
+        double rho = sh->r[k], z = -sh->kappa * rho * rho;
+        mesh_vertex(m, o[k].x, o[k].y, z - sh->t, n);
+        mesh_vertex(m, o[k].x, o[k].y, z, n);
+    }
+    for (int k = 0; k < RAYS; k++) {
+        int k1 = (k + 1) % RAYS;
+        mesh_tri(m, 2 * k, 2 * k + 1, 2 * k1 + 1);
+        mesh_tri(m, 2 * k, 2 * k1 + 1, 2 * k1);
+    }
+    return 0;
+}
+
+/* The chip of seeds[k]: its torn outline, area and meshes. Returns 1 made,
+ * 0 too small (crumbs: under a fifth of the size across), -1 no memory. */
+static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, double s, double t, uint64_t key,
+                     PeelPiece *p)
+{
+    Shape sh = {seeds[k], {0}, {0}, 0, t};
+    double ph1 = 2 * M_PI * hash_unit(key + 3), ph2 = 2 * M_PI * hash_unit(key + 4), rmax = 0;
+    for (int q = 0; q < RAYS; q++) {
+        double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / RAYS;
+        double tear = 1 - TEAR * hash_unit(key + 100 + q);
+        double wob = 1 + WOBBLE * (sin(2 * a + ph1) + 0.6 * sin(3 * a + ph2));
+        sh.a[q] = a;
+        sh.r[q] = fmax(ray_length(r, seeds, ns, k, a, s) * tear * wob, 0.02 * s);
+        rmax = fmax(rmax, sh.r[q]);
+    }
+    p->outline = malloc(sizeof *p->outline * RAYS);
+    if (!p->outline)
+        return -1;
+    p->n = RAYS;
+    p->area = 0;
+    for (int q = 0; q < RAYS; q++)
+        p->outline[q] = peel_v2_add(sh.at, peel_v2_scale(peel_v2(cos(sh.a[q]), sin(sh.a[q])), sh.r[q]));
+    for (int q = 0; q < RAYS; q++) {
+        PeelVec2 a = p->outline[q], b = p->outline[(q + 1) % RAYS];
+        p->area += 0.5 * (a.x * b.y - b.x * a.y);
+    }
+    if (p->area < 0.04 * s * s) {
+        free(p->outline);
+        p->outline = NULL;
+        return 0;
+    }
+    /* cupped: the edge rises 3 to 10 % of the chip's radius */
+    sh.kappa = (0.03 + 0.07 * hash_unit(key + 5)) / rmax;
+    p->at = sh.at;
+    if (chip_face(&p->paint, &sh, -1) || chip_face(&p->under, &sh, 1) || chip_edge(&p->edge, &sh, p->outline))
+        return -1;
+    return 1;
+}
+
+/* c = a b, 3 x 3 row-major */
+static void mat_mul(const double a[9], const double b[9], double c[9])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+}
+
+/* The chip's turn from the surface's frame to the ground's: paint side up
+ * (the surface's -z to y) or turned over, about the vertical by a random
+ * angle, tilted up to 6 degrees about a random level axis (resting on a
+ * grain of grit or on its own cup's rim). Row-major into R. */
+static void chip_turn(uint64_t key, int paint_up, double R[9])
+{
+    static const double lay[9] = {1, 0, 0, 0, 0, -1, 0, 1, 0}, over[9] = {1, 0, 0, 0, -1, 0, 0, 0, -1};
+    double phi = 2 * M_PI * hash_unit(key + 20), c = cos(phi), s = sin(phi);
+    double turn[9] = {c, 0, s, 0, 1, 0, -s, 0, c}, a[9], b[9];
+    double al = 6 * M_PI / 180 * hash_unit(key + 21), psi = 2 * M_PI * hash_unit(key + 22);
+    double kx = cos(psi), kz = sin(psi), ca = cos(al), sa = sin(al);
+    /* Rodrigues about (kx, 0, kz) */
+    double tilt[9] = {ca + (1 - ca) * kx * kx, -sa * kz, (1 - ca) * kx * kz,
+                      sa * kz, ca, -sa * kx,
+                      (1 - ca) * kx * kz, sa * kx, ca + (1 - ca) * kz * kz};
+    if (paint_up)
+        memcpy(a, lay, sizeof a);
+    else
+        mat_mul(over, lay, a);
+    mat_mul(turn, a, b);
+    mat_mul(tilt, b, R);
+}
+
+/* The lowest height of p's vertices turned by R about its middle. */
+static double chip_low(const PeelPiece *p, const double R[9])
+{
+    double low = INFINITY;
+    const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < ms[k]->nv; i++) {
+            const double *v = &ms[k]->v[3 * i];
+            low = fmin(low, R[3] * (v[0] - p->at.x) + R[4] * (v[1] - p->at.y) + R[5] * v[2]);
+        }
+    return low;
+}
+
+static double chip_radius(const PeelPiece *p)
+{
+    double r = 0;
+    for (int q = 0; q < p->n; q++)
+        r = fmax(r, peel_v2_len(peel_v2_sub(p->outline[q], p->at)));
+    return r;
+}
+
+/* Where chip k lands (x, z), clear of the chips before it: in front of
+ * where it lay, farther out and wider the higher it fell; a few random
+ * tries, then out in z until clear. */
+static void chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t key, double *x, double *z)
+{
+    const PeelPiece *p = &out->p[k];
+    double fall = p->at.y - ground, r = rad[k];
+    for (int attempt = 0;; attempt++) {
+        if (attempt < 8) {
+            uint64_t a = key + 30 + 3 * (uint64_t)attempt;
+            double u = hash_unit(a + 1);
+            *x = p->at.x + 0.3 * fall * (hash_unit(a) - 0.5);
+            *z = -(r + 0.003 + fall * (0.03 + 0.3 * u * u));
+        }
+        int clear = 1;
+        for (int j = 0; j < k && clear; j++) {
+            const double *m = out->p[j].m;
+            double dx = *x - m[9] - (m[0] * out->p[j].at.x + m[3] * out->p[j].at.y);
+            double dz = *z - m[11] - (m[2] * out->p[j].at.x + m[5] * out->p[j].at.y);
+            double d = r + rad[j] + 0.0005;
+            clear = dx * dx + dz * dz >= d * d;
+        }
+        if (clear)
+            return;
+        if (attempt >= 8)
+            *z -= r;
+    }
+}
+
+/* Chip k turned, landed and lifted onto the ground: its matrix. */
+static void chip_place(PeelPieces *out, const double *rad, int k, double ground, uint64_t key)
+{
+    PeelPiece *p = &out->p[k];
+    double R[9], x, z;
+    p->paint_up = hash_unit(key + 8) < 0.5;
+    chip_turn(key, p->paint_up, R);
+    chip_land(out, rad, k, ground, key, &x, &z);
+    double y = ground - chip_low(p, R);
+    /* world = R (v - (at, 0)) + (x, y, z) */
+    for (int c = 0; c < 3; c++)
+        p->m[3 * c] = R[c], p->m[3 * c + 1] = R[3 + c], p->m[3 * c + 2] = R[6 + c];
+    p->m[9] = x - (R[0] * p->at.x + R[1] * p->at.y);
+    p->m[10] = y - (R[3] * p->at.x + R[4] * p->at.y);
+    p->m[11] = z - (R[6] * p->at.x + R[7] * p->at.y);
+}
+
+void peel_pieces_free(PeelPieces *p)
+{
+    for (int i = 0; i < p->n; i++) {
+        free(p->p[i].outline);
+        peel_mesh_free(&p->p[i].paint);
+        peel_mesh_free(&p->p[i].under);
+        peel_mesh_free(&p->p[i].edge);
+    }
+    free(p->p);
+    memset(p, 0, sizeof *p);
+}
+
+/* A flake with no seed inside (smaller than a chip) is one chip round its
+ * cells' middle, or its first cell's when the middle is outside. */
+static PeelVec2 flake_middle(const PeelFlake *fl, const Region *r)
+{
+    PeelVec2 m = peel_v2(0, 0);
+    for (int c = 0; c < fl->n_cells; c++)
+        m.x += fl->cells[2 * c] + 0.5, m.y += fl->cells[2 * c + 1] + 0.5;
+    m = peel_v2_scale(m, r->h / fl->n_cells);
+    return region_at(r, m) >= 0.5 ? m : peel_v2((fl->cells[0] + 0.5) * r->h, (fl->cells[1] + 0.5) * r->h);
+}
+
+/* Flake fl's chips onto out (their radii into *rad). */
+static int flake_chips(const PeelFlakes *f, const PeelFlake *fl, const PeelFlakeDef *def, double t, uint64_t seed,
+                       PeelPieces *out, int *cap, double **rad, int *rcap)
+{
+    Region r;
+    if (region_make(f, fl, &r))
+        return -1;
+    PeelVec2 *seeds;
+    int ns = region_seeds(&r, def->size, seed, &seeds), rc = ns < 0 ? -1 : 0;
+    if (ns == 0 && (seeds = malloc(sizeof *seeds)) != NULL)
+        seeds[0] = flake_middle(fl, &r), ns = 1;
+    else if (ns == 0)
+        rc = -1;
+    for (int k = 0; k < ns && !rc; k++) {
+        uint64_t key = lattice_key(seed ^ 0xc41b5, llround(seeds[k].x * 1e6), llround(seeds[k].y * 1e6), 7);
+        if (hash_unit(key + 7) >= def->fallen)
+            continue;
+        if (peel_array_reserve(&out->p, cap, out->n + 1, sizeof *out->p) ||
+            peel_array_reserve(rad, rcap, out->n + 1, sizeof **rad)) {
             rc = -1;
             break;
         }
-        for (int c = 0; c < fl->n_cells && !rc; c++)
-            rc = piece_cell(out, &pl[k], &pm, fl->cells[2 * c], fl->cells[2 * c + 1], f->h, thickness);
-        free(pm.in);
+        PeelPiece *p = &out->p[out->n];
+        memset(p, 0, sizeof *p);
+        int made = chip_make(&r, seeds, ns, k, def->size, t, key, p);
+        out->n++; /* counted, so that peel_pieces_free frees it */
+        if (made < 0) {
+            rc = -1;
+        } else if (made == 0) {
+            out->n--;
+        } else {
+            (*rad)[out->n - 1] = chip_radius(p);
+            chip_place(out, *rad, out->n - 1, def->ground, key);
+            out->nf += p->paint.nf + p->under.nf + p->edge.nf;
+        }
     }
-    free(pl);
+    free(seeds);
+    free(r.b);
+    return rc;
+}
+
+int peel_flakes_pieces(const PeelFlakes *f, const PeelFlakeDef *def, double thickness, uint64_t seed,
+                       PeelPieces *out)
+{
+    memset(out, 0, sizeof *out);
+    int cap = 0, rcap = 0, rc = 0;
+    double *rad = NULL;
+    uint64_t s = peel_hash64(seed ^ 0xf1a4e5);
+    for (int k = 0; k < f->n && !rc; k++)
+        if (f->f[k].n_cells > 0)
+            rc = flake_chips(f, &f->f[k], def, thickness, s, out, &cap, &rad, &rcap);
+    free(rad);
     if (rc)
-        peel_mesh_free(out);
-    return rc ? -1 : 0;
+        peel_pieces_free(out);
+    return rc;
 }

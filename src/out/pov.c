@@ -40,7 +40,7 @@ static int mesh_valid(const PeelMesh *m)
     for (size_t i = 0; i < 3 * (size_t)m->nv; i++)
         if (!peel_is_valid(m->v[i]) || !peel_is_valid(m->n[i]))
             return 0;
-    for (size_t i = 0; i < 2 * (size_t)m->nv; i++)
+    for (size_t i = 0; m->uv && i < 2 * (size_t)m->nv; i++)
         if (!peel_is_valid(m->uv[i]))
             return 0;
     return 1;
@@ -89,7 +89,7 @@ void peel_pov_curls_close(PeelPovCurls *c)
         peel_writer_discard(c->flakes);
     free(c->flakes);
     c->flakes = NULL;
-    c->flake_nf = 0;
+    c->flake_n = c->flake_nf = 0;
 }
 
 /* The separator before item i of a block: a new line every `per` items,
@@ -180,14 +180,25 @@ static void faces_block(PeelWriter *w, const int *f, int nf)
     peel_writer_puts(w, "\n  }\n");
 }
 
-int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, PeelError *err)
+/* One part of a chip (a face or the rim) as a mesh2 of texture T. */
+static void chip_part(PeelWriter *w, const PeelMesh *m, const char *tex, const PeelUnit *u)
 {
-    if (m->nf == 0)
+    peel_writer_puts(w, " mesh2 {\n");
+    vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, u);
+    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
+    faces_block(w, m->f, m->nf);
+    peel_writer_printf(w, "  texture { %s } }\n", tex);
+}
+
+int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *ps, PeelScratch *store, PeelError *err)
+{
+    if (ps->n == 0)
         return 0;
-    if (!mesh_valid(m)) {
-        peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
-        return -1;
-    }
+    for (int k = 0; k < ps->n; k++)
+        if (!mesh_valid(&ps->p[k].paint) || !mesh_valid(&ps->p[k].under) || !mesh_valid(&ps->p[k].edge)) {
+            peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
+            return -1;
+        }
     if (!(c->flakes = malloc(sizeof *c->flakes))) {
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
@@ -198,31 +209,44 @@ int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *m, PeelScratch *store, 
         return -1;
     }
     PeelWriter *w = c->flakes;
-    /* the four blocks, as the curls' (3D already: no map) */
-    vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, &c->unit);
-    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
-    vectors_block(w, "uv_vectors", m->uv, m->nv, 2, 5, 5, &c->unit);
-    faces_block(w, m->f, m->nf);
-    c->flake_nf = m->nf;
+    /* each chip in the surface's frame, where it lay, so that the
+     * textures (in that frame) stay on its paint; its matrix lays it on
+     * the ground */
+    for (int k = 0; k < ps->n; k++) {
+        const PeelPiece *p = &ps->p[k];
+        peel_writer_printf(w, "union { // chip %d, %s up\n", k, p->paint_up ? "paint" : "underside");
+        chip_part(w, &p->paint, "PaintT", &c->unit);
+        chip_part(w, &p->under, "UnderT", &c->unit);
+        chip_part(w, &p->edge, "EdgeT", &c->unit);
+        peel_writer_puts(w, " matrix <");
+        for (int q = 0; q < 12; q++) {
+            if (q)
+                peel_writer_puts(w, ", ");
+            if (q < 9)
+                peel_writer_num(w, p->m[q], 8);
+            else
+                peel_writer_len(w, p->m[q], 6, &c->unit);
+        }
+        peel_writer_puts(w, ">\n}\n");
+    }
+    c->flake_n = ps->n;
+    c->flake_nf = ps->nf;
     return 0;
 }
 
-/* A surface's pieces that broke off, when it has some: the mesh2 and the
- * macro that lays them on a ground. */
+/* A surface's pieces that broke off, when it has some: the macro that
+ * lays them on the ground. */
 static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, PeelPovCurls *c, PeelError *err)
 {
     if (!c->flakes)
         return 0;
-    peel_writer_printf(w, "// the paint that broke off, in %lld triangles: %s_%s_Flakes(Ground, PaintT, UnderT)\n"
-                          "// lays the pieces on a ground at y = Ground (this surface's frame, below it)\n"
-                          "#declare %s_%s_Flakes_Mesh = mesh2 {\n",
-                       c->flake_nf, sn, nm, sn, nm);
+    peel_writer_printf(w, "// the paint that broke off: %lld chips on the ground, in %lld triangles;\n"
+                          "// %s_%s_Flakes(PaintT, UnderT, EdgeT): their paint sides, undersides and broken edges\n"
+                          "#declare %s_%s_Flakes_Chips = %lld;\n#macro %s_%s_Flakes(PaintT, UnderT, EdgeT)\nunion {\n",
+                       c->flake_n, c->flake_nf, sn, nm, sn, nm, c->flake_n, sn, nm);
     if (peel_writer_append(w, c->flakes, err))
         return -1;
-    peel_writer_printf(w, "}\n#macro %s_%s_Flakes(Ground, PaintT, UnderT)\n"
-                          "  object { %s_%s_Flakes_Mesh texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT }\n"
-                          "           translate y * Ground }\n#end\n",
-                       sn, nm, sn, nm);
+    peel_writer_puts(w, "}\n#end\n");
     return 0;
 }
 

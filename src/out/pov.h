@@ -5,6 +5,7 @@
 #define PEEL_POV_H
 
 #include "out/curl.h"
+#include "model/flake.h"
 #include "shape/map.h"
 #include "scene/scene.h"
 #include "io/writer.h"
@@ -21,7 +22,7 @@ typedef struct PeelPovCurls {
     PeelMap map;  /* surface coordinates to 3D */
     PeelUnit unit; /* of the lengths written (metres unless set after open) */
     PeelWriter *flakes; /* the pieces' mesh2 body, when paint broke off */
-    long long flake_nf;
+    long long flake_n, flake_nf;
 } PeelPovCurls;
 
 /* The text goes to scratch writers of store (writer.h: in memory within
@@ -34,11 +35,11 @@ void peel_pov_curls_settle(PeelPovCurls *c);
  * written); a failure to store the text is reported by peel_pov_write. */
 int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
-/* The pieces of paint that broke off (flake.h's peel_flakes_pieces), in
- * the 3D frame of a plane surface with the ground at y = 0: NAME.inc gets
- * NAME_SURFACE_Flakes(Ground, PaintT, UnderT), the pieces on a ground at
- * y = Ground (the surface's frame). Call once, before settling. */
-int peel_pov_flakes_add(PeelPovCurls *c, const PeelMesh *pieces, PeelScratch *store, PeelError *err);
+/* The chips of paint that broke off (flake.h's peel_flakes_pieces), on the
+ * ground in the 3D frame of a plane surface: NAME.inc gets
+ * NAME_SURFACE_Flakes_Chips (how many) and NAME_SURFACE_Flakes(PaintT,
+ * UnderT, EdgeT). Call once, before settling. */
+int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *pieces, PeelScratch *store, PeelError *err);
 
 /* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). The
  * identifiers and mask files are named PREFIX_SURFACE_...: the scene's

@@ -61,9 +61,9 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
  * masks are declared in its folder: SN_SURFACE_Width, _Height, _Mask,
  * _HasCurls, _Curls, _Object(PaintT, BaseT, UnderT), a cylinder's _Radius,
  * a chart's _Body, a layered surface's _Layers, _Masks and
- * _Layered(Textures, UnderT), and the flakes' _Flakes_Mesh and
- * _Flakes(Ground, PaintT, UnderT) where the frame has some (as in
- * NAME.inc: #ifdef (SN_SURFACE_Flakes_Mesh) tells). */
+ * _Layered(Textures, UnderT), and the flakes' _Flakes_Chips and
+ * _Flakes(PaintT, UnderT, EdgeT) where the frame has some (as in
+ * NAME.inc: #ifdef (SN_SURFACE_Flakes_Chips) tells). */
 static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
 {
     static const char *values[] = {"Width", "Height", "Mask", "HasCurls", "Curls"};
@@ -88,8 +88,8 @@ static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *
         /* flakes fall from a flat surface only (run.c) */
         if (d->shape == PEEL_SHAPE_PLANE && !d->wrap[0] && !d->wrap[1])
             peel_writer_printf(w,
-                               "  #ifdef (%s_%s_Flakes_Mesh) #declare %s_%s_Flakes_Mesh = %s_%s_Flakes_Mesh;\n"
-                               "    #macro %s_%s_Flakes(Ground, PaintT, UnderT) %s_%s_Flakes(Ground, PaintT, UnderT) #end\n"
+                               "  #ifdef (%s_%s_Flakes_Chips) #declare %s_%s_Flakes_Chips = %s_%s_Flakes_Chips;\n"
+                               "    #macro %s_%s_Flakes(PaintT, UnderT, EdgeT) %s_%s_Flakes(PaintT, UnderT, EdgeT) #end\n"
                                "  #end\n",
                                prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm);
     }

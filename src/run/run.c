@@ -393,13 +393,13 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
     /* the pieces that broke off, on a ground in front of a flat surface
      * (a shape's or a tiled surface's have nowhere to fall: none) */
     if (!rc && res->snap.flakes.n > 0 && def->shape == PEEL_SHAPE_PLANE && !def->wrap[0] && !def->wrap[1]) {
-        PeelMesh pieces;
-        if (peel_flakes_pieces(&res->snap.flakes, def->curl.thickness, (uint64_t)def->seed, &pieces)) {
+        PeelPieces pieces;
+        if (peel_flakes_pieces(&res->snap.flakes, &def->flake, def->curl.thickness, (uint64_t)def->seed, &pieces)) {
             peel_error_set(err, NULL, 0, "out of memory for the flakes of surface '%s'", def->name);
             rc = -1;
         } else {
             rc = peel_pov_flakes_add(&r->curls[i], &pieces, r->scratch, err);
-            peel_mesh_free(&pieces);
+            peel_pieces_free(&pieces);
         }
     }
     if (!rc && sink.obj)

@@ -67,6 +67,14 @@ typedef struct PeelRoughDef {
     double chips;     /* the deepest chip out of an opening's edge, times the opening (0: none) */
 } PeelRoughDef;
 
+/* flake: the pieces of paint that broke off (not the paper's: docs/model.md,
+ * "Flakes"); lengths in metres, not cells */
+typedef struct PeelFlakeDef {
+    double size;      /* a chip's typical size across: the pieces a flake breaks into */
+    double ground;    /* the ground's height in the surface's frame (0: at its bottom edge) */
+    double fallen;    /* the share of the chips that lie on the ground (the rest are gone) */
+} PeelFlakeDef;
+
 /* mask: the shading mask (5) */
 typedef struct PeelMaskDef {
     int width;        /* pixels across; height follows the aspect */
@@ -135,6 +143,7 @@ typedef struct PeelSurfaceDef {
     PeelMergeDef merge;
     PeelCurlDef curl;
     PeelRoughDef rough;
+    PeelFlakeDef flake;
     PeelMaskDef mask;
     PeelExposureDef exposure;
     PeelUnit unit;         /* the scene's: every length above is in metres,

@@ -72,6 +72,9 @@ const PeelKey peel_schema[] = {
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
     F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
     F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
+    L("flake.size", flake.size, 0.012, 1e-6, 1e6),
+    L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
+    F("flake.fallen", flake.fallen, 0.6, 0.0, 1.0),
     I("mask.width", mask.width, 1024, 1, 65536),
     /* weather (docs/model.md, "Exposure"): all off by default */
     F("exposure.gravity", exposure.gravity, 0.0, 0.0, 100.0),

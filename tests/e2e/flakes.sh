@@ -24,3 +24,29 @@ flakes_break_off() {
 }
 check "paint.brittleness 0 (the default) changes nothing: the same bytes as without the key" flakes_default_changes_nothing
 check "brittle loose paint breaks off: cracks.json lists the flakes, the state map marks them, the mask shows more base" flakes_break_off
+flakes_chips_on_the_ground() {
+  simulate "$T/flc" scenes/flakes.scene
+  "$PEEL" scenes/flakes.scene --print-scene >"$T/flc.scene"
+  has "$T/flc.scene" '^      ground = -0.02;$'
+  has "$T/flc.scene" '^      fallen = 0.6;$'
+  n=$(sed -n 's/^#declare flakes_board_Flakes_Chips = \([0-9]*\);$/\1/p' "$T/flc/flakes.inc")
+  num "${n:-0}" '>' 100
+  # each chip its paint, its underside and its broken edge, laid by a matrix
+  count_is "$n" "$T/flc/flakes.inc" '^union { // chip '
+  has "$T/flc/flakes.inc" '// chip [0-9]*, underside up'
+  has "$T/flc/flakes.inc" '// chip [0-9]*, paint up'
+  # the chips' size is in metres: about as many on a finer grid
+  simulate "$T/flc4" scenes/flakes.scene --set cell_size=0.004
+  n4=$(sed -n 's/^#declare flakes_board_Flakes_Chips = \([0-9]*\);$/\1/p' "$T/flc4/flakes.inc")
+  num "${n4:-0}" '>' "$((n * 2 / 3))"
+  num "${n4:-0}" '<' "$((n * 2))"
+}
+flakes_chips_render() {
+  require povray
+  simulate "$T/flr" scenes/flakes.scene
+  pov "$T/flr.log" +Ipovray/flakes_close.pov +O"$T/flr.png" +W80 +H60 -A +Lpovray +L"$T/flr" Declare=Peel_No_Curls=1
+  no_warnings "$T/flr.log"
+  nonempty "$T/flr.png"
+}
+check "brittle paint breaks into chips a centimetre or so across (flake.size, in metres), paint or underside up, on the ground" flakes_chips_on_the_ground
+check "POV-Ray: the flakes scene's chips render in the close view" flakes_chips_render

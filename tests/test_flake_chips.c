@@ -1,0 +1,237 @@
+/* The chips a flake breaks into (flake.h, peel_flakes_pieces; docs/model.md,
+ * "Flakes"), on the shipped flakes scene: chip sizes in metres whatever
+ * the cell, torn outlines, the paint's thickness, lying either side up on
+ * the ground, clear of each other. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "model/flake.h"
+#include "support.h"
+
+/* scenes/flakes.scene's board, its cell size times k, simulated, and its
+ * chips (all of them falling when all_fall). */
+typedef struct {
+    Run r;
+    PeelSurfaceDef def;
+    PeelPieces p;
+} Chips;
+
+static void chips_of(double k, int all_fall, Chips *c)
+{
+    memset(c, 0, sizeof *c);
+    PeelSceneOptions o = peel_scene_options_default();
+    PeelError err = {{0}};
+    cr_assert_eq(peel_scene_read("scenes/flakes.scene", &o, &c->r.scene, &err), 0, "%s", err.msg);
+    c->def = c->r.scene.surfaces[0];
+    c->def.cell_size *= k;
+    if (all_fall)
+        c->def.flake.fallen = 1;
+    cr_assert_eq(peel_surface_def_resolve(&c->def), 0);
+    run_def(&c->def, &c->r);
+    cr_assert_gt(c->r.snap.flakes.n, 0, "the flakes scene has flakes");
+    cr_assert_eq(peel_flakes_pieces(&c->r.snap.flakes, &c->def.flake, c->def.curl.thickness, (uint64_t)c->def.seed,
+                                    &c->p),
+                 0);
+}
+
+static void chips_free(Chips *c)
+{
+    peel_pieces_free(&c->p);
+    run_free(&c->r);
+}
+
+static int dbl_cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* the largest distance across the outline */
+static double across(const PeelPiece *p)
+{
+    double d = 0;
+    for (int i = 0; i < p->n; i++)
+        for (int j = i + 1; j < p->n; j++)
+            d = fmax(d, peel_v2_len(peel_v2_sub(p->outline[i], p->outline[j])));
+    return d;
+}
+
+/* The q-quantile of the chips' sizes across. */
+static double size_quantile(const PeelPieces *ps, double q)
+{
+    double *s = malloc(sizeof *s * (size_t)ps->n);
+    cr_assert(s);
+    for (int i = 0; i < ps->n; i++)
+        s[i] = across(&ps->p[i]);
+    qsort(s, (size_t)ps->n, sizeof *s, dbl_cmp);
+    double v = s[(int)fmin(ps->n - 1, floor(q * ps->n))];
+    free(s);
+    return v;
+}
+
+Test(chips, are_a_centimetre_or_so_across_on_any_cell_size)
+{
+    Chips a, b;
+    chips_of(1, 1, &a);
+    chips_of(2.0 / 3, 1, &b);
+    double med = size_quantile(&a.p, 0.5), p95 = size_quantile(&a.p, 0.95), medb = size_quantile(&b.p, 0.5);
+    cr_expect_gt(a.p.n, 100, "%d chips", a.p.n);
+    cr_expect(med > 0.008 && med < 0.02, "median chip %.4f m across", med);
+    cr_expect_lt(p95, 0.035, "95th percentile %.4f m across: chips, not strips", p95);
+    cr_expect_lt(size_quantile(&b.p, 0.95), 0.035);
+    cr_expect_lt(fabs(medb - med), 0.15 * med, "median %.4f m on a cell of %.4f, %.4f on %.4f", med, a.def.cell_size,
+                 medb, b.def.cell_size);
+    chips_free(&a);
+    chips_free(&b);
+}
+
+/* perimeter of the convex hull of p[0..n) (gift wrapping; n small) */
+static double hull_perimeter(const PeelVec2 *p, int n)
+{
+    int start = 0;
+    for (int i = 1; i < n; i++)
+        if (p[i].x < p[start].x || (p[i].x == p[start].x && p[i].y < p[start].y))
+            start = i;
+    double len = 0;
+    int cur = start;
+    for (int guard = 0; guard <= n; guard++) {
+        int next = (cur + 1) % n;
+        for (int i = 0; i < n; i++)
+            if (peel_v2_cross(peel_v2_sub(p[next], p[cur]), peel_v2_sub(p[i], p[cur])) < 0)
+                next = i;
+        len += peel_v2_len(peel_v2_sub(p[next], p[cur]));
+        cur = next;
+        if (cur == start)
+            break;
+    }
+    return len;
+}
+
+Test(chips, outlines_are_torn_not_the_cells_staircase)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    long long edges = 0, axis = 0;
+    int concave = 0;
+    double *ratio = malloc(sizeof *ratio * (size_t)c.p.n);
+    cr_assert(ratio);
+    for (int k = 0; k < c.p.n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        double per = 0;
+        int dents = 0;
+        for (int i = 0; i < p->n; i++) {
+            PeelVec2 a = p->outline[(i + p->n - 1) % p->n], b = p->outline[i], d = p->outline[(i + 1) % p->n];
+            PeelVec2 e = peel_v2_sub(d, b);
+            per += peel_v2_len(e);
+            edges++;
+            axis += fabs(e.x) < 1e-9 || fabs(e.y) < 1e-9;
+            dents += peel_v2_cross(peel_v2_sub(b, a), e) < 0;
+        }
+        ratio[k] = per / hull_perimeter(p->outline, p->n);
+        concave += dents >= 3;
+        cr_expect_gt(p->area, 0, "chip %d wound clockwise or empty", k);
+    }
+    qsort(ratio, (size_t)c.p.n, sizeof *ratio, dbl_cmp);
+    cr_expect_lt(axis, edges / 20, "%lld of %lld outline edges along the cells' axes", axis, edges);
+    cr_expect_gt(ratio[c.p.n / 2], 1.04, "median perimeter %.3f times its hull's: torn, not smooth", ratio[c.p.n / 2]);
+    cr_expect_gt(concave, c.p.n * 3 / 4, "%d of %d chips with three dents or more", concave, c.p.n);
+    free(ratio);
+    chips_free(&c);
+}
+
+/* Vertex i of mesh m of chip p on the ground. */
+static void on_ground(const PeelPiece *p, const PeelMesh *m, int i, double w[3])
+{
+    const double *v = &m->v[3 * i];
+    for (int d = 0; d < 3; d++)
+        w[d] = p->m[d] * v[0] + p->m[3 + d] * v[1] + p->m[6 + d] * v[2] + p->m[9 + d];
+}
+
+Test(chips, lie_on_the_ground_either_side_up_clear_of_each_other)
+{
+    Chips c, all;
+    chips_of(1, 0, &c);
+    chips_of(1, 1, &all);
+    double g = c.def.flake.ground;
+    cr_expect_lt(g, 0, "the scene sets the ground below the board");
+    int up = 0, n = c.p.n;
+    double *cx = malloc(sizeof *cx * 3 * (size_t)n), *cz = cx + n, *cr = cx + 2 * n;
+    cr_assert(cx);
+    for (int k = 0; k < n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
+        double low = INFINITY, x0 = INFINITY, x1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+        for (int q = 0; q < 3; q++)
+            for (int i = 0; i < ms[q]->nv; i++) {
+                double w[3];
+                on_ground(p, ms[q], i, w);
+                low = fmin(low, w[1]);
+                x0 = fmin(x0, w[0]), x1 = fmax(x1, w[0]), z0 = fmin(z0, w[2]), z1 = fmax(z1, w[2]);
+                cr_expect_lt(w[2], 0, "chip %d reaches behind the board's face (z %g)", k, w[2]);
+            }
+        cr_expect_lt(fabs(low - g), 1e-9, "chip %d rests at %g, the ground at %g", k, low, g);
+        /* its paint faces up when the surface's -z goes up */
+        cr_expect_eq(p->paint_up, -p->m[7] > 0, "chip %d: paint_up says %d, its matrix the other", k, p->paint_up);
+        up += p->paint_up;
+        cx[k] = 0.5 * (x0 + x1), cz[k] = 0.5 * (z0 + z1), cr[k] = 0.5 * hypot(x1 - x0, z1 - z0);
+    }
+    cr_expect(up > n / 4 && up < 3 * n / 4, "%d of %d chips paint side up", up, n);
+    /* no two overlap: their footprints' boxes, as discs, lie apart or the
+     * chips' own outlines do (the discs are generous) */
+    int close = 0;
+    for (int a = 0; a < n; a++)
+        for (int b = a + 1; b < n; b++)
+            close += hypot(cx[a] - cx[b], cz[a] - cz[b]) < 0.5 * (cr[a] + cr[b]);
+    cr_expect_eq(close, 0, "%d pairs of chips lying on one another", close);
+    /* flake.fallen of them lie there */
+    double share = (double)n / all.p.n;
+    cr_expect(fabs(share - c.def.flake.fallen) < 0.1, "%.2f of the chips fell, fallen = %.2f", share, c.def.flake.fallen);
+    free(cx);
+    chips_free(&c);
+    chips_free(&all);
+}
+
+Test(chips, have_the_paint_s_thickness_and_a_broken_edge)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    double t = c.def.curl.thickness;
+    cr_assert_gt(t, 0);
+    for (int k = 0; k < c.p.n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        cr_assert_eq(p->paint.nv, p->under.nv);
+        for (int i = 0; i < p->paint.nv; i++) {
+            const double *a = &p->paint.v[3 * i], *b = &p->under.v[3 * i];
+            cr_expect(a[0] == b[0] && a[1] == b[1] && fabs(b[2] - a[2] - t) < 1e-12,
+                      "chip %d: its paint %g in front of its underside, not %g", k, b[2] - a[2], t);
+            cr_expect_lt(p->paint.n[3 * i + 2], 0, "chip %d: its paint faces the surface's -z", k);
+            cr_expect_gt(p->under.n[3 * i + 2], 0);
+        }
+        /* the rim: a band of the thickness all round the outline */
+        cr_expect_eq(p->edge.nf, 2 * p->n);
+        for (int i = 0; i < p->edge.nv; i += 2)
+            cr_expect_lt(fabs(p->edge.v[3 * i + 5] - p->edge.v[3 * i + 2] - t), 1e-12);
+    }
+    chips_free(&c);
+}
+
+Test(chips, are_the_same_for_a_seed)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    PeelPieces again, other;
+    cr_assert_eq(peel_flakes_pieces(&c.r.snap.flakes, &c.def.flake, c.def.curl.thickness, (uint64_t)c.def.seed, &again), 0);
+    cr_assert_eq(peel_flakes_pieces(&c.r.snap.flakes, &c.def.flake, c.def.curl.thickness, (uint64_t)c.def.seed + 1, &other),
+                 0);
+    cr_assert_eq(again.n, c.p.n);
+    int same = 1;
+    for (int k = 0; k < c.p.n; k++)
+        same &= memcmp(again.p[k].m, c.p.p[k].m, sizeof again.p[k].m) == 0 && again.p[k].n == c.p.p[k].n &&
+                memcmp(again.p[k].outline, c.p.p[k].outline, sizeof *again.p[k].outline * (size_t)again.p[k].n) == 0;
+    cr_expect(same, "the same seed gives other chips");
+    cr_expect(other.n != c.p.n || memcmp(other.p[0].m, c.p.p[0].m, sizeof other.p[0].m) != 0,
+              "another seed gives the same chips");
+    peel_pieces_free(&again);
+    peel_pieces_free(&other);
+    chips_free(&c);
+}
