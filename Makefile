@@ -285,7 +285,7 @@ figures.png: $(FIGURE_PNGS) textures/door_strength.png textures/shutters_strengt
 	  textures/wall_strength.png --ch Y,Y,Y --fit:pad=1 400x$(SHEET_H) wall.png --resize 0x$(SHEET_H) wall_close.png --resize 0x$(SHEET_H) \
 	  --mosaic:pad=6 3x3 -d uint8 --eraseattrib ".*" --nosoftwareattrib -o build/render/figures.tmp.png
 	mv -f build/render/figures.tmp.png $@
-FIGURE_SET = $(FIGURE_PNGS) pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png
+FIGURE_SET = $(FIGURE_PNGS) pipe.png vase.png crate.png ball.png flakes.png flakes_close.png primer.png primer_close.png wallpaper.png wallpaper_close.png
 ifeq ($(HOSTS),)
 figures: figures.png $(FIGURE_SET)
 else
@@ -351,7 +351,7 @@ help:
 	@echo "  make vase.png      scenes/vase.scene: a painted vase, a surface of shape mesh (scenes/vase.obj)"
 	@echo "  make crate.png     scenes/crate.scene: a painted crate, a surface of shape box"
 	@echo "  make ball.png      scenes/ball.scene: a painted ball, a surface of shape sphere"
-	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the pieces on the ground"
+	@echo "  make flakes.png    scenes/flakes.scene: brittle paint breaking off, the chips on the ground (and flakes_close.png)"
 	@echo "  make primer.png    scenes/primer.scene: the door, a top coat over a primer over wood (and primer_close.png)"
 	@echo "  make wallpaper.png  scenes/wallpaper.scene: paint over wallpaper over plaster (and wallpaper_close.png)"
 	@echo "  make figures       the paper's figure set: six pictures and figures.png (HOSTS=FILE: on a render farm)"
@@ -378,7 +378,7 @@ help:
 	@echo "  CFLAGS= CPPFLAGS= LDFLAGS= CXXFLAGS= (honoured; CFLAGS replaces -O2 -g)  WERROR=1 (warnings are errors: CI)"
 
 clean:
-	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
+	rm -rf build door.png door_close.png shutters.png shutters_close.png wall.png wall_close.png figures.png plain.png pipe.png vase.png crate.png ball.png flakes.png flakes_close.png primer.png primer_close.png wallpaper.png wallpaper_close.png \
 	  $(wildcard *_aging.png *.mp4 *.gif)
 
 -include $(wildcard $(B)/obj/*/*.d) $(wildcard $(B)/tests/*.d)
