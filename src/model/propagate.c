@@ -120,6 +120,10 @@ static PeelVec2 draw_step(Sim *s, const GrowEnd *ge, PeelVec2 p, const float *mt
     peel_grid_sample(g, PEEL_SC, p, sc);
     for (int k = 0; k < PEEL_DIRS; k++) {
         r[k] = sig[k] / fmax(sc[k], 1e-12);
+        /* a cross-crack is driven by the stress along its parent: the
+         * samples more than 45 degrees off it do not steer it */
+        if (s->cur.cross && fabs(remainder(k * M_PI / 4 - s->cur.drive, M_PI)) >= M_PI / 4)
+            r[k] = 0;
         if (r[k] > r[*best_dir])
             *best_dir = k;
     }
@@ -219,14 +223,14 @@ static int step_shielded(Sim *s, GrowEnd *ge, PeelVec2 p, PeelVec2 q, PeelVec2 d
 
 /* The stop test (4.2): whether the stress across the crack at q, heading
  * along dir, is at least S_c there. */
-static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const float *mt)
+static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const float *mt, double scale)
 {
     double sig[PEEL_DIRS], sc[PEEL_DIRS];
     peel_grid_sample(g, PEEL_SIGMA, q, sig);
     peel_grid_sample(g, PEEL_SC, q, sc);
     PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
     double across = atan2(dob.y, dob.x) + M_PI / 2;
-    return peel_dir_value(sig, across) >= peel_dir_value(sc, across);
+    return peel_dir_value(sig, across) >= scale * peel_dir_value(sc, across);
 }
 
 /* One propagation step of end e. With forced_dir the direction is given
@@ -259,7 +263,7 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         if (step_shielded(s, ge, p, q, dir))
             return 0;
         /* a crack, once broken, runs some way before it can stop */
-        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) || holds_above_sc(g, q, dir, mt))
+        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) || holds_above_sc(g, q, dir, mt, c->sc_scale))
             break;
         if (i + 1 == ntries) {
             ge->active = 0;
@@ -393,6 +397,8 @@ static void begin_crack(Sim *s, int cell, PeelVec2 p0, double dr, double length)
     c->np[0] = c->np[1] = 1;
     c->length = length;
     c->dr = dr;
+    c->sc_scale = 1;
+    c->cross = 0;
     memset(c->ends, 0, sizeof c->ends);
     c->pt[0][0] = c->pt[1][0] = p0;
     s->g->cells[cell].crack = c->id;
@@ -427,13 +433,22 @@ static int grow_crack(Sim *s)
     return finish_crack(s);
 }
 
+/* A random point inside cell (4.2: "a random point inside that cell"). */
+static PeelVec2 point_in(Sim *s, int cell)
+{
+    const PeelGrid *g = s->g;
+    double h = g->h;
+    PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
+    /* y drawn first: the order every run so far has drawn them in */
+    double y = base.y + peel_rng_unit(&s->rng) * h;
+    double x = base.x + peel_rng_unit(&s->rng) * h;
+    return peel_v2(fmin(x, g->width), fmin(y, g->height));
+}
+
 int peel_sim_new_crack(Sim *s, int cell)
 {
     PeelGrid *g = s->g;
-    double h = g->h;
-    PeelVec2 base = peel_v2((cell % g->nx) * h, (cell / g->nx) * h);
-    PeelVec2 p0 = peel_v2(fmin(base.x + peel_rng_unit(&s->rng) * h, g->width),
-                          fmin(base.y + peel_rng_unit(&s->rng) * h, g->height));
+    PeelVec2 p0 = point_in(s, cell);
     begin_crack(s, cell, p0, g->cells[cell].dr, 0);
     double r[PEEL_DIRS];
     for (int k = 0; k < PEEL_DIRS; k++)
@@ -446,6 +461,28 @@ int peel_sim_new_crack(Sim *s, int cell)
         d = peel_metric_to_chart(mt, d);
     s->cur.ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
     s->cur.ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    return grow_crack(s);
+}
+
+int peel_sim_cross_crack(Sim *s, int cell, int parent)
+{
+    PeelVec2 p0 = point_in(s, cell);
+    begin_crack(s, cell, p0, s->g->cells[cell].dr, 0);
+    Grow *c = &s->cur;
+    c->sc_scale = s->def->cross_strength;
+    c->ends[0] = (GrowEnd){0, 0, 0, peel_v2(0, 0), {PEEL_END_FREE, -1, p0}};
+    if (peel_sim_join(s, 0, parent, p0))
+        return -1;
+    /* across parent where it joined it (its tangent there, not the line
+     * to the join point, which meets parent's vertices at a slant): a T
+     * near 90 degrees, on the side the cell lies */
+    PeelVec2 t = peel_sim_cross_tangent(s, parent, c->ends[0].end.at);
+    PeelVec2 d = peel_v2_left(t);
+    if (peel_v2_dot(d, peel_v2_sub(p0, c->ends[0].end.at)) < 0)
+        d = peel_v2_scale(d, -1);
+    c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
+    c->cross = 1;
+    c->drive = atan2(t.y, t.x);
     return grow_crack(s);
 }
 

@@ -104,11 +104,13 @@ static double load(const Sim *s, double age)
     return age >= 1 || s->load0 <= 0 ? 1 : s->load0 + fmax(age, 0) * (1 - s->load0);
 }
 
-static int may_crack(const Sim *s, double r, double age)
+/* Whether a crack of a generation that has made n of its cap, at ratio
+ * r, has appeared by age. */
+static int may_crack(const Sim *s, int n, int cap, double r, double age)
 {
     if (age >= 1)
         return r > 1;
-    if (s->net->n >= (int)floor(age * s->def->max_cracks + 1e-9))
+    if (n >= (int)floor(age * cap + 1e-9))
         return 0;
     return r * load(s, age) > 1;
 }
@@ -117,32 +119,81 @@ double peel_sim_load(const PeelSim *ps, double age) { return load(&ps->s, age); 
 double peel_sim_age(const PeelSim *ps) { return ps->s.born; }
 double peel_sim_first_ratio(const PeelSim *ps) { return ps->s.ratio0; }
 
+/* The next crack (4.2, Figure 2): the first generation's, where sigma /
+ * S_b is highest in a cell clear of cracks, until none is above 1 or
+ * sim.max_cracks is reached; then the second's (cross.c), where sigma /
+ * (cross_strength S_c) is highest beside a crack, up to
+ * sim.cross_cracks: a cross-crack needs the first cracks' relaxation to
+ * run across to the next one. *cross: 1 for a cross-crack (*parent its
+ * crack). Returns the ratio (<= 1: nothing left). */
+static double next_crack(Sim *s, int *cell, int *cross, int *parent)
+{
+    const PeelSimDef *def = s->def;
+    double r = s->net->n - s->n_cross < def->max_cracks ? peel_grid_max_ratio(s->g, cell) : -1;
+    if (s->net->n == 0 && s->ratio0 == 0)
+        s->ratio0 = r;
+    *cross = 0;
+    if (r > 1 && *cell >= 0)
+        return r;
+    if (s->n_cross < def->cross_cracks && s->net->n > 0) {
+        *cross = 1;
+        return peel_sim_cross_site(s, cell, parent);
+    }
+    return -1;
+}
+
+/* With cross-cracks on, the first generation appears over ages 0 to
+ * FIRST_AGES and the second over the rest (model.md, "Cross-cracks"):
+ * each runs its own clock (age_of), from 0 to 1. */
+#define FIRST_AGES 0.75
+
+static double age_of(const Sim *s, int cross, double age)
+{
+    if (s->def->cross_cracks <= 0 || age >= 1)
+        return age;
+    return cross ? (age - FIRST_AGES) / (1 - FIRST_AGES) : fmin(1, age / FIRST_AGES);
+}
+
+/* The age of a crack that its generation's clock puts at a. */
+static double age_at(const Sim *s, int cross, double a)
+{
+    if (s->def->cross_cracks <= 0)
+        return a;
+    return cross ? FIRST_AGES + (1 - FIRST_AGES) * a : FIRST_AGES * a;
+}
+
 int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
 {
     Sim *s = &ps->s;
+    const PeelSimDef *def = s->def;
     for (int made = 0; !s->done && !s->oom && (max_new <= 0 || made < max_new); made++) {
-        int cell;
-        double r = s->net->n < s->def->max_cracks ? peel_grid_max_ratio(s->g, &cell) : -1;
-        if (s->net->n == 0 && s->ratio0 == 0)
-            s->ratio0 = r;
+        int cell = -1, cross, parent = -1;
+        double r = next_crack(s, &cell, &cross, &parent);
         if (r <= 1 || cell < 0) {
-            s->done = 1; /* nothing is left to crack (4.2), or the cap is reached */
+            s->done = 1; /* nothing is left to crack (4.2), or the caps are reached */
             break;
         }
         if (s->net->n == 0 && s->load0 == 0)
             s->load0 = 1 / r;
-        if (!may_crack(s, r, age))
+        int n = cross ? s->n_cross : s->net->n - s->n_cross, cap = cross ? def->cross_cracks : def->max_cracks;
+        if (!may_crack(s, n, cap, r, age_of(s, cross, age)))
             return 1; /* this age is reached */
         /* the earliest age this crack may appear at, by both clocks */
         double by_load = s->load0 < 1 ? (1 / r - s->load0) / (1 - s->load0) : 0;
-        double by_count = s->def->max_cracks > 0 ? (double)(s->net->n + 1) / s->def->max_cracks : 0;
-        s->born = fmin(1, fmax(s->born, fmax(by_load, by_count)));
-        peel_sim_new_crack(s, cell);
+        double by_count = cap > 0 ? (double)(n + 1) / cap : 0;
+        s->born = fmin(1, fmax(s->born, age_at(s, cross, fmax(by_load, by_count))));
+        int before = s->net->n;
+        if (cross)
+            peel_sim_cross_crack(s, cell, parent);
+        else
+            peel_sim_new_crack(s, cell);
         /* and its rest across any seam it met, first in first out (a
          * rest may meet another seam); at most a crack's worth of them */
-        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n < s->def->max_cracks; k++)
+        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n - s->n_cross < def->max_cracks; k++)
             peel_sim_onward_crack(s, s->onward[k]);
         s->n_onward = 0;
+        if (cross)
+            s->n_cross += s->net->n - before;
     }
     if (s->oom) {
         peel_error_set(err, NULL, 0, "out of memory during the simulation");

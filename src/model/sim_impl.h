@@ -49,6 +49,12 @@ typedef struct {
     GrowEnd ends[2];   /* [0] front end P(-F), [1] back end P(B) */
     double length;     /* of the path so far */
     double dr;         /* D_r where it was born: its lengths' unit */
+    double sc_scale;   /* S_c's factor in its stop test: 1, or
+                        * sim.cross_strength for a cross-crack */
+    int cross;         /* a cross-crack: steered by the stress along its
+                        * parent only (propagate.c, draw_step) */
+    double drive;      /* that stress's direction (radians; the parent's
+                        * tangent where the cross-crack began) */
 } Grow;
 
 /* A crack that met a seam of a chart (chart.h) goes on across it: the
@@ -94,6 +100,7 @@ typedef struct {
     double load0;      /* L(0): 1 / the largest ratio on the fresh paint */
     double born;       /* the earliest age that has every crack so far */
     double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
+    int n_cross;       /* cracks of the second generation so far (cross.c) */
 } Sim;
 
 struct PeelSim {
@@ -137,6 +144,17 @@ static inline double side_opening(const PeelSimDef *def, const GrowSeg *gs, int 
  * into the network. */
 int peel_sim_new_crack(Sim *s, int cell);
 int peel_sim_onward_crack(Sim *s, Onward o);
+/* A cross-crack (cross.c): begun at a random point of cell, beside crack
+ * parent, which its front end joins at once (a T-junction); its back end
+ * runs away from parent, its stop test at sim.cross_strength S_c. */
+int peel_sim_cross_crack(Sim *s, int cell, int parent);
+
+/* cross.c: the best cell to start a cross-crack in, *cell and the crack it
+ * lies beside, *parent, and its ratio sigma / (cross_strength S_c) (-1:
+ * none). */
+double peel_sim_cross_site(const Sim *s, int *cell, int *parent);
+/* The unit tangent of crack parent where it passes through at. */
+PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at);
 
 /* relax.c: both sides of segment k of the growing crack, relaxed as it is
  * added; the releases postponed near an active end that may be made now

@@ -35,6 +35,8 @@ typedef struct PeelSimDef {
     double relax_reach;  /* cap on the march, in units of D_r */
     int max_steps;       /* per crack end, a safety net */
     double grow;         /* the age a crack takes to reach its length (0: at once) */
+    int cross_cracks;    /* the most second-generation cracks (0: none; docs/model.md, "Cross-cracks") */
+    double cross_strength; /* S_c's factor where they start and run */
 } PeelSimDef;
 
 /* merge: segment merging (4.6) */

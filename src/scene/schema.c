@@ -55,6 +55,9 @@ const PeelKey peel_schema[] = {
     F("sim.relax_reach", sim.relax_reach, 4.0, 1.0, 100.0),
     I("sim.max_steps", sim.max_steps, 100000, 1, 100000000),
     F("sim.grow", sim.grow, 0.25, 0.0, 1.0),
+    /* the second generation (docs/model.md, "Cross-cracks"): off by default */
+    I("sim.cross_cracks", sim.cross_cracks, 0, 0, 10000000),
+    F("sim.cross_strength", sim.cross_strength, 1.0, 0.05, 10.0),
     F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),
     F("merge.adhesion_ratio", merge.adhesion_ratio, 0.5, 0.0, 1e6),
     F("merge.max_deviation", merge.max_deviation, 0.75, 0.0, 1e6),

@@ -1,0 +1,108 @@
+/* Cross-cracks, the second generation (not the paper's loop, but its
+ * hierarchy: docs/model.md, "Cross-cracks"). A crack relaxes the stress
+ * across itself only; the stress along it is left, and where it exceeds
+ * the crack strength times sim.cross_strength beside a crack, a new crack
+ * starts there from the old one's edge (a notch), runs across it and on
+ * until it meets the next crack: the ladders and elongated cells of old
+ * paint on wood, the closed cells of plaster. */
+#include "model/sim_impl.h"
+
+#include "shape/chart.h"
+
+/* Like a first crack (sim.c's BORDER_HALO), none starts within this share
+ * of D_r of the border (at least a cell): the border is a free edge. */
+#define CROSS_BORDER 0.2
+
+/* Whether cell (i, j) is within the border's halo on an axis that has a
+ * border (a wrapped one has none). */
+static int near_border(const PeelGrid *g, int i, int j, double dr)
+{
+    double halo = fmax(g->h, CROSS_BORDER * dr);
+    double x = (i + 0.5) * g->h, y = (j + 0.5) * g->h;
+    return (!g->wrap[0] && (x < halo || g->width - x < halo)) ||
+           (!g->wrap[1] && (y < halo || g->height - y < halo));
+}
+
+/* The one crack among the 8 cells round (i, j), or -1 when there is none,
+ * two (a corner between cracks: a cross-crack there would be a sliver), or
+ * a cell off the chart (the edge of the object). */
+static int lone_neighbour(const PeelGrid *g, int i, int j)
+{
+    int found = -1;
+    for (int dj = -1; dj <= 1; dj++)
+        for (int di = -1; di <= 1; di++) {
+            int ii = i + di, jj = j + dj;
+            if ((!g->wrap[0] && (ii < 0 || ii >= g->nx)) || (!g->wrap[1] && (jj < 0 || jj >= g->ny)))
+                continue;
+            int c = peel_grid_wrap(jj, g->ny) * g->nx + peel_grid_wrap(ii, g->nx);
+            if (peel_grid_off_chart(g, c))
+                return -1;
+            int id = g->cells[c].crack;
+            if (id == PEEL_NO_CRACK)
+                continue;
+            if (found >= 0 && found != id)
+                return -1;
+            found = id;
+        }
+    return found;
+}
+
+/* The ratio that starts a cross-crack in a cell beside a crack: its
+ * largest sigma_k / (cross_strength S_c,k). Beside a crack the stress
+ * across it is released, so this is the stress along it. */
+static double cross_ratio(const Sim *s, int cell)
+{
+    const PeelGrid *g = s->g;
+    PeelVec2 q = peel_grid_cell_centre(g, cell);
+    double sig[PEEL_DIRS], sc[PEEL_DIRS], r = 0;
+    peel_grid_sample(g, PEEL_SIGMA, q, sig);
+    peel_grid_sample(g, PEEL_SC, q, sc);
+    for (int k = 0; k < PEEL_DIRS; k++)
+        r = fmax(r, sig[k] / fmax(s->def->cross_strength * sc[k], 1e-12));
+    return r;
+}
+
+double peel_sim_cross_site(const Sim *s, int *cell, int *parent)
+{
+    const PeelGrid *g = s->g;
+    double best = -1;
+    *cell = *parent = -1;
+    for (int j = 0; j < g->ny; j++)
+        for (int i = 0; i < g->nx; i++) {
+            int ci = j * g->nx + i;
+            const PeelCell *c = &g->cells[ci];
+            if (c->crack != PEEL_NO_CRACK || c->detached != PEEL_CELL_ATTACHED || peel_cell_shielded(c) ||
+                near_border(g, i, j, c->dr))
+                continue;
+            int id = lone_neighbour(g, i, j);
+            if (id < 0)
+                continue;
+            double r = cross_ratio(s, ci);
+            if (r > best) {
+                best = r;
+                *cell = ci;
+                *parent = id;
+            }
+        }
+    return best;
+}
+
+/* Vertices either side of the join point over which its tangent is
+ * taken: about a cell and a half of path, smoother than one segment. */
+#define TANGENT_REACH 2
+
+PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at)
+{
+    const PeelCrack *b = &s->net->cracks[parent];
+    int v = 0;
+    double best = 1e300;
+    for (int i = 0; i < b->n; i++) {
+        double d = peel_v2_len(peel_grid_delta(s->g, b->pts[i], at));
+        if (d < best)
+            best = d, v = i;
+    }
+    int i0 = v - TANGENT_REACH < 0 ? 0 : v - TANGENT_REACH;
+    int i1 = v + TANGENT_REACH > b->n - 1 ? b->n - 1 : v + TANGENT_REACH;
+    PeelVec2 t = peel_v2_norm(peel_grid_delta(s->g, b->pts[i0], b->pts[i1]));
+    return peel_v2_len(t) > 0.5 ? t : peel_v2(0, 1);
+}
