@@ -170,12 +170,16 @@ have_flock := $(shell command -v flock 2>/dev/null)
 locked = $(if $(or $(PEEL_LOCKED),$(if $(have_flock),,none)),$(2),@mkdir -p build && flock -E 75 -w $(PEEL_LOCK_WAIT) build/.$(1).lock \
   $(MAKE) --no-print-directory PEEL_LOCKED=1 $@ || { rc=$$?; [ $$rc -ne 75 ] || echo "peel: another make has \
   simulated into build/$(1) for $(PEEL_LOCK_WAIT) s (build/.$(1).lock); try again when it is done" >&2; exit $$rc; })
-# the distance maps too: the figures' grime (Peel_Grime in peel.inc)
+# the distance maps too (Peel_Grime in peel.inc), and the cover maps the
+# figures' flat paint is shaded from (peel.inc, "Cover"); a comma in
+# $(call) would split its arguments, so it is a variable
+comma := ,
+SIM_EXPORTS = distance$(comma)cover
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	$(call locked,$*,build/peel $< --out build/$* --export distance --quiet)
+	$(call locked,$*,build/peel $< --out build/$* --export $(SIM_EXPORTS) --quiet)
 .PRECIOUS: build/%_age$(AGE)/stats.json
 build/%_age$(AGE)/stats.json: scenes/%.scene build/peel $(TEXTURES)
-	$(call locked,$*_age$(AGE),build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --export distance --quiet)
+	$(call locked,$*_age$(AGE),build/peel $< --out build/$*_age$(AGE) --set age=$(AGE) --export $(SIM_EXPORTS) --quiet)
 # the frames of an animation: build/door_framesN (or ..._framesN_ageAGE)
 frames_of = build/$(call scene_of,$(1))_frames$(2)$(age_part)/frames.inc
 build/%/frames.inc: scenes/$$(firstword $$(subst _frames, ,$$*)).scene build/peel $(TEXTURES)
@@ -397,7 +401,7 @@ refresh-references: $(B)/peel
 	oiiotool build/refresh/tiny_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/tiny.png
 	printf '#version 3.7;\n' > build/refresh/none.inc
 	for fig in door shutters wall; do \
-	  $(B)/peel scenes/$$fig.scene --out build/refresh/$$fig --quiet && \
+	  $(B)/peel scenes/$$fig.scene --out build/refresh/$$fig --export $(SIM_EXPORTS) --quiet && \
 	  povray -D +Ipovray/$$fig.pov +Obuild/refresh/$${fig}_raw.png $(REF_FIGURE_POV) +Lpovray +Lbuild/refresh/$$fig \
 	    +HIbuild/refresh/none.inc > build/refresh/$$fig.log 2>&1 && \
 	  oiiotool build/refresh/$${fig}_raw.png --eraseattrib ".*" --nosoftwareattrib -o tests/ref/$${fig}_small.png || exit 1; \

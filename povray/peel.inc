@@ -104,10 +104,25 @@
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0; #end
 // Thickness: with Peel_Thickness > 0 (metres; 0.0003 is curl.thickness's
 // default) a flat surface's paint is a layer that thick, a height field of
-// the mask over the board, so that an opening has a step at its lips that
-// catches the light or casts a shadow into the crack. Worth it up close
-// only (the figures' close views): from afar the step is far below a pixel.
+// the cover map (or of the mask, without one) over the board, so that an
+// opening has a step at its lips that catches the light or casts a shadow
+// into the crack, and its broken edge (Peel_Broken_Edge) shows. A loose
+// sheet (curl.offset above the board, lower than the layer's top) lies
+// inside the layer, whose top is paint there: the curl comes out of it
+// where it lifts. Worth it up close only (the figures' close views
+// declare it): from afar the step is far below a pixel.
 #ifndef (Peel_Thickness) #declare Peel_Thickness = 0; #end
+// The broken edge: where the paint's layer falls to the base, on the
+// upper part of its slope (the map from Peel_Edge_Low to Peel_Edge_High of
+// the paint), Peel_Broken_Edge shows: the primer and the paint's broken
+// grain, paler than the paint. (A hairline crack, the map a little below
+// 1, keeps the crevice's dark: it lies above Peel_Edge_High.)
+#ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.45; #end
+#ifndef (Peel_Edge_High) #declare Peel_Edge_High = 0.8; #end
+#ifndef (Peel_Broken_Edge) #declare Peel_Broken_Edge = texture {
+  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.20, 0.20, 0.18>] [1 rgb <0.34, 0.33, 0.30>] } }
+  finish { ambient 0.04 diffuse 0.85 }
+} #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.06, 0.05, 0.04>; #end
@@ -208,32 +223,80 @@
   texture { pigment { Peel_Streak } }
 #end
 
-#macro Peel_Flat(Width, Height, Mask, PaintT, BaseT)
-  #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask)
-  #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask)
+// Cover: a surface's cover map beside its mask (build/peel --export
+// cover writes NAME_SURFACE_cover.png; make's simulations do) is the mask
+// with the paint that came loose but lies flat over the base counted as
+// paint. Where it is found, the flat surface is shaded from it instead of
+// the mask: the base under a loose sheet is paint there, so no line of
+// base, of crevice darkening or of the lips' dirt is drawn where the sheet
+// meets the paint round it (it would run round every peel at the sheet's
+// width, like a sticker's border), and the lips' dirt and the crevices
+// lie only where the base shows. Without it, the mask (as before).
+#macro Peel_Cover_Of(Mask)
+  #local Peel_CF = "";
+  #if (strlen(Mask) > 8)
+    #if (strcmp(substr(Mask, strlen(Mask) - 7, 8), "mask.png") = 0)
+      #local Peel_CF = concat(substr(Mask, 1, strlen(Mask) - 8), "cover.png");
+    #end
+  #end
+  #if (strlen(Peel_CF) > 0) #if (!file_exists(Peel_CF)) #local Peel_CF = ""; #end #end
+  #if (strlen(Peel_CF) = 0) #local Peel_CF = Mask; #end
+  Peel_CF
+#end
+
+// the paint layer's texture (Peel_Thickness): T (in the unit square) on
+// its top and in the openings, Peel_Broken_Edge on its edges' upper part
+// (the cover Mask from Peel_Edge_Low to Peel_Edge_High) where the paint
+// broke (the mask Mask0 turns from base to paint there too: not where a
+// loose sheet lifts into a curl, whose paint goes on into the curl)
+#macro Peel_Thick_Texture(T, Mask, Mask0, Width, Height)
+  texture {
+    image_pattern { png Mask interpolate 2 once }
+    texture_map {
+      [Peel_Edge_Low - 0.05 T]
+      [Peel_Edge_Low
+        image_pattern { png Mask0 interpolate 2 once }
+        texture_map { [0.5 T] [0.8 Peel_Broken_Edge scale <1 / Width, 1 / Height, 1>] }]
+      [Peel_Edge_High
+        image_pattern { png Mask0 interpolate 2 once }
+        texture_map { [0.5 T] [0.8 Peel_Broken_Edge scale <1 / Width, 1 / Height, 1>] }]
+      [Peel_Edge_High + 0.05 T]
+    }
+    scale <Width, Height, 1>
+  }
+#end
+
+#macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
+  #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask0)
+  #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask0)
+  #local Mask = Peel_Cover_Of(Mask0);
   #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
   #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
   #if (Peel_Streaks > 0)
     #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
     #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1 / Width, 1 / Height)
   #end
-  #local Peel_T = texture {
+  // in the unit square (the inner textures scaled back so that they keep
+  // scene units), then scaled to the surface
+  #local Peel_TU = texture {
     // the mask covers the unit square, row 0 at y = 1; once: no wrap
     image_pattern { png Mask interpolate 2 once }
-    // the inner textures are scaled back so that they keep scene units
     texture_map { [0.5 - Peel_Edge Peel_B] [0.5 + Peel_Edge Peel_P] }
-    scale <Width, Height, 1>
   }
+  #local Peel_T = texture { Peel_TU scale <Width, Height, 1> }
   #if (Peel_Thickness > 0)
     union {
-      box { <0, 0, 0>, <Width, Height, Peel_Depth> }
-      // the paint's own layer: the mask as a height field, the paint
-      // Peel_Thickness proud of the base, its edges a slope one mask pixel
-      // wide (parts below 1 % of the thickness are left out: the box's face
-      // is the base there)
+      box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
+      // the paint's own layer: the cover (or the mask) as a height field,
+      // the paint Peel_Thickness proud of the base, its edges a slope one
+      // map pixel wide (parts below 1 % of the thickness are left out: the
+      // box's face is the base there). The slope is the paint's broken
+      // edge: Peel_Broken_Edge (the primer's white) where it is steep, the
+      // paint on the top.
       height_field { png Mask smooth water_level 0.01
-        rotate -x * 90 scale <Width, Height, Peel_Thickness / Peel_Unit> }
-      texture { Peel_T }
+        rotate -x * 90 scale <Width, Height, Peel_Thickness / Peel_Unit>
+        Peel_Thick_Texture(Peel_TU, Mask, Mask0, Width, Height)
+      }
     }
   #else
     box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
@@ -307,7 +370,8 @@
 // cracks. The generated NAME_SURFACE_Object macros call it for cylinders.
 // The paint and base keep their scene coordinates on the body; on the
 // curls the paint is uv-mapped in surface coordinates (u round, v up).
-#macro Peel_Cylinder(Radius, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+#macro Peel_Cylinder(Radius, Height, Mask0, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #local Mask = Peel_Cover_Of(Mask0);
   #local Peel_P = texture { PaintT rotate -y * 90 scale <1, 1 / Height, 1> }
   #local Peel_B = texture { BaseT rotate -y * 90 scale <1, 1 / Height, 1> }
   // the crevices and the lips' dirt as on a flat surface, round the axis
@@ -348,7 +412,8 @@
 // NAME_SURFACE_Object macros call it for meshes. The paint and the base
 // are evaluated in surface coordinates (x = u, y = v, z = 0) on the body
 // and the curls alike, so a texture follows the paint onto its curl.
-#macro Peel_Mesh(Body, Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+#macro Peel_Mesh(Body, Width, Height, Mask0, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #local Mask = Peel_Cover_Of(Mask0);
   // the crevices and the lips' dirt as on a flat surface: the uvs are the
   // same unit square
   #local Peel_B = texture { BaseT scale <1 / Width, 1 / Height, 1> }

@@ -128,6 +128,77 @@ Test(export, maps_of_a_peeling_surface_agree_with_its_mask_and_curls)
     run_free(&r);
 }
 
+/* The cover map: a loose sheet lying flat counts as paint, with the pixel
+ * its edge crosses; a lifted curl and an opening show the base; an
+ * opening's own anti-aliased edge keeps its value. */
+Test(export, the_cover_map_counts_a_flat_loose_sheet_as_paint)
+{
+    int w = 10, h = 1;
+    PeelCurlDef curl = {0};
+    curl.thickness = 0.0003;
+    curl.offset = 0.0002;
+    float z[10] = {0, 0, 0.0002f, 0.0002f, 0.00025f, 0.0004f, 0.0009f, 0, 0, 0};
+    /* paint, the hinge's pixel (a third paint, its centre off the sheet),
+     * the sheet, lifted less than its thickness, half, a thickness and
+     * more, the opening, an opening's edge, paint */
+    uint16_t mask[10] = {65535, 21845, 0, 0, 0, 0, 0, 0, 32768, 65535};
+    PeelHeightRaster r = {z, w, h, 0.01, 0.001, {0, 0}};
+    uint16_t *c = peel_export_cover(&r, mask, &curl);
+    cr_assert(c);
+    cr_expect_eq(c[0], 65535);
+    cr_expect_eq(c[1], 65535, "the hinge's pixel %d", c[1]);
+    cr_expect_eq(c[2], 65535);
+    cr_expect_eq(c[3], 65535);
+    cr_expect_eq(c[4], 65535, "lifted a sixth of its thickness: %d", c[4]);
+    cr_expect(c[5] > 16384 && c[5] < 49152, "lifted two thirds of its thickness: %d", c[5]);
+    cr_expect_eq(c[6], 0, "lifted more than its thickness: %d", c[6]);
+    cr_expect_eq(c[7], 0);
+    cr_expect_eq(c[8], 32768, "an opening's edge: %d", c[8]);
+    cr_expect_eq(c[9], 65535);
+    free(c);
+}
+
+/* On a peeling surface the cover is the mask with its loose sheets filled:
+ * never less paint than the mask, paint where the mask shows the base
+ * under flat paint, and the base where it shows (no curl over it, or one
+ * lifted more than the paint is thick). */
+Test(export, the_cover_of_a_peeling_surface_is_its_mask_without_the_flat_sheets)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; "
+             "paint = { adhesion = 0.8; }; sim = { max_cracks = 25; }; mask = { width = 320; }; });",
+             &r);
+    const PeelSurfaceDef *d = &r.def;
+    int w = d->mask.width, h = d->mask.height;
+    size_t n = (size_t)w * h;
+    PeelError err = {{0}};
+    PeelHeightRaster ras;
+    cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
+    uint16_t *mask = malloc(sizeof *mask * n);
+    peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
+    uint16_t *cover = peel_export_cover(&ras, mask, &d->curl);
+    cr_assert(cover);
+    long long less = 0, sheet = 0, open = 0, hidden = 0;
+    for (size_t p = 0; p < n; p++) {
+        less += cover[p] < mask[p];
+        if (mask[p] == 0 && cover[p] == 65535)
+            sheet++;
+        if (cover[p] == 0) {
+            open++;
+            hidden += ras.z[p] > 0 && ras.z[p] <= d->curl.offset + d->curl.thickness;
+        }
+    }
+    cr_expect_eq(less, 0, "pixels with less paint than the mask");
+    cr_expect_gt(sheet, 100, "base under flat loose paint, counted as paint");
+    cr_expect_gt(open, 100, "base that shows");
+    cr_expect_eq(hidden, 0, "base under paint lifted less than its thickness, counted as showing");
+    free(mask), free(cover);
+    peel_raster_free(&ras);
+    run_free(&r);
+}
+
 Test(export, lists_are_parsed_and_bad_names_refused)
 {
     int ex;
@@ -135,7 +206,7 @@ Test(export, lists_are_parsed_and_bad_names_refused)
     cr_assert(peel_export_parse("obj,height", &ex, msg, sizeof msg));
     cr_expect_eq(ex, PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT);
     cr_assert(peel_export_parse("all", &ex, msg, sizeof msg));
-    cr_expect_eq(ex, 31);
+    cr_expect_eq(ex, 63);
     cr_assert(!peel_export_parse("obj,heigth", &ex, msg, sizeof msg));
     cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
     cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));

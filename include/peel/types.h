@@ -86,7 +86,8 @@ enum {
     PEEL_EXPORT_HEIGHT = 2,
     PEEL_EXPORT_NORMAL = 4,
     PEEL_EXPORT_DISTANCE = 8,
-    PEEL_EXPORT_STATE = 16
+    PEEL_EXPORT_STATE = 16,
+    PEEL_EXPORT_COVER = 32
 };
 
 typedef struct PeelRunDef {

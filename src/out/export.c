@@ -7,7 +7,7 @@
 
 int peel_export_parse(const char *list, int *out, char *msg, size_t n)
 {
-    static const char *names[] = {"obj", "height", "normal", "distance", "state"};
+    static const char *names[] = {"obj", "height", "normal", "distance", "state", "cover"};
     char buf[256];
     snprintf(buf, sizeof buf, "%s", list);
     *out = 0;
@@ -15,15 +15,16 @@ int peel_export_parse(const char *list, int *out, char *msg, size_t n)
     for (char *it = strtok_r(buf, ",", &save); it; it = strtok_r(NULL, ",", &save)) {
         int k = 0;
         if (!strcmp(it, "all")) {
-            *out = PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_DISTANCE | PEEL_EXPORT_STATE;
+            *out = PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_DISTANCE | PEEL_EXPORT_STATE |
+                   PEEL_EXPORT_COVER;
             continue;
         }
-        while (k < 5 && strcmp(it, names[k]))
+        while (k < 6 && strcmp(it, names[k]))
             k++;
-        if (k == 5) {
+        if (k == 6) {
             char shown[64];
             peel_printable(it, shown, sizeof shown);
-            snprintf(msg, n, "--export: '%s' is none of obj, height, normal, distance, state, all", shown);
+            snprintf(msg, n, "--export: '%s' is none of obj, height, normal, distance, state, cover, all", shown);
             return 0;
         }
         *out |= 1 << k;

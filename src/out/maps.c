@@ -26,6 +26,46 @@ uint16_t *peel_export_height(const PeelHeightRaster *r, const uint16_t *mask, co
     return out;
 }
 
+/* How much of the base a curl's paint at height z hides: all of it where
+ * the paint lies flat (a loose sheet, curl.offset above the base) or is
+ * lifted less than it is thick (the gap does not show), none once it is
+ * lifted a thickness more (the base shows under the curl); 0 where no curl
+ * is over the pixel. */
+static double sheet_cover(float z, const PeelCurlDef *curl)
+{
+    if (!(z > 0))
+        return 0;
+    double t = fmax(curl->thickness, curl->offset);
+    if (!(t > 0))
+        return 0;
+    return fmin(fmax((curl->offset + t - z) / (0.5 * t), 0), 1);
+}
+
+uint16_t *peel_export_cover(const PeelHeightRaster *r, const uint16_t *mask, const PeelCurlDef *curl)
+{
+    int w = r->w, h = r->h;
+    uint16_t *out = malloc((size_t)w * h * sizeof *out);
+    if (!out)
+        return NULL;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            size_t p = (size_t)j * w + i;
+            double s = sheet_cover(r->z[p], curl);
+            /* a pixel the sheet's edge crosses (its centre just outside the
+             * sheet, part of it paint: the hinge, where the loose paint
+             * meets the paint that holds) is covered as its neighbour is */
+            if (r->z[p] <= 0 && mask[p] > 0)
+                for (int k = 0; k < 4; k++) {
+                    int a = i + (k == 0) - (k == 1), b = j + (k == 2) - (k == 3);
+                    if (a >= 0 && a < w && b >= 0 && b < h)
+                        s = fmax(s, sheet_cover(r->z[(size_t)b * w + a], curl));
+                }
+            double m = mask[p] / 65535.0;
+            out[p] = (uint16_t)lrint(65535.0 * fmax(m, s));
+        }
+    return out;
+}
+
 uint8_t *peel_export_normal(const uint16_t *height, int w, int h, double width, double height_m, double hmax)
 {
     uint8_t *out = malloc((size_t)w * h * 3);

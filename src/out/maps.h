@@ -1,7 +1,7 @@
 /* Pictures of the surface made beside its mask (--export height, normal,
- * distance, state): a 16-bit height map (displacement-ready), a normal
- * map of that height, a 16-bit distance to the nearest crack edge, and a
- * 16-bit state map. The values are documented in docs/simulator.md ("Exports"). */
+ * distance, state, cover): a 16-bit height map (displacement-ready), a normal
+ * map of that height, a 16-bit distance to the nearest crack edge, a
+ * 16-bit state map and a 16-bit cover (the mask, loose flat paint as paint). The values are documented in docs/simulator.md ("Exports"). */
 #ifndef PEEL_MAPS_H
 #define PEEL_MAPS_H
 
@@ -17,6 +17,14 @@ double peel_export_height_max(const PeelCurlDef *curl);
  * (in proportion at its anti-aliased edges), the curls where they are
  * higher; 0 .. peel_export_height_max, as 0 .. 65535. NULL: no memory. */
 uint16_t *peel_export_height(const PeelHeightRaster *r, const uint16_t *mask, const PeelCurlDef *curl);
+/* The mask with the paint that came loose but still lies over the base
+ * counted as paint: 65535 where the paint covers the base (holding, or a
+ * loose sheet lying flat or lifted less than its thickness: curl.offset +
+ * curl.thickness), 0 where the base shows (the opening, under a lifted
+ * curl, where paint broke off); in between at the edges, as the mask. A
+ * renderer that shades the flat paint from it draws no line where a loose
+ * sheet meets the paint round it. NULL: no memory. */
+uint16_t *peel_export_cover(const PeelHeightRaster *r, const uint16_t *mask, const PeelCurlDef *curl);
 /* A tangent-space normal map of the height map (as 16-bit values of full
  * scale hmax over a width x height surface): per pixel the unit normal of
  * the height's central differences, (x, y, z) to RGB as (n + 1) / 2 x 255,

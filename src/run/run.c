@@ -310,6 +310,13 @@ static int write_exports(PeelRun *r, int i, const uint16_t *mask)
             free(n);
         }
     }
+    if (!rc && (ex & PEEL_EXPORT_COVER)) {
+        uint16_t *c = peel_export_cover(&r->job[i].raster, mask, &d->curl);
+        if (!c)
+            goto oom;
+        rc = write_picture(r, -1, i, "cover", w, h, 1, c);
+        free(c);
+    }
     for (int k = 0; k < 2 && !rc; k++) {
         int kind = k ? PEEL_EXPORT_STATE : PEEL_EXPORT_DISTANCE;
         if (!(ex & kind))
@@ -377,7 +384,7 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
     if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
         return -1;
     r->curls[i].unit = def->unit;
-    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL)) {
+    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_COVER)) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
         r->job[i].raster.wrap[0] = def->wrap[0];

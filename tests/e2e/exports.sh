@@ -1,4 +1,4 @@
-# ---- exports: --export obj,height,normal,distance,state ----
+# ---- exports: --export obj,height,normal,distance,state,cover ----
 
 fixture_export_all() { sim export-all tests/scenes/tiny.scene --export all; }
 exports_all() {
@@ -7,12 +7,12 @@ exports_all() {
   same_files "$ex" "$ex0" tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png
   for s in a b; do
     nonempty "$ex/tiny_${s}_curls.obj"
-    for k in height normal distance state; do
+    for k in height normal distance state cover; do
       nonempty "$ex/tiny_${s}_$k.png"
     done
   done
   exits 2 "$PEEL" tests/scenes/tiny.scene --out "$T/ex1" --quiet --export obj,heigth 2>"$T/err"
-  has "$T/err" "'heigth' is none of obj, height, normal, distance, state, all"
+  has "$T/err" "'heigth' is none of obj, height, normal, distance, state, cover, all"
   absent "$T/ex1"
 }
 exports_image_kinds() {
@@ -20,7 +20,7 @@ exports_image_kinds() {
   ex=$(fixture_export_all)
   m=$(image_info "$ex/tiny_a_mask.png")
   echo "$m" | has - '1 channel, uint16 png'
-  for k in height distance state; do
+  for k in height distance state cover; do
     [ "$(image_info "$ex/tiny_a_$k.png")" = "$m" ] || fail "tiny_a_$k.png: $(image_info "$ex/tiny_a_$k.png"), not$m"
   done
   want=$(echo "$m" | sed 's/1 channel, uint16/3 channel, uint8/')
@@ -119,8 +119,8 @@ exports_blender_recipe() {
   num "$3" '<' "$(($2 / 2))"
   num "$4" '==' "$2"
 }
-check "--export all: OBJ curls and height, normal, distance and state maps of every surface, the other outputs unchanged" exports_all
-check "--export: height, distance and state are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
+check "--export all: OBJ curls and height, normal, distance, state and cover maps of every surface, the other outputs unchanged" exports_all
+check "--export: height, distance, state and cover are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
 check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" exports_obj_read_by_assimp
 check "--export with --frames: the maps of the final state, in the output folder only" exports_with_frames
 check "--export obj: every face of the wall's, the vase's, the pipe's and the board's curls runs counter-clockwise seen from its vn (OBJ's right-handed rule), as scenes/vase.obj does" exports_obj_winding

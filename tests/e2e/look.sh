@@ -104,6 +104,73 @@ camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <
 object { Peel_Flat(1, 1, "m.png", W, K) }
 POV
 }
+# cover_board DIR [DECLARATION]: DIR/t.pov, a unit board seen straight on
+# (as mask_board's, paint white, base black, ambient alone) of
+# DIR/t_mask.png: 64 x 64 of paint with the base shown over columns 20-43
+# (a loose sheet, 20-35, and the opening, 36-43), and DIR/t_cover.png, the
+# same with the sheet as paint (what build/peel --export cover writes)
+cover_board() {
+  mkdir -p "$1"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x64+20+0 -d uint16 -o "$1/t_mask.png"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 8x64+36+0 -d uint16 -o "$1/t_cover.png"
+  cat >"$1/t.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+${2:-}
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "t_mask.png", W, K) }
+POV
+}
+# col_stat PNG COLUMN Min/Max/Avg: of rows 8-55 (the board's top and bottom
+# edges have the base beyond them, and dirt along them)
+col_stat() { oiiotool "$1" --cut "1x48+$2+8" --printstats | sed -n "s/.*$3: *\([0-9.]*\).*/\1/p"; }
+# the cover map beside the mask: the flat paint is shaded from it, so the
+# lips' dirt and the crevices draw no line where a loose sheet meets the
+# paint round it (its hinge), and still darken the opening's lips; without
+# the cover (the mask alone) the same board draws the line
+look_cover_no_sheet_outline() {
+  require povray
+  require oiiotool
+  d=$T/cover
+  cover_board "$d" '#declare Peel_Lips = 1; #declare Peel_Crevice = 1; #declare Peel_Crevice_Radius = 0.04;'
+  (cd "$d" && povray -D +It.pov +Ocov.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/cov.log" 2>&1 || fail "povray failed"
+  lacks -E "$d/cov.log" 'Warning:|Possible'
+  mv "$d/t_cover.png" "$d/t_cover.off.png"
+  (cd "$d" && povray -D +It.pov +Onone.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/none.log" 2>&1 || fail "povray failed"
+  hinge=$(col_stat "$d/cov.png" 18 Min) sheet=$(col_stat "$d/cov.png" 28 Min) lip=$(col_stat "$d/cov.png" 45 Max)
+  open=$(col_stat "$d/cov.png" 40 Max) old=$(col_stat "$d/none.png" 18 Max)
+  say "with the cover: beside the hinge $hinge, the sheet $sheet, beside the opening $lip, in it $open; the mask alone: beside the hinge $old"
+  num "$hinge" "==" 1
+  num "$sheet" "==" 1
+  num "$lip" "<" 0.9
+  num "$open" "<" 0.05
+  num "$old" "<" 0.9
+}
+# Peel_Thickness: the paint a layer over the base, from the cover map: a
+# light grazing from the left (-x) leaves a shadow in the opening along its
+# left lip; the opening's middle and the paint's top are lit as without it
+look_thickness_step() {
+  require povray
+  require oiiotool
+  d=$T/thick
+  cover_board "$d" 'light_source { <-1000, 0, -1000> rgb 1 parallel point_at 0 }'
+  sed -i 's/ambient 1 diffuse 0/ambient 0 diffuse 1/; s/pigment { rgb 0 }/pigment { rgb 0.5 }/' "$d/t.pov"
+  for k in 0 1; do
+    (cd "$d" && povray -D +It.pov +Ot$k.png +W64 +H64 -A Declare=Peel_Thickness=$(echo "$k * 0.05" | bc) +L"$top/povray" +L.) \
+      >"$d/t$k.log" 2>&1 || fail "povray failed"
+    lacks -E "$d/t$k.log" 'Warning:|Possible'
+  done
+  lip0=$(col_stat "$d/t0.png" 37 Avg) lip1=$(col_stat "$d/t1.png" 37 Avg)
+  mid0=$(col_stat "$d/t0.png" 41 Avg) mid1=$(col_stat "$d/t1.png" 41 Avg)
+  top0=$(col_stat "$d/t0.png" 10 Avg) top1=$(col_stat "$d/t1.png" 10 Avg)
+  say "the opening beside its left lip $lip0 -> $lip1, its right side $mid0 -> $mid1, the paint $top0 -> $top1"
+  num "$lip1" "<" "$(echo "$lip0 * 0.5" | bc -l)"
+  num "$mid1" ">" "$(echo "$mid0 * 0.95" | bc -l)"
+  num "$top1" ">" "$(echo "$top0 * 0.99" | bc -l)"
+}
 # a crack narrower than a mask pixel (a column of 30 % base) shows as a
 # hairline, darker than the paint beside it, with Peel_Edge's default; with
 # Peel_Edge = 0 (a crisp edge at one half) it vanishes
@@ -155,4 +222,6 @@ check "the cracks render darker than the bare base far from them (the door up cl
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder
 check "Peel_Streaks: the paint darkens below an opening and nowhere above or beside it, no pixel lighter" look_streaks
 check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
+check "the cover map: no line of lips' dirt or crevice where a loose sheet meets the paint (the mask alone draws one)" look_cover_no_sheet_outline
+check "Peel_Thickness: a grazing light leaves a shadow in the opening along its lip, the paint and the opening's far side lit as before" look_thickness_step
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
