@@ -23,6 +23,9 @@
 //   Peel_Sky_Zenith, Peel_Sky_Horizon, Peel_Sky_Ground   the sky's colours
 //   Peel_Sun_Size         the sun's apparent width in degrees (default 1.5:
 //                         a little softer than the real 0.5, as haze makes it)
+//   Peel_Sun_Samples      the sun's area light is N x N lights (default 4;
+//                         the far views take 3: their penumbrae are a pixel
+//                         or two, and each shadow ray costs)
 #ifndef (Peel_Daylight_Temp)
 #declare Peel_Daylight_Temp = version;
 #version 3.7;
@@ -33,6 +36,7 @@
 #ifndef (Peel_Sky_Horizon) #declare Peel_Sky_Horizon = rgb <0.48, 0.54, 0.64>; #end
 #ifndef (Peel_Sky_Ground) #declare Peel_Sky_Ground = rgb <0.16, 0.15, 0.13>; #end
 #ifndef (Peel_Sun_Size) #declare Peel_Sun_Size = 1.5; #end
+#ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 4; #end
 
 #if (Peel_Radiosity)
 global_settings {
@@ -57,7 +61,7 @@ global_settings {
   #local Peel_Sun_Dir = vrotate(vrotate(-z, x * Elevation), y * Azimuth);
   #local Peel_Sun_W = 1000 * tan(radians(Peel_Sun_Size));
   light_source { Peel_Sun_Dir * 1000 color Peel_Sun_Colour
-    area_light x * Peel_Sun_W, y * Peel_Sun_W, 4, 4 adaptive 0 circular orient }
+    area_light x * Peel_Sun_W, y * Peel_Sun_W, Peel_Sun_Samples, Peel_Sun_Samples adaptive 0 circular orient }
   #if (Peel_Radiosity)
     sky_sphere { pigment { gradient y
       color_map { [0 Peel_Sky_Ground] [0.5 Peel_Sky_Ground] [0.5 Peel_Sky_Horizon]

@@ -3,12 +3,14 @@
 #version 3.7;
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.92; #end
-#ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
 // the reach of the crevices' darkening: wider from afar, where a crack is
 // a pixel or two and must read as a dark line; up close the wood's grain
 // shows in the wider openings
 #ifndef (Door_Close) #declare Door_Close = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = (Door_Close ? 0.003 : 0.006); #end
+// from afar the lips' dirt darker: it lies only where the base shows (the
+// cover map), and the cracks must read against the weathered paint
+#ifndef (Peel_Lips) #declare Peel_Lips = (Door_Close ? 0.5 : 0.7); #end
 #include "peel.inc"
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
@@ -17,6 +19,11 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
+// from afar the curls are specks that change the bounced light nowhere:
+// tools/render.sh's radiosity pass (Peel_Rad_Pass) leaves them out, and
+// parses in a fraction of the time; the bands have them
+#ifndef (Door_Close) #declare Door_Close = 0; #end
+#ifdef (Peel_Rad_Pass) #if (!Door_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
 #include Peel_Inc("door")
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
@@ -30,6 +37,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   Peel_Daylight(58, 30)
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
+  // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
+  #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
   Peel_Daylight(40, 38)
 #end
 

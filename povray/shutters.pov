@@ -16,6 +16,11 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
+// from afar the curls are specks that change the bounced light nowhere:
+// tools/render.sh's radiosity pass (Peel_Rad_Pass) leaves them out, and
+// parses in a fraction of the time; the bands have them
+#ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
+#ifdef (Peel_Rad_Pass) #if (!Shutters_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
 #include Peel_Inc("shutters")
 #declare Peel_Depth = 0.006;
 
@@ -27,6 +32,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   Peel_Daylight(55, 35)
 #else
   camera { location <0.49, 0.70, -2.75> look_at <0.49, 0.70, 0> angle 40 right x * image_width / image_height }
+  // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
+  #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
   Peel_Daylight(40, 40)
 #end
 

@@ -11,6 +11,11 @@
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/limeplaster.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
+// from afar the curls are specks that change the bounced light nowhere:
+// tools/render.sh's radiosity pass (Peel_Rad_Pass) leaves them out, and
+// parses in a fraction of the time; the bands have them
+#ifndef (Wall_Close) #declare Wall_Close = 0; #end
+#ifdef (Peel_Rad_Pass) #if (!Wall_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
 #include Peel_Inc("wall")
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
@@ -21,6 +26,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   Peel_Daylight(60, 30)
 #else
   camera { location <1.0, 0.75, -2.45> look_at <1.0, 0.75, 0> angle 46 right x * image_width / image_height }
+  // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
+  #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
   Peel_Daylight(45, 35)
 #end
 

@@ -37,14 +37,19 @@
 # includes by a literal name found beside it or on the -L folders, as
 # povray/daylight.inc has) is rendered in three processes: first one of one
 # thread over the whole picture, without anti-aliasing, that saves its
-# radiosity samples (Radiosity_To_File; Peel_Rad_Pass = 1 is declared), then
+# radiosity samples (Radiosity_To_File; Peel_Rad_Pass = 1 is declared; at
+# a quarter of the size each way: the samples' spacings are fractions of
+# the picture, so they are laid alike, and the pass costs little), then
 # the two bands, which load them (Radiosity_From_File; Peel_Rad_Load = 1):
 # both bands start from the same samples of the whole picture, so there is
 # no seam between them and the bytes repeat. A band still adds the few
 # samples its anti-aliasing needs, which depend on its rows: such a picture
 # is always split at half its rows (-s is kept but not used for it). A
 # draft of it (-q draft) is one process of one thread: two threads'
-# radiosity differs from run to run.
+# radiosity differs from run to run; but a draft of a scene whose
+# radiosity is povray/daylight.inc's is rendered without it
+# (Peel_Radiosity = 0 is declared: the sky a shadowless fill), on both
+# threads, for a quick look.
 set -eu
 me=$(basename "$0")
 usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
@@ -95,7 +100,7 @@ trap 'exit 130' INT TERM HUP
 # POV-Ray's arguments as the positional parameters (folder names may hold
 # spaces; the lists above are one item a line)
 set -- "+I$POV" "+W$W" "+H$H" +FN16
-if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.05 +AM2 +R3 +WT1; fi
+if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.1 +AM2 +R3 +WT1; fi
 # the installed peel.inc and materials, when this is the installed copy
 [ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
 IFS=$nl
@@ -107,7 +112,7 @@ unset IFS
 # radiosity: a `radiosity {` block in the scene or a file it includes
 rad_scan() { # file depth: 0 when it, or a file it names in #include "...", has one
   [ "$2" -le 8 ] || return 1
-  grep -q 'radiosity[[:space:]]*{' "$1" 2>/dev/null && return 0
+  grep -q 'radiosity[[:space:]]*{' "$1" 2>/dev/null && { RAD_FILE=$1; return 0; }
   for inc in $(sed -n 's/^[[:space:]]*#include[[:space:]]*"\([^" ]*\)".*/\1/p' "$1"); do
     IFS=$nl
     for d in "$(dirname "$POV")" $set_libs; do
@@ -118,8 +123,14 @@ rad_scan() { # file depth: 0 when it, or a file it names in #include "...", has 
   done
   return 1
 }
-RAD=
+RAD= RAD_FILE=
 rad_scan "$POV" 0 && RAD=1
+# a draft of a daylight.inc scene: without its radiosity (Peel_Radiosity =
+# 0: the sky a shadowless fill), so both threads work and runs repeat
+if [ "$Q" = draft ] && [ -n "$RAD" ] && [ "$(basename "$RAD_FILE")" = daylight.inc ]; then
+  RAD=
+  set -- "$@" Declare=Peel_Radiosity=0
+fi
 case $work in *'"'*|*\\*) RAD= ;; esac   # (a name POV-Ray could not read)
 
 band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
@@ -141,7 +152,11 @@ elif [ -n "$RAD" ]; then
   # the radiosity samples of the whole picture, once, then both bands from them
   half=$((H / 2))
   set -- "$@" "Radiosity_File_Name=$work/rad.cache"
-  if ! povray -D +SR1 +ER"$H" +O"$work/pre.png" "$@" -A Declare=Peel_Rad_Pass=1 Radiosity_To_File=on > "$work/log.pre" 2>&1; then
+  # at a quarter of the size (each way): radiosity's spacings are
+  # fractions of the picture, so its pretrace lays the same samples over
+  # the scene, and the pass's own trace costs a sixteenth
+  pw=$(( (W + 3) / 4 )) ph=$(( (H + 3) / 4 ))
+  if ! povray -D +SR1 +ER"$ph" +O"$work/pre.png" "$@" +W"$pw" +H"$ph" -A Declare=Peel_Rad_Pass=1 Radiosity_To_File=on > "$work/log.pre" 2>&1; then
     povlog_fail "$me" "$POV (the radiosity pass)" "$(kept_log)" "$work/log.pre"
     exit 1
   fi

@@ -28,7 +28,7 @@
 #declare Peel_Chalkblue_Underside = texture {
   pigment { average pigment_map {
     [3 granite scale 0.002 color_map { [0 rgb <0.31, 0.31, 0.30>] [1 rgb <0.44, 0.44, 0.42>] }]
-    [1 bozo scale <0.0004, 0.02, 0.0004> color_map { [0 rgb <0.14, 0.12, 0.10>] [0.5 rgb <0.36, 0.35, 0.31>] [1 rgb <0.40, 0.39, 0.35>] }]
+    [1 bozo scale <0.0004, 0.02, 0.0004> color_map { [0 rgb <0.27, 0.25, 0.22>] [0.5 rgb <0.36, 0.35, 0.31>] [1 rgb <0.40, 0.39, 0.35>] }]
   } }
   normal { granite 0.3 scale 0.0015 }
   finish { ambient 0.04 diffuse 0.8 brilliance 0.7 specular 0 }

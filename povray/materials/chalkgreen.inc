@@ -4,8 +4,8 @@
 // Peel_Chalkgreen_Underside (and Peel_Paint and Peel_Underside: the last
 // material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
-#declare Peel_Chalkgreen_Paint = texture {
-  pigment { average pigment_map {
+// the paint as it was, faded and brushed
+#declare Peel_Chalkgreen_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler where the sun and rain wore it
     [3 bozo turbulence 0.6 octaves 4 scale <0.09, 0.16, 0.09>
        color_map { [0 rgb <0.030, 0.100, 0.068>] [0.45 rgb <0.045, 0.120, 0.085>] [1 rgb <0.11, 0.165, 0.135>] }]
@@ -14,7 +14,26 @@
        color_map { [0 rgb <0.035, 0.095, 0.065>] [0.6 rgb <0.055, 0.125, 0.09>] [1 rgb <0.09, 0.16, 0.125>] }]
     // chalk: a fine pale bloom
     [1 granite scale 0.004 color_map { [0 rgb <0.06, 0.12, 0.09>] [1 rgb <0.16, 0.20, 0.17>] }]
-  } }
+} }
+// chalked to a pale grey-green in patches a forearm wide
+#declare Peel_Chalkgreen_Chalked = pigment {
+  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
+  pigment_map {
+    [0.3 Peel_Chalkgreen_Fresh]
+    [0.75 average pigment_map { [1 Peel_Chalkgreen_Fresh] [1 rgb <0.19, 0.23, 0.20>] }]
+  }
+}
+#declare Peel_Chalkgreen_Paint = texture {
+  // weathered unevenly: the chalked paint, and dirt run down it in faint
+  // streaks a few centimetres wide (one layer of patterns: a layered texture would
+  // light the paint once a layer)
+  pigment {
+    bozo turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
+    pigment_map {
+      [0.62 Peel_Chalkgreen_Chalked]
+      [0.95 average pigment_map { [3 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }]
+    }
+  }
   normal { average normal_map {
     [3 bumps 0.12 warp { turbulence <0.2, 0, 0> } scale <0.0025, 0.15, 0.0025>]
     [1 granite 0.04 scale 0.003]
@@ -28,7 +47,7 @@
 #declare Peel_Chalkgreen_Underside = texture {
   pigment { average pigment_map {
     [3 granite scale 0.002 color_map { [0 rgb <0.30, 0.31, 0.27>] [1 rgb <0.42, 0.42, 0.38>] }]
-    [1 bozo scale <0.0004, 0.02, 0.0004> color_map { [0 rgb <0.14, 0.12, 0.10>] [0.5 rgb <0.36, 0.35, 0.31>] [1 rgb <0.40, 0.39, 0.35>] }]
+    [1 bozo scale <0.0004, 0.02, 0.0004> color_map { [0 rgb <0.27, 0.25, 0.22>] [0.5 rgb <0.36, 0.35, 0.31>] [1 rgb <0.40, 0.39, 0.35>] }]
   } }
   normal { granite 0.3 scale 0.0015 }
   finish { ambient 0.04 diffuse 0.8 brilliance 0.7 specular 0 }

@@ -5,9 +5,10 @@
 // last material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
 // fibres: streaks under a millimetre wide that wander a little, light
-// (early wood) and dark (late wood)
+// (early wood) and dark (late wood), of low contrast (strong fine streaks
+// read as a barcode in the openings and ask the anti-aliasing for more)
 #macro Peel_Oldwood_Fibres(C0, C1)
-  pigment { bozo color_map { [0 rgb C0 * 0.45] [0.45 rgb C0] [0.8 rgb C1] [1 rgb C1 * 1.1] }
+  pigment { bozo color_map { [0 rgb C0 * 0.75] [0.45 rgb C0] [0.8 rgb C1] [1 rgb C1 * 1.05] }
     warp { turbulence <0.6, 0, 0> octaves 3 lambda 2.5 } scale <0.0006, 0.05, 0.0006> }
 #end
 #declare Peel_Oldwood_Early = Peel_Oldwood_Fibres(<0.19, 0.175, 0.15>, <0.27, 0.255, 0.23>)

@@ -11,6 +11,8 @@ look_daylight_bands() {
   done
   same "$T/rad1.png" "$T/rad2.png"
   has "$T/rad1.log" 'Radiosity samples'
+  # the samples' pass at a quarter of the size each way
+  has "$T/rad1.log" 'Image resolution.....40 by 30'
   oiiotool "$T/rad1.png" --cut 160x119+0+0 "$T/rad1.png" --cut 160x119+0+1 --absdiff -d uint8 -o "$T/radrows.png"
   oiiotool --dumpdata "$T/radrows.png" >"$T/radrows.txt"
   # row r: rows r and r + 1 compared; the bands meet between rows 59 and 60
@@ -25,6 +27,21 @@ look_daylight_off() {
   sh tools/render.sh -W 80 -H 60 -D Peel_Radiosity=0 -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/norad.png" >/dev/null
   sh tools/render.sh -W 80 -H 60 -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/rad80.png" >/dev/null
   differ "$T/norad.png" "$T/rad80.png"
+}
+# a draft of a daylight.inc scene: without its radiosity, on both threads,
+# the same bytes twice, and not the final picture's light
+look_daylight_draft() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  for k in 1 2; do
+    sh tools/render.sh -W 80 -H 60 -q draft -L povray -L "$door" -I "$T/none.inc" -l "$T/dr$k.log" povray/door.pov "$T/dr$k.png" >/dev/null
+  done
+  same "$T/dr1.png" "$T/dr2.png"
+  has "$T/dr1.log" 'using 2 thread'
+  lacks "$T/dr1.log" 'Radiosity samples calculated'
+  sh tools/render.sh -W 80 -H 60 -D Peel_Radiosity=0 -q draft -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/dr0.png" >/dev/null
+  same "$T/dr1.png" "$T/dr0.png"
 }
 # peel.inc's Peel_Crevice and Peel_Lips: only the cracks and their lips darken
 look_crevices_only_cracks() {
@@ -217,6 +234,7 @@ look_streaks() {
 
 check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
+check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity out, on two threads, the same bytes twice" look_daylight_draft
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder
