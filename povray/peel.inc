@@ -115,8 +115,8 @@
 // The broken edge: where the paint's layer falls to the base, on the
 // upper part of its slope (the map from Peel_Edge_Low to Peel_Edge_High of
 // the paint), Peel_Broken_Edge shows: the primer and the paint's broken
-// grain, paler than the paint. (A hairline crack, the map a little below
-// 1, keeps the crevice's dark: it lies above Peel_Edge_High.)
+// grain, paler than the paint. (A crack narrower than a fifth of a map
+// pixel, the map above Peel_Edge_High, keeps the crevice's dark.)
 #ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.45; #end
 #ifndef (Peel_Edge_High) #declare Peel_Edge_High = 0.8; #end
 #ifndef (Peel_Broken_Edge) #declare Peel_Broken_Edge = texture {
@@ -290,9 +290,8 @@
       // the paint's own layer: the cover (or the mask) as a height field,
       // the paint Peel_Thickness proud of the base, its edges a slope one
       // map pixel wide (parts below 1 % of the thickness are left out: the
-      // box's face is the base there). The slope is the paint's broken
-      // edge: Peel_Broken_Edge (the primer's white) where it is steep, the
-      // paint on the top.
+      // box's face is the base there). The slope's upper part is the
+      // paint's broken edge (Peel_Thick_Texture), the top the paint.
       height_field { png Mask smooth water_level 0.01
         rotate -x * 90 scale <Width, Height, Peel_Thickness / Peel_Unit>
         Peel_Thick_Texture(Peel_TU, Mask, Mask0, Width, Height)
