@@ -123,7 +123,8 @@ static int candidates(const PeelPlace *near, int nb, const PeelPlace *me, const 
             (*cand)[n++] = o;
         }
     }
-    qsort(*cand, (size_t)n, sizeof **cand, by_int);
+    if (n > 1) /* none yet: *cand may be NULL */
+        qsort(*cand, (size_t)n, sizeof **cand, by_int);
     return n;
 }
 
@@ -342,7 +343,7 @@ int peel_chart_cross_seam(const PeelChart *c, PeelVec2 p, PeelVec2 dir, double t
                 else
                     every = 1; /* more than a few: all of them, in order */
         }
-    if (!every)
+    if (!every && n > 1)
         qsort(cand, (size_t)n, sizeof *cand, by_int);
     for (int k = 0; k < (every ? c->n_seams : n); k++) {
         int s = every ? k : cand[k];
