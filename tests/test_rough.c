@@ -12,13 +12,20 @@
  * its chips times c. */
 static void door_panel_chipped(double k, double c, PeelSnapshot *out, PeelSurfaceDef *def);
 static void door_panel(double k, PeelSnapshot *out, PeelSurfaceDef *def) { door_panel_chipped(k, 1, out, def); }
+static void door_surface(int which, double k, double c, PeelSnapshot *out, PeelSurfaceDef *def);
 static void door_panel_chipped(double k, double c, PeelSnapshot *out, PeelSurfaceDef *def)
+{
+    door_surface(0, k, c, out, def);
+}
+/* Surface which of the shipped door, as door_panel_chipped. */
+static void door_surface(int which, double k, double c, PeelSnapshot *out, PeelSurfaceDef *def)
 {
     PeelScene scene;
     PeelError err = {{0}};
     PeelSceneOptions o = peel_scene_options_default();
     cr_assert_eq(peel_scene_read("scenes/door.scene", &o, &scene, &err), 0, "%s", err.msg);
-    *def = scene.surfaces[0];
+    cr_assert_lt(which, scene.n_surfaces);
+    *def = scene.surfaces[which];
     def->cell_size *= k;
     def->rough.chips *= c;
     cr_assert_eq(peel_surface_def_resolve(def), 0);
@@ -215,6 +222,29 @@ Test(rough, no_two_cracks_rough_paths_cross)
         }
     cr_expect_eq(crossings, 0, "%d crossings", crossings);
     peel_snapshot_free(&snap);
+}
+
+/* On every panel of the door (its exposure makes junctions dense at the
+ * bottoms): a joining crack's approach, faded onto the path it meets,
+ * never crosses it or another crack (p4 had one crossing when the fade
+ * was not trimmed where the approach first meets the path). */
+Test(rough, no_rough_paths_cross_on_any_panel_of_the_door)
+{
+    for (int p = 0; p < 6; p++) {
+        PeelSnapshot snap;
+        PeelSurfaceDef def;
+        door_surface(p, 1, 1, &snap, &def);
+        int crossings = 0;
+        for (int a = 0; a < snap.net.n; a++)
+            for (int b = a; b < snap.net.n; b++) {
+                const PeelStations *A = &snap.stations[a], *B = &snap.stations[b];
+                for (int i = 0; i + 1 < A->n; i++)
+                    for (int j = a == b ? i + 2 : 0; j + 1 < B->n; j++)
+                        crossings += cross(A->st[i].p, A->st[i + 1].p, B->st[j].p, B->st[j + 1].p);
+            }
+        cr_expect_eq(crossings, 0, "panel %d: %d crossings", p + 1, crossings);
+        peel_snapshot_free(&snap);
+    }
 }
 
 /* The distance from q to crack c's simulated path. */

@@ -9,7 +9,7 @@
  * its distance from the older cracks' rough paths, so that no two cracks
  * cross. A joining end then goes exactly to the rough point of the crack
  * it meets (older: done already), the difference blended over
- * rough.scale. */
+ * rough.scale, and ends where that approach first meets the path. */
 #include "strip/rough.h"
 
 #include <stdlib.h>
@@ -224,9 +224,89 @@ static int rough_point_of(const PeelRough *R, int m, PeelVec2 at, int self, int 
     return 0;
 }
 
+/* Station w at arc length at between a and b, every field interpolated
+ * as peel_rough_subdivide does. */
+static PeelStation between(const PeelStation *a, const PeelStation *b, double at)
+{
+    double t = b->s > a->s ? clamp01((at - a->s) / (b->s - a->s)) : 0;
+    PeelStation w = *a;
+    w.p = peel_v2_lerp(a->p, b->p, t);
+    w.n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
+    if (peel_v2_len(w.n) < 0.5)
+        w.n = a->n;
+    w.s = at;
+    for (int sd = 0; sd < 2; sd++) {
+        w.wc[sd] = lerp(a->wc[sd], b->wc[sd], t);
+        w.wa[sd] = lerp(a->wa[sd], b->wa[sd], t);
+    }
+    return w;
+}
+
+/* Whether segments ab and cd cross inside both: *t along ab. */
+static int seg_cross(PeelVec2 a, PeelVec2 b, PeelVec2 c, PeelVec2 d, double *t)
+{
+    PeelVec2 r = peel_v2_sub(b, a), q = peel_v2_sub(d, c), ac = peel_v2_sub(c, a);
+    double den = peel_v2_cross(r, q);
+    if (fabs(den) < 1e-300)
+        return 0;
+    double ta = peel_v2_cross(ac, q) / den, tc = peel_v2_cross(ac, r) / den;
+    *t = ta;
+    return ta > 0 && ta < 1 && tc >= 0 && tc <= 1;
+}
+
+/* The joining approach of end e of crack i (its last rough.scale, faded
+ * onto crack m's rough path) crosses m's path before it reaches its end
+ * there (a shallow junction: the fade is not capped by the clearance):
+ * the crack ends where it first meets m's path, coming from its far
+ * side, the stations past that point dropped (and their smooth points).
+ * Its end then lies exactly on m's path, and the two do not cross. */
+static void join_trim(PeelRough *R, int i, int e, int m)
+{
+    PeelStations *s = &R->all[i], *b = &R->all[m];
+    PeelVec2 *o = R->smooth[i];
+    double T = R->def->rough.scale, total = s->st[s->n - 1].s, h = R->def->cell_size;
+    int cut = -1; /* the crossing nearest the far side: its segment, t */
+    double ct = 0;
+    PeelVec2 end = s->st[e ? s->n - 1 : 0].p;
+    for (int j = 0; j + 1 < s->n; j++) {
+        double from = e ? total - s->st[j + 1].s : s->st[j].s;
+        if (from > T)
+            continue;
+        PeelVec2 a = s->st[j].p, c = s->st[j + 1].p;
+        for (int k = 0; k + 1 < b->n; k++) {
+            if (m == i && fabs(b->st[k].s - s->st[j].s) < 2 * h)
+                continue;
+            PeelVec2 p0 = near_image(R->def, b->st[k].p, a), p1 = peel_v2_add(p0, peel_v2_sub(b->st[k + 1].p, b->st[k].p));
+            double t;
+            if (!seg_cross(a, c, p0, p1, &t))
+                continue;
+            if (peel_v2_len(peel_v2_sub(peel_v2_lerp(a, c, t), end)) < 1e-9)
+                continue; /* the end itself, on m's path */
+            /* keep the one farthest from the end along the crack */
+            if (cut < 0 || (e ? (j < cut || (j == cut && t < ct)) : (j > cut || (j == cut && t > ct))))
+                cut = j, ct = t;
+        }
+    }
+    if (cut < 0)
+        return;
+    PeelStation w = between(&s->st[cut], &s->st[cut + 1], lerp(s->st[cut].s, s->st[cut + 1].s, ct));
+    w.p = peel_v2_lerp(s->st[cut].p, s->st[cut + 1].p, ct);
+    PeelVec2 wo = peel_v2_lerp(o[cut], o[cut + 1], ct);
+    if (e) {
+        s->n = cut + 2;
+        s->st[cut + 1] = w, o[cut + 1] = wo;
+    } else {
+        int drop = cut;
+        memmove(s->st, s->st + drop, sizeof *s->st * (size_t)(s->n - drop));
+        memmove(o, o + drop, sizeof *o * (size_t)(s->n - drop));
+        s->n -= drop;
+        s->st[0] = w, o[0] = wo;
+    }
+}
+
 /* End e of crack i, a junction, goes exactly to the rough point of the
  * crack it meets; the stations within rough.scale of it move with it,
- * fading. */
+ * fading, and it ends where it first meets that path (join_trim). */
 void peel_rough_join(PeelRough *R, const PeelCrack *f, int i, int e)
 {
     PeelStations *s = &R->all[i];
@@ -245,6 +325,8 @@ void peel_rough_join(PeelRough *R, const PeelCrack *f, int i, int e)
             s->st[j].p = peel_v2_add(s->st[j].p, peel_v2_scale(d, smoothstep(1 - from / T)));
     }
     s->st[ie].p = target;
+    if (s->n > 2)
+        join_trim(R, i, e, en->joins);
 }
 
 /* Crack i's stations (the smooth path cut already) moved onto its rough
