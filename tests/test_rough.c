@@ -144,6 +144,81 @@ Test(rough, the_doors_paths_are_rough_at_every_scale_with_points_a_quarter_cell_
     peel_snapshot_free(&snap);
 }
 
+/* The path's regularity, per crack of 20 points or more, as medians: the
+ * lag-1 autocorrelation of the turning angles at its points that turn (a sawtooth
+ * turns left, right, left: near -0.5 or below), and the spread (standard
+ * deviation over mean) of the distances between its kinks (turns over 8
+ * degrees; a zigzag on a lattice: evenly spaced). */
+typedef struct {
+    double autocorr, spread;
+} Regularity;
+
+static Regularity regularity(const PeelSnapshot *snap)
+{
+    double *ac = malloc(sizeof *ac * (size_t)(snap->net.n + 1)), *cv = malloc(sizeof *cv * (size_t)(snap->net.n + 1));
+    int na = 0, nc = 0;
+    for (int c = 0; c < snap->net.n; c++) {
+        const PeelStations *s = &snap->stations[c];
+        if (s->n < 20)
+            continue;
+        double *turn = malloc(sizeof *turn * (size_t)s->n), *at = malloc(sizeof *at * (size_t)s->n);
+        int nt = 0;
+        double arc = 0, mean = 0;
+        for (int i = 1; i + 1 < s->n; i++) {
+            PeelVec2 u = peel_v2_sub(s->st[i].p, s->st[i - 1].p), v = peel_v2_sub(s->st[i + 1].p, s->st[i].p);
+            arc += peel_v2_len(u);
+            double tu = atan2(peel_v2_cross(u, v), peel_v2_dot(u, v));
+            if (peel_v2_len(u) < 1e-9 || peel_v2_len(v) < 1e-9 || fabs(tu) < 1e-6)
+                continue; /* a point within a straight run: no turn */
+            at[nt] = arc;
+            turn[nt++] = tu;
+        }
+        for (int i = 0; i < nt; i++)
+            mean += turn[i] / nt;
+        double num = 0, den = 0;
+        for (int i = 0; i < nt; i++) {
+            den += (turn[i] - mean) * (turn[i] - mean);
+            if (i)
+                num += (turn[i] - mean) * (turn[i - 1] - mean);
+        }
+        if (nt >= 10 && den > 0)
+            ac[na++] = num / den;
+        double last = -1, sum = 0, sum2 = 0;
+        int gaps = 0;
+        for (int i = 0; i < nt; i++) {
+            if (fabs(turn[i]) <= 8 * M_PI / 180)
+                continue;
+            if (last >= 0) {
+                double g = at[i] - last;
+                sum += g, sum2 += g * g, gaps++;
+            }
+            last = at[i];
+        }
+        if (gaps >= 5) {
+            double m = sum / gaps;
+            cv[nc++] = sqrt(fmax(sum2 / gaps - m * m, 0)) / m;
+        }
+        free(turn), free(at);
+    }
+    Regularity r = {median(ac, na), median(cv, nc)};
+    free(ac), free(cv);
+    return r;
+}
+
+/* Not a sawtooth (issue 29): straight runs of varied length between kinks
+ * of varied angle, turning either way as it comes (the lattice profile
+ * gave -0.32 and 0.47 on the door, a periodic zigzag). */
+Test(rough, the_doors_paths_kink_irregularly_not_in_a_sawtooth)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    Regularity r = regularity(&snap);
+    cr_expect_gt(r.autocorr, -0.15, "turning angles' lag-1 autocorrelation %.3f: a zigzag", r.autocorr);
+    cr_expect_gt(r.spread, 0.55, "kinks' spacing spread %.3f: too even", r.spread);
+    peel_snapshot_free(&snap);
+}
+
 Test(rough, a_grid_twice_as_fine_gives_the_same_roughness)
 {
     PeelSnapshot a, b;
@@ -205,23 +280,6 @@ static int cross(PeelVec2 a, PeelVec2 b, PeelVec2 c, PeelVec2 d)
     double d3 = peel_v2_cross(peel_v2_sub(d, c), peel_v2_sub(a, c)), d4 = peel_v2_cross(peel_v2_sub(d, c), peel_v2_sub(b, c));
     double eps = 1e-18;
     return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
-}
-
-Test(rough, no_two_cracks_rough_paths_cross)
-{
-    PeelSnapshot snap;
-    PeelSurfaceDef def;
-    door_panel(1, &snap, &def);
-    int crossings = 0;
-    for (int a = 0; a < snap.net.n; a++)
-        for (int b = a + 1; b < snap.net.n; b++) {
-            const PeelStations *A = &snap.stations[a], *B = &snap.stations[b];
-            for (int i = 0; i + 1 < A->n; i++)
-                for (int j = 0; j + 1 < B->n; j++)
-                    crossings += cross(A->st[i].p, A->st[i + 1].p, B->st[j].p, B->st[j + 1].p);
-        }
-    cr_expect_eq(crossings, 0, "%d crossings", crossings);
-    peel_snapshot_free(&snap);
 }
 
 /* On every panel of the door (its exposure makes junctions dense at the
@@ -319,4 +377,46 @@ Test(rough, the_doors_openings_vary_along_a_crack_with_chips_out_of_their_edges)
     cr_expect_geq(least, 0.5, "an opening narrowed to %.3f of itself", least);
     peel_snapshot_free(&on);
     peel_snapshot_free(&off);
+}
+
+/* Free ends fade to a hairline (docs/model.md, "Hairline ends"): over
+ * the last rough.scale before a free end the opening is a thin line, a
+ * tenth or so of the crack's mean opening, as thin near the end as
+ * farther back, not a wedge narrowing to a needle's point (the
+ * simulated opening was still 0.5 to 1 times its mean there). */
+Test(rough, free_ends_fade_to_a_hairline_not_a_needle)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    double L = def.rough.scale, sp = fmin(def.cell_size / 4, def.rough.fine / 2); /* the points' spacing */
+    int ends = 0, thin = 0, wide = 0, gone = 0, looked = 0;
+    for (int c = 0; c < snap.net.n; c++) {
+        const PeelCrack *k = &snap.net.cracks[c];
+        const PeelStations *s = &snap.stations[c];
+        if (s->n < 3 || s->st[s->n - 1].s - s->st[0].s < 4 * L)
+            continue;
+        double mean = 0, s0 = s->st[0].s, total = s->st[s->n - 1].s;
+        for (int j = 0; j < s->n; j++)
+            mean += (s->st[j].wc[0] + s->st[j].wc[1]) / s->n;
+        for (int e = 0; e < 2; e++) {
+            if (k->ends[e].kind != PEEL_END_FREE)
+                continue;
+            ends++;
+            for (int j = 0; j < s->n; j++) {
+                double d = e ? total - s->st[j].s : s->st[j].s - s0, w = s->st[j].wc[0] + s->st[j].wc[1];
+                if (d < 1.01 * sp || d > 0.9 * L)
+                    continue;
+                looked++;
+                thin += w <= 0.2 * mean;
+                wide += w > 0.4 * mean;
+                gone += w < 0.05 * mean;
+            }
+        }
+    }
+    cr_assert_geq(ends, 5, "only %d free ends", ends);
+    cr_expect_geq(thin, 0.9 * looked, "%d of %d stations near a free end a hairline", thin, looked);
+    cr_expect_eq(wide, 0, "%d stations near a free end wider than 0.4 of the mean", wide);
+    cr_expect_eq(gone, 0, "%d stations near a free end under 0.05 of the mean (vanishing)", gone);
+    peel_snapshot_free(&snap);
 }

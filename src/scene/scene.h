@@ -63,7 +63,7 @@ typedef struct PeelRoughDef {
     double amplitude; /* the largest a path moves off the simulated one (0: smooth) */
     double scale;     /* its largest wavelength (and the fade at the ends) */
     double fine;      /* its finest wavelength (the points are no farther apart than half of it) */
-    double hurst;     /* an octave's amplitude goes as its wavelength to this power */
+    double angle;     /* degrees: the steepest a straight run of the path climbs off the simulated one */
     double chips;     /* the deepest chip out of an opening's edge, times the opening (0: none) */
 } PeelRoughDef;
 

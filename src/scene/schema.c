@@ -70,7 +70,7 @@ const PeelKey peel_schema[] = {
     L("rough.amplitude", rough.amplitude, 0.0, 0.0, 1e6),
     L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
-    F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
+    F("rough.angle", rough.angle, 70.0, 0.0, 85.0),
     F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
     I("mask.width", mask.width, 1024, 1, 65536),
     /* weather (docs/model.md, "Exposure"): all off by default */

@@ -2,8 +2,7 @@
  * paths"; not the paper's). Each fine segment is cut into pieces no longer
  * than min(h / 4, rough.fine / 2), every other field interpolated, and
  * each station moves along its peel direction by a seeded 1D profile of
- * arc length in metres (octaves of value noise from rough.scale down to
- * rough.fine): the peel directions and the merging keep the smooth
+ * arc length in metres (straight runs between kinks): the peel directions and the merging keep the smooth
  * simulated path. The profile fades to nothing over rough.scale at every
  * end (the last piece has none), and moves a station no more than half
  * its distance from the older cracks' rough paths, so that no two cracks
@@ -29,30 +28,67 @@ static double smoothstep(double t)
     return t * t * (3 - 2 * t);
 }
 
-/* A lattice value in [-1, 1] of octave k. */
-static double lattice(uint64_t seed, int k, int64_t i)
+/* A uniform number in [0, 1) of run k, draw q. */
+static double unit(uint64_t seed, int64_t k, int q)
 {
-    uint64_t x = peel_hash64(seed ^ peel_hash64((uint64_t)k * 0x9e3779b97f4a7c15ull ^ (uint64_t)i));
-    return (double)(x >> 11) * (2.0 / 9007199254740992.0) - 1;
+    uint64_t x = peel_hash64(seed ^ peel_hash64((uint64_t)k * 0x9e3779b97f4a7c15ull ^ (uint64_t)q));
+    return (double)(x >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* The profile at arc length s: the octaves' sum, at most amplitude. */
-#define ROUGH_GAIN 1.5
-static double rough_profile(const PeelRoughDef *r, uint64_t seed, double s)
+/* The profile is a chain of straight runs (docs/model.md, "Rough paths"):
+ * run k is log-uniformly rough.fine / 2 ... 2 rough.scale long and climbs
+ * or falls at rough.angle / 2 ... rough.angle off the simulated path, the
+ * way back towards it the likelier the farther it has wandered; a run
+ * that would wander past rough.amplitude ends within it, flatter (a long
+ * straight-ish run along the edge of its band). Kinks of varied angle at
+ * varied distances, not a period: drawn in order from the crack's first
+ * point, in metres, so the same on any cell size. */
+typedef struct {
+    const PeelRoughDef *r;
+    uint64_t seed;
+    int64_t k;            /* the run [s0, s1), from f0 to f1 */
+    double s0, s1, f0, f1;
+} RoughWalk;
+
+/* how strongly a run heads back towards the simulated path, by how far
+ * it has wandered (0.5: always back from the band's edge) */
+#define ROUGH_PULL 0.35
+
+static void walk_run(RoughWalk *w)
 {
-    double f = 0, tot = 0, lam = r->scale;
-    for (int k = 0; k < 16 && lam >= r->fine * (1 - 1e-9); k++, lam *= 0.5) {
-        double a = pow(lam / r->scale, r->hurst);
-        /* its lattice half a wavelength apart, at its own phase */
-        double x = s / (0.5 * lam) + 0.5 * (lattice(seed, k, -7) + 1);
-        double fl = floor(x), t = x - fl;
-        int64_t i = (int64_t)fl;
-        double v0 = lattice(seed, k, i), v1 = lattice(seed, k, i + 1);
-        f += a * (v0 + (v1 - v0) * t);
-        tot += a * a;
+    const PeelRoughDef *r = w->r;
+    double lo = 0.5 * r->fine, hi = fmax(2 * r->scale, lo), A = r->amplitude;
+    double L = lo * exp(unit(w->seed, w->k, 0) * log(hi / lo));
+    double f = w->f0, up = unit(w->seed, w->k, 1) < 0.5 - ROUGH_PULL * f / A ? 1 : -1;
+    double a = r->angle * (M_PI / 180) * (0.5 + 0.5 * unit(w->seed, w->k, 2));
+    double to = f + up * tan(a) * L;
+    if (fabs(to) > A) {
+        /* it ends somewhere in the band's outer half: as steep but shorter,
+         * or flatter where that would leave it shorter than lo / 2 */
+        to = up * A * (0.5 + 0.5 * unit(w->seed, w->k, 3));
+        L = fmax(fabs(to - f) / tan(a), fmin(L, 0.5 * lo));
     }
-    /* about amplitude / 2 typically, never past amplitude */
-    return tot > 0 ? r->amplitude * tanh(ROUGH_GAIN * f / sqrt(tot)) : 0;
+    w->s1 = w->s0 + L;
+    w->f1 = to;
+}
+
+static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
+{
+    *w = (RoughWalk){r, seed, 0, 0, 0, 0, 0};
+    walk_run(w);
+}
+
+/* The profile at arc length s (never below the last s asked). */
+static double rough_profile(RoughWalk *w, double s)
+{
+    if (w->r->amplitude <= 0)
+        return 0;
+    while (s > w->s1) {
+        w->k++, w->s0 = w->s1, w->f0 = w->f1;
+        walk_run(w);
+    }
+    double t = w->s1 > w->s0 ? (s - w->s0) / (w->s1 - w->s0) : 0;
+    return w->f0 + (w->f1 - w->f0) * clamp01(t);
 }
 
 /* The largest spacing of the rough path's points. */
@@ -224,9 +260,7 @@ static int rough_point_of(const PeelRough *R, int m, PeelVec2 at, int self, int 
     return 0;
 }
 
-/* Station w at arc length at between a and b, every field interpolated
- * as peel_rough_subdivide does. */
-static PeelStation between(const PeelStation *a, const PeelStation *b, double at)
+PeelStation peel_station_at(const PeelStation *a, const PeelStation *b, double at)
 {
     double t = b->s > a->s ? clamp01((at - a->s) / (b->s - a->s)) : 0;
     PeelStation w = *a;
@@ -235,6 +269,7 @@ static PeelStation between(const PeelStation *a, const PeelStation *b, double at
     if (peel_v2_len(w.n) < 0.5)
         w.n = a->n;
     w.s = at;
+    w.rough = lerp(a->rough, b->rough, t);
     for (int sd = 0; sd < 2; sd++) {
         w.wc[sd] = lerp(a->wc[sd], b->wc[sd], t);
         w.wa[sd] = lerp(a->wa[sd], b->wa[sd], t);
@@ -289,7 +324,7 @@ static void join_trim(PeelRough *R, int i, int e, int m)
     }
     if (cut < 0)
         return;
-    PeelStation w = between(&s->st[cut], &s->st[cut + 1], lerp(s->st[cut].s, s->st[cut + 1].s, ct));
+    PeelStation w = peel_station_at(&s->st[cut], &s->st[cut + 1], lerp(s->st[cut].s, s->st[cut + 1].s, ct));
     w.p = peel_v2_lerp(s->st[cut].p, s->st[cut + 1].p, ct);
     PeelVec2 wo = peel_v2_lerp(o[cut], o[cut + 1], ct);
     if (e) {
@@ -329,23 +364,66 @@ void peel_rough_join(PeelRough *R, const PeelCrack *f, int i, int e)
         join_trim(R, i, e, en->joins);
 }
 
+/* Crack i's rough pieces longer than lim (a steep run stretches the
+ * smooth path's pieces) cut evenly, every field and the smooth points
+ * interpolated, so the rough path's points stay no farther apart than
+ * the cell's quarter (a piece across a wrapped seam, over 4 cells, is
+ * left). -1: no memory. */
+static int split_long(PeelRough *R, int i, double lim)
+{
+    PeelStations *s = &R->all[i];
+    double h = R->def->cell_size;
+    int n = s->n;
+    for (int j = 0; j + 1 < s->n; j++) {
+        double l = peel_v2_len(peel_v2_sub(s->st[j + 1].p, s->st[j].p));
+        if (l > lim && l < 4 * h)
+            n += (int)ceil(l / lim) - 1;
+    }
+    if (n == s->n)
+        return 0;
+    PeelStation *st = malloc(sizeof *st * (size_t)n);
+    PeelVec2 *o = malloc(sizeof *o * (size_t)n);
+    if (!st || !o)
+        return free(st), free(o), -1;
+    int m = 0;
+    for (int j = 0; j + 1 < s->n; j++) {
+        PeelStation *a = &s->st[j], *b = &s->st[j + 1];
+        double l = peel_v2_len(peel_v2_sub(b->p, a->p));
+        int pieces = l > lim && l < 4 * h ? (int)ceil(l / lim) : 1;
+        for (int q = 0; q < pieces; q++) {
+            double t = (double)q / pieces;
+            st[m] = q ? peel_station_at(a, b, lerp(a->s, b->s, t)) : *a;
+            st[m].p = peel_v2_lerp(a->p, b->p, t);
+            o[m++] = peel_v2_lerp(R->smooth[i][j], R->smooth[i][j + 1], t);
+        }
+    }
+    st[m] = s->st[s->n - 1];
+    o[m++] = R->smooth[i][s->n - 1];
+    free(s->st), free(R->smooth[i]);
+    s->st = st, R->smooth[i] = o, s->n = m;
+    return 0;
+}
+
 /* Crack i's stations (the smooth path cut already) moved onto its rough
  * path. -1: no memory. */
 int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
 {
     const PeelSurfaceDef *def = R->def;
     PeelStations *s = &R->all[i];
+    double sp = peel_rough_spacing(def);
+    uint64_t seed = peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x726f756768ull) ^ (uint64_t)f->id);
+    RoughWalk walk;
+    walk_init(&walk, &def->rough, seed);
     PeelVec2 *o = R->smooth[i] = malloc(sizeof *o * (size_t)(s->n > 0 ? s->n : 1));
     if (!o)
         return -1;
-    double sp = peel_rough_spacing(def), T = fmax(def->rough.scale, 2 * sp), total = s->n ? s->st[s->n - 1].s : 0;
-    uint64_t seed = peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x726f756768ull) ^ (uint64_t)f->id);
+    double T = fmax(def->rough.scale, 2 * sp), total = s->n ? s->st[s->n - 1].s : 0;
     for (int j = 0; j < s->n; j++) {
         PeelStation *w = &s->st[j];
         o[j] = w->p;
         /* no roughness in the last piece, then fading in */
         double from = fmin(w->s, total - w->s);
-        double v = smoothstep((from - 1.0001 * sp) / T) * rough_profile(&def->rough, seed, w->s);
+        double v = smoothstep((from - 1.0001 * sp) / T) * rough_profile(&walk, w->s);
         if (v != 0) {
             double cap = 0.5 * rough_clearance(R, w->p);
             v = fmax(-cap, fmin(cap, v));
@@ -356,6 +434,8 @@ int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
         if (!def->wrap[1])
             w->p.y = fmin(fmax(w->p.y, 0), def->height);
     }
+    if (split_long(R, i, 1.5 * sp))
+        return -1;
     /* a crack meeting itself meets its own rough path; one meeting an
      * older crack, that one's (a younger one's: after all, rough_late) */
     for (int e = 0; e < 2; e++)

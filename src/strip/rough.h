@@ -32,6 +32,10 @@ double peel_rough_spacing(const PeelSurfaceDef *def);
  * NULL with no memory. */
 PeelStation *peel_rough_subdivide(PeelStation *st, int *k, double sp);
 
+/* The station at arc length at between a and b (every field the first
+ * pass sets, linear between them). */
+PeelStation peel_station_at(const PeelStation *a, const PeelStation *b, double at);
+
 /* Crack i's stations (the smooth path cut already) moved onto its rough
  * path. -1: no memory. */
 int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i);

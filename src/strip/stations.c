@@ -395,6 +395,42 @@ static void curl_runs(PeelStation *st, int n, double mw)
     }
 }
 
+/* Pass 1, ends (docs/model.md, "Hairline ends"; not the paper's): towards
+ * a free end a crack's opening narrows, from rough.scale + HAIR_RUN
+ * rough.scale away, to a hairline, HAIR_WIDTH of the side's mean opening,
+ * and stays one to its last point, instead of narrowing in a straight
+ * wedge to a needle's point; nowhere wider than the simulation made it,
+ * nowhere under the hairline but within the last points' spacing. */
+#define HAIR_WIDTH 0.1
+#define HAIR_RUN 1.0
+static void hairline_ends(const PeelSurfaceDef *def, const PeelCrack *f, PeelStations *s)
+{
+    if (s->n < 3)
+        return;
+    PeelStation *st = s->st;
+    double total = st[s->n - 1].s, run = HAIR_RUN * def->rough.scale, fade = def->rough.scale;
+    double sp = fmax(peel_rough_spacing(def), 1e-12), mean[2] = {0, 0};
+    for (int j = 0; j < s->n; j++)
+        for (int sd = 0; sd < 2; sd++)
+            mean[sd] += st[j].wc[sd] / s->n;
+    for (int e = 0; e < 2; e++) {
+        if (f->ends[e].kind != PEEL_END_FREE)
+            continue;
+        for (int j = 0; j < s->n; j++) {
+            double d = e ? total - st[j].s : st[j].s;
+            if (d >= run + fade)
+                continue;
+            for (int sd = 0; sd < 2; sd++) {
+                double hair = HAIR_WIDTH * mean[sd], x = clamp01((d - run) / fade);
+                double to = hair + (mean[sd] - hair) * x * x * (3 - 2 * x);
+                double w = fmax(fmin(st[j].wc[sd], to), hair * fmin(1, d / sp));
+                st[j].wa[sd] = fmax(st[j].wa[sd] - st[j].wc[sd] + w, w);
+                st[j].wc[sd] = w;
+            }
+        }
+    }
+}
+
 /* Pass 1, growth (docs/model.md, "Time"): before the end, a crack born
  * at age b has grown (age - b) / sim.grow of its length each way from
  * where it began; 1 at the end, or with grow 0. */
@@ -403,25 +439,6 @@ static double grown(const PeelSurfaceDef *def, const PeelCrack *f, double age)
     if (age >= 1 || def->sim.grow <= 0)
         return 1;
     return fmin(fmax((age - f->born) / def->sim.grow, 0), 1);
-}
-
-/* The station at arc length at between a and b (every field the first
- * pass set). */
-static PeelStation station_at(const PeelStation *a, const PeelStation *b, double at)
-{
-    double t = b->s > a->s ? fmin(fmax((at - a->s) / (b->s - a->s), 0), 1) : 0;
-    PeelStation w = *a;
-    w.p = peel_v2_lerp(a->p, b->p, t);
-    w.n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
-    if (peel_v2_len(w.n) < 0.5)
-        w.n = a->n;
-    w.s = at;
-    w.rough = a->rough + (b->rough - a->rough) * t;
-    for (int sd = 0; sd < 2; sd++) {
-        w.wc[sd] = a->wc[sd] + (b->wc[sd] - a->wc[sd]) * t;
-        w.wa[sd] = a->wa[sd] + (b->wa[sd] - a->wa[sd]) * t;
-    }
-    return w;
 }
 
 /* Crack f's stations cut to the part grown by g, from its origin towards
@@ -443,8 +460,8 @@ static void grow_cut(const PeelSurfaceDef *def, const PeelCrack *f, double g, Pe
         a++;
     while (b > 0 && st[b - 1].s >= hi)
         b--;
-    PeelStation first = station_at(&st[a], &st[a + 1 < s->n ? a + 1 : a], lo);
-    PeelStation last = station_at(&st[b > 0 ? b - 1 : b], &st[b], hi);
+    PeelStation first = peel_station_at(&st[a], &st[a + 1 < s->n ? a + 1 : a], lo);
+    PeelStation last = peel_station_at(&st[b > 0 ? b - 1 : b], &st[b], hi);
     int k = 0;
     st[k++] = first;
     for (int j = a + 1; j < b; j++)
@@ -516,6 +533,8 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
         peel_rough_free(&R, n);
     for (int i = 0; i < n && !rc && peel_chips_on(def); i++)
         peel_chips_apply(def, &net->cracks[i], &all[i]);
+    for (int i = 0; i < n && !rc && rough; i++)
+        hairline_ends(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc; i++)
         grow_cut(def, &net->cracks[i], grown(def, &net->cracks[i], age), &all[i]);
     for (int i = 0; i < n && !rc; i++) {
