@@ -73,7 +73,7 @@ const PeelKey peel_schema[] = {
     L("rough.amplitude", rough.amplitude, 0.0, 0.0, 1e6),
     L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
-    F("rough.hurst", rough.hurst, -0.5, -2.0, 2.0),
+    F("rough.angle", rough.angle, 70.0, 0.0, 85.0),
     F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
     L("flake.size", flake.size, 0.012, 1e-6, 1e6),
     L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
