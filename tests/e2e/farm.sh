@@ -66,12 +66,15 @@ farm_film() {
   p=$(project proj-farm)
   make -s -C "$p" door.mp4 FRAMES=3 WIDTH=48 HEIGHT=36 QUALITY=draft >/dev/null
   mv "$p/door.mp4" "$T/door-local.mp4"
+  # the farm folders already on the host (another run's, at the same time)
+  ls -d "$HOME"/peel-farm.* 2>/dev/null | sort >"$T/farm.before"
   make -s -C "$p" door.mp4 FRAMES=3 WIDTH=48 HEIGHT=36 QUALITY=draft HOSTS="$hosts" >"$T/farm.out" 2>&1 ||
     { cat "$T/farm.out" >&3; fail "make door.mp4 HOSTS= failed"; }
   has "$T/farm.out" "on the hosts of $hosts"
   same "$T/door-local.mp4" "$p/door.mp4"
   # nothing left on the host (the login's home) or here
-  if ls -d "$HOME"/peel-farm.* 2>/dev/null >&3; then fail "the farm's folder is left on the host (above)"; fi
+  ls -d "$HOME"/peel-farm.* 2>/dev/null | sort | comm -13 "$T/farm.before" - >"$T/farm.left"
+  if [ -s "$T/farm.left" ]; then cat "$T/farm.left" >&3; fail "the farm's folder is left on the host (above)"; fi
   if ls -A "$p/build/render" | grep '^anim\.' >&3; then fail "the film's scratch is left (above)"; fi
 }
 # the film's frames through peel-film -S (the frames side by side), and a
