@@ -68,25 +68,34 @@ Test(export, the_distance_map_is_the_distance_to_the_nearest_crack)
     free(m);
 }
 
+/* The peeling surface of the maps' checks, through the real pipeline: its
+ * run, its curls rastered (how many faces) and its mask. */
+static uint16_t *peeling_surface(Run *r, PeelHeightRaster *ras, long long *faces)
+{
+    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; "
+             "paint = { adhesion = 0.8; }; sim = { max_cracks = 25; }; mask = { width = 320; }; });",
+             r);
+    const PeelSurfaceDef *d = &r->def;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_raster_init(ras, d->mask.width, d->mask.height, d->width, d->height, &err), 0);
+    cr_assert_eq(peel_curl_stream(&r->snap, &d->curl, peel_raster_add, ras, faces, &err), 0, "%s", err.msg);
+    uint16_t *mask = malloc(sizeof *mask * d->mask.width * d->mask.height);
+    cr_assert(mask);
+    peel_mask_render_rows(&r->snap, &d->mask, mask, 0, d->mask.height);
+    return mask;
+}
+
 /* A peeling surface through the real pipeline: its curls rastered, its
  * mask, then the maps. */
 Test(export, maps_of_a_peeling_surface_agree_with_its_mask_and_curls)
 {
     Run r;
-    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; "
-             "paint = { adhesion = 0.8; }; sim = { max_cracks = 25; }; mask = { width = 320; }; });",
-             &r);
+    PeelHeightRaster ras;
+    long long faces;
+    uint16_t *mask = peeling_surface(&r, &ras, &faces);
     const PeelSurfaceDef *d = &r.def;
     int w = d->mask.width, h = d->mask.height;
-    size_t n = (size_t)w * h;
-    PeelError err = {{0}};
-    PeelHeightRaster ras;
-    cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
-    long long faces;
-    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
     cr_assert_gt(faces, 100);
-    uint16_t *mask = malloc(sizeof *mask * n);
-    peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
     uint16_t *height = peel_export_height(&ras, mask, &d->curl);
     double hmax = peel_export_height_max(&d->curl);
     uint8_t *normal = peel_export_normal(height, w, h, d->width, d->height, hmax);
@@ -165,19 +174,12 @@ Test(export, the_cover_map_counts_a_flat_loose_sheet_as_paint)
 Test(export, the_cover_of_a_peeling_surface_is_its_mask_without_the_flat_sheets)
 {
     Run r;
-    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; "
-             "paint = { adhesion = 0.8; }; sim = { max_cracks = 25; }; mask = { width = 320; }; });",
-             &r);
+    PeelHeightRaster ras;
+    long long faces;
+    uint16_t *mask = peeling_surface(&r, &ras, &faces);
     const PeelSurfaceDef *d = &r.def;
     int w = d->mask.width, h = d->mask.height;
     size_t n = (size_t)w * h;
-    PeelError err = {{0}};
-    PeelHeightRaster ras;
-    cr_assert_eq(peel_raster_init(&ras, w, h, d->width, d->height, &err), 0);
-    long long faces;
-    cr_assert_eq(peel_curl_stream(&r.snap, &d->curl, peel_raster_add, &ras, &faces, &err), 0, "%s", err.msg);
-    uint16_t *mask = malloc(sizeof *mask * n);
-    peel_mask_render_rows(&r.snap, &d->mask, mask, 0, h);
     uint16_t *cover = peel_export_cover(&ras, mask, &d->curl);
     cr_assert(cover);
     long long less = 0, sheet = 0, open = 0, hidden = 0;
