@@ -110,15 +110,20 @@ look_materials() {
 mask_board() {
   mkdir -p "$1"
   oiiotool --pattern constant:color=1 64x64 1 "$3" "$4" -d uint16 -o "$1/m.png"
-  cat >"$1/$2.pov" <<POV
+  board_pov "$1/$2.pov" m.png "${5:-}"
+}
+# board_pov POV MASK DECLARATION: POV, a unit board of MASK seen straight on,
+# the paint white and the base black, lit by ambient alone
+board_pov() {
+  cat >"$1" <<POV
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
-${5:-}
+$3
 #include "peel.inc"
 camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
 #declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
 #declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(1, 1, "m.png", W, K) }
+object { Peel_Flat(1, 1, "$2", W, K) }
 POV
 }
 # cover_board DIR [DECLARATION]: DIR/t.pov, a unit board seen straight on
@@ -130,16 +135,7 @@ cover_board() {
   mkdir -p "$1"
   oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x64+20+0 -d uint16 -o "$1/t_mask.png"
   oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 8x64+36+0 -d uint16 -o "$1/t_cover.png"
-  cat >"$1/t.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-${2:-}
-#include "peel.inc"
-camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(1, 1, "t_mask.png", W, K) }
-POV
+  board_pov "$1/t.pov" t_mask.png "${2:-}"
 }
 # col_stat PNG COLUMN Min/Max/Avg: of rows 8-55 (the board's top and bottom
 # edges have the base beyond them, and dirt along them)
