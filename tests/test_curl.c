@@ -37,8 +37,10 @@ Test(curl, curl_geometry_is_sound, .init = hand_setup, .fini = hand_teardown)
         cr_expect_geq(n[2], -1e-9, "normal %d faces the base: %g", i, n[2]);
         cr_expect(mesh.uv[2 * i] >= 0 && mesh.uv[2 * i] <= 1 && mesh.uv[2 * i + 1] >= 0 && mesh.uv[2 * i + 1] <= 1);
     }
-    /* the curls rise: a 3 cm strip at 90 degrees stands about 1.7 cm */
-    cr_expect_gt(hmax, 0.01);
+    /* the curls rise: a 2.8 cm strip rolls at the paint's radius (5 cm)
+     * part of the way, by 0.56 of a radian, and stands about 7.6 mm */
+    cr_expect_gt(hmax, 0.006);
+    cr_expect_lt(hmax, 0.009);
     /* micro-polygons no larger than max_poly (the diagonal of a quad:
      * sqrt(2) times, plus the bend of a crack) */
     for (int f = 0; f < mesh.nf; f++)

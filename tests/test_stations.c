@@ -249,6 +249,7 @@ Test(stations, no_two_cracks_lay_their_loose_sheets_over_each_other)
         run_def(&r.scene.surfaces[0], &r);
         PeelCurlDef def = r.def.curl;
         def.thickness = 0;
+        def.cup = 0; /* the loose sheets flat, where they lie over each other */
         Flat t = {.z = def.offset};
         long long faces;
         cr_assert_eq(peel_curl_stream(&r.snap, &def, keep_flat, &t, &faces, &err), 0, "%s", err.msg);

@@ -370,10 +370,13 @@ static void expect_aging(PeelSurfaceDef def, int N)
         for (int i = 0; i < cur.net.n; i++) {
             double hgt = curl_height(&def, &cur, i);
             if (i < prev.net.n)
-                /* (to a part in a million: the rows where a strip narrows
-                 * to its point move as the strips beside it grow, and the
-                 * top is taken at the rows) */
-                cr_expect_geq(hgt, height[i] * (1 - 1e-6) - 1e-12, "frame %d: crack %d's curl sank from %.9g to %.9g",
+                /* (to a part in ten thousand: the rows where a strip
+                 * narrows to its point move as the strips beside it grow,
+                 * and the top is taken at the rows; a strip narrower than
+                 * its roll rises with its width, at the paint's radius,
+                 * and those rows sample it anew: 4e-5 of a 5 mm curl on
+                 * the flat panel) */
+                cr_expect_geq(hgt, height[i] * (1 - 1e-4) - 1e-12, "frame %d: crack %d's curl sank from %.9g to %.9g",
                               f + 1, i, height[i], hgt);
             height[i] = hgt;
         }

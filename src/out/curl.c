@@ -31,6 +31,13 @@ typedef struct {
                        * how much longer a length along n is on the object than
                        * the scale makes it (1 elsewhere); the curl rolls to
                        * radius / kn on the chart and rises kn times higher */
+    double smooth;    /* how far the sheet's edge is the simulated path's (1) and
+                       * not the rough path's (0) over the opening: the same
+                       * on both sides */
+    double min_width; /* curl.min_width */
+    double tear;      /* how much of its roll tore off the free edge (vary.h) */
+    double torn;      /* the length that tore off (tear_rows) */
+    double roll;      /* the whole roll's length at curl.theta (radius theta / kn) */
 } Row;
 
 static int reserve(PeelMesh *m, int nv, int nf)
@@ -114,54 +121,110 @@ static double clip_to(double x, double size) { return size > 0 ? fmin(fmax(x, 0)
 /* A row's cross-section: its loose strip, the flat part of it (paint
  * rolls to curl.radius: only the last R theta of the strip, towards the
  * crack, curls, in S sections; the rest lies as a loose sheet, so a wide
- * peel never stands up as a fin), a curled section's length, and the
- * length kept (brittle paint: the sections that roll past the break angle
- * broke off, and the strip ends where the last whole one does). */
+ * peel never stands up as a fin), a curled section's length, the length
+ * kept (brittle paint: the sections that roll past the break angle broke
+ * off, and the strip ends where the last whole one does; a torn edge:
+ * the tear off its end) and the angle the loose sheet has turned up by
+ * where the roll begins (the cup). */
 typedef struct {
-    double strip, flat, piece, keep;
+    double strip, flat, piece, keep, cup;
 } Profile;
+
+/* The sheet's strip: from the hinge to the opening's edge on the
+ * simulated path; but over the opening only as far as both sides are
+ * wide (w->smooth), so that towards a sheet's point (a run's end,
+ * narrowing as the mask does) it is no wider than the point, and the two
+ * sides' sheets never reach over each other */
+static double sheet_strip(const Row *w)
+{
+    double rough = fmax(w->wa - w->wc, 0);
+    /* shorter than the rough strip: the simulated path's edge where the
+     * strip is min_width wide, less where narrower; longer (over the
+     * opening): as far as the narrower side lets it. A strip that widens
+     * as the paint ages never shortens (its own width moves it at
+     * 1 - |dv| / min_width at least, rough.amplitude being under
+     * min_width), and the edges of the two sides stay apart by the
+     * opening at least */
+    return fmax(0, rough + w->dv * (w->dv < 0 ? fmin(1, rough / w->min_width) : w->smooth));
+}
 
 static Profile row_profile(const Row *w, const PeelCurlDef *def)
 {
     int S = def->sections;
-    double strip = fmax(w->wa - w->wc, 0);
-    /* the roll starts where it would on the simulated path: a rough edge
-     * makes it longer or shorter, not shifted from one row to the next
-     * (where neighbouring rolls would cross) */
-    double smooth = fmax(strip + w->dv, 0);
-    double cs = w->theta > 0 ? fmin(smooth, def->radius / w->kn * w->theta) : 0;
-    double flat = fmin(strip, smooth - cs), curl = strip - flat;
-    if (curl > cs) /* never longer than the smooth path's roll (radius x theta) */
-        flat = strip - (curl = cs);
-    double piece = curl / S;
+    /* the sheet reaches the opening's edge on the simulated path, not the
+     * rough path's: a rolled sheet of paint is too stiff to follow an
+     * edge that zigzags a few millimetres, and following it, its strip
+     * (and the roll's height) swelled and shrank with every zigzag: a row
+     * of beads along the crack. Where the rough edge lies further out
+     * the paint between broke off; where it lies nearer the sheet's lip
+     * hangs over the opening. Its own edge is torn (w->tear) */
+    double strip = sheet_strip(w);
+    double full = w->theta > 0 ? def->radius / w->kn * w->theta : 0;
+    double cs = fmin(strip, full), flat = strip - cs;
+    /* every section as long as at the whole roll, R theta / S: a strip
+     * narrower than that rolls part of the way, at the paint's radius,
+     * instead of the whole way tighter (up as high as it is wide) */
+    double piece = cs > 0 ? full / S : 0;
     double keep = strip;
     if (w->brittle > 0 && piece > 0) {
         int kept = 0;
         while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
             kept++;
         if (kept < S)
-            keep = flat + kept * piece;
+            keep = fmin(keep, flat + kept * piece);
     }
-    return (Profile){strip, flat, piece, keep};
+    keep = fmax(0, fmin(keep, strip - w->torn));
+    /* the cup: over the loose sheet the paint turns up evenly by
+     * curl.cup (less over a sheet shorter than the roll), fading with
+     * theta towards a run's ends */
+    double cup = 0;
+    if (flat > 0 && w->roll > 0 && def->theta > 0)
+        cup = fmin(def->cup * (M_PI / 180) * fmin(1, flat / w->roll) * w->theta / (def->theta * (M_PI / 180)),
+                   0.5 * w->theta);
+    return (Profile){strip, flat, piece, keep, cup};
 }
 
-/* From arc length *at to next along the profile, through its pieces:
- * flat, then section i at angle phi (1 + ... + i); (x, y, z) moves
- * towards the crack (-n) and up. */
+/* The cross-section's angle over [at, ...) up to the next change, and
+ * where that is: the loose sheet turns up evenly by pr->cup (returned as
+ * its slope, *k), then section i at cup + (theta - cup) (1 + ... + i) /
+ * (1 + ... + S). */
+static double profile_angle(const Row *w, const PeelCurlDef *def, const Profile *pr, double at, double *end,
+                            double *k)
+{
+    int S = def->sections;
+    *k = 0;
+    if (at < pr->flat || pr->piece <= 0) {
+        *end = pr->piece <= 0 ? 1e300 : pr->flat;
+        *k = pr->flat > 0 ? pr->cup / pr->flat : 0;
+        return *k * at;
+    }
+    int sec = (int)fmin(S, floor((at - pr->flat) / pr->piece + 1e-9) + 1);
+    *end = sec < S ? pr->flat + sec * pr->piece : 1e300;
+    double tri = S * (S + 1) / 2.0;
+    return pr->cup + (w->theta - pr->cup) * (sec * (sec + 1) / 2.0) / tri;
+}
+
+/* From arc length *at to next along the profile, through its pieces;
+ * (x, y, z) moves towards the crack (-n) and up. */
 static void profile_walk(const Row *w, const PeelCurlDef *def, const Profile *pr, double next, double *at, double *x,
                          double *y, double *z)
 {
-    int S = def->sections;
-    double flat = pr->flat, piece = pr->piece;
     while (*at < next - 1e-15) {
-        int sec = *at < flat || piece <= 0 ? 0 : (int)fmin(S, floor((*at - flat) / piece + 1e-9) + 1);
-        double end = sec == 0 ? fmin(flat, next) : fmin(flat + sec * piece, next);
+        double end, k, a = profile_angle(w, def, pr, *at, &end, &k);
+        end = fmin(end, next);
         if (end <= *at) /* a rounding edge: take the next piece */
-            end = fmin(next, *at + (piece > 0 ? piece : next - *at));
-        double a = sec == 0 ? 0 : peel_curl_section_angle(w->theta, S, sec), d = end - *at;
-        *x -= w->n.x * cos(a) * d;
-        *y -= w->n.y * cos(a) * d;
-        *z += sin(a) * d;
+            end = fmin(next, *at + (pr->piece > 0 ? pr->piece : next - *at));
+        double d = end - *at, c, sn;
+        if (fabs(k * d) > 1e-9) { /* the cup's even turn, exactly */
+            c = (sin(a + k * d) - sin(a)) / k;
+            sn = (cos(a) - cos(a + k * d)) / k;
+        } else {
+            c = cos(a + 0.5 * k * d) * d;
+            sn = sin(a + 0.5 * k * d) * d;
+        }
+        *x -= w->n.x * c;
+        *y -= w->n.y * c;
+        *z += sn;
         *at = end;
     }
 }
@@ -171,7 +234,6 @@ static void profile_walk(const Row *w, const PeelCurlDef *def, const Profile *pr
 static void row_vertices(PeelMesh *m, int v0, int nc, double *ang, const Row *w, const PeelCurlDef *def,
                          double width, double height)
 {
-    int S = def->sections;
     Profile pr = row_profile(w, def);
     PeelVec2 hinge = peel_v2_add(w->p, peel_v2_scale(w->n, w->wa));
     double x = hinge.x, y = hinge.y, z = def->offset; /* z: height above the surface */
@@ -190,10 +252,8 @@ static void row_vertices(PeelMesh *m, int v0, int nc, double *ang, const Row *w,
         nn[0] = nn[1] = nn[2] = 0;
         if (j == nc - 1)
             break;
-        double next = pr.keep * (j + 1) / (nc - 1), mid = 0.5 * (at + next);
-        ang[j] = mid < pr.flat || pr.piece <= 0
-                     ? 0
-                     : peel_curl_section_angle(w->theta, S, (int)fmin(S, floor((mid - pr.flat) / pr.piece) + 1));
+        double next = pr.keep * (j + 1) / (nc - 1), end, k;
+        ang[j] = profile_angle(w, def, &pr, 0.5 * (at + next), &end, &k);
         profile_walk(w, def, &pr, next, &at, &x, &y, &z);
     }
 }
@@ -431,6 +491,18 @@ static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b,
     if (a->gone[side] || b->gone[side])
         w->wa = w->wc;
     w->theta = sd->theta * peel_end_fade(sd->c, sd->cut, w->s, sd->total, sd->def->taper);
+    /* the tear varies along the crack (vary.h) */
+    w->tear = r0.tear[side] + (peel_station_row(a, b, fmin(1, (double)(k + 1) / pieces)).tear[side] - r0.tear[side]) * u;
+    w->roll = sd->def->radius / w->kn * sd->theta;
+    /* the narrower side's strip against min_width: where either side's
+     * sheet narrows to its point both edges go back to the rough path,
+     * together, so the two never cross over the opening */
+    PeelStationRow r1 = peel_station_row(a, b, fmin(1, (double)(k + 1) / pieces));
+    double narrow = 1e300;
+    for (int q = 0; q < 2; q++)
+        narrow = fmin(narrow, r0.outer[q] - r0.wc[q] + (r1.outer[q] - r1.wc[q] - r0.outer[q] + r0.wc[q]) * u);
+    w->smooth = fmin(1, fmax(0, narrow / sd->def->min_width));
+    w->min_width = fmax(sd->def->min_width, 1e-12);
     w->brittle = a->brittle[side] + (b->brittle[side] - a->brittle[side]) * t;
 }
 
@@ -442,12 +514,13 @@ static int side_rows(const Side *sd, const PeelStation *st, int ns, double wmin,
     const PeelCurlDef *def = sd->def;
     int nr = 0;
     /* a cell of a narrow row is its strip / (columns - 1) wide: rows at
-     * most 4 of them apart there (an angle over 14 degrees), the columns
+     * most 3.5 of them apart there (an angle over 16 degrees; 4 left the
+     * wall, its widths varied, 0.57 % of slivers), the columns
      * counted for this side's widest strip (a run has no more) */
     double wside = 0;
     for (int i = 0; i < ns; i++)
         wside = fmax(wside, peel_station_strip(&st[i], sd->side));
-    double along = 4.0 / (strip_columns(wside, def) - 1);
+    double along = 3.5 / (strip_columns(wside, def) - 1);
     for (int i = 0; i < ns; i++) {
         const PeelStation *a = &st[i], *b = &st[i + 1 < ns ? i + 1 : i];
         int nt = 1;
@@ -465,6 +538,28 @@ static int side_rows(const Side *sd, const PeelStation *st, int ns, double wmin,
     return nr;
 }
 
+/* The length torn off each row's free edge: tear times the sheet's roll,
+ * and less on a sheet narrower than its roll, tear w^2 / roll (towards a
+ * sheet's point the rows are as far apart as the strip is wide, and a
+ * torn row narrower still made slivers of them); so a sheet that widens
+ * as the paint ages keeps more of its roll, never less (a curl never
+ * sinks); deepening and shallowing no faster than TEAR_SLOPE along the
+ * crack (a notch's sides at 27 degrees at most: steeper, the quads at
+ * the edge sheared into slivers). */
+#define TEAR_SLOPE 0.5
+static void tear_rows(Row *rows, int nr)
+{
+    for (int r = 0; r < nr; r++) {
+        double w = sheet_strip(&rows[r]), R = rows[r].roll;
+        rows[r].torn = R > 0 ? rows[r].tear * fmin(R, w * w / R) : 0;
+    }
+    for (int pass = 0; pass < 2; pass++)
+        for (int q = 1; q < nr; q++) {
+            int j = pass ? nr - 1 - q : q, o = pass ? j + 1 : j - 1;
+            rows[j].torn = fmin(rows[j].torn, rows[o].torn + TEAR_SLOPE * fabs(rows[j].s - rows[o].s));
+        }
+}
+
 static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, int side, const PeelCurlDef *def,
                       double width, double height, const PeelChart *stretchy, Row **rows, int *cap, double **tv,
                       int *tcap, Sink *sink)
@@ -479,6 +574,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
     int nr = side_rows(&sd, st, ns, wmin, rows, cap, tv, tcap);
     if (nr < 0)
         return -1;
+    tear_rows(*rows, nr);
     /* runs of rows with a loose strip (the stations say where a curl takes
      * it, narrowing to nothing at its ends: stations.h, pass 5) */
     int i = 0;

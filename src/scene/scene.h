@@ -57,6 +57,11 @@ typedef struct PeelCurlDef {
     double min_width; /* strips narrower than this are not built */
     double radius;    /* paint rolls to this radius: at most R theta of a strip curls */
     double thickness; /* of the paint: the rim along a curl's free edge (0: none) */
+    /* not the paper's (docs/model.md, "Curls like paint chips") */
+    double vary;       /* how much the strip's width and lift vary along a crack (0: not) */
+    double vary_scale; /* over this length (metres) */
+    double tear;       /* the deepest tear out of a free edge, times its roll (0: none) */
+    double cup;        /* degrees the loose sheet turns up across its width (0: flat) */
 } PeelCurlDef;
 
 /* rough: the crack paths' roughness below the cell (not the paper's:

@@ -10,6 +10,7 @@
 #include "strip/chips.h"
 #include "strip/own.h"
 #include "strip/rough.h"
+#include "strip/vary.h"
 
 static double lerp(double a, double b, double t) { return a + (b - a) * t; }
 
@@ -533,6 +534,8 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
         peel_rough_free(&R, n);
     for (int i = 0; i < n && !rc && peel_chips_on(def); i++)
         peel_chips_apply(def, &net->cracks[i], &all[i]);
+    for (int i = 0; i < n && !rc; i++)
+        rc = peel_vary_apply(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc && rough; i++)
         hairline_ends(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc; i++)
@@ -575,10 +578,11 @@ int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_p
 PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t)
 {
     PeelStationRow r = {peel_v2_lerp(a->p, b->p, t), peel_v2_norm(peel_v2_lerp(a->n, b->n, t)), a->s + (b->s - a->s) * t,
-                        {0, 0}, {0, 0}, a->rough + (b->rough - a->rough) * t};
+                        {0, 0}, {0, 0}, a->rough + (b->rough - a->rough) * t, {0, 0}};
     for (int sd = 0; sd < 2; sd++) {
         r.wc[sd] = a->wc[sd] + (b->wc[sd] - a->wc[sd]) * t;
         r.outer[sd] = a->outer[sd] + (b->outer[sd] - a->outer[sd]) * t;
+        r.tear[sd] = a->tear[sd] + (b->tear[sd] - a->tear[sd]) * t;
     }
     return r;
 }

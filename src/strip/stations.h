@@ -42,6 +42,7 @@ typedef struct PeelStation {
     double rough;    /* how far p moved along n off the simulated path (pass 1,
                       * rough paths; 0 when smooth): a curl's roll starts where
                       * it would on that path (curl.c) */
+    double tear[2];  /* how much of its roll tore off each side's free edge (vary.h) */
 } PeelStation;
 
 /* The restored path of one crack: a station per fine vertex (none for a
@@ -83,6 +84,7 @@ typedef struct {
     double s;
     double wc[2], outer[2];
     double rough;
+    double tear[2];
 } PeelStationRow;
 int peel_station_pieces(const PeelStation *a, const PeelStation *b, double max_poly);
 PeelStationRow peel_station_row(const PeelStation *a, const PeelStation *b, double t);

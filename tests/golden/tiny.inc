@@ -7,7 +7,7 @@
   #ifdef (tiny_Folder) #include concat(tiny_Folder, "tiny_curls.inc") #else #include "tiny_curls.inc" #end
 #end
 
-// surface a: 0.3 x 0.2, curls in 1400 triangles
+// surface a: 0.3 x 0.2, curls in 1464 triangles
 #declare tiny_a_Width = 0.300000;
 #declare tiny_a_Height = 0.200000;
 #declare tiny_a_Mask = "tiny_a_mask.png";
