@@ -117,14 +117,13 @@ Test(vary, a_sheets_torn_edge_and_lift_vary_along_its_crack_with_no_period, .ini
     cr_expect_lt(ph, 0.5, "the lift repeats: autocorrelation %g past its first dip", ph);
     /* and it is torn: from one 2 mm bin to the next the edge moves by
      * more than a smooth offset of the crack would (a tenth of a mm) in
-     * a good share of the bins, and stays put in others */
-    int jumps = 0, still = 0, both = 0;
+     * a good share of the bins */
+    int jumps = 0, both = 0;
     for (int b = 0; b + 1 < NBIN; b++) {
         if (!(kept[b] > 0 && kept[b + 1] > 0))
             continue;
         double d = fabs(kept[b + 1] - kept[b]);
         jumps += d > 1e-4;
-        still += d < 2e-5;
         both++;
     }
     cr_expect_gt(jumps, both / 5, "%d of %d steps of the edge over 0.1 mm", jumps, both);
