@@ -170,11 +170,12 @@ have_flock := $(shell command -v flock 2>/dev/null)
 locked = $(if $(or $(PEEL_LOCKED),$(if $(have_flock),,none)),$(2),@mkdir -p build && flock -E 75 -w $(PEEL_LOCK_WAIT) build/.$(1).lock \
   $(MAKE) --no-print-directory PEEL_LOCKED=1 $@ || { rc=$$?; [ $$rc -ne 75 ] || echo "peel: another make has \
   simulated into build/$(1) for $(PEEL_LOCK_WAIT) s (build/.$(1).lock); try again when it is done" >&2; exit $$rc; })
-# the distance maps too (Peel_Grime in peel.inc), and the cover maps the
-# figures' flat paint is shaded from (peel.inc, "Cover"); a comma in
+# the distance maps too (Peel_Grime in peel.inc), the cover maps the
+# figures' flat paint is shaded from (peel.inc, "Cover") and the crevice
+# maps their cracks are darkened from ("Crevices"); a comma in
 # $(call) would split its arguments, so it is a variable
 comma := ,
-SIM_EXPORTS = distance$(comma)cover
+SIM_EXPORTS = distance$(comma)cover$(comma)crevice
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	$(call locked,$*,build/peel $< --out build/$* --export $(SIM_EXPORTS) --quiet)
 .PRECIOUS: build/%_age$(AGE)/stats.json

@@ -90,38 +90,67 @@
   #end
 #end
 
-// Crevices: with Peel_Crevice > 0 (0 .. 1, how dark) the base darkens
-// inside the cracks as the paint closes round it: a narrow crack is dark
-// (the shadow of its walls and the dirt inside), the middle of a wide
-// opening or of the bare wood under a peel is lighter, its lips darker.
-// It is a filter: the base times (1 - darkness), towards
-// Peel_Crevice_Colour, so the base's own grain still shows.
-// With Peel_Lips > 0 (0 .. 1) the paint is dirty along the lips, within
-// Peel_Crevice_Radius (metres, default 2.5 mm) of the crack's edge, and
-// nowhere else (no halo). Both read the mask only: the fraction of paint
-// round each point, the mask looked up on two rings (12 samples) of that
-// radius and half of it.
-#ifndef (Peel_Crevice) #declare Peel_Crevice = 0; #end
-// Thickness: with Peel_Thickness > 0 (metres; 0.0003 is curl.thickness's
-// default) a flat surface's paint is a layer that thick, a height field of
-// the cover map (or of the mask, without one) over the board, so that an
+// Crevices: with Peel_Crevice > 0 (0 .. 1, how dark; 0.85 unless
+// declared) the base darkens inside the cracks as the paint closes round
+// it: a narrow crack is dark (the shadow of its walls and the dirt
+// inside), the middle of a wide opening or of the bare wood under a peel
+// is lighter, its lips darker. It is a filter: the base times
+// (1 - darkness), towards Peel_Crevice_Colour, so the base's own grain
+// still shows. With Peel_Lips > 0 (0 .. 1) the paint is dirty along the
+// lips, within Peel_Crevice_Radius (metres, default 2.5 mm) of the crack's
+// edge, and nowhere else (no halo). The crevice reads the surface's
+// crevice map where it lies beside the mask (build/peel --export crevice
+// writes NAME_SURFACE_crevice.png, make's simulations do: the distance to
+// the cover's edge, signed, one look-up a point). Without one it reads the
+// mask, as the lips always do (their dirt follows the amount of base
+// nearby, which a distance does not tell): the fraction of paint round
+// each point, the mask looked up on two rings (12 samples) of that radius
+// and half of it, many times the cost; so without a map and without a
+// declared Peel_Crevice the base in the cracks is darkened evenly
+// (Peel_Crevice x 0.8, no look-up).
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #declare Peel_Crevice_Even = 1; #end
+#ifndef (Peel_Crevice_Even) #declare Peel_Crevice_Even = 0; #end
+// the crevice map's range, metres (maps.h's PEEL_CREVICE_RANGE): a point
+// this far from the cover's edge, or farther, reads 0 (base) or 1 (paint)
+#declare Peel_Crevice_Range = 0.02;
+// Thickness: with Peel_Paint_Layer = 1 a flat surface's paint is a layer
+// of its scene's own curl.thickness (NAME.inc declares it a surface,
+// NAME_SURFACE_Thickness, and its object macros pass it on as
+// Peel_Surface_Thickness; a Peel_Surface or Peel_Layered of your own
+// without it: 0.3 mm, curl.thickness's default), a height field of the
+// cover map (or of the mask, without one) over the board, so that an
 // opening has a step at its lips that catches the light or casts a shadow
-// into the crack, and its broken edge (Peel_Broken_Edge) shows. A loose
-// sheet (curl.offset above the board, lower than the layer's top) lies
-// inside the layer, whose top is paint there: the curl comes out of it
-// where it lifts. Worth it up close only (the figures' close views
-// declare it): from afar the step is far below a pixel.
+// into the crack, and its broken edge (Peel_Broken_Edge) shows; a layered
+// surface's top coat the same. Peel_Thickness > 0 (metres) sets one
+// thickness for every surface instead. A loose sheet (curl.offset above
+// the board, lower than the layer's top) lies inside the layer, whose top
+// is paint there: the curl comes out of it where it lifts. Worth it up
+// close only (the figures' close views declare Peel_Paint_Layer): from
+// afar the step is far below a pixel.
+#ifndef (Peel_Paint_Layer) #declare Peel_Paint_Layer = 0; #end
 #ifndef (Peel_Thickness) #declare Peel_Thickness = 0; #end
+// the paint layer's thickness in scene units (0: none), as said above
+#macro Peel_Thickness_Of()
+  #local Peel_Th = 0;
+  #if (Peel_Thickness > 0)
+    #local Peel_Th = Peel_Thickness / Peel_Unit;
+  #elseif (Peel_Paint_Layer)
+    #ifdef (Peel_Surface_Thickness) #local Peel_Th = Peel_Surface_Thickness; #else #local Peel_Th = 0.0003 / Peel_Unit; #end
+  #end
+  Peel_Th
+#end
 // The broken edge: where the paint's layer falls to the base, on the
 // upper part of its slope (the map from Peel_Edge_Low to Peel_Edge_High of
-// the paint), Peel_Broken_Edge shows: the primer and the paint's broken
-// grain, paler than the paint. (A crack narrower than a fifth of a map
-// pixel, the map above Peel_Edge_High, keeps the crevice's dark.)
-#ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.45; #end
+// the paint), Peel_Broken_Edge shows: the paint's broken grain, dirty and
+// in the step's shade, a dark line, paling only at its very top to a thin
+// edge where the primer shows (not a pale rim round every opening).
+// (A crack narrower than a fifth of a map pixel, the map above
+// Peel_Edge_High, keeps the crevice's dark.)
+#ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.55; #end
 #ifndef (Peel_Edge_High) #declare Peel_Edge_High = 0.8; #end
 #ifndef (Peel_Broken_Edge) #declare Peel_Broken_Edge = texture {
-  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.20, 0.20, 0.18>] [1 rgb <0.34, 0.33, 0.30>] } }
-  finish { ambient 0.04 diffuse 0.85 }
+  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.07, 0.065, 0.055>] [0.8 rgb <0.13, 0.12, 0.10>] [1 rgb <0.24, 0.23, 0.21>] } }
+  finish { ambient 0.02 diffuse 0.8 }
 } #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
@@ -167,6 +196,20 @@
   rgbft <1 - D * (1 - Peel_Crevice_Colour.red), 1 - D * (1 - Peel_Crevice_Colour.green), 1 - D * (1 - Peel_Crevice_Colour.blue), 1, 0>
 #end
 
+// the crevice map beside a surface's mask or cover (Mask: its file), or ""
+#macro Peel_Crevice_Of(Mask)
+  #local Peel_CF = "";
+  #local Peel_N = strlen(Mask);
+  #if (Peel_N > 8) #if (strcmp(substr(Mask, Peel_N - 7, 8), "mask.png") = 0)
+    #local Peel_CF = concat(substr(Mask, 1, Peel_N - 8), "crevice.png");
+  #end #end
+  #if (Peel_N > 9) #if (strcmp(substr(Mask, Peel_N - 8, 9), "cover.png") = 0)
+    #local Peel_CF = concat(substr(Mask, 1, Peel_N - 9), "crevice.png");
+  #end #end
+  #if (strlen(Peel_CF) > 0) #if (!file_exists(Peel_CF)) #local Peel_CF = ""; #end #end
+  Peel_CF
+#end
+
 // T (in unit-square coordinates: already scaled) with the crevice's dark
 // layer over it, or the lips' dirt (Lips = 1)
 #macro Peel_Creviced(T, Mask, Width, Height, Lips)
@@ -174,19 +217,40 @@
 #end
 // the same on a cylinder of Radius (> 0; T in its space)
 #macro Peel_Creviced_Around(T, Mask, Radius, Width, Height, Lips)
-  #if (Lips)
-    #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
-  #else
-    // a filter: the base times (1 - darkness), tinted by the dirt's colour
-    // (its grain still shows, darker), and a little of the dirt itself
+  // the crevice (not the lips: their dirt follows the amount of base
+  // nearby, which a distance does not tell) from the crevice map
+  #local Peel_CF = "";
+  #if (!Lips) #local Peel_CF = Peel_Crevice_Of(Mask); #end
+  #if (strlen(Peel_CF) > 0)
+    // the map: 0.5 on the cover's edge, falling into the base, Peel_K / 2
+    // a radius away (the radius as a part of the map's range); the knots
+    // where the rings' fractions (below) fall beside a straight edge
+    #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
     #local Peel_Map = color_map {
-      [0.0 Peel_Crevice_Filter(Peel_Crevice * 0.35)]
-      [0.25 Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+      [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+      [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
       [0.5 Peel_Crevice_Filter(Peel_Crevice)]
     }
+    #local Peel_Dirt = pigment { image_pattern { png Peel_CF interpolate 2 map_type (Radius > 0 ? 2 : 0) once } color_map { Peel_Map } }
+    texture { T } texture { pigment { Peel_Dirt } }
+  #elseif (Peel_Crevice_Even & !Lips)
+    #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
+    texture { T } texture { pigment { color Peel_F } }
+  #else
+    #if (Lips)
+      #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
+    #else
+      // a filter: the base times (1 - darkness), tinted by the dirt's colour
+      // (its grain still shows, darker), and a little of the dirt itself
+      #local Peel_Map = color_map {
+        [0.0 Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+        [0.25 Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+        [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+      }
+    #end
+    #local Peel_Dirt = Peel_Paint_Around(Mask, Radius, Width, Height, Peel_Map)
+    texture { T } texture { pigment { Peel_Dirt } }
   #end
-  #local Peel_Dirt = Peel_Paint_Around(Mask, Radius, Width, Height, Peel_Map)
-  texture { T } texture { pigment { Peel_Dirt } }
 #end
 
 // Streaks: with Peel_Streaks > 0 (0 .. 1, how strong) what rain washes out
@@ -244,7 +308,7 @@
   Peel_CF
 #end
 
-// the paint layer's texture (Peel_Thickness): T (in the unit square) on
+// the paint layer's texture (Peel_Paint_Layer, Peel_Thickness): T (in the unit square) on
 // its top and in the openings, Peel_Broken_Edge on its edges' upper part
 // (the cover Mask from Peel_Edge_Low to Peel_Edge_High) where the paint
 // broke (the mask Mask0 turns from base to paint there too: not where a
@@ -284,16 +348,17 @@
     texture_map { [0.5 - Peel_Edge Peel_B] [0.5 + Peel_Edge Peel_P] }
   }
   #local Peel_T = texture { Peel_TU scale <Width, Height, 1> }
-  #if (Peel_Thickness > 0)
+  #local Peel_Th = Peel_Thickness_Of();
+  #if (Peel_Th > 0)
     union {
       box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
       // the paint's own layer: the cover (or the mask) as a height field,
-      // the paint Peel_Thickness proud of the base, its edges a slope one
+      // the paint Peel_Th proud of the base, its edges a slope one
       // map pixel wide (parts below 1 % of the thickness are left out: the
       // box's face is the base there). The slope's upper part is the
       // paint's broken edge (Peel_Thick_Texture), the top the paint.
       height_field { png Mask smooth water_level 0.01
-        rotate -x * 90 scale <Width, Height, Peel_Thickness / Peel_Unit>
+        rotate -x * 90 scale <Width, Height, Peel_Th>
         Peel_Thick_Texture(Peel_TU, Mask, Mask0, Width, Height)
       }
     }
@@ -302,14 +367,38 @@
   #end
 #end
 
+// The curls: their paint was the lips' paint (a curl's free edge is the
+// crack's lip), so it carries the lips' dirt as the paint round the
+// opening does (Peel_Lips x Peel_Curl_Dirt, default 0.6; without it the
+// lifted paint is cleaner, so paler, than the dirty lips it rises from: a
+// pale rim round every lift); and their underside lies in the curl's own
+// shade, darkened by Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its
+// grain still shows), which the far views' radiosity pass (without the
+// curls) does not give it.
+#ifndef (Peel_Curl_Dirt) #declare Peel_Curl_Dirt = 0.6; #end
+#ifndef (Peel_Curl_Shade) #declare Peel_Curl_Shade = 0.35; #end
+#macro Peel_Curls_Object(Curls, PaintT, UnderT)
+  #if (Peel_Lips * Peel_Curl_Dirt > 0)
+    #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
+  #else
+    #local Peel_CP = texture { PaintT }
+  #end
+  #if (Peel_Curl_Shade > 0)
+    #local Peel_CU = texture { UnderT } texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
+  #else
+    #local Peel_CU = texture { UnderT }
+  #end
+  // uv_mapping: a curl's uvs are where its paint lay on the surface, so
+  // the paint's texture (lettering, stripes, grain) stays on the paint as
+  // it curls
+  object { Curls texture { uv_mapping Peel_CP } interior_texture { uv_mapping Peel_CU } }
+#end
+
 #macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
   #if (HasCurls)
     union {
       Peel_Flat(Width, Height, Mask, PaintT, BaseT)
-      // uv_mapping: a curl's uvs are where its paint lay on the surface, so
-      // the paint's texture (lettering, stripes, grain) stays on the paint
-      // as it curls
-      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, PaintT, UnderT)
     }
   #else
     Peel_Flat(Width, Height, Mask, PaintT, BaseT)
@@ -328,11 +417,15 @@
 // brought there by the transform ToMask, each mask an image_pattern of
 // map_type MapType (0 flat, 2 round a cylinder), the result taken back by
 // ToMask's inverse, so every texture keeps its own coordinates.
+// The top layer is shaded from its cover map where one lies beside its
+// mask, as a single paint is (peel.inc, "Cover"): its loose sheets show
+// the top coat, not the layer under it, so no sheet's outline is drawn.
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
   #local Peel_T = texture { Textures[N] transform ToMask }
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)
     #local Peel_M = Masks[Peel_K];
+    #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
@@ -351,11 +444,25 @@
 #end
 
 #macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
-  #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> Peel_Layers_Texture(Width, Height, Masks, N, Textures) }
+  #local Peel_LT = Peel_Layers_Texture(Width, Height, Masks, N, Textures)
+  #local Peel_Th = Peel_Thickness_Of();
+  #if (Peel_Th > 0)
+    // the top coat a layer of its thickness, as Peel_Flat's paint
+    #local Peel_C = Peel_Cover_Of(Masks[0]);
+    #local Peel_Board = union {
+      box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_LT } }
+      height_field { png Peel_C smooth water_level 0.01
+        rotate -x * 90 scale <Width, Height, Peel_Th>
+        Peel_Thick_Texture(texture { Peel_LT scale <1 / Width, 1 / Height, 1> }, Peel_C, Masks[0], Width, Height)
+      }
+    }
+  #else
+    #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_LT } }
+  #end
   #if (HasCurls)
     union {
       object { Peel_Board }
-      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, Textures[0], UnderT)
     }
   #else
     object { Peel_Board }
@@ -396,7 +503,7 @@
   #if (HasCurls)
     union {
       object { Peel_Body }
-      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, PaintT, UnderT)
     }
   #else
     object { Peel_Body }
@@ -433,7 +540,7 @@
   #if (HasCurls)
     union {
       object { Peel_Body }
-      object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, PaintT, UnderT)
     }
   #else
     object { Peel_Body }
@@ -449,7 +556,7 @@
   #if (HasCurls)
     union {
       object { Peel_Body }
-      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, Textures[0], UnderT)
     }
   #else
     object { Peel_Body }
@@ -466,7 +573,7 @@
   #if (HasCurls)
     union {
       object { Peel_Body }
-      object { Curls texture { uv_mapping Textures[0] } interior_texture { uv_mapping UnderT } }
+      Peel_Curls_Object(Curls, Textures[0], UnderT)
     }
   #else
     object { Peel_Body }

@@ -201,6 +201,37 @@ Test(export, the_cover_of_a_peeling_surface_is_its_mask_without_the_flat_sheets)
     run_free(&r);
 }
 
+/* The crevice map: the signed distance to the cover's edge, one half on
+ * the edge, rising into the paint and falling into the base by
+ * PEEL_CREVICE_RANGE a half, as far in a narrow crack as its width allows
+ * (its middle darker than a wide opening's: nearer the paint). */
+Test(export, the_crevice_map_is_the_signed_distance_to_the_covers_edge)
+{
+    /* 100 pixels of 1 mm: paint 0-49, an opening 50-89, paint, a crack of
+     * one pixel at 95, paint */
+    int w = 100, h = 1;
+    uint16_t cover[100];
+    for (int i = 0; i < w; i++)
+        cover[i] = (i >= 50 && i < 90) || i == 95 ? 0 : 65535;
+    cover[49] = 40000; /* an anti-aliased edge: the side its half says */
+    uint16_t *c = peel_export_crevice(cover, w, h, 0.1);
+    cr_assert(c);
+    double step = 0.5 * 0.001 / PEEL_CREVICE_RANGE * 65535;
+    cr_expect(fabs(c[49] - (32767.5 + 0.5 * step)) < 2, "the paint's last pixel %d", c[49]);
+    cr_expect(fabs(c[50] - (32767.5 - 0.5 * step)) < 2, "the opening's first pixel %d", c[50]);
+    cr_expect(fabs(c[60] - (32767.5 - 10.5 * step)) < 2, "10.5 mm into the opening %d", c[60]);
+    cr_expect_eq(c[0], 65535, "49.5 mm from the base: beyond the range");
+    cr_expect(fabs(c[30] - (32767.5 + 19.5 * step)) < 2, "19.5 mm into the paint %d", c[30]);
+    for (int i = 1; i < 50; i++)
+        cr_expect(c[i] <= c[i - 1], "the paint falls towards the edge: %d %d at %d", c[i - 1], c[i], i);
+    for (int i = 51; i < 70; i++)
+        cr_expect(c[i] < c[i - 1], "the opening falls away from it: %d %d at %d", c[i - 1], c[i], i);
+    cr_expect(c[95] < 32768 && c[95] > c[70], "the crack %d, nearer the paint than the opening's middle %d", c[95],
+              c[70]);
+    cr_expect(c[94] > 32768 && c[96] > 32768, "paint either side of the crack: %d %d", c[94], c[96]);
+    free(c);
+}
+
 Test(export, lists_are_parsed_and_bad_names_refused)
 {
     int ex;
@@ -208,7 +239,7 @@ Test(export, lists_are_parsed_and_bad_names_refused)
     cr_assert(peel_export_parse("obj,height", &ex, msg, sizeof msg));
     cr_expect_eq(ex, PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT);
     cr_assert(peel_export_parse("all", &ex, msg, sizeof msg));
-    cr_expect_eq(ex, 63);
+    cr_expect_eq(ex, 127);
     cr_assert(!peel_export_parse("obj,heigth", &ex, msg, sizeof msg));
     cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
     cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));

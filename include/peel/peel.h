@@ -107,8 +107,8 @@ int peel_image_write_gray16(const char *path, int width, int height, const uint1
                             int msg_size);
 
 /* ---- a whole run ---- */
-/* "obj,height,normal" (any of obj, height, normal, distance, state, cover, or
- * all) to a set of PEEL_EXPORT_* bits; 0 and a message when a name is
+/* "obj,height,normal" (any of obj, height, normal, distance, state, cover,
+ * crevice, or all) to a set of PEEL_EXPORT_* bits; 0 and a message when a name is
  * none of them. */
 int peel_export_parse(const char *list, int *out, char *msg, size_t n);
 /* Makes the folder(s) and the run. */

@@ -87,7 +87,8 @@ enum {
     PEEL_EXPORT_NORMAL = 4,
     PEEL_EXPORT_DISTANCE = 8,
     PEEL_EXPORT_STATE = 16,
-    PEEL_EXPORT_COVER = 32
+    PEEL_EXPORT_COVER = 32,
+    PEEL_EXPORT_CREVICE = 64
 };
 
 typedef struct PeelRunDef {

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "strip/surface.h"
 #include "core/alloc.h"
@@ -119,22 +120,23 @@ static void edt_line(const double *f, double *d, int n, int *v, double *z)
     }
 }
 
-uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax)
+/* The squared distance, in pixels, from each pixel to the nearest one of
+ * m whose side (below one half: the base; from one half: the paint) is
+ * base's, into g (w x h); 0 on that side. Returns 0, or -1 with no memory. */
+static int squared_distance(const uint16_t *m, int w, int h, int base, double *g)
 {
     int n = w > h ? w : h;
-    double *g = malloc(sizeof *g * (size_t)w * h);
     double *f = calloc((size_t)n, sizeof *f), *d = calloc((size_t)n, sizeof *d);
     double *z = malloc(sizeof *z * (size_t)(n + 1));
     int *v = malloc(sizeof *v * (size_t)n);
-    uint16_t *out = malloc(sizeof *out * (size_t)w * h);
-    if (!g || !f || !d || !z || !v || !out) {
-        free(g), free(f), free(d), free(z), free(v), free(out);
-        return NULL;
+    if (!f || !d || !z || !v) {
+        free(f), free(d), free(z), free(v);
+        return -1;
     }
     /* "infinitely" far: beyond any squared distance in the picture */
     const double far = 4.0 * ((double)w * w + (double)h * h) + 1;
     for (size_t i = 0; i < (size_t)w * h; i++)
-        g[i] = mask[i] < 32768 ? 0 : far;
+        g[i] = (m[i] < 32768) == base ? 0 : far;
     for (int i = 0; i < w; i++) {
         for (int j = 0; j < h; j++)
             f[j] = g[(size_t)j * w + i];
@@ -142,15 +144,50 @@ uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width,
         for (int j = 0; j < h; j++)
             g[(size_t)j * w + i] = d[j];
     }
-    double px = width / w;
     for (int j = 0; j < h; j++) {
-        edt_line(&g[(size_t)j * w], d, w, v, z);
-        for (int i = 0; i < w; i++) {
-            double m = sqrt(d[i]) * px;
-            out[(size_t)j * w + i] = (uint16_t)lrint(65535.0 * fmin(m / dmax, 1));
-        }
+        memcpy(f, &g[(size_t)j * w], sizeof *f * (size_t)w);
+        edt_line(f, d, w, v, z);
+        memcpy(&g[(size_t)j * w], d, sizeof *d * (size_t)w);
     }
-    free(g), free(f), free(d), free(z), free(v);
+    free(f), free(d), free(z), free(v);
+    return 0;
+}
+
+uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax)
+{
+    double *g = malloc(sizeof *g * (size_t)w * h);
+    uint16_t *out = malloc(sizeof *out * (size_t)w * h);
+    if (!g || !out || squared_distance(mask, w, h, 1, g)) {
+        free(g), free(out);
+        return NULL;
+    }
+    double px = width / w;
+    for (size_t i = 0; i < (size_t)w * h; i++)
+        out[i] = (uint16_t)lrint(65535.0 * fmin(sqrt(g[i]) * px / dmax, 1));
+    free(g);
+    return out;
+}
+
+uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width)
+{
+    size_t n = (size_t)w * h;
+    double *to_base = malloc(sizeof *to_base * n), *to_paint = malloc(sizeof *to_paint * n);
+    uint16_t *out = malloc(sizeof *out * n);
+    if (!to_base || !to_paint || !out || squared_distance(cover, w, h, 1, to_base) ||
+        squared_distance(cover, w, h, 0, to_paint)) {
+        free(to_base), free(to_paint), free(out);
+        return NULL;
+    }
+    double px = width / w;
+    for (size_t i = 0; i < n; i++) {
+        /* the edge lies half way between a paint pixel's centre and a base
+         * pixel's: each side's distance to the other's nearest centre less
+         * half a pixel */
+        double s = cover[i] < 32768 ? -(sqrt(to_paint[i]) - 0.5) : sqrt(to_base[i]) - 0.5;
+        double v = 0.5 + 0.5 * s * px / PEEL_CREVICE_RANGE;
+        out[i] = (uint16_t)lrint(65535.0 * fmin(fmax(v, 0), 1));
+    }
+    free(to_base), free(to_paint);
     return out;
 }
 

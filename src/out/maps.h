@@ -1,7 +1,8 @@
 /* Pictures of the surface made beside its mask (--export height, normal,
- * distance, state, cover): a 16-bit height map (displacement-ready), a normal
+ * distance, state, cover, crevice): a 16-bit height map (displacement-ready), a normal
  * map of that height, a 16-bit distance to the nearest crack edge, a
- * 16-bit state map and a 16-bit cover (the mask, loose flat paint as paint). The values are documented in docs/simulator.md ("Exports"). */
+ * 16-bit state map and a 16-bit cover (the mask, loose flat paint as paint) and a 16-bit signed distance to
+ * the cover's edge (crevice). The values are documented in docs/simulator.md ("Exports"). */
 #ifndef PEEL_MAPS_H
 #define PEEL_MAPS_H
 
@@ -35,6 +36,18 @@ uint8_t *peel_export_normal(const uint16_t *height, int w, int h, double width, 
  * mask below one half), in metres, over dmax as 0 .. 65535 (clamped):
  * 0 inside the cracks. NULL: no memory. */
 uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width, double dmax);
+/* The crevice map's range, metres: a point this far from the cover's edge
+ * or farther reads 0 (in the base) or 65535 (in the paint). peel.inc's
+ * Peel_Crevice_Range is the same. */
+#define PEEL_CREVICE_RANGE 0.02
+/* The distance from each pixel to the cover's edge, signed, as one picture:
+ * 32768 on the edge (half way between a paint pixel and a base pixel, the
+ * cover read at one half), rising into the paint to 65535 at
+ * PEEL_CREVICE_RANGE from the base, falling into the base to 0 at that far
+ * from the paint. A renderer darkens the base and dirties the paint near
+ * the edge with one look-up of it (peel.inc, "Crevices"). width is the
+ * surface's, metres. NULL: no memory. */
+uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width);
 /* What each pixel is: 0 paint, 21845 an open crack (the base between the
  * crack's lips), 43690 paint come loose and curled away (the base under a
  * curl), 65535 broken off (a flake: model/flake.h). NULL: no memory. */

@@ -291,11 +291,15 @@ static void pov_surface_object(PeelWriter *w, const char *sn, const PeelSurfaceD
     if (def->chart)
         pov_mesh_body(w, sn, def);
     else if (def->shape != PEEL_SHAPE_CYLINDER)
+        /* the paint's own thickness for peel.inc's Peel_Paint_Layer, for
+         * the call only */
         peel_writer_printf(w,
                            "#macro %s_%s_Object(PaintT, BaseT, UnderT)\n"
+                           "  #declare Peel_Surface_Thickness = %s_%s_Thickness;\n"
                            "  Peel_Surface(%s_%s_Width, %s_%s_Height, %s_%s_Mask, %s_%s_HasCurls, %s_%s_Curls, PaintT, BaseT, UnderT)\n"
+                           "  #undef Peel_Surface_Thickness\n"
                            "#end\n",
-                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+                           sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
 }
 
 /* A stack of paints (scene `layers`): a mask a layer, and the macro that
@@ -314,13 +318,17 @@ static void pov_surface_layers(PeelWriter *w, const char *sn, const PeelSurfaceD
     /* a plane's board, a chart's body (Peel_Mesh_Layered) or a cylinder
      * (Peel_Cylinder_Layered) */
     int cyl = def->shape == PEEL_SHAPE_CYLINDER && !def->chart;
-    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n  Peel_%sLayered(", sn, nm,
-                       def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
+    peel_writer_printf(w, "}\n#macro %s_%s_Layered(Textures, UnderT)\n", sn, nm);
+    if (!def->chart && !cyl)
+        peel_writer_printf(w, "  #declare Peel_Surface_Thickness = %s_%s_Thickness;\n", sn, nm);
+    peel_writer_printf(w, "  Peel_%sLayered(", def->chart ? "Mesh_" : (cyl ? "Cylinder_" : ""));
     if (def->chart)
         peel_writer_printf(w, "%s_%s_Body, ", sn, nm);
-    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n"
-                          "#end\n",
+    peel_writer_printf(w, "%s_%s_%s, %s_%s_Height, %s_%s_Masks, %s_%s_Layers, Textures, %s_%s_HasCurls, %s_%s_Curls, UnderT)\n",
                        sn, nm, cyl ? "Radius" : "Width", sn, nm, sn, nm, sn, nm, sn, nm, sn, nm);
+    if (!def->chart && !cyl)
+        peel_writer_puts(w, "  #undef Peel_Surface_Thickness\n");
+    peel_writer_puts(w, "#end\n");
 }
 
 /* Declarations of one surface; mask_file is a plain file name. Its curls
@@ -337,6 +345,9 @@ static void pov_surface(PeelWriter *w, const char *sn, const PeelSurfaceDef *def
     peel_writer_len(w, def->width, 6, &def->unit);
     peel_writer_printf(w, ";\n#declare %s_%s_Height = ", sn, nm);
     peel_writer_len(w, def->height, 6, &def->unit);
+    /* the paint's thickness (curl.thickness): peel.inc's Peel_Paint_Layer */
+    peel_writer_printf(w, ";\n#declare %s_%s_Thickness = ", sn, nm);
+    peel_writer_len(w, def->curl.thickness, 7, &def->unit);
     peel_writer_printf(w, ";\n#declare %s_%s_Mask = \"%s\";\n", sn, nm, mask_file);
     if (c->nf > 0)
         peel_writer_printf(w, "#declare %s_%s_HasCurls = %s_Curls_Loaded;\n"

@@ -58,7 +58,7 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
 }
 
 /* Each surface's names of NAME.inc as the frame's (prefix), after its
- * masks are declared in its folder: SN_SURFACE_Width, _Height, _Mask,
+ * masks are declared in its folder: SN_SURFACE_Width, _Height, _Thickness, _Mask,
  * _HasCurls, _Curls, _Object(PaintT, BaseT, UnderT), a cylinder's _Radius,
  * a chart's _Body, a layered surface's _Layers, _Masks and
  * _Layered(Textures, UnderT), and the flakes' _Flakes_Chips and
@@ -66,7 +66,7 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
  * NAME.inc: #ifdef (SN_SURFACE_Flakes_Chips) tells). */
 static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
 {
-    static const char *values[] = {"Width", "Height", "Mask", "HasCurls", "Curls"};
+    static const char *values[] = {"Width", "Height", "Thickness", "Mask", "HasCurls", "Curls"};
     const char *sn = sc->name;
     for (int i = 0; i < sc->n_surfaces; i++) {
         const PeelSurfaceDef *d = &sc->surfaces[i];

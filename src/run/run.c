@@ -310,12 +310,21 @@ static int write_exports(PeelRun *r, int i, const uint16_t *mask)
             free(n);
         }
     }
-    if (!rc && (ex & PEEL_EXPORT_COVER)) {
-        uint16_t *c = peel_export_cover(&r->job[i].raster, mask, &d->curl);
+    if (!rc && (ex & (PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE))) {
+        /* the crevice map is the cover's edge's distance */
+        uint16_t *c = peel_export_cover(&r->job[i].raster, mask, &d->curl), *cv = NULL;
         if (!c)
             goto oom;
-        rc = write_picture(r, -1, i, "cover", w, h, 1, c);
-        free(c);
+        if (ex & PEEL_EXPORT_COVER)
+            rc = write_picture(r, -1, i, "cover", w, h, 1, c);
+        if (!rc && (ex & PEEL_EXPORT_CREVICE)) {
+            if (!(cv = peel_export_crevice(c, w, h, d->width))) {
+                free(c);
+                goto oom;
+            }
+            rc = write_picture(r, -1, i, "crevice", w, h, 1, cv);
+        }
+        free(c), free(cv);
     }
     for (int k = 0; k < 2 && !rc; k++) {
         int kind = k ? PEEL_EXPORT_STATE : PEEL_EXPORT_DISTANCE;
@@ -384,7 +393,7 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
     if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
         return -1;
     r->curls[i].unit = def->unit;
-    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_COVER)) {
+    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE)) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
         r->job[i].raster.wrap[0] = def->wrap[0];

@@ -184,6 +184,209 @@ look_thickness_step() {
   num "$mid1" ">" "$(echo "$mid0 * 0.95" | bc -l)"
   num "$top1" ">" "$(echo "$top0 * 0.99" | bc -l)"
 }
+# masked_avg PNG MASK LO HI: the average of PNG over the pixels where
+# MASK (same size) is from LO to HI (a weight clamped from the mask; 1/1000
+# of the mask's range soft at each end), over all channels
+masked_avg() {
+  oiiotool "$2" --ch 0 --subc "$3" --mulc 1000 --clamp:min=0:max=1 "$2" --ch 0 --mulc -1 --addc "$4" --mulc 1000 \
+    --clamp:min=0:max=1 --mul -o "$T/w.exr"
+  w=$(oiiotool "$T/w.exr" --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p')
+  v=$(oiiotool "$1" --chsum --mulc 0.333333 "$T/w.exr" --mul --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p')
+  echo "$v $w" | awk '{ printf "%.4f\n", ($2 > 0 ? $1 / $2 : -1) }'
+}
+# crev_board DIR: DIR/c.pov, the tiny scene's surface a seen straight on at
+# its mask's pixels, a dark paint (0.3) over a light base (0.8) lit by
+# ambient alone, no Peel_Crevice declared
+crev_board() {
+  mkdir -p "$1"
+  cat >"$1/c.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+camera { orthographic location <0.15, 0.1, -2> right x * 0.3 up y * 0.2 direction z look_at <0.15, 0.1, 0> }
+#declare P = texture { pigment { rgb 0.3 } finish { ambient 1 diffuse 0 } }
+#declare B = texture { pigment { rgb 0.8 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(0.3, 0.2, "tiny_a_mask.png", P, B) }
+POV
+}
+# without Peel_Crevice declared the cracks render darker than the paint
+# round them (shadow and dirt inside), on a light base under a dark paint:
+# with the crevice map beside the mask (one look-up), and without it (the
+# base evenly darkened); their anti-aliased lips too; a declared
+# Peel_Crevice = 0 still shows the base as it is
+look_crevice_default() {
+  require povray
+  require oiiotool
+  # half-millimetre pixels: a crack's lips a few pixels apart
+  ex=$(sim tiny-crevice tests/scenes/tiny.scene --export cover,crevice --set mask.width=600)
+  d=$T/crevdef
+  for k in map none off; do
+    crev_board "$d/$k"
+    cp "$ex/tiny_a_mask.png" "$ex/tiny_a_cover.png" "$d/$k/"
+  done
+  cp "$ex/tiny_a_crevice.png" "$d/map/"
+  cp "$ex/tiny_a_crevice.png" "$d/off/"
+  for k in map none off; do
+    set --
+    [ "$k" != off ] || set -- Declare=Peel_Crevice=0
+    (cd "$d/$k" && povray -D +Ic.pov +Oc.png +W600 +H400 -A "$@" +L"$top/povray" +L.) >"$d/$k.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/$k.log"
+  done
+  # the crack: the base within a millimetre of the paint (the crevice map
+  # from 0.5 - 0.5 x 0.001 / 0.02 to 0.5); its lips: the cover's
+  # anti-aliased edge; the paint: all paint, 3 mm or more from the base
+  c=$d/map/tiny_a_crevice.png m=$d/map/tiny_a_cover.png
+  paint=$(masked_avg "$d/map/c.png" "$c" 0.575 2)
+  crack=$(masked_avg "$d/map/c.png" "$c" 0.475 0.4999) lip=$(masked_avg "$d/map/c.png" "$m" 0.5 0.97)
+  crack0=$(masked_avg "$d/none/c.png" "$c" 0.475 0.4999) lip0=$(masked_avg "$d/none/c.png" "$m" 0.5 0.97)
+  off=$(masked_avg "$d/off/c.png" "$c" 0.475 0.4999)
+  say "paint $paint; with the crevice map the cracks $crack, their lips $lip; without it $crack0, $lip0; Peel_Crevice 0: $off"
+  num "$crack" "<" "$paint"
+  num "$lip" "<" "$paint"
+  num "$crack0" "<" "$paint"
+  num "$lip0" "<" "$paint"
+  num "$off" ">" "$paint"
+}
+# no pale rim round a lift: the tiny scene's surface a in the wall's paint
+# (rollerpaint on limeplaster, its lips dirty as the figures'), a low sun
+# from the side and a faint fill, rendered with its curls and without;
+# the curls (where the two differ) are at their brightest (the 95th
+# percentile of their pixels' grey) not much brighter than the paint
+# round them (the median of the picture without curls; 5 % at most,
+# 12 % before): the lifted paint
+# carries the lips' dirt, its underside its shade, the broken edge is dark
+look_no_pale_rim() {
+  require povray
+  require oiiotool
+  ex=$(sim tiny-crevice tests/scenes/tiny.scene --export cover,crevice --set mask.width=600)
+  d=$T/rim
+  mkdir -p "$d"
+  cp "$ex"/* "$d/"
+  cat >"$d/r.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Lips = 0.5;
+#include "peel.inc"
+#include "materials/rollerpaint.inc"
+#include "materials/limeplaster.inc"
+#include "tiny.inc"
+camera { location <0.15, 0.1, -0.3> look_at <0.15, 0.1, 0> angle 50 right x * 1.5 }
+light_source { <-0.8, 0.35, -0.45> * 1000 rgb 1.4 parallel point_at 0 }
+light_source { <0, 0, -1000> rgb 0.3 shadowless }
+object { tiny_a_Object(Peel_Paint, Peel_Base, Peel_Underside) }
+POV
+  for k in 0 1; do
+    set --
+    [ "$k" = 1 ] || set -- Declare=Peel_No_Curls=1
+    (cd "$d" && povray -D +Ir.pov +Or$k.png +W300 +H200 -A "$@" +L"$top/povray" +L.) >"$d/r$k.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/r$k.log"
+  done
+  oiiotool --dumpdata "$d/r0.png" | sed -n 's/.*Pixel ([0-9, ]*): *\([0-9]*\) \([0-9]*\) \([0-9]*\).*/\1 \2 \3/p' >"$d/r0.txt"
+  oiiotool --dumpdata "$d/r1.png" | sed -n 's/.*Pixel ([0-9, ]*): *\([0-9]*\) \([0-9]*\) \([0-9]*\).*/\1 \2 \3/p' >"$d/r1.txt"
+  paint=$(awk '{ print $1 + $2 + $3 }' "$d/r0.txt" | sort -n | awk '{ v[NR] = $1 } END { print v[int(NR / 2)] / 3 }')
+  rim=$(paste -d ' ' "$d/r0.txt" "$d/r1.txt" | awk '{ a = $1 + $2 + $3; b = $4 + $5 + $6; if (b - a > 8 || a - b > 8) print b }' |
+    sort -n | awk '{ v[NR] = $1 } END { print NR, (NR ? v[int(NR * 0.95)] / 3 : -1) }')
+  say "the curls' pixels and their 95th percentile grey: $rim; the paint's median $paint"
+  num "${rim% *}" ">" 200
+  num "${rim#* }" "<" "$(echo "$paint * 1.05" | bc -l)"
+}
+# layered_board DIR [DECLARATION]: DIR/l.pov, cover_board's board (its
+# mask t_mask.png, its cover t_cover.png) as the top coat of a layered
+# surface (Peel_Layered) over a primer that holds everywhere
+# (t_mask_2.png): the top coat white, the primer grey (0.5), the base
+# black, ambient alone
+layered_board() {
+  cover_board "$1" "${2:-}"
+  oiiotool --pattern constant:color=1 64x64 1 -d uint16 -o "$1/t_mask_2.png"
+  cat >"$1/l.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+${2:-}
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare L = array[3]
+#declare L[0] = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare L[1] = texture { pigment { rgb 0.5 } finish { ambient 1 diffuse 0 } }
+#declare L[2] = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+#declare M = array[2] { "t_mask.png", "t_mask_2.png" }
+object { Peel_Layered(1, 1, M, 2, L, 0, 0, L[1]) }
+POV
+}
+# a layered surface is shaded from its top coat's cover map as a single
+# paint is: the loose sheet shows the top coat, not the primer under it
+# (no sheet drawn in the primer's grey), the opening shows the primer;
+# without the cover the sheet shows the primer. With Peel_Paint_Layer its
+# top coat is a layer too: a grazing light shadows the opening along its lip
+look_layered_no_sheet_outline() {
+  require povray
+  require oiiotool
+  d=$T/layered
+  layered_board "$d"
+  (cd "$d" && povray -D +Il.pov +Ocov.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/cov.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/cov.log"
+  mv "$d/t_cover.png" "$d/t_cover.off.png"
+  (cd "$d" && povray -D +Il.pov +Onone.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/none.log" 2>&1 || fail "povray failed"
+  sheet=$(col_stat "$d/cov.png" 28 Min) open=$(col_stat "$d/cov.png" 40 Avg) old=$(col_stat "$d/none.png" 28 Max)
+  say "with the cover: the sheet $sheet, the opening $open (the primer); the mask alone: the sheet $old"
+  num "$sheet" "==" 1
+  num "$open" "<" 0.9
+  num "$open" ">" 0.1
+  num "$old" "<" 0.9
+  mv "$d/t_cover.off.png" "$d/t_cover.png"
+  e=$T/layered_thick
+  layered_board "$e" 'light_source { <-1000, 0, -1000> rgb 1 parallel point_at 0 }'
+  sed -i 's/ambient 1 diffuse 0/ambient 0 diffuse 1/' "$e/l.pov"
+  for k in 0 1; do
+    (cd "$e" && povray -D +Il.pov +Ot$k.png +W64 +H64 -A Declare=Peel_Paint_Layer=$k Declare=Peel_Surface_Thickness=0.05 \
+      +L"$top/povray" +L.) >"$e/t$k.log" 2>&1 || fail "povray failed"
+    no_warnings "$e/t$k.log"
+  done
+  lip0=$(col_stat "$e/t0.png" 37 Avg) lip1=$(col_stat "$e/t1.png" 37 Avg)
+  say "a layer of its thickness: the opening beside its left lip $lip0 -> $lip1"
+  num "$lip1" "<" "$(echo "$lip0 * 0.5" | bc -l)"
+}
+# Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness,
+# which NAME.inc declares a surface (NAME_SURFACE_Thickness): the tiny
+# scene's surface a, straight on in a grazing light, with its declared
+# 0.3 mm and with 3 mm written into its .inc renders as Peel_Thickness
+# 0.0003 and 0.003 do (the same pixels), and the two differ
+look_thickness_from_scene() {
+  require povray
+  require oiiotool
+  ex=$(sim tiny-crevice tests/scenes/tiny.scene --export cover,crevice --set mask.width=600)
+  has "$ex/tiny.inc" '#declare tiny_a_Thickness = 0.0003000;'
+  thick=$(sim tiny-thick tests/scenes/tiny.scene --set curl.thickness=0.003 --set mask.width=600)
+  has "$thick/tiny.inc" '#declare tiny_a_Thickness = 0.0030000;'
+  d=$T/thscene
+  mkdir -p "$d/a" "$d/b"
+  cp "$ex"/* "$d/a/"
+  cp "$ex"/* "$d/b/"
+  sed -i 's/^#declare tiny_a_Thickness = 0.0003000;/#declare tiny_a_Thickness = 0.003;/' "$d/b/tiny.inc"
+  for k in a b; do
+    cat >"$d/$k/s.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+#include "tiny.inc"
+camera { orthographic location <0.15, 0.1, -2> right x * 0.3 up y * 0.2 direction z look_at <0.15, 0.1, 0> }
+light_source { <-1000, 300, -1000> rgb 1 parallel point_at 0 }
+#declare P = texture { pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }
+#declare B = texture { pigment { rgb 0.5 } finish { ambient 0 diffuse 1 } }
+object { tiny_a_Object(P, B, P) }
+POV
+  done
+  r() { (cd "$d/$1" && povray -D +Is.pov +O"$2" +W300 +H200 -A Declare=Peel_No_Curls=1 Declare=Peel_Crevice=0 "$3" \
+    +L"$top/povray" +L.) >"$d/$1/$2.log" 2>&1 || fail "povray failed"; no_warnings "$d/$1/$2.log"; }
+  r a layer.png Declare=Peel_Paint_Layer=1
+  r a fixed.png Declare=Peel_Thickness=0.0003
+  r b layer.png Declare=Peel_Paint_Layer=1
+  r b fixed.png Declare=Peel_Thickness=0.003
+  r a flat.png Declare=Peel_Paint_Layer=0
+  same_pixels "$d/a/layer.png" "$d/a/fixed.png"
+  same_pixels "$d/b/layer.png" "$d/b/fixed.png"
+  differ "$d/a/layer.png" "$d/b/layer.png"
+  differ "$d/a/layer.png" "$d/a/flat.png"
+}
 # a crack narrower than a mask pixel (a column of 30 % base) shows as a
 # hairline, darker than the paint beside it, with Peel_Edge's default; with
 # Peel_Edge = 0 (a crisp edge at one half) it vanishes
@@ -238,4 +441,8 @@ check "Peel_Streaks: the paint darkens below an opening and nowhere above or bes
 check "every material of povray/materials/ renders without warnings and declares its Peel_Paint/Peel_Underside or Peel_Base" look_materials
 check "the cover map: no line of lips' dirt or crevice where a loose sheet meets the paint (the mask alone draws one)" look_cover_no_sheet_outline
 check "Peel_Thickness: a grazing light leaves a shadow in the opening along its lip, the paint and the opening's far side lit as before" look_thickness_step
+check "without a declared Peel_Crevice the cracks render darker than the paint round them (a light base under a dark paint), with the crevice map and without" look_crevice_default
+check "no pale rim round a lift: the curls at their brightest not much brighter than the lit paint round them (rollerpaint, a low sun)" look_no_pale_rim
+check "a layered surface is shaded from its top coat's cover map: no loose sheet drawn in the primer's grey; with Peel_Paint_Layer its top coat a layer" look_layered_no_sheet_outline
+check "Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness (NAME_SURFACE_Thickness), as Peel_Thickness of that value renders it" look_thickness_from_scene
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
