@@ -210,6 +210,19 @@
   Peel_CF
 #end
 
+// T (in the crevice map CF's space, an image_pattern of map_type MapType)
+// darkened in the cracks from the map
+#macro Peel_Crevice_By_Map(T, CF, MapType)
+  #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
+  #local Peel_Map = color_map {
+    [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+    [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+    [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+  }
+  #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
+  texture { T } texture { pigment { Peel_Dirt } }
+#end
+
 // T (in unit-square coordinates: already scaled) with the crevice's dark
 // layer over it, or the lips' dirt (Lips = 1)
 #macro Peel_Creviced(T, Mask, Width, Height, Lips)
@@ -225,14 +238,7 @@
     // the map: 0.5 on the cover's edge, falling into the base, Peel_K / 2
     // a radius away (the radius as a part of the map's range); the knots
     // where the rings' fractions (below) fall beside a straight edge
-    #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
-    #local Peel_Map = color_map {
-      [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
-      [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
-      [0.5 Peel_Crevice_Filter(Peel_Crevice)]
-    }
-    #local Peel_Dirt = pigment { image_pattern { png Peel_CF interpolate 2 map_type (Radius > 0 ? 2 : 0) once } color_map { Peel_Map } }
-    texture { T } texture { pigment { Peel_Dirt } }
+    Peel_Crevice_By_Map(T, Peel_CF, (Radius > 0 ? 2 : 0))
   #elseif (Peel_Crevice_Even & !Lips)
     #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
     texture { T } texture { pigment { color Peel_F } }
@@ -420,13 +426,19 @@
 // The top layer is shaded from its cover map where one lies beside its
 // mask, as a single paint is (peel.inc, "Cover"): its loose sheets show
 // the top coat, not the layer under it, so no sheet's outline is drawn.
+// What shows in the top coat's cracks (the layers under it, the base) is
+// darkened as a single paint's base is, from the top coat's crevice map.
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
+  #local Peel_CF = "";
+  #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
   #local Peel_T = texture { Textures[N] transform ToMask }
+  #if (strlen(Peel_CF) > 0) #local Peel_T = Peel_Crevice_By_Map(Peel_T, Peel_CF, MapType) #end
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)
     #local Peel_M = Masks[Peel_K];
     #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
+    #if (Peel_K > 0 & strlen(Peel_CF) > 0) #local Peel_L = Peel_Crevice_By_Map(Peel_L, Peel_CF, MapType) #end
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
       texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }

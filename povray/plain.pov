@@ -6,8 +6,8 @@
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
 #include "peel.inc"
 #include "daylight.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/wood.inc"; #end
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkgreen.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("plain")

@@ -5,8 +5,8 @@
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
 #include "peel.inc"
 #include "daylight.inc"
-#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
-#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/plaster.inc"; #end
+#ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/rollerpaint.inc"; #end
+#ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/limeplaster.inc"; #end
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("vase")

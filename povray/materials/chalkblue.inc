@@ -4,8 +4,8 @@
 // Peel_Chalkblue_Underside (and Peel_Paint and Peel_Underside: the last
 // material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
-#declare Peel_Chalkblue_Paint = texture {
-  pigment { average pigment_map {
+// the paint as it was, faded and brushed
+#declare Peel_Chalkblue_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler where the sun and rain wore it
     [3 bozo turbulence 0.6 octaves 4 scale <0.09, 0.16, 0.09>
        color_map { [0 rgb <0.07, 0.14, 0.24>] [0.45 rgb <0.11, 0.19, 0.29>] [1 rgb <0.25, 0.30, 0.35>] }]
@@ -14,7 +14,26 @@
        color_map { [0 rgb <0.08, 0.14, 0.23>] [0.6 rgb <0.12, 0.19, 0.28>] [1 rgb <0.19, 0.25, 0.32>] }]
     // chalk: a fine pale bloom
     [1 granite scale 0.004 color_map { [0 rgb <0.12, 0.18, 0.26>] [1 rgb <0.32, 0.36, 0.40>] }]
-  } }
+} }
+// chalked to a pale grey-blue in patches a forearm wide
+#declare Peel_Chalkblue_Chalked = pigment {
+  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
+  pigment_map {
+    [0.3 Peel_Chalkblue_Fresh]
+    [0.75 average pigment_map { [1 Peel_Chalkblue_Fresh] [1 rgb <0.30, 0.33, 0.36>] }]
+  }
+}
+#declare Peel_Chalkblue_Paint = texture {
+  // weathered unevenly: the chalked paint, and dirt run down it in faint
+  // streaks a few centimetres wide (one layer of patterns: a layered
+  // texture would light the paint once a layer)
+  pigment {
+    bozo turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
+    pigment_map {
+      [0.62 Peel_Chalkblue_Chalked]
+      [0.95 average pigment_map { [3 Peel_Chalkblue_Chalked] [1 rgb <0.035, 0.035, 0.03>] }]
+    }
+  }
   normal { average normal_map {
     [3 bumps 0.12 warp { turbulence <0.2, 0, 0> } scale <0.0025, 0.15, 0.0025>]
     [1 granite 0.04 scale 0.003]

@@ -4,8 +4,8 @@
 // Peel_Redoxide_Underside (and Peel_Paint and Peel_Underside: the last
 // material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
-#declare Peel_Redoxide_Paint = texture {
-  pigment { average pigment_map {
+// the paint as it was, faded and brushed
+#declare Peel_Redoxide_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler and pinker where the sun wore it
     [3 bozo turbulence 0.6 octaves 4 scale <0.08, 0.14, 0.08>
        color_map { [0 rgb <0.075, 0.018, 0.012>] [0.45 rgb <0.11, 0.028, 0.018>] [0.8 rgb <0.15, 0.05, 0.035>] [1 rgb <0.22, 0.10, 0.08>] }]
@@ -14,7 +14,26 @@
        color_map { [0 rgb <0.085, 0.022, 0.014>] [0.6 rgb <0.105, 0.03, 0.02>] [1 rgb <0.13, 0.045, 0.032>] }]
     // chalk bloom and dust
     [1 granite scale 0.004 color_map { [0 rgb <0.08, 0.03, 0.02>] [1 rgb <0.20, 0.12, 0.10>] }]
-  } }
+} }
+// chalked paler in patches a forearm wide
+#declare Peel_Redoxide_Chalked = pigment {
+  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
+  pigment_map {
+    [0.3 Peel_Redoxide_Fresh]
+    [0.75 average pigment_map { [1 Peel_Redoxide_Fresh] [1 rgb <0.24, 0.14, 0.12>] }]
+  }
+}
+#declare Peel_Redoxide_Paint = texture {
+  // weathered unevenly: the chalked paint, and dirt run down it in faint
+  // streaks a few centimetres wide (one layer of patterns: a layered
+  // texture would light the paint once a layer)
+  pigment {
+    bozo turbulence <0.15, 0, 0.15> scale <0.035, 0.45, 0.035>
+    pigment_map {
+      [0.62 Peel_Redoxide_Chalked]
+      [0.95 average pigment_map { [3 Peel_Redoxide_Chalked] [1 rgb <0.03, 0.02, 0.015>] }]
+    }
+  }
   normal { average normal_map {
     [3 bumps 0.1 warp { turbulence <0.2, 0, 0> } scale <0.002, 0.12, 0.002>]
     [1 granite 0.04 scale 0.003]

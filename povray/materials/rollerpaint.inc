@@ -4,8 +4,8 @@
 // Peel_Rollerpaint_Paint and Peel_Rollerpaint_Underside (and Peel_Paint and
 // Peel_Underside: the last material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
-#declare Peel_Rollerpaint_Paint = texture {
-  pigment { average pigment_map {
+// the paint as it was, faded and rolled
+#declare Peel_Rollerpaint_Fresh = pigment { average pigment_map {
     // faded in patches, darker where dirt ran down
     [3 bozo turbulence 0.7 octaves 4 scale <0.12, 0.2, 0.12>
        color_map { [0 rgb <0.15, 0.21, 0.28>] [0.5 rgb <0.21, 0.27, 0.33>] [1 rgb <0.33, 0.36, 0.38>] }]
@@ -13,7 +13,26 @@
     [1 gradient x turbulence 0.3 scale 0.22 color_map { [0 rgb <0.28, 0.34, 0.40>] [0.9 rgb <0.31, 0.37, 0.43>] [1 rgb <0.24, 0.30, 0.36>] }]
     // stipple and chalk
     [1 granite scale 0.004 color_map { [0 rgb <0.22, 0.28, 0.34>] [1 rgb <0.42, 0.46, 0.50>] }]
-  } }
+} }
+// chalked paler in patches a forearm wide
+#declare Peel_Rollerpaint_Chalked = pigment {
+  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
+  pigment_map {
+    [0.3 Peel_Rollerpaint_Fresh]
+    [0.75 average pigment_map { [3 Peel_Rollerpaint_Fresh] [1 rgb <0.38, 0.40, 0.42>] }]
+  }
+}
+#declare Peel_Rollerpaint_Paint = texture {
+  // weathered unevenly: the chalked paint, and dirt run down it in faint
+  // streaks a few centimetres wide (one layer of patterns: a layered
+  // texture would light the paint once a layer)
+  pigment {
+    bozo turbulence <0.15, 0, 0.15> scale <0.08, 0.6, 0.08>
+    pigment_map {
+      [0.7 Peel_Rollerpaint_Chalked]
+      [0.98 average pigment_map { [6 Peel_Rollerpaint_Chalked] [1 rgb <0.08, 0.075, 0.065>] }]
+    }
+  }
   normal { average normal_map {
     [3 bumps 0.25 scale 0.0012]
     [1 bumps 0.15 scale 0.006]
