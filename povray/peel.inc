@@ -373,22 +373,27 @@
   #end
 #end
 
-// The curls: their paint was the lips' paint (a curl's free edge is the
-// crack's lip), so it carries the lips' dirt as the paint round the
-// opening does (Peel_Lips x Peel_Curl_Dirt, default 0.6; without it the
-// lifted paint is cleaner, so paler, than the dirty lips it rises from: a
-// pale rim round every lift); and their underside lies in the curl's own
-// shade, darkened by Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its
-// grain still shows), which the far views' radiosity pass (without the
-// curls) does not give it.
+// The curls: where a curl's paint turns up from the surface (a flat
+// surface's: by more than Peel_Curl_Turn degrees, 30, blending in from
+// half that) it carries the lips' dirt as the paint round the opening does
+// (Peel_Lips x Peel_Curl_Dirt, default 0.6): that paint was the crack's
+// lip; without it the lifted paint, cleaner and tilted to the light, read
+// as a pale rim round every lift, brighter than the dirty lips it rises
+// from. Paint that came loose but lies flat stays as clean as the paint
+// round it (dirt on the whole curl read as a grey halo round each peel
+// from afar). Round and meshed surfaces' curls are not in one plane:
+// theirs stay clean.
+// Their underside lies in the curl's own shade, darkened by
+// Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its grain still
+// shows), which the far views' radiosity pass (without the curls) does
+// not give it. Flat is 1 for a flat surface's curls.
 #ifndef (Peel_Curl_Dirt) #declare Peel_Curl_Dirt = 0.6; #end
 #ifndef (Peel_Curl_Shade) #declare Peel_Curl_Shade = 0.35; #end
+#ifndef (Peel_Curl_Turn) #declare Peel_Curl_Turn = 30; #end
 #macro Peel_Curls_Object(Curls, PaintT, UnderT)
-  #if (Peel_Lips * Peel_Curl_Dirt > 0)
-    #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
-  #else
-    #local Peel_CP = texture { PaintT }
-  #end
+  Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
+#end
+#macro Peel_Curls_Object_Of(Curls, PaintT, UnderT, Flat)
   #if (Peel_Curl_Shade > 0)
     #local Peel_CU = texture { UnderT } texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
   #else
@@ -397,14 +402,27 @@
   // uv_mapping: a curl's uvs are where its paint lay on the surface, so
   // the paint's texture (lettering, stripes, grain) stays on the paint as
   // it curls
-  object { Curls texture { uv_mapping Peel_CP } interior_texture { uv_mapping Peel_CU } }
+  #if (Flat & Peel_Lips * Peel_Curl_Dirt > 0)
+    #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
+    object { Curls
+      // by the slope of the curl's paint against the surface's (-z):
+      // 1 where it lies flat (clean), dirty where it has turned more than
+      // Peel_Curl_Turn degrees (and blending from half that)
+      #local Peel_S0 = (1 + cos(radians(Peel_Curl_Turn))) / 2;
+      #local Peel_S1 = (1 + cos(radians(Peel_Curl_Turn / 2))) / 2;
+      texture { slope { -z }
+        texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping PaintT] } }
+      interior_texture { uv_mapping Peel_CU } }
+  #else
+    object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping Peel_CU } }
+  #end
 #end
 
 #macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
   #if (HasCurls)
     union {
       Peel_Flat(Width, Height, Mask, PaintT, BaseT)
-      Peel_Curls_Object(Curls, PaintT, UnderT)
+      Peel_Curls_Object_Of(Curls, PaintT, UnderT, 1)
     }
   #else
     Peel_Flat(Width, Height, Mask, PaintT, BaseT)
@@ -474,7 +492,7 @@
   #if (HasCurls)
     union {
       object { Peel_Board }
-      Peel_Curls_Object(Curls, Textures[0], UnderT)
+      Peel_Curls_Object_Of(Curls, Textures[0], UnderT, 1)
     }
   #else
     object { Peel_Board }
