@@ -10,21 +10,27 @@
 // surface a: 0.3 x 0.2, curls in 1400 triangles
 #declare tiny_a_Width = 0.300000;
 #declare tiny_a_Height = 0.200000;
+#declare tiny_a_Thickness = 0.0003000;
 #declare tiny_a_Mask = "tiny_a_mask.png";
 #declare tiny_a_HasCurls = tiny_Curls_Loaded;
 #if (!tiny_a_HasCurls) #declare tiny_a_Curls = 0; #end
 #macro tiny_a_Object(PaintT, BaseT, UnderT)
+  #declare Peel_Surface_Thickness = tiny_a_Thickness;
   Peel_Surface(tiny_a_Width, tiny_a_Height, tiny_a_Mask, tiny_a_HasCurls, tiny_a_Curls, PaintT, BaseT, UnderT)
+  #undef Peel_Surface_Thickness
 #end
 
 // surface b: 0.2 x 0.2, curls in 792 triangles
 #declare tiny_b_Width = 0.200000;
 #declare tiny_b_Height = 0.200000;
+#declare tiny_b_Thickness = 0.0003000;
 #declare tiny_b_Mask = "tiny_b_mask.png";
 #declare tiny_b_HasCurls = tiny_Curls_Loaded;
 #if (!tiny_b_HasCurls) #declare tiny_b_Curls = 0; #end
 #macro tiny_b_Object(PaintT, BaseT, UnderT)
+  #declare Peel_Surface_Thickness = tiny_b_Thickness;
   Peel_Surface(tiny_b_Width, tiny_b_Height, tiny_b_Mask, tiny_b_HasCurls, tiny_b_Curls, PaintT, BaseT, UnderT)
+  #undef Peel_Surface_Thickness
 #end
 
 // every surface, for #for (I, 0, tiny_Surfaces - 1): by index in scene order
