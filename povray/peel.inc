@@ -444,19 +444,32 @@
 // The top layer is shaded from its cover map where one lies beside its
 // mask, as a single paint is (peel.inc, "Cover"): its loose sheets show
 // the top coat, not the layer under it, so no sheet's outline is drawn.
+// a texture under a layered surface's top coat, darkened in its cracks:
+// from the crevice map CF, or evenly without one when Peel_Crevice is the
+// default (as a single paint's base; a declared Peel_Crevice without a
+// map leaves it as it is: the rings are not drawn through a stack)
+#macro Peel_Under_Top(T, CF, MapType)
+  #if (strlen(CF) > 0)
+    Peel_Crevice_By_Map(T, CF, MapType)
+  #elseif (Peel_Crevice > 0 & Peel_Crevice_Even)
+    #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
+    texture { T } texture { pigment { color Peel_F } }
+  #else
+    T
+  #end
+#end
 // What shows in the top coat's cracks (the layers under it, the base) is
 // darkened as a single paint's base is, from the top coat's crevice map.
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
   #local Peel_CF = "";
   #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
-  #local Peel_T = texture { Textures[N] transform ToMask }
-  #if (strlen(Peel_CF) > 0) #local Peel_T = Peel_Crevice_By_Map(Peel_T, Peel_CF, MapType) #end
+  #local Peel_T = Peel_Under_Top(texture { Textures[N] transform ToMask }, Peel_CF, MapType)
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)
     #local Peel_M = Masks[Peel_K];
     #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
-    #if (Peel_K > 0 & strlen(Peel_CF) > 0) #local Peel_L = Peel_Crevice_By_Map(Peel_L, Peel_CF, MapType) #end
+    #if (Peel_K > 0) #local Peel_L = Peel_Under_Top(Peel_L, Peel_CF, MapType) #end
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
       texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
