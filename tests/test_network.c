@@ -348,15 +348,15 @@ Test(network, the_door_s_cross_cracks_join_its_long_cracks_into_cells)
     /* long cracks along the grain that never met: closed share 0.00, 5.0
      * free ends a junction (medians of seeds 0 to 2); with the
      * cross-cracks between them (the second generation, docs/model.md
-     * "Cross-cracks") 0.38 and 0.50. Real craquelure on an oak panel:
-     * 0.74-0.84 and 0.3 (the issue asks >= 0.5; Table 2's segment budget
-     * holds it lower) */
+     * "Cross-cracks") 0.38 and 0.50; with the tips that run out of drive
+     * beside an older crack turned into it ("Hooks") 0.53 and 0.23. Real
+     * craquelure on an oak panel: 0.74-0.84 and 0.3 (the issue asks >= 0.5) */
     double share[SEEDS], fpj[SEEDS];
     for (int s = 0; s < SEEDS; s++)
         door_cells(s, &share[s], &fpj[s]);
     double m = median(share, SEEDS), f = median(fpj, SEEDS);
-    cr_expect_geq(m, 0.35, "door: share of crack length bounding a closed cell: median %.3f", m);
-    cr_expect_leq(f, 0.7, "door: free ends a junction: median %.3f", f);
+    cr_expect_geq(m, 0.5, "door: share of crack length bounding a closed cell: median %.3f", m);
+    cr_expect_leq(f, 0.3, "door: free ends a junction: median %.3f", f);
 }
 
 /* The flat panel with the door's grain (weakest across it, so the cracks

@@ -233,6 +233,28 @@ static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const flo
     return peel_dir_value(sig, across) >= scale * peel_dir_value(sc, across);
 }
 
+/* A tip that runs out of drive within HOOK_REACH of an older crack turns
+ * into it (hook.c), at most HOOK_BEND radians per D_r of path (at most
+ * 45 degrees a step), over at most twice the reach: per length, so the
+ * same on any grid (docs/model.md, "Hooks"). */
+#define HOOK_REACH 0.9 /* of D_r: within the band an older crack relieves */
+#define HOOK_BEND 3.0
+
+/* The direction of end ge's next hooking step of length len from p into
+ * *dir; 0 when no crack is within reach. */
+static int hook_dir(const Sim *s, const GrowEnd *ge, PeelVec2 p, double len, PeelVec2 *dir)
+{
+    PeelVec2 foot;
+    if (peel_sim_hook_target(s, p, ge->dir, HOOK_REACH * s->cur.dr, &foot) < 0)
+        return 0;
+    PeelVec2 to = peel_v2_norm(peel_v2_sub(foot, p)), d = ge->dir;
+    double a = atan2(d.x * to.y - d.y * to.x, peel_v2_dot(d, to));
+    double most = fmin(M_PI / 4, HOOK_BEND * len / s->cur.dr);
+    a = fmax(-most, fmin(most, a));
+    *dir = peel_v2(d.x * cos(a) - d.y * sin(a), d.x * sin(a) + d.y * cos(a));
+    return 1;
+}
+
 /* One propagation step of end e. With forced_dir the direction is given
  * and the stop test is skipped (the two halves of a new crack). */
 static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len)
@@ -246,6 +268,18 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
     PeelVec2 tries[2] = {forced_dir ? *forced_dir : p};
     double len = forced_len;
     int ntries = 1;
+    PeelVec2 hooked;
+    if (!forced_dir && ge->hook) {
+        len = peel_rng_uniform(&s->rng, 0.5, 1.0) * h;
+        if (ge->hooked > 2 * HOOK_REACH * c->dr || !hook_dir(s, ge, p, len, &hooked)) {
+            ge->active = 0;
+            ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
+            return 0;
+        }
+        ge->hooked += len;
+        forced_dir = &hooked;
+        tries[0] = hooked;
+    }
     if (!forced_dir) {
         int best_dir = 0;
         PeelVec2 drawn = draw_step(s, ge, p, mt, &len, &best_dir);
@@ -266,6 +300,10 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) || holds_above_sc(g, q, dir, mt, c->sc_scale))
             break;
         if (i + 1 == ntries) {
+            if (hook_dir(s, ge, p, 0, &hooked)) {
+                ge->hook = 1; /* the next step turns into the crack */
+                return 0;
+            }
             ge->active = 0;
             ge->end = (PeelEnd){PEEL_END_FREE, -1, p};
             return 0;
@@ -459,8 +497,8 @@ int peel_sim_new_crack(Sim *s, int cell)
     const float *mt = peel_grid_metric(g, cell);
     if (mt) /* the stress samples' directions are the object's */
         d = peel_metric_to_chart(mt, d);
-    s->cur.ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
-    s->cur.ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}};
+    s->cur.ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}, 0, 0};
+    s->cur.ends[0] = (GrowEnd){1, 0, 0, peel_v2_scale(d, -1), {PEEL_END_FREE, -1, p0}, 0, 0};
     return grow_crack(s);
 }
 
@@ -470,7 +508,7 @@ int peel_sim_cross_crack(Sim *s, int cell, int parent)
     begin_crack(s, cell, p0, s->g->cells[cell].dr, 0);
     Grow *c = &s->cur;
     c->sc_scale = s->def->cross_strength;
-    c->ends[0] = (GrowEnd){0, 0, 0, peel_v2(0, 0), {PEEL_END_FREE, -1, p0}};
+    c->ends[0] = (GrowEnd){0, 0, 0, peel_v2(0, 0), {PEEL_END_FREE, -1, p0}, 0, 0};
     if (peel_sim_join(s, 0, parent, p0))
         return -1;
     /* across parent where it joined it (its tangent there, not the line
@@ -480,7 +518,7 @@ int peel_sim_cross_crack(Sim *s, int cell, int parent)
     PeelVec2 d = peel_v2_left(t);
     if (peel_v2_dot(d, peel_v2_sub(p0, c->ends[0].end.at)) < 0)
         d = peel_v2_scale(d, -1);
-    c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}};
+    c->ends[1] = (GrowEnd){1, 0, 0, d, {PEEL_END_FREE, -1, p0}, 0, 0};
     c->cross = 1;
     c->drive = atan2(t.y, t.x);
     return grow_crack(s);
@@ -501,7 +539,7 @@ int peel_sim_onward_crack(Sim *s, Onward o)
     if (cell < 0 || g->cells[cell].crack != PEEL_NO_CRACK || peel_cell_shielded(&g->cells[cell]))
         return 0;
     begin_crack(s, cell, o.p, o.dr, o.length);
-    s->cur.ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}};
-    s->cur.ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}};
+    s->cur.ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}, 0, 0};
+    s->cur.ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}, 0, 0};
     return grow_crack(s);
 }

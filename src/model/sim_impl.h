@@ -37,6 +37,8 @@ typedef struct {
     int connectors;  /* segments added to join another crack (4.5) */
     PeelVec2 dir;    /* unit, pointing away from the crack */
     PeelEnd end;
+    int hook;        /* turning into a nearby crack (hook.c) */
+    double hooked;   /* the path made since it began to turn */
 } GrowEnd;
 
 /* The crack being grown (the points P(i) above). */
@@ -155,6 +157,11 @@ int peel_sim_cross_crack(Sim *s, int cell, int parent);
 double peel_sim_cross_site(const Sim *s, int *cell, int *parent);
 /* The unit tangent of crack parent where it passes through at. */
 PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at);
+
+/* hook.c: the crack within reach of p (not the growing one, nor behind
+ * a tip heading along dir) whose path is closest, and its closest point
+ * *foot; -1: none. */
+int peel_sim_hook_target(const Sim *s, PeelVec2 p, PeelVec2 dir, double reach, PeelVec2 *foot);
 
 /* relax.c: both sides of segment k of the growing crack, relaxed as it is
  * added; the releases postponed near an active end that may be made now
