@@ -35,60 +35,106 @@ static double unit(uint64_t seed, int64_t k, int q)
     return (double)(x >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* The profile is a chain of straight runs (docs/model.md, "Rough paths"):
- * run k is log-uniformly rough.fine / 2 ... 2 rough.scale long and climbs
- * or falls at rough.angle / 2 ... rough.angle off the simulated path, the
- * way back towards it the likelier the farther it has wandered; a run
- * that would wander past rough.amplitude ends within it, flatter (a long
- * straight-ish run along the edge of its band). Kinks of varied angle at
+/* The profile is a sum of bands, each a chain of straight runs (docs/
+ * model.md, "Rough paths"): self-affine, rough at every scale, the finer
+ * wander the smaller. Band b's runs are log-uniformly lo_b ... 2 lo_b
+ * long, lo_b = rough.fine / 2 times 2^b, up to runs of 2 rough.scale;
+ * a run climbs or falls at theta_b / 2 ... theta_b off the simulated
+ * path, tan theta_b = tan(rough.angle) (lo_b / lo_0)^(H - 1), the way
+ * back towards it the likelier the farther it has wandered, and a run
+ * that would wander past the band's amplitude A_b = A_0 (lo_b / lo_0)^H
+ * ends within it, flatter; the A_b's root sum of squares is
+ * rough.amplitude, and the sum never passes it. Kinks of varied angle at
  * varied distances, not a period: drawn in order from the crack's first
  * point, in metres, so the same on any cell size. */
+#define ROUGH_BANDS 8
+/* the Hurst exponent of the bands' amplitudes: fracture paths in many
+ * materials are self-affine with H about 0.7 to 0.8 */
+#define ROUGH_HURST 0.7
+
+typedef struct {
+    int64_t k;            /* the run [s0, s1), from f0 to f1 */
+    double s0, s1, f0, f1;
+    double lo, hi, tan_a, A;
+} RoughBand;
+
 typedef struct {
     const PeelRoughDef *r;
     uint64_t seed;
-    int64_t k;            /* the run [s0, s1), from f0 to f1 */
-    double s0, s1, f0, f1;
+    int nb;
+    RoughBand b[ROUGH_BANDS];
 } RoughWalk;
 
 /* how strongly a run heads back towards the simulated path, by how far
  * it has wandered (0.5: always back from the band's edge) */
 #define ROUGH_PULL 0.35
 
-static void walk_run(RoughWalk *w)
+static void walk_run(uint64_t seed, RoughBand *w)
 {
-    const PeelRoughDef *r = w->r;
-    double lo = 0.5 * r->fine, hi = fmax(2 * r->scale, lo), A = r->amplitude;
-    double L = lo * exp(unit(w->seed, w->k, 0) * log(hi / lo));
-    double f = w->f0, up = unit(w->seed, w->k, 1) < 0.5 - ROUGH_PULL * f / A ? 1 : -1;
-    double a = r->angle * (M_PI / 180) * (0.5 + 0.5 * unit(w->seed, w->k, 2));
-    double to = f + up * tan(a) * L;
+    double lo = w->lo, hi = w->hi, A = w->A;
+    double L = lo * exp(unit(seed, w->k, 0) * log(hi / lo));
+    double f = w->f0, up = unit(seed, w->k, 1) < 0.5 - ROUGH_PULL * f / A ? 1 : -1;
+    double ta = w->tan_a * (0.5 + 0.5 * unit(seed, w->k, 2));
+    double to = f + up * ta * L;
     if (fabs(to) > A) {
         /* it ends somewhere in the band's outer half: as steep but shorter,
          * or flatter where that would leave it shorter than lo / 2 */
-        to = up * A * (0.5 + 0.5 * unit(w->seed, w->k, 3));
-        L = fmax(fabs(to - f) / tan(a), fmin(L, 0.5 * lo));
+        to = up * A * (0.5 + 0.5 * unit(seed, w->k, 3));
+        L = fmax(fabs(to - f) / ta, fmin(L, 0.5 * lo));
     }
     w->s1 = w->s0 + L;
     w->f1 = to;
 }
 
+/* Band b's seed: the crack's for the finest. */
+static uint64_t band_seed(const RoughWalk *w, int b)
+{
+    return b ? peel_hash64(w->seed ^ (0x62616e64ull + (uint64_t)b)) : w->seed;
+}
+
 static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
 {
-    *w = (RoughWalk){r, seed, 0, 0, 0, 0, 0};
-    walk_run(w);
+    memset(w, 0, sizeof *w);
+    w->r = r;
+    w->seed = seed;
+    double lo0 = 0.5 * r->fine, top = fmax(2 * r->scale, lo0), sum2 = 0;
+    double tan0 = tan(r->angle * (M_PI / 180));
+    for (int b = 0; b < ROUGH_BANDS && (b == 0 || 2 * lo0 * pow(2, b) <= top * (1 + 1e-9)); b++) {
+        RoughBand *n = &w->b[w->nb++];
+        double x = pow(2, b);
+        n->lo = lo0 * x;
+        n->hi = fmax(fmin(2 * n->lo, top), n->lo);
+        n->tan_a = tan0 * pow(x, ROUGH_HURST - 1);
+        n->A = pow(x, ROUGH_HURST);
+        sum2 += n->A * n->A;
+    }
+    for (int b = 0; b < w->nb; b++) {
+        w->b[b].A *= r->amplitude / sqrt(sum2);
+        /* a run rises at most its band's amplitude over the band's
+         * shortest run: steeper, every run would end at the band's edge,
+         * a sawtooth at every scale */
+        w->b[b].tan_a = fmin(w->b[b].tan_a, w->b[b].A / w->b[b].lo);
+        if (w->b[b].A > 0)
+            walk_run(band_seed(w, b), &w->b[b]);
+    }
 }
 
 /* The profile at arc length s (never below the last s asked). */
 static double rough_profile(RoughWalk *w, double s)
 {
-    if (w->r->amplitude <= 0)
+    double A = w->r->amplitude, f = 0;
+    if (A <= 0)
         return 0;
-    while (s > w->s1) {
-        w->k++, w->s0 = w->s1, w->f0 = w->f1;
-        walk_run(w);
+    for (int b = 0; b < w->nb; b++) {
+        RoughBand *n = &w->b[b];
+        while (s > n->s1) {
+            n->k++, n->s0 = n->s1, n->f0 = n->f1;
+            walk_run(band_seed(w, b), n);
+        }
+        double t = n->s1 > n->s0 ? (s - n->s0) / (n->s1 - n->s0) : 0;
+        f += n->f0 + (n->f1 - n->f0) * clamp01(t);
     }
-    double t = w->s1 > w->s0 ? (s - w->s0) / (w->s1 - w->s0) : 0;
-    return w->f0 + (w->f1 - w->f0) * clamp01(t);
+    return fmax(-A, fmin(A, f));
 }
 
 /* The largest spacing of the rough path's points. */
