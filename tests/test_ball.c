@@ -18,7 +18,7 @@ static void run_ball(int seed, Run *r)
              " seed = %d; paint = { stress = 1.0;"
              " strength_break = { value = 0.85; noise = { scale = 0.08; amplitude = 0.2; }; };"
              " relax_dist = 0.025; adhesion = { value = 0.86; noise = { scale = 0.1; amplitude = 0.1; }; }; };"
-             " mask = { width = 64; }; });",
+             " sim = { max_cracks = 60; }; mask = { width = 64; }; });",
              seed);
     run_text(text, r);
 }

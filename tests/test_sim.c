@@ -379,3 +379,48 @@ Test(sim, a_free_tip_relaxes_the_paint_beyond_it_and_loosens_none)
     }
     cr_expect_geq(tips, 3, "free tips found: %d", tips);
 }
+
+/* The middle one of n values (sorted in place). */
+static double median_of(double *v, int n)
+{
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && v[j] < v[j - 1]; j--) {
+            double x = v[j];
+            v[j] = v[j - 1], v[j - 1] = x;
+        }
+    return v[n / 2];
+}
+
+/* The first cracks of a board of the defaults (nothing but a size) and
+ * how much of it came loose, medians of SEEDS seeds. */
+static void default_board(double w, double hgt, double *cracks, double *detached)
+{
+    double n[SEEDS], d[SEEDS];
+    for (int s = 0; s < SEEDS; s++) {
+        char text[256];
+        snprintf(text, sizeof text, "surfaces = ({ name = \"b\"; width = %g; height = %g; seed = %d; });", w, hgt,
+                 s + 1);
+        Run r;
+        run_text(text, &r);
+        n[s] = r.snap.net.n;
+        d[s] = peel_network_loose_area(&r.snap.net) / (w * hgt);
+        run_free(&r);
+    }
+    *cracks = median_of(n, SEEDS);
+    *detached = median_of(d, SEEDS);
+}
+
+/* The defaults read as lightly cracked old paint at any size (issue 34
+ * item 5): the first cracks follow the area (sim.crack_density, 40 a
+ * square metre), not one cap of 60 for every size (a 0.6 x 0.3 m board
+ * got an even network of 60, 11 % detached, grout or crackle glaze; a
+ * board four times as large the same 60) */
+Test(sim, the_default_crack_count_follows_the_area)
+{
+    double small, big, dsmall, dbig;
+    default_board(0.6, 0.3, &small, &dsmall);
+    default_board(1.2, 0.6, &big, &dbig);
+    cr_expect(big >= 3.4 * small && big <= 4.6 * small, "cracks: %.0f on 0.18 m2, %.0f on 0.72 m2", small, big);
+    cr_expect_leq(small, 10, "a small board of the defaults has %.0f cracks", small);
+    cr_expect_lt(dsmall, 0.08, "a small board of the defaults detaches %.3f", dsmall);
+}

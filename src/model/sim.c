@@ -64,6 +64,7 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
     Sim *s = &ps->s;
     s->g = grid;
     s->def = def;
+    s->first_cap = peel_sim_def_first_cracks(def, grid->chart ? grid->chart->area : grid->width * grid->height);
     border_halo(grid);
     s->net = &s->own_net;
     s->st = &s->own_st;
@@ -97,7 +98,8 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
  * a cell cracks once its ratio at full stress r has r L(a) > 1. The paper's
  * loop makes cracks in falling order of r, so the cracks of age a are a
  * prefix of those of any later age. The crack budget is spread over the
- * age: at most a max_cracks cracks by age a, so a capped run grows until
+ * age: at most a first_cap cracks by age a (sim.max_cracks, or sim.crack_density
+ * times the area), so a capped run grows until
  * its end instead of spending the budget early and standing still. */
 static double load(const Sim *s, double age)
 {
@@ -129,7 +131,7 @@ double peel_sim_first_ratio(const PeelSim *ps) { return ps->s.ratio0; }
 static double next_crack(Sim *s, int *cell, int *cross, int *parent)
 {
     const PeelSimDef *def = s->def;
-    double r = s->net->n - s->n_cross < def->max_cracks ? peel_grid_max_ratio(s->g, cell) : -1;
+    double r = s->net->n - s->n_cross < s->first_cap ? peel_grid_max_ratio(s->g, cell) : -1;
     if (s->net->n == 0 && s->ratio0 == 0)
         s->ratio0 = r;
     *cross = 0;
@@ -175,7 +177,7 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
         }
         if (s->net->n == 0 && s->load0 == 0)
             s->load0 = 1 / r;
-        int n = cross ? s->n_cross : s->net->n - s->n_cross, cap = cross ? def->cross_cracks : def->max_cracks;
+        int n = cross ? s->n_cross : s->net->n - s->n_cross, cap = cross ? def->cross_cracks : s->first_cap;
         if (!may_crack(s, n, cap, r, age_of(s, cross, age)))
             return 1; /* this age is reached */
         /* the earliest age this crack may appear at, by both clocks */
@@ -189,7 +191,7 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
             peel_sim_new_crack(s, cell);
         /* and its rest across any seam it met, first in first out (a
          * rest may meet another seam); at most a crack's worth of them */
-        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n - s->n_cross < def->max_cracks; k++)
+        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n - s->n_cross < s->first_cap; k++)
             peel_sim_onward_crack(s, s->onward[k]);
         s->n_onward = 0;
         if (cross)

@@ -26,7 +26,7 @@ int peel_sim_create(PeelGrid *grid, const PeelSimDef *def, long long seed, PeelS
 /* Grows up to max_new more cracks (0: no bound) that have appeared by age
  * (0 fresh paint ... 1 the whole run; model.md, "Time"). Returns 1 when
  * nothing more appears by that age (the simulation may be over: no cell's
- * stress above its strength, or sim.max_cracks reached; see
+ * stress above its strength, or the first cracks' cap reached; see
  * peel_sim_done), 0 when max_new ran out first, -1 with a message when
  * memory ran out. */
 int peel_sim_step(PeelSim *sim, int max_new, double age, PeelError *err);
@@ -37,7 +37,7 @@ double peel_sim_load(const PeelSim *sim, double age);
 /* The earliest age at which every crack so far has appeared. */
 double peel_sim_age(const PeelSim *sim);
 /* The fresh paint's largest stress / break strength ratio (4.2: a crack
- * needs > 1), once the first step looked; -1 with max_cracks 0. */
+ * needs > 1), once the first step looked; -1 with a cap of 0 first cracks. */
 double peel_sim_first_ratio(const PeelSim *sim);
 /* The cracks so far. Their adhesion widths are not measured here: that is
  * peel_grid_adhesion_widths, on a copy (the surface's snapshot). */

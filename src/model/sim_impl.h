@@ -103,6 +103,8 @@ typedef struct {
     double born;       /* the earliest age that has every crack so far */
     double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
     int n_cross;       /* cracks of the second generation so far (cross.c) */
+    int first_cap;     /* the most of the first (sim.max_cracks, or
+                        * sim.crack_density times the area) */
 } Sim;
 
 struct PeelSim {

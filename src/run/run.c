@@ -441,7 +441,8 @@ static int run_surface(PeelRun *r, int f, int i)
     clock_gettime(CLOCK_MONOTONIC, &t0);
     while (!(r->def.stop && r->def.stop(r->def.user)) && (step = peel_surface_step(s, budget, err)) == 0)
         if (r->def.progress)
-            r->def.progress(r->def.user, def->name, peel_surface_cracks(s), def->sim.max_cracks, r->done,
+            r->def.progress(r->def.user, def->name, peel_surface_cracks(s),
+                            peel_sim_def_first_cracks(&def->sim, peel_surface_def_area(def)), r->done,
                             r->def.scene->n_surfaces, f + 1, r->def.frames);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     r->first_ratio[i] = peel_surface_first_ratio(s);
@@ -613,7 +614,8 @@ int peel_run_uncracked(const PeelRun *r, int i, double *ratio)
 {
     const PeelSurfaceDef *d = &r->def.scene->surfaces[i];
     *ratio = r->first_ratio[i];
-    return r->res[i].cracks == 0 && d->age > 0 && d->sim.max_cracks > 0 && *ratio <= 1;
+    return r->res[i].cracks == 0 && d->age > 0 && peel_sim_def_first_cracks(&d->sim, peel_surface_def_area(d)) > 0 &&
+           *ratio <= 1;
 }
 
 void peel_run_totals(const PeelRun *r, long long *cracks, long long *triangles)

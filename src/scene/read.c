@@ -248,7 +248,7 @@ static int read_layers(PeelReader *c, const config_setting_t *g, const config_se
 /* The wear dial (docs/reference.md, "Defaults"): below one half it is the age (0: fresh
  * paint, 0.25: half the scene's run, a few narrow cracks); above, the
  * scene's whole run with weaker adhesion and more cracks, up to 0.8 x the
- * adhesion and 2.5 x max_cracks at 1 (heavy peeling). Folded into those
+ * adhesion and 2.5 x max_cracks (or crack_density) at 1 (heavy peeling). Folded into those
  * keys, so that the rest of peel never sees it; 0.5 changes nothing. */
 static void apply_coverage(PeelSurfaceDef *s)
 {
@@ -262,6 +262,7 @@ static void apply_coverage(PeelSurfaceDef *s)
         for (int k = 0; k + 1 < s->layers; k++)
             s->below[k].adhesion.value *= 1 - 0.2 * t;
         s->sim.max_cracks = (int)floor(s->sim.max_cracks * (1 + 1.5 * t) + 0.5);
+        s->sim.crack_density *= 1 + 1.5 * t;
     }
 }
 

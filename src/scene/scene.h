@@ -27,7 +27,8 @@ typedef struct PeelPaintDef {
 
 /* sim: creation and propagation (4.2-4.5) */
 typedef struct PeelSimDef {
-    int max_cracks;
+    int max_cracks;      /* the most first cracks (0: crack_density's) */
+    double crack_density; /* the most first cracks a square metre of the surface */
     double sharpness;    /* p in r_k^p when drawing a direction */
     double inertia;      /* m, weight of the previous direction */
     double guidance;     /* weight of -grad(S_c) */
@@ -212,5 +213,12 @@ PeelSurfaceDef peel_surface_def_default(void);
  * the caller changed a def. Returns 0, or -1 when neither cell_size nor
  * cells is positive. */
 int peel_surface_def_resolve(PeelSurfaceDef *def);
+/* The most first-generation cracks on a surface of area square metres:
+ * sim.max_cracks when it is set (above 0), else sim.crack_density times
+ * the area, rounded. */
+int peel_sim_def_first_cracks(const PeelSimDef *sim, double area);
+/* A surface's area in square metres: its chart's on the object, else
+ * width times height. */
+double peel_surface_def_area(const PeelSurfaceDef *def);
 
 #endif

@@ -47,7 +47,10 @@ const PeelKey peel_schema[] = {
     FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
     FLDX("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9, 0, 0, -0.2),
     FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
-    I("sim.max_cracks", sim.max_cracks, 60, 0, 10000000),
+    /* the first cracks follow the area (docs/model.md, "New cracks"):
+     * so many a square metre at most, or max_cracks when it is set */
+    I("sim.max_cracks", sim.max_cracks, 0, 0, 10000000),
+    F("sim.crack_density", sim.crack_density, 40.0, 0.0, 1e7),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
     F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
     F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
@@ -181,6 +184,18 @@ int peel_surface_def_resolve(PeelSurfaceDef *s)
         s->curl.min_width = h;
     s->mask.height = (int)fmax(1, floor(s->mask.width * s->height / s->width + 0.5));
     return 0;
+}
+
+int peel_sim_def_first_cracks(const PeelSimDef *sim, double area)
+{
+    if (sim->max_cracks > 0)
+        return sim->max_cracks;
+    return (int)fmin(floor(sim->crack_density * fmax(area, 0) + 0.5), 10000000);
+}
+
+double peel_surface_def_area(const PeelSurfaceDef *def)
+{
+    return def->chart ? def->chart->area : def->width * def->height;
 }
 
 PeelSurfaceDef peel_surface_def_default(void)

@@ -36,7 +36,7 @@ input_unnamed_surface() {
   printf 'surfaces = ({ width = 0.3; height = 0.2; cell_size = 0.01; }, { width = 0.3; height = 0.2; cell_size = 0.01; });\n' >"$T/unnamed.scene"
   "$PEEL" "$T/unnamed.scene" --set s2:sim.max_cracks=7 --print-scene >"$T/un.txt"
   count_is 1 "$T/un.txt" 'max_cracks = 7;'
-  count_is 1 "$T/un.txt" 'max_cracks = 60;'
+  count_is 1 "$T/un.txt" 'max_cracks = 0;'
 }
 input_bad_out() {
   exits 2 "$PEEL" tests/scenes/tiny.scene --out '' 2>"$T/err"

@@ -59,7 +59,7 @@ shapes_box_and_sphere() {
 }
 shapes_box_corners() {
   require povray
-  simulate "$T/crate0" scenes/crate.scene --set sim.max_cracks=0
+  simulate "$T/crate0" scenes/crate.scene --set sim.max_cracks=0 --set sim.crack_density=0
   cat >"$T/crate0.pov" <<'POV'
 #version 3.7;
 #include "peel.inc"
