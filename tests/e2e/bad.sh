@@ -89,7 +89,8 @@ check "a mesh of huge finite coordinates or uvs: --check refuses it too, with th
 # about as that (no "ratio is -1"); an OBJ name over 1023 characters is
 # "path too long"; a bad --prefix is bad usage (exit 2), as other options
 bad_small_ones() {
-  printf 'surfaces = ({ width = 0.02; height = 0.02; cell_size = 0.01; });\n' >"$T/small.scene"
+  # (a count of its own: crack_density's for 4 cm2 is none)
+  printf 'surfaces = ({ width = 0.02; height = 0.02; cell_size = 0.01; sim = { max_cracks = 60; }; });\n' >"$T/small.scene"
   simulate "$T/small" "$T/small.scene" 2>"$T/err"
   one_line "$T/err"
   has "$T/err" "surface 's1' made no crack: it has no cell where a crack may start"

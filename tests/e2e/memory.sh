@@ -47,7 +47,7 @@ memory_refused_before() {
 }
 memory_many_surfaces() {
   mkdir -p "$T/mem3"
-  many_surfaces "$T/mem3/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; };
+  many_surfaces "$T/mem3/many.scene" 3000 'width = 0.1; height = 0.1; cell_size = 0.01; mask = { width = 16; }; sim = { max_cracks = 60; };
     paint = { adhesion = 0.6; strength_break = { value = 0.8; noise = { scale = 0.05; }; }; };'
   within_100 "$T/mem3/many.scene" "$T/mem3/o3"
   num "$(stat -c %s "$T/mem3/o3/many_curls.inc")" '>' 100000000
