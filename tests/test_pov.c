@@ -2,6 +2,10 @@
  * built whole, and POV-Ray's flat-triangle normal is the painted side's. */
 #include "hand.h"
 
+/* the bound of the_curls_mesh2_numbers_are_short...: bytes of mesh2 text a
+ * curl vertex */
+#define BYTES_A_VERTEX 100.0 /* 111 in the fixed format, 94 short */
+
 Test(pov, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
 {
     Run r;
@@ -102,4 +106,72 @@ Test(pov, povray_takes_a_flat_triangle_painted_side_up, .init = hand_setup, .fin
     }
     cr_assert_gt(faces, 100);
     cr_expect_eq(wrong, 0, "%d of %d faces would show the underside on top", wrong, faces);
+}
+
+/* The curls' mesh2 in short numbers (writer.h, peel_writer_short): no
+ * number with a trailing zero or a zero before its point, every one read
+ * back within half its last decimal of the mesh's (vertices to 0.01 um,
+ * normals to 1e-4, pov.h), and the text per vertex (its four blocks, faces
+ * included) under a bound the fixed format was over (docs/performance.md). */
+Test(pov, the_curls_mesh2_numbers_are_short_and_read_back_within_their_precision)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
+             "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; });",
+             &r);
+    PeelMesh m;
+    PeelError err = {{0}};
+    cr_assert_eq(peel_curl_build(&r.snap, &r.def.curl, &m, &err), 0);
+    cr_assert_gt(m.nv, 1000);
+    char path[512];
+    snprintf(path, sizeof path, "%s/short.inc", tmp_dir());
+    inc_text(&r.scene, &m, 1, path);
+    FILE *f = fopen(path, "r");
+    cr_assert(f);
+    char line[4096];
+    int block = -1; /* 0 vertices, 1 normals, 2 uvs, 3 faces */
+    long long k = 0, bytes = 0;
+    const char *names[] = {"vertex_vectors", "normal_vectors", "uv_vectors", "face_indices"};
+    while (fgets(line, sizeof line, f)) {
+        for (int b = 0; b < 4; b++)
+            if (strstr(line, names[b]))
+                block = b, k = 0;
+        if (block < 0 || line[0] == '/')
+            continue;
+        bytes += (long long)strlen(line);
+        if (block == 3 || !strchr(line, '<'))
+            continue;
+        for (char *p = line; *p; p++) {
+            if (!(*p == '<' || *p == ','))
+                continue;
+            char *end;
+            double x = strtod(p + 1, &end);
+            if (end == p + 1)
+                continue;
+            const char *num = p + 1;
+            size_t n = (size_t)(end - num);
+            cr_expect(num[0] != '0' || n == 1, "%.*s: a zero before the point", (int)n, num);
+            cr_expect(strncmp(num, "-0", 2), "%.*s: a zero before the point", (int)n, num);
+            cr_expect(!memchr(num, '.', n) || num[n - 1] != '0', "%.*s: a trailing zero", (int)n, num);
+            int nk = block == 2 ? 2 : 3;
+            long long vi = k / nk;
+            cr_assert_lt(vi, m.nv);
+            /* the plane's map: the vertex and normal as built, uvs the
+             * surface coordinates */
+            PeelMap map = peel_map_plane();
+            double p3[3], n3[3];
+            peel_map_point(&map, &m.v[3 * vi], p3);
+            peel_map_normal(&map, &m.v[3 * vi], &m.n[3 * vi], n3);
+            double want = block == 0 ? p3[k % 3] : block == 1 ? n3[k % 3] : m.uv[2 * vi + k % 2];
+            double tol = 0.5 * (block == 0 ? 1e-8 : block == 1 ? 1e-4 : 1e-5) * (1 + 1e-6);
+            cr_expect(fabs(x - want) <= tol, "%s %lld: %.*s for %.17g", names[block], k, (int)n, num, want);
+            k++;
+        }
+    }
+    fclose(f);
+    double per = (double)bytes / m.nv;
+    cr_log_info("the curls' mesh2: %.1f bytes a vertex (%d vertices, %d faces)", per, m.nv, m.nf);
+    cr_expect_lt(per, BYTES_A_VERTEX, "%.1f bytes a vertex", per);
+    peel_mesh_free(&m);
+    run_free(&r);
 }

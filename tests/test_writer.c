@@ -1,8 +1,10 @@
 /* The buffered writer, the scratch store, the all-or-nothing output set,
  * and the folders, lock and names of a run's outputs. */
 #include <fcntl.h>
+#include <math.h>
 #include <sys/stat.h>
 
+#include "core/rng.h"
 #include "io/dirs.h"
 #include "io/image.h"
 #include "io/lock.h"
@@ -47,6 +49,76 @@ Test(writer, numbers_have_one_format)
     char buf[64] = {0};
     close_and_read(w, path, buf, sizeof buf);
     cr_expect_str_eq(buf, "0.000 1.235 -2.5");
+}
+
+/* The mesh2's short numbers: no trailing zeros, no point with no
+ * decimals left, no zero before the point. */
+Test(writer, short_numbers_drop_what_reads_back_the_same)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/short.txt", tmp_dir());
+    PeelWriter *w = malloc(sizeof *w);
+    PeelError err = {{0}};
+    PeelUnit mm, m = peel_unit_metres();
+    cr_assert(peel_unit_of("mm", &mm));
+    cr_assert_eq(peel_writer_open(w, path, &err), 0);
+    double v[] = {0.25, -0.5, 2.0, 0.0, -0.0000001, 1.23456, -12.00010, 0.61397587};
+    for (int i = 0; i < 8; i++) {
+        peel_writer_short(w, v[i], 5);
+        peel_writer_puts(w, " ");
+    }
+    peel_writer_len_short(w, 0.61, 8, &m);
+    peel_writer_puts(w, " ");
+    peel_writer_len_short(w, 0.61, 8, &mm);
+    peel_writer_puts(w, " ");
+    peel_writer_len_short(w, -0.00024, 8, &mm);
+    char buf[256] = {0};
+    close_and_read(w, path, buf, sizeof buf);
+    cr_expect_str_eq(buf, ".25 -.5 2 0 0 1.23456 -12.0001 .61398 .61 610 -.24");
+}
+
+/* Read back (strtod, as POV-Ray reads them), short numbers are within half
+ * a unit of their last decimal, as the fixed ones; and never longer. */
+Test(writer, short_numbers_read_back_within_half_their_last_decimal)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/short_rt.txt", tmp_dir());
+    for (int decimals = 0; decimals <= 9; decimals++) {
+        PeelWriter *w = malloc(sizeof *w);
+        PeelError err = {{0}};
+        cr_assert_eq(peel_writer_open(w, path, &err), 0);
+        PeelRng rng;
+        peel_rng_seed(&rng, 7u + (unsigned)decimals);
+        double v[400];
+        for (int i = 0; i < 400; i++) {
+            /* magnitudes from 1e-10 to 10, both signs, some exact */
+            double x = pow(10.0, -10.0 + 11.0 * peel_rng_unit(&rng));
+            v[i] = (i % 2 ? -x : x);
+            if (i % 17 == 0)
+                v[i] = (double)(i / 17) / 8.0;
+            peel_writer_short(w, v[i], decimals);
+            peel_writer_puts(w, " ");
+            peel_writer_num(w, v[i], decimals);
+            peel_writer_puts(w, "\n");
+        }
+        cr_assert_eq(peel_writer_close(w, path, &err), 0);
+        free(w);
+        FILE *f = fopen(path, "r");
+        cr_assert(f);
+        char a[64], b[64];
+        double half = 0.5 / pow(10.0, decimals) * (1 + 1e-9);
+        for (int i = 0; i < 400; i++) {
+            cr_assert_eq(fscanf(f, "%63s %63s", a, b), 2);
+            cr_expect(fabs(strtod(a, NULL) - v[i]) <= half + 1e-12 * fabs(v[i]), "%s for %.17g at %d decimals", a,
+                      v[i], decimals);
+            cr_expect_eq(strtod(a, NULL), strtod(b, NULL), "%s and %s", a, b);
+            cr_expect_leq(strlen(a), strlen(b));
+            size_t n = strlen(a);
+            cr_expect(strchr(a, '.') == NULL || a[n - 1] != '0', "%s: a trailing zero", a);
+            cr_expect(strncmp(a, "0.", 2) && strncmp(a, "-0", 2), "%s: a zero before the point", a);
+        }
+        fclose(f);
+    }
 }
 
 Test(writer, lengths_in_a_unit_are_the_metres_digits_with_the_point_moved)

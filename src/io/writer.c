@@ -149,41 +149,63 @@ void peel_writer_int(PeelWriter *w, long long v)
 static const long long pow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
                                   100000000, 1000000000};
 
-/* q / 10^decimals in fixed point */
-static void fixed(PeelWriter *w, long long q, int decimals);
+/* q / 10^decimals in fixed point; short: as few characters as read back
+ * the same number (peel_writer_short) */
+static void fixed(PeelWriter *w, long long q, int decimals, int short_form);
 
-void peel_writer_num(PeelWriter *w, double v, int decimals)
+static void number(PeelWriter *w, double v, int decimals, int short_form)
 {
     PEEL_ASSERT(peel_is_valid(v));
     PEEL_ASSERT(decimals >= 0 && decimals <= 9);
     double x = v * (double)pow10[decimals];
     if (fabs(x) > 9e15) { /* beyond exact integers: the slow, general way */
-        peel_writer_printf(w, "%.*f", decimals, v);
+        peel_writer_printf(w, short_form ? "%.*g" : "%.*f", short_form ? 17 : decimals, v);
         return;
     }
     /* fixed point by hand: much faster than printf's float formatting, on
      * which a mesh2's numbers would spend most of their time
      * (docs/performance.md) */
-    fixed(w, llround(x), decimals);
+    fixed(w, llround(x), decimals, short_form);
 }
 
-void peel_writer_len(PeelWriter *w, double metres, int decimals, const PeelUnit *u)
+static void length(PeelWriter *w, double metres, int decimals, const PeelUnit *u, int short_form)
 {
     if (u->exp10 > 0) {
-        peel_writer_num(w, metres / u->metres, decimals > 0 ? decimals - 1 : 0);
+        number(w, metres / u->metres, decimals > 0 ? decimals - 1 : 0, short_form);
         return;
     }
     PEEL_ASSERT(peel_is_valid(metres));
     PEEL_ASSERT(decimals + u->exp10 >= 0 && decimals <= 9);
     double x = metres * (double)pow10[decimals];
     if (fabs(x) > 9e15) {
-        peel_writer_printf(w, "%.*f", decimals + u->exp10, metres / u->metres);
+        peel_writer_printf(w, short_form ? "%.*g" : "%.*f", short_form ? 17 : decimals + u->exp10,
+                           metres / u->metres);
         return;
     }
-    fixed(w, llround(x), decimals + u->exp10);
+    fixed(w, llround(x), decimals + u->exp10, short_form);
 }
 
-static void fixed(PeelWriter *w, long long q, int decimals)
+void peel_writer_num(PeelWriter *w, double v, int decimals)
+{
+    number(w, v, decimals, 0);
+}
+
+void peel_writer_len(PeelWriter *w, double metres, int decimals, const PeelUnit *u)
+{
+    length(w, metres, decimals, u, 0);
+}
+
+void peel_writer_short(PeelWriter *w, double v, int decimals)
+{
+    number(w, v, decimals, 1);
+}
+
+void peel_writer_len_short(PeelWriter *w, double metres, int decimals, const PeelUnit *u)
+{
+    length(w, metres, decimals, u, 1);
+}
+
+static void fixed(PeelWriter *w, long long q, int decimals, int short_form)
 {
     if (PEEL_WRITER_BUF - w->n < 48)
         flush(w);
@@ -192,7 +214,15 @@ static void fixed(PeelWriter *w, long long q, int decimals)
         q = -q;
     }
     long long ip = q / pow10[decimals], fp = q % pow10[decimals];
-    peel_writer_int(w, ip);
+    if (short_form) {
+        /* the decimals' trailing zeros, the point with none left and the
+         * zero before it left out: ".5", "-.25", "3", "0" */
+        while (decimals && fp % 10 == 0)
+            fp /= 10, decimals--;
+        if (ip || !decimals)
+            peel_writer_int(w, ip);
+    } else
+        peel_writer_int(w, ip);
     if (decimals) {
         w->buf[w->n++] = '.';
         for (int d = decimals - 1; d >= 0; d--) {

@@ -42,6 +42,14 @@ void peel_writer_num(PeelWriter *w, double v, int decimals);
  * a metre, so that in mm or cm the digits are the metres' ones with the
  * point moved (0.123456 m is 123.456 mm); in inches one decimal less. */
 void peel_writer_len(PeelWriter *w, double metres, int decimals, const PeelUnit *u);
+/* The same numbers in as few characters as read back to them (POV-Ray's
+ * mesh2, whose parse reads every character: docs/performance.md): the
+ * decimals' trailing zeros, a point with none left and the zero before
+ * the point dropped (0.25000 is ".25", -0.50000 "-.5", 2.00000 "2",
+ * 0.00000 "0"). Read back, a number is within half a unit of its last
+ * decimal of v, as peel_writer_num's is. */
+void peel_writer_short(PeelWriter *w, double v, int decimals);
+void peel_writer_len_short(PeelWriter *w, double metres, int decimals, const PeelUnit *u);
 void peel_writer_int(PeelWriter *w, long long v);
 int peel_writer_close(PeelWriter *w, const char *path, PeelError *err);
 

@@ -99,16 +99,18 @@ static void sep(PeelWriter *w, long long i, int per)
     peel_writer_puts(w, i % per ? ", <" : ",\n    <");
 }
 
-/* k numbers; lengths (u not NULL) in the unit u */
+/* k numbers; lengths (u not NULL) in the unit u. In the short form
+ * (".25", not "0.25000"): POV-Ray reads a mesh2 character by character,
+ * and every band of a render parses the curls again (docs/performance.md). */
 static void vec(PeelWriter *w, const double *x, int k, int decimals, const PeelUnit *u)
 {
     for (int j = 0; j < k; j++) {
         if (j)
             peel_writer_puts(w, ",");
         if (u)
-            peel_writer_len(w, x[j], decimals, u);
+            peel_writer_len_short(w, x[j], decimals, u);
         else
-            peel_writer_num(w, x[j], decimals);
+            peel_writer_short(w, x[j], decimals);
     }
     peel_writer_puts(w, ">");
 }
@@ -128,9 +130,11 @@ int peel_pov_curls_add(void *curls, const PeelMesh *m, PeelError *err)
         sep(c->part[0], g, 4);
         /* to 0.01 um (in metres): finer than the cells where a curl
          * narrows to its point (a few um), so rounding folds none */
-        vec(c->part[0], p, 3, 8, &c->unit);
+        vec(c->part[0], p, 3, PEEL_POV_CURL_DECIMALS, &c->unit);
         sep(c->part[1], g, 4);
-        vec(c->part[1], n, 3, 5, NULL);
+        /* unit normals to 1e-4 (an angle of 1e-4 rad: no shading moves
+         * by a level of 255) */
+        vec(c->part[1], n, 3, PEEL_POV_NORMAL_DECIMALS, NULL);
         sep(c->part[2], g, 5);
         vec(c->part[2], &m->uv[2 * (size_t)i], 2, 5, &c->unit);
     }
@@ -185,7 +189,7 @@ static void chip_part(PeelWriter *w, const PeelMesh *m, const char *tex, const P
 {
     peel_writer_puts(w, " mesh2 {\n");
     vectors_block(w, "vertex_vectors", m->v, m->nv, 3, 4, 6, u);
-    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, 5, NULL);
+    vectors_block(w, "normal_vectors", m->n, m->nv, 3, 4, PEEL_POV_NORMAL_DECIMALS, NULL);
     faces_block(w, m->f, m->nf);
     peel_writer_printf(w, "  texture { %s } }\n", tex);
 }
@@ -261,7 +265,7 @@ static void pov_mesh_body(PeelWriter *w, const char *sn, const PeelSurfaceDef *d
     const char *nm = def->name;
     peel_writer_printf(w, "// the object: %d triangles\n#declare %s_%s_Body = mesh2 {\n", ch->nt, sn, nm);
     vectors_block(w, "vertex_vectors", ch->pos, ch->nv, 3, 4, 6, &def->unit);
-    vectors_block(w, "normal_vectors", ch->nrm, ch->nv, 3, 4, 5, NULL);
+    vectors_block(w, "normal_vectors", ch->nrm, ch->nv, 3, 4, PEEL_POV_NORMAL_DECIMALS, NULL);
     vectors_block(w, "uv_vectors", ch->uv, ch->nv, 2, 5, 6, &def->unit);
     faces_block(w, ch->tri, ch->nt);
     peel_writer_printf(w,

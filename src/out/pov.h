@@ -10,6 +10,13 @@
 #include "scene/scene.h"
 #include "io/writer.h"
 
+/* The mesh2 blocks' precision, in decimals (metres for lengths): the
+ * curls' vertices 0.01 um (docs/model.md: coarser steps fold the rows
+ * towards a point), unit normals 1e-4. Numbers are written short
+ * (writer.h, peel_writer_short): tests/test_pov.c reads them back. */
+#define PEEL_POV_CURL_DECIMALS 8
+#define PEEL_POV_NORMAL_DECIMALS 4
+
 /* A surface's curls as the four blocks of a mesh2 (vertex_vectors,
  * normal_vectors, uv_vectors, face_indices), formatted as the curls are
  * built into four scratch writers (writer.h: memory up to 1 MB a writer
