@@ -104,11 +104,13 @@ meshes: $(B)/lathe
 # adaptive sampling now and then differs by a pixel or two between runs, and
 # the same inputs must give the same bytes. A still is two processes, a
 # band of rows each (tools/render.sh); an animation two processes, half the
-# frames each (tools/animate.sh).
+# frames each (tools/animate.sh). A frame is anti-aliased as a still is
+# (tools/render.sh: +A0.1 +AM2 +R2), so it looks like the still and costs
+# what one does.
 ifeq ($(QUALITY),draft)
 POVQ = +Q9 -A +WT2
 else
-POVQ = +Q9 +A0.05 +AM2 +R3 +WT1
+POVQ = +Q9 +A0.1 +AM2 +R2 +WT1
 endif
 # Materials per figure, unless PAINT= or BASE= is given.
 FIGURES = door door_close shutters shutters_close wall wall_close

@@ -6,7 +6,7 @@
 #   render.sh [options] SCENE.pov OUT.png
 #     -W N, -H N     the size in pixels (default 800 x 600)
 #     -q draft       no anti-aliasing, both threads in one process
-#     -q final       anti-aliased (the default)
+#     -q final       anti-aliased (the default: +A0.1 +AM2 +R2)
 #     -L DIR         a folder for POV-Ray's library path (repeatable: the
 #                    simulation's output folder, your own includes)
 #     -I FILE        a header POV-Ray reads first (+HI)
@@ -39,10 +39,12 @@
 # thread over the whole picture, without anti-aliasing, that saves its
 # radiosity samples (Radiosity_To_File; Peel_Rad_Pass = 1 is declared; at
 # a quarter of the size each way: the samples' spacings are fractions of
-# the picture, so they are laid alike, and the pass costs little), then
+# the picture, so they are laid alike, and the pass costs little), and
 # the two bands, which load them (Radiosity_From_File; Peel_Rad_Load = 1):
 # both bands start from the same samples of the whole picture, so there is
-# no seam between them and the bytes repeat. A band still adds the few
+# no seam between them and the bytes repeat. The bands parse the scene
+# while the pass runs and read its samples through pipes (mkfifo) once it
+# has saved them all. A band still adds the few
 # samples its anti-aliasing needs, which depend on its rows: such a picture
 # is always split at half its rows (-s is kept but not used for it). A
 # draft of it (-q draft) is one process of one thread: two threads'
@@ -100,7 +102,12 @@ trap 'exit 130' INT TERM HUP
 # POV-Ray's arguments as the positional parameters (folder names may hold
 # spaces; the lists above are one item a line)
 set -- "+I$POV" "+W$W" "+H$H" +FN16
-if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.1 +AM2 +R3 +WT1; fi
+# final: adaptive anti-aliasing at threshold 0.1 to depth 2 (at most 5 x 5
+# samples a pixel where its corners differ); depth 3 took the door's trace
+# 1.6 x as long (2.1 samples a pixel against 0.9) for edges that do not
+# look smoother (docs/performance.md). The films (the Makefile's POVQ,
+# tools/film.sh) use the same, so a frame looks like the still.
+if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.1 +AM2 +R2 +WT1; fi
 # the installed peel.inc and materials, when this is the installed copy
 [ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
 IFS=$nl
@@ -123,7 +130,7 @@ rad_scan() { # file depth: 0 when it, or a file it names in #include "...", has 
   done
   return 1
 }
-RAD= RAD_FILE=
+RAD= RAD_FILE= fa= fb=
 rad_scan "$POV" 0 && RAD=1
 # a draft of a daylight.inc scene: without its radiosity (Peel_Radiosity =
 # 0: the sky a shadowless fill), so both threads work and runs repeat
@@ -149,19 +156,28 @@ if [ "$Q" = draft ] && [ -n "$RAD" ]; then
 elif [ "$Q" = draft ] || [ "$H" -lt 2 ]; then
   (band 1 "$H" "$work/a.png" "$work/log.a" "$@") & a=$! b=
 elif [ -n "$RAD" ]; then
-  # the radiosity samples of the whole picture, once, then both bands from them
+  # the radiosity samples of the whole picture, once, then both bands from
+  # them. The bands start at once and parse the scene while the pass runs:
+  # each reads the samples from a pipe of its own (POV-Ray opens the file
+  # after its parse, and the open waits for a writer), written only when
+  # the pass has saved every sample, so a band always loads all of them.
   half=$((H / 2))
-  set -- "$@" "Radiosity_File_Name=$work/rad.cache"
+  mkfifo "$work/rad.a" "$work/rad.b"
+  (band 1 "$half" "$work/a.png" "$work/log.a" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on "Radiosity_File_Name=$work/rad.a") & a=$!
+  (band $((half + 1)) "$H" "$work/b.png" "$work/log.b" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on "Radiosity_File_Name=$work/rad.b") & b=$!
   # at a quarter of the size (each way): radiosity's spacings are
   # fractions of the picture, so its pretrace lays the same samples over
   # the scene, and the pass's own trace costs a sixteenth
   pw=$(( (W + 3) / 4 )) ph=$(( (H + 3) / 4 ))
-  if ! povray -D +SR1 +ER"$ph" +O"$work/pre.png" "$@" +W"$pw" +H"$ph" -A Declare=Peel_Rad_Pass=1 Radiosity_To_File=on > "$work/log.pre" 2>&1; then
+  if ! povray -D +SR1 +ER"$ph" +O"$work/pre.png" "$@" +W"$pw" +H"$ph" -A Declare=Peel_Rad_Pass=1 \
+      Radiosity_To_File=on "Radiosity_File_Name=$work/rad.cache" > "$work/log.pre" 2>&1; then
     povlog_fail "$me" "$POV (the radiosity pass)" "$(kept_log)" "$work/log.pre"
     exit 1
   fi
-  (band 1 "$half" "$work/a.png" "$work/log.a" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on) & a=$!
-  (band $((half + 1)) "$H" "$work/b.png" "$work/log.b" "$@" Declare=Peel_Rad_Load=1 Radiosity_From_File=on) & b=$!
+  # (a band that failed before it opened its pipe leaves its writer
+  # waiting: killed once the bands are done)
+  (exec cat "$work/rad.cache" > "$work/rad.a") & fa=$!
+  (exec cat "$work/rad.cache" > "$work/rad.b") & fb=$!
 else
   # the split: a fraction of the rows the file holds (of this size), else half
   half=$((H / 2))
@@ -175,6 +191,9 @@ fi
 ok=1
 wait $a || ok=
 if [ -n "$b" ]; then wait $b || ok=; fi
+# (KILL: a TERM sent while the writer is still the shell's fork is taken
+# by the trap it has not yet dropped, and the writer would wait on)
+for p in $fa $fb; do kill -9 "$p" 2>/dev/null || true; wait "$p" 2>/dev/null || true; done
 if [ -z "$ok" ]; then
   povlog_fail "$me" "$POV" "$(kept_log)" "$work"/log.*
   exit 1

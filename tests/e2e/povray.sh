@@ -87,7 +87,7 @@ povray_render_sh_bands() {
   t1=$(fixture_tiny)
   cd "$t1"
   sh "$top/tools/render.sh" -W 120 -H 81 -L "$top/povray" -L . "$top/tests/scenes/tiny.pov" "$T/bands.png" >/dev/null
-  pov "$T/whole.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole.png" +W120 +H81 +FN16 +Q9 +A0.1 +AM2 +R3 +WT1 \
+  pov "$T/whole.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole.png" +W120 +H81 +FN16 +Q9 +A0.1 +AM2 +R2 +WT1 \
     +L"$top/povray" +L.
   oiiotool "$T/whole.png" -d uint8 -o "$T/whole8.png"
   same_pixels "$T/bands.png" "$T/whole8.png"
@@ -97,6 +97,16 @@ povray_render_sh_bands() {
   same "$T/bands.png" "$T/bands2.png"
   say "the split: $(cat "$T/split")"
   awk '$1 == 120 && $2 == 81 && $3 > 9 && $3 < 81 { ok = 1 } END { exit !ok }' "$T/split"
+}
+# a film's frame is anti-aliased as a still is: the final options of
+# render.sh, the Makefile's POVQ (make NAME.mp4) and film.sh the same
+povray_film_quality_is_the_stills() {
+  still=$(sed -n 's/.*else set -- "$@" \(+Q9 +A[^;]*\); fi$/\1/p' tools/render.sh)
+  make_q=$(sed -n 's/^POVQ = \(+Q9 +A.*\)$/\1/p' Makefile)
+  film_q=$(sed -n 's/^ *final) POVQ="\([^"]*\)".*/\1/p' tools/film.sh)
+  say "still: $still; make: $make_q; film.sh: $film_q"
+  [ -n "$still" ] && [ "$still" = "$make_q" ] && [ "$still" = "$film_q" ] ||
+    fail "the final options differ: render.sh '$still', Makefile '$make_q', film.sh '$film_q'"
 }
 povray_render_sh_refuses() {
   not sh tools/render.sh -D 'A="x"' tests/scenes/tiny.pov "$T/no.png" 2>"$T/err"
@@ -285,6 +295,7 @@ check "Peel_No_Curls: the render does not read NAME_curls.inc; without it, it do
 check "--prefix: two simulations of one scene (another seed) render in one .pov, each under its own names" povray_prefix
 check "render.sh: a still in two bands of rows equals one whole render, pixel for pixel, wherever the split (-s moves it)" povray_render_sh_bands
 check "render.sh refuses a -D that is not NAME=NUMBER, and a bad size" povray_render_sh_refuses
+check "a film frame's anti-aliasing is a still's (render.sh, the Makefile's POVQ, film.sh)" povray_film_quality_is_the_stills
 check "render.sh: a parse error is its first error with file and line, one hint, where the whole logs are (3 lines)" povray_render_sh_parse_error
 check "render.sh: a missing include (NAME.inc, peel.inc) is told with the -L to pass" povray_render_sh_missing_include
 check "render.sh: POV-Ray's warnings are shown, once (not once a band)" povray_render_sh_warning_once
