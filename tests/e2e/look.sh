@@ -20,6 +20,22 @@ look_daylight_bands() {
     n = 0; k = 0; for (r in d) if (r != 59) { n++; if (d[r] >= d[59]) k++ }
     printf "seam %.3f; %d of %d other pairs of rows differ as much or more\n", d[59], k, n; exit !(k >= n * 0.1) }' "$T/radrows.txt" >&3
 }
+# the bands read the radiosity pass's samples through pipes: a band that
+# fails before it opens its pipe (its curls missing; the far view's pass
+# needs none) leaves no writer waiting, and render.sh fails at once
+look_daylight_band_fails() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  mkdir "$T/nocurls"
+  cp "$door"/*.inc "$door"/*.png "$T/nocurls/"
+  rm "$T/nocurls/door_curls.inc"
+  start=$(date +%s)
+  exits 1 timeout 120 sh tools/render.sh -W 40 -H 30 -L povray -L "$T/nocurls" -I "$T/none.inc" povray/door.pov "$T/nc.png" 2>"$T/nc.err"
+  has "$T/nc.err" 'Cannot open include file door_curls.inc'
+  absent "$T/nc.png"
+  say "failed in $(( $(date +%s) - start )) s"
+}
 look_daylight_off() {
   require povray
   printf '#version 3.7;\n' >"$T/none.inc"
@@ -229,6 +245,7 @@ look_streaks() {
 }
 
 check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
+check "daylight: a band that fails while the radiosity pass runs ends the render at once (no writer left waiting on its pipe)" look_daylight_band_fails
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity out, on two threads, the same bytes twice" look_daylight_draft
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
