@@ -1,9 +1,9 @@
 # ---- units: the sign in metres and in millimetres ----
 
 # digits FILE: the digits of every number, without the decimal point and
-# leading zeros (0.123456 m and 123.456 mm are both 123456), comments and
-# "units" left out
-digits() { sed -E '/^"units"/d; /^\/\//d; s/\.//g; s/(^|[^0-9])0+([0-9])/\1\2/g' "$1"; }
+# leading and trailing zeros (0.123456 m and 123.456 mm are both 123456;
+# the mesh2's short .61 m and 610 mm both 61), comments and "units" left out
+digits() { sed -E '/^"units"/d; /^\/\//d; s/\.//g; s/(^|[^0-9])0+([0-9])/\1\2/g; s/([0-9])0+([^0-9]|$)/\1\2/g' "$1"; }
 units_mm_cracks_json() {
   m=$(fixture_sign_m)
   mm=$(fixture_sign_mm)
