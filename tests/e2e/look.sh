@@ -27,11 +27,11 @@ look_daylight_band_fails() {
   require povray
   printf '#version 3.7;\n' >"$T/none.inc"
   door=$(fixture_scene door)
-  mkdir "$T/nocurls"
-  cp "$door"/*.inc "$door"/*.png "$T/nocurls/"
-  rm "$T/nocurls/door_curls.inc"
+  mkdir "$T/bandfail"
+  cp "$door"/*.inc "$door"/*.png "$T/bandfail/"
+  rm "$T/bandfail/door_curls.inc"
   start=$(date +%s)
-  exits 1 timeout 120 sh tools/render.sh -W 40 -H 30 -L povray -L "$T/nocurls" -I "$T/none.inc" povray/door.pov "$T/nc.png" 2>"$T/nc.err"
+  exits 1 timeout 120 sh tools/render.sh -W 40 -H 30 -L povray -L "$T/bandfail" -I "$T/none.inc" povray/door.pov "$T/nc.png" 2>"$T/nc.err"
   has "$T/nc.err" 'Cannot open include file door_curls.inc'
   absent "$T/nc.png"
   say "failed in $(( $(date +%s) - start )) s"
