@@ -4,7 +4,10 @@
 
 /* the bound of the_curls_mesh2_numbers_are_short...: bytes of mesh2 text a
  * curl vertex */
-#define BYTES_A_VERTEX 100.0 /* 111 in the fixed format, 94 short */
+#define BYTES_A_VERTEX 106.0 /* short: 94 on the flat curls, 100.3 on the cupped,
+                              * torn ones (curl.cup, curl.tear); the fixed format
+                              * 111 on the flat ones, and the door's text is 1.2x
+                              * longer in it */
 
 Test(pov, streamed_a_crack_at_a_time_the_curls_and_their_mesh2_are_the_same)
 {
