@@ -398,6 +398,42 @@ static int cmp_t(const void *x, const void *y)
  * end, a dip) more: no further apart than along times its width there,
  * walking out from its narrow end. So the cells stay not much longer than
  * they are wide right into the point (no slivers). */
+/* Where the hinge moves across the gap from a to b faster than it runs
+ * along it (a rough path's zigzag, a rough band's sawtooth: the strip is
+ * measured from the rough point), the cells by the hinge shear: a cell w
+ * wide, ds long, sheared by m ds has an angle of about (w / ds) / (1 +
+ * m^2), and at the wall's 1.8 that was under 5 degrees (0.5 % of its
+ * triangles). Rows at t = k / parts (those not already near one of the
+ * owners' cuts) then, as many as keep ds under 10 w / (1 + m^2) (5.7
+ * degrees), w the narrower strip's cells (along times it, over 3.5:
+ * side_rows), appended to (*t)[0..n); the count, or -1 (no memory). */
+static int shear_rows(const PeelStation *a, const PeelStation *b, int side, double along, int pieces, double **t,
+                      int *cap, int n)
+{
+    double sg = side ? -1 : 1, len = peel_v2_len(peel_v2_sub(b->p, a->p));
+    double ea = peel_station_strip(a, side), eb = peel_station_strip(b, side);
+    if (!(len > 0) || !(fmin(ea, eb) > 0))
+        return n;
+    PeelVec2 dir = peel_v2_norm(peel_v2_add(a->n, b->n));
+    PeelVec2 ha = peel_v2_add(a->p, peel_v2_scale(a->n, sg * a->outer[side]));
+    PeelVec2 hb = peel_v2_add(b->p, peel_v2_scale(b->n, sg * b->outer[side]));
+    double m = fabs(peel_v2_dot(peel_v2_sub(hb, ha), dir)) / len;
+    if (m <= 1)
+        return n;
+    double step = 10 * along * fmin(ea, eb) / 3.5 / (1 + m * m);
+    int parts = (int)fmin(64, ceil(len / step));
+    if (parts <= pieces)
+        return n;
+    if (peel_array_reserve(t, cap, n + parts, sizeof **t))
+        return -1;
+    for (int k = 1; k < parts; k++) {
+        double tk = (double)k / parts;
+        if (fabs(tk - floor(tk * pieces + 0.5) / pieces) >= 0.3 / parts)
+            (*t)[n++] = tk;
+    }
+    return n;
+}
+
 static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const PeelCurlDef *def, double wmin,
                     double along, double **t, int *cap)
 {
@@ -409,8 +445,12 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
         return -1;
     for (int q = 0; q < pieces; q++)
         (*t)[n++] = (double)q / pieces;
-    if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width))
-        return n;
+    if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width)) {
+        int all = shear_rows(a, b, side, along, pieces, t, cap, n);
+        if (all > n)
+            qsort(*t, (size_t)all, sizeof **t, cmp_t);
+        return all;
+    }
     /* x: from the narrow end. Where a sheet starts there (the station
      * keeps its paint), the first row is where the strip is wmin wide;
      * but where the owners cut that station's strip (another crack's
@@ -587,11 +627,15 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
         while (j < nr && row_strip(&(*rows)[j]) >= 0.5 * wmin)
             j++;
         int a = i, b = j;
-        /* theta also fades towards the ends of the run (over a third of
-         * it at most), so a peel rises from the surface and sinks back
-         * instead of standing up as a fin where the strip begins */
+        /* theta also fades towards the ends of the run, over the length
+         * the curl rolls up (radius x theta; at most curl.taper), so a
+         * peel rises from the surface no steeper than 45 degrees and
+         * sinks back instead of standing up as a fin where the strip
+         * begins. Over a length that is not the run's: faded over a third
+         * of the run, a row's theta fell as its run grew longer between
+         * aging frames, and its curl sank */
         double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
-        double taper = fmin(def->taper, fmax((sb - sa) / 3, def->radius * theta));
+        double taper = fmin(def->taper, def->radius * theta);
         for (int r = a; r < b; r++) {
             double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
             (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);

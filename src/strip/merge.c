@@ -34,6 +34,20 @@ static void coarse_widths(const PeelCrack *f, const PeelGrid *g, double reach, P
         }
         for (int s = 0; s < 2; s++)
             cs->wc[s] = lsum > 0 ? wsum[s] / lsum : 0;
+        /* one of the crack's own segments that later junctions split:
+         * its adhesion widths as the grid measured them on the crack's
+         * own path (handed down to the split pieces, smoothed). Measured
+         * again here, unsmoothed, they changed when a younger crack ran
+         * into it, and with them which vertices merge, the peel
+         * directions and the strips: its curls sank between frames */
+        int own = 1;
+        for (int k = co->idx[j] + 1; k < co->idx[j + 1] && own; k++)
+            own = f->split[k];
+        if (own) {
+            cs->wa[0] = f->segs[co->idx[j]].wa[0];
+            cs->wa[1] = f->segs[co->idx[j]].wa[1];
+            continue;
+        }
         PeelVec2 a = f->pts[co->idx[j]], b = f->pts[co->idx[j + 1]];
         PeelVec2 ba = peel_coarse_bisector(f, co, j);
         PeelVec2 bb = peel_coarse_bisector(f, co, j + 1);
