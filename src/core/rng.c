@@ -10,6 +10,12 @@ uint64_t peel_hash64(uint64_t x)
     return x ^ (x >> 31);
 }
 
+double peel_hash_unit(uint64_t seed, uint64_t a, uint64_t b)
+{
+    uint64_t x = peel_hash64(seed ^ peel_hash64(a * 0x9e3779b97f4a7c15ull ^ b));
+    return (double)(x >> 11) * (1.0 / 9007199254740992.0);
+}
+
 void peel_rng_seed(PeelRng *rng, uint64_t seed)
 {
     uint64_t x = seed;

@@ -29,11 +29,7 @@ static double smoothstep(double t)
 }
 
 /* A uniform number in [0, 1) of run k, draw q. */
-static double unit(uint64_t seed, int64_t k, int q)
-{
-    uint64_t x = peel_hash64(seed ^ peel_hash64((uint64_t)k * 0x9e3779b97f4a7c15ull ^ (uint64_t)q));
-    return (double)(x >> 11) * (1.0 / 9007199254740992.0);
-}
+static double unit(uint64_t seed, int64_t k, int q) { return peel_hash_unit(seed, (uint64_t)k, (uint64_t)q); }
 
 /* The profile is a sum of bands, each a chain of straight runs (docs/
  * model.md, "Rough paths"): self-affine, rough at every scale, the finer

@@ -21,11 +21,7 @@
 #include <stdlib.h>
 
 /* A uniform number in [0, 1) from a seed and two keys. */
-static double unit(uint64_t seed, uint64_t a, int64_t b)
-{
-    uint64_t x = peel_hash64(seed ^ peel_hash64(a * 0x9e3779b97f4a7c15ull ^ (uint64_t)b));
-    return (double)(x >> 11) * (1.0 / 9007199254740992.0);
-}
+static double unit(uint64_t seed, uint64_t a, int64_t b) { return peel_hash_unit(seed, a, (uint64_t)b); }
 
 double peel_vary_noise(uint64_t seed, double x)
 {
