@@ -25,7 +25,8 @@
 //                         a little softer than the real 0.5, as haze makes it)
 //   Peel_Sun_Samples      the sun's area light is N x N lights (default 4;
 //                         the far views take 3: their penumbrae are a pixel
-//                         or two, and each shadow ray costs)
+//                         or two, and each shadow ray costs); 1: a point
+//                         light (a draft's)
 #ifndef (Peel_Daylight_Temp)
 #declare Peel_Daylight_Temp = version;
 #version 3.7;
@@ -61,7 +62,10 @@ global_settings {
   #local Peel_Sun_Dir = vrotate(vrotate(-z, x * Elevation), y * Azimuth);
   #local Peel_Sun_W = 1000 * tan(radians(Peel_Sun_Size));
   light_source { Peel_Sun_Dir * 1000 color Peel_Sun_Colour
-    area_light x * Peel_Sun_W, y * Peel_Sun_W, Peel_Sun_Samples, Peel_Sun_Samples adaptive 0 circular orient }
+    // (1: one point, hard shadows: a draft's, tools/render.sh -q draft)
+    #if (Peel_Sun_Samples > 1)
+      area_light x * Peel_Sun_W, y * Peel_Sun_W, Peel_Sun_Samples, Peel_Sun_Samples adaptive 0 circular orient
+    #end }
   #if (Peel_Radiosity)
     sky_sphere { pigment { gradient y
       color_map { [0 Peel_Sky_Ground] [0.5 Peel_Sky_Ground] [0.5 Peel_Sky_Horizon]

@@ -33,7 +33,9 @@
 // includes the frame that clock selects and declares NAME.inc's names for
 // it. `#include Peel_Inc("NAME")` is "NAME.inc", or "frames.inc" when
 // Peel_Animate is declared (make NAME.mp4 passes Declare=Peel_Animate=1),
-// so one .pov renders the still and the animation.
+// so one .pov renders the still and the animation; with Peel_Draft = 1
+// declared (tools/render.sh -q draft) "NAME_draft.inc", where the
+// simulation wrote one: the same names, lighter curls, parsed faster.
 #ifndef (Peel_Inc_Temp)
 #declare Peel_Inc_Temp = version;
 #version 3.7;
@@ -646,7 +648,16 @@
 #end
 
 #macro Peel_Inc(Name)
-  #ifdef (Peel_Animate) "frames.inc" #else concat(Name, ".inc") #end
+  #ifdef (Peel_Animate) "frames.inc"
+  // a draft (tools/render.sh -q draft): NAME_draft.inc, its lighter curls,
+  // when the simulation wrote one
+  #elseif (Peel_Draft_File(Name)) concat(Name, "_draft.inc")
+  #else concat(Name, ".inc") #end
+#end
+#macro Peel_Draft_File(Name)
+  #local Peel_D = 0;
+  #ifdef (Peel_Draft) #if (Peel_Draft) #local Peel_D = file_exists(concat(Name, "_draft.inc")); #end #end
+  Peel_D
 #end
 
 #macro Peel_Index(Names, Name)

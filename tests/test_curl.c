@@ -285,3 +285,70 @@ Test(curl, a_short_peel_rises_no_steeper_than_45_degrees, .init = hand_setup, .f
      * and the sheet starts a station in from them) */
     cr_expect_gt(top, 0.001, "the short peel still curls (%g high)", top);
 }
+
+static int cmp_xyz(const void *x, const void *y)
+{
+    const double *a = x, *b = y;
+    for (int k = 0; k < 3; k++)
+        if (a[k] != b[k])
+            return a[k] < b[k] ? -1 : 1;
+    return 0;
+}
+
+Test(curl, a_drafts_curls_are_fewer_faces_over_the_curls_own_vertices_painted_side_up)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.5; height = 0.5; cell_size = 0.01; seed = 2; "
+             "paint = { adhesion = 0.7; }; sim = { max_cracks = 20; }; });",
+             &r);
+    const PeelSurfaceDef *d = &r.def;
+    Gather g, dr;
+    memset(&g, 0, sizeof g);
+    memset(&dr, 0, sizeof dr);
+    PeelError err = {{0}};
+    long long faces = -1;
+    cr_assert_eq(peel_curl_stream_draft(&r.snap, &d->curl, gather, &g, gather, &dr, &faces, &err), 0, "%s", err.msg);
+    /* the curls themselves as without a draft */
+    cr_assert_eq(faces, g.all.nf);
+    cr_expect_gt(dr.all.nf, 0);
+    cr_expect_lt(dr.all.nf * 4, g.all.nf, "%d draft faces of %d", dr.all.nf, g.all.nf);
+    cr_expect_eq(dr.chunks, g.chunks, "a draft chunk with every chunk");
+    /* every draft vertex is one of the curls' (on them, not a new shape) */
+    double *sorted = malloc(sizeof *sorted * 3 * (size_t)g.all.nv);
+    cr_assert(sorted);
+    memcpy(sorted, g.all.v, sizeof *sorted * 3 * (size_t)g.all.nv);
+    qsort(sorted, (size_t)g.all.nv, 3 * sizeof *sorted, cmp_xyz);
+    int off = 0;
+    for (int i = 0; i < dr.all.nv; i++)
+        off += !bsearch(&dr.all.v[3 * (size_t)i], sorted, (size_t)g.all.nv, 3 * sizeof *sorted, cmp_xyz);
+    cr_expect_eq(off, 0, "%d of %d draft vertices are not the curls'", off, dr.all.nv);
+    /* POV-Ray's flat-triangle normal (P3 - P1) x (P2 - P1) on the
+     * painted side, the one the vertices' unit normals take */
+    PeelMap map = peel_map_plane();
+    int wrong = 0, seen = 0;
+    for (int f = 0; f < dr.all.nf; f++) {
+        double p[3][3], nrm[3] = {0, 0, 0}, a[3], b[3], pov[3];
+        for (int k = 0; k < 3; k++) {
+            int vi = dr.all.f[3 * f + k];
+            double n3[3];
+            cr_assert(vi >= 0 && vi < dr.all.nv);
+            peel_map_point(&map, &dr.all.v[3 * vi], p[k]);
+            peel_map_normal(&map, &dr.all.v[3 * vi], &dr.all.n[3 * vi], n3);
+            for (int q = 0; q < 3; q++)
+                nrm[q] += n3[q];
+        }
+        peel_v3_sub(p[2], p[0], a);
+        peel_v3_sub(p[1], p[0], b);
+        peel_v3_cross(a, b, pov);
+        if (sqrt(pov[0] * pov[0] + pov[1] * pov[1] + pov[2] * pov[2]) < 1e-14)
+            continue;
+        seen++;
+        wrong += pov[0] * nrm[0] + pov[1] * nrm[1] + pov[2] * nrm[2] < 0;
+    }
+    cr_expect_gt(seen, 0);
+    cr_expect_eq(wrong, 0, "%d of %d draft faces would show the underside on top", wrong, seen);
+    free(sorted);
+    peel_mesh_free(&g.all);
+    peel_mesh_free(&dr.all);
+    run_free(&r);
+}

@@ -5,7 +5,9 @@
 #
 #   render.sh [options] SCENE.pov OUT.png
 #     -W N, -H N     the size in pixels (default 800 x 600)
-#     -q draft       no anti-aliasing, both threads in one process
+#     -q draft       no anti-aliasing, both threads in one process, the
+#                    simulation's lighter curls (Peel_Draft = 1 declared:
+#                    peel.inc's Peel_Inc reads NAME_draft.inc), 8 bits
 #     -q final       anti-aliased (the default: +A0.1 +AM2 +R2)
 #     -L DIR         a folder for POV-Ray's library path (repeatable: the
 #                    simulation's output folder, your own includes)
@@ -50,8 +52,10 @@
 # draft of it (-q draft) is one process of one thread: two threads'
 # radiosity differs from run to run; but a draft of a scene whose
 # radiosity is povray/daylight.inc's is rendered without it
-# (Peel_Radiosity = 0 is declared: the sky a shadowless fill), on both
-# threads, for a quick look.
+# (Peel_Radiosity = 0 is declared: the sky a shadowless fill) and with the
+# sun one light (Peel_Sun_Samples = 1), on both threads, for a quick look.
+# A draft of one band is written by POV-Ray in 8 bits and its dated
+# chunks cut out here (png_undated), without oiiotool's start-up.
 set -eu
 me=$(basename "$0")
 usage() { echo "usage: $me [-W N] [-H N] [-q draft|final] [-L DIR]... [-I FILE] [-D NAME=VALUE]... [-l LOG] [-s FILE] SCENE.pov OUT.png" >&2; exit 2; }
@@ -101,13 +105,17 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 # POV-Ray's arguments as the positional parameters (folder names may hold
 # spaces; the lists above are one item a line)
-set -- "+I$POV" "+W$W" "+H$H" +FN16
+set -- "+I$POV" "+W$W" "+H$H"
+[ "$Q" = draft ] || set -- "$@" +FN16
 # final: adaptive anti-aliasing at threshold 0.1 to depth 2 (at most 5 x 5
 # samples a pixel where its corners differ); depth 3 took the door's trace
 # 1.6 x as long (2.1 samples a pixel against 0.9) for edges that do not
 # look smoother (docs/performance.md). The films (the Makefile's POVQ,
 # tools/film.sh) use the same, so a frame looks like the still.
-if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2; else set -- "$@" +Q9 +A0.1 +AM2 +R2 +WT1; fi
+# draft: 8 bits straight from POV-Ray (its date chunks cut out below,
+# without a converter's start-up), and NAME.inc's lighter curls
+# (Peel_Draft: NAME_curls_draft.inc, docs/simulator.md)
+if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2 +FN8 Declare=Peel_Draft=1; else set -- "$@" +Q9 +A0.1 +AM2 +R2 +WT1; fi
 # the installed peel.inc and materials, when this is the installed copy
 [ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
 IFS=$nl
@@ -136,7 +144,8 @@ rad_scan "$POV" 0 && RAD=1
 # 0: the sky a shadowless fill), so both threads work and runs repeat
 if [ "$Q" = draft ] && [ -n "$RAD" ] && [ "$(basename "$RAD_FILE")" = daylight.inc ]; then
   RAD=
-  set -- "$@" Declare=Peel_Radiosity=0
+  # and the sun one light, not an area light's four to nine shadow rays
+  set -- "$@" Declare=Peel_Radiosity=0 Declare=Peel_Sun_Samples=1
 fi
 case $work in *'"'*|*\\*) RAD= ;; esac   # (a name POV-Ray could not read)
 
@@ -145,6 +154,23 @@ band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
   f=$1 l=$2 o=$3 g=$4
   shift 4
   exec povray -D +SR"$f" +ER"$l" +O"$o" "$@" > "$g" 2>&1
+}
+# A PNG of POV-Ray's without its dated chunks (tIME, its tEXt "Render
+# Date", and the others it writes before its pixels), as the final's
+# rewrite leaves it: the signature and IHDR, then the rest from the first
+# IDAT on. 1 when the file is not laid out so (oiiotool then).
+png_undated() { # in out
+  at=$(od -A n -t u1 -N 4096 "$1" | awk '
+    { for (i = 1; i <= NF; i++) b[n++] = $i }
+    END {
+      # the signature, then chunks: a 4-byte length, a 4-byte type
+      if (n < 33 || b[12] != 73 || b[13] != 72 || b[14] != 68 || b[15] != 82) exit 1
+      for (p = 8; p + 8 <= n; p += 12 + len) {
+        len = ((b[p] * 256 + b[p + 1]) * 256 + b[p + 2]) * 256 + b[p + 3]
+        if (b[p + 4] == 73 && b[p + 5] == 68 && b[p + 6] == 65 && b[p + 7] == 84) { print p; exit 0 }
+      }
+      exit 1 }') || return 1
+  { head -c 33 "$1" && tail -c +$((at + 1)) "$1"; } > "$2"
 }
 # where the whole logs are kept when POV-Ray fails: -l's file, else a new one
 kept_log() { if [ -n "$LOG" ]; then echo "$LOG"; else mktemp "${TMPDIR:-/tmp}/peel-render.XXXXXX.log" 2>/dev/null || true; fi; }
@@ -201,7 +227,9 @@ fi
 povlog_warn "$me" "$work"/log.*
 # the first band's rows pasted over the second's (rows POV-Ray did not
 # render are black, or hold its radiosity pretrace's mosaic)
-if [ -n "$b" ]; then
+if [ "$Q" = draft ] && [ -z "$b" ] && png_undated "$work/a.png" "$work/out.png"; then
+  :
+elif [ -n "$b" ]; then
   oiiotool "$work/a.png" --cut "${W}x${half}+0+0" "$work/b.png" --paste +0+0 --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"
 else
   oiiotool "$work/a.png" --eraseattrib ".*" --nosoftwareattrib -d uint8 -o "$work/out.png"

@@ -260,7 +260,7 @@ static void row_vertices(PeelMesh *m, int v0, int nc, double *ang, const Row *w,
 
 /* Triangle tri, its painted side towards up: a face, its normal added to
  * its vertices' (none where a strip tapers to nothing). */
-static void strip_face(PeelMesh *m, int tri[3], const double up[3])
+static void strip_face(PeelMesh *m, int tri[3], const double up[3], int add_normals)
 {
     double e1[3], e2[3], fn[3];
     peel_v3_sub(&m->v[3 * (size_t)tri[1]], &m->v[3 * (size_t)tri[0]], e1);
@@ -286,6 +286,8 @@ static void strip_face(PeelMesh *m, int tri[3], const double up[3])
     static const int order[3] = {0, 2, 1};
     for (int q = 0; q < 3; q++) {
         f[q] = tri[order[q]];
+        if (!add_normals)
+            continue;
         double *nn = &m->n[3 * (size_t)tri[q]];
         nn[0] += fn[0];
         nn[1] += fn[1];
@@ -312,7 +314,7 @@ static void strip_faces(PeelMesh *m, const Row *rows, int nr, int nc, int base, 
             double an = ang[r * (nc - 1) + j];
             double up[3] = {w->n.x * sin(an), w->n.y * sin(an), cos(an)};
             for (int t = 0; t < 2; t++)
-                strip_face(m, tri[t], up);
+                strip_face(m, tri[t], up, 1);
         }
     }
 }
@@ -334,8 +336,59 @@ static void unit_normals(PeelMesh *m, int base)
     }
 }
 
-/* Emits one quad strip over rows[0..nr), and its rim. */
-static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *def, double width,
+/* The draft's copy (curl.h) of the strip of nr rows of nc vertices from
+ * base on in m, into d: the rows PEEL_CURL_DRAFT_ROWS x max_poly apart
+ * along the crack (the first and the last kept), every other column (the
+ * last kept), their vertices, unit normals and uvs the strip's own, each
+ * face's painted side the one its vertices' normals take; and its rim. */
+static int draft_strip(PeelMesh *d, const PeelMesh *m, int base, const Row *rows, int nr, int nc,
+                       const PeelCurlDef *def)
+{
+    int *kr = malloc(sizeof *kr * (size_t)nr), *kc = malloc(sizeof *kc * (size_t)nc), dr = 0, dc = 0;
+    if (!kr || !kc) {
+        free(kr), free(kc);
+        return -1;
+    }
+    double step = PEEL_CURL_DRAFT_ROWS * def->max_poly;
+    for (int r = 0; r < nr; r++)
+        if (r == 0 || r == nr - 1 || fabs(rows[r].s - rows[kr[dr - 1]].s) >= step)
+            kr[dr++] = r;
+    for (int j = 0; j < nc; j += 2)
+        kc[dc++] = j;
+    if (kc[dc - 1] != nc - 1)
+        kc[dc++] = nc - 1;
+    int rc = reserve(d, dr * dc, 2 * (dr - 1) * (dc - 1));
+    int b = d->nv;
+    for (int r = 0; !rc && r < dr; r++)
+        for (int j = 0; j < dc; j++) {
+            size_t from = (size_t)base + (size_t)kr[r] * nc + kc[j], to = (size_t)b + (size_t)r * dc + j;
+            memcpy(&d->v[3 * to], &m->v[3 * from], 3 * sizeof *d->v);
+            memcpy(&d->n[3 * to], &m->n[3 * from], 3 * sizeof *d->n);
+            memcpy(&d->uv[2 * to], &m->uv[2 * from], 2 * sizeof *d->uv);
+        }
+    if (!rc)
+        d->nv += dr * dc;
+    for (int r = 0; !rc && r + 1 < dr; r++)
+        for (int j = 0; j + 1 < dc; j++) {
+            int a = b + r * dc + j, q = a + dc, c = q + 1, e = a + 1;
+            int tri[2][3] = {{a, q, c}, {a, c, e}};
+            for (int t = 0; t < 2; t++) {
+                double up[3] = {0, 0, 0};
+                for (int k = 0; k < 3; k++)
+                    for (int x = 0; x < 3; x++)
+                        up[x] += d->n[3 * (size_t)tri[t][k] + x];
+                strip_face(d, tri[t], up, 0);
+            }
+        }
+    free(kr), free(kc);
+    if (rc)
+        return -1;
+    return def->thickness > 0 ? emit_rim(d, b, dr, dc, def->thickness) : 0;
+}
+
+/* Emits one quad strip over rows[0..nr), and its rim; and the draft's
+ * copy of it into draft (not NULL). */
+static int emit_strip(PeelMesh *m, PeelMesh *draft, const Row *rows, int nr, const PeelCurlDef *def, double width,
                       double height)
 {
     double wmax = 0;
@@ -354,6 +407,8 @@ static int emit_strip(PeelMesh *m, const Row *rows, int nr, const PeelCurlDef *d
     strip_faces(m, rows, nr, nc, base, ang);
     free(ang);
     unit_normals(m, base);
+    if (draft && draft_strip(draft, m, base, rows, nr, nc, def))
+        return -1;
     return def->thickness > 0 ? emit_rim(m, base, nr, nc, def->thickness) : 0;
 }
 
@@ -364,6 +419,9 @@ typedef struct {
     PeelError *err;
     int failed;
     long long faces;  /* handed over so far */
+    PeelMeshSink draft_fn; /* the draft's copy, or NULL */
+    void *draft_ctx;
+    PeelMesh *draft;  /* its chunk */
 } Sink;
 
 /* A chunk past this many vertices goes to the sink between two strips, so
@@ -379,6 +437,13 @@ static int hand_over(PeelMesh *m, Sink *sink, int min_vertices)
         return sink->failed = 1, -1;
     sink->faces += m->nf;
     m->nv = m->nf = 0;
+    /* the draft's copy with it, so the two files' curls come in one order */
+    PeelMesh *d = sink->draft;
+    if (d && d->nv > 0) {
+        if (sink->draft_fn(sink->draft_ctx, d, sink->err))
+            return sink->failed = 1, -1;
+        d->nv = d->nf = 0;
+    }
     return 0;
 }
 
@@ -640,7 +705,7 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
             double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
             (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
         }
-        if (b - a >= 2 && emit_strip(m, *rows + a, b - a, def, width, height))
+        if (b - a >= 2 && emit_strip(m, sink->draft, *rows + a, b - a, def, width, height))
             return -1;
         if (hand_over(m, sink, CHUNK_VERTICES))
             return -1;
@@ -651,13 +716,12 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
 
 /* Builds into mesh; with a sink, hands mesh over after every crack and
  * empties it. */
-static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelMeshSink sink,
-                 void *ctx, long long *faces, PeelError *err)
+static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, Sink sk, long long *faces,
+                 PeelError *err)
 {
     memset(mesh, 0, sizeof *mesh);
     Row *rows = NULL;
     double *tv = NULL; /* a gap's rows */
-    Sink sk = {sink, ctx, err, 0, 0};
     int cap = 0, tcap = 0, rc = 0;
     for (int i = 0; i < snap->net.n && !rc; i++) {
         const PeelCrack *c = &snap->net.cracks[i];
@@ -694,17 +758,25 @@ static int build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mes
 int peel_curl_build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelError *err)
 {
     long long faces;
-    int rc = build(snap, def, mesh, NULL, NULL, &faces, err);
+    int rc = build(snap, def, mesh, (Sink){NULL, NULL, err, 0, 0, NULL, NULL, NULL}, &faces, err);
     if (rc)
         peel_mesh_free(mesh);
+    return rc;
+}
+
+int peel_curl_stream_draft(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMeshSink sink, void *ctx,
+                           PeelMeshSink draft, void *draft_ctx, long long *faces, PeelError *err)
+{
+    PeelMesh chunk, dchunk = {0};
+    int rc = build(snap, def, &chunk, (Sink){sink, ctx, err, 0, 0, draft, draft_ctx, draft ? &dchunk : NULL}, faces,
+                   err);
+    peel_mesh_free(&chunk);
+    peel_mesh_free(&dchunk);
     return rc;
 }
 
 int peel_curl_stream(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMeshSink sink, void *ctx,
                      long long *faces, PeelError *err)
 {
-    PeelMesh chunk;
-    int rc = build(snap, def, &chunk, sink, ctx, faces, err);
-    peel_mesh_free(&chunk);
-    return rc;
+    return peel_curl_stream_draft(snap, def, sink, ctx, NULL, NULL, faces, err);
 }

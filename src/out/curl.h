@@ -14,6 +14,17 @@
  * phi = theta / (1 + 2 + ... + S), so the last section reaches theta. */
 double peel_curl_section_angle(double theta, int sections, int i);
 
+/* A draft's curls (tools/render.sh -q draft: NAME_draft.inc): the same
+ * strips, their rows this many curl.max_poly apart along the crack, every
+ * other column across: the vertices the curls' own (an eighth of their
+ * triangles or fewer, parsed as much faster). */
+#define PEEL_CURL_DRAFT_ROWS 3
+
+/* peel_curl_stream, and with draft (not NULL) every chunk's draft copy
+ * (above) to draft, after the chunk. */
+int peel_curl_stream_draft(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMeshSink sink, void *ctx,
+                           PeelMeshSink draft, void *draft_ctx, long long *faces, PeelError *err);
+
 /* All of a snapshot's curls in one mesh (for tests and small uses). */
 int peel_curl_build(const PeelSnapshot *snap, const PeelCurlDef *def, PeelMesh *mesh, PeelError *err);
 

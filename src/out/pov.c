@@ -13,19 +13,26 @@ static const char *prefix_of(const PeelPovScene *ps)
     return ps->prefix ? ps->prefix : ps->scene->name;
 }
 
-static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn)
+static void pov_begin(PeelWriter *w, const PeelScene *scene, const char *sn, int draft)
 {
     peel_writer_printf(w,
                        "// Written by peel %s from scene '%s'. Do not edit: run peel again.\n"
-                       "// Include povray/peel.inc first; put this folder on the library path (+L).\n"
-                       "#declare %s_Surfaces = %d;\n",
-                       PEEL_VERSION, scene->name, sn, scene->n_surfaces);
+                       "// Include povray/peel.inc first; put this folder on the library path (+L).\n",
+                       PEEL_VERSION, scene->name);
+    if (draft)
+        peel_writer_printf(w,
+                           "// A draft's %s.inc (peel.inc's Peel_Inc with Peel_Draft declared): the same\n"
+                           "// names, the curls lighter (rows %d curl.max_poly apart, half the columns).\n",
+                           scene->name, PEEL_CURL_DRAFT_ROWS);
+    peel_writer_printf(w, "#declare %s_Surfaces = %d;\n", sn, scene->n_surfaces);
     /* a scene not in metres says so, for peel.inc (Peel_Unit) */
     if (scene->unit.metres != 1)
         peel_writer_printf(w,
                            "#declare %s_Unit = %.10g; // its lengths are in %s: metres per unit\n"
                            "#ifdef (Peel_Unit) #if (Peel_Unit != %s_Unit) #warning \"%s is in %s: declare Peel_Unit = %.10g before peel.inc\" #end #end\n",
                            sn, scene->unit.metres, scene->unit.name, sn, sn, scene->unit.name, scene->unit.metres);
+    if (draft)
+        return;
     peel_writer_printf(w,
                        "// The curls' mesh2 are in %s_curls.inc, parsed here unless Peel_No_Curls\n"
                        "// is declared (then every surface is flat paint and its mask).\n"
@@ -68,8 +75,25 @@ int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store,
     return 0;
 }
 
+int peel_pov_curls_open_draft(PeelPovCurls *c, PeelScratch *store, PeelError *err)
+{
+    if (!(c->draft = malloc(sizeof *c->draft))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    if (peel_pov_curls_open(c->draft, &c->map, store, err)) {
+        free(c->draft);
+        c->draft = NULL;
+        return -1;
+    }
+    c->draft->unit = c->unit;
+    return 0;
+}
+
 void peel_pov_curls_settle(PeelPovCurls *c)
 {
+    if (c->draft)
+        peel_pov_curls_settle(c->draft);
     for (int k = 0; k < 4; k++)
         if (c->part[k])
             peel_writer_settle(c->part[k]);
@@ -79,6 +103,11 @@ void peel_pov_curls_settle(PeelPovCurls *c)
 
 void peel_pov_curls_close(PeelPovCurls *c)
 {
+    if (c->draft) {
+        peel_pov_curls_close(c->draft);
+        free(c->draft);
+        c->draft = NULL;
+    }
     for (int k = 0; k < 4; k++) {
         if (c->part[k])
             peel_writer_discard(c->part[k]);
@@ -482,22 +511,42 @@ static void pov_arrays(PeelWriter *w, const PeelPovScene *ps)
     peel_writer_puts(w, "  #end\n#end\n");
 }
 
-int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err)
+/* Surface i's curls in a draft: their draft where it has faces, else
+ * themselves (so a surface with curls has them in both files). */
+static PeelPovCurls *draft_of(const PeelPovScene *ps, int i)
 {
-    const PeelPovScene *ps = pov;
+    PeelPovCurls *c = &ps->curls[i];
+    return c->draft && c->draft->nf > 0 ? c->draft : c;
+}
+
+/* NAME.inc, or (draft) NAME_draft.inc with the draft curls in it. */
+static int pov_write(PeelWriter *w, const PeelPovScene *ps, int draft, PeelError *err)
+{
     const PeelScene *scene = ps->scene;
     const char *sn = prefix_of(ps);
-    pov_begin(w, scene, sn);
+    pov_begin(w, scene, sn, draft);
+    if (draft) {
+        peel_writer_printf(w, "#ifdef (Peel_No_Curls) #declare %s_Curls_Loaded = 0; #else #declare %s_Curls_Loaded = 1;\n",
+                           sn, sn);
+        for (int i = 0; i < scene->n_surfaces; i++)
+            if (pov_surface_curls(w, sn, &scene->surfaces[i], draft_of(ps, i), err))
+                return -1;
+        peel_writer_puts(w, "#end\n");
+    }
     for (int i = 0; i < scene->n_surfaces; i++) {
         char mask[512];
         peel_output_path(mask, sizeof mask, NULL, sn, scene->surfaces[i].name, "mask");
-        pov_surface(w, sn, &scene->surfaces[i], mask, &ps->curls[i]);
+        pov_surface(w, sn, &scene->surfaces[i], mask, draft ? draft_of(ps, i) : &ps->curls[i]);
         if (pov_surface_flakes(w, sn, scene->surfaces[i].name, &ps->curls[i], err))
             return -1;
     }
     pov_arrays(w, ps);
     return 0;
 }
+
+int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err) { return pov_write(w, pov, 0, err); }
+
+int peel_pov_write_draft(PeelWriter *w, const void *pov, PeelError *err) { return pov_write(w, pov, 1, err); }
 
 int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err)
 {

@@ -30,11 +30,16 @@ typedef struct PeelPovCurls {
     PeelUnit unit; /* of the lengths written (metres unless set after open) */
     PeelWriter *flakes; /* the pieces' mesh2 body, when paint broke off */
     long long flake_n, flake_nf;
+    struct PeelPovCurls *draft; /* the draft's curls (curl.h), or NULL */
 } PeelPovCurls;
 
 /* The text goes to scratch writers of store (writer.h: in memory within
  * its budget, then in its one file in the output folder). */
 int peel_pov_curls_open(PeelPovCurls *c, const PeelMap *map, PeelScratch *store, PeelError *err);
+/* c's draft curls (c->draft: the same map and unit), a sink of their own
+ * (peel_pov_curls_add of c->draft) for peel_curl_stream_draft; settled
+ * and closed with c. */
+int peel_pov_curls_open_draft(PeelPovCurls *c, PeelScratch *store, PeelError *err);
 /* The surface's curls are complete: their writers hold only their text. */
 void peel_pov_curls_settle(PeelPovCurls *c);
 /* A PeelMeshSink (curl.h): maps one chunk to 3D with the map and appends
@@ -65,6 +70,11 @@ int peel_pov_write(PeelWriter *w, const void *pov, PeelError *err);
 /* The same for PREFIX_curls.inc: every surface's curl mesh2. -1 when the
  * curls cannot be stored or copied. */
 int peel_pov_write_curls(PeelWriter *w, const void *pov, PeelError *err);
+/* NAME_draft.inc: NAME.inc's names, with the draft curls (each surface's
+ * curls' draft where it has one with faces, else its curls) in it, for
+ * peel.inc's Peel_Inc when Peel_Draft is declared (tools/render.sh -q
+ * draft). */
+int peel_pov_write_draft(PeelWriter *w, const void *pov, PeelError *err);
 /* SN_Object(I, PaintT, BaseT, UnderT), the macro of a scene of planes
  * that makes surface I's object from SN's arrays, each line after indent
  * (frames.inc declares it again for a frame: pov_frames.h). */

@@ -382,8 +382,10 @@ static int stream_reports(PeelRun *r, int i)
 static int run_mask_band(PeelRun *r, int f, int i, int b, int nb);
 
 /* Surface i's curls, from its snapshot, into the .inc's scratch parts and
- * (exports, of the final state) the height raster and the OBJ. */
-static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
+ * (exports, of the final state) the height raster and the OBJ; and (last,
+ * the round whose NAME.inc goes into the output folder) their draft's
+ * for NAME_draft.inc. */
+static int build_curls(PeelRun *r, int i, int ex, int last, PeelError *err)
 {
     const PeelSurfaceDef *def = &r->def.scene->surfaces[i];
     PeelSurfaceResult *res = &r->res[i];
@@ -393,6 +395,8 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
     if (peel_pov_curls_open(&r->curls[i], &map, r->scratch, err))
         return -1;
     r->curls[i].unit = def->unit;
+    if (last && peel_pov_curls_open_draft(&r->curls[i], r->scratch, err))
+        return -1;
     if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE)) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
@@ -405,7 +409,8 @@ static int build_curls(PeelRun *r, int i, int ex, PeelError *err)
             return -1;
         sink.obj = &obj;
     }
-    int rc = peel_curl_stream(&res->snap, &def->curl, add_curls, &sink, &res->polygons, err);
+    int rc = peel_curl_stream_draft(&res->snap, &def->curl, add_curls, &sink, last ? peel_pov_curls_add : NULL,
+                                    r->curls[i].draft, &res->polygons, err);
     /* the pieces that broke off, on a ground in front of a flat surface
      * (a shape's or a tiled surface's have nowhere to fall: none) */
     if (!rc && res->snap.flakes.n > 0 && def->shape == PEEL_SHAPE_PLANE && !def->wrap[0] && !def->wrap[1]) {
@@ -475,7 +480,7 @@ static int run_surface(PeelRun *r, int f, int i)
     res->cracks = res->snap.net.n;
     res->merged_segments = res->snap.merged.segments;
     res->loose_area = peel_network_loose_area(&res->snap.net);
-    if (build_curls(r, i, last ? r->def.exports : 0, err))
+    if (build_curls(r, i, last ? r->def.exports : 0, last, err))
         return -1;
     /* complete: the curls' writers keep only their text */
     peel_pov_curls_settle(&r->curls[i]);
@@ -561,6 +566,12 @@ static int run_file(PeelRun *r, int f, int k)
         if (k == 0) {
             peel_output_path(path, sizeof path, d, prefix, NULL, "_curls.inc");
             if (write_output(r, path, peel_pov_write_curls, ctx, &r->file_err[k]))
+                return -1;
+        }
+        /* and, in the output folder, the draft's NAME_draft.inc */
+        if (k == 0 && (copy || r->def.frames == 0)) {
+            peel_output_path(path, sizeof path, d, scene->name, NULL, "_draft.inc");
+            if (write_output(r, path, peel_pov_write_draft, ctx, &r->file_err[k]))
                 return -1;
         }
     }

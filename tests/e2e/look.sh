@@ -59,6 +59,32 @@ look_daylight_draft() {
   sh tools/render.sh -W 80 -H 60 -D Peel_Radiosity=0 -q draft -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/dr0.png" >/dev/null
   same "$T/dr1.png" "$T/dr0.png"
 }
+# a draft reads NAME_draft.inc (its lighter curls) where the simulation
+# wrote one, NAME.inc where not; 8 bits, without POV-Ray's dated chunks
+look_draft_file() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  cp -r "$(fixture_scene door)" "$T/dd"
+  d() { sh tools/render.sh -W 160 -H 120 -q draft -L povray -L "$T/dd" -I "$T/none.inc" "$@"; }
+  d -l "$T/dd1.log" povray/door.pov "$T/dd1.png" >/dev/null
+  lacks -aF "$T/dd1.png" 'tIME'
+  lacks -aF "$T/dd1.png" 'Render Date'
+  oiiotool --info "$T/dd1.png" >"$T/dd1.info"
+  has "$T/dd1.info" '160 x  120, 3 channel, uint8 png'
+  # the curls show: without them the picture differs
+  d -D Peel_No_Curls=1 povray/door.pov "$T/dd0.png" >/dev/null
+  differ "$T/dd1.png" "$T/dd0.png"
+  # the draft file is the one parsed
+  cp "$T/dd/door_draft.inc" "$T/door_draft.keep"
+  printf '#error "the draft file was read"\n' >"$T/dd/door_draft.inc"
+  not d povray/door.pov "$T/ddx.png" 2>"$T/ddx.err"
+  has "$T/ddx.err" 'the draft file was read'
+  # without it, NAME.inc: as a render that does not ask for the draft's
+  rm "$T/dd/door_draft.inc"
+  d povray/door.pov "$T/ddn.png" >/dev/null
+  d -D Peel_Draft=0 povray/door.pov "$T/ddf.png" >/dev/null
+  same "$T/ddn.png" "$T/ddf.png"
+}
 # peel.inc's Peel_Crevice and Peel_Lips: only the cracks and their lips darken
 look_crevices_only_cracks() {
   require povray
@@ -451,6 +477,7 @@ check "daylight: render.sh renders a radiosity scene (door.pov) to the same byte
 check "daylight: a band that fails while the radiosity pass runs ends the render at once (no writer left waiting on its pipe)" look_daylight_band_fails
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity out, on two threads, the same bytes twice" look_daylight_draft
+check "a draft (render.sh -q draft) parses NAME_draft.inc where there is one, NAME.inc where not; its curls show; 8 bits, no date in the file" look_draft_file
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder

@@ -157,6 +157,9 @@ make_figures_twice() {
   make -s -j2 -C "$p" figures WIDTH=64 HEIGHT=48 QUALITY=draft >/dev/null 2>&1
   for f in "$T/figs1/"*.png; do
     same "$f" "$p/$(basename "$f")"
+    # a picture, not one colour (a draft that lost its scene renders blank)
+    oiiotool --stats "$f" >"$T/figs1.stats"
+    has "$T/figs1.stats" 'Constant: No'
   done
 }
 check "reading the Makefile writes nothing (make -n door.png leaves no file)" make_n_writes_nothing
@@ -173,4 +176,4 @@ check "AGE= simulates its own folder; a bad AGE is refused" make_age
 check "make door_aging.png: a strip of five frames" make_aging_strip
 check "make door.mp4 FRAMES=3: a video, the same bytes twice" make_video_twice
 check "an interrupted make door.mp4 leaves no video and no frames behind" make_interrupted_video
-check "make -j2 figures twice: the same pictures" make_figures_twice
+check "make -j2 figures twice, drafts: the same pictures, none of one colour" make_figures_twice

@@ -21,8 +21,32 @@ outputs_all_or_none() {
   mkdir -p "$T/aon/stats.json"
   exits 1 "$PEEL" tests/scenes/tiny.scene --out "$T/aon" --quiet --seed 5 2>"$T/err"
   has "$T/err" 'a folder is in the way'
-  same_files "$T/aon" "$T/aon.before" tiny.inc tiny_curls.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png
+  same_files "$T/aon" "$T/aon.before" tiny.inc tiny_curls.inc tiny_draft.inc cracks.json cracks.svg tiny_a_mask.png tiny_b_mask.png
   no_temporaries "$T/aon"
+}
+# the names a .inc declares, one a line
+inc_names() { # scene-name file...
+  _n=$1
+  shift
+  grep -ho "#\(declare\|macro\) ${_n}_[A-Za-z0-9_]*" "$@" | awk '{print $2}' | LC_ALL=C sort -u
+}
+# the curl triangles a .inc's head lines count ("curls in N triangles")
+inc_triangles() { sed -n 's/^\/\/ surface .*curls in \([0-9]*\) triangles$/\1/p' "$1" | awk '{n += $1} END {print n + 0}'; }
+outputs_draft_inc() {
+  simulate "$T/dft" tests/scenes/tiny.scene
+  inc_names tiny "$T/dft/tiny.inc" "$T/dft/tiny_curls.inc" >"$T/dft.names"
+  inc_names tiny "$T/dft/tiny_draft.inc" >"$T/dft.draft"
+  same "$T/dft.names" "$T/dft.draft"
+  has "$T/dft/tiny_draft.inc" '^#ifdef (Peel_No_Curls) #declare tiny_Curls_Loaded = 0;'
+  lacks "$T/dft/tiny_draft.inc" '#include'
+  full=$(inc_triangles "$T/dft/tiny_curls.inc") draft=$(inc_triangles "$T/dft/tiny_draft.inc")
+  num "$draft" '>' 0
+  num "$((draft * 4))" '<' "$full"
+  # --frames: the output folder's NAME.inc (the last frame's) has it, no frame's folder
+  simulate "$T/dff" tests/scenes/tiny.scene --frames 2
+  nonempty "$T/dff/tiny_draft.inc"
+  if ls "$T/dff/frames/"*/*draft* 2>/dev/null >&3; then fail "a frame's folder has a draft (above)"; fi
+  same "$T/dff/tiny_draft.inc" "$T/dft/tiny_draft.inc"
 }
 outputs_failed_write_named() {
   exits 1 limited_write tests/scenes/tiny.scene --out "$T/fsz" --quiet 2>"$T/err"
@@ -63,6 +87,7 @@ outputs_stale_temporaries() {
 }
 check "a symbolic link planted at a temporary name is not followed" outputs_link_not_followed
 check "all outputs or none: a folder in one output's place fails the run and the others stay the old ones" outputs_all_or_none
+check "NAME_draft.inc: NAME.inc's names, its curls in it and a quarter of the triangles or fewer; with --frames in the output folder only" outputs_draft_inc
 check "a write that fails names the output, never its temporary" outputs_failed_write_named
 check "a run that fails removes the output folders it made (and only those)" outputs_failed_run_removes_folders
 check "names with control characters are shown escaped, on one line" outputs_control_characters
