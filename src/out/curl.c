@@ -41,7 +41,6 @@ typedef struct {
     double roll;      /* the whole roll's length at curl.theta (radius theta / kn) */
 } Row;
 
-
 /* Points across a strip at most wmax wide: S sections, each cut into
  * pieces no wider than max_poly. */
 static int strip_columns(double wmax, const PeelCurlDef *def)
@@ -49,7 +48,6 @@ static int strip_columns(double wmax, const PeelCurlDef *def)
     int per = (int)ceil(wmax / def->sections / def->max_poly);
     return def->sections * (per < 1 ? 1 : per) + 1;
 }
-
 
 /* x clipped to [0, size]: a peel stops at the surface's border (a
  * wrapped axis has none: its size is given as 0). */
@@ -195,7 +193,6 @@ static void row_vertices(PeelMesh *m, int v0, int nc, double *ang, const Row *w,
     }
 }
 
-
 /* The faces between the nr rows of nc vertices from base on. */
 static void strip_faces(PeelMesh *m, const Row *rows, int nr, int nc, int base, const double *ang)
 {
@@ -236,7 +233,6 @@ static void unit_normals(PeelMesh *m, int base)
         }
     }
 }
-
 
 /* The draft's copy of the strip of nr rows of nc vertices from base on
  * in m, into d (curl_mesh.h): its rows PEEL_CURL_DRAFT_ROWS x max_poly

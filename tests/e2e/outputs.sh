@@ -30,8 +30,13 @@ inc_names() { # scene-name file...
   shift
   grep -ho "#\(declare\|macro\) ${_n}_[A-Za-z0-9_]*" "$@" | awk '{print $2}' | LC_ALL=C sort -u
 }
-# the curl triangles a .inc's head lines count ("curls in N triangles")
-inc_triangles() { sed -n 's/^\/\/ surface .*curls in \([0-9]*\) triangles$/\1/p' "$1" | awk '{n += $1} END {print n + 0}'; }
+# the curl triangles of a .inc's mesh2 (the head line before each says
+# how many: "curls in N triangles")
+inc_triangles() {
+  awk 'prev ~ /^\/\/ surface .*curls in [0-9]* triangles$/ && /_Curls = mesh2/ {
+         split(prev, w, "curls in "); n += w[2] + 0 }
+       { prev = $0 } END { print n + 0 }' "$1"
+}
 outputs_draft_inc() {
   simulate "$T/dft" tests/scenes/tiny.scene
   inc_names tiny "$T/dft/tiny.inc" "$T/dft/tiny_curls.inc" >"$T/dft.names"
