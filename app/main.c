@@ -44,7 +44,8 @@ static const char usage_text[] =
     "  --threads N        threads at most (default: the processors)\n"
     "  --quiet            no progress line\n"
     "  --help, --version\n\n"
-    "writes into DIR: NAME.inc (which includes NAME_curls.inc), NAME_SURFACE_mask.png\n"
+    "writes into DIR: NAME.inc (which includes NAME_curls.inc), NAME_draft.inc (its\n"
+    "names, lighter curls in it, for a draft's render), NAME_SURFACE_mask.png\n"
     "(and NAME_SURFACE_mask_K.png for layer K >= 2 of a surface with `layers`),\n"
     "stats.json, cracks.json, cracks.svg. Exit status: 0 done (warnings say what\n"
     "is likely a mistake), 1 bad input or failure, 2 bad usage.\n";
