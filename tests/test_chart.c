@@ -951,3 +951,27 @@ Test(chart, computed_normals_are_one_across_a_seam)
     peel_chart_free(&c);
     mesh_free(&m);
 }
+
+Test(chart, the_ball_with_rough_paths_curls_do_not_cut_through_each_other)
+{
+    /* the shipped ball at rough.amplitude 3 mm: one pair crossed where a
+     * crack zigzags over an edge between two cube faces of its chart */
+    const char *sets[] = {"rough.amplitude=0.003"};
+    PeelSceneOptions o = peel_scene_options_default();
+    o.sets = sets, o.n_sets = 1;
+    PeelError err = {{0}};
+    Run r;
+    memset(&r, 0, sizeof r);
+    cr_assert_eq(peel_scene_read("scenes/ball.scene", &o, &r.scene, &err), 0, "%s", err.msg);
+    run_def(&r.scene.surfaces[0], &r);
+    Tris t = {peel_surface_map(&r.def), NULL, 0, 0}, flat = {peel_map_plane(), NULL, 0, 0};
+    long long faces;
+    cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &t, &faces, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &flat, &faces, &err), 0, "%s", err.msg);
+    long long x = crossing_pairs(&t), xf = crossing_pairs(&flat);
+    cr_expect_gt(t.n, 500);
+    cr_expect(x == 0 && xf == 0, "%lld pairs of curl triangles cross on the ball, %lld flat", x, xf);
+    free(t.p);
+    free(flat.p);
+    run_free(&r);
+}

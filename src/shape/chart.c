@@ -145,9 +145,64 @@ static void tri_metric(PeelChart *c, int t, const double du[3], const double dv[
         m[0] = 1, m[1] = 0, m[2] = 1;
 }
 
+/* A vertex, by its place on the object (its weld rep) and on the chart. */
+typedef struct {
+    int rep, i;
+    double u, v;
+} Place;
+
+static int place_cmp(const void *a, const void *b)
+{
+    const Place *x = a, *y = b;
+    if (x->rep != y->rep)
+        return (x->rep > y->rep) - (x->rep < y->rep);
+    if (x->u != y->u)
+        return (x->u > y->u) - (x->u < y->u);
+    return (x->v > y->v) - (x->v < y->v);
+}
+
+/* The vertices at one place on the object and on the chart (the twins
+ * where two parts of a layout meet edge to edge, a sphere's cube faces)
+ * get one metric, their triangles' summed with the weights vw: the
+ * metric is then continuous over the chart wherever the chart is
+ * (chart.h, vmetric). Twins across a seam (another place on the chart)
+ * keep their own: their metrics are in frames turned against each other.
+ * Returns 0, or -1 when out of memory. */
+static int weld_metric(PeelChart *c, double *vw, const int *rep)
+{
+    Place *pl = malloc(sizeof *pl * (size_t)c->nv);
+    if (!pl)
+        return -1;
+    double eps = 1e-9 * fmax(c->width, c->height);
+    for (int i = 0; i < c->nv; i++)
+        pl[i] = (Place){rep[i], i, c->uv[2 * (size_t)i], c->uv[2 * (size_t)i + 1]};
+    qsort(pl, (size_t)c->nv, sizeof *pl, place_cmp);
+    for (int a = 0, b; a < c->nv; a = b) {
+        double m[3] = {0, 0, 0}, w = 0;
+        for (b = a; b < c->nv && pl[b].rep == pl[a].rep && fabs(pl[b].u - pl[a].u) <= eps &&
+                    fabs(pl[b].v - pl[a].v) <= eps;
+             b++) {
+            for (int k = 0; k < 3; k++)
+                m[k] += c->vmetric[3 * (size_t)pl[b].i + k];
+            w += vw[pl[b].i];
+        }
+        for (int q = a; q < b; q++) {
+            double *o = &c->vmetric[3 * (size_t)pl[q].i];
+            if (w > 0)
+                o[0] = m[0] / w, o[1] = m[1] / w, o[2] = m[2] / w;
+            else
+                o[0] = 1, o[1] = 0, o[2] = 1;
+        }
+    }
+    free(pl);
+    return 0;
+}
+
 /* Per triangle: the scale, which way round its uvs run, its metric; per
- * vertex the mean scale of its triangles (vw: room for a weight each). */
-static void chart_triangles(PeelChart *c, double *vw)
+ * vertex the mean scale of its triangles and their metric (vw: room for
+ * a weight each; rep: the vertices' places on the object). Returns 0, or
+ * -1 when out of memory. */
+static int chart_triangles(PeelChart *c, double *vw, const int *rep)
 {
     double mirrored = 0, straight = 0, aniso = 0;
     c->stretch_max = 1;
@@ -179,6 +234,9 @@ static void chart_triangles(PeelChart *c, double *vw)
         else
             straight += area;
         tri_metric(c, t, du, dv, area, &aniso);
+        for (int q = 0; q < 3; q++)
+            for (int k = 0; k < 3; k++)
+                c->vmetric[3 * (size_t)v[q] + k] += c->tmetric[3 * (size_t)t + k] * area;
     }
     c->mirrored = mirrored > straight;
     c->anisotropic = aniso / c->area;
@@ -186,6 +244,7 @@ static void chart_triangles(PeelChart *c, double *vw)
         c->scale_min = c->scale_max = 1;
     for (int i = 0; i < c->nv; i++)
         c->vscale[i] = vw[i] > 0 ? c->vscale[i] / vw[i] : 1;
+    return weld_metric(c, vw, rep);
 }
 
 /* Whether the chart closes round in u: every vertex at the left edge of
@@ -246,9 +305,10 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
     c->tri = malloc(sizeof *c->tri * 3 * (size_t)nt);
     c->tscale = malloc(sizeof *c->tscale * (size_t)nt);
     c->tmetric = malloc(sizeof *c->tmetric * 3 * (size_t)nt);
+    c->vmetric = calloc((size_t)nv * 3, sizeof *c->vmetric);
     double *vw = calloc((size_t)nv, sizeof *vw);
     int *rep = malloc(sizeof *rep * (size_t)nv);
-    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !c->tmetric || !vw || !rep) {
+    if (!c->pos || !c->nrm || !c->uv || !c->vscale || !c->tri || !c->tscale || !c->tmetric || !c->vmetric || !vw || !rep) {
         free(vw), free(rep);
         return chart_oom(c, err);
     }
@@ -267,14 +327,11 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
         free(vw), free(rep);
         return -1;
     }
-    int rc = chart_normals(c, nrm, rep);
+    int rc = chart_normals(c, nrm, rep) || chart_triangles(c, vw, rep);
     free(rep);
-    if (rc) {
-        free(vw);
-        return chart_oom(c, err);
-    }
-    chart_triangles(c, vw);
     free(vw);
+    if (rc)
+        return chart_oom(c, err);
     double eps_pos = 1e-6 * sqrt(c->area);
     if (peel_chart_index(c, err)) {
         peel_chart_free(c);
@@ -287,7 +344,7 @@ int peel_chart_build(int nv, const double *pos, const double *uv, const double *
 
 double peel_chart_bytes(const PeelChart *c)
 {
-    double per_vertex = (3 + 3 + 2 + 1) * sizeof(double), per_tri = 3 * sizeof(int) + 4 * sizeof(double);
+    double per_vertex = (3 + 3 + 2 + 1 + 3) * sizeof(double), per_tri = 3 * sizeof(int) + 4 * sizeof(double);
     double buckets = ((double)c->gx * c->gy + 1) * sizeof(int) + (c->bucket ? (double)c->bucket[(size_t)c->gx * c->gy] : 0) * sizeof(int);
     double seams = (double)c->n_seams * 5 * sizeof(int) + ((double)c->sgx * c->sgy + 1) * sizeof(int) +
                    (c->seam_bucket ? (double)c->seam_bucket[(size_t)c->sgx * c->sgy] : 0) * sizeof(int);
@@ -303,6 +360,7 @@ void peel_chart_free(PeelChart *c)
     free(c->tri);
     free(c->tscale);
     free(c->tmetric);
+    free(c->vmetric);
     free(c->bucket);
     free(c->bucket_tri);
     free(c->seam);

@@ -50,6 +50,11 @@ typedef struct PeelChart {
                        * the product on the object of the chart's unit steps
                        * along u and v) over its determinant's square root: the
                        * way lengths vary with direction, the scale taken out */
+    double *vmetric;  /* 3 a vertex: the area-weighted mean of its triangles'
+                       * tmetric (of all the twins at its place on the object
+                       * and on the chart), so that the stretch a curl sees
+                       * varies continuously over the chart
+                       * (peel_chart_stretch_at) */
     double scale_min, scale_max; /* over the triangles */
     /* seams: boundary edges of the chart that are, on the object, another
      * boundary edge (a box's top against its sides, a mesh's uv seam), so
@@ -118,7 +123,12 @@ int peel_chart_cross_seam(const PeelChart *c, PeelVec2 p, PeelVec2 dir, double t
 int peel_chart_locate(const PeelChart *c, double u, double v, int inside, double bary[3]);
 /* How much longer a unit step along dir (unit, on the chart) at (u, v) is
  * on the object than the scale alone makes it: sqrt(dir' M dir), M the
- * metric of the triangle there (its nearest off the chart). */
+ * vertices' metrics (vmetric) interpolated over the triangle there (its
+ * nearest off the chart, the weights clamped to it) and made of
+ * determinant 1 again. Continuous over the chart, not a triangle's own
+ * tmetric: a rough path zigzags across the triangles' edges, and a curl's
+ * rows, each rolling to radius / stretch, jumped between two triangles'
+ * stretches row to row and cut through each other. */
 double peel_chart_stretch_at(const PeelChart *c, double u, double v, PeelVec2 dir);
 /* The scale at (u, v): the vertices' scales interpolated (1 outside). */
 double peel_chart_scale_at(const PeelChart *c, double u, double v);

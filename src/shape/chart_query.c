@@ -201,8 +201,16 @@ double peel_chart_stretch_at(const PeelChart *c, double u, double v, PeelVec2 di
     int t = peel_chart_locate(c, u, v, 0, b);
     if (t < 0)
         return 1;
-    const double *m = &c->tmetric[3 * (size_t)t];
-    return sqrt(m[0] * dir.x * dir.x + 2 * m[1] * dir.x * dir.y + m[2] * dir.y * dir.y);
+    double m[3] = {0, 0, 0}, sum = 0;
+    for (int q = 0; q < 3; q++)
+        sum += b[q] = fmax(b[q], 0);
+    const int *i = &c->tri[3 * (size_t)t];
+    for (int q = 0; q < 3; q++)
+        for (int k = 0; k < 3; k++)
+            m[k] += (sum > 0 ? b[q] / sum : 1.0 / 3) * c->vmetric[3 * (size_t)i[q] + k];
+    /* a mean of metrics of determinant 1 has determinant 1 or more */
+    double det = m[0] * m[2] - m[1] * m[1], k = det > 0 ? 1 / sqrt(det) : 1;
+    return sqrt(k * (m[0] * dir.x * dir.x + 2 * m[1] * dir.x * dir.y + m[2] * dir.y * dir.y));
 }
 
 double peel_chart_scale_at(const PeelChart *c, double u, double v)
