@@ -34,6 +34,13 @@ Peel_Daylight(45, 38)
 union {
   object { flakes_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
   #ifdef (flakes_board_Flakes_Chips) flakes_board_Flakes(Peel_Paint, Flakes_Under, Flakes_Edge) #end
+  // the board stands 2 cm above the ground (the scene's flake.ground): on
+  // a bottom rail of bare, weathered timber a little proud of its face, so
+  // that it stands on something (a dark gap of the board's shade under a
+  // floating board ran along its foot)
+  box { <-0.004, -0.02, -0.004>, <flakes_board_Width + 0.004, 0, Peel_Depth>
+    texture { Peel_Base rotate z * 90 }
+    texture { pigment { bozo scale 0.01 / Peel_Unit color_map { [0 rgbf <0.55, 0.5, 0.42, 1>] [1 rgbf <0.8, 0.75, 0.66, 1>] } } } }
   translate y * 0.02
 }
 object { Peel_Ground(<-20, -20>, <20, 20>) }

@@ -148,11 +148,17 @@
 // Peel_Edge_High, keeps the crevice's dark.)
 #ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.55; #end
 #ifndef (Peel_Edge_High) #declare Peel_Edge_High = 0.8; #end
+// Its walls are steep, so they face a low sun squarely: at the albedo of
+// the paint's grain (up to 0.24, diffuse 0.8) a hairline's groove, all
+// broken edge, caught the sun and read paler than the paint round it. A
+// broken edge is dirty and rough, half in its own crack's shade: dark.
 #ifndef (Peel_Broken_Edge) #declare Peel_Broken_Edge = texture {
-  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.07, 0.065, 0.055>] [0.8 rgb <0.13, 0.12, 0.10>] [1 rgb <0.24, 0.23, 0.21>] } }
-  finish { ambient 0.02 diffuse 0.8 }
+  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.045, 0.042, 0.036>] [0.8 rgb <0.07, 0.065, 0.055>] [1 rgb <0.12, 0.115, 0.10>] } }
+  finish { ambient 0.02 diffuse 0.55 }
 } #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
+// a closed chart (a lathe's mesh): see "Seams" below
+#ifndef (Peel_Chart_Wraps) #declare Peel_Chart_Wraps = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.06, 0.05, 0.04>; #end
 #ifndef (Peel_Lips_Colour) #declare Peel_Lips_Colour = rgb <0.10, 0.08, 0.06>; #end
@@ -177,6 +183,11 @@
   #local Peel_R = Peel_Crevice_Radius / Peel_Unit;
   #if (Radius > 0)
     #local Peel_M = pigment { image_pattern { png Mask interpolate 2 map_type 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #elseif (Peel_Chart_Wraps)
+    // a chart closed round (peel.inc, "Seams"): the rings go on across
+    // u = 0 = 1 (else the samples past the edge read base, and the lips'
+    // dirt drew the seam)
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } warp { repeat x } }
   #else
     #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
   #end
@@ -336,6 +347,37 @@
   }
 #end
 
+// Hairlines: a crack finer than a mask pixel leaves the mask a little
+// below 1 (the paint's share of the pixel), so the base would show in
+// that share only: a faint line of the base's own colour (pale wood reads
+// paler than a dark paint). A real hairline reads dark: the shadow of its
+// walls and the dirt in it reach wider than the opening. With Peel_Edge >
+// 0, where the mask (the cover) falls from 0.98 to Peel_Edge_High the
+// paint darkens towards Peel_Crevice_Colour, by Peel_Hairline (0 .. 1,
+// default 0.75) at Peel_Edge_High and below; the base in that share too,
+// as the map falls from Peel_Edge_High to 0.45 (a hairline's pixel holds
+// a quarter to a half of paint), fading out below 0.2 (the middle of a
+// wide opening keeps its own light). Up close (Peel_Paint_Layer) the
+// hairline is a groove in the layer, one map pixel wide, whose walls
+// caught the sun: now they are dark as well.
+#ifndef (Peel_Hairline) #declare Peel_Hairline = 0.75; #end
+// T (in the unit square) with the hairlines' dark over it: the paint's
+// (Base 0) or the base's (Base 1)
+#macro Peel_Hairlined(T, Mask, Base)
+  #if (Peel_Hairline > 0 & Peel_Edge > 0)
+    #local Peel_HC = Peel_Crevice_Colour;
+    #if (Base)
+      #local Peel_HM = color_map { [0.2 Peel_HC transmit 1] [0.45 Peel_HC transmit 1 - Peel_Hairline]
+        [Peel_Edge_High Peel_HC transmit 1 - Peel_Hairline] [0.98 Peel_HC transmit 1] }
+    #else
+      #local Peel_HM = color_map { [Peel_Edge_High Peel_HC transmit 1 - Peel_Hairline] [0.98 Peel_HC transmit 1] }
+    #end
+    texture { T }
+    texture { pigment { image_pattern { png Mask interpolate 2 once } color_map { Peel_HM } } }
+  #else
+    T
+  #end
+#end
 #macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
   #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask0)
   #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask0)
@@ -346,6 +388,8 @@
     #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
     #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1 / Width, 1 / Height)
   #end
+  #local Peel_P = Peel_Hairlined(Peel_P, Mask, 0)
+  #local Peel_B = Peel_Hairlined(Peel_B, Mask, 1)
   // in the unit square (the inner textures scaled back so that they keep
   // scene units), then scaled to the surface
   #local Peel_TU = texture {
@@ -394,6 +438,11 @@
   Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
 #end
 #macro Peel_Curls_Object_Of(Curls, PaintT, UnderT, Flat)
+  Peel_Curls_Object_Lying(Curls, PaintT, PaintT, UnderT, Flat)
+#end
+// the same, where the curl lies flat its paint LyingT (a flat surface's:
+// Peel_Curl_Paint, the lips' dirt as on the paint round it)
+#macro Peel_Curls_Object_Lying(Curls, PaintT, LyingT, UnderT, Flat)
   #if (Peel_Curl_Shade > 0)
     #local Peel_CU = texture { UnderT } texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
   #else
@@ -411,18 +460,35 @@
       #local Peel_S0 = (1 + cos(radians(Peel_Curl_Turn))) / 2;
       #local Peel_S1 = (1 + cos(radians(Peel_Curl_Turn / 2))) / 2;
       texture { slope { -z }
-        texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping PaintT] } }
+        texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping LyingT] } }
       interior_texture { uv_mapping Peel_CU } }
   #else
     object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping Peel_CU } }
   #end
 #end
 
+// A flat surface's curls wear the paint as the flat paint under them
+// does: the lips' dirt (and the hairlines' dark) from the same maps, by
+// their uvs (the surface's coordinates), so a loose sheet lying flat
+// over the dirty lips of its own opening is as dirty as they are. Clean,
+// each lift had a pale halo round it where its sheet hid the lips' dirt.
+#macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)
+  #if (Peel_Lips > 0 | (Peel_Hairline > 0 & Peel_Edge > 0))
+    #local Peel_M = Peel_Cover_Of(Mask0);
+    #local Peel_P = texture { PaintT scale <1 / Width, 1 / Height, 1> }
+    #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Peel_M, Width, Height, 1) #end
+    #local Peel_P = Peel_Hairlined(Peel_P, Peel_M, 0)
+    texture { Peel_P scale <Width, Height, 1> }
+  #else
+    PaintT
+  #end
+#end
 #macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
   #if (HasCurls)
+    #local Peel_CPT = Peel_Curl_Paint(PaintT, Width, Height, Mask)
     union {
       Peel_Flat(Width, Height, Mask, PaintT, BaseT)
-      Peel_Curls_Object_Of(Curls, PaintT, UnderT, 1)
+      Peel_Curls_Object_Lying(Curls, PaintT, Peel_CPT, UnderT, 1)
     }
   #else
     Peel_Flat(Width, Height, Mask, PaintT, BaseT)
@@ -561,14 +627,55 @@
 // NAME_SURFACE_Object macros call it for meshes. The paint and the base
 // are evaluated in surface coordinates (x = u, y = v, z = 0) on the body
 // and the curls alike, so a texture follows the paint onto its curl.
-#macro Peel_Mesh(Body, Width, Height, Mask0, HasCurls, Curls, PaintT, BaseT, UnderT)
+// Seams: a chart that closes round (a lathe's, as the vase's: its u = 0
+// and u = Width edges are one seam) is declared so by Peel_Chart_Wraps =
+// 1 before peel.inc is included: the paint's and the base's patterns,
+// evaluated at (u, v, 0), do not repeat at u = Width, so a seam of broken
+// pattern would run down the body where the edges meet. Over the last
+// Peel_Seam_Blend (scene units, default a tenth of the width) before
+// u = Width they fade into the same texture moved on by Width, which at
+// u = Width is the texture at u = 0: no seam, and the patterns as they
+// were elsewhere (both are evaluated in the band only). The crevices and
+// the lips' dirt lie over each of the two as they are, from the maps.
+#macro Peel_Seam_Band(Width)
+  #ifdef (Peel_Seam_Blend) #local Peel_R = min(Peel_Seam_Blend, Width / 2); #else #local Peel_R = Width / 10; #end
+  Peel_R
+#end
+// T (in scene units over the chart) made to meet itself across u = Width
+#macro Peel_Seam_Wrapped(T, Width)
+  #if (Peel_Chart_Wraps)
+    #local Peel_SB = Peel_Seam_Band(Width);
+    texture { gradient x
+      texture_map { [1 - Peel_SB / Width T scale 1 / Width] [1 T translate x * Width scale 1 / Width] }
+      scale Width }
+  #else
+    T
+  #end
+#end
+// a mesh's texture T (scene units over the chart) in its unit square,
+// darkened in the cracks (Lips 0) or dirty along their lips (Lips 1) when
+// those are on, and wrapped across a closed chart's seam
+#macro Peel_Mesh_Dressed(T, Mask, Width, Height, Lips)
+  #local Peel_A = texture { T scale <1 / Width, 1 / Height, 1> }
+  #local Peel_Z = texture { T translate x * Width scale <1 / Width, 1 / Height, 1> }
+  #if ((Lips ? Peel_Lips : Peel_Crevice) > 0)
+    #local Peel_A = Peel_Creviced(Peel_A, Mask, Width, Height, Lips)
+    #if (Peel_Chart_Wraps) #local Peel_Z = Peel_Creviced(Peel_Z, Mask, Width, Height, Lips) #end
+  #end
+  #if (Peel_Chart_Wraps)
+    texture { gradient x texture_map { [1 - Peel_Seam_Band(Width) / Width Peel_A] [1 Peel_Z] } }
+  #else
+    Peel_A
+  #end
+#end
+#macro Peel_Mesh(Body, Width, Height, Mask0, HasCurls, Curls, PaintT0, BaseT, UnderT)
   #local Mask = Peel_Cover_Of(Mask0);
   // the crevices and the lips' dirt as on a flat surface: the uvs are the
   // same unit square
-  #local Peel_B = texture { BaseT scale <1 / Width, 1 / Height, 1> }
-  #local Peel_P = texture { PaintT scale <1 / Width, 1 / Height, 1> }
-  #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
-  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
+  #local Peel_B = Peel_Mesh_Dressed(BaseT, Mask, Width, Height, 0)
+  #local Peel_P = Peel_Mesh_Dressed(PaintT0, Mask, Width, Height, 1)
+  // the curls' paint (uv-mapped in scene units) wrapped the same way
+  #local PaintT = Peel_Seam_Wrapped(PaintT0, Width)
   #local Peel_Body = object { Body
     texture {
       uv_mapping

@@ -65,9 +65,42 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
 Leaf("l", 0.0)
 Leaf("r", 0.52)
-// the room behind the louvres, in shade: dim, not black (the light of its
-// other windows, as a faint glow), and the rendered wall around
-box { <-0.05, 0, 0.06>, <1.03, 1.40, 0.10> pigment { rgb <0.10, 0.09, 0.08> } finish { ambient 0 diffuse 0.8 emission rgb <0.06, 0.055, 0.048> } }
+// behind the louvres, the window they close: a casement of old white-painted
+// timber (frame, a mullion between the leaves, glazing bars) in the
+// reveal, its panes dark glass that reflects the street and the sky, a
+// net curtain dim behind them. What shows through the slats' gaps is
+// that, lit by the sun and the sky through the gaps (a black void read as
+// a hole in the picture); the rendered wall round it.
+#declare Window_Paint = texture {
+  pigment { bozo turbulence 0.5 scale <0.02, 0.2, 0.02>
+    color_map { [0 rgb <0.42, 0.41, 0.37>] [1 rgb <0.52, 0.51, 0.47>] } }
+  normal { bumps 0.05 scale 0.002 }
+  finish { ambient 0 diffuse 0.8 }
+}
+#declare Window_Glass = texture {
+  // the curtain's folds, lit from the room (its other windows: emission)
+  pigment { gradient x sine_wave turbulence 0.35 octaves 3 scale 0.04
+    color_map { [0 rgb <0.10, 0.10, 0.094>] [1 rgb <0.17, 0.165, 0.152>] } }
+  finish { ambient 0 emission 0.45 diffuse 0.35 specular 0.3 roughness 0.003
+    reflection { 0.05, 0.4 falloff 3 } }
+}
+union {
+  // the panes, then the frame round them and their bars
+  box { <-0.05, 0, 0.085>, <1.03, 1.40, 0.09> texture { Window_Glass } }
+  union {
+    box { <-0.05, 0, 0.062>, <0.02, 1.40, 0.10> }      // the jambs
+    box { <0.96, 0, 0.062>, <1.03, 1.40, 0.10> }
+    box { <-0.05, 0, 0.062>, <1.03, 0.06, 0.10> }      // the sill rail and the head
+    box { <-0.05, 1.34, 0.062>, <1.03, 1.40, 0.10> }
+    box { <0.455, 0, 0.062>, <0.525, 1.40, 0.10> }     // the casements' meeting stiles
+    #for (k, 1, 2)                                    // the glazing bars
+      box { <-0.05, 0.06 + k * 0.427 - 0.012, 0.070>, <1.03, 0.06 + k * 0.427 + 0.012, 0.085> }
+    #end
+    box { <0.228, 0, 0.070>, <0.252, 1.40, 0.085> }
+    box { <0.728, 0, 0.070>, <0.752, 1.40, 0.085> }
+    texture { Window_Paint }
+  }
+}
 box { <-2, -1, 0.10>, <3, 3, 0.3> texture { Peel_Render_Wall } }
 // a sill of stone under the window, and the ground far below it
 box { <-0.10, -0.06, -0.10>, <1.08, 0.0, 0.10> texture { Peel_Concrete } }

@@ -33,9 +33,13 @@
       [0.98 average pigment_map { [6 Peel_Rollerpaint_Chalked] [1 rgb <0.08, 0.075, 0.065>] }]
     }
   }
+  // the stipple's slopes are a few degrees: stronger bumps (0.25) turned
+  // every grain a sun lower than the surface's own light could reach,
+  // white specks over the shade by a curved body's terminator (the ball,
+  // the vase)
   normal { average normal_map {
-    [3 bumps 0.25 scale 0.0012]
-    [1 bumps 0.15 scale 0.006]
+    [3 bumps 0.08 scale 0.0012]
+    [1 bumps 0.06 scale 0.006]
   } }
   finish { ambient 0.04 diffuse 0.82 brilliance 0.8 specular 0.02 roughness 0.2 }
   // in metres: scaled to a scene in other units (Peel_Unit, peel.inc)

@@ -447,6 +447,99 @@ look_streaks() {
   num "$least" ">=" 0
 }
 
+# a crack finer than a fifth of a mask pixel (the mask 0.9 on one column)
+# reads as a dark line (Peel_Hairline): not the tenth of the base that
+# the mask's share alone would show; Peel_Hairline = 0 leaves the share
+look_hairline_fine() {
+  require povray
+  require oiiotool
+  d=$T/hairfine
+  mask_board "$d" hf --fill:color=0.9 1x64+32+0
+  for h in 0.75 0; do
+    (cd "$d" && povray -D +Ihf.pov +Ohf$h.png +W64 +H64 -A Declare=Peel_Hairline=$h +L"$top/povray" +L.) >"$d/hf$h.log" 2>&1 ||
+      fail "povray failed"
+  done
+  line=$(oiiotool "$d/hf0.75.png" --cut 1x64+32+0 --printstats | sed -n 's/.*Max: *\([0-9.]*\).*/\1/p')
+  share=$(oiiotool "$d/hf0.png" --cut 1x64+32+0 --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p')
+  paint=$(oiiotool "$d/hf0.75.png" --cut 1x64+10+0 --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p')
+  say "the fine crack's column at most $line (without Peel_Hairline $share), the paint $paint"
+  num "$line" "<" 0.85
+  num "$share" ">" 0.9
+  num "$paint" "==" 1
+}
+# a mesh whose chart closes round (Peel_Chart_Wraps = 1, the vase's): its
+# paint meets itself across u = 0 = Width, and the lips' dirt draws no line
+# down the seam; without it both show at the seam
+seam_pov() { # file: a unit quad of a mesh2 (uvs its corners), the chart's u a ramp
+  cat >"$1" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Lips = 1;
+#declare Peel_Crevice_Radius = 0.05;
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare Q = mesh2 { vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <1, 1, 0>, <0, 1, 0> }
+  uv_vectors { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> } face_indices { 2, <0, 1, 2>, <0, 2, 3> } uv_mapping }
+// the paint a ramp across u, smooth from u = -0.5 to 2 (0.5 at u = 0,
+// 0.75 at u = 1): it does not repeat at u = 1
+#declare W = texture { pigment { gradient x scale 4 translate -x * 2 color_map { [0 rgb 0] [1 rgb 1] } } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Mesh(Q, 1, 1, "m.png", 0, 0, W, K, K) }
+POV
+}
+look_seam_wraps() {
+  require povray
+  require oiiotool
+  d=$T/seam
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 -d uint16 -o "$d/m.png"
+  seam_pov "$d/s.pov"
+  for w in 0 1; do
+    (cd "$d" && povray -D +Is.pov +Os$w.png +W64 +H64 -A Declare=Peel_Chart_Wraps=$w +L"$top/povray" +L.) >"$d/s$w.log" 2>&1 ||
+      fail "povray failed"
+    no_warnings "$d/s$w.log"
+  done
+  # columns 0 and 63 meet at the seam; the middle is far from it
+  col() { oiiotool "$1" --cut "1x64+$2+0" --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p'; }
+  l0=$(col "$d/s0.png" 0) r0=$(col "$d/s0.png" 63) m0=$(col "$d/s0.png" 20)
+  l1=$(col "$d/s1.png" 0) r1=$(col "$d/s1.png" 63) m1=$(col "$d/s1.png" 20)
+  say "without the wrap: columns 0, 63 and 20 $l0 $r0 $m0; with it $l1 $r1 $m1"
+  # the wrap: the two sides of the seam alike, the middle as it was
+  num "$(echo "$r1 - $l1" | bc -l | tr -d -)" "<" 0.03
+  num "$m1" "==" "$m0"
+  # the lips' dirt: without the wrap the edge columns of an all-paint mask
+  # are dirty (the rings' samples past the edge read base)
+  num "$l0" "<" 0.5
+  num "$r0" "<" 0.55
+  num "$l1" ">" 0.65
+}
+# rollerpaint's stipple by a curved body's terminator (the ball's, the
+# vase's shaded sides): a sun from the side lights the grains only as far
+# as the surface turns, no white specks over the shade beyond it (its
+# bumps at 0.25 lit every grain tilted to the sun: the band's fine
+# contrast was 0.021, now under 0.01)
+look_stipple_terminator() {
+  require povray
+  require oiiotool
+  d=$T/stipple
+  mkdir -p "$d"
+  cat >"$d/s.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "materials/rollerpaint.inc"
+camera { location <0, 0, -0.5> look_at 0 angle 30 right x }
+light_source { <1000, 0, 150> rgb 1.4 }
+sphere { 0, 0.1 texture { Peel_Paint } }
+POV
+  (cd "$d" && povray -D +Is.pov +Os.png +W200 +H200 -A +L"$top/povray" +L.) >"$d/s.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/s.log"
+  # the band from the terminator (the middle column) into the light: each
+  # pixel against its 5 x 5 blur
+  oiiotool "$d/s.png" --cut 40x120+100+40 -o "$d/band.png"
+  fine=$(oiiotool "$d/band.png" "$d/band.png" --blur 5x5 --absdiff --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  say "the terminator band's fine contrast $fine"
+  num "$fine" "<" 0.013
+}
 check "daylight: render.sh renders a radiosity scene (door.pov) to the same bytes twice, with no seam between its bands" look_daylight_bands
 check "daylight: a band that fails while the radiosity pass runs ends the render at once (no writer left waiting on its pipe)" look_daylight_band_fails
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
@@ -463,3 +556,6 @@ check "no pale rim round a lift: the curls at their brightest not much brighter 
 check "a layered surface is shaded from its top coat's cover map: no loose sheet drawn in the primer's grey; with Peel_Paint_Layer its top coat a layer" look_layered_no_sheet_outline
 check "Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness (NAME_SURFACE_Thickness), as Peel_Thickness of that value renders it" look_thickness_from_scene
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
+check "a crack finer than a fifth of a mask pixel reads as a dark line (Peel_Hairline), not as the base's share of the pixel" look_hairline_fine
+check "a mesh whose chart closes round (Peel_Chart_Wraps): its paint meets itself across the seam and no lips' dirt runs down it" look_seam_wraps
+check "rollerpaint by a curved body's terminator: its stipple leaves no white specks over the shade (a sun from the side)" look_stipple_terminator
