@@ -467,17 +467,15 @@
   #end
 #end
 
-// A flat surface's curls wear the paint as the flat paint under them
-// does: the lips' dirt (and the hairlines' dark) from the same maps, by
-// their uvs (the surface's coordinates), so a loose sheet lying flat
-// over the dirty lips of its own opening is as dirty as they are. Clean,
-// each lift had a pale halo round it where its sheet hid the lips' dirt.
+// A flat surface's curls, where they lie flat, wear the lips' dirt as the
+// flat paint under them does, from the same map, by their uvs (the
+// surface's coordinates): a loose sheet lying over the dirty lips of its
+// own opening is as dirty as they are. Clean, each lift had a pale halo
+// round it where its sheet hid the lips' dirt.
 #macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)
-  #if (Peel_Lips > 0 | (Peel_Hairline > 0 & Peel_Edge > 0))
+  #if (Peel_Lips > 0)
     #local Peel_M = Peel_Cover_Of(Mask0);
-    #local Peel_P = texture { PaintT scale <1 / Width, 1 / Height, 1> }
-    #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Peel_M, Width, Height, 1) #end
-    #local Peel_P = Peel_Hairlined(Peel_P, Peel_M, 0)
+    #local Peel_P = Peel_Creviced(texture { PaintT scale <1 / Width, 1 / Height, 1> }, Peel_M, Width, Height, 1)
     texture { Peel_P scale <Width, Height, 1> }
   #else
     PaintT
@@ -654,7 +652,8 @@
 #end
 // a mesh's texture T (scene units over the chart) in its unit square,
 // darkened in the cracks (Lips 0) or dirty along their lips (Lips 1) when
-// those are on, and wrapped across a closed chart's seam
+// those are on, its hairlines dark, and wrapped across a closed chart's
+// seam
 #macro Peel_Mesh_Dressed(T, Mask, Width, Height, Lips)
   #local Peel_A = texture { T scale <1 / Width, 1 / Height, 1> }
   #local Peel_Z = texture { T translate x * Width scale <1 / Width, 1 / Height, 1> }
@@ -662,6 +661,9 @@
     #local Peel_A = Peel_Creviced(Peel_A, Mask, Width, Height, Lips)
     #if (Peel_Chart_Wraps) #local Peel_Z = Peel_Creviced(Peel_Z, Mask, Width, Height, Lips) #end
   #end
+  // the hairlines' dark as on a flat surface (peel.inc, "Hairlines")
+  #local Peel_A = Peel_Hairlined(Peel_A, Mask, 1 - Lips)
+  #if (Peel_Chart_Wraps) #local Peel_Z = Peel_Hairlined(Peel_Z, Mask, 1 - Lips) #end
   #if (Peel_Chart_Wraps)
     texture { gradient x texture_map { [1 - Peel_Seam_Band(Width) / Width Peel_A] [1 Peel_Z] } }
   #else

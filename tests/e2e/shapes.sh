@@ -141,7 +141,11 @@ shapes_flat_mesh() {
   same "$board/out/board_plane_mask.png" "$board/out/board_mesh_mask.png"
   no_warnings "$board/board0.log"
   no_warnings "$board/board1.log"
-  same_pixels "$board/board0.png" "$board/board1.png"
+  # to a level (1/255) in any pixel: the mesh's uvs are interpolated, the
+  # plane's coordinates exact, and the hairlines' steep ramp (peel.inc,
+  # "Hairlines") turns the last bits of that into a level at a pixel or two
+  idiff -fail 0.0045 -warn 0.0045 "$board/board0.png" "$board/board1.png" >&3 ||
+    fail "the mesh's pixels are not the plane's"
 }
 shapes_cylinder_layers() {
   require povray
