@@ -88,6 +88,22 @@ typedef struct {
     int measured;
 } Roughness;
 
+/* Crack s's points as a polyline: *p and the arc lengths *cum (freed by
+ * the caller); 0 (nothing allocated) under two points. */
+static int polyline(const PeelStations *s, PeelVec2 **p, double **cum)
+{
+    if (s->n < 2)
+        return 0;
+    *p = malloc(sizeof **p * (size_t)s->n);
+    *cum = malloc(sizeof **cum * (size_t)s->n);
+    cr_assert(*p && *cum);
+    for (int i = 0; i < s->n; i++) {
+        (*p)[i] = s->st[i].p;
+        (*cum)[i] = i ? (*cum)[i - 1] + peel_v2_len(peel_v2_sub((*p)[i], (*p)[i - 1])) : 0;
+    }
+    return 1;
+}
+
 /* As roughness.py: per crack the slope of log length against log r over
  * r = h/8 ... 4 h (a least-squares fit), 1 - slope its dimension, appended
  * to dims (room for every crack); the points' spacings over h to sp (room
@@ -97,16 +113,12 @@ static int crack_dims(const PeelSnapshot *snap, double h, double *dims, double *
     int nd = 0;
     for (int c = 0; c < snap->net.n; c++) {
         const PeelStations *s = &snap->stations[c];
-        if (s->n < 2)
+        PeelVec2 *p;
+        double *cum;
+        if (!polyline(s, &p, &cum))
             continue;
-        PeelVec2 *p = malloc(sizeof *p * (size_t)s->n);
-        double *cum = malloc(sizeof *cum * (size_t)s->n);
-        for (int i = 0; i < s->n; i++) {
-            p[i] = s->st[i].p;
-            cum[i] = i ? cum[i - 1] + peel_v2_len(peel_v2_sub(p[i], p[i - 1])) : 0;
-            if (i && sp)
-                sp[(*ns)++] = peel_v2_len(peel_v2_sub(p[i], p[i - 1])) / h;
-        }
+        for (int i = 1; i < s->n && sp; i++)
+            sp[(*ns)++] = (cum[i] - cum[i - 1]) / h;
         double x[6], y[6], mx = 0, my = 0;
         int ok = 1;
         for (int k = 0; k < 6 && ok; k++) {
@@ -164,21 +176,20 @@ static double scene_dimension(const char *path)
     return m;
 }
 
-/* Rough at every scale (issue 29 asks 1.1 ... 1.3): the bands of finer
- * and finer wander (docs/model.md, "Rough paths") give the door 1.08 at
- * its 4.5 mm, runs from 1.5 mm (1.066 with one band of runs
- * at 45 degrees; 1.125 at 5.5 mm from 1.25 mm, which up close read
- * as a regular staircase, so the door does not go there); the shutters
- * 1.08 and the wall 1.07 (1.11 and 1.06 before), whose curls' polygons
- * (Table 2) leave no finer points for more */
+/* Rough at every scale (issue 29 asks 1.1 ... 1.3): the bands of smooth
+ * bends (docs/model.md, "Rough paths") give the door 1.11 at its 4.5 mm,
+ * knots from 2.25 mm apart, and the shutters 1.11 at 5 mm from 2.6 mm
+ * (the straight runs of before 1.08 and 1.08, a staircase up close); the
+ * wall 1.06 (1.07 before): its wide strips shear into slivers past
+ * about 5.8 mm (the curls' test), and Table 2's polygons leave it no
+ * finer points */
 Test(rough, the_shipped_scenes_paths_are_rough_at_every_scale)
 {
-    double door = scene_dimension("scenes/door.scene");
-    cr_expect(door >= 1.075 && door <= 1.3, "door: divider dimension %.3f, not in 1.075 ... 1.3", door);
-    const char *others[] = {"scenes/shutters.scene", "scenes/wall.scene"};
-    for (int i = 0; i < 2; i++) {
-        double d = scene_dimension(others[i]);
-        cr_expect(d >= 1.065 && d <= 1.3, "%s: divider dimension %.3f, not in 1.065 ... 1.3", others[i], d);
+    const char *scenes[] = {"scenes/door.scene", "scenes/shutters.scene", "scenes/wall.scene"};
+    const double least[] = {1.1, 1.1, 1.06};
+    for (int i = 0; i < 3; i++) {
+        double d = scene_dimension(scenes[i]);
+        cr_expect(d >= least[i] && d <= 1.3, "%s: divider dimension %.3f, not in %.3f ... 1.3", scenes[i], d, least[i]);
     }
 }
 
@@ -189,11 +200,11 @@ Test(rough, the_doors_paths_are_rough_at_every_scale_with_points_a_quarter_cell_
     door_panel(1, &snap, &def);
     Roughness r = roughness(&snap, def.cell_size);
     cr_assert_geq(r.measured, 5, "only %d cracks long enough to measure", r.measured);
-    /* the straight paths of rough.amplitude 0 read about 1.01; one band of
-     * runs at 45 degrees 1.07, at 70 (1.115) lightning-like zigzags; the
-     * bands at the door's keys 1.08 (above) */
-    cr_expect(r.dim >= 1.075 && r.dim <= 1.3, "divider dimension %.3f, not in 1.075 ... 1.3", r.dim);
-    cr_expect_leq(r.spacing, 0.25, "points %.3f h apart", r.spacing);
+    /* the straight paths of rough.amplitude 0 read about 1.04; the
+     * straight runs of before 1.08; the smooth bends at the door's keys
+     * 1.10 on this panel (1.11 on the whole door, above) */
+    cr_expect(r.dim >= 1.1 && r.dim <= 1.3, "divider dimension %.3f, not in 1.1 ... 1.3", r.dim);
+    cr_expect_leq(r.spacing, 0.1, "points %.3f h apart", r.spacing);
     peel_snapshot_free(&snap);
 }
 
@@ -258,12 +269,11 @@ static Regularity regularity(const PeelSnapshot *snap)
     return r;
 }
 
-/* Not a sawtooth (issue 29): straight runs of varied length between kinks
- * of varied angle, turning either way as it comes (the lattice profile
+/* Not a sawtooth (issue 29): bends of varied length between turns of
+ * varied angle, turning either way as it comes (the lattice profile
  * gave -0.32 and 0.47 on the door, a periodic zigzag: the autocorrelation
- * is what tells it; the door's gentle bands, 4.5 mm from 1.5 mm runs,
- * kink less often and read 0.48 on the spread, the steeper 5.5 mm from
- * 1.25 mm 0.55 but a staircase up close) */
+ * is what tells it; the bands of straight runs 0.48 on the spread; the
+ * smooth bends, which turn a little at most points, 0.57 and 0.91) */
 Test(rough, the_doors_paths_kink_irregularly_not_in_a_sawtooth)
 {
     PeelSnapshot snap;
@@ -272,6 +282,88 @@ Test(rough, the_doors_paths_kink_irregularly_not_in_a_sawtooth)
     Regularity r = regularity(&snap);
     cr_expect_gt(r.autocorr, -0.15, "turning angles' lag-1 autocorrelation %.3f: a zigzag", r.autocorr);
     cr_expect_gt(r.spread, 0.45, "kinks' spacing spread %.3f: too even", r.spread);
+    peel_snapshot_free(&snap);
+}
+
+/* How a path bends, as the eye sees it up close: each crack of 24 points
+ * or more resampled every h / 16 along its length (so the measure does
+ * not depend on how the path's own points lie), the turning angle at
+ * every resampled point. A staircase of straight runs turns at a few
+ * points only, sharply, between stretches of none; a smooth bend turns
+ * over several points in a row, the same way. */
+typedef struct {
+    double corner_share; /* of all the turning, the share at sharp corners
+                          * (over 20 degrees and over twice either
+                          * neighbour's turn) */
+    double steep_share;  /* of the resampled points, the share turning
+                          * over 45 degrees */
+    double autocorr;     /* the median over cracks of the turns' lag-1
+                          * autocorrelation (a bend: turns in a row alike) */
+} Bending;
+
+static Bending bending(const PeelSnapshot *snap, double h)
+{
+    double d = h / 16, turning = 0, at_corners = 0;
+    long points = 0, steep = 0;
+    double *ac = malloc(sizeof *ac * (size_t)(snap->net.n + 1));
+    int na = 0;
+    for (int c = 0; c < snap->net.n; c++) {
+        PeelVec2 *p;
+        double *cum;
+        const PeelStations *s = &snap->stations[c];
+        if (!polyline(s, &p, &cum))
+            continue;
+        int m = (int)floor(cum[s->n - 1] / d) + 1;
+        if (m >= 24) {
+            double *turn = malloc(sizeof *turn * (size_t)m);
+            PeelVec2 a = at_arc(p, cum, s->n, 0), b = at_arc(p, cum, s->n, d);
+            for (int k = 2; k < m; k++) {
+                PeelVec2 q = at_arc(p, cum, s->n, k * d), u = peel_v2_sub(b, a), v = peel_v2_sub(q, b);
+                turn[k - 2] = atan2(peel_v2_cross(u, v), peel_v2_dot(u, v)) * (180 / M_PI);
+                a = b, b = q;
+            }
+            int nt = m - 2;
+            double mean = 0, num = 0, den = 0;
+            for (int k = 0; k < nt; k++) {
+                double t = fabs(turn[k]);
+                mean += turn[k] / nt;
+                turning += t, points++, steep += t > 45;
+                if (k > 0 && k + 1 < nt && t > 20 && t > 2 * fabs(turn[k - 1]) && t > 2 * fabs(turn[k + 1]))
+                    at_corners += t;
+            }
+            for (int k = 0; k < nt; k++) {
+                den += (turn[k] - mean) * (turn[k] - mean);
+                if (k)
+                    num += (turn[k] - mean) * (turn[k - 1] - mean);
+            }
+            if (den > 0)
+                ac[na++] = num / den;
+            free(turn);
+        }
+        free(p), free(cum);
+    }
+    Bending r = {turning > 0 ? at_corners / turning : 0, points ? (double)steep / points : 0, median(ac, na)};
+    free(ac);
+    return r;
+}
+
+/* Rough, yet smooth up close (issue 29; the photographs of craquelure:
+ * gently curving cracks, no staircase of straight runs between sharp
+ * kinks): the bands' knots joined by smooth curves (docs/model.md, "Rough
+ * paths"). The straight runs of before read 0.46 of the turning at sharp
+ * corners, 0.067 of the points over 45 degrees and an autocorrelation of
+ * 0.25 (divider dimension 1.08); the curves 0.08, 0.026 and 0.64 (1.10). */
+Test(rough, the_doors_paths_bend_smoothly_not_in_a_staircase_of_sharp_corners)
+{
+    PeelSnapshot snap;
+    PeelSurfaceDef def;
+    door_panel(1, &snap, &def);
+    Roughness r = roughness(&snap, def.cell_size);
+    Bending b = bending(&snap, def.cell_size);
+    cr_expect_geq(r.dim, 1.1, "divider dimension %.3f: not rough", r.dim);
+    cr_expect_leq(b.corner_share, 0.2, "%.3f of the turning at sharp corners: a staircase", b.corner_share);
+    cr_expect_leq(b.steep_share, 0.04, "%.3f of the points turn over 45 degrees", b.steep_share);
+    cr_expect_geq(b.autocorr, 0.45, "turns' lag-1 autocorrelation %.3f: not bending smoothly", b.autocorr);
     peel_snapshot_free(&snap);
 }
 

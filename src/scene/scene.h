@@ -69,9 +69,9 @@ typedef struct PeelCurlDef {
  * docs/model.md, "Rough paths"); lengths in metres, not cells */
 typedef struct PeelRoughDef {
     double amplitude; /* the largest a path moves off the simulated one (0: smooth) */
-    double scale;     /* its largest wavelength (and the fade at the ends) */
-    double fine;      /* its finest wavelength (the points are no farther apart than half of it) */
-    double angle;     /* degrees: the steepest a straight run of the path climbs off the simulated one */
+    double scale;     /* the coarsest knots' spacing, halved (and the fade at the ends) */
+    double fine;      /* the finest knots' spacing (the points are no farther apart than a third of it) */
+    double angle;     /* degrees: the steepest the path climbs from knot to knot off the simulated one */
     double chips;     /* the deepest chip out of an opening's edge, times the opening (0: none) */
 } PeelRoughDef;
 

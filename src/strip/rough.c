@@ -1,9 +1,9 @@
 /* Pass 1, rough: the path wanders below the cell (docs/model.md, "Rough
  * paths"; not the paper's). Each fine segment is cut into pieces no longer
- * than min(h / 4, rough.fine / 2), every other field interpolated, and
+ * than min(h / 4, rough.fine / 3), every other field interpolated, and
  * each station moves along its peel direction by a seeded 1D profile of
- * arc length in metres (straight runs between kinks): the peel directions and the merging keep the smooth
- * simulated path. The profile fades to nothing over rough.scale at every
+ * arc length in metres (smooth curves through seeded knots, no corners):
+ * the peel directions and the merging keep the smooth simulated path. The profile fades to nothing over rough.scale at every
  * end (the last piece has none), and moves a station no more than half
  * its distance from the older cracks' rough paths, so that no two cracks
  * cross. A joining end then goes exactly to the rough point of the crack
@@ -20,37 +20,55 @@
 static double lerp(double a, double b, double t) { return a + (b - a) * t; }
 static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
 
-
-
 static double smoothstep(double t)
 {
     t = clamp01(t);
     return t * t * (3 - 2 * t);
 }
 
-/* A uniform number in [0, 1) of run k, draw q. */
+/* f kept within +-cap without a corner: as it is up to ROUGH_KNEE cap,
+ * then bending smoothly (tanh, its slope continuous) towards cap; a hard
+ * clip would leave a kink where the curve meets it. */
+#define ROUGH_KNEE 0.6
+static double soft_cap(double f, double cap)
+{
+    double a = fabs(f), k = ROUGH_KNEE * cap;
+    if (a <= k)
+        return f;
+    double r = cap - k;
+    return copysign(k + (r > 0 ? r * tanh((a - k) / r) : 0), f);
+}
+
+/* A uniform number in [0, 1) of knot k, draw q. */
 static double unit(uint64_t seed, int64_t k, int q) { return peel_hash_unit(seed, (uint64_t)k, (uint64_t)q); }
 
-/* The profile is a sum of bands, each a chain of straight runs (docs/
- * model.md, "Rough paths"): self-affine, rough at every scale, the finer
- * wander the smaller. Band b's runs are log-uniformly lo_b ... 2 lo_b
- * long, lo_b = rough.fine / 2 times 2^b, up to runs of 2 rough.scale;
- * a run climbs or falls at theta_b / 2 ... theta_b off the simulated
- * path, tan theta_b = tan(rough.angle) (lo_b / lo_0)^(H - 1), the way
- * back towards it the likelier the farther it has wandered, and a run
- * that would wander past the band's amplitude A_b = A_0 (lo_b / lo_0)^H
- * ends within it, flatter; the A_b's root sum of squares is
- * rough.amplitude, and the sum never passes it. Kinks of varied angle at
- * varied distances, not a period: drawn in order from the crack's first
- * point, in metres, so the same on any cell size. */
+/* The profile is a sum of bands (docs/model.md, "Rough paths"):
+ * self-affine, rough at every scale, the finer wander the smaller. Band
+ * b's knots lie log-uniformly lo_b ... 2 lo_b apart, lo_b = rough.fine
+ * times 2^b, up to spacings of 2 rough.scale; from knot to knot it climbs
+ * or falls at theta_b / 2 ... theta_b off the simulated path, tan theta_b
+ * = tan(rough.angle) (lo_b / lo_0)^(H - 1) and at most A_b / lo_b, the way
+ * back towards it the likelier the farther it has wandered, and a knot
+ * that would pass the band's amplitude A_b = A_0 (lo_b / lo_0)^H lies in
+ * its outer half, flatter; the A_b's root sum of squares is
+ * rough.amplitude, and the sum never passes it. The knots are joined by
+ * a cubic Hermite curve, its slope at a knot the chord's between its
+ * neighbours (Catmull-Rom): the path bends smoothly through every knot,
+ * never a corner, so up close it curves and meanders where straight runs
+ * made a staircase. Bends of varied size at varied distances, not a
+ * period: drawn in order from the crack's first point, in metres,
+ * so the same on any cell size. */
 #define ROUGH_BANDS 8
+/* the points between the finest band's nearest knots (rough.fine apart):
+ * three, so a bend through a knot turns over several points, not at one */
+#define ROUGH_POINTS 3
 /* the Hurst exponent of the bands' amplitudes: fracture paths in many
  * materials are self-affine with H about 0.7 to 0.8 */
 #define ROUGH_HURST 0.7
 
 typedef struct {
-    int64_t k;            /* the run [s0, s1), from f0 to f1 */
-    double s0, s1, f0, f1;
+    int64_t k;   /* knot k is at s[2]: the curve's piece [s[1], s[2]) */
+    double s[4], f[4];
     double lo, hi, tan_a, A;
 } RoughBand;
 
@@ -61,25 +79,35 @@ typedef struct {
     RoughBand b[ROUGH_BANDS];
 } RoughWalk;
 
-/* how strongly a run heads back towards the simulated path, by how far
- * it has wandered (0.5: always back from the band's edge) */
+/* how strongly the next knot heads back towards the simulated path, by
+ * how far the band has wandered (0.5: always back from the band's edge) */
 #define ROUGH_PULL 0.35
 
-static void walk_run(uint64_t seed, RoughBand *w)
+/* Knot k of band w, after the one at (s0, f0): its place in *s1, *f1. */
+static void walk_knot(uint64_t seed, const RoughBand *w, int64_t k, double s0, double f0, double *s1, double *f1)
 {
     double lo = w->lo, hi = w->hi, A = w->A;
-    double L = lo * exp(unit(seed, w->k, 0) * log(hi / lo));
-    double f = w->f0, up = unit(seed, w->k, 1) < 0.5 - ROUGH_PULL * f / A ? 1 : -1;
-    double ta = w->tan_a * (0.5 + 0.5 * unit(seed, w->k, 2));
-    double to = f + up * ta * L;
+    double L = lo * exp(unit(seed, k, 0) * log(hi / lo));
+    double up = unit(seed, k, 1) < 0.5 - ROUGH_PULL * f0 / A ? 1 : -1;
+    double ta = w->tan_a * (0.5 + 0.5 * unit(seed, k, 2));
+    double to = f0 + up * ta * L;
     if (fabs(to) > A) {
-        /* it ends somewhere in the band's outer half: as steep but shorter,
-         * or flatter where that would leave it shorter than lo / 2 */
-        to = up * A * (0.5 + 0.5 * unit(seed, w->k, 3));
-        L = fmax(fabs(to - f) / ta, fmin(L, 0.5 * lo));
+        /* it lies somewhere in the band's outer half: as steep but nearer,
+         * or flatter where that would leave it nearer than lo / 2 */
+        to = up * A * (0.5 + 0.5 * unit(seed, k, 3));
+        L = fmax(fabs(to - f0) / ta, fmin(L, 0.5 * lo));
     }
-    w->s1 = w->s0 + L;
-    w->f1 = to;
+    *s1 = s0 + L;
+    *f1 = to;
+}
+
+/* The band's next piece: its knots moved down one, a new one drawn. */
+static void band_next(uint64_t seed, RoughBand *w)
+{
+    memmove(w->s, w->s + 1, 3 * sizeof *w->s);
+    memmove(w->f, w->f + 1, 3 * sizeof *w->f);
+    w->k++;
+    walk_knot(seed, w, w->k + 1, w->s[2], w->f[2], &w->s[3], &w->f[3]);
 }
 
 /* Band b's seed: the crack's for the finest. */
@@ -93,7 +121,7 @@ static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
     memset(w, 0, sizeof *w);
     w->r = r;
     w->seed = seed;
-    double lo0 = 0.5 * r->fine, top = fmax(2 * r->scale, lo0), sum2 = 0;
+    double lo0 = r->fine, top = fmax(2 * r->scale, lo0), sum2 = 0;
     double tan0 = tan(r->angle * (M_PI / 180));
     for (int b = 0; b < ROUGH_BANDS && (b == 0 || 2 * lo0 * pow(2, b) <= top * (1 + 1e-9)); b++) {
         RoughBand *n = &w->b[w->nb++];
@@ -105,14 +133,31 @@ static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
         sum2 += n->A * n->A;
     }
     for (int b = 0; b < w->nb; b++) {
-        w->b[b].A *= r->amplitude / sqrt(sum2);
-        /* a run rises at most its band's amplitude over the band's
-         * shortest run: steeper, every run would end at the band's edge,
-         * a sawtooth at every scale */
-        w->b[b].tan_a = fmin(w->b[b].tan_a, w->b[b].A / w->b[b].lo);
-        if (w->b[b].A > 0)
-            walk_run(band_seed(w, b), &w->b[b]);
+        RoughBand *n = &w->b[b];
+        n->A *= r->amplitude / sqrt(sum2);
+        /* a band climbs at most its amplitude over its nearest knots:
+         * steeper, every knot would lie at the band's edge, a sawtooth
+         * at every scale */
+        n->tan_a = fmin(n->tan_a, n->A / n->lo);
+        /* knots -1 and 0 on the simulated path, at -lo and 0 */
+        n->k = 0;
+        n->s[1] = -n->lo;
+        if (n->A > 0) {
+            walk_knot(band_seed(w, b), n, 1, 0, 0, &n->s[3], &n->f[3]);
+            band_next(band_seed(w, b), n);
+        }
     }
+}
+
+/* Band n's curve at s in [s[1], s[2]]: cubic Hermite, Catmull-Rom slopes. */
+static double band_at(const RoughBand *n, double s)
+{
+    double h = n->s[2] - n->s[1];
+    if (h <= 0)
+        return n->f[1];
+    double t = clamp01((s - n->s[1]) / h), t2 = t * t, t3 = t2 * t;
+    double m1 = (n->f[2] - n->f[0]) / (n->s[2] - n->s[0]) * h, m2 = (n->f[3] - n->f[1]) / (n->s[3] - n->s[1]) * h;
+    return (2 * t3 - 3 * t2 + 1) * n->f[1] + (t3 - 2 * t2 + t) * m1 + (3 * t2 - 2 * t3) * n->f[2] + (t3 - t2) * m2;
 }
 
 /* The profile at arc length s (never below the last s asked). */
@@ -123,18 +168,17 @@ static double rough_profile(RoughWalk *w, double s)
         return 0;
     for (int b = 0; b < w->nb; b++) {
         RoughBand *n = &w->b[b];
-        while (s > n->s1) {
-            n->k++, n->s0 = n->s1, n->f0 = n->f1;
-            walk_run(band_seed(w, b), n);
-        }
-        double t = n->s1 > n->s0 ? (s - n->s0) / (n->s1 - n->s0) : 0;
-        f += n->f0 + (n->f1 - n->f0) * clamp01(t);
+        if (n->A <= 0)
+            continue;
+        while (s > n->s[2])
+            band_next(band_seed(w, b), n);
+        f += band_at(n, s);
     }
-    return fmax(-A, fmin(A, f));
+    return soft_cap(f, A);
 }
 
 /* The largest spacing of the rough path's points. */
-double peel_rough_spacing(const PeelSurfaceDef *def) { return fmin(def->cell_size / 4, def->rough.fine / 2); }
+double peel_rough_spacing(const PeelSurfaceDef *def) { return fmin(def->cell_size / 4, def->rough.fine / ROUGH_POINTS); }
 
 int peel_rough_on(const PeelSurfaceDef *def) { return def->rough.amplitude > 0; }
 
@@ -468,7 +512,7 @@ int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
         double v = smoothstep((from - 1.0001 * sp) / T) * rough_profile(&walk, w->s);
         if (v != 0) {
             double cap = 0.5 * rough_clearance(R, w->p);
-            v = fmax(-cap, fmin(cap, v));
+            v = soft_cap(v, cap);
         }
         w->p = peel_v2_add(w->p, peel_v2_scale(w->n, v));
         if (!def->wrap[0])
