@@ -193,7 +193,7 @@ Test(rough, the_shipped_scenes_paths_are_rough_at_every_scale)
     }
 }
 
-Test(rough, the_doors_paths_are_rough_at_every_scale_with_points_a_quarter_cell_apart)
+Test(rough, the_doors_paths_are_rough_at_every_scale_with_points_a_tenth_of_a_cell_apart)
 {
     PeelSnapshot snap;
     PeelSurfaceDef def;
