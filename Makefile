@@ -248,7 +248,9 @@ FORCE:
 check_materials = $(if $(call paint_of,$(1)),test -f povray/materials/$(call paint_of,$(1)).inc || { echo "peel: no paint povray/materials/$(call paint_of,$(1)).inc"; exit 1; };) \
   $(if $(call base_of,$(1)),test -f povray/materials/$(call base_of,$(1)).inc || { echo "peel: no base povray/materials/$(call base_of,$(1)).inc"; exit 1; };) true
 
-%.png: povray/%.pov $$(call sim_of,$$*) povray/peel.inc $(wildcard povray/materials/*.inc) \
+# a close view includes its far view's .pov (wall_close.pov: wall.pov)
+far_pov_of = $(if $(filter %_close,$(1)),$(wildcard povray/$(patsubst %_close,%,$(1)).pov))
+%.png: povray/%.pov $$(call sim_of,$$*) $$(call far_pov_of,$$*) $(wildcard povray/*.inc) $(wildcard povray/materials/*.inc) \
        build/render/%.settings.inc tools/render.sh
 	@$(call check_materials,$*)
 	@$(if $(FARM_QUEUE),echo '$* $(dir $(call sim_of,$*))' >> '$(FARM_QUEUE)/jobs' && exit 0;) \

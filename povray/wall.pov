@@ -3,7 +3,10 @@
 #version 3.7;
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.7; #end
-#ifndef (Peel_Lips) #declare Peel_Lips = 0.45; #end
+// the lips' dirt light: a wide loose sheet lying flat wears it over its
+// whole width (the lips' rings read base under it), and at 0.45 every
+// lift stood in a grey halo about its own width from afar
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.15; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.006; #end
 #include "peel.inc"
 #include "daylight.inc"

@@ -69,6 +69,21 @@ make_door_close_twice() {
   make -s -C "$p" door_close.png WIDTH=96 HEIGHT=72
   same "$T/dc1.png" "$p/door_close.png"
 }
+# a close view includes its far view's .pov, and every .pov includes
+# povray/*.inc (daylight.inc): an edit to either renders it again
+make_close_follows_its_includes() {
+  p=$(project proj-closedep)
+  make -s -C "$p" door_close.png WIDTH=48 HEIGHT=36 QUALITY=draft
+  for f in povray/door.pov povray/daylight.inc; do
+    before=$(stat -c %Y "$p/door_close.png")
+    make -s -C "$p" door_close.png WIDTH=48 HEIGHT=36 QUALITY=draft
+    [ "$(stat -c %Y "$p/door_close.png")" = "$before" ] || fail "door_close.png rendered again with nothing changed"
+    sleep 1
+    touch "$p/$f"
+    make -s -C "$p" door_close.png WIDTH=48 HEIGHT=36 QUALITY=draft
+    [ "$(stat -c %Y "$p/door_close.png")" != "$before" ] || fail "door_close.png not rendered again after $f changed"
+  done
+}
 make_paint_rerenders_only() {
   p=$(project proj-paint)
   make -s -C "$p" door.png WIDTH=96 HEIGHT=72 QUALITY=draft
@@ -169,6 +184,7 @@ check "make door.png renders the door" make_door
 check "two renders give the same bytes" make_door_twice
 check "two makes of one simulation at once: the second waits for the first's lock, then finds it up to date" make_two_at_once
 check "two anti-aliased renders give the same bytes" make_door_close_twice
+check "a close view is rendered again when its far view's .pov or daylight.inc changes" make_close_follows_its_includes
 check "PAINT= re-renders without re-simulating" make_paint_rerenders_only
 check "make NAME.png keeps a .pov's own materials unless PAINT=/BASE= are given (plain.pov: its own; door: the figure's)" make_own_materials
 check "an interrupted render leaves no wall.png, the next make renders it" make_interrupted_render
