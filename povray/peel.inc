@@ -641,13 +641,20 @@
   #ifdef (Peel_Seam_Blend) #local Peel_R = min(Peel_Seam_Blend, Width / 2); #else #local Peel_R = Width / 10; #end
   Peel_R
 #end
+// A (in the chart's unit square across u) fading into Z over the seam's
+// band before u = 1, on a closed chart; else A
+#macro Peel_Seam_Join(A, Z, Width)
+  #if (Peel_Chart_Wraps)
+    texture { gradient x texture_map { [1 - Peel_Seam_Band(Width) / Width A] [1 Z] } }
+  #else
+    A
+  #end
+#end
 // T (in scene units over the chart) made to meet itself across u = Width
 #macro Peel_Seam_Wrapped(T, Width)
   #if (Peel_Chart_Wraps)
-    #local Peel_SB = Peel_Seam_Band(Width);
-    texture { gradient x
-      texture_map { [1 - Peel_SB / Width T scale 1 / Width] [1 T translate x * Width scale 1 / Width] }
-      scale Width }
+    #local Peel_J = Peel_Seam_Join(texture { T scale 1 / Width }, texture { T translate x * Width scale 1 / Width }, Width)
+    texture { Peel_J scale Width }
   #else
     T
   #end
@@ -666,11 +673,7 @@
   // the hairlines' dark as on a flat surface (peel.inc, "Hairlines")
   #local Peel_A = Peel_Hairlined(Peel_A, Mask, 1 - Lips)
   #if (Peel_Chart_Wraps) #local Peel_Z = Peel_Hairlined(Peel_Z, Mask, 1 - Lips) #end
-  #if (Peel_Chart_Wraps)
-    texture { gradient x texture_map { [1 - Peel_Seam_Band(Width) / Width Peel_A] [1 Peel_Z] } }
-  #else
-    Peel_A
-  #end
+  Peel_Seam_Join(Peel_A, Peel_Z, Width)
 #end
 #macro Peel_Mesh(Body, Width, Height, Mask0, HasCurls, Curls, PaintT0, BaseT, UnderT)
   #local Mask = Peel_Cover_Of(Mask0);

@@ -114,7 +114,7 @@ set -- "+I$POV" "+W$W" "+H$H"
 # tools/film.sh) use the same, so a frame looks like the still.
 # draft: 8 bits straight from POV-Ray (its date chunks cut out below,
 # without a converter's start-up), and NAME.inc's lighter curls
-# (Peel_Draft: NAME_curls_draft.inc, docs/simulator.md)
+# (Peel_Draft: NAME_draft.inc, docs/simulator.md)
 if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2 +FN8 Declare=Peel_Draft=1; else set -- "$@" +Q9 +A0.1 +AM2 +R2 +WT1; fi
 # the installed peel.inc and materials, when this is the installed copy
 [ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
