@@ -3,6 +3,7 @@
 #define PEEL_TEST_SUPPORT_H
 
 #include <criterion/criterion.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -195,6 +196,24 @@ static inline int reach_sink(void *ctx, const PeelMesh *m, PeelError *err)
         o->wrong += peel_v3_dot(pov, nrm) < 0;
     }
     return 0;
+}
+
+/* The mean of x[0..n) and its coefficient of variation (0 when the mean
+ * is not above 0). */
+static inline double mean_of(const double *x, int n)
+{
+    double m = 0;
+    for (int i = 0; i < n; i++)
+        m += x[i] / n;
+    return m;
+}
+
+static inline double cv_of(const double *x, int n)
+{
+    double m = mean_of(x, n), v = 0;
+    for (int i = 0; i < n; i++)
+        v += (x[i] - m) * (x[i] - m) / n;
+    return m > 0 ? sqrt(v) / m : 0;
 }
 
 static inline double total_length(const PeelNetwork *net)

@@ -56,22 +56,6 @@ static void side_profiles(const PeelMesh *m, double *kept, double *height)
         kept[b] = hi[b] > lo[b] ? hi[b] - lo[b] : 0;
 }
 
-static double mean_of(const double *x, int n)
-{
-    double m = 0;
-    for (int i = 0; i < n; i++)
-        m += x[i] / n;
-    return m;
-}
-
-static double cv_of(const double *x, int n)
-{
-    double m = mean_of(x, n), v = 0;
-    for (int i = 0; i < n; i++)
-        v += (x[i] - m) * (x[i] - m) / n;
-    return m > 0 ? sqrt(v) / m : 0;
-}
-
 /* The highest autocorrelation of x past its first dip under 0, up to a
  * quarter of its length: near 1 for a repeated motif (beads, teeth). */
 static double acf_peak(const double *x, int n)
@@ -281,4 +265,63 @@ Test(vary, the_noise_is_seeded_bounded_and_not_periodic)
     for (int k = 0; k < 32; k++)
         same += fabs(peel_vary_noise(7, k) - peel_vary_noise(7, k + 1)) < 1e-3;
     cr_expect_lt(same, 4);
+}
+
+/* Side 0's sheet in 2 mm bins along x, as side_profiles, and the free
+ * edge's reach in plan: how near the crack (y = 0.25) the sheet comes. */
+static void side_reach(const PeelMesh *m, double *reach)
+{
+    for (int b = 0; b < NBIN; b++)
+        reach[b] = 1e300;
+    for (int i = 0; i < m->nv; i++) {
+        int b = (int)floor((m->uv[2 * i] - 0.1) / BIN);
+        if (b >= 0 && b < NBIN && m->uv[2 * i + 1] >= 0.25)
+            reach[b] = fmin(reach[b], m->v[3 * i + 1]);
+    }
+}
+
+Test(vary, a_torn_edge_moves_the_sheets_outline_not_its_rolls_height, .init = hand_setup, .fini = hand_teardown)
+{
+    /* a wide sheet (38 mm, its roll 7.9 mm) of even width: the tear is
+     * all there is along the crack. The torn-off paint is gone before
+     * the rest rolls, so the roll stands as high everywhere and its free
+     * edge's outline in plan is torn; cut off the roll's tip instead, the
+     * tear lowered the roll with each bite (the wall's curls 8 to 13 mm
+     * high every 2 cm or so: a saw-toothed shadow under a low sun) while
+     * the outline of a roll past 90 degrees hardly moved */
+    vary_on();
+    H.def.curl.vary = 0;
+    H.def.curl.theta = 110;
+    straight_crack(0.002, 0.04);
+    hand_build(1);
+    double kept[NBIN], height[NBIN], reach[NBIN];
+    side_profiles(&H.mesh, kept, height);
+    side_reach(&H.mesh, reach);
+    /* away from the run's ends (theta fades over curl.taper there); the
+     * rows are max_poly (3 mm) apart: bins with no row are skipped */
+    int n = 0, last = -1;
+    double hmin = 1e300, hmax = -1e300, steep = 0, rs[NBIN];
+    for (int b = 50; b < NBIN - 50; b++) {
+        if (!(height[b] > 0))
+            continue;
+        hmin = fmin(hmin, height[b]);
+        hmax = fmax(hmax, height[b]);
+        if (last >= 0)
+            steep = fmax(steep, fabs(height[b] - height[last]) / (BIN * (b - last)));
+        last = b;
+        rs[n++] = reach[b];
+    }
+    cr_assert_gt(n, 100, "%d bins hold a row", n);
+    double R = H.def.curl.radius, top = R * (1 - cos(110 * M_PI / 180));
+    cr_expect_lt(hmax - hmin, 0.1 * top, "the roll's height %g ... %g m along the crack", hmin, hmax);
+    /* (0.44 mm a cm, through the cup over a loose sheet the tear shortened;
+     * 5.9 mm a cm, 3.2 mm in all, when the tear cut the roll's tip) */
+    cr_expect_lt(steep, 0.08, "the roll's height changes by %g mm a cm", steep * 10);
+    /* the outline keeps the tear: up to 0.35 of the 9.6 mm roll */
+    double m = mean_of(rs, n), sd = 0;
+    for (int i = 0; i < n; i++)
+        sd += (rs[i] - m) * (rs[i] - m) / n;
+    sd = sqrt(sd);
+    /* (0.95 mm; 0.12 mm when the tear cut the roll's tip) */
+    cr_expect_gt(sd, 0.0005, "the free edge's outline in plan varies by %g mm only", sd * 1e3);
 }

@@ -95,7 +95,15 @@ static Profile row_profile(const Row *w, const PeelCurlDef *def)
      * hangs over the opening. Its own edge is torn (w->tear) */
     double strip = sheet_strip(w);
     double full = w->theta > 0 ? def->radius / w->kn * w->theta : 0;
-    double cs = fmin(strip, full), flat = strip - cs;
+    /* the paint torn off the free edge (w->torn) is gone before the rest
+     * rolls: the kept sheet rolls its whole roll as an untorn one would,
+     * only nearer the hinge, so the tear moves the free edge's outline
+     * and not the roll's height (cut off the roll's tip instead, the
+     * tear lowered the roll with every bite: the wall's 8 to 13 mm
+     * curls, a saw-toothed shadow under a low sun). Only a sheet shorter
+     * than its roll, with no loose part to give, rolls less */
+    double sheet = fmax(0, strip - w->torn);
+    double cs = fmin(sheet, full), flat = sheet - cs;
     /* every section as long as at the whole roll, R theta / S: a strip
      * narrower than that rolls part of the way, at the paint's radius,
      * instead of the whole way tighter (up as high as it is wide) */
@@ -108,13 +116,14 @@ static Profile row_profile(const Row *w, const PeelCurlDef *def)
         if (kept < S)
             keep = fmin(keep, flat + kept * piece);
     }
-    keep = fmax(0, fmin(keep, strip - w->torn));
+    keep = fmax(0, fmin(keep, sheet));
     /* the cup: over the loose sheet the paint turns up evenly by
-     * curl.cup (less over a sheet shorter than the roll), fading with
-     * theta towards a run's ends */
-    double cup = 0;
+     * curl.cup (less over a sheet shorter than the roll, untorn: a
+     * tear does not tilt the roll), fading with theta towards a run's
+     * ends */
+    double cup = 0, loose = strip - fmin(strip, full);
     if (flat > 0 && w->roll > 0 && def->theta > 0)
-        cup = fmin(def->cup * (M_PI / 180) * fmin(1, flat / w->roll) * w->theta / (def->theta * (M_PI / 180)),
+        cup = fmin(def->cup * (M_PI / 180) * fmin(1, loose / w->roll) * w->theta / (def->theta * (M_PI / 180)),
                    0.5 * w->theta);
     return (Profile){strip, flat, piece, keep, cup};
 }
