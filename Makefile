@@ -174,10 +174,11 @@ locked = $(if $(or $(PEEL_LOCKED),$(if $(have_flock),,none)),$(2),@mkdir -p buil
   simulated into build/$(1) for $(PEEL_LOCK_WAIT) s (build/.$(1).lock); try again when it is done" >&2; exit $$rc; })
 # the distance maps too (Peel_Grime in peel.inc), the cover maps the
 # figures' flat paint is shaded from (peel.inc, "Cover") and the crevice
-# maps their cracks are darkened from ("Crevices"); a comma in
-# $(call) would split its arguments, so it is a variable
+# maps their cracks are darkened from ("Crevices"), and the layer maps
+# the close views' paint layer is a height field of ("Thickness"); a comma
+# in $(call) would split its arguments, so it is a variable
 comma := ,
-SIM_EXPORTS = distance$(comma)cover$(comma)crevice
+SIM_EXPORTS = distance$(comma)cover$(comma)crevice$(comma)layer
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	$(call locked,$*,build/peel $< --out build/$* --export $(SIM_EXPORTS) --quiet)
 .PRECIOUS: build/%_age$(AGE)/stats.json

@@ -120,7 +120,8 @@
 // NAME_SURFACE_Thickness, and its object macros pass it on as
 // Peel_Surface_Thickness; a Peel_Surface or Peel_Layered of your own
 // without it: 0.3 mm, curl.thickness's default), a height field of the
-// cover map (or of the mask, without one) over the board, so that an
+// layer map (the cover with its hairlines closed: Peel_Layer_Of; or the
+// cover, or the mask, without one) over the board, so that an
 // opening has a step at its lips that catches the light or casts a shadow
 // into the crack, and its broken edge (Peel_Broken_Edge) shows; a layered
 // surface's top coat the same. Peel_Thickness > 0 (metres) sets one
@@ -202,6 +203,25 @@
     #end
   } }
   pigment { pigment_pattern { Peel_Near } color_map { Map } }
+#end
+
+// the layer map beside a surface's mask or cover (Mask: its file: build/peel
+// --export layer writes NAME_SURFACE_layer.png, make's simulations do: the
+// cover with its hairlines closed), or Mask itself without one. The paint
+// layer's height field is made of it: of the cover, a hairline a pixel or
+// two across dips the layer by each pixel's share of it, a string of beads
+// along every crack; the mask draws the hairline.
+#macro Peel_Layer_Of(Mask)
+  #local Peel_LF = Mask;
+  #local Peel_N = strlen(Mask);
+  #if (Peel_N > 8) #if (strcmp(substr(Mask, Peel_N - 7, 8), "mask.png") = 0)
+    #local Peel_LF = concat(substr(Mask, 1, Peel_N - 8), "layer.png");
+  #end #end
+  #if (Peel_N > 9) #if (strcmp(substr(Mask, Peel_N - 8, 9), "cover.png") = 0)
+    #local Peel_LF = concat(substr(Mask, 1, Peel_N - 9), "layer.png");
+  #end #end
+  #if (!file_exists(Peel_LF)) #local Peel_LF = Mask; #end
+  Peel_LF
 #end
 
 // a colour that darkens what is under it by D (0 .. 1) towards the dirt
@@ -409,7 +429,7 @@
       // map pixel wide (parts below 1 % of the thickness are left out: the
       // box's face is the base there). The slope's upper part is the
       // paint's broken edge (Peel_Thick_Texture), the top the paint.
-      height_field { png Mask smooth water_level 0.01
+      height_field { png Peel_Layer_Of(Mask) smooth water_level 0.01
         rotate -x * 90 scale <Width, Height, Peel_Th>
         Peel_Thick_Texture(Peel_TU, Mask, Mask0, Width, Height)
       }
@@ -560,7 +580,7 @@
     #local Peel_C = Peel_Cover_Of(Masks[0]);
     #local Peel_Board = union {
       box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_LT } }
-      height_field { png Peel_C smooth water_level 0.01
+      height_field { png Peel_Layer_Of(Peel_C) smooth water_level 0.01
         rotate -x * 90 scale <Width, Height, Peel_Th>
         Peel_Thick_Texture(texture { Peel_LT scale <1 / Width, 1 / Height, 1> }, Peel_C, Masks[0], Width, Height)
       }

@@ -232,6 +232,51 @@ Test(export, the_crevice_map_is_the_signed_distance_to_the_covers_edge)
     free(c);
 }
 
+/* The layer map: the cover with every opening no wider than
+ * PEEL_LAYER_CLOSE pixels filled (a hairline: the paint layer's height
+ * field would dip by each pixel's share of it, beads along the crack),
+ * wider openings the cover's own values, their anti-aliased rims too. */
+Test(export, the_layer_map_closes_hairlines_and_keeps_wider_openings)
+{
+    int w = 64, h = 48;
+    uint16_t *cover = malloc(sizeof *cover * (size_t)w * h);
+    cr_assert(cover);
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            uint16_t v = 65535;
+            if (i == 10 || (i == 11 && j % 3))
+                v = j % 2 ? 0 : 20000; /* a hairline 1-2 pixels across, anti-aliased */
+            if (abs(i - j - 20) <= 0)
+                v = 0; /* a diagonal hairline one pixel across */
+            if (i >= 40 && i < 48)
+                v = 0; /* an opening 8 pixels across */
+            if (i == 39 || i == 48)
+                v = 45000; /* its anti-aliased rims */
+            cover[(size_t)j * w + i] = v;
+        }
+    uint16_t *l = peel_export_layer(cover, w, h);
+    cr_assert(l);
+    for (int j = 0; j < h; j++) {
+        cr_expect_eq(l[(size_t)j * w + 10], 65535, "the hairline filled at row %d", j);
+        cr_expect_eq(l[(size_t)j * w + 11], 65535, "its second pixel filled at row %d", j);
+        if (j + 20 < 39)
+            cr_expect_eq(l[(size_t)j * w + j + 20], 65535, "the diagonal hairline filled at row %d", j);
+        for (int i = 39; i <= 48; i++)
+            cr_expect_eq(l[(size_t)j * w + i], cover[(size_t)j * w + i], "the opening kept at (%d, %d)", i, j);
+        cr_expect_eq(l[(size_t)j * w + 30], 65535, "paint stays paint");
+    }
+    /* an opening of 3 pixels is wider than a hairline: kept */
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            cover[(size_t)j * w + i] = i >= 20 && i < 23 ? 0 : 65535;
+    free(l);
+    cr_assert((l = peel_export_layer(cover, w, h)));
+    for (int j = 0; j < h; j++)
+        for (int i = 19; i < 24; i++)
+            cr_expect_eq(l[(size_t)j * w + i], cover[(size_t)j * w + i], "3 pixels across kept at (%d, %d)", i, j);
+    free(l), free(cover);
+}
+
 Test(export, lists_are_parsed_and_bad_names_refused)
 {
     int ex;
@@ -239,7 +284,7 @@ Test(export, lists_are_parsed_and_bad_names_refused)
     cr_assert(peel_export_parse("obj,height", &ex, msg, sizeof msg));
     cr_expect_eq(ex, PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT);
     cr_assert(peel_export_parse("all", &ex, msg, sizeof msg));
-    cr_expect_eq(ex, 127);
+    cr_expect_eq(ex, 255);
     cr_assert(!peel_export_parse("obj,heigth", &ex, msg, sizeof msg));
     cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
     cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));

@@ -88,7 +88,8 @@ enum {
     PEEL_EXPORT_DISTANCE = 8,
     PEEL_EXPORT_STATE = 16,
     PEEL_EXPORT_COVER = 32,
-    PEEL_EXPORT_CREVICE = 64
+    PEEL_EXPORT_CREVICE = 64,
+    PEEL_EXPORT_LAYER = 128
 };
 
 typedef struct PeelRunDef {

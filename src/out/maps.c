@@ -191,6 +191,47 @@ uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width)
     return out;
 }
 
+/* Whether pixel (i, j) of cover is base and so are its neighbours
+ * (those inside the picture): the core of an opening wider than two
+ * pixels; an opening of one or two pixels across, straight or diagonal,
+ * has none. */
+static int opening_core(const uint16_t *cover, int w, int h, int i, int j)
+{
+    for (int dj = -1; dj <= 1; dj++)
+        for (int di = -1; di <= 1; di++) {
+            int x = i + di, y = j + dj;
+            if (x >= 0 && x < w && y >= 0 && y < h && cover[(size_t)y * w + x] >= 32768)
+                return 0;
+        }
+    return 1;
+}
+
+uint16_t *peel_export_layer(const uint16_t *cover, int w, int h)
+{
+    size_t n = (size_t)w * h;
+    uint16_t *out = malloc(sizeof *out * n);
+    if (!out)
+        return NULL;
+    for (size_t i = 0; i < n; i++)
+        out[i] = 65535;
+    /* what lies within two pixels of an opening's core (its edge, and the
+     * cover's anti-aliased rim beyond it; the 5 x 5 square without its
+     * corners) keeps the cover; the rest is paint */
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            if (cover[(size_t)j * w + i] >= 32768 || !opening_core(cover, w, h, i, j))
+                continue;
+            for (int dj = -2; dj <= 2; dj++)
+                for (int di = -2; di <= 2; di++) {
+                    int x = i + di, y = j + dj;
+                    if ((abs(di) == 2 && abs(dj) == 2) || x < 0 || x >= w || y < 0 || y >= h)
+                        continue;
+                    out[(size_t)y * w + x] = cover[(size_t)y * w + x];
+                }
+        }
+    return out;
+}
+
 /* The mask of snap with each side's base shown only as far as which says
  * (0: the opening; 1: the opening, or the whole strip where the paint broke
  * off), and the gone cells filled when flakes is set; into px. Returns 0, or

@@ -48,6 +48,13 @@ uint16_t *peel_export_distance(const uint16_t *mask, int w, int h, double width,
  * the edge with one look-up of it (peel.inc, "Crevices"). width is the
  * surface's, metres. NULL: no memory. */
 uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width);
+/* The paint's layer for a renderer's height field: the cover with every
+ * opening no more than two pixels across filled with paint (65535), the
+ * rest the cover's own values (with their anti-aliased rims). A hairline is
+ * drawn by the mask; a height field of it would dip by as much as each
+ * pixel's share of it, a string of beads along the crack; an opening wider
+ * than that keeps its step at the cover's edge. NULL: no memory. */
+uint16_t *peel_export_layer(const uint16_t *cover, int w, int h);
 /* What each pixel is: 0 paint, 21845 an open crack (the base between the
  * crack's lips), 43690 paint come loose and curled away (the base under a
  * curl), 65535 broken off (a flake: model/flake.h). NULL: no memory. */

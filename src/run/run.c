@@ -310,21 +310,25 @@ static int write_exports(PeelRun *r, int i, const uint16_t *mask)
             free(n);
         }
     }
-    if (!rc && (ex & (PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE))) {
-        /* the crevice map is the cover's edge's distance */
+    if (!rc && (ex & (PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER))) {
+        /* the crevice map is the cover's edge's distance, the layer the
+         * cover with its hairlines closed */
         uint16_t *c = peel_export_cover(&r->job[i].raster, mask, &d->curl), *cv = NULL;
         if (!c)
             goto oom;
         if (ex & PEEL_EXPORT_COVER)
             rc = write_picture(r, -1, i, "cover", w, h, 1, c);
-        if (!rc && (ex & PEEL_EXPORT_CREVICE)) {
-            if (!(cv = peel_export_crevice(c, w, h, d->width))) {
+        for (int k = 0; k < 2 && !rc; k++) {
+            if (!(ex & (k ? PEEL_EXPORT_LAYER : PEEL_EXPORT_CREVICE)))
+                continue;
+            if (!(cv = k ? peel_export_layer(c, w, h) : peel_export_crevice(c, w, h, d->width))) {
                 free(c);
                 goto oom;
             }
-            rc = write_picture(r, -1, i, "crevice", w, h, 1, cv);
+            rc = write_picture(r, -1, i, k ? "layer" : "crevice", w, h, 1, cv);
+            free(cv);
         }
-        free(c), free(cv);
+        free(c);
     }
     for (int k = 0; k < 2 && !rc; k++) {
         int kind = k ? PEEL_EXPORT_STATE : PEEL_EXPORT_DISTANCE;

@@ -387,6 +387,22 @@ look_layered_no_sheet_outline() {
   say "a layer of its thickness: the opening beside its left lip $lip0 -> $lip1"
   num "$lip1" "<" "$(echo "$lip0 * 0.5" | bc -l)"
 }
+# tiny_board_pov FILE Y Z: a scene of tests/scenes/tiny.scene's surface a,
+# orthographic, lit by a parallel light from (-1000, Y, Z), grey paint
+# over a darker base
+tiny_board_pov() {
+  cat >"$1" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+#include "tiny.inc"
+camera { orthographic location <0.15, 0.1, -2> right x * 0.3 up y * 0.2 direction z look_at <0.15, 0.1, 0> }
+light_source { <-1000, $2, $3> rgb 1 parallel point_at 0 }
+#declare P = texture { pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }
+#declare B = texture { pigment { rgb 0.5 } finish { ambient 0 diffuse 1 } }
+object { tiny_a_Object(P, B, P) }
+POV
+}
 # Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness,
 # which NAME.inc declares a surface (NAME_SURFACE_Thickness): the tiny
 # scene's surface a, straight on in a grazing light, with its declared
@@ -405,17 +421,7 @@ look_thickness_from_scene() {
   cp "$ex"/* "$d/b/"
   sed -i 's/^#declare tiny_a_Thickness = 0.0003000;/#declare tiny_a_Thickness = 0.003;/' "$d/b/tiny.inc"
   for k in a b; do
-    cat >"$d/$k/s.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#include "peel.inc"
-#include "tiny.inc"
-camera { orthographic location <0.15, 0.1, -2> right x * 0.3 up y * 0.2 direction z look_at <0.15, 0.1, 0> }
-light_source { <-1000, 300, -1000> rgb 1 parallel point_at 0 }
-#declare P = texture { pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }
-#declare B = texture { pigment { rgb 0.5 } finish { ambient 0 diffuse 1 } }
-object { tiny_a_Object(P, B, P) }
-POV
+    tiny_board_pov "$d/$k/s.pov" 300 -1000
   done
   r() { (cd "$d/$1" && povray -D +Is.pov +O"$2" +W300 +H200 -A Declare=Peel_No_Curls=1 Declare=Peel_Crevice=0 "$3" \
     +L"$top/povray" +L.) >"$d/$1/$2.log" 2>&1 || fail "povray failed"; no_warnings "$d/$1/$2.log"; }
@@ -428,6 +434,32 @@ POV
   same_pixels "$d/b/layer.png" "$d/b/fixed.png"
   differ "$d/a/layer.png" "$d/b/layer.png"
   differ "$d/a/layer.png" "$d/a/flat.png"
+}
+# the paint layer is a height field of the layer map (the cover with its
+# hairlines closed) where one lies beside the cover: the render changes
+# with it, is the cover's without it, and a layer map that is the cover
+# renders as the cover does
+look_layer_map() {
+  require povray
+  require oiiotool
+  ex=$(sim tiny-layer tests/scenes/tiny.scene --export cover,crevice,layer --set mask.width=600)
+  cmp -s "$ex/tiny_a_cover.png" "$ex/tiny_a_layer.png" && fail "tiny_a's layer map is its cover: no hairline closed"
+  d=$T/layermap
+  for k in a b c; do
+    mkdir -p "$d/$k"
+    cp "$ex"/* "$d/$k/"
+    tiny_board_pov "$d/$k/s.pov" 100 -300
+  done
+  rm "$d/b/tiny_a_layer.png"
+  cp "$d/c/tiny_a_cover.png" "$d/c/tiny_a_layer.png"
+  for k in a b c; do
+    (cd "$d/$k" && povray -D +Is.pov +Oout.png +W600 +H400 -A Declare=Peel_No_Curls=1 Declare=Peel_Crevice=0 \
+      Declare=Peel_Paint_Layer=1 Declare=Peel_Thickness=0.002 +L"$top/povray" +L.) >"$d/$k/log" 2>&1 ||
+      fail "povray failed"
+    no_warnings "$d/$k/log"
+  done
+  differ "$d/a/out.png" "$d/b/out.png"
+  same_pixels "$d/b/out.png" "$d/c/out.png"
 }
 # a crack narrower than a mask pixel (a column of 30 % base) shows as a
 # hairline, darker than the paint beside it, with Peel_Edge's default; with
@@ -582,6 +614,7 @@ check "without a declared Peel_Crevice the cracks render darker than the paint r
 check "no pale rim round a lift: the curls at their brightest not much brighter than the lit paint round them (rollerpaint, a low sun)" look_no_pale_rim
 check "a layered surface is shaded from its top coat's cover map: no loose sheet drawn in the primer's grey; with Peel_Paint_Layer its top coat a layer" look_layered_no_sheet_outline
 check "Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness (NAME_SURFACE_Thickness), as Peel_Thickness of that value renders it" look_thickness_from_scene
+check "Peel_Paint_Layer: a height field of the layer map (the cover with its hairlines closed) beside the cover, the cover without one" look_layer_map
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
 check "a crack finer than a fifth of a mask pixel reads as a dark line (Peel_Hairline), not as the base's share of the pixel" look_hairline_fine
 check "a mesh whose chart closes round (Peel_Chart_Wraps): its paint meets itself across the seam and no lips' dirt runs down it" look_seam_wraps
