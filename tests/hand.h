@@ -1,7 +1,7 @@
 /* The hand-made networks of the geometry tests (merging, stations, curls,
  * the mask, the POV-Ray writer): one surface from the defaults, 1 x 0.5,
- * h = 0.01, no merging unless a test asks; a network drawn by hand; its
- * snapshot and curls when a test builds them. A test takes the fixture with
+ * h = 0.01, smooth paths, no merging unless a test asks; a network drawn
+ * by hand; its snapshot and curls when a test builds them. A test takes the fixture with
  * `.init = hand_setup, .fini = hand_teardown`. */
 #ifndef PEEL_TEST_HAND_H
 #define PEEL_TEST_HAND_H
@@ -35,6 +35,11 @@ static inline void hand_setup(void)
     H.def.cell_size = 0.01;
     H.def.mask.width = 200;
     H.def.merge.levels = 0;
+    /* a smooth path: these tests measure the geometry built on the path they
+     * draw (stations, rows, strips, the mask), which a rough path moves
+     * below the cell by design (the defaults' 1.5 mm; test_rough.c tests
+     * that) */
+    H.def.rough.amplitude = 0;
     H.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.1, .radius = 0.05};
     cr_assert_eq(peel_surface_def_resolve(&H.def), 0);
     PeelError err = {{0}};

@@ -405,7 +405,8 @@ Test(chart, a_scene_reads_its_mesh_beside_it_and_sizes_the_surface_by_it)
     cr_assert(f);
     fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 0.25\nvt 0 0.25\nf 1/1 2/2 3/3 4/4\n", f);
     fclose(f);
-    cr_assert_eq(load_text("surfaces = ({ name = \"q\"; shape = { type = \"mesh\"; file = \"squeezed.obj\"; }; cell_size = 0.05; });",
+    cr_assert_eq(load_text("surfaces = ({ name = \"q\"; shape = { type = \"mesh\"; file = \"squeezed.obj\"; }; cell_size = 0.05;"
+                           " paint = { relax_dist = 0.05; }; });",
                            &sc, &err, NULL, 0),
                  0, "%s", err.msg);
     cr_expect_eq(sc.n_warnings, 1);

@@ -34,6 +34,7 @@ static void square_setup(void)
     F.def.cell_size = 0.01;
     F.def.mask.width = 400;
     F.def.merge.levels = 0;
+    F.def.rough.amplitude = 0; /* the loop as drawn: a smooth path (as tests/hand.h) */
     F.def.curl = (PeelCurlDef){.theta = 90, .sections = 3, .max_poly = 0.004, .taper = 0.02, .radius = 0.01};
     cr_assert_eq(peel_surface_def_resolve(&F.def), 0);
     PeelError err = {{0}};

@@ -488,6 +488,37 @@ static double dist_to_path(const PeelCrack *c, PeelVec2 q)
     return d;
 }
 
+/* A board of nothing but a size (issue 34 item 5): gentle rough paths
+ * at any size, where the defaults' paths were the simulated polyline:
+ * the stations wander off it by a millimetre or so (RMS; rough.amplitude
+ * 1.5 mm at most) with points a quarter of a cell apart or closer, and
+ * the divider dimension stays that of gentle arcs (the door 1.03, the
+ * shutters 1.035; the simulated paths themselves read 1.02 to 1.04 here,
+ * their turns at the cell) */
+Test(rough, the_defaults_paths_are_gently_rough_on_a_small_board_and_a_large_one)
+{
+    static const double size[][2] = {{0.6, 0.3}, {2.0, 1.5}};
+    for (int i = 0; i < 2; i++) {
+        char text[256];
+        snprintf(text, sizeof text, "surfaces = ({ name = \"b\"; width = %g; height = %g; });", size[i][0], size[i][1]);
+        Run r;
+        run_text(text, &r);
+        Roughness m = roughness(&r.snap, r.def.cell_size);
+        double sum2 = 0;
+        long long n = 0;
+        for (int c = 0; c < r.snap.net.n; c++)
+            for (int j = 0; j < r.snap.stations[c].n; j++, n++)
+                sum2 += pow(dist_to_path(&r.snap.net.cracks[c], r.snap.stations[c].st[j].p), 2);
+        double rms = sqrt(sum2 / fmax(n, 1));
+        cr_expect(rms >= 0.0003 && rms <= 0.0015, "%g x %g m: the paths wander %.5f m (RMS) off the simulated ones",
+                  size[i][0], size[i][1], rms);
+        cr_expect_leq(m.spacing, 0.25, "%g x %g m: points %.3f h apart", size[i][0], size[i][1], m.spacing);
+        cr_expect(m.dim >= 1.0 && m.dim <= 1.06, "%g x %g m: divider dimension %.4f, not 1.0 ... 1.06", size[i][0],
+                  size[i][1], m.dim);
+        run_free(&r);
+    }
+}
+
 Test(rough, free_ends_have_no_roughness_in_their_last_piece)
 {
     PeelSnapshot snap;

@@ -235,8 +235,10 @@ Test(scene, coverage_is_one_dial_from_fresh_paint_to_heavy_peeling)
                   cracks, det, last_cracks, last_det);
         if (cv[k] == 0)
             cr_expect_eq(cracks, 0, "fresh paint");
+        /* (a fifth of the age: about a fifth of the 90 first cracks at one
+         * half, as many a square metre as the defaults give any board) */
         if (cv[k] == 0.1)
-            cr_expect(cracks > 0 && cracks <= 15 && det < 0.05, "a few cracks: %d, %.3f detached", cracks, det);
+            cr_expect(cracks > 0 && cracks <= 25 && det < 0.05, "a few cracks: %d, %.3f detached", cracks, det);
         if (cv[k] == 1)
             cr_expect(det > 0.25, "heavy peeling: %.3f detached", det);
         last_cracks = cracks, last_det = det;

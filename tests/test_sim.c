@@ -5,6 +5,9 @@
 
 #include "support.h"
 
+#include "out/curl.h"
+#include "shape/map.h"
+
 #define SEEDS 3
 
 static char *scene_text(const char *paint, const char *extra, int seed)
@@ -391,11 +394,21 @@ static double median_of(double *v, int n)
     return v[n / 2];
 }
 
-/* The first cracks of a board of the defaults (nothing but a size) and
- * how much of it came loose, medians of SEEDS seeds. */
-static void default_board(double w, double hgt, double *cracks, double *detached)
+/* A board of the defaults (nothing but a size), medians of SEEDS seeds:
+ * its first cracks, the share of it that came loose and the cracks' mean
+ * free path (the mean chord between cracks along a random line, pi A / 2 L
+ * for a network without a direction, as networkstats.py measures it);
+ * and the pairs of curl triangles that cut through each other, over all
+ * seeds. */
+typedef struct {
+    double cracks, detached, free_path;
+    long long crossings;
+} Board;
+
+static Board default_board(double w, double hgt)
 {
-    double n[SEEDS], d[SEEDS];
+    double n[SEEDS], d[SEEDS], fp[SEEDS];
+    long long x = 0;
     for (int s = 0; s < SEEDS; s++) {
         char text[256];
         snprintf(text, sizeof text, "surfaces = ({ name = \"b\"; width = %g; height = %g; seed = %d; });", w, hgt,
@@ -404,23 +417,43 @@ static void default_board(double w, double hgt, double *cracks, double *detached
         run_text(text, &r);
         n[s] = r.snap.net.n;
         d[s] = peel_network_loose_area(&r.snap.net) / (w * hgt);
+        fp[s] = M_PI * w * hgt / (2 * fmax(total_length(&r.snap.net), 1e-12));
+        Tris t = {peel_map_plane(), NULL, 0, 0};
+        PeelError err = {{0}};
+        long long faces;
+        cr_assert_eq(peel_curl_stream(&r.snap, &r.def.curl, keep_tris, &t, &faces, &err), 0, "%s", err.msg);
+        x += crossing_pairs(&t);
+        free(t.p);
         run_free(&r);
     }
-    *cracks = median_of(n, SEEDS);
-    *detached = median_of(d, SEEDS);
+    return (Board){median_of(n, SEEDS), median_of(d, SEEDS), median_of(fp, SEEDS), x};
 }
 
 /* The defaults read as lightly cracked old paint at any size (issue 34
- * item 5): the first cracks follow the area (sim.crack_density, 40 a
- * square metre), not one cap of 60 for every size (a 0.6 x 0.3 m board
- * got an even network of 60, 11 % detached, grout or crackle glaze; a
- * board four times as large the same 60) */
-Test(sim, the_default_crack_count_follows_the_area)
+ * item 5): old paint's crack spacing is physical, so the first cracks
+ * follow the area (sim.crack_density, 120 a square metre, over a
+ * relaxation of 4 cm) and the cracks lie a few centimetres apart on a
+ * small board as on a large one: not one cap of 60 for every size (0.6 x
+ * 0.3 m: an even network, 11 % detached, grout), nor the 40 a square
+ * metre over 5 cm after it (7 long cracks and no cells on that board,
+ * 17 cm apart; 13 cm on 2 x 1.5 m); a few per cent comes loose, and no
+ * curls cut through each other */
+Test(sim, the_defaults_crack_a_few_centimetres_apart_at_any_size)
 {
-    double small, big, dsmall, dbig;
-    default_board(0.6, 0.3, &small, &dsmall);
-    default_board(1.2, 0.6, &big, &dbig);
-    cr_expect(big >= 3.4 * small && big <= 4.6 * small, "cracks: %.0f on 0.18 m2, %.0f on 0.72 m2", small, big);
-    cr_expect_leq(small, 10, "a small board of the defaults has %.0f cracks", small);
-    cr_expect_lt(dsmall, 0.08, "a small board of the defaults detaches %.3f", dsmall);
+    static const double size[][2] = {{0.3, 0.2}, {0.6, 0.3}, {2.0, 1.5}};
+    Board b[3];
+    for (int i = 0; i < 3; i++) {
+        b[i] = default_board(size[i][0], size[i][1]);
+        cr_expect(b[i].free_path >= 0.04 && b[i].free_path <= 0.12,
+                  "%g x %g m: the cracks' mean free path %.3f m, not 4 to 12 cm", size[i][0], size[i][1], b[i].free_path);
+        cr_expect(b[i].detached > 0 && b[i].detached < 0.05, "%g x %g m: %.3f detached", size[i][0], size[i][1],
+                  b[i].detached);
+        cr_expect_eq(b[i].crossings, 0, "%g x %g m: %lld pairs of curl triangles cross", size[i][0], size[i][1],
+                     b[i].crossings);
+    }
+    double ratio = b[2].cracks / b[1].cracks;
+    cr_expect(ratio >= 14 && ratio <= 19, "cracks: %.0f on 0.18 m2, %.0f on 3 m2", b[1].cracks, b[2].cracks);
+    cr_expect(b[1].free_path <= 1.4 * b[2].free_path && b[2].free_path <= 1.4 * b[1].free_path,
+              "the spacing is the paint's, not the board's: %.3f m on 0.6 x 0.3, %.3f on 2 x 1.5", b[1].free_path,
+              b[2].free_path);
 }

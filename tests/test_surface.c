@@ -25,6 +25,11 @@ static PeelSurfaceDef step_def(void)
     d.paint.adhesion.value = 0.6;
     d.paint.strength_break.noise = (PeelNoiseDef){1, 0.1, 3, 0.2, 0};
     d.mask.width = 160;
+    /* the network these frames were made on: the defaults before they
+     * turned to old paint (a relaxation of 5 cm, smooth paths, no chips) */
+    d.paint.relax_dist.value = 0.05;
+    d.rough.amplitude = 0;
+    d.rough.chips = 0;
     d.sim.max_cracks = 60; /* a network to step through, not crack_density's 8 */
     cr_assert_eq(peel_surface_def_resolve(&d), 0);
     return d;

@@ -44,13 +44,15 @@ const PeelKey peel_schema[] = {
     FLDX("paint.strength_break", paint.strength_break, 0.8, 1e-9, 1e9, 0.2, 0.15, -0.4),
     FLD("paint.strength_crack", paint.strength_crack, 0.0, 1e-9, 1e9),
     F("paint.strength_crack_factor", paint.strength_crack_factor, 2.0 / 3.0, 1e-3, 1.0),
-    FLDL("paint.relax_dist", paint.relax_dist, 0.05, 1e-9, 1e6),
-    FLDX("paint.adhesion", paint.adhesion, 0.92, 0.0, 1e9, 0, 0, -0.2),
+    FLDL("paint.relax_dist", paint.relax_dist, 0.04, 1e-9, 1e6),
+    FLDX("paint.adhesion", paint.adhesion, 0.95, 0.0, 1e9, 0, 0, -0.2),
     FLD("paint.brittleness", paint.brittleness, 0.0, 0.0, 1.0),
     /* the first cracks follow the area (docs/model.md, "New cracks"):
-     * so many a square metre at most, or max_cracks when it is set */
+     * so many a square metre at most, or max_cracks when it is set; the
+     * defaults' spacing is physical, a few cm as old paint's, with the
+     * relaxation above */
     I("sim.max_cracks", sim.max_cracks, 0, 0, 10000000),
-    F("sim.crack_density", sim.crack_density, 40.0, 0.0, 1e7),
+    F("sim.crack_density", sim.crack_density, 120.0, 0.0, 1e7),
     F("sim.sharpness", sim.sharpness, 4.0, 0.0, 64.0),
     F("sim.inertia", sim.inertia, 0.7, 0.0, 1.0),
     F("sim.guidance", sim.guidance, 0.0, 0.0, 100.0),
@@ -77,11 +79,13 @@ const PeelKey peel_schema[] = {
     L("curl.vary_scale", curl.vary_scale, 0.04, 1e-6, 1e6),
     F("curl.tear", curl.tear, 0.35, 0.0, 0.9),
     F("curl.cup", curl.cup, 8.0, 0.0, 45.0),
-    L("rough.amplitude", rough.amplitude, 0.0, 0.0, 1e6),
+    /* gentle arcs with chips by default (the shutters' wander; 0: the
+     * paper's smooth paths) */
+    L("rough.amplitude", rough.amplitude, 0.0015, 0.0, 1e6),
     L("rough.scale", rough.scale, 0.008, 1e-6, 1e6),
-    L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
+    L("rough.fine", rough.fine, 0.006, 1e-6, 1e6),
     F("rough.angle", rough.angle, 70.0, 0.0, 85.0),
-    F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
+    F("rough.chips", rough.chips, 1.0, 0.0, 10.0),
     L("flake.size", flake.size, 0.012, 1e-6, 1e6),
     L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
     F("flake.fallen", flake.fallen, 0.6, 0.0, 1.0),

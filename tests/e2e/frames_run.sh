@@ -21,7 +21,8 @@ tree_sums() {
 
 # ---- --max-output bounds the whole run, every frame's outputs together ----
 max_output_whole_run() {
-  # one frame of tiny is about 0.2 MB: 100 of them do not fit in 1 MB
+  # one frame of tiny is about 0.6 MB (0.25 MB before the defaults' rough
+  # paths, with points a quarter of a cell apart): 100 of them do not fit in 1 MB
   "$PEEL" tests/scenes/tiny.scene --out "$F/mo" --quiet --frames 100 --max-output 1 2>"$F/mo.err"
   test $? -eq 1 || { echo "exit status not 1"; return 1; }
   grep -q 'need more than 1 MB of disk (--max-output), all 100 frames together; stopped before filling it' "$F/mo.err" ||
@@ -29,7 +30,7 @@ max_output_whole_run() {
   test "$(wc -l < "$F/mo.err")" -eq 1 || return 1
   test ! -e "$F/mo" || { echo "left:"; ls -AR "$F/mo"; return 1; }
   # the same frames within a bound they fit in
-  "$PEEL" tests/scenes/tiny.scene --out "$F/mo" --quiet --frames 3 --max-output 2
+  "$PEEL" tests/scenes/tiny.scene --out "$F/mo" --quiet --frames 3 --max-output 4
 }
 
 max_output_keeps_earlier() {

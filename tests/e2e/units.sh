@@ -24,11 +24,11 @@ units_same_digits() {
 units_mm_without_units_warned() {
   printf 'surfaces = ({ name = "a"; width = 600.0; height = 400.0; });\n' >"$T/mm.scene"
   "$PEEL" "$T/mm.scene" --check 2>"$T/err"
-  has "$T/err" "warning: .*mm.scene: surface 'a': paint.relax_dist (0.05 m) is smaller than a cell (3 m).*see 'units'"
+  has "$T/err" "warning: .*mm.scene: surface 'a': paint.relax_dist (0.04 m) is smaller than a cell (3 m).*see 'units'"
   "$PEEL" tests/scenes/sign_mm.scene --check 2>"$T/err"
   empty "$T/err"
 }
 check "units = \"mm\": the sign's cracks.json and curls are the metres' ones in millimetres, its mask the same" units_mm_cracks_json
 check "units = \"mm\": every number of cracks.json has the metres' digits (the point moved by 3)" units_same_digits cracks.json
 check "units = \"mm\": every number of the curls' mesh2 has the metres' digits" units_same_digits sign_curls.inc
-check "a scene in millimetres without units (relax_dist left at 0.05) is warned about" units_mm_without_units_warned
+check "a scene in millimetres without units (relax_dist left at 0.04) is warned about" units_mm_without_units_warned
