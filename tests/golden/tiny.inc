@@ -7,7 +7,7 @@
   #ifdef (tiny_Folder) #include concat(tiny_Folder, "tiny_curls.inc") #else #include "tiny_curls.inc" #end
 #end
 
-// surface a: 0.3 x 0.2, curls in 3528 triangles
+// surface a: 0.3 x 0.2, curls in 3536 triangles
 #declare tiny_a_Width = 0.300000;
 #declare tiny_a_Height = 0.200000;
 #declare tiny_a_Thickness = 0.0003000;
@@ -20,7 +20,7 @@
   #undef Peel_Surface_Thickness
 #end
 
-// surface b: 0.2 x 0.2, curls in 2082 triangles
+// surface b: 0.2 x 0.2, curls in 2010 triangles
 #declare tiny_b_Width = 0.200000;
 #declare tiny_b_Height = 0.200000;
 #declare tiny_b_Thickness = 0.0003000;
