@@ -321,6 +321,11 @@ Test(chart, a_tube_mesh_closes_round_and_its_curls_lie_outside_it_painted_side_u
         d.paint.relax_dist.value = 0.03;
         d.paint.adhesion.value = 0.85;
         d.sim.max_cracks = 60;
+        /* smooth paths: the rough wander (the default) is laid on the
+         * object's own metric, which the 40 facets' chart gives a little
+         * differently from the true cylinder's, so the curls compared
+         * face for face below would differ by that alone */
+        d.rough.amplitude = 0;
         cr_assert_eq(peel_surface_def_resolve(&d), 0);
         cr_expect(d.wrap[0] && !d.wrap[1], "u wraps");
         double n = d.width / d.cell_size;
