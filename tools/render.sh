@@ -153,7 +153,14 @@ band() { # first last out log ARGS... (exec: the job is POV-Ray itself, so
          # that cleanup's wait outlasts it)
   f=$1 l=$2 o=$3 g=$4
   shift 4
-  exec povray -D +SR"$f" +ER"$l" +O"$o" "$@" > "$g" 2>&1
+  exec povray -D +SR"$f" +ER"$(end_row "$l")" +O"$o" "$@" > "$g" 2>&1
+}
+# +ER's value as POV-Ray reads it: a number up to 1.0 is a fraction of the
+# picture's height (+ER1 is every row), above it a row. Row 1 of a picture
+# of several rows (the first band of one 2 or 3 rows high) is the fraction
+# halfway into it, 1.5 / H, which POV-Ray rounds down to row 1.
+end_row() { # row
+  if [ "$1" -eq 1 ] && [ "$H" -gt 1 ]; then awk -v h="$H" 'BEGIN { printf "%.6f", 1.5 / h }'; else echo "$1"; fi
 }
 # A PNG of POV-Ray's without its dated chunks (tIME, its tEXt "Render
 # Date", and the others it writes before its pixels), as the final's

@@ -99,6 +99,24 @@ povray_render_sh_bands() {
   awk '$1 == 120 && $2 == 81 && $3 > 9 && $3 < 81 { ok = 1 } END { exit !ok }' "$T/split"
 }
 # a film's frame is anti-aliased as a still is: the final options of
+# render.sh with 2 or 3 rows: the first band is row 1 alone (+ER1 would be
+# the fraction 1.0, every row: the right picture, rendered twice over), and
+# the bands are still the pixels of one whole render
+povray_render_sh_short_bands() {
+  require povray
+  t1=$(fixture_tiny)
+  cd "$t1"
+  for h in 2 3; do
+    sh "$top/tools/render.sh" -W 60 -H $h -l "$T/short$h.log" -L "$top/povray" -L . \
+      "$top/tests/scenes/tiny.pov" "$T/short$h.png" >/dev/null
+    has -F "$T/short$h.log" "rows 1 to 1,"
+    not grep -q "rows 1 to $h," "$T/short$h.log"
+    pov "$T/whole$h.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole$h.png" +W60 +H$h +FN16 +Q9 +A0.1 +AM2 +R2 +WT1 \
+      +L"$top/povray" +L.
+    oiiotool "$T/whole$h.png" -d uint8 -o "$T/whole$h-8.png"
+    same_pixels "$T/short$h.png" "$T/whole$h-8.png"
+  done
+}
 # render.sh, the Makefile's POVQ (make NAME.mp4) and film.sh the same
 povray_film_quality_is_the_stills() {
   still=$(sed -n 's/.*else set -- "$@" \(+Q9 +A[^;]*\); fi$/\1/p' tools/render.sh)
@@ -294,6 +312,7 @@ check "striped paint on the curls (uv_mapping of the curls' uvs) renders without
 check "Peel_No_Curls: the render does not read NAME_curls.inc; without it, it does" povray_no_curls
 check "--prefix: two simulations of one scene (another seed) render in one .pov, each under its own names" povray_prefix
 check "render.sh: a still in two bands of rows equals one whole render, pixel for pixel, wherever the split (-s moves it)" povray_render_sh_bands
+check "render.sh: a picture 2 or 3 rows high renders its first band as row 1 alone, the pixels of one render" povray_render_sh_short_bands
 check "render.sh refuses a -D that is not NAME=NUMBER, and a bad size" povray_render_sh_refuses
 check "a film frame's anti-aliasing is a still's (render.sh, the Makefile's POVQ, film.sh)" povray_film_quality_is_the_stills
 check "render.sh: a parse error is its first error with file and line, one hint, where the whole logs are (3 lines)" povray_render_sh_parse_error
