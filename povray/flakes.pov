@@ -44,3 +44,6 @@ union {
   translate y * 0.02
 }
 object { Peel_Ground(<-20, -20>, <20, 20>) }
+// the rendered wall it stands against (on an open plain the ground's far
+// edge met the sky as a flat band behind the board)
+box { <-3, 0, 0.3>, <4, 3, 0.6> texture { Peel_Render_Wall } }

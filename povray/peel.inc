@@ -237,7 +237,7 @@
 #end
 
 // T (in unit-square coordinates: already scaled) with the crevice's dark
-// layer over it, or the lips' dirt (Lips = 1)
+// layer over it, or the lips' dirt (Lips = 1; 2: on a curl's flat-lying paint)
 #macro Peel_Creviced(T, Mask, Width, Height, Lips)
   Peel_Creviced_Around(T, Mask, 0, Width, Height, Lips)
 #end
@@ -256,7 +256,16 @@
     #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
     texture { T } texture { pigment { color Peel_F } }
   #else
-    #if (Lips)
+    #if (Lips = 2)
+      // a curl's paint where it lies flat (Peel_Curl_Paint), read where it
+      // lay: its lip (the crack's edge, half paint) as dirty as the flat
+      // paint's, and clean once the rings lie in the opening it left. The
+      // flat paint's map below reads the full dirt there: a board's paint
+      // never lies so far in the base, but a wide loose sheet lifted above
+      // it (no longer cover) does, and it wore the dirt over its whole width
+      #local Peel_Map = color_map { [0.02 Peel_Lips_Colour transmit 1] [0.3 Peel_Lips_Colour transmit 1 - Peel_Lips]
+        [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
+    #elseif (Lips)
       #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
     #else
       // a filter: the base times (1 - darkness), tinted by the dirt's colour
@@ -427,8 +436,9 @@
 // as a pale rim round every lift, brighter than the dirty lips it rises
 // from. Paint that came loose but lies flat stays as clean as the paint
 // round it (dirt on the whole curl read as a grey halo round each peel
-// from afar). Round and meshed surfaces' curls are not in one plane:
-// theirs stay clean.
+// from afar). Round and meshed surfaces' curls are not in one plane: a
+// mesh's (a box's, a sphere's) wear the lips' dirt read where their paint
+// lay (Peel_Curl_Paint, by their uvs), a cylinder's stay clean.
 // Their underside lies in the curl's own shade, darkened by
 // Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its grain still
 // shows), which the far views' radiosity pass (without the curls) does
@@ -473,11 +483,14 @@
 // flat paint under them does, from the same map, by their uvs (the
 // surface's coordinates): a loose sheet lying over the dirty lips of its
 // own opening is as dirty as they are. Clean, each lift had a pale halo
-// round it where its sheet hid the lips' dirt.
+// round it where its sheet hid the lips' dirt. Where the rings lie deep in
+// the opening a lifted sheet left (the cover is base there: the sheet no
+// longer lies on it), the sheet's paint is clean (Lips = 2's map): with
+// the flat paint's map it wore the dirt over its whole width.
 #macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)
   #if (Peel_Lips > 0)
     #local Peel_M = Peel_Cover_Of(Mask0);
-    #local Peel_P = Peel_Creviced(texture { PaintT scale <1 / Width, 1 / Height, 1> }, Peel_M, Width, Height, 1)
+    #local Peel_P = Peel_Creviced(texture { PaintT scale <1 / Width, 1 / Height, 1> }, Peel_M, Width, Height, 2)
     texture { Peel_P scale <Width, Height, 1> }
   #else
     PaintT
@@ -695,9 +708,24 @@
     }
   }
   #if (HasCurls)
+    // the curls' paint with the lips' dirt read where it lay (by its uvs,
+    // as a flat surface's lying paint): a lip lifted to the sun, clean,
+    // drew a pale line along every crack of the crate's top. Dirtied
+    // before the seam's join (a patterned texture takes no layer over it)
+    #if (Peel_Lips > 0)
+      #local Peel_CA = Peel_Creviced(texture { PaintT0 scale <1 / Width, 1 / Height, 1> }, Mask, Width, Height, 2)
+      #local Peel_CZ = Peel_CA;
+      #if (Peel_Chart_Wraps)
+        #local Peel_CZ = Peel_Creviced(texture { PaintT0 translate x * Width scale <1 / Width, 1 / Height, 1> }, Mask, Width, Height, 2)
+      #end
+      #local Peel_CJ = Peel_Seam_Join(Peel_CA, Peel_CZ, Width)
+      #local Peel_CPT = texture { Peel_CJ scale <Width, Height, 1> }
+    #else
+      #local Peel_CPT = PaintT;
+    #end
     union {
       object { Peel_Body }
-      Peel_Curls_Object(Curls, PaintT, UnderT)
+      Peel_Curls_Object(Curls, Peel_CPT, UnderT)
     }
   #else
     object { Peel_Body }

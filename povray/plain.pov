@@ -16,3 +16,6 @@ camera { location <0.5, 0.28, -1.25> look_at <0.5, 0.375, 0> angle 50 right x * 
 Peel_Daylight(45, 38)
 object { plain_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
 object { Peel_Ground(<-20, -20>, <20, 20>) }
+// a brick wall behind it (on an open plain the ground's far edge met the
+// sky as a flat band behind the board)
+box { <-3, 0, 0.25>, <4, 3, 0.5> texture { Peel_Brick_Wall } }

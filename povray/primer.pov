@@ -2,8 +2,25 @@
 // top coat over a primer over the wood. `make primer.png` (and
 // primer_close.png); PAINT=, BASE= choose the top coat and the base.
 #version 3.7;
+// the lips' dirt on the curls where they turn up (peel.inc, "The curls"):
+// a layered surface's flat top coat has none, but clean, the lifted paint
+// tilted to the sun read as a pale rim round every lift
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
 #include "peel.inc"
 #include "daylight.inc"
+// the frame crazed as the panels crack: long thin cells along y, the
+// primer's white in their lines
+#declare Peel_Crazed_Colour = rgb <0.62, 0.62, 0.58>;
+#declare Peel_Crazed_Cell = 0.02;
+#declare Peel_Crazed_Long = 10;
+#declare Peel_Crazed_Dark = 0.6;
+#ifndef (Primer_Close) #declare Primer_Close = 0; #end
+// up close the frame's hairlines fine (from afar a line a pixel wide)
+#ifndef (Peel_Crazed_Width) #declare Peel_Crazed_Width = (Primer_Close ? 0.015 : 0.045); #end
+// from afar straighter (and lighter: the door, the shutters): the wander and the contrast cost
+// anti-aliasing samples the far view's budget has not got
+#ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = (Primer_Close ? 0.3 : 0.1); #end
+#include "crazed.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
 // with +HI; without it, the defaults below.
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/gloss.inc"; #end
@@ -49,7 +66,8 @@ union {
   // the recesses' floor behind the panels, a little deeper than the panels'
   // face so that the two never coincide
   box { <0, 0, Door_Recess + 0.002>, <2.4, 2.1, Door_Depth> }
-  texture { Peel_Paint }
+  // crazed with age (crazed.inc), the hairlines along y
+  texture { Peel_Crazed(Peel_Paint, 1) }
 }
 // the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood
 #declare Primer_T = array[3]
@@ -63,6 +81,5 @@ union {
   }
 #end
 
-// the wall around it and the ground
-box { <-3, -0.5, 0.06>, <5.4, 4, 0.3> texture { Peel_Render_Wall } }
-object { Peel_Ground(<-20, -20>, <20, 20>) }
+// the wall, the frame, the hinges and the step round it (as door.pov's)
+#include "door_setting.inc"

@@ -37,6 +37,17 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   Peel_Daylight(40, 40)
 #end
 
+// the frame's crazing finer than the door's: its stiles are 4 cm wide,
+// and the slats' cracks run close along them
+#ifndef (Peel_Crazed_Cell) #declare Peel_Crazed_Cell = 0.012; #end
+#ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
+// up close the frame's hairlines fine (from afar a line a pixel wide)
+#ifndef (Peel_Crazed_Width) #declare Peel_Crazed_Width = (Shutters_Close ? 0.015 : 0.045); #end
+// from afar straighter and lighter: the wander and the contrast cost
+// anti-aliasing samples the far view's budget has not got
+#ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = (Shutters_Close ? 0.3 : 0.1); #end
+#ifndef (Peel_Crazed_Dark) #declare Peel_Crazed_Dark = (Shutters_Close ? 0.75 : 0.55); #end
+#include "crazed.inc"
 #declare Slat_Tilt = 38;
 // the grain (and the brush marks) run along the slats: the materials' y
 // turned onto x
@@ -46,12 +57,17 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // slats are the surfaces named Prefix01 ... Prefix20 of shutters.inc
 #macro Leaf(Prefix, X0)
   union {
+    // (the same paint as the slats, crazed with age along the stiles'
+    // grain and the rails': crazed.inc)
     union {
       box { <0, 0, -0.01>, <0.04, 1.40, 0.04> }
       box { <0.42, 0, -0.01>, <0.46, 1.40, 0.04> }
+      texture { Peel_Crazed(Peel_Paint, 1) }
+    }
+    union {
       box { <0.04, 0, -0.01>, <0.42, 0.07, 0.04> }
       box { <0.04, 1.30, -0.01>, <0.42, 1.40, 0.04> }
-      texture { Peel_Paint }
+      texture { Peel_Crazed(Slat_Paint, 0) }
     }
     #for (i, 1, 20)
       object {
@@ -65,6 +81,21 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
 Leaf("l", 0.0)
 Leaf("r", 0.52)
+// each leaf hangs on two strap hinges across its rails, their pintles
+// driven into the wall (the right leaf's mirrored)
+#include "hardware.inc"
+#macro Shutter_Hinge(X, Y, Side)
+  union {
+    object { Peel_Strap_Hinge(0.30, 0.035) }
+    object { Peel_Pintle(0.035) }
+    cylinder { <-0.018, -0.035, -0.002>, <-0.018, -0.035, 0.11>, 0.006 texture { Peel_Iron } }
+    scale <Side, 1, 1> translate <X, Y, -0.01>
+  }
+#end
+#for (k, 0, 1)
+  Shutter_Hinge(0.004, (k ? 1.35 : 0.035), 1)
+  Shutter_Hinge(0.976, (k ? 1.35 : 0.035), -1)
+#end
 // behind the louvres, the window they close: a casement of old white-painted
 // timber (frame, a mullion between the leaves, glazing bars) in the
 // reveal, its panes dark glass that reflects the street and the sky, a

@@ -3,9 +3,12 @@
 #version 3.7;
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.7; #end
-// the lips' dirt light: a wide loose sheet lying flat wears it over its
-// whole width (the lips' rings read base under it), and at 0.45 every
-// lift stood in a grey halo about its own width from afar
+// the lips' dirt light: at 0.45 every lift stood in a grey halo about its
+// own width from afar. (The cause, mended in peel.inc's Peel_Curl_Paint: a
+// wide loose sheet lifted above a thickness is no longer cover, so the
+// rings under its flat-lying paint read base all round, which the lips'
+// map took as the dirtiest; what is left at 0.45 is a faint line where
+// each sheet rises one thickness, the cover's edge inside it.)
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.15; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.006; #end
 #include "peel.inc"

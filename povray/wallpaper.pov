@@ -3,6 +3,10 @@
 // torn in its turn to the plaster. `make wallpaper.png` (and
 // wallpaper_close.png); PAINT=, BASE= choose the top coat and the base.
 #version 3.7;
+// the lips' dirt on the curls where they turn up (peel.inc, "The curls"):
+// a layered surface's flat top coat has none, but clean, the lifted paint
+// tilted to the sun read as a pale rim round every lift
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end

@@ -40,7 +40,8 @@ install_and_use() {
   pfx=$T/pfx
   make -s -C "$p" install PREFIX="$pfx" >/dev/null
   [ -x "$pfx/bin/peel" ] || fail "no $pfx/bin/peel"
-  nonempty "$pfx/lib/peel/peel_oiio.so" "$pfx/share/peel/povray/peel.inc"
+  nonempty "$pfx/lib/peel/peel_oiio.so" "$pfx/share/peel/povray/peel.inc" \
+    "$pfx/share/peel/povray/hardware.inc" "$pfx/share/peel/povray/crazed.inc"
   install_user_folder "$T/user"
   cd "$T/user"
   env -u PEEL_OIIO_PLUGIN "$pfx/bin/peel" sign.scene --out out --quiet

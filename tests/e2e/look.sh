@@ -204,6 +204,72 @@ look_cover_no_sheet_outline() {
   num "$open" "<" 0.05
   num "$old" "<" 0.9
 }
+# a curl's paint where it lies flat wears the lips' dirt read where it lay
+# (Peel_Curl_Paint): dirty at its lip, clean where it lay deep in the
+# opening it left (a wide sheet lifted above a thickness is no longer
+# cover: the rings read base all round, and the lips' map read that as the
+# dirtiest, a grey halo the sheet's width round every lift of the wall)
+look_curl_paint_clean_over_its_opening() {
+  require povray
+  require oiiotool
+  d=$T/curlpaint
+  mkdir -p "$d"
+  # paint, the base shown over columns 16-47 (the lifted sheet's footprint)
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 32x64+16+0 -d uint16 -o "$d/t_mask.png"
+  cp "$d/t_mask.png" "$d/t_cover.png"
+  cat >"$d/t.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Lips = 1;
+#declare Peel_Crevice_Radius = 0.04;
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare CP = Peel_Curl_Paint(W, 1, 1, "t_mask.png")
+plane { z, 0 texture { CP } }
+POV
+  (cd "$d" && povray -D +It.pov +Ot.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/t.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/t.log"
+  lip=$(col_stat "$d/t.png" 17 Max) mid=$(col_stat "$d/t.png" 32 Min) paint=$(col_stat "$d/t.png" 5 Min)
+  say "the curl's paint at its lip $lip, where it lay mid-opening $mid, over the paint far from it $paint"
+  num "$lip" "<" 0.9
+  num "$mid" "==" 1
+  num "$paint" "==" 1
+}
+# crazed.inc: the paint round a simulated surface crazed with age, dark
+# hairlines over it and the paint as it was between them; their cells long
+# along the grain (Along: y 1, x 0), so a column crosses fewer of them than
+# a row does where the grain is y
+look_crazed_hairlines() {
+  require povray
+  require oiiotool
+  d=$T/crazed
+  mkdir -p "$d"
+  for a in 0 1; do
+    cat >"$d/z$a.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "crazed.inc"
+camera { orthographic location <0.15, 0.15, -2> right x * 0.3 up y * 0.3 direction z look_at <0.15, 0.15, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+plane { z, 0 texture { Peel_Crazed(W, $a) } }
+POV
+    (cd "$d" && povray -D +Iz$a.pov +Oz$a.png +W200 +H200 -A +L"$top/povray") >"$d/z$a.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/z$a.log"
+  done
+  # every pixel's red value (0-255), the whole picture or a line of it
+  vals() { oiiotool "$1" --ch R ${2:+--cut "$2"} -o "$d/v.png" && oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel ([0-9]*, [0-9]*): \([0-9]*\) .*/\1/p'; }
+  lo=$(vals "$d/z1.png" | sort -n | head -1)
+  white=$(vals "$d/z1.png" | awk '$1 == 255 { w++ } END { printf "%.3f", w / NR }')
+  # dark crossings down the middle column and along the middle row
+  runs() { vals "$1" "$2" | awk '{ dark = $1 < 200; if (dark && !was) c++; was = dark } END { print c + 0 }'; }
+  col=$(runs "$d/z1.png" 1x200+100+0) row=$(runs "$d/z1.png" 200x1+0+100)
+  say "darkest $lo, white $white of the pixels; along y (Along 1): $col lines down a column, $row along a row"
+  num "$lo" "<" 170
+  num "$white" ">" 0.6
+  num "$col" "<" "$row"
+  differ "$d/z0.png" "$d/z1.png"
+}
 # Peel_Thickness: the paint a layer over the base, from the cover map: a
 # light grazing from the left (-x) leaves a shadow in the opening along its
 # left lip; the opening's middle and the paint's top are lit as without it
@@ -571,6 +637,8 @@ check "daylight: a band that fails while the radiosity pass runs ends the render
 check "daylight: the picture without radiosity (Peel_Radiosity = 0) also renders, and differs" look_daylight_off
 check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity out, on two threads, the same bytes twice" look_daylight_draft
 check "a draft (render.sh -q draft) parses NAME_draft.inc where there is one, NAME.inc where not; its curls show; 8 bits, no date in the file" look_draft_file
+check "a curl's flat-lying paint: the lips' dirt at its lip, clean where it lay deep in its opening (no halo the sheet's width)" look_curl_paint_clean_over_its_opening
+check "crazed.inc: dark hairlines over the paint, most of it as it was, the cells long along the grain" look_crazed_hairlines
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder
