@@ -73,6 +73,8 @@ typedef struct PeelRoughDef {
     double fine;      /* the finest knots' spacing (the points are no farther apart than a third of it) */
     double angle;     /* degrees: the steepest the path climbs from knot to knot off the simulated one */
     double chips;     /* the deepest chip out of an opening's edge, times the opening (0: none) */
+    double jag;       /* the most the jag, straight pieces between knots, moves the path (0: none) */
+    double jag_fine;  /* the jag's finest knots' spacing: jag_fine ... 2 jag_fine apart, a point at each */
 } PeelRoughDef;
 
 /* flake: the pieces of paint that broke off (not the paper's: docs/model.md,

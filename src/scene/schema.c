@@ -82,6 +82,8 @@ const PeelKey peel_schema[] = {
     L("rough.fine", rough.fine, 0.0035, 1e-6, 1e6),
     F("rough.angle", rough.angle, 70.0, 0.0, 85.0),
     F("rough.chips", rough.chips, 0.0, 0.0, 10.0),
+    L("rough.jag", rough.jag, 0.0, 0.0, 1e6),
+    L("rough.jag_fine", rough.jag_fine, 0.001, 1e-4, 1e6),
     L("flake.size", flake.size, 0.012, 1e-6, 1e6),
     L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
     F("flake.fallen", flake.fallen, 0.6, 0.0, 1.0),

@@ -8,7 +8,9 @@
  * its distance from the older cracks' rough paths, so that no two cracks
  * cross. A joining end then goes exactly to the rough point of the crack
  * it meets (older: done already), the difference blended over
- * rough.scale, and ends where that approach first meets the path. */
+ * rough.scale, and ends where that approach first meets the path. With
+ * rough.jag, the jag (below) adds to the profile, and the path is also
+ * cut at each knot of its finest band. */
 #include "strip/rough.h"
 
 #include <stdlib.h>
@@ -70,13 +72,30 @@ typedef struct {
     int64_t k;   /* knot k is at s[2]: the curve's piece [s[1], s[2]) */
     double s[4], f[4];
     double lo, hi, tan_a, A;
+    int jag;     /* a band of the jag (below): knots drawn apart, straight between */
 } RoughBand;
+
+/* The jag (rough.jag; docs/model.md, "Jagged fine paths"): under the
+ * bends, a few bands of knots rough.jag_fine ... 2 jag_fine apart,
+ * doubling, each knot drawn anywhere in its band's +-A_b on its own (not
+ * a walk: no wave builds up), joined by straight pieces, so the path
+ * kinks irregularly at the scale of the paint's grain while the bends
+ * keep it straight-ish over the cell. A_b is (its spacing)^JAG_HURST:
+ * nearly as strong at the finest spacing as at the coarsest (fracture
+ * paths are rougher at small scales than a smooth curve allows); the A_b
+ * sum to rough.jag, the most it moves the path. */
+#define JAG_BANDS 3
+#define JAG_HURST 0.3
+/* a knot of the jag's finest band nearer a point than this share of
+ * rough.jag_fine takes that point for its corner (no sliver of a piece) */
+#define JAG_NEAR 0.2
 
 typedef struct {
     const PeelRoughDef *r;
     uint64_t seed;
-    int nb;
+    int nb, nj;
     RoughBand b[ROUGH_BANDS];
+    RoughBand j[JAG_BANDS];
 } RoughWalk;
 
 /* how strongly the next knot heads back towards the simulated path, by
@@ -88,6 +107,11 @@ static void walk_knot(uint64_t seed, const RoughBand *w, int64_t k, double s0, d
 {
     double lo = w->lo, hi = w->hi, A = w->A;
     double L = lo * exp(unit(seed, k, 0) * log(hi / lo));
+    if (w->jag) {
+        *s1 = s0 + L;
+        *f1 = A * (2 * unit(seed, k, 1) - 1);
+        return;
+    }
     double up = unit(seed, k, 1) < 0.5 - ROUGH_PULL * f0 / A ? 1 : -1;
     double ta = w->tan_a * (0.5 + 0.5 * unit(seed, k, 2));
     double to = f0 + up * ta * L;
@@ -116,6 +140,38 @@ static uint64_t band_seed(const RoughWalk *w, int b)
     return b ? peel_hash64(w->seed ^ (0x62616e64ull + (uint64_t)b)) : w->seed;
 }
 
+/* Jag band b's seed. */
+static uint64_t jag_seed(const RoughWalk *w, int b) { return peel_hash64(w->seed ^ (0x6a6167ull + (uint64_t)b)); }
+
+/* Band n's first knots: -1 and 0 on the simulated path, at -lo and 0. */
+static void band_start(RoughBand *n, uint64_t seed)
+{
+    n->k = 0;
+    n->s[1] = -n->lo;
+    if (n->A > 0) {
+        walk_knot(seed, n, 1, 0, 0, &n->s[3], &n->f[3]);
+        band_next(seed, n);
+    }
+}
+
+/* The jag's bands (none at rough.jag 0). */
+static void jag_init(RoughWalk *w, const PeelRoughDef *r)
+{
+    double sum = 0;
+    for (int b = 0; r->jag > 0 && b < JAG_BANDS; b++) {
+        RoughBand *n = &w->j[w->nj++];
+        n->jag = 1;
+        n->lo = r->jag_fine * pow(2, b);
+        n->hi = 2 * n->lo;
+        n->A = pow(2, b * JAG_HURST);
+        sum += n->A;
+    }
+    for (int b = 0; b < w->nj; b++) {
+        w->j[b].A *= r->jag / sum;
+        band_start(&w->j[b], jag_seed(w, b));
+    }
+}
+
 static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
 {
     memset(w, 0, sizeof *w);
@@ -139,14 +195,9 @@ static void walk_init(RoughWalk *w, const PeelRoughDef *r, uint64_t seed)
          * steeper, every knot would lie at the band's edge, a sawtooth
          * at every scale */
         n->tan_a = fmin(n->tan_a, n->A / n->lo);
-        /* knots -1 and 0 on the simulated path, at -lo and 0 */
-        n->k = 0;
-        n->s[1] = -n->lo;
-        if (n->A > 0) {
-            walk_knot(band_seed(w, b), n, 1, 0, 0, &n->s[3], &n->f[3]);
-            band_next(band_seed(w, b), n);
-        }
+        band_start(n, band_seed(w, b));
     }
+    jag_init(w, r);
 }
 
 /* Band n's curve at s in [s[1], s[2]]: cubic Hermite, Catmull-Rom slopes. */
@@ -156,31 +207,41 @@ static double band_at(const RoughBand *n, double s)
     if (h <= 0)
         return n->f[1];
     double t = clamp01((s - n->s[1]) / h), t2 = t * t, t3 = t2 * t;
+    if (n->jag)
+        return lerp(n->f[1], n->f[2], t);
     double m1 = (n->f[2] - n->f[0]) / (n->s[2] - n->s[0]) * h, m2 = (n->f[3] - n->f[1]) / (n->s[3] - n->s[1]) * h;
     return (2 * t3 - 3 * t2 + 1) * n->f[1] + (t3 - 2 * t2 + t) * m1 + (3 * t2 - 2 * t3) * n->f[2] + (t3 - t2) * m2;
 }
 
-/* The profile at arc length s (never below the last s asked). */
+/* Bands b[0..n) (seeded by seed_of) summed at arc length s (never below
+ * the last s asked). */
+static double bands_at(RoughWalk *w, RoughBand *b, int n, uint64_t (*seed_of)(const RoughWalk *, int), double s)
+{
+    double f = 0;
+    for (int i = 0; i < n; i++) {
+        if (b[i].A <= 0)
+            continue;
+        while (s > b[i].s[2])
+            band_next(seed_of(w, i), &b[i]);
+        f += band_at(&b[i], s);
+    }
+    return f;
+}
+
+/* The profile at arc length s (never below the last s asked): the bends,
+ * within rough.amplitude, and the jag on them. */
 static double rough_profile(RoughWalk *w, double s)
 {
     double A = w->r->amplitude, f = 0;
-    if (A <= 0)
-        return 0;
-    for (int b = 0; b < w->nb; b++) {
-        RoughBand *n = &w->b[b];
-        if (n->A <= 0)
-            continue;
-        while (s > n->s[2])
-            band_next(band_seed(w, b), n);
-        f += band_at(n, s);
-    }
-    return soft_cap(f, A);
+    if (A > 0)
+        f = soft_cap(bands_at(w, w->b, w->nb, band_seed, s), A);
+    return f + bands_at(w, w->j, w->nj, jag_seed, s);
 }
 
 /* The largest spacing of the rough path's points. */
 double peel_rough_spacing(const PeelSurfaceDef *def) { return fmin(def->cell_size / 4, def->rough.fine / ROUGH_POINTS); }
 
-int peel_rough_on(const PeelSurfaceDef *def) { return def->rough.amplitude > 0; }
+int peel_rough_on(const PeelSurfaceDef *def) { return def->rough.amplitude > 0 || def->rough.jag > 0; }
 
 int peel_rough_init(PeelRough *R, const PeelSurfaceDef *def, PeelStations *all, int n)
 {
@@ -188,7 +249,7 @@ int peel_rough_init(PeelRough *R, const PeelSurfaceDef *def, PeelStations *all, 
     R->def = def;
     R->all = all;
     R->smooth = calloc((size_t)(n > 0 ? n : 1), sizeof *R->smooth);
-    double reach = fmax(2 * def->rough.amplitude, 1e-9);
+    double reach = fmax(2 * (def->rough.amplitude + def->rough.jag), 1e-9);
     double size[2] = {def->width, def->height};
     for (int a = 0; a < 2; a++) {
         R->nb[a] = (int)fmin(fmax(floor(size[a] / reach), 1), 512);
@@ -313,6 +374,60 @@ PeelStation *peel_rough_subdivide(PeelStation *st, int *k, double sp)
     }
     out[m++] = st[*k - 1];
     free(st);
+    *k = m;
+    return out;
+}
+
+/* Crack f's seed of its rough path. */
+static uint64_t crack_seed(const PeelSurfaceDef *def, const PeelCrack *f)
+{
+    return peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x726f756768ull) ^ (uint64_t)f->id);
+}
+
+/* The arc lengths of the knots of the jag's finest band in (0, total)
+ * along crack f: a new array, its count in *n (NULL: none, or no memory
+ * when *n is -1). */
+static double *jag_knots(const PeelSurfaceDef *def, const PeelCrack *f, double total, int *n)
+{
+    RoughWalk w;
+    walk_init(&w, &def->rough, crack_seed(def, f));
+    *n = 0;
+    if (w.nj < 1 || w.j[0].A <= 0)
+        return NULL;
+    RoughBand b = w.j[0];
+    int cap = (int)fmin(ceil(total / b.lo) + 2, 1e8);
+    double *at = malloc(sizeof *at * (size_t)cap);
+    if (!at)
+        return *n = -1, NULL;
+    while (b.s[2] < total && *n < cap) {
+        if (b.s[2] > 0)
+            at[(*n)++] = b.s[2];
+        band_next(jag_seed(&w, 0), &b);
+    }
+    return at;
+}
+
+PeelStation *peel_rough_cut(const PeelSurfaceDef *def, const PeelCrack *f, PeelStation *st, int *k)
+{
+    st = peel_rough_subdivide(st, k, peel_rough_spacing(def));
+    if (!st || def->rough.jag <= 0 || *k < 2)
+        return st;
+    int nk;
+    double *at = jag_knots(def, f, st[*k - 1].s, &nk), near = JAG_NEAR * def->rough.jag_fine;
+    if (nk < 0)
+        return free(st), NULL;
+    PeelStation *out = malloc(sizeof *out * (size_t)(*k + nk));
+    if (!out)
+        return free(at), free(st), NULL;
+    int m = 0, q = 0;
+    for (int j = 0; j + 1 < *k; j++) {
+        out[m++] = st[j];
+        for (; q < nk && at[q] < st[j + 1].s; q++)
+            if (at[q] - st[j].s > near && st[j + 1].s - at[q] > near)
+                out[m++] = peel_station_at(&st[j], &st[j + 1], at[q]);
+    }
+    out[m++] = st[*k - 1];
+    free(at), free(st);
     *k = m;
     return out;
 }
@@ -497,9 +612,8 @@ int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
     const PeelSurfaceDef *def = R->def;
     PeelStations *s = &R->all[i];
     double sp = peel_rough_spacing(def);
-    uint64_t seed = peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x726f756768ull) ^ (uint64_t)f->id);
     RoughWalk walk;
-    walk_init(&walk, &def->rough, seed);
+    walk_init(&walk, &def->rough, crack_seed(def, f));
     PeelVec2 *o = R->smooth[i] = malloc(sizeof *o * (size_t)(s->n > 0 ? s->n : 1));
     if (!o)
         return -1;

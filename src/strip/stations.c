@@ -129,7 +129,7 @@ static int lay_out(PeelRough *R, const PeelCrack *f, int i, const PeelCoarse *co
     lay_arc(st, k);
     if (!R || k < 2)
         return k;
-    out->st = st = peel_rough_subdivide(st, &k, peel_rough_spacing(R->def));
+    out->st = st = peel_rough_cut(R->def, f, st, &k);
     if (!st)
         return out->n = 0, -1;
     out->n = k;
