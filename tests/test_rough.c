@@ -18,7 +18,6 @@ static void door_surface(int which, double k, double c, PeelSnapshot *out, PeelS
  * own keys). Each test runs in a process of its own. */
 static struct {
     double amplitude, fine;
-    double jag, jag_fine; /* rough.jag and rough.jag_fine set (0: the door's own) */
 } wander;
 /* 4.5 mm from knots 2.25 mm apart: as rough as the bands go at the door's
  * cell (divider dimension 1.11), more than the door ships (it read as
@@ -44,10 +43,6 @@ static void door_surface(int which, double k, double c, PeelSnapshot *out, PeelS
     if (wander.amplitude > 0) {
         def->rough.amplitude = wander.amplitude;
         def->rough.fine = wander.fine;
-    }
-    if (wander.jag > 0) {
-        def->rough.jag = wander.jag;
-        def->rough.jag_fine = wander.jag_fine;
     }
     def->cell_size *= k;
     def->rough.chips *= c;
