@@ -12,9 +12,11 @@ export ASAN_OPTIONS=detect_leaks=1
 # the run, the run with frames (rounds, frame folders, frames.inc), the
 # run with every export (OBJ, the raster, the maps), and a scene of flakes
 # and layers (with its frames: each frame simulates the layer below again),
-# and the shapes laid out as charts (a mesh from its OBJ, a box, a sphere)
+# and the shapes laid out as charts (a mesh from its OBJ, a box, a sphere),
+# and rough paths with the jag (the stations cut and moved onto them)
 bad=0
-for run in "alloc|" "alloc|--frames 2" "alloc|--export all" "alloc_layers|--export state" "alloc_layers|--frames 2" "alloc_shapes|--export obj"; do
+for run in "alloc|" "alloc|--frames 2" "alloc|--export all" "alloc_layers|--export state" "alloc_layers|--frames 2" "alloc_shapes|--export obj" \
+           "alloc|--set rough.amplitude=0.002 --set rough.jag=0.002"; do
 scene=tests/scenes/${run%%|*}.scene
 args=${run#*|}
 total=$(PEEL_FAIL_ALLOC=0 "$PEEL" "$scene" --out "$T/count" --quiet --threads 1 $args 2>&1 |

@@ -344,16 +344,16 @@ static double rough_clearance(const PeelRough *R, PeelVec2 q)
 }
 
 /* Crack f's stations st[0..k) cut into pieces no longer than sp, every
- * field interpolated: the new array (freed: the old one), its count in *k;
- * NULL with no memory. */
-PeelStation *peel_rough_subdivide(PeelStation *st, int *k, double sp)
+ * field interpolated: the new array (freed: the old one, with no memory
+ * too), its count in *k; NULL with no memory. */
+static PeelStation *rough_subdivide(PeelStation *st, int *k, double sp)
 {
     int n = 1;
     for (int j = 0; j + 1 < *k; j++)
         n += (int)fmax(1, ceil((st[j + 1].s - st[j].s) / sp - 1e-9));
     PeelStation *out = calloc((size_t)n, sizeof *out);
     if (!out)
-        return NULL;
+        return free(st), NULL;
     int m = 0;
     for (int j = 0; j + 1 < *k; j++) {
         PeelStation *a = &st[j], *b = &st[j + 1];
@@ -409,7 +409,7 @@ static double *jag_knots(const PeelSurfaceDef *def, const PeelCrack *f, double t
 
 PeelStation *peel_rough_cut(const PeelSurfaceDef *def, const PeelCrack *f, PeelStation *st, int *k)
 {
-    st = peel_rough_subdivide(st, k, peel_rough_spacing(def));
+    st = rough_subdivide(st, k, peel_rough_spacing(def));
     if (!st || def->rough.jag <= 0 || *k < 2)
         return st;
     int nk;

@@ -27,16 +27,12 @@ void peel_rough_free(PeelRough *R, int n);
 /* The largest spacing of the rough path's points. */
 double peel_rough_spacing(const PeelSurfaceDef *def);
 
-/* Crack f's stations st[0..k) cut into pieces no longer than sp, every
- * field interpolated: the new array (freed: the old one), its count in *k;
- * NULL with no memory. */
-PeelStation *peel_rough_subdivide(PeelStation *st, int *k, double sp);
-
-/* Crack f's stations st[0..k) cut for its rough path: as
- * peel_rough_subdivide at peel_rough_spacing, and with the jag
+/* Crack f's stations st[0..k) cut for its rough path: into pieces no
+ * longer than peel_rough_spacing, every field interpolated, and with the jag
  * (rough.jag) at every knot of its finest band too, so that each of its
  * corners lies on a point (docs/model.md, "Jagged fine paths"). The new
- * array (freed: the old one), its count in *k; NULL with no memory. */
+ * array (freed: the old one, with no memory too), its count in *k; NULL
+ * with no memory. */
 PeelStation *peel_rough_cut(const PeelSurfaceDef *def, const PeelCrack *f, PeelStation *st, int *k);
 
 /* The station at arc length at between a and b (every field the first
