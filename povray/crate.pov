@@ -12,6 +12,13 @@
 #include Peel_Inc("crate")
 global_settings { assumed_gamma 1.0 }
 camera { location <-0.45, 0.75, -0.95> look_at <0.25, 0.16, 0.2> angle 40 right x * image_width / image_height }
-Peel_Daylight(45, 38)
+// the sun from the camera's right: the crate's shadow falls to the left
+// and back across the ground where the camera sees it (from behind the
+// camera's left shoulder it lay hidden behind the crate, which then seemed
+// to float), its front lit and its left side in shade
+Peel_Daylight(-50, 36)
 object { Peel_Ground(<-20, -20>, <20, 20>) }
+// a brick wall behind it, standing on the ground: the ground's far edge
+// then has something to meet (an open plain faded into a grey void)
+box { <-4, 0, 0.85>, <4, 3, 1.2> texture { Peel_Brick_Wall } }
 object { crate_crate_Object(Peel_Paint, Peel_Base, Peel_Underside) }
