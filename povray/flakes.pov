@@ -29,11 +29,13 @@ Peel_Daylight(45, 38)
   texture { pigment { bozo scale 0.006 / Peel_Unit
     color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
 #declare Flakes_Edge = texture { Peel_Underside finish { ambient 0.05 diffuse 0.9 } }
-// the board stands 2 cm above the ground (flake.ground = -0.02 in the
-// scene: the chips lie at the board's y = -0.02)
+// The board leans back against the wall behind it, its top edge on the
+// wall (it stood upright with nothing to hold it): 18.2 degrees about its
+// foot puts its back's top corner at the wall's face, z = 0.3. Its top
+// edge, 2 cm of painted wood, then faces the camera.
+#declare Flakes_Lean = degrees(asin((0.3 - Peel_Depth * cos(radians(18.2))) / flakes_board_Height));
 union {
   object { flakes_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
-  #ifdef (flakes_board_Flakes_Chips) flakes_board_Flakes(Peel_Paint, Flakes_Under, Flakes_Edge) #end
   // the board stands 2 cm above the ground (the scene's flake.ground): on
   // a bottom rail of bare, weathered timber a little proud of its face, so
   // that it stands on something (a dark gap of the board's shade under a
@@ -42,7 +44,19 @@ union {
     texture { Peel_Base rotate z * 90 }
     texture { pigment { bozo scale 0.01 / Peel_Unit color_map { [0 rgbf <0.55, 0.5, 0.42, 1>] [1 rgbf <0.8, 0.75, 0.66, 1>] } } } }
   translate y * 0.02
+  rotate x * Flakes_Lean
 }
+// the chips where they fell, on the ground (the scene's y = -0.02)
+#ifdef (flakes_board_Flakes_Chips)
+object { flakes_board_Flakes(Peel_Paint, Flakes_Under, Flakes_Edge) translate y * 0.02 }
+#end
+// the rail's foot on the ground: the sky's light shut out in a thin dark
+// band along it (radiosity's few samples a point miss so thin a gap)
+box { <-0.03, 0.0002, -0.05>, <flakes_board_Width + 0.03, 0.0003, 0>
+  pigment { gradient z scale 0.05 translate -z * 0.05
+    color_map { [0 rgbt <0.02, 0.02, 0.02, 1>] [0.6 rgbt <0.02, 0.02, 0.02, 0.8>] [1 rgbt <0.02, 0.02, 0.02, 0.25>] } }
+  finish { ambient 0 diffuse 0.8 }
+  no_shadow no_radiosity }
 object { Peel_Ground(<-20, -20>, <20, 20>) }
 // the rendered wall it stands against (on an open plain the ground's far
 // edge met the sky as a flat band behind the board)
