@@ -45,7 +45,8 @@ union {
   normal { granite 0.1 scale 0.003 }
   finish { ambient 0 diffuse 0.7 }
 }
-object { vase_vase_Body scale <0.94, 1, 0.94> texture { Vase_Inside } }
+// (no shadow of its own: the shadow copy, outside it, casts the mouth's)
+object { vase_vase_Body scale <0.94, 1, 0.94> texture { Vase_Inside } no_shadow }
 torus { 0.0796, 0.0026 scale <1, 0.8, 1> translate y * 0.36 texture { Peel_Paint } }
 // where the foot meets the ground: the sky's light shut out in a thin dark
 // ring round it (radiosity's samples, 6 near a point, miss so thin a gap;
