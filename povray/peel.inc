@@ -211,16 +211,25 @@
 // layer's height field is made of it: of the cover, a hairline a pixel or
 // two across dips the layer by each pixel's share of it, a string of beads
 // along every crack; the mask draws the hairline.
-#macro Peel_Layer_Of(Mask)
-  #local Peel_LF = Mask;
+// the map of kind Kind ("cover", "crevice", "layer") that peel writes
+// beside a surface's mask or cover (Mask: its file, NAME_SURFACE_mask.png
+// or NAME_SURFACE_cover.png): NAME_SURFACE_Kind.png, or "" when Mask is
+// named neither way or no such file is there
+#macro Peel_Beside(Mask, Kind)
+  #local Peel_BF = "";
   #local Peel_N = strlen(Mask);
   #if (Peel_N > 8) #if (strcmp(substr(Mask, Peel_N - 7, 8), "mask.png") = 0)
-    #local Peel_LF = concat(substr(Mask, 1, Peel_N - 8), "layer.png");
+    #local Peel_BF = concat(substr(Mask, 1, Peel_N - 8), Kind, ".png");
   #end #end
   #if (Peel_N > 9) #if (strcmp(substr(Mask, Peel_N - 8, 9), "cover.png") = 0)
-    #local Peel_LF = concat(substr(Mask, 1, Peel_N - 9), "layer.png");
+    #local Peel_BF = concat(substr(Mask, 1, Peel_N - 9), Kind, ".png");
   #end #end
-  #if (!file_exists(Peel_LF)) #local Peel_LF = Mask; #end
+  #if (strlen(Peel_BF) > 0) #if (!file_exists(Peel_BF)) #local Peel_BF = ""; #end #end
+  Peel_BF
+#end
+#macro Peel_Layer_Of(Mask)
+  #local Peel_LF = Peel_Beside(Mask, "layer");
+  #if (strlen(Peel_LF) = 0) #local Peel_LF = Mask; #end
   Peel_LF
 #end
 
@@ -231,16 +240,7 @@
 
 // the crevice map beside a surface's mask or cover (Mask: its file), or ""
 #macro Peel_Crevice_Of(Mask)
-  #local Peel_CF = "";
-  #local Peel_N = strlen(Mask);
-  #if (Peel_N > 8) #if (strcmp(substr(Mask, Peel_N - 7, 8), "mask.png") = 0)
-    #local Peel_CF = concat(substr(Mask, 1, Peel_N - 8), "crevice.png");
-  #end #end
-  #if (Peel_N > 9) #if (strcmp(substr(Mask, Peel_N - 8, 9), "cover.png") = 0)
-    #local Peel_CF = concat(substr(Mask, 1, Peel_N - 9), "crevice.png");
-  #end #end
-  #if (strlen(Peel_CF) > 0) #if (!file_exists(Peel_CF)) #local Peel_CF = ""; #end #end
-  Peel_CF
+  Peel_Beside(Mask, "crevice")
 #end
 
 // T (in the crevice map CF's space, an image_pattern of map_type MapType)
@@ -345,13 +345,7 @@
 // width, like a sticker's border), and the lips' dirt and the crevices
 // lie only where the base shows. Without it, the mask (as before).
 #macro Peel_Cover_Of(Mask)
-  #local Peel_CF = "";
-  #if (strlen(Mask) > 8)
-    #if (strcmp(substr(Mask, strlen(Mask) - 7, 8), "mask.png") = 0)
-      #local Peel_CF = concat(substr(Mask, 1, strlen(Mask) - 8), "cover.png");
-    #end
-  #end
-  #if (strlen(Peel_CF) > 0) #if (!file_exists(Peel_CF)) #local Peel_CF = ""; #end #end
+  #local Peel_CF = Peel_Beside(Mask, "cover");
   #if (strlen(Peel_CF) = 0) #local Peel_CF = Mask; #end
   Peel_CF
 #end

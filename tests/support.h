@@ -198,6 +198,15 @@ static inline int reach_sink(void *ctx, const PeelMesh *m, PeelError *err)
     return 0;
 }
 
+/* The distance from q to crack c's simulated path (its polyline). */
+static inline double path_dist(const PeelCrack *c, PeelVec2 q)
+{
+    double d = 1e300;
+    for (int i = 0; i + 1 < c->n; i++)
+        d = fmin(d, peel_seg_dist(q, c->pts[i], c->pts[i + 1], NULL));
+    return d;
+}
+
 /* The mean of x[0..n) and its coefficient of variation (0 when the mean
  * is not above 0). */
 static inline double mean_of(const double *x, int n)

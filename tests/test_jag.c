@@ -153,15 +153,6 @@ Test(jag, the_jag_lengthens_the_path_at_the_finest_scale_and_kinks_it_at_its_kno
     run_free(&off), run_free(&on);
 }
 
-/* The distance from q to crack c's simulated path. */
-static double off_path(const PeelCrack *c, PeelVec2 q)
-{
-    double d = 1e300;
-    for (int i = 0; i + 1 < c->n; i++)
-        d = fmin(d, peel_seg_dist(q, c->pts[i], c->pts[i + 1], NULL));
-    return d;
-}
-
 /* Within reach: no point moves farther off the simulated path than the
  * bends and the jag together allow (4.2 mm of 5), except where a joining
  * end goes to the path it meets; and the jag does move it (the bends
@@ -182,7 +173,7 @@ Test(jag, the_jag_moves_the_path_no_farther_than_its_reach)
                           (k->ends[1].kind == PEEL_END_JUNCTION && total - s->st[i].s < T);
             if (joining)
                 continue;
-            double d = off_path(k, s->st[i].p);
+            double d = path_dist(k, s->st[i].p);
             far = fmax(far, d);
             beyond_bends += d > on.def.rough.amplitude;
             points++;

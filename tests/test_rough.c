@@ -479,15 +479,6 @@ Test(rough, no_rough_paths_cross_on_any_panel_of_the_door)
     }
 }
 
-/* The distance from q to crack c's simulated path. */
-static double dist_to_path(const PeelCrack *c, PeelVec2 q)
-{
-    double d = 1e300;
-    for (int i = 0; i + 1 < c->n; i++)
-        d = fmin(d, peel_seg_dist(q, c->pts[i], c->pts[i + 1], NULL));
-    return d;
-}
-
 /* A board of nothing but a size (issue 34 item 5): gentle rough paths
  * at any size, where the defaults' paths were the simulated polyline:
  * the stations wander off it by a millimetre or so (RMS; rough.amplitude
@@ -508,7 +499,7 @@ Test(rough, the_defaults_paths_are_gently_rough_on_a_small_board_and_a_large_one
         long long n = 0;
         for (int c = 0; c < r.snap.net.n; c++)
             for (int j = 0; j < r.snap.stations[c].n; j++, n++)
-                sum2 += pow(dist_to_path(&r.snap.net.cracks[c], r.snap.stations[c].st[j].p), 2);
+                sum2 += pow(path_dist(&r.snap.net.cracks[c], r.snap.stations[c].st[j].p), 2);
         double rms = sqrt(sum2 / fmax(n, 1));
         cr_expect(rms >= 0.0003 && rms <= 0.0015, "%g x %g m: the paths wander %.5f m (RMS) off the simulated ones",
                   size[i][0], size[i][1], rms);
@@ -535,13 +526,13 @@ Test(rough, free_ends_have_no_roughness_in_their_last_piece)
                 continue;
             for (int q = 0; q < 2; q++) {
                 PeelVec2 p = s->st[e ? s->n - 1 - q : q].p;
-                cr_expect_lt(dist_to_path(k, p), 1e-9, "crack %d end %d: its last piece off the path", c, e);
+                cr_expect_lt(path_dist(k, p), 1e-9, "crack %d end %d: its last piece off the path", c, e);
             }
             ends++;
         }
         /* elsewhere it wanders */
         for (int i = 0; i < s->n; i++, stations++)
-            rough += dist_to_path(k, s->st[i].p) > def.cell_size / 50;
+            rough += path_dist(k, s->st[i].p) > def.cell_size / 50;
     }
     cr_assert_geq(ends, 5, "only %d free ends", ends);
     cr_expect_gt(rough, stations / 3, "%d of %d stations off the simulated path", rough, stations);
