@@ -207,6 +207,15 @@ static inline double path_dist(const PeelCrack *c, PeelVec2 q)
     return d;
 }
 
+/* The distance from q to a crack's rough path, its stations s. */
+static inline double stations_dist(const PeelStations *s, PeelVec2 q)
+{
+    double d = 1e300;
+    for (int i = 0; i + 1 < s->n; i++)
+        d = fmin(d, peel_seg_dist(q, s->st[i].p, s->st[i + 1].p, NULL));
+    return d;
+}
+
 /* The mean of x[0..n) and its coefficient of variation (0 when the mean
  * is not above 0). */
 static inline double mean_of(const double *x, int n)

@@ -221,15 +221,6 @@ static int crosses(PeelVec2 a, PeelVec2 b, PeelVec2 c, PeelVec2 d)
     return side_of(a, b, c) * side_of(a, b, d) < 0 && side_of(c, d, a) * side_of(c, d, b) < 0;
 }
 
-/* The distance from q to crack c's stations. */
-static double off_stations(const PeelStations *c, PeelVec2 q)
-{
-    double d = 1e300;
-    for (int i = 0; i + 1 < c->n; i++)
-        d = fmin(d, peel_seg_dist(q, c->st[i].p, c->st[i + 1].p, NULL));
-    return d;
-}
-
 /* On every panel of the door, with the jag: each joining end lies
  * exactly on the jagged path it meets, and no two paths cross (nor one
  * itself). */
@@ -246,7 +237,7 @@ Test(jag, with_the_jag_junctions_stay_exact_and_no_paths_cross_on_any_panel)
                 if (en->kind != PEEL_END_JUNCTION)
                     continue;
                 const PeelStations *s = &snap->stations[c];
-                double d = off_stations(&snap->stations[en->joins], s->st[e ? s->n - 1 : 0].p);
+                double d = stations_dist(&snap->stations[en->joins], s->st[e ? s->n - 1 : 0].p);
                 cr_expect_lt(d, 1e-9, "panel %d: crack %d's end %d lies %g off crack %d", p + 1, c, e, d, en->joins);
                 joins++;
             }

@@ -413,15 +413,6 @@ Test(rough, a_grid_twice_as_fine_gives_the_same_roughness)
     peel_snapshot_free(&b);
 }
 
-/* The distance from q to the rough path (the stations) of crack c. */
-static double dist_to_stations(const PeelStations *s, PeelVec2 q)
-{
-    double d = 1e300;
-    for (int i = 0; i + 1 < s->n; i++)
-        d = fmin(d, peel_seg_dist(q, s->st[i].p, s->st[i + 1].p, NULL));
-    return d;
-}
-
 Test(rough, every_junction_end_lies_exactly_on_the_rough_path_it_meets)
 {
     PeelSnapshot snap;
@@ -435,7 +426,7 @@ Test(rough, every_junction_end_lies_exactly_on_the_rough_path_it_meets)
             if (k->ends[e].kind != PEEL_END_JUNCTION)
                 continue;
             PeelVec2 q = s->st[e ? s->n - 1 : 0].p;
-            double d = dist_to_stations(&snap.stations[k->ends[e].joins], q);
+            double d = stations_dist(&snap.stations[k->ends[e].joins], q);
             cr_expect_lt(d, 1e-9, "crack %d's end %d lies %g off crack %d", c, e, d, k->ends[e].joins);
             joins++;
             /* and the rough path is not the simulated one there */
