@@ -224,7 +224,7 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -m 644 tools/povlog.sh '$(DESTDIR)$(datadir)/peel/povlog.sh'
 	install -m 644 tools/farm.sh '$(DESTDIR)$(datadir)/peel/farm.sh'
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
-	install -m 644 povray/peel.inc '$(DESTDIR)$(datadir)/peel/povray/peel.inc'
+	install -m 644 povray/peel.inc povray/peel_flat.inc povray/peel_curls.inc povray/peel_layered.inc povray/peel_round.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/daylight.inc '$(DESTDIR)$(datadir)/peel/povray/daylight.inc'
 	install -m 644 povray/hardware.inc povray/crazed.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(datadir)/peel/povray/materials/'
@@ -272,7 +272,7 @@ build/render/%.anim: FORCE
 .PRECIOUS: build/render/%.anim
 AGING_FRAMES = 5
 aging_size = $(if $(call given,WIDTH),$(WIDTH),400) $(if $(call given,HEIGHT),$(HEIGHT),300)
-ANIM_DEPS = povray/peel.inc $(wildcard povray/materials/*.inc) tools/animate.sh
+ANIM_DEPS = $(wildcard povray/peel*.inc) $(wildcard povray/materials/*.inc) tools/animate.sh
 animate = $(call check_materials,$(1)) && POV=povray/$(1).pov SIM=$(dir $(call frames_of,$(1),$(2))) \
   FRAMES=$(2) FPS=$(FPS) OUT=$(3) WIDTH=$(word 1,$(4)) HEIGHT=$(word 2,$(4)) POVQ='$(POVQ)' \
   SETTINGS=build/render/$(1).settings.inc LOG=build/render/$(notdir $(3)).log HOSTS='$(HOSTS)' sh tools/animate.sh

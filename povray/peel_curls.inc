@@ -1,0 +1,83 @@
+// peel_curls.inc: part of peel.inc (which includes it; include peel.inc,
+// not this file): the curls' objects and their paint, and Peel_Surface,
+// a flat surface with its curls.
+
+// The curls: where a curl's paint turns up from the surface (a flat
+// surface's: by more than Peel_Curl_Turn degrees, 30, blending in from
+// half that) it carries the lips' dirt as the paint round the opening does
+// (Peel_Lips x Peel_Curl_Dirt, default 0.6): that paint was the crack's
+// lip; without it the lifted paint, cleaner and tilted to the light, read
+// as a pale rim round every lift, brighter than the dirty lips it rises
+// from. Paint that came loose but lies flat stays as clean as the paint
+// round it (dirt on the whole curl read as a grey halo round each peel
+// from afar). Round and meshed surfaces' curls are not in one plane: a
+// mesh's (a box's, a sphere's) wear the lips' dirt read where their paint
+// lay (Peel_Curl_Paint, by their uvs), a cylinder's stay clean.
+// Their underside lies in the curl's own shade, darkened by
+// Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its grain still
+// shows), which the far views' radiosity pass (without the curls) does
+// not give it. Flat is 1 for a flat surface's curls.
+#ifndef (Peel_Curl_Dirt) #declare Peel_Curl_Dirt = 0.6; #end
+#ifndef (Peel_Curl_Shade) #declare Peel_Curl_Shade = 0.35; #end
+#ifndef (Peel_Curl_Turn) #declare Peel_Curl_Turn = 30; #end
+#macro Peel_Curls_Object(Curls, PaintT, UnderT)
+  Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
+#end
+#macro Peel_Curls_Object_Of(Curls, PaintT, UnderT, Flat)
+  Peel_Curls_Object_Lying(Curls, PaintT, PaintT, UnderT, Flat)
+#end
+// the same, where the curl lies flat its paint LyingT (a flat surface's:
+// Peel_Curl_Paint, the lips' dirt as on the paint round it)
+#macro Peel_Curls_Object_Lying(Curls, PaintT, LyingT, UnderT, Flat)
+  #if (Peel_Curl_Shade > 0)
+    #local Peel_CU = texture { UnderT } texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
+  #else
+    #local Peel_CU = texture { UnderT }
+  #end
+  // uv_mapping: a curl's uvs are where its paint lay on the surface, so
+  // the paint's texture (lettering, stripes, grain) stays on the paint as
+  // it curls
+  #if (Flat & Peel_Lips * Peel_Curl_Dirt > 0)
+    #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
+    object { Curls
+      // by the slope of the curl's paint against the surface's (-z):
+      // 1 where it lies flat (clean), dirty where it has turned more than
+      // Peel_Curl_Turn degrees (and blending from half that)
+      #local Peel_S0 = (1 + cos(radians(Peel_Curl_Turn))) / 2;
+      #local Peel_S1 = (1 + cos(radians(Peel_Curl_Turn / 2))) / 2;
+      texture { slope { -z }
+        texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping LyingT] } }
+      interior_texture { uv_mapping Peel_CU } }
+  #else
+    object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping Peel_CU } }
+  #end
+#end
+
+// A flat surface's curls, where they lie flat, wear the lips' dirt as the
+// flat paint under them does, from the same map, by their uvs (the
+// surface's coordinates): a loose sheet lying over the dirty lips of its
+// own opening is as dirty as they are. Clean, each lift had a pale halo
+// round it where its sheet hid the lips' dirt. Where the rings lie deep in
+// the opening a lifted sheet left (the cover is base there: the sheet no
+// longer lies on it), the sheet's paint is clean (Lips = 2's map): with
+// the flat paint's map it wore the dirt over its whole width.
+#macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)
+  #if (Peel_Lips > 0)
+    #local Peel_M = Peel_Cover_Of(Mask0);
+    #local Peel_P = Peel_Creviced(texture { PaintT scale <1 / Width, 1 / Height, 1> }, Peel_M, Width, Height, 2)
+    texture { Peel_P scale <Width, Height, 1> }
+  #else
+    PaintT
+  #end
+#end
+#macro Peel_Surface(Width, Height, Mask, HasCurls, Curls, PaintT, BaseT, UnderT)
+  #if (HasCurls)
+    #local Peel_CPT = Peel_Curl_Paint(PaintT, Width, Height, Mask)
+    union {
+      Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+      Peel_Curls_Object_Lying(Curls, PaintT, Peel_CPT, UnderT, 1)
+    }
+  #else
+    Peel_Flat(Width, Height, Mask, PaintT, BaseT)
+  #end
+#end

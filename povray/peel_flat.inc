@@ -1,0 +1,396 @@
+// peel_flat.inc: part of peel.inc (which includes it; include peel.inc,
+// not this file): a flat surface's paint and base, the grime, the
+// crevices and the lips' dirt, the paint layer's thickness, the broken
+// edge, the streaks, the hairlines, and Peel_Flat (the board).
+
+// Grime: with Peel_Grime > 0 (0 .. 1, how dark) and a surface's distance
+// map beside its mask (build/peel --export distance writes
+// NAME_SURFACE_distance.png), the paint darkens in and near its cracks,
+// fading out over Peel_Grime_Reach of the map's range (the map reaches its
+// end at relax_dist). Without either, the paint is as given.
+// How the mask blends base into paint: over the mask's values 0.5 -
+// Peel_Edge to 0.5 + Peel_Edge. 0.5 (the default): in proportion to the
+// paint a pixel holds, so a crack narrower than a mask pixel still shows as
+// a faint dark hairline instead of vanishing; 0: a crisp edge where the
+// mask crosses one half.
+#ifndef (Peel_Edge) #declare Peel_Edge = 0.5; #end
+#if (Peel_Edge < 0 | Peel_Edge > 0.5) #error "Peel_Edge must be from 0 to 0.5" #end
+#ifndef (Peel_Grime) #declare Peel_Grime = 0; #end
+#ifndef (Peel_Grime_Reach) #declare Peel_Grime_Reach = 0.25; #end
+#ifndef (Peel_Grime_Colour) #declare Peel_Grime_Colour = rgb <0.16, 0.12, 0.08>; #end
+
+// T (in scene units) for a flat surface's texture map, with the grime
+// layered over it when there is some (the dirt lies in the cracks too).
+#macro Peel_Grimy(T, Width, Height, Mask)
+  #local Peel_G = 0;
+  #if (Peel_Grime > 0 & strlen(Mask) > 8)
+    #local Peel_DF = concat(substr(Mask, 1, strlen(Mask) - 8), "distance.png");
+    #if (file_exists(Peel_DF)) #local Peel_G = 1; #end
+  #end
+  #if (Peel_G)
+    texture { T scale <1 / Width, 1 / Height, 1> }
+    texture {
+      pigment {
+        // the distance map covers the unit square, as the mask does
+        image_pattern { png Peel_DF interpolate 2 once }
+        color_map {
+          [0 Peel_Grime_Colour transmit 1 - Peel_Grime]
+          [Peel_Grime_Reach Peel_Grime_Colour transmit 1]
+          [1 Peel_Grime_Colour transmit 1]
+        }
+      }
+    }
+  #else
+    texture { T scale <1 / Width, 1 / Height, 1> }
+  #end
+#end
+
+// Crevices: with Peel_Crevice > 0 (0 .. 1, how dark; 0.85 unless
+// declared) the base darkens inside the cracks as the paint closes round
+// it: a narrow crack is dark (the shadow of its walls and the dirt
+// inside), the middle of a wide opening or of the bare wood under a peel
+// is lighter, its lips darker. It is a filter: the base times
+// (1 - darkness), towards Peel_Crevice_Colour, so the base's own grain
+// still shows. With Peel_Lips > 0 (0 .. 1) the paint is dirty along the
+// lips, within Peel_Crevice_Radius (metres, default 2.5 mm) of the crack's
+// edge, and nowhere else (no halo). The crevice reads the surface's
+// crevice map where it lies beside the mask (build/peel --export crevice
+// writes NAME_SURFACE_crevice.png, make's simulations do: the distance to
+// the cover's edge, signed, one look-up a point). Without one it reads the
+// mask, as the lips always do (their dirt follows the amount of base
+// nearby, which a distance does not tell): the fraction of paint round
+// each point, the mask looked up on two rings (12 samples) of that radius
+// and half of it, many times the cost; so without a map and without a
+// declared Peel_Crevice the base in the cracks is darkened evenly
+// (Peel_Crevice x 0.8, no look-up).
+#ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #declare Peel_Crevice_Even = 1; #end
+#ifndef (Peel_Crevice_Even) #declare Peel_Crevice_Even = 0; #end
+// the crevice map's range, metres (maps.h's PEEL_CREVICE_RANGE): a point
+// this far from the cover's edge, or farther, reads 0 (base) or 1 (paint)
+#declare Peel_Crevice_Range = 0.02;
+// Thickness: with Peel_Paint_Layer = 1 a flat surface's paint is a layer
+// of its scene's own curl.thickness (NAME.inc declares it a surface,
+// NAME_SURFACE_Thickness, and its object macros pass it on as
+// Peel_Surface_Thickness; a Peel_Surface or Peel_Layered of your own
+// without it: 0.3 mm, curl.thickness's default), a height field of the
+// layer map (the cover with its hairlines closed: Peel_Layer_Of; or the
+// cover, or the mask, without one) over the board, so that an
+// opening has a step at its lips that catches the light or casts a shadow
+// into the crack, and its broken edge (Peel_Broken_Edge) shows; a layered
+// surface's top coat the same. Peel_Thickness > 0 (metres) sets one
+// thickness for every surface instead. A loose sheet (curl.offset above
+// the board, lower than the layer's top) lies inside the layer, whose top
+// is paint there: the curl comes out of it where it lifts. Worth it up
+// close only (the figures' close views declare Peel_Paint_Layer): from
+// afar the step is far below a pixel.
+#ifndef (Peel_Paint_Layer) #declare Peel_Paint_Layer = 0; #end
+#ifndef (Peel_Thickness) #declare Peel_Thickness = 0; #end
+// the paint layer's thickness in scene units (0: none), as said above
+#macro Peel_Thickness_Of()
+  #local Peel_Th = 0;
+  #if (Peel_Thickness > 0)
+    #local Peel_Th = Peel_Thickness / Peel_Unit;
+  #elseif (Peel_Paint_Layer)
+    #ifdef (Peel_Surface_Thickness) #local Peel_Th = Peel_Surface_Thickness; #else #local Peel_Th = 0.0003 / Peel_Unit; #end
+  #end
+  Peel_Th
+#end
+// The broken edge: where the paint's layer falls to the base, on the
+// upper part of its slope (the map from Peel_Edge_Low to Peel_Edge_High of
+// the paint), Peel_Broken_Edge shows: the paint's broken grain, dirty and
+// in the step's shade, a dark line, paling only at its very top to a thin
+// edge where the primer shows (not a pale rim round every opening).
+// (A crack narrower than a fifth of a map pixel, the map above
+// Peel_Edge_High, keeps the crevice's dark.)
+#ifndef (Peel_Edge_Low) #declare Peel_Edge_Low = 0.55; #end
+#ifndef (Peel_Edge_High) #declare Peel_Edge_High = 0.8; #end
+// Its walls are steep, so they face a low sun squarely: at the albedo of
+// the paint's grain (up to 0.24, diffuse 0.8) a hairline's groove, all
+// broken edge, caught the sun and read paler than the paint round it. A
+// broken edge is dirty and rough, half in its own crack's shade: dark.
+#ifndef (Peel_Broken_Edge) #declare Peel_Broken_Edge = texture {
+  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 rgb <0.045, 0.042, 0.036>] [0.8 rgb <0.07, 0.065, 0.055>] [1 rgb <0.12, 0.115, 0.10>] } }
+  finish { ambient 0.02 diffuse 0.55 }
+} #end
+#ifndef (Peel_Lips) #declare Peel_Lips = 0; #end
+// a closed chart (a lathe's mesh): see "Seams" in peel_round.inc
+#ifndef (Peel_Chart_Wraps) #declare Peel_Chart_Wraps = 0; #end
+#ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.0025; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.06, 0.05, 0.04>; #end
+#ifndef (Peel_Lips_Colour) #declare Peel_Lips_Colour = rgb <0.10, 0.08, 0.06>; #end
+
+// the fraction of paint round a point of the unit square (0 .. 1) through
+// the colour map Map, as a pigment
+#macro Peel_Paint_Near(Mask, Width, Height, Map)
+  Peel_Paint_Around(Mask, 0, Width, Height, Map)
+#end
+
+// the same round a point of a surface Width across and Height up: the
+// unit square of a flat one (Radius 0), or a cylinder's space (Radius > 0:
+// the mask wrapped by map_type 2, an offset across it a turn about y)
+#macro Peel_Near_Sample(M, DX, DY, Radius, Width, Height)
+  #if (Radius > 0)
+    M rotate y * degrees(DX / Radius) translate y * DY / Height
+  #else
+    M translate <DX / Width, DY / Height, 0>
+  #end
+#end
+#macro Peel_Paint_Around(Mask, Radius, Width, Height, Map)
+  #local Peel_R = Peel_Crevice_Radius / Peel_Unit;
+  #if (Radius > 0)
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 map_type 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #elseif (Peel_Chart_Wraps)
+    // a chart closed round (peel.inc, "Seams"): the rings go on across
+    // u = 0 = 1 (else the samples past the edge read base, and the lips'
+    // dirt drew the seam)
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } warp { repeat x } }
+  #else
+    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #end
+  #local Peel_Near = pigment { average pigment_map {
+    #for (Peel_K, 0, 7)
+      [1 Peel_Near_Sample(Peel_M, cos(Peel_K * pi / 4 + 0.3) * Peel_R, sin(Peel_K * pi / 4 + 0.3) * Peel_R, Radius, Width, Height)]
+    #end
+    #for (Peel_K, 0, 3)
+      [1 Peel_Near_Sample(Peel_M, cos(Peel_K * pi / 2) * Peel_R / 2, sin(Peel_K * pi / 2) * Peel_R / 2, Radius, Width, Height)]
+    #end
+  } }
+  pigment { pigment_pattern { Peel_Near } color_map { Map } }
+#end
+
+// the layer map beside a surface's mask or cover (Mask: its file: build/peel
+// --export layer writes NAME_SURFACE_layer.png, make's simulations do: the
+// cover with its hairlines closed), or Mask itself without one. The paint
+// layer's height field is made of it: of the cover, a hairline a pixel or
+// two across dips the layer by each pixel's share of it, a string of beads
+// along every crack; the mask draws the hairline.
+// the map of kind Kind ("cover", "crevice", "layer") that peel writes
+// beside a surface's mask or cover (Mask: its file, NAME_SURFACE_mask.png
+// or NAME_SURFACE_cover.png): NAME_SURFACE_Kind.png, or "" when Mask is
+// named neither way or no such file is there
+#macro Peel_Beside(Mask, Kind)
+  #local Peel_BF = "";
+  #local Peel_N = strlen(Mask);
+  #if (Peel_N > 8) #if (strcmp(substr(Mask, Peel_N - 7, 8), "mask.png") = 0)
+    #local Peel_BF = concat(substr(Mask, 1, Peel_N - 8), Kind, ".png");
+  #end #end
+  #if (Peel_N > 9) #if (strcmp(substr(Mask, Peel_N - 8, 9), "cover.png") = 0)
+    #local Peel_BF = concat(substr(Mask, 1, Peel_N - 9), Kind, ".png");
+  #end #end
+  #if (strlen(Peel_BF) > 0) #if (!file_exists(Peel_BF)) #local Peel_BF = ""; #end #end
+  Peel_BF
+#end
+#macro Peel_Layer_Of(Mask)
+  #local Peel_LF = Peel_Beside(Mask, "layer");
+  #if (strlen(Peel_LF) = 0) #local Peel_LF = Mask; #end
+  Peel_LF
+#end
+
+// a colour that darkens what is under it by D (0 .. 1) towards the dirt
+#macro Peel_Crevice_Filter(D)
+  rgbft <1 - D * (1 - Peel_Crevice_Colour.red), 1 - D * (1 - Peel_Crevice_Colour.green), 1 - D * (1 - Peel_Crevice_Colour.blue), 1, 0>
+#end
+
+// the crevice map beside a surface's mask or cover (Mask: its file), or ""
+#macro Peel_Crevice_Of(Mask)
+  Peel_Beside(Mask, "crevice")
+#end
+
+// T (in the crevice map CF's space, an image_pattern of map_type MapType)
+// darkened in the cracks from the map
+#macro Peel_Crevice_By_Map(T, CF, MapType)
+  #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
+  #local Peel_Map = color_map {
+    [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+    [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+    [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+  }
+  #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
+  texture { T } texture { pigment { Peel_Dirt } }
+#end
+
+// T (in unit-square coordinates: already scaled) with the crevice's dark
+// layer over it, or the lips' dirt (Lips = 1; 2: on a curl's flat-lying paint)
+#macro Peel_Creviced(T, Mask, Width, Height, Lips)
+  Peel_Creviced_Around(T, Mask, 0, Width, Height, Lips)
+#end
+// the same on a cylinder of Radius (> 0; T in its space)
+#macro Peel_Creviced_Around(T, Mask, Radius, Width, Height, Lips)
+  // the crevice (not the lips: their dirt follows the amount of base
+  // nearby, which a distance does not tell) from the crevice map
+  #local Peel_CF = "";
+  #if (!Lips) #local Peel_CF = Peel_Crevice_Of(Mask); #end
+  #if (strlen(Peel_CF) > 0)
+    // the map: 0.5 on the cover's edge, falling into the base, Peel_K / 2
+    // a radius away (the radius as a part of the map's range); the knots
+    // where the rings' fractions (below) fall beside a straight edge
+    Peel_Crevice_By_Map(T, Peel_CF, (Radius > 0 ? 2 : 0))
+  #elseif (Peel_Crevice_Even & !Lips)
+    #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
+    texture { T } texture { pigment { color Peel_F } }
+  #else
+    #if (Lips = 2)
+      // a curl's paint where it lies flat (Peel_Curl_Paint), read where it
+      // lay: its lip (the crack's edge, half paint) as dirty as the flat
+      // paint's, and clean once the rings lie in the opening it left. The
+      // flat paint's map below reads the full dirt there: a board's paint
+      // never lies so far in the base, but a wide loose sheet lifted above
+      // it (no longer cover) does, and it wore the dirt over its whole width
+      #local Peel_Map = color_map { [0.02 Peel_Lips_Colour transmit 1] [0.3 Peel_Lips_Colour transmit 1 - Peel_Lips]
+        [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
+    #elseif (Lips)
+      #local Peel_Map = color_map { [0.45 Peel_Lips_Colour transmit 1 - Peel_Lips] [0.8 Peel_Lips_Colour transmit 1 - Peel_Lips * 0.35] [0.97 Peel_Lips_Colour transmit 1] }
+    #else
+      // a filter: the base times (1 - darkness), tinted by the dirt's colour
+      // (its grain still shows, darker), and a little of the dirt itself
+      #local Peel_Map = color_map {
+        [0.0 Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+        [0.25 Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+        [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+      }
+    #end
+    #local Peel_Dirt = Peel_Paint_Around(Mask, Radius, Width, Height, Peel_Map)
+    texture { T } texture { pigment { Peel_Dirt } }
+  #end
+#end
+
+// Streaks: with Peel_Streaks > 0 (0 .. 1, how strong) what rain washes out
+// of the openings (rust off bare steel, dirt off wood) runs down the paint
+// below them in thin streaks, within Peel_Streak_Length (metres, default
+// 8 cm) of the opening and fading with the distance, in
+// Peel_Streak_Colour. Down is the surface's -y (a flat surface's, a
+// cylinder's axis). Read from the mask only: the paint's share on the
+// column above a point (16 samples, nearer ones closer together and
+// weighing more).
+#ifndef (Peel_Streaks) #declare Peel_Streaks = 0; #end
+#ifndef (Peel_Streak_Length) #declare Peel_Streak_Length = 0.08; #end
+#ifndef (Peel_Streak_Colour) #declare Peel_Streak_Colour = rgb <0.085, 0.032, 0.012>; #end
+
+// T with the streaks layered over it, in a space where the mask is the
+// pigment M and a scene unit is SX across and SY up
+#macro Peel_Streaked(Peel_ST, Peel_SM, SX, SY)
+  #local Peel_L = Peel_Streak_Length / Peel_Unit * SY;
+  // thin runs: a noise drawn out along y, a few millimetres across
+  #local Peel_Runs = pigment { bozo turbulence <0.3, 0, 0>
+    color_map { [0.35 Peel_Streak_Colour transmit 1] [0.7 Peel_Streak_Colour transmit 1 - Peel_Streaks] [1 Peel_Streak_Colour transmit 1 - Peel_Streaks] }
+    scale <0.003 / Peel_Unit * SX, 0.05 / Peel_Unit * SY, 0.003 / Peel_Unit * SX> }
+  // (the clean side the same colour, all transmitted: a blend lightens nothing)
+  #local Peel_Clean = pigment { Peel_Streak_Colour transmit 1 }
+  // above the surface's top (y > 1) there is only paint
+  #local Peel_SM1 = pigment { object { box { <-1e6, -1e6, -1e6>, <1e6, 1, 1e6> } pigment { rgb 1 } pigment { Peel_SM } } }
+  #local Peel_Above = pigment { average pigment_map {
+    #for (Peel_K, 1, 16)
+      [17 - Peel_K Peel_SM1 translate <0, -Peel_L * Peel_K * Peel_K / 256, 0>]
+    #end
+  } }
+  #local Peel_Streak = pigment { pigment_pattern { Peel_Above } pigment_map { [0.45 Peel_Runs] [0.985 Peel_Clean] } }
+  texture { Peel_ST }
+  texture { pigment { Peel_Streak } }
+#end
+
+// Cover: a surface's cover map beside its mask (build/peel --export
+// cover writes NAME_SURFACE_cover.png; make's simulations do) is the mask
+// with the paint that came loose but lies flat over the base counted as
+// paint. Where it is found, the flat surface is shaded from it instead of
+// the mask: the base under a loose sheet is paint there, so no line of
+// base, of crevice darkening or of the lips' dirt is drawn where the sheet
+// meets the paint round it (it would run round every peel at the sheet's
+// width, like a sticker's border), and the lips' dirt and the crevices
+// lie only where the base shows. Without it, the mask (as before).
+#macro Peel_Cover_Of(Mask)
+  #local Peel_CF = Peel_Beside(Mask, "cover");
+  #if (strlen(Peel_CF) = 0) #local Peel_CF = Mask; #end
+  Peel_CF
+#end
+
+// the paint layer's texture (Peel_Paint_Layer, Peel_Thickness): T (in the unit square) on
+// its top and in the openings, Peel_Broken_Edge on its edges' upper part
+// (the cover Mask from Peel_Edge_Low to Peel_Edge_High) where the paint
+// broke (the mask Mask0 turns from base to paint there too: not where a
+// loose sheet lifts into a curl, whose paint goes on into the curl)
+#macro Peel_Thick_Texture(T, Mask, Mask0, Width, Height)
+  texture {
+    image_pattern { png Mask interpolate 2 once }
+    texture_map {
+      [Peel_Edge_Low - 0.05 T]
+      [Peel_Edge_Low
+        image_pattern { png Mask0 interpolate 2 once }
+        texture_map { [0.5 T] [0.8 Peel_Broken_Edge scale <1 / Width, 1 / Height, 1>] }]
+      [Peel_Edge_High
+        image_pattern { png Mask0 interpolate 2 once }
+        texture_map { [0.5 T] [0.8 Peel_Broken_Edge scale <1 / Width, 1 / Height, 1>] }]
+      [Peel_Edge_High + 0.05 T]
+    }
+    scale <Width, Height, 1>
+  }
+#end
+
+// Hairlines: a crack finer than a mask pixel leaves the mask a little
+// below 1 (the paint's share of the pixel), so the base would show in
+// that share only: a faint line of the base's own colour (pale wood reads
+// paler than a dark paint). A real hairline reads dark: the shadow of its
+// walls and the dirt in it reach wider than the opening. With Peel_Edge >
+// 0, where the mask (the cover) falls from 0.98 to Peel_Edge_High the
+// paint darkens towards Peel_Crevice_Colour, by Peel_Hairline (0 .. 1,
+// default 0.75) at Peel_Edge_High and below; the base in that share too,
+// as the map falls from Peel_Edge_High to 0.45 (a hairline's pixel holds
+// a quarter to a half of paint), fading out below 0.2 (the middle of a
+// wide opening keeps its own light). Up close (Peel_Paint_Layer) the
+// hairline is a groove in the layer, one map pixel wide, whose walls
+// caught the sun: now they are dark as well.
+#ifndef (Peel_Hairline) #declare Peel_Hairline = 0.75; #end
+// T (in the unit square) with the hairlines' dark over it: the paint's
+// (Base 0) or the base's (Base 1)
+#macro Peel_Hairlined(T, Mask, Base)
+  #if (Peel_Hairline > 0 & Peel_Edge > 0)
+    #local Peel_HC = Peel_Crevice_Colour;
+    #if (Base)
+      #local Peel_HM = color_map { [0.2 Peel_HC transmit 1] [0.45 Peel_HC transmit 1 - Peel_Hairline]
+        [Peel_Edge_High Peel_HC transmit 1 - Peel_Hairline] [0.98 Peel_HC transmit 1] }
+    #else
+      #local Peel_HM = color_map { [Peel_Edge_High Peel_HC transmit 1 - Peel_Hairline] [0.98 Peel_HC transmit 1] }
+    #end
+    texture { T }
+    texture { pigment { image_pattern { png Mask interpolate 2 once } color_map { Peel_HM } } }
+  #else
+    T
+  #end
+#end
+#macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
+  #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask0)
+  #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask0)
+  #local Mask = Peel_Cover_Of(Mask0);
+  #if (Peel_Crevice > 0) #local Peel_B = Peel_Creviced(Peel_B, Mask, Width, Height, 0) #end
+  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Mask, Width, Height, 1) #end
+  #if (Peel_Streaks > 0)
+    #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+    #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1 / Width, 1 / Height)
+  #end
+  #local Peel_P = Peel_Hairlined(Peel_P, Mask, 0)
+  #local Peel_B = Peel_Hairlined(Peel_B, Mask, 1)
+  // in the unit square (the inner textures scaled back so that they keep
+  // scene units), then scaled to the surface
+  #local Peel_TU = texture {
+    // the mask covers the unit square, row 0 at y = 1; once: no wrap
+    image_pattern { png Mask interpolate 2 once }
+    texture_map { [0.5 - Peel_Edge Peel_B] [0.5 + Peel_Edge Peel_P] }
+  }
+  #local Peel_T = texture { Peel_TU scale <Width, Height, 1> }
+  #local Peel_Th = Peel_Thickness_Of();
+  #if (Peel_Th > 0)
+    union {
+      box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
+      // the paint's own layer: the cover (or the mask) as a height field,
+      // the paint Peel_Th proud of the base, its edges a slope one
+      // map pixel wide (parts below 1 % of the thickness are left out: the
+      // box's face is the base there). The slope's upper part is the
+      // paint's broken edge (Peel_Thick_Texture), the top the paint.
+      height_field { png Peel_Layer_Of(Mask) smooth water_level 0.01
+        rotate -x * 90 scale <Width, Height, Peel_Th>
+        Peel_Thick_Texture(Peel_TU, Mask, Mask0, Width, Height)
+      }
+    }
+  #else
+    box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
+  #end
+#end

@@ -1,0 +1,85 @@
+// peel_layered.inc: part of peel.inc (which includes it; include
+// peel.inc, not this file): a flat surface of several paint layers.
+
+// Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT): a
+// flat surface of N paint layers (a scene's `layers`): Masks[K] the mask of
+// layer K + 1 (top first), Textures an array of N + 1 textures, the layers'
+// top first and the base last. Where a layer's mask shows it, it is seen;
+// where it is open, the next layer down, and so on to the base. The curls
+// are the top layer's (its texture on them). The generated
+// NAME_SURFACE_Layered(Textures, UnderT) macros call it.
+// Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType): a stack of paints
+// as one texture, built in the masks' space from the base up: each texture
+// brought there by the transform ToMask, each mask an image_pattern of
+// map_type MapType (0 flat, 2 round a cylinder), the result taken back by
+// ToMask's inverse, so every texture keeps its own coordinates.
+// The top layer is shaded from its cover map where one lies beside its
+// mask, as a single paint is (peel.inc, "Cover"): its loose sheets show
+// the top coat, not the layer under it, so no sheet's outline is drawn.
+// a texture under a layered surface's top coat, darkened in its cracks:
+// from the crevice map CF, or evenly without one when Peel_Crevice is the
+// default (as a single paint's base; a declared Peel_Crevice without a
+// map leaves it as it is: the rings are not drawn through a stack)
+#macro Peel_Under_Top(T, CF, MapType)
+  #if (strlen(CF) > 0)
+    Peel_Crevice_By_Map(T, CF, MapType)
+  #elseif (Peel_Crevice > 0 & Peel_Crevice_Even)
+    #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
+    texture { T } texture { pigment { color Peel_F } }
+  #else
+    T
+  #end
+#end
+// What shows in the top coat's cracks (the layers under it, the base) is
+// darkened as a single paint's base is, from the top coat's crevice map.
+#macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
+  #local Peel_CF = "";
+  #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
+  #local Peel_T = Peel_Under_Top(texture { Textures[N] transform ToMask }, Peel_CF, MapType)
+  #local Peel_K = N - 1;
+  #while (Peel_K >= 0)
+    #local Peel_M = Masks[Peel_K];
+    #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
+    #local Peel_L = texture { Textures[Peel_K] transform ToMask }
+    #if (Peel_K > 0) #local Peel_L = Peel_Under_Top(Peel_L, Peel_CF, MapType) #end
+    #local Peel_T = texture {
+      image_pattern { png Peel_M interpolate 2 map_type MapType once }
+      texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
+    }
+    #local Peel_K = Peel_K - 1;
+  #end
+  texture { Peel_T transform { ToMask inverse } }
+#end
+
+// Peel_Layers_Texture(Width, Height, Masks, N, Textures): the stack's
+// texture over the surface rectangle [0, Width] x [0, Height] (as
+// Peel_Layered's board and Peel_Mesh_Layered's body take it).
+#macro Peel_Layers_Texture(Width, Height, Masks, N, Textures)
+  Peel_Layers_Stack(Masks, N, Textures, transform { scale <1 / Width, 1 / Height, 1> }, 0)
+#end
+
+#macro Peel_Layered(Width, Height, Masks, N, Textures, HasCurls, Curls, UnderT)
+  #local Peel_LT = Peel_Layers_Texture(Width, Height, Masks, N, Textures)
+  #local Peel_Th = Peel_Thickness_Of();
+  #if (Peel_Th > 0)
+    // the top coat a layer of its thickness, as Peel_Flat's paint
+    #local Peel_C = Peel_Cover_Of(Masks[0]);
+    #local Peel_Board = union {
+      box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_LT } }
+      height_field { png Peel_Layer_Of(Peel_C) smooth water_level 0.01
+        rotate -x * 90 scale <Width, Height, Peel_Th>
+        Peel_Thick_Texture(texture { Peel_LT scale <1 / Width, 1 / Height, 1> }, Peel_C, Masks[0], Width, Height)
+      }
+    }
+  #else
+    #local Peel_Board = box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_LT } }
+  #end
+  #if (HasCurls)
+    union {
+      object { Peel_Board }
+      Peel_Curls_Object_Of(Curls, Textures[0], UnderT, 1)
+    }
+  #else
+    object { Peel_Board }
+  #end
+#end
