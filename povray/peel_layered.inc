@@ -32,6 +32,13 @@
 #end
 // What shows in the top coat's cracks (the layers under it, the base) is
 // darkened as a single paint's base is, from the top coat's crevice map.
+// Peel_Layers_Hairline 1 (default 0: the stack as before) draws the top
+// coat's hairlines dark as Peel_Flat does (Peel_Hairlined, on a flat
+// stack only: its pattern lies in the unit square), on the paint's share
+// of their pixels (the layers under it are patterned textures, which
+// POV-Ray cannot layer over): a crack that stays stuck is otherwise a
+// line a pixel's share paler or darker, unseen.
+#ifndef (Peel_Layers_Hairline) #declare Peel_Layers_Hairline = 0; #end
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
   #local Peel_CF = "";
   #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
@@ -42,6 +49,9 @@
     #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
     #if (Peel_K > 0) #local Peel_L = Peel_Under_Top(Peel_L, Peel_CF, MapType) #end
+    #if (Peel_K = 0 & Peel_Layers_Hairline & MapType = 0)
+      #local Peel_L = Peel_Hairlined(Peel_L, Peel_M, 0)
+    #end
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }
       texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }

@@ -7,6 +7,8 @@
 // a layered surface's flat top coat has none, but clean, the lifted paint
 // tilted to the sun read as a pale rim round every lift
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
+// the top coat's stuck cracks drawn dark, as on the wall (peel_layered.inc)
+#ifndef (Peel_Layers_Hairline) #declare Peel_Layers_Hairline = 1; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end

@@ -236,19 +236,28 @@ static void raster_line(uint8_t *px, PeelVec2 a, PeelVec2 b, double sx, double s
     }
 }
 
-/* The crack length with a closed region on at least one side; *total:
- * all of it. */
-static double closed_length(const PeelSnapshot *s, double *total)
+/* The regions between s's cracks rasterised over RW x RH: px 1 on a crack,
+ * label[q] a pixel's region (-1 on a crack), open[l] 1 for a region that
+ * touches the border; the count of regions. */
+typedef struct {
+    uint8_t *px, *open;
+    int *label;
+    int n;
+} Regions;
+
+static Regions regions_of(const PeelSnapshot *s)
 {
-    uint8_t *px = calloc(RW * RH, 1);
-    int *label = malloc(sizeof(int) * RW * RH), *stack = malloc(sizeof(int) * RW * RH);
+    Regions g = {calloc(RW * RH, 1), malloc(RW * RH / 4 + 1), malloc(sizeof(int) * RW * RH), 0};
+    int *stack = malloc(sizeof(int) * RW * RH);
+    cr_assert(g.px && g.open && g.label && stack, "no memory");
+    uint8_t *px = g.px, *open = g.open;
+    int *label = g.label;
     double sx = RW / s->width, sy = RH / s->height;
     for (int c = 0; c < s->net.n; c++)
         for (int i = 0; i + 1 < s->net.cracks[c].n; i++)
             raster_line(px, s->net.cracks[c].pts[i], s->net.cracks[c].pts[i + 1], sx, sy);
     /* flood-fill the regions; a region touching the border is open */
     int nl = 0;
-    uint8_t *open = malloc(RW * RH / 4 + 1);
     for (int q = 0; q < RW * RH; q++)
         label[q] = -1;
     for (int q = 0; q < RW * RH; q++) {
@@ -269,6 +278,26 @@ static double closed_length(const PeelSnapshot *s, double *total)
         }
         cr_assert_lt(nl, RW * RH / 4, "too many regions");
     }
+    free(stack);
+    g.n = nl;
+    return g;
+}
+
+static void regions_free(Regions *g)
+{
+    free(g->px);
+    free(g->open);
+    free(g->label);
+}
+
+/* The crack length with a closed region on at least one side; *total:
+ * all of it. */
+static double closed_length(const PeelSnapshot *s, double *total)
+{
+    Regions g = regions_of(s);
+    const int *label = g.label;
+    const uint8_t *open = g.open;
+    double sx = RW / s->width, sy = RH / s->height;
     double closed = 0, all = 0;
     for (int c = 0; c < s->net.n; c++) {
         const PeelCrack *k = &s->net.cracks[c];
@@ -287,12 +316,24 @@ static double closed_length(const PeelSnapshot *s, double *total)
             closed += side_closed ? l : 0;
         }
     }
-    free(px);
-    free(label);
-    free(stack);
-    free(open);
+    regions_free(&g);
     *total = all;
     return closed;
+}
+
+/* The largest region between the cracks, as a share of the surface. */
+static double largest_region_share(const PeelSnapshot *s)
+{
+    Regions g = regions_of(s);
+    int *area = calloc((size_t)g.n + 1, sizeof *area), big = 0;
+    cr_assert(area, "no memory");
+    for (int q = 0; q < RW * RH; q++)
+        if (g.label[q] >= 0)
+            if (++area[g.label[q]] > big)
+                big = area[g.label[q]];
+    free(area);
+    regions_free(&g);
+    return (double)big / (RW * RH);
 }
 
 /* Share of crack length with a closed region on at least one side. */
@@ -357,6 +398,27 @@ Test(network, the_door_s_cross_cracks_join_its_long_cracks_into_cells)
     double m = median(share, SEEDS), f = median(fpj, SEEDS);
     cr_expect_geq(m, 0.5, "door: share of crack length bounding a closed cell: median %.3f", m);
     cr_expect_leq(f, 0.3, "door: free ends a junction: median %.3f", f);
+}
+
+Test(network, the_walls_cracks_are_one_network_over_the_wall_and_most_stay_stuck)
+{
+    /* the wall (the paper's Figure 10, wide peels) had 22 first cracks and
+     * 8 cross-cracks in its damp patches only: the largest region between
+     * its cracks 0.69 of the wall (networkstats), a quarter of it peeling,
+     * every crack a lifted slit. A network over the whole wall, most of its
+     * cracks stuck, a few peeling (medians of seeds 0 to 2) */
+    double big[SEEDS], loose[SEEDS];
+    for (int s = 0; s < SEEDS; s++) {
+        Run r;
+        load_seeded("scenes/wall.scene", s, &r);
+        run_def(&r.scene.surfaces[0], &r);
+        big[s] = largest_region_share(&r.snap);
+        loose[s] = peel_network_loose_area(&r.snap.net) / (r.snap.width * r.snap.height);
+        run_free(&r);
+    }
+    double b = median(big, SEEDS), l = median(loose, SEEDS);
+    cr_expect_leq(b, 0.3, "the largest region between the wall's cracks: %.3f of the wall", b);
+    cr_expect(l >= 0.03 && l <= 0.15, "the wall's loose paint: %.3f of the wall", l);
 }
 
 /* The flat panel with the door's grain (weakest across it, so the cracks

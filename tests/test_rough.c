@@ -201,13 +201,13 @@ static double scene_dimension(const char *path)
  * photographs of craquelure (smooth arcs between junctions) than the
  * straight runs of before: the door ships 2 mm of wander from knots 8 mm
  * apart (1.03), the shutters 1.5 mm from 6 mm (1.035), gentle arcs; the
- * wall 1.06 (1.07 before): its wide strips shear into slivers past about
- * 5.8 mm (the curls' test), and Table 2's polygons leave it no finer
- * points */
+ * wall 3 mm from 12 mm (1.02): at 5.8 mm from 6 mm (1.06) its hairlines
+ * were an even zigzag, a sawtooth to a judge, where the photographs'
+ * cracks are smooth arcs between junctions (1.002 ... 1.007) */
 Test(rough, the_shipped_scenes_paths_are_as_rough_as_their_look_allows)
 {
     const char *scenes[] = {"scenes/door.scene", "scenes/shutters.scene", "scenes/wall.scene"};
-    const double least[] = {1.0, 1.0, 1.06}, most[] = {1.06, 1.06, 1.3};
+    const double least[] = {1.0, 1.0, 1.0}, most[] = {1.06, 1.06, 1.06};
     for (int i = 0; i < 3; i++) {
         double d = scene_dimension(scenes[i]);
         cr_expect(d >= least[i] && d <= most[i], "%s: divider dimension %.3f, not in %.3f ... %.3f", scenes[i], d,

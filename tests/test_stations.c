@@ -239,7 +239,9 @@ Test(stations, no_two_cracks_lay_their_loose_sheets_over_each_other)
      * sheet (90 pairs): a station without a strip whose opening reaches an
      * older strip counts as cut */
     static const int seeds[3] = {4, 1, 1};
-    static const double adhesion[3] = {0, 0, 0.66};
+    /* at the adhesion the wall had then (0.68; it ships 0.9 since, a
+     * tenth of it peeling): wide peels that meet */
+    static const double adhesion[3] = {0.68, 0.68, 0.66};
     for (int k = 0; k < 3; k++) {
         PeelError err = {{0}};
         Run r;

@@ -325,3 +325,80 @@ Test(vary, a_torn_edge_moves_the_sheets_outline_not_its_rolls_height, .init = ha
     /* (0.95 mm; 0.12 mm when the tear cut the roll's tip) */
     cr_expect_gt(sd, 0.0005, "the free edge's outline in plan varies by %g mm only", sd * 1e3);
 }
+
+/* The teeth along a profile x[0..n): rises and falls of more than thr
+ * each, counted with hysteresis (a wiggle under thr is none). */
+static int teeth_of(const double *x, int n, double thr)
+{
+    int teeth = 0, up = 1;
+    double lo = x[0], hi = x[0];
+    for (int i = 1; i < n; i++) {
+        if (up) {
+            hi = fmax(hi, x[i]);
+            if (hi - x[i] > thr && hi - lo > thr) {
+                teeth++;
+                up = 0;
+                lo = x[i];
+            } else if (x[i] < lo) {
+                lo = hi = x[i];
+            }
+        } else {
+            lo = fmin(lo, x[i]);
+            if (x[i] - lo > thr) {
+                up = 1;
+                hi = x[i];
+            }
+        }
+    }
+    return teeth;
+}
+
+Test(vary, the_wall_and_wallpaper_tears_have_no_teeth_finer_than_their_rows_carry)
+{
+    /* the curls' rows lie at most curl.max_poly apart along a crack: a
+     * tear that moves the free edge back and forth over a few rows reads
+     * as a saw of small teeth (wall_close: the octaves of 1 to 5 mm and
+     * the notches, 1 to 4 mm wide, on rows 5.5 mm apart). On a straight
+     * metre of crack of each shipped scene, stations half a millimetre
+     * apart, eight seeds: a tooth (a rise and a fall of the tear over a
+     * twentieth of its range) is 4 rows long at least, on the mean */
+    const char *scenes[] = {"scenes/wall.scene", "scenes/wallpaper.scene"};
+    enum { N = 2001 };
+    static PeelStation st[N];
+    static double tear[N];
+    for (int k = 0; k < 2; k++) {
+        PeelSceneOptions o = peel_scene_options_default();
+        PeelError err = {{0}};
+        PeelScene scene;
+        cr_assert_eq(peel_scene_read(scenes[k], &o, &scene, &err), 0, "%s", err.msg);
+        const PeelSurfaceDef *def = &scene.surfaces[0];
+        cr_assert_gt(def->curl.tear, 0, "%s: no tear", scenes[k]);
+        int teeth = 0;
+        for (int id = 0; id < 8; id++) {
+            memset(st, 0, sizeof st);
+            for (int j = 0; j < N; j++) {
+                st[j].p = (PeelVec2){0.0005 * j, 0.5};
+                st[j].n = (PeelVec2){0, 1};
+                st[j].s = 0.0005 * j;
+                for (int sd = 0; sd < 2; sd++) {
+                    st[j].wc[sd] = 0.001;
+                    st[j].wa[sd] = st[j].outer[sd] = 0.05;
+                }
+            }
+            PeelStations s = {N, st, {0, 0}};
+            PeelCrack f;
+            memset(&f, 0, sizeof f);
+            f.id = id;
+            cr_assert_eq(peel_vary_apply(def, &f, &s), 0);
+            for (int sd = 0; sd < 2; sd++) {
+                for (int j = 0; j < N; j++)
+                    tear[j] = st[j].tear[sd];
+                teeth += teeth_of(tear, N, 0.05 * def->curl.tear);
+            }
+        }
+        double spacing = 16.0 / teeth; /* metres of edge a tooth */
+        cr_expect_geq(spacing, 4 * def->curl.max_poly, "%s: a tooth every %.1f mm of the free edge, rows %.1f mm apart",
+                      scenes[k], spacing * 1e3, def->curl.max_poly * 1e3);
+        peel_scene_clear(&scene);
+    }
+}

@@ -62,6 +62,7 @@ typedef struct PeelCurlDef {
     double vary;       /* how much the strip's width and lift vary along a crack (0: not) */
     double vary_scale; /* over this length (metres) */
     double tear;       /* the deepest tear out of a free edge, times its roll (0: none) */
+    double tear_fine;  /* the tear's shortest wavelength and narrowest notch (metres; 0: vary_scale / 40) */
     double cup;        /* degrees the loose sheet turns up across its width (0: flat) */
 } PeelCurlDef;
 

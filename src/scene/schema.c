@@ -78,6 +78,7 @@ const PeelKey peel_schema[] = {
     F("curl.vary", curl.vary, 0.5, 0.0, 1.0),
     L("curl.vary_scale", curl.vary_scale, 0.04, 1e-6, 1e6),
     F("curl.tear", curl.tear, 0.35, 0.0, 0.9),
+    L("curl.tear_fine", curl.tear_fine, 0.0, 0.0, 1e6),
     F("curl.cup", curl.cup, 8.0, 0.0, 45.0),
     /* gentle arcs with chips by default (the shutters' wander; 0: the
      * paper's smooth paths) */

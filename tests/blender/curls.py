@@ -51,7 +51,8 @@ scene.cycles.device = "CPU"
 scene.cycles.samples = 8
 scene.cycles.use_denoising = False
 scene.render.film_transparent = True
-scene.render.resolution_x = scene.render.resolution_y = 128
+# 256: the wall's few, thin peels (a tenth of it) cover some 90 pixels at 128
+scene.render.resolution_x = scene.render.resolution_y = 256
 scene.render.resolution_percentage = 100
 scene.render.image_settings.file_format = "PNG"
 scene.render.image_settings.color_mode = "RGBA"

@@ -591,6 +591,39 @@ look_hairline_fine() {
   num "$share" ">" 0.9
   num "$paint" "==" 1
 }
+# the same fine crack in the top coat of a stack of two layers (Peel_Layered):
+# dark with Peel_Layers_Hairline = 1, the mask's share alone without it
+look_layers_hairline() {
+  require povray
+  require oiiotool
+  d=$T/layhair
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0.9 1x64+32+0 -d uint16 -o "$d/m1.png"
+  oiiotool --pattern constant:color=1 64x64 1 -d uint16 -o "$d/m2.png"
+  cat >"$d/lh.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#macro Flat(C) texture { pigment { rgb C } finish { ambient 1 diffuse 0 } } #end
+#declare M = array[2] { "m1.png", "m2.png" }
+#declare T = array[3]
+#declare T[0] = Flat(1);
+#declare T[1] = Flat(0.5);
+#declare T[2] = Flat(0);
+object { Peel_Layered(1, 1, M, 2, T, 0, 0, Flat(1)) }
+POV
+  for h in 1 0; do
+    (cd "$d" && povray -D +Ilh.pov +Olh$h.png +W64 +H64 -A Declare=Peel_Layers_Hairline=$h +L"$top/povray" +L.) \
+      >"$d/lh$h.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/lh$h.log"
+  done
+  line=$(col_stat "$d/lh1.png" 32 Max) share=$(col_stat "$d/lh0.png" 32 Min) paint=$(col_stat "$d/lh1.png" 10 Min)
+  say "the top coat's fine crack at most $line (without Peel_Layers_Hairline $share), the paint $paint"
+  num "$line" "<" 0.85
+  num "$share" ">" 0.9
+  num "$paint" "==" 1
+}
 # a mesh whose chart closes round (Peel_Chart_Wraps = 1, the vase's): its
 # paint meets itself across u = 0 = Width, and the lips' dirt draws no line
 # down the seam; without it both show at the seam
@@ -685,5 +718,6 @@ check "Peel_Paint_Layer: the paint a layer of the scene's own curl.thickness (NA
 check "Peel_Paint_Layer: a height field of the layer map (the cover with its hairlines closed) beside the cover, the cover without one" look_layer_map
 check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), and vanishes with a crisp edge (Peel_Edge = 0)" look_hairline
 check "a crack finer than a fifth of a mask pixel reads as a dark line (Peel_Hairline), not as the base's share of the pixel" look_hairline_fine
+check "a layered surface's top coat draws a crack finer than a fifth of a mask pixel as a dark line with Peel_Layers_Hairline = 1, the share alone without" look_layers_hairline
 check "a mesh whose chart closes round (Peel_Chart_Wraps): its paint meets itself across the seam and no lips' dirt runs down it" look_seam_wraps
 check "rollerpaint by a curved body's terminator: its stipple leaves no white specks over the shade (a sun from the side)" look_stipple_terminator
