@@ -89,5 +89,16 @@ union {
     translate <Door_Panel_X[i], Door_Panel_Y[i], Door_Recess>
   }
 #end
+// an ovolo round each panel, from the frame's face down onto it, in the
+// frame's crazed paint (panels.inc), its brush marks along the moulding
+#include "panels.inc"
+#declare Door_Moulding_Paint = texture { Peel_Paint rotate z * 90 }
+// (from afar the moulding is three pixels wide: its crazing, a pixel's
+// contrast the anti-aliasing samples, only up close)
+#declare Door_Moulding_T = texture { #if (Door_Close) Peel_Crazed(Door_Moulding_Paint, 0) #else Door_Moulding_Paint #end }
+#for (i, 0, 5)
+  #local Door_I = Peel_Index(door_Names, concat("p", str(i + 1, 0, 0)));
+  Peel_Panel_Moulding(Door_Panel_X[i], Door_Panel_Y[i], door_Widths[Door_I], door_Heights[Door_I], Door_Recess, Door_Moulding_T)
+#end
 
 #include "door_setting.inc"

@@ -13,6 +13,7 @@
 #include Peel_Paint_File
 #include Peel_Base_File
 #include Peel_Inc("flakes")
+#include "edges.inc"
 global_settings { assumed_gamma 1.0 }
 #ifdef (Flakes_Close)
 camera { location <0.42, 0.16, -0.42> look_at <0.42, 0, -0.12> angle 40 right x * image_width / image_height }
@@ -36,6 +37,8 @@ Peel_Daylight(45, 38)
 #declare Flakes_Lean = degrees(asin((0.3 - Peel_Depth * cos(radians(18.2))) / flakes_board_Height));
 union {
   object { flakes_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
+  // its edges painted, worn at the arris (edges.inc)
+  Peel_Board_Edges(flakes_board_Width, flakes_board_Height, Peel_Depth, flakes_board_Mask, Peel_Paint, Peel_Base)
   // the board stands 2 cm above the ground (the scene's flake.ground): on
   // a bottom rail of bare, weathered timber a little proud of its face, so
   // that it stands on something (a dark gap of the board's shade under a

@@ -12,9 +12,17 @@
 #include Peel_Base_File
 #include Peel_Inc("plain")
 global_settings { assumed_gamma 1.0 }
-camera { location <0.5, 0.28, -1.25> look_at <0.5, 0.375, 0> angle 50 right x * image_width / image_height }
+camera { location <-0.08, 0.30, -1.45> look_at <0.47, 0.37, 0> angle 50 right x * image_width / image_height }
 Peel_Daylight(45, 38)
-object { plain_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
+// the board turned a little away on its right and seen a little from the
+// left, so that its left edge, 2 cm of painted wood (edges.inc), shows
+// beside its face (square on, a board's edges are out of sight)
+#include "edges.inc"
+union {
+  object { plain_Object(0, Peel_Paint, Peel_Base, Peel_Underside) }
+  Peel_Board_Edges(plain_board_Width, plain_board_Height, Peel_Depth, plain_board_Mask, Peel_Paint, Peel_Base)
+  rotate -y * 18 translate -z * 0.12
+}
 object { Peel_Ground(<-20, -20>, <20, 20>) }
 // a brick wall behind it (on an open plain the ground's far edge met the
 // sky as a flat band behind the board)

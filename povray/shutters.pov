@@ -22,13 +22,15 @@
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #ifdef (Peel_Rad_Pass) #if (!Shutters_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
 #include Peel_Inc("shutters")
-#declare Peel_Depth = 0.006;
+// a slat 10 mm thick (its edge shows below each: edges.inc)
+#declare Peel_Depth = 0.010;
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #if (Shutters_Close)
-  camera { location <0.30, 0.52, -0.42> look_at <0.24, 0.62, 0> angle 42 right x * image_width / image_height }
+  // the left leaf's lower slats, where the weather has peeled them most
+  camera { location <0.30, 0.22, -0.42> look_at <0.24, 0.32, 0> angle 42 right x * image_width / image_height }
   Peel_Daylight(55, 35)
 #else
   camera { location <0.49, 0.70, -2.75> look_at <0.49, 0.70, 0> angle 40 right x * image_width / image_height }
@@ -48,6 +50,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = (Shutters_Close ? 0.3 : 0.1); #end
 #ifndef (Peel_Crazed_Dark) #declare Peel_Crazed_Dark = (Shutters_Close ? 0.75 : 0.55); #end
 #include "crazed.inc"
+#include "edges.inc"
 #declare Slat_Tilt = 38;
 // the grain (and the brush marks) run along the slats: the materials' y
 // turned onto x
@@ -71,7 +74,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
     }
     #for (i, 1, 20)
       object {
-        shutters_Object(Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0))), Slat_Paint, Slat_Base, Peel_Underside)
+        #local Slat_I = Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0)));
+        union {
+          shutters_Object(Slat_I, Slat_Paint, Slat_Base, Peel_Underside)
+          Peel_Board_Edges(shutters_Widths[Slat_I], shutters_Heights[Slat_I], Peel_Depth, shutters_Masks[Slat_I], Slat_Paint, Slat_Base)
+        }
         rotate x * Slat_Tilt translate <0.04, 0.08 + (i - 1) * 0.059, 0.01>
       }
     #end

@@ -45,7 +45,7 @@ povlog_hint() {
       case $f in
         *.png|*.PNG)
           echo "'$f' is not on POV-Ray's library path: a simulation's masks are found as its NAME.inc is, so pass -L with the simulation's folder (or run peel first); an image of your own: -L its folder, or its path" ;;
-        peel.inc|peel_*.inc|daylight.inc|hardware.inc|crazed.inc|materials/*)
+        peel.inc|peel_*.inc|daylight.inc|hardware.inc|crazed.inc|edges.inc|panels.inc|materials/*)
           echo "'$f' is one of peel's POV-Ray files: pass -L with their folder (povray/ in the checkout, share/peel/povray where peel is installed)" ;;
         *)
           echo "'$f' is not on POV-Ray's library path: if it is a simulation's NAME.inc or frames.inc, run peel first (peel SCENE --out DIR) and pass -L DIR; otherwise pass -L with the folder that holds it, or write its path in the #include" ;;

@@ -687,3 +687,74 @@ check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), 
 check "a crack finer than a fifth of a mask pixel reads as a dark line (Peel_Hairline), not as the base's share of the pixel" look_hairline_fine
 check "a mesh whose chart closes round (Peel_Chart_Wraps): its paint meets itself across the seam and no lips' dirt runs down it" look_seam_wraps
 check "rollerpaint by a curved body's terminator: its stipple leaves no white specks over the shade (a sun from the side)" look_stipple_terminator
+# edges.inc: a board's edge, seen square on from below (200 x 20 pixels:
+# x along the board, the front arris the bottom row, the back the top):
+# painted where the face's border is, bare under the face's bare border
+# (mask columns 20-43), worn at the arris here and there and nowhere past
+# half the depth, dirtier towards the back than the face (white)
+look_board_edges() {
+  require povray
+  require oiiotool
+  d=$T/edges
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x8+20+56 -d uint16 -o "$d/m.png"
+  cat >"$d/e.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Depth = 0.1;
+#include "peel.inc"
+#include "edges.inc"
+camera { orthographic location <0.5, -1, 0.05> look_at <0.5, 0, 0.05> right x up z * 0.1 sky z }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "m.png", W, K) }
+Peel_Board_Edges(1, 1, Peel_Depth, "m.png", W, K)
+POV
+  (cd "$d" && povray -D +Ie.pov +Oe.png +W200 +H20 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/e.log"
+  oiiotool "$d/e.png" --ch R -o "$d/v.png"
+  oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p' | awk '
+    { x = $1; y = $2; v = $3; paint = x < 50 || x >= 150 }
+    y == 19 && paint { n++; if (v < 80) worn++ }
+    y == 10 && paint { if (v < 80) deep++ }
+    y == 0 && paint { b++; back += v }
+    x >= 85 && x < 115 { m++; bare += v }
+    END { printf "worn %d of %d at the arris, %d at half the depth; the back %.0f; under the bare border %.1f\n", worn, n, deep, back / b, bare / m
+          exit !(worn >= 5 && worn <= 60 && deep == 0 && back / b > 150 && back / b < 240 && bare / m < 20) }' >&3
+}
+check "edges.inc: a board's edge painted where its face's border is, bare under a bare border, worn at the arris here and there, dirtier at the back" look_board_edges
+# panels.inc: an ovolo round a panel 0.2 behind its frame's face, lit and
+# seen from straight in front (100 x 100 pixels over the unit panel): each
+# run from the frame's face (facing the light, white) down to the panel
+# (edge on, dark), over the panel's outer 0.2 and no further, the bottom
+# run and the left one the same curve (turned, not mirrored or shifted)
+look_panel_moulding() {
+  require povray
+  require oiiotool
+  d=$T/moulding
+  mkdir -p "$d"
+  cat >"$d/m.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "panels.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+light_source { <0, 0, -1000> rgb 1 parallel point_at 0 }
+#declare W = texture { pigment { rgb 1 } finish { ambient 0 diffuse 1 } }
+plane { z, 0.2 texture { W } }
+Peel_Panel_Moulding(0, 0, 1, 1, 0.2, W)
+POV
+  (cd "$d" && povray -D +Im.pov +Om.png +W100 +H100 -A +L"$top/povray") >"$d/m.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/m.log"
+  oiiotool "$d/m.png" --ch R -o "$d/v.png"
+  oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p' | awk '
+    # column 50 from the bottom (row 99) up; row 50 from the left
+    $1 == 50 { up[99 - $2] = $3 }
+    $2 == 50 { across[$1] = $3 }
+    END {
+      ok = up[0] > 250 && up[19] < 170 && up[20] > 250 && up[30] > 250
+      for (k = 1; k < 20; k++) if (up[k] > up[k - 1]) ok = 0
+      for (k = 0; k < 30; k++) if (up[k] != across[k]) ok = 0
+      printf "the bottom run from its outer edge: %d ... %d, the panel beyond %d\n", up[0], up[19], up[20]
+      exit !ok }' >&3
+}
+check "panels.inc: the moulding round a sunk panel runs from the frame's face (lit) down onto the panel (edge on) over its outer Recess, alike on every side" look_panel_moulding
