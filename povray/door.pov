@@ -11,6 +11,11 @@
 // from afar the lips' dirt darker: it lies only where the base shows (the
 // cover map), and the cracks must read against the weathered paint
 #ifndef (Peel_Lips) #declare Peel_Lips = (Door_Close ? 0.5 : 0.7); #end
+// a crack darkest in its middle, its lips dirty (peel_flat.inc, "Cores"),
+// the dirt in the openings warm (neutral, the grey wood read slate blue
+// in the sky's light)
+#ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
 #include "peel.inc"
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes

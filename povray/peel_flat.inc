@@ -191,6 +191,16 @@
   rgbft <1 - D * (1 - Peel_Crevice_Colour.red), 1 - D * (1 - Peel_Crevice_Colour.green), 1 - D * (1 - Peel_Crevice_Colour.blue), 1, 0>
 #end
 
+// the same, with cores (Peel_Core > 0), times the dirt that lies on the
+// bare base in every opening, Peel_Base_Dirt: warm (grey wood in the
+// blue sky's light read slate blue-grey; old bare wood in a crack is a
+// dirty grey-brown)
+#ifndef (Peel_Base_Dirt) #declare Peel_Base_Dirt = rgb <1, 0.9, 0.76>; #end
+#macro Peel_Core_Filter(D)
+  #local Peel_F = Peel_Crevice_Filter(D);
+  rgbft <Peel_F.red * Peel_Base_Dirt.red, Peel_F.green * Peel_Base_Dirt.green, Peel_F.blue * Peel_Base_Dirt.blue, 1, 0>
+#end
+
 // the crevice map beside a surface's mask or cover (Mask: its file), or ""
 #macro Peel_Crevice_Of(Mask)
   Peel_Beside(Mask, "crevice")
@@ -200,11 +210,27 @@
 // darkened in the cracks from the map
 #macro Peel_Crevice_By_Map(T, CF, MapType)
   #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
-  #local Peel_Map = color_map {
-    [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
-    [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
-    [0.5 Peel_Crevice_Filter(Peel_Crevice)]
-  }
+  #if (Peel_Core > 0)
+    // a core (Cores, below): darkest 0.5 to 1.2 mm in from the paint's
+    // edge (a narrow crack's middle, the foot of a wide opening's wall),
+    // the base at the edge itself lighter, its broken lip dirty
+    #local Peel_C1 = 0.5 * 0.0012 / Peel_Crevice_Range;
+    #local Peel_C0 = 0.5 * 0.0005 / Peel_Crevice_Range;
+    #local Peel_KD = 1 - (1 - Peel_Crevice) * (1 - Peel_Core);
+    #local Peel_Map = color_map {
+      [min(0.5 - 0.5 * Peel_K, 0.5 - 2 * Peel_C1) Peel_Core_Filter(Peel_Crevice * 0.35)]
+      [min(0.5 - 0.22 * Peel_K, 0.5 - 1.5 * Peel_C1) Peel_Core_Filter(Peel_Crevice * 0.8)]
+      [0.5 - Peel_C1 Peel_Core_Filter(Peel_KD)]
+      [0.5 - Peel_C0 Peel_Core_Filter(Peel_KD)]
+      [0.5 Peel_Core_Filter(Peel_Crevice * 0.75)]
+    }
+  #else
+    #local Peel_Map = color_map {
+      [0.5 - 0.5 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.35)]
+      [0.5 - 0.22 * Peel_K Peel_Crevice_Filter(Peel_Crevice * 0.8)]
+      [0.5 Peel_Crevice_Filter(Peel_Crevice)]
+    }
+  #end
   #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
   texture { T } texture { pigment { Peel_Dirt } }
 #end
@@ -309,8 +335,14 @@
 // broke (the mask Mask0 turns from base to paint there too: not where a
 // loose sheet lifts into a curl, whose paint goes on into the curl)
 #macro Peel_Thick_Texture(T, Mask, Mask0, Width, Height)
+  // with cores (Peel_Core > 0) the broken edge lies where the layer's
+  // height field slopes (its layer map), not in a crack it closed: there
+  // the core's dark shows, as wide as the opening, where the broken edge
+  // drew every narrow crack one even dark stroke
+  #local Peel_EM = Mask;
+  #if (Peel_Core > 0) #local Peel_EM = Peel_Layer_Of(Mask); #end
   texture {
-    image_pattern { png Mask interpolate 2 once }
+    image_pattern { png Peel_EM interpolate 2 once }
     texture_map {
       [Peel_Edge_Low - 0.05 T]
       [Peel_Edge_Low
@@ -339,10 +371,38 @@
 // hairline is a groove in the layer, one map pixel wide, whose walls
 // caught the sun: now they are dark as well.
 #ifndef (Peel_Hairline) #declare Peel_Hairline = 0.75; #end
+// Cores: with Peel_Core > 0 (0 .. 1, how dark; 0 unless declared: the
+// hairlines' one even dark above) a crack reads darkest in its middle and
+// dirty, not dark, at its lips, as real cracks do (the shadow of the walls
+// deepest at the bottom, dirt smeared on the lips): the paint darkens
+// towards Peel_Core_Colour by Peel_Core where the mask (the cover) is 0.5
+// (a crack's middle, or the line where a wider opening's paint ends),
+// Peel_Hairline at 0.75, and only towards Peel_Lips_Colour by 0.45
+// Peel_Hairline at 0.88, nothing from 0.96 (the mask's bilinear fringe
+// beside a thin crack stays paint); the base in the crack by
+// Peel_Core over the mask's 0.3 ... Peel_Edge_High (a crack a pixel or
+// two across), fading out below 0.15 (a wide opening's middle keeps its
+// own light). Then a crack's darkness and width follow its opening
+// (a hairline, the mask 0.85 ... 0.95, a thin dirty line; a crack of two
+// pixels a black core with dirty lips) instead of every crack's fringe
+// one even stroke of dark.
+#ifndef (Peel_Core) #declare Peel_Core = 0; #end
+#ifndef (Peel_Core_Colour) #declare Peel_Core_Colour = rgb <0.03, 0.024, 0.018>; #end
 // T (in the unit square) with the hairlines' dark over it: the paint's
 // (Base 0) or the base's (Base 1)
 #macro Peel_Hairlined(T, Mask, Base)
-  #if (Peel_Hairline > 0 & Peel_Edge > 0)
+  #if (Peel_Core > 0 & Peel_Edge > 0)
+    #local Peel_KC = Peel_Core_Colour;
+    #if (Base)
+      #local Peel_HM = color_map { [0.15 Peel_KC transmit 1] [0.3 Peel_KC transmit 1 - Peel_Core]
+        [Peel_Edge_High Peel_KC transmit 1 - Peel_Core] [0.98 Peel_KC transmit 1] }
+    #else
+      #local Peel_HM = color_map { [0.5 Peel_KC transmit 1 - Peel_Core] [0.75 Peel_KC transmit 1 - Peel_Hairline]
+        [0.88 Peel_Lips_Colour transmit 1 - 0.45 * Peel_Hairline] [0.96 Peel_Lips_Colour transmit 1] }
+    #end
+    texture { T }
+    texture { pigment { image_pattern { png Mask interpolate 2 once } color_map { Peel_HM } } }
+  #elseif (Peel_Hairline > 0 & Peel_Edge > 0)
     #local Peel_HC = Peel_Crevice_Colour;
     #if (Base)
       #local Peel_HM = color_map { [0.2 Peel_HC transmit 1] [0.45 Peel_HC transmit 1 - Peel_Hairline]

@@ -4,6 +4,10 @@
 // dark, dirty cracks and dirt along their lips (peel.inc, "Crevices")
 #ifndef (Peel_Crevice) #declare Peel_Crevice = 0.85; #end
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.5; #end
+// a crack darkest in its middle, its lips dirty (peel_flat.inc, "Cores"),
+// the dirt in the openings warm
+#ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkgreen.inc"; #end

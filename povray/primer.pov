@@ -6,6 +6,10 @@
 // a layered surface's flat top coat has none, but clean, the lifted paint
 // tilted to the sun read as a pale rim round every lift
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
+// a crack darkest in its middle, its lips dirty (peel_flat.inc, "Cores"),
+// the dirt in the openings warm
+#ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
+#ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
 #include "peel.inc"
 #include "daylight.inc"
 // the frame crazed as the panels crack: long thin cells along y, the

@@ -379,4 +379,42 @@ static inline long long crossing_pairs(const Tris *t)
     return pairs;
 }
 
+/* The median of v[0..n) (sorted in place; 0 when empty). */
+static inline int doubles_cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+static inline double doubles_median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, doubles_cmp);
+    return n ? v[n / 2] : 0;
+}
+
+/* Every panel of the shipped door, its rough.width_vary times k and
+ * sim.fine_cracks times f, through visit (the snapshot freed after). */
+typedef void (*PanelVisit)(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc);
+static inline void door_panels(double k, double f, PanelVisit visit, void *acc)
+{
+    PeelScene scene;
+    PeelError err = {{0}};
+    PeelSceneOptions o = peel_scene_options_default();
+    cr_assert_eq(peel_scene_read("scenes/door.scene", &o, &scene, &err), 0, "%s", err.msg);
+    for (int p = 0; p < scene.n_surfaces; p++) {
+        PeelSurfaceDef def = scene.surfaces[p];
+        def.rough.width_vary *= k;
+        def.sim.fine_cracks = (int)(def.sim.fine_cracks * f);
+        cr_assert_eq(peel_surface_def_resolve(&def), 0);
+        PeelSurface *s;
+        PeelSnapshot snap;
+        cr_assert_eq(peel_surface_create(&def, &s, &err), 0, "%s", err.msg);
+        cr_assert_eq(peel_surface_step(s, (PeelBudget){0}, &err), 1, "%s", err.msg);
+        cr_assert_eq(peel_surface_snapshot(s, &snap, &err), 0, "%s", err.msg);
+        visit(&snap, &def, acc);
+        peel_snapshot_free(&snap);
+        peel_surface_destroy(s);
+    }
+    peel_scene_clear(&scene);
+}
+
 #endif

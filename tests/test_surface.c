@@ -57,7 +57,8 @@ static void write_outputs(const PeelSurfaceDef *def, const PeelSnapshot *snap, c
     cr_assert_eq(peel_pov_curls_open(&curls, &map, store, &err), 0, "%s", err.msg);
     cr_assert_eq(peel_curl_stream(snap, &def->curl, peel_pov_curls_add, &curls, &faces, &err), 0, "%s", err.msg);
     PeelPovScene pov = {&scene, &curls, NULL};
-    PeelSurfaceResult res = {def, *snap, faces, 0, {NULL, NULL}, snap->net.n, snap->merged.segments, peel_network_loose_area(&snap->net)};
+    PeelSurfaceResult res = {def, *snap, faces, 0, {NULL, NULL}, 0, 0, peel_network_loose_area(&snap->net), 0, 0};
+    peel_report_count(snap, &res);
     PeelReport rep = {&scene, &res};
     snprintf(o->inc, sizeof o->inc, "%s/%s.inc", tmp_dir(), tag);
     snprintf(o->json, sizeof o->json, "%s/%s.json", tmp_dir(), tag);

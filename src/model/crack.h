@@ -50,6 +50,8 @@ typedef struct PeelCrack {
     double born;      /* the age it appeared at (model/sim.c's clock, 0 ... 1) */
     double origin;    /* where it began: arc length from pts[0] (a junction's
                        * split keeps arc lengths) */
+    unsigned char fine; /* a hairline of the third generation (sim.fine_cracks):
+                         * no paint came loose along it */
 } PeelCrack;
 
 typedef struct PeelNetwork {

@@ -50,7 +50,7 @@ static int lone_neighbour(const PeelGrid *g, int i, int j)
 /* The ratio that starts a cross-crack in a cell beside a crack: its
  * largest sigma_k / (cross_strength S_c,k). Beside a crack the stress
  * across it is released, so this is the stress along it. */
-static double cross_ratio(const Sim *s, int cell)
+static double cross_ratio(const Sim *s, double strength, int cell)
 {
     const PeelGrid *g = s->g;
     PeelVec2 q = peel_grid_cell_centre(g, cell);
@@ -58,11 +58,11 @@ static double cross_ratio(const Sim *s, int cell)
     peel_grid_sample(g, PEEL_SIGMA, q, sig);
     peel_grid_sample(g, PEEL_SC, q, sc);
     for (int k = 0; k < PEEL_DIRS; k++)
-        r = fmax(r, sig[k] / fmax(s->def->cross_strength * sc[k], 1e-12));
+        r = fmax(r, sig[k] / fmax(strength * sc[k], 1e-12));
     return r;
 }
 
-double peel_sim_cross_site(const Sim *s, int *cell, int *parent)
+double peel_sim_cross_site(const Sim *s, double strength, int *cell, int *parent)
 {
     const PeelGrid *g = s->g;
     double best = -1;
@@ -77,7 +77,7 @@ double peel_sim_cross_site(const Sim *s, int *cell, int *parent)
             int id = lone_neighbour(g, i, j);
             if (id < 0)
                 continue;
-            double r = cross_ratio(s, ci);
+            double r = cross_ratio(s, strength, ci);
             if (r > best) {
                 best = r;
                 *cell = ci;

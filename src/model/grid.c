@@ -574,6 +574,12 @@ void peel_grid_adhesion_widths(const PeelGrid *g, double reach, PeelCrack *k)
 {
     if (k->n < 2)
         return;
+    if (k->fine) {
+        /* a hairline took no paint with it: the paint holds at its edge */
+        for (int i = 0; i + 1 < k->n; i++)
+            k->segs[i].wa[0] = k->segs[i].wa[1] = 0;
+        return;
+    }
     /* measured on the crack's own path, without the vertices that splits
      * for junctions put in, and handed down to the split segments */
     int *v = malloc(sizeof *v * (size_t)k->n);

@@ -313,7 +313,7 @@ int peel_sim_join(Sim *s, int e, int bid, PeelVec2 entry)
     if (own >= -n_front(c) && own < n_back(c)) {
         GrowSeg *last = gseg(c, own);
         for (int sd = 0; sd < 2; sd++)
-            open += side_opening(s->def, last, sd);
+            open += grow_opening(s->def, c, last, sd);
     }
     /* B opens where it is met: at least its usual opening on each side,
      * and on the side the crack comes from wide enough for the joining

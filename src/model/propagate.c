@@ -351,10 +351,11 @@ static int crack_of_grow(Sim *s, PeelCrack *k)
     for (int i = 0; i < F; i++)
         k->origin += peel_v2_len(peel_v2_sub(k->pts[i + 1], k->pts[i]));
     k->born = s->born;
+    k->fine = (unsigned char)c->fine;
     for (int i = -F; i < B; i++) {
         const GrowSeg *gs = gseg(c, i);
         for (int side = 0; side < 2; side++)
-            k->segs[i + F].wc[side] = side_opening(s->def, gs, side);
+            k->segs[i + F].wc[side] = grow_opening(s->def, c, gs, side);
     }
     k->ends[0] = c->ends[0].end;
     k->ends[1] = c->ends[1].end;
@@ -437,6 +438,7 @@ static void begin_crack(Sim *s, int cell, PeelVec2 p0, double dr, double length)
     c->dr = dr;
     c->sc_scale = 1;
     c->cross = 0;
+    c->fine = 0;
     memset(c->ends, 0, sizeof c->ends);
     c->pt[0][0] = c->pt[1][0] = p0;
     s->g->cells[cell].crack = c->id;
@@ -502,12 +504,13 @@ int peel_sim_new_crack(Sim *s, int cell)
     return grow_crack(s);
 }
 
-int peel_sim_cross_crack(Sim *s, int cell, int parent)
+static int cross_or_fine(Sim *s, int cell, int parent, int fine)
 {
     PeelVec2 p0 = point_in(s, cell);
     begin_crack(s, cell, p0, s->g->cells[cell].dr, 0);
     Grow *c = &s->cur;
-    c->sc_scale = s->def->cross_strength;
+    c->sc_scale = fine ? s->def->fine_strength : s->def->cross_strength;
+    c->fine = fine;
     c->ends[0] = (GrowEnd){0, 0, 0, peel_v2(0, 0), {PEEL_END_FREE, -1, p0}, 0, 0};
     if (peel_sim_join(s, 0, parent, p0))
         return -1;
@@ -523,6 +526,9 @@ int peel_sim_cross_crack(Sim *s, int cell, int parent)
     c->drive = atan2(t.y, t.x);
     return grow_crack(s);
 }
+
+int peel_sim_cross_crack(Sim *s, int cell, int parent) { return cross_or_fine(s, cell, parent, 0); }
+int peel_sim_fine_crack(Sim *s, int cell, int parent) { return cross_or_fine(s, cell, parent, 1); }
 
 /* The rest of a crack across a seam: from o.p along o.dir, one end only
  * (the other is at the seam, a boundary end), grown as a new crack is, the

@@ -211,7 +211,8 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
      * this crack's marks are stamp ... stamp + 2 */
     if (!(m->side == TIP_SIDE ? (uint32_t)(*seen - s->stamp) > TIP_SIDE : *seen != mark))
         return 0;
-    if (m->pass == PASS_APPLY && c->detached != PEEL_CELL_DETACHED && (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
+    if (m->pass == PASS_APPLY && !s->cur.fine && c->detached != PEEL_CELL_DETACHED &&
+        (uint32_t)(c->stamp - s->stamp) > TIP_SIDE)
         /* first met by this crack: nothing of it loose yet (an older
          * crack's march may have found it loose but left it on) */
         for (int sd = 0; sd < 2; sd++)
@@ -220,14 +221,14 @@ static int march_meet(Sim *s, const March *m, int ci, double gd, double d, doubl
     /* the paint is one film across a seam: it comes loose there too */
     double shear = 1 - d / m->dr;
     if (m->pass == PASS_TENTATIVE) {
-        if (c->detached == PEEL_CELL_ATTACHED && shears_off(c, &m->dir, shear))
+        if (c->detached == PEEL_CELL_ATTACHED && !s->cur.fine && shears_off(c, &m->dir, shear))
             mark_fresh(s, ci);
         return 0;
     }
     if (m->side != TIP_SIDE)
         memcpy(&s->pre[(size_t)ci * PEEL_DIRS], c->sigma, sizeof c->sigma);
     /* the fan beyond a tip detaches no paint */
-    return march_release(s, m, ci, gd, run, m->side == TIP_SIDE ? 0 : shear);
+    return march_release(s, m, ci, gd, run, m->side == TIP_SIDE || s->cur.fine ? 0 : shear);
 }
 
 /* The loose strip's edge found by the apply pass of march m, into the

@@ -121,17 +121,22 @@ double peel_sim_load(const PeelSim *ps, double age) { return load(&ps->s, age); 
 double peel_sim_age(const PeelSim *ps) { return ps->s.born; }
 double peel_sim_first_ratio(const PeelSim *ps) { return ps->s.ratio0; }
 
+/* The cracks of the first generation so far. */
+static int first_made(const Sim *s) { return s->net->n - s->n_cross - s->n_fine; }
+
 /* The next crack (4.2, Figure 2): the first generation's, where sigma /
  * S_b is highest in a cell clear of cracks, until none is above 1 or
  * sim.max_cracks is reached; then the second's (cross.c), where sigma /
  * (cross_strength S_c) is highest beside a crack, up to
  * sim.cross_cracks: a cross-crack needs the first cracks' relaxation to
- * run across to the next one. *cross: 1 for a cross-crack (*parent its
- * crack). Returns the ratio (<= 1: nothing left). */
+ * run across to the next one; then the third's, hairlines beside a crack
+ * where sigma / (fine_strength S_c) is highest, up to sim.fine_cracks.
+ * *cross: 1 for a cross-crack, 2 for a hairline (*parent the crack it
+ * starts from). Returns the ratio (<= 1: nothing left). */
 static double next_crack(Sim *s, int *cell, int *cross, int *parent)
 {
     const PeelSimDef *def = s->def;
-    double r = s->net->n - s->n_cross < s->first_cap ? peel_grid_max_ratio(s->g, cell) : -1;
+    double r = first_made(s) < s->first_cap ? peel_grid_max_ratio(s->g, cell) : -1;
     if (s->net->n == 0 && s->ratio0 == 0)
         s->ratio0 = r;
     *cross = 0;
@@ -139,7 +144,13 @@ static double next_crack(Sim *s, int *cell, int *cross, int *parent)
         return r;
     if (s->n_cross < def->cross_cracks && s->net->n > 0) {
         *cross = 1;
-        return peel_sim_cross_site(s, cell, parent);
+        r = peel_sim_cross_site(s, def->cross_strength, cell, parent);
+        if (r > 1 || def->fine_cracks <= 0)
+            return r;
+    }
+    if (s->n_fine < def->fine_cracks && s->net->n > 0) {
+        *cross = 2;
+        return peel_sim_cross_site(s, def->fine_strength, cell, parent);
     }
     return -1;
 }
@@ -151,7 +162,7 @@ static double next_crack(Sim *s, int *cell, int *cross, int *parent)
 
 static double age_of(const Sim *s, int cross, double age)
 {
-    if (s->def->cross_cracks <= 0 || age >= 1)
+    if (s->def->cross_cracks <= 0 || age >= 1 || cross == 2)
         return age;
     return cross ? (age - FIRST_AGES) / (1 - FIRST_AGES) : fmin(1, age / FIRST_AGES);
 }
@@ -159,6 +170,8 @@ static double age_of(const Sim *s, int cross, double age)
 /* The age of a crack that its generation's clock puts at a. */
 static double age_at(const Sim *s, int cross, double a)
 {
+    if (cross == 2)
+        return 1;
     if (s->def->cross_cracks <= 0)
         return a;
     return cross ? FIRST_AGES + (1 - FIRST_AGES) * a : FIRST_AGES * a;
@@ -177,24 +190,31 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
         }
         if (s->net->n == 0 && s->load0 == 0)
             s->load0 = 1 / r;
-        int n = cross ? s->n_cross : s->net->n - s->n_cross, cap = cross ? def->cross_cracks : s->first_cap;
-        if (!may_crack(s, n, cap, r, age_of(s, cross, age)))
+        int n = cross == 2 ? s->n_fine : cross ? s->n_cross : first_made(s);
+        int cap = cross == 2 ? def->fine_cracks : cross ? def->cross_cracks : s->first_cap;
+        /* the hairlines come last, once the paint has stopped opening: at
+         * the end (docs/model.md, "Hairlines inside the cells") */
+        if ((cross == 2 && age < 1) || !may_crack(s, n, cap, r, age_of(s, cross, age)))
             return 1; /* this age is reached */
         /* the earliest age this crack may appear at, by both clocks */
         double by_load = s->load0 < 1 ? (1 / r - s->load0) / (1 - s->load0) : 0;
         double by_count = cap > 0 ? (double)(n + 1) / cap : 0;
         s->born = fmin(1, fmax(s->born, age_at(s, cross, fmax(by_load, by_count))));
         int before = s->net->n;
-        if (cross)
+        if (cross == 2)
+            peel_sim_fine_crack(s, cell, parent);
+        else if (cross)
             peel_sim_cross_crack(s, cell, parent);
         else
             peel_sim_new_crack(s, cell);
         /* and its rest across any seam it met, first in first out (a
          * rest may meet another seam); at most a crack's worth of them */
-        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && s->net->n - s->n_cross < s->first_cap; k++)
+        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && first_made(s) < s->first_cap; k++)
             peel_sim_onward_crack(s, s->onward[k]);
         s->n_onward = 0;
-        if (cross)
+        if (cross == 2)
+            s->n_fine += s->net->n - before;
+        else if (cross)
             s->n_cross += s->net->n - before;
     }
     if (s->oom) {

@@ -57,6 +57,8 @@ typedef struct {
                         * parent only (propagate.c, draw_step) */
     double drive;      /* that stress's direction (radians; the parent's
                         * tangent where the cross-crack began) */
+    int fine;          /* a hairline of the third generation: it detaches
+                        * no paint and opens sim.fine_width of its release */
 } Grow;
 
 /* A crack that met a seam of a chart (chart.h) goes on across it: the
@@ -103,6 +105,7 @@ typedef struct {
     double born;       /* the earliest age that has every crack so far */
     double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
     int n_cross;       /* cracks of the second generation so far (cross.c) */
+    int n_fine;        /* hairlines of the third so far (cross.c) */
     int first_cap;     /* the most of the first (sim.max_cracks, or
                         * sim.crack_density times the area) */
 } Sim;
@@ -140,6 +143,11 @@ static inline double side_opening(const PeelSimDef *def, const GrowSeg *gs, int 
 {
     return gs->nmarch[side] ? def->width_scale * WIDTH_SHARE * gs->wsum[side] / gs->nmarch[side] : 0;
 }
+/* The same of the growing crack c: a hairline's only sim.fine_width of it. */
+static inline double grow_opening(const PeelSimDef *def, const Grow *c, const GrowSeg *gs, int side)
+{
+    return side_opening(def, gs, side) * (c->fine ? def->fine_width : 1);
+}
 
 /* ---- between the simulation's files ------------------------------------ */
 
@@ -152,11 +160,14 @@ int peel_sim_onward_crack(Sim *s, Onward o);
  * parent, which its front end joins at once (a T-junction); its back end
  * runs away from parent, its stop test at sim.cross_strength S_c. */
 int peel_sim_cross_crack(Sim *s, int cell, int parent);
+/* A hairline of the third generation (fine 1): a cross-crack at
+ * sim.fine_strength S_c that detaches no paint. */
+int peel_sim_fine_crack(Sim *s, int cell, int parent);
 
 /* cross.c: the best cell to start a cross-crack in, *cell and the crack it
- * lies beside, *parent, and its ratio sigma / (cross_strength S_c) (-1:
- * none). */
-double peel_sim_cross_site(const Sim *s, int *cell, int *parent);
+ * lies beside, *parent, and its ratio sigma / (strength S_c) (-1: none);
+ * strength: sim.cross_strength, or sim.fine_strength for a hairline. */
+double peel_sim_cross_site(const Sim *s, double strength, int *cell, int *parent);
 /* The unit tangent of crack parent where it passes through at. */
 PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at);
 

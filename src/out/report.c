@@ -33,13 +33,42 @@ double peel_report_peak_rss_mb(void)
     return ru.ru_maxrss / 1024.0;
 }
 
+void peel_report_count(const PeelSnapshot *snap, PeelSurfaceResult *res)
+{
+    res->cracks = res->hairlines = res->segments = res->merged_segments = 0;
+    for (int c = 0; c < snap->net.n; c++) {
+        const PeelCrack *k = &snap->net.cracks[c];
+        if (k->fine) {
+            res->hairlines++;
+            continue;
+        }
+        res->cracks++;
+        /* as peel_network_segments and the merge count them */
+        res->segments += k->n - 1;
+        res->merged_segments += c < snap->merged.n ? snap->merged.cracks[c].n - 1 : 0;
+    }
+    /* less the vertices the hairlines' junctions split into those cracks */
+    for (int c = 0; c < snap->net.n; c++)
+        for (int e = 0; e < 2 && snap->net.cracks[c].fine; e++) {
+            const PeelEnd *end = &snap->net.cracks[c].ends[e];
+            if (end->kind != PEEL_END_JUNCTION || end->joins < 0 || end->joins >= snap->net.n)
+                continue;
+            const PeelCrack *b = &snap->net.cracks[end->joins];
+            for (int v = 1; v + 1 < b->n && !b->fine; v++)
+                if (b->split[v] && peel_v2_len(peel_v2_sub(b->pts[v], end->at)) < 1e-9) {
+                    res->segments--;
+                    break;
+                }
+        }
+}
+
 int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
 {
     (void)err;
     const PeelScene *scene = ((const PeelReport *)report)->scene;
     const PeelSurfaceResult *r = ((const PeelReport *)report)->res;
     int n = scene->n_surfaces;
-    long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0;
+    long long cracks = 0, segs = 0, merged = 0, cells = 0, polys = 0, junctions = 0, detached = 0, hairlines = 0;
     double secs = 0, state = 0, loose = 0, area = 0;
     peel_writer_printf(w, "{\n  \"scene\": \"%s\",\n  \"surfaces\": [\n", scene->name);
     for (int i = 0; i < n; i++) {
@@ -47,13 +76,19 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
         peel_writer_printf(w,
                            "    {\"name\": \"%s\", \"cracks\": %d, \"segments\": %d, \"segments_after_merge\": %d, "
                            "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %d, \"detached_cells\": %d, "
-                           "\"detached_share\": %.4f, \"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g}%s\n",
-                           s->def->name, s->cracks, s->snap.sim.segments, s->merged_segments, s->snap.grid_cells,
+                           "\"detached_share\": %.4f, \"relax_updates\": %lld, \"sim_seconds\": %.4f, \"age\": %g",
+                           s->def->name, s->cracks, s->segments, s->merged_segments, s->snap.grid_cells,
                            s->polygons, s->snap.sim.junctions, s->snap.sim.detached_cells,
                            s->loose_area / (s->snap.width * s->snap.height),
-                           s->snap.sim.relax_updates, s->sim_seconds, s->snap.age, i + 1 < n ? "," : "");
+                           s->snap.sim.relax_updates, s->sim_seconds, s->snap.age);
+        /* the hairlines inside the cells, apart from the paper's counts;
+         * named only where the scene makes them */
+        if (s->def->sim.fine_cracks > 0)
+            peel_writer_printf(w, ", \"hairlines\": %d", s->hairlines);
+        peel_writer_printf(w, "}%s\n", i + 1 < n ? "," : "");
+        hairlines += s->hairlines;
         cracks += s->cracks;
-        segs += s->snap.sim.segments;
+        segs += s->segments;
         merged += s->merged_segments;
         cells += s->snap.grid_cells;
         polys += s->polygons;
@@ -67,10 +102,13 @@ int peel_report_stats(PeelWriter *w, const void *report, PeelError *err)
     peel_writer_printf(w,
                        "  ],\n  \"totals\": {\"cracks\": %lld, \"segments\": %lld, \"segments_after_merge\": %lld, "
                        "\"grid_cells\": %lld, \"polygons\": %lld, \"junctions\": %lld, \"detached_cells\": %lld, "
-                       "\"detached_share\": %.4f, \"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f}\n}\n",
+                       "\"detached_share\": %.4f, \"sim_seconds\": %.4f, \"sim_state_mb\": %.2f, \"peak_rss_mb\": %.1f",
                        cracks, segs, merged, cells, polys, junctions, detached, area > 0 ? loose / area : 0, secs,
                        state / 1048576.0,
                        peel_report_peak_rss_mb());
+    if (hairlines > 0)
+        peel_writer_printf(w, ", \"hairlines\": %lld", hairlines);
+    peel_writer_puts(w, "}\n}\n");
     return 0;
 }
 

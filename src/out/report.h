@@ -17,8 +17,13 @@ typedef struct PeelSurfaceResult {
      * scratch writers, and frees the snapshot's paths; the writers below
      * then copy them. NULL: formatted from snap. */
     PeelWriter *part[2];
-    int cracks, merged_segments; /* kept when the paths are freed */
-    double loose_area;           /* peel_network_loose_area, kept so too */
+    /* kept when the paths are freed (peel_report_count): the cracks of
+     * the first two generations (the paper's Table 2 counts), their
+     * merged segments, the loose area (peel_network_loose_area), their
+     * segments, and the hairlines inside the cells apart */
+    int cracks, merged_segments;
+    double loose_area;
+    int segments, hairlines;
 } PeelSurfaceResult;
 
 /* A run: its scene and what each surface came to. */
@@ -26,6 +31,11 @@ typedef struct PeelReport {
     const PeelScene *scene;
     const PeelSurfaceResult *res;  /* scene->n_surfaces */
 } PeelReport;
+
+/* The snapshot's cracks into res's counts: the hairlines (sim.fine_cracks)
+ * apart, and the segments their junctions split into older cracks, so
+ * that the counts stay the paper's (Table 2: cracks that open). */
+void peel_report_count(const PeelSnapshot *snap, PeelSurfaceResult *res);
 
 /* PeelWriteFns (writer.h) of a const PeelReport *: they always return 0. */
 int peel_report_stats(PeelWriter *w, const void *report, PeelError *err);

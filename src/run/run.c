@@ -481,8 +481,7 @@ static int run_surface(PeelRun *r, int f, int i)
         if (rc)
             return -1;
     }
-    res->cracks = res->snap.net.n;
-    res->merged_segments = res->snap.merged.segments;
+    peel_report_count(&res->snap, res);
     res->loose_area = peel_network_loose_area(&res->snap.net);
     if (build_curls(r, i, last ? r->def.exports : 0, last, err))
         return -1;

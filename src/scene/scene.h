@@ -38,6 +38,9 @@ typedef struct PeelSimDef {
     double grow;         /* the age a crack takes to reach its length (0: at once) */
     int cross_cracks;    /* the most second-generation cracks (0: none; docs/model.md, "Cross-cracks") */
     double cross_strength; /* S_c's factor where they start and run */
+    int fine_cracks;     /* the most third-generation hairlines (0: none; docs/model.md, "Hairlines inside the cells") */
+    double fine_strength; /* S_c's factor where they start and run */
+    double fine_width;   /* their opening, a share of what their marches released */
 } PeelSimDef;
 
 /* merge: segment merging (4.6) */
@@ -75,6 +78,7 @@ typedef struct PeelRoughDef {
     double chips;     /* the deepest chip out of an opening's edge, times the opening (0: none) */
     double jag;       /* the most the jag, straight pieces between knots, moves the path (0: none) */
     double jag_fine;  /* the jag's finest knots' spacing: jag_fine ... 2 jag_fine apart, a point at each */
+    double width_vary; /* how much an opening's width varies along a crack and between cracks (0: as simulated) */
 } PeelRoughDef;
 
 /* flake: the pieces of paint that broke off (not the paper's: docs/model.md,

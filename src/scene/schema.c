@@ -63,6 +63,9 @@ const PeelKey peel_schema[] = {
     /* the second generation (docs/model.md, "Cross-cracks"): off by default */
     I("sim.cross_cracks", sim.cross_cracks, 0, 0, 10000000),
     F("sim.cross_strength", sim.cross_strength, 1.0, 0.05, 10.0),
+    I("sim.fine_cracks", sim.fine_cracks, 0, 0, 10000000),
+    F("sim.fine_strength", sim.fine_strength, 0.3, 0.05, 10.0),
+    F("sim.fine_width", sim.fine_width, 0.1, 0.0, 1.0),
     F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),
     F("merge.adhesion_ratio", merge.adhesion_ratio, 0.5, 0.0, 1e6),
     F("merge.max_deviation", merge.max_deviation, 0.75, 0.0, 1e6),
@@ -88,6 +91,7 @@ const PeelKey peel_schema[] = {
     F("rough.chips", rough.chips, 1.0, 0.0, 10.0),
     L("rough.jag", rough.jag, 0.0, 0.0, 1e6),
     L("rough.jag_fine", rough.jag_fine, 0.001, 1e-4, 1e6),
+    F("rough.width_vary", rough.width_vary, 0.0, 0.0, 1.0),
     L("flake.size", flake.size, 0.012, 1e-6, 1e6),
     L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
     F("flake.fallen", flake.fallen, 0.6, 0.0, 1.0),

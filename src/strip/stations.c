@@ -8,6 +8,7 @@
 #include "core/alloc.h"
 #include "core/rng.h"
 #include "strip/chips.h"
+#include "strip/profile.h"
 #include "strip/own.h"
 #include "strip/rough.h"
 #include "strip/vary.h"
@@ -532,6 +533,8 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
         }
     if (rough)
         peel_rough_free(&R, n);
+    for (int i = 0; i < n && !rc; i++)
+        peel_profile_apply(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc && peel_chips_on(def); i++)
         peel_chips_apply(def, &net->cracks[i], &all[i]);
     for (int i = 0; i < n && !rc; i++)

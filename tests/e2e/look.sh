@@ -687,3 +687,32 @@ check "a crack narrower than a mask pixel shows as a dark hairline (Peel_Edge), 
 check "a crack finer than a fifth of a mask pixel reads as a dark line (Peel_Hairline), not as the base's share of the pixel" look_hairline_fine
 check "a mesh whose chart closes round (Peel_Chart_Wraps): its paint meets itself across the seam and no lips' dirt runs down it" look_seam_wraps
 check "rollerpaint by a curved body's terminator: its stipple leaves no white specks over the shade (a sun from the side)" look_stipple_terminator
+# Cores (peel_flat.inc, "Cores"): with Peel_Core declared a crack two mask
+# pixels across (its paint's share 0.85, 0.35, 0.35, 0.85 across four
+# columns) reads darkest in its middle and only dirty at its lips, paint
+# and base alike grey (0.6) so that the shading alone tells: the middle at
+# most half its lips' grey (0.39; without cores one even dark, the middle
+# lighter than beside it: 0.81), the lips still darker than the paint
+look_crack_core() {
+  require povray
+  require oiiotool
+  d=$T/core
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0.85 1x64+30+0 --fill:color=0.35 2x64+31+0 \
+    --fill:color=0.85 1x64+33+0 -d uint16 -o "$d/m.png"
+  board_pov "$d/core.pov" m.png "#declare Peel_Core = 0.9;"
+  sed -i 's/rgb 1 } finish/rgb 0.6 } finish/; s/rgb 0 } finish/rgb 0.6 } finish/' "$d/core.pov"
+  (cd "$d" && povray -D +Icore.pov +Ocore.png +W256 +H256 -A +L"$top/povray" +L.) >"$d/core.log" 2>&1 ||
+    fail "povray failed"
+  no_warnings "$d/core.log"
+  # the middle: between columns 31 and 32 (x 128); the lips: the middle of
+  # columns 30 and 33 (x 122, 134); the paint: column 10
+  mid=$(oiiotool "$d/core.png" --cut 2x200+127+28 --chsum --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  lip=$(oiiotool "$d/core.png" --cut 1x200+122+28 "$d/core.png" --cut 1x200+134+28 --add --mulc 0.5 --chsum \
+    --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  paint=$(oiiotool "$d/core.png" --cut 1x200+40+28 --chsum --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  say "a crack's middle $mid, its lips $lip, the paint $paint"
+  num "$mid" "<" "$(echo "$lip" | awk '{ print $1 * 0.5 }')"
+  num "$lip" "<" "$(echo "$paint" | awk '{ print $1 * 0.9 }')"
+}
+check "Peel_Core: a crack two mask pixels across reads darkest in its middle, its lips only dirty (half their grey at most)" look_crack_core

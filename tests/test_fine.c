@@ -1,0 +1,159 @@
+/* Hairlines inside the cells (docs/model.md, "Hairlines inside the
+ * cells"): on the door a third generation of cracks, from one crack's
+ * edge across to the next, subdivides the cells the first two made; they
+ * barely open and take no paint with them. */
+#include <criterion/criterion.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "support.h"
+
+/* A raster of a panel's cracks, PX metres a pixel. */
+#define PX 0.0015
+typedef struct {
+    int nx, ny;
+    unsigned char *on; /* 1: a crack passes */
+    int *label;        /* the region (cell) of each free pixel, -1 on a crack */
+} Raster;
+
+static void draw(Raster *r, const PeelCrack *k)
+{
+    for (int i = 0; i + 1 < k->n; i++) {
+        PeelVec2 a = k->pts[i], b = k->pts[i + 1];
+        int steps = 1 + (int)(peel_v2_len(peel_v2_sub(b, a)) / (0.3 * PX));
+        for (int t = 0; t <= steps; t++) {
+            PeelVec2 q = peel_v2_lerp(a, b, (double)t / steps);
+            int x = (int)(q.x / PX), y = (int)(q.y / PX);
+            if (x >= 0 && y >= 0 && x < r->nx && y < r->ny)
+                r->on[y * r->nx + x] = 1;
+        }
+    }
+}
+
+/* Labels the free pixels' 4-connected regions; returns how many hold at
+ * least min_px pixels (the rest are slivers at junctions). */
+static int regions(Raster *r, int min_px)
+{
+    int n = r->nx * r->ny, big = 0, next = 0;
+    int *stack = malloc(sizeof *stack * (size_t)n);
+    cr_assert_not_null(stack);
+    for (int i = 0; i < n; i++)
+        r->label[i] = r->on[i] ? -1 : -2;
+    for (int i = 0; i < n; i++) {
+        if (r->label[i] != -2)
+            continue;
+        int top = 0, size = 0;
+        stack[top++] = i;
+        r->label[i] = next;
+        while (top) {
+            int c = stack[--top], x = c % r->nx, y = c / r->nx;
+            size++;
+            int nb[4] = {x > 0 ? c - 1 : -1, x + 1 < r->nx ? c + 1 : -1, y > 0 ? c - r->nx : -1,
+                         y + 1 < r->ny ? c + r->nx : -1};
+            for (int k = 0; k < 4; k++)
+                if (nb[k] >= 0 && r->label[nb[k]] == -2)
+                    r->label[nb[k]] = next, stack[top++] = nb[k];
+        }
+        big += size >= min_px;
+        next++;
+    }
+    free(stack);
+    return big;
+}
+
+typedef struct {
+    int cells, cells_fine, split, big_cells, fine, n_first;
+    double first_open[512], fine_open_max, fine_open_sum, fine_loose;
+    long long detached;
+} Cells;
+
+static double mean_open(const PeelCrack *k)
+{
+    double w = 0, len = 0;
+    for (int i = 0; i + 1 < k->n; i++) {
+        double l = peel_v2_len(peel_v2_sub(k->pts[i + 1], k->pts[i]));
+        w += (k->segs[i].wc[0] + k->segs[i].wc[1]) * l, len += l;
+    }
+    return len > 0 ? w / len : 0;
+}
+
+static void read_cells(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc)
+{
+    Cells *c = acc;
+    Raster r = {(int)(def->width / PX), (int)(def->height / PX), NULL, NULL};
+    size_t n = (size_t)r.nx * r.ny;
+    r.on = calloc(n, 1);
+    r.label = malloc(sizeof *r.label * n);
+    cr_assert(r.on && r.label);
+    c->detached += snap->sim.detached_cells;
+    for (int i = 0; i < snap->net.n; i++) {
+        const PeelCrack *k = &snap->net.cracks[i];
+        if (!k->fine) {
+            draw(&r, k);
+            if (c->n_first < 512)
+                c->first_open[c->n_first++] = mean_open(k);
+            continue;
+        }
+        c->fine++;
+        c->fine_open_max = fmax(c->fine_open_max, mean_open(k));
+        c->fine_open_sum += mean_open(k);
+        for (int j = 0; j + 1 < k->n; j++)
+            c->fine_loose += k->segs[j].wa[0] + k->segs[j].wa[1];
+    }
+    int min_px = (int)(1e-4 / (PX * PX)); /* a square centimetre */
+    c->cells += regions(&r, min_px);
+    /* which of the first two generations' cells a hairline passes through */
+    int *coarse = malloc(sizeof *coarse * n), nl = 0;
+    cr_assert_not_null(coarse);
+    for (size_t i = 0; i < n; i++) {
+        coarse[i] = r.label[i];
+        nl = coarse[i] + 1 > nl ? coarse[i] + 1 : nl;
+    }
+    int *size = calloc((size_t)nl + 1, sizeof *size), *hit = calloc((size_t)nl + 1, sizeof *hit);
+    cr_assert(size && hit);
+    for (size_t i = 0; i < n; i++)
+        if (coarse[i] >= 0)
+            size[coarse[i]]++;
+    for (int i = 0; i < snap->net.n; i++)
+        if (snap->net.cracks[i].fine)
+            draw(&r, &snap->net.cracks[i]);
+    for (size_t i = 0; i < n; i++)
+        if (coarse[i] >= 0 && r.on[i])
+            hit[coarse[i]]++;
+    /* a cell is split where a hairline crosses it over more than a few pixels */
+    int cells_big = 0, split = 0;
+    for (int l = 0; l < nl; l++)
+        if (size[l] >= 4 * min_px)
+            cells_big++, split += hit[l] >= 10;
+    c->big_cells += cells_big;
+    c->split += split;
+    c->cells_fine += regions(&r, min_px);
+    free(size);
+    free(hit);
+    free(coarse);
+    free(r.on);
+    free(r.label);
+}
+
+Test(fine, hairlines_subdivide_the_doors_cells_barely_open_and_loosen_no_paint)
+{
+    static Cells on, off;
+    door_panels(1, 1, read_cells, &on);
+    door_panels(1, 0, read_cells, &off);
+    cr_assert_gt(on.fine, 60, "only %d hairlines on the door", on.fine);
+    cr_assert_eq(off.fine, 0);
+    double med = doubles_median(on.first_open, on.n_first);
+    double fine_mean = on.fine_open_sum / on.fine;
+    cr_log_info("%d hairlines; cells %d -> %d; %d of %d cells of 4 cm^2 split; hairlines open %.4f mm (the widest "
+                "%.4f mm), the median crack %.3f mm; detached %lld / %lld",
+                on.fine, on.cells, on.cells_fine, on.split, on.big_cells, 1e3 * fine_mean, 1e3 * on.fine_open_max,
+                1e3 * med, on.detached, off.detached);
+    cr_expect_geq(on.cells_fine, 1.5 * on.cells, "cells %d with the hairlines, %d without", on.cells_fine, on.cells);
+    cr_expect_geq(on.split, 0.4 * on.big_cells, "%d of %d cells split by a hairline", on.split, on.big_cells);
+    cr_expect_leq(fine_mean, 0.15 * med, "the hairlines open %.4f mm, the median crack %.4f mm", 1e3 * fine_mean,
+                  1e3 * med);
+    cr_expect_leq(on.fine_open_max, 0.35 * med, "a hairline opens %.4f mm, the median crack %.4f mm",
+                  1e3 * on.fine_open_max, 1e3 * med);
+    cr_expect_eq(on.fine_loose, 0, "paint loose along the hairlines");
+    cr_expect_eq(on.detached, off.detached, "the hairlines detached %lld cells", on.detached - off.detached);
+}
