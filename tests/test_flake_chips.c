@@ -1,7 +1,7 @@
 /* The chips a flake breaks into (flake.h, peel_flakes_pieces; docs/model.md,
  * "Flakes"), on the shipped flakes scene: chip sizes in metres whatever
  * the cell, torn outlines, the paint's thickness, lying either side up on
- * the ground, clear of each other. */
+ * the ground (or on each other), scattered wider the higher they fell. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -147,48 +147,117 @@ static void on_ground(const PeelPiece *p, const PeelMesh *m, int i, double w[3])
         w[d] = p->m[d] * v[0] + p->m[3 + d] * v[1] + p->m[6 + d] * v[2] + p->m[9 + d];
 }
 
-Test(chips, lie_on_the_ground_either_side_up_clear_of_each_other)
+/* Where chip p's middle landed (x, z) and its lowest and highest points. */
+typedef struct {
+    double x, z, low, high, r;
+} Landed;
+
+static Landed landed(const PeelPiece *p)
+{
+    const double *m = p->m;
+    Landed l = {m[9] + m[0] * p->at.x + m[3] * p->at.y, m[11] + m[2] * p->at.x + m[5] * p->at.y, INFINITY, -INFINITY, 0};
+    const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
+    for (int q = 0; q < 3; q++)
+        for (int i = 0; i < ms[q]->nv; i++) {
+            double w[3];
+            on_ground(p, ms[q], i, w);
+            l.low = fmin(l.low, w[1]), l.high = fmax(l.high, w[1]);
+            cr_expect_lt(w[2], 0, "a chip reaches behind the board's face (z %g)", w[2]);
+        }
+    for (int q = 0; q < p->n; q++)
+        l.r = fmax(l.r, peel_v2_len(peel_v2_sub(p->outline[q], p->at)));
+    return l;
+}
+
+Test(chips, lie_on_the_ground_or_on_each_other_either_side_up)
 {
     Chips c, all;
     chips_of(1, 0, &c);
     chips_of(1, 1, &all);
     double g = c.def.flake.ground;
     cr_expect_lt(g, 0, "the scene sets the ground below the board");
-    int up = 0, n = c.p.n;
-    double *cx = malloc(sizeof *cx * 3 * (size_t)n), *cz = cx + n, *cr = cx + 2 * n;
-    cr_assert(cx);
+    int up = 0, n = c.p.n, on_others = 0;
+    Landed *l = malloc(sizeof *l * (size_t)n);
+    cr_assert(l);
     for (int k = 0; k < n; k++) {
         const PeelPiece *p = &c.p.p[k];
-        const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
-        double low = INFINITY, x0 = INFINITY, x1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
-        for (int q = 0; q < 3; q++)
-            for (int i = 0; i < ms[q]->nv; i++) {
-                double w[3];
-                on_ground(p, ms[q], i, w);
-                low = fmin(low, w[1]);
-                x0 = fmin(x0, w[0]), x1 = fmax(x1, w[0]), z0 = fmin(z0, w[2]), z1 = fmax(z1, w[2]);
-                cr_expect_lt(w[2], 0, "chip %d reaches behind the board's face (z %g)", k, w[2]);
-            }
-        cr_expect_lt(fabs(low - g), 1e-9, "chip %d rests at %g, the ground at %g", k, low, g);
+        l[k] = landed(p);
         /* its paint faces up when the surface's -z goes up */
         cr_expect_eq(p->paint_up, -p->m[7] > 0, "chip %d: paint_up says %d, its matrix the other", k, p->paint_up);
         up += p->paint_up;
-        cx[k] = 0.5 * (x0 + x1), cz[k] = 0.5 * (z0 + z1), cr[k] = 0.5 * hypot(x1 - x0, z1 - z0);
+        /* on the ground, or on the highest of the earlier chips it meets:
+         * never in one */
+        double on = g;
+        for (int j = 0; j < k; j++)
+            if (hypot(l[k].x - l[j].x, l[k].z - l[j].z) < l[k].r + l[j].r + 0.0005)
+                on = fmax(on, l[j].high);
+        cr_expect_lt(fabs(l[k].low - on), 1e-9, "chip %d rests at %g, on %g (the ground %g)", k, l[k].low, on, g);
+        on_others += on > g;
     }
-    cr_expect(up > n / 4 && up < 3 * n / 4, "%d of %d chips paint side up", up, n);
-    /* no two overlap: their footprints' boxes, as discs, lie apart or the
-     * chips' own outlines do (the discs are generous) */
-    int close = 0;
-    for (int a = 0; a < n; a++)
-        for (int b = a + 1; b < n; b++)
-            close += hypot(cx[a] - cx[b], cz[a] - cz[b]) < 0.5 * (cr[a] + cr[b]);
-    cr_expect_eq(close, 0, "%d pairs of chips lying on one another", close);
+    cr_expect(up > n * 0.35 && up < n * 0.65, "%d of %d chips paint side up", up, n);
+    /* some overlap, most lie clear */
+    cr_expect(on_others > n / 50 && on_others < n / 4, "%d of %d chips lie on others", on_others, n);
     /* flake.fallen of them lie there */
     double share = (double)n / all.p.n;
     cr_expect(fabs(share - c.def.flake.fallen) < 0.1, "%.2f of the chips fell, fallen = %.2f", share, c.def.flake.fallen);
-    free(cx);
+    free(l);
     chips_free(&c);
     chips_free(&all);
+}
+
+/* The deviation of v[0..n) */
+static double deviation(const double *v, int n)
+{
+    double s = 0, ss = 0;
+    for (int i = 0; i < n; i++)
+        s += v[i], ss += v[i] * v[i];
+    return sqrt(fmax(0, ss / n - (s / n) * (s / n)));
+}
+
+Test(chips, scatter_wider_the_higher_they_fell_not_in_clumps_under_the_flakes)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    int n = c.p.n, nl = 0, nh = 0, far = 0;
+    double g = c.def.flake.ground, w = c.def.width;
+    double *lo = malloc(sizeof *lo * 2 * (size_t)n), *hi = lo + n, fall_hi = 0;
+    int bins[12] = {0}, lay[12] = {0};
+    cr_assert(lo);
+    for (int k = 0; k < n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        Landed l = landed(p);
+        double fall = p->at.y - g, dx = l.x - p->at.x;
+        if (fall < 0.35)
+            lo[nl++] = dx;
+        else if (fall > 0.55)
+            hi[nh++] = dx, fall_hi += fall;
+        far += hypot(dx, l.z) > 0.8 * fall + 0.02;
+        int b = (int)floor(l.x / w * 12), a = (int)floor(p->at.x / w * 12);
+        bins[b < 0 ? 0 : b > 11 ? 11 : b]++;
+        lay[a < 0 ? 0 : a > 11 ? 11 : a]++;
+    }
+    cr_assert(nl > 20 && nh > 20, "%d chips from low down, %d from high up", nl, nh);
+    double sl = deviation(lo, nl), sh = deviation(hi, nh);
+    fall_hi /= nh;
+    /* drifted across by a spread that grows with the fall */
+    cr_expect_gt(sh, 0.2 * fall_hi, "the chips from high up drift %.3f m across, falling %.3f m", sh, fall_hi);
+    cr_expect_gt(sh, 1.5 * sl, "drift %.3f m from high up, %.3f m from low down", sh, sl);
+    /* a few skitter far */
+    cr_expect(far > n / 20 && far < n / 4, "%d of %d chips farther than 0.8 of their fall and 2 cm", far, n);
+    /* across the board's width in twelfths: where the paint lay it
+     * clumps (a twelfth holds none), where it landed the inner twelfths
+     * (the outer two also hold what drifted past the board's ends) hold
+     * alike, the emptiest at least 0.4 of the fullest (the chips dropped
+     * in front of where they lay: 0.14) */
+    int empty_lay = 0, least = n, most = 0;
+    for (int b = 0; b < 12; b++)
+        empty_lay += lay[b] == 0;
+    for (int b = 1; b < 11; b++)
+        least = bins[b] < least ? bins[b] : least, most = bins[b] > most ? bins[b] : most;
+    cr_expect_gt(empty_lay, 0, "the flakes scene's flakes cover every twelfth of the board");
+    cr_expect_gt(least, 0.4 * most, "%d to %d chips in a twelfth of the width: in clumps", least, most);
+    free(lo);
+    chips_free(&c);
 }
 
 Test(chips, have_the_paint_s_thickness_and_a_broken_edge)

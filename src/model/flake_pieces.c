@@ -359,44 +359,82 @@ static double chip_radius(const PeelPiece *p)
     return r;
 }
 
-/* Where chip k lands (x, z), clear of the chips before it: in front of
- * where it lay, farther out and wider the higher it fell; a few random
- * tries, then out in z until clear. */
-static void chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t key, double *x, double *z)
+/* About normal, mean 0 and deviation 1: three uniforms summed. */
+static double hash_normal(uint64_t k)
+{
+    return 2 * (hash_unit(k) + hash_unit(k + 1) + hash_unit(k + 2) - 1.5);
+}
+
+/* World height of chip j's highest point. */
+static double chip_high(const PeelPiece *p)
+{
+    double high = -INFINITY;
+    const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < ms[k]->nv; i++) {
+            const double *v = &ms[k]->v[3 * i];
+            high = fmax(high, p->m[1] * v[0] + p->m[4] * v[1] + p->m[7] * v[2] + p->m[10]);
+        }
+    return high;
+}
+
+/* Whether chip k landing with its middle at (x, z) meets chip j's circle. */
+static int chip_meets(const PeelPieces *out, const double *rad, int k, int j, double x, double z)
+{
+    const double *m = out->p[j].m;
+    double dx = x - m[9] - (m[0] * out->p[j].at.x + m[3] * out->p[j].at.y);
+    double dz = z - m[11] - (m[2] * out->p[j].at.x + m[5] * out->p[j].at.y);
+    double d = rad[k] + rad[j] + 0.0005;
+    return dx * dx + dz * dz < d * d;
+}
+
+/* Where chip k lands (x, z) and the height it rests on. A chip flutters
+ * as it falls: it drifts across and out by a spread that grows with the
+ * fall (across a deviation of 0.35 of it, out 0.03 to 0.5 of it), and one
+ * in eight skitters on when it lands, two to three times as far. Most land
+ * clear of the chips before them (a few tries, then out in z until
+ * clear); one in five lands where it falls, on top of any it meets, so
+ * chips overlap here and there. */
+static double chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t key, double *x,
+                        double *z)
 {
     const PeelPiece *p = &out->p[k];
     double fall = p->at.y - ground, r = rad[k];
+    int stack = hash_unit(key + 200) < 0.2;
+    double far = hash_unit(key + 201) < 0.125 ? 2 + hash_unit(key + 202) : 1;
     for (int attempt = 0;; attempt++) {
         if (attempt < 8) {
-            uint64_t a = key + 30 + 3 * (uint64_t)attempt;
-            double u = hash_unit(a + 1);
-            *x = p->at.x + 0.3 * fall * (hash_unit(a) - 0.5);
-            *z = -(r + 0.003 + fall * (0.03 + 0.3 * u * u));
+            /* keys clear of chip_make's (key + 3 ... key + 135) */
+            uint64_t a = key + 210 + 8 * (uint64_t)attempt;
+            double out_by = fabs(hash_normal(a + 3));
+            *x = p->at.x + far * 0.35 * fall * hash_normal(a);
+            *z = -(r + 0.003 + far * fall * (0.03 + 0.2 * out_by));
         }
+        double on = ground;
         int clear = 1;
-        for (int j = 0; j < k && clear; j++) {
-            const double *m = out->p[j].m;
-            double dx = *x - m[9] - (m[0] * out->p[j].at.x + m[3] * out->p[j].at.y);
-            double dz = *z - m[11] - (m[2] * out->p[j].at.x + m[5] * out->p[j].at.y);
-            double d = r + rad[j] + 0.0005;
-            clear = dx * dx + dz * dz >= d * d;
-        }
-        if (clear)
-            return;
+        for (int j = 0; j < k; j++)
+            if (chip_meets(out, rad, k, j, *x, *z)) {
+                clear = 0;
+                if (!stack)
+                    break;
+                on = fmax(on, chip_high(&out->p[j]));
+            }
+        if (clear || stack)
+            return on;
         if (attempt >= 8)
             *z -= r;
     }
 }
 
-/* Chip k turned, landed and lifted onto the ground: its matrix. */
+/* Chip k turned, landed and lifted onto the ground, or onto the chips it
+ * fell on: its matrix. */
 static void chip_place(PeelPieces *out, const double *rad, int k, double ground, uint64_t key)
 {
     PeelPiece *p = &out->p[k];
     double R[9], x, z;
     p->paint_up = hash_unit(key + 8) < 0.5;
     chip_turn(key, p->paint_up, R);
-    chip_land(out, rad, k, ground, key, &x, &z);
-    double y = ground - chip_low(p, R);
+    double y = chip_land(out, rad, k, ground, key, &x, &z) - chip_low(p, R);
     /* world = R (v - (at, 0)) + (x, y, z) */
     for (int c = 0; c < 3; c++)
         p->m[3 * c] = R[c], p->m[3 * c + 1] = R[3 + c], p->m[3 * c + 2] = R[6 + c];
