@@ -240,7 +240,7 @@ uninstall:
 # PAINT=, BASE=, WIDTH=, HEIGHT= and QUALITY= re-render (and never
 # re-simulate) exactly when they change; reading the Makefile writes nothing.
 hash := \#
-settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY) age $(or $(AGE),scene)\n$(if $(call paint_of,$(1)),$(hash)declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n)$(if $(call base_of,$(1)),$(hash)declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n)
+settings_text = \#version 3.7;\n// $(call paint_of,$(1)) $(call base_of,$(1)) $(WIDTH)x$(HEIGHT) $(QUALITY) age $(or $(AGE),scene)\n$(if $(call paint_of,$(1)),$(hash)declare Peel_Paint_File = "materials/$(call paint_of,$(1)).inc";\n)$(if $(call base_of,$(1)),$(hash)declare Peel_Base_File = "materials/$(call base_of,$(1)).inc";\n)$(if $(call given,AGE),$(hash)declare Peel_Age = $(AGE);\n)
 build/render/%.settings.inc: FORCE
 	@mkdir -p $(@D) && printf '$(call settings_text,$*)' > $@.new
 	@cmp -s $@.new $@ && rm -f $@.new || mv -f $@.new $@

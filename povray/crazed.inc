@@ -19,6 +19,16 @@
 // asks the anti-aliasing for samples); the lines Peel_Crazed_Colour
 // (default Peel_Crevice_Colour of peel.inc, or a dark brown-grey; a paint
 // over a white primer: the primer's white).
+//
+// The crazing comes with age, as the simulated panels' cracks do:
+// Peel_Age (0 .. 1, default 1: the scene's whole run) is the age the
+// render is made at (`make NAME.png AGE=A` declares it in the settings
+// header; in an animation, Peel_Animate, frame k of N is at k / N of it,
+// as build/peel --frames makes it). None below Peel_Crazed_Onset (0.2),
+// then the lines' darkness grows with the age past it, linearly to
+// Peel_Crazed_Dark at 1, and their width (the opening) from 0.3 of
+// Peel_Crazed_Width to the whole: at 0.3 the frame shows a few faint
+// hairlines beside panels that have barely cracked.
 #ifndef (Peel_Crazed_Temp)
 #declare Peel_Crazed_Temp = version;
 #version 3.7;
@@ -27,14 +37,24 @@
 #ifndef (Peel_Crazed_Long) #declare Peel_Crazed_Long = 4; #end
 #ifndef (Peel_Crazed_Width) #declare Peel_Crazed_Width = 0.045; #end
 #ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = 0.3; #end
+#ifndef (Peel_Crazed_Onset) #declare Peel_Crazed_Onset = 0.2; #end
+// the crazing's share of its whole, 0 .. 1, at the render's age
+#macro Peel_Crazed_Amount()
+  #ifndef (Peel_Age) #local Peel_ZA = 1; #else #local Peel_ZA = Peel_Age; #end
+  #ifdef (Peel_Animate) #if (final_frame > 0) #local Peel_ZA = Peel_ZA * frame_number / final_frame; #end #end
+  min(1, max(0, (Peel_ZA - Peel_Crazed_Onset) / (1 - Peel_Crazed_Onset)))
+#end
 // A draft (Peel_Draft, tools/render.sh -q draft) leaves the crazing out:
 // its wandering cells cost a draft a few per cent for hairlines that a
 // picture without anti-aliasing draws as dots.
 #macro Peel_Crazed(T, Along)
   #ifndef (Peel_Draft) #local Peel_ZD = 0; #else #local Peel_ZD = Peel_Draft; #end
-  #if (Peel_ZD)
+  #local Peel_ZK = Peel_Crazed_Amount();
+  #if (Peel_ZD | Peel_ZK <= 0)
   #local Peel_ZT = texture { T }
   #else
+  #local Peel_ZK_Dark = Peel_Crazed_Dark * Peel_ZK;
+  #local Peel_ZK_Width = Peel_Crazed_Width * (1 - 0.7 * (1 - Peel_ZK));
   #ifdef (Peel_Crazed_Colour) #local Peel_ZC = Peel_Crazed_Colour;
   #elseif (defined(Peel_Crevice_Colour)) #local Peel_ZC = Peel_Crevice_Colour;
   #else #local Peel_ZC = rgb <0.06, 0.05, 0.04>; #end
@@ -46,7 +66,7 @@
     // a cell wide (a millimetre or two; the close views a third of it),
     // wandering (turbulence: a smooth cell border read as a net up close)
     crackle form <-1, 1, 0> turbulence Peel_Crazed_Wander octaves 4 lambda 2.5 omega 0.55
-    color_map { [0 Peel_ZC transmit 1 - Peel_Crazed_Dark] [Peel_Crazed_Width * 0.45 Peel_ZC transmit 1 - Peel_Crazed_Dark * 0.5] [Peel_Crazed_Width Peel_ZC transmit 1] }
+    color_map { [0 Peel_ZC transmit 1 - Peel_ZK_Dark] [Peel_ZK_Width * 0.45 Peel_ZC transmit 1 - Peel_ZK_Dark * 0.5] [Peel_ZK_Width Peel_ZC transmit 1] }
     scale (Along ? <Peel_ZS, Peel_Crazed_Long * Peel_ZS, Peel_ZS> : <Peel_Crazed_Long * Peel_ZS, Peel_ZS, Peel_ZS>)
   } };
   #end

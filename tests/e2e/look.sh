@@ -270,6 +270,46 @@ POV
   num "$col" "<" "$row"
   differ "$d/z0.png" "$d/z1.png"
 }
+# crazed.inc's crazing comes with the render's age (Peel_Age, from make's
+# AGE=): none at 0, a few faint lines at 0.3, the whole at 1 (as without
+# Peel_Age); in an animation frame k of N at k / N of it
+look_crazed_with_age() {
+  require povray
+  require oiiotool
+  d=$T/crazedage
+  mkdir -p "$d"
+  cat >"$d/z.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "crazed.inc"
+camera { orthographic location <0.15, 0.15, -2> right x * 0.3 up y * 0.3 direction z look_at <0.15, 0.15, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+plane { z, 0 texture { Peel_Crazed(W, 1) } }
+POV
+  zr() {
+    _n=$1
+    shift
+    (cd "$d" && povray -D +Iz.pov +O"$_n.png" +W200 +H200 -A +L"$top/povray" "$@") >"$d/$_n.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/$_n.log"
+  }
+  zr full
+  zr a1 Declare=Peel_Age=1
+  zr a03 Declare=Peel_Age=0.3
+  zr a0 Declare=Peel_Age=0
+  # frame 3 of 10 of an animation at age 1: as age 0.3
+  zr f3 Declare=Peel_Animate=1 +KFI1 +KFF10 +SF3 +EF3
+  # the darkness the hairlines take from the white: 1 - the average
+  dark() { oiiotool "$d/$1.png" --ch R --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p' | awk '{ printf "%.4f\n", 1 - $1 }'; }
+  k1=$(dark a1) k03=$(dark a03) k0=$(dark a0)
+  say "the lines' darkness over the picture: age 1 $k1, 0.3 $k03, 0 $k0"
+  same_pixels "$d/full.png" "$d/a1.png"
+  num "$k1" ">" 0.02
+  num "$k03" "<" "$(echo "$k1 * 0.15" | bc -l)"
+  num "$k03" ">" 0
+  num "$k0" "==" 0
+  f3=$(ls "$d"/f3*.png | head -1)
+  same_pixels "$d/a03.png" "$f3"
+}
 # Peel_Thickness: the paint a layer over the base, from the cover map: a
 # light grazing from the left (-x) leaves a shadow in the opening along its
 # left lip; the opening's middle and the paint's top are lit as without it
@@ -671,6 +711,7 @@ check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity ou
 check "a draft (render.sh -q draft) parses NAME_draft.inc where there is one, NAME.inc where not; its curls show; 8 bits, no date in the file" look_draft_file
 check "a curl's flat-lying paint: the lips' dirt at its lip, clean where it lay deep in its opening (no halo the sheet's width)" look_curl_paint_clean_over_its_opening
 check "crazed.inc: dark hairlines over the paint, most of it as it was, the cells long along the grain" look_crazed_hairlines
+check "crazed.inc: the crazing comes with the render's age (Peel_Age: none at 0, faint at 0.3, whole at 1; an animation's frame k of N at k / N)" look_crazed_with_age
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder

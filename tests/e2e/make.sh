@@ -104,6 +104,10 @@ make_own_materials() {
   lacks "$s" 'Peel_Base_File'
   make -s -C "$p" build/render/door.settings.inc
   has "$p/build/render/door.settings.inc" 'Peel_Base_File = "materials/oldwood.inc"'
+  lacks "$p/build/render/door.settings.inc" 'Peel_Age'
+  # AGE= reaches the render (crazed.inc's crazing comes with it)
+  make -s -C "$p" build/render/door.settings.inc AGE=0.3
+  has "$p/build/render/door.settings.inc" 'declare Peel_Age = 0.3;'
   make -s -C "$p" plain.png WIDTH=64 HEIGHT=48 QUALITY=draft
   nonempty "$p/plain.png"
 }
