@@ -47,13 +47,9 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #declare Door_Panel_Y = array[6] {0.10, 0.10, 0.10, 1.10, 1.10, 1.10}
 #declare Door_Recess = 0.012;
 
-// the frame of stiles and rails: painted, sound. A union of boxes, not a
-// box with the recesses cut out: POV-Ray bounds each box of a union on its
-// own, while a difference is one object over the whole door that every ray
-// and shadow ray near it must test (the same picture, the trace 20 % faster)
-#declare Door_Depth = 0.06;
-// The same paint as the panels, crazed with age (crazed.inc: hairlines
-// along the stiles' grain and the rails')
+// the leaf's frame of stiles and rails is door_setting.inc's (below): the
+// same paint as the panels, crazed with age (crazed.inc: hairlines along
+// the stiles' grain and the rails')
 #ifndef (Door_Close) #declare Door_Close = 0; #end
 // up close the frame's hairlines fine (from afar a line a pixel wide)
 #ifndef (Peel_Crazed_Width) #declare Peel_Crazed_Width = (Door_Close ? 0.015 : 0.045); #end
@@ -61,27 +57,6 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // anti-aliasing samples the far view's budget has not got
 #ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = (Door_Close ? 0.3 : 0.1); #end
 #ifndef (Peel_Crazed_Dark) #declare Peel_Crazed_Dark = (Door_Close ? 0.75 : 0.55); #end
-#include "crazed.inc"
-union {
-  // stiles, the door's whole depth, between and around the panels
-  box { <0.00, 0, 0>, <0.10, 2.1, Door_Depth> }
-  box { <0.80, 0.10, 0>, <0.85, 1.0, Door_Depth> }
-  box { <0.80, 1.10, 0>, <0.85, 2.0, Door_Depth> }
-  box { <1.55, 0.10, 0>, <1.60, 1.0, Door_Depth> }
-  box { <1.55, 1.10, 0>, <1.60, 2.0, Door_Depth> }
-  box { <2.30, 0, 0>, <2.40, 2.1, Door_Depth> }
-  // the recesses' floor behind the panels, a little deeper than the panels'
-  // face so that the two never coincide
-  box { <0, 0, Door_Recess + 0.002>, <2.4, 2.1, Door_Depth> }
-  texture { Peel_Crazed(Peel_Paint, 1) }
-}
-union {
-  // the rails, between the stiles
-  box { <0.10, 0.00, 0>, <2.30, 0.10, Door_Depth> }
-  box { <0.10, 1.00, 0>, <2.30, 1.10, Door_Depth> }
-  box { <0.10, 2.00, 0>, <2.30, 2.10, Door_Depth> }
-  texture { Peel_Crazed(Peel_Paint, 0) }
-}
 // the panels are the surfaces p1 ... p6 of door.inc
 #for (i, 0, 5)
   object {

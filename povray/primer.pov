@@ -48,27 +48,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #declare Door_Panel_Y = array[6] {0.10, 0.10, 0.10, 1.10, 1.10, 1.10}
 #declare Door_Recess = 0.012;
 
-// the frame of stiles and rails: painted, sound; a union of boxes (as in
-// door.pov: each box bounded on its own, cheaper to trace than a box with
-// the recesses cut out). Its openings are 2 mm inside the panels' edges:
-// the frame hides the board's sides, which would show its mask's edge
-// column end on
-#declare Door_Depth = 0.06;
-union {
-  // stiles and rails, the door's whole depth, between and around the panels
-  box { <0.000, 0, 0>, <0.102, 2.1, Door_Depth> }
-  box { <0.798, 0, 0>, <0.852, 2.1, Door_Depth> }
-  box { <1.548, 0, 0>, <1.602, 2.1, Door_Depth> }
-  box { <2.298, 0, 0>, <2.400, 2.1, Door_Depth> }
-  box { <0, 0.000, 0>, <2.4, 0.102, Door_Depth> }
-  box { <0, 0.998, 0>, <2.4, 1.102, Door_Depth> }
-  box { <0, 1.998, 0>, <2.4, 2.100, Door_Depth> }
-  // the recesses' floor behind the panels, a little deeper than the panels'
-  // face so that the two never coincide
-  box { <0, 0, Door_Recess + 0.002>, <2.4, 2.1, Door_Depth> }
-  // crazed with age (crazed.inc), the hairlines along y
-  texture { Peel_Crazed(Peel_Paint, 1) }
-}
+// the leaf's frame of stiles and rails is door_setting.inc's (below), as
+// door.pov's: its openings 2 mm inside the panels' edges, so that it
+// hides the boards' sides, which would show their masks' edge column end
+// on; crazed along y, rails too (the primer's long thin cells)
+#declare Door_Frame_Lap = 0.002;
+#declare Door_Rails_Along = 1;
 // the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood
 #declare Primer_T = array[3]
 #declare Primer_T[0] = Peel_Paint;
@@ -81,5 +66,6 @@ union {
   }
 #end
 
-// the wall, the frame, the hinges and the step round it (as door.pov's)
+// the leaf's frame, the wall, the door frame, the hinges and the step
+// round it (as door.pov's)
 #include "door_setting.inc"
