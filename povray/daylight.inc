@@ -9,6 +9,9 @@
 //   texture { Peel_Render_Wall }        an old rendered (stuccoed) wall
 //   texture { Peel_Brick_Wall }         old brickwork with mortar joints
 //   texture { Peel_Step }               a stone step or sill
+//   Peel_Stone(A, B, Back)             a texture for the box A .. B of old
+//                                      concrete: pores, chipped arrises,
+//                                      dirt low down and towards z = Back
 //
 // The sky lights the scene by radiosity (one bounce: recursion_limit 1), so
 // crevices, the undersides of curls and the shade under the slats get the
@@ -136,30 +139,60 @@ global_settings {
   finish { ambient 0.04 diffuse 0.85 }
 }
 
-// Brickwork of old soft red bricks in stretcher bond: bricks 215 x 65 mm,
-// 9 mm lime mortar joints, each brick its own shade
-// (fired darker or paler, some spalled), soot and green algae low down.
-// The joints' pattern is in x and y (a wall in the x-y plane, its bricks'
-// rows along x; translate it to lay a course where it should start).
+// Brickwork of old soft red bricks in stretcher bond: bricks about
+// 215 x 65 mm in 9 mm lime mortar joints, laid by hand: the courses wander
+// a few millimetres, each head joint sits up to 15 mm off its place, so
+// the bricks' lengths differ, and each brick's bed joint is its own
+// thickness (its height 60 to 68 mm). Each brick its own shade (fired
+// darker or paler, a few spalled, their face flaked to the paler clay),
+// its arrises worn and chipped; the mortar recessed and crumbling (a dark
+// line of shade along the arrises, holes), salts bloomed white in patches,
+// soot and algae low down, dirt run down in streaks.
+// The pattern is in x and y (a wall in the x-y plane, its bricks' rows
+// along x; translate it to lay a course where it should start). All of it
+// is pigment (no normal of the joints: four evaluations of their function
+// a sample cost the far door a tenth of its samples for a 2-pixel bevel).
 #declare Peel_Brick_L = 0.225;
 #declare Peel_Brick_H = 0.075;
 #declare Peel_Brick_Joint_W = 0.009;
 #declare Peel_Brick_Cells = function { pattern { cells } }
+// the courses' wander: y as the bed joints see it
+#declare Peel_Brick_Y = function(x, y) { y + 0.005 * (f_noise3d(x * 1.3, y * 0.2, 0.37) - 0.5) }
+// the course's number
+#declare Peel_Brick_C = function(x, y) { floor(Peel_Brick_Y(x, y) / Peel_Brick_H) }
 // along a course, in bricks: every other course shifted by half a brick
 #declare Peel_Brick_U = function(x, y) {
-  x / Peel_Brick_L + 0.5 * (floor(y / Peel_Brick_H) - 2 * floor(y / (2 * Peel_Brick_H))) }
-// how far (metres) from the middle of the nearest joint
-#declare Peel_Brick_Joint = function(x, y, z) {
-  min(abs(y / Peel_Brick_H - floor(y / Peel_Brick_H + 0.5)) * Peel_Brick_H,
-      abs(Peel_Brick_U(x, y) - floor(Peel_Brick_U(x, y) + 0.5)) * Peel_Brick_L) }
-// 0 in the joint, 1 on a brick's face: the arris a rounded 2 mm
-#declare Peel_Brick_Face = function(x, y, z) {
-  min(1, max(0, (Peel_Brick_Joint(x, y, z) - Peel_Brick_Joint_W / 2
-    - 0.003 * (f_noise3d(x * 60, y * 60, z * 60) - 0.5)) / 0.002)) }
-// a number 0 .. 1 a brick, the same all over it
+  x / Peel_Brick_L + 0.5 * (Peel_Brick_C(x, y) - 2 * floor(Peel_Brick_C(x, y) / 2)) }
+// head joint k of course c, in bricks: up to 0.07 of a brick off k
+#declare Peel_Brick_Head = function(k, c) { k + 0.14 * (Peel_Brick_Cells(k + 0.5, c + 0.5, 7.5) - 0.5) }
+// the brick a point is on: its course and its number along it (a head
+// joint is at most 0.07 off, so the joint before u is k's or k - 1's)
+#declare Peel_Brick_K = function(u, c) { floor(u) - (u < Peel_Brick_Head(floor(u), c)) }
+// a number 0 .. 1 a brick, the same all over it; a second, its own
 #declare Peel_Brick_Id = function(x, y, z) {
-  Peel_Brick_Cells(floor(Peel_Brick_U(x, y)) + 0.5, floor(y / Peel_Brick_H) + 0.5, 0.5) }
-#declare Peel_Brick_Face_Pigment = pigment {
+  Peel_Brick_Cells(Peel_Brick_K(Peel_Brick_U(x, y), Peel_Brick_C(x, y)) + 0.5, Peel_Brick_C(x, y) + 0.5, 0.5) }
+#declare Peel_Brick_Id2 = function(x, y, z) {
+  Peel_Brick_Cells(Peel_Brick_K(Peel_Brick_U(x, y), Peel_Brick_C(x, y)) + 0.5, Peel_Brick_C(x, y) + 0.5, 3.5) }
+// metres past the nearest joint's edge (below 0: in the joint): the bed
+// joint under each brick its own thickness (4 to 12 mm), the head joints
+// 9 mm at their own places
+#declare Peel_Brick_Past = function(x, y, z) {
+  min(min(Peel_Brick_Y(x, y) - Peel_Brick_C(x, y) * Peel_Brick_H - Peel_Brick_Joint_W * (0.45 + 0.9 * Peel_Brick_Id2(x, y, z)),
+          (Peel_Brick_C(x, y) + 1) * Peel_Brick_H - Peel_Brick_Y(x, y)),
+      min(abs(Peel_Brick_U(x, y) - Peel_Brick_Head(floor(Peel_Brick_U(x, y)), Peel_Brick_C(x, y))),
+          abs(Peel_Brick_U(x, y) - Peel_Brick_Head(floor(Peel_Brick_U(x, y)) + 1, Peel_Brick_C(x, y)))) * Peel_Brick_L
+        - Peel_Brick_Joint_W / 2) }
+// how deep a brick's arris is worn (metres in from the joint's edge): a
+// millimetre or two, chipped in bites up to 8 mm here and there (the
+// softer bricks more)
+#declare Peel_Brick_Wear = function(x, y, z) {
+  0.0015 + 0.003 * (f_noise3d(x * 60, y * 60, z * 60) - 0.5)
+  + 0.025 * (0.4 + Peel_Brick_Id2(x, y, z)) * max(0, f_noise3d(x * 25, y * 25, z * 25 + 3) - 0.62) }
+// 0 in the joint, 0.5 on the worn and broken arris, 1 on the brick's face
+#declare Peel_Brick_Face = function(x, y, z) {
+  0.5 * min(1, max(0, Peel_Brick_Past(x, y, z) / 0.0008))
+  + 0.5 * min(1, max(0, (Peel_Brick_Past(x, y, z) - Peel_Brick_Wear(x, y, z)) / 0.0012)) }
+#declare Peel_Brick_Face_Colour = pigment {
   function { Peel_Brick_Id(x, y, z) }
   pigment_map {
     [0.00 granite scale 0.005 color_map { [0 rgb <0.085, 0.045, 0.035>] [1 rgb <0.11, 0.06, 0.045>] }]
@@ -169,35 +202,130 @@ global_settings {
     [1.00 granite scale 0.005 color_map { [0 rgb <0.10, 0.065, 0.05>] [1 rgb <0.13, 0.085, 0.065>] }]
   }
 }
-// lime mortar gone grey with dirt: close to the bricks' own lightness
+// one brick in nine spalled: its fired skin flaked off in patches to the
+// paler, coarser clay; the others' faces mottled (a fire flash)
+#declare Peel_Brick_Face_Pigment = pigment {
+  function { (Peel_Brick_Id2(x, y, z) > 0.89) * min(1, max(0, (f_noise3d(x * 14, y * 14, z * 14) - 0.45) * 8)) }
+  pigment_map {
+    [0 average pigment_map { [5 Peel_Brick_Face_Colour]
+      [1 granite scale 0.0012 color_map { [0 rgb <0.14, 0.085, 0.06>] [0.75 rgb <0.14, 0.085, 0.06>] [1 rgb <0.04, 0.025, 0.02>] }]
+      [1 bozo scale 0.03 color_map { [0 rgb <0.07, 0.04, 0.03>] [0.5 rgb <0.14, 0.08, 0.06>] [1 rgb <0.19, 0.11, 0.075>] }] }]
+    [1 granite scale 0.002 color_map { [0 rgb <0.17, 0.09, 0.06>] [1 rgb <0.24, 0.14, 0.09>] }]
+  }
+}
+// lime mortar gone grey with dirt, close to the bricks' own lightness,
+// recessed: in shade along the arrises, crumbled out in holes
+#declare Peel_Mortar_Sound = pigment { average pigment_map {
+  [3 granite scale 0.0012 color_map { [0 rgb <0.10, 0.085, 0.07>] [0.6 rgb <0.135, 0.115, 0.095>] [1 rgb <0.16, 0.14, 0.12>] }]
+  [1 bozo scale 0.05 color_map { [0 rgb <0.08, 0.07, 0.06>] [1 rgb <0.17, 0.155, 0.135>] }] } }
+// where salts bloom, 0 .. 1: patches a few bricks wide, more low down,
+// feathered at their edges
+#declare Peel_Brick_Salt = function(x, y, z) {
+  min(1, max(0, (f_noise3d(x * 4, y * 6, z * 4) - 0.66 + 0.1 * max(0, 1 - y / 1.2)) * 6))
+  * (0.7 + 0.3 * f_noise3d(x * 40, y * 40, z * 40)) }
+#declare Peel_Mortar_Salted = pigment {
+  function { Peel_Brick_Salt(x, y, z) }
+  pigment_map { [0 Peel_Mortar_Sound]
+    [1 granite scale 0.0012 color_map { [0 rgb <0.2, 0.19, 0.17>] [1 rgb <0.34, 0.33, 0.3>] }] } }
 #declare Peel_Mortar_Pigment = pigment {
-  granite scale 0.002 color_map { [0 rgb <0.125, 0.105, 0.09>] [1 rgb <0.14, 0.12, 0.10>] } }
+  function { min(1, max(0, -Peel_Brick_Past(x, y, z) / 0.0015))
+    * (0.25 + 0.75 * (f_noise3d(x * 110, y * 110, z * 110) < 0.7)) }
+  pigment_map {
+    [0 rgb <0.05, 0.042, 0.035>]
+    [0.3 rgb <0.075, 0.065, 0.055>]
+    [1 Peel_Mortar_Salted]
+  }
+}
+// a worn or broken arris: the clay inside, coarser and a shade darker
+// (it faces a little away)
+#declare Peel_Brick_Broken = pigment { granite scale 0.0015
+  color_map { [0 rgb <0.09, 0.05, 0.035>] [0.5 rgb <0.13, 0.075, 0.05>] [1 rgb <0.17, 0.10, 0.07>] } }
+#declare Peel_Brickwork = pigment {
+  function { Peel_Brick_Face(x, y, z) }
+  pigment_map { [0 Peel_Mortar_Pigment] [0.5 Peel_Brick_Broken] [1 Peel_Brick_Face_Pigment] } }
 #declare Peel_Brick_Wall = texture {
   pigment {
     // soot and algae: darker low down and in patches
     // (no turbulence here: an outer pattern's warp moves the joints too)
     function { min(1, max(0, y / 0.5 + 0.4 * (f_noise3d(x * 3, y * 3, z * 3) - 0.5))) }
     pigment_map {
-      [0 average pigment_map {
-        [2 function { Peel_Brick_Face(x, y, z) } pigment_map { [0 Peel_Mortar_Pigment] [1 Peel_Brick_Face_Pigment] }]
-        [1 rgb <0.05, 0.06, 0.04>] }]
-      [0.6 function { Peel_Brick_Face(x, y, z) } pigment_map { [0 Peel_Mortar_Pigment] [1 Peel_Brick_Face_Pigment] }]
+      [0 average pigment_map { [2 Peel_Brickwork] [1 rgb <0.05, 0.06, 0.04>] }]
+      [0.6 Peel_Brickwork]
     }
   }
-  // the bricks' face rough; the joints only in the pigment (a bump of the
-  // joints' function, four evaluations of it a sample, cost the far door
-  // a tenth of its samples for a 2-pixel bevel)
+  // the bricks' face rough
   normal { granite 0.05 scale 0.003 }
   finish { ambient 0.04 diffuse 0.85 }
 }
+  // salts bloomed white in patches where the damp comes through (more
+  // low down), a haze over the bricks, thicker on the mortar (above);
+  // dirt run down in streaks
+  texture { pigment { function { Peel_Brick_Salt(x, y, z) }
+    color_map { [0 rgbt <0.42, 0.41, 0.38, 1>] [1 rgbt <0.42, 0.41, 0.38, 0.86>] } }
+    finish { ambient 0.04 diffuse 0.85 } }
+  texture { pigment { bozo turbulence <0.3, 0.05, 0.3> scale <0.06, 1.5, 0.06>
+    color_map { [0 rgbt <0.03, 0.025, 0.02, 1>] [0.6 rgbt <0.03, 0.025, 0.02, 1>] [1 rgbt <0.03, 0.025, 0.02, 0.6>] } }
+    finish { ambient 0.04 diffuse 0.85 } }
 // a stone or concrete step, a sill: worn smooth on top, fine aggregate
-#declare Peel_Step = texture {
-  pigment { average pigment_map {
+#declare Peel_Step_Pigment = pigment { average pigment_map {
     [3 granite scale 0.004 color_map { [0 rgb <0.21, 0.20, 0.185>] [1 rgb <0.26, 0.25, 0.23>] }]
     [1 bozo turbulence 0.5 scale 0.12 color_map { [0 rgb <0.14, 0.135, 0.12>] [1 rgb <0.27, 0.26, 0.24>] }]
-  } }
+} }
+#declare Peel_Step = texture {
+  pigment { Peel_Step_Pigment }
   normal { granite 0.08 scale 0.003 }
   finish { ambient 0.04 diffuse 0.8 }
 }
+// Peel_Stone(A, B, Back): the texture of a box A .. B of old concrete or
+// stone (a step, a sill, a lintel) that knows its own edges: pores of a
+// millimetre or two, weathered darker in patches; its arrises (where two
+// of its faces meet) worn and chipped in bites up to 2 cm, the broken
+// aggregate paler and coarser; dirt low on its upright faces (splashed
+// up, run down to their foot) and on its top towards z = Back and beyond
+// (the face of the wall or door it stands against, where dirt and leaves
+// gather). A pattern, not geometry: no cut in the box's outline.
+// weathered: water stains and lichen darker in patches a hand wide
+#declare Peel_Stone_Stained = pigment { bozo turbulence 0.7 octaves 4 scale <0.15, 0.08, 0.15>
+  pigment_map { [0.45 Peel_Step_Pigment]
+    [0.75 average pigment_map { [2 Peel_Step_Pigment] [1 rgb <0.07, 0.075, 0.06>] }] } }
+#macro Peel_Stone(A, B, Back)
+  // (a function reads no vector's components: scalars)
+  #local Peel_SAx = A.x; #local Peel_SAy = A.y; #local Peel_SAz = A.z;
+  #local Peel_SBx = B.x; #local Peel_SBy = B.y; #local Peel_SBz = B.z;
+  #local Peel_SBack = Back;
+  // how far from the nearest arris: the middle of the three distances to
+  // the box's faces (on a face the smallest is 0)
+  #local Peel_SDx = function(x) { min(x - Peel_SAx, Peel_SBx - x) }
+  #local Peel_SDy = function(y) { min(y - Peel_SAy, Peel_SBy - y) }
+  #local Peel_SDz = function(z) { min(z - Peel_SAz, Peel_SBz - z) }
+  #local Peel_SE = function(x, y, z) {
+    Peel_SDx(x) + Peel_SDy(y) + Peel_SDz(z) - min(Peel_SDx(x), min(Peel_SDy(y), Peel_SDz(z)))
+    - max(Peel_SDx(x), max(Peel_SDy(y), Peel_SDz(z))) }
+  // 0 in a chip's bite, 1 past the worn arris: bites where a slow noise
+  // is high, a worn band of 4 mm elsewhere
+  #local Peel_SChip = function(x, y, z) {
+    min(1, max(0, (Peel_SE(x, y, z) - 0.002 - 0.05 * max(0, f_noise3d(x * 9, y * 9, z * 9) - 0.58)
+      - 0.002 * f_noise3d(x * 80, y * 80, z * 80)) / 0.0015)) }
+  // dirt: low on the upright faces, on the top towards Back
+  #local Peel_SDirt = function(x, y, z) {
+    min(1, max(0, 1 - (y - Peel_SAy) / 0.05) * (Peel_SBy - y > 0.001)
+      + pow(max(0, 1 - (Peel_SBack - z) / 0.15), 2) * (Peel_SBy - y <= 0.001))
+    * (0.6 + 0.4 * f_noise3d(x * 20, y * 20, z * 20)) }
+  texture {
+    pigment { function { Peel_SChip(x, y, z) }
+      pigment_map {
+        // the broken aggregate: paler, coarser, stones in it
+        [0 granite scale 0.0035 color_map { [0 rgb <0.17, 0.16, 0.145>] [0.5 rgb <0.29, 0.28, 0.26>] [1 rgb <0.33, 0.32, 0.3>] }]
+        [1 function { Peel_SDirt(x, y, z) }
+          pigment_map {
+            // pores: air voids a millimetre or two, dark
+            [0 bozo scale 0.0012 pigment_map { [0.72 Peel_Stone_Stained] [0.76 rgb <0.05, 0.048, 0.045>] }]
+            [1 granite scale 0.003 color_map { [0 rgb <0.05, 0.045, 0.035>] [1 rgb <0.09, 0.08, 0.065>] }]
+          }]
+      } }
+    normal { granite 0.08 scale 0.003 }
+    finish { ambient 0.04 diffuse 0.8 }
+  }
+#end
 #version Peel_Daylight_Temp;
 #end

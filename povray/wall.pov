@@ -38,8 +38,10 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #end
 
 object { wall_Object(Peel_Index(wall_Names, "wall"), Peel_Paint, Peel_Base, Peel_Underside) }
-// an outside wall: the rest of it rendered and painted long ago (behind
-// the painted panel), a plinth at its foot, the ground in front
-box { <-3, -0.12, 0.0005>, <5, 4, 0.3> texture { Peel_Render_Wall } }
-box { <-3, -0.12, -0.02>, <5, 0.0, 0.05> texture { Peel_Render_Wall } }
+// an outside wall: more of the same wall round the simulated panel (the
+// same paint over it, sound: the panel is where it failed; a grey border
+// of another texture read as a picture's mat), a concrete plinth at its
+// foot, proud of it, the ground in front
+box { <-3, 0, 0.0005>, <5, 4, 0.3> texture { Peel_Paint } }
+box { <-3, -0.12, -0.025>, <5, 0.0, 0.05> Peel_Stone(<-3, -0.12, -0.025>, <5, 0.0, 0.05>, 0.0005) }
 object { Peel_Ground(<-20, -20>, <20, 20>) translate -y * 0.12 }

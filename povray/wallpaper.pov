@@ -33,7 +33,29 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #declare Wallpaper_T[1] = Peel_Wallpaper_Paint;
 #declare Wallpaper_T[2] = Peel_Base;
 object { wallpaper_Layered(Peel_Index(wallpaper_Names, "wall"), Wallpaper_T, Peel_Underside) }
-// the rest of the room: skirting board and floor
-box { <-3, -0.12, 0.0005>, <5, 4, 0.3> texture { Peel_Render_Wall } }
-box { <-3, -0.12, -0.02>, <5, 0.0, 0.05> texture { Peel_Render_Wall } }
-object { Peel_Ground(<-20, -20>, <20, 20>) translate -y * 0.12 }
+// the rest of the room: more of the same wall round the simulated panel
+// (its top coat over it, sound: a grey border of another texture read as
+// a picture's mat), a painted skirting board along its foot with a
+// rounded top, a floor of boards
+box { <-3, 0, 0.0005>, <5, 4, 0.3> texture { Peel_Paint } }
+#declare Wallpaper_Skirting = texture {
+  pigment { average pigment_map {
+    [3 bozo scale <0.3, 0.05, 0.05> color_map { [0 rgb <0.42, 0.40, 0.36>] [1 rgb <0.5, 0.48, 0.44>] }]
+    // dust on its top, scuffs low on its face
+    [1 gradient y scale 0.12 translate -y * 0.12 color_map { [0 rgb <0.2, 0.18, 0.15>] [0.3 rgb <0.46, 0.44, 0.4>] [0.9 rgb <0.46, 0.44, 0.4>] [1 rgb <0.3, 0.28, 0.24>] }]
+  } }
+  normal { bumps 0.05 scale <0.02, 0.003, 0.003> }
+  finish { ambient 0.04 diffuse 0.8 specular 0.08 roughness 0.05 }
+}
+union {
+  box { <-3, -0.12, -0.018>, <5, -0.006, 0.05> }
+  cylinder { <-3, -0.006, -0.012>, <5, -0.006, -0.012>, 0.006 }
+  box { <-3, -0.012, -0.012>, <5, 0.0, 0.05> }
+  texture { Wallpaper_Skirting }
+}
+box { <-3, -0.22, -3>, <5, -0.12, 0.05>
+  texture { pigment { gradient x scale 0.14 pigment_map {
+    [0 wood turbulence 0.1 scale <0.02, 0.02, 1> rotate x * 90 color_map { [0 rgb <0.13, 0.08, 0.045>] [1 rgb <0.2, 0.13, 0.075>] }]
+    [0.97 wood turbulence 0.1 scale <0.02, 0.02, 1> rotate x * 90 color_map { [0 rgb <0.13, 0.08, 0.045>] [1 rgb <0.2, 0.13, 0.075>] }]
+    [0.97 rgb 0.02] [1 rgb 0.02] } }
+  finish { ambient 0.04 diffuse 0.8 } } }
