@@ -156,42 +156,56 @@ global_settings {
 #declare Peel_Brick_H = 0.075;
 #declare Peel_Brick_Joint_W = 0.009;
 #declare Peel_Brick_Cells = function { pattern { cells } }
-// the courses' wander: y as the bed joints see it
+// The functions pass what they computed on as arguments (a function has
+// no local variables, and each call of one evaluates it again: written
+// as one expression, the joints cost the far door four times the bricks'
+// old pattern).
+// the courses' wander: y as the bed joints see it; the course's number
 #declare Peel_Brick_Y = function(x, y) { y + 0.005 * (f_noise3d(x * 1.3, y * 0.2, 0.37) - 0.5) }
-// the course's number
-#declare Peel_Brick_C = function(x, y) { floor(Peel_Brick_Y(x, y) / Peel_Brick_H) }
-// along a course, in bricks: every other course shifted by half a brick
-#declare Peel_Brick_U = function(x, y) {
-  x / Peel_Brick_L + 0.5 * (Peel_Brick_C(x, y) - 2 * floor(Peel_Brick_C(x, y) / 2)) }
+#declare Peel_Brick_C = function(wy) { floor(wy / Peel_Brick_H) }
+// along course c, in bricks: every other course shifted by half a brick
+#declare Peel_Brick_U = function(x, c) { x / Peel_Brick_L + 0.5 * (c - 2 * floor(c / 2)) }
 // head joint k of course c, in bricks: up to 0.07 of a brick off k
 #declare Peel_Brick_Head = function(k, c) { k + 0.14 * (Peel_Brick_Cells(k + 0.5, c + 0.5, 7.5) - 0.5) }
-// the brick a point is on: its course and its number along it (a head
-// joint is at most 0.07 off, so the joint before u is k's or k - 1's)
-#declare Peel_Brick_K = function(u, c) { floor(u) - (u < Peel_Brick_Head(floor(u), c)) }
-// a number 0 .. 1 a brick, the same all over it; a second, its own
-#declare Peel_Brick_Id = function(x, y, z) {
-  Peel_Brick_Cells(Peel_Brick_K(Peel_Brick_U(x, y), Peel_Brick_C(x, y)) + 0.5, Peel_Brick_C(x, y) + 0.5, 0.5) }
-#declare Peel_Brick_Id2 = function(x, y, z) {
-  Peel_Brick_Cells(Peel_Brick_K(Peel_Brick_U(x, y), Peel_Brick_C(x, y)) + 0.5, Peel_Brick_C(x, y) + 0.5, 3.5) }
-// metres past the nearest joint's edge (below 0: in the joint): the bed
-// joint under each brick its own thickness (4 to 12 mm), the head joints
-// 9 mm at their own places
+// the brick at u of course c, its number along the course (a head joint
+// is at most 0.07 off, so the joint before u is floor(u)'s or the one
+// before, given as h, floor(u)'s place)
+#declare Peel_Brick_Kh = function(u, h) { floor(u) - (u < h) }
+// a number 0 .. 1 a brick, the same all over it (Id); a second, its own
+// (Id2: its bed joint, its wear, spalled or not)
+#declare Peel_Brick_Id_Uc = function(u, c, s) { Peel_Brick_Cells(Peel_Brick_Kh(u, Peel_Brick_Head(floor(u), c)) + 0.5, c + 0.5, s) }
+#declare Peel_Brick_Id_C = function(x, c, s) { Peel_Brick_Id_Uc(Peel_Brick_U(x, c), c, s) }
+#declare Peel_Brick_Id = function(x, y, z) { Peel_Brick_Id_C(x, Peel_Brick_C(Peel_Brick_Y(x, y)), 0.5) }
+#declare Peel_Brick_Id2 = function(x, y, z) { Peel_Brick_Id_C(x, Peel_Brick_C(Peel_Brick_Y(x, y)), 3.5) }
+// metres past the nearest joint's edge (below 0: in the joint), from
+// wy, its course c, u along it, the head joints' places h0 and h1 either
+// side and the brick's id2: the bed joint under each brick its own
+// thickness (4 to 12 mm), the head joints 9 mm at their own places
+#declare Peel_Brick_Past_Of = function(wy, c, u, h0, h1, id2) {
+  min(min(wy - c * Peel_Brick_H - Peel_Brick_Joint_W * (0.45 + 0.9 * id2), (c + 1) * Peel_Brick_H - wy),
+      min(abs(u - h0), abs(u - h1)) * Peel_Brick_L - Peel_Brick_Joint_W / 2) }
+#declare Peel_Brick_Past_H = function(wy, c, u, h0) {
+  Peel_Brick_Past_Of(wy, c, u, h0, Peel_Brick_Head(floor(u) + 1, c),
+    Peel_Brick_Cells(Peel_Brick_Kh(u, h0) + 0.5, c + 0.5, 3.5)) }
+#declare Peel_Brick_Past_C = function(x, wy, c) {
+  Peel_Brick_Past_H(wy, c, Peel_Brick_U(x, c), Peel_Brick_Head(floor(Peel_Brick_U(x, c)), c)) }
 #declare Peel_Brick_Past = function(x, y, z) {
-  min(min(Peel_Brick_Y(x, y) - Peel_Brick_C(x, y) * Peel_Brick_H - Peel_Brick_Joint_W * (0.45 + 0.9 * Peel_Brick_Id2(x, y, z)),
-          (Peel_Brick_C(x, y) + 1) * Peel_Brick_H - Peel_Brick_Y(x, y)),
-      min(abs(Peel_Brick_U(x, y) - Peel_Brick_Head(floor(Peel_Brick_U(x, y)), Peel_Brick_C(x, y))),
-          abs(Peel_Brick_U(x, y) - Peel_Brick_Head(floor(Peel_Brick_U(x, y)) + 1, Peel_Brick_C(x, y)))) * Peel_Brick_L
-        - Peel_Brick_Joint_W / 2) }
+  Peel_Brick_Past_C(x, Peel_Brick_Y(x, y), Peel_Brick_C(Peel_Brick_Y(x, y))) }
 // how deep a brick's arris is worn (metres in from the joint's edge): a
-// millimetre or two, chipped in bites up to 8 mm here and there (the
-// softer bricks more)
-#declare Peel_Brick_Wear = function(x, y, z) {
-  0.0015 + 0.003 * (f_noise3d(x * 60, y * 60, z * 60) - 0.5)
-  + 0.025 * (0.4 + Peel_Brick_Id2(x, y, z)) * max(0, f_noise3d(x * 25, y * 25, z * 25 + 3) - 0.62) }
+// millimetre (more, finer than a far pixel, cost anti-aliasing samples
+// along every joint), chipped in bites up to 8 mm here and there (the
+// softer bricks more: id2 the brick's)
+#declare Peel_Brick_Wear = function(x, y, z, id2) {
+  0.0008 + 0.0015 * (f_noise3d(x * 60, y * 60, z * 60) - 0.5)
+  + 0.025 * (0.4 + id2) * max(0, f_noise3d(x * 25, y * 25, z * 25 + 3) - 0.62) }
 // 0 in the joint, 0.5 on the worn and broken arris, 1 on the brick's face
-#declare Peel_Brick_Face = function(x, y, z) {
-  0.5 * min(1, max(0, Peel_Brick_Past(x, y, z) / 0.0008))
-  + 0.5 * min(1, max(0, (Peel_Brick_Past(x, y, z) - Peel_Brick_Wear(x, y, z)) / 0.0012)) }
+// (past p, wear w); the bites only near a joint (the noise's two calls
+// spared on a brick's face)
+#declare Peel_Brick_Face_Of = function(p, w) {
+  0.5 * min(1, max(0, p / 0.0008)) + 0.5 * min(1, max(0, (p - w) / 0.0012)) }
+#declare Peel_Brick_Face_P = function(x, y, z, p) {
+  select(p - 0.018, Peel_Brick_Face_Of(p, Peel_Brick_Wear(x, y, z, Peel_Brick_Id2(x, y, z))), 1) }
+#declare Peel_Brick_Face = function(x, y, z) { Peel_Brick_Face_P(x, y, z, Peel_Brick_Past(x, y, z)) }
 #declare Peel_Brick_Face_Colour = pigment {
   function { Peel_Brick_Id(x, y, z) }
   pigment_map {
@@ -207,16 +221,17 @@ global_settings {
 #declare Peel_Brick_Face_Pigment = pigment {
   function { (Peel_Brick_Id2(x, y, z) > 0.89) * min(1, max(0, (f_noise3d(x * 14, y * 14, z * 14) - 0.45) * 8)) }
   pigment_map {
-    [0 average pigment_map { [5 Peel_Brick_Face_Colour]
-      [1 granite scale 0.0012 color_map { [0 rgb <0.14, 0.085, 0.06>] [0.75 rgb <0.14, 0.085, 0.06>] [1 rgb <0.04, 0.025, 0.02>] }]
+    [0 average pigment_map { [4 Peel_Brick_Face_Colour]
       [1 bozo scale 0.03 color_map { [0 rgb <0.07, 0.04, 0.03>] [0.5 rgb <0.14, 0.08, 0.06>] [1 rgb <0.19, 0.11, 0.075>] }] }]
-    [1 granite scale 0.002 color_map { [0 rgb <0.17, 0.09, 0.06>] [1 rgb <0.24, 0.14, 0.09>] }]
+    [1 granite scale 0.002 color_map { [0 rgb <0.19, 0.105, 0.07>] [1 rgb <0.22, 0.125, 0.082>] }]
   }
 }
 // lime mortar gone grey with dirt, close to the bricks' own lightness,
-// recessed: in shade along the arrises, crumbled out in holes
+// recessed: a little in shade along the arrises (darker, a line finer
+// than a far pixel, had anti-aliasing sample every joint), crumbled out
+// in holes
 #declare Peel_Mortar_Sound = pigment { average pigment_map {
-  [3 granite scale 0.0012 color_map { [0 rgb <0.10, 0.085, 0.07>] [0.6 rgb <0.135, 0.115, 0.095>] [1 rgb <0.16, 0.14, 0.12>] }]
+  [3 granite scale 0.002 color_map { [0 rgb <0.12, 0.10, 0.085>] [1 rgb <0.14, 0.12, 0.10>] }]
   [1 bozo scale 0.05 color_map { [0 rgb <0.08, 0.07, 0.06>] [1 rgb <0.17, 0.155, 0.135>] }] } }
 // where salts bloom, 0 .. 1: patches a few bricks wide, more low down,
 // feathered at their edges
@@ -226,46 +241,50 @@ global_settings {
 #declare Peel_Mortar_Salted = pigment {
   function { Peel_Brick_Salt(x, y, z) }
   pigment_map { [0 Peel_Mortar_Sound]
-    [1 granite scale 0.0012 color_map { [0 rgb <0.2, 0.19, 0.17>] [1 rgb <0.34, 0.33, 0.3>] }] } }
+    [1 bozo scale 0.01 color_map { [0 rgb <0.17, 0.16, 0.145>] [1 rgb <0.2, 0.19, 0.17>] }] } }
 #declare Peel_Mortar_Pigment = pigment {
   function { min(1, max(0, -Peel_Brick_Past(x, y, z) / 0.0015))
-    * (0.25 + 0.75 * (f_noise3d(x * 110, y * 110, z * 110) < 0.7)) }
+    * (1 - 0.6 * min(1, max(0, (f_noise3d(x * 110, y * 110, z * 110) - 0.68) * 10))) }
   pigment_map {
-    [0 rgb <0.05, 0.042, 0.035>]
-    [0.3 rgb <0.075, 0.065, 0.055>]
+    [0 rgb <0.1, 0.085, 0.07>]
     [1 Peel_Mortar_Salted]
   }
 }
 // a worn or broken arris: the clay inside, coarser and a shade darker
 // (it faces a little away)
-#declare Peel_Brick_Broken = pigment { granite scale 0.0015
-  color_map { [0 rgb <0.09, 0.05, 0.035>] [0.5 rgb <0.13, 0.075, 0.05>] [1 rgb <0.17, 0.10, 0.07>] } }
+#declare Peel_Brick_Broken = pigment { bozo scale 0.01
+  color_map { [0 rgb <0.11, 0.063, 0.045>] [1 rgb <0.15, 0.088, 0.062>] } }
 #declare Peel_Brickwork = pigment {
   function { Peel_Brick_Face(x, y, z) }
   pigment_map { [0 Peel_Mortar_Pigment] [0.5 Peel_Brick_Broken] [1 Peel_Brick_Face_Pigment] } }
+// the wall's dirt: streaks run down it a few centimetres wide (0 .. 1)
+#declare Peel_Brick_Streak = function { pattern { bozo turbulence <0.3, 0.05, 0.3> scale <0.06, 1.5, 0.06> } }
+// All in one pigment (a layered texture would light the wall once a
+// layer: a shadow ray to each of the sun's samples a layer): soot and
+// algae low down, salts' haze, the streaks, each a blend with its colour
 #declare Peel_Brick_Wall = texture {
   pigment {
-    // soot and algae: darker low down and in patches
-    // (no turbulence here: an outer pattern's warp moves the joints too)
-    function { min(1, max(0, y / 0.5 + 0.4 * (f_noise3d(x * 3, y * 3, z * 3) - 0.5))) }
+    function { 0.4 * max(0, Peel_Brick_Streak(x, y, z) - 0.6) / 0.4 }
     pigment_map {
-      [0 average pigment_map { [2 Peel_Brickwork] [1 rgb <0.05, 0.06, 0.04>] }]
-      [0.6 Peel_Brickwork]
+      [0 function { 0.14 * Peel_Brick_Salt(x, y, z) }
+        pigment_map {
+          [0
+            // soot and algae: darker low down and in patches
+            // (no turbulence here: an outer pattern's warp moves the joints too)
+            function { min(1, max(0, y / 0.5 + 0.4 * (f_noise3d(x * 3, y * 3, z * 3) - 0.5))) }
+            pigment_map {
+              [0 average pigment_map { [2 Peel_Brickwork] [1 rgb <0.05, 0.06, 0.04>] }]
+              [0.6 Peel_Brickwork]
+            }]
+          [1 rgb <0.42, 0.41, 0.38>]
+        }]
+      [1 rgb <0.03, 0.025, 0.02>]
     }
   }
   // the bricks' face rough
   normal { granite 0.05 scale 0.003 }
   finish { ambient 0.04 diffuse 0.85 }
 }
-  // salts bloomed white in patches where the damp comes through (more
-  // low down), a haze over the bricks, thicker on the mortar (above);
-  // dirt run down in streaks
-  texture { pigment { function { Peel_Brick_Salt(x, y, z) }
-    color_map { [0 rgbt <0.42, 0.41, 0.38, 1>] [1 rgbt <0.42, 0.41, 0.38, 0.86>] } }
-    finish { ambient 0.04 diffuse 0.85 } }
-  texture { pigment { bozo turbulence <0.3, 0.05, 0.3> scale <0.06, 1.5, 0.06>
-    color_map { [0 rgbt <0.03, 0.025, 0.02, 1>] [0.6 rgbt <0.03, 0.025, 0.02, 1>] [1 rgbt <0.03, 0.025, 0.02, 0.6>] } }
-    finish { ambient 0.04 diffuse 0.85 } }
 // a stone or concrete step, a sill: worn smooth on top, fine aggregate
 #declare Peel_Step_Pigment = pigment { average pigment_map {
     [3 granite scale 0.004 color_map { [0 rgb <0.21, 0.20, 0.185>] [1 rgb <0.26, 0.25, 0.23>] }]
@@ -277,13 +296,15 @@ global_settings {
   finish { ambient 0.04 diffuse 0.8 }
 }
 // Peel_Stone(A, B, Back): the texture of a box A .. B of old concrete or
-// stone (a step, a sill, a lintel) that knows its own edges: pores of a
-// millimetre or two, weathered darker in patches; its arrises (where two
-// of its faces meet) worn and chipped in bites up to 2 cm, the broken
-// aggregate paler and coarser; dirt low on its upright faces (splashed
-// up, run down to their foot) and on its top towards z = Back and beyond
-// (the face of the wall or door it stands against, where dirt and leaves
-// gather). A pattern, not geometry: no cut in the box's outline.
+// stone (a step, a sill, a lintel) that knows its own edges: weathered
+// darker in patches; its arrises (where two of its faces meet) worn and
+// chipped in bites up to 2 cm, the broken aggregate paler; dirt low on
+// its upright faces (splashed up, run down to their foot) and on its top
+// towards z = Back and beyond (the face of the wall or door it stands
+// against, where dirt and leaves gather). A pattern, not geometry: no
+// cut in the box's outline. Nothing finer than a far view's pixel with
+// any contrast (pores of a millimetre, the dirt's grain: anti-aliasing
+// sampled every pixel of the door's step four times over).
 // weathered: water stains and lichen darker in patches a hand wide
 #declare Peel_Stone_Stained = pigment { bozo turbulence 0.7 octaves 4 scale <0.15, 0.08, 0.15>
   pigment_map { [0.45 Peel_Step_Pigment]
@@ -301,26 +322,29 @@ global_settings {
   #local Peel_SE = function(x, y, z) {
     Peel_SDx(x) + Peel_SDy(y) + Peel_SDz(z) - min(Peel_SDx(x), min(Peel_SDy(y), Peel_SDz(z)))
     - max(Peel_SDx(x), max(Peel_SDy(y), Peel_SDz(z))) }
-  // 0 in a chip's bite, 1 past the worn arris: bites where a slow noise
-  // is high, a worn band of 4 mm elsewhere
-  #local Peel_SChip = function(x, y, z) {
-    min(1, max(0, (Peel_SE(x, y, z) - 0.002 - 0.05 * max(0, f_noise3d(x * 9, y * 9, z * 9) - 0.58)
-      - 0.002 * f_noise3d(x * 80, y * 80, z * 80)) / 0.0015)) }
-  // dirt: low on the upright faces, on the top towards Back
+  // 0 in a chip's bite, 1 elsewhere: bites up to 2 cm deep where a slow
+  // noise is high (d), their edge soft over 4 mm, none where it is low
+  // (a worn band all along the arrises, finer than a far pixel, had
+  // anti-aliasing sample every pixel of them)
+  #local Peel_SBite = function(x, y, z) { 0.05 * max(0, f_noise3d(x * 9, y * 9, z * 9) - 0.58) }
+  #local Peel_SChip_D = function(e, d) { min(1, max(0, (e - d) / 0.004 + 1 - min(1, d / 0.002))) }
+  #local Peel_SChip = function(x, y, z) { Peel_SChip_D(Peel_SE(x, y, z), Peel_SBite(x, y, z)) }
+  // dirt: low on the upright faces, on the top towards Back, in slow
+  // patches (a ramp seen end on, the top's, is a few pixels deep: it is
+  // gentle, or anti-aliasing samples it all)
   #local Peel_SDirt = function(x, y, z) {
-    min(1, max(0, 1 - (y - Peel_SAy) / 0.05) * (Peel_SBy - y > 0.001)
-      + pow(max(0, 1 - (Peel_SBack - z) / 0.15), 2) * (Peel_SBy - y <= 0.001))
-    * (0.6 + 0.4 * f_noise3d(x * 20, y * 20, z * 20)) }
+    min(1, max(0, 1 - (y - Peel_SAy) / 0.08) * (Peel_SBy - y > 0.001)
+      + max(0, 1 - (Peel_SBack - z) / 0.2) * (Peel_SBy - y <= 0.001))
+    * (0.5 + 0.5 * f_noise3d(x * 5, y * 5, z * 5)) }
   texture {
     pigment { function { Peel_SChip(x, y, z) }
       pigment_map {
         // the broken aggregate: paler, coarser, stones in it
-        [0 granite scale 0.0035 color_map { [0 rgb <0.17, 0.16, 0.145>] [0.5 rgb <0.29, 0.28, 0.26>] [1 rgb <0.33, 0.32, 0.3>] }]
+        [0 granite scale 0.006 color_map { [0 rgb <0.24, 0.23, 0.21>] [1 rgb <0.29, 0.28, 0.26>] }]
         [1 function { Peel_SDirt(x, y, z) }
           pigment_map {
-            // pores: air voids a millimetre or two, dark
-            [0 bozo scale 0.0012 pigment_map { [0.72 Peel_Stone_Stained] [0.76 rgb <0.05, 0.048, 0.045>] }]
-            [1 granite scale 0.003 color_map { [0 rgb <0.05, 0.045, 0.035>] [1 rgb <0.09, 0.08, 0.065>] }]
+            [0 Peel_Stone_Stained]
+            [1 rgb <0.1, 0.092, 0.075>]
           }]
       } }
     normal { granite 0.08 scale 0.003 }

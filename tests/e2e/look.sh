@@ -310,6 +310,80 @@ POV
   f3=$(ls "$d"/f3*.png | head -1)
   same_pixels "$d/a03.png" "$f3"
 }
+# daylight.inc's brickwork laid by hand: the head joints of two courses
+# of the same bond (0 and 2) do not fall in the same places (a perfect
+# grid repeats them every other course), and the bricks' lengths differ;
+# the joints read as mortar (grey) between red bricks
+look_bricks_not_a_grid() {
+  require povray
+  require oiiotool
+  d=$T/bricks
+  mkdir -p "$d"
+  cat >"$d/b.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Radiosity = 0;
+#include "daylight.inc"
+// 4 m of wall, three courses from y = 0, a pixel 2 mm
+camera { orthographic location <2, 0.1125, -2> right x * 4 up y * 0.225 direction z look_at <2, 0.1125, 0> }
+box { <-1, -1, 0>, <5, 1, 1> texture { Peel_Brick_Wall finish { ambient 1 diffuse 0 } } }
+POV
+  (cd "$d" && povray -D +Ib.pov +Ob.png +W2000 +H112 -A +L"$top/povray") >"$d/b.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/b.log"
+  # along the middle of course c (row of pixels r): 1 where mortar (red
+  # hardly above green), else 0
+  joints() { oiiotool "$d/b.png" --cut "2000x1+0+$1" --chsum:weight=1,-1,0 -o "$d/r$1.exr" && oiiotool --dumpdata "$d/r$1.exr" |
+    sed -n 's/.*Pixel (\([0-9]*\), [0-9]*): \([-0-9.e]*\).*/\1 \2/p' | awk '{ print ($2 < 0.025) }'; }
+  # rows from the top: course 2 at y 0.15 .. 0.225, course 0 at 0 .. 0.075
+  joints 19 >"$d/c2"
+  joints 93 >"$d/c0"
+  # the head joints' middles along each row, and the bricks between them
+  mids() { awk '{ if ($1 && !w) s = NR; if (!$1 && w && NR - s < 12) print (s + NR - 1) / 2; w = $1 }' "$1"; }
+  mids "$d/c0" >"$d/m0"
+  mids "$d/c2" >"$d/m2"
+  n0=$(wc -l <"$d/m0")
+  # for each joint of course 0, the nearest of course 2's (in pixels of 2 mm)
+  near=$(awk 'NR == FNR { m[n++] = $1; next } { b = 1e9; for (i = 0; i < n; i++) { e = $1 - m[i]; if (e < 0) e = -e; if (e < b) b = e }
+    if (b >= 2) off++; k++ } END { printf "%.3f\n", off / k }' "$d/m2" "$d/m0")
+  lens=$(awk 'NR > 1 { l = $1 - p; s += l; ss += l * l; k++ } { p = $1 } END { printf "%.1f %.1f\n", s / k, sqrt(ss / k - (s / k) ^ 2) }' "$d/m0")
+  say "$n0 head joints along course 0; $near of them 4 mm or more off course 2's; bricks $lens pixels (mean, deviation)"
+  num "$n0" ">" 12
+  num "$n0" "<" 22
+  num "$near" ">" 0.5
+  num "$(echo "$lens" | cut -d' ' -f2)" ">" 2
+}
+# daylight.inc's Peel_Stone knows its box's edges: seen from above, its
+# top darker towards z = Back (dirt against the wall), and paler bites
+# broken out of its arrises here and there, not all along them
+look_stone_edges() {
+  require povray
+  require oiiotool
+  d=$T/stone
+  mkdir -p "$d"
+  cat >"$d/s.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Radiosity = 0;
+#include "daylight.inc"
+// a step 2 m x 0.4 m from above, its back (z = 0.2) at the picture's top
+camera { orthographic location <1, 2, 0> sky z right x * 2 up z * 0.4 look_at <1, 0, 0> }
+box { <0, -0.1, -0.2>, <2, 0, 0.2> Peel_Stone(<0, -0.1, -0.2>, <2, 0, 0.2>, 0.2) finish { ambient 1 diffuse 0 } }
+POV
+  (cd "$d" && povray -D +Is.pov +Os.png +W500 +H100 -A +L"$top/povray") >"$d/s.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/s.log"
+  avg() { oiiotool "$d/s.png" --cut "$1" --chsum --printstats | sed -n 's/.*Avg: *\([-0-9.e]*\).*/\1/p'; }
+  back=$(avg 500x10+0+1) front=$(avg 500x10+0+60)
+  # the front arris' row against a row 2 cm in: pixels much paler (bites)
+  oiiotool "$d/s.png" --cut 500x1+0+98 --chsum -o "$d/edge.exr"
+  oiiotool "$d/s.png" --cut 500x1+0+93 --chsum -o "$d/in.exr"
+  bites=$(oiiotool --dumpdata "$d/edge.exr" | sed -n 's/.*): *\([-0-9.e]*\).*/\1/p' >"$d/e.txt"
+    oiiotool --dumpdata "$d/in.exr" | sed -n 's/.*): *\([-0-9.e]*\).*/\1/p' >"$d/i.txt"
+    paste "$d/e.txt" "$d/i.txt" | awk '{ if ($1 > $2 * 1.08) b++; n++ } END { printf "%.3f\n", b / n }')
+  say "the top by its back $back, 12 cm in front $front; $bites of the front arris pale (broken)"
+  num "$back" "<" "$(echo "$front * 0.85" | bc -l)"
+  num "$bites" ">" 0.05
+  num "$bites" "<" 0.6
+}
 # Peel_Thickness: the paint a layer over the base, from the cover map: a
 # light grazing from the left (-x) leaves a shadow in the opening along its
 # left lip; the opening's middle and the paint's top are lit as without it
@@ -711,6 +785,8 @@ check "daylight: a draft (render.sh -q draft) leaves daylight.inc's radiosity ou
 check "a draft (render.sh -q draft) parses NAME_draft.inc where there is one, NAME.inc where not; its curls show; 8 bits, no date in the file" look_draft_file
 check "a curl's flat-lying paint: the lips' dirt at its lip, clean where it lay deep in its opening (no halo the sheet's width)" look_curl_paint_clean_over_its_opening
 check "crazed.inc: dark hairlines over the paint, most of it as it was, the cells long along the grain" look_crazed_hairlines
+check "daylight.inc's bricks laid by hand: head joints off a grid from course to course, the bricks' lengths varied" look_bricks_not_a_grid
+check "daylight.inc's Peel_Stone: its top dirtier towards the wall it stands against, bites broken out of its arrises here and there" look_stone_edges
 check "crazed.inc: the crazing comes with the render's age (Peel_Age: none at 0, faint at 0.3, whole at 1; an animation's frame k of N at k / N)" look_crazed_with_age
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
