@@ -226,29 +226,24 @@ global_settings {
     [1 granite scale 0.002 color_map { [0 rgb <0.19, 0.105, 0.07>] [1 rgb <0.22, 0.125, 0.082>] }]
   }
 }
-// lime mortar gone grey with dirt, close to the bricks' own lightness,
-// recessed: a little in shade along the arrises (darker, a line finer
-// than a far pixel, had anti-aliasing sample every joint), crumbled out
-// in holes
+// lime mortar gone grey with dirt, close to the bricks' own lightness
+// (a dark line of shade along the arrises, finer than a far pixel, had
+// anti-aliasing sample every joint), crumbled out in holes
 #declare Peel_Mortar_Sound = pigment { average pigment_map {
   [3 granite scale 0.002 color_map { [0 rgb <0.12, 0.10, 0.085>] [1 rgb <0.14, 0.12, 0.10>] }]
   [1 bozo scale 0.05 color_map { [0 rgb <0.08, 0.07, 0.06>] [1 rgb <0.17, 0.155, 0.135>] }] } }
-// where salts bloom, 0 .. 1: patches a few bricks wide, more low down,
-// feathered at their edges
+// where salts bloom, 0 .. 1: patches a few bricks wide, more low down
 #declare Peel_Brick_Salt = function(x, y, z) {
-  min(1, max(0, (f_noise3d(x * 4, y * 6, z * 4) - 0.66 + 0.1 * max(0, 1 - y / 1.2)) * 6))
-  * (0.7 + 0.3 * f_noise3d(x * 40, y * 40, z * 40)) }
+  min(1, max(0, (f_noise3d(x * 4, y * 6, z * 4) - 0.66 + 0.1 * max(0, 1 - y / 1.2)) * 6)) }
 #declare Peel_Mortar_Salted = pigment {
   function { Peel_Brick_Salt(x, y, z) }
   pigment_map { [0 Peel_Mortar_Sound]
     [1 bozo scale 0.01 color_map { [0 rgb <0.17, 0.16, 0.145>] [1 rgb <0.2, 0.19, 0.17>] }] } }
 #declare Peel_Mortar_Pigment = pigment {
-  function { min(1, max(0, -Peel_Brick_Past(x, y, z) / 0.0015))
-    * (1 - 0.6 * min(1, max(0, (f_noise3d(x * 110, y * 110, z * 110) - 0.68) * 10))) }
-  pigment_map {
-    [0 rgb <0.1, 0.085, 0.07>]
-    [1 Peel_Mortar_Salted]
-  }
+  // crumbled out in holes (a shade along the arrises, from the joints'
+  // function again, cost the bricks a tenth of their time)
+  function { f_noise3d(x * 110, y * 110, z * 110) }
+  pigment_map { [0.68 Peel_Mortar_Salted] [0.78 rgb <0.1, 0.085, 0.07>] }
 }
 // a worn or broken arris: the clay inside, coarser and a shade darker
 // (it faces a little away)
