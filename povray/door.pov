@@ -72,6 +72,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // an ovolo round each panel, from the frame's face down onto it, in the
 // frame's crazed paint (panels.inc), its brush marks along the moulding
 #include "panels.inc"
+#include "crazed.inc"
 #declare Door_Moulding_Paint = texture { Peel_Paint rotate z * 90 }
 // (from afar the moulding is three pixels wide: its crazing, a pixel's
 // contrast the anti-aliasing samples, only up close)
