@@ -31,3 +31,18 @@ check "--version names the version" cli_version
 check "no scene is bad usage (exit 2)" cli_no_scene
 check "an unknown option is bad usage (exit 2)" cli_unknown_option
 check "--print-scene output reads back and prints the same" cli_print_scene_reads_back
+# every key of the schema table (src/scene/schema.c) is named in the
+# README's "At a glance" and in docs/reference.md: a new key that the docs
+# forget fails here
+cli_docs_name_every_key() {
+  keys=$(sed -n 's/^    [A-Z](\("[a-z_.]*"\).*/\1/p' "$top/src/scene/schema.c" | tr -d '"')
+  n=0
+  for k in $keys; do
+    n=$((n + 1))
+    grep -qF "\`$k\`" "$top/README.md" || fail "README.md does not name \`$k\`"
+    grep -qF "$k" "$top/docs/reference.md" || fail "docs/reference.md does not name $k"
+  done
+  say "$n keys, each named in README.md and docs/reference.md"
+  num "$n" ">=" 60
+}
+check "README.md and docs/reference.md name every scene key of the schema table" cli_docs_name_every_key
