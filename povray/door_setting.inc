@@ -36,12 +36,17 @@ union {
   box { <0, 0, Door_Recess + 0.002>, <2.4, 2.1, Door_Depth> }
   texture { Peel_Crazed(Peel_Paint, 1) }
 }
+// the rails' paint brushed along them, as their grain runs (the panels'
+// and stiles' brush marks run up; rails that kept them read as a board
+// laid across); crazed along y too (Door_Rails_Along 1), brushed up
+#if (Door_Rails_Along) #local Door_Rail_Paint = texture { Peel_Paint };
+#else #local Door_Rail_Paint = texture { Peel_Paint rotate z * 90 }; #end
 union {
   // the rails, between the stiles
   box { <0.10, 0.00, 0>, <2.30, 0.10 + Door_L, Door_Depth> }
   box { <0.10, 1.00 - Door_L, 0>, <2.30, 1.10 + Door_L, Door_Depth> }
   box { <0.10, 2.00 - Door_L, 0>, <2.30, 2.10, Door_Depth> }
-  texture { Peel_Crazed(Peel_Paint, Door_Rails_Along) }
+  texture { Peel_Crazed(Door_Rail_Paint, Door_Rails_Along) }
 }
 // the wall: four boxes round the opening (each bounded on its own) and the
 // lintel over it; the bricks' courses from the ground

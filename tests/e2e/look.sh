@@ -938,3 +938,34 @@ look_crack_core() {
   num "$lip" "<" "$(echo "$paint" | awk '{ print $1 * 0.9 }')"
 }
 check "Peel_Core: a crack two mask pixels across reads darkest in its middle, its lips only dirty (half their grey at most)" look_crack_core
+# door_setting.inc: the rails' paint is brushed along them (the stiles' and
+# the panels' brush marks run up): a paint of stripes across x, seen square
+# on at the middle rail (y 1.0 ... 1.1) between stiles, is the same along a
+# row of the rail and striped down a column of it; the recess above it
+# (the stiles' union) keeps the stripes across x
+look_rails_brushed_along() {
+  require povray
+  require oiiotool
+  d=$T/rails
+  mkdir -p "$d"
+  cat >"$d/r.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+#include "daylight.inc"
+#declare Peel_Paint = texture { pigment { gradient x color_map { [0.5 rgb 0] [0.5 rgb 1] } scale 0.02 } finish { ambient 0 emission 1 diffuse 0 } }
+#declare Peel_Age = 0;
+#declare Door_Recess = 0.012;
+#include "door_setting.inc"
+camera { orthographic location <1.2, 1.05, -1> look_at <1.2, 1.05, 0> right x * 0.2 up y * 0.2 }
+POV
+  (cd "$d" && povray -D +Ir.pov +Or.png +W100 +H100 -A +L"$top/povray") >"$d/r.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/r.log"
+  sd() { oiiotool "$d/r.png" --cut "$1" --chsum --printstats | sed -n 's/.*StdDev: *\([0-9.]*\).*/\1/p'; }
+  row=$(sd 100x1+0+50) col=$(sd 1x20+50+40) above=$(sd 100x1+0+10)
+  say "the rail: along a row $row, down a column $col; the recess above, along a row $above"
+  num "$row" "<" 0.1
+  num "$col" ">" 1
+  num "$above" ">" 1
+}
+check "door_setting.inc: the rails' paint is brushed along them, the stiles' and recesses' up" look_rails_brushed_along
