@@ -57,6 +57,14 @@ static inline PeelVec2 peel_v2_norm(PeelVec2 a) {
     return l > 0 ? peel_v2_scale(a, 1.0 / l) : peel_v2(0, 0);
 }
 static inline int peel_is_valid(double v) { return isfinite(v); }
+/* t limited to 0 .. 1 */
+static inline double peel_clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
+/* 0 below 0, 1 above 1, the smooth cubic 3 t^2 - 2 t^3 between */
+static inline double peel_smoothstep(double t)
+{
+    t = peel_clamp01(t);
+    return t * t * (3 - 2 * t);
+}
 
 /* 3D vectors as double[3] (mesh positions, normals): o = a - b, o = a x b,
  * a . b, and a made unit in place (its length returned; 0 stays 0). */

@@ -25,8 +25,6 @@
 #include "core/rng.h"
 #include "strip/vary.h"
 
-static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
-
 static uint64_t crack_seed(const PeelSurfaceDef *def, const PeelCrack *f)
 {
     return peel_hash64(peel_hash64((uint64_t)def->seed ^ 0x70726f66ull) ^ (uint64_t)f->id);
@@ -52,8 +50,7 @@ static double junction_taper(const PeelSurfaceDef *def, const PeelCrack *f, doub
     for (int e = 0; e < 2; e++) {
         if (f->ends[e].kind != PEEL_END_JUNCTION)
             continue;
-        double x = clamp01((e ? total - s : s) / reach);
-        t = fmin(t, 1 - 0.8 * V * (1 - x * x * (3 - 2 * x)));
+        t = fmin(t, 1 - 0.8 * V * (1 - peel_smoothstep((e ? total - s : s) / reach)));
     }
     return t;
 }

@@ -20,13 +20,6 @@
 #include "core/rng.h"
 
 static double lerp(double a, double b, double t) { return a + (b - a) * t; }
-static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
-
-static double smoothstep(double t)
-{
-    t = clamp01(t);
-    return t * t * (3 - 2 * t);
-}
 
 /* f kept within +-cap without a corner: as it is up to ROUGH_KNEE cap,
  * then bending smoothly (tanh, its slope continuous) towards cap; a hard
@@ -206,7 +199,7 @@ static double band_at(const RoughBand *n, double s)
     double h = n->s[2] - n->s[1];
     if (h <= 0)
         return n->f[1];
-    double t = clamp01((s - n->s[1]) / h), t2 = t * t, t3 = t2 * t;
+    double t = peel_clamp01((s - n->s[1]) / h), t2 = t * t, t3 = t2 * t;
     if (n->jag)
         return lerp(n->f[1], n->f[2], t);
     double m1 = (n->f[2] - n->f[0]) / (n->s[2] - n->s[0]) * h, m2 = (n->f[3] - n->f[1]) / (n->s[3] - n->s[1]) * h;
@@ -463,7 +456,7 @@ static int rough_point_of(const PeelRough *R, int m, PeelVec2 at, int self, int 
 
 PeelStation peel_station_at(const PeelStation *a, const PeelStation *b, double at)
 {
-    double t = b->s > a->s ? clamp01((at - a->s) / (b->s - a->s)) : 0;
+    double t = b->s > a->s ? peel_clamp01((at - a->s) / (b->s - a->s)) : 0;
     PeelStation w = *a;
     w.p = peel_v2_lerp(a->p, b->p, t);
     w.n = peel_v2_norm(peel_v2_lerp(a->n, b->n, t));
@@ -558,7 +551,7 @@ void peel_rough_join(PeelRough *R, const PeelCrack *f, int i, int e)
     for (int j = 0; j < s->n; j++) {
         double from = e ? total - s->st[j].s : s->st[j].s;
         if (from < T)
-            s->st[j].p = peel_v2_add(s->st[j].p, peel_v2_scale(d, smoothstep(1 - from / T)));
+            s->st[j].p = peel_v2_add(s->st[j].p, peel_v2_scale(d, peel_smoothstep(1 - from / T)));
     }
     s->st[ie].p = target;
     if (s->n > 2)
@@ -623,7 +616,7 @@ int peel_rough_crack(PeelRough *R, const PeelCrack *f, int i)
         o[j] = w->p;
         /* no roughness in the last piece, then fading in */
         double from = fmin(w->s, total - w->s);
-        double v = smoothstep((from - 1.0001 * sp) / T) * rough_profile(&walk, w->s);
+        double v = peel_smoothstep((from - 1.0001 * sp) / T) * rough_profile(&walk, w->s);
         if (v != 0) {
             double cap = 0.5 * rough_clearance(R, w->p);
             v = soft_cap(v, cap);

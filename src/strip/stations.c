@@ -15,7 +15,6 @@
 
 static double lerp(double a, double b, double t) { return a + (b - a) * t; }
 
-static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
 
 /* Pass 1, lay out. */
 
@@ -25,7 +24,7 @@ static double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
 static void lay_detail(const PeelCrack *f, const PeelCoarse *co, int j, const PeelDetail *dt, PeelVec2 a,
                        PeelVec2 ab, PeelVec2 left, PeelVec2 bj, PeelVec2 bn, PeelStation *w)
 {
-    double t = clamp01(dt->t);
+    double t = peel_clamp01(dt->t);
     w->p = peel_v2_add(peel_v2_add(a, peel_v2_scale(ab, dt->t)), peel_v2_scale(left, dt->offset));
     w->n = peel_v2_norm(peel_v2_lerp(bj, bn, t));
     if (peel_v2_len(w->n) < 0.5)
@@ -423,7 +422,7 @@ static void hairline_ends(const PeelSurfaceDef *def, const PeelCrack *f, PeelSta
             if (d >= run + fade)
                 continue;
             for (int sd = 0; sd < 2; sd++) {
-                double hair = HAIR_WIDTH * mean[sd], x = clamp01((d - run) / fade);
+                double hair = HAIR_WIDTH * mean[sd], x = peel_clamp01((d - run) / fade);
                 double to = hair + (mean[sd] - hair) * x * x * (3 - 2 * x);
                 double w = fmax(fmin(st[j].wc[sd], to), hair * fmin(1, d / sp));
                 st[j].wa[sd] = fmax(st[j].wa[sd] - st[j].wc[sd] + w, w);

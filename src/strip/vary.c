@@ -40,8 +40,7 @@ static double band_pass(double lambda, double lo)
 {
     if (!(lo > 0) || lambda >= lo)
         return 1;
-    double t = fmax(0, 2 * lambda / lo - 1);
-    return t * t * (3 - 2 * t);
+    return peel_smoothstep(2 * lambda / lo - 1);
 }
 
 /* octaves of the noise of x from wavelength 1 down, each 2.13 times finer
