@@ -327,6 +327,6 @@ int peel_sim_join(Sim *s, int e, int bid, PeelVec2 entry)
                 b->segs[k].wc[sd] = w;
     }
     c->ends[e].end = (PeelEnd){PEEL_END_JUNCTION, bid, jp};
-    s->st->junctions++;
+    s->st->junctions += !c->fine; /* the first two generations' (stats.json) */
     return 0;
 }

@@ -91,7 +91,7 @@ static void onward(Sim *s, PeelVec2 p, PeelVec2 dir)
         s->oom = 1;
         return;
     }
-    s->onward[s->n_onward++] = (Onward){q, qd, s->cur.length, s->cur.dr};
+    s->onward[s->n_onward++] = (Onward){q, qd, s->cur.length, s->cur.dr, s->cur.sc_scale, s->cur.fine};
 }
 
 /* The paint breaks "as if the weakened paint layer suddenly broke" (4.5):
@@ -196,7 +196,7 @@ static int step_meets(Sim *s, int e, PeelVec2 p, PeelVec2 q, int *rc)
             return *rc = -1, 1;
         ge->active = 0;
         ge->end = (PeelEnd){PEEL_END_JUNCTION, s->cur.id, self_at};
-        s->st->junctions++;
+        s->st->junctions += !s->cur.fine; /* the first two generations' */
         return *rc = 0, 1;
     }
     return 0;
@@ -532,8 +532,9 @@ int peel_sim_fine_crack(Sim *s, int cell, int parent) { return cross_or_fine(s, 
 
 /* The rest of a crack across a seam: from o.p along o.dir, one end only
  * (the other is at the seam, a boundary end), grown as a new crack is, the
- * path's length carried on (no fresh run before it may stop). Nothing is
- * grown where the other side has a crack already. */
+ * path's length carried on (no fresh run before it may stop), of the same
+ * generation's strength, and a hairline's rest a hairline (it loosens no
+ * paint). Nothing is grown where the other side has a crack already. */
 int peel_sim_onward_crack(Sim *s, Onward o)
 {
     PeelGrid *g = s->g;
@@ -545,6 +546,8 @@ int peel_sim_onward_crack(Sim *s, Onward o)
     if (cell < 0 || g->cells[cell].crack != PEEL_NO_CRACK || peel_cell_shielded(&g->cells[cell]))
         return 0;
     begin_crack(s, cell, o.p, o.dr, o.length);
+    s->cur.sc_scale = o.sc_scale;
+    s->cur.fine = o.fine;
     s->cur.ends[1] = (GrowEnd){1, 0, 0, o.dir, {PEEL_END_FREE, -1, o.p}, 0, 0};
     s->cur.ends[0] = (GrowEnd){0, 0, 0, peel_v2_scale(o.dir, -1), {PEEL_END_BOUNDARY, -1, o.p}, 0, 0};
     return grow_crack(s);

@@ -208,8 +208,10 @@ int peel_sim_step(PeelSim *ps, int max_new, double age, PeelError *err)
         else
             peel_sim_new_crack(s, cell);
         /* and its rest across any seam it met, first in first out (a
-         * rest may meet another seam); at most a crack's worth of them */
-        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && first_made(s) < s->first_cap; k++)
+         * rest may meet another seam); at most a crack's worth of them, a
+         * first crack's rests within sim.max_cracks (they count as first
+         * cracks; a later generation's count as its own, after the loop) */
+        for (int k = 0; k < s->n_onward && k < 64 && !s->oom && (cross || first_made(s) < s->first_cap); k++)
             peel_sim_onward_crack(s, s->onward[k]);
         s->n_onward = 0;
         if (cross == 2)

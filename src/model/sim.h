@@ -11,7 +11,7 @@
 typedef struct PeelSimStats {
     int cracks;
     int segments;
-    int junctions;
+    int junctions;     /* ends that met a crack, the first two generations' (not hairlines) */
     int detached_cells;
     long long relax_updates;  /* cell updates by relaxation */
 } PeelSimStats;

@@ -68,6 +68,8 @@ typedef struct {
     PeelVec2 p, dir;  /* where it goes on, and which way */
     double length;    /* the path so far: the rest does not start afresh */
     double dr;        /* the crack's D_r, its lengths' unit */
+    double sc_scale;  /* its generation's share of S_c, and whether it is a */
+    int fine;         /* hairline: the rest is of the same generation */
 } Onward;
 
 /* One surface's simulation: its grid and definition, the cracks so far,
