@@ -69,6 +69,15 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
     translate <Door_Panel_X[i], Door_Panel_Y[i], Door_Recess>
   }
 #end
+// an ovolo round each panel, as door.pov's (panels.inc), in the frame's
+// top coat; its orange peel gentler (the gloss's bumps broke the sun's
+// highlight along the curve into glitter)
+#include "panels.inc"
+#declare Primer_Moulding_T = texture { Peel_Paint normal { bumps 0.008 scale 0.004 } rotate z * 90 }
+#for (i, 0, 5)
+  #local Primer_I = Peel_Index(primer_Names, concat("p", str(i + 1, 0, 0)));
+  Peel_Panel_Moulding(Door_Panel_X[i], Door_Panel_Y[i], primer_Widths[Primer_I], primer_Heights[Primer_I], Door_Recess, Primer_Moulding_T)
+#end
 
 // the leaf's frame, the wall, the door frame, the hinges and the step
 // round it (as door.pov's)
