@@ -14,13 +14,16 @@
 // base) the edge is bare too. Peel_Edge_Wear (default 0.25) is how far
 // into the edge from the arris the wear reaches at most, a fraction of
 // the depth; Peel_Edge_Rub (default 0.018 m) how long a worn patch is
-// along the arris. Needs Peel_Unit (peel.inc).
+// along the arris; Peel_Edge_Blur (default 0.003 m) how far a bare
+// stretch's end frays along the edge (its ends slant back from the
+// arris, ragged, not square). Needs Peel_Unit (peel.inc).
 #ifndef (Peel_Edges_Temp)
 #declare Peel_Edges_Temp = version;
 #version 3.7;
 #include "functions.inc"
 #ifndef (Peel_Edge_Wear) #declare Peel_Edge_Wear = 0.25; #end
 #ifndef (Peel_Edge_Rub) #declare Peel_Edge_Rub = 0.018; #end
+#ifndef (Peel_Edge_Blur) #declare Peel_Edge_Blur = 0.003; #end
 // the edge's paint: worn at the arris (z = 0) in patches along it, the
 // wear deepest where the noise is high; dirt darkening the rest
 #macro Peel_Edge_Texture(Depth, PaintT, BaseT)
@@ -43,10 +46,19 @@
   // `once` reads 0, read its border's pixels)
   #local Peel_MW = Width + 4 * Peel_EO;
   #local Peel_MH = Height + 4 * Peel_EO;
+  #local Peel_EI = function { pigment { image_map { png Mask interpolate 2 once }
+    scale <Peel_MW, Peel_MH, 1> translate -2 * Peel_EO * <1, 1, 0> } }
+  // the bare stretch's ends ragged and slanting back from the arris, not
+  // cut square where the mask's border steps: the mask blurred over
+  // Peel_Edge_Blur along the edge, the paint holding a little better
+  // towards the back, a noise on the line
+  #local Peel_EB = Peel_Edge_Blur / Peel_Unit;
+  #local Peel_EV = function { (Peel_EI(x - Peel_EB, y, 0).red + Peel_EI(x + Peel_EB, y, 0).red
+    + Peel_EI(x, y - Peel_EB, 0).red + Peel_EI(x, y + Peel_EB, 0).red + Peel_EI(x, y, 0).red) / 5
+    + 0.3 * z / Depth + 0.2 * (f_noise3d(x / Peel_EB, y / Peel_EB, z / Peel_EB) - 0.5) }
   #local Peel_EM = texture {
-    image_pattern { png Mask interpolate 2 once }
-    texture_map { [0.3 BaseT scale <1 / Peel_MW, 1 / Peel_MH, 1>] [0.7 Peel_ET scale <1 / Peel_MW, 1 / Peel_MH, 1>] }
-    scale <Peel_MW, Peel_MH, 1> translate -2 * Peel_EO * <1, 1, 0>
+    function { min(1, max(0, Peel_EV(x, y, z))) }
+    texture_map { [0.5 BaseT] [0.5 Peel_ET] }
   }
   union {
     box { <-Peel_EO, -Peel_EO, 0>, <Width + Peel_EO, 0, Depth> }

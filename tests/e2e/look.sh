@@ -874,6 +874,41 @@ POV
           exit !(worn >= 5 && worn <= 60 && deep == 0 && back / b > 150 && back / b < 240 && bare / m < 20) }' >&3
 }
 check "edges.inc: a board's edge painted where its face's border is, bare under a bare border, worn at the arris here and there, dirtier at the back" look_board_edges
+# The same edge with the fray 5 % of the board: a bare stretch's ends
+# slant back from the arris and fray (the paint holds further towards the
+# back), not cut square: the bare run under the bare border is shorter at
+# the back (row 0) than at the arris (row 19), and its ends wander
+look_board_edges_fray() {
+  require povray
+  require oiiotool
+  d=$T/fray
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x8+20+56 -d uint16 -o "$d/m.png"
+  cat >"$d/e.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Depth = 0.1;
+#declare Peel_Edge_Wear = 0;
+#declare Peel_Edge_Blur = 0.05;
+#include "peel.inc"
+#include "edges.inc"
+camera { orthographic location <0.5, -1, 0.05> look_at <0.5, 0, 0.05> right x up z * 0.1 sky z }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(1, 1, "m.png", W, K) }
+Peel_Board_Edges(1, 1, Peel_Depth, "m.png", W, K)
+POV
+  (cd "$d" && povray -D +Ie.pov +Oe.png +W200 +H20 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/e.log"
+  oiiotool "$d/e.png" --ch R -o "$d/v.png"
+  oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p' | awk '
+    $1 >= 30 && $1 < 170 && $3 < 80 { bare[$2]++ }
+    END { lo = 1e9; hi = 0
+          for (y = 0; y < 20; y++) { lo = bare[y] < lo ? bare[y] : lo; hi = bare[y] > hi ? bare[y] : hi }
+          printf "the bare run at the arris %d px, at the back %d px; from %d to %d over the depth\n", bare[19], bare[0], lo, hi
+          exit !(bare[19] - bare[0] >= 4 && bare[0] >= 20) }' >&3
+}
+check "edges.inc: a bare stretch on a board's edge frays and slants back from the arris (Peel_Edge_Blur), its ends not cut square" look_board_edges_fray
 # panels.inc: an ovolo round a panel 0.2 behind its frame's face, lit and
 # seen from straight in front (100 x 100 pixels over the unit panel): each
 # run from the frame's face (facing the light, white) down to the panel
