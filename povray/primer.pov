@@ -55,9 +55,10 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // the leaf's frame of stiles and rails is door_setting.inc's (below), as
 // door.pov's: its openings 2 mm inside the panels' edges, so that it
 // hides the boards' sides, which would show their masks' edge column end
-// on; crazed along y, rails too (the primer's long thin cells)
+// on; the primer's long thin cells along the grain: up the stiles, along
+// the rails
 #declare Door_Frame_Lap = 0.002;
-#declare Door_Rails_Along = 1;
+#declare Door_Rails_Along = 0;
 // the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood
 #declare Primer_T = array[3]
 #declare Primer_T[0] = Peel_Paint;
