@@ -17,8 +17,29 @@
 // Peel_Curl_Shade (0 .. 1, default 0.35: a filter, its grain still
 // shows), which the far views' radiosity pass (without the curls) does
 // not give it. Flat is 1 for a flat surface's curls.
+// Over it lies the base's dust (Peel_Curl_Dust, 0 .. 1, default 0.55,
+// of Peel_Curl_Dust_Colour, a dry grey-brown): the back of paint that
+// lay on the base is chalky and dirty, in fine specks and patches, no
+// gloss (an even colour read as vinyl); in the surface's coordinates
+// (the curl's uvs, where its paint lay), so the dust does not follow the
+// strip.
 #ifndef (Peel_Curl_Dirt) #declare Peel_Curl_Dirt = 0.6; #end
 #ifndef (Peel_Curl_Shade) #declare Peel_Curl_Shade = 0.35; #end
+#ifndef (Peel_Curl_Dust) #declare Peel_Curl_Dust = 0.55; #end
+#ifndef (Peel_Curl_Dust_Colour) #declare Peel_Curl_Dust_Colour = rgb <0.30, 0.27, 0.22>; #end
+// the dust over a curl's underside (Peel_Curl_Dust): specks at most
+// Peel_Curl_Dust opaque, thinner patches between, matte
+#macro Peel_Curl_Dust_Texture()
+  #local Peel_D = Peel_Curl_Dust;
+  texture {
+    pigment { average pigment_map {
+      [2 granite scale 0.0012 / Peel_Unit color_map { [0 Peel_Curl_Dust_Colour transmit 1 - 0.5 * Peel_D] [0.55 Peel_Curl_Dust_Colour transmit 1 - 0.8 * Peel_D] [1 Peel_Curl_Dust_Colour transmit 1 - Peel_D] }]
+      [1 bozo scale 0.006 / Peel_Unit color_map { [0 Peel_Curl_Dust_Colour transmit 1 - Peel_D] [1 Peel_Curl_Dust_Colour transmit 1 - 0.3 * Peel_D] }]
+    } }
+    normal { granite 0.25 scale 0.001 / Peel_Unit }
+    finish { ambient 0.03 diffuse 0.75 specular 0 }
+  }
+#end
 #ifndef (Peel_Curl_Turn) #declare Peel_Curl_Turn = 30; #end
 #macro Peel_Curls_Object(Curls, PaintT, UnderT)
   Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
@@ -29,8 +50,16 @@
 // the same, where the curl lies flat its paint LyingT (a flat surface's:
 // Peel_Curl_Paint, the lips' dirt as on the paint round it)
 #macro Peel_Curls_Object_Lying(Curls, PaintT, LyingT, UnderT, Flat)
-  #if (Peel_Curl_Shade > 0)
-    #local Peel_CU = texture { UnderT } texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
+  #local Peel_CS = texture { pigment { rgbf <1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1 - Peel_Curl_Shade, 1> } }
+  #if (Peel_Curl_Dust > 0)
+    #local Peel_CD = Peel_Curl_Dust_Texture()
+    #if (Peel_Curl_Shade > 0)
+      #local Peel_CU = texture { UnderT } texture { Peel_CD } texture { Peel_CS }
+    #else
+      #local Peel_CU = texture { UnderT } texture { Peel_CD }
+    #end
+  #elseif (Peel_Curl_Shade > 0)
+    #local Peel_CU = texture { UnderT } texture { Peel_CS }
   #else
     #local Peel_CU = texture { UnderT }
   #end

@@ -352,3 +352,87 @@ Test(curl, a_drafts_curls_are_fewer_faces_over_the_curls_own_vertices_painted_si
     peel_mesh_free(&dr.all);
     run_free(&r);
 }
+
+/* ---- stiff shells (curl.shell) ---- */
+
+/* The +y side's cross-section of a straight crack along x at y 0.25 (the
+ * row nearest x 0.5), from the hinge to the free edge: its segments'
+ * angles up from the surface (degrees), into ang[0..); the count. */
+static int shell_profile(double shell, double *ang, int cap)
+{
+    H.def.curl = (PeelCurlDef){.theta = 60, .sections = 6, .max_poly = 0.0002, .taper = 0.004, .radius = 0.004,
+                               .min_width = 0.001, .shell = shell};
+    PeelVec2 line[2] = {{0.4, 0.25}, {0.6, 0.25}};
+    hand_path(line, 2, 20, 0.002, 0.008, PEEL_END_BOUNDARY);
+    hand_build(1);
+    double x0 = 1e300;
+    for (int i = 0; i < H.mesh.nv; i++)
+        if (fabs(H.mesh.v[3 * i] - 0.5) < fabs(x0 - 0.5))
+            x0 = H.mesh.v[3 * i];
+    double y[512]; /* where the row's vertices lay (uv): the hinge furthest out */
+    int n = 0;
+    for (int i = 0; i < H.mesh.nv && n < 512; i++)
+        if (fabs(H.mesh.v[3 * i] - x0) < 1e-12 && H.mesh.uv[2 * i + 1] > 0.25)
+            y[n++] = H.mesh.uv[2 * i + 1];
+    /* in order from the hinge */
+    for (int a = 0; a < n; a++)
+        for (int b = a + 1; b < n; b++)
+            if (y[b] > y[a]) {
+                double t = y[a];
+                y[a] = y[b], y[b] = t;
+            }
+    int m = 0;
+    double py = 0, pz = 0;
+    for (int a = 0; a < n; a++) {
+        /* the vertex itself, in 3D: the one with this uv */
+        for (int i = 0; i < H.mesh.nv; i++)
+            if (fabs(H.mesh.v[3 * i] - x0) < 1e-12 && H.mesh.uv[2 * i + 1] == y[a]) {
+                double vy = H.mesh.v[3 * i + 1], vz = H.mesh.v[3 * i + 2];
+                if (a > 0 && m < cap)
+                    ang[m++] = atan2(vz - pz, py - vy) * 180 / M_PI;
+                py = vy, pz = vz;
+                break;
+            }
+    }
+    peel_mesh_free(&H.mesh);
+    peel_snapshot_free(&H.snap);
+    peel_network_free(&H.net);
+    peel_network_init(&H.net);
+    return m;
+}
+
+Test(curl, a_stiff_shell_turns_least_at_its_free_edge_and_no_faster_at_its_hinge, .init = hand_setup,
+     .fini = hand_teardown)
+{
+    /* the roll's sections 0.7 mm (R theta / S), the columns 0.2 mm apart:
+     * a section's last columns' angle is its own */
+    double spiral[512], shell[512];
+    int ns = shell_profile(0, spiral, 512), nh = shell_profile(1, shell, 512);
+    cr_assert_gt(ns, 20);
+    cr_assert_eq(ns, nh, "the same columns: %d and %d", ns, nh);
+    double mean = 60.0 / 6;
+    /* the free edge: the last segment against the one a section (0.7 mm,
+     * about 4 columns) before it */
+    int back = 4;
+    double tip_spiral = spiral[ns - 1] - spiral[ns - 1 - back], tip_shell = shell[nh - 1] - shell[nh - 1 - back];
+    cr_expect_float_eq(spiral[ns - 1], 60, 0.5, "the spiral reaches theta: %g", spiral[ns - 1]);
+    cr_expect_float_eq(shell[nh - 1], 60, 0.5, "the shell reaches theta: %g", shell[nh - 1]);
+    /* the spiral rolls its free edge over fastest (a bead): 2 S / (S + 1) of the mean */
+    cr_expect_gt(tip_spiral, 1.5 * mean, "the spiral's free edge turns %g degrees", tip_spiral);
+    cr_expect_lt(tip_shell, 0.6 * mean, "the shell's free edge turns %g degrees", tip_shell);
+    cr_log_info("free edge's last section: spiral %g, shell %g degrees", tip_spiral, tip_shell);
+    /* and at its hinge the shell leaves the surface no steeper than
+     * twice the spiral's first section (1 / 21 of theta) */
+    double first_spiral = 1e300, first_shell = 1e300;
+    for (int a = 0; a < ns; a++) {
+        if (spiral[a] > 1e-6 && first_spiral > 1e299)
+            first_spiral = spiral[a];
+        if (shell[a] > 1e-6 && first_shell > 1e299)
+            first_shell = shell[a];
+    }
+    cr_expect_leq(first_shell, 2 * first_spiral + 1e-9, "the shell's first turn %g, the spiral's %g", first_shell,
+                  first_spiral);
+    /* shell 0 is the paper's spiral, exactly */
+    for (int i = 0; i <= 6; i++)
+        cr_expect_eq(peel_curl_shell_angle(60, 6, i, 0), peel_curl_section_angle(60, 6, i));
+}

@@ -19,6 +19,12 @@ double peel_curl_section_angle(double theta, int sections, int i)
     return theta / tri * (i * (i + 1) / 2.0);
 }
 
+double peel_curl_shell_angle(double theta, int sections, int i, double shell)
+{
+    double spiral = peel_curl_section_angle(theta, sections, i), x = (double)i / sections;
+    return shell > 0 ? spiral + shell * (theta * peel_smoothstep(x) - spiral) : spiral;
+}
+
 typedef struct {
     PeelVec2 p, n;    /* path point, unit peel direction of this side */
     double wc, wa;    /* opening and adhesion width on this side */
@@ -111,7 +117,8 @@ static Profile row_profile(const Row *w, const PeelCurlDef *def)
     double keep = strip;
     if (w->brittle > 0 && piece > 0) {
         int kept = 0;
-        while (kept < S && peel_curl_section_angle(w->theta, S, kept + 1) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
+        while (kept < S &&
+               peel_curl_shell_angle(w->theta, S, kept + 1, def->shell) <= M_PI * (1 - 0.5 * w->brittle) + 1e-12)
             kept++;
         if (kept < S)
             keep = fmin(keep, flat + kept * piece);
@@ -131,7 +138,8 @@ static Profile row_profile(const Row *w, const PeelCurlDef *def)
 /* The cross-section's angle over [at, ...) up to the next change, and
  * where that is: the loose sheet turns up evenly by pr->cup (returned as
  * its slope, *k), then section i at cup + (theta - cup) (1 + ... + i) /
- * (1 + ... + S). */
+ * (1 + ... + S), or with curl.shell nearer cup + (theta - cup) i / S (a
+ * shell turns as much at its hinge as at its free edge). */
 static double profile_angle(const Row *w, const PeelCurlDef *def, const Profile *pr, double at, double *end,
                             double *k)
 {
@@ -145,7 +153,8 @@ static double profile_angle(const Row *w, const PeelCurlDef *def, const Profile 
     int sec = (int)fmin(S, floor((at - pr->flat) / pr->piece + 1e-9) + 1);
     *end = sec < S ? pr->flat + sec * pr->piece : 1e300;
     double tri = S * (S + 1) / 2.0;
-    return pr->cup + (w->theta - pr->cup) * (sec * (sec + 1) / 2.0) / tri;
+    double frac = def->shell > 0 ? peel_curl_shell_angle(1, S, sec, def->shell) : (sec * (sec + 1) / 2.0) / tri;
+    return pr->cup + (w->theta - pr->cup) * frac;
 }
 
 /* From arc length *at to next along the profile, through its pieces;

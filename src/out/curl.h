@@ -13,6 +13,14 @@
 /* The angle of section i (1-based) of S: phi * (1 + 2 + ... + i) with
  * phi = theta / (1 + 2 + ... + S), so the last section reaches theta. */
 double peel_curl_section_angle(double theta, int sections, int i);
+/* The same for a roll with curl.shell = shell (0 .. 1): blended from that
+ * towards theta smoothstep(i / S), a stiff shell: it bends near its hinge
+ * (no faster than the spiral does there, so the sheet leaves the paint's
+ * layer as gently) and straightens towards its free edge, which stands as
+ * a flat plate's instead of rolled over tightest (the spiral's last
+ * section turns 2 S / (S + 1) of the roll's mean turn, a rounded bead).
+ * shell 0 is the above. */
+double peel_curl_shell_angle(double theta, int sections, int i, double shell);
 
 /* A draft's curls (tools/render.sh -q draft: NAME_draft.inc): the same
  * strips, their rows this many curl.max_poly apart along the crack, every

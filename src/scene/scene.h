@@ -67,6 +67,8 @@ typedef struct PeelCurlDef {
     double tear;       /* the deepest tear out of a free edge, times its roll (0: none) */
     double tear_fine;  /* the tear's shortest wavelength and narrowest notch (metres; 0: vary_scale / 40) */
     double cup;        /* degrees the loose sheet turns up across its width (0: flat) */
+    double shell;      /* 0: the roll tightens to its free edge (the paper's); 1: it turns
+                        * evenly, a stiff cupped shell whose free edge is not rolled over */
 } PeelCurlDef;
 
 /* rough: the crack paths' roughness below the cell (not the paper's:

@@ -477,20 +477,22 @@ look_crevice_default() {
 # round them (the median of the picture without curls; 5 % at most,
 # 12 % before): the lifted paint
 # carries the lips' dirt, its underside its shade, the broken edge is dark
-look_no_pale_rim() {
-  require povray
-  require oiiotool
+# rim_board DIR PAINT BASE [DECLARATION]: tests/scenes/tiny.scene's curls
+# up close in a low sun, with materials/PAINT.inc and materials/BASE.inc,
+# rendered with (DIR/r1.png) and without (r0.png) its curls, their pixels
+# as "R G B" lines in DIR/r0.txt and r1.txt
+rim_board() {
+  rd=$1 rp=$2 rb=$3 rdecl=${4:-}
   ex=$(sim tiny-crevice tests/scenes/tiny.scene --export cover,crevice --set mask.width=600)
-  d=$T/rim
-  mkdir -p "$d"
-  cp "$ex"/* "$d/"
-  cat >"$d/r.pov" <<POV
+  mkdir -p "$rd"
+  cp "$ex"/* "$rd/"
+  cat >"$rd/r.pov" <<POV
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
-#declare Peel_Lips = 0.5;
+$rdecl
 #include "peel.inc"
-#include "materials/rollerpaint.inc"
-#include "materials/limeplaster.inc"
+#include "materials/$rp.inc"
+#include "materials/$rb.inc"
 #include "tiny.inc"
 camera { location <0.15, 0.1, -0.3> look_at <0.15, 0.1, 0> angle 50 right x * 1.5 }
 light_source { <-0.8, 0.35, -0.45> * 1000 rgb 1.4 parallel point_at 0 }
@@ -500,14 +502,25 @@ POV
   for k in 0 1; do
     set --
     [ "$k" = 1 ] || set -- Declare=Peel_No_Curls=1
-    (cd "$d" && povray -D +Ir.pov +Or$k.png +W300 +H200 -A "$@" +L"$top/povray" +L.) >"$d/r$k.log" 2>&1 || fail "povray failed"
-    no_warnings "$d/r$k.log"
+    (cd "$rd" && povray -D +Ir.pov +Or$k.png +W300 +H200 -A "$@" +L"$top/povray" +L.) >"$rd/r$k.log" 2>&1 || fail "povray failed"
+    no_warnings "$rd/r$k.log"
+    oiiotool --dumpdata "$rd/r$k.png" | sed -n 's/.*Pixel ([0-9, ]*): *\([0-9]*\) \([0-9]*\) \([0-9]*\).*/\1 \2 \3/p' >"$rd/r$k.txt"
   done
-  oiiotool --dumpdata "$d/r0.png" | sed -n 's/.*Pixel ([0-9, ]*): *\([0-9]*\) \([0-9]*\) \([0-9]*\).*/\1 \2 \3/p' >"$d/r0.txt"
-  oiiotool --dumpdata "$d/r1.png" | sed -n 's/.*Pixel ([0-9, ]*): *\([0-9]*\) \([0-9]*\) \([0-9]*\).*/\1 \2 \3/p' >"$d/r1.txt"
-  paint=$(awk '{ print $1 + $2 + $3 }' "$d/r0.txt" | sort -n | awk '{ v[NR] = $1 } END { print v[int(NR / 2)] / 3 }')
-  rim=$(paste -d ' ' "$d/r0.txt" "$d/r1.txt" | awk '{ a = $1 + $2 + $3; b = $4 + $5 + $6; if (b - a > 8 || a - b > 8) print b }' |
-    sort -n | awk '{ v[NR] = $1 } END { print NR, (NR ? v[int(NR * 0.95)] / 3 : -1) }')
+}
+# rim_paint DIR: the paint's median grey without the curls (rim_board's)
+rim_paint() { awk '{ print $1 + $2 + $3 }' "$1/r0.txt" | sort -n | awk '{ v[NR] = $1 } END { print v[int(NR / 2)] / 3 }'; }
+# rim_curls DIR Q: the count of the pixels the curls changed, and the
+# Q-quantile of their grey (rim_board's)
+rim_curls() {
+  paste -d ' ' "$1/r0.txt" "$1/r1.txt" | awk '{ a = $1 + $2 + $3; b = $4 + $5 + $6; if (b - a > 8 || a - b > 8) print b }' |
+    sort -n | awk -v q="$2" '{ v[NR] = $1 } END { i = int(NR * q); if (i < 1) i = 1; print NR, (NR ? v[i] / 3 : -1) }'
+}
+look_no_pale_rim() {
+  require povray
+  require oiiotool
+  d=$T/rim
+  rim_board "$d" rollerpaint limeplaster '#declare Peel_Lips = 0.5;'
+  paint=$(rim_paint "$d") rim=$(rim_curls "$d" 0.95)
   say "the curls' pixels and their 95th percentile grey: $rim; the paint's median $paint"
   num "${rim% *}" ">" 200
   num "${rim#* }" "<" "$(echo "$paint * 1.05" | bc -l)"
@@ -969,3 +982,61 @@ POV
   num "$above" ">" 1
 }
 check "door_setting.inc: the rails' paint is brushed along them, the stiles' and recesses' up" look_rails_brushed_along
+
+# a curl's underside (Peel_Curls_Object's interior_texture): the base's
+# dust over it (Peel_Curl_Dust) in the surface's coordinates (its uvs),
+# so it is darker than the paint, not one flat colour, and the same
+# across a strip as along it. The board: a square of mesh2 turned
+# underside to the camera, its uvs the surface's, the paint and the
+# underside white under ambient alone; the old underside was one even
+# 0.83 (the shade filter's 0.65 in sRGB, and nothing else)
+look_curl_underside_dusty() {
+  require povray
+  require oiiotool
+  d=$T/under
+  mkdir -p "$d"
+  cat >"$d/u.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+camera { orthographic location <0.02, 0.02, 2> right -x * 0.04 up y * 0.04 direction -z look_at <0.02, 0.02, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare C = mesh2 { vertex_vectors { 4, <0, 0, 0>, <0.04, 0, 0>, <0.04, 0.04, 0>, <0, 0.04, 0> }
+  normal_vectors { 4, -z, -z, -z, -z }
+  uv_vectors { 4, <0, 0>, <0.04, 0>, <0.04, 0.04>, <0, 0.04> }
+  face_indices { 2, <0, 1, 2>, <0, 2, 3> } }
+object { Peel_Curls_Object(C, W, W) }
+POV
+  (cd "$d" && povray -D +Iu.pov +Ou.png +W96 +H96 -A +L"$top/povray" +L.) >"$d/u.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/u.log"
+  stats=$(oiiotool "$d/u.png" --ch R --printstats)
+  avg=$(echo "$stats" | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p') dev=$(echo "$stats" | sed -n 's/.*Dev: *\([0-9.]*\).*/\1/p')
+  # the variation along rows and along columns alike (no stripes either way)
+  row=$(oiiotool "$d/u.png" --ch R --resize 1x96 --printstats | sed -n 's/.*Dev: *\([0-9.]*\).*/\1/p')
+  col=$(oiiotool "$d/u.png" --ch R --resize 96x1 --printstats | sed -n 's/.*Dev: *\([0-9.]*\).*/\1/p')
+  say "the underside's grey $avg (the paint 1), its spread $dev; of the rows' means $row, of the columns' $col"
+  num "$avg" "<" 0.75
+  num "$avg" ">" 0.3
+  num "$dev" ">" 0.008
+  num "$row" "<" "$(echo "$dev * 0.6 + 0.005" | bc -l)"
+  num "$col" "<" "$(echo "$dev * 0.6 + 0.005" | bc -l)"
+}
+check "Peel_Curls_Object: a curl's underside is dusty, darker than its paint, and no striped along or across" look_curl_underside_dusty
+
+# a curl of gloss paint (materials/gloss.inc) in a low sun that the bent
+# paint mirrors: no white line along its bend (the sheen broad and dim: a
+# new enamel's tight highlight drew one on every curl, "a glossy white
+# rim"): the curls' brightest pixel under 1.9 of the paint's median (a
+# curl tilted to the sun is brighter than the flat paint by its diffuse
+# light alone, 1.63 here; the old enamel's highlight 2.25)
+look_gloss_curl_no_white_rim() {
+  require povray
+  require oiiotool
+  d=$T/glossrim
+  rim_board "$d" gloss wood
+  paint=$(rim_paint "$d") rim=$(rim_curls "$d" 1)
+  say "the curls' pixels and their brightest grey: $rim; the paint's median $paint"
+  num "${rim% *}" ">" 200
+  num "${rim#* }" "<" "$(echo "$paint * 1.9" | bc -l)"
+}
+check "materials/gloss.inc: a gloss curl in a low sun shows no white line along its bend" look_gloss_curl_no_white_rim
