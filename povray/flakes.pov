@@ -23,13 +23,14 @@ camera { location <0.6, 0.95, -1.75> look_at <0.6, 0.36, 0> angle 52 right x * i
 Peel_Daylight(45, 38)
 // a chip's underside: the paint's chalky back with the base's dust on it
 // (brown-grey flecks, a film of it in patches); its broken edge: the
-// paint's body, paler and duller than its face
+// paint's own colour through its thickness, in the chip's shade (the
+// underside's pale cream there drew a white rim round every chip)
 #declare Flakes_Under = texture { Peel_Underside }
   texture { pigment { granite scale 0.0015 / Peel_Unit
     color_map { [0 rgbt <0.16, 0.12, 0.09, 0.35>] [0.5 rgbt <0.22, 0.18, 0.14, 0.7>] [1 rgbt <0.3, 0.27, 0.22, 1>] } } }
   texture { pigment { bozo scale 0.006 / Peel_Unit
     color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
-#declare Flakes_Edge = texture { Peel_Underside finish { ambient 0.05 diffuse 0.9 } }
+#declare Flakes_Edge = texture { Peel_Paint } texture { pigment { rgbf <0.7, 0.7, 0.7, 1> } }
 // The board leans back against the wall behind it, its top edge on the
 // wall (it stood upright with nothing to hold it): 18.2 degrees about its
 // foot puts its back's top corner at the wall's face, z = 0.3. Its top
