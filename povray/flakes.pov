@@ -30,7 +30,7 @@ Peel_Daylight(45, 38)
     color_map { [0 rgbt <0.16, 0.12, 0.09, 0.35>] [0.5 rgbt <0.22, 0.18, 0.14, 0.7>] [1 rgbt <0.3, 0.27, 0.22, 1>] } } }
   texture { pigment { bozo scale 0.006 / Peel_Unit
     color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
-#declare Flakes_Edge = texture { Peel_Paint } texture { pigment { rgbf <0.7, 0.7, 0.7, 1> } }
+#declare Flakes_Edge = Peel_Chip_Edge(Peel_Paint)
 // The board leans back against the wall behind it, its top edge on the
 // wall (it stood upright with nothing to hold it): 18.2 degrees about its
 // foot puts its back's top corner at the wall's face, z = 0.3. Its top

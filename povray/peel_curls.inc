@@ -40,6 +40,15 @@
     finish { ambient 0.03 diffuse 0.75 specular 0 }
   }
 #end
+// a chip's or a sheet's broken edge (NAME_SURFACE_Flakes' EdgeT,
+// povray/flakes.pov): the paint's own colour through its thickness, in
+// the edge's shade (Peel_Edge_Shade, 0.3: a filter), not the underside's
+// pale back (which drew a white rim round every chip). Two layers: for a
+// #declare (#declare E = Peel_Chip_Edge(T)), not inside texture { }
+#ifndef (Peel_Edge_Shade) #declare Peel_Edge_Shade = 0.3; #end
+#macro Peel_Chip_Edge(PaintT)
+  texture { PaintT } texture { pigment { rgbf <1 - Peel_Edge_Shade, 1 - Peel_Edge_Shade, 1 - Peel_Edge_Shade, 1> } }
+#end
 #ifndef (Peel_Curl_Turn) #declare Peel_Curl_Turn = 30; #end
 #macro Peel_Curls_Object(Curls, PaintT, UnderT)
   Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)

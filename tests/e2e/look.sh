@@ -1040,3 +1040,32 @@ look_gloss_curl_no_white_rim() {
   num "${rim#* }" "<" "$(echo "$paint * 1.9" | bc -l)"
 }
 check "materials/gloss.inc: a gloss curl in a low sun shows no white line along its bend" look_gloss_curl_no_white_rim
+
+# Peel_Chip_Edge (peel_curls.inc; flakes.pov's chips' broken edges): the
+# paint's own colour in the edge's shade, not a pale rim: a red paint's
+# edge is red, 0.7 of the paint (ambient alone), its green and blue none
+look_chip_edge_paint_colour() {
+  require povray
+  require oiiotool
+  d=$T/chipedge
+  mkdir -p "$d"
+  cat >"$d/e.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare R = texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
+#declare E = Peel_Chip_Edge(R)
+plane { z, 0 texture { E } }
+POV
+  (cd "$d" && povray -D +Ie.pov +Oe.png +W16 +H16 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/e.log"
+  r=$(oiiotool "$d/e.png" --ch R --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  g=$(oiiotool "$d/e.png" --ch G --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
+  say "the red paint's edge: red $r, green $g (sRGB)"
+  # 0.7 linear is 0.85 in sRGB
+  num "$r" ">" 0.8
+  num "$r" "<" 0.9
+  num "$g" "<" 0.02
+}
+check "Peel_Chip_Edge: a chip's broken edge is its paint's colour in shade, not a pale rim" look_chip_edge_paint_colour
