@@ -204,6 +204,24 @@ look_cover_no_sheet_outline() {
   num "$open" "<" 0.05
   num "$old" "<" 0.9
 }
+# plane_board DIR NAME SIZE DECLARATIONS SETUP TEXTURE: DIR/NAME.png, SIZE
+# pixels square, of the unit square of the plane z = 0 seen straight on in
+# TEXTURE (an identifier SETUP declares; W is a white lit by ambient
+# alone), DECLARATIONS before peel.inc
+plane_board() {
+  cat >"$1/$2.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+$4
+#include "peel.inc"
+camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+$5
+plane { z, 0 texture { $6 } }
+POV
+  (cd "$1" && povray -D +I"$2.pov" +O"$2.png" +W"$3" +H"$3" -A +L"$top/povray" +L.) >"$1/$2.log" 2>&1 || fail "povray failed"
+  no_warnings "$1/$2.log"
+}
 # a curl's paint where it lies flat wears the lips' dirt read where it lay
 # (Peel_Curl_Paint): dirty at its lip, clean where it lay deep in the
 # opening it left (a wide sheet lifted above a thickness is no longer
@@ -217,19 +235,8 @@ look_curl_paint_clean_over_its_opening() {
   # paint, the base shown over columns 16-47 (the lifted sheet's footprint)
   oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 32x64+16+0 -d uint16 -o "$d/t_mask.png"
   cp "$d/t_mask.png" "$d/t_cover.png"
-  cat >"$d/t.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#declare Peel_Lips = 1;
-#declare Peel_Crevice_Radius = 0.04;
-#include "peel.inc"
-camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare CP = Peel_Curl_Paint(W, 1, 1, "t_mask.png")
-plane { z, 0 texture { CP } }
-POV
-  (cd "$d" && povray -D +It.pov +Ot.png +W64 +H64 -A +L"$top/povray" +L.) >"$d/t.log" 2>&1 || fail "povray failed"
-  no_warnings "$d/t.log"
+  plane_board "$d" t 64 '#declare Peel_Lips = 1; #declare Peel_Crevice_Radius = 0.04;' \
+    '#declare CP = Peel_Curl_Paint(W, 1, 1, "t_mask.png")' CP
   lip=$(col_stat "$d/t.png" 17 Max) mid=$(col_stat "$d/t.png" 32 Min) paint=$(col_stat "$d/t.png" 5 Min)
   say "the curl's paint at its lip $lip, where it lay mid-opening $mid, over the paint far from it $paint"
   num "$lip" "<" 0.9
@@ -1049,17 +1056,8 @@ look_chip_edge_paint_colour() {
   require oiiotool
   d=$T/chipedge
   mkdir -p "$d"
-  cat >"$d/e.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#include "peel.inc"
-camera { orthographic location <0.5, 0.5, -2> right x up y direction z look_at <0.5, 0.5, 0> }
-#declare R = texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
-#declare E = Peel_Chip_Edge(R)
-plane { z, 0 texture { E } }
-POV
-  (cd "$d" && povray -D +Ie.pov +Oe.png +W16 +H16 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
-  no_warnings "$d/e.log"
+  plane_board "$d" e 16 '' \
+    '#declare R = texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } } #declare E = Peel_Chip_Edge(R)' E
   r=$(oiiotool "$d/e.png" --ch R --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
   g=$(oiiotool "$d/e.png" --ch G --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p')
   say "the red paint's edge: red $r, green $g (sRGB)"
