@@ -105,12 +105,12 @@ meshes: $(B)/lathe
 # the same inputs must give the same bytes. A still is two processes, a
 # band of rows each (tools/render.sh); an animation two processes, half the
 # frames each (tools/animate.sh). A frame is anti-aliased as a still is
-# (tools/render.sh: +A0.1 +AM2 +R2), so it looks like the still and costs
+# (tools/render.sh: +A0.2 +AM2 +R2), so it looks like the still and costs
 # what one does.
 ifeq ($(QUALITY),draft)
 POVQ = +Q9 -A +WT2
 else
-POVQ = +Q9 +A0.1 +AM2 +R2 +WT1
+POVQ = +Q9 +A0.2 +AM2 +R2 +WT1
 endif
 # Materials per figure, unless PAINT= or BASE= is given.
 FIGURES = door door_close shutters shutters_close wall wall_close

@@ -29,7 +29,13 @@
 // parses in a fraction of the time; the bands have them
 #ifndef (Door_Close) #declare Door_Close = 0; #end
 #ifdef (Peel_Rad_Pass) #if (!Door_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
-#include Peel_Inc("door")
+// from afar the curls of the simulation's draft file (door_draft.inc:
+// rows 6 mm apart along a crack, a pixel and a half at this distance,
+// every other column across): each band parses them in a third of the
+// time (docs/performance.md); the close view and a film's frames
+// (Peel_Animate) keep the full curls
+#ifndef (Peel_Animate) #if (!Door_Close & file_exists("door_draft.inc")) #declare Door_Far_Curls = 1; #end #end
+#ifdef (Door_Far_Curls) #include "door_draft.inc" #else #include Peel_Inc("door") #end
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 

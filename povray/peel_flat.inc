@@ -119,6 +119,21 @@
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.06, 0.05, 0.04>; #end
 #ifndef (Peel_Lips_Colour) #declare Peel_Lips_Colour = rgb <0.10, 0.08, 0.06>; #end
 
+// the mask file Mask as a pigment, grey 0 .. 1, on the unit square: POV-Ray
+// reads the file again at every image_pattern that names it (15 ms for a
+// 1024 x 1317 map of 16 bits), and a copy of a declared pigment shares
+// its image, so the flat paint and its curls' paint read each surface's
+// cover once (the last file asked for is kept: a scene's surfaces one by
+// one). As a pattern (pigment_pattern) its value is the map's.
+#macro Peel_Mask_Pigment(Mask)
+  #ifndef (Peel_MP_Name) #declare Peel_MP_Name = ""; #end
+  #if (strcmp(Peel_MP_Name, Mask) != 0)
+    #declare Peel_MP_Name = Mask;
+    #declare Peel_MP_Pigment = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+  #end
+  Peel_MP_Pigment
+#end
+
 // the fraction of paint round a point of the unit square (0 .. 1) through
 // the colour map Map, as a pigment
 #macro Peel_Paint_Near(Mask, Width, Height, Map)
@@ -143,9 +158,9 @@
     // a chart closed round (peel.inc, "Seams"): the rings go on across
     // u = 0 = 1 (else the samples past the edge read base, and the lips'
     // dirt drew the seam)
-    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } warp { repeat x } }
+    #local Peel_M = pigment { Peel_Mask_Pigment(Mask) warp { repeat x } }
   #else
-    #local Peel_M = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
+    #local Peel_M = pigment { Peel_Mask_Pigment(Mask) }
   #end
   #local Peel_Near = pigment { average pigment_map {
     #for (Peel_K, 0, 7)
@@ -432,7 +447,7 @@
   // scene units), then scaled to the surface
   #local Peel_TU = texture {
     // the mask covers the unit square, row 0 at y = 1; once: no wrap
-    image_pattern { png Mask interpolate 2 once }
+    pigment_pattern { Peel_Mask_Pigment(Mask) }
     texture_map { [0.5 - Peel_Edge Peel_B] [0.5 + Peel_Edge Peel_P] }
   }
   #local Peel_T = texture { Peel_TU scale <Width, Height, 1> }

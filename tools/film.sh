@@ -64,7 +64,7 @@ is_size "$W" 16384 && is_size "$H" 16384 || { echo "$me: -W and -H are whole num
 is_size "$FPS" 120 || { echo "$me: -r is a whole number of frames a second from 1 to 120, not '$FPS'" >&2; exit 2; }
 case $Q in
   draft) POVQ="+Q9 -A +WT2" ;;
-  final) POVQ="+Q9 +A0.1 +AM2 +R2 +WT1" ;; # as a still (tools/render.sh)
+  final) POVQ="+Q9 +A0.2 +AM2 +R2 +WT1" ;; # as a still (tools/render.sh)
   *) echo "$me: -q is draft or final, not '$Q'" >&2; exit 2 ;;
 esac
 for d in $defs; do

@@ -8,7 +8,7 @@
 #     -q draft       no anti-aliasing, both threads in one process, the
 #                    simulation's lighter curls (Peel_Draft = 1 declared:
 #                    peel.inc's Peel_Inc reads NAME_draft.inc), 8 bits
-#     -q final       anti-aliased (the default: +A0.1 +AM2 +R2)
+#     -q final       anti-aliased (the default: +A0.2 +AM2 +R2)
 #     -L DIR         a folder for POV-Ray's library path (repeatable: the
 #                    simulation's output folder, your own includes)
 #     -I FILE        a header POV-Ray reads first (+HI)
@@ -107,15 +107,17 @@ trap 'exit 130' INT TERM HUP
 # spaces; the lists above are one item a line)
 set -- "+I$POV" "+W$W" "+H$H"
 [ "$Q" = draft ] || set -- "$@" +FN16
-# final: adaptive anti-aliasing at threshold 0.1 to depth 2 (at most 5 x 5
+# final: adaptive anti-aliasing at threshold 0.2 to depth 2 (at most 5 x 5
 # samples a pixel where its corners differ); depth 3 took the door's trace
 # 1.6 x as long (2.1 samples a pixel against 0.9) for edges that do not
-# look smoother (docs/performance.md). The films (the Makefile's POVQ,
+# look smoother, and at 0.1 the paints' grain, finer than a pixel, asked
+# for samples over every panel (the door 1.3 a pixel, 0.5 at 0.2) with
+# edges and cracks that look the same (docs/performance.md). The films (the Makefile's POVQ,
 # tools/film.sh) use the same, so a frame looks like the still.
 # draft: 8 bits straight from POV-Ray (its date chunks cut out below,
 # without a converter's start-up), and NAME.inc's lighter curls
 # (Peel_Draft: NAME_draft.inc, docs/simulator.md)
-if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2 +FN8 Declare=Peel_Draft=1; else set -- "$@" +Q9 +A0.1 +AM2 +R2 +WT1; fi
+if [ "$Q" = draft ]; then set -- "$@" +Q9 -A +WT2 +FN8 Declare=Peel_Draft=1; else set -- "$@" +Q9 +A0.2 +AM2 +R2 +WT1; fi
 # the installed peel.inc and materials, when this is the installed copy
 [ -f "$share/peel.inc" ] && set -- "$@" "+L$share"
 IFS=$nl

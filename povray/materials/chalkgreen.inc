@@ -4,6 +4,14 @@
 // Peel_Chalkgreen_Underside (and Peel_Paint and Peel_Underside: the last
 // material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
+// (a pigment_map blending two entries evaluates both, and here both held
+// the same paint: [k0 P] [k1 average { [a P] [b C] }] evaluated P twice,
+// and the streaks' map the chalked paint twice again, Fresh up to four
+// times a point. The same blend as one entry against the colour: P
+// towards C by b / (a + b) of the ramp from k0 to k1, on the pattern as a
+// function; the warps and the scale stay the pigment's, so every point is
+// the one it was: the same colours, docs/performance.md)
+#ifndef (Peel_Bozo_F) #declare Peel_Bozo_F = function { pattern { bozo } } #end
 // the paint as it was, faded and brushed
 #declare Peel_Chalkgreen_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler where the sun and rain wore it
@@ -17,22 +25,18 @@
 } }
 // chalked to a pale grey-green in patches a forearm wide
 #declare Peel_Chalkgreen_Chalked = pigment {
-  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
-  pigment_map {
-    [0.3 Peel_Chalkgreen_Fresh]
-    [0.75 average pigment_map { [1 Peel_Chalkgreen_Fresh] [1 rgb <0.19, 0.23, 0.20>] }]
-  }
+  function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.3) / 0.45)) * 1 / 2 }
+  pigment_map { [0 Peel_Chalkgreen_Fresh] [1 rgb <0.19, 0.23, 0.20>] }
+  turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
 }
 #declare Peel_Chalkgreen_Paint = texture {
   // weathered unevenly: the chalked paint, and dirt run down it in faint
   // streaks a few centimetres wide (one layer of patterns: a layered texture would
   // light the paint once a layer)
   pigment {
-    bozo turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
-    pigment_map {
-      [0.62 Peel_Chalkgreen_Chalked]
-      [0.95 average pigment_map { [3 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }]
-    }
+    function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.62) / 0.33)) * 1 / 4 }
+    pigment_map { [0 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }
+    turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
   }
   normal { average normal_map {
     [3 bumps 0.12 warp { turbulence <0.2, 0, 0> } scale <0.0025, 0.15, 0.0025>]

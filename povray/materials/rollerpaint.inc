@@ -4,6 +4,14 @@
 // Peel_Rollerpaint_Paint and Peel_Rollerpaint_Underside (and Peel_Paint and
 // Peel_Underside: the last material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
+// (a pigment_map blending two entries evaluates both, and here both held
+// the same paint: [k0 P] [k1 average { [a P] [b C] }] evaluated P twice,
+// and the streaks' map the chalked paint twice again, Fresh up to four
+// times a point. The same blend as one entry against the colour: P
+// towards C by b / (a + b) of the ramp from k0 to k1, on the pattern as a
+// function; the warps and the scale stay the pigment's, so every point is
+// the one it was: the same colours, docs/performance.md)
+#ifndef (Peel_Bozo_F) #declare Peel_Bozo_F = function { pattern { bozo } } #end
 // the paint as it was, faded and rolled
 #declare Peel_Rollerpaint_Fresh = pigment { average pigment_map {
     // faded in patches, darker where dirt ran down
@@ -16,22 +24,18 @@
 } }
 // chalked paler in patches a forearm wide
 #declare Peel_Rollerpaint_Chalked = pigment {
-  bozo turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
-  pigment_map {
-    [0.3 Peel_Rollerpaint_Fresh]
-    [0.75 average pigment_map { [3 Peel_Rollerpaint_Fresh] [1 rgb <0.38, 0.40, 0.42>] }]
-  }
+  function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.3) / 0.45)) * 1 / 4 }
+  pigment_map { [0 Peel_Rollerpaint_Fresh] [1 rgb <0.38, 0.40, 0.42>] }
+  turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
 }
 #declare Peel_Rollerpaint_Paint = texture {
   // weathered unevenly: the chalked paint, and dirt run down it in faint
   // streaks a few centimetres wide (one layer of patterns: a layered
   // texture would light the paint once a layer)
   pigment {
-    bozo turbulence <0.15, 0, 0.15> scale <0.08, 0.6, 0.08>
-    pigment_map {
-      [0.7 Peel_Rollerpaint_Chalked]
-      [0.98 average pigment_map { [6 Peel_Rollerpaint_Chalked] [1 rgb <0.08, 0.075, 0.065>] }]
-    }
+    function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.7) / 0.28)) * 1 / 7 }
+    pigment_map { [0 Peel_Rollerpaint_Chalked] [1 rgb <0.08, 0.075, 0.065>] }
+    turbulence <0.15, 0, 0.15> scale <0.08, 0.6, 0.08>
   }
   // the stipple's slopes are a few degrees: stronger bumps (0.25) turned
   // every grain a sun lower than the surface's own light could reach,

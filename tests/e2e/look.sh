@@ -85,6 +85,41 @@ look_draft_file() {
   d -D Peel_Draft=0 povray/door.pov "$T/ddf.png" >/dev/null
   same "$T/ddn.png" "$T/ddf.png"
 }
+# the far door reads the simulation's lighter curls (door_draft.inc) in a
+# final render too, the close view the full ones; without the draft file
+# the far view reads door.inc
+look_far_draft_curls() {
+  require povray
+  printf '#version 3.7;\n' >"$T/none.inc"
+  cp -r "$(fixture_scene door)" "$T/fd"
+  printf '#error "the draft file was read"\n' >"$T/fd/door_draft.inc"
+  f() { sh tools/render.sh -W 40 -H 30 -q final -L povray -L "$T/fd" -I "$T/none.inc" "$@"; }
+  not f povray/door.pov "$T/fdx.png" 2>"$T/fdx.err"
+  has "$T/fdx.err" 'the draft file was read'
+  f povray/door_close.pov "$T/fdc.png" >/dev/null
+  rm "$T/fd/door_draft.inc"
+  f povray/door.pov "$T/fdn.png" >/dev/null
+}
+# a flat surface's cover is read once for its paint and its lips and its
+# curls' paint (peel_flat.inc's Peel_Mask_Pigment): POV-Ray reads a file
+# again at every image_pattern that names it, 15 ms a door panel's map
+look_cover_read_once() {
+  require povray
+  need strace "to count the reads"
+  cp -r "$(fixture_scene door)" "$T/co"
+  printf '#version 3.7;\n' >"$T/none.inc"
+  strace -f -e trace=openat,read,close -o "$T/co.trace" povray -D +Ipovray/door.pov +O"$T/co.png" +W8 +H6 -A +WT1 \
+    +Lpovray +L"$T/co" +HI"$T/none.inc" Declare=Peel_Radiosity=0 >"$T/co.log" 2>&1 || fail "povray failed"
+  # the opens of p1's cover that read more than its header: whole reads
+  n=$(awk '
+    /openat\(.*door_p1_cover\.png.*= [0-9]+$/ { fd[$NF] = 1; got[$NF] = 0; next }
+    /read\([0-9]+,/ { split($0, a, /[(,]/); f = a[2]; if (f in fd) { split($0, b, "= "); got[f] += b[2] } ; next }
+    /close\([0-9]+\)/ { split($0, a, /[()]/); f = a[2]; if (f in fd) { if (got[f] > 10000) n++; delete fd[f] } }
+    END { print n + 0 }' "$T/co.trace")
+  say "door_p1_cover.png read whole $n times (the flat paint, its lips, its curls' paint once; the hairlines' two layers their own)"
+  num "$n" "<=" 3
+  num "$n" ">=" 1
+}
 # peel.inc's Peel_Crevice and Peel_Lips: only the cracks and their lips darken
 look_crevices_only_cracks() {
   require povray
@@ -821,6 +856,8 @@ check "crazed.inc: dark hairlines over the paint, most of it as it was, the cell
 check "daylight.inc's bricks laid by hand: head joints off a grid from course to course, the bricks' lengths varied" look_bricks_not_a_grid
 check "daylight.inc's Peel_Stone: its top dirtier towards the wall it stands against, bites broken out of its arrises here and there" look_stone_edges
 check "crazed.inc: the crazing comes with the render's age (Peel_Age: none at 0, faint at 0.3, whole at 1; an animation's frame k of N at k / N)" look_crazed_with_age
+check "the far door (door.pov) renders the simulation's lighter curls (door_draft.inc) in a final render too, the close view the full ones, door.inc without a draft file" look_far_draft_curls
+check "a flat surface's cover map is read once for its paint, its lips and its curls' paint (Peel_Mask_Pigment), not at every image_pattern" look_cover_read_once
 check "Peel_Crevice and Peel_Lips darken the cracks and their lips: the render darker, no pixel lighter, most of the paint as it was" look_crevices_only_cracks
 check "the cracks render darker than the bare base far from them (the door up close, in daylight)" look_crevices_door
 check "Peel_Crevice round a cylinder (the pipe): its cracks darker, no pixel lighter" look_crevices_cylinder

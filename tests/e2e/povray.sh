@@ -87,7 +87,7 @@ povray_render_sh_bands() {
   t1=$(fixture_tiny)
   cd "$t1"
   sh "$top/tools/render.sh" -W 120 -H 81 -L "$top/povray" -L . "$top/tests/scenes/tiny.pov" "$T/bands.png" >/dev/null
-  pov "$T/whole.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole.png" +W120 +H81 +FN16 +Q9 +A0.1 +AM2 +R2 +WT1 \
+  pov "$T/whole.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole.png" +W120 +H81 +FN16 +Q9 +A0.2 +AM2 +R2 +WT1 \
     +L"$top/povray" +L.
   oiiotool "$T/whole.png" -d uint8 -o "$T/whole8.png"
   same_pixels "$T/bands.png" "$T/whole8.png"
@@ -111,7 +111,7 @@ povray_render_sh_short_bands() {
       "$top/tests/scenes/tiny.pov" "$T/short$h.png" >/dev/null
     has -F "$T/short$h.log" "rows 1 to 1,"
     not grep -q "rows 1 to $h," "$T/short$h.log"
-    pov "$T/whole$h.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole$h.png" +W60 +H$h +FN16 +Q9 +A0.1 +AM2 +R2 +WT1 \
+    pov "$T/whole$h.log" +I"$top/tests/scenes/tiny.pov" +O"$T/whole$h.png" +W60 +H$h +FN16 +Q9 +A0.2 +AM2 +R2 +WT1 \
       +L"$top/povray" +L.
     oiiotool "$T/whole$h.png" -d uint8 -o "$T/whole$h-8.png"
     same_pixels "$T/short$h.png" "$T/whole$h-8.png"
