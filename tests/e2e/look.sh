@@ -29,7 +29,9 @@ look_daylight_band_fails() {
   door=$(fixture_scene door)
   mkdir "$T/bandfail"
   cp "$door"/*.inc "$door"/*.png "$T/bandfail/"
-  rm "$T/bandfail/door_curls.inc"
+  # (the far view reads door_draft.inc's curls where it is there: without
+  # it, door.inc's include of the full curls, which the bands miss)
+  rm "$T/bandfail/door_curls.inc" "$T/bandfail/door_draft.inc"
   start=$(date +%s)
   exits 1 timeout 120 sh tools/render.sh -W 40 -H 30 -L povray -L "$T/bandfail" -I "$T/none.inc" povray/door.pov "$T/nc.png" 2>"$T/nc.err"
   has "$T/nc.err" 'Cannot open include file door_curls.inc'
