@@ -175,10 +175,11 @@ locked = $(if $(or $(PEEL_LOCKED),$(if $(have_flock),,none)),$(2),@mkdir -p buil
 # the distance maps too (Peel_Grime in peel.inc), the cover maps the
 # figures' flat paint is shaded from (peel.inc, "Cover") and the crevice
 # maps their cracks are darkened from ("Crevices"), and the layer maps
-# the close views' paint layer is a height field of ("Thickness"); a comma
+# the close views' paint layer is a height field of ("Thickness"), and the
+# lines maps the thin cracks are drawn from ("Lines"); a comma
 # in $(call) would split its arguments, so it is a variable
 comma := ,
-SIM_EXPORTS = distance$(comma)cover$(comma)crevice$(comma)layer
+SIM_EXPORTS = distance$(comma)cover$(comma)crevice$(comma)layer$(comma)lines
 build/%/stats.json: scenes/%.scene build/peel $(TEXTURES)
 	$(call locked,$*,build/peel $< --out build/$* --export $(SIM_EXPORTS) --quiet)
 .PRECIOUS: build/%_age$(AGE)/stats.json

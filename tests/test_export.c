@@ -284,10 +284,61 @@ Test(export, lists_are_parsed_and_bad_names_refused)
     cr_assert(peel_export_parse("obj,height", &ex, msg, sizeof msg));
     cr_expect_eq(ex, PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT);
     cr_assert(peel_export_parse("all", &ex, msg, sizeof msg));
-    cr_expect_eq(ex, 255);
+    cr_expect_eq(ex, 511);
+    cr_assert(peel_export_parse("lines", &ex, msg, sizeof msg));
+    cr_expect_eq(ex, PEEL_EXPORT_LINES);
     cr_assert(!peel_export_parse("obj,heigth", &ex, msg, sizeof msg));
     cr_expect(strstr(msg, "'heigth' is none of"), "%s", msg);
     cr_assert(!peel_export_parse(",", &ex, msg, sizeof msg));
+}
+
+/* The lines map: 0 on every thin crack's middle (within the half pixel
+ * diagonal its centre may be off), the distance to the nearest one
+ * elsewhere, 65535 beyond PEEL_LINES_RANGE, and nothing of the cracks whose
+ * paint curled or broke away (a line down the middle of a peel). */
+Test(export, the_lines_map_is_the_distance_to_the_thin_cracks_middles)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; paint = { adhesion = 0.8; }; "
+             "sim = { max_cracks = 25; cross_cracks = 10; fine_cracks = 30; }; mask = { width = 320; }; });",
+             &r);
+    int w = r.def.mask.width, h = r.def.mask.height;
+    double px = r.def.width / w, range = PEEL_LINES_RANGE / px;
+    uint16_t *l = peel_export_lines(&r.snap, w, h);
+    cr_assert_not_null(l);
+    int thin = 0, wide = 0, off = 0;
+    for (int c = 0; c < r.snap.net.n; c++) {
+        const PeelStations *sts = &r.snap.stations[c];
+        for (int k = 0; k < sts->n; k++) {
+            const PeelStation *s = &sts->st[k];
+            double open = s->outer[0] + s->outer[1];
+            PeelVec2 m = peel_v2_add(s->p, peel_v2_scale(s->n, 0.5 * (s->outer[0] - s->outer[1])));
+            int i = (int)(m.x / px), j = (int)(h - m.y / px);
+            if (i < 0 || j < 0 || i >= w || j >= h)
+                continue;
+            double d = l[(size_t)j * w + i] / 65535.0 * range; /* pixels */
+            if (open <= PEEL_LINES_OPEN * px && !s->gone[0] && !s->gone[1] && k + 1 < sts->n) {
+                thin++;
+                off += d > 0.75;
+            } else if (open > 8 * px) {
+                /* the middle of a wide opening: no line through it, unless a
+                 * thin crack passes near (a junction) */
+                wide += d >= range - 1e-9;
+            }
+        }
+    }
+    cr_log_info("%d thin stations, %d off their line; %d wide middles with no line", thin, off, wide);
+    cr_expect_gt(thin, 200, "thin stations %d", thin);
+    cr_expect_eq(off, 0, "%d thin stations' pixels read more than 0.75 px from their line", off);
+    cr_expect_gt(wide, 20, "no wide opening left without a line down its middle");
+    /* the field is a distance: a pixel's neighbours differ by a pixel at most */
+    int jumps = 0;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i + 1 < w; i++)
+            jumps += fabs(l[(size_t)j * w + i] - (double)l[(size_t)j * w + i + 1]) / 65535.0 * range > 1.0001;
+    cr_expect_eq(jumps, 0, "%d neighbours differ by more than a pixel", jumps);
+    free(l);
+    run_free(&r);
 }
 
 /* Mean |a - b| of two lines of n pixels, stride apart. */

@@ -89,7 +89,8 @@ enum {
     PEEL_EXPORT_STATE = 16,
     PEEL_EXPORT_COVER = 32,
     PEEL_EXPORT_CREVICE = 64,
-    PEEL_EXPORT_LAYER = 128
+    PEEL_EXPORT_LAYER = 128,
+    PEEL_EXPORT_LINES = 256
 };
 
 typedef struct PeelRunDef {

@@ -7,7 +7,7 @@
 
 int peel_export_parse(const char *list, int *out, char *msg, size_t n)
 {
-    static const char *names[] = {"obj", "height", "normal", "distance", "state", "cover", "crevice", "layer"};
+    static const char *names[] = {"obj", "height", "normal", "distance", "state", "cover", "crevice", "layer", "lines"};
     char buf[256];
     snprintf(buf, sizeof buf, "%s", list);
     *out = 0;
@@ -16,15 +16,15 @@ int peel_export_parse(const char *list, int *out, char *msg, size_t n)
         int k = 0;
         if (!strcmp(it, "all")) {
             *out = PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_DISTANCE | PEEL_EXPORT_STATE |
-                   PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER;
+                   PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER | PEEL_EXPORT_LINES;
             continue;
         }
-        while (k < 8 && strcmp(it, names[k]))
+        while (k < 9 && strcmp(it, names[k]))
             k++;
-        if (k == 8) {
+        if (k == 9) {
             char shown[64];
             peel_printable(it, shown, sizeof shown);
-            snprintf(msg, n, "--export: '%s' is none of obj, height, normal, distance, state, cover, crevice, layer, all", shown);
+            snprintf(msg, n, "--export: '%s' is none of obj, height, normal, distance, state, cover, crevice, layer, lines, all", shown);
             return 0;
         }
         *out |= 1 << k;

@@ -2,7 +2,8 @@
  * distance, state, cover, crevice): a 16-bit height map (displacement-ready), a normal
  * map of that height, a 16-bit distance to the nearest crack edge, a
  * 16-bit state map and a 16-bit cover (the mask, loose flat paint as paint) and a 16-bit signed distance to
- * the cover's edge (crevice). The values are documented in docs/simulator.md ("Exports"). */
+ * the cover's edge (crevice), and the distance to the nearest thin crack's
+ * middle (lines). The values are documented in docs/simulator.md ("Exports"). */
 #ifndef PEEL_MAPS_H
 #define PEEL_MAPS_H
 
@@ -55,6 +56,21 @@ uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width)
  * pixel's share of it, a string of beads along the crack; an opening wider
  * than that keeps its step at the cover's edge. NULL: no memory. */
 uint16_t *peel_export_layer(const uint16_t *cover, int w, int h);
+/* The lines map's range, metres: a pixel this far from a thin crack's
+ * middle, or farther, reads 65535. peel.inc's Peel_Line_Range is the same. */
+#define PEEL_LINES_RANGE 0.004
+/* A thin crack, for the lines map: its opening no wider than this many
+ * mask pixels (the layer map closes those of 2; a line of at least two
+ * pixels drawn down a crack of up to 4 is its dark core, and a crack that
+ * widens a little along its way is not broken into dashes where it does). */
+#define PEEL_LINES_OPEN 4.0
+/* The distance from each pixel's centre to the middle of the nearest thin
+ * crack (an opening of PEEL_LINES_OPEN pixels at most, none of its paint
+ * broken off), over PEEL_LINES_RANGE as 0 .. 65535: a renderer draws each
+ * such crack as a line of an even width and darkness where the map is
+ * below half the width (peel.inc, "Lines"). w x h is the mask's size.
+ * NULL: no memory. */
+uint16_t *peel_export_lines(const PeelSnapshot *snap, int w, int h);
 /* What each pixel is: 0 paint, 21845 an open crack (the base between the
  * crack's lips), 43690 paint come loose and curled away (the base under a
  * curl), 65535 broken off (a flake: model/flake.h). NULL: no memory. */

@@ -330,6 +330,13 @@ static int write_exports(PeelRun *r, int i, const uint16_t *mask)
         }
         free(c);
     }
+    if (!rc && (ex & PEEL_EXPORT_LINES)) {
+        uint16_t *ln = peel_export_lines(&r->res[i].snap, w, h);
+        if (!ln)
+            goto oom;
+        rc = write_picture(r, -1, i, "lines", w, h, 1, ln);
+        free(ln);
+    }
     for (int k = 0; k < 2 && !rc; k++) {
         int kind = k ? PEEL_EXPORT_STATE : PEEL_EXPORT_DISTANCE;
         if (!(ex & kind))

@@ -1,4 +1,4 @@
-# ---- exports: --export obj,height,normal,distance,state,cover,crevice,layer ----
+# ---- exports: --export obj,height,normal,distance,state,cover,crevice,layer,lines ----
 
 fixture_export_all() { sim export-all tests/scenes/tiny.scene --export all; }
 exports_all() {
@@ -7,12 +7,12 @@ exports_all() {
   same_files "$ex" "$ex0" tiny.inc tiny_curls.inc cracks.json tiny_a_mask.png
   for s in a b; do
     nonempty "$ex/tiny_${s}_curls.obj"
-    for k in height normal distance state cover crevice layer; do
+    for k in height normal distance state cover crevice layer lines; do
       nonempty "$ex/tiny_${s}_$k.png"
     done
   done
   exits 2 "$PEEL" tests/scenes/tiny.scene --out "$T/ex1" --quiet --export obj,heigth 2>"$T/err"
-  has "$T/err" "'heigth' is none of obj, height, normal, distance, state, cover, crevice, layer, all"
+  has "$T/err" "'heigth' is none of obj, height, normal, distance, state, cover, crevice, layer, lines, all"
   absent "$T/ex1"
 }
 exports_image_kinds() {
@@ -20,7 +20,7 @@ exports_image_kinds() {
   ex=$(fixture_export_all)
   m=$(image_info "$ex/tiny_a_mask.png")
   echo "$m" | has - '1 channel, uint16 png'
-  for k in height distance state cover crevice layer; do
+  for k in height distance state cover crevice layer lines; do
     [ "$(image_info "$ex/tiny_a_$k.png")" = "$m" ] || fail "tiny_a_$k.png: $(image_info "$ex/tiny_a_$k.png"), not$m"
   done
   want=$(echo "$m" | sed 's/1 channel, uint16/3 channel, uint8/')

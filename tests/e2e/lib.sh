@@ -296,7 +296,7 @@ sim() {
 fixture_tiny() { sim tiny tests/scenes/tiny.scene; }
 # fixture_scene door: scenes/door.scene, with the maps make's simulations
 # export (the Makefile's SIM_EXPORTS), so the figures render as make's do
-fixture_scene() { sim "scene-$1" "scenes/$1.scene" --export distance,cover,crevice,layer; }
+fixture_scene() { sim "scene-$1" "scenes/$1.scene" --export distance,cover,crevice,layer,lines; }
 fixture_sign_m() { sim sign_m tests/scenes/sign.scene; }
 fixture_sign_mm() { sim sign_mm tests/scenes/sign_mm.scene; }
 fixture_pipe() { sim pipe scenes/pipe.scene --export obj; }

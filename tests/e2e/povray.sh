@@ -212,7 +212,7 @@ povray_figure() { # povray_figure FIG
 povray_figure_other_seed() { # povray_figure_other_seed FIG
   require povray
   printf '#version 3.7;\n' >"$T/none.inc"
-  simulate "$T/fig2-$1" "scenes/$1.scene" --seed 1 --export distance,cover,crevice,layer
+  simulate "$T/fig2-$1" "scenes/$1.scene" --seed 1 --export distance,cover,crevice,layer,lines
   render_figure "$1" "$T/fig2-$1" "$T/$1_alt"
   not idiff -fail 0.05 -failpercent 1 -warn 0.05 -warnpercent 1 "$T/$1_alt.png" "tests/ref/$1_small.png"
 }
