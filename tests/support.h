@@ -391,15 +391,16 @@ static inline double doubles_median(double *v, int n)
     return n ? v[n / 2] : 0;
 }
 
-/* Every panel of the shipped door, its rough.width_vary times k and
- * sim.fine_cracks times f, through visit (the snapshot freed after). */
+/* Every surface of the shipped scene at path (door_panels: the door's
+ * panels), its rough.width_vary times k and sim.fine_cracks times f,
+ * through visit (the snapshot freed after). */
 typedef void (*PanelVisit)(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc);
-static inline void door_panels(double k, double f, PanelVisit visit, void *acc)
+static inline void scene_panels(const char *path, double k, double f, PanelVisit visit, void *acc)
 {
     PeelScene scene;
     PeelError err = {{0}};
     PeelSceneOptions o = peel_scene_options_default();
-    cr_assert_eq(peel_scene_read("scenes/door.scene", &o, &scene, &err), 0, "%s", err.msg);
+    cr_assert_eq(peel_scene_read(path, &o, &scene, &err), 0, "%s", err.msg);
     for (int p = 0; p < scene.n_surfaces; p++) {
         PeelSurfaceDef def = scene.surfaces[p];
         def.rough.width_vary *= k;
@@ -415,6 +416,10 @@ static inline void door_panels(double k, double f, PanelVisit visit, void *acc)
         peel_surface_destroy(s);
     }
     peel_scene_clear(&scene);
+}
+static inline void door_panels(double k, double f, PanelVisit visit, void *acc)
+{
+    scene_panels("scenes/door.scene", k, f, visit, acc);
 }
 
 #endif

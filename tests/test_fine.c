@@ -77,14 +77,22 @@ static double mean_open(const PeelCrack *k)
     return len > 0 ? w / len : 0;
 }
 
-static void read_cells(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc)
+/* An empty raster of def's surface. */
+static Raster raster_of(const PeelSurfaceDef *def)
 {
-    Cells *c = acc;
     Raster r = {(int)(def->width / PX), (int)(def->height / PX), NULL, NULL};
     size_t n = (size_t)r.nx * r.ny;
     r.on = calloc(n, 1);
     r.label = malloc(sizeof *r.label * n);
     cr_assert(r.on && r.label);
+    return r;
+}
+
+static void read_cells(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc)
+{
+    Cells *c = acc;
+    Raster r = raster_of(def);
+    size_t n = (size_t)r.nx * r.ny;
     c->detached += snap->sim.detached_cells;
     for (int i = 0; i < snap->net.n; i++) {
         const PeelCrack *k = &snap->net.cracks[i];
@@ -156,4 +164,75 @@ Test(fine, hairlines_subdivide_the_doors_cells_barely_open_and_loosen_no_paint)
                   1e3 * on.fine_open_max, 1e3 * med);
     cr_expect_eq(on.fine_loose, 0, "paint loose along the hairlines");
     cr_expect_eq(on.detached, off.detached, "the hairlines detached %lld cells", on.detached - off.detached);
+}
+
+/* The cells a surface's whole network makes: how many of a square
+ * centimetre or more, and their areas (m^2), for a median. */
+typedef struct {
+    int surfaces, cells;
+    double area[4096];
+    int n_area;
+    double along[4096]; /* each cell's height over its width (second moments) */
+    int n_along;
+} Network;
+
+static void read_network(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc)
+{
+    Network *w = acc;
+    Raster r = raster_of(def);
+    size_t n = (size_t)r.nx * r.ny;
+    for (int i = 0; i < snap->net.n; i++)
+        draw(&r, &snap->net.cracks[i]);
+    int min_px = (int)(1e-4 / (PX * PX)); /* a square centimetre */
+    w->cells += regions(&r, min_px);
+    w->surfaces++;
+    int nl = 0;
+    for (size_t i = 0; i < n; i++)
+        nl = r.label[i] + 1 > nl ? r.label[i] + 1 : nl;
+    /* per region: pixels, sums of x, y, x^2, y^2 */
+    double *m = calloc((size_t)nl * 5 + 1, sizeof *m);
+    cr_assert_not_null(m);
+    for (size_t i = 0; i < n; i++) {
+        int l = r.label[i];
+        if (l < 0)
+            continue;
+        double x = (double)(i % r.nx), y = (double)(i / r.nx);
+        m[5 * l] += 1, m[5 * l + 1] += x, m[5 * l + 2] += y, m[5 * l + 3] += x * x, m[5 * l + 4] += y * y;
+    }
+    for (int l = 0; l < nl; l++) {
+        double c = m[5 * l];
+        if (c < min_px)
+            continue;
+        double vx = m[5 * l + 3] / c - pow(m[5 * l + 1] / c, 2), vy = m[5 * l + 4] / c - pow(m[5 * l + 2] / c, 2);
+        if (w->n_area < 4096)
+            w->area[w->n_area++] = c * PX * PX;
+        if (w->n_along < 4096 && vx > 0)
+            w->along[w->n_along++] = sqrt(vy / vx);
+    }
+    free(m);
+    free(r.on);
+    free(r.label);
+}
+
+/* The photographs of old paint show hundreds of cells a panel; the first
+ * two generations alone left the door some 90 a panel (a median of 40
+ * cm^2), the wall 41 (180 cm^2), the plain board 91 (30 cm^2). */
+static void expect_cells(const char *path, double hairlines, int per_surface, double median_cm2)
+{
+    static Network w;
+    memset(&w, 0, sizeof w);
+    scene_panels(path, 1, hairlines, read_network, &w);
+    double per = (double)w.cells / w.surfaces, med = 1e4 * doubles_median(w.area, w.n_area);
+    double along = doubles_median(w.along, w.n_along);
+    cr_log_info("%s%s: %.0f cells a surface, median %.1f cm^2, height over width %.2f", path,
+                hairlines > 0 ? "" : " without hairlines", per, med, along);
+    cr_expect_geq(per, per_surface, "%s: %.0f cells a surface", path, per);
+    cr_expect_leq(med, median_cm2, "%s: the median cell %.1f cm^2", path, med);
+}
+
+Test(fine, the_door_the_wall_and_the_board_have_hundreds_of_small_cells)
+{
+    expect_cells("scenes/door.scene", 1, 200, 30);
+    expect_cells("scenes/wall.scene", 1, 300, 110);
+    expect_cells("scenes/plain.scene", 1, 250, 25);
 }

@@ -22,6 +22,12 @@ static void gather_scene(const char *path, Openings *o)
         const PeelNetwork *net = &r.snap.net;
         for (int c = 0; c < net->n; c++) {
             const PeelCrack *cr = &net->cracks[c];
+            /* the paper's cracks: the hairlines inside the cells (the third
+             * generation, docs/model.md) open a tenth of a millimetre by
+             * design, and the door's 1500 and the wall's 400 are most of
+             * their crack length (tests/test_fine.c holds them) */
+            if (cr->fine)
+                continue;
             for (int i = 0; i + 1 < cr->n; i++) {
                 if (o->n == o->cap) {
                     o->cap = o->cap ? 2 * o->cap : 1024;
