@@ -16,6 +16,11 @@
 // in the sky's light)
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
+// the thin cracks (the hairlines, the stuck cross-cracks) as even dark
+// lines (peel_flat.inc, "Lines"): from afar about two thirds of a pixel
+// (4 mm), up close two mask pixels (0.7 mm each)
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Door_Close ? 0.0014 : 0.0026); #end
+#ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes

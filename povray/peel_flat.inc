@@ -209,6 +209,12 @@
 // T (in the crevice map CF's space, an image_pattern of map_type MapType)
 // darkened in the cracks from the map
 #macro Peel_Crevice_By_Map(T, CF, MapType)
+  Peel_Crevice_By_Map_Lined(T, CF, MapType, "", "")
+#end
+// the same, with the thin cracks' lines of the lines map LF (or "": none;
+// flat only, MapType 0) in the same layer where the cover Cover holds some
+// paint (Lines, below)
+#macro Peel_Crevice_By_Map_Lined(T, CF, MapType, LF, Cover)
   #local Peel_K = min(Peel_Crevice_Radius / Peel_Crevice_Range, 1);
   #if (Peel_Core > 0)
     // a core (Cores, below): darkest 0.5 to 1.2 mm in from the paint's
@@ -232,6 +238,7 @@
     }
   #end
   #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
+  #if (strlen(LF) > 0 & MapType = 0) #local Peel_Dirt = Peel_Lines_Pigment_In(LF, Cover, Peel_Dirt) #end
   texture { T } texture { pigment { Peel_Dirt } }
 #end
 
@@ -388,8 +395,70 @@
 // one even stroke of dark.
 #ifndef (Peel_Core) #declare Peel_Core = 0; #end
 #ifndef (Peel_Core_Colour) #declare Peel_Core_Colour = rgb <0.03, 0.024, 0.018>; #end
+// Lines: with a lines map beside a surface's mask or cover (build/peel
+// --export lines writes NAME_SURFACE_lines.png, make's simulations do: the
+// distance to the nearest thin crack's middle, a crack of four mask pixels
+// across at most) every thin crack is drawn as a dark line Peel_Line_Width
+// wide (metres, 1.5 mm unless declared), darkened towards the cores' colour
+// (Peel_Core_Colour with cores, else Peel_Crevice_Colour) by Peel_Line
+// (0 .. 1; 0 unless declared: the figures that declare it draw lines, the
+// others as before), over the paint and the base alike. The
+// mask draws such a crack as each pixel's share of it, which rises and
+// falls along it as it passes a pixel's centre or runs between two: beads
+// or dashes; the distance is even along it. Its width is the figure's to
+// choose: the real line is a fraction of a millimetre, far below a far
+// view's pixel, where the dirt and shadow in it still read as a dark line
+// of about a pixel, so a figure declares about its own pixel (the door's
+// far view 2.6 mm, its close view 1.4 mm). It should be at least two mask
+// pixels: narrower, the interpolated distance no longer reaches its half
+// where a crack runs between two pixels' centres, and the beads come back.
+// The line is drawn in the hairlines' own layer (Peel_Hairlined): every
+// layer of a texture is lit on its own, and a layer more cost the far
+// door a quarter more of its render.
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = 0.0015; #end
+#ifndef (Peel_Line) #declare Peel_Line = 0; #end
+// the lines map's range, metres (maps.h's PEEL_LINES_RANGE)
+#declare Peel_Line_Range = 0.004;
+// the lines map beside Mask (its file), or "" without one or lines
+#macro Peel_Lines_Of(Mask)
+  #local Peel_LF = "";
+  #if (Peel_Line > 0 & Peel_Line_Width > 0) #local Peel_LF = Peel_Beside(Mask, "lines"); #end
+  Peel_LF
+#end
+// a pigment (in the unit square): the lines of the lines map LF, dark to
+// half their width and clear at it (both in the linear part of the
+// interpolated distance, beyond the crack's own pixel), Else elsewhere
+#macro Peel_Lines_Pigment(LF, Else)
+  #local Peel_H = min(0.5 * Peel_Line_Width / Peel_Line_Range, 1);
+  #local Peel_LC = Peel_Crevice_Colour;
+  #if (Peel_Core > 0) #local Peel_LC = Peel_Core_Colour; #end
+  pigment { image_pattern { png LF interpolate 2 once }
+    pigment_map { [0 Peel_LC transmit 1 - Peel_Line] [0.5 * Peel_H Peel_LC transmit 1 - Peel_Line] [Peel_H Else] } }
+#end
+// the same on what shows in a crack (the base, a layer under the top
+// coat): only where the cover Cover (its file) holds some paint, so a thin
+// crack that runs on across another's wide opening draws no line over
+// the bare base there
+#macro Peel_Lines_Pigment_In(LF, Cover, Else)
+  #local Peel_LI = Peel_Lines_Pigment(LF, Else)
+  pigment { image_pattern { png Cover interpolate 2 once } pigment_map { [0.1 Else] [0.3 Peel_LI] } }
+#end
+// T (in the unit square) with the thin cracks' lines over it, from the
+// lines map beside Mask, or T without one (a layer of its own: Peel_Hairlined
+// draws them in its layer)
+#macro Peel_Lined(T, Mask)
+  #local Peel_LF = Peel_Lines_Of(Mask);
+  #if (strlen(Peel_LF) > 0)
+    #local Peel_Clear = pigment { rgbt 1 };
+    #local Peel_LP = Peel_Lines_Pigment(Peel_LF, Peel_Clear)
+    texture { T }
+    texture { pigment { Peel_LP } }
+  #else
+    T
+  #end
+#end
 // T (in the unit square) with the hairlines' dark over it: the paint's
-// (Base 0) or the base's (Base 1)
+// (Base 0) or the base's (Base 1), and the thin cracks' lines (Lines above)
 #macro Peel_Hairlined(T, Mask, Base)
   #if (Peel_Core > 0 & Peel_Edge > 0)
     #local Peel_KC = Peel_Core_Colour;
@@ -400,8 +469,7 @@
       #local Peel_HM = color_map { [0.5 Peel_KC transmit 1 - Peel_Core] [0.75 Peel_KC transmit 1 - Peel_Hairline]
         [0.88 Peel_Lips_Colour transmit 1 - 0.45 * Peel_Hairline] [0.96 Peel_Lips_Colour transmit 1] }
     #end
-    texture { T }
-    texture { pigment { image_pattern { png Mask interpolate 2 once } color_map { Peel_HM } } }
+    Peel_Hairline_Layer(T, Mask, Peel_HM, Base)
   #elseif (Peel_Hairline > 0 & Peel_Edge > 0)
     #local Peel_HC = Peel_Crevice_Colour;
     #if (Base)
@@ -410,11 +478,23 @@
     #else
       #local Peel_HM = color_map { [Peel_Edge_High Peel_HC transmit 1 - Peel_Hairline] [0.98 Peel_HC transmit 1] }
     #end
-    texture { T }
-    texture { pigment { image_pattern { png Mask interpolate 2 once } color_map { Peel_HM } } }
+    Peel_Hairline_Layer(T, Mask, Peel_HM, Base)
   #else
-    T
+    Peel_Lined(T, Mask)
   #end
+#end
+// T with one layer over it: the mask through the colour map HM, and the
+// lines (when a lines map lies beside Mask) over that (on the base, Base 1,
+// only where Mask holds some paint)
+#macro Peel_Hairline_Layer(T, Mask, HM, Base)
+  #local Peel_HP = pigment { image_pattern { png Mask interpolate 2 once } color_map { HM } }
+  #local Peel_LF = Peel_Lines_Of(Mask);
+  #if (strlen(Peel_LF) > 0)
+    #if (Base) #local Peel_HP = Peel_Lines_Pigment_In(Peel_LF, Mask, Peel_HP)
+    #else #local Peel_HP = Peel_Lines_Pigment(Peel_LF, Peel_HP) #end
+  #end
+  texture { T }
+  texture { pigment { Peel_HP } }
 #end
 #macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
   #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask0)

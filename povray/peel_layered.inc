@@ -17,12 +17,13 @@
 // mask, as a single paint is (peel.inc, "Cover"): its loose sheets show
 // the top coat, not the layer under it, so no sheet's outline is drawn.
 // a texture under a layered surface's top coat, darkened in its cracks:
-// from the crevice map CF, or evenly without one when Peel_Crevice is the
+// from the crevice map CF (with the top coat's thin cracks' lines of the
+// lines map LF, or "", where the top coat's cover Cover holds some paint), or evenly without one when Peel_Crevice is the
 // default (as a single paint's base; a declared Peel_Crevice without a
 // map leaves it as it is: the rings are not drawn through a stack)
-#macro Peel_Under_Top(T, CF, MapType)
+#macro Peel_Under_Top(T, CF, MapType, LF, Cover)
   #if (strlen(CF) > 0)
-    Peel_Crevice_By_Map(T, CF, MapType)
+    Peel_Crevice_By_Map_Lined(T, CF, MapType, LF, Cover)
   #elseif (Peel_Crevice > 0 & Peel_Crevice_Even)
     #local Peel_F = Peel_Crevice_Filter(Peel_Crevice * 0.8);
     texture { T } texture { pigment { color Peel_F } }
@@ -32,7 +33,8 @@
 #end
 // What shows in the top coat's cracks (the layers under it, the base) is
 // darkened as a single paint's base is, from the top coat's crevice map.
-// Peel_Layers_Hairline 1 (default 0: the stack as before) draws the top
+// Its thin cracks are drawn as lines from its lines map, as Peel_Flat's
+// (peel_flat.inc, "Lines"), on a flat stack. Peel_Layers_Hairline 1 (default 0: the stack as before) draws the top
 // coat's hairlines dark as Peel_Flat does (Peel_Hairlined, on a flat
 // stack only: its pattern lies in the unit square), on the paint's share
 // of their pixels (the layers under it are patterned textures, which
@@ -42,15 +44,26 @@
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
   #local Peel_CF = "";
   #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
-  #local Peel_T = Peel_Under_Top(texture { Textures[N] transform ToMask }, Peel_CF, MapType)
+  // the top coat's thin cracks drawn on what shows in them too (Lines)
+  #local Peel_LF = "";
+  #if (MapType = 0) #local Peel_LF = Peel_Lines_Of(Masks[0]); #end
+  #local Peel_LCover = Peel_Cover_Of(Masks[0]);
+  #local Peel_T = Peel_Under_Top(texture { Textures[N] transform ToMask }, Peel_CF, MapType, Peel_LF, Peel_LCover)
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)
     #local Peel_M = Masks[Peel_K];
     #if (Peel_K = 0) #local Peel_M = Peel_Cover_Of(Peel_M); #end
     #local Peel_L = texture { Textures[Peel_K] transform ToMask }
-    #if (Peel_K > 0) #local Peel_L = Peel_Under_Top(Peel_L, Peel_CF, MapType) #end
-    #if (Peel_K = 0 & Peel_Layers_Hairline & MapType = 0)
-      #local Peel_L = Peel_Hairlined(Peel_L, Peel_M, 0)
+    #if (Peel_K > 0) #local Peel_L = Peel_Under_Top(Peel_L, Peel_CF, MapType, Peel_LF, Peel_LCover) #end
+    // the top coat's thin cracks as even lines (peel_flat.inc, "Lines"),
+    // on a flat stack, over the top coat's share of their pixels: in the
+    // hairlines' layer, or a layer of their own without it
+    #if (Peel_K = 0 & MapType = 0)
+      #if (Peel_Layers_Hairline)
+        #local Peel_L = Peel_Hairlined(Peel_L, Peel_M, 0)
+      #else
+        #local Peel_L = Peel_Lined(Peel_L, Peel_M)
+      #end
     #end
     #local Peel_T = texture {
       image_pattern { png Peel_M interpolate 2 map_type MapType once }

@@ -8,6 +8,10 @@
 // the dirt in the openings warm
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
+// the thin cracks (the hairlines) as even dark lines (peel_flat.inc,
+// "Lines"): about a pixel (1.7 mm) at this distance
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = 0.0018; #end
+#ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkgreen.inc"; #end

@@ -10,6 +10,14 @@
 // the dirt in the openings warm
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
+#ifndef (Primer_Close) #declare Primer_Close = 0; #end
+// the thin cracks (the hairlines, the stuck cross-cracks) as even dark
+// lines (peel_flat.inc, "Lines"): from afar about two thirds of a pixel (4 mm), up close two mask pixels (0.7 mm each)
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Primer_Close ? 0.0014 : 0.0026); #end
+// nearly opaque: the gloss's highlight under a line (specular 0.45 at a
+// grazing sun, several times the paint's own light) showed through 0.85's
+// 0.15 and read as a grey line
+#ifndef (Peel_Line) #declare Peel_Line = 0.97; #end
 #include "peel.inc"
 #include "daylight.inc"
 // the frame crazed as the panels crack: long thin cells along y, the

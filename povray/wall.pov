@@ -11,6 +11,11 @@
 // each sheet rises one thickness, the cover's edge inside it.)
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.15; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.006; #end
+#ifndef (Wall_Close) #declare Wall_Close = 0; #end
+// the thin cracks (the hairlines, the stuck cross-cracks) as even dark
+// lines (peel_flat.inc, "Lines"): from afar about a pixel (2.6 mm), up close two mask pixels (1 mm each)
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Wall_Close ? 0.002 : 0.0026); #end
+#ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/rollerpaint.inc"; #end

@@ -9,6 +9,11 @@
 #ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
 // the top coat's stuck cracks drawn dark, as on the wall (peel_layered.inc)
 #ifndef (Peel_Layers_Hairline) #declare Peel_Layers_Hairline = 1; #end
+#ifndef (Wallpaper_Close) #declare Wallpaper_Close = 0; #end
+// the thin cracks (the hairlines, the stuck cross-cracks) as even dark
+// lines (peel_flat.inc, "Lines"): from afar about a pixel (2.6 mm), up close two mask pixels (1 mm each)
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Wallpaper_Close ? 0.002 : 0.0026); #end
+#ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/weathered.inc"; #end

@@ -969,3 +969,69 @@ POV
   num "$above" ">" 1
 }
 check "door_setting.inc: the rails' paint is brushed along them, the stiles' and recesses' up" look_rails_brushed_along
+# peel_flat.inc's Lines: a thin crack (0.3 of a mask pixel across, at a
+# slant of 1 in 10 across the pixels) beside a lines map (what build/peel
+# --export lines writes: the distance to its middle over 4 mm) is one even
+# dark line: its darkness, summed across it, varies little along it. From
+# the mask alone (no lines map: the old drawing) the same crack is a string
+# of beads, as it passes the pixels' centres and runs between them
+lines_maps() { # DIR: t_mask.png and t_lines.png, 256 x 256 over a 0.25 m board
+  awk 'BEGIN {
+    n = 256; px = 0.25 / n; o = 0.3
+    printf "P2\n%d %d\n65535\n", n, n
+    printf "P2\n%d %d\n65535\n", n, n > "/dev/stderr"
+    for (j = 0; j < n; j++) for (i = 0; i < n; i++) {
+      # the crack: y = 128 + (x - 128) / 10 (pixels, down the picture),
+      # s the signed distance of the pixel centre from it
+      s = ((j + 0.5) - 128 - ((i + 0.5) - 128) / 10) / sqrt(1.01)
+      a = 0.5 + o / 2 - s; b = 0.5 + o / 2 + s; c = a < b ? a : b; if (o < c) c = o; if (c < 0) c = 0
+      printf "%d\n", int(65535 * (1 - c) + 0.5)
+      d = (s < 0 ? -s : s) * px / 0.004; if (d > 1) d = 1
+      printf "%d\n", int(65535 * d + 0.5) > "/dev/stderr"
+    } }' >"$1/m.pgm" 2>"$1/l.pgm"
+  oiiotool "$1/m.pgm" -d uint16 -o "$1/t_mask.png"
+  oiiotool "$1/l.pgm" -d uint16 -o "$1/t_lines.png"
+}
+# the line's darkness (1 - the darkest grey of 13 pixels across it), every
+# 3rd column of the render (512 x 512, two a mask pixel) over its middle:
+# "min max mean"
+line_darkness() {
+  x=80
+  while [ $x -le 430 ]; do
+    y=$(awk -v x="$x" 'BEGIN { printf "%d", 2 * (128 + (x / 2 - 128) / 10) - 6 }')
+    oiiotool "$1" --cut "1x13+$x+$y" --chsum --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p'
+    x=$((x + 3))
+  done | awk '{ d = 1 - $1 / 3; s += d; n++; if (n == 1 || d < lo) lo = d; if (d > hi) hi = d }
+    END { printf "%.4f %.4f %.4f\n", lo, hi, s / n }'
+}
+look_lines_even() {
+  require povray
+  require oiiotool
+  d=$T/lines
+  mkdir -p "$d"
+  lines_maps "$d"
+  cat >"$d/l.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Line_Width = 0.002;
+#declare Peel_Line = 0.85;
+#include "peel.inc"
+camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
+POV
+  (cd "$d" && povray -D +Il.pov +Onew.png +W512 +H512 -A +L"$top/povray" +L.) >"$d/new.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/new.log"
+  rm "$d/t_lines.png"
+  (cd "$d" && povray -D +Il.pov +Oold.png +W512 +H512 -A +L"$top/povray" +L.) >"$d/old.log" 2>&1 || fail "povray failed"
+  set -- $(line_darkness "$d/new.png")
+  new_spread=$(awk -v lo="$1" -v hi="$2" -v m="$3" 'BEGIN { printf "%.3f", (hi - lo) / m }') new_mean=$3
+  set -- $(line_darkness "$d/old.png")
+  old_spread=$(awk -v lo="$1" -v hi="$2" -v m="$3" 'BEGIN { printf "%.3f", (hi - lo) / m }')
+  say "a thin crack's darkness along it: from the lines map $new_mean pixels' worth, varying $new_spread of it; from the mask alone $3, varying $old_spread"
+  num "$new_spread" "<" 0.1
+  num "$old_spread" ">" 0.2
+  num "$new_mean" ">" "$3"
+}
+check "Lines: a thin crack drawn from the lines map is one even dark line (the mask alone draws beads)" look_lines_even
