@@ -38,7 +38,7 @@
 typedef struct {
     PeelError err;
     int failed;
-    PeelHeightRaster raster; /* --export height or normal: the curls from above */
+    PeelHeightRaster raster; /* RASTER_EXPORTS (height, normal, the cover's): the curls from above */
     uint16_t *mask;  /* while its bands are rendered */
     int bands_left;  /* -1: no memory for the mask */
 } Job;
@@ -290,6 +290,13 @@ static int write_obj(PeelRun *r, int i, PeelObjCurls *obj)
     return write_output(r, path, peel_obj_write, obj, &r->job[i].err);
 }
 
+/* The exports made from the cover (the curls seen from above over the
+ * mask), and all those that need the curls' raster: one list, so that an
+ * export alone gets the raster it reads (--export layer alone once read a
+ * raster never made). */
+#define COVER_EXPORTS (PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER)
+#define RASTER_EXPORTS (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | COVER_EXPORTS)
+
 /* --export's pictures of surface i, from its mask (and its curls' raster). */
 static int write_exports(PeelRun *r, int i, const uint16_t *mask)
 {
@@ -310,7 +317,7 @@ static int write_exports(PeelRun *r, int i, const uint16_t *mask)
             free(n);
         }
     }
-    if (!rc && (ex & (PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER))) {
+    if (!rc && (ex & COVER_EXPORTS)) {
         /* the crevice map is the cover's edge's distance, the layer the
          * cover with its hairlines closed */
         uint16_t *c = peel_export_cover(&r->job[i].raster, mask, &d->curl), *cv = NULL;
@@ -408,7 +415,7 @@ static int build_curls(PeelRun *r, int i, int ex, int last, PeelError *err)
     r->curls[i].unit = def->unit;
     if (last && peel_pov_curls_open_draft(&r->curls[i], r->scratch, err))
         return -1;
-    if (ex & (PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE)) {
+    if (ex & RASTER_EXPORTS) {
         if (peel_raster_init(&r->job[i].raster, def->mask.width, def->mask.height, def->width, def->height, err))
             return -1;
         r->job[i].raster.wrap[0] = def->wrap[0];

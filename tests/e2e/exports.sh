@@ -15,6 +15,19 @@ exports_all() {
   has "$T/err" "'heigth' is none of obj, height, normal, distance, state, cover, crevice, layer, lines, all"
   absent "$T/ex1"
 }
+# each export alone is the same file as in --export all: it gets what it
+# is made from (--export layer alone read a curls' raster never made: on
+# the wall a crash, on the tiny scene another picture)
+exports_alone_as_in_all() {
+  ex=$(fixture_export_all)
+  for k in obj height normal distance state cover crevice layer lines; do
+    "$PEEL" tests/scenes/tiny.scene --out "$T/alone-$k" --quiet --export $k || fail "--export $k alone failed"
+    f=$k.png; [ $k = obj ] && f=curls.obj
+    for s in a b; do
+      cmp -s "$T/alone-$k/tiny_${s}_$f" "$ex/tiny_${s}_$f" || fail "--export $k alone: tiny_${s}_$f is not the one --export all writes"
+    done
+  done
+}
 exports_image_kinds() {
   need oiiotool
   ex=$(fixture_export_all)
@@ -120,6 +133,7 @@ exports_blender_recipe() {
   num "$4" '==' "$2"
 }
 check "--export all: OBJ curls and height, normal, distance, state and cover maps of every surface, the other outputs unchanged" exports_all
+check "--export: each export alone writes the same file as --export all" exports_alone_as_in_all
 check "--export: height, distance, state and cover are 16-bit grey, the normal map 8-bit RGB, all of the mask's size" exports_image_kinds
 check "--export obj: assimp reads each surface's OBJ, with the mesh2's number of triangles" exports_obj_read_by_assimp
 check "--export with --frames: the maps of the final state, in the output folder only" exports_with_frames
