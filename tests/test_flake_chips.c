@@ -195,8 +195,10 @@ Test(chips, lie_on_the_ground_or_on_each_other_either_side_up)
         on_others += on > g;
     }
     cr_expect(up > n * 0.35 && up < n * 0.65, "%d of %d chips paint side up", up, n);
-    /* some overlap, most lie clear */
-    cr_expect(on_others > n / 50 && on_others < n / 4, "%d of %d chips lie on others", on_others, n);
+    /* heaped at the foot, many lie on others (before the heap, when a
+     * chip that met others moved out until clear: under a quarter); a
+     * share lies clear on the ground */
+    cr_expect(on_others > n / 4 && on_others < 0.7 * n, "%d of %d chips lie on others", on_others, n);
     /* flake.fallen of them lie there */
     double share = (double)n / all.p.n;
     cr_expect(fabs(share - c.def.flake.fallen) < 0.1, "%.2f of the chips fell, fallen = %.2f", share, c.def.flake.fallen);
@@ -260,27 +262,93 @@ Test(chips, scatter_wider_the_higher_they_fell_not_in_clumps_under_the_flakes)
     chips_free(&c);
 }
 
-Test(chips, have_the_paint_s_thickness_and_a_broken_edge)
+/* The chips heap at the wall's foot and thin out in front of it: most fall
+ * close (a flake drops, it does not fly), the density out from the foot
+ * falls band by band, a few lie far. */
+Test(chips, heap_at_the_foot_and_thin_out_away_from_it)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    int n = c.p.n, near = 0, band[4] = {0};
+    /* bands out from the foot, in metres: 0-3, 3-6, 6-12, 12-24 cm */
+    static const double edge[5] = {0, 0.03, 0.06, 0.12, 0.24};
+    for (int k = 0; k < n; k++) {
+        Landed l = landed(&c.p.p[k]);
+        double out = -l.z;
+        near += out < 0.05;
+        /* a heap, not a tower: no higher than its slope (1.4 cm at the
+         * foot, 4 mm 5 cm out) */
+        cr_expect_lt(l.low - c.def.flake.ground, 0.002 + fmax(0, 0.012 - 0.2 * out) + 1e-9,
+                     "chip %d rests %.4f m up, %.3f m out", k, l.low - c.def.flake.ground, out);
+        for (int b = 0; b < 4; b++)
+            band[b] += out >= edge[b] && out < edge[b + 1];
+    }
+    cr_expect_gt(near, 0.5 * n, "%d of %d chips within 5 cm of the foot", near, n);
+    for (int b = 0; b + 1 < 4; b++) {
+        double d0 = band[b] / (edge[b + 1] - edge[b]), d1 = band[b + 1] / (edge[b + 2] - edge[b + 1]);
+        cr_expect_gt(d0, 1.3 * d1, "%.0f chips a metre out at %.2f m, %.0f at %.2f m: not thinning out", d0, edge[b],
+                     d1, edge[b + 1]);
+    }
+    cr_expect_gt(band[3], 0, "none lie farther than 12 cm");
+    chips_free(&c);
+}
+
+/* Each chip a slab of one thickness, 0.6 to 1.4 of the paint's (one
+ * thickness for every chip read as punched from one sheet), with its
+ * broken edge; the thicknesses spread. */
+Test(chips, have_the_paint_s_thickness_varied_and_a_broken_edge)
 {
     Chips c;
     chips_of(1, 0, &c);
     double t = c.def.curl.thickness;
     cr_assert_gt(t, 0);
+    double *tk = malloc(sizeof *tk * (size_t)c.p.n);
+    cr_assert(tk);
     for (int k = 0; k < c.p.n; k++) {
         const PeelPiece *p = &c.p.p[k];
         cr_assert_eq(p->paint.nv, p->under.nv);
+        tk[k] = p->under.v[2] - p->paint.v[2];
+        cr_expect(tk[k] > 0.6 * t - 1e-12 && tk[k] < 1.4 * t + 1e-12, "chip %d %g thick, the paint %g", k, tk[k], t);
         for (int i = 0; i < p->paint.nv; i++) {
             const double *a = &p->paint.v[3 * i], *b = &p->under.v[3 * i];
-            cr_expect(a[0] == b[0] && a[1] == b[1] && fabs(b[2] - a[2] - t) < 1e-12,
-                      "chip %d: its paint %g in front of its underside, not %g", k, b[2] - a[2], t);
+            cr_expect(a[0] == b[0] && a[1] == b[1] && fabs(b[2] - a[2] - tk[k]) < 1e-12,
+                      "chip %d: its paint %g in front of its underside, not %g", k, b[2] - a[2], tk[k]);
             cr_expect_lt(p->paint.n[3 * i + 2], 0, "chip %d: its paint faces the surface's -z", k);
             cr_expect_gt(p->under.n[3 * i + 2], 0);
         }
         /* the rim: a band of the thickness all round the outline */
         cr_expect_eq(p->edge.nf, 2 * p->n);
         for (int i = 0; i < p->edge.nv; i += 2)
-            cr_expect_lt(fabs(p->edge.v[3 * i + 5] - p->edge.v[3 * i + 2] - t), 1e-12);
+            cr_expect_lt(fabs(p->edge.v[3 * i + 5] - p->edge.v[3 * i + 2] - tk[k]), 1e-12);
     }
+    cr_expect_gt(deviation(tk, c.p.n), 0.15 * t, "the chips' thicknesses spread %g, the paint %g",
+                 deviation(tk, c.p.n), t);
+    free(tk);
+    chips_free(&c);
+}
+
+/* Most chips cup a little (their rim rising under a tenth of their
+ * radius); some curled, their ends rising 15 % of it or more along one
+ * way, not all round. */
+Test(chips, some_are_curled_not_only_cupped)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    int curled = 0, n = c.p.n;
+    for (int k = 0; k < n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        /* the underside's middle (vertex 0) and its outline's vertices
+         * (the last RAYS): the rise over the radius, its most and least */
+        double lo = INFINITY, hi = 0;
+        for (int i = p->under.nv - p->n; i < p->under.nv; i++) {
+            const double *v = &p->under.v[3 * i];
+            double rho = hypot(v[0] - p->at.x, v[1] - p->at.y), rise = (p->under.v[2] - v[2]) / rho;
+            lo = fmin(lo, rise), hi = fmax(hi, rise);
+        }
+        cr_expect_gt(lo, 0, "chip %d: its rim below its middle", k);
+        curled += hi > 0.15 && hi > 2 * lo;
+    }
+    cr_expect(curled > 0.15 * n && curled < 0.35 * n, "%d of %d chips curled", curled, n);
     chips_free(&c);
 }
 

@@ -94,10 +94,11 @@ typedef struct PeelPieces {
 /* The flakes broken into chips of about def->size across (seeded on a
  * lattice in metres, so the same on any cell size), their outlines torn,
  * def->fallen of them lying on the ground at height def->ground of a plane
- * surface's frame, scattered in front of where they were (wider and
- * farther the higher they fell, a few far), either side up, turned, a
- * little cupped and tilted, most clear of each other, one in five lying
- * on the chips it meets. Deterministic for a seed. Returns 0, or -1 with no memory
+ * surface's frame, scattered in front of where they were (wider the
+ * higher they fell, heaped at the foot and thinning out, a few far),
+ * either side up, turned, a little cupped (one in four curled), 0.6 to 1.4
+ * of the thickness, tilted, lying clear or heaped on the chips they meet.
+ * Deterministic for a seed. Returns 0, or -1 with no memory
  * (out is then empty). */
 int peel_flakes_pieces(const PeelFlakes *f, const PeelFlakeDef *def, double thickness, uint64_t seed,
                        PeelPieces *out);

@@ -206,18 +206,29 @@ static void mesh_tri(PeelMesh *m, int a, int b, int c)
     f[0] = a, f[1] = dot < 0 ? c : b, f[2] = dot < 0 ? b : c;
 }
 
-/* The chip's shape: its torn outline (rays from at, angles a) and its cup
- * (z moves by -kappa rho^2, rho from at: the edges rise towards the paint
- * side, as drying paint cups). */
+/* The chip's shape: its torn outline (rays from at, angles a), its
+ * thickness t, its cup (z moves by -kappa rho^2, rho from at: the edges
+ * rise towards the paint side, as drying paint cups) and its curl (by
+ * -curl s^2 more, s along the unit way cd: a chip that broke off a curl
+ * keeps its roll). */
 typedef struct {
-    PeelVec2 at;
+    PeelVec2 at, cd;
     double a[RAYS], r[RAYS];
-    double kappa, t;
+    double kappa, curl, t;
 } Shape;
+
+/* how far the shape's faces lie towards -z at (x, y), beyond its middle */
+static double shape_rise(const Shape *sh, double x, double y)
+{
+    double dx = x - sh->at.x, dy = y - sh->at.y, s = dx * sh->cd.x + dy * sh->cd.y;
+    return sh->kappa * (dx * dx + dy * dy) + sh->curl * s * s;
+}
 
 static void face_normal_at(const Shape *sh, double x, double y, double side, double n[3])
 {
-    double gx = 2 * sh->kappa * (x - sh->at.x), gy = 2 * sh->kappa * (y - sh->at.y), l = sqrt(gx * gx + gy * gy + 1);
+    double dx = x - sh->at.x, dy = y - sh->at.y, s = dx * sh->cd.x + dy * sh->cd.y;
+    double gx = 2 * (sh->kappa * dx + sh->curl * s * sh->cd.x), gy = 2 * (sh->kappa * dy + sh->curl * s * sh->cd.y);
+    double l = sqrt(gx * gx + gy * gy + 1);
     n[0] = side * gx / l, n[1] = side * gy / l, n[2] = side / l;
 }
 
@@ -236,7 +247,7 @@ static int chip_face(PeelMesh *m, const Shape *sh, double side)
             double rho = 0.5 * ring * sh->r[k];
             double x = sh->at.x + rho * cos(sh->a[k]), y = sh->at.y + rho * sin(sh->a[k]);
             face_normal_at(sh, x, y, side, n);
-            mesh_vertex(m, x, y, z0 - sh->kappa * rho * rho, n);
+            mesh_vertex(m, x, y, z0 - shape_rise(sh, x, y), n);
         }
     for (int k = 0; k < RAYS; k++) {
         int k1 = (k + 1) % RAYS, r1 = 1 + k, r1n = 1 + k1, o = 1 + RAYS + k, on = 1 + RAYS + k1;
@@ -256,7 +267,7 @@ static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
     for (int k = 0; k < RAYS; k++) {
         PeelVec2 d = peel_v2_sub(o[(k + 1) % RAYS], o[(k + RAYS - 1) % RAYS]);
         double l = sqrt(d.x * d.x + d.y * d.y), n[3] = {d.y / l, -d.x / l, 0};
-        double rho = sh->r[k], z = -sh->kappa * rho * rho;
+        double z = -shape_rise(sh, o[k].x, o[k].y);
         mesh_vertex(m, o[k].x, o[k].y, z - sh->t, n);
         mesh_vertex(m, o[k].x, o[k].y, z, n);
     }
@@ -273,7 +284,9 @@ static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
 static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, double s, double t, uint64_t key,
                      PeelPiece *p)
 {
-    Shape sh = {seeds[k], {0}, {0}, 0, t};
+    /* the paint's thickness varies from chip to chip (runs, sags, coats
+     * built up in places): 0.6 to 1.4 of it */
+    Shape sh = {seeds[k], {1, 0}, {0}, {0}, 0, 0, t * (0.6 + 0.8 * hash_unit(key + 150))};
     double ph1 = 2 * M_PI * hash_unit(key + 3), ph2 = 2 * M_PI * hash_unit(key + 4), rmax = 0;
     for (int q = 0; q < RAYS; q++) {
         double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / RAYS;
@@ -301,6 +314,13 @@ static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, doub
     }
     /* cupped: the edge rises 3 to 10 % of the chip's radius */
     sh.kappa = (0.03 + 0.07 * hash_unit(key + 5)) / rmax;
+    /* one in four curled, its ends rising 15 to 40 % of the radius more
+     * along a way of its own (keys clear of the rays' and the landing's) */
+    if (hash_unit(key + 151) < 0.25) {
+        double phi = M_PI * hash_unit(key + 153);
+        sh.cd = peel_v2(cos(phi), sin(phi));
+        sh.curl = (0.15 + 0.25 * hash_unit(key + 152)) / rmax;
+    }
     p->at = sh.at;
     if (chip_face(&p->paint, &sh, -1) || chip_face(&p->under, &sh, 1) || chip_edge(&p->edge, &sh, p->outline))
         return -1;
@@ -388,42 +408,54 @@ static int chip_meets(const PeelPieces *out, const double *rad, int k, int j, do
     return dx * dx + dz * dz < d * d;
 }
 
+/* The height chip k landing at (x, z) rests on: the ground, or the highest
+ * of the earlier chips it meets (*clear 0 when it meets any). */
+static double landing_on(const PeelPieces *out, const double *rad, int k, double ground, double x, double z,
+                         int *clear)
+{
+    double on = ground;
+    *clear = 1;
+    for (int j = 0; j < k; j++)
+        if (chip_meets(out, rad, k, j, x, z)) {
+            *clear = 0;
+            on = fmax(on, chip_high(&out->p[j]));
+        }
+    return on;
+}
+
 /* Where chip k lands (x, z) and the height it rests on. A chip flutters
- * as it falls: it drifts across and out by a spread that grows with the
- * fall (across a deviation of 0.35 of it, out 0.03 to 0.5 of it), and one
- * in eight skitters on when it lands, two to three times as far. Most land
- * clear of the chips before them (a few tries, then out in z until
- * clear); one in five lands where it falls, on top of any it meets, so
- * chips overlap here and there. */
+ * as it falls: it drifts across by a spread that grows with the fall (a
+ * deviation of 0.35 of it) but out from the foot little (an exponential
+ * of mean 0.04 of it), so the chips heap at the foot and thin out in
+ * front; one in eight skitters on when it lands, two to three times as
+ * far. A chip that meets earlier ones tries again, up to 8 spots, and
+ * lies on the highest it meets at the last (the heap: where the foot is
+ * full the chips pile up, no steeper than a heap's slope); one in five
+ * lies where it first falls, on top of any it meets. */
 static double chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t key, double *x,
                         double *z)
 {
     const PeelPiece *p = &out->p[k];
-    double fall = p->at.y - ground, r = rad[k];
-    int stack = hash_unit(key + 200) < 0.2;
+    double fall = p->at.y - ground, r = rad[k], on = ground;
+    int stack = hash_unit(key + 200) < 0.2, clear = 0;
     double far = hash_unit(key + 201) < 0.125 ? 2 + hash_unit(key + 202) : 1;
-    for (int attempt = 0;; attempt++) {
-        if (attempt < 8) {
-            /* keys clear of chip_make's (key + 3 ... key + 135) */
-            uint64_t a = key + 210 + 8 * (uint64_t)attempt;
-            double out_by = fabs(hash_normal(a + 3));
-            *x = p->at.x + far * 0.35 * fall * hash_normal(a);
-            *z = -(r + 0.003 + far * fall * (0.03 + 0.2 * out_by));
-        }
-        double on = ground;
-        int clear = 1;
-        for (int j = 0; j < k; j++)
-            if (chip_meets(out, rad, k, j, *x, *z)) {
-                clear = 0;
-                if (!stack)
-                    break;
-                on = fmax(on, chip_high(&out->p[j]));
-            }
-        if (clear || stack)
-            return on;
-        if (attempt >= 8)
-            *z -= r;
+    for (int attempt = 0; attempt < 8 && !clear; attempt++) {
+        /* keys clear of chip_make's (key + 3 ... key + 135) */
+        uint64_t a = key + 210 + 8 * (uint64_t)attempt;
+        double out_by = -log(1 - 0.999 * hash_unit(a + 3));
+        *x = p->at.x + far * 0.35 * fall * hash_normal(a);
+        *z = -(r + 0.002 + far * fall * (0.003 + 0.03 * out_by));
+        on = landing_on(out, rad, k, ground, *x, *z, &clear);
+        if (stack)
+            break;
     }
+    /* a heap stands no higher than its slope: 1 cm at the foot, a chip or
+     * two 5 cm out; a chip landing higher slides out down its side */
+    while (on - ground > 0.002 + fmax(0, 0.012 - 0.2 * -*z)) {
+        *z -= 0.5 * r;
+        on = landing_on(out, rad, k, ground, *x, *z, &clear);
+    }
+    return on;
 }
 
 /* Chip k turned, landed and lifted onto the ground, or onto the chips it
