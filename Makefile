@@ -90,6 +90,7 @@ textures: $(B)/mktexture
 	$(B)/mktexture grain 512 512 7 textures/door_strength.png
 	$(B)/mktexture weather 256 512 3 textures/shutters_strength.png
 	$(B)/mktexture blotch 512 384 5 textures/wall_strength.png
+	$(B)/mktexture doorwear 480 420 9 textures/door_wear.png
 
 # ---- meshes of the mesh shape's figures (committed; `make meshes` makes them again) ----
 $(B)/lathe: tools/lathe.c | build/.deps-ok
@@ -226,7 +227,7 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc povray/peel_flat.inc povray/peel_curls.inc povray/peel_layered.inc povray/peel_round.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/daylight.inc '$(DESTDIR)$(datadir)/peel/povray/daylight.inc'
-	install -m 644 povray/hardware.inc povray/crazed.inc povray/edges.inc povray/panels.inc '$(DESTDIR)$(datadir)/peel/povray/'
+	install -m 644 povray/hardware.inc povray/crazed.inc povray/edges.inc povray/panels.inc povray/weather.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(datadir)/peel/povray/materials/'
 	install -m 644 LICENSE '$(DESTDIR)$(datadir)/peel/LICENSE'
 	@echo "peel: installed into $(DESTDIR)$(prefix): render with +L$(datadir)/peel/povray"

@@ -62,18 +62,54 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // anti-aliasing samples the far view's budget has not got
 #ifndef (Peel_Crazed_Wander) #declare Peel_Crazed_Wander = (Door_Close ? 0.3 : 0.1); #end
 #ifndef (Peel_Crazed_Dark) #declare Peel_Crazed_Dark = (Door_Close ? 0.75 : 0.55); #end
+// Each panel weathered its own way (weather.inc; a paint that reads it,
+// chalkgreen.inc, is included again for each): the top row faded and
+// chalked more (the sun), the bottom row dirtier, mud splashed up on its
+// foot; two panels repainted at another time (p2 a bluer green, p6 a
+// yellower one), each panel its own stretch of the paint's streaks. The
+// frame's paint after them: foot to top of the door, the bottom rail
+// splashed (door_setting.inc).
+#include "weather.inc"
+#ifndef (Door_Weather) #declare Door_Weather = 1; #end
+//                      fade  tint weight  dirt splash
+#declare Door_Fade = array[6] {0.12, 0.05, 0.20, 0.45, 0.25, 0.32}
+#declare Door_TintW = array[6] {0.03, 0.30, 0.05, 0.03, 0.06, 0.22}
+#declare Door_Dirt = array[6] {0.60, 0.45, 0.80, 0.20, 0.15, 0.25}
+#declare Door_Splash = array[6] {0.85, 0.70, 1.00, 0.00, 0.00, 0.00}
+#declare Door_Tint = array[6] {rgb <0.10, 0.12, 0.09>, rgb <0.015, 0.085, 0.10>, rgb <0.12, 0.12, 0.09>,
+                               rgb <0.14, 0.15, 0.12>, rgb <0.10, 0.12, 0.10>, rgb <0.17, 0.17, 0.07>}
+#macro Door_Weather_Paint(Height, Fade, Tint, TintW, Dirt, Splash, Shift, Up)
+  #if (Door_Weather)
+    Peel_Weather_Set(Height, Fade, Tint, TintW, Dirt, Splash, Shift, Up)
+    #include Peel_Paint_File
+  #end
+#end
+// where the paint has gone: the wood with the door's older coats left on
+// it in patches (peel_layered.inc, "Older coats"): a cream, and under it
+// an earlier green (Door_Older 0: the bare wood)
+#ifndef (Door_Older) #declare Door_Older = 1; #end
+#if (Door_Older) #declare Door_Base = Peel_Older_Coats(Peel_Base, Peel_Old_Cream, Peel_Old_Green, 0.45, 0.02)
+#else #declare Door_Base = texture { Peel_Base } #end
 // the panels are the surfaces p1 ... p6 of door.inc
 #for (i, 0, 5)
+  #local Door_I = Peel_Index(door_Names, concat("p", str(i + 1, 0, 0)));
+  Door_Weather_Paint(door_Heights[Door_I], Door_Fade[i], Door_Tint[i], Door_TintW[i], Door_Dirt[i], Door_Splash[i],
+                     <0.37 * i, 0.61 * i, 0>, y)
   object {
-    door_Object(Peel_Index(door_Names, concat("p", str(i + 1, 0, 0))), Peel_Paint, Peel_Base, Peel_Underside)
+    door_Object(Door_I, Peel_Paint, Door_Base, Peel_Underside)
     translate <Door_Panel_X[i], Door_Panel_Y[i], Door_Recess>
   }
 #end
+// the frame, foot to top of the door (world space)
+Door_Weather_Paint(2.1, 0.25, rgb <0.10, 0.12, 0.09>, 0.03, 0.5, 1.0, <0, 0, 0>, y)
 // an ovolo round each panel, from the frame's face down onto it, in the
 // frame's crazed paint (panels.inc), its brush marks along the moulding
 #include "panels.inc"
 #include "crazed.inc"
+// (the frame's weather along x before the quarter turn, then back)
+#if (Door_Weather) #declare Peel_Weather_Up = x; #include Peel_Paint_File #end
 #declare Door_Moulding_Paint = texture { Peel_Paint rotate z * 90 }
+#if (Door_Weather) #declare Peel_Weather_Up = y; #include Peel_Paint_File #end
 // (from afar the moulding is three pixels wide: its crazing, a pixel's
 // contrast the anti-aliasing samples, only up close)
 #declare Door_Moulding_T = texture { #if (Door_Close) Peel_Crazed(Door_Moulding_Paint, 0) #else Door_Moulding_Paint #end }

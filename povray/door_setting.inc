@@ -39,8 +39,18 @@ union {
 // the rails' paint brushed along them, as their grain runs (the panels'
 // and stiles' brush marks run up; rails that kept them read as a board
 // laid across); crazed along y too (Door_Rails_Along 1), brushed up
+// (a paint weathered where it stands, weather.inc: its foot and top along
+// x before the turn, so that they lie along y after it)
+#if (!Door_Rails_Along & defined(Peel_Weather))
+  #declare Peel_Weather_Up = x;
+  #include Peel_Paint_File
+#end
 #if (Door_Rails_Along) #local Door_Rail_Paint = texture { Peel_Paint };
 #else #local Door_Rail_Paint = texture { Peel_Paint rotate z * 90 }; #end
+#if (!Door_Rails_Along & defined(Peel_Weather))
+  #declare Peel_Weather_Up = y;
+  #include Peel_Paint_File
+#end
 union {
   // the rails, between the stiles
   box { <0.10, 0.00, 0>, <2.30, 0.10 + Door_L, Door_Depth> }

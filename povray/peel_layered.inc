@@ -93,3 +93,36 @@
     object { Peel_Board }
   #end
 #end
+
+// Older coats: what shows where a paint has gone is seldom one clean
+// layer; earlier coats cling to it in patches (issue 30: "flat beige/grey
+// ribbons, no older coats").
+// Peel_Older_Coats(T, C1, C2, Share, Size): T (the base, or the layer
+// under a coat; a plain texture) with the coat of pigment C1 left on it
+// over Share (0 to 1) of it in patches about Size across, sharp edged (an
+// older coat breaks off in flakes of its own), and inside C1's patches
+// the still older C2 in smaller ones where C1 has gone. A layered texture
+// (a clear pigment over T where no coat is left), so that the crevices'
+// dark can be layered over it as over T.
+#macro Peel_Older_Coats(T, C1, C2, Share, Size)
+  #local Peel_S = min(max(Share, 0.01), 0.99);
+  texture { T }
+  texture {
+    pigment { bozo turbulence 0.7 octaves 3 lambda 2.5 scale Size
+      pigment_map {
+        [1 - Peel_S - 0.015 rgbt <0, 0, 0, 1>]
+        [1 - Peel_S + 0.015 bozo turbulence 0.5 scale Size * 0.6 pigment_map { [0.58 C1] [0.61 C2] }]
+      }
+    }
+    finish { ambient 0.04 diffuse 0.8 brilliance 0.8 specular 0.02 roughness 0.2 }
+  }
+#end
+// Coats for it, chalky and fine grained (in metres; Peel_Unit scales): a
+// cream oil paint, an earlier mid green, a red oxide, a pale distemper
+#macro Peel_Old_Coat(Colour)
+  pigment { granite scale 0.003 / Peel_Unit color_map { [0 Colour * 0.8] [0.6 Colour] [1 Colour * 1.15] } }
+#end
+#declare Peel_Old_Cream = Peel_Old_Coat(rgb <0.44, 0.35, 0.15>)
+#declare Peel_Old_Green = Peel_Old_Coat(rgb <0.05, 0.15, 0.075>)
+#declare Peel_Old_Red = Peel_Old_Coat(rgb <0.20, 0.065, 0.035>)
+#declare Peel_Old_Distemper = Peel_Old_Coat(rgb <0.36, 0.36, 0.31>)

@@ -61,7 +61,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // the panels are the surfaces p1 ... p6 of primer.inc: top coat, primer, wood
 #declare Primer_T = array[3]
 #declare Primer_T[0] = Peel_Paint;
-#declare Primer_T[1] = Peel_Primer_Paint;
+// the primer with an older cream coat left on it in patches, and the
+// red oxide before that (peel_layered.inc, "Older coats"; Primer_Older 0: the
+// primer alone)
+#ifndef (Primer_Older) #declare Primer_Older = 1; #end
+#if (Primer_Older) #declare Primer_T[1] = Peel_Older_Coats(Peel_Primer_Paint, Peel_Old_Cream, Peel_Old_Red, 0.5, 0.02)
+#else #declare Primer_T[1] = Peel_Primer_Paint; #end
 #declare Primer_T[2] = Peel_Base;
 #for (i, 0, 5)
   object {

@@ -32,7 +32,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // top coat, wallpaper, plaster
 #declare Wallpaper_T = array[3]
 #declare Wallpaper_T[0] = Peel_Paint;
-#declare Wallpaper_T[1] = Peel_Wallpaper_Paint;
+// the paper with an older cream distemper left on it in patches, and a
+// grey one before that (peel_layered.inc, "Older coats"; Wallpaper_Older 0: the
+// paper alone)
+#ifndef (Wallpaper_Older) #declare Wallpaper_Older = 1; #end
+#if (Wallpaper_Older) #declare Wallpaper_T[1] = Peel_Older_Coats(Peel_Wallpaper_Paint, Peel_Old_Cream, Peel_Old_Distemper, 0.5, 0.02)
+#else #declare Wallpaper_T[1] = Peel_Wallpaper_Paint; #end
 #declare Wallpaper_T[2] = Peel_Base;
 object { wallpaper_Layered(Peel_Index(wallpaper_Names, "wall"), Wallpaper_T, Peel_Underside) }
 // the rest of the room: more of the same wall round the simulated panel

@@ -4,6 +4,7 @@
 // Peel_Chalkgreen_Underside (and Peel_Paint and Peel_Underside: the last
 // material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
+#include "weather.inc"
 // the paint as it was, faded and brushed
 #declare Peel_Chalkgreen_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler where the sun and rain wore it
@@ -23,17 +24,25 @@
     [0.75 average pigment_map { [1 Peel_Chalkgreen_Fresh] [1 rgb <0.19, 0.23, 0.20>] }]
   }
 }
-#declare Peel_Chalkgreen_Paint = texture {
-  // weathered unevenly: the chalked paint, and dirt run down it in faint
-  // streaks a few centimetres wide (one layer of patterns: a layered texture would
-  // light the paint once a layer)
-  pigment {
-    bozo turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
-    pigment_map {
-      [0.62 Peel_Chalkgreen_Chalked]
-      [0.95 average pigment_map { [3 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }]
-    }
+// weathered unevenly: the chalked paint, and dirt run down it in faint
+// streaks a few centimetres wide (one layer of patterns: a layered texture would
+// light the paint once a layer)
+#declare Peel_Chalkgreen_Pigment = pigment {
+  bozo turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
+  pigment_map {
+    [0.62 Peel_Chalkgreen_Chalked]
+    [0.95 average pigment_map { [3 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }]
   }
+}
+#declare Peel_Chalkgreen_Paint = texture {
+  // where it stands (Peel_Weather, weather.inc): the part's own tint and
+  // chalk, lighter at the top, dirt and mud at the foot
+  #ifdef (Peel_Weather)
+    pigment { Peel_Weather_Pigment(Peel_Chalkgreen_Pigment, Peel_Weather[0], Peel_Weather[1], Peel_Weather_Tint,
+                                   Peel_Weather[2], Peel_Weather[3], Peel_Weather[4]) }
+  #else
+    pigment { Peel_Chalkgreen_Pigment }
+  #end
   normal { average normal_map {
     [3 bumps 0.12 warp { turbulence <0.2, 0, 0> } scale <0.0025, 0.15, 0.0025>]
     [1 granite 0.04 scale 0.003]

@@ -42,7 +42,7 @@ install_and_use() {
   [ -x "$pfx/bin/peel" ] || fail "no $pfx/bin/peel"
   nonempty "$pfx/lib/peel/peel_oiio.so" "$pfx/share/peel/povray/peel.inc" \
     "$pfx/share/peel/povray/hardware.inc" "$pfx/share/peel/povray/crazed.inc" \
-    "$pfx/share/peel/povray/edges.inc" "$pfx/share/peel/povray/panels.inc"
+    "$pfx/share/peel/povray/edges.inc" "$pfx/share/peel/povray/panels.inc" "$pfx/share/peel/povray/weather.inc"
   install_user_folder "$T/user"
   cd "$T/user"
   env -u PEEL_OIIO_PLUGIN "$pfx/bin/peel" sign.scene --out out --quiet

@@ -969,3 +969,52 @@ POV
   num "$above" ">" 1
 }
 check "door_setting.inc: the rails' paint is brushed along them, the stiles' and recesses' up" look_rails_brushed_along
+# door.pov's panels each weathered their own way (weather.inc): in a small
+# draft the six panels' mean colours lie farther apart than without the
+# weather (Door_Weather 0: the panels differ only by their cracks)
+look_door_panels_weathered() {
+  require povray
+  require oiiotool
+  printf '#version 3.7;\n' >"$T/none.inc"
+  door=$(fixture_scene door)
+  # the largest distance between two panels' mean colours (0 to 1 a channel),
+  # each panel's middle at 160 x 120
+  spread() {
+    for y in 20 72; do for x in 29 68 106; do
+      oiiotool "$1" --cut 25x30+$x+$y --printstats | sed -n 's/.*Stats Avg: *\([0-9.]*\) \([0-9.]*\) \([0-9.]*\).*/\1 \2 \3/p'
+    done; done | awk '{ r[NR] = $1; g[NR] = $2; b[NR] = $3 }
+      END { if (NR != 6) exit 1; m = 0
+            for (i = 1; i <= 6; i++) for (j = i + 1; j <= 6; j++) {
+              d = sqrt((r[i] - r[j]) ^ 2 + (g[i] - g[j]) ^ 2 + (b[i] - b[j]) ^ 2); if (d > m) m = d }
+            printf "%.4f\n", m }'
+  }
+  for w in 1 0; do
+    sh tools/render.sh -W 160 -H 120 -q draft -D Door_Weather=$w -L povray -L "$door" -I "$T/none.inc" povray/door.pov "$T/w$w.png" >/dev/null
+  done
+  on=$(spread "$T/w1.png") off=$(spread "$T/w0.png")
+  say "the panels' mean colours at most $on apart weathered, $off without"
+  num "$on" ">" 0.09
+  num "$off" "<" 0.09
+}
+check "door.pov: each panel weathered its own way (tint, chalk, dirt low): the panels' mean colours differ" look_door_panels_weathered
+# Older coats (peel_layered.inc): where primer.pov's top coat has gone the
+# primer shows older coats in patches (a cream, a red oxide), not one flat
+# ribbon: with the top coat black, the colour of what shows varies more
+# than with the primer alone (Primer_Older 0)
+look_older_coats_in_the_openings() {
+  require povray
+  require oiiotool
+  primer=$(fixture_scene primer)
+  printf '#declare Peel_Paint = texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n#declare Peel_Underside = Peel_Paint;\n' >"$T/black.inc"
+  printf '#version 3.7;\n#declare Peel_Paint_File = "%s";\n' "$T/black.inc" >"$T/black_h.inc"
+  for o in 1 0; do
+    sh tools/render.sh -W 160 -H 120 -q draft -D Primer_Older=$o -L povray -L "$primer" -I "$T/black_h.inc" povray/primer_close.pov "$T/o$o.png" >/dev/null
+  done
+  # the deviation of red minus blue over the picture: the top coat's black
+  # is 0 in both, so what differs is what shows in the openings
+  sd() { oiiotool "$1" --chsum:weight=1,0,-1 --printstats | sed -n 's/.*StdDev: *\([0-9.]*\).*/\1/p'; }
+  with=$(sd "$T/o1.png") alone=$(sd "$T/o0.png")
+  say "red minus blue in the openings: deviation $with with the older coats, $alone the primer alone"
+  num "$with" ">" "$(awk -v a="$alone" 'BEGIN { print 1.4 * a }')"
+}
+check "primer.pov: the openings show older coats in patches over the primer (their colour varies)" look_older_coats_in_the_openings
