@@ -86,8 +86,10 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #end
 // where the paint has gone: the wood with the door's older coats left on
 // it in patches (peel_layered.inc, "Older coats"): a cream, and under it
-// an earlier green (Door_Older 0: the bare wood)
-#ifndef (Door_Older) #declare Door_Older = 1; #end
+// an earlier green; up close only (Door_Older 0: the bare wood): from
+// afar an opening is a pixel or two, the coats only tint its line, and
+// their layer is lit once more wherever the wood shows
+#ifndef (Door_Older) #declare Door_Older = Door_Close; #end
 #if (Door_Older) #declare Door_Base = Peel_Older_Coats(Peel_Base, Peel_Old_Cream, Peel_Old_Green, 0.45, 0.02)
 #else #declare Door_Base = texture { Peel_Base } #end
 // the panels are the surfaces p1 ... p6 of door.inc

@@ -49,9 +49,9 @@
   #local W_Mud = (Tint * (W_S - W_D - max(Splash, 0)) + Peel_Weather_Dirt * W_D + Peel_Weather_Mud * max(Splash, 0)) / W_S;
   // the foot: mud thrown up in specks a few millimetres wide
   #local W_Foot = pigment { granite scale 0.02 turbulence 0.3
-    color_map { [0.45 - 0.3 * Splash rgb W_Low] [0.6 - 0.3 * Splash rgb W_Mud] } }
+    color_map { [0.45 - 0.3 * Splash color W_Low] [0.6 - 0.3 * Splash color W_Mud] } }
   #local W_G = pigment { gradient W_Up scale Height * 1.0001
-    pigment_map { [0 W_Foot] [0.08 W_Foot] [0.18 rgb W_Low] [0.3 rgb W_Low] [0.6 rgb W_Mid] [1 rgb W_Top] } }
+    pigment_map { [0 W_Foot] [0.08 W_Foot] [0.18 color W_Low] [0.3 color W_Low] [0.6 color W_Mid] [1 color W_Top] } }
   // (the body of a pigment: used as pigment { Peel_Weather_Pigment(...) })
   average pigment_map { [1 W_P] [W_S W_G] }
 #end
