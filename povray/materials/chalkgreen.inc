@@ -12,6 +12,7 @@
 // function; the warps and the scale stay the pigment's, so every point is
 // the one it was: the same colours, docs/performance.md)
 #ifndef (Peel_Bozo_F) #declare Peel_Bozo_F = function { pattern { bozo } } #end
+#include "weather.inc"
 // the paint as it was, faded and brushed
 #declare Peel_Chalkgreen_Fresh = pigment { average pigment_map {
     // fading: patches a hand wide, paler where the sun and rain wore it
@@ -29,15 +30,24 @@
   pigment_map { [0 Peel_Chalkgreen_Fresh] [1 rgb <0.19, 0.23, 0.20>] }
   turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
 }
+// weathered unevenly: the chalked paint, and dirt run down it in faint
+// streaks a few centimetres wide (one layer of patterns: a layered texture would
+// light the paint once a layer; the dirt's blend one entry against the
+// colour, as the chalk's)
+#declare Peel_Chalkgreen_Pigment = pigment {
+  function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.62) / 0.33)) * 1 / 4 }
+  pigment_map { [0 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }
+  turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
+}
 #declare Peel_Chalkgreen_Paint = texture {
-  // weathered unevenly: the chalked paint, and dirt run down it in faint
-  // streaks a few centimetres wide (one layer of patterns: a layered texture would
-  // light the paint once a layer)
-  pigment {
-    function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.62) / 0.33)) * 1 / 4 }
-    pigment_map { [0 Peel_Chalkgreen_Chalked] [1 rgb <0.03, 0.035, 0.025>] }
-    turbulence <0.15, 0, 0.15> scale <0.04, 0.5, 0.04>
-  }
+  // where it stands (Peel_Weather, weather.inc): the part's own tint and
+  // chalk, lighter at the top, dirt and mud at the foot
+  #ifdef (Peel_Weather)
+    pigment { Peel_Weather_Pigment(Peel_Chalkgreen_Pigment, Peel_Weather[0], Peel_Weather[1], Peel_Weather_Tint,
+                                   Peel_Weather[2], Peel_Weather[3], Peel_Weather[4]) }
+  #else
+    pigment { Peel_Chalkgreen_Pigment }
+  #end
   normal { average normal_map {
     [3 bumps 0.12 warp { turbulence <0.2, 0, 0> } scale <0.0025, 0.15, 0.0025>]
     [1 granite 0.04 scale 0.003]
