@@ -84,11 +84,11 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Door_Weather) #declare Door_Weather = 1; #end
 //                      fade  tint weight  dirt splash
 #declare Door_Fade = array[6] {0.12, 0.05, 0.20, 0.45, 0.25, 0.32}
-#declare Door_TintW = array[6] {0.03, 0.30, 0.05, 0.03, 0.06, 0.22}
+#declare Door_TintW = array[6] {0.03, 0.22, 0.05, 0.03, 0.06, 0.15}
 #declare Door_Dirt = array[6] {0.60, 0.45, 0.80, 0.20, 0.15, 0.25}
 #declare Door_Splash = array[6] {0.85, 0.70, 1.00, 0.00, 0.00, 0.00}
 #declare Door_Tint = array[6] {rgb <0.10, 0.12, 0.09>, rgb <0.015, 0.085, 0.10>, rgb <0.12, 0.12, 0.09>,
-                               rgb <0.14, 0.15, 0.12>, rgb <0.10, 0.12, 0.10>, rgb <0.17, 0.17, 0.07>}
+                               rgb <0.14, 0.15, 0.12>, rgb <0.10, 0.12, 0.10>, rgb <0.16, 0.165, 0.10>}
 #macro Door_Weather_Paint(Height, Fade, Tint, TintW, Dirt, Splash, Shift, Up)
   #if (Door_Weather)
     Peel_Weather_Set(Height, Fade, Tint, TintW, Dirt, Splash, Shift, Up)
