@@ -456,7 +456,8 @@
 // the bare base there
 #macro Peel_Lines_Pigment_In(LF, Cover, Else)
   #local Peel_LI = Peel_Lines_Pigment(LF, Else)
-  pigment { image_pattern { png Cover interpolate 2 once } pigment_map { [0.1 Else] [0.3 Peel_LI] } }
+  // (the cover through Peel_Mask_Pigment: the surface's one read of it)
+  pigment { pigment_pattern { Peel_Mask_Pigment(Cover) } pigment_map { [0.1 Else] [0.3 Peel_LI] } }
 #end
 // T (in the unit square) with the thin cracks' lines over it, from the
 // lines map beside Mask, or T without one (a layer of its own: Peel_Hairlined
