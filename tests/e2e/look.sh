@@ -902,16 +902,16 @@ check "rollerpaint by a curved body's terminator: its stipple leaves no white sp
 # painted where the face's border is, bare under the face's bare border
 # (mask columns 20-43), worn at the arris here and there and nowhere past
 # half the depth, dirtier towards the back than the face (white)
-look_board_edges() {
-  require povray
-  require oiiotool
-  d=$T/edges
-  mkdir -p "$d"
-  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x8+20+56 -d uint16 -o "$d/m.png"
-  cat >"$d/e.pov" <<POV
+# a unit board's edge rendered square on from below (200 x 20 pixels) in
+# DIR, DECLARES before peel.inc; its grey pixels to stdout, "x y v"
+edge_pixels() {
+  mkdir -p "$1"
+  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x8+20+56 -d uint16 -o "$1/m.png"
+  cat >"$1/e.pov" <<POV
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #declare Peel_Depth = 0.1;
+$2
 #include "peel.inc"
 #include "edges.inc"
 camera { orthographic location <0.5, -1, 0.05> look_at <0.5, 0, 0.05> right x up z * 0.1 sky z }
@@ -920,10 +920,15 @@ camera { orthographic location <0.5, -1, 0.05> look_at <0.5, 0, 0.05> right x up
 object { Peel_Flat(1, 1, "m.png", W, K) }
 Peel_Board_Edges(1, 1, Peel_Depth, "m.png", W, K)
 POV
-  (cd "$d" && povray -D +Ie.pov +Oe.png +W200 +H20 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
-  no_warnings "$d/e.log"
-  oiiotool "$d/e.png" --ch R -o "$d/v.png"
-  oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p' | awk '
+  (cd "$1" && povray -D +Ie.pov +Oe.png +W200 +H20 -A +L"$top/povray" +L.) >"$1/e.log" 2>&1 || fail "povray failed"
+  no_warnings "$1/e.log"
+  oiiotool "$1/e.png" --ch R -o "$1/v.png"
+  oiiotool --dumpdata "$1/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p'
+}
+look_board_edges() {
+  require povray
+  require oiiotool
+  edge_pixels "$T/edges" "" | awk '
     { x = $1; y = $2; v = $3; paint = x < 50 || x >= 150 }
     y == 19 && paint { n++; if (v < 80) worn++ }
     y == 10 && paint { if (v < 80) deep++ }
@@ -940,27 +945,7 @@ check "edges.inc: a board's edge painted where its face's border is, bare under 
 look_board_edges_fray() {
   require povray
   require oiiotool
-  d=$T/fray
-  mkdir -p "$d"
-  oiiotool --pattern constant:color=1 64x64 1 --fill:color=0 24x8+20+56 -d uint16 -o "$d/m.png"
-  cat >"$d/e.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#declare Peel_Depth = 0.1;
-#declare Peel_Edge_Wear = 0;
-#declare Peel_Edge_Blur = 0.05;
-#include "peel.inc"
-#include "edges.inc"
-camera { orthographic location <0.5, -1, 0.05> look_at <0.5, 0, 0.05> right x up z * 0.1 sky z }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(1, 1, "m.png", W, K) }
-Peel_Board_Edges(1, 1, Peel_Depth, "m.png", W, K)
-POV
-  (cd "$d" && povray -D +Ie.pov +Oe.png +W200 +H20 -A +L"$top/povray" +L.) >"$d/e.log" 2>&1 || fail "povray failed"
-  no_warnings "$d/e.log"
-  oiiotool "$d/e.png" --ch R -o "$d/v.png"
-  oiiotool --dumpdata "$d/v.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\) .*/\1 \2 \3/p' | awk '
+  edge_pixels "$T/fray" "#declare Peel_Edge_Wear = 0; #declare Peel_Edge_Blur = 0.05;" | awk '
     $1 >= 30 && $1 < 170 && $3 < 80 { bare[$2]++ }
     END { lo = 1e9; hi = 0
           for (y = 0; y < 20; y++) { lo = bare[y] < lo ? bare[y] : lo; hi = bare[y] > hi ? bare[y] : hi }
