@@ -152,9 +152,7 @@ static double profile_angle(const Row *w, const PeelCurlDef *def, const Profile 
     }
     int sec = (int)fmin(S, floor((at - pr->flat) / pr->piece + 1e-9) + 1);
     *end = sec < S ? pr->flat + sec * pr->piece : 1e300;
-    double tri = S * (S + 1) / 2.0;
-    double frac = def->shell > 0 ? peel_curl_shell_angle(1, S, sec, def->shell) : (sec * (sec + 1) / 2.0) / tri;
-    return pr->cup + (w->theta - pr->cup) * frac;
+    return pr->cup + (w->theta - pr->cup) * peel_curl_shell_angle(1, S, sec, def->shell);
 }
 
 /* From arc length *at to next along the profile, through its pieces;

@@ -7,7 +7,9 @@
 
 int peel_export_parse(const char *list, int *out, char *msg, size_t n)
 {
+    /* name k is the export bit 1 << k (PEEL_EXPORT_*, peel/types.h) */
     static const char *names[] = {"obj", "height", "normal", "distance", "state", "cover", "crevice", "layer", "lines"};
+    enum { N = sizeof names / sizeof *names };
     char buf[256];
     snprintf(buf, sizeof buf, "%s", list);
     *out = 0;
@@ -15,16 +17,17 @@ int peel_export_parse(const char *list, int *out, char *msg, size_t n)
     for (char *it = strtok_r(buf, ",", &save); it; it = strtok_r(NULL, ",", &save)) {
         int k = 0;
         if (!strcmp(it, "all")) {
-            *out = PEEL_EXPORT_OBJ | PEEL_EXPORT_HEIGHT | PEEL_EXPORT_NORMAL | PEEL_EXPORT_DISTANCE | PEEL_EXPORT_STATE |
-                   PEEL_EXPORT_COVER | PEEL_EXPORT_CREVICE | PEEL_EXPORT_LAYER | PEEL_EXPORT_LINES;
+            *out = (1 << N) - 1;
             continue;
         }
-        while (k < 9 && strcmp(it, names[k]))
+        while (k < N && strcmp(it, names[k]))
             k++;
-        if (k == 9) {
-            char shown[64];
+        if (k == N) {
+            char shown[64], known[128] = "";
             peel_printable(it, shown, sizeof shown);
-            snprintf(msg, n, "--export: '%s' is none of obj, height, normal, distance, state, cover, crevice, layer, lines, all", shown);
+            for (int j = 0; j < N; j++)
+                snprintf(known + strlen(known), sizeof known - strlen(known), "%s, ", names[j]);
+            snprintf(msg, n, "--export: '%s' is none of %sall", shown, known);
             return 0;
         }
         *out |= 1 << k;
