@@ -38,8 +38,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         PeelSurfaceDef *d = &scene.surfaces[0];
         double cells = ceil(d->width / d->cell_size) * ceil(d->height / d->cell_size);
         if (cells <= 20000 && (double)d->mask.width * d->mask.height <= 256 * 256) {
+            /* a small simulation: ten cracks of each generation at most
+             * (a hairline's site search scans the grid; the shipped
+             * scenes' hundreds of them under the sanitizers took over
+             * libFuzzer's 10 s) */
             if (d->sim.max_cracks > 10)
                 d->sim.max_cracks = 10;
+            if (d->sim.cross_cracks > 10)
+                d->sim.cross_cracks = 10;
+            if (d->sim.fine_cracks > 10)
+                d->sim.fine_cracks = 10;
             PeelSurface *surf;
             PeelSnapshot snap;
             if (peel_surface_create(d, &surf, &err) == 0) {
