@@ -152,6 +152,8 @@ global_settings {
 // along x; translate it to lay a course where it should start). All of it
 // is pigment (no normal of the joints: four evaluations of their function
 // a sample cost the far door a tenth of its samples for a 2-pixel bevel).
+// Peel_Brick_Relief 1 (default): the joints' relief as a normal; 0: none
+#ifndef (Peel_Brick_Relief) #declare Peel_Brick_Relief = 1; #end
 #declare Peel_Brick_L = 0.225;
 #declare Peel_Brick_H = 0.075;
 #declare Peel_Brick_Joint_W = 0.009;
@@ -206,16 +208,28 @@ global_settings {
 #declare Peel_Brick_Face_P = function(x, y, z, p) {
   select(p - 0.018, Peel_Brick_Face_Of(p, Peel_Brick_Wear(x, y, z, Peel_Brick_Id2(x, y, z))), 1) }
 #declare Peel_Brick_Face = function(x, y, z) { Peel_Brick_Face_P(x, y, z, Peel_Brick_Past(x, y, z)) }
-#declare Peel_Brick_Face_Colour = pigment {
+// each brick its own clay and firing: a deep red, an orange, a pale buff,
+// a purple-brown overfired one, a few sooty; and its face its own
+// (a mottle whose place and depth are the brick's: Id2 moves the noise)
+#declare Peel_Brick_Tone = pigment {
   function { Peel_Brick_Id(x, y, z) }
-  pigment_map {
-    [0.00 granite scale 0.005 color_map { [0 rgb <0.085, 0.045, 0.035>] [1 rgb <0.11, 0.06, 0.045>] }]
-    [0.25 granite scale 0.005 color_map { [0 rgb <0.12, 0.062, 0.045>] [1 rgb <0.15, 0.08, 0.058>] }]
-    [0.70 granite scale 0.005 color_map { [0 rgb <0.145, 0.078, 0.055>] [1 rgb <0.18, 0.10, 0.07>] }]
-    [0.92 granite scale 0.005 color_map { [0 rgb <0.17, 0.105, 0.08>] [1 rgb <0.21, 0.13, 0.10>] }]
-    [1.00 granite scale 0.005 color_map { [0 rgb <0.10, 0.065, 0.05>] [1 rgb <0.13, 0.085, 0.065>] }]
+  color_map {
+    [0.00 rgb <0.05, 0.025, 0.028>] [0.10 rgb <0.075, 0.033, 0.03>]
+    [0.16 rgb <0.12, 0.042, 0.028>] [0.38 rgb <0.16, 0.058, 0.036>]
+    [0.40 rgb <0.19, 0.078, 0.042>] [0.62 rgb <0.22, 0.095, 0.05>]
+    [0.64 rgb <0.11, 0.06, 0.045>] [0.74 rgb <0.14, 0.075, 0.052>]
+    [0.76 rgb <0.24, 0.14, 0.085>] [0.90 rgb <0.27, 0.16, 0.10>]
+    [0.92 rgb <0.06, 0.045, 0.04>] [1.00 rgb <0.09, 0.06, 0.045>]
   }
 }
+#declare Peel_Brick_Mottle = function(x, y, z, id2) {
+  0.5 + (f_noise3d(x * 28 + id2 * 91, y * 40 + id2 * 37, id2 * 53) - 0.5) * (0.3 + 2.5 * id2 * id2) }
+#declare Peel_Brick_Face_Colour = pigment { average pigment_map {
+  [4 Peel_Brick_Tone]
+  [2 function { min(1, max(0, Peel_Brick_Mottle(x, y, z, Peel_Brick_Id2(x, y, z)))) }
+     color_map { [0 rgb <0.04, 0.025, 0.02>] [0.5 rgb <0.15, 0.08, 0.055>] [1 rgb <0.28, 0.16, 0.11>] }]
+  [1 granite scale 0.004 color_map { [0 rgb <0.07, 0.04, 0.03>] [0.6 rgb <0.16, 0.09, 0.065>] [1 rgb <0.24, 0.14, 0.1>] }]
+} }
 // one brick in nine spalled: its fired skin flaked off in patches to the
 // paler, coarser clay; the others' faces mottled (a fire flash)
 #declare Peel_Brick_Face_Pigment = pigment {
@@ -276,8 +290,16 @@ global_settings {
       [1 rgb <0.03, 0.025, 0.02>]
     }
   }
-  // the bricks' face rough
+  // the mortar recessed behind the bricks' worn arrises (the joints'
+  // own function: a slope into the joint catches the sun on one side,
+  // shade on the other), the bricks' face rough
+  #if (Peel_Brick_Relief)
+  normal { average normal_map {
+    [1 function { Peel_Brick_Face(x, y, z) } 0.9 accuracy 0.0015]
+    [1 granite 0.3 scale 0.002] } }
+  #else
   normal { granite 0.05 scale 0.003 }
+  #end
   finish { ambient 0.04 diffuse 0.85 }
 }
 // a stone or concrete step, a sill: worn smooth on top, fine aggregate

@@ -22,6 +22,16 @@
 #ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Door_Close ? 0.0014 : 0.0026); #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
+// the sun low and to the side (Peel_Daylight below), grazing the paint
+// so its relief shows; brighter than daylight.inc's to keep the lit
+// face's exposure (a sun at a lower angle to the face lights it less)
+#ifndef (Door_Close) #declare Door_Close = 0; #end
+#ifndef (Peel_Sun_Colour) #declare Peel_Sun_Colour = rgb <1.45, 1.36, 1.2> * (Door_Close ? 1.2 : 1.25); #end
+// the bricks' joints without their relief (Peel_Brick_Relief): from afar a
+// pixel is 6 mm, the worn arris's slope a third of one, and its normal
+// (four evaluations of the joints' function a sample) cost the far door
+// 9 % of its render; the close view shows no bricks
+#ifndef (Peel_Brick_Relief) #declare Peel_Brick_Relief = 0; #end
 #include "daylight.inc"
 // Peel_Paint_File and Peel_Base_File come from the header that make passes
 // with +HI; without it, the defaults below.
@@ -50,12 +60,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
   // on the rail (scenes/door.scene, exposure), light grazing from the left
   // so the curls cast shadows and the wood shows in the cracks
   camera { location <0.99, 1.08, -0.42> look_at <0.96, 1.22, 0> angle 40 right x * image_width / image_height }
-  Peel_Daylight(58, 30)
+  Peel_Daylight(66, 24)
 #else
   camera { location <1.2, 1.1, -4.3> look_at <1.2, 1.05, 0> angle 40 right x * image_width / image_height }
   // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
   #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
-  Peel_Daylight(40, 38)
+  Peel_Daylight(60, 30)
 #end
 
 // panel positions: three columns, two rows, in a 2.4 x 2.1 door

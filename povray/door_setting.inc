@@ -83,6 +83,20 @@ box { <-0.06, 2.1, -0.02>, <2.46, 2.16, 0.08> texture { Peel_Crazed(Peel_Paint, 
   object { Peel_Pintle(0.05) translate <0.004, 0.05 + k * 1.0, 0> }
 #end
 object { Peel_Handle(0.17) scale <-1, 1, 1> translate <2.35, 1.05, 0> }
+// the rust run down from each: on the rail the strap lies on and, below
+// it, on the stile (the leaf's face) and the panel (recessed); the bottom
+// hinge's over its rail to the foot
+#local Door_RL = Peel_Rust_Run_Len;
+object { Peel_Hinge_Run(0.72, 0.05, <-0.004, -0.05>, <0.72, -0.02>) translate <0.004, 0.05, 0> }
+#for (k, 1, 2)
+  union {
+    Peel_Hinge_Run(0.72, 0.05, <-0.004, -0.05>, <0.72, -0.02>)
+    Peel_Hinge_Run(0.72, 0.05, <-0.004, -0.05 - Door_RL>, <0.096, -0.05>)
+    object { Peel_Hinge_Run(0.72, 0.05, <0.096, -0.05 - Door_RL>, <0.72, -0.05>) translate z * Door_Recess }
+    translate <0.004, 0.05 + k * 1.0, 0>
+  }
+#end
+object { Peel_Handle_Run(0.17, <-0.05, -0.085 - Door_RL>, <0.05, -0.08>) translate <2.35, 1.05, 0> }
 // the step and the ground
 box { <-0.15, -0.12, -0.32>, <2.55, -0.005, 0.06> Peel_Stone(<-0.15, -0.12, -0.32>, <2.55, -0.005, 0.06>, -0.1) }
 object { Peel_Ground(<-20, -20>, <20, 20>) translate -y * 0.12 }

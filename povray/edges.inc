@@ -16,7 +16,11 @@
 // the depth; Peel_Edge_Rub (default 0.018 m) how long a worn patch is
 // along the arris; Peel_Edge_Blur (default 0.003 m) how far a bare
 // stretch's end frays along the edge (its ends slant back from the
-// arris, ragged, not square). Needs Peel_Unit (peel.inc).
+// arris, ragged, not square). Peel_Edge_Round (default 0: none) rounds
+// the two long arrises (along x, at y = 0 and y = Height) with a bead of
+// that radius (metres) in the edge's paint: the light catches it as it
+// catches a slat's worn, rounded arris (a knife-sharp one shows no line).
+// Needs Peel_Unit (peel.inc).
 #ifndef (Peel_Edges_Temp)
 #declare Peel_Edges_Temp = version;
 #version 3.7;
@@ -24,6 +28,7 @@
 #ifndef (Peel_Edge_Wear) #declare Peel_Edge_Wear = 0.25; #end
 #ifndef (Peel_Edge_Rub) #declare Peel_Edge_Rub = 0.018; #end
 #ifndef (Peel_Edge_Blur) #declare Peel_Edge_Blur = 0.003; #end
+#ifndef (Peel_Edge_Round) #declare Peel_Edge_Round = 0; #end
 // the edge's paint: worn at the arris (z = 0) in patches along it, the
 // wear deepest where the noise is high; dirt darkening the rest
 #macro Peel_Edge_Texture(Depth, PaintT, BaseT)
@@ -65,6 +70,19 @@
     box { <-Peel_EO, Height, 0>, <Width + Peel_EO, Height + Peel_EO, Depth> }
     box { <-Peel_EO, 0, 0>, <0, Height, Depth> }
     box { <Width, 0, 0>, <Width + Peel_EO, Height, Depth> }
+    #if (Peel_Edge_Round > 0)
+      // (its axis on the arris: half of it stands proud of the face and
+      // the edge, the other half inside the board)
+      #local Peel_ER = Peel_Edge_Round / Peel_Unit;
+      // (the edge's texture moved back by the bead's proud part and a
+      // tenth of the depth: worn to the base only here and there, where
+      // the edge's wear reaches furthest; more read as a dotted line)
+      union {
+        cylinder { <0, Peel_ER * 0.4, Peel_ER * 0.4>, <Width, Peel_ER * 0.4, Peel_ER * 0.4>, Peel_ER }
+        cylinder { <0, Height - Peel_ER * 0.4, Peel_ER * 0.4>, <Width, Height - Peel_ER * 0.4, Peel_ER * 0.4>, Peel_ER }
+        texture { Peel_EM translate z * (Peel_ER * 0.6 + Depth * 0.1) }
+      }
+    #end
     texture { Peel_EM }
   }
 #end

@@ -9,19 +9,65 @@
 //                                    round the y axis at x = 0
 //   Peel_Handle(Height)              a plate Height tall centred on the
 //                                    origin, a lever and a keyhole
-//   texture { Peel_Iron }            black paint over iron, rusting at its
-//                                    edges and bolt heads
+//   texture { Peel_Iron }            black paint over iron, most of it gone to
+//                                    rust: pitted, flaking, brown to orange
+//   Peel_Hinge_Run(Length, Width, A, B)  the rust run down the paint below
+//                                    a strap hinge (its frame), over the
+//                                    rectangle A .. B (2D) only
+//   Peel_Handle_Run(Height, A, B)    the same below a handle's plate
+//
+// A rust run (Peel_Rust_Run_F): streaks of stain that leave the iron's
+// lower edge strongest (most below its screws), narrow and fade as they
+// run down, each its own length, wandering a little from the vertical. A
+// polygon of stain 1 mm in front of the paint it lies on (a filter: it
+// darkens and reddens what is under it), so that a run crosses a rail and
+// drops onto a recessed panel as the caller lays its pieces. Lengths:
+// Peel_Rust_Run_Len (default 0.35 m) the longest run.
 #ifndef (Peel_Hardware_Temp)
 #declare Peel_Hardware_Temp = version;
 #version 3.7;
 #include "functions.inc"
+// rust: a crust brown to orange in blotches, darker scale in pits, the
+// black paint left in islands; pitted (a rough, matte crust)
+#declare Peel_Iron_Rust = pigment { average pigment_map {
+  [2 bozo turbulence 0.7 octaves 4 scale 0.012
+     color_map { [0 rgb <0.018, 0.01, 0.007>] [0.45 rgb <0.04, 0.018, 0.009>] [0.8 rgb <0.08, 0.03, 0.011>] [1 rgb <0.12, 0.055, 0.018>] }]
+  [1 granite scale 0.0025
+     color_map { [0 rgb <0.09, 0.04, 0.015>] [0.6 rgb <0.05, 0.024, 0.012>] [1 rgb <0.018, 0.012, 0.009>] }]
+} }
 #declare Peel_Iron = texture {
-  pigment { bozo turbulence 0.6 scale 0.03
-    color_map { [0 rgb <0.022, 0.021, 0.020>] [0.7 rgb <0.03, 0.028, 0.026>]
-                [0.85 rgb <0.07, 0.038, 0.02>] [1 rgb <0.12, 0.06, 0.03>] } }
-  normal { granite 0.1 scale 0.004 }
-  finish { ambient 0.03 diffuse 0.7 specular 0.06 roughness 0.06 }
+  pigment { bozo turbulence 0.9 octaves 5 lambda 2.5 scale 0.025
+    pigment_map {
+      [0.40 granite scale 0.004 color_map { [0 rgb <0.022, 0.021, 0.020>] [1 rgb <0.035, 0.031, 0.028>] }]
+      [0.50 Peel_Iron_Rust] [1 Peel_Iron_Rust] } }
+  normal { average normal_map { [2 granite 0.35 scale 0.0015] [1 bumps 0.4 scale 0.005] } }
+  finish { ambient 0.03 diffuse 0.75 brilliance 0.8 specular 0.04 roughness 0.1 }
 }
+#ifndef (Peel_Rust_Run_Len) #declare Peel_Rust_Run_Len = 0.35; #end
+// the run's strength 0 .. 1 at x along the source's edge, d metres below
+// it, Src 0 .. 1 how much rust leaves the edge there (more at a screw):
+// streaks a few millimetres wide, slow along y, the wander a few mm; each
+// streak its own length (a slow noise of x), narrowing downwards (the
+// threshold rises), fading over its length
+#declare Peel_Rust_Run_W = function(x, d) { x + 0.004 * (f_noise3d(x * 8, d * 14, 1.7) - 0.5) }
+#declare Peel_Rust_Run_L = function(xw) { Peel_Rust_Run_Len * (0.25 + 0.75 * min(1, max(0, (f_noise3d(xw * 70, 0.5, 5.3) - 0.3) * 2.5))) }
+#declare Peel_Rust_Run_S = function(xw, d, l) {
+  max(0, 0.65 * f_noise3d(xw * 190, d * 3, 0.3) + 0.35 * f_noise3d(xw * 520, d * 6, 2.1) - 0.4 - 0.25 * min(1, d / l))
+  * 9 * sqrt(max(0, 1 - d / l)) }
+#declare Peel_Rust_Run_F = function(x, d, Src) {
+  select(d, 0, min(1, Src * min(1, max(0.15, (f_noise3d(x * 22, 0.5, 9.1) - 0.3) * 3)) * (Peel_Rust_Run_S(Peel_Rust_Run_W(x, d), d, Peel_Rust_Run_L(Peel_Rust_Run_W(x, d)))
+    + 0.7 * max(0, 1 - d / 0.006)))) }
+// the stain over the rectangle A .. B (its plane z = -0.001) of a run
+// function F(x, y) 0 .. 1: dark brown where strong, a thin orange where
+// weak, clear where none
+#macro Peel_Rust_Stain(A, B, F)
+  polygon { 5, <A.x, A.y>, <B.x, A.y>, <B.x, B.y>, <A.x, B.y>, <A.x, A.y> translate -z * 0.001
+    pigment { function { min(0.999, F(x, y, z)) }
+      color_map { [0 rgbf <1, 1, 1, 1>] [0.25 rgbf <0.75, 0.5, 0.32, 1>] [0.6 rgbf <0.5, 0.26, 0.12, 0.93>]
+                  [1 rgbf <0.28, 0.12, 0.05, 0.9>] } }
+    finish { ambient 0 diffuse 0.7 }
+    no_shadow }
+#end
 // a strap hinge: a flat bar 4 mm thick tapering to a rounded end, fixed
 // by slotted screws along it, its knuckle a round pin. Its edges rust
 // through the black, and the rust bleeds onto the paint round it, most
@@ -65,6 +111,28 @@
     finish { ambient 0 diffuse 0.7 }
     no_shadow }
   }
+#end
+// the run below a strap hinge (in the hinge's frame: its strap along +x
+// from the knuckle, its lower edge at y = -Peel_HW(x)), over A .. B: rust
+// leaves the whole edge, most below its five screws' places
+#macro Peel_Hinge_Run(Length, Width, A, B)
+  #local Peel_HL = Length - Width * 0.35;
+  #local Peel_HR = Width * 0.32;
+  #local Peel_HW = function(x) { Width / 2 - (Width / 2 - Peel_HR) * min(max(x / Peel_HL, 0), 1) }
+  #local Peel_HS = (Peel_HL - 0.045) / 4;
+  // how far x is from the nearest screw (metres), the screws 0 .. 4
+  #local Peel_HK = function(x) { x - 0.03 - Peel_HS * min(4, max(0, floor((x - 0.03) / Peel_HS + 0.5))) }
+  #local Peel_HSrc = function(x) { (0.35 + 0.65 * exp(-Peel_HK(x) * Peel_HK(x) / 0.00003)) * (x > -0.01) * (x < Length) }
+  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HW(x), Peel_HSrc(x)) }
+  Peel_Rust_Stain(A, B, Peel_HF)
+#end
+// the run below a handle's plate (Height tall, 44 mm wide, centred on
+// the origin) over A .. B: most from the plate's corners and the keyhole
+#macro Peel_Handle_Run(Height, A, B)
+  #local Peel_HH = Height / 2;
+  #local Peel_HSrc = function(x) { (abs(x) < 0.024) * (0.5 + 0.5 * exp(-x * x / 0.00002) + 0.5 * exp(-(abs(x) - 0.02) * (abs(x) - 0.02) / 0.00002)) }
+  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HH, Peel_HSrc(x)) }
+  Peel_Rust_Stain(A, B, Peel_HF)
 #end
 // a pintle: the hook the knuckle hangs on, driven into the frame or wall
 #macro Peel_Pintle(Width)

@@ -19,6 +19,9 @@
 // 0.15 and read as a grey line
 #ifndef (Peel_Line) #declare Peel_Line = 0.97; #end
 #include "peel.inc"
+// the bricks' joints without their relief, as door.pov's far view (a
+// third of a pixel here, 9 % of the render)
+#ifndef (Peel_Brick_Relief) #declare Peel_Brick_Relief = 0; #end
 #include "daylight.inc"
 // the frame crazed as the panels crack: long thin cells along y, the
 // primer's white in their lines

@@ -11,6 +11,11 @@
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = (Shutters_Close ? 0.003 : 0.005); #end
 #include "peel.inc"
+// the sun low and to the side (Peel_Daylight below), grazing the paint
+// so its relief shows; brighter than daylight.inc's to keep the lit
+// face's exposure (a sun at a lower angle to the face lights it less)
+#ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
+#ifndef (Peel_Sun_Colour) #declare Peel_Sun_Colour = rgb <1.45, 1.36, 1.2> * (Shutters_Close ? 1.15 : 1.15); #end
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkblue.inc"; #end
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/oldwood.inc"; #end
@@ -22,8 +27,10 @@
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #ifdef (Peel_Rad_Pass) #if (!Shutters_Close & Peel_Rad_Pass) #declare Peel_No_Curls = 1; #end #end
 #include Peel_Inc("shutters")
-// a slat 10 mm thick (its edge shows below each: edges.inc)
+// a slat 10 mm thick (its edge shows below each: edges.inc), its long
+// arrises worn round (a 2 mm bead: the light catches them)
 #declare Peel_Depth = 0.010;
+#ifndef (Peel_Edge_Round) #declare Peel_Edge_Round = 0.002; #end
 
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 
@@ -31,12 +38,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #if (Shutters_Close)
   // the left leaf's lower slats, where the weather has peeled them most
   camera { location <0.30, 0.22, -0.42> look_at <0.24, 0.32, 0> angle 42 right x * image_width / image_height }
-  Peel_Daylight(55, 35)
+  Peel_Daylight(62, 30)
 #else
   camera { location <0.49, 0.70, -2.75> look_at <0.49, 0.70, 0> angle 40 right x * image_width / image_height }
   // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
   #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
-  Peel_Daylight(40, 40)
+  Peel_Daylight(58, 32)
 #end
 
 // the frame's crazing finer than the door's: its stiles are 4 cm wide,
@@ -116,10 +123,17 @@ Leaf("r", 0.52)
   finish { ambient 0 diffuse 0.8 }
 }
 #declare Window_Glass = texture {
-  // the curtain's folds, lit from the room (its other windows: emission)
-  pigment { gradient x sine_wave turbulence 0.35 octaves 3 scale 0.04
-    color_map { [0 rgb <0.10, 0.10, 0.094>] [1 rgb <0.17, 0.165, 0.152>] } }
-  finish { ambient 0 emission 0.45 diffuse 0.35 specular 0.3 roughness 0.003
+  // a dim room behind the glass: a net curtain in folds of uneven width
+  // (a fold's light side, its shade), its mesh, and darker where it
+  // hangs away from the glass; lit a little from the room's other
+  // windows (emission), the street and the sky in the glass
+  pigment { average pigment_map {
+    [3 gradient x triangle_wave turbulence <0.9, 0.15, 0> octaves 4 lambda 3 scale 0.055
+       color_map { [0 rgb <0.012, 0.012, 0.011>] [0.35 rgb <0.035, 0.034, 0.031>] [0.5 rgb <0.07, 0.068, 0.062>] [1 rgb <0.02, 0.02, 0.018>] }]
+    [1 bozo scale <0.12, 0.3, 0.12> color_map { [0 rgb 0.0] [1 rgb <0.09, 0.085, 0.078>] }]
+    [1 cells scale 0.0025 color_map { [0 rgb 0.01] [1 rgb <0.06, 0.058, 0.052>] }]
+  } }
+  finish { ambient 0 emission 0.12 diffuse 0.35 specular 0.3 roughness 0.003
     reflection { 0.05, 0.4 falloff 3 } }
 }
 union {

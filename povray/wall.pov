@@ -17,6 +17,11 @@
 #ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Wall_Close ? 0.002 : 0.0026); #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
+// the sun low and to the side (Peel_Daylight below), grazing the paint
+// so its relief shows; brighter than daylight.inc's to keep the lit
+// face's exposure (a sun at a lower angle to the face lights it less)
+#ifndef (Wall_Close) #declare Wall_Close = 0; #end
+#ifndef (Peel_Sun_Colour) #declare Peel_Sun_Colour = rgb <1.45, 1.36, 1.2> * (Wall_Close ? 1.2 : 1.3); #end
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/rollerpaint.inc"; #end
 #ifndef (Peel_Base_File) #declare Peel_Base_File = "materials/limeplaster.inc"; #end
@@ -34,12 +39,12 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #ifndef (Wall_Close) #declare Wall_Close = 0; #end
 #if (Wall_Close)
   camera { location <1.55, 0.35, -0.65> look_at <1.62, 0.52, 0> angle 45 right x * image_width / image_height }
-  Peel_Daylight(60, 30)
+  Peel_Daylight(68, 24)
 #else
   camera { location <1.0, 0.75, -2.45> look_at <1.0, 0.75, 0> angle 46 right x * image_width / image_height }
   // from afar a penumbra is a pixel or two: a 3 x 3 sun is enough
   #ifndef (Peel_Sun_Samples) #declare Peel_Sun_Samples = 3; #end
-  Peel_Daylight(45, 35)
+  Peel_Daylight(64, 28)
 #end
 
 object { wall_Object(Peel_Index(wall_Names, "wall"), Peel_Paint, Peel_Base, Peel_Underside) }

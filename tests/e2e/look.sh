@@ -1241,3 +1241,207 @@ look_older_coats_in_the_openings() {
   num "$with" ">" "$(awk -v a="$alone" 'BEGIN { print 1.4 * a }')"
 }
 check "primer.pov: the openings show older coats in patches over the primer (their colour varies)" look_older_coats_in_the_openings
+# hardware.inc: the iron rusted (reddish, blotched, not one flat colour)
+# and its rust run down the paint below it (Peel_Hinge_Run): on a white
+# board lit evenly, just below the strap redder and darker than beside it,
+# fading downwards to nothing, in streaks (the columns differ), not one
+# even wash
+look_rust_runs() {
+  require povray
+  require oiiotool
+  d=$T/rust
+  mkdir -p "$d"
+  cat >"$d/r.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+// (the longest run 25 cm: none reaches the lowest band)
+#declare Peel_Rust_Run_Len = 0.25;
+#include "hardware.inc"
+// 0.6 x 0.4 m, a pixel 2 mm: the strap from x = 0 along +x at y = 0
+camera { orthographic location <0.25, -0.12, -1> right x * 0.6 up y * 0.4 direction z look_at <0.25, -0.12, 0> }
+light_source { <0.25, -0.12, -100> color rgb 1 parallel point_at <0.25, -0.12, 0> shadowless }
+box { <-1, -1, 0>, <2, 1, 0.1> pigment { rgb 0.8 } finish { ambient 1 diffuse 0 } }
+object { Peel_Strap_Hinge(0.5, 0.05) }
+Peel_Hinge_Run(0.5, 0.05, <-0.004, -0.32>, <0.5, -0.02>)
+POV
+  (cd "$d" && povray -D +Ir.pov +Or.png +W300 +H200 -A +L"$top/povray") >"$d/r.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/r.log"
+  # mean R, G, B of a band: columns 30 .. 230 (x 0.01 .. 0.41), rows of y
+  band() { oiiotool "$d/r.png" --cut "$1" --printstats | sed -n 's/.*Stats Avg: *\([0-9.]*\) \([0-9.]*\) \([0-9.]*\).*/\1 \2 \3/p'; }
+  beside=$(band 200x15+30+2)    # y 0.04 .. 0.076, above the strap
+  near=$(band 200x8+30+54)      # y -0.028 .. -0.044, just below it
+  mid=$(band 200x10+30+85)      # y -0.09 .. -0.11
+  low=$(band 200x10+30+185)     # y -0.29 .. -0.31
+  lum() { echo "$1" | awk '{ print ($1 + $2 + $3) / 3 }'; }
+  red() { echo "$1" | awk '{ print $1 / ($3 + 0.001) }'; }
+  say "beside $beside; just below $near; 8 cm below $mid; 28 cm below $low"
+  num "$(lum "$near")" "<" "$(awk -v b="$(lum "$beside")" 'BEGIN { print b * 0.85 }')"
+  num "$(red "$near")" ">" "$(awk -v b="$(red "$beside")" 'BEGIN { print b * 1.15 }')"
+  num "$(lum "$near")" "<" "$(lum "$mid")"
+  num "$(lum "$mid")" "<" "$(lum "$low")"
+  num "$(lum "$low")" ">" "$(awk -v b="$(lum "$beside")" 'BEGIN { print b * 0.97 }')"
+  # streaks: the band's columns (each averaged down 10 rows) differ
+  sd=$(stat_of StdDev "$d/r.png" --cut 200x10+30+85 --resize:filter=box 200x1 --chsum:weight=0.333,0.333,0.333)
+  say "8 cm below: its columns' deviation $sd"
+  num "$sd" ">" 0.02
+  # the strap's middle (rows 37 .. 42, y 0.006 .. -0.004) rusted: red over
+  # blue, blotched brown to orange with the black left in islands (its red
+  # minus blue varies); the black iron of before 1.08 and 0.007
+  strap=$(band 200x6+40+37)
+  ssd=$(stat_of StdDev "$d/r.png" --cut 200x6+40+37 --chsum:weight=1,0,-1)
+  say "the strap $strap, its red minus blue's deviation $ssd"
+  num "$(red "$strap")" ">" 1.35
+  num "$ssd" ">" 0.025
+}
+check "hardware.inc: the iron rusted, its rust run down the paint below it in streaks that fade downwards" look_rust_runs
+# daylight.inc's brickwork: each brick its own clay and firing (the
+# bricks' mean colours spread, neighbours differ; each face mottled its own
+# depth, reported), no repeat from course to course; and the
+# mortar recessed behind the arrises (Peel_Brick_Relief): lit grazing from
+# above and from below, a flat wall reads the same both ways, the joints'
+# relief does not (the difference's rows differ across each joint)
+brick_wall_pov() { # FILE LIGHT FINISH [RELIEF]: 1.8 m x 0.45 m of wall (6 courses), a pixel 2 mm
+  cat >"$1" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Radiosity = 0;
+#declare Peel_Brick_Relief = ${4:-1};
+#include "daylight.inc"
+camera { orthographic location <0.9, 0.225, -2> right x * 1.8 up y * 0.45 direction z look_at <0.9, 0.225, 0> }
+$2
+box { <-1, -1, 0>, <5, 1, 1> texture { Peel_Brick_Wall $3 } }
+POV
+}
+look_bricks_own_colours() {
+  require povray
+  require oiiotool
+  d=$T/brickc
+  mkdir -p "$d"
+  brick_wall_pov "$d/b.pov" "" "finish { ambient 1 diffuse 0 }"
+  (cd "$d" && povray -D +Ib.pov +Ob.png +W900 +H225 -A +L"$top/povray") >"$d/b.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/b.log"
+  # a 40 x 12 pixel patch in the middle of each brick of courses 1 .. 4
+  # (rows from the top: course c's middle at 225 - (c + 0.5) * 37.5), its
+  # place along the course by the bond (every other course half a brick on)
+  for c in 1 2 3 4; do
+    y=$(awk -v c="$c" 'BEGIN { printf "%d", 225 - (c + 0.5) * 37.5 - 6 }')
+    for k in 1 2 3 4 5 6; do
+      x=$(awk -v c="$c" -v k="$k" 'BEGIN { printf "%d", ((k + 0.5) - 0.5 * (c % 2)) * 112.5 - 20 }')
+      printf '%s %s ' "$c" "$k"
+      oiiotool "$d/b.png" --cut "40x12+$x+$y" --printstats | sed -n 's/.*Stats \(Avg\|StdDev\): *\([0-9.]*\) \([0-9.]*\) \([0-9.]*\).*/\2 \3 \4/p' | tr '\n' ' '
+      echo
+    done
+  done >"$d/bricks.txt"
+  # per brick: c k R G B sdR sdG sdB. The spread of the bricks' lightness
+  # and redness, the mean difference of neighbours along a course, how
+  # much the faces' own mottle differs from brick to brick, and the
+  # correlation of a brick's lightness with the one two courses up at the
+  # same place in the bond (a wall that repeats: 1)
+  awk '{ l = ($3 + $4 + $5) / 3; L[$1, $2] = l; r = $3 / ($5 + 0.001); n++; sl += l; sll += l * l; sr += r; srr += r * r
+         sd = ($6 + $7 + $8) / 3; ss += sd; sss += sd * sd }
+    END { for (c = 1; c <= 4; c++) for (k = 1; k < 6; k++) { e = L[c, k] - L[c, k + 1]; nb += (e < 0 ? -e : e); m++ }
+      for (c = 1; c <= 2; c++) for (k = 1; k <= 6; k++) { a = L[c, k]; b = L[c + 2, k]; sa += a; sb += b; saa += a * a; sbb += b * b; sab += a * b; q++ }
+      cov = sab / q - sa / q * sb / q; va = saa / q - (sa / q) ^ 2; vb = sbb / q - (sb / q) ^ 2
+      printf "%d bricks: lightness deviation %.4f, redness deviation %.3f, neighbours %.4f apart; mottle %.4f, its deviation %.4f; two courses up correlate %.2f\n",
+        n, sqrt(sll / n - (sl / n) ^ 2), sqrt(srr / n - (sr / n) ^ 2), nb / m, ss / n, sqrt(sss / n - (ss / n) ^ 2), cov / sqrt(va * vb) }' "$d/bricks.txt" >"$d/stats.txt"
+  say "$(cat "$d/stats.txt")"
+  set -- $(sed 's/[^0-9. -]//g; s/  */ /g' "$d/stats.txt")
+  # (fields: bricks, lightness sd, redness sd, neighbours, mottle, its sd, corr)
+  # (the bricks of before, a tone of five bands each and one face for all:
+  # 0.031, 0.076, 0.027, 0.0048, 0.19)
+  num "$1" "==" 24
+  num "$2" ">" 0.033
+  num "$3" ">" 0.1
+  num "$4" ">" 0.033
+  num "$7" "<" 0.6
+}
+look_bricks_relief() {
+  require povray
+  require oiiotool
+  d=$T/brickr
+  mkdir -p "$d"
+  for r in 1 0; do
+    for s in 1 -1; do
+      # the sun 20 degrees off the wall's plane, above (1) or below (-1)
+      brick_wall_pov "$d/b$r$s.pov" "light_source { <0, $s * 0.342, -0.94> * 1000 color rgb 2 parallel point_at 0 }" \
+        "finish { ambient 0 diffuse 1 }" "$r"
+      (cd "$d" && povray -D +Ib$r$s.pov +Ob$r$s.png +W900 +H225 -A +L"$top/povray") >"$d/b$r$s.log" 2>&1 || fail "povray failed"
+      no_warnings "$d/b$r$s.log"
+    done
+    # the difference (above minus below), each row averaged along the wall:
+    # its rows' deviation
+    oiiotool "$d/b${r}1.png" "$d/b${r}-1.png" --sub --chsum:weight=0.333,0.333,0.333 --resize:filter=box 1x225 -o "$d/rows$r.exr"
+    eval "sd$r=\$(stat_of StdDev \"\$d/rows$r.exr\")"
+  done
+  say "lit from above minus from below, its rows' deviation: $sd1 with the joints' relief, $sd0 without"
+  num "$sd1" ">" 0.004
+  num "$sd1" ">" "$(awk -v b="$sd0" 'BEGIN { print 3 * b }')"
+}
+check "daylight.inc: each brick its own colour, neighbours differ, no repeat from course to course" look_bricks_own_colours
+check "daylight.inc: the bricks' mortar recessed behind their arrises (a normal): grazing light from above and below differ at the joints" look_bricks_relief
+# edges.inc's Peel_Edge_Round: a board's long arrises rounded (a bead in
+# the edge's paint): seen straight on, lit from above at a graze, its top
+# border catches the light (brighter than the face) and its bottom border
+# turns away from it (darker); a knife-sharp arris shows the face's own
+# light up to the border
+look_board_edges_round() {
+  require povray
+  require oiiotool
+  d=$T/round
+  mkdir -p "$d"
+  oiiotool --pattern constant:color=1 64x64 1 -d uint16 -o "$d/m.png"
+  for r in 0.004 0; do
+    cat >"$d/r$r.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Depth = 0.02;
+#declare Peel_Edge_Round = $r;
+#include "peel.inc"
+#include "edges.inc"
+// a board 0.2 x 0.05 m, a pixel 0.5 mm, the light 70 degrees above the face's normal
+camera { orthographic location <0.1, 0.025, -1> right x * 0.2 up y * 0.06 direction z look_at <0.1, 0.025, 0> }
+light_source { <0, 0.94, -0.342> * 1000 color rgb 1 parallel point_at 0 }
+background { rgb 0 }
+#declare W = texture { pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }
+object { Peel_Flat(0.2, 0.05, "m.png", W, W) }
+Peel_Board_Edges(0.2, 0.05, Peel_Depth, "m.png", W, W)
+POV
+    (cd "$d" && povray -D +Ir$r.pov +Or$r.png +W400 +H120 -A +L"$top/povray" +L.) >"$d/r$r.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/r$r.log"
+  done
+  # rows: the board from row 10 (y 0.05) to row 110 (y 0); 2 mm in from
+  # its top border, its middle, 2 mm in from its bottom border
+  avg() { stat_of Avg "$d/r$1.png" --cut "300x$3+50+$2" --chsum:weight=0.333,0.333,0.333; }
+  top1=$(avg 0.004 11 3) mid1=$(avg 0.004 55 10) bot1=$(avg 0.004 106 3)
+  top0=$(avg 0 11 3) mid0=$(avg 0 55 10) bot0=$(avg 0 106 3)
+  say "rounded: top border $top1, face $mid1, bottom border $bot1; sharp: $top0, $mid0, $bot0"
+  num "$top1" ">" "$(awk -v m="$mid1" 'BEGIN { print m * 1.05 }')"
+  num "$bot1" "<" "$(awk -v m="$mid1" 'BEGIN { print m * 0.93 }')"
+  num "$top0" "<" "$(awk -v m="$mid0" 'BEGIN { print m * 1.02 }')"
+  num "$bot0" ">" "$(awk -v m="$mid0" 'BEGIN { print m * 0.98 }')"
+}
+check "edges.inc: Peel_Edge_Round rounds a board's long arrises (the top one catches a grazing light, the bottom one turns from it)" look_board_edges_round
+# shutters.pov: behind the louvres a dim room through the window's glass
+# (a net curtain in uneven folds, its mesh), not a grey sine of folds: the
+# slot between two slats of the close view dark, and its pixels differ
+# from their neighbours (a texture, not a smooth gradient); its slats'
+# arrises rounded (Peel_Edge_Round: the picture differs without)
+look_shutters_slot() {
+  require povray
+  require oiiotool
+  printf '#version 3.7;\n' >"$T/none.inc"
+  sh=$(fixture_scene shutters)
+  sh tools/render.sh -W 200 -H 150 -q draft -L povray -L "$sh" -I "$T/none.inc" povray/shutters_close.pov "$T/s.png" >/dev/null
+  sh tools/render.sh -W 200 -H 150 -q draft -D Peel_Edge_Round=0 -L povray -L "$sh" -I "$T/none.inc" povray/shutters_close.pov "$T/s0.png" >/dev/null
+  differ "$T/s.png" "$T/s0.png"
+  # the slot between the second and third slats from the top: rows 49-54,
+  # columns 5-89 (left of the casements' meeting stiles)
+  m=$(stat_of Avg "$T/s.png" --cut 85x6+5+49 --chsum:weight=0.333,0.333,0.333)
+  a=$(stat_of Avg "$T/s.png" --cut 84x6+5+49 "$T/s.png" --cut 84x6+6+49 --absdiff --chsum:weight=0.333,0.333,0.333)
+  rel=$(awk -v a="$a" -v m="$m" 'BEGIN { printf "%.4f\n", a / m }')
+  # (the curtain of before, a sine of folds lit from the room: 0.195, 0.040)
+  say "the slot's mean $m; neighbouring pixels differ by $a, $rel of it"
+  num "$m" "<" 0.16
+  num "$rel" ">" 0.06
+}
+check "shutters.pov: the slot behind the louvres dark with a texture (the window's curtain in uneven folds), the slats' arrises rounded" look_shutters_slot

@@ -37,3 +37,18 @@ shutters_slats_differ() {
       exit !(n == 40 && area / n > 0.03 && sum / pairs < 0.4) }' "$T/rows.txt" >&3
 }
 check "Figure 9: the shutters' slats peel each at its own height (their peeled rows correlate little), and still peel" shutters_slats_differ
+# ... and not only the lower slats: the upper half of each leaf (slats
+# 11 to 20) peels too, less than the lower (the strength texture's top
+# 1.1, its noise 0.35; at 1.2 and 0.15 the upper slats lost 0.007 of their
+# paint, the lower 0.091: the peeling all on the lowest eight slats)
+shutters_upper_slats_peel() {
+  dir=$(fixture_scene shutters)
+  for m in "$dir"/shutters_[lr][0-9][0-9]_mask.png; do
+    oiiotool "$m" --resize:filter=box 1x1 -d float -o "$T/mean.tif"
+    oiiotool --dumpdata "$T/mean.tif" | awk '/Pixel/ { print 1 - $NF }'
+  done >"$T/means.txt"
+  awk '{ k = (NR - 1) % 20; if (k >= 10) { u += $1; nu++ } else { l += $1; nl++ } }
+    END { printf "the lower slats peeled %.3f of their paint, the upper %.3f\n", l / nl, u / nu
+          exit !(nl == 20 && nu == 20 && u / nu > 0.02 && u / nu < l / nl) }' "$T/means.txt" >&3
+}
+check "Figure 9: the shutters' upper slats peel too, less than the lower" shutters_upper_slats_peel
