@@ -6,6 +6,7 @@
  * phi (1 + ... + i). */
 #include "out/curl.h"
 #include "out/curl_mesh.h"
+#include "strip/cells.h"
 
 #include "shape/chart.h"
 
@@ -392,6 +393,20 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
         return -1;
     for (int q = 0; q < pieces; q++)
         (*t)[n++] = (double)q / pieces;
+    int sq = peel_square_end(a, b, side, def);
+    if (sq) {
+        /* the end's row, and of the others those half a piece clear of it
+         * on the sheet's side (nearer, they made cells a tenth as long as
+         * wide, folded at the roll's top); past it the strip is none */
+        double end = sq > 0 ? PEEL_SQUARE_AT : 1 - PEEL_SQUARE_AT;
+        int m = 0;
+        for (int q = 0; q < n; q++)
+            if (q == 0 || (sq > 0 ? (*t)[q] < end - 0.5 / pieces : (*t)[q] > end + 0.5 / pieces))
+                (*t)[m++] = (*t)[q];
+        (*t)[m++] = end;
+        qsort(*t, (size_t)m, sizeof **t, cmp_t);
+        return m;
+    }
     if (!(hi >= wmin) || !(len > 0) || !(along * lo < max_poly) || !(lo < def->min_width)) {
         int all = shear_rows(a, b, side, along, pieces, t, cap, n);
         if (all > n)
@@ -477,7 +492,18 @@ static void side_row(const Side *sd, const PeelStation *a, const PeelStation *b,
      * so a run beside it ends there */
     if (a->gone[side] || b->gone[side])
         w->wa = w->wc;
-    w->theta = sd->theta * peel_end_fade(sd->c, sd->cut, w->s, sd->total, sd->def->taper);
+    /* a square end: the wide station's width to PEEL_SQUARE_AT, then none;
+     * where the owners cut the end station's strip (another crack's paint
+     * is near), never past the strip as they cut it */
+    int sq = peel_square_end(a, b, side, sd->def);
+    if (sq) {
+        double owned = a->owned_outer[side] + (b->owned_outer[side] - a->owned_outer[side]) * t;
+        double wide = (sq > 0 ? a : b)->outer[side];
+        if ((sq > 0 ? b : a)->owned[side])
+            wide = fmin(wide, owned);
+        w->wa = (sq > 0 ? t : 1 - t) <= PEEL_SQUARE_AT + 1e-9 ? fmax(w->wa, wide) : w->wc;
+    }
+    w->theta = sd->theta * peel_end_fade(sd->c, sd->cut, w->s, sd->total, peel_end_taper(sd->def));
     /* the tear varies along the crack (vary.h) */
     w->tear = r0.tear[side] + (peel_station_row(a, b, fmin(1, (double)(k + 1) / pieces)).tear[side] - r0.tear[side]) * u;
     w->roll = sd->def->radius / w->kn * sd->theta;
@@ -583,10 +609,9 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
          * aging frames, and its curl sank */
         double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
         double taper = fmin(def->taper, def->radius * theta);
-        for (int r = a; r < b; r++) {
-            double d = fmin((*rows)[r].s - sa, sb - (*rows)[r].s);
-            (*rows)[r].theta *= d >= taper ? 1 : fmax(0, d / taper);
-        }
+        for (int r = a; r < b; r++)
+            (*rows)[r].theta = fmin(M_PI, (*rows)[r].theta * peel_run_lift(fmin((*rows)[r].s - sa, sb - (*rows)[r].s),
+                                                                      taper, def->square));
         if (b - a >= 2 && emit_strip(m, sink->draft, *rows + a, b - a, def, width, height))
             return -1;
         if (hand_over(m, sink, CHUNK_VERTICES))

@@ -69,6 +69,9 @@ typedef struct PeelCurlDef {
     double cup;        /* degrees the loose sheet turns up across its width (0: flat) */
     double shell;      /* 0: the roll tightens to its free edge (the paper's); 1: it turns
                         * evenly, a stiff cupped shell whose free edge is not rolled over */
+    double square;     /* 0: a sheet narrows to a point at its run's ends (the paper's fade);
+                        * 1: it ends square, cut at the junctions of the cracks that meet its
+                        * side, and lifts most at its corners */
 } PeelCurlDef;
 
 /* rough: the crack paths' roughness below the cell (not the paper's:

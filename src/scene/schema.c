@@ -84,6 +84,7 @@ const PeelKey peel_schema[] = {
     L("curl.tear_fine", curl.tear_fine, 0.0, 0.0, 1e6),
     F("curl.cup", curl.cup, 8.0, 0.0, 45.0),
     F("curl.shell", curl.shell, 0.0, 0.0, 1.0),
+    F("curl.square", curl.square, 0.0, 0.0, 1.0),
     /* gentle arcs with chips by default (the shutters' wander; 0: the
      * paper's smooth paths) */
     L("rough.amplitude", rough.amplitude, 0.0015, 0.0, 1e6),

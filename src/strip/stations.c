@@ -7,6 +7,7 @@
 
 #include "core/alloc.h"
 #include "core/rng.h"
+#include "strip/cells.h"
 #include "strip/chips.h"
 #include "strip/profile.h"
 #include "strip/own.h"
@@ -73,7 +74,7 @@ static void lay_strips(const PeelCrack *f, const unsigned char *cut, PeelStation
                        const PeelCurlDef *curl)
 {
     for (int i = 0; i < k; i++) {
-        double fd = peel_end_fade(f, cut, st[i].s, s, curl->taper);
+        double fd = peel_end_fade(f, cut, st[i].s, s, peel_end_taper(curl));
         for (int sd = 0; sd < 2; sd++) {
             st[i].wa[sd] = st[i].wc[sd] + fmax(0, st[i].wa[sd] - st[i].wc[sd]) * fd;
             /* the strip a curl may take, for the owners to share: whole
@@ -370,8 +371,9 @@ static int run_end(const PeelStation *st, int n, int sd, double mw, int i)
     return j;
 }
 
-static void curl_runs(PeelStation *st, int n, double mw)
+static void curl_runs(PeelStation *st, int n, const PeelCurlDef *curl)
 {
+    double mw = curl->min_width, slope = peel_run_slope(curl);
     for (int sd = 0; sd < 2; sd++) {
         int i = 0, done = 0; /* stations before done are settled */
         while (i < n) {
@@ -382,18 +384,40 @@ static void curl_runs(PeelStation *st, int n, double mw)
             for (; done < i; done++)
                 if (!st[done].gone[sd])
                     st[done].outer[sd] = st[done].wc[sd];
-            /* and [i, j) narrows to it at PEEL_STRIP_SLOPE towards a station
-             * that does not curl, so the sheet ends in a point, as the mask
-             * does, not cut straight across (a barb of bare base beside it)
-             * nor fanning out from the crack */
+            /* and [i, j) narrows to it at the run's slope towards a station
+             * that does not curl, so the sheet ends in a point (or square,
+             * curl.square), as the mask does, not cut straight across (a
+             * barb of bare base beside it) nor fanning out from the crack */
             double s0 = i > 0 ? st[i - 1].s : -1e300, s1 = j < n ? st[j].s : 1e300;
             for (int k = i; k < j; k++)
                 if (!st[k].gone[sd])
                     st[k].outer[sd] = fmin(st[k].outer[sd],
-                                           st[k].wc[sd] + PEEL_STRIP_SLOPE * fmin(st[k].s - s0, s1 - st[k].s));
+                                           st[k].wc[sd] + slope * fmin(st[k].s - s0, s1 - st[k].s));
             done = i = j;
         }
     }
+}
+
+/* Pass 5, with curl.square (docs/model.md, "Square ends, cut at the
+ * cells"): a crack of the network that ends on a side bounds the cell
+ * beside it, so no sheet of that side runs on across it: the station
+ * nearest where it meets keeps its paint, and the runs on either side
+ * end there, each cell's edge its own sheet (hairlines too: they bound
+ * cells as well). 0; -1 when there is no memory. */
+static int junction_cuts(const PeelNetwork *net, PeelStations *all, int n)
+{
+    PeelCellCuts cuts;
+    if (peel_cells_cuts(net, all, n, &cuts)) {
+        peel_cells_cuts_free(&cuts);
+        return -1;
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < all[i].n; j++)
+            for (int sd = 0; sd < 2; sd++)
+                if (cuts.cut[2 * (cuts.off[i] + j) + sd] && !all[i].st[j].gone[sd])
+                    all[i].st[j].outer[sd] = all[i].st[j].wc[sd];
+    peel_cells_cuts_free(&cuts);
+    return 0;
 }
 
 /* Pass 1, ends (docs/model.md, "Hairline ends"; not the paper's): towards
@@ -493,6 +517,7 @@ static void opening(PeelStations *all, double L)
         PeelStation *st = &all->st[j];
         for (int sd = 0; sd < 2; sd++) {
             st->outer[sd] -= (1 - L) * st->wc[sd];
+            st->owned_outer[sd] -= (1 - L) * st->wc[sd];
             st->wc[sd] *= L;
         }
     }
@@ -552,7 +577,13 @@ int peel_stations_build(const PeelSurfaceDef *def, const PeelMap *map, const Pee
     if (!rc)
         rc = own(def, map, all, n, stop);
     for (int i = 0; i < n && !rc; i++)
-        curl_runs(all[i].st, all[i].n, def->curl.min_width);
+        for (int j = 0; j < all[i].n; j++)
+            for (int sd = 0; sd < 2; sd++)
+                all[i].st[j].owned_outer[sd] = all[i].st[j].outer[sd];
+    if (!rc && def->curl.square > 0)
+        rc = junction_cuts(net, all, n);
+    for (int i = 0; i < n && !rc; i++)
+        curl_runs(all[i].st, all[i].n, &def->curl);
     for (int i = 0; i < n && !rc && open < 1; i++)
         opening(&all[i], open);
     if (rc) {
@@ -598,3 +629,10 @@ double peel_end_fade(const PeelCrack *c, const unsigned char *cut, double s, dou
         d = fmin(d, total - s);
     return d >= taper ? 1 : (d <= 0 ? 0 : d / taper);
 }
+
+double peel_run_slope(const PeelCurlDef *curl)
+{
+    return curl->square < 1 ? PEEL_STRIP_SLOPE / (1 - curl->square) : 1e300;
+}
+
+double peel_end_taper(const PeelCurlDef *curl) { return curl->taper * (1 - 0.9 * curl->square); }

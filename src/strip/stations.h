@@ -43,6 +43,9 @@ typedef struct PeelStation {
                       * rough paths; 0 when smooth): a curl's roll starts where
                       * it would on that path (curl.c) */
     double tear[2];  /* how much of its roll tore off each side's free edge (vary.h) */
+    double owned_outer[2]; /* outer as the owners left it, before pass 5 narrowed
+                            * it: no curl's paint reaches past it (curl.c's
+                            * square ends) */
 } PeelStation;
 
 /* The restored path of one crack: a station per fine vertex (none for a
@@ -71,6 +74,13 @@ void peel_stations_free(PeelStations *all, int n);
  * (the owners' cut strips widen again no faster, and a curl run narrows
  * to its points at it). */
 #define PEEL_STRIP_SLOPE 1.0
+/* How fast a curl run's strip narrows to its ends: PEEL_STRIP_SLOPE at
+ * curl.square 0 (a point), PEEL_STRIP_SLOPE / (1 - square) above, not at
+ * all at 1 (the curls cut the sheet square across its last gap); and the length over which a strip and theta fade towards a
+ * crack's free or junction end: curl.taper at square 0, a tenth of it at
+ * 1 (docs/model.md, "Cells, not slits"). */
+double peel_run_slope(const PeelCurlDef *curl);
+double peel_end_taper(const PeelCurlDef *curl);
 /* The loose strip beside one side of a station's opening, as a curl may
  * take it: none where the paint broke off (that does not curl). */
 double peel_station_strip(const PeelStation *st, int side);
