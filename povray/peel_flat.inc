@@ -440,6 +440,28 @@
   #if (Peel_Line > 0 & Peel_Line_Width > 0) #local Peel_LF = Peel_Beside(Mask, "lines"); #end
   Peel_LF
 #end
+// Varied lines: with Peel_Line_Vary > 0 (0 .. 1, 1 unless declared; 0:
+// every line the one even stroke above) no two stretches of a line are
+// drawn alike, as real cracks are not: a noise along it (a couple of
+// centimetres long) sets its width, from Peel_Line_Narrow to
+// Peel_Line_Wide of Peel_Line_Width, and its darkness with it (a stretch
+// nearly closed is narrow and paler, never the paint's own: at least
+// 1 - 0.25 Peel_Line_Vary of Peel_Line (in sRGB a line's darkness falls
+// faster than its opacity); a wider one darker, up to 1 + 0.12
+// Peel_Line_Vary of it, the dirt in it), and a fine noise (0.4 mm) frays its edges by Peel_Line_Ragged of
+// the width. Beyond its edge, out to twice its half-width, the dirt that
+// gathers on a crack's lips (Peel_Lips_Colour, by Peel_Line_Dirt of
+// Peel_Line where the line is widest, a tenth of that where narrowest):
+// narrow and patchy, no halo. Peel_Line_Narrow stays at or above about
+// half a mask pixel over Peel_Line_Width's half (the beads, above). The
+// noises lie in the surface's own units: Peel_Line_Space, the transform
+// from the lines map's unit square to them (Peel_Flat and
+// Peel_Layers_Stack declare it; the unit square without one).
+#ifndef (Peel_Line_Vary) #declare Peel_Line_Vary = 1; #end
+#ifndef (Peel_Line_Narrow) #declare Peel_Line_Narrow = 0.8; #end
+#ifndef (Peel_Line_Wide) #declare Peel_Line_Wide = 1.5; #end
+#ifndef (Peel_Line_Ragged) #declare Peel_Line_Ragged = 0.6; #end
+#ifndef (Peel_Line_Dirt) #declare Peel_Line_Dirt = 0.25; #end
 // a pigment (in the unit square): the lines of the lines map LF, dark to
 // half their width and clear at it (both in the linear part of the
 // interpolated distance, beyond the crack's own pixel), Else elsewhere
@@ -447,8 +469,34 @@
   #local Peel_H = min(0.5 * Peel_Line_Width / Peel_Line_Range, 1);
   #local Peel_LC = Peel_Crevice_Colour;
   #if (Peel_Core > 0) #local Peel_LC = Peel_Core_Colour; #end
-  pigment { image_pattern { png LF interpolate 2 once }
-    pigment_map { [0 Peel_LC transmit 1 - Peel_Line] [0.5 * Peel_H Peel_LC transmit 1 - Peel_Line] [Peel_H Else] } }
+  #if (Peel_Line_Vary > 0)
+    #ifdef (Peel_Line_Space) #local Peel_LS = transform { Peel_Line_Space }; #else #local Peel_LS = transform { scale 1 }; #end
+    #local Peel_LD = function { pattern { image_pattern { png LF interpolate 2 once } } }
+    #local Peel_LA = function { pattern { bozo scale 0.02 / Peel_Unit transform { Peel_LS inverse } } }
+    #local Peel_LR = function { pattern { bozo scale 0.0004 / Peel_Unit transform { Peel_LS inverse } } }
+    #local Peel_N = Peel_Line_Narrow;
+    #local Peel_W = Peel_Line_Wide - Peel_Line_Narrow;
+    #local Peel_R = Peel_Line_Ragged * Peel_Line_Vary;
+    // the width here as a part of Peel_Line_Width
+    #local Peel_LW = function(x, y, z) { max(0.2, Peel_N + Peel_W * min(1, max(0, (Peel_LA(x, y, z) - 0.3) / 0.4))
+                                         + Peel_R * (Peel_LR(x, y, z) - 0.5)) }
+    // the line's darkness and its lips' dirt, both with the width
+    #local Peel_LK = pigment { function { Peel_LA(x, y, z) } color_map {
+      [0.3 Peel_LC transmit 1 - Peel_Line * (1 - 0.25 * Peel_Line_Vary)]
+      [0.7 Peel_LC transmit 1 - min(1, Peel_Line * (1 + 0.12 * Peel_Line_Vary))] } }
+    #local Peel_LG = pigment { function { Peel_LA(x, y, z) } color_map {
+      [0.3 Peel_Lips_Colour transmit 1 - 0.1 * Peel_Line_Dirt * Peel_Line * Peel_Line_Vary]
+      [0.7 Peel_Lips_Colour transmit 1 - Peel_Line_Dirt * Peel_Line * Peel_Line_Vary] } }
+    // 0.5 at the line's edge, 1 at twice its half-width and wherever the
+    // map reaches its range (the paint far from any line is Else alone)
+    // (the distance read once: an argument)
+    #local Peel_LV = function(Peel_LV_D, Peel_LV_W) { min(1, max(Peel_LV_D / (2 * Peel_H * Peel_LV_W), (Peel_LV_D - 0.75) * 4)) }
+    pigment { function { Peel_LV(Peel_LD(x, y, z), Peel_LW(x, y, z)) }
+      pigment_map { [0 Peel_LK] [0.25 Peel_LK] [0.5 Peel_LG] [1 Else] } }
+  #else
+    pigment { image_pattern { png LF interpolate 2 once }
+      pigment_map { [0 Peel_LC transmit 1 - Peel_Line] [0.5 * Peel_H Peel_LC transmit 1 - Peel_Line] [Peel_H Else] } }
+  #end
 #end
 // the same on what shows in a crack (the base, a layer under the top
 // coat): only where the cover Cover (its file) holds some paint, so a thin
@@ -513,6 +561,8 @@
   texture { pigment { Peel_HP } }
 #end
 #macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
+  // the lines' noises in the surface's units (Varied lines)
+  #declare Peel_Line_Space = transform { scale <Width, Height, 1> };
   #local Peel_B = Peel_Grimy(BaseT, Width, Height, Mask0)
   #local Peel_P = Peel_Grimy(PaintT, Width, Height, Mask0)
   #local Mask = Peel_Cover_Of(Mask0);

@@ -48,6 +48,8 @@
   #local Peel_LF = "";
   #if (MapType = 0) #local Peel_LF = Peel_Lines_Of(Masks[0]); #end
   #local Peel_LCover = Peel_Cover_Of(Masks[0]);
+  // the lines' noises in the surface's units (peel_flat.inc, "Varied lines")
+  #declare Peel_Line_Space = transform { ToMask inverse };
   #local Peel_T = Peel_Under_Top(texture { Textures[N] transform ToMask }, Peel_CF, MapType, Peel_LF, Peel_LCover)
   #local Peel_K = N - 1;
   #while (Peel_K >= 0)

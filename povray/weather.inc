@@ -17,7 +17,7 @@
 // its own stretch of the paint's streaks and fading, not the same one on
 // every panel), and the foot and top lie along Peel_Weather_Up (default
 // y: x for a texture that is turned a quarter about z after, a rail's).
-// The materials that know it (chalkgreen.inc) wrap their pigment in it
+// The materials that know it (chalkgreen.inc, chalkblue.inc) wrap their pigment in it
 // when Peel_Weather is declared (Peel_Weather_Set declares it; #undef it
 // and include the material again for the next part); any other material
 // ignores it.

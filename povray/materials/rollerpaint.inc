@@ -4,39 +4,23 @@
 // Peel_Rollerpaint_Paint and Peel_Rollerpaint_Underside (and Peel_Paint and
 // Peel_Underside: the last material included of its kind).
 #ifndef (Peel_Unit) #declare Peel_Unit = 1; #end
-// (a pigment_map blending two entries evaluates both, and here both held
-// the same paint: [k0 P] [k1 average { [a P] [b C] }] evaluated P twice,
-// and the streaks' map the chalked paint twice again, Fresh up to four
-// times a point. The same blend as one entry against the colour: P
-// towards C by b / (a + b) of the ramp from k0 to k1, on the pattern as a
-// function; the warps and the scale stay the pigment's, so every point is
-// the one it was: the same colours, docs/performance.md)
-#ifndef (Peel_Bozo_F) #declare Peel_Bozo_F = function { pattern { bozo } } #end
-// the paint as it was, faded and rolled
-#declare Peel_Rollerpaint_Fresh = pigment { average pigment_map {
-    // faded in patches, darker where dirt ran down
-    [3 bozo turbulence 0.7 octaves 4 scale <0.12, 0.2, 0.12>
-       color_map { [0 rgb <0.15, 0.21, 0.28>] [0.5 rgb <0.21, 0.27, 0.33>] [1 rgb <0.33, 0.36, 0.38>] }]
-    // the roller's laps: wide faint bands along y
-    [1 gradient x turbulence 0.3 scale 0.22 color_map { [0 rgb <0.28, 0.34, 0.40>] [0.9 rgb <0.31, 0.37, 0.43>] [1 rgb <0.24, 0.30, 0.36>] }]
-    // stipple and chalk
-    [1 granite scale 0.004 color_map { [0 rgb <0.22, 0.28, 0.34>] [1 rgb <0.42, 0.46, 0.50>] }]
-} }
-// chalked paler in patches a forearm wide
-#declare Peel_Rollerpaint_Chalked = pigment {
-  function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.3) / 0.45)) * 1 / 4 }
-  pigment_map { [0 Peel_Rollerpaint_Fresh] [1 rgb <0.38, 0.40, 0.42>] }
-  turbulence 0.7 octaves 3 scale <0.2, 0.45, 0.2>
+#include "paintface.inc"
+// the paint's face (paintface.inc): faded, chalked and mottled with grime,
+// rolled (the stipple, the laps), speckled with dirt; one pattern through one colour map, from
+// the dirt the streaks and specks carry, through the paint, to the
+// chalk's pale bloom
+#declare Peel_Rollerpaint_Pigment = pigment {
+  function { Peel_Face_Rolled_F(x, y, z) }
+  color_map {
+    [0.05 rgb <0.08, 0.075, 0.065>]
+    [0.28 rgb <0.18, 0.24, 0.30>]
+    [0.47 rgb <0.25, 0.31, 0.36>]
+    [0.68 rgb <0.33, 0.37, 0.40>]
+    [0.95 rgb <0.42, 0.45, 0.48>]
+  }
 }
 #declare Peel_Rollerpaint_Paint = texture {
-  // weathered unevenly: the chalked paint, and dirt run down it in faint
-  // streaks a few centimetres wide (one layer of patterns: a layered
-  // texture would light the paint once a layer)
-  pigment {
-    function { min(1, max(0, (Peel_Bozo_F(x, y, z) - 0.7) / 0.28)) * 1 / 7 }
-    pigment_map { [0 Peel_Rollerpaint_Chalked] [1 rgb <0.08, 0.075, 0.065>] }
-    turbulence <0.15, 0, 0.15> scale <0.08, 0.6, 0.08>
-  }
+  pigment { Peel_Rollerpaint_Pigment }
   // the stipple's slopes are a few degrees: stronger bumps (0.25) turned
   // every grain a sun lower than the surface's own light could reach,
   // white specks over the shade by a curved body's terminator (the ball,

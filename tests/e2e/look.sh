@@ -1167,11 +1167,14 @@ look_lines_even() {
   d=$T/lines
   mkdir -p "$d"
   lines_maps "$d"
+  # (Peel_Line_Vary 0: the one even stroke the lines map gives, against
+  # which the beads show; the varied line is look_lines_varied's)
   cat >"$d/l.pov" <<POV
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #declare Peel_Line_Width = 0.002;
 #declare Peel_Line = 0.85;
+#declare Peel_Line_Vary = 0;
 #include "peel.inc"
 camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
 #declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
@@ -1192,6 +1195,56 @@ POV
   num "$new_mean" ">" "$3"
 }
 check "Lines: a thin crack drawn from the lines map is one even dark line (the mask alone draws beads)" look_lines_even
+# the line's width in pixels' worth of darkness (the darkness of 13 pixels
+# across it, summed), every 3rd column as line_darkness: "min max mean"
+line_width() {
+  x=80
+  while [ $x -le 430 ]; do
+    y=$(awk -v x="$x" 'BEGIN { printf "%d", 2 * (128 + (x / 2 - 128) / 10) - 6 }')
+    oiiotool "$1" --cut "1x13+$x+$y" --chsum --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p'
+    x=$((x + 3))
+  done | awk '{ w = 13 * (1 - $1 / 3); s += w; n++; if (n == 1 || w < lo) lo = w; if (w > hi) hi = w }
+    END { printf "%.4f %.4f %.4f\n", lo, hi, s / n }'
+}
+# Varied lines (peel_flat.inc, Peel_Line_Vary): the same crack drawn as the
+# figures draw it varies in width along it, at least half its mean
+# between its narrowest and widest stretch (the even line: an eighth, as it
+# crosses the pixels),
+# and stays a line: its darkest pixel never lighter than 0.25 anywhere
+# along it (the paint is white here; the mask's beads fall to 0.39)
+look_lines_varied() {
+  require povray
+  require oiiotool
+  d=$T/linesv
+  mkdir -p "$d"
+  lines_maps "$d"
+  for v in 1 0; do
+    cat >"$d/l$v.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Line_Width = 0.002;
+#declare Peel_Line = 0.85;
+#declare Peel_Line_Vary = $v;
+#include "peel.inc"
+camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
+POV
+    (cd "$d" && povray -D +Il$v.pov +Ol$v.png +W512 +H512 -A +L"$top/povray" +L.) >"$d/l$v.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/l$v.log"
+  done
+  set -- $(line_width "$d/l1.png")
+  varied=$(awk -v lo="$1" -v hi="$2" -v m="$3" 'BEGIN { printf "%.3f", (hi - lo) / m }') vmean=$3
+  set -- $(line_width "$d/l0.png")
+  even=$(awk -v lo="$1" -v hi="$2" -v m="$3" 'BEGIN { printf "%.3f", (hi - lo) / m }')
+  set -- $(line_darkness "$d/l1.png")
+  say "a thin crack's width along it: varied $vmean pixels' worth, from narrowest to widest $varied of it (even: $even); its darkness at least $1"
+  num "$varied" ">" 0.5
+  num "$even" "<" 0.25
+  num "$1" ">" 0.25
+}
+check "Lines: a thin crack's width and darkness vary along it, and it stays one unbroken line" look_lines_varied
 # door.pov's panels each weathered their own way (weather.inc): in a small
 # draft the six panels' mean colours lie farther apart than without the
 # weather (Door_Weather 0: the panels differ only by their cracks)
@@ -1241,3 +1294,88 @@ look_older_coats_in_the_openings() {
   num "$with" ">" "$(awk -v a="$alone" 'BEGIN { print 1.4 * a }')"
 }
 check "primer.pov: the openings show older coats in patches over the primer (their colour varies)" look_older_coats_in_the_openings
+# The paints' face (paintface.inc): a paint square on, 20 cm across at 400
+# pixels, lit from the upper left. face_stats prints "stripe fine coarse"
+# of its grey: stripe, how far its columns' means vary (less their 41-pixel
+# running mean) beside its rows' (an even pinstripe down the whole picture
+# keeps its columns' contrast: the old brush marks, 62 for chalkgreen, 10
+# for rollerpaint; broken, mottled brushing 2 to 4); fine and coarse, down
+# a column (along the grain, where a stripe is the same), the grey's
+# spread within 5 pixels (2.5 mm: the speckle, the bristles) and between
+# blocks of 20 (1 cm: the blotches of grime), 0 to 255 (the old faces:
+# 0.4 and 2.4, nearly flat down a stripe)
+face_board() { # DIR MATERIAL: DIR/MATERIAL.png
+  cat >"$1/$2.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "materials/$2.inc"
+camera { orthographic location <0, 0, -1> look_at <0, 0, 0> right x * 0.2 up y * 0.2 }
+light_source { <-1, 2, -3> rgb 1.5 }
+plane { z, 0 texture { Peel_Paint } }
+POV
+  (cd "$1" && povray -D +I"$2.pov" +O"$2.png" +W400 +H400 +A0.2 +AM2 +R2 +L"$top/povray") >"$1/$2.log" 2>&1 || fail "povray failed"
+  no_warnings "$1/$2.log"
+}
+face_stats() {
+  oiiotool "$1" --chsum:weight=0.3333,0.3333,0.3333 -d uint8 -o "$1.grey.png"
+  oiiotool --dumpdata "$1.grey.png" | sed -n 's/.*Pixel (\([0-9]*\), \([0-9]*\)): \([0-9]*\).*/\1 \2 \3/p' | awk '
+    { v[$1, $2] = $3; if ($1 + 1 > n) n = $1 + 1 }
+    function hp(p, m,   i, j, s, c, d, q) { # the spread of profile p (m long) less its running mean
+      q = 0; c = 0
+      for (i = 20; i < m - 20; i++) { s = 0; for (j = -20; j <= 20; j++) s += p[i + j]; d = p[i] - s / 41; q += d * d; c++ }
+      return sqrt(q / c) }
+    END {
+      for (i = 0; i < n; i++) { cs[i] = 0; rs[i] = 0 }
+      for (i = 0; i < n; i++) for (j = 0; j < n; j++) { cs[i] += v[i, j] / n; rs[j] += v[i, j] / n }
+      stripe = hp(cs, n) / (hp(rs, n) + 0.01)
+      fq = 0; fc = 0; bq = 0; bc = 0
+      for (i = 0; i < n; i += 10) {
+        for (j = 2; j < n - 2; j++) { s = 0; for (k = -2; k <= 2; k++) s += v[i, j + k]; d = v[i, j] - s / 5; fq += d * d; fc++ }
+        m = 0; for (b = 0; b < n / 20; b++) { s = 0; for (k = 0; k < 20; k++) s += v[i, 20 * b + k]; bm[b] = s / 20; m += bm[b] }
+        m /= n / 20; for (b = 0; b < n / 20; b++) { bq += (bm[b] - m) ^ 2; bc++ }
+      }
+      printf "%.2f %.2f %.2f\n", stripe, sqrt(fq / fc), sqrt(bq / bc) }'
+}
+look_paint_face() {
+  require povray
+  require oiiotool
+  d=$T/face
+  mkdir -p "$d"
+  for m in chalkgreen chalkblue redoxide rollerpaint; do
+    face_board "$d" $m
+    set -- $(face_stats "$d/$m.png")
+    say "$m: the columns' contrast $1 of the rows', down a column $2 within 2.5 mm and $3 between centimetres"
+    num "$1" "<" 6
+    num "$2" ">" 1
+    num "$3" ">" 4
+  done
+}
+check "Paints: no even pinstripe (columns' contrast near the rows'), the colour mottled at two scales (speckle, blotches)" look_paint_face
+# chalkblue.inc (the shutters) reads weather.inc as chalkgreen.inc does: a
+# board a metre tall weathered (faded at the top, dirt low) is paler at its
+# top than its foot, by more than the paint's own fading differs between
+# the two (the old chalkblue ignored the weather: the two the same)
+look_chalkblue_weathered() {
+  require povray
+  require oiiotool
+  d=$T/blueweather
+  mkdir -p "$d"
+  for w in 1 0; do
+    cat >"$d/b$w.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "weather.inc"
+#if ($w) Peel_Weather_Set(1, 0.8, rgb <0.1, 0.18, 0.27>, 0.05, 1, 0, <0, 0, 0>, y) #end
+#include "materials/chalkblue.inc"
+camera { orthographic location <0.1, 0.5, -1> look_at <0.1, 0.5, 0> right x * 0.2 up y }
+plane { z, 0 texture { Peel_Paint finish { ambient 1 diffuse 0 } } }
+POV
+    (cd "$d" && povray -D +Ib$w.pov +Ob$w.png +W40 +H200 -A +L"$top/povray") >"$d/b$w.log" 2>&1 || fail "povray failed"
+    no_warnings "$d/b$w.log"
+  done
+  mean() { stat_of Avg "$1" --cut "$2" --chsum:weight=0.3333,0.3333,0.3333; }
+  t1=$(mean "$d/b1.png" 40x40+0+0) f1=$(mean "$d/b1.png" 40x40+0+150) t0=$(mean "$d/b0.png" 40x40+0+0) f0=$(mean "$d/b0.png" 40x40+0+150)
+  say "chalkblue's top and foot: weathered $t1 and $f1, without $t0 and $f0"
+  num "$(awk -v a="$t1" -v b="$f1" -v c="$t0" -v e="$f0" 'BEGIN { print (a - b) - (c > e ? c - e : e - c) }')" ">" 0.04
+}
+check "chalkblue.inc reads weather.inc (Peel_Weather_Set): paler at the top, dirty at the foot" look_chalkblue_weathered
