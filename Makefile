@@ -228,7 +228,7 @@ install: $(B)/peel $(B)/peel_oiio.so
 	install -m 644 $(B)/peel_oiio.so '$(DESTDIR)$(libdir)/peel/peel_oiio.so'
 	install -m 644 povray/peel.inc povray/peel_flat.inc povray/peel_curls.inc povray/peel_layered.inc povray/peel_round.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/daylight.inc '$(DESTDIR)$(datadir)/peel/povray/daylight.inc'
-	install -m 644 povray/hardware.inc povray/crazed.inc povray/edges.inc povray/panels.inc povray/weather.inc '$(DESTDIR)$(datadir)/peel/povray/'
+	install -m 644 povray/hardware.inc povray/crazed.inc povray/edges.inc povray/panels.inc povray/weather.inc povray/paintface.inc '$(DESTDIR)$(datadir)/peel/povray/'
 	install -m 644 povray/materials/*.inc '$(DESTDIR)$(datadir)/peel/povray/materials/'
 	install -m 644 LICENSE '$(DESTDIR)$(datadir)/peel/LICENSE'
 	@echo "peel: installed into $(DESTDIR)$(prefix): render with +L$(datadir)/peel/povray"
