@@ -30,6 +30,21 @@ Peel_Daylight(45, 38)
     color_map { [0 rgbt <0.16, 0.12, 0.09, 0.35>] [0.5 rgbt <0.22, 0.18, 0.14, 0.7>] [1 rgbt <0.3, 0.27, 0.22, 1>] } } }
   texture { pigment { bozo scale 0.006 / Peel_Unit
     color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
+// Each chip its own look (the photographs' heaps: some faded chalky
+// pale, some dirty, some fresh from under a lip; the backs cream, grey
+// or brown with the base's dust): a tint by the cells pattern in the
+// board's frame, where the chip lay (its textures are in that frame), a
+// cell about a chip across, so a chip is mostly one tint, a large one
+// two or three
+#declare Flakes_Cell = 0.011 / Peel_Unit;
+#declare Flakes_Paint = texture { Peel_Paint }
+  texture { pigment { cells scale Flakes_Cell
+    color_map { [0 rgbt <0.86, 0.86, 0.8, 0.5>] [0.22 rgbt <0.86, 0.86, 0.8, 0.8>] [0.3 rgbt <0.5, 0.5, 0.5, 1>]
+      [0.62 rgbt <0.5, 0.5, 0.5, 1>] [0.7 rgbt <0.18, 0.14, 0.09, 0.75>] [1 rgbt <0.14, 0.11, 0.07, 0.45>] } } }
+#declare Flakes_Under = texture { Flakes_Under }
+  texture { pigment { cells scale Flakes_Cell translate 7.3
+    color_map { [0 rgbt <0.62, 0.6, 0.55, 0.55>] [0.35 rgbt <0.5, 0.5, 0.5, 1>] [0.6 rgbt <0.5, 0.5, 0.5, 1>]
+      [1 rgbt <0.2, 0.15, 0.1, 0.45>] } } }
 #declare Flakes_Edge = Peel_Chip_Edge(Peel_Paint)
 // The board leans back against the wall behind it, its top edge on the
 // wall (it stood upright with nothing to hold it): 18.2 degrees about its
@@ -52,8 +67,23 @@ union {
 }
 // the chips where they fell, on the ground (the scene's y = -0.02)
 #ifdef (flakes_board_Flakes_Chips)
-object { flakes_board_Flakes(Peel_Paint, Flakes_Under, Flakes_Edge) translate y * 0.02 }
+object { flakes_board_Flakes(Flakes_Paint, Flakes_Under, Flakes_Edge) translate y * 0.02 }
 #end
+// Dust where the chips lie: the paint's powder and the dirt shaken off
+// with them, in ragged patches along the foot, thinning out over some
+// 7 cm in front (a noise moves the edge in and out), with specks of the
+// paint's green among it (the crumbs too small for a mesh)
+#declare Flakes_Dust = pigment { bozo turbulence 0.7 scale <0.06, 1, 0.025>
+  color_map { [0.35 rgbt <0.42, 0.41, 0.36, 1>] [0.6 rgbt <0.44, 0.43, 0.38, 0.7>] [1 rgbt <0.48, 0.47, 0.42, 0.45>] } }
+#declare Flakes_Specks = pigment { granite scale 0.006
+  pigment_map { [0.62 Flakes_Dust] [0.63 rgbt <0.2, 0.32, 0.27, 0.2>] [0.68 rgbt <0.46, 0.5, 0.44, 0.4>] [0.69 Flakes_Dust] } }
+box { <-0.05, 0.00005, -0.2>, <flakes_board_Width + 0.05, 0.0001, -0.0005>
+  texture { pigment {
+    // thickest at the foot, gone some 7 cm out, in ragged patches
+    function { max(0, min(1, 1 + z / 0.07 + 1.2 * (f_noise3d(x * 14, 0, z * 25) - 0.5))) }
+    pigment_map { [0 rgbt 1] [0.3 rgbt 1] [0.8 Flakes_Specks] [1 Flakes_Specks] } }
+    finish { ambient 0 diffuse 0.8 } }
+  no_shadow }
 // the rail's foot on the ground: the sky's light shut out in a thin dark
 // band along it (radiosity's few samples a point miss so thin a gap)
 box { <-0.03, 0.0002, -0.05>, <flakes_board_Width + 0.03, 0.0003, 0>

@@ -536,9 +536,11 @@
   #if (Peel_Th > 0)
     union {
       box { <0, 0, 0>, <Width, Height, Peel_Depth> texture { Peel_T } }
-      // the paint's own layer: the cover (or the mask) as a height field,
-      // the paint Peel_Th proud of the base, its edges a slope one
-      // map pixel wide (parts below 1 % of the thickness are left out: the
+      // the paint's own layer: the layer map (or the cover, or the mask)
+      // as a height field, the paint Peel_Th proud of the base, its edges
+      // a slope about two map pixels wide (the layer map is smoothed: a
+      // one-pixel cliff stepped with the pixels and drew black beads along
+      // every wide crack) (parts below 1 % of the thickness are left out: the
       // box's face is the base there). The slope's upper part is the
       // paint's broken edge (Peel_Thick_Texture), the top the paint.
       height_field { png Peel_Layer_Of(Mask) smooth water_level 0.01

@@ -235,7 +235,9 @@ Test(export, the_crevice_map_is_the_signed_distance_to_the_covers_edge)
 /* The layer map: the cover with every opening no wider than
  * PEEL_LAYER_CLOSE pixels filled (a hairline: the paint layer's height
  * field would dip by each pixel's share of it, beads along the crack),
- * wider openings the cover's own values, their anti-aliased rims too. */
+ * wider openings the cover's own values smoothed by (1 2 1) x (1 2 1) / 16:
+ * their middles base, their edges a slope of a pixel or two (it kept the
+ * cover's values exactly before the smoothing). */
 Test(export, the_layer_map_closes_hairlines_and_keeps_wider_openings)
 {
     int w = 64, h = 48;
@@ -259,10 +261,16 @@ Test(export, the_layer_map_closes_hairlines_and_keeps_wider_openings)
     for (int j = 0; j < h; j++) {
         cr_expect_eq(l[(size_t)j * w + 10], 65535, "the hairline filled at row %d", j);
         cr_expect_eq(l[(size_t)j * w + 11], 65535, "its second pixel filled at row %d", j);
-        if (j + 20 < 39)
+        /* (the pixel beside the opening's rim takes a share of its slope) */
+        if (j + 20 < 38)
             cr_expect_eq(l[(size_t)j * w + j + 20], 65535, "the diagonal hairline filled at row %d", j);
-        for (int i = 39; i <= 48; i++)
-            cr_expect_eq(l[(size_t)j * w + i], cover[(size_t)j * w + i], "the opening kept at (%d, %d)", i, j);
+        for (int i = 41; i <= 46; i++)
+            cr_expect_eq(l[(size_t)j * w + i], 0, "the opening kept at (%d, %d)", i, j);
+        for (int i = 39; i <= 48; i += 9)
+            for (int e = 0; e < 2; e++) {
+                uint16_t v = l[(size_t)j * w + i + (i == 39 ? e : -e)];
+                cr_expect(v > 0 && v < 65535, "its edge a slope at (%d, %d): %d", i, j, v);
+            }
         cr_expect_eq(l[(size_t)j * w + 30], 65535, "paint stays paint");
     }
     /* an opening of 3 pixels is wider than a hairline: kept */
@@ -271,9 +279,51 @@ Test(export, the_layer_map_closes_hairlines_and_keeps_wider_openings)
             cover[(size_t)j * w + i] = i >= 20 && i < 23 ? 0 : 65535;
     free(l);
     cr_assert((l = peel_export_layer(cover, w, h)));
+    for (int j = 0; j < h; j++) {
+        cr_expect_eq(l[(size_t)j * w + 21], 0, "3 pixels across kept at row %d", j);
+        cr_expect(l[(size_t)j * w + 20] < 32768 && l[(size_t)j * w + 22] < 32768, "its sides base at row %d", j);
+    }
+    free(l), free(cover);
+}
+
+/* Where the layer map crosses one half along row j (its values linear
+ * between the pixels' centres), in pixels from the row's start. */
+static double half_crossing(const uint16_t *m, int w, int j)
+{
+    const uint16_t *r = m + (size_t)j * w;
+    for (int i = 1; i < w; i++)
+        if (r[i - 1] < 32768 && r[i] >= 32768)
+            return i - 1 + (32768.0 - r[i - 1]) / (r[i] - r[i - 1]) + 0.5;
+    return -1;
+}
+
+/* An opening's straight edge slanting across the pixels, each pixel
+ * wholly paint or base (a staircase, as the rough edges' chips step from
+ * pixel to pixel): the layer map's edge (where it crosses one half) keeps
+ * closer to the straight line than the cover's staircase does, so the
+ * paint layer's slope follows the crack, not the pixels (its facets drew
+ * black beads along every wide crack up close). */
+Test(export, the_layer_maps_edge_follows_a_slanted_crack_not_the_pixels_staircase)
+{
+    int w = 64, h = 64;
+    uint16_t *cover = malloc(sizeof *cover * (size_t)w * h);
+    cr_assert(cover);
     for (int j = 0; j < h; j++)
-        for (int i = 19; i < 24; i++)
-            cr_expect_eq(l[(size_t)j * w + i], cover[(size_t)j * w + i], "3 pixels across kept at (%d, %d)", i, j);
+        for (int i = 0; i < w; i++)
+            cover[(size_t)j * w + i] = i + 0.5 > 20 + 0.3 * (j - 32) ? 65535 : 0;
+    uint16_t *l = peel_export_layer(cover, w, h);
+    cr_assert(l);
+    double spread[2];
+    for (int k = 0; k < 2; k++) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int j = 8; j < 56; j++) {
+            double d = half_crossing(k ? l : cover, w, j) - (20 + 0.3 * (j - 32));
+            lo = fmin(lo, d), hi = fmax(hi, d);
+        }
+        spread[k] = hi - lo;
+    }
+    cr_expect_lt(spread[1], 0.65 * spread[0], "the layer's edge strays %.2f pixels from the line, the cover's %.2f",
+                 spread[1], spread[0]);
     free(l), free(cover);
 }
 

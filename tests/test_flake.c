@@ -242,8 +242,10 @@ Test(flake, the_loop_breaks_into_chips_of_its_paint)
     PeelFlakeDef fd = {.size = 0.012, .ground = -0.05, .fallen = 1};
     PeelPieces p;
     cr_assert_eq(peel_flakes_pieces(&F.snap.flakes, &fd, 0.0005, 7, &p), 0);
-    /* about a chip a size squared, each from the paint inside the loop
-     * (to the middle of its crack), their areas the flake's less the tears */
+    /* one to three chips a size squared (where a square of the lattice
+     * shattered, several smaller ones: flake_pieces.c's seeds), each from
+     * the paint inside the loop (to the middle of its crack), their areas
+     * the flake's less the tears */
     double area = 0;
     for (int k = 0; k < p.n; k++) {
         area += p.p[k].area;
@@ -252,7 +254,7 @@ Test(flake, the_loop_breaks_into_chips_of_its_paint)
                       p.p[k].outline[i].x, p.p[k].outline[i].y);
     }
     double loop = SIDE * SIDE;
-    cr_expect(p.n > 0.5 * loop / (fd.size * fd.size) && p.n < 2 * loop / (fd.size * fd.size), "%d chips", p.n);
+    cr_expect(p.n > 0.5 * loop / (fd.size * fd.size) && p.n < 3 * loop / (fd.size * fd.size), "%d chips", p.n);
     cr_expect(area > 0.7 * loop && area < loop, "the chips' %.5f of the loop's %.5f", area, loop);
     peel_pieces_free(&p);
 }

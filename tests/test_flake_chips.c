@@ -247,17 +247,24 @@ Test(chips, scatter_wider_the_higher_they_fell_not_in_clumps_under_the_flakes)
     /* a few skitter far */
     cr_expect(far > n / 20 && far < n / 4, "%d of %d chips farther than 0.8 of their fall and 2 cm", far, n);
     /* across the board's width in twelfths: where the paint lay it
-     * clumps (a twelfth holds none), where it landed the inner twelfths
-     * (the outer two also hold what drifted past the board's ends) hold
-     * alike, the emptiest at least 0.4 of the fullest (the chips dropped
-     * in front of where they lay: 0.14) */
-    int empty_lay = 0, least = n, most = 0;
+     * clumps (a twelfth holds none); where it landed the inner twelfths
+     * (the outer two also hold what drifted past the board's ends) do not
+     * follow it: the heap lies in clumps of its own along the foot
+     * (heap_in_clumps_and_gaps_along_the_foot), so the twelfths' counts
+     * may differ, but not as the paint above them did (this asked for
+     * even twelfths, the emptiest 0.4 of the fullest, before the heap had
+     * clumps; chips dropped in front of where they lay were 0.14 of it) */
+    int empty_lay = 0;
     for (int b = 0; b < 12; b++)
         empty_lay += lay[b] == 0;
+    double tl = 0, sb = 0, slb = 0, sll = 0, sbb = 0;
     for (int b = 1; b < 11; b++)
-        least = bins[b] < least ? bins[b] : least, most = bins[b] > most ? bins[b] : most;
+        tl += lay[b], sb += bins[b], slb += (double)lay[b] * bins[b], sll += (double)lay[b] * lay[b],
+            sbb += (double)bins[b] * bins[b];
+    double cov = slb / 10 - tl * sb / 100, corr = cov / sqrt((sll / 10 - tl * tl / 100) * (sbb / 10 - sb * sb / 100));
     cr_expect_gt(empty_lay, 0, "the flakes scene's flakes cover every twelfth of the board");
-    cr_expect_gt(least, 0.4 * most, "%d to %d chips in a twelfth of the width: in clumps", least, most);
+    cr_expect_lt(corr, 0.6, "the chips on the ground follow where the paint lay (correlation %.2f across twelfths)",
+                 corr);
     free(lo);
     chips_free(&c);
 }
@@ -370,5 +377,53 @@ Test(chips, are_the_same_for_a_seed)
               "another seed gives the same chips");
     peel_pieces_free(&again);
     peel_pieces_free(&other);
+    chips_free(&c);
+}
+
+/* The chips' sizes spread (the 90th percentile across over 2.3 times the
+ * 10th; 1.8 when every chip was a lattice square's): some broken smaller,
+ * some left whole, as the photographs' heaps hold chips of a few
+ * millimetres beside ones of two centimetres; and the chips shed crumbs,
+ * about one a chip, of 1 to 5 mm, lying in front of the foot among them. */
+Test(chips, sizes_spread_and_crumbs_lie_among_them)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    double p10 = size_quantile(&c.p, 0.1), p90 = size_quantile(&c.p, 0.9);
+    cr_expect_gt(p90, 2.3 * p10, "chips %.4f to %.4f m across (10th, 90th percentiles): one size", p10, p90);
+    int n = c.p.n, nc = c.p.n_crumbs;
+    cr_expect(nc > 0.7 * n && nc < 4 * n, "%d crumbs for %d chips", nc, n);
+    for (int k = 0; k < nc; k++) {
+        const PeelPiece *p = &c.p.crumbs[k];
+        double a = across(p);
+        cr_expect(a > 0.0004 && a < 0.0055, "crumb %d %.4f m across", k, a);
+        Landed l = landed(p);
+        cr_expect_lt(l.z, 0, "crumb %d behind the foot", k);
+        cr_expect_geq(l.low, c.def.flake.ground - 1e-9, "crumb %d under the ground", k);
+    }
+    chips_free(&c);
+}
+
+/* The heap along the foot is no even band: within 5 cm of the foot, in
+ * stretches of 4 cm across the board's inner part, the counts vary (their
+ * deviation over their mean above 0.6: clumps and gaps; an even band of
+ * chips dropped at random, 0.3). */
+Test(chips, heap_in_clumps_and_gaps_along_the_foot)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    enum { B = 25 };
+    double bins[B] = {0}, w = c.def.width, x0 = 0.1, x1 = w - 0.1;
+    for (int k = 0; k < c.p.n; k++) {
+        Landed l = landed(&c.p.p[k]);
+        int b = (int)floor((l.x - x0) / (x1 - x0) * B);
+        if (-l.z < 0.05 && b >= 0 && b < B)
+            bins[b]++;
+    }
+    double s = 0, ss = 0;
+    for (int b = 0; b < B; b++)
+        s += bins[b], ss += bins[b] * bins[b];
+    double mean = s / B, cv = sqrt(fmax(0, ss / B - mean * mean)) / mean;
+    cr_expect_gt(cv, 0.45, "%.0f chips a 4 cm stretch of the foot, varying %.2f of it: an even band", mean, cv);
     chips_free(&c);
 }

@@ -88,7 +88,9 @@ typedef struct PeelPiece {
 typedef struct PeelPieces {
     int n;
     PeelPiece *p;
-    long long nf;      /* triangles in all */
+    int n_crumbs;      /* the crumbs the chips shed, lying among them */
+    PeelPiece *crumbs;
+    long long nf;      /* triangles in all, the crumbs' too */
 } PeelPieces;
 
 /* The flakes broken into chips of about def->size across (seeded on a
@@ -97,7 +99,9 @@ typedef struct PeelPieces {
  * surface's frame, scattered in front of where they were (wider the
  * higher they fell, heaped at the foot and thinning out, a few far),
  * either side up, turned, a little cupped (one in four curled), 0.6 to 1.4
- * of the thickness, tilted, lying clear or heaped on the chips they meet.
+ * of the thickness, tilted, lying clear or heaped on the chips they meet,
+ * the heap in clumps along the foot; and crumbs (1 to 5 mm, a few rays),
+ * a few a chip, strewn round where it lies.
  * Deterministic for a seed. Returns 0, or -1 with no memory
  * (out is then empty). */
 int peel_flakes_pieces(const PeelFlakes *f, const PeelFlakeDef *def, double thickness, uint64_t seed,

@@ -118,19 +118,27 @@ static double region_at(const Region *r, PeelVec2 p)
 }
 
 /* The seeds inside the flake: the lattice of spacing s over its box, each
- * kept with 0.85, and one in seven squares of half the spacing gets one
- * more. Into *out (n returned, -1 with no memory). */
+ * kept with 0.8 (the chips round a gap larger), one in seven squares of
+ * half the spacing gets one more; and where a square of the lattice
+ * shattered (one in seven or so) half of its half squares and a quarter
+ * of its quarter squares get one: the chips broken smaller there, so that their
+ * sizes spread from a few millimetres to twice the spacing. Into *out (n
+ * returned, -1 with no memory). */
 static int region_seeds(const Region *r, double s, uint64_t seed, PeelVec2 **out)
 {
     int n = 0, cap = 0;
     *out = NULL;
     double x0 = r->i0 * r->h, y0 = r->j0 * r->h, x1 = (r->i0 + r->bw) * r->h, y1 = (r->j0 + r->bh) * r->h;
-    for (int level = 0; level < 2; level++) {
-        double g = level ? 0.5 * s : s, keep = level ? 1.0 / 7 : 0.85;
+    static const double part[3] = {1, 0.5, 0.25}, keeps[3] = {0.8, 1.0 / 7, 0}, shattered[3] = {0.8, 0.5, 0.25};
+    for (int level = 0; level < 3; level++) {
+        double g = part[level] * s;
         for (long long gy = (long long)floor(y0 / g); gy <= (long long)floor(y1 / g); gy++)
             for (long long gx = (long long)floor(x0 / g); gx <= (long long)floor(x1 / g); gx++) {
                 uint64_t key = lattice_key(seed, gx, gy, level);
-                if (hash_unit(key) >= keep)
+                /* the square of the lattice this one lies in */
+                long long sx = (long long)floor((gx + 0.5) * g / s), sy = (long long)floor((gy + 0.5) * g / s);
+                int shatter = hash_unit(lattice_key(seed, sx, sy, 5)) < 0.15;
+                if (hash_unit(key) >= (shatter ? shattered[level] : keeps[level]))
                     continue;
                 PeelVec2 p = peel_v2((gx + 0.1 + 0.8 * hash_unit(key + 1)) * g, (gy + 0.1 + 0.8 * hash_unit(key + 2)) * g);
                 if (region_at(r, p) < 0.6)
@@ -215,6 +223,7 @@ typedef struct {
     PeelVec2 at, cd;
     double a[RAYS], r[RAYS];
     double kappa, curl, t;
+    int n; /* rays, at most RAYS (a crumb's few) */
 } Shape;
 
 /* how far the shape's faces lie towards -z at (x, y), beyond its middle */
@@ -237,20 +246,21 @@ static void face_normal_at(const Shape *sh, double x, double y, double side, dou
  * the outline. */
 static int chip_face(PeelMesh *m, const Shape *sh, double side)
 {
-    if (mesh_reserve(m, 1 + 2 * RAYS, 3 * RAYS))
+    const int nr = sh->n;
+    if (mesh_reserve(m, 1 + 2 * nr, 3 * nr))
         return -1;
     double z0 = side < 0 ? -sh->t : 0, n[3];
     face_normal_at(sh, sh->at.x, sh->at.y, side, n);
     mesh_vertex(m, sh->at.x, sh->at.y, z0, n);
     for (int ring = 1; ring <= 2; ring++)
-        for (int k = 0; k < RAYS; k++) {
+        for (int k = 0; k < nr; k++) {
             double rho = 0.5 * ring * sh->r[k];
             double x = sh->at.x + rho * cos(sh->a[k]), y = sh->at.y + rho * sin(sh->a[k]);
             face_normal_at(sh, x, y, side, n);
             mesh_vertex(m, x, y, z0 - shape_rise(sh, x, y), n);
         }
-    for (int k = 0; k < RAYS; k++) {
-        int k1 = (k + 1) % RAYS, r1 = 1 + k, r1n = 1 + k1, o = 1 + RAYS + k, on = 1 + RAYS + k1;
+    for (int k = 0; k < nr; k++) {
+        int k1 = (k + 1) % nr, r1 = 1 + k, r1n = 1 + k1, o = 1 + nr + k, on = 1 + nr + k1;
         mesh_tri(m, 0, r1, r1n);
         mesh_tri(m, r1, o, on);
         mesh_tri(m, r1, on, r1n);
@@ -262,17 +272,18 @@ static int chip_face(PeelMesh *m, const Shape *sh, double side)
  * in the surface's plane (across each outline vertex's neighbours). */
 static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
 {
-    if (mesh_reserve(m, 2 * RAYS, 2 * RAYS))
+    const int n = sh->n;
+    if (mesh_reserve(m, 2 * n, 2 * n))
         return -1;
-    for (int k = 0; k < RAYS; k++) {
-        PeelVec2 d = peel_v2_sub(o[(k + 1) % RAYS], o[(k + RAYS - 1) % RAYS]);
+    for (int k = 0; k < n; k++) {
+        PeelVec2 d = peel_v2_sub(o[(k + 1) % n], o[(k + n - 1) % n]);
         double l = sqrt(d.x * d.x + d.y * d.y), n[3] = {d.y / l, -d.x / l, 0};
         double z = -shape_rise(sh, o[k].x, o[k].y);
         mesh_vertex(m, o[k].x, o[k].y, z - sh->t, n);
         mesh_vertex(m, o[k].x, o[k].y, z, n);
     }
-    for (int k = 0; k < RAYS; k++) {
-        int k1 = (k + 1) % RAYS;
+    for (int k = 0; k < n; k++) {
+        int k1 = (k + 1) % n;
         mesh_tri(m, 2 * k, 2 * k + 1, 2 * k1 + 1);
         mesh_tri(m, 2 * k, 2 * k1 + 1, 2 * k1);
     }
@@ -286,25 +297,25 @@ static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, doub
 {
     /* the paint's thickness varies from chip to chip (runs, sags, coats
      * built up in places): 0.6 to 1.4 of it */
-    Shape sh = {seeds[k], {1, 0}, {0}, {0}, 0, 0, t * (0.6 + 0.8 * hash_unit(key + 150))};
+    Shape sh = {seeds[k], {1, 0}, {0}, {0}, 0, 0, t * (0.6 + 0.8 * hash_unit(key + 150)), RAYS};
     double ph1 = 2 * M_PI * hash_unit(key + 3), ph2 = 2 * M_PI * hash_unit(key + 4), rmax = 0;
-    for (int q = 0; q < RAYS; q++) {
-        double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / RAYS;
+    for (int q = 0; q < sh.n; q++) {
+        double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / sh.n;
         double tear = 1 - TEAR * hash_unit(key + 100 + q);
         double wob = 1 + WOBBLE * (sin(2 * a + ph1) + 0.6 * sin(3 * a + ph2));
         sh.a[q] = a;
         sh.r[q] = fmax(ray_length(r, seeds, ns, k, a, s) * tear * wob, 0.02 * s);
         rmax = fmax(rmax, sh.r[q]);
     }
-    p->outline = malloc(sizeof *p->outline * RAYS);
+    p->outline = malloc(sizeof *p->outline * (size_t)sh.n);
     if (!p->outline)
         return -1;
-    p->n = RAYS;
+    p->n = sh.n;
     p->area = 0;
-    for (int q = 0; q < RAYS; q++)
+    for (int q = 0; q < sh.n; q++)
         p->outline[q] = peel_v2_add(sh.at, peel_v2_scale(peel_v2(cos(sh.a[q]), sin(sh.a[q])), sh.r[q]));
-    for (int q = 0; q < RAYS; q++) {
-        PeelVec2 a = p->outline[q], b = p->outline[(q + 1) % RAYS];
+    for (int q = 0; q < sh.n; q++) {
+        PeelVec2 a = p->outline[q], b = p->outline[(q + 1) % sh.n];
         p->area += 0.5 * (a.x * b.y - b.x * a.y);
     }
     if (p->area < 0.04 * s * s) {
@@ -423,6 +434,29 @@ static double landing_on(const PeelPieces *out, const double *rad, int k, double
     return on;
 }
 
+/* The heap lies in clumps along the foot, with gaps between: the foot in
+ * stretches of CLUMP metres, each with a middle, a fullness, a tightness
+ * and a reach out from the foot of its own (a chip bounces off the one
+ * before it, a gust sweeps some together). Of up to four drifts across
+ * (spread about from x, keys from key on), the first that a stretch's
+ * fullness takes; the chip then drawn towards its stretch's middle, and
+ * the stretch's reach into *reach (0.25 to 0.95). */
+#define CLUMP 0.14
+static double clump_draw(uint64_t seed, double x, double spread, uint64_t key, double *reach)
+{
+    double at = x;
+    uint64_t c = 0;
+    for (int d = 0; d < 4; d++) {
+        at = x + spread * hash_normal(key + 8 * (uint64_t)d);
+        c = lattice_key(seed, (long long)floor(at / CLUMP), 0, 11);
+        if (hash_unit(key + 8 * (uint64_t)d + 3) < 0.15 + 0.85 * hash_unit(c))
+            break;
+    }
+    double mid = (floor(at / CLUMP) + 0.3 + 0.4 * hash_unit(c + 1)) * CLUMP, tight = 0.5 + 0.4 * hash_unit(c + 2);
+    *reach = 0.25 + 0.7 * hash_unit(c + 3);
+    return mid + (at - mid) * tight;
+}
+
 /* Where chip k lands (x, z) and the height it rests on. A chip flutters
  * as it falls: it drifts across by a spread that grows with the fall (a
  * deviation of 0.35 of it) but out from the foot little (an exponential
@@ -432,19 +466,19 @@ static double landing_on(const PeelPieces *out, const double *rad, int k, double
  * lies on the highest it meets at the last (the heap: where the foot is
  * full the chips pile up, no steeper than a heap's slope); one in five
  * lies where it first falls, on top of any it meets. */
-static double chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t key, double *x,
-                        double *z)
+static double chip_land(const PeelPieces *out, const double *rad, int k, double ground, uint64_t seed,
+                        uint64_t key, double *x, double *z)
 {
     const PeelPiece *p = &out->p[k];
     double fall = p->at.y - ground, r = rad[k], on = ground;
     int stack = hash_unit(key + 200) < 0.2, clear = 0;
     double far = hash_unit(key + 201) < 0.125 ? 2 + hash_unit(key + 202) : 1;
     for (int attempt = 0; attempt < 8 && !clear; attempt++) {
-        /* keys clear of chip_make's (key + 3 ... key + 135) */
+        /* keys clear of chip_make's (key + 3 ... key + 153) */
         uint64_t a = key + 210 + 8 * (uint64_t)attempt;
-        double out_by = -log(1 - 0.999 * hash_unit(a + 3));
-        *x = p->at.x + far * 0.35 * fall * hash_normal(a);
-        *z = -(r + 0.002 + far * fall * (0.003 + 0.03 * out_by));
+        double out_by = -log(1 - 0.999 * hash_unit(a + 3)), reach;
+        *x = clump_draw(seed, p->at.x, far * 0.35 * fall, key + 300 + 32 * (uint64_t)attempt, &reach);
+        *z = -(r + 0.002 + far * fall * (0.003 + 0.028 * out_by * reach));
         on = landing_on(out, rad, k, ground, *x, *z, &clear);
         if (stack)
             break;
@@ -458,16 +492,9 @@ static double chip_land(const PeelPieces *out, const double *rad, int k, double 
     return on;
 }
 
-/* Chip k turned, landed and lifted onto the ground, or onto the chips it
- * fell on: its matrix. */
-static void chip_place(PeelPieces *out, const double *rad, int k, double ground, uint64_t key)
+/* p's matrix: world = R (v - (at, 0)) + (x, y, z) */
+static void piece_matrix(PeelPiece *p, const double R[9], double x, double y, double z)
 {
-    PeelPiece *p = &out->p[k];
-    double R[9], x, z;
-    p->paint_up = hash_unit(key + 8) < 0.5;
-    chip_turn(key, p->paint_up, R);
-    double y = chip_land(out, rad, k, ground, key, &x, &z) - chip_low(p, R);
-    /* world = R (v - (at, 0)) + (x, y, z) */
     for (int c = 0; c < 3; c++)
         p->m[3 * c] = R[c], p->m[3 * c + 1] = R[3 + c], p->m[3 * c + 2] = R[6 + c];
     p->m[9] = x - (R[0] * p->at.x + R[1] * p->at.y);
@@ -475,16 +502,94 @@ static void chip_place(PeelPieces *out, const double *rad, int k, double ground,
     p->m[11] = z - (R[6] * p->at.x + R[7] * p->at.y);
 }
 
+/* Chip k turned, landed and lifted onto the ground, or onto the chips it
+ * fell on: its matrix. */
+static void chip_place(PeelPieces *out, const double *rad, int k, double ground, uint64_t seed, uint64_t key)
+{
+    PeelPiece *p = &out->p[k];
+    double R[9], x, z;
+    p->paint_up = hash_unit(key + 8) < 0.5;
+    chip_turn(key, p->paint_up, R);
+    double y = chip_land(out, rad, k, ground, seed, key, &x, &z) - chip_low(p, R);
+    piece_matrix(p, R, x, y, z);
+}
+
+static void piece_free(PeelPiece *p)
+{
+    free(p->outline);
+    peel_mesh_free(&p->paint);
+    peel_mesh_free(&p->under);
+    peel_mesh_free(&p->edge);
+}
+
 void peel_pieces_free(PeelPieces *p)
 {
-    for (int i = 0; i < p->n; i++) {
-        free(p->p[i].outline);
-        peel_mesh_free(&p->p[i].paint);
-        peel_mesh_free(&p->p[i].under);
-        peel_mesh_free(&p->p[i].edge);
-    }
+    for (int i = 0; i < p->n; i++)
+        piece_free(&p->p[i]);
+    for (int i = 0; i < p->n_crumbs; i++)
+        piece_free(&p->crumbs[i]);
     free(p->p);
+    free(p->crumbs);
     memset(p, 0, sizeof *p);
+}
+
+/* The crumbs: as a chip broke off and struck the ground it shed bits of
+ * paint of 1 to 5 mm (most small), 0 to 4 a chip, strewn within a couple
+ * of centimetres round where it lies (never behind the foot), either side
+ * up, on the ground or on the chips beneath. A crumb is a slab of CRUMB_RAYS
+ * rays, its paint where its chip's lay (its texture the chip's). */
+enum { CRUMB_RAYS = 7 };
+static int crumb_make(PeelPieces *out, int k, double ground, double t, uint64_t key, PeelPiece *c)
+{
+    const PeelPiece *p = &out->p[k];
+    const double *m = p->m;
+    double across = 0.001 + 0.004 * pow(hash_unit(key), 2), cx = 0.012 * hash_normal(key + 1);
+    Shape sh = {peel_v2_add(p->at, peel_v2(cx, 0.004 * hash_normal(key + 4))), {1, 0}, {0}, {0}, 0, 0,
+                t * (0.6 + 0.8 * hash_unit(key + 7)), CRUMB_RAYS};
+    memset(c, 0, sizeof *c);
+    if (!(c->outline = malloc(sizeof *c->outline * CRUMB_RAYS)))
+        return -1;
+    c->n = CRUMB_RAYS, c->at = sh.at;
+    for (int q = 0; q < CRUMB_RAYS; q++) {
+        sh.a[q] = 2 * M_PI * (q + 0.4 * (hash_unit(key + 10 + q) - 0.5)) / CRUMB_RAYS;
+        sh.r[q] = 0.5 * across * (0.5 + 0.5 * hash_unit(key + 20 + q));
+        c->outline[q] = peel_v2_add(sh.at, peel_v2_scale(peel_v2(cos(sh.a[q]), sin(sh.a[q])), sh.r[q]));
+        c->area += 0.5 * sh.r[q] * sh.r[q] * sin(2 * M_PI / CRUMB_RAYS);
+    }
+    if (chip_face(&c->paint, &sh, -1) || chip_face(&c->under, &sh, 1) || chip_edge(&c->edge, &sh, c->outline))
+        return -1;
+    c->paint_up = hash_unit(key + 8) < 0.5;
+    double R[9], x = m[9] + m[0] * p->at.x + m[3] * p->at.y + cx, on = ground;
+    double z = fmin(m[11] + m[2] * p->at.x + m[5] * p->at.y + 0.01 * hash_normal(key + 30), -0.5 * across);
+    chip_turn(key + 40, c->paint_up, R);
+    for (int j = 0; j < out->n; j++) {
+        const double *mj = out->p[j].m;
+        double dx = x - mj[9] - (mj[0] * out->p[j].at.x + mj[3] * out->p[j].at.y);
+        double dz = z - mj[11] - (mj[2] * out->p[j].at.x + mj[5] * out->p[j].at.y), d = chip_radius(&out->p[j]);
+        if (dx * dx + dz * dz < d * d)
+            on = fmax(on, chip_high(&out->p[j]));
+    }
+    piece_matrix(c, R, x, on - chip_low(c, R), z);
+    return 0;
+}
+
+/* Every chip's crumbs onto out->crumbs. */
+static int pieces_crumbs(PeelPieces *out, double ground, double t, uint64_t seed)
+{
+    int cap = 0;
+    for (int k = 0; k < out->n; k++) {
+        uint64_t key = lattice_key(seed ^ 0x5c4b5, k, 0, 13);
+        int shed = (int)floor(5 * hash_unit(key) * hash_unit(key + 1) * 1.2);
+        for (int q = 0; q < shed && q < 4; q++) {
+            if (peel_array_reserve(&out->crumbs, &cap, out->n_crumbs + 1, sizeof *out->crumbs))
+                return -1;
+            PeelPiece *c = &out->crumbs[out->n_crumbs++];
+            if (crumb_make(out, k, ground, t, key + 64 * (uint64_t)(q + 1), c))
+                return -1;
+            out->nf += c->paint.nf + c->under.nf + c->edge.nf;
+        }
+    }
+    return 0;
 }
 
 /* A flake with no seed inside (smaller than a chip) is one chip round its
@@ -530,7 +635,7 @@ static int flake_chips(const PeelFlakes *f, const PeelFlake *fl, const PeelFlake
             out->n--;
         } else {
             (*rad)[out->n - 1] = chip_radius(p);
-            chip_place(out, *rad, out->n - 1, def->ground, key);
+            chip_place(out, *rad, out->n - 1, def->ground, seed, key);
             out->nf += p->paint.nf + p->under.nf + p->edge.nf;
         }
     }
@@ -549,6 +654,8 @@ int peel_flakes_pieces(const PeelFlakes *f, const PeelFlakeDef *def, double thic
     for (int k = 0; k < f->n && !rc; k++)
         if (f->f[k].n_cells > 0)
             rc = flake_chips(f, &f->f[k], def, thickness, s, out, &cap, &rad, &rcap);
+    if (!rc)
+        rc = pieces_crumbs(out, def->ground, thickness, s);
     free(rad);
     if (rc)
         peel_pieces_free(out);

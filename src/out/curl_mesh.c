@@ -71,10 +71,22 @@ int peel_curl_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
             out[k] = l > 1e-20 ? out[k] / l : tn[k];
         for (int q = 0; q < 2; q++) {
             double *v = &m->v[3 * (size_t)(rim + 2 * r + q)], *n = &m->n[3 * (size_t)(rim + 2 * r + q)];
+            /* shaded as the sheet's underside (mostly its normal, a
+             * quarter of the outward one): the band lies in the sheet's own
+             * shade, over the opening or the shadow it leaves. Facing out,
+             * a low sun lit it as a line brighter than the faces beside it
+             * and thinner than a pixel, drawn in dashes where the
+             * anti-aliasing's samples missed it (a pale paint's white
+             * dashed line along every lift) */
+            double nl = 0;
             for (int k = 0; k < 3; k++) {
                 v[k] = top[k] - (q ? thickness * tn[k] : 0);
-                n[k] = out[k];
+                n[k] = 0.25 * out[k] - tn[k];
+                nl += n[k] * n[k];
             }
+            nl = sqrt(nl);
+            for (int k = 0; k < 3; k++)
+                n[k] = nl > 1e-12 ? n[k] / nl : out[k];
             /* below the surface it stays on it */
             if (v[2] < 0)
                 v[2] = 0;
@@ -86,7 +98,6 @@ int peel_curl_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
     for (int r = 0; r + 1 < nr; r++) {
         int a = rim + 2 * r, b = a + 1, c = a + 2, d = a + 3;
         int tri[2][3] = {{a, c, d}, {a, d, b}};
-        const double *out = &m->n[3 * (size_t)a];
         for (int t = 0; t < 2; t++) {
             double e1[3], e2[3], fn[3];
             peel_v3_sub(&m->v[3 * (size_t)tri[t][1]], &m->v[3 * (size_t)tri[t][0]], e1);
@@ -94,8 +105,13 @@ int peel_curl_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
             peel_v3_cross(e2, e1, fn);
             if (sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]) < 1e-14)
                 continue;
-            /* as the strip's faces: POV-Ray's (P3 - P1) x (P2 - P1) outwards */
-            int flip = fn[0] * out[0] + fn[1] * out[1] + fn[2] * out[2] < 0;
+            /* as the strip's faces: POV-Ray's (P3 - P1) x (P2 - P1) on the
+             * side its vertices' normals take (their sum) */
+            double dot = 0;
+            for (int k = 0; k < 3; k++)
+                dot += fn[k] * (m->n[3 * (size_t)tri[t][0] + k] + m->n[3 * (size_t)tri[t][1] + k] +
+                                m->n[3 * (size_t)tri[t][2] + k]);
+            int flip = dot < 0;
             int *f = &m->f[3 * (size_t)m->nf++];
             f[0] = tri[t][0];
             f[1] = flip ? tri[t][1] : tri[t][2];

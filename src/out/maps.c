@@ -206,6 +206,40 @@ static int opening_core(const uint16_t *cover, int w, int h, int i, int j)
     return 1;
 }
 
+/* l smoothed by (1 2 1) / 4 along its rows, into out (w x h); the
+ * picture's edge pixels repeated beyond it */
+static void smooth_rows(const uint16_t *l, int w, int h, float *out)
+{
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            const uint16_t *r = l + (size_t)j * w;
+            out[(size_t)j * w + i] = 0.25f * r[i > 0 ? i - 1 : i] + 0.5f * r[i] + 0.25f * r[i + 1 < w ? i + 1 : i];
+        }
+}
+
+/* the layer smoothed by (1 2 1) x (1 2 1) / 16: the cover's edge steps
+ * from pixel to pixel (the rough edge's chips, a slant's staircase), and a
+ * height field of it stepped so, its one-pixel slope's facets catching the
+ * sun or shading by turns: black beads along every wide crack; smoothed,
+ * the slope is about two pixels wide and follows the crack's curve.
+ * Returns 0, or -1 with no memory. */
+static int layer_smooth(uint16_t *l, int w, int h)
+{
+    float *a = malloc(sizeof *a * (size_t)w * h);
+    if (!a)
+        return -1;
+    smooth_rows(l, w, h, a);
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            const float *c = a + i;
+            double v = 0.25 * c[(size_t)(j > 0 ? j - 1 : j) * w] + 0.5 * c[(size_t)j * w] +
+                       0.25 * c[(size_t)(j + 1 < h ? j + 1 : j) * w];
+            l[(size_t)j * w + i] = (uint16_t)lrint(fmin(fmax(v, 0), 65535));
+        }
+    free(a);
+    return 0;
+}
+
 uint16_t *peel_export_layer(const uint16_t *cover, int w, int h)
 {
     size_t n = (size_t)w * h;
@@ -229,6 +263,10 @@ uint16_t *peel_export_layer(const uint16_t *cover, int w, int h)
                     out[(size_t)y * w + x] = cover[(size_t)y * w + x];
                 }
         }
+    if (layer_smooth(out, w, h)) {
+        free(out);
+        return NULL;
+    }
     return out;
 }
 

@@ -54,7 +54,10 @@ uint16_t *peel_export_crevice(const uint16_t *cover, int w, int h, double width)
  * rest the cover's own values (with their anti-aliased rims). A hairline is
  * drawn by the mask; a height field of it would dip by as much as each
  * pixel's share of it, a string of beads along the crack; an opening wider
- * than that keeps its step at the cover's edge. NULL: no memory. */
+ * than that keeps its step at the cover's edge, the whole smoothed by
+ * (1 2 1) x (1 2 1) / 16: the step a slope about two pixels wide that
+ * follows the crack's curve, not the pixels' staircase (whose facets drew
+ * black beads along the edge). NULL: no memory. */
 uint16_t *peel_export_layer(const uint16_t *cover, int w, int h);
 /* The lines map's range, metres: a pixel this far from a thin crack's
  * middle, or farther, reads 65535. peel.inc's Peel_Line_Range is the same. */

@@ -118,7 +118,7 @@ void peel_pov_curls_close(PeelPovCurls *c)
         peel_writer_discard(c->flakes);
     free(c->flakes);
     c->flakes = NULL;
-    c->flake_n = c->flake_nf = 0;
+    c->flake_n = c->flake_crumbs = c->flake_nf = 0;
 }
 
 /* The separator before item i of a block: a new line every `per` items,
@@ -223,15 +223,43 @@ static void chip_part(PeelWriter *w, const PeelMesh *m, const char *tex, const P
     peel_writer_printf(w, "  texture { %s } }\n", tex);
 }
 
+/* A chip or a crumb (what, k-th) in the surface's frame, where it lay, so
+ * that the textures (in that frame) stay on its paint; its matrix lays it
+ * on the ground. */
+static void chip_write(PeelWriter *w, const PeelPiece *p, const char *what, int k, const PeelUnit *u)
+{
+    peel_writer_printf(w, "union { // %s %d, %s up\n", what, k, p->paint_up ? "paint" : "underside");
+    chip_part(w, &p->paint, "PaintT", u);
+    chip_part(w, &p->under, "UnderT", u);
+    chip_part(w, &p->edge, "EdgeT", u);
+    peel_writer_puts(w, " matrix <");
+    for (int q = 0; q < 12; q++) {
+        if (q)
+            peel_writer_puts(w, ", ");
+        if (q < 9)
+            peel_writer_num(w, p->m[q], 8);
+        else
+            peel_writer_len(w, p->m[q], 6, u);
+    }
+    peel_writer_puts(w, ">\n}\n");
+}
+
+static int pieces_valid(const PeelPiece *p, int n)
+{
+    for (int k = 0; k < n; k++)
+        if (!mesh_valid(&p[k].paint) || !mesh_valid(&p[k].under) || !mesh_valid(&p[k].edge))
+            return 0;
+    return 1;
+}
+
 int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *ps, PeelScratch *store, PeelError *err)
 {
     if (ps->n == 0)
         return 0;
-    for (int k = 0; k < ps->n; k++)
-        if (!mesh_valid(&ps->p[k].paint) || !mesh_valid(&ps->p[k].under) || !mesh_valid(&ps->p[k].edge)) {
-            peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
-            return -1;
-        }
+    if (!pieces_valid(ps->p, ps->n) || !pieces_valid(ps->crumbs, ps->n_crumbs)) {
+        peel_error_set(err, NULL, 0, "internal error: a flake holds a non-finite number");
+        return -1;
+    }
     if (!(c->flakes = malloc(sizeof *c->flakes))) {
         peel_error_set(err, NULL, 0, "out of memory");
         return -1;
@@ -241,28 +269,12 @@ int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *ps, PeelScratch *stor
         c->flakes = NULL;
         return -1;
     }
-    PeelWriter *w = c->flakes;
-    /* each chip in the surface's frame, where it lay, so that the
-     * textures (in that frame) stay on its paint; its matrix lays it on
-     * the ground */
-    for (int k = 0; k < ps->n; k++) {
-        const PeelPiece *p = &ps->p[k];
-        peel_writer_printf(w, "union { // chip %d, %s up\n", k, p->paint_up ? "paint" : "underside");
-        chip_part(w, &p->paint, "PaintT", &c->unit);
-        chip_part(w, &p->under, "UnderT", &c->unit);
-        chip_part(w, &p->edge, "EdgeT", &c->unit);
-        peel_writer_puts(w, " matrix <");
-        for (int q = 0; q < 12; q++) {
-            if (q)
-                peel_writer_puts(w, ", ");
-            if (q < 9)
-                peel_writer_num(w, p->m[q], 8);
-            else
-                peel_writer_len(w, p->m[q], 6, &c->unit);
-        }
-        peel_writer_puts(w, ">\n}\n");
-    }
+    for (int k = 0; k < ps->n; k++)
+        chip_write(c->flakes, &ps->p[k], "chip", k, &c->unit);
+    for (int k = 0; k < ps->n_crumbs; k++)
+        chip_write(c->flakes, &ps->crumbs[k], "crumb", k, &c->unit);
     c->flake_n = ps->n;
+    c->flake_crumbs = ps->n_crumbs;
     c->flake_nf = ps->nf;
     return 0;
 }
@@ -273,10 +285,10 @@ static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, Pee
 {
     if (!c->flakes)
         return 0;
-    peel_writer_printf(w, "// the paint that broke off: %lld chips on the ground, in %lld triangles;\n"
+    peel_writer_printf(w, "// the paint that broke off: %lld chips on the ground and %lld crumbs, in %lld triangles;\n"
                           "// %s_%s_Flakes(PaintT, UnderT, EdgeT): their paint sides, undersides and broken edges\n"
                           "#declare %s_%s_Flakes_Chips = %lld;\n#macro %s_%s_Flakes(PaintT, UnderT, EdgeT)\nunion {\n",
-                       c->flake_n, c->flake_nf, sn, nm, sn, nm, c->flake_n, sn, nm);
+                       c->flake_n, c->flake_crumbs, c->flake_nf, sn, nm, sn, nm, c->flake_n, sn, nm);
     if (peel_writer_append(w, c->flakes, err))
         return -1;
     peel_writer_puts(w, "}\n#end\n");

@@ -29,7 +29,7 @@ typedef struct PeelPovCurls {
     PeelMap map;  /* surface coordinates to 3D */
     PeelUnit unit; /* of the lengths written (metres unless set after open) */
     PeelWriter *flakes; /* the pieces' mesh2 body, when paint broke off */
-    long long flake_n, flake_nf;
+    long long flake_n, flake_crumbs, flake_nf;
     struct PeelPovCurls *draft; /* the draft's curls (curl.h), or NULL */
 } PeelPovCurls;
 

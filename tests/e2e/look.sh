@@ -1241,3 +1241,34 @@ look_older_coats_in_the_openings() {
   num "$with" ">" "$(awk -v a="$alone" 'BEGIN { print 1.4 * a }')"
 }
 check "primer.pov: the openings show older coats in patches over the primer (their colour varies)" look_older_coats_in_the_openings
+# The paint layer's broken edge up close (Peel_Paint_Layer) is a height
+# field of the layer map: where that map stepped from base to paint in one
+# pixel (the cover's own edge, its rough chips and a slant's staircase),
+# the field's one-pixel slope turned its facets to the sun and away by
+# turns along the edge, black beads along every wide crack (door_close,
+# wall_close, primer_close). Now the layer's edge is a slope of two pixels
+# or more everywhere: no two neighbouring pixels (across or up) differ by
+# more than 0.6 of the range, where the cover's one-pixel cliffs do (1.0),
+# and the map still holds base and paint (its range 0 to 65535)
+layer_step() { # MAP: the largest difference between neighbours, across or up
+  w=$(oiiotool --info "$1" | sed -n 's/.*: *\([0-9]*\) x *\([0-9]*\).*/\1/p')
+  h=$(oiiotool --info "$1" | sed -n 's/.*: *\([0-9]*\) x *\([0-9]*\).*/\2/p')
+  a=$(oiiotool "$1" --cut "$((w - 1))x${h}+0+0" "$1" --cut "$((w - 1))x${h}+1+0" --absdiff --printstats |
+    sed -n 's/.*Max: *\([0-9.]*\).*/\1/p')
+  b=$(oiiotool "$1" --cut "${w}x$((h - 1))+0+0" "$1" --cut "${w}x$((h - 1))+0+1" --absdiff --printstats |
+    sed -n 's/.*Max: *\([0-9.]*\).*/\1/p')
+  awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f\n", (a > b ? a : b) }'
+}
+look_thick_edge_no_beads() {
+  require oiiotool
+  ex=$(sim tiny-edge tests/scenes/tiny.scene --export cover,layer --set mask.width=300)
+  layer=$(layer_step "$ex/tiny_a_layer.png") cover=$(layer_step "$ex/tiny_a_cover.png")
+  lo=$(oiiotool "$ex/tiny_a_layer.png" --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p')
+  hi=$(oiiotool "$ex/tiny_a_layer.png" --printstats | sed -n 's/.*Max: *\([0-9.]*\).*/\1/p')
+  say "the largest step between neighbouring pixels: the layer map's $layer, the cover's $cover (the layer from $lo to $hi)"
+  num "$cover" ">" 0.9
+  num "$layer" "<" 0.6
+  num "$lo" "<" 655
+  num "$hi" ">" 64880
+}
+check "Thickness: the paint layer's edge is a slope of two pixels or more, never a one-pixel cliff (beads along wide cracks)" look_thick_edge_no_beads
