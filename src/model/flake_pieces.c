@@ -439,10 +439,11 @@ static double landing_on(const PeelPieces *out, const double *rad, int k, double
  * and a reach out from the foot of its own (a chip bounces off the one
  * before it, a gust sweeps some together). Of up to four drifts across
  * (spread about from x, keys from key on), the first that a stretch's
- * fullness takes; the chip then drawn towards its stretch's middle, and
- * the stretch's reach into *reach (0.25 to 0.95). */
+ * fullness takes, its stretch's middle into *mid, its tightness into
+ * *tight and its reach into *reach (0.25 to 0.95). */
 #define CLUMP 0.14
-static double clump_draw(uint64_t seed, double x, double spread, uint64_t key, double *reach)
+static double clump_draw(uint64_t seed, double x, double spread, uint64_t key, double *mid, double *tight,
+                         double *reach)
 {
     double at = x;
     uint64_t c = 0;
@@ -452,9 +453,9 @@ static double clump_draw(uint64_t seed, double x, double spread, uint64_t key, d
         if (hash_unit(key + 8 * (uint64_t)d + 3) < 0.15 + 0.85 * hash_unit(c))
             break;
     }
-    double mid = (floor(at / CLUMP) + 0.3 + 0.4 * hash_unit(c + 1)) * CLUMP, tight = 0.5 + 0.4 * hash_unit(c + 2);
+    *mid = (floor(at / CLUMP) + 0.3 + 0.4 * hash_unit(c + 1)) * CLUMP, *tight = 0.5 + 0.4 * hash_unit(c + 2);
     *reach = 0.25 + 0.7 * hash_unit(c + 3);
-    return mid + (at - mid) * tight;
+    return at;
 }
 
 /* Where chip k lands (x, z) and the height it rests on. A chip flutters
@@ -476,9 +477,13 @@ static double chip_land(const PeelPieces *out, const double *rad, int k, double 
     for (int attempt = 0; attempt < 8 && !clear; attempt++) {
         /* keys clear of chip_make's (key + 3 ... key + 153) */
         uint64_t a = key + 210 + 8 * (uint64_t)attempt;
-        double out_by = -log(1 - 0.999 * hash_unit(a + 3)), reach;
-        *x = clump_draw(seed, p->at.x, far * 0.35 * fall, key + 300 + 32 * (uint64_t)attempt, &reach);
+        double out_by = -log(1 - 0.999 * hash_unit(a + 3)), mid, tight, reach;
+        *x = clump_draw(seed, p->at.x, far * 0.35 * fall, key + 300 + 32 * (uint64_t)attempt, &mid, &tight, &reach);
         *z = -(r + 0.002 + far * fall * (0.003 + 0.028 * out_by * reach));
+        /* drawn together at the foot, less so farther out, not at all from
+         * 6 cm (drawn at every distance, a clump ran out from the foot as a
+         * finger of chips, a comb of them from afar) */
+        *x = mid + (*x - mid) * (tight + (1 - tight) * fmin(1, -*z / 0.06));
         on = landing_on(out, rad, k, ground, *x, *z, &clear);
         if (stack)
             break;
