@@ -512,7 +512,7 @@ static void piece_matrix(PeelPiece *p, const double R[9], double x, double y, do
 static void chip_place(PeelPieces *out, const double *rad, int k, double ground, uint64_t seed, uint64_t key)
 {
     PeelPiece *p = &out->p[k];
-    double R[9], x, z;
+    double R[9], x = 0, z = 0; /* chip_land sets both (gcc -O1 with ASan cannot tell) */
     p->paint_up = hash_unit(key + 8) < 0.5;
     chip_turn(key, p->paint_up, R);
     double y = chip_land(out, rad, k, ground, seed, key, &x, &z) - chip_low(p, R);

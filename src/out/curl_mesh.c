@@ -1,11 +1,19 @@
 /* The curl strips' mesh pieces (curl_mesh.h): room, faces, the rim, and
  * the draft's copy of a strip. */
+
 #include "out/curl_mesh.h"
 
 #include <stdlib.h>
 #include <string.h>
 #include "core/alloc.h"
 #include "core/base.h"
+
+/* The rim's normal: the sheet's underside's plus this much of the outward
+ * one. At 45 degrees the band lies in the sheet's shade yet every face
+ * keeps its vertices' normals on its outward side where a mesh surface
+ * bends it (at 0.25 and 0.4 the vase's OBJ had 69-77 faces wound against
+ * their vn: e2e exports_obj_winding) */
+#define RIM_OUT 1.0
 
 int peel_curl_reserve(PeelMesh *m, int nv, int nf)
 {
@@ -71,8 +79,8 @@ int peel_curl_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
             out[k] = l > 1e-20 ? out[k] / l : tn[k];
         for (int q = 0; q < 2; q++) {
             double *v = &m->v[3 * (size_t)(rim + 2 * r + q)], *n = &m->n[3 * (size_t)(rim + 2 * r + q)];
-            /* shaded as the sheet's underside (mostly its normal, a
-             * quarter of the outward one): the band lies in the sheet's own
+            /* shaded half as the sheet's underside (RIM_OUT: its normal and
+             * the outward one): the band lies in the sheet's own
              * shade, over the opening or the shadow it leaves. Facing out,
              * a low sun lit it as a line brighter than the faces beside it
              * and thinner than a pixel, drawn in dashes where the
@@ -81,7 +89,7 @@ int peel_curl_rim(PeelMesh *m, int base, int nr, int nc, double thickness)
             double nl = 0;
             for (int k = 0; k < 3; k++) {
                 v[k] = top[k] - (q ? thickness * tn[k] : 0);
-                n[k] = 0.25 * out[k] - tn[k];
+                n[k] = RIM_OUT * out[k] - tn[k];
                 nl += n[k] * n[k];
             }
             nl = sqrt(nl);
