@@ -58,11 +58,13 @@
 }
 // the brush marks' ridges, in the strokes only (the same stroke pattern
 // as the colour's; elsewhere the paint's fine grain, bumps: a granite normal
-// is sampled four times a point, six octaves each): the body of a normal
+// is sampled four times a point, six octaves each), half a millimetre (at
+// 1.5 mm a raking sun spotted the door's edges like a leopard's coat): the
+// body of a normal
 #declare Peel_Face_Brushed_Normal = normal {
   function { Peel_Face_Stroke_F(x, y, z) }
   normal_map {
-    [0.4 bumps 0.05 scale 0.0015]
+    [0.4 bumps 0.05 scale 0.0005]
     [0.7 bumps 0.15 warp { turbulence <0.8, 0, 0> octaves 2 } scale <0.0016, 0.03, 0.0016>]
   }
 }
