@@ -1152,13 +1152,18 @@ lines_maps() { # DIR: t_mask.png and t_lines.png, 256 x 256 over a 0.25 m board
 # the line's darkness (1 - the darkest grey of 13 pixels across it), every
 # 3rd column of the render (512 x 512, two a mask pixel) over its middle:
 # "min max mean"
-line_darkness() {
+# line_samples IMG STAT: oiiotool's STAT (Min, Avg) of the 13 pixels
+# across the slanted line, every 3rd column from 80 to 430, one a line
+line_samples() {
   x=80
   while [ $x -le 430 ]; do
     y=$(awk -v x="$x" 'BEGIN { printf "%d", 2 * (128 + (x / 2 - 128) / 10) - 6 }')
-    oiiotool "$1" --cut "1x13+$x+$y" --chsum --printstats | sed -n 's/.*Min: *\([0-9.]*\).*/\1/p'
+    oiiotool "$1" --cut "1x13+$x+$y" --chsum --printstats | sed -n "s/.*$2: *\([0-9.]*\).*/\1/p"
     x=$((x + 3))
-  done | awk '{ d = 1 - $1 / 3; s += d; n++; if (n == 1 || d < lo) lo = d; if (d > hi) hi = d }
+  done
+}
+line_darkness() {
+  line_samples "$1" Min | awk '{ d = 1 - $1 / 3; s += d; n++; if (n == 1 || d < lo) lo = d; if (d > hi) hi = d }
     END { printf "%.4f %.4f %.4f\n", lo, hi, s / n }'
 }
 look_lines_even() {
@@ -1198,12 +1203,7 @@ check "Lines: a thin crack drawn from the lines map is one even dark line (the m
 # the line's width in pixels' worth of darkness (the darkness of 13 pixels
 # across it, summed), every 3rd column as line_darkness: "min max mean"
 line_width() {
-  x=80
-  while [ $x -le 430 ]; do
-    y=$(awk -v x="$x" 'BEGIN { printf "%d", 2 * (128 + (x / 2 - 128) / 10) - 6 }')
-    oiiotool "$1" --cut "1x13+$x+$y" --chsum --printstats | sed -n 's/.*Avg: *\([0-9.]*\).*/\1/p'
-    x=$((x + 3))
-  done | awk '{ w = 13 * (1 - $1 / 3); s += w; n++; if (n == 1 || w < lo) lo = w; if (w > hi) hi = w }
+  line_samples "$1" Avg | awk '{ w = 13 * (1 - $1 / 3); s += w; n++; if (n == 1 || w < lo) lo = w; if (w > hi) hi = w }
     END { printf "%.4f %.4f %.4f\n", lo, hi, s / n }'
 }
 # Varied lines (peel_flat.inc, Peel_Line_Vary): the same crack drawn as the
