@@ -6,7 +6,10 @@ FZFLAGS = -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recov
 .PRECIOUS: $(FZ)/obj/%.o
 $(FZ)/obj/%.o: src/%.c | build/.deps-ok
 	@mkdir -p $(@D)
-	clang -std=c11 -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -c $< -o $@
+	clang -std=c11 -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L $(FZFLAGS) -MMD -MP -c $< -o $@
+# the objects' headers (without them an object built before a struct
+# changed kept its old layout: a stale rough.o read NaN stations)
+-include $(wildcard $(FZ)/obj/*/*.d)
 $(FZ)/peel_oiio.so: src/io/image_oiio.cpp | build/.deps-ok
 	@mkdir -p $(@D)
 	clang++ -std=c++17 -Iinclude -Isrc $(FZFLAGS) -fPIC -shared -o $@ $< $(OIIO_LIBS)
