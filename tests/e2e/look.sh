@@ -1166,6 +1166,22 @@ line_darkness() {
   line_samples "$1" Min | awk '{ d = 1 - $1 / 3; s += d; n++; if (n == 1 || d < lo) lo = d; if (d > hi) hi = d }
     END { printf "%.4f %.4f %.4f\n", lo, hi, s / n }'
 }
+# lines_pov FILE VARY: the slanted thin crack of lines_maps on white,
+# drawn black, with Peel_Line_Vary VARY
+lines_pov() {
+  cat >"$1" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Line_Width = 0.002;
+#declare Peel_Line = 0.85;
+#declare Peel_Line_Vary = $2;
+#include "peel.inc"
+camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
+POV
+}
 look_lines_even() {
   require povray
   require oiiotool
@@ -1174,18 +1190,7 @@ look_lines_even() {
   lines_maps "$d"
   # (Peel_Line_Vary 0: the one even stroke the lines map gives, against
   # which the beads show; the varied line is look_lines_varied's)
-  cat >"$d/l.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#declare Peel_Line_Width = 0.002;
-#declare Peel_Line = 0.85;
-#declare Peel_Line_Vary = 0;
-#include "peel.inc"
-camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
-POV
+  lines_pov "$d/l.pov" 0
   (cd "$d" && povray -D +Il.pov +Onew.png +W512 +H512 -A +L"$top/povray" +L.) >"$d/new.log" 2>&1 || fail "povray failed"
   no_warnings "$d/new.log"
   rm "$d/t_lines.png"
@@ -1219,18 +1224,7 @@ look_lines_varied() {
   mkdir -p "$d"
   lines_maps "$d"
   for v in 1 0; do
-    cat >"$d/l$v.pov" <<POV
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
-#declare Peel_Line_Width = 0.002;
-#declare Peel_Line = 0.85;
-#declare Peel_Line_Vary = $v;
-#include "peel.inc"
-camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
-#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
-#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
-object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
-POV
+    lines_pov "$d/l$v.pov" "$v"
     (cd "$d" && povray -D +Il$v.pov +Ol$v.png +W512 +H512 -A +L"$top/povray" +L.) >"$d/l$v.log" 2>&1 || fail "povray failed"
     no_warnings "$d/l$v.log"
   done
