@@ -391,6 +391,62 @@ Test(export, the_lines_map_is_the_distance_to_the_thin_cracks_middles)
     run_free(&r);
 }
 
+/* How wide the line of station s is drawn in lines map l (pixels): the
+ * run along its normal, both ways from its middle, where the map reads
+ * under a pixel. */
+static double line_extent(const uint16_t *l, int w, int h, double px, double range, const PeelStation *s)
+{
+    PeelVec2 m = peel_v2_add(s->p, peel_v2_scale(s->n, 0.5 * (s->outer[0] - s->outer[1])));
+    double run = 0;
+    for (int side = -1; side <= 1; side += 2)
+        for (double t = 0.25; t < 12; t += 0.25) {
+            PeelVec2 q = peel_v2_add(m, peel_v2_scale(s->n, side * t * px));
+            int i = (int)(q.x / px), j = (int)(h - q.y / px);
+            if (i < 0 || j < 0 || i >= w || j >= h || l[(size_t)j * w + i] / 65535.0 * range >= 1)
+                break;
+            run += 0.25;
+        }
+    return run;
+}
+
+/* The line's weight (issue 30): the old, open cracks of the first two
+ * generations draw wider lines than the closed hairlines of the third, as
+ * the main cracks of old paint are darker and wider than the young ones
+ * (before, every thin crack was one even line: the ratio below was 1). */
+Test(export, the_open_cracks_lines_are_wider_than_the_hairlines)
+{
+    Run r;
+    run_text("surfaces = ({ width = 0.4; height = 0.3; cell_size = 0.005; seed = 4; paint = { adhesion = 0.8; }; "
+             "sim = { max_cracks = 25; cross_cracks = 10; fine_cracks = 60; }; mask = { width = 640; }; });",
+             &r);
+    int w = r.def.mask.width, h = r.def.mask.height;
+    double px = r.def.width / w, range = PEEL_LINES_RANGE / px;
+    uint16_t *l = peel_export_lines(&r.snap, w, h);
+    cr_assert_not_null(l);
+    static double open_run[100000], hair_run[100000];
+    int n_open = 0, n_hair = 0;
+    for (int c = 0; c < r.snap.net.n; c++) {
+        const PeelStations *sts = &r.snap.stations[c];
+        for (int k = 0; k + 1 < sts->n; k++) {
+            const PeelStation *s = &sts->st[k];
+            double open = s->outer[0] + s->outer[1];
+            if (open > PEEL_LINES_OPEN * px || s->gone[0] || s->gone[1])
+                continue;
+            if (r.snap.net.cracks[c].fine && n_hair < 100000)
+                hair_run[n_hair++] = line_extent(l, w, h, px, range, s);
+            else if (!r.snap.net.cracks[c].fine && open >= 0.6e-3 && n_open < 100000)
+                open_run[n_open++] = line_extent(l, w, h, px, range, s);
+        }
+    }
+    double mo = doubles_median(open_run, n_open), mh = doubles_median(hair_run, n_hair);
+    cr_log_info("%d stations of open cracks, lines %.2f px wide; %d of hairlines, %.2f px", n_open, mo, n_hair, mh);
+    cr_assert_gt(n_open, 100, "%d stations of open thin cracks", n_open);
+    cr_assert_gt(n_hair, 100, "%d stations of hairlines", n_hair);
+    cr_expect_geq(mo, 1.5 * mh, "open cracks' lines %.2f px wide, hairlines' %.2f px", mo, mh);
+    free(l);
+    run_free(&r);
+}
+
 /* Mean |a - b| of two lines of n pixels, stride apart. */
 static double line_diff(const uint16_t *a, const uint16_t *b, int n, int stride)
 {

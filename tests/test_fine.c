@@ -177,6 +177,7 @@ typedef struct {
     int n_area;
     double along[4096]; /* each cell's height over its width (second moments) */
     int n_along;
+    int hairlines, free_hairlines; /* hairlines, and those with an end inside a cell */
 } Network;
 
 static void read_network(const PeelSnapshot *snap, const PeelSurfaceDef *def, void *acc)
@@ -184,8 +185,12 @@ static void read_network(const PeelSnapshot *snap, const PeelSurfaceDef *def, vo
     Network *w = acc;
     Raster r = raster_of(def);
     size_t n = (size_t)r.nx * r.ny;
-    for (int i = 0; i < snap->net.n; i++)
-        draw(&r, &snap->net.cracks[i]);
+    for (int i = 0; i < snap->net.n; i++) {
+        const PeelCrack *k = &snap->net.cracks[i];
+        draw(&r, k);
+        w->hairlines += k->fine;
+        w->free_hairlines += k->fine && (k->ends[0].kind == PEEL_END_FREE || k->ends[1].kind == PEEL_END_FREE);
+    }
     int min_px = (int)(1e-4 / (PX * PX)); /* a square centimetre */
     w->cells += regions(&r, min_px);
     w->surfaces++;
@@ -238,4 +243,56 @@ Test(fine, the_door_the_wall_and_the_board_have_hundreds_of_small_cells)
     expect_cells("scenes/door.scene", 1, 200, 30);
     expect_cells("scenes/wall.scene", 1, 300, 110);
     expect_cells("scenes/plain.scene", 1, 250, 25);
+}
+
+/* The q-quantile of v[0..n) (sorted in place). */
+static double quantile(double *v, int n, double q)
+{
+    qsort(v, (size_t)n, sizeof *v, doubles_cmp);
+    return n ? v[(int)fmin(n - 1, floor(q * n))] : 0;
+}
+
+/* The structure of a network (issue 30): on the door's wood the hairlines
+ * follow the grain (sim.fine_grain) and its cells are long along it, not
+ * square (height over width 1.03-1.08 a panel before); the cells come in
+ * more than one size (the ratio of the 90th to the 10th percentile of
+ * their areas 3.5-4.4 a panel before); some hairlines end inside a cell
+ * (none of 1500 did: every tip hooked into a crack). The wall's plaster
+ * has no direction, but its hairlines gather in its weak patches
+ * (sim.fine_contrast): cells of several sizes (the ratio 4.7 before). */
+static Network *structure(const char *path)
+{
+    static Network w;
+    memset(&w, 0, sizeof w);
+    scene_panels(path, 1, 1, read_network, &w);
+    double along = doubles_median(w.along, w.n_along);
+    double p10 = quantile(w.area, w.n_area, 0.1), p90 = quantile(w.area, w.n_area, 0.9);
+    cr_log_info("%s: %d cells, height over width %.2f, areas p10 %.1f p90 %.1f cm^2 (x %.2f), %d of %d hairlines "
+                "end inside a cell",
+                path, w.n_area, along, 1e4 * p10, 1e4 * p90, p90 / p10, w.free_hairlines, w.hairlines);
+    return &w;
+}
+
+Test(fine, the_doors_cells_are_long_along_its_grain_of_several_sizes_and_some_hairlines_end_inside)
+{
+    Network *w = structure("scenes/door.scene");
+    double along = doubles_median(w->along, w->n_along);
+    double spread = quantile(w->area, w->n_area, 0.9) / quantile(w->area, w->n_area, 0.1);
+    cr_expect_geq(along, 1.35, "the door's cells: height over width %.2f", along);
+    cr_expect_geq(spread, 4.6, "the door's cell areas: p90 over p10 %.2f", spread);
+    cr_expect_geq(w->free_hairlines, 0.02 * w->hairlines, "%d of %d hairlines end inside a cell", w->free_hairlines,
+                  w->hairlines);
+    /* and the ends that stop free are no stubs: every hairline runs two
+     * cells before it may stop (tests/test_network.c's stubs) */
+    cr_expect_leq(w->free_hairlines, 0.3 * w->hairlines, "%d of %d hairlines end free", w->free_hairlines,
+                  w->hairlines);
+}
+
+Test(fine, the_walls_cells_have_no_direction_but_several_sizes)
+{
+    Network *w = structure("scenes/wall.scene");
+    double along = doubles_median(w->along, w->n_along);
+    double spread = quantile(w->area, w->n_area, 0.9) / quantile(w->area, w->n_area, 0.1);
+    cr_expect(along > 0.85 && along < 1.2, "the wall's cells: height over width %.2f", along);
+    cr_expect_geq(spread, 5.2, "the wall's cell areas: p90 over p10 %.2f", spread);
 }

@@ -7,6 +7,8 @@
  * paint on wood, the closed cells of plaster. */
 #include "model/sim_impl.h"
 
+#include <stdlib.h>
+
 #include "shape/chart.h"
 
 /* Like a first crack (sim.c's BORDER_HALO), none starts within this share
@@ -62,11 +64,52 @@ static double cross_ratio(const Sim *s, double strength, int cell)
     return r;
 }
 
-double peel_sim_cross_site(const Sim *s, double strength, int *cell, int *parent)
+/* A hairline's start strength, the reciprocal per cell and direction
+ * (Sim.fine_inv): sim.fine_strength S_c,k (S_c,k / m)^grain (m / M)^contrast,
+ * m the cell's mean over its directions, M the surface's mean of m.
+ * With a grain the hairlines favour the paint's weak direction more than
+ * the load does (on wood across the grain: beside a crack across the
+ * grain, so they run along it and the cells are long and narrow), with a
+ * contrast its weak patches (small cells there, large ones in sound
+ * paint): docs/model.md, "Hairlines inside the cells". S_c is fixed over
+ * the run, so this is made once. NULL: no memory. */
+static const double *fine_inverse(Sim *s)
+{
+    if (s->fine_inv)
+        return s->fine_inv;
+    const PeelGrid *g = s->g;
+    int n = g->nx * g->ny;
+    double *inv = malloc(sizeof *inv * PEEL_DIRS * (size_t)n);
+    if (!inv)
+        return NULL;
+    const PeelSimDef *def = s->def;
+    double total = 0;
+    for (int c = 0; c < n; c++) {
+        double sc[PEEL_DIRS];
+        peel_grid_sample(g, PEEL_SC, peel_grid_cell_centre(g, c), sc);
+        for (int k = 0; k < PEEL_DIRS; k++)
+            inv[PEEL_DIRS * c + k] = fmax(sc[k], 1e-12), total += sc[k];
+    }
+    double mean = fmax(total / (PEEL_DIRS * (double)n), 1e-12);
+    for (int c = 0; c < n; c++) {
+        double *v = &inv[PEEL_DIRS * c], m = (v[0] + v[1] + v[2] + v[3]) / PEEL_DIRS;
+        double patch = def->fine_contrast > 0 ? pow(m / mean, def->fine_contrast) : 1;
+        for (int k = 0; k < PEEL_DIRS; k++)
+            v[k] = 1 / (def->fine_strength * v[k] * patch * (def->fine_grain > 0 ? pow(v[k] / m, def->fine_grain) : 1));
+    }
+    return s->fine_inv = inv;
+}
+
+double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent)
 {
     const PeelGrid *g = s->g;
-    double best = -1;
+    const double *inv = fine ? fine_inverse(s) : NULL;
+    double best = -1, strength = s->def->cross_strength;
     *cell = *parent = -1;
+    if (fine && !inv) {
+        s->oom = 1;
+        return -1;
+    }
     for (int j = 0; j < g->ny; j++)
         for (int i = 0; i < g->nx; i++) {
             int ci = j * g->nx + i;
@@ -77,7 +120,14 @@ double peel_sim_cross_site(const Sim *s, double strength, int *cell, int *parent
             int id = lone_neighbour(g, i, j);
             if (id < 0)
                 continue;
-            double r = cross_ratio(s, strength, ci);
+            double r = 0;
+            if (inv) {
+                double sig[PEEL_DIRS];
+                peel_grid_sample(g, PEEL_SIGMA, peel_grid_cell_centre(g, ci), sig);
+                for (int k = 0; k < PEEL_DIRS; k++)
+                    r = fmax(r, sig[k] * inv[PEEL_DIRS * ci + k]);
+            } else
+                r = cross_ratio(s, strength, ci);
             if (r > best) {
                 best = r;
                 *cell = ci;

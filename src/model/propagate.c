@@ -118,8 +118,11 @@ static PeelVec2 draw_step(Sim *s, const GrowEnd *ge, PeelVec2 p, const float *mt
     double sig[PEEL_DIRS], sc[PEEL_DIRS], r[PEEL_DIRS];
     peel_grid_sample(g, PEEL_SIGMA, p, sig);
     peel_grid_sample(g, PEEL_SC, p, sc);
+    /* a hairline's S_c has its grain (cross.c, holds_above_sc): it runs
+     * across the paint's weak direction more than the load alone says */
+    double grain = s->cur.fine ? def->fine_grain : 0, msc = fmax((sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS, 1e-12);
     for (int k = 0; k < PEEL_DIRS; k++) {
-        r[k] = sig[k] / fmax(sc[k], 1e-12);
+        r[k] = sig[k] / fmax(sc[k] * (grain > 0 ? pow(sc[k] / msc, grain) : 1), 1e-12);
         /* a cross-crack is driven by the stress along its parent: the
          * samples more than 45 degrees off it do not steer it */
         if (s->cur.cross && fabs(remainder(k * M_PI / 4 - s->cur.drive, M_PI)) >= M_PI / 4)
@@ -222,15 +225,21 @@ static int step_shielded(Sim *s, GrowEnd *ge, PeelVec2 p, PeelVec2 q, PeelVec2 d
 }
 
 /* The stop test (4.2): whether the stress across the crack at q, heading
- * along dir, is at least S_c there. */
-static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const float *mt, double scale)
+ * along dir, is at least S_c there (times scale). A hairline's S_c has
+ * its grain (sim.fine_grain, as where it starts: cross.c): (S_c / the
+ * mean over the directions)^grain more, so one that runs across the
+ * grain stops soon, inside its cell, and one along it runs on. */
+static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const float *mt, double scale, double grain)
 {
     double sig[PEEL_DIRS], sc[PEEL_DIRS];
     peel_grid_sample(g, PEEL_SIGMA, q, sig);
     peel_grid_sample(g, PEEL_SC, q, sc);
     PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
     double across = atan2(dob.y, dob.x) + M_PI / 2;
-    return peel_dir_value(sig, across) >= scale * peel_dir_value(sc, across);
+    double strength = scale * peel_dir_value(sc, across);
+    if (grain > 0)
+        strength *= pow(peel_dir_value(sc, across) / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS, 1e-12), grain);
+    return peel_dir_value(sig, across) >= strength;
 }
 
 /* A tip that runs out of drive within HOOK_REACH of an older crack turns
@@ -297,10 +306,13 @@ static int step_end(Sim *s, int e, const PeelVec2 *forced_dir, double forced_len
         if (step_shielded(s, ge, p, q, dir))
             return 0;
         /* a crack, once broken, runs some way before it can stop */
-        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) || holds_above_sc(g, q, dir, mt, c->sc_scale))
+        if (forced_dir || boundary || c->length < fmax(2 * h, MIN_RUN * c->dr) ||
+            holds_above_sc(g, q, dir, mt, c->sc_scale, c->fine ? s->def->fine_grain : 0))
             break;
         if (i + 1 == ntries) {
-            if (hook_dir(s, ge, p, 0, &hooked)) {
+            /* a hairline does not hook: it opens next to nothing, and
+             * where its drive runs out it ends, inside its cell */
+            if (!c->fine && hook_dir(s, ge, p, 0, &hooked)) {
                 ge->hook = 1; /* the next step turns into the crack */
                 return 0;
             }

@@ -49,6 +49,7 @@ static void sim_free(Sim *s)
     free(s->edge);
     free(s->onward);
     free(s->seam_near);
+    free(s->fine_inv);
     peel_network_free(&s->own_net);
 }
 
@@ -144,13 +145,13 @@ static double next_crack(Sim *s, int *cell, int *cross, int *parent)
         return r;
     if (s->n_cross < def->cross_cracks && s->net->n > 0) {
         *cross = 1;
-        r = peel_sim_cross_site(s, def->cross_strength, cell, parent);
+        r = peel_sim_cross_site(s, 0, cell, parent);
         if (r > 1 || def->fine_cracks <= 0)
             return r;
     }
     if (s->n_fine < def->fine_cracks && s->net->n > 0) {
         *cross = 2;
-        return peel_sim_cross_site(s, def->fine_strength, cell, parent);
+        return peel_sim_cross_site(s, 1, cell, parent);
     }
     return -1;
 }

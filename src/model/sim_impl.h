@@ -108,6 +108,9 @@ typedef struct {
     double ratio0;     /* the fresh paint's largest ratio (0: not looked yet) */
     int n_cross;       /* cracks of the second generation so far (cross.c) */
     int n_fine;        /* hairlines of the third so far (cross.c) */
+    double *fine_inv;  /* per cell and direction, once the hairlines begin:
+                        * 1 / (fine_strength S_c (S_c / mean S_c)^fine_contrast),
+                        * the reciprocal of a hairline's start strength (cross.c) */
     int first_cap;     /* the most of the first (sim.max_cracks, or
                         * sim.crack_density times the area) */
 } Sim;
@@ -166,10 +169,12 @@ int peel_sim_cross_crack(Sim *s, int cell, int parent);
  * sim.fine_strength S_c that detaches no paint. */
 int peel_sim_fine_crack(Sim *s, int cell, int parent);
 
-/* cross.c: the best cell to start a cross-crack in, *cell and the crack it
- * lies beside, *parent, and its ratio sigma / (strength S_c) (-1: none);
- * strength: sim.cross_strength, or sim.fine_strength for a hairline. */
-double peel_sim_cross_site(const Sim *s, double strength, int *cell, int *parent);
+/* cross.c: the best cell to start a cross-crack (fine 0) or a hairline
+ * (fine 1) in, *cell and the crack it lies beside, *parent, and its ratio
+ * sigma / (strength S_c) (-1: none; -2: no memory); strength:
+ * sim.cross_strength, or for a hairline sim.fine_strength and the
+ * contrast sim.fine_contrast. */
+double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent);
 /* The unit tangent of crack parent where it passes through at. */
 PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at);
 

@@ -67,9 +67,18 @@ uint16_t *peel_export_layer(const uint16_t *cover, int w, int h);
  * pixels drawn down a crack of up to 4 is its dark core, and a crack that
  * widens a little along its way is not broken into dashes where it does). */
 #define PEEL_LINES_OPEN 4.0
+/* A line's weight (lines.c): 1 up to an opening of PEEL_LINES_HAIR
+ * (metres: the finest hairlines'), PEEL_LINES_WEIGHT from PEEL_LINES_FULL
+ * (a crack open over a millimetre), between them by the opening's
+ * logarithm; the distance is over the weight, so the open cracks of the
+ * first two generations draw lines up to twice a hairline's width
+ * (docs/model.md, "Hairlines inside the cells"). */
+#define PEEL_LINES_HAIR 0.00003
+#define PEEL_LINES_FULL 0.0012
+#define PEEL_LINES_WEIGHT 2.0
 /* The distance from each pixel's centre to the middle of the nearest thin
  * crack (an opening of PEEL_LINES_OPEN pixels at most, none of its paint
- * broken off), over PEEL_LINES_RANGE as 0 .. 65535: a renderer draws each
+ * broken off) over its weight (PEEL_LINES_WEIGHT), over PEEL_LINES_RANGE as 0 .. 65535: a renderer draws each
  * such crack as a line of an even width and darkness where the map is
  * below half the width (peel.inc, "Lines"). w x h is the mask's size.
  * NULL: no memory. */

@@ -41,6 +41,9 @@ typedef struct PeelSimDef {
     int fine_cracks;     /* the most third-generation hairlines (0: none; docs/model.md, "Hairlines inside the cells") */
     double fine_strength; /* S_c's factor where they start and run */
     double fine_width;   /* their opening, a share of what their marches released */
+    double fine_grain;   /* how much more than the load a hairline's start favours the paint's
+                          * weak direction: S_c,k (S_c,k / the cell's mean)^fine_grain (0: as the load) */
+    double fine_contrast; /* ... and its weak patches: (the cell's mean / the surface's)^fine_contrast */
 } PeelSimDef;
 
 /* merge: segment merging (4.6) */

@@ -66,6 +66,8 @@ const PeelKey peel_schema[] = {
     I("sim.fine_cracks", sim.fine_cracks, 0, 0, 10000000),
     F("sim.fine_strength", sim.fine_strength, 0.3, 0.05, 10.0),
     F("sim.fine_width", sim.fine_width, 0.1, 0.0, 1.0),
+    F("sim.fine_grain", sim.fine_grain, 0.0, 0.0, 32.0),
+    F("sim.fine_contrast", sim.fine_contrast, 0.0, 0.0, 32.0),
     F("merge.max_turn", merge.max_turn, 35.0, 0.0, 180.0),
     F("merge.adhesion_ratio", merge.adhesion_ratio, 0.5, 0.0, 1e6),
     F("merge.max_deviation", merge.max_deviation, 0.75, 0.0, 1e6),
