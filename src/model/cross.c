@@ -8,6 +8,7 @@
 #include "model/sim_impl.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "shape/chart.h"
 
@@ -100,34 +101,110 @@ static const double *fine_inverse(Sim *s)
     return s->fine_inv = inv;
 }
 
-double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent)
+/* Whether cell (i, j) may start a cross-crack or a hairline, and beside
+ * which crack (-1: none). */
+static int site_parent(const PeelGrid *g, int i, int j)
 {
-    const PeelGrid *g = s->g;
-    const double *inv = fine ? fine_inverse(s) : NULL;
-    double best = -1, strength = s->def->cross_strength;
-    *cell = *parent = -1;
-    if (fine && !inv) {
+    const PeelCell *c = &g->cells[j * g->nx + i];
+    if (c->crack != PEEL_NO_CRACK || c->detached != PEEL_CELL_ATTACHED || peel_cell_shielded(c) ||
+        near_border(g, i, j, c->dr))
+        return -1;
+    return lone_neighbour(g, i, j);
+}
+
+/* A hairline's ratio in cell ci: its largest sigma_k over its start
+ * strength (inv, fine_inverse). */
+static double fine_ratio(const PeelGrid *g, const double *inv, int ci)
+{
+    double sig[PEEL_DIRS], r = 0;
+    peel_grid_sample(g, PEEL_SIGMA, peel_grid_cell_centre(g, ci), sig);
+    for (int k = 0; k < PEEL_DIRS; k++)
+        r = fmax(r, sig[k] * inv[PEEL_DIRS * ci + k]);
+    return r;
+}
+
+/* The best hairline site of each block the grid marked as changed
+ * (PeelGrid.fine_dirty; all of them the first time), then the best of
+ * all blocks: the same cell as a scan of the whole grid in cell order
+ * finds (the highest ratio, the lowest cell index among equal ones),
+ * without looking again at the blocks no crack or release came near. */
+static double fine_site(Sim *s, int *cell, int *parent)
+{
+    PeelGrid *g = s->g;
+    const double *inv = fine_inverse(s);
+    int B = peel_grid_block(), nb = g->bx * g->by;
+    if (inv && !g->fine_dirty) {
+        s->fine_best = malloc(sizeof *s->fine_best * (size_t)nb);
+        s->fine_cell = malloc(sizeof *s->fine_cell * (size_t)nb);
+        s->fine_parent = malloc(sizeof *s->fine_parent * (size_t)nb);
+        g->fine_dirty = malloc((size_t)nb);
+        if (g->fine_dirty)
+            memset(g->fine_dirty, 1, (size_t)nb);
+    }
+    if (!inv || !s->fine_best || !s->fine_cell || !s->fine_parent || !g->fine_dirty) {
         s->oom = 1;
         return -1;
     }
-    for (int j = 0; j < g->ny; j++)
+    for (int b = 0; b < nb; b++) {
+        if (!g->fine_dirty[b])
+            continue;
+        g->fine_dirty[b] = 0;
+        int bi = b % g->bx, bj = b / g->bx, best_cell = -1, best_parent = -1;
+        double best = -1;
+        for (int j = bj * B; j < (bj + 1) * B && j < g->ny; j++)
+            for (int i = bi * B; i < (bi + 1) * B && i < g->nx; i++) {
+                int id = site_parent(g, i, j);
+                if (id < 0)
+                    continue;
+                double r = fine_ratio(g, inv, j * g->nx + i);
+                if (r > best)
+                    best = r, best_cell = j * g->nx + i, best_parent = id;
+            }
+        s->fine_best[b] = best, s->fine_cell[b] = best_cell, s->fine_parent[b] = best_parent;
+    }
+    double best = -1;
+    *cell = *parent = -1;
+    for (int b = 0; b < nb; b++) {
+        if (s->fine_cell[b] < 0)
+            continue;
+        if (s->fine_best[b] > best || (s->fine_best[b] == best && s->fine_cell[b] < *cell))
+            best = s->fine_best[b], *cell = s->fine_cell[b], *parent = s->fine_parent[b];
+    }
+    return best;
+}
+
+double peel_sim_fine_site_scan(Sim *s, int *cell, int *parent)
+{
+    const PeelGrid *g = s->g;
+    const double *inv = fine_inverse(s);
+    double best = -1;
+    *cell = *parent = -1;
+    for (int j = 0; inv && j < g->ny; j++)
         for (int i = 0; i < g->nx; i++) {
-            int ci = j * g->nx + i;
-            const PeelCell *c = &g->cells[ci];
-            if (c->crack != PEEL_NO_CRACK || c->detached != PEEL_CELL_ATTACHED || peel_cell_shielded(c) ||
-                near_border(g, i, j, c->dr))
-                continue;
-            int id = lone_neighbour(g, i, j);
+            int id = site_parent(g, i, j);
             if (id < 0)
                 continue;
-            double r = 0;
-            if (inv) {
-                double sig[PEEL_DIRS];
-                peel_grid_sample(g, PEEL_SIGMA, peel_grid_cell_centre(g, ci), sig);
-                for (int k = 0; k < PEEL_DIRS; k++)
-                    r = fmax(r, sig[k] * inv[PEEL_DIRS * ci + k]);
-            } else
-                r = cross_ratio(s, strength, ci);
+            double r = fine_ratio(g, inv, j * g->nx + i);
+            if (r > best)
+                best = r, *cell = j * g->nx + i, *parent = id;
+        }
+    return best;
+}
+
+double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent)
+{
+    if (fine)
+        return fine_site(s, cell, parent);
+    const PeelGrid *g = s->g;
+    double best = -1, strength = s->def->cross_strength;
+    *cell = *parent = -1;
+    for (int j = 0; j < g->ny; j++)
+        for (int i = 0; i < g->nx; i++) {
+            int id = site_parent(g, i, j);
+            if (id < 0)
+                continue;
+            int ci = j * g->nx + i;
+            double r = cross_ratio(s, strength, ci);
             if (r > best) {
                 best = r;
                 *cell = ci;

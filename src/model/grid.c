@@ -417,7 +417,22 @@ void peel_grid_touch(PeelGrid *g, int cell)
         g->dirty[b] = 1;
         g->dirty_list[g->n_dirty++] = b;
     }
+    if (g->fine_dirty) {
+        /* a hairline's site reads the cells round it (its one crack
+         * beside it, the stress sampled at its centre): the blocks of
+         * the cells beside this one too */
+        for (int dj = -1; dj <= 1; dj++)
+            for (int di = -1; di <= 1; di++) {
+                int ii = i + di, jj = j + dj;
+                if ((!g->wrap[0] && (ii < 0 || ii >= g->nx)) || (!g->wrap[1] && (jj < 0 || jj >= g->ny)))
+                    continue;
+                ii = peel_grid_wrap(ii, g->nx), jj = peel_grid_wrap(jj, g->ny);
+                g->fine_dirty[(jj / BLOCK) * g->bx + ii / BLOCK] = 1;
+            }
+    }
 }
+
+int peel_grid_block(void) { return BLOCK; }
 
 static void tree_update(PeelGrid *g, int leaf)
 {

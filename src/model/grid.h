@@ -56,6 +56,8 @@ double peel_grid_ratio(const PeelGrid *g, int cell);
 double peel_grid_max_ratio(PeelGrid *g, int *cell);
 /* A cell changed: its block's best ratio is recomputed on the next query. */
 void peel_grid_touch(PeelGrid *g, int cell);
+/* The side of the grid's blocks, in cells (8). */
+int peel_grid_block(void);
 /* A layer under paint (docs/model.md, "Layers"): where exposed[cell] is 0
  * the paint above still covers this one, so it bears no stress and cannot
  * come loose there. Call before the simulation starts. */

@@ -60,6 +60,10 @@ struct PeelGrid {
     uint8_t *dirty;
     int *dirty_list;
     int n_dirty;
+    /* while the hairlines are made (cross.c), per 8x8 block: whether a
+     * cell of it, or one beside it, changed since its best hairline site
+     * was found (NULL: not kept); the simulation owns it */
+    uint8_t *fine_dirty;
     /* which crack's event detached each cell's paint (PEEL_NO_CRACK:
      * attached, or detached by hand in a test): that crack curls it, and
      * no later crack takes it (model.md, "Time") */

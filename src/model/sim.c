@@ -50,6 +50,11 @@ static void sim_free(Sim *s)
     free(s->onward);
     free(s->seam_near);
     free(s->fine_inv);
+    free(s->fine_best);
+    free(s->fine_cell);
+    free(s->fine_parent);
+    free(s->g->fine_dirty);
+    s->g->fine_dirty = NULL;
     peel_network_free(&s->own_net);
 }
 

@@ -111,6 +111,9 @@ typedef struct {
     double *fine_inv;  /* per cell and direction, once the hairlines begin:
                         * 1 / (fine_strength S_c (S_c / mean S_c)^fine_contrast),
                         * the reciprocal of a hairline's start strength (cross.c) */
+    double *fine_best; /* per 8x8 block of the grid, its best hairline site's ratio */
+    int *fine_cell;    /* ... that site (-1: none) */
+    int *fine_parent;  /* ... and the crack beside it */
     int first_cap;     /* the most of the first (sim.max_cracks, or
                         * sim.crack_density times the area) */
 } Sim;
@@ -175,6 +178,10 @@ int peel_sim_fine_crack(Sim *s, int cell, int parent);
  * sim.cross_strength, or for a hairline sim.fine_strength and the
  * contrast sim.fine_contrast. */
 double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent);
+/* The same hairline site by a scan of the whole grid, in cell order: what
+ * the block search (cross.c, fine_site) must find, kept for the test
+ * (tests/test_fine_site.c). */
+double peel_sim_fine_site_scan(Sim *s, int *cell, int *parent);
 /* The unit tangent of crack parent where it passes through at. */
 PeelVec2 peel_sim_cross_tangent(const Sim *s, int parent, PeelVec2 at);
 
