@@ -17,9 +17,12 @@
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
 #ifndef (Peel_Crevice_Colour) #declare Peel_Crevice_Colour = rgb <0.07, 0.055, 0.04>; #end
 // the thin cracks (the hairlines, the stuck cross-cracks) as even dark
-// lines (peel_flat.inc, "Lines"): from afar about two thirds of a pixel
-// (4 mm), up close two mask pixels (0.7 mm each)
-#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Door_Close ? 0.0014 : 0.0026); #end
+// lines (peel_flat.inc, "Lines"): a hairline's from afar half a pixel
+// (4 mm; 2.6 mm before the lines' weights), up close two mask pixels (0.7
+// mm each); an open crack's up to twice that (the lines map's weight:
+// docs/model.md, "Hairlines inside the cells"), so from afar the old wide
+// cracks read darker than the young hairlines, at the old cost
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Door_Close ? 0.0014 : 0.0020); #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 // the sun low and to the side (Peel_Daylight below), grazing the paint

@@ -13,8 +13,11 @@
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = 0.006; #end
 #ifndef (Wall_Close) #declare Wall_Close = 0; #end
 // the thin cracks (the hairlines, the stuck cross-cracks) as even dark
-// lines (peel_flat.inc, "Lines"): from afar about a pixel (2.6 mm), up close two mask pixels (1 mm each)
-#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Wall_Close ? 0.002 : 0.0026); #end
+// lines (peel_flat.inc, "Lines"): a hairline's from afar under a pixel
+// (2.2 mm; 2.6 mm before the lines' weights), up close two mask pixels (1
+// mm each); an open crack's up to twice that (the lines map's weight:
+// docs/model.md, "Hairlines inside the cells")
+#ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Wall_Close ? 0.002 : 0.0022); #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
 #include "peel.inc"
 // the sun low and to the side (Peel_Daylight below), grazing the paint
