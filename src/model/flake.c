@@ -53,6 +53,19 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
     return 0;
 }
 
+double peel_flakes_reach(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
+{
+    if (!f->cell)
+        return 0;
+    for (int k = 1; k <= 4; k++) {
+        double d = wc + 0.5 * k * f->h;
+        int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, d)));
+        if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
+            return c == PEEL_FLAKE_GONE ? d + 0.5 * f->h : 0;
+    }
+    return 0;
+}
+
 /* 1 for a gone cell (i, j), clamped or wrapped at the edges */
 static double gone(const PeelFlakes *f, int i, int j)
 {

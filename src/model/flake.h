@@ -62,6 +62,12 @@ int peel_flakes_at(const PeelFlakes *f, PeelVec2 p);
  * opening of width wc, broke off: the first cell out there that is not a
  * crack's decides. */
 int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc);
+/* Where it broke off (peel_flakes_beside), how far from p out along dir
+ * the base shows at least: past the crack's cells half a cell into the
+ * first gone cell (beyond its edge, where the raster's bilinear cover is
+ * a half, towards its middle, where it is whole), so the bare patch
+ * reaches the crack's opening (0 where the paint did not break off). */
+double peel_flakes_reach(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc);
 /* How much of a flake raster's cells lie under point p, bilinear over the
  * cell centres (1 deep inside a flake, 0 outside). */
 double peel_flakes_cover(const PeelFlakes *f, PeelVec2 p);

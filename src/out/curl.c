@@ -7,6 +7,8 @@
 #include "out/curl.h"
 #include "out/curl_mesh.h"
 #include "strip/cells.h"
+#include "strip/vary.h"
+#include "core/rng.h"
 
 #include "shape/chart.h"
 
@@ -446,6 +448,24 @@ static int gap_rows(const PeelStation *a, const PeelStation *b, int side, const 
     return m;
 }
 
+double peel_sheet_lift(const PeelCurlDef *def, int crack, int side, double sa, double sb)
+{
+    double f = 1;
+    /* a short sheet, between two cuts close together, is stiff across its
+     * length: it barely rises (an even theta stood each one up as a tent) */
+    if (def->lift_length > 0)
+        f = peel_smoothstep(fmax(0, sb - sa) / def->lift_length);
+    /* and each sheet its own rise: a slow noise of where its middle lies
+     * along the crack (a sheet that grows between frames moves its middle
+     * a little, its rise with it, smoothly) */
+    if (def->lift_vary > 0 && def->vary_scale > 0) {
+        uint64_t seed = peel_hash64(0x6c696674ull ^ ((uint64_t)crack << 1 | (uint64_t)side));
+        double u = 0.5 + 0.5 * peel_vary_noise(seed, 0.5 * (sa + sb) / def->vary_scale);
+        f *= 1 - def->lift_vary * u;
+    }
+    return f;
+}
+
 /* What every row of one side of a crack shares. */
 typedef struct {
     const PeelCrack *c;
@@ -609,9 +629,11 @@ static int crack_side(PeelMesh *m, const PeelCrack *c, const PeelStations *sts, 
          * aging frames, and its curl sank */
         double sa = (*rows)[a].s, sb = (*rows)[b - 1].s;
         double taper = fmin(def->taper, def->radius * theta);
+        double sheet = peel_sheet_lift(def, c->id, side, sa, sb);
         for (int r = a; r < b; r++)
-            (*rows)[r].theta = fmin(M_PI, (*rows)[r].theta * peel_run_lift(fmin((*rows)[r].s - sa, sb - (*rows)[r].s),
-                                                                      taper, def->square));
+            (*rows)[r].theta = fmin(M_PI, sheet * (*rows)[r].theta *
+                                              peel_run_lift(fmin((*rows)[r].s - sa, sb - (*rows)[r].s), taper,
+                                                            def->square));
         if (b - a >= 2 && emit_strip(m, sink->draft, *rows + a, b - a, def, width, height))
             return -1;
         if (hand_over(m, sink, CHUNK_VERTICES))

@@ -22,6 +22,13 @@ double peel_curl_section_angle(double theta, int sections, int i);
  * shell 0 is the above. */
 double peel_curl_shell_angle(double theta, int sections, int i, double shell);
 
+/* What a sheet's lift is multiplied by (docs/model.md, "Cells let go
+ * whole"): the sheet of crack `crack`'s side `side` running from arc
+ * length sa to sb; smoothstep((sb - sa) / curl.lift_length) (1 with
+ * lift_length 0), times 1 - curl.lift_vary u, u in [0, 1] a slow noise
+ * (wavelength curl.vary_scale) of the sheet's middle along the crack. */
+double peel_sheet_lift(const PeelCurlDef *def, int crack, int side, double sa, double sb);
+
 /* A draft's curls (tools/render.sh -q draft: NAME_draft.inc): the same
  * strips, their rows this many curl.max_poly apart along the crack, every
  * other column across: the vertices the curls' own (an eighth of their

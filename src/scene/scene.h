@@ -72,6 +72,12 @@ typedef struct PeelCurlDef {
     double square;     /* 0: a sheet narrows to a point at its run's ends (the paper's fade);
                         * 1: it ends square, cut at the junctions of the cracks that meet its
                         * side, and lifts most at its corners */
+    /* letting go cell by cell (docs/model.md, "Cells let go whole") */
+    double max_strip;   /* the widest loose strip a curl takes beside paint that did not
+                         * break off; the loose paint past it stays lying (0: all of it) */
+    double lift_length; /* a sheet shorter than this along its crack lifts less: theta times
+                         * smoothstep(length / lift_length) (0: every sheet the whole theta) */
+    double lift_vary;   /* 0 .. 1: how much the lift varies from sheet to sheet (0: not) */
 } PeelCurlDef;
 
 /* rough: the crack paths' roughness below the cell (not the paper's:

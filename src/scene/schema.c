@@ -85,6 +85,9 @@ const PeelKey peel_schema[] = {
     F("curl.cup", curl.cup, 8.0, 0.0, 45.0),
     F("curl.shell", curl.shell, 0.0, 0.0, 1.0),
     F("curl.square", curl.square, 0.0, 0.0, 1.0),
+    L("curl.max_strip", curl.max_strip, 0.0, 0.0, 1e6),
+    L("curl.lift_length", curl.lift_length, 0.0, 0.0, 1e6),
+    F("curl.lift_vary", curl.lift_vary, 0.0, 0.0, 1.0),
     /* gentle arcs with chips by default (the shutters' wander; 0: the
      * paper's smooth paths) */
     L("rough.amplitude", rough.amplitude, 0.0015, 0.0, 1e6),

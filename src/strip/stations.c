@@ -154,6 +154,7 @@ static void lay_strips_all(const PeelCrack *f, const PeelCurlDef *curl, PeelStat
 static void paint(const PeelSurfaceDef *def, const PeelFlakes *flakes, PeelStations *all)
 {
     uint64_t bseed = peel_hash64((uint64_t)def->seed) ^ 0xb7;
+    int edge = def->curl.max_strip > 0 && flakes->gone_cells;
     for (int j = 0; j < all->n; j++) {
         PeelStation *st = &all->st[j];
         for (int sd = 0; sd < 2; sd++) {
@@ -162,11 +163,24 @@ static void paint(const PeelSurfaceDef *def, const PeelFlakes *flakes, PeelStati
                                   ? fmin(fmax(peel_field_eval(&def->paint.brittleness, mid.x, mid.y, def->width,
                                                               def->height, def->wrap, bseed), 0), 1)
                                   : 0;
-            st->gone[sd] = flakes->gone_cells &&
-                           peel_flakes_beside(flakes, st->p, sd ? peel_v2_scale(st->n, -1) : st->n, st->wc[sd]);
+            PeelVec2 dir = sd ? peel_v2_scale(st->n, -1) : st->n;
+            st->gone[sd] = flakes->gone_cells && peel_flakes_beside(flakes, st->p, dir, st->wc[sd]);
+            /* with curl.max_strip, the base shows from the opening on,
+             * over the crack's own cells to the flake's (docs/model.md,
+             * "Cells let go whole"): the bare patch's edge is the crack */
             if (st->gone[sd])
-                st->outer[sd] = fmax(st->outer[sd], st->wa[sd]);
+                st->outer[sd] = fmax(st->outer[sd], fmax(st->wa[sd], edge ? peel_flakes_reach(flakes, st->p, dir,
+                                                                                               st->wc[sd])
+                                                                          : 0));
         }
+        /* and the paint across the crack from a flake lost what held its
+         * edge down: it lets go along that edge, min_width of it (its
+         * curl takes no more than max_strip) */
+        for (int sd = 0; sd < 2 && edge; sd++)
+            if (st->gone[1 - sd] && !st->gone[sd] && st->wa[sd] - st->wc[sd] < def->curl.min_width) {
+                st->wa[sd] = st->wc[sd] + def->curl.min_width;
+                st->outer[sd] = fmax(st->outer[sd], st->wa[sd]);
+            }
     }
 }
 
@@ -342,7 +356,8 @@ static int own(const PeelSurfaceDef *def, const PeelMap *map, PeelStations *all,
     return rc;
 }
 
-/* Pass 5, curl runs: where a curl takes the loose strip beside each side,
+/* Pass 5, curl runs: where a curl takes the loose strip beside each side
+ * (no more than curl.max_strip of it beside paint that stays),
  * runs of stations whose strip (outer - wc) is at least mw, a run going
  * on through a dip under mw no longer than 2 mw along the crack where the
  * paint is still loose (over 0.02 mw) and wider again after. Elsewhere
@@ -374,6 +389,11 @@ static int run_end(const PeelStation *st, int n, int sd, double mw, int i)
 static void curl_runs(PeelStation *st, int n, const PeelCurlDef *curl)
 {
     double mw = curl->min_width, slope = peel_run_slope(curl);
+    /* with curl.max_strip, a cell that did not break off lets go only
+     * along its edge: the curl takes that much of the loose strip (decided
+     * on the whole strip, so the same runs curl), the rest lies where it
+     * is (docs/model.md, "Cells let go whole") */
+    double cap = curl->max_strip > 0 ? curl->max_strip : 1e300;
     for (int sd = 0; sd < 2; sd++) {
         int i = 0, done = 0; /* stations before done are settled */
         while (i < n) {
@@ -392,7 +412,7 @@ static void curl_runs(PeelStation *st, int n, const PeelCurlDef *curl)
             for (int k = i; k < j; k++)
                 if (!st[k].gone[sd])
                     st[k].outer[sd] = fmin(st[k].outer[sd],
-                                           st[k].wc[sd] + slope * fmin(st[k].s - s0, s1 - st[k].s));
+                                           st[k].wc[sd] + fmin(cap, slope * fmin(st[k].s - s0, s1 - st[k].s)));
             done = i = j;
         }
     }
