@@ -49,6 +49,10 @@ int peel_flakes_beside(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double wc)
         int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, wc + 0.5 * k * f->h)));
         if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
             return c == PEEL_FLAKE_GONE;
+        /* a crack's cell with no paint round it: the crack runs beside
+         * another inside a flake (or between two), whose paint is gone */
+        if (c == PEEL_FLAKE_CRACK_GONE)
+            return 1;
     }
     return 0;
 }
@@ -60,8 +64,8 @@ double peel_flakes_reach(const PeelFlakes *f, PeelVec2 p, PeelVec2 dir, double w
     for (int k = 1; k <= 4; k++) {
         double d = wc + 0.5 * k * f->h;
         int c = peel_flakes_at(f, peel_v2_add(p, peel_v2_scale(dir, d)));
-        if (c != PEEL_FLAKE_CRACK && c != PEEL_FLAKE_CRACK_GONE)
-            return c == PEEL_FLAKE_GONE ? d + 0.5 * f->h : 0;
+        if (c != PEEL_FLAKE_CRACK)
+            return c == PEEL_FLAKE_GONE || c == PEEL_FLAKE_CRACK_GONE ? d + 0.5 * f->h : 0;
     }
     return 0;
 }
@@ -383,6 +387,34 @@ static int region_breaks_off(const PeelSurfaceDef *def, const Walk *w, int q0, i
     return b > 0 && (double)loose / size >= 1 - 0.5 * b - 1e-12;
 }
 
+/* Region queue[q0, q1) breaks off: its cells gone, a flake listed for
+ * it (traced: it has an outline). 0, or -1 with no memory. */
+static int gone_region(const Walk *w, int q0, int q1, int traced, PeelFlakes *out, int *cap)
+{
+    for (int q = q0; q < q1; q++)
+        out->cell[w->queue[q]] = PEEL_FLAKE_GONE;
+    out->gone_cells += q1 - q0;
+    if (peel_array_reserve(&out->f, cap, out->n + 1, sizeof *out->f))
+        return -1;
+    return make_flake(w, q0, q1, traced, &out->f[out->n++]);
+}
+
+/* Whether a gone cell lies within two cells (either way, on the surface)
+ * of a cell of region queue[q0, q1). */
+static int near_gone(const Walk *w, int q0, int q1, const PeelFlakes *out)
+{
+    for (int q = q0; q < q1; q++) {
+        int c = w->queue[q], i = c % w->nx, j = c / w->nx;
+        for (int dj = -2; dj <= 2; dj++)
+            for (int di = -2; di <= 2; di++) {
+                int a = peel_axis_step(i + di, w->nx, w->g->wrap[0]), b = peel_axis_step(j + dj, w->ny, w->g->wrap[1]);
+                if (a >= 0 && b >= 0 && out->cell[(size_t)b * w->nx + a] == PEEL_FLAKE_GONE)
+                    return 1;
+            }
+    }
+    return 0;
+}
+
 int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t *was,
                      PeelFlakes *out, PeelError *err)
 {
@@ -398,7 +430,7 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
     Walk w = {g, nx, ny, malloc(n * sizeof(int)), malloc(n * sizeof(int)), malloc(n * sizeof(int)),
               malloc(n * sizeof(int))};
     out->cell = calloc(n, 1);
-    int cap = 0, rc = -1;
+    int cap = 0, rc = -1, nsmall = 0, small_cap = 0, *small = NULL; /* small regions kept: q0, q1, round */
     if (!w.queue || !w.ux || !w.uy || !w.pos || !out->cell)
         goto done;
     for (size_t c = 0; c < n; c++) {
@@ -414,20 +446,33 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
         int q0 = qn, kept = 0;
         long long loose = 0;
         int round = walk_region(&w, (int)start, &qn, was, &loose, &kept);
-        if (!kept && !region_breaks_off(def, &w, q0, qn, loose, seed))
+        if (!kept && !region_breaks_off(def, &w, q0, qn, loose, seed)) {
+            if (qn - q0 < def->flake.min_cells) {
+                if (peel_array_reserve(&small, &small_cap, 3 * (nsmall + 1), sizeof *small))
+                    goto done;
+                small[3 * nsmall] = q0, small[3 * nsmall + 1] = qn, small[3 * nsmall + 2] = round;
+                nsmall++;
+            }
             continue;
-        for (int q = q0; q < qn; q++)
-            out->cell[w.queue[q]] = PEEL_FLAKE_GONE;
-        out->gone_cells += qn - q0;
-        if (peel_array_reserve(&out->f, &cap, out->n + 1, sizeof *out->f))
-            goto done;
-        if (make_flake(&w, q0, qn, !round, &out->f[out->n++]))
+        }
+        if (gone_region(&w, q0, qn, !round, out, &cap))
             goto done;
     }
+    /* a sliver of paint, a region of fewer than flake.min_cells cells,
+     * with a flake within two cells of it (across a crack's cells), went
+     * with that flake: nothing held it but its neighbours (a raster of
+     * such bits drew squares of paint inside the bare patches) */
+    for (int k = 0; k < nsmall; k++)
+        if (near_gone(&w, small[3 * k], small[3 * k + 1], out) &&
+            gone_region(&w, small[3 * k], small[3 * k + 1], !small[3 * k + 2], out, &cap))
+            goto done;
+    free(small);
+    small = NULL;
     if (out->gone_cells)
         crack_cells_gone(out);
     rc = 0;
 done:
+    free(small);
     free(w.queue), free(w.ux), free(w.uy), free(w.pos);
     if (rc) {
         peel_flakes_free(out);

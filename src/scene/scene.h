@@ -99,6 +99,7 @@ typedef struct PeelFlakeDef {
     double size;      /* a chip's typical size across: the pieces a flake breaks into */
     double ground;    /* the ground's height in the surface's frame (0: at its bottom edge) */
     double fallen;    /* the share of the chips that lie on the ground (the rest are gone) */
+    int min_cells;    /* a region of fewer cells than this beside a flake goes with it (0: none) */
 } PeelFlakeDef;
 
 /* mask: the shading mask (5) */

@@ -101,6 +101,7 @@ const PeelKey peel_schema[] = {
     L("flake.size", flake.size, 0.012, 1e-6, 1e6),
     L("flake.ground", flake.ground, 0.0, -1e6, 0.0),
     F("flake.fallen", flake.fallen, 0.6, 0.0, 1.0),
+    I("flake.min_cells", flake.min_cells, 0, 0, 1000000),
     I("mask.width", mask.width, 1024, 1, 65536),
     /* weather (docs/model.md, "Exposure"): all off by default */
     F("exposure.gravity", exposure.gravity, 0.0, 0.0, 100.0),

@@ -24,7 +24,7 @@ typedef struct PeelKey {
 } PeelKey;
 
 /* The keys, in the order of --print-scene. */
-#define PEEL_SCHEMA_KEYS 73
+#define PEEL_SCHEMA_KEYS 74
 extern const PeelKey peel_schema[];
 
 /* The paint fields of a def at the most: every layer's. */
