@@ -462,9 +462,15 @@ int peel_flakes_find(const PeelSurfaceDef *def, const PeelGrid *g, const uint8_t
      * with a flake within two cells of it (across a crack's cells), went
      * with that flake: nothing held it but its neighbours (a raster of
      * such bits drew squares of paint inside the bare patches) */
+    /* (the flakes that broke off on their own decide: no sliver takes
+     * another with it) */
+    int going = 0;
     for (int k = 0; k < nsmall; k++)
-        if (near_gone(&w, small[3 * k], small[3 * k + 1], out) &&
-            gone_region(&w, small[3 * k], small[3 * k + 1], !small[3 * k + 2], out, &cap))
+        if (near_gone(&w, small[3 * k], small[3 * k + 1], out))
+            small[3 * going] = small[3 * k], small[3 * going + 1] = small[3 * k + 1],
+                     small[3 * going + 2] = small[3 * k + 2], going++;
+    for (int k = 0; k < going; k++)
+        if (gone_region(&w, small[3 * k], small[3 * k + 1], !small[3 * k + 2], out, &cap))
             goto done;
     free(small);
     small = NULL;
