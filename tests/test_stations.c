@@ -248,6 +248,10 @@ Test(stations, no_two_cracks_lay_their_loose_sheets_over_each_other)
         load_seeded("scenes/wall.scene", seeds[k], &r);
         if (adhesion[k] > 0)
             r.scene.surfaces[0].paint.adhesion.value = adhesion[k];
+        /* and its wide peels whole, as then: no cells breaking off, no
+         * sheet cut to its edge (docs/model.md, "Cells let go whole") */
+        r.scene.surfaces[0].paint.brittleness.value = 0;
+        r.scene.surfaces[0].curl.max_strip = 0;
         run_def(&r.scene.surfaces[0], &r);
         PeelCurlDef def = r.def.curl;
         def.thickness = 0;
