@@ -174,11 +174,12 @@ static void paint(const PeelSurfaceDef *def, const PeelFlakes *flakes, PeelStati
                                                                           : 0));
         }
         /* and the paint across the crack from a flake lost what held its
-         * edge down: it lets go along that edge, min_width of it (its
+         * edge down: it lets go along that edge, a little over min_width of
+         * it (so it curls, through a dip or two where another crack is near; its
          * curl takes no more than max_strip) */
         for (int sd = 0; sd < 2 && edge; sd++)
             if (st->gone[1 - sd] && !st->gone[sd] && st->wa[sd] - st->wc[sd] < def->curl.min_width) {
-                st->wa[sd] = st->wc[sd] + def->curl.min_width;
+                st->wa[sd] = st->wc[sd] + 1.25 * def->curl.min_width;
                 st->outer[sd] = fmax(st->outer[sd], st->wa[sd]);
             }
     }

@@ -5,10 +5,13 @@
  *   1. lay out: from the merged path (merge.h), the fine points with the
  *      coarse peel directions, the openings and the detached strips;
  *   2. paint: the brittleness of each side's strip and whether its paint
- *      broke off (flake.h);
+ *      broke off (flake.h); with curl.max_strip, the base shown from the
+ *      opening to the flake, and the paint across from it let go along
+ *      its edge;
  *   3. border: no strip reaches past the surface's border;
  *   4. owners: each piece of detached paint to one crack (own.h);
  *   5. curl runs: where the strips are too narrow to roll they stay put;
+ *      a curl takes no more than curl.max_strip of a strip;
  *   6. opening: before the end, the openings are as wide as the stress
  *      has grown (docs/model.md, "Time").
  * Every writer (curls, mask, exports, reports) then only reads them. */
