@@ -300,9 +300,11 @@ Test(chips, heap_at_the_foot_and_thin_out_away_from_it)
     chips_free(&c);
 }
 
-/* Each chip a slab of one thickness, 0.6 to 1.4 of the paint's (one
- * thickness for every chip read as punched from one sheet), with its
- * broken edge; the thicknesses spread. */
+/* Each chip a slab of 0.6 to 1.4 of the paint's thickness (one thickness
+ * for every chip read as punched from one sheet), and no slab of one
+ * thickness either: across a chip it varies by a tenth or more (the
+ * paint's runs and brush ridges; every chip one even slab, before); its
+ * broken edge all round, as high as the faces stand apart there. */
 Test(chips, have_the_paint_s_thickness_varied_and_a_broken_edge)
 {
     Chips c;
@@ -311,26 +313,115 @@ Test(chips, have_the_paint_s_thickness_varied_and_a_broken_edge)
     cr_assert_gt(t, 0);
     double *tk = malloc(sizeof *tk * (size_t)c.p.n);
     cr_assert(tk);
+    int uneven = 0;
     for (int k = 0; k < c.p.n; k++) {
         const PeelPiece *p = &c.p.p[k];
         cr_assert_eq(p->paint.nv, p->under.nv);
-        tk[k] = p->under.v[2] - p->paint.v[2];
-        cr_expect(tk[k] > 0.6 * t - 1e-12 && tk[k] < 1.4 * t + 1e-12, "chip %d %g thick, the paint %g", k, tk[k], t);
+        double lo = INFINITY, hi = 0, sum = 0;
         for (int i = 0; i < p->paint.nv; i++) {
             const double *a = &p->paint.v[3 * i], *b = &p->under.v[3 * i];
-            cr_expect(a[0] == b[0] && a[1] == b[1] && fabs(b[2] - a[2] - tk[k]) < 1e-12,
-                      "chip %d: its paint %g in front of its underside, not %g", k, b[2] - a[2], tk[k]);
+            double d = b[2] - a[2];
+            cr_expect(a[0] == b[0] && a[1] == b[1], "chip %d: its faces' vertices not over each other", k);
+            cr_expect(d > 0.6 * 0.65 * t && d < 1.4 * 1.35 * t, "chip %d %g thick at a vertex, the paint %g", k, d, t);
+            lo = fmin(lo, d), hi = fmax(hi, d), sum += d;
             cr_expect_lt(p->paint.n[3 * i + 2], 0, "chip %d: its paint faces the surface's -z", k);
             cr_expect_gt(p->under.n[3 * i + 2], 0);
         }
-        /* the rim: a band of the thickness all round the outline */
+        tk[k] = sum / p->paint.nv;
+        cr_expect(tk[k] > 0.6 * 0.8 * t && tk[k] < 1.4 * 1.2 * t, "chip %d %g thick, the paint %g", k, tk[k], t);
+        uneven += hi - lo > 0.1 * tk[k];
+        /* the rim: a band all round the outline (the faces' last n
+         * vertices), as high as the faces stand apart there */
         cr_expect_eq(p->edge.nf, 2 * p->n);
-        for (int i = 0; i < p->edge.nv; i += 2)
-            cr_expect_lt(fabs(p->edge.v[3 * i + 5] - p->edge.v[3 * i + 2] - tk[k]), 1e-12);
+        cr_assert_eq(p->edge.nv, 2 * p->n);
+        for (int i = 0; i < p->n; i++) {
+            int f = p->paint.nv - p->n + i;
+            cr_expect_lt(fabs(p->edge.v[6 * i + 2] - p->paint.v[3 * f + 2]), 1e-12, "chip %d: its rim off its paint", k);
+            cr_expect_lt(fabs(p->edge.v[6 * i + 5] - p->under.v[3 * f + 2]), 1e-12, "chip %d: its rim off its back", k);
+        }
     }
     cr_expect_gt(deviation(tk, c.p.n), 0.15 * t, "the chips' thicknesses spread %g, the paint %g",
                  deviation(tk, c.p.n), t);
+    cr_expect_gt(uneven, 0.9 * c.p.n, "%d of %d chips of one even thickness", c.p.n - uneven, c.p.n);
     free(tk);
+    chips_free(&c);
+}
+
+/* A chip's broken edge ragged at two scales: over 60 points round it (36
+ * before: straight breaks a millimetre long between them read as cut
+ * polygons up close), and between its torn rays it leaves the straight
+ * line: the points between two rays stand off the chord between them by
+ * over 5 % of its length at most of them, now in, now out. */
+Test(chips, edges_are_ragged_between_their_rays)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    long long off = 0, in = 0, out = 0, all = 0;
+    for (int k = 0; k < c.p.n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        cr_assert_gt(p->n, 60, "chip %d has %d points round it", k, p->n);
+        for (int i = 1; i < p->n; i += 2) {
+            PeelVec2 a = p->outline[i - 1], b = p->outline[i], d = p->outline[(i + 1) % p->n];
+            PeelVec2 e = peel_v2_sub(d, a);
+            double l = peel_v2_len(e), h = peel_v2_cross(e, peel_v2_sub(b, a)) / l;
+            all++;
+            off += fabs(h) > 0.05 * l;
+            out += h < -0.05 * l, in += h > 0.05 * l;
+        }
+    }
+    cr_expect_gt(off, all / 2, "%lld of %lld points between two rays on their chord", all - off, all);
+    cr_expect(in > off / 5 && out > off / 5, "teeth %lld out, %lld in", out, in);
+    chips_free(&c);
+}
+
+/* A chip's faces never fold over themselves: seen along the surface's
+ * normal, every triangle of its paint face turns one way (clockwise: its
+ * paint faces -z), every one of its underside the other, none empty. */
+Test(chips, faces_do_not_fold)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    long long folded = 0, all = 0;
+    for (int k = 0; k < c.p.n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        const PeelMesh *ms[2] = {&p->paint, &p->under};
+        for (int q = 0; q < 2; q++)
+            for (int f = 0; f < ms[q]->nf; f++) {
+                const int *t = &ms[q]->f[3 * f];
+                const double *a = &ms[q]->v[3 * t[0]], *b = &ms[q]->v[3 * t[1]], *d = &ms[q]->v[3 * t[2]];
+                double cz = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+                all++;
+                folded += q == 0 ? cz <= 0 : cz >= 0;
+            }
+    }
+    cr_expect_eq(folded, 0, "%lld of %lld face triangles folded", folded, all);
+    chips_free(&c);
+}
+
+/* Old chips warp, not only cup round like a dish: the rim's rise over its
+ * radius squared goes up and down round a chip that is not curled (a
+ * twist), by over a third between its highest and lowest at most chips
+ * (every such chip a dish of one curvature, before). */
+Test(chips, warp_not_only_cup)
+{
+    Chips c;
+    chips_of(1, 0, &c);
+    int warped = 0, n = 0;
+    for (int k = 0; k < c.p.n; k++) {
+        const PeelPiece *p = &c.p.p[k];
+        double lo = INFINITY, hi = 0, z0 = p->under.v[2];
+        for (int i = p->under.nv - p->n; i < p->under.nv; i++) {
+            const double *v = &p->under.v[3 * i];
+            double rho2 = (v[0] - p->at.x) * (v[0] - p->at.x) + (v[1] - p->at.y) * (v[1] - p->at.y);
+            lo = fmin(lo, (z0 - v[2]) / rho2), hi = fmax(hi, (z0 - v[2]) / rho2);
+        }
+        if (hi > 3 * lo) /* curled (some_are_curled_not_only_cupped) */
+            continue;
+        n++;
+        warped += hi > 1.33 * lo;
+    }
+    cr_assert_gt(n, c.p.n / 2);
+    cr_expect_gt(warped, 0.6 * n, "%d of %d chips cupped alike all round", n - warped, n);
     chips_free(&c);
 }
 

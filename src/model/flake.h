@@ -98,8 +98,9 @@ typedef struct PeelPieces {
  * def->fallen of them lying on the ground at height def->ground of a plane
  * surface's frame, scattered in front of where they were (wider the
  * higher they fell, heaped at the foot and thinning out, a few far),
- * either side up, turned, a little cupped (one in four curled), 0.6 to 1.4
- * of the thickness, tilted, lying clear or heaped on the chips they meet,
+ * either side up, turned, a little cupped and twisted (one in four
+ * curled), 0.6 to 1.4 of the thickness (and uneven across each), their
+ * edges ragged between the torn rays, tilted, lying clear or heaped on the chips they meet,
  * the heap in clumps along the foot; and crumbs (1 to 5 mm, a few rays),
  * a few a chip, strewn round where it lies.
  * Deterministic for a seed. Returns 0, or -1 with no memory

@@ -21,11 +21,13 @@
 #include "core/alloc.h"
 #include "core/rng.h"
 
-enum { RAYS = 36 };
+enum { RAYS = 36, OUTLINE = 2 * RAYS };
 
-/* the share of a ray's length a tear may bite off, and of the low wobble */
+/* the share of a ray's length a tear may bite off, and of the low wobble;
+ * how far a tooth between two rays stands off their line (of its length) */
 #define TEAR 0.22
 #define WOBBLE 0.06
+#define TOOTH 0.22
 
 static double hash_unit(uint64_t x)
 {
@@ -215,55 +217,104 @@ static void mesh_tri(PeelMesh *m, int a, int b, int c)
 }
 
 /* The chip's shape: its torn outline (rays from at, angles a), its
- * thickness t, its cup (z moves by -kappa rho^2, rho from at: the edges
- * rise towards the paint side, as drying paint cups) and its curl (by
- * -curl s^2 more, s along the unit way cd: a chip that broke off a curl
- * keeps its roll). */
+ * thickness (t, varied across the chip by tk: two waves of the paint's
+ * own unevenness, a brush's ridges and a sag), its cup (z moves by -kappa
+ * rho^2, rho from at: the edges rise towards the paint side, as drying
+ * paint cups), its twist (by -tw s p more, s along the unit way cd, p
+ * across it: old chips warp, they do not cup round like a dish) and its
+ * curl (by -curl s^2 more: a chip that broke off a curl keeps its roll).
+ * Its faces' inner ring lies on every ring-th ray (0: none, a fan). */
 typedef struct {
     PeelVec2 at, cd;
-    double a[RAYS], r[RAYS];
-    double kappa, curl, t;
-    int n; /* rays, at most RAYS (a crumb's few) */
+    double a[OUTLINE], r[OUTLINE];
+    double kappa, curl, tw, t;
+    double tk, kw[2][2], kph[2]; /* thickness: t (1 + tk (0.6 sin w0 + 0.4 sin w1)) */
+    int n;                       /* rays, at most OUTLINE (a crumb's few) */
+    int ring;
 } Shape;
 
-/* how far the shape's faces lie towards -z at (x, y), beyond its middle */
-static double shape_rise(const Shape *sh, double x, double y)
+/* how far the shape's faces lie towards -z at (x, y), beyond its middle,
+ * and its gradient */
+static double shape_rise(const Shape *sh, double x, double y, double g[2])
 {
-    double dx = x - sh->at.x, dy = y - sh->at.y, s = dx * sh->cd.x + dy * sh->cd.y;
-    return sh->kappa * (dx * dx + dy * dy) + sh->curl * s * s;
+    double dx = x - sh->at.x, dy = y - sh->at.y, s = dx * sh->cd.x + dy * sh->cd.y, p = dy * sh->cd.x - dx * sh->cd.y;
+    if (g) {
+        /* d s = cd, d p = (-cd.y, cd.x) */
+        g[0] = 2 * sh->kappa * dx + 2 * sh->curl * s * sh->cd.x + sh->tw * (p * sh->cd.x - s * sh->cd.y);
+        g[1] = 2 * sh->kappa * dy + 2 * sh->curl * s * sh->cd.y + sh->tw * (p * sh->cd.y + s * sh->cd.x);
+    }
+    return sh->kappa * (dx * dx + dy * dy) + sh->curl * s * s + sh->tw * s * p;
 }
 
-static void face_normal_at(const Shape *sh, double x, double y, double side, double n[3])
+/* the chip's thickness at (x, y), and its gradient */
+static double shape_thickness(const Shape *sh, double x, double y, double g[2])
 {
-    double dx = x - sh->at.x, dy = y - sh->at.y, s = dx * sh->cd.x + dy * sh->cd.y;
-    double gx = 2 * (sh->kappa * dx + sh->curl * s * sh->cd.x), gy = 2 * (sh->kappa * dy + sh->curl * s * sh->cd.y);
-    double l = sqrt(gx * gx + gy * gy + 1);
-    n[0] = side * gx / l, n[1] = side * gy / l, n[2] = side / l;
+    double dx = x - sh->at.x, dy = y - sh->at.y, v = 1;
+    static const double w[2] = {0.6, 0.4};
+    if (g)
+        g[0] = g[1] = 0;
+    for (int k = 0; k < 2; k++) {
+        double ph = sh->kw[k][0] * dx + sh->kw[k][1] * dy + sh->kph[k];
+        v += sh->tk * w[k] * sin(ph);
+        if (g)
+            g[0] += sh->t * sh->tk * w[k] * cos(ph) * sh->kw[k][0], g[1] += sh->t * sh->tk * w[k] * cos(ph) * sh->kw[k][1];
+    }
+    return sh->t * v;
 }
 
-/* One face: the paint's (side -1, facing -z, at z = -t) or the
- * underside's (side 1, at 0): a fan round the middle, a ring halfway out,
- * the outline. */
+/* A face's point over (x, y): the paint's (side -1, facing -z, at z =
+ * -thickness - rise) or the underside's (side 1, at -rise); its normal. */
+static double face_at(const Shape *sh, double x, double y, double side, double n[3])
+{
+    double gr[2], gt[2];
+    double z = -shape_rise(sh, x, y, gr);
+    if (side < 0) {
+        z -= shape_thickness(sh, x, y, gt);
+        gr[0] += gt[0], gr[1] += gt[1];
+    }
+    double l = sqrt(gr[0] * gr[0] + gr[1] * gr[1] + 1);
+    n[0] = side * gr[0] / l, n[1] = side * gr[1] / l, n[2] = side / l;
+    return z;
+}
+
+/* One face, the paint's (side -1) or the underside's (side 1): a fan
+ * round the middle to a ring halfway out on every ring-th ray, then out
+ * to the outline (every ray), each ring point to the outline's points
+ * nearest its ray (half a ring's step either side: a point farther round
+ * seen from the ring could lie behind a tooth, the face folded); or, with
+ * no ring, a fan to the outline. */
 static int chip_face(PeelMesh *m, const Shape *sh, double side)
 {
-    const int nr = sh->n;
-    if (mesh_reserve(m, 1 + 2 * nr, 3 * nr))
+    const int nr = sh->n, st = sh->ring, ni = st ? nr / st : 0;
+    if (mesh_reserve(m, 1 + ni + nr, ni ? ni + nr + ni : nr))
         return -1;
-    double z0 = side < 0 ? -sh->t : 0, n[3];
-    face_normal_at(sh, sh->at.x, sh->at.y, side, n);
-    mesh_vertex(m, sh->at.x, sh->at.y, z0, n);
-    for (int ring = 1; ring <= 2; ring++)
-        for (int k = 0; k < nr; k++) {
-            double rho = 0.5 * ring * sh->r[k];
-            double x = sh->at.x + rho * cos(sh->a[k]), y = sh->at.y + rho * sin(sh->a[k]);
-            face_normal_at(sh, x, y, side, n);
-            mesh_vertex(m, x, y, z0 - shape_rise(sh, x, y), n);
-        }
+    double n[3], z = face_at(sh, sh->at.x, sh->at.y, side, n);
+    mesh_vertex(m, sh->at.x, sh->at.y, z, n);
+    for (int k = 0; k < ni; k++) {
+        double rho = 0.5 * sh->r[k * st];
+        double x = sh->at.x + rho * cos(sh->a[k * st]), y = sh->at.y + rho * sin(sh->a[k * st]);
+        z = face_at(sh, x, y, side, n);
+        mesh_vertex(m, x, y, z, n);
+    }
     for (int k = 0; k < nr; k++) {
-        int k1 = (k + 1) % nr, r1 = 1 + k, r1n = 1 + k1, o = 1 + nr + k, on = 1 + nr + k1;
+        double x = sh->at.x + sh->r[k] * cos(sh->a[k]), y = sh->at.y + sh->r[k] * sin(sh->a[k]);
+        z = face_at(sh, x, y, side, n);
+        mesh_vertex(m, x, y, z, n);
+    }
+    const int o = 1 + ni;
+    if (!ni) {
+        for (int k = 0; k < nr; k++)
+            mesh_tri(m, 0, o + k, o + (k + 1) % nr);
+        return 0;
+    }
+    for (int k = 0; k < ni; k++) {
+        int r1 = 1 + k, r1n = 1 + (k + 1) % ni, h = st / 2;
         mesh_tri(m, 0, r1, r1n);
-        mesh_tri(m, r1, o, on);
-        mesh_tri(m, r1, on, r1n);
+        /* the ring's point k to the outline from half a step before its
+         * ray to half a step after, then on to the next ring point */
+        for (int q = -h; q < st - h; q++)
+            mesh_tri(m, r1, o + (k * st + q + nr) % nr, o + (k * st + q + 1 + nr) % nr);
+        mesh_tri(m, r1, o + (k * st + st - h) % nr, r1n);
     }
     return 0;
 }
@@ -278,8 +329,8 @@ static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
     for (int k = 0; k < n; k++) {
         PeelVec2 d = peel_v2_sub(o[(k + 1) % n], o[(k + n - 1) % n]);
         double l = sqrt(d.x * d.x + d.y * d.y), n[3] = {d.y / l, -d.x / l, 0};
-        double z = -shape_rise(sh, o[k].x, o[k].y);
-        mesh_vertex(m, o[k].x, o[k].y, z - sh->t, n);
+        double z = -shape_rise(sh, o[k].x, o[k].y, NULL);
+        mesh_vertex(m, o[k].x, o[k].y, z - shape_thickness(sh, o[k].x, o[k].y, NULL), n);
         mesh_vertex(m, o[k].x, o[k].y, z, n);
     }
     for (int k = 0; k < n; k++) {
@@ -290,23 +341,49 @@ static int chip_edge(PeelMesh *m, const Shape *sh, PeelVec2 *o)
     return 0;
 }
 
+/* The radius of the straight line from (a1, r1) to (a2, r2) (polar, a1 <
+ * a < a2 within half a turn) at angle a. */
+static double chord_radius(double a1, double r1, double a2, double r2, double a)
+{
+    double d = r1 * sin(a - a1) + r2 * sin(a2 - a);
+    return d > 1e-12 ? r1 * r2 * sin(a2 - a1) / d : fmin(r1, r2);
+}
+
 /* The chip of seeds[k]: its torn outline, area and meshes. Returns 1 made,
- * 0 too small (crumbs: under a fifth of the size across), -1 no memory. */
+ * 0 too small (crumbs: under a fifth of the size across), -1 no memory.
+ * The outline: RAYS rays torn (each pulled in by a random share, the
+ * whole wobbled), and between each two a point of the break's finer
+ * teeth: off the straight line between them by up to TOOTH of its length
+ * in or out, now and then a deeper notch (OUTLINE points in all). */
 static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, double s, double t, uint64_t key,
                      PeelPiece *p)
 {
     /* the paint's thickness varies from chip to chip (runs, sags, coats
-     * built up in places): 0.6 to 1.4 of it */
-    Shape sh = {seeds[k], {1, 0}, {0}, {0}, 0, 0, t * (0.6 + 0.8 * hash_unit(key + 150)), RAYS};
+     * built up in places): 0.6 to 1.4 of it; and across the chip by 15 to
+     * 35 % (keys clear of the rays' and the landing's) */
+    Shape sh = {.at = seeds[k], .cd = {1, 0}, .t = t * (0.6 + 0.8 * hash_unit(key + 150)), .n = OUTLINE,
+                .ring = 4, .tk = 0.15 + 0.2 * hash_unit(key + 154)};
     double ph1 = 2 * M_PI * hash_unit(key + 3), ph2 = 2 * M_PI * hash_unit(key + 4), rmax = 0;
-    for (int q = 0; q < sh.n; q++) {
-        double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / sh.n;
+    double ta[RAYS], tr[RAYS];
+    for (int q = 0; q < RAYS; q++) {
+        double a = 2 * M_PI * (q + 0.35 * (hash_unit(key + 10 + q) - 0.5)) / RAYS;
         double tear = 1 - TEAR * hash_unit(key + 100 + q);
         double wob = 1 + WOBBLE * (sin(2 * a + ph1) + 0.6 * sin(3 * a + ph2));
-        sh.a[q] = a;
-        sh.r[q] = fmax(ray_length(r, seeds, ns, k, a, s) * tear * wob, 0.02 * s);
-        rmax = fmax(rmax, sh.r[q]);
+        ta[q] = a;
+        tr[q] = fmax(ray_length(r, seeds, ns, k, a, s) * tear * wob, 0.02 * s);
     }
+    for (int q = 0; q < RAYS; q++) {
+        double a1 = ta[q], a2 = q + 1 < RAYS ? ta[q + 1] : ta[0] + 2 * M_PI;
+        uint64_t kq = key + 400 + 4 * (uint64_t)q;
+        double a = a1 + (a2 - a1) * (0.5 + 0.3 * (hash_unit(kq) - 0.5));
+        double tooth = TOOTH * (2 * hash_unit(kq + 1) - 1) - (hash_unit(kq + 2) < 0.15 ? 2 * TOOTH : 0);
+        double chord = hypot(tr[q] * cos(a1) - tr[(q + 1) % RAYS] * cos(a2), tr[q] * sin(a1) - tr[(q + 1) % RAYS] * sin(a2));
+        double rm = chord_radius(a1, tr[q], a2, tr[(q + 1) % RAYS], a) + tooth * chord;
+        sh.a[2 * q] = a1, sh.r[2 * q] = tr[q];
+        sh.a[2 * q + 1] = a, sh.r[2 * q + 1] = fmax(rm, 0.75 * fmin(tr[q], tr[(q + 1) % RAYS]));
+    }
+    for (int q = 0; q < sh.n; q++)
+        rmax = fmax(rmax, sh.r[q]);
     p->outline = malloc(sizeof *p->outline * (size_t)sh.n);
     if (!p->outline)
         return -1;
@@ -325,12 +402,21 @@ static int chip_make(const Region *r, const PeelVec2 *seeds, int ns, int k, doub
     }
     /* cupped: the edge rises 3 to 10 % of the chip's radius */
     sh.kappa = (0.03 + 0.07 * hash_unit(key + 5)) / rmax;
-    /* one in four curled, its ends rising 15 to 40 % of the radius more
-     * along a way of its own (keys clear of the rays' and the landing's) */
-    if (hash_unit(key + 151) < 0.25) {
-        double phi = M_PI * hash_unit(key + 153);
-        sh.cd = peel_v2(cos(phi), sin(phi));
+    /* warped: twisted by up to 0.8 of the cup either way along a way of
+     * its own (the rim then rises and falls round the chip, never below
+     * its middle); one in four curled, its ends rising 15 to 40 % of the
+     * radius more along that way */
+    double phi = M_PI * hash_unit(key + 153);
+    sh.cd = peel_v2(cos(phi), sin(phi));
+    sh.tw = sh.kappa * 0.8 * (2 * hash_unit(key + 155) - 1);
+    if (hash_unit(key + 151) < 0.25)
         sh.curl = (0.15 + 0.25 * hash_unit(key + 152)) / rmax;
+    /* the thickness's two waves, 1.5 to 3 radii long, each its own way */
+    for (int q = 0; q < 2; q++) {
+        double wa = 2 * M_PI * hash_unit(key + 156 + 3 * (uint64_t)q);
+        double kl = 2 * M_PI / (rmax * (1.5 + 1.5 * hash_unit(key + 157 + 3 * (uint64_t)q)));
+        sh.kw[q][0] = kl * cos(wa), sh.kw[q][1] = kl * sin(wa);
+        sh.kph[q] = 2 * M_PI * hash_unit(key + 158 + 3 * (uint64_t)q);
     }
     p->at = sh.at;
     if (chip_face(&p->paint, &sh, -1) || chip_face(&p->under, &sh, 1) || chip_edge(&p->edge, &sh, p->outline))
@@ -549,8 +635,8 @@ static int crumb_make(PeelPieces *out, int k, double ground, double t, uint64_t 
     const PeelPiece *p = &out->p[k];
     const double *m = p->m;
     double across = 0.001 + 0.004 * pow(hash_unit(key), 2), cx = 0.012 * hash_normal(key + 1);
-    Shape sh = {peel_v2_add(p->at, peel_v2(cx, 0.004 * hash_normal(key + 4))), {1, 0}, {0}, {0}, 0, 0,
-                t * (0.6 + 0.8 * hash_unit(key + 7)), CRUMB_RAYS};
+    Shape sh = {.at = peel_v2_add(p->at, peel_v2(cx, 0.004 * hash_normal(key + 4))), .cd = {1, 0},
+                .t = t * (0.6 + 0.8 * hash_unit(key + 7)), .n = CRUMB_RAYS, .ring = 0};
     memset(c, 0, sizeof *c);
     if (!(c->outline = malloc(sizeof *c->outline * CRUMB_RAYS)))
         return -1;
