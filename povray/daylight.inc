@@ -84,13 +84,46 @@ global_settings {
   #end
 #end
 
-// concrete, weathered: a little aggregate, darker patches
+// Old concrete, weathered, as a yard or a pavement is: at a chip's scale
+// a sand of a millimetre and the aggregate's stones (4 to 12 mm, each its
+// own grey or buff, a little proud where the laitance wore off them); at
+// a hand's the cement paste mottled paler and darker; at a stride's
+// stains and damp patches, darker where water stands, and dirt specks.
+// No scale of it dominates, and nothing repeats (the old concrete's one
+// granite ripple, 2 cm across, read as a sheet embossed all over).
+#declare Peel_Concrete_Matrix = pigment { average pigment_map {
+  [3 granite scale 0.003 color_map { [0 rgb <0.14, 0.136, 0.128>] [1 rgb <0.21, 0.205, 0.193>] }]
+  [2 bozo turbulence 0.4 scale 0.035 color_map { [0 rgb <0.11, 0.108, 0.10>] [1 rgb <0.25, 0.245, 0.23>] }]
+} }
+// the stones: crackle's distance to its points, small in a stone's
+// middle; each stone its own colour (crackle solid: the same cells)
+#declare Peel_Concrete_Stone = pigment { crackle solid turbulence 0.15 scale 0.007
+  color_map { [0 rgb <0.07, 0.07, 0.068>] [0.25 rgb <0.13, 0.128, 0.122>] [0.5 rgb <0.24, 0.23, 0.21>]
+    [0.7 rgb <0.2, 0.165, 0.12>] [0.85 rgb <0.34, 0.33, 0.31>] [1 rgb <0.16, 0.17, 0.18>] } }
+#declare Peel_Concrete_Stones = pigment {
+  crackle form <1, 0, 0> metric 2 turbulence 0.15 scale 0.007
+  pigment_map { [0 Peel_Concrete_Stone] [0.4 Peel_Concrete_Stone] [0.46 Peel_Concrete_Matrix] [1 Peel_Concrete_Matrix] }
+}
+#declare Peel_Concrete_Pigment = pigment {
+  // the stains: damp and oil darker in patches a stride wide, ragged;
+  // paler where the sun and the feet wore it
+  bozo turbulence 0.8 octaves 5 lambda 2.3 scale <0.6, 1, 0.45>
+  pigment_map {
+    [0.0 average pigment_map { [1 Peel_Concrete_Stones] [1 rgb <0.05, 0.048, 0.04>] }]
+    [0.35 average pigment_map { [5 Peel_Concrete_Stones] [1 rgb <0.05, 0.048, 0.04>] }]
+    [0.5 Peel_Concrete_Stones]
+    [0.75 Peel_Concrete_Stones]
+    [1.0 average pigment_map { [2 Peel_Concrete_Stones] [1 rgb <0.32, 0.31, 0.29>] }]
+  }
+}
 #declare Peel_Concrete = texture {
-  pigment { average pigment_map {
-    [2 granite scale 0.006 color_map { [0 rgb 0.15] [0.5 rgb 0.17] [1 rgb 0.19] }]
-    [1 bozo turbulence 0.6 scale 0.5 color_map { [0 rgb <0.08, 0.08, 0.07>] [1 rgb <0.20, 0.19, 0.17>] }]
+  pigment { Peel_Concrete_Pigment }
+  // the stones a little proud, the sand's grain, a gentle undulation
+  normal { average normal_map {
+    [2 crackle 0.35 form <1, 0, 0> metric 2 turbulence 0.15 scale 0.007 slope_map { [0 <0.1, 0>] [0.4 <0.1, -0.3>] [0.46 <0, 0>] [1 <0, 0>] }]
+    [2 bumps 0.35 scale 0.0012]
+    [1 wrinkles 0.1 scale 0.25]
   } }
-  normal { granite 0.1 scale 0.02 }
   finish { ambient 0.04 diffuse 0.8 }
 }
 #macro Peel_Ground(Corner0, Corner1)
@@ -165,8 +198,14 @@ global_settings {
 // the courses' wander: y as the bed joints see it; the course's number
 #declare Peel_Brick_Y = function(x, y) { y + 0.005 * (f_noise3d(x * 1.3, y * 0.2, 0.37) - 0.5) }
 #declare Peel_Brick_C = function(wy) { floor(wy / Peel_Brick_H) }
-// along course c, in bricks: every other course shifted by half a brick
-#declare Peel_Brick_U = function(x, c) { x / Peel_Brick_L + 0.5 * (c - 2 * floor(c / 2)) }
+// along course c, in bricks: every other course shifted by half a brick,
+// and each course drifting from its place by up to half a brick over a
+// few metres, its bricks a little longer here, shorter there (a course
+// laid by eye from both ends; on a lattice of one period the head joints
+// of every other course lined up over the whole wall, and the eye read
+// the repeat from across the street)
+#declare Peel_Brick_Drift = function(x, c) { 2 * (f_noise3d(x * 0.7, c * 0.71 + 0.3, 4.7) - 0.5) }
+#declare Peel_Brick_U = function(x, c) { x / Peel_Brick_L + 0.5 * (c - 2 * floor(c / 2)) + Peel_Brick_Drift(x, c) }
 // head joint k of course c, in bricks: up to 0.07 of a brick off k
 #declare Peel_Brick_Head = function(k, c) { k + 0.14 * (Peel_Brick_Cells(k + 0.5, c + 0.5, 7.5) - 0.5) }
 // the brick at u of course c, its number along the course (a head joint
@@ -211,8 +250,11 @@ global_settings {
 // each brick its own clay and firing: a deep red, an orange, a pale buff,
 // a purple-brown overfired one, a few sooty; and its face its own
 // (a mottle whose place and depth are the brick's: Id2 moves the noise)
+// (the bricks' mix drifts over the wall: patches a few bricks wide where
+// darker or paler ones gather, as a wall built from several loads and
+// patched since holds them)
 #declare Peel_Brick_Tone = pigment {
-  function { Peel_Brick_Id(x, y, z) }
+  function { min(1, max(0, Peel_Brick_Id(x, y, z) + 0.3 * (f_noise3d(x * 1.4, y * 1.9, 0.3) - 0.5))) }
   color_map {
     [0.00 rgb <0.05, 0.025, 0.028>] [0.10 rgb <0.075, 0.033, 0.03>]
     [0.16 rgb <0.12, 0.042, 0.028>] [0.38 rgb <0.16, 0.058, 0.036>]

@@ -32,17 +32,19 @@ Peel_Daylight(45, 38)
     color_map { [0 rgbt <0.2, 0.17, 0.13, 0.5>] [0.6 rgbt <0.2, 0.17, 0.13, 1>] [1 rgbt <0.2, 0.17, 0.13, 1>] } } }
 // Each chip its own look (the photographs' heaps: some faded chalky
 // pale, some dirty, some fresh from under a lip; the backs cream, grey
-// or brown with the base's dust): a tint by the cells pattern in the
-// board's frame, where the chip lay (its textures are in that frame), a
-// cell about a chip across, so a chip is mostly one tint, a large one
-// two or three
+// or brown with the base's dust): a tint by a crackle's cells (solid:
+// one value a cell), wavy, in the board's frame, where the chip lay (its
+// textures are in that frame), a cell about a chip across, so a chip is
+// mostly one tint, a large one two or three (the cells pattern's cubes
+// cut a chip into straight-edged patches, a pale rectangle on a green
+// chip)
 #declare Flakes_Cell = 0.011 / Peel_Unit;
 #declare Flakes_Paint = texture { Peel_Paint }
-  texture { pigment { cells scale Flakes_Cell
+  texture { pigment { crackle solid turbulence 0.35 scale Flakes_Cell
     color_map { [0 rgbt <0.86, 0.86, 0.8, 0.5>] [0.22 rgbt <0.86, 0.86, 0.8, 0.8>] [0.3 rgbt <0.5, 0.5, 0.5, 1>]
       [0.62 rgbt <0.5, 0.5, 0.5, 1>] [0.7 rgbt <0.18, 0.14, 0.09, 0.75>] [1 rgbt <0.14, 0.11, 0.07, 0.45>] } } }
 #declare Flakes_Under = texture { Flakes_Under }
-  texture { pigment { cells scale Flakes_Cell translate 7.3
+  texture { pigment { crackle solid turbulence 0.35 scale Flakes_Cell translate 7.3
     color_map { [0 rgbt <0.62, 0.6, 0.55, 0.55>] [0.35 rgbt <0.5, 0.5, 0.5, 1>] [0.6 rgbt <0.5, 0.5, 0.5, 1>]
       [1 rgbt <0.2, 0.15, 0.1, 0.45>] } } }
 #declare Flakes_Edge = Peel_Chip_Edge(Peel_Paint)
@@ -65,9 +67,38 @@ union {
   translate y * 0.02
   rotate x * Flakes_Lean
 }
-// the chips where they fell, on the ground (the scene's y = -0.02)
+// the chips where they fell, on the ground (the scene's y = -0.02).
+// (tools/render.sh's radiosity pass needs them: without them there, the
+// bands' own samples on the chips, taken where the pass had none, left
+// black blotches across the ground)
 #ifdef (flakes_board_Flakes_Chips)
 object { flakes_board_Flakes(Flakes_Paint, Flakes_Under, Flakes_Edge) translate y * 0.02 }
+// Each chip's contact shadow: the sky shut out under and just round it,
+// a soft dark disc on what it rests on (radiosity's samples, a hand
+// apart, miss a shade a millimetre wide; the chips floated over the
+// floor as cut-outs laid on a photograph). Its radius 1.1 of the
+// chip's mean radius (r, round its outline's centroid): the chip covers
+// its dark middle, and where the chip is narrower the shade shows,
+// fading out within a few millimetres (1.25 of its farthest point,
+// darker, laid a grey halo round every chip and a dark carpet under the
+// heap). 0.2 mm up: a ray through a disc 40 microns over the ground
+// missed the ground (POV-Ray's least depth) and drew it black.
+#ifdef (flakes_board_Flakes_Rests)
+union {
+  #for (k, 0, dimension_size(flakes_board_Flakes_Rests, 1) - 1)
+    #local Flakes_R = flakes_board_Flakes_Rests[k];
+    // (a 4-vector's .t read after scale scaled by the vector itself)
+    #local Flakes_Rr = Flakes_R.t;
+    disc { 0, y, 1.1
+      pigment { spherical color_map { [0 rgbt <0.03, 0.03, 0.025, 1>] [0.25 rgbt <0.03, 0.03, 0.025, 0.8>]
+        [0.5 rgbt <0.03, 0.03, 0.025, 0.62>] [1 rgbt <0.03, 0.03, 0.025, 0.55>] } scale 1.1 }
+      scale Flakes_Rr translate <Flakes_R.x, Flakes_R.y + 0.0002, Flakes_R.z> }
+  #end
+  finish { ambient 0 diffuse 0.8 }
+  translate y * 0.02
+  no_shadow no_radiosity
+}
+#end
 #end
 // Dust where the chips lie: the paint's powder and the dirt shaken off
 // with them, in ragged patches along the foot, thinning out over some

@@ -63,6 +63,35 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // turned onto x
 #declare Slat_Paint = texture { Peel_Paint rotate z * 90 }
 #declare Slat_Base = texture { Peel_Base rotate z * 90 }
+// Each slat its own paint (weather.inc; a paint that reads it,
+// chalkblue.inc, is included again for each): slats are replaced, sanded
+// and touched up one by one, and each faces the sun at its own height, so
+// one is faded chalky, the next a deeper blue from a later tin, a third
+// greyer and dirtier along its lower edge; and each its own stretch of
+// the paint's streaks (every slat alike read as one stamped sheet). The
+// weather's foot and top across the slat (Up x: the paint is turned a
+// quarter about z onto the slat after). Shutters_Weather 0: all alike.
+#include "weather.inc"
+#ifndef (Shutters_Weather) #declare Shutters_Weather = 1; #end
+#declare Slat_Paint0 = texture { Peel_Paint }
+#declare Slat_Rng = seed(1931);
+#declare Slat_Tints = array[5] {rgb <0.16, 0.22, 0.3>, rgb <0.03, 0.06, 0.17>, rgb <0.11, 0.115, 0.12>,
+                                rgb <0.05, 0.13, 0.16>, rgb <0.07, 0.1, 0.18>}
+#macro Slat_Paint_Of(Height)
+  #if (Shutters_Weather)
+    #local Slat_Fade = 0.02 + 0.8 * pow(rand(Slat_Rng), 1.5);
+    #local Slat_Tint = Slat_Tints[min(4, floor(5 * rand(Slat_Rng)))];
+    #local Slat_TintW = 0.3 + 1.2 * rand(Slat_Rng);
+    #local Slat_Dirt = 0.5 * rand(Slat_Rng);
+    Peel_Weather_Set(Height, Slat_Fade, Slat_Tint, Slat_TintW, Slat_Dirt, 0,
+                     <3.1 * rand(Slat_Rng), 2.3 * rand(Slat_Rng), 0.7 * rand(Slat_Rng)>, x)
+    #include Peel_Paint_File
+    #undef Peel_Weather
+    texture { Peel_Paint rotate z * 90 }
+  #else
+    texture { Slat_Paint }
+  #end
+#end
 // one leaf: stiles and rails painted, 20 slats tilted like louvres; the
 // slats are the surfaces named Prefix01 ... Prefix20 of shutters.inc
 #macro Leaf(Prefix, X0)
@@ -82,13 +111,15 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
     #for (i, 1, 20)
       object {
         #local Slat_I = Peel_Index(shutters_Names, concat(Prefix, str(i, -2, 0)));
+        #local Slat_P = Slat_Paint_Of(shutters_Heights[Slat_I])
         union {
-          shutters_Object(Slat_I, Slat_Paint, Slat_Base, Peel_Underside)
-          Peel_Board_Edges(shutters_Widths[Slat_I], shutters_Heights[Slat_I], Peel_Depth, shutters_Masks[Slat_I], Slat_Paint, Slat_Base)
+          shutters_Object(Slat_I, Slat_P, Slat_Base, Peel_Underside)
+          Peel_Board_Edges(shutters_Widths[Slat_I], shutters_Heights[Slat_I], Peel_Depth, shutters_Masks[Slat_I], Slat_P, Slat_Base)
         }
         rotate x * Slat_Tilt translate <0.04, 0.08 + (i - 1) * 0.059, 0.01>
       }
     #end
+    #declare Peel_Paint = texture { Slat_Paint0 }
     translate <X0, 0, 0>
   }
 #end

@@ -118,6 +118,8 @@ void peel_pov_curls_close(PeelPovCurls *c)
         peel_writer_discard(c->flakes);
     free(c->flakes);
     c->flakes = NULL;
+    free(c->flake_rest);
+    c->flake_rest = NULL;
     c->flake_n = c->flake_crumbs = c->flake_nf = 0;
 }
 
@@ -244,6 +246,34 @@ static void chip_write(PeelWriter *w, const PeelPiece *p, const char *what, int 
     peel_writer_puts(w, ">\n}\n");
 }
 
+/* Where chip p rests on the ground: its outline's centroid's x and z,
+ * its lowest point's y, and its radius (the mean distance of its outline
+ * from the centroid: a long chip's shade no wider than it is across). */
+static void chip_rest(const PeelPiece *p, double rest[4])
+{
+    const double *m = p->m;
+    double low = INFINITY, r = 0, a = 0;
+    PeelVec2 c = peel_v2(0, 0);
+    const PeelMesh *ms[3] = {&p->paint, &p->under, &p->edge};
+    for (int q = 0; q < 3; q++)
+        for (int i = 0; i < ms[q]->nv; i++) {
+            const double *v = &ms[q]->v[3 * i];
+            low = fmin(low, m[1] * v[0] + m[4] * v[1] + m[7] * v[2] + m[10]);
+        }
+    for (int q = 0; q < p->n; q++) {
+        PeelVec2 u = peel_v2_sub(p->outline[q], p->at), w = peel_v2_sub(p->outline[(q + 1) % p->n], p->at);
+        double k = peel_v2_cross(u, w);
+        a += k, c.x += k * (u.x + w.x), c.y += k * (u.y + w.y);
+    }
+    c = fabs(a) > 0 ? peel_v2_add(p->at, peel_v2_scale(c, 1 / (3 * a))) : p->at;
+    for (int q = 0; q < p->n; q++)
+        r += peel_v2_len(peel_v2_sub(p->outline[q], c)) / p->n;
+    rest[0] = m[9] + m[0] * c.x + m[3] * c.y;
+    rest[1] = low;
+    rest[2] = m[11] + m[2] * c.x + m[5] * c.y;
+    rest[3] = r;
+}
+
 static int pieces_valid(const PeelPiece *p, int n)
 {
     for (int k = 0; k < n; k++)
@@ -269,8 +299,14 @@ int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *ps, PeelScratch *stor
         c->flakes = NULL;
         return -1;
     }
-    for (int k = 0; k < ps->n; k++)
+    if (!(c->flake_rest = malloc(sizeof *c->flake_rest * 4 * (size_t)ps->n))) {
+        peel_error_set(err, NULL, 0, "out of memory");
+        return -1;
+    }
+    for (int k = 0; k < ps->n; k++) {
         chip_write(c->flakes, &ps->p[k], "chip", k, &c->unit);
+        chip_rest(&ps->p[k], &c->flake_rest[4 * k]);
+    }
     for (int k = 0; k < ps->n_crumbs; k++)
         chip_write(c->flakes, &ps->crumbs[k], "crumb", k, &c->unit);
     c->flake_n = ps->n;
@@ -292,6 +328,19 @@ static int pov_surface_flakes(PeelWriter *w, const char *sn, const char *nm, Pee
     if (peel_writer_append(w, c->flakes, err))
         return -1;
     peel_writer_puts(w, "}\n#end\n");
+    /* where each chip rests, for a contact shadow under it */
+    peel_writer_printf(w, "// where each chip rests: <x, y, z, r>, its middle over the ground, its lowest point, its mean radius\n"
+                          "#declare %s_%s_Flakes_Rests = array[%lld] {", sn, nm, c->flake_n);
+    for (long long k = 0; k < c->flake_n; k++) {
+        peel_writer_puts(w, k % 4 ? ", <" : (k ? ",\n  <" : "\n  <"));
+        for (int q = 0; q < 4; q++) {
+            if (q)
+                peel_writer_puts(w, ", ");
+            peel_writer_len(w, c->flake_rest[4 * k + q], 5, &c->unit);
+        }
+        peel_writer_puts(w, ">");
+    }
+    peel_writer_puts(w, "\n}\n");
     return 0;
 }
 

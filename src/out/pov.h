@@ -30,6 +30,8 @@ typedef struct PeelPovCurls {
     PeelUnit unit; /* of the lengths written (metres unless set after open) */
     PeelWriter *flakes; /* the pieces' mesh2 body, when paint broke off */
     long long flake_n, flake_crumbs, flake_nf;
+    double *flake_rest; /* each chip's middle on the ground (x, its lowest
+                         * y, z) and its radius: its contact shadow's */
     struct PeelPovCurls *draft; /* the draft's curls (curl.h), or NULL */
 } PeelPovCurls;
 
@@ -49,8 +51,9 @@ int peel_pov_curls_add(void *curls, const PeelMesh *chunk, PeelError *err);
 void peel_pov_curls_close(PeelPovCurls *c);
 /* The chips of paint that broke off (flake.h's peel_flakes_pieces), on the
  * ground in the 3D frame of a plane surface: NAME.inc gets
- * NAME_SURFACE_Flakes_Chips (how many) and NAME_SURFACE_Flakes(PaintT,
- * UnderT, EdgeT). Call once, before settling. */
+ * NAME_SURFACE_Flakes_Chips (how many), NAME_SURFACE_Flakes(PaintT,
+ * UnderT, EdgeT) and NAME_SURFACE_Flakes_Rests (where each chip rests:
+ * <x, y, z, r>). Call once, before settling. */
 int peel_pov_flakes_add(PeelPovCurls *c, const PeelPieces *pieces, PeelScratch *store, PeelError *err);
 
 /* A scene's POV-Ray side: its surfaces and their curls (n_surfaces). The

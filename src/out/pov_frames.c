@@ -62,7 +62,7 @@ static void frame_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
  * _HasCurls, _Curls, _Object(PaintT, BaseT, UnderT), a cylinder's _Radius,
  * a chart's _Body, a layered surface's _Layers, _Masks and
  * _Layered(Textures, UnderT), and the flakes' _Flakes_Chips and
- * _Flakes(PaintT, UnderT, EdgeT) where the frame has some (as in
+ * _Flakes(PaintT, UnderT, EdgeT) and _Flakes_Rests where the frame has some (as in
  * NAME.inc: #ifdef (SN_SURFACE_Flakes_Chips) tells). */
 static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *prefix)
 {
@@ -90,8 +90,9 @@ static void frame_surface_names(PeelWriter *w, const PeelScene *sc, const char *
             peel_writer_printf(w,
                                "  #ifdef (%s_%s_Flakes_Chips) #declare %s_%s_Flakes_Chips = %s_%s_Flakes_Chips;\n"
                                "    #macro %s_%s_Flakes(PaintT, UnderT, EdgeT) %s_%s_Flakes(PaintT, UnderT, EdgeT) #end\n"
+                               "    #declare %s_%s_Flakes_Rests = %s_%s_Flakes_Rests;\n"
                                "  #end\n",
-                               prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm);
+                               prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm, sn, nm, prefix, nm);
     }
 }
 

@@ -35,6 +35,17 @@ flakes_chips_on_the_ground() {
   count_is "$n" "$T/flc/flakes.inc" '^union { // chip '
   has "$T/flc/flakes.inc" '// chip [0-9]*, underside up'
   has "$T/flc/flakes.inc" '// chip [0-9]*, paint up'
+  # where each rests, for its contact shadow: one <x, y, z, r> a chip, in
+  # front of the foot (z < 0), on the ground (y -0.02) or on the heap, a
+  # few millimetres to two centimetres across
+  has "$T/flc/flakes.inc" "^#declare flakes_board_Flakes_Rests = array\\[$n\\] {$"
+  sed -n '/^#declare flakes_board_Flakes_Rests/,/^}/p' "$T/flc/flakes.inc" | tr '<' '\n' |
+    awk -F'[,>]' 'NF > 4 { k++; if ($3 >= 0 || $2 < -0.02001 || $2 > 0 || $4 < 0.001 || $4 > 0.03) bad++; if ($2 < -0.01999) on++ }
+      END { printf "%d %d %d\n", k, bad, on }' >"$T/rests"
+  say "rests, out of place, on the ground: $(cat "$T/rests")"
+  num "$(cut -d' ' -f1 "$T/rests")" '==' "$n"
+  num "$(cut -d' ' -f2 "$T/rests")" '==' 0
+  num "$(cut -d' ' -f3 "$T/rests")" '>' "$((n / 3))"
   # the chips' size is in metres: about as many on a finer grid
   simulate "$T/flc4" scenes/flakes.scene --set cell_size=0.004
   n4=$(sed -n 's/^#declare flakes_board_Flakes_Chips = \([0-9]*\);$/\1/p' "$T/flc4/flakes.inc")

@@ -390,11 +390,16 @@ POV
   near=$(awk 'NR == FNR { m[n++] = $1; next } { b = 1e9; for (i = 0; i < n; i++) { e = $1 - m[i]; if (e < 0) e = -e; if (e < b) b = e }
     if (b >= 2) off++; k++ } END { printf "%.3f\n", off / k }' "$d/m2" "$d/m0")
   lens=$(awk 'NR > 1 { l = $1 - p; s += l; ss += l * l; k++ } { p = $1 } END { printf "%.1f %.1f\n", s / k, sqrt(ss / k - (s / k) ^ 2) }' "$d/m0")
-  say "$n0 head joints along course 0; $near of them 4 mm or more off course 2's; bricks $lens pixels (mean, deviation)"
+  # the head joints' phase on a lattice of the brick's length (112.5
+  # pixels): how closely they keep to one (1: every joint on it; a
+  # course that drifts from its place along the wall, well under it)
+  keep=$(awk '{ a = 6.283185 * $1 / 112.5; c += cos(a); s += sin(a); n++ } END { printf "%.3f\n", sqrt(c * c + s * s) / n }' "$d/m0")
+  say "$n0 head joints along course 0; $near of them 4 mm or more off course 2's; bricks $lens pixels (mean, deviation); on one lattice $keep"
   num "$n0" ">" 12
   num "$n0" "<" 22
   num "$near" ">" 0.5
   num "$(echo "$lens" | cut -d' ' -f2)" ">" 2
+  num "$keep" "<" 0.6
 }
 # daylight.inc's Peel_Stone knows its box's edges: seen from above, its
 # top darker towards z = Back (dirt against the wall), and paler bites
@@ -1608,3 +1613,63 @@ look_thick_edge_no_beads() {
   num "$hi" ">" 64880
 }
 check "Thickness: the paint layer's edge is a slope of two pixels or more, never a one-pixel cliff (beads along wide cracks)" look_thick_edge_no_beads
+# daylight.inc's concrete ground varies at the scale of its stones and of
+# its stains, as old concrete does: seen from above over a metre, the
+# means of 4 cm squares spread (the stains: over 2 % of their mean; the
+# old concrete's one granite ripple, 1 %) and the grain left by a 9-pixel
+# blur stands out (the stones and the sand: over 4.5 %; 3.5 %)
+look_ground_scales() {
+  require povray
+  require oiiotool
+  d=$T/ground
+  mkdir -p "$d"
+  cat >"$d/g.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Radiosity = 0;
+#include "daylight.inc"
+// a metre of ground from above, a pixel 2 mm
+camera { orthographic location <0.5, 2, 0.5> sky z right x * 1 up z * 1 look_at <0.5, 0, 0.5> }
+Peel_Daylight(45, 38)
+object { Peel_Ground(<-2, -2>, <3, 3>) }
+POV
+  (cd "$d" && povray -D +Ig.pov +Og.png +W500 +H500 -A +L"$top/povray") >"$d/g.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/g.log"
+  stat() { sed -n "s/.*Stats $1: *\([-0-9.e]*\).*/\1/p"; }
+  oiiotool "$d/g.png" --chsum -o "$d/y.exr"
+  mean=$(oiiotool "$d/y.exr" --printstats | stat Avg)
+  coarse=$(oiiotool "$d/y.exr" --resize 25x25 --printstats | stat StdDev)
+  fine=$(oiiotool "$d/y.exr" "$d/y.exr" --blur 9x9 --sub --printstats | stat StdDev)
+  c=$(echo "$coarse / $mean" | bc -l) f=$(echo "$fine / $mean" | bc -l)
+  say "the ground's 4 cm squares spread $c of its mean, its grain $f"
+  num "$c" ">" 0.02
+  num "$f" ">" 0.045
+}
+# shutters.pov: each slat its own paint (weather.inc, Shutters_Weather):
+# down the left leaf, the lit faces' mean brightness slat by slat spreads
+# over 4 % of their mean (every slat one paint: about 1 %)
+look_slats_own_paint() {
+  require povray
+  require oiiotool
+  printf '#version 3.7;\n' >"$T/none.inc"
+  sh_dir=$(fixture_scene shutters)
+  # the rows' mean over the left leaf's slats, then each run of lit rows
+  # (a slat's face) its mean; their spread over their mean
+  slats() {
+    oiiotool "$1" --cut 96x384+192+64 --chsum --resize 1x384 -o "$1.exr"
+    oiiotool --dumpdata "$1.exr" | sed -n 's/.*Pixel (0, \([0-9]*\)): *\([0-9.e-]*\).*/\2/p' | awk '
+      { lit = $1 > 0.9; if (lit) { s += $1; k++ } else if (k) { if (k >= 3) m[n++] = s / k; s = 0; k = 0 } }
+      END { if (n < 12) { print "few"; exit 1 }
+            for (i = 0; i < n; i++) { a += m[i]; b += m[i] * m[i] }
+            a /= n; printf "%d %.4f\n", n, sqrt(b / n - a * a) / a }'
+  }
+  for w in 1 0; do
+    sh tools/render.sh -W 640 -H 480 -q draft -D Shutters_Weather=$w -L povray -L "$sh_dir" -I "$T/none.inc" povray/shutters.pov "$T/s$w.png" >/dev/null
+  done
+  on=$(slats "$T/s1.png") off=$(slats "$T/s0.png")
+  say "slats (how many, their spread): $on each its own paint, $off one paint"
+  num "${on#* }" ">" 0.04
+  num "${off#* }" "<" 0.04
+}
+check "daylight.inc's concrete ground: stones and stains, varying at a chip's scale and a stride's" look_ground_scales
+check "shutters.pov: each slat its own paint (weather.inc): the slats' mean brightness differs" look_slats_own_paint
