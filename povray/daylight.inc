@@ -6,6 +6,8 @@
 //                                      of the camera's back (-z), Elevation
 //                                      above the horizon; and the sky
 //   object { Peel_Ground(<X0, Z0>, <X1, Z1>) }   concrete at y = 0
+//   texture { Peel_Concrete }           old concrete: sand, stones, stains
+//                                       (Peel_Concrete_Pigment its colour)
 //   texture { Peel_Render_Wall }        an old rendered (stuccoed) wall
 //   texture { Peel_Brick_Wall }         old brickwork with mortar joints
 //   texture { Peel_Step }               a stone step or sill
