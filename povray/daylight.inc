@@ -230,8 +230,9 @@ global_settings {
 #declare Peel_Brick_Past_H = function(wy, c, u, h0) {
   Peel_Brick_Past_Of(wy, c, u, h0, Peel_Brick_Head(floor(u) + 1, c),
     Peel_Brick_Cells(Peel_Brick_Kh(u, h0) + 0.5, c + 0.5, 3.5)) }
-#declare Peel_Brick_Past_C = function(x, wy, c) {
-  Peel_Brick_Past_H(wy, c, Peel_Brick_U(x, c), Peel_Brick_Head(floor(Peel_Brick_U(x, c)), c)) }
+// (u passed on: the course's drift, a noise, once a sample)
+#declare Peel_Brick_Past_U = function(wy, c, u) { Peel_Brick_Past_H(wy, c, u, Peel_Brick_Head(floor(u), c)) }
+#declare Peel_Brick_Past_C = function(x, wy, c) { Peel_Brick_Past_U(wy, c, Peel_Brick_U(x, c)) }
 #declare Peel_Brick_Past = function(x, y, z) {
   Peel_Brick_Past_C(x, Peel_Brick_Y(x, y), Peel_Brick_C(Peel_Brick_Y(x, y))) }
 // how deep a brick's arris is worn (metres in from the joint's edge): a

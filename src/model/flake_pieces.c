@@ -278,7 +278,8 @@ static double face_at(const Shape *sh, double x, double y, double side, double n
 }
 
 /* One face, the paint's (side -1) or the underside's (side 1): a fan
- * round the middle to a ring halfway out on every ring-th ray, then out
+ * round the middle to a ring a third of the way out (0.35) on every
+ * ring-th ray, then out
  * to the outline (every ray), each ring point to the outline's points
  * nearest its ray (half a ring's step either side: a point farther round
  * seen from the ring could lie behind a tooth, the face folded); or, with
@@ -291,7 +292,7 @@ static int chip_face(PeelMesh *m, const Shape *sh, double side)
     double n[3], z = face_at(sh, sh->at.x, sh->at.y, side, n);
     mesh_vertex(m, sh->at.x, sh->at.y, z, n);
     for (int k = 0; k < ni; k++) {
-        double rho = 0.5 * sh->r[k * st];
+        double rho = 0.35 * sh->r[k * st];
         double x = sh->at.x + rho * cos(sh->a[k * st]), y = sh->at.y + rho * sin(sh->a[k * st]);
         z = face_at(sh, x, y, side, n);
         mesh_vertex(m, x, y, z, n);
