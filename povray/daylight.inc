@@ -88,7 +88,7 @@ global_settings {
 
 // Old concrete, weathered, as a yard or a pavement is: at a chip's scale
 // a sand of a millimetre and the aggregate's stones (4 to 12 mm, each its
-// own grey or buff, a little proud where the laitance wore off them); at
+// own grey or buff, bared where the laitance wore off them); at
 // a hand's the cement paste mottled paler and darker; at a stride's
 // stains and damp patches, darker where water stands, and dirt specks.
 // No scale of it dominates, and nothing repeats (the old concrete's one
@@ -98,8 +98,10 @@ global_settings {
   [2 bozo turbulence 0.4 scale 0.035 color_map { [0 rgb <0.11, 0.108, 0.10>] [1 rgb <0.25, 0.245, 0.23>] }]
 } }
 // the stones: crackle's distance to its points, small in a stone's
-// middle; each stone its own colour (crackle solid: the same cells)
-#declare Peel_Concrete_Stone = pigment { crackle solid turbulence 0.15 scale 0.007
+// middle; each stone its own colour by a bozo of about its size (a
+// second crackle, solid, one colour a stone, cost the close views'
+// ground a second search of the cells at every sample)
+#declare Peel_Concrete_Stone = pigment { bozo scale 0.006
   color_map { [0 rgb <0.07, 0.07, 0.068>] [0.25 rgb <0.13, 0.128, 0.122>] [0.5 rgb <0.24, 0.23, 0.21>]
     [0.7 rgb <0.2, 0.165, 0.12>] [0.85 rgb <0.34, 0.33, 0.31>] [1 rgb <0.16, 0.17, 0.18>] } }
 #declare Peel_Concrete_Stones = pigment {
@@ -120,9 +122,10 @@ global_settings {
 }
 #declare Peel_Concrete = texture {
   pigment { Peel_Concrete_Pigment }
-  // the stones a little proud, the sand's grain, a gentle undulation
+  // the sand's grain, a gentle undulation (the stones proud by a crackle
+  // normal cost its search of the cells four times a sample, for a
+  // relief a pixel wide)
   normal { average normal_map {
-    [2 crackle 0.35 form <1, 0, 0> metric 2 turbulence 0.15 scale 0.007 slope_map { [0 <0.1, 0>] [0.4 <0.1, -0.3>] [0.46 <0, 0>] [1 <0, 0>] }]
     [2 bumps 0.35 scale 0.0012]
     [1 wrinkles 0.1 scale 0.25]
   } }

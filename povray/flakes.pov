@@ -94,7 +94,10 @@ union {
         [0.5 rgbt <0.03, 0.03, 0.025, 0.62>] [1 rgbt <0.03, 0.03, 0.025, 0.55>] } scale 1.1 }
       scale Flakes_Rr translate <Flakes_R.x, Flakes_R.y + 0.0002, Flakes_R.z> }
   #end
-  finish { ambient 0 diffuse 0.8 }
+  // (no light of its own: it only darkens the ground seen through it,
+  // and a lit disc cost every ray through it the sun's shadow rays and
+  // a radiosity look-up)
+  finish { ambient 0 diffuse 0 emission 0 }
   translate y * 0.02
   no_shadow no_radiosity
 }
