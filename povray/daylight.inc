@@ -209,7 +209,9 @@ global_settings {
 // laid by eye from both ends; on a lattice of one period the head joints
 // of every other course lined up over the whole wall, and the eye read
 // the repeat from across the street)
-#declare Peel_Brick_Drift = function(x, c) { 2 * (f_noise3d(x * 0.7, c * 0.71 + 0.3, 4.7) - 0.5) }
+// (two waves, each course its own phases: a noise here, called by every
+// brick function, cost the far door 8 %)
+#declare Peel_Brick_Drift = function(x, c) { 0.27 * sin(1.5 * x + 2.39 * c) + 0.1 * sin(3.1 * x + 1.37 * c + 0.7) }
 #declare Peel_Brick_U = function(x, c) { x / Peel_Brick_L + 0.5 * (c - 2 * floor(c / 2)) + Peel_Brick_Drift(x, c) }
 // head joint k of course c, in bricks: up to 0.07 of a brick off k
 #declare Peel_Brick_Head = function(k, c) { k + 0.14 * (Peel_Brick_Cells(k + 0.5, c + 0.5, 7.5) - 0.5) }
@@ -233,7 +235,7 @@ global_settings {
 #declare Peel_Brick_Past_H = function(wy, c, u, h0) {
   Peel_Brick_Past_Of(wy, c, u, h0, Peel_Brick_Head(floor(u) + 1, c),
     Peel_Brick_Cells(Peel_Brick_Kh(u, h0) + 0.5, c + 0.5, 3.5)) }
-// (u passed on: the course's drift, a noise, once a sample)
+// (u passed on: the course's drift once a sample)
 #declare Peel_Brick_Past_U = function(wy, c, u) { Peel_Brick_Past_H(wy, c, u, Peel_Brick_Head(floor(u), c)) }
 #declare Peel_Brick_Past_C = function(x, wy, c) { Peel_Brick_Past_U(wy, c, Peel_Brick_U(x, c)) }
 #declare Peel_Brick_Past = function(x, y, z) {
