@@ -211,7 +211,9 @@ write_surfaces_pov() { # folder scene-name
       printf 'object { %s_%s_Object(P, P, U) }\n' "$sn" "$nm"
       printf '#ifdef (%s_%s_Layers) #declare L = array[%s_%s_Layers + 1]\n' "$sn" "$nm" "$sn" "$nm"
       printf '  #for (K, 0, %s_%s_Layers) #declare L[K] = P; #end object { %s_%s_Layered(L, U) } #end\n' "$sn" "$nm" "$sn" "$nm"
-      printf '#ifdef (%s_%s_Flakes_Chips) object { %s_%s_Flakes(P, U, P) } #end\n' "$sn" "$nm" "$sn" "$nm"
+      printf '#ifdef (%s_%s_Flakes_Chips) object { %s_%s_Flakes(P, U, P) }\n' "$sn" "$nm" "$sn" "$nm"
+      # (where each rests: one a chip)
+      printf '  #if (dimension_size(%s_%s_Flakes_Rests, 1) != %s_%s_Flakes_Chips) #error "rests" #end #end\n' "$sn" "$nm" "$sn" "$nm"
     done
   } > "$1.pov"
 }
