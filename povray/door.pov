@@ -21,6 +21,9 @@
 // (4 mm), up close two mask pixels (0.7 mm each)
 #ifndef (Peel_Line_Width) #declare Peel_Line_Width = (Door_Close ? 0.0014 : 0.0026); #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
+// dirt run down from every crack and opening, darkest on its lower lip
+// (peel_flat.inc, "Runs")
+#ifndef (Peel_Runs) #declare Peel_Runs = 0.7; #end
 #include "peel.inc"
 // the sun low and to the side (Peel_Daylight below), grazing the paint
 // so its relief shows; brighter than daylight.inc's to keep the lit

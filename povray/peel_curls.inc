@@ -50,6 +50,18 @@
   texture { PaintT } texture { pigment { rgbf <1 - Peel_Edge_Shade, 1 - Peel_Edge_Shade, 1 - Peel_Edge_Shade, 1> } }
 #end
 #ifndef (Peel_Curl_Turn) #declare Peel_Curl_Turn = 30; #end
+// The sheet's free edge and the paint that stands steepest beside it
+// (turned more than Peel_Curl_Steep degrees, 62 unless declared, blending
+// from 12 less) lie in the edge's shade: darkened by Peel_Curl_Edge_Shade
+// (0 .. 1, 0.5 unless declared; 0: as the lips). The rim along a sheet's
+// free edge (its thickness, under a pixel wide) faces out and up, and a
+// low sun lit it several times brighter than the paint beside it: a line
+// thinner than the anti-aliasing's samples, drawn as a dotted white line
+// round every lifted sheet (wallpaper_close); and a sheet turned to the
+// sun read as a pale ghost band beside its opening (primer_close). A
+// real broken edge is rough and dirty, half in its own shade.
+#ifndef (Peel_Curl_Steep) #declare Peel_Curl_Steep = 62; #end
+#ifndef (Peel_Curl_Edge_Shade) #declare Peel_Curl_Edge_Shade = 0.5; #end
 #macro Peel_Curls_Object(Curls, PaintT, UnderT)
   Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
 #end
@@ -77,14 +89,25 @@
   // it curls
   #if (Flat & Peel_Lips * Peel_Curl_Dirt > 0)
     #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
+    // steeper still (Peel_Curl_Steep): the broken edge's shade as well
+    #local Peel_CE = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
+      texture { pigment { rgbf <1 - Peel_Curl_Edge_Shade, 1 - Peel_Curl_Edge_Shade, 1 - Peel_Curl_Edge_Shade, 1> } }
     object { Curls
       // by the slope of the curl's paint against the surface's (-z):
       // 1 where it lies flat (clean), dirty where it has turned more than
-      // Peel_Curl_Turn degrees (and blending from half that)
+      // Peel_Curl_Turn degrees (and blending from half that), in its
+      // edge's shade where it stands steeper than Peel_Curl_Steep
       #local Peel_S0 = (1 + cos(radians(Peel_Curl_Turn))) / 2;
       #local Peel_S1 = (1 + cos(radians(Peel_Curl_Turn / 2))) / 2;
-      texture { slope { -z }
-        texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping LyingT] } }
+      #local Peel_S2 = (1 + cos(radians(Peel_Curl_Steep))) / 2;
+      #local Peel_S3 = (1 + cos(radians(Peel_Curl_Steep - 12))) / 2;
+      #if (Peel_Curl_Edge_Shade > 0 & Peel_S3 < Peel_S0)
+        texture { slope { -z }
+          texture_map { [Peel_S2 uv_mapping Peel_CE] [Peel_S3 uv_mapping Peel_CP] [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping LyingT] } }
+      #else
+        texture { slope { -z }
+          texture_map { [Peel_S0 uv_mapping Peel_CP] [Peel_S1 uv_mapping LyingT] } }
+      #end
       interior_texture { uv_mapping Peel_CU } }
   #else
     object { Curls texture { uv_mapping PaintT } interior_texture { uv_mapping Peel_CU } }
@@ -99,10 +122,19 @@
 // the opening a lifted sheet left (the cover is base there: the sheet no
 // longer lies on it), the sheet's paint is clean (Lips = 2's map): with
 // the flat paint's map it wore the dirt over its whole width.
+// Up close (Peel_Curl_Runs) they wear the runs of dirt below the openings
+// (Peel_Runs, peel_flat.inc) as the flat paint does, where the cover is
+// paint.
 #macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)
-  #if (Peel_Lips > 0)
-    #local Peel_M = Peel_Cover_Of(Mask0);
-    #local Peel_P = Peel_Creviced(texture { PaintT scale <1 / Width, 1 / Height, 1> }, Peel_M, Width, Height, 2)
+  #local Peel_M = Peel_Cover_Of(Mask0);
+  #local Peel_P = texture { PaintT scale <1 / Width, 1 / Height, 1> }
+  #if (Peel_Lips > 0) #local Peel_P = Peel_Creviced(Peel_P, Peel_M, Width, Height, 2) #end
+  #if (Peel_Runs > 0 & Peel_Curl_Runs) #if (strlen(Peel_Crevice_Of(Peel_M)) > 0)
+    #local Peel_RP = Peel_Runs_Pigment(Peel_M, Width, Height)
+    #local Peel_MC = pigment { Peel_Mask_Pigment(Peel_M) }
+    #local Peel_P = texture { Peel_P } texture { pigment { pigment_pattern { Peel_MC } pigment_map { [0.96 rgbt 1] [0.985 Peel_RP] } } }
+  #end #end
+  #if (Peel_Lips > 0 | (Peel_Runs > 0 & Peel_Curl_Runs))
     texture { Peel_P scale <Width, Height, 1> }
   #else
     PaintT

@@ -134,6 +134,27 @@
   Peel_MP_Pigment
 #end
 
+// the map file File (a crevice map, Slot 0; a lines map, Slot 1) as a
+// function of the unit square, its grey 0 .. 1, declared Peel_MF_0 or
+// Peel_MF_1 (the function a function calls is the one declared when that
+// function was, so the next surface's does not change it): read once for the
+// surface's every use of it (the crevice's dark, the lines, the runs):
+// each image_pattern, each function of one, reads its file again (the
+// runs' own two reads cost the far door's parse a fifth more)
+#macro Peel_Map_Read(File, Slot)
+  #ifndef (Peel_MF_Names) #declare Peel_MF_Names = array[2] {"", ""} #end
+  #if (strcmp(Peel_MF_Names[Slot], File) != 0)
+    #declare Peel_MF_Names[Slot] = File;
+    #if (Slot = 0)
+      #ifdef (Peel_MF_0) #undef Peel_MF_0 #end
+      #declare Peel_MF_0 = function { pattern { image_pattern { png File interpolate 2 once } } }
+    #else
+      #ifdef (Peel_MF_1) #undef Peel_MF_1 #end
+      #declare Peel_MF_1 = function { pattern { image_pattern { png File interpolate 2 once } } }
+    #end
+  #end
+#end
+
 // the fraction of paint round a point of the unit square (0 .. 1) through
 // the colour map Map, as a pigment
 #macro Peel_Paint_Near(Mask, Width, Height, Map)
@@ -252,7 +273,13 @@
       [0.5 Peel_Crevice_Filter(Peel_Crevice)]
     }
   #end
-  #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
+  #if (MapType = 0)
+    // (the map's one read, Peel_Map_F, shared with the runs)
+    Peel_Map_Read(CF, 0)
+    #local Peel_Dirt = pigment { function { Peel_MF_0(x, y, z) } color_map { Peel_Map } }
+  #else
+    #local Peel_Dirt = pigment { image_pattern { png CF interpolate 2 map_type MapType once } color_map { Peel_Map } }
+  #end
   #if (strlen(LF) > 0 & MapType = 0) #local Peel_Dirt = Peel_Lines_Pigment_In(LF, Cover, Peel_Dirt) #end
   texture { T } texture { pigment { Peel_Dirt } }
 #end
@@ -319,7 +346,7 @@
 #macro Peel_Streaked(Peel_ST, Peel_SM, SX, SY)
   #local Peel_L = Peel_Streak_Length / Peel_Unit * SY;
   // thin runs: a noise drawn out along y, a few millimetres across
-  #local Peel_Runs = pigment { bozo turbulence <0.3, 0, 0>
+  #local Peel_SRuns = pigment { bozo turbulence <0.3, 0, 0>
     color_map { [0.35 Peel_Streak_Colour transmit 1] [0.7 Peel_Streak_Colour transmit 1 - Peel_Streaks] [1 Peel_Streak_Colour transmit 1 - Peel_Streaks] }
     scale <0.003 / Peel_Unit * SX, 0.05 / Peel_Unit * SY, 0.003 / Peel_Unit * SX> }
   // (the clean side the same colour, all transmitted: a blend lightens nothing)
@@ -331,7 +358,7 @@
       [17 - Peel_K Peel_SM1 translate <0, -Peel_L * Peel_K * Peel_K / 256, 0>]
     #end
   } }
-  #local Peel_Streak = pigment { pigment_pattern { Peel_Above } pigment_map { [0.45 Peel_Runs] [0.985 Peel_Clean] } }
+  #local Peel_Streak = pigment { pigment_pattern { Peel_Above } pigment_map { [0.45 Peel_SRuns] [0.985 Peel_Clean] } }
   texture { Peel_ST }
   texture { pigment { Peel_Streak } }
 #end
@@ -471,7 +498,7 @@
   #if (Peel_Core > 0) #local Peel_LC = Peel_Core_Colour; #end
   #if (Peel_Line_Vary > 0)
     #ifdef (Peel_Line_Space) #local Peel_LS = transform { Peel_Line_Space }; #else #local Peel_LS = transform { scale 1 }; #end
-    #local Peel_LD = function { pattern { image_pattern { png LF interpolate 2 once } } }
+    Peel_Map_Read(LF, 1)
     #local Peel_LA = function { pattern { bozo scale 0.02 / Peel_Unit transform { Peel_LS inverse } } }
     #local Peel_LR = function { pattern { bozo scale 0.0004 / Peel_Unit transform { Peel_LS inverse } } }
     #local Peel_N = Peel_Line_Narrow;
@@ -491,7 +518,7 @@
     // map reaches its range (the paint far from any line is Else alone)
     // (the distance read once: an argument)
     #local Peel_LV = function(Peel_LV_D, Peel_LV_W) { min(1, max(Peel_LV_D / (2 * Peel_H * Peel_LV_W), (Peel_LV_D - 0.75) * 4)) }
-    pigment { function { Peel_LV(Peel_LD(x, y, z), Peel_LW(x, y, z)) }
+    pigment { function { Peel_LV(Peel_MF_1(x, y, z), Peel_LW(x, y, z)) }
       pigment_map { [0 Peel_LK] [0.25 Peel_LK] [0.5 Peel_LG] [1 Else] } }
   #else
     pigment { image_pattern { png LF interpolate 2 once }
@@ -512,13 +539,18 @@
 // draws them in its layer)
 #macro Peel_Lined(T, Mask)
   #local Peel_LF = Peel_Lines_Of(Mask);
+  #local Peel_Clear = pigment { rgbt 1 };
+  // the runs of dirt below the openings (Runs, below) in the same layer,
+  // where Peel_Flat declared them (the paint's side of the mask only)
+  #ifdef (Peel_Runs_Under)
+    #local Peel_Clear = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.96 rgbt 1] [0.985 Peel_Runs_Under] } }
+  #end
   #if (strlen(Peel_LF) > 0)
-    #local Peel_Clear = pigment { rgbt 1 };
     #local Peel_LP = Peel_Lines_Pigment(Peel_LF, Peel_Clear)
     texture { T }
     texture { pigment { Peel_LP } }
   #else
-    T
+    #ifdef (Peel_Runs_Under) texture { T } texture { pigment { Peel_Clear } } #else T #end
   #end
 #end
 // T (in the unit square) with the hairlines' dark over it: the paint's
@@ -552,6 +584,11 @@
 // only where Mask holds some paint)
 #macro Peel_Hairline_Layer(T, Mask, HM, Base)
   #local Peel_HP = pigment { image_pattern { png Mask interpolate 2 once } color_map { HM } }
+  // the runs of dirt below the openings (Runs, below) in the same layer,
+  // on the paint where Peel_Flat declared them
+  #ifdef (Peel_Runs_Under) #if (!Base)
+    #local Peel_HP = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.96 Peel_HP] [0.985 Peel_Runs_Under] } }
+  #end #end
   #local Peel_LF = Peel_Lines_Of(Mask);
   #if (strlen(Peel_LF) > 0)
     #if (Base) #local Peel_HP = Peel_Lines_Pigment_In(Peel_LF, Mask, Peel_HP)
@@ -559,6 +596,74 @@
   #end
   texture { T }
   texture { pigment { Peel_HP } }
+#end
+// Runs: with Peel_Runs > 0 (0 .. 1, how dark; 0 unless declared) the
+// dirt that rain washes out of every opening runs DOWN the paint below
+// it: darkest on the lower lip (the first few millimetres under a crack
+// or a peel's edge, where the water stands and drops its dust), then in
+// streaks a few millimetres wide, some long and some short, over a
+// fainter wash, fading out Peel_Run_Length (metres, 5 cm unless
+// declared) below the opening; nothing above it (a crack's upper lip
+// stays as clean as the paint). In Peel_Run_Colour (a grey-brown dust).
+// Read from the surface's crevice map (--export crevice; without one, no
+// runs): the distance to the nearest opening at three points above the
+// point, the nearest weighing most (and at the nearest the nearest thin
+// crack's, from its lines map where there is one: a hairline lets the
+// rain in too, less), in the hairlines' own layer (a layer
+// more cost the far door a quarter of its render). Down is the surface's
+// -y. Up close (Peel_Curl_Runs, 1 where Peel_Paint_Layer is) a loose
+// sheet lying flat wears the same runs (Peel_Curl_Paint); from afar its
+// paint is a speck, and the layer more cost the far door 5 %.
+#ifndef (Peel_Runs) #declare Peel_Runs = 0; #end
+#ifndef (Peel_Run_Length) #declare Peel_Run_Length = 0.05; #end
+#ifndef (Peel_Run_Colour) #declare Peel_Run_Colour = rgb <0.065, 0.05, 0.035>; #end
+#ifndef (Peel_Curl_Runs) #declare Peel_Curl_Runs = Peel_Paint_Layer; #end
+// the runs' strength 0 .. 1 as a pigment over the unit square of a
+// surface Width x Height whose cover is Mask (its file), from the crevice
+// map beside it (which must be there)
+// (kept for the last surface asked for, as Peel_Mask_Pigment keeps its
+// mask: the flat paint and its curls' paint share one read of each map)
+#macro Peel_Runs_Pigment(Mask, Width, Height)
+  #ifndef (Peel_RP_Name) #declare Peel_RP_Name = ""; #end
+  #if (strcmp(Peel_RP_Name, concat(Mask, str(Width, 0, 6), str(Height, 0, 6))) != 0)
+    #declare Peel_RP_Name = concat(Mask, str(Width, 0, 6), str(Height, 0, 6));
+    #declare Peel_RP_Pigment = Peel_Runs_Make(Mask, Width, Height)
+  #end
+  Peel_RP_Pigment
+#end
+#macro Peel_Runs_Make(Mask, Width, Height)
+  #local Peel_RF = Peel_Crevice_Of(Mask);
+    Peel_Map_Read(Peel_RF, 0)
+    // 1 in an opening and on its edge, 0 from 1.5 mm into the paint (the
+    // map is 0.5 on the edge, its range Peel_Crevice_Range either way)
+    #local Peel_RQ = 0.5 * 0.0015 / Peel_Crevice_Range;
+    #local Peel_RN = function(V) { min(1, max(0, (0.5 + Peel_RQ - V) / Peel_RQ)) }
+    // the three points above, at 1/9, 4/9 and 1 of the length (the unit
+    // square's y), none past the surface's top
+    #local Peel_RL = Peel_Run_Length / Peel_Unit / Height;
+    #local Peel_RA = function(X, Y, K) { select(1 - Y - Peel_RL * K * K / 9, 0, Peel_RN(Peel_MF_0(X, Y + Peel_RL * K * K / 9, 0))) }
+    // (and at the nearest the nearest thin crack's, from the lines map
+    // where there is one: within a millimetre of a hairline's middle, the
+    // map's range Peel_Line_Range; its run is short)
+    #local Peel_RLF = Peel_Beside(Mask, "lines");
+    #if (strlen(Peel_RLF) > 0)
+      Peel_Map_Read(Peel_RLF, 1)
+      #local Peel_RQH = 0.001 / Peel_Line_Range;
+      #local Peel_RA1 = function(X, Y) { max(Peel_RA(X, Y, 1),
+        select(1 - Y - Peel_RL / 9, 0, 0.8 * min(1, max(0, (Peel_RQH - Peel_MF_1(X, Y + Peel_RL / 9, 0)) / Peel_RQH)))) }
+    #else
+      #local Peel_RA1 = function(X, Y) { Peel_RA(X, Y, 1) }
+    #end
+    // streaks: a noise drawn out along y (4 mm across, 5 cm along); a
+    // long streak where it is high, a wash where low (one noise, no
+    // turbulence: every paint point of a far view pays for it)
+    #local Peel_RS = function { pattern { bozo scale <0.004 / Peel_Unit / Width, 0.05 / Peel_Unit / Height, 1> } }
+    #local Peel_RV = function(X, Y) {
+      (0.6 * Peel_RA1(X, Y) + 0.27 * Peel_RA(X, Y, 2) + 0.13 * Peel_RA(X, Y, 3))
+      * (0.3 + 0.7 * min(1, max(0, (Peel_RS(X, Y, 0) - 0.35) * 3))) }
+    #local Peel_RP = pigment { function { min(1, 1.6 * Peel_RV(x, y)) }
+      color_map { [0 Peel_Run_Colour transmit 1] [1 Peel_Run_Colour transmit 1 - Peel_Runs] } }
+    Peel_RP
 #end
 #macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
   // the lines' noises in the surface's units (Varied lines)
@@ -572,7 +677,10 @@
     #local Peel_MP = pigment { image_pattern { png Mask interpolate 2 once } color_map { [0 rgb 0] [1 rgb 1] } }
     #local Peel_P = Peel_Streaked(Peel_P, Peel_MP, 1 / Width, 1 / Height)
   #end
+  #if (Peel_Runs > 0) #if (strlen(Peel_Crevice_Of(Mask)) > 0) #local Peel_RP = Peel_Runs_Pigment(Mask, Width, Height) #end #end
+  #ifdef (Peel_RP) #declare Peel_Runs_Under = pigment { Peel_RP }; #end
   #local Peel_P = Peel_Hairlined(Peel_P, Mask, 0)
+  #ifdef (Peel_Runs_Under) #undef Peel_Runs_Under #end
   #local Peel_B = Peel_Hairlined(Peel_B, Mask, 1)
   // in the unit square (the inner textures scaled back so that they keep
   // scene units), then scaled to the surface

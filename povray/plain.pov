@@ -12,6 +12,9 @@
 // "Lines"): about a pixel (1.7 mm) at this distance
 #ifndef (Peel_Line_Width) #declare Peel_Line_Width = 0.0018; #end
 #ifndef (Peel_Line) #declare Peel_Line = 0.85; #end
+// dirt run down from every crack and opening, darkest on its lower lip
+// (peel_flat.inc, "Runs")
+#ifndef (Peel_Runs) #declare Peel_Runs = 0.7; #end
 #include "peel.inc"
 #include "daylight.inc"
 #ifndef (Peel_Paint_File) #declare Peel_Paint_File = "materials/chalkgreen.inc"; #end

@@ -4,8 +4,11 @@
 #version 3.7;
 // the lips' dirt on the curls where they turn up (peel.inc, "The curls"):
 // a layered surface's flat top coat has none, but clean, the lifted paint
-// tilted to the sun read as a pale rim round every lift
-#ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
+// tilted to the sun read as a pale rim round every lift; at 0.4 a sheet
+// turned to the low sun still read as a pale ghost band beside its
+// opening, 1.37 times as bright as the paint round it (e2e look
+// primer_ghost_band)
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.7; #end
 // a crack darkest in its middle, its lips dirty (peel_flat.inc, "Cores"),
 // the dirt in the openings warm
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end

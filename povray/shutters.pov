@@ -10,6 +10,9 @@
 // shows in the wider openings
 #ifndef (Shutters_Close) #declare Shutters_Close = 0; #end
 #ifndef (Peel_Crevice_Radius) #declare Peel_Crevice_Radius = (Shutters_Close ? 0.003 : 0.005); #end
+// dirt run down from every crack and opening, darkest on its lower lip
+// (peel_flat.inc, "Runs")
+#ifndef (Peel_Runs) #declare Peel_Runs = 0.6; #end
 #include "peel.inc"
 // the sun low and to the side (Peel_Daylight below), grazing the paint
 // so its relief shows; brighter than daylight.inc's to keep the lit
