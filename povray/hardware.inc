@@ -16,9 +16,10 @@
 //                                    rectangle A .. B (2D) only
 //   Peel_Handle_Run(Height, A, B)    the same below a handle's plate
 //
-// A rust run (Peel_Rust_Run_F): streaks of stain that leave the iron's
-// lower edge strongest (most below its screws), narrow and fade as they
-// run down, each its own length, wandering a little from the vertical. A
+// A rust run (Peel_Rust_Run_F): one or two strong runs of stain where the
+// water drops off the iron (below a screw, off the strap's end, from the
+// keyhole), narrowing and fading as they run down, wandering a little
+// from the vertical, over a faint, patchy wash along the whole edge. A
 // polygon of stain 1 mm in front of the paint it lies on (a filter: it
 // darkens and reddens what is under it), so that a run crosses a rail and
 // drops onto a recessed panel as the caller lays its pieces. Lengths:
@@ -45,18 +46,21 @@
 }
 #ifndef (Peel_Rust_Run_Len) #declare Peel_Rust_Run_Len = 0.35; #end
 // the run's strength 0 .. 1 at x along the source's edge, d metres below
-// it, Src 0 .. 1 how much rust leaves the edge there (more at a screw):
-// streaks a few millimetres wide, slow along y, the wander a few mm; each
-// streak its own length (a slow noise of x), narrowing downwards (the
-// threshold rises), fading over its length
+// it, Src 0 .. 1 how much rust the water carries off the edge there (the
+// caller's, read at the run's wandering x: Peel_Rust_Run_W). Real iron
+// bleeds in one or two strong runs, where the water gathers and drops off
+// (a screw, the strap's end), and a faint wash along the rest (an even
+// comb of equal thin runs read as a pattern, not as rust): the strong
+// runs are the caller's peaks of Src, each as long as it is strong
+// (Peel_Rust_Run_Len the longest), narrowing and fading down it, a little
+// uneven along its length; the wash a few centimetres long, patchy; and
+// a stain along the edge itself, the first few millimetres
 #declare Peel_Rust_Run_W = function(x, d) { x + 0.004 * (f_noise3d(x * 8, d * 14, 1.7) - 0.5) }
-#declare Peel_Rust_Run_L = function(xw) { Peel_Rust_Run_Len * (0.25 + 0.75 * min(1, max(0, (f_noise3d(xw * 70, 0.5, 5.3) - 0.3) * 2.5))) }
-#declare Peel_Rust_Run_S = function(xw, d, l) {
-  max(0, 0.65 * f_noise3d(xw * 190, d * 3, 0.3) + 0.35 * f_noise3d(xw * 520, d * 6, 2.1) - 0.4 - 0.25 * min(1, d / l))
-  * 9 * sqrt(max(0, 1 - d / l)) }
 #declare Peel_Rust_Run_F = function(x, d, Src) {
-  select(d, 0, min(1, Src * min(1, max(0.15, (f_noise3d(x * 22, 0.5, 9.1) - 0.3) * 3)) * (Peel_Rust_Run_S(Peel_Rust_Run_W(x, d), d, Peel_Rust_Run_L(Peel_Rust_Run_W(x, d)))
-    + 0.7 * max(0, 1 - d / 0.006)))) }
+  select(d, 0, min(1,
+    Src * pow(max(0, 1 - d / (Peel_Rust_Run_Len * (0.35 + 0.65 * Src))), 0.7) * (0.8 + 0.5 * (f_noise3d(x * 260, d * 5, 2.1) - 0.5))
+    + 0.3 * exp(-d / 0.03) * min(1, max(0, 0.5 + 1.2 * (f_noise3d(x * 45, d * 6, 0.3) - 0.5)))
+    + 0.7 * max(0, 1 - d / 0.006))) }
 // the stain over the rectangle A .. B (its plane z = -0.001) of a run
 // function F(x, y) 0 .. 1: dark brown where strong, a thin orange where
 // weak, clear where none
@@ -113,25 +117,28 @@
   }
 #end
 // the run below a strap hinge (in the hinge's frame: its strap along +x
-// from the knuckle, its lower edge at y = -Peel_HW(x)), over A .. B: rust
-// leaves the whole edge, most below its five screws' places
+// from the knuckle, its lower edge at y = -Peel_HW(x)), over A .. B: a
+// wash below the whole edge, a strong run below the second screw and one
+// off the strap's end
 #macro Peel_Hinge_Run(Length, Width, A, B)
   #local Peel_HL = Length - Width * 0.35;
   #local Peel_HR = Width * 0.32;
   #local Peel_HW = function(x) { Width / 2 - (Width / 2 - Peel_HR) * min(max(x / Peel_HL, 0), 1) }
   #local Peel_HS = (Peel_HL - 0.045) / 4;
-  // how far x is from the nearest screw (metres), the screws 0 .. 4
-  #local Peel_HK = function(x) { x - 0.03 - Peel_HS * min(4, max(0, floor((x - 0.03) / Peel_HS + 0.5))) }
-  #local Peel_HSrc = function(x) { (0.35 + 0.65 * exp(-Peel_HK(x) * Peel_HK(x) / 0.00003)) * (x > -0.01) * (x < Length) }
-  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HW(x), Peel_HSrc(x)) }
+  // the two strong runs: below the second screw, and (weaker) off the
+  // strap's rounded end, a few millimetres wide
+  #local Peel_HA = 0.03 + Peel_HS;
+  #local Peel_HSrc = function(x) { (exp(-(x - Peel_HA) * (x - Peel_HA) / 0.00004) + 0.75 * exp(-(x - Peel_HL) * (x - Peel_HL) / 0.00003)) * (x > -0.01) * (x < Length) }
+  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HW(x), Peel_HSrc(Peel_Rust_Run_W(x, -y - Peel_HW(x)))) * (x > -0.01) * (x < Length + 0.01) }
   Peel_Rust_Stain(A, B, Peel_HF)
 #end
 // the run below a handle's plate (Height tall, 44 mm wide, centred on
 // the origin) over A .. B: most from the plate's corners and the keyhole
 #macro Peel_Handle_Run(Height, A, B)
   #local Peel_HH = Height / 2;
-  #local Peel_HSrc = function(x) { (abs(x) < 0.024) * (0.5 + 0.5 * exp(-x * x / 0.00002) + 0.5 * exp(-(abs(x) - 0.02) * (abs(x) - 0.02) / 0.00002)) }
-  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HH, Peel_HSrc(x)) }
+  // one strong run from the keyhole, a weaker one off a corner
+  #local Peel_HSrc = function(x) { exp(-x * x / 0.000015) + 0.5 * exp(-(x - 0.019) * (x - 0.019) / 0.00001) }
+  #local Peel_HF = function(x, y, z) { Peel_Rust_Run_F(x, -y - Peel_HH, Peel_HSrc(Peel_Rust_Run_W(x, -y - Peel_HH))) * (abs(x) < 0.026) }
   Peel_Rust_Stain(A, B, Peel_HF)
 #end
 // a pintle: the hook the knuckle hangs on, driven into the frame or wall
