@@ -111,31 +111,63 @@
 
 // Older coats: what shows where a paint has gone is seldom one clean
 // layer; earlier coats cling to it in patches (issue 30: "flat beige/grey
-// ribbons, no older coats").
+// ribbons, no older coats"; then "flat camouflage patches").
 // Peel_Older_Coats(T, C1, C2, Share, Size): T (the base, or the layer
 // under a coat; a plain texture) with the coat of pigment C1 left on it
-// over Share (0 to 1) of it in patches about Size across, sharp edged (an
-// older coat breaks off in flakes of its own), and inside C1's patches
-// the still older C2 in smaller ones where C1 has gone. A layered texture
-// (a clear pigment over T where no coat is left), so that the crevices'
-// dark can be layered over it as over T.
+// over Share (0 to 1) of it, and the still older C2 showing where C1 in
+// its turn flaked off (a quarter of C1's patches, in smaller flakes). An
+// old coat breaks as paint does, in flakes: cells about Size across (a
+// crackle's, their outlines made ragged), each kept or gone whole, with
+// a step at their edge: a dark line a fraction of a millimetre wide where
+// the coat's broken edge stands in its own shade, the coat's face round
+// it a little dirtier, and the edge's relief (a normal) that catches the
+// light. A layered texture (a clear pigment over T where no coat is
+// left), so that the crevices' dark can be layered over it as over T.
+// Each coat's face is its own (Peel_Old_Coat): chalked and worn.
+#ifndef (Peel_Old_Edge_Colour) #declare Peel_Old_Edge_Colour = rgb <0.05, 0.042, 0.032>; #end
 #macro Peel_Older_Coats(T, C1, C2, Share, Size)
   #local Peel_S = min(max(Share, 0.01), 0.99);
+  // the cells' space: ragged outlines, the same for the cells and their
+  // edges (so each edge lies on its cell's outline)
+  #local Peel_CW = transform { scale Size }
+  #local Peel_Cells = function { pattern { crackle solid turbulence 0.25 octaves 3 lambda 2.5 transform { Peel_CW } } }
+  #local Peel_Edges = function { pattern { crackle turbulence 0.25 octaves 3 lambda 2.5 transform { Peel_CW } } }
+  // the older coat's own smaller flakes, inside C1's
+  #local Peel_Cells2 = function { pattern { crackle solid turbulence 0.3 octaves 3 lambda 2.5 scale Size * 0.45 translate <0.37, 0.11, 0> } }
+  #local Peel_Edges2 = function { pattern { crackle turbulence 0.3 octaves 3 lambda 2.5 scale Size * 0.45 translate <0.37, 0.11, 0> } }
+  // 0 no coat; 1 .. 2 C1 (its edge at 1); 3 .. 4 C2 (its edge at 3): one
+  // value a point through one map
+  #local Peel_W = 0.07;
+  #local Peel_CF = function(x, y, z) {
+    select(Peel_Cells(x, y, z) - (1 - Peel_S), 0,
+      select(Peel_Cells2(x, y, z) - 0.75, 1 + min(1, Peel_Edges(x, y, z) / Peel_W),
+        3 + min(1, min(Peel_Edges2(x, y, z), Peel_Edges(x, y, z)) / Peel_W))) }
   texture { T }
   texture {
-    pigment { bozo turbulence 0.7 octaves 3 lambda 2.5 scale Size
+    pigment { function { Peel_CF(x, y, z) / 4 }
       pigment_map {
-        [1 - Peel_S - 0.015 rgbt <0, 0, 0, 1>]
-        [1 - Peel_S + 0.015 bozo turbulence 0.5 scale Size * 0.6 pigment_map { [0.58 C1] [0.61 C2] }]
+        [0 rgbt <0, 0, 0, 1>] [0.2499 rgbt <0, 0, 0, 1>]
+        [0.25 Peel_Old_Edge_Colour] [0.3 C1] [0.5 C1]
+        [0.7499 C1]
+        [0.75 Peel_Old_Edge_Colour] [0.8 C2] [1 C2]
       }
     }
-    finish { ambient 0.04 diffuse 0.8 brilliance 0.8 specular 0.02 roughness 0.2 }
+    // the edges' relief: the coat's step catches the light on one side
+    normal { function { min(1, Peel_Edges(x, y, z) / Peel_W) } 0.35 }
+    finish { ambient 0.04 diffuse 0.8 brilliance 0.8 specular 0.01 roughness 0.2 }
   }
 #end
 // Coats for it, chalky and fine grained (in metres; Peel_Unit scales): a
-// cream oil paint, an earlier mid green, a red oxide, a pale distemper
+// cream oil paint, an earlier mid green, a red oxide, a pale distemper.
+// Each worn its own way: the grain of its pigment, a chalky bloom in
+// patches a centimetre or two across, and the dirt of its years in fine
+// specks.
 #macro Peel_Old_Coat(Colour)
-  pigment { granite scale 0.003 / Peel_Unit color_map { [0 Colour * 0.8] [0.6 Colour] [1 Colour * 1.15] } }
+  pigment { average pigment_map {
+    [3 granite scale 0.003 / Peel_Unit color_map { [0 Colour * 0.8] [0.6 Colour] [1 Colour * 1.15] }]
+    [1 bozo turbulence 0.4 scale 0.012 / Peel_Unit color_map { [0 Colour * 0.75] [0.55 Colour] [1 Colour * 0.55 + <0.2, 0.2, 0.19>] }]
+    [1 granite scale 0.0009 / Peel_Unit color_map { [0 Colour] [0.7 Colour] [0.85 Colour * 0.5] [1 Colour * 0.2] }]
+  } }
 #end
 #declare Peel_Old_Cream = Peel_Old_Coat(rgb <0.44, 0.35, 0.15>)
 #declare Peel_Old_Green = Peel_Old_Coat(rgb <0.05, 0.15, 0.075>)
