@@ -53,7 +53,7 @@
 // The sheet's free edge and the paint that stands steepest beside it
 // (turned more than Peel_Curl_Steep degrees, 62 unless declared, blending
 // from 12 less) lie in the edge's shade: darkened by Peel_Curl_Edge_Shade
-// (0 .. 1, 0.5 unless declared; 0: as the lips). The rim along a sheet's
+// (0 .. 1, 0.8 unless declared; 0: as the lips). The rim along a sheet's
 // free edge (its thickness, under a pixel wide) faces out and up, and a
 // low sun lit it several times brighter than the paint beside it: a line
 // thinner than the anti-aliasing's samples, drawn as a dotted white line
@@ -61,7 +61,7 @@
 // sun read as a pale ghost band beside its opening (primer_close). A
 // real broken edge is rough and dirty, half in its own shade.
 #ifndef (Peel_Curl_Steep) #declare Peel_Curl_Steep = 62; #end
-#ifndef (Peel_Curl_Edge_Shade) #declare Peel_Curl_Edge_Shade = 0.5; #end
+#ifndef (Peel_Curl_Edge_Shade) #declare Peel_Curl_Edge_Shade = 0.8; #end
 #macro Peel_Curls_Object(Curls, PaintT, UnderT)
   Peel_Curls_Object_Of(Curls, PaintT, UnderT, 0)
 #end

@@ -637,11 +637,11 @@
     // 1 in an opening and on its edge, 0 from 1.5 mm into the paint (the
     // map is 0.5 on the edge, its range Peel_Crevice_Range either way)
     #local Peel_RQ = 0.5 * 0.0015 / Peel_Crevice_Range;
-    #local Peel_RN = function(V) { min(1, max(0, (0.5 + Peel_RQ - V) / Peel_RQ)) }
+    #local Peel_RN = function(Peel_RN_V) { min(1, max(0, (0.5 + Peel_RQ - Peel_RN_V) / Peel_RQ)) }
     // the three points above, at 1/9, 4/9 and 1 of the length (the unit
     // square's y), none past the surface's top
     #local Peel_RL = Peel_Run_Length / Peel_Unit / Height;
-    #local Peel_RA = function(X, Y, K) { select(1 - Y - Peel_RL * K * K / 9, 0, Peel_RN(Peel_MF_0(X, Y + Peel_RL * K * K / 9, 0))) }
+    #local Peel_RA = function(Peel_R_X, Peel_R_Y, Peel_R_K) { select(1 - Peel_R_Y - Peel_RL * Peel_R_K * Peel_R_K / 9, 0, Peel_RN(Peel_MF_0(Peel_R_X, Peel_R_Y + Peel_RL * Peel_R_K * Peel_R_K / 9, 0))) }
     // (and at the nearest the nearest thin crack's, from the lines map
     // where there is one: within a millimetre of a hairline's middle, the
     // map's range Peel_Line_Range; its run is short)
@@ -649,18 +649,18 @@
     #if (strlen(Peel_RLF) > 0)
       Peel_Map_Read(Peel_RLF, 1)
       #local Peel_RQH = 0.001 / Peel_Line_Range;
-      #local Peel_RA1 = function(X, Y) { max(Peel_RA(X, Y, 1),
-        select(1 - Y - Peel_RL / 9, 0, 0.8 * min(1, max(0, (Peel_RQH - Peel_MF_1(X, Y + Peel_RL / 9, 0)) / Peel_RQH)))) }
+      #local Peel_RA1 = function(Peel_R_X, Peel_R_Y) { max(Peel_RA(Peel_R_X, Peel_R_Y, 1),
+        select(1 - Peel_R_Y - Peel_RL / 9, 0, 0.8 * min(1, max(0, (Peel_RQH - Peel_MF_1(Peel_R_X, Peel_R_Y + Peel_RL / 9, 0)) / Peel_RQH)))) }
     #else
-      #local Peel_RA1 = function(X, Y) { Peel_RA(X, Y, 1) }
+      #local Peel_RA1 = function(Peel_R_X, Peel_R_Y) { Peel_RA(Peel_R_X, Peel_R_Y, 1) }
     #end
     // streaks: a noise drawn out along y (4 mm across, 5 cm along); a
     // long streak where it is high, a wash where low (one noise, no
     // turbulence: every paint point of a far view pays for it)
     #local Peel_RS = function { pattern { bozo scale <0.004 / Peel_Unit / Width, 0.05 / Peel_Unit / Height, 1> } }
-    #local Peel_RV = function(X, Y) {
-      (0.6 * Peel_RA1(X, Y) + 0.27 * Peel_RA(X, Y, 2) + 0.13 * Peel_RA(X, Y, 3))
-      * (0.3 + 0.7 * min(1, max(0, (Peel_RS(X, Y, 0) - 0.35) * 3))) }
+    #local Peel_RV = function(Peel_R_X, Peel_R_Y) {
+      (0.6 * Peel_RA1(Peel_R_X, Peel_R_Y) + 0.27 * Peel_RA(Peel_R_X, Peel_R_Y, 2) + 0.13 * Peel_RA(Peel_R_X, Peel_R_Y, 3))
+      * (0.3 + 0.7 * min(1, max(0, (Peel_RS(Peel_R_X, Peel_R_Y, 0) - 0.35) * 3))) }
     #local Peel_RP = pigment { function { min(1, 1.6 * Peel_RV(x, y)) }
       color_map { [0 Peel_Run_Colour transmit 1] [1 Peel_Run_Colour transmit 1 - Peel_Runs] } }
     Peel_RP

@@ -1608,3 +1608,137 @@ look_thick_edge_no_beads() {
   num "$hi" ">" 64880
 }
 check "Thickness: the paint layer's edge is a slope of two pixels or more, never a one-pixel cliff (beads along wide cracks)" look_thick_edge_no_beads
+# runs_maps DIR: DIR/t_mask.png and DIR/t_crevice.png, 256 x 256 over a
+# 0.25 m board (a pixel 1 mm): paint, with a bare strip across it at rows
+# 120-135 (16 mm tall; row 0 is the top), and its crevice map (0.5 on the
+# strip's edge, falling by 0.5 over Peel_Crevice_Range, 2 cm, into the
+# strip, rising as far into the paint)
+runs_maps() {
+  awk 'BEGIN {
+    n = 256
+    printf "P2\n%d %d\n65535\n", n, n
+    printf "P2\n%d %d\n65535\n", n, n > "/dev/stderr"
+    for (j = 0; j < n; j++) for (i = 0; i < n; i++) {
+      c = j + 0.5; open = (c > 120 && c < 136)
+      printf "%d\n", open ? 0 : 65535
+      # the signed distance to the strip edge, metres, + in the paint
+      s = (c < 128 ? 120 - c : c - 136) * 0.001
+      v = 0.5 + 0.5 * s / 0.02; if (v < 0) v = 0; if (v > 1) v = 1
+      printf "%d\n", int(65535 * v + 0.5) > "/dev/stderr"
+    } }' >"$1/m.pgm" 2>"$1/c.pgm"
+  oiiotool "$1/m.pgm" -d uint16 -o "$1/t_mask.png"
+  oiiotool "$1/c.pgm" -d uint16 -o "$1/t_crevice.png"
+}
+# Runs (peel_flat.inc, Peel_Runs): the dirt rain washes out of an opening
+# runs DOWN the paint below it, darkest on its lower lip and fading down:
+# on white paint lit by ambient alone, the band just below a bare strip
+# is darker than the band just above it (which stays clean: the same as
+# without runs), darker than the band 4 cm below, and nothing is drawn
+# 8 cm below; without runs (the old look) above and below are alike
+look_runs_below_crack() {
+  require povray
+  require oiiotool
+  d=$T/runs
+  mkdir -p "$d"
+  runs_maps "$d"
+  cat >"$d/r.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Lips = 0;
+#include "peel.inc"
+camera { orthographic location <0.125, 0.125, -2> right x * 0.25 up y * 0.25 direction z look_at <0.125, 0.125, 0> }
+#declare W = texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
+#declare K = texture { pigment { rgb 0 } finish { ambient 1 diffuse 0 } }
+object { Peel_Flat(0.25, 0.25, "t_mask.png", W, K) }
+POV
+  for k in 0 1; do
+    (cd "$d" && povray -D +Ir.pov +Or$k.png +W256 +H256 -A Declare=Peel_Runs=$k +L"$top/povray" +L.) >"$d/r$k.log" 2>&1 ||
+      fail "povray failed"
+    no_warnings "$d/r$k.log"
+  done
+  avg() { stat_of Avg "$d/r$1.png" --cut "$2" --chsum:weight=0.333,0.333,0.333; }
+  above=$(avg 1 256x12+0+106) below=$(avg 1 256x12+0+138) far=$(avg 1 256x12+0+176) gone=$(avg 1 256x10+0+220)
+  above0=$(avg 0 256x12+0+106) below0=$(avg 0 256x12+0+138)
+  say "with runs: 2-14 mm above the strip $above, 2-14 mm below $below, 4-5 cm below $far, 8-10 cm below $gone; without: above $above0, below $below0"
+  num "$below" "<" "$(awk -v a="$above" 'BEGIN { print a - 0.12 }')"
+  num "$above" "==" "$above0"
+  num "$below" "<" "$far"
+  num "$far" "<" "$above"
+  num "$gone" "==" "$above"
+  num "$below0" "==" "$above0"
+}
+check "Runs: dirt runs down the paint below an opening, darkest on its lower lip, fading; its upper lip clean" look_runs_below_crack
+# hardware.inc's rust run (Peel_Hinge_Run) bleeds as iron does: one or two
+# strong runs over a faint wash, not an even comb of equal thin runs: on
+# the white board of look_rust_runs, the columns' darkness 4-6 cm below
+# the strap (each column's mean over 10 rows, against the paint beside
+# the strap) has at most three separate runs above half the darkest
+# column's darkness, and the darkest column is over three times as dark
+# as the median column
+look_rust_few_runs() {
+  require povray
+  require oiiotool
+  d=$T/rustfew
+  mkdir -p "$d"
+  cat >"$d/r.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#declare Peel_Rust_Run_Len = 0.25;
+#include "hardware.inc"
+camera { orthographic location <0.25, -0.12, -1> right x * 0.6 up y * 0.4 direction z look_at <0.25, -0.12, 0> }
+light_source { <0.25, -0.12, -100> color rgb 1 parallel point_at <0.25, -0.12, 0> shadowless }
+box { <-1, -1, 0>, <2, 1, 0.1> pigment { rgb 0.8 } finish { ambient 1 diffuse 0 } }
+object { Peel_Strap_Hinge(0.5, 0.05) }
+Peel_Hinge_Run(0.5, 0.05, <-0.004, -0.32>, <0.5, -0.02>)
+POV
+  (cd "$d" && povray -D +Ir.pov +Or.png +W300 +H200 -A +L"$top/povray") >"$d/r.log" 2>&1 || fail "povray failed"
+  no_warnings "$d/r.log"
+  beside=$(stat_of Avg "$d/r.png" --cut 200x15+30+2 --chsum:weight=0.333,0.333,0.333)
+  # columns 30 .. 279 (x 0.01 .. 0.51), rows 70 .. 79 (y -0.06 .. -0.08)
+  oiiotool "$d/r.png" --cut 250x10+30+70 --resize:filter=box 250x1 --chsum:weight=0.333,0.333,0.333 -o "$d/prof.png"
+  oiiotool --dumpdata "$d/prof.png" | sed -n 's/.*Pixel (\([0-9]*\), 0): [0-9]* (\([0-9.]*\)).*/\1 \2/p' >"$d/prof.txt"
+  med=$(awk -v b="$beside" '{ k = b - $2; print (k < 0 ? 0 : k) }' "$d/prof.txt" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }')
+  set -- $(awk -v b="$beside" -v med="$med" '{ k = b - $2; if (k < 0) k = 0; v[$1] = k; if (k > m) m = k }
+    END {
+      runs = 0; on = 0
+      for (i = 0; i < NR; i++) { if (v[i] > m / 2) { if (!on) runs++; on = 1 } else on = 0 }
+      printf "%d %.4f %.4f\n", runs, m, med }' "$d/prof.txt")
+  say "4-6 cm below the strap: $1 runs above half the darkest column's darkness $2; the median column's $3 (the paint beside $beside)"
+  num "$1" "<=" 3
+  num "$1" ">=" 1
+  num "$2" ">" "$(awk -v m="$3" 'BEGIN { print 3 * m }')"
+}
+check "hardware.inc: the rust under a hinge runs in one or two strong runs over a faint wash, not an even comb" look_rust_few_runs
+# thin_ridges IMG: the pixels of IMG's 140 x 140 window at 200, 260 that
+# stand out as a thin bright line (brighter than both their neighbours two
+# pixels either way by 40 of 255)
+thin_ridges() {
+  oiiotool "$1" --cut 140x140+200+260 --chsum:weight=0.333,0.333,0.333 -o "$1.win.png"
+  oiiotool --dumpdata "$1.win.png" | awk -F'[(),: ]+' '/Pixel/ { v[$3, $4] = $6 } END { n = 0
+    for (y = 0; y < 140; y++) for (x = 2; x < 138; x++) {
+      m = v[x - 2, y]; if (v[x + 2, y] > m) m = v[x + 2, y]; if (v[x, y] - m > 40 / 255) n++ }
+    print n }'
+}
+# a lifted sheet's free edge (its rim, a fraction of a pixel) is in its
+# edge's shade (peel_curls.inc, Peel_Curl_Edge_Shade): in wallpaper_close
+# (800 x 600, the figures' anti-aliasing, without radiosity) the window
+# over the big opening's lifted sheet has few pixels standing out as a
+# thin bright line; unshaded (the old look) the low sun drew the rim as a
+# dotted white line round the sheet, many
+look_curl_rim_no_dots() {
+  require povray
+  require oiiotool
+  wp=$(fixture_scene wallpaper)
+  d=$T/rim_dots
+  mkdir -p "$d"
+  for v in 0 1; do
+    e=$([ $v = 1 ] && echo "" || echo "Declare=Peel_Curl_Edge_Shade=0")
+    povray -D +Ipovray/wallpaper_close.pov +O"$d/w$v.png" +W800 +H600 +SC200 +EC340 +SR260 +ER400 +A0.2 +AM2 +R2 +WT1 \
+      +Lpovray +L"$wp" Declare=Peel_Radiosity=0 $e +FN16 >"$d/w$v.log" 2>&1 || fail "povray failed (log $d/w$v.log)"
+  done
+  new=$(thin_ridges "$d/w1.png") old=$(thin_ridges "$d/w0.png")
+  say "pixels drawn as a thin bright line over the lifted sheet: $new with its edge shaded, $old without"
+  num "$new" "<" 30
+  num "$new" "<" "$(awk -v o="$old" 'BEGIN { print 0.5 * o + 5 }')"
+}
+check "Curls: a lifted sheet's free edge is in its shade, no dotted white line round it (wallpaper_close)" look_curl_rim_no_dots
