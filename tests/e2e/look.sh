@@ -1742,3 +1742,32 @@ look_curl_rim_no_dots() {
   num "$new" "<" "$(awk -v o="$old" 'BEGIN { print 0.5 * o + 5 }')"
 }
 check "Curls: a lifted sheet's free edge is in its shade, no dotted white line round it (wallpaper_close)" look_curl_rim_no_dots
+# window_ratio IMG: of IMG's 90 x 100 window at 690, 200, the brightest
+# percent's least grey over the median grey
+window_ratio() {
+  oiiotool "$1" --cut 90x100+690+200 --chsum:weight=0.333,0.333,0.333 -o "$1.win.png"
+  oiiotool --dumpdata "$1.win.png" | sed -n 's/.*Pixel ([0-9]*, [0-9]*): [0-9]* (\([0-9.]*\)).*/\1/p' | sort -g |
+    awk '{ v[NR] = $1 } END { printf "%.3f\n", v[int(NR * 0.99)] / v[int(NR / 2)] }'
+}
+# a sheet lifted beside primer_close's right opening, turned to the low
+# sun, wears its lip's dirt and its steep edge's shade: the window over it
+# (800 x 600, the figures' anti-aliasing, without radiosity) has no pale
+# ghost band, its brightest percent under 1.25 times the paint's median;
+# clean (Peel_Lips 0.4, no edge shade: the old look) 1.34
+look_primer_ghost_band() {
+  require povray
+  require oiiotool
+  pr=$(fixture_scene primer)
+  d=$T/ghost
+  mkdir -p "$d"
+  for v in 0 1; do
+    e=$([ $v = 1 ] && echo "" || echo "Declare=Peel_Curl_Edge_Shade=0 Declare=Peel_Lips=0.4")
+    povray -D +Ipovray/primer_close.pov +O"$d/p$v.png" +W800 +H600 +SC690 +EC780 +SR200 +ER300 +A0.2 +AM2 +R2 +WT1 \
+      +Lpovray +L"$pr" Declare=Peel_Radiosity=0 $e +FN16 >"$d/p$v.log" 2>&1 || fail "povray failed (log $d/p$v.log)"
+  done
+  new=$(window_ratio "$d/p1.png") old=$(window_ratio "$d/p0.png")
+  say "the brightest percent beside the opening over the paint's median: $new; clean and unshaded $old"
+  num "$new" "<" 1.25
+  num "$old" ">" "$(awk -v n="$new" 'BEGIN { print n + 0.08 }')"
+}
+check "Curls: no pale ghost band beside primer_close's opening (a sheet turned to the sun wears its lip's dirt)" look_primer_ghost_band
