@@ -41,6 +41,15 @@
 // POV-Ray cannot layer over): a crack that stays stuck is otherwise a
 // line a pixel's share paler or darker, unseen.
 #ifndef (Peel_Layers_Hairline) #declare Peel_Layers_Hairline = 0; #end
+// Edges between coats: where a layer under the top coat has gone in its
+// turn, its broken edge shows as a line of its own between it and what
+// lies under it, when the scene declares Peel_Layer_Edges, an array of
+// N + 1 textures (as Textures: entry K the edge of layer K + 1; entries
+// 0 and N, and any left undeclared, have none): a torn paper's pale,
+// fibrous body (Peel_Wallpaper_Edge), an old coat's step (Peel_Step_Edge:
+// dark, in its own shade). It lies where the layer's mask crosses 0.4 to
+// 0.65 (with Peel_Edge above 0.1): a mask pixel or so wide. Without it a
+// layer ended in a blend, no edge between coats.
 #macro Peel_Layers_Stack(Masks, N, Textures, ToMask, MapType)
   #local Peel_CF = "";
   #if (Peel_Crevice > 0) #local Peel_CF = Peel_Crevice_Of(Masks[0]); #end
@@ -67,10 +76,23 @@
         #local Peel_L = Peel_Lined(Peel_L, Peel_M)
       #end
     #end
-    #local Peel_T = texture {
-      image_pattern { png Peel_M interpolate 2 map_type MapType once }
-      texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
-    }
+    // a layer under the top coat with an edge of its own (Peel_Layer_Edges)
+    #local Peel_LE = 0;
+    #ifdef (Peel_Layer_Edges) #if (Peel_K > 0 & Peel_Edge > 0.1)
+      #ifdef (Peel_Layer_Edges[Peel_K]) #local Peel_LE = 1; #end
+    #end #end
+    #if (Peel_LE)
+      #local Peel_EL = Peel_Under_Top(texture { Peel_Layer_Edges[Peel_K] transform ToMask }, Peel_CF, MapType, Peel_LF, Peel_LCover)
+      #local Peel_T = texture {
+        image_pattern { png Peel_M interpolate 2 map_type MapType once }
+        texture_map { [0.5 - Peel_Edge Peel_T] [0.5 - 0.1 Peel_T] [0.5 Peel_EL] [0.5 + 0.15 Peel_L] [0.5 + Peel_Edge Peel_L] }
+      }
+    #else
+      #local Peel_T = texture {
+        image_pattern { png Peel_M interpolate 2 map_type MapType once }
+        texture_map { [0.5 - Peel_Edge Peel_T] [0.5 + Peel_Edge Peel_L] }
+      }
+    #end
     #local Peel_K = Peel_K - 1;
   #end
   texture { Peel_T transform { ToMask inverse } }
@@ -125,6 +147,11 @@
 // left), so that the crevices' dark can be layered over it as over T.
 // Each coat's face is its own (Peel_Old_Coat): chalked and worn.
 #ifndef (Peel_Old_Edge_Colour) #declare Peel_Old_Edge_Colour = rgb <0.05, 0.042, 0.032>; #end
+// an old coat's broken edge, as an edge between coats (Peel_Layer_Edges)
+#declare Peel_Step_Edge = texture {
+  pigment { granite scale 0.0008 / Peel_Unit color_map { [0 Peel_Old_Edge_Colour] [0.8 Peel_Old_Edge_Colour * 1.4] [1 Peel_Old_Edge_Colour * 2.4] } }
+  finish { ambient 0.02 diffuse 0.6 }
+}
 #macro Peel_Older_Coats(T, C1, C2, Share, Size)
   #local Peel_S = min(max(Share, 0.01), 0.99);
   // the cells' space: ragged outlines, the same for the cells and their

@@ -83,6 +83,13 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #if (Primer_Older) #declare Primer_T[1] = Peel_Older_Coats(Peel_Primer_Paint, Peel_Old_Cream, Peel_Old_Red, 0.5, 0.02)
 #else #declare Primer_T[1] = Peel_Primer_Paint; #end
 #declare Primer_T[2] = Peel_Base;
+// the primer's broken edge where it has gone to the wood, a step in its
+// own shade (peel_layered.inc, "Edges between coats"; Primer_Edges 0: none)
+#ifndef (Primer_Edges) #declare Primer_Edges = 1; #end
+#if (Primer_Edges)
+  #declare Peel_Layer_Edges = array[3];
+  #declare Peel_Layer_Edges[1] = Peel_Step_Edge;
+#end
 #for (i, 0, 5)
   object {
     primer_Layered(Peel_Index(primer_Names, concat("p", str(i + 1, 0, 0))), Primer_T, Peel_Underside)

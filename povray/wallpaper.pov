@@ -44,6 +44,13 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #if (Wallpaper_Older) #declare Wallpaper_T[1] = Peel_Older_Coats(Peel_Wallpaper_Paint, Peel_Old_Cream, Peel_Old_Distemper, 0.5, 0.02)
 #else #declare Wallpaper_T[1] = Peel_Wallpaper_Paint; #end
 #declare Wallpaper_T[2] = Peel_Base;
+// the paper's torn edge where it has gone to the plaster (peel_layered.inc,
+// "Edges between coats"; Wallpaper_Edges 0: none)
+#ifndef (Wallpaper_Edges) #declare Wallpaper_Edges = 1; #end
+#if (Wallpaper_Edges)
+  #declare Peel_Layer_Edges = array[3];
+  #declare Peel_Layer_Edges[1] = Peel_Wallpaper_Edge;
+#end
 object { wallpaper_Layered(Peel_Index(wallpaper_Names, "wall"), Wallpaper_T, Peel_Underside) }
 // the rest of the room: more of the same wall round the simulated panel
 // (its top coat over it, sound: a grey border of another texture read as
