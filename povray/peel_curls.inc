@@ -132,7 +132,7 @@
   #if (Peel_Runs > 0 & Peel_Curl_Runs) #if (strlen(Peel_Crevice_Of(Peel_M)) > 0)
     #local Peel_RP = Peel_Runs_Pigment(Peel_M, Width, Height)
     #local Peel_MC = pigment { Peel_Mask_Pigment(Peel_M) }
-    #local Peel_P = texture { Peel_P } texture { pigment { pigment_pattern { Peel_MC } pigment_map { [0.96 rgbt 1] [0.985 Peel_RP] } } }
+    #local Peel_P = texture { Peel_P } texture { pigment { pigment_pattern { Peel_MC } pigment_map { [0.5 rgbt 1] [0.75 Peel_RP] } } }
   #end #end
   #if (Peel_Lips > 0 | (Peel_Runs > 0 & Peel_Curl_Runs))
     texture { Peel_P scale <Width, Height, 1> }

@@ -541,9 +541,10 @@
   #local Peel_LF = Peel_Lines_Of(Mask);
   #local Peel_Clear = pigment { rgbt 1 };
   // the runs of dirt below the openings (Runs, below) in the same layer,
-  // where Peel_Flat declared them (the paint's side of the mask only)
+  // where Peel_Flat declared them (the paint's side of the mask only,
+  // from the middle of its edge: beyond it the texture is the base's)
   #ifdef (Peel_Runs_Under)
-    #local Peel_Clear = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.96 rgbt 1] [0.985 Peel_Runs_Under] } }
+    #local Peel_Clear = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.5 rgbt 1] [0.75 Peel_Runs_Under] } }
   #end
   #if (strlen(Peel_LF) > 0)
     #local Peel_LP = Peel_Lines_Pigment(Peel_LF, Peel_Clear)
@@ -587,7 +588,10 @@
   // the runs of dirt below the openings (Runs, below) in the same layer,
   // on the paint where Peel_Flat declared them
   #ifdef (Peel_Runs_Under) #if (!Base)
-    #local Peel_HP = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.96 Peel_HP] [0.985 Peel_Runs_Under] } }
+    // (from the hairline's lips on: from 0.985 on, the mask's fringe
+    // beside every crack, 0.9 to 0.985, was neither, a pale line along
+    // it)
+    #local Peel_HP = pigment { pigment_pattern { Peel_Mask_Pigment(Mask) } pigment_map { [0.88 Peel_HP] [0.96 Peel_Runs_Under] } }
   #end #end
   #local Peel_LF = Peel_Lines_Of(Mask);
   #if (strlen(Peel_LF) > 0)
@@ -606,10 +610,10 @@
 // declared) below the opening; nothing above it (a crack's upper lip
 // stays as clean as the paint). In Peel_Run_Colour (a grey-brown dust).
 // Read from the surface's crevice map (--export crevice; without one, no
-// runs): the distance to the nearest opening at three points above the
-// point, the nearest weighing most (and at the nearest the nearest thin
-// crack's, from its lines map where there is one: a hairline lets the
-// rain in too, less), in the hairlines' own layer (a layer
+// runs): the distance to the nearest opening at the point and at six
+// points above it, its lip (where the opening lies above) and the nearest
+// weighing most (and the lip of the nearest thin crack, from its lines
+// map where there is one: a hairline lets the rain in too, less), in the hairlines' own layer (a layer
 // more cost the far door a quarter of its render). Down is the surface's
 // -y. Up close (Peel_Curl_Runs, 1 where Peel_Paint_Layer is) a loose
 // sheet lying flat wears the same runs (Peel_Curl_Paint); from afar its
@@ -633,37 +637,65 @@
 #end
 #macro Peel_Runs_Make(Mask, Width, Height)
   #local Peel_RF = Peel_Crevice_Of(Mask);
-    Peel_Map_Read(Peel_RF, 0)
-    // 1 in an opening and on its edge, 0 from 1.5 mm into the paint (the
-    // map is 0.5 on the edge, its range Peel_Crevice_Range either way)
-    #local Peel_RQ = 0.5 * 0.0015 / Peel_Crevice_Range;
-    #local Peel_RN = function(Peel_RN_V) { min(1, max(0, (0.5 + Peel_RQ - Peel_RN_V) / Peel_RQ)) }
-    // the three points above, at 1/9, 4/9 and 1 of the length (the unit
-    // square's y), none past the surface's top
-    #local Peel_RL = Peel_Run_Length / Peel_Unit / Height;
-    #local Peel_RA = function(Peel_R_X, Peel_R_Y, Peel_R_K) { select(1 - Peel_R_Y - Peel_RL * Peel_R_K * Peel_R_K / 9, 0, Peel_RN(Peel_MF_0(Peel_R_X, Peel_R_Y + Peel_RL * Peel_R_K * Peel_R_K / 9, 0))) }
-    // (and at the nearest the nearest thin crack's, from the lines map
-    // where there is one: within a millimetre of a hairline's middle, the
-    // map's range Peel_Line_Range; its run is short)
-    #local Peel_RLF = Peel_Beside(Mask, "lines");
-    #if (strlen(Peel_RLF) > 0)
-      Peel_Map_Read(Peel_RLF, 1)
-      #local Peel_RQH = 0.001 / Peel_Line_Range;
-      #local Peel_RA1 = function(Peel_R_X, Peel_R_Y) { max(Peel_RA(Peel_R_X, Peel_R_Y, 1),
-        select(1 - Peel_R_Y - Peel_RL / 9, 0, 0.8 * min(1, max(0, (Peel_RQH - Peel_MF_1(Peel_R_X, Peel_R_Y + Peel_RL / 9, 0)) / Peel_RQH)))) }
-    #else
-      #local Peel_RA1 = function(Peel_R_X, Peel_R_Y) { Peel_RA(Peel_R_X, Peel_R_Y, 1) }
-    #end
-    // streaks: a noise drawn out along y (4 mm across, 5 cm along); a
-    // long streak where it is high, a wash where low (one noise, no
-    // turbulence: every paint point of a far view pays for it)
-    #local Peel_RS = function { pattern { bozo scale <0.004 / Peel_Unit / Width, 0.05 / Peel_Unit / Height, 1> } }
-    #local Peel_RV = function(Peel_R_X, Peel_R_Y) {
-      (0.6 * Peel_RA1(Peel_R_X, Peel_R_Y) + 0.27 * Peel_RA(Peel_R_X, Peel_R_Y, 2) + 0.13 * Peel_RA(Peel_R_X, Peel_R_Y, 3))
-      * (0.3 + 0.7 * min(1, max(0, (Peel_RS(Peel_R_X, Peel_R_Y, 0) - 0.35) * 3))) }
-    #local Peel_RP = pigment { function { min(1, 1.6 * Peel_RV(x, y)) }
-      color_map { [0 Peel_Run_Colour transmit 1] [1 Peel_Run_Colour transmit 1 - Peel_Runs] } }
-    Peel_RP
+  Peel_Map_Read(Peel_RF, 0)
+  // The fall down the paint, as a sum of hats of the distance to the
+  // nearest opening read at points above the point (each 1 at the
+  // opening, or in it, falling to 0 its width away). The distance does
+  // not tell up from across, so a hat as wide as the run drew a halo
+  // beside every upright crack: the hats are narrow, Peel_RG (0.08 of
+  // Peel_Run_Length, 4 mm), as far apart as they are wide, so they join
+  // into one even fall (narrow ones further apart drew each crack again
+  // as a faint line at each offset below it), none wider than its
+  // offset (a point above an opening reads none: its upper lip stays
+  // clean):
+  // - the lip: the point's own distance, where the opening lies above it:
+  //   then the distance 2 mm above is less than its own plus 2 mm (where
+  //   it lies below, the same: the upper lip reads none), so the fall runs
+  //   on up to the lip itself (from the first point above alone a pale
+  //   line ran along under every crack);
+  // - four points Peel_RG apart below it, the weights Peel_RW falling;
+  // - a faint wash further down, one wide hat at 0.6 of the length.
+  #local Peel_RG = 0.08 * Peel_Run_Length;
+  #local Peel_RW = array[4] {0.5, 0.4, 0.3, 0.2}
+  #local Peel_RWO = 0.6 * Peel_Run_Length;
+  #local Peel_RWW = min(0.36 * Peel_Run_Length, 0.9 * Peel_Crevice_Range);
+  #local Peel_RS0 = 0.002;
+  #local Peel_RL = 1 / Peel_Unit / Height;
+  // the crevice map's distance into the paint (metres; 0 in an opening)
+  #local Peel_RC = function(Peel_R_X, Peel_R_Y, Peel_R_O) {
+    select(1 - Peel_R_Y - Peel_RL * Peel_R_O, Peel_Crevice_Range,
+      max(0, (Peel_MF_0(Peel_R_X, Peel_R_Y + Peel_RL * Peel_R_O, 0) - 0.5) * 2 * Peel_Crevice_Range)) }
+  #local Peel_RN = function(Peel_RN_D, Peel_RN_W) { max(0, 1 - Peel_RN_D / Peel_RN_W) }
+  // the opening above: 1 where it is (0 where it lies below)
+  #local Peel_RU = function(Peel_RU_0, Peel_RU_S) { min(1, max(0, 4 * (Peel_RU_0 + Peel_RS0 - Peel_RU_S) / Peel_RS0)) }
+  #local Peel_RCL = function(Peel_R_X, Peel_R_Y) {
+    Peel_RU(Peel_RC(Peel_R_X, Peel_R_Y, 0), Peel_RC(Peel_R_X, Peel_R_Y, Peel_RS0)) * 0.55 * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 0), Peel_RG) }
+  // (and the lip of the nearest thin crack, from the lines map where
+  // there is one, its reach Peel_Line_Range: a hairline lets the rain
+  // in too, less; its run is short)
+  #local Peel_RLF = Peel_Beside(Mask, "lines");
+  #if (strlen(Peel_RLF) > 0)
+    Peel_Map_Read(Peel_RLF, 1)
+    #local Peel_RHD = function(Peel_R_X, Peel_R_Y, Peel_R_O) {
+      select(1 - Peel_R_Y - Peel_RL * Peel_R_O, Peel_Line_Range, Peel_MF_1(Peel_R_X, Peel_R_Y + Peel_RL * Peel_R_O, 0) * Peel_Line_Range) }
+    #local Peel_RLip = function(Peel_R_X, Peel_R_Y) { max(Peel_RCL(Peel_R_X, Peel_R_Y),
+      Peel_RU(Peel_RHD(Peel_R_X, Peel_R_Y, 0), Peel_RHD(Peel_R_X, Peel_R_Y, Peel_RS0)) * 0.45 * Peel_RN(Peel_RHD(Peel_R_X, Peel_R_Y, 0), min(Peel_RG, 0.9 * Peel_Line_Range))) }
+  #else
+    #local Peel_RLip = function(Peel_R_X, Peel_R_Y) { Peel_RCL(Peel_R_X, Peel_R_Y) }
+  #end
+  // streaks: a noise drawn out along y (4 mm across, 5 cm along); a
+  // long streak where it is high, a wash where low (one noise, no
+  // turbulence: every paint point of a far view pays for it)
+  #local Peel_RS = function { pattern { bozo scale <0.004 / Peel_Unit / Width, 0.05 / Peel_Unit / Height, 1> } }
+  #local Peel_RV = function(Peel_R_X, Peel_R_Y) {
+    (Peel_RLip(Peel_R_X, Peel_R_Y)
+     + Peel_RW[0] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, Peel_RG), Peel_RG) + Peel_RW[1] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 2 * Peel_RG), Peel_RG)
+     + Peel_RW[2] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 3 * Peel_RG), Peel_RG) + Peel_RW[3] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 4 * Peel_RG), Peel_RG)
+     + 0.1 * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, Peel_RWO), Peel_RWW))
+    * (0.3 + 0.7 * min(1, max(0, (Peel_RS(Peel_R_X, Peel_R_Y, 0) - 0.35) * 3))) }
+  #local Peel_RP = pigment { function { min(1, 1.3 * Peel_RV(x, y)) }
+    color_map { [0 Peel_Run_Colour transmit 1] [1 Peel_Run_Colour transmit 1 - Peel_Runs] } }
+  Peel_RP
 #end
 #macro Peel_Flat(Width, Height, Mask0, PaintT, BaseT)
   // the lines' noises in the surface's units (Varied lines)
