@@ -59,8 +59,8 @@
 #declare Peel_Rust_Run_F = function(x, d, Src) {
   select(d, 0, min(1,
     Src * pow(max(0, 1 - d / (Peel_Rust_Run_Len * (0.35 + 0.65 * Src))), 0.7) * (0.8 + 0.5 * (f_noise3d(x * 260, d * 5, 2.1) - 0.5))
-    + 0.3 * exp(-d / 0.03) * min(1, max(0, 0.5 + 1.2 * (f_noise3d(x * 45, d * 6, 0.3) - 0.5)))
-    + 0.7 * max(0, 1 - d / 0.006))) }
+    + 0.35 * exp(-d / 0.03) * min(1, max(0, 0.5 + 1.2 * (f_noise3d(x * 45, d * 6, 0.3) - 0.5)))
+    + 0.7 * max(0, 1 - d / 0.012))) }
 // the stain over the rectangle A .. B (its plane z = -0.001) of a run
 // function F(x, y) 0 .. 1: dark brown where strong, a thin orange where
 // weak, clear where none

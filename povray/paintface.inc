@@ -30,7 +30,7 @@
 #version 3.7;
 // the wood's: fading in long patches, grime in streaks along the grain
 #declare Peel_Face_Fade_F = function { pattern { bozo turbulence <0.2, 0, 0.2> octaves 2 scale <0.05, 0.3, 0.05> } }
-#declare Peel_Face_Blotch_F = function { pattern { bozo warp { turbulence <0.5, 0, 0.5> octaves 2 } scale <0.005, 0.035, 0.005> } }
+#declare Peel_Face_Blotch_F = function { pattern { bozo warp { turbulence <0.5, 0, 0.5> octaves 2 } scale <0.006, 0.025, 0.006> } }
 // the wall's: broad soft patches, and the damp's tide marks (the edges of
 // a slow noise's high patches: a thin band at one level of it)
 #declare Peel_Face_Damp_F = function { pattern { bozo turbulence 0.6 octaves 3 scale 0.16 } }
