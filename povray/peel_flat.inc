@@ -610,7 +610,7 @@
 // declared) below the opening; nothing above it (a crack's upper lip
 // stays as clean as the paint). In Peel_Run_Colour (a grey-brown dust).
 // Read from the surface's crevice map (--export crevice; without one, no
-// runs): the distance to the nearest opening at the point and at six
+// runs): the distance to the nearest opening at the point and at five
 // points above it, its lip (where the opening lies above) and the nearest
 // weighing most (and the lip of the nearest thin crack, from its lines
 // map where there is one: a hairline lets the rain in too, less), in the hairlines' own layer (a layer
@@ -653,12 +653,13 @@
   //   it lies below, the same: the upper lip reads none), so the fall runs
   //   on up to the lip itself (from the first point above alone a pale
   //   line ran along under every crack);
-  // - four points Peel_RG apart below it, the weights Peel_RW falling;
-  // - a faint wash further down, one wide hat at 0.6 of the length.
+  // - four points Peel_RG apart below it, the weights Peel_RW falling
+  //   (a faint wash further down, a wide hat at 0.6 of the length, and
+  //   the distances each read again where a function used them twice,
+  //   cost the far door a tenth of its render);
+  // below them the streaks alone, long and faint.
   #local Peel_RG = 0.08 * Peel_Run_Length;
   #local Peel_RW = array[4] {0.5, 0.4, 0.3, 0.2}
-  #local Peel_RWO = 0.6 * Peel_Run_Length;
-  #local Peel_RWW = min(0.36 * Peel_Run_Length, 0.9 * Peel_Crevice_Range);
   #local Peel_RS0 = 0.002;
   #local Peel_RL = 1 / Peel_Unit / Height;
   // the crevice map's distance into the paint (metres; 0 in an opening)
@@ -668,8 +669,10 @@
   #local Peel_RN = function(Peel_RN_D, Peel_RN_W) { max(0, 1 - Peel_RN_D / Peel_RN_W) }
   // the opening above: 1 where it is (0 where it lies below)
   #local Peel_RU = function(Peel_RU_0, Peel_RU_S) { min(1, max(0, 4 * (Peel_RU_0 + Peel_RS0 - Peel_RU_S) / Peel_RS0)) }
+  // (each distance read once: an argument)
+  #local Peel_RL2 = function(Peel_RL_0, Peel_RL_S, Peel_RL_W) { Peel_RU(Peel_RL_0, Peel_RL_S) * Peel_RN(Peel_RL_0, Peel_RL_W) }
   #local Peel_RCL = function(Peel_R_X, Peel_R_Y) {
-    Peel_RU(Peel_RC(Peel_R_X, Peel_R_Y, 0), Peel_RC(Peel_R_X, Peel_R_Y, Peel_RS0)) * 0.55 * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 0), Peel_RG) }
+    0.55 * Peel_RL2(Peel_RC(Peel_R_X, Peel_R_Y, 0), Peel_RC(Peel_R_X, Peel_R_Y, Peel_RS0), Peel_RG) }
   // (and the lip of the nearest thin crack, from the lines map where
   // there is one, its reach Peel_Line_Range: a hairline lets the rain
   // in too, less; its run is short)
@@ -679,7 +682,7 @@
     #local Peel_RHD = function(Peel_R_X, Peel_R_Y, Peel_R_O) {
       select(1 - Peel_R_Y - Peel_RL * Peel_R_O, Peel_Line_Range, Peel_MF_1(Peel_R_X, Peel_R_Y + Peel_RL * Peel_R_O, 0) * Peel_Line_Range) }
     #local Peel_RLip = function(Peel_R_X, Peel_R_Y) { max(Peel_RCL(Peel_R_X, Peel_R_Y),
-      Peel_RU(Peel_RHD(Peel_R_X, Peel_R_Y, 0), Peel_RHD(Peel_R_X, Peel_R_Y, Peel_RS0)) * 0.45 * Peel_RN(Peel_RHD(Peel_R_X, Peel_R_Y, 0), min(Peel_RG, 0.9 * Peel_Line_Range))) }
+      0.45 * Peel_RL2(Peel_RHD(Peel_R_X, Peel_R_Y, 0), Peel_RHD(Peel_R_X, Peel_R_Y, Peel_RS0), min(Peel_RG, 0.9 * Peel_Line_Range))) }
   #else
     #local Peel_RLip = function(Peel_R_X, Peel_R_Y) { Peel_RCL(Peel_R_X, Peel_R_Y) }
   #end
@@ -690,8 +693,7 @@
   #local Peel_RV = function(Peel_R_X, Peel_R_Y) {
     (Peel_RLip(Peel_R_X, Peel_R_Y)
      + Peel_RW[0] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, Peel_RG), Peel_RG) + Peel_RW[1] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 2 * Peel_RG), Peel_RG)
-     + Peel_RW[2] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 3 * Peel_RG), Peel_RG) + Peel_RW[3] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 4 * Peel_RG), Peel_RG)
-     + 0.1 * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, Peel_RWO), Peel_RWW))
+     + Peel_RW[2] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 3 * Peel_RG), Peel_RG) + Peel_RW[3] * Peel_RN(Peel_RC(Peel_R_X, Peel_R_Y, 4 * Peel_RG), Peel_RG))
     * (0.3 + 0.7 * min(1, max(0, (Peel_RS(Peel_R_X, Peel_R_Y, 0) - 0.35) * 3))) }
   #local Peel_RP = pigment { function { min(1, 1.3 * Peel_RV(x, y)) }
     color_map { [0 Peel_Run_Colour transmit 1] [1 Peel_Run_Colour transmit 1 - Peel_Runs] } }

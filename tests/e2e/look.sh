@@ -1633,8 +1633,8 @@ runs_maps() {
 # runs DOWN the paint below it, darkest on its lower lip and fading down:
 # on white paint lit by ambient alone, the band just below a bare strip
 # is darker than the band just above it (which stays clean: the same as
-# without runs), darker than the band 4 cm below, and nothing is drawn
-# 8 cm below; without runs (the old look) above and below are alike
+# without runs), darker than the band 12-18 mm below, and nothing is
+# drawn 4 cm below; without runs (the old look) above and below are alike
 look_runs_below_crack() {
   require povray
   require oiiotool
@@ -1657,9 +1657,9 @@ POV
     no_warnings "$d/r$k.log"
   done
   avg() { stat_of Avg "$d/r$1.png" --cut "$2" --chsum:weight=0.333,0.333,0.333; }
-  above=$(avg 1 256x12+0+106) below=$(avg 1 256x12+0+138) far=$(avg 1 256x12+0+176) gone=$(avg 1 256x10+0+220)
-  above0=$(avg 0 256x12+0+106) below0=$(avg 0 256x12+0+138)
-  say "with runs: 2-14 mm above the strip $above, 2-14 mm below $below, 4-5 cm below $far, 8-10 cm below $gone; without: above $above0, below $below0"
+  above=$(avg 1 256x6+0+112) below=$(avg 1 256x6+0+138) far=$(avg 1 256x6+0+148) gone=$(avg 1 256x12+0+176)
+  above0=$(avg 0 256x6+0+112) below0=$(avg 0 256x6+0+138)
+  say "with runs: 2-8 mm above the strip $above, 2-8 mm below $below, 12-18 mm below $far, 4-5 cm below $gone; without: above $above0, below $below0"
   num "$below" "<" "$(awk -v a="$above" 'BEGIN { print a - 0.12 }')"
   num "$above" "==" "$above0"
   num "$below" "<" "$far"
