@@ -16,8 +16,8 @@
 // along the grain, in long patches a hand wide and grime in streaks a few
 // millimetres wide and centimetres long, as the rain runs down the boards;
 // paint on a wall fades in broad soft patches with the damp, its grime in
-// tide marks (the thin irregular rings a drying damp patch leaves), only a
-// faint blotch. The brushed face adds brush marks: streaks along y a few millimetres apart,
+// tide marks (the thin irregular rings a drying damp patch leaves) round
+// fainter blotches. The brushed face adds brush marks: streaks along y a few millimetres apart,
 // wandering, a few centimetres to a decimetre long, strong in some
 // strokes and gone in others (no two alike, no regular stripe); the
 // rolled face the roller's stipple, a mottle of a millimetre or two, and
@@ -33,9 +33,10 @@
 #declare Peel_Face_Blotch_F = function { pattern { bozo warp { turbulence <0.5, 0, 0.5> octaves 2 } scale <0.006, 0.025, 0.006> } }
 // the wall's: broad soft patches, and the damp's tide marks (the edges of
 // a slow noise's high patches: a thin band at one level of it)
-#declare Peel_Face_Damp_F = function { pattern { bozo turbulence 0.6 octaves 3 scale 0.16 } }
-#declare Peel_Face_Tide_F = function { pattern { bozo turbulence 0.35 octaves 3 scale 0.07 } }
-#declare Peel_Face_Mottle_F = function { pattern { bozo turbulence 0.25 octaves 2 scale <0.014, 0.02, 0.014> } }
+// (two noises of two octaves, as the wood's: a third, and a third
+// octave, cost the close wall a tenth)
+#declare Peel_Face_Damp_F = function { pattern { bozo turbulence 0.6 octaves 2 scale 0.16 } }
+#declare Peel_Face_Tide_F = function { pattern { bozo turbulence 0.35 octaves 2 scale 0.07 } }
 #declare Peel_Face_Chalk_F = function { pattern { bozo turbulence 0.7 octaves 2 scale <0.2, 0.45, 0.2> } }
 #declare Peel_Face_Dirt_F = function { pattern { bozo warp { turbulence <0.3, 0, 0.3> octaves 2 } scale <0.04, 0.5, 0.04> } }
 // the speckle: the top of a fine noise, a few specks a square centimetre
@@ -66,7 +67,7 @@
 }
 #declare Peel_Face_Rolled_F = function(x, y, z) {
   min(1, max(0, Peel_Face_Common_F(x, y, z)
-    + 0.55 * (Peel_Face_Damp_F(x, y, z) - 0.5) + 0.2 * (Peel_Face_Mottle_F(x, y, z) - 0.5)
+    + 0.55 * (Peel_Face_Damp_F(x, y, z) - 0.5) + 0.25 * (Peel_Face_Tide_F(x, y, z) - 0.5)
     - 0.2 * max(0, 1 - abs(Peel_Face_Tide_F(x, y, z) - 0.62) * 14)
     + 0.25 * (Peel_Face_Stipple_F(x, y, z) - 0.5)
     + 0.15 * (Peel_Face_Laps_F(x, y, z) - 0.5)))

@@ -90,8 +90,9 @@
   #if (Flat & Peel_Lips * Peel_Curl_Dirt > 0)
     #local Peel_CP = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
     // steeper still (Peel_Curl_Steep): the broken edge's shade as well
-    #local Peel_CE = texture { PaintT } texture { pigment { Peel_Lips_Colour transmit 1 - Peel_Lips * Peel_Curl_Dirt } }
-      texture { pigment { rgbf <1 - Peel_Curl_Edge_Shade, 1 - Peel_Curl_Edge_Shade, 1 - Peel_Curl_Edge_Shade, 1> } }
+    // (one filter for the dirt and the shade: a layer more is lit again)
+    #local Peel_CEK = (1 - Peel_Curl_Edge_Shade) * (1 - 0.5 * Peel_Lips * Peel_Curl_Dirt);
+    #local Peel_CE = texture { PaintT } texture { pigment { rgbf <Peel_CEK, Peel_CEK, Peel_CEK, 1> } }
     object { Curls
       // by the slope of the curl's paint against the surface's (-z):
       // 1 where it lies flat (clean), dirty where it has turned more than
@@ -122,7 +123,7 @@
 // the opening a lifted sheet left (the cover is base there: the sheet no
 // longer lies on it), the sheet's paint is clean (Lips = 2's map): with
 // the flat paint's map it wore the dirt over its whole width.
-// Up close (Peel_Curl_Runs) they wear the runs of dirt below the openings
+// With Peel_Curl_Runs = 1 they wear the runs of dirt below the openings
 // (Peel_Runs, peel_flat.inc) as the flat paint does, where the cover is
 // paint.
 #macro Peel_Curl_Paint(PaintT, Width, Height, Mask0)

@@ -615,13 +615,14 @@
 // weighing most (and the lip of the nearest thin crack, from its lines
 // map where there is one: a hairline lets the rain in too, less), in the hairlines' own layer (a layer
 // more cost the far door a quarter of its render). Down is the surface's
-// -y. Up close (Peel_Curl_Runs, 1 where Peel_Paint_Layer is) a loose
-// sheet lying flat wears the same runs (Peel_Curl_Paint); from afar its
-// paint is a speck, and the layer more cost the far door 5 %.
+// -y. With Peel_Curl_Runs = 1 (0 unless declared) a loose sheet lying
+// flat wears the same runs (Peel_Curl_Paint): a layer more on the curls,
+// lit again, which cost the far door 5 % and the close wall more (the
+// runs lie below the openings, the sheets mostly beside them).
 #ifndef (Peel_Runs) #declare Peel_Runs = 0; #end
 #ifndef (Peel_Run_Length) #declare Peel_Run_Length = 0.05; #end
 #ifndef (Peel_Run_Colour) #declare Peel_Run_Colour = rgb <0.065, 0.05, 0.035>; #end
-#ifndef (Peel_Curl_Runs) #declare Peel_Curl_Runs = Peel_Paint_Layer; #end
+#ifndef (Peel_Curl_Runs) #declare Peel_Curl_Runs = 0; #end
 // the runs' strength 0 .. 1 as a pigment over the unit square of a
 // surface Width x Height whose cover is Mask (its file), from the crevice
 // map beside it (which must be there)
