@@ -65,10 +65,11 @@
     + (0.45 * (Peel_Face_Brush_F(x, y, z) - 0.5) + 0.3 * (Peel_Face_Bristle_F(x, y, z) - 0.5))
       * min(1, max(0, (Peel_Face_Stroke_F(x, y, z) - 0.45) * 4))))
 }
+// the tide noise's blotch and its marks (the noise read once: an argument)
+#declare Peel_Face_Tide_Of = function(Peel_FT_V) { 0.25 * (Peel_FT_V - 0.5) - 0.2 * max(0, 1 - abs(Peel_FT_V - 0.62) * 14) }
 #declare Peel_Face_Rolled_F = function(x, y, z) {
   min(1, max(0, Peel_Face_Common_F(x, y, z)
-    + 0.55 * (Peel_Face_Damp_F(x, y, z) - 0.5) + 0.25 * (Peel_Face_Tide_F(x, y, z) - 0.5)
-    - 0.2 * max(0, 1 - abs(Peel_Face_Tide_F(x, y, z) - 0.62) * 14)
+    + 0.55 * (Peel_Face_Damp_F(x, y, z) - 0.5) + Peel_Face_Tide_Of(Peel_Face_Tide_F(x, y, z))
     + 0.25 * (Peel_Face_Stipple_F(x, y, z) - 0.5)
     + 0.15 * (Peel_Face_Laps_F(x, y, z) - 0.5)))
 }
