@@ -4,8 +4,11 @@
 #version 3.7;
 // the lips' dirt on the curls where they turn up (peel.inc, "The curls"):
 // a layered surface's flat top coat has none, but clean, the lifted paint
-// tilted to the sun read as a pale rim round every lift
-#ifndef (Peel_Lips) #declare Peel_Lips = 0.4; #end
+// tilted to the sun read as a pale rim round every lift; at 0.4 a sheet
+// turned to the low sun still read as a pale ghost band beside its
+// opening, 1.37 times as bright as the paint round it (e2e look
+// primer_ghost_band)
+#ifndef (Peel_Lips) #declare Peel_Lips = 0.7; #end
 // a crack darkest in its middle, its lips dirty (peel_flat.inc, "Cores"),
 // the dirt in the openings warm
 #ifndef (Peel_Core) #declare Peel_Core = 0.9; #end
@@ -80,6 +83,13 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #if (Primer_Older) #declare Primer_T[1] = Peel_Older_Coats(Peel_Primer_Paint, Peel_Old_Cream, Peel_Old_Red, 0.5, 0.02)
 #else #declare Primer_T[1] = Peel_Primer_Paint; #end
 #declare Primer_T[2] = Peel_Base;
+// the primer's broken edge where it has gone to the wood, a step in its
+// own shade (peel_layered.inc, "Edges between coats"; Primer_Edges 0: none)
+#ifndef (Primer_Edges) #declare Primer_Edges = 1; #end
+#if (Primer_Edges)
+  #declare Peel_Layer_Edges = array[3];
+  #declare Peel_Layer_Edges[1] = Peel_Step_Edge;
+#end
 #for (i, 0, 5)
   object {
     primer_Layered(Peel_Index(primer_Names, concat("p", str(i + 1, 0, 0))), Primer_T, Peel_Underside)
