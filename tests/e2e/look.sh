@@ -1784,6 +1784,19 @@ thin_ridges() {
       m = v[x - 2, y]; if (v[x + 2, y] > m) m = v[x + 2, y]; if (v[x, y] - m > 40 / 255) n++ }
     print n }'
 }
+# close_window_pair NAME OUT WINDOW OLD: a window (POV-Ray's +SC +EC +SR
+# +ER) of povray/NAME_close.pov at 800 x 600 with the figures'
+# anti-aliasing and no radiosity, twice: OUT1.png as it is, OUT0.png with
+# the declarations OLD (the old look)
+close_window_pair() {
+  sc=$(fixture_scene "$1")
+  mkdir -p "$(dirname "$2")"
+  for v in 0 1; do
+    e=$([ $v = 1 ] && echo "" || echo "$4")
+    povray -D +Ipovray/"$1"_close.pov +O"$2$v.png" +W800 +H600 $3 +A0.2 +AM2 +R2 +WT1 \
+      +Lpovray +L"$sc" Declare=Peel_Radiosity=0 $e +FN16 >"$2$v.log" 2>&1 || fail "povray failed (log $2$v.log)"
+  done
+}
 # a lifted sheet's free edge (its rim, a fraction of a pixel) is in its
 # edge's shade (peel_curls.inc, Peel_Curl_Edge_Shade): in wallpaper_close
 # (800 x 600, the figures' anti-aliasing, without radiosity) the window
@@ -1793,14 +1806,8 @@ thin_ridges() {
 look_curl_rim_no_dots() {
   require povray
   require oiiotool
-  wp=$(fixture_scene wallpaper)
   d=$T/rim_dots
-  mkdir -p "$d"
-  for v in 0 1; do
-    e=$([ $v = 1 ] && echo "" || echo "Declare=Peel_Curl_Edge_Shade=0")
-    povray -D +Ipovray/wallpaper_close.pov +O"$d/w$v.png" +W800 +H600 +SC200 +EC340 +SR260 +ER400 +A0.2 +AM2 +R2 +WT1 \
-      +Lpovray +L"$wp" Declare=Peel_Radiosity=0 $e +FN16 >"$d/w$v.log" 2>&1 || fail "povray failed (log $d/w$v.log)"
-  done
+  close_window_pair wallpaper "$d/w" "+SC200 +EC340 +SR260 +ER400" "Declare=Peel_Curl_Edge_Shade=0"
   new=$(thin_ridges "$d/w1.png") old=$(thin_ridges "$d/w0.png")
   say "pixels drawn as a thin bright line over the lifted sheet: $new with its edge shaded, $old without"
   num "$new" "<" 30
@@ -1822,14 +1829,8 @@ window_ratio() {
 look_primer_ghost_band() {
   require povray
   require oiiotool
-  pr=$(fixture_scene primer)
   d=$T/ghost
-  mkdir -p "$d"
-  for v in 0 1; do
-    e=$([ $v = 1 ] && echo "" || echo "Declare=Peel_Curl_Edge_Shade=0 Declare=Peel_Lips=0.4")
-    povray -D +Ipovray/primer_close.pov +O"$d/p$v.png" +W800 +H600 +SC690 +EC780 +SR200 +ER300 +A0.2 +AM2 +R2 +WT1 \
-      +Lpovray +L"$pr" Declare=Peel_Radiosity=0 $e +FN16 >"$d/p$v.log" 2>&1 || fail "povray failed (log $d/p$v.log)"
-  done
+  close_window_pair primer "$d/p" "+SC690 +EC780 +SR200 +ER300" "Declare=Peel_Curl_Edge_Shade=0 Declare=Peel_Lips=0.4"
   new=$(window_ratio "$d/p1.png") old=$(window_ratio "$d/p0.png")
   say "the brightest percent beside the opening over the paint's median: $new; clean and unshaded $old"
   num "$new" "<" 1.25
