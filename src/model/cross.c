@@ -93,10 +93,11 @@ static const double *fine_inverse(Sim *s)
     }
     double mean = fmax(total / (PEEL_DIRS * (double)n), 1e-12);
     for (int c = 0; c < n; c++) {
-        double *v = &inv[PEEL_DIRS * c], m = (v[0] + v[1] + v[2] + v[3]) / PEEL_DIRS;
+        double *v = &inv[PEEL_DIRS * c], sc[PEEL_DIRS] = {v[0], v[1], v[2], v[3]};
+        double m = (sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS;
         double patch = def->fine_contrast > 0 ? pow(m / mean, def->fine_contrast) : 1;
         for (int k = 0; k < PEEL_DIRS; k++)
-            v[k] = 1 / (def->fine_strength * v[k] * patch * (def->fine_grain > 0 ? pow(v[k] / m, def->fine_grain) : 1));
+            v[k] = 1 / (def->fine_strength * sc[k] * patch * peel_fine_grain(sc, sc[k], def->fine_grain));
     }
     return s->fine_inv = inv;
 }

@@ -120,9 +120,9 @@ static PeelVec2 draw_step(Sim *s, const GrowEnd *ge, PeelVec2 p, const float *mt
     peel_grid_sample(g, PEEL_SC, p, sc);
     /* a hairline's S_c has its grain (cross.c, holds_above_sc): it runs
      * across the paint's weak direction more than the load alone says */
-    double grain = s->cur.fine ? def->fine_grain : 0, msc = fmax((sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS, 1e-12);
+    double grain = s->cur.fine ? def->fine_grain : 0;
     for (int k = 0; k < PEEL_DIRS; k++) {
-        r[k] = sig[k] / fmax(sc[k] * (grain > 0 ? pow(sc[k] / msc, grain) : 1), 1e-12);
+        r[k] = sig[k] / fmax(sc[k] * peel_fine_grain(sc, sc[k], grain), 1e-12);
         /* a cross-crack is driven by the stress along its parent: the
          * samples more than 45 degrees off it do not steer it */
         if (s->cur.cross && fabs(remainder(k * M_PI / 4 - s->cur.drive, M_PI)) >= M_PI / 4)
@@ -236,10 +236,8 @@ static int holds_above_sc(const PeelGrid *g, PeelVec2 q, PeelVec2 dir, const flo
     peel_grid_sample(g, PEEL_SC, q, sc);
     PeelVec2 dob = mt ? peel_metric_to_object(mt, dir) : dir;
     double across = atan2(dob.y, dob.x) + M_PI / 2;
-    double strength = scale * peel_dir_value(sc, across);
-    if (grain > 0)
-        strength *= pow(peel_dir_value(sc, across) / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS, 1e-12), grain);
-    return peel_dir_value(sig, across) >= strength;
+    double v = peel_dir_value(sc, across);
+    return peel_dir_value(sig, across) >= scale * v * peel_fine_grain(sc, v, grain);
 }
 
 /* A tip that runs out of drive within HOOK_REACH of an older crack turns

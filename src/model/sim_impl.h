@@ -124,6 +124,17 @@ struct PeelSim {
 
 /* ---- the growing crack ------------------------------------------------ */
 
+/* A hairline's grain (sim.fine_grain): how much stronger than value v of
+ * S_c the paint is for a hairline, (v / sc's mean over the directions)^grain;
+ * 1 without a grain. Where a hairline starts (cross.c), steers and stops
+ * (propagate.c): docs/model.md, "Hairlines inside the cells". */
+static inline double peel_fine_grain(const double sc[PEEL_DIRS], double v, double grain)
+{
+    if (grain <= 0)
+        return 1;
+    return pow(v / fmax((sc[0] + sc[1] + sc[2] + sc[3]) / PEEL_DIRS, 1e-12), grain);
+}
+
 static inline int n_front(const Grow *c) { return c->np[0] - 1; }
 static inline int n_back(const Grow *c) { return c->np[1] - 1; }
 
@@ -174,7 +185,7 @@ int peel_sim_fine_crack(Sim *s, int cell, int parent);
 
 /* cross.c: the best cell to start a cross-crack (fine 0) or a hairline
  * (fine 1) in, *cell and the crack it lies beside, *parent, and its ratio
- * sigma / (strength S_c) (-1: none; -2: no memory); strength:
+ * sigma / (strength S_c) (-1: none, or no memory: Sim.oom set); strength:
  * sim.cross_strength, or for a hairline sim.fine_strength and the
  * contrast sim.fine_contrast. */
 double peel_sim_cross_site(Sim *s, int fine, int *cell, int *parent);
